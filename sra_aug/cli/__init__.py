@@ -1,0 +1,32 @@
+"""The `sra` command line: a thin typer app that parses, calls the library and maps errors.
+
+Exit codes: 0 ok; 1 a requirement violated (or a comparison outside its tolerance); 2 bad input
+or usage; 3 a simulation failed; 4 an internal error. ``--json`` puts only JSON on stdout;
+messages and progress go to stderr. Each command group lives in its own module below and
+registers itself on :data:`app`; heavy imports happen inside the commands.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import typer
+
+from sra_aug.cli.common import app
+
+# Command modules register their commands on `app` at import (one line per module).
+from sra_aug.cli import model_cmds  # noqa: F401,E402  validate, show, convert, library
+
+
+def main() -> None:
+    """Console-script entry point: run the app; internal errors exit 4 without a traceback."""
+    try:
+        app()
+    except SystemExit:
+        raise
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        sys.exit(130)
+    except Exception as err:  # last line of defence: a bug, reported briefly
+        print(f"internal error: {type(err).__name__}: {err}", file=sys.stderr)
+        sys.exit(4)

@@ -1,0 +1,674 @@
+"""A small, fast symbolic expression DAG for component equations and the compiler.
+
+Why not sympy: the compiler needs only construction with light canonicalisation, substitution,
+partial and time derivatives, linear-coefficient extraction and code generation, on tens of
+thousands of nodes. Sympy's automatic simplification and assumptions make each of those 10-100x
+slower than this module (see docs/decisions.md).
+
+Every node is immutable and hash-consed: structurally equal expressions are the same object, so
+equality is identity and common subexpressions are shared for free. Ordering of the terms of sums
+and products uses a deterministic structural key (not Python's salted ``hash``), so generated code
+is identical from run to run and process to process.
+
+Normal forms:
+- ``Add``: ``const + sum(coef_i * term_i)``, terms are never Add or Const, coefficients are floats
+  and never zero, terms are sorted by key.
+- ``Mul``: product of factors (never Const, Add-with-one-term or Mul), each ``Pow`` or plain;
+  the numeric coefficient lives in the enclosing Add.
+- ``Pow``: ``base ** exponent``.
+- ``Sym``: a named scalar; ``order`` counts time derivatives (``der(x)`` is ``Sym(x, 1)``).
+- ``Fn``: a named elementary function of one or more arguments.
+- ``If``: ``ifelse(cond, a, b)`` where cond is a relation or a logical combination.
+- ``Rel``: ``lhs > 0`` style relation, kept as ``(op, lhs - rhs)``; relations become
+  zero-crossing functions in the compiler.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from collections.abc import Callable, Iterable, Mapping
+from typing import Union
+
+Number = Union[int, float]
+
+_INTERN: dict[tuple, "Expr"] = {}
+
+
+def _digest(*parts: object) -> bytes:
+    h = hashlib.blake2b(digest_size=8)
+    for p in parts:
+        h.update(repr(p).encode() if not isinstance(p, bytes) else p)
+        h.update(b"\x00")
+    return h.digest()
+
+
+class Expr:
+    """Base of all expression nodes. Build with the helper functions and operators."""
+
+    __slots__ = ("kind", "args", "key", "_free")
+
+    kind: str
+    args: tuple
+    key: bytes
+
+    def __new__(cls, kind: str, args: tuple, key: bytes):
+        ident = (kind, args)
+        found = _INTERN.get(ident)
+        if found is not None:
+            return found
+        self = object.__new__(cls)
+        self.kind = kind
+        self.args = args
+        self.key = key
+        self._free = None
+        _INTERN[ident] = self
+        return self
+
+    def __hash__(self) -> int:
+        return id(self)
+
+    def __eq__(self, other: object) -> bool:  # identity thanks to hash-consing
+        return self is other
+
+    # arithmetic -------------------------------------------------------------------------
+    def __add__(self, o):
+        return add(self, o)
+
+    def __radd__(self, o):
+        return add(o, self)
+
+    def __sub__(self, o):
+        return add(self, mul(-1.0, o))
+
+    def __rsub__(self, o):
+        return add(o, mul(-1.0, self))
+
+    def __mul__(self, o):
+        return mul(self, o)
+
+    def __rmul__(self, o):
+        return mul(o, self)
+
+    def __truediv__(self, o):
+        return mul(self, power(o, -1.0))
+
+    def __rtruediv__(self, o):
+        return mul(o, power(self, -1.0))
+
+    def __pow__(self, o):
+        return power(self, o)
+
+    def __rpow__(self, o):
+        return power(o, self)
+
+    def __neg__(self):
+        return mul(-1.0, self)
+
+    def __pos__(self):
+        return self
+
+    # relations (return Rel nodes, not booleans) --------------------------------------------
+    def __gt__(self, o):
+        return rel(">", self, o)
+
+    def __ge__(self, o):
+        return rel(">=", self, o)
+
+    def __lt__(self, o):
+        return rel(">", o, self)
+
+    def __le__(self, o):
+        return rel(">=", o, self)
+
+    def __bool__(self):
+        raise TypeError("a symbolic expression has no truth value; use ifelse(cond, a, b)")
+
+    def __repr__(self) -> str:
+        return to_str(self)
+
+
+# ----------------------------------------------------------------------------------------
+# constructors
+
+def const(value: Number) -> Expr:
+    v = float(value)
+    if v == 0.0:
+        v = 0.0  # fold -0.0
+    return Expr("const", (v,), _digest("c", v))
+
+
+ZERO = const(0.0)
+ONE = const(1.0)
+
+
+def sym(name: str, order: int = 0) -> Expr:
+    """A named scalar; ``order`` > 0 is its ``order``-th time derivative."""
+    return Expr("sym", (name, order), _digest("s", name, order))
+
+
+TIME = sym("time")
+
+
+def der(x: Expr) -> Expr:
+    """Time derivative of a symbol (the compiler differentiates general expressions)."""
+    x = as_expr(x)
+    if x.kind != "sym":
+        raise TypeError("der() applies to a variable; use time_derivative() for expressions")
+    return sym(x.args[0], x.args[1] + 1)
+
+
+def as_expr(x: Expr | Number) -> Expr:
+    if isinstance(x, Expr):
+        return x
+    if isinstance(x, bool):
+        raise TypeError("booleans are not expressions")
+    if isinstance(x, (int, float)):
+        return const(x)
+    raise TypeError(f"cannot make an expression from {type(x).__name__}")
+
+
+def is_const(e: Expr) -> bool:
+    return e.kind == "const"
+
+
+def value(e: Expr) -> float:
+    return e.args[0]
+
+
+def _split_coef(e: Expr) -> tuple[float, Expr | None]:
+    """e == coef * term with term non-const (None means e is the constant coef)."""
+    if e.kind == "const":
+        return e.args[0], None
+    if e.kind == "add" and e.args[0] == 0.0 and len(e.args[1]) == 1:
+        (c, t), = e.args[1]
+        return c, t
+    return 1.0, e
+
+
+def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
+    items = tuple(sorted(((c, t) for t, c in terms.items() if c != 0.0), key=lambda ct: ct[1].key))
+    if not items:
+        return const(c0)
+    if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
+        return items[0][1]
+    c0 = 0.0 if c0 == 0.0 else c0
+    return Expr("add", (c0, items), _digest("a", c0, *(repr(c).encode() + t.key for c, t in items)))
+
+
+def add(*xs: Expr | Number) -> Expr:
+    c0 = 0.0
+    terms: dict[Expr, float] = {}
+    for x in xs:
+        x = as_expr(x)
+        if x.kind == "const":
+            c0 += x.args[0]
+        elif x.kind == "add":
+            c0 += x.args[0]
+            for c, t in x.args[1]:
+                terms[t] = terms.get(t, 0.0) + c
+        else:
+            terms[x] = terms.get(x, 0.0) + 1.0
+    return _make_add(c0, terms)
+
+
+def _make_mul(coef: float, factors: dict[Expr, Expr]) -> Expr:
+    items = []
+    for base, ex in factors.items():
+        f = power(base, ex) if not (ex.kind == "const" and ex.args[0] == 1.0) else base
+        if f.kind == "const":
+            coef *= f.args[0]
+        else:
+            items.append(f)
+    if coef == 0.0:
+        return ZERO
+    if not items:
+        return const(coef)
+    items.sort(key=lambda f: f.key)
+    if len(items) == 1:
+        core = items[0]
+    else:
+        core = Expr("mul", tuple(items), _digest("m", *(f.key for f in items)))
+    if core.kind == "add":
+        return add(mul(coef, core.args[0]), *(mul(coef * c, t) for c, t in core.args[1]))
+    if coef == 1.0:
+        return core
+    return _make_add(0.0, {core: coef})
+
+
+def mul(*xs: Expr | Number) -> Expr:
+    coef = 1.0
+    factors: dict[Expr, Expr] = {}
+
+    def put(base: Expr, ex: Expr) -> None:
+        old = factors.get(base)
+        factors[base] = ex if old is None else add(old, ex)
+
+    for x in xs:
+        x = as_expr(x)
+        c, t = _split_coef(x)
+        coef *= c
+        if t is None:
+            continue
+        if t.kind == "mul":
+            for f in t.args:
+                b, e = (f.args if f.kind == "pow" else (f, ONE))
+                put(b, e)
+        elif t.kind == "pow":
+            put(*t.args)
+        elif t.kind == "add":
+            # a sum with several terms stays a factor (no expansion: keeps the DAG small)
+            put(t, ONE)
+        else:
+            put(t, ONE)
+    if coef == 0.0:
+        return ZERO
+    # distribute a pure coefficient over a single sum factor so that 2*(a+b) == 2a+2b
+    if len(factors) == 1:
+        (b, e), = factors.items()
+        if b.kind == "add" and e is ONE:
+            return add(mul(coef, b.args[0]), *(mul(coef * c, t) for c, t in b.args[1]))
+    return _make_mul(coef, factors)
+
+
+def power(base: Expr | Number, exponent: Expr | Number) -> Expr:
+    base, exponent = as_expr(base), as_expr(exponent)
+    if exponent.kind == "const":
+        n = exponent.args[0]
+        if n == 0.0:
+            return ONE
+        if n == 1.0:
+            return base
+        if base.kind == "const":
+            b = base.args[0]
+            try:
+                return const(b ** n) if not (b < 0 and not float(n).is_integer()) else const(math.nan)
+            except (OverflowError, ZeroDivisionError):
+                return const(math.inf)
+        if base.kind == "pow" and base.args[1].kind == "const" and float(n).is_integer():
+            return power(base.args[0], base.args[1].args[0] * n)
+        c, t = _split_coef(base)
+        if t is not None and c != 1.0 and float(n).is_integer():
+            return mul(c ** n, power(t, n))
+    elif base.kind == "const" and base.args[0] == 1.0:
+        return ONE
+    return Expr("pow", (base, exponent), _digest("p", base.key, exponent.key))
+
+
+# elementary functions ----------------------------------------------------------------------
+_FN1: dict[str, Callable[[float], float]] = {
+    "sin": math.sin, "cos": math.cos, "tan": math.tan, "exp": math.exp, "log": math.log,
+    "sqrt": math.sqrt, "abs": abs, "tanh": math.tanh, "sinh": math.sinh, "cosh": math.cosh,
+    "atan": math.atan, "asin": math.asin, "acos": math.acos,
+    "sign": lambda x: (x > 0) - (x < 0),
+}
+_FN2: dict[str, Callable[[float, float], float]] = {"atan2": math.atan2, "min": min, "max": max}
+
+
+def fn(name: str, *args: Expr | Number) -> Expr:
+    """Apply an elementary function by name; constants fold."""
+    xs = tuple(as_expr(a) for a in args)
+    table = _FN1 if len(xs) == 1 else _FN2
+    if name not in table:
+        raise ValueError(f"unknown function {name}/{len(xs)}")
+    if all(x.kind == "const" for x in xs):
+        try:
+            return const(table[name](*(x.args[0] for x in xs)))
+        except (ValueError, OverflowError):
+            return const(math.nan)
+    if name == "sqrt":
+        return power(xs[0], 0.5)
+    return Expr("fn", (name, xs), _digest("f", name, *(x.key for x in xs)))
+
+
+def sin(x): return fn("sin", x)
+def cos(x): return fn("cos", x)
+def tan(x): return fn("tan", x)
+def exp(x): return fn("exp", x)
+def log(x): return fn("log", x)
+def sqrt(x): return fn("sqrt", x)
+def tanh(x): return fn("tanh", x)
+def sinh(x): return fn("sinh", x)
+def cosh(x): return fn("cosh", x)
+def atan(x): return fn("atan", x)
+def asin(x): return fn("asin", x)
+def acos(x): return fn("acos", x)
+def sign(x): return fn("sign", x)
+def atan2(y, x): return fn("atan2", y, x)
+def smin(a, b): return fn("min", a, b)
+def smax(a, b): return fn("max", a, b)
+
+
+def absolute(x):
+    return fn("abs", x)
+
+
+# relations and branches --------------------------------------------------------------------
+def rel(op: str, lhs: Expr | Number, rhs: Expr | Number) -> Expr:
+    """``lhs op rhs`` with op in '>', '>='; stored as (op, lhs - rhs)."""
+    if op not in (">", ">="):
+        raise ValueError(op)
+    g = add(lhs, mul(-1.0, rhs))
+    if g.kind == "const":
+        v = g.args[0]
+        return TRUE if (v > 0 or (op == ">=" and v == 0)) else FALSE
+    return Expr("rel", (op, g), _digest("r", op, g.key))
+
+
+TRUE = Expr("bool", (True,), _digest("b", True))
+FALSE = Expr("bool", (False,), _digest("b", False))
+
+
+def logical_and(a: Expr, b: Expr) -> Expr:
+    if a is FALSE or b is FALSE:
+        return FALSE
+    if a is TRUE:
+        return b
+    if b is TRUE:
+        return a
+    return Expr("and", (a, b), _digest("&", a.key, b.key))
+
+
+def logical_or(a: Expr, b: Expr) -> Expr:
+    if a is TRUE or b is TRUE:
+        return TRUE
+    if a is FALSE:
+        return b
+    if b is FALSE:
+        return a
+    return Expr("or", (a, b), _digest("|", a.key, b.key))
+
+
+def logical_not(a: Expr) -> Expr:
+    if a is TRUE:
+        return FALSE
+    if a is FALSE:
+        return TRUE
+    return Expr("not", (a,), _digest("!", a.key))
+
+
+def ifelse(cond: Expr, a: Expr | Number, b: Expr | Number) -> Expr:
+    """``a`` where ``cond`` holds, else ``b``. A state-dependent cond becomes an event."""
+    a, b = as_expr(a), as_expr(b)
+    if cond is TRUE:
+        return a
+    if cond is FALSE:
+        return b
+    if a is b:
+        return a
+    return Expr("if", (cond, a, b), _digest("i", cond.key, a.key, b.key))
+
+
+_CONDITION_KINDS = frozenset({"rel", "bool", "and", "or", "not"})
+
+
+# ----------------------------------------------------------------------------------------
+# queries and transformations
+
+def children(e: Expr) -> tuple[Expr, ...]:
+    k = e.kind
+    if k == "add":
+        return tuple(t for _, t in e.args[1])
+    if k in ("mul", "and", "or", "not", "if"):
+        return e.args
+    if k == "pow":
+        return e.args
+    if k == "fn":
+        return e.args[1]
+    if k == "rel":
+        return (e.args[1],)
+    return ()
+
+
+def topological(roots: Iterable[Expr]) -> list[Expr]:
+    """All nodes reachable from roots, children before parents (iterative: no recursion limit)."""
+    seen: set[int] = set()
+    out: list[Expr] = []
+    stack: list[tuple[Expr, bool]] = [(r, False) for r in reversed(list(roots))]
+    while stack:
+        node, done = stack.pop()
+        if done:
+            out.append(node)
+            continue
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        stack.append((node, True))
+        for c in reversed(children(node)):
+            if id(c) not in seen:
+                stack.append((c, False))
+    return out
+
+
+def free_symbols(e: Expr) -> frozenset[Expr]:
+    """All Sym nodes in e (cached per node)."""
+    if e._free is not None:
+        return e._free
+    for node in topological([e]):
+        if node._free is not None:
+            continue
+        if node.kind == "sym":
+            node._free = frozenset((node,))
+        else:
+            cs = children(node)
+            if not cs:
+                node._free = frozenset()
+            elif len(cs) == 1:
+                node._free = cs[0]._free
+            else:
+                node._free = frozenset().union(*(c._free for c in cs))
+    return e._free
+
+
+def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
+    """The node e with its children replaced (same kind)."""
+    k = e.kind
+    if k == "add":
+        return add(e.args[0], *(mul(c, t) for (c, _), t in zip(e.args[1], new_children)))
+    if k == "mul":
+        return mul(*new_children)
+    if k == "pow":
+        return power(*new_children)
+    if k == "fn":
+        return fn(e.args[0], *new_children)
+    if k == "rel":
+        return rel(e.args[0], new_children[0], 0.0)
+    if k == "and":
+        return logical_and(*new_children)
+    if k == "or":
+        return logical_or(*new_children)
+    if k == "not":
+        return logical_not(new_children[0])
+    if k == "if":
+        return ifelse(*new_children)
+    return e
+
+
+def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict | None = None) -> list[Expr]:
+    """Replace symbols (keys of mapping) everywhere; shares one memo over all expressions."""
+    memo = {} if memo is None else memo
+    exprs = list(exprs)
+    keys = frozenset(mapping)
+    out = []
+    for root in exprs:
+        if not (free_symbols(root) & keys):
+            out.append(root)
+            continue
+        for node in topological([root]):
+            if node in memo:
+                continue
+            if node.kind == "sym":
+                memo[node] = mapping.get(node, node)
+            elif not (free_symbols(node) & keys):
+                memo[node] = node
+            else:
+                memo[node] = rebuild(node, [memo[c] for c in children(node)])
+        out.append(memo[root])
+    return out
+
+
+def subs(e: Expr, mapping: Mapping[Expr, Expr]) -> Expr:
+    return substitute([e], mapping)[0]
+
+
+def diff(e: Expr, x: Expr, memo: dict | None = None) -> Expr:
+    """Partial derivative of e with respect to the symbol x."""
+    memo = {} if memo is None else memo
+    if x not in free_symbols(e):
+        return ZERO
+    for node in topological([e]):
+        if node in memo:
+            continue
+        if x not in free_symbols(node):
+            memo[node] = ZERO
+            continue
+        memo[node] = _diff_node(node, x, memo)
+    return memo[e]
+
+
+def _diff_node(node: Expr, x: Expr, d: dict) -> Expr:
+    k = node.kind
+    if k == "sym":
+        return ONE if node is x else ZERO
+    if k == "add":
+        return add(*(mul(c, d[t]) for c, t in node.args[1]))
+    if k == "mul":
+        fs = node.args
+        terms = []
+        for i, f in enumerate(fs):
+            if d[f] is ZERO:
+                continue
+            terms.append(mul(d[f], *(g for j, g in enumerate(fs) if j != i)))
+        return add(*terms)
+    if k == "pow":
+        b, n = node.args
+        out = []
+        if d[b] is not ZERO:
+            out.append(mul(n, power(b, add(n, -1.0)), d[b]))
+        if d[n] is not ZERO:
+            out.append(mul(node, fn("log", b), d[n]))
+        return add(*out)
+    if k == "fn":
+        name, xs = node.args
+        if len(xs) == 1:
+            a = xs[0]
+            da = d[a]
+            outer = {
+                "sin": lambda: cos(a), "cos": lambda: -sin(a), "tan": lambda: 1 + tan(a) ** 2,
+                "exp": lambda: node, "log": lambda: power(a, -1.0),
+                "abs": lambda: sign(a), "tanh": lambda: 1 - node ** 2, "sinh": lambda: cosh(a),
+                "cosh": lambda: sinh(a), "atan": lambda: power(1 + a ** 2, -1.0),
+                "asin": lambda: power(1 - a ** 2, -0.5), "acos": lambda: -power(1 - a ** 2, -0.5),
+                "sign": lambda: ZERO,
+            }[name]()
+            return mul(outer, da)
+        a, b = xs
+        if name == "atan2":  # atan2(y, x)
+            return mul(add(mul(b, d[a]), mul(-1.0, a, d[b])), power(add(mul(a, a), mul(b, b)), -1.0))
+        if name == "min":
+            return ifelse(rel(">", b, a), d[a], d[b])
+        if name == "max":
+            return ifelse(rel(">", a, b), d[a], d[b])
+    if k == "if":
+        c, a, b = node.args
+        return ifelse(c, d[a], d[b])
+    if k in _CONDITION_KINDS:
+        return ZERO
+    raise TypeError(f"cannot differentiate {k}")
+
+
+def time_derivative(e: Expr, is_parameter: Callable[[Expr], bool]) -> Expr:
+    """Total time derivative: sum of partial derivatives times der(symbol), plus d/d(time).
+
+    Parameters (``is_parameter``) are constant in time; ``time`` has derivative one.
+    """
+    terms = []
+    for s in sorted(free_symbols(e), key=lambda s: s.key):
+        if s is TIME:
+            terms.append(diff(e, s))
+        elif not is_parameter(s):
+            terms.append(mul(diff(e, s), der(s)))
+    return add(*terms)
+
+
+def linear_coefficient(e: Expr, x: Expr) -> tuple[Expr, Expr] | None:
+    """(a, b) with e == a*x + b and neither a nor b depending on x; None if e is nonlinear in x."""
+    if x not in free_symbols(e):
+        return ZERO, e
+    a = diff(e, x)
+    if x in free_symbols(a):
+        return None
+    b = subs(e, {x: ZERO})
+    return a, b
+
+
+def contains_relation(e: Expr) -> bool:
+    return any(n.kind == "rel" for n in topological([e]))
+
+
+# ----------------------------------------------------------------------------------------
+# printing
+
+_PREC = {"add": 1, "mul": 2, "pow": 3}
+
+
+def to_str(e: Expr) -> str:
+    """Readable infix form (for --emit and error messages)."""
+    k = e.kind
+    if k == "const":
+        v = e.args[0]
+        return repr(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
+    if k == "sym":
+        name, order = e.args
+        s = name
+        for _ in range(order):
+            s = f"der({s})"
+        return s
+    if k == "add":
+        parts = []
+        c0, items = e.args
+        for c, t in items:
+            ts = _paren(t, 1)
+            if c == 1.0:
+                parts.append(("+", ts))
+            elif c == -1.0:
+                parts.append(("-", ts))
+            else:
+                parts.append(("-" if c < 0 else "+", f"{to_str(const(abs(c)))}*{_paren(t, 2)}"))
+        if c0 != 0.0:
+            parts.append(("-" if c0 < 0 else "+", to_str(const(abs(c0)))))
+        first_sign, first = parts[0]
+        s = ("-" if first_sign == "-" else "") + first
+        for sg, p in parts[1:]:
+            s += f" {sg} {p}"
+        return s
+    if k == "mul":
+        return "*".join(_paren(f, 2) for f in e.args)
+    if k == "pow":
+        b, n = e.args
+        if n.kind == "const" and n.args[0] == -1.0:
+            return f"1/{_paren(b, 3)}"
+        return f"{_paren(b, 3)}^{_paren(n, 3)}"
+    if k == "fn":
+        return f"{e.args[0]}({', '.join(to_str(a) for a in e.args[1])})"
+    if k == "rel":
+        return f"{to_str(e.args[1])} {e.args[0]} 0"
+    if k == "bool":
+        return "true" if e.args[0] else "false"
+    if k == "and":
+        return f"({to_str(e.args[0])}) and ({to_str(e.args[1])})"
+    if k == "or":
+        return f"({to_str(e.args[0])}) or ({to_str(e.args[1])})"
+    if k == "not":
+        return f"not ({to_str(e.args[0])})"
+    if k == "if":
+        return f"if {to_str(e.args[0])} then {to_str(e.args[1])} else {to_str(e.args[2])}"
+    return f"<{k}>"
+
+
+def _paren(e: Expr, prec: int) -> str:
+    s = to_str(e)
+    p = _PREC.get(e.kind, 9)
+    if e.kind == "const" and e.args[0] < 0:
+        p = 0
+    return f"({s})" if p < prec or (e.kind == "if") else s

@@ -1,0 +1,320 @@
+"""Component types are data: ports, parameters, variables and a function returning equations.
+
+A type is a frozen record. Shared topology lives in partial types (``abstract=True``) that leaves
+extend, the way the Modelica Standard Library layers ``OnePort`` under ``Resistor``: the leaf then
+holds only its law. Equations are residuals ``expr == 0`` written with :mod:`sra_aug.expr` over a
+:class:`Scope` that names the instance's parameters, variables and port variables.
+
+Because a type is data, tools derive from it: the fault-augmented counterpart (same ports, each
+faultable parameter replaced by a fault function), the library reference (``sra library show``),
+and the netlist checks (known parameters, units, bounds, required ports).
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Literal
+
+from sra_aug import expr as ex
+from sra_aug.library.domains import DOMAINS
+
+Causality = Literal["input", "output"]
+ParamKind = Literal["real", "bool", "integer", "table", "choice"]
+
+
+@dataclass(frozen=True)
+class Port:
+    """A typed connector.
+
+    Physical ports carry ``<port>.<across>`` and ``<port>.<through>``; an unconnected physical
+    port has zero through variable unless ``required``. A signal port carries the single variable
+    ``<port>`` and has a causality; an unconnected signal input is an error unless it has a
+    ``default``.
+    """
+
+    name: str
+    domain: str
+    doc: str = ""
+    causality: Causality | None = None
+    required: bool = False
+    default: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.domain not in DOMAINS:
+            raise ValueError(f"port {self.name}: unknown domain {self.domain!r}")
+        if DOMAINS[self.domain].is_signal and self.causality is None:
+            raise ValueError(f"signal port {self.name} needs a causality")
+
+    def variables(self) -> tuple[str, ...]:
+        """Names of the scalar variables this port contributes, e.g. ('p.v', 'p.i')."""
+        d = DOMAINS[self.domain]
+        if d.is_signal:
+            return (self.name,)
+        return (f"{self.name}.{d.across}", f"{self.name}.{d.through}")
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A parameter with its SI unit ('' for dimensionless), default and bounds.
+
+    ``kind`` other than 'real' and 'table' is *structural*: it selects equations at compile time
+    (e.g. an ideal or an exponential diode). Real and table parameters are runtime inputs of the
+    compiled model. ``default=None`` means the netlist must give a value.
+    """
+
+    name: str
+    unit: str
+    default: float | bool | int | str | tuple | None
+    doc: str
+    min: float | None = None
+    max: float | None = None
+    min_inclusive: bool = True
+    max_inclusive: bool = True
+    faultable: bool = True
+    kind: ParamKind = "real"
+    choices: tuple[str, ...] = ()
+
+    @property
+    def structural(self) -> bool:
+        return self.kind in ("bool", "integer", "choice")
+
+    def check_bounds(self, value: float) -> str | None:
+        """A message if value violates the bounds, else None."""
+        if self.min is not None and (value < self.min or (not self.min_inclusive and value == self.min)):
+            op = ">=" if self.min_inclusive else ">"
+            return f"parameter '{self.name}' must be {op} {self.min:g}, got {value:g}"
+        if self.max is not None and (value > self.max or (not self.max_inclusive and value == self.max)):
+            op = "<=" if self.max_inclusive else "<"
+            return f"parameter '{self.name}' must be {op} {self.max:g}, got {value:g}"
+        return None
+
+
+@dataclass(frozen=True)
+class Variable:
+    """An internal variable; ``start`` is its default initial value when it becomes a state."""
+
+    name: str
+    unit: str
+    doc: str
+    start: float = 0.0
+
+
+class Scope:
+    """The symbols of one component instance, as seen by its equation function.
+
+    ``s.R`` or ``s["R"]`` is the parameter R, ``s["p.v"]`` the across variable of pin p,
+    ``s.der(s.v)`` a time derivative, ``s.time`` the simulation time and ``s.param("ideal")`` the
+    compile-time value of a structural parameter. Symbols are named ``<instance>.<name>``.
+    """
+
+    __slots__ = ("_prefix", "_names", "_structural", "_override", "_cache")
+
+    def __init__(
+        self,
+        prefix: str,
+        names: Iterable[str],
+        structural: Mapping[str, object] | None = None,
+        override: Mapping[str, ex.Expr] | None = None,
+    ) -> None:
+        self._prefix = prefix
+        self._names = frozenset(names)
+        self._structural = dict(structural or {})
+        self._override = dict(override or {})
+        self._cache: dict[str, ex.Expr] = {}
+
+    def __getitem__(self, name: str) -> ex.Expr:
+        found = self._cache.get(name)
+        if found is not None:
+            return found
+        if name in self._override:
+            e = self._override[name]
+        elif name in self._names:
+            e = ex.sym(f"{self._prefix}.{name}" if self._prefix else name)
+        else:
+            raise KeyError(f"no parameter, variable or port variable named {name!r}")
+        self._cache[name] = e
+        return e
+
+    def __getattr__(self, name: str) -> ex.Expr:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        try:
+            return self[name]
+        except KeyError as err:
+            raise AttributeError(str(err)) from None
+
+    @property
+    def time(self) -> ex.Expr:
+        return ex.TIME
+
+    @staticmethod
+    def der(x: ex.Expr) -> ex.Expr:
+        return ex.der(x)
+
+    def param(self, name: str) -> object:
+        """Compile-time value of a structural parameter."""
+        return self._structural[name]
+
+
+EquationFn = Callable[[Scope], list[ex.Expr]]
+
+
+@dataclass(frozen=True)
+class ComponentType:
+    """A component type: the merged record of itself and the partial types it extends."""
+
+    name: str
+    doc: str
+    ports: tuple[Port, ...] = ()
+    parameters: tuple[Parameter, ...] = ()
+    variables: tuple[Variable, ...] = ()
+    equation_fns: tuple[EquationFn, ...] = ()
+    abstract: bool = False
+    extends: tuple[str, ...] = ()
+    tags: frozenset[str] = field(default_factory=frozenset)
+
+    @property
+    def domains(self) -> tuple[str, ...]:
+        """The domains of its ports, in port order, without repeats."""
+        return tuple(dict.fromkeys(p.domain for p in self.ports))
+
+    @property
+    def physical_domains(self) -> tuple[str, ...]:
+        return tuple(d for d in self.domains if d != "signal")
+
+    def port(self, name: str) -> Port:
+        for p in self.ports:
+            if p.name == name:
+                return p
+        raise KeyError(name)
+
+    def parameter(self, name: str) -> Parameter:
+        for p in self.parameters:
+            if p.name == name:
+                return p
+        raise KeyError(name)
+
+    def has_parameter(self, name: str) -> bool:
+        return any(p.name == name for p in self.parameters)
+
+    def symbol_names(self) -> list[str]:
+        """Local names of all symbols of an instance: parameters, variables, port variables."""
+        names = [p.name for p in self.parameters if not p.structural]
+        names += [v.name for v in self.variables]
+        for port in self.ports:
+            names += port.variables()
+        return names
+
+    def equations(
+        self,
+        instance: str,
+        structural: Mapping[str, object] | None = None,
+        override: Mapping[str, ex.Expr] | None = None,
+    ) -> list[ex.Expr]:
+        """The residual equations of one instance, with symbols prefixed by its name.
+
+        ``override`` replaces local names by expressions (fault-augmented counterparts use it to
+        put a fault function in place of a nominal parameter).
+        """
+        defaults = {p.name: p.default for p in self.parameters if p.structural}
+        defaults.update(structural or {})
+        scope = Scope(instance, self.symbol_names(), defaults, override)
+        out: list[ex.Expr] = []
+        for fn in self.equation_fns:
+            out.extend(ex.as_expr(e) for e in fn(scope))
+        return out
+
+
+def define(
+    name: str,
+    doc: str,
+    *,
+    extends: Iterable[ComponentType] = (),
+    ports: Iterable[Port] = (),
+    parameters: Iterable[Parameter] = (),
+    variables: Iterable[Variable] = (),
+    equations: EquationFn | None = None,
+    abstract: bool = False,
+    tags: Iterable[str] = (),
+) -> ComponentType:
+    """Build a type, merging the partial types it extends (later definitions win by name)."""
+    bases = tuple(extends)
+
+    def merged(attr: str, own: Iterable):
+        out: dict[str, object] = {}
+        for b in bases:
+            for item in getattr(b, attr):
+                out[item.name] = item
+        for item in own:
+            out[item.name] = item
+        return tuple(out.values())
+
+    fns: list[EquationFn] = []
+    for b in bases:
+        fns.extend(f for f in b.equation_fns if f not in fns)
+    if equations is not None:
+        fns.append(equations)
+    all_tags = frozenset(tags).union(*(b.tags for b in bases)) if bases else frozenset(tags)
+    return ComponentType(
+        name=name,
+        doc=doc,
+        ports=merged("ports", ports),
+        parameters=merged("parameters", parameters),
+        variables=merged("variables", variables),
+        equation_fns=tuple(fns),
+        abstract=abstract,
+        extends=tuple(b.name for b in bases),
+        tags=all_tags,
+    )
+
+
+class UnknownTypeError(KeyError):
+    """Raised for an unknown component type; the message carries a 'did you mean'."""
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+class Registry:
+    """All concrete component types, looked up by qualified name (``electrical.Resistor``)."""
+
+    def __init__(self) -> None:
+        self._types: dict[str, ComponentType] = {}
+
+    def register(self, t: ComponentType) -> ComponentType:
+        if t.abstract:
+            raise ValueError(f"{t.name} is a partial type and cannot be registered")
+        if t.name in self._types:
+            raise ValueError(f"component type {t.name} registered twice")
+        self._types[t.name] = t
+        return t
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._types
+
+    def __getitem__(self, name: str) -> ComponentType:
+        found = self._types.get(name)
+        if found is None:
+            hint = difflib.get_close_matches(name, self._types, n=1, cutoff=0.6)
+            if not hint:  # try the bare name: 'Resistor' -> 'electrical.Resistor'
+                bare = [k for k in self._types if k.rsplit(".", 1)[-1].lower() == name.rsplit(".", 1)[-1].lower()]
+                hint = bare[:1]
+            msg = f"unknown component type {name!r}" + (f" (did you mean {hint[0]!r}?)" if hint else "")
+            raise UnknownTypeError(msg)
+        return found
+
+    def names(self) -> list[str]:
+        return sorted(self._types)
+
+    def by_domain(self, domain: str | None = None) -> list[ComponentType]:
+        return [self._types[n] for n in self.names() if domain is None or domain in self._types[n].domains]
+
+
+REGISTRY = Registry()
+
+
+def register(t: ComponentType) -> ComponentType:
+    """Register a concrete type in the global registry and return it (usable as a one-liner)."""
+    return REGISTRY.register(t)
