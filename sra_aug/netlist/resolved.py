@@ -1,0 +1,51 @@
+"""The resolved model: a netlist checked against the registry, with SI values and flat names.
+
+This is what the compiler consumes. Subsystems are already flattened (their components are
+named ``<subsystem>.<component>``), every parameter has an SI value (a float, or a numpy array
+for tables), structural parameters are separate, and connections are nodes of (component, port).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sra_aug.library.types import ComponentType
+
+
+@dataclass(frozen=True)
+class ResolvedComponent:
+    """One component instance with its type and SI parameter values."""
+
+    name: str
+    type: ComponentType
+    params: dict[str, float | np.ndarray]
+    structural: dict[str, object]
+    init: dict[str, float]
+    init_fixed: frozenset[str] = frozenset()
+
+
+@dataclass(frozen=True)
+class ResolvedExperiment:
+    """Experiment settings in SI; ``interval`` None means solver-chosen output points."""
+
+    t_start: float = 0.0
+    t_end: float = 1.0
+    solver: str = "auto"
+    rtol: float = 1e-6
+    atol: float = 1e-8
+    max_step: float | None = None
+    interval: float | None = None
+    init: str = "given"
+
+
+@dataclass(frozen=True)
+class ResolvedModel:
+    """Components (in netlist order), nodes of (component, port) pairs, outputs, experiment."""
+
+    name: str
+    components: dict[str, ResolvedComponent]
+    nodes: list[list[tuple[str, str]]]
+    outputs: list[str]
+    experiment: ResolvedExperiment = field(default_factory=ResolvedExperiment)
