@@ -399,6 +399,19 @@ def ifelse(cond: Expr, a: Expr | Number, b: Expr | Number) -> Expr:
     return Expr("if", (cond, a, b), _digest("i", cond.key, a.key, b.key))
 
 
+def table(name: str, x: Expr | Number) -> Expr:
+    """Piecewise-linear interpolation in the table parameter ``name`` (full symbol name, rows of
+    (x, y)), holding the end values outside the table's range."""
+    x = as_expr(x)
+    return Expr("table", (name, x), _digest("t", name, x.key))
+
+
+def table_slope(name: str, x: Expr | Number) -> Expr:
+    """Derivative of :func:`table` with respect to its argument (piecewise constant)."""
+    x = as_expr(x)
+    return Expr("tableslope", (name, x), _digest("ts", name, x.key))
+
+
 _CONDITION_KINDS = frozenset({"rel", "bool", "and", "or", "not"})
 
 
@@ -416,6 +429,8 @@ def children(e: Expr) -> tuple[Expr, ...]:
     if k == "fn":
         return e.args[1]
     if k == "rel":
+        return (e.args[1],)
+    if k in ("table", "tableslope"):
         return (e.args[1],)
     return ()
 
@@ -481,6 +496,10 @@ def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
         return logical_not(new_children[0])
     if k == "if":
         return ifelse(*new_children)
+    if k == "table":
+        return table(e.args[0], new_children[0])
+    if k == "tableslope":
+        return table_slope(e.args[0], new_children[0])
     return e
 
 
@@ -572,7 +591,9 @@ def _diff_node(node: Expr, x: Expr, d: dict) -> Expr:
     if k == "if":
         c, a, b = node.args
         return ifelse(c, d[a], d[b])
-    if k in _CONDITION_KINDS:
+    if k == "table":
+        return mul(table_slope(node.args[0], node.args[1]), d[node.args[1]])
+    if k in _CONDITION_KINDS or k == "tableslope":
         return ZERO
     raise TypeError(f"cannot differentiate {k}")
 
@@ -663,6 +684,8 @@ def to_str(e: Expr) -> str:
         return f"not ({to_str(e.args[0])})"
     if k == "if":
         return f"if {to_str(e.args[0])} then {to_str(e.args[1])} else {to_str(e.args[2])}"
+    if k in ("table", "tableslope"):
+        return f"{k}({e.args[0]}, {to_str(e.args[1])})"
     return f"<{k}>"
 
 

@@ -153,6 +153,12 @@ class Scope:
     def der(x: ex.Expr) -> ex.Expr:
         return ex.der(x)
 
+    def table(self, name: str, x: ex.Expr) -> ex.Expr:
+        """Interpolation in this instance's table parameter ``name`` at ``x``."""
+        if name not in self._names:
+            raise KeyError(f"no table parameter named {name!r}")
+        return ex.table(f"{self._prefix}.{name}" if self._prefix else name, x)
+
     def param(self, name: str) -> object:
         """Compile-time value of a structural parameter."""
         return self._structural[name]
