@@ -16,6 +16,9 @@ from sra_aug.cli.common import app
 
 # Command modules register their commands on `app` at import (one line per module).
 from sra_aug.cli import model_cmds  # noqa: F401,E402  validate, show, convert, library
+from sra_aug.cli import sweep_cmds  # noqa: F401,E402  sweep, plot, report, fmea
+from sra_aug.cli import check_cmds  # noqa: F401,E402  check
+from sra_aug.cli import fault_cmds  # noqa: F401,E402  faults, set
 
 
 def main() -> None:

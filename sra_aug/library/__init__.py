@@ -13,6 +13,8 @@ from sra_aug.library.types import REGISTRY, Registry
 
 _MODULES = (
     "sra_aug.library.components",
+    "sra_aug.library.faults",
+    "sra_aug.library.driving",
 )
 
 _loaded = False

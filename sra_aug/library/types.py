@@ -163,6 +163,13 @@ class Scope:
         """Compile-time value of a structural parameter."""
         return self._structural[name]
 
+    def with_override(self, override: Mapping[str, ex.Expr]) -> "Scope":
+        """The same instance with some local names replaced by expressions (derived types use it
+        to run a base type's equations with a fault function in place of a parameter)."""
+        merged = dict(self._override)
+        merged.update(override)
+        return Scope(self._prefix, self._names, self._structural, merged)
+
 
 EquationFn = Callable[[Scope], list[ex.Expr]]
 

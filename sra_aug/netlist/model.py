@@ -38,9 +38,22 @@ class SourceMap:
     nearest enclosing element that has one.
     """
 
-    def __init__(self, file: str, positions: dict[tuple, tuple[int, int]] | None = None) -> None:
+    def __init__(
+        self,
+        file: str,
+        positions: dict[tuple, tuple[int, int]] | None = None,
+        key_positions: dict[tuple, tuple[int, int]] | None = None,
+    ) -> None:
         self.file = file
         self.positions = positions or {}
+        self.key_positions = key_positions or {}
+
+    def lookup_key(self, path: tuple) -> SourcePos:
+        """Position of the key that names ``path`` (for unknown or duplicate names), else lookup."""
+        found = self.key_positions.get(tuple(path))
+        if found is None:
+            return self.lookup(path)
+        return SourcePos(file=self.file, line=found[0], col=found[1])
 
     def lookup(self, path: tuple) -> SourcePos:
         path = tuple(path)

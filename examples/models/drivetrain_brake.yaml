@@ -1,0 +1,18 @@
+sra: 1
+model: drivetrain_brake
+description: "A 1200 kg vehicle at 100 km/h rolls on a wheel (radius 0.3 m, J = 1 kg.m2); at t = 1 s a disc brake is pressed with 28 kN: brake torque 0.4*0.1 m*2*28 kN = 2240 N.m, deceleration 2240/0.3/(1200 + 1/0.3^2) = 6.16 m/s2, standstill about 4.5 s after the brake step."
+components:
+  - {name: vehicle, type: translational.Mass, params: {m: 1200 kg}, init: {s: 0, v: 100 km/h}}
+  - {name: wheel, type: rotational.IdealRollingWheel, params: {radius: 0.3 m}}
+  - {name: hub, type: rotational.Inertia, params: {J: 1 kg.m2}}
+  - {name: brake, type: rotational.Brake, params: {mu: 0.4, r_eff: 0.1 m, nSurfaces: 2}}
+  - {name: housing, type: rotational.Fixed}
+  - {name: pedal, type: signal.Step, params: {height: 28000, start_time: 1 s}}
+connections:
+  - [vehicle.flange_a, wheel.flange_b]
+  - [wheel.flange_a, hub.flange_a]
+  - [hub.flange_b, brake.flange_a]
+  - [brake.flange_b, housing.flange]
+  - [pedal.y, brake.u]
+outputs: [vehicle.v, brake.tau]
+experiment: {t_end: 8.0}

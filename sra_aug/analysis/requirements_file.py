@@ -1,0 +1,50 @@
+"""A separate requirements file: a YAML document with one key, ``requirements:``, as in a model.
+
+It lets one set of requirements judge several models (or a model file that should not change);
+signals are referred to by name exactly as in the model's own ``requirements:`` section, and
+positions in errors point into this file.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from sra_aug.errors import InputError
+from sra_aug.netlist.model import Requirement, SourceMap, SourcePos
+
+MAX_BYTES = 1024 * 1024
+
+
+class _File(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    requirements: list[Requirement]
+
+
+def load_requirements(path: str | Path) -> tuple[list[Requirement], SourceMap]:
+    """Read a requirements file; returns the requirements and their source positions."""
+    from sra_aug.netlist.yaml_io import read_yaml
+
+    name = str(path)
+    try:
+        raw = Path(path).read_bytes()[: MAX_BYTES + 1]
+    except OSError as err:
+        raise InputError(f"{name}: cannot read: {err.strerror}") from None
+    if len(raw) > MAX_BYTES:
+        raise InputError(f"requirements file larger than {MAX_BYTES} bytes", SourcePos(file=name, line=1, col=1))
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise InputError("file is not valid UTF-8", SourcePos(file=name, line=1, col=1)) from None
+    doc, smap = read_yaml(text, name)
+    try:
+        return _File.model_validate(doc).requirements, smap
+    except ValidationError as err:
+        first = err.errors()[0]
+        loc = tuple(first["loc"])
+        known = next((loc[:n] for n in range(len(loc), -1, -1) if loc[:n] in smap.positions), ())
+        if first["type"] == "extra_forbidden":
+            raise InputError(f"unknown key {loc[-1]!r}", smap.lookup_key(loc)) from None
+        where = ".".join(str(p) for p in loc)
+        raise InputError(f"{where}: {first['msg'].lower()}", smap.lookup(known)) from None

@@ -1,0 +1,106 @@
+"""`sra check`: simulate a model and judge its requirements (fulfilled / violated / undecided)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import typer
+
+from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.errors import InputError
+
+
+def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
+    """``NAME=VALUE`` pairs: numbers become floats, true/false booleans, anything else stays text
+    (a quantity such as ``0.2 kN.m`` is converted by the model's resolver against its unit)."""
+    out: dict[str, float | bool | str] = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        name, value = name.strip(), value.strip()
+        if not sep or not name or not value:
+            raise InputError(f"--set {item!r}: expected NAME=VALUE, e.g. --set brake.mu=0.16")
+        if value.lower() in ("true", "false"):
+            out[name] = value.lower() == "true"
+            continue
+        try:
+            number = float(value)
+        except ValueError:
+            out[name] = value
+        else:
+            if not math.isfinite(number):
+                raise InputError(f"--set {item!r}: the value must be finite")
+            out[name] = number
+    return out
+
+
+def _table(outcomes) -> str:
+    rows = [("requirement", "result", "margin", "decided by")]
+    for o in outcomes:
+        margin = "-" if o.margin is None else f"{o.margin:.6g}"
+        how = o.decided_by or ""
+        if o.value == -1:
+            how = o.reason
+        rows.append((o.name, o.label, margin, how))
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    return "\n".join(
+        f"{r[0]:<{widths[0]}}  {r[1]:<{widths[1]}}  {r[2]:>{widths[2]}}  {r[3]}".rstrip() for r in rows
+    )
+
+
+@app.command("check")
+@guarded
+def check(
+    model: Path = typer.Argument(..., help="Model file (.yaml or .xml) with a requirements: section."),
+    settings: list[str] = typer.Option(
+        [], "--set", help="NAME=VALUE for this run: a fault value (sticking1.intensity=0.4) or a parameter."
+    ),
+    requirements: Path | None = typer.Option(
+        None, "--requirements", "-r", help="A YAML file whose requirements: list replaces the model's."
+    ),
+    as_json: bool = typer.Option(False, "--json", help="Print the outcomes as JSON only."),
+) -> None:
+    """Simulate MODEL and check its requirements: 1 fulfilled, 0 violated, -1 undecided.
+
+    Prints each requirement's result, its margin (positive = fulfilled, how far from the limit)
+    and the assertion that decided it. Exit 0 when all are fulfilled or undecided, 1 when any
+    is violated, 2 on bad input. A failed simulation makes every requirement undecided.
+
+    Example: sra check examples/models/drivetrain_brake.yaml --set brake.mu=0.16
+    """
+    import numpy as np
+
+    from sra_aug.analysis import compile_requirements
+    from sra_aug.analysis.requirements_file import load_requirements
+    from sra_aug.errors import SimulationError
+    from sra_aug.netlist.io import load
+    from sra_aug.scenario import run
+    from sra_aug.sim.result import Result
+
+    netlist = load(model)
+    if requirements is not None:
+        reqs, source = load_requirements(requirements)
+    else:
+        reqs, source = netlist.requirements, netlist.source
+    if not reqs:
+        raise InputError(f"{model}: the model has no requirements (add a requirements: section or use -r FILE)")
+    compiled = compile_requirements(reqs, source)  # bad expressions fail before simulating
+    overrides = parse_settings(settings)
+    try:
+        result = run(netlist, overrides)
+    except SimulationError as err:
+        result = Result(time=np.empty(0), values={}, status="failed", message=err.message)
+    if not result.ok:
+        eprint(f"simulation failed: {result.message}")
+    outcomes = compiled.evaluate(result)
+    if as_json:
+        print_json({
+            "model": netlist.model,
+            "settings": overrides,
+            "simulation": {"status": result.status, "message": result.message},
+            "requirements": [o.to_dict() for o in outcomes],
+        })
+    else:
+        print(_table(outcomes))
+    if any(o.value == 0 for o in outcomes):
+        raise typer.Exit(1)

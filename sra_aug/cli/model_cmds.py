@@ -1,0 +1,193 @@
+"""Model commands: validate, show, convert, and the library browser (library list|show)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import typer
+
+from sra_aug.cli.common import app, eprint, guarded, print_json
+
+library_app = typer.Typer(
+    help="Browse the component library.\n\nExample: sra library list --domain hydr",
+    no_args_is_help=True,
+)
+app.add_typer(library_app, name="library")
+
+
+def _load_resolved(model: Path):
+    from sra_aug.netlist.io import load
+    from sra_aug.netlist.resolve import resolve
+
+    netlist = load(model)
+    return netlist, resolve(netlist)
+
+
+def _domain_of(resolved, node) -> str:
+    comp, port = node[0]
+    return resolved.components[comp].type.port(port).domain
+
+
+def _plain(value: Any) -> Any:
+    return value.tolist() if hasattr(value, "tolist") else value
+
+
+def model_summary(resolved) -> dict[str, Any]:
+    """The resolved model as JSON-ready data: SI parameter values, nodes with their domain."""
+    return {
+        "model": resolved.name,
+        "components": [
+            {
+                "name": c.name,
+                "type": c.type.name,
+                "params": {k: _plain(v) for k, v in c.params.items()},
+                "structural": dict(c.structural),
+                "init": dict(c.init),
+            }
+            for c in resolved.components.values()
+        ],
+        "nodes": [
+            {"domain": _domain_of(resolved, node), "ports": [f"{c}.{p}" for c, p in node]} for node in resolved.nodes
+        ],
+        "outputs": list(resolved.outputs),
+        "experiment": vars(resolved.experiment),
+    }
+
+
+def _domains(resolved) -> list[str]:
+    from sra_aug.library.domains import DOMAINS
+
+    used = {p.domain for c in resolved.components.values() for p in c.type.ports}
+    return [d for d in DOMAINS if d in used]
+
+
+@app.command()
+@guarded
+def validate(model: Path = typer.Argument(..., help="Model file (.yaml, .yml or .xml).")) -> None:
+    """Check a model: syntax, types, parameters and units, connections. Exit 0 if it is valid.
+
+    Example: sra validate examples/models/rc_lowpass.yaml
+    """
+    _, resolved = _load_resolved(model)
+    print(f"{model}: ok: {resolved.name}: {len(resolved.components)} components, {len(resolved.nodes)} nodes, "
+          f"domains: {', '.join(_domains(resolved)) or 'none'}")
+
+
+@app.command()
+@guarded
+def show(
+    model: Path = typer.Argument(..., help="Model file (.yaml, .yml or .xml)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the resolved model as JSON."),
+) -> None:
+    """Print a model's components with SI parameter values, its nodes and outputs.
+
+    Example: sra show examples/models/rc_lowpass.yaml --json
+    """
+    netlist, resolved = _load_resolved(model)
+    data = model_summary(resolved)
+    if as_json:
+        print_json(data)
+        return
+    print(f"model {resolved.name}" + (f": {netlist.description}" if netlist.description else ""))
+    print("components:")
+    for c in data["components"]:
+        values = ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+                           for k, v in {**c["params"], **c["structural"]}.items())
+        init = ", ".join(f"{k}={v:g}" for k, v in c["init"].items())
+        print(f"  {c['name']:<14} {c['type']:<32} {values}" + (f"  init: {init}" if init else ""))
+    print("nodes:")
+    for i, node in enumerate(data["nodes"], 1):
+        print(f"  n{i:<4} {node['domain']:<14} {' '.join(node['ports'])}")
+    if data["outputs"]:
+        print("outputs: " + ", ".join(data["outputs"]))
+    e = resolved.experiment
+    print(f"experiment: t = {e.t_start:g} .. {e.t_end:g} s, solver {e.solver}, rtol {e.rtol:g}, atol {e.atol:g}")
+
+
+@app.command()
+@guarded
+def convert(
+    model: Path = typer.Argument(..., help="Model file to read (.yaml, .yml or .xml)."),
+    out: Path = typer.Option(..., "-o", "--output", help="File to write; the format follows its suffix."),
+) -> None:
+    """Validate a model and write it in canonical form as YAML or XML (lossless both ways).
+
+    Example: sra convert examples/models/rc_lowpass.yaml -o rc_lowpass.xml
+    """
+    from sra_aug.netlist.io import format_of, load, save
+    from sra_aug.netlist.resolve import resolve
+
+    format_of(out)
+    netlist = load(model)
+    resolve(netlist)
+    save(netlist, out)
+    eprint(f"wrote {out}")
+
+
+def type_record(t) -> dict[str, Any]:
+    """A component type as JSON-ready data: the same record that `library show` prints."""
+    from sra_aug import expr as ex
+
+    return {
+        "name": t.name,
+        "doc": t.doc,
+        "extends": list(t.extends),
+        "ports": [{"name": p.name, "domain": p.domain, "causality": p.causality, "required": p.required,
+                   "default": p.default, "doc": p.doc} for p in t.ports],
+        "parameters": [{"name": p.name, "unit": p.unit, "default": _plain(p.default), "min": p.min, "max": p.max,
+                        "kind": p.kind, "faultable": p.faultable, "doc": p.doc} for p in t.parameters],
+        "variables": [{"name": v.name, "unit": v.unit, "start": v.start, "doc": v.doc} for v in t.variables],
+        "equations": [ex.to_str(e) for e in t.equations("")],
+    }
+
+
+@library_app.command("list")
+@guarded
+def library_list(
+    domain: str = typer.Option(None, "--domain", "-d", help="Only types with a port of these domains (elec, mech, hydr, ...)."),
+    as_json: bool = typer.Option(False, "--json", help="Print JSON."),
+) -> None:
+    """List the registered component types, optionally of some domains.
+
+    Example: sra library list --domain mech
+    """
+    from sra_aug.errors import InputError
+    from sra_aug.library import registry
+    from sra_aug.library.domains import resolve_domains
+
+    try:
+        wanted = set(resolve_domains(domain)) if domain else None
+    except ValueError as err:
+        raise InputError(str(err)) from None
+    types = [t for t in registry().by_domain() if wanted is None or wanted & set(t.domains)]
+    if as_json:
+        print_json([{"name": t.name, "domains": list(t.domains), "doc": t.doc} for t in types])
+        return
+    for t in types:
+        print(f"{t.name:<40} {','.join(t.domains):<24} {t.doc.splitlines()[0] if t.doc else ''}")
+
+
+@library_app.command("show")
+@guarded
+def library_show(
+    name: str = typer.Argument(..., help="Qualified type name, e.g. electrical.Resistor."),
+    as_json: bool = typer.Option(False, "--json", help="Print JSON."),
+) -> None:
+    """Show one component type: doc, ports, parameters (unit, default, bounds), variables, equations.
+
+    Example: sra library show electrical.Resistor
+    """
+    from sra_aug.errors import InputError
+    from sra_aug.library import registry
+    from sra_aug.library.reference import type_markdown
+    from sra_aug.library.types import UnknownTypeError
+
+    try:
+        t = registry()[name]
+    except UnknownTypeError as err:
+        raise InputError(str(err)) from None
+    if as_json:
+        print_json(type_record(t))
+    else:
+        print(type_markdown(t))

@@ -1,0 +1,285 @@
+"""`sra sweep`, `sra plot`, `sra report`, `sra fmea`: fault sweeps and what is made of them."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import typer
+
+from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.errors import InputError
+
+
+def _load_model(path: Path):
+    from sra_aug.netlist.io import load
+    from sra_aug.sweep.evaluate import NetlistModel
+
+    return NetlistModel(load(path))
+
+
+def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
+    from sra_aug.sweep.plan import Axis, load_plan_file, parse_fault_option
+
+    args: dict = {}
+    if plan_file is not None:
+        args = load_plan_file(plan_file)
+    axes = list(args.pop("axes", [])) + [parse_fault_option(f) for f in faults]
+    if not axes:
+        # no faults named: every fault of the model, intensities 0..1 in steps of 0.1
+        from sra_aug.sweep.plan import parse_values
+
+        axes = [
+            Axis(name, q, (False, True) if q == "active" else parse_values("0:1:0.1", name))
+            for name, q in model.faults().items()
+        ]
+    return axes, args
+
+
+class _Bar:
+    """A rich progress bar on stderr: done and failed counts, rate and ETA."""
+
+    def __init__(self, quiet: bool) -> None:
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+        self.failed = 0
+        self.progress = Progress(
+            TextColumn("sweep"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("[red]{task.fields[failed]} failed"),
+            TimeElapsedColumn(),
+            TextColumn("eta"),
+            TimeRemainingColumn(),
+            console=Console(file=sys.stderr),
+            disable=quiet,
+            transient=False,
+        )
+        self.task = self.progress.add_task("sweep", total=0, failed=0)
+
+    def __call__(self, what: str, n: int) -> None:
+        if what == "total":
+            self.progress.update(self.task, total=(self.progress.tasks[0].total or 0) + n)
+            return
+        if what == "failed":
+            self.failed += n
+        self.progress.update(self.task, advance=n, failed=self.failed)
+
+
+@app.command()
+@guarded
+def sweep(
+    model: Path = typer.Argument(..., help="Fault-augmented model (YAML or XML)."),
+    fault: list[str] = typer.Option([], "--fault", "-f", help="NAME=0:1:0.1 (range), NAME=0,0.2,0.5 (list) or NAME.active (both states); repeatable. Default: every fault of the model."),
+    mode: str = typer.Option(None, "--mode", "-m", help="one-at-a-time (default), grid, pairs, pruned-pairs, sample or explicit."),
+    plan_file: Path = typer.Option(None, "--plan", help="YAML plan file (mode, faults, samples, seed, method, scenarios)."),
+    samples: int = typer.Option(None, "--samples", help="Number of scenarios for --mode sample."),
+    seed: int = typer.Option(None, "--seed", help="Seed for --mode sample (default 0)."),
+    method: str = typer.Option(None, "--method", help="Sampling method: lhs (Latin hypercube, default) or random."),
+    out: Path = typer.Option(Path("sweep.csv"), "--out", "-o", help="Table to write (.csv or .parquet); manifest and thresholds beside it."),
+    workers: int = typer.Option(None, "--workers", "-j", help="Local worker processes (default: the number of cores; 1 = in this process)."),
+    scheduler: str = typer.Option(None, "--scheduler", help="Run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786."),
+    chunk: int = typer.Option(20, "--chunk", help="Scenarios per Dask task (10-50 amortises the task overhead)."),
+    threshold: bool = typer.Option(False, "--threshold", help="Also bisect each fault's critical intensity per requirement."),
+    tol: float = typer.Option(0.01, "--tol", help="Intensity tolerance of the threshold search."),
+    resume: bool = typer.Option(False, "--resume", help="Continue an interrupted sweep: compute only the missing scenarios."),
+    limit: int = typer.Option(2000, "--limit", help="Plans larger than this need --yes."),
+    yes: bool = typer.Option(False, "--yes", "-y", help="Run a plan larger than --limit."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or messages."),
+    json_out: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+) -> None:
+    """Run a fault sweep and write a Figure-17-like table: one row per scenario.
+
+    Example: sra sweep aug.yaml --fault sticking1=0:1:0.1 --fault R1.open.active --threshold -o sweep.csv
+    """
+    from sra_aug.sweep.execute import run_sweep
+    from sra_aug.sweep.plan import check_axes, make_plan
+
+    if tol <= 0:
+        raise InputError(f"--tol must be positive, got {tol}")
+    if workers is not None and workers < 1:
+        raise InputError(f"--workers must be at least 1, got {workers}")
+    if out.suffix not in (".csv", ".parquet"):
+        raise InputError(f"--out {out}: the table is .csv or .parquet")
+    smodel = _load_model(model)
+    axes, args = _axes_for(smodel, fault, plan_file)
+    check_axes(axes, smodel.faults())
+    # options given on the command line win over the plan file's
+    options = {"mode": mode, "samples": samples, "seed": seed, "method": method}
+    args.update({k: v for k, v in options.items() if v is not None})
+    plan = make_plan(axes, **args)
+    size = len(plan.scenarios)
+    extra = " (first stage; pairs follow)" if plan.mode == "pruned-pairs" else ""
+    extra += " plus the threshold search" if threshold else ""
+    if not quiet:
+        eprint(f"plan: {plan.mode}, {len(axes)} faults, {size} scenarios{extra}")
+    if size > limit and not yes:
+        raise InputError(f"the plan has {size} scenarios, over --limit {limit}: add --yes to run it")
+    if scheduler:
+        from sra_aug.sweep.runner_dask import DaskRunner
+
+        runner = DaskRunner(scheduler, chunk_size=chunk)
+    else:
+        from sra_aug.sweep.runner_local import LocalRunner
+
+        runner = LocalRunner(workers)
+    records = {f.name: {"class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target} for f in smodel.netlist.faults}
+    info = {"name": smodel.netlist.model, "path": str(model.resolve()), "faults": {a.fault: records[a.fault] for a in axes}}
+    bar = _Bar(quiet)
+    try:
+        with runner, bar.progress:
+            result = run_sweep(
+                smodel, plan, out, runner, resume=resume, threshold_tol=tol if threshold else None, model_info=info, progress=bar
+            )
+    except KeyboardInterrupt:
+        eprint(f"interrupted: finished rows are kept; continue with: sra sweep ... -o {out} --resume")
+        raise typer.Exit(130) from None
+    if not quiet:
+        eprint(
+            f"{len(result.rows)} rows ({result.computed} computed, {result.resumed} resumed, {result.failed} failed) -> {out}"
+            f" [{runner.describe()}]"
+        )
+    if json_out:
+        print_json(
+            {
+                "table": str(out),
+                "rows": len(result.rows),
+                "computed": result.computed,
+                "resumed": result.resumed,
+                "failed": result.failed,
+                "thresholds": [t.__dict__ for t in result.thresholds],
+            }
+        )
+
+
+def _read_sweep(path: Path):
+    from sra_aug.sweep.table import read_manifest, read_table
+
+    if not path.exists():
+        raise InputError(f"no sweep table at {path}")
+    return read_table(path), read_manifest(path) or {}
+
+
+def _thresholds_of(path: Path):
+    from sra_aug.sweep.table import sidecar
+    from sra_aug.sweep.threshold import read_thresholds
+
+    p = sidecar(path, "thresholds.csv")
+    return read_thresholds(p) if p.exists() else []
+
+
+@app.command()
+@guarded
+def plot(
+    sweep_table: Path = typer.Argument(..., metavar="SWEEP", help="Sweep table written by `sra sweep`."),
+    out_dir: Path = typer.Option(None, "--out-dir", "-o", help="Folder for the plots (default: <table>_plots beside the table)."),
+    formats: str = typer.Option("png,svg", "--format", help="Comma-separated: png, svg."),
+    signals: str = typer.Option(None, "--signals", help="Overlay these signals (comma-separated) of --scenarios against the nominal run."),
+    scenarios: str = typer.Option(None, "--scenarios", help="Scenario ids for the overlay (comma-separated)."),
+) -> None:
+    """Plot requirement results and margins over each fault, heat maps and signal overlays.
+
+    Example: sra plot sweep.csv --signals v.v,wheel.w --scenarios s000004,s000011
+    """
+    from sra_aug.report.plots import overlay_figure, save_figure, sweep_figures
+
+    fmts = [f.strip() for f in formats.split(",") if f.strip()]
+    bad = [f for f in fmts if f not in ("png", "svg")]
+    if bad or not fmts:
+        raise InputError(f"--format: use png and/or svg, not {bad[0] if bad else formats!r}")
+    table, manifest = _read_sweep(sweep_table)
+    out_dir = out_dir or sweep_table.with_name(f"{sweep_table.stem}_plots")
+    figures = sweep_figures(table)
+    if signals or scenarios:
+        if not (signals and scenarios):
+            raise InputError("an overlay needs both --signals and --scenarios")
+        by_id = {r.scenario: r for r in table.rows}
+        ids = [s.strip() for s in scenarios.split(",") if s.strip()]
+        unknown = [i for i in ids if i not in by_id]
+        if unknown:
+            raise InputError(f"--scenarios: no scenario {unknown[0]!r} in {sweep_table}")
+        path = manifest.get("model", {}).get("path")
+        if not path or not Path(path).exists():
+            raise InputError(f"the sweep's model file {path!r} is not available for re-simulation")
+        smodel = _load_model(Path(path))
+        if smodel.digest != manifest["model"]["digest"]:
+            raise InputError(f"{path} has changed since the sweep was made; the overlay would not show its runs")
+        names = [s.strip() for s in signals.split(",") if s.strip()]
+        nominal = smodel.simulate({c: (False if c.endswith(".active") else 0.0) for c in table.columns})
+        runs = {i: smodel.simulate(dict(by_id[i].values)) for i in ids}
+        for name in names:
+            if name not in nominal:
+                raise InputError(f"--signals: no signal {name!r} in the results")
+        figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names)))
+    written = []
+    for stem, _title, fig in figures:
+        written += save_figure(fig, out_dir / stem, fmts)
+    for p in written:
+        print(p)
+
+
+@app.command()
+@guarded
+def report(
+    sweep_table: Path = typer.Argument(..., metavar="SWEEP", help="Sweep table written by `sra sweep`."),
+    out: Path = typer.Option(Path("report.html"), "--out", "-o", help="HTML file to write."),
+    nominal: Path = typer.Option(None, "--nominal", help="The nominal model, to include the model diff."),
+) -> None:
+    """Write one self-contained HTML page: plots, thresholds, FMEA draft, table and model diff.
+
+    Example: sra report sweep.csv --nominal examples/models/drivetrain_brake.yaml -o report.html
+    """
+    from sra_aug.netlist.atomic import atomic_write_text
+    from sra_aug.report.fmea import fmea_lines
+    from sra_aug.report.html import html_report
+    from sra_aug.report.plots import figure_bytes, sweep_figures
+
+    table, manifest = _read_sweep(sweep_table)
+    images = [(title, figure_bytes(fig, "png")) for _stem, title, fig in sweep_figures(table)]
+    diff_html = None
+    if nominal is not None:
+        from sra_aug.netlist.io import load
+
+        path = manifest.get("model", {}).get("path")
+        if not path or not Path(path).exists():
+            raise InputError(f"the sweep's model file {path!r} is not available for the diff")
+        try:
+            from sra_aug.report.diff import diff_report
+        except ImportError:
+            raise InputError("the model diff is not available in this installation") from None
+        diff_html = diff_report(load(nominal), load(Path(path)), "html")
+    page = html_report(
+        f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
+        table,
+        manifest,
+        images=images,
+        thresholds=_thresholds_of(sweep_table),
+        fmea=fmea_lines(table, manifest.get("model", {}).get("faults")),
+        diff_html=diff_html,
+    )
+    atomic_write_text(out, page)
+    eprint(f"report -> {out}")
+
+
+@app.command()
+@guarded
+def fmea(
+    sweep_table: Path = typer.Argument(..., metavar="SWEEP", help="Sweep table written by `sra sweep`."),
+    out: Path = typer.Option(Path("fmea.csv"), "--out", "-o", help="FMEA draft to write (CSV)."),
+    json_out: bool = typer.Option(False, "--json", help="Print the lines as JSON on stdout."),
+) -> None:
+    """Draft an FMEA: per fault, the requirements it violates, from which value, largest margin loss.
+
+    Example: sra fmea sweep.csv -o fmea.csv
+    """
+    from sra_aug.report.fmea import fmea_lines, write_fmea
+
+    table, manifest = _read_sweep(sweep_table)
+    lines = fmea_lines(table, manifest.get("model", {}).get("faults"))
+    write_fmea(out, lines)
+    if json_out:
+        print_json([ln.__dict__ for ln in lines])
+    else:
+        eprint(f"{len(lines)} FMEA lines -> {out}")
+

@@ -1,0 +1,287 @@
+"""Causal signal blocks (Modelica.Blocks names): inputs u, u1, u2, u3 and the output y.
+
+Sources are functions of time; relations on time become time events in the compiler. Blocks
+with memory (Integrator, FirstOrder, PI, PID, Hysteresis) hold it in continuous states.
+"""
+
+from __future__ import annotations
+
+import math
+
+from sra_aug import expr as ex
+from sra_aug.library.types import Parameter, Port, Variable, define, register
+
+Sig = "signal"
+
+SO = define(
+    "signal.SO",
+    "Single output y.",
+    ports=(Port("y", Sig, "output", causality="output"),),
+    abstract=True,
+)
+
+SISO = define(
+    "signal.SISO",
+    "Single input u, single output y.",
+    extends=(SO,),
+    ports=(Port("u", Sig, "input", causality="input"),),
+    abstract=True,
+)
+
+SI2SO = define(
+    "signal.SI2SO",
+    "Two inputs u1, u2, single output y.",
+    extends=(SO,),
+    ports=(Port("u1", Sig, "first input", causality="input"), Port("u2", Sig, "second input", causality="input")),
+    abstract=True,
+)
+
+SignalSource = define(
+    "signal.SignalSource",
+    "Source of a time signal: y = offset + (time >= start_time ? shape : 0).",
+    extends=(SO,),
+    parameters=(
+        Parameter("offset", "", 0.0, "value added to the signal"),
+        Parameter("start_time", "s", 0.0, "time the signal starts", faultable=False),
+    ),
+    abstract=True,
+)
+
+
+def _started(s, shape: ex.Expr) -> ex.Expr:
+    return s.offset + ex.ifelse(ex.rel(">=", s.time, s.start_time), shape, 0.0)
+
+
+Constant = register(define(
+    "signal.Constant",
+    "Constant output: y = k.",
+    extends=(SO,),
+    parameters=(Parameter("k", "", 1.0, "output value"),),
+    equations=lambda s: [s.y - s.k],
+    tags=("source",),
+))
+
+Step = register(define(
+    "signal.Step",
+    "Step: y = offset, plus height from start_time on.",
+    extends=(SignalSource,),
+    parameters=(Parameter("height", "", 1.0, "height of the step"),),
+    equations=lambda s: [s.y - _started(s, s.height)],
+    tags=("source",),
+))
+
+
+def _ramp(s) -> list:
+    rising = ex.ifelse(ex.rel(">", s.start_time + s.duration, s.time),
+                       (s.time - s.start_time) * s.height / s.duration, s.height)
+    return [s.y - _started(s, rising)]
+
+
+Ramp = register(define(
+    "signal.Ramp",
+    "Ramp: y = offset, rising linearly by height over duration from start_time on, then held.",
+    extends=(SignalSource,),
+    parameters=(
+        Parameter("height", "", 1.0, "height of the ramp"),
+        Parameter("duration", "s", 1.0, "duration of the ramp", min=0.0, min_inclusive=False),
+    ),
+    equations=_ramp,
+    tags=("source",),
+))
+
+Sine = register(define(
+    "signal.Sine",
+    "Sine: y = offset + amplitude*sin(2*pi*f*(time - start_time) + phase) from start_time on.",
+    extends=(SignalSource,),
+    parameters=(
+        Parameter("amplitude", "", 1.0, "amplitude"),
+        Parameter("f", "Hz", 1.0, "frequency", min=0.0),
+        Parameter("phase", "rad", 0.0, "phase at start_time"),
+    ),
+    equations=lambda s: [s.y - _started(
+        s, s.amplitude * ex.sin(2.0 * math.pi * s.f * (s.time - s.start_time) + s.phase))],
+    tags=("source",),
+))
+
+
+def _pulse(s) -> list:
+    # On for phase angle theta in (0, 2*pi*width) of each period: cos(theta - pi*width) > cos(pi*width)
+    # holds exactly there, so no modulo is needed and every edge is a transversal zero crossing.
+    theta = 2.0 * math.pi * (s.time - s.start_time) / s.period
+    on = ex.rel(">", ex.cos(theta - math.pi * s.width), ex.cos(math.pi * s.width))
+    return [s.y - _started(s, ex.ifelse(on, s.amplitude, 0.0))]
+
+
+Pulse = register(define(
+    "signal.Pulse",
+    "Periodic pulse: y = offset, plus amplitude during the first width*period of every period from start_time on.",
+    extends=(SignalSource,),
+    parameters=(
+        Parameter("amplitude", "", 1.0, "pulse height"),
+        Parameter("width", "", 0.5, "pulse duration as a fraction of the period", min=0.0, max=1.0,
+                  min_inclusive=False, max_inclusive=False),
+        Parameter("period", "s", 1.0, "period", min=0.0, min_inclusive=False),
+    ),
+    equations=_pulse,
+    tags=("source",),
+))
+
+TimeTable = register(define(
+    "signal.TimeTable",
+    "Piecewise-linear function of time from rows (time, value), end values held: y = offset + table(time - start_time).",
+    extends=(SignalSource,),
+    parameters=(Parameter("table", "", ((0.0, 0.0), (1.0, 1.0)), "rows (time [s], value)", faultable=False, kind="table"),),
+    equations=lambda s: [s.y - (s.offset + s.table("table", s.time - s.start_time))],
+    tags=("source",),
+))
+
+Gain = register(define(
+    "signal.Gain",
+    "y = k*u.",
+    extends=(SISO,),
+    parameters=(Parameter("k", "", 1.0, "gain"),),
+    equations=lambda s: [s.y - s.k * s.u],
+))
+
+Add = register(define(
+    "signal.Add",
+    "y = k1*u1 + k2*u2.",
+    extends=(SI2SO,),
+    parameters=(Parameter("k1", "", 1.0, "gain of u1"), Parameter("k2", "", 1.0, "gain of u2")),
+    equations=lambda s: [s.y - (s.k1 * s.u1 + s.k2 * s.u2)],
+))
+
+Feedback = register(define(
+    "signal.Feedback",
+    "Control error: y = u1 - u2 (u1 reference, u2 feedback).",
+    extends=(SI2SO,),
+    equations=lambda s: [s.y - (s.u1 - s.u2)],
+))
+
+Product = register(define(
+    "signal.Product",
+    "y = u1*u2.",
+    extends=(SI2SO,),
+    equations=lambda s: [s.y - s.u1 * s.u2],
+))
+
+Integrator = register(define(
+    "signal.Integrator",
+    "Integrator: der(x) = k*u, y = y_start + x (x starts at 0, so y starts at y_start).",
+    extends=(SISO,),
+    parameters=(
+        Parameter("k", "", 1.0, "integrator gain"),
+        Parameter("y_start", "", 0.0, "initial output", faultable=False),
+    ),
+    variables=(Variable("x", "", "integral of k*u since the start"),),
+    equations=lambda s: [ex.der(s.x) - s.k * s.u, s.y - (s.y_start + s.x)],
+))
+
+FirstOrder = register(define(
+    "signal.FirstOrder",
+    "First-order lag: T*der(y) + y = k*u (state y).",
+    extends=(SISO,),
+    parameters=(
+        Parameter("k", "", 1.0, "gain"),
+        Parameter("T", "s", 1.0, "time constant", min=0.0, min_inclusive=False),
+    ),
+    equations=lambda s: [s.T * ex.der(s.y) + s.y - s.k * s.u],
+))
+
+PI = register(define(
+    "signal.PI",
+    "Proportional-integral controller: y = k*(u + x), T*der(x) = u.",
+    extends=(SISO,),
+    parameters=(
+        Parameter("k", "", 1.0, "gain"),
+        Parameter("T", "s", 1.0, "integral time constant", min=0.0, min_inclusive=False),
+    ),
+    variables=(Variable("x", "", "integral part (state)"),),
+    equations=lambda s: [s.T * ex.der(s.x) - s.u, s.y - s.k * (s.u + s.x)],
+))
+
+PID = register(define(
+    "signal.PID",
+    "PID controller: y = k*(u + x_I + Nd*(u - x_D)), Ti*der(x_I) = u, (Td/Nd)*der(x_D) = u - x_D "
+    "(derivative part filtered with time constant Td/Nd).",
+    extends=(SISO,),
+    parameters=(
+        Parameter("k", "", 1.0, "gain"),
+        Parameter("Ti", "s", 1.0, "integral time constant", min=0.0, min_inclusive=False),
+        Parameter("Td", "s", 0.1, "derivative time constant", min=0.0, min_inclusive=False),
+        Parameter("Nd", "", 10.0, "derivative filter: the derivative acts up to Nd/Td", min=0.0, min_inclusive=False),
+    ),
+    variables=(
+        Variable("x_I", "", "integral part (state)"),
+        Variable("x_D", "", "state of the derivative filter"),
+    ),
+    equations=lambda s: [
+        s.Ti * ex.der(s.x_I) - s.u,
+        s.Td * ex.der(s.x_D) - s.Nd * (s.u - s.x_D),
+        s.y - s.k * (s.u + s.x_I + s.Nd * (s.u - s.x_D)),
+    ],
+))
+
+Limiter = register(define(
+    "signal.Limiter",
+    "Saturation: y = min(max(u, uMin), uMax).",
+    extends=(SISO,),
+    parameters=(Parameter("uMax", "", 1.0, "upper limit"), Parameter("uMin", "", -1.0, "lower limit")),
+    equations=lambda s: [s.y - ex.ifelse(ex.rel(">", s.u, s.uMax), s.uMax,
+                                         ex.ifelse(ex.rel(">", s.uMin, s.u), s.uMin, s.u))],
+))
+
+DeadZone = register(define(
+    "signal.DeadZone",
+    "Dead zone: y = 0 for uMin <= u <= uMax, else u - uMax above and u - uMin below.",
+    extends=(SISO,),
+    parameters=(Parameter("uMax", "", 1.0, "upper end of the zone"), Parameter("uMin", "", -1.0, "lower end of the zone")),
+    equations=lambda s: [s.y - ex.ifelse(ex.rel(">", s.u, s.uMax), s.u - s.uMax,
+                                         ex.ifelse(ex.rel(">", s.uMin, s.u), s.u - s.uMin, 0.0))],
+))
+
+Table1D = register(define(
+    "signal.Table1D",
+    "Characteristic: y = table(u), piecewise linear through rows (u, y), end values held.",
+    extends=(SISO,),
+    parameters=(Parameter("table", "", ((0.0, 0.0), (1.0, 1.0)), "rows (u, y)", faultable=False, kind="table"),),
+    equations=lambda s: [s.y - s.table("table", s.u)],
+))
+
+
+def _hysteresis(s) -> list:
+    relax = ex.ifelse(ex.rel(">", s.u, s.uHigh), (1.0 - s.x) / s.T,
+                      ex.ifelse(ex.rel(">", s.uLow, s.u), -s.x / s.T, 0.0))
+    return [ex.der(s.x) - relax, s.y - ex.ifelse(ex.rel(">", s.x, 0.5), s.yHigh, s.yLow)]
+
+
+Hysteresis = register(define(
+    "signal.Hysteresis",
+    "Relay with hysteresis: y switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, "
+    "and holds in between. The memory is the state x (der(x) = 0 between the thresholds, relaxing to 1 above "
+    "uHigh and to 0 below uLow with time constant T), so y switches at most T*ln(2) after a threshold is crossed "
+    "and ignores excursions shorter than that.",
+    extends=(SISO,),
+    parameters=(
+        Parameter("uLow", "", 0.0, "switch-off threshold"),
+        Parameter("uHigh", "", 1.0, "switch-on threshold"),
+        Parameter("yLow", "", 0.0, "output when off"),
+        Parameter("yHigh", "", 1.0, "output when on"),
+        Parameter("T", "s", 1e-3, "switching time constant (bound T*ln(2) of the switching delay)",
+                  min=0.0, min_inclusive=False, faultable=False),
+    ),
+    variables=(Variable("x", "", "memory state: 1 on, 0 off", start=0.0),),
+    equations=_hysteresis,
+))
+
+Switch = register(define(
+    "signal.Switch",
+    "y = u1 while the control u2 > 0.5, else u3.",
+    extends=(SO,),
+    ports=(
+        Port("u1", Sig, "value when on", causality="input"),
+        Port("u2", Sig, "control: on when u2 > 0.5", causality="input"),
+        Port("u3", Sig, "value when off", causality="input"),
+    ),
+    equations=lambda s: [s.y - ex.ifelse(ex.rel(">", s.u2, 0.5), s.u1, s.u3)],
+))

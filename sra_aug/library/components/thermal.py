@@ -1,0 +1,118 @@
+"""Lumped heat transfer (Modelica.Thermal.HeatTransfer names): ports carry T [K] and Q_flow [W].
+
+Q_flow is positive into the component's port; a source delivering heat to the network has
+port.Q_flow = -Q_flow.
+"""
+
+from __future__ import annotations
+
+from sra_aug import expr as ex
+from sra_aug.library.types import Parameter, Port, Variable, define, register
+
+Heat = "thermal"
+
+PartialElement1D = define(
+    "thermal.PartialElement1D",
+    "Two ports with dT = port_a.T - port_b.T and the heat flow Q_flow from port_a through to port_b.",
+    ports=(Port("port_a", Heat, "port a"), Port("port_b", Heat, "port b")),
+    variables=(
+        Variable("dT", "K", "temperature difference port_a.T - port_b.T"),
+        Variable("Q_flow", "W", "heat flow from port_a to port_b"),
+    ),
+    equations=lambda s: [
+        s.dT - (s["port_a.T"] - s["port_b.T"]),
+        s["port_a.Q_flow"] + s["port_b.Q_flow"],
+        s.Q_flow - s["port_a.Q_flow"],
+    ],
+    abstract=True,
+)
+
+PartialOnePort = define(
+    "thermal.PartialOnePort",
+    "One heat port.",
+    ports=(Port("port", Heat, "heat port"),),
+    abstract=True,
+)
+
+HeatCapacitor = register(define(
+    "thermal.HeatCapacitor",
+    "Lumped thermal mass: C*der(T) = port.Q_flow.",
+    extends=(PartialOnePort,),
+    parameters=(Parameter("C", "J/K", 1.0, "heat capacity", min=0.0, min_inclusive=False),),
+    variables=(Variable("T", "K", "temperature", start=293.15),),
+    equations=lambda s: [s.T - s["port.T"], s.C * ex.der(s.T) - s["port.Q_flow"]],
+))
+
+ThermalConductor = register(define(
+    "thermal.ThermalConductor",
+    "Lumped conduction: Q_flow = G*dT.",
+    extends=(PartialElement1D,),
+    parameters=(Parameter("G", "W/K", 1.0, "thermal conductance", min=0.0),),
+    equations=lambda s: [s.Q_flow - s.G * s.dT],
+))
+
+Convection = register(define(
+    "thermal.Convection",
+    "Convective heat transfer from a solid (port_a) to a fluid (port_b): Q_flow = Gc*dT, Gc = heat transfer coefficient*area.",
+    extends=(PartialElement1D,),
+    parameters=(Parameter("Gc", "W/K", 1.0, "convective thermal conductance", min=0.0),),
+    equations=lambda s: [s.Q_flow - s.Gc * s.dT],
+))
+
+FixedTemperature = register(define(
+    "thermal.FixedTemperature",
+    "Port held at the temperature T.",
+    extends=(PartialOnePort,),
+    parameters=(Parameter("T", "K", 293.15, "fixed temperature", min=0.0),),
+    equations=lambda s: [s["port.T"] - s.T],
+    tags=("source",),
+))
+
+PrescribedTemperature = register(define(
+    "thermal.PrescribedTemperature",
+    "Port held at the temperature given by the signal input u [K].",
+    extends=(PartialOnePort,),
+    ports=(Port("u", "signal", "temperature [K]", causality="input"),),
+    equations=lambda s: [s["port.T"] - s.u],
+    tags=("source",),
+))
+
+FixedHeatFlow = register(define(
+    "thermal.FixedHeatFlow",
+    "Heat flow Q_flow delivered into the network: port.Q_flow = -Q_flow.",
+    extends=(PartialOnePort,),
+    parameters=(Parameter("Q_flow", "W", 1.0, "delivered heat flow"),),
+    equations=lambda s: [s["port.Q_flow"] + s.Q_flow],
+    tags=("source",),
+))
+
+PrescribedHeatFlow = register(define(
+    "thermal.PrescribedHeatFlow",
+    "Heat flow given by the signal input u [W] delivered into the network: port.Q_flow = -u.",
+    extends=(PartialOnePort,),
+    ports=(Port("u", "signal", "delivered heat flow [W]", causality="input"),),
+    equations=lambda s: [s["port.Q_flow"] + s.u],
+    tags=("source",),
+))
+
+TemperatureSensor = register(define(
+    "thermal.TemperatureSensor",
+    "Ideal temperature sensor: y = port.T, no heat flow.",
+    extends=(PartialOnePort,),
+    ports=(Port("y", "signal", "temperature [K]", causality="output"),),
+    equations=lambda s: [s["port.Q_flow"], s.y - s["port.T"]],
+    tags=("sensor",),
+))
+
+HeatFlowSensor = register(define(
+    "thermal.HeatFlowSensor",
+    "Ideal heat flow sensor: y = port_a.Q_flow, no temperature drop.",
+    ports=(Port("port_a", Heat, "port a"), Port("port_b", Heat, "port b"),
+           Port("y", "signal", "heat flow from port_a to port_b [W]", causality="output")),
+    equations=lambda s: [
+        s["port_a.T"] - s["port_b.T"],
+        s["port_a.Q_flow"] + s["port_b.Q_flow"],
+        s.y - s["port_a.Q_flow"],
+    ],
+    tags=("sensor",),
+))

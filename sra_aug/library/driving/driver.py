@@ -1,0 +1,190 @@
+"""Driver models that follow a maneuver: Donges' two-level steering and a pure-pursuit alternative.
+
+Both read the vehicle's position, yaw, speed, path curvature and travelled distance, and give
+the steering-wheel angle ``steer``, the accelerator ``gas`` and the brake demand ``brake`` (both
+in [0, 1]). The maneuver (track and speed profile) is part of the driver's parameters.
+
+Steering (Donges 1978, two levels), as road-wheel angles ``delta`` and with
+``G(v) = l + K_us*v^2`` the steady-state steering per unit curvature of a car with understeer
+gradient ``K_us``:
+
+- anticipatory (open loop): ``delta_ff = G(v) * kappa_path(x + v*T_preview)``, the curvature that
+  lies ``T_preview`` seconds ahead;
+- compensatory (closed loop): ``delta_fb = -K_y*e_y - K_psi*e_psi + K_kappa*G(v)*(kappa_path - kappa)``
+  on lateral offset, heading error and curvature difference, delayed by the reaction time
+  ``T_react`` (a first-order lag, which unlike a Pade approximant never steers the wrong way first);
+- the arms and hands: ``der(steer) = rate_max * tanh((steer_cmd - steer) / (rate_max*T_steer))``,
+  a lag of ``T_steer`` for small corrections whose rate saturates smoothly at ``rate_max``.
+
+Speed: ``a_cmd = a_profile(s) + K_v*(v_profile(s) - v)``; ``gas = clip(a_cmd/a_gas, 0, 1)``,
+``brake = clip(-a_cmd/a_brake, 0, 1)``, with ``a_gas`` and ``a_brake`` the accelerations the driver
+expects at full pedal.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+from sra_aug import expr as ex
+from sra_aug.library.driving import maneuvers, ops
+from sra_aug.library.types import Parameter, Port, Variable, define, register
+
+TRACK_CHOICES = ("iso3888-1", "iso3888-2", "iso4138", "straight")
+
+
+def track_of(s):
+    """The track selected by the structural parameter ``track``, sized by the instance's parameters."""
+    kind = s.param("track")
+    if kind == "iso3888-1":
+        return maneuvers.iso3888_1(s.width, s.offset, s.blend)
+    if kind == "iso3888-2":
+        return maneuvers.iso3888_2(s.width, s.blend)
+    if kind == "iso4138":
+        return maneuvers.iso4138(s.radius)
+    return maneuvers.straight()
+
+
+def path_errors(track, x, y, yaw):
+    """Lateral offset from the path (positive: left of it) and heading error (positive: pointing left)."""
+    if isinstance(track, maneuvers.CircleTrack):
+        e_y, sin_e, cos_e = track.errors(x, y, yaw)
+        return e_y, ops.atan2(sin_e, cos_e)
+    psi = track.heading(x)
+    return (y - track.y(x)) * ops.cos(psi), yaw - psi
+
+
+def path_curvature(track, x):
+    if isinstance(track, maneuvers.CircleTrack):
+        return 1.0 / track.radius
+    return track.curvature(x)
+
+
+def steering_gain(s, v):
+    """Road-wheel angle per unit path curvature at speed v (single-track steady state)."""
+    return s.wheelbase + s.K_us * v * v
+
+
+def speed_control(s, speed, distance):
+    """(gas, brake) in [0, 1] from the speed profile of the maneuver."""
+    profile = maneuvers.SpeedProfile(s.v_entry, s.s_brake, s.decel, s.v_end)
+    a_cmd = profile.acceleration(distance) + s.K_v * (profile.speed(distance) - speed)
+    return ops.clip(a_cmd / s.a_gas, 0.0, 1.0), ops.clip(-a_cmd / s.a_brake, 0.0, 1.0)
+
+
+def donges_command(s, track, q):
+    """(steering-wheel command of the anticipatory level, raw compensatory road-wheel angle)."""
+    g = steering_gain(s, q.v)
+    ahead = q.x + q.v * s.T_preview
+    e_y, e_psi = path_errors(track, q.x, q.y, q.yaw)
+    delta_ff = g * path_curvature(track, ahead)
+    delta_fb = -s.K_y * e_y - s.K_psi * e_psi + s.K_kappa * g * (path_curvature(track, q.x) - q.curvature)
+    return s.i_steer * delta_ff, delta_fb
+
+
+def pure_pursuit_command(s, track, q):
+    """Road-wheel angle that puts the car on the circle through the target point ahead."""
+    look = s.L_min + s.T_preview * q.v
+    if isinstance(track, maneuvers.CircleTrack):
+        xt, yt = track.point_ahead(q.x, q.y, look)
+    else:
+        xt = q.x + look
+        yt = track.y(xt)
+    dx, dy = xt - q.x, yt - q.y
+    dist2 = dx * dx + dy * dy
+    # sin of the angle between heading and line of sight, over the distance: 2*sin(a)/L = curvature
+    cross = ops.cos(q.yaw) * dy - ops.sin(q.yaw) * dx
+    return steering_gain(s, q.v) * 2.0 * cross / dist2
+
+
+def _actuator(s, command):
+    return ex.der(s.steer) - s.rate_max * ops.tanh((command - s.steer) / (s.rate_max * s.T_steer))
+
+
+def _inputs(s):
+    return SimpleNamespace(x=s.x, y=s.y, yaw=s.yaw, v=s.v, curvature=s.curvature)
+
+
+def _partial_equations(s) -> list:
+    gas, brake = speed_control(s, s.v, s.s)
+    return [s.gas - gas, s.brake - brake]
+
+
+def _donges_equations(s) -> list:
+    ff, fb = donges_command(s, track_of(s), _inputs(s))
+    return [
+        ex.der(s.delta_fb) - (fb - s.delta_fb) / s.T_react,
+        _actuator(s, ff + s.i_steer * s.delta_fb),
+    ]
+
+
+def _pursuit_equations(s) -> list:
+    return [_actuator(s, s.i_steer * pure_pursuit_command(s, track_of(s), _inputs(s)))]
+
+
+P = Parameter
+_TRACK_PARAMS = (
+    P("track", "", "iso3888-1", "maneuver track", kind="choice", choices=TRACK_CHOICES, faultable=False),
+    P("width", "m", 1.61, "vehicle width that sizes the ISO lanes", min=0.0, min_inclusive=False, faultable=False),
+    P("offset", "m", 3.5, "ISO 3888-1 lateral offset between the right-hand cone rows of lanes 1 and 3",
+      faultable=False),
+    P("blend", "m", 6.0, "how far each lane change of the desired path reaches into the lanes", min=0.0,
+      faultable=False),
+    P("radius", "m", 40.0, "ISO 4138 circle radius", min=0.0, min_inclusive=False, faultable=False),
+    P("v_entry", "m/s", 80 / 3.6, "desired speed at the entry", min=0.0, faultable=False),
+    P("s_brake", "m", 1.0e9, "travelled distance at which the driver starts braking", faultable=False),
+    P("decel", "m/s2", 0.0, "desired deceleration while braking", min=0.0, faultable=False),
+    P("v_end", "m/s", 0.0, "desired speed at the end of braking", min=0.0, faultable=False),
+)
+_CONTROL_PARAMS = (
+    P("wheelbase", "m", 2.578, "wheelbase the driver expects", min=0.0, min_inclusive=False),
+    P("K_us", "rad.s2/m", 0.0015, "understeer gradient the driver expects (road-wheel angle per m/s2)"),
+    P("i_steer", "", 15.0, "steering ratio the driver expects", min=0.0, min_inclusive=False),
+    P("T_preview", "s", 0.6, "preview time of the anticipatory level (look-ahead of pure pursuit)", min=0.0),
+    P("T_steer", "s", 0.1, "steering lag of arms and hands", min=0.0, min_inclusive=False),
+    P("rate_max", "rad/s", 12.0, "largest steering-wheel rate", min=0.0, min_inclusive=False),
+    P("K_v", "1/s", 1.0, "speed-error gain", min=0.0),
+    P("a_gas", "m/s2", 3.0, "acceleration expected at full gas", min=0.0, min_inclusive=False),
+    P("a_brake", "m/s2", 9.0, "deceleration expected at full brake", min=0.0, min_inclusive=False),
+)
+
+PartialDriver = define(
+    "driving.PartialDriver",
+    "A driver that follows a maneuver's path and speed profile.",
+    ports=(
+        Port("x", "signal", "vehicle x position [m]", causality="input"),
+        Port("y", "signal", "vehicle y position [m]", causality="input"),
+        Port("yaw", "signal", "vehicle yaw angle [rad]", causality="input"),
+        Port("v", "signal", "vehicle speed [m/s]", causality="input"),
+        Port("s", "signal", "travelled distance [m]", causality="input"),
+        Port("curvature", "signal", "vehicle path curvature [1/m]", causality="input", default=0.0),
+        Port("steer", "signal", "steering-wheel angle [rad]", causality="output"),
+        Port("gas", "signal", "accelerator demand in [0, 1]", causality="output"),
+        Port("brake", "signal", "brake demand in [0, 1]", causality="output"),
+    ),
+    parameters=_TRACK_PARAMS + _CONTROL_PARAMS,
+    equations=_partial_equations,
+    abstract=True,
+)
+
+Driver = register(define(
+    "driving.Driver",
+    "Two-level driver after Donges: anticipatory steering from the curvature ahead plus "
+    "compensatory steering on offset, heading and curvature errors with a reaction lag.",
+    extends=(PartialDriver,),
+    parameters=(
+        P("K_y", "rad/m", 0.05, "compensatory gain on the lateral offset"),
+        P("K_psi", "", 0.5, "compensatory gain on the heading error"),
+        P("K_kappa", "", 0.3, "compensatory gain on the curvature difference"),
+        P("T_react", "s", 0.15, "reaction time of the compensatory level", min=0.0, min_inclusive=False),
+    ),
+    variables=(Variable("delta_fb", "rad", "compensatory road-wheel angle after the reaction lag"),),
+    equations=_donges_equations,
+))
+
+PurePursuitDriver = register(define(
+    "driving.PurePursuitDriver",
+    "Pure-pursuit driver: steers onto the circle through the path point L_min + T_preview*v ahead.",
+    extends=(PartialDriver,),
+    parameters=(P("L_min", "m", 3.0, "shortest look-ahead distance", min=0.0, min_inclusive=False),),
+    equations=_pursuit_equations,
+))

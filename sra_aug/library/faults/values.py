@@ -1,0 +1,300 @@
+"""Fault values: editing fault records, and turning them into parameters of their carriers.
+
+The fault record (``netlist.faults``) is the one place where a fault's value lives. The command
+line and sweeps address it as ``<fault>.<field>`` (``sticking1.intensity=0.4``,
+``R1.R.function=exponential``, ``open1.active=true``, ``leak1.t_on=2``); :func:`edit_faults`
+checks and applies such values, and :func:`carry_faults` maps every record to parameters of the
+component that carries it, drawing the seeded random quantities of the scenario on the way:
+
+- structural choices (the function on a parameter, the profile type) go into the component's
+  parameters of the netlist, because they select equations;
+- everything else (intensity, active, scale, coefficients, profile times, drawn tables) is returned
+  as runtime overrides ``{"<component>.<parameter>": value}`` for the compiled model.
+"""
+
+from __future__ import annotations
+
+import difflib
+from typing import Any
+
+import numpy as np
+
+from sra_aug.errors import InputError
+from sra_aug.library.faults import catalogue
+from sra_aug.library.faults.functions import FUNCTIONS
+from sra_aug.library.faults.profiles import PROFILES, onset_time, random_schedule
+from sra_aug.netlist.model import Fault, Netlist, SourceMap, SourcePos
+from sra_aug.units import UnitError, parse_quantity
+
+_PROFILE_TIMES = ("t_on", "t_off", "t_start", "t_end", "duration", "period", "rate", "mttf")
+#: Every field that ``<fault>.<field>`` may set.
+FIELDS = ("intensity", "active", "scale", "function", "profile", "duty", "seed", "signal",
+          *_PROFILE_TIMES, *sorted({c for f in FUNCTIONS.values() for c, _ in f.coefficients}))
+
+
+def _pos(netlist: Netlist, path: tuple) -> SourcePos | None:
+    src: SourceMap | None = netlist.source
+    return src.lookup(path) if src is not None else None
+
+
+def split_key(key: str, netlist: Netlist) -> tuple[str, str] | None:
+    """``(fault, field)`` when ``key`` addresses a fault of the model, else None."""
+    head, dot, tail = key.rpartition(".")
+    if dot and any(f.name == head for f in netlist.faults):
+        return head, tail
+    return None
+
+
+def _hint(name: str, known: list[str]) -> str:
+    found = difflib.get_close_matches(name, known, n=1, cutoff=0.5)
+    return f" (did you mean {found[0]!r}?)" if found else ""
+
+
+def _number(raw: Any, unit: str, what: str) -> float:
+    try:
+        return parse_quantity(raw if not isinstance(raw, str) else raw.strip(), unit)
+    except UnitError as err:
+        raise InputError(f"{what}: {err}") from None
+
+
+def _boolean(raw: Any, what: str) -> bool:
+    if isinstance(raw, bool):
+        return raw
+    if isinstance(raw, (int, float)) and raw in (0, 1):
+        return bool(raw)
+    if isinstance(raw, str) and raw.strip().lower() in ("true", "false", "1", "0", "on", "off"):
+        return raw.strip().lower() in ("true", "1", "on")
+    raise InputError(f"{what} takes true or false, got {raw!r}")
+
+
+def _set_field(fault: Fault, field: str, raw: Any) -> Fault:
+    what = f"fault '{fault.name}': {field}"
+    data = fault.model_dump(by_alias=True)
+    kind_discrete = fault.active is not None and fault.intensity is None
+    if field == "intensity":
+        if kind_discrete:
+            raise InputError(f"fault '{fault.name}' is discrete: set '{fault.name}.active' instead")
+        value = _number(raw, "", what)
+        if not 0.0 <= value <= 1.0:
+            raise InputError(f"{what} must lie in [0, 1], got {value:g}")
+        data["intensity"] = value
+    elif field == "active":
+        if not kind_discrete:
+            raise InputError(f"fault '{fault.name}' is continuous: set '{fault.name}.intensity' instead")
+        data["active"] = _boolean(raw, what)
+    elif field == "scale":
+        value = _number(raw, "", what) if not isinstance(raw, str) else None
+        if value is None:
+            # keep a quantity as written ('2 kN'); its unit is checked against the carrier later
+            data["scale"] = raw.strip()
+        else:
+            if not value > 0:
+                raise InputError(f"{what} must be positive, got {value:g}")
+            data["scale"] = value
+    elif field == "function":
+        if fault.fault_class != "component" or fault.parameter is None:
+            raise InputError(f"fault '{fault.name}' has no parameter function (only parametric component faults do)")
+        if raw not in FUNCTIONS:
+            raise InputError(f"{what} must be one of {', '.join(FUNCTIONS)}, got {raw!r}{_hint(str(raw), list(FUNCTIONS))}")
+        continuous = not FUNCTIONS[raw].discrete
+        data["function"] = raw
+        data["intensity"] = (fault.intensity or 0.0) if continuous else None
+        data["active"] = None if continuous else bool(fault.active)
+    elif field in ("c0", "n", "d0", "p1"):
+        data["coefficients"] = {**fault.coefficients, field: _number(raw, "", what)}
+    elif field == "profile":
+        if raw not in PROFILES:
+            raise InputError(f"{what} must be one of {', '.join(PROFILES)}, got {raw!r}{_hint(str(raw), list(PROFILES))}")
+        data["profile"]["type"] = raw
+    elif field in _PROFILE_TIMES or field == "duty":
+        value = _number(raw, "" if field == "duty" else ("1/s" if field == "rate" else "s"), what)
+        if field in ("period", "rate", "mttf", "duration") and not value > 0:
+            raise InputError(f"{what} must be positive, got {value:g}")
+        if field == "duty" and not 0.0 < value < 1.0:
+            raise InputError(f"{what} must lie in (0, 1), got {value:g}")
+        data["profile"][field] = value
+    elif field == "seed":
+        try:
+            data["profile"]["seed"] = int(str(raw).strip())
+        except ValueError:
+            raise InputError(f"{what} takes an integer, got {raw!r}") from None
+    elif field == "signal":
+        data["profile"]["signal"] = str(raw)
+    else:
+        raise InputError(f"fault '{fault.name}' has no field {field!r}{_hint(field, list(FIELDS))}; "
+                         f"fields: {', '.join(FIELDS)}")
+    return Fault.model_validate(data)
+
+
+def edit_faults(netlist: Netlist, values: dict[str, Any]) -> Netlist:
+    """A copy of the netlist with fault values ``{"<fault>.<field>": value}`` applied.
+
+    Unknown faults (with a 'did you mean'), unknown fields and invalid values raise InputError,
+    located at the fault record when the netlist was loaded from a file.
+    """
+    names = [f.name for f in netlist.faults]
+    faults = list(netlist.faults)
+    for key, raw in values.items():
+        found = split_key(key, netlist)
+        if found is None:
+            head = key.rpartition(".")[0] or key
+            extra = _hint(head, names) or (f"; faults: {', '.join(names)}" if names else "; the model has no faults")
+            raise InputError(f"unknown fault {head!r} in {key!r}{extra}", _pos(netlist, ("faults",)))
+        name, field = found
+        i = names.index(name)
+        try:
+            faults[i] = _set_field(faults[i], field, raw)
+        except InputError as err:
+            raise InputError(err.message, _pos(netlist, ("faults", i, field))) from None
+    out = netlist.model_copy(update={"faults": faults})
+    out._source = netlist.source
+    return out
+
+
+def is_neutral(fault: Fault, t_start: float, t_end: float) -> bool:
+    """True when the fault has no effect at any time of the run [t_start, t_end]."""
+    if fault.intensity is not None and fault.intensity == 0.0:
+        return True
+    if fault.active is not None and not fault.active:
+        return True
+    p = fault.profile
+    try:
+        if p.type in ("step", "pulse", "intermittent", "random") and p.t_on is not None:
+            return parse_quantity(p.t_on, "s") > t_end
+        if p.type == "ramp" and p.t_start is not None:
+            return parse_quantity(p.t_start, "s") >= t_end
+    except UnitError:
+        return False
+    return False
+
+
+def horizon(netlist: Netlist) -> tuple[float, float]:
+    e = netlist.experiment
+    try:
+        return parse_quantity(e.t_start, "s"), parse_quantity(e.t_end, "s")
+    except UnitError as err:
+        raise InputError(f"experiment: {err}", _pos(netlist, ("experiment",))) from None
+
+
+def _carrier_prefix(fault: Fault) -> str:
+    """Prefix of the fault's parameters on its carrier: '' for elements, 'R_' or 'open_' otherwise."""
+    if fault.fault_class != "component":
+        return ""
+    if fault.parameter is not None:
+        return f"{fault.parameter}_"
+    return f"{fault.kind}_"
+
+
+def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
+    """Map every fault record to its carrier: (netlist with structural choices, runtime overrides)."""
+    from sra_aug.library import registry
+
+    reg = registry()
+    t_start, t_end = horizon(netlist)
+    by_name = {c.name: c for c in netlist.components}
+    components = {c.name: c.model_copy(update={"params": dict(c.params)}) for c in netlist.components}
+    runtime: dict[str, Any] = {}
+    for i, fault in enumerate(netlist.faults):
+        where = _pos(netlist, ("faults", i))
+        carrier = by_name.get(fault.element)
+        if carrier is None:
+            raise InputError(f"fault '{fault.name}': its element {fault.element!r} is not a component of the model"
+                             f"{_hint(fault.element, list(by_name))}", where)
+        ctype = reg[carrier.type]
+        pre = _carrier_prefix(fault)
+        structural, params = _fault_params(fault, pre, t_start, t_end, where)
+        for local in (*structural, *params):
+            if not ctype.has_parameter(local):
+                raise InputError(f"fault '{fault.name}': component '{carrier.name}' of type {carrier.type} cannot carry "
+                                 f"it (no parameter {local!r}; use the counterpart "
+                                 f"'faults.{carrier.type}' or a fault element)", where)
+        if "scale" in params and isinstance(params["scale"], str):
+            unit = ctype.parameter(f"{pre}scale").unit
+            params["scale"] = _number(params["scale"], unit, f"fault '{fault.name}': scale")
+        components[carrier.name].params.update(structural)
+        runtime.update({f"{carrier.name}.{k}": v for k, v in params.items()})
+    out = netlist.model_copy(update={"components": [components[c.name] for c in netlist.components]})
+    out._source = netlist.source
+    return out, runtime
+
+
+def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
+                  where: SourcePos | None) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(structural, runtime) parameters, by local name on the carrier, of one fault record."""
+    structural: dict[str, Any] = {}
+    params: dict[str, Any] = {}
+    if fault.fault_class == "component" and fault.parameter is not None:
+        if fault.function is None:
+            raise InputError(f"fault '{fault.name}': a parametric fault needs a function "
+                             f"({', '.join(FUNCTIONS)})", where)
+        structural[f"{pre}function"] = fault.function
+        for c, default in FUNCTIONS[fault.function].coefficients:
+            params[f"{pre}{c}"] = float(fault.coefficients.get(c, default))
+    if fault.intensity is not None:
+        params[f"{pre}intensity"] = float(fault.intensity)
+    if fault.active is not None:
+        params[f"{pre}active"] = 1.0 if fault.active else 0.0
+    params[f"{pre}scale"] = fault.scale if isinstance(fault.scale, str) else float(fault.scale)
+
+    p = fault.profile
+    structural[f"{pre}profile"] = p.type
+
+    def sec(name: str, default: float | None = None) -> float | None:
+        raw = getattr(p, name)
+        if raw is None:
+            return default
+        return _number(raw, "1/s" if name == "rate" else "s", f"fault '{fault.name}': profile {name}")
+
+    t_on = sec("t_on", t_start)
+    if p.type in ("step", "pulse", "intermittent", "random"):
+        params[f"{pre}t_on"] = t_on
+    if p.type == "ramp":
+        a, b = sec("t_start", t_start), sec("t_end", t_end)
+        if not b > a:
+            raise InputError(f"fault '{fault.name}': a ramp needs t_end > t_start", where)
+        params[f"{pre}t_start"], params[f"{pre}t_end"] = a, b
+    if p.type == "pulse":
+        duration = sec("duration")
+        t_off = sec("t_off")
+        if duration is None and t_off is not None:
+            duration = t_off - t_on
+        if duration is None or not duration > 0:
+            raise InputError(f"fault '{fault.name}': a pulse needs a positive duration (or t_off after t_on)", where)
+        params[f"{pre}duration"] = duration
+    if p.type in ("intermittent", "random"):
+        period = sec("period")
+        duty = 0.5 if p.duty is None else float(p.duty)
+        if period is None or not period > 0 or not 0.0 < duty < 1.0:
+            raise InputError(f"fault '{fault.name}': an {p.type} profile needs period > 0 and 0 < duty < 1", where)
+        params[f"{pre}period"], params[f"{pre}duty"] = period, duty
+        if p.type == "random":
+            rows = random_schedule(p.seed, t_on, period, duty, t_end)
+            params[f"{pre}schedule"] = [list(r) for r in rows]
+    if p.type == "failure_rate":
+        try:
+            params[f"{pre}t_on"] = onset_time(p.seed, sec("t_start", t_start), sec("rate"), sec("mttf"))
+        except ValueError as err:
+            raise InputError(f"fault '{fault.name}': {err}", where) from None
+    if p.type == "signal" and pre:
+        raise InputError(f"fault '{fault.name}': a signal profile needs a fault element (component faults "
+                         f"have no drive input)", where)
+    if fault.kind == "noise":
+        params[f"{pre}noise"] = noise_table(p.seed, t_start, t_end, fault)
+    return structural, params
+
+
+def noise_table(seed: int | None, t_start: float, t_end: float, fault: Fault, samples: int = 1001) -> list[list[float]]:
+    """Standard normal samples on an even grid over the run, drawn from the seed."""
+    rng = np.random.default_rng(seed)
+    times = np.linspace(t_start, t_end, samples)
+    return [[float(t), float(v)] for t, v in zip(times, rng.standard_normal(samples))]
+
+
+def kind_of(fault: Fault) -> catalogue.FaultKind | None:
+    """The catalogue entry of a record (None for a parametric component fault)."""
+    try:
+        return catalogue.kind(fault.domain, fault.kind, fault.fault_class)
+    except KeyError:
+        return None
+
+

@@ -1,0 +1,78 @@
+"""Load and save netlists: YAML or XML chosen by file suffix, saved deterministically and atomically."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Literal
+
+from sra_aug.errors import InputError
+from sra_aug.netlist.atomic import atomic_write_text
+from sra_aug.netlist.build import to_netlist
+from sra_aug.netlist.model import Netlist, SourcePos
+from sra_aug.netlist.xml_io import dump_xml, read_xml
+from sra_aug.netlist.yaml_io import dump_yaml, read_yaml
+
+Format = Literal["yaml", "xml"]
+
+#: Larger inputs are refused before parsing: a hand-written or generated model is far smaller,
+#: and parsing with positions costs memory proportional to the input.
+MAX_INPUT_BYTES = 20 * 1024 * 1024
+
+_SUFFIXES: dict[str, Format] = {".yaml": "yaml", ".yml": "yaml", ".xml": "xml"}
+
+
+def format_of(path: str | Path) -> Format:
+    """The format implied by a file name; an unknown suffix is an InputError."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in _SUFFIXES:
+        raise InputError(f"{path}: unknown model format {suffix or '(no suffix)'!r} (use .yaml, .yml or .xml)")
+    return _SUFFIXES[suffix]
+
+
+def loads(data: str | bytes, fmt: Format, file: str = "<string>") -> Netlist:
+    """Parse a model from text; positions in errors name ``file``."""
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    if len(raw) > MAX_INPUT_BYTES:
+        raise InputError(f"input is {len(raw)} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=file, line=1, col=1))
+    if fmt == "xml":
+        doc, smap = read_xml(raw, file)
+    else:
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as err:
+            line = raw[: err.start].count(b"\n") + 1
+            raise InputError("file is not valid UTF-8", SourcePos(file=file, line=line, col=1)) from None
+        doc, smap = read_yaml(text, file)
+    return to_netlist(doc, smap)
+
+
+def load(path: str | Path) -> Netlist:
+    """Read a model file (YAML or XML by suffix); the netlist keeps its SourceMap in ``_source``."""
+    fmt = format_of(path)
+    name = str(path)
+    try:
+        size = os.stat(path).st_size
+        if size > MAX_INPUT_BYTES:
+            raise InputError(f"file is {size} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=name, line=1, col=1))
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_INPUT_BYTES + 1)
+    except OSError as err:
+        raise InputError(f"{name}: cannot read: {err.strerror}") from None
+    return loads(raw, fmt, name)
+
+
+def to_document(netlist: Netlist) -> dict[str, Any]:
+    """The netlist as plain values in field order, defaults left out (the canonical form)."""
+    return netlist.model_dump(mode="python", by_alias=True, exclude_defaults=True)
+
+
+def dumps(netlist: Netlist, fmt: Format = "yaml") -> str:
+    """The canonical text of a netlist: the same netlist always gives the same bytes."""
+    doc = to_document(netlist)
+    return dump_xml(doc) if fmt == "xml" else dump_yaml(doc)
+
+
+def save(netlist: Netlist, path: str | Path) -> None:
+    """Write a netlist to ``path`` (format by suffix) through a temporary file and a rename."""
+    atomic_write_text(path, dumps(netlist, format_of(path)))

@@ -1,0 +1,416 @@
+"""Check a netlist against the registry and turn it into a :class:`ResolvedModel`.
+
+Every semantic error is reported at the key or value it is about: unknown types, ports,
+parameters and variables (with a "did you mean"), wrong unit dimensions, values out of bounds,
+duplicate names, a port connected twice, mixed domains or two signal outputs in one node,
+required ports and signal inputs left unconnected, unknown outputs, include cycles.
+
+Subsystems are flattened: the components of an included file are named ``<sub>.<component>``,
+``expose`` makes an inner port reachable as ``<sub>.<name>``, and ``params`` overrides inner
+parameter values (``{R1.R: "2 kOhm"}``). An exposed port that is connected inside its file and
+outside joins both nodes into one, as a Modelica connect would.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from sra_aug.errors import InputError
+from sra_aug.library import registry
+from sra_aug.library.domains import DOMAINS
+from sra_aug.library.types import ComponentType, Parameter, UnknownTypeError
+from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
+from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
+from sra_aug.netlist.scalars import int_from_text
+from sra_aug.units import UnitError, parse_quantity
+
+PortKey = tuple[str, str]
+
+#: Deeper include chains are refused (a cycle is reported as such before this bound matters).
+MAX_INCLUDE_DEPTH = 32
+
+
+def _hint(name: str, known: Iterable[str]) -> str:
+    found = difflib.get_close_matches(name, list(known), n=1, cutoff=0.5)
+    return f" (did you mean {found[0]!r}?)" if found else ""
+
+
+def resolve_value(parameter: Parameter, raw: Any) -> Any:
+    """The SI value of a raw parameter value (as written in a netlist or given by ``--set``).
+
+    Real parameters take numbers or quantities in their declared unit; tables take rows of
+    numbers; boolean, integer and choice parameters take their kind (or its text, as from the
+    command line). Bounds are checked. Raises InputError without a position.
+    """
+    kind = parameter.kind
+    try:
+        if kind == "real":
+            if isinstance(raw, (list, tuple)):
+                raise InputError(f"parameter '{parameter.name}' takes a number, not a list")
+            value: Any = parse_quantity(raw, parameter.unit)
+        elif kind == "table":
+            return _table(parameter, raw)
+        elif kind == "bool":
+            if isinstance(raw, str) and raw.strip().lower() in ("true", "false"):
+                return raw.strip().lower() == "true"
+            if not isinstance(raw, bool):
+                raise InputError(f"parameter '{parameter.name}' takes true or false, got {raw!r}")
+            return raw
+        elif kind == "integer":
+            value = int_from_text(raw.strip()) if isinstance(raw, str) else raw
+            if isinstance(value, bool) or not isinstance(value, int):
+                if isinstance(value, float) and value.is_integer():
+                    value = int(value)
+                else:
+                    raise InputError(f"parameter '{parameter.name}' takes an integer, got {raw!r}")
+        else:  # choice
+            if raw not in parameter.choices:
+                choices = ", ".join(parameter.choices)
+                raise InputError(f"parameter '{parameter.name}' takes one of {choices}, got {raw!r}{_hint(str(raw), parameter.choices)}")
+            return raw
+    except UnitError as err:
+        raise InputError(f"parameter '{parameter.name}': {err}") from None
+    except ValueError:
+        raise InputError(f"parameter '{parameter.name}' takes an integer, got {raw!r}") from None
+    problem = parameter.check_bounds(value)
+    if problem is not None:
+        raise InputError(problem)
+    return value
+
+
+def _table(parameter: Parameter, raw: Any) -> np.ndarray:
+    if isinstance(raw, (str, bool)) or not isinstance(raw, (list, tuple)):
+        raise InputError(f"parameter '{parameter.name}' takes a table: rows of numbers")
+    try:
+        table = np.asarray(raw, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"parameter '{parameter.name}': table rows must all have the same length") from None
+    if table.ndim == 2 and (table.shape[0] < 1 or table.shape[1] < 2):
+        raise InputError(f"parameter '{parameter.name}': a table needs at least one row of two columns")
+    if table.ndim not in (1, 2) or not np.all(np.isfinite(table)):
+        raise InputError(f"parameter '{parameter.name}': a table holds finite numbers in rows")
+    if table.ndim == 2 and np.any(np.diff(table[:, 0]) < 0):
+        raise InputError(f"parameter '{parameter.name}': the first column of a table must not decrease")
+    return table
+
+
+@dataclass
+class _TypeInfo:
+    """What resolution needs of a type, computed once per type per call."""
+
+    type: ComponentType
+    params: dict[str, Parameter]
+    defaults: dict[str, Any]
+    structural_defaults: dict[str, Any]
+    missing: tuple[str, ...]
+    init_units: dict[str, str]
+    ports: dict[str, Any]
+    outputs: frozenset[str]
+
+
+def _type_info(t: ComponentType) -> _TypeInfo:
+    params = {p.name: p for p in t.parameters}
+    defaults: dict[str, Any] = {}
+    structural: dict[str, Any] = {}
+    missing = []
+    for p in t.parameters:
+        if p.default is None:
+            missing.append(p.name)
+        elif p.structural:
+            structural[p.name] = p.default
+        else:
+            defaults[p.name] = resolve_value(p, list(p.default) if isinstance(p.default, tuple) else p.default)
+    init_units = {v.name: v.unit for v in t.variables}
+    for port in t.ports:
+        d = DOMAINS[port.domain]
+        if d.is_signal:
+            init_units[port.name] = ""
+        else:
+            init_units[f"{port.name}.{d.across}"] = d.across_unit
+            init_units[f"{port.name}.{d.through}"] = d.through_unit
+    outputs = frozenset(t.symbol_names()) | frozenset(structural)
+    return _TypeInfo(
+        t, params, defaults, structural, tuple(missing), init_units, {p.name: p for p in t.ports}, outputs,
+    )
+
+
+@dataclass
+class _Level:
+    """One model file in the include tree, as seen by references written in that file."""
+
+    prefix: str
+    netlist: Netlist
+    smap: SourceMap
+    components: dict[str, str] = field(default_factory=dict)  # local name -> flat name
+    subsystems: dict[str, "_Level"] = field(default_factory=dict)
+    exposed: dict[str, PortKey] = field(default_factory=dict)
+    connected: dict[PortKey, SourcePos] = field(default_factory=dict)  # ports joined in this file
+
+
+class _Resolver:
+    def __init__(self) -> None:
+        self.registry = registry()
+        self.infos: dict[str, _TypeInfo] = {}
+        self.components: dict[str, ResolvedComponent] = {}
+        self.comp_pos: dict[str, SourcePos] = {}
+        self.node_of: dict[PortKey, int] = {}
+        self.nodes: dict[int, list[PortKey]] = {}
+        self.node_pos: dict[int, SourcePos] = {}
+        self.ref_pos: dict[PortKey, SourcePos] = {}
+        self.outputs: list[str] = []
+        self._next_node = 0
+
+    # -- components ---------------------------------------------------------------------------
+
+    def info(self, type_name: str, pos: SourcePos) -> _TypeInfo:
+        found = self.infos.get(type_name)
+        if found is None:
+            try:
+                t = self.registry[type_name]
+            except UnknownTypeError as err:
+                raise InputError(str(err), pos) from None
+            found = self.infos[type_name] = _type_info(t)
+        return found
+
+    def level(self, netlist: Netlist, prefix: str, stack: tuple[str, ...],
+              overrides: dict[str, dict[str, tuple[Any, SourcePos]]]) -> _Level:
+        smap = netlist.source or SourceMap("<model>")
+        lv = _Level(prefix, netlist, smap)
+        for i, comp in enumerate(netlist.components):
+            path = ("components", i)
+            if comp.name in lv.components:
+                raise InputError(f"duplicate component name {comp.name!r}", smap.lookup(path + ("name",)))
+            flat = prefix + comp.name
+            lv.components[comp.name] = flat
+            self.components[flat] = self.component(comp, flat, path, smap, overrides.pop(flat, {}))
+            self.comp_pos[flat] = smap.lookup(path)
+        for j, sub in enumerate(netlist.subsystems):
+            path = ("subsystems", j)
+            if sub.name in lv.components or sub.name in lv.subsystems:
+                raise InputError(f"duplicate name {sub.name!r} (a component or subsystem has it)", smap.lookup(path + ("name",)))
+            lv.subsystems[sub.name] = self.subsystem(sub, path, lv, stack, overrides)
+        for k, conn in enumerate(netlist.connections):
+            self.connect(lv, conn, ("connections", k))
+        for k, ref in enumerate(netlist.outputs):
+            self.outputs.append(self.output(lv, ref, smap.lookup(("outputs", k))))
+        return lv
+
+    def component(self, comp, flat: str, path: tuple, smap: SourceMap,
+                  overrides: dict[str, tuple[Any, SourcePos]]) -> ResolvedComponent:
+        info = self.info(comp.type, smap.lookup(path + ("type",)))
+        params = dict(info.defaults)
+        structural = dict(info.structural_defaults)
+        given = {k: (v, None) for k, v in comp.params.items()}
+        given.update(overrides)
+        for name, (raw, pos) in given.items():
+            ppath = path + ("params", name)
+            p = info.params.get(name)
+            if p is None:
+                where = pos or smap.lookup_key(ppath)
+                raise InputError(f"component {flat!r}: unknown parameter {name!r}{_hint(name, info.params)}", where)
+            try:
+                value = resolve_value(p, raw)
+            except InputError as err:
+                raise InputError(f"component {flat!r}: {err.message}", pos or smap.lookup(ppath)) from None
+            (structural if p.structural else params)[name] = value
+        for name in info.missing:
+            if name not in given:
+                raise InputError(f"component {flat!r}: missing parameter {name!r} ({info.params[name].doc})", smap.lookup(path))
+        init: dict[str, float] = {}
+        for name, raw in comp.init.items():
+            ipath = path + ("init", name)
+            unit = info.init_units.get(name)
+            if unit is None:
+                raise InputError(f"component {flat!r}: unknown variable {name!r} in init{_hint(name, info.init_units)}", smap.lookup_key(ipath))
+            try:
+                init[name] = parse_quantity(raw, unit)
+            except UnitError as err:
+                raise InputError(f"component {flat!r}: init {name!r}: {err}", smap.lookup(ipath)) from None
+        return ResolvedComponent(flat, info.type, params, structural, init, frozenset(comp.init))
+
+    # -- subsystems ---------------------------------------------------------------------------
+
+    def subsystem(self, sub, path: tuple, parent: _Level, stack: tuple[str, ...],
+                  overrides: dict[str, dict[str, tuple[Any, SourcePos]]]) -> _Level:
+        from sra_aug.netlist.io import load  # io imports the readers; resolve is above them
+
+        smap = parent.smap
+        base = os.path.dirname(smap.file) if smap.file and not smap.file.startswith("<") else "."
+        file = os.path.normpath(os.path.join(base, sub.file))
+        real = os.path.realpath(file)
+        pos = smap.lookup(path + ("file",))
+        if real in stack:
+            chain = " -> ".join(os.path.basename(s) for s in stack[stack.index(real):] + (real,))
+            raise InputError(f"include cycle: {chain}", pos)
+        if len(stack) >= MAX_INCLUDE_DEPTH:
+            raise InputError(f"subsystems nested deeper than {MAX_INCLUDE_DEPTH}", pos)
+        if not os.path.exists(file):
+            raise InputError(f"subsystem {sub.name!r}: file {sub.file!r} not found", pos)
+        inner = load(file)
+        prefix = parent.prefix + sub.name + "."
+        mine: dict[str, dict[str, tuple[Any, SourcePos]]] = {}
+        for key in sub.params:
+            comp, _, pname = key.rpartition(".")
+            kpos = smap.lookup_key(path + ("params", key))
+            if not comp or not pname:
+                raise InputError(f"subsystem {sub.name!r}: override {key!r} must be written <component>.<parameter>", kpos)
+            vpos = smap.lookup(path + ("params", key))
+            mine.setdefault(prefix + comp, {})[pname] = (sub.params[key], vpos)
+        for flat, entries in mine.items():  # an outer override wins over one further in
+            target = overrides.setdefault(flat, {})
+            for pname, entry in entries.items():
+                target.setdefault(pname, entry)
+        lv = self.level(inner, prefix, stack + (real,), overrides)
+        for flat in list(mine):
+            if flat in overrides:
+                key = next(iter(mine[flat]))
+                raise InputError(f"subsystem {sub.name!r} has no component {flat[len(prefix):]!r}", mine[flat][key][1])
+        for name, ref in sub.expose.items():
+            lv.exposed[name] = self.port(lv, ref, smap.lookup(path + ("expose", name)))
+        return lv
+
+    # -- connections --------------------------------------------------------------------------
+
+    def port(self, lv: _Level, ref: str, pos: SourcePos) -> PortKey:
+        """The flat (component, port) that a reference written in level ``lv`` names."""
+        head, dot, rest = ref.partition(".")
+        if not dot or not rest:
+            raise InputError(f"port reference {ref!r} must be written <component>.<port>", pos)
+        if head in lv.components:
+            flat = lv.components[head]
+            ports = self.infos[self.components[flat].type.name].ports
+            if rest not in ports:
+                raise InputError(f"component {flat!r} has no port {rest!r}{_hint(rest, ports)}", pos)
+            return flat, rest
+        if head in lv.subsystems:
+            sub = lv.subsystems[head]
+            if rest not in sub.exposed:
+                known = ", ".join(sorted(sub.exposed)) or "none"
+                raise InputError(f"subsystem {head!r} exposes no port {rest!r} (exposed: {known})", pos)
+            return sub.exposed[rest]
+        raise InputError(f"unknown component {head!r} in {ref!r}{_hint(head, list(lv.components) + list(lv.subsystems))}", pos)
+
+    def connect(self, lv: _Level, refs: list[str], path: tuple) -> None:
+        pos = lv.smap.lookup(path)
+        if len(refs) < 2:
+            raise InputError("a connection joins at least two ports", pos)
+        keys = []
+        for k, ref in enumerate(refs):
+            rpos = lv.smap.lookup(path + (k,))
+            key = self.port(lv, ref, rpos)
+            if key in lv.connected:
+                raise InputError(f"port '{key[0]}.{key[1]}' is connected twice (first at {lv.connected[key]})", rpos)
+            lv.connected[key] = rpos
+            keys.append(key)
+            self.ref_pos.setdefault(key, rpos)
+        targets = {self.node_of[k] for k in keys if k in self.node_of}
+        node = min(targets) if targets else self._new_node(pos)
+        for other in sorted(targets - {node}):
+            for key in self.nodes.pop(other):
+                self.node_of[key] = node
+                self.nodes[node].append(key)
+        for key in keys:
+            if key not in self.node_of:
+                self.node_of[key] = node
+                self.nodes[node].append(key)
+
+    def _new_node(self, pos: SourcePos) -> int:
+        n = self._next_node
+        self._next_node += 1
+        self.nodes[n] = []
+        self.node_pos[n] = pos
+        return n
+
+    # -- outputs ------------------------------------------------------------------------------
+
+    def output(self, lv: _Level, ref: str, pos: SourcePos) -> str:
+        head, dot, rest = ref.partition(".")
+        if head in lv.subsystems and dot:
+            return self.output(lv.subsystems[head], rest, pos)
+        if head not in lv.components or not dot:
+            known = list(lv.components) + list(lv.subsystems)
+            raise InputError(f"output {ref!r}: unknown component {head!r}{_hint(head, known)}", pos)
+        flat = lv.components[head]
+        names = self.infos[self.components[flat].type.name].outputs
+        if rest not in names:
+            raise InputError(f"output {ref!r}: component {flat!r} has no variable {rest!r}{_hint(rest, names)}", pos)
+        return f"{flat}.{rest}"
+
+    # -- whole-model checks -------------------------------------------------------------------
+
+    def check_nodes(self) -> list[list[PortKey]]:
+        out = []
+        for n, keys in self.nodes.items():
+            first = keys[0]
+            dom = self.port_of(first).domain
+            drivers = []
+            for key in keys:
+                p = self.port_of(key)
+                if p.domain != dom:
+                    raise InputError(
+                        f"ports of different domains in one node: '{first[0]}.{first[1]}' is {dom}, "
+                        f"'{key[0]}.{key[1]}' is {p.domain}", self.ref_pos[key])
+                if p.causality == "output":
+                    drivers.append(key)
+            if DOMAINS[dom].is_signal:
+                if len(drivers) > 1:
+                    a, b = drivers[0], drivers[1]
+                    raise InputError(f"two signal outputs in one node: '{a[0]}.{a[1]}' and '{b[0]}.{b[1]}'", self.ref_pos[b])
+                if not drivers:
+                    raise InputError("a signal node needs one output to drive its inputs", self.node_pos[n])
+            out.append(list(keys))
+        for flat, comp in self.components.items():
+            for p in comp.type.ports:
+                if (flat, p.name) in self.node_of:
+                    continue
+                if p.required:
+                    raise InputError(f"component {flat!r}: port {p.name!r} must be connected", self.comp_pos[flat])
+                if p.causality == "input" and p.default is None:
+                    raise InputError(f"component {flat!r}: signal input {p.name!r} is not connected and has no default",
+                                     self.comp_pos[flat])
+        return out
+
+    def port_of(self, key: PortKey):
+        return self.infos[self.components[key[0]].type.name].ports[key[1]]
+
+
+def _experiment(netlist: Netlist) -> ResolvedExperiment:
+    e = netlist.experiment
+    smap = netlist.source or SourceMap("<model>")
+
+    def seconds(name: str, raw: Any) -> float | None:
+        if raw is None:
+            return None
+        try:
+            return parse_quantity(raw, "s")
+        except UnitError as err:
+            raise InputError(f"experiment {name}: {err}", smap.lookup(("experiment", name))) from None
+
+    t_start, t_end = seconds("t_start", e.t_start), seconds("t_end", e.t_end)
+    if not t_end > t_start:
+        raise InputError(f"experiment: t_end ({t_end:g} s) must be after t_start ({t_start:g} s)", smap.lookup(("experiment", "t_end")))
+    for name in ("rtol", "atol"):
+        if not getattr(e, name) > 0:
+            raise InputError(f"experiment {name} must be positive", smap.lookup(("experiment", name)))
+    max_step, interval = seconds("max_step", e.max_step), seconds("interval", e.interval)
+    for name, v in (("max_step", max_step), ("interval", interval)):
+        if v is not None and not (v > 0 and math.isfinite(v)):
+            raise InputError(f"experiment {name} must be positive", smap.lookup(("experiment", name)))
+    return ResolvedExperiment(t_start, t_end, e.solver, e.rtol, e.atol, max_step, interval, e.init)
+
+
+def resolve(netlist: Netlist) -> ResolvedModel:
+    """Check the netlist and return the flat, SI-valued model the compiler consumes."""
+    r = _Resolver()
+    top_file = netlist.source.file if netlist.source is not None else "<model>"
+    stack = (os.path.realpath(top_file),) if not top_file.startswith("<") else ()
+    r.level(netlist, "", stack, {})
+    nodes = r.check_nodes()
+    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, _experiment(netlist))

@@ -1,0 +1,119 @@
+"""BridgeFaults: an intensity-driven connection between two nodes of one domain.
+
+Candidate pairs are given explicitly (pairs of port references, each naming the node it is on),
+or proposed: nodes of the same physical domain at most ``bridge-hops`` nominal components apart
+in the model graph. All pairs are never proposed blindly: that would be quadratic in the model
+size and mostly meaningless. A fault is named ``<kind><n>`` and its target is ``a~b``, the first
+nominal port of each node.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from sra_aug.rules.base import fresh_name, register_rule
+from sra_aug.rules.editor import GraphEditor
+from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
+from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
+from sra_aug.rules.selection import Selection
+
+
+@dataclass(frozen=True)
+class BridgeCandidate:
+    a: str
+    b: str
+    kind: FaultKind
+
+    @property
+    def target(self) -> str:
+        return f"{self.a}~{self.b}"
+
+
+def _group_index(graph: ModelGraph) -> tuple[list[list[int]], dict[int, int]]:
+    groups = graph.connections()
+    return groups, {n: i for i, g in enumerate(groups) for n in g}
+
+
+def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, int]]:
+    """Pairs of connections (indices into graph.connections()) within ``bridge_hops`` components.
+
+    A breadth-first search from each connection through nominal components; a pair qualifies
+    when both ends have the same selected physical domain and one end touches a picked component.
+    """
+    groups, index = _group_index(graph)
+    elements = graph.fault_elements()
+    comps_of = [
+        {split_ref(r)[0] for r in graph.nominal_ports(g) if graph.kind(split_ref(r)[0]) == COMPONENT}
+        for g in groups
+    ]
+    picked = [any(selection.picks(graph, c) for c in comps) for comps in comps_of]
+    domains = [graph.net_domain(g[0]) for g in groups]
+    pairs: set[tuple[int, int]] = set()
+    for start, group in enumerate(groups):
+        if not selection.covers_physical(domains[start]):
+            continue
+        frontier, seen = {start}, {start}
+        for _ in range(selection.bridge_hops):
+            nxt = set()
+            for gi in frontier:
+                for comp in comps_of[gi]:
+                    if comp in elements:
+                        continue
+                    nxt.update(index[n] for n in graph.ports(comp).values())
+            frontier = nxt - seen
+            seen |= nxt
+        for other in seen - {start}:
+            if domains[other] == domains[start] and (picked[start] or picked[other]):
+                pairs.add((min(start, other), max(start, other)))
+    return sorted(pairs)
+
+
+@register_rule
+@dataclass(frozen=True)
+class NodePair:
+    """A bridge fault between two nodes of the same domain (given, or proposed within k hops)."""
+
+    name = "bridge.node-pair"
+    selection: Selection
+
+    def _pairs(self, graph: ModelGraph) -> list[tuple[str, str, tuple[int, int]]]:
+        groups, index = _group_index(graph)
+        if self.selection.bridges is not None:
+            out = []
+            for t in self.selection.bridges:
+                a, b = t.value
+                ga, gb = index[graph.resolve_net(a)], index[graph.resolve_net(b)]
+                out.append((a, b, (min(ga, gb), max(ga, gb))))
+            return out
+        return [
+            (graph.nominal_ports(groups[i])[0], graph.nominal_ports(groups[j])[0], (i, j))
+            for i, j in proposed_pairs(graph, self.selection)
+        ]
+
+    def candidates(self, graph: ModelGraph) -> list[BridgeCandidate]:
+        groups, index = _group_index(graph)
+        bridged: set[tuple[str, tuple[int, int]]] = set()
+        for f in graph.faults:
+            if f.fault_class == "bridge" and graph.has_component(f.element):
+                ga, gb = (index[n] for n in graph.ports(f.element).values())
+                bridged.add((f.kind, (min(ga, gb), max(ga, gb))))
+        out = []
+        for a, b, pair in self._pairs(graph):
+            domain = graph.net_domain(groups[pair[0]][0])
+            if not self.selection.covers_physical(domain):
+                continue
+            for kind in placeable("bridge", domain, None, self.selection.kinds):
+                if (kind.kind, pair) not in bridged:
+                    bridged.add((kind.kind, pair))
+                    out.append(BridgeCandidate(a, b, kind))
+        return out
+
+    def rewrite(self, candidate: BridgeCandidate, editor: GraphEditor) -> None:
+        graph = editor.graph
+        groups, index = _group_index(graph)
+        net_a = groups[index[graph.resolve_net(candidate.a)]][0]
+        net_b = groups[index[graph.resolve_net(candidate.b)]][0]
+        name = fresh_name(graph, candidate.kind.prefix)
+        ports = element_ports(candidate.kind, graph.registry[candidate.kind.element])
+        editor.add_bridge(net_a, net_b, name, candidate.kind.element, ports=(ports[0], ports[1]))
+        editor.add_fault(fault_record(candidate.kind, name, candidate.target, name))

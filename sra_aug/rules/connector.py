@@ -1,0 +1,112 @@
+"""ConnectorFaults: two-pin elements at connected ports, one-pin elements on connections.
+
+``connector.two-pin`` splits a connected port off its node and puts the element between the port
+and the node (loose contact, breakage, obstruction...): one per connected port of each candidate
+component, as the paper's Figure 4 adds "a fault with two pins for each connected connector".
+``connector.one-pin`` attaches an element to a connection as a whole (short to ground, sticking,
+leakage, heat loss): one per connection, on the net the nominal model wrote, so that two-pin
+faults placed on the same connection do not multiply it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from sra_aug.rules.base import fresh_name, register_rule
+from sra_aug.rules.editor import GraphEditor
+from sra_aug.rules.graph import ModelGraph, split_ref
+from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
+from sra_aug.rules.selection import Selection
+
+
+@dataclass(frozen=True)
+class PortCandidate:
+    """A fault of ``kind`` at ``target`` (a port reference; for one-pin faults, on its node)."""
+
+    target: str
+    kind: FaultKind
+
+
+def _placed(graph: ModelGraph, kind: FaultKind, targets: set[str]) -> bool:
+    return any(f.kind == kind.kind and f.fault_class == kind.fault_class and f.target in targets for f in graph.faults)
+
+
+@register_rule
+@dataclass(frozen=True)
+class TwoPin:
+    """A two-pin connector fault at each connected port of the candidate components."""
+
+    name = "connector.two-pin"
+    selection: Selection
+
+    def _ports(self, graph: ModelGraph) -> list[str]:
+        if self.selection.two_pin is not None:
+            return [str(t.value) for t in self.selection.two_pin]
+        out = []
+        for comp in graph.components():
+            if not self.selection.picks(graph, comp):
+                continue
+            for port, net in graph.ports(comp).items():
+                if len(graph.net_ports(net)) >= 2:
+                    out.append(f"{comp}.{port}")
+        return out
+
+    def candidates(self, graph: ModelGraph) -> list[PortCandidate]:
+        out = []
+        for ref in self._ports(graph):
+            domain = graph.port(ref).domain
+            if not self.selection.covers_physical(domain):
+                continue
+            for kind in placeable("connector", domain, 2, self.selection.kinds):
+                if not _placed(graph, kind, {ref}):
+                    out.append(PortCandidate(ref, kind))
+        return out
+
+    def rewrite(self, candidate: PortCandidate, editor: GraphEditor) -> None:
+        name = fresh_name(editor.graph, candidate.kind.prefix)
+        node_port, port_port = element_ports(candidate.kind, editor.graph.registry[candidate.kind.element])
+        editor.insert_between(candidate.target, name, candidate.kind.element, node_port=node_port, port_port=port_port)
+        editor.add_fault(fault_record(candidate.kind, name, candidate.target, name))
+
+
+@register_rule
+@dataclass(frozen=True)
+class OnePin:
+    """A one-pin connector fault on each connection that touches a candidate component."""
+
+    name = "connector.one-pin"
+    selection: Selection
+
+    def _connections(self, graph: ModelGraph) -> list[tuple[str, list[int]]]:
+        """(target port, nets of the connection) pairs."""
+        groups = graph.connections()
+        if self.selection.one_pin is not None:
+            by_net = {n: g for g in groups for n in g}
+            return [(str(t.value), by_net[graph.resolve_net(str(t.value))]) for t in self.selection.one_pin]
+        out = []
+        for group in groups:
+            nominal = graph.nominal_ports(group)
+            picked = any(self.selection.picks(graph, split_ref(r)[0]) for r in nominal)
+            if picked and len(nominal) >= 2:
+                out.append((nominal[0], group))
+        return out
+
+    def candidates(self, graph: ModelGraph) -> list[PortCandidate]:
+        out = []
+        for target, group in self._connections(graph):
+            domain = graph.net_domain(group[0])
+            if not self.selection.covers_physical(domain):
+                continue
+            on_connection = {r for n in group for r in graph.net_ports(n)}
+            for kind in placeable("connector", domain, 1, self.selection.kinds):
+                if not _placed(graph, kind, on_connection):
+                    out.append(PortCandidate(target, kind))
+        return out
+
+    def rewrite(self, candidate: PortCandidate, editor: GraphEditor) -> None:
+        graph = editor.graph
+        group = next(g for g in graph.connections() if graph.resolve_net(candidate.target) in g)
+        name = fresh_name(graph, candidate.kind.prefix)
+        (port,) = element_ports(candidate.kind, graph.registry[candidate.kind.element])
+        editor.attach(group[0], name, candidate.kind.element, port=port)
+        editor.add_fault(fault_record(candidate.kind, name, candidate.target, name))

@@ -1,0 +1,141 @@
+"""The augmentation pipeline: selection -> rules -> augmented netlist.
+
+:func:`augment` builds the model graph, checks the explicit candidates of the selection against
+it (a name that does not exist is an error at its position in the selection file), builds the
+rules the selection asks for, runs them on a copy of the graph in declared order through a
+:class:`GraphEditor`, checks the graph's invariants after each rule, and returns the augmented
+netlist with its fault records and change log. Selectors that match nothing are warnings.
+"""
+
+from __future__ import annotations
+
+import difflib
+import fnmatch
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from sra_aug.errors import InputError
+from sra_aug.library.types import Registry
+from sra_aug.netlist.model import Fault, Netlist
+from sra_aug.rules import bridge, component, connector, signal  # noqa: F401  (register the rules)
+from sra_aug.rules.base import RULES
+from sra_aug.rules.editor import GraphEditor
+from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
+from sra_aug.rules.kinds import check_kinds
+from sra_aug.rules.selection import Selection, Target, is_glob
+
+#: The rules of each fault class, in the order they run.
+CLASS_RULES: dict[str, tuple[str, ...]] = {
+    "component": ("component.parametric", "component.behavioural"),
+    "connector": ("connector.two-pin", "connector.one-pin"),
+    "bridge": ("bridge.node-pair",),
+    "signal": ("signal.accuracy-loss",),
+}
+
+Trace = Callable[[str, Netlist], None]
+
+
+@dataclass
+class Augmented:
+    """The result of an augmentation: the model, the faults it added, and the warnings."""
+
+    netlist: Netlist
+    added: list[Fault]
+    warnings: list[str] = field(default_factory=list)
+
+    def summary(self) -> dict[str, dict[str, int]]:
+        """Added faults counted per class and per domain."""
+        return {
+            "class": dict(sorted(Counter(f.fault_class for f in self.added).items())),
+            "domain": dict(sorted(Counter(f.domain for f in self.added).items())),
+        }
+
+
+def rule_names(selection: Selection) -> list[str]:
+    """The rules to run: the selection's explicit list, or the rules of its classes."""
+    names = list(selection.rules) or [r for c in selection.classes for r in CLASS_RULES[c]]
+    for name in names:
+        if name not in RULES:
+            hint = difflib.get_close_matches(name, RULES, n=1)
+            did = f" (did you mean {hint[0]!r}?)" if hint else ""
+            raise InputError(f"unknown rule {name!r}{did}; known rules: {', '.join(sorted(RULES))}")
+    return names
+
+
+def check_targets(graph: ModelGraph, selection: Selection) -> list[str]:
+    """Raise a located InputError for explicit candidates that do not exist; warn on empty globs."""
+    warnings = []
+    names = set(graph.components())
+    for t in selection.components or ():
+        name = str(t.value)
+        if is_glob(name):
+            if not any(fnmatch.fnmatchcase(c, name) for c in names):
+                warnings.append(f"components: {name!r} matches no component")
+        elif name not in names:
+            raise InputError(f"selection names component {name!r}, which the model does not have", t.pos)
+    for t in (*(selection.two_pin or ()), *(selection.one_pin or ()), *(selection.signals or ())):
+        _connected_port(graph, str(t.value), t)
+    for t in selection.bridges or ():
+        a, b = (_connected_port(graph, ref, t) for ref in t.value)
+        if a == b:
+            raise InputError(f"bridge between {t.value[0]} and {t.value[1]}: both are on one node", t.pos)
+        da, db = graph.net_domain(a), graph.net_domain(b)
+        if da != db:
+            raise InputError(
+                f"bridge between nodes of different domains: {t.value[0]} is {da}, {t.value[1]} is {db}", t.pos
+            )
+    return warnings
+
+
+def _connected_port(graph: ModelGraph, ref: str, t: Target) -> int:
+    try:
+        comp, port = split_ref(ref)
+    except InputError as err:
+        raise InputError(err.message, t.pos) from None
+    if not graph.has_component(comp) or graph.kind(comp) != COMPONENT:
+        raise InputError(f"selection names component {comp!r}, which the model does not have", t.pos)
+    if port not in {p.name for p in graph.ctype(comp).ports}:
+        raise InputError(f"component {comp!r} has no port {port!r}", t.pos)
+    net = graph.net_of(ref)
+    if net is None:
+        raise InputError(f"port {ref!r} is not connected to any node", t.pos)
+    return net
+
+
+def run_rules(graph: ModelGraph, rules: list, trace: Trace | None = None) -> tuple[ModelGraph, list[str]]:
+    """Run rules in order on a copy of ``graph``; invariants are checked after each rule."""
+    out = graph.copy()
+    warnings = []
+    for rule in rules:
+        found = rule.candidates(out)
+        if not found:
+            warnings.append(f"rule {rule.name}: nothing (new) to augment")
+        editor = GraphEditor(out, rule.name)
+        for cand in found:
+            rule.rewrite(cand, editor)
+        out.check()
+        if trace is not None:
+            trace(rule.name, out.to_netlist())
+    return out, warnings
+
+
+def augment(
+    netlist: Netlist,
+    selection: Selection,
+    registry: Registry | None = None,
+    trace: Trace | None = None,
+) -> Augmented:
+    """Augment a netlist with the faults the selection asks for (idempotent)."""
+    graph = ModelGraph.from_netlist(netlist, registry)
+    names = rule_names(selection)
+    check_kinds(selection.kinds)
+    warnings = selection.unmatched(graph) + check_targets(graph, selection)
+    rules = [RULES[n](selection=selection) for n in names]
+    before = graph.fault_names()
+    out, rule_warnings = run_rules(graph, rules, trace)
+    added = [f for f in out.faults if f.name not in before]
+    placed = {f.kind for f in added}
+    warnings += rule_warnings
+    warnings += [f"kind {k!r} placed nowhere" for k in selection.kinds if k not in placed]
+    return Augmented(out.to_netlist(), added, warnings)

@@ -1,0 +1,214 @@
+"""Alias elimination: remove ``a = k*der^n(b) + c`` and ``a = g(time, parameters)`` equations.
+
+Most flattened equations are connection equations of this form. Each is removed by
+substitution, exactly (numeric coefficients only), and recorded in an alias table so every
+eliminated variable can still be output. Aliases compose with time derivatives: from
+``J1.w = der(J1.phi)`` and ``J2.phi = J1.phi`` follows ``J2.w = der(J1.phi)``, so two rigidly
+connected inertias share one state. A relation is only used where it loses no integration
+constant: the eliminated variable must appear underived in the equation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from sra_aug import expr as ex
+
+
+@dataclass(frozen=True)
+class Link:
+    """``name = coef * der^shift(root) + offset`` (offset only at order 0; parameters only)."""
+
+    root: str
+    coef: float
+    shift: int
+    offset: ex.Expr
+
+
+@dataclass
+class AliasResult:
+    """Remaining equations, their origins, and how to compute every eliminated variable."""
+
+    equations: list[ex.Expr]
+    origins: list[str]
+    table: "AliasTable"
+    removed: list[str]
+
+
+class AliasTable:
+    """Union-find of variables with coefficients, derivative shifts and parameter offsets;
+    a root may be bound to an expression of time and parameters."""
+
+    def __init__(self, is_parameter) -> None:
+        self.parent: dict[str, Link] = {}
+        self.bound: dict[str, ex.Expr] = {}
+        self.combo: dict[str, ex.Expr] = {}
+        self.is_parameter = is_parameter
+        self._dcache: dict[tuple[str, int], ex.Expr] = {}
+
+    def find(self, name: str) -> Link:
+        """The link of name to its root, compressing the path (iteratively: chains can be long)."""
+        path = []
+        cur = name
+        while cur in self.parent:
+            path.append(cur)
+            cur = self.parent[cur].root
+        if not path:
+            return Link(name, 1.0, 0, ex.ZERO)
+        # fold from the node nearest the root outwards: each link then points at the root
+        up = Link(cur, 1.0, 0, ex.ZERO)
+        for n in reversed(path):
+            link = self.parent[n]
+            offset = ex.add(link.offset, ex.mul(link.coef, up.offset)) if link.shift == 0 else link.offset
+            up = Link(cur, link.coef * up.coef, link.shift + up.shift, offset)
+            self.parent[n] = up
+        return up
+
+    def _bound_derivative(self, root: str, order: int) -> ex.Expr:
+        key = (root, order)
+        found = self._dcache.get(key)
+        if found is None:
+            found = self.bound[root] if order == 0 else ex.time_derivative(
+                self._bound_derivative(root, order - 1), self.is_parameter)
+            self._dcache[key] = found
+        return found
+
+    def value(self, s: ex.Expr) -> ex.Expr:
+        """The symbol s (a variable, possibly derived) in terms of roots, time and parameters."""
+        name, order = s.args
+        link = self.find(name)
+        if link.root in self.combo:
+            core = self._combo_value(link.root, order + link.shift)
+        elif link.root in self.bound:
+            core = self._bound_derivative(link.root, order + link.shift)
+        else:
+            if link.root == name and order + link.shift == order:
+                core = s
+            else:
+                core = ex.sym(link.root, order + link.shift)
+        out = ex.mul(link.coef, core)
+        return ex.add(out, link.offset) if order == 0 else out
+
+    def _combo_value(self, name: str, order: int) -> ex.Expr:
+        e = self.combo[name]
+        mapping = {}
+        for s in ex.free_symbols(e):
+            if s is not ex.TIME and not self.is_parameter(s):
+                v = self.value(s)
+                if v is not s:
+                    mapping[s] = v
+        e = ex.subs(e, mapping) if mapping else e
+        for _ in range(order):
+            e = ex.time_derivative(e, self.is_parameter)
+        return e
+
+    def combine(self, name: str, e: ex.Expr) -> None:
+        """``name = e`` with e a sum of other variables (exact integer-linear elimination)."""
+        self.combo[name] = e
+
+    def attach(self, name: str, link: Link) -> None:
+        self.parent[name] = link
+
+    def bind(self, root: str, e: ex.Expr) -> None:
+        self.bound[root] = e
+
+
+def _preference(name: str, variables: dict[str, str], order: dict[str, int]) -> tuple:
+    """Lower is better to keep: component variables before port variables, then declaration order."""
+    comp = variables.get(name, "")
+    local = name[len(comp) + 1:] if comp else name
+    return (local.count("."), order.get(name, 0))
+
+
+def eliminate_aliases(equations, origins, variables: dict[str, str], is_parameter) -> AliasResult:
+    """Remove alias and binding equations until none is left; returns the reduced system."""
+    table = AliasTable(is_parameter)
+    decl_order = {n: i for i, n in enumerate(variables)}
+
+    def is_known(s: ex.Expr) -> bool:
+        return s is ex.TIME or is_parameter(s)
+
+    def substituted(e: ex.Expr) -> ex.Expr:
+        mapping = {}
+        for s in ex.free_symbols(e):
+            if is_known(s):
+                continue
+            v = table.value(s)
+            if v is not s:
+                mapping[s] = v
+        return ex.subs(e, mapping) if mapping else e
+
+    pending = list(zip(equations, origins))
+    removed: list[str] = []
+    changed = True
+    while changed:
+        changed = False
+        kept = []
+        hint: dict[str, int] = {}
+        for e, _ in pending:
+            for sy in ex.free_symbols(e):
+                if sy.args[1] > hint.get(sy.args[0], -1):
+                    hint[sy.args[0]] = sy.args[1]
+        for e, o in pending:
+            e = substituted(e)
+            if _try_eliminate(e, table, is_known, variables, decl_order, hint):
+                removed.append(o)
+                changed = True
+            else:
+                kept.append((e, o))
+        pending = kept
+    return AliasResult([e for e, _ in pending], [o for _, o in pending], table, removed)
+
+
+def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint) -> bool:
+    if e.kind == "sym":
+        c0, items = 0.0, ((1.0, e),)
+    elif e.kind == "add":
+        c0, items = e.args
+    else:
+        return False
+    unknown = [(c, t) for c, t in items if t.kind == "sym" and not is_known(t)]
+    rest_items = [(c, t) for c, t in items if not (t.kind == "sym" and not is_known(t))]
+    if not unknown or len(unknown) > 3:
+        return False
+    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
+    if any(not is_known(s) for s in ex.free_symbols(rest)):
+        return False
+    if len(unknown) == 1:
+        c, t = unknown[0]
+        name, order = t.args
+        if order != 0:
+            return False
+        table.bind(name, ex.mul(-1.0 / c, rest))
+        return True
+    if ex.TIME in ex.free_symbols(rest):
+        return False
+    if len(unknown) == 3:
+        return _try_combine(unknown, rest, table, variables, decl_order, hint)
+    (ca, a), (cb, b) = unknown
+    if a.args[1] != 0 and b.args[1] != 0:
+        return False
+    if a.args[1] == 0 and b.args[1] == 0:
+        if _preference(a.args[0], variables, decl_order) < _preference(b.args[0], variables, decl_order):
+            (ca, a), (cb, b) = (cb, b), (ca, a)
+    elif a.args[1] != 0:
+        (ca, a), (cb, b) = (cb, b), (ca, a)
+    # a appears underived: a = -(cb/ca) * der^n(b) - rest/ca
+    table.attach(a.args[0], Link(b.args[0], -cb / ca, b.args[1], ex.mul(-1.0 / ca, rest)))
+    return True
+
+
+def _try_combine(unknown, rest, table: AliasTable, variables, decl_order, hint) -> bool:
+    """Eliminate one variable of ``±a ± b ± c + rest = 0`` (relative positions, 3-port nodes):
+    the one of lowest derivative order in the system that appears underived here."""
+    if any(abs(c) != 1.0 for c, _ in unknown):
+        return False
+    options = [(hint.get(t.args[0], 0), tuple(-k for k in _preference(t.args[0], variables, decl_order)), i)
+               for i, (c, t) in enumerate(unknown) if t.args[1] == 0]
+    if not options:
+        return False
+    _, _, i = min(options)
+    c, t = unknown[i]
+    others = [ex.mul(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
+    table.combine(t.args[0], ex.add(ex.mul(-1.0 / c, rest), *others))
+    return True

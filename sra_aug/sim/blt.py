@@ -1,0 +1,194 @@
+"""Block lower triangular ordering and the solution method of each block.
+
+The matched equations form a dependency graph (equation i needs the unknown solved by j);
+its strongly connected components in topological order are the blocks. A size-1 block linear
+in its unknown is solved explicitly from its coefficient; a linear block exactly; a nonlinear
+block by Newton on a few tearing variables chosen greedily (Cellier-style), with the other
+unknowns computed explicitly from them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from sra_aug import expr as ex
+
+
+@dataclass(frozen=True)
+class Explicit:
+    """``var = value`` (value free of var)."""
+
+    var: ex.Expr
+    value: ex.Expr
+    origin: str
+
+
+@dataclass(frozen=True)
+class Linear:
+    """``sum_j matrix[i][j]*vars[j] + rhs0[i] = 0``, solved exactly."""
+
+    vars: tuple[ex.Expr, ...]
+    matrix: tuple[tuple[ex.Expr, ...], ...]
+    rhs0: tuple[ex.Expr, ...]
+    origins: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Newton:
+    """Newton on ``torn``: the ``inner`` assignments, then ``residuals`` with ``jacobian`` (d res/d torn)."""
+
+    torn: tuple[ex.Expr, ...]
+    inner: tuple[Explicit, ...]
+    residuals: tuple[ex.Expr, ...]
+    jacobian: tuple[tuple[ex.Expr, ...], ...]
+    origins: tuple[str, ...]
+
+    @property
+    def vars(self) -> tuple[ex.Expr, ...]:
+        return self.torn + tuple(a.var for a in self.inner)
+
+
+Block = Explicit | Linear | Newton
+
+
+def strongly_connected(n: int, succ: list[list[int]]) -> list[list[int]]:
+    """Tarjan's algorithm, iterative; components come out dependencies first."""
+    index = [-1] * n
+    low = [0] * n
+    on = [False] * n
+    stack: list[int] = []
+    out: list[list[int]] = []
+    counter = 0
+    for root in range(n):
+        if index[root] >= 0:
+            continue
+        work = [(root, 0)]
+        while work:
+            v, pos = work.pop()
+            if pos == 0:
+                index[v] = low[v] = counter
+                counter += 1
+                stack.append(v)
+                on[v] = True
+            recurse = False
+            nbrs = succ[v]
+            while pos < len(nbrs):
+                w = nbrs[pos]
+                pos += 1
+                if index[w] < 0:
+                    work.append((v, pos))
+                    work.append((w, 0))
+                    recurse = True
+                    break
+                if on[w]:
+                    low[v] = min(low[v], index[w])
+            if recurse:
+                continue
+            if low[v] == index[v]:
+                comp = []
+                while True:
+                    w = stack.pop()
+                    on[w] = False
+                    comp.append(w)
+                    if w == v:
+                        break
+                out.append(comp)
+            if work:
+                u = work[-1][0]
+                low[u] = min(low[u], low[v])
+    return out
+
+
+def sort_blocks(equations, origins, unknowns, match, is_known) -> list[Block]:
+    """BLT-order the matched system and choose how to solve each block."""
+    n = len(equations)
+    solver_of = {unknowns[match[i]]: i for i in range(n)}
+    succ = []
+    for i, e in enumerate(equations):
+        deps = []
+        for s in ex.free_symbols(e):
+            j = solver_of.get(s)
+            if j is not None and j != i:
+                deps.append(j)
+        succ.append(sorted(deps))
+    blocks: list[Block] = []
+    for comp in strongly_connected(n, succ):
+        comp.sort()
+        vs = [unknowns[match[i]] for i in comp]
+        es = [equations[i] for i in comp]
+        os_ = [origins[i] for i in comp]
+        blocks.append(_solve_block(es, vs, os_))
+    return blocks
+
+
+def _solve_block(es, vs, os_) -> Block:
+    if len(es) == 1:
+        lc = ex.linear_coefficient(es[0], vs[0])
+        if lc is not None and lc[0] is not ex.ZERO:
+            a, b = lc
+            return Explicit(vs[0], ex.mul(-1.0, b, ex.power(a, -1.0)), os_[0])
+        return _newton(es, vs, os_)
+    vset = frozenset(vs)
+    matrix, rhs0 = [], []
+    for e in es:
+        row = []
+        for v in vs:
+            lc = ex.linear_coefficient(e, v)
+            if lc is None or (ex.free_symbols(lc[0]) & vset):
+                return _newton(es, vs, os_)
+            row.append(lc[0])
+        matrix.append(tuple(row))
+        rhs0.append(ex.subs(e, {v: ex.ZERO for v in vs}))
+    return Linear(tuple(vs), tuple(matrix), tuple(rhs0), tuple(os_))
+
+
+def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:
+    """The explicit solution of e for v when e is linear in v with a coefficient free of the
+    block's unknowns and not a literal zero; else None."""
+    lc = ex.linear_coefficient(e, v)
+    if lc is None or lc[0] is ex.ZERO or (ex.free_symbols(lc[0]) & block_vars):
+        return None
+    return ex.mul(-1.0, lc[1], ex.power(lc[0], -1.0))
+
+
+def _newton(es, vs, os_) -> Newton:
+    vset = frozenset(vs)
+    remaining = list(range(len(es)))
+    unassigned = set(vs)
+    torn: list[ex.Expr] = []
+    inner: list[Explicit] = []
+    used: set[int] = set()
+    while unassigned:
+        progress = False
+        for i in remaining:
+            if i in used:
+                continue
+            free = [v for v in ex.free_symbols(es[i]) if v in unassigned]
+            if len(free) == 1:
+                sol = _solvable(es[i], free[0], vset)
+                if sol is not None:
+                    inner.append(Explicit(free[0], sol, os_[i]))
+                    unassigned.discard(free[0])
+                    used.add(i)
+                    progress = True
+        if progress:
+            continue
+        # tear the unknown that occurs in most open equations
+        counts = {v: 0 for v in unassigned}
+        for i in remaining:
+            if i not in used:
+                for v in ex.free_symbols(es[i]):
+                    if v in counts:
+                        counts[v] += 1
+        best = max(sorted(counts, key=lambda v: ex.to_str(v)), key=lambda v: counts[v])
+        torn.append(best)
+        unassigned.discard(best)
+    residual_idx = [i for i in remaining if i not in used]
+    # residuals as functions of the tearing variables only: substitute the inner assignments
+    mapping: dict[ex.Expr, ex.Expr] = {}
+    for a in inner:
+        mapping[a.var] = ex.subs(a.value, mapping) if mapping else a.value
+    res_torn = [ex.subs(es[i], mapping) for i in residual_idx]
+    jac = tuple(tuple(ex.diff(r, z) for z in torn) for r in res_torn)
+    return Newton(tuple(torn), tuple(inner), tuple(es[i] for i in residual_idx), jac,
+                  tuple(os_[i] for i in residual_idx))

@@ -1,0 +1,214 @@
+"""Python/numpy source from expressions and blocks, with common subexpressions shared.
+
+The expression DAG is hash-consed, so a node referenced more than once within one generated
+function is one object: it becomes a temporary. Every generated function reads states ``x``,
+runtime parameters ``p``, tables ``tb``, the mode vector ``m`` of relations and Newton
+start values ``g``; all arithmetic is numpy, so ``x`` may carry extra trailing (batch or time)
+dimensions and everything broadcasts.
+"""
+
+from __future__ import annotations
+
+from sra_aug import expr as ex
+from sra_aug.sim.blt import Explicit, Linear, Newton
+
+_FN = {
+    "sin": "_np.sin", "cos": "_np.cos", "tan": "_np.tan", "exp": "_np.exp", "log": "_np.log",
+    "sqrt": "_np.sqrt", "abs": "_np.abs", "tanh": "_np.tanh", "sinh": "_np.sinh", "cosh": "_np.cosh",
+    "atan": "_np.arctan", "asin": "_np.arcsin", "acos": "_np.arccos", "sign": "_np.sign",
+    "atan2": "_np.arctan2", "min": "_np.minimum", "max": "_np.maximum",
+}
+_INLINE_LIMIT = 160
+
+
+def _num(v: float) -> str:
+    if v != v:
+        return "_nan"
+    if v in (float("inf"), float("-inf")):
+        return "_inf" if v > 0 else "(-_inf)"
+    s = repr(float(v))
+    return f"({s})" if v < 0 else s
+
+
+class Emitter:
+    """Writes the statements of one function body; ``names`` maps symbols to code."""
+
+    def __init__(self, names: dict, rels: dict, roots, indent: str = "    ", parent: "Emitter | None" = None):
+        self.names = names
+        self.rels = rels
+        self.indent = indent
+        self.lines: list[str] = [] if parent is None else parent.lines
+        self.cache: dict = {} if parent is None else dict(parent.cache)
+        self.refs: dict = {} if parent is None else parent.refs
+        self._count = [0] if parent is None else parent._count
+        if parent is None:
+            self.count_refs(roots)
+
+    def count_refs(self, roots) -> None:
+        refs = self.refs
+        seen = set()
+        stack = list(roots)
+        for r in roots:
+            refs[r] = refs.get(r, 0) + 1
+        while stack:
+            node = stack.pop()
+            if node in seen:
+                continue
+            seen.add(node)
+            for c in ex.children(node):
+                refs[c] = refs.get(c, 0) + 1
+                if c not in seen:
+                    stack.append(c)
+
+    def line(self, text: str) -> None:
+        self.lines.append(self.indent + text)
+
+    def temp(self) -> str:
+        self._count[0] += 1
+        return f"_t{self._count[0]}"
+
+    def expr(self, root: ex.Expr) -> str:
+        """Code for root; emits temporaries for shared or long subexpressions first."""
+        cache = self.cache
+        if root in cache:
+            return cache[root]
+        stack = [(root, False)]
+        while stack:
+            node, ready = stack.pop()
+            if node in cache:
+                continue
+            if not ready:
+                stack.append((node, True))
+                for c in ex.children(node):
+                    if c not in cache:
+                        stack.append((c, False))
+                continue
+            code = self._node(node)
+            if node.kind not in ("const", "sym", "bool", "rel") and (
+                    self.refs.get(node, 0) > 1 or len(code) > _INLINE_LIMIT):
+                name = self.temp()
+                self.line(f"{name} = {code}")
+                code = name
+            cache[node] = code
+        return cache[root]
+
+    def _node(self, e: ex.Expr) -> str:
+        k = e.kind
+        c = self.cache
+        if k == "const":
+            return _num(e.args[0])
+        if k == "sym":
+            try:
+                return self.names[e]
+            except KeyError:
+                raise KeyError(f"code generation: no value for {ex.to_str(e)}") from None
+        if k == "bool":
+            return "True" if e.args[0] else "False"
+        if k == "add":
+            c0, items = e.args
+            parts = []
+            for coef, t in items:
+                tc = c[t]
+                if coef == 1.0:
+                    parts.append(f"+ {tc}")
+                elif coef == -1.0:
+                    parts.append(f"- {tc}")
+                elif coef < 0:
+                    parts.append(f"- {repr(-coef)}*{tc}")
+                else:
+                    parts.append(f"+ {repr(coef)}*{tc}")
+            if c0 != 0.0:
+                parts.append(f"+ {repr(c0)}" if c0 > 0 else f"- {repr(-c0)}")
+            s = " ".join(parts)
+            s = s[2:] if s.startswith("+ ") else "-" + s[2:]
+            return f"({s})"
+        if k == "mul":
+            num, den = [], []
+            for f in e.args:
+                if f.kind == "pow" and f.args[1].kind == "const" and f.args[1].args[0] < 0:
+                    n = -f.args[1].args[0]
+                    b = c[f.args[0]]
+                    den.append(b if n == 1.0 else (f"_np.sqrt({b})" if n == 0.5 else f"{b}**{repr(n)}"))
+                else:
+                    num.append(c[f])
+            s = "*".join(num) if num else "1.0"
+            if den:
+                s += "/" + (den[0] if len(den) == 1 else "(" + "*".join(den) + ")")
+            return f"({s})"
+        if k == "pow":
+            b, n = e.args
+            if n.kind == "const":
+                v = n.args[0]
+                if v == 0.5:
+                    return f"_np.sqrt({c[b]})"
+                if v == -1.0:
+                    return f"(1.0/{c[b]})"
+                if v == 2.0:
+                    return f"({c[b]}*{c[b]})"
+                return f"({c[b]}**{repr(v)})"
+            return f"({c[b]}**{c[n]})"
+        if k == "fn":
+            name, xs = e.args
+            return f"{_FN[name]}({', '.join(c[x] for x in xs)})"
+        if k == "rel":
+            return f"m[{self.rels[e]}]"
+        if k == "and":
+            return f"_np.logical_and({c[e.args[0]]}, {c[e.args[1]]})"
+        if k == "or":
+            return f"_np.logical_or({c[e.args[0]]}, {c[e.args[1]]})"
+        if k == "not":
+            return f"_np.logical_not({c[e.args[0]]})"
+        if k == "if":
+            return f"_where({c[e.args[0]]}, {c[e.args[1]]}, {c[e.args[2]]})"
+        if k == "table":
+            return f"_interp({c[e.args[1]]}, tb[{e.args[0]!r}])"
+        if k == "tableslope":
+            return f"_slope({c[e.args[1]]}, tb[{e.args[0]!r}])"
+        raise TypeError(f"code generation: unknown node {k}")
+
+    def assign(self, target: str, e: ex.Expr) -> None:
+        self.line(f"{target} = {self.expr(e)}")
+
+
+def block_roots(b) -> list[ex.Expr]:
+    if isinstance(b, Explicit):
+        return [b.value]
+    if isinstance(b, Linear):
+        return [x for row in b.matrix for x in row] + list(b.rhs0)
+    return [a.value for a in b.inner] + list(b.residuals) + [x for row in b.jacobian for x in row]
+
+
+def emit_block(em: Emitter, b, k: int) -> None:
+    """Statements solving block b (index k among the Newton blocks for the guesses)."""
+    if isinstance(b, Explicit):
+        em.assign(em.names[b.var], b.value)
+        return
+    if isinstance(b, Linear):
+        mat = "[" + ", ".join("[" + ", ".join(em.expr(x) for x in row) + "]" for row in b.matrix) + "]"
+        rhs = "[" + ", ".join(em.expr(x) for x in b.rhs0) + "]"
+        targets = ", ".join(em.names[v] for v in b.vars)
+        em.line(f"{targets}, = _linsolve({mat}, {rhs})")
+        return
+    torn = ", ".join(em.names[z] for z in b.torn)
+    em.line(f"_z = _start(g, {k})")
+    em.line("for _it in range(_MAXIT):")
+    inner = Emitter(em.names, em.rels, (), em.indent + "    ", parent=em)
+    inner.line(f"{torn}, = _z")
+    for a in b.inner:
+        inner.assign(em.names[a.var], a.value)
+    res = "[" + ", ".join(inner.expr(r) for r in b.residuals) + "]"
+    jac = "[" + ", ".join("[" + ", ".join(inner.expr(x) for x in row) + "]" for row in b.jacobian) + "]"
+    inner.line(f"_z, _done = _newton_step(_z, {res}, {jac})")
+    inner.line("if _done:")
+    inner.line("    break")
+    em.line("else:")
+    em.line(f"    _fail({k}, t)")
+    em.line(f"_store(g, {k}, _z)")
+    em.line(f"{torn}, = _z")
+    for a in b.inner:
+        # recomputed outside the loop: temporaries inside it may hold values of an old iterate
+        em.line(f"{em.names[a.var]} = {em.expr(a.value)}")
+
+
+def function_source(name: str, args: str, body_lines: list[str], result: str) -> str:
+    return f"def {name}({args}):\n" + "\n".join(body_lines + [f"    return {result}"]) + "\n"

@@ -1,0 +1,426 @@
+"""compile_model: resolved model -> CompiledModel (flatten, aliases, index reduction, BLT, code).
+
+The compiled structure depends only on the model's structure (types, structural parameters,
+connections), so it is cached by :func:`~sra_aug.sim.flatten.structure_hash`; parameter and
+start values are runtime inputs (the ``p`` vector) of the generated functions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sra_aug import expr as ex
+from sra_aug.errors import ModelStructureError
+from sra_aug.netlist.resolved import ResolvedModel
+from sra_aug.sim import codegen, runtime
+from sra_aug.sim.alias import AliasTable, eliminate_aliases
+from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
+from sra_aug.sim.flatten import FlatSystem, flatten, structure_hash
+from sra_aug.sim.structure import analyse
+
+_COMPOSE_LIMIT = 400  # nodes; larger state derivatives stay in straight-line block code
+
+
+@dataclass
+class Structure:
+    """Everything compile-time about a model: names, stages for --emit, generated functions."""
+
+    hash: str
+    states: list[str]
+    param_names: list[str]
+    start_params: dict[str, str]
+    table_names: list[str]
+    output_names: list[str]
+    relations: list[str]
+    rel_ops: list[str]
+    time_relations: list[int]
+    state_relations: list[int]
+    blocks_text: str
+    flat_text: str
+    alias_text: str
+    source: str
+    fns: dict
+    n_newton: int
+    newton_info: list[str]
+    newton_start_params: list[list[str]]
+    affine_rows: np.ndarray
+    affine_cols: np.ndarray
+    rest_rows: np.ndarray
+    jac_rows: np.ndarray
+    jac_cols: np.ndarray
+    analytic_jac: bool
+    sparsity: object
+    state_owner: list[str]
+    stats: dict = field(default_factory=dict)
+
+
+_CACHE: dict[str, Structure] = {}
+
+
+def cache_info() -> dict:
+    return {"entries": len(_CACHE)}
+
+
+def clear_cache() -> None:
+    _CACHE.clear()
+
+
+def compile_model(model, outputs: list[str] | None = None):
+    """Compile a ResolvedModel (or a Netlist, resolved first); the structure is cached."""
+    from sra_aug.sim.model import CompiledModel
+
+    if not isinstance(model, ResolvedModel):
+        from sra_aug.netlist.resolve import resolve
+
+        model = resolve(model)
+    h = structure_hash(model, outputs)
+    st = _CACHE.get(h)
+    hit = st is not None
+    if st is None:
+        st = build_structure(model, outputs, h)
+        _CACHE[h] = st
+    flat_values = _values(model)
+    return CompiledModel(st, model, flat_values, cache_hit=hit)
+
+
+def _values(model: ResolvedModel) -> dict[str, object]:
+    """Runtime values by name: parameters, tables and '<var>.start' start values."""
+    vals: dict[str, object] = {}
+    for c in model.components.values():
+        for par in c.type.parameters:
+            if par.structural:
+                continue
+            v = c.params.get(par.name, par.default)
+            full = f"{c.name}.{par.name}"
+            vals[full] = np.asarray(v, dtype=float).reshape(-1, 2) if par.kind == "table" else (
+                float(v) if v is not None else float("nan"))
+        for v in c.type.variables:
+            vals[f"{c.name}.{v.name}.start"] = float(c.init.get(v.name, v.start))
+        for port in c.type.ports:
+            for pv in port.variables():
+                vals[f"{c.name}.{pv}.start"] = float(c.init.get(pv, 0.0))
+    return vals
+
+
+def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> Structure:
+    import time as _time
+
+    t0 = _time.perf_counter()
+    flat = flatten(model)
+    flat_text = "\n".join(f"0 = {ex.to_str(e)}    # {o.split(':')[0]}" for e, o in zip(flat.equations, flat.origins))
+    ar = eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
+    table = ar.table
+    t1 = _time.perf_counter()
+
+    def describe(name: str) -> str:
+        owner = flat.variables.get(name)
+        return f"'{name}'" + (f" (node {flat.across_node[name]} has no ground)" if name in flat.across_node else
+                              f" (component '{owner}')" if owner else "")
+
+    sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
+    t2 = _time.perf_counter()
+    state_set = set(sys.states)
+    in_system = {u.args[0] for u in sys.unknowns} | {s.args[0] for s in sys.states}
+
+    # every variable must be computable: its root solved by the system or bound
+    out_names = list(outputs) if outputs else (list(model.outputs) or _default_outputs(model))
+    out_exprs = []
+    for name in out_names:
+        if name not in flat.variables:
+            raise ModelStructureError(f"unknown output '{name}'")
+        out_exprs.append(table.value(ex.sym(name)))
+    for name in flat.variables:
+        link = table.find(name)
+        if link.root not in in_system and link.root not in table.bound and link.root not in table.combo:
+            raise ModelStructureError("the model is structurally singular; under-determined: "
+                                      f"no equation determines {describe(name)}")
+
+    is_known = lambda s: s is ex.TIME or flat.is_parameter(s) or s in state_set  # noqa: E731
+    blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known)
+    t3 = _time.perf_counter()
+
+    # names in generated code
+    states = sys.states
+    sidx = {s: i for i, s in enumerate(states)}
+    names: dict[ex.Expr, str] = {ex.TIME: "t"}
+    for i, s in enumerate(states):
+        names[s] = f"x[{i}]"
+    for k, u in enumerate(sys.unknowns):
+        names[u] = f"v{k}"
+    start_params = _start_parameters(flat, table, states, blocks)
+    param_names = list(flat.params) + sorted(set(start_params.values()))
+    pidx = {n: i for i, n in enumerate(param_names)}
+    for n in flat.params:
+        names[ex.sym(n)] = f"p[{pidx[n]}]"
+    for n in sorted(set(start_params.values())):
+        names[ex.sym(n)] = f"p[{pidx[n]}]"
+    for n in out_exprs:
+        for s in ex.free_symbols(n):
+            if s not in names:
+                raise ModelStructureError(f"cannot compute output: {ex.to_str(s)} is not part of the solved system")
+
+    # derivative of each state: the next state, or the unknown that is that derivative
+    der_expr = []
+    for s in states:
+        d = ex.sym(s.args[0], s.args[1] + 1)
+        der_expr.append(d)
+
+    # relations -> modes
+    roots_all = [r for b in blocks for r in codegen.block_roots(b)] + out_exprs
+    rels = [n for n in ex.topological(roots_all) if n.kind == "rel"]
+    rel_index = {r: k for k, r in enumerate(rels)}
+    time_rel, state_rel, time_coefs = [], [], []
+    for k, r in enumerate(rels):
+        g = r.args[1]
+        fs = ex.free_symbols(g)
+        if all(s is ex.TIME or flat.is_parameter(s) for s in fs) and not ex.contains_relation(g):
+            lc = ex.linear_coefficient(g, ex.TIME)
+            if lc is not None and not (ex.free_symbols(lc[0]) & {ex.TIME}):
+                time_rel.append(k)
+                time_coefs.append(lc)
+                continue
+        state_rel.append(k)
+
+    src = []
+    # full derivative vector
+    src.append(_function("derivatives", "t, x, p, tb, m, g", blocks, der_expr, names, rel_index))
+    src.append(_function("outputs", "t, x, p, tb, m, g", blocks, out_exprs, names, rel_index))
+    src.append(_function("crossings", "t, x, p, tb, m, g", blocks, [rels[k].args[1] for k in state_rel], names, rel_index))
+    src.append(_function("time_events", "p, tb", [], [c for lc in time_coefs for c in lc], names, rel_index))
+    start_exprs = [_start_expr(table, s, start_params) for s in states]
+    src.append(_function("initial", "p, tb", [], start_exprs, names, rel_index))
+    newton_blocks = [b for b in blocks if isinstance(b, Newton)]
+    guess_exprs = []
+    newton_starts = []
+    for b in newton_blocks:
+        row = [_start_expr(table, z, start_params) for z in b.torn]
+        newton_starts.append([ex.to_str(e) for e in row])
+        guess_exprs.append(row)
+    src.append(_function("guesses", "p, tb", [], [e for row in guess_exprs for e in row], names, rel_index))
+
+    # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
+    fast = _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index)
+    src.extend(fast["source"])
+    source = "\n".join(src)
+    t4 = _time.perf_counter()
+    ns = runtime.namespace()
+    exec(compile(source, f"<sra:{model.name}>", "exec"), ns)  # our own generated code, never model text
+    fns = {k: ns[k] for k in ("derivatives", "outputs", "crossings", "time_events", "initial", "guesses",
+                              "affine", "rest", "jac_rest")}
+    t5 = _time.perf_counter()
+
+    state_names = [ex.to_str(s) for s in states]
+    owner = [flat.variables.get(s.args[0], "") for s in states]
+    return Structure(
+        hash=h, states=state_names, param_names=param_names, start_params=start_params,
+        table_names=list(flat.tables), output_names=out_names,
+        relations=[f"{ex.to_str(r.args[1])} {r.args[0]} 0" for r in rels], rel_ops=[r.args[0] for r in rels],
+        time_relations=time_rel, state_relations=state_rel,
+        blocks_text=_blocks_text(blocks, states), flat_text=flat_text,
+        alias_text=_alias_text(flat, table, ar),
+        source=source, fns=fns, n_newton=len(newton_blocks),
+        newton_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in newton_blocks],
+        newton_start_params=newton_starts,
+        affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
+        jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
+        sparsity=fast["sparsity"], state_owner=owner,
+        stats={"equations": len(flat.equations), "after_alias": len(ar.equations),
+               "differentiated": sys.differentiated, "states": len(states), "blocks": len(blocks),
+               "t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2,
+               "t_codegen": t4 - t3, "t_exec": t5 - t4},
+    )
+
+
+def _default_outputs(model: ResolvedModel) -> list[str]:
+    out = []
+    for c in model.components.values():
+        out += [f"{c.name}.{v.name}" for v in c.type.variables]
+        for port in c.type.ports:
+            out += [f"{c.name}.{pv}" for pv in port.variables()]
+    return out
+
+
+def _start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
+    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it."""
+    targets = list(states) + [z for b in blocks if isinstance(b, Newton) for z in b.torn]
+    by_root: dict[tuple[str, int], list[str]] = {}
+    for name in flat.variables:
+        link = table.find(name)
+        by_root.setdefault((link.root, link.shift), []).append(name)
+    out = {}
+    for s in targets:
+        cands = by_root.get((s.args[0], s.args[1]), [])
+        if not cands:
+            continue
+
+        def rank(n: str):
+            return (n not in flat.start_fixed, n not in flat.start_given, n != s.args[0], n.count("."))
+        out[ex.to_str(s)] = min(cands, key=rank) + ".start"
+    return out
+
+
+def _start_expr(table: AliasTable, s: ex.Expr, start_params) -> ex.Expr:
+    """The start value of s from the start parameter of a variable aliased to it:
+    var = coef*s + offset, so s = (var.start - offset)/coef (zero where none is aliased)."""
+    pn = start_params.get(ex.to_str(s))
+    if pn is None:
+        return ex.ZERO
+    link = table.find(pn[: -len(".start")])
+    return ex.mul(1.0 / link.coef, ex.add(ex.sym(pn), ex.mul(-1.0, link.offset)))
+
+
+def _function(name, args, blocks, results, names, rel_index, only=None) -> str:
+    """A function computing the blocks needed by ``results`` and returning them as a list."""
+    needed = _needed_blocks(blocks, results) if only is None else only
+    roots = [r for b in needed for r in codegen.block_roots(b)] + list(results)
+    em = codegen.Emitter(names, rel_index, roots)
+    k_of = {id(b): k for k, b in enumerate(x for x in blocks if isinstance(x, Newton))}
+    for b in needed:
+        codegen.emit_block(em, b, k_of.get(id(b), -1))
+    outs = [em.expr(r) for r in results]
+    return codegen.function_source(name, args, em.lines, "[" + ", ".join(outs) + "]")
+
+
+def _needed_blocks(blocks, results) -> list:
+    """Blocks in BLT order that the results depend on (transitively)."""
+    var_block = {}
+    for k, b in enumerate(blocks):
+        for v in ([b.var] if isinstance(b, Explicit) else b.vars):
+            var_block[v] = k
+    need: set[int] = set()
+    todo = [s for r in results for s in ex.free_symbols(r) if s in var_block]
+    while todo:
+        s = todo.pop()
+        k = var_block[s]
+        if k in need:
+            continue
+        need.add(k)
+        for r in codegen.block_roots(blocks[k]):
+            for s2 in ex.free_symbols(r):
+                if s2 in var_block and var_block[s2] not in need:
+                    todo.append(s2)
+    return [blocks[k] for k in sorted(need)]
+
+
+def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dict:
+    """Compose explicit blocks into each state derivative; rows affine in x with parameter-only
+    coefficients go into a sparse A(p) (evaluated once per parameter set), the rest stays code."""
+    composed: dict[ex.Expr, ex.Expr] = {}
+    opaque: set[ex.Expr] = set()
+    for b in blocks:
+        if isinstance(b, Explicit):
+            fs = [s for s in ex.free_symbols(b.value) if s in composed or s in opaque]
+            if any(s in opaque for s in fs):
+                opaque.add(b.var)
+                continue
+            val = ex.subs(b.value, {s: composed[s] for s in fs}) if fs else b.value
+            if len(ex.topological([val])) > _COMPOSE_LIMIT:
+                opaque.add(b.var)
+            else:
+                composed[b.var] = val
+        else:
+            opaque.update(b.vars)
+    state_set = set(states)
+    a_rows, a_cols, a_vals, b0 = [], [], [], []
+    rest_rows, rest_exprs, rest_opaque = [], [], []
+    j_rows, j_cols, j_vals = [], [], []
+    analytic = True
+    sparsity_rows: list[set[int]] = []
+    for i, d in enumerate(der_expr):
+        if d in sidx:
+            a_rows.append(i), a_cols.append(sidx[d]), a_vals.append(ex.ONE)
+            b0.append(ex.ZERO)
+            sparsity_rows.append({sidx[d]})
+            continue
+        if d in opaque or d not in composed:
+            analytic = False
+            rest_rows.append(i)
+            rest_opaque.append(d)
+            rest_exprs.append(d)
+            sparsity_rows.append(None)
+            continue
+        r = composed[d]
+        xs = sorted((s for s in ex.free_symbols(r) if s in state_set), key=lambda s: sidx[s])
+        sparsity_rows.append({sidx[s] for s in xs})
+        derivs = [(s, ex.diff(r, s)) for s in xs]
+        is_affine = all(all(q is not ex.TIME and (flat.is_parameter(q)) for q in ex.free_symbols(dv))
+                        and not ex.contains_relation(dv) for _, dv in derivs)
+        if is_affine:
+            for s, dv in derivs:
+                a_rows.append(i), a_cols.append(sidx[s]), a_vals.append(dv)
+            bpart = ex.subs(r, {s: ex.ZERO for s in xs}) if xs else r
+            if ex.TIME in ex.free_symbols(bpart) or ex.contains_relation(bpart):
+                b0.append(ex.ZERO)
+                rest_rows.append(i)
+                rest_exprs.append(bpart)
+            else:
+                b0.append(bpart)
+        else:
+            b0.append(ex.ZERO)
+            rest_rows.append(i)
+            rest_exprs.append(r)
+            for s, dv in derivs:
+                j_rows.append(i), j_cols.append(sidx[s]), j_vals.append(dv)
+    src = [_function("affine", "p, tb", [], list(a_vals) + list(b0), names, rel_index)]
+    src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index))
+    src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index))
+    sparsity = None
+    if not analytic:
+        sparsity = _structural_sparsity(blocks, states, sidx, der_expr, sparsity_rows)
+    return {"source": src, "rows": np.array(a_rows, dtype=int), "cols": np.array(a_cols, dtype=int),
+            "rest_rows": np.array(rest_rows, dtype=int), "jrows": np.array(j_rows, dtype=int),
+            "jcols": np.array(j_cols, dtype=int), "analytic": analytic, "sparsity": sparsity}
+
+
+def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):
+    """Which states each state derivative depends on (for finite-difference Jacobians)."""
+    from scipy.sparse import lil_matrix
+
+    state_set = set(states)
+    dep: dict[ex.Expr, frozenset[int]] = {}
+    for b in blocks:
+        roots = codegen.block_roots(b)
+        acc: set[int] = set()
+        for r in roots:
+            for s in ex.free_symbols(r):
+                if s in state_set:
+                    acc.add(sidx[s])
+                elif s in dep:
+                    acc |= dep[s]
+        fz = frozenset(acc)
+        for v in ([b.var] if isinstance(b, Explicit) else b.vars):
+            dep[v] = fz
+    n = len(states)
+    sp = lil_matrix((n, n), dtype=bool)
+    for i, d in enumerate(der_expr):
+        cols = known_rows[i] if known_rows[i] is not None else dep.get(d, frozenset())
+        for j in cols:
+            sp[i, j] = True
+    return sp.tocsr()
+
+
+def _blocks_text(blocks, states) -> str:
+    lines = [f"states: {', '.join(ex.to_str(s) for s in states) or '(none)'}"]
+    for k, b in enumerate(blocks):
+        if isinstance(b, Explicit):
+            lines.append(f"[{k}] {ex.to_str(b.var)} := {ex.to_str(b.value)}")
+        elif isinstance(b, Linear):
+            lines.append(f"[{k}] linear {len(b.vars)}x{len(b.vars)} in {', '.join(ex.to_str(v) for v in b.vars)}")
+        else:
+            lines.append(f"[{k}] nonlinear {len(b.vars)} unknowns, Newton on torn "
+                         f"{', '.join(ex.to_str(v) for v in b.torn)}; inner "
+                         f"{', '.join(ex.to_str(a.var) for a in b.inner) or '-'}")
+    return "\n".join(lines)
+
+
+def _alias_text(flat: FlatSystem, table: AliasTable, ar) -> str:
+    lines = [f"# {len(ar.equations)} equations remain of {len(flat.equations)}; aliases:"]
+    for name in flat.variables:
+        v = table.value(ex.sym(name))
+        if v is not ex.sym(name):
+            lines.append(f"{name} = {ex.to_str(v)}")
+    lines.append("# remaining equations")
+    lines += [f"0 = {ex.to_str(e)}" for e in ar.equations]
+    return "\n".join(lines)

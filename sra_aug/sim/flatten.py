@@ -1,0 +1,173 @@
+"""Flatten a resolved model into one list of scalar residual equations.
+
+Component equations come from each type's equation function; node equations come from the
+domain table: across variables equal at every port of a node, through variables sum to zero,
+a signal input equals the output that feeds it. An unconnected physical port carries zero
+through variable; an unconnected signal input takes its port default.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sra_aug import expr as ex
+from sra_aug.errors import ModelStructureError
+from sra_aug.library.domains import DOMAINS
+from sra_aug.netlist.resolved import ResolvedModel
+
+
+@dataclass
+class FlatSystem:
+    """Residual equations with where each came from, and the model's named quantities.
+
+    ``variables`` maps every unknown's name to its owning component; ``params`` holds the SI
+    value of every runtime (real) parameter and ``tables`` of every table parameter; ``starts``
+    the start value of every variable, ``start_given`` the names with an explicit ``init``.
+    """
+
+    equations: list[ex.Expr]
+    origins: list[str]
+    variables: dict[str, str]
+    params: dict[str, float]
+    tables: dict[str, np.ndarray]
+    starts: dict[str, float]
+    start_given: set[str]
+    start_fixed: set[str]
+    across_node: dict[str, str] = field(default_factory=dict)
+    component_vars: list[str] = field(default_factory=list)
+
+    def is_parameter(self, s: ex.Expr) -> bool:
+        return s.kind == "sym" and s.args[1] == 0 and (s.args[0] in self.params or s.args[0] in self.tables)
+
+
+def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> str:
+    """Hash of what decides the compiled code: types, structural parameters, connections,
+    which parameters and start values exist; never their runtime values."""
+    h = hashlib.blake2b(digest_size=16)
+    for c in model.components.values():
+        parts = [c.name, c.type.name, repr(sorted(c.structural.items(), key=lambda kv: kv[0])),
+                 repr(sorted(c.params)), repr(sorted(c.init)), repr(sorted(c.init_fixed))]
+        h.update("\x1f".join(parts).encode())
+        h.update(b"\x1e")
+    for node in model.nodes:
+        h.update(repr(sorted(node)).encode())
+    h.update(repr(list(outputs if outputs is not None else model.outputs)).encode())
+    return h.hexdigest()
+
+
+def node_label(node: list[tuple[str, str]]) -> str:
+    return ", ".join(f"{c}.{p}" for c, p in node)
+
+
+def flatten(model: ResolvedModel) -> FlatSystem:
+    """All residuals of the model; raises ModelStructureError for an ill-formed connection."""
+    eqs: list[ex.Expr] = []
+    origins: list[str] = []
+    variables: dict[str, str] = {}
+    params: dict[str, float] = {}
+    tables: dict[str, np.ndarray] = {}
+    starts: dict[str, float] = {}
+    given: set[str] = set()
+    fixed: set[str] = set()
+    component_vars: list[str] = []
+
+    for c in model.components.values():
+        t = c.type
+        for par in t.parameters:
+            if par.structural:
+                continue
+            val = c.params.get(par.name, par.default)
+            full = f"{c.name}.{par.name}"
+            if par.kind == "table":
+                tables[full] = np.asarray(val, dtype=float).reshape(-1, 2)
+            else:
+                if val is None:
+                    raise ModelStructureError(f"component '{c.name}': parameter '{par.name}' has no value")
+                params[full] = float(val)
+        for v in t.variables:
+            full = f"{c.name}.{v.name}"
+            variables[full] = c.name
+            component_vars.append(full)
+            starts[full] = float(c.init.get(v.name, v.start))
+        for port in t.ports:
+            for pv in port.variables():
+                full = f"{c.name}.{pv}"
+                variables[full] = c.name
+                starts[full] = float(c.init.get(pv, 0.0))
+        given.update(f"{c.name}.{k}" for k in c.init)
+        fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
+        for k, e in enumerate(t.equations(c.name, c.structural)):
+            eqs.append(e)
+            origins.append(f"component '{c.name}' ({t.name}) equation {k + 1}: 0 = {ex.to_str(e)}")
+
+    connected: set[tuple[str, str]] = set()
+    across_node: dict[str, str] = {}
+    for node in model.nodes:
+        _node_equations(model, node, eqs, origins, across_node)
+        connected.update(node)
+
+    for c in model.components.values():
+        for port in c.type.ports:
+            if (c.name, port.name) in connected:
+                continue
+            d = DOMAINS[port.domain]
+            where = f"unconnected port {c.name}.{port.name}"
+            if d.is_signal:
+                if port.causality == "input":
+                    if port.default is None:
+                        raise ModelStructureError(
+                            f"signal input {c.name}.{port.name} is not connected and has no default")
+                    e = ex.sym(f"{c.name}.{port.name}") - port.default
+                    eqs.append(e)
+                    origins.append(f"{where}: takes its default {port.default:g}")
+            else:
+                if port.required:
+                    raise ModelStructureError(f"port {c.name}.{port.name} must be connected")
+                eqs.append(ex.sym(f"{c.name}.{port.name}.{d.through}"))
+                origins.append(f"{where}: {d.through} = 0")
+
+    known = set(variables) | set(params) | set(tables) | {"time"}
+    for e, o in zip(eqs, origins):
+        for s in ex.free_symbols(e):
+            if s.args[0] not in known:
+                raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
+    return FlatSystem(eqs, origins, variables, params, tables, starts, given, fixed, across_node, component_vars)
+
+
+def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> None:
+    ports = []
+    for comp, pname in node:
+        c = model.components.get(comp)
+        if c is None:
+            raise ModelStructureError(f"connection names unknown component '{comp}'")
+        try:
+            ports.append((comp, c.type.port(pname)))
+        except KeyError:
+            raise ModelStructureError(f"component '{comp}' has no port '{pname}'") from None
+    domains = {p.domain for _, p in ports}
+    label = node_label(node)
+    if len(domains) != 1:
+        raise ModelStructureError(f"node {label} joins ports of different domains: {', '.join(sorted(domains))}")
+    d = DOMAINS[domains.pop()]
+    if d.is_signal:
+        outs = [(c, p) for c, p in ports if p.causality == "output"]
+        if len(outs) != 1:
+            what = "no output" if not outs else f"{len(outs)} outputs ({', '.join(f'{c}.{p.name}' for c, p in outs)})"
+            raise ModelStructureError(f"signal node {label} has {what}; it needs exactly one")
+        src = ex.sym(f"{outs[0][0]}.{outs[0][1].name}")
+        for c, p in ports:
+            if p.causality == "input":
+                eqs.append(ex.sym(f"{c}.{p.name}") - src)
+                origins.append(f"node {label}: {c}.{p.name} = {outs[0][0]}.{outs[0][1].name}")
+        return
+    across = [ex.sym(f"{c}.{p.name}.{d.across}") for c, p in ports]
+    for c, p in ports:
+        across_node[f"{c}.{p.name}.{d.across}"] = label
+    for a in across[1:]:
+        eqs.append(a - across[0])
+        origins.append(f"node {label}: {ex.to_str(a)} = {ex.to_str(across[0])}")
+    eqs.append(ex.add(*(ex.sym(f"{c}.{p.name}.{d.through}") for c, p in ports)))
+    origins.append(f"node {label}: sum of {d.through} = 0")

@@ -1,0 +1,258 @@
+"""Structural analysis: regularity check, index reduction (Pantelides), dummy derivatives.
+
+States count as known, their highest derivatives as unknown. A system whose highest
+derivatives cannot be matched to its equations has a higher index: Pantelides' algorithm
+differentiates the offending equations until a matching exists; the dummy-derivative method
+(Mattsson & Söderlind) then turns some derivatives into algebraic unknowns, so the result is an
+index-1 system with a perfect matching. A structurally singular system (one that no amount of
+differentiation makes regular) is reported in the user's words.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass
+
+import networkx as nx
+
+from sra_aug import expr as ex
+from sra_aug.errors import ModelStructureError
+
+
+@dataclass
+class IndexOneSystem:
+    """Equations and unknowns of an index-1 system; ``states`` are (name, order) pairs."""
+
+    equations: list[ex.Expr]
+    origins: list[str]
+    unknowns: list[ex.Expr]
+    match: list[int]          # match[i]: index into unknowns solved by equation i
+    states: list[ex.Expr]
+    dummies: list[ex.Expr]
+    differentiated: int       # number of equations added by differentiation
+
+
+def _is_var(s: ex.Expr, is_parameter) -> bool:
+    return s is not ex.TIME and not is_parameter(s)
+
+
+def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
+    """Index-reduce and match; ``describe(name)`` gives the user's words for a variable."""
+    eqs = list(equations)
+    origins = list(origins)
+    hmax: dict[str, int] = defaultdict(int)
+    incid: list[list[ex.Expr]] = []
+    for e in eqs:
+        vs = [s for s in ex.free_symbols(e) if _is_var(s, is_parameter)]
+        incid.append(vs)
+        for s in vs:
+            hmax[s.args[0]] = max(hmax[s.args[0]], s.args[1])
+    _check_regular(eqs, origins, incid, list(hmax), describe)
+
+    parent: list[int | None] = [None] * len(eqs)
+    deriv: list[int | None] = [None] * len(eqs)
+    assign: dict[tuple[str, int], int] = {}
+
+    def highest(i: int) -> list[tuple[str, int]]:
+        return sorted({(s.args[0], s.args[1]) for s in incid[i] if s.args[1] == hmax[s.args[0]]})
+
+    # maximum matching first (fast, linear-ish); Pantelides only for what stays unmatched
+    g = nx.Graph()
+    enodes = [("e", i) for i in range(len(eqs))]
+    g.add_nodes_from(enodes)
+    for i in range(len(eqs)):
+        for v in highest(i):
+            g.add_edge(("e", i), ("v", v))
+    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=enodes)
+    for i in range(len(eqs)):
+        v = m.get(("e", i))
+        if v is not None:
+            assign[v[1]] = i
+    matched_eqs = set(assign.values())
+    added = 0
+    for k0 in range(len(eqs)):
+        if k0 in matched_eqs:
+            continue
+        k = k0
+        for _round in range(4 * len(eqs) + 10):
+            ce: set[int] = set()
+            cv: set[tuple[str, int]] = set()
+            if _augment(k, highest, assign, ce, cv):
+                break
+            for name, order in cv:
+                hmax[name] = max(hmax[name], order + 1)
+            for i in sorted(ce):
+                d = ex.time_derivative(eqs[i], is_parameter)
+                eqs.append(d)
+                origins.append(f"derivative of ({origins[i]})")
+                vs = [s for s in ex.free_symbols(d) if _is_var(s, is_parameter)]
+                incid.append(vs)
+                for s in vs:
+                    hmax[s.args[0]] = max(hmax[s.args[0]], s.args[1])
+                parent.append(i)
+                deriv.append(None)
+                deriv[i] = len(eqs) - 1
+                added += 1
+            for name, order in cv:
+                assign[(name, order + 1)] = deriv[assign[(name, order)]]
+                del assign[(name, order)]
+            k = deriv[k]
+        else:
+            raise ModelStructureError(f"index reduction does not terminate at: {origins[k0]}")
+
+    dummies = _dummy_derivatives(eqs, incid, parent, deriv, hmax, is_parameter) if added else set()
+    states: list[ex.Expr] = []
+    unknowns: list[ex.Expr] = []
+    for name in sorted(hmax, key=lambda n: n):
+        top = hmax[name]
+        for j in range(top):
+            (unknowns if (name, j + 1) in dummies else states).append(ex.sym(name, j))
+        unknowns.append(ex.sym(name, top))
+    system = list(range(len(eqs)))  # original equations and all their derivatives
+    uindex = {u: k for k, u in enumerate(unknowns)}
+    g = nx.Graph()
+    enodes = [("e", i) for i in system]
+    g.add_nodes_from(enodes)
+    g.add_nodes_from(("u", k) for k in range(len(unknowns)))
+    for i in system:
+        for s in incid[i]:
+            k = uindex.get(s)
+            if k is not None:
+                g.add_edge(("e", i), ("u", k))
+    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=enodes)
+    match = []
+    for i in system:
+        u = m.get(("e", i))
+        if u is None:
+            raise ModelStructureError(
+                "no consistent choice of states: the constraint " + origins[i] + " cannot be solved")
+        match.append(u[1])
+    if len(system) != len(unknowns):
+        raise ModelStructureError("index reduction left a non-square system (a bug; please report the model)")
+    return IndexOneSystem([eqs[i] for i in system], [origins[i] for i in system], unknowns, match,
+                          states, [ex.sym(n, o) for n, o in sorted(dummies)], added)
+
+
+def _augment(k, highest, assign, ce, cv) -> bool:
+    """Pantelides' augmenting path search from equation k (iterative depth-first search)."""
+    stack = [(k, iter(highest(k)))]
+    ce.add(k)
+    path: list[tuple[str, int]] = []
+    while stack:
+        i, it = stack[-1]
+        advanced = False
+        for v in it:
+            if v in cv:
+                continue
+            cv.add(v)
+            j = assign.get(v)
+            if j is None:
+                path.append(v)
+                # flip the alternating path: each variable on it goes to the equation that reached it
+                for (eq, _), var in zip(stack, path):
+                    assign[var] = eq
+                return True
+            path.append(v)
+            ce.add(j)
+            stack.append((j, iter(highest(j))))
+            advanced = True
+            break
+        if not advanced:
+            stack.pop()
+            if path:
+                path.pop()
+    return False
+
+
+def _dummy_derivatives(eqs, incid, parent, deriv, hmax, is_parameter) -> set[tuple[str, int]]:
+    """Mattsson–Söderlind selection, structural, preferring derivatives with constant coefficients."""
+    dummies: set[tuple[str, int]] = set()
+    level = [i for i in range(len(eqs)) if deriv[i] is None and parent[i] is not None]
+    candidates = {(n, h) for n, h in hmax.items() if h >= 1}
+    while level:
+        cand_of = {}
+        for i in level:
+            opts = []
+            for s in incid[i]:
+                key = (s.args[0], s.args[1])
+                if key in candidates and key[1] >= 1:
+                    coef = ex.diff(eqs[i], s)
+                    opts.append((0 if coef.kind == "const" else 1, key))
+            cand_of[i] = [k for _, k in sorted(opts)]
+        chosen = _match_small(level, cand_of)
+        if chosen is None:
+            raise ModelStructureError("cannot select states: the differentiated constraints "
+                                      "do not determine any of their derivatives")
+        dummies.update(chosen.values())
+        candidates = {(n, o - 1) for n, o in chosen.values()}
+        level = [parent[i] for i in level if parent[parent[i]] is not None]
+        candidates = {c for c in candidates if c[1] >= 1}
+    return dummies
+
+
+def _match_small(eqs: list[int], cand_of: dict[int, list]) -> dict[int, tuple] | None:
+    """Kuhn's matching in the given preference order (the sets here are small)."""
+    owner: dict[tuple, int] = {}
+
+    def try_eq(i, seen) -> bool:
+        for v in cand_of[i]:
+            if v in seen:
+                continue
+            seen.add(v)
+            if v not in owner or try_eq(owner[v], seen):
+                owner[v] = i
+                return True
+        return False
+
+    for i in eqs:
+        if not try_eq(i, set()):
+            return None
+    return {i: v for v, i in owner.items()}
+
+
+def _check_regular(eqs, origins, incid, names, describe) -> None:
+    """Each equation must determine a distinct variable (derivatives merged into their variable)."""
+    g = nx.Graph()
+    enodes = [("e", i) for i in range(len(eqs))]
+    vnodes = [("v", n) for n in names]
+    g.add_nodes_from(enodes)
+    g.add_nodes_from(vnodes)
+    for i, vs in enumerate(incid):
+        for s in vs:
+            g.add_edge(("e", i), ("v", s.args[0]))
+    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=enodes)
+    free_e = [i for i in range(len(eqs)) if ("e", i) not in m]
+    free_v = [n for n in names if ("v", n) not in m]
+    if not free_e and not free_v:
+        return
+    parts = []
+    if free_e:
+        # equations reachable by alternating paths from a free equation form the over-determined part
+        over = _alternating(g, m, [("e", i) for i in free_e])
+        over_eqs = sorted(i for kind, i in over if kind == "e")
+        over_vars = sorted(n for kind, n in over if kind == "v")
+        lines = "\n  ".join(origins[i] for i in over_eqs[:12])
+        vs = ", ".join(describe(n) for n in over_vars[:12]) or "no unknowns"
+        parts.append(f"over-determined: {len(over_eqs)} equations for {len(over_vars)} unknowns ({vs}):\n  {lines}")
+    if free_v:
+        under = _alternating(g, m, [("v", n) for n in free_v])
+        under_vars = sorted(n for kind, n in under if kind == "v")
+        parts.append("under-determined: no equation left to determine " +
+                     ", ".join(describe(n) for n in under_vars[:12]) +
+                     (f" (and {len(under_vars) - 12} more)" if len(under_vars) > 12 else ""))
+    raise ModelStructureError("the model is structurally singular; " + "; ".join(parts))
+
+
+def _alternating(g, m, starts) -> set:
+    seen = set(starts)
+    todo = list(starts)
+    while todo:
+        node = todo.pop()
+        for nb in g[node]:
+            mate = m.get(nb)
+            if nb not in seen:
+                seen.add(nb)
+                if mate is not None and mate not in seen:
+                    seen.add(mate)
+                    todo.append(mate)
+    return seen

@@ -1,0 +1,218 @@
+"""Evaluating one scenario: fault values in, one result row out — the only thing workers run.
+
+A *scenario model* is a small picklable object with a ``digest`` (its identity), the names of
+its ``requirements`` and ``prepare()``, which does the expensive set-up (loading, resolving,
+compiling) and returns a function from fault values to requirement outcomes. Each worker process
+prepares a model once and keeps it in a per-process cache keyed by the digest, so a sweep of a
+thousand scenarios compiles its structures once per worker, not once per scenario.
+
+:class:`NetlistModel` wraps a fault-augmented netlist (simulate, then evaluate the requirements);
+:class:`FunctionModel` wraps a plain Python function (a surrogate or analytic model).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import threading
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from sra_aug.sweep.plan import Scenario, Value
+
+#: Row status: the scenario ran (its checks may still be 0 or -1), or it could not be evaluated.
+STATUSES = ("ok", "failed")
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One requirement's result in a scenario: 1 fulfilled, 0 violated, -1 undecided."""
+
+    requirement: str
+    value: int
+    margin: float | None = None
+    reason: str = ""
+
+
+@dataclass(frozen=True)
+class Row:
+    """One scenario's line of the sweep table."""
+
+    scenario: str
+    values: tuple[tuple[str, Value], ...]
+    checks: tuple[tuple[str, int], ...]
+    margins: tuple[tuple[str, float | None], ...]
+    status: str = "ok"
+    reason: str = ""
+
+    def check(self, requirement: str) -> int:
+        return dict(self.checks)[requirement]
+
+    def margin(self, requirement: str) -> float | None:
+        return dict(self.margins)[requirement]
+
+    def to_json(self) -> dict:
+        return {
+            "scenario": self.scenario,
+            "values": dict(self.values),
+            "checks": dict(self.checks),
+            "margins": dict(self.margins),
+            "status": self.status,
+            "reason": self.reason,
+        }
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any]) -> "Row":
+        return cls(
+            scenario=data["scenario"],
+            values=tuple(data["values"].items()),
+            checks=tuple((k, int(v)) for k, v in data["checks"].items()),
+            margins=tuple((k, None if v is None else float(v)) for k, v in data["margins"].items()),
+            status=data["status"],
+            reason=data["reason"],
+        )
+
+
+class ScenarioModel(Protocol):
+    """What a runner needs of a model: an identity, requirement names and a prepare step."""
+
+    digest: str
+    requirements: tuple[str, ...]
+
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]: ...
+
+
+_PREPARED: dict[str, Callable[[dict[str, Value]], Sequence[Outcome]]] = {}
+_LOCK = threading.Lock()
+
+
+def prepared(model: ScenarioModel) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+    """The model's scenario function, prepared once per process (threads share it)."""
+    fn = _PREPARED.get(model.digest)
+    if fn is None:
+        with _LOCK:
+            fn = _PREPARED.get(model.digest)
+            if fn is None:
+                fn = model.prepare()
+                _PREPARED[model.digest] = fn
+    return fn
+
+
+def _one_line(err: BaseException) -> str:
+    text = " ".join(str(err).split())
+    return f"{type(err).__name__}: {text}" if text else type(err).__name__
+
+
+def evaluate_scenario(model: ScenarioModel, scenario: Scenario) -> Row:
+    """Run one scenario. Any error becomes a ``failed`` row with checks -1, never an exception."""
+    reqs = model.requirements
+    try:
+        outcomes = {o.requirement: o for o in prepared(model)(scenario.overrides())}
+        missing = [r for r in reqs if r not in outcomes]
+        if missing:
+            raise RuntimeError(f"no outcome for requirement {missing[0]!r}")
+    except Exception as err:  # a failing scenario is a result of the sweep, not a crash of it
+        return Row(
+            scenario.id,
+            scenario.values,
+            tuple((r, -1) for r in reqs),
+            tuple((r, None) for r in reqs),
+            "failed",
+            _one_line(err),
+        )
+    reasons = [f"{r}: {outcomes[r].reason}" for r in reqs if outcomes[r].value == -1 and outcomes[r].reason]
+    return Row(
+        scenario.id,
+        scenario.values,
+        tuple((r, int(outcomes[r].value)) for r in reqs),
+        tuple((r, None if outcomes[r].margin is None else float(outcomes[r].margin)) for r in reqs),
+        "ok",
+        "; ".join(reasons),
+    )
+
+
+def evaluate_chunk(model: ScenarioModel, scenarios: Sequence[Scenario]) -> list[Row]:
+    """Run a chunk of scenarios in one task (amortises per-task overhead of pools and Dask)."""
+    return [evaluate_scenario(model, s) for s in scenarios]
+
+
+def _digest(*parts: str) -> str:
+    h = hashlib.blake2b(digest_size=16)
+    for p in parts:
+        h.update(p.encode())
+        h.update(b"\0")
+    return h.hexdigest()
+
+
+@dataclass(frozen=True)
+class FunctionModel:
+    """A model given as a picklable (module-level) function ``fn(values, **params) -> outcomes``.
+
+    ``fn`` returns :class:`Outcome` objects or ``(requirement, value, margin)`` tuples.
+    """
+
+    fn: Callable[..., Sequence[Any]]
+    requirements: tuple[str, ...]
+    params: tuple[tuple[str, Any], ...] = ()
+
+    @property
+    def digest(self) -> str:
+        return _digest(self.fn.__module__, self.fn.__qualname__, repr(self.params), repr(self.requirements))
+
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+        fn, params = self.fn, dict(self.params)
+
+        def run(values: dict[str, Value]) -> list[Outcome]:
+            return [o if isinstance(o, Outcome) else Outcome(*o) for o in fn(values, **params)]
+
+        return run
+
+
+class NetlistModel:
+    """A fault-augmented netlist: simulate a scenario, then evaluate the model's requirements.
+
+    Pickles as the netlist's JSON, so it travels to pool and Dask workers without its file.
+    """
+
+    def __init__(self, netlist) -> None:
+        self.netlist = netlist
+        self.text = netlist.model_dump_json(by_alias=True, exclude_none=False)
+        self.digest = _digest("netlist", self.text)
+        self.requirements = tuple(r.name for r in netlist.requirements)
+
+    def __getstate__(self) -> dict:
+        return {"text": self.text}
+
+    def __setstate__(self, state: dict) -> None:
+        from sra_aug.netlist.model import Netlist
+
+        self.__init__(Netlist.model_validate_json(state["text"]))
+
+    def faults(self) -> dict[str, str]:
+        """Fault name -> the quantity a sweep varies ('intensity' or 'active')."""
+        return {f.name: "active" if f.active is not None and f.intensity is None else "intensity" for f in self.netlist.faults}
+
+    def simulate(self, values: Mapping[str, Value]):
+        """The scenario's simulation result (for signal overlays)."""
+        from sra_aug.scenario import run
+
+        return run(self.netlist, dict(values))
+
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+        from sra_aug.analysis.requirements import compile_requirements
+        from sra_aug.scenario import run
+
+        netlist = self.netlist
+        checks = compile_requirements(netlist.requirements, netlist.source)
+
+        def scenario(values: dict[str, Value]) -> list[Outcome]:
+            result = run(netlist, dict(values))
+            if not result.ok:
+                raise RuntimeError(f"simulation failed: {result.message}")
+            return [
+                Outcome(o.name, int(o.value), o.margin if math.isfinite(o.margin) else None, o.reason if o.value == -1 else "")
+                for o in checks.evaluate(result)
+            ]
+
+        return scenario

@@ -1,0 +1,145 @@
+"""Running a sweep end to end: manifest, journal, runner, optional threshold search, final table.
+
+:func:`run_sweep` is the one way to run a plan. It checks a resume against the manifest (same
+model hash, same plan), skips every scenario already in the journal or the finished table,
+records rows as they arrive (only here, in the client, keyed by scenario id: a chunk that ran
+twice cannot duplicate a row), and writes the sorted table atomically at the end.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from sra_aug import __version__
+from sra_aug.errors import InputError
+from sra_aug.sweep.evaluate import Row, ScenarioModel
+from sra_aug.sweep.plan import Plan, Scenario, pruned_pairs_stage
+from sra_aug.sweep.table import Journal, make_table, read_manifest, read_table, sidecar, write_manifest
+from sra_aug.sweep.threshold import Threshold, search_thresholds, write_thresholds
+
+#: Called with the number of new scenarios queued (total grows in stages) and with rows done.
+Progress = Callable[[str, int], None]
+
+
+@dataclass
+class SweepOutcome:
+    """What a finished sweep produced."""
+
+    table: Path
+    rows: list[Row]
+    computed: int
+    resumed: int
+    thresholds: list[Threshold] = field(default_factory=list)
+
+    @property
+    def failed(self) -> int:
+        return sum(r.status == "failed" for r in self.rows)
+
+
+class _Store:
+    """Rows by id and by values; appends each new row to the journal once."""
+
+    def __init__(self, journal: Journal, rows: dict[str, Row], progress: Progress | None) -> None:
+        self.journal = journal
+        self.by_id = dict(rows)
+        self.by_key = {_key(r): r for r in rows.values()}
+        self.progress = progress
+        self.computed = 0
+
+    def add(self, rows: list[Row]) -> None:
+        for row in rows:
+            if row.scenario in self.by_id:
+                continue  # a chunk that ran twice (Dask retry, lost worker)
+            self.journal.append(row)
+            self.by_id[row.scenario] = row
+            self.by_key[_key(row)] = row
+            self.computed += 1
+            if self.progress:
+                self.progress("failed" if row.status == "failed" else "done", 1)
+
+    def todo(self, scenarios: Sequence[Scenario]) -> list[Scenario]:
+        return [s for s in scenarios if s.id not in self.by_id]
+
+
+def _key(row: Row) -> tuple:
+    from sra_aug.sweep.plan import value_key
+
+    return value_key(row.values)
+
+
+def manifest_for(model: ScenarioModel, plan: Plan, model_info: dict | None, tol: float | None) -> dict:
+    return {
+        "tool": "sra",
+        "version": __version__,
+        "model": {"digest": model.digest, **(model_info or {})},
+        "requirements": list(model.requirements),
+        "columns": plan.columns,
+        "plan": {**plan.to_dict(), "digest": plan.digest(), "size": len(plan.scenarios)},
+        "threshold_tolerance": tol,
+    }
+
+
+def run_sweep(
+    model: ScenarioModel,
+    plan: Plan,
+    table: str | Path,
+    runner,
+    *,
+    resume: bool = False,
+    threshold_tol: float | None = None,
+    model_info: dict | None = None,
+    progress: Progress | None = None,
+) -> SweepOutcome:
+    """Run ``plan`` on ``runner`` (LocalRunner or DaskRunner) and write ``table`` and its sidecars.
+
+    ``threshold_tol`` also runs the threshold search and writes ``<table>.thresholds.csv``.
+    ``model_info`` (name, source path, fault records) goes into the manifest.
+    """
+    table = Path(table)
+    journal = Journal(sidecar(table, "journal.jsonl"))
+    manifest = manifest_for(model, plan, model_info, threshold_tol)
+    rows: dict[str, Row] = {}
+    if resume:
+        old = read_manifest(table)
+        if old is None:
+            raise InputError(f"--resume: no sweep at {table} (its manifest {sidecar(table, 'manifest.json')} is missing)")
+        if old["model"]["digest"] != model.digest:
+            raise InputError(f"--resume: the sweep at {table} was made from a different model")
+        if old["plan"]["digest"] != plan.digest():
+            raise InputError(f"--resume: the sweep at {table} was made with a different plan")
+        if table.exists() and old.get("complete"):
+            rows = {r.scenario: r for r in read_table(table).rows}
+        for sid, row in journal.load().items():
+            rows.setdefault(sid, row)
+    elif journal.path.exists():
+        raise InputError(f"an unfinished sweep is at {table}: continue it with --resume, or delete {journal.path}")
+    write_manifest(table, manifest)
+    journal.open(fresh=not resume)
+    store = _Store(journal, rows, progress)
+    resumed = len(rows)
+
+    def run(scenarios: list[Scenario]) -> None:
+        todo = store.todo(scenarios)
+        if progress:
+            progress("total", len(todo))
+        runner.run(model, todo, store.add)
+
+    try:
+        run(plan.scenarios)
+        if plan.mode == "pruned-pairs":
+            ok = {s.key(): store.by_id[s.id].status == "ok" and all(v == 1 for _, v in store.by_id[s.id].checks) for s in plan.scenarios}
+            run(pruned_pairs_stage(plan, ok))
+        thresholds: list[Threshold] = []
+        if threshold_tol is not None:
+            thresholds = search_thresholds(plan.axes, model.requirements, store.by_key, run, threshold_tol)
+    finally:
+        journal.close()
+    final = make_table(plan.columns, model.requirements, store.by_id.values())
+    final.save(table)
+    if threshold_tol is not None:
+        write_thresholds(sidecar(table, "thresholds.csv"), thresholds)
+    write_manifest(table, {**manifest, "complete": True, "rows": len(final.rows)})
+    journal.remove()
+    return SweepOutcome(table, final.rows, store.computed, resumed, thresholds)

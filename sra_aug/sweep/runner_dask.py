@@ -1,0 +1,80 @@
+"""The distributed runner: the same plan on an existing ``dask.distributed`` cluster.
+
+Scenarios travel in chunks (10-50 per task: Dask costs a few milliseconds per task against tens
+of milliseconds per simulation). A chunk whose worker is lost is rescheduled by the scheduler,
+and ``retries`` reruns a chunk whose task raised; so a chunk may run twice, and only this client
+writes rows, keyed by scenario id (the table drops a second row for an id). Workers keep the
+prepared model in their per-process cache (:func:`sra_aug.sweep.evaluate.prepared`), so each
+compiles a structure once.
+
+This module never starts a cluster itself; a script that starts a ``LocalCluster`` must do it
+under ``if __name__ == "__main__":`` because Dask spawns its worker processes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from sra_aug.errors import InputError
+from sra_aug.sweep.evaluate import ScenarioModel, evaluate_chunk
+from sra_aug.sweep.plan import Scenario
+from sra_aug.sweep.runner_local import OnRows, chunks
+
+
+class DaskRunner:
+    """Runs chunks of scenarios on a Dask cluster given by address (``tcp://host:8786``) or Client."""
+
+    def __init__(self, scheduler, chunk_size: int = 20, retries: int = 3, timeout: float = 30.0) -> None:
+        self.scheduler = scheduler
+        self.chunk_size = chunk_size
+        self.retries = retries
+        self.timeout = timeout
+        self._client = None
+        self._own_client = False
+
+    def describe(self) -> str:
+        addr = self.scheduler if isinstance(self.scheduler, str) else getattr(self.scheduler, "scheduler", self.scheduler)
+        return f"dask cluster at {getattr(addr, 'address', addr)}"
+
+    def __enter__(self) -> "DaskRunner":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if self._own_client and self._client is not None:
+            self._client.close()
+        self._client = None
+
+    def client(self):
+        if self._client is None:
+            from distributed import Client
+
+            if isinstance(self.scheduler, str):
+                try:
+                    self._client = Client(self.scheduler, timeout=self.timeout)
+                except (OSError, TimeoutError) as err:
+                    raise InputError(f"cannot reach the Dask scheduler at {self.scheduler}: {err}") from None
+                self._own_client = True
+            else:
+                self._client = self.scheduler
+        return self._client
+
+    def run(self, model: ScenarioModel, scenarios: Sequence[Scenario], on_rows: OnRows) -> None:
+        """Submit all chunks, hand rows to ``on_rows`` as chunks complete (in this process)."""
+        if not scenarios:
+            return
+        from distributed import as_completed
+
+        client = self.client()
+        futures = [
+            client.submit(evaluate_chunk, model, chunk, retries=self.retries, pure=False)
+            for chunk in chunks(scenarios, self.chunk_size)
+        ]
+        try:
+            for fut in as_completed(futures):
+                on_rows(fut.result())
+        except KeyboardInterrupt:
+            client.cancel(futures)
+            raise

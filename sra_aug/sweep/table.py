@@ -1,0 +1,225 @@
+"""Sweep tables on disk: the append-only journal, the final table and the manifest.
+
+While a sweep runs, every finished row is appended to a journal (one JSON line, flushed), so a
+Ctrl-C, a ``kill -9`` or a lost worker loses at most the rows still in flight; ``--resume``
+reads the journal back (a torn last line is dropped) and computes only what is missing. At the
+end the table is written atomically, sorted by scenario id, with canonical number formatting,
+so the same plan gives the same bytes whatever the runner or the number of workers.
+
+Layout beside a table ``sweep.csv``: ``sweep.manifest.json`` (model hash, plan, tool version,
+seeds), ``sweep.journal.jsonl`` (only while a sweep is unfinished), ``sweep.thresholds.csv``.
+The table's columns follow the paper's Figure 17: ``scenario``, ``<fault>.intensity`` /
+``<fault>.active``, ``<requirement>.check``, ``<requirement>.margin``, ``status``, ``reason``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from sra_aug.errors import InputError
+from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
+from sra_aug.sweep.evaluate import Row
+
+
+def format_value(value) -> str:
+    """Canonical text of a table cell: shortest round-trip floats, 1/0 for booleans, '' for none."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "1" if value else "0"
+    if isinstance(value, int):
+        return str(value)
+    x = float(value)
+    if math.isnan(x):
+        return "nan"
+    if x == 0.0:
+        return "0.0"  # -0.0 and 0.0 are the same intensity and margin
+    return repr(x)
+
+
+def sidecar(table: str | Path, kind: str) -> Path:
+    """Path of a file beside the table: kind is 'manifest.json', 'journal.jsonl' or 'thresholds.csv'."""
+    table = Path(table)
+    return table.with_name(f"{table.stem}.{kind}")
+
+
+@dataclass
+class SweepTable:
+    """A sweep table in memory: fault columns, requirement names and rows sorted by id."""
+
+    columns: list[str]
+    requirements: list[str]
+    rows: list[Row]
+
+    def header(self) -> list[str]:
+        return (
+            ["scenario", *self.columns]
+            + [f"{r}.check" for r in self.requirements]
+            + [f"{r}.margin" for r in self.requirements]
+            + ["status", "reason"]
+        )
+
+    def records(self) -> Iterable[list]:
+        for row in self.rows:
+            values, checks, margins = dict(row.values), dict(row.checks), dict(row.margins)
+            yield (
+                [row.scenario, *(values[c] for c in self.columns)]
+                + [checks[r] for r in self.requirements]
+                + [margins[r] for r in self.requirements]
+                + [row.status, row.reason]
+            )
+
+    def to_csv(self) -> str:
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(self.header())
+        for rec in self.records():
+            w.writerow([format_value(v) if not isinstance(v, str) else v for v in rec])
+        return buf.getvalue()
+
+    def save(self, path: str | Path) -> None:
+        """Write CSV, or Parquet for a ``.parquet`` path, atomically."""
+        path = Path(path)
+        if path.suffix == ".parquet":
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            cols = list(zip(*self.records())) if self.rows else [[] for _ in self.header()]
+            arrays = {}
+            for name, col in zip(self.header(), cols):
+                if name.endswith(".check"):
+                    arrays[name] = pa.array(col, type=pa.int8())
+                elif name.endswith(".active"):
+                    arrays[name] = pa.array([bool(v) for v in col], type=pa.bool_())
+                elif name.endswith((".intensity", ".margin")):
+                    arrays[name] = pa.array(col, type=pa.float64())
+                else:
+                    arrays[name] = pa.array(col, type=pa.string())
+            sink = pa.BufferOutputStream()
+            pq.write_table(pa.table(arrays), sink)
+            atomic_write_bytes(path, sink.getvalue().to_pybytes())
+        else:
+            atomic_write_text(path, self.to_csv())
+
+
+def _cell(name: str, text):
+    if name.endswith(".active"):
+        return bool(int(text)) if isinstance(text, str) else bool(text)
+    if name.endswith(".intensity"):
+        return float(text)
+    if name.endswith(".check"):
+        return int(text)
+    if name.endswith(".margin"):
+        return None if text in ("", None) else float(text)
+    return text
+
+
+def read_table(path: str | Path) -> SweepTable:
+    """Read a table written by :meth:`SweepTable.save` (CSV or Parquet)."""
+    path = Path(path)
+    try:
+        if path.suffix == ".parquet":
+            import pyarrow.parquet as pq
+
+            t = pq.read_table(path)
+            header = t.column_names
+            body = list(zip(*(t.column(n).to_pylist() for n in header)))
+        else:
+            with open(path, newline="") as fh:
+                rows = list(csv.reader(fh))
+            header, body = (rows[0], rows[1:]) if rows else ([], [])
+    except OSError as err:
+        raise InputError(f"cannot read sweep table {path}: {err.strerror}") from None
+    if not header or header[0] != "scenario" or header[-2:] != ["status", "reason"]:
+        raise InputError(f"{path}: not a sweep table (columns must run scenario ... status, reason)")
+    columns = [h for h in header if h.endswith((".intensity", ".active"))]
+    reqs = [h[: -len(".check")] for h in header if h.endswith(".check")]
+    out = []
+    for line, rec in enumerate(body, start=2):
+        if len(rec) != len(header):
+            raise InputError(f"{path}:{line}:1: row has {len(rec)} cells, the header {len(header)}")
+        cells = {h: _cell(h, v) for h, v in zip(header, rec)}
+        out.append(
+            Row(
+                cells["scenario"],
+                tuple((c, cells[c]) for c in columns),
+                tuple((r, cells[f"{r}.check"]) for r in reqs),
+                tuple((r, cells[f"{r}.margin"]) for r in reqs),
+                cells["status"],
+                cells["reason"] or "",
+            )
+        )
+    return SweepTable(columns, reqs, out)
+
+
+class Journal:
+    """Append-only JSON-lines log of finished rows; the first row for an id wins."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self._fh = None
+
+    def load(self) -> dict[str, Row]:
+        """Rows already recorded; a torn last line (a kill mid-write) is cut off the file."""
+        if not self.path.exists():
+            return {}
+        data = self.path.read_bytes()
+        end = data.rfind(b"\n") + 1
+        rows: dict[str, Row] = {}
+        for line in data[:end].splitlines():
+            if line.strip():
+                row = Row.from_json(json.loads(line))
+                rows.setdefault(row.scenario, row)
+        if end != len(data):
+            with open(self.path, "r+b") as fh:
+                fh.truncate(end)
+        return rows
+
+    def open(self, fresh: bool) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._fh = open(self.path, "w" if fresh else "a", encoding="utf-8")
+
+    def append(self, row: Row) -> None:
+        self._fh.write(json.dumps(row.to_json(), separators=(",", ":")) + "\n")
+        self._fh.flush()
+
+    def close(self) -> None:
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+    def remove(self) -> None:
+        self.close()
+        try:
+            os.unlink(self.path)
+        except FileNotFoundError:
+            pass
+
+
+def write_manifest(table: str | Path, manifest: dict) -> None:
+    atomic_write_text(sidecar(table, "manifest.json"), json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+
+
+def read_manifest(table: str | Path) -> dict | None:
+    path = sidecar(table, "manifest.json")
+    if not path.exists():
+        return None
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        raise InputError(f"{path}: unreadable sweep manifest ({err})") from None
+
+
+def sorted_rows(rows: Iterable[Row]) -> list[Row]:
+    return sorted(rows, key=lambda r: r.scenario)
+
+
+def make_table(columns: Sequence[str], requirements: Sequence[str], rows: Iterable[Row]) -> SweepTable:
+    return SweepTable(list(columns), list(requirements), sorted_rows(rows))

@@ -1,0 +1,143 @@
+"""Threshold search: the critical intensity at which a requirement's result flips, per fault.
+
+For each continuous fault (all other swept faults nominal) and each requirement, bisection on
+the intensity between the axis bounds, to a tolerance. Outcomes are categories: ``1``, ``0``,
+``-1`` (undecided) and ``failed`` — the search brackets the first change away from the outcome
+at the lower bound, so an undecided or failed run is a change of its own and never counts as
+fulfilled. Runs already in the sweep (the one-at-a-time grid, other searches) are reused: the
+bracket starts from the tightest pair of known points, and only missing points are run, all
+searches of a round together so that a pool or cluster runs them in parallel. The search assumes
+one flip in the range; a non-monotone effect shows as a bracket around the first flip found.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from sra_aug.netlist.atomic import atomic_write_text
+from sra_aug.sweep.evaluate import Row
+from sra_aug.sweep.plan import Axis, Scenario, value_key
+from sra_aug.sweep.table import format_value
+
+
+def category(row: Row, requirement: str) -> str:
+    """The outcome of a row for one requirement: '1', '0', '-1' or 'failed'."""
+    return "failed" if row.status == "failed" else str(row.check(requirement))
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """Critical intensity (middle of the final bracket; None when nothing flips in range)."""
+
+    fault: str
+    requirement: str
+    critical: float | None
+    lower: float
+    upper: float
+    below: str
+    above: str
+    runs: int
+    reused: int
+
+
+def single_values(axes: Sequence[Axis], index: int, x: float) -> tuple:
+    """Values of the scenario with axis ``index`` at ``x`` and every other axis nominal."""
+    return value_key((a.column, x if i == index else a.nominal) for i, a in enumerate(axes))
+
+
+def threshold_id(axis: Axis, x: float) -> str:
+    return f"t-{axis.fault}-{format_value(x)}"
+
+
+def search_thresholds(
+    axes: Sequence[Axis],
+    requirements: Sequence[str],
+    rows: Mapping[tuple, Row],
+    evaluate: Callable[[list[Scenario]], None],
+    tol: float = 0.01,
+) -> list[Threshold]:
+    """Bisect every (continuous fault, requirement) pair; ``evaluate`` adds rows to ``rows``.
+
+    ``rows`` maps a scenario's value key (:func:`sra_aug.sweep.plan.value_key`) to its row.
+    """
+    if tol <= 0:
+        raise ValueError("tolerance must be positive")
+    axes = list(axes)
+    targets = [(i, r) for i, a in enumerate(axes) if a.quantity == "intensity" and a.bounds[0] < a.bounds[1] for r in requirements]
+    runs = {t: 0 for t in targets}
+    reused = {}
+    results: dict[tuple[int, str], Threshold] = {}
+
+    def points(i: int) -> dict[float, Row]:
+        lo, hi = axes[i].bounds
+        found = {}
+        for key, row in rows.items():
+            x = key[i][1]
+            if lo <= x <= hi and key == single_values(axes, i, x):
+                found[x] = row
+        return found
+
+    while True:
+        needed: dict[tuple, Scenario] = {}
+        for t in targets:
+            if t in results:
+                continue
+            i, req = t
+            axis = axes[i]
+            lo, hi = axis.bounds
+            pts = points(i)
+            reused.setdefault(t, len(pts))
+            want = [x for x in (lo, hi) if x not in pts]
+            if not want:
+                xs = sorted(pts)
+                start = category(pts[lo], req)
+                flip = next((k for k, x in enumerate(xs) if category(pts[x], req) != start), None)
+                if flip is None:
+                    results[t] = Threshold(axis.fault, req, None, lo, hi, start, start, runs[t], reused[t])
+                    continue
+                lower, upper = xs[flip - 1], xs[flip]
+                if upper - lower <= tol:
+                    above = category(pts[upper], req)
+                    results[t] = Threshold(axis.fault, req, (lower + upper) / 2, lower, upper, start, above, runs[t], reused[t])
+                    continue
+                want = [(lower + upper) / 2]
+            for x in want:
+                key = single_values(axes, i, x)
+                runs[t] += 1
+                needed.setdefault(key, Scenario(threshold_id(axis, x), key))
+        if not needed:
+            break
+        evaluate(list(needed.values()))
+        missing = [s.id for s in needed.values() if s.key() not in rows]
+        if missing:
+            raise RuntimeError(f"threshold search: no row came back for {missing[0]}")
+    return [results[t] for t in targets]
+
+
+def thresholds_csv(thresholds: Sequence[Threshold]) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["fault", "requirement", "critical_intensity", "lower", "upper", "below", "above", "runs", "reused"])
+    for t in thresholds:
+        w.writerow([t.fault, t.requirement, format_value(t.critical), format_value(t.lower), format_value(t.upper), t.below, t.above, t.runs, t.reused])
+    return buf.getvalue()
+
+
+def write_thresholds(path: str | Path, thresholds: Sequence[Threshold]) -> None:
+    atomic_write_text(path, thresholds_csv(thresholds))
+
+
+def read_thresholds(path: str | Path) -> list[Threshold]:
+    with open(path, newline="") as fh:
+        recs = list(csv.DictReader(fh))
+    return [
+        Threshold(
+            r["fault"], r["requirement"], float(r["critical_intensity"]) if r["critical_intensity"] else None,
+            float(r["lower"]), float(r["upper"]), r["below"], r["above"], int(r["runs"]), int(r["reused"]),
+        )
+        for r in recs
+    ]

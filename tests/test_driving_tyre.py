@@ -1,0 +1,79 @@
+"""Magic Formula tyre: peaks, slopes, combined slip and low-speed slips against closed forms."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize_scalar
+
+from sra_aug import expr as ex
+from sra_aug.library.driving import tyre
+
+
+@pytest.mark.parametrize("name", sorted(tyre.ROADS))
+def test_peak_force_and_peak_slip_match_a_numerical_maximum(name):
+    r = tyre.ROADS[name]
+    fz = 4000.0
+    found = minimize_scalar(lambda x: -tyre.magic_formula(x, r.B, r.C, r.D * fz, r.E),
+                            bounds=(1e-4, 1.0), method="bounded", options={"xatol": 1e-10})
+    assert tyre.peak_slip(r.B, r.C, r.E) == pytest.approx(found.x, rel=1e-5)
+    assert -found.fun == pytest.approx(r.D * fz, rel=1e-9)
+    # the peak is the friction limit: no slip gives more
+    xs = np.linspace(0.0, 1.0, 2001)
+    assert np.max(tyre.magic_formula(xs, r.B, r.C, r.D * fz, r.E)) <= r.D * fz * (1 + 1e-12)
+
+
+def test_peak_slip_closed_form_for_e_equal_one():
+    # E = 1: atan(B*x) = tan(pi/(2C))  =>  x = tan(tan(pi/(2C))) / B
+    r = tyre.ROADS["snow"]
+    assert tyre.peak_slip(r.B, r.C, r.E) == pytest.approx(math.tan(math.tan(math.pi / (2 * r.C))) / r.B, rel=1e-12)
+
+
+def test_no_peak_for_c_not_above_one():
+    with pytest.raises(ValueError):
+        tyre.peak_slip(10.0, 1.0, 0.5)
+
+
+@pytest.mark.parametrize("name", sorted(tyre.ROADS))
+def test_slope_at_zero_is_bcd(name):
+    r = tyre.ROADS[name]
+    h = 1e-7
+    numeric = (tyre.magic_formula(h, r.B, r.C, r.D, r.E) - tyre.magic_formula(-h, r.B, r.C, r.D, r.E)) / (2 * h)
+    assert numeric == pytest.approx(tyre.slope_at_zero(r.B, r.C, r.D), rel=1e-6)
+    # and the symbolic form differentiates to the same stiffness
+    x = ex.sym("x")
+    d = ex.diff(tyre.magic_formula(x, r.B, r.C, r.D, r.E), x)
+    assert ex.value(ex.subs(d, {x: ex.const(0.0)})) == pytest.approx(r.B * r.C * r.D, rel=1e-12)
+
+
+def test_combined_slip_is_pure_slip_when_the_other_slip_is_zero_and_reduced_otherwise():
+    r = tyre.ROADS["dry"]
+    fz = 3000.0
+    kappa = np.linspace(-0.5, 0.5, 41)
+    fx, fy = tyre.combined_forces(kappa, 0.0, fz, r, 1.0)
+    assert np.allclose(fx, tyre.magic_formula(kappa, r.B, r.C, r.D * fz, r.E), rtol=0, atol=1e-9)
+    assert np.allclose(fy, 0.0)
+    fx2, fy2 = tyre.combined_forces(0.1, 0.08, fz, r, 1.0)
+    assert abs(fx2) < abs(tyre.magic_formula(0.1, r.B, r.C, r.D * fz, r.E))
+    assert abs(fy2) < abs(tyre.magic_formula(0.08, r.B, r.C, r.D * fz, r.E))
+    # the resultant stays within the friction limit at combined slip
+    a, k = np.meshgrid(np.linspace(-0.6, 0.6, 61), np.linspace(-1, 1, 61))
+    fx3, fy3 = tyre.combined_forces(k, a, fz, r, 1.0)
+    assert np.max(np.hypot(fx3, fy3)) <= 1.05 * r.D * fz
+
+
+def test_friction_factor_scales_the_force():
+    r = tyre.ROADS["wet"]
+    f1 = tyre.combined_forces(0.05, 0.02, 2500.0, r, 1.0)
+    f2 = tyre.combined_forces(0.05, 0.02, 2500.0, r, 0.5)
+    assert f2[0] == pytest.approx(0.5 * f1[0]) and f2[1] == pytest.approx(0.5 * f1[1])
+
+
+def test_slips_at_speed_and_at_rest():
+    kappa, alpha = tyre.slips(20.0, -0.5, 20.0 * 1.1 / 0.3, 0.3, 0.5)
+    assert kappa == pytest.approx(0.1 * 20.0 / math.hypot(20.0, 0.5))
+    assert alpha == pytest.approx(math.atan(0.5 / math.hypot(20.0, 0.5)))
+    # standing still: finite, zero slip; a locked wheel of a creeping car has small slip
+    assert np.allclose(tyre.slips(0.0, 0.0, 0.0, 0.3, 0.5), 0.0)
+    k_locked, _ = tyre.slips(0.01, 0.0, 0.0, 0.3, 0.5)
+    assert -0.03 < k_locked < 0

@@ -1,0 +1,153 @@
+"""Nonlinear and event-driven library elements simulated against hand calculations: friction
+stick and slip, brake, end stop, ideal diode, relay, sources and tables, tank, orifice."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from library_models import build, max_error, simulate
+
+
+def sliding_block(force: float, F_c: float, m: float = 1.0, v_eps: float = 1e-4, t_end: float = 2.0):
+    return build(
+        {"F": ("translational.ConstantForce", {"F": force}),
+         "mass": ("translational.Mass", {"m": m}, {"s": 0.0, "v": 0.0}),
+         "fric": ("translational.Friction", {"F_Coulomb": F_c, "F_prop": 0.0, "v_eps": v_eps}),
+         "ground": ("translational.Fixed",)},
+        [["F.flange", "mass.flange_b"], ["mass.flange_a", "fric.flange_b"], ["fric.flange_a", "ground.flange"]],
+        t_end=t_end, interval=t_end / 1000)
+
+
+def test_a_block_pushed_below_break_away_stays_stuck_within_the_creep_bound():
+    v_eps, t_end = 1e-4, 2.0
+    res = simulate(sliding_block(force=0.8, F_c=1.0, v_eps=v_eps, t_end=t_end))
+    assert np.max(np.abs(res["mass.v"])) <= v_eps * 0.8 * (1 + 1e-3)
+    assert np.max(np.abs(res["mass.s"])) <= v_eps * t_end
+
+
+def test_a_block_pushed_above_break_away_accelerates_by_the_force_difference():
+    m, force, F_c = 2.0, 5.0, 1.0
+    res = simulate(sliding_block(force=force, F_c=F_c, m=m))
+    t = res.time
+    # once |v| > v_eps (after about m*v_eps/(force - F_c) = 5e-5 s) the friction is exactly F_c
+    a = (force - F_c) / m
+    assert max_error(res["mass.v"], a * t) <= 1e-4
+    assert max_error(res["mass.s"], a * t ** 2 / 2) <= 1e-4
+
+
+def test_braked_flywheel_decelerates_linearly_then_sticks():
+    J, w0, mu, r, fn = 0.5, 20.0, 0.4, 0.1, 250.0
+    tau = mu * r * 2 * fn  # two friction surfaces
+    t_stop = J * w0 / tau
+    model = build(
+        {"J": ("rotational.Inertia", {"J": J}, {"phi": 0.0, "w": w0}),
+         "brake": ("rotational.Brake", {"mu": mu, "r_eff": r, "w_eps": 1e-3}),
+         "fix": ("rotational.Fixed",),
+         "fn": ("signal.Constant", {"k": fn})},
+        [["J.flange_b", "brake.flange_b"], ["brake.flange_a", "fix.flange"], ["fn.y", "brake.u"]],
+        t_end=2 * t_stop, interval=t_stop / 500)
+    res = simulate(model)
+    t = res.time
+    w_ref = np.maximum(w0 - tau / J * t, 0.0)
+    assert max_error(res["J.w"], w_ref) <= 1e-4
+    assert np.max(np.abs(res["J.w"][t > 1.01 * t_stop])) <= 1e-3
+
+
+def test_mass_bounces_elastically_off_an_end_stop():
+    """Undamped contact: the mass comes back with the opposite speed after half a period
+    pi*sqrt(m/c) of the contact spring."""
+    m, c, v0, gap = 1.0, 1e4, -1.0, 0.1
+    model = build(
+        {"stop": ("translational.Fixed",),
+         "gap": ("translational.ElastoGap", {"c": c, "d": 0.0, "s_rel0": gap}),
+         "mass": ("translational.Mass", {"m": m}, {"s": 0.2, "v": v0})},
+        [["stop.flange", "gap.flange_a"], ["gap.flange_b", "mass.flange_a"]], t_end=0.3, interval=1e-4)
+    res = simulate(model)
+    t_contact = 0.1 / abs(v0)
+    t_leave = t_contact + math.pi * math.sqrt(m / c)
+    after = res.time > t_leave + 1e-3
+    assert np.allclose(res["mass.v"][after], -v0, rtol=1e-4)
+    assert np.min(res["mass.s"]) == pytest.approx(gap - abs(v0) * math.sqrt(m / c), rel=1e-3)
+
+
+def test_half_wave_rectifier_with_an_ideal_diode():
+    V, f, R, Ron, Vknee = 10.0, 50.0, 100.0, 1e-3, 0.7
+    model = build(
+        {"src": ("electrical.SineVoltage", {"V": V, "f": f}),
+         "D": ("electrical.Diode", {"ideal": True, "Ron": Ron, "Goff": 1e-9, "Vknee": Vknee}),
+         "R": ("electrical.Resistor", {"R": R}), "gnd": ("electrical.Ground",)},
+        [["src.p", "D.p"], ["D.n", "R.p"], ["R.n", "src.n", "gnd.p"]], t_end=0.04, interval=1e-5)
+    res = simulate(model)
+    vs = V * np.sin(2 * math.pi * f * res.time)
+    i_ref = np.where(vs > Vknee, (vs - Vknee) / (R + Ron), vs / (R + 1e9))
+    assert max_error(res["R.i"], i_ref) <= 1e-4
+
+
+def test_relay_switches_at_the_thresholds():
+    T = 1e-4
+    model = build(
+        {"u": ("signal.Sine", {"amplitude": 2.0, "f": 1.0}),
+         "relay": ("signal.Hysteresis", {"uLow": -1.0, "uHigh": 1.0, "yLow": -1.0, "yHigh": 1.0, "T": T})},
+        [["u.y", "relay.u"]], t_end=2.0, interval=1e-4)
+    res = simulate(model)
+    t = res.time
+    # on after sin(2 pi t) rises above 1/2 (t = 1/12 + k), off after it falls below -1/2 (t = 7/12 + k)
+    on = np.zeros_like(t, dtype=bool)
+    for k in range(2):
+        on |= (t > k + 1 / 12 + T * math.log(2) + 1e-4) & (t < k + 7 / 12)
+    off = ~on & ~np.any([np.abs(t - (k + e)) < T * math.log(2) + 1e-4
+                         for k in range(2) for e in (1 / 12, 7 / 12)], axis=0)
+    assert np.all(res["relay.y"][on] == 1.0)
+    assert np.all(res["relay.y"][off & (t > 7 / 12)] == -1.0) or np.all(res["relay.y"][off & (t > 7 / 12) & ~on] == -1.0)
+    assert np.all(res["relay.y"][t < 1 / 12] == -1.0)
+
+
+def test_time_sources_and_integrator():
+    model = build(
+        {"ramp": ("signal.Ramp", {"height": 2.0, "duration": 0.5, "start_time": 0.2}),
+         "table": ("signal.TimeTable", {"table": [[0.0, 0.0], [0.5, 1.0], [1.0, -1.0]]}),
+         "pulse": ("signal.Pulse", {"amplitude": 1.0, "width": 0.25, "period": 0.2}),
+         "int": ("signal.Integrator", {"k": 3.0, "y_start": 1.0}),
+         "sum": ("signal.Add", {"k1": 1.0, "k2": -2.0})},
+        [["ramp.y", "sum.u1"], ["table.y", "sum.u2"], ["pulse.y", "int.u"]], t_end=1.0, interval=1e-3)
+    res = simulate(model)
+    t = res.time
+    ramp = np.clip((t - 0.2) / 0.5, 0.0, 1.0) * 2.0
+    table = np.interp(t, [0.0, 0.5, 1.0], [0.0, 1.0, -1.0])
+    assert max_error(res["sum.y"], ramp - 2 * table) <= 1e-9
+    # the integral of the pulse: 0.05 s on in every 0.2 s period
+    phase = np.mod(t, 0.2)
+    integral = 0.05 * np.floor(t / 0.2) + np.minimum(phase, 0.05)
+    assert max_error(res["int.y"], 1.0 + 3.0 * integral) <= 1e-4
+
+
+def test_tank_filled_by_a_flow_source():
+    q, A, rho, p_surf = 2e-3, 0.5, 1000.0, 1e5
+    model = build(
+        {"pump": ("hydraulic.FlowSource", {"q": q}),
+         "tank": ("hydraulic.Tank", {"p": p_surf, "A": A, "rho": rho}, {"V": 0.0}),
+         "gauge": ("hydraulic.PressureSensor",)},
+        [["pump.port", "tank.port", "gauge.port"]], t_end=10.0, interval=0.01)
+    res = simulate(model)
+    level = q * res.time / A
+    assert max_error(res["tank.level"], level) <= 1e-6
+    assert max_error(res["gauge.y"], p_surf + rho * 9.80665 * level) <= 1e-6
+
+
+def test_volume_discharging_through_an_orifice_follows_the_turbulent_law():
+    """dp/dt = -(K/V)*k*sqrt(p): sqrt(p) falls linearly until the laminar region near zero."""
+    V, K, Cd, A, rho, p0 = 1e-3, 1.5e9, 0.7, 1e-7, 850.0, 1e7
+    k = Cd * A * math.sqrt(2 / rho)
+    t_empty = 2 * V * math.sqrt(p0) / (K * k)
+    model = build(
+        {"vol": ("hydraulic.Volume", {"V": V, "K": K}, {"p": p0}),
+         "orifice": ("hydraulic.Orifice", {"Cd": Cd, "A": A, "rho": rho, "dp_tr": 1e3}),
+         "tank": ("hydraulic.PressureSource", {"p": 0.0})},
+        [["vol.port", "orifice.port_a"], ["orifice.port_b", "tank.port"]], t_end=0.5 * t_empty, interval=t_empty / 2000)
+    res = simulate(model)
+    ref = (math.sqrt(p0) - K * k / (2 * V) * res.time) ** 2
+    # above 0.25*p0 the regularisation changes the flow by less than (dp_tr/p)^2/4 < 1e-13
+    assert max_error(res["vol.p"], ref) <= 1e-4

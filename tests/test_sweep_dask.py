@@ -1,0 +1,61 @@
+"""The Dask runner on a LocalCluster: the same table as the local pool; a killed worker loses no rows."""
+
+import os
+import signal
+
+import pytest
+
+distributed = pytest.importorskip("distributed")
+
+from sra_aug.sweep.evaluate import FunctionModel  # noqa: E402
+from sra_aug.sweep.execute import run_sweep  # noqa: E402
+from sra_aug.sweep.plan import make_plan, parse_fault_option  # noqa: E402
+from sra_aug.sweep.runner_dask import DaskRunner  # noqa: E402
+from sra_aug.sweep.runner_local import LocalRunner  # noqa: E402
+from sweep_toy import toy  # noqa: E402
+
+REQS = ("pressure", "supply")
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40) as c:
+        with Client(c) as client:
+            yield client
+
+
+def test_dask_gives_the_same_table_as_the_local_pool(tmp_path, cluster):
+    model = FunctionModel(toy, REQS)
+    plan = make_plan([parse_fault_option("leak=0:1:0.05"), parse_fault_option("stuck.active")], "grid")
+    with LocalRunner(2) as runner:
+        run_sweep(model, plan, tmp_path / "pool.csv", runner, threshold_tol=0.01)
+    with DaskRunner(cluster, chunk_size=7) as runner:
+        out = run_sweep(model, plan, tmp_path / "dask.csv", runner, threshold_tol=0.01)
+    assert out.computed > len(plan.scenarios)  # the threshold search ran on the cluster too
+    assert (tmp_path / "dask.csv").read_bytes() == (tmp_path / "pool.csv").read_bytes()
+    assert (tmp_path / "dask.thresholds.csv").read_bytes() == (tmp_path / "pool.thresholds.csv").read_bytes()
+
+
+def test_a_worker_killed_mid_sweep_loses_no_rows(tmp_path, cluster):
+    model = FunctionModel(toy, REQS, (("sleep", 0.01),))
+    plan = make_plan([parse_fault_option("leak=0:1:0.005")], "one-at-a-time")
+    pids = list(cluster.run(os.getpid).values())
+    seen = []
+
+    def on_rows(rows):
+        seen.extend(rows)
+        if pids and len(seen) >= 40:
+            os.kill(pids.pop(), signal.SIGKILL)  # the nanny restarts it; its chunk is rescheduled
+
+    with DaskRunner(cluster, chunk_size=10) as runner:
+        runner.run(model, plan.scenarios, on_rows)
+    assert not pids
+    ids = sorted({r.scenario for r in seen})
+    assert ids == [s.id for s in plan.scenarios]
+    with LocalRunner(1) as ref_runner:
+        ref = []
+        ref_runner.run(FunctionModel(toy, REQS), plan.scenarios, ref.extend)
+    by_id = {r.scenario: r for r in seen}
+    assert all(by_id[r.scenario] == r for r in ref)

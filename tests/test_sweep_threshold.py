@@ -1,0 +1,86 @@
+"""Threshold search against hand-computed critical intensities of the leaking pressure node."""
+
+import pytest
+
+from sra_aug.sweep.evaluate import FunctionModel
+from sra_aug.sweep.execute import run_sweep
+from sra_aug.sweep.plan import Axis, make_plan, parse_fault_option
+from sra_aug.sweep.runner_local import LocalRunner
+from sra_aug.sweep.table import read_table, sidecar
+from sra_aug.sweep.threshold import read_thresholds, search_thresholds
+from sweep_toy import P_S, toy
+
+REQS = ("pressure", "supply")
+
+
+def crit_leak(limit):
+    # p = P_S / (1 + (0.25 + leak)) = limit, by hand
+    return P_S / limit - 1.25
+
+
+def crit_clog(limit):
+    # p = P_S / (1 + 0.25 (1 + 4 clog)) = limit
+    return ((P_S / limit - 1) / 0.25 - 1) / 4
+
+
+@pytest.mark.parametrize("tol", [1e-2, 1e-4])
+def test_bisection_finds_the_hand_computed_threshold(tmp_path, tol):
+    model = FunctionModel(toy, REQS)
+    plan = make_plan([parse_fault_option("leak=0:1:0.1"), parse_fault_option("clog=0,1")], "one-at-a-time")
+    with LocalRunner(1) as runner:
+        out = run_sweep(model, plan, tmp_path / "s.csv", runner, threshold_tol=tol)
+    found = {(t.fault, t.requirement): t for t in out.thresholds}
+    exact = {
+        ("leak", "pressure"): crit_leak(60e5),
+        ("leak", "supply"): crit_leak(50e5),
+        ("clog", "pressure"): crit_clog(60e5),
+        ("clog", "supply"): crit_clog(50e5),
+    }
+    for key, x in exact.items():
+        t = found[key]
+        assert t.lower < x <= t.upper and t.upper - t.lower <= tol
+        assert abs(t.critical - x) <= tol / 2
+        assert (t.below, t.above) == ("1", "0")
+    # the 0.1 grid brackets leak/pressure in [0.4, 0.5]: bisection to tol needs ceil(log2(0.1/tol)) runs
+    import math
+
+    assert found[("leak", "pressure")].runs == math.ceil(math.log2(0.1 / tol))
+    assert found[("leak", "pressure")].reused == 11
+    # every run the search made is a row of the table; the thresholds file reads back equal
+    rows = read_table(tmp_path / "s.csv").rows
+    assert len(rows) == len(plan.scenarios) + out.computed - len(plan.scenarios)
+    assert read_thresholds(sidecar(tmp_path / "s.csv", "thresholds.csv")) == out.thresholds
+
+
+def test_undecided_and_failed_runs_are_outcomes_of_their_own():
+    # a fault whose effect is "the run fails above 0.3" and "stuck makes supply undecided"
+    model = FunctionModel(toy, REQS, (("fail_above", 0.3),))
+    axes = [Axis("leak", "intensity", (0.0, 1.0))]
+    rows = {}
+
+    def evaluate(scenarios):
+        from sra_aug.sweep.evaluate import evaluate_chunk
+
+        for r in evaluate_chunk(model, scenarios):
+            rows[tuple(r.values)] = r
+
+    ts = search_thresholds(axes, REQS, rows, evaluate, tol=1e-3)
+    for t in ts:
+        # the pressure limit (5/12) lies above the failure onset: the first change is to 'failed'
+        assert (t.below, t.above) == ("1", "failed")
+        assert t.lower <= 0.3 < t.upper and t.upper - t.lower <= 1e-3
+
+
+def test_no_flip_in_range_reports_the_whole_bracket():
+    model = FunctionModel(toy, REQS)
+    rows = {}
+
+    def evaluate(scenarios):
+        from sra_aug.sweep.evaluate import evaluate_chunk
+
+        for r in evaluate_chunk(model, scenarios):
+            rows[tuple(r.values)] = r
+
+    (t,) = search_thresholds([Axis("leak", "intensity", (0.0, 0.3))], ("supply",), rows, evaluate, tol=1e-3)
+    assert t.critical is None and (t.lower, t.upper) == (0.0, 0.3) and t.below == t.above == "1"
+    assert t.runs == 2
