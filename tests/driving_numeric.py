@@ -12,7 +12,7 @@ from types import SimpleNamespace
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from sra_aug.library.driving import driver, presets, tyre, vehicle
+from sra_aug.library.driving import driver, tyre, vehicle
 
 W = vehicle.WHEELS
 STATES = ("x", "y", "yaw", "vx", "vy", "yaw_rate", "s", "ax_load", "ay_load", *(f"w_{w}" for w in W))
@@ -31,10 +31,11 @@ def driver_params(**overrides) -> SimpleNamespace:
     return SimpleNamespace(**values)
 
 
-def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_eval=None):
+def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_eval=None, start=None):
     """Integrate the vehicle alone: ``hub_torque(t, q, out_prev)`` -> {wheel: tau}, ``steer(t, q)``.
 
-    ``extra`` = (n, rates(t, q, z_extra) -> list) adds controller states after the vehicle's.
+    ``extra`` = (n, rates(t, q, z_extra, out) -> list) adds controller states after the vehicle's;
+    ``start`` overrides initial values of vehicle states by name.
     Returns (solution, state-name -> row index).
     """
     r = tyre.ROADS[road]
@@ -51,12 +52,14 @@ def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_
 
     w0 = v0 / p.R_wheel
     z0 = [0.0, 0.0, 0.0, v0, 0.0, 0.0, 0.0, 0.0, 0.0, w0, w0, w0, w0] + [0.0] * n_extra
+    for name, value in (start or {}).items():
+        z0[STATES.index(name)] = value
     sol = solve_ivp(rates, (0.0, t_end), z0, method="LSODA", rtol=1e-7, atol=1e-9, t_eval=t_eval, max_step=0.05)
     assert sol.status == 0, sol.message
     return sol, {name: i for i, name in enumerate(STATES)}
 
 
-def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, road="dry", y0=0.0):
+def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, road="dry", start=None, t_eval=None):
     """Vehicle + Donges driver on ``track``: gas drives the front hubs, brake torques all four.
 
     States after the vehicle's: the driver's lagged compensatory angle and the steering-wheel angle.
@@ -75,9 +78,9 @@ def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, road="
         return ze[1]
 
     def controller(t, q, ze, out):
-        view = SimpleNamespace(x=q.x, y=q.y + y0, yaw=q.yaw, v=out.speed, curvature=out.curvature)
+        view = SimpleNamespace(x=q.x, y=q.y, yaw=q.yaw, v=out.speed, curvature=out.curvature)
         ff, fb = driver.donges_command(d, track, view)
         cmd = ff + d.i_steer * ze[0]
         return [(fb - ze[0]) / d.T_react, d.rate_max * np.tanh((cmd - ze[1]) / (d.rate_max * d.T_steer))]
 
-    return simulate_vehicle(p, hub_torque, steer, v0, t_end, road, extra=(2, controller))
+    return simulate_vehicle(p, hub_torque, steer, v0, t_end, road, extra=(2, controller), t_eval=t_eval, start=start)

@@ -132,15 +132,17 @@ def solve_for(type_name: str, unknown: str, known: dict[str, float], structural:
 
 
 def simulate(model: ResolvedModel, params: dict | None = None):
-    """Compile and run a model with the project's compiler; skips the test while it is missing."""
+    """Compile and run a model with the project's compiler (skipping the test while it is
+    missing), and check the node balances of the result."""
     import pytest
 
     try:
-        from sra_aug.sim import compile_model
+        from sra_aug.sim.compile import compile_model
     except ImportError:
         pytest.skip("compiler (sra_aug.sim.compile_model) not available yet")
     result = compile_model(model).simulate(params=params)
     assert result.ok, result.message
+    check_nodes(model, result)
     return result
 
 

@@ -34,3 +34,15 @@ def controlled_mass() -> Netlist:
         [["k.y", "amp.u"], ["amp.y", "F.u"], ["F.flange", "m.flange_a"],
          ["m.flange_b", "spring.flange_a"], ["spring.flange_b", "wall.flange"]],
     )
+
+
+def assert_matches(got: Netlist, expected: Netlist) -> None:
+    """Structure equal; each fault record agrees on every field the expected file writes."""
+    assert [(c.name, c.type, c.params) for c in got.components] == \
+           [(c.name, c.type, c.params) for c in expected.components]
+    assert got.connections == expected.connections
+    assert got.outputs == expected.outputs and got.experiment == expected.experiment
+    assert [f.name for f in got.faults] == [f.name for f in expected.faults]
+    for g, e in zip(got.faults, expected.faults):
+        written = e.model_dump(by_alias=True, exclude_unset=True)
+        assert {k: v for k, v in g.model_dump(by_alias=True).items() if k in written} == written

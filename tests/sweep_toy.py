@@ -5,7 +5,8 @@ Supply pressure P_S feeds a node through R_s·(1 + 4·clog); the node drains thr
 pressure is p = P_S / (1 + (1 + 4·clog)·(0.25 + leak)). Requirement ``pressure``: p > 60 bar (margin 0 violates, as in sra_aug.analysis);
 ``supply``: p > 50 bar, undecided (validity < 0) while the valve is stuck (``stuck.active``).
 Critical leak alone: pressure 5/12, supply 3/4; clog alone: pressure 5/12, supply 3/4.
-``sleep``, ``fail_above`` and ``die_at`` make runs slow, raise, or kill their worker process.
+``sleep``, ``fail_above``, ``die_at`` and ``gate`` make runs slow, raise, kill their worker
+process, or wait (leak > 0.5) until the file ``gate`` exists.
 """
 
 from __future__ import annotations
@@ -20,8 +21,10 @@ def pressure(leak: float, clog: float) -> float:
     return P_S / (1.0 + (1.0 + 4.0 * clog) * (0.25 + leak))
 
 
-def toy(values, sleep=0.0, fail_above=None, die_at=None, die_marker=None):
+def toy(values, sleep=0.0, fail_above=None, die_at=None, die_marker=None, gate=None):
     leak = float(values.get("leak.intensity", 0.0))
+    while gate is not None and leak > 0.5 and not os.path.exists(gate):
+        time.sleep(0.01)  # hold the sweep half-way until the test opens the gate
     clog = float(values.get("clog.intensity", 0.0))
     stuck = bool(values.get("stuck.active", False))
     if sleep:
@@ -41,3 +44,9 @@ def toy(values, sleep=0.0, fail_above=None, die_at=None, die_marker=None):
     else:
         out.append(("supply", 1 if p > 50e5 else 0, (p - 50e5) / 50e5))
     return out
+
+
+def bad_input(values):
+    from sra_aug.errors import InputError
+
+    raise InputError("fault 'leak': a parametric fault needs a function")

@@ -36,9 +36,9 @@ def test_iso3888_2_dimensions():
 
 
 def test_desired_path_joins_lane_centres_smoothly():
-    tr = maneuvers.iso3888_1(1.61)
+    tr = maneuvers.iso3888_1(1.61, blend=6.0)
     for g in tr.gates:  # on the lane centre wherever no S-curve reaches
-        xs = np.linspace(g.x_start + (0 if g.x_start == 0 else 6.5), g.x_end - (0 if g.x_end == 125 else 6.5), 20)
+        xs = np.linspace(g.x_start + (0 if g.x_start == 0 else 6.0), g.x_end - (0 if g.x_end == 125 else 6.0), 20)
         assert np.allclose(tr.y(xs), g.centre, atol=1e-12)
     xs = np.linspace(-5, 130, 27001)
     y, slope, second = tr.y(xs), tr.slope(xs), tr.second(xs)

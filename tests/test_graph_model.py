@@ -114,3 +114,19 @@ def test_netlist_graph_netlist_is_identity(n):
     # every written port appears on exactly one net
     refs = [r for conn in n.connections for r in conn]
     assert sorted(refs) == sorted(r for net in g.nets() for r in g.net_ports(net))
+
+
+def test_subsystem_ports_are_kept_and_never_augmented():
+    from sra_aug.rules.pipeline import augment
+    from sra_aug.rules.selection import Selection
+
+    n = netlist([("V1", "electrical.ConstantVoltage"), ("G", "electrical.Ground")],
+                [["V1.p", "load.pin_in"], ["V1.n", "G.p", "load.pin_out"]],
+                subsystems=[{"name": "load", "file": "load.yaml", "expose": {"pin_in": "R.p", "pin_out": "R.n"}}])
+    g = ModelGraph.from_netlist(n)
+    assert g.components() == ["V1", "G"] and g.net_ports(0) == ["V1.p", "load.pin_in"]
+    assert g.to_netlist() == n
+    out = augment(n, Selection(classes=("connector",), kinds=("open",))).netlist
+    placed = {f.target for f in out.faults}
+    assert placed == {"V1.p", "V1.n", "G.p"}  # never at the subsystem's exposed ports
+    assert any("load.pin_in" in conn for conn in out.connections)

@@ -75,15 +75,19 @@ def test_mass_bounces_elastically_off_an_end_stop():
 
 def test_half_wave_rectifier_with_an_ideal_diode():
     V, f, R, Ron, Vknee = 10.0, 50.0, 100.0, 1e-3, 0.7
+    # a second, independent RC loop gives the model a state; the rectifier itself is algebraic
     model = build(
         {"src": ("electrical.SineVoltage", {"V": V, "f": f}),
          "D": ("electrical.Diode", {"ideal": True, "Ron": Ron, "Goff": 1e-9, "Vknee": Vknee}),
-         "R": ("electrical.Resistor", {"R": R}), "gnd": ("electrical.Ground",)},
-        [["src.p", "D.p"], ["D.n", "R.p"], ["R.n", "src.n", "gnd.p"]], t_end=0.04, interval=1e-5)
+         "R": ("electrical.Resistor", {"R": R}), "gnd": ("electrical.Ground",),
+         "C2": ("electrical.Capacitor", {"C": 1e-3}, {"v": 1.0}), "R2": ("electrical.Resistor", {"R": 10.0})},
+        [["src.p", "D.p"], ["D.n", "R.p"], ["C2.p", "R2.p"], ["R.n", "src.n", "C2.n", "R2.n", "gnd.p"]],
+        t_end=0.04, interval=1e-5)
     res = simulate(model)
     vs = V * np.sin(2 * math.pi * f * res.time)
     i_ref = np.where(vs > Vknee, (vs - Vknee) / (R + Ron), vs / (R + 1e9))
     assert max_error(res["R.i"], i_ref) <= 1e-4
+    assert max_error(res["C2.v"], np.exp(-res.time / 1e-2)) <= 1e-4
 
 
 def test_relay_switches_at_the_thresholds():
@@ -93,16 +97,16 @@ def test_relay_switches_at_the_thresholds():
          "relay": ("signal.Hysteresis", {"uLow": -1.0, "uHigh": 1.0, "yLow": -1.0, "yHigh": 1.0, "T": T})},
         [["u.y", "relay.u"]], t_end=2.0, interval=1e-4)
     res = simulate(model)
-    t = res.time
-    # on after sin(2 pi t) rises above 1/2 (t = 1/12 + k), off after it falls below -1/2 (t = 7/12 + k)
-    on = np.zeros_like(t, dtype=bool)
-    for k in range(2):
-        on |= (t > k + 1 / 12 + T * math.log(2) + 1e-4) & (t < k + 7 / 12)
-    off = ~on & ~np.any([np.abs(t - (k + e)) < T * math.log(2) + 1e-4
-                         for k in range(2) for e in (1 / 12, 7 / 12)], axis=0)
-    assert np.all(res["relay.y"][on] == 1.0)
-    assert np.all(res["relay.y"][off & (t > 7 / 12)] == -1.0) or np.all(res["relay.y"][off & (t > 7 / 12) & ~on] == -1.0)
-    assert np.all(res["relay.y"][t < 1 / 12] == -1.0)
+    t, u = res.time, 2.0 * np.sin(2 * math.pi * res.time)
+    ideal = np.empty_like(t)  # an instantaneous relay on the same samples
+    state = -1.0
+    for k, x in enumerate(u):
+        state = 1.0 if x > 1.0 else (-1.0 if x < -1.0 else state)
+        ideal[k] = state
+    switches = t[1:][np.diff(ideal) != 0]
+    assert len(switches) == 4  # on at 1/12 + k, off at 7/12 + k
+    settled = np.all(np.abs(t[:, None] - switches[None, :] - T * math.log(2) / 2) > T * math.log(2) / 2 + 2e-4, axis=1)
+    assert np.array_equal(res["relay.y"][settled], ideal[settled])  # the delay is at most T*ln(2)
 
 
 def test_time_sources_and_integrator():
@@ -112,15 +116,16 @@ def test_time_sources_and_integrator():
          "pulse": ("signal.Pulse", {"amplitude": 1.0, "width": 0.25, "period": 0.2}),
          "int": ("signal.Integrator", {"k": 3.0, "y_start": 1.0}),
          "sum": ("signal.Add", {"k1": 1.0, "k2": -2.0})},
-        [["ramp.y", "sum.u1"], ["table.y", "sum.u2"], ["pulse.y", "int.u"]], t_end=1.0, interval=1e-3)
+        [["ramp.y", "sum.u1"], ["table.y", "sum.u2"], ["pulse.y", "int.u"]], t_end=1.0, interval=1e-3,
+        max_step=0.01)  # below the pulse width, as the Pulse documentation asks
     res = simulate(model)
     t = res.time
     ramp = np.clip((t - 0.2) / 0.5, 0.0, 1.0) * 2.0
     table = np.interp(t, [0.0, 0.5, 1.0], [0.0, 1.0, -1.0])
     assert max_error(res["sum.y"], ramp - 2 * table) <= 1e-9
     # the integral of the pulse: 0.05 s on in every 0.2 s period
-    phase = np.mod(t, 0.2)
-    integral = 0.05 * np.floor(t / 0.2) + np.minimum(phase, 0.05)
+    periods = np.floor(t / 0.2 + 1e-9)
+    integral = 0.05 * periods + np.clip(t - 0.2 * periods, 0.0, 0.05)
     assert max_error(res["int.y"], 1.0 + 3.0 * integral) <= 1e-4
 
 

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from library_models import build, max_error, simulate
+from library_models import build, check_nodes, max_error, simulate
+from sra_aug.sim.result import Result
 
 TOL = 1e-4
 
@@ -61,14 +62,16 @@ def test_series_rlc(R):
     if a < w0:
         wd = math.sqrt(w0 ** 2 - a ** 2)
         vc = V * (1 - np.exp(-a * t) * (np.cos(wd * t) + a / wd * np.sin(wd * t)))
+        i = C * V * w0 ** 2 / wd * np.exp(-a * t) * np.sin(wd * t)
     elif a == w0:
         vc = V * (1 - np.exp(-a * t) * (1 + a * t))
+        i = C * V * a * a * t * np.exp(-a * t)
     else:
         s1, s2 = -a + math.sqrt(a * a - w0 * w0), -a - math.sqrt(a * a - w0 * w0)
         vc = V * (1 - (s2 * np.exp(s1 * t) - s1 * np.exp(s2 * t)) / (s2 - s1))
+        i = -C * V * s1 * s2 * (np.exp(s1 * t) - np.exp(s2 * t)) / (s2 - s1)
     assert max_error(res["C.v"], vc) <= TOL
-    # the series current is C*dvc/dt in every element
-    assert max_error(res["L.i"], C * np.gradient(vc, t)) <= 1e-3
+    assert max_error(res["R.i"], i) <= TOL  # the series current C*der(vc)
 
 
 def oscillator(m, c, d, force=None, x0=0.0, t_end=10.0):
@@ -134,7 +137,7 @@ def test_torsional_oscillator():
     wd = math.sqrt(c / J - a * a)
     phi = np.exp(-a * t) * (phi0 * np.cos(wd * t) + a * phi0 / wd * np.sin(wd * t))
     assert max_error(res["J.phi"], phi) <= TOL
-    assert max_error(res["J.w"], np.gradient(phi, t)) <= 1e-3
+    assert max_error(res["J.w"], -phi0 * (c / J) / wd * np.exp(-a * t) * np.sin(wd * t)) <= TOL
 
 
 def test_two_rigidly_connected_inertias_driven_by_a_torque():
@@ -214,7 +217,10 @@ def test_pi_speed_loop_on_a_first_order_plant():
     # J w' = k (r - w + x) - d w ;  Ti x' = r - w
     A = np.array([[-(k + d) / J, k / J], [-1 / Ti, 0.0]])
     b = np.array([k * r / J, r / Ti])
-    ref = np.array([np.linalg.solve(A, (expm(A * t) - np.eye(2)) @ b) for t in res.time])
+    lam, vec = np.linalg.eig(A)  # expm(A t) = vec diag(exp(lam t)) vec^-1, for all t at once
+    e_at = np.real(np.einsum("ij,tj,jk->tik", vec, np.exp(np.outer(res.time, lam)), np.linalg.inv(vec)))
+    ref = np.linalg.solve(A, ((e_at - np.eye(2)) @ b).T).T
+    assert np.allclose(e_at[-1], expm(A * res.time[-1]))
     assert max_error(res["J.w"], ref[:, 0]) <= TOL
     assert abs(ref[-1, 0] - r) < 1e-2 * r  # the integral part removes the steady-state error
 
@@ -276,9 +282,8 @@ def test_figure_1_oscillators_in_three_domains():
 
 def test_kirchhoff_and_force_balance_hold_at_every_node():
     """A bridge circuit and a two-mass chain: across variables equal and through variables
-    summing to zero at every node of the result."""
-    from library_models import check_nodes
-
+    summing to zero at every node of the result (``simulate`` checks this for every model of
+    these tests; here on nodes of three and four ports)."""
     circuit = build(
         {"src": ("electrical.SineVoltage", {"V": 2.0, "f": 3.0}),
          "R1": ("electrical.Resistor", {"R": 10.0}), "R2": ("electrical.Resistor", {"R": 20.0}),
@@ -286,7 +291,8 @@ def test_kirchhoff_and_force_balance_hold_at_every_node():
          "L1": ("electrical.Inductor", {"L": 0.5}), "gnd": ("electrical.Ground",)},
         [["src.p", "R1.p", "R2.p"], ["R1.n", "C1.p", "R3.p"], ["R2.n", "L1.p", "R3.n"],
          ["C1.n", "L1.n", "src.n", "gnd.p"]], t_end=1.0, interval=0.001)
-    check_nodes(circuit, simulate(circuit))
+    res = simulate(circuit)
+    assert np.ptp(res["R3.i"]) > 1e-3  # the bridge carries current, so the check is not vacuous
     chain = build(
         {"wall": ("translational.Fixed",), "k1": ("translational.Spring", {"c": 10.0}),
          "d1": ("translational.Damper", {"d": 0.5}), "m1": ("translational.Mass", {"m": 1.0}, {"s": 0.1}),
@@ -295,4 +301,8 @@ def test_kirchhoff_and_force_balance_hold_at_every_node():
         [["wall.flange", "k1.flange_a", "d1.flange_a"], ["k1.flange_b", "d1.flange_b", "m1.flange_a"],
          ["m1.flange_b", "k2.flange_a"], ["k2.flange_b", "m2.flange_a"], ["m2.flange_b", "F.flange"]],
         t_end=2.0, interval=0.002)
-    check_nodes(chain, simulate(chain))
+    res = simulate(chain)
+    assert np.ptp(res["k2.f"]) > 0.1
+    broken = Result(res.time, {**res.values, "k2.flange_a.f": res["k2.flange_a.f"] * 1.001})
+    with pytest.raises(AssertionError, match="through sum"):
+        check_nodes(chain, broken)

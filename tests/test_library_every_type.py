@@ -24,9 +24,13 @@ TIES = {
 NOMINAL = [n for n in registry().names() if n.split(".", 1)[0] in DOMAINS]
 
 
+#: parameters that move a type off a degenerate rest point (a relation exactly zero for all time)
+PARAMS = {"translational.ElastoGap": {"s_rel0": 0.01}}  # starts in contact, pushing the ties apart
+
+
 def fixture(type_name: str):
     t = registry()[type_name]
-    comps = {"dut": (type_name,)}
+    comps = {"dut": (type_name, PARAMS.get(type_name, {}))}
     conns = []
     for port in t.ports:
         d = DOMAINS[port.domain]

@@ -179,3 +179,57 @@ def test_large_input_is_refused_before_parsing(tmp_path):
 def test_unknown_suffix():
     with pytest.raises(InputError, match="unknown model format"):
         load("model.json")
+
+
+# -- reader errors at their position -----------------------------------------------------------
+
+@pytest.mark.parametrize(
+    "text, where, fragment",
+    [
+        ("sra: 1\nmodel: m\ndescription: " + "[" * 100 + "]" * 100, "f.yaml:3:", "maximum depth"),
+        ("sra: 1\nmodel: !!python/object:os.system x\n", "f.yaml:2:8", "is not supported"),
+        ("sra: 1\nmodel: m\n<<: {a: 1}\n", "f.yaml:3:1", "merge keys"),
+        ("", "f.yaml:1:1", "empty document"),
+        ("- 1\n", "f.yaml:1:1", "must be a mapping"),
+        ("model: m\n", "f.yaml:1:1", "missing format version"),
+        ("sra: 1\nmodel: m\ncomponents: [{name: R, type: t, params: {R: {a: 1}}}]\n", "f.yaml:3:45",
+         "components[0].params.R: invalid value {'a': 1} (expected bool or int or float or str"),
+        ("sra: 1\nmodel: m\nexperiment: {solver: Euler}\n", "f.yaml:3:22", "experiment.solver: input should be 'auto', 'BDF'"),
+        ("sra: 1\nmodel: m\ncomponents: [{name: R}]\n", "f.yaml:3:14", "components[0].type: field required"),
+    ],
+)
+def test_yaml_reader_errors(text, where, fragment):
+    with pytest.raises(InputError) as info:
+        loads(text, "yaml", "f.yaml")
+    assert str(info.value).startswith(where) and fragment in str(info.value)
+
+
+def test_xml_quoting_keeps_strings_strings():
+    n = Netlist.model_validate({"sra": 1, "model": "10", "components": [
+        {"name": "a", "type": "t", "params": {"s": "10", "q": "'x'", "e": "", "t": [[0, 1], [2, 3]], "l": [1.5], "b": True}}]})
+    xml = dumps(n, "xml")
+    assert '<param name="s">\'10\'</param>' in xml and '<param name="b">true</param>' in xml
+    assert "<row>0.0 1.0</row>" in xml and "<list>1.5</list>" in xml
+    assert 'model="10"' in xml  # a name is always text, never quoted
+    assert to_document(loads(xml, "xml")) == to_document(n)
+
+
+@pytest.mark.parametrize(
+    "xml, where, fragment",
+    [
+        ('<netlist sra="1" model="m">\n  <componentz name="a"/>\n</netlist>', "f.xml:2:3", "unknown element <componentz>"),
+        ('<model sra="1"/>', "f.xml:1:1", "root element must be <netlist>"),
+        ('<netlist sra="1" model="m" colour="red"/>', "f.xml:1:28", "unknown key 'colour'"),
+        ('<netlist sra="1" model="m">\n <component name="a" type="t">\n  <param>1</param>\n </component>\n</netlist>',
+         "f.xml:3:3", "needs a name attribute"),
+        ('<netlist sra="1" model="m">\n <component name="a" type="t">\n  <param name="x">1</param><param name="x">2</param>\n'
+         ' </component>\n</netlist>', "f.xml:3:", "duplicate key 'x'"),
+        ('<netlist sra="1" model="m"><change op="x" target="y"><before>{oops</before></change></netlist>', "f.xml:1:",
+         "must hold JSON"),
+        ('<netlist sra="2" model="m"/>', "f.xml:1:10", "unknown format version 2"),
+    ],
+)
+def test_xml_reader_errors(xml, where, fragment):
+    with pytest.raises(InputError) as info:
+        loads(xml, "xml", "f.xml")
+    assert str(info.value).startswith(where) and fragment in str(info.value)

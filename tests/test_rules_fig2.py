@@ -4,25 +4,13 @@ from __future__ import annotations
 
 from collections import Counter
 
-from rules_models import DATA
+from rules_models import DATA, assert_matches
 
 from sra_aug.netlist.io import load
 from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import load_selection
 
 FIG2 = DATA / "fig2"
-
-
-def assert_matches(got, expected):
-    """Structure equal; each fault record agrees on every field the expected file writes."""
-    assert [(c.name, c.type, c.params) for c in got.components] == \
-           [(c.name, c.type, c.params) for c in expected.components]
-    assert got.connections == expected.connections
-    assert got.outputs == expected.outputs and got.experiment == expected.experiment
-    assert [f.name for f in got.faults] == [f.name for f in expected.faults]
-    for g, e in zip(got.faults, expected.faults):
-        written = e.model_dump(by_alias=True, exclude_unset=True)
-        assert {k: v for k, v in g.model_dump(by_alias=True).items() if k in written} == written
 
 
 def test_figure2_structure_and_edit_counts():

@@ -59,3 +59,10 @@ def test_a_worker_killed_mid_sweep_loses_no_rows(tmp_path, cluster):
         ref_runner.run(FunctionModel(toy, REQS), plan.scenarios, ref.extend)
     by_id = {r.scenario: r for r in seen}
     assert all(by_id[r.scenario] == r for r in ref)
+
+
+def test_unreachable_scheduler_is_an_input_error():
+    from sra_aug.errors import InputError
+
+    with pytest.raises(InputError, match="cannot reach the Dask scheduler"):
+        DaskRunner("tcp://127.0.0.1:9", timeout=0.5).client()

@@ -1,6 +1,5 @@
 """Sweep plans: option parsing, the modes, deterministic ids, sampling and plan files."""
 
-import itertools
 
 import numpy as np
 import pytest

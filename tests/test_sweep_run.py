@@ -105,7 +105,7 @@ SCRIPT = textwrap.dedent(
     from sra_aug.sweep.plan import make_plan, parse_fault_option
     from sra_aug.sweep.runner_local import LocalRunner
     plan = make_plan([parse_fault_option("leak=0:1:0.02")], "one-at-a-time")
-    model = FunctionModel(toy, ("pressure", "supply"), (("sleep", 0.02),))
+    model = FunctionModel(toy, ("pressure", "supply"), (("gate", {gate!r}),))
     with LocalRunner({workers}) as runner:
         run_sweep(model, plan, {out!r}, runner, resume={resume})
     """
@@ -113,8 +113,12 @@ SCRIPT = textwrap.dedent(
 
 
 def _start(out, workers, resume=False):
-    code = SCRIPT.format(here=str(HERE), out=str(out), workers=workers, resume=resume)
+    code = SCRIPT.format(here=str(HERE), out=str(out), workers=workers, resume=resume, gate=str(_gate(out)))
     return subprocess.Popen([sys.executable, "-c", code], stderr=subprocess.PIPE, start_new_session=True)
+
+
+def _gate(out: Path) -> Path:
+    return out.parent / "gate"
 
 
 def _wait_rows(journal: Path, n: int, proc, timeout=30.0):
@@ -132,21 +136,23 @@ def _wait_rows(journal: Path, n: int, proc, timeout=30.0):
 def test_resume_after_kill_9_loses_and_duplicates_nothing(tmp_path, workers):
     out = tmp_path / "sweep.csv"
     journal = sidecar(out, "journal.jsonl")
-    proc = _start(out, workers)
+    proc = _start(out, workers)  # runs leak <= 0.5 (26 scenarios), then waits at the gate
     _wait_rows(journal, 10, proc)
     os.killpg(proc.pid, signal.SIGKILL)  # the sweep and its workers, mid-run
     proc.wait()
     assert not out.exists()
     kept = journal.read_bytes().count(b"\n")
-    assert 10 <= kept < 51
+    assert 10 <= kept <= 26
     plan = make_plan([parse_fault_option("leak=0:1:0.02")], "one-at-a-time")
+    model = FunctionModel(toy, REQS, (("gate", str(_gate(out))),))
     # a plain rerun refuses to overwrite the unfinished sweep
     with pytest.raises(InputError, match="--resume"):
         with LocalRunner(1) as runner:
-            run_sweep(FunctionModel(toy, REQS, (("sleep", 0.02),)), plan, out, runner)
+            run_sweep(model, plan, out, runner)
+    _gate(out).touch()
     with LocalRunner(2) as runner:
-        result = run_sweep(FunctionModel(toy, REQS, (("sleep", 0.02),)), plan, out, runner, resume=True)
-    assert result.resumed >= kept - 1 and result.resumed + result.computed == 51
+        result = run_sweep(model, plan, out, runner, resume=True)
+    assert result.resumed == kept and result.resumed + result.computed == 51
     ref, _ = sweep(tmp_path, "ref", FunctionModel(toy, REQS), plan, 1)
     assert out.read_bytes() == ref.read_bytes()
 
@@ -163,16 +169,26 @@ def test_resume_checks_the_plan_and_model(tmp_path):
             run_sweep(FunctionModel(toy, REQS, (("sleep", 0.0),)), plan_of("leak=0:1:0.5"), out, runner, resume=True)
 
 
-def test_ctrl_c_stops_cleanly_and_keeps_finished_rows(tmp_path):
+def test_ctrl_c_stops_at_once_and_keeps_finished_rows(tmp_path):
     out = tmp_path / "sweep.csv"
     journal = sidecar(out, "journal.jsonl")
-    proc = _start(out, 2)
+    proc = _start(out, 2)  # its workers end up waiting at the gate, mid-task
     _wait_rows(journal, 10, proc)
-    os.killpg(proc.pid, signal.SIGINT)
-    assert proc.wait(timeout=20) != 0
+    time.sleep(0.3)
+    os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
+    assert proc.wait(timeout=20) != 0  # it does not wait for the blocked tasks
     stderr = proc.stderr.read().decode()
-    assert "KeyboardInterrupt" in stderr  # the script itself has no handler; the CLI prints a hint
-    assert "Process" not in stderr.replace("KeyboardInterrupt", "")  # workers ignore SIGINT: no traces
-    lines = journal.read_bytes().splitlines()
-    ids = [json.loads(line)["scenario"] for line in lines]
-    assert len(ids) == len(set(ids)) >= 10
+    assert "KeyboardInterrupt" in stderr  # the script has no handler; the CLI prints a hint instead
+    assert "concurrent/futures/process.py" not in stderr  # workers ignore SIGINT: no traces from them
+    ids = [json.loads(line)["scenario"] for line in journal.read_bytes().splitlines()]
+    assert len(ids) == len(set(ids)) and 10 <= len(ids) <= 26
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_bad_input_stops_the_sweep_instead_of_filling_it_with_failures(tmp_path, workers):
+    from sweep_toy import bad_input
+
+    with pytest.raises(InputError, match="needs a function"):
+        sweep(tmp_path, "bad", FunctionModel(bad_input, REQS), plan_of("leak=0:1:0.5"), workers)
+    assert not (tmp_path / "bad" / "sweep.csv").exists()

@@ -14,5 +14,11 @@ connections:
   - [hub.flange_b, brake.flange_a]
   - [brake.flange_b, housing.flange]
   - [pedal.y, brake.u]
-outputs: [vehicle.v, brake.tau]
+outputs: [vehicle.v, brake.tau, pedal.y]
 experiment: {t_end: 8.0}
+requirements:
+  - name: stop_within_7s
+    doc: "The vehicle shall brake from 100 km/h to a stop within 7 s (the paper's section 4.2): its speed 7 s after the brake pedal is pressed is below 1 km/h."
+    assert:
+      - 'at(vehicle.v, cross(pedal.y, 0.5 * max(pedal.y)) + 7) < q(1, "km/h")'
+    validity: 'max(pedal.y) > 0'

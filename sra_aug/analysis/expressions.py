@@ -167,7 +167,7 @@ _FORBIDDEN = {
 
 
 class _Reject(Exception):
-    """A compile- or run-time complaint about one node (turned into an InputError with context)."""
+    """A complaint about one node at compile time (turned into an InputError with context)."""
 
     def __init__(self, message: str, node: ast.AST | None = None) -> None:
         super().__init__(message)
@@ -192,10 +192,11 @@ def compile_expression(text: str, where: str = "expression", pos: SourcePos | No
     """Compile ``text``; errors are InputErrors that name ``where`` and the column in the text."""
     if not isinstance(text, str) or not text.strip():
         raise InputError(f"{where}: empty expression", pos)
+    text = text.strip()
     if len(text) > MAX_LENGTH:
         raise InputError(f"{where}: expression longer than {MAX_LENGTH} characters", pos)
     try:
-        tree = ast.parse(text.strip(), mode="eval")
+        tree = ast.parse(text, mode="eval")
     except SyntaxError as err:
         raise InputError(f"{where}: syntax error at column {err.offset or 1} of {_quote(text)}: {err.msg}", pos) from None
     except (RecursionError, MemoryError, ValueError):
@@ -377,6 +378,9 @@ class _Compiler:
             if kw.arg in given:
                 raise _Reject(f"{name}() got argument {kw.arg!r} twice", kw)
             given[kw.arg] = kw.value
+        points = [given.get(k) for k in ("xs", "ys")]
+        if all(isinstance(n, (ast.List, ast.Tuple)) for n in points) and len(points[0].elts) != len(points[1].elts):
+            raise _Reject(f"{name}(): xs and ys must have the same number of points", node)
         args: list[Eval] = []
         first_kind = SCALAR
         for i, p in enumerate(params):

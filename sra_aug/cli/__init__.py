@@ -19,6 +19,8 @@ from sra_aug.cli import model_cmds  # noqa: F401,E402  validate, show, convert, 
 from sra_aug.cli import sweep_cmds  # noqa: F401,E402  sweep, plot, report, fmea
 from sra_aug.cli import check_cmds  # noqa: F401,E402  check
 from sra_aug.cli import fault_cmds  # noqa: F401,E402  faults, set
+from sra_aug.cli import augment_cmds  # noqa: F401,E402  augment, rules, diff
+from sra_aug.cli import sim_cmds  # noqa: F401,E402  simulate, compile, compare
 
 
 def main() -> None:

@@ -244,11 +244,15 @@ def report(
         path = manifest.get("model", {}).get("path")
         if not path or not Path(path).exists():
             raise InputError(f"the sweep's model file {path!r} is not available for the diff")
-        try:
-            from sra_aug.report.diff import diff_report
-        except ImportError:
-            raise InputError("the model diff is not available in this installation") from None
-        diff_html = diff_report(load(nominal), load(Path(path)), "html")
+        from sra_aug.report.diff import build_diff, draw_structures, html_fragment
+
+        nom, aug = load(nominal), load(Path(path))
+        before, after = draw_structures(nom, aug)
+        diff_html = (
+            f"<div style='display:flex;flex-wrap:wrap;gap:1em'><figure style='flex:1 1 500px'>{before}"
+            f"<figcaption>before</figcaption></figure><figure style='flex:1 1 500px'>{after}"
+            f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(build_diff(nom, aug))}"
+        )
     page = html_report(
         f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
         table,

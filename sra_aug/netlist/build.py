@@ -30,6 +30,16 @@ def _document_path(loc: tuple, smap: SourceMap) -> tuple:
     return ()
 
 
+def _message(errors: list[dict], first: dict, path: tuple) -> str:
+    """One message; for a value that matches no member of a union, the members it could be."""
+    members = [str(e["loc"][len(path)]) for e in errors
+               if tuple(e["loc"][: len(path)]) == path and len(e["loc"]) > len(path)]
+    if len(members) > 1:
+        return f"invalid value {first['input']!r} (expected {' or '.join(dict.fromkeys(members))})"
+    msg = first["msg"]
+    return msg[:1].lower() + msg[1:]
+
+
 def to_netlist(data: Any, smap: SourceMap) -> Netlist:
     """Validate a document against the Netlist model; the first error is reported at its source."""
     if not isinstance(data, dict):
@@ -51,6 +61,6 @@ def to_netlist(data: Any, smap: SourceMap) -> Netlist:
             raise InputError(f"{where}: {msg}" if where else msg, pos) from None
         pos = smap.lookup(path)
         where = _path_text(tuple(first["loc"]) if first["type"] == "missing" else path)
-        raise InputError(f"{where}: {first['msg'].lower()}", pos) from None
+        raise InputError(f"{where}: {_message(err.errors(), first, path)}", pos) from None
     netlist._source = smap
     return netlist

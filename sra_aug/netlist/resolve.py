@@ -18,7 +18,7 @@ import math
 import os
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -38,7 +38,8 @@ MAX_INCLUDE_DEPTH = 32
 
 
 def _hint(name: str, known: Iterable[str]) -> str:
-    found = difflib.get_close_matches(name, list(known), n=1, cutoff=0.5)
+    known = list(known)
+    found = [k for k in known if k.lower() == name.lower()] or difflib.get_close_matches(name, known, n=1, cutoff=0.5)
     return f" (did you mean {found[0]!r}?)" if found else ""
 
 
@@ -101,6 +102,16 @@ def _table(parameter: Parameter, raw: Any) -> np.ndarray:
     return table
 
 
+class _At(NamedTuple):
+    """A place in a source file, looked up only when an error needs it (lookups cost)."""
+
+    smap: SourceMap
+    path: tuple
+
+    def pos(self) -> SourcePos:
+        return self.smap.lookup(self.path)
+
+
 @dataclass
 class _TypeInfo:
     """What resolution needs of a type, computed once per type per call."""
@@ -151,7 +162,7 @@ class _Level:
     components: dict[str, str] = field(default_factory=dict)  # local name -> flat name
     subsystems: dict[str, "_Level"] = field(default_factory=dict)
     exposed: dict[str, PortKey] = field(default_factory=dict)
-    connected: dict[PortKey, SourcePos] = field(default_factory=dict)  # ports joined in this file
+    connected: dict[PortKey, _At] = field(default_factory=dict)  # ports joined in this file
 
 
 class _Resolver:
@@ -159,23 +170,23 @@ class _Resolver:
         self.registry = registry()
         self.infos: dict[str, _TypeInfo] = {}
         self.components: dict[str, ResolvedComponent] = {}
-        self.comp_pos: dict[str, SourcePos] = {}
+        self.comp_pos: dict[str, _At] = {}
         self.node_of: dict[PortKey, int] = {}
         self.nodes: dict[int, list[PortKey]] = {}
-        self.node_pos: dict[int, SourcePos] = {}
-        self.ref_pos: dict[PortKey, SourcePos] = {}
+        self.node_pos: dict[int, _At] = {}
+        self.ref_pos: dict[PortKey, _At] = {}
         self.outputs: list[str] = []
         self._next_node = 0
 
     # -- components ---------------------------------------------------------------------------
 
-    def info(self, type_name: str, pos: SourcePos) -> _TypeInfo:
+    def info(self, type_name: str, at: _At) -> _TypeInfo:
         found = self.infos.get(type_name)
         if found is None:
             try:
                 t = self.registry[type_name]
             except UnknownTypeError as err:
-                raise InputError(str(err), pos) from None
+                raise InputError(str(err), at.pos()) from None
             found = self.infos[type_name] = _type_info(t)
         return found
 
@@ -190,7 +201,7 @@ class _Resolver:
             flat = prefix + comp.name
             lv.components[comp.name] = flat
             self.components[flat] = self.component(comp, flat, path, smap, overrides.pop(flat, {}))
-            self.comp_pos[flat] = smap.lookup(path)
+            self.comp_pos[flat] = _At(smap, path)
         for j, sub in enumerate(netlist.subsystems):
             path = ("subsystems", j)
             if sub.name in lv.components or sub.name in lv.subsystems:
@@ -199,12 +210,12 @@ class _Resolver:
         for k, conn in enumerate(netlist.connections):
             self.connect(lv, conn, ("connections", k))
         for k, ref in enumerate(netlist.outputs):
-            self.outputs.append(self.output(lv, ref, smap.lookup(("outputs", k))))
+            self.outputs.append(self.output(lv, ref, _At(smap, ("outputs", k))))
         return lv
 
     def component(self, comp, flat: str, path: tuple, smap: SourceMap,
                   overrides: dict[str, tuple[Any, SourcePos]]) -> ResolvedComponent:
-        info = self.info(comp.type, smap.lookup(path + ("type",)))
+        info = self.info(comp.type, _At(smap, path + ("type",)))
         params = dict(info.defaults)
         structural = dict(info.structural_defaults)
         given = {k: (v, None) for k, v in comp.params.items()}
@@ -256,6 +267,7 @@ class _Resolver:
         inner = load(file)
         prefix = parent.prefix + sub.name + "."
         mine: dict[str, dict[str, tuple[Any, SourcePos]]] = {}
+        key_pos: dict[str, SourcePos] = {}
         for key in sub.params:
             comp, _, pname = key.rpartition(".")
             kpos = smap.lookup_key(path + ("params", key))
@@ -263,6 +275,7 @@ class _Resolver:
                 raise InputError(f"subsystem {sub.name!r}: override {key!r} must be written <component>.<parameter>", kpos)
             vpos = smap.lookup(path + ("params", key))
             mine.setdefault(prefix + comp, {})[pname] = (sub.params[key], vpos)
+            key_pos[prefix + comp] = kpos
         for flat, entries in mine.items():  # an outer override wins over one further in
             target = overrides.setdefault(flat, {})
             for pname, entry in entries.items():
@@ -270,48 +283,49 @@ class _Resolver:
         lv = self.level(inner, prefix, stack + (real,), overrides)
         for flat in list(mine):
             if flat in overrides:
-                key = next(iter(mine[flat]))
-                raise InputError(f"subsystem {sub.name!r} has no component {flat[len(prefix):]!r}", mine[flat][key][1])
+                raise InputError(f"subsystem {sub.name!r} has no component {flat[len(prefix):]!r}", key_pos[flat])
         for name, ref in sub.expose.items():
-            lv.exposed[name] = self.port(lv, ref, smap.lookup(path + ("expose", name)))
+            lv.exposed[name] = self.port(lv, ref, _At(smap, path + ("expose", name)))
         return lv
 
     # -- connections --------------------------------------------------------------------------
 
-    def port(self, lv: _Level, ref: str, pos: SourcePos) -> PortKey:
+    def port(self, lv: _Level, ref: str, at: _At) -> PortKey:
         """The flat (component, port) that a reference written in level ``lv`` names."""
         head, dot, rest = ref.partition(".")
         if not dot or not rest:
-            raise InputError(f"port reference {ref!r} must be written <component>.<port>", pos)
+            raise InputError(f"port reference {ref!r} must be written <component>.<port>", at.pos())
         if head in lv.components:
             flat = lv.components[head]
             ports = self.infos[self.components[flat].type.name].ports
             if rest not in ports:
-                raise InputError(f"component {flat!r} has no port {rest!r}{_hint(rest, ports)}", pos)
+                raise InputError(f"component {flat!r} has no port {rest!r}{_hint(rest, ports)}", at.pos())
             return flat, rest
         if head in lv.subsystems:
             sub = lv.subsystems[head]
             if rest not in sub.exposed:
                 known = ", ".join(sorted(sub.exposed)) or "none"
-                raise InputError(f"subsystem {head!r} exposes no port {rest!r} (exposed: {known})", pos)
+                raise InputError(f"subsystem {head!r} exposes no port {rest!r} (exposed: {known})", at.pos())
             return sub.exposed[rest]
-        raise InputError(f"unknown component {head!r} in {ref!r}{_hint(head, list(lv.components) + list(lv.subsystems))}", pos)
+        known = list(lv.components) + list(lv.subsystems)
+        raise InputError(f"unknown component {head!r} in {ref!r}{_hint(head, known)}", at.pos())
 
     def connect(self, lv: _Level, refs: list[str], path: tuple) -> None:
-        pos = lv.smap.lookup(path)
+        at = _At(lv.smap, path)
         if len(refs) < 2:
-            raise InputError("a connection joins at least two ports", pos)
+            raise InputError("a connection joins at least two ports", at.pos())
         keys = []
         for k, ref in enumerate(refs):
-            rpos = lv.smap.lookup(path + (k,))
-            key = self.port(lv, ref, rpos)
+            rat = _At(lv.smap, path + (k,))
+            key = self.port(lv, ref, rat)
             if key in lv.connected:
-                raise InputError(f"port '{key[0]}.{key[1]}' is connected twice (first at {lv.connected[key]})", rpos)
-            lv.connected[key] = rpos
+                first = lv.connected[key].pos()
+                raise InputError(f"port '{key[0]}.{key[1]}' is connected twice (first at {first})", rat.pos())
+            lv.connected[key] = rat
             keys.append(key)
-            self.ref_pos.setdefault(key, rpos)
+            self.ref_pos.setdefault(key, rat)
         targets = {self.node_of[k] for k in keys if k in self.node_of}
-        node = min(targets) if targets else self._new_node(pos)
+        node = min(targets) if targets else self._new_node(at)
         for other in sorted(targets - {node}):
             for key in self.nodes.pop(other):
                 self.node_of[key] = node
@@ -321,26 +335,26 @@ class _Resolver:
                 self.node_of[key] = node
                 self.nodes[node].append(key)
 
-    def _new_node(self, pos: SourcePos) -> int:
+    def _new_node(self, at: _At) -> int:
         n = self._next_node
         self._next_node += 1
         self.nodes[n] = []
-        self.node_pos[n] = pos
+        self.node_pos[n] = at
         return n
 
     # -- outputs ------------------------------------------------------------------------------
 
-    def output(self, lv: _Level, ref: str, pos: SourcePos) -> str:
+    def output(self, lv: _Level, ref: str, at: _At) -> str:
         head, dot, rest = ref.partition(".")
         if head in lv.subsystems and dot:
-            return self.output(lv.subsystems[head], rest, pos)
+            return self.output(lv.subsystems[head], rest, at)
         if head not in lv.components or not dot:
             known = list(lv.components) + list(lv.subsystems)
-            raise InputError(f"output {ref!r}: unknown component {head!r}{_hint(head, known)}", pos)
+            raise InputError(f"output {ref!r}: unknown component {head!r}{_hint(head, known)}", at.pos())
         flat = lv.components[head]
         names = self.infos[self.components[flat].type.name].outputs
         if rest not in names:
-            raise InputError(f"output {ref!r}: component {flat!r} has no variable {rest!r}{_hint(rest, names)}", pos)
+            raise InputError(f"output {ref!r}: component {flat!r} has no variable {rest!r}{_hint(rest, names)}", at.pos())
         return f"{flat}.{rest}"
 
     # -- whole-model checks -------------------------------------------------------------------
@@ -356,25 +370,25 @@ class _Resolver:
                 if p.domain != dom:
                     raise InputError(
                         f"ports of different domains in one node: '{first[0]}.{first[1]}' is {dom}, "
-                        f"'{key[0]}.{key[1]}' is {p.domain}", self.ref_pos[key])
+                        f"'{key[0]}.{key[1]}' is {p.domain}", self.ref_pos[key].pos())
                 if p.causality == "output":
                     drivers.append(key)
             if DOMAINS[dom].is_signal:
                 if len(drivers) > 1:
                     a, b = drivers[0], drivers[1]
-                    raise InputError(f"two signal outputs in one node: '{a[0]}.{a[1]}' and '{b[0]}.{b[1]}'", self.ref_pos[b])
+                    raise InputError(f"two signal outputs in one node: '{a[0]}.{a[1]}' and '{b[0]}.{b[1]}'", self.ref_pos[b].pos())
                 if not drivers:
-                    raise InputError("a signal node needs one output to drive its inputs", self.node_pos[n])
+                    raise InputError("a signal node needs one output to drive its inputs", self.node_pos[n].pos())
             out.append(list(keys))
         for flat, comp in self.components.items():
             for p in comp.type.ports:
                 if (flat, p.name) in self.node_of:
                     continue
                 if p.required:
-                    raise InputError(f"component {flat!r}: port {p.name!r} must be connected", self.comp_pos[flat])
+                    raise InputError(f"component {flat!r}: port {p.name!r} must be connected", self.comp_pos[flat].pos())
                 if p.causality == "input" and p.default is None:
                     raise InputError(f"component {flat!r}: signal input {p.name!r} is not connected and has no default",
-                                     self.comp_pos[flat])
+                                     self.comp_pos[flat].pos())
         return out
 
     def port_of(self, key: PortKey):

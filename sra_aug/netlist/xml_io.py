@@ -225,7 +225,8 @@ class _Reader:
 
     def here(self, el: etree._Element) -> tuple[int, int]:
         line = el.sourceline or 1
-        return line, self.col(line, f"<{el.tag}")
+        name = etree.QName(el).localname if isinstance(el.tag, str) else ""
+        return line, self.col(line, f"<{el.prefix}:{name}" if el.prefix else f"<{name}")
 
     def error(self, msg: str, el: etree._Element) -> InputError:
         line, col = self.here(el)
@@ -242,6 +243,12 @@ class _Reader:
             what = "XInclude is not supported" if el.tag.startswith("{" + _XINCLUDE_NS) else "namespaced elements are not supported"
             raise self.error(what, el)
 
+    def leaf(self, el: etree._Element) -> None:
+        """An element that holds only text."""
+        for c in el:
+            self.check(c)
+            raise self.error(f"<{el.tag}> holds only text, not <{c.tag}>", c)
+
     def scalar(self, text: str | None, verbatim: bool) -> Any:
         text = text or ""
         if verbatim:
@@ -251,10 +258,11 @@ class _Reader:
         value = resolve_scalar(text)
         return "" if value is None else value
 
-    def entry_value(self, el: etree._Element, verbatim: bool, path: tuple) -> Any:
+    def entry_value(self, el: etree._Element, verbatim: bool) -> Any:
         children = list(el)
         for c in children:
             self.check(c)
+            self.leaf(c)
         if not children:
             return self.scalar(el.text, verbatim)
         tags = {c.tag for c in children}
@@ -288,6 +296,8 @@ class _Reader:
                 known = ", ".join(f"<{t}>" for t in by_tag) or "none"
                 raise self.error(f"unknown element <{child.tag}> in <{el.tag}> (known: {known})", child)
             key = form.name
+            if form.kind in ("text", "json", "strings"):
+                self.leaf(child)
             if form.kind in ("text", "json", "model"):
                 if key in out:
                     raise self.error(f"<{child.tag}> given twice", child)
@@ -313,7 +323,7 @@ class _Reader:
                 if name in entries:
                     raise self.error(f"duplicate key {name!r}", child)
                 self.mark(path + (key, name), child)
-                entries[name] = self.entry_value(child, form.verbatim, path + (key, name))
+                entries[name] = self.entry_value(child, form.verbatim)
             elif form.kind == "strings":
                 items = out.setdefault(key, [])
                 self.mark(path + (key, len(items)), child)
@@ -327,6 +337,7 @@ class _Reader:
                     self.check(port)
                     if port.tag != PORT_TAG:
                         raise self.error(f"<{child.tag}> holds only <{PORT_TAG}> elements", port)
+                    self.leaf(port)
                     self.mark(cpath + (k,), port)
                     refs.append(port.text or "")
                 conns.append(refs)

@@ -60,6 +60,8 @@ class _Builder:
     def check(self, node: Any) -> None:
         if getattr(node, "anchor", None) is not None:
             raise InputError("anchors and aliases are not supported", _pos(self.file, node))
+        if str(node.tag) == _CORE + "merge":
+            raise InputError("merge keys ('<<') are not supported", _pos(self.file, node))
         if str(node.tag) not in _KNOWN_TAGS:
             raise InputError(f"tag {str(node.tag)!r} is not supported", _pos(self.file, node))
 

@@ -1,4 +1,4 @@
-"""What every rule shares: the rule protocol, the rule registry and fault naming.
+"""What every rule shares: the rule protocol and the rule registry.
 
 A rule is a small frozen dataclass whose fields are its options (a Selection), with
 ``candidates(graph)`` (what it would change, in a deterministic order, leaving out what an earlier augmentation placed already) and ``rewrite(candidate, editor)`` (the edit,
@@ -9,7 +9,6 @@ from __future__ import annotations
 
 from typing import Any, ClassVar, Protocol
 
-from sra_aug.library.faults.catalogue import next_name
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph
 
@@ -31,8 +30,3 @@ def register_rule(cls: type) -> type:
         raise ValueError(f"rule {cls.name} registered twice")
     RULES[cls.name] = cls
     return cls
-
-
-def fresh_name(graph: ModelGraph, prefix: str) -> str:
-    """The catalogue's naming rule: ``<prefix><n>``, n the smallest not used by a component or fault."""
-    return next_name(prefix, [*graph.components(), *graph.fault_names()])

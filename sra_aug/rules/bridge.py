@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sra_aug.rules.base import fresh_name, register_rule
+from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
@@ -20,8 +20,11 @@ from sra_aug.rules.selection import Selection
 
 @dataclass(frozen=True)
 class BridgeCandidate:
+    """A bridge of ``kind`` between the connections of ports ``a`` and ``b`` (on their first nets)."""
+
     a: str
     b: str
+    nets: tuple[int, int]
     kind: FaultKind
 
     @property
@@ -41,7 +44,6 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
     when both ends have the same selected physical domain and one end touches a picked component.
     """
     groups, index = _group_index(graph)
-    elements = graph.fault_elements()
     comps_of = [
         {split_ref(r)[0] for r in graph.nominal_ports(g) if graph.kind(split_ref(r)[0]) == COMPONENT}
         for g in groups
@@ -57,8 +59,6 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
             nxt = set()
             for gi in frontier:
                 for comp in comps_of[gi]:
-                    if comp in elements:
-                        continue
                     nxt.update(index[n] for n in graph.ports(comp).values())
             frontier = nxt - seen
             seen |= nxt
@@ -105,15 +105,12 @@ class NodePair:
             for kind in placeable("bridge", domain, None, self.selection.kinds):
                 if (kind.kind, pair) not in bridged:
                     bridged.add((kind.kind, pair))
-                    out.append(BridgeCandidate(a, b, kind))
+                    out.append(BridgeCandidate(a, b, (groups[pair[0]][0], groups[pair[1]][0]), kind))
         return out
 
     def rewrite(self, candidate: BridgeCandidate, editor: GraphEditor) -> None:
         graph = editor.graph
-        groups, index = _group_index(graph)
-        net_a = groups[index[graph.resolve_net(candidate.a)]][0]
-        net_b = groups[index[graph.resolve_net(candidate.b)]][0]
-        name = fresh_name(graph, candidate.kind.prefix)
+        name = graph.fresh_name(candidate.kind.prefix)
         ports = element_ports(candidate.kind, graph.registry[candidate.kind.element])
-        editor.add_bridge(net_a, net_b, name, candidate.kind.element, ports=(ports[0], ports[1]))
+        editor.add_bridge(*candidate.nets, name, candidate.kind.element, ports=(ports[0], ports[1]))
         editor.add_fault(fault_record(candidate.kind, name, candidate.target, name))

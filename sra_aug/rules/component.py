@@ -41,7 +41,6 @@ def candidate_components(graph: ModelGraph, selection: Selection) -> list[str]:
 
 
 def _candidates(graph: ModelGraph, selection: Selection, parametric: bool) -> list[ComponentCandidate]:
-    existing = graph.fault_names()
     out = []
     for comp in candidate_components(graph, selection):
         carrier, faults = component_faults(graph.registry, nominal_type(graph.ctype(comp)))
@@ -50,7 +49,7 @@ def _candidates(graph: ModelGraph, selection: Selection, parametric: bool) -> li
                 continue
             if selection.kinds and fault.kind not in selection.kinds:
                 continue
-            if f"{comp}.{fault.suffix}" not in existing:
+            if not graph.has_fault(f"{comp}.{fault.suffix}"):
                 out.append(ComponentCandidate(comp, carrier, fault))
     return out
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sra_aug.rules.base import fresh_name, register_rule
+from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
@@ -21,14 +21,19 @@ from sra_aug.rules.selection import Selection
 
 @dataclass(frozen=True)
 class PortCandidate:
-    """A fault of ``kind`` at ``target`` (a port reference; for one-pin faults, on its node)."""
+    """A two-pin fault of ``kind`` at the port ``target``."""
 
     target: str
     kind: FaultKind
 
 
-def _placed(graph: ModelGraph, kind: FaultKind, targets: set[str]) -> bool:
-    return any(f.kind == kind.kind and f.fault_class == kind.fault_class and f.target in targets for f in graph.faults)
+@dataclass(frozen=True)
+class NodeCandidate:
+    """A one-pin fault of ``kind`` on ``net``, the first net of the connection of ``target``."""
+
+    target: str
+    net: int
+    kind: FaultKind
 
 
 @register_rule
@@ -52,18 +57,19 @@ class TwoPin:
         return out
 
     def candidates(self, graph: ModelGraph) -> list[PortCandidate]:
+        placed = graph.placed("connector")
         out = []
         for ref in self._ports(graph):
             domain = graph.port(ref).domain
             if not self.selection.covers_physical(domain):
                 continue
             for kind in placeable("connector", domain, 2, self.selection.kinds):
-                if not _placed(graph, kind, {ref}):
+                if (kind.kind, ref) not in placed:
                     out.append(PortCandidate(ref, kind))
         return out
 
     def rewrite(self, candidate: PortCandidate, editor: GraphEditor) -> None:
-        name = fresh_name(editor.graph, candidate.kind.prefix)
+        name = editor.graph.fresh_name(candidate.kind.prefix)
         node_port, port_port = element_ports(candidate.kind, editor.graph.registry[candidate.kind.element])
         editor.insert_between(candidate.target, name, candidate.kind.element, node_port=node_port, port_port=port_port)
         editor.add_fault(fault_record(candidate.kind, name, candidate.target, name))
@@ -91,22 +97,22 @@ class OnePin:
                 out.append((nominal[0], group))
         return out
 
-    def candidates(self, graph: ModelGraph) -> list[PortCandidate]:
+    def candidates(self, graph: ModelGraph) -> list[NodeCandidate]:
+        placed = graph.placed("connector")
         out = []
         for target, group in self._connections(graph):
             domain = graph.net_domain(group[0])
             if not self.selection.covers_physical(domain):
                 continue
-            on_connection = {r for n in group for r in graph.net_ports(n)}
+            on_connection = [r for n in group for r in graph.net_ports(n)]
             for kind in placeable("connector", domain, 1, self.selection.kinds):
-                if not _placed(graph, kind, on_connection):
-                    out.append(PortCandidate(target, kind))
+                if not any((kind.kind, r) in placed for r in on_connection):
+                    out.append(NodeCandidate(target, group[0], kind))
         return out
 
-    def rewrite(self, candidate: PortCandidate, editor: GraphEditor) -> None:
+    def rewrite(self, candidate: NodeCandidate, editor: GraphEditor) -> None:
         graph = editor.graph
-        group = next(g for g in graph.connections() if graph.resolve_net(candidate.target) in g)
-        name = fresh_name(graph, candidate.kind.prefix)
+        name = graph.fresh_name(candidate.kind.prefix)
         (port,) = element_ports(candidate.kind, graph.registry[candidate.kind.element])
-        editor.attach(group[0], name, candidate.kind.element, port=port)
+        editor.attach(candidate.net, name, candidate.kind.element, port=port)
         editor.add_fault(fault_record(candidate.kind, name, candidate.target, name))

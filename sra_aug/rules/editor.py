@@ -188,16 +188,15 @@ class GraphEditor:
         ports = {port: self.graph.net_ports(net) for port, net in self.graph.ports(name).items()}
         for net in self.graph._remove_component(name):
             self.graph._drop_net_if_empty(net)
-        dropped = [f.name for f in self.graph.faults if f.element == name]
-        self.graph.faults = [f for f in self.graph.faults if f.element != name]
+        dropped = self.graph._drop_faults_of(name)
         before = {"type": comp.type, "params": dict(comp.params), "ports": ports, "faults": dropped}
         self._record("remove", name, before, None)
 
     def add_fault(self, fault: Fault) -> None:
         """Add a fault record (the fault is data; its element was placed by an operation above)."""
-        if fault.name in self.graph.fault_names():
+        if self.graph.has_fault(fault.name):
             raise InputError(f"a fault named {fault.name!r} exists already")
         if not self.graph.has_component(fault.element):
             raise InputError(f"fault {fault.name!r}: no element named {fault.element!r}")
-        self.graph.faults.append(fault)
+        self.graph._add_fault(fault)
 

@@ -56,10 +56,15 @@ class ModelGraph:
         self.g = nx.MultiGraph()
         self.registry = registry
         self.base = base  # the sections the graph does not model (experiment, outputs, ...)
-        self.faults: list[Fault] = [f.model_copy(deep=True) for f in base.faults]
+        self.faults: list[Fault] = []  # read freely; added and dropped through the editor only
         self.changes: list[Change] = [c.model_copy(deep=True) for c in base.changes]
+        self._fault_names: set[str] = set()
+        self._record_elements: set[str] = set()
+        self._name_hint: dict[str, int] = {}
         self._next_net = 0
         self._seq = itertools.count()
+        for f in base.faults:
+            self._add_fault(f.model_copy(deep=True))
 
     # construction ---------------------------------------------------------------------------
     @classmethod
@@ -116,6 +121,9 @@ class ModelGraph:
         new.base = self.base
         new.faults = list(self.faults)
         new.changes = list(self.changes)
+        new._fault_names = set(self._fault_names)
+        new._record_elements = set(self._record_elements)
+        new._name_hint = dict(self._name_hint)
         new._next_net = self._next_net
         new._seq = itertools.count(next(self._seq))
         return new
@@ -191,9 +199,6 @@ class ModelGraph:
                 return p.domain
         return None
 
-    def net_components(self, net: int) -> list[str]:
-        return list(dict.fromkeys(split_ref(r)[0] for r in self.net_ports(net)))
-
     def resolve_net(self, where: int | str) -> int:
         """A net given by id or by a port reference on it."""
         if isinstance(where, int):
@@ -210,18 +215,37 @@ class ModelGraph:
         ports = self.net_ports(net)
         return ports[0] if ports else f"net{net}"
 
-    def fault_elements(self) -> set[str]:
-        """Components that exist only to carry a fault (connector, bridge and signal elements).
+    def is_fault_element(self, name: str) -> bool:
+        """Whether a component exists only to carry a fault (a connector, bridge or signal element).
 
         Known from the fault records and from the element types' tags, so an element placed by
         hand is never taken for a nominal component.
         """
-        out = {f.element for f in self.faults if f.fault_class != "component"}
-        out.update(c for c in self.components() if self.ctype(c).tags & _ELEMENT_TAGS)
-        return out
+        if name in self._record_elements:
+            return True
+        return self.kind(name) == COMPONENT and bool(self.ctype(name).tags & _ELEMENT_TAGS)
 
-    def fault_names(self) -> set[str]:
-        return {f.name for f in self.faults}
+    def fault_elements(self) -> set[str]:
+        return {c for c in self.components() if self.is_fault_element(c)}
+
+    def has_fault(self, name: str) -> bool:
+        return name in self._fault_names
+
+    def placed(self, fault_class: str) -> set[tuple[str, str]]:
+        """(kind, target) of every fault of a class: what a rule must not place again."""
+        return {(f.kind, f.target) for f in self.faults if f.fault_class == fault_class}
+
+    def fresh_name(self, prefix: str) -> str:
+        """The catalogue's naming rule: ``<prefix><n>``, the smallest n >= 1 not used by a
+        component or a fault (see sra_aug.library.faults.catalogue).
+
+        Names are only added between removals, so the search resumes where the last one ended.
+        """
+        n = self._name_hint.get(prefix, 1)
+        while self.has_component(f"{prefix}{n}") or f"{prefix}{n}" in self._fault_names:
+            n += 1
+        self._name_hint[prefix] = n + 1
+        return f"{prefix}{n}"
 
     def connections(self) -> list[list[int]]:
         """The nominal connections: nets joined through two-pin connector fault elements.
@@ -240,8 +264,7 @@ class ModelGraph:
 
     def nominal_ports(self, nets: list[int]) -> list[str]:
         """Port references of nominal components (not fault elements) on the given nets."""
-        elements = self.fault_elements()
-        return [r for n in nets for r in self.net_ports(n) if split_ref(r)[0] not in elements]
+        return [r for n in nets for r in self.net_ports(n) if not self.is_fault_element(split_ref(r)[0])]
 
     # invariants ------------------------------------------------------------------------------
     def check(self) -> None:
@@ -303,7 +326,22 @@ class ModelGraph:
     def _remove_component(self, name: str) -> list[int]:
         nets = sorted(set(self.ports(name).values()))
         self.g.remove_node(_cnode(name))
+        self._name_hint.clear()  # the name is free again
         return nets
+
+    def _add_fault(self, fault: Fault) -> None:
+        self.faults.append(fault)
+        self._fault_names.add(fault.name)
+        if fault.fault_class != "component":
+            self._record_elements.add(fault.element)
+
+    def _drop_faults_of(self, element: str) -> list[str]:
+        dropped = [f.name for f in self.faults if f.element == element]
+        self.faults = [f for f in self.faults if f.element != element]
+        self._fault_names = {f.name for f in self.faults}
+        self._record_elements = {f.element for f in self.faults if f.fault_class != "component"}
+        self._name_hint.clear()
+        return dropped
 
     def _set_component(self, comp: Component, ctype: ComponentType) -> None:
         self.g.nodes[_cnode(comp.name)].update(component=comp, ctype=ctype)

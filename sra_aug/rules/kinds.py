@@ -137,7 +137,7 @@ def component_faults(registry: Registry, type_name: str) -> tuple[str | None, li
         for p in faultable_parameters(nominal)
     ]
     out += [
-        ComponentFault(b.kind, b.kind, b.domain, b.target or None, b.discrete, b.scale[1], b.doc)
+        ComponentFault(b.kind, b.kind, b.domain, None, b.discrete, b.scale[1], b.doc)
         for b in behaviours_for(nominal)
     ]
     return carrier, out

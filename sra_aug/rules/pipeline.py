@@ -19,7 +19,7 @@ from sra_aug.errors import InputError
 from sra_aug.library.types import Registry
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.rules import bridge, component, connector, signal  # noqa: F401  (register the rules)
-from sra_aug.rules.base import RULES
+from sra_aug.rules.base import RULES, Rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
 from sra_aug.rules.kinds import check_kinds
@@ -103,7 +103,7 @@ def _connected_port(graph: ModelGraph, ref: str, t: Target) -> int:
     return net
 
 
-def run_rules(graph: ModelGraph, rules: list, trace: Trace | None = None) -> tuple[ModelGraph, list[str]]:
+def run_rules(graph: ModelGraph, rules: list[Rule], trace: Trace | None = None) -> tuple[ModelGraph, list[str]]:
     """Run rules in order on a copy of ``graph``; invariants are checked after each rule."""
     out = graph.copy()
     warnings = []
@@ -132,7 +132,7 @@ def augment(
     check_kinds(selection.kinds)
     warnings = selection.unmatched(graph) + check_targets(graph, selection)
     rules = [RULES[n](selection=selection) for n in names]
-    before = graph.fault_names()
+    before = {f.name for f in graph.faults}
     out, rule_warnings = run_rules(graph, rules, trace)
     added = [f for f in out.faults if f.name not in before]
     placed = {f.kind for f in added}

@@ -74,7 +74,7 @@ class Selection:
 
     def picks(self, graph: ModelGraph, name: str) -> bool:
         """Whether a component is a bulk candidate: nominal, and passing include and exclude."""
-        if graph.kind(name) != COMPONENT or name in graph.fault_elements():
+        if graph.kind(name) != COMPONENT or graph.is_fault_element(name):
             return False
         typ = graph.component(name).type
         if self.include and not any(_match(name, typ, pat) for pat in self.include):
@@ -87,7 +87,7 @@ class Selection:
 
     def unmatched(self, graph: ModelGraph) -> list[str]:
         """Warnings for selectors that match nothing in the model."""
-        names = [c for c in graph.components() if c not in graph.fault_elements()]
+        names = [c for c in graph.components() if not graph.is_fault_element(c)]
         out = []
         for label, patterns in (("include", self.include), ("exclude", self.exclude)):
             for pat in patterns:
@@ -126,7 +126,7 @@ def split_list(spec: str | None) -> tuple[str, ...] | None:
 def load_selection(path: str | Path) -> Selection:
     """Read a selection file (YAML 1.2); every error is located at file:line:col."""
     from ruamel.yaml import YAML
-    from ruamel.yaml.error import MarkedYAMLError
+    from ruamel.yaml.error import MarkedYAMLError, YAMLError
 
     path = Path(path)
     try:
@@ -143,7 +143,7 @@ def load_selection(path: str | Path) -> Selection:
         mark = err.problem_mark or err.context_mark
         where = SourcePos(file=str(path), line=mark.line + 1, col=mark.column + 1) if mark else None
         raise InputError(f"malformed YAML: {err.problem or err.context}", where) from None
-    except Exception as err:  # ruamel raises its own non-marked errors (e.g. duplicate keys)
+    except YAMLError as err:  # errors without a mark, e.g. characters YAML does not allow
         raise InputError(f"malformed YAML: {err}", SourcePos(file=str(path), line=1, col=1)) from None
     return _Reader(str(path)).selection(doc)
 

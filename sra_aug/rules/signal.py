@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sra_aug.rules.base import fresh_name, register_rule
+from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
@@ -45,11 +45,10 @@ class AccuracyLoss:
             nets = [graph.resolve_net(str(t.value)) for t in self.selection.signals]
         else:
             nets = [n for n in graph.nets() if graph.net_domain(n) == "signal"]
-        elements = graph.fault_elements()
         out = []
         for net in nets:
             output = signal_output(graph, net)
-            if output is None or split_ref(output)[0] in elements:
+            if output is None or graph.is_fault_element(split_ref(output)[0]):
                 continue
             readers = [r for r in graph.nominal_ports([net]) if r != output]
             if self.selection.signals is None and not (
@@ -62,15 +61,16 @@ class AccuracyLoss:
     def candidates(self, graph: ModelGraph) -> list[SignalCandidate]:
         if "signal" not in self.selection.domains:
             return []
+        placed = graph.placed("signal")
         out = []
         for output in self._outputs(graph):
             for kind in placeable("signal", "signal", None, self.selection.kinds):
-                if not any(f.kind == kind.kind and f.target == output for f in graph.faults):
+                if (kind.kind, output) not in placed:
                     out.append(SignalCandidate(output, kind))
         return out
 
     def rewrite(self, candidate: SignalCandidate, editor: GraphEditor) -> None:
-        name = fresh_name(editor.graph, candidate.kind.prefix)
+        name = editor.graph.fresh_name(candidate.kind.prefix)
         node_port, port_port = element_ports(candidate.kind, editor.graph.registry[candidate.kind.element])
         editor.insert_between(candidate.output, name, candidate.kind.element, node_port=node_port, port_port=port_port)
         editor.add_fault(fault_record(candidate.kind, name, candidate.output, name))

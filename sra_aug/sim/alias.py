@@ -43,6 +43,8 @@ class AliasTable:
         self.parent: dict[str, Link] = {}
         self.bound: dict[str, ex.Expr] = {}
         self.combo: dict[str, ex.Expr] = {}
+        self.eliminated: set[str] = set()
+        self._vcache: dict[ex.Expr, tuple[ex.Expr, list[str]]] = {}
         self.is_parameter = is_parameter
         self._dcache: dict[tuple[str, int], ex.Expr] = {}
 
@@ -55,6 +57,8 @@ class AliasTable:
             cur = self.parent[cur].root
         if not path:
             return Link(name, 1.0, 0, ex.ZERO)
+        if len(path) == 1:
+            return self.parent[name]
         # fold from the node nearest the root outwards: each link then points at the root
         up = Link(cur, 1.0, 0, ex.ZERO)
         for n in reversed(path):
@@ -75,6 +79,17 @@ class AliasTable:
 
     def value(self, s: ex.Expr) -> ex.Expr:
         """The symbol s (a variable, possibly derived) in terms of roots, time and parameters."""
+        name, order = s.args
+        if name not in self.eliminated:
+            return s
+        hit = self._vcache.get(s)
+        if hit is not None and not any(n in self.eliminated for n in hit[1]):
+            return hit[0]
+        v = self._value(s)
+        self._vcache[s] = (v, [q.args[0] for q in ex.free_symbols(v) if q is not ex.TIME and not self.is_parameter(q)])
+        return v
+
+    def _value(self, s: ex.Expr) -> ex.Expr:
         name, order = s.args
         link = self.find(name)
         if link.root in self.combo:
@@ -105,12 +120,15 @@ class AliasTable:
     def combine(self, name: str, e: ex.Expr) -> None:
         """``name = e`` with e a sum of other variables (exact integer-linear elimination)."""
         self.combo[name] = e
+        self.eliminated.add(name)
 
     def attach(self, name: str, link: Link) -> None:
         self.parent[name] = link
+        self.eliminated.add(name)
 
     def bind(self, root: str, e: ex.Expr) -> None:
         self.bound[root] = e
+        self.eliminated.add(root)
 
 
 def _preference(name: str, variables: dict[str, str], order: dict[str, int]) -> tuple:
@@ -138,29 +156,44 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                 mapping[s] = v
         return ex.subs(e, mapping) if mapping else e
 
-    pending = list(zip(equations, origins))
+    # entries: [equation, origin, mode it was last classified in (None: never)]
+    pending = [[e, o, None] for e, o in zip(equations, origins)]
     removed: list[str] = []
-    changed = True
-    while changed:
-        changed = False
+    # pairs and bindings to a fixpoint first, then one round of three-term eliminations, repeat:
+    # a ground or a fixed flange then reaches every node before sums are eliminated
+    allow_combo = False
+    while True:
         kept = []
         hint: dict[str, int] = {}
-        for e, _ in pending:
+        for e, _, _ in pending:
             for sy in ex.free_symbols(e):
                 if sy.args[1] > hint.get(sy.args[0], -1):
                     hint[sy.args[0]] = sy.args[1]
-        for e, o in pending:
-            e = substituted(e)
-            if _try_eliminate(e, table, is_known, variables, decl_order, hint):
+        changed = False
+        for item in pending:
+            e, o, mode = item
+            stale = any(sy.args[0] in table.eliminated for sy in ex.free_symbols(e))
+            if not stale and mode == allow_combo:
+                kept.append(item)
+                continue
+            if stale:
+                e = substituted(e)
+            if _try_eliminate(e, table, is_known, variables, decl_order, hint, allow_combo):
                 removed.append(o)
                 changed = True
             else:
-                kept.append((e, o))
+                kept.append([e, o, allow_combo])
         pending = kept
-    return AliasResult([e for e, _ in pending], [o for _, o in pending], table, removed)
+        if changed:
+            allow_combo = False
+        elif not allow_combo:
+            allow_combo = True
+        else:
+            break
+    return AliasResult([e for e, _, _ in pending], [o for _, o, _ in pending], table, removed)
 
 
-def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint) -> bool:
+def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint, allow_combo) -> bool:
     if e.kind == "sym":
         c0, items = 0.0, ((1.0, e),)
     elif e.kind == "add":
@@ -171,9 +204,9 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
     rest_items = [(c, t) for c, t in items if not (t.kind == "sym" and not is_known(t))]
     if not unknown or len(unknown) > 3:
         return False
-    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
-    if any(not is_known(s) for s in ex.free_symbols(rest)):
+    if any(not is_known(s) for _, t in rest_items for s in ex.free_symbols(t)):
         return False
+    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
     if len(unknown) == 1:
         c, t = unknown[0]
         name, order = t.args
@@ -184,12 +217,16 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
     if ex.TIME in ex.free_symbols(rest):
         return False
     if len(unknown) == 3:
+        if not allow_combo:
+            return False
         return _try_combine(unknown, rest, table, variables, decl_order, hint)
     (ca, a), (cb, b) = unknown
     if a.args[1] != 0 and b.args[1] != 0:
         return False
     if a.args[1] == 0 and b.args[1] == 0:
-        if _preference(a.args[0], variables, decl_order) < _preference(b.args[0], variables, decl_order):
+        ka = (-hint.get(a.args[0], 0),) + _preference(a.args[0], variables, decl_order)
+        kb = (-hint.get(b.args[0], 0),) + _preference(b.args[0], variables, decl_order)
+        if ka < kb:
             (ca, a), (cb, b) = (cb, b), (ca, a)
     elif a.args[1] != 0:
         (ca, a), (cb, b) = (cb, b), (ca, a)

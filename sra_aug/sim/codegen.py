@@ -84,7 +84,7 @@ class Emitter:
                         stack.append((c, False))
                 continue
             code = self._node(node)
-            if node.kind not in ("const", "sym", "bool", "rel") and (
+            if node.kind not in ("const", "sym", "bool") and (
                     self.refs.get(node, 0) > 1 or len(code) > _INLINE_LIMIT):
                 name = self.temp()
                 self.line(f"{name} = {code}")
@@ -151,7 +151,10 @@ class Emitter:
             name, xs = e.args
             return f"{_FN[name]}({', '.join(c[x] for x in xs)})"
         if k == "rel":
-            return f"m[{self.rels[e]}]"
+            if e in self.rels:
+                return f"m[{self.rels[e]}]"
+            # a relation made by differentiation (of min/max) inside a Jacobian: evaluated directly
+            return f"({c[e.args[1]]} {e.args[0]} 0.0)"
         if k == "and":
             return f"_np.logical_and({c[e.args[0]]}, {c[e.args[1]]})"
         if k == "or":

@@ -7,6 +7,7 @@ start values are runtime inputs (the ``p`` vector) of the generated functions.
 
 from __future__ import annotations
 
+import gc
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -20,7 +21,7 @@ from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, structure_hash
 from sra_aug.sim.structure import analyse
 
-_COMPOSE_LIMIT = 400  # nodes; larger state derivatives stay in straight-line block code
+_COMPOSE_LIMIT = 64  # symbols; state derivatives depending on more stay in straight-line block code
 
 
 @dataclass
@@ -37,9 +38,7 @@ class Structure:
     rel_ops: list[str]
     time_relations: list[int]
     state_relations: list[int]
-    blocks_text: str
-    flat_text: str
-    alias_text: str
+    stages: dict  # stage name -> callable returning its text (built on demand: --emit only)
     source: str
     fns: dict
     n_newton: int
@@ -79,7 +78,14 @@ def compile_model(model, outputs: list[str] | None = None):
     st = _CACHE.get(h)
     hit = st is not None
     if st is None:
-        st = build_structure(model, outputs, h)
+        # the compiler allocates many small long-lived nodes: cyclic GC passes over them are pure cost
+        enabled = gc.isenabled()
+        gc.disable()
+        try:
+            st = build_structure(model, outputs, h)
+        finally:
+            if enabled:
+                gc.enable()
         _CACHE[h] = st
     flat_values = _values(model)
     return CompiledModel(st, model, flat_values, cache_hit=hit)
@@ -109,7 +115,6 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
 
     t0 = _time.perf_counter()
     flat = flatten(model)
-    flat_text = "\n".join(f"0 = {ex.to_str(e)}    # {o.split(':')[0]}" for e, o in zip(flat.equations, flat.origins))
     ar = eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
     table = ar.table
     t1 = _time.perf_counter()
@@ -182,12 +187,20 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
                 time_coefs.append(lc)
                 continue
         state_rel.append(k)
+    # each relation becomes a mode symbol m[k]: later substitutions then cannot rebuild it
+    mode_of = {r: ex.sym(f"__mode.{k}") for k, r in enumerate(rels)}
+    for k, r in enumerate(rels):
+        names[mode_of[r]] = f"m[{k}]"
+    memo: dict = {}
+    blocks = [_map_block(b, lambda e: _replace(e, mode_of, memo)) for b in blocks]
+    out_exprs = [_replace(e, mode_of, memo) for e in out_exprs]
+    crossing_exprs = [_replace(rels[k].args[1], mode_of, memo) for k in state_rel]
 
     src = []
     # full derivative vector
     src.append(_function("derivatives", "t, x, p, tb, m, g", blocks, der_expr, names, rel_index))
     src.append(_function("outputs", "t, x, p, tb, m, g", blocks, out_exprs, names, rel_index))
-    src.append(_function("crossings", "t, x, p, tb, m, g", blocks, [rels[k].args[1] for k in state_rel], names, rel_index))
+    src.append(_function("crossings", "t, x, p, tb, m, g", blocks, crossing_exprs, names, rel_index))
     src.append(_function("time_events", "p, tb", [], [c for lc in time_coefs for c in lc], names, rel_index))
     start_exprs = [_start_expr(table, s, start_params) for s in states]
     src.append(_function("initial", "p, tb", [], start_exprs, names, rel_index))
@@ -218,8 +231,11 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         table_names=list(flat.tables), output_names=out_names,
         relations=[f"{ex.to_str(r.args[1])} {r.args[0]} 0" for r in rels], rel_ops=[r.args[0] for r in rels],
         time_relations=time_rel, state_relations=state_rel,
-        blocks_text=_blocks_text(blocks, states), flat_text=flat_text,
-        alias_text=_alias_text(flat, table, ar),
+        stages={
+            "flat": lambda: "\n".join(f"0 = {ex.to_str(e)}    # {o}" for e, o in zip(flat.equations, flat.origins)),
+            "alias": lambda: _alias_text(flat, table, ar),
+            "blt": lambda: _blocks_text(blocks, states),
+        },
         source=source, fns=fns, n_newton=len(newton_blocks),
         newton_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in newton_blocks],
         newton_start_params=newton_starts,
@@ -231,6 +247,34 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
                "t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2,
                "t_codegen": t4 - t3, "t_exec": t5 - t4},
     )
+
+
+def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
+    """e with the nodes that are keys of mapping replaced (any kind of node, not only symbols)."""
+    if e in memo:
+        return memo[e]
+    for node in ex.topological([e]):
+        if node in memo:
+            continue
+        if node in mapping:
+            memo[node] = mapping[node]
+            continue
+        cs = ex.children(node)
+        new = [memo[c] for c in cs]
+        memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
+    return memo[e]
+
+
+def _map_block(b, sub):
+    """The block with sub applied to every expression."""
+    if isinstance(b, Explicit):
+        return Explicit(b.var, sub(b.value), b.origin)
+    if isinstance(b, Linear):
+        return Linear(b.vars, tuple(tuple(sub(x) for x in row) for row in b.matrix),
+                      tuple(sub(x) for x in b.rhs0), b.origins)
+    return Newton(b.torn, tuple(Explicit(a.var, sub(a.value), a.origin) for a in b.inner),
+                  tuple(sub(r) for r in b.residuals), tuple(tuple(sub(x) for x in row) for row in b.jacobian),
+                  b.origins)
 
 
 def _default_outputs(model: ResolvedModel) -> list[str]:
@@ -316,13 +360,14 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
                 opaque.add(b.var)
                 continue
             val = ex.subs(b.value, {s: composed[s] for s in fs}) if fs else b.value
-            if len(ex.topological([val])) > _COMPOSE_LIMIT:
+            if len(ex.free_symbols(val)) > _COMPOSE_LIMIT:
                 opaque.add(b.var)
             else:
                 composed[b.var] = val
         else:
             opaque.update(b.vars)
     state_set = set(states)
+    lin_memo: dict = {}
     a_rows, a_cols, a_vals, b0 = [], [], [], []
     rest_rows, rest_exprs, rest_opaque = [], [], []
     j_rows, j_cols, j_vals = [], [], []
@@ -342,16 +387,16 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
             sparsity_rows.append(None)
             continue
         r = composed[d]
-        xs = sorted((s for s in ex.free_symbols(r) if s in state_set), key=lambda s: sidx[s])
-        sparsity_rows.append({sidx[s] for s in xs})
-        derivs = [(s, ex.diff(r, s)) for s in xs]
-        is_affine = all(all(q is not ex.TIME and (flat.is_parameter(q)) for q in ex.free_symbols(dv))
-                        and not ex.contains_relation(dv) for _, dv in derivs)
+        xs = sorted((q for q in ex.free_symbols(r) if q in state_set), key=lambda q: sidx[q])
+        sparsity_rows.append({sidx[q] for q in xs})
+        lin = _linear_in(r, state_set, lin_memo)
+        is_affine = lin is not None and all(
+            all(flat.is_parameter(q) for q in ex.free_symbols(dv)) for dv in lin.values())
         if is_affine:
-            for s, dv in derivs:
-                a_rows.append(i), a_cols.append(sidx[s]), a_vals.append(dv)
-            bpart = ex.subs(r, {s: ex.ZERO for s in xs}) if xs else r
-            if ex.TIME in ex.free_symbols(bpart) or ex.contains_relation(bpart):
+            for q in xs:
+                a_rows.append(i), a_cols.append(sidx[q]), a_vals.append(lin.get(q, ex.ZERO))
+            bpart = ex.subs(r, {q: ex.ZERO for q in xs}) if xs else r
+            if not all(flat.is_parameter(q) for q in ex.free_symbols(bpart)):
                 b0.append(ex.ZERO)
                 rest_rows.append(i)
                 rest_exprs.append(bpart)
@@ -361,8 +406,8 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
             b0.append(ex.ZERO)
             rest_rows.append(i)
             rest_exprs.append(r)
-            for s, dv in derivs:
-                j_rows.append(i), j_cols.append(sidx[s]), j_vals.append(dv)
+            for q in xs:
+                j_rows.append(i), j_cols.append(sidx[q]), j_vals.append(ex.diff(r, q))
     src = [_function("affine", "p, tb", [], list(a_vals) + list(b0), names, rel_index)]
     src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index))
     src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index))
@@ -372,6 +417,49 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
     return {"source": src, "rows": np.array(a_rows, dtype=int), "cols": np.array(a_cols, dtype=int),
             "rest_rows": np.array(rest_rows, dtype=int), "jrows": np.array(j_rows, dtype=int),
             "jcols": np.array(j_cols, dtype=int), "analytic": analytic, "sparsity": sparsity}
+
+
+def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
+    """Coefficients {x: d e/d x} when e is linear in the states xs with coefficients free of
+    them, else None. One pass over the DAG, memoised across rows (they share subexpressions)."""
+    out = memo.get(e, False)
+    if out is not False:
+        return out
+    stack = [e]
+    while stack:
+        node = stack[-1]
+        pending = [c for c in ex.children(node) if c not in memo and ex.free_symbols(c) & xs]
+        if pending and node.kind in ("add", "mul"):
+            stack.extend(pending)
+            continue
+        stack.pop()
+        if node in memo:
+            continue
+        memo[node] = _linear_node(node, xs, memo)
+    return memo[e]
+
+
+def _linear_node(node: ex.Expr, xs: set, memo: dict) -> dict | None:
+    if not (ex.free_symbols(node) & xs):
+        return {}
+    if node.kind == "sym":
+        return {node: ex.ONE}
+    if node.kind == "add":
+        acc: dict = {}
+        for c, t in node.args[1]:
+            sub = memo[t] if ex.free_symbols(t) & xs else {}
+            if sub is None:
+                return None
+            for q, a in sub.items():
+                acc[q] = ex.add(acc.get(q, ex.ZERO), ex.mul(c, a))
+        return acc
+    if node.kind == "mul":
+        dep = [f for f in node.args if ex.free_symbols(f) & xs]
+        if len(dep) != 1 or memo[dep[0]] is None:
+            return None
+        scale = ex.mul(*(f for f in node.args if f is not dep[0]))
+        return {q: ex.mul(scale, a) for q, a in memo[dep[0]].items()}
+    return None
 
 
 def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):

@@ -101,7 +101,7 @@ def flatten(model: ResolvedModel) -> FlatSystem:
         fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
         for k, e in enumerate(t.equations(c.name, c.structural)):
             eqs.append(e)
-            origins.append(f"component '{c.name}' ({t.name}) equation {k + 1}: 0 = {ex.to_str(e)}")
+            origins.append(f"component '{c.name}' ({t.name}) equation {k + 1}")
 
     connected: set[tuple[str, str]] = set()
     across_node: dict[str, str] = {}
@@ -168,6 +168,6 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> No
         across_node[f"{c}.{p.name}.{d.across}"] = label
     for a in across[1:]:
         eqs.append(a - across[0])
-        origins.append(f"node {label}: {ex.to_str(a)} = {ex.to_str(across[0])}")
+        origins.append(f"node {label}: equal {d.across}")
     eqs.append(ex.add(*(ex.sym(f"{c}.{p.name}.{d.through}") for c, p in ports)))
     origins.append(f"node {label}: sum of {d.through} = 0")

@@ -231,7 +231,7 @@ def _check_regular(eqs, origins, incid, names, describe) -> None:
         over = _alternating(g, m, [("e", i) for i in free_e])
         over_eqs = sorted(i for kind, i in over if kind == "e")
         over_vars = sorted(n for kind, n in over if kind == "v")
-        lines = "\n  ".join(origins[i] for i in over_eqs[:12])
+        lines = "\n  ".join(f"{origins[i]}: 0 = {ex.to_str(eqs[i])}" for i in over_eqs[:12])
         vs = ", ".join(describe(n) for n in over_vars[:12]) or "no unknowns"
         parts.append(f"over-determined: {len(over_eqs)} equations for {len(over_vars)} unknowns ({vs}):\n  {lines}")
     if free_v:

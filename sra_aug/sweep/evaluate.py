@@ -19,6 +19,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
+from sra_aug.errors import InputError, ModelStructureError
 from sra_aug.sweep.plan import Scenario, Value
 
 #: Row status: the scenario ran (its checks may still be 0 or -1), or it could not be evaluated.
@@ -104,23 +105,28 @@ def _one_line(err: BaseException) -> str:
     return f"{type(err).__name__}: {text}" if text else type(err).__name__
 
 
+def _failed(scenario: Scenario, reqs: Sequence[str], err: BaseException) -> Row:
+    return Row(scenario.id, scenario.values, tuple((r, -1) for r in reqs), tuple((r, None) for r in reqs), "failed", _one_line(err))
+
+
 def evaluate_scenario(model: ScenarioModel, scenario: Scenario) -> Row:
-    """Run one scenario. Any error becomes a ``failed`` row with checks -1, never an exception."""
+    """Run one scenario. A failing run becomes a ``failed`` row with checks -1, not an exception.
+
+    Only bad input (:class:`InputError`, except a structurally singular scenario model) is raised:
+    it means the model or the plan is wrong, and every scenario would fail the same way.
+    """
     reqs = model.requirements
     try:
         outcomes = {o.requirement: o for o in prepared(model)(scenario.overrides())}
         missing = [r for r in reqs if r not in outcomes]
         if missing:
             raise RuntimeError(f"no outcome for requirement {missing[0]!r}")
+    except InputError as err:
+        if not isinstance(err, ModelStructureError):
+            raise  # bad input (a model or fault set-up error) stops the sweep; it is no outcome
+        return _failed(scenario, reqs, err)
     except Exception as err:  # a failing scenario is a result of the sweep, not a crash of it
-        return Row(
-            scenario.id,
-            scenario.values,
-            tuple((r, -1) for r in reqs),
-            tuple((r, None) for r in reqs),
-            "failed",
-            _one_line(err),
-        )
+        return _failed(scenario, reqs, err)
     reasons = [f"{r}: {outcomes[r].reason}" for r in reqs if outcomes[r].value == -1 and outcomes[r].reason]
     return Row(
         scenario.id,

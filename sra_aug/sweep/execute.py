@@ -15,7 +15,7 @@ from pathlib import Path
 from sra_aug import __version__
 from sra_aug.errors import InputError
 from sra_aug.sweep.evaluate import Row, ScenarioModel
-from sra_aug.sweep.plan import Plan, Scenario, pruned_pairs_stage
+from sra_aug.sweep.plan import Plan, Scenario, pruned_pairs_stage, value_key
 from sra_aug.sweep.table import Journal, make_table, read_manifest, read_table, sidecar, write_manifest
 from sra_aug.sweep.threshold import Threshold, search_thresholds, write_thresholds
 
@@ -64,8 +64,6 @@ class _Store:
 
 
 def _key(row: Row) -> tuple:
-    from sra_aug.sweep.plan import value_key
-
     return value_key(row.values)
 
 

@@ -84,7 +84,7 @@ def value_key(values: Iterable[tuple[str, Value]]) -> tuple:
 
 @dataclass
 class Plan:
-    """Axes, mode and the scenarios they produce (``stage`` 2 is added later for pruned-pairs)."""
+    """Axes, mode and the scenarios they produce (for pruned-pairs, the first stage only)."""
 
     mode: str
     axes: tuple[Axis, ...]

@@ -111,11 +111,10 @@ class LocalRunner:
         try:
             while queue or suspects or running:
                 pool = self._get_pool()
-                if queue:
-                    while queue:
-                        chunk = queue.popleft()
-                        running[pool.submit(evaluate_chunk, model, chunk)] = (chunk, None)
-                elif suspects and not running:
+                while queue:
+                    chunk = queue.popleft()
+                    running[pool.submit(evaluate_chunk, model, chunk)] = (chunk, None)
+                if suspects and not running:
                     # alone on the pool, a crash can only be this scenario's
                     scenario, losses = suspects.popleft()
                     running[pool.submit(evaluate_chunk, model, (scenario,))] = ((scenario,), losses)
@@ -146,11 +145,19 @@ class LocalRunner:
                         "its worker processes cannot start or keep being killed"
                     )
         except KeyboardInterrupt:
-            # stop cleanly: drop what has not started, keep the rows of what finishes now
-            pool, self._pool = self._pool, None
-            if pool is not None:
-                pool.shutdown(wait=True, cancel_futures=True)
+            # stop now: keep the rows that are back, end the workers (a simulation may run for
+            # minutes), and leave the rest to --resume
             for fut in running:
                 if fut.done() and not fut.cancelled() and fut.exception() is None:
                     on_rows(fut.result())
+            self._terminate_pool()
             raise
+
+    def _terminate_pool(self) -> None:
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        # ProcessPoolExecutor has no public way to stop a running task (3.14 adds one)
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            proc.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)

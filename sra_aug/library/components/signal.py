@@ -114,7 +114,9 @@ def _pulse(s) -> list:
 
 Pulse = register(define(
     "signal.Pulse",
-    "Periodic pulse: y = offset, plus amplitude during the first width*period of every period from start_time on.",
+    "Periodic pulse: y = offset, plus amplitude during the first width*period of every period from start_time on. "
+    "Its edges are zero crossings of a periodic function, not scheduled time events: keep the solver's max_step "
+    "below width*period so that no pulse is stepped over.",
     extends=(SignalSource,),
     parameters=(
         Parameter("amplitude", "", 1.0, "pulse height"),
@@ -209,7 +211,8 @@ PID = register(define(
         Parameter("k", "", 1.0, "gain"),
         Parameter("Ti", "s", 1.0, "integral time constant", min=0.0, min_inclusive=False),
         Parameter("Td", "s", 0.1, "derivative time constant", min=0.0, min_inclusive=False),
-        Parameter("Nd", "", 10.0, "derivative filter: the derivative acts up to Nd/Td", min=0.0, min_inclusive=False),
+        Parameter("Nd", "", 10.0, "derivative filter: the derivative acts up to Nd/Td", min=0.0, min_inclusive=False,
+                  faultable=False),
     ),
     variables=(
         Variable("x_I", "", "integral part (state)"),

@@ -31,8 +31,7 @@ def corners_margin(track, corners):
 
 
 def _equations(s) -> list:
-    kind = s.param("track")
-    track = maneuvers.iso3888_1(s.width, s.offset) if kind == "iso3888-1" else maneuvers.iso3888_2(s.width)
+    track = maneuvers.lane_track(s.param("track"), s.width, s.offset)
     corners = body_corners(s.x, s.y, s.yaw, s.front, s.rear, s.width)
     return [s.margin - corners_margin(track, corners)]
 

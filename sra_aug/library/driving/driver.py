@@ -29,19 +29,15 @@ from sra_aug import expr as ex
 from sra_aug.library.driving import maneuvers, ops
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
-TRACK_CHOICES = ("iso3888-1", "iso3888-2", "iso4138", "straight")
+TRACK_CHOICES = (*maneuvers.LANE_TRACKS, "iso4138")
 
 
 def track_of(s):
     """The track selected by the structural parameter ``track``, sized by the instance's parameters."""
     kind = s.param("track")
-    if kind == "iso3888-1":
-        return maneuvers.iso3888_1(s.width, s.offset, s.blend)
-    if kind == "iso3888-2":
-        return maneuvers.iso3888_2(s.width, s.blend)
     if kind == "iso4138":
         return maneuvers.iso4138(s.radius)
-    return maneuvers.straight()
+    return maneuvers.lane_track(kind, s.width, s.offset, s.blend)
 
 
 def path_errors(track, x, y, yaw):
@@ -127,7 +123,7 @@ _TRACK_PARAMS = (
     P("width", "m", 1.61, "vehicle width that sizes the ISO lanes", min=0.0, min_inclusive=False, faultable=False),
     P("offset", "m", 3.5, "ISO 3888-1 lateral offset between the right-hand cone rows of lanes 1 and 3",
       faultable=False),
-    P("blend", "m", 6.0, "how far each lane change of the desired path reaches into the lanes", min=0.0,
+    P("blend", "m", 8.0, "how far each lane change of the desired path reaches into the lanes", min=0.0,
       faultable=False),
     P("radius", "m", 40.0, "ISO 4138 circle radius", min=0.0, min_inclusive=False, faultable=False),
     P("v_entry", "m/s", 80 / 3.6, "desired speed at the entry", min=0.0, faultable=False),
@@ -137,9 +133,9 @@ _TRACK_PARAMS = (
 )
 _CONTROL_PARAMS = (
     P("wheelbase", "m", 2.578, "wheelbase the driver expects", min=0.0, min_inclusive=False),
-    P("K_us", "rad.s2/m", 0.0015, "understeer gradient the driver expects (road-wheel angle per m/s2)"),
+    P("K_us", "rad.s2/m", 0.0, "understeer gradient the driver expects (road-wheel angle per m/s2)"),
     P("i_steer", "", 15.0, "steering ratio the driver expects", min=0.0, min_inclusive=False),
-    P("T_preview", "s", 0.6, "preview time of the anticipatory level (look-ahead of pure pursuit)", min=0.0),
+    P("T_preview", "s", 0.2, "preview time of the anticipatory level (look-ahead of pure pursuit)", min=0.0),
     P("T_steer", "s", 0.1, "steering lag of arms and hands", min=0.0, min_inclusive=False),
     P("rate_max", "rad/s", 12.0, "largest steering-wheel rate", min=0.0, min_inclusive=False),
     P("K_v", "1/s", 1.0, "speed-error gain", min=0.0),
@@ -173,9 +169,9 @@ Driver = register(define(
     extends=(PartialDriver,),
     parameters=(
         P("K_y", "rad/m", 0.05, "compensatory gain on the lateral offset"),
-        P("K_psi", "", 0.5, "compensatory gain on the heading error"),
-        P("K_kappa", "", 0.3, "compensatory gain on the curvature difference"),
-        P("T_react", "s", 0.15, "reaction time of the compensatory level", min=0.0, min_inclusive=False),
+        P("K_psi", "", 0.8, "compensatory gain on the heading error"),
+        P("K_kappa", "", 0.6, "compensatory gain on the curvature difference"),
+        P("T_react", "s", 0.1, "reaction time of the compensatory level", min=0.0, min_inclusive=False),
     ),
     variables=(Variable("delta_fb", "rad", "compensatory road-wheel angle after the reaction lag"),),
     equations=_donges_equations,

@@ -117,7 +117,7 @@ def _lane_change(name: str, sections: tuple[float, ...], lanes: tuple[tuple[obje
     return LaneTrack(name, starts[-1], gates[0].centre, tuple(transitions), tuple(gates))
 
 
-def iso3888_1(width, offset=3.5, blend=6.0) -> LaneTrack:
+def iso3888_1(width, offset=3.5, blend=8.0) -> LaneTrack:
     """ISO 3888-1 severe double lane change for a vehicle of width ``width`` [m]."""
     w1, w3, w5 = 1.1 * width + 0.25, 1.2 * width + 0.25, 1.3 * width + 0.25
     r1 = -0.5 * w1  # lane 1 is centred on y = 0
@@ -187,6 +187,24 @@ class CircleTrack:
         a = distance / self.radius
         ca, sa = ops.cos(a), ops.sin(a)
         return self.radius * (c * ca - s * sa), self.radius + self.radius * (s * ca + c * sa)
+
+
+LANE_TRACKS = ("iso3888-1", "iso3888-2", "straight")
+
+
+def lane_track(kind: str, width=1.61, offset=3.5, blend=8.0) -> LaneTrack:
+    """The lane track named ``kind`` (one of :data:`LANE_TRACKS`) for a vehicle of ``width``.
+
+    This is how components and plots pick a track by name: ``lane_track("iso3888-1", 1.61).gates``
+    are the cone rows a trajectory plot draws.
+    """
+    if kind == "iso3888-1":
+        return iso3888_1(width, offset, blend)
+    if kind == "iso3888-2":
+        return iso3888_2(width, blend)
+    if kind == "straight":
+        return straight()
+    raise ValueError(f"unknown lane track {kind!r} (known: {', '.join(LANE_TRACKS)})")
 
 
 def iso4138(radius=40.0) -> CircleTrack:

@@ -48,10 +48,12 @@ ROADS: dict[str, Road] = {
     )
 }
 
-#: Combined-slip weighting coefficients (MF 5.2 r_Bx1, r_Cx1, r_By1, r_Cy1 of a passenger-car tyre,
-#: Pacejka 2006 appendix 3, rounded; the slip-dependent refinements are left out).
-B_XA, C_XA = 12.0, 1.1
-B_YK, C_YK = 6.5, 1.1
+#: Combined-slip weighting slopes: MF 5.2 r_Bx1 and r_By1 of the passenger-car tyre in the CommonRoad
+#: vehicle models (from the ADAMS tyre handbook), rounded. The shape factors are set to 1 (the
+#: source has 1.26 and 1.07) so that the weights stay positive at any slip without MF's shift and
+#: curvature terms, which are left out.
+B_XA, C_XA = 13.3, 1.0
+B_YK, C_YK = 7.1, 1.0
 
 
 def magic_formula(x, B, C, D, E):
@@ -99,9 +101,18 @@ def slips(vx, vy, omega, radius, v_eps):
     return (omega * radius - vx) / v_ref, -ops.atan(vy / v_ref)
 
 
-def combined_forces(kappa, alpha, fz, road: Road, mu):
-    """Longitudinal and lateral tyre force [N] at combined slip on road ``road`` scaled by ``mu``."""
-    peak = mu * road.D * fz
+def peak_force(fz, road: Road, mu, p_dz=0.0, fz_nom=4000.0):
+    """Peak tyre force D [N] at normal load ``fz``: ``mu*D_road*Fz*(1 + p_dz*(Fz - Fz_nom)/Fz_nom)``.
+
+    ``p_dz`` is the MF load sensitivity of friction (``pDx2``/``pDy2``; negative for real tyres,
+    whose friction coefficient falls as the load grows, which is what makes a front-heavy car
+    understeer).
+    """
+    return mu * road.D * fz * (1.0 + p_dz * (fz - fz_nom) / fz_nom)
+
+
+def combined_forces(kappa, alpha, peak, road: Road):
+    """Longitudinal and lateral tyre force [N] at combined slip, for peak force ``peak`` [N]."""
     fx0 = magic_formula(kappa, road.B, road.C, peak, road.E)
     fy0 = magic_formula(alpha, road.B, road.C, peak, road.E)
     g_xa = ops.cos(C_XA * ops.atan(B_XA * alpha))

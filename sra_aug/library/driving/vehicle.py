@@ -73,7 +73,8 @@ def two_track(p, road: tyre.Road, q, steer, hub_tau) -> SimpleNamespace:
         vxw = vxi * c + vyi * s
         vyw = -vxi * s + vyi * c
         kappa, alpha = tyre.slips(vxw, vyw, q.w[wheel], p.R_wheel, p.v_eps)
-        fxw, fyw = tyre.combined_forces(kappa, alpha, fz[wheel], road, p.mu)
+        peak = tyre.peak_force(fz[wheel], road, p.mu, p.p_Dz, p.Fz_nom)
+        fxw, fyw = tyre.combined_forces(kappa, alpha, peak, road)
         out.dw[wheel] = (hub_tau[wheel] - p.R_wheel * fxw) / p.J_wheel
         fxw = fxw - p.f_roll * fz[wheel] * ops.tanh(vxw / p.v_eps)
         fxb = fxw * c - fyw * s
@@ -149,33 +150,38 @@ def _equations(s) -> list:
 
 
 def _parameters(v: dict[str, float]) -> tuple[Parameter, ...]:
-    P = Parameter
+    """The vehicle's parameters with the preset's values as defaults.
+
+    Only the tyre-road friction factor ``mu`` (worn tread, wrong tyre pressure) and the mass
+    (payload) are faultable: the other figures describe the design, not something that fails.
+    """
+    def P(name, unit, default, doc, faultable=False, **bounds):
+        return Parameter(name, unit, default, doc, faultable=faultable, **bounds)
+
+    pos = {"min": 0.0, "min_inclusive": False}
     return (
-        P("m", "kg", v["m"], "vehicle mass", min=0.0, min_inclusive=False),
-        P("Iz", "kg.m2", v["Iz"], "yaw moment of inertia", min=0.0, min_inclusive=False),
-        P("a", "m", v["a"], "distance from the centre of gravity to the front axle", min=0.0, min_inclusive=False),
-        P("b", "m", v["b"], "distance from the centre of gravity to the rear axle", min=0.0, min_inclusive=False),
-        P("track", "m", v["track"], "track width (front and rear)", min=0.0, min_inclusive=False),
+        P("m", "kg", v["m"], "vehicle mass", faultable=True, **pos),
+        P("Iz", "kg.m2", v["Iz"], "yaw moment of inertia", **pos),
+        P("a", "m", v["a"], "distance from the centre of gravity to the front axle", **pos),
+        P("b", "m", v["b"], "distance from the centre of gravity to the rear axle", **pos),
+        P("track", "m", v["track"], "track width (front and rear)", **pos),
         P("h_cg", "m", v["h_cg"], "height of the centre of gravity", min=0.0),
-        P("J_wheel", "kg.m2", v["J_wheel"], "spin inertia of one wheel", min=0.0, min_inclusive=False),
-        P("R_wheel", "m", v["R_wheel"], "rolling radius", min=0.0, min_inclusive=False),
-        P("width", "m", v["width"], "body width (for the track and the cone check)", min=0.0, min_inclusive=False,
-          faultable=False),
-        P("length", "m", v["length"], "body length", min=0.0, min_inclusive=False, faultable=False),
+        P("J_wheel", "kg.m2", v["J_wheel"], "spin inertia of one wheel", **pos),
+        P("R_wheel", "m", v["R_wheel"], "rolling radius", **pos),
+        P("width", "m", v["width"], "body width (for the track and the cone check)", **pos),
+        P("length", "m", v["length"], "body length", **pos),
         P("Cw", "", v["Cw"], "air drag coefficient", min=0.0),
         P("A_front", "m2", v["A_front"], "frontal area", min=0.0),
         P("rho_air", "kg/m3", v["rho_air"], "air density", min=0.0),
-        P("i_steer", "", v["i_steer"], "steering ratio: steering-wheel angle / road-wheel angle",
-          min=0.0, min_inclusive=False),
+        P("i_steer", "", v["i_steer"], "steering ratio: steering-wheel angle / road-wheel angle", **pos),
         P("f_roll", "", v["f_roll"], "rolling resistance coefficient", min=0.0),
         P("mu", "", 1.0, "tyre-road friction factor on the road's peak friction (worn tread, tyre pressure)",
-          min=0.0),
-        P("v_eps", "m/s", 0.5, "low-speed regularisation speed of the slips", min=0.0, min_inclusive=False,
-          faultable=False),
-        P("T_load", "s", 0.05, "time constant of the load transfer (pitch and roll response)",
-          min=0.0, min_inclusive=False, faultable=False),
-        P("road", "", "dry", "road surface: Magic Formula set", kind="choice", choices=tuple(tyre.ROADS),
-          faultable=False),
+          faultable=True, min=0.0),
+        P("p_Dz", "", -0.1, "load sensitivity of the tyre friction (MF pDx2, pDy2)", max=0.0),
+        P("Fz_nom", "N", 4000.0, "nominal tyre load of the load sensitivity", **pos),
+        P("v_eps", "m/s", 0.5, "low-speed regularisation speed of the slips", **pos),
+        P("T_load", "s", 0.05, "time constant of the load transfer (pitch and roll response)", **pos),
+        P("road", "", "dry", "road surface: Magic Formula set", kind="choice", choices=tuple(tyre.ROADS)),
     )
 
 

@@ -39,15 +39,17 @@ def _bridge(domain, kind, type_name, ports, scale, prefix, doc) -> None:
         flow = a * s.scale * (s.v_rel if mech else drop)
         out = [through(s, pa, domain) + through(s, pb, domain), through(s, pa, domain) - flow]
         if mech:
-            out.append(s.v_rel - ex.der(drop))
+            out += [s.s_rel - drop, s.v_rel - ex.der(s.s_rel)]
         return out
 
     fault_element(
         kind=kind, fault_class="bridge", domain=domain, type_name=type_name, doc=doc, discrete=False,
         ports=(Port(pa, domain, "first node"), Port(pb, domain, "second node")), law=law, scale=scale,
         prefix=prefix, pins=2,
-        variables=(Variable("v_rel", "m/s" if domain == "translational" else "rad/s",
-                            "speed of the first node relative to the second"),) if mech else (),
+        variables=(Variable("s_rel", "m" if domain == "translational" else "rad",
+                            "position of the first node relative to the second"),
+                   Variable("v_rel", "m/s" if domain == "translational" else "rad/s",
+                            "speed of the first node relative to the second")) if mech else (),
     )
 
 

@@ -109,8 +109,8 @@ def counterpart(nominal: ComponentType) -> ComponentType:
     partial = flow = drop = None
     if flows:
         partial, flow, drop = _flow_partial(nominal)
-        variables.append(Variable(f"{flow}_law", nominal.variables and next(
-            v.unit for v in nominal.variables if v.name == flow), f"{flow} of the intact law"))
+        unit = next(v.unit for v in nominal.variables if v.name == flow)
+        variables.append(Variable(f"{flow}_law", unit, f"{flow} of the intact law"))
     if outputs:
         variables.append(Variable("y_true", "", "the measured value before the sensor fault"))
 

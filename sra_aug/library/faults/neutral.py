@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from sra_aug.library.faults import catalogue
 from sra_aug.library.faults.values import edit_faults, horizon, is_neutral
 from sra_aug.netlist.model import Component, Netlist
 
@@ -25,6 +26,12 @@ def _port_of(ref: str) -> tuple[str, str]:
 def _nominal_params(component: Component, nominal_type) -> dict[str, Any]:
     keep = {p.name for p in nominal_type.parameters}
     return {k: v for k, v in component.params.items() if k in keep}
+
+
+def _joins_two_nodes(type_name: str) -> bool:
+    """True for elements that sit in the place of a connection (two-pin connector, signal fault)."""
+    kind = catalogue.by_element(type_name)
+    return kind is not None and (kind.fault_class == "signal" or (kind.fault_class == "connector" and kind.pins == 2))
 
 
 def neutralize(netlist: Netlist, values: dict[str, Any] | None = None) -> Netlist:
@@ -48,10 +55,14 @@ def neutralize(netlist: Netlist, values: dict[str, Any] | None = None) -> Netlis
     removed -= {f.element for f in live}
     live_components = {f.element for f in live if f.fault_class == "component"}
 
+    types = {c.name: c.type for c in model.components}
     connections = [list(c) for c in model.connections]
     for element in sorted(removed):
         touching = [i for i, c in enumerate(connections) if any(_port_of(r)[0] == element for r in c)]
         if not touching:
+            continue
+        if not _joins_two_nodes(types.get(element, "")):
+            connections = [[r for r in c if _port_of(r)[0] != element] for c in connections]
             continue
         merged = [r for i in touching for r in connections[i] if _port_of(r)[0] != element]
         # the merged node takes the place of the first one, so the nominal order comes back

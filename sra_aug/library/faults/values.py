@@ -20,7 +20,6 @@ from typing import Any
 import numpy as np
 
 from sra_aug.errors import InputError
-from sra_aug.library.faults import catalogue
 from sra_aug.library.faults.functions import FUNCTIONS
 from sra_aug.library.faults.profiles import PROFILES, onset_time, random_schedule
 from sra_aug.netlist.model import Fault, Netlist, SourceMap, SourcePos
@@ -208,9 +207,11 @@ def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
                 raise InputError(f"fault '{fault.name}': component '{carrier.name}' of type {carrier.type} cannot carry "
                                  f"it (no parameter {local!r}; use the counterpart "
                                  f"'faults.{carrier.type}' or a fault element)", where)
-        if "scale" in params and isinstance(params["scale"], str):
+        if isinstance(params[f"{pre}scale"], str):
             unit = ctype.parameter(f"{pre}scale").unit
-            params["scale"] = _number(params["scale"], unit, f"fault '{fault.name}': scale")
+            params[f"{pre}scale"] = _number(params[f"{pre}scale"], unit, f"fault '{fault.name}': scale")
+            if not params[f"{pre}scale"] > 0:
+                raise InputError(f"fault '{fault.name}': scale must be positive", where)
         components[carrier.name].params.update(structural)
         runtime.update({f"{carrier.name}.{k}": v for k, v in params.items()})
     out = netlist.model_copy(update={"components": [components[c.name] for c in netlist.components]})
@@ -279,22 +280,12 @@ def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
         raise InputError(f"fault '{fault.name}': a signal profile needs a fault element (component faults "
                          f"have no drive input)", where)
     if fault.kind == "noise":
-        params[f"{pre}noise"] = noise_table(p.seed, t_start, t_end, fault)
+        params[f"{pre}noise"] = noise_table(p.seed, t_start, t_end)
     return structural, params
 
 
-def noise_table(seed: int | None, t_start: float, t_end: float, fault: Fault, samples: int = 1001) -> list[list[float]]:
+def noise_table(seed: int | None, t_start: float, t_end: float, samples: int = 1001) -> list[list[float]]:
     """Standard normal samples on an even grid over the run, drawn from the seed."""
     rng = np.random.default_rng(seed)
     times = np.linspace(t_start, t_end, samples)
     return [[float(t), float(v)] for t, v in zip(times, rng.standard_normal(samples))]
-
-
-def kind_of(fault: Fault) -> catalogue.FaultKind | None:
-    """The catalogue entry of a record (None for a parametric component fault)."""
-    try:
-        return catalogue.kind(fault.domain, fault.kind, fault.fault_class)
-    except KeyError:
-        return None
-
-

@@ -1,0 +1,176 @@
+"""Simulation commands: simulate, compile (print a compiler stage), compare (tolerance tube)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.errors import InputError, SimulationError
+
+
+def _names(text: str | None) -> list[str] | None:
+    return [n.strip() for n in text.split(",") if n.strip()] if text else None
+
+
+def _summary(result, names: list[str]) -> dict:
+    import numpy as np
+
+    out = {}
+    for n in names:
+        y = result[n]
+        out[n] = {"final": float(y[-1]) if y.size else None, "min": float(np.min(y)) if y.size else None,
+                  "max": float(np.max(y)) if y.size else None}
+    return out
+
+
+def _plot(result, names: list[str], path: Path) -> None:
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from sra_aug.netlist.atomic import atomic_write_bytes
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for n in names:
+        ax.plot(result.time, result[n], label=n)
+    ax.set_xlabel("time [s]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    buf = io.BytesIO()
+    fig.savefig(buf, format=path.suffix.lstrip(".") or "png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+@app.command("simulate")
+@guarded
+def simulate_cmd(
+    model: Path = typer.Argument(..., help="Model file (.yaml or .xml)."),
+    t_end: float = typer.Option(None, "--t-end", help="End time [s] (default: the model's experiment)."),
+    settings: list[str] = typer.Option([], "--set", help="NAME=VALUE override, e.g. R1.R=2k or C1.v.start=1 (repeatable)."),
+    out: Path = typer.Option(None, "--out", "-o", help="Write the result to a .csv or .parquet file."),
+    variables: str = typer.Option(None, "--vars", help="Comma-separated signals to keep (default: the model's outputs or all)."),
+    plot: Path = typer.Option(None, "--plot", help="Plot the kept signals to an image file (.png, .svg, .pdf)."),
+    solver: str = typer.Option(None, "--solver", help="BDF (stiff, default), Radau, LSODA, RK45 or DOP853."),
+    as_json: bool = typer.Option(False, "--json", help="Print a JSON summary only."),
+) -> None:
+    """Compile and simulate MODEL; print each kept signal's final, min and max value.
+
+    Exit 0 on success, 2 on bad input, 3 when the solver fails (the partial result is still
+    written to --out).
+
+    Example: sra simulate examples/models/rc_lowpass.yaml --set R1.R=2k --out rc.csv --vars C1.v
+    """
+    from sra_aug.cli.check_cmds import parse_settings
+    from sra_aug.netlist.io import load
+    from sra_aug.scenario import run
+
+    if out is not None and out.suffix not in (".csv", ".parquet"):
+        raise InputError(f"--out {out}: the file must end in .csv or .parquet")
+    netlist = load(model)
+    names = _names(variables)
+    options = {"solver": solver} if solver else {}
+    try:
+        result = run(netlist, parse_settings(settings), t_end=t_end, outputs=names, **options)
+    except SimulationError as err:
+        if out is not None and err.partial is not None:
+            err.partial.save(out)
+            eprint(f"partial result up to the failure written to {out}")
+        raise
+    kept = result.names
+    if out is not None:
+        result.save(out)
+        eprint(f"wrote {out} ({len(result.time)} points, {len(kept)} signals)")
+    if plot is not None:
+        _plot(result, kept, plot)
+        eprint(f"wrote {plot}")
+    summary = _summary(result, kept)
+    if as_json:
+        print_json({"model": netlist.model, "status": result.status, "points": len(result.time),
+                    "t_end": float(result.time[-1]) if len(result.time) else None,
+                    "events": [{"time": t, "what": w} for t, w in result.events],
+                    "out": str(out) if out else None, "signals": summary})
+        return
+    width = max((len(n) for n in kept), default=6)
+    print(f"{'signal':<{width}}  {'final':>13}  {'min':>13}  {'max':>13}")
+    for n, s in summary.items():
+        print(f"{n:<{width}}  {s['final']:>13.6g}  {s['min']:>13.6g}  {s['max']:>13.6g}")
+
+
+@app.command("compile")
+@guarded
+def compile_cmd(
+    model: Path = typer.Argument(..., help="Model file (.yaml or .xml)."),
+    emit: str = typer.Option("blt", "--emit", help="Stage to print: flat, alias, blt or code."),
+    as_json: bool = typer.Option(False, "--json", help="Print the stage text and compiler statistics as JSON."),
+) -> None:
+    """Compile MODEL and print its equations after one stage, or the generated code.
+
+    flat: all equations as flattened; alias: the alias table and what remains; blt: states and
+    the sorted blocks with how each is solved; code: the generated Python.
+
+    Example: sra compile examples/models/rc_lowpass.yaml --emit blt
+    """
+    from sra_aug.netlist.io import load
+    from sra_aug.sim.compile import compile_model
+
+    if emit not in ("flat", "alias", "blt", "code"):
+        raise InputError(f"--emit {emit}: choose flat, alias, blt or code")
+    compiled = compile_model(load(model))
+    text = compiled.emit(emit)
+    if as_json:
+        print_json({"stage": emit, "text": text, "states": compiled.state_names,
+                    "stats": compiled.structure.stats})
+        return
+    print(text)
+
+
+@app.command("compare")
+@guarded
+def compare_cmd(
+    reference: Path = typer.Argument(..., help="Reference result (.csv or .parquet)."),
+    other: Path = typer.Argument(..., help="Result to check against the reference."),
+    tol: float = typer.Option(2e-3, "--tol", help="Tube half-width: fraction of the time span and of each signal's range."),
+    variables: str = typer.Option(None, "--vars", help="Comma-separated signals to compare (default: all of the reference)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the deviations as JSON only."),
+) -> None:
+    """Compare two results with a tolerance tube; print the worst deviations.
+
+    Exit 0 when every signal is inside the tube, 1 when any is outside, 2 on bad input.
+
+    Example: sra compare reference.csv rc.csv --tol 2e-3 --vars C1.v
+    """
+    from sra_aug.sim.compare import compare
+    from sra_aug.sim.result import read_result
+
+    if not tol > 0:
+        raise InputError("--tol must be positive")
+    results = []
+    for path in (reference, other):
+        if not path.exists():
+            raise InputError(f"{path}: no such file")
+        try:
+            results.append(read_result(path))
+        except (ValueError, OSError) as err:
+            raise InputError(f"{path}: {err}") from None
+    devs = compare(results[0], results[1], tol, _names(variables))
+    ok = all(d.inside for d in devs)
+    if as_json:
+        print_json({"inside": ok, "tol": tol, "signals": [
+            {"name": d.name, "deviation": d.deviation if d.deviation != float("inf") else None,
+             "time": d.time if d.time == d.time else None, "inside": d.inside, "note": d.note} for d in devs]})
+    else:
+        print(f"{'signal':<24}  {'deviation':>10}  {'at time':>12}  result")
+        for d in devs[:10]:
+            dev = "inf" if d.deviation == float("inf") else f"{d.deviation:.3g}"
+            at = "" if d.time != d.time else f"{d.time:.6g}"
+            print(f"{d.name:<24}  {dev:>10}  {at:>12}  {'inside' if d.inside else 'OUTSIDE'} {d.note}".rstrip())
+        outside = sum(not d.inside for d in devs)
+        eprint(f"{len(devs) - outside} of {len(devs)} signals inside the tube (tol {tol:g})")
+    if not ok:
+        raise typer.Exit(1)

@@ -1,0 +1,288 @@
+"""Integration of a compiled model: solve_ivp between events, modes held in between.
+
+Relations of time and parameters only are time events: the integration is split exactly at
+their times. Other relations are zero-crossing functions: at a crossing the integration stops
+(terminal event), the relation's mode flips, the other modes are made consistent (event
+iteration) and integration restarts; the algebraic part is re-solved from the states by the
+generated code. ``solve_ivp`` reports failure through ``status``; it is checked on every call.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sra_aug.errors import SimulationError
+from sra_aug.sim.result import Result
+from sra_aug.sim.runtime import BlockFailure
+
+_IMPLICIT = ("BDF", "Radau", "LSODA")
+MAX_EVENTS = 10_000
+_TINY = 1e-300
+DEFAULT_POINTS = 501
+
+
+@dataclass
+class Settings:
+    t_start: float
+    t_end: float
+    method: str
+    rtol: float
+    atol: float
+    max_step: float | None
+    interval: float | None
+    init: str
+
+
+class _Run:
+    """One simulation of a structure with one parameter vector."""
+
+    def __init__(self, st, p: np.ndarray, tb: dict) -> None:
+        self.st, self.p, self.tb = st, p, tb
+        f = st.fns
+        self.n = len(st.states)
+        flat_g = f["guesses"](p, tb)
+        self.g, k = [], 0
+        for row in st.newton_start_params:
+            self.g.append(np.array(flat_g[k:k + len(row)], dtype=float))
+            k += len(row)
+        vals = f["affine"](p, tb)
+        na = len(st.affine_rows)
+        self.b0 = np.array(vals[na:], dtype=float) if len(vals) > na else np.zeros(self.n)
+        data = np.array(vals[:na], dtype=float)
+        from scipy.sparse import csr_matrix
+
+        self.sparse = self.n > 64
+        a = csr_matrix((data, (st.affine_rows, st.affine_cols)), shape=(self.n, self.n))
+        self.A = a if self.sparse else a.toarray()
+        self.m = np.zeros(len(st.relations), dtype=bool)
+        self.nfev = 0
+        self.last_t = None
+        self._cross_key = None
+
+    def rhs(self, t, x):
+        self.last_t = t
+        self.nfev += 1
+        dx = self.A @ x + self.b0
+        if self.st.rest_rows.size:
+            dx[self.st.rest_rows] += np.asarray(self.st.fns["rest"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
+        return dx
+
+    def jac(self):
+        st = self.st
+        if st.analytic_jac and not st.jac_rows.size:
+            return self.A
+        if not st.analytic_jac:
+            return None
+        from scipy.sparse import csr_matrix
+
+        def jac(t, x):
+            vals = np.asarray(st.fns["jac_rest"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
+            extra = csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
+            return self.A + extra if self.sparse else self.A + extra.toarray()
+        return jac
+
+    def crossings(self, t, x):
+        key = (t, x.tobytes())
+        if key != self._cross_key:
+            self._cross_val = np.asarray(self.st.fns["crossings"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
+            self._cross_key = key
+        return self._cross_val
+
+    def settle_modes(self, t, x, skip=()) -> None:
+        """Event iteration: set every state-relation mode to its relation's value at (t, x)."""
+        st = self.st
+        for _ in range(50):
+            self._cross_key = None
+            g = self.crossings(t, x) if st.state_relations else np.zeros(0)
+            changed = False
+            for j, k in enumerate(st.state_relations):
+                if k in skip:
+                    continue
+                want = g[j] > 0 if st.rel_ops[k] == ">" else g[j] >= 0
+                if want != self.m[k]:
+                    self.m[k] = want
+                    changed = True
+            if not changed:
+                return
+        raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
+
+
+def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None = None) -> Result:
+    """Integrate from t_start to t_end; on failure raise SimulationError with the partial result."""
+    from scipy.integrate import solve_ivp
+
+    run = _Run(st, p, tb)
+    f = st.fns
+    t0, t1 = s.t_start, s.t_end
+    x = np.array(f["initial"](p, tb), dtype=float).reshape(run.n)
+    tcoef = f["time_events"](p, tb)
+    time_events: dict[float, list[int]] = {}
+    for j, k in enumerate(st.time_relations):
+        a, b = float(tcoef[2 * j]), float(tcoef[2 * j + 1])
+        g0 = a * t0 + b
+        run.m[k] = g0 > 0 if st.rel_ops[k] == ">" else g0 >= 0
+        if a != 0.0:
+            te = -b / a
+            if t0 < te < t1:
+                time_events.setdefault(te, []).append((k, a > 0))
+    events: list[tuple[float, str]] = []
+    segments: list[tuple[float, float, object, np.ndarray, np.ndarray, np.ndarray]] = []
+    method = s.method
+    jac = run.jac() if method in _IMPLICIT else None
+    extra = {}
+    if method in _IMPLICIT:
+        if jac is not None:
+            extra["jac"] = jac
+        elif run.n > 64:
+            extra["jac_sparsity"] = st.sparsity
+    if s.max_step:
+        extra["max_step"] = s.max_step
+    with np.errstate(all="ignore"):
+        try:
+            run.settle_modes(t0, x)
+            if s.init == "steady":
+                x = _steady(run, t0, x, jac)
+                run.settle_modes(t0, x)
+            t = t0
+            stops = sorted(time_events)
+            while t < t1:
+                t_stop = next((te for te in stops if te > t), t1)
+                if run.n == 0:
+                    segments.append((t, t_stop, None, run.m.copy(), x, x))
+                    status, t_end_seg, x_end = 0, t_stop, x
+                else:
+                    evs = []
+                    for j, k in enumerate(st.state_relations):
+                        def ev(tt, xx, j=j, k=k):
+                            v = run.crossings(tt, xx)[j]
+                            # exactly zero counts as the side of the current mode: a relation
+                            # resting on its threshold (a constant zero) is not a crossing
+                            return v if v != 0.0 else (_TINY if run.m[k] else -_TINY)
+                        ev.terminal = True
+                        ev.direction = -1.0 if run.m[k] else 1.0
+                        evs.append(ev)
+                    sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
+                                    dense_output=True, events=evs or None, **extra)
+                    if sol.status == -1:
+                        if sol.sol is not None and sol.t[-1] > t:
+                            segments.append((t, sol.t[-1], sol.sol, run.m.copy(), x, sol.y[:, -1]))
+                        raise _Failed(sol.t[-1], sol.y[:, -1], sol.message)
+                    segments.append((t, sol.t[-1], sol.sol, run.m.copy(), x, sol.y[:, -1]))
+                    status, t_end_seg, x_end = sol.status, sol.t[-1], sol.y[:, -1]
+                if status == 1:
+                    fired = [j for j, te in enumerate(sol.t_events) if len(te)]
+                    flipped = set()
+                    for j in fired:
+                        k = st.state_relations[j]
+                        run.m[k] = not run.m[k]
+                        flipped.add(k)
+                        events.append((float(t_end_seg), f"{st.relations[k]} became {bool(run.m[k])}"))
+                    x = sol.y_events[fired[0]][0]
+                    t = float(sol.t_events[fired[0]][0])
+                    run.settle_modes(t, x, skip=flipped)
+                else:
+                    t, x = t_stop, x_end
+                    for k, rising in time_events.get(t_stop, []):
+                        run.m[k] = rising
+                        events.append((float(t), f"{st.relations[k]} became {rising}"))
+                    if t_stop in time_events:
+                        run.settle_modes(t, x)
+                if len(events) > MAX_EVENTS:
+                    raise SimulationError(f"more than {MAX_EVENTS} events by t = {t:g}: the model chatters "
+                                          f"({events[-1][1]})")
+        except _Failed as err:
+            partial = _result(run, segments, s, outputs, events, "failed", err.describe(run))
+            raise SimulationError(partial.message, partial=partial, time=err.t) from None
+        except BlockFailure as err:
+            info = st.newton_info[err.block]
+            msg = (f"solver failed at t = {float(run.last_t if run.last_t is not None else t0):.6g}: "
+                   f"a nonlinear algebraic loop does not converge; unknowns and equations: {info}")
+            partial = _result(run, segments, s, outputs, events, "failed", msg)
+            raise SimulationError(msg, partial=partial, time=run.last_t) from None
+    return _result(run, segments, s, outputs, events, "ok", "")
+
+
+class _Failed(Exception):
+    def __init__(self, t, x, message) -> None:
+        super().__init__(message)
+        self.t, self.x, self.message = float(t), x, message
+
+    def describe(self, run: _Run) -> str:
+        st = run.st
+        try:
+            dx = run.rhs(self.t, self.x)
+            scale = np.abs(dx) / (np.abs(self.x) + 1e-8)
+            scale[~np.isfinite(scale)] = np.inf
+            order = np.argsort(-scale)[:3]
+        except Exception:  # noqa: BLE001 - the description must not hide the failure itself
+            order = np.arange(min(3, run.n))
+        who = ", ".join(f"{st.states[i]} (component '{st.state_owner[i]}')" for i in order)
+        return f"solver failed at t = {self.t:.6g}: {self.message}; fastest-changing states: {who}"
+
+
+def _steady(run: _Run, t0: float, x0: np.ndarray, jac) -> np.ndarray:
+    """Steady state: Newton (MINPACK hybrid) on der(x) = 0 from the given start values."""
+    from scipy.optimize import root
+
+    if run.n == 0:
+        return x0
+    if callable(jac):
+        jfun = lambda x: _dense(jac(t0, x))  # noqa: E731
+    elif jac is not None:
+        jfun = lambda x: _dense(jac)  # noqa: E731
+    else:
+        jfun = None
+    sol = root(lambda x: run.rhs(t0, x), x0, jac=jfun, method="hybr" if jfun is None else "lm")
+    res = np.max(np.abs(run.rhs(t0, sol.x))) if run.n else 0.0
+    if not np.all(np.isfinite(sol.x)) or res > 1e-6 * (1.0 + np.max(np.abs(sol.x))):
+        raise SimulationError(f"no steady state found from the start values (largest der(x) = {res:.3g})")
+    return sol.x
+
+
+def _dense(a):
+    return a.toarray() if hasattr(a, "toarray") else np.asarray(a)
+
+
+def _grid(s: Settings) -> np.ndarray:
+    if s.interval:
+        n = int(np.floor((s.t_end - s.t_start) / s.interval + 1e-9))
+        g = s.t_start + s.interval * np.arange(n + 1)
+        return g if abs(g[-1] - s.t_end) < 1e-12 * max(1.0, abs(s.t_end)) else np.append(g, s.t_end)
+    return np.linspace(s.t_start, s.t_end, DEFAULT_POINTS)
+
+
+def _result(run: _Run, segments, s: Settings, outputs, events, status, message) -> Result:
+    st = run.st
+    grid = _grid(s)
+    event_times = {round(e[0], 15) for e in events}
+    times_all, cols = [], []
+    last = len(segments) - 1
+    for k, (ta, tb_, sol, m, xa, xb) in enumerate(segments):
+        sel = grid[(grid >= ta) & ((grid < tb_) | ((k == last) & (grid <= tb_)))]
+        extra = [ta] if (k > 0 or round(ta, 15) in event_times) else []
+        if k < last or status != "ok" or round(tb_, 15) in event_times:
+            extra.append(tb_)
+        tt = np.unique(np.concatenate([sel, np.array(extra, dtype=float)]))
+        if not tt.size:
+            continue
+        if sol is None:
+            X = np.repeat(np.asarray(xa, dtype=float).reshape(run.n, 1), tt.size, axis=1)
+        else:
+            X = sol(tt).reshape(run.n, tt.size)
+        vals = st.fns["outputs"](tt, X, run.p, run.tb, m, run.g)
+        cols.append([np.broadcast_to(np.asarray(v, dtype=float), tt.shape) for v in vals])
+        times_all.append(tt)
+    names = st.output_names
+    if times_all:
+        time = np.concatenate(times_all)
+        values = {n: np.concatenate([c[i] for c in cols]) for i, n in enumerate(names)}
+    else:
+        time = np.zeros(0)
+        values = {n: np.zeros(0) for n in names}
+    res = Result(time, values, status=status, message=message, events=events,
+                 stats={"nfev": float(run.nfev), "n_events": float(len(events)), "n_states": float(run.n)})
+    if outputs:
+        res = res.select(outputs)
+    return res

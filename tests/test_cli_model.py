@@ -1,0 +1,124 @@
+"""The model commands: validate, show, convert, library list|show, --help (stdout, stderr, exit code)."""
+
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from sra_aug.cli import app
+from sra_aug.library import registry
+from sra_aug.netlist.io import load, to_document
+
+runner = CliRunner()
+MODELS = Path(__file__).parents[1] / "examples" / "models"
+RC = MODELS / "rc_lowpass.yaml"
+
+
+def test_validate_prints_a_one_line_summary():
+    result = runner.invoke(app, ["validate", str(RC)])
+    assert result.exit_code == 0
+    assert result.stdout == f"{RC}: ok: rc_lowpass: 4 components, 3 nodes, domains: electrical\n"
+    assert result.stderr == ""
+
+
+def test_validate_counts_domains_of_a_mixed_model():
+    result = runner.invoke(app, ["validate", str(MODELS / "drivetrain_brake.yaml")])
+    assert result.exit_code == 0
+    assert "6 components, 5 nodes, domains: translational, rotational, signal" in result.stdout
+
+
+def test_show_json_is_only_json_with_si_values():
+    result = runner.invoke(app, ["show", str(RC), "--json"])
+    assert result.exit_code == 0 and result.stderr == ""
+    data = json.loads(result.stdout)
+    comps = {c["name"]: c for c in data["components"]}
+    assert comps["R1"]["params"] == {"R": 1000.0}
+    assert comps["C1"]["params"] == {"C": 1e-4} and comps["C1"]["init"] == {"v": 0.0}
+    assert data["nodes"][2] == {"domain": "electrical", "ports": ["C1.n", "V1.n", "G.p"]}
+    assert data["outputs"] == ["C1.v", "R1.i"]
+    assert data["experiment"]["t_end"] == 1.0
+
+
+def test_show_text_lists_components_and_nodes():
+    result = runner.invoke(app, ["show", str(RC)])
+    assert result.exit_code == 0
+    lines = result.stdout.splitlines()
+    assert lines[0] == "model rc_lowpass: RC low-pass filter"
+    assert any(line.split()[:3] == ["R1", "electrical.Resistor", "R=1000"] for line in lines)
+    assert any(line.split() == ["n3", "electrical", "C1.n", "V1.n", "G.p"] for line in lines)
+
+
+@pytest.mark.parametrize("suffix", ["xml", "yaml"])
+def test_convert_round_trip(tmp_path, suffix):
+    out = tmp_path / f"m.{suffix}"
+    result = runner.invoke(app, ["convert", str(MODELS / "oscillators_fig1.yaml"), "-o", str(out)])
+    assert result.exit_code == 0
+    assert result.stdout == "" and result.stderr == f"wrote {out}\n"
+    assert to_document(load(out)) == to_document(load(MODELS / "oscillators_fig1.yaml"))
+
+
+def test_convert_to_unknown_suffix_is_a_usage_error(tmp_path):
+    result = runner.invoke(app, ["convert", str(RC), "-o", str(tmp_path / "m.txt")])
+    assert result.exit_code == 2 and "unknown model format" in result.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_missing_file_is_exit_2(tmp_path):
+    result = runner.invoke(app, ["validate", str(tmp_path / "none.yaml")])
+    assert result.exit_code == 2 and "cannot read" in result.stderr and result.stdout == ""
+
+
+def test_library_list_by_domain_short_names():
+    result = runner.invoke(app, ["library", "list", "--domain", "hydr", "--json"])
+    assert result.exit_code == 0
+    names = [t["name"] for t in json.loads(result.stdout)]
+    expected = [t.name for t in registry().by_domain() if "hydraulic" in t.domains]
+    assert names == expected and "hydraulic.Volume" in names and "electrical.Resistor" not in names
+    mech = json.loads(runner.invoke(app, ["library", "list", "-d", "mech", "--json"]).stdout)
+    assert {"translational.Mass", "rotational.Inertia"} <= {t["name"] for t in mech}
+
+
+def test_library_list_unknown_domain():
+    result = runner.invoke(app, ["library", "list", "--domain", "plasma"])
+    assert result.exit_code == 2 and "unknown domain 'plasma'" in result.stderr
+
+
+def test_library_show_prints_the_type_record():
+    result = runner.invoke(app, ["library", "show", "electrical.Resistor"])
+    assert result.exit_code == 0
+    assert "Ideal linear resistor" in result.stdout
+    assert "| `R` | Ohm | 1.0 | >= 0 |" in result.stdout
+    assert "v - i*R" in result.stdout
+    data = json.loads(runner.invoke(app, ["library", "show", "electrical.Resistor", "--json"]).stdout)
+    assert [p["name"] for p in data["ports"]] == ["p", "n"]
+    assert data["parameters"][0] == {"name": "R", "unit": "Ohm", "default": 1.0, "min": 0.0, "max": None,
+                                     "kind": "real", "faultable": True, "doc": "resistance"}
+    assert "v - i*R" in data["equations"]
+
+
+def test_library_show_unknown_type_suggests():
+    result = runner.invoke(app, ["library", "show", "electrical.Resistr"])
+    assert result.exit_code == 2
+    assert result.stderr == "error: unknown component type 'electrical.Resistr' (did you mean 'electrical.Resistor'?)\n"
+
+
+@pytest.mark.parametrize("command", [["validate"], ["show"], ["convert"], ["library", "list"], ["library", "show"]])
+def test_every_command_help_has_an_example(command):
+    result = runner.invoke(app, command + ["--help"])
+    assert result.exit_code == 0 and "Example: sra " in result.stdout
+
+
+def test_help_is_fast_and_imports_nothing_heavy():
+    code = ("import sys, time; t = time.perf_counter(); from sra_aug.cli import app; "
+            "heavy = [m for m in ('scipy.integrate', 'dask', 'matplotlib', 'ruamel.yaml', 'lxml.etree') if m in sys.modules]; "
+            "print(heavy, time.perf_counter() - t)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("]")
+    assert out[0] == "[" and float(out[1]) < 1.0
+    t0 = time.perf_counter()
+    done = subprocess.run([str(Path(sys.executable).parent / "sra"), "--help"], capture_output=True, text=True, check=True)
+    assert time.perf_counter() - t0 < 3.0
+    assert "validate" in done.stdout and "Example: sra" in done.stdout

@@ -1,0 +1,74 @@
+"""Drivers keep the car on a straight line, on the ISO 4138 circle and through the ISO 3888-1 cones."""
+
+import math
+
+import numpy as np
+import pytest
+
+from driving_numeric import closed_loop, driver_params, vehicle_params
+from sra_aug.library.driving import checks, driver, maneuvers
+
+
+def test_donges_driver_returns_to_a_straight_line_from_an_offset():
+    p, d = vehicle_params(), driver_params(v_entry=20.0)
+    t = np.linspace(0.0, 8.0, 801)
+    sol, ix = closed_loop(p, d, maneuvers.straight(), 20.0, 8.0, start={"y": 0.5}, t_eval=t)
+    y = sol.y[ix["y"]]
+    assert np.abs(y).max() <= 0.5 + 1e-6  # no overshoot beyond the initial offset
+    assert np.abs(y[t > 5.0]).max() < 0.05
+    assert sol.y[ix["vx"], -1] == pytest.approx(20.0, abs=0.3)  # speed held
+
+
+def test_donges_driver_holds_the_iso4138_circle():
+    radius, v = 40.0, 12.0
+    p, d = vehicle_params(), driver_params(v_entry=v)
+    t = np.linspace(0.0, 10.0, 1001)
+    sol, ix = closed_loop(p, d, maneuvers.iso4138(radius), v, 10.0, t_eval=t)
+    x, y = sol.y[ix["x"]], sol.y[ix["y"]]
+    offset = radius - np.hypot(x, y - radius)
+    # bounded: the proportional offset feedback balances the heading feedback on the body slip angle
+    assert np.abs(offset).max() < 0.3
+    late = t > 5.0
+    assert np.ptp(offset[late]) < 0.02
+    assert sol.y[ix["yaw_rate"], late].mean() == pytest.approx(v / radius, rel=0.02)
+
+
+def test_pure_pursuit_steers_onto_the_target_circle():
+    # on the path, heading along it: the command is the path's own curvature times the steering gain
+    d = driver_params(v_entry=10.0, L_min=3.0)
+    circle = maneuvers.iso4138(40.0)
+    view = type("Q", (), {"x": 0.0, "y": 0.0, "yaw": 0.0, "v": 10.0, "curvature": 0.0})
+    delta = driver.pure_pursuit_command(d, circle, view)
+    assert delta == pytest.approx(driver.steering_gain(d, 10.0) / 40.0, rel=1e-9)
+    # left of a straight path it steers right
+    view.y = 0.5
+    assert driver.pure_pursuit_command(d, maneuvers.straight(), view) < 0
+
+
+def _dlc(mu):
+    p = vehicle_params(mu=mu)
+    d = driver_params(s_brake=55.0, decel=4.0, v_end=5.0)
+    track = maneuvers.iso3888_1(p.width)
+    sol, ix = closed_loop(p, d, track, 80 / 3.6, 9.5, t_eval=np.linspace(0.0, 9.5, 1901))
+    x, y, yaw = sol.y[ix["x"]], sol.y[ix["y"]], sol.y[ix["yaw"]]
+    margin = checks.corners_margin(track, checks.body_corners(x, y, yaw, 2.0, 2.5, p.width))
+    return margin[x < track.length], sol, ix
+
+
+def test_nominal_car_passes_the_double_lane_change_and_a_slippery_one_does_not():
+    margin, sol, ix = _dlc(1.0)
+    assert margin.min() > 0.0
+    assert sol.y[ix["x"], -1] > 125.0
+    v = np.hypot(sol.y[ix["vx"]], sol.y[ix["vy"]])
+    assert v[0] == pytest.approx(22.2, abs=0.1) and v.min() < 15.0  # braking inside the maneuver
+    margin_low, _, _ = _dlc(0.5)
+    assert margin_low.min() < 0.0
+
+
+def test_speed_control_pedals_stay_in_range():
+    d = driver_params(v_entry=20.0, s_brake=0.0, decel=4.0)
+    for v in (0.0, 10.0, 30.0, 60.0):
+        gas, brake = driver.speed_control(d, v, 30.0)
+        assert 0.0 <= gas <= 1.0 and 0.0 <= brake <= 1.0
+        assert gas == 0.0 or brake == 0.0
+    assert driver.speed_control(d, 60.0, 30.0) == (0.0, 1.0)

@@ -1,0 +1,123 @@
+"""Fault values: editing records, mapping them onto carriers, neutral elision."""
+
+import pytest
+
+from sra_aug.errors import InputError
+from sra_aug.library.faults.neutral import neutralize
+from sra_aug.library.faults.scenario import prepare
+from sra_aug.library.faults.values import carry_faults, edit_faults
+from sra_aug.netlist.model import Netlist
+
+
+def faulty_rc() -> Netlist:
+    """The RC circuit with a loose contact at R1.n, a short to ground at the capacitor and two
+    component faults on R1 (as the rule passes write them)."""
+    return Netlist.model_validate({
+        "sra": 1, "model": "rc_faulty",
+        "components": [
+            {"name": "V1", "type": "electrical.StepVoltage", "params": {"V": 10, "t_start": 0.1}},
+            {"name": "R1", "type": "faults.electrical.Resistor", "params": {"R": "1 kOhm"}},
+            {"name": "C1", "type": "electrical.Capacitor", "params": {"C": "100 uF"}},
+            {"name": "G", "type": "electrical.Ground"},
+            {"name": "looseContact1", "type": "faults.electrical.LooseContact"},
+            {"name": "shortToGround1", "type": "faults.electrical.ShortToGround"},
+        ],
+        "connections": [["V1.p", "R1.p"], ["R1.n", "looseContact1.p"], ["looseContact1.n", "C1.p", "shortToGround1.p"],
+                        ["C1.n", "V1.n", "G.p"]],
+        "outputs": ["C1.v", "R1.i", "shortToGround1.p.i"],
+        "experiment": {"t_end": 1.0},
+        "faults": [
+            {"name": "looseContact1", "class": "connector", "kind": "loose_contact", "domain": "electrical",
+             "target": "R1.n", "element": "looseContact1", "scale": 1.0, "intensity": 0.0},
+            {"name": "shortToGround1", "class": "connector", "kind": "short_to_ground", "domain": "electrical",
+             "target": "C1.p", "element": "shortToGround1", "scale": 1000.0, "intensity": 0.0},
+            {"name": "R1.R", "class": "component", "kind": "parametric", "domain": "electrical", "target": "R1",
+             "element": "R1", "parameter": "R", "function": "multiplicative", "intensity": 0.0},
+            {"name": "R1.open", "class": "component", "kind": "open", "domain": "electrical", "target": "R1",
+             "element": "R1", "active": False},
+        ],
+    })
+
+
+NOMINAL_CONNECTIONS = [["V1.p", "R1.p"], ["R1.n", "C1.p"], ["C1.n", "V1.n", "G.p"]]
+
+
+def test_all_neutral_gives_back_the_nominal_structure():
+    out = neutralize(faulty_rc())
+    assert out.connections == NOMINAL_CONNECTIONS
+    assert [(c.name, c.type, c.params) for c in out.components] == [
+        ("V1", "electrical.StepVoltage", {"V": 10, "t_start": 0.1}), ("R1", "electrical.Resistor", {"R": "1 kOhm"}),
+        ("C1", "electrical.Capacitor", {"C": "100 uF"}), ("G", "electrical.Ground", {})]
+    assert out.faults == [] and out.outputs == ["C1.v", "R1.i"]
+
+
+def test_live_faults_stay_and_neutral_ones_go():
+    out = neutralize(faulty_rc(), {"shortToGround1.intensity": 0.3, "R1.open.active": "true"})
+    assert [f.name for f in out.faults] == ["shortToGround1", "R1.open"]
+    assert out.connections == [["V1.p", "R1.p"], ["R1.n", "C1.p", "shortToGround1.p"], ["C1.n", "V1.n", "G.p"]]
+    assert out.component("R1").type == "faults.electrical.Resistor"
+
+
+def test_a_fault_starting_after_the_run_is_neutral():
+    out = neutralize(faulty_rc(), {"looseContact1.intensity": 1, "looseContact1.profile": "step", "looseContact1.t_on": 2.0})
+    assert "looseContact1" not in [c.name for c in out.components]
+
+
+def test_carry_faults_maps_records_to_carrier_parameters():
+    model = edit_faults(faulty_rc(), {"R1.R.intensity": 0.4, "R1.R.c0": 2.0, "looseContact1.intensity": 0.5,
+                                      "looseContact1.profile": "ramp", "looseContact1.t_start": 0.2,
+                                      "looseContact1.t_end": 0.6, "shortToGround1.scale": "2 kS"})
+    out, runtime = carry_faults(model)
+    assert out.component("R1").params["R_function"] == "multiplicative"
+    assert out.component("looseContact1").params["profile"] == "ramp"
+    assert runtime["R1.R_intensity"] == 0.4 and runtime["R1.R_c0"] == 2.0 and runtime["R1.R_n"] == 1.0
+    assert runtime["looseContact1.t_start"] == 0.2 and runtime["looseContact1.t_end"] == 0.6
+    assert runtime["shortToGround1.scale"] == 2000.0
+
+
+def test_failure_rate_and_random_profiles_are_drawn_per_seed():
+    values = {"shortToGround1.intensity": 1, "shortToGround1.profile": "failure_rate",
+              "shortToGround1.mttf": 0.5, "shortToGround1.seed": 11}
+    _, a = prepare(faulty_rc(), values)
+    _, b = prepare(faulty_rc(), values)
+    _, c = prepare(faulty_rc(), {**values, "shortToGround1.seed": 12})
+    assert a["shortToGround1.t_on"] == b["shortToGround1.t_on"] != c["shortToGround1.t_on"]
+    _, r = prepare(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "random",
+                                 "shortToGround1.period": 0.1, "shortToGround1.duty": 0.5, "shortToGround1.seed": 1})
+    rows = r["shortToGround1.schedule"]
+    assert rows[0] == [0.0, 0.0] and rows[-1][0] > 1.0
+
+
+def test_prepare_keeps_component_overrides():
+    model, runtime = prepare(faulty_rc(), {"R1.R": "2k", "shortToGround1.intensity": 0.1})
+    assert runtime["R1.R"] == "2k" and runtime["shortToGround1.intensity"] == 0.1
+
+
+@pytest.mark.parametrize("values,message", [
+    ({"shortToGround.intensity": 1}, "unknown fault 'shortToGround' in 'shortToGround.intensity' (did you mean 'shortToGround1'?)"),
+    ({"shortToGround1.intensity": 1.5}, "intensity must lie in [0, 1], got 1.5"),
+    ({"shortToGround1.intensty": 1}, "has no field 'intensty' (did you mean 'intensity'?)"),
+    ({"shortToGround1.active": True}, "is continuous: set 'shortToGround1.intensity' instead"),
+    ({"R1.open.intensity": 0.5}, "is discrete: set 'R1.open.active' instead"),
+    ({"R1.open.active": "maybe"}, "takes true or false"),
+    ({"shortToGround1.scale": -2}, "must be positive"),
+    ({"shortToGround1.profile": "stepp"}, "(did you mean 'step'?)"),
+    ({"looseContact1.function": "exponential"}, "has no parameter function"),
+    ({"shortToGround1.duty": 1.5}, "must lie in (0, 1)"),
+])
+def test_bad_values_are_input_errors(values, message):
+    with pytest.raises(InputError) as err:
+        edit_faults(faulty_rc(), values)
+    assert message in err.value.message
+
+
+def test_a_carrier_that_cannot_carry_the_fault_is_an_error():
+    model = faulty_rc()
+    model.components[1] = model.components[1].model_copy(update={"type": "electrical.Resistor"})
+    with pytest.raises(InputError, match="cannot carry it .*faults.electrical.Resistor"):
+        carry_faults(edit_faults(model, {"R1.R.intensity": 0.5}))
+
+
+def test_a_scale_with_the_wrong_dimension_is_an_error():
+    with pytest.raises(InputError, match="scale"):
+        carry_faults(edit_faults(faulty_rc(), {"shortToGround1.scale": "3 kg"}))

@@ -1,0 +1,62 @@
+"""A real sweep: the drivetrain with brake pad friction loss, against the hand-computed threshold.
+
+Brake torque mu·r_eff·n·F = 0.4·0.1·2·28 kN = 2240 N·m decelerates m + J/r² = 1200 + 1/0.3² kg
+through r = 0.3 m: a = 2240/0.3/1211.1 = 6.165 m/s². The pad friction loss scales mu by
+(1 - 0.5·intensity). The requirement "speed 7 s after the pedal is below 1 km/h" from 100 km/h
+needs a > (100 - 1)/3.6/7 m/s², so it flips at intensity 2·(1 - a_needed/a_nominal) = 0.7256.
+"""
+
+import pytest
+
+pytest.importorskip("sra_aug.scenario")
+
+from sra_aug.netlist.io import load  # noqa: E402
+from sra_aug.rules.pipeline import augment  # noqa: E402
+from sra_aug.rules.selection import Selection  # noqa: E402
+from sra_aug.sweep.evaluate import NetlistModel  # noqa: E402
+from sra_aug.sweep.execute import run_sweep  # noqa: E402
+from sra_aug.sweep.plan import make_plan, parse_fault_option  # noqa: E402
+from sra_aug.sweep.runner_local import LocalRunner  # noqa: E402
+
+from pathlib import Path  # noqa: E402
+
+MODEL = Path(__file__).resolve().parents[1] / "examples/models/drivetrain_brake.yaml"
+M_EFF = 1200 + 1 / 0.3**2
+A_NOM = 0.4 * 0.1 * 2 * 28000 / 0.3 / M_EFF
+A_NEED = (100 - 1) / 3.6 / 7
+CRITICAL = 2 * (1 - A_NEED / A_NOM)
+
+
+@pytest.fixture(scope="module")
+def model():
+    sel = Selection(domains=("rotational",), classes=("component",), kinds=("pad_friction_loss",), include=("brake",))
+    aug = augment(load(MODEL), sel)
+    return NetlistModel(aug.netlist)
+
+
+def test_threshold_of_the_pad_friction_loss(model, tmp_path):
+    (fault,) = model.faults()
+    plan = make_plan([parse_fault_option(f"{fault}=0:1:0.25")], "one-at-a-time")
+    with LocalRunner(2) as runner:
+        out = run_sweep(model, plan, tmp_path / "s.csv", runner, threshold_tol=0.005)
+    (t,) = out.thresholds
+    assert (t.below, t.above) == ("1", "0")
+    assert t.lower < CRITICAL <= t.upper + 2e-3  # solver tolerance on the crossing time
+    assert abs(t.critical - CRITICAL) < 0.005
+    assert all(r.status == "ok" for r in out.rows)
+
+
+def test_a_worker_compiles_the_structure_once(model, tmp_path, monkeypatch):
+    from sra_aug.sim import compile as sim_compile
+
+    builds = []
+    real = sim_compile.build_structure
+    monkeypatch.setattr(sim_compile, "build_structure", lambda *a: builds.append(1) or real(*a))
+    sim_compile.clear_cache()
+    (fault,) = model.faults()
+    plan = make_plan([parse_fault_option(f"{fault}=0.1:0.5:0.1")], "one-at-a-time")
+    with LocalRunner(1) as runner:
+        out = run_sweep(model, plan, tmp_path / "s.csv", runner)
+    assert out.computed == 6
+    # nominal + five intensities share at most two structures (a neutral fault may be elided)
+    assert 1 <= len(builds) <= 2
