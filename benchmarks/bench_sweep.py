@@ -48,6 +48,13 @@ def _timed(model, plan, runner, folder: Path, name: str) -> tuple[float, bytes]:
     return dt, (folder / f"{name}.csv").read_bytes()
 
 
+def _first_difference(a: bytes, b: bytes) -> str:
+    for la, lb in zip(a.decode().splitlines(), b.decode().splitlines()):
+        if la != lb:
+            return f"{la} | {lb}"
+    return "tables differ in length"
+
+
 def run(scenarios: int = 200, dask: bool = True) -> dict:
     """Measure the three runners on the same plan; returns scenarios/s and ratios."""
     from sra_aug.sweep.plan import Axis, make_plan
@@ -66,6 +73,8 @@ def run(scenarios: int = 200, dask: bool = True) -> dict:
         out["pool_per_s"] = n / t_pool
         out["pool_vs_loop"] = t_loop / t_pool
         out["pool_table_identical"] = pool == ref
+        if pool != ref:
+            out["pool_first_difference"] = _first_difference(ref, pool)
         if dask:
             from distributed import Client, LocalCluster
 
@@ -77,6 +86,8 @@ def run(scenarios: int = 200, dask: bool = True) -> dict:
             out["dask_per_s"] = n / t_dask
             out["dask_vs_pool"] = t_pool / t_dask
             out["dask_table_identical"] = table == ref
+            if table != ref:
+                out["dask_first_difference"] = _first_difference(ref, table)
     return out
 
 

@@ -98,7 +98,7 @@ _PREFIXES: dict[str, Fraction] = {
 _OFFSET_UNITS = {u: Unit(_F(1), _d(K=1), _F("273.15")) for u in ("degC", "\u00b0C")}
 
 _NUMBER = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d{1,3})?)\s*(.*?)\s*$", re.S)
-_FACTOR = re.compile(r"([^\W\d_]+|%|\u00b0C)(?:\^?([-+]?\d+))?")
+_FACTOR = re.compile(r"([^\W\d_]+|%)(?:\^?([-+]?\d+))?")
 
 
 def _combine(a: Unit, b: Unit, sign: int) -> Unit:

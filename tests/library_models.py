@@ -132,14 +132,10 @@ def solve_for(type_name: str, unknown: str, known: dict[str, float], structural:
 
 
 def simulate(model: ResolvedModel, params: dict | None = None):
-    """Compile and run a model with the project's compiler (skipping the test while it is
-    missing), and check the node balances of the result."""
-    import pytest
+    """Compile and run a model with the project's compiler, and check the node balances of
+    the result."""
+    from sra_aug.sim import compile_model
 
-    try:
-        from sra_aug.sim.compile import compile_model
-    except ImportError:
-        pytest.skip("compiler (sra_aug.sim.compile_model) not available yet")
     result = compile_model(model).simulate(params=params)
     assert result.ok, result.message
     check_nodes(model, result)

@@ -44,6 +44,14 @@ def check(*args: str):
 
 
 def test_nominal_drivetrain_stops_within_7_s_with_margin():
+    from sra_aug.analysis import features as F
+    from sra_aug.netlist.io import load
+    from sra_aug.scenario import run
+
+    r = run(load(EXAMPLE))  # the margin below is only meaningful if the run is the one computed by hand
+    assert F.initial(r.time, r["vehicle.v"]) == pytest.approx(V0, rel=1e-6)
+    t_stop = F.crossing_time(r.time, r["vehicle.v"], LIMIT, "falling")
+    assert t_stop - 1.0 == pytest.approx((V0 - LIMIT) / decel(0.4), abs=0.02)
     code, out, err = check(EXAMPLE)
     stop = out["stop_within_7s"]
     assert code == 0, err
@@ -71,3 +79,19 @@ def test_same_violation_via_the_friction_parameter():
     code, out, _ = check(EXAMPLE, "--set", "brake.mu=0.16")
     assert code == 1
     assert out["stop_within_7s"]["margin"] == pytest.approx(LIMIT - (V0 - 7 * decel(0.16)), abs=0.05)
+
+
+@pytest.mark.parametrize("rtol", [1e-4, 1e-8])
+@pytest.mark.parametrize("interval", [None, 0.05])
+def test_stopping_time_does_not_depend_on_tolerance_or_grid(rtol, interval):
+    """Speed falls linearly (|v''| = 0 between events), so only the solver's error remains: the
+    stopping time to 1 km/h must match the closed form within 10 rtol * V0 / deceleration."""
+    from sra_aug.analysis import features as F
+    from sra_aug.netlist.io import load
+    from sra_aug.scenario import run
+
+    r = run(load(EXAMPLE), rtol=rtol, interval=interval)
+    t_pedal = F.crossing_time(r.time, r["pedal.y"], 14000.0)
+    t_stop = F.crossing_time(r.time, r["vehicle.v"], LIMIT, "falling")
+    assert t_pedal == pytest.approx(1.0, abs=1e-9)
+    assert abs((t_stop - t_pedal) - (V0 - LIMIT) / decel(0.4)) <= 10 * rtol * V0 / decel(0.4) + 1e-6

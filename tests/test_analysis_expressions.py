@@ -49,6 +49,12 @@ def ev(text: str):
         ('q(30, "degC")', 303.15),
         ("table(15, [0, 10, 20], [1, 2, 4])", 3.0),
         ("table(25, [0, 10, 20], [1, 2, 4])", 4.0),
+        ("table(-5, [0, 10, 20], [1, 2, 4])", 1.0),
+        ("table(9.5, [0, 10, 10, 20], [1, 1, 3, 3])", 1.0),  # a step at 10
+        ("table(10, [0, 10, 10, 20], [1, 1, 3, 3])", 3.0),  # the value after the step
+        ("table(0, [0, 0, 20], [1, 2, 4])", 2.0),
+        ("table(-1, [0, 0, 20], [1, 2, 4])", 1.0),
+        ("table(30, [0, 20, 20], [1, 2, 4])", 4.0),
     ],
 )
 def test_scalar_arithmetic_and_margins(text, expected):
@@ -141,7 +147,8 @@ def test_hostile_and_malformed_expressions_are_rejected(text, message):
         ("sine(C1.v)", "unknown function 'sine'"),
         ("settling(C1.v, 0.1)", "did you mean 'settling_time'"),
         ('q(1, "furlong")', "bad unit 'furlong'"),
-        ("table(C1.v, [0, 0], [1, 2])", "xs must be strictly increasing"),
+        ("table(C1.v, [0, 1, 1, 1], [1, 2, 3, 4])", "xs must be increasing (a value may repeat once"),
+        ("table(C1.v, [0, 2, 1], [1, 2, 3])", "xs must be increasing"),
         ("table(C1.v, 3, [1, 2])", "xs must be a list of at least two numbers"),
         ("table(C1.v, [0, 1, 2], [1, 2])", "xs and ys must have the same number of points"),
         ("pulse_time(C1.v, 0.5, n=1.5)", "n must be a whole number"),

@@ -162,3 +162,8 @@ def test_non_finite_margin_is_undecided():
 def test_outcome_json_shape():
     d = one(req("r", "at(x, 3) > 2")).to_dict()
     assert d["result"] == "fulfilled" and d["value"] == 1 and d["assertions"][0]["margin"] == pytest.approx(1.0)
+
+
+def test_signals_read_by_the_requirements():
+    rs = compile_requirements([req("a", "at(x, cross(brake, 0.5)) > 0", validity="max(v) > 1"), req("b", "1")])
+    assert rs.signals == {"x", "brake", "v"}

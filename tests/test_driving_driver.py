@@ -47,9 +47,9 @@ def test_pure_pursuit_steers_onto_the_target_circle():
 
 def _dlc(mu):
     p = vehicle_params(mu=mu)
-    d = driver_params(s_brake=55.0, decel=4.0, v_end=5.0)
+    d = driver_params(s_brake=60.0, decel=6.0, v_end=8.0)
     track = maneuvers.iso3888_1(p.width)
-    sol, ix = closed_loop(p, d, track, 80 / 3.6, 9.5, t_eval=np.linspace(0.0, 9.5, 1901))
+    sol, ix = closed_loop(p, d, track, 80 / 3.6, 8.0, t_eval=np.linspace(0.0, 8.0, 1601))
     x, y, yaw = sol.y[ix["x"]], sol.y[ix["y"]], sol.y[ix["yaw"]]
     margin = checks.corners_margin(track, checks.body_corners(x, y, yaw, 2.0, 2.5, p.width))
     return margin[x < track.length], sol, ix
@@ -60,7 +60,7 @@ def test_nominal_car_passes_the_double_lane_change_and_a_slippery_one_does_not()
     assert margin.min() > 0.0
     assert sol.y[ix["x"], -1] > 125.0
     v = np.hypot(sol.y[ix["vx"]], sol.y[ix["vy"]])
-    assert v[0] == pytest.approx(22.2, abs=0.1) and v.min() < 15.0  # braking inside the maneuver
+    assert v[0] == pytest.approx(22.2, abs=0.1) and v.min() < 9.0  # braking inside the maneuver
     margin_low, _, _ = _dlc(0.5)
     assert margin_low.min() < 0.0
 

@@ -261,3 +261,54 @@ def test_seeded_noise_is_reproducible_and_has_the_declared_amplitude():
     rows = np.array(noise_table(4, 0.0, 1.0))
     expected = 3.0 * (2.0 + 0.25 * np.interp(a.time, rows[:, 0], rows[:, 1]))
     assert np.max(np.abs(a["amp.y"] - expected)) < 1e-9
+
+
+def test_rotational_sticking_stops_a_driven_inertia():
+    netlist = Netlist.model_validate({
+        "sra": 1, "model": "driven_inertia",
+        "components": [
+            {"name": "drive", "type": "rotational.ConstantTorque", "params": {"tau": 3.0}},
+            {"name": "J1", "type": "rotational.Inertia", "params": {"J": 0.5}},
+            {"name": "sticking1", "type": "faults.rotational.Sticking"},
+        ],
+        "connections": [["drive.flange", "J1.flange_a", "sticking1.flange"]],
+        "outputs": ["J1.w"],
+        "experiment": {"t_end": 2.0},
+        "faults": [{"name": "sticking1", "class": "connector", "kind": "sticking", "domain": "rotational",
+                    "target": "J1.flange_a", "element": "sticking1", "scale": 30.0, "intensity": 1.0,
+                    "profile": {"type": "step", "t_on": 1.0}}],
+    })
+    r = simulate(netlist)
+    assert at(r, "J1.w", 1.0) == pytest.approx(6.0, rel=1e-3)  # tau/J * t_on
+    # decelerates at (30 - 3)/0.5 = 54 rad/s^2: stopped about 0.11 s after t_on, then held
+    assert np.max(np.abs(r["J1.w"][r.time > 1.3])) < 0.01 * 6.0
+
+
+def test_heat_loss_settles_at_the_conductance_balance():
+    netlist = Netlist.model_validate({
+        "sra": 1, "model": "heated_body",
+        "components": [
+            {"name": "heater", "type": "thermal.FixedTemperature", "params": {"T": 400.0}},
+            {"name": "wall", "type": "thermal.ThermalConductor", "params": {"G": 2.0}},
+            {"name": "body", "type": "thermal.HeatCapacitor", "params": {"C": 1.0}, "init": {"T": 400.0}},
+            {"name": "heatLoss1", "type": "faults.thermal.HeatLoss"},
+        ],
+        "connections": [["heater.port", "wall.port_a"], ["wall.port_b", "body.port", "heatLoss1.port"]],
+        "outputs": ["body.T"],
+        "experiment": {"t_end": 20.0},
+        "faults": [{"name": "heatLoss1", "class": "connector", "kind": "heat_loss", "domain": "thermal",
+                    "target": "body.port", "element": "heatLoss1", "scale": 6.0, "intensity": 0.0}],
+    })
+    r = simulate(netlist, {"heatLoss1.intensity": 0.5})
+    # 2*(400 - T) = 0.5*6*(T - 293.15)  =>  T = (800 + 3*293.15)/5
+    assert r["body.T"][-1] == pytest.approx((800 + 3 * 293.15) / 5, rel=1e-6)
+
+
+def test_a_signal_driven_fault_follows_its_input():
+    netlist = signal_chain("offset", "faults.signal.Offset")
+    data = netlist.model_dump(by_alias=True)
+    data["components"].append({"name": "drive", "type": "signal.Constant", "params": {"k": 0.4}})
+    data["connections"].append(["drive.y", "err1.u_fault"])
+    data["faults"][0]["profile"] = {"type": "signal", "signal": "drive.y"}
+    r = simulate(Netlist.model_validate(data), {"err1.intensity": 1.0})
+    assert r["amp.y"][-1] == pytest.approx(3.0 * (2.0 + 0.4 * 0.25), rel=1e-12)

@@ -1,11 +1,13 @@
 """Fault values: editing records, mapping them onto carriers, neutral elision."""
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sra_aug.errors import InputError
 from sra_aug.library.faults.neutral import neutralize
 from sra_aug.library.faults.scenario import prepare
-from sra_aug.library.faults.values import carry_faults, edit_faults
+from sra_aug.library.faults.values import carry_faults, edit_faults, horizon
 from sra_aug.netlist.model import Netlist
 
 
@@ -121,3 +123,55 @@ def test_a_carrier_that_cannot_carry_the_fault_is_an_error():
 def test_a_scale_with_the_wrong_dimension_is_an_error():
     with pytest.raises(InputError, match="scale"):
         carry_faults(edit_faults(faulty_rc(), {"shortToGround1.scale": "3 kg"}))
+
+
+def _augmented_fig2():
+    from pathlib import Path
+
+    from sra_aug.netlist.io import load
+    from sra_aug.rules.pipeline import augment
+    from sra_aug.rules.selection import Selection
+
+    nominal = load(Path(__file__).parent.parent / "examples" / "models" / "circuit_fig2.yaml")
+    return nominal, augment(nominal, Selection()).netlist
+
+
+_FIG2 = _augmented_fig2()
+
+
+def _structure(netlist):
+    return ({(c.name, c.type, tuple(sorted(c.params.items()))) for c in netlist.components},
+            {frozenset(c) for c in netlist.connections})
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.data())
+def test_any_mix_of_neutral_faults_elides_to_the_nominal_structure(data):
+    """Property: faults at zero, not active, or switched on only after the run leave the nominal
+    structure, whatever the mix."""
+    nominal, augmented = _FIG2
+    t_end = horizon(augmented)[1]
+    values = {}
+    for f in augmented.faults:
+        how = data.draw(st.sampled_from(["zero", "late"]), label=f.name)
+        if how == "late":
+            values[f"{f.name}.{'active' if f.intensity is None else 'intensity'}"] = (
+                True if f.intensity is None else data.draw(st.floats(0.01, 1.0), label=f"{f.name}.i"))
+            values[f"{f.name}.profile"] = "step"
+            values[f"{f.name}.t_on"] = data.draw(st.floats(t_end * 1.001, t_end + 100.0), label=f"{f.name}.t_on")
+    assert _structure(neutralize(augmented, values)) == _structure(nominal)
+
+
+def test_one_live_fault_keeps_exactly_its_element():
+    nominal, augmented = _FIG2
+    live = next(f for f in augmented.faults if f.fault_class == "connector" and f.kind == "loose_contact")
+    out = neutralize(augmented, {f"{live.name}.intensity": 0.5})
+    extra = {c.name for c in out.components} - {c.name for c in nominal.components}
+    assert extra == {live.element} and [f.name for f in out.faults] == [live.name]
+    assert len(out.connections) == len(nominal.connections) + 1
+
+
+def test_a_signal_profile_needs_its_drive_connected():
+    with pytest.raises(InputError, match=r"needs a signal connected to shortToGround1.u_fault \(e.g. \[ctl.y"):
+        carry_faults(edit_faults(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "signal",
+                                               "shortToGround1.signal": "ctl.y"}))

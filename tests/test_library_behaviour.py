@@ -156,3 +156,63 @@ def test_volume_discharging_through_an_orifice_follows_the_turbulent_law():
     ref = (math.sqrt(p0) - K * k / (2 * V) * res.time) ** 2
     # above 0.25*p0 the regularisation changes the flow by less than (dp_tr/p)^2/4 < 1e-13
     assert max_error(res["vol.p"], ref) <= 1e-4
+
+
+def test_dc_motor_run_up():
+    """Voltage V on armature resistance R and EMF k driving an inertia J:
+    w = V/k*(1 - exp(-t/tau)) with tau = J*R/k^2; the armature current decays as V/R*exp(-t/tau)."""
+    V, R, k, J = 12.0, 0.5, 0.1, 2e-3
+    tau = J * R / k ** 2
+    model = build(
+        {"src": ("electrical.ConstantVoltage", {"V": V}), "R": ("electrical.Resistor", {"R": R}),
+         "emf": ("electrical.EMF", {"k": k}), "gnd": ("electrical.Ground",),
+         "J": ("rotational.Inertia", {"J": J}, {"phi": 0.0, "w": 0.0})},
+        [["src.p", "R.p"], ["R.n", "emf.p"], ["emf.n", "src.n", "gnd.p"], ["emf.flange", "J.flange_a"]],
+        t_end=5 * tau, interval=tau / 200)
+    res = simulate(model)
+    t = res.time
+    assert max_error(res["J.w"], V / k * (1 - np.exp(-t / tau))) <= 1e-4
+    assert max_error(res["R.i"], V / R * np.exp(-t / tau)) <= 1e-4
+
+
+def test_cylinder_pushes_a_spring_through_a_resistance():
+    """Massless piston (area A) fed from ps through R against a spring c:
+    s = ps*A/c*(1 - exp(-t*c/(R*A^2)))."""
+    ps, R, A, c = 1e6, 1e10, 1e-3, 1e5
+    tau = R * A * A / c
+    model = build(
+        {"src": ("hydraulic.PressureSource", {"p": ps}), "R": ("hydraulic.LaminarResistance", {"R": R}),
+         "cyl": ("hydraulic.Cylinder", {"A": A}), "spring": ("translational.Spring", {"c": c}),
+         "wall": ("translational.Fixed",)},
+        [["src.port", "R.port_a"], ["R.port_b", "cyl.port"], ["cyl.flange", "spring.flange_b"],
+         ["spring.flange_a", "wall.flange"]], t_end=5 * tau, interval=tau / 200)
+    res = simulate(model)
+    t = res.time
+    assert max_error(res["spring.s_rel"], ps * A / c * (1 - np.exp(-t / tau))) <= 1e-4
+    assert max_error(res["R.q"], ps / R * np.exp(-t / tau)) <= 1e-4
+
+
+def test_switch_closes_an_rc_charge():
+    V, R, C, t_on = 2.0, 100.0, 1e-3, 0.05
+    model = build(
+        {"src": ("electrical.ConstantVoltage", {"V": V}), "sw": ("electrical.Switch", {"Ron": 1e-6, "Goff": 1e-12}),
+         "cmd": ("signal.Step", {"height": 1.0, "start_time": t_on}), "R": ("electrical.Resistor", {"R": R}),
+         "C": ("electrical.Capacitor", {"C": C}, {"v": 0.0}), "gnd": ("electrical.Ground",)},
+        [["src.p", "sw.p"], ["sw.n", "R.p"], ["R.n", "C.p"], ["C.n", "src.n", "gnd.p"], ["cmd.y", "sw.u"]],
+        t_end=0.5, interval=5e-4)
+    res = simulate(model)
+    t = res.time
+    ref = np.where(t >= t_on, V * (1 - np.exp(-(t - t_on) / (R * C))), 0.0)
+    assert max_error(res["C.v"], ref) <= 1e-4
+
+
+def test_first_order_lag_limited_and_scaled():
+    k, T, h = 2.0, 0.3, 1.5
+    model = build(
+        {"step": ("signal.Step", {"height": h}), "lag": ("signal.FirstOrder", {"k": k, "T": T}, {"y": 0.0}),
+         "lim": ("signal.Limiter", {"uMax": 2.0, "uMin": -2.0}), "gain": ("signal.Gain", {"k": -0.5})},
+        [["step.y", "lag.u"], ["lag.y", "lim.u"], ["lim.y", "gain.u"]], t_end=2.0, interval=1e-3)
+    res = simulate(model)
+    lag = k * h * (1 - np.exp(-res.time / T))
+    assert max_error(res["lag.y"], lag) <= 1e-4
+    assert max_error(res["gain.y"], -0.5 * np.minimum(lag, 2.0)) <= 1e-4

@@ -24,7 +24,7 @@ TIES = {
 NOMINAL = [n for n in registry().names() if n.split(".", 1)[0] in DOMAINS]
 
 
-#: parameters that move a type off a degenerate rest point (a relation exactly zero for all time)
+#: parameters that make the fixture exercise a type's active branch
 PARAMS = {"translational.ElastoGap": {"s_rel0": 0.01}}  # starts in contact, pushing the ties apart
 
 

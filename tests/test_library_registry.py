@@ -222,3 +222,14 @@ def test_reference_is_current():
     doc = Path(__file__).resolve().parents[1] / "docs" / "library.md"
     assert doc.read_text() == library_markdown(registry()), \
         "docs/library.md is stale: run `python -m sra_aug.library.reference > docs/library.md`"
+
+
+def test_sources_and_sensors_are_tagged():
+    """Tools (fault catalogue, reference) find sources and sensors by tag, not by name."""
+    for name in NOMINAL:
+        t = registry()[name]
+        bare = name.split(".", 1)[1]
+        if bare.endswith("Sensor"):
+            assert "sensor" in t.tags, name
+        if bare.startswith(("Constant", "Step", "Sine", "Signal", "Fixed", "Prescribed")) and t.physical_domains:
+            assert "source" in t.tags or bare == "Fixed", name

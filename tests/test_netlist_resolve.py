@@ -154,6 +154,7 @@ def test_drivetrain_example_numbers():
     r = resolve(load(Path(__file__).parents[1] / "examples" / "models" / "drivetrain_brake.yaml"))
     c = r.components
     assert c["vehicle"].init["v"] == pytest.approx(100 / 3.6)
+    assert c["hub"].init["w"] * c["wheel"].params["radius"] == pytest.approx(c["vehicle"].init["v"], rel=1e-15)
     torque = c["brake"].params["mu"] * c["brake"].params["r_eff"] * c["brake"].structural["nSurfaces"] * c["pedal"].params["height"]
     radius = c["wheel"].params["radius"]
     mass = c["vehicle"].params["m"] + c["hub"].params["J"] / radius**2
@@ -292,8 +293,8 @@ def test_ten_thousand_components_resolve_well_under_a_second():
     conns = [["V.p", "R0.p"], ["V.n", "G.p", f"R{n - 1}.n"]] + [[f"R{i}.n", f"R{i + 1}.p"] for i in range(n - 1)]
     netlist = Netlist(sra=1, model="chain", components=comps, connections=conns)
     resolve(netlist)
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # CPU time: other processes on a shared machine do not count
     r = resolve(netlist)
-    elapsed = time.perf_counter() - t0
+    elapsed = time.process_time() - t0
     assert len(r.components) == n + 2 and len(r.nodes) == n + 1
-    assert elapsed < 1.0, elapsed  # about 0.25 s alone; the bound leaves room for a loaded machine
+    assert elapsed < 0.8, elapsed  # about 0.25 s

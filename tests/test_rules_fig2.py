@@ -29,3 +29,21 @@ def test_figure2_is_idempotent():
     twice = augment(once.netlist, sel)
     assert twice.added == []
     assert twice.netlist == once.netlist
+
+
+def test_figure2_augmented_simulates_like_the_nominal_and_the_open_contact_opens():
+    import numpy as np
+
+    from sra_aug.scenario import run
+
+    nominal = load(FIG2 / "before.yaml")
+    augmented = augment(nominal, load_selection(FIG2 / "select.yaml")).netlist
+    ref = run(nominal, interval=1e-3)
+    neutral = run(augmented, interval=1e-3)
+    for name in ("C1.v", "R2.i"):
+        scale = np.ptp(ref[name])
+        assert np.max(np.abs(np.asarray(neutral[name]) - ref[name])) <= 1e-9 * scale
+    # R2 carries V/(R1 + R2) = 12/320 A nominally; the fully loose contact in series cuts it off
+    assert abs(ref["R2.i"][-1] - 12 / 320) < 1e-9
+    opened = run(augmented, {"looseContact1.intensity": 1.0}, interval=1e-3)
+    assert np.max(np.abs(opened["R2.i"])) < 1e-12

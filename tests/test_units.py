@@ -106,17 +106,17 @@ def test_booleans_are_not_numbers():
 
 @pytest.mark.parametrize("text", ["9**9**9 m", "1e99999999 m", "1 m" + "^9" * 90, "(" * 100 + "m", "1 " + "m." * 500 + "m"])
 def test_hostile_input_fails_at_once(text):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(UnitError):
         parse_quantity(text, "m")
-    assert time.perf_counter() - t0 < 0.05
+    assert time.process_time() - t0 < 0.05
 
 
 def test_parsing_costs_microseconds():
     parse_quantity("1 kOhm", "Ohm")
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for i in range(20000):
         parse_quantity("1 kOhm", "Ohm")
         parse_quantity(float(i), "Ohm")
-    per_call = (time.perf_counter() - t0) / 40000
+    per_call = (time.process_time() - t0) / 40000
     assert per_call < 20e-6

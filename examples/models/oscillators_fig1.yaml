@@ -26,4 +26,4 @@ connections:
   - [line.port_b, pipe.port_a]
   - [pipe.port_b, volume.port]
 outputs: [C1.v, L1.i, mass.s, mass.v, volume.p, pipe.q]
-experiment: {t_end: 0.5}
+experiment: {t_end: 0.5, interval: 0.1 ms}

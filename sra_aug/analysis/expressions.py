@@ -89,7 +89,14 @@ def _as_signal(ctx: Context, v) -> np.ndarray:
 
 
 def _table(ctx: Context, u, xs, ys):
-    return np.interp(u, xs, ys)
+    """Piecewise-linear through (xs, ys), held beyond the ends; a repeated x is a step, and at the
+    step the value after it applies (a lane edge that jumps at a cone)."""
+    u = np.asarray(u, dtype=float)
+    i = np.clip(np.searchsorted(xs, u, side="right") - 1, 0, len(xs) - 2)
+    x0, x1 = xs[i], xs[i + 1]
+    wide = x1 > x0
+    w = np.where(wide, (u - x0) / np.where(wide, x1 - x0, 1.0), u >= x0)
+    return ys[i] + np.clip(w, 0.0, 1.0) * (ys[i + 1] - ys[i])
 
 
 def _quantity(ctx: Context, value, unit):
@@ -146,7 +153,8 @@ FUNCTIONS: dict[str, Function] = {
     "abs": Function((Param("x", "any"),), lambda ctx, x: np.abs(x), "absolute value, element-wise", "like"),
     "table": Function(
         (Param("u", "any"), Param("xs", "numbers"), Param("ys", "numbers")), _table,
-        "piecewise-linear function of u through the points (xs, ys), constant beyond the ends", "like",
+        "piecewise-linear function of u through (xs, ys), held beyond the ends; a repeated x is a step",
+        "like",
     ),
     "q": Function(
         (Param("value", SCALAR), Param("unit", "unit")), _quantity,
@@ -423,8 +431,9 @@ class _Compiler:
             if not isinstance(node, (ast.List, ast.Tuple)) or len(node.elts) < 2:
                 raise _Reject(f"{fname}(): {p.name} must be a list of at least two numbers, e.g. [0, 10, 20]", node)
             values = np.array([_number(e) for e in node.elts])
-            if p.name == "xs" and np.any(np.diff(values) <= 0):
-                raise _Reject(f"{fname}(): {p.name} must be strictly increasing", node)
+            steps = np.diff(values)
+            if p.name == "xs" and (np.any(steps < 0) or np.any((steps[1:] == 0) & (steps[:-1] == 0))):
+                raise _Reject(f"{fname}(): {p.name} must be increasing (a value may repeat once, for a step)", node)
             return SCALAR, lambda ctx: values
         if isinstance(node, ast.Constant) and isinstance(node.value, str):
             raise _Reject(f"{fname}(): {p.name} must be a number or a signal, not text", node)

@@ -227,8 +227,10 @@ def band_margin(t, x, lo, hi, t0=None, t1=None) -> float:
     of another signal, e.g. lateral limits as a table of travelled distance).
     """
     t, x = _arrays(t, x)
-    margin = np.minimum(x - np.broadcast_to(lo, t.shape), np.broadcast_to(hi, t.shape) - x)
-    return float(np.min(window(t, margin, t0, t1)[1]))
+    # each distance is linear between samples, the smaller of the two is not: take their minima apart
+    below = np.min(window(t, x - np.broadcast_to(lo, t.shape), t0, t1)[1])
+    above = np.min(window(t, np.broadcast_to(hi, t.shape) - x, t0, t1)[1])
+    return float(min(below, above))
 
 
 def settling_time(t, x, tol: float, final_value: float | None = None, t0: float | None = None) -> float:

@@ -9,6 +9,9 @@ Subsystems are flattened: the components of an included file are named ``<sub>.<
 ``expose`` makes an inner port reachable as ``<sub>.<name>``, and ``params`` overrides inner
 parameter values (``{R1.R: "2 kOhm"}``). An exposed port that is connected inside its file and
 outside joins both nodes into one, as a Modelica connect would.
+
+``ResolvedComponent.init`` holds the start values the netlist gives (all of them fixed); other
+variables start at their type's ``Variable.start``.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, UnknownTypeError
+from sra_aug.netlist.io import load
 from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
 from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
 from sra_aug.netlist.scalars import int_from_text
@@ -157,7 +161,6 @@ class _Level:
     """One model file in the include tree, as seen by references written in that file."""
 
     prefix: str
-    netlist: Netlist
     smap: SourceMap
     components: dict[str, str] = field(default_factory=dict)  # local name -> flat name
     subsystems: dict[str, "_Level"] = field(default_factory=dict)
@@ -166,6 +169,8 @@ class _Level:
 
 
 class _Resolver:
+    """One resolution: the flat components and nodes collected over the include tree."""
+
     def __init__(self) -> None:
         self.registry = registry()
         self.infos: dict[str, _TypeInfo] = {}
@@ -193,7 +198,7 @@ class _Resolver:
     def level(self, netlist: Netlist, prefix: str, stack: tuple[str, ...],
               overrides: dict[str, dict[str, tuple[Any, SourcePos]]]) -> _Level:
         smap = netlist.source or SourceMap("<model>")
-        lv = _Level(prefix, netlist, smap)
+        lv = _Level(prefix, smap)
         for i, comp in enumerate(netlist.components):
             path = ("components", i)
             if comp.name in lv.components:
@@ -250,8 +255,6 @@ class _Resolver:
 
     def subsystem(self, sub, path: tuple, parent: _Level, stack: tuple[str, ...],
                   overrides: dict[str, dict[str, tuple[Any, SourcePos]]]) -> _Level:
-        from sra_aug.netlist.io import load  # io imports the readers; resolve is above them
-
         smap = parent.smap
         base = os.path.dirname(smap.file) if smap.file and not smap.file.startswith("<") else "."
         file = os.path.normpath(os.path.join(base, sub.file))

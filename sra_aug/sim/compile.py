@@ -124,6 +124,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         return f"'{name}'" + (f" (node {flat.across_node[name]} has no ground)" if name in flat.across_node else
                               f" (component '{owner}')" if owner else "")
 
+    _check_orphans(flat, table, ar, describe)
     sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
     t2 = _time.perf_counter()
     state_set = set(sys.states)
@@ -263,6 +264,26 @@ def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
         new = [memo[c] for c in cs]
         memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
     return memo[e]
+
+
+def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe) -> None:
+    """A variable whose root is in no remaining equation (and not bound) is determined by nothing:
+    typically a circuit without ground, whose potentials then float."""
+    in_eqs = {s.args[0] for e in ar.equations for s in ex.free_symbols(e)}
+    orphans = []
+    for name in flat.variables:
+        root = table.find(name).root
+        if root not in in_eqs and root not in table.bound and root not in table.combo and root not in orphans:
+            orphans.append(root)
+    if not orphans:
+        return
+    redundant = [f"{o}: 0 = {ex.to_str(e)}" for e, o in zip(ar.equations, ar.origins)
+                 if not any(q is not ex.TIME and not flat.is_parameter(q) for q in ex.free_symbols(e))]
+    msg = ("the model is structurally singular; under-determined: no equation determines "
+           + ", ".join(describe(n) for n in orphans[:12]))
+    if redundant:
+        msg += "; and these equations are redundant (over-determined):\n  " + "\n  ".join(redundant[:12])
+    raise ModelStructureError(msg)
 
 
 def _map_block(b, sub):

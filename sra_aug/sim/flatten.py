@@ -47,8 +47,12 @@ def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> st
     """Hash of what decides the compiled code: types, structural parameters, connections,
     which parameters and start values exist; never their runtime values."""
     h = hashlib.blake2b(digest_size=16)
+    type_keys: dict[int, str] = {}
     for c in model.components.values():
-        parts = [c.name, c.type.name, repr(sorted(c.structural.items(), key=lambda kv: kv[0])),
+        tk = type_keys.get(id(c.type))
+        if tk is None:
+            tk = type_keys[id(c.type)] = _type_key(c.type)
+        parts = [c.name, tk, repr(sorted(c.structural.items(), key=lambda kv: kv[0])),
                  repr(sorted(c.params)), repr(sorted(c.init)), repr(sorted(c.init_fixed))]
         h.update("\x1f".join(parts).encode())
         h.update(b"\x1e")
@@ -56,6 +60,14 @@ def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> st
         h.update(repr(sorted(node)).encode())
     h.update(repr(list(outputs if outputs is not None else model.outputs)).encode())
     return h.hexdigest()
+
+
+def _type_key(t) -> str:
+    """A type's identity for the cache: its name and the shape of its definition (two test or
+    generated types that share a name but not their equations must not share code)."""
+    fns = [f"{f.__module__}.{f.__qualname__}:{f.__code__.co_firstlineno}" for f in t.equation_fns]
+    return repr((t.name, [p.name for p in t.parameters], [v.name for v in t.variables],
+                 [(p.name, p.domain) for p in t.ports], fns))
 
 
 def node_label(node: list[tuple[str, str]]) -> str:

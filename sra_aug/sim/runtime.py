@@ -66,7 +66,10 @@ def newton_step(z, res: list, jac: list[list]):
     n = len(res)
     r = _stack(res, n)
     j = _stack(jac, n)
-    dz = np.linalg.solve(j, -r[..., None])[..., 0]
+    try:
+        dz = np.linalg.solve(j, -r[..., None])[..., 0]
+    except np.linalg.LinAlgError:  # a singular Jacobian: no step; the caller's loop reports it
+        return np.asarray(z, dtype=float), False
     znew = np.asarray(z, dtype=float) + np.moveaxis(dz, -1, 0) if dz.ndim > 1 else np.asarray(z, dtype=float) + dz
     done = bool(np.all(np.abs(dz) <= NEWTON_TOL * (1.0 + np.abs(np.moveaxis(znew, 0, -1) if dz.ndim > 1 else znew))))
     if not np.all(np.isfinite(znew)):

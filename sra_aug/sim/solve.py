@@ -192,16 +192,20 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                 if len(events) > MAX_EVENTS:
                     raise SimulationError(f"more than {MAX_EVENTS} events by t = {t:g}: the model chatters "
                                           f"({events[-1][1]})")
+            return _result(run, segments, s, outputs, events, "ok", "")
         except _Failed as err:
             partial = _result(run, segments, s, outputs, events, "failed", err.describe(run))
             raise SimulationError(partial.message, partial=partial, time=err.t) from None
         except BlockFailure as err:
             info = st.newton_info[err.block]
-            msg = (f"solver failed at t = {float(run.last_t if run.last_t is not None else t0):.6g}: "
+            when = np.min(err.time) if np.size(err.time) else t0
+            msg = (f"solver failed at t = {float(when):.6g}: "
                    f"a nonlinear algebraic loop does not converge; unknowns and equations: {info}")
-            partial = _result(run, segments, s, outputs, events, "failed", msg)
+            try:
+                partial = _result(run, segments, s, outputs, events, "failed", msg)
+            except BlockFailure:
+                partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
-    return _result(run, segments, s, outputs, events, "ok", "")
 
 
 class _Failed(Exception):

@@ -60,6 +60,7 @@ StepVoltage = register(define(
         Parameter("t_start", "s", 0.0, "time of the step", faultable=False),
     ),
     equations=lambda s: [s.v - (s.offset + ex.ifelse(ex.rel(">=", s.time, s.t_start), s.V, 0.0))],
+    tags=("source",),
 ))
 
 Inductor = register(define(

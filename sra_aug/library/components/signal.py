@@ -262,8 +262,8 @@ Hysteresis = register(define(
     "signal.Hysteresis",
     "Relay with hysteresis: y switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, "
     "and holds in between. The memory is the state x (der(x) = 0 between the thresholds, relaxing to 1 above "
-    "uHigh and to 0 below uLow with time constant T), so y switches at most T*ln(2) after a threshold is crossed "
-    "and ignores excursions shorter than that.",
+    "uHigh and to 0 below uLow with time constant T), so from a settled state y switches at most T*ln(2) after a "
+    "threshold is crossed, and an excursion beyond it shorter than that does not switch it.",
     extends=(SISO,),
     parameters=(
         Parameter("uLow", "", 0.0, "switch-off threshold"),

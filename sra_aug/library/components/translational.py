@@ -110,10 +110,10 @@ SpringDamper = register(define(
 def _elasto_gap(s) -> list:
     contact = ex.rel(">", s.s_rel0, s.s_rel)
     push = s.c * (s.s_rel - s.s_rel0) + s.d * s.v_rel
-    # The damper may slow the separation but never pull the flanges together: f = min(push, 0),
-    # written (push - |push|)/2 so that it is no second relation (without damping both would
-    # vanish on the same surface s_rel = s_rel0, and their events would chatter).
-    return [s.f - ex.ifelse(contact, 0.5 * (push - ex.absolute(push)), 0.0)]
+    # The damper may slow the separation but never pull the flanges together. The clip is a min,
+    # not a second relation: without damping both would vanish on the same surface
+    # s_rel = s_rel0, and their events would chatter.
+    return [s.f - ex.ifelse(contact, ex.smin(push, 0.0), 0.0)]
 
 
 ElastoGap = register(define(

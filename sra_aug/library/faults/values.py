@@ -212,6 +212,10 @@ def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
             params[f"{pre}scale"] = _number(params[f"{pre}scale"], unit, f"fault '{fault.name}': scale")
             if not params[f"{pre}scale"] > 0:
                 raise InputError(f"fault '{fault.name}': scale must be positive", where)
+        drive = f"{carrier.name}.u_fault"
+        if fault.profile.type == "signal" and not any(drive in c for c in netlist.connections):
+            raise InputError(f"fault '{fault.name}': a signal profile needs a signal connected to {drive}"
+                             + (f" (e.g. [{fault.profile.signal}, {drive}])" if fault.profile.signal else ""), where)
         components[carrier.name].params.update(structural)
         runtime.update({f"{carrier.name}.{k}": v for k, v in params.items()})
     out = netlist.model_copy(update={"components": [components[c.name] for c in netlist.components]})
