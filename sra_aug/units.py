@@ -97,7 +97,7 @@ _PREFIXES: dict[str, Fraction] = {
 #: Absolute temperature scales: only valid as the whole unit of a temperature.
 _OFFSET_UNITS = {u: Unit(_F(1), _d(K=1), _F("273.15")) for u in ("degC", "\u00b0C")}
 
-_NUMBER = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d{1,3})?)\s*(.*?)\s*$", re.S)
+_NUMBER = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d{1,3})?)(\s*)(.*?)\s*$", re.S)
 _FACTOR = re.compile(r"([^\W\d_]+|%)(?:\^?([-+]?\d+))?")
 
 
@@ -201,27 +201,43 @@ def format_dim(dim: Dim) -> str:
     return s
 
 
+def parse_unit_or_none(text: str) -> "Unit | None":
+    """The parsed unit, or None if ``text`` is not a unit."""
+    try:
+        return parse_unit(text)
+    except UnitError:
+        return None
+
+
 def _split(text: str) -> tuple[Fraction, str]:
     if len(text) > _MAX_TEXT:
         raise UnitError("quantity text too long")
     m = _NUMBER.match(text)
     if m is None:
         raise UnitError(f"not a quantity: {text!r} (expected a number and a unit, e.g. '1 kOhm')")
-    return Fraction(m.group(1)), m.group(2)
+    # A bare prefix counts when written against the number ('2k', '5m') or when it is no unit
+    # itself ('2 k'); '3 m' with a space is the metre and must have the declared dimension.
+    rest = m.group(3)
+    if rest in _PREFIXES and (not m.group(2) or parse_unit_or_none(rest) is None):
+        rest = "\x00" + rest
+    return Fraction(m.group(1)), rest
 
 
 @lru_cache(maxsize=8192)
 def _conversion(rest: str, unit: str) -> Unit:
     """How to convert a number written with ``rest`` to SI for a declared ``unit``."""
     declared = parse_unit(unit)
+    if rest.startswith("\x00"):  # '2k' for a declared Ohm: 2 kOhm
+        prefix = rest[1:]
+        if parse_unit_or_none(prefix) is not None and parse_unit(prefix).dim == declared.dim:
+            return parse_unit(prefix)
+        return Unit(_PREFIXES[prefix] * declared.factor, declared.dim, declared.offset)
     try:
         given = parse_unit(rest)
     except UnitError:
         given = None
     if given is not None and given.dim == declared.dim:
         return given
-    if rest in _PREFIXES:  # '2k' for a declared Ohm: 2 kOhm
-        return Unit(_PREFIXES[rest] * declared.factor, declared.dim, declared.offset)
     if given is None:
         parse_unit(rest)  # re-raise the parse error
     want = unit if unit else "dimensionless"

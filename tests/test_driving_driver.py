@@ -49,7 +49,7 @@ def _dlc(mu):
     p = vehicle_params(mu=mu)
     d = driver_params(s_brake=60.0, decel=6.0, v_end=8.0)
     track = maneuvers.iso3888_1(p.width)
-    sol, ix = closed_loop(p, d, track, 80 / 3.6, 8.0, t_eval=np.linspace(0.0, 8.0, 1601))
+    sol, ix = closed_loop(p, d, track, 80 / 3.6, 9.0, t_eval=np.linspace(0.0, 9.0, 1801))
     x, y, yaw = sol.y[ix["x"]], sol.y[ix["y"]], sol.y[ix["yaw"]]
     margin = checks.corners_margin(track, checks.body_corners(x, y, yaw, 2.0, 2.5, p.width))
     return margin[x < track.length], sol, ix

@@ -175,3 +175,29 @@ def test_a_signal_profile_needs_its_drive_connected():
     with pytest.raises(InputError, match=r"needs a signal connected to shortToGround1.u_fault \(e.g. \[ctl.y"):
         carry_faults(edit_faults(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "signal",
                                                "shortToGround1.signal": "ctl.y"}))
+
+
+def test_fault_values_and_profile_times_do_not_change_the_structure():
+    from sra_aug.netlist.resolve import resolve
+    from sra_aug.sim.flatten import structure_hash
+
+    def digest(values):
+        model, _ = prepare(faulty_rc(), values)
+        return structure_hash(resolve(model))
+
+    base = {"looseContact1.profile": "step", "R1.R.function": "exponential"}
+    a = digest({**base, "looseContact1.intensity": 0.3, "looseContact1.t_on": 0.2, "R1.R.intensity": 0.1})
+    b = digest({**base, "looseContact1.intensity": 0.9, "looseContact1.t_on": 0.7, "R1.R.intensity": 0.6,
+                "R1.R.c0": -2.0, "looseContact1.scale": 50.0})
+    assert a == b
+    assert a != digest({**base, "looseContact1.intensity": 0.3, "looseContact1.t_on": 0.2, "R1.R.intensity": 0.1,
+                        "looseContact1.profile": "ramp"})
+
+
+def test_fault_names_take_the_smallest_free_number():
+    from sra_aug.library.faults.catalogue import component_fault_name, next_name
+
+    assert next_name("sticking", []) == "sticking1"
+    assert next_name("sticking", ["sticking1", "sticking3", "leakage2"]) == "sticking2"
+    assert next_name("open", ["open1", "open2", "openness"]) == "open3"
+    assert component_fault_name("R1", "R") == "R1.R"

@@ -55,16 +55,24 @@ class _Bar:
             console=Console(file=sys.stderr),
             disable=quiet,
             transient=False,
+            auto_refresh=False,  # no refresh thread: the local pool forks its workers from this process
         )
         self.task = self.progress.add_task("sweep", total=0, failed=0)
+        self.shown = 0.0
 
     def __call__(self, what: str, n: int) -> None:
+        import time
+
         if what == "total":
             self.progress.update(self.task, total=(self.progress.tasks[0].total or 0) + n)
-            return
-        if what == "failed":
-            self.failed += n
-        self.progress.update(self.task, advance=n, failed=self.failed)
+        else:
+            if what == "failed":
+                self.failed += n
+            self.progress.update(self.task, advance=n, failed=self.failed)
+        now = time.monotonic()
+        if now - self.shown > 0.1:
+            self.shown = now
+            self.progress.refresh()
 
 
 @app.command()

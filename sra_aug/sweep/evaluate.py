@@ -206,6 +206,12 @@ class NetlistModel:
         return run(self.netlist, dict(values))
 
     def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+        # the simulation stack is imported here, once, not on the first scenario: a pool forked
+        # after prepare() inherits it
+        import scipy.integrate  # noqa: F401
+        import sra_aug.library.faults.scenario  # noqa: F401
+        import sra_aug.sim.compile  # noqa: F401
+
         from sra_aug.analysis.requirements import compile_requirements
         from sra_aug.scenario import run
 

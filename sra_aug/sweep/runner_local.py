@@ -13,14 +13,19 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import sys
 from collections import deque
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
 from sra_aug.errors import SraError
-from sra_aug.sweep.evaluate import Row, ScenarioModel, evaluate_chunk
+from sra_aug.sweep.evaluate import Row, ScenarioModel, evaluate_chunk, prepared
 from sra_aug.sweep.plan import Scenario
+
+#: Forked workers start warm (see LocalRunner.run); the parent runs no threads of its own while it
+#: forks (the progress bar refreshes from the main thread). Elsewhere fork is unsafe: forkserver.
+_START_METHOD = "fork" if sys.platform.startswith("linux") else "forkserver" if os.name == "posix" else "spawn"
 
 #: Crashes of a scenario running alone after which it is reported as failed, not retried.
 MAX_LOSSES = 2
@@ -84,14 +89,15 @@ class LocalRunner:
 
     def _get_pool(self) -> ProcessPoolExecutor:
         if self._pool is None:
-            ctx = multiprocessing.get_context("forkserver")
+            ctx = multiprocessing.get_context(_START_METHOD)
             self._pool = ProcessPoolExecutor(self.workers, mp_context=ctx, initializer=_ignore_sigint)
             self.pools_started += 1
         return self._pool
 
     def _discard_pool(self) -> None:
         if self._pool is not None:
-            self._pool.shutdown(wait=False, cancel_futures=True)
+            # its workers are gone; waiting ends its manager thread before the next fork
+            self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
 
     def run(self, model: ScenarioModel, scenarios: Sequence[Scenario], on_rows: OnRows) -> None:
@@ -104,6 +110,10 @@ class LocalRunner:
             for chunk in chunks(scenarios, size):
                 on_rows(evaluate_chunk(model, chunk))
             return
+        if self._pool is None and _START_METHOD == "fork":
+            # prepare here: forked workers inherit the imports and the prepared model instead of
+            # each paying for them (no scenario runs here: one that crashes must not end the sweep)
+            prepared(model)
         queue: deque[tuple[Scenario, ...]] = deque(chunks(scenarios, size))
         suspects: deque[tuple[Scenario, int]] = deque()  # (scenario, times lost while alone)
         running: dict[Future, tuple[tuple[Scenario, ...], int | None]] = {}
