@@ -97,7 +97,7 @@ def _si_value(resolved, name: str, raw: Any):
         except UnitError as err:
             raise InputError(f"--set {name}: {err}") from None
     known = [p.name for p in t.parameters] + [f"{v.name}.start" for v in t.variables]
-    hint = difflib.get_close_matches(local, known, n=1)
+    hint = [k for k in known if k.lower() == local.lower()] or difflib.get_close_matches(local, known, n=1)
     raise InputError(f"--set {name}: component '{comp_name}' ({t.name}) has no parameter '{local}'"
                      + (f" (did you mean '{hint[0]}'?)" if hint else ""))
 

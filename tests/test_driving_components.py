@@ -26,7 +26,7 @@ def _evaluate(residuals, values: dict[str, float], rates: dict[str, float]):
 
 
 def _defaults(ctype):
-    return {p.name: p.default for p in ctype.parameters if not p.structural}
+    return {p.name: p.default for p in ctype.parameters if not p.structural and p.kind != "table"}
 
 
 @pytest.mark.parametrize("type_name", ["driving.CompactCar", "driving.StationWagon", "driving.SUV"])

@@ -72,3 +72,13 @@ def test_speed_control_pedals_stay_in_range():
         assert 0.0 <= gas <= 1.0 and 0.0 <= brake <= 1.0
         assert gas == 0.0 or brake == 0.0
     assert driver.speed_control(d, 60.0, 30.0) == (0.0, 1.0)
+
+
+def test_donges_driver_passes_the_iso3888_2_obstacle_avoidance_at_50_kmh():
+    p, d = vehicle_params(), driver_params(v_entry=50 / 3.6, blend=3.0)
+    track = maneuvers.iso3888_2(p.width, 3.0)
+    sol, ix = closed_loop(p, d, track, 50 / 3.6, 5.0, t_eval=np.linspace(0.0, 5.0, 1001))
+    x, y, yaw = sol.y[ix["x"]], sol.y[ix["y"]], sol.y[ix["yaw"]]
+    margin = checks.corners_margin(track, checks.body_corners(x, y, yaw, 2.0, 2.5, p.width))
+    assert x[-1] > track.length
+    assert margin[x < track.length].min() > 0.0

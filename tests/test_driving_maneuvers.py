@@ -100,3 +100,13 @@ def test_speed_profile_brakes_at_constant_deceleration():
     assert p.speed(200.0) == pytest.approx(5.0)
     assert p.acceleration(10.0) == 0.0 and p.acceleration(80.0) == pytest.approx(-4.0)
     assert p.acceleration(200.0) == 0.0
+
+
+def test_table_track_interpolates_rows_with_straight_lines():
+    tr = maneuvers.table_track([(0, 0), (30, 0), (60, 2), (200, 2)])
+    assert tr.y(45.0) == pytest.approx(1.0)
+    assert tr.slope(np.array([10.0, 45.0, 100.0])) == pytest.approx([0.0, 2 / 30, 0.0])
+    assert tr.heading(45.0) == pytest.approx(math.atan(2 / 30))
+    assert tr.curvature(45.0) == 0.0
+    with pytest.raises(ValueError):
+        maneuvers.table_track([(0, 0), (0, 1)])

@@ -201,3 +201,9 @@ def test_fault_names_take_the_smallest_free_number():
     assert next_name("sticking", ["sticking1", "sticking3", "leakage2"]) == "sticking2"
     assert next_name("open", ["open1", "open2", "openness"]) == "open3"
     assert component_fault_name("R1", "R") == "R1.R"
+
+
+def test_a_plain_number_scale_is_stored_as_a_number_and_a_quantity_as_written():
+    model = edit_faults(faulty_rc(), {"shortToGround1.scale": "250", "looseContact1.scale": "2 kOhm"})
+    assert model.faults[1].scale == 250.0 and model.faults[0].scale == "2 kOhm"
+    assert carry_faults(model)[1]["looseContact1.scale"] == 2000.0

@@ -77,3 +77,12 @@ def test_bad_selection_files(tmp_path, text, message, line):
     with pytest.raises(InputError, match=message) as err:
         load_selection(write(tmp_path, text))
     assert err.value.pos is not None and err.value.pos.line == line
+
+
+def test_type_globs_still_match_after_the_counterpart_replaced_the_type():
+    sel = Selection(classes=("component",), kinds=("parametric",), include=("electrical.Resistor",))
+    once = augment(load(FIG2), sel).netlist
+    assert {c.name for c in once.components if c.type == "faults.electrical.Resistor"} == {"R1", "R2"}
+    more = augment(once, Selection(classes=("component",), kinds=("open",), include=("electrical.Resistor",)))
+    assert sorted(f.name for f in more.added) == ["R1.open", "R2.open"]
+    assert not any("--include" in w for w in more.warnings)

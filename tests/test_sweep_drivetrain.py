@@ -60,3 +60,27 @@ def test_a_worker_compiles_the_structure_once(model, tmp_path, monkeypatch):
     assert out.computed == 6
     # nominal + five intensities share at most two structures (a neutral fault may be elided)
     assert 1 <= len(builds) <= 2
+
+
+def test_cli_sweep_and_overlay_on_the_real_model(model, tmp_path):
+    from typer.testing import CliRunner
+
+    from sra_aug.cli import app
+    from sra_aug.netlist.io import save
+    from sra_aug.sweep.table import read_table
+
+    aug = tmp_path / "aug.yaml"
+    save(model.netlist, aug)
+    (fault,) = model.faults()
+    out = tmp_path / "s.csv"
+    cli = CliRunner()
+    res = cli.invoke(app, ["sweep", str(aug), "-f", f"{fault}=0,0.5,1", "-j", "2", "-o", str(out)])
+    assert res.exit_code == 0, res.stderr
+    checks = {dict(r.values)[f"{fault}.intensity"]: r.check("stop_within_7s") for r in read_table(out).rows}
+    # below and above the hand-computed critical intensity 0.7256
+    assert checks == {0.0: 1, 0.5: 1, 1.0: 0}
+    res = cli.invoke(app, ["plot", str(out), "-o", str(tmp_path / "p"), "--format", "png", "--signals", "vehicle.v", "--scenarios", "s000002"])
+    assert res.exit_code == 0, res.stderr
+    assert (tmp_path / "p" / "overlay.png").read_bytes().startswith(b"\x89PNG")
+    res = cli.invoke(app, ["plot", str(out), "--signals", "vehicle.vv", "--scenarios", "s000002"])
+    assert res.exit_code == 2 and "vehicle.vv" in res.stderr

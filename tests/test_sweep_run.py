@@ -192,3 +192,16 @@ def test_bad_input_stops_the_sweep_instead_of_filling_it_with_failures(tmp_path,
     with pytest.raises(InputError, match="needs a function"):
         sweep(tmp_path, "bad", FunctionModel(bad_input, REQS), plan_of("leak=0:1:0.5"), workers)
     assert not (tmp_path / "bad" / "sweep.csv").exists()
+
+
+def test_pruned_pairs_runs_the_second_stage_from_the_singles(tmp_path):
+    plan = plan_of("leak=0:1:0.25", "clog=0:1:0.25", mode="pruned-pairs")
+    assert len(plan.scenarios) == 9  # stage one: nominal + 4 + 4 singles
+    out, result = sweep(tmp_path, "pp", FunctionModel(toy, REQS), plan, 2)
+    rows = read_table(out).rows
+    # alone, leak and clog fulfil both requirements only at 0.25 (thresholds 5/12): one pair
+    (pair,) = [r for r in rows if all(v != 0.0 for _, v in r.values)]
+    assert pair.scenario == "s000009" and dict(pair.values) == {"leak.intensity": 0.25, "clog.intensity": 0.25}
+    # p = 100 bar / (1 + 2 * 0.5) = 50 bar: below 60, and exactly 50 is not above 50
+    assert pair.checks == (("pressure", 0), ("supply", 0))
+    assert result.computed == 10

@@ -7,26 +7,26 @@ from pathlib import Path
 from typing import Any, Literal
 
 from sra_aug.errors import InputError
-from sra_aug.netlist.atomic import atomic_write_text
+from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import Netlist, SourcePos
 from sra_aug.netlist.xml_io import dump_xml, read_xml
 from sra_aug.netlist.yaml_io import dump_yaml, read_yaml
 
-Format = Literal["yaml", "xml"]
+Format = Literal["yaml", "xml", "ssd", "ssp"]
 
 #: Larger inputs are refused before parsing: a hand-written or generated model is far smaller,
 #: and parsing with positions costs memory proportional to the input.
 MAX_INPUT_BYTES = 20 * 1024 * 1024
 
-_SUFFIXES: dict[str, Format] = {".yaml": "yaml", ".yml": "yaml", ".xml": "xml"}
+_SUFFIXES: dict[str, Format] = {".yaml": "yaml", ".yml": "yaml", ".xml": "xml", ".ssd": "ssd", ".ssp": "ssp"}
 
 
 def format_of(path: str | Path) -> Format:
     """The format implied by a file name; an unknown suffix is an InputError."""
     suffix = Path(path).suffix.lower()
     if suffix not in _SUFFIXES:
-        raise InputError(f"{path}: unknown model format {suffix or '(no suffix)'!r} (use .yaml, .yml or .xml)")
+        raise InputError(f"{path}: unknown model format {suffix or '(no suffix)'!r} (use .yaml, .yml, .xml, .ssd or .ssp)")
     return _SUFFIXES[suffix]
 
 
@@ -35,6 +35,10 @@ def loads(data: str | bytes, fmt: Format, file: str = "<string>") -> Netlist:
     raw = data.encode("utf-8") if isinstance(data, str) else data
     if len(raw) > MAX_INPUT_BYTES:
         raise InputError(f"input is {len(raw)} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=file, line=1, col=1))
+    if fmt in ("ssd", "ssp"):  # SSP interchange, see docs/ssp.md
+        from sra_aug.netlist import ssp
+
+        return ssp.loads(raw, fmt, file)
     if fmt == "xml":
         doc, smap = read_xml(raw, file)
     else:
@@ -69,10 +73,22 @@ def to_document(netlist: Netlist) -> dict[str, Any]:
 
 def dumps(netlist: Netlist, fmt: Format = "yaml") -> str:
     """The canonical text of a netlist: the same netlist always gives the same bytes."""
+    if fmt in ("ssd", "ssp"):
+        from sra_aug.netlist import ssp
+
+        if fmt == "ssp":
+            raise InputError("an .ssp archive is binary: save it to a file")
+        return ssp.dumps_bytes(netlist, fmt).decode("utf-8")
     doc = to_document(netlist)
     return dump_xml(doc) if fmt == "xml" else dump_yaml(doc)
 
 
 def save(netlist: Netlist, path: str | Path) -> None:
     """Write a netlist to ``path`` (format by suffix) through a temporary file and a rename."""
-    atomic_write_text(path, dumps(netlist, format_of(path)))
+    fmt = format_of(path)
+    if fmt in ("ssd", "ssp"):
+        from sra_aug.netlist import ssp
+
+        atomic_write_bytes(path, ssp.dumps_bytes(netlist, fmt))
+        return
+    atomic_write_text(path, dumps(netlist, fmt))

@@ -29,7 +29,7 @@ from pathlib import Path
 from sra_aug.errors import InputError
 from sra_aug.library.domains import DOMAINS, resolve_domains
 from sra_aug.netlist.model import SourcePos
-from sra_aug.rules.kinds import FAULT_CLASSES
+from sra_aug.rules.kinds import FAULT_CLASSES, nominal_type
 from sra_aug.rules.graph import COMPONENT, ModelGraph
 
 SELECTION_VERSION = 1
@@ -73,10 +73,14 @@ class Selection:
         return replace(self, **{k: v for k, v in options.items() if v is not None})
 
     def picks(self, graph: ModelGraph, name: str) -> bool:
-        """Whether a component is a bulk candidate: nominal, and passing include and exclude."""
+        """Whether a component is a bulk candidate: nominal, and passing include and exclude.
+
+        Types match by their nominal name also after the component got its counterpart, so a
+        second augmentation picks the same components.
+        """
         if graph.kind(name) != COMPONENT or graph.is_fault_element(name):
             return False
-        typ = graph.component(name).type
+        typ = nominal_type(graph.ctype(name))
         if self.include and not any(_match(name, typ, pat) for pat in self.include):
             return False
         return not any(_match(name, typ, pat) for pat in self.exclude)
@@ -91,7 +95,7 @@ class Selection:
         out = []
         for label, patterns in (("include", self.include), ("exclude", self.exclude)):
             for pat in patterns:
-                if not any(_match(n, graph.component(n).type, pat) for n in names):
+                if not any(_match(n, nominal_type(graph.ctype(n)), pat) for n in names):
                     out.append(f"--{label} {pat!r} matches no component")
         if self.domains != tuple(DOMAINS):  # only domains the user narrowed to are worth a warning
             present = {p.domain for n in names for p in graph.ctype(n).ports}

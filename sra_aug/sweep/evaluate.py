@@ -223,7 +223,8 @@ class NetlistModel:
             if not result.ok:
                 raise RuntimeError(f"simulation failed: {result.message}")
             return [
-                Outcome(o.name, int(o.value), o.margin if math.isfinite(o.margin) else None, o.reason if o.value == -1 else "")
+                Outcome(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
+                        o.reason if o.value == -1 else "")
                 for o in checks.evaluate(result)
             ]
 

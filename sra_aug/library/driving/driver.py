@@ -29,7 +29,7 @@ from sra_aug import expr as ex
 from sra_aug.library.driving import maneuvers, ops
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
-TRACK_CHOICES = (*maneuvers.LANE_TRACKS, "iso4138")
+TRACK_CHOICES = (*maneuvers.LANE_TRACKS, "iso4138", "table")
 
 
 def track_of(s):
@@ -37,6 +37,9 @@ def track_of(s):
     kind = s.param("track")
     if kind == "iso4138":
         return maneuvers.iso4138(s.radius)
+    if kind == "table":
+        name = s.table("path", 0.0).args[0]  # the table's full symbol name
+        return maneuvers.TableTrack(lambda x: s.table("path", x), lambda x: ex.table_slope(name, x))
     return maneuvers.lane_track(kind, s.width, s.offset, s.blend)
 
 
@@ -126,6 +129,8 @@ _TRACK_PARAMS = (
     P("blend", "m", 8.0, "how far each lane change of the desired path reaches into the lanes", min=0.0,
       faultable=False),
     P("radius", "m", 40.0, "ISO 4138 circle radius", min=0.0, min_inclusive=False, faultable=False),
+    P("path", "", ((0.0, 0.0), (1000.0, 0.0)), "user track (track: table): rows (x [m], y [m]) joined by "
+      "straight lines", kind="table", faultable=False),
     P("v_entry", "m/s", 80 / 3.6, "desired speed at the entry", min=0.0, faultable=False),
     P("s_brake", "m", 1.0e9, "travelled distance at which the driver starts braking", faultable=False),
     P("decel", "m/s2", 0.0, "desired deceleration while braking", min=0.0, faultable=False),

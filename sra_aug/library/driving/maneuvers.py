@@ -19,7 +19,10 @@ its right-hand cone row with lane 1 (the car returns to its original lane).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+
+import numpy as np
 
 from sra_aug.library.driving import ops
 
@@ -187,6 +190,42 @@ class CircleTrack:
         a = distance / self.radius
         ca, sa = ops.cos(a), ops.sin(a)
         return self.radius * (c * ca - s * sa), self.radius + self.radius * (s * ca + c * sa)
+
+
+@dataclass(frozen=True)
+class TableTrack:
+    """A user track given as a table of (x, y) rows, joined by straight lines.
+
+    ``lookup(x)`` and ``slope(x)`` interpolate the table: numerically with :func:`table_track`,
+    symbolically (``expr.table``) inside a driver's equations. A polyline has no curvature, so a
+    driver follows it on feedback and preview alone; give dense rows for a smooth path.
+    """
+
+    lookup: Callable
+    slope: Callable
+    name: str = "table"
+
+    def y(self, x):
+        return self.lookup(x)
+
+    def heading(self, x):
+        return ops.atan(self.slope(x))
+
+    def curvature(self, x):
+        return 0.0 * x
+
+
+def table_track(rows) -> TableTrack:
+    """A :class:`TableTrack` of numeric rows (x increasing), for analysis and plots."""
+    xs, ys = (np.asarray(c, dtype=float) for c in zip(*rows))
+    if len(xs) < 2 or np.any(np.diff(xs) <= 0):
+        raise ValueError("a track table needs at least two rows with increasing x")
+    k = np.diff(ys) / np.diff(xs)
+
+    def slope(x):
+        return k[np.clip(np.searchsorted(xs, x, side="right") - 1, 0, len(k) - 1)] * ((x >= xs[0]) & (x <= xs[-1]))
+
+    return TableTrack(lambda x: np.interp(x, xs, ys), slope)
 
 
 LANE_TRACKS = ("iso3888-1", "iso3888-2", "straight")

@@ -7,7 +7,7 @@ Pure slip (Pacejka 2006, eq. 4.49, without shifts)::
 with ``x`` the longitudinal slip ``kappa`` or the slip angle ``alpha`` [rad]. Its slope at zero
 slip is ``B*C*D`` (the slip or cornering stiffness) and its peak ``D`` lies where
 ``C*atan(...) = pi/2``. Combined slip uses the MF 5.2 weighting functions with constant
-coefficients, ``G_xa = cos(C_xa*atan(B_xa*alpha))`` and ``G_yk = cos(C_yk*atan(B_yk*kappa))``:
+coefficients and unit shape factor, ``G_xa = cos(atan(B_xa*alpha))`` and ``G_yk = cos(atan(B_yk*kappa))``:
 they equal 1 at zero slip in the other direction (so pure-slip stiffnesses are exact) and are
 smooth, unlike a friction ellipse with its square root at zero slip.
 
@@ -49,11 +49,11 @@ ROADS: dict[str, Road] = {
 }
 
 #: Combined-slip weighting slopes: MF 5.2 r_Bx1 and r_By1 of the passenger-car tyre in the CommonRoad
-#: vehicle models (from the ADAMS tyre handbook), rounded. The shape factors are set to 1 (the
-#: source has 1.26 and 1.07) so that the weights stay positive at any slip without MF's shift and
-#: curvature terms, which are left out.
-B_XA, C_XA = 13.3, 1.0
-B_YK, C_YK = 7.1, 1.0
+#: vehicle models (from the ADAMS tyre handbook), rounded. The shape factors r_Cx1, r_Cy1 are taken
+#: as 1 (the source has 1.26 and 1.07), so that the weights stay positive at any slip without MF's
+#: shift and curvature terms, which are left out; then cos(atan(z)) = 1/sqrt(1 + z^2).
+B_XA = 13.3
+B_YK = 7.1
 
 
 def magic_formula(x, B, C, D, E):
@@ -115,6 +115,6 @@ def combined_forces(kappa, alpha, peak, road: Road):
     """Longitudinal and lateral tyre force [N] at combined slip, for peak force ``peak`` [N]."""
     fx0 = magic_formula(kappa, road.B, road.C, peak, road.E)
     fy0 = magic_formula(alpha, road.B, road.C, peak, road.E)
-    g_xa = ops.cos(C_XA * ops.atan(B_XA * alpha))
-    g_yk = ops.cos(C_YK * ops.atan(B_YK * kappa))
+    g_xa = 1.0 / ops.sqrt(1.0 + (B_XA * alpha) ** 2)
+    g_yk = 1.0 / ops.sqrt(1.0 + (B_YK * kappa) ** 2)
     return fx0 * g_xa, fy0 * g_yk

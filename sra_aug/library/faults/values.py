@@ -82,7 +82,11 @@ def _set_field(fault: Fault, field: str, raw: Any) -> Fault:
             raise InputError(f"fault '{fault.name}' is continuous: set '{fault.name}.intensity' instead")
         data["active"] = _boolean(raw, what)
     elif field == "scale":
-        value = _number(raw, "", what) if not isinstance(raw, str) else None
+        try:
+            number = float(raw) if isinstance(raw, str) else raw
+        except ValueError:
+            number = None
+        value = None if number is None else _number(number, "", what)
         if value is None:
             # keep a quantity as written ('2 kN'); its unit is checked against the carrier later
             data["scale"] = raw.strip()
