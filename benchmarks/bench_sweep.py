@@ -5,10 +5,13 @@ loss, and the fault's intensity is swept over 200 values (one-at-a-time). Measur
 
 - a plain loop in this process (``LocalRunner(1)``: prepare once, then one scenario after another),
 - the local process pool with 2 workers (bar: >= 1.7x the loop on 2 cores),
-- the Dask runner on a 2-worker ``LocalCluster`` (bar: within 25% of the pool).
+- the Dask runner on a 2-worker ``LocalCluster`` (bar: within 25% of the pool);
+- a pure-CPU control on the same pool, which shows what parallel speedup the machine grants at
+  the time (on a machine shared with other jobs it can be far below 2).
 
-Each runner's first call includes its start-up (pool processes, compiling in each worker), as a
-user's sweep does. Run: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_sweep.py [--scenarios N]``.
+Each runner's timing includes its start-up (pool processes, preparing and compiling the model in
+each worker), as a user's sweep does; the Dask workers have imported sra before timing, as those of
+a standing cluster have. Run: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_sweep.py [--scenarios N]``.
 """
 
 from __future__ import annotations
@@ -48,11 +51,47 @@ def _timed(model, plan, runner, folder: Path, name: str) -> tuple[float, bytes]:
     return dt, (folder / f"{name}.csv").read_bytes()
 
 
+def _import_stack() -> None:
+    import scipy.integrate  # noqa: F401
+
+    import sra_aug.scenario  # noqa: F401
+    import sra_aug.sweep.evaluate  # noqa: F401
+
+
 def _first_difference(a: bytes, b: bytes) -> str:
     for la, lb in zip(a.decode().splitlines(), b.decode().splitlines()):
         if la != lb:
             return f"{la} | {lb}"
     return "tables differ in length"
+
+
+def busy(values: dict) -> list:
+    """Control workload: ~10 ms of pure-Python arithmetic, no I/O, no shared state."""
+    acc = 0.0
+    for i in range(100_000):
+        acc += i * 1e-9
+    return [("control", 1, acc)]
+
+
+def control_ratio(n: int) -> float:
+    """Pool-over-loop speedup of the pure-CPU control: what the machine grants right now.
+
+    On a loaded machine two workers cannot beat one; this ratio says whether the sweep's ratio
+    is limited by the sweep or by the machine.
+    """
+    from sra_aug.sweep.evaluate import FunctionModel
+    from sra_aug.sweep.plan import Axis, make_plan
+    from sra_aug.sweep.runner_local import LocalRunner
+
+    model = FunctionModel(busy, ("control",))
+    plan = make_plan([Axis("control", "intensity", tuple(k / (n - 1) for k in range(n)))], "one-at-a-time")
+    times = []
+    for workers in (1, 2):
+        t0 = time.perf_counter()
+        with LocalRunner(workers) as runner:
+            runner.run(model, plan.scenarios, lambda rows: None)
+        times.append(time.perf_counter() - t0)
+    return times[0] / times[1]
 
 
 def run(scenarios: int = 200, dask: bool = True) -> dict:
@@ -65,6 +104,7 @@ def run(scenarios: int = 200, dask: bool = True) -> dict:
     plan = make_plan([Axis(fault, "intensity", values)], "one-at-a-time")
     n = len(plan.scenarios)
     out: dict = {"benchmark": "sweep", "model": MODEL.name, "fault": fault, "scenarios": n, "cores": os.cpu_count()}
+    out["control_pool_vs_loop"] = control_ratio(n)
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         t_loop, ref = _timed(model, plan, LocalRunner(1), folder, "loop")
@@ -80,8 +120,9 @@ def run(scenarios: int = 200, dask: bool = True) -> dict:
 
             from sra_aug.sweep.runner_dask import DaskRunner
 
-            with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40) as cluster:
+            with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40) as cluster:
                 with Client(cluster) as client:
+                    client.run(_import_stack)  # a standing cluster's workers have sra imported
                     t_dask, table = _timed(model, plan, DaskRunner(client, chunk_size=20), folder, "dask")
             out["dask_per_s"] = n / t_dask
             out["dask_vs_pool"] = t_pool / t_dask

@@ -224,3 +224,12 @@ def test_a_time_that_misses_the_end_only_by_rounding_is_the_end():
     assert F.value_at(t, t, 8.0 * (1 + 1e-12)) == 8.0
     with pytest.raises(F.FeatureUndefined):
         F.value_at(t, t, 8.001)
+
+
+def test_a_window_opening_at_a_jump_sees_only_the_value_after_it():
+    t = np.array([0.0, 1.0, 1.0, 2.0, 3.0, 3.0, 4.0])
+    x = np.array([0.0, 0.0, 5.0, 5.0, 5.0, 9.0, 9.0])
+    assert F.minimum(t, x, 1.0, 3.0) == 5.0 and F.maximum(t, x, 1.0, 3.0) == 5.0
+    assert F.mean(t, x, 1.0, 3.0) == 5.0
+    assert F.integral(t, x) == pytest.approx(5.0 * 2 + 9.0)
+    assert F.maximum(t, x) == 9.0 and F.minimum(t, x) == 0.0

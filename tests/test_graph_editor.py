@@ -123,3 +123,14 @@ def test_change_log_survives_netlist_round_trip():
     assert again.changes == g.changes
     GraphEditor(again, "second").replace_component("R1", "faults.electrical.Resistor")
     assert [c.op for c in again.to_netlist().changes] == ["split_off", "set_parameter", "replace_component"]
+
+
+def test_no_insertion_at_a_subsystem_port():
+    from rules_models import netlist
+
+    n = netlist([("V1", "electrical.ConstantVoltage")], [["V1.p", "load.pin_in"]],
+                subsystems=[{"name": "load", "file": "load.yaml", "expose": {"pin_in": "R.p"}}])
+    g, ed = edit(n)
+    with pytest.raises(InputError, match="port of a subsystem"):
+        ed.insert_between("load.pin_in", "lc", "faults.electrical.LooseContact", node_port="p", port_port="n")
+    assert not g.has_component("lc") and g.changes == []

@@ -105,12 +105,18 @@ def test_compare_tolerates_an_event_shifted_within_the_time_tube(runner, tmp_pat
     assert runner.invoke(app, ["compare", str(tmp_path / "a.csv"), str(tmp_path / "c.csv")]).exit_code == 1
 
 
-def test_failed_simulation_exits_3_and_writes_the_partial_result(runner, tmp_path):
-    model = tmp_path / "blow.yaml"
-    model.write_text(RC.replace("experiment: {t_end: 1.0}", "experiment: {t_end: 1.0, max_step: 1e-30}"))
+def test_failed_simulation_exits_3_and_writes_the_partial_result(runner, rc, tmp_path, monkeypatch):
+    import sra_aug.scenario as scenario
+    from sra_aug.errors import SimulationError
+
+    def failing(netlist, overrides=None, **kw):
+        partial = Result(np.array([0.0, 0.25]), {"C1.v": np.array([0.0, 1.0])}, status="failed",
+                         message="solver failed at t = 0.25")
+        raise SimulationError("solver failed at t = 0.25: step size too small", partial=partial, time=0.25)
+
+    monkeypatch.setattr(scenario, "run", failing)
     out = tmp_path / "part.csv"
-    r = runner.invoke(app, ["simulate", str(model), "--out", str(out)])
-    if r.exit_code == 2:  # the schema may refuse such a step: then the failure path is not reachable here
-        pytest.skip(r.stderr)
-    assert r.exit_code == 3 and "solver failed" in r.stderr
-    assert out.exists() and read_result(out).time[-1] < 1.0
+    r = runner.invoke(app, ["simulate", str(rc), "--out", str(out)])
+    assert r.exit_code == 3 and "solver failed at t = 0.25" in r.stderr
+    assert r.stdout == ""
+    np.testing.assert_array_equal(read_result(out)["C1.v"], [0.0, 1.0])

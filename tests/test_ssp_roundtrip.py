@@ -89,6 +89,8 @@ def test_values_ssp_cannot_hold_come_back_as_written():
         "  - {name: R3, type: electrical.Resistor, params: {R: 4.7e3}}\n"
         "  - {name: T, type: signal.TimeTable, params: {table: [[0, 0], [1, 2.5]]}}\n"
         "  - {name: B, type: rotational.Brake, params: {nSurfaces: 4}}\n"
+        "  - {name: R4, type: electrical.Resistor, params: {R: .inf}}\n"
+        "subsystems:\n  - {name: s, file: s.yaml, params: {d.track: iso3888-1, d.width: 1.6 m}}\n"
     )
     nominal = loads(text, "yaml")
     data = dumps_bytes(nominal, "ssd")
@@ -98,6 +100,7 @@ def test_values_ssp_cannot_hold_come_back_as_written():
     # other tools read the SI value where our text is not value + unit
     assert reals["R@R1"].get("value") == "2000.0" and reals["R@R1"].get("unit") == "Ohm"
     assert reals["nSurfaces@B"].tag.endswith("Integer")
+    assert reals["R@R4"].get("value") == "INF"
 
 
 def test_subsystem_round_trips(tmp_path):

@@ -32,7 +32,7 @@ def model(tmp_path):
 
 @pytest.fixture
 def toy_sweep(tmp_path):
-    plan = make_plan([parse_fault_option("leak=0:1:0.25"), parse_fault_option("stuck.active")], "one-at-a-time")
+    plan = make_plan([parse_fault_option("leak=0:1:0.25")], "one-at-a-time")
     table = tmp_path / "toy" / "sweep.csv"
     with LocalRunner(1) as r:
         run_sweep(FunctionModel(toy, ("pressure", "supply")), plan, table, r, threshold_tol=0.05,

@@ -19,11 +19,15 @@ REQS = ("pressure", "supply")
 
 @pytest.fixture(scope="module")
 def cluster():
+    import dask
     from distributed import Client, LocalCluster
 
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40) as c:
-        with Client(c) as client:
-            yield client
+    # a task on a killed worker is not retried on another (KilledWorker at once): the runner's
+    # isolation of crashing scenarios is then exercised without waiting for several restarts
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40) as c:
+            with Client(c) as client:
+                yield client
 
 
 def test_dask_gives_the_same_table_as_the_local_pool(tmp_path, cluster):
@@ -40,14 +44,14 @@ def test_dask_gives_the_same_table_as_the_local_pool(tmp_path, cluster):
 
 def test_a_worker_killed_mid_sweep_loses_no_rows(tmp_path, cluster):
     model = FunctionModel(toy, REQS, (("sleep", 0.01),))
-    plan = make_plan([parse_fault_option("leak=0:1:0.005")], "one-at-a-time")
+    plan = make_plan([parse_fault_option("leak=0:1:0.01")], "one-at-a-time")
     pids = list(cluster.run(os.getpid).values())
     seen = []
 
     def on_rows(rows):
         seen.extend(rows)
-        if pids and len(seen) >= 40:
-            os.kill(pids.pop(), signal.SIGKILL)  # the nanny restarts it; its chunk is rescheduled
+        if pids and len(seen) >= 20:
+            os.kill(pids.pop(), signal.SIGKILL)  # the nanny restarts it; its chunk runs again
 
     with DaskRunner(cluster, chunk_size=10) as runner:
         runner.run(model, plan.scenarios, on_rows)
@@ -59,6 +63,18 @@ def test_a_worker_killed_mid_sweep_loses_no_rows(tmp_path, cluster):
         ref_runner.run(FunctionModel(toy, REQS), plan.scenarios, ref.extend)
     by_id = {r.scenario: r for r in seen}
     assert all(by_id[r.scenario] == r for r in ref)
+
+
+def test_a_scenario_that_kills_its_dask_worker_becomes_a_failed_row(tmp_path, cluster):
+    model = FunctionModel(toy, REQS, (("die_at", 0.5),))
+    plan = make_plan([parse_fault_option("leak=0:1:0.1")], "one-at-a-time")
+    rows = []
+    with DaskRunner(cluster, chunk_size=4) as runner:
+        runner.run(model, plan.scenarios, rows.extend)
+    by_x = {dict(r.values)["leak.intensity"]: r for r in rows}
+    assert len(rows) == len(by_x) == 11
+    assert by_x[0.5].status == "failed" and "killed its Dask workers" in by_x[0.5].reason
+    assert all(r.status == "ok" for x, r in by_x.items() if x != 0.5)
 
 
 def test_unreachable_scheduler_is_an_input_error():

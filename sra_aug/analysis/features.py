@@ -10,7 +10,8 @@ separate a real pulse from a numerical one (prominence, width) are in the signal
 
 A feature that cannot be computed on this run (no crossing, a window beyond the end of the run)
 raises :class:`FeatureUndefined` with the reason; requirements turn it into 'undecided'.
-At a jump (two samples at the same time) the value at that time is the one after the jump.
+At a jump (two samples at the same time) the value at that time is the one after the jump;
+a window [t0, t1] starts after a jump at t0 and ends before one at t1.
 """
 
 from __future__ import annotations
@@ -58,8 +59,22 @@ def value_at(t, x, at: float) -> float:
     return float(x[i] + w * (x[i + 1] - x[i]))
 
 
+def _value_before(t: np.ndarray, x: np.ndarray, at: float) -> float:
+    """The left limit of the interpolant at ``at`` (the value before a jump there)."""
+    i = int(np.searchsorted(t, at, side="left"))
+    if i == 0 or t[i] == at:
+        return float(x[i])
+    w = (at - t[i - 1]) / (t[i] - t[i - 1])
+    return float(x[i - 1] + w * (x[i] - x[i - 1]))
+
+
 def window(t, x, t0: float | None = None, t1: float | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """The samples of the interpolant on [t0, t1], with interpolated end points added."""
+    """The samples of the interpolant on [t0, t1], with interpolated end points.
+
+    A jump exactly at an end belongs outside the window: it starts with the value after a jump
+    at t0 and ends with the value before a jump at t1, so a window that opens at an event (the
+    brake pedal pressed) does not see the value from before it.
+    """
     t, x = _arrays(t, x)
     t0 = t[0] if t0 is None else _inside(t, float(t0))
     t1 = t[-1] if t1 is None else _inside(t, float(t1))
@@ -69,13 +84,11 @@ def window(t, x, t0: float | None = None, t1: float | None = None) -> tuple[np.n
         raise FeatureUndefined(
             f"window [{t0:.6g}, {t1:.6g}] s is not inside the run [{t[0]:.6g}, {t[-1]:.6g}] s"
         )
-    lo = int(np.searchsorted(t, t0, side="left"))
-    hi = int(np.searchsorted(t, t1, side="right"))
-    tw, xw = t[lo:hi], x[lo:hi]
-    if tw.size == 0 or tw[0] > t0:
-        tw, xw = np.concatenate(([t0], tw)), np.concatenate(([value_at(t, x, t0)], xw))
-    if tw[-1] < t1:
-        tw, xw = np.concatenate((tw, [t1])), np.concatenate((xw, [value_at(t, x, t1)]))
+    lo = int(np.searchsorted(t, t0, side="right"))
+    hi = int(np.searchsorted(t, t1, side="left"))
+    inner = slice(lo, max(lo, hi))
+    tw = np.concatenate(([t0], t[inner], [t1]))
+    xw = np.concatenate(([value_at(t, x, t0)], x[inner], [_value_before(t, x, t1)]))
     return tw, xw
 
 

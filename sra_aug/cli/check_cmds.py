@@ -60,11 +60,13 @@ def check(
     ),
     as_json: bool = typer.Option(False, "--json", help="Print the outcomes as JSON only."),
 ) -> None:
-    """Simulate MODEL and check its requirements: 1 fulfilled, 0 violated, -1 undecided.
+    """Simulate MODEL and check its requirements: fulfilled, violated, undecided.
 
-    Prints each requirement's result, its margin (positive = fulfilled, how far from the limit)
-    and the assertion that decided it. Exit 0 when all are fulfilled or undecided, 1 when any
-    is violated, 2 on bad input. A failed simulation makes every requirement undecided.
+    Prints each requirement's result (1 / 0 / -1), its margin (positive when
+    fulfilled: how far from the limit) and the assertion that decided it.
+    A failed simulation makes every requirement undecided.
+    Exit 0 when all are fulfilled or undecided, 1 when any is violated,
+    2 on bad input. Expressions and features: docs/requirements.md.
 
     Example: sra check examples/models/drivetrain_brake.yaml --set brake.mu=0.16
     """

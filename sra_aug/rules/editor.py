@@ -100,7 +100,10 @@ class GraphEditor:
         ``name.port_port`` joins the port on a fresh net.
         """
         old_net = self.graph.resolve_net(ref)
-        domain = self.graph.port(ref).domain
+        declared = self.graph.port(ref)
+        if declared is None:
+            raise InputError(f"{ref} is a port of a subsystem: augment inside the subsystem's own model")
+        domain = declared.domain
         before = self.graph.net_ports(old_net)
         ctype = self._new_component(name, type_name, params)
         try:

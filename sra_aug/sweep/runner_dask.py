@@ -1,11 +1,13 @@
 """The distributed runner: the same plan on an existing ``dask.distributed`` cluster.
 
 Scenarios travel in chunks (10-50 per task: Dask costs a few milliseconds per task against tens
-of milliseconds per simulation). A chunk whose worker is lost is rescheduled by the scheduler,
-and ``retries`` reruns a chunk whose task raised; so a chunk may run twice, and only this client
-writes rows, keyed by scenario id (the table drops a second row for an id). Workers keep the
-prepared model in their per-process cache (:func:`sra_aug.sweep.evaluate.prepared`), so each
-compiles a structure once.
+of milliseconds per simulation). A chunk whose worker is lost is rescheduled by the scheduler, and
+``retries`` reruns a chunk whose task raised. Dask's ``KilledWorker`` (a task was on workers that
+kept dying) blames every task on the dying worker, so those scenarios rerun one at a time, alone on
+the cluster; one that still kills its worker is a ``failed`` row. A chunk may thus run twice: only
+this client writes rows, keyed by scenario id (the table drops a second row for an id). Workers
+keep the prepared model in their per-process cache (:func:`sra_aug.sweep.evaluate.prepared`), so
+each compiles a structure once.
 
 This module never starts a cluster itself; a script that starts a ``LocalCluster`` must do it
 under ``if __name__ == "__main__":`` because Dask spawns its worker processes.
@@ -13,12 +15,13 @@ under ``if __name__ == "__main__":`` because Dask spawns its worker processes.
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Sequence
 
 from sra_aug.errors import InputError
 from sra_aug.sweep.evaluate import ScenarioModel, evaluate_chunk
 from sra_aug.sweep.plan import Scenario
-from sra_aug.sweep.runner_local import OnRows, chunks
+from sra_aug.sweep.runner_local import OnRows, chunks, lost_row
 
 
 class DaskRunner:
@@ -65,16 +68,31 @@ class DaskRunner:
         """Submit all chunks, hand rows to ``on_rows`` as chunks complete (in this process)."""
         if not scenarios:
             return
-        from distributed import as_completed
+        from distributed import KilledWorker, as_completed
 
         client = self.client()
-        futures = [
-            client.submit(evaluate_chunk, model, chunk, retries=self.retries, pure=False)
-            for chunk in chunks(scenarios, self.chunk_size)
-        ]
+
+        def submit(chunk: tuple[Scenario, ...], alone: bool):
+            fut = client.submit(evaluate_chunk, model, chunk, retries=self.retries, pure=False)
+            in_flight[fut] = (chunk, alone)
+            return fut
+
+        in_flight: dict = {}
+        pending = as_completed([submit(c, False) for c in chunks(scenarios, self.chunk_size)])
+        suspects: deque[Scenario] = deque()
         try:
-            for fut in as_completed(futures):
-                on_rows(fut.result())
+            for fut in pending:
+                chunk, alone = in_flight.pop(fut)
+                try:
+                    on_rows(fut.result())
+                except KilledWorker:
+                    # every task on a dying worker is blamed; rerun them one at a time, alone
+                    if alone:
+                        on_rows([lost_row(model, chunk[0], "it killed its Dask workers")])
+                    else:
+                        suspects.extend(chunk)
+                if suspects and not in_flight:
+                    pending.add(submit((suspects.popleft(),), True))
         except KeyboardInterrupt:
-            client.cancel(futures)
+            client.cancel(list(in_flight))
             raise

@@ -49,16 +49,10 @@ def chunks(scenarios: Sequence[Scenario], size: int) -> list[tuple[Scenario, ...
     return [tuple(scenarios[i : i + size]) for i in range(0, len(scenarios), size)]
 
 
-def _lost_row(model: ScenarioModel, scenario: Scenario) -> Row:
+def lost_row(model: ScenarioModel, scenario: Scenario, why: str) -> Row:
+    """The ``failed`` row of a scenario that keeps killing the process that runs it."""
     reqs = model.requirements
-    return Row(
-        scenario.id,
-        scenario.values,
-        tuple((r, -1) for r in reqs),
-        tuple((r, None) for r in reqs),
-        "failed",
-        f"worker process died {MAX_LOSSES} times while running this scenario alone",
-    )
+    return Row(scenario.id, scenario.values, tuple((r, -1) for r in reqs), tuple((r, None) for r in reqs), "failed", f"worker process died: {why}")
 
 
 class LocalRunner:
@@ -139,7 +133,7 @@ class LocalRunner:
                         if losses is None:
                             suspects.extend((s, 0) for s in chunk)
                         elif losses + 1 >= MAX_LOSSES:
-                            on_rows([_lost_row(model, chunk[0])])
+                            on_rows([lost_row(model, chunk[0], f"{MAX_LOSSES} times while running this scenario alone")])
                             finished = True
                         else:
                             suspects.append((chunk[0], losses + 1))

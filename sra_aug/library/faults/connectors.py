@@ -10,7 +10,10 @@ docs/faults.md. One-pin elements vanish exactly at zero: their through variable 
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from sra_aug import expr as ex
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.faults.base import across, fault_element, through
 from sra_aug.library.types import Parameter, Port, Variable
 
@@ -87,20 +90,34 @@ _one_pin_conductive("thermal", "heat_loss", "HeatLoss", "heatLoss",
                     Parameter("T_ambient", "K", 293.15, "ambient temperature", min=0.0, faultable=False))
 
 
-# mechanics: (domain, across, through, relative position/speed names, units of c, d, delta)
+@dataclass(frozen=True)
+class _Mech:
+    """Names, units and defaults of one mechanical domain's fault elements."""
+
+    pos_unit: str
+    force_unit: str
+    c_unit: str
+    c_default: float
+    d_unit: str
+    d_default: float
+    delta_default: float
+    stick_default: float
+    play_default: float
+
+
 _MECH = {
-    "translational": ("s", "f", "m", "N/m", 1e8, "N.s/m", 1e4, "m", 1e-4, "N", 1e4),
-    "rotational": ("phi", "tau", "rad", "N.m/rad", 1e6, "N.m.s/rad", 1e2, "rad", 1e-3, "N.m", 1e3),
+    "translational": _Mech("m", "N", "N/m", 1e8, "N.s/m", 1e4, 1e-4, 1e4, 1e-3),
+    "rotational": _Mech("rad", "N.m", "N.m/rad", 1e6, "N.m.s/rad", 1e2, 1e-3, 1e3, 1e-2),
 }
 
 
 def _compliant(domain: str):
     """Relative motion of flange_b against flange_a and the force f = flange_b.<through>."""
-    acr, thr, pos_unit = _MECH[domain][:3]
+    acr, thr, m = DOMAINS[domain].across, DOMAINS[domain].through, _MECH[domain]
     ports = (Port("flange_a", domain, "side of the original node"), Port("flange_b", domain, "side of the split-off port"))
-    variables = (Variable("s_rel", pos_unit, "relative position flange_b - flange_a"),
-                 Variable("v_rel", f"{pos_unit}/s", "relative speed"),
-                 Variable("f", _MECH[domain][9], "force (torque) transmitted, = flange_b through variable"))
+    variables = (Variable("s_rel", m.pos_unit, "relative position flange_b - flange_a"),
+                 Variable("v_rel", f"{m.pos_unit}/s", "relative speed"),
+                 Variable("f", m.force_unit, "force (torque) transmitted, = flange_b through variable"))
 
     def base(s):
         return [
@@ -114,12 +131,12 @@ def _compliant(domain: str):
 
 
 def _mechanical(domain: str) -> None:
-    _, _, _, c_unit, c_default, d_unit, d_default, pos_unit, delta_default, f_unit, f_default = _MECH[domain]
+    m = _MECH[domain]
     ports, variables, base = _compliant(domain)
     cap = domain.capitalize()
-    reg = (Parameter("c_reg", c_unit, c_default, "stiffness of the intact connection (regularisation)",
+    reg = (Parameter("c_reg", m.c_unit, m.c_default, "stiffness of the intact connection (regularisation)",
                      min=0.0, min_inclusive=False, faultable=False),
-           Parameter("d_reg", d_unit, d_default, "damping of the intact connection (regularisation)",
+           Parameter("d_reg", m.d_unit, m.d_default, "damping of the intact connection (regularisation)",
                      min=0.0, faultable=False))
 
     def intact(s):
@@ -150,10 +167,10 @@ def _mechanical(domain: str) -> None:
         kind="backlash", fault_class="connector", domain=domain, type_name="Backlash", discrete=False,
         doc=f"{cap} backlash: a play of total width scale*intensity in the connection (elastic contact).",
         ports=ports, variables=variables, parameters=reg, prefix="backlash", pins=2, law=backlash,
-        scale=(pos_unit, 1e-3 if domain == "translational" else 1e-2, "total play at intensity 1"),
+        scale=(m.pos_unit, m.play_default, "total play at intensity 1"),
     )
 
-    acr, thr = _MECH[domain][:2]
+    acr, thr = DOMAINS[domain].across, DOMAINS[domain].through
 
     def sticking(s, a):
         v = ex.der(s[f"flange.{acr}"])
@@ -173,11 +190,11 @@ def _mechanical(domain: str) -> None:
         ports=(Port("flange", domain, "the node the fault is attached to"),),
         variables=(Variable("w", "", "normalised bristle deflection (friction = force*w)"),
                    Variable("w_dot", "1/s", "rate of w")),
-        parameters=(Parameter("delta", pos_unit, delta_default, "presliding displacement of the bristles",
+        parameters=(Parameter("delta", m.pos_unit, m.delta_default, "presliding displacement of the bristles",
                               min=0.0, min_inclusive=False, faultable=False),
                     Parameter("tau_w", "s", 1e-3, "bristle damping time", min=0.0, faultable=False)),
         law=sticking, prefix="sticking", pins=1,
-        scale=(f_unit, f_default, "friction force (torque) at intensity 1"),
+        scale=(m.force_unit, m.stick_default, "friction force (torque) at intensity 1"),
     )
 
 

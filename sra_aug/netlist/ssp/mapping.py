@@ -23,10 +23,14 @@ VERSIONS = ("1.0", "2.0")
 #: Annotation types of ours (``ssc:Annotation type=...``); each holds one element in SRA_NS.
 ANNOTATION_PREFIX = "org.sra-aug"
 ANN_MODEL = "org.sra-aug.model"          # on the root: outputs, experiment, faults, requirements, changes
-ANN_COMPONENT = "org.sra-aug.component"  # on a component: library type, doc, table values
+ANN_COMPONENT = "org.sra-aug.component"  # on a component: its library type
 ANN_SUBSYSTEM = "org.sra-aug.subsystem"  # on a component that stands for an included model file
 ANN_PORT = "org.sra-aug.port"            # on a connector: domain of a physical port
 ANN_WRITTEN = "org.sra-aug.written"      # on a parameter: the value as written ("2k", "1.0e3 Ohm")
+ANN_TABLE = "org.sra-aug.table"          # on a parameter: its string value is a table or list as JSON
+
+#: Top-level sections of ours kept in the model annotation (SSP has no counterpart).
+MODEL_SECTIONS = ("outputs", "experiment", "faults", "requirements", "changes")
 
 #: Component ``type`` attributes (MIME types) we write.
 COMPONENT_MIME = "application/x-sra-component"

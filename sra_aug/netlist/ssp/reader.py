@@ -13,7 +13,9 @@ its own connectors join the ports connected to them inside and outside (see docs
 
 from __future__ import annotations
 
+import difflib
 import json
+import math
 import warnings
 from dataclasses import dataclass, field
 from typing import Any
@@ -28,17 +30,17 @@ from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
 from sra_aug.netlist.scalars import resolve_scalar
 from sra_aug.netlist.ssp import schema
 from sra_aug.netlist.ssp.mapping import (
-    ANN_COMPONENT, ANN_MODEL, ANN_PORT, ANN_SUBSYSTEM, ANN_WRITTEN, ANNOTATION_PREFIX, SRA_NS, SSC_NS,
-    SSD_NS, SSV_NS, SUBSYSTEM_MIME, VERSIONS, type_of_source,
+    ANN_COMPONENT, ANN_MODEL, ANN_PORT, ANN_SUBSYSTEM, ANN_TABLE, ANN_WRITTEN, ANNOTATION_PREFIX, MODEL_SECTIONS, SRA_NS,
+    SSC_NS, SSD_NS, SSV_NS, SUBSYSTEM_MIME, VERSIONS, type_of_source,
 )
 from sra_aug.netlist.ssp.units_map import BASE_ATTRS, UnitDef, describe, from_base_unit, means_the_same
-from sra_aug.netlist.ssp.writer import MODEL_SECTIONS
 from sra_aug.units import UnitError, parse_unit
 
 NESTED_SEPARATOR = "__"
 _DRAWING = ("ElementGeometry", "ConnectorGeometry", "ConnectionGeometry", "SystemGeometry", "GraphicalElements")
 _PORT_KINDS = ("input", "output", "inout", "unspecified")
 _TAG_LINES = 50  # a start tag spread over more lines is located at its end
+_XS_SPECIAL = {"INF": math.inf, "-INF": -math.inf, "NaN": math.nan}
 
 
 class SspSkipped(UserWarning):
@@ -205,23 +207,26 @@ class _Reader:
         return out
 
     def value(self, p: etree._Element, local: dict[str, UnitDef], declared: str | None) -> Any:
-        written = self.ours(p, SSV_NS).get(ANN_WRITTEN)
-        if written is not None:
-            return written.text or ""
+        anns = self.ours(p, SSV_NS)
+        if ANN_WRITTEN in anns:
+            return anns[ANN_WRITTEN].text or ""
         v = next(c for c in p if isinstance(c.tag, str) and etree.QName(c).namespace == SSV_NS and _tag(c) != "Annotations")
         kind, text = _tag(v), v.get("value", "")
         if kind in ("Real", "Float64", "Float32"):
             if len(text.split()) != 1:
                 raise self.error(f"parameter {p.get('name')!r}: array values are not supported", v)
-            unit = v.get("unit")
-            number = resolve_scalar(text.strip())
-            if isinstance(number, str):  # INF, NaN: valid xs:double, but not a model value
-                raise self.error(f"parameter {p.get('name')!r}: {text!r} is not a finite number", v, "value")
-            return self.quantity(text.strip(), unit, local, declared, v) if unit else number
+            unit, text = v.get("unit"), text.strip()
+            number = _XS_SPECIAL[text] if text in _XS_SPECIAL else resolve_scalar(text)
+            return self.quantity(text, unit, local, declared, v) if unit else number
         if kind.startswith(("Int", "UInt")) or kind == "Integer":
             return int(text)
         if kind == "Boolean":
             return text.strip() in ("true", "1")
+        if kind == "String" and ANN_TABLE in anns:
+            try:
+                return json.loads(text)
+            except json.JSONDecodeError as err:
+                raise self.error(f"parameter {p.get('name')!r}: a table must be JSON: {err.msg}", v, "value") from None
         if kind == "String":
             return text
         raise self.error(f"parameter {p.get('name')!r}: {kind} values are not supported", v)
@@ -303,21 +308,27 @@ class _Reader:
             record["doc"] = el.get("description")
         var_units = {v.name: v.unit for v in ctype.variables}
         for pname, local, p in self.parameter_sets(el):
-            section = "params" if ctype.has_parameter(pname) else "init"
+            section = self.section(name, ctype, pname, p)
             declared = ctype.parameter(pname).unit if section == "params" else var_units.get(pname)
             if pname in record.get("params", {}) or pname in record.get("init", {}):
                 raise self.error(f"component {name!r}: parameter {pname!r} bound twice", p, "name")
             record.setdefault(section, {})[pname] = self.value(p, local, declared)
             self.mark(path + (section, pname), p, "name")
-        if info is not None:
-            for t in info.findall(f"{{{SRA_NS}}}Table"):
-                record.setdefault("params", {})[t.get("name")] = self.json(t)
-                self.mark(path + ("params", t.get("name")), t)
         self.components.append(record)
         element = _Element(name, i, ctype, self.connectors(el))
         for cname, conn in element.connectors.items():
             self.check_connector(name, ctype, conn, cname)
         self.elements[name] = element
+
+    def section(self, comp: str, ctype: ComponentType, name: str, p: etree._Element) -> str:
+        """'params' for a parameter of the type, 'init' for a start value of one of its variables."""
+        if ctype.has_parameter(name):
+            return "params"
+        if name in ctype.symbol_names():
+            return "init"
+        hint = difflib.get_close_matches(name, [q.name for q in ctype.parameters] + ctype.symbol_names(), n=1)
+        raise self.error(f"component {comp!r} ({ctype.name}) has no parameter or variable {name!r}"
+                         + (f" (did you mean {hint[0]!r}?)" if hint else ""), p, "name")
 
     def subsystem(self, el: etree._Element, name: str, info: etree._Element | None) -> None:
         j = len(self.subsystems)
@@ -384,7 +395,7 @@ class _Reader:
                 raise self.error(f"system parameter {pname!r} names no component parameter (<component>.<parameter>)",
                                  p, "name")
             ctype = target.ctype
-            section = "params" if ctype.has_parameter(rest) else "init"
+            section = self.section(target.name, ctype, rest, p)
             declared = ctype.parameter(rest).unit if section == "params" else None
             rec = self.components[target.index]
             rec.setdefault(section, {})[rest] = self.value(p, local, declared)

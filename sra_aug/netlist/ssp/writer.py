@@ -25,14 +25,11 @@ from sra_aug.netlist.model import Component, Netlist, Subsystem
 from sra_aug.netlist.scalars import format_number
 from sra_aug.netlist.ssp import schema
 from sra_aug.netlist.ssp.mapping import (
-    ANN_COMPONENT, ANN_MODEL, ANN_PORT, ANN_SUBSYSTEM, ANN_WRITTEN, COMPONENT_MIME, NSMAP, SRA_NS,
-    SSC_NS, SSD_NS, SSV_NS, SUBSYSTEM_MIME, VERSIONS, source_uri,
+    ANN_COMPONENT, ANN_MODEL, ANN_PORT, ANN_SUBSYSTEM, ANN_TABLE, ANN_WRITTEN, COMPONENT_MIME, MODEL_SECTIONS, NSMAP,
+    SRA_NS, SSC_NS, SSD_NS, SSV_NS, SUBSYSTEM_MIME, VERSIONS, source_uri,
 )
 from sra_aug.netlist.ssp.units_map import UnitDef, base_unit_attrs, definition
 from sra_aug.units import UnitError, parse_quantity
-
-#: Top-level sections of ours kept in the model annotation (SSP has no counterpart).
-MODEL_SECTIONS = ("outputs", "experiment", "faults", "requirements", "changes")
 
 _XS_DOUBLE = r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?"
 _QUANTITY = re.compile(rf"({_XS_DOUBLE}) (\S+)")
@@ -65,7 +62,7 @@ class _Writer:
         """A real value: a number, or a quantity text written as value + unit."""
         param = _sub(pset, SSV_NS, "Parameter", name=name)
         if isinstance(value, (int, float)):
-            _sub(param, SSV_NS, "Real", value=format_number(value))
+            _sub(param, SSV_NS, "Real", value=double_text(value))
             return
         m = _QUANTITY.fullmatch(value)
         if m is not None:
@@ -77,13 +74,16 @@ class _Writer:
                 self.units[unit.name] = unit
                 _sub(param, SSV_NS, "Real", value=m.group(1), unit=unit.name)
                 return
+        if declared is None:  # not a quantity, and no declared unit to read it against
+            _sub(param, SSV_NS, "String", value=value)
+            return
         # Written in a form SSP cannot hold ("2k", "10mm"): the SI value for other tools, the
         # text in our annotation so that it reads back as written.
         try:
             si = parse_quantity(value, declared or "")
         except UnitError as err:
             raise InputError(f"parameter {name!r}: {err}") from None
-        attrs = {"value": format_number(si)}
+        attrs = {"value": double_text(si)}
         if declared:
             self.units[declared] = definition(declared)
             attrs["unit"] = declared
@@ -92,7 +92,11 @@ class _Writer:
         _annotation(anns, ANN_WRITTEN, "Written").text = value
 
     def value(self, pset: etree._Element, name: str, value: Any, kind: str, declared: str | None) -> None:
-        if isinstance(value, bool):
+        if isinstance(value, list):  # a table or list: SSP 1.0 has no arrays, so JSON text
+            param = _sub(pset, SSV_NS, "Parameter", name=name)
+            _sub(param, SSV_NS, "String", value=json.dumps(value))
+            _annotation(_sub(param, SSV_NS, "Annotations"), ANN_TABLE, "Table")
+        elif isinstance(value, bool):
             param = _sub(pset, SSV_NS, "Parameter", name=name)
             _sub(param, SSV_NS, "Boolean", value=format_number(value))
         elif isinstance(value, int) and kind == "integer":
@@ -139,20 +143,14 @@ class _Writer:
         if not ctype.ports:
             el.remove(conns)
         items = []
-        tables = {}
         for name, value in comp.params.items():
-            if isinstance(value, list):
-                tables[name] = value
-                continue
             p = ctype.parameter(name) if ctype.has_parameter(name) else None
             items.append((name, value, p.kind if p else "real", p.unit if p else None))
         units = {v.name: v.unit for v in ctype.variables}
         for name, value in comp.init.items():
             items.append((name, value, "real", units.get(name)))
         self.bindings(el, comp.name, items)
-        info = _annotation(_sub(el, SSD_NS, "Annotations"), ANN_COMPONENT, "Component", type=comp.type)
-        for name, value in tables.items():
-            _sub(info, SRA_NS, "Table", name=name).text = json.dumps(value)
+        _annotation(_sub(el, SSD_NS, "Annotations"), ANN_COMPONENT, "Component", type=comp.type)
 
     def subsystem(self, elements: etree._Element, sub: Subsystem) -> None:
         el = _sub(elements, SSD_NS, "Component", name=sub.name, type=SUBSYSTEM_MIME, source=sub.file)
@@ -202,6 +200,8 @@ class _Writer:
 
     def document(self) -> etree._Element:
         nl = self.netlist
+        if not nl.model:
+            raise InputError("an SSD needs a model name (the name of its system)")
         for ref in (r for node in nl.connections for r in node):
             if "." not in ref:
                 raise InputError(f"connection {ref!r}: a port reference is <component>.<port>")
@@ -239,6 +239,13 @@ class _Writer:
                 attrs[attr] = format_number(si)
         if attrs:
             _sub(root, SSD_NS, "DefaultExperiment", **attrs)
+
+
+def double_text(value: int | float) -> str:
+    """A number as an xs:double (which spells the infinities INF and -INF, and NaN)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return "NaN" if math.isnan(value) else ("INF" if value > 0 else "-INF")
+    return format_number(value)
 
 
 def _same_dim(unit: UnitDef, declared: str) -> bool:
