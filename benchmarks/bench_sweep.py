@@ -22,6 +22,7 @@ import os
 import sys
 import tempfile
 import time
+import types
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -73,6 +74,14 @@ def busy(values: dict) -> list:
     return [("control", 1, acc)]
 
 
+if __name__ not in sys.modules:
+    # loaded from its file by benchmarks/run.py: make `busy` picklable by reference for the
+    # (forked) pool workers
+    _self = types.ModuleType(__name__)
+    _self.busy = busy
+    sys.modules[__name__] = _self
+
+
 def control_ratio(n: int) -> float:
     """Pool-over-loop speedup of the pure-CPU control: what the machine grants right now.
 
@@ -94,8 +103,8 @@ def control_ratio(n: int) -> float:
     return times[0] / times[1]
 
 
-def run(scenarios: int = 200, dask: bool = True) -> dict:
-    """Measure the three runners on the same plan; returns scenarios/s and ratios."""
+def run(scenarios: int = 200, dask: bool = True) -> list[dict]:
+    """Measure the three runners on the same plan; one row of scenarios/s and ratios."""
     from sra_aug.sweep.plan import Axis, make_plan
     from sra_aug.sweep.runner_local import LocalRunner
 
@@ -129,7 +138,7 @@ def run(scenarios: int = 200, dask: bool = True) -> dict:
             out["dask_table_identical"] = table == ref
             if table != ref:
                 out["dask_first_difference"] = _first_difference(ref, table)
-    return out
+    return [out]
 
 
 def main() -> None:
@@ -138,7 +147,7 @@ def main() -> None:
     ap.add_argument("--no-dask", action="store_true")
     ap.add_argument("--json", type=Path, help="also write the figures to this JSON file")
     args = ap.parse_args()
-    res = run(args.scenarios, dask=not args.no_dask)
+    (res,) = run(args.scenarios, dask=not args.no_dask)
     for key, value in res.items():
         print(f"{key:24s} {value:.3f}" if isinstance(value, float) else f"{key:24s} {value}")
     if args.json:

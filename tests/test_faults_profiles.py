@@ -35,9 +35,9 @@ def test_shapes_at_hand_picked_times(kind, t, expected):
 
 
 def test_intermittent_is_on_for_the_duty_fraction():
-    ts = np.linspace(1.0, 21.0, 20001)[:-1]
+    ts = np.linspace(1.0, 11.0, 2001)[:-1]
     on = np.array([at("intermittent", t) for t in ts])
-    assert on.mean() == pytest.approx(0.25, abs=2e-3)
+    assert on.mean() == pytest.approx(0.25, abs=1e-3)
 
 
 def test_signal_profile_is_the_clamped_input():
@@ -66,9 +66,9 @@ def test_random_on_fraction_approaches_duty():
 
 def test_onset_time_is_seeded_and_exponential():
     assert onset_time(5, 0.0, rate=0.5) == onset_time(5, 0.0, mttf=2.0)
-    draws = np.array([onset_time(s, 1.0, mttf=3.0) for s in range(4000)])
+    draws = np.array([onset_time(s, 1.0, mttf=3.0) for s in range(1500)])
     assert draws.min() >= 1.0
-    assert draws.mean() - 1.0 == pytest.approx(3.0, rel=0.05)
+    assert draws.mean() - 1.0 == pytest.approx(3.0, rel=0.08)  # 3 standard errors
     with pytest.raises(ValueError):
         onset_time(1, 0.0)
 

@@ -124,3 +124,53 @@ def test_unit_defined_differently_from_its_name_is_converted(tmp_path):
     path.write_text(text)
     netlist, _ = _load(path)
     assert netlist.component("source").params["t_start"] == pytest.approx(0.2)
+
+
+_SMALL = """<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="2.0" name="heat">
+  <ssd:System name="heat">
+    <ssd:Elements>
+      <ssd:Component name="T0" source="modelica://Modelica.Thermal.HeatTransfer.Sources.FixedTemperature">
+        <ssd:Connectors><ssd:Connector name="port" kind="unspecified"/></ssd:Connectors>
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="2.0" name="T0"><ssv:Parameters>
+            <ssv:Parameter name="T"><ssv:Real value="212" unit="Fahrenheit"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="C" source="modelica://Modelica.Thermal.HeatTransfer.Components.HeatCapacitor">
+        <ssd:Connectors><ssd:Connector name="port" kind="unspecified"/></ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="T0" startConnector="port" endElement="C" endConnector="port"/>
+    </ssd:Connections>
+    <ssd:Annotations>
+      <ssc:Annotation type="com.example.layout"><layout zoom="2"/></ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:System>
+  <ssd:Units>
+    <ssc:Unit name="Fahrenheit"><ssc:BaseUnit K="1" factor="0.5555555555555556" offset="255.3722222222222"/></ssc:Unit>
+  </ssd:Units>
+</ssd:SystemStructureDescription>
+"""
+
+
+def test_unit_with_offset_converts_to_si_and_foreign_annotations_are_skipped():
+    with pytest.warns(SspSkipped, match="annotation 'com.example.layout' skipped"):
+        netlist = loads(_SMALL.encode(), "ssd", "heat.ssd")
+    # 212 degF is the boiling point of water: 373.15 K
+    assert resolve(netlist).components["T0"].params["T"] == pytest.approx(373.15, rel=1e-12)
+    assert netlist.connections == [["T0.port", "C.port"]]
+
+
+def test_nested_system_connectors_must_be_declared():
+    from sra_aug.errors import InputError
+
+    text = HAND.read_text().replace('endElement="filter" endConnector="in"', 'endElement="filter" endConnector="inp"')
+    with pytest.raises(InputError, match="system 'filter' declares no connector 'inp'") as err:
+        with pytest.warns(SspSkipped):
+            loads(text.encode(), "ssd", "x.ssd")
+    assert err.value.pos.line == _line_of('endConnector="in"')

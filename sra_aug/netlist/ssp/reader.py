@@ -37,7 +37,10 @@ from sra_aug.netlist.ssp.units_map import BASE_ATTRS, UnitDef, describe, from_ba
 from sra_aug.units import UnitError, parse_unit
 
 NESTED_SEPARATOR = "__"
-_DRAWING = ("ElementGeometry", "ConnectorGeometry", "ConnectionGeometry", "SystemGeometry", "GraphicalElements")
+#: Children without meaning for the model: drawing, metadata, signatures, enumeration declarations.
+_SKIPPED = ("ElementGeometry", "ConnectorGeometry", "ConnectionGeometry", "SystemGeometry", "GraphicalElements",
+            "MetaData", "Signature", "Enumerations")
+_REAL_TYPES = ("Real", "Float64", "Float32")
 _PORT_KINDS = ("input", "output", "inout", "unspecified")
 _TAG_LINES = 50  # a start tag spread over more lines is located at its end
 _XS_SPECIAL = {"INF": math.inf, "-INF": -math.inf, "NaN": math.nan}
@@ -125,6 +128,19 @@ class _Reader:
         warnings.warn_explicit(f"{what} skipped: it has no meaning for the model", SspSkipped,
                                where.file, where.line)
 
+    def only(self, el: etree._Element, handled: tuple[str, ...]) -> None:
+        """Every child of ``el`` is handled, skipped with a warning, or an error naming it."""
+        for child in el:
+            if not isinstance(child.tag, str):
+                continue
+            name = _tag(child)
+            if name in handled:
+                continue
+            if name in _SKIPPED:
+                self.skip(f"<{name}>", child)
+                continue
+            raise self.error(f"<{name}> in <{_tag(el)}> is not supported (see docs/ssp.md)", child)
+
     # -- annotations --------------------------------------------------------------------------
 
     def ours(self, owner: etree._Element, ns: str = SSD_NS) -> dict[str, etree._Element]:
@@ -186,8 +202,7 @@ class _Reader:
                 if b.get("source") is not None:
                     raise self.error("a parameter set in another file is not supported: inline it as <ssv:ParameterSet>",
                                      b, "source")
-                if _children(b, SSD_NS, "ParameterMapping"):
-                    raise self.error("parameter mappings are not supported", _children(b, SSD_NS, "ParameterMapping")[0])
+                self.only(b, ("ParameterValues", "Annotations"))
                 self.ours(b)
                 prefix = b.get("prefix", "")
                 for values in _children(b, SSD_NS, "ParameterValues"):
@@ -196,6 +211,7 @@ class _Reader:
                             continue
                         if pset.tag != f"{{{SSV_NS}}}ParameterSet":
                             raise self.error(f"<{_tag(pset)}> in <ParameterValues> is not an ssv:ParameterSet", pset)
+                        self.only(pset, ("Parameters", "Units", "Annotations"))
                         local = self.read_units(pset, SSV_NS)
                         self.ours(pset, SSV_NS)
                         for plist in _children(pset, SSV_NS, "Parameters"):
@@ -240,9 +256,7 @@ class _Reader:
                 name = c.get("name")
                 if name in out:
                     raise self.error(f"connector {name!r} declared twice", c, "name")
-                for child in c:
-                    if isinstance(child.tag, str) and _tag(child) in _DRAWING:
-                        self.skip(f"<{_tag(child)}>", child)
+                self.only(c, _REAL_TYPES + ("Annotations",))
                 out[name] = _Connector(c.get("kind"), c)
         return out
 
@@ -261,9 +275,6 @@ class _Reader:
             want = port.causality or ("inout" if self.version == "1.0" else "unspecified")
             raise self.error(f"connector {comp}.{name}: kind {conn.kind!r}, but port {name!r} of {ctype.name} is {want}",
                              el, "kind")
-        types = [c for c in el if isinstance(c.tag, str) and etree.QName(c).namespace == SSC_NS]
-        if types and _tag(types[0]) not in ("Real", "Float64", "Float32"):
-            raise self.error(f"connector {comp}.{name}: {_tag(types[0])} connectors do not map to a port", types[0])
         info = self.ours(el).get(ANN_PORT)
         if info is not None and info.get("domain") != port.domain:
             raise self.error(f"connector {comp}.{name}: domain {info.get('domain')!r}, but port {name!r} of "
@@ -289,9 +300,7 @@ class _Reader:
         name = prefix + el.get("name")
         if name in self.elements or name + NESTED_SEPARATOR in self.systems:
             raise self.error(f"duplicate element name {name!r}", el, "name")
-        for child in el:
-            if isinstance(child.tag, str) and _tag(child) in _DRAWING:
-                self.skip(f"<{_tag(child)}>", child)
+        self.only(el, ("Connectors", "ParameterBindings", "Annotations"))
         anns = self.ours(el)
         if el.get("type") == SUBSYSTEM_MIME:
             self.subsystem(el, name, anns.get(ANN_SUBSYSTEM))
@@ -344,7 +353,10 @@ class _Reader:
                 record.setdefault("expose", {})[e.get("name")] = e.text or ""
                 self.mark(path + ("expose", e.get("name")), e)
         self.subsystems.append(record)
-        self.elements[name] = _Element(name, j, None, self.connectors(el))
+        element = _Element(name, j, None, self.connectors(el))
+        for conn in element.connectors.values():
+            self.ours(conn.el)
+        self.elements[name] = element
 
     def json(self, el: etree._Element) -> Any:
         try:
@@ -357,13 +369,12 @@ class _Reader:
     def system(self, el: etree._Element, prefix: str) -> None:
         """Read a system's elements, then its connections (all elements are known by then)."""
         self.systems.add(prefix)
-        for child in el:
-            if isinstance(child.tag, str) and _tag(child) in _DRAWING:
-                self.skip(f"<{_tag(child)}>", child)
+        self.only(el, ("Connectors", "ParameterBindings", "Elements", "Connections", "Annotations"))
         self.ours(el)
         for name, conn in self.connectors(el).items():
             if conn.kind not in _PORT_KINDS:
                 raise self.error(f"system connector {name!r} of kind {conn.kind!r} is not supported", conn.el, "kind")
+            self.ours(conn.el)
             self.system_connectors[(prefix, name)] = conn
         for elements in _children(el, SSD_NS, "Elements"):
             for child in elements:
@@ -424,13 +435,7 @@ class _Reader:
         return ("port", name, conn)
 
     def connection(self, c: etree._Element, prefix: str) -> None:
-        for child in c:
-            if not isinstance(child.tag, str):
-                continue
-            if _tag(child) == "ConnectionGeometry":
-                self.skip("<ConnectionGeometry>", child)
-            elif _tag(child) != "Annotations":
-                raise self.error(f"connection: <{_tag(child)}> is not supported (connections join ports as they are)", child)
+        self.only(c, ("Annotations",))  # transformations are errors: connections join ports as they are
         self.ours(c)
         a, b = self.endpoint(c, prefix, "start"), self.endpoint(c, prefix, "end")
         for key in (a, b):
@@ -471,6 +476,7 @@ class _Reader:
 
     def document(self, root: etree._Element) -> dict[str, Any]:
         self.mark((), root)
+        self.only(root, ("System", "Units", "DefaultExperiment", "Annotations"))
         self.units = self.read_units(root, SSD_NS)
         system = _children(root, SSD_NS, "System")[0]
         doc: dict[str, Any] = {"sra": 1, "model": system.get("name")}
@@ -485,8 +491,6 @@ class _Reader:
             doc["connections"] = connections
         if self.subsystems:
             doc["subsystems"] = self.subsystems
-        if _children(root, SSC_NS, "Enumerations") or _children(root, SSD_NS, "Enumerations"):
-            raise self.error("enumerations are not supported", root)
         model = self.ours(root).get(ANN_MODEL)
         extra = self.json(model) if model is not None else {}
         if not isinstance(extra, dict) or set(extra) - set(MODEL_SECTIONS):
