@@ -66,7 +66,10 @@ class Expr:
         return self
 
     def __hash__(self) -> int:
-        return id(self)
+        # from the structural key, not id(): set and dict orders of expressions (free symbols,
+        # BLT blocks) then do not depend on memory addresses, so generated code is the same in
+        # every process and sweep tables are identical across workers
+        return int.from_bytes(self.key, "little")
 
     def __eq__(self, other: object) -> bool:  # identity thanks to hash-consing
         return self is other

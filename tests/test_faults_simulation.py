@@ -312,3 +312,13 @@ def test_a_signal_driven_fault_follows_its_input():
     data["faults"][0]["profile"] = {"type": "signal", "signal": "drive.y"}
     r = simulate(Netlist.model_validate(data), {"err1.intensity": 1.0})
     assert r["amp.y"][-1] == pytest.approx(3.0 * (2.0 + 0.4 * 0.25), rel=1e-12)
+
+
+def test_an_intermittent_short_switches_at_its_time_events():
+    r = simulate(faulty_rc(), {"shortToGround1.intensity": 1.0, "shortToGround1.profile": "intermittent",
+                               "shortToGround1.t_on": 0.3, "shortToGround1.period": 0.2, "shortToGround1.duty": 0.5})
+    switch_times = sorted(t for t, _ in r.events if t > 0.2)
+    assert switch_times == pytest.approx([0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9], abs=1e-12)
+    for t_off in (0.4, 0.6, 0.8):  # recharging from the shorted ~10 uV with tau = R*C = 0.1 s
+        assert at(r, "C1.v", t_off + 0.05) == pytest.approx(10.0 * (1 - math.exp(-0.5)), abs=1e-3)
+        assert abs(at(r, "C1.v", t_off + 0.15)) < 0.01 * 10.0

@@ -87,7 +87,9 @@ def test_failure_rate_and_random_profiles_are_drawn_per_seed():
     _, r = prepare(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "random",
                                  "shortToGround1.period": 0.1, "shortToGround1.duty": 0.5, "shortToGround1.seed": 1})
     rows = r["shortToGround1.schedule"]
-    assert rows[0] == [0.0, 0.0] and rows[-1][0] > 1.0
+    times = [t for _, t in rows if t < 1e30]
+    assert [k for k, _ in rows] == list(range(len(rows))) and len(rows) & (len(rows) - 1) == 0
+    assert times[0] == 0.0 and times[-1] <= 1.0 and len(times) > 4 and all(b > a for a, b in zip(times, times[1:]))
 
 
 def test_prepare_keeps_component_overrides():

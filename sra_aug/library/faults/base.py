@@ -31,7 +31,8 @@ def level_parameter(discrete: bool) -> Parameter:
 def level(s: Scope, discrete: bool) -> ex.Expr:
     """The effective level ``a`` of an element's fault at the current time."""
     raw = s.active if discrete else s.intensity
-    prof = shape(s.param("profile"), lambda n: s[n], s.time, signal=s.u_fault, table=s.table)
+    prof = shape(s.param("profile"), lambda n: s[n], s.time, signal=s.u_fault, table=s.table,
+                 switches=s.param("switches"))
     return effective_level(raw, discrete, prof)
 
 

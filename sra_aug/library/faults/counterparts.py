@@ -63,7 +63,7 @@ def _fault_parameters(prefix: str, unit: str, discrete: bool | None, scale: tupl
 def _level(s: Scope, prefix: str, discrete: bool) -> ex.Expr:
     raw = s[f"{prefix}active" if discrete else f"{prefix}intensity"]
     prof = shape(s.param(f"{prefix}profile"), lambda n: s[prefix + n], s.time,
-                 table=lambda n, x: s.table(prefix + n, x))
+                 table=lambda n, x: s.table(prefix + n, x), switches=s.param(f"{prefix}switches"))
     return effective_level(raw, discrete, prof)
 
 

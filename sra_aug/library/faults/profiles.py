@@ -1,20 +1,20 @@
 """Activation profiles: the shape in time, in [0, 1], that multiplies a fault's intensity.
 
 A profile is an expression of ``time`` and runtime parameters of the component that carries the
-fault, so changing ``t_on`` or a ramp's end never recompiles the model; only the profile's type is
-structural (it selects the expression). Every switching is a relation of time (or of a
-continuous function of time that crosses zero at the switching instant), which the compiler turns
-into located solver events.
+fault, so changing ``t_on`` or a ramp's end never recompiles the model; only the profile's type
+(and, for switching profiles, the size of the switching table) is structural. Every switching is
+a relation ``time >= <parameter expression>``, which the compiler turns into a time event: the
+solver stops exactly there and cannot step over it.
 
-Randomness is drawn once per scenario, here, from the profile's seed: the onset time of a
-``failure_rate`` profile becomes the runtime parameter ``t_on``, and the on/off instants of a
-``random`` profile are written into the table parameter ``schedule``. The same seed gives the same
-scenario on every machine (numpy's PCG64 stream).
+Intermittent and random profiles switch at instants listed in the table parameter ``schedule``
+(rows: switch index k, time t_k); the fault is on between an even and the following odd switch.
+The table is computed per scenario, here: periodically for ``intermittent``, from the profile's
+seed for ``random``; the onset of a ``failure_rate`` profile is drawn the same way and becomes the
+runtime parameter ``t_on``. The same seed gives the same scenario everywhere (numpy's PCG64).
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -52,60 +52,55 @@ PROFILES: dict[str, ProfileKind] = {
 #: A time after any run ("never"): finite, so that it passes the netlist's number checks.
 NEVER = 1e30
 
-#: Rows of an empty schedule: the switch index stays 0, so a `random` profile is off.
-EMPTY_SCHEDULE = ((0.0, 0.0), (1.0, 0.0))
+#: The smallest switching table: two switches that never come.
+EMPTY_SCHEDULE = ((0.0, NEVER), (1.0, NEVER))
 
 
 def profile_parameters(prefix: str = "") -> tuple[Parameter, ...]:
-    """The runtime parameters a profile reads, named ``<prefix><name>``, plus the structural choice."""
+    """The runtime parameters a profile reads, named ``<prefix><name>``, plus its structural ones."""
     p = prefix
     return (
         Parameter(f"{p}profile", "", "constant", "activation profile type", kind="choice",
                   choices=tuple(k for k in PROFILES), faultable=False),
-        Parameter(f"{p}t_on", "s", 0.0, "onset time (step, pulse, intermittent, random, failure_rate)", faultable=False),
+        Parameter(f"{p}switches", "", len(EMPTY_SCHEDULE), "rows of the switching schedule (set per scenario)",
+                  min=2, kind="integer", faultable=False),
+        Parameter(f"{p}t_on", "s", 0.0, "onset time (step, pulse, failure_rate)", faultable=False),
         Parameter(f"{p}t_start", "s", 0.0, "start of the ramp", faultable=False),
         Parameter(f"{p}t_end", "s", 1.0, "end of the ramp (full intensity from here)", faultable=False),
-        Parameter(f"{p}duration", "s", NEVER, "time after t_on at which a pulse clears (default: never)", min=0.0, faultable=False),
-        Parameter(f"{p}period", "s", 1.0, "period of intermittent switching", min=0.0, min_inclusive=False,
-                  faultable=False),
-        Parameter(f"{p}duty", "", 0.5, "fraction of each period that the fault is on", min=0.0, max=1.0,
-                  faultable=False),
-        Parameter(f"{p}schedule", "s", EMPTY_SCHEDULE,
-                  "rows (switching time, switch index) of a random profile, drawn per scenario",
+        Parameter(f"{p}duration", "s", NEVER, "time after t_on at which a pulse clears (default: never)",
+                  min=0.0, faultable=False),
+        Parameter(f"{p}schedule", "", EMPTY_SCHEDULE,
+                  "rows (switch index, time) of intermittent and random profiles, computed per scenario",
                   kind="table", faultable=False),
     )
 
 
 def shape(kind: str, get: Callable[[str], ex.Expr], time: ex.Expr = ex.TIME,
-          signal: ex.Expr | None = None, table: Callable[[str, ex.Expr], ex.Expr] | None = None) -> ex.Expr:
+          signal: ex.Expr | None = None, table: Callable[[str, ex.Expr], ex.Expr] | None = None,
+          switches: int = 0) -> ex.Expr:
     """The profile's value in [0, 1] as an expression of time.
 
     ``get(name)`` gives the symbol of a profile parameter (without prefix); ``table(name, x)``
-    interpolates the table parameter ``name``; ``signal`` is the ``u_fault`` input.
+    interpolates the table parameter ``name``; ``signal`` is the ``u_fault`` input; ``switches``
+    is the number of rows of the schedule.
     """
     t = time
     if kind == "constant":
         return ex.ONE
-    on = ex.rel(">=", t, get("t_on"))
     if kind in ("step", "failure_rate"):
-        return ex.ifelse(on, 1.0, 0.0)
+        return ex.ifelse(ex.rel(">=", t, get("t_on")), 1.0, 0.0)
     if kind == "ramp":
         t0, t1 = get("t_start"), get("t_end")
         return ex.ifelse(ex.rel(">=", t, t1), 1.0, ex.ifelse(ex.rel(">=", t, t0), (t - t0) / (t1 - t0), 0.0))
     if kind == "pulse":
+        on = ex.rel(">=", t, get("t_on"))
         return ex.ifelse(on, ex.ifelse(ex.rel(">=", t, get("t_on") + get("duration")), 0.0, 1.0), 0.0)
-    if kind == "intermittent":
-        # on while the phase 2*pi*(t - t_on)/period lies in [0, 2*pi*duty): cos(phase - pi*duty)
-        # exceeds cos(pi*duty) exactly there, and the difference crosses zero at each switching.
-        half = math.pi * get("duty")
-        phase = 2.0 * math.pi * (t - get("t_on")) / get("period")
-        return ex.ifelse(on, ex.ifelse(ex.rel(">", ex.cos(phase - half), ex.cos(half)), 1.0, 0.0), 0.0)
-    if kind == "random":
+    if kind in ("intermittent", "random"):
         if table is None:
-            raise ValueError("a random profile needs the table of its carrying component")
-        # the schedule interpolates the switch index k between switching times; sin(pi*k) is
-        # positive exactly between an even and the following odd switch (the on intervals)
-        return ex.ifelse(ex.rel(">", ex.sin(math.pi * table("schedule", t)), 0.0), 1.0, 0.0)
+            raise ValueError(f"an {kind} profile needs the table of its carrying component")
+        # +1 at every even switch, -1 at every odd one: on between switch 2j and 2j+1
+        return ex.add(*(ex.ifelse(ex.rel(">=", t, table("schedule", float(k))), 1.0 if k % 2 == 0 else -1.0, 0.0)
+                        for k in range(switches)))
     if kind == "signal":
         if signal is None:
             raise ValueError("a signal profile needs the u_fault input of a fault element")
@@ -132,22 +127,39 @@ def onset_time(seed: int | None, t_start: float, rate: float | None = None, mttf
     return float(t_start + rng.exponential(1.0 / rate))
 
 
-def random_schedule(seed: int | None, t_on: float, period: float, duty: float, t_end: float) -> tuple[tuple[float, float], ...]:
-    """Rows (switching time, switch index) of random on/off intervals from t_on up past t_end.
-
-    On and off durations are exponential with means duty*period and (1-duty)*period; the rows
-    run one switch beyond t_end, so the end value of the table is never reached in the run.
-    """
+def _check(period: float, duty: float) -> None:
     if period <= 0 or not 0.0 < duty < 1.0:
-        raise ValueError("a random profile needs period > 0 and 0 < duty < 1")
+        raise ValueError("an intermittent or random profile needs period > 0 and 0 < duty < 1")
+
+
+def periodic_switches(t_on: float, period: float, duty: float, t_end: float) -> list[float]:
+    """Switching instants on at t_on + j*period, off duty*period later, up to t_end."""
+    _check(period, duty)
+    out: list[float] = []
+    j = 0
+    while t_on + j * period <= t_end:
+        out += [t_on + j * period, t_on + (j + duty) * period]
+        j += 1
+    return out
+
+
+def random_switches(seed: int | None, t_on: float, period: float, duty: float, t_end: float) -> list[float]:
+    """Switching instants from t_on up to t_end, on and off durations exponential with means
+    duty*period and (1-duty)*period, drawn from the seed."""
+    _check(period, duty)
     rng = np.random.default_rng(seed)
-    rows = [(float(t_on), 0.0)]
-    t, k = float(t_on), 0
-    while t <= t_end:
-        mean = duty * period if k % 2 == 0 else (1.0 - duty) * period
-        t += float(rng.exponential(mean)) + 1e-12 * max(1.0, abs(t))  # strictly increasing
-        k += 1
-        rows.append((t, float(k)))
-    if len(rows) == 1:
-        rows.append((t_on + period, 1.0))
-    return tuple(rows)
+    out = [float(t_on)]
+    while out[-1] <= t_end:
+        mean = duty * period if len(out) % 2 == 1 else (1.0 - duty) * period
+        out.append(out[-1] + float(rng.exponential(mean)))
+    return out[:-1]
+
+
+def schedule_rows(switches: list[float]) -> tuple[int, list[list[float]]]:
+    """(number of rows, rows (k, t_k)) of a schedule; the size is rounded up to a power of two,
+    padded with switches that never come, so that most scenarios of a sweep share one structure."""
+    size = 2
+    while size < len(switches):
+        size *= 2
+    times = list(switches) + [NEVER] * (size - len(switches))
+    return size, [[float(k), float(t)] for k, t in enumerate(times)]

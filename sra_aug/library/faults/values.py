@@ -21,7 +21,9 @@ import numpy as np
 
 from sra_aug.errors import InputError
 from sra_aug.library.faults.functions import FUNCTIONS
-from sra_aug.library.faults.profiles import PROFILES, onset_time, random_schedule
+from sra_aug.library.faults.profiles import (
+    PROFILES, onset_time, periodic_switches, random_switches, schedule_rows,
+)
 from sra_aug.netlist.model import Fault, Netlist, SourceMap, SourcePos
 from sra_aug.units import UnitError, parse_quantity
 
@@ -255,7 +257,7 @@ def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
         return _number(raw, "1/s" if name == "rate" else "s", f"fault '{fault.name}': profile {name}")
 
     t_on = sec("t_on", t_start)
-    if p.type in ("step", "pulse", "intermittent", "random"):
+    if p.type in ("step", "pulse"):
         params[f"{pre}t_on"] = t_on
     if p.type == "ramp":
         a, b = sec("t_start", t_start), sec("t_end", t_end)
@@ -275,10 +277,11 @@ def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
         duty = 0.5 if p.duty is None else float(p.duty)
         if period is None or not period > 0 or not 0.0 < duty < 1.0:
             raise InputError(f"fault '{fault.name}': an {p.type} profile needs period > 0 and 0 < duty < 1", where)
-        params[f"{pre}period"], params[f"{pre}duty"] = period, duty
         if p.type == "random":
-            rows = random_schedule(p.seed, t_on, period, duty, t_end)
-            params[f"{pre}schedule"] = [list(r) for r in rows]
+            switches = random_switches(p.seed, t_on, period, duty, t_end)
+        else:
+            switches = periodic_switches(t_on, period, duty, t_end)
+        structural[f"{pre}switches"], params[f"{pre}schedule"] = schedule_rows(switches)
     if p.type == "failure_rate":
         try:
             params[f"{pre}t_on"] = onset_time(p.seed, sec("t_start", t_start), sec("rate"), sec("mttf"))

@@ -1,0 +1,259 @@
+"""Scale estimators, one per family of fault kinds, from the amplitudes of one nominal run.
+
+Each estimator says what the scale must achieve at intensity 1 and derives it from the figures
+of the fault's surroundings (docs/scale.md has the table of kinds, rules and safety factors):
+
+- sticking: the friction at intensity 1 is STICK_FACTOR times the peak force (torque) transmitted
+  through the node, so it exceeds every driving load and the flange stops;
+- conductance to a reference (short to ground, leakage, heat loss) and between two nodes (bridges,
+  a resistor's short, a capacitor's leakage): SHORT_FACTOR divided by the resistance the fault
+  sees (the parallel of the node's component resistances; for two nodes the series of both), so
+  intensity 1 pulls the node to about 1/(1 + SHORT_FACTOR) of its nominal effort, and intensity 0.1
+  to about 1/(1 + SHORT_FACTOR/10): recognisable, not maximal;
+- two-pin contacts (loose contact, obstruction, contact loss): the loop resistance at the port,
+  so the added resistance at intensity 0.5 about halves the flow (intensity 1 opens it anyway);
+- accuracy loss (offset, noise, quantisation of a signal; offset and noise of a sensor): the
+  range of the signal; a sensor's drift: that range per run duration;
+- parametric component faults: 1 for the relative functions (multiplicative, exponential,
+  proportional: the coefficients say the size), the nominal value |p0| for ``alternative``.
+
+Kinds whose scale is unused or dimensionless by nature (breakage, open, stuck, backlash, loose
+coupling, delay, gain error, pad friction loss ...) are kept as they are and reported so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from sra_aug.library.faults import catalogue
+from sra_aug.netlist.model import Fault, Netlist
+from sra_aug.netlist.resolved import ResolvedModel
+from sra_aug.scale.nominal import Nominal, effort_peak, peak, resistance
+
+#: friction at intensity 1 over the peak force through the node: a margin over every driving load
+#: that keeps intensity 0.1 (a fifth of the load) well short of stopping the motion.
+STICK_FACTOR = 2.0
+#: conductance times the resistance seen: intensity 1 leaves 1/201 (< 1 %) of the nominal effort,
+#: intensity 0.1 leaves 1/21 (about 5 %): still above the maximal effect.
+SHORT_FACTOR = 200.0
+
+GROUNDING = {("connector", "electrical", "short_to_ground"): None, ("connector", "hydraulic", "leakage"): "p_tank",
+              ("connector", "thermal", "heat_loss"): "T_ambient"}
+CONTACTS = {("connector", "electrical", "loose_contact"), ("connector", "hydraulic", "obstruction"),
+             ("connector", "thermal", "contact_loss")}
+ACROSS_COMPONENT = {("component", "electrical", "short"), ("component", "electrical", "leakage")}
+SIGNAL_RANGE = {("signal", "signal", "offset"), ("signal", "signal", "noise"), ("signal", "signal", "quantisation")}
+_SENSOR_RANGE = ("offset", "noise")
+
+
+@dataclass
+class Estimate:
+    """The scale estimated for one fault (None: kept), how, and from which nominal figures."""
+
+    fault: str
+    kind: str
+    unit: str
+    old_scale: Any
+    scale: float | None
+    method: str
+    rule: str
+    figures: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def estimated(self) -> bool:
+        return self.scale is not None
+
+    def record(self) -> dict[str, Any]:
+        """What goes into ``Fault.scale_method``."""
+        return {"method": self.method, "rule": self.rule, "nominal": dict(self.figures)}
+
+
+def estimate_all(netlist: Netlist, nominal: Nominal, full: ResolvedModel, method: str = "force",
+                 faults: list[str] | None = None) -> list[Estimate]:
+    """Estimates for ``faults`` (default: all) of ``netlist``; ``full`` is the resolved augmented
+    model (for the elements' own parameters and the nominal parameter values)."""
+    chosen = [f for f in netlist.faults if faults is None or f.name in faults]
+    return [estimate_one(f, nominal, full, method) for f in chosen]
+
+
+def estimate_one(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
+    key = (f.fault_class, f.domain, f.kind)
+    unit = _unit(f)
+    est = Estimate(f.name, f.kind, unit, f.scale, None, method, "")
+    if key[0] == "connector" and key[2] == "sticking":
+        return _sticking(est, f, nominal, method)
+    if key in GROUNDING:
+        ref_name = GROUNDING[key]
+        ref = float(full.components[f.element].params[ref_name]) if ref_name else 0.0
+        return _conductance(est, nominal, [(f.target, ref)], method, exclude=set())
+    if f.fault_class == "bridge":
+        a, _, b = f.target.partition("~")
+        return _conductance(est, nominal, [(a, 0.0), (b, 0.0)], method, exclude=set())
+    if key in ACROSS_COMPONENT:
+        ports = [p.name for p in nominal.model.components[f.target].type.ports if p.domain == f.domain]
+        return _conductance(est, nominal, [(f"{f.target}.{p}", 0.0) for p in ports], method, exclude={f.target})
+    if key in CONTACTS:
+        return _contact(est, f, nominal, method)
+    if key in SIGNAL_RANGE:
+        return _signal_range(est, nominal, f.target, method, per_second=False)
+    if f.fault_class == "component" and f.kind in (*_SENSOR_RANGE, "drift") and f.domain != "signal":
+        out = _sensor_output(nominal, f.target)
+        if out is not None:
+            return _signal_range(est, nominal, out, method, per_second=f.kind == "drift")
+    if f.kind == "parametric":
+        return _parametric(est, f, full, method)
+    est.rule = "kept: the scale of this kind is unused or dimensionless"
+    return est
+
+
+def _unit(f: Fault) -> str:
+    if f.kind == "parametric":
+        return ""
+    try:
+        return catalogue.kind(f.domain, f.kind, f.fault_class).scale_unit
+    except KeyError:
+        return ""
+
+
+def _base_unit(est: Estimate, what: str) -> Estimate:
+    est.scale, est.rule = 1.0, f"base unit: 1 {est.unit or '(dimensionless)'} ({what})"
+    return est
+
+
+def _sticking(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimate:
+    if method == "base-unit":
+        return _base_unit(est, "friction force at intensity 1")
+    node = nominal.node_of(f.target)
+    if node is None:
+        est.rule = f"kept: port {f.target} not in the nominal model"
+        return est
+    t = nominal.result.time
+    v = nominal.effort(*f.target.rsplit(".", 1), across_only=True)
+    through = max(effort_peak(t, v, nominal.flow(c, p), method) for c, p in node)
+    est.figures = {"peak_speed": peak(v), "through": through}
+    if through <= 0.0:
+        est.rule = "kept: no force is transmitted through the node in the nominal run"
+        return est
+    est.scale = STICK_FACTOR * through
+    est.rule = f"{STICK_FACTOR:g} x the {method} through the node"
+    return est
+
+
+def node_resistance(nominal: Nominal, port: str, method: str, reference: float, exclude: set[str]) -> float:
+    """Resistance the node of ``port`` presents to a fault: the parallel of its components' e/f
+    (components in ``exclude`` left out; components without flow do not count)."""
+    node = nominal.node_of(port)
+    if node is None:
+        return math.nan
+    if peak(_node_effort(nominal, port, reference)) == 0.0:
+        return 0.0  # the node is held at its reference (ground, a fixed flange)
+    t = nominal.result.time
+    conductance = 0.0
+    for comp, p in node:
+        if comp in exclude:
+            continue
+        r = resistance(t, nominal.effort(comp, p, reference), nominal.flow(comp, p), method)
+        if r == 0.0:
+            return 0.0
+        conductance += 1.0 / r
+    return 1.0 / conductance if conductance > 0.0 else math.inf
+
+
+def _conductance(est: Estimate, nominal: Nominal, ports: list[tuple[str, float]], method: str,
+                 exclude: set[str]) -> Estimate:
+    if method == "base-unit":
+        return _base_unit(est, "conductance at intensity 1")
+    rs = [node_resistance(nominal, p, method, ref, exclude) for p, ref in ports]
+    total = sum(rs)
+    est.figures = {f"resistance_{i + 1}" if len(rs) > 1 else "resistance": r for i, r in enumerate(rs)}
+    est.figures["peak_effort"] = max(peak(_node_effort(nominal, p, ref)) for p, ref in ports)
+    if not math.isfinite(total) or total <= 0.0:
+        est.rule = ("kept: the node is held by an ideal source or ground (zero resistance)" if total == 0.0
+                    else "kept: no flow at the node in the nominal run (resistance not measurable)")
+        return est
+    est.scale = SHORT_FACTOR / total
+    est.rule = f"{SHORT_FACTOR:g} / the resistance seen ({method})"
+    return est
+
+
+def _node_effort(nominal: Nominal, port: str, reference: float) -> np.ndarray:
+    comp, p = port.rsplit(".", 1)
+    return nominal.effort(comp, p, reference, across_only=True)
+
+
+def _contact(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimate:
+    if method == "base-unit":
+        return _base_unit(est, "resistance added at intensity 0.5")
+    comp, port = f.target.rsplit(".", 1)
+    t = nominal.result.time
+    own = resistance(t, nominal.effort(comp, port), nominal.flow(comp, port), method)
+    rest = node_resistance(nominal, f.target, method, 0.0, exclude={comp})
+    loop = own + rest
+    est.figures = {"component_resistance": own, "node_resistance": rest, "peak_flow": peak(nominal.flow(comp, port))}
+    if not math.isfinite(loop) or loop <= 0.0:
+        est.rule = "kept: no flow through the port in the nominal run"
+        return est
+    est.scale = loop
+    est.rule = f"the loop resistance at the port ({method}): intensity 0.5 about halves the flow"
+    return est
+
+
+def _sensor_output(nominal: Nominal, comp: str) -> str | None:
+    c = nominal.model.components.get(comp)
+    if c is None:
+        return None
+    outs = [p.name for p in c.type.ports if p.causality == "output"]
+    return f"{comp}.{outs[0]}" if len(outs) == 1 else None
+
+
+def _signal_range(est: Estimate, nominal: Nominal, name: str, method: str, per_second: bool) -> Estimate:
+    if method == "base-unit":
+        return _base_unit(est, "the signal's unit")
+    if name not in nominal.result:
+        est.rule = f"kept: signal {name} not in the nominal run"
+        return est
+    x = nominal.signal(name)
+    span = float(np.max(x) - np.min(x)) if x.size else 0.0
+    size = span if span > 0.0 else peak(x)
+    est.figures = {"range": span, "peak": peak(x)}
+    if size <= 0.0:
+        est.rule = "kept: the signal is zero throughout the nominal run"
+        return est
+    if per_second:
+        est.figures["duration"] = nominal.duration
+        est.scale, est.rule = size / nominal.duration, "the signal's range per run duration"
+    else:
+        est.scale, est.rule = size, "the signal's range"
+    return est
+
+
+def _parametric(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Estimate:
+    if f.function == "alternative" and method != "base-unit":
+        p0 = float(np.max(np.abs(full.components[f.target].params[f.parameter])))
+        est.figures = {"nominal_value": p0}
+        if p0 > 0.0:
+            est.scale, est.rule = p0, "the parameter's nominal value |p0| (p = p1*scale)"
+            return est
+    est.scale = 1.0
+    est.rule = "relative: 1 (the function's coefficients give the size)"
+    return est
+
+
+def apply(netlist: Netlist, estimates: list[Estimate]) -> Netlist:
+    """The netlist with the estimated scales and their derivation written into the fault records."""
+    by_name = {e.fault: e for e in estimates if e.estimated}
+    faults = [f.model_copy(update={"scale": _round(by_name[f.name].scale), "scale_method": by_name[f.name].record()})
+              if f.name in by_name else f for f in netlist.faults]
+    out = netlist.model_copy(update={"faults": faults})
+    out._source = netlist.source
+    return out
+
+
+def _round(x: float) -> float:
+    """Four significant digits: a scale is an order of magnitude, not a measurement."""
+    return float(f"{x:.4g}")
+
