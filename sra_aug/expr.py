@@ -46,7 +46,7 @@ def _digest(*parts: object) -> bytes:
 class Expr:
     """Base of all expression nodes. Build with the helper functions and operators."""
 
-    __slots__ = ("kind", "args", "key", "_free")
+    __slots__ = ("kind", "args", "key", "_free", "_hash")
 
     kind: str
     args: tuple
@@ -62,6 +62,7 @@ class Expr:
         self.args = args
         self.key = key
         self._free = None
+        self._hash = int.from_bytes(key, "little")
         _INTERN[ident] = self
         return self
 
@@ -69,7 +70,7 @@ class Expr:
         # from the structural key, not id(): set and dict orders of expressions (free symbols,
         # BLT blocks) then do not depend on memory addresses, so generated code is the same in
         # every process and sweep tables are identical across workers
-        return int.from_bytes(self.key, "little")
+        return self._hash
 
     def __eq__(self, other: object) -> bool:  # identity thanks to hash-consing
         return self is other

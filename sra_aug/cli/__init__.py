@@ -22,6 +22,7 @@ from sra_aug.cli import fault_cmds  # noqa: F401,E402  faults, set
 from sra_aug.cli import augment_cmds  # noqa: F401,E402  augment, rules, diff
 from sra_aug.cli import sim_cmds  # noqa: F401,E402  simulate, compile, compare
 from sra_aug.cli import ssp_cmds  # noqa: F401,E402  ssp export
+from sra_aug.cli import scale_cmds  # noqa: F401,E402  scale
 
 
 def main() -> None:

@@ -65,6 +65,7 @@ class Nominal:
         from sra_aug.netlist.resolve import resolve
 
         full = with_all_outputs(netlist)
+        timed_run(full)  # warms the solver's first-call costs, which the faulty runs do not pay
         result, seconds = timed_run(full)
         model, _ = prepare(full, None)
         return cls(result, resolve(model), seconds)

@@ -125,7 +125,7 @@ def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, what: st
            growing: bool) -> Check:
     field = "active" if f.active is not None else "intensity"
     full_value = True if field == "active" else 1.0
-    nom = feature(nominal)
+    nom = 0.0 if growing else feature(nominal)  # an accuracy-loss element is elided when neutral: y = u
     at_1, seconds, message = _run(netlist, nominal, {f"{f.name}.{field}": full_value}, feature)
     ratio = seconds / nominal.seconds if seconds is not None and nominal.seconds > 0 else None
     solvable = at_1 is not None and ratio is not None and ratio < TIME_FACTOR
