@@ -255,7 +255,10 @@ def parse_quantity(text: str | float | int, unit: str) -> float:
     if isinstance(text, bool):
         raise UnitError("expected a number or a quantity, got a boolean")
     if isinstance(text, (int, float)):
-        value = float(text)
+        try:
+            value = float(text)
+        except OverflowError:  # an int beyond the float range
+            value = math.inf
         if not math.isfinite(value):
             raise UnitError("number out of range")
         return value

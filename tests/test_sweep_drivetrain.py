@@ -84,3 +84,26 @@ def test_cli_sweep_and_overlay_on_the_real_model(model, tmp_path):
     assert (tmp_path / "p" / "overlay.png").read_bytes().startswith(b"\x89PNG")
     res = cli.invoke(app, ["plot", str(out), "--signals", "vehicle.vv", "--scenarios", "s000002"])
     assert res.exit_code == 2 and "vehicle.vv" in res.stderr
+
+
+def test_real_tables_are_identical_across_processes(model, tmp_path):
+    """Two processes with different string-hash seeds (as spawned Dask workers have) write the
+    same bytes: the compiled code must not depend on set iteration order."""
+    import os
+    import subprocess
+    import sys
+
+    from sra_aug.netlist.io import save
+
+    aug = tmp_path / "aug.yaml"
+    save(model.netlist, aug)
+    (fault,) = model.faults()
+    tables = []
+    for seed in ("1", "3"):
+        out = tmp_path / f"s{seed}.csv"
+        code = "import sys; from sra_aug.cli import main; sys.argv = sys.argv[1:]; main()"
+        args = ["sra", "sweep", str(aug), "-f", f"{fault}=0.6:0.8:0.05", "-j", "1", "-q", "-o", str(out)]
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        subprocess.run([sys.executable, "-c", code, *args], check=True, env=env, timeout=120)
+        tables.append(out.read_bytes())
+    assert tables[0] == tables[1]

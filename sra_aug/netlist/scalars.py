@@ -48,7 +48,10 @@ def resolve_scalar(text: str) -> bool | int | float | str | None:
     if text in _NULL:
         return None
     if _INT.fullmatch(text):
-        return int_from_text(text)
+        try:
+            return int_from_text(text)
+        except ValueError:  # more decimal digits than Python converts to int: far beyond any float
+            return float(text.replace("_", ""))
     if _FLOAT.fullmatch(text) or _INF.fullmatch(text) or _NAN.fullmatch(text):
         return float_from_text(text)
     return text

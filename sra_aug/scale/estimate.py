@@ -13,7 +13,8 @@ of the fault's surroundings (docs/scale.md has the table of kinds, rules and saf
 - two-pin contacts (loose contact, obstruction, contact loss): the loop resistance at the port,
   so the added resistance at intensity 0.5 about halves the flow (intensity 1 opens it anyway);
 - accuracy loss (offset, noise, quantisation of a signal; offset and noise of a sensor): the
-  range of the signal; a sensor's drift: that range per run duration;
+  range of the signal (a third of it for a noise's standard deviation, two thirds for a
+  quantisation step); a sensor's drift: that range per run duration;
 - parametric component faults: 1 for the relative functions (multiplicative, exponential,
   proportional: the coefficients say the size), the nominal value |p0| for ``alternative``.
 
@@ -135,6 +136,9 @@ def _sticking(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimat
     v = nominal.effort(*f.target.rsplit(".", 1), across_only=True)
     through = max(effort_peak(t, v, nominal.flow(c, p), method) for c, p in node)
     est.figures = {"peak_speed": peak(v), "through": through}
+    if peak(v) == 0.0:
+        est.rule = "kept: the node does not move in the nominal run (held by a fixed flange)"
+        return est
     if through <= 0.0:
         est.rule = "kept: no force is transmitted through the node in the nominal run"
         return est
@@ -151,12 +155,12 @@ def node_resistance(nominal: Nominal, port: str, method: str, reference: float, 
         return math.nan
     if peak(_node_effort(nominal, port, reference)) == 0.0:
         return 0.0  # the node is held at its reference (ground, a fixed flange)
-    t = nominal.result.time
+    t, floor = nominal.result.time, nominal.flow_floor(node)
     conductance = 0.0
     for comp, p in node:
         if comp in exclude:
             continue
-        r = resistance(t, nominal.effort(comp, p, reference), nominal.flow(comp, p), method)
+        r = resistance(t, nominal.effort(comp, p, reference), nominal.flow(comp, p), method, floor)
         if r == 0.0:
             return 0.0
         conductance += 1.0 / r
@@ -190,7 +194,11 @@ def _contact(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimate
         return _base_unit(est, "resistance added at intensity 0.5")
     comp, port = f.target.rsplit(".", 1)
     t = nominal.result.time
-    own = resistance(t, nominal.effort(comp, port), nominal.flow(comp, port), method)
+    node = nominal.node_of(f.target)
+    if node is None:
+        est.rule = f"kept: port {f.target} not in the nominal model"
+        return est
+    own = resistance(t, nominal.effort(comp, port), nominal.flow(comp, port), method, nominal.flow_floor(node))
     rest = node_resistance(nominal, f.target, method, 0.0, exclude={comp})
     loop = own + rest
     est.figures = {"component_resistance": own, "node_resistance": rest, "peak_flow": peak(nominal.flow(comp, port))}
@@ -226,6 +234,11 @@ def _signal_range(est: Estimate, nominal: Nominal, name: str, method: str, per_s
     if per_second:
         est.figures["duration"] = nominal.duration
         est.scale, est.rule = size / nominal.duration, "the signal's range per run duration"
+    elif est.kind == "noise":
+        est.scale, est.rule = size / 3.0, "a third of the signal's range (a 3-sigma peak spans it)"
+    elif est.kind == "quantisation":
+        # a step of the whole range would leave a two-level signal exact; 2/3 of it errs by a third
+        est.scale, est.rule = 2.0 * size / 3.0, "2/3 of the signal's range"
     else:
         est.scale, est.rule = size, "the signal's range"
     return est

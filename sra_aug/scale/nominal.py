@@ -6,7 +6,8 @@ a fault's ``target`` names ports (``R1.p``) or components (``R1``) that survive 
 
 Amplitudes are taken of an *effort* e and a *flow* f at a port: e is the across variable (its
 rate, speed, in mechanics, where the across variable is a position) and f the through variable.
-The three methods reduce a port's signals to one resistance-like figure e/f:
+A rigid two-port (no drop across it) is measured against the reference instead. The three
+methods reduce a port's signals to one resistance-like figure e/f:
 
 - force:  peak|e| / peak|f|
 - power:  peak|e|^2 / peak|e*f|   (the resistance that carries the peak power at the peak effort)
@@ -95,11 +96,19 @@ class Nominal:
             others = [p.name for p in self.model.components[comp].type.ports
                       if p.domain == domain and p.name != port]
             if len(others) == 1:
-                return own - self._rate(f"{comp}.{others[0]}.{DOMAINS[domain].across}", domain)
+                drop = own - self._rate(f"{comp}.{others[0]}.{DOMAINS[domain].across}", domain)
+                # a rigid element (an inertia, a wire) has no drop: what it presents is the rest of
+                # the system beyond it, seen against the reference
+                if peak(drop) > 0.0:
+                    return drop
         return own - (0.0 if domain in MECHANICAL else reference)
 
     def flow(self, comp: str, port: str) -> np.ndarray:
         return self.result[f"{comp}.{port}.{DOMAINS[self.domain_of(comp, port)].through}"]
+
+    def flow_floor(self, node: list[tuple[str, str]]) -> float:
+        """Flows below this on ``node`` are solver residue (1e-9 of the node's largest flow)."""
+        return 1e-9 * max((peak(self.flow(c, p)) for c, p in node), default=0.0)
 
     def signal(self, name: str) -> np.ndarray:
         return self.result[name]
@@ -128,8 +137,11 @@ def integral(t: np.ndarray, x: np.ndarray) -> float:
     return float(np.trapezoid(x, t)) if t.size > 1 else 0.0
 
 
-def resistance(t: np.ndarray, e: np.ndarray, f: np.ndarray, method: str) -> float:
-    """e/f of one port by ``method`` (see the module doc); inf where the port carries no flow."""
+def resistance(t: np.ndarray, e: np.ndarray, f: np.ndarray, method: str, flow_floor: float = 0.0) -> float:
+    """e/f of one port by ``method`` (see the module doc); inf where the port carries no flow
+    (its peak flow is at most ``flow_floor``: numerical residue, not a load)."""
+    if peak(f) <= flow_floor:
+        return float("inf")
     if method == "force":
         num, den = peak(e), peak(f)
     elif method == "power":

@@ -9,7 +9,11 @@ Per fault, its primary feature is measured in the nominal run and in runs at int
 - sensitive: at intensity 0.1 the feature changes by more than SENSITIVE_CHANGE but is not yet
   maximal;
 - solvable: the run at intensity 1 succeeds in less than TIME_FACTOR times the nominal run's
-  simulation time (compilation excluded on both sides).
+  simulation time (compilation excluded on both sides; the nominal time counts as at least
+  TIME_FLOOR, below which timer and call overheads, not stiffness, decide the ratio).
+
+Features that a fault pulls down are measured after SETTLE_FRACTION of the run: a moving mass
+needs time to stop, a charged capacitor to discharge.
 """
 
 from __future__ import annotations
@@ -27,7 +31,8 @@ from sra_aug.scale.nominal import Nominal, peak, timed_run, with_all_outputs
 MAX_FRACTION = 0.01
 SENSITIVE_CHANGE = 0.05
 TIME_FACTOR = 10.0
-#: sticking: the stop is judged after this fraction of the run (a moving mass needs time to stop)
+TIME_FLOOR = 0.05
+#: pulled-down features are judged after this fraction of the run
 SETTLE_FRACTION = 0.05
 #: accuracy loss at intensity 1: the deviation reaches this fraction of the signal's range
 DEVIATION_FRACTION = 0.25
@@ -75,8 +80,8 @@ def feature_of(f: Fault, est: Estimate, nominal: Nominal, full) -> tuple[str, Fe
     if key in GROUNDING:
         ref = float(full.components[f.element].params[GROUNDING[key]]) if GROUNDING[key] else 0.0
         comp, port = f.target.rsplit(".", 1)
-        return f"peak effort of {f.target} against its reference", \
-            lambda r: peak(r.effort(comp, port, ref, across_only=True)), False
+        return f"peak effort of {f.target} against its reference after {SETTLE_FRACTION:.0%}", \
+            lambda r: _settled_peak(r, r.effort(comp, port, ref, across_only=True)), False
     if f.fault_class == "bridge" or key in ACROSS_COMPONENT:
         if f.fault_class == "bridge":
             a, _, b = f.target.partition("~")
@@ -84,11 +89,11 @@ def feature_of(f: Fault, est: Estimate, nominal: Nominal, full) -> tuple[str, Fe
             ports = [p.name for p in nominal.model.components[f.target].type.ports if p.domain == f.domain]
             a, b = (f"{f.target}.{p}" for p in ports[:2])
         (ca, pa), (cb, pb) = a.rsplit(".", 1), b.rsplit(".", 1)
-        return f"peak effort difference {a} - {b}", \
-            lambda r: peak(r.effort(ca, pa, across_only=True) - r.effort(cb, pb, across_only=True)), False
+        return f"peak effort difference {a} - {b} after {SETTLE_FRACTION:.0%}", \
+            lambda r: _settled_peak(r, r.effort(ca, pa, across_only=True) - r.effort(cb, pb, across_only=True)), False
     if key in CONTACTS:
         comp, port = f.target.rsplit(".", 1)
-        return f"peak flow through {f.target}", lambda r: peak(r.flow(comp, port)), False
+        return f"peak flow through {f.target} after {SETTLE_FRACTION:.0%}", lambda r: _settled_peak(r, r.flow(comp, port)), False
     if key in SIGNAL_RANGE:
         return f"peak deviation of {f.element}.y from {f.target}", \
             lambda r: peak(r.signal(f"{f.element}.y") - r.signal(f"{f.element}.u")), True
@@ -127,7 +132,7 @@ def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, what: st
     full_value = True if field == "active" else 1.0
     nom = 0.0 if growing else feature(nominal)  # an accuracy-loss element is elided when neutral: y = u
     at_1, seconds, message = _run(netlist, nominal, {f"{f.name}.{field}": full_value}, feature)
-    ratio = seconds / nominal.seconds if seconds is not None and nominal.seconds > 0 else None
+    ratio = seconds / max(nominal.seconds, TIME_FLOOR) if seconds is not None else None
     solvable = at_1 is not None and ratio is not None and ratio < TIME_FACTOR
     size = (est.figures.get("range") or est.figures.get("peak", 0.0)) if growing else nom
 

@@ -32,6 +32,19 @@ class IndexOneSystem:
     differentiated: int       # number of equations added by differentiation
 
 
+def _max_matching(g, enodes) -> dict:
+    """Hopcroft-Karp on integer node labels, mapped back.
+
+    networkx iterates sets of nodes; for tuples of strings their order depends on PYTHONHASHSEED,
+    so a different maximum matching (and different generated code, different last digits) came out
+    in each process. Integer labels hash to themselves: the same matching everywhere.
+    """
+    nodes = list(g.nodes)
+    index = {n: k for k, n in enumerate(nodes)}
+    m = nx.bipartite.hopcroft_karp_matching(nx.relabel_nodes(g, index), top_nodes=[index[e] for e in enodes])
+    return {nodes[a]: nodes[b] for a, b in m.items()}
+
+
 def _is_var(s: ex.Expr, is_parameter) -> bool:
     return s is not ex.TIME and not is_parameter(s)
 
@@ -63,7 +76,7 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
     for i in range(len(eqs)):
         for v in highest(i):
             g.add_edge(("e", i), ("v", v))
-    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=enodes)
+    m = _max_matching(g, enodes)
     for i in range(len(eqs)):
         v = m.get(("e", i))
         if v is not None:
@@ -119,7 +132,7 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
             k = uindex.get(s)
             if k is not None:
                 g.add_edge(("e", i), ("u", k))
-    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=enodes)
+    m = _max_matching(g, enodes)
     match = []
     for i in system:
         u = m.get(("e", i))
@@ -220,7 +233,7 @@ def _check_regular(eqs, origins, incid, names, describe) -> None:
     for i, vs in enumerate(incid):
         for s in vs:
             g.add_edge(("e", i), ("v", s.args[0]))
-    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=enodes)
+    m = _max_matching(g, enodes)
     free_e = [i for i in range(len(eqs)) if ("e", i) not in m]
     free_v = [n for n in names if ("v", n) not in m]
     if not free_e and not free_v:

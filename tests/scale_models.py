@@ -1,0 +1,58 @@
+"""Small nominal models with hand-calculable fault scales, augmented for the scale tests."""
+
+from __future__ import annotations
+
+from sra_aug.netlist.io import loads
+from sra_aug.rules.pipeline import augment
+from sra_aug.rules.selection import Selection
+
+F_PUSH, MASS = 50.0, 10.0  # N, kg: a mass at rest pushed by a constant force for 1 s
+V0, R1, R2 = 10.0, 100.0, 300.0  # V, Ohm: a voltage divider
+Q0, R_LINE = 1e-4, 1e9  # m3/s, Pa.s/m3: a flow source feeding a volume drained by a line
+
+PUSHED_MASS = f"""
+sra: 1
+model: pushed_mass
+components:
+  - {{name: push, type: translational.ConstantForce, params: {{F: {F_PUSH}}}}}
+  - {{name: mass, type: translational.Mass, params: {{m: {MASS}}}}}
+connections:
+  - [push.flange, mass.flange_a]
+experiment: {{t_end: 1.0}}
+"""
+
+DIVIDER = f"""
+sra: 1
+model: divider
+components:
+  - {{name: V1, type: electrical.ConstantVoltage, params: {{V: {V0}}}}}
+  - {{name: R1, type: electrical.Resistor, params: {{R: {R1}}}}}
+  - {{name: R2, type: electrical.Resistor, params: {{R: {R2}}}}}
+  - {{name: C1, type: electrical.Capacitor, params: {{C: 1 uF}}, init: {{v: {V0 * R2 / (R1 + R2)}}}}}
+  - {{name: G, type: electrical.Ground}}
+connections:
+  - [V1.p, R1.p]
+  - [R1.n, R2.p, C1.p]
+  - [R2.n, C1.n, V1.n, G.p]
+experiment: {{t_end: 0.01}}
+"""
+
+LEAKY_VOLUME = f"""
+sra: 1
+model: leaky_volume
+components:
+  - {{name: pump, type: hydraulic.FlowSource, params: {{q: {Q0}}}}}
+  - {{name: vol, type: hydraulic.Volume, params: {{V: 1e-3}}, init: {{p: {Q0 * R_LINE}}}}}
+  - {{name: line, type: hydraulic.LaminarResistance, params: {{R: {R_LINE}}}}}
+  - {{name: tank, type: hydraulic.Tank, params: {{p: 0, A: 1e6}}}}
+connections:
+  - [pump.port, vol.port, line.port_a]
+  - [line.port_b, tank.port]
+experiment: {{t_end: 1.0}}
+"""
+
+
+def augmented(text: str, kinds: tuple[str, ...], classes: tuple[str, ...] = ("connector",)):
+    """The model of ``text`` augmented with the given fault kinds only."""
+    nominal = loads(text, "yaml", "<test>")
+    return augment(nominal, Selection(classes=classes, kinds=kinds)).netlist
