@@ -140,4 +140,13 @@ def test_selectors_that_match_nothing_warn():
     text = "\n".join(result.warnings)
     assert "--include 'brake*' matches no component" in text
     assert "domain 'hydraulic'" in text and "kind 'sticking' placed nowhere" in text
+    assert "class connector: nothing (new) to augment" in text
     assert result.added == []
+
+
+def test_named_rules_that_place_nothing_warn_but_classes_that_do_not():
+    n = load(DATA / "fig2" / "before.yaml")
+    quiet = augment(n, Selection(classes=("connector",), kinds=("short_to_ground",)))
+    assert quiet.added and quiet.warnings == []  # two-pin placed nothing, but the class did
+    named = augment(n, Selection(rules=("connector.two-pin", "connector.one-pin"), kinds=("short_to_ground",)))
+    assert named.warnings == ["rule connector.two-pin: nothing (new) to augment"]

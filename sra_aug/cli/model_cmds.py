@@ -69,7 +69,11 @@ def validate(model: Path = typer.Argument(..., help="Model file (.yaml, .yml or 
 
     Example: sra validate examples/models/rc_lowpass.yaml
     """
-    _, resolved = _load_resolved(model)
+    netlist, resolved = _load_resolved(model)
+    if netlist.faults:
+        from sra_aug.library.faults.values import carry_faults
+
+        carry_faults(netlist)  # every fault record must map onto its carrier, with valid values
     print(f"{model}: ok: {resolved.name}: {len(resolved.components)} components, {len(resolved.nodes)} nodes, "
           f"domains: {', '.join(_domains(resolved)) or 'none'}")
 

@@ -3,8 +3,8 @@
 Candidate pairs are given explicitly (pairs of port references, each naming the node it is on),
 or proposed: nodes of the same physical domain at most ``bridge-hops`` nominal components apart
 in the model graph. All pairs are never proposed blindly: that would be quadratic in the model
-size and mostly meaningless. A fault is named ``<kind><n>`` and its target is ``a~b``, the first
-nominal port of each node.
+size and mostly meaningless. A fault is named ``<prefix><n>`` by the catalogue's prefix (e.g.
+``short1``); its target is ``a~b``, the first nominal port of each node.
 """
 
 from __future__ import annotations

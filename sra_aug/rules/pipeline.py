@@ -103,21 +103,23 @@ def _connected_port(graph: ModelGraph, ref: str, t: Target) -> int:
     return net
 
 
-def run_rules(graph: ModelGraph, rules: list[Rule], trace: Trace | None = None) -> tuple[ModelGraph, list[str]]:
-    """Run rules in order on a copy of ``graph``; invariants are checked after each rule."""
+def run_rules(graph: ModelGraph, rules: list[Rule], trace: Trace | None = None) -> tuple[ModelGraph, dict[str, int]]:
+    """Run rules in order on a copy of ``graph``, checking the invariants after each rule.
+
+    Returns the new graph and the number of candidates each rule rewrote.
+    """
     out = graph.copy()
-    warnings = []
+    rewritten: dict[str, int] = {}
     for rule in rules:
         found = rule.candidates(out)
-        if not found:
-            warnings.append(f"rule {rule.name}: nothing (new) to augment")
         editor = GraphEditor(out, rule.name)
         for cand in found:
             rule.rewrite(cand, editor)
+        rewritten[rule.name] = len(found)
         out.check()
         if trace is not None:
             trace(rule.name, out.to_netlist())
-    return out, warnings
+    return out, rewritten
 
 
 def augment(
@@ -126,16 +128,24 @@ def augment(
     registry: Registry | None = None,
     trace: Trace | None = None,
 ) -> Augmented:
-    """Augment a netlist with the faults the selection asks for (idempotent)."""
+    """Augment a netlist with the faults the selection asks for (idempotent).
+
+    Warnings name the selectors that matched nothing: patterns, domains, kinds, and the classes
+    (or the rules, when they were named) that placed nothing new.
+    """
     graph = ModelGraph.from_netlist(netlist, registry)
     names = rule_names(selection)
     check_kinds(selection.kinds)
     warnings = selection.unmatched(graph) + check_targets(graph, selection)
     rules = [RULES[n](selection=selection) for n in names]
     before = {f.name for f in graph.faults}
-    out, rule_warnings = run_rules(graph, rules, trace)
+    out, rewritten = run_rules(graph, rules, trace)
     added = [f for f in out.faults if f.name not in before]
+    if selection.rules:
+        warnings += [f"rule {n}: nothing (new) to augment" for n in names if not rewritten[n]]
+    else:
+        warnings += [f"class {c}: nothing (new) to augment" for c in selection.classes
+                     if not any(rewritten[n] for n in CLASS_RULES[c])]
     placed = {f.kind for f in added}
-    warnings += rule_warnings
     warnings += [f"kind {k!r} placed nowhere" for k in selection.kinds if k not in placed]
     return Augmented(out.to_netlist(), added, warnings)

@@ -2,7 +2,7 @@
 
 As the paper places ``accuracyLoss`` between the driver and the vehicle: the output leaves its
 signal node, feeds the element's input on a fresh node, and the element's output drives the
-original inputs. One element per signal node (per kind), named ``<kind><n>``, targeting the
+original inputs. One element per signal node (per kind), named ``<prefix><n>``, targeting the
 output port.
 """
 

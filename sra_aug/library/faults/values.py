@@ -218,6 +218,10 @@ def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
             params[f"{pre}scale"] = _number(params[f"{pre}scale"], unit, f"fault '{fault.name}': scale")
             if not params[f"{pre}scale"] > 0:
                 raise InputError(f"fault '{fault.name}': scale must be positive", where)
+        for local, value in params.items():
+            problem = ctype.parameter(local).check_bounds(value) if isinstance(value, float) else None
+            if problem is not None:
+                raise InputError(f"fault '{fault.name}': {problem}", where)
         drive = f"{carrier.name}.u_fault"
         if fault.profile.type == "signal" and not any(drive in c for c in netlist.connections):
             raise InputError(f"fault '{fault.name}': a signal profile needs a signal connected to {drive}"

@@ -1,0 +1,58 @@
+"""`sra scale`: stdout, stderr and exit codes checked separately; the written model re-read."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from scale_models import F_PUSH, PUSHED_MASS, augmented
+from sra_aug.cli import app
+from sra_aug.netlist.io import load, save
+from sra_aug.scale.estimate import STICK_FACTOR
+
+runner = CliRunner(mix_stderr=False) if "mix_stderr" in CliRunner.__init__.__code__.co_varnames else CliRunner()
+
+
+@pytest.fixture
+def model(tmp_path):
+    path = tmp_path / "aug.yaml"
+    save(augmented(PUSHED_MASS, ("sticking",)), path)
+    return path
+
+
+def test_json_has_estimates_and_verification_only_on_stdout(model, tmp_path):
+    out = tmp_path / "scaled.yaml"
+    res = runner.invoke(app, ["scale", str(model), "-o", str(out), "--json"])
+    assert res.exit_code == 0, res.stderr
+    data = json.loads(res.stdout)
+    est = {e["fault"]: e for e in data["estimates"]}
+    assert est["sticking1"]["scale"] == pytest.approx(STICK_FACTOR * F_PUSH)
+    row = data["verification"][0]
+    assert row["fault"] == "sticking1" and row["maximal"] is True and row["sensitive"] is True
+    assert "scales written" in res.stderr
+    fault = next(f for f in load(out).faults if f.name == "sticking1")
+    assert fault.scale == pytest.approx(STICK_FACTOR * F_PUSH)
+    assert fault.scale_method["rule"].startswith("2 x")
+
+
+def test_table_without_output_writes_nothing(model, tmp_path):
+    res = runner.invoke(app, ["scale", str(model), "--no-verify"])
+    assert res.exit_code == 0, res.stderr
+    assert "sticking1" in res.stdout and "fault" in res.stdout.splitlines()[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["aug.yaml"]
+
+
+def test_bad_method_exits_2_and_writes_nothing(model, tmp_path):
+    out = tmp_path / "scaled.yaml"
+    res = runner.invoke(app, ["scale", str(model), "--method", "volts", "-o", str(out)])
+    assert res.exit_code == 2
+    assert "unknown scale method 'volts'" in res.stderr
+    assert res.stdout == "" and not out.exists()
+    assert "Traceback" not in res.stderr
+
+
+def test_help_has_an_example():
+    res = runner.invoke(app, ["scale", "--help"])
+    assert res.exit_code == 0 and "Example: sra scale" in res.stdout

@@ -1,0 +1,78 @@
+"""The verification table's claims against separate runs and closed forms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from scale_models import DIVIDER, F_PUSH, LEAKY_VOLUME, MASS, Q0, R1, R2, R_LINE, V0, PUSHED_MASS, augmented
+from sra_aug.scale import scale_model
+from sra_aug.scale.estimate import SHORT_FACTOR, STICK_FACTOR
+from sra_aug.scale.nominal import rate, with_all_outputs
+from sra_aug.scale.verify import MAX_FRACTION, SETTLE_FRACTION
+from sra_aug.scenario import run
+
+
+def _settled(result, x):
+    t = result.time
+    return float(np.max(np.abs(x[t >= t[0] + SETTLE_FRACTION * (t[-1] - t[0])])))
+
+
+def _row(outcome, name):
+    return next(c for c in outcome.checks if c.fault == name)
+
+
+def test_sticking_stops_the_pushed_mass():
+    outcome = scale_model(augmented(PUSHED_MASS, ("sticking",)))
+    row = _row(outcome, "sticking1")
+    scaled = with_all_outputs(outcome.netlist)
+    stuck = run(scaled, {"sticking1.intensity": 1.0})
+    speed = rate(stuck.time, stuck["mass.flange_a.s"])
+    assert row.at_1 == pytest.approx(_settled(stuck, speed), rel=1e-6, abs=1e-9)
+    assert row.at_1 < MAX_FRACTION * row.nominal and row.maximal
+    # at intensity 0.1 the friction is 0.1*2F: the mass accelerates at (F - 0.2F)/m
+    expected = (F_PUSH - 0.1 * STICK_FACTOR * F_PUSH) / MASS * 1.0
+    assert row.at_01 == pytest.approx(expected, rel=2e-2)
+    assert row.sensitive
+    assert row.nominal == pytest.approx(F_PUSH / MASS, rel=1e-2)
+
+
+def test_short_to_ground_pulls_the_divider_node_down():
+    outcome = scale_model(augmented(DIVIDER, ("short_to_ground",)), faults=["shortToGround2"])
+    row = _row(outcome, "shortToGround2")
+    g = SHORT_FACTOR / (R1 * R2 / (R1 + R2))
+    # node voltage with a conductance a*g to ground: V0 / (1 + R1/R2 + a*g*R1)
+    for a, measured in ((1.0, row.at_1), (0.1, row.at_01)):
+        assert measured == pytest.approx(V0 / (1 + R1 / R2 + a * g * R1), rel=1e-3)
+    shorted = run(with_all_outputs(outcome.netlist), {"shortToGround2.intensity": 1.0})
+    assert row.at_1 == pytest.approx(_settled(shorted, shorted["R1.n.v"]), rel=1e-9)
+    assert row.maximal and row.sensitive and row.solvable and row.passed
+
+
+def test_a_node_held_by_an_ideal_source_fails_the_maximal_claim():
+    """No finite conductance pulls down a node an ideal voltage source holds: the table says so."""
+    outcome = scale_model(augmented(DIVIDER, ("short_to_ground",)), faults=["shortToGround1"])
+    row = _row(outcome, "shortToGround1")
+    assert row.at_1 == pytest.approx(V0) and not row.maximal and not row.passed
+
+
+def test_leak_drains_the_volume():
+    outcome = scale_model(augmented(LEAKY_VOLUME, ("leakage",)), faults=["leakage1"])
+    row = _row(outcome, "leakage1")
+    g = 2 * SHORT_FACTOR / R_LINE
+    # steady pressure with the leak: q0 / (1/R + a*g); the volume settles in V/(K*(1/R + g)) << the run
+    assert row.at_1 == pytest.approx(Q0 / (1 / R_LINE + g), rel=2e-2)
+    assert row.nominal == pytest.approx(Q0 * R_LINE, rel=1e-6)
+    assert row.maximal and row.sensitive and row.passed
+
+
+def test_loose_contact_opens_and_halves_as_documented():
+    outcome = scale_model(augmented(DIVIDER, ("loose_contact",)), faults=["looseContact6"])
+    row = _row(outcome, "looseContact6")
+    scale = R2  # the loop resistance: added (scale*a)/(1 - a) in series with R1 + R2
+    for a, measured in ((0.1, row.at_01),):
+        r_added = scale * a / (1 - a)
+        assert measured == pytest.approx(V0 / (R1 + R2 + r_added), rel=1e-3)
+    assert row.at_1 == pytest.approx(0.0, abs=1e-9) and row.maximal
+    half = run(with_all_outputs(outcome.netlist), {"looseContact6.intensity": 0.5})
+    assert _settled(half, half["R2.n.i"]) == pytest.approx(V0 / (R1 + R2 + scale), rel=1e-3)
