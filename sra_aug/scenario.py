@@ -77,7 +77,7 @@ def _si_value(resolved, name: str, raw: Any):
     comp_name, _, local = name.partition(".")
     comp = resolved.components.get(comp_name)
     if comp is None:
-        hint = difflib.get_close_matches(comp_name, list(resolved.components), n=1)
+        hint = difflib.get_close_matches(comp_name, list(resolved.components), n=1, cutoff=0.5)
         raise InputError(f"--set {name}: no component '{comp_name}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""))
     t = comp.type
     if t.has_parameter(local):

@@ -114,6 +114,9 @@ def _symbol(name: str) -> Unit:
         base = _SYMBOLS.get(rest)
         if head in _PREFIXES and base is not None and base[2]:
             return Unit(_PREFIXES[head] * base[0], base[1])
+    if name in _OFFSET_UNITS:
+        raise UnitError(f"{name!r} is an absolute temperature scale: use it alone ('30 {name}'); "
+                        "in a compound unit write K (e.g. 'K/s')")
     hint = " (write products with '.', e.g. 'N.m')" if len(name) > 1 else ""
     raise UnitError(f"unknown unit {name!r}{hint}")
 

@@ -65,3 +65,16 @@ def defaults(ctype, instance: str, structural: dict | None = None) -> tuple[dict
         elif p.kind == "table":
             tables[f"{instance}.{p.name}"] = p.default
     return values, tables
+
+
+def solve_for(eqs, name: str, values: dict, tables: dict | None = None) -> float:
+    """Value of the symbol ``name`` from the one equation of eqs linear in it."""
+    s = ex.sym(name)
+    for e in eqs:
+        if s in ex.free_symbols(e):
+            a, b = ex.linear_coefficient(e, s)
+            try:
+                return -evaluate(b, values, tables) / evaluate(a, values, tables)
+            except KeyError:  # another unknown in this equation: try the next one
+                continue
+    raise AssertionError(f"no equation gives {name}")

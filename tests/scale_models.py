@@ -56,3 +56,15 @@ def augmented(text: str, kinds: tuple[str, ...], classes: tuple[str, ...] = ("co
     """The model of ``text`` augmented with the given fault kinds only."""
     nominal = loads(text, "yaml", "<test>")
     return augment(nominal, Selection(classes=classes, kinds=kinds)).netlist
+
+AMPLITUDE = 2.0  # a sine of this amplitude feeding a first-order lag
+SINE_LAG = f"""
+sra: 1
+model: sine_lag
+components:
+  - {{name: src, type: signal.Sine, params: {{amplitude: {AMPLITUDE}, f: 2}}}}
+  - {{name: lag, type: signal.FirstOrder, params: {{T: 0.05}}}}
+connections:
+  - [src.y, lag.u]
+experiment: {{t_end: 1.0}}
+"""

@@ -129,6 +129,18 @@ def test_bad_set_and_missing_requirements(model, tmp_path, fake_run):
     assert res.exit_code == 2 and "has no requirements" in res.stderr
 
 
+@pytest.mark.parametrize("sets, message", [
+    (["decel=1e400"], "--set decel: the value must be finite, got 1e400"),
+    (["decel=" + "9" * 5000], "--set decel: the value must be finite, got 9999"),
+    (["decel=nan"], "--set decel: the value must be finite, got nan"),
+    (["decel=4", "decel=5"], "--set decel: given twice"),
+])
+def test_odd_set_values_are_refused_before_simulating(model, fake_run, sets, message):
+    res = runner.invoke(app, ["check", str(model), *[a for s in sets for a in ("--set", s)]])
+    assert res.exit_code == 2 and res.stdout == "" and fake_run == []
+    assert res.stderr.startswith(f"error: {message}") and len(res.stderr) < 200
+
+
 def test_a_separate_requirements_file(model, tmp_path, fake_run):
     reqs = tmp_path / "reqs.yaml"
     reqs.write_text("requirements:\n  - name: late\n    assert: ['cross(pedal.y, 0.5) > 2']\n")

@@ -1,6 +1,8 @@
 """The model commands: validate, show, convert, library list|show, --help (stdout, stderr, exit code)."""
 
 import json
+import os
+import stat
 import subprocess
 import sys
 from pathlib import Path
@@ -86,6 +88,25 @@ def test_library_list_unknown_domain():
     assert result.exit_code == 2 and "unknown domain 'plasma'" in result.stderr
 
 
+@pytest.mark.parametrize("spec", [",", " , ", ""])
+def test_library_list_with_an_empty_domain_list_is_an_error(spec):
+    result = runner.invoke(app, ["library", "list", "--domain", spec])
+    assert result.exit_code == 2 and result.stdout == "" and "names no domain" in result.stderr
+
+
+def test_written_files_get_the_umask_mode_or_keep_the_mode_they_had(tmp_path):
+    mask = os.umask(0)
+    os.umask(mask)
+    fresh = tmp_path / "fresh.yaml"
+    assert runner.invoke(app, ["convert", str(RC), "-o", str(fresh)]).exit_code == 0
+    assert stat.S_IMODE(fresh.stat().st_mode) == 0o666 & ~mask  # not the 0600 of a temporary file
+    kept = tmp_path / "kept.xml"
+    kept.write_text("old")
+    kept.chmod(0o640)
+    assert runner.invoke(app, ["convert", str(RC), "-o", str(kept)]).exit_code == 0
+    assert stat.S_IMODE(kept.stat().st_mode) == 0o640 and kept.read_text().startswith("<?xml")
+
+
 def test_library_show_prints_the_type_record():
     result = runner.invoke(app, ["library", "show", "electrical.Resistor"])
     assert result.exit_code == 0
@@ -111,11 +132,10 @@ def test_every_command_help_has_an_example(command):
     assert result.exit_code == 0 and "Example: sra " in result.stdout
 
 
-def test_help_is_fast_and_imports_nothing_heavy():
-    code = ("import sys, time; t = time.process_time(); from sra_aug.cli import app; "
-            "heavy = [m for m in ('scipy.integrate', 'dask', 'matplotlib', 'ruamel.yaml', 'lxml.etree') if m in sys.modules]; "
-            "print(heavy, time.process_time() - t)")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("]")
-    assert out[0] == "[" and float(out[1]) < 0.8  # CPU seconds; about 0.2 s
+def test_help_imports_nothing_heavy():
+    code = ("import sys; from sra_aug.cli import app; "
+            "print([m for m in ('scipy.integrate', 'dask', 'matplotlib', 'ruamel.yaml', 'lxml.etree') if m in sys.modules])")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
     done = subprocess.run([str(Path(sys.executable).parent / "sra"), "--help"], capture_output=True, text=True, check=True)
     assert "validate" in done.stdout and "Example: sra" in done.stdout

@@ -139,6 +139,21 @@ def test_value_out_of_bounds(tmp_path):
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 5, 55, "parameter 'R' must be >= 0, got -1000")
 
 
+@pytest.mark.parametrize("value", ["9" * 5000, "0x" + "f" * 400, "0o" + "7" * 400, ".inf", ".nan"])
+def test_numbers_beyond_the_float_range_are_refused(tmp_path, value):
+    # 5000 decimal digits exceed Python's int conversion limit; 0x/0o integers overflow a float
+    bad = RC.replace('"1 kOhm"', value)
+    assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 5, 55, "parameter 'R': number out of range")
+
+
+def test_a_table_entry_beyond_the_float_range_is_refused(tmp_path):
+    bad = RC.replace('{name: G, type: electrical.Ground}',
+                     '{name: G, type: electrical.Ground}\n  - {name: T, type: signal.Table1D, params: {table: [[0, 1], [1, 0x' + 'f' * 400 + ']]}}')
+    assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 7, 53, "params.table: invalid value [[0, 1], [1, 4446")
+    first = runner.invoke(app, ["validate", str(tmp_path / "m.yaml")]).stderr.splitlines()[0]
+    assert len(first) < len(str(tmp_path)) + 200  # the 482-digit number is shortened
+
+
 def test_duplicate_component_names(tmp_path):
     bad = RC.replace("{name: G,", "{name: R1,")
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 6, 12, "duplicate component name 'R1'")

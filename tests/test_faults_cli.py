@@ -57,11 +57,14 @@ def test_set_edits_in_place_and_to_another_file(model, tmp_path):
     ("shortToGround1.intensity=1.4", "intensity must lie in [0, 1]"),
     ("shortToGround1.colour=red", "has no field 'colour'"),
     ("shortToGround1.intensity", "expected FAULT.FIELD=VALUE"),
+    ("R1.R.n=-1", "parameter 'R_n' must be > 0, got -1"),  # (scale*0)**n is not 0 for n <= 0
+    ("R1.R.n=0", "parameter 'R_n' must be > 0, got 0"),
+    ("shortToGround1.intensity=0.2 shortToGround1.intensity=0.3", "'shortToGround1.intensity' is assigned twice"),
 ])
 def test_set_errors_are_located_exit_2_and_write_nothing(model, tmp_path, assignment, message):
     before = model.read_bytes()
     out = tmp_path / "out.yaml"
-    res = runner.invoke(app, ["set", str(model), assignment, "-o", str(out)])
+    res = runner.invoke(app, ["set", str(model), *assignment.split(), "-o", str(out)])
     assert res.exit_code == 2
     assert message in res.stderr and res.stdout == ""
     assert "Traceback" not in res.stderr
@@ -74,3 +77,19 @@ def test_set_error_points_at_the_fault_record(model):
     line = next(i for i, text in enumerate(model.read_text().splitlines(), 1) if "shortToGround1" in text and "name" in text)
     assert res.stderr.startswith(f"{model}:")
     assert int(res.stderr.split(":")[1]) >= line
+
+
+@pytest.mark.parametrize("record, message", [
+    ("coefficients: {n: -2}, intensity: 0.0", "parameter 'R_n' must be > 0, got -2"),
+    ("intensity: .nan", "parameter 'R_intensity' must be a finite number, got nan"),  # NaN passes every bound
+    ("intensity: 1.5", "parameter 'R_intensity' must be <= 1, got 1.5"),
+    ("scale: .inf, intensity: 0.0", "parameter 'R_scale' must be a finite number, got inf"),
+    ('scale: "2 kg", intensity: 0.0', "scale: unit 'kg' has dimension kg"),
+])
+def test_validate_checks_the_values_of_fault_records_at_their_line(model, record, message):
+    text = model.read_text()
+    line = next(i for i, t in enumerate(text.splitlines(), 1) if "name: R1.R," in t)
+    model.write_text(text.replace("function: multiplicative, intensity: 0.0", f"function: multiplicative, {record}", 1))
+    res = runner.invoke(app, ["validate", str(model)])
+    assert res.exit_code == 2 and res.stdout == ""
+    assert res.stderr.startswith(f"{model}:{line}:") and message in res.stderr, res.stderr

@@ -2,7 +2,7 @@
 
 import pytest
 
-from faults_evaluate import evaluate
+from faults_evaluate import solve_for
 from sra_aug import expr as ex
 from sra_aug.library import registry
 from sra_aug.library.faults.counterparts import PREFIX, counterpart_name, faultable_parameters
@@ -49,18 +49,6 @@ def test_counterpart_keeps_ports_parameters_and_equations(name):
             assert expected <= _as_set(got), (p.name, fname)
 
 
-def _solve(eqs, name, values, tables=None):
-    s = ex.sym(name)
-    for e in eqs:
-        if s in ex.free_symbols(e):
-            a, b = ex.linear_coefficient(e, s)
-            try:
-                return -evaluate(b, values, tables) / evaluate(a, values, tables)
-            except KeyError:
-                continue
-    raise AssertionError(name)
-
-
 def _values(type_name, **params):
     t = registry()[type_name]
     v = {f"R1.{p.name}": float(p.default) for p in t.parameters if p.kind == "real"}
@@ -74,7 +62,7 @@ def test_parametric_resistor_fault_scales_the_resistance():
     eqs = t.equations("R1", {"R_function": "multiplicative"})
     values = _values(t.name, R=100.0, R_intensity=0.5, R_scale=2.0, R_c0=3.0, R_n=2.0)
     values.update({"R1.v": 10.0, "R1.p.v": 10.0, "R1.n.v": 0.0})
-    i_law = _solve(eqs, "R1.i_law", values)
+    i_law = solve_for(eqs, "R1.i_law", values)
     assert i_law == pytest.approx(10.0 / (100.0 * (1 + 3.0 * (2.0 * 0.5) ** 2)))
 
 
@@ -85,8 +73,8 @@ def test_resistor_open_and_short(active_open, active_short, expected):
     eqs = t.equations("R1")
     values = _values(t.name, R=100.0, open_active=active_open, short_active=active_short, short_scale=500.0)
     values.update({"R1.v": 10.0})
-    values["R1.i_law"] = _solve(eqs, "R1.i_law", values)
-    assert _solve(eqs, "R1.i", values) == pytest.approx(expected, abs=0.0 if expected == 0 else 1e-12)
+    values["R1.i_law"] = solve_for(eqs, "R1.i_law", values)
+    assert solve_for(eqs, "R1.i", values) == pytest.approx(expected, abs=0.0 if expected == 0 else 1e-12)
 
 
 def test_capacitor_leakage_adds_a_parallel_conductance():
@@ -94,8 +82,8 @@ def test_capacitor_leakage_adds_a_parallel_conductance():
     eqs = t.equations("R1")
     values = _values(t.name, C=1e-3, leakage_intensity=0.5, leakage_scale=0.02)
     values.update({"R1.v": 4.0, ("R1.v", 1): 100.0})
-    values["R1.i_law"] = _solve(eqs, "R1.i_law", values)
-    assert _solve(eqs, "R1.i", values) == pytest.approx(1e-3 * 100.0 + 0.5 * 0.02 * 4.0)
+    values["R1.i_law"] = solve_for(eqs, "R1.i_law", values)
+    assert solve_for(eqs, "R1.i", values) == pytest.approx(1e-3 * 100.0 + 0.5 * 0.02 * 4.0)
 
 
 def test_brake_pad_friction_loss_halves_the_torque_at_full_intensity():
@@ -103,8 +91,8 @@ def test_brake_pad_friction_loss_halves_the_torque_at_full_intensity():
     nominal = registry()["rotational.Brake"]
     values = _values(t.name, pad_friction_loss_intensity=1.0)
     values.update({"R1.u": 2000.0, "R1.w_rel": 5.0})
-    faulty = _solve(t.equations("R1"), "R1.tau", values)
-    intact = _solve(nominal.equations("R1"), "R1.tau", values)
+    faulty = solve_for(t.equations("R1"), "R1.tau", values)
+    intact = solve_for(nominal.equations("R1"), "R1.tau", values)
     assert intact > 0 and faulty == pytest.approx(0.5 * intact)
 
 
@@ -113,10 +101,10 @@ def test_check_valve_stuck_closed_passes_only_its_leakage():
     values = _values(t.name, stuck_closed_active=1.0, R=1e9, R_leak=1e15)
     values["R1.dp"] = 1e6
     eqs = t.equations("R1")
-    values["R1.q_law"] = _solve(eqs, "R1.q_law", values)
-    assert _solve(eqs, "R1.q", values) == pytest.approx(1e6 / 1e15)
+    values["R1.q_law"] = solve_for(eqs, "R1.q_law", values)
+    assert solve_for(eqs, "R1.q", values) == pytest.approx(1e6 / 1e15)
     values.update({"R1.stuck_closed_active": 0.0, "R1.stuck_open_active": 1.0, "R1.dp": -1e6})
-    assert _solve(eqs, "R1.q", values) == pytest.approx(-1e6 / 1e9)
+    assert solve_for(eqs, "R1.q", values) == pytest.approx(-1e6 / 1e9)
 
 
 def test_sensor_offset_and_stuck():
@@ -125,8 +113,8 @@ def test_sensor_offset_and_stuck():
     values = _values(t.name, offset_intensity=0.5, offset_scale=2.0)
     values["R1.y_true"] = 3.0
     noise = {"R1.noise_noise": [[0.0, 1.0], [2.0, 1.0]]}
-    assert _solve(eqs, "R1.y", values, noise) == pytest.approx(4.0)
+    assert solve_for(eqs, "R1.y", values, noise) == pytest.approx(4.0)
     values.update({"R1.stuck_active": 1.0, "R1.stuck_stuck_value": -1.0})
-    assert _solve(eqs, "R1.y", values, noise) == pytest.approx(-1.0 + 1.0)  # stuck value, then the offset on top
+    assert solve_for(eqs, "R1.y", values, noise) == pytest.approx(-1.0 + 1.0)  # stuck value, then the offset on top
     values.update({"R1.noise_intensity": 1.0, "R1.noise_scale": 0.3})
-    assert _solve(eqs, "R1.y", values, noise) == pytest.approx(0.3)
+    assert solve_for(eqs, "R1.y", values, noise) == pytest.approx(0.3)

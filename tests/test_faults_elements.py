@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from faults_evaluate import defaults, evaluate
+from faults_evaluate import defaults, solve_for
 from sra_aug import expr as ex
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
@@ -15,19 +15,6 @@ from sra_aug.library.faults import catalogue
 def residuals(type_name, structural=None):
     t = registry()[type_name]
     return t, t.equations("E", structural or {})
-
-
-def solve_for(eqs, name, values, tables=None):
-    """Value of the symbol ``name`` from the one equation of eqs linear in it."""
-    s = ex.sym(name)
-    for e in eqs:
-        if s in ex.free_symbols(e):
-            a, b = ex.linear_coefficient(e, s)
-            try:
-                return -evaluate(b, values, tables) / evaluate(a, values, tables)
-            except KeyError:  # another unknown in this equation: try the next one
-                continue
-    raise AssertionError(f"no equation gives {name}")
 
 
 def values_for(type_name, **params):

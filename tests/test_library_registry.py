@@ -3,7 +3,6 @@ dimensionally consistent, and its records (units, defaults, bounds, faultable) a
 
 from __future__ import annotations
 
-import itertools
 from fractions import Fraction
 from pathlib import Path
 
@@ -13,19 +12,9 @@ from sra_aug import expr as ex
 from sra_aug import units
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
-from sra_aug.library.reference import library_markdown
+from sra_aug.library.reference import library_markdown, structural_cases
 
 NOMINAL = [n for n in registry().names() if n.split(".", 1)[0] in DOMAINS]
-
-
-def structural_cases(t):
-    axes = []
-    for p in t.parameters:
-        if p.kind == "bool":
-            axes.append([(p.name, False), (p.name, True)])
-        elif p.kind == "choice":
-            axes.append([(p.name, c) for c in p.choices])
-    return [dict(c) for c in itertools.product(*axes)]
 
 
 def cases():

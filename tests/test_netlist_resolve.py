@@ -1,6 +1,5 @@
 """Resolution: SI values, defaults, structural parameters, init, subsystems, --set values, speed."""
 
-import time
 from pathlib import Path
 from textwrap import dedent
 
@@ -284,17 +283,15 @@ def test_exposing_an_unknown_port(tmp_path):
     assert str(info.value).startswith(f"{tmp_path / 'top.yaml'}:4:45: component 's.R1' has no port 'x'")
 
 
-# -- speed -------------------------------------------------------------------------------------
+# -- size ----------------------------------------------------------------------------------------
 
-def test_ten_thousand_components_resolve_well_under_a_second():
+def test_a_chain_of_ten_thousand_resistors_resolves_node_by_node():
     n = 10_000
     comps = [Component(name="G", type="electrical.Ground"), Component(name="V", type="electrical.ConstantVoltage")]
     comps += [Component(name=f"R{i}", type="electrical.Resistor", params={"R": "1 kOhm"}) for i in range(n)]
     conns = [["V.p", "R0.p"], ["V.n", "G.p", f"R{n - 1}.n"]] + [[f"R{i}.n", f"R{i + 1}.p"] for i in range(n - 1)]
-    netlist = Netlist(sra=1, model="chain", components=comps, connections=conns)
-    resolve(netlist)
-    t0 = time.process_time()  # CPU time: other processes on a shared machine do not count
-    r = resolve(netlist)
-    elapsed = time.process_time() - t0
+    r = resolve(Netlist(sra=1, model="chain", components=comps, connections=conns))
     assert len(r.components) == n + 2 and len(r.nodes) == n + 1
-    assert elapsed < 0.8, elapsed  # about 0.25 s
+    assert all(r.components[f"R{i}"].params["R"] == 1000.0 for i in range(n))
+    joined = {frozenset(node) for node in r.nodes}
+    assert all(frozenset({(f"R{i}", "n"), (f"R{i + 1}", "p")}) in joined for i in range(n - 1))

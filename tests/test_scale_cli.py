@@ -34,7 +34,7 @@ def test_json_has_estimates_and_verification_only_on_stdout(model, tmp_path):
     assert "scales written" in res.stderr
     fault = next(f for f in load(out).faults if f.name == "sticking1")
     assert fault.scale == pytest.approx(STICK_FACTOR * F_PUSH)
-    assert fault.scale_method["rule"].startswith("2 x")
+    assert fault.scale_method["rule"].startswith(f"{STICK_FACTOR:g} x")
 
 
 def test_table_without_output_writes_nothing(model, tmp_path):
@@ -56,3 +56,16 @@ def test_bad_method_exits_2_and_writes_nothing(model, tmp_path):
 def test_help_has_an_example():
     res = runner.invoke(app, ["scale", "--help"])
     assert res.exit_code == 0 and "Example: sra scale" in res.stdout
+
+
+def test_json_is_strict_when_a_resistance_is_not_measurable(tmp_path):
+    """A port without flow has an infinite resistance: JSON gets null, not Infinity."""
+    from scale_models import DIVIDER
+
+    path = tmp_path / "aug.yaml"
+    save(augmented(DIVIDER, ("loose_contact",)), path)
+    res = runner.invoke(app, ["scale", str(path), "--no-verify", "--json"])
+    assert res.exit_code == 0, res.stderr
+    data = json.loads(res.stdout, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}"))
+    kept = {e["fault"]: e for e in data["estimates"]}["looseContact9"]
+    assert kept["scale"] is None and kept["nominal"]["component_resistance"] is None

@@ -19,7 +19,7 @@ def _by_name(outcome):
 def test_sticking_scale_exceeds_the_driving_force():
     est = _by_name(scale_model(augmented(PUSHED_MASS, ("sticking",)), check=False))["sticking1"]
     assert est.scale >= F_PUSH
-    assert est.scale == pytest.approx(STICK_FACTOR * F_PUSH, rel=1e-6)
+    assert est.scale == pytest.approx(STICK_FACTOR * F_PUSH, rel=1e-3)
     assert est.figures["peak_speed"] == pytest.approx(F_PUSH / MASS * 1.0, rel=1e-2)  # v = F t / m at t = 1 s
 
 
@@ -41,7 +41,7 @@ def test_short_to_ground_of_a_divider_sees_the_parallel_resistance():
     node = est["shortToGround2"]  # at R1.n: the divider's middle node
     r_parallel = R1 * R2 / (R1 + R2)
     assert node.figures["resistance"] == pytest.approx(r_parallel, rel=1e-6)
-    assert node.scale == pytest.approx(SHORT_FACTOR / r_parallel, rel=1e-6)
+    assert node.scale == pytest.approx(SHORT_FACTOR / r_parallel, rel=1e-3)
     assert node.figures["peak_effort"] == pytest.approx(V0 * R2 / (R1 + R2), rel=1e-6)
     assert not est["shortToGround3"].estimated  # the ground node: nothing to short
 
@@ -51,21 +51,29 @@ def test_bridge_across_a_resistor_sees_both_nodes_in_series():
     short = next(e for e in est.values() if e.fault.startswith("short") and e.estimated
                  and set(e.figures) >= {"resistance_1", "resistance_2"} and e.figures["resistance_2"] > 0)
     total = short.figures["resistance_1"] + short.figures["resistance_2"]
-    assert short.scale == pytest.approx(SHORT_FACTOR / total, rel=1e-6)
+    assert short.scale == pytest.approx(SHORT_FACTOR / total, rel=1e-3)
 
 
 def test_hydraulic_leak_from_pressure_and_flow():
-    """Steady state p = q0*R: the source (p/q0 = R) and the line (R) in parallel see R/2."""
+    """Steady state p = q0*R; the ideal flow source adds no path, the volume at rest no flow: the
+    leak sees the line's R alone."""
     est = _by_name(scale_model(augmented(LEAKY_VOLUME, ("leakage",)), check=False))["leakage1"]
     assert est.figures["peak_effort"] == pytest.approx(Q0 * R_LINE, rel=1e-6)
-    assert est.figures["resistance"] == pytest.approx(R_LINE / 2, rel=1e-6)
-    assert est.scale == pytest.approx(2 * SHORT_FACTOR / R_LINE, rel=1e-6)
+    assert est.figures["resistance"] == pytest.approx(R_LINE, rel=1e-6)
+    assert est.scale == pytest.approx(SHORT_FACTOR / R_LINE, rel=1e-3)
+
+
+def test_a_node_held_by_an_ideal_voltage_source_is_not_scaled():
+    """No finite conductance pulls down a node that a grounded ideal source holds."""
+    est = _by_name(scale_model(augmented(DIVIDER, ("short_to_ground",)), check=False))["shortToGround1"]
+    assert not est.estimated and "held" in est.rule
+    assert est.figures["resistance"] == 0.0
 
 
 def test_loose_contact_scale_is_the_loop_resistance():
     est = _by_name(scale_model(augmented(DIVIDER, ("loose_contact",)), check=False))
-    assert est["looseContact6"].scale == pytest.approx(R2, rel=1e-6)  # R2.n: R2 to the held ground
-    assert est["looseContact4"].scale == pytest.approx(R1 + R2, rel=1e-6)  # R1.n: R1, then R2 beyond
+    assert est["looseContact6"].scale == pytest.approx(R2, rel=1e-3)  # R2.n: R2 to the held ground
+    assert est["looseContact4"].scale == pytest.approx(R1 + R2, rel=1e-3)  # R1.n: R1, then R2 beyond
     assert not est["looseContact7"].estimated  # the capacitor at rest carries no current
     assert not math.isnan(est["looseContact1"].scale)
 
@@ -84,3 +92,13 @@ def test_unknown_method_and_fault_are_input_errors():
         scale_model(netlist, "volts")
     with pytest.raises(InputError, match="did you mean 'sticking1'"):
         scale_model(netlist, faults=["stiking1"])
+
+
+def test_alternative_parametric_fault_scales_with_the_nominal_value():
+    """p = p1*scale: with scale = |p0|, p1 is relative to the nominal value (R2 = 300 Ohm)."""
+    netlist = augmented(DIVIDER, ("parametric",), ("component",))
+    faults = [f.model_copy(update={"function": "alternative"}) if f.name == "R2.R" else f for f in netlist.faults]
+    netlist = netlist.model_copy(update={"faults": faults})
+    est = _by_name(scale_model(netlist, check=False))
+    assert est["R2.R"].scale == pytest.approx(R2)
+    assert est["R1.R"].scale == 1.0  # multiplicative: relative

@@ -13,9 +13,19 @@ from sra_aug.scale.verify import MAX_FRACTION, SETTLE_FRACTION
 from sra_aug.scenario import run
 
 
-def _settled(result, x):
+def _window(result, x):
     t = result.time
-    return float(np.max(np.abs(x[t >= t[0] + SETTLE_FRACTION * (t[-1] - t[0])])))
+    keep = t >= t[0] + SETTLE_FRACTION * (t[-1] - t[0])
+    return t[keep], np.abs(x[keep])
+
+
+def _settled(result, x):
+    return float(np.max(_window(result, x)[1]))
+
+
+def _settled_mean(result, x):
+    t, y = _window(result, x)
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)) / (t[-1] - t[0]))
 
 
 def _row(outcome, name):
@@ -45,21 +55,14 @@ def test_short_to_ground_pulls_the_divider_node_down():
     for a, measured in ((1.0, row.at_1), (0.1, row.at_01)):
         assert measured == pytest.approx(V0 / (1 + R1 / R2 + a * g * R1), rel=1e-3)
     shorted = run(with_all_outputs(outcome.netlist), {"shortToGround2.intensity": 1.0})
-    assert row.at_1 == pytest.approx(_settled(shorted, shorted["R1.n.v"]), rel=1e-9)
+    assert row.at_1 == pytest.approx(_settled_mean(shorted, shorted["R1.n.v"]), rel=1e-9)
     assert row.maximal and row.sensitive and row.solvable and row.passed
-
-
-def test_a_node_held_by_an_ideal_source_fails_the_maximal_claim():
-    """No finite conductance pulls down a node an ideal voltage source holds: the table says so."""
-    outcome = scale_model(augmented(DIVIDER, ("short_to_ground",)), faults=["shortToGround1"])
-    row = _row(outcome, "shortToGround1")
-    assert row.at_1 == pytest.approx(V0) and not row.maximal and not row.passed
 
 
 def test_leak_drains_the_volume():
     outcome = scale_model(augmented(LEAKY_VOLUME, ("leakage",)), faults=["leakage1"])
     row = _row(outcome, "leakage1")
-    g = 2 * SHORT_FACTOR / R_LINE
+    g = SHORT_FACTOR / R_LINE
     # steady pressure with the leak: q0 / (1/R + a*g); the volume settles in V/(K*(1/R + g)) << the run
     assert row.at_1 == pytest.approx(Q0 / (1 / R_LINE + g), rel=2e-2)
     assert row.nominal == pytest.approx(Q0 * R_LINE, rel=1e-6)
@@ -76,3 +79,19 @@ def test_loose_contact_opens_and_halves_as_documented():
     assert row.at_1 == pytest.approx(0.0, abs=1e-9) and row.maximal
     half = run(with_all_outputs(outcome.netlist), {"looseContact6.intensity": 0.5})
     assert _settled(half, half["R2.n.i"]) == pytest.approx(V0 / (R1 + R2 + scale), rel=1e-3)
+
+
+def test_accuracy_loss_of_a_sine_from_its_range():
+    """Offset: y - u = a*scale exactly; quantisation with a step of 1.8 ranges rounds the whole
+    sine to 0, so the error is |u| itself, at most the amplitude."""
+    from scale_models import AMPLITUDE, SINE_LAG
+
+    outcome = scale_model(augmented(SINE_LAG, ("offset", "quantisation"), ("signal",)))
+    offset, quant = _row(outcome, "offset1"), _row(outcome, "quantisation1")
+    span = 2 * AMPLITUDE
+    assert offset.scale == pytest.approx(span, rel=1e-3)
+    assert offset.at_1 == pytest.approx(offset.scale, rel=1e-9)
+    assert offset.at_01 == pytest.approx(0.1 * offset.scale, rel=1e-9)
+    assert quant.scale == pytest.approx(1.8 * span, rel=1e-3)
+    assert quant.at_1 == pytest.approx(AMPLITUDE, rel=1e-3)
+    assert offset.passed and quant.passed

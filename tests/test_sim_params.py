@@ -52,3 +52,18 @@ def test_unknown_parameter_names_the_closest_one():
     cm = compile_model(rc_step())
     with pytest.raises(InputError, match="did you mean 'R1.R'"):
         cm.simulate({"R1.r": 2.0})
+
+
+def test_generated_code_is_the_same_in_every_process(tmp_path):
+    import subprocess
+    import sys
+
+    from test_sim_cli import RC
+
+    model = tmp_path / "rc.yaml"
+    model.write_text(RC)
+    prog = ("import sys; from sra_aug.netlist.io import load; from sra_aug.sim.compile import compile_model; "
+            "sys.stdout.write(compile_model(load(sys.argv[1])).emit('code'))")
+    outs = {subprocess.run([sys.executable, "-c", prog, str(model)], capture_output=True, text=True, check=True,
+                           env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout for seed in ("1", "2")}
+    assert len(outs) == 1 and "def derivatives" in outs.pop()

@@ -191,7 +191,7 @@ def test_bad_input_stops_the_sweep_instead_of_filling_it_with_failures(tmp_path,
 
     with pytest.raises(InputError, match="needs a function"):
         sweep(tmp_path, "bad", FunctionModel(bad_input, REQS), plan_of("leak=0:1:0.5"), workers)
-    assert not (tmp_path / "bad" / "sweep.csv").exists()
+    assert list((tmp_path / "bad").iterdir()) == []  # no table, no manifest, no journal
 
 
 def test_pruned_pairs_runs_the_second_stage_from_the_singles(tmp_path):

@@ -20,6 +20,8 @@ def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
         name, value = name.strip(), value.strip()
         if not sep or not name or not value:
             raise InputError(f"--set {item!r}: expected NAME=VALUE, e.g. --set brake.mu=0.16")
+        if name in out:
+            raise InputError(f"--set {name}: given twice")
         if value.lower() in ("true", "false"):
             out[name] = value.lower() == "true"
             continue
@@ -29,7 +31,8 @@ def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
             out[name] = value
         else:
             if not math.isfinite(number):
-                raise InputError(f"--set {item!r}: the value must be finite")
+                shown = value if len(value) <= 40 else value[:37] + "..."
+                raise InputError(f"--set {name}: the value must be finite, got {shown}")
             out[name] = number
     return out
 

@@ -67,6 +67,8 @@ def parse_assignments(items: list[str]) -> dict[str, str]:
         key, eq, value = item.partition("=")
         if not eq or not key.strip() or "." not in key or not value.strip():
             raise InputError(f"cannot read {item!r}: expected FAULT.FIELD=VALUE, e.g. sticking1.intensity=0.4")
+        if key.strip() in out:
+            raise InputError(f"{key.strip()!r} is assigned twice")
         out[key.strip()] = value.strip()
     return out
 

@@ -161,9 +161,11 @@ def library_list(
     from sra_aug.library.domains import resolve_domains
 
     try:
-        wanted = set(resolve_domains(domain)) if domain else None
+        wanted = set(resolve_domains(domain)) if domain is not None else None
     except ValueError as err:
         raise InputError(str(err)) from None
+    if wanted == set():
+        raise InputError(f"--domain {domain!r} names no domain (e.g. --domain elec,mech)")
     types = [t for t in registry().by_domain() if wanted is None or wanted & set(t.domains)]
     if as_json:
         print_json([{"name": t.name, "domains": list(t.domains), "doc": t.doc} for t in types])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import typer
@@ -15,6 +16,11 @@ def _fmt(x) -> str:
     if isinstance(x, bool):
         return "yes" if x else "no"
     return f"{x:.4g}" if isinstance(x, float) else str(x)
+
+
+def _finite(figures: dict) -> dict:
+    """Figures for JSON: an unmeasurable (infinite) resistance becomes null."""
+    return {k: (v if math.isfinite(v) else None) for k, v in figures.items()}
 
 
 def _print_table(header: tuple[str, ...], rows: list[tuple]) -> None:
@@ -49,9 +55,9 @@ def scale_cmd(
         save(outcome.netlist, out)
         eprint(f"{out}: {sum(e.estimated for e in outcome.estimates)} scales written")
     if as_json:
-        print_json({"method": method, "nominal_seconds": outcome.nominal.seconds,
-                    "estimates": [{"fault": e.fault, "kind": e.kind, "unit": e.unit, "old_scale": e.old_scale,
-                                   "scale": e.scale, "rule": e.rule, "nominal": e.figures} for e in outcome.estimates],
+        estimates = [{"fault": e.fault, "kind": e.kind, "unit": e.unit, "old_scale": e.old_scale, "scale": e.scale,
+                      "rule": e.rule, "nominal": _finite(e.figures)} for e in outcome.estimates]
+        print_json({"method": method, "nominal_seconds": outcome.nominal.seconds, "estimates": estimates,
                     "verification": [c.row() for c in outcome.checks]})
         return
     _print_table(("fault", "kind", "old", "scale", "unit", "rule"),

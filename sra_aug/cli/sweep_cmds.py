@@ -88,7 +88,7 @@ def sweep(
     out: Path = typer.Option(Path("sweep.csv"), "--out", "-o", help="Table to write (.csv or .parquet); manifest and thresholds beside it."),
     workers: int = typer.Option(None, "--workers", "-j", help="Local worker processes (default: the number of cores; 1 = in this process)."),
     scheduler: str = typer.Option(None, "--scheduler", help="Run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786."),
-    chunk: int = typer.Option(20, "--chunk", help="Scenarios per Dask task (10-50 amortises the task overhead)."),
+    chunk: int = typer.Option(20, "--chunk", help="Most scenarios per Dask task (10-50 amortises the task overhead; small plans get smaller tasks, never under 10)."),
     threshold: bool = typer.Option(False, "--threshold", help="Also bisect each fault's critical intensity per requirement."),
     tol: float = typer.Option(0.01, "--tol", help="Intensity tolerance of the threshold search."),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted sweep: compute only the missing scenarios."),

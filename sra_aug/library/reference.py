@@ -28,7 +28,7 @@ def _cell(text: object) -> str:
     return str(text).replace("|", "\\|")
 
 
-def _structural_cases(t: ComponentType) -> list[dict[str, object]]:
+def structural_cases(t: ComponentType) -> list[dict[str, object]]:
     """Every combination of the boolean and choice parameters (integers stay at their default)."""
     axes = []
     for p in t.parameters:
@@ -59,7 +59,7 @@ def type_markdown(t: ComponentType) -> str:
         out += ["| variable | unit | start | doc |", "|---|---|---|---|"]
         out += [f"| `{v.name}` | {v.unit} | {v.start:g} | {_cell(v.doc)} |" for v in t.variables]
         out.append("")
-    for case in _structural_cases(t):
+    for case in structural_cases(t):
         if case:
             out += ["Equations for " + ", ".join(f"`{k} = {v}`" for k, v in case.items()) + ":", ""]
         else:

@@ -35,7 +35,9 @@ def _message(errors: list[dict], first: dict, path: tuple) -> str:
     members = [str(e["loc"][len(path)]) for e in errors
                if tuple(e["loc"][: len(path)]) == path and len(e["loc"]) > len(path)]
     if len(members) > 1:
-        return f"invalid value {first['input']!r} (expected {' or '.join(dict.fromkeys(members))})"
+        shown = repr(first["input"])
+        shown = shown if len(shown) <= 60 else shown[:57] + "..."  # a 5000-digit number stays readable
+        return f"invalid value {shown} (expected {' or '.join(dict.fromkeys(members))})"
     msg = first["msg"]
     return msg[:1].lower() + msg[1:]
 

@@ -95,8 +95,6 @@ def _table(parameter: Parameter, raw: Any) -> np.ndarray:
         raise InputError(f"parameter '{parameter.name}' takes a table: rows of numbers")
     try:
         table = np.asarray(raw, dtype=float)
-    except OverflowError:
-        raise InputError(f"parameter '{parameter.name}': a table holds finite numbers in rows") from None
     except (TypeError, ValueError):
         raise InputError(f"parameter '{parameter.name}': table rows must all have the same length") from None
     if table.ndim == 2 and (table.shape[0] < 1 or table.shape[1] < 2):

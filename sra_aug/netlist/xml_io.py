@@ -344,14 +344,19 @@ class _Reader:
         return out
 
 
-def read_xml(data: bytes, file: str) -> tuple[dict[str, Any], SourceMap]:
-    """Parse our XML form into the document dictionary and its SourceMap."""
+def refuse_doctype(data: bytes, file: str) -> None:
+    """InputError at the first DOCTYPE or entity declaration: no entity expansion, no external fetches."""
     for marker in (b"<!DOCTYPE", b"<!ENTITY"):
         at = data.find(marker)
         if at >= 0:
             line = data[:at].count(b"\n") + 1
             col = at - data.rfind(b"\n", 0, at)
             raise InputError("a DOCTYPE or entity declaration is not allowed", SourcePos(file=file, line=line, col=col))
+
+
+def read_xml(data: bytes, file: str) -> tuple[dict[str, Any], SourceMap]:
+    """Parse our XML form into the document dictionary and its SourceMap."""
+    refuse_doctype(data, file)
     try:
         root = etree.fromstring(data, _parser())
     except etree.XMLSyntaxError as err:

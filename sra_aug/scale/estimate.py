@@ -13,7 +13,7 @@ of the fault's surroundings (docs/scale.md has the table of kinds, rules and saf
 - two-pin contacts (loose contact, obstruction, contact loss): the loop resistance at the port,
   so the added resistance at intensity 0.5 about halves the flow (intensity 1 opens it anyway);
 - accuracy loss (offset, noise, quantisation of a signal; offset and noise of a sensor): the
-  range of the signal (a third of it for a noise's standard deviation, two thirds for a
+  range of the signal (a third of it for a noise's standard deviation, 1.8 times it for a
   quantisation step); a sensor's drift: that range per run duration;
 - parametric component faults: 1 for the relative functions (multiplicative, exponential,
   proportional: the coefficients say the size), the nominal value |p0| for ``alternative``.
@@ -35,9 +35,10 @@ from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.scale.nominal import Nominal, effort_peak, peak, resistance
 
-#: friction at intensity 1 over the peak force through the node: a margin over every driving load
-#: that keeps intensity 0.1 (a fifth of the load) well short of stopping the motion.
-STICK_FACTOR = 2.0
+#: friction at intensity 1 over the peak force through the node: a margin over every driving load,
+#: also over the larger forces the surroundings can deliver once the node is held (a tyre's grip
+#: against a jammed wheel), while intensity 0.1 (half the peak load) still lets it move.
+STICK_FACTOR = 5.0
 #: conductance times the resistance seen: intensity 1 leaves 1/201 (< 1 %) of the nominal effort,
 #: intensity 0.1 leaves 1/21 (about 5 %): still above the maximal effect.
 SHORT_FACTOR = 200.0
@@ -82,6 +83,15 @@ def estimate_all(netlist: Netlist, nominal: Nominal, full: ResolvedModel, method
 
 
 def estimate_one(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
+    """The estimate for one fault, its scale rounded to four significant digits: a scale is an
+    order of magnitude, not a measurement."""
+    est = _estimate(f, nominal, full, method)
+    if est.scale is not None:
+        est.scale = float(f"{est.scale:.4g}")
+    return est
+
+
+def _estimate(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
     key = (f.fault_class, f.domain, f.kind)
     unit = _unit(f)
     est = Estimate(f.name, f.kind, unit, f.scale, None, method, "")
@@ -147,9 +157,25 @@ def _sticking(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimat
     return est
 
 
-def node_resistance(nominal: Nominal, port: str, method: str, reference: float, exclude: set[str]) -> float:
+#: words of the (MSL) names of ideal sources that impose the through variable; the other sources
+#: (Voltage, Pressure, Temperature, Speed, Position) impose the across variable
+_THROUGH_SOURCES = ("Current", "Flow", "Force", "Torque")
+
+
+def source_kind(comp_type) -> str | None:
+    """'across' or 'through' for an ideal source (tagged 'source'), None for other components."""
+    if "source" not in comp_type.tags:
+        return None
+    base = comp_type.name.rsplit(".", 1)[-1]
+    return "through" if any(w in base for w in _THROUGH_SOURCES) else "across"
+
+
+def node_resistance(nominal: Nominal, port: str, method: str, reference: float, exclude: set[str],
+                    through_sources: bool = True) -> float:
     """Resistance the node of ``port`` presents to a fault: the parallel of its components' e/f
-    (components in ``exclude`` left out; components without flow do not count)."""
+    (components in ``exclude`` left out; components without flow do not count). An ideal source
+    presents its internal resistance: none (the node beyond it) for an across source, infinite for
+    a through source; one level deep, past that a source counts by its e/f like any component."""
     node = nominal.node_of(port)
     if node is None:
         return math.nan
@@ -160,17 +186,36 @@ def node_resistance(nominal: Nominal, port: str, method: str, reference: float, 
     for comp, p in node:
         if comp in exclude:
             continue
-        r = resistance(t, nominal.effort(comp, p, reference), nominal.flow(comp, p), method, floor)
+        kind = source_kind(nominal.model.components[comp].type) if through_sources else None
+        if kind == "through":
+            continue
+        if kind == "across":
+            r = _beyond(nominal, comp, p, method, reference)
+        else:
+            r = resistance(t, nominal.effort(comp, p, reference), nominal.flow(comp, p), method, floor)
         if r == 0.0:
             return 0.0
         conductance += 1.0 / r
     return 1.0 / conductance if conductance > 0.0 else math.inf
 
 
+def _beyond(nominal: Nominal, comp: str, port: str, method: str, reference: float) -> float:
+    """The resistance behind an ideal across source: that of the node at its other port."""
+    c = nominal.model.components[comp]
+    domain = c.type.port(port).domain
+    others = [q.name for q in c.type.ports if q.domain == domain and q.name != port]
+    if len(others) != 1:
+        return 0.0  # a one-port source holds its node against the reference
+    return node_resistance(nominal, f"{comp}.{others[0]}", method, reference, {comp}, through_sources=False)
+
+
 def _conductance(est: Estimate, nominal: Nominal, ports: list[tuple[str, float]], method: str,
                  exclude: set[str]) -> Estimate:
     if method == "base-unit":
         return _base_unit(est, "conductance at intensity 1")
+    if len(ports) == 2 and peak(_node_effort(nominal, *ports[0]) - _node_effort(nominal, *ports[1])) == 0.0:
+        est.rule = "kept: the two nodes move together in the nominal run (nothing to bridge)"
+        return est
     rs = [node_resistance(nominal, p, method, ref, exclude) for p, ref in ports]
     total = sum(rs)
     est.figures = {f"resistance_{i + 1}" if len(rs) > 1 else "resistance": r for i, r in enumerate(rs)}
@@ -198,7 +243,12 @@ def _contact(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimate
     if node is None:
         est.rule = f"kept: port {f.target} not in the nominal model"
         return est
-    own = resistance(t, nominal.effort(comp, port), nominal.flow(comp, port), method, nominal.flow_floor(node))
+    source = source_kind(nominal.model.components[comp].type)
+    if source == "through":
+        est.rule = "kept: an ideal through source drives the port (no resistance in series changes its flow)"
+        return est
+    own = 0.0 if source == "across" else resistance(t, nominal.effort(comp, port), nominal.flow(comp, port), method,
+                                                     nominal.flow_floor(node))
     rest = node_resistance(nominal, f.target, method, 0.0, exclude={comp})
     loop = own + rest
     est.figures = {"component_resistance": own, "node_resistance": rest, "peak_flow": peak(nominal.flow(comp, port))}
@@ -237,8 +287,9 @@ def _signal_range(est: Estimate, nominal: Nominal, name: str, method: str, per_s
     elif est.kind == "noise":
         est.scale, est.rule = size / 3.0, "a third of the signal's range (a 3-sigma peak spans it)"
     elif est.kind == "quantisation":
-        # a step of the whole range would leave a two-level signal exact; 2/3 of it errs by a third
-        est.scale, est.rule = 2.0 * size / 3.0, "2/3 of the signal's range"
+        # errors up to 0.9 ranges; a step of exactly 1 or 2 ranges puts a two-level signal's ends
+        # on the grid or on a rounding tie
+        est.scale, est.rule = 1.8 * size, "1.8 x the signal's range"
     else:
         est.scale, est.rule = size, "the signal's range"
     return est
@@ -259,14 +310,9 @@ def _parametric(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Es
 def apply(netlist: Netlist, estimates: list[Estimate]) -> Netlist:
     """The netlist with the estimated scales and their derivation written into the fault records."""
     by_name = {e.fault: e for e in estimates if e.estimated}
-    faults = [f.model_copy(update={"scale": _round(by_name[f.name].scale), "scale_method": by_name[f.name].record()})
+    faults = [f.model_copy(update={"scale": by_name[f.name].scale, "scale_method": by_name[f.name].record()})
               if f.name in by_name else f for f in netlist.faults]
     out = netlist.model_copy(update={"faults": faults})
     out._source = netlist.source
     return out
-
-
-def _round(x: float) -> float:
-    """Four significant digits: a scale is an order of magnitude, not a measurement."""
-    return float(f"{x:.4g}")
 

@@ -7,13 +7,16 @@ Per fault, its primary feature is measured in the nominal run and in runs at int
   MAX_FRACTION of its nominal value; for accuracy loss, the deviation reaches a quarter of the
   signal's range);
 - sensitive: at intensity 0.1 the feature changes by more than SENSITIVE_CHANGE but is not yet
-  maximal;
+  maximal (for sticking the change is that of the node's travel, integral |v| dt: a node moving
+  from the start keeps its initial peak speed under any drag);
 - solvable: the run at intensity 1 succeeds in less than TIME_FACTOR times the nominal run's
   simulation time (compilation excluded on both sides; the nominal time counts as at least
   TIME_FLOOR, below which timer and call overheads, not stiffness, decide the ratio).
 
 Features that a fault pulls down are measured after SETTLE_FRACTION of the run: a moving mass
-needs time to stop, a charged capacitor to discharge.
+needs time to stop, a charged capacitor to discharge. A stuck node's speed and a contact's flow are
+judged by their peak; efforts by their time-averaged magnitude, so that the transient after a step of a
+source (before the short takes hold) does not count as the node's level.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.scale.estimate import ACROSS_COMPONENT, CONTACTS, GROUNDING, SIGNAL_RANGE, Estimate
-from sra_aug.scale.nominal import Nominal, peak, timed_run, with_all_outputs
+from sra_aug.scale.nominal import Nominal, integral, peak, timed_run, with_all_outputs
 
 MAX_FRACTION = 0.01
 SENSITIVE_CHANGE = 0.05
@@ -69,19 +72,32 @@ class Check:
 Feature = Callable[[Nominal], float]
 
 
-def feature_of(f: Fault, est: Estimate, nominal: Nominal, full) -> tuple[str, Feature, bool] | None:
-    """(description, feature of a run, True when the maximal effect is a deviation *growing* to the
-    signal's range) for the fault's kind, or None where the kind has no verifiable claim."""
+@dataclass(frozen=True)
+class Claim:
+    """What is measured for one fault: its primary feature, and (sticking) a second feature for the
+    sensitivity claim. ``growing``: the maximal effect is a deviation growing to the signal's range."""
+
+    what: str
+    feature: Feature
+    sensitivity: Feature | None = None
+    growing: bool = False
+
+
+def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
+    """The claim checked for the fault's kind, or None where the kind has no verifiable claim."""
     key = (f.fault_class, f.domain, f.kind)
+    settled = f"after {SETTLE_FRACTION:.0%} of the run"
     if key[0] == "connector" and key[2] == "sticking":
         comp, port = f.target.rsplit(".", 1)
-        return f"peak speed of {f.target} after {SETTLE_FRACTION:.0%} of the run", \
-            lambda r: _settled_peak(r, r.effort(comp, port, across_only=True)), False
+        # a node moving from the start keeps its early peak at 0.1: its travel shows the drag
+        return Claim(f"peak speed of {f.target} {settled} (sensitivity: travel)",
+                     lambda r: _settled_peak(r, r.effort(comp, port, across_only=True)),
+                     lambda r: integral(r.result.time, np.abs(r.effort(comp, port, across_only=True))))
     if key in GROUNDING:
         ref = float(full.components[f.element].params[GROUNDING[key]]) if GROUNDING[key] else 0.0
         comp, port = f.target.rsplit(".", 1)
-        return f"peak effort of {f.target} against its reference after {SETTLE_FRACTION:.0%}", \
-            lambda r: _settled_peak(r, r.effort(comp, port, ref, across_only=True)), False
+        return Claim(f"mean |effort| of {f.target} against its reference {settled}",
+                     lambda r: _settled_mean(r, r.effort(comp, port, ref, across_only=True)))
     if f.fault_class == "bridge" or key in ACROSS_COMPONENT:
         if f.fault_class == "bridge":
             a, _, b = f.target.partition("~")
@@ -89,22 +105,35 @@ def feature_of(f: Fault, est: Estimate, nominal: Nominal, full) -> tuple[str, Fe
             ports = [p.name for p in nominal.model.components[f.target].type.ports if p.domain == f.domain]
             a, b = (f"{f.target}.{p}" for p in ports[:2])
         (ca, pa), (cb, pb) = a.rsplit(".", 1), b.rsplit(".", 1)
-        return f"peak effort difference {a} - {b} after {SETTLE_FRACTION:.0%}", \
-            lambda r: _settled_peak(r, r.effort(ca, pa, across_only=True) - r.effort(cb, pb, across_only=True)), False
+        return Claim(f"mean |effort difference| {a} - {b} {settled}",
+                     lambda r: _settled_mean(r, r.effort(ca, pa, across_only=True)
+                                             - r.effort(cb, pb, across_only=True)))
     if key in CONTACTS:
         comp, port = f.target.rsplit(".", 1)
-        return f"peak flow through {f.target} after {SETTLE_FRACTION:.0%}", lambda r: _settled_peak(r, r.flow(comp, port)), False
+        # the peak: a charging capacitor takes the same charge through any contact that is not open
+        return Claim(f"peak flow through {f.target} {settled}", lambda r: _settled_peak(r, r.flow(comp, port)))
     if key in SIGNAL_RANGE:
-        return f"peak deviation of {f.element}.y from {f.target}", \
-            lambda r: peak(r.signal(f"{f.element}.y") - r.signal(f"{f.element}.u")), True
+        return Claim(f"peak deviation of {f.element}.y from {f.target}",
+                     lambda r: peak(r.signal(f"{f.element}.y") - r.signal(f"{f.element}.u")), growing=True)
     return None
 
 
-def _settled_peak(r: Nominal, x: np.ndarray) -> float:
+def _settled(r: Nominal, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     t = r.result.time
-    if not t.size:
-        return 0.0
-    return peak(x[t >= t[0] + SETTLE_FRACTION * (t[-1] - t[0])])
+    keep = t >= t[0] + SETTLE_FRACTION * (t[-1] - t[0]) if t.size else np.zeros(0, bool)
+    return t[keep], x[keep]
+
+
+def _settled_peak(r: Nominal, x: np.ndarray) -> float:
+    return peak(_settled(r, x)[1])
+
+
+def _settled_mean(r: Nominal, x: np.ndarray) -> float:
+    """Time average of |x| over the settled window: the level a fault pulls down, not the
+    transient an event (a step, a switch) leaves before it takes hold."""
+    t, y = _settled(r, x)
+    span = float(t[-1] - t[0]) if t.size > 1 else 0.0
+    return integral(t, np.abs(y)) / span if span > 0 else peak(y)
 
 
 def verify(netlist: Netlist, estimates: list[Estimate], nominal: Nominal, full,
@@ -115,55 +144,66 @@ def verify(netlist: Netlist, estimates: list[Estimate], nominal: Nominal, full,
     rows = []
     for est in estimates:
         f = faults[est.fault]
-        if not est.estimated:
-            continue
-        feat = feature_of(f, est, nominal, full)
-        if feat is None:
+        claim = claim_of(f, nominal, full) if est.estimated else None
+        if claim is None:
             continue
         if progress:
             progress(f"verifying {f.name}")
-        rows.append(_check(recorded, f, est, nominal, *feat))
+        rows.append(_check(recorded, f, est, nominal, claim))
     return rows
 
 
-def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, what: str, feature: Feature,
-           growing: bool) -> Check:
+def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, claim: Claim) -> Check:
     field = "active" if f.active is not None else "intensity"
     full_value = True if field == "active" else 1.0
-    nom = 0.0 if growing else feature(nominal)  # an accuracy-loss element is elided when neutral: y = u
-    at_1, seconds, message = _run(netlist, nominal, {f"{f.name}.{field}": full_value}, feature)
-    ratio = seconds / max(nominal.seconds, TIME_FLOOR) if seconds is not None else None
-    solvable = at_1 is not None and ratio is not None and ratio < TIME_FACTOR
-    size = (est.figures.get("range") or est.figures.get("peak", 0.0)) if growing else nom
+    # an accuracy-loss element is elided when neutral (y = u): its nominal deviation is 0
+    nom = 0.0 if claim.growing else claim.feature(nominal)
+    size = (est.figures.get("range") or est.figures.get("peak", 0.0)) if claim.growing else nom
 
     def reached(v: float | None) -> bool:
         if v is None:
             return False
-        return v >= DEVIATION_FRACTION * size if growing else v < MAX_FRACTION * nom
+        return v >= DEVIATION_FRACTION * size if claim.growing else v < MAX_FRACTION * nom
 
-    def changed(v: float | None) -> bool:
-        return v is not None and abs(v - (0.0 if growing else nom)) > SENSITIVE_CHANGE * size
-
-    maximal = reached(at_1)
-    sensitive = None
-    at_01 = None
+    run_1 = _run(netlist, nominal, {f"{f.name}.{field}": full_value}, claim)
+    ratio = run_1.seconds / max(nominal.seconds, TIME_FLOOR) if run_1.seconds is not None else None
+    solvable = run_1.value is not None and ratio is not None and ratio < TIME_FACTOR
+    message = run_1.message
+    sensitive = at_01 = None
     if field == "intensity":
-        at_01, _, msg01 = _run(netlist, nominal, {f"{f.name}.intensity": 0.1}, feature)
-        sensitive = changed(at_01) and not reached(at_01)
-        message = message or msg01
+        run_01 = _run(netlist, nominal, {f"{f.name}.intensity": 0.1}, claim)
+        at_01 = run_01.value
+        if claim.sensitivity is not None:
+            base = claim.sensitivity(nominal)
+            changed = run_01.second is not None and abs(run_01.second - base) > SENSITIVE_CHANGE * base
+        else:
+            changed = at_01 is not None and abs(at_01 - nom) > SENSITIVE_CHANGE * size
+        sensitive = changed and not reached(at_01)
+        message = message or run_01.message
     if ratio is not None and not ratio < TIME_FACTOR:
         message = message or f"intensity 1 took {ratio:.1f}x the nominal time"
-    return Check(f.name, f.kind, float(est.scale), what, nom, at_1, at_01, maximal, sensitive, ratio, solvable, message)
+    return Check(f.name, f.kind, float(est.scale), claim.what, nom, run_1.value, at_01, reached(run_1.value),
+                 sensitive, ratio, solvable, message)
 
 
-def _run(netlist: Netlist, nominal: Nominal, overrides: dict, feature: Feature):
-    """(feature, simulation seconds, message) of one run; (None, None, why) when the solver failed."""
+@dataclass
+class _Run:
+    value: float | None
+    second: float | None
+    seconds: float | None
+    message: str
+
+
+def _run(netlist: Netlist, nominal: Nominal, overrides: dict, claim: Claim) -> _Run:
+    """The claim's features of one run, with its simulation time; None values when the solver failed."""
     try:
         result, seconds = timed_run(netlist, overrides)
     except SimulationError as err:
-        return None, None, f"solver failed: {err}"
+        return _Run(None, None, None, f"solver failed: {err}")
     except (ArithmeticError, ValueError) as err:  # numerical breakdown the solver did not catch itself
-        return None, None, f"solver failed: {type(err).__name__}: {err}"
+        return _Run(None, None, None, f"solver failed: {type(err).__name__}: {err}")
     if not result.ok:
-        return None, None, f"solver failed: {result.message}"
-    return feature(Nominal(result, nominal.model, seconds)), seconds, ""
+        return _Run(None, None, None, f"solver failed: {result.message}")
+    view = Nominal(result, nominal.model, seconds)
+    second = claim.sensitivity(view) if claim.sensitivity is not None else None
+    return _Run(claim.feature(view), second, seconds, "")

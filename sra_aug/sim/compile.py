@@ -235,7 +235,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         stages={
             "flat": lambda: "\n".join(f"0 = {ex.to_str(e)}    # {o}" for e, o in zip(flat.equations, flat.origins)),
             "alias": lambda: _alias_text(flat, table, ar),
-            "blt": lambda: _blocks_text(blocks, states),
+            "blt": lambda: _with_relations(_blocks_text(blocks, states), rels),
         },
         source=source, fns=fns, n_newton=len(newton_blocks),
         newton_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in newton_blocks],
@@ -508,6 +508,13 @@ def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):
         for j in cols:
             sp[i, j] = True
     return sp.tocsr()
+
+
+def _with_relations(text: str, rels) -> str:
+    """Mode symbols written as the relations they hold (highest index first: __mode.12 before .1)."""
+    for k in range(len(rels) - 1, -1, -1):
+        text = text.replace(f"__mode.{k}", f"[{ex.to_str(rels[k])}]")
+    return text
 
 
 def _blocks_text(blocks, states) -> str:

@@ -33,16 +33,86 @@ class IndexOneSystem:
 
 
 def _max_matching(g, enodes) -> dict:
-    """Hopcroft-Karp on integer node labels, mapped back.
+    """Maximum matching of the bipartite graph g (equations ``enodes`` on one side), both ways.
 
-    networkx iterates sets of nodes; for tuples of strings their order depends on PYTHONHASHSEED,
-    so a different maximum matching (and different generated code, different last digits) came out
-    in each process. Integer labels hash to themselves: the same matching everywhere.
+    Greedy assignment, then an augmenting-path search from each unmatched equation, iterative
+    and in insertion order. networkx's Hopcroft-Karp recurses once per step of an augmenting path
+    (a 1,000-mass chain exceeds Python's recursion limit) and iterates sets of nodes, whose order
+    for tuples of strings depends on PYTHONHASHSEED: the same model must give the same matching
+    (and the same generated code) in every process.
     """
-    nodes = list(g.nodes)
-    index = {n: k for k, n in enumerate(nodes)}
-    m = nx.bipartite.hopcroft_karp_matching(nx.relabel_nodes(g, index), top_nodes=[index[e] for e in enodes])
-    return {nodes[a]: nodes[b] for a, b in m.items()}
+    adj = g.adj
+    mate = _greedy(adj, enodes)
+    for e in enodes:
+        if e in mate:
+            continue
+        # depth-first search for an alternating path ending in a free variable
+        seen = set()
+        stack = [(e, iter(adj[e]))]
+        path: list = []
+        while stack:
+            node, it = stack[-1]
+            step = None
+            for v in it:
+                if v not in seen:
+                    step = v
+                    break
+            if step is None:
+                stack.pop()
+                if path:
+                    path.pop()
+                continue
+            seen.add(step)
+            path.append(step)
+            owner = mate.get(step)
+            if owner is None:
+                for (eq, _), var in zip(stack, path):
+                    mate[var] = eq
+                    mate[eq] = var
+                break
+            stack.append((owner, iter(adj[owner])))
+    return mate
+
+
+def _greedy(adj, enodes) -> dict:
+    """Karp–Sipser start: match a vertex with one free neighbour first (that choice is never
+    wrong), else the next free equation in order. On causal chains this leaves next to nothing
+    for the augmenting searches, which would otherwise each cross half the model."""
+    from collections import deque
+
+    mate: dict = {}
+    deg = {n: len(adj[n]) for n in adj}
+    queue = deque(n for n in adj if deg[n] == 1)
+
+    def take(a, b) -> None:
+        mate[a], mate[b] = b, a
+        for x in (a, b):
+            for y in adj[x]:
+                if y not in mate:
+                    deg[y] -= 1
+                    if deg[y] == 1:
+                        queue.append(y)
+
+    order = iter(enodes)
+    while True:
+        while queue:
+            n = queue.popleft()
+            if n in mate:
+                continue
+            free = next((y for y in adj[n] if y not in mate), None)
+            if free is not None:
+                take(n, free)
+        e = next((e for e in order if e not in mate), None)
+        if e is None:
+            return mate
+        free = next((y for y in adj[e] if y not in mate), None)
+        if free is not None:
+            take(e, free)
+
+
+def _order(s: ex.Expr) -> tuple:
+    """Symbols in a fixed order: free_symbols is a set ordered by memory address."""
+    return s.args
 
 
 def _is_var(s: ex.Expr, is_parameter) -> bool:
@@ -56,7 +126,7 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
     hmax: dict[str, int] = defaultdict(int)
     incid: list[list[ex.Expr]] = []
     for e in eqs:
-        vs = [s for s in ex.free_symbols(e) if _is_var(s, is_parameter)]
+        vs = sorted((s for s in ex.free_symbols(e) if _is_var(s, is_parameter)), key=_order)
         incid.append(vs)
         for s in vs:
             hmax[s.args[0]] = max(hmax[s.args[0]], s.args[1])
@@ -98,7 +168,7 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
                 d = ex.time_derivative(eqs[i], is_parameter)
                 eqs.append(d)
                 origins.append(f"derivative of ({origins[i]})")
-                vs = [s for s in ex.free_symbols(d) if _is_var(s, is_parameter)]
+                vs = sorted((s for s in ex.free_symbols(d) if _is_var(s, is_parameter)), key=_order)
                 incid.append(vs)
                 for s in vs:
                     hmax[s.args[0]] = max(hmax[s.args[0]], s.args[1])

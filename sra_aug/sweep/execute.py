@@ -132,6 +132,11 @@ def run_sweep(
         thresholds: list[Threshold] = []
         if threshold_tol is not None:
             thresholds = search_thresholds(plan.axes, model.requirements, store.by_key, run, threshold_tol)
+    except InputError:
+        if not store.by_id:  # bad input before any row: leave nothing behind
+            journal.remove()
+            sidecar(table, "manifest.json").unlink(missing_ok=True)
+        raise
     finally:
         journal.close()
     final = make_table(plan.columns, model.requirements, store.by_id.values())

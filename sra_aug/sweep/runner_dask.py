@@ -77,8 +77,12 @@ class DaskRunner:
             in_flight[fut] = (chunk, alone)
             return fut
 
+        # at least 8 tasks per worker keep them all busy to the end, but never under 10 scenarios
+        # per task, where Dask's per-task cost would start to show
+        workers = max(1, len(client.scheduler_info().get("workers", {})))
+        size = min(self.chunk_size, max(10, -(-len(scenarios) // (8 * workers))))
         in_flight: dict = {}
-        pending = as_completed([submit(c, False) for c in chunks(scenarios, self.chunk_size)])
+        pending = as_completed([submit(c, False) for c in chunks(scenarios, size)])
         suspects: deque[Scenario] = deque()
         try:
             for fut in pending:

@@ -15,6 +15,7 @@ component that carries it, drawing the seeded random quantities of the scenario 
 from __future__ import annotations
 
 import difflib
+import math
 from typing import Any
 
 import numpy as np
@@ -215,11 +216,16 @@ def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
                                  f"'faults.{carrier.type}' or a fault element)", where)
         if isinstance(params[f"{pre}scale"], str):
             unit = ctype.parameter(f"{pre}scale").unit
-            params[f"{pre}scale"] = _number(params[f"{pre}scale"], unit, f"fault '{fault.name}': scale")
-            if not params[f"{pre}scale"] > 0:
-                raise InputError(f"fault '{fault.name}': scale must be positive", where)
+            try:
+                params[f"{pre}scale"] = _number(params[f"{pre}scale"], unit, f"fault '{fault.name}': scale")
+            except InputError as err:
+                raise InputError(err.message, where) from None
         for local, value in params.items():
-            problem = ctype.parameter(local).check_bounds(value) if isinstance(value, float) else None
+            if not isinstance(value, float):
+                continue
+            problem = ctype.parameter(local).check_bounds(value)
+            if not math.isfinite(value):  # NaN passes every bound
+                problem = f"parameter '{local}' must be a finite number, got {value}"
             if problem is not None:
                 raise InputError(f"fault '{fault.name}': {problem}", where)
         drive = f"{carrier.name}.u_fault"

@@ -28,6 +28,7 @@ from sra_aug.library.types import ComponentType, UnknownTypeError
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
 from sra_aug.netlist.scalars import resolve_scalar
+from sra_aug.netlist.xml_io import refuse_doctype
 from sra_aug.netlist.ssp import schema
 from sra_aug.netlist.ssp.mapping import (
     ANN_COMPONENT, ANN_MODEL, ANN_PORT, ANN_SUBSYSTEM, ANN_TABLE, ANN_WRITTEN, ANNOTATION_PREFIX, MODEL_SECTIONS, SRA_NS,
@@ -508,18 +509,9 @@ class _Reader:
         return doc
 
 
-def _check_hardened(data: bytes, file: str) -> None:
-    for marker in (b"<!DOCTYPE", b"<!ENTITY"):
-        at = data.find(marker)
-        if at >= 0:
-            line = data[:at].count(b"\n") + 1
-            col = at - data.rfind(b"\n", 0, at)
-            raise InputError("a DOCTYPE or entity declaration is not allowed", SourcePos(file=file, line=line, col=col))
-
-
 def parse(data: bytes, file: str) -> etree._Element:
     """The root element of an SSD file, hardened; XML syntax errors are located."""
-    _check_hardened(data, file)
+    refuse_doctype(data, file)
     parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
                              huge_tree=False, remove_comments=True, remove_pis=True)
     try:
