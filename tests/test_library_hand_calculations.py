@@ -151,3 +151,35 @@ def test_crossflow_bridge_conducts_intensity_times_scale_times_the_pressure_diff
     r = simulate(text)
     assert np.allclose(r["x.port_a.q"], 0.3 * 1e-9 * 40e5, rtol=1e-9)
     assert np.allclose(r["a.port.q"], -0.3 * 1e-9 * 40e5, rtol=1e-9)
+
+
+def test_loose_contact_at_half_intensity_in_a_voltage_divider():
+    # R_contact = (R_closed + scale*a)/(1 - a) = (1e-6 + 50)/0.5 = 100.000002 Ohm in series with 100 Ohm:
+    # the load sees 10 V * 100/(100 + 100.000002)
+    text = model(
+        "  - {name: src, type: electrical.ConstantVoltage, params: {V: 10}}\n"
+        "  - {name: load, type: electrical.Resistor, params: {R: 100}}\n"
+        "  - {name: gnd, type: electrical.Ground}\n"
+        "  - {name: lc, type: faults.electrical.LooseContact}\n"
+        "  - {name: C, type: electrical.Capacitor, params: {C: 1 nF}, init: {v: 0}}\n",
+        "  - [src.p, lc.p]\n  - [lc.n, load.p, C.p]\n  - [load.n, src.n, gnd.p, C.n]\n", t_end=1e-5,
+        extra="faults:\n  - {name: lc, class: connector, kind: loose_contact, domain: electrical, target: load.p, "
+              "element: lc, scale: 100.0, intensity: 0.5}\n")
+    r = simulate(text)
+    r_contact = (1e-6 + 100.0 * 0.5) / 0.5
+    assert final(r, "load.v") == pytest.approx(10.0 * 100.0 / (100.0 + r_contact), rel=1e-6)
+    assert final(r, "lc.p.i") == pytest.approx(final(r, "load.i"), rel=1e-6)
+
+
+def test_leak_balances_the_inflow_at_the_pressure_it_drains_against():
+    # q_in = a*scale*(p - p_tank): p = 1 bar + 2e-5/(0.5*4e-11) = 1e5 + 1e6 Pa
+    text = model(
+        "  - {name: q, type: hydraulic.FlowSource, params: {q: 2e-5}}\n"
+        "  - {name: vol, type: hydraulic.Volume, params: {V: 1e-4, K: 1e9}, init: {p: 1e5}}\n"
+        "  - {name: leak, type: faults.hydraulic.Leakage, params: {p_tank: 1 bar}}\n",
+        "  - [q.port, vol.port, leak.port]\n", t_end=0.1,  # tau = V/(K*a*scale) = 5 ms
+        extra="faults:\n  - {name: leak, class: connector, kind: leakage, domain: hydraulic, target: vol.port, "
+              "element: leak, scale: 4e-11, intensity: 0.5}\n")
+    r = simulate(text)
+    assert final(r, "vol.p") == pytest.approx(1.1e6, rel=1e-6)
+    assert final(r, "leak.port.q") == pytest.approx(2e-5, rel=1e-6)

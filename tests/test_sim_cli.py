@@ -120,3 +120,10 @@ def test_failed_simulation_exits_3_and_writes_the_partial_result(runner, rc, tmp
     assert r.exit_code == 3 and "solver failed at t = 0.25" in r.stderr
     assert r.stdout == ""
     np.testing.assert_array_equal(read_result(out)["C1.v"], [0.0, 1.0])
+
+
+def test_simulate_plots_the_kept_signals(runner, rc, tmp_path):
+    png = tmp_path / "rc.png"
+    r = runner.invoke(app, ["simulate", str(rc), "--vars", "C1.v", "--plot", str(png)])
+    assert r.exit_code == 0, r.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -67,3 +67,20 @@ def test_generated_code_is_the_same_in_every_process(tmp_path):
     outs = {subprocess.run([sys.executable, "-c", prog, str(model)], capture_output=True, text=True, check=True,
                            env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout for seed in ("1", "2")}
     assert len(outs) == 1 and "def derivatives" in outs.pop()
+
+
+def test_table_parameters_are_runtime_lookups():
+    from sra_aug import expr as ex
+    from sra_aug.library.types import Parameter, Variable, define
+
+    lookup = define("test.Lookup", "y = tab(time), z with der(z) = slope of tab",
+                    parameters=(Parameter("tab", "", ((0.0, 0.0), (1.0, 2.0), (2.0, 2.0)), "rows", kind="table"),),
+                    variables=(Variable("y", "", "value"), Variable("z", "", "integral of y")),
+                    equations=lambda s: [s.y - s.table("tab", s.time), ex.der(s.z) - s.y])
+    cm = compile_model(model([comp("L", lookup)], [], t_end=2.0, interval=0.25))
+    r = cm.simulate()
+    t = r.time
+    np.testing.assert_allclose(r["L.y"], np.interp(t, [0, 1, 2], [0, 2, 2]), atol=1e-12)
+    np.testing.assert_allclose(r["L.z"], np.where(t < 1, t ** 2, 1 + 2 * (t - 1)), atol=1e-5)
+    other = cm.simulate({"L.tab": [[0.0, 1.0], [2.0, 1.0]]})
+    np.testing.assert_allclose(other["L.y"], 1.0)
