@@ -183,3 +183,29 @@ def test_leak_balances_the_inflow_at_the_pressure_it_drains_against():
     r = simulate(text)
     assert final(r, "vol.p") == pytest.approx(1.1e6, rel=1e-6)
     assert final(r, "leak.port.q") == pytest.approx(2e-5, rel=1e-6)
+
+
+def test_two_capacitors_share_their_charge():
+    # charge is conserved: v = C1*V0/(C1 + C2) = 4 V on both; tau = R*C1*C2/(C1 + C2) = 1.2 ms
+    text = model(
+        "  - {name: C1, type: electrical.Capacitor, params: {C: 2 uF}, init: {v: 10}}\n"
+        "  - {name: C2, type: electrical.Capacitor, params: {C: 3 uF}, init: {v: 0}}\n"
+        "  - {name: R, type: electrical.Resistor, params: {R: 1 kOhm}}\n"
+        "  - {name: G, type: electrical.Ground}\n",
+        "  - [C1.p, R.p]\n  - [R.n, C2.p]\n  - [C1.n, C2.n, G.p]\n", t_end=0.05)
+    r = simulate(text)
+    charge = 2e-6 * r["C1.v"] + 3e-6 * r["C2.v"]
+    assert np.allclose(charge, 2e-5, rtol=1e-6)
+    assert final(r, "C1.v") == pytest.approx(4.0, rel=1e-6) and final(r, "C2.v") == pytest.approx(4.0, rel=1e-6)
+
+
+def test_rigidly_joined_masses_share_one_acceleration_and_pass_on_the_force():
+    # a = F/(m1 + m2) = 2 m/s2; the joint carries m2*a = 8 N
+    text = model(
+        "  - {name: F, type: translational.ConstantForce, params: {F: 10}}\n"
+        "  - {name: m1, type: translational.Mass, params: {m: 1}, init: {s: 0, v: 0}}\n"
+        "  - {name: m2, type: translational.Mass, params: {m: 4}}\n",
+        "  - [F.flange, m1.flange_a]\n  - [m1.flange_b, m2.flange_a]\n", t_end=1.0)
+    r = simulate(text)
+    assert np.allclose(r["m2.v"], 2.0 * r.time, rtol=1e-6, atol=1e-9)
+    assert np.allclose(r["m2.flange_a.f"], 8.0, rtol=1e-9)
