@@ -35,12 +35,40 @@ Number = Union[int, float]
 _INTERN: dict[tuple, "Expr"] = {}
 
 
-def _digest(*parts: object) -> bytes:
-    h = hashlib.blake2b(digest_size=8)
-    for p in parts:
-        h.update(repr(p).encode() if not isinstance(p, bytes) else p)
-        h.update(b"\x00")
-    return h.digest()
+# a small integer per node kind for the structural key
+_KIND_CODE = {k: i for i, k in enumerate(
+    ("const", "sym", "add", "mul", "pow", "fn", "rel", "bool", "and", "or", "not", "if", "table", "tableslope"))}
+_NAME_CODE: dict[str, int] = {}
+
+
+def _name_code(name: str) -> int:
+    """A process-independent integer for a name (str hashes are salted per process)."""
+    code = _NAME_CODE.get(name)
+    if code is None:
+        code = _NAME_CODE[name] = int.from_bytes(hashlib.blake2b(name.encode(), digest_size=8).digest(), "little")
+    return code
+
+
+_NAN_CODE = _name_code("not a number")
+
+
+def _part(a) -> object:
+    """The key material of one argument: children by their key, names by their code, numbers as
+    they are (int, float and tuple hashes are not salted; NaN hashes by identity, so it gets a code)."""
+    if isinstance(a, Expr):
+        return a.key
+    if isinstance(a, str):
+        return _name_code(a)
+    if isinstance(a, tuple):
+        return tuple(_part(x) for x in a)
+    if a != a:
+        return _NAN_CODE
+    return a
+
+
+def _structural_key(kind: str, args: tuple) -> int:
+    """Deterministic 64-bit key of a new node from its kind and its (already keyed) children."""
+    return hash((_KIND_CODE[kind], *(_part(a) for a in args)))
 
 
 class Expr:
@@ -50,9 +78,9 @@ class Expr:
 
     kind: str
     args: tuple
-    key: bytes
+    key: int
 
-    def __new__(cls, kind: str, args: tuple, key: bytes):
+    def __new__(cls, kind: str, args: tuple):
         ident = (kind, args)
         found = _INTERN.get(ident)
         if found is not None:
@@ -60,9 +88,9 @@ class Expr:
         self = object.__new__(cls)
         self.kind = kind
         self.args = args
-        self.key = key
+        # the key is built only for a new node, from the keys of its interned children: O(1) per node
+        self.key = self._hash = _structural_key(kind, args)
         self._free = None
-        self._hash = int.from_bytes(key, "little")
         _INTERN[ident] = self
         return self
 
@@ -139,7 +167,7 @@ def const(value: Number) -> Expr:
     v = float(value)
     if v == 0.0:
         v = 0.0  # fold -0.0
-    return Expr("const", (v,), _digest("c", v))
+    return Expr("const", (v,))
 
 
 ZERO = const(0.0)
@@ -148,7 +176,7 @@ ONE = const(1.0)
 
 def sym(name: str, order: int = 0) -> Expr:
     """A named scalar; ``order`` > 0 is its ``order``-th time derivative."""
-    return Expr("sym", (name, order), _digest("s", name, order))
+    return Expr("sym", (name, order))
 
 
 TIME = sym("time")
@@ -197,7 +225,7 @@ def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
         return items[0][1]
     c0 = 0.0 if c0 == 0.0 else c0
-    return Expr("add", (c0, items), _digest("a", c0, *(repr(c).encode() + t.key for c, t in items)))
+    return Expr("add", (c0, items))
 
 
 def add(*xs: Expr | Number) -> Expr:
@@ -232,7 +260,7 @@ def _make_mul(coef: float, factors: dict[Expr, Expr]) -> Expr:
     if len(items) == 1:
         core = items[0]
     else:
-        core = Expr("mul", tuple(items), _digest("m", *(f.key for f in items)))
+        core = Expr("mul", tuple(items))
     if core.kind == "add":
         return add(mul(coef, core.args[0]), *(mul(coef * c, t) for c, t in core.args[1]))
     if coef == 1.0:
@@ -296,7 +324,7 @@ def power(base: Expr | Number, exponent: Expr | Number) -> Expr:
             return mul(c ** n, power(t, n))
     elif base.kind == "const" and base.args[0] == 1.0:
         return ONE
-    return Expr("pow", (base, exponent), _digest("p", base.key, exponent.key))
+    return Expr("pow", (base, exponent))
 
 
 # elementary functions ----------------------------------------------------------------------
@@ -322,7 +350,7 @@ def fn(name: str, *args: Expr | Number) -> Expr:
             return const(math.nan)
     if name == "sqrt":
         return power(xs[0], 0.5)
-    return Expr("fn", (name, xs), _digest("f", name, *(x.key for x in xs)))
+    return Expr("fn", (name, xs))
 
 
 def sin(x): return fn("sin", x)
@@ -356,11 +384,11 @@ def rel(op: str, lhs: Expr | Number, rhs: Expr | Number) -> Expr:
     if g.kind == "const":
         v = g.args[0]
         return TRUE if (v > 0 or (op == ">=" and v == 0)) else FALSE
-    return Expr("rel", (op, g), _digest("r", op, g.key))
+    return Expr("rel", (op, g))
 
 
-TRUE = Expr("bool", (True,), _digest("b", True))
-FALSE = Expr("bool", (False,), _digest("b", False))
+TRUE = Expr("bool", (True,))
+FALSE = Expr("bool", (False,))
 
 
 def logical_and(a: Expr, b: Expr) -> Expr:
@@ -370,7 +398,7 @@ def logical_and(a: Expr, b: Expr) -> Expr:
         return b
     if b is TRUE:
         return a
-    return Expr("and", (a, b), _digest("&", a.key, b.key))
+    return Expr("and", (a, b))
 
 
 def logical_or(a: Expr, b: Expr) -> Expr:
@@ -380,7 +408,7 @@ def logical_or(a: Expr, b: Expr) -> Expr:
         return b
     if b is FALSE:
         return a
-    return Expr("or", (a, b), _digest("|", a.key, b.key))
+    return Expr("or", (a, b))
 
 
 def logical_not(a: Expr) -> Expr:
@@ -388,7 +416,7 @@ def logical_not(a: Expr) -> Expr:
         return FALSE
     if a is FALSE:
         return TRUE
-    return Expr("not", (a,), _digest("!", a.key))
+    return Expr("not", (a,))
 
 
 def ifelse(cond: Expr, a: Expr | Number, b: Expr | Number) -> Expr:
@@ -400,20 +428,20 @@ def ifelse(cond: Expr, a: Expr | Number, b: Expr | Number) -> Expr:
         return b
     if a is b:
         return a
-    return Expr("if", (cond, a, b), _digest("i", cond.key, a.key, b.key))
+    return Expr("if", (cond, a, b))
 
 
 def table(name: str, x: Expr | Number) -> Expr:
     """Piecewise-linear interpolation in the table parameter ``name`` (full symbol name, rows of
     (x, y)), holding the end values outside the table's range."""
     x = as_expr(x)
-    return Expr("table", (name, x), _digest("t", name, x.key))
+    return Expr("table", (name, x))
 
 
 def table_slope(name: str, x: Expr | Number) -> Expr:
     """Derivative of :func:`table` with respect to its argument (piecewise constant)."""
     x = as_expr(x)
-    return Expr("tableslope", (name, x), _digest("ts", name, x.key))
+    return Expr("tableslope", (name, x))
 
 
 _CONDITION_KINDS = frozenset({"rel", "bool", "and", "or", "not"})

@@ -146,12 +146,29 @@ def test_numbers_beyond_the_float_range_are_refused(tmp_path, value):
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 5, 55, "parameter 'R': number out of range")
 
 
+def test_an_integer_parameter_beyond_the_float_range_is_refused(tmp_path):
+    bad = RC.replace('{name: G, type: electrical.Ground}',
+                     '{name: G, type: electrical.Ground}\n  - {name: B, type: rotational.Brake, params: {nSurfaces: 0x' + 'f' * 400 + '}}')
+    assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 7, 50, "parameter 'nSurfaces': integer out of range")
+
+
 def test_a_table_entry_beyond_the_float_range_is_refused(tmp_path):
     bad = RC.replace('{name: G, type: electrical.Ground}',
                      '{name: G, type: electrical.Ground}\n  - {name: T, type: signal.Table1D, params: {table: [[0, 1], [1, 0x' + 'f' * 400 + ']]}}')
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 7, 53, "params.table: invalid value [[0, 1], [1, 4446")
     first = runner.invoke(app, ["validate", str(tmp_path / "m.yaml")]).stderr.splitlines()[0]
     assert len(first) < len(str(tmp_path)) + 200  # the 482-digit number is shortened
+
+
+def test_an_output_grid_beyond_memory_is_refused(tmp_path):
+    # 1000 s at 1 ps would be 1e15 samples (7 PiB for the time axis alone)
+    bad = RC + "experiment: {t_end: 1000, interval: 1e-12}\n"
+    assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 10, 37, "gives 1e+15 output points over 1000 s")
+
+
+def test_a_run_whose_span_overflows_is_refused(tmp_path):
+    bad = RC + "experiment: {t_start: -1e308, t_end: 1e308}\n"
+    assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 10, 38, "the span t_end - t_start overflows")
 
 
 def test_duplicate_component_names(tmp_path):

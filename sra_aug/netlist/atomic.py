@@ -20,6 +20,13 @@ def _umask() -> int:
 _FILE_MODE = 0o666 & ~_umask()
 
 
+def _default_mode() -> int:
+    """0666 less the process umask, the mode open() would give a new file."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def atomic_write_bytes(path: str | Path, data: bytes) -> None:
     """Write ``data`` to ``path`` atomically (same-directory temp file + os.replace).
 

@@ -75,6 +75,8 @@ def resolve_value(parameter: Parameter, raw: Any) -> Any:
                     value = int(value)
                 else:
                     raise InputError(f"parameter '{parameter.name}' takes an integer, got {raw!r}")
+            if abs(value) > 2**53:  # the compiled model computes in floats, exact only up to 2**53
+                raise InputError(f"parameter '{parameter.name}': integer out of range (at most 2**53 in size)")
         else:  # choice
             if raw not in parameter.choices:
                 choices = ", ".join(parameter.choices)
@@ -398,6 +400,10 @@ class _Resolver:
         return self.infos[self.components[key[0]].type.name].ports[key[1]]
 
 
+#: Output grid points of one run: 1e7 points are 80 MB per signal, beyond that memory runs out.
+MAX_OUTPUT_POINTS = 10_000_000
+
+
 def _experiment(netlist: Netlist) -> ResolvedExperiment:
     e = netlist.experiment
     smap = netlist.source or SourceMap("<model>")
@@ -413,6 +419,9 @@ def _experiment(netlist: Netlist) -> ResolvedExperiment:
     t_start, t_end = seconds("t_start", e.t_start), seconds("t_end", e.t_end)
     if not t_end > t_start:
         raise InputError(f"experiment: t_end ({t_end:g} s) must be after t_start ({t_start:g} s)", smap.lookup(("experiment", "t_end")))
+    if not math.isfinite(t_end - t_start):
+        raise InputError(f"experiment: the span t_end - t_start overflows ({t_start:g} s .. {t_end:g} s)",
+                         smap.lookup(("experiment", "t_end")))
     for name in ("rtol", "atol"):
         if not getattr(e, name) > 0:
             raise InputError(f"experiment {name} must be positive", smap.lookup(("experiment", name)))
@@ -420,6 +429,10 @@ def _experiment(netlist: Netlist) -> ResolvedExperiment:
     for name, v in (("max_step", max_step), ("interval", interval)):
         if v is not None and not (v > 0 and math.isfinite(v)):
             raise InputError(f"experiment {name} must be positive", smap.lookup(("experiment", name)))
+    if interval is not None and (t_end - t_start) / interval > MAX_OUTPUT_POINTS:
+        raise InputError(f"experiment interval {interval:g} s gives {(t_end - t_start) / interval:.3g} output points "
+                         f"over {t_end - t_start:g} s; at most {MAX_OUTPUT_POINTS:.0e} are written",
+                         smap.lookup(("experiment", "interval")))
     return ResolvedExperiment(t_start, t_end, e.solver, e.rtol, e.atol, max_step, interval, e.init)
 
 

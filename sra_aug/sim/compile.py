@@ -402,6 +402,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
             continue
         if d in opaque or d not in composed:
             analytic = False
+            b0.append(ex.ZERO)
             rest_rows.append(i)
             rest_opaque.append(d)
             rest_exprs.append(d)

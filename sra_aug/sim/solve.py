@@ -49,7 +49,7 @@ class _Run:
             k += len(row)
         vals = f["affine"](p, tb)
         na = len(st.affine_rows)
-        self.b0 = np.array(vals[na:], dtype=float) if len(vals) > na else np.zeros(self.n)
+        self.b0 = np.array(vals[na:], dtype=float).reshape(self.n)  # one offset per state row
         data = np.array(vals[:na], dtype=float)
         from scipy.sparse import csr_matrix
 
