@@ -54,8 +54,18 @@ class CompiledModel:
                  max_step: float | None = None) -> Result:
         """Simulate with the model's experiment, each setting overridable; raises SimulationError
         (with the partial result) when the solver fails."""
-        e = self.model.experiment
         p, tb = self.parameter_vector(params)
+        s = self.settings(t_end=t_end, t_start=t_start, solver=solver, rtol=rtol, atol=atol, interval=interval,
+                          init=init, max_step=max_step)
+        if outputs:
+            self.check_outputs(outputs)
+        return simulate_structure(self.structure, p, tb, s, outputs)
+
+    def settings(self, *, t_end: float | None = None, t_start: float | None = None, solver: str | None = None,
+                 rtol: float | None = None, atol: float | None = None, interval: float | None = None,
+                 init: str | None = None, max_step: float | None = None) -> Settings:
+        """The model's experiment with the given settings overridden (shared by batched runs)."""
+        e = self.model.experiment
         method = _METHODS.get(solver or e.solver)
         if method is None:
             raise InputError(f"unknown solver '{solver}' (known: {', '.join(_METHODS)})")
@@ -69,12 +79,14 @@ class CompiledModel:
         )
         if not s.t_end > s.t_start:
             raise InputError(f"t_end ({s.t_end:g} s) must be after t_start ({s.t_start:g} s)")
-        if outputs:
-            missing = [n for n in outputs if n not in self.structure.output_names]
-            if missing:
-                hint = difflib.get_close_matches(missing[0], self.structure.output_names, n=1)
-                raise InputError(f"unknown variable '{missing[0]}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""))
-        return simulate_structure(self.structure, p, tb, s, outputs)
+        return s
+
+    def check_outputs(self, outputs: list[str]) -> None:
+        """InputError naming the first output that the compiled model does not compute."""
+        missing = [n for n in outputs if n not in self.structure.output_names]
+        if missing:
+            hint = difflib.get_close_matches(missing[0], self.structure.output_names, n=1)
+            raise InputError(f"unknown variable '{missing[0]}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""))
 
     def emit(self, stage: str) -> str:
         """The equations after one compiler stage: flat, alias, blt, or the generated code."""

@@ -150,8 +150,11 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
             while t < t1:
                 t_stop = next((te for te in stops if te > t), t1)
                 if run.n == 0:
-                    segments.append((t, t_stop, None, run.m.copy(), x, x))
-                    status, t_end_seg, x_end = 0, t_stop, x
+                    t_end_seg, fired = _algebraic_crossing(run, t, t_stop, s)
+                    segments.append((t, t_end_seg, None, run.m.copy(), x, x))
+                    status, x_end = (1 if fired else 0), x
+                    if fired:
+                        sol = _Located(t_end_seg, fired, run.n, len(st.state_relations))
                 else:
                     evs = []
                     for j, k in enumerate(st.state_relations):
@@ -206,6 +209,47 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
             except BlockFailure:
                 partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
+
+
+class _Located:
+    """The event fields of a solve_ivp solution for a crossing found without states."""
+
+    def __init__(self, t: float, fired: list[int], n: int, n_rel: int) -> None:
+        self.t_events = [np.array([t]) if j in fired else np.zeros(0) for j in range(n_rel)]
+        self.y_events = [np.zeros((1, n)) if j in fired else np.zeros((0, n)) for j in range(n_rel)]
+
+
+def _algebraic_crossing(run: _Run, t_a: float, t_b: float, s: Settings) -> tuple[float, list[int]]:
+    """A model without states is a function of time in each mode: sample its crossing functions
+    (the output grid, refined to at least 8 samples per output interval), bracket the first
+    change of a relation against its mode and locate it by Brent's method. Returns (time of the
+    first crossing or t_b, the crossing functions that change there)."""
+    from scipy.optimize import brentq
+
+    st = run.st
+    if not st.state_relations:
+        return t_b, []
+    h = (s.interval or (s.t_end - s.t_start) / (DEFAULT_POINTS - 1)) / 8.0
+    tt = np.linspace(t_a, t_b, max(2, int(np.ceil((t_b - t_a) / h)) + 1))
+    x = np.zeros((0, tt.size))
+    g = np.array([np.broadcast_to(np.asarray(v, dtype=float), tt.shape) for v in
+                  st.fns["crossings"](tt, x, run.p, run.tb, run.m, run.g)])
+    first, fired = None, []
+    for j, k in enumerate(st.state_relations):
+        # a relation resting exactly on its threshold keeps its mode, as in the integration
+        flips = np.flatnonzero(((g[j] < 0) if run.m[k] else (g[j] > 0))[1:]) + 1
+        if not flips.size:
+            continue
+        i = flips[0]
+        fun = lambda tau, j=j: float(np.asarray(st.fns["crossings"](tau, np.zeros(0), run.p, run.tb, run.m,  # noqa: E731
+                                                                     run.g)[j]))
+        ga = g[j][i - 1]
+        te = tt[i] if ga == 0.0 or not np.isfinite(ga) else brentq(fun, tt[i - 1], tt[i], xtol=1e-14, rtol=1e-14)
+        if first is None or te < first - 1e-15:
+            first, fired = te, [j]
+        elif abs(te - first) <= 1e-15:
+            fired.append(j)
+    return (t_b, []) if first is None else (float(first), fired)
 
 
 class _Failed(Exception):
