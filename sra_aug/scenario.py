@@ -26,6 +26,15 @@ def run(netlist: Netlist, overrides: dict[str, Any] | None = None, *, t_end: flo
     Raises InputError for an unknown name or a bad value, SimulationError (with the partial
     result) when the solver fails.
     """
+    compiled, params = compiled_scenario(netlist, overrides)
+    return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
+
+
+def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None):
+    """(CompiledModel, runtime parameters in SI) of one scenario: what :func:`run` simulates.
+
+    Scenarios whose compiled models share ``.structure`` can be integrated as one batch
+    (:mod:`sra_aug.sim.batch`)."""
     from sra_aug.library.faults.scenario import prepare
     from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.compile import compile_model
@@ -36,8 +45,7 @@ def run(netlist: Netlist, overrides: dict[str, Any] | None = None, *, t_end: flo
         model_netlist = _with_structural(model_netlist, structural)
     resolved = resolve(model_netlist)
     params = {name: _si_value(resolved, name, raw) for name, raw in values.items()}
-    compiled = compile_model(resolved)
-    return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
+    return compile_model(resolved), params
 
 
 def _split(netlist: Netlist, runtime: dict[str, Any]) -> tuple[dict, dict]:

@@ -109,9 +109,9 @@ def solve_local(type_name: str, known: dict[str, float], structural: dict | None
         vals = {**values, **dict(zip(names, x))}
         return [evaluate(e, vals) for e in eqs]
 
-    x, info, ok, msg = fsolve(residuals, x0, full_output=True, xtol=1e-13)
-    assert ok == 1, msg
-    assert max(abs(r) for r in residuals(x)) < 1e-9 * (1 + max(abs(v) for v in x))
+    x, _, _, msg = fsolve(residuals, x0, full_output=True, xtol=1e-13)
+    # the residual decides: at rounding level fsolve may report "not making good progress"
+    assert max(abs(r) for r in residuals(x)) < 1e-9 * (1 + max(abs(v) for v in x)), msg
     return {n.replace("X.", ""): float(v) for n, v in zip(names, x)}
 
 

@@ -152,6 +152,7 @@ def test_hostile_and_malformed_expressions_are_rejected(text, message):
         ("table(C1.v, 3, [1, 2])", "xs must be a list of at least two numbers"),
         ("table(C1.v, [0, 1, 2], [1, 2])", "xs and ys must have the same number of points"),
         ("pulse_time(C1.v, 0.5, n=1.5)", "n must be a whole number"),
+        ("pulse_time(C1.v, 0.5, n=1e300)", "n must be a whole number from 1 to 1000000"),
         ("C1.v <", "syntax error"),
         ("", "empty expression"),
     ],

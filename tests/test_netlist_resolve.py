@@ -271,6 +271,23 @@ def test_subsystem_errors_point_into_the_right_file(tmp_path):
         resolve(load(tmp_path / "top.yaml"))
 
 
+@pytest.mark.parametrize("target, message", [
+    ("/etc/passwd", "subsystem 's': /etc/passwd: unknown model format '(no suffix)'"),
+    ("/dev/null", "subsystem 's': file '/dev/null' not found"),  # not a regular file
+    (".", "subsystem 's': file '.' not found"),
+])
+def test_a_subsystem_that_is_no_model_file_is_located(tmp_path, target, message):
+    write(tmp_path, {"top.yaml": f"""\
+        sra: 1
+        model: top
+        subsystems:
+          - {{name: s, file: {target}}}
+        """})
+    with pytest.raises(InputError) as info:
+        resolve(load(tmp_path / "top.yaml"))
+    assert str(info.value).startswith(f"{tmp_path / 'top.yaml'}:4:21: {message}")
+
+
 def test_exposing_an_unknown_port(tmp_path):
     write(tmp_path, {"brake.yaml": BRAKE, "top.yaml": """\
         sra: 1

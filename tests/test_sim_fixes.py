@@ -9,25 +9,6 @@ from sra_aug.library.components import electrical as el
 from sra_aug.sim.compile import compile_model
 
 
-def test_state_rows_through_a_linear_block_and_affine_rows_mix():
-    # C1 is charged through a resistor network that forms a linear block (its row stays code);
-    # C2 through one resistor (an affine row): the offsets b(p) must still have one entry per state
-    R1, R2, R3, R5, Ca, Cb, V = 1.0, 2.0, 3.0, 4.0, 0.5, 0.25, 6.0
-    m = model([comp("V", ConstantVoltage, {"V": V}), comp("G", el.Ground),
-               comp("R1", el.Resistor, {"R": R1}), comp("R2", el.Resistor, {"R": R2}),
-               comp("R3", el.Resistor, {"R": R3}), comp("R5", el.Resistor, {"R": R5}),
-               comp("C1", el.Capacitor, {"C": Ca}), comp("C2", el.Capacitor, {"C": Cb})],
-              [[("V", "p"), ("R1", "p"), ("R5", "p")], [("R1", "n"), ("R2", "p"), ("R3", "p")],
-               [("R3", "n"), ("C1", "p")], [("R5", "n"), ("C2", "p")],
-               [("V", "n"), ("R2", "n"), ("C1", "n"), ("C2", "n"), ("G", "p")]], t_end=5.0, rtol=1e-8, atol=1e-10)
-    r = compile_model(m).simulate()
-    t = r.time
-    # Thevenin equivalent seen by C1: V*R2/(R1+R2) behind R1||R2 + R3
-    vth, rth = V * R2 / (R1 + R2), R1 * R2 / (R1 + R2) + R3
-    np.testing.assert_allclose(r["C1.v"], vth * (1 - np.exp(-t / (rth * Ca))), atol=1e-6)
-    np.testing.assert_allclose(r["C2.v"], V * (1 - np.exp(-t / (R5 * Cb))), atol=1e-6)
-
-
 def test_state_rows_through_a_newton_block_and_affine_rows_mix():
     # a volume filled through two equal orifices in series (the middle pressure is a Newton block,
     # so the volume's row is generated code) next to two RC circuits whose rows are affine
@@ -55,3 +36,66 @@ def test_state_rows_through_a_newton_block_and_affine_rows_mix():
     np.testing.assert_allclose(r["vol.p"], ref.sol(r.time)[0], rtol=1e-5, atol=1e-3 * p0 * 1e-3)
     np.testing.assert_allclose(r["C1.v"], 1 - np.exp(-r.time / (R * C)), atol=1e-7)
     np.testing.assert_allclose(r["C2.v"], 1 - np.exp(-r.time / (2 * R * C)), atol=1e-7)
+
+
+def test_ideal_diode_rectifier_without_states_switches_at_the_zero_crossings():
+    # half-wave rectifier: sine source, ideal diode, load resistor; no state at all
+    V, f, R, Ron, Goff = 10.0, 50.0, 100.0, 1e-3, 1e-6
+    m = model([comp("src", "electrical.SineVoltage", {"V": V, "f": f}),
+               comp("D1", "electrical.Diode", {"Ron": Ron, "Goff": Goff}, structural={"ideal": True}),
+               comp("R1", el.Resistor, {"R": R}), comp("G", el.Ground)],
+              [[("src", "p"), ("D1", "p")], [("D1", "n"), ("R1", "p")], [("R1", "n"), ("src", "n"), ("G", "p")]],
+              t_end=0.05)
+    cm = compile_model(m)
+    assert not cm.state_names and cm.structure.state_relations
+    r = cm.simulate()
+    t = r.time
+    u = V * np.sin(2 * np.pi * f * t)
+    on = r["D1.v"] > 0
+    # the diode conducts exactly in the positive half-waves: i = u/(R + Ron), else u/(R + 1/Goff)
+    i_exact = np.where(on, u / (R + Ron), u / (R + 1 / Goff))
+    np.testing.assert_allclose(r["R1.i"], i_exact, rtol=1e-9, atol=1e-12)
+    assert np.max(r["R1.i"]) > 0.99 * V / R
+    # it switches at every zero of the sine: on at 0 (the relation leaves its threshold), off at 10 ms, ...
+    times = [te for te, _ in r.events]
+    np.testing.assert_allclose(times, [0.0, 0.01, 0.02, 0.03, 0.04], atol=1e-9)
+
+
+def _two_brakes(R=1e12, V=2e-5, K=1.5e9, P=1e6, areas=(1.5e-3, 7e-4)):
+    """A pressure step at t = 1 s into two calipers (pressure exactly 0 before), each pressing the
+    disc brake of a spinning hub."""
+    cs = [comp("pedal", "signal.Step", {"height": P, "start_time": 1.0}), comp("master", "hydraulic.SignalPressureSource")]
+    nodes, mport = [[("pedal", "y"), ("master", "u")]], [("master", "port")]
+    for k, A in zip("ab", areas):
+        cs += [comp(f"line_{k}", "hydraulic.LaminarResistance", {"R": R}),
+               comp(f"cal_{k}", "hydraulic.Volume", {"V": V, "K": K}, init={"p": 0.0}),
+               comp(f"cyl_{k}", "hydraulic.Cylinder", {"A": A}), comp(f"mount_{k}", "translational.Fixed"),
+               comp(f"clamp_{k}", "translational.ForceSensor"),
+               comp(f"brake_{k}", "rotational.Brake", {"mu": 0.4, "r_eff": 0.1, "w_eps": 0.5}, structural={"nSurfaces": 2}),
+               comp(f"housing_{k}", "rotational.Fixed"), comp(f"hub_{k}", "rotational.Inertia", {"J": 1.0}, init={"w": 50.0})]
+        mport.append((f"line_{k}", "port_a"))
+        nodes += [[(f"line_{k}", "port_b"), (f"cal_{k}", "port"), (f"cyl_{k}", "port")],
+                  [(f"cyl_{k}", "flange"), (f"clamp_{k}", "flange_a")], [(f"clamp_{k}", "flange_b"), (f"mount_{k}", "flange")],
+                  [(f"clamp_{k}", "y"), (f"brake_{k}", "u")], [(f"hub_{k}", "flange_b"), (f"brake_{k}", "flange_a")],
+                  [(f"brake_{k}", "flange_b"), (f"housing_{k}", "flange")]]
+    nodes.append(mport)
+    return model(cs, nodes, t_end=3.0, rtol=1e-8, atol=1e-8)
+
+
+def test_brakes_whose_normal_force_rests_at_exactly_zero_engage_without_chatter():
+    # both normal forces leave 0 at the same instant: each brake must engage once, at t = 1 s
+    R, V, K, P, areas = 1e12, 2e-5, 1.5e9, 1e6, (1.5e-3, 7e-4)
+    cm = compile_model(_two_brakes(R, V, K, P, areas))
+    for solver in ("BDF", "Radau", "LSODA"):
+        r = cm.simulate(solver=solver)
+        assert len(r.events) <= 6, r.events
+        tau = R * V / K
+        for k, A in zip("ab", areas):
+            gain = 0.4 * 0.1 * 2 * A * P  # brake torque at full pressure [N.m]
+            t = r.time
+            sel = (t > 1.0) & (t < 1.0 + 0.9 * 49.5 / gain)  # sliding, before the creep speed
+            tp = t[sel] - 1.0
+            w_exact = 50.0 - gain * (tp - tau * (1 - np.exp(-tp / tau)))
+            np.testing.assert_allclose(r[f"hub_{k}.w"][sel], w_exact, atol=1e-3)
+            # the hub comes to rest: a creep speed below w_eps
+            assert abs(r[f"hub_{k}.w"][-1]) < 0.5

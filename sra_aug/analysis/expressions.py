@@ -32,6 +32,7 @@ from sra_aug.netlist.model import SourcePos
 MAX_LENGTH = 2000
 MAX_DEPTH = 60
 MAX_EXPONENT = 64.0
+MAX_COUNT = 1_000_000  # the n-th pulse: more than a run can hold, and its text stays short
 
 SCALAR, SIGNAL = "scalar", "signal"
 
@@ -424,8 +425,8 @@ class _Compiler:
             return SCALAR, lambda ctx: value
         if p.kind == "count":
             value = _number(node)
-            if value != int(value) or value < 1:
-                raise _Reject(f"{fname}(): {p.name} must be a whole number >= 1", node)
+            if value != int(value) or not 1 <= value <= MAX_COUNT:
+                raise _Reject(f"{fname}(): {p.name} must be a whole number from 1 to {MAX_COUNT}", node)
             return SCALAR, lambda ctx, n=int(value): n
         if p.kind == "numbers":
             if not isinstance(node, (ast.List, ast.Tuple)) or len(node.elts) < 2:

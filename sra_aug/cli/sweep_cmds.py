@@ -177,6 +177,32 @@ def _thresholds_of(path: Path):
     return read_thresholds(p) if p.exists() else []
 
 
+def _resimulate(sweep_table: Path, table, manifest, scenarios: str):
+    """The sweep's model re-simulated: the nominal run and the chosen scenarios' runs by id."""
+    by_id = {r.scenario: r for r in table.rows}
+    ids = [s.strip() for s in scenarios.split(",") if s.strip()]
+    unknown = [i for i in ids if i not in by_id]
+    if unknown:
+        raise InputError(f"--scenarios: no scenario {unknown[0]!r} in {sweep_table}")
+    path = manifest.get("model", {}).get("path")
+    if not path or not Path(path).exists():
+        raise InputError(f"the sweep's model file {path!r} is not available for re-simulation")
+    smodel = _load_model(Path(path))
+    if smodel.digest != manifest["model"]["digest"]:
+        raise InputError(f"{path} has changed since the sweep was made; the plot would not show its runs")
+    nominal = smodel.simulate({c: (False if c.endswith(".active") else 0.0) for c in table.columns})
+    runs = {i: smodel.simulate(dict(by_id[i].values)) for i in ids}
+    return smodel, nominal, runs, by_id
+
+
+def _signal_names(text: str, option: str, result) -> list[str]:
+    names = [s.strip() for s in text.split(",") if s.strip()]
+    for name in names:
+        if name not in result:
+            raise InputError(f"{option}: no signal {name!r} in the results")
+    return names
+
+
 @app.command()
 @guarded
 def plot(
@@ -184,13 +210,27 @@ def plot(
     out_dir: Path = typer.Option(None, "--out-dir", "-o", help="Folder for the plots (default: <table>_plots beside the table)."),
     formats: str = typer.Option("png,svg", "--format", help="Comma-separated: png, svg."),
     signals: str = typer.Option(None, "--signals", help="Overlay these signals (comma-separated) of --scenarios against the nominal run."),
-    scenarios: str = typer.Option(None, "--scenarios", help="Scenario ids for the overlay (comma-separated)."),
+    scenarios: str = typer.Option(None, "--scenarios", help="Scenario ids for the overlay or the trajectory (comma-separated)."),
+    trajectory: str = typer.Option(
+        None, "--trajectory", help="X,Y[,YAW] signals: draw the path of the nominal run and of --scenarios through the cones of the model's cone check (with YAW: body outlines)."
+    ),
 ) -> None:
-    """Plot requirement results and margins over each fault, heat maps and signal overlays.
+    """Plot requirement results and margins over each fault, heat maps, signal overlays, trajectories.
 
     Example: sra plot sweep.csv --signals v.v,wheel.w --scenarios s000004,s000011
+
+    Example (the paper's Figure 15): sra plot dlc_sweep.csv --trajectory car.x,car.y,car.yaw --scenarios s000020
     """
-    from sra_aug.report.plots import overlay_figure, save_figure, sweep_figures
+    from sra_aug.report.plots import (
+        cones_of,
+        nominal_row_of,
+        overlay_figure,
+        save_figure,
+        scenario_label,
+        sweep_figures,
+        trajectory_data,
+        trajectory_figure,
+    )
 
     fmts = [f.strip() for f in formats.split(",") if f.strip()]
     bad = [f for f in fmts if f not in ("png", "svg")]
@@ -199,27 +239,25 @@ def plot(
     table, manifest = _read_sweep(sweep_table)
     out_dir = out_dir or sweep_table.with_name(f"{sweep_table.stem}_plots")
     figures = sweep_figures(table)
-    if signals or scenarios:
-        if not (signals and scenarios):
-            raise InputError("an overlay needs both --signals and --scenarios")
-        by_id = {r.scenario: r for r in table.rows}
-        ids = [s.strip() for s in scenarios.split(",") if s.strip()]
-        unknown = [i for i in ids if i not in by_id]
-        if unknown:
-            raise InputError(f"--scenarios: no scenario {unknown[0]!r} in {sweep_table}")
-        path = manifest.get("model", {}).get("path")
-        if not path or not Path(path).exists():
-            raise InputError(f"the sweep's model file {path!r} is not available for re-simulation")
-        smodel = _load_model(Path(path))
-        if smodel.digest != manifest["model"]["digest"]:
-            raise InputError(f"{path} has changed since the sweep was made; the overlay would not show its runs")
-        names = [s.strip() for s in signals.split(",") if s.strip()]
-        nominal = smodel.simulate({c: (False if c.endswith(".active") else 0.0) for c in table.columns})
-        runs = {i: smodel.simulate(dict(by_id[i].values)) for i in ids}
-        for name in names:
-            if name not in nominal:
-                raise InputError(f"--signals: no signal {name!r} in the results")
-        figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names)))
+    if signals or trajectory or scenarios:
+        if not scenarios or not (signals or trajectory):
+            raise InputError("--scenarios goes with --signals (an overlay) or --trajectory, and they need --scenarios")
+        if trajectory and not 2 <= len(trajectory.split(",")) <= 3:
+            raise InputError(f"--trajectory: give X,Y or X,Y,YAW signals, not {trajectory!r}")
+        smodel, nominal, runs, by_id = _resimulate(sweep_table, table, manifest, scenarios)
+        if signals:
+            names = _signal_names(signals, "--signals", nominal)
+            figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names)))
+        if trajectory:
+            names = _signal_names(trajectory, "--trajectory", nominal)
+            cones = cones_of(smodel.netlist)
+            if cones is None:
+                eprint("the model has no driving.ConeCheck: the trajectory is drawn without cones")
+            nominal_row = nominal_row_of(table)
+            labelled = {scenario_label(nominal_row, "nominal") if nominal_row else "nominal": nominal}
+            labelled.update({scenario_label(by_id[i]): res for i, res in runs.items() if by_id[i] is not nominal_row})
+            data = trajectory_data(labelled, names[0], names[1], names[2] if len(names) == 3 else None, cones)
+            figures.append(("trajectory", "trajectory through the cones", trajectory_figure(data)))
     written = []
     for stem, _title, fig in figures:
         written += save_figure(fig, out_dir / stem, fmts)

@@ -29,7 +29,7 @@ from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, UnknownTypeError
-from sra_aug.netlist.io import load
+from sra_aug.netlist.io import format_of, load
 from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
 from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
 from sra_aug.netlist.scalars import int_from_text
@@ -267,8 +267,12 @@ class _Resolver:
             raise InputError(f"include cycle: {chain}", pos)
         if len(stack) >= MAX_INCLUDE_DEPTH:
             raise InputError(f"subsystems nested deeper than {MAX_INCLUDE_DEPTH}", pos)
-        if not os.path.exists(file):
+        if not os.path.isfile(file):
             raise InputError(f"subsystem {sub.name!r}: file {sub.file!r} not found", pos)
+        try:
+            format_of(file)
+        except InputError as err:
+            raise InputError(f"subsystem {sub.name!r}: {err.message}", pos) from None
         inner = load(file)
         prefix = parent.prefix + sub.name + "."
         mine: dict[str, dict[str, tuple[Any, SourcePos]]] = {}

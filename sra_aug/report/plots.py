@@ -5,6 +5,8 @@
 * :func:`heatmap_figure` — a requirement's result over a two-fault grid.
 * :func:`overlay_figure` — chosen signals of several scenarios against the nominal run (the
   paper's Figure 16).
+* :func:`trajectory_figure` — the vehicle's path through the cones of its maneuver for several
+  runs, with body outlines (the paper's Figure 15); :func:`trajectory_data` prepares what it draws.
 
 Figures are built with ``matplotlib.figure.Figure`` (no pyplot state, safe in any process) and
 written atomically as PNG or SVG by :func:`save_figure`.
@@ -31,6 +33,23 @@ def nominal_of(column: str):
 def _is_nominal(row: Row, columns: Sequence[str]) -> bool:
     values = dict(row.values)
     return all(values[c] == nominal_of(c) for c in columns)
+
+
+def nominal_row_of(table: SweepTable) -> Row | None:
+    """The table's nominal scenario (every fault at intensity 0 or inactive), if it has one."""
+    return next((r for r in table.rows if _is_nominal(r, table.columns)), None)
+
+
+def scenario_label(row: Row, name: str | None = None) -> str:
+    """``s000020 leakage1.intensity=1: violates displ, general`` — which run, and how it did."""
+    faults = [f"{c}={float(v):g}" for c, v in row.values if v != nominal_of(c)]
+    head = " ".join([name or row.scenario, *faults])
+    if row.status != "ok":
+        return f"{head}: failed"
+    violated = [req for req, check in row.checks if check == 0]
+    undecided = [req for req, check in row.checks if check == -1]
+    verdict = f"violates {', '.join(violated)}" if violated else "fulfils all"
+    return f"{head}: {verdict}" + (f" ({', '.join(undecided)} undecided)" if undecided else "")
 
 
 @dataclass(frozen=True)
@@ -142,6 +161,141 @@ def overlay_figure(nominal, runs: Mapping[str, object], signals: Sequence[str]):
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="best", fontsize="small")
     axes[-1].set_xlabel("time [s]")
+    return fig
+
+
+@dataclass(frozen=True)
+class Cones:
+    """The cone corridor and body of a model's ``driving.ConeCheck``: what a trajectory is judged by."""
+
+    component: str
+    track: str
+    width: float
+    offset: float
+    front: float
+    rear: float
+
+    def lane_track(self):
+        from sra_aug.library.driving.maneuvers import lane_track
+
+        return lane_track(self.track, self.width, self.offset)
+
+
+def cones_of(netlist) -> Cones | None:
+    """The first ``driving.ConeCheck`` of the model with its SI values, or None when it has none."""
+    from sra_aug.netlist.resolve import resolve
+
+    for c in resolve(netlist).components.values():
+        if c.type.name == "driving.ConeCheck":
+            p = c.params
+            return Cones(c.name, c.structural["track"], p["width"], p["offset"], p["front"], p["rear"])
+    return None
+
+
+@dataclass(frozen=True)
+class Pose:
+    """The body at one instant: its four corners (front-left, front-right, rear-left, rear-right)."""
+
+    time: float
+    corners: tuple[tuple[float, float], ...]
+    margin: float
+
+
+@dataclass(frozen=True)
+class TrajectoryRun:
+    """One run's path, a few body outlines along it and the pose closest to (or over) a cone row."""
+
+    label: str
+    x: object
+    y: object
+    poses: tuple[Pose, ...]
+    worst: Pose | None
+
+
+@dataclass(frozen=True)
+class TrajectoryData:
+    """Everything a trajectory figure draws, in metres: gates as (x_start, x_end, right, left)."""
+
+    x_name: str
+    y_name: str
+    gates: tuple[tuple[float, float, float, float], ...]
+    runs: tuple[TrajectoryRun, ...]
+
+
+def trajectory_data(
+    runs: Mapping[str, object],
+    x_name: str,
+    y_name: str,
+    yaw_name: str | None = None,
+    cones: Cones | None = None,
+    pose_every: float = 10.0,
+) -> TrajectoryData:
+    """The paths of ``runs`` (label -> Result) and the corridor of ``cones``.
+
+    With a yaw signal and cones, each run also gets body outlines every ``pose_every`` metres of x
+    while the car is on the track, and its worst pose: the instant of the smallest corner margin inside
+    the corridor (negative: a cone is hit), the same quantity the cone check integrates.
+    """
+    import numpy as np
+
+    from sra_aug.library.driving.checks import body_corners, corners_margin
+
+    track = cones.lane_track() if cones is not None else None
+    gates = tuple((float(g.x_start), float(g.x_end), float(g.right), float(g.left)) for g in track.gates) if track else ()
+    out = []
+    for label, res in runs.items():
+        x, y = np.asarray(res[x_name], dtype=float), np.asarray(res[y_name], dtype=float)
+        poses, worst = (), None
+        if yaw_name is not None and track is not None:
+            corners = body_corners(x, y, np.asarray(res[yaw_name], dtype=float), cones.front, cones.rear, cones.width)
+            margin = corners_margin(track, corners)
+
+            def pose(i: int) -> Pose:
+                return Pose(float(res.time[i]), tuple((float(cx[i]), float(cy[i])) for cx, cy in corners), float(margin[i]))
+
+            on_track = np.flatnonzero((x >= 0.0) & (x <= track.length))
+            if on_track.size:
+                worst = pose(int(on_track[np.argmin(margin[on_track])]))
+                marks = np.arange(0.0, track.length + 1e-9, pose_every)
+                picked = sorted({int(on_track[np.argmin(np.abs(x[on_track] - m))]) for m in marks})
+                poses = tuple(pose(i) for i in picked)
+        out.append(TrajectoryRun(label, x, y, poses, worst))
+    return TrajectoryData(x_name, y_name, gates, tuple(out))
+
+
+def trajectory_figure(data: TrajectoryData):
+    """Paths through the cones, body outlines, and each run's worst pose drawn bold."""
+    import numpy as np
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Polygon
+
+    fig = Figure(figsize=(12, 4.2), layout="constrained")
+    ax = fig.subplots()
+    for i, (x0, x1, right, left) in enumerate(data.gates):
+        # cones about every 3 m along each row, as the standard lays them out
+        xs = np.linspace(x0, x1, max(2, int(np.ceil((x1 - x0) / 3.0)) + 1))
+        for y in (right, left):
+            ax.plot([x0, x1], [y, y], color="#ff7f0e", linewidth=0.6, alpha=0.6)
+            ax.plot(xs, np.full_like(xs, y), linestyle="none", marker="^", markersize=5, color="#ff7f0e",
+                    label="cones" if i == 0 and y == right else None)
+    colours = ["k", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#8c564b"]
+    for i, run in enumerate(data.runs):
+        colour = colours[i % len(colours)]
+        ax.plot(run.x, run.y, color=colour, linewidth=1.6, label=run.label)
+        order = (0, 1, 3, 2)  # corners in order around the body
+        for pose in run.poses:
+            ax.add_patch(Polygon([pose.corners[k] for k in order], closed=True, fill=False, edgecolor=colour,
+                                 linewidth=0.5, alpha=0.5))
+        if run.worst is not None:
+            ax.add_patch(Polygon([run.worst.corners[k] for k in order], closed=True, fill=False, edgecolor=colour,
+                                 linewidth=2.0))
+    if data.gates:
+        ax.set_xlim(min(g[0] for g in data.gates) - 10.0, max(g[1] for g in data.gates) + 10.0)
+    ax.set_xlabel(f"{data.x_name} [m]")
+    ax.set_ylabel(f"{data.y_name} [m]")
+    ax.set_title("trajectory through the cones (bold outline: each run's closest approach to a cone row)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
     return fig
 
 

@@ -80,7 +80,7 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
 
 
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result]:
-    if s.init != "steady" and len(st.states) and s.method != "LSODA_never":
+    if s.init != "steady" and len(st.states):
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
@@ -102,6 +102,7 @@ class _Event:
     x: np.ndarray
     before: np.ndarray
     after: np.ndarray
+    logged: np.ndarray  # the relations that the event flipped (settled ones are not logged)
 
 
 class _Batch:
@@ -197,7 +198,8 @@ class _Batch:
             sub[change] = want[change]
             self.m[np.ix_(sr, idx)] = sub
             keep = change.any(axis=0)
-            idx, skip = idx[keep], None if skip is None else skip[:, keep]
+            idx = idx[keep]
+            skip = None if skip is None else skip[:, keep]
         self.failed[idx] = True
 
     # --- the integration -------------------------------------------------------------------------
@@ -215,21 +217,25 @@ class _Batch:
         t1 = s.t_end
         all_idx = np.arange(self.B)
         self.settle(all_idx)
-        f = self.rhs(all_idx, self.t, self.x, self.m)
-        sc = s.atol + s.rtol * np.abs(self.x)
-        d0 = np.sqrt(np.mean((self.x / sc) ** 2, axis=0))
-        d1 = np.sqrt(np.mean((f / sc) ** 2, axis=0))
-        h = np.where((d0 < 1e-5) | (d1 < 1e-5), 1e-6, 0.01 * d0 / np.where(d1 > 0, d1, 1.0))
-        h = np.minimum(h, t1 - s.t_start)
-        if s.max_step:
-            h = np.minimum(h, s.max_step)
-        self.h, self.f = h, f
+        self.f = self.rhs(all_idx, self.t, self.x, self.m)
+        self.h = self._first_step(self.x, self.f, t1 - s.t_start)
         self._record_start()
         while True:
             idx = np.flatnonzero(~self.done & ~self.failed)
             if not idx.size:
                 return
             self._step(idx)
+
+    def _first_step(self, x, f, span):
+        """A starting step per scenario from the sizes of state and derivative (as solve_ivp
+        starts, and restarts after an event, so that a fast transient is resolved)."""
+        s = self.s
+        sc = s.atol + s.rtol * np.abs(x)
+        d0 = np.sqrt(np.mean((x / sc) ** 2, axis=0))
+        d1 = np.sqrt(np.mean((f / sc) ** 2, axis=0))
+        h = np.where((d0 < 1e-5) | (d1 < 1e-5), 1e-6, 0.01 * d0 / np.where(d1 > 0, d1, 1.0))
+        h = np.minimum(h, span)
+        return np.minimum(h, s.max_step) if s.max_step else h
 
     def _record_start(self) -> None:
         self.XG[:, :, 0] = self.x
@@ -248,10 +254,14 @@ class _Batch:
         big = self._ros2(idx, t, x, f0, J, h)
         half = self._ros2(idx, t, x, f0, J, 0.5 * h)
         fh = self.rhs(idx, t + 0.5 * h, half, self.m[:, idx])
-        Jh = J  # one Jacobian per step: ROS2 stays of order 2 with any matrix (a W-method)
-        xn = self._ros2(idx, t + 0.5 * h, half, fh, Jh, 0.5 * h)
+        # one Jacobian per step: ROS2 keeps order 2 with any matrix (it is a W-method)
+        small = self._ros2(idx, t + 0.5 * h, half, fh, J, 0.5 * h)
+        # Richardson: the two half steps' error is (small - big)/3; adding it gives order 3 and
+        # keeps L-stability (R(-inf) = 0 for both step sizes)
+        delta = (small - big) / 3.0
+        xn = small + delta
         sc = s.atol + s.rtol * np.maximum(np.abs(x), np.abs(xn))
-        err = np.sqrt(np.mean(((xn - big) / 3.0 / sc) ** 2, axis=0))
+        err = np.sqrt(np.mean((delta / sc) ** 2, axis=0))
         finite = np.all(np.isfinite(xn), axis=0) & np.isfinite(err)
         ok = finite & (err <= 1.0)
         fac = np.where(err > 0, _SAFETY * np.where(finite, err, 1e6) ** (-1.0 / 3.0), 5.0)
@@ -264,17 +274,17 @@ class _Batch:
         if not acc.size:
             return
         ia, ta, ha = idx[acc], t[acc], h[acc]
-        xa, xb, fa = x[:, acc], xn[:, acc], f0[:, acc]
+        xa, xm, xb = x[:, acc], half[:, acc], xn[:, acc]
         tb_ = ta + ha
         fb = self.rhs(ia, tb_, xb, self.m[:, ia])
-        theta_e = self._locate(ia, ta, ha, xa, xb, fa, fb)
+        theta_e = self._locate(ia, ta, ha, xa, xm, xb)
         crossed = theta_e < 1.0
         # the accepted part of each step: to its end, or to the scenario's event
         t_end_step = np.where(crossed, ta + theta_e * ha, tb_)
-        self._record(ia, ta, ha, xa, xb, fa, fb, t_end_step, closed=~crossed & (tb_ >= s.t_end))
+        self._record(ia, ta, ha, xa, xm, xb, t_end_step, closed=~crossed & (tb_ >= s.t_end))
         if crossed.any():
-            self._state_event(ia[crossed], ta[crossed], ha[crossed], xa[:, crossed], xb[:, crossed],
-                              fa[:, crossed], fb[:, crossed], theta_e[crossed])
+            c = crossed
+            self._state_event(ia[c], ta[c], ha[c], xa[:, c], xm[:, c], xb[:, c], theta_e[c])
         rest = ~crossed
         ir = ia[rest]
         self.t[ir], self.x[:, ir], self.f[:, ir] = tb_[rest], xb[:, rest], fb[:, rest]
@@ -282,13 +292,15 @@ class _Batch:
         self.done[ir[at_stop & (tb_[rest] >= s.t_end)]] = True
         self._time_event(ir[at_stop & (tb_[rest] < s.t_end)])
 
-    def _hermite(self, theta, h, xa, xb, fa, fb):
-        """Cubic Hermite interpolation on a step (theta in [0, 1]); arrays broadcast."""
-        t2, t3 = theta * theta, theta * theta * theta
-        return ((2 * t3 - 3 * t2 + 1) * xa + (t3 - 2 * t2 + theta) * h * fa
-                + (-2 * t3 + 3 * t2) * xb + (t3 - t2) * h * fb)
+    @staticmethod
+    def _interp(theta, xa, xm, xb):
+        """Quadratic through the step's start, half-step and end solutions (theta in [0, 1]).
 
-    def _locate(self, ia, ta, ha, xa, xb, fa, fb) -> np.ndarray:
+        Solution values only: a derivative at the start of a stiff step (just after a brake
+        locks) would swing a Hermite interpolant far off the decayed solution."""
+        return (2 * theta - 1) * (theta - 1) * xa + 4 * theta * (1 - theta) * xm + theta * (2 * theta - 1) * xb
+
+    def _locate(self, ia, ta, ha, xa, xm, xb) -> np.ndarray:
         """Per scenario, the step fraction of its first zero crossing (1.0 where none), bisected
         on the step's interpolant to 1e-13 of the time scale."""
         theta = np.ones(ia.size)
@@ -307,14 +319,14 @@ class _Batch:
             if np.all(hi - lo <= width):
                 break
             mid = 0.5 * (lo + hi)
-            xm = self._hermite(mid, ha[c], xa[:, c], xb[:, c], fa[:, c], fb[:, c])
-            gm = self.crossings(ic, ta[c] + mid * ha[c], xm, self.m[:, ic])
+            xi = self._interp(mid, xa[:, c], xm[:, c], xb[:, c])
+            gm = self.crossings(ic, ta[c] + mid * ha[c], xi, self.m[:, ic])
             now = np.where(self.m[sr][:, ic], gm < 0, gm > 0).any(axis=0)
             hi, lo = np.where(now, mid, hi), np.where(now, lo, mid)
         theta[c] = hi
         return theta
 
-    def _record(self, ia, ta, ha, xa, xb, fa, fb, t_stop, closed) -> None:
+    def _record(self, ia, ta, ha, xa, xm, xb, t_stop, closed) -> None:
         """Store the grid points of [ta, t_stop) (and t_end itself where the run ends here)."""
         grid = self.grid
         lo = np.searchsorted(grid, ta, side="left")
@@ -327,14 +339,14 @@ class _Batch:
         start = np.repeat(np.cumsum(counts) - counts, counts)
         gi = np.arange(total) - start + np.repeat(lo, counts)
         theta = np.clip((grid[gi] - ta[who]) / ha[who], 0.0, 1.0)
-        vals = self._hermite(theta, ha[who], xa[:, who], xb[:, who], fa[:, who], fb[:, who])
+        vals = self._interp(theta, xa[:, who], xm[:, who], xb[:, who])
         self.XG[:, ia[who], gi] = vals
         self.MG[:, ia[who], gi] = self.m[:, ia[who]]
 
-    def _state_event(self, ic, ta, ha, xa, xb, fa, fb, theta) -> None:
+    def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
         sr = np.array(self.st.state_relations, dtype=int)
         te = ta + theta * ha
-        xe = self._hermite(theta, ha, xa, xb, fa, fb)
+        xe = self._interp(theta, xa, xm, xb)
         g = self.crossings(ic, te, xe, self.m[:, ic])
         flip = np.where(self.m[sr][:, ic], g < 0, g > 0)
         before = self.m[:, ic].copy()
@@ -343,27 +355,33 @@ class _Batch:
         self.m[np.ix_(sr, ic)] = sub
         self.t[ic], self.x[:, ic] = te, xe
         self.settle(ic, skip=flip)
-        self._after_event(ic, before)
+        logged = np.zeros_like(before)
+        logged[sr] = flip
+        self._after_event(ic, before, logged)
 
     def _time_event(self, ir) -> None:
         if not ir.size:
             return
         before = self.m[:, ir].copy()
+        logged = np.zeros_like(before)
         for j, k in enumerate(self.st.time_relations):
             now = self.te[j, ir] <= self.t[ir]
             if now.any():
                 self.m[k, ir[now]] = self.rising[j, ir[now]]
                 self.te[j, ir[now]] = np.inf
+                logged[k] = now
         self.settle(ir)
-        self._after_event(ir, before)
+        self._after_event(ir, before, logged)
 
-    def _after_event(self, ic, before) -> None:
+    def _after_event(self, ic, before, logged) -> None:
         """Log the event of each scenario, and restart its derivative and step in the new modes."""
         for col, b in enumerate(ic):
-            self.events[b].append(_Event(float(self.t[b]), self.x[:, b].copy(), before[:, col], self.m[:, b].copy()))
+            self.events[b].append(_Event(float(self.t[b]), self.x[:, b].copy(), before[:, col], self.m[:, b].copy(),
+                                         logged[:, col]))
             if len(self.events[b]) > MAX_EVENTS:
                 self.failed[b] = True
         self.f[:, ic] = self.rhs(ic, self.t[ic], self.x[:, ic], self.m[:, ic])
+        self.h[ic] = self._first_step(self.x[:, ic], self.f[:, ic], self.s.t_end - self.t[ic])
 
     # --- results ---------------------------------------------------------------------------------
 
@@ -390,9 +408,34 @@ class _Batch:
                   for name, v in zip(st.output_names, vals)}
         messages = []
         for e in evs:
-            for k in np.flatnonzero(e.before != e.after):
+            for k in np.flatnonzero(e.logged):
                 messages.append((e.t, f"{st.relations[k]} became {bool(e.after[k])}"))
         res = Result(tt, values, status="ok", events=messages,
                      stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
                             "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
         return res.select(outputs) if outputs else res
+
+
+def simulate_scenarios(netlist, overrides_list: list[dict | None], *, t_end: float | None = None,
+                       outputs: list[str] | None = None, chunk: int = 256) -> list[Result]:
+    """Results of many scenarios of one netlist (overrides as for :func:`sra_aug.scenario.run`).
+
+    Scenarios are grouped by compiled structure (neutral elision makes a fault at intensity 0 a
+    different structure than the same fault switched on) and by experiment settings; each group
+    is integrated in batches of ``chunk``."""
+    from sra_aug.scenario import compiled_scenario
+
+    results: list[Result | None] = [None] * len(overrides_list)
+    groups: dict[tuple, list[tuple]] = {}
+    for i, ov in enumerate(overrides_list):
+        compiled, params = compiled_scenario(netlist, ov)
+        s = compiled.settings(t_end=t_end)
+        if outputs:
+            compiled.check_outputs(outputs)
+        key = (compiled.structure.hash, tuple(sorted(vars(s).items())))
+        groups.setdefault(key, []).append((i, compiled, s, compiled.parameter_vector(params)))
+    for members in groups.values():
+        st, s = members[0][1].structure, members[0][2]
+        for (i, *_), res in zip(members, simulate_vectors(st, [m[3] for m in members], s, outputs, chunk)):
+            results[i] = res
+    return results

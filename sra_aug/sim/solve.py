@@ -90,22 +90,50 @@ class _Run:
             self._cross_key = key
         return self._cross_val
 
-    def settle_modes(self, t, x, skip=()) -> None:
-        """Event iteration: set every state-relation mode to its relation's value at (t, x)."""
+    def crossing_values(self, t, x) -> np.ndarray:
+        """The state relations' crossing functions at (t, x) in the current modes (not cached)."""
+        self._cross_key = None
+        return self.crossings(t, x).copy() if self.st.state_relations else np.zeros(0)
+
+    def side(self, k: int, g: float) -> bool:
+        """The mode that relation k has where its crossing function is g."""
+        return bool(g > 0) if self.st.rel_ops[k] == ">" else bool(g >= 0)
+
+    def wrong_side(self, g: np.ndarray) -> np.ndarray:
+        """g where it is not on its mode's side (else 0). At the start of a segment a crossing
+        function can sit a rounding error past its threshold (the relation that fired is located
+        on either side of its root): a band of twice that size around the threshold then counts
+        as the mode's side, so the next crossing is found (a sign change from the start would
+        never come) and no interpolation noise at the start is taken for one."""
+        st = self.st
+        return np.array([gj if self.side(k, gj) != self.m[k] else 0.0
+                         for gj, k in zip(g, st.state_relations)], dtype=float)
+
+    def settle_modes(self, t, x, skip=(), before: np.ndarray | None = None, recheck=frozenset()) -> None:
+        """Event iteration: make the state-relation modes consistent with their relations at (t, x).
+
+        With ``before`` (the crossing functions before the modes that triggered this iteration
+        were switched), only relations whose crossing function changed are re-decided: a
+        continuous one keeps the mode that the integration tracked up to this event. Deciding it
+        again from its value would flip a relation resting on its threshold (a brake force at
+        exactly 0, up to rounding noise) at every unrelated event, and the integration would
+        then stop at its next noise crossing: chatter. ``recheck`` are relations re-decided
+        anyway (those that crossed in the same integration step as the one that fired).
+        """
         st = self.st
         for _ in range(50):
-            self._cross_key = None
-            g = self.crossings(t, x) if st.state_relations else np.zeros(0)
+            g = self.crossing_values(t, x)
             changed = False
             for j, k in enumerate(st.state_relations):
-                if k in skip:
+                if k in skip or (before is not None and g[j] == before[j] and k not in recheck):
                     continue
-                want = g[j] > 0 if st.rel_ops[k] == ">" else g[j] >= 0
+                want = self.side(k, g[j])
                 if want != self.m[k]:
                     self.m[k] = want
                     changed = True
             if not changed:
                 return
+            before, recheck = g, frozenset()
         raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
 
 
@@ -157,12 +185,18 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                         sol = _Located(t_end_seg, fired, run.n, len(st.state_relations))
                 else:
                     evs = []
+                    band = 2.0 * np.abs(run.wrong_side(run.crossing_values(t, x)))
                     for j, k in enumerate(st.state_relations):
-                        def ev(tt, xx, j=j, k=k):
+                        def ev(tt, xx, j=j, k=k, t_seg=t):
                             v = run.crossings(tt, xx)[j]
-                            # exactly zero counts as the side of the current mode: a relation
-                            # resting on its threshold (a constant zero) is not a crossing
-                            return v if v != 0.0 else (_TINY if run.m[k] else -_TINY)
+                            # exactly zero (or inside the band of a relation that started past its
+                            # threshold) counts as the side of the current mode: a relation resting
+                            # on its threshold (a constant zero) is not a crossing. At the segment's
+                            # start the mode's side is taken as given: the solver evaluates there
+                            # at its state and at its interpolant, which may differ in the last bit
+                            if tt == t_seg or abs(v) <= band[j] or v == 0.0:
+                                return _TINY if run.m[k] else -_TINY
+                            return v
                         ev.terminal = True
                         ev.direction = -1.0 if run.m[k] else 1.0
                         evs.append(ev)
@@ -176,22 +210,28 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                     status, t_end_seg, x_end = sol.status, sol.t[-1], sol.y[:, -1]
                 if status == 1:
                     fired = [j for j, te in enumerate(sol.t_events) if len(te)]
+                    x = sol.y_events[fired[0]][0]
+                    t = float(sol.t_events[fired[0]][0])
+                    before = run.crossing_values(t, x)
+                    # relations that crossed in the same last step as the one that stopped it
+                    prev = run.crossing_values(sol.t[-2], sol.y[:, -2]) if len(sol.t) > 1 else before
+                    crossed = {k for j, k in enumerate(st.state_relations)
+                               if run.side(k, prev[j]) == run.m[k] != run.side(k, before[j])}
                     flipped = set()
                     for j in fired:
                         k = st.state_relations[j]
                         run.m[k] = not run.m[k]
                         flipped.add(k)
                         events.append((float(t_end_seg), f"{st.relations[k]} became {bool(run.m[k])}"))
-                    x = sol.y_events[fired[0]][0]
-                    t = float(sol.t_events[fired[0]][0])
-                    run.settle_modes(t, x, skip=flipped)
+                    run.settle_modes(t, x, skip=flipped, before=before, recheck=crossed)
                 else:
                     t, x = t_stop, x_end
+                    before = run.crossing_values(t, x)
                     for k, rising in time_events.get(t_stop, []):
                         run.m[k] = rising
                         events.append((float(t), f"{st.relations[k]} became {rising}"))
                     if t_stop in time_events:
-                        run.settle_modes(t, x)
+                        run.settle_modes(t, x, before=before)
                 if len(events) > MAX_EVENTS:
                     raise SimulationError(f"more than {MAX_EVENTS} events by t = {t:g}: the model chatters "
                                           f"({events[-1][1]})")
@@ -215,6 +255,7 @@ class _Located:
     """The event fields of a solve_ivp solution for a crossing found without states."""
 
     def __init__(self, t: float, fired: list[int], n: int, n_rel: int) -> None:
+        self.t, self.y = np.array([t]), np.zeros((n, 1))
         self.t_events = [np.array([t]) if j in fired else np.zeros(0) for j in range(n_rel)]
         self.y_events = [np.zeros((1, n)) if j in fired else np.zeros((0, n)) for j in range(n_rel)]
 
@@ -244,7 +285,7 @@ def _algebraic_crossing(run: _Run, t_a: float, t_b: float, s: Settings) -> tuple
         fun = lambda tau, j=j: float(np.asarray(st.fns["crossings"](tau, np.zeros(0), run.p, run.tb, run.m,  # noqa: E731
                                                                      run.g)[j]))
         ga = g[j][i - 1]
-        te = tt[i] if ga == 0.0 or not np.isfinite(ga) else brentq(fun, tt[i - 1], tt[i], xtol=1e-14, rtol=1e-14)
+        te = tt[i - 1] if ga == 0.0 or not np.isfinite(ga) else brentq(fun, tt[i - 1], tt[i], xtol=1e-14, rtol=1e-14)
         if first is None or te < first - 1e-15:
             first, fired = te, [j]
         elif abs(te - first) <= 1e-15:

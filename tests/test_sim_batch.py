@@ -1,0 +1,144 @@
+"""Batched simulation (sra_aug/sim/batch.py): every scenario of a batch equals its single run
+within the solver tolerance, and closed forms where the physics has one."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sra_aug.netlist.io import load
+from sra_aug.sim.batch import simulate_batch, simulate_scenarios
+from sra_aug.sim.compile import compile_model
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "models"
+RTOL, ATOL = 1e-6, 1e-8
+
+
+def _close(batch, single, names, rtol=RTOL, atol=ATOL, factor=20.0):
+    """Batch and single run agree on the output grid (event rows excluded: their times are
+    located independently) to a small multiple of the tolerance of the larger signal value."""
+    assert batch.ok and single.ok
+    grid = np.linspace(batch.time[0], batch.time[-1], 501)
+    for n in names:
+        a, b = np.interp(grid, batch.time, batch[n]), np.interp(grid, single.time, single[n])
+        bound = factor * (rtol * np.max(np.abs(b)) + atol)
+        assert np.max(np.abs(a - b)) <= bound, (n, np.max(np.abs(a - b)), bound)
+
+
+def _drivetrain():
+    from sra_aug.rules.pipeline import augment
+    from sra_aug.rules.selection import Selection
+
+    sel = Selection(domains=("rotational",), classes=("component",), kinds=("pad_friction_loss",), include=("brake",))
+    aug = augment(load(EXAMPLES / "drivetrain_brake.yaml"), sel)
+    (fault,) = [f.name for f in aug.netlist.faults]
+    return aug.netlist, fault
+
+
+def test_rc_steps_at_different_times_match_the_closed_form_and_single_runs():
+    """RC low-pass, step of V at t_s per scenario: v_C = V (1 - exp(-(t - t_s)/RC)) after t_s."""
+    cm = compile_model(load(EXAMPLES / "rc_lowpass.yaml"))
+    cases = [{"V1.t_start": ts, "V1.V": v, "R1.R": r} for ts, v, r in
+             [(0.1, 10.0, 1e3), (0.35, 5.0, 2e3), (0.02, -3.0, 500.0), (0.8, 1.0, 1e3), (0.5, 10.0, 4e2)]]
+    results = simulate_batch(cm, cases)
+    for case, res in zip(cases, results):
+        ts, v, tau = case["V1.t_start"], case["V1.V"], case["R1.R"] * 100e-6
+        t = res.time
+        exact = np.where(t >= ts, v * (1.0 - np.exp(-np.clip(t - ts, 0.0, None) / tau)), 0.0)
+        after = t > ts + 1e-9
+        assert np.max(np.abs(res["C1.v"][after] - exact[after])) < 1e-4 * abs(v)
+        assert [e[0] for e in res.events] == pytest.approx([ts], abs=1e-12)
+        _close(res, cm.simulate(case), ["C1.v", "R1.i"])
+
+
+def test_drivetrain_brake_locks_at_the_closed_form_time_in_every_scenario():
+    """Constant deceleration a = tau_brake / r / (m + J/r^2) from the pedal step t_p; the hub
+    leaves the slip regime when its speed reaches w_eps: t = t_p + (v0 - r w_eps)/a."""
+    netlist, fault = _drivetrain()
+    from sra_aug.scenario import compiled_scenario
+
+    cm, base = compiled_scenario(netlist, {f"{fault}.intensity": 0.3})
+    cases = []
+    for k, (i, tp) in enumerate([(0.05, 1.0), (0.3, 0.5), (0.6, 1.7), (0.9, 0.2), (0.45, 2.5), (1.0, 1.0)]):
+        cases.append({**base, "brake.pad_friction_loss_intensity": i, "pedal.start_time": tp})
+    results = simulate_batch(cm, cases)
+    v0, r, m, J, w_eps = 100 / 3.6, 0.3, 1200.0, 1.0, 1e-3
+    scale = cm.values["brake.pad_friction_loss_scale"]
+    for case, res in zip(cases, results):
+        i, tp = case["brake.pad_friction_loss_intensity"], case["pedal.start_time"]
+        a = 0.4 * (1 - scale * i) * 0.1 * 2 * 28e3 / r / (m + J / r**2)
+        t_lock = tp + (v0 - r * w_eps) / a
+        single = cm.simulate(case)
+        assert [e[0] for e in res.events] == pytest.approx([e[0] for e in single.events], abs=1e-7)
+        if t_lock < 8.0:
+            assert res.events[-1][0] == pytest.approx(t_lock, rel=1e-7)
+            assert "became False" in res.events[-1][1]
+        else:
+            assert len(res.events) == 1
+        _close(res, single, ["vehicle.v", "brake.tau"])
+
+
+def _oscillator(d_values, c=100.0):
+    from sra_aug.library import registry
+    from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
+
+    reg = registry()
+    cs = [ResolvedComponent("fixed", reg["translational.Fixed"], {}, {}, {}),
+          ResolvedComponent("S", reg["translational.Spring"], {"c": c}, {}, {}),
+          ResolvedComponent("D", reg["translational.Damper"], {"d": 0.5}, {}, {}),
+          ResolvedComponent("M", reg["translational.Mass"], {"m": 1.0}, {}, {"s": 0.1})]
+    nodes = [[("fixed", "flange"), ("S", "flange_a"), ("D", "flange_a")],
+             [("S", "flange_b"), ("D", "flange_b"), ("M", "flange_a")]]
+    model = ResolvedModel("osc", {x.name: x for x in cs}, nodes, ["M.s"],
+                          ResolvedExperiment(t_end=5.0, rtol=RTOL, atol=ATOL, solver="BDF"))
+    return compile_model(model), [{"D.d": d} for d in d_values]
+
+
+def test_a_failing_scenario_does_not_spoil_the_others():
+    """m s'' + d s' + c s = 0, s(0) = s0: the damped closed form; d = -60 makes the run blow up
+    (growth e^{60 t}) and overflow, so that scenario fails alone, as its single run does."""
+    cm, cases = _oscillator([0.5, 2.0, -60.0, 8.0])
+    cases[2]["D.d"] = -60.0
+    cases[2]["S.c"] = 1e8
+    results = simulate_batch(cm, cases)
+    assert [r.status for r in results] == ["ok", "ok", "failed", "ok"]
+    from sra_aug.errors import SimulationError
+
+    with pytest.raises(SimulationError):
+        cm.simulate(cases[2])
+    for case, res in zip(cases, results):
+        if res.status != "ok":
+            assert res.message
+            continue
+        d, c, m, s0 = case["D.d"], 100.0, 1.0, 0.1
+        zeta_w = d / (2 * m)
+        wd = np.sqrt(c / m - zeta_w**2)
+        t = res.time
+        exact = s0 * np.exp(-zeta_w * t) * (np.cos(wd * t) + zeta_w / wd * np.sin(wd * t))
+        assert np.max(np.abs(res["M.s"] - exact)) < 2e-5 * s0
+        _close(res, cm.simulate(case), ["M.s"])
+
+
+def test_scenarios_are_grouped_by_structure_and_equal_single_runs():
+    """Intensity 0 elides the fault (another structure) and intensity > 0 does not: one call,
+    both kinds, every result equal to sra_aug.scenario.run of that scenario."""
+    from sra_aug.scenario import run
+
+    netlist, fault = _drivetrain()
+    overrides = [{f"{fault}.intensity": i} for i in (0.0, 0.2, 0.0, 0.7, 1.0)]
+    results = simulate_scenarios(netlist, overrides)
+    for ov, res in zip(overrides, results):
+        single = run(netlist, ov)
+        assert res.stats["batched"] == 1.0
+        _close(res, single, ["vehicle.v", "brake.tau", "pedal.y"])
+    assert results[0]["vehicle.v"][-1] == pytest.approx(results[2]["vehicle.v"][-1], abs=1e-12)
+
+
+def test_unknown_output_is_an_input_error():
+    from sra_aug.errors import InputError
+
+    cm, cases = _oscillator([0.5])
+    with pytest.raises(InputError, match="unknown variable 'M.x'"):
+        simulate_batch(cm, cases, outputs=["M.x"])
