@@ -30,11 +30,13 @@ def run(netlist: Netlist, overrides: dict[str, Any] | None = None, *, t_end: flo
     return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
 
 
-def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None):
+def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None, cache: dict | None = None):
     """(CompiledModel, runtime parameters in SI) of one scenario: what :func:`run` simulates.
 
     Scenarios whose compiled models share ``.structure`` can be integrated as one batch
-    (:mod:`sra_aug.sim.batch`)."""
+    (:mod:`sra_aug.sim.batch`). ``cache`` (a dict the caller keeps for many scenarios of one
+    netlist) memoises resolving and compiling per prepared model, so that scenarios differing
+    only in runtime values skip both."""
     from sra_aug.library.faults.scenario import prepare
     from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.compile import compile_model
@@ -43,9 +45,17 @@ def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None)
     structural, values = _split(model_netlist, runtime)
     if structural:
         model_netlist = _with_structural(model_netlist, structural)
-    resolved = resolve(model_netlist)
+    # resolving and compiling read no fault records (their values are in ``values`` by now)
+    key = model_netlist.model_dump_json(exclude={"faults"}) if cache is not None else None
+    if key is not None and key in cache:
+        resolved, compiled = cache[key]
+    else:
+        resolved = resolve(model_netlist)
+        compiled = compile_model(resolved)
+        if key is not None:
+            cache[key] = (resolved, compiled)
     params = {name: _si_value(resolved, name, raw) for name, raw in values.items()}
-    return compile_model(resolved), params
+    return compiled, params
 
 
 def _split(netlist: Netlist, runtime: dict[str, Any]) -> tuple[dict, dict]:

@@ -68,3 +68,21 @@ connections:
   - [src.y, lag.u]
 experiment: {{t_end: 1.0}}
 """
+
+R_LC, L_LC, C_LC = 10.0, 0.1, 1e-4  # Ohm, H, F: sqrt(L/C) = 31.6 Ohm >> R, an underdamped LC stage
+LC_STAGE = f"""
+sra: 1
+model: lc_stage
+components:
+  - {{name: V1, type: electrical.ConstantVoltage, params: {{V: {V0}}}}}
+  - {{name: R1, type: electrical.Resistor, params: {{R: {R_LC}}}}}
+  - {{name: L1, type: electrical.Inductor, params: {{L: {L_LC}}}, init: {{i: 0}}}}
+  - {{name: C1, type: electrical.Capacitor, params: {{C: {C_LC}}}, init: {{v: 0}}}}
+  - {{name: G, type: electrical.Ground}}
+connections:
+  - [V1.p, R1.p]
+  - [R1.n, L1.p]
+  - [L1.n, C1.p]
+  - [C1.n, V1.n, G.p]
+experiment: {{t_end: 0.5}}
+"""

@@ -54,6 +54,41 @@ def test_straight_stop_from_100_kmh_against_the_brake_torque():
     assert np.abs(r["car.y"]).max() < 0.1
 
 
+def _hydraulic_braking_model(pressure: float, areas: dict[str, float], radii: dict[str, float]) -> str:
+    """The car braked by the study's brake chain: pressure source -> line -> caliper -> cylinder -> pads."""
+    text = "sra: 1\nmodel: stop\ncomponents:\n" + _car(V100)
+    text += (f"  - {{name: demand, type: signal.Constant, params: {{k: {pressure!r}}}}}\n"
+             "  - {name: master, type: hydraulic.SignalPressureSource}\n")
+    conns = ["[demand.y, master.u]", "[master.port, " + ", ".join(f"line_{w}.port_a" for w in vehicle.WHEELS) + "]"]
+    for w in vehicle.WHEELS:
+        text += (f"  - {{name: line_{w}, type: hydraulic.LaminarResistance, params: {{R: 3.75e12}}}}\n"
+                 f"  - {{name: caliper_{w}, type: hydraulic.Volume, params: {{V: 2e-5, K: 1.5e9}}, init: {{p: 0}}}}\n"
+                 f"  - {{name: cylinder_{w}, type: hydraulic.Cylinder, params: {{A: {areas[w]!r}}}}}\n"
+                 f"  - {{name: mount_{w}, type: translational.Fixed}}\n  - {{name: clamp_{w}, type: translational.ForceSensor}}\n"
+                 f"  - {{name: brake_{w}, type: rotational.Brake, params: {{mu: 0.38, r_eff: {radii[w]!r}, nSurfaces: 2, "
+                 f"w_eps: 0.5}}}}\n  - {{name: housing_{w}, type: rotational.Fixed}}\n")
+        conns += [f"[line_{w}.port_b, caliper_{w}.port, cylinder_{w}.port]", f"[cylinder_{w}.flange, clamp_{w}.flange_a]",
+                  f"[clamp_{w}.flange_b, mount_{w}.flange]", f"[clamp_{w}.y, brake_{w}.u]",
+                  f"[car.hub_{w}, brake_{w}.flange_a]", f"[brake_{w}.flange_b, housing_{w}.flange]"]
+    text += "connections:\n" + "".join(f"  - {c}\n" for c in conns)
+    return text + "outputs: [car.x, car.vx]\nexperiment: {t_end: 3.0, interval: 0.001, solver: LSODA, rtol: 1e-6, atol: 1e-8}\n"
+
+
+def test_braking_deceleration_from_pressure_piston_area_pad_friction_and_radius():
+    # 40 bar on the study's wheel cylinders and discs: clamp force p*A, torque mu*r_eff*2*p*A per wheel
+    pressure = 40e5
+    areas = {"fl": 1.49e-3, "fr": 1.49e-3, "rl": 7.0e-4, "rr": 7.0e-4}
+    radii = {"fl": 0.11, "fr": 0.11, "rl": 0.10, "rr": 0.10}
+    r = run(loads(_hydraulic_braking_model(pressure, areas, radii), "yaml"))
+    # by hand: front 0.38 * 0.11 m * 2 * (40e5 Pa * 1.49e-3 m2) = 498.256 N.m, rear 0.38 * 0.10 * 2 * 2800 = 212.8
+    torque = 2 * 498.256 + 2 * 212.8
+    p = vehicle.CompactCar
+    m, J, R = (p.parameter(n).default for n in ("m", "J_wheel", "R_wheel"))
+    a = torque / R / (m + 4 * J / R**2)  # 3.59 m/s2: no wheel near its friction limit
+    late = r.time > 0.5  # the lines fill with a time constant R_line*V/K = 0.05 s
+    assert -np.polyfit(r.time[late], r["car.vx"][late], 1)[0] == pytest.approx(a, rel=0.01)
+
+
 def test_one_sided_brake_yaws_the_compiled_car_toward_the_braked_side():
     r = run(loads(_braking_model({"fr": 8000.0, "rr": 3500.0}), "yaml"), t_end=3.0)
     assert r["car.yaw"][-1] < -0.01 and r["car.y"][-1] < 0.0  # right wheels braked: turns right

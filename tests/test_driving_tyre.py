@@ -81,3 +81,12 @@ def test_slips_at_speed_and_at_rest():
     assert np.allclose(tyre.slips(0.0, 0.0, 0.0, 0.3, 0.5), 0.0)
     k_locked, _ = tyre.slips(0.01, 0.0, 0.0, 0.3, 0.5)
     assert -0.03 < k_locked < 0
+
+
+@pytest.mark.parametrize("kappa, force", [(0.02, 0.36201999), (0.05, 0.73561934), (0.1, 0.95584210)])
+def test_magic_formula_at_chosen_slips_against_hand_values(kappa, force):
+    # dry road B=10, C=1.9, D=1, E=0.97; e.g. kappa = 0.05: B*k = 0.5, atan(0.5) = 0.4636476,
+    # phi = 0.5 - 0.97*(0.5 - 0.4636476) = 0.4647382, sin(1.9*atan(phi)) = sin(0.8265805) = 0.7356193
+    road = tyre.ROADS["dry"]
+    assert tyre.magic_formula(kappa, road.B, road.C, 1.0, road.E) == pytest.approx(force, abs=1e-8)
+    assert tyre.magic_formula(-kappa, road.B, road.C, 4000.0, road.E) == pytest.approx(-4000.0 * force, abs=1e-4)

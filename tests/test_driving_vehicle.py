@@ -5,6 +5,7 @@ the equation compiler; tests/test_driving_compiled.py checks the compiled compon
 """
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -91,3 +92,31 @@ def test_load_transfer_conserves_the_total_load_and_shifts_it_forward_when_braki
     front_gain = braking["fl"] + braking["fr"] - static["fl"] - static["fr"]
     assert front_gain == pytest.approx(p.m * 5.0 * p.h_cg / (p.a + p.b))
     assert braking["fr"] > braking["fl"]  # turning left loads the right wheels
+
+
+def test_static_axle_loads_from_the_cg_position():
+    p = vehicle_params()
+    loads = vehicle.normal_loads(p, 0.0, 0.0)
+    # by hand: m*g = 1093.3 * 9.80665 = 10721.61 N, front share b/L = 1.422/2.578, rear a/L = 1.156/2.578
+    assert loads["fl"] == pytest.approx(10721.61 * 1.422 / 2.578 / 2, rel=1e-6)
+    assert loads["rr"] == pytest.approx(10721.61 * 1.156 / 2.578 / 2, rel=1e-6)
+
+
+def test_lateral_load_transfer_per_axle():
+    p = vehicle_params()
+    static, turning = vehicle.normal_loads(p, 0.0, 0.0), vehicle.normal_loads(p, 0.0, 4.0)
+    # each axle carries its static share of m*ay (front b/L), lifted over the track: dFz = F_y,axle*h/track
+    front = 1093.3 * 4.0 * 1.422 / 2.578 * 0.575 / 1.387
+    assert turning["fr"] - static["fr"] == pytest.approx(front, rel=1e-6)
+    assert static["fl"] - turning["fl"] == pytest.approx(front, rel=1e-6)
+
+
+def test_air_drag_decelerates_a_free_rolling_car():
+    p = vehicle_params(f_roll=0.0)
+    v = 100 / 3.6
+    q = SimpleNamespace(vx=v, vy=0.0, yaw=0.0, yaw_rate=0.0, ax_load=0.0, ay_load=0.0,
+                        w={w: v / p.R_wheel for w in vehicle.WHEELS})
+    out = vehicle.two_track(p, tyre.ROADS["dry"], q, 0.0, {w: 0.0 for w in vehicle.WHEELS})
+    # by hand: rho/2*Cw*A*v^2 = 0.6 * 0.3 * 2.0 m2 * 771.605 = 277.778 N on 1093.3 kg
+    assert out.ax == pytest.approx(-277.778 / 1093.3, rel=1e-5)
+    assert all(abs(k) < 1e-12 for k in out.kappa.values())

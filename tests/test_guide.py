@@ -159,3 +159,20 @@ def test_report_and_fmea(study):
     assert {("leakage1", "displ"), ("car.mu", "displ"), ("brake_fl.pad_friction_loss", "slip")} <= pairs
     assert ("brake_fl.pad_friction_loss", "displ") not in pairs
     assert {"effect", "severity", "occurrence", "detection", "action"} <= set(lines[0])
+
+
+def test_trajectory_option_errors_are_located_and_write_nothing(study):
+    work, _ = study
+    table = str(work / OUT / "sweep.csv")
+    cli = CliRunner()
+    cases = [
+        (["--trajectory", "car.x"], "X,Y or X,Y,YAW"),
+        (["--trajectory", "car.x,car.y"], "--scenarios"),
+        (["--trajectory", "car.x,car.q", "--scenarios", "s000004"], "no signal 'car.q'"),
+        (["--trajectory", "car.x,car.y", "--scenarios", "s999999"], "no scenario 's999999'"),
+    ]
+    for extra, message in cases:
+        res = cli.invoke(app, ["plot", table, "-o", str(work / "refused"), *extra])
+        assert res.exit_code == 2 and message in res.stderr and res.stdout == "", (extra, res.stderr)
+        assert "Traceback" not in res.stderr
+    assert not (work / "refused").exists()

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from scale_models import DIVIDER, F_PUSH, LEAKY_VOLUME, MASS, Q0, R1, R2, R_LINE, V0, PUSHED_MASS, augmented
+from scale_models import (DIVIDER, F_PUSH, LC_STAGE, LEAKY_VOLUME, MASS, Q0, R1, R2, R_LC, R_LINE, V0, PUSHED_MASS,
+                          augmented)
 from sra_aug.scale import scale_model
 from sra_aug.scale.estimate import SHORT_FACTOR, STICK_FACTOR
 from sra_aug.scale.nominal import rate, with_all_outputs
@@ -40,7 +41,7 @@ def test_sticking_stops_the_pushed_mass():
     speed = rate(stuck.time, stuck["mass.flange_a.s"])
     assert row.at_1 == pytest.approx(_settled(stuck, speed), rel=1e-6, abs=1e-9)
     assert row.at_1 < MAX_FRACTION * row.nominal and row.maximal
-    # at intensity 0.1 the friction is 0.1*2F: the mass accelerates at (F - 0.2F)/m
+    # at intensity 0.1 the friction is 0.1*STICK_FACTOR*F: the mass accelerates at (F - 0.2F)/m
     expected = (F_PUSH - 0.1 * STICK_FACTOR * F_PUSH) / MASS * 1.0
     assert row.at_01 == pytest.approx(expected, rel=2e-2)
     assert row.sensitive
@@ -95,3 +96,19 @@ def test_accuracy_loss_of_a_sine_from_its_range():
     assert quant.scale == pytest.approx(1.8 * span, rel=1e-3)
     assert quant.at_1 == pytest.approx(AMPLITUDE, rel=1e-3)
     assert offset.passed and quant.passed
+
+
+def test_short_at_an_lc_node_is_corrected_to_the_dc_resistance_behind_the_inductor():
+    # the nominal amplitudes at the L-C node see about sqrt(L/C); the settled level under a short is
+    # set by the resistance behind the inductor, R_LC: V0 * 1/(1 + G*R_LC) once the short holds
+    outcome = scale_model(augmented(LC_STAGE, ("short_to_ground",)), faults=["shortToGround3"])
+    (est,) = [e for e in outcome.estimates if e.fault == "shortToGround3"]
+    row = _row(outcome, "shortToGround3")
+    assert est.figures["resistance"] > 2 * R_LC  # the amplitude estimate alone would miss 1 %
+    assert est.figures["resistance_run"] == pytest.approx(R_LC, rel=0.02)
+    assert est.scale == pytest.approx(SHORT_FACTOR / R_LC, rel=0.02)
+    assert row.at_1 == pytest.approx(row.nominal / (1 + est.scale * R_LC), rel=0.02)
+    assert row.maximal and row.sensitive and row.passed
+    shorted = run(with_all_outputs(outcome.netlist), {"shortToGround3.intensity": 1.0})
+    assert row.at_1 == pytest.approx(_settled_mean(shorted, shorted["L1.n.v"]), rel=1e-6)
+    assert next(f for f in outcome.netlist.faults if f.name == "shortToGround3").scale == est.scale

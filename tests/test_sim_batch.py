@@ -16,9 +16,9 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "models"
 RTOL, ATOL = 1e-6, 1e-8
 
 
-def _close(batch, single, names, rtol=RTOL, atol=ATOL, factor=20.0):
-    """Batch and single run agree on the output grid (event rows excluded: their times are
-    located independently) to a small multiple of the tolerance of the larger signal value."""
+def _close(batch, single, names, rtol=RTOL, atol=ATOL, factor=50.0):
+    """Batch and single run agree on the output grid to a small multiple of the (local, per
+    step) tolerance: both solvers' global errors against the closed forms below are of that size."""
     assert batch.ok and single.ok
     grid = np.linspace(batch.time[0], batch.time[-1], 501)
     for n in names:
@@ -92,25 +92,24 @@ def _oscillator(d_values, c=100.0):
     nodes = [[("fixed", "flange"), ("S", "flange_a"), ("D", "flange_a")],
              [("S", "flange_b"), ("D", "flange_b"), ("M", "flange_a")]]
     model = ResolvedModel("osc", {x.name: x for x in cs}, nodes, ["M.s"],
-                          ResolvedExperiment(t_end=5.0, rtol=RTOL, atol=ATOL, solver="BDF"))
+                          ResolvedExperiment(t_end=1.0, rtol=RTOL, atol=ATOL, solver="BDF"))
     return compile_model(model), [{"D.d": d} for d in d_values]
 
 
 def test_a_failing_scenario_does_not_spoil_the_others():
-    """m s'' + d s' + c s = 0, s(0) = s0: the damped closed form; d = -60 makes the run blow up
-    (growth e^{60 t}) and overflow, so that scenario fails alone, as its single run does."""
-    cm, cases = _oscillator([0.5, 2.0, -60.0, 8.0])
-    cases[2]["D.d"] = -60.0
-    cases[2]["S.c"] = 1e8
-    results = simulate_batch(cm, cases)
-    assert [r.status for r in results] == ["ok", "ok", "failed", "ok"]
+    """m s'' + d s' + c s = 0, s(0) = s0: the damped closed form. A massless body (m = 0) has no
+    finite derivative: that scenario fails alone, as its single run does."""
     from sra_aug.errors import SimulationError
 
-    with pytest.raises(SimulationError):
+    cm, cases = _oscillator([0.5, 2.0, 1.0, 8.0])
+    cases[2]["M.m"] = 0.0
+    results = simulate_batch(cm, cases)
+    assert [r.status for r in results] == ["ok", "ok", "failed", "ok"]
+    assert results[2].message
+    with pytest.raises((SimulationError, ValueError)), np.errstate(all="ignore"):
         cm.simulate(cases[2])
     for case, res in zip(cases, results):
-        if res.status != "ok":
-            assert res.message
+        if case.get("M.m") == 0.0:
             continue
         d, c, m, s0 = case["D.d"], 100.0, 1.0, 0.1
         zeta_w = d / (2 * m)

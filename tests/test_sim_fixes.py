@@ -99,3 +99,56 @@ def test_brakes_whose_normal_force_rests_at_exactly_zero_engage_without_chatter(
             np.testing.assert_allclose(r[f"hub_{k}.w"][sel], w_exact, atol=1e-3)
             # the hub comes to rest: a creep speed below w_eps
             assert abs(r[f"hub_{k}.w"][-1]) < 0.5
+
+
+def _rolling(init_vehicle, init_hub, tau=30.0, m=1200.0, J=1.0, r=0.3):
+    return model([comp("vehicle", "translational.Mass", {"m": m}, init=init_vehicle),
+                  comp("wheel", "rotational.IdealRollingWheel", {"radius": r}),
+                  comp("hub", "rotational.Inertia", {"J": J}, init=init_hub),
+                  comp("drive", "rotational.ConstantTorque", {"tau": tau})],
+                 [[("vehicle", "flange_a"), ("wheel", "flange_b")], [("wheel", "flange_a"), ("hub", "flange_a")],
+                  [("hub", "flange_b"), ("drive", "flange")]], t_end=2.0, rtol=1e-9, atol=1e-9)
+
+
+def test_an_init_on_a_variable_that_is_not_a_state_is_an_initial_equation():
+    tau, m, J, r, v0 = 30.0, 1200.0, 1.0, 0.3, 10.0
+    cm = compile_model(_rolling({"v": v0}, {}, tau, m, J, r))
+    res = cm.simulate()
+    a = tau / r / (m + J / r**2)
+    np.testing.assert_allclose(res["vehicle.v"], v0 + a * res.time, rtol=1e-7)
+    np.testing.assert_allclose(res["hub.w"][0], v0 / r, rtol=1e-9)
+    # and the same with the start value given at run time
+    res2 = cm.simulate({"vehicle.v.start": 2 * v0})
+    np.testing.assert_allclose(res2["vehicle.v"], 2 * v0 + a * res2.time, rtol=1e-7)
+
+
+def test_inconsistent_inits_on_rigidly_coupled_variables_are_an_error_naming_them():
+    import pytest
+
+    from sra_aug.errors import InputError
+
+    with pytest.raises(InputError, match="over-specified.*(vehicle.v|hub.w)"):
+        compile_model(_rolling({"v": 10.0}, {"w": 1.0})).simulate()
+    # consistent values are accepted
+    res = compile_model(_rolling({"v": 3.0}, {"w": 10.0})).simulate()
+    assert abs(res["vehicle.v"][0] - 3.0) < 1e-9
+
+
+def test_a_fully_open_contact_in_series_with_an_inductor_is_a_clear_error():
+    # at intensity 1 the contact forces i = 0 on the inductor's state (an index change): the
+    # compiled causalisation divides by (1 - intensity); the run must name the state, not crash
+    import pytest
+
+    from sra_aug.errors import SimulationError
+
+    m = model([comp("V", ConstantVoltage, {"V": 12.0}), comp("R1", el.Resistor, {"R": 10.0}),
+               comp("lc", "faults.electrical.LooseContact", {"intensity": 1.0}), comp("L1", el.Inductor, {"L": 0.5}),
+               comp("G", el.Ground)],
+              [[("V", "p"), ("R1", "p")], [("R1", "n"), ("lc", "p")], [("lc", "n"), ("L1", "p")],
+               [("L1", "n"), ("V", "n"), ("G", "p")]], t_end=1.0)
+    cm = compile_model(m)
+    with pytest.raises(SimulationError, match=r"t = 0: the derivatives are not finite.*L1\.i"):
+        cm.simulate()
+    # just below full intensity the same compiled model runs: i -> V/(R + R_closed + scale*a)*(1 - a)
+    r = cm.simulate({"lc.intensity": 0.5})
+    assert r["L1.i"][-1] == pytest.approx(12.0 * 0.5 / (10.0 * 0.5 + 1e-6 + 0.5), rel=1e-3)

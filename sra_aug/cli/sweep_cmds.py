@@ -236,14 +236,16 @@ def plot(
     bad = [f for f in fmts if f not in ("png", "svg")]
     if bad or not fmts:
         raise InputError(f"--format: use png and/or svg, not {bad[0] if bad else formats!r}")
+    if trajectory and not 2 <= len(trajectory.split(",")) <= 3:
+        raise InputError(f"--trajectory: give X,Y or X,Y,YAW signals, not {trajectory!r}")
+    if (signals or trajectory) and not scenarios:
+        raise InputError("--signals and --trajectory need --scenarios (comma-separated scenario ids of the sweep)")
+    if scenarios and not (signals or trajectory):
+        raise InputError("--scenarios needs --signals (an overlay) or --trajectory")
     table, manifest = _read_sweep(sweep_table)
     out_dir = out_dir or sweep_table.with_name(f"{sweep_table.stem}_plots")
     figures = sweep_figures(table)
-    if signals or trajectory or scenarios:
-        if not scenarios or not (signals or trajectory):
-            raise InputError("--scenarios goes with --signals (an overlay) or --trajectory, and they need --scenarios")
-        if trajectory and not 2 <= len(trajectory.split(",")) <= 3:
-            raise InputError(f"--trajectory: give X,Y or X,Y,YAW signals, not {trajectory!r}")
+    if scenarios:
         smodel, nominal, runs, by_id = _resimulate(sweep_table, table, manifest, scenarios)
         if signals:
             names = _signal_names(signals, "--signals", nominal)

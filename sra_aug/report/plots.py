@@ -233,8 +233,8 @@ def trajectory_data(
     """The paths of ``runs`` (label -> Result) and the corridor of ``cones``.
 
     With a yaw signal and cones, each run also gets body outlines every ``pose_every`` metres of x
-    while the car is on the track, and its worst pose: the instant of the smallest corner margin inside
-    the corridor (negative: a cone is hit), the same quantity the cone check integrates.
+    while the car is on the track, and its worst pose: the instant of the smallest corner margin
+    inside the corridor (negative: a cone is hit), the same quantity the cone check computes.
     """
     import numpy as np
 

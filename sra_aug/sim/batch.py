@@ -31,6 +31,7 @@ from sra_aug.sim.solve import MAX_EVENTS, Settings, _grid, simulate_structure
 
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
+JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
 _SQRT_EPS = np.sqrt(np.finfo(float).eps)
 _SAFETY = 0.9
 
@@ -72,11 +73,14 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
     """The scenario on its own: the reference solver, failures as failed Results."""
     try:
-        return simulate_structure(st, p, tb, s, outputs)
+        with np.errstate(all="ignore"):
+            return simulate_structure(st, p, tb, s, outputs)
     except SimulationError as err:
         if err.partial is not None:
             return err.partial
         return Result(np.zeros(0), {}, status="failed", message=str(err))
+    except (ArithmeticError, ValueError) as err:  # non-finite values reaching the solver's LU
+        return Result(np.zeros(0), {}, status="failed", message=f"solver failed: {err}")
 
 
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result]:
@@ -126,6 +130,8 @@ class _Batch:
         self.failed = np.zeros(self.B, dtype=bool)
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
+        self.J = np.zeros((self.B, self.n, self.n))
+        self.j_age = np.full(self.B, JAC_AGE)
         self.nfev = np.zeros(self.B)
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
         self.XG = np.full((self.n, self.B, self.grid.size), np.nan)
@@ -250,7 +256,13 @@ class _Batch:
             h = np.minimum(h, s.max_step)
         hits = t + h * (1.0 + 1e-12) >= stop
         h = np.where(hits, stop - t, h)
-        J = self.jacobian(idx, t, x, f0)
+        stale = self.j_age[idx] >= JAC_AGE
+        if stale.any():
+            fresh = np.flatnonzero(stale)
+            self.J[idx[fresh]] = self.jacobian(idx[fresh], t[fresh], x[:, fresh], f0[:, fresh])
+            self.j_age[idx[fresh]] = 0
+        self.j_age[idx] += 1
+        J = self.J[idx]
         big = self._ros2(idx, t, x, f0, J, h)
         half = self._ros2(idx, t, x, f0, J, 0.5 * h)
         fh = self.rhs(idx, t + 0.5 * h, half, self.m[:, idx])
@@ -267,6 +279,7 @@ class _Batch:
         fac = np.where(err > 0, _SAFETY * np.where(finite, err, 1e6) ** (-1.0 / 3.0), 5.0)
         fac = np.clip(fac, 0.2, 5.0)
         self.h[idx] = np.where(ok, h * fac, h * np.minimum(fac, 0.5))
+        self.j_age[idx[~ok]] = JAC_AGE  # a rejected step retries with a fresh Jacobian
         self.steps[idx] += 1
         tiny = (self.h[idx] < 1e-14 * np.maximum(1.0, np.abs(t))) | (self.steps[idx] > MAX_STEPS)
         self.failed[idx[tiny & ~ok]] = True
@@ -382,6 +395,7 @@ class _Batch:
                 self.failed[b] = True
         self.f[:, ic] = self.rhs(ic, self.t[ic], self.x[:, ic], self.m[:, ic])
         self.h[ic] = self._first_step(self.x[:, ic], self.f[:, ic], self.s.t_end - self.t[ic])
+        self.j_age[ic] = JAC_AGE
 
     # --- results ---------------------------------------------------------------------------------
 
@@ -427,8 +441,9 @@ def simulate_scenarios(netlist, overrides_list: list[dict | None], *, t_end: flo
 
     results: list[Result | None] = [None] * len(overrides_list)
     groups: dict[tuple, list[tuple]] = {}
+    models: dict = {}
     for i, ov in enumerate(overrides_list):
-        compiled, params = compiled_scenario(netlist, ov)
+        compiled, params = compiled_scenario(netlist, ov, models)
         s = compiled.settings(t_end=t_end)
         if outputs:
             compiled.check_outputs(outputs)

@@ -53,6 +53,8 @@ class Structure:
     sparsity: object
     state_owner: list[str]
     stats: dict = field(default_factory=dict)
+    init_names: list[str] = field(default_factory=list)  # given inits that are initial equations
+    init_free: list[int] = field(default_factory=list)  # states without a given init of their own
 
 
 _CACHE: dict[str, Structure] = {}
@@ -156,12 +158,18 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     for k, u in enumerate(sys.unknowns):
         names[u] = f"v{k}"
     start_params = _start_parameters(flat, table, states, blocks)
-    param_names = list(flat.params) + sorted(set(start_params.values()))
+    # a given init that sets no state's start value is an initial equation: var(t0) = var.start
+    init_names = [n for n in flat.variables if n in flat.start_given and f"{n}.start" not in set(start_params.values())]
+    start_names = sorted(set(start_params.values()) | {f"{n}.start" for n in init_names})
+    param_names = list(flat.params) + start_names
     pidx = {n: i for i, n in enumerate(param_names)}
     for n in flat.params:
         names[ex.sym(n)] = f"p[{pidx[n]}]"
-    for n in sorted(set(start_params.values())):
+    for n in start_names:
         names[ex.sym(n)] = f"p[{pidx[n]}]"
+    init_exprs = [ex.add(table.value(ex.sym(n)), ex.mul(-1.0, ex.sym(f"{n}.start"))) for n in init_names]
+    init_free = [i for i, s in enumerate(states)
+                 if start_params.get(ex.to_str(s), ".start")[: -len(".start")] not in flat.start_given]
     for n in out_exprs:
         for s in ex.free_symbols(n):
             if s not in names:
@@ -174,7 +182,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         der_expr.append(d)
 
     # relations -> modes
-    roots_all = [r for b in blocks for r in codegen.block_roots(b)] + out_exprs
+    roots_all = [r for b in blocks for r in codegen.block_roots(b)] + out_exprs + init_exprs
     rels = [n for n in ex.topological(roots_all) if n.kind == "rel"]
     rel_index = {r: k for k, r in enumerate(rels)}
     time_rel, state_rel, time_coefs = [], [], []
@@ -195,6 +203,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     memo: dict = {}
     blocks = [_map_block(b, lambda e: _replace(e, mode_of, memo)) for b in blocks]
     out_exprs = [_replace(e, mode_of, memo) for e in out_exprs]
+    init_exprs = [_replace(e, mode_of, memo) for e in init_exprs]
     crossing_exprs = [_replace(rels[k].args[1], mode_of, memo) for k in state_rel]
 
     src = []
@@ -202,6 +211,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     src.append(_function("derivatives", "t, x, p, tb, m, g", blocks, der_expr, names, rel_index))
     src.append(_function("outputs", "t, x, p, tb, m, g", blocks, out_exprs, names, rel_index))
     src.append(_function("crossings", "t, x, p, tb, m, g", blocks, crossing_exprs, names, rel_index))
+    src.append(_function("init_residuals", "t, x, p, tb, m, g", blocks, init_exprs, names, rel_index))
     src.append(_function("time_events", "p, tb", [], [c for lc in time_coefs for c in lc], names, rel_index))
     start_exprs = [_start_expr(table, s, start_params) for s in states]
     src.append(_function("initial", "p, tb", [], start_exprs, names, rel_index))
@@ -221,8 +231,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     t4 = _time.perf_counter()
     ns = runtime.namespace()
     exec(compile(source, f"<sra:{model.name}>", "exec"), ns)  # our own generated code, never model text
-    fns = {k: ns[k] for k in ("derivatives", "outputs", "crossings", "time_events", "initial", "guesses",
-                              "affine", "rest", "jac_rest")}
+    fns = {k: ns[k] for k in ("derivatives", "outputs", "crossings", "init_residuals", "time_events", "initial",
+                              "guesses", "affine", "rest", "jac_rest")}
     t5 = _time.perf_counter()
 
     state_names = [ex.to_str(s) for s in states]
@@ -242,7 +252,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         newton_start_params=newton_starts,
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
-        sparsity=fast["sparsity"], state_owner=owner,
+        sparsity=fast["sparsity"], state_owner=owner, init_names=init_names, init_free=init_free,
         stats={"equations": len(flat.equations), "after_alias": len(ar.equations),
                "differentiated": sys.differentiated, "states": len(states), "blocks": len(blocks),
                "t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2,

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sra_aug.errors import SimulationError
+from sra_aug.errors import InputError, SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 
@@ -141,11 +141,12 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
     """Integrate from t_start to t_end; on failure raise SimulationError with the partial result."""
     from scipy.integrate import solve_ivp
 
-    run = _Run(st, p, tb)
     f = st.fns
     t0, t1 = s.t_start, s.t_end
-    x = np.array(f["initial"](p, tb), dtype=float).reshape(run.n)
-    tcoef = f["time_events"](p, tb)
+    with np.errstate(all="ignore"):  # non-finite values are reported where a segment starts
+        run = _Run(st, p, tb)
+        x = np.array(f["initial"](p, tb), dtype=float).reshape(run.n)
+        tcoef = f["time_events"](p, tb)
     time_events: dict[float, list[int]] = {}
     for j, k in enumerate(st.time_relations):
         a, b = float(tcoef[2 * j]), float(tcoef[2 * j + 1])
@@ -170,6 +171,9 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
     with np.errstate(all="ignore"):
         try:
             run.settle_modes(t0, x)
+            if st.init_names and s.init != "steady":
+                x = _consistent_start(run, t0, x)
+                run.settle_modes(t0, x)
             if s.init == "steady":
                 x = _steady(run, t0, x, jac)
                 run.settle_modes(t0, x)
@@ -200,6 +204,7 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                         ev.terminal = True
                         ev.direction = -1.0 if run.m[k] else 1.0
                         evs.append(ev)
+                    _check_finite(run, t, x, jac)
                     sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
                                     dense_output=True, events=evs or None, **extra)
                     if sol.status == -1:
@@ -249,6 +254,15 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
             except BlockFailure:
                 partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
+        except (ArithmeticError, np.linalg.LinAlgError) as err:
+            msg = (f"solver failed at t = {float(run.last_t if run.last_t is not None else t0):.6g}: "
+                   f"the equations cannot be evaluated ({err}): a coefficient that an equation was "
+                   "solved with, or the matrix of a linear algebraic loop, became zero")
+            try:
+                partial = _result(run, segments, s, outputs, events, "failed", msg)
+            except (ArithmeticError, np.linalg.LinAlgError):
+                partial = None
+            raise SimulationError(msg, partial=partial, time=run.last_t) from None
 
 
 class _Located:
@@ -293,13 +307,31 @@ def _algebraic_crossing(run: _Run, t_a: float, t_b: float, s: Settings) -> tuple
     return (t_b, []) if first is None else (float(first), fired)
 
 
+def _check_finite(run: _Run, t: float, x: np.ndarray, jac) -> None:
+    """Non-finite derivatives (or Jacobian) where a segment starts are an error naming the
+    states: typically an equation solved for its unknown with a coefficient that a fault or a
+    parameter value made zero (a structural change the compiled model cannot follow)."""
+    dx = run.rhs(t, x)
+    bad = np.flatnonzero(~np.isfinite(dx))
+    if not bad.size and callable(jac):
+        jx = _dense(jac(t, x))
+        bad = np.flatnonzero(~np.all(np.isfinite(jx), axis=1))
+    if bad.size:
+        st = run.st
+        who = ", ".join(f"{st.states[i]} (component '{st.state_owner[i]}')" for i in bad[:6])
+        raise _Failed(t, x, "the derivatives are not finite (a division by a zero coefficient: does a "
+                      f"parameter or fault value change the model's structure?); states: {who}", described=True)
+
+
 class _Failed(Exception):
-    def __init__(self, t, x, message) -> None:
+    def __init__(self, t, x, message, described: bool = False) -> None:
         super().__init__(message)
-        self.t, self.x, self.message = float(t), x, message
+        self.t, self.x, self.message, self.described = float(t), x, message, described
 
     def describe(self, run: _Run) -> str:
         st = run.st
+        if self.described:
+            return f"solver failed at t = {self.t:.6g}: {self.message}"
         try:
             dx = run.rhs(self.t, self.x)
             scale = np.abs(dx) / (np.abs(self.x) + 1e-8)
@@ -309,6 +341,43 @@ class _Failed(Exception):
             order = np.arange(min(3, run.n))
         who = ", ".join(f"{st.states[i]} (component '{st.state_owner[i]}')" for i in order)
         return f"solver failed at t = {self.t:.6g}: {self.message}; fastest-changing states: {who}"
+
+
+def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
+    """Start states that satisfy the initial equations var(t0) = var.start of the given inits
+    that set no state directly (a mass's speed when the wheel's angle is the state): the states
+    without a given init of their own are solved for them (least squares from their defaults);
+    an init that no choice of them satisfies is an error naming the variables."""
+    from scipy.optimize import least_squares
+
+    st = run.st
+
+    def residuals(x):
+        r = st.fns["init_residuals"](t0, x, run.p, run.tb, run.m, run.g)
+        return np.array([np.broadcast_to(np.asarray(v, dtype=float), ()) for v in r], dtype=float)
+
+    starts = np.array([run.p[st.param_names.index(f"{n}.start")] for n in st.init_names])
+    tol = 1e-8 * (1.0 + np.abs(starts))
+    r0 = residuals(x0)
+    if np.all(np.abs(r0) <= tol):
+        return x0
+    free = np.asarray(st.init_free, dtype=int)
+    x = x0.copy()
+    if free.size:
+        def f(z):
+            x[free] = z
+            return residuals(x)
+        sol = least_squares(f, x0[free], method="lm" if len(starts) >= free.size else "trf", xtol=1e-14,
+                            ftol=1e-14, gtol=1e-14)
+        x[free] = sol.x
+    r = residuals(x)
+    bad = [f"{n} = {starts[i]:.6g} (it would be {starts[i] + r[i]:.6g})"
+           for i, n in enumerate(st.init_names) if not abs(r[i]) <= tol[i]]
+    if bad:
+        given = ", ".join(st.states[i] for i in range(run.n) if i not in set(st.init_free)) or "-"
+        raise InputError("the initial values are over-specified: cannot satisfy " + "; ".join(bad)
+                         + f" together with the given start values of the states {given}")
+    return x
 
 
 def _steady(run: _Run, t0: float, x0: np.ndarray, jac) -> np.ndarray:
