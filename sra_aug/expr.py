@@ -52,23 +52,26 @@ def _name_code(name: str) -> int:
 _NAN_CODE = _name_code("not a number")
 
 
-def _part(a) -> object:
-    """The key material of one argument: children by their key, names by their code, numbers as
-    they are (int, float and tuple hashes are not salted; NaN hashes by identity, so it gets a code)."""
-    if isinstance(a, Expr):
-        return a.key
-    if isinstance(a, str):
-        return _name_code(a)
-    if isinstance(a, tuple):
-        return tuple(_part(x) for x in a)
-    if a != a:
-        return _NAN_CODE
-    return a
+def _num(v: float):
+    """A number as key material (float hashes are not salted; NaN hashes by identity)."""
+    return v if v == v else _NAN_CODE
 
 
 def _structural_key(kind: str, args: tuple) -> int:
-    """Deterministic 64-bit key of a new node from its kind and its (already keyed) children."""
-    return hash((_KIND_CODE[kind], *(_part(a) for a in args)))
+    """Deterministic 64-bit key of a new node from its kind and the keys of its (interned)
+    children: int, float and tuple hashes are not salted, names enter through their code."""
+    code = _KIND_CODE[kind]
+    if kind == "add":
+        return hash((code, _num(args[0]), tuple([(_num(c), t.key) for c, t in args[1]])))
+    if kind in ("mul", "pow", "and", "or", "not", "if"):
+        return hash((code, *[a.key for a in args]))
+    if kind == "const" or kind == "bool":
+        return hash((code, _num(args[0])))
+    if kind == "sym":
+        return hash((code, _name_code(args[0]), args[1]))
+    if kind == "fn":
+        return hash((code, _name_code(args[0]), *[x.key for x in args[1]]))
+    return hash((code, _name_code(args[0]), args[1].key))  # rel (op, g), table and tableslope (name, x)
 
 
 class Expr:
@@ -268,7 +271,30 @@ def _make_mul(coef: float, factors: dict[Expr, Expr]) -> Expr:
     return _make_add(0.0, {core: coef})
 
 
+_SCALABLE = frozenset({"const", "add", "sym", "fn", "if", "table", "tableslope"})
+
+
+def _scale(c: float, x: Expr) -> Expr:
+    """c * x for a number c: the result of the general product, built without its factor
+    bookkeeping (negation and subtraction make this the most common product)."""
+    if c == 0.0:
+        return ZERO
+    if c == 1.0:
+        return x
+    k = x.kind
+    if k == "const":
+        return const(c * x.args[0])
+    if k == "add":
+        terms: dict[Expr, float] = {}
+        for ct, t in x.args[1]:
+            terms[t] = c * ct
+        return _make_add(c * x.args[0], terms)
+    return _make_add(0.0, {x: c})
+
+
 def mul(*xs: Expr | Number) -> Expr:
+    if len(xs) == 2 and type(xs[0]) is float and type(xs[1]) is Expr and xs[1].kind in _SCALABLE:
+        return _scale(xs[0], xs[1])
     coef = 1.0
     factors: dict[Expr, Expr] = {}
 
@@ -467,8 +493,12 @@ def children(e: Expr) -> tuple[Expr, ...]:
     return ()
 
 
-def topological(roots: Iterable[Expr]) -> list[Expr]:
-    """All nodes reachable from roots, children before parents (iterative: no recursion limit)."""
+def topological(roots: Iterable[Expr], known=None) -> list[Expr]:
+    """All nodes reachable from roots, children before parents (iterative: no recursion limit).
+
+    Nodes in ``known`` (a memo of an earlier pass) are neither listed nor entered, so passes
+    that share a memo over many expressions visit each node once in total.
+    """
     seen: set[int] = set()
     out: list[Expr] = []
     stack: list[tuple[Expr, bool]] = [(r, False) for r in reversed(list(roots))]
@@ -477,7 +507,7 @@ def topological(roots: Iterable[Expr]) -> list[Expr]:
         if done:
             out.append(node)
             continue
-        if id(node) in seen:
+        if id(node) in seen or (known is not None and node in known):
             continue
         seen.add(id(node))
         stack.append((node, True))
@@ -487,13 +517,21 @@ def topological(roots: Iterable[Expr]) -> list[Expr]:
     return out
 
 
+class _FreeCached:
+    """The nodes whose free symbols are cached, as a container for :func:`topological`."""
+
+    def __contains__(self, node: Expr) -> bool:
+        return node._free is not None
+
+
+_HAS_FREE = _FreeCached()
+
+
 def free_symbols(e: Expr) -> frozenset[Expr]:
     """All Sym nodes in e (cached per node)."""
     if e._free is not None:
         return e._free
-    for node in topological([e]):
-        if node._free is not None:
-            continue
+    for node in topological([e], _HAS_FREE):
         if node.kind == "sym":
             node._free = frozenset((node,))
         else:
@@ -545,9 +583,7 @@ def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict |
         if not (free_symbols(root) & keys):
             out.append(root)
             continue
-        for node in topological([root]):
-            if node in memo:
-                continue
+        for node in topological([root], memo):
             if node.kind == "sym":
                 memo[node] = mapping.get(node, node)
             elif not (free_symbols(node) & keys):
@@ -567,9 +603,7 @@ def diff(e: Expr, x: Expr, memo: dict | None = None) -> Expr:
     memo = {} if memo is None else memo
     if x not in free_symbols(e):
         return ZERO
-    for node in topological([e]):
-        if node in memo:
-            continue
+    for node in topological([e], memo):
         if x not in free_symbols(node):
             memo[node] = ZERO
             continue

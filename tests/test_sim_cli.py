@@ -127,3 +127,31 @@ def test_simulate_plots_the_kept_signals(runner, rc, tmp_path):
     r = runner.invoke(app, ["simulate", str(rc), "--vars", "C1.v", "--plot", str(png)])
     assert r.exit_code == 0, r.stderr
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+ROLLING = """sra: 1
+model: rolling
+components:
+  - {name: vehicle, type: translational.Mass, params: {m: 1200 kg}, init: {v: 10}}
+  - {name: wheel, type: rotational.IdealRollingWheel, params: {radius: 0.3 m}}
+  - {name: hub, type: rotational.Inertia, params: {J: 1 kg.m2}, init: {w: 1}}
+connections:
+  - [vehicle.flange_a, wheel.flange_b]
+  - [wheel.flange_a, hub.flange_a]
+experiment: {t_end: 1.0}
+"""
+
+
+def test_over_specified_inits_exit_2_naming_the_variables(runner, tmp_path):
+    p = tmp_path / "rolling.yaml"
+    p.write_text(ROLLING)
+    out = tmp_path / "res.csv"
+    r = runner.invoke(app, ["simulate", str(p), "--out", str(out)])
+    assert r.exit_code == 2
+    assert r.stdout == ""
+    assert "over-specified" in r.stderr and "vehicle.v" in r.stderr and "hub.w" in r.stderr
+    assert "Traceback" not in r.stderr and not out.exists()
+    # consistent once the hub's init matches v/r
+    p.write_text(ROLLING.replace("init: {w: 1}", "init: {w: 33.333333333333336}"))
+    r = runner.invoke(app, ["simulate", str(p), "--vars", "vehicle.v", "--json"])
+    assert r.exit_code == 0, r.stderr

@@ -159,8 +159,9 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         names[u] = f"v{k}"
     start_params = _start_parameters(flat, table, states, blocks)
     # a given init that sets no state's start value is an initial equation: var(t0) = var.start
-    init_names = [n for n in flat.variables if n in flat.start_given and f"{n}.start" not in set(start_params.values())]
-    start_names = sorted(set(start_params.values()) | {f"{n}.start" for n in init_names})
+    state_starts = set(start_params.values())
+    init_names = [n for n in flat.variables if n in flat.start_given and f"{n}.start" not in state_starts]
+    start_names = sorted(state_starts | {f"{n}.start" for n in init_names})
     param_names = list(flat.params) + start_names
     pidx = {n: i for i, n in enumerate(param_names)}
     for n in flat.params:
@@ -264,9 +265,7 @@ def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
     """e with the nodes that are keys of mapping replaced (any kind of node, not only symbols)."""
     if e in memo:
         return memo[e]
-    for node in ex.topological([e]):
-        if node in memo:
-            continue
+    for node in ex.topological([e], memo):
         if node in mapping:
             memo[node] = mapping[node]
             continue

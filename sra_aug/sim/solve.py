@@ -374,9 +374,10 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     bad = [f"{n} = {starts[i]:.6g} (it would be {starts[i] + r[i]:.6g})"
            for i, n in enumerate(st.init_names) if not abs(r[i]) <= tol[i]]
     if bad:
-        given = ", ".join(st.states[i] for i in range(run.n) if i not in set(st.init_free)) or "-"
+        free = set(st.init_free)
+        given = [st.start_params.get(name, name)[: -len(".start")] for i, name in enumerate(st.states) if i not in free]
         raise InputError("the initial values are over-specified: cannot satisfy " + "; ".join(bad)
-                         + f" together with the given start values of the states {given}")
+                         + (f" together with the given init of {', '.join(given)}" if given else ""))
     return x
 
 
