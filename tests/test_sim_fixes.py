@@ -152,3 +152,15 @@ def test_a_fully_open_contact_in_series_with_an_inductor_is_a_clear_error():
     # just below full intensity the same compiled model runs: i -> V/(R + R_closed + scale*a)*(1 - a)
     r = cm.simulate({"lc.intensity": 0.5})
     assert r["L1.i"][-1] == pytest.approx(12.0 * 0.5 / (10.0 * 0.5 + 1e-6 + 0.5), rel=1e-3)
+
+
+def test_scaling_by_a_number_gives_the_node_of_the_general_product():
+    # mul(c, e) takes a shortcut for a float c; mul(e, c) and mul(const(c), e) take the general path
+    from sra_aug import expr as ex
+
+    x, y = ex.sym("x"), ex.sym("y")
+    exprs = [x, ex.const(3.0), 2.0 * x + y - 1.0, ex.sin(x), ex.ifelse(ex.rel(">", x, y), x, y),
+             ex.table("T", x), 0.5 * x, x + 0.0 * y, 4.0 * x + 1.0]
+    for e in exprs:
+        for c in (-1.0, 0.0, 1.0, 0.25, -3.0):
+            assert ex.mul(c, e) is ex.mul(e, c) is ex.mul(ex.const(c), e), (c, ex.to_str(e))

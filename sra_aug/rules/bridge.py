@@ -56,6 +56,8 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
             continue
         frontier, seen = {start}, {start}
         for _ in range(selection.bridge_hops):
+            if not frontier:
+                break  # the connected part is exhausted: more hops reach nothing new
             nxt = set()
             for gi in frontier:
                 for comp in comps_of[gi]:

@@ -29,7 +29,7 @@ from pathlib import Path
 from sra_aug.errors import InputError
 from sra_aug.library.domains import DOMAINS, resolve_domains
 from sra_aug.netlist.model import SourcePos
-from sra_aug.rules.kinds import FAULT_CLASSES, nominal_type
+from sra_aug.rules.kinds import FAULT_CLASSES, check_kinds, nominal_type
 from sra_aug.rules.graph import COMPONENT, ModelGraph
 
 SELECTION_VERSION = 1
@@ -188,6 +188,8 @@ class _Reader:
         for key in ("classes", "kinds", "include", "exclude", "rules"):
             if key in doc:
                 opts[key] = tuple(self._strings(doc, key))
+        self._check_names(doc, "kinds", lambda name: check_kinds((name,)))
+        self._check_names(doc, "rules", _check_rule)
         if "components" in doc:
             opts["components"] = self._targets(doc, "components")
         if "signals" in doc:
@@ -212,6 +214,18 @@ class _Reader:
             return Selection(**opts)
         except InputError as err:
             raise InputError(err.message, self._pos(doc)) from None
+
+    def _check_names(self, doc, key, check: Callable[[str], None]) -> None:
+        """Check each name of a list at its own position (a kind or rule the library lacks)."""
+        if key not in doc:
+            return
+        items = self._list(doc, key)
+        for i, name in enumerate(items):
+            try:
+                check(str(name))
+            except InputError as err:
+                pos = self._pos(items, i) if isinstance(doc[key], list) else self._pos(doc, key)
+                raise InputError(err.message, pos) from None
 
     def _key_pos(self, node, key) -> SourcePos:
         line, col = node.lc.key(key)
@@ -251,3 +265,9 @@ class _Reader:
                 raise InputError(f"{key}: each entry is a pair [port, port], got {item!r}", pos)
             out.append(Target((str(item[0]), str(item[1])), pos))
         return tuple(out)
+
+
+def _check_rule(name: str) -> None:
+    from sra_aug.rules.pipeline import rule_names  # the pipeline registers the rules and imports this module
+
+    rule_names(Selection(rules=(name,)))
