@@ -4,12 +4,13 @@ Rows:
 
 - ``compile``: the vehicle (examples/models/vehicle_dlc.yaml) compiled with an empty cache
   (the N-mass chains are in bench_chain);
-- ``batch_drivetrain``: the drivetrain's brake-pad fault swept over 1,000 intensities: batched
-  (chunks of 1,000) against the plain loop of single runs (``sra_aug.scenario.run``) on every
-  10th scenario of the same plan; both evaluate the requirements and stream one CSV line per
-  scenario to disk. Bar: batched >= 20x the loop's scenarios per second;
+- ``batch_drivetrain``: the drivetrain's brake-pad fault swept over 1,000 intensities with
+  ``run_sweep`` (requirements evaluated, the table written): the plain loop (``LocalRunner(1)``)
+  on every 10th scenario of the plan, and on all 1,000 batched in one process, batched on the
+  2-worker pool and batched on a 2-worker Dask ``LocalCluster``. Bar: batched >= 20x the loop's
+  scenarios per second;
 - ``batch_vehicle``: the vehicle study's one-at-a-time sweep, 5 faults x 11 intensities, as a
-  loop and batched (bar: under 60 s);
+  loop, on the pool and batched (bar: under 60 s);
 - ``memory``: peak resident memory of a 10,000-scenario batched drivetrain sweep streamed to a
   CSV, measured in a fresh process (bar: under 2 GB).
 
@@ -52,43 +53,31 @@ def vehicle():
     return augment(load(VEHICLE), load_selection(VEHICLE_SELECTION)).netlist
 
 
-def _line(ov: dict, outcomes) -> str:
-    return json.dumps({"values": ov, "checks": {o.name: int(o.value) for o in outcomes}}) + "\n"
+def timed_sweep(model, plan, runner, table: Path) -> float:
+    """Seconds of one ``run_sweep`` (start-up of the runner's processes included)."""
+    from sra_aug.sweep.execute import run_sweep
 
-
-def sweep_loop(netlist, overrides: list[dict], out: Path) -> float:
-    """Seconds for single runs one after another (requirements evaluated, rows streamed)."""
-    from sra_aug.analysis.requirements import compile_requirements
-    from sra_aug.scenario import run
-
-    checks = compile_requirements(netlist.requirements, netlist.source)
     t0 = time.perf_counter()
-    with open(out, "w") as fh:
-        for ov in overrides:
-            fh.write(_line(ov, checks.evaluate(run(netlist, ov))))
+    with runner:
+        run_sweep(model, plan, table, runner)
     return time.perf_counter() - t0
 
 
-def sweep_batched(netlist, overrides: list[dict], out: Path, chunk: int = 1000) -> float:
-    """Seconds for the same work batched: chunks of scenarios simulated together, each chunk's
-    rows written before the next is simulated (memory stays bounded by one chunk)."""
-    from sra_aug.analysis.requirements import compile_requirements
-    from sra_aug.sim.batch import simulate_scenarios
+def _checks(table: Path) -> dict:
+    from sra_aug.sweep.table import read_table
 
-    checks = compile_requirements(netlist.requirements, netlist.source)
-    t0 = time.perf_counter()
-    with open(out, "w") as fh:
-        for lo in range(0, len(overrides), chunk):
-            part = overrides[lo:lo + chunk]
-            for ov, res in zip(part, simulate_scenarios(netlist, part, chunk=chunk)):
-                fh.write(_line(ov, checks.evaluate(res)))
-    return time.perf_counter() - t0
+    return {r.scenario: r.checks for r in read_table(table).rows}
 
 
-def _same_checks(a: Path, b: Path, every: int = 1) -> bool:
-    la = [json.loads(x)["checks"] for x in a.read_text().splitlines()]
-    lb = [json.loads(x)["checks"] for x in b.read_text().splitlines()][::every]
-    return la == lb
+def _same(a: Path, b: Path) -> bool:
+    ca, cb = _checks(a), _checks(b)
+    return all(cb.get(k) == v for k, v in ca.items())
+
+
+def _plan(axes):
+    from sra_aug.sweep.plan import make_plan
+
+    return make_plan(axes, "one-at-a-time")
 
 
 def compile_row() -> dict:
@@ -103,31 +92,56 @@ def compile_row() -> dict:
 
 
 def drivetrain_row(n: int = 1000, every: int = 10) -> dict:
+    from sra_aug.sweep.evaluate import NetlistModel
+    from sra_aug.sweep.plan import Axis
+    from sra_aug.sweep.runner_local import LocalRunner
+
     netlist, fault = drivetrain()
-    plan = [{f"{fault}.intensity": k / (n - 1)} for k in range(n)]
+    values = tuple(k / (n - 1) for k in range(n))
+    full, sub = _plan([Axis(fault, "intensity", values)]), _plan([Axis(fault, "intensity", values[::every])])
+    single, batched = NetlistModel(netlist), NetlistModel(netlist, batch=True)
+    row = {"benchmark": "batch_drivetrain", "scenarios": n, "loop_scenarios": len(sub.scenarios)}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        sweep_batched(netlist, plan[:8], folder / "warm.jsonl")  # compile both structures first
-        t_loop = sweep_loop(netlist, plan[::every], folder / "loop.jsonl")
-        t_batch = sweep_batched(netlist, plan, folder / "batch.jsonl")
-        same = _same_checks(folder / "loop.jsonl", folder / "batch.jsonl", every)
-    loop_rate, batch_rate = len(plan[::every]) / t_loop, n / t_batch
-    return {"benchmark": "batch_drivetrain", "scenarios": n, "loop_scenarios": len(plan[::every]),
-            "loop_per_s": loop_rate, "batched_per_s": batch_rate, "batched_vs_loop": batch_rate / loop_rate,
-            "checks_identical": same}
+        timed_sweep(batched, sub, LocalRunner(1, chunk_size=n), folder / "warm.csv")  # compile both structures
+        rate = {"loop": len(sub.scenarios) / timed_sweep(single, sub, LocalRunner(1), folder / "loop.csv"),
+                "batched": n / timed_sweep(batched, full, LocalRunner(1, chunk_size=n), folder / "batched.csv"),
+                "batched_pool": n / timed_sweep(batched, full, LocalRunner(2, chunk_size=n), folder / "pool.csv")}
+        from distributed import Client, LocalCluster
+
+        from sra_aug.sweep.runner_dask import DaskRunner
+
+        with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
+                          silence_logs=40) as cluster, Client(cluster) as client:
+            rate["batched_dask"] = n / timed_sweep(batched, full, DaskRunner(client, chunk_size=n // 4),
+                                                   folder / "dask.csv")
+        row["checks_identical"] = all(_same(folder / "loop.csv", folder / f"{k}.csv") for k in ("batched", "pool", "dask"))
+    for k, v in rate.items():
+        row[f"{k}_per_s"] = v
+    for k in ("batched", "batched_pool", "batched_dask"):
+        row[f"{k}_vs_loop"] = rate[k] / rate["loop"]
+    return row
 
 
 def vehicle_row(intensities: int = 11) -> dict:
+    from sra_aug.sweep.evaluate import NetlistModel
+    from sra_aug.sweep.plan import Axis
+    from sra_aug.sweep.runner_local import LocalRunner
+
     netlist = vehicle()
-    plan = [{f"{f}.intensity": k / (intensities - 1)} for f in VEHICLE_FAULTS for k in range(intensities)]
+    plan = _plan([Axis(f, "intensity", tuple(k / (intensities - 1) for k in range(intensities))) for f in VEHICLE_FAULTS])
+    n = len(plan.scenarios)
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        t_loop = sweep_loop(netlist, plan, folder / "loop.jsonl")
-        t_batch = sweep_batched(netlist, plan, folder / "batch.jsonl")
-        same = _same_checks(folder / "loop.jsonl", folder / "batch.jsonl")
-    return {"benchmark": "batch_vehicle", "scenarios": len(plan), "loop_s": t_loop, "batched_s": t_batch,
-            "loop_per_s": len(plan) / t_loop, "batched_per_s": len(plan) / t_batch,
-            "batched_vs_loop": t_loop / t_batch, "checks_identical": same}
+        t = {"loop": timed_sweep(NetlistModel(netlist), plan, LocalRunner(1), folder / "loop.csv"),
+             "pool": timed_sweep(NetlistModel(netlist), plan, LocalRunner(2), folder / "pool.csv"),
+             "batched": timed_sweep(NetlistModel(netlist, batch=True), plan, LocalRunner(1, chunk_size=n),
+                                    folder / "batched.csv")}
+        same = _same(folder / "loop.csv", folder / "batched.csv") and _same(folder / "loop.csv", folder / "pool.csv")
+    row = {"benchmark": "batch_vehicle", "scenarios": n, "checks_identical": same}
+    for k, v in t.items():
+        row[f"{k}_s"] = v
+    return row
 
 
 def memory_row(n: int = 10_000) -> dict:
@@ -140,14 +154,19 @@ def memory_row(n: int = 10_000) -> dict:
 def _memory_child(n: int) -> None:
     import resource
 
+    from sra_aug.sweep.evaluate import NetlistModel
+    from sra_aug.sweep.plan import Axis
+    from sra_aug.sweep.runner_local import LocalRunner
+    from sra_aug.sweep.table import read_table
+
     netlist, fault = drivetrain()
-    plan = [{f"{fault}.intensity": k / (n - 1)} for k in range(n)]
+    plan = _plan([Axis(fault, "intensity", tuple(k / (n - 1) for k in range(n)))])
     with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "sweep.jsonl"
-        dt = sweep_batched(netlist, plan, out)
-        lines = sum(1 for _ in open(out))
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # kB on Linux
-    print(json.dumps({"benchmark": "memory", "scenarios": n, "rows_written": lines, "peak_rss_MB": peak / 2**20,
+        out = Path(tmp) / "sweep.csv"
+        dt = timed_sweep(NetlistModel(netlist, batch=True), plan, LocalRunner(1, chunk_size=1000), out)
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # kB on Linux
+        rows = len(read_table(out).rows)
+    print(json.dumps({"benchmark": "memory", "scenarios": n, "rows_written": rows, "peak_rss_MB": peak / 2**20,
                       "batched_per_s": n / dt}))
 
 

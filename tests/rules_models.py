@@ -46,3 +46,10 @@ def assert_matches(got: Netlist, expected: Netlist) -> None:
     for g, e in zip(got.faults, expected.faults):
         written = e.model_dump(by_alias=True, exclude_unset=True)
         assert {k: v for k, v in g.model_dump(by_alias=True).items() if k in written} == written
+
+
+def open_conductance(element_type: str) -> float:
+    """The conductance a fully open two-pin contact keeps (its G_open parameter; 0 without one)."""
+    from sra_aug.library import registry
+
+    return next((float(p.default) for p in registry()[element_type].parameters if p.name == "G_open"), 0.0)

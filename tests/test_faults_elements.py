@@ -61,20 +61,20 @@ def test_leakage_flows_to_the_tank_pressure():
 ])
 def test_two_pin_contacts_follow_their_resistance_law(type_name, a_port, b_port, across, through):
     _, eqs = residuals(type_name)
-    for a, expected_r in ((0.0, None), (0.5, None), (1.0, math.inf)):
-        values, _ = values_for(type_name, intensity=a, scale=4.0, R_closed=1e-3)
+    for a in (0.0, 0.5, 1.0):
+        values, _ = values_for(type_name, intensity=a, scale=4.0, R_closed=1e-3, G_open=1e-9)
         values[f"E.{a_port}.{across}"], values[f"E.{b_port}.{across}"] = 5.0, 3.0
         flow = solve_for(eqs, f"E.{a_port}.{through}", values)
-        resistance = (1e-3 + 4.0 * a) / (1 - a) if a < 1 else math.inf
-        assert flow == pytest.approx(2.0 / resistance, abs=0.0)
-    assert flow == 0.0  # fully open: exactly no flow
+        conductance = (1 - a) / (1e-3 + 4.0 * a) + a * 1e-9
+        assert flow == pytest.approx(2.0 * conductance, rel=1e-12)
+    assert flow == pytest.approx(2.0 * 1e-9, rel=1e-12)  # fully open: only the open-circuit conductance
 
 
-def test_open_contact_stops_the_current_exactly():
+def test_open_contact_leaves_only_its_open_circuit_conductance():
     _, eqs = residuals("faults.electrical.OpenContact")
-    values, _ = values_for("faults.electrical.OpenContact", active=1.0)
+    values, _ = values_for("faults.electrical.OpenContact", active=1.0, G_open=1e-9)
     values["E.p.v"], values["E.n.v"] = 12.0, 0.0
-    assert solve_for(eqs, "E.p.i", values) == 0.0
+    assert solve_for(eqs, "E.p.i", values) == pytest.approx(12.0 * 1e-9, rel=1e-2)  # the helper solves to an absolute tolerance
     values["E.active"] = 0.0
     assert solve_for(eqs, "E.p.i", values) == pytest.approx(12.0 / 1e-6)
 

@@ -210,7 +210,7 @@ def test_loose_contact_adds_its_resistance_and_open_contact_stops_the_current():
     # R = (R_closed + 1000*0.5)/(1 - 0.5) = 1000 Ohm + 2 uOhm in series with R1: tau = 2000 Ohm * 100 uF
     assert np.max(np.abs(r["C1.v"] - rc_closed_form(r.time, 0.2))) < 1e-4 * 10.0
     r = simulate(faulty_rc(), {"looseContact1.intensity": 1.0})
-    assert np.max(np.abs(r["R1.i"])) == 0.0
+    assert np.max(np.abs(r["R1.i"])) <= 10.0 * 1e-9 * 1.000001  # V * G_open: the open-circuit conductance
 
 
 def test_regularisation_before_a_later_onset_is_bounded_by_the_closed_contact_resistance():
@@ -223,7 +223,7 @@ def test_regularisation_before_a_later_onset_is_bounded_by_the_closed_contact_re
     deviation = np.abs(r["C1.v"][before] - rc_closed_form(r.time[before], 0.1))
     assert np.max(deviation) <= 10.0 * (10.0 / 1000.0) / math.e + 1e-4 * 10.0
     assert np.max(np.abs(r["C1.v"][before] - rc_closed_form(r.time[before], 0.101))) < 1e-4 * 10.0
-    assert np.max(np.abs(r["R1.i"][r.time > 0.6 + 1e-9])) == 0.0
+    assert np.max(np.abs(r["R1.i"][r.time > 0.6 + 1e-9])) <= 10.0 * 1e-9 * 1.000001
 
 
 def test_breakage_separates_two_masses_at_its_onset():

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections import Counter
 
-from rules_models import DATA, assert_matches
+from rules_models import DATA, assert_matches, open_conductance
 
 from sra_aug.netlist.io import load
 from sra_aug.rules.pipeline import augment
@@ -46,4 +46,5 @@ def test_figure2_augmented_simulates_like_the_nominal_and_the_open_contact_opens
     # R2 carries V/(R1 + R2) = 12/320 A nominally; the fully loose contact in series cuts it off
     assert abs(ref["R2.i"][-1] - 12 / 320) < 1e-9
     opened = run(augmented, {"looseContact1.intensity": 1.0}, interval=1e-3)
-    assert np.max(np.abs(opened["R2.i"])) < 1e-12
+    # all that is left is the open contact's insulation conductance (if it has one) across 12 V
+    assert np.max(np.abs(opened["R2.i"])) <= 12.0 * open_conductance("faults.electrical.LooseContact") + 1e-12

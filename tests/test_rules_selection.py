@@ -72,6 +72,8 @@ def test_bridge_between_domains_is_located(tmp_path):
     ("sra-selection: 7\n", "unknown selection format version", 1),
     ("components: [R1\n", "malformed YAML", 2),
     ("kinds: [a]\nkinds: [b]\n", "duplicate key", 2),
+    ("classes: [connector]\nkinds:\n  - sticking\n  - leakge\n", "unknown fault kind 'leakge'.*did you mean 'leakage'", 4),
+    ("rules:\n  - connector.two-pin\n  - connector.three-pin\n", "unknown rule 'connector.three-pin'", 3),
 ])
 def test_bad_selection_files(tmp_path, text, message, line):
     with pytest.raises(InputError, match=message) as err:
@@ -86,3 +88,25 @@ def test_type_globs_still_match_after_the_counterpart_replaced_the_type():
     more = augment(once, Selection(classes=("component",), kinds=("open",), include=("electrical.Resistor",)))
     assert sorted(f.name for f in more.added) == ["R1.open", "R2.open"]
     assert not any("--include" in w for w in more.warnings)
+
+
+@pytest.mark.parametrize("text, message, line, col", [
+    ("signals: [m.flange_b]\n", "signals: m.flange_b is not a signal port", 1, 11),
+    ("connectors:\n  two-pin: [amp.y]\n", "connectors: amp.y is a signal port", 2, 13),
+])
+def test_ports_of_the_wrong_class_are_located(tmp_path, text, message, line, col):
+    model = tmp_path / "m.yaml"
+    from sra_aug.netlist.io import save
+
+    save(controlled_mass(), model)
+    with pytest.raises(InputError, match=message) as err:
+        augment(load(model), load_selection(write(tmp_path, text)))
+    assert (err.value.pos.line, err.value.pos.col) == (line, col)
+
+
+def test_many_bridge_hops_stop_where_the_model_ends():
+    # a hop bound far beyond the model's size proposes exactly the pairs of a bound equal to its size
+    g = load(FIG2)
+    wide = augment(g, Selection(classes=("bridge",), bridge_hops=10**9)).added
+    exact = augment(g, Selection(classes=("bridge",), bridge_hops=len(g.components))).added
+    assert [f.target for f in wide] == [f.target for f in exact] and wide

@@ -7,6 +7,7 @@ import pytest
 
 from scale_models import (DIVIDER, F_PUSH, LC_STAGE, LEAKY_VOLUME, MASS, Q0, R1, R2, R_LC, R_LINE, V0, PUSHED_MASS,
                           augmented)
+from rules_models import open_conductance
 from sra_aug.scale import scale_model
 from sra_aug.scale.estimate import SHORT_FACTOR, STICK_FACTOR
 from sra_aug.scale.nominal import rate, with_all_outputs
@@ -77,7 +78,8 @@ def test_loose_contact_opens_and_halves_as_documented():
     for a, measured in ((0.1, row.at_01),):
         r_added = scale * a / (1 - a)
         assert measured == pytest.approx(V0 / (R1 + R2 + r_added), rel=1e-3)
-    assert row.at_1 == pytest.approx(0.0, abs=1e-9) and row.maximal
+    # open: only the contact's insulation conductance (if it has one) carries V0 / (R1 + R2 + 1/G_open)
+    assert row.at_1 <= V0 * open_conductance("faults.electrical.LooseContact") + 1e-12 and row.maximal
     half = run(with_all_outputs(outcome.netlist), {"looseContact6.intensity": 0.5})
     assert _settled(half, half["R2.n.i"]) == pytest.approx(V0 / (R1 + R2 + scale), rel=1e-3)
 

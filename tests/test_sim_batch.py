@@ -3,6 +3,7 @@ within the solver tolerance, and closed forms where the physics has one."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -141,3 +142,56 @@ def test_unknown_output_is_an_input_error():
     cm, cases = _oscillator([0.5])
     with pytest.raises(InputError, match="unknown variable 'M.x'"):
         simulate_batch(cm, cases, outputs=["M.x"])
+
+
+def test_a_batched_sweep_gives_the_checks_of_the_unbatched_one(tmp_path):
+    """run_sweep with NetlistModel(batch=True) (chunks simulated as batches) against the plain
+    loop: the same requirement outcomes for every scenario, margins equal within tolerance."""
+    from sra_aug.sweep.evaluate import NetlistModel
+    from sra_aug.sweep.execute import run_sweep
+    from sra_aug.sweep.plan import Axis, make_plan
+    from sra_aug.sweep.runner_local import LocalRunner
+
+    netlist, fault = _drivetrain()
+    plan = make_plan([Axis(fault, "intensity", tuple(k / 15 for k in range(16)))], "one-at-a-time")
+    tables = {}
+    for batch in (False, True):
+        with LocalRunner(1, chunk_size=8) as runner:
+            out = run_sweep(NetlistModel(netlist, batch=batch), plan, tmp_path / f"{batch}.csv", runner)
+        tables[batch] = {r.scenario: r for r in out.rows}
+    assert tables[True].keys() == tables[False].keys()
+    flips = 0
+    for sid, row in tables[False].items():
+        other = tables[True][sid]
+        assert other.status == row.status == "ok"
+        assert other.checks == row.checks
+        flips += row.checks[0][1] == 0
+        for (_, a), (_, b) in zip(row.margins, other.margins):
+            assert (a is None) == (b is None) and (a is None or abs(a - b) <= 1e-4 * (1 + abs(a)))
+    assert 0 < flips < len(tables[False])  # the plan crosses the requirement's threshold
+
+
+def test_cli_sweep_batch_gives_the_unbatched_table_checks(tmp_path):
+    from typer.testing import CliRunner
+
+    from sra_aug.cli import app
+    from sra_aug.netlist.io import save
+    from sra_aug.sweep.table import read_table
+
+    netlist, fault = _drivetrain()
+    path = tmp_path / "aug.yaml"
+    save(netlist, path)
+    runner = CliRunner()
+    tables = {}
+    for extra in ([], ["--batch", "8"]):
+        out = tmp_path / f"s{len(extra)}.csv"
+        res = runner.invoke(app, ["sweep", str(path), "--fault", f"{fault}=0:1:0.1", "-j", "1", "-q", "--json",
+                                  "-o", str(out), *extra])
+        assert res.exit_code == 0, res.output
+        json.loads(res.stdout)
+        tables[len(extra)] = {r.scenario: r.checks for r in read_table(out).rows}
+    assert tables[0] == tables[2] and len(tables[0]) == 11
+    bad = runner.invoke(app, ["sweep", str(path), "--fault", f"{fault}=0:1:0.5", "--batch", "-1", "-o",
+                              str(tmp_path / "bad.csv")])
+    assert bad.exit_code == 2 and "--batch" in bad.stderr and not bad.stdout
+    assert not (tmp_path / "bad.csv").exists()

@@ -134,12 +134,28 @@ def test_inconsistent_inits_on_rigidly_coupled_variables_are_an_error_naming_the
     assert abs(res["vehicle.v"][0] - 3.0) < 1e-9
 
 
-def test_a_fully_open_contact_in_series_with_an_inductor_is_a_clear_error():
-    # at intensity 1 the contact forces i = 0 on the inductor's state (an index change): the
-    # compiled causalisation divides by (1 - intensity); the run must name the state, not crash
+def test_non_finite_derivatives_are_a_clear_error_naming_the_state():
+    # R = 0 between a source and a capacitor: i = (V - v)/R is infinite at t = 0; the run must
+    # name the state whose derivative is not finite, not crash
     import pytest
 
     from sra_aug.errors import SimulationError
+
+    m = model([comp("V", ConstantVoltage, {"V": 12.0}), comp("R1", el.Resistor, {"R": 10.0}),
+               comp("C1", el.Capacitor, {"C": 1e-3}), comp("G", el.Ground)],
+              [[("V", "p"), ("R1", "p")], [("R1", "n"), ("C1", "p")], [("C1", "n"), ("V", "n"), ("G", "p")]],
+              t_end=1.0)
+    cm = compile_model(m)
+    with pytest.raises(SimulationError, match=r"t = 0: the derivatives are not finite.*C1\.v"):
+        cm.simulate({"R1.R": 0.0})
+    r = cm.simulate()
+    assert r["C1.v"][-1] == pytest.approx(12.0 * (1 - np.exp(-1.0 / (10.0 * 1e-3))), rel=1e-4)
+
+
+def test_a_fully_open_contact_in_series_with_an_inductor_leaves_its_open_conductance():
+    # at intensity 1 the contact keeps only G_open in series with the inductor, so the model stays
+    # regular: the current decays to V*G_open/(1 + R*G_open) with the time constant L*G_open
+    import pytest
 
     m = model([comp("V", ConstantVoltage, {"V": 12.0}), comp("R1", el.Resistor, {"R": 10.0}),
                comp("lc", "faults.electrical.LooseContact", {"intensity": 1.0}), comp("L1", el.Inductor, {"L": 0.5}),
@@ -147,9 +163,9 @@ def test_a_fully_open_contact_in_series_with_an_inductor_is_a_clear_error():
               [[("V", "p"), ("R1", "p")], [("R1", "n"), ("lc", "p")], [("lc", "n"), ("L1", "p")],
                [("L1", "n"), ("V", "n"), ("G", "p")]], t_end=1.0)
     cm = compile_model(m)
-    with pytest.raises(SimulationError, match=r"t = 0: the derivatives are not finite.*L1\.i"):
-        cm.simulate()
-    # just below full intensity the same compiled model runs: i -> V/(R + R_closed + scale*a)*(1 - a)
+    r = cm.simulate()
+    assert r["L1.i"][-1] == pytest.approx(12.0 * 1e-9 / (1 + 10.0 * 1e-9), rel=1e-3)
+    # below full intensity the same compiled model: i -> V/(R + R_closed + scale*a)*(1 - a) (+ a*G_open)
     r = cm.simulate({"lc.intensity": 0.5})
     assert r["L1.i"][-1] == pytest.approx(12.0 * 0.5 / (10.0 * 0.5 + 1e-6 + 0.5), rel=1e-3)
 

@@ -88,6 +88,7 @@ def sweep(
     out: Path = typer.Option(Path("sweep.csv"), "--out", "-o", help="Table to write (.csv or .parquet); manifest and thresholds beside it."),
     workers: int = typer.Option(None, "--workers", "-j", help="Local worker processes (default: the number of cores; 1 = in this process)."),
     scheduler: str = typer.Option(None, "--scheduler", help="Run on an existing Dask cluster, e.g. tcp://10.0.0.5:8786."),
+    batch: int = typer.Option(0, "--batch", help="Simulate chunks of up to this many scenarios together (docs/performance.md): 20x faster for small models with many scenarios per structure. 0 = one at a time."),
     chunk: int = typer.Option(20, "--chunk", help="Most scenarios per Dask task (10-50 amortises the task overhead; small plans get smaller tasks, never under 10)."),
     threshold: bool = typer.Option(False, "--threshold", help="Also bisect each fault's critical intensity per requirement."),
     tol: float = typer.Option(0.01, "--tol", help="Intensity tolerance of the threshold search."),
@@ -100,6 +101,8 @@ def sweep(
     """Run a fault sweep and write a Figure-17-like table: one row per scenario.
 
     Example: sra sweep aug.yaml --fault sticking1=0:1:0.1 --fault R1.open.active --threshold -o sweep.csv
+
+    Batched: sra sweep aug.yaml --fault sticking1=0:1:0.001 --batch 250 -o sweep.csv
     """
     from sra_aug.sweep.execute import run_sweep
     from sra_aug.sweep.plan import check_axes, make_plan
@@ -108,9 +111,15 @@ def sweep(
         raise InputError(f"--tol must be positive, got {tol}")
     if workers is not None and workers < 1:
         raise InputError(f"--workers must be at least 1, got {workers}")
+    if batch < 0:
+        raise InputError(f"--batch must be 0 (off) or a chunk size, got {batch}")
     if out.suffix not in (".csv", ".parquet"):
         raise InputError(f"--out {out}: the table is .csv or .parquet")
     smodel = _load_model(model)
+    if batch:
+        from sra_aug.sweep.evaluate import NetlistModel
+
+        smodel = NetlistModel(smodel.netlist, batch=True)
     axes, args = _axes_for(smodel, fault, plan_file)
     check_axes(axes, smodel.faults())
     # options given on the command line win over the plan file's
@@ -127,11 +136,11 @@ def sweep(
     if scheduler:
         from sra_aug.sweep.runner_dask import DaskRunner
 
-        runner = DaskRunner(scheduler, chunk_size=chunk)
+        runner = DaskRunner(scheduler, chunk_size=batch or chunk)
     else:
         from sra_aug.sweep.runner_local import LocalRunner
 
-        runner = LocalRunner(workers)
+        runner = LocalRunner(workers, chunk_size=batch) if batch else LocalRunner(workers)
     records = {f.name: {"class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target} for f in smodel.netlist.faults}
     info = {"name": smodel.netlist.model, "path": str(model.resolve()), "faults": {a.fault: records[a.fault] for a in axes}}
     bar = _Bar(quiet)

@@ -74,8 +74,13 @@ def check_targets(graph: ModelGraph, selection: Selection) -> list[str]:
                 warnings.append(f"components: {name!r} matches no component")
         elif name not in names:
             raise InputError(f"selection names component {name!r}, which the model does not have", t.pos)
-    for t in (*(selection.two_pin or ()), *(selection.one_pin or ()), *(selection.signals or ())):
-        _connected_port(graph, str(t.value), t)
+    for t in (*(selection.two_pin or ()), *(selection.one_pin or ())):
+        if graph.net_domain(_connected_port(graph, str(t.value), t)) == "signal":
+            raise InputError(f"connectors: {t.value} is a signal port (signal faults go under signals:)", t.pos)
+    for t in selection.signals or ():
+        domain = graph.net_domain(_connected_port(graph, str(t.value), t))
+        if domain != "signal":
+            raise InputError(f"signals: {t.value} is not a signal port (it is {domain})", t.pos)
     for t in selection.bridges or ():
         a, b = (_connected_port(graph, ref, t) for ref in t.value)
         if a == b:

@@ -23,6 +23,7 @@ a name that does not exist in the model is reported at ``file:line:col``.
 from __future__ import annotations
 
 import fnmatch
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 

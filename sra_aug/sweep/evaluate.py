@@ -109,15 +109,17 @@ def _failed(scenario: Scenario, reqs: Sequence[str], err: BaseException) -> Row:
     return Row(scenario.id, scenario.values, tuple((r, -1) for r in reqs), tuple((r, None) for r in reqs), "failed", _one_line(err))
 
 
-def evaluate_scenario(model: ScenarioModel, scenario: Scenario) -> Row:
+def evaluate_scenario(model: ScenarioModel, scenario: Scenario, fn=None) -> Row:
     """Run one scenario. A failing run becomes a ``failed`` row with checks -1, not an exception.
 
     Only bad input (:class:`InputError`, except a structurally singular scenario model) is raised:
     it means the model or the plan is wrong, and every scenario would fail the same way.
+    ``fn`` replaces the model's prepared scenario function (the batched path hands in outcomes
+    it computed for the whole chunk).
     """
     reqs = model.requirements
     try:
-        outcomes = {o.requirement: o for o in prepared(model)(scenario.overrides())}
+        outcomes = {o.requirement: o for o in (fn or prepared(model))(scenario.overrides())}
         missing = [r for r in reqs if r not in outcomes]
         if missing:
             raise RuntimeError(f"no outcome for requirement {missing[0]!r}")
@@ -139,8 +141,42 @@ def evaluate_scenario(model: ScenarioModel, scenario: Scenario) -> Row:
 
 
 def evaluate_chunk(model: ScenarioModel, scenarios: Sequence[Scenario]) -> list[Row]:
-    """Run a chunk of scenarios in one task (amortises per-task overhead of pools and Dask)."""
+    """Run a chunk of scenarios in one task (amortises per-task overhead of pools and Dask).
+
+    A model with ``batch`` set simulates the chunk as one batch (:mod:`sra_aug.sim.batch`); if
+    the batch as a whole raises, the chunk runs scenario by scenario, which reports the error
+    (or the failed rows) exactly as unbatched runs do."""
+    if getattr(model, "batch", False) and len(scenarios) > 1:
+        try:
+            outs = prepared_batch(model)([s.overrides() for s in scenarios])
+        except Exception:  # noqa: BLE001 - the single runs below report it precisely
+            outs = None
+        if outs is not None:
+            return [evaluate_scenario(model, s, _given(out)) for s, out in zip(scenarios, outs)]
     return [evaluate_scenario(model, s) for s in scenarios]
+
+
+def _given(out):
+    """A scenario function that returns a precomputed outcome list (or raises its error)."""
+
+    def fn(values):
+        if isinstance(out, BaseException):
+            raise out
+        return out
+
+    return fn
+
+
+_PREPARED_BATCH: dict[str, Callable] = {}
+
+
+def prepared_batch(model) -> Callable[[list[dict[str, Value]]], list]:
+    """The model's batched scenario function, prepared once per process."""
+    fn = _PREPARED_BATCH.get(model.digest)
+    if fn is None:
+        with _LOCK:
+            fn = _PREPARED_BATCH.setdefault(model.digest, model.prepare_batch())
+    return fn
 
 
 def _digest(*parts: str) -> str:
@@ -181,19 +217,20 @@ class NetlistModel:
     Pickles as the netlist's JSON, so it travels to pool and Dask workers without its file.
     """
 
-    def __init__(self, netlist) -> None:
+    def __init__(self, netlist, batch: bool = False) -> None:
         self.netlist = netlist
+        self.batch = batch  # chunks are simulated as batches (sra_aug/sim/batch.py)
         self.text = netlist.model_dump_json(by_alias=True, exclude_none=False)
         self.digest = _digest("netlist", self.text)
         self.requirements = tuple(r.name for r in netlist.requirements)
 
     def __getstate__(self) -> dict:
-        return {"text": self.text}
+        return {"text": self.text, "batch": self.batch}
 
     def __setstate__(self, state: dict) -> None:
         from sra_aug.netlist.model import Netlist
 
-        self.__init__(Netlist.model_validate_json(state["text"]))
+        self.__init__(Netlist.model_validate_json(state["text"]), state.get("batch", False))
 
     def faults(self) -> dict[str, str]:
         """Fault name -> the quantity a sweep varies ('intensity' or 'active')."""
@@ -222,10 +259,31 @@ class NetlistModel:
             result = run(netlist, dict(values))
             if not result.ok:
                 raise RuntimeError(f"simulation failed: {result.message}")
-            return [
-                Outcome(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
-                        o.reason if o.value == -1 else "")
-                for o in checks.evaluate(result)
-            ]
+            return _outcomes(checks, result)
 
         return scenario
+
+    def prepare_batch(self) -> Callable[[list[dict[str, Value]]], list]:
+        """A function from a chunk's fault values to, per scenario, its outcomes or its error."""
+        from sra_aug.analysis.requirements import compile_requirements
+        from sra_aug.sim.batch import simulate_scenarios
+
+        netlist = self.netlist
+        checks = compile_requirements(netlist.requirements, netlist.source)
+
+        def scenarios(values_list: list[dict[str, Value]]) -> list:
+            out = []
+            for result in simulate_scenarios(netlist, [dict(v) for v in values_list]):
+                ok = result.ok
+                out.append(_outcomes(checks, result) if ok else RuntimeError(f"simulation failed: {result.message}"))
+            return out
+
+        return scenarios
+
+
+def _outcomes(checks, result) -> list[Outcome]:
+    return [
+        Outcome(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
+                o.reason if o.value == -1 else "")
+        for o in checks.evaluate(result)
+    ]

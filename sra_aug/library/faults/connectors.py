@@ -25,17 +25,28 @@ _CONDUCTIVE = {
     "thermal": ("port_a", "port_b", "port", "K/W", 1e-6, "K/W", 1.0),
 }
 
+# Conductance left when a two-pin contact is fully open (insulation, seal bypass, radiation):
+# (unit, default). It keeps the model regular when the opened branch holds a state of its own
+# (an inductor's current, a pipe's flow), which an exactly zero flow would over-determine.
+_OPEN_CONDUCTANCE = {
+    "electrical": ("S", 1e-9),
+    "hydraulic": ("m3/(s.Pa)", 1e-16),
+    "thermal": ("W/K", 1e-9),
+}
+
 
 def _two_pin_conductive(domain: str, kind: str, type_name: str, prefix: str, discrete: bool, doc: str) -> None:
     a_name, b_name, _, r_unit, r_default, s_unit, s_default = _CONDUCTIVE[domain]
+    g_unit, g_default = _OPEN_CONDUCTANCE[domain]
 
     def law(s, a):
         drop = across(s, a_name, domain) - across(s, b_name, domain)
-        added = 0.0 if discrete else s.scale * a
-        # conductance (1 - a)/(R_closed + scale*a): the closed contact at a = 0, exactly no flow at a = 1
+        resistance = s.R_closed + (0.0 if discrete else s.scale * a)
+        # conductance (1 - a)/(R_closed + scale*a) + a*G_open: the closed contact at a = 0,
+        # only the open-circuit conductance G_open at a = 1
         return [
             through(s, a_name, domain) + through(s, b_name, domain),
-            through(s, a_name, domain) * (s.R_closed + added) - (1 - a) * drop,
+            through(s, a_name, domain) * resistance - ((1 - a) + a * s.G_open * resistance) * drop,
         ]
 
     fault_element(
@@ -43,10 +54,13 @@ def _two_pin_conductive(domain: str, kind: str, type_name: str, prefix: str, dis
         ports=(Port(a_name, domain, "side of the original node"), Port(b_name, domain, "side of the split-off port")),
         law=law, prefix=prefix, pins=2,
         scale=(s_unit, s_default, "unused (the contact is fully open when active)") if discrete else
-        (s_unit, s_default, "resistance added at intensity 0.5: R = (R_closed + scale*a)/(1 - a)"),
+        (s_unit, s_default, "resistance added at intensity 0.5: R = (R_closed + scale*a)/(1 - a), then G_open in parallel"),
         parameters=(Parameter("R_closed", r_unit, r_default,
                               "resistance of the intact contact (regularisation before a later onset)",
-                              min=0.0, min_inclusive=False, faultable=False),),
+                              min=0.0, min_inclusive=False, faultable=False),
+                    Parameter("G_open", g_unit, g_default,
+                              "conductance left when fully open (keeps an opened inductive branch regular)",
+                              min=0.0, min_inclusive=False, faultable=False)),
     )
 
 
