@@ -66,7 +66,7 @@ def timed_sweep(model, plan, runner, table: Path) -> float:
 def _checks(table: Path) -> dict:
     from sra_aug.sweep.table import read_table
 
-    return {r.scenario: r.checks for r in read_table(table).rows}
+    return {r.values: r.checks for r in read_table(table).rows}  # by fault values: plans' ids differ
 
 
 def _same(a: Path, b: Path) -> bool:

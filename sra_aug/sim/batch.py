@@ -266,7 +266,8 @@ class _Batch:
         big = self._ros2(idx, t, x, f0, J, h)
         half = self._ros2(idx, t, x, f0, J, 0.5 * h)
         fh = self.rhs(idx, t + 0.5 * h, half, self.m[:, idx])
-        # one Jacobian per step: ROS2 keeps order 2 with any matrix (it is a W-method)
+        # the same matrix for the full and both half steps: their difference is then the
+        # pure h^2 error term that Richardson extrapolation cancels
         small = self._ros2(idx, t + 0.5 * h, half, fh, J, 0.5 * h)
         # Richardson: the two half steps' error is (small - big)/3; adding it gives order 3 and
         # keeps L-stability (R(-inf) = 0 for both step sizes)
@@ -281,8 +282,8 @@ class _Batch:
         self.h[idx] = np.where(ok, h * fac, h * np.minimum(fac, 0.5))
         self.j_age[idx[~ok]] = JAC_AGE  # a rejected step retries with a fresh Jacobian
         self.steps[idx] += 1
-        tiny = (self.h[idx] < 1e-14 * np.maximum(1.0, np.abs(t))) | (self.steps[idx] > MAX_STEPS)
-        self.failed[idx[tiny & ~ok]] = True
+        tiny = self.h[idx] < 1e-14 * np.maximum(1.0, np.abs(t))
+        self.failed[idx[(tiny & ~ok) | (self.steps[idx] > MAX_STEPS)]] = True
         acc = np.flatnonzero(ok)
         if not acc.size:
             return
