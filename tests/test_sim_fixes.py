@@ -180,3 +180,22 @@ def test_scaling_by_a_number_gives_the_node_of_the_general_product():
     for e in exprs:
         for c in (-1.0, 0.0, 1.0, 0.25, -3.0):
             assert ex.mul(c, e) is ex.mul(e, c) is ex.mul(ex.const(c), e), (c, ex.to_str(e))
+
+
+def test_a_massless_body_in_the_python_api_is_a_simulation_error_not_a_crash():
+    # bounds are checked on input files and --set; a parameter passed straight to the compiled
+    # model is not, and m = 0 makes the solver's Jacobian non-finite: a SimulationError, with the time
+    import pytest
+
+    from sra_aug.errors import SimulationError
+    from sra_aug.library.components import translational as tr
+
+    m = model([comp("F", tr.ConstantForce, {"F": 10.0}), comp("m", tr.Mass, {"m": 1.0}),
+               comp("s", tr.Spring, {"c": 100.0}), comp("W", tr.Fixed)],
+              [[("F", "flange"), ("m", "flange_a")], [("m", "flange_b"), ("s", "flange_a")],
+               [("s", "flange_b"), ("W", "flange")]], t_end=1.0)
+    cm = compile_model(m)
+    with pytest.raises(SimulationError, match="solver failed at t = "):
+        cm.simulate({"m.m": 0.0})
+    r = cm.simulate()
+    assert r["m.s"].max() == pytest.approx(0.2, rel=1e-3)  # static 0.1 m, undamped overshoot to 2x

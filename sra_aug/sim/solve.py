@@ -205,8 +205,11 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                         ev.direction = -1.0 if run.m[k] else 1.0
                         evs.append(ev)
                     _check_finite(run, t, x, jac)
-                    sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
-                                    dense_output=True, events=evs or None, **extra)
+                    try:
+                        sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
+                                        dense_output=True, events=evs or None, **extra)
+                    except ValueError as err:  # scipy's LU refuses a Jacobian with infs or NaNs
+                        raise _Failed(t, x, f"the solver met non-finite values ({err})") from None
                     if sol.status == -1:
                         if sol.sol is not None and sol.t[-1] > t:
                             segments.append((t, sol.t[-1], sol.sol, run.m.copy(), x, sol.y[:, -1]))
