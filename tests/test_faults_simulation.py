@@ -322,3 +322,49 @@ def test_an_intermittent_short_switches_at_its_time_events():
     for t_off in (0.4, 0.6, 0.8):  # recharging from the shorted ~10 uV with tau = R*C = 0.1 s
         assert at(r, "C1.v", t_off + 0.05) == pytest.approx(10.0 * (1 - math.exp(-0.5)), abs=1e-3)
         assert abs(at(r, "C1.v", t_off + 0.15)) < 0.01 * 10.0
+
+
+def _spring_play_mass(intensity: float, play: float) -> Netlist:
+    """Wall - spring - backlash - mass, with a damper from the wall to the mass; the mass starts 0.1 m out."""
+    return Netlist.model_validate({
+        "sra": 1, "model": "play",
+        "components": [
+            {"name": "wall", "type": "translational.Fixed"},
+            {"name": "spring", "type": "translational.Spring", "params": {"c": 100.0}},
+            {"name": "gap", "type": "faults.translational.Backlash"},
+            {"name": "mass", "type": "translational.Mass", "params": {"m": 1.0}, "init": {"s": 0.1, "v": 0.0}},
+            {"name": "damper", "type": "translational.Damper", "params": {"d": 4.0}},
+        ],
+        "connections": [["wall.flange", "spring.flange_a", "damper.flange_a"], ["spring.flange_b", "gap.flange_a"],
+                        ["gap.flange_b", "mass.flange_a", "damper.flange_b"]],
+        "outputs": ["mass.s", "mass.v"],
+        "experiment": {"t_end": 10.0, "rtol": 1e-8, "atol": 1e-10},
+        "faults": [{"name": "gap", "class": "connector", "kind": "backlash", "domain": "translational",
+                    "target": "mass.flange_a", "element": "gap", "scale": play, "intensity": intensity}],
+    })
+
+
+def test_backlash_between_a_massless_spring_end_and_a_mass_lets_it_rest_inside_the_play():
+    # the spring end at the play has no mass: inside the play only the small drag d_gap determines it
+    play = 0.02
+    nominal = simulate(_spring_play_mass(0.0, play))
+    # nominal: damped oscillator m = 1 kg, c = 100 N/m, d = 4 N.s/m from s0 = 0.1 m at rest
+    w0, zeta = 10.0, 0.2
+    wd = w0 * math.sqrt(1 - zeta ** 2)
+    t = nominal.time
+    exact = 0.1 * np.exp(-zeta * w0 * t) * (np.cos(wd * t) + zeta * w0 / wd * np.sin(wd * t))
+    np.testing.assert_allclose(nominal["mass.s"], exact, atol=1e-6)
+    assert not nominal.events
+    faulty = simulate(_spring_play_mass(0.5, play))
+    half = 0.5 * play * 0.5
+    assert faulty.status == "ok" and len(faulty.events) >= 2  # the mass meets the ends of the play
+    # it comes to rest inside the play (at rest the play transmits nothing, so the spring is relaxed)
+    assert abs(faulty["mass.s"][-1]) <= half * (1 + 1e-6) and abs(faulty["mass.v"][-1]) < 1e-6
+    assert abs(faulty["mass.s"][-1]) > 0.1 * half  # not at the nominal rest position
+    # the play visibly changes the motion: the drag takes up the play within ~0.5 ms, then while
+    # the spring pulls (s > half) the mass swings as the nominal oscillator about +half instead of 0
+    t = faulty.time
+    pulling = (t > 0.01) & (t < 0.3) & (faulty["mass.s"] > half + 1e-3)
+    assert pulling.sum() > 5
+    shape = np.exp(-zeta * w0 * t) * (np.cos(wd * t) + zeta * w0 / wd * np.sin(wd * t))
+    np.testing.assert_allclose(faulty["mass.s"][pulling], half + (0.1 - half) * shape[pulling], atol=5e-5)

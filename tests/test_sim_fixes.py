@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from sim_fixtures import ConstantVoltage, comp, model
+from sra_aug import expr as ex
 from sra_aug.library.components import electrical as el
+from sra_aug.library.types import Parameter, Port, Variable, define
 from sra_aug.sim.compile import compile_model
 
 
@@ -199,3 +202,30 @@ def test_a_massless_body_in_the_python_api_is_a_simulation_error_not_a_crash():
         cm.simulate({"m.m": 0.0})
     r = cm.simulate()
     assert r["m.s"].max() == pytest.approx(0.2, rel=1e-3)  # static 0.1 m, undamped overshoot to 2x
+
+
+_Window = define(
+    "test.Window", "inside = 1 while lo < phi < hi (a window of two relations under 'and'), no torque",
+    ports=(Port("flange", "rotational"),),
+    parameters=(Parameter("lo", "rad", 0.0, "lower edge"), Parameter("hi", "rad", 1.0, "upper edge")),
+    variables=(Variable("inside", "", "1 inside the window, else 0"),),
+    equations=lambda s: [s["flange.tau"], s.inside - ex.ifelse(
+        ex.logical_and(ex.rel(">", s["flange.phi"], s.lo), ex.rel(">", s.hi, s["flange.phi"])), 1.0, 0.0)],
+)
+
+
+@pytest.mark.parametrize("phi0, expected", [(0.0, [0.25, 0.75]), (1.0, [0.25]), (-1.0, [0.75, 1.25])])
+def test_a_free_inertia_through_an_and_window_fires_each_edge_once_at_its_time(phi0, expected):
+    # constant speed w0 = 2 rad/s through lo = 0.5 < phi < hi = 1.5: the edges are met at
+    # t = (edge - phi0)/w0, one event each (a start inside the window meets only the upper edge)
+    from sim_fixtures import Inertia
+
+    w0, lo, hi = 2.0, 0.5, 1.5
+    m = model([comp("J1", Inertia, {"J": 1.0}, init={"phi": phi0, "w": w0}), comp("win", _Window, {"lo": lo, "hi": hi})],
+              [[("J1", "flange_a"), ("win", "flange")]], t_end=1.5, rtol=1e-9, atol=1e-12)
+    r = compile_model(m).simulate()
+    times = [te for te, _ in r.events]
+    np.testing.assert_allclose(times, expected, rtol=0, atol=1e-9)
+    phi = phi0 + w0 * r.time
+    away = (np.abs(phi - lo) > 1e-6) & (np.abs(phi - hi) > 1e-6)
+    np.testing.assert_array_equal(r["win.inside"][away], ((phi > lo) & (phi < hi))[away].astype(float))

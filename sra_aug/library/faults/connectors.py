@@ -175,12 +175,17 @@ def _mechanical(domain: str) -> None:
         half = 0.5 * s.scale * a
         in_gap = ex.logical_and(ex.rel(">", half, s.s_rel), ex.rel(">", s.s_rel, -half))
         deflection = s.s_rel - ex.smin(ex.smax(s.s_rel, -half), half)
-        return [*base(s), s.f - ex.ifelse(in_gap, 0.0, s.c_reg * deflection + s.d_reg * s.v_rel)]
+        # a small drag inside the play keeps v_rel determined where one flange has no mass
+        return [*base(s), s.f - ex.ifelse(in_gap, s.d_gap * s.v_rel,
+                                          s.c_reg * deflection + s.d_reg * s.v_rel)]
 
+    gap_drag = Parameter("d_gap", m.d_unit, 1e-4 * m.d_default,
+                         "viscous drag inside the play (keeps a massless flange determined)",
+                         min=0.0, min_inclusive=False, faultable=False)
     fault_element(
         kind="backlash", fault_class="connector", domain=domain, type_name="Backlash", discrete=False,
         doc=f"{cap} backlash: a play of total width scale*intensity in the connection (elastic contact).",
-        ports=ports, variables=variables, parameters=reg, prefix="backlash", pins=2, law=backlash,
+        ports=ports, variables=variables, parameters=(*reg, gap_drag), prefix="backlash", pins=2, law=backlash,
         scale=(m.pos_unit, m.play_default, "total play at intensity 1"),
     )
 
