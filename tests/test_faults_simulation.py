@@ -368,3 +368,19 @@ def test_backlash_between_a_massless_spring_end_and_a_mass_lets_it_rest_inside_t
     assert pulling.sum() > 5
     shape = np.exp(-zeta * w0 * t) * (np.cos(wd * t) + zeta * w0 / wd * np.sin(wd * t))
     np.testing.assert_allclose(faulty["mass.s"][pulling], half + (0.1 - half) * shape[pulling], atol=5e-5)
+
+
+def test_a_record_without_scale_keeps_the_elements_own_scale():
+    """A hand-written record that gives no scale must not reset the element's `scale: 2e-3 S`:
+    at intensity 1 the 10 V step over R1 = 1 kOhm into C1 with the short 2 mS to ground settles at
+    V * G_R/(G_R + G_short) = 10 * 1e-3/(1e-3 + 2e-3) = 10/3 V."""
+    data = faulty_rc().model_dump(by_alias=True, exclude_none=True)
+    data["components"][5]["params"] = {"scale": 2e-3}
+    data["faults"][1].pop("scale")
+    data["experiment"] = {"t_end": 2.0}
+    netlist = Netlist.model_validate(data)
+    r = simulate(netlist, {"shortToGround1.intensity": 1.0})
+    assert r["C1.v"][-1] == pytest.approx(10.0 / 3.0, rel=1e-4)
+    from sra_aug.cli.fault_cmds import fault_rows
+
+    assert {row["name"]: row["scale"] for row in fault_rows(netlist)}["shortToGround1"] == 2e-3

@@ -17,12 +17,15 @@ def _profile_text(profile: dict) -> str:
 
 
 def fault_rows(netlist) -> list[dict]:
-    """One plain dict per fault record, in model order (what `sra faults --json` prints)."""
+    """One plain dict per fault record, in model order (what `sra faults --json` prints); the
+    scale is the one in force (the record's, else the carrier's own)."""
+    from sra_aug.library.faults.values import effective_scale
+
     rows = []
     for f in netlist.faults:
         rows.append({
             "name": f.name, "class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target,
-            "element": f.element, "parameter": f.parameter, "function": f.function, "scale": f.scale,
+            "element": f.element, "parameter": f.parameter, "function": f.function, "scale": effective_scale(netlist, f),
             "intensity": f.intensity, "active": f.active,
             "profile": f.profile.model_dump(exclude_none=True),
         })

@@ -114,7 +114,8 @@ class Fault(_Strict):
     """A fault record: what it is, where it sits, and its value. Faults are data.
 
     ``element`` names the component that carries the fault (a connector/bridge/signal fault
-    element, or the fault-augmented component itself for component faults).
+    element, or the fault-augmented component itself for component faults). ``scale`` None
+    leaves the carrier's own scale parameter as it is.
     """
 
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_.]*$")
@@ -126,7 +127,7 @@ class Fault(_Strict):
     parameter: str | None = None
     function: Literal["multiplicative", "exponential", "proportional", "alternative"] | None = None
     coefficients: dict[str, float] = Field(default_factory=dict)
-    scale: Union[float, str] = 1.0
+    scale: Union[float, str, None] = None
     intensity: float | None = None
     active: bool | None = None
     profile: Profile = Field(default_factory=Profile)

@@ -33,6 +33,7 @@ import numpy as np
 from sra_aug.library.faults import catalogue
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.netlist.resolved import ResolvedModel
+from sra_aug.library.faults.values import carrier_prefix
 from sra_aug.scale.nominal import Nominal, effort_peak, peak, resistance
 
 #: friction at intensity 1 over the peak force through the node: a margin over every driving load,
@@ -91,10 +92,18 @@ def estimate_one(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -
     return est
 
 
+def _current_scale(f: Fault, full: ResolvedModel) -> float | str | None:
+    """The fault's scale as it stands: its record's, else its carrier's own parameter."""
+    if f.scale is not None:
+        return f.scale
+    carrier = full.components.get(f.element)
+    return None if carrier is None else carrier.params.get(carrier_prefix(f) + "scale")
+
+
 def _estimate(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
     key = (f.fault_class, f.domain, f.kind)
     unit = _unit(f)
-    est = Estimate(f.name, f.kind, unit, f.scale, None, method, "")
+    est = Estimate(f.name, f.kind, unit, _current_scale(f, full), None, method, "")
     if key[0] == "connector" and key[2] == "sticking":
         return _sticking(est, f, nominal, method)
     if key in GROUNDING:

@@ -182,7 +182,24 @@ def horizon(netlist: Netlist) -> tuple[float, float]:
         raise InputError(f"experiment: {err}", _pos(netlist, ("experiment",))) from None
 
 
-def _carrier_prefix(fault: Fault) -> str:
+def effective_scale(netlist: Netlist, fault: Fault) -> float | str | None:
+    """The scale in force, as written: the record's, else its carrier's own parameter (or that
+    parameter's default)."""
+    if fault.scale is not None:
+        return fault.scale
+    name = carrier_prefix(fault) + "scale"
+    carrier = next((c for c in netlist.components if c.name == fault.element), None)
+    if carrier is None:
+        return None
+    if name in carrier.params:
+        return carrier.params[name]
+    from sra_aug.library import registry
+
+    ctype = registry()[carrier.type] if carrier.type in registry() else None
+    return ctype.parameter(name).default if ctype is not None and ctype.has_parameter(name) else None
+
+
+def carrier_prefix(fault: Fault) -> str:
     """Prefix of the fault's parameters on its carrier: '' for elements, 'R_' or 'open_' otherwise."""
     if fault.fault_class != "component":
         return ""
@@ -207,14 +224,14 @@ def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
             raise InputError(f"fault '{fault.name}': its element {fault.element!r} is not a component of the model"
                              f"{_hint(fault.element, list(by_name))}", where)
         ctype = reg[carrier.type]
-        pre = _carrier_prefix(fault)
+        pre = carrier_prefix(fault)
         structural, params = _fault_params(fault, pre, t_start, t_end, where)
         for local in (*structural, *params):
             if not ctype.has_parameter(local):
                 raise InputError(f"fault '{fault.name}': component '{carrier.name}' of type {carrier.type} cannot carry "
                                  f"it (no parameter {local!r}; use the counterpart "
                                  f"'faults.{carrier.type}' or a fault element)", where)
-        if isinstance(params[f"{pre}scale"], str):
+        if isinstance(params.get(f"{pre}scale"), str):
             unit = ctype.parameter(f"{pre}scale").unit
             try:
                 params[f"{pre}scale"] = _number(params[f"{pre}scale"], unit, f"fault '{fault.name}': scale")
@@ -255,7 +272,8 @@ def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
         params[f"{pre}intensity"] = float(fault.intensity)
     if fault.active is not None:
         params[f"{pre}active"] = 1.0 if fault.active else 0.0
-    params[f"{pre}scale"] = fault.scale if isinstance(fault.scale, str) else float(fault.scale)
+    if fault.scale is not None:  # None: the carrier's own scale parameter stays
+        params[f"{pre}scale"] = fault.scale if isinstance(fault.scale, str) else float(fault.scale)
 
     p = fault.profile
     structural[f"{pre}profile"] = p.type
