@@ -7,49 +7,22 @@ driving its flange in +phi has flange.tau = -tau.
 from __future__ import annotations
 
 from sra_aug import expr as ex
+from sra_aug.library.components import mechanics as mech
 from sra_aug.library.components.friction import saturated
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
-Flange = "rotational"
-
-PartialTwoFlanges = define(
-    "rotational.PartialTwoFlanges",
-    "Two flanges flange_a and flange_b.",
-    ports=(Port("flange_a", Flange, "left flange"), Port("flange_b", Flange, "right flange")),
-    abstract=True,
+NAMING = mech.Naming(
+    domain="rotational", pos="phi", flow="tau", speed="w",
+    pos_unit="rad", flow_unit="N.m", speed_unit="rad/s", stiffness_unit="N.m/rad", damping_unit="N.m.s/rad",
+    pos_word="angle", unstretched_word="angle", flow_word="torque",
+    flow_doc="torque through the element", speed_word="angular speed",
+    adjective="torsional ", effort="tau", drive_verb="driving", drive_direction="in +phi",
 )
 
-PartialCompliant = define(
-    "rotational.PartialCompliant",
-    "Massless compliant element: phi_rel = flange_b.phi - flange_a.phi, tau acts on flange_b and -tau on flange_a.",
-    extends=(PartialTwoFlanges,),
-    variables=(
-        Variable("phi_rel", "rad", "relative angle flange_b.phi - flange_a.phi"),
-        Variable("tau", "N.m", "torque through the element"),
-    ),
-    equations=lambda s: [
-        s.phi_rel - (s["flange_b.phi"] - s["flange_a.phi"]),
-        s["flange_b.tau"] - s.tau,
-        s["flange_a.tau"] + s.tau,
-    ],
-    abstract=True,
-)
-
-PartialCompliantWithRelativeStates = define(
-    "rotational.PartialCompliantWithRelativeStates",
-    "Compliant element that also has the relative speed w_rel = der(phi_rel).",
-    extends=(PartialCompliant,),
-    variables=(Variable("w_rel", "rad/s", "relative speed der(phi_rel)"),),
-    equations=lambda s: [s.w_rel - ex.der(s.phi_rel)],
-    abstract=True,
-)
-
-PartialOneFlange = define(
-    "rotational.PartialOneFlange",
-    "One flange.",
-    ports=(Port("flange", Flange, "flange"),),
-    abstract=True,
-)
+PartialTwoFlanges = mech.two_flanges(NAMING)
+PartialCompliant = mech.compliant(NAMING, PartialTwoFlanges)
+PartialCompliantWithRelativeStates = mech.compliant_with_relative_states(NAMING, PartialCompliant)
+PartialOneFlange = mech.one_flange(NAMING)
 
 Inertia = register(define(
     "rotational.Inertia",
@@ -70,75 +43,13 @@ Inertia = register(define(
     ],
 ))
 
-Spring = register(define(
-    "rotational.Spring",
-    "Linear torsional spring: tau = c*(phi_rel - phi_rel0).",
-    extends=(PartialCompliant,),
-    parameters=(
-        Parameter("c", "N.m/rad", 1.0, "spring constant", min=0.0),
-        Parameter("phi_rel0", "rad", 0.0, "unstretched angle"),
-    ),
-    equations=lambda s: [s.tau - s.c * (s.phi_rel - s.phi_rel0)],
-))
-
-Damper = register(define(
-    "rotational.Damper",
-    "Linear torsional damper: tau = d*w_rel.",
-    extends=(PartialCompliantWithRelativeStates,),
-    parameters=(Parameter("d", "N.m.s/rad", 1.0, "damping constant", min=0.0),),
-    equations=lambda s: [s.tau - s.d * s.w_rel],
-))
-
-SpringDamper = register(define(
-    "rotational.SpringDamper",
-    "Torsional spring and damper in parallel: tau = c*(phi_rel - phi_rel0) + d*w_rel.",
-    extends=(PartialCompliantWithRelativeStates,),
-    parameters=(
-        Parameter("c", "N.m/rad", 1.0, "spring constant", min=0.0),
-        Parameter("d", "N.m.s/rad", 1.0, "damping constant", min=0.0),
-        Parameter("phi_rel0", "rad", 0.0, "unstretched angle"),
-    ),
-    equations=lambda s: [s.tau - (s.c * (s.phi_rel - s.phi_rel0) + s.d * s.w_rel)],
-))
-
-Fixed = register(define(
-    "rotational.Fixed",
-    "Flange fixed at angle phi0.",
-    extends=(PartialOneFlange,),
-    parameters=(Parameter("phi0", "rad", 0.0, "fixed angle"),),
-    equations=lambda s: [s["flange.phi"] - s.phi0],
-))
-
-Torque = register(define(
-    "rotational.Torque",
-    "Torque source driven by the signal input u [N.m], driving its flange in +phi: flange.tau = -u.",
-    extends=(PartialOneFlange,),
-    ports=(Port("u", "signal", "driving torque [N.m]", causality="input"),),
-    equations=lambda s: [s["flange.tau"] + s.u],
-    tags=("source",),
-))
-
-ConstantTorque = register(define(
-    "rotational.ConstantTorque",
-    "Constant torque tau driving its flange in +phi: flange.tau = -tau.",
-    extends=(PartialOneFlange,),
-    parameters=(Parameter("tau", "N.m", 1.0, "driving torque"),),
-    equations=lambda s: [s["flange.tau"] + s.tau],
-    tags=("source",),
-))
-
-StepTorque = register(define(
-    "rotational.StepTorque",
-    "Torque stepping from offset to offset + tau at t_start, driving in +phi.",
-    extends=(PartialOneFlange,),
-    parameters=(
-        Parameter("tau", "N.m", 1.0, "height of the step"),
-        Parameter("offset", "N.m", 0.0, "torque before the step"),
-        Parameter("t_start", "s", 0.0, "time of the step", faultable=False),
-    ),
-    equations=lambda s: [s["flange.tau"] + s.offset + ex.ifelse(ex.rel(">=", s.time, s.t_start), s.tau, 0.0)],
-    tags=("source",),
-))
+Spring = mech.spring(NAMING, PartialCompliant)
+Damper = mech.damper(NAMING, PartialCompliantWithRelativeStates)
+SpringDamper = mech.spring_damper(NAMING, PartialCompliantWithRelativeStates)
+Fixed = mech.fixed(NAMING, PartialOneFlange)
+Torque = mech.effort_source(NAMING, PartialOneFlange)
+ConstantTorque = mech.constant_effort(NAMING, PartialOneFlange)
+StepTorque = mech.step_effort(NAMING, PartialOneFlange)
 
 IdealGear = register(define(
     "rotational.IdealGear",
@@ -191,33 +102,6 @@ IdealRollingWheel = register(define(
     ],
 ))
 
-AngleSensor = register(define(
-    "rotational.AngleSensor",
-    "Ideal angle sensor: y = flange.phi, no torque.",
-    extends=(PartialOneFlange,),
-    ports=(Port("y", "signal", "angle [rad]", causality="output"),),
-    equations=lambda s: [s["flange.tau"], s.y - s["flange.phi"]],
-    tags=("sensor",),
-))
-
-SpeedSensor = register(define(
-    "rotational.SpeedSensor",
-    "Ideal speed sensor: y = der(flange.phi), no torque.",
-    extends=(PartialOneFlange,),
-    ports=(Port("y", "signal", "angular speed [rad/s]", causality="output"),),
-    equations=lambda s: [s["flange.tau"], s.y - ex.der(s["flange.phi"])],
-    tags=("sensor",),
-))
-
-TorqueSensor = register(define(
-    "rotational.TorqueSensor",
-    "Ideal torque sensor between two flanges: y = flange_a.tau, rigid and massless.",
-    extends=(PartialTwoFlanges,),
-    ports=(Port("y", "signal", "torque from flange_a to flange_b [N.m]", causality="output"),),
-    equations=lambda s: [
-        s["flange_a.phi"] - s["flange_b.phi"],
-        s["flange_a.tau"] + s["flange_b.tau"],
-        s.y - s["flange_a.tau"],
-    ],
-    tags=("sensor",),
-))
+AngleSensor = mech.position_sensor(NAMING, PartialOneFlange)
+SpeedSensor = mech.speed_sensor(NAMING, PartialOneFlange)
+TorqueSensor = mech.effort_sensor(NAMING, PartialTwoFlanges)

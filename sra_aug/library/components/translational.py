@@ -8,17 +8,19 @@ flange.f = -F.
 from __future__ import annotations
 
 from sra_aug import expr as ex
+from sra_aug.library.components import mechanics as mech
 from sra_aug.library.components.friction import saturated
-from sra_aug.library.types import Parameter, Port, Variable, define, register
+from sra_aug.library.types import Parameter, Variable, define, register
 
-Flange = "translational"
-
-PartialTwoFlanges = define(
-    "translational.PartialTwoFlanges",
-    "Two flanges flange_a and flange_b.",
-    ports=(Port("flange_a", Flange, "left flange"), Port("flange_b", Flange, "right flange")),
-    abstract=True,
+NAMING = mech.Naming(
+    domain="translational", pos="s", flow="f", speed="v",
+    pos_unit="m", flow_unit="N", speed_unit="m/s", stiffness_unit="N/m", damping_unit="N.s/m",
+    pos_word="position", unstretched_word="length", flow_word="force",
+    flow_doc="force through the element (pulls the flanges together for f > 0)", speed_word="speed",
+    adjective="", effort="F", drive_verb="pushing", drive_direction="toward +s",
 )
+
+PartialTwoFlanges = mech.two_flanges(NAMING)
 
 PartialRigid = define(
     "translational.PartialRigid",
@@ -30,37 +32,9 @@ PartialRigid = define(
     abstract=True,
 )
 
-PartialCompliant = define(
-    "translational.PartialCompliant",
-    "Massless compliant element: s_rel = flange_b.s - flange_a.s, f acts on flange_b and -f on flange_a.",
-    extends=(PartialTwoFlanges,),
-    variables=(
-        Variable("s_rel", "m", "relative position flange_b.s - flange_a.s"),
-        Variable("f", "N", "force through the element (pulls the flanges together for f > 0)"),
-    ),
-    equations=lambda s: [
-        s.s_rel - (s["flange_b.s"] - s["flange_a.s"]),
-        s["flange_b.f"] - s.f,
-        s["flange_a.f"] + s.f,
-    ],
-    abstract=True,
-)
-
-PartialCompliantWithRelativeStates = define(
-    "translational.PartialCompliantWithRelativeStates",
-    "Compliant element that also has the relative speed v_rel = der(s_rel).",
-    extends=(PartialCompliant,),
-    variables=(Variable("v_rel", "m/s", "relative speed der(s_rel)"),),
-    equations=lambda s: [s.v_rel - ex.der(s.s_rel)],
-    abstract=True,
-)
-
-PartialOneFlange = define(
-    "translational.PartialOneFlange",
-    "One flange.",
-    ports=(Port("flange", Flange, "flange"),),
-    abstract=True,
-)
+PartialCompliant = mech.compliant(NAMING, PartialTwoFlanges)
+PartialCompliantWithRelativeStates = mech.compliant_with_relative_states(NAMING, PartialCompliant)
+PartialOneFlange = mech.one_flange(NAMING)
 
 Mass = register(define(
     "translational.Mass",
@@ -75,36 +49,9 @@ Mass = register(define(
     ],
 ))
 
-Spring = register(define(
-    "translational.Spring",
-    "Linear spring: f = c*(s_rel - s_rel0).",
-    extends=(PartialCompliant,),
-    parameters=(
-        Parameter("c", "N/m", 1.0, "spring constant", min=0.0),
-        Parameter("s_rel0", "m", 0.0, "unstretched length"),
-    ),
-    equations=lambda s: [s.f - s.c * (s.s_rel - s.s_rel0)],
-))
-
-Damper = register(define(
-    "translational.Damper",
-    "Linear damper: f = d*v_rel.",
-    extends=(PartialCompliantWithRelativeStates,),
-    parameters=(Parameter("d", "N.s/m", 1.0, "damping constant", min=0.0),),
-    equations=lambda s: [s.f - s.d * s.v_rel],
-))
-
-SpringDamper = register(define(
-    "translational.SpringDamper",
-    "Spring and damper in parallel: f = c*(s_rel - s_rel0) + d*v_rel.",
-    extends=(PartialCompliantWithRelativeStates,),
-    parameters=(
-        Parameter("c", "N/m", 1.0, "spring constant", min=0.0),
-        Parameter("d", "N.s/m", 1.0, "damping constant", min=0.0),
-        Parameter("s_rel0", "m", 0.0, "unstretched length"),
-    ),
-    equations=lambda s: [s.f - (s.c * (s.s_rel - s.s_rel0) + s.d * s.v_rel)],
-))
+Spring = mech.spring(NAMING, PartialCompliant)
+Damper = mech.damper(NAMING, PartialCompliantWithRelativeStates)
+SpringDamper = mech.spring_damper(NAMING, PartialCompliantWithRelativeStates)
 
 
 def _elasto_gap(s) -> list:
@@ -148,72 +95,10 @@ Friction = register(define(
     equations=_friction,
 ))
 
-Fixed = register(define(
-    "translational.Fixed",
-    "Flange fixed at position s0.",
-    extends=(PartialOneFlange,),
-    parameters=(Parameter("s0", "m", 0.0, "fixed position"),),
-    equations=lambda s: [s["flange.s"] - s.s0],
-))
-
-Force = register(define(
-    "translational.Force",
-    "Force source driven by the signal input u [N], pushing its flange toward +s: flange.f = -u.",
-    extends=(PartialOneFlange,),
-    ports=(Port("u", "signal", "driving force [N]", causality="input"),),
-    equations=lambda s: [s["flange.f"] + s.u],
-    tags=("source",),
-))
-
-ConstantForce = register(define(
-    "translational.ConstantForce",
-    "Constant force F pushing its flange toward +s: flange.f = -F.",
-    extends=(PartialOneFlange,),
-    parameters=(Parameter("F", "N", 1.0, "driving force"),),
-    equations=lambda s: [s["flange.f"] + s.F],
-    tags=("source",),
-))
-
-StepForce = register(define(
-    "translational.StepForce",
-    "Force stepping from offset to offset + F at t_start, pushing toward +s.",
-    extends=(PartialOneFlange,),
-    parameters=(
-        Parameter("F", "N", 1.0, "height of the step"),
-        Parameter("offset", "N", 0.0, "force before the step"),
-        Parameter("t_start", "s", 0.0, "time of the step", faultable=False),
-    ),
-    equations=lambda s: [s["flange.f"] + s.offset + ex.ifelse(ex.rel(">=", s.time, s.t_start), s.F, 0.0)],
-    tags=("source",),
-))
-
-PositionSensor = register(define(
-    "translational.PositionSensor",
-    "Ideal position sensor: y = flange.s, no force.",
-    extends=(PartialOneFlange,),
-    ports=(Port("y", "signal", "position [m]", causality="output"),),
-    equations=lambda s: [s["flange.f"], s.y - s["flange.s"]],
-    tags=("sensor",),
-))
-
-SpeedSensor = register(define(
-    "translational.SpeedSensor",
-    "Ideal speed sensor: y = der(flange.s), no force.",
-    extends=(PartialOneFlange,),
-    ports=(Port("y", "signal", "speed [m/s]", causality="output"),),
-    equations=lambda s: [s["flange.f"], s.y - ex.der(s["flange.s"])],
-    tags=("sensor",),
-))
-
-ForceSensor = register(define(
-    "translational.ForceSensor",
-    "Ideal force sensor between two flanges: y = flange_a.f, rigid and massless.",
-    extends=(PartialTwoFlanges,),
-    ports=(Port("y", "signal", "force from flange_a to flange_b [N]", causality="output"),),
-    equations=lambda s: [
-        s["flange_a.s"] - s["flange_b.s"],
-        s["flange_a.f"] + s["flange_b.f"],
-        s.y - s["flange_a.f"],
-    ],
-    tags=("sensor",),
-))
+Fixed = mech.fixed(NAMING, PartialOneFlange)
+Force = mech.effort_source(NAMING, PartialOneFlange)
+ConstantForce = mech.constant_effort(NAMING, PartialOneFlange)
+StepForce = mech.step_effort(NAMING, PartialOneFlange)
+PositionSensor = mech.position_sensor(NAMING, PartialOneFlange)
+SpeedSensor = mech.speed_sensor(NAMING, PartialOneFlange)
+ForceSensor = mech.effort_sensor(NAMING, PartialTwoFlanges)
