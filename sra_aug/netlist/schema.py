@@ -1,7 +1,7 @@
 """The checked-in schemas, generated from the pydantic models: JSON Schema and XSD.
 
-``python -m sra_aug.netlist.schema`` rewrites ``schemas/netlist.schema.json`` and
-``schemas/netlist.xsd``; a test fails when the checked-in files differ from what this
+``python -m sra_aug.netlist.schema`` rewrites ``sra_aug/schemas/netlist.schema.json`` and
+``sra_aug/schemas/netlist.xsd``; a test fails when the checked-in files differ from what this
 module generates. The XSD follows the XML form of :mod:`sra_aug.netlist.xml_io`, whose
 field forms it reads, so the two cannot disagree.
 """
@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import sys
+from importlib import resources
 from pathlib import Path
 
 from lxml import etree
@@ -19,7 +20,22 @@ from sra_aug.netlist.model import Netlist
 from sra_aug.netlist.xml_io import LIST_TAG, MODEL_TAGS, PORT_TAG, ROOT_TAG, ROW_TAG, field_forms
 
 XS = "http://www.w3.org/2001/XMLSchema"
-SCHEMA_DIR = Path(__file__).resolve().parents[2] / "schemas"
+
+
+def _package_schema_dir() -> Path:
+    """The ``schemas`` folder inside the installed package, as a file-system path.
+
+    It ships as package data, so a wheel install finds it as well as a checkout. lxml
+    resolves the SSP schemas' includes by file name, hence a real folder is required.
+    """
+    folder = resources.files("sra_aug") / "schemas"
+    if not isinstance(folder, Path):
+        raise RuntimeError(f"sra_aug must be installed as files, not zipped: {folder} is no folder")
+    return folder
+
+
+#: Where the package's schemas live: the netlist schemas here, the SSP ones under ``ssp/``.
+SCHEMA_DIR = _package_schema_dir()
 
 
 def json_schema() -> str:

@@ -1,4 +1,4 @@
-"""Validation against the official SSP XML Schemas shipped in ``schemas/ssp/<version>/``.
+"""Validation against the official SSP XML Schemas shipped in ``sra_aug/schemas/ssp/<version>/``.
 
 The SSD schema admits the inline ``ssv:ParameterSet`` only through a lax wildcard (XML Schema
 1.0 cannot say more), so validation uses a small wrapper schema that imports both the SSD and
@@ -9,15 +9,15 @@ Errors name the line of the offending element.
 from __future__ import annotations
 
 from functools import lru_cache
-from pathlib import Path
 
 from lxml import etree
 
 from sra_aug.errors import InputError
 from sra_aug.netlist.model import SourcePos
+from sra_aug.netlist.schema import SCHEMA_DIR as PACKAGE_SCHEMA_DIR
 from sra_aug.netlist.ssp.mapping import SSD_NS, SSV_NS, VERSIONS
 
-SCHEMA_DIR = Path(__file__).resolve().parents[3] / "schemas" / "ssp"
+SCHEMA_DIR = PACKAGE_SCHEMA_DIR / "ssp"
 
 #: At most this many schema errors are listed in one message.
 _MAX_LISTED = 5
