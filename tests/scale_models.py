@@ -86,3 +86,47 @@ connections:
   - [C1.n, V1.n, G.p]
 experiment: {{t_end: 0.5}}
 """
+
+H_STEP = 3.0  # a step of this height at half the run
+STEP_SIGNAL = f"""
+sra: 1
+model: step_signal
+components:
+  - {{name: src, type: signal.Step, params: {{height: {H_STEP}, start_time: 0.5}}}}
+  - {{name: lag, type: signal.FirstOrder, params: {{T: 0.05}}}}
+connections:
+  - [src.y, lag.u]
+experiment: {{t_end: 1.0}}
+"""
+
+T_HOT, T_COLD, G_WALL, G_FILM = 400.0, 300.0, 2.0, 20.0  # K, W/K: a wall and a film in series
+HEATED_WALL = f"""
+sra: 1
+model: heated_wall
+components:
+  - {{name: hot, type: thermal.FixedTemperature, params: {{T: {T_HOT}}}}}
+  - {{name: wall, type: thermal.ThermalConductor, params: {{G: {G_WALL}}}}}
+  - {{name: film, type: thermal.Convection, params: {{Gc: {G_FILM}}}}}
+  - {{name: sink, type: thermal.HeatCapacitor, params: {{C: 1e9}}, init: {{T: {T_COLD}}}}}
+connections:
+  - [hot.port, wall.port_a]
+  - [wall.port_b, film.port_a]
+  - [film.port_b, sink.port]
+experiment: {{t_end: 1.0}}
+"""
+
+W0, U_PRESS, MU, R_EFF = 10.0, 10.0, 0.4, 0.1  # rad/s, N, -, m: a flywheel braked by two pads
+BRAKED_FLYWHEEL = f"""
+sra: 1
+model: braked_flywheel
+components:
+  - {{name: fly, type: rotational.Inertia, params: {{J: 1}}, init: {{w: {W0}}}}}
+  - {{name: brake, type: rotational.Brake, params: {{mu: {MU}, r_eff: {R_EFF}, nSurfaces: 2}}}}
+  - {{name: housing, type: rotational.Fixed}}
+  - {{name: press, type: signal.Constant, params: {{k: {U_PRESS}}}}}
+connections:
+  - [fly.flange_b, brake.flange_a]
+  - [brake.flange_b, housing.flange]
+  - [press.y, brake.u]
+experiment: {{t_end: 1.0}}
+"""

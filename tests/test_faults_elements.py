@@ -83,7 +83,9 @@ def test_open_contact_leaves_only_its_open_circuit_conductance():
 def test_breakage_and_loose_coupling(domain, acr, thr):
     for name, params, factor in (("Breakage", {"active": 1.0}, 0.0), ("Breakage", {"active": 0.0}, 1.0),
                                  ("LooseCoupling", {"intensity": 1.0, "scale": 0.02}, 0.02),
-                                 ("LooseCoupling", {"intensity": 0.5, "scale": 0.02}, 0.51)):
+                                 ("LooseCoupling", {"intensity": 0.0, "scale": 0.02}, 1.0),
+                                 # the compliance grows linearly: 1 + a*(1/scale - 1) times the intact one
+                                 ("LooseCoupling", {"intensity": 0.5, "scale": 0.02}, 1 / 25.5)):
         _, eqs = residuals(f"faults.{domain}.{name}")
         values, _ = values_for(f"faults.{domain}.{name}", c_reg=1e5, d_reg=10.0, **params)
         values.update({"E.s_rel": 1e-3, "E.v_rel": 0.2})

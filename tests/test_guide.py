@@ -104,7 +104,7 @@ def test_scale_grows_the_leak_and_the_jam_as_stated(study):
     faults = {f.name: f for f in load(work / OUT / "scaled.yaml").faults}
     assert faults["leakage1"].scale == pytest.approx(9.2e-11, rel=0.05)
     assert faults["sticking1"].scale == pytest.approx(4200, rel=0.05)
-    assert "verification: 2 of 2 passed" in results["scale"][0].stderr
+    assert "verification: 5 of 5 passed" in results["scale"][0].stderr
 
 
 def test_sweep_table_and_thresholds_are_the_promised_ones(study):
@@ -126,8 +126,9 @@ def test_sweep_table_and_thresholds_are_the_promised_ones(study):
     assert float(crit[("leakage1", "displ")]) < 0.05
     assert float(crit[("car.mu", "slip")]) == pytest.approx(0.11, abs=0.02)
     assert float(crit[("car.mu", "displ")]) == pytest.approx(0.36, abs=0.03)
-    assert float(crit[("brake_fl.pad_friction_loss", "slip")]) == pytest.approx(0.52, abs=0.03)
-    assert crit[("brake_fl.pad_friction_loss", "displ")] == ""
+    # scale 1 (all friction lost at 1): the thresholds of the former scale 0.5 halve; displ flips late
+    assert float(crit[("brake_fl.pad_friction_loss", "slip")]) == pytest.approx(0.27, abs=0.03)
+    assert float(crit[("brake_fl.pad_friction_loss", "displ")]) == pytest.approx(0.83, abs=0.03)
     manifest = json.loads((work / OUT / "sweep.manifest.json").read_text())
     assert manifest["model"]["path"].endswith("scaled.yaml")
 
@@ -156,8 +157,8 @@ def test_report_and_fmea(study):
     assert "<img" in page and "leakage1" in page
     lines = rows_of(work / OUT / "fmea.csv")
     pairs = {(ln["fault"], ln["requirement"]) for ln in lines}
-    assert {("leakage1", "displ"), ("car.mu", "displ"), ("brake_fl.pad_friction_loss", "slip")} <= pairs
-    assert ("brake_fl.pad_friction_loss", "displ") not in pairs
+    assert {("leakage1", "displ"), ("car.mu", "displ"), ("brake_fl.pad_friction_loss", "slip"),
+            ("brake_fl.pad_friction_loss", "displ")} <= pairs
     assert {"effect", "severity", "occurrence", "detection", "action"} <= set(lines[0])
 
 

@@ -3,8 +3,9 @@
 ``scale_model`` runs the model once with every fault neutral, estimates each fault's scale from
 the amplitudes of the variables around it (:mod:`sra_aug.scale.estimate`), writes the scales and
 their derivation into the fault records, and checks each estimate by simulation
-(:mod:`sra_aug.scale.verify`); a conductance scale that falls short of its maximal effect is
-corrected once by what its run at intensity 1 measured (:mod:`sra_aug.scale.refine`). docs/scale.md describes the rules and the claims.
+(:mod:`sra_aug.scale.verify`); a scale whose row missed a claim is corrected by a search on the
+fault's measured response (:mod:`sra_aug.scale.calibrate`). docs/scale.md describes the rules and
+the claims.
 """
 
 from __future__ import annotations
@@ -15,9 +16,9 @@ from dataclasses import dataclass
 
 from sra_aug.errors import InputError
 from sra_aug.netlist.model import Netlist
+from sra_aug.scale.calibrate import calibrate
 from sra_aug.scale.estimate import Estimate, apply, estimate_all
 from sra_aug.scale.nominal import METHODS, Nominal
-from sra_aug.scale.refine import refine
 from sra_aug.scale.verify import Check, verify
 
 
@@ -54,7 +55,7 @@ def scale_model(netlist: Netlist, method: str = "force", faults: list[str] | Non
     if not check:
         return ScaleOutcome(scaled, estimates, [], nominal)
     checks = verify(scaled, estimates, nominal, full, progress)
-    scaled, estimates, checks = refine(scaled, estimates, checks, nominal, full, progress)
+    scaled, estimates, checks = calibrate(scaled, estimates, checks, nominal, full, progress)
     return ScaleOutcome(scaled, estimates, checks, nominal)
 
 

@@ -16,10 +16,15 @@ of the fault's surroundings (docs/scale.md has the table of kinds, rules and saf
   range of the signal (a third of it for a noise's standard deviation, 1.8 times it for a
   quantisation step); a sensor's drift: that range per run duration;
 - parametric component faults: 1 for the relative functions (multiplicative, exponential,
-  proportional: the coefficients say the size), the nominal value |p0| for ``alternative``.
+  proportional: the coefficients say the size), the nominal value |p0| for ``alternative``;
+- a signal's gain error and delay: the deviation y - u reaches the signal's range at intensity 1
+  (range/peak for the gain; the shortest such delay, found on the recorded signal);
+- loose coupling and backlash: the node's travel (range of its position) at intensity 1, as the
+  deflection of the coupling under the peak load, as the half play;
+- fouling: SHORT_FACTOR times the component's own resistance; pad friction loss: 1 (all lost).
 
-Kinds whose scale is unused or dimensionless by nature (breakage, open, stuck, backlash, loose
-coupling, delay, gain error, pad friction loss ...) are kept as they are and reported so.
+Kinds whose scale is unused by nature (breakage, open, stuck, stuck-at, check valves) are kept as
+they are and reported so.
 """
 
 from __future__ import annotations
@@ -30,7 +35,10 @@ from typing import Any
 
 import numpy as np
 
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.faults import catalogue
+from sra_aug.library.faults.behavioural import BEHAVIOURS
+from sra_aug.library.faults.counterparts import PREFIX
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.library.faults.values import carrier_prefix
@@ -50,6 +58,11 @@ CONTACTS = {("connector", "electrical", "loose_contact"), ("connector", "hydraul
              ("connector", "thermal", "contact_loss")}
 ACROSS_COMPONENT = {("component", "electrical", "short"), ("component", "electrical", "leakage")}
 SIGNAL_RANGE = {("signal", "signal", "offset"), ("signal", "signal", "noise"), ("signal", "signal", "quantisation")}
+MECHANICAL_TWO_PIN = {("connector", d, k) for d in ("translational", "rotational") for k in ("loose_coupling", "backlash")}
+#: the shortest delay the search tries, as a fraction of the run duration
+DELAY_FLOOR = 1e-3
+#: bisection steps in log(delay) between DELAY_FLOOR and 1 run duration: 2^-20 of the bracket
+DELAY_STEPS = 20
 _SENSOR_RANGE = ("offset", "noise")
 
 
@@ -126,6 +139,17 @@ def _estimate(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> E
             return _signal_range(est, nominal, out, method, per_second=f.kind == "drift")
     if f.kind == "parametric":
         return _parametric(est, f, full, method)
+    if key == ("signal", "signal", "gain_error"):
+        return _gain_error(est, nominal, f.target, method)
+    if key == ("signal", "signal", "delay"):
+        return _delay(est, nominal, f.target, method)
+    if key in MECHANICAL_TWO_PIN:
+        return _mechanical_two_pin(est, f, nominal, full, method)
+    if key[0] == "component" and key[2] == "fouling":
+        return _fouling(est, f, full, method)
+    if key == ("component", "rotational", "pad_friction_loss"):
+        est.scale, est.rule = 1.0, "1: all the pad friction lost at intensity 1 (the brake grips nothing)"
+        return est
     est.rule = "kept: the scale of this kind is unused or dimensionless"
     return est
 
@@ -313,6 +337,116 @@ def _parametric(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Es
             return est
     est.scale = 1.0
     est.rule = "relative: 1 (the function's coefficients give the size)"
+    return est
+
+
+def _gain_error(est: Estimate, nominal: Nominal, name: str, method: str) -> Estimate:
+    """A relative gain error whose deviation y - u = a*scale*u peaks at the signal's range at
+    intensity 1: scale = range / peak|u| (1 for a constant signal)."""
+    if method == "base-unit":
+        return _base_unit(est, "relative gain error at intensity 1")
+    est = _signal_range(est, nominal, name, method, per_second=False)
+    if est.scale is not None:
+        est.scale /= est.figures["peak"]
+        est.rule = "the signal's range / its peak: a deviation as large as the range at intensity 1"
+    return est
+
+
+def lag_state(t: np.ndarray, u: np.ndarray, tau: float) -> np.ndarray:
+    """The state x of tau*x' = u - x, x(0) = 0 (as the delay element starts), driven by ``u``
+    linear between the samples: exact on each interval, x_{k+1} = u_{k+1} - s*tau
+    + (x_k - u_k + s*tau)*exp(-h/tau) with s the slope of u; an interval of zero length (an
+    event's duplicated time) leaves x as it is."""
+    x = np.zeros_like(u, dtype=float)
+    for k in range(u.size - 1):
+        h = t[k + 1] - t[k]
+        if h <= 0.0:
+            x[k + 1] = x[k]
+            continue
+        slope_tau = (u[k + 1] - u[k]) / h * tau
+        x[k + 1] = u[k + 1] - slope_tau + (x[k] - u[k] + slope_tau) * math.exp(-h / tau)
+    return x
+
+
+def delay_deviation(t: np.ndarray, u: np.ndarray, delay: float) -> float:
+    """Peak |y - u| of the (Pade) delay element at intensity 1: 2|x - u| with x the lag of u by
+    time constant delay/2."""
+    return 2.0 * peak(lag_state(t, u, 0.5 * delay) - u)
+
+
+def _delay(est: Estimate, nominal: Nominal, name: str, method: str) -> Estimate:
+    """The shortest delay whose deviation at intensity 1 reaches the signal's range (a tenth of it
+    at intensity 0.1), by bisection in log(delay) between DELAY_FLOOR and 1 run duration; a step
+    reaches it at any delay (the floor), a slow signal perhaps at none (the run duration)."""
+    if method == "base-unit":
+        return _base_unit(est, "delay at intensity 1")
+    est = _signal_range(est, nominal, name, method, per_second=False)
+    if est.scale is None:
+        return est
+    size, t, u = est.scale, nominal.result.time, nominal.signal(name)
+    lo, hi = DELAY_FLOOR * nominal.duration, nominal.duration
+    if delay_deviation(t, u, lo) >= size:
+        est.scale, est.rule = lo, f"{DELAY_FLOOR:g} run durations: the deviation reaches the range at any delay"
+    elif delay_deviation(t, u, hi) < size:
+        est.scale, est.rule = hi, "the run duration: no delay within the run makes the deviation reach the range"
+    else:
+        for _ in range(DELAY_STEPS):
+            mid = math.sqrt(lo * hi)
+            lo, hi = (lo, mid) if delay_deviation(t, u, mid) >= size else (mid, hi)
+        est.scale, est.rule = hi, "the shortest delay whose deviation y - u reaches the signal's range"
+    est.figures.update(duration=nominal.duration, deviation_at_1=delay_deviation(t, u, est.scale))
+    return est
+
+
+def _mechanical_two_pin(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
+    """Loose coupling and backlash from the node's travel (range of its position): a coupling whose
+    stiffness at intensity 1 lets the force through the port (its peak, for the force method)
+    deflect it by the whole travel (scale = (F/travel)/c_reg, the fraction of c_reg left), a play
+    whose half width at intensity 1 is the travel (scale = 2 x travel)."""
+    if method == "base-unit":
+        return _base_unit(est, "play" if est.kind == "backlash" else "fraction of the stiffness left")
+    if nominal.node_of(f.target) is None:
+        est.rule = f"kept: port {f.target} not in the nominal model"
+        return est
+    comp, port = f.target.rsplit(".", 1)
+    position = nominal.signal(f"{f.target}.{DOMAINS[f.domain].across}")
+    travel = float(np.max(position) - np.min(position)) if position.size else 0.0
+    # the element carries exactly the split-off port's through variable
+    force = effort_peak(nominal.result.time, nominal.effort(comp, port, across_only=True), nominal.flow(comp, port),
+                        method)
+    est.figures = {"range": travel, "force": force}
+    if travel <= 0.0:
+        est.rule = "kept: the node does not move in the nominal run (held by a fixed flange)"
+        return est
+    if est.kind == "backlash":
+        est.scale, est.rule = 2.0 * travel, "2 x the node's travel: the half play spans it at intensity 1"
+        return est
+    c_reg = float(full.components[f.element].params["c_reg"])
+    est.figures.update(c_reg=c_reg, stiffness_at_1=force / travel)
+    if not 0.0 < force / travel < c_reg:
+        est.rule = ("kept: no force through the port in the nominal run" if force <= 0.0 else
+                    "kept: the intact coupling's own deflection already spans the node's travel")
+        return est
+    est.scale = force / travel / c_reg
+    est.rule = f"({method} through the port / travel) / c_reg: that load deflects the coupling by the travel at 1"
+    return est
+
+
+def _fouling(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Estimate:
+    """A fouling resistance SHORT_FACTOR times the component's own resistance 1/G: its heat flow
+    falls to 1/(1 + SHORT_FACTOR) at intensity 1 when it is the only resistance in its loop."""
+    if method == "base-unit":
+        return _base_unit(est, "fouling resistance at intensity 1")
+    carrier = full.components[f.target]
+    base = carrier.type.name.removeprefix(PREFIX)
+    (behaviour,) = [b for b in BEHAVIOURS if b.kind == f.kind and base in b.types]
+    conductance = float(carrier.params[behaviour.target])
+    est.figures = {"conductance": conductance}
+    if conductance <= 0.0:
+        est.rule = "kept: the component conducts no heat (zero conductance)"
+        return est
+    est.scale = SHORT_FACTOR / conductance
+    est.rule = f"{SHORT_FACTOR:g} x the component's resistance 1/{behaviour.target}"
     return est
 
 

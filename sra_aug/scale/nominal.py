@@ -38,8 +38,9 @@ def with_all_outputs(netlist: Netlist) -> Netlist:
 
 
 def timed_run(netlist: Netlist, overrides: dict | None = None) -> tuple[Result, float]:
-    """(result, seconds of simulation): the structure is compiled (and cached) before the clock starts,
-    so the time compares solver effort, not compilation."""
+    """(result, CPU seconds of simulation): the structure is compiled (and cached) before the clock
+    starts, so the time compares solver effort, not compilation; the clock is this process's CPU
+    time, which other processes on a shared machine do not inflate as they inflate wall time."""
     from sra_aug.library.faults.scenario import prepare
     from sra_aug.netlist.resolve import resolve
     from sra_aug.scenario import run
@@ -47,9 +48,9 @@ def timed_run(netlist: Netlist, overrides: dict | None = None) -> tuple[Result, 
 
     model, _ = prepare(netlist, overrides)
     compile_model(resolve(model))
-    start = _time.perf_counter()
+    start = _time.process_time()
     result = run(netlist, overrides)
-    return result, _time.perf_counter() - start
+    return result, _time.process_time() - start
 
 
 @dataclass

@@ -28,7 +28,7 @@ import numpy as np
 
 from sra_aug.errors import SimulationError
 from sra_aug.netlist.model import Fault, Netlist
-from sra_aug.scale.estimate import ACROSS_COMPONENT, CONTACTS, GROUNDING, SIGNAL_RANGE, Estimate
+from sra_aug.scale.estimate import ACROSS_COMPONENT, CONTACTS, GROUNDING, MECHANICAL_TWO_PIN, SIGNAL_RANGE, Estimate
 from sra_aug.scale.nominal import Nominal, integral, peak, timed_run, with_all_outputs
 
 MAX_FRACTION = 0.01
@@ -97,7 +97,7 @@ def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
         ref = float(full.components[f.element].params[GROUNDING[key]]) if GROUNDING[key] else 0.0
         comp, port = f.target.rsplit(".", 1)
         return Claim(f"mean |effort| of {f.target} against its reference {settled}",
-                     lambda r: _settled_mean(r, r.effort(comp, port, ref, across_only=True)))
+                     lambda r: _settled_level(r, r.effort(comp, port, ref, across_only=True)))
     if f.fault_class == "bridge" or key in ACROSS_COMPONENT:
         if f.fault_class == "bridge":
             a, _, b = f.target.partition("~")
@@ -106,15 +106,25 @@ def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
             a, b = (f"{f.target}.{p}" for p in ports[:2])
         (ca, pa), (cb, pb) = a.rsplit(".", 1), b.rsplit(".", 1)
         return Claim(f"mean |effort difference| {a} - {b} {settled}",
-                     lambda r: _settled_mean(r, r.effort(ca, pa, across_only=True)
+                     lambda r: _settled_level(r, r.effort(ca, pa, across_only=True)
                                              - r.effort(cb, pb, across_only=True)))
     if key in CONTACTS:
         comp, port = f.target.rsplit(".", 1)
         # the peak: a charging capacitor takes the same charge through any contact that is not open
         return Claim(f"peak flow through {f.target} {settled}", lambda r: _settled_peak(r, r.flow(comp, port)))
-    if key in SIGNAL_RANGE:
+    if key in SIGNAL_RANGE or key in (("signal", "signal", "gain_error"), ("signal", "signal", "delay")):
         return Claim(f"peak deviation of {f.element}.y from {f.target}",
                      lambda r: peak(r.signal(f"{f.element}.y") - r.signal(f"{f.element}.u")), growing=True)
+    if key in MECHANICAL_TWO_PIN:
+        # the element is elided in the nominal run: its nominal deflection is 0
+        return Claim(f"peak |{f.element}.s_rel| (deflection against the node's travel)",
+                     lambda r: peak(r.signal(f"{f.element}.s_rel")), growing=True)
+    if key[0] == "component" and key[2] == "fouling":
+        return Claim(f"peak heat flow through {f.target}.port_a {settled}",
+                     lambda r: _settled_peak(r, r.flow(f.target, "port_a")))
+    if key == ("component", "rotational", "pad_friction_loss"):
+        return Claim(f"peak torque through {f.target}.flange_a {settled}",
+                     lambda r: _settled_peak(r, r.flow(f.target, "flange_a")))
     return None
 
 
@@ -128,12 +138,14 @@ def _settled_peak(r: Nominal, x: np.ndarray) -> float:
     return peak(_settled(r, x)[1])
 
 
-def _settled_mean(r: Nominal, x: np.ndarray) -> float:
-    """Time average of |x| over the settled window: the level a fault pulls down, not the
-    transient an event (a step, a switch) leaves before it takes hold."""
+def _settled_level(r: Nominal, x: np.ndarray) -> float:
+    """The level of |x| over the settled window: its time average, each output interval weighted
+    by the value at its end. The value at an interval's start may be the state an event has just
+    set (a source's step before the short takes hold, a transient the solver resolves far below the
+    output interval); interpolating from it would count that unresolved spike as level."""
     t, y = _settled(r, x)
     span = float(t[-1] - t[0]) if t.size > 1 else 0.0
-    return integral(t, np.abs(y)) / span if span > 0 else peak(y)
+    return float(np.sum(np.diff(t) * np.abs(y[1:]))) / span if span > 0 else peak(y)
 
 
 def verify(netlist: Netlist, estimates: list[Estimate], nominal: Nominal, full,
@@ -165,13 +177,13 @@ def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, claim: C
             return False
         return v >= DEVIATION_FRACTION * size if claim.growing else v < MAX_FRACTION * nom
 
-    run_1 = _run(netlist, nominal, {f"{f.name}.{field}": full_value}, claim)
+    run_1 = measure(netlist, nominal, {f"{f.name}.{field}": full_value}, claim)
     ratio = run_1.seconds / max(nominal.seconds, TIME_FLOOR) if run_1.seconds is not None else None
     solvable = run_1.value is not None and ratio is not None and ratio < TIME_FACTOR
     message = run_1.message
     sensitive = at_01 = None
     if field == "intensity":
-        run_01 = _run(netlist, nominal, {f"{f.name}.intensity": 0.1}, claim)
+        run_01 = measure(netlist, nominal, {f"{f.name}.intensity": 0.1}, claim)
         at_01 = run_01.value
         if claim.sensitivity is not None:
             base = claim.sensitivity(nominal)
@@ -187,23 +199,25 @@ def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, claim: C
 
 
 @dataclass
-class _Run:
+class Measured:
+    """The claim's features of one run (None where the solver failed), its seconds and message."""
+
     value: float | None
     second: float | None
     seconds: float | None
     message: str
 
 
-def _run(netlist: Netlist, nominal: Nominal, overrides: dict, claim: Claim) -> _Run:
+def measure(netlist: Netlist, nominal: Nominal, overrides: dict, claim: Claim) -> Measured:
     """The claim's features of one run, with its simulation time; None values when the solver failed."""
     try:
         result, seconds = timed_run(netlist, overrides)
     except SimulationError as err:
-        return _Run(None, None, None, f"solver failed: {err}")
+        return Measured(None, None, None, f"solver failed: {err}")
     except (ArithmeticError, ValueError) as err:  # numerical breakdown the solver did not catch itself
-        return _Run(None, None, None, f"solver failed: {type(err).__name__}: {err}")
+        return Measured(None, None, None, f"solver failed: {type(err).__name__}: {err}")
     if not result.ok:
-        return _Run(None, None, None, f"solver failed: {result.message}")
+        return Measured(None, None, None, f"solver failed: {result.message}")
     view = Nominal(result, nominal.model, seconds)
     second = claim.sensitivity(view) if claim.sensitivity is not None else None
-    return _Run(claim.feature(view), second, seconds, "")
+    return Measured(claim.feature(view), second, seconds, "")

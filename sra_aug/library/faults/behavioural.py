@@ -21,6 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from sra_aug import expr as ex
+from sra_aug.library.faults.values import NOISE_INTERVAL
 from sra_aug.library.types import Parameter
 
 
@@ -91,7 +92,7 @@ _SENSOR_BEHAVIOURS = (
      ("", 0.1, "standard deviation at intensity 1, in the output's unit"),
      lambda s, y, a, get: y + a * get("scale") * get("noise_table"),
      (Parameter("noise", "", ((0.0, 0.0), (1.0, 0.0)), "noise samples (time, value), drawn per scenario",
-                kind="table", faultable=False),)),
+                kind="table", faultable=False), NOISE_INTERVAL)),
 )
 
 

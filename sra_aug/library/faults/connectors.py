@@ -167,7 +167,9 @@ def _mechanical(domain: str) -> None:
         kind="loose_coupling", fault_class="connector", domain=domain, type_name="LooseCoupling", discrete=False,
         doc=f"{cap} loose coupling: stiffness and damping fall to the fraction scale at intensity 1.",
         ports=ports, variables=variables, parameters=reg, prefix="looseCoupling", pins=2,
-        law=lambda s, a: [*base(s), s.f - ((1 - a) + a * s.scale) * intact(s)],
+        # a compliance growing linearly with a (1/scale times the intact one at a = 1): the
+        # stiffness falls to 1/(1 + 0.1*(1/scale - 1)) at a = 0.1, recognisable for small scales
+        law=lambda s, a: [*base(s), s.f - intact(s) / (1 + a * (1 / s.scale - 1))],
         scale=("", 0.01, "fraction of the stiffness and damping left at intensity 1"),
     )
 

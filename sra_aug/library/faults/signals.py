@@ -10,6 +10,7 @@ import math
 
 from sra_aug import expr as ex
 from sra_aug.library.faults.base import fault_element
+from sra_aug.library.faults.values import NOISE_INTERVAL
 from sra_aug.library.types import Parameter, Port, Variable
 
 _PORTS = (Port("u", "signal", "the original signal", causality="input"),
@@ -28,11 +29,11 @@ _signal("offset", "Offset", "offset", "Offset: y = u + a*scale.",
         lambda s, a: [s.y - (s.u + a * s.scale)], ("", 1.0, "offset at intensity 1, in the signal's unit"))
 _signal("noise", "Noise", "noise",
         "Additive noise: y = u + a*scale*n(t), n standard normal samples drawn from the profile's seed "
-        "on 1001 even steps over the run, linearly interpolated.",
+        "every T_sample (default: 101 samples over the run), linearly interpolated.",
         lambda s, a: [s.y - (s.u + a * s.scale * s.table("noise", s.time))],
         ("", 0.1, "standard deviation of the noise at intensity 1, in the signal's unit"),
         parameters=(Parameter("noise", "", ((0.0, 0.0), (1.0, 0.0)), "noise samples (time, value), drawn per scenario",
-                              kind="table", faultable=False),))
+                              kind="table", faultable=False), NOISE_INTERVAL))
 _signal("stuck_at", "StuckAt", "stuckAt", "Stuck-at: y = y_stuck while active, else u.",
         lambda s, a: [s.y - ex.ifelse(ex.rel(">", a, 0.5), s.y_stuck, s.u)],
         ("", 1.0, "unused (the stuck value is y_stuck)"), discrete=True,

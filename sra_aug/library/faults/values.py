@@ -25,6 +25,7 @@ from sra_aug.library.faults.functions import FUNCTIONS
 from sra_aug.library.faults.profiles import (
     PROFILES, onset_time, periodic_switches, random_switches, schedule_rows,
 )
+from sra_aug.library.types import Parameter
 from sra_aug.netlist.model import Fault, Netlist, SourceMap, SourcePos
 from sra_aug.units import UnitError, parse_quantity
 
@@ -226,6 +227,11 @@ def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
         ctype = reg[carrier.type]
         pre = carrier_prefix(fault)
         structural, params = _fault_params(fault, pre, t_start, t_end, where)
+        if fault.kind == "noise" and ctype.has_parameter(f"{pre}T_sample"):
+            try:
+                params[f"{pre}noise"] = _noise(fault, carrier, ctype, pre, t_start, t_end)
+            except InputError as err:
+                raise InputError(err.message, where) from None
         for local in (*structural, *params):
             if not ctype.has_parameter(local):
                 raise InputError(f"fault '{fault.name}': component '{carrier.name}' of type {carrier.type} cannot carry "
@@ -318,13 +324,46 @@ def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
     if p.type == "signal" and pre:
         raise InputError(f"fault '{fault.name}': a signal profile needs a fault element (component faults "
                          f"have no drive input)", where)
-    if fault.kind == "noise":
-        params[f"{pre}noise"] = noise_table(p.seed, t_start, t_end)
     return structural, params
 
 
-def noise_table(seed: int | None, t_start: float, t_end: float, samples: int = 1001) -> list[list[float]]:
+#: noise samples over the run when the carrier's T_sample is 0 (its default)
+NOISE_SAMPLES = 101
+#: more samples than this per run is a typo in T_sample, not a noise model (and memory per scenario)
+NOISE_SAMPLES_MAX = 1_000_000
+#: the parameter of every noise carrier (the Noise element, a sensor's noise behaviour) that sets
+#: the noise's bandwidth: fixed samples per run would tie it to the arbitrary run length
+NOISE_INTERVAL = Parameter("T_sample", "s", 0.0,
+                           f"interval between noise samples (the noise's correlation time); 0: {NOISE_SAMPLES} "
+                           f"samples over the run", min=0.0, faultable=False)
+
+
+def noise_samples(t_sample: float, t_start: float, t_end: float) -> int:
+    """Samples of a noise table over [t_start, t_end] for a sample interval ``t_sample`` (0: the default count)."""
+    if t_sample == 0.0:
+        return NOISE_SAMPLES
+    count = int(math.ceil((t_end - t_start) / t_sample - 1e-9)) + 1
+    if count > NOISE_SAMPLES_MAX:
+        raise ValueError(f"T_sample = {t_sample:g} s gives {count} noise samples over the run "
+                         f"(at most {NOISE_SAMPLES_MAX})")
+    return max(count, 2)
+
+
+def noise_table(seed: int | None, t_start: float, t_end: float, samples: int = NOISE_SAMPLES) -> list[list[float]]:
     """Standard normal samples on an even grid over the run, drawn from the seed."""
     rng = np.random.default_rng(seed)
     times = np.linspace(t_start, t_end, samples)
     return [[float(t), float(v)] for t, v in zip(times, rng.standard_normal(samples))]
+
+
+def _noise(fault: Fault, carrier, ctype, pre: str, t_start: float, t_end: float) -> list[list[float]]:
+    """The noise table of a noise fault, with the sample interval its carrier's T_sample gives."""
+    raw = carrier.params.get(f"{pre}T_sample", ctype.parameter(f"{pre}T_sample").default)
+    t_sample = _number(raw, "s", f"fault '{fault.name}': {carrier.name}.{pre}T_sample")
+    if not (math.isfinite(t_sample) and t_sample >= 0.0):
+        raise InputError(f"fault '{fault.name}': {carrier.name}.{pre}T_sample must be >= 0, got {raw!r}")
+    try:
+        samples = noise_samples(t_sample, t_start, t_end)
+    except ValueError as err:
+        raise InputError(f"fault '{fault.name}': {err}") from None
+    return noise_table(fault.profile.seed, t_start, t_end, samples)
