@@ -573,8 +573,13 @@ def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
     return e
 
 
-def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict | None = None) -> list[Expr]:
-    """Replace symbols (keys of mapping) everywhere; shares one memo over all expressions."""
+def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict | None = None,
+               keep_relations: bool = False) -> list[Expr]:
+    """Replace symbols (keys of mapping) everywhere; shares one memo over all expressions.
+
+    ``keep_relations`` leaves relation nodes as they are (their arguments unsubstituted): a
+    relation is a mode held between events, and rebuilding it over other arguments would make a
+    second relation, with a mode of its own, for the same condition."""
     memo = {} if memo is None else memo
     exprs = list(exprs)
     keys = frozenset(mapping)
@@ -586,7 +591,7 @@ def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict |
         for node in topological([root], memo):
             if node.kind == "sym":
                 memo[node] = mapping.get(node, node)
-            elif not (free_symbols(node) & keys):
+            elif not (free_symbols(node) & keys) or (keep_relations and node.kind == "rel"):
                 memo[node] = node
             else:
                 memo[node] = rebuild(node, [memo[c] for c in children(node)])

@@ -81,7 +81,7 @@ def test_open_contact_leaves_only_its_open_circuit_conductance():
 
 @pytest.mark.parametrize("domain,acr,thr", [("translational", "s", "f"), ("rotational", "phi", "tau")])
 def test_breakage_and_loose_coupling(domain, acr, thr):
-    for name, params, factor in (("Breakage", {"active": 1.0}, 0.0), ("Breakage", {"active": 0.0}, 1.0),
+    for name, params, factor in (("Breakage", {"active": 0.0}, 1.0),
                                  ("LooseCoupling", {"intensity": 1.0, "scale": 0.02}, 0.02),
                                  ("LooseCoupling", {"intensity": 0.0, "scale": 0.02}, 1.0),
                                  # the compliance grows linearly: 1 + a*(1/scale - 1) times the intact one
@@ -90,6 +90,11 @@ def test_breakage_and_loose_coupling(domain, acr, thr):
         values, _ = values_for(f"faults.{domain}.{name}", c_reg=1e5, d_reg=10.0, **params)
         values.update({"E.s_rel": 1e-3, "E.v_rel": 0.2})
         assert solve_for(eqs, "E.f", values) == pytest.approx(factor * (1e5 * 1e-3 + 10.0 * 0.2), rel=1e-12)
+    # broken: only the drag d_open*v_rel is left
+    _, eqs = residuals(f"faults.{domain}.Breakage")
+    values, _ = values_for(f"faults.{domain}.Breakage", c_reg=1e5, d_reg=10.0, d_open=0.5, active=1.0)
+    values.update({"E.s_rel": 1e-3, "E.v_rel": 0.2})
+    assert solve_for(eqs, "E.f", values) == pytest.approx(0.5 * 0.2, rel=1e-12)
 
 
 def test_backlash_transmits_nothing_inside_the_play_and_a_spring_force_outside():

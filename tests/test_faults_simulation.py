@@ -245,9 +245,11 @@ def test_breakage_separates_two_masses_at_its_onset():
     r = simulate(netlist)
     # joined: both accelerate at F/(m1 + m2) = 2 m/s^2 (the stiff coupling settles in ms)
     assert at(r, "m2.v", 0.5) == pytest.approx(1.0, rel=1e-3) and at(r, "m1.v", 0.5) == pytest.approx(1.0, rel=1e-3)
-    # broken: m2 coasts, m1 alone accelerates at F/m1 = 10 m/s^2
-    assert at(r, "m2.v", 1.0) == pytest.approx(at(r, "m2.v", 0.5), rel=1e-6)
-    assert at(r, "m1.v", 1.0) - at(r, "m1.v", 0.5) == pytest.approx(5.0, rel=1e-3)
+    # broken: m2 coasts, m1 alone accelerates at F/m1 = 10 m/s^2; the drag d_open left across the
+    # break (1e-6 of the default d_reg, 0.01 N.s/m) pulls m2 by at most d_open*5 m/s*0.5 s/m2
+    d_open = 1e-2
+    assert 0.0 <= at(r, "m2.v", 1.0) - at(r, "m2.v", 0.5) <= d_open * 5.0 * 0.5 / 4.0
+    assert 5.0 - d_open * 5.0 * 0.5 / 1.0 - 1e-3 <= at(r, "m1.v", 1.0) - at(r, "m1.v", 0.5) <= 5.0 + 1e-3
 
 
 def test_seeded_noise_is_reproducible_and_has_the_declared_amplitude():

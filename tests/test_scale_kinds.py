@@ -116,16 +116,20 @@ def test_fouling_adds_short_factor_own_resistances_in_series():
     r_wall, r_film, drive = 1 / G_WALL, 1 / G_FILM, T_HOT - T_COLD
     for name, own, other in (("wall.fouling", r_wall, r_film), ("film.fouling", r_film, r_wall)):
         est, row = _only(outcome, name)
-        assert est.scale == pytest.approx(SHORT_FACTOR * own, rel=1e-3)
         assert row.nominal == pytest.approx(drive / (own + other), rel=1e-6)
         for a, measured in ((1.0, row.at_1), (0.1, row.at_01)):
             assert measured == pytest.approx(drive / (own + other + a * est.scale), rel=1e-6)
-        assert row.sensitive
-    # the wall dominates the loop: its fouling leaves (R_o + R)/(R_o + 201 R) < 1 %; the film's
-    # fouling, a tenth of the loop, leaves 5 %: the estimate from the own resistance falls short
-    assert _only(outcome, "wall.fouling")[1].passed
-    film = _only(outcome, "film.fouling")[1]
-    assert film.at_1 / film.nominal > MAX_FRACTION and not film.maximal
+        assert row.sensitive and row.passed
+    # the wall dominates the loop: its fouling SHORT_FACTOR x R leaves (R_o + R)/(R_o + 201 R) < 1 %
+    wall, _ = _only(outcome, "wall.fouling")
+    assert wall.scale == pytest.approx(SHORT_FACTOR * r_wall, rel=1e-3) and "level_at_1" not in wall.figures
+    # the film is a tenth of the loop: SHORT_FACTOR x its own resistance left 5 %, so the search
+    # corrected it into the window the claims allow, 99 (R + R_o) < scale <= 990 (R + R_o)
+    film, _ = _only(outcome, "film.fouling")
+    loop = r_wall + r_film
+    assert film.figures["level_at_1"] == pytest.approx(loop / (loop + SHORT_FACTOR * r_film), rel=1e-3)
+    assert film.figures["level_at_1"] > MAX_FRACTION
+    assert 99.0 * loop < film.scale <= 990.0 * loop
 
 
 def test_pad_friction_loss_releases_the_sliding_brake():

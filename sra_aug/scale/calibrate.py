@@ -8,7 +8,7 @@ measured the fault's response, so the correction searches the scale on that resp
 model (compiled once: the scale is a run-time parameter) as the judge:
 
 - *strength* kinds, whose effect depends on ``intensity * scale`` only (shorts, leaks and heat
-  losses, bridges and couplings, a capacitor's leakage, sticking): the row's two runs are two
+  losses, bridges and couplings, a capacitor's leakage, fouling, sticking): the row's two runs are two
   samples of one level curve rho(g), g = intensity * scale, rho = feature / nominal feature,
   falling with g. The claims ask rho(S) < MAX_FRACTION <= rho(S/10): the scale must lie in
   (g*, 10 g*], g* the strength at which the level crosses MAX_FRACTION. The search brackets g*
@@ -36,7 +36,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from sra_aug.netlist.model import Fault, Netlist
-from sra_aug.scale.estimate import ACROSS_COMPONENT, CONTACTS, GROUNDING, Estimate, apply
+from sra_aug.scale.estimate import ACROSS_COMPONENT, CONTACTS, FOULING, GROUNDING, Estimate, apply
 from sra_aug.scale.nominal import Nominal, with_all_outputs
 from sra_aug.scale.verify import MAX_FRACTION, Check, claim_of, measure, verify
 
@@ -59,7 +59,7 @@ LEVEL_FLOOR = 1e-15
 def strength_kind(f: Fault) -> bool:
     """Kinds whose effect is a function of intensity*scale alone."""
     key = (f.fault_class, f.domain, f.kind)
-    return (key in GROUNDING or f.fault_class == "bridge" or key in ACROSS_COMPONENT
+    return (key in GROUNDING or f.fault_class == "bridge" or key in ACROSS_COMPONENT or key in FOULING
             or (f.fault_class == "connector" and f.kind == "sticking"))
 
 

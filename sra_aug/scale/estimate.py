@@ -57,6 +57,7 @@ GROUNDING = {("connector", "electrical", "short_to_ground"): None, ("connector",
 CONTACTS = {("connector", "electrical", "loose_contact"), ("connector", "hydraulic", "obstruction"),
              ("connector", "thermal", "contact_loss")}
 ACROSS_COMPONENT = {("component", "electrical", "short"), ("component", "electrical", "leakage")}
+FOULING = {("component", "thermal", "fouling")}
 SIGNAL_RANGE = {("signal", "signal", "offset"), ("signal", "signal", "noise"), ("signal", "signal", "quantisation")}
 MECHANICAL_TWO_PIN = {("connector", d, k) for d in ("translational", "rotational") for k in ("loose_coupling", "backlash")}
 #: the shortest delay the search tries, as a fraction of the run duration
@@ -145,7 +146,7 @@ def _estimate(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> E
         return _delay(est, nominal, f.target, method)
     if key in MECHANICAL_TWO_PIN:
         return _mechanical_two_pin(est, f, nominal, full, method)
-    if key[0] == "component" and key[2] == "fouling":
+    if key in FOULING:
         return _fouling(est, f, full, method)
     if key == ("component", "rotational", "pad_friction_loss"):
         est.scale, est.rule = 1.0, "1: all the pad friction lost at intensity 1 (the brake grips nothing)"

@@ -27,7 +27,8 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
-from sra_aug.sim.solve import MAX_EVENTS, Settings, _grid, simulate_structure
+from sra_aug.sim.solve import (EVENT_ROUNDS, MAX_EVENTS, SIMULTANEOUS_ROUNDS, Settings, _grid, bind_parameters,
+                                simulate_structure)
 
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
@@ -113,6 +114,9 @@ class _Batch:
     """The lock-step integration of B scenarios; arrays carry the scenario as last axis."""
 
     def __init__(self, st, P: np.ndarray, tb: dict, s: Settings) -> None:
+        # each scenario's own inverses of the constant linear blocks; a singular one fails
+        # here and is re-run singly, which reports it
+        P, singular = bind_parameters(st, P, tb)
         self.st, self.P, self.tb, self.s = st, P, tb, s
         f = st.fns
         self.n, self.B = len(st.states), P.shape[1]
@@ -127,7 +131,7 @@ class _Batch:
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
         self.ops_gt = np.array([st.rel_ops[k] == ">" for k in st.state_relations], dtype=bool)
         self._time_events()
-        self.failed = np.zeros(self.B, dtype=bool)
+        self.failed = singular.any(axis=0)
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
         self.J = np.zeros((self.B, self.n, self.n))
@@ -187,12 +191,14 @@ class _Batch:
             self.rising[j] = a > 0
 
     def settle(self, idx, skip=None) -> None:
-        """Event iteration per scenario; scenarios whose modes keep switching are marked failed."""
+        """Event iteration per scenario, as the single run's (``settle_modes``: all relations at
+        once for SIMULTANEOUS_ROUNDS, then one at a time); scenarios whose modes keep switching
+        are marked failed."""
         st = self.st
         sr = np.array(st.state_relations, dtype=int)
         if not sr.size or not idx.size:
             return
-        for _ in range(50):
+        for round_ in range(EVENT_ROUNDS):
             g = self.crossings(idx, self.t[idx], self.x[:, idx], self.m[:, idx])
             want = np.where(self.ops_gt[:, None], g > 0, g >= 0)
             change = want != self.m[sr][:, idx]
@@ -200,6 +206,8 @@ class _Batch:
                 change &= ~skip
             if not change.any():
                 return
+            if round_ >= SIMULTANEOUS_ROUNDS:
+                change &= np.cumsum(change, axis=0) == 1
             sub = self.m[sr][:, idx]
             sub[change] = want[change]
             self.m[np.ix_(sr, idx)] = sub

@@ -25,12 +25,18 @@ class Explicit:
 
 @dataclass(frozen=True)
 class Linear:
-    """``sum_j matrix[i][j]*vars[j] + rhs0[i] = 0``, solved exactly."""
+    """``sum_j matrix[i][j]*vars[j] + rhs0[i] = 0``, solved exactly.
+
+    ``solution`` is set where the matrix depends on parameters only (compile.py): each unknown
+    as ``-sum_j Q[i][j]*rhs0[j]`` with the entries of the inverse ``Q`` computed once per
+    parameter set; otherwise the block is solved by LU at every evaluation.
+    """
 
     vars: tuple[ex.Expr, ...]
     matrix: tuple[tuple[ex.Expr, ...], ...]
     rhs0: tuple[ex.Expr, ...]
     origins: tuple[str, ...]
+    solution: tuple[ex.Expr, ...] | None = None
 
 
 @dataclass(frozen=True)
@@ -185,10 +191,12 @@ def _newton(es, vs, os_) -> Newton:
         unassigned.discard(best)
     residual_idx = [i for i in remaining if i not in used]
     # residuals as functions of the tearing variables only: substitute the inner assignments
+    # (not into relations: a mode is held while Newton iterates, and a relation rebuilt over the
+    # substituted arguments would be a second mode for the same condition, free to disagree)
     mapping: dict[ex.Expr, ex.Expr] = {}
     for a in inner:
-        mapping[a.var] = ex.subs(a.value, mapping) if mapping else a.value
-    res_torn = [ex.subs(es[i], mapping) for i in residual_idx]
+        mapping[a.var] = ex.substitute([a.value], mapping, keep_relations=True)[0] if mapping else a.value
+    res_torn = ex.substitute([es[i] for i in residual_idx], mapping, keep_relations=True)
     jac = tuple(tuple(ex.diff(r, z) for z in torn) for r in res_torn)
     return Newton(tuple(torn), tuple(inner), tuple(es[i] for i in residual_idx), jac,
                   tuple(os_[i] for i in residual_idx))

@@ -177,6 +177,8 @@ def block_roots(b) -> list[ex.Expr]:
     if isinstance(b, Explicit):
         return [b.value]
     if isinstance(b, Linear):
+        if b.solution is not None:
+            return list(b.solution)
         return [x for row in b.matrix for x in row] + list(b.rhs0)
     return [a.value for a in b.inner] + list(b.residuals) + [x for row in b.jacobian for x in row]
 
@@ -185,6 +187,10 @@ def emit_block(em: Emitter, b, k: int) -> None:
     """Statements solving block b (index k among the Newton blocks for the guesses)."""
     if isinstance(b, Explicit):
         em.assign(em.names[b.var], b.value)
+        return
+    if isinstance(b, Linear) and b.solution is not None:
+        for v, value in zip(b.vars, b.solution):
+            em.assign(em.names[v], value)
         return
     if isinstance(b, Linear):
         mat = "[" + ", ".join("[" + ", ".join(em.expr(x) for x in row) + "]" for row in b.matrix) + "]"

@@ -55,6 +55,8 @@ class Structure:
     stats: dict = field(default_factory=dict)
     init_names: list[str] = field(default_factory=list)  # given inits that are initial equations
     init_free: list[int] = field(default_factory=list)  # states without a given init of their own
+    linear_sizes: list[int] = field(default_factory=list)  # constant linear blocks, inverted per parameter set
+    linear_info: list[str] = field(default_factory=list)  # their unknowns | equations (for messages)
 
 
 _CACHE: dict[str, Structure] = {}
@@ -206,6 +208,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     out_exprs = [_replace(e, mode_of, memo) for e in out_exprs]
     init_exprs = [_replace(e, mode_of, memo) for e in init_exprs]
     crossing_exprs = [_replace(rels[k].args[1], mode_of, memo) for k in state_rel]
+    blocks, matrices = _hoist_constant_linear(blocks, flat.is_parameter, names, len(param_names))
 
     src = []
     # full derivative vector
@@ -224,6 +227,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         newton_starts.append([ex.to_str(e) for e in row])
         guess_exprs.append(row)
     src.append(_function("guesses", "p, tb", [], [e for row in guess_exprs for e in row], names, rel_index))
+    src.append(_function("linear_matrices", "p, tb", [], [e for b in matrices for row in b.matrix for e in row],
+                         names, rel_index))
 
     # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
     fast = _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index)
@@ -233,7 +238,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     ns = runtime.namespace()
     exec(compile(source, f"<sra:{model.name}>", "exec"), ns)  # our own generated code, never model text
     fns = {k: ns[k] for k in ("derivatives", "outputs", "crossings", "init_residuals", "time_events", "initial",
-                              "guesses", "affine", "rest", "jac_rest")}
+                              "guesses", "linear_matrices", "affine", "rest", "jac_rest")}
     t5 = _time.perf_counter()
 
     state_names = [ex.to_str(s) for s in states]
@@ -254,6 +259,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
         sparsity=fast["sparsity"], state_owner=owner, init_names=init_names, init_free=init_free,
+        linear_sizes=[len(b.vars) for b in matrices],
+        linear_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in matrices],
         stats={"equations": len(flat.equations), "after_alias": len(ar.equations),
                "differentiated": sys.differentiated, "states": len(states), "blocks": len(blocks),
                "t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2,
@@ -301,10 +308,35 @@ def _map_block(b, sub):
         return Explicit(b.var, sub(b.value), b.origin)
     if isinstance(b, Linear):
         return Linear(b.vars, tuple(tuple(sub(x) for x in row) for row in b.matrix),
-                      tuple(sub(x) for x in b.rhs0), b.origins)
+                      tuple(sub(x) for x in b.rhs0), b.origins,
+                      None if b.solution is None else tuple(sub(x) for x in b.solution))
     return Newton(b.torn, tuple(Explicit(a.var, sub(a.value), a.origin) for a in b.inner),
                   tuple(sub(r) for r in b.residuals), tuple(tuple(sub(x) for x in row) for row in b.jacobian),
                   b.origins)
+
+
+def _hoist_constant_linear(blocks, is_parameter, names: dict, offset: int) -> tuple[list, list[Linear]]:
+    """(blocks, the hoisted ones): a linear block whose matrix depends on parameters only (not
+    on time, states, unknowns or modes) gets its ``solution`` through the matrix's inverse,
+    whose row-major entries are runtime values ``p[offset + ...]`` appended to the parameter
+    vector when the parameters are bound (solve.bind_parameters). A solve at every evaluation
+    of the right-hand side becomes n*n multiplications by numbers known per parameter set."""
+    out, hoisted = [], []
+    for b in blocks:
+        if isinstance(b, Linear) and all(is_parameter(s) for row in b.matrix for e in row
+                                         for s in ex.free_symbols(e)):
+            n = len(b.vars)
+            q = [[ex.sym(f"__inverse.{offset + i * n + j}") for j in range(n)] for i in range(n)]
+            for i in range(n):
+                for j in range(n):
+                    names[q[i][j]] = f"p[{offset + i * n + j}]"
+            solution = tuple(ex.mul(-1.0, ex.add(*(ex.mul(q[i][j], b.rhs0[j]) for j in range(n))))
+                             for i in range(n))
+            b = Linear(b.vars, b.matrix, b.rhs0, b.origins, solution)
+            hoisted.append(b)
+            offset += n * n
+        out.append(b)
+    return out, hoisted
 
 
 def _default_outputs(model: ResolvedModel) -> list[str]:
@@ -533,7 +565,8 @@ def _blocks_text(blocks, states) -> str:
         if isinstance(b, Explicit):
             lines.append(f"[{k}] {ex.to_str(b.var)} := {ex.to_str(b.value)}")
         elif isinstance(b, Linear):
-            lines.append(f"[{k}] linear {len(b.vars)}x{len(b.vars)} in {', '.join(ex.to_str(v) for v in b.vars)}")
+            lines.append(f"[{k}] linear {len(b.vars)}x{len(b.vars)} in {', '.join(ex.to_str(v) for v in b.vars)}"
+                         + ("; constant matrix, inverted once per parameter set" if b.solution is not None else ""))
         else:
             lines.append(f"[{k}] nonlinear {len(b.vars)} unknowns, Newton on torn "
                          f"{', '.join(ex.to_str(v) for v in b.torn)}; inner "

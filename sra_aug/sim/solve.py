@@ -22,6 +22,11 @@ MAX_EVENTS = 10_000
 _TINY = 1e-300
 DEFAULT_POINTS = 501
 
+#: rounds of the event iteration before it gives up, and of them the first ones that switch every
+#: relation at once (see ``settle_modes``)
+EVENT_ROUNDS = 50
+SIMULTANEOUS_ROUNDS = 2
+
 
 @dataclass
 class Settings:
@@ -35,10 +40,49 @@ class Settings:
     init: str
 
 
+def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray]:
+    """(p with the inverses of the constant linear blocks' matrices appended row-major, which
+    block is singular): the generated code applies the inverses instead of solving these blocks
+    at every evaluation. ``p`` is (n_params,) or (n_params, B) for B scenarios, each with its
+    own inverses; ``singular`` is (n_blocks,) or (n_blocks, B), a singular matrix's inverse NaN."""
+    batch = p.shape[1:]
+    parts = [p]
+    singular = np.zeros((len(st.linear_sizes),) + batch, dtype=bool)
+    vals = st.fns["linear_matrices"](p, tb)
+    k = 0
+    for i, n in enumerate(st.linear_sizes):
+        a = np.stack([np.broadcast_to(np.asarray(v, dtype=float), batch) for v in vals[k:k + n * n]], axis=-1)
+        k += n * n
+        inv, singular[i] = _inverses(a.reshape(batch + (n, n)))
+        parts.append(np.moveaxis(inv.reshape(batch + (n * n,)), -1, 0))
+    return np.concatenate(parts, axis=0), singular
+
+
+def _inverses(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Inverses of the matrices a (..., n, n) and which are singular (their inverse NaN): one
+    stacked call, matrix by matrix only where LAPACK finds a singular one among them."""
+    try:
+        return np.linalg.inv(a), np.zeros(a.shape[:-2], dtype=bool)
+    except np.linalg.LinAlgError:
+        inv = np.full(a.shape, np.nan)
+        bad = np.zeros(a.shape[:-2], dtype=bool)
+        for idx in np.ndindex(a.shape[:-2]):
+            try:
+                inv[idx] = np.linalg.inv(a[idx])
+            except np.linalg.LinAlgError:
+                bad[idx] = True
+        return inv, bad
+
+
 class _Run:
     """One simulation of a structure with one parameter vector."""
 
     def __init__(self, st, p: np.ndarray, tb: dict) -> None:
+        p, singular = bind_parameters(st, p, tb)
+        if singular.any():
+            k = int(np.flatnonzero(singular)[0])
+            raise SimulationError("the matrix of a linear algebraic loop is singular with these parameter values "
+                                  f"(it depends on parameters only); unknowns and equations: {st.linear_info[k]}")
         self.st, self.p, self.tb = st, p, tb
         f = st.fns
         self.n = len(st.states)
@@ -119,20 +163,27 @@ class _Run:
         exactly 0, up to rounding noise) at every unrelated event, and the integration would
         then stop at its next noise crossing: chatter. ``recheck`` are relations re-decided
         anyway (those that crossed in the same integration step as the one that fired).
+
+        The first SIMULTANEOUS_ROUNDS rounds switch every relation that wants to; later rounds
+        switch one at a time. Simultaneous switching can cycle where each outer branch of a
+        characteristic puts the solution on the other (a massless flange between a compliant
+        connection and a regularised brake: sliding forward drives it backward and vice versa);
+        one switch at a time reaches the branch between them.
         """
         st = self.st
-        for _ in range(50):
+        for round_ in range(EVENT_ROUNDS):
             g = self.crossing_values(t, x)
-            changed = False
+            wanted = []
             for j, k in enumerate(st.state_relations):
                 if k in skip or (before is not None and g[j] == before[j] and k not in recheck):
                     continue
                 want = self.side(k, g[j])
                 if want != self.m[k]:
-                    self.m[k] = want
-                    changed = True
-            if not changed:
+                    wanted.append((k, want))
+            if not wanted:
                 return
+            for k, want in wanted if round_ < SIMULTANEOUS_ROUNDS else wanted[:1]:
+                self.m[k] = want
             before, recheck = g, frozenset()
         raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
 

@@ -156,12 +156,17 @@ def _mechanical(domain: str) -> None:
     def intact(s):
         return s.c_reg * s.s_rel + s.d_reg * s.v_rel
 
+    open_drag = Parameter("d_open", m.d_unit, 1e-6 * m.d_default,
+                          "viscous drag left across the break (keeps a massless flange determined)",
+                          min=0.0, min_inclusive=False, faultable=False)
     fault_element(
         kind="breakage", fault_class="connector", domain=domain, type_name="Breakage", discrete=True,
-        doc=f"{cap} breakage: the connection transmits nothing while active.",
-        ports=ports, variables=variables, parameters=reg, prefix="broken", pins=2,
-        law=lambda s, a: [*base(s), s.f - (1 - a) * intact(s)],
-        scale=("", 1.0, "unused (the connection is fully broken when active)"),
+        doc=f"{cap} breakage: the connection transmits only a small drag d_open*v_rel while active.",
+        ports=ports, variables=variables, parameters=(*reg, open_drag), prefix="broken", pins=2,
+        # the drag left when broken keeps a flange without mass (a brake's, a spring end) determined,
+        # as G_open does for an open electrical contact
+        law=lambda s, a: [*base(s), s.f - ((1 - a) * intact(s) + a * s.d_open * s.v_rel)],
+        scale=("", 1.0, "unused (the connection is broken when active)"),
     )
     fault_element(
         kind="loose_coupling", fault_class="connector", domain=domain, type_name="LooseCoupling", discrete=False,
