@@ -386,3 +386,34 @@ def test_a_record_without_scale_keeps_the_elements_own_scale():
     from sra_aug.cli.fault_cmds import fault_rows
 
     assert {row["name"]: row["scale"] for row in fault_rows(netlist)}["shortToGround1"] == 2e-3
+
+
+@pytest.mark.parametrize("kind, element", [("loose_coupling", "LooseCoupling"), ("backlash", "Backlash")])
+def test_an_inserted_connection_starts_undeflected(kind, element):
+    # a mass released from 10 mm on a spring (and a weak damper, whose end is then a state of its
+    # own, as in examples/models/oscillators_fig1.yaml): the fault element between them must not
+    # take over the spring's initial deflection (its s_rel starts at 0, the spring at 10 mm), so a
+    # barely faulty connection oscillates like the nominal x0*cos(w t)
+    c, m, x0 = 1000.0, 1.0, 0.01
+    netlist = Netlist.model_validate({
+        "sra": 1, "model": "released_mass",
+        "components": [
+            {"name": "wall", "type": "translational.Fixed"},
+            {"name": "spring", "type": "translational.Spring", "params": {"c": c}},
+            {"name": "damper", "type": "translational.Damper", "params": {"d": 1e-3}},
+            {"name": "mass", "type": "translational.Mass", "params": {"m": m}, "init": {"s": x0, "v": 0.0}},
+            {"name": "f1", "type": f"faults.translational.{element}", "params": {"c_reg": 1e8, "d_reg": 1e3}},
+        ],
+        "connections": [["wall.flange", "spring.flange_a", "damper.flange_a"],
+                        ["spring.flange_b", "damper.flange_b", "f1.flange_a"], ["f1.flange_b", "mass.flange_a"]],
+        "outputs": ["mass.s", "spring.s_rel", "f1.s_rel"],
+        "experiment": {"t_end": 0.2},
+        "faults": [{"name": "f1", "class": "connector", "kind": kind, "domain": "translational",
+                    "target": "mass.flange_a", "element": "f1", "intensity": 1e-6, "scale": 1e-6}],
+    })
+    r = simulate(netlist)
+    assert r["f1.s_rel"][0] == pytest.approx(0.0, abs=1e-12)
+    assert r["spring.s_rel"][0] == pytest.approx(x0, rel=1e-9)
+    w = math.sqrt(c / m)
+    for t in (0.05, 0.1, 0.15):
+        assert at(r, "mass.s", t) == pytest.approx(x0 * math.cos(w * t), abs=1e-3 * x0)

@@ -111,17 +111,17 @@ def test_mode_dependent_block_keeps_its_solve_and_the_closed_form():
     cm = _compiled(SWITCHED, "switched")
     assert cm.structure.linear_sizes == []
     assert "_linsolve" in cm.structure.source
-    res = cm.simulate()
     c, v, r1, ts = 1e-3, 10.0, 1000.0, 0.5
     tau_open, tau_closed = (r1 + 1.0 / 1e-3) * c, (r1 + 1.0) * c
     v_ts = v * (1.0 - np.exp(-ts / tau_open))
-    t = res.time
-    want = np.where(t <= ts, v * (1.0 - np.exp(-t / tau_open)), v + (v_ts - v) * np.exp(-(t - ts) / tau_closed))
-    # the event time appears twice: compare away from it, where both sides agree
-    away = np.abs(t - ts) > 1e-9
-    assert np.max(np.abs(res["C.v"][away] - want[away])) < 1e-6 * v
+
+    def closed_form(t):
+        return np.where(t <= ts, v * (1.0 - np.exp(-t / tau_open)), v + (v_ts - v) * np.exp(-(t - ts) / tau_closed))
+
+    res = cm.simulate()
+    assert np.max(np.abs(res["C.v"] - closed_form(res.time))) < 1e-6 * v
     (batched,) = simulate_batch(cm, [None])
-    assert np.max(np.abs(batched["C.v"] - np.interp(batched.time, t[away], want[away]))) < 1e-4 * v
+    assert batched.ok and np.max(np.abs(batched["C.v"] - closed_form(batched.time))) < 1e-4 * v
 
 
 def test_state_dependent_block_keeps_its_solve_and_the_closed_form():

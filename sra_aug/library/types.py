@@ -93,12 +93,17 @@ class Parameter:
 
 @dataclass(frozen=True)
 class Variable:
-    """An internal variable; ``start`` is its default initial value when it becomes a state."""
+    """An internal variable; ``start`` is its default initial value when it becomes a state.
+
+    ``given``: the start is an initial condition of the model, as if written in the component's
+    ``init`` (a fault element's relative position starts at 0, so an inserted connection does not
+    take over the initial deflection of the nominal model's spring)."""
 
     name: str
     unit: str
     doc: str
     start: float = 0.0
+    given: bool = False
 
 
 class Scope:

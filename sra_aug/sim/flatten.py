@@ -104,6 +104,8 @@ def flatten(model: ResolvedModel) -> FlatSystem:
             variables[full] = c.name
             component_vars.append(full)
             starts[full] = float(c.init.get(v.name, v.start))
+            if v.given:
+                given.add(full)
         for port in t.ports:
             for pv in port.variables():
                 full = f"{c.name}.{pv}"

@@ -26,6 +26,9 @@ DEFAULT_POINTS = 501
 #: relation at once (see ``settle_modes``)
 EVENT_ROUNDS = 50
 SIMULTANEOUS_ROUNDS = 2
+#: a cycling event iteration may end on modes whose crossing functions are on the wrong side by at
+#: most this fraction of the largest crossing value seen (a located crossing a hair past its root)
+VIOLATION_TOLERANCE = 1e-6
 
 
 @dataclass
@@ -168,24 +171,51 @@ class _Run:
         switch one at a time. Simultaneous switching can cycle where each outer branch of a
         characteristic puts the solution on the other (a massless flange between a compliant
         connection and a regularised brake: sliding forward drives it backward and vice versa);
-        one switch at a time reaches the branch between them.
+        one switch at a time reaches the branch between them, and may revert a relation that fired:
+        its crossing was a touch. Where even that cycles (a massless flange at the boundary of a
+        regularised brake's creep band, whose crossing was located a hair past the threshold), the
+        visited modes that leave the smallest violation are taken when that violation is a rounding
+        (below ``VIOLATION_TOLERANCE`` of the largest crossing value seen): the integration then
+        starts inside the band ``wrong_side`` allows.
         """
         st = self.st
+        fired = set(skip)
+        visited: dict[tuple[bool, ...], float] = {}
+        largest = 0.0
         for round_ in range(EVENT_ROUNDS):
+            simultaneous = round_ < SIMULTANEOUS_ROUNDS
             g = self.crossing_values(t, x)
-            wanted = []
+            largest = max(largest, float(np.max(np.abs(g))) if g.size else 0.0)
+            wanted, violation = [], 0.0
             for j, k in enumerate(st.state_relations):
-                if k in skip or (before is not None and g[j] == before[j] and k not in recheck):
-                    continue
                 want = self.side(k, g[j])
-                if want != self.m[k]:
-                    wanted.append((k, want))
+                if want == self.m[k]:
+                    continue
+                violation += abs(float(g[j]))
+                if (simultaneous and k in skip) or (before is not None and g[j] == before[j] and k not in recheck):
+                    continue
+                wanted.append((k, want))
             if not wanted:
                 return
-            for k, want in wanted if round_ < SIMULTANEOUS_ROUNDS else wanted[:1]:
+            key = tuple(bool(self.m[k]) for k in st.state_relations)
+            if not simultaneous and key in visited:
+                self._least_violating(visited, largest, t)
+                return
+            visited[key] = violation
+            if not simultaneous:  # a relation that fired is reconsidered first: its crossing may be a touch
+                wanted = sorted(wanted, key=lambda kw: kw[0] not in fired)[:1]
+            for k, want in wanted:
                 self.m[k] = want
             before, recheck = g, frozenset()
         raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
+
+    def _least_violating(self, visited: dict[tuple[bool, ...], float], largest: float, t: float) -> None:
+        """Set the visited modes with the smallest violation, or fail when none is a rounding."""
+        best = min(visited, key=visited.get)
+        if visited[best] > VIOLATION_TOLERANCE * largest:
+            raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
+        for k, mode in zip(self.st.state_relations, best):
+            self.m[k] = mode
 
 
 def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None = None) -> Result:

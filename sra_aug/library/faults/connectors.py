@@ -129,7 +129,8 @@ def _compliant(domain: str):
     """Relative motion of flange_b against flange_a and the force f = flange_b.<through>."""
     acr, thr, m = DOMAINS[domain].across, DOMAINS[domain].through, _MECH[domain]
     ports = (Port("flange_a", domain, "side of the original node"), Port("flange_b", domain, "side of the split-off port"))
-    variables = (Variable("s_rel", m.pos_unit, "relative position flange_b - flange_a"),
+    # the connection starts undeflected: the nominal model's initial state stays where it was
+    variables = (Variable("s_rel", m.pos_unit, "relative position flange_b - flange_a", given=True),
                  Variable("v_rel", f"{m.pos_unit}/s", "relative speed"),
                  Variable("f", m.force_unit, "force (torque) transmitted, = flange_b through variable"))
 
