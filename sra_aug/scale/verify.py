@@ -3,20 +3,23 @@
 Per fault, its primary feature is measured in the nominal run and in runs at intensity 1 and 0.1
 (a discrete fault: active only), and three claims are checked (docs/scale.md):
 
-- maximal: at intensity 1 the intended maximal effect is reached (the feature falls below
-  MAX_FRACTION of its nominal value; for accuracy loss, the deviation reaches a quarter of the
-  signal's range);
-- sensitive: at intensity 0.1 the feature changes by more than SENSITIVE_CHANGE but is not yet
-  maximal (for sticking the change is that of the node's travel, integral |v| dt: a node moving
-  from the start keeps its initial peak speed under any drag);
+- maximal: at intensity 1 the intended maximal effect is reached (a pulled-down feature falls
+  below MAX_FRACTION of its nominal value: a stuck node's speed, a shorted node's effort, the flow
+  through an open contact or a fouled wall, a brake's torque; a growing one, whose nominal value
+  is 0 because the element is elided, reaches DEVIATION_FRACTION of its size: the deviation of an
+  accuracy loss against the signal's range, the deflection of a loose coupling or backlash
+  against the node's travel);
+- sensitive: at intensity 0.1 the feature changes by more than SENSITIVE_CHANGE (of the nominal
+  value, or of the size) but is not yet maximal (for sticking the change is that of the node's
+  travel, integral |v| dt: a node moving from the start keeps its initial peak speed under any drag);
 - solvable: the run at intensity 1 succeeds in less than TIME_FACTOR times the nominal run's
-  simulation time (compilation excluded on both sides; the nominal time counts as at least
-  TIME_FLOOR, below which timer and call overheads, not stiffness, decide the ratio).
+  simulation time (CPU time of the process, compilation excluded on both sides; the nominal time
+  counts as at least TIME_FLOOR, below which timer and call overheads, not stiffness, decide the ratio).
 
 Features that a fault pulls down are measured after SETTLE_FRACTION of the run: a moving mass
 needs time to stop, a charged capacitor to discharge. A stuck node's speed and a contact's flow are
-judged by their peak; efforts by their time-averaged magnitude, so that the transient after a step of a
-source (before the short takes hold) does not count as the node's level.
+judged by their peak; efforts by their time-averaged magnitude (``_settled_level``), so that the
+transient after a step of a source (before the short takes hold) does not count as the node's level.
 """
 
 from __future__ import annotations
