@@ -100,10 +100,10 @@ class Curve:
 
 
 def refinable(check: Check, f: Fault) -> bool:
-    """A row that missed a claim a scale can fix: strength kinds that were not maximal at 1 or were
-    already maximal at 0.1, contacts that were not sensitive at 0.1, and any such row whose run at
-    intensity 1 was too slow or failed."""
-    if check.passed:
+    """A row that missed a claim a scale can fix: strength kinds that were not maximal at 1, were
+    already maximal at 0.1 or failed to run, and contacts that were not sensitive at 0.1. A row
+    whose nominal feature is 0 has nothing a scale could pull down."""
+    if check.passed or not check.nominal > 0.0:
         return False
     if strength_kind(f):
         return True
@@ -117,7 +117,7 @@ def _level(value: float | None, nominal: float) -> float | None:
 def search_strength(est: Estimate, check: Check, discrete: bool,
                     run: Callable[[float, float], float | None]) -> tuple[float | None, int]:
     """(corrected scale, runs) of a strength kind; None when no bracket was found. ``run(scale,
-    intensity)`` is the level of one run, None where it failed or took too long."""
+    intensity)`` is the level of one run, None where it failed."""
     curve = Curve()
     first = _level(check.at_1, check.nominal)
     if first is not None:
