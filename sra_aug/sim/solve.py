@@ -19,6 +19,9 @@ from sra_aug.sim.runtime import BlockFailure
 
 _IMPLICIT = ("BDF", "Radau", "LSODA")
 MAX_EVENTS = 10_000
+#: a run that needs more evaluations than this is stopped with a SimulationError instead of hanging
+#: (a horizon of 1e30 s for dynamics on a 1 s scale: scipy's BDF then crawls)
+MAX_EVALUATIONS = 200_000
 _TINY = 1e-300
 DEFAULT_POINTS = 501
 
@@ -111,6 +114,9 @@ class _Run:
     def rhs(self, t, x):
         self.last_t = t
         self.nfev += 1
+        if self.nfev > MAX_EVALUATIONS:
+            raise _Failed(t, x, f"more than {MAX_EVALUATIONS} right-hand-side evaluations: the horizon is too "
+                                f"long for the model's time scales, or the model too stiff", described=True)
         dx = self.A @ x + self.b0
         if self.st.rest_rows.size:
             dx[self.st.rest_rows] += np.asarray(self.st.fns["rest"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
