@@ -156,3 +156,18 @@ def test_sticking_a_moving_mass_is_corrected_to_stop_it_within_the_settling_time
     stuck = run(with_all_outputs(outcome.netlist), {"sticking1.intensity": 1.0})
     v = rate(stuck.time, stuck["mass.flange_a.s"])
     assert np.max(np.abs(v[stuck.time >= window])) < MAX_FRACTION * row.nominal
+
+
+def test_a_failure_inside_the_bracket_lowers_the_search_without_repeating_a_run():
+    # the level 1/(1 + g/0.3) crosses 1 % at g = 29.7; the row's runs at 100 and 10 ran, but every
+    # run between 25 and 60 fails (a stiff window): the search must go below it, never rerun a point
+    tried = []
+
+    def run_once(scale, intensity):
+        g = intensity * scale
+        tried.append(g)
+        return None if 25.0 < g < 60.0 else 1.0 / (1.0 + g / 0.3)
+
+    level = lambda g: 1.0 / (1.0 + g / 0.3)  # noqa: E731
+    search_strength(_estimate(100.0), _check(100.0, level(100.0), level(10.0)), False, run_once)
+    assert len(set(tried)) == len(tried)

@@ -20,6 +20,7 @@ from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import Selection
 from sra_aug.scenario import run
 from sra_aug.sim.compile import compile_model
+from sra_aug.sim.solve import VIOLATION_TOLERANCE
 
 T_BRAKE = 0.4 * 0.1 * 2 * 28000.0  # N.m: mu * r_eff * nSurfaces * pedal force
 DECEL = T_BRAKE / 0.3 / (1200.0 + 1.0 / 0.3**2)  # m/s2 at the vehicle, hub inertia included
@@ -62,4 +63,29 @@ def test_a_crossing_located_past_the_creep_band_settles(drivetrain):
     name = _coupling_at_the_brake(drivetrain)
     r = run(drivetrain, {f"{name}.intensity": 1.0, f"{name}.scale": 7.437e-6})
     assert r.status == "ok"
-    assert np.max(np.abs(r["brake.tau"])) <= T_BRAKE * (1 + 1e-9)
+    # the modes taken may leave the creep band a rounding past its edge (VIOLATION_TOLERANCE)
+    assert np.max(np.abs(r["brake.tau"])) <= T_BRAKE * (1 + VIOLATION_TOLERANCE)
+
+
+class _Relations:
+    """Stand-in for a run: crossing functions that depend on the modes only."""
+
+    def __init__(self, crossing, n):
+        from sra_aug.sim import solve
+
+        self.run = solve._Run.__new__(solve._Run)
+        self.run.st = type("St", (), {"state_relations": list(range(n)), "rel_ops": [">"] * n})()
+        self.run.m = np.zeros(n, dtype=bool)
+        self.run.crossing_values = lambda t, x: np.array(crossing(self.run.m), dtype=float)
+
+
+def test_a_back_and_forth_cycle_is_broken_by_switching_one_relation_at_a_time():
+    # relation 0 wants on unless 1 is on, relation 1 wants on unless 0 is on: switching both at once
+    # alternates (off, off) <-> (on, on) forever; one at a time reaches (on, off); relation 2 wants
+    # on throughout and must end on too, though its crossing value never moves
+    stand_in = _Relations(lambda m: [(-1.0 if m[1] else 1.0), (-1.0 if m[0] else 1.0), 1.0], 3)
+    stand_in.run.settle_modes(0.0, np.zeros(0))
+    m = stand_in.run.m
+    assert m[2] and m[0] != m[1]
+    g = stand_in.run.crossing_values(0.0, None)
+    assert all((gj > 0) == mj for gj, mj in zip(g, m))  # every relation on its mode's side

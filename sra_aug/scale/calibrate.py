@@ -102,8 +102,11 @@ class Curve:
 def refinable(check: Check, f: Fault) -> bool:
     """A row that missed a claim a scale can fix: strength kinds that were not maximal at 1, were
     already maximal at 0.1 or failed to run, and contacts that were not sensitive at 0.1. A row
-    whose nominal feature is 0 has nothing a scale could pull down."""
+    whose nominal feature is 0 has nothing a scale could pull down; one that missed only the time
+    claim is left as it is (a weaker scale would not make a stiff model fast)."""
     if check.passed or not check.nominal > 0.0:
+        return False
+    if check.maximal and check.sensitive is not False:
         return False
     if strength_kind(f):
         return True
@@ -137,7 +140,8 @@ def search_strength(est: Estimate, check: Check, discrete: bool,
         else:
             g = curve.next_strength(MAX_FRACTION)
         if g >= ceiling:
-            g = math.sqrt(ceiling * max(s[0] for s in curve.samples)) if curve.samples else ceiling / EXPAND
+            below = [s[0] for s in curve.samples if s[0] < ceiling]
+            g = math.sqrt(ceiling * max(below)) if below else ceiling / EXPAND
         runs += 1
         level = run(g, 1.0)
         if level is None:
@@ -156,7 +160,8 @@ def search_contact(est: Estimate, check: Check,
         curve.add(est.scale, _level(check.at_01, check.nominal))
     runs = 0
     while runs < MAX_RUNS:
-        g = curve.next_strength(CONTACT_TARGET) if curve.samples else est.scale
+        # without a sample the run at 0.1 failed: start weaker
+        g = curve.next_strength(CONTACT_TARGET) if curve.samples else est.scale / EXPAND
         runs += 1
         level = run(g, 0.1)
         if level is None:
@@ -199,12 +204,13 @@ def correct(netlist: Netlist, est: Estimate, check: Check, f: Fault, nominal: No
 
 
 def _better(new: Check, old: Check) -> bool:
+    """The new row meets more claims (solvable, maximal, sensitive); on a tie, the earlier claim wins."""
     if new.passed:
         return True
     if old.passed:
         return False
     score = lambda c: (c.solvable, c.maximal, c.sensitive is not False)  # noqa: E731
-    return score(new) > score(old)
+    return (sum(score(new)), score(new)) > (sum(score(old)), score(old))
 
 
 def calibrate(netlist: Netlist, estimates: list[Estimate], checks: list[Check], nominal: Nominal, full,

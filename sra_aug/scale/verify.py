@@ -31,7 +31,8 @@ import numpy as np
 
 from sra_aug.errors import SimulationError
 from sra_aug.netlist.model import Fault, Netlist
-from sra_aug.scale.estimate import ACROSS_COMPONENT, CONTACTS, GROUNDING, MECHANICAL_TWO_PIN, SIGNAL_RANGE, Estimate
+from sra_aug.scale.estimate import (ACROSS_COMPONENT, CONTACTS, FOULING, GROUNDING, MECHANICAL_TWO_PIN, SIGNAL_RANGE,
+                                    Estimate)
 from sra_aug.scale.nominal import Nominal, integral, peak, timed_run, with_all_outputs
 
 MAX_FRACTION = 0.01
@@ -78,7 +79,9 @@ Feature = Callable[[Nominal], float]
 @dataclass(frozen=True)
 class Claim:
     """What is measured for one fault: its primary feature, and (sticking) a second feature for the
-    sensitivity claim. ``growing``: the maximal effect is a deviation growing to the signal's range."""
+    sensitivity claim. ``growing``: the maximal effect is a deviation growing from 0 (the element is
+    elided in the nominal run) to a size: the signal's range for an accuracy loss, the node's
+    travel for a loose coupling or backlash."""
 
     what: str
     feature: Feature
@@ -122,7 +125,7 @@ def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
         # the element is elided in the nominal run: its nominal deflection is 0
         return Claim(f"peak |{f.element}.s_rel| (deflection against the node's travel)",
                      lambda r: peak(r.signal(f"{f.element}.s_rel")), growing=True)
-    if key[0] == "component" and key[2] == "fouling":
+    if key in FOULING:
         return Claim(f"peak heat flow through {f.target}.port_a {settled}",
                      lambda r: _settled_peak(r, r.flow(f.target, "port_a")))
     if key == ("component", "rotational", "pad_friction_loss"):
@@ -171,7 +174,7 @@ def verify(netlist: Netlist, estimates: list[Estimate], nominal: Nominal, full,
 def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, claim: Claim) -> Check:
     field = "active" if f.active is not None else "intensity"
     full_value = True if field == "active" else 1.0
-    # an accuracy-loss element is elided when neutral (y = u): its nominal deviation is 0
+    # the element of a growing feature is elided when neutral (y = u, a rigid connection): nominal 0
     nom = 0.0 if claim.growing else claim.feature(nominal)
     size = (est.figures.get("range") or est.figures.get("peak", 0.0)) if claim.growing else nom
 

@@ -203,16 +203,21 @@ class _Run:
                 wanted.append((k, want))
             if not wanted:
                 return
+            if simultaneous:
+                for k, want in wanted:
+                    self.m[k] = want
+                before, recheck = g, frozenset()
+                continue
             key = tuple(bool(self.m[k]) for k in st.state_relations)
-            if not simultaneous and key in visited:
+            if key in visited:
                 self._least_violating(visited, largest, t)
                 return
             visited[key] = violation
-            if not simultaneous:  # a relation that fired is reconsidered first: its crossing may be a touch
-                wanted = sorted(wanted, key=lambda kw: kw[0] not in fired)[:1]
-            for k, want in wanted:
-                self.m[k] = want
-            before, recheck = g, frozenset()
+            # a relation that fired is reconsidered first: its crossing may have been a touch; the
+            # others that wanted to switch are decided again next round even if g did not move
+            (k, want), *rest = sorted(wanted, key=lambda kw: kw[0] not in fired)
+            self.m[k] = want
+            before, recheck = g, frozenset(r for r, _ in rest)
         raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
 
     def _least_violating(self, visited: dict[tuple[bool, ...], float], largest: float, t: float) -> None:

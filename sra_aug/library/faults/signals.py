@@ -29,7 +29,7 @@ _signal("offset", "Offset", "offset", "Offset: y = u + a*scale.",
         lambda s, a: [s.y - (s.u + a * s.scale)], ("", 1.0, "offset at intensity 1, in the signal's unit"))
 _signal("noise", "Noise", "noise",
         "Additive noise: y = u + a*scale*n(t), n standard normal samples drawn from the profile's seed "
-        "every T_sample (default: 101 samples over the run), linearly interpolated.",
+        "at most T_sample apart, evenly over the run (default: 101 samples), linearly interpolated.",
         lambda s, a: [s.y - (s.u + a * s.scale * s.table("noise", s.time))],
         ("", 0.1, "standard deviation of the noise at intensity 1, in the signal's unit"),
         parameters=(Parameter("noise", "", ((0.0, 0.0), (1.0, 0.0)), "noise samples (time, value), drawn per scenario",

@@ -227,7 +227,7 @@ def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
         ctype = reg[carrier.type]
         pre = carrier_prefix(fault)
         structural, params = _fault_params(fault, pre, t_start, t_end, where)
-        if fault.kind == "noise" and ctype.has_parameter(f"{pre}T_sample"):
+        if fault.kind == "noise":
             try:
                 params[f"{pre}noise"] = _noise(fault, carrier, ctype, pre, t_start, t_end)
             except InputError as err:
@@ -339,7 +339,8 @@ NOISE_INTERVAL = Parameter("T_sample", "s", 0.0,
 
 
 def noise_samples(t_sample: float, t_start: float, t_end: float) -> int:
-    """Samples of a noise table over [t_start, t_end] for a sample interval ``t_sample`` (0: the default count)."""
+    """Samples of a noise table over [t_start, t_end] for a sample interval ``t_sample`` (0: the
+    default count): the run is divided evenly into the fewest intervals no longer than t_sample."""
     if t_sample == 0.0:
         return NOISE_SAMPLES
     count = int(math.ceil((t_end - t_start) / t_sample - 1e-9)) + 1
@@ -358,7 +359,8 @@ def noise_table(seed: int | None, t_start: float, t_end: float, samples: int = N
 
 def _noise(fault: Fault, carrier, ctype, pre: str, t_start: float, t_end: float) -> list[list[float]]:
     """The noise table of a noise fault, with the sample interval its carrier's T_sample gives."""
-    raw = carrier.params.get(f"{pre}T_sample", ctype.parameter(f"{pre}T_sample").default)
+    default = ctype.parameter(f"{pre}T_sample").default if ctype.has_parameter(f"{pre}T_sample") else 0.0
+    raw = carrier.params.get(f"{pre}T_sample", default)
     t_sample = _number(raw, "s", f"fault '{fault.name}': {carrier.name}.{pre}T_sample")
     if not (math.isfinite(t_sample) and t_sample >= 0.0):
         raise InputError(f"fault '{fault.name}': {carrier.name}.{pre}T_sample must be >= 0, got {raw!r}")
