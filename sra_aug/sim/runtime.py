@@ -70,7 +70,12 @@ def newton_step(z, res: list, jac: list[list]):
         dz = np.linalg.solve(j, -r[..., None])[..., 0]
     except np.linalg.LinAlgError:  # a singular Jacobian: no step; the caller's loop reports it
         return np.asarray(z, dtype=float), False
-    znew = np.asarray(z, dtype=float) + np.moveaxis(dz, -1, 0) if dz.ndim > 1 else np.asarray(z, dtype=float) + dz
+    z = np.asarray(z, dtype=float)
+    if dz.ndim > 1:  # batched residuals: a scalar start (z of shape (n,)) broadcasts over the batch
+        step = np.moveaxis(dz, -1, 0)
+        znew = (z.reshape(z.shape + (1,) * (step.ndim - z.ndim)) if z.ndim < step.ndim else z) + step
+    else:
+        znew = z + dz
     done = bool(np.all(np.abs(dz) <= NEWTON_TOL * (1.0 + np.abs(np.moveaxis(znew, 0, -1) if dz.ndim > 1 else znew))))
     if not np.all(np.isfinite(znew)):
         return znew, False

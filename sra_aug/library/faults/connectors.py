@@ -183,17 +183,22 @@ def _mechanical(domain: str) -> None:
         half = 0.5 * s.scale * a
         in_gap = ex.logical_and(ex.rel(">", half, s.s_rel), ex.rel(">", s.s_rel, -half))
         deflection = s.s_rel - ex.smin(ex.smax(s.s_rel, -half), half)
-        # a small drag inside the play keeps v_rel determined where one flange has no mass
+        # a small drag inside the play keeps v_rel determined where one flange has no mass; the
+        # contact at its ends is damped by d_contact, so an impact is mostly plastic
         return [*base(s), s.f - ex.ifelse(in_gap, s.d_gap * s.v_rel,
-                                          s.c_reg * deflection + s.d_reg * s.v_rel)]
+                                          s.c_reg * deflection + s.d_contact * s.v_rel)]
 
+    contact_damping = Parameter("d_contact", m.d_unit, 100.0 * m.d_default,
+                                "damping of the contact at the ends of the play (an impact is mostly plastic)",
+                                min=0.0, faultable=False)
     gap_drag = Parameter("d_gap", m.d_unit, 1e-4 * m.d_default,
                          "viscous drag inside the play (keeps a massless flange determined)",
                          min=0.0, min_inclusive=False, faultable=False)
     fault_element(
         kind="backlash", fault_class="connector", domain=domain, type_name="Backlash", discrete=False,
         doc=f"{cap} backlash: a play of total width scale*intensity in the connection (elastic contact).",
-        ports=ports, variables=variables, parameters=(*reg, gap_drag), prefix="backlash", pins=2, law=backlash,
+        ports=ports, variables=variables, parameters=(*reg, gap_drag, contact_damping), prefix="backlash", pins=2,
+        law=backlash,
         scale=(m.pos_unit, m.play_default, "total play at intensity 1"),
     )
 
