@@ -150,3 +150,11 @@ def test_couplings_at_a_fixed_flange_are_kept():
     at_housing = [e for e in outcome.estimates if e.figures.get("range") == 0.0]
     assert {e.kind for e in at_housing} == {"loose_coupling", "backlash"}
     assert all(e.scale is None and "does not move" in e.rule for e in at_housing)
+
+
+def test_base_unit_keeps_a_loose_coupling_and_gives_a_play_of_one_unit():
+    # a loose coupling's scale is the fraction of its stiffness left: 1 would be the intact coupling
+    outcome = scale_model(augmented(PUSHED_MASS, ("loose_coupling", "backlash")), method="base-unit", check=False)
+    by_kind = {e.kind: e for e in outcome.estimates if e.fault.endswith("2")}
+    assert by_kind["loose_coupling"].scale is None and "intact" in by_kind["loose_coupling"].rule
+    assert by_kind["backlash"].scale == 1.0

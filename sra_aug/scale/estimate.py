@@ -405,7 +405,11 @@ def _mechanical_two_pin(est: Estimate, f: Fault, nominal: Nominal, full: Resolve
     deflect it by the whole travel (scale = (F/travel)/c_reg, the fraction of c_reg left), a play
     whose half width at intensity 1 is the travel (scale = 2 x travel)."""
     if method == "base-unit":
-        return _base_unit(est, "play" if est.kind == "backlash" else "fraction of the stiffness left")
+        if est.kind == "backlash":
+            return _base_unit(est, "play")
+        # a fraction of 1 left is the intact coupling: the baseline would make the fault a no-op
+        est.rule = "kept: a base unit (fraction 1) would leave the coupling intact"
+        return est
     if nominal.node_of(f.target) is None:
         est.rule = f"kept: port {f.target} not in the nominal model"
         return est
