@@ -30,30 +30,18 @@ def test_nonconverging_algebraic_loop_names_its_unknowns():
 
 
 def test_a_run_past_its_evaluation_budget_stops_with_the_partial_result(monkeypatch):
-    # an RC low-pass (tau = 1 ms) over a horizon of 1e30 s: BDF would crawl for minutes; the budget
+    # an RC low-pass (tau = 0.1 s) over a horizon of 1e30 s: BDF would crawl for minutes; the budget
     # stops it with a SimulationError that says where
     import sra_aug.sim.solve as solve
-    from sra_aug.netlist.io import loads
+    from sra_aug.netlist.io import load
     from sra_aug.netlist.resolve import resolve
 
     monkeypatch.setattr(solve, "MAX_EVALUATIONS", 2000)
-    text = """
-sra: 1
-model: long_rc
-components:
-  - {name: V1, type: electrical.ConstantVoltage, params: {V: 1}}
-  - {name: R1, type: electrical.Resistor, params: {R: 1 kOhm}}
-  - {name: C1, type: electrical.Capacitor, params: {C: 1 uF}, init: {v: 0}}
-  - {name: G, type: electrical.Ground}
-connections:
-  - [V1.p, R1.p]
-  - [R1.n, C1.p]
-  - [C1.n, V1.n, G.p]
-experiment: {t_end: 1e30}
-"""
-    cm = compile_model(resolve(loads(text, "yaml", "<test>")))
+    rc = load("examples/models/rc_lowpass.yaml")  # tau = R*C = 0.1 s
+    rc = rc.model_copy(update={"experiment": rc.experiment.model_copy(update={"t_end": 1e30})})
+    cm = compile_model(resolve(rc))
     with pytest.raises(SimulationError, match="more than 2000 right-hand-side evaluations") as err:
         cm.simulate()
-    # it names where it stopped: far past the 1 ms dynamics, far short of the horizon
+    # it names where it stopped: far past the 0.1 s dynamics, far short of the horizon
     assert 1.0 < err.value.time < 1e30
     assert err.value.partial.status == "failed"
