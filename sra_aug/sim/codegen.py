@@ -199,23 +199,21 @@ def emit_block(em: Emitter, b, k: int) -> None:
         em.line(f"{targets}, = _linsolve({mat}, {rhs})")
         return
     torn = ", ".join(em.names[z] for z in b.torn)
-    em.line(f"_z = _start(g, {k})")
-    em.line("for _it in range(_MAXIT):")
+    # the block's residuals and Jacobian as a local function of the tearing variables, solved by
+    # the runtime's damped Newton (its temporaries are local to it; the enclosing ones are read)
+    em.line(f"def _block{k}(_z):")
     inner = Emitter(em.names, em.rels, (), em.indent + "    ", parent=em)
     inner.line(f"{torn}, = _z")
     for a in b.inner:
         inner.assign(em.names[a.var], a.value)
     res = "[" + ", ".join(inner.expr(r) for r in b.residuals) + "]"
     jac = "[" + ", ".join("[" + ", ".join(inner.expr(x) for x in row) + "]" for row in b.jacobian) + "]"
-    inner.line(f"_z, _done = _newton_step(_z, {res}, {jac})")
-    inner.line("if _done:")
-    inner.line("    break")
-    em.line("else:")
-    em.line(f"    _fail({k}, t)")
+    inner.line(f"return {res}, {jac}")
+    em.line(f"_z = _newton(_block{k}, _start(g, {k}), {k}, t)")
     em.line(f"_store(g, {k}, _z)")
     em.line(f"{torn}, = _z")
     for a in b.inner:
-        # recomputed outside the loop: temporaries inside it may hold values of an old iterate
+        # recomputed outside the local function: its temporaries are not visible here
         em.line(f"{em.names[a.var]} = {em.expr(a.value)}")
 
 

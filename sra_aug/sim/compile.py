@@ -57,6 +57,7 @@ class Structure:
     init_free: list[int] = field(default_factory=list)  # states without a given init of their own
     linear_sizes: list[int] = field(default_factory=list)  # constant linear blocks, inverted per parameter set
     linear_info: list[str] = field(default_factory=list)  # their unknowns | equations (for messages)
+    source_params: list[int] = field(default_factory=list)  # magnitudes that homotopy steps from 0 (solve.py)
 
 
 _CACHE: dict[str, Structure] = {}
@@ -259,6 +260,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
         sparsity=fast["sparsity"], state_owner=owner, init_names=init_names, init_free=init_free,
+        source_params=_source_magnitudes(model, pidx),
         linear_sizes=[len(b.vars) for b in matrices],
         linear_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in matrices],
         stats={"equations": len(flat.equations), "after_alias": len(ar.equations),
@@ -345,6 +347,24 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
         out += [f"{c.name}.{v.name}" for v in c.type.variables]
         for port in c.type.ports:
             out += [f"{c.name}.{pv}" for pv in port.variables()]
+    return out
+
+
+#: units of source parameters that set no magnitude (timing, frequency, phase, an absolute temperature)
+_NOT_MAGNITUDE = ("s", "Hz", "rad", "K")
+
+
+def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
+    """Indices of the source components' magnitude parameters (a voltage, a current, a signal's
+    amplitude and offset): the source stepping of the initialisation scales them from 0 to 1."""
+    out = []
+    for c in model.components.values():
+        if "source" not in c.type.tags:
+            continue
+        for par in c.type.parameters:
+            full = f"{c.name}.{par.name}"
+            if par.kind == "real" and par.unit not in _NOT_MAGNITUDE and full in pidx:
+                out.append(pidx[full])
     return out
 
 

@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
-MAXIT = 50
+MAXIT = 100
+#: step halvings of the line search before a short step is taken anyway
+HALVINGS = 8
 NEWTON_TOL = 1e-10
 
 
@@ -61,25 +63,110 @@ def linsolve(matrix: list[list], rhs0: list):
     return [y[..., i] for i in range(n)]
 
 
-def newton_step(z, res: list, jac: list[list]):
-    """One Newton step for residuals res(z) with Jacobian jac; returns (z_new, converged)."""
+def newton(fn, z0, k: int, t):
+    """Solve the residuals of a nonlinear block, ``fn(z) -> (res, jac)``, from the start ``z0``.
+
+    1. Damped Newton: a full step is taken where it lowers the residual norm (Armijo), else it is
+       halved up to ``HALVINGS`` times; a trial with non-finite residuals counts as no decrease.
+    2. Batched residuals (an output grid, a batch of scenarios): the entries that did not converge
+       restart from the solution of their nearest converged neighbour (continuation along the
+       grid: a diode at the crest of a 50 V sine from a start of 0 A has exp(1250) in its
+       residual, its neighbour's solution is a step away), for as long as that gains entries.
+    3. Entries still failing are a :class:`BlockFailure` of block ``k`` at time ``t``.
+
+    Returns z with shape (n,) or (n, *batch)."""
+    z = np.asarray(z0, dtype=float)
+    r, j = _evaluate(fn, z)
+    batch = r.shape[:-1]
+    n = r.shape[-1]
+    if batch and z.ndim == 1:
+        z = np.broadcast_to(z.reshape((n,) + (1,) * len(batch)), (n,) + batch)
+    zf = np.array(z, dtype=float).reshape(n, -1)
+    zf, ok = _damped(fn, zf, batch, r.reshape(-1, n), j.reshape(-1, n, n))
+    while not ok.all() and ok.any():
+        idx = np.arange(ok.size)
+        good = idx[ok]
+        # the nearest converged entry in the flattened batch order
+        pos = np.clip(np.searchsorted(good, idx), 1, max(1, good.size - 1)) if good.size > 1 else np.zeros_like(idx)
+        left, right = good[np.maximum(pos - 1, 0)], good[np.minimum(pos, good.size - 1)]
+        near = np.where(np.abs(idx - left) <= np.abs(right - idx), left, right)
+        trial = np.where(ok, zf, zf[:, near])
+        r2, j2 = _evaluate(fn, trial.reshape((n,) + batch))
+        z2, ok2 = _damped(fn, trial, batch, r2.reshape(-1, n), j2.reshape(-1, n, n))
+        if ok2.sum() <= ok.sum():
+            break
+        zf, ok = z2, ok2
+    if not ok.all():
+        raise BlockFailure(k, t)
+    return zf.reshape((n,) + batch) if batch else zf[:, 0]
+
+
+def _evaluate(fn, z):
+    """Residuals (..., n) and Jacobian (..., n, n) of fn at z, broadcast to one batch shape."""
+    res, jac = fn(z)
     n = len(res)
     r = _stack(res, n)
     j = _stack(jac, n)
+    shape = np.broadcast_shapes(r.shape[:-1], j.shape[:-2])
+    return np.broadcast_to(r, shape + (n,)), np.broadcast_to(j, shape + (n, n))
+
+
+def _norm(r):
+    """Residual norms per batch entry (rows of r); a non-finite residual has infinite norm."""
+    out = np.sqrt(np.sum(r * r, axis=-1))
+    return np.where(np.isfinite(out), out, np.inf)
+
+
+def _damped(fn, zf, batch, r, j):
+    """Damped Newton on the flattened batch zf (n, N); returns (z, converged per entry).
+
+    An entry has converged when its full Newton step is below NEWTON_TOL relative to z."""
+    n, count = zf.shape
+    zf, r, j = zf.copy(), np.array(r), np.array(j)
+    ok = np.zeros(count, dtype=bool)
+    norm = _norm(r)
+    for _ in range(MAXIT):
+        live = ~ok & np.isfinite(norm)
+        if not live.any():
+            break
+        dz, regular = _steps(j, r, live)
+        tiny = live & (regular | (norm == 0.0)) & np.all(np.abs(dz) <= NEWTON_TOL * (1.0 + np.abs(zf)), axis=0)
+        zf[:, tiny] += dz[:, tiny]
+        ok |= tiny
+        pending = live & ~tiny
+        lam = np.ones(count)
+        for h in range(HALVINGS + 1):
+            if not pending.any():
+                break
+            trial = zf + lam * dz
+            rt, jt = _evaluate(fn, trial.reshape((n,) + batch) if batch else trial[:, 0])
+            rt, jt = rt.reshape(count, n), jt.reshape(count, n, n)
+            nt = _norm(rt)
+            # sufficient decrease, or after the last halving any finite point (a short step)
+            take = pending & ((nt <= (1.0 - 1e-4 * lam) * norm) | ((h == HALVINGS) & np.isfinite(nt)))
+            zf[:, take] = trial[:, take]
+            r[take], j[take], norm[take] = rt[take], jt[take], nt[take]
+            pending &= ~take
+            lam = np.where(pending, 0.5 * lam, lam)
+        norm[pending] = np.inf  # no finite trial along the step: the entry is stuck
+    return zf, ok
+
+
+def _steps(j, r, live):
+    """Newton steps -J^-1 r per entry (n, N) and which entries' Jacobian is regular; a singular
+    one gets the least-squares step (a zero step there is no convergence)."""
+    count, n = r.shape
+    dz = np.zeros((count, n))
+    regular = np.ones(count, dtype=bool)
     try:
-        dz = np.linalg.solve(j, -r[..., None])[..., 0]
-    except np.linalg.LinAlgError:  # a singular Jacobian: no step; the caller's loop reports it
-        return np.asarray(z, dtype=float), False
-    z = np.asarray(z, dtype=float)
-    if dz.ndim > 1:  # batched residuals: a scalar start (z of shape (n,)) broadcasts over the batch
-        step = np.moveaxis(dz, -1, 0)
-        znew = (z.reshape(z.shape + (1,) * (step.ndim - z.ndim)) if z.ndim < step.ndim else z) + step
-    else:
-        znew = z + dz
-    done = bool(np.all(np.abs(dz) <= NEWTON_TOL * (1.0 + np.abs(np.moveaxis(znew, 0, -1) if dz.ndim > 1 else znew))))
-    if not np.all(np.isfinite(znew)):
-        return znew, False
-    return znew, done
+        dz[live] = np.linalg.solve(j[live], -r[live][..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        for i in np.flatnonzero(live):
+            step, _, rank, _ = np.linalg.lstsq(j[i], -r[i], rcond=None)
+            dz[i], regular[i] = step, rank == n
+    bad = ~np.all(np.isfinite(dz), axis=1)
+    dz[bad], regular[bad] = 0.0, False
+    return dz.T, regular
 
 
 def start(g: list, k: int):
@@ -93,14 +180,10 @@ def store(g: list, k: int, z) -> None:
         g[k] = z.copy()
 
 
-def fail(k: int, t):
-    raise BlockFailure(k, t)
-
-
 def namespace() -> dict:
     """The globals of generated code."""
     return {
         "_np": np, "_where": where, "_interp": interp, "_slope": slope, "_linsolve": linsolve,
-        "_newton_step": newton_step, "_start": start, "_store": store, "_fail": fail,
-        "_MAXIT": MAXIT, "_inf": np.inf, "_nan": np.nan,
+        "_newton": newton, "_start": start, "_store": store,
+        "_inf": np.inf, "_nan": np.nan,
     }

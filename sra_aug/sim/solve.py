@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sra_aug.errors import InputError, SimulationError
+from sra_aug.sim import continuation, homotopy
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 
@@ -110,6 +111,8 @@ class _Run:
         self.nfev = 0
         self.last_t = None
         self._cross_key = None
+        self.block_failure: BlockFailure | None = None
+        self.g_start = [g.copy() for g in self.g]  # the loops' solutions at the start (after priming)
 
     def rhs(self, t, x):
         self.last_t = t
@@ -119,7 +122,15 @@ class _Run:
                                 f"long for the model's time scales, or the model too stiff", described=True)
         dx = self.A @ x + self.b0
         if self.st.rest_rows.size:
-            dx[self.st.rest_rows] += np.asarray(self.st.fns["rest"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
+            try:
+                rest = self.st.fns["rest"](t, x, self.p, self.tb, self.m, self.g)
+            except BlockFailure as err:
+                # a trial point of the integrator where a loop has no solution near the last one
+                # (a step too long): NaN derivatives make the solver reject the step and retry
+                # shorter; a failure that persists is reported as this loop's
+                self.block_failure = err
+                return np.full(self.n, np.nan)
+            dx[self.st.rest_rows] += np.asarray(rest, dtype=float)
         return dx
 
     def jac(self):
@@ -262,6 +273,8 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
         extra["max_step"] = s.max_step
     with np.errstate(all="ignore"):
         try:
+            homotopy.prime(lambda q, tb_: _Run(st, q, tb_), run, p, tb, t0, x)
+            run.g_start = [g.copy() for g in run.g]
             run.settle_modes(t0, x)
             if st.init_names and s.init != "steady":
                 x = _consistent_start(run, t0, x)
@@ -305,6 +318,8 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                     if sol.status == -1:
                         if sol.sol is not None and sol.t[-1] > t:
                             segments.append((t, sol.t[-1], sol.sol, run.m.copy(), x, sol.y[:, -1]))
+                        if run.block_failure is not None:
+                            raise run.block_failure
                         raise _Failed(sol.t[-1], sol.y[:, -1], sol.message)
                     segments.append((t, sol.t[-1], sol.sol, run.m.copy(), x, sol.y[:, -1]))
                     status, t_end_seg, x_end = sol.status, sol.t[-1], sol.y[:, -1]
@@ -381,9 +396,10 @@ def _algebraic_crossing(run: _Run, t_a: float, t_b: float, s: Settings) -> tuple
         return t_b, []
     h = (s.interval or (s.t_end - s.t_start) / (DEFAULT_POINTS - 1)) / 8.0
     tt = np.linspace(t_a, t_b, max(2, int(np.ceil((t_b - t_a) / h)) + 1))
-    x = np.zeros((0, tt.size))
-    g = np.array([np.broadcast_to(np.asarray(v, dtype=float), tt.shape) for v in
-                  st.fns["crossings"](tt, x, run.p, run.tb, run.m, run.g)])
+    def no_states(t):
+        return np.zeros((0,) + np.shape(t))
+    tracker = continuation.Tracker(run, "crossings", run.m, no_states)
+    g = np.array(continuation.evaluate(run, "crossings", tt, no_states, run.m, tracker))
     first, fired = None, []
     for j, k in enumerate(st.state_relations):
         # a relation resting exactly on its threshold keeps its mode, as in the integration
@@ -391,8 +407,7 @@ def _algebraic_crossing(run: _Run, t_a: float, t_b: float, s: Settings) -> tuple
         if not flips.size:
             continue
         i = flips[0]
-        fun = lambda tau, j=j: float(np.asarray(st.fns["crossings"](tau, np.zeros(0), run.p, run.tb, run.m,  # noqa: E731
-                                                                     run.g)[j]))
+        fun = lambda tau, j=j: float(np.asarray(tracker.at(tau)[j]))  # noqa: E731
         ga = g[j][i - 1]
         te = tt[i - 1] if ga == 0.0 or not np.isfinite(ga) else brentq(fun, tt[i - 1], tt[i], xtol=1e-14, rtol=1e-14)
         if first is None or te < first - 1e-15:
@@ -406,7 +421,10 @@ def _check_finite(run: _Run, t: float, x: np.ndarray, jac) -> None:
     """Non-finite derivatives (or Jacobian) where a segment starts are an error naming the
     states: typically an equation solved for its unknown with a coefficient that a fault or a
     parameter value made zero (a structural change the compiled model cannot follow)."""
+    run.block_failure = None
     dx = run.rhs(t, x)
+    if run.block_failure is not None:
+        raise run.block_failure
     bad = np.flatnonzero(~np.isfinite(dx))
     if not bad.size and callable(jac):
         jx = _dense(jac(t, x))
@@ -477,22 +495,53 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
 
 
 def _steady(run: _Run, t0: float, x0: np.ndarray, jac) -> np.ndarray:
-    """Steady state: Newton (MINPACK hybrid) on der(x) = 0 from the given start values."""
-    from scipy.optimize import root
+    """Steady state with the given start values kept: the states without a given init are
+    solved for der(x) = 0 of their own rows together with the initial equations of the given
+    inits that set no state (MINPACK Levenberg-Marquardt from the start values; least squares
+    where there are more equations than free states). A state whose init is given keeps it,
+    and its derivative need not vanish: in a controller's test rig the angle of a shaft that
+    starts at rest at its fixed 0 is kept, and only the controller's states are settled."""
+    from scipy.optimize import least_squares
 
-    if run.n == 0:
+    st = run.st
+    free = np.asarray(st.init_free, dtype=int)
+    if run.n == 0 or not free.size:
         return x0
-    if callable(jac):
-        jfun = lambda x: _dense(jac(t0, x))  # noqa: E731
-    elif jac is not None:
-        jfun = lambda x: _dense(jac)  # noqa: E731
-    else:
-        jfun = None
-    sol = root(lambda x: run.rhs(t0, x), x0, jac=jfun, method="hybr" if jfun is None else "lm")
-    res = np.max(np.abs(run.rhs(t0, sol.x))) if run.n else 0.0
-    if not np.all(np.isfinite(sol.x)) or res > 1e-6 * (1.0 + np.max(np.abs(sol.x))):
-        raise SimulationError(f"no steady state found from the start values (largest der(x) = {res:.3g})")
-    return sol.x
+    x = x0.copy()
+
+    def residuals(z):
+        x[free] = z
+        parts = [run.rhs(t0, x)[free]]
+        if st.init_names:
+            r = st.fns["init_residuals"](t0, x, run.p, run.tb, run.m, run.g)
+            parts.append(np.array([np.broadcast_to(np.asarray(v, dtype=float), ()) for v in r], dtype=float))
+        return np.concatenate(parts)
+
+    jfun = "2-point"
+    if callable(jac) and not st.init_names:
+        jfun = lambda z: _dense(jac(t0, _with(x, free, z)))[np.ix_(free, free)]  # noqa: E731
+    elif jac is not None and not callable(jac) and not st.init_names:
+        jfun = lambda z: _dense(jac)[np.ix_(free, free)]  # noqa: E731
+    m = free.size + len(st.init_names)
+    sol = least_squares(residuals, x0[free], jac=jfun, method="lm" if m >= free.size else "trf",
+                        xtol=1e-15, ftol=1e-15, gtol=1e-15)
+    r = residuals(sol.x)
+    res = float(np.max(np.abs(r))) if r.size else 0.0
+    if not np.all(np.isfinite(sol.x)) or res > 1e-6 * (1.0 + float(np.max(np.abs(sol.x)))):
+        worst = int(np.argmax(np.abs(r)))
+        what = (f"der({st.states[free[worst]]})" if worst < free.size
+                else f"the given init of {st.init_names[worst - free.size]}")
+        raise SimulationError(f"no steady state found from the start values with the given inits kept "
+                              f"(largest residual {res:.3g}, of {what})")
+    x[free] = sol.x
+    return x
+
+
+def _with(x: np.ndarray, idx: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """x with the entries idx replaced by z (a copy)."""
+    out = x.copy()
+    out[idx] = z
+    return out
 
 
 def _dense(a):
@@ -512,6 +561,7 @@ def _result(run: _Run, segments, s: Settings, outputs, events, status, message) 
     grid = _grid(s)
     event_times = {round(e[0], 15) for e in events}
     times_all, cols = [], []
+    tracker = continuation.Tracker(run, "outputs", run.m, None, run.g_start)
     last = len(segments) - 1
     for k, (ta, tb_, sol, m, xa, xb) in enumerate(segments):
         sel = grid[(grid >= ta) & ((grid < tb_) | ((k == last) & (grid <= tb_)))]
@@ -522,11 +572,13 @@ def _result(run: _Run, segments, s: Settings, outputs, events, status, message) 
         if not tt.size:
             continue
         if sol is None:
-            X = np.repeat(np.asarray(xa, dtype=float).reshape(run.n, 1), tt.size, axis=1)
+            def states(t, xa=xa):
+                return np.repeat(np.asarray(xa, dtype=float).reshape(run.n, 1), np.size(t), axis=1).reshape(
+                    (run.n,) + np.shape(t))
         else:
-            X = sol(tt).reshape(run.n, tt.size)
-        vals = st.fns["outputs"](tt, X, run.p, run.tb, m, run.g)
-        cols.append([np.broadcast_to(np.asarray(v, dtype=float), tt.shape) for v in vals])
+            def states(t, sol=sol):
+                return sol(t).reshape((run.n,) + np.shape(t))
+        cols.append(continuation.evaluate(run, "outputs", tt, states, m, tracker))
         times_all.append(tt)
     names = st.output_names
     if times_all:

@@ -1,0 +1,73 @@
+"""Nonlinear algebraic loops far from their start values: damped Newton, continuation along the
+output grid and the trajectory, source stepping at the start (docs/compiler.md)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from sim_fixtures import comp, model
+from sra_aug.sim.compile import compile_model
+
+IDS, VT, RPAR = 1e-6, 0.04, 1e8  # the library Diode's defaults
+
+
+def _diode_current(v):
+    """The library Diode's law (the exponential continued by its tangent above 15*Vt)."""
+    x = v / VT
+    e = math.exp(15.0) * (1.0 + x - 15.0) if x > 15.0 else math.exp(x)
+    return IDS * (e - 1.0) + v / RPAR
+
+
+def _load_voltage(vs: float) -> float:
+    """scipy reference: the diode voltage v solves (vs - v)/1100 = i_D(v); the load has 1000*i."""
+    v = brentq(lambda v: _diode_current(v) - (vs - v) / 1100.0, -abs(vs) - 1.0, abs(vs) + 1.0, xtol=1e-15)
+    return 1000.0 * (vs - v) / 1100.0
+
+
+def _rectifier(source, params, t_end):
+    return model([
+        comp("V1", source, params),
+        comp("R1", "electrical.Resistor", {"R": 100.0}),
+        comp("D1", "electrical.Diode"),
+        comp("RL", "electrical.Resistor", {"R": 1000.0}),
+        comp("G", "electrical.Ground"),
+    ], [[("V1", "p"), ("R1", "p")], [("R1", "n"), ("D1", "p")], [("D1", "n"), ("RL", "p")],
+        [("RL", "n"), ("V1", "n"), ("G", "p")]], t_end=t_end)
+
+
+@pytest.mark.parametrize("amplitude", [5.0, 50.0])
+def test_diode_behind_a_sine_matches_a_per_step_root_solve(amplitude):
+    m = _rectifier("electrical.SineVoltage", {"V": amplitude, "f": 1.0}, t_end=1.0)
+    m.outputs[:] = ["RL.v"]
+    r = compile_model(m).simulate()
+    ref = np.array([_load_voltage(amplitude * math.sin(2 * math.pi * t)) for t in r.time])
+    span = ref.max() - ref.min()
+    assert np.max(np.abs(r["RL.v"] - ref)) <= 1e-4 * span
+
+
+def test_source_stepping_solves_a_loop_that_newton_cannot_start():
+    # 50 V constant: from 0 A the diode's residual holds exp(1250) (not finite): plain and damped
+    # Newton have nowhere to start; stepping the source from 0 V reaches the solution
+    m = _rectifier("electrical.ConstantVoltage", {"V": 50.0}, t_end=1.0)
+    m.outputs[:] = ["RL.v"]
+    r = compile_model(m).simulate()
+    np.testing.assert_allclose(r["RL.v"], _load_voltage(50.0), rtol=1e-9)
+
+
+def test_charging_through_a_diode_is_followed_along_the_trajectory():
+    # a 1 uF capacitor across the load: its voltage rises by tens of volts within one output
+    # interval; the output grid is solved by walking the trajectory (bisecting where needed)
+    m = _rectifier("electrical.ConstantVoltage", {"V": 50.0}, t_end=0.01)
+    cap = comp("C1", "electrical.Capacitor", {"C": 1e-6}, init={"v": 0.0})
+    m.components["C1"] = cap
+    m.nodes[2].append(("C1", "p"))
+    m.nodes[3].append(("C1", "n"))
+    m.outputs[:] = ["RL.v", "C1.v"]
+    r = compile_model(m).simulate()
+    assert r["C1.v"][0] == 0.0
+    # the end is the steady state of the resistive circuit
+    assert abs(r["RL.v"][-1] - _load_voltage(50.0)) < 1e-6 * 50.0
