@@ -61,7 +61,7 @@ def test_parametric_resistor_fault_scales_the_resistance():
     t = registry()["faults.electrical.Resistor"]
     eqs = t.equations("R1", {"R_function": "multiplicative"})
     values = _values(t.name, R=100.0, R_intensity=0.5, R_scale=2.0, R_c0=3.0, R_n=2.0)
-    values.update({"R1.v": 10.0, "R1.p.v": 10.0, "R1.n.v": 0.0})
+    values.update({"R1.v": 10.0, "R1.p.v": 10.0, "R1.n.v": 0.0, "R1.T_heatPort": 300.15})
     i_law = solve_for(eqs, "R1.i_law", values)
     assert i_law == pytest.approx(10.0 / (100.0 * (1 + 3.0 * (2.0 * 0.5) ** 2)))
 
@@ -72,7 +72,7 @@ def test_resistor_open_and_short(active_open, active_short, expected):
     t = registry()["faults.electrical.Resistor"]
     eqs = t.equations("R1")
     values = _values(t.name, R=100.0, open_active=active_open, short_active=active_short, short_scale=500.0)
-    values.update({"R1.v": 10.0})
+    values.update({"R1.v": 10.0, "R1.T_heatPort": 300.15})  # the device at T_ref (no heat port)
     values["R1.i_law"] = solve_for(eqs, "R1.i_law", values)
     assert solve_for(eqs, "R1.i", values) == pytest.approx(expected, abs=0.0 if expected == 0 else 1e-12)
 

@@ -73,7 +73,7 @@ CASES = {
                                     'unit="kOhm"'),
     "bad unit exponent": (UNIT, UNIT.replace('m="2"', 'm="two"'), "'two' is not a valid value", 'm="two"'),
     "unknown port": ('<ssd:Connector name="n" kind="inout"/>', '<ssd:Connector name="q" kind="inout"/>',
-                     "has no port 'q' (ports: p, n)", 'name="q"'),
+                     "has no port 'q' (ports: p, n, heatPort)", 'name="q"'),
     "signal kind on a physical port": ('<ssd:Connector name="n" kind="inout"/>', '<ssd:Connector name="n" kind="input"/>',
                                        "kind 'input', but port 'n' of electrical.Resistor is inout", 'kind="input"'),
     "unmappable source": ('source="modelica://Modelica.Electrical.Analog.Basic.Ground"', 'source="resources/Ground.fmu"',

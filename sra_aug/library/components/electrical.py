@@ -27,12 +27,138 @@ OnePort = define(
     abstract=True,
 )
 
+_HEAT_PORT = dict(
+    ports=(Port("heatPort", "thermal", "conditional heat port (used with useHeatPort = true)"),),
+    variables=(
+        Variable("LossPower", "W", "loss power v*i leaving the component through heatPort"),
+        Variable("T_heatPort", "K", "temperature of the device", start=293.15),
+    ),
+    abstract=True,
+)
+_USE_HEAT_PORT = Parameter("useHeatPort", "", False, "true: the loss power leaves through heatPort",
+                           faultable=False, kind="bool")
+
+
+def heat_port(s, fixed: ex.Expr, used: bool | None = None) -> list:
+    """The equations of MSL's ConditionalHeatPort: LossPower = v*i; the device temperature is the
+    port's (``used``, by default the instance's useHeatPort) and the loss leaves through it, or the
+    device sits at ``fixed`` and so does its unused port (leave that unconnected)."""
+    eqs = [s.LossPower - s.v * s.i]
+    if s.param("useHeatPort") if used is None else used:
+        return eqs + [s.T_heatPort - s["heatPort.T"], s["heatPort.Q_flow"] + s.LossPower]
+    return eqs + [s.T_heatPort - fixed, s["heatPort.T"] - fixed]
+
+
+ConditionalHeatPort = define(
+    "electrical.ConditionalHeatPort",
+    "MSL's conditional heat port: with useHeatPort = true the loss power LossPower = v*i leaves through the "
+    "thermal port heatPort (heatPort.Q_flow = -LossPower) and the device temperature T_heatPort is the port's; "
+    "with false the port is unused (leave it unconnected) and the device is at the fixed temperature T.",
+    parameters=(_USE_HEAT_PORT,
+                Parameter("T", "K", 293.15, "device temperature without a heat port", min=0.0, faultable=False)),
+    equations=lambda s: heat_port(s, s.T),
+    **_HEAT_PORT,
+)
+
+TemperatureDependent = define(
+    "electrical.TemperatureDependent",
+    "A linear element with a reference temperature T_ref and a linear temperature coefficient alpha; the "
+    "conditional heat port of ConditionalHeatPort with the device at T_ref without it (MSL: T = T_ref).",
+    parameters=(
+        _USE_HEAT_PORT,
+        Parameter("T_ref", "K", 300.15, "reference temperature", min=0.0, faultable=False),
+        Parameter("alpha", "1/K", 0.0, "linear temperature coefficient", faultable=False),
+    ),
+    equations=lambda s: heat_port(s, s.T_ref),
+    **_HEAT_PORT,
+)
+
+
+#: equations of the heat-port partials: a fault counterpart keeps them outside the wrapped law
+HEAT_PORT_FNS = ConditionalHeatPort.equation_fns + TemperatureDependent.equation_fns
+
+
+def _warming(s) -> ex.Expr:
+    """1 + alpha*(T_heatPort - T_ref): the factor of a resistance (the divisor of a conductance)."""
+    return 1.0 + s.alpha * (s.T_heatPort - s.T_ref)
+
+
 Resistor = register(define(
     "electrical.Resistor",
-    "Ideal linear resistor: v = R*i.",
+    "Ideal linear resistor: v = R_actual*i, R_actual = R*(1 + alpha*(T_heatPort - T_ref)); with "
+    "useHeatPort = true the loss power v*i heats the thermal port heatPort and T_heatPort is its temperature.",
+    extends=(OnePort, TemperatureDependent),
+    parameters=(Parameter("R", "Ohm", 1.0, "resistance at T_ref", min=0.0),),
+    equations=lambda s: [s.v - s.R * _warming(s) * s.i],
+))
+
+Conductor = register(define(
+    "electrical.Conductor",
+    "Ideal linear conductor: i = G_actual*v, G_actual = G/(1 + alpha*(T_heatPort - T_ref)); optional heat port "
+    "as the Resistor's.",
+    extends=(OnePort, TemperatureDependent),
+    parameters=(Parameter("G", "S", 1.0, "conductance at T_ref", min=0.0),),
+    equations=lambda s: [s.i * _warming(s) - s.G * s.v],
+))
+
+VariableResistor = register(define(
+    "electrical.VariableResistor",
+    "Linear resistor with the resistance given by the signal input R [Ohm]: v = R*(1 + alpha*(T_heatPort - "
+    "T_ref))*i (R must stay >= 0); optional heat port as the Resistor's.",
+    extends=(OnePort, TemperatureDependent),
+    ports=(Port("R", "signal", "resistance at T_ref [Ohm]", causality="input"),),
+    equations=lambda s: [s.v - s.R * _warming(s) * s.i],
+))
+
+VariableConductor = register(define(
+    "electrical.VariableConductor",
+    "Linear conductor with the conductance given by the signal input G [S]: i = G/(1 + alpha*(T_heatPort - "
+    "T_ref))*v (G must stay >= 0); optional heat port as the Resistor's.",
+    extends=(OnePort, TemperatureDependent),
+    ports=(Port("G", "signal", "conductance at T_ref [S]", causality="input"),),
+    equations=lambda s: [s.i * _warming(s) - s.G * s.v],
+))
+
+HeatingResistor = register(define(
+    "electrical.HeatingResistor",
+    "Temperature-dependent resistor whose loss power heats its thermal port heatPort (MSL 3 "
+    "Basic.HeatingResistor; the MSL 4 Resistor with useHeatPort = true): v = R_ref*(1 + alpha*(heatPort.T - "
+    "T_ref))*i, heatPort.Q_flow = -v*i.",
     extends=(OnePort,),
-    parameters=(Parameter("R", "Ohm", 1.0, "resistance", min=0.0),),
-    equations=lambda s: [s.v - s.R * s.i],
+    ports=(Port("heatPort", "thermal", "heat port: receives the loss power"),),
+    parameters=(
+        Parameter("R_ref", "Ohm", 1.0, "resistance at T_ref", min=0.0),
+        Parameter("T_ref", "K", 300.15, "reference temperature", min=0.0, faultable=False),
+        Parameter("alpha", "1/K", 0.0, "linear temperature coefficient", faultable=False),
+    ),
+    variables=(Variable("R", "Ohm", "actual resistance"), Variable("LossPower", "W", "loss power v*i")),
+    equations=lambda s: [
+        s.R - s.R_ref * (1.0 + s.alpha * (s["heatPort.T"] - s.T_ref)),
+        s.v - s.R * s.i,
+        s.LossPower - s.v * s.i,
+        s["heatPort.Q_flow"] + s.LossPower,
+    ],
+))
+
+
+def _chua(s) -> list:
+    inner = s.Ga * s.v
+    above = s.Gb * (s.v - s.Ve) + s.Ga * s.Ve
+    below = s.Gb * (s.v + s.Ve) - s.Ga * s.Ve
+    return [s.i - ex.ifelse(ex.rel(">", -s.Ve, s.v), below, ex.ifelse(ex.rel(">", s.v, s.Ve), above, inner))]
+
+
+NonlinearResistor = register(define(
+    "electrical.NonlinearResistor",
+    "Chua's piecewise-linear resistor (MSL Examples.Utilities.NonlinearResistor): i = Ga*v for |v| <= Ve, "
+    "Gb*(v - Ve) + Ga*Ve above, Gb*(v + Ve) - Ga*Ve below.",
+    extends=(OnePort,),
+    parameters=(
+        Parameter("Ga", "S", -0.757576e-3, "conductance in the inner voltage range"),
+        Parameter("Gb", "S", -0.409091e-3, "conductance in the outer voltage range"),
+        Parameter("Ve", "V", 1.0, "inner voltage range limit", min=0.0),
+    ),
+    equations=_chua,
 ))
 
 Capacitor = register(define(
@@ -146,36 +272,87 @@ Switch = register(define(
 ))
 
 
-_MAXEXP = 15.0
+#: Boltzmann's constant [J/K] and the elementary charge [C] (Modelica.Constants, SI 2019)
+BOLTZMANN = 1.380649e-23
+CHARGE = 1.602176634e-19
+
+
+def _exlin(x: ex.Expr, maxexp: ex.Expr) -> ex.Expr:
+    """exp(x), continued by its tangent above maxexp (MSL Semiconductors.exlin): the current stays
+    finite for any voltage a Newton iterate may try, and is C1 at the switch."""
+    return ex.ifelse(ex.rel(">", x, maxexp), ex.exp(maxexp) * (1.0 + x - maxexp), ex.exp(x))
 
 
 def _diode(s) -> list:
-    if s.param("ideal"):
-        on = ex.rel(">", s.v, s.Vknee)
-        return [s.i - ex.ifelse(on, (s.v - s.Vknee) / s.Ron + s.Goff * s.Vknee, s.Goff * s.v)]
-    x = s.v / s.Vt
-    # Above Maxexp the exponential is continued by its tangent (as the MSL's Diode does): the
-    # current stays finite for any voltage a Newton iterate may try, and is C1 at the switch.
-    e_max = math.exp(_MAXEXP)
-    exp_part = ex.ifelse(ex.rel(">", x, _MAXEXP), e_max * (1.0 + x - _MAXEXP), ex.exp(x))
-    return [s.i - (s.Ids * (exp_part - 1.0) + s.v / s.R)]
+    return _diode_law(s, s.param("ideal"), s.param("useTemperatureDependency"), None)
 
+
+def _diode_law(s, ideal: bool, temperature: bool, use_heat_port: bool | None) -> list:
+    """The diode's law; the heat port's equations too where ``use_heat_port`` is given (a type
+    without the ConditionalHeatPort partial)."""
+    if ideal:
+        on = ex.rel(">", s.v, s.Vknee)
+        law = s.i - ex.ifelse(on, (s.v - s.Vknee) / s.Ron + s.Goff * s.Vknee, s.Goff * s.v)
+    elif temperature:
+        # vt_t = k*T/q; i = Ids*(exlin(v/(N*vt_t)) - 1)*(T/TNOM)^(XTI/N)*exp((T/TNOM - 1)*EG/(N*vt_t)) + v/R
+        vt_t = s.k * s.T_heatPort / s.q
+        scale = ex.power(s.T_heatPort / s.TNOM, s.XTI / s.N) * ex.exp((s.T_heatPort / s.TNOM - 1.0) * s.EG / (s.N * vt_t))
+        law = s.i - (s.Ids * (_exlin(s.v / (s.N * vt_t), s.Maxexp) - 1.0) * scale + s.v / s.R)
+    else:
+        law = s.i - (s.Ids * (_exlin(s.v / s.Vt, s.Maxexp) - 1.0) + s.v / s.R)
+    if use_heat_port is None:
+        return [law]
+    return [law] + heat_port(s, ex.ZERO if use_heat_port else s.T, use_heat_port)
+
+
+_DIODE_PARAMETERS = (
+    Parameter("Ids", "A", 1e-6, "saturation current (exponential)", min=0.0),
+    Parameter("Vt", "V", 0.04, "voltage equivalent of temperature (exponential without temperature dependency)",
+              min=0.0, min_inclusive=False),
+    Parameter("Maxexp", "", 15.0, "exponent above which the exponential is continued linearly",
+              min=0.0, min_inclusive=False, faultable=False),
+    Parameter("R", "Ohm", 1e8, "parallel leakage resistance (exponential)", min=0.0, min_inclusive=False),
+    Parameter("EG", "V", 1.11, "activation energy in eV, i.e. a voltage (temperature dependency)", faultable=False),
+    Parameter("N", "", 1.0, "emission coefficient (temperature dependency)", min=0.0, min_inclusive=False,
+              faultable=False),
+    Parameter("TNOM", "K", 300.15, "parameter measurement temperature (temperature dependency)", min=0.0,
+              min_inclusive=False, faultable=False),
+    Parameter("XTI", "", 3.0, "temperature exponent of the saturation current (temperature dependency)",
+              faultable=False),
+    Parameter("k", "J/K", BOLTZMANN, "Boltzmann's constant (MSL Modelica.Constants.k)", faultable=False),
+    Parameter("q", "C", CHARGE, "elementary charge (MSL Modelica.Constants.q)", faultable=False),
+)
 
 Diode = register(define(
     "electrical.Diode",
-    "Diode. Exponential (ideal=false): i = Ids*(exp(v/Vt) - 1) + v/R, continued linearly above "
-    "v = 15*Vt. Ideal (ideal=true): conducting (v > Vknee) i = (v - Vknee)/Ron + Goff*Vknee, blocking i = Goff*v.",
-    extends=(OnePort,),
+    "Diode. Exponential (ideal=false): i = Ids*(exp(v/Vt) - 1) + v/R, the exponential continued linearly above "
+    "Maxexp; with useTemperatureDependency (MSL): Vt = k*T_heatPort/q/N and the saturation current scaled by "
+    "(T_heatPort/TNOM)^(XTI/N)*exp((T_heatPort/TNOM - 1)*EG/(N*vt_t)). Optional heat port (useHeatPort) taking "
+    "the loss power v*i. Ideal (ideal=true): conducting (v > Vknee) i = (v - Vknee)/Ron + Goff*Vknee, "
+    "blocking i = Goff*v (electrical.IdealDiode is MSL's, with Ron = 0 allowed).",
+    extends=(OnePort, ConditionalHeatPort),
     parameters=(
         Parameter("ideal", "", False, "true: ideal piecewise-linear diode; false: exponential", faultable=False, kind="bool"),
-        Parameter("Ids", "A", 1e-6, "saturation current (exponential)", min=0.0),
-        Parameter("Vt", "V", 0.04, "voltage equivalent of temperature (exponential)", min=0.0, min_inclusive=False),
-        Parameter("R", "Ohm", 1e8, "parallel leakage resistance (exponential)", min=0.0, min_inclusive=False),
+        Parameter("useTemperatureDependency", "", False, "true: the current depends on the temperature T_heatPort",
+                  faultable=False, kind="bool"),
+        *_DIODE_PARAMETERS,
         Parameter("Ron", "Ohm", 1e-5, "forward resistance (ideal)", min=0.0, min_inclusive=False),
         Parameter("Goff", "S", 1e-5, "backward conductance (ideal)", min=0.0),
         Parameter("Vknee", "V", 0.0, "forward threshold voltage (ideal)", min=0.0),
     ),
     equations=_diode,
+))
+
+HeatingDiode = register(define(
+    "electrical.HeatingDiode",
+    "Temperature-dependent diode whose loss power heats its thermal port (MSL 3 Semiconductors.HeatingDiode; "
+    "the MSL 4 Diode with useTemperatureDependency = useHeatPort = true): the Diode's law with the "
+    "temperature of heatPort.",
+    extends=(OnePort,),
+    ports=(Port("heatPort", "thermal", "heat port: receives the loss power, sets the temperature"),),
+    parameters=_DIODE_PARAMETERS,
+    variables=ConditionalHeatPort.variables,
+    equations=lambda s: _diode_law(s, False, True, True),
 ))
 
 VoltageSensor = register(define(

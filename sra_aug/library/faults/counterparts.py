@@ -135,7 +135,11 @@ def counterpart(nominal: ComponentType) -> ComponentType:
         if outputs:
             law_scope = law_scope.with_override({"y": s.y_true})
         if flows:
-            law_fns = [fn for fn in nominal.equation_fns if fn not in partial.equation_fns]
+            # the law is the leaf's own equations: not the partial's topology, nor a heat port's
+            # loss power (which the actual flow, faulty or not, dissipates)
+            from sra_aug.library.components.electrical import HEAT_PORT_FNS
+
+            law_fns = [fn for fn in nominal.equation_fns if fn not in partial.equation_fns and fn not in HEAT_PORT_FNS]
             flow_scope = law_scope.with_override({flow: s[f"{flow}_law"]})
             for fn in nominal.equation_fns:
                 out.extend(fn(flow_scope if fn in law_fns else law_scope))
