@@ -7,3 +7,5 @@ from sra_aug.library.components import rotational  # noqa: F401
 from sra_aug.library.components import hydraulic  # noqa: F401
 from sra_aug.library.components import thermal  # noqa: F401
 from sra_aug.library.components import signal  # noqa: F401
+from sra_aug.library.components import logical  # noqa: F401
+from sra_aug.library.components import controllers  # noqa: F401

@@ -252,28 +252,45 @@ Table1D = register(define(
 ))
 
 
+def memory(s, set_on: ex.Expr, set_off: ex.Expr) -> tuple[ex.Expr, ex.Expr]:
+    """A Boolean memory in the state x: (its equation, the relation 'it is true'). Its level
+    pre_y_start + x relaxes with the time constant T towards 1 while ``set_on`` holds, towards 0
+    while ``set_off`` holds, and holds otherwise."""
+    level = s.pre_y_start + s.x
+    relax = ex.ifelse(set_on, (1.0 - level) / s.T, ex.ifelse(set_off, -level / s.T, 0.0))
+    return ex.der(s.x) - relax, ex.rel(">", level, 0.5)
+
+
+MEMORY_PARAMETERS = (
+    Parameter("pre_y_start", "", 0.0, "value of pre(y) at the start: 0 (false) or 1 (true)", min=0.0, max=1.0,
+              faultable=False),
+    Parameter("T", "s", 1e-3, "switching time constant (bound T*ln(2) of the switching delay)",
+              min=0.0, min_inclusive=False, faultable=False),
+)
+MEMORY_STATE = Variable("x", "", "memory state: the change of the memory's level since the start (0 or +-1)")
+
+
 def _hysteresis(s) -> list:
-    relax = ex.ifelse(ex.rel(">", s.u, s.uHigh), (1.0 - s.x) / s.T,
-                      ex.ifelse(ex.rel(">", s.uLow, s.u), -s.x / s.T, 0.0))
-    return [ex.der(s.x) - relax, s.y - ex.ifelse(ex.rel(">", s.x, 0.5), s.yHigh, s.yLow)]
+    rate, on = memory(s, ex.rel(">", s.u, s.uHigh), ex.rel(">", s.uLow, s.u))
+    return [rate, s.y - ex.ifelse(on, s.yHigh, s.yLow)]
 
 
 Hysteresis = register(define(
     "signal.Hysteresis",
-    "Relay with hysteresis: y switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, "
-    "and holds in between. The memory is the state x (der(x) = 0 between the thresholds, relaxing to 1 above "
-    "uHigh and to 0 below uLow with time constant T), so from a settled state y switches at most T*ln(2) after a "
-    "threshold is crossed, and an excursion beyond it shorter than that does not switch it.",
+    "Relay with hysteresis (MSL Logical.Hysteresis with the output values yLow/yHigh, 0/1 by default): y "
+    "switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, and holds in between, "
+    "starting from pre_y_start. The memory is the state x: its level relaxes to 1 above uHigh and to 0 below "
+    "uLow with time constant T, so from a settled state y switches at most T*ln(2) after a threshold is "
+    "crossed, and an excursion beyond it shorter than that does not switch it.",
     extends=(SISO,),
     parameters=(
         Parameter("uLow", "", 0.0, "switch-off threshold"),
         Parameter("uHigh", "", 1.0, "switch-on threshold"),
         Parameter("yLow", "", 0.0, "output when off"),
         Parameter("yHigh", "", 1.0, "output when on"),
-        Parameter("T", "s", 1e-3, "switching time constant (bound T*ln(2) of the switching delay)",
-                  min=0.0, min_inclusive=False, faultable=False),
+        *MEMORY_PARAMETERS,
     ),
-    variables=(Variable("x", "", "memory state: 1 on, 0 off", start=0.0),),
+    variables=(MEMORY_STATE,),
     equations=_hysteresis,
 ))
 

@@ -77,22 +77,49 @@ PrescribedTemperature = register(define(
     tags=("source",),
 ))
 
+_HEAT_FLOW_TEMPERATURE = (
+    Parameter("T_ref", "K", 293.15, "reference temperature", min=0.0, faultable=False),
+    Parameter("alpha", "1/K", 0.0, "temperature coefficient of the heat flow rate", faultable=False),
+)
+
+
+def _delivered(s, q_flow: ex.Expr) -> list:
+    """port.Q_flow = -Q_flow*(1 + alpha*(port.T - T_ref)): Q_flow delivered at T_ref."""
+    return [s["port.Q_flow"] + q_flow * (1.0 + s.alpha * (s["port.T"] - s.T_ref))]
+
+
 FixedHeatFlow = register(define(
     "thermal.FixedHeatFlow",
-    "Heat flow Q_flow delivered into the network: port.Q_flow = -Q_flow.",
+    "Heat flow Q_flow delivered into the network at T_ref, varying linearly with the port temperature: "
+    "port.Q_flow = -Q_flow*(1 + alpha*(port.T - T_ref)).",
     extends=(PartialOnePort,),
-    parameters=(Parameter("Q_flow", "W", 1.0, "delivered heat flow"),),
-    equations=lambda s: [s["port.Q_flow"] + s.Q_flow],
+    parameters=(Parameter("Q_flow", "W", 1.0, "delivered heat flow at T_ref"), *_HEAT_FLOW_TEMPERATURE),
+    equations=lambda s: _delivered(s, s.Q_flow),
     tags=("source",),
 ))
 
 PrescribedHeatFlow = register(define(
     "thermal.PrescribedHeatFlow",
-    "Heat flow given by the signal input u [W] delivered into the network: port.Q_flow = -u.",
+    "Heat flow given by the signal input Q_flow [W] delivered into the network at T_ref: "
+    "port.Q_flow = -Q_flow*(1 + alpha*(port.T - T_ref)).",
     extends=(PartialOnePort,),
-    ports=(Port("u", "signal", "delivered heat flow [W]", causality="input"),),
-    equations=lambda s: [s["port.Q_flow"] + s.u],
+    ports=(Port("Q_flow", "signal", "delivered heat flow at T_ref [W]", causality="input"),),
+    parameters=_HEAT_FLOW_TEMPERATURE,
+    equations=lambda s: _delivered(s, s.Q_flow),
     tags=("source",),
+))
+
+#: ports of the ThermalCollector (MSL's vector port_a[m] as port_a1 .. port_a8)
+COLLECTED = 8
+
+ThermalCollector = register(define(
+    "thermal.ThermalCollector",
+    f"Collects the heat flows of up to {COLLECTED} ports port_a1 .. port_a{COLLECTED} (MSL's port_a[m]; leave "
+    "the unused ones unconnected) into port_b: every port_a at port_b.T, port_b.Q_flow + sum(port_a.Q_flow) = 0.",
+    ports=tuple(Port(f"port_a{k}", Heat, f"collected port {k}") for k in range(1, COLLECTED + 1))
+    + (Port("port_b", Heat, "collecting port"),),
+    equations=lambda s: [s["port_b.Q_flow"] + ex.add(*[s[f"port_a{k}.Q_flow"] for k in range(1, COLLECTED + 1)])]
+    + [s[f"port_a{k}.T"] - s["port_b.T"] for k in range(1, COLLECTED + 1)],
 ))
 
 TemperatureSensor = register(define(
