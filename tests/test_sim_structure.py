@@ -14,8 +14,10 @@ from sra_aug.sim.compile import compile_model
 def test_connection_equations_are_eliminated_and_every_variable_is_still_output():
     cm = compile_model(rc_step())
     st = cm.structure
-    # 20 flattened equations; what remains is one per component law: R, C and the source
-    assert st.stats["equations"] == 20 and st.stats["after_alias"] == 3
+    # 24 flattened equations (4 of them the resistor's unused heat port: its temperature, the
+    # port's and the loss power); what remains is one per component law, R, C and the source,
+    # and the loss power R.v*R.i
+    assert st.stats["equations"] == 24 and st.stats["after_alias"] == 4
     r = cm.simulate()
     np.testing.assert_allclose(r["C1.p.v"], r["C1.v"], rtol=0, atol=1e-15)
     np.testing.assert_allclose(r["R1.n.i"], -r["R1.p.i"], rtol=0, atol=1e-15)

@@ -127,9 +127,36 @@ def sort_blocks(equations, origins, unknowns, match, is_known) -> list[Block]:
     return blocks
 
 
+def _free_outside_relations(e: ex.Expr) -> frozenset:
+    """The symbols of e outside its relations: a relation is a mode, held while a block is solved
+    (an ideal diode's conduction state in its own loop), so what it compares is no unknown there."""
+    if not ex.contains_relation(e):
+        return ex.free_symbols(e)
+    out, seen, stack = set(), set(), [e]
+    while stack:
+        node = stack.pop()
+        if node in seen or node.kind == "rel":
+            continue
+        seen.add(node)
+        if node.kind == "sym":
+            out.add(node)
+        stack.extend(ex.children(node))
+    return frozenset(out)
+
+
+def _linear(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
+    """(a, b) with e == a*v + b with the modes of e's relations held; None if nonlinear in v."""
+    if v not in ex.free_symbols(e):
+        return ex.ZERO, e
+    a = ex.diff(e, v)
+    if v in _free_outside_relations(a):
+        return None
+    return a, ex.substitute([e], {v: ex.ZERO}, keep_relations=True)[0]
+
+
 def _solve_block(es, vs, os_) -> Block:
     if len(es) == 1:
-        lc = ex.linear_coefficient(es[0], vs[0])
+        lc = _linear(es[0], vs[0])
         if lc is not None and lc[0] is not ex.ZERO:
             a, b = lc
             return Explicit(vs[0], ex.mul(-1.0, b, ex.power(a, -1.0)), os_[0])
@@ -139,20 +166,20 @@ def _solve_block(es, vs, os_) -> Block:
     for e in es:
         row = []
         for v in vs:
-            lc = ex.linear_coefficient(e, v)
-            if lc is None or (ex.free_symbols(lc[0]) & vset):
+            lc = _linear(e, v)
+            if lc is None or (_free_outside_relations(lc[0]) & vset):
                 return _newton(es, vs, os_)
             row.append(lc[0])
         matrix.append(tuple(row))
-        rhs0.append(ex.subs(e, {v: ex.ZERO for v in vs}))
+        rhs0.append(ex.substitute([e], {v: ex.ZERO for v in vs}, keep_relations=True)[0])
     return Linear(tuple(vs), tuple(matrix), tuple(rhs0), tuple(os_))
 
 
 def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:
     """The explicit solution of e for v when e is linear in v with a coefficient free of the
-    block's unknowns and not a literal zero; else None."""
-    lc = ex.linear_coefficient(e, v)
-    if lc is None or lc[0] is ex.ZERO or (ex.free_symbols(lc[0]) & block_vars):
+    block's unknowns (modes held) and not a literal zero; else None."""
+    lc = _linear(e, v)
+    if lc is None or lc[0] is ex.ZERO or (_free_outside_relations(lc[0]) & block_vars):
         return None
     return ex.mul(-1.0, lc[1], ex.power(lc[0], -1.0))
 

@@ -45,6 +45,13 @@ def slope(x, tab: np.ndarray):
 
 def _stack(rows, n: int):
     """A list of n rows of broadcastable entries as an array (..., n, n) or (..., n)."""
+    nd = 2 if isinstance(rows[0], list) else 1
+    try:  # entries of one shape (all scalars at a single point): one conversion
+        arr = np.array(rows, dtype=float)
+    except (ValueError, TypeError):  # scalars mixed with batched entries: broadcast them
+        arr = None
+    if arr is not None:
+        return arr if arr.ndim == nd else np.moveaxis(arr, tuple(range(nd)), tuple(range(-nd, 0)))
     flat = np.broadcast_arrays(*[np.asarray(v, dtype=float) for row in rows for v in
                                  (row if isinstance(row, list) else [row])])
     shape = flat[0].shape
