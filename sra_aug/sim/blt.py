@@ -105,8 +105,9 @@ def strongly_connected(n: int, succ: list[list[int]]) -> list[list[int]]:
     return out
 
 
-def sort_blocks(equations, origins, unknowns, match, is_known) -> list[Block]:
-    """BLT-order the matched system and choose how to solve each block."""
+def sort_blocks(equations, origins, unknowns, match, is_known, is_param=None) -> list[Block]:
+    """BLT-order the matched system and choose how to solve each block (``is_param``: the
+    parameters, whose coefficients the tearing of a nonlinear block prefers)."""
     n = len(equations)
     solver_of = {unknowns[match[i]]: i for i in range(n)}
     succ = []
@@ -123,7 +124,7 @@ def sort_blocks(equations, origins, unknowns, match, is_known) -> list[Block]:
         vs = [unknowns[match[i]] for i in comp]
         es = [equations[i] for i in comp]
         os_ = [origins[i] for i in comp]
-        blocks.append(_solve_block(es, vs, os_))
+        blocks.append(_solve_block(es, vs, os_, is_param))
     return blocks
 
 
@@ -154,13 +155,13 @@ def _linear(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
     return a, ex.substitute([e], {v: ex.ZERO}, keep_relations=True)[0]
 
 
-def _solve_block(es, vs, os_) -> Block:
+def _solve_block(es, vs, os_, is_param=None) -> Block:
     if len(es) == 1:
         lc = _linear(es[0], vs[0])
         if lc is not None and lc[0] is not ex.ZERO:
             a, b = lc
             return Explicit(vs[0], ex.mul(-1.0, b, ex.power(a, -1.0)), os_[0])
-        return _newton(es, vs, os_)
+        return _newton(es, vs, os_, is_param)
     vset = frozenset(vs)
     matrix, rhs0 = [], []
     for e in es:
@@ -168,7 +169,7 @@ def _solve_block(es, vs, os_) -> Block:
         for v in vs:
             lc = _linear(e, v)
             if lc is None or (_free_outside_relations(lc[0]) & vset):
-                return _newton(es, vs, os_)
+                return _newton(es, vs, os_, is_param)
             row.append(lc[0])
         matrix.append(tuple(row))
         rhs0.append(ex.substitute([e], {v: ex.ZERO for v in vs}, keep_relations=True)[0])
@@ -184,26 +185,41 @@ def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:
     return ex.mul(-1.0, lc[1], ex.power(lc[0], -1.0))
 
 
-def _newton(es, vs, os_) -> Newton:
+def _newton(es, vs, os_, is_param=None) -> Newton:
+    """Newton on tearing variables: equations with one open unknown are solved for it, first
+    those whose coefficient is a constant or made of parameters (a loss power v*i solved for i
+    divides by a voltage that is zero at the start), then any; else the unknown in most open
+    equations is torn."""
     vset = frozenset(vs)
     remaining = list(range(len(es)))
     unassigned = set(vs)
     torn: list[ex.Expr] = []
     inner: list[Explicit] = []
     used: set[int] = set()
+
+    def steady(coef: ex.Expr) -> bool:
+        return is_param is None or all(is_param(s) for s in ex.free_symbols(coef))
+
     while unassigned:
         progress = False
-        for i in remaining:
-            if i in used:
-                continue
-            free = [v for v in ex.free_symbols(es[i]) if v in unassigned]
-            if len(free) == 1:
-                sol = _solvable(es[i], free[0], vset)
-                if sol is not None:
-                    inner.append(Explicit(free[0], sol, os_[i]))
-                    unassigned.discard(free[0])
-                    used.add(i)
-                    progress = True
+        for careful in (True, False):
+            for i in remaining:
+                if i in used:
+                    continue
+                free = [v for v in ex.free_symbols(es[i]) if v in unassigned]
+                if len(free) == 1:
+                    lc = _linear(es[i], free[0])
+                    if careful and (lc is None or not steady(lc[0])):
+                        continue
+                    sol = _solvable(es[i], free[0], vset)
+                    if sol is not None:
+                        inner.append(Explicit(free[0], sol, os_[i]))
+                        unassigned.discard(free[0])
+                        used.add(i)
+                        progress = True
+                        break
+            if progress:
+                break
         if progress:
             continue
         # tear the unknown that occurs in most open equations

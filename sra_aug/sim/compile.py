@@ -149,7 +149,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
                                       f"no equation determines {describe(name)}")
 
     is_known = lambda s: s is ex.TIME or flat.is_parameter(s) or s in state_set  # noqa: E731
-    blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known)
+    blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known, flat.is_parameter)
     t3 = _time.perf_counter()
 
     # names in generated code
@@ -369,20 +369,26 @@ def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
 
 
 def _start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
-    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it."""
-    targets = list(states) + [z for b in blocks if isinstance(b, Newton) for z in b.torn]
+    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it.
+
+    A tearing variable's start is only Newton's first guess: there a component's own variable
+    (a diode's T_heatPort, 293.15 K) is preferred to a port variable aliased to it (0 K)."""
+    torn = [z for b in blocks if isinstance(b, Newton) for z in b.torn]
     by_root: dict[tuple[str, int], list[str]] = {}
     for name in flat.variables:
         link = table.find(name)
         by_root.setdefault((link.root, link.shift), []).append(name)
+    own = set(flat.component_vars)
     out = {}
-    for s in targets:
+    for k, s in enumerate(list(states) + torn):
         cands = by_root.get((s.args[0], s.args[1]), [])
         if not cands:
             continue
+        guess = k >= len(states)
 
         def rank(n: str):
-            return (n not in flat.start_fixed, n not in flat.start_given, n != s.args[0], n.count("."))
+            return (n not in flat.start_fixed, n not in flat.start_given, guess and n not in own, n != s.args[0],
+                    n.count("."))
         out[ex.to_str(s)] = min(cands, key=rank) + ".start"
     return out
 

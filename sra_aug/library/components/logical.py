@@ -5,7 +5,7 @@ Boolean output drives a real input (a switch's control, a Switch's u2) and a rel
 (Greater, Less) gives a Boolean. The OnOffController's Boolean memory (pre(y) in MSL) is a continuous
 state, as ``signal.Hysteresis``'s (``signal.memory``): it relaxes to the new value with the time
 constant T once the switching condition holds, so y follows MSL's discrete output with a delay of
-at most T*ln(2).
+at most T*ln(2); at the start it is where MSL's would be.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import math
 
 from sra_aug import expr as ex
 from sra_aug.library.components.electrical_ideal import is_true
-from sra_aug.library.components.signal import MEMORY_PARAMETERS, MEMORY_STATE, SI2SO, SISO, SO, memory
+from sra_aug.library.components.signal import MEMORY_PARAMETERS, MEMORY_STATES, SI2SO, SISO, SO, memory
 from sra_aug.library.types import Parameter, Port, define, register
 
 Sig = "signal"
@@ -100,21 +100,22 @@ Less = register(define(
 
 
 def _on_off(s) -> list:
-    rate, on = memory(s, ex.rel(">", s.reference - s.bandwidth / 2.0, s.u),
-                      ex.rel(">=", s.u, s.reference + s.bandwidth / 2.0))
-    return [rate, s.y - boolean(on)]
+    eqs, on = memory(s, ex.rel(">", s.reference - s.bandwidth / 2.0, s.u),
+                     ex.rel(">=", s.u, s.reference + s.bandwidth / 2.0))
+    return eqs + [s.y - boolean(on)]
 
 
 OnOffController = register(define(
     "signal.OnOffController",
-    "On-off controller: y becomes true when the measurement u falls below reference - bandwidth/2 and false "
-    "when it rises to reference + bandwidth/2 (MSL: y = pre(y) and u < reference + bandwidth/2 or u < "
-    "reference - bandwidth/2), within T*ln(2) of the crossing.",
+    "On-off controller (MSL: y = pre(y) and u < reference + bandwidth/2 or u < reference - bandwidth/2): y "
+    "becomes true when the measurement u falls below reference - bandwidth/2 and false when it reaches "
+    "reference + bandwidth/2, within T*ln(2) (a memory state as signal.Hysteresis's); it starts where these "
+    "conditions put it, else at pre_y_start.",
     extends=(SO,),
     ports=(Port("reference", Sig, "reference signal", causality="input"),
            Port("u", Sig, "measurement", causality="input")),
     parameters=(Parameter("bandwidth", "", 0.1, "bandwidth around the reference", min=0.0),
                 *MEMORY_PARAMETERS),
-    variables=(MEMORY_STATE,),
+    variables=MEMORY_STATES,
     equations=_on_off,
 ))

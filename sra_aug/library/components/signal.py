@@ -252,13 +252,18 @@ Table1D = register(define(
 ))
 
 
-def memory(s, set_on: ex.Expr, set_off: ex.Expr) -> tuple[ex.Expr, ex.Expr]:
-    """A Boolean memory in the state x: (its equation, the relation 'it is true'). Its level
-    pre_y_start + x relaxes with the time constant T towards 1 while ``set_on`` holds, towards 0
-    while ``set_off`` holds, and holds otherwise."""
+def memory(s, set_on: ex.Expr, set_off: ex.Expr) -> tuple[list, ex.Expr]:
+    """A Boolean memory in the state x: (its equations, the relation 'it is true').
+
+    Its level pre_y_start + x relaxes with the time constant T towards 1 while ``set_on`` holds,
+    towards 0 while ``set_off`` holds, and keeps its value otherwise; it is true above 0.5, so it
+    follows a switching condition within T*ln(2) and an excursion shorter than that is not
+    remembered. At the start it is already where the conditions put it (MSL's discrete block
+    decides y at once): the initial equation x_init = 0 sets x, pre_y_start being kept in the band."""
     level = s.pre_y_start + s.x
     relax = ex.ifelse(set_on, (1.0 - level) / s.T, ex.ifelse(set_off, -level / s.T, 0.0))
-    return ex.der(s.x) - relax, ex.rel(">", level, 0.5)
+    start = ex.ifelse(set_on, 1.0 - s.pre_y_start, ex.ifelse(set_off, -s.pre_y_start, 0.0))
+    return [ex.der(s.x) - relax, s.x_init - (s.x - start)], ex.rel(">", level, 0.5)
 
 
 MEMORY_PARAMETERS = (
@@ -267,21 +272,25 @@ MEMORY_PARAMETERS = (
     Parameter("T", "s", 1e-3, "switching time constant (bound T*ln(2) of the switching delay)",
               min=0.0, min_inclusive=False, faultable=False),
 )
-MEMORY_STATE = Variable("x", "", "memory state: the change of the memory's level since the start (0 or +-1)")
+MEMORY_STATES = (
+    Variable("x", "", "memory state: the change of the memory's level since the start"),
+    Variable("x_init", "", "initial equation of the memory (0 at the start)", given=True),
+)
 
 
 def _hysteresis(s) -> list:
-    rate, on = memory(s, ex.rel(">", s.u, s.uHigh), ex.rel(">", s.uLow, s.u))
-    return [rate, s.y - ex.ifelse(on, s.yHigh, s.yLow)]
+    eqs, on = memory(s, ex.rel(">", s.u, s.uHigh), ex.rel(">", s.uLow, s.u))
+    return eqs + [s.y - ex.ifelse(on, s.yHigh, s.yLow)]
 
 
 Hysteresis = register(define(
     "signal.Hysteresis",
     "Relay with hysteresis (MSL Logical.Hysteresis with the output values yLow/yHigh, 0/1 by default): y "
-    "switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, and holds in between, "
-    "starting from pre_y_start. The memory is the state x: its level relaxes to 1 above uHigh and to 0 below "
-    "uLow with time constant T, so from a settled state y switches at most T*ln(2) after a threshold is "
-    "crossed, and an excursion beyond it shorter than that does not switch it.",
+    "switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, and holds in between; "
+    "it starts at yHigh above uHigh, yLow below uLow, else as pre_y_start says. The memory is the state x: its "
+    "level relaxes to 1 above uHigh and to 0 below uLow with time constant T, so from a settled state y "
+    "switches at most T*ln(2) after a threshold is crossed, and an excursion beyond it shorter than that does "
+    "not switch it.",
     extends=(SISO,),
     parameters=(
         Parameter("uLow", "", 0.0, "switch-off threshold"),
@@ -290,7 +299,7 @@ Hysteresis = register(define(
         Parameter("yHigh", "", 1.0, "output when on"),
         *MEMORY_PARAMETERS,
     ),
-    variables=(MEMORY_STATE,),
+    variables=MEMORY_STATES,
     equations=_hysteresis,
 ))
 
