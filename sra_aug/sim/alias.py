@@ -214,7 +214,8 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
             return False
         table.bind(name, ex.mul(-1.0 / c, rest))
         return True
-    if ex.TIME in ex.free_symbols(rest):
+    if ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest):
+        # an offset is evaluated where no mode exists (the start values): parameters only
         return False
     if len(unknown) == 3:
         if not allow_combo:
