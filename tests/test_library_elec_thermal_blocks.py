@@ -213,3 +213,19 @@ def test_comparisons_math_and_on_off_controller():
     assert np.allclose(r["div.y"], t / 2) and np.allclose(r["abs.y"], np.abs(t - 0.5))
     # on below 0.4 (so from the start), off from 0.6 on (within T*ln 2 = 0.7 ms)
     assert np.all(r["onoff.y"][t < 0.6] == 1.0) and np.all(r["onoff.y"][t > 0.601] == 0.0)
+
+
+def test_pid_initial_state_and_initial_output():
+    # u = 1 constant, k = 2, Ti = 1, Td = 0.1, Nd = 10: x_I = xi_start + t, x_D -> u from xd_start
+    # with time constant Td/Nd = 0.01; y = k*(u + x_I + Nd*(u - x_D))
+    comps = {"c": ("signal.Constant", {"k": 1.0}),
+             "pid": ("signal.PID", {"k": 2.0, "Ti": 1.0, "Td": 0.1, "xi_start": 0.5, "xd_start": 0.2})}
+    r = simulate(build(comps, [["c.y", "pid.u"]], t_end=0.1, interval=0.001, rtol=1e-9, atol=1e-10))
+    x_d = 1.0 - 0.8 * np.exp(-r.time / 0.01)
+    assert np.allclose(r["pid.x_I"], 0.5 + r.time, atol=1e-7)
+    assert np.allclose(r["pid.y"], 2.0 * (1.0 + 0.5 + r.time + 10.0 * (1.0 - x_d)), atol=1e-5)
+    comps["pid"] = ("signal.PID", {"k": 2.0, "Ti": 1.0, "Td": 0.1, "initType": "InitialOutput", "y_start": 5.0})
+    r = simulate(build(comps, [["c.y", "pid.u"]], t_end=0.1, interval=0.001))
+    # the derivative block starts steady (x_D = u) and the integral takes the rest: 2*(1 + x_I) = 5
+    assert r["pid.y"][0] == pytest.approx(5.0) and r["pid.x_D"][0] == pytest.approx(1.0)
+    assert r["pid.x_I"][0] == pytest.approx(1.5)

@@ -2,21 +2,19 @@
 
 ``signal.LimPID`` is MSL's LimPID: P, PI, PD or PID with set-point weights wp, wd, output limits,
 anti-windup tracking (time constant Ni*Ti) and feed-forward. Its initType acts as follows:
-InitialState sets I.y = xi_start and D.x = xd_start; InitialOutput puts the output at y_start
-(an initial equation over the block's states); SteadyState and NoInit leave the states free:
-with the experiment's ``init: steady`` they are settled (der = 0) with every given init kept,
-otherwise they start at xi_start, xd_start.
+as ``signal.controller_init`` says (InitialState: I.y = xi_start, D.x = xd_start; InitialOutput:
+the output at y_start; SteadyState and NoInit: the states free, settled by the experiment's
+``init: steady`` with every given init kept, else starting at 0).
 """
 
 from __future__ import annotations
 
 from sra_aug import expr as ex
-from sra_aug.library.components.signal import SI2SO, SISO, SO
+from sra_aug.library.components.signal import CONTROLLER_INIT, CONTROLLER_INIT_VARIABLES, SI2SO, SISO, SO, controller_init
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
 Sig = "signal"
 
-INIT_TYPES = ("NoInit", "SteadyState", "InitialState", "InitialOutput")
 CONTROLLER_TYPES = ("P", "PI", "PD", "PID")
 
 
@@ -40,12 +38,7 @@ def _lim_pid(s) -> list:
         eqs.append(s.Ti * ex.der(s["I.y"]) - (s.u_s - s.u_m + track))
     else:
         eqs.append(s["I.y"])
-    # initial equations, as given variables that must be 0 at the start (0 throughout where unused)
-    eqs.append(s.I_init - (s["I.y"] - s.xi_start if with_i and init == "InitialState" else 0.0))
-    eqs.append(s.D_init - (s["D.x"] - s.xd_start if with_d and init == "InitialState" else
-                           s["D.y"] if with_d and init == "InitialOutput" else 0.0))
-    eqs.append(s.y_init - (s["gainPID.y"] - s.y_start if init == "InitialOutput" else 0.0))
-    return eqs
+    return eqs + controller_init(s, s["I.y"], s["D.x"], s["D.y"], s["gainPID.y"], with_i, with_d)
 
 
 LimPID = register(define(
@@ -75,11 +68,7 @@ LimPID = register(define(
         Parameter("Nd", "", 10.0, "the higher Nd, the more ideal the derivative block", min=0.0,
                   min_inclusive=False),
         Parameter("kFF", "", 1.0, "gain of the feed-forward input"),
-        Parameter("initType", "", "InitialState", "initialisation: NoInit, SteadyState, InitialState, InitialOutput",
-                  faultable=False, kind="choice", choices=INIT_TYPES),
-        Parameter("xi_start", "", 0.0, "initial value of the integrator state", faultable=False),
-        Parameter("xd_start", "", 0.0, "initial value of the derivative block's state", faultable=False),
-        Parameter("y_start", "", 0.0, "initial value of the output (InitialOutput)", faultable=False),
+        *CONTROLLER_INIT,
     ),
     variables=(
         Variable("controlError", "", "u_s - u_m"),
@@ -88,9 +77,7 @@ LimPID = register(define(
         Variable("D.y", "", "derivative part"),
         Variable("gainPID.y", "", "unlimited controller output without feed-forward"),
         Variable("limiter.u", "", "unlimited output with feed-forward"),
-        Variable("I_init", "", "initial equation of the integrator (0 at the start)", given=True),
-        Variable("D_init", "", "initial equation of the derivative block (0 at the start)", given=True),
-        Variable("y_init", "", "initial equation of the output (0 at the start)", given=True),
+        *CONTROLLER_INIT_VARIABLES,
     ),
     equations=_lim_pid,
 ))

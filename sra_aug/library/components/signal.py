@@ -202,10 +202,48 @@ PI = register(define(
     equations=lambda s: [s.T * ex.der(s.x) - s.u, s.y - s.k * (s.u + s.x)],
 ))
 
+INIT_TYPES = ("NoInit", "SteadyState", "InitialState", "InitialOutput")
+
+#: MSL's initType of the controllers and its start values
+CONTROLLER_INIT = (
+    Parameter("initType", "", "InitialState", "initialisation: NoInit, SteadyState, InitialState, InitialOutput",
+              faultable=False, kind="choice", choices=INIT_TYPES),
+    Parameter("xi_start", "", 0.0, "initial value of the integrator state (InitialState)", faultable=False),
+    Parameter("xd_start", "", 0.0, "initial value of the derivative block's state (InitialState)", faultable=False),
+    Parameter("y_start", "", 0.0, "initial value of the output (InitialOutput)", faultable=False),
+)
+CONTROLLER_INIT_VARIABLES = (
+    Variable("I_init", "", "initial equation of the integrator (0 at the start)", given=True),
+    Variable("D_init", "", "initial equation of the derivative block (0 at the start)", given=True),
+    Variable("y_init", "", "initial equation of the output (0 at the start)", given=True),
+)
+
+
+def controller_init(s, integral, d_state, d_out, output, with_i: bool = True, with_d: bool = True) -> list:
+    """MSL's initType as initial equations of the given variables I_init, D_init, y_init (each 0
+    at the start, 0 throughout where unused): InitialState sets the integral to xi_start and the
+    derivative state to xd_start; InitialOutput sets the output to y_start with the derivative
+    block steady; SteadyState and NoInit leave the states free (for the experiment's init: steady)."""
+    init = s.param("initType")
+    return [
+        s.I_init - (integral - s.xi_start if with_i and init == "InitialState" else 0.0),
+        s.D_init - (d_state - s.xd_start if with_d and init == "InitialState" else
+                    d_out if with_d and init == "InitialOutput" else 0.0),
+        s.y_init - (output - s.y_start if init == "InitialOutput" else 0.0),
+    ]
+
+
+def _pid(s) -> list:
+    d_out = s.Nd * (s.u - s.x_D)
+    y = s.k * (s.u + s.x_I + d_out)
+    return [s.Ti * ex.der(s.x_I) - s.u, s.Td * ex.der(s.x_D) - s.Nd * (s.u - s.x_D), s.y - y] + controller_init(
+        s, s.x_I, s.x_D, d_out, y)
+
+
 PID = register(define(
     "signal.PID",
-    "PID controller: y = k*(u + x_I + Nd*(u - x_D)), Ti*der(x_I) = u, (Td/Nd)*der(x_D) = u - x_D "
-    "(derivative part filtered with time constant Td/Nd).",
+    "PID controller (MSL Continuous.PID): y = k*(u + x_I + Nd*(u - x_D)), Ti*der(x_I) = u, "
+    "(Td/Nd)*der(x_D) = u - x_D (derivative part filtered with time constant Td/Nd); initType as LimPID's.",
     extends=(SISO,),
     parameters=(
         Parameter("k", "", 1.0, "gain"),
@@ -213,16 +251,14 @@ PID = register(define(
         Parameter("Td", "s", 0.1, "derivative time constant", min=0.0, min_inclusive=False),
         Parameter("Nd", "", 10.0, "derivative filter: the derivative acts up to Nd/Td", min=0.0, min_inclusive=False,
                   faultable=False),
+        *CONTROLLER_INIT,
     ),
     variables=(
         Variable("x_I", "", "integral part (state)"),
         Variable("x_D", "", "state of the derivative filter"),
+        *CONTROLLER_INIT_VARIABLES,
     ),
-    equations=lambda s: [
-        s.Ti * ex.der(s.x_I) - s.u,
-        s.Td * ex.der(s.x_D) - s.Nd * (s.u - s.x_D),
-        s.y - s.k * (s.u + s.x_I + s.Nd * (s.u - s.x_D)),
-    ],
+    equations=_pid,
 ))
 
 Limiter = register(define(
