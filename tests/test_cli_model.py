@@ -37,7 +37,8 @@ def test_show_json_is_only_json_with_si_values():
     assert result.exit_code == 0 and result.stderr == ""
     data = json.loads(result.stdout)
     comps = {c["name"]: c for c in data["components"]}
-    assert comps["R1"]["params"] == {"R": 1000.0}
+    assert comps["R1"]["params"] == {"R": 1000.0, "T_ref": 300.15, "alpha": 0.0}  # the defaults of T_ref, alpha
+    assert comps["R1"]["structural"] == {"useHeatPort": False}
     assert comps["C1"]["params"] == {"C": 1e-4} and comps["C1"]["init"] == {"v": 0.0}
     assert data["nodes"][2] == {"domain": "electrical", "ports": ["C1.n", "V1.n", "G.p"]}
     assert data["outputs"] == ["C1.v", "R1.i"]
@@ -49,7 +50,7 @@ def test_show_text_lists_components_and_nodes():
     assert result.exit_code == 0
     lines = result.stdout.splitlines()
     assert lines[0] == "model rc_lowpass: RC low-pass filter"
-    assert any(line.split()[:3] == ["R1", "electrical.Resistor", "R=1000"] for line in lines)
+    assert any(line.split()[:2] == ["R1", "electrical.Resistor"] and "R=1000," in line.split() for line in lines)
     assert any(line.split() == ["n3", "electrical", "C1.n", "V1.n", "G.p"] for line in lines)
 
 
@@ -112,12 +113,13 @@ def test_library_show_prints_the_type_record():
     assert result.exit_code == 0
     assert "Ideal linear resistor" in result.stdout
     assert "| `R` | Ohm | 1.0 | >= 0 |" in result.stdout
-    assert "v - i*R" in result.stdout
+    law = "-i*R*((T_heatPort - T_ref)*alpha + 1) + v"  # v = R*(1 + alpha*(T_heatPort - T_ref))*i
+    assert law in result.stdout
     data = json.loads(runner.invoke(app, ["library", "show", "electrical.Resistor", "--json"]).stdout)
-    assert [p["name"] for p in data["ports"]] == ["p", "n"]
-    assert data["parameters"][0] == {"name": "R", "unit": "Ohm", "default": 1.0, "min": 0.0, "max": None,
+    assert [p["name"] for p in data["ports"]] == ["p", "n", "heatPort"]
+    assert next(p for p in data["parameters"] if p["name"] == "R") == {"name": "R", "unit": "Ohm", "default": 1.0, "min": 0.0, "max": None,
                                      "kind": "real", "faultable": True, "doc": "resistance"}
-    assert "v - i*R" in data["equations"]
+    assert law in data["equations"]
 
 
 def test_library_show_unknown_type_suggests():

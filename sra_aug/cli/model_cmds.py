@@ -58,7 +58,7 @@ def model_summary(resolved) -> dict[str, Any]:
 def _domains(resolved) -> list[str]:
     from sra_aug.library.domains import DOMAINS
 
-    used = {p.domain for c in resolved.components.values() for p in c.type.ports}
+    used = {d for c in resolved.components.values() for d in c.type.domains}
     return [d for d in DOMAINS if d in used]
 
 

@@ -40,6 +40,9 @@ class Port:
     causality: Causality | None = None
     required: bool = False
     default: float | None = None
+    #: a conditional port (MSL's ``if useHeatPort``): always there, used only when the type's
+    #: structural flag says so, and not counted among the type's domains
+    conditional: bool = False
 
     def __post_init__(self) -> None:
         if self.domain not in DOMAINS:
@@ -195,8 +198,8 @@ class ComponentType:
 
     @property
     def domains(self) -> tuple[str, ...]:
-        """The domains of its ports, in port order, without repeats."""
-        return tuple(dict.fromkeys(p.domain for p in self.ports))
+        """The domains of its ports (conditional ones aside), in port order, without repeats."""
+        return tuple(dict.fromkeys(p.domain for p in self.ports if not p.conditional))
 
     @property
     def physical_domains(self) -> tuple[str, ...]:

@@ -28,7 +28,7 @@ OnePort = define(
 )
 
 _HEAT_PORT = dict(
-    ports=(Port("heatPort", "thermal", "conditional heat port (used with useHeatPort = true)"),),
+    ports=(Port("heatPort", "thermal", "conditional heat port (used with useHeatPort = true)", conditional=True),),
     variables=(
         Variable("LossPower", "W", "loss power v*i leaving the component through heatPort"),
         Variable("T_heatPort", "K", "temperature of the device", start=293.15),
