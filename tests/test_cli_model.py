@@ -118,7 +118,7 @@ def test_library_show_prints_the_type_record():
     data = json.loads(runner.invoke(app, ["library", "show", "electrical.Resistor", "--json"]).stdout)
     assert [p["name"] for p in data["ports"]] == ["p", "n", "heatPort"]
     assert next(p for p in data["parameters"] if p["name"] == "R") == {"name": "R", "unit": "Ohm", "default": 1.0, "min": 0.0, "max": None,
-                                     "kind": "real", "faultable": True, "doc": "resistance"}
+                                     "kind": "real", "faultable": True, "doc": "resistance at T_ref"}
     assert law in data["equations"]
 
 
