@@ -36,7 +36,7 @@ def test_values_become_si_and_defaults_fill_in():
         experiment: {t_end: 2 min, max_step: 1 ms}
         """))
     assert r.components["V1"].params == {"V": 10.0, "offset": 0.0, "t_start": 0.1}
-    assert r.components["R1"].params == {"R": 4700.0}
+    assert r.components["R1"].params == {"R": 4700.0, "T_ref": 300.15, "alpha": 0.0}  # defaults fill in
     assert r.components["C1"].params == {"C": 1e-4}
     assert r.components["C1"].init == {"v": 2.0}
     assert r.components["C1"].init_fixed == frozenset({"v"})
