@@ -71,3 +71,12 @@ def test_charging_through_a_diode_is_followed_along_the_trajectory():
     assert r["C1.v"][0] == 0.0
     # the end is the steady state of the resistive circuit
     assert abs(r["RL.v"][-1] - _load_voltage(50.0)) < 1e-6 * 50.0
+
+
+def test_a_loop_without_solution_names_time_unknowns_and_components():
+    from sim_fixtures import NoRoot
+    from sra_aug.errors import SimulationError
+
+    with pytest.raises(SimulationError, match=r"t = 0: a nonlinear algebraic loop does not converge; unknowns and "
+                                              r"equations: n\.y \| .* \| components 'n'"):
+        compile_model(model([comp("n", NoRoot)], [], t_end=1.0)).simulate()

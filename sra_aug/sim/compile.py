@@ -255,7 +255,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
             "blt": lambda: _with_relations(_blocks_text(blocks, states), rels),
         },
         source=source, fns=fns, n_newton=len(newton_blocks),
-        newton_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in newton_blocks],
+        newton_info=[_loop_info(b, flat) for b in newton_blocks],
         newton_start_params=newton_starts,
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
@@ -348,6 +348,14 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
         for port in c.type.ports:
             out += [f"{c.name}.{pv}" for pv in port.variables()]
     return out
+
+
+def _loop_info(b: Newton, flat: FlatSystem) -> str:
+    """A nonlinear loop for messages: its unknowns | its residual equations | the components of
+    its unknowns."""
+    owners = dict.fromkeys(flat.variables.get(v.args[0], "") for v in b.vars)
+    return (", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins)
+            + " | components " + ", ".join(f"'{c}'" for c in owners if c))
 
 
 #: units of source parameters that set no magnitude (timing, frequency, phase, an absolute temperature)
