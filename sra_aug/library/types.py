@@ -296,10 +296,16 @@ class UnknownTypeError(KeyError):
 
 
 class Registry:
-    """All concrete component types, looked up by qualified name (``electrical.Resistor``)."""
+    """All concrete component types, looked up by qualified name (``electrical.Resistor``).
+
+    Beside the library types it holds the user-defined types of the models loaded so far
+    (:mod:`sra_aug.library.user_types`): found by name like any other, but not listed by
+    :meth:`names`, and replaced when a model declares a type of the same name anew.
+    """
 
     def __init__(self) -> None:
         self._types: dict[str, ComponentType] = {}
+        self._user: dict[str, ComponentType] = {}
 
     def register(self, t: ComponentType) -> ComponentType:
         if t.abstract:
@@ -309,11 +315,21 @@ class Registry:
         self._types[t.name] = t
         return t
 
+    def register_user(self, t: ComponentType) -> ComponentType:
+        """Register (or replace) a user-defined type; a library type's name is refused."""
+        if t.name in self._types:
+            raise ValueError(f"{t.name!r} is the name of a library type")
+        self._user[t.name] = t
+        return t
+
+    def is_user(self, name: str) -> bool:
+        return name in self._user
+
     def __contains__(self, name: str) -> bool:
-        return name in self._types
+        return name in self._types or name in self._user
 
     def __getitem__(self, name: str) -> ComponentType:
-        found = self._types.get(name)
+        found = self._types.get(name) or self._user.get(name)
         if found is None:
             hint = difflib.get_close_matches(name, self._types, n=1, cutoff=0.6)
             if not hint:  # try the bare name: 'Resistor' -> 'electrical.Resistor'

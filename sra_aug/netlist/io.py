@@ -13,28 +13,39 @@ from sra_aug.netlist.model import Netlist, SourcePos
 from sra_aug.netlist.xml_io import dump_xml, read_xml
 from sra_aug.netlist.yaml_io import dump_yaml, read_yaml
 
-Format = Literal["yaml", "xml", "ssd", "ssp"]
+Format = Literal["yaml", "xml", "ssd", "ssp", "modelica"]
 
 #: Larger inputs are refused before parsing: a hand-written or generated model is far smaller,
 #: and parsing with positions costs memory proportional to the input.
 MAX_INPUT_BYTES = 20 * 1024 * 1024
 
-_SUFFIXES: dict[str, Format] = {".yaml": "yaml", ".yml": "yaml", ".xml": "xml", ".ssd": "ssd", ".ssp": "ssp"}
+_SUFFIXES: dict[str, Format] = {
+    ".yaml": "yaml", ".yml": "yaml", ".xml": "xml", ".ssd": "ssd", ".ssp": "ssp", ".mo": "modelica",
+}
 
 
 def format_of(path: str | Path) -> Format:
-    """The format implied by a file name; an unknown suffix is an InputError."""
+    """The format implied by a file name (a folder with package.mo is Modelica); an unknown
+    suffix is an InputError."""
+    if Path(path).is_dir() and (Path(path) / "package.mo").is_file():
+        return "modelica"
     suffix = Path(path).suffix.lower()
     if suffix not in _SUFFIXES:
-        raise InputError(f"{path}: unknown model format {suffix or '(no suffix)'!r} (use .yaml, .yml, .xml, .ssd or .ssp)")
+        raise InputError(f"{path}: unknown model format {suffix or '(no suffix)'!r} "
+                         f"(use .yaml, .yml, .xml, .ssd, .ssp or .mo)")
     return _SUFFIXES[suffix]
 
 
-def loads(data: str | bytes, fmt: Format, file: str = "<string>") -> Netlist:
-    """Parse a model from text; positions in errors name ``file``."""
+def loads(data: str | bytes, fmt: Format, file: str = "<string>", model: str | None = None) -> Netlist:
+    """Parse a model from text; positions in errors name ``file``; ``model`` picks the class
+    of a Modelica source."""
     raw = data.encode("utf-8") if isinstance(data, str) else data
     if len(raw) > MAX_INPUT_BYTES:
         raise InputError(f"input is {len(raw)} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=file, line=1, col=1))
+    if fmt == "modelica":  # Modelica source, see docs/modelica.md
+        from sra_aug.netlist import modelica
+
+        return modelica.loads(_text(raw, file), file, model)
     if fmt in ("ssd", "ssp"):  # SSP interchange, see docs/ssp.md
         from sra_aug.netlist import ssp
 
@@ -42,19 +53,29 @@ def loads(data: str | bytes, fmt: Format, file: str = "<string>") -> Netlist:
     if fmt == "xml":
         doc, smap = read_xml(raw, file)
     else:
-        try:
-            text = raw.decode("utf-8")
-        except UnicodeDecodeError as err:
-            line = raw[: err.start].count(b"\n") + 1
-            raise InputError("file is not valid UTF-8", SourcePos(file=file, line=line, col=1)) from None
-        doc, smap = read_yaml(text, file)
+        doc, smap = read_yaml(_text(raw, file), file)
     return to_netlist(doc, smap)
 
 
-def load(path: str | Path) -> Netlist:
-    """Read a model file (YAML or XML by suffix); the netlist keeps its SourceMap in ``_source``."""
+def _text(raw: bytes, file: str) -> str:
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = raw[: err.start].count(b"\n") + 1
+        raise InputError("file is not valid UTF-8", SourcePos(file=file, line=line, col=1)) from None
+
+
+def load(path: str | Path, model: str | None = None) -> Netlist:
+    """Read a model file (YAML, XML, SSP or Modelica by suffix); the netlist keeps its SourceMap
+    in ``_source``. ``model`` picks the class of a Modelica source (else its only model)."""
     fmt = format_of(path)
     name = str(path)
+    if fmt == "modelica":
+        from sra_aug.netlist import modelica
+
+        return modelica.load(path, model)
+    if model is not None:
+        raise InputError(f"{name}: --model picks a class of a Modelica source (.mo), not of a {fmt} file")
     try:
         size = os.stat(path).st_size
         if size > MAX_INPUT_BYTES:
@@ -79,6 +100,8 @@ def dumps(netlist: Netlist, fmt: Format = "yaml") -> str:
         if fmt == "ssp":
             raise InputError("an .ssp archive is binary: save it to a file")
         return ssp.dumps_bytes(netlist, fmt).decode("utf-8")
+    if fmt == "modelica":
+        raise InputError("writing Modelica source is not supported")
     doc = to_document(netlist)
     return dump_xml(doc) if fmt == "xml" else dump_yaml(doc)
 

@@ -162,6 +162,34 @@ class Subsystem(_Strict):
     expose: dict[str, str] = Field(default_factory=dict)
 
 
+class TypeParameter(_Strict):
+    """A parameter of a user-defined type: its SI unit ('' dimensionless) and default value."""
+
+    unit: str = ""
+    default: Union[float, int, str, None] = None
+    doc: str | None = None
+
+
+class TypeVariable(_Strict):
+    """A variable of a user-defined type: its SI unit and default start value."""
+
+    unit: str = ""
+    start: float = 0.0
+    doc: str | None = None
+
+
+class UserType(_Strict):
+    """A component type declared by the model: a library partial it extends, parameters,
+    variables and equations ``lhs = rhs`` in the equation language (docs/user-types.md)."""
+
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    extends: str
+    doc: str | None = None
+    parameters: dict[str, TypeParameter] = Field(default_factory=dict)
+    variables: dict[str, TypeVariable] = Field(default_factory=dict)
+    equations: list[str] = Field(default_factory=list)
+
+
 class Change(_Strict):
     """One editor operation recorded in the model (provenance for `sra diff` and `sra faults`)."""
 
@@ -178,6 +206,7 @@ class Netlist(_Strict):
     sra: int
     model: str
     description: str | None = None
+    types: list[UserType] = Field(default_factory=list)
     components: list[Component] = Field(default_factory=list)
     connections: list[list[str]] = Field(default_factory=list)
     outputs: list[str] = Field(default_factory=list)

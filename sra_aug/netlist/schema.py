@@ -75,12 +75,14 @@ def xsd_schema() -> str:
                 attrs.append(form)
             elif form.kind in ("text", "json", "strings"):
                 _x(choice, "element", name=form.tag, type="xs:string")
-            elif form.kind in ("model", "models"):
+            elif form.kind in ("model", "models", "named"):
                 _x(choice, "element", name=form.tag, type=f"{MODEL_TAGS[form.model]}Type")
             elif form.kind == "dict":
                 _x(choice, "element", name=form.tag, type="entryType")
             else:
                 _x(choice, "element", name=form.tag, type="connectType")
+        if any(model in (f.model for f in field_forms(m) if f.kind == "named") for m in MODEL_TAGS):
+            _x(ctype, "attribute", name="name", type="xs:string", use="required")
         for form in attrs:
             attr = _x(ctype, "attribute", name=form.name, use="required" if form.required else "optional")
             if form.choices:

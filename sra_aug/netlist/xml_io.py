@@ -33,6 +33,9 @@ from sra_aug.netlist.model import (
     SourceMap,
     SourcePos,
     Subsystem,
+    TypeParameter,
+    TypeVariable,
+    UserType,
 )
 from sra_aug.netlist.scalars import format_number, resolve_scalar
 
@@ -43,10 +46,12 @@ TEXT_FIELDS = ("description", "doc")
 MODEL_TAGS: dict[type[BaseModel], str] = {
     Netlist: ROOT_TAG, Component: "component", Experiment: "experiment", Subsystem: "subsystem",
     Fault: "fault", Profile: "profile", Requirement: "requirement", Change: "change",
+    UserType: "type", TypeParameter: "parameter", TypeVariable: "variable",
 }
 ENTRY_TAGS: dict[str, str] = {
     "params": "param", "init": "init", "expose": "expose", "coefficients": "coefficient",
     "outputs": "output", "assertions": "assert", "of": "of", "connections": "connect",
+    "equations": "equation",
 }
 PORT_TAG = "port"
 ROW_TAG = "row"
@@ -58,7 +63,7 @@ class FieldForm:
     """How one model field appears in XML."""
 
     name: str  # the document key (the pydantic alias where there is one)
-    kind: Literal["attr", "text", "dict", "strings", "connections", "models", "model", "json"]
+    kind: Literal["attr", "text", "dict", "strings", "connections", "models", "model", "json", "named"]
     tag: str | None = None  # child tag (entries, repeated models, text or json element)
     verbatim: bool = False  # attribute or entry text is a plain string, never resolved
     model: type[BaseModel] | None = None
@@ -104,6 +109,9 @@ def field_forms(model: type[BaseModel]) -> list[FieldForm]:
             out.append(FieldForm(key, "json", tag=key))
         elif _is_union(ann) and any(typing.get_origin(a) is dict for a in _args(ann)):
             out.append(FieldForm(key, "json", tag=key))
+        elif origin is dict and isinstance(_args(ann)[1], type) and issubclass(_args(ann)[1], BaseModel):
+            item = _args(ann)[1]  # named records: repeated elements with a name attribute
+            out.append(FieldForm(key, "named", tag=MODEL_TAGS[item], model=item))
         elif origin is dict:
             verbatim, _ = _string_only(_args(ann)[1])
             out.append(FieldForm(key, "dict", tag=ENTRY_TAGS[name], verbatim=verbatim))
@@ -172,6 +180,10 @@ def _fill(el: etree._Element, model: type[BaseModel], data: dict[str, Any]) -> N
         elif form.kind == "models":
             for item in value:
                 el.append(_element(form.model, item))
+        elif form.kind == "named":
+            for key, item in value.items():
+                entry = etree.SubElement(el, form.tag, name=key)
+                _fill(entry, form.model, item)
         elif form.kind == "dict":
             for key, v in value.items():
                 entry = etree.SubElement(el, form.tag, name=key)
@@ -315,6 +327,16 @@ class _Reader:
                 i = counters.get(key, 0)
                 counters[key] = i + 1
                 out.setdefault(key, []).append(self.model(child, form.model, path + (key, i)))
+            elif form.kind == "named":
+                name = child.get("name")
+                if name is None:
+                    raise self.error(f"<{child.tag}> needs a name attribute", child)
+                entries = out.setdefault(key, {})
+                if name in entries:
+                    raise self.error(f"duplicate key {name!r}", child)
+                record = self.model(child, form.model, path + (key, name))
+                del record["name"]
+                entries[name] = record
             elif form.kind == "dict":
                 name = child.get("name")
                 if name is None:

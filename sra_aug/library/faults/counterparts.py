@@ -172,23 +172,29 @@ def counterpart(nominal: ComponentType) -> ComponentType:
 def register_counterparts(registry: Registry) -> None:
     """Register the counterpart of every nominal type not yet derived, and its component kinds."""
     for name in registry.names():
-        t = registry[name]
         if name.startswith(PREFIX) or counterpart_name(name) in registry:
             continue
-        registry.register(counterpart(t))
-        for b in behaviours_for(t):
-            key = ("component", b.domain, b.kind)
-            if key not in catalogue.KINDS:
-                catalogue.add(catalogue.FaultKind(
-                    kind=b.kind, fault_class="component", domain=b.domain, discrete=b.discrete, doc=b.doc,
-                    scale_doc=b.scale[2], scale_unit=b.scale[0], scale_default=b.scale[1],
-                ))
-            known = catalogue.KINDS[key]
-            if t.name not in known.applies_to:
-                catalogue.KINDS[key] = catalogue.FaultKind(**{**known.__dict__, "applies_to": (*known.applies_to, t.name)})
+        register_counterpart(registry[name], registry.register)
     if ("component", "any", "parametric") not in catalogue.KINDS:
         catalogue.add(catalogue.FaultKind(
             kind="parametric", fault_class="component", domain="any", discrete=False,
             doc="a fault function (1)-(4) on a faultable parameter of any component",
             scale_doc="typical magnitude of the fault (see the function)", scale_unit="", scale_default=1.0,
         ))
+
+
+def register_counterpart(t: ComponentType, register) -> ComponentType:
+    """Derive and register (by ``register``) the counterpart of ``t``; add ``t`` to the kinds
+    of the behavioural faults that apply to it. Returns the counterpart."""
+    derived = register(counterpart(t))
+    for b in behaviours_for(t):
+        key = ("component", b.domain, b.kind)
+        if key not in catalogue.KINDS:
+            catalogue.add(catalogue.FaultKind(
+                kind=b.kind, fault_class="component", domain=b.domain, discrete=b.discrete, doc=b.doc,
+                scale_doc=b.scale[2], scale_unit=b.scale[0], scale_default=b.scale[1],
+            ))
+        known = catalogue.KINDS[key]
+        if t.name not in known.applies_to:
+            catalogue.KINDS[key] = catalogue.FaultKind(**{**known.__dict__, "applies_to": (*known.applies_to, t.name)})
+    return derived

@@ -1,0 +1,158 @@
+"""What the Modelica reader knows of the MSL, as data: class paths, names, partials, units.
+
+:data:`CLASSES` maps the full path of every MSL v4.0.0 class that has a registry counterpart to
+an :class:`MslClass`: the registry type and the names that differ between the two (the MSL name
+on the left). :data:`PARTIALS` maps the MSL partial models a user model may extend to the
+library partials. :data:`SI_UNITS` is the unit of every ``Modelica.Units.SI`` type (extracted
+from MSL's Units.mo). :data:`PACKAGE_IMPORTS` are the imports MSL packages declare for their
+nested classes, :data:`CONSTANTS` the ``Modelica.Constants`` the reader evaluates.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+
+
+@dataclass(frozen=True)
+class MslClass:
+    """How one MSL class maps onto a registry type.
+
+    ``params``/``ports``/``variables``: MSL name -> registry name where they differ.
+    ``support``: the MSL connector that a ``useSupport=true`` flag adds; it may only be
+    connected to a Fixed flange at position 0, which is what the type assumes without it.
+    ``flags``: other structural flags, accepted only with the value given here (the
+    behaviour the registry type has). ``fixed``: registry structural parameters this class sets.
+    """
+
+    type: str
+    params: dict[str, str] = field(default_factory=dict)
+    ports: dict[str, str] = field(default_factory=dict)
+    variables: dict[str, str] = field(default_factory=dict)
+    support: str | None = None
+    flags: dict[str, object] = field(default_factory=dict)
+    fixed: dict[str, object] = field(default_factory=dict)
+
+
+_EA = "Modelica.Electrical.Analog."
+_ROT = "Modelica.Mechanics.Rotational."
+_TR = "Modelica.Mechanics.Translational."
+_HT = "Modelica.Thermal.HeatTransfer."
+_BL = "Modelica.Blocks."
+_NO_HEAT = {"useHeatPort": False}
+
+CLASSES: dict[str, MslClass] = {
+    _EA + "Basic.Ground": MslClass("electrical.Ground"),
+    _EA + "Basic.Resistor": MslClass("electrical.Resistor", flags=_NO_HEAT),
+    _EA + "Basic.Capacitor": MslClass("electrical.Capacitor"),
+    _EA + "Basic.Inductor": MslClass("electrical.Inductor"),
+    _EA + "Basic.EMF": MslClass("electrical.EMF", support="support"),
+    _EA + "Ideal.IdealDiode": MslClass("electrical.Diode", flags=_NO_HEAT, fixed={"ideal": True}),
+    _EA + "Semiconductors.Diode": MslClass("electrical.Diode", flags=_NO_HEAT, fixed={"ideal": False}),
+    _EA + "Sources.ConstantVoltage": MslClass("electrical.ConstantVoltage"),
+    _EA + "Sources.ConstantCurrent": MslClass("electrical.ConstantCurrent"),
+    _EA + "Sources.StepVoltage": MslClass("electrical.StepVoltage", params={"startTime": "t_start"}),
+    _EA + "Sources.SineVoltage": MslClass("electrical.SineVoltage", params={"startTime": "t_start"}),
+    _EA + "Sources.SignalVoltage": MslClass("electrical.SignalVoltage", ports={"v": "u"}),
+    _EA + "Sources.SignalCurrent": MslClass("electrical.SignalCurrent", ports={"i": "u"}),
+    _EA + "Sensors.VoltageSensor": MslClass("electrical.VoltageSensor", ports={"v": "y"}),
+    _EA + "Sensors.CurrentSensor": MslClass("electrical.CurrentSensor", ports={"i": "y"}),
+    _ROT + "Components.Fixed": MslClass("rotational.Fixed"),
+    _ROT + "Components.Inertia": MslClass("rotational.Inertia"),
+    _ROT + "Components.Spring": MslClass("rotational.Spring"),
+    _ROT + "Components.Damper": MslClass("rotational.Damper", flags=_NO_HEAT),
+    _ROT + "Components.SpringDamper": MslClass("rotational.SpringDamper", flags=_NO_HEAT),
+    _ROT + "Components.IdealGear": MslClass("rotational.IdealGear", support="support"),
+    _ROT + "Components.IdealRollingWheel": MslClass(
+        "rotational.IdealRollingWheel", ports={"flangeR": "flange_a", "flangeT": "flange_b"}),
+    _ROT + "Sources.Torque": MslClass("rotational.Torque", ports={"tau": "u"}, support="support"),
+    _ROT + "Sources.ConstantTorque": MslClass("rotational.ConstantTorque", params={"tau_constant": "tau"},
+                                              support="support"),
+    _ROT + "Sources.TorqueStep": MslClass(
+        "rotational.StepTorque", params={"stepTorque": "tau", "offsetTorque": "offset", "startTime": "t_start"},
+        support="support"),
+    _ROT + "Sensors.AngleSensor": MslClass("rotational.AngleSensor", ports={"phi": "y"}),
+    _ROT + "Sensors.SpeedSensor": MslClass("rotational.SpeedSensor", ports={"w": "y"}),
+    _ROT + "Sensors.TorqueSensor": MslClass("rotational.TorqueSensor", ports={"tau": "y"}),
+    _TR + "Components.Fixed": MslClass("translational.Fixed"),
+    _TR + "Components.Mass": MslClass("translational.Mass"),
+    _TR + "Components.Spring": MslClass("translational.Spring"),
+    _TR + "Components.Damper": MslClass("translational.Damper", flags=_NO_HEAT),
+    _TR + "Components.SpringDamper": MslClass("translational.SpringDamper", flags=_NO_HEAT),
+    _TR + "Sources.Force": MslClass("translational.Force", ports={"f": "u"}, support="support"),
+    _TR + "Sources.ConstantForce": MslClass("translational.ConstantForce", params={"f_constant": "F"},
+                                            support="support"),
+    _TR + "Sources.ForceStep": MslClass(
+        "translational.StepForce", params={"stepForce": "F", "offsetForce": "offset", "startTime": "t_start"},
+        support="support"),
+    _TR + "Sensors.PositionSensor": MslClass("translational.PositionSensor", ports={"s": "y"}),
+    _TR + "Sensors.SpeedSensor": MslClass("translational.SpeedSensor", ports={"v": "y"}),
+    _TR + "Sensors.ForceSensor": MslClass("translational.ForceSensor", ports={"f": "y"}),
+    _HT + "Components.HeatCapacitor": MslClass("thermal.HeatCapacitor"),
+    _HT + "Components.ThermalConductor": MslClass("thermal.ThermalConductor"),
+    _HT + "Sources.FixedTemperature": MslClass("thermal.FixedTemperature"),
+    _HT + "Sources.FixedHeatFlow": MslClass("thermal.FixedHeatFlow"),
+    _HT + "Sources.PrescribedTemperature": MslClass("thermal.PrescribedTemperature", ports={"T": "u"}),
+    _HT + "Sources.PrescribedHeatFlow": MslClass("thermal.PrescribedHeatFlow", ports={"Q_flow": "u"}),
+    _HT + "Sensors.TemperatureSensor": MslClass("thermal.TemperatureSensor", ports={"T": "y"}),
+    _HT + "Sensors.HeatFlowSensor": MslClass("thermal.HeatFlowSensor", ports={"Q_flow": "y"}),
+    _BL + "Sources.Constant": MslClass("signal.Constant"),
+    _BL + "Sources.Step": MslClass("signal.Step", params={"startTime": "start_time"}),
+    _BL + "Sources.Ramp": MslClass("signal.Ramp", params={"startTime": "start_time"}),
+    _BL + "Sources.Sine": MslClass("signal.Sine", params={"startTime": "start_time"}),
+    _BL + "Math.Gain": MslClass("signal.Gain"),
+    _BL + "Math.Add": MslClass("signal.Add"),
+    _BL + "Math.Feedback": MslClass("signal.Feedback"),
+    _BL + "Math.Product": MslClass("signal.Product"),
+    _BL + "Continuous.Integrator": MslClass("signal.Integrator"),
+    _BL + "Continuous.PI": MslClass("signal.PI"),
+    _BL + "Nonlinear.Limiter": MslClass("signal.Limiter"),
+    _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone"),
+}
+
+#: MSL partial models a user model may extend -> the library partial it becomes.
+PARTIALS: dict[str, str] = {
+    _EA + "Interfaces.OnePort": "electrical.OnePort",
+    _EA + "Interfaces.TwoPin": "electrical.TwoPin",
+    _ROT + "Interfaces.PartialTwoFlanges": "rotational.PartialTwoFlanges",
+    _ROT + "Interfaces.PartialCompliant": "rotational.PartialCompliant",
+    _ROT + "Interfaces.PartialCompliantWithRelativeStates": "rotational.PartialCompliantWithRelativeStates",
+    _TR + "Interfaces.PartialTwoFlanges": "translational.PartialTwoFlanges",
+    _TR + "Interfaces.PartialCompliant": "translational.PartialCompliant",
+    _TR + "Interfaces.PartialCompliantWithRelativeStates": "translational.PartialCompliantWithRelativeStates",
+    _HT + "Interfaces.Element1D": "thermal.PartialElement1D",
+    _BL + "Interfaces.SISO": "signal.SISO",
+    _BL + "Interfaces.SO": "signal.SO",
+    _BL + "Interfaces.SI2SO": "signal.SI2SO",
+}
+
+#: Extends clauses that carry no model content (icons), accepted and ignored.
+ICON_PREFIX = "Modelica.Icons."
+
+#: Imports declared by MSL packages, visible in their nested classes: short name -> full path.
+PACKAGE_IMPORTS: dict[str, dict[str, str]] = {
+    "Modelica.Mechanics": {"SI": "Modelica.Units.SI"},
+    "Modelica.Thermal": {"SI": "Modelica.Units.SI"},
+    "Modelica.Electrical": {"SI": "Modelica.Units.SI"},
+}
+
+CONSTANTS: dict[str, float] = {
+    "Modelica.Constants.pi": math.pi,
+    "Modelica.Constants.e": math.e,
+    "Modelica.Constants.g_n": 9.80665,
+}
+
+SI_PACKAGE = "Modelica.Units.SI"
+#: Unit of every Modelica.Units.SI type (name -> unit text), extracted from MSL v4.0.0 Units.mo.
+SI_UNITS: dict[str, str] = json.loads((resources.files(__package__) / "si_units.json").read_text("utf-8"))
+
+
+def known_prefixes() -> frozenset[str]:
+    """Every MSL package path the reader knows (for name lookup relative to ``within``)."""
+    out: set[str] = set()
+    for name in [*CLASSES, *PARTIALS, *CONSTANTS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
+        parts = name.split(".")
+        out.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
+    return frozenset(out)

@@ -1,0 +1,552 @@
+"""Modelica models -> netlists: MSL instances, modifiers, connect equations, the experiment.
+
+The reader maps one model class of a parsed source (see docs/modelica.md for the subset):
+
+- instances of the MSL classes of :data:`classmap.CLASSES` become components of their registry
+  type, MSL names kept (parameters, connectors and variables that the registry names differently
+  are renamed by the class map);
+- modifiers give parameter values (evaluated, with the model's own ``parameter`` declarations,
+  checked against the parameter's unit), ``x(fixed=true, start=v)`` gives the start value of a
+  variable, structural flags are accepted where the registry type has the same behaviour;
+- ``connect`` equations become nodes; a ``support`` connector enabled by ``useSupport=true``
+  must be connected to a fixed flange at 0, which the registry type assumes without one;
+- ``annotation(experiment(...))`` becomes the experiment;
+- models in the same source that extend an MSL partial (:data:`classmap.PARTIALS`) with their
+  own parameters, variables and equations become user-defined types (the ``types:`` records).
+
+Anything else is an InputError ``unsupported: <what>`` at its position: nothing is dropped.
+The result is a netlist document validated by the same path as YAML and XML.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from sra_aug.errors import InputError
+from sra_aug.library import registry
+from sra_aug.library.domains import DOMAINS
+from sra_aug.library.types import ComponentType
+from sra_aug.netlist.build import to_netlist
+from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
+from sra_aug.netlist.modelica import classmap as cm
+from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, to_text
+from sra_aug.netlist.modelica.parse import ParsedFile
+from sra_aug.units import dimension_of
+
+_BUILTIN_TYPES = {"Real", "Integer", "Boolean"}
+#: Variable attributes that change nothing in the results (hints to a tool's state selection).
+_IGNORED_ATTRIBUTES = {"displayUnit", "nominal", "stateSelect", "min", "max", "quantity"}
+_FIXED_TYPES = {"rotational.Fixed": "phi0", "translational.Fixed": "s0"}
+_EXPERIMENT = {"StartTime": "t_start", "StopTime": "t_end", "Tolerance": "rtol", "Interval": "interval"}
+
+
+class _Index:
+    """All classes of the parsed files by full name, and the names they can refer to."""
+
+    def __init__(self, files: list[ParsedFile]) -> None:
+        self.classes: dict[str, tuple[Any, ParsedFile]] = {}
+        for pf in files:
+            for name, cls in pf.classes.items():
+                if cls.type == "package" and name in self.classes:
+                    continue  # a package named again by a file's `within`
+                self.classes[name] = (cls, pf)
+        self.known = cm.known_prefixes()
+
+    def imports(self, scope: str) -> dict[str, tuple[str, Any]]:
+        out: dict[str, tuple[str, Any]] = {k: (v, None) for k, v in cm.PACKAGE_IMPORTS.get(scope, {}).items()}
+        found = self.classes.get(scope)
+        if found is None:
+            return out
+        for key, clause in found[0].imports.items():
+            if key == "*" or getattr(clause, "unqualified", getattr(clause, "unqualfied", False)):
+                raise _unsupported("unqualified import (import A.B.*)", found[1], clause)
+            ref = clause.components[0] if hasattr(clause, "components") else clause
+            out[key] = (dotted(ref), clause)
+        return out
+
+    def lookup(self, name: str, scope: str, pf: ParsedFile, node: Any) -> str:
+        """The full name of a class (or constant) named ``name`` inside class ``scope``."""
+        first, dot, rest = name.partition(".")
+        parts = scope.split(".") if scope else []
+        for k in range(len(parts), -1, -1):
+            here = ".".join(parts[:k])
+            imported = self.imports(here).get(first)
+            if imported is not None:
+                return imported[0] + dot + rest
+            candidate = f"{here}.{first}" if here else first
+            if candidate in self.classes or candidate in self.known:
+                return candidate + dot + rest
+        raise _unsupported(f"unknown class {name!r} (not in this source, and not an MSL class sra maps; "
+                           f"see docs/modelica.md)", pf, node)
+
+
+def _unsupported(what: str, pf: ParsedFile, node: Any, fallback: Any = None) -> InputError:
+    return InputError(f"unsupported: {what}", pf.pos(node, fallback))
+
+
+def _type_name(sym) -> str:
+    return dotted(sym.type) if not isinstance(sym.type, str) else sym.type
+
+
+def _arguments(mod) -> list:
+    return list(mod.arguments) if mod is not None else []
+
+
+def _split_mod(arg, pf: ParsedFile) -> tuple[str, Any, list]:
+    """(name, value expression or None, nested arguments) of one modification argument."""
+    if getattr(arg, "redeclare", False):
+        raise _unsupported("redeclare", pf, arg)
+    em = arg.value
+    if type(em).__name__ != "ElementModification":
+        raise _unsupported(f"modification of kind {type(em).__name__}", pf, arg)
+    name = dotted(em.component)
+    value, nested = None, []
+    for m in em.modifications:
+        if type(m).__name__ == "ClassModification":
+            nested += _arguments(m)
+        else:
+            value = m
+    return name, value, nested
+
+
+class _Reader:
+    def __init__(self, index: _Index, full: str) -> None:
+        self.index = index
+        self.full = full
+        self.cls, self.pf = index.classes[full]
+        self.scope = full
+        self.registry = registry()
+        self.smap = SourceMap(self.pf.file)
+        self.params: dict[str, Any] = {}  # the model's parameters: name -> (symbol, value node)
+        self.values: dict[str, tuple] = {}
+        self.user_types: dict[str, str] = {}  # full class name -> type name
+
+    def pos(self, node: Any, fallback: Any = None) -> SourcePos:
+        return self.pf.pos(node, fallback)
+
+    def mark(self, path: tuple, node: Any, fallback: Any = None) -> None:
+        p = self.pos(node, fallback)
+        self.smap.positions[path] = (p.line, p.col)
+        self.smap.key_positions[path] = (p.line, p.col)
+
+    # -- model parameters ------------------------------------------------------------------
+
+    def unit_of(self, sym, scope: str) -> str | None:
+        """The declared unit of a Real declaration (its SI type or a unit="..." modifier)."""
+        unit = None
+        tname = _type_name(sym)
+        if tname not in _BUILTIN_TYPES:
+            full = self.index.lookup(tname, scope, self.pf, sym.type)
+            pkg, _, short = full.rpartition(".")
+            if pkg != cm.SI_PACKAGE or short not in cm.SI_UNITS:
+                raise _unsupported(f"declaration of type {tname!r} (Real, Integer, Boolean or "
+                                   f"Modelica.Units.SI types)", self.pf, sym.type, sym)
+            unit = cm.SI_UNITS[short]
+        for arg in _arguments(sym.class_modification):
+            name, value, _ = _split_mod(arg, self.pf)
+            if name == "unit" and value is not None and isinstance(getattr(value, "value", None), str):
+                unit = value.value
+        return None if unit in (None, "1") and tname in _BUILTIN_TYPES else unit
+
+    def lookup_value(self, name: str, node: Any) -> tuple:
+        if name in cm.CONSTANTS:
+            return cm.CONSTANTS[name], dimension_of("")
+        imported = self.index.imports(self.scope).get(name)
+        if imported is not None and imported[0] in cm.CONSTANTS:
+            return cm.CONSTANTS[imported[0]], dimension_of("")
+        if name in self.values:
+            if self.values[name] is None:
+                raise Unsupported(f"parameter {name!r} depends on itself", node)
+            return self.values[name]
+        if name not in self.params:
+            raise Unsupported(f"reference to {name!r} (only the model's parameters and Modelica.Constants)", node)
+        sym, expr = self.params[name]
+        if expr is None:
+            raise Unsupported(f"parameter {name!r} without a value", sym)
+        self.values[name] = None
+        value, dim = evaluate(expr, self.lookup_value)
+        unit = self.unit_of(sym, self.scope)
+        declared = dimension_of(unit) if unit else None
+        if declared is not None and dim is not None and dim != declared:
+            raise Unsupported(f"unit mismatch: parameter {name!r} is declared in {unit} but its value is not", expr)
+        self.values[name] = (value, declared if declared is not None else dim)
+        return self.values[name]
+
+    def param_value(self, name: str, node: Any) -> tuple:
+        try:
+            return self.lookup_value(name, node)
+        except Unsupported as err:
+            raise _unsupported(err.message, self.pf, err.node, node) from None
+
+    def value(self, expr: Any) -> tuple:
+        try:
+            return evaluate(expr, self.lookup_value)
+        except Unsupported as err:
+            raise _unsupported(err.message, self.pf, err.node, expr) from None
+
+    # -- the model -------------------------------------------------------------------------
+
+    def read(self) -> Netlist:
+        cls = self.cls
+        self.refuse_sections(cls, "model")
+        for ext in cls.extends:
+            name = self.index.lookup(dotted(ext.component), self.scope, self.pf, ext.component)
+            if not name.startswith(cm.ICON_PREFIX):
+                raise _unsupported(f"extends {name} in a model (only Modelica.Icons.* here; a component "
+                                   f"type extends an MSL partial)", self.pf, ext.component, ext)
+        components, instances = [], []
+        for sym in cls.symbols.values():
+            self.refuse_symbol(sym)
+            if "parameter" in sym.prefixes or "constant" in sym.prefixes:
+                value = None
+                for arg in _arguments(sym.class_modification):
+                    name, v, _ = _split_mod(arg, self.pf)
+                    if name == "value":
+                        value = v
+                    elif name == "fixed" and v is not None and getattr(v, "value", True) is False:
+                        raise _unsupported(f"parameter {sym.name!r} with fixed=false (computed at initialization)",
+                                           self.pf, arg, sym)
+                self.params[sym.name] = (sym, value)
+            else:
+                instances.append(sym)
+        types: list[dict] = []
+        for sym in instances:
+            components.append(self.component(sym, len(components), types))
+        doc: dict[str, Any] = {"sra": FORMAT_VERSION, "model": self.full.rpartition(".")[2]}
+        if cls.comment:
+            doc["description"] = cls.comment
+        if types:
+            doc["types"] = types
+        doc["components"] = [c for c, _ in components]
+        doc["connections"] = self.connections(cls, {c["name"]: info for c, info in components})
+        experiment = self.experiment(cls)
+        if experiment:
+            doc["experiment"] = experiment
+        self.mark((), cls)
+        return to_netlist(doc, self.smap)
+
+    def refuse_sections(self, cls, what: str) -> None:
+        if cls.statements or cls.initial_statements:
+            raise _unsupported(f"algorithm section in {what} {cls.name!r}", self.pf, cls)
+        if cls.initial_equations:
+            raise _unsupported(f"initial equation section in {what} {cls.name!r}", self.pf,
+                               cls.initial_equations[0], cls)
+        if cls.functions:
+            raise _unsupported(f"functions ({', '.join(cls.functions)})", self.pf, cls)
+        for name, inner in cls.classes.items():
+            raise _unsupported(f"class {name!r} declared inside {what} {cls.name!r}", self.pf, inner, cls)
+
+    def refuse_symbol(self, sym) -> None:
+        if any(d is not None and getattr(d, "value", None) is not None for row in sym.dimensions for d in row):
+            raise _unsupported(f"array declaration {sym.name!r}", self.pf, sym)
+        if sym.replaceable:
+            raise _unsupported(f"replaceable {sym.name!r}", self.pf, sym)
+        if sym.inner or sym.outer:
+            raise _unsupported(f"inner/outer {sym.name!r}", self.pf, sym)
+        for prefix in ("input", "output", "flow", "stream", "discrete"):
+            if prefix in sym.prefixes:
+                raise _unsupported(f"{prefix} declaration {sym.name!r} in a model", self.pf, sym)
+
+    # -- components ------------------------------------------------------------------------
+
+    def component(self, sym, i: int, types: list[dict]) -> tuple[dict, dict]:
+        tname = _type_name(sym)
+        path = ("components", i)
+        self.mark(path, sym)
+        self.mark(path + ("name",), sym)
+        self.mark(path + ("type",), sym.type, sym)
+        if tname in _BUILTIN_TYPES:
+            raise _unsupported(f"variable {sym.name!r} in a model (equations belong in a component type)",
+                               self.pf, sym)
+        full = self.index.lookup(tname, self.scope, self.pf, sym.type)
+        if full in cm.CLASSES:
+            mapping = cm.CLASSES[full]
+            rtype = self.registry[mapping.type]
+        elif full in self.index.classes:
+            mapping = cm.MslClass(self.user_type(full, types))
+            rtype = None
+        else:
+            raise _unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
+        comp: dict[str, Any] = {"name": sym.name, "type": mapping.type}
+        params: dict[str, Any] = dict(mapping.fixed)
+        init: dict[str, Any] = {}
+        info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
+        for arg in _arguments(sym.class_modification):
+            name, value, nested = _split_mod(arg, self.pf)
+            self.modifier(sym, info, name, value, nested, arg, init, path, types)
+        if params:
+            comp["params"] = params
+        if init:
+            comp["init"] = init
+        return comp, info
+
+    def _type(self, info: dict, types: list[dict]) -> ComponentType:
+        if info["rtype"] is not None:
+            return info["rtype"]
+        rec = next(t for t in types if t["name"] == info["mapping"].type)
+        return _PendingType(rec)
+
+    def modifier(self, sym, info: dict, name: str, value, nested: list, arg, init: dict, path: tuple,
+                 types: list[dict]) -> None:
+        mapping: cm.MslClass = info["mapping"]
+        rtype = self._type(info, types)
+        if name == mapping_support_flag(mapping):
+            flag, _ = self.value(value)
+            if not isinstance(flag, bool):
+                raise _unsupported(f"{name} takes true or false", self.pf, value, arg)
+            info["support"] = flag
+            return
+        if name in mapping.flags:
+            flag, _ = self.value(value)
+            if flag != mapping.flags[name]:
+                raise _unsupported(f"{name}={str(flag).lower()} on {sym.name!r} ({rtype.name} has the behaviour of "
+                                   f"{name}={str(mapping.flags[name]).lower()})", self.pf, arg, sym)
+            return
+        local = mapping.params.get(name, name)
+        if rtype.has_parameter(local):
+            p = rtype.parameter(local)
+            if nested:
+                raise _unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
+            v, dim = self.value(value)
+            if p.kind == "real" and not isinstance(v, float):
+                raise InputError(f"component {sym.name!r}: parameter {name!r} takes a number, got {v!r}",
+                                 self.pos(value, arg))
+            # A parameter without a unit takes any value, as an MSL Real does (Blocks are unit-free).
+            if p.kind == "real" and dim is not None and p.unit and dim != dimension_of(p.unit):
+                raise InputError(f"component {sym.name!r}: unit mismatch: parameter {name!r} is in "
+                                 f"{p.unit or '1'}, the value given is not", self.pos(value, arg))
+            if p.kind == "integer" and isinstance(v, float) and v.is_integer():
+                v = int(v)
+            info["params"][local] = v
+            self.mark(path + ("params", local), value, arg)
+            return
+        var = mapping.variables.get(name, name)
+        if var in _init_units(rtype):
+            if value is not None:
+                raise _unsupported(f"a binding equation for variable {name!r}", self.pf, value, arg)
+            self.start(sym, rtype, var, nested, arg, init, path)
+            return
+        known = sorted({*(k for k, v in mapping.params.items()), *(p.name for p in rtype.parameters
+                                                                  if p.name not in mapping.params.values())})
+        raise InputError(f"component {sym.name!r}: unknown modifier {name!r} ({rtype.name} has parameters "
+                         f"{', '.join(known) or 'none'})", self.pos(arg, sym))
+
+    def start(self, sym, rtype, var: str, nested: list, arg, init: dict, path: tuple) -> None:
+        start, fixed = None, False
+        for sub in nested:
+            attr, v, deeper = _split_mod(sub, self.pf)
+            if attr == "start":
+                start = self.value(v)
+            elif attr == "fixed":
+                fixed, _ = self.value(v)
+            elif attr not in _IGNORED_ATTRIBUTES:
+                raise _unsupported(f"attribute {attr!r} of {sym.name}.{var}", self.pf, sub, arg)
+        default = _start_of(rtype, var)
+        if not fixed:
+            if start is not None and start[0] != default:
+                raise _unsupported(f"start value of {sym.name}.{var} without fixed=true (a guess; sra fixes "
+                                   f"only initial values given with fixed=true)", self.pf, arg, sym)
+            return
+        value, dim = start if start is not None else (default, None)
+        unit = _init_units(rtype)[var]
+        if dim is not None and unit and dim != dimension_of(unit):
+            raise InputError(f"component {sym.name!r}: unit mismatch: start value of {var!r} is not in {unit}",
+                             self.pos(arg, sym))
+        init[var] = value
+        self.mark(path + ("init", var), arg, sym)
+
+    # -- connections -----------------------------------------------------------------------
+
+    def connections(self, cls, infos: dict[str, dict]) -> list[list[str]]:
+        parent: dict[str, str] = {}
+        order: list[str] = []
+        where: dict[str, Any] = {}
+        supports: set[str] = set()
+
+        def find(x: str) -> str:
+            while parent[x] != x:
+                parent[x] = parent[parent[x]]
+                x = parent[x]
+            return x
+
+        for eq in cls.equations:
+            kind = type(eq).__name__
+            if kind != "ConnectClause":
+                what = {"Equation": "equation other than connect in a model (a law belongs in a component type)",
+                        "ForEquation": "for loop", "WhenEquation": "when clause", "IfEquation": "if equation"}
+                raise _unsupported(what.get(kind, f"{kind} in a model"), self.pf, eq)
+            ends = []
+            for ref in (eq.left, eq.right):
+                text, is_support = self.port_ref(ref, infos, eq)
+                if is_support:
+                    supports.add(text)
+                if text not in parent:
+                    parent[text] = text
+                    order.append(text)
+                    where[text] = eq
+                ends.append(text)
+            parent[find(ends[0])] = find(ends[1])
+        groups: dict[str, list[str]] = {}
+        for ref in order:
+            groups.setdefault(find(ref), []).append(ref)
+        out = []
+        for refs in groups.values():
+            if any(r in supports for r in refs):
+                self.check_support_node(refs, supports, infos, where)
+                refs = [r for r in refs if r not in supports]
+            if len(refs) >= 2:
+                k = len(out)
+                self.mark(("connections", k), where[refs[0]])
+                for j, r in enumerate(refs):
+                    self.mark(("connections", k, j), where[r])
+                out.append(refs)
+        return out
+
+    def port_ref(self, ref, infos: dict[str, dict], eq) -> tuple[str, bool]:
+        text = dotted(ref)
+        head, dot, port = text.partition(".")
+        if not dot:
+            raise _unsupported(f"connection of the model's own connector {text!r}", self.pf, eq)
+        if "." in port:
+            raise _unsupported(f"connection to {text!r} (a connector inside a component's connector)", self.pf, eq)
+        info = infos.get(head)
+        if info is None:
+            raise InputError(f"connect: unknown component {head!r} in {text!r}", self.pos(eq))
+        mapping: cm.MslClass = info["mapping"]
+        if mapping.support is not None and port == mapping.support:
+            if not info["support"]:
+                raise InputError(f"connect: {head!r} has no connector {port!r} (it needs useSupport=true)",
+                                 self.pos(eq))
+            return text, True
+        local = mapping.ports.get(port, port)
+        rtype = info["rtype"]
+        names = [p.name for p in rtype.ports] if rtype is not None else None
+        if names is not None and local not in names:
+            msl = [next((k for k, v in mapping.ports.items() if v == n), n) for n in names]
+            raise InputError(f"connect: {head!r} has no connector {port!r} (it has {', '.join(msl)})", self.pos(eq))
+        return f"{head}.{local}", False
+
+    def check_support_node(self, refs: list[str], supports: set[str], infos: dict[str, dict], where) -> None:
+        for r in refs:
+            if r in supports:
+                continue
+            head = r.partition(".")[0]
+            info = infos[head]
+            offset_name = _FIXED_TYPES.get(info["mapping"].type)
+            if offset_name is not None and float(info["params"].get(offset_name, 0.0)) == 0.0:
+                return
+        first = next(r for r in refs if r in supports)
+        raise _unsupported(f"support connector {first!r} not connected to a fixed flange at position 0 "
+                           f"(sra's types have their support fixed at 0)", self.pf, where[first])
+
+    # -- experiment ------------------------------------------------------------------------
+
+    def experiment(self, cls) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for arg in _arguments(cls.annotation):
+            em = arg.value
+            if type(em).__name__ != "ElementModification" or dotted(em.component) != "experiment":
+                continue
+            for m in em.modifications:
+                for sub in _arguments(m) if type(m).__name__ == "ClassModification" else []:
+                    name, value, _ = _split_mod(sub, self.pf)
+                    key = _EXPERIMENT.get(name)
+                    if key is None:
+                        continue  # tool-specific settings (__Dymola_Algorithm ...)
+                    v, _ = self.value(value)
+                    out[key] = v
+                    self.mark(("experiment", key), sub, cls)
+        return out
+
+    # -- user-defined types ----------------------------------------------------------------
+
+    def user_type(self, full: str, types: list[dict]) -> str:
+        from sra_aug.netlist.modelica.usertype import read_user_type
+
+        if full in self.user_types:
+            return self.user_types[full]
+        name = full.rpartition(".")[2]
+        if any(t["name"] == name for t in types):
+            raise _unsupported(f"two component models named {name!r}", *self.index.classes[full][::-1])
+        rec = read_user_type(self.index, full, len(types), self.smap)
+        types.append(rec)
+        self.user_types[full] = name
+        return name
+
+
+def mapping_support_flag(mapping: cm.MslClass) -> str | None:
+    """The flag that enables a class's support connector (``useSupport``)."""
+    return "useSupport" if mapping.support is not None else None
+
+
+class _PendingType:
+    """What modifier checks need of a user type not built yet: its declared names and units."""
+
+    def __init__(self, rec: dict) -> None:
+        self.rec = rec
+        self.name = rec["name"]
+        self.ports = ()
+
+    def has_parameter(self, name: str) -> bool:
+        return name in self.rec.get("parameters", {})
+
+    def parameter(self, name: str):
+        from sra_aug.library.types import Parameter
+
+        p = self.rec["parameters"][name]
+        return Parameter(name, p.get("unit", ""), p.get("default"), name)
+
+    @property
+    def parameters(self):
+        return [self.parameter(n) for n in self.rec.get("parameters", {})]
+
+
+def _init_units(t) -> dict[str, str]:
+    """Unit of every variable a start value may be given for (variables and port variables)."""
+    if isinstance(t, _PendingType):
+        return {n: v.get("unit", "") for n, v in t.rec.get("variables", {}).items()}
+    out = {v.name: v.unit for v in t.variables}
+    for port in t.ports:
+        d = DOMAINS[port.domain]
+        if not d.is_signal:
+            out[f"{port.name}.{d.across}"] = d.across_unit
+            out[f"{port.name}.{d.through}"] = d.through_unit
+    return out
+
+
+def _start_of(t, var: str) -> float:
+    if isinstance(t, _PendingType):
+        return float(t.rec["variables"][var].get("start", 0.0))
+    return next((v.start for v in t.variables if v.name == var), 0.0)
+
+
+def select(index: _Index, model: str | None, file: str) -> str:
+    """The full name of the model class to read: ``model`` (full or trailing name) or the only one."""
+    models = [n for n, (c, _) in index.classes.items() if c.type in ("model", "block") and not c.partial]
+    if model is not None:
+        found = [n for n in models if n == model or n.endswith("." + model)]
+        if len(found) != 1:
+            listed = ", ".join(models) or "none"
+            what = "no" if not found else "more than one"
+            raise InputError(f"{file}: {what} model class {model!r} (models here: {listed})")
+        return found[0]
+    used = set()
+    for n in models:
+        cls, pf = index.classes[n]
+        for sym in cls.symbols.values():
+            if not isinstance(sym.type, str) and _type_name(sym) not in _BUILTIN_TYPES:
+                try:
+                    used.add(index.lookup(_type_name(sym), n, pf, sym.type))
+                except InputError:
+                    continue
+    top = [n for n in models if n not in used]
+    if len(top) != 1:
+        listed = ", ".join(top) or "none"
+        raise InputError(f"{file}: choose the model to read with --model (candidates: {listed})")
+    return top[0]
+
+
+def read_files(files: list[ParsedFile], model: str | None, file: str) -> Netlist:
+    """The netlist of one model class of the parsed files."""
+    index = _Index(files)
+    return _Reader(index, select(index, model, file)).read()
