@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError
 
 
@@ -28,6 +28,7 @@ def augment(
                                     "components apart (default 1)."),
     trace: bool = typer.Option(False, "--trace", help="Print the model to stderr after each rule."),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Augment a model with faults by domain, class, kind and component, and write it.
 
@@ -51,7 +52,7 @@ def augment(
         rules=split_list(rules),
         bridge_hops=bridge_hops,
     )
-    nominal = load(model)
+    nominal = load(model, model_class)
     resolve(nominal)
 
     def show(rule: str, netlist) -> None:

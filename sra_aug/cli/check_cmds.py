@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError
 
 
@@ -62,6 +62,7 @@ def check(
         None, "--requirements", "-r", help="A YAML file whose requirements: list replaces the model's."
     ),
     as_json: bool = typer.Option(False, "--json", help="Print the outcomes as JSON only."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Simulate MODEL and check its requirements: fulfilled, violated, undecided.
 
@@ -82,7 +83,7 @@ def check(
     from sra_aug.scenario import run
     from sra_aug.sim.result import Result
 
-    netlist = load(model)
+    netlist = load(model, model_class)
     if requirements is not None:
         reqs, source = load_requirements(requirements)
     else:

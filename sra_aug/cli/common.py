@@ -36,6 +36,11 @@ def _root(
     """Systematic fault augmentation of multi-physical system models."""
 
 
+#: ``--model``: the class to read from a Modelica source (docs/modelica.md).
+MODEL_CLASS = typer.Option(None, "--model", help="Model class to read from a Modelica source (.mo or package "
+                           "folder): its full or trailing name; default: the only model in it.")
+
+
 def eprint(*parts: Any) -> None:
     """Print a message to stderr (stdout is reserved for results and --json)."""
     print(*parts, file=sys.stderr)

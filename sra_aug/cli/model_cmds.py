@@ -7,7 +7,7 @@ from typing import Any
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 
 library_app = typer.Typer(
     help="Browse the component library.\n\nExample: sra library list --domain hydr",
@@ -16,11 +16,11 @@ library_app = typer.Typer(
 app.add_typer(library_app, name="library")
 
 
-def _load_resolved(model: Path):
+def _load_resolved(model: Path, model_class: str | None = None):
     from sra_aug.netlist.io import load
     from sra_aug.netlist.resolve import resolve
 
-    netlist = load(model)
+    netlist = load(model, model_class)
     return netlist, resolve(netlist)
 
 
@@ -64,12 +64,15 @@ def _domains(resolved) -> list[str]:
 
 @app.command()
 @guarded
-def validate(model: Path = typer.Argument(..., help="Model file (.yaml, .yml or .xml).")) -> None:
+def validate(
+    model: Path = typer.Argument(..., help="Model file (.yaml, .yml, .xml, .ssd, .ssp or .mo)."),
+    model_class: str = MODEL_CLASS,
+) -> None:
     """Check a model: syntax, types, parameters and units, connections. Exit 0 if it is valid.
 
     Example: sra validate examples/models/rc_lowpass.yaml
     """
-    netlist, resolved = _load_resolved(model)
+    netlist, resolved = _load_resolved(model, model_class)
     if netlist.faults:
         from sra_aug.library.faults.values import carry_faults
 
@@ -83,12 +86,13 @@ def validate(model: Path = typer.Argument(..., help="Model file (.yaml, .yml or 
 def show(
     model: Path = typer.Argument(..., help="Model file (.yaml, .yml or .xml)."),
     as_json: bool = typer.Option(False, "--json", help="Print the resolved model as JSON."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Print a model's components with SI parameter values, its nodes and outputs.
 
     Example: sra show examples/models/rc_lowpass.yaml --json
     """
-    netlist, resolved = _load_resolved(model)
+    netlist, resolved = _load_resolved(model, model_class)
     data = model_summary(resolved)
     if as_json:
         print_json(data)
@@ -114,6 +118,7 @@ def show(
 def convert(
     model: Path = typer.Argument(..., help="Model file to read (.yaml, .yml or .xml)."),
     out: Path = typer.Option(..., "-o", "--output", help="File to write; the format follows its suffix."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Validate a model and write it in canonical form as YAML or XML (lossless both ways).
 
@@ -123,7 +128,7 @@ def convert(
     from sra_aug.netlist.resolve import resolve
 
     format_of(out)
-    netlist = load(model)
+    netlist = load(model, model_class)
     resolve(netlist)
     save(netlist, out)
     eprint(f"wrote {out}")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError, SimulationError
 
 
@@ -58,6 +58,7 @@ def simulate_cmd(
     plot: Path = typer.Option(None, "--plot", help="Plot the kept signals to an image file (.png, .svg, .pdf)."),
     solver: str = typer.Option(None, "--solver", help="BDF (stiff, default), Radau, LSODA, RK45 or DOP853."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary only."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Compile and simulate MODEL; print each kept signal's final, min and max value.
 
@@ -72,7 +73,7 @@ def simulate_cmd(
 
     if out is not None and out.suffix not in (".csv", ".parquet"):
         raise InputError(f"--out {out}: the file must end in .csv or .parquet")
-    netlist = load(model)
+    netlist = load(model, model_class)
     names = _names(variables)
     options = {"solver": solver} if solver else {}
     try:

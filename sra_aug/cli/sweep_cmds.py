@@ -7,15 +7,15 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError
 
 
-def _load_model(path: Path):
+def _load_model(path: Path, model_class: str | None = None):
     from sra_aug.netlist.io import load
     from sra_aug.sweep.evaluate import NetlistModel
 
-    return NetlistModel(load(path))
+    return NetlistModel(load(path, model_class))
 
 
 def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
@@ -97,6 +97,7 @@ def sweep(
     yes: bool = typer.Option(False, "--yes", "-y", help="Run a plan larger than --limit."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or messages."),
     json_out: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Run a fault sweep and write a Figure-17-like table: one row per scenario.
 
@@ -115,7 +116,7 @@ def sweep(
         raise InputError(f"--batch must be 0 (off) or a chunk size, got {batch}")
     if out.suffix not in (".csv", ".parquet"):
         raise InputError(f"--out {out}: the table is .csv or .parquet")
-    smodel = _load_model(model)
+    smodel = _load_model(model, model_class)
     if batch:
         from sra_aug.sweep.evaluate import NetlistModel
 

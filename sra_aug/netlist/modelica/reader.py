@@ -391,9 +391,11 @@ class _Reader:
             groups.setdefault(find(ref), []).append(ref)
         out = []
         for refs in groups.values():
-            if any(r in supports for r in refs):
+            # A connect to a disabled conditional connector (useSupport=false) is removed, as
+            # Modelica says; an enabled one must sit on a fixed flange at 0.
+            if any(r in supports and infos[r.partition(".")[0]]["support"] for r in refs):
                 self.check_support_node(refs, supports, infos, where)
-                refs = [r for r in refs if r not in supports]
+            refs = [r for r in refs if r not in supports]
             if len(refs) >= 2:
                 k = len(out)
                 self.mark(("connections", k), where[refs[0]])
@@ -414,9 +416,6 @@ class _Reader:
             raise InputError(f"connect: unknown component {head!r} in {text!r}", self.pos(eq))
         mapping: cm.MslClass = info["mapping"]
         if mapping.support is not None and port == mapping.support:
-            if not info["support"]:
-                raise InputError(f"connect: {head!r} has no connector {port!r} (it needs useSupport=true)",
-                                 self.pos(eq))
             return text, True
         local = mapping.ports.get(port, port)
         rtype = info["rtype"]
