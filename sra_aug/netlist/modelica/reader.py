@@ -64,7 +64,7 @@ class _Index:
             out[key] = (dotted(ref), clause)
         return out
 
-    def lookup(self, name: str, scope: str, pf: ParsedFile, node: Any) -> str:
+    def lookup(self, name: str, scope: str, pf: ParsedFile, node: Any, fallback: Any = None) -> str:
         """The full name of a class (or constant) named ``name`` inside class ``scope``."""
         first, dot, rest = name.partition(".")
         parts = scope.split(".") if scope else []
@@ -77,7 +77,7 @@ class _Index:
             if candidate in self.classes or candidate in self.known:
                 return candidate + dot + rest
         raise _unsupported(f"unknown class {name!r} (not in this source, and not an MSL class sra maps; "
-                           f"see docs/modelica.md)", pf, node)
+                           f"see docs/modelica.md)", pf, node, fallback)
 
 
 def _unsupported(what: str, pf: ParsedFile, node: Any, fallback: Any = None) -> InputError:
@@ -136,7 +136,7 @@ class _Reader:
         unit = None
         tname = _type_name(sym)
         if tname not in _BUILTIN_TYPES:
-            full = self.index.lookup(tname, scope, self.pf, sym.type)
+            full = self.index.lookup(tname, scope, self.pf, sym.type, sym)
             pkg, _, short = full.rpartition(".")
             if pkg != cm.SI_PACKAGE or short not in cm.SI_UNITS:
                 raise _unsupported(f"declaration of type {tname!r} (Real, Integer, Boolean or "
@@ -209,6 +209,9 @@ class _Reader:
                 self.params[sym.name] = (sym, value)
             else:
                 instances.append(sym)
+        for name, (sym, expr) in self.params.items():
+            if expr is not None:  # every parameter is checked, used or not
+                self.param_value(name, sym)
         types: list[dict] = []
         for sym in instances:
             components.append(self.component(sym, len(components), types))
@@ -258,7 +261,7 @@ class _Reader:
         if tname in _BUILTIN_TYPES:
             raise _unsupported(f"variable {sym.name!r} in a model (equations belong in a component type)",
                                self.pf, sym)
-        full = self.index.lookup(tname, self.scope, self.pf, sym.type)
+        full = self.index.lookup(tname, self.scope, self.pf, sym.type, sym)
         if full in cm.CLASSES:
             mapping = cm.CLASSES[full]
             rtype = self.registry[mapping.type]

@@ -1,0 +1,107 @@
+"""Bad Modelica inputs through the CLI: a located error FILE.mo:LINE:COL, exit 2, nothing written.
+
+Every case is a small model (the line of the offending text is marked ``// <-``); the original
+MSL source of Thermal.HeatTransfer.Examples.TwoMasses, which has an initial equation section,
+is one more case.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from sra_aug.cli import app
+
+runner = CliRunner()
+ROT = "Modelica.Mechanics.Rotational"
+
+CASES = {
+    "syntax error": ("model M\n  Real x\nend M;  // <-\n", "syntax error: missing ';'"),
+    "unknown class": ("model M\n  Rotational.Components.Inertia j;  // <-\nend M;\n", "unsupported: unknown class"),
+    "unknown MSL class": (f"model M\n  {ROT}.Components.Nope j;  // <-\nend M;\n",
+                          "unsupported: class Modelica.Mechanics.Rotational.Components.Nope"),
+    "MSL class sra lacks": (f"model M\n  {ROT}.Components.Clutch c;  // <-\nend M;\n",
+                            "unsupported: class Modelica.Mechanics.Rotational.Components.Clutch"),
+    "algorithm section": ("model M  // <-\n  Real x;\nalgorithm\n  x := 1;\nend M;\n", "unsupported: algorithm"),
+    "when clause": (f"model M\n  {ROT}.Components.Inertia j;\nequation\n  when time > 1 then  // <-\n"
+                    "  end when;\nend M;\n", "unsupported: when clause"),
+    "for loop": (f"model M\n  {ROT}.Components.Inertia j;\nequation\n  for i in 1:2 loop  // <-\n"
+                 "  end for;\nend M;\n", "unsupported: for loop"),
+    "array of components": (f"model M\n  {ROT}.Components.Inertia j[3];  // <-\nend M;\n",
+                            "unsupported: array declaration"),
+    "function": ("model M\n  function f  // <-\n    input Real u;\n    output Real y;\n  algorithm\n    y := u;\n"
+                 "  end f;\nend M;\n", "unsupported"),
+    "replaceable": (f"model M\n  replaceable {ROT}.Components.Inertia j;  // <-\nend M;\n", "unsupported: replaceable"),
+    "redeclare": (f"model M\n  {ROT}.Components.Inertia j(redeclare Real J);  // <-\nend M;\n", "unsupported"),
+    "wrong modifier name": (f"model M\n  {ROT}.Components.Inertia j(Jx=1);  // <-\nend M;\n",
+                            "unknown modifier 'Jx'"),
+    "unit mismatch in a modifier": (f"model M\n  parameter Modelica.Units.SI.Length L = 1;\n"
+                                    f"  {ROT}.Components.Inertia j(J=L);  // <-\nend M;\n", "unit mismatch"),
+    "unit mismatch in a parameter": ("model M\n  import SI = Modelica.Units.SI;\n  parameter SI.Length a = 1;\n"
+                                     "  parameter SI.Mass b = 2;\n  parameter SI.Length c = a + b;  // <-\n"
+                                     f"  {ROT}.Components.Inertia j(J=1);\nend M;\n", "unit mismatch"),
+    "unknown parameter in an expression": (f"model M\n  {ROT}.Components.Inertia j(J=Jx);  // <-\nend M;\n",
+                                           "unsupported: reference to 'Jx'"),
+    "equation in a model": (f"model M\n  {ROT}.Components.Inertia j;\nequation\n  j.w = 1;  // <-\nend M;\n",
+                            "unsupported: equation other than connect"),
+    "unknown connector": (f"model M\n  {ROT}.Components.Inertia j;\n  {ROT}.Components.Fixed f;\nequation\n"
+                          "  connect(j.flange_c, f.flange);  // <-\nend M;\n", "no connector 'flange_c'"),
+    "support on a moving flange": (
+        f"model M\n  {ROT}.Sources.Torque t(useSupport=true);\n  {ROT}.Components.Inertia j;\n"
+        f"  {ROT}.Components.Inertia h;\n  Modelica.Blocks.Sources.Constant k;\nequation\n"
+        "  connect(k.y, t.tau);\n  connect(t.flange, j.flange_a);\n  connect(t.support, h.flange_a);  // <-\nend M;\n",
+        "unsupported: support connector"),
+    "heat port": (f"model M\n  {ROT}.Components.Damper d(useHeatPort=true);  // <-\nend M;\n",
+                  "unsupported: useHeatPort=true"),
+    "start value without fixed": (f"model M\n  {ROT}.Components.Inertia j(w(start=1));  // <-\nend M;\n",
+                                  "unsupported: start value of j.w without fixed=true"),
+    "unqualified import": ("model M\n  import Modelica.Units.SI.*;  // <-\n  parameter Real a = 1;\n"
+                           f"  {ROT}.Components.Inertia j(J=a);\nend M;\n", "unsupported: unqualified import"),
+    "unbalanced user type": (
+        "package P\n  model S  // <-\n    extends Modelica.Mechanics.Translational.Interfaces.PartialCompliant;\n"
+        "    parameter Real c = 1;\n  equation\n  end S;\n  model M\n    S s;\n  end M;\nend P;\n",
+        "is not balanced"),
+    "unknown name in a user equation": (
+        "package P\n  model S\n    extends Modelica.Mechanics.Translational.Interfaces.PartialCompliant;\n"
+        "  equation\n    f = k*s_rel;  // <-\n  end S;\n  model M\n    S s;\n  end M;\nend P;\n",
+        "unknown name 'k'"),
+    "unit mismatch in a user equation": (
+        "package P\n  model S\n    extends Modelica.Mechanics.Translational.Interfaces.PartialCompliant;\n"
+        "    parameter Modelica.Units.SI.TranslationalSpringConstant c = 1;\n  equation\n"
+        "    f = c*s_rel^2;  // <-\n  end S;\n  model M\n    S s;\n  end M;\nend P;\n", "unit mismatch"),
+}
+
+
+def _convert(tmp_path: Path, source: Path):
+    out = tmp_path / "out.yaml"
+    result = runner.invoke(app, ["convert", str(source), "-o", str(out)])
+    return result, out
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_bad_input_is_a_located_error(tmp_path: Path, case: str) -> None:
+    text, fragment = CASES[case]
+    source = tmp_path / "bad.mo"
+    source.write_text(text)
+    line = next(i for i, s in enumerate(text.splitlines(), start=1) if "// <-" in s)
+    result, out = _convert(tmp_path, source)
+    assert result.exit_code == 2, (case, result.stdout, result.stderr)
+    first = result.stderr.splitlines()[0]
+    assert re.match(rf"^{re.escape(str(source))}:{line}:\d+: ", first), (case, first)
+    assert fragment in first, (case, first)
+    assert "Traceback" not in result.stderr
+    assert not out.exists()
+
+
+def test_original_msl_source_with_initial_equations_is_refused(tmp_path: Path) -> None:
+    folder = Path(__file__).parent / "data" / "msl" / "Thermal.HeatTransfer.Examples.TwoMasses"
+    source = tmp_path / "TwoMasses.mo"
+    shutil.copy(folder / "TwoMasses.mo", source)
+    result, out = _convert(tmp_path, source)
+    assert result.exit_code == 2
+    assert result.stderr.startswith(f"{source}:26:3: unsupported: initial equation section")
+    assert not out.exists()
