@@ -184,16 +184,25 @@ def library_list(
 def library_show(
     name: str = typer.Argument(..., help="Qualified type name, e.g. electrical.Resistor."),
     as_json: bool = typer.Option(False, "--json", help="Print JSON."),
+    model: Path = typer.Option(None, "--in", help="A model whose own types (types: section, Modelica component "
+                               "models) are shown too."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Show one component type: doc, ports, parameters (unit, default, bounds), variables, equations.
 
-    Example: sra library show electrical.Resistor
+    Example: sra library show electrical.Resistor; sra library show CubicSpring --in model.yaml
     """
     from sra_aug.errors import InputError
     from sra_aug.library import registry
     from sra_aug.library.reference import type_markdown
     from sra_aug.library.types import UnknownTypeError
 
+    if model is not None:
+        from sra_aug.netlist.io import load
+
+        load(model, model_class)  # registers the model's types
+    elif model_class is not None:
+        raise InputError("--model picks a class of the model given with --in")
     try:
         t = registry()[name]
     except UnknownTypeError as err:

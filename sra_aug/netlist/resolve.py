@@ -187,7 +187,11 @@ class _Resolver:
 
     # -- components ---------------------------------------------------------------------------
 
-    def info(self, type_name: str, at: _At) -> _TypeInfo:
+    def info(self, type_name: str, at: _At, declared: frozenset[str] = frozenset()) -> _TypeInfo:
+        base = type_name.removeprefix("faults.")
+        if self.registry.is_user(type_name) and base not in declared:  # a user type is its model's own
+            raise InputError(f"unknown component type {type_name!r} (a type of another model; declare it under "
+                             f"types:)", at.pos())
         found = self.infos.get(type_name)
         if found is None:
             try:
@@ -201,13 +205,14 @@ class _Resolver:
               overrides: dict[str, dict[str, tuple[Any, SourcePos]]]) -> _Level:
         smap = netlist.source or SourceMap("<model>")
         lv = _Level(prefix, smap)
+        declared = frozenset(t.name for t in netlist.types)
         for i, comp in enumerate(netlist.components):
             path = ("components", i)
             if comp.name in lv.components:
                 raise InputError(f"duplicate component name {comp.name!r}", smap.lookup(path + ("name",)))
             flat = prefix + comp.name
             lv.components[comp.name] = flat
-            self.components[flat] = self.component(comp, flat, path, smap, overrides.pop(flat, {}))
+            self.components[flat] = self.component(comp, flat, path, smap, overrides.pop(flat, {}), declared)
             self.comp_pos[flat] = _At(smap, path)
         for j, sub in enumerate(netlist.subsystems):
             path = ("subsystems", j)
@@ -221,8 +226,8 @@ class _Resolver:
         return lv
 
     def component(self, comp, flat: str, path: tuple, smap: SourceMap,
-                  overrides: dict[str, tuple[Any, SourcePos]]) -> ResolvedComponent:
-        info = self.info(comp.type, _At(smap, path + ("type",)))
+                  overrides: dict[str, tuple[Any, SourcePos]], declared: frozenset[str]) -> ResolvedComponent:
+        info = self.info(comp.type, _At(smap, path + ("type",)), declared)
         params = dict(info.defaults)
         structural = dict(info.structural_defaults)
         given = {k: (v, None) for k, v in comp.params.items()}
