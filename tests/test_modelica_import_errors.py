@@ -1,8 +1,8 @@
 """Bad Modelica inputs through the CLI: a located error FILE.mo:LINE:COL, exit 2, nothing written.
 
 Every case is a small model (the line of the offending text is marked ``// <-``); the original
-MSL source of Thermal.HeatTransfer.Examples.TwoMasses, which has an initial equation section,
-is one more case.
+MSL source of Thermal.HeatTransfer.Examples.TwoMasses, which uses a class the library lacks, is
+one more case.
 """
 
 from __future__ import annotations
@@ -59,6 +59,12 @@ CASES = {
                   "unsupported: useHeatPort=true"),
     "start value without fixed": (f"model M\n  {ROT}.Components.Inertia j(w(start=1));  // <-\nend M;\n",
                                   "unsupported: start value of j.w without fixed=true"),
+    "initial equation for a parameter": (
+        f"model M\n  parameter Real p = 1;\n  {ROT}.Components.Inertia j(J=1);\ninitial equation\n"
+        "  p = 2;  // <-\nend M;\n", "unsupported: initial equation for 'p'"),
+    "fixed=false without an initial equation": (
+        f"model M\n  parameter Real p(fixed=false);  // <-\n  {ROT}.Components.Inertia j(J=1);\nend M;\n",
+        "has fixed=false but no initial equation"),
     "unqualified import": ("model M\n  import Modelica.Units.SI.*;  // <-\n  parameter Real a = 1;\n"
                            f"  {ROT}.Components.Inertia j(J=a);\nend M;\n", "unsupported: unqualified import"),
     "unbalanced user type": (
@@ -97,11 +103,13 @@ def test_bad_input_is_a_located_error(tmp_path: Path, case: str) -> None:
     assert not out.exists()
 
 
-def test_original_msl_source_with_initial_equations_is_refused(tmp_path: Path) -> None:
+def test_original_msl_source_with_a_class_sra_lacks_is_refused(tmp_path: Path) -> None:
+    """Thermal.HeatTransfer.Examples.TwoMasses uses Celsius.TemperatureSensor, not in the library."""
     folder = Path(__file__).parent / "data" / "msl" / "Thermal.HeatTransfer.Examples.TwoMasses"
     source = tmp_path / "TwoMasses.mo"
     shutil.copy(folder / "TwoMasses.mo", source)
     result, out = _convert(tmp_path, source)
     assert result.exit_code == 2
-    assert result.stderr.startswith(f"{source}:26:3: unsupported: initial equation section")
+    assert result.stderr.startswith(f"{source}:12:42: unsupported: class "
+                                    "Modelica.Thermal.HeatTransfer.Celsius.TemperatureSensor")
     assert not out.exists()

@@ -70,3 +70,40 @@ def test_names_and_values_follow_the_source() -> None:
     assert ["damper.flange_b", "fixed.flange"] in netlist.connections
     assert netlist.experiment.t_end == 1.0 and netlist.experiment.interval == 0.001
     assert netlist.source.lookup(("components", 2, "params", "J")).line == 16
+
+
+TWO_MASSES = """\
+within Modelica.Thermal.HeatTransfer.Examples;
+model TwoMassesCore "TwoMasses of MSL v4.0.0 without its two Celsius sensors (ideal: no heat flow)"
+  extends Modelica.Icons.Example;
+  parameter SI.Temperature T_final_K(fixed=false) "Projected final temperature";
+  HeatTransfer.Components.HeatCapacitor mass1(C=15);
+  HeatTransfer.Components.HeatCapacitor mass2(C=15, T(start=273.15, fixed=true));
+  HeatTransfer.Components.ThermalConductor conduction(G=10);
+equation
+  connect(mass1.port, conduction.port_a);
+  connect(conduction.port_b, mass2.port);
+initial equation
+  mass1.T = 373.15;
+  T_final_K = (mass1.T*mass1.C + mass2.T*mass2.C)/(mass1.C + mass2.C);
+  annotation (experiment(StopTime=1.0, Interval=0.001));
+end TwoMassesCore;
+"""
+
+
+def test_thermal_two_masses_with_initial_equations(tmp_path) -> None:
+    """Initial equations: a start value (mass1.T) and a fixed=false parameter computed from start
+    values; the masses then follow the TwoMasses reference result and the closed form."""
+    source = tmp_path / "TwoMassesCore.mo"
+    source.write_text(TWO_MASSES)
+    netlist = load(source)
+    assert netlist.component("mass1").init == {"T": 373.15}
+    folder = DATA / "Thermal.HeatTransfer.Examples.TwoMasses"
+    header, ref = _reference(folder)
+    result = run(netlist, outputs=["mass1.T", "mass2.T"], interval=1e-3)
+    t = ref[:, 0]
+    for k, signal in enumerate(header[1:], start=1):
+        got = np.interp(t, result.time, result[signal])
+        assert np.max(np.abs(got - ref[:, k])) <= TUBE * np.ptp(ref[:, k])
+    closed = 323.15 + 50.0 * np.exp(-10.0 * (2 / 15) * result.time)  # G*(1/C1 + 1/C2) = 4/3 per second
+    assert np.allclose(result["mass1.T"], closed, rtol=0, atol=1e-3)  # 2e-5 of the 50 K range

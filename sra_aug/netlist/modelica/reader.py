@@ -119,6 +119,7 @@ class _Reader:
         self.smap = SourceMap(self.pf.file)
         self.params: dict[str, Any] = {}  # the model's parameters: name -> (symbol, value node)
         self.values: dict[str, tuple] = {}
+        self.initial_params: set[str] = set()  # parameters with fixed=false
         self.user_types: dict[str, str] = {}  # full class name -> type name
 
     def pos(self, node: Any, fallback: Any = None) -> SourcePos:
@@ -160,6 +161,8 @@ class _Reader:
             return self.values[name]
         if name not in self.params:
             raise Unsupported(f"reference to {name!r} (only the model's parameters and Modelica.Constants)", node)
+        if name in self.initial_params:
+            raise Unsupported(f"parameter {name!r} is computed at initialization and cannot be used here", node)
         sym, expr = self.params[name]
         if expr is None:
             raise Unsupported(f"parameter {name!r} without a value", sym)
@@ -188,7 +191,7 @@ class _Reader:
 
     def read(self) -> Netlist:
         cls = self.cls
-        self.refuse_sections(cls, "model")
+        self.refuse_sections(cls, "model", initial=True)
         for ext in cls.extends:
             name = self.index.lookup(dotted(ext.component), self.scope, self.pf, ext.component)
             if not name.startswith(cm.ICON_PREFIX):
@@ -204,8 +207,7 @@ class _Reader:
                     if name == "value":
                         value = v
                     elif name == "fixed" and v is not None and getattr(v, "value", True) is False:
-                        raise _unsupported(f"parameter {sym.name!r} with fixed=false (computed at initialization)",
-                                           self.pf, arg, sym)
+                        self.initial_params.add(sym.name)  # computed by an initial equation
                 self.params[sym.name] = (sym, value)
             else:
                 instances.append(sym)
@@ -221,6 +223,7 @@ class _Reader:
         if types:
             doc["types"] = types
         doc["components"] = [c for c, _ in components]
+        self.initial_equations(cls, components)
         doc["connections"] = self.connections(cls, {c["name"]: info for c, info in components})
         experiment = self.experiment(cls)
         if experiment:
@@ -228,10 +231,10 @@ class _Reader:
         self.mark((), cls)
         return to_netlist(doc, self.smap)
 
-    def refuse_sections(self, cls, what: str) -> None:
+    def refuse_sections(self, cls, what: str, initial: bool = False) -> None:
         if cls.statements or cls.initial_statements:
             raise _unsupported(f"algorithm section in {what} {cls.name!r}", self.pf, cls)
-        if cls.initial_equations:
+        if cls.initial_equations and not initial:
             raise _unsupported(f"initial equation section in {what} {cls.name!r}", self.pf,
                                cls.initial_equations[0], cls)
         if cls.functions:
@@ -358,6 +361,65 @@ class _Reader:
         init[var] = value
         self.mark(path + ("init", var), arg, sym)
 
+    # -- initial equations -----------------------------------------------------------------
+
+    def initial_equations(self, cls, components: list[tuple[dict, dict]]) -> None:
+        """``comp.x = expr`` gives a fixed start value; ``p = expr`` computes a fixed=false
+        parameter from parameters and fixed start values. Nothing else is mapped."""
+        by_name = {c["name"]: (c, info) for c, info in components}
+        done: set[str] = set()
+
+        def known(name: str, node: Any) -> tuple:
+            head, dot, rest = name.partition(".")
+            if dot and head in by_name:
+                comp, info = by_name[head]
+                mapping, rtype = info["mapping"], self._type(info, [])
+                local = mapping.params.get(rest, rest)
+                if local in comp.get("params", {}):
+                    return comp["params"][local], _dim(rtype.parameter(local).unit)
+                if rtype.has_parameter(local) and rtype.parameter(local).default is not None:
+                    return rtype.parameter(local).default, _dim(rtype.parameter(local).unit)
+                var = mapping.variables.get(rest, rest)
+                if var in comp.get("init", {}):
+                    return comp["init"][var], _dim(_init_units(rtype)[var])
+                raise Unsupported(f"{name!r} is not a parameter or a fixed start value", node)
+            if name in done:
+                return self.values[name]
+            return self.lookup_value(name, node)
+
+        for k, eq in enumerate(cls.initial_equations):
+            if type(eq).__name__ != "Equation" or type(eq.left).__name__ != "ComponentRef":
+                raise _unsupported("initial equation other than name = expression", self.pf, eq)
+            target = dotted(eq.left)
+            try:
+                value, dim = evaluate(eq.right, known)
+            except Unsupported as err:
+                raise _unsupported(f"initial equation: {err.message}", self.pf, err.node, eq) from None
+            head, dot, rest = target.partition(".")
+            if not dot and target in self.initial_params and target not in done:
+                unit = self.unit_of(self.params[target][0], self.scope)
+                if unit and dim is not None and dim != dimension_of(unit):
+                    raise _unsupported(f"unit mismatch: {target!r} is in {unit}", self.pf, eq.right, eq)
+                self.values[target] = (value, dim)
+                done.add(target)
+                continue
+            if dot and head in by_name:
+                comp, info = by_name[head]
+                var = info["mapping"].variables.get(rest, rest)
+                units = _init_units(self._type(info, []))
+                if var in units and var not in comp.get("init", {}):
+                    if dim is not None and units[var] and dim != dimension_of(units[var]):
+                        raise _unsupported(f"unit mismatch: {target} is in {units[var]}", self.pf, eq.right, eq)
+                    comp.setdefault("init", {})[var] = value
+                    self.mark(("components", list(by_name).index(head), "init", var), eq)
+                    continue
+            raise _unsupported(f"initial equation for {target!r} (a start value of a component variable not "
+                               f"fixed already, or a parameter with fixed=false)", self.pf, eq)
+        left = sorted(self.initial_params - done)
+        if left:
+            raise _unsupported(f"parameter {left[0]!r} has fixed=false but no initial equation",
+                               self.pf, self.params[left[0]][0])
+
     # -- connections -----------------------------------------------------------------------
 
     def connections(self, cls, infos: dict[str, dict]) -> list[list[str]]:
@@ -474,6 +536,11 @@ class _Reader:
         types.append(rec)
         self.user_types[full] = name
         return name
+
+
+def _dim(unit: str):
+    """The dimension of a registry unit, None (free) for a unit-less one."""
+    return dimension_of(unit) if unit else None
 
 
 def mapping_support_flag(mapping: cm.MslClass) -> str | None:
