@@ -107,3 +107,11 @@ def test_thermal_two_masses_with_initial_equations(tmp_path) -> None:
         assert np.max(np.abs(got - ref[:, k])) <= TUBE * np.ptp(ref[:, k])
     closed = 323.15 + 50.0 * np.exp(-10.0 * (2 / 15) * result.time)  # G*(1/C1 + 1/C2) = 4/3 per second
     assert np.allclose(result["mass1.T"], closed, rtol=0, atol=1e-3)  # 2e-5 of the 50 K range
+
+
+def test_docs_list_every_mapped_class() -> None:
+    from sra_aug.netlist.modelica.classmap import CLASSES, PARTIALS
+
+    text = (Path(__file__).parent.parent / "docs" / "modelica.md").read_text()
+    for name in [*CLASSES, *PARTIALS]:
+        assert f"`{name.removeprefix('Modelica.')}`" in text, name
