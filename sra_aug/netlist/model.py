@@ -153,11 +153,13 @@ class Requirement(_Strict):
 class Subsystem(_Strict):
     """An included model file; its components appear as ``<name>.<component>``.
 
-    ``expose`` maps a port name of this subsystem to an inner port reference.
+    ``expose`` maps a port name of this subsystem to an inner port reference; ``model`` picks
+    the class of a Modelica file (a composed model of an imported source).
     """
 
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
     file: str
+    model: str | None = None  # the class to read when the file is Modelica source
     params: dict[str, ParamValue] = Field(default_factory=dict)
     expose: dict[str, str] = Field(default_factory=dict)
 

@@ -265,20 +265,20 @@ class _Resolver:
         smap = parent.smap
         base = os.path.dirname(smap.file) if smap.file and not smap.file.startswith("<") else "."
         file = os.path.normpath(os.path.join(base, sub.file))
-        real = os.path.realpath(file)
+        real = os.path.realpath(file) + (f"#{sub.model}" if sub.model else "")
         pos = smap.lookup(path + ("file",))
         if real in stack:
             chain = " -> ".join(os.path.basename(s) for s in stack[stack.index(real):] + (real,))
             raise InputError(f"include cycle: {chain}", pos)
         if len(stack) >= MAX_INCLUDE_DEPTH:
             raise InputError(f"subsystems nested deeper than {MAX_INCLUDE_DEPTH}", pos)
-        if not os.path.isfile(file):
+        if not (os.path.isfile(file) or (sub.model and os.path.isdir(file))):
             raise InputError(f"subsystem {sub.name!r}: file {sub.file!r} not found", pos)
         try:
             format_of(file)
         except InputError as err:
             raise InputError(f"subsystem {sub.name!r}: {err.message}", pos) from None
-        inner = load(file)
+        inner = load(file, sub.model)
         prefix = parent.prefix + sub.name + "."
         mine: dict[str, dict[str, tuple[Any, SourcePos]]] = {}
         key_pos: dict[str, SourcePos] = {}

@@ -128,6 +128,15 @@ PARTIALS: dict[str, str] = {
     _BL + "Interfaces.SI2SO": "signal.SI2SO",
 }
 
+#: MSL connector classes a composed model may declare as its own connectors -> their domain.
+CONNECTORS: dict[str, str] = {
+    **{_ROT + f"Interfaces.{n}": "rotational" for n in ("Flange_a", "Flange_b", "Support")},
+    **{_TR + f"Interfaces.{n}": "translational" for n in ("Flange_a", "Flange_b", "Support")},
+    **{_EA + f"Interfaces.{n}": "electrical" for n in ("Pin", "PositivePin", "NegativePin")},
+    **{_HT + f"Interfaces.{n}": "thermal" for n in ("HeatPort", "HeatPort_a", "HeatPort_b")},
+    **{_BL + f"Interfaces.{n}": "signal" for n in ("RealInput", "RealOutput")},
+}
+
 #: Extends clauses that carry no model content (icons), accepted and ignored.
 ICON_PREFIX = "Modelica.Icons."
 
@@ -152,7 +161,7 @@ SI_UNITS: dict[str, str] = json.loads((resources.files(__package__) / "si_units.
 def known_prefixes() -> frozenset[str]:
     """Every MSL package path the reader knows (for name lookup relative to ``within``)."""
     out: set[str] = set()
-    for name in [*CLASSES, *PARTIALS, *CONSTANTS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
+    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
         parts = name.split(".")
         out.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
     return frozenset(out)

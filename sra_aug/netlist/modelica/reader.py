@@ -51,6 +51,7 @@ class _Index:
                     continue  # a package named again by a file's `within`
                 self.classes[name] = (cls, pf)
         self.known = cm.known_prefixes()
+        self.root = "<string>"  # the file or package folder the classes were read from
 
     def imports(self, scope: str) -> dict[str, tuple[str, Any]]:
         out: dict[str, tuple[str, Any]] = {k: (v, None) for k, v in cm.PACKAGE_IMPORTS.get(scope, {}).items()}
@@ -119,7 +120,11 @@ class _Reader:
         self.smap = SourceMap(self.pf.file)
         self.params: dict[str, Any] = {}  # the model's parameters: name -> (symbol, value node)
         self.values: dict[str, tuple] = {}
+        self.overrides: dict[str, tuple] = {}  # parameter values given by the instance of a subsystem
         self.initial_params: set[str] = set()  # parameters with fixed=false
+        self.connectors: dict[str, Any] = {}  # the model's own connectors
+        self.exposed: dict[str, str] = {}  # connector -> the inner port it stands for
+        self.stack: tuple[str, ...] = (full,)  # the classes being read, outermost first
         self.user_types: dict[str, str] = {}  # full class name -> type name
 
     def pos(self, node: Any, fallback: Any = None) -> SourcePos:
@@ -150,6 +155,8 @@ class _Reader:
         return None if unit in (None, "1") and tname in _BUILTIN_TYPES else unit
 
     def lookup_value(self, name: str, node: Any) -> tuple:
+        if name in self.overrides:
+            return self.overrides[name]
         if name in cm.CONSTANTS:
             return cm.CONSTANTS[name], dimension_of("")
         imported = self.index.imports(self.scope).get(name)
@@ -190,6 +197,10 @@ class _Reader:
     # -- the model -------------------------------------------------------------------------
 
     def read(self) -> Netlist:
+        return to_netlist(self.document(), self.smap)
+
+    def document(self) -> dict[str, Any]:
+        """The netlist document of the class (positions go into ``self.smap``)."""
         cls = self.cls
         self.refuse_sections(cls, "model", initial=True)
         for ext in cls.extends:
@@ -209,14 +220,21 @@ class _Reader:
                     elif name == "fixed" and v is not None and getattr(v, "value", True) is False:
                         self.initial_params.add(sym.name)  # computed by an initial equation
                 self.params[sym.name] = (sym, value)
+            elif self.connector_domain(sym) is not None:
+                self.connectors[sym.name] = sym  # the model's own connector: exposed by a subsystem
             else:
                 instances.append(sym)
         for name, (sym, expr) in self.params.items():
             if expr is not None:  # every parameter is checked, used or not
                 self.param_value(name, sym)
         types: list[dict] = []
+        subsystems: list[dict] = []
         for sym in instances:
-            components.append(self.component(sym, len(components), types))
+            full = self.class_of(sym)
+            if full in self.index.classes and is_composed(self.index, full):
+                subsystems.append(self.subsystem(sym, full, len(subsystems)))
+            else:
+                components.append(self.component(sym, len(components), types))
         doc: dict[str, Any] = {"sra": FORMAT_VERSION, "model": self.full.rpartition(".")[2]}
         if cls.comment:
             doc["description"] = cls.comment
@@ -224,12 +242,30 @@ class _Reader:
             doc["types"] = types
         doc["components"] = [c for c, _ in components]
         self.initial_equations(cls, components)
-        doc["connections"] = self.connections(cls, {c["name"]: info for c, info in components})
+        infos = {c["name"]: info for c, info in components}
+        infos.update({sub["name"]: {"subsystem": sub} for sub in subsystems})
+        doc["connections"] = self.connections(cls, infos)
+        if subsystems:
+            doc["subsystems"] = subsystems
         experiment = self.experiment(cls)
         if experiment:
             doc["experiment"] = experiment
         self.mark((), cls)
-        return to_netlist(doc, self.smap)
+        return doc
+
+    def class_of(self, sym) -> str | None:
+        """The full class name of an instance (None for a built-in type)."""
+        tname = _type_name(sym)
+        return None if tname in _BUILTIN_TYPES else self.index.lookup(tname, self.scope, self.pf, sym.type, sym)
+
+    def connector_domain(self, sym) -> str | None:
+        full = self.class_of(sym)
+        return cm.CONNECTORS.get(full) if full is not None else None
+
+    def subsystem(self, sym, full: str, j: int) -> dict[str, Any]:
+        from sra_aug.netlist.modelica.composed import read_subsystem
+
+        return read_subsystem(self, sym, full, ("subsystems", j))
 
     def refuse_sections(self, cls, what: str, initial: bool = False) -> None:
         if cls.statements or cls.initial_statements:
@@ -461,6 +497,14 @@ class _Reader:
             if any(r in supports and infos[r.partition(".")[0]]["support"] for r in refs):
                 self.check_support_node(refs, supports, infos, where)
             refs = [r for r in refs if r not in supports]
+            own = [r for r in refs if r in self.connectors]
+            if own:
+                inner = [r for r in refs if r not in self.connectors]
+                if not inner:
+                    raise _unsupported(f"connector {own[0]!r} joined to no component", self.pf, where[own[0]])
+                for r in own:
+                    self.exposed[r] = inner[0]
+                refs = inner
             if len(refs) >= 2:
                 k = len(out)
                 self.mark(("connections", k), where[refs[0]])
@@ -473,12 +517,20 @@ class _Reader:
         text = dotted(ref)
         head, dot, port = text.partition(".")
         if not dot:
-            raise _unsupported(f"connection of the model's own connector {text!r}", self.pf, eq)
+            if text in self.connectors:
+                return text, False
+            raise InputError(f"connect: unknown connector {text!r}", self.pos(eq))
         if "." in port:
             raise _unsupported(f"connection to {text!r} (a connector inside a component's connector)", self.pf, eq)
         info = infos.get(head)
         if info is None:
             raise InputError(f"connect: unknown component {head!r} in {text!r}", self.pos(eq))
+        if "subsystem" in info:
+            exposed = info["subsystem"].get("expose", {})
+            if port not in exposed:
+                raise InputError(f"connect: {head!r} has no connector {port!r} (it has {', '.join(exposed) or 'none'})",
+                                 self.pos(eq))
+            return text, False
         mapping: cm.MslClass = info["mapping"]
         if mapping.support is not None and port == mapping.support:
             return text, True
@@ -536,6 +588,18 @@ class _Reader:
         types.append(rec)
         self.user_types[full] = name
         return name
+
+
+def is_composed(index: _Index, full: str) -> bool:
+    """True for a user model that is not a component type (it extends no MSL partial)."""
+    cls, pf = index.classes[full]
+    for ext in cls.extends:
+        try:
+            if index.lookup(dotted(ext.component), full, pf, ext.component) in cm.PARTIALS:
+                return False
+        except InputError:
+            return False  # reported where the class is read as a type
+    return True
 
 
 def _dim(unit: str):
@@ -618,4 +682,5 @@ def select(index: _Index, model: str | None, file: str) -> str:
 def read_files(files: list[ParsedFile], model: str | None, file: str) -> Netlist:
     """The netlist of one model class of the parsed files."""
     index = _Index(files)
+    index.root = file
     return _Reader(index, select(index, model, file)).read()

@@ -47,8 +47,7 @@ def read_user_type(index, full: str, i: int, smap: SourceMap) -> dict[str, Any]:
         partial = cm.PARTIALS[name]
         mark(path + ("extends",), ext.component, ext)
     if partial is None:
-        raise _unsupported(f"component model {cls.name!r} extends no MSL partial (composed models are not "
-                           f"imported yet)", pf, cls)
+        raise _unsupported(f"component model {cls.name!r} extends no MSL partial", pf, cls)
     rec: dict[str, Any] = {"name": cls.name, "extends": partial}
     if cls.comment:
         rec["doc"] = cls.comment
