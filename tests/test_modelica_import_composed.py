@@ -69,3 +69,19 @@ def test_unknown_modifier_of_a_subsystem_is_located(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="unknown modifier 'Jx'") as err:
         load(path)
     assert err.value.pos.line == 15
+
+
+def test_package_folder_with_files_within_it(tmp_path: Path) -> None:
+    """A package folder: package.mo (with the package's import) and one file per class."""
+    pkg = tmp_path / "Drives"
+    pkg.mkdir()
+    (pkg / "package.mo").write_text("package Drives\n  import SI = Modelica.Units.SI;\nend Drives;\n")
+    drive, two = SOURCE.split("  model Two")
+    body = drive.split("package Drives\n", 1)[1].replace("    import SI = Modelica.Units.SI;\n", "")
+    (pkg / "Drive.mo").write_text("within Drives;\n" + body)
+    (pkg / "Two.mo").write_text("within Drives;\n  model Two" + two.replace("end Drives;\n", ""))
+    netlist = load(pkg)  # Drives.Two: the only model no other model instantiates
+    assert netlist.model == "Two" and netlist.subsystems[0].file == "."
+    assert load(pkg, "Drive").model == "Drive"
+    result = run(netlist, outputs=["d2.inertia.phi"], interval=1e-3, atol=1e-12)
+    assert np.max(np.abs(result["d2.inertia.phi"] - 0.1 * np.cos(5.0 * result.time))) <= 2e-5

@@ -228,9 +228,14 @@ class NetlistModel:
         return {"text": self.text, "batch": self.batch}
 
     def __setstate__(self, state: dict) -> None:
-        from sra_aug.netlist.model import Netlist
+        from sra_aug.netlist.model import Netlist, SourceMap
 
-        self.__init__(Netlist.model_validate_json(state["text"]), state.get("batch", False))
+        netlist = Netlist.model_validate_json(state["text"])
+        if netlist.types:  # a fresh worker process registers the model's own types
+            from sra_aug.library.user_types import install
+
+            install(netlist.types, SourceMap("<sweep>").lookup)
+        self.__init__(netlist, state.get("batch", False))
 
     def faults(self) -> dict[str, str]:
         """Fault name -> the quantity a sweep varies ('intensity' or 'active')."""

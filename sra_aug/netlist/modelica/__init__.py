@@ -8,12 +8,31 @@ from __future__ import annotations
 from pathlib import Path
 
 
+_PARSED: dict[tuple, list] = {}
+_CACHE_SIZE = 8
+
+
 def load(path: str | Path, model: str | None = None):
-    """The netlist of a model class (``model``: its full or trailing name) in a file or package."""
-    from sra_aug.netlist.modelica.parse import parse_path
+    """The netlist of a model class (``model``: its full or trailing name) in a file or package.
+
+    A source is parsed once per process while it is unchanged (its subsystems read it again).
+    """
+    from sra_aug.netlist.modelica.parse import parse_path, source_files
     from sra_aug.netlist.modelica.reader import read_files
 
-    return read_files(parse_path(path), model, str(path))
+    files = source_files(path)
+    try:
+        key = tuple((str(f.resolve()), f.stat().st_mtime_ns, f.stat().st_size) for f in files)
+    except OSError:
+        key = None
+    parsed = _PARSED.get(key) if key is not None else None
+    if parsed is None:
+        parsed = parse_path(path)
+        if key is not None:
+            if len(_PARSED) >= _CACHE_SIZE:
+                _PARSED.pop(next(iter(_PARSED)))
+            _PARSED[key] = parsed
+    return read_files(parsed, model, str(path))
 
 
 def loads(text: str, file: str = "<string>", model: str | None = None):

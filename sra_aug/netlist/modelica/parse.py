@@ -108,7 +108,8 @@ def source_files(path: str | Path) -> list[Path]:
     files = []
     for root, dirs, names in os.walk(path):
         dirs[:] = sorted(d for d in dirs if (Path(root) / d / "package.mo").is_file())
-        files += [Path(root) / n for n in sorted(names) if n.endswith(".mo")]
+        # package.mo first: it declares the package (its imports) that the other files are `within`
+        files += [Path(root) / n for n in sorted(names, key=lambda n: (n != "package.mo", n)) if n.endswith(".mo")]
         if len(files) > MAX_FILES:
             raise InputError(f"{path}: more than {MAX_FILES} Modelica files")
     return files
