@@ -103,6 +103,8 @@ def test_user_type_survives_yaml_xml_yaml_and_its_counterpart_is_derived() -> No
     first = loads(YAML, "yaml", "cubic.yaml")
     back = loads(dumps(loads(dumps(first, "xml"), "xml", "cubic.xml"), "yaml"), "yaml", "again.yaml")
     assert to_document(back) == to_document(first)
+    via_ssd = loads(dumps(first, "ssd"), "ssd", "cubic.ssd")
+    assert to_document(via_ssd)["types"] == to_document(first)["types"]
     derived = registry()["faults.CubicSpring"]
     names = {p.name for p in derived.parameters}
     assert {"c_function", "c_intensity", "c3_function", "c3_intensity"} <= names

@@ -30,7 +30,7 @@ ANN_WRITTEN = "org.sra-aug.written"      # on a parameter: the value as written 
 ANN_TABLE = "org.sra-aug.table"          # on a parameter: its string value is a table or list as JSON
 
 #: Top-level sections of ours kept in the model annotation (SSP has no counterpart).
-MODEL_SECTIONS = ("outputs", "experiment", "faults", "requirements", "changes")
+MODEL_SECTIONS = ("types", "outputs", "experiment", "faults", "requirements", "changes")
 
 #: Component ``type`` attributes (MIME types) we write.
 COMPONENT_MIME = "application/x-sra-component"

@@ -473,6 +473,20 @@ class _Reader:
             out.append(ports)
         return out
 
+    def user_types(self, records: list, where: etree._Element) -> None:
+        """Register the model's own types (the netlist checks them again with the document)."""
+        from pydantic import TypeAdapter, ValidationError
+
+        from sra_aug.library.user_types import install
+        from sra_aug.netlist.model import UserType
+
+        try:
+            types = TypeAdapter(list[UserType]).validate_python(records)
+        except ValidationError as err:
+            raise self.error(f"annotation {ANN_MODEL!r}: types: {err.errors()[0]['msg']}", where) from None
+        pos = self.pos(where, None)
+        install(types, lambda _path: pos)
+
     # -- document -----------------------------------------------------------------------------
 
     def document(self, root: etree._Element) -> dict[str, Any]:
@@ -484,6 +498,10 @@ class _Reader:
         self.mark(("model",), system, "name")
         if system.get("description") is not None:
             doc["description"] = system.get("description")
+        model = self.ours(root).get(ANN_MODEL)
+        extra = self.json(model) if model is not None else {}
+        if isinstance(extra, dict) and isinstance(extra.get("types"), list):
+            self.user_types(extra["types"], model)  # before the components that use them
         self.system(system, "")
         if self.components:
             doc["components"] = self.components
@@ -492,8 +510,6 @@ class _Reader:
             doc["connections"] = connections
         if self.subsystems:
             doc["subsystems"] = self.subsystems
-        model = self.ours(root).get(ANN_MODEL)
-        extra = self.json(model) if model is not None else {}
         if not isinstance(extra, dict) or set(extra) - set(MODEL_SECTIONS):
             raise self.error(f"annotation {ANN_MODEL!r} holds a JSON object with keys of {', '.join(MODEL_SECTIONS)}", model)
         for key in MODEL_SECTIONS:
