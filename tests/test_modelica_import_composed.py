@@ -85,3 +85,12 @@ def test_package_folder_with_files_within_it(tmp_path: Path) -> None:
     assert load(pkg, "Drive").model == "Drive"
     result = run(netlist, outputs=["d2.inertia.phi"], interval=1e-3, atol=1e-12)
     assert np.max(np.abs(result["d2.inertia.phi"] - 0.1 * np.cos(5.0 * result.time))) <= 2e-5
+
+
+def test_msl_default_that_follows_another_parameter() -> None:
+    """Blocks.Nonlinear.Limiter declares uMin = -uMax: given uMax alone, uMin follows."""
+    text = ("model L\n  Modelica.Blocks.Sources.Sine s(amplitude=5);\n  Modelica.Blocks.Nonlinear.Limiter lim(uMax=2);\n"
+            "equation\n  connect(s.y, lim.u);\nend L;\n")
+    from sra_aug.netlist.modelica import loads as mo_loads
+
+    assert mo_loads(text, "L.mo").component("lim").params == {"uMax": 2.0, "uMin": -2.0}

@@ -25,6 +25,8 @@ class MslClass:
     connected to a Fixed flange at position 0, which is what the type assumes without it.
     ``flags``: other structural flags, accepted only with the value given here (the
     behaviour the registry type has). ``fixed``: registry structural parameters this class sets.
+    ``derived``: MSL defaults that are another parameter's value times a factor
+    (``uMin = -uMax``), applied where the modifiers give the one and not the other.
     """
 
     type: str
@@ -34,6 +36,7 @@ class MslClass:
     support: str | None = None
     flags: dict[str, object] = field(default_factory=dict)
     fixed: dict[str, object] = field(default_factory=dict)
+    derived: dict[str, tuple[str, float]] = field(default_factory=dict)
 
 
 _EA = "Modelica.Electrical.Analog."
@@ -108,8 +111,8 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Math.Product": MslClass("signal.Product"),
     _BL + "Continuous.Integrator": MslClass("signal.Integrator"),
     _BL + "Continuous.PI": MslClass("signal.PI"),
-    _BL + "Nonlinear.Limiter": MslClass("signal.Limiter"),
-    _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone"),
+    _BL + "Nonlinear.Limiter": MslClass("signal.Limiter", derived={"uMin": ("uMax", -1.0)}),
+    _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone", derived={"uMin": ("uMax", -1.0)}),
 }
 
 #: MSL partial models a user model may extend -> the library partial it becomes.

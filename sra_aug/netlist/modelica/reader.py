@@ -316,6 +316,9 @@ class _Reader:
         for arg in _arguments(sym.class_modification):
             name, value, nested = _split_mod(arg, self.pf)
             self.modifier(sym, info, name, value, nested, arg, init, path, types)
+        for target, (source, factor) in mapping.derived.items():
+            if source in params and target not in params:
+                params[target] = factor * params[source]
         if params:
             comp["params"] = params
         if init:
