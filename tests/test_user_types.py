@@ -153,3 +153,30 @@ def test_bad_user_type_is_located(case: str) -> None:
     with pytest.raises(InputError, match=fragment.replace("(", r"\(").replace(")", r"\)")) as err:
         loads(text, "yaml", "m.yaml")
     assert err.value.pos.line == lineno
+
+
+def test_user_two_pin_gets_the_component_faults_of_its_partial_and_they_act() -> None:
+    """A user OnePort (a resistor law written as data) is open-able: at open_active = 1 no current."""
+    text = dedent("""\
+        sra: 1
+        model: divider
+        types:
+          - name: MyResistor
+            extends: electrical.OnePort
+            parameters: {R: {unit: Ohm, default: 1}}
+            equations: ["v = R*i"]
+        components:
+          - {name: V, type: electrical.ConstantVoltage, params: {V: 10}}
+          - {name: R1, type: faults.MyResistor, params: {R: 100}}
+          - {name: G, type: electrical.Ground}
+        connections:
+          - [V.p, R1.p]
+          - [V.n, R1.n, G.p]
+        experiment: {t_end: 0.1}
+        """)
+    netlist = loads(text, "yaml", "divider.yaml")
+    kinds = {p.name for p in registry()["faults.MyResistor"].parameters}
+    assert {"open_active", "short_active", "R_intensity"} <= kinds
+    nominal = run(netlist, outputs=["R1.i"])
+    opened = run(netlist, {"R1.open_active": 1.0}, outputs=["R1.i"])
+    assert np.allclose(nominal["R1.i"], 0.1) and np.allclose(opened["R1.i"], 0.0, atol=1e-12)

@@ -101,9 +101,16 @@ def is_sensor(t) -> bool:
     return t.name.endswith("Sensor") and any(p.name == "y" and p.causality == "output" for p in t.ports)
 
 
+#: Partials whose flow the 'flow' behaviours wrap (see counterparts._flow_partial).
+_FLOW_PARTIALS = frozenset({"electrical.OnePort", "hydraulic.PartialTwoPort"})
+
+
 def behaviours_for(t) -> list[Behaviour]:
     """The behavioural faults that apply to the nominal type ``t``."""
     out = [b for b in BEHAVIOURS if t.name in b.types]
+    if "user" in t.tags and _FLOW_PARTIALS & set(t.extends):
+        # a user-defined two-pin element gets the flow faults of its partial's class (open, short, ...)
+        out += [b for b in BEHAVIOURS if b.mechanism == "flow" and b.domain in t.domains and b not in out]
     if is_sensor(t):
         out += [Behaviour(kind, "output", t.domains[0], discrete, (t.name,), doc, scale, fn, parameters=params)
                 for kind, discrete, doc, scale, fn, params in _SENSOR_BEHAVIOURS]
