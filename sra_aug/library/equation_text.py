@@ -125,19 +125,18 @@ class _Parser:
             return ("if", at, cond, a, self.expression())
         return self.disjunction()
 
-    def disjunction(self) -> Node:
-        node = self.conjunction()
-        while self.peek()[:2] == ("kw", "or"):
+    def _logic(self, word: str, operand: Callable[[], Node]) -> Node:
+        node = operand()
+        while self.peek()[:2] == ("kw", word):
             at = self.take()[2]
-            node = ("or", at, node, self.conjunction())
+            node = (word, at, node, operand())
         return node
 
+    def disjunction(self) -> Node:
+        return self._logic("or", self.conjunction)
+
     def conjunction(self) -> Node:
-        node = self.negation()
-        while self.peek()[:2] == ("kw", "and"):
-            at = self.take()[2]
-            node = ("and", at, node, self.negation())
-        return node
+        return self._logic("and", self.negation)
 
     def negation(self) -> Node:
         at = self.peek()[2]

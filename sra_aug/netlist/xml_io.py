@@ -327,25 +327,19 @@ class _Reader:
                 i = counters.get(key, 0)
                 counters[key] = i + 1
                 out.setdefault(key, []).append(self.model(child, form.model, path + (key, i)))
-            elif form.kind == "named":
+            elif form.kind in ("named", "dict"):
                 name = child.get("name")
                 if name is None:
                     raise self.error(f"<{child.tag}> needs a name attribute", child)
                 entries = out.setdefault(key, {})
                 if name in entries:
                     raise self.error(f"duplicate key {name!r}", child)
-                record = self.model(child, form.model, path + (key, name))
-                del record["name"]
-                entries[name] = record
-            elif form.kind == "dict":
-                name = child.get("name")
-                if name is None:
-                    raise self.error(f"<{child.tag}> needs a name attribute", child)
-                entries = out.setdefault(key, {})
-                if name in entries:
-                    raise self.error(f"duplicate key {name!r}", child)
-                self.mark(path + (key, name), child)
-                entries[name] = self.entry_value(child, form.verbatim)
+                if form.kind == "named":  # a record with its name as an attribute
+                    entries[name] = self.model(child, form.model, path + (key, name))
+                    del entries[name]["name"]
+                else:
+                    self.mark(path + (key, name), child)
+                    entries[name] = self.entry_value(child, form.verbatim)
             elif form.kind == "strings":
                 items = out.setdefault(key, [])
                 self.mark(path + (key, len(items)), child)
