@@ -180,3 +180,59 @@ def test_user_two_pin_gets_the_component_faults_of_its_partial_and_they_act() ->
     nominal = run(netlist, outputs=["R1.i"])
     opened = run(netlist, {"R1.open_active": 1.0}, outputs=["R1.i"])
     assert np.allclose(nominal["R1.i"], 0.1) and np.allclose(opened["R1.i"], 0.0, atol=1e-12)
+
+
+def test_modelica_block_with_a_state_and_a_fixed_start(tmp_path: Path) -> None:
+    """A SISO block with its own state x: der(x) = u - x/T, y = 2*x; x(fixed=true, start=3), u = 0."""
+    source = tmp_path / "L.mo"
+    source.write_text(dedent("""\
+        package L
+          block Leaky "leaky integrator"
+            extends Modelica.Blocks.Interfaces.SISO;
+            parameter Modelica.Units.SI.Time T = 0.5;
+            Real x(start=1);
+          equation
+            der(x) = u - x/T;
+            y = 2*x;
+          end Leaky;
+          model M
+            Modelica.Blocks.Sources.Constant zero(k=0);
+            Leaky leaky(T=0.25, x(fixed=true, start=3));
+          equation
+            connect(zero.y, leaky.u);
+            annotation(experiment(StopTime=1, Tolerance=1e-9));
+          end M;
+        end L;
+        """))
+    netlist = load(source)
+    assert netlist.types[0].variables["x"].start == 1.0 and netlist.component("leaky").init == {"x": 3.0}
+    result = run(netlist, outputs=["leaky.y"], interval=1e-3, atol=1e-12)
+    assert np.max(np.abs(result["leaky.y"] - 6.0 * np.exp(-result.time / 0.25))) <= 1e-4 * 6.0
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("y = if u > 1 then 2 elseif u < -1 then -2 else u", "if u - 1 > 0 then 2 else if -u - 1 > 0 then -2 else u"),
+    ("y = -x^2 + max(a, b)*sin(time)", "sin(time)*max(a, b) - x^2"),  # -x^2 is -(x^2)
+    ("y = not (a > 0 and b >= 1) or c <= 2", None),
+])
+def test_equation_language(text: str, expected: str | None) -> None:
+    from sra_aug import expr as ex
+    from sra_aug.library import equation_text as et
+
+    lhs, rhs = et.parse_equation(text)
+    built = ex.to_str(et.build(rhs, ex.sym))
+    assert et.build(lhs, ex.sym) == ex.sym("y")
+    if expected is not None:
+        assert built == expected
+
+
+@pytest.mark.parametrize("text, offset, fragment", [
+    ("y = x +", 7, "ends too early"), ("y = exec(x)", 4, "unknown function 'exec'"),
+    ("y = x == 1", 6, "no margin"), ("y = x; z", 5, "unexpected character"), ("y = " + "(" * 70 + "x", 64, "nested deeper"),
+])
+def test_equation_language_errors(text: str, offset: int, fragment: str) -> None:
+    from sra_aug.library import equation_text as et
+
+    with pytest.raises(et.EquationError, match=fragment) as err:
+        et.parse_equation(text)
+    assert err.value.offset == offset
