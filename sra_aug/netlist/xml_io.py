@@ -2,8 +2,9 @@
 
 The mapping is derived from the pydantic models (see docs/format.md): a model is an element,
 its scalar fields are attributes, ``description``/``doc`` are text elements, a dictionary is a
-list of ``<param name="R">1 kOhm</param>``-style entries, a list of models is repeated child
-elements, a free-form dictionary (``before``, ``scale_method``) is JSON text. Scalars follow the
+list of ``<param name="R">1 kOhm</param>``-style entries (a dictionary of records: repeated
+elements with a ``name`` attribute, ``<parameter name="c" unit="N/m"/>``), a list of models is
+repeated child elements, a free-form dictionary (``before``, ``scale_method``) is JSON text. Scalars follow the
 YAML 1.2 core rules of :mod:`sra_aug.netlist.scalars`, so YAML <-> XML is lossless.
 
 Reading is hardened: any DOCTYPE is rejected before parsing, entities are never resolved,
