@@ -58,7 +58,10 @@ def read_subsystem(outer, sym, full: str, path: tuple) -> dict[str, Any]:
     overrides: dict[str, tuple] = {}
     for arg in _arguments(sym.class_modification):
         name, value, nested = _split_mod(arg, pf)
-        if nested or value is None or name not in inner.params:
+        if nested:
+            raise _unsupported(f"modifier {name}(...) of a component inside subsystem {sym.name!r} (give the "
+                               f"composed model a parameter for it)", pf, arg, sym)
+        if value is None or name not in inner.params:
             known = ", ".join(sorted(inner.params)) or "none"
             raise InputError(f"subsystem {sym.name!r}: unknown modifier {name!r} (the parameters of "
                              f"{full.rpartition('.')[2]}: {known})", outer.pos(arg, sym))
