@@ -65,6 +65,10 @@ CASES = {
     "fixed=false without an initial equation": (
         f"model M\n  parameter Real p(fixed=false);  // <-\n  {ROT}.Components.Inertia j(J=1);\nend M;\n",
         "has fixed=false but no initial equation"),
+    "conditional component": (f"model M\n  {ROT}.Components.Inertia j(J=2) if false;  // <-\nend M;\n",
+                              "unsupported: conditional declaration 'j'"),
+    "model containing itself": ("package P\n  model A\n    B b;\n  end A;\n  model B\n    A a;  // <-\n  end B;\n"
+                                "  model M\n    A a;\n  end M;\nend P;\n", "contains itself"),
     "unqualified import": ("model M\n  import Modelica.Units.SI.*;  // <-\n  parameter Real a = 1;\n"
                            f"  {ROT}.Components.Inertia j(J=a);\nend M;\n", "unsupported: unqualified import"),
     "unbalanced user type": (

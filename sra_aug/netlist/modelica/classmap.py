@@ -150,10 +150,11 @@ PACKAGE_IMPORTS: dict[str, dict[str, str]] = {
     "Modelica.Electrical": {"SI": "Modelica.Units.SI"},
 }
 
-CONSTANTS: dict[str, float] = {
-    "Modelica.Constants.pi": math.pi,
-    "Modelica.Constants.e": math.e,
-    "Modelica.Constants.g_n": 9.80665,
+#: Modelica.Constants the reader evaluates: (value, unit); pi and e carry no unit, as in MSL.
+CONSTANTS: dict[str, tuple[float, str]] = {
+    "Modelica.Constants.pi": (math.pi, ""),
+    "Modelica.Constants.e": (math.e, ""),
+    "Modelica.Constants.g_n": (9.80665, "m/s2"),
 }
 
 SI_PACKAGE = "Modelica.Units.SI"

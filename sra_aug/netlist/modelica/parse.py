@@ -28,6 +28,7 @@ class ParsedFile:
     file: str
     classes: dict[str, object]
     positions: dict[int, tuple[int, int]] = field(default_factory=dict)
+    conditional: frozenset[int] = frozenset()  # ids of declarations with an `if` condition
     keep: object = None  # the listener: node ids in ``positions`` stay valid while it lives
 
     def pos(self, node: object, fallback: object = None) -> SourcePos:
@@ -73,16 +74,19 @@ def parse_text(text: str, file: str) -> ParsedFile:
     except RecursionError:
         raise InputError("Modelica source nested too deeply", SourcePos(file=file, line=1, col=1)) from None
     positions: dict[int, tuple[int, int]] = {}
+    conditional = set()  # pymoca's AST drops a declaration's condition: it is recorded here
     for ctx, node in listener.ast.items():
         if isinstance(node, (mast.Node, mast.Symbol)) and getattr(ctx, "start", None) is not None:
             positions.setdefault(id(node), (ctx.start.line, ctx.start.column + 1))
+        if isinstance(ctx, ModelicaParser.Component_declarationContext) and ctx.condition_attribute() is not None:
+            conditional.add(id(node))
     builtin = {"Real", "Integer", "Boolean", "String", "StateSelect", "Clock"}
     classes: dict[str, object] = {}
     for name, cls in root.classes.items():
         if name not in builtin:
             classes[name] = cls
             _walk_classes(name, cls, classes)
-    return ParsedFile(file, classes, positions, keep=listener)
+    return ParsedFile(file, classes, positions, frozenset(conditional), keep=listener)
 
 
 def _read(path: Path) -> str:

@@ -157,11 +157,11 @@ class _Reader:
     def lookup_value(self, name: str, node: Any) -> tuple:
         if name in self.overrides:
             return self.overrides[name]
-        if name in cm.CONSTANTS:
-            return cm.CONSTANTS[name], dimension_of("")
         imported = self.index.imports(self.scope).get(name)
-        if imported is not None and imported[0] in cm.CONSTANTS:
-            return cm.CONSTANTS[imported[0]], dimension_of("")
+        full = imported[0] if imported is not None else name
+        if full in cm.CONSTANTS:
+            value, unit = cm.CONSTANTS[full]
+            return value, _dim(unit)
         if name in self.values:
             if self.values[name] is None:
                 raise Unsupported(f"parameter {name!r} depends on itself", node)
@@ -283,6 +283,8 @@ class _Reader:
             raise _unsupported(f"array declaration {sym.name!r}", self.pf, sym)
         if sym.replaceable:
             raise _unsupported(f"replaceable {sym.name!r}", self.pf, sym)
+        if id(sym) in self.pf.conditional:
+            raise _unsupported(f"conditional declaration {sym.name!r} (... if condition)", self.pf, sym)
         if sym.inner or sym.outer:
             raise _unsupported(f"inner/outer {sym.name!r}", self.pf, sym)
         for prefix in ("input", "output", "flow", "stream", "discrete"):
@@ -384,6 +386,8 @@ class _Reader:
                 start = self.value(v)
             elif attr == "fixed":
                 fixed, _ = self.value(v)
+                if not isinstance(fixed, bool):
+                    raise InputError(f"component {sym.name!r}: fixed takes true or false", self.pos(v, sub))
             elif attr not in _IGNORED_ATTRIBUTES:
                 raise _unsupported(f"attribute {attr!r} of {sym.name}.{var}", self.pf, sub, arg)
         default = _start_of(rtype, var)
@@ -676,8 +680,10 @@ def select(index: _Index, model: str | None, file: str) -> str:
                 except InputError:
                     continue
     top = [n for n in models if n not in used]
+    if not models:
+        raise InputError(f"{file}: no model class in this source")
     if len(top) != 1:
-        listed = ", ".join(top) or "none"
+        listed = ", ".join(top) or ", ".join(models)
         raise InputError(f"{file}: choose the model to read with --model (candidates: {listed})")
     return top[0]
 
