@@ -18,9 +18,9 @@ from sra_aug.units import dimension_of
 
 
 def _reader(outer, full: str, overrides: dict[str, tuple]):
-    from sra_aug.netlist.modelica.reader import _Reader
+    from sra_aug.netlist.modelica.reader import ModelReader
 
-    inner = _Reader(outer.index, full)
+    inner = ModelReader(outer.index, full)
     inner.stack = outer.stack + (full,)
     inner.overrides = overrides
     return inner, inner.document()
@@ -29,12 +29,12 @@ def _reader(outer, full: str, overrides: dict[str, tuple]):
 def _changed(before: dict, after: dict, pf, sym) -> dict[str, Any]:
     """Overrides ``<component>.<parameter>`` (and ``<sub>.<...>`` further in) that turn the
     document ``before`` into ``after``."""
-    from sra_aug.netlist.modelica.reader import _unsupported
+    from sra_aug.netlist.modelica.reader import unsupported
 
     out: dict[str, Any] = {}
     for a, b in zip(before.get("components", []), after.get("components", [])):
         if a.get("init") != b.get("init"):
-            raise _unsupported(f"a parameter of {sym.name!r} used in a start value inside it", pf, sym)
+            raise unsupported(f"a parameter of {sym.name!r} used in a start value inside it", pf, sym)
         for key, value in b.get("params", {}).items():
             if a.get("params", {}).get(key) != value:
                 out[f"{a['name']}.{key}"] = value
@@ -47,19 +47,19 @@ def _changed(before: dict, after: dict, pf, sym) -> dict[str, Any]:
 
 def read_subsystem(outer, sym, full: str, path: tuple) -> dict[str, Any]:
     """The subsystem record of instance ``sym`` of the composed class ``full``."""
-    from sra_aug.netlist.modelica.reader import _arguments, _split_mod, _unsupported
+    from sra_aug.netlist.modelica.reader import arguments, split_modifier, unsupported
 
     pf = outer.pf
     if full in outer.stack:
-        raise _unsupported(f"model {full} contains itself", pf, sym)
+        raise unsupported(f"model {full} contains itself", pf, sym)
     if outer.index.root.startswith("<"):
-        raise _unsupported("composed models in a source that is not a file", pf, sym)
+        raise unsupported("composed models in a source that is not a file", pf, sym)
     inner, nominal = _reader(outer, full, {})
     overrides: dict[str, tuple] = {}
-    for arg in _arguments(sym.class_modification):
-        name, value, nested = _split_mod(arg, pf)
+    for arg in arguments(sym.class_modification):
+        name, value, nested = split_modifier(arg, pf)
         if nested:
-            raise _unsupported(f"modifier {name}(...) of a component inside subsystem {sym.name!r} (give the "
+            raise unsupported(f"modifier {name}(...) of a component inside subsystem {sym.name!r} (give the "
                                f"composed model a parameter for it)", pf, arg, sym)
         if value is None or name not in inner.params:
             known = ", ".join(sorted(inner.params)) or "none"

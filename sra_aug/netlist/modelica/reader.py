@@ -25,11 +25,10 @@ from typing import Any
 from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
-from sra_aug.library.types import ComponentType
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
-from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, to_text
+from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate
 from sra_aug.netlist.modelica.parse import ParsedFile
 from sra_aug.units import dimension_of
 
@@ -60,7 +59,7 @@ class _Index:
             return out
         for key, clause in found[0].imports.items():
             if key == "*" or getattr(clause, "unqualified", getattr(clause, "unqualfied", False)):
-                raise _unsupported("unqualified import (import A.B.*)", found[1], clause)
+                raise unsupported("unqualified import (import A.B.*)", found[1], clause)
             ref = clause.components[0] if hasattr(clause, "components") else clause
             out[key] = (dotted(ref), clause)
         return out
@@ -77,11 +76,11 @@ class _Index:
             candidate = f"{here}.{first}" if here else first
             if candidate in self.classes or candidate in self.known:
                 return candidate + dot + rest
-        raise _unsupported(f"unknown class {name!r} (not in this source, and not an MSL class sra maps; "
+        raise unsupported(f"unknown class {name!r} (not in this source, and not an MSL class sra maps; "
                            f"see docs/modelica.md)", pf, node, fallback)
 
 
-def _unsupported(what: str, pf: ParsedFile, node: Any, fallback: Any = None) -> InputError:
+def unsupported(what: str, pf: ParsedFile, node: Any, fallback: Any = None) -> InputError:
     return InputError(f"unsupported: {what}", pf.pos(node, fallback))
 
 
@@ -89,28 +88,28 @@ def _type_name(sym) -> str:
     return dotted(sym.type) if not isinstance(sym.type, str) else sym.type
 
 
-def _arguments(mod) -> list:
+def arguments(mod) -> list:
     return list(mod.arguments) if mod is not None else []
 
 
-def _split_mod(arg, pf: ParsedFile) -> tuple[str, Any, list]:
+def split_modifier(arg, pf: ParsedFile) -> tuple[str, Any, list]:
     """(name, value expression or None, nested arguments) of one modification argument."""
     if getattr(arg, "redeclare", False):
-        raise _unsupported("redeclare", pf, arg)
+        raise unsupported("redeclare", pf, arg)
     em = arg.value
     if type(em).__name__ != "ElementModification":
-        raise _unsupported(f"modification of kind {type(em).__name__}", pf, arg)
+        raise unsupported(f"modification of kind {type(em).__name__}", pf, arg)
     name = dotted(em.component)
     value, nested = None, []
     for m in em.modifications:
         if type(m).__name__ == "ClassModification":
-            nested += _arguments(m)
+            nested += arguments(m)
         else:
             value = m
     return name, value, nested
 
 
-class _Reader:
+class ModelReader:
     def __init__(self, index: _Index, full: str) -> None:
         self.index = index
         self.full = full
@@ -145,11 +144,11 @@ class _Reader:
             full = self.index.lookup(tname, scope, self.pf, sym.type, sym)
             pkg, _, short = full.rpartition(".")
             if pkg != cm.SI_PACKAGE or short not in cm.SI_UNITS:
-                raise _unsupported(f"declaration of type {tname!r} (Real, Integer, Boolean or "
+                raise unsupported(f"declaration of type {tname!r} (Real, Integer, Boolean or "
                                    f"Modelica.Units.SI types)", self.pf, sym.type, sym)
             unit = cm.SI_UNITS[short]
-        for arg in _arguments(sym.class_modification):
-            name, value, _ = _split_mod(arg, self.pf)
+        for arg in arguments(sym.class_modification):
+            name, value, _ = split_modifier(arg, self.pf)
             if name == "unit" and value is not None and isinstance(getattr(value, "value", None), str):
                 unit = value.value
         return None if unit in (None, "1") and tname in _BUILTIN_TYPES else unit
@@ -186,13 +185,13 @@ class _Reader:
         try:
             return self.lookup_value(name, node)
         except Unsupported as err:
-            raise _unsupported(err.message, self.pf, err.node, node) from None
+            raise unsupported(err.message, self.pf, err.node, node) from None
 
     def value(self, expr: Any) -> tuple:
         try:
             return evaluate(expr, self.lookup_value)
         except Unsupported as err:
-            raise _unsupported(err.message, self.pf, err.node, expr) from None
+            raise unsupported(err.message, self.pf, err.node, expr) from None
 
     # -- the model -------------------------------------------------------------------------
 
@@ -206,15 +205,15 @@ class _Reader:
         for ext in cls.extends:
             name = self.index.lookup(dotted(ext.component), self.scope, self.pf, ext.component)
             if not name.startswith(cm.ICON_PREFIX):
-                raise _unsupported(f"extends {name} in a model (only Modelica.Icons.* here; a component "
+                raise unsupported(f"extends {name} in a model (only Modelica.Icons.* here; a component "
                                    f"type extends an MSL partial)", self.pf, ext.component, ext)
         components, instances = [], []
         for sym in cls.symbols.values():
             self.refuse_symbol(sym)
             if "parameter" in sym.prefixes or "constant" in sym.prefixes:
                 value = None
-                for arg in _arguments(sym.class_modification):
-                    name, v, _ = _split_mod(arg, self.pf)
+                for arg in arguments(sym.class_modification):
+                    name, v, _ = split_modifier(arg, self.pf)
                     if name == "value":
                         value = v
                     elif name == "fixed" and v is not None and getattr(v, "value", True) is False:
@@ -269,27 +268,27 @@ class _Reader:
 
     def refuse_sections(self, cls, what: str, initial: bool = False) -> None:
         if cls.statements or cls.initial_statements:
-            raise _unsupported(f"algorithm section in {what} {cls.name!r}", self.pf, cls)
+            raise unsupported(f"algorithm section in {what} {cls.name!r}", self.pf, cls)
         if cls.initial_equations and not initial:
-            raise _unsupported(f"initial equation section in {what} {cls.name!r}", self.pf,
+            raise unsupported(f"initial equation section in {what} {cls.name!r}", self.pf,
                                cls.initial_equations[0], cls)
         if cls.functions:
-            raise _unsupported(f"functions ({', '.join(cls.functions)})", self.pf, cls)
+            raise unsupported(f"functions ({', '.join(cls.functions)})", self.pf, cls)
         for name, inner in cls.classes.items():
-            raise _unsupported(f"class {name!r} declared inside {what} {cls.name!r}", self.pf, inner, cls)
+            raise unsupported(f"class {name!r} declared inside {what} {cls.name!r}", self.pf, inner, cls)
 
     def refuse_symbol(self, sym) -> None:
         if any(d is not None and getattr(d, "value", None) is not None for row in sym.dimensions for d in row):
-            raise _unsupported(f"array declaration {sym.name!r}", self.pf, sym)
+            raise unsupported(f"array declaration {sym.name!r}", self.pf, sym)
         if sym.replaceable:
-            raise _unsupported(f"replaceable {sym.name!r}", self.pf, sym)
+            raise unsupported(f"replaceable {sym.name!r}", self.pf, sym)
         if id(sym) in self.pf.conditional:
-            raise _unsupported(f"conditional declaration {sym.name!r} (... if condition)", self.pf, sym)
+            raise unsupported(f"conditional declaration {sym.name!r} (... if condition)", self.pf, sym)
         if sym.inner or sym.outer:
-            raise _unsupported(f"inner/outer {sym.name!r}", self.pf, sym)
+            raise unsupported(f"inner/outer {sym.name!r}", self.pf, sym)
         for prefix in ("input", "output", "flow", "stream", "discrete"):
             if prefix in sym.prefixes:
-                raise _unsupported(f"{prefix} declaration {sym.name!r} in a model", self.pf, sym)
+                raise unsupported(f"{prefix} declaration {sym.name!r} in a model", self.pf, sym)
 
     # -- components ------------------------------------------------------------------------
 
@@ -300,7 +299,7 @@ class _Reader:
         self.mark(path + ("name",), sym)
         self.mark(path + ("type",), sym.type, sym)
         if tname in _BUILTIN_TYPES:
-            raise _unsupported(f"variable {sym.name!r} in a model (equations belong in a component type)",
+            raise unsupported(f"variable {sym.name!r} in a model (equations belong in a component type)",
                                self.pf, sym)
         full = self.index.lookup(tname, self.scope, self.pf, sym.type, sym)
         if full in cm.CLASSES:
@@ -308,16 +307,16 @@ class _Reader:
             rtype = self.registry[mapping.type]
         elif full in self.index.classes:
             mapping = cm.MslClass(self.user_type(full, types))
-            rtype = None
+            rtype = _PendingType(next(t for t in types if t["name"] == mapping.type))
         else:
-            raise _unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
+            raise unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
         comp: dict[str, Any] = {"name": sym.name, "type": mapping.type}
         params: dict[str, Any] = dict(mapping.fixed)
         init: dict[str, Any] = {}
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
-        for arg in _arguments(sym.class_modification):
-            name, value, nested = _split_mod(arg, self.pf)
-            self.modifier(sym, info, name, value, nested, arg, init, path, types)
+        for arg in arguments(sym.class_modification):
+            name, value, nested = split_modifier(arg, self.pf)
+            self.modifier(sym, info, name, value, nested, arg, init, path)
         for target, (source, factor) in mapping.derived.items():
             if source in params and target not in params:
                 params[target] = factor * params[source]
@@ -327,33 +326,26 @@ class _Reader:
             comp["init"] = init
         return comp, info
 
-    def _type(self, info: dict, types: list[dict]) -> ComponentType:
-        if info["rtype"] is not None:
-            return info["rtype"]
-        rec = next(t for t in types if t["name"] == info["mapping"].type)
-        return _PendingType(rec)
-
-    def modifier(self, sym, info: dict, name: str, value, nested: list, arg, init: dict, path: tuple,
-                 types: list[dict]) -> None:
+    def modifier(self, sym, info: dict, name: str, value, nested: list, arg, init: dict, path: tuple) -> None:
         mapping: cm.MslClass = info["mapping"]
-        rtype = self._type(info, types)
-        if name == mapping_support_flag(mapping):
+        rtype = info["rtype"]
+        if mapping.support is not None and name == "useSupport":
             flag, _ = self.value(value)
             if not isinstance(flag, bool):
-                raise _unsupported(f"{name} takes true or false", self.pf, value, arg)
+                raise unsupported(f"{name} takes true or false", self.pf, value, arg)
             info["support"] = flag
             return
         if name in mapping.flags:
             flag, _ = self.value(value)
             if flag != mapping.flags[name]:
-                raise _unsupported(f"{name}={str(flag).lower()} on {sym.name!r} ({rtype.name} has the behaviour of "
+                raise unsupported(f"{name}={str(flag).lower()} on {sym.name!r} ({rtype.name} has the behaviour of "
                                    f"{name}={str(mapping.flags[name]).lower()})", self.pf, arg, sym)
             return
         local = mapping.params.get(name, name)
         if rtype.has_parameter(local):
             p = rtype.parameter(local)
             if nested:
-                raise _unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
+                raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
             v, dim = self.value(value)
             if p.kind == "real" and not isinstance(v, float):
                 raise InputError(f"component {sym.name!r}: parameter {name!r} takes a number, got {v!r}",
@@ -370,7 +362,7 @@ class _Reader:
         var = mapping.variables.get(name, name)
         if var in _init_units(rtype):
             if value is not None:
-                raise _unsupported(f"a binding equation for variable {name!r}", self.pf, value, arg)
+                raise unsupported(f"a binding equation for variable {name!r}", self.pf, value, arg)
             self.start(sym, rtype, var, nested, arg, init, path)
             return
         known = sorted({*(k for k, v in mapping.params.items()), *(p.name for p in rtype.parameters
@@ -381,7 +373,7 @@ class _Reader:
     def start(self, sym, rtype, var: str, nested: list, arg, init: dict, path: tuple) -> None:
         start, fixed = None, False
         for sub in nested:
-            attr, v, deeper = _split_mod(sub, self.pf)
+            attr, v, _ = split_modifier(sub, self.pf)
             if attr == "start":
                 start = self.value(v)
             elif attr == "fixed":
@@ -389,11 +381,11 @@ class _Reader:
                 if not isinstance(fixed, bool):
                     raise InputError(f"component {sym.name!r}: fixed takes true or false", self.pos(v, sub))
             elif attr not in _IGNORED_ATTRIBUTES:
-                raise _unsupported(f"attribute {attr!r} of {sym.name}.{var}", self.pf, sub, arg)
+                raise unsupported(f"attribute {attr!r} of {sym.name}.{var}", self.pf, sub, arg)
         default = _start_of(rtype, var)
         if not fixed:
             if start is not None and start[0] != default:
-                raise _unsupported(f"start value of {sym.name}.{var} without fixed=true (a guess; sra fixes "
+                raise unsupported(f"start value of {sym.name}.{var} without fixed=true (a guess; sra fixes "
                                    f"only initial values given with fixed=true)", self.pf, arg, sym)
             return
         value, dim = start if start is not None else (default, None)
@@ -416,7 +408,7 @@ class _Reader:
             head, dot, rest = name.partition(".")
             if dot and head in by_name:
                 comp, info = by_name[head]
-                mapping, rtype = info["mapping"], self._type(info, [])
+                mapping, rtype = info["mapping"], info["rtype"]
                 local = mapping.params.get(rest, rest)
                 if local in comp.get("params", {}):
                     return comp["params"][local], _dim(rtype.parameter(local).unit)
@@ -432,35 +424,35 @@ class _Reader:
 
         for k, eq in enumerate(cls.initial_equations):
             if type(eq).__name__ != "Equation" or type(eq.left).__name__ != "ComponentRef":
-                raise _unsupported("initial equation other than name = expression", self.pf, eq)
+                raise unsupported("initial equation other than name = expression", self.pf, eq)
             target = dotted(eq.left)
             try:
                 value, dim = evaluate(eq.right, known)
             except Unsupported as err:
-                raise _unsupported(f"initial equation: {err.message}", self.pf, err.node, eq) from None
+                raise unsupported(f"initial equation: {err.message}", self.pf, err.node, eq) from None
             head, dot, rest = target.partition(".")
             if not dot and target in self.initial_params and target not in done:
                 unit = self.unit_of(self.params[target][0], self.scope)
                 if unit and dim is not None and dim != dimension_of(unit):
-                    raise _unsupported(f"unit mismatch: {target!r} is in {unit}", self.pf, eq.right, eq)
+                    raise unsupported(f"unit mismatch: {target!r} is in {unit}", self.pf, eq.right, eq)
                 self.values[target] = (value, dim)
                 done.add(target)
                 continue
             if dot and head in by_name:
                 comp, info = by_name[head]
                 var = info["mapping"].variables.get(rest, rest)
-                units = _init_units(self._type(info, []))
+                units = _init_units(info["rtype"])
                 if var in units and var not in comp.get("init", {}):
                     if dim is not None and units[var] and dim != dimension_of(units[var]):
-                        raise _unsupported(f"unit mismatch: {target} is in {units[var]}", self.pf, eq.right, eq)
+                        raise unsupported(f"unit mismatch: {target} is in {units[var]}", self.pf, eq.right, eq)
                     comp.setdefault("init", {})[var] = value
                     self.mark(("components", list(by_name).index(head), "init", var), eq)
                     continue
-            raise _unsupported(f"initial equation for {target!r} (a start value of a component variable not "
+            raise unsupported(f"initial equation for {target!r} (a start value of a component variable not "
                                f"fixed already, or a parameter with fixed=false)", self.pf, eq)
         left = sorted(self.initial_params - done)
         if left:
-            raise _unsupported(f"parameter {left[0]!r} has fixed=false but no initial equation",
+            raise unsupported(f"parameter {left[0]!r} has fixed=false but no initial equation",
                                self.pf, self.params[left[0]][0])
 
     # -- connections -----------------------------------------------------------------------
@@ -482,7 +474,7 @@ class _Reader:
             if kind != "ConnectClause":
                 what = {"Equation": "equation other than connect in a model (a law belongs in a component type)",
                         "ForEquation": "for loop", "WhenEquation": "when clause", "IfEquation": "if equation"}
-                raise _unsupported(what.get(kind, f"{kind} in a model"), self.pf, eq)
+                raise unsupported(what.get(kind, f"{kind} in a model"), self.pf, eq)
             ends = []
             for ref in (eq.left, eq.right):
                 text, is_support = self.port_ref(ref, infos, eq)
@@ -508,7 +500,7 @@ class _Reader:
             if own:
                 inner = [r for r in refs if r not in self.connectors]
                 if not inner:
-                    raise _unsupported(f"connector {own[0]!r} joined to no component", self.pf, where[own[0]])
+                    raise unsupported(f"connector {own[0]!r} joined to no component", self.pf, where[own[0]])
                 for r in own:
                     self.exposed[r] = inner[0]
                 refs = inner
@@ -528,7 +520,7 @@ class _Reader:
                 return text, False
             raise InputError(f"connect: unknown connector {text!r}", self.pos(eq))
         if "." in port:
-            raise _unsupported(f"connection to {text!r} (a connector inside a component's connector)", self.pf, eq)
+            raise unsupported(f"connection to {text!r} (a connector inside a component's connector)", self.pf, eq)
         info = infos.get(head)
         if info is None:
             raise InputError(f"connect: unknown component {head!r} in {text!r}", self.pos(eq))
@@ -542,9 +534,8 @@ class _Reader:
         if mapping.support is not None and port == mapping.support:
             return text, True
         local = mapping.ports.get(port, port)
-        rtype = info["rtype"]
-        names = [p.name for p in rtype.ports] if rtype is not None else None
-        if names is not None and local not in names:
+        names = [p.name for p in info["rtype"].ports]
+        if local not in names:
             msl = [next((k for k, v in mapping.ports.items() if v == n), n) for n in names]
             raise InputError(f"connect: {head!r} has no connector {port!r} (it has {', '.join(msl)})", self.pos(eq))
         return f"{head}.{local}", False
@@ -559,20 +550,20 @@ class _Reader:
             if offset_name is not None and float(info["params"].get(offset_name, 0.0)) == 0.0:
                 return
         first = next(r for r in refs if r in supports)
-        raise _unsupported(f"support connector {first!r} not connected to a fixed flange at position 0 "
+        raise unsupported(f"support connector {first!r} not connected to a fixed flange at position 0 "
                            f"(sra's types have their support fixed at 0)", self.pf, where[first])
 
     # -- experiment ------------------------------------------------------------------------
 
     def experiment(self, cls) -> dict[str, Any]:
         out: dict[str, Any] = {}
-        for arg in _arguments(cls.annotation):
+        for arg in arguments(cls.annotation):
             em = arg.value
             if type(em).__name__ != "ElementModification" or dotted(em.component) != "experiment":
                 continue
             for m in em.modifications:
-                for sub in _arguments(m) if type(m).__name__ == "ClassModification" else []:
-                    name, value, _ = _split_mod(sub, self.pf)
+                for sub in arguments(m) if type(m).__name__ == "ClassModification" else []:
+                    name, value, _ = split_modifier(sub, self.pf)
                     key = _EXPERIMENT.get(name)
                     if key is None:
                         continue  # tool-specific settings (__Dymola_Algorithm ...)
@@ -590,7 +581,7 @@ class _Reader:
             return self.user_types[full]
         name = full.rpartition(".")[2]
         if any(t["name"] == name for t in types):
-            raise _unsupported(f"two component models named {name!r}", *self.index.classes[full][::-1])
+            raise unsupported(f"two component models named {name!r}", *self.index.classes[full][::-1])
         rec = read_user_type(self.index, full, len(types), self.smap)
         types.append(rec)
         self.user_types[full] = name
@@ -614,18 +605,16 @@ def _dim(unit: str):
     return dimension_of(unit) if unit else None
 
 
-def mapping_support_flag(mapping: cm.MslClass) -> str | None:
-    """The flag that enables a class's support connector (``useSupport``)."""
-    return "useSupport" if mapping.support is not None else None
-
-
 class _PendingType:
     """What modifier checks need of a user type not built yet: its declared names and units."""
 
     def __init__(self, rec: dict) -> None:
+        from sra_aug.library.user_types import partials
+
         self.rec = rec
         self.name = rec["name"]
-        self.ports = ()
+        base = partials().get(rec["extends"])
+        self.ports = base.ports if base is not None else ()
 
     def has_parameter(self, name: str) -> bool:
         return name in self.rec.get("parameters", {})
@@ -692,4 +681,4 @@ def read_files(files: list[ParsedFile], model: str | None, file: str) -> Netlist
     """The netlist of one model class of the parsed files."""
     index = _Index(files)
     index.root = file
-    return _Reader(index, select(index, model, file)).read()
+    return ModelReader(index, select(index, model, file)).read()

@@ -18,10 +18,10 @@ from sra_aug.netlist.modelica.expressions import Unsupported, dotted, to_text
 
 def read_user_type(index, full: str, i: int, smap: SourceMap) -> dict[str, Any]:
     """The type record of class ``full``; positions go into ``smap`` under ("types", i, ...)."""
-    from sra_aug.netlist.modelica.reader import _Reader, _split_mod, _unsupported
+    from sra_aug.netlist.modelica.reader import ModelReader, split_modifier, unsupported
 
     cls, pf = index.classes[full]
-    reader = _Reader(index, full)  # parameter evaluation and checks in the type's own scope
+    reader = ModelReader(index, full)  # parameter evaluation and checks in the type's own scope
     path = ("types", i)
 
     def mark(p: tuple, node: Any, fallback: Any = None) -> None:
@@ -32,7 +32,7 @@ def read_user_type(index, full: str, i: int, smap: SourceMap) -> dict[str, Any]:
     mark(path, cls)
     mark(path + ("name",), cls)
     if cls.type not in ("model", "block"):
-        raise _unsupported(f"a {cls.type} {cls.name!r} used as a component", pf, cls)
+        raise unsupported(f"a {cls.type} {cls.name!r} used as a component", pf, cls)
     reader.refuse_sections(cls, "component model")
     partial = None
     for ext in cls.extends:
@@ -40,14 +40,14 @@ def read_user_type(index, full: str, i: int, smap: SourceMap) -> dict[str, Any]:
         if name.startswith(cm.ICON_PREFIX):
             continue
         if name not in cm.PARTIALS or partial is not None:
-            raise _unsupported(f"component model {cls.name!r} extends {name} (one MSL partial of: "
+            raise unsupported(f"component model {cls.name!r} extends {name} (one MSL partial of: "
                                f"{', '.join(sorted(cm.PARTIALS))})", pf, ext.component, ext)
         if ext.class_modification is not None and ext.class_modification.arguments:
-            raise _unsupported("modifiers on an extends clause", pf, ext.class_modification, ext)
+            raise unsupported("modifiers on an extends clause", pf, ext.class_modification, ext)
         partial = cm.PARTIALS[name]
         mark(path + ("extends",), ext.component, ext)
     if partial is None:
-        raise _unsupported(f"component model {cls.name!r} extends no MSL partial", pf, cls)
+        raise unsupported(f"component model {cls.name!r} extends no MSL partial", pf, cls)
     rec: dict[str, Any] = {"name": cls.name, "extends": partial}
     if cls.comment:
         rec["doc"] = cls.comment
@@ -57,7 +57,7 @@ def read_user_type(index, full: str, i: int, smap: SourceMap) -> dict[str, Any]:
         reader.refuse_symbol(sym)
         attrs = {}
         for arg in sym.class_modification.arguments if sym.class_modification is not None else []:
-            name, value, _ = _split_mod(arg, pf)
+            name, value, _ = split_modifier(arg, pf)
             attrs[name] = (value, arg)
         unit = reader.unit_of(sym, full) or ""
         if "parameter" in sym.prefixes or "constant" in sym.prefixes:
@@ -72,7 +72,7 @@ def read_user_type(index, full: str, i: int, smap: SourceMap) -> dict[str, Any]:
             mark(path + ("parameters", sym.name, "unit"), sym)
         else:
             if "value" in attrs:
-                raise _unsupported(f"a binding equation for {sym.name!r} (write it in the equation section)",
+                raise unsupported(f"a binding equation for {sym.name!r} (write it in the equation section)",
                                    pf, attrs["value"][1], sym)
             entry = {"unit": unit}
             if "start" in attrs:
@@ -91,11 +91,11 @@ def read_user_type(index, full: str, i: int, smap: SourceMap) -> dict[str, Any]:
         if kind != "Equation":
             what = {"ConnectClause": "connect in a component model", "ForEquation": "for loop",
                     "WhenEquation": "when clause", "IfEquation": "if equation (use an if expression)"}
-            raise _unsupported(what.get(kind, kind), pf, eq, cls)
+            raise unsupported(what.get(kind, kind), pf, eq, cls)
         try:
             equations.append(f"{to_text(eq.left)} = {to_text(eq.right)}")
         except Unsupported as err:
-            raise _unsupported(err.message, pf, err.node, eq) from None
+            raise unsupported(err.message, pf, err.node, eq) from None
         mark(path + ("equations", k), eq, cls)
     mark(path + ("equations",), cls)
     rec["equations"] = equations
