@@ -81,14 +81,17 @@ class _Index:
 
 
 def unsupported(what: str, pf: ParsedFile, node: Any, fallback: Any = None) -> InputError:
+    """The error for a construct outside the subset, at ``node`` (else ``fallback``)."""
     return InputError(f"unsupported: {what}", pf.pos(node, fallback))
 
 
 def _type_name(sym) -> str:
+    """The type of a declaration as written (``Rotational.Components.Inertia``)."""
     return dotted(sym.type) if not isinstance(sym.type, str) else sym.type
 
 
 def arguments(mod) -> list:
+    """The arguments of a class modification (none for None)."""
     return list(mod.arguments) if mod is not None else []
 
 
@@ -110,6 +113,8 @@ def split_modifier(arg, pf: ParsedFile) -> tuple[str, Any, list]:
 
 
 class ModelReader:
+    """Reads one model class of an index into a netlist document and its SourceMap."""
+
     def __init__(self, index: _Index, full: str) -> None:
         self.index = index
         self.full = full
