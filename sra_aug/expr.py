@@ -20,7 +20,8 @@ Normal forms:
 - ``Fn``: a named elementary function of one or more arguments.
 - ``If``: ``ifelse(cond, a, b)`` where cond is a relation or a logical combination.
 - ``Rel``: ``lhs > 0`` style relation, kept as ``(op, lhs - rhs)``; relations become
-  zero-crossing functions in the compiler.
+  zero-crossing functions in the compiler. A *latch* (:func:`latch`) is a relation with memory,
+  ``("latch", latch(set, reset))``: true once ``set > 0``, false once ``reset > 0``, held between.
 """
 
 from __future__ import annotations
@@ -413,6 +414,21 @@ def rel(op: str, lhs: Expr | Number, rhs: Expr | Number) -> Expr:
     return Expr("rel", (op, g))
 
 
+def latch(set_: Expr | Number, reset: Expr | Number) -> Expr:
+    """A relation with memory: it becomes true where ``set > 0``, false where ``reset > 0``, and
+    holds its value in between (a set-reset flip-flop). Its crossing function is ``set`` while it
+    is false and ``-reset`` while it is true, so the compiler's held modes carry the memory: a
+    friction element's "sliding forward" holds until the relative speed turns back, while the
+    same near-zero speed in the stuck mode leaves it unset. The pair is a node of its own kind of
+    function, ``latch(set, reset)``, that only a latch holds; code is never generated for it."""
+    return Expr("rel", ("latch", Expr("fn", ("latch", (as_expr(set_), as_expr(reset))))))
+
+
+def latch_parts(e: Expr) -> tuple[Expr, Expr]:
+    """(set, reset) of a latch relation."""
+    return e.args[1].args[1]
+
+
 TRUE = Expr("bool", (True,))
 FALSE = Expr("bool", (False,))
 
@@ -555,8 +571,12 @@ def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
     if k == "pow":
         return power(*new_children)
     if k == "fn":
+        if e.args[0] == "latch":
+            return Expr("fn", ("latch", tuple(new_children)))
         return fn(e.args[0], *new_children)
     if k == "rel":
+        if e.args[0] == "latch":
+            return Expr("rel", ("latch", new_children[0]))
         return rel(e.args[0], new_children[0], 0.0)
     if k == "and":
         return logical_and(*new_children)
@@ -653,6 +673,8 @@ def _diff_node(node: Expr, x: Expr, d: dict) -> Expr:
             }[name]()
             return mul(outer, da)
         a, b = xs
+        if name == "latch":  # the condition pair of a latch: no value to differentiate
+            return ZERO
         if name == "atan2":  # atan2(y, x)
             return mul(add(mul(b, d[a]), mul(-1.0, a, d[b])), power(add(mul(a, a), mul(b, b)), -1.0))
         if name == "min":
@@ -744,6 +766,9 @@ def to_str(e: Expr) -> str:
     if k == "fn":
         return f"{e.args[0]}({', '.join(to_str(a) for a in e.args[1])})"
     if k == "rel":
+        if e.args[0] == "latch":
+            set_, reset = latch_parts(e)
+            return f"latch(set {to_str(set_)} > 0, reset {to_str(reset)} > 0)"
         return f"{to_str(e.args[1])} {e.args[0]} 0"
     if k == "bool":
         return "true" if e.args[0] else "false"

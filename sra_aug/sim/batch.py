@@ -130,6 +130,7 @@ class _Batch:
         self.x = self._rows(f["initial"](P, tb), self.n, (self.B,))
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
         self.ops_gt = np.array([st.rel_ops[k] == ">" for k in st.state_relations], dtype=bool)
+        self.ops_latch = np.array([st.rel_ops[k] == "latch" for k in st.state_relations], dtype=bool)
         self._time_events()
         self.failed = singular.any(axis=0)
         self.done = np.zeros(self.B, dtype=bool)
@@ -200,7 +201,9 @@ class _Batch:
             return
         for round_ in range(EVENT_ROUNDS):
             g = self.crossings(idx, self.t[idx], self.x[:, idx], self.m[:, idx])
+            held = self.m[sr][:, idx]
             want = np.where(self.ops_gt[:, None], g > 0, g >= 0)
+            want = np.where(self.ops_latch[:, None], np.where(held, g >= 0, g > 0), want)
             change = want != self.m[sr][:, idx]
             if skip is not None:
                 change &= ~skip

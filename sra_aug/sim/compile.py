@@ -192,7 +192,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     for k, r in enumerate(rels):
         g = r.args[1]
         fs = ex.free_symbols(g)
-        if all(s is ex.TIME or flat.is_parameter(s) for s in fs) and not ex.contains_relation(g):
+        if r.args[0] != "latch" and all(s is ex.TIME or flat.is_parameter(s) for s in fs) \
+                and not ex.contains_relation(g):
             lc = ex.linear_coefficient(g, ex.TIME)
             if lc is not None and not (ex.free_symbols(lc[0]) & {ex.TIME}):
                 time_rel.append(k)
@@ -207,7 +208,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     blocks = [_map_block(b, lambda e: _replace(e, mode_of, memo)) for b in blocks]
     out_exprs = [_replace(e, mode_of, memo) for e in out_exprs]
     init_exprs = [_replace(e, mode_of, memo) for e in init_exprs]
-    crossing_exprs = [_replace(rels[k].args[1], mode_of, memo) for k in state_rel]
+    crossing_exprs = [_crossing(rels[k], mode_of, memo) for k in state_rel]
     blocks, matrices = _hoist_constant_linear(blocks, flat.is_parameter, names, len(param_names))
 
     src = []
@@ -246,7 +247,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     return Structure(
         hash=h, states=state_names, param_names=param_names, start_params=start_params,
         table_names=list(flat.tables), output_names=out_names,
-        relations=[f"{ex.to_str(r.args[1])} {r.args[0]} 0" for r in rels], rel_ops=[r.args[0] for r in rels],
+        relations=[ex.to_str(r) for r in rels], rel_ops=[r.args[0] for r in rels],
         time_relations=time_rel, state_relations=state_rel,
         stages={
             "flat": lambda: "\n".join(f"0 = {ex.to_str(e)}    # {o}" for e, o in zip(flat.equations, flat.origins)),
@@ -280,6 +281,17 @@ def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
         new = [memo[c] for c in cs]
         memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
     return memo[e]
+
+
+def _crossing(r: ex.Expr, mode_of: dict, memo: dict) -> ex.Expr:
+    """The crossing function of relation r in the held modes. A latch's is its set function
+    while it is false and its negated reset function while it is true, so that it depends on
+    its own mode: that dependence is its memory (the solver takes g >= 0 as true for a latch
+    that is true, g > 0 for one that is false)."""
+    if r.args[0] != "latch":
+        return _replace(r.args[1], mode_of, memo)
+    set_, reset = (_replace(e, mode_of, memo) for e in ex.latch_parts(r))
+    return ex.ifelse(mode_of[r], ex.mul(-1.0, reset), set_)
 
 
 def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe) -> None:

@@ -34,6 +34,16 @@ SIMULTANEOUS_ROUNDS = 2
 VIOLATION_TOLERANCE = 1e-6
 
 
+def side_of(op: str, g, held):
+    """The mode a relation with operator op ('>', '>=', 'latch') wants where its crossing
+    function is g, ``held`` its current mode (numpy arrays broadcast)."""
+    if op == ">":
+        return g > 0
+    if op == ">=":
+        return g >= 0
+    return np.where(held, g >= 0, g > 0) if isinstance(g, np.ndarray) else (g >= 0 if held else g > 0)
+
+
 @dataclass
 class Settings:
     t_start: float
@@ -149,8 +159,9 @@ class _Run:
         return self.crossings(t, x).copy() if self.st.state_relations else np.zeros(0)
 
     def side(self, k: int, g: float) -> bool:
-        """The mode that relation k has where its crossing function is g."""
-        return bool(g > 0) if self.st.rel_ops[k] == ">" else bool(g >= 0)
+        """The mode that relation k has where its crossing function is g (in the current modes:
+        a latch's g depends on its own mode, and a latch that is true stays so at g = 0)."""
+        return side_of(self.st.rel_ops[k], g, bool(self.m[k]))
 
     def wrong_side(self, g: np.ndarray) -> np.ndarray:
         """g where it is not on its mode's side (else 0). At the start of a segment a crossing

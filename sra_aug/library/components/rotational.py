@@ -7,6 +7,7 @@ driving its flange in +phi has flange.tau = -tau.
 from __future__ import annotations
 
 from sra_aug import expr as ex
+from sra_aug.library.components import coulomb
 from sra_aug.library.components import mechanics as mech
 from sra_aug.library.components.friction import saturated
 from sra_aug.library.types import Parameter, Port, Variable, define, register
@@ -105,3 +106,19 @@ IdealRollingWheel = register(define(
 AngleSensor = mech.position_sensor(NAMING, PartialOneFlange)
 SpeedSensor = mech.speed_sensor(NAMING, PartialOneFlange)
 TorqueSensor = mech.effort_sensor(NAMING, PartialTwoFlanges)
+
+BearingFriction = coulomb.rigid_friction(
+    NAMING, PartialTwoFlanges, "BearingFriction",
+    "Coulomb friction in the bearings of rigidly joined flanges against the fixed housing, exact stuck mode "
+    "(MSL BearingFriction, useSupport = false): sliding torque tau_pos(w) forward and -tau_pos(-w) backward, "
+    "break-away torque peak*tau_pos(0); while stuck a = 0 exactly.", "torque")
+MslBrake = coulomb.rigid_friction(
+    NAMING, PartialTwoFlanges, "MslBrake",
+    "Brake between rigidly joined flanges and the fixed housing, exact stuck mode (MSL Brake, useSupport = "
+    "false): normal force fn = fn_max*f_normalized, sliding torque cgeo*fn*mu_pos(|w|) against w, break-away "
+    "torque peak*cgeo*fn*mu_pos(0); free (tau = 0) while fn <= 0; while stuck a = 0 exactly.", "mu")
+Clutch = coulomb.compliant_friction(
+    NAMING, PartialCompliantWithRelativeStates, "Clutch",
+    "Clutch between flange_a and flange_b, exact stuck mode (MSL Clutch): normal force fn = fn_max*f_normalized, "
+    "sliding torque cgeo*fn*mu_pos(|w_rel|) against w_rel, break-away torque peak*cgeo*fn*mu_pos(0); free "
+    "(tau = 0) while fn <= 0; while stuck a_rel = 0 exactly.")

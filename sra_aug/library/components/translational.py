@@ -8,6 +8,7 @@ flange.f = -F.
 from __future__ import annotations
 
 from sra_aug import expr as ex
+from sra_aug.library.components import coulomb
 from sra_aug.library.components import mechanics as mech
 from sra_aug.library.components.friction import saturated
 from sra_aug.library.types import Parameter, Variable, define, register
@@ -102,3 +103,14 @@ StepForce = mech.step_effort(NAMING, PartialOneFlange)
 PositionSensor = mech.position_sensor(NAMING, PartialOneFlange)
 SpeedSensor = mech.speed_sensor(NAMING, PartialOneFlange)
 ForceSensor = mech.effort_sensor(NAMING, PartialTwoFlanges)
+
+SupportFriction = coulomb.rigid_friction(
+    NAMING, PartialTwoFlanges, "SupportFriction",
+    "Coulomb friction between rigidly joined flanges and the fixed housing, exact stuck mode (MSL "
+    "SupportFriction, useSupport = false): sliding force f_pos(v) forward and -f_pos(-v) backward, break-away "
+    "force peak*f_pos(0); while stuck a = 0 exactly.", "force")
+Brake = coulomb.rigid_friction(
+    NAMING, PartialTwoFlanges, "Brake",
+    "Brake between rigidly joined flanges and the fixed housing, exact stuck mode (MSL Brake, useSupport = "
+    "false): normal force fn = fn_max*f_normalized, sliding force cgeo*fn*mu_pos(|v|) against v, break-away "
+    "force peak*cgeo*fn*mu_pos(0); free (f = 0) while fn <= 0; while stuck a = 0 exactly.", "mu")

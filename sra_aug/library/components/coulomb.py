@@ -1,0 +1,178 @@
+"""Exact Coulomb friction with a stuck mode (MSL PartialFriction), written once for 1-D mechanics.
+
+MSL models a friction element by a finite state machine (``mode``: -1 backward, 0 stuck, 1
+forward, 2 free) and a path parameter ``sa`` such that one equation pair holds in every mode,
+so the structure of the equations (the BLT) never changes:
+
+    0 = if locked then a_rel else sa
+    f = if locked then sa else if free then 0 else (forward ? +f_pos(v_rel) : -f_pos(-v_rel))
+
+Stuck (``locked``): the relative acceleration is exactly zero and ``sa`` is the force that
+keeps it so. Sliding or free: ``sa`` is zero (MSL's ``sa`` there is a shifted acceleration; any
+value is equally valid, and zero keeps the break-away tests below free of the sliding
+acceleration) and the force is the sliding characteristic. The linear block that contains
+these rows has a mode-dependent matrix, solved by LU at every evaluation (docs/compiler.md).
+
+The memory of the state machine (MSL's ``pre(mode)``, ``startForward``, ``startBackward``) is
+two latches (:func:`sra_aug.expr.latch`), ``fwd`` and ``bwd``:
+
+- ``fwd`` is set where the stuck force exceeds the break-away force (``sa > f0_max``), or where
+  the element moves forward faster than ``v_small`` (at the start, after a free phase or a
+  jump: MSL's ``initial() and v_rel > 0`` and ``pre(mode) == Free``); it is reset where the
+  element moves and accelerates backward (``v_rel < 0 and a_rel < 0``: the forward slip has
+  ended; while it starts, ``a_rel > 0`` keeps it), or moves backward faster than ``v_small``;
+- ``bwd`` mirrors it.
+
+Stuck is neither. A stuck element's relative speed is frozen at the value it had when it
+locked, a rounding error of either sign: the latches keep that sign from counting as sliding,
+which is why the mode is memory and not a function of the current speed. ``mode``,
+``startForward``, ``startBackward`` and ``locked`` are outputs as in MSL (``startForward``: the
+forward branch is taken but the speed is not yet positive).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from sra_aug import expr as ex
+from sra_aug.library.types import ComponentType, Parameter, Port, Variable, define, register
+
+#: the MSL mode numbers
+FREE, FORWARD, STUCK, BACKWARD = 2.0, 1.0, 0.0, -1.0
+
+
+def variables(force_word: str, force_unit: str) -> tuple[Variable, ...]:
+    """The variables every exact friction element adds."""
+    return (
+        Variable("sa", "", f"path parameter: the sticking {force_word} while locked, 0 otherwise"),
+        Variable("mode", "", "mode of friction: -1 backward sliding, 0 stuck, 1 forward sliding, 2 free"),
+        Variable("locked", "", "1 while stuck, else 0"),
+        Variable("startForward", "", "1 while forward sliding starts (speed not yet positive), else 0"),
+        Variable("startBackward", "", "1 while backward sliding starts (speed not yet negative), else 0"),
+    )
+
+
+def small_speed(name: str, unit: str) -> Parameter:
+    """The speed above which a contact that is not stuck by a break-away counts as sliding."""
+    return Parameter(name, unit, 1e-8, "speed above which the element slides without a break-away (at the "
+                     "start, after a free phase or a velocity jump); a frozen stuck speed (a rounding error) "
+                     "stays below it", min=0.0, min_inclusive=False, faultable=False)
+
+
+def equations(s, *, v: ex.Expr, a: ex.Expr, f: ex.Expr, f0_max: ex.Expr,
+              sliding: Callable[[ex.Expr], ex.Expr], v_small: ex.Expr,
+              free: ex.Expr | None = None) -> list[ex.Expr]:
+    """The stuck/sliding equations of one element.
+
+    ``v``, ``a``: relative speed and acceleration of the friction surfaces; ``f``: the friction
+    force (torque) acting against ``v``; ``f0_max``: break-away force; ``sliding(x)``: the
+    sliding force for speed x >= 0 (so ``-sliding(-v)`` backward); ``free``: condition of an
+    inactive element (no normal force), or None."""
+    sa = s.sa
+    stuck_force = sa - f0_max if free is None else ex.ifelse(free, -1.0, sa - f0_max)
+    stuck_back = -sa - f0_max if free is None else ex.ifelse(free, -1.0, -sa - f0_max)
+    fwd = ex.latch(ex.smax(stuck_force, v - v_small), ex.smax(ex.smin(-v, -a), -v - v_small))
+    bwd = ex.latch(ex.smax(stuck_back, -v - v_small), ex.smax(ex.smin(v, a), v - v_small))
+    moving = ex.logical_or(fwd, bwd) if free is None else ex.logical_or(free, ex.logical_or(fwd, bwd))
+    locked = ex.logical_not(moving)
+    slide = ex.ifelse(fwd, sliding(v), ex.mul(-1.0, sliding(ex.mul(-1.0, v))))
+    force = ex.ifelse(locked, sa, slide if free is None else ex.ifelse(free, 0.0, slide))
+    ahead, behind = ex.rel(">", v, 0.0), ex.rel(">", 0.0, v)
+    sliding_mode = ex.ifelse(ex.logical_and(fwd, ahead), FORWARD,
+                             ex.ifelse(ex.logical_and(bwd, behind), BACKWARD, STUCK))
+    mode = sliding_mode if free is None else ex.ifelse(free, FREE, sliding_mode)
+    active = ex.TRUE if free is None else ex.logical_not(free)
+    return [
+        ex.ifelse(locked, a, sa),
+        f - force,
+        s.mode - mode,
+        s.locked - ex.ifelse(locked, 1.0, 0.0),
+        s.startForward - ex.ifelse(ex.logical_and(active, ex.logical_and(fwd, ex.logical_not(ahead))), 1.0, 0.0),
+        s.startBackward - ex.ifelse(ex.logical_and(active, ex.logical_and(bwd, ex.logical_not(behind))), 1.0, 0.0),
+    ]
+
+
+# ----------------------------------------------------------------------------------------
+# the element types, for either domain (names and units from a mechanics.Naming)
+
+def _char(n, kind: str) -> tuple[str, str]:
+    """(table name, f0 name) of the characteristic: f_pos/f0 or tau_pos/tau0, mu_pos for brakes."""
+    return ("mu_pos" if kind == "mu" else n.flow + "_pos"), n.flow + "0"
+
+
+def _characteristic(n, kind: str) -> tuple[Parameter, ...]:
+    """The friction characteristic's parameters: a force table or friction coefficients."""
+    table, _ = _char(n, kind)
+    if kind == "mu":
+        chars = (Parameter("mu_pos", "", ((0.0, 0.5),), f"rows ({n.speed_rel} [{n.speed_unit}] >= 0, sliding friction "
+                           "coefficient mu)", faultable=False, kind="table"),
+                 Parameter("peak", "", 1.0, "break-away peak: mu0_max = peak*mu_pos(0)", min=1.0),
+                 Parameter("cgeo", "", 1.0, "geometry constant: friction force (torque) = cgeo*mu*fn", min=0.0),
+                 Parameter("fn_max", "N", 1.0, "maximum normal force (fn = fn_max*f_normalized)", min=0.0))
+    else:
+        chars = (Parameter(table, "", ((0.0, 1.0),), f"rows ({n.speed} [{n.speed_unit}] >= 0, sliding {n.flow_word} "
+                           f"[{n.flow_unit}])", faultable=False, kind="table"),
+                 Parameter("peak", "", 1.0, f"break-away peak: {n.flow}0_max = peak*{table}(0)", min=1.0))
+    return chars + (small_speed(n.speed + "_small", n.speed_unit),)
+
+
+def _law(s, n, kind: str, v: ex.Expr, a: ex.Expr, f: ex.Expr) -> list[ex.Expr]:
+    """Normal force and characteristic of a friction element, then the stuck/sliding equations."""
+    table, _ = _char(n, kind)
+    if kind == "mu":
+        fn = s.fn
+        out = [fn - s.fn_max * s.f_normalized]
+        f0 = s.cgeo * fn * s.table(table, 0.0)
+        return out + equations(s, v=v, a=a, f=f, f0_max=s.peak * f0, v_small=s[n.speed + "_small"],
+                               sliding=lambda x: s.cgeo * fn * s.table(table, x),
+                               free=ex.rel(">=", 0.0, fn))
+    return equations(s, v=v, a=a, f=f, f0_max=s.peak * s.table(table, 0.0), v_small=s[n.speed + "_small"],
+                     sliding=lambda x: s.table(table, x))
+
+
+def _normal_force(kind: str):
+    if kind != "mu":
+        return (), ()
+    return ((Port("f_normalized", "signal", "normalised normal force 0..1 (fn = fn_max*f_normalized; active "
+                  "where > 0)", causality="input"),),
+            (Variable("fn", "N", "normal force fn_max*f_normalized"),))
+
+
+def rigid_friction(n, two, name: str, doc: str, kind: str) -> ComponentType:
+    """Friction between two rigidly joined flanges and the fixed housing (MSL Brake,
+    SupportFriction, BearingFriction with useSupport = false)."""
+    p, f, v = n.pos, n.flow, n.speed
+    acc_unit = n.pos_unit + "/s2"
+    ports, extra = _normal_force(kind)
+
+    def eqs(s):
+        return [
+            s[f"flange_a.{p}"] - s[p],
+            s[f"flange_b.{p}"] - s[p],
+            s[v] - ex.der(s[p]),
+            s.a - ex.der(s[v]),
+            s[f"flange_a.{f}"] + s[f"flange_b.{f}"] - s[f],
+        ] + _law(s, n, kind, s[v], s.a, s[f])
+
+    return register(define(
+        n.name(name), doc, extends=(two,), ports=ports, parameters=_characteristic(n, kind),
+        variables=(Variable(p, n.pos_unit, f"{n.pos_word} of both flanges"),
+                   Variable(v, n.speed_unit, f"{n.speed_word} of both flanges"),
+                   Variable("a", acc_unit, "acceleration of both flanges"),
+                   Variable(f, n.flow_unit, f"friction {n.flow_word}, against {v}")) + extra
+        + variables(n.flow_word, n.flow_unit),
+        equations=eqs,
+    ))
+
+
+def compliant_friction(n, relative, name: str, doc: str) -> ComponentType:
+    """Friction between two flanges pressed together (MSL Clutch): the compliant partial's
+    through variable is the friction torque, acting against the relative speed."""
+    vrel, acc_unit = n.speed_rel, n.pos_unit + "/s2"
+    ports, extra = _normal_force("mu")
+    return register(define(
+        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu"),
+        variables=(Variable("a_rel", acc_unit, f"relative acceleration der({vrel})"),) + extra
+        + variables(n.flow_word, n.flow_unit),
+        equations=lambda s: [s.a_rel - ex.der(s[vrel])] + _law(s, n, "mu", s[vrel], s.a_rel, s[n.flow]),
+    ))
