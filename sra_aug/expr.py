@@ -414,19 +414,48 @@ def rel(op: str, lhs: Expr | Number, rhs: Expr | Number) -> Expr:
     return Expr("rel", (op, g))
 
 
-def latch(set_: Expr | Number, reset: Expr | Number) -> Expr:
-    """A relation with memory: it becomes true where ``set > 0``, false where ``reset > 0``, and
-    holds its value in between (a set-reset flip-flop). Its crossing function is ``set`` while it
-    is false and ``-reset`` while it is true, so the compiler's held modes carry the memory: a
-    friction element's "sliding forward" holds until the relative speed turns back, while the
-    same near-zero speed in the stuck mode leaves it unset. The pair is a node of its own kind of
-    function, ``latch(set, reset)``, that only a latch holds; code is never generated for it."""
-    return Expr("rel", ("latch", Expr("fn", ("latch", (as_expr(set_), as_expr(reset))))))
+Condition = Union["Expr", Number, list]
+
+
+def latch(set_: Condition, reset: Condition) -> Expr:
+    """A relation with memory: it becomes true where ``set`` holds, false where ``reset`` holds,
+    and keeps its value in between (a set-reset flip-flop).
+
+    A condition is an expression (holds where > 0) or a list of alternatives, each an
+    expression or a list of expressions that must all be > 0: ``[[-v, -a], -v - v_small]`` is
+    "(v < 0 and a < 0) or v < -v_small". Alternatives may differ in unit; the compiler makes one
+    crossing function of them (max over the alternatives of the min over each one's terms),
+    which is ``set`` while the latch is false and ``-reset`` while it is true, so that the held
+    modes carry the memory: a friction element's "sliding forward" holds until the relative
+    speed turns back, while the same near-zero speed in the stuck mode leaves it unset. The
+    condition nodes (functions ``latch``, ``any``, ``all``) only ever sit under a latch; no code is
+    generated for them."""
+    return Expr("rel", ("latch", _cond("latch", [_any(set_), _any(reset)])))
+
+
+def _cond(name: str, items: list) -> Expr:
+    return Expr("fn", (name, tuple(items)))
+
+
+def _any(c: Condition) -> Expr:
+    alts = c if isinstance(c, list) else [c]
+    return _cond("any", [_cond("all", [as_expr(t) for t in (a if isinstance(a, list) else [a])]) for a in alts])
 
 
 def latch_parts(e: Expr) -> tuple[Expr, Expr]:
-    """(set, reset) of a latch relation."""
-    return e.args[1].args[1]
+    """(set, reset) of a latch relation as crossing functions (> 0 where they hold)."""
+    def value(c: Expr) -> Expr:
+        alts = [_fold(smin, list(a.args[1])) for a in c.args[1]]
+        return _fold(smax, alts)
+    set_, reset = e.args[1].args[1]
+    return value(set_), value(reset)
+
+
+def _fold(f, xs: list) -> Expr:
+    out = xs[0]
+    for x in xs[1:]:
+        out = f(out, x)
+    return out
 
 
 TRUE = Expr("bool", (True,))
@@ -487,6 +516,7 @@ def table_slope(name: str, x: Expr | Number) -> Expr:
 
 
 _CONDITION_KINDS = frozenset({"rel", "bool", "and", "or", "not"})
+_CONDITION_FNS = frozenset({"latch", "any", "all"})  # the condition nodes under a latch
 
 
 # ----------------------------------------------------------------------------------------
@@ -571,8 +601,8 @@ def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
     if k == "pow":
         return power(*new_children)
     if k == "fn":
-        if e.args[0] == "latch":
-            return Expr("fn", ("latch", tuple(new_children)))
+        if e.args[0] in _CONDITION_FNS:
+            return _cond(e.args[0], list(new_children))
         return fn(e.args[0], *new_children)
     if k == "rel":
         if e.args[0] == "latch":
@@ -660,6 +690,8 @@ def _diff_node(node: Expr, x: Expr, d: dict) -> Expr:
         return add(*out)
     if k == "fn":
         name, xs = node.args
+        if name in _CONDITION_FNS:  # the conditions of a latch: no value to differentiate
+            return ZERO
         if len(xs) == 1:
             a = xs[0]
             da = d[a]
@@ -673,8 +705,6 @@ def _diff_node(node: Expr, x: Expr, d: dict) -> Expr:
             }[name]()
             return mul(outer, da)
         a, b = xs
-        if name == "latch":  # the condition pair of a latch: no value to differentiate
-            return ZERO
         if name == "atan2":  # atan2(y, x)
             return mul(add(mul(b, d[a]), mul(-1.0, a, d[b])), power(add(mul(a, a), mul(b, b)), -1.0))
         if name == "min":

@@ -121,7 +121,7 @@ sra: 1
 model: braked_flywheel
 components:
   - {{name: fly, type: rotational.Inertia, params: {{J: 1}}, init: {{w: {W0}}}}}
-  - {{name: brake, type: rotational.Brake, params: {{mu: {MU}, r_eff: {R_EFF}, nSurfaces: 2}}}}
+  - {{name: brake, type: rotational.RegularisedBrake, params: {{mu: {MU}, r_eff: {R_EFF}, nSurfaces: 2}}}}
   - {{name: housing, type: rotational.Fixed}}
   - {{name: press, type: signal.Constant, params: {{k: {U_PRESS}}}}}
 connections:

@@ -148,7 +148,7 @@ def test_numbers_beyond_the_float_range_are_refused(tmp_path, value):
 
 def test_an_integer_parameter_beyond_the_float_range_is_refused(tmp_path):
     bad = RC.replace('{name: G, type: electrical.Ground}',
-                     '{name: G, type: electrical.Ground}\n  - {name: B, type: rotational.Brake, params: {nSurfaces: 0x' + 'f' * 400 + '}}')
+                     '{name: G, type: electrical.Ground}\n  - {name: B, type: rotational.RegularisedBrake, params: {nSurfaces: 0x' + 'f' * 400 + '}}')
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 7, 59, "parameter 'nSurfaces': integer out of range")
 
 

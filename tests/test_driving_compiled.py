@@ -25,11 +25,11 @@ def _car(init_v: float) -> str:
 
 
 def _braking_model(normal_forces: dict[str, float]) -> str:
-    """The car with a rotational.Brake on every hub, each pressed by a constant normal force."""
+    """The car with a rotational.RegularisedBrake on every hub, each pressed by a constant normal force."""
     text = "sra: 1\nmodel: stop\ncomponents:\n" + _car(V100)
     conns = []
     for w in vehicle.WHEELS:
-        text += (f"  - {{name: brake_{w}, type: rotational.Brake, params: {{mu: 0.4, r_eff: 0.1, nSurfaces: 2, "
+        text += (f"  - {{name: brake_{w}, type: rotational.RegularisedBrake, params: {{mu: 0.4, r_eff: 0.1, nSurfaces: 2, "
                  f"w_eps: 0.5}}}}\n  - {{name: housing_{w}, type: rotational.Fixed}}\n"
                  f"  - {{name: force_{w}, type: signal.Constant, params: {{k: {normal_forces.get(w, 0.0)!r}}}}}\n")
         conns += [f"[car.hub_{w}, brake_{w}.flange_a]", f"[brake_{w}.flange_b, housing_{w}.flange]",
@@ -65,7 +65,7 @@ def _hydraulic_braking_model(pressure: float, areas: dict[str, float], radii: di
                  f"  - {{name: caliper_{w}, type: hydraulic.Volume, params: {{V: 2e-5, K: 1.5e9}}, init: {{p: 0}}}}\n"
                  f"  - {{name: cylinder_{w}, type: hydraulic.Cylinder, params: {{A: {areas[w]!r}}}}}\n"
                  f"  - {{name: mount_{w}, type: translational.Fixed}}\n  - {{name: clamp_{w}, type: translational.ForceSensor}}\n"
-                 f"  - {{name: brake_{w}, type: rotational.Brake, params: {{mu: 0.38, r_eff: {radii[w]!r}, nSurfaces: 2, "
+                 f"  - {{name: brake_{w}, type: rotational.RegularisedBrake, params: {{mu: 0.38, r_eff: {radii[w]!r}, nSurfaces: 2, "
                  f"w_eps: 0.5}}}}\n  - {{name: housing_{w}, type: rotational.Fixed}}\n")
         conns += [f"[line_{w}.port_b, caliper_{w}.port, cylinder_{w}.port]", f"[cylinder_{w}.flange, clamp_{w}.flange_a]",
                   f"[clamp_{w}.flange_b, mount_{w}.flange]", f"[clamp_{w}.y, brake_{w}.u]",

@@ -87,8 +87,8 @@ def test_capacitor_leakage_adds_a_parallel_conductance():
 
 
 def test_brake_pad_friction_loss_halves_the_torque_at_full_intensity():
-    t = registry()["faults.rotational.Brake"]
-    nominal = registry()["rotational.Brake"]
+    t = registry()["faults.rotational.RegularisedBrake"]
+    nominal = registry()["rotational.RegularisedBrake"]
     values = _values(t.name, pad_friction_loss_intensity=1.0)
     values.update({"R1.u": 2000.0, "R1.w_rel": 5.0})
     faulty = solve_for(t.equations("R1"), "R1.tau", values)

@@ -44,7 +44,7 @@ def test_braked_flywheel_decelerates_linearly_then_sticks():
     t_stop = J * w0 / tau
     model = build(
         {"J": ("rotational.Inertia", {"J": J}, {"phi": 0.0, "w": w0}),
-         "brake": ("rotational.Brake", {"mu": mu, "r_eff": r, "w_eps": 1e-3}),
+         "brake": ("rotational.RegularisedBrake", {"mu": mu, "r_eff": r, "w_eps": 1e-3}),
          "fix": ("rotational.Fixed",),
          "fn": ("signal.Constant", {"k": fn})},
         [["J.flange_b", "brake.flange_b"], ["brake.flange_a", "fix.flange"], ["fn.y", "brake.u"]],

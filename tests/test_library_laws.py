@@ -146,10 +146,10 @@ def test_sliding_friction_is_coulomb_plus_viscous():
 
 def test_brake_torque_from_normal_force():
     p = {"mu": 0.4, "r_eff": 0.15, "w_eps": 1e-3}
-    tau = solve_for("rotational.Brake", "tau", {**p, "u": 1000.0, "w_rel": 2.0})
+    tau = solve_for("rotational.RegularisedBrake", "tau", {**p, "u": 1000.0, "w_rel": 2.0})
     assert tau == pytest.approx(0.4 * 0.15 * 2 * 1000.0)
-    assert solve_for("rotational.Brake", "tau", {**p, "u": 1000.0, "w_rel": 2.0}, {"nSurfaces": 4}) == pytest.approx(2 * tau)
-    assert solve_for("rotational.Brake", "tau", {**p, "u": -50.0, "w_rel": 2.0}) == 0.0  # pads cannot pull
+    assert solve_for("rotational.RegularisedBrake", "tau", {**p, "u": 1000.0, "w_rel": 2.0}, {"nSurfaces": 4}) == pytest.approx(2 * tau)
+    assert solve_for("rotational.RegularisedBrake", "tau", {**p, "u": -50.0, "w_rel": 2.0}) == 0.0  # pads cannot pull
 
 
 def test_elasto_gap_only_pushes():

@@ -144,7 +144,9 @@ def dimension(e, dims):
                 d = None if memo[b] is None else tuple(x * Fraction(n.args[0]) for x in memo[b])
         elif k == "fn":
             args = [memo[x] for x in a[1]]
-            if a[0] in ("abs", "min", "max"):
+            if a[0] in ("latch", "any", "all"):  # a latch's conditions: alternatives may differ in unit
+                d = None
+            elif a[0] in ("abs", "min", "max"):
                 d = _same(*args)
             elif a[0] == "sign":
                 d = ONE
@@ -165,13 +167,23 @@ def dimension(e, dims):
     return memo[e]
 
 
+def _mode_residuals(e):
+    """The residuals of ``0 = if c then r1 else r2``: each branch is an equation of its own mode
+    (a friction element's a_rel = 0 while stuck, sa = 0 while sliding), so each must be
+    consistent by itself, not the two alike."""
+    if e.kind != "if":
+        return [e]
+    return _mode_residuals(e.args[1]) + _mode_residuals(e.args[2])
+
+
 @pytest.mark.parametrize("name,case", list(cases()))
 def test_dimensionally_consistent(name, case):
     t = registry()[name]
     dims = _dims(t)
     for e in t.equations("X", case):
         try:
-            dimension(e, dims)
+            for r in _mode_residuals(e):
+                dimension(r, dims)
         except DimensionError as err:
             pytest.fail(f"{ex.to_str(e)}: {err}")
 
@@ -200,7 +212,8 @@ def test_records(name):
         units.dimension_of(v.unit)
     faultable = [p.name for p in t.parameters if p.faultable]
     laws = {"Resistor": "R", "Capacitor": "C", "Inductor": "L", "Mass": "m", "Inertia": "J", "Volume": "V",
-            "HeatCapacitor": "C", "ThermalConductor": "G", "Orifice": "A", "Brake": "mu"}
+            "HeatCapacitor": "C", "ThermalConductor": "G", "Orifice": "A", "RegularisedBrake": "mu",
+                "Brake": "cgeo", "Clutch": "cgeo"}
     if t.name.split(".")[1] in laws:
         assert laws[t.name.split(".")[1]] in faultable
     if "sensor" in t.tags:

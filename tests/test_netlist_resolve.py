@@ -51,7 +51,7 @@ def test_structural_and_integer_parameters_are_separate():
         model: m
         components:
           - {name: D1, type: electrical.Diode, params: {ideal: true}}
-          - {name: B, type: rotational.Brake, params: {nSurfaces: 4, mu: 0.3}}
+          - {name: B, type: rotational.RegularisedBrake, params: {nSurfaces: 4, mu: 0.3}}
           - {name: u, type: signal.Constant}
         connections:
           - [u.y, B.u]
@@ -94,7 +94,7 @@ def test_resolve_value_for_the_command_line():
     assert resolve_value(ideal, "true") is True and resolve_value(ideal, False) is False
     with pytest.raises(InputError, match="true or false"):
         resolve_value(ideal, 1)
-    n = registry()["rotational.Brake"].parameter("nSurfaces")
+    n = registry()["rotational.RegularisedBrake"].parameter("nSurfaces")
     assert resolve_value(n, "3") == 3
     with pytest.raises(InputError, match="must be >= 1"):
         resolve_value(n, "0")

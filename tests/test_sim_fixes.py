@@ -74,7 +74,7 @@ def _two_brakes(R=1e12, V=2e-5, K=1.5e9, P=1e6, areas=(1.5e-3, 7e-4)):
                comp(f"cal_{k}", "hydraulic.Volume", {"V": V, "K": K}, init={"p": 0.0}),
                comp(f"cyl_{k}", "hydraulic.Cylinder", {"A": A}), comp(f"mount_{k}", "translational.Fixed"),
                comp(f"clamp_{k}", "translational.ForceSensor"),
-               comp(f"brake_{k}", "rotational.Brake", {"mu": 0.4, "r_eff": 0.1, "w_eps": 0.5}, structural={"nSurfaces": 2}),
+               comp(f"brake_{k}", "rotational.RegularisedBrake", {"mu": 0.4, "r_eff": 0.1, "w_eps": 0.5}, structural={"nSurfaces": 2}),
                comp(f"housing_{k}", "rotational.Fixed"), comp(f"hub_{k}", "rotational.Inertia", {"J": 1.0}, init={"w": 50.0})]
         mport.append((f"line_{k}", "port_a"))
         nodes += [[(f"line_{k}", "port_b"), (f"cal_{k}", "port"), (f"cyl_{k}", "port")],

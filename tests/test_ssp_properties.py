@@ -17,7 +17,7 @@ from sra_aug.netlist.scalars import format_number
 from sra_aug.netlist.ssp import dumps_bytes
 from sra_aug.units import UnitError, dimension_of
 
-TYPES = ["electrical.Resistor", "electrical.Capacitor", "translational.Mass", "rotational.Brake",
+TYPES = ["electrical.Resistor", "electrical.Capacitor", "translational.Mass", "rotational.RegularisedBrake",
          "signal.Gain", "signal.TimeTable", "electrical.Switch", "faults.rotational.Sticking"]
 
 _text = st.text(st.characters(blacklist_categories=("Cs", "Cc", "Cn")), max_size=12)

@@ -5,7 +5,7 @@ components:
   - {name: vehicle, type: translational.Mass, params: {m: 1200 kg}, init: {s: 0, v: 100 km/h}}
   - {name: wheel, type: rotational.IdealRollingWheel, params: {radius: 0.3 m}}
   - {name: hub, type: rotational.Inertia, params: {J: 1 kg.m2}, init: {w: 92.5925925925926}}
-  - {name: brake, type: rotational.Brake, params: {mu: 0.4, r_eff: 0.1 m, nSurfaces: 2}}
+  - {name: brake, type: rotational.RegularisedBrake, params: {mu: 0.4, r_eff: 0.1 m, nSurfaces: 2}}
   - {name: housing, type: rotational.Fixed}
   - {name: pedal, type: signal.Step, params: {height: 28000, start_time: 1 s}}
 connections:

@@ -20,28 +20,28 @@ components:
   - {name: cylinder_fl, type: hydraulic.Cylinder, params: {A: 1.49e-3}}
   - {name: mount_fl, type: translational.Fixed}
   - {name: clamp_fl, type: translational.ForceSensor}
-  - {name: brake_fl, type: rotational.Brake, params: {mu: 0.38, r_eff: 0.11 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
+  - {name: brake_fl, type: rotational.RegularisedBrake, params: {mu: 0.38, r_eff: 0.11 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
   - {name: housing_fl, type: rotational.Fixed}
   - {name: line_fr, type: hydraulic.LaminarResistance, params: {R: 3.75e12}}
   - {name: caliper_fr, type: hydraulic.Volume, params: {V: 20 cm3, K: 1.5e9}, init: {p: 3e4}}
   - {name: cylinder_fr, type: hydraulic.Cylinder, params: {A: 1.49e-3}}
   - {name: mount_fr, type: translational.Fixed}
   - {name: clamp_fr, type: translational.ForceSensor}
-  - {name: brake_fr, type: rotational.Brake, params: {mu: 0.38, r_eff: 0.11 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
+  - {name: brake_fr, type: rotational.RegularisedBrake, params: {mu: 0.38, r_eff: 0.11 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
   - {name: housing_fr, type: rotational.Fixed}
   - {name: line_rl, type: hydraulic.LaminarResistance, params: {R: 3.75e12}}
   - {name: caliper_rl, type: hydraulic.Volume, params: {V: 20 cm3, K: 1.5e9}, init: {p: 3e4}}
   - {name: cylinder_rl, type: hydraulic.Cylinder, params: {A: 7.0e-4}}
   - {name: mount_rl, type: translational.Fixed}
   - {name: clamp_rl, type: translational.ForceSensor}
-  - {name: brake_rl, type: rotational.Brake, params: {mu: 0.38, r_eff: 0.10 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
+  - {name: brake_rl, type: rotational.RegularisedBrake, params: {mu: 0.38, r_eff: 0.10 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
   - {name: housing_rl, type: rotational.Fixed}
   - {name: line_rr, type: hydraulic.LaminarResistance, params: {R: 3.75e12}}
   - {name: caliper_rr, type: hydraulic.Volume, params: {V: 20 cm3, K: 1.5e9}, init: {p: 3e4}}
   - {name: cylinder_rr, type: hydraulic.Cylinder, params: {A: 7.0e-4}}
   - {name: mount_rr, type: translational.Fixed}
   - {name: clamp_rr, type: translational.ForceSensor}
-  - {name: brake_rr, type: rotational.Brake, params: {mu: 0.38, r_eff: 0.10 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
+  - {name: brake_rr, type: rotational.RegularisedBrake, params: {mu: 0.38, r_eff: 0.10 m, nSurfaces: 2, w_eps: 0.5 rad/s}}
   - {name: housing_rr, type: rotational.Fixed}
 connections:
   - [car.x, driver.x, cones.x]

@@ -44,7 +44,7 @@ FREE, FORWARD, STUCK, BACKWARD = 2.0, 1.0, 0.0, -1.0
 def variables(force_word: str, force_unit: str) -> tuple[Variable, ...]:
     """The variables every exact friction element adds."""
     return (
-        Variable("sa", "", f"path parameter: the sticking {force_word} while locked, 0 otherwise"),
+        Variable("sa", force_unit, f"path parameter: the sticking {force_word} while locked, 0 otherwise"),
         Variable("mode", "", "mode of friction: -1 backward sliding, 0 stuck, 1 forward sliding, 2 free"),
         Variable("locked", "", "1 while stuck, else 0"),
         Variable("startForward", "", "1 while forward sliding starts (speed not yet positive), else 0"),
@@ -71,8 +71,8 @@ def equations(s, *, v: ex.Expr, a: ex.Expr, f: ex.Expr, f0_max: ex.Expr,
     sa = s.sa
     stuck_force = sa - f0_max if free is None else ex.ifelse(free, -1.0, sa - f0_max)
     stuck_back = -sa - f0_max if free is None else ex.ifelse(free, -1.0, -sa - f0_max)
-    fwd = ex.latch(ex.smax(stuck_force, v - v_small), ex.smax(ex.smin(-v, -a), -v - v_small))
-    bwd = ex.latch(ex.smax(stuck_back, -v - v_small), ex.smax(ex.smin(v, a), v - v_small))
+    fwd = ex.latch([stuck_force, v - v_small], [[-v, -a], -v - v_small])
+    bwd = ex.latch([stuck_back, -v - v_small], [[v, a], v - v_small])
     moving = ex.logical_or(fwd, bwd) if free is None else ex.logical_or(free, ex.logical_or(fwd, bwd))
     locked = ex.logical_not(moving)
     slide = ex.ifelse(fwd, sliding(v), ex.mul(-1.0, sliding(ex.mul(-1.0, v))))

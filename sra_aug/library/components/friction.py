@@ -1,4 +1,4 @@
-"""The regularised Coulomb characteristic shared by translational Friction and rotational Brake.
+"""The regularised Coulomb characteristic shared by translational Friction and rotational RegularisedBrake.
 
 Sticking is not a separate mode: the Coulomb force is ``F*sat(v/v_eps)`` with the unit
 saturation ``sat(x) = max(-1, min(1, x))``. Below the break-away force F the element behaves as a

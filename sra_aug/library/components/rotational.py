@@ -72,8 +72,8 @@ def _brake(s) -> list:
     return [s.tau - s.mu * s.r_eff * s.param("nSurfaces") * f_normal * saturated(s.w_rel, s.w_eps)]
 
 
-Brake = register(define(
-    "rotational.Brake",
+RegularisedBrake = register(define(
+    "rotational.RegularisedBrake",
     "Disc brake between flange_a and flange_b: tau = mu*r_eff*nSurfaces*max(u, 0)*sat(w_rel/w_eps) with the "
     "normal force u [N]; sticking is regularised (creep speed below w_eps while the torque is below the limit).",
     extends=(PartialCompliantWithRelativeStates,),
@@ -112,8 +112,8 @@ BearingFriction = coulomb.rigid_friction(
     "Coulomb friction in the bearings of rigidly joined flanges against the fixed housing, exact stuck mode "
     "(MSL BearingFriction, useSupport = false): sliding torque tau_pos(w) forward and -tau_pos(-w) backward, "
     "break-away torque peak*tau_pos(0); while stuck a = 0 exactly.", "torque")
-MslBrake = coulomb.rigid_friction(
-    NAMING, PartialTwoFlanges, "MslBrake",
+Brake = coulomb.rigid_friction(
+    NAMING, PartialTwoFlanges, "Brake",
     "Brake between rigidly joined flanges and the fixed housing, exact stuck mode (MSL Brake, useSupport = "
     "false): normal force fn = fn_max*f_normalized, sliding torque cgeo*fn*mu_pos(|w|) against w, break-away "
     "torque peak*cgeo*fn*mu_pos(0); free (tau = 0) while fn <= 0; while stuck a = 0 exactly.", "mu")

@@ -65,7 +65,7 @@ BEHAVIOURS: tuple[Behaviour, ...] = (
     Behaviour("stuck_open", "flow", "hydraulic", True, ("hydraulic.CheckValve",),
               "valve stuck open: the open-valve flow dp/R in both directions while active", ("", 1.0, "unused"),
               lambda s, q, a, get: _switch(a, s.dp / s.R, q)),
-    Behaviour("pad_friction_loss", "parameter", "rotational", False, ("rotational.Brake",),
+    Behaviour("pad_friction_loss", "parameter", "rotational", False, ("rotational.RegularisedBrake",),
               "brake pad friction loss (wear, oil film): mu*(1 - scale*a)",
               ("", 0.5, "fraction of the pad friction lost at intensity 1"),
               lambda s, mu, a, get: mu * (1 - a * get("scale")), target="mu"),
