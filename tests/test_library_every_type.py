@@ -26,6 +26,8 @@ NOMINAL = [n for n in registry().names() if n.split(".", 1)[0] in DOMAINS]
 
 #: parameters that make the fixture exercise a type's active branch
 PARAMS = {"translational.ElastoGap": {"s_rel0": 0.01}}  # starts in contact, pushing the ties apart
+#: types that measure a second derivative: a mass on their flange makes it a state's derivative
+MASSIVE = {"translational.AccSensor": ("translational.Mass", "flange_a")}
 
 
 def fixture(type_name: str):
@@ -42,8 +44,11 @@ def fixture(type_name: str):
         tie, params, near, far, ref, ref_port = TIES[port.domain]
         comps[f"tie_{port.name}"] = (tie, params)
         comps[f"ref_{port.name}"] = (ref,)
-        conns += [[f"dut.{port.name}", f"tie_{port.name}.{near}"],
-                  [f"tie_{port.name}.{far}", f"ref_{port.name}.{ref_port}"]]
+        node = [f"dut.{port.name}", f"tie_{port.name}.{near}"]
+        if type_name in MASSIVE:
+            comps[f"load_{port.name}"] = (MASSIVE[type_name][0], {})
+            node.append(f"load_{port.name}.{MASSIVE[type_name][1]}")
+        conns += [node, [f"tie_{port.name}.{far}", f"ref_{port.name}.{ref_port}"]]
     return build(comps, conns, t_end=0.2, interval=0.01)
 
 

@@ -167,6 +167,11 @@ def dimension(e, dims):
     return memo[e]
 
 
+#: laws whose units hold only for a parameter value, as in MSL: ElastoGap's Hertzian c*|s|^n is in
+#: metres (c in N/m^n); its dimensions are checked at n = 1
+SI_LAWS = {"translational.ElastoGap": {"n": 1.0}}
+
+
 def _mode_residuals(e):
     """The residuals of ``0 = if c then r1 else r2``: each branch is an equation of its own mode
     (a friction element's a_rel = 0 while stuck, sa = 0 while sliding), so each must be
@@ -181,6 +186,7 @@ def test_dimensionally_consistent(name, case):
     t = registry()[name]
     dims = _dims(t)
     for e in t.equations("X", case):
+        e = ex.subs(e, {ex.sym(f"X.{k}"): ex.const(v) for k, v in SI_LAWS.get(name, {}).items()})
         try:
             for r in _mode_residuals(e):
                 dimension(r, dims)
@@ -213,11 +219,12 @@ def test_records(name):
     faultable = [p.name for p in t.parameters if p.faultable]
     laws = {"Resistor": "R", "Capacitor": "C", "Inductor": "L", "Mass": "m", "Inertia": "J", "Volume": "V",
             "HeatCapacitor": "C", "ThermalConductor": "G", "Orifice": "A", "RegularisedBrake": "mu",
-                "Brake": "cgeo", "Clutch": "cgeo"}
+             "Brake": "cgeo", "Clutch": "cgeo"}
     if t.name.split(".")[1] in laws:
         assert laws[t.name.split(".")[1]] in faultable
-    if "sensor" in t.tags:
-        assert [p.name for p in t.ports if p.causality == "output"] == ["y"]
+    if "sensor" in t.tags:  # one measured signal is y; MultiSensor keeps MSL's names of its several
+        outs = [p.name for p in t.ports if p.causality == "output"]
+        assert outs == ["y"] or len(outs) > 1
 
 
 def test_reference_is_current():

@@ -11,6 +11,7 @@ templates of whole modules (no longer readable Python).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from sra_aug import expr as ex
@@ -248,4 +249,175 @@ def effort_sensor(n: Naming, two: ComponentType) -> ComponentType:
             s.y - s[f"flange_a.{f}"],
         ],
         tags=("sensor",),
+    ))
+
+
+# ----------------------------------------------------------------------------------------
+# prescribed motion (MSL Sources.Position, Speed, Accelerate), useSupport = false
+
+_BESSEL_AF, _BESSEL_BF = 1.3617, 0.6180  # MSL's s and s*s coefficients of the critical Bessel filter
+
+
+def _motion_vars(n: Naming, dummy: str) -> tuple[Variable, ...]:
+    return (Variable(n.pos, n.pos_unit, f"{n.pos_word} of the flange"),
+            Variable(n.speed, n.speed_unit, f"{n.speed_word} of the flange{dummy}"),
+            Variable("a", n.pos_unit + "/s2", f"acceleration of the flange{dummy}"))
+
+
+def _filter_params() -> tuple[Parameter, ...]:
+    return (Parameter("exact", "", False, "true: follow the reference exactly (it is differentiated); false: "
+                      "through a critical filter of frequency f_crit", kind="bool", faultable=False),
+            Parameter("f_crit", "Hz", 50.0, "critical frequency of the filter (exact = false)", min=0.0,
+                      min_inclusive=False, faultable=False))
+
+
+def position_source(n: Naming, one: ComponentType) -> ComponentType:
+    """Flange moved to a reference position, exactly or through MSL's 2nd-order Bessel filter."""
+    p, v, ref = n.pos, n.speed, n.pos + "_ref"
+
+    def eqs(s):
+        out = [s[f"flange.{p}"] - s[p]]
+        if s.param("exact"):
+            return out + [s[p] - s[ref], s[v], s.a]
+        w = 2.0 * math.pi * s.f_crit
+        return out + [s[v] - ex.der(s[p]), s.a - ex.der(s[v]),
+                      s.a - ((s[ref] - s[p]) * w - _BESSEL_AF * s[v]) * (w / _BESSEL_BF)]
+
+    return register(define(
+        n.name("Position"),
+        f"Flange moved to the reference {n.pos_word} {ref} [{n.pos_unit}]: exact ({p} = {ref}, {v} and a are "
+        f"dummies 0) or filtered by MSL's critical Bessel filter a = (({ref} - {p})*w_crit - 1.3617*{v})*"
+        f"w_crit/0.6180, w_crit = 2*pi*f_crit. The filter starts at the start values of {p} and {v} (MSL starts "
+        f"it at {ref}(0)).",
+        extends=(one,), ports=(Port(ref, "signal", f"reference {n.pos_word} [{n.pos_unit}]", causality="input"),),
+        parameters=_filter_params(), variables=_motion_vars(n, " (exact: dummy 0)"), equations=eqs,
+        tags=("source",),
+    ))
+
+
+def speed_source(n: Naming, one: ComponentType) -> ComponentType:
+    """Flange moved at a reference speed, exactly or through a first-order filter."""
+    p, v, ref = n.pos, n.speed, n.speed + "_ref"
+
+    def eqs(s):
+        out = [s[f"flange.{p}"] - s[p], s[v] - ex.der(s[p])]
+        if s.param("exact"):
+            return out + [s[v] - s[ref], s.a]
+        return out + [s.a - ex.der(s[v]), s.a - (s[ref] - s[v]) * (2.0 * math.pi * s.f_crit)]
+
+    return register(define(
+        n.name("Speed"),
+        f"Flange moved at the reference {n.speed_word} {ref} [{n.speed_unit}]: exact ({v} = {ref}, a is a "
+        f"dummy 0) or filtered, a = ({ref} - {v})*2*pi*f_crit. The filter starts at the start value of {v} "
+        f"(MSL starts it at {ref}(0)).",
+        extends=(one,), ports=(Port(ref, "signal", f"reference {n.speed_word} [{n.speed_unit}]", causality="input"),),
+        parameters=_filter_params(), variables=_motion_vars(n, ""), equations=eqs, tags=("source",),
+    ))
+
+
+def accelerate_source(n: Naming, one: ComponentType) -> ComponentType:
+    """Flange moved with a reference acceleration."""
+    p, v = n.pos, n.speed
+    return register(define(
+        n.name("Accelerate"),
+        f"Flange moved with the reference acceleration a_ref [{n.pos_unit}/s2]: {v} = der({p}), a = der({v}) = "
+        f"a_ref; {p} and {v} start at their start values.",
+        extends=(one,), ports=(Port("a_ref", "signal", f"acceleration [{n.pos_unit}/s2]", causality="input"),),
+        variables=_motion_vars(n, ""),
+        equations=lambda s: [s[f"flange.{p}"] - s[p], s[v] - ex.der(s[p]), s.a - ex.der(s[v]), s.a - s.a_ref],
+        tags=("source",),
+    ))
+
+
+def quadratic_effort(n: Naming, one: ComponentType) -> ComponentType:
+    """Force (torque) growing with the square of the speed (MSL QuadraticSpeedDependentForce/Torque).
+
+    On the flange both are flange.f = -f_nominal*shape; MSL's own variable differs in sign
+    between the domains (translational f = flange.f, rotational tau = -flange.tau), kept here."""
+    p, f, v, word = n.pos, n.flow, n.speed, n.flow_word
+    nominal, vn = f"{f}_nominal", f"{v}_nominal"
+    direction = _title(word) + "Direction"
+    sign = 1.0 if n.domain == "translational" else -1.0  # MSL: f = flange.f, tau = -flange.tau
+
+    def eqs(s):
+        x = s[v] / s[vn]
+        shape = x * x if s.param(direction) else x * ex.absolute(x)
+        return [s[f] - sign * s[f"flange.{f}"], s[v] - ex.der(s[f"flange.{p}"]),
+                s[f"flange.{f}"] + s[nominal] * shape]
+
+    var_doc = f"flange.{f}" if sign > 0 else f"-flange.{f}, the {word} accelerating the flange"
+    return register(define(
+        n.name(f"QuadraticSpeedDependent{_title(word)}"),
+        f"{_title(word)} quadratic in the {n.speed_word}: flange.{f} = -{nominal}*({v}/{vn})^2 ({direction} = "
+        f"true: the same direction for both directions of motion) or -{nominal}*({v}/{vn})*|{v}/{vn}| (false: "
+        f"it turns with the motion); a negative {nominal} is a load for positive motion.",
+        extends=(one,),
+        parameters=(Parameter(nominal, n.flow_unit, 1.0, f"nominal {word} (negative: a load for positive motion)"),
+                    Parameter(direction, "", True, f"same direction of the {word} in both directions of motion",
+                              kind="bool", faultable=False),
+                    Parameter(vn, n.speed_unit, 1.0, f"nominal {n.speed_word}", min=0.0, min_inclusive=False)),
+        variables=(Variable(f, n.flow_unit, f"{word} of the source as MSL defines it ({var_doc})"),
+                   Variable(v, n.speed_unit, f"{n.speed_word} of the flange")),
+        equations=eqs, tags=("source",),
+    ))
+
+
+# ----------------------------------------------------------------------------------------
+# sensors with MSL's output names
+
+def multi_sensor(n: Naming, two: ComponentType) -> ComponentType:
+    """Ideal sensor of power, through quantity and speed between two rigidly joined flanges."""
+    p, f, v = n.pos, n.flow, n.speed
+    return register(define(
+        n.name("MultiSensor"),
+        f"Ideal sensor between two rigidly joined flanges: {f} = flange_a.{f}, {v} = der(flange_a.{p}), "
+        f"power = {f}*{v}; massless.",
+        extends=(two,),
+        ports=(Port("power", "signal", "power into flange_a [W]", causality="output"),
+               Port(f, "signal", f"{n.flow_word} in flange_a [{n.flow_unit}]", causality="output"),
+               Port(v, "signal", f"{n.speed_word} of the flanges [{n.speed_unit}]", causality="output")),
+        equations=lambda s: [
+            s[f"flange_a.{p}"] - s[f"flange_b.{p}"],
+            s[f"flange_a.{f}"] + s[f"flange_b.{f}"],
+            s[f] - s[f"flange_a.{f}"],
+            s[v] - ex.der(s[f"flange_a.{p}"]),
+            s.power - s[f] * s[v],
+        ],
+        tags=("sensor",),
+    ))
+
+
+def acc_sensor(n: Naming, one: ComponentType) -> ComponentType:
+    """Ideal absolute acceleration sensor."""
+    p, f, v = n.pos, n.flow, n.speed
+    return register(define(
+        n.name("AccSensor"),
+        f"Ideal acceleration sensor: y = der(der(flange.{p})) (MSL's output a), no {n.flow_word}.",
+        extends=(one,),
+        ports=(Port("y", "signal", f"acceleration [{n.pos_unit}/s2]", causality="output"),),
+        variables=(Variable(v, n.speed_unit, f"{n.speed_word} of the flange"),),
+        equations=lambda s: [s[f"flange.{f}"], s[v] - ex.der(s[f"flange.{p}"]), s.y - ex.der(s[v])],
+        tags=("sensor",),
+    ))
+
+
+def rel_sensor(n: Naming, two: ComponentType, speed: bool) -> ComponentType:
+    """Ideal relative position (angle) or speed sensor between two flanges."""
+    p, f, rel, vrel = n.pos, n.flow, n.rel, n.speed_rel
+    word = n.speed_word if speed else n.pos_word
+    name = "RelSpeedSensor" if speed else f"Rel{_title(n.pos_word)}Sensor"
+
+    def eqs(s):
+        out = [s[f"flange_a.{f}"], s[f"flange_b.{f}"], s[rel] - (s[f"flange_b.{p}"] - s[f"flange_a.{p}"])]
+        return out + [s.y - (ex.der(s[rel]) if speed else s[rel])]
+
+    return register(define(
+        n.name(name),
+        f"Ideal relative {word} sensor: y = " + (f"der({rel})" if speed else rel) + f" (MSL's output "
+        f"{vrel if speed else rel}), {rel} = flange_b.{p} - flange_a.{p}, no {n.flow_word}.",
+        extends=(two,),
+        ports=(Port("y", "signal", f"relative {word} [{n.speed_unit if speed else n.pos_unit}]",
+                    causality="output"),),
+        variables=(Variable(rel, n.pos_unit, f"relative {n.pos_word} flange_b.{p} - flange_a.{p}"),),
+        equations=eqs, tags=("sensor",),
     ))

@@ -122,3 +122,9 @@ Clutch = coulomb.compliant_friction(
     "Clutch between flange_a and flange_b, exact stuck mode (MSL Clutch): normal force fn = fn_max*f_normalized, "
     "sliding torque cgeo*fn*mu_pos(|w_rel|) against w_rel, break-away torque peak*cgeo*fn*mu_pos(0); free "
     "(tau = 0) while fn <= 0; while stuck a_rel = 0 exactly.")
+
+Position = mech.position_source(NAMING, PartialOneFlange)
+Speed = mech.speed_source(NAMING, PartialOneFlange)
+Accelerate = mech.accelerate_source(NAMING, PartialOneFlange)
+QuadraticSpeedDependentTorque = mech.quadratic_effort(NAMING, PartialOneFlange)
+MultiSensor = mech.multi_sensor(NAMING, PartialTwoFlanges)

@@ -57,22 +57,25 @@ SpringDamper = mech.spring_damper(NAMING, PartialCompliantWithRelativeStates)
 
 def _elasto_gap(s) -> list:
     contact = ex.rel(">", s.s_rel0, s.s_rel)
-    push = s.c * (s.s_rel - s.s_rel0) + s.d * s.v_rel
-    # The damper may slow the separation but never pull the flanges together. The clip is a min,
-    # not a second relation: without damping both would vanish on the same surface
-    # s_rel = s_rel0, and their events would chatter.
-    return [s.f - ex.ifelse(contact, ex.smin(push, 0.0), 0.0)]
+    f_c = -s.c * ex.power(ex.absolute(s.s_rel - s.s_rel0), s.n)
+    # MSL: the damping force is limited by the spring force, |f_d| <= |f_c|, so the contact never
+    # pulls and the force is continuous where contact begins. The clip is min/max, not further
+    # relations (MSL writes it with noEvent): their surfaces would coincide with the contact's.
+    f_d = ex.smax(f_c, ex.smin(-f_c, s.d * s.v_rel))
+    return [s.f - ex.ifelse(contact, f_c + f_d, 0.0)]
 
 
 ElastoGap = register(define(
     "translational.ElastoGap",
-    "End stop: spring and damper act only in contact (s_rel < s_rel0): f = min(c*(s_rel - s_rel0) + d*v_rel, 0), "
-    "else f = 0; the contact only pushes.",
+    "End stop (MSL ElastoGap): in contact (s_rel < s_rel0) f = f_c + f_d with the spring force "
+    "f_c = -c*|s_rel - s_rel0|^n and the damping force d*v_rel limited to |f_d| <= |f_c|, else f = 0; the "
+    "contact only pushes and its force is continuous.",
     extends=(PartialCompliantWithRelativeStates,),
     parameters=(
-        Parameter("c", "N/m", 1e6, "contact stiffness", min=0.0),
+        Parameter("c", "N/m", 1e6, "contact stiffness (N/m^n for n != 1)", min=0.0),
         Parameter("d", "N.s/m", 1e3, "contact damping", min=0.0),
         Parameter("s_rel0", "m", 0.0, "gap: relative position at which contact begins"),
+        Parameter("n", "", 1.0, "exponent of the spring force (n > 1: Hertzian contact)", min=1.0),
     ),
     equations=_elasto_gap,
 ))
@@ -114,3 +117,19 @@ Brake = coulomb.rigid_friction(
     "Brake between rigidly joined flanges and the fixed housing, exact stuck mode (MSL Brake, useSupport = "
     "false): normal force fn = fn_max*f_normalized, sliding force cgeo*fn*mu_pos(|v|) against v, break-away "
     "force peak*cgeo*fn*mu_pos(0); free (f = 0) while fn <= 0; while stuck a = 0 exactly.", "mu")
+
+Position = mech.position_source(NAMING, PartialOneFlange)
+Speed = mech.speed_source(NAMING, PartialOneFlange)
+Accelerate = mech.accelerate_source(NAMING, PartialOneFlange)
+QuadraticSpeedDependentForce = mech.quadratic_effort(NAMING, PartialOneFlange)
+MultiSensor = mech.multi_sensor(NAMING, PartialTwoFlanges)
+AccSensor = mech.acc_sensor(NAMING, PartialOneFlange)
+RelSpeedSensor = mech.rel_sensor(NAMING, PartialTwoFlanges, speed=True)
+RelPositionSensor = mech.rel_sensor(NAMING, PartialTwoFlanges, speed=False)
+
+Rod = register(define(
+    "translational.Rod",
+    "Massless rigid rod of length L: flange_b.s = flange_a.s + L, flange_a.f + flange_b.f = 0.",
+    extends=(PartialRigid,),
+    equations=lambda s: [s["flange_a.f"] + s["flange_b.f"]],
+))
