@@ -288,6 +288,14 @@ def report(
     Example: sra report sweep.csv --nominal examples/models/drivetrain_brake.yaml -o report.html
     """
     from sra_aug.netlist.atomic import atomic_write_text
+
+    atomic_write_text(out, report_page(sweep_table, nominal))
+    eprint(f"report -> {out}")
+
+
+def report_page(sweep_table: Path, nominal: Path | None = None) -> str:
+    """The `sra report` page of a sweep table: plots, thresholds, FMEA draft, table, and with
+    ``nominal`` the model diff (also served by `sra studio`)."""
     from sra_aug.report.fmea import fmea_lines
     from sra_aug.report.html import html_report
     from sra_aug.report.plots import figure_bytes, sweep_figures
@@ -310,7 +318,7 @@ def report(
             f"<figcaption>before</figcaption></figure><figure style='flex:1 1 500px'>{after}"
             f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(build_diff(nom, aug))}"
         )
-    page = html_report(
+    return html_report(
         f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
         table,
         manifest,
@@ -319,8 +327,6 @@ def report(
         fmea=fmea_lines(table, manifest.get("model", {}).get("faults")),
         diff_html=diff_html,
     )
-    atomic_write_text(out, page)
-    eprint(f"report -> {out}")
 
 
 @app.command()

@@ -272,3 +272,55 @@ def _check_rule(name: str) -> None:
     from sra_aug.rules.pipeline import rule_names  # the pipeline registers the rules and imports this module
 
     rule_names(Selection(rules=(name,)))
+
+
+# writing ----------------------------------------------------------------------------------------
+def selection_document(selection: Selection) -> dict:
+    """The selection as the mapping a selection file holds (what :func:`load_selection` reads).
+
+    Only what differs from the defaults is written, so a saved file stays as short as one written
+    by hand; explicit lists are written even when empty (an empty list selects nothing).
+    """
+    default = Selection()
+    doc: dict = {"sra-selection": SELECTION_VERSION}
+    for key in ("domains", "classes", "kinds", "include", "exclude", "rules"):
+        value = getattr(selection, key)
+        if value != getattr(default, key):
+            doc[key] = list(value)
+    for key, attr in (("components", "components"), ("signals", "signals")):
+        if getattr(selection, attr) is not None:
+            doc[key] = [t.value for t in getattr(selection, attr)]
+    if selection.two_pin is not None or selection.one_pin is not None:
+        doc["connectors"] = {"two-pin": [t.value for t in selection.two_pin or ()],
+                             "one-pin": [t.value for t in selection.one_pin or ()]}
+    if selection.bridges is not None:
+        doc["bridges"] = [list(t.value) for t in selection.bridges]
+    if selection.bridge_hops != default.bridge_hops:
+        doc["bridge-hops"] = selection.bridge_hops
+    return doc
+
+
+def save_selection(selection: Selection, path: str | Path) -> None:
+    """Write a selection file atomically (YAML, block style, lists of ports in flow style)."""
+    import io
+
+    from ruamel.yaml import YAML
+    from ruamel.yaml.comments import CommentedSeq
+
+    from sra_aug.netlist.atomic import atomic_write_text
+
+    doc = selection_document(selection)
+    if "bridges" in doc:
+        doc["bridges"] = [_flow(CommentedSeq(pair)) for pair in doc["bridges"]]
+    yaml = YAML()
+    yaml.default_flow_style = None
+    yaml.width = 4096  # one line per list: no wrapped names
+    buf = io.StringIO()
+    yaml.dump(doc, buf)
+    atomic_write_text(Path(path), buf.getvalue())
+
+
+def _flow(seq):
+    """A pair written inline, ``[R1.p, C1.n]``, as in hand-written files."""
+    seq.fa.set_flow_style()
+    return seq
