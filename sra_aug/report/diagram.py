@@ -8,7 +8,9 @@ style layering of the component graph (two components are adjacent when they sha
    (the end of a longest shortest path found by two searches), so a chain reads left to right;
 2. the order inside each layer is improved by barycentre sweeps, down and up, which is the
    classic heuristic for few crossings;
-3. each node is a dot at the mean of its components' ports, joined to each of them.
+3. each node is a dot at the mean of its components' ports, joined to each of them; a node that
+   joins many components (ground, a bus) is left out of the layering and drawn as a labelled stub
+   under each of them, and a part of more than ``MAX_COLS`` layers folds into bands.
 
 Fault elements (connector, bridge and signal faults) are filled red and components that carry a
 component fault get a red outline, as in the paper's Figure 4. Every box carries ``data-component``,
@@ -43,7 +45,9 @@ DOMAIN_INK = {
 FAULT_FILL = "#e34a33"
 CARRIER_STROKE = "#c0392b"
 BOX_W, BOX_H, COL_GAP, ROW_GAP, MARGIN = 130, 38, 80, 22, 20
-SWEEPS = 4
+SWEEPS = 4  # barycentre sweeps (down and up); more rarely change the order
+MAX_COLS = 10  # layers per band before a long part folds
+HUB = 6  # a node joining more components than this is drawn as labelled stubs (ground, a bus)
 
 
 def _bfs(adj: dict[str, set[str]], start: str) -> dict[str, int]:
@@ -98,6 +102,22 @@ def _order(layers: list[list[str]], adj: dict[str, set[str]]) -> list[list[str]]
     return layers
 
 
+def _places(parts: list[list[list[str]]]) -> tuple[dict[str, tuple[float, float]], float, float]:
+    """Top-left corner of every box: layers as columns, a long part folded into bands of
+    ``MAX_COLS`` columns (so a 60-layer chain reads as six rows, not one 12 000 px line)."""
+    place: dict[str, tuple[float, float]] = {}
+    y0, width = float(MARGIN), 0.0
+    for layers in parts:
+        for start in range(0, len(layers), MAX_COLS):
+            band = layers[start:start + MAX_COLS]
+            for col, layer in enumerate(band):
+                for row, n in enumerate(layer):
+                    place[n] = (MARGIN + col * (BOX_W + COL_GAP), y0 + row * (BOX_H + ROW_GAP))
+            y0 += max(map(len, band)) * (BOX_H + ROW_GAP) + ROW_GAP
+            width = max(width, MARGIN * 2 + len(band) * (BOX_W + COL_GAP) - COL_GAP)
+    return place, width, y0 + MARGIN - ROW_GAP
+
+
 def diagram_svg(netlist: Netlist, resolved=None) -> str:
     """The layered diagram of ``netlist`` as one ``<svg>`` element (resolved here unless given)."""
     if resolved is None:
@@ -110,29 +130,30 @@ def diagram_svg(netlist: Netlist, resolved=None) -> str:
     adj: dict[str, set[str]] = {n: set() for n in names}
     for node in resolved.nodes:
         members = {c for c, _ in node}
-        for c in members:
-            adj[c] |= members - {c}
-    place: dict[str, tuple[float, float]] = {}
-    y0 = MARGIN
-    width = 0.0
-    for layers in layers_of(adj):
-        for col, layer in enumerate(layers):
-            for row, n in enumerate(layer):
-                place[n] = (MARGIN + col * (BOX_W + COL_GAP), y0 + row * (BOX_H + ROW_GAP))
-        y0 += max(map(len, layers)) * (BOX_H + ROW_GAP) + ROW_GAP
-        width = max(width, MARGIN * 2 + len(layers) * (BOX_W + COL_GAP) - COL_GAP)
-    height = y0 + MARGIN - ROW_GAP
+        if len(members) <= HUB:  # a ground or bus node would put every component next to every other
+            for c in members:
+                adj[c] |= members - {c}
+    place, width, height = _places(layers_of(adj))
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" class="diagram" viewBox="0 0 {width:.0f} {height:.0f}" '
            f'width="{width:.0f}" height="{height:.0f}" font-family="sans-serif" font-size="12">']
     for i, node in enumerate(resolved.nodes):
         comps = [c for c, _ in node]
         domain = resolved.components[comps[0]].type.port(node[0][1]).domain
-        centres = [(place[c][0] + BOX_W / 2, place[c][1] + BOX_H / 2) for c in comps]
-        cx = sum(x for x, _ in centres) / len(centres)
-        cy = sum(y for _, y in centres) / len(centres)
         colour = DOMAIN_INK.get(domain, "#999")
         ports = " ".join(f"{c}.{p}" for c, p in node)
         out.append(f'<g class="node" data-node="n{i + 1}" data-domain="{domain}"><title>{escape(ports)}</title>')
+        if len(set(comps)) > HUB:
+            # drawn as a labelled stub under each member, as a ground or rail symbol in a schematic
+            for c in dict.fromkeys(comps):
+                x, y = place[c][0] + BOX_W / 2, place[c][1] + BOX_H
+                out.append(f'<line x1="{x:.1f}" y1="{y:.1f}" x2="{x:.1f}" y2="{y + 8:.1f}" stroke="{colour}" '
+                           f'stroke-width="2"/><text x="{x + 4:.1f}" y="{y + 16:.1f}" font-size="9" '
+                           f'fill="{colour}">n{i + 1}</text>')
+            out.append("</g>")
+            continue
+        centres = [(place[c][0] + BOX_W / 2, place[c][1] + BOX_H / 2) for c in comps]
+        cx = sum(x for x, _ in centres) / len(centres)
+        cy = sum(y for _, y in centres) / len(centres)
         out += [f'<line x1="{x:.1f}" y1="{y:.1f}" x2="{cx:.1f}" y2="{cy:.1f}" stroke="{colour}" '
                 'stroke-width="2" stroke-opacity="0.9"/>' for x, y in centres]
         out.append(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="4" fill="#333"/></g>')

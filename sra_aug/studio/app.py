@@ -362,11 +362,13 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             netlist = state.aug_netlist()
             values: dict = {}
             for f in netlist.faults:
-                for fld in ("intensity", "scale", "t_on"):
+                discrete = f.active is not None and f.intensity is None  # set by 'active', not intensity
+                for fld in ("scale", "t_on") if discrete else ("intensity", "scale", "t_on"):
                     raw = str(form.get(f"{f.name}.{fld}", "")).strip()
                     if raw:
                         values[f"{f.name}.{fld}"] = raw
-                values[f"{f.name}.active"] = f"{f.name}.active" in form
+                if discrete:
+                    values[f"{f.name}.active"] = f"{f.name}.active" in form
                 profile = str(form.get(f"{f.name}.profile", "")).strip()
                 if profile:
                     values[f"{f.name}.profile"] = profile
@@ -406,9 +408,10 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     # --- Simulation and sweep tab ----------------------------------------------------------------
     def _simulate_context() -> dict:
         netlist = state.aug_netlist() if state.augmented else state.nominal
-        faults = [f.name for f in netlist.faults] if netlist is not None else []
+        faults = list(netlist.faults) if netlist is not None else []
+        specs = [f"{f.name}.active" if f.intensity is None else f"{f.name}=0:1:0.25" for f in faults[:2]]
         return {"sim": jobs.get("simulate"), "sweep": jobs.get("sweep"), "modes": SWEEP_MODES,
-                "fault_specs": "\n".join(f"{n}=0:1:0.25" for n in faults[:2]),
+                "fault_specs": "\n".join(specs),
                 "outputs": ", ".join(netlist.outputs) if netlist is not None else "",
                 "resumable": _journal_of(state.table) if state.table else False}
 
