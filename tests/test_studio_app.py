@@ -159,14 +159,14 @@ def test_sweep_cancel_then_resume(client, work):
     client.post("/model/open", data={"path": "fig2.yaml", "requirements": "req.yaml"}, headers=HX)
     client.post("/candidates/load", data={"file": "fig2_select.yaml"}, headers=HX)
     client.post("/augment", headers=HX)
-    form = {"faults": "shortToGround1=0:1:0.25\nlooseContact1=0:1:0.25", "mode": "one-at-a-time",
+    form = {"faults": "shortToGround1=0,0.5,1\nlooseContact1=0,0.5,1", "mode": "one-at-a-time",
             "workers": "1", "table": "sw.csv", "limit": "2000"}
     app = client.app
     r = client.post("/sweep/start", data=form, headers=HX)
     assert r.status_code == 200
     app.state.jobs.get("sweep").cancel()  # takes effect at the first finished chunk
     job = _wait(client, "sweep")
-    assert job.status == "cancelled" and 0 < job.done < 9
+    assert job.status == "cancelled" and 0 < job.done < 5
     journal = sidecar(work / "sw.csv", "journal.jsonl")
     assert journal.exists() and not (work / "sw.csv").exists()
     assert "disabled" not in client.get("/tab/simulate", headers=HX).text.split('id="resume-sweep"')[1].split(">")[0]
@@ -175,13 +175,13 @@ def test_sweep_cancel_then_resume(client, work):
     client.post("/sweep/resume", data=form, headers=HX)
     job = _wait(client, "sweep")
     assert job.status == "done", job.error
-    assert job.result.resumed > 0 and job.result.resumed + job.result.computed == 9
+    assert job.result.resumed > 0 and job.result.resumed + job.result.computed == 5
     table = read_table(work / "sw.csv")
-    assert len(table.rows) == 9 and not journal.exists()
+    assert len(table.rows) == 5 and not journal.exists()
     by_values = {tuple(v for _, v in row.values): dict(row.checks) for row in table.rows}
     assert by_values[(0.0, 0.0)]["charged"] == 1 and by_values[(1.0, 0.0)]["charged"] == 0
     status = client.get("/sweep/status").text
-    assert 'id="sweep-done"' in status and "9 rows" in status
+    assert 'id="sweep-done"' in status and "5 rows" in status
 
 
 def test_static_files_and_templates_ship_in_the_wheel():
@@ -195,3 +195,25 @@ def test_static_files_and_templates_ship_in_the_wheel():
     assets = [p.resolve() for sub in ("static", "templates") for p in (package / "studio" / sub).iterdir()]
     assert {p.name for p in assets} >= {"htmx.min.js", "htmx.LICENSE.txt", "studio.js", "studio.css", "page.html"}
     assert not [str(p) for p in assets if p not in shipped]
+
+
+def test_scale_table_and_scenario_overlay(client, work):
+    from sra_aug.netlist.io import load
+
+    client.post("/model/open", data={"path": "fig2.yaml", "requirements": "req.yaml"}, headers=HX)
+    client.post("/candidates/load", data={"file": "fig2_select.yaml"}, headers=HX)
+    client.post("/augment", headers=HX)
+    assert client.post("/augment/scale", data={"method": "force", "faults": "shortToGround1"},
+                       headers=HX).status_code == 200
+    job = _wait(client, "scale")
+    assert job.status == "done", job.error
+    page = client.get("/augment/scale/status").text
+    assert 'id="scale-verification"' in page and page.count("<tr class=") == len(job.result.checks) > 0
+    written = {f.name: f.scale for f in load(work / "fig2_aug.yaml").faults}
+    assert all(written[e.fault] == e.scale for e in job.result.estimates if e.estimated)  # the file has the scales
+    client.post("/sweep/start", data={"faults": "shortToGround1=0,1", "table": "one.csv"}, headers=HX)
+    assert _wait(client, "sweep").status == "done"
+    r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v"}, headers=HX)
+    assert r.status_code == 200 and r.text.count("data:image/png;base64,") >= 2  # sweep plot(s) and the overlay
+    r = client.post("/post/runs", data={"scenarios": "s000009", "signals": "C1.v"}, headers=HX)
+    assert r.status_code == 400 and "no scenario &#39;s000009&#39;" in r.text

@@ -51,6 +51,7 @@ class Session:
     augmented: str | None = None
     diff: str | None = None
     table: str | None = None
+    figures: tuple = (None, [])
     lock: threading.RLock = field(default_factory=threading.RLock)
 
     def rel(self, path: Path) -> str:
@@ -378,16 +379,17 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         return act(request, "augment", work)
 
     @app.post("/augment/scale", response_class=HTMLResponse)
-    def augment_scale(request: Request, method: str = Form("force")):
+    def augment_scale(request: Request, method: str = Form("force"), faults: str = Form("")):
         def work():
             path = existing(state.workdir, state.augmented or "")
             netlist = state.aug_netlist()
+            names = _split(faults) or None
 
             def run(job):
                 from sra_aug.netlist.io import save
                 from sra_aug.scale import scale_model
 
-                outcome = scale_model(netlist, method, None, True, progress=job.message)
+                outcome = scale_model(netlist, method, names, True, progress=job.message)
                 save(outcome.netlist, path)
                 return outcome
 
@@ -537,7 +539,10 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             return ctx
         path = inside(state.workdir, state.table)
         table, manifest = _read_sweep(path)
-        ctx.update(table=table, figures=[(title, _png(fig)) for _stem, title, fig in sweep_figures(table)],
+        stamp = (str(path), path.stat().st_mtime_ns, path.stat().st_size)
+        if state.figures[0] != stamp:  # drawn once per table version, not on every action of the tab
+            state.figures = (stamp, [(title, _png(fig)) for _stem, title, fig in sweep_figures(table)])
+        ctx.update(table=table, figures=state.figures[1],
                    thresholds=_thresholds_of(path), fmea=fmea_lines(table, manifest.get("model", {}).get("faults")))
         return ctx
 
