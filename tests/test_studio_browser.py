@@ -95,8 +95,9 @@ def _wait(driver, css: str, timeout: float = 30):
 
 def _shot(driver, folder: Path, name: str) -> None:
     driver.execute_script("window.scrollTo(0, 0)")
-    height = driver.execute_script("return document.body.scrollHeight")
-    driver.set_window_size(1400, min(max(height + 40, 700), 2400))
+    height = driver.execute_script(
+        "return document.documentElement.scrollHeight + window.outerHeight - window.innerHeight")
+    driver.set_window_size(1400, min(max(height, 700), 2400))
     driver.save_screenshot(str(folder / f"{name}.png"))
     driver.set_window_size(1400, 1000)
     assert (folder / f"{name}.png").stat().st_size > 10_000

@@ -9,6 +9,7 @@ runs go to :mod:`.jobs` and the page polls their progress.
 from __future__ import annotations
 
 import base64
+import os
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,7 +28,8 @@ HERE = Path(__file__).parent
 TABS = (("model", "Model"), ("candidates", "Candidates"), ("augment", "Augmentation"),
         ("simulate", "Simulation and sweep"), ("post", "Post-processing"))
 SWEEP_MODES = ("one-at-a-time", "grid", "pairs", "pruned-pairs", "sample")
-MAX_LISTED = 300  # files offered in the pickers
+MAX_LISTED = 300  # files offered in the pickers ...
+LIST_DEPTH = 3  # ... from this many folder levels
 
 
 @dataclass
@@ -52,19 +54,26 @@ class Session:
     diff: str | None = None
     table: str | None = None
     figures: tuple = (None, [])
+    forms: dict = field(default_factory=dict)  # the last values of the simulate and sweep forms
     lock: threading.RLock = field(default_factory=threading.RLock)
 
     def rel(self, path: Path) -> str:
         return str(path.relative_to(self.workdir.resolve()))
 
     def files(self, suffixes: tuple[str, ...]) -> list[str]:
+        """Files to offer in a picker: the work folder and ``LIST_DEPTH`` levels below, hidden
+        folders skipped, links out of the folder left out, at most ``MAX_LISTED``."""
         root = self.workdir.resolve()
-        out = []
-        for p in sorted(root.rglob("*")):
-            if p.suffix.lower() in suffixes and p.is_file() and p.resolve().is_relative_to(root):
-                out.append(self.rel(p))
-                if len(out) >= MAX_LISTED:
-                    break
+        out: list[str] = []
+        for folder, dirs, names in os.walk(root):
+            here = Path(folder)
+            dirs[:] = sorted(d for d in dirs if not d.startswith(".") and len(here.relative_to(root).parts) < LIST_DEPTH)
+            for name in sorted(names):
+                p = here / name
+                if p.suffix.lower() in suffixes and p.resolve().is_relative_to(root):
+                    out.append(self.rel(p))
+                    if len(out) >= MAX_LISTED:
+                        return out
         return out
 
     def aug_netlist(self):
@@ -79,6 +88,17 @@ def _png(fig) -> str:
     from sra_aug.report.plots import figure_bytes
 
     return base64.b64encode(figure_bytes(fig, "png")).decode()
+
+
+def _number(text: str, what: str) -> float:
+    """A positive number from a form field, or an InputError naming the field."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise InputError(f"{what}: expected a number, got {text!r}") from None
+    if not value > 0:
+        raise InputError(f"{what}: must be positive, got {text!r}")
+    return value
 
 
 def _split(text: str) -> list[str]:
@@ -196,6 +216,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         state.model, state.nominal, state.resolved = state.rel(path), netlist, resolved
         state.candidates, state.ticked, state.selection, state.extra = [], set(), None, []
         state.augmented = state.diff = None
+        state.forms = {}
         list_candidates()
         return {}
 
@@ -424,6 +445,8 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
 
     @app.post("/simulate", response_class=HTMLResponse)
     def simulate(request: Request, signals: str = Form(""), settings: str = Form(""), t_end: str = Form("")):
+        state.forms["simulate"] = {"signals": signals, "settings": settings, "t_end": t_end}
+
         def work():
             from sra_aug.analysis import compile_requirements
             from sra_aug.cli.check_cmds import parse_settings
@@ -437,7 +460,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             names = _split(signals) or list(netlist.outputs)
             # the model's outputs stay (its requirements read them), the chosen signals join them
             keep = list(dict.fromkeys([*netlist.outputs, *names])) if netlist.outputs else None
-            end = float(t_end) if t_end.strip() else None
+            end = _number(t_end, "t_end") if t_end.strip() else None
             checks = compile_requirements(netlist.requirements, netlist.source)
 
             def run(job):
@@ -470,6 +493,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         return act(request, "simulate", lambda: start_sweep(form, resume=True))
 
     def start_sweep(form, resume: bool) -> None:
+        state.forms["sweep"] = {k: str(v) for k, v in form.items()}
         from sra_aug.sweep.evaluate import NetlistModel
         from sra_aug.sweep.plan import check_axes, make_plan, parse_fault_option
 
@@ -492,7 +516,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         if table.suffix not in (".csv", ".parquet"):
             raise InputError(f"{form.get('table')}: the table is .csv or .parquet")
         threshold = "threshold" in form
-        tol = float(form.get("tol") or 0.05)
+        tol = _number(str(form.get("tol") or 0.05), "tol")
         scheduler = str(form.get("scheduler", "")).strip()
         records = {f.name: {"class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target}
                    for f in model.netlist.faults}
