@@ -153,7 +153,8 @@ def test_selection_round_trip_and_augmentation(client, work):
     assert f["shortToGround1"].profile.t_on == 0.5 and f["short1"].scale == 250
 
 
-def test_sweep_cancel_then_resume(client, work):
+def test_sweep_cancel_resume_runs_and_scale(client, work):
+    from sra_aug.netlist.io import load
     from sra_aug.sweep.table import read_table, sidecar
 
     client.post("/model/open", data={"path": "fig2.yaml", "requirements": "req.yaml"}, headers=HX)
@@ -183,6 +184,22 @@ def test_sweep_cancel_then_resume(client, work):
     status = client.get("/sweep/status").text
     assert 'id="sweep-done"' in status and "5 rows" in status
 
+    # a scenario of the finished sweep re-simulated against nominal; an unknown id is refused
+    r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v"}, headers=HX)
+    assert r.status_code == 200 and r.text.count("data:image/png;base64,") >= 2  # sweep plot(s) and the overlay
+    r = client.post("/post/runs", data={"scenarios": "s000009", "signals": "C1.v"}, headers=HX)
+    assert r.status_code == 400 and "no scenario &#39;s000009&#39;" in r.text
+
+    # the scale of one fault, estimated and verified in the background, written into the model
+    assert client.post("/augment/scale", data={"method": "force", "faults": "shortToGround1"},
+                       headers=HX).status_code == 200
+    job = _wait(client, "scale")
+    assert job.status == "done", job.error
+    page = client.get("/augment/scale/status").text
+    assert 'id="scale-verification"' in page and page.count("<tr class=") == len(job.result.checks) > 0
+    written = {f.name: f.scale for f in load(work / "fig2_aug.yaml").faults}
+    assert all(written[e.fault] == e.scale for e in job.result.estimates if e.estimated)
+
 
 def test_static_files_and_templates_ship_in_the_wheel():
     """pyproject's package-data globs (expanded as setuptools does) cover every studio asset."""
@@ -195,25 +212,3 @@ def test_static_files_and_templates_ship_in_the_wheel():
     assets = [p.resolve() for sub in ("static", "templates") for p in (package / "studio" / sub).iterdir()]
     assert {p.name for p in assets} >= {"htmx.min.js", "htmx.LICENSE.txt", "studio.js", "studio.css", "page.html"}
     assert not [str(p) for p in assets if p not in shipped]
-
-
-def test_scale_table_and_scenario_overlay(client, work):
-    from sra_aug.netlist.io import load
-
-    client.post("/model/open", data={"path": "fig2.yaml", "requirements": "req.yaml"}, headers=HX)
-    client.post("/candidates/load", data={"file": "fig2_select.yaml"}, headers=HX)
-    client.post("/augment", headers=HX)
-    assert client.post("/augment/scale", data={"method": "force", "faults": "shortToGround1"},
-                       headers=HX).status_code == 200
-    job = _wait(client, "scale")
-    assert job.status == "done", job.error
-    page = client.get("/augment/scale/status").text
-    assert 'id="scale-verification"' in page and page.count("<tr class=") == len(job.result.checks) > 0
-    written = {f.name: f.scale for f in load(work / "fig2_aug.yaml").faults}
-    assert all(written[e.fault] == e.scale for e in job.result.estimates if e.estimated)  # the file has the scales
-    client.post("/sweep/start", data={"faults": "shortToGround1=0,1", "table": "one.csv"}, headers=HX)
-    assert _wait(client, "sweep").status == "done"
-    r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v"}, headers=HX)
-    assert r.status_code == 200 and r.text.count("data:image/png;base64,") >= 2  # sweep plot(s) and the overlay
-    r = client.post("/post/runs", data={"scenarios": "s000009", "signals": "C1.v"}, headers=HX)
-    assert r.status_code == 400 and "no scenario &#39;s000009&#39;" in r.text
