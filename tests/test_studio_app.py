@@ -19,7 +19,7 @@ pytest.importorskip("fastapi", reason="sra studio needs its extra: pip install -
 from fastapi.testclient import TestClient  # noqa: E402
 
 from sra_aug.studio.app import create_app  # noqa: E402
-from sra_aug.studio.security import MAX_UPLOAD, inside, token_ok  # noqa: E402
+from sra_aug.studio.security import MAX_BODY, MAX_UPLOAD, inside, token_ok  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 TOKEN = "t0ken-for-tests"
@@ -102,6 +102,8 @@ def test_malformed_and_oversized_uploads_are_refused(client, work):
     assert r.status_code == 400  # the safe loader builds no objects from tags
     r = client.post("/model/upload", files={"file": ("big.yaml", b"#" * (MAX_UPLOAD + 10))}, headers=HX)
     assert r.status_code == 400 and "larger than" in r.text
+    r = client.post("/model/upload", files={"file": ("huge.yaml", b"#" * (MAX_BODY + 1))}, headers=HX)
+    assert r.status_code == 413  # refused from its Content-Length, before the body is read
     r = client.post("/model/upload", files={"file": ("notes.txt", b"hello")}, headers=HX)
     assert r.status_code == 400 and "a model is .yaml" in r.text
     assert not (work / "uploads").exists() or not any((work / "uploads").iterdir())  # nothing kept

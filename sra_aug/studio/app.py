@@ -18,11 +18,13 @@ from fastapi import FastAPI, Form, Request, UploadFile
 from fastapi.responses import FileResponse, HTMLResponse, PlainTextResponse, Response
 from fastapi.staticfiles import StaticFiles
 from fastapi.templating import Jinja2Templates
+from starlette.concurrency import run_in_threadpool
 
 from sra_aug.errors import InputError, SraError
 from sra_aug.studio import candidates as cand
 from sra_aug.studio.jobs import Jobs
-from sra_aug.studio.security import COOKIE, MAX_UPLOAD, MODEL_SUFFIXES, check_upload, existing, inside, token_ok
+from sra_aug.studio.security import (COOKIE, MAX_UPLOAD, MODEL_SUFFIXES, body_refusal, check_upload, existing, inside,
+                                     token_ok)
 
 HERE = Path(__file__).parent
 TABS = (("model", "Model"), ("candidates", "Candidates"), ("augment", "Augmentation"),
@@ -130,11 +132,14 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     @app.middleware("http")
     async def guard(request: Request, call_next):
         given = request.query_params.get("token")
-        if token_ok(given, token):
+        if token_ok(given, token) and request.method == "GET":
             response = await call_next(request)
             response.set_cookie(COOKIE, token, httponly=True, samesite="strict")
             return response
         if token_ok(request.cookies.get(COOKIE), token) or token_ok(request.headers.get("x-studio-token"), token):
+            refused = body_refusal(request.method, request.headers)
+            if refused:
+                return PlainTextResponse(f"413: {refused}", status_code=413)
             return await call_next(request)
         return PlainTextResponse("403: this studio needs its access token: open the URL that `sra studio` printed",
                                  status_code=403)
@@ -172,9 +177,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     # --- Model tab -------------------------------------------------------------------------------
     def _model_context() -> dict:
         from sra_aug.cli.model_cmds import model_summary
-        from sra_aug.report.diagram import diagram_svg
-
-        from sra_aug.report.diagram import DOMAIN_COLOURS
+        from sra_aug.report.diagram import DOMAIN_COLOURS, diagram_svg
 
         ctx: dict = {"models": state.files(MODEL_SUFFIXES), "diagram": None, "summary": None,
                      "colours": DOMAIN_COLOURS}
@@ -190,7 +193,6 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         from sra_aug.netlist.io import load
         from sra_aug.netlist.resolve import resolve
 
-        state.model = state.resolved = state.nominal = None
         try:
             netlist = load(path)
             resolved = resolve(netlist)
@@ -210,9 +212,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
                 err.studio_source = _source_lines(req_path, err)
                 raise
             netlist = netlist.model_copy(update={"requirements": reqs})
-            state.requirements = state.rel(req_path)
-        else:
-            state.requirements = None
+        state.requirements = state.rel(req_path) if requirements.strip() else None
         state.model, state.nominal, state.resolved = state.rel(path), netlist, resolved
         state.candidates, state.ticked, state.selection, state.extra = [], set(), None, []
         state.augmented = state.diff = None
@@ -252,7 +252,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             atomic_write_bytes(target, data)
             return open_model(target)
 
-        return act(request, "model", work)
+        return await run_in_threadpool(act, request, "model", work)
 
     # --- Candidates tab --------------------------------------------------------------------------
     def _need_model():
@@ -292,7 +292,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             read_form_ticks(form)
             list_candidates()
 
-        return act(request, "candidates", work)
+        return await run_in_threadpool(act, request, "candidates", work)
 
     @app.post("/candidates/save", response_class=HTMLResponse)
     async def candidates_save(request: Request):
@@ -312,7 +312,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             state.extra = cand.extra_faults(state.nominal, selection, state.candidates, state.ticked)
             state.selection_note = f"saved {state.selection}: {len(state.ticked)} candidates ticked"
 
-        return act(request, "candidates", work)
+        return await run_in_threadpool(act, request, "candidates", work)
 
     @app.post("/candidates/load", response_class=HTMLResponse)
     def candidates_load(request: Request, file: str = Form(...)):
@@ -397,7 +397,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             save(edit_faults(netlist, values), existing(state.workdir, state.augmented))
             return {"note": f"fault values written to {state.augmented}"}
 
-        return act(request, "augment", work)
+        return await run_in_threadpool(act, request, "augment", work)
 
     @app.post("/augment/scale", response_class=HTMLResponse)
     def augment_scale(request: Request, method: str = Form("force"), faults: str = Form("")):
@@ -485,12 +485,12 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     @app.post("/sweep/start", response_class=HTMLResponse)
     async def sweep_start(request: Request):
         form = await request.form()
-        return act(request, "simulate", lambda: start_sweep(form, resume=False))
+        return await run_in_threadpool(act, request, "simulate", lambda: start_sweep(form, resume=False))
 
     @app.post("/sweep/resume", response_class=HTMLResponse)
     async def sweep_resume(request: Request):
         form = await request.form()
-        return act(request, "simulate", lambda: start_sweep(form, resume=True))
+        return await run_in_threadpool(act, request, "simulate", lambda: start_sweep(form, resume=True))
 
     def start_sweep(form, resume: bool) -> None:
         state.forms["sweep"] = {k: str(v) for k, v in form.items()}

@@ -20,6 +20,8 @@ from sra_aug.netlist.model import SourcePos
 COOKIE = "sra_studio_token"
 #: Largest model upload (bytes); models of thousands of components stay far below it.
 MAX_UPLOAD = 4 * 1024 * 1024
+#: Largest request body: an upload and its multipart framing; refused before it is read.
+MAX_BODY = MAX_UPLOAD + 64 * 1024
 MODEL_SUFFIXES = (".yaml", ".yml", ".xml", ".ssd", ".ssp")
 _SAFE_NAME = re.compile(r"[^A-Za-z0-9._-]")
 
@@ -32,6 +34,18 @@ def new_token() -> str:
 def token_ok(given: str | None, token: str) -> bool:
     """Whether ``given`` is the token (constant time; a missing one is refused)."""
     return given is not None and hmac.compare_digest(given.encode(), token.encode())
+
+
+def body_refusal(method: str, headers) -> str | None:
+    """Why a request body is refused before it is read (too large, or of unknown length), or None."""
+    if method not in ("POST", "PUT", "PATCH"):
+        return None
+    length = headers.get("content-length")
+    if length is None:
+        return None if "chunked" not in headers.get("transfer-encoding", "") else "a body needs a Content-Length"
+    if not length.isdigit() or int(length) > MAX_BODY:
+        return f"a request body is at most {MAX_BODY} bytes"
+    return None
 
 
 def inside(workdir: Path, name: str | Path) -> Path:
