@@ -186,6 +186,20 @@ def test_sweep_cancel_resume_runs_and_scale(client, work):
     status = client.get("/sweep/status").text
     assert 'id="sweep-done"' in status and "5 rows" in status
 
+    # downloads: the table as CSV and Parquet (the same rows), the report page, the augmented model
+    import pyarrow.parquet as pq
+
+    assert client.get("/download", params={"path": "sw.csv"}).text == (work / "sw.csv").read_text()
+    parquet = client.get("/download", params={"path": "sw.csv", "fmt": "parquet"})
+    (work / "sw.parquet").write_bytes(parquet.content)
+    assert pq.read_table(work / "sw.parquet").column("scenario").to_pylist() == [r.scenario for r in table.rows]
+    report = client.get("/download", params={"path": "sw.csv", "fmt": "report"}).text
+    assert "Fault sweep of circuit_fig2" in report and "shortToGround1" in report
+    assert client.get("/download", params={"path": "fig2_aug.yaml"}).text == (work / "fig2_aug.yaml").read_text()
+    r = client.post("/sweep/start", data={**form, "mode": "grid", "faults": "short1=0:1:0.001\nR1.R=0:1:0.001"},
+                    headers=HX)
+    assert r.status_code == 400 and "1002001 scenarios, over the limit 2000" in r.text
+
     # a scenario of the finished sweep re-simulated against nominal; an unknown id is refused
     r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v"}, headers=HX)
     assert r.status_code == 200 and r.text.count("data:image/png;base64,") >= 2  # sweep plot(s) and the overlay

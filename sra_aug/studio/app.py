@@ -9,6 +9,7 @@ runs go to :mod:`.jobs` and the page polls their progress.
 from __future__ import annotations
 
 import base64
+import math
 import os
 import threading
 from dataclasses import dataclass, field
@@ -509,9 +510,12 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
                 if not raw.isdigit():
                     raise InputError(f"{key}: expected a whole number, got {raw!r}")
                 numbers[key] = int(raw)
+        limit = numbers.get("limit", 2000)
+        if mode == "grid" and math.prod(len(a.values) for a in axes) > limit:  # refused before it is built
+            raise InputError(f"the grid has {math.prod(len(a.values) for a in axes)} scenarios, over the limit {limit}")
         plan = make_plan(axes, mode, samples=numbers.get("samples"), seed=numbers.get("seed"))
-        if len(plan.scenarios) > numbers.get("limit", 2000):
-            raise InputError(f"the plan has {len(plan.scenarios)} scenarios, over the limit {numbers.get('limit', 2000)}")
+        if len(plan.scenarios) > limit:
+            raise InputError(f"the plan has {len(plan.scenarios)} scenarios, over the limit {limit}")
         table = inside(state.workdir, str(form.get("table") or "sweep.csv"))
         if table.suffix not in (".csv", ".parquet"):
             raise InputError(f"{form.get('table')}: the table is .csv or .parquet")
