@@ -187,7 +187,11 @@ class _Resolver:
 
     # -- components ---------------------------------------------------------------------------
 
-    def info(self, type_name: str, at: _At) -> _TypeInfo:
+    def info(self, type_name: str, at: _At, declared: frozenset[str] = frozenset()) -> _TypeInfo:
+        base = type_name.removeprefix("faults.")
+        if self.registry.is_user(type_name) and base not in declared:  # a user type is its model's own
+            raise InputError(f"unknown component type {type_name!r} (a type of another model; declare it under "
+                             f"types:)", at.pos())
         found = self.infos.get(type_name)
         if found is None:
             try:
@@ -201,13 +205,14 @@ class _Resolver:
               overrides: dict[str, dict[str, tuple[Any, SourcePos]]]) -> _Level:
         smap = netlist.source or SourceMap("<model>")
         lv = _Level(prefix, smap)
+        declared = frozenset(t.name for t in netlist.types)
         for i, comp in enumerate(netlist.components):
             path = ("components", i)
             if comp.name in lv.components:
                 raise InputError(f"duplicate component name {comp.name!r}", smap.lookup(path + ("name",)))
             flat = prefix + comp.name
             lv.components[comp.name] = flat
-            self.components[flat] = self.component(comp, flat, path, smap, overrides.pop(flat, {}))
+            self.components[flat] = self.component(comp, flat, path, smap, overrides.pop(flat, {}), declared)
             self.comp_pos[flat] = _At(smap, path)
         for j, sub in enumerate(netlist.subsystems):
             path = ("subsystems", j)
@@ -221,8 +226,8 @@ class _Resolver:
         return lv
 
     def component(self, comp, flat: str, path: tuple, smap: SourceMap,
-                  overrides: dict[str, tuple[Any, SourcePos]]) -> ResolvedComponent:
-        info = self.info(comp.type, _At(smap, path + ("type",)))
+                  overrides: dict[str, tuple[Any, SourcePos]], declared: frozenset[str]) -> ResolvedComponent:
+        info = self.info(comp.type, _At(smap, path + ("type",)), declared)
         params = dict(info.defaults)
         structural = dict(info.structural_defaults)
         given = {k: (v, None) for k, v in comp.params.items()}
@@ -260,20 +265,20 @@ class _Resolver:
         smap = parent.smap
         base = os.path.dirname(smap.file) if smap.file and not smap.file.startswith("<") else "."
         file = os.path.normpath(os.path.join(base, sub.file))
-        real = os.path.realpath(file)
+        real = os.path.realpath(file) + (f"#{sub.model}" if sub.model else "")
         pos = smap.lookup(path + ("file",))
         if real in stack:
             chain = " -> ".join(os.path.basename(s) for s in stack[stack.index(real):] + (real,))
             raise InputError(f"include cycle: {chain}", pos)
         if len(stack) >= MAX_INCLUDE_DEPTH:
             raise InputError(f"subsystems nested deeper than {MAX_INCLUDE_DEPTH}", pos)
-        if not os.path.isfile(file):
+        if not (os.path.isfile(file) or (sub.model and os.path.isdir(file))):
             raise InputError(f"subsystem {sub.name!r}: file {sub.file!r} not found", pos)
         try:
             format_of(file)
         except InputError as err:
             raise InputError(f"subsystem {sub.name!r}: {err.message}", pos) from None
-        inner = load(file)
+        inner = load(file, sub.model)
         prefix = parent.prefix + sub.name + "."
         mine: dict[str, dict[str, tuple[Any, SourcePos]]] = {}
         key_pos: dict[str, SourcePos] = {}
