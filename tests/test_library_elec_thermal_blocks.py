@@ -211,8 +211,17 @@ def test_comparisons_math_and_on_off_controller():
     assert np.array_equal(r["gt.y"][away], (t > 0.5)[away].astype(float))
     assert np.array_equal(r["lt.y"][away], (t < 0.5)[away].astype(float))
     assert np.allclose(r["div.y"], t / 2) and np.allclose(r["abs.y"], np.abs(t - 0.5))
-    # on below 0.4 (so from the start), off from 0.6 on (within T*ln 2 = 0.7 ms)
-    assert np.all(r["onoff.y"][t < 0.6] == 1.0) and np.all(r["onoff.y"][t > 0.601] == 0.0)
+    # on below 0.4 (so from the start), off above 0.6 (an exact latch)
+    assert np.all(r["onoff.y"][t < 0.6 - 1e-9] == 1.0) and np.all(r["onoff.y"][t > 0.6 + 1e-9] == 0.0)
+
+
+@pytest.mark.parametrize("pre_y_start,expected", [(False, 0.0), (True, 1.0)])
+def test_on_off_controller_starts_from_pre_y_start_inside_the_band(pre_y_start, expected):
+    # u = 0.5 + t/10 starts inside the band 0.4 .. 0.6 around 0.5: y keeps pre(y) until u > 0.6 at t = 1
+    comps = {"u": ("signal.Ramp", {"height": 0.2, "duration": 2.0, "offset": 0.5}), "c": ("signal.Constant", {"k": 0.5}),
+             "onoff": ("signal.OnOffController", {"bandwidth": 0.2, "pre_y_start": pre_y_start})}
+    r = simulate(build(comps, [["u.y", "onoff.u"], ["c.y", "onoff.reference"]], t_end=2.0, interval=0.01))
+    assert np.all(r["onoff.y"][r.time < 0.99] == expected) and np.all(r["onoff.y"][r.time > 1.01] == 0.0)
 
 
 def test_pid_initial_state_and_initial_output():

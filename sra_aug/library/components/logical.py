@@ -2,10 +2,8 @@
 
 A Boolean travels on a signal as 0 (false) or 1 (true) and is read as true above 0.5, so a
 Boolean output drives a real input (a switch's control, a Switch's u2) and a relation of reals
-(Greater, Less) gives a Boolean. The OnOffController's Boolean memory (pre(y) in MSL) is a continuous
-state, as ``signal.Hysteresis``'s (``signal.memory``): it relaxes to the new value with the time
-constant T once the switching condition holds, so y follows MSL's discrete output with a delay of
-at most T*ln(2); at the start it is where MSL's would be.
+(Greater, Less) gives a Boolean. The OnOffController's Boolean memory (pre(y) in MSL) is a latch
+relation (``expr.latch``): set and reset at events, exactly as MSL's discrete block.
 """
 
 from __future__ import annotations
@@ -14,7 +12,7 @@ import math
 
 from sra_aug import expr as ex
 from sra_aug.library.components.electrical_ideal import is_true
-from sra_aug.library.components.signal import MEMORY_PARAMETERS, MEMORY_STATES, SI2SO, SISO, SO, memory
+from sra_aug.library.components.signal import SI2SO, SISO, SO
 from sra_aug.library.types import Parameter, Port, define, register
 
 Sig = "signal"
@@ -100,22 +98,28 @@ Less = register(define(
 
 
 def _on_off(s) -> list:
-    eqs, on = memory(s, ex.rel(">", s.reference - s.bandwidth / 2.0, s.u),
-                     ex.rel(">=", s.u, s.reference + s.bandwidth / 2.0))
-    return eqs + [s.y - boolean(on)]
+    # MSL: y = pre(y) and u < reference + bandwidth/2 or u < reference - bandwidth/2: a set-reset
+    # latch, set below the band, reset from its top; pre_y_start = true starts it set (the latch
+    # of "y is false" then, which starts unset unless its set condition holds)
+    low = s.reference - s.bandwidth / 2.0 - s.u
+    high = s.u - (s.reference + s.bandwidth / 2.0)
+    if s.param("pre_y_start"):
+        on = ex.logical_not(ex.latch(high, low))
+    else:
+        on = ex.latch(low, high)
+    return [s.y - boolean(on)]
 
 
 OnOffController = register(define(
     "signal.OnOffController",
-    "On-off controller (MSL: y = pre(y) and u < reference + bandwidth/2 or u < reference - bandwidth/2): y "
-    "becomes true when the measurement u falls below reference - bandwidth/2 and false when it reaches "
-    "reference + bandwidth/2, within T*ln(2) (a memory state as signal.Hysteresis's); it starts where these "
-    "conditions put it, else at pre_y_start.",
+    "On-off controller (MSL Logical.OnOffController): y = pre(y) and u < reference + bandwidth/2 or u < "
+    "reference - bandwidth/2, i.e. y becomes true when the measurement u falls below reference - bandwidth/2 "
+    "and false when it rises above reference + bandwidth/2, and holds in between (a latch: exact, at events); "
+    "at the start pre(y) = pre_y_start.",
     extends=(SO,),
     ports=(Port("reference", Sig, "reference signal", causality="input"),
            Port("u", Sig, "measurement", causality="input")),
     parameters=(Parameter("bandwidth", "", 0.1, "bandwidth around the reference", min=0.0),
-                *MEMORY_PARAMETERS),
-    variables=MEMORY_STATES,
+                Parameter("pre_y_start", "", False, "value of pre(y) at the start", faultable=False, kind="bool")),
     equations=_on_off,
 ))
