@@ -11,11 +11,11 @@ from sra_aug.cli.common import app, eprint, guarded, print_json
 from sra_aug.errors import InputError
 
 
-def _load_model(path: Path):
+def _load_model(path: Path, batch: bool = False, time_limit: float | None = None):
     from sra_aug.netlist.io import load
-    from sra_aug.sweep.evaluate import NetlistModel
+    from sra_aug.sweep.evaluate import DEFAULT_TIME_LIMIT, NetlistModel
 
-    return NetlistModel(load(path))
+    return NetlistModel(load(path), batch=batch, time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)
 
 
 def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
@@ -94,6 +94,7 @@ def sweep(
     tol: float = typer.Option(0.01, "--tol", help="Intensity tolerance of the threshold search."),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted sweep: compute only the missing scenarios."),
     limit: int = typer.Option(2000, "--limit", help="Plans larger than this need --yes."),
+    time_limit: float = typer.Option(None, "--time-limit", help="Wall-time limit of one scenario in seconds (default 600); a scenario over it is a failed row. Not applied on a Dask cluster."),
     yes: bool = typer.Option(False, "--yes", "-y", help="Run a plan larger than --limit."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or messages."),
     json_out: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
@@ -103,9 +104,13 @@ def sweep(
     Example: sra sweep aug.yaml --fault sticking1=0:1:0.1 --fault R1.open.active --threshold -o sweep.csv
 
     Batched: sra sweep aug.yaml --fault sticking1=0:1:0.001 --batch 250 -o sweep.csv
+
+    Exit status: 0 every scenario ran; 3 some scenarios failed (rows with status `failed`, the
+    count on stderr); 2 bad input (nothing written). A violated requirement is a result, not an
+    error: it is in the table and does not change the exit status (use `sra check` for that).
     """
     from sra_aug.sweep.execute import run_sweep
-    from sra_aug.sweep.plan import check_axes, make_plan
+    from sra_aug.sweep.plan import check_axes, check_plan_size, make_plan, plan_size
 
     if tol <= 0:
         raise InputError(f"--tol must be positive, got {tol}")
@@ -115,28 +120,27 @@ def sweep(
         raise InputError(f"--batch must be 0 (off) or a chunk size, got {batch}")
     if out.suffix not in (".csv", ".parquet"):
         raise InputError(f"--out {out}: the table is .csv or .parquet")
-    smodel = _load_model(model)
-    if batch:
-        from sra_aug.sweep.evaluate import NetlistModel
-
-        smodel = NetlistModel(smodel.netlist, batch=True)
+    if time_limit is not None and not time_limit > 0:
+        raise InputError(f"--time-limit must be a positive number of seconds, got {time_limit}")
+    smodel = _load_model(model, batch=bool(batch), time_limit=time_limit)
     axes, args = _axes_for(smodel, fault, plan_file)
     check_axes(axes, smodel.faults())
     # options given on the command line win over the plan file's
     options = {"mode": mode, "samples": samples, "seed": seed, "method": method}
     args.update({k: v for k, v in options.items() if v is not None})
+    # counted before it is built: a plan too large is refused at once, not after gigabytes
+    check_plan_size(plan_size(axes, **args), limit, yes)
     plan = make_plan(axes, **args)
     size = len(plan.scenarios)
     extra = " (first stage; pairs follow)" if plan.mode == "pruned-pairs" else ""
     extra += " plus the threshold search" if threshold else ""
     if not quiet:
         eprint(f"plan: {plan.mode}, {len(axes)} faults, {size} scenarios{extra}")
-    if size > limit and not yes:
-        raise InputError(f"the plan has {size} scenarios, over --limit {limit}: add --yes to run it")
     if scheduler:
         from sra_aug.sweep.runner_dask import DaskRunner
 
         runner = DaskRunner(scheduler, chunk_size=batch or chunk)
+        runner.client()  # a bad address is refused here, before any file is written
     else:
         from sra_aug.sweep.runner_local import LocalRunner
 
@@ -168,6 +172,9 @@ def sweep(
                 "thresholds": [t.__dict__ for t in result.thresholds],
             }
         )
+    if result.failed:
+        eprint(f"{result.failed} of {len(result.rows)} scenarios failed (status 'failed' in {out}; the reason column says why)")
+        raise typer.Exit(3)
 
 
 def _read_sweep(path: Path):

@@ -14,13 +14,23 @@ from __future__ import annotations
 
 import hashlib
 import math
+import signal
 import threading
+from contextlib import contextmanager
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-from sra_aug.errors import InputError, ModelStructureError
+from sra_aug.errors import InputError, SimulationError, SraError
 from sra_aug.sweep.plan import Scenario, Value
+
+#: Default wall-time limit of one scenario (seconds): generous, only a run that hangs reaches it.
+DEFAULT_TIME_LIMIT = 600.0
+
+#: Errors that are a scenario's own outcome: the model as faulted cannot be initialised, compiled
+#: or integrated (SraError), or the arithmetic of a function model broke down. Anything else
+#: (TypeError, KeyError, ...) is a programming error and stops the sweep (exit 4).
+SCENARIO_FAILURES: tuple[type[BaseException], ...] = (SraError, ArithmeticError)
 
 #: Row status: the scenario ran (its checks may still be 0 or -1), or it could not be evaluated.
 STATUSES = ("ok", "failed")
@@ -109,26 +119,62 @@ def _failed(scenario: Scenario, reqs: Sequence[str], err: BaseException) -> Row:
     return Row(scenario.id, scenario.values, tuple((r, -1) for r in reqs), tuple((r, None) for r in reqs), "failed", _one_line(err))
 
 
+class ScenarioTimeout(SimulationError):
+    """A scenario ran past its wall-time limit (a ``failed`` row, not a stopped sweep)."""
+
+
+@contextmanager
+def time_limit(seconds: float | None):
+    """Raise :class:`ScenarioTimeout` in this thread after ``seconds`` of wall time.
+
+    A real-time interval timer (SIGALRM) interrupts the solver between two Python-level steps;
+    it needs the main thread of its process, which pool workers and the in-process loop are.
+    Elsewhere (Dask runs tasks in threads) no limit applies: the cluster's own limits do.
+    """
+    usable = seconds is not None and math.isfinite(seconds) and hasattr(signal, "setitimer")
+    if not usable or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def expire(_signum, _frame):
+        raise ScenarioTimeout(f"the scenario ran longer than its time limit of {seconds:g} s")
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def _is_nominal(scenario: Scenario) -> bool:
+    return all(v is False or (not isinstance(v, bool) and v == 0) for _, v in scenario.values)
+
+
 def evaluate_scenario(model: ScenarioModel, scenario: Scenario, fn=None) -> Row:
     """Run one scenario. A failing run becomes a ``failed`` row with checks -1, not an exception.
 
-    Only bad input (:class:`InputError`, except a structurally singular scenario model) is raised:
-    it means the model or the plan is wrong, and every scenario would fail the same way.
+    Failures of the scenario itself (:data:`SCENARIO_FAILURES`: inconsistent initial values, a
+    structure the fault makes singular, a solver failure, the time limit) are rows. Raised are
+    bad input in the nominal scenario (the model or its fault set-up is wrong: every scenario
+    would fail the same way) and programming errors (exit 4, not a row that hides the bug).
     ``fn`` replaces the model's prepared scenario function (the batched path hands in outcomes
     it computed for the whole chunk).
     """
     reqs = model.requirements
     try:
-        outcomes = {o.requirement: o for o in (fn or prepared(model))(scenario.overrides())}
-        missing = [r for r in reqs if r not in outcomes]
-        if missing:
-            raise RuntimeError(f"no outcome for requirement {missing[0]!r}")
+        with time_limit(getattr(model, "time_limit", None)):
+            outcomes = {o.requirement: o for o in (fn or prepared(model))(scenario.overrides())}
     except InputError as err:
-        if not isinstance(err, ModelStructureError):
-            raise  # bad input (a model or fault set-up error) stops the sweep; it is no outcome
+        if _is_nominal(scenario):
+            raise  # the unfaulted model is wrong: stop the sweep, it would be all failures
         return _failed(scenario, reqs, err)
-    except Exception as err:  # a failing scenario is a result of the sweep, not a crash of it
+    except SCENARIO_FAILURES as err:  # a failing scenario is a result of the sweep, not a crash of it
         return _failed(scenario, reqs, err)
+    missing = [r for r in reqs if r not in outcomes]
+    if missing:
+        raise RuntimeError(f"the scenario function gave no outcome for requirement {missing[0]!r}")
     reasons = [f"{r}: {outcomes[r].reason}" for r in reqs if outcomes[r].value == -1 and outcomes[r].reason]
     return Row(
         scenario.id,
@@ -147,8 +193,10 @@ def evaluate_chunk(model: ScenarioModel, scenarios: Sequence[Scenario]) -> list[
     the batch as a whole raises, the chunk runs scenario by scenario, which reports the error
     (or the failed rows) exactly as unbatched runs do."""
     if getattr(model, "batch", False) and len(scenarios) > 1:
+        limit = getattr(model, "time_limit", None)
         try:
-            outs = prepared_batch(model)([s.overrides() for s in scenarios])
+            with time_limit(None if limit is None else limit * len(scenarios)):
+                outs = prepared_batch(model)([s.overrides() for s in scenarios])
         except Exception:  # noqa: BLE001 - the single runs below report it precisely
             outs = None
         if outs is not None:
@@ -191,12 +239,14 @@ def _digest(*parts: str) -> str:
 class FunctionModel:
     """A model given as a picklable (module-level) function ``fn(values, **params) -> outcomes``.
 
-    ``fn`` returns :class:`Outcome` objects or ``(requirement, value, margin)`` tuples.
+    ``fn`` returns :class:`Outcome` objects or ``(requirement, value, margin)`` tuples;
+    ``time_limit`` is each scenario's wall-time limit in seconds (None: none).
     """
 
     fn: Callable[..., Sequence[Any]]
     requirements: tuple[str, ...]
     params: tuple[tuple[str, Any], ...] = ()
+    time_limit: float | None = None
 
     @property
     def digest(self) -> str:
@@ -215,22 +265,24 @@ class NetlistModel:
     """A fault-augmented netlist: simulate a scenario, then evaluate the model's requirements.
 
     Pickles as the netlist's JSON, so it travels to pool and Dask workers without its file.
+    ``time_limit`` is each scenario's wall-time limit in seconds (None: no limit).
     """
 
-    def __init__(self, netlist, batch: bool = False) -> None:
+    def __init__(self, netlist, batch: bool = False, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:
         self.netlist = netlist
         self.batch = batch  # chunks are simulated as batches (sra_aug/sim/batch.py)
+        self.time_limit = time_limit
         self.text = netlist.model_dump_json(by_alias=True, exclude_none=False)
         self.digest = _digest("netlist", self.text)
         self.requirements = tuple(r.name for r in netlist.requirements)
 
     def __getstate__(self) -> dict:
-        return {"text": self.text, "batch": self.batch}
+        return {"text": self.text, "batch": self.batch, "time_limit": self.time_limit}
 
     def __setstate__(self, state: dict) -> None:
         from sra_aug.netlist.model import Netlist
 
-        self.__init__(Netlist.model_validate_json(state["text"]), state.get("batch", False))
+        self.__init__(Netlist.model_validate_json(state["text"]), state["batch"], state["time_limit"])
 
     def faults(self) -> dict[str, str]:
         """Fault name -> the quantity a sweep varies ('intensity' or 'active')."""
@@ -258,7 +310,7 @@ class NetlistModel:
         def scenario(values: dict[str, Value]) -> list[Outcome]:
             result = run(netlist, dict(values))
             if not result.ok:
-                raise RuntimeError(f"simulation failed: {result.message}")
+                raise SimulationError(f"simulation failed: {result.message}")
             return _outcomes(checks, result)
 
         return scenario
@@ -275,7 +327,7 @@ class NetlistModel:
             out = []
             for result in simulate_scenarios(netlist, [dict(v) for v in values_list]):
                 ok = result.ok
-                out.append(_outcomes(checks, result) if ok else RuntimeError(f"simulation failed: {result.message}"))
+                out.append(_outcomes(checks, result) if ok else SimulationError(f"simulation failed: {result.message}"))
             return out
 
         return scenarios

@@ -3,7 +3,9 @@
 :func:`run_sweep` is the one way to run a plan. It checks a resume against the manifest (same
 model hash, same plan), skips every scenario already in the journal or the finished table,
 records rows as they arrive (only here, in the client, keyed by scenario id: a chunk that ran
-twice cannot duplicate a row), and writes the sorted table atomically at the end.
+twice cannot duplicate a row), and writes the sorted table atomically at the end. The journal's
+lock (:class:`~sra_aug.sweep.table.Journal`) is held from the first check to the final table, so
+two sweeps (or two resumes) never write one output.
 """
 
 from __future__ import annotations
@@ -99,22 +101,27 @@ def run_sweep(
     journal = Journal(sidecar(table, "journal.jsonl"))
     manifest = manifest_for(model, plan, model_info, threshold_tol)
     rows: dict[str, Row] = {}
-    if resume:
-        old = read_manifest(table)
-        if old is None:
-            raise InputError(f"--resume: no sweep at {table} (its manifest {sidecar(table, 'manifest.json')} is missing)")
-        if old["model"]["digest"] != model.digest:
-            raise InputError(f"--resume: the sweep at {table} was made from a different model")
-        if old["plan"]["digest"] != plan.digest():
-            raise InputError(f"--resume: the sweep at {table} was made with a different plan")
-        if table.exists() and old.get("complete"):
-            rows = {r.scenario: r for r in read_table(table).rows}
-        for sid, row in journal.load().items():
-            rows.setdefault(sid, row)
-    elif journal.path.exists():
-        raise InputError(f"an unfinished sweep is at {table}: continue it with --resume, or delete {journal.path}")
-    write_manifest(table, manifest)
-    journal.open(fresh=not resume)
+    journal.open(fresh=not resume)  # locks the output: one sweep writes a table at a time
+    try:
+        if resume:
+            old = read_manifest(table)
+            if old is None:
+                raise InputError(f"--resume: no sweep at {table} (its manifest {sidecar(table, 'manifest.json')} is missing)")
+            if old["model"]["digest"] != model.digest:
+                raise InputError(f"--resume: the sweep at {table} was made from a different model")
+            if old["plan"]["digest"] != plan.digest():
+                raise InputError(f"--resume: the sweep at {table} was made with a different plan")
+            if table.exists() and old.get("complete"):
+                rows = {r.scenario: r for r in read_table(table).rows}
+            for sid, row in journal.load().items():
+                rows.setdefault(sid, row)
+        write_manifest(table, manifest)
+    except BaseException:
+        if resume:
+            journal.close()
+        else:
+            journal.remove()
+        raise
     store = _Store(journal, rows, progress)
     resumed = len(rows)
 
@@ -133,16 +140,21 @@ def run_sweep(
         if threshold_tol is not None:
             thresholds = search_thresholds(plan.axes, model.requirements, store.by_key, run, threshold_tol)
     except InputError:
-        if not store.by_id:  # bad input before any row: leave nothing behind
+        if not resume:  # the model or plan is bad: its rows are worth nothing, leave nothing behind
             journal.remove()
             sidecar(table, "manifest.json").unlink(missing_ok=True)
         raise
-    finally:
+    except BaseException:
+        journal.close()  # interrupted or crashed: the journal stays for --resume
+        raise
+    try:  # still locked: the table is written by this sweep alone
+        final = make_table(plan.columns, model.requirements, store.by_id.values())
+        final.save(table)
+        if threshold_tol is not None:
+            write_thresholds(sidecar(table, "thresholds.csv"), thresholds)
+        write_manifest(table, {**manifest, "complete": True, "rows": len(final.rows)})
+    except BaseException:
         journal.close()
-    final = make_table(plan.columns, model.requirements, store.by_id.values())
-    final.save(table)
-    if threshold_tol is not None:
-        write_thresholds(sidecar(table, "thresholds.csv"), thresholds)
-    write_manifest(table, {**manifest, "complete": True, "rows": len(final.rows)})
+        raise
     journal.remove()
     return SweepOutcome(table, final.rows, store.computed, resumed, thresholds)

@@ -30,6 +30,11 @@ Quantity = Literal["intensity", "active"]
 Value = float | bool
 MODES = ("one-at-a-time", "grid", "pairs", "pruned-pairs", "sample", "explicit")
 ID_WIDTH = 6
+#: Most values one axis takes: a range is counted before its values are made (1e-9 steps are refused).
+MAX_AXIS_VALUES = 100_000
+#: Most scenarios a plan may have even with --yes (a million runs is days of computing); the
+#: ids stay ID_WIDTH digits wide below it.
+MAX_SCENARIOS = 1_000_000
 
 
 def canonical(value: float) -> float:
@@ -131,9 +136,15 @@ def parse_values(spec: str, where: str, pos: SourcePos | None = None) -> tuple[f
             lo, hi, step = parts
             if step <= 0 or hi < lo:
                 raise InputError(f"{where}: range {spec!r} needs start <= stop and a positive step", pos)
+            if not all(math.isfinite(x) for x in parts):
+                raise InputError(f"{where}: range {spec!r} needs finite numbers", pos)
             n = math.floor((hi - lo) / step + 1e-9)
+            if n + 1 > MAX_AXIS_VALUES:
+                raise InputError(f"{where}: range {spec!r} gives {n + 1} values, more than the {MAX_AXIS_VALUES} one fault may take", pos)
             values = [canonical(lo + k * step) for k in range(n + 1)]
         else:
+            if spec.count(",") >= MAX_AXIS_VALUES:
+                raise InputError(f"{where}: the list gives more than the {MAX_AXIS_VALUES} values one fault may take", pos)
             values = [float(p) for p in spec.split(",") if p.strip()]
     except ValueError:
         raise InputError(f"{where}: cannot read {spec!r} as start:stop:step or a list a,b,c", pos) from None
@@ -243,6 +254,41 @@ def _sample(axes: Sequence[Axis], n: int, seed: int, method: str) -> list[list[V
                 combo.append(float(lo + (hi - lo) * x))
         combos.append(combo)
     return combos
+
+
+def plan_size(
+    axes: Sequence[Axis],
+    mode: str = "one-at-a-time",
+    *,
+    samples: int | None = None,
+    explicit: Sequence[Mapping[str, Value]] = (),
+    **_ignored,
+) -> int:
+    """The number of scenarios :func:`make_plan` builds, counted without building them.
+
+    Exact for one-at-a-time, pruned-pairs (its first stage), grid and pairs; for sample and
+    explicit an upper bound (repeated combinations are dropped when the plan is built). Used to
+    check a plan against --limit before any scenario exists: a grid of three 1000-value axes is
+    a billion scenarios, refused in microseconds instead of after gigabytes.
+    """
+    off = [len(a.values) - (a.nominal in a.values) for a in axes]  # values other than nominal
+    if mode in ("one-at-a-time", "pruned-pairs"):
+        return 1 + sum(off)
+    if mode == "grid":
+        return math.prod(len(a.values) for a in axes)
+    if mode == "pairs":
+        return 1 + sum(off) + sum(a * b for a, b in itertools.combinations(off, 2))
+    if mode == "sample":
+        return max(0, samples or 0)
+    return len(explicit)
+
+
+def check_plan_size(size: int, limit: int, yes: bool) -> None:
+    """Refuse a plan over ``limit`` without ``yes`` and any plan over :data:`MAX_SCENARIOS`."""
+    if size > MAX_SCENARIOS:
+        raise InputError(f"the plan has {size} scenarios, more than the {MAX_SCENARIOS} any sweep may have: use coarser steps or --mode sample")
+    if size > limit and not yes:
+        raise InputError(f"the plan has {size} scenarios, over --limit {limit}: add --yes to run it")
 
 
 def make_plan(

@@ -57,8 +57,8 @@ class DaskRunner:
             if isinstance(self.scheduler, str):
                 try:
                     self._client = Client(self.scheduler, timeout=self.timeout)
-                except (OSError, TimeoutError) as err:
-                    raise InputError(f"cannot reach the Dask scheduler at {self.scheduler}: {err}") from None
+                except (OSError, TimeoutError, ValueError) as err:  # ValueError: not an address
+                    raise InputError(f"--scheduler: cannot reach the Dask scheduler at {self.scheduler!r}: {err}") from None
                 self._own_client = True
             else:
                 self._client = self.scheduler

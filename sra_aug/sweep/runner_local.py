@@ -14,6 +14,8 @@ import multiprocessing
 import os
 import signal
 import sys
+import threading
+import time
 from collections import deque
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -23,9 +25,21 @@ from sra_aug.errors import SraError
 from sra_aug.sweep.evaluate import Row, ScenarioModel, evaluate_chunk, prepared
 from sra_aug.sweep.plan import Scenario
 
-#: Forked workers start warm (see LocalRunner.run); the parent runs no threads of its own while it
-#: forks (the progress bar refreshes from the main thread). Elsewhere fork is unsafe: forkserver.
-_START_METHOD = "fork" if sys.platform.startswith("linux") else "forkserver" if os.name == "posix" else "spawn"
+#: How often a worker checks that its coordinator is still alive (seconds).
+WATCHDOG_INTERVAL = 0.2
+
+
+def start_method() -> str:
+    """``fork`` where it is safe, else ``forkserver`` (POSIX) or ``spawn``.
+
+    Forked workers start warm (see LocalRunner.run), but forking a process that runs other
+    threads (a Dask client, a test runner's helpers) may deadlock the child on a lock one of
+    those threads held (Python 3.12 warns about it): then the fork server starts the workers.
+    """
+    if sys.platform.startswith("linux") and threading.active_count() == 1:
+        return "fork"
+    return "forkserver" if os.name == "posix" else "spawn"
+
 
 #: Crashes of a scenario running alone after which it is reported as failed, not retried.
 MAX_LOSSES = 2
@@ -35,9 +49,23 @@ MAX_FRUITLESS = 2 * MAX_LOSSES + 2
 OnRows = Callable[[list[Row]], None]
 
 
-def _ignore_sigint() -> None:
-    # Ctrl-C reaches the whole process group; only the parent decides how to stop.
+def _init_worker() -> None:
+    """Set up a pool worker: Ctrl-C is the coordinator's business, and the worker dies with it.
+
+    Ctrl-C reaches the whole process group; only the coordinator decides how to stop. If the
+    coordinator is killed (``kill -9`` leaves no chance to stop the pool), the worker is
+    re-parented: its parent (the coordinator, or the fork server, which exits with it) changes,
+    and a watchdog thread ends the worker instead of leaving it to compute forever.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parent = os.getppid()
+    threading.Thread(target=_watch_parent, args=(parent,), name="sra-parent-watchdog", daemon=True).start()
+
+
+def _watch_parent(parent: int) -> None:
+    while os.getppid() == parent and parent != 1:
+        time.sleep(WATCHDOG_INTERVAL)
+    os._exit(70)  # the coordinator is gone: nobody reads this worker's rows any more
 
 
 def _broken(fut: Future) -> bool:
@@ -66,6 +94,7 @@ class LocalRunner:
         self.chunk_size = chunk_size
         self._pool: ProcessPoolExecutor | None = None
         self.pools_started = 0
+        self.method: str | None = None  # start method of the current pool
 
     def describe(self) -> str:
         return f"local pool, {self.workers} worker{'s' if self.workers != 1 else ''}"
@@ -83,8 +112,9 @@ class LocalRunner:
 
     def _get_pool(self) -> ProcessPoolExecutor:
         if self._pool is None:
-            ctx = multiprocessing.get_context(_START_METHOD)
-            self._pool = ProcessPoolExecutor(self.workers, mp_context=ctx, initializer=_ignore_sigint)
+            self.method = start_method()
+            ctx = multiprocessing.get_context(self.method)
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=ctx, initializer=_init_worker)
             self.pools_started += 1
         return self._pool
 
@@ -104,7 +134,7 @@ class LocalRunner:
             for chunk in chunks(scenarios, size):
                 on_rows(evaluate_chunk(model, chunk))
             return
-        if self._pool is None and _START_METHOD == "fork":
+        if self._pool is None and start_method() == "fork":
             # prepare here: forked workers inherit the imports and the prepared model instead of
             # each paying for them (no scenario runs here: one that crashes must not end the sweep)
             prepared(model)

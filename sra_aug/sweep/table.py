@@ -160,47 +160,92 @@ def read_table(path: str | Path) -> SweepTable:
 
 
 class Journal:
-    """Append-only JSON-lines log of finished rows; the first row for an id wins."""
+    """Append-only JSON-lines log of finished rows; the first row for an id wins.
+
+    The journal is also the sweep's lock: :meth:`open` holds an advisory POSIX record lock on it
+    until :meth:`close`, so a second sweep (or a second ``--resume``) writing the same table is
+    refused at once instead of both computing and one silently replacing the other's table.
+    A record lock belongs to the process (pool workers forked later do not inherit it) and the
+    kernel drops it when the process dies, so a ``kill -9`` leaves no stale lock. Such a lock
+    also ends when the process closes *any* descriptor of the file, so while it is held the
+    journal is read through its own descriptor only.
+    """
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
-        self._fh = None
+        self._fd: int | None = None
 
     def load(self) -> dict[str, Row]:
         """Rows already recorded; a torn last line (a kill mid-write) is cut off the file."""
-        if not self.path.exists():
-            return {}
-        data = self.path.read_bytes()
-        end = data.rfind(b"\n") + 1
-        rows: dict[str, Row] = {}
-        for line in data[:end].splitlines():
-            if line.strip():
-                row = Row.from_json(json.loads(line))
-                rows.setdefault(row.scenario, row)
-        if end != len(data):
+        if self._fd is None:
+            if not self.path.exists():
+                return {}
             with open(self.path, "r+b") as fh:
-                fh.truncate(end)
-        return rows
+                return _load_rows(fh.fileno())
+        return _load_rows(self._fd)
 
     def open(self, fresh: bool) -> None:
+        """Create (``fresh``: it must not exist) or reopen the journal, and lock it for this process.
+
+        InputError if another process holds it, or if ``fresh`` and an unfinished sweep left one.
+        """
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._fh = open(self.path, "w" if fresh else "a", encoding="utf-8")
+        flags = os.O_RDWR | os.O_APPEND | os.O_CREAT | getattr(os, "O_CLOEXEC", 0)
+        try:
+            fd = os.open(self.path, flags | (os.O_EXCL if fresh else 0), 0o644)
+            existed = False
+        except FileExistsError:
+            fd, existed = os.open(self.path, flags, 0o644), True
+        try:
+            _lock(fd, self.path)
+            if existed and fresh:
+                raise InputError(f"an unfinished sweep left its journal {self.path}: continue it with --resume, or delete the journal")
+        except BaseException:
+            os.close(fd)
+            raise
+        self._fd = fd
 
     def append(self, row: Row) -> None:
-        self._fh.write(json.dumps(row.to_json(), separators=(",", ":")) + "\n")
-        self._fh.flush()
+        os.write(self._fd, (json.dumps(row.to_json(), separators=(",", ":")) + "\n").encode())
 
     def close(self) -> None:
-        if self._fh is not None:
-            self._fh.close()
-            self._fh = None
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
 
     def remove(self) -> None:
-        self.close()
+        """Delete the journal (unlinked while still locked, so no other writer slips in)."""
         try:
             os.unlink(self.path)
         except FileNotFoundError:
             pass
+        self.close()
+
+
+def _load_rows(fd: int) -> dict[str, Row]:
+    size = os.fstat(fd).st_size
+    data = os.pread(fd, size, 0) if size else b""
+    end = data.rfind(b"\n") + 1
+    rows: dict[str, Row] = {}
+    for line in data[:end].splitlines():
+        if line.strip():
+            row = Row.from_json(json.loads(line))
+            rows.setdefault(row.scenario, row)
+    if end != len(data):
+        os.ftruncate(fd, end)
+    return rows
+
+
+def _lock(fd: int, path: Path) -> None:
+    """Take an exclusive advisory lock on ``fd`` without waiting (POSIX; elsewhere no lock)."""
+    try:
+        import fcntl
+    except ImportError:  # Windows: no advisory locks; one sweep per output is then the user's care
+        return
+    try:
+        fcntl.lockf(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        raise InputError(f"another sweep is writing {path} right now: wait for it to finish or use another --out") from None
 
 
 def write_manifest(table: str | Path, manifest: dict) -> None:
