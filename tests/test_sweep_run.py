@@ -121,6 +121,14 @@ def _gate(out: Path) -> Path:
     return out.parent / "gate"
 
 
+def _kill_group(proc) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    proc.wait()
+
+
 def _wait_rows(journal: Path, n: int, proc, timeout=30.0):
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
@@ -137,9 +145,10 @@ def test_resume_after_kill_9_loses_and_duplicates_nothing(tmp_path, workers):
     out = tmp_path / "sweep.csv"
     journal = sidecar(out, "journal.jsonl")
     proc = _start(out, workers)  # runs leak <= 0.5 (26 scenarios), then waits at the gate
-    _wait_rows(journal, 10, proc)
-    os.killpg(proc.pid, signal.SIGKILL)  # the sweep and its workers, mid-run
-    proc.wait()
+    try:
+        _wait_rows(journal, 10, proc)
+    finally:
+        _kill_group(proc)  # the sweep and its workers, mid-run
     assert not out.exists()
     kept = journal.read_bytes().count(b"\n")
     assert 10 <= kept <= 26
@@ -173,10 +182,13 @@ def test_ctrl_c_stops_at_once_and_keeps_finished_rows(tmp_path):
     out = tmp_path / "sweep.csv"
     journal = sidecar(out, "journal.jsonl")
     proc = _start(out, 2)  # its workers end up waiting at the gate, mid-task
-    _wait_rows(journal, 10, proc)
-    time.sleep(0.3)
-    os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
-    assert proc.wait(timeout=20) != 0  # it does not wait for the blocked tasks
+    try:
+        _wait_rows(journal, 10, proc)
+        time.sleep(0.3)
+        os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
+        assert proc.wait(timeout=20) != 0  # it does not wait for the blocked tasks
+    finally:  # a failure above must not leave the busy sweep and its workers behind
+        _kill_group(proc)
     stderr = proc.stderr.read().decode()
     assert "KeyboardInterrupt" in stderr  # the script has no handler; the CLI prints a hint instead
     assert "concurrent/futures/process.py" not in stderr  # workers ignore SIGINT: no traces from them

@@ -129,13 +129,13 @@ def sweep(
     options = {"mode": mode, "samples": samples, "seed": seed, "method": method}
     args.update({k: v for k, v in options.items() if v is not None})
     # counted before it is built: a plan too large is refused at once, not after gigabytes
-    check_plan_size(plan_size(axes, **args), limit, yes)
-    plan = make_plan(axes, **args)
-    size = len(plan.scenarios)
-    extra = " (first stage; pairs follow)" if plan.mode == "pruned-pairs" else ""
+    size, plan_mode = plan_size(axes, **args), args.get("mode", "one-at-a-time")
+    extra = " (first stage; pairs follow)" if plan_mode == "pruned-pairs" else ""
     extra += " plus the threshold search" if threshold else ""
     if not quiet:
-        eprint(f"plan: {plan.mode}, {len(axes)} faults, {size} scenarios{extra}")
+        eprint(f"plan: {plan_mode}, {len(axes)} faults, {size} scenarios{extra}")
+    check_plan_size(size, limit, yes)
+    plan = make_plan(axes, **args)
     if scheduler:
         from sra_aug.sweep.runner_dask import DaskRunner
 

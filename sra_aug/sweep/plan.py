@@ -138,7 +138,8 @@ def parse_values(spec: str, where: str, pos: SourcePos | None = None) -> tuple[f
                 raise InputError(f"{where}: range {spec!r} needs start <= stop and a positive step", pos)
             if not all(math.isfinite(x) for x in parts):
                 raise InputError(f"{where}: range {spec!r} needs finite numbers", pos)
-            n = math.floor((hi - lo) / step + 1e-9)
+            q = (hi - lo) / step
+            n = math.floor(q + 1e-9 * max(1.0, q))  # a relative tolerance: 0:1:1e-9 reaches 1
             if n + 1 > MAX_AXIS_VALUES:
                 raise InputError(f"{where}: range {spec!r} gives {n + 1} values, more than the {MAX_AXIS_VALUES} one fault may take", pos)
             values = [canonical(lo + k * step) for k in range(n + 1)]
