@@ -84,3 +84,29 @@ def test_no_flip_in_range_reports_the_whole_bracket():
     (t,) = search_thresholds([Axis("leak", "intensity", (0.0, 0.3))], ("supply",), rows, evaluate, tol=1e-3)
     assert t.critical is None and (t.lower, t.upper) == (0.0, 0.3) and t.below == t.above == "1"
     assert t.runs == 2
+
+
+def _undecided_above(values):
+    """pressure as the toy's; supply undecided above leak 0.4 (the measurement saturates)."""
+    leak = values["leak.intensity"]
+    (pressure, _supply) = toy(values)
+    return [pressure, ("supply", -1, None, "sensor saturated") if leak > 0.4 else ("supply", 1, 0.1)]
+
+
+def test_a_flip_to_undecided_is_no_critical_intensity(tmp_path):
+    from sra_aug.sweep.evaluate import evaluate_chunk
+    from sra_aug.sweep.threshold import thresholds_csv
+
+    model = FunctionModel(_undecided_above, REQS)
+    rows = {}
+
+    def evaluate(scenarios):
+        for r in evaluate_chunk(model, scenarios):
+            rows[tuple(r.values)] = r
+
+    press, supply = search_thresholds([Axis("leak", "intensity", (0.0, 1.0))], REQS, rows, evaluate, tol=1e-3)
+    assert press.becomes == "violated" and abs(press.violated_at - 5 / 12) <= 1e-3
+    assert supply.becomes == "undecided" and supply.violated_at is None and abs(supply.critical - 0.4) <= 1e-3
+    lines = thresholds_csv([press, supply]).splitlines()
+    assert lines[0].startswith("fault,requirement,critical_intensity,flip_intensity,becomes,")
+    assert lines[2].startswith("leak,supply,,0.3999") and ",undecided," in lines[2]  # no critical intensity

@@ -52,12 +52,12 @@ def _table_html(table: SweepTable) -> str:
 
 
 def _thresholds_html(thresholds: Sequence[Threshold]) -> str:
-    head = "".join(f"<th>{h}</th>" for h in ("fault", "requirement", "critical intensity", "bracket", "below", "above", "runs", "reused"))
+    head = "".join(f"<th>{h}</th>" for h in ("fault", "requirement", "becomes", "at intensity", "bracket", "below", "above", "runs", "reused"))
     rows = []
     for t in thresholds:
         crit = "no flip in range" if t.critical is None else f"{t.critical:.6g}"
         rows.append(
-            "<tr>" + _cell(t.fault, "t") + _cell(t.requirement, "t") + _cell(crit)
+            "<tr>" + _cell(t.fault, "t") + _cell(t.requirement, "t") + _cell(t.becomes or "-", "t") + _cell(crit)
             + _cell(f"[{t.lower:.6g}, {t.upper:.6g}]") + _cell(t.below) + _cell(t.above)
             + _cell(str(t.runs)) + _cell(str(t.reused)) + "</tr>"
         )

@@ -4,7 +4,8 @@ For each continuous fault (all other swept faults nominal) and each requirement,
 the intensity between the axis bounds, to a tolerance. Outcomes are categories: ``1``, ``0``,
 ``-1`` (undecided) and ``failed`` — the search brackets the first change away from the outcome
 at the lower bound, so an undecided or failed run is a change of its own and never counts as
-fulfilled. Runs already in the sweep (the one-at-a-time grid, other searches) are reused: the
+fulfilled. The table tells the flips apart (``becomes``): only a flip to violated is written as a
+``critical_intensity``; a flip to undecided or failed has its ``flip_intensity`` alone. Runs already in the sweep (the one-at-a-time grid, other searches) are reused: the
 bracket starts from the tightest pair of known points, and only missing points are run, all
 searches of a round together so that a pool or cluster runs them in parallel. The search assumes
 one flip in the range; a non-monotone effect shows as a bracket around the first flip found.
@@ -29,9 +30,16 @@ def category(row: Row, requirement: str) -> str:
     return "failed" if row.status == "failed" else str(row.check(requirement))
 
 
+#: What a requirement becomes at a flip, by the category above it.
+BECOMES = {"0": "violated", "-1": "undecided", "failed": "failed", "1": "fulfilled"}
+
+
 @dataclass(frozen=True)
 class Threshold:
-    """Critical intensity (middle of the final bracket; None when nothing flips in range)."""
+    """Where a requirement's outcome flips: ``critical`` is the middle of the final bracket
+    (None when nothing flips in range). Only a flip to ``0`` is a *critical intensity* (the
+    requirement becomes violated); a flip to undecided or failed says the requirement stops
+    being decidable there, which is no violation (see :attr:`becomes`)."""
 
     fault: str
     requirement: str
@@ -42,6 +50,16 @@ class Threshold:
     above: str
     runs: int
     reused: int
+
+    @property
+    def becomes(self) -> str:
+        """'violated', 'undecided', 'failed' or 'fulfilled' at the flip; '' when nothing flips."""
+        return "" if self.critical is None else BECOMES[self.above]
+
+    @property
+    def violated_at(self) -> float | None:
+        """The critical intensity: the flip point if the requirement becomes violated there."""
+        return self.critical if self.becomes == "violated" else None
 
 
 def single_values(axes: Sequence[Axis], index: int, x: float) -> tuple:
@@ -121,9 +139,10 @@ def search_thresholds(
 def thresholds_csv(thresholds: Sequence[Threshold]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["fault", "requirement", "critical_intensity", "lower", "upper", "below", "above", "runs", "reused"])
+    w.writerow(["fault", "requirement", "critical_intensity", "flip_intensity", "becomes", "lower", "upper", "below", "above", "runs", "reused"])
     for t in thresholds:
-        w.writerow([t.fault, t.requirement, format_value(t.critical), format_value(t.lower), format_value(t.upper), t.below, t.above, t.runs, t.reused])
+        w.writerow([t.fault, t.requirement, format_value(t.violated_at), format_value(t.critical), t.becomes,
+                    format_value(t.lower), format_value(t.upper), t.below, t.above, t.runs, t.reused])
     return buf.getvalue()
 
 
@@ -136,7 +155,7 @@ def read_thresholds(path: str | Path) -> list[Threshold]:
         recs = list(csv.DictReader(fh))
     return [
         Threshold(
-            r["fault"], r["requirement"], float(r["critical_intensity"]) if r["critical_intensity"] else None,
+            r["fault"], r["requirement"], float(r["flip_intensity"]) if r["flip_intensity"] else None,
             float(r["lower"]), float(r["upper"]), r["below"], r["above"], int(r["runs"]), int(r["reused"]),
         )
         for r in recs
