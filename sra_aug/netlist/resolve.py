@@ -19,6 +19,7 @@ from __future__ import annotations
 import difflib
 import math
 import os
+import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
@@ -39,6 +40,10 @@ PortKey = tuple[str, str]
 
 #: Deeper include chains are refused (a cycle is reported as such before this bound matters).
 MAX_INCLUDE_DEPTH = 32
+#: Most components of a flattened model. Each file is bounded by its node ceiling, but a file
+#: that includes another many times, nested, multiplies them; compiling 10 000 components
+#: already takes minutes.
+MAX_COMPONENTS = 10_000
 
 
 def _hint(name: str, known: Iterable[str]) -> str:
@@ -206,6 +211,9 @@ class _Resolver:
             if comp.name in lv.components:
                 raise InputError(f"duplicate component name {comp.name!r}", smap.lookup(path + ("name",)))
             flat = prefix + comp.name
+            if len(self.components) >= MAX_COMPONENTS:
+                raise InputError(f"the model has more than {MAX_COMPONENTS} components (subsystems flattened)",
+                                 smap.lookup(path + ("name",)))
             lv.components[comp.name] = flat
             self.components[flat] = self.component(comp, flat, path, smap, overrides.pop(flat, {}))
             self.comp_pos[flat] = _At(smap, path)
@@ -406,6 +414,36 @@ class _Resolver:
 
 #: Output grid points of one run: 1e7 points are 80 MB per signal, beyond that memory runs out.
 MAX_OUTPUT_POINTS = 10_000_000
+#: Above this many solver steps (the horizon over max_step) a run is warned about: hours of work.
+MAX_STEPS_WARNING = 1_000_000
+
+
+class HorizonWarning(UserWarning):
+    """The time horizon needs more solver steps than a run usually takes (it will be slow)."""
+
+
+def check_horizon(t_start: float, t_end: float, interval: float | None, max_step: float | None,
+                  where: str = "experiment", pos: SourcePos | None = None, interval_pos: SourcePos | None = None) -> None:
+    """Refuse a horizon that cannot end or cannot be stored; warn about one that takes very long.
+
+    ``t_end`` must be finite and after ``t_start`` (``inf`` would integrate for ever, NaN
+    compares false with everything); the output grid is at most :data:`MAX_OUTPUT_POINTS`;
+    a horizon of more than :data:`MAX_STEPS_WARNING` steps of ``max_step`` is warned about.
+    """
+    for name, v in (("t_start", t_start), ("t_end", t_end)):
+        if not math.isfinite(v):
+            raise InputError(f"{where}: {name} must be a finite time, got {v:g} s", pos)
+    if not t_end > t_start:
+        raise InputError(f"{where}: t_end ({t_end:g} s) must be after t_start ({t_start:g} s)", pos)
+    span = t_end - t_start
+    if not math.isfinite(span):
+        raise InputError(f"{where}: the span t_end - t_start overflows ({t_start:g} s .. {t_end:g} s)", pos)
+    if interval is not None and span / interval > MAX_OUTPUT_POINTS:
+        raise InputError(f"{where}: interval {interval:g} s gives {span / interval:.3g} output points "
+                         f"over {span:g} s; at most {MAX_OUTPUT_POINTS:.0e} are written", interval_pos or pos)
+    if max_step is not None and span / max_step > MAX_STEPS_WARNING:
+        warnings.warn(f"{where}: {span:g} s in steps of at most {max_step:g} s are {span / max_step:.3g} solver steps "
+                      f"(more than {MAX_STEPS_WARNING:.0e}): the run will be slow", HorizonWarning, stacklevel=2)
 
 
 def _experiment(netlist: Netlist) -> ResolvedExperiment:
@@ -421,11 +459,6 @@ def _experiment(netlist: Netlist) -> ResolvedExperiment:
             raise InputError(f"experiment {name}: {err}", smap.lookup(("experiment", name))) from None
 
     t_start, t_end = seconds("t_start", e.t_start), seconds("t_end", e.t_end)
-    if not t_end > t_start:
-        raise InputError(f"experiment: t_end ({t_end:g} s) must be after t_start ({t_start:g} s)", smap.lookup(("experiment", "t_end")))
-    if not math.isfinite(t_end - t_start):
-        raise InputError(f"experiment: the span t_end - t_start overflows ({t_start:g} s .. {t_end:g} s)",
-                         smap.lookup(("experiment", "t_end")))
     for name in ("rtol", "atol"):
         if not getattr(e, name) > 0:
             raise InputError(f"experiment {name} must be positive", smap.lookup(("experiment", name)))
@@ -433,10 +466,8 @@ def _experiment(netlist: Netlist) -> ResolvedExperiment:
     for name, v in (("max_step", max_step), ("interval", interval)):
         if v is not None and not (v > 0 and math.isfinite(v)):
             raise InputError(f"experiment {name} must be positive", smap.lookup(("experiment", name)))
-    if interval is not None and (t_end - t_start) / interval > MAX_OUTPUT_POINTS:
-        raise InputError(f"experiment interval {interval:g} s gives {(t_end - t_start) / interval:.3g} output points "
-                         f"over {t_end - t_start:g} s; at most {MAX_OUTPUT_POINTS:.0e} are written",
-                         smap.lookup(("experiment", "interval")))
+    check_horizon(t_start, t_end, interval, max_step, pos=smap.lookup(("experiment", "t_end")),
+                  interval_pos=smap.lookup(("experiment", "interval")))
     return ResolvedExperiment(t_start, t_end, e.solver, e.rtol, e.atol, max_step, interval, e.init)
 
 

@@ -201,11 +201,27 @@ def dump_xml(data: dict[str, Any]) -> str:
 _XINCLUDE_NS = "http://www.w3.org/2001/XInclude"
 
 
-def _parser() -> etree.XMLParser:
-    return etree.XMLParser(
-        resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
+#: Most elements plus attributes one XML file may have (as YAML's node ceiling, see yaml_io):
+#: counted while parsing, so a 20 MB file of millions of elements stops early and small.
+MAX_NODES = 100_000
+_FEED = 1 << 16
+
+
+def _parse(data: bytes, file: str):
+    """The root element, parsed in chunks with the element count checked after each chunk."""
+    parser = etree.XMLPullParser(
+        events=("start",), resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
         huge_tree=False, remove_comments=True, remove_pis=True, remove_blank_text=False,
     )
+    n = 0
+    for k in range(0, len(data), _FEED):
+        parser.feed(data[k : k + _FEED])
+        for _event, el in parser.read_events():
+            n += 1 + len(el.attrib)
+            if n > MAX_NODES:
+                raise InputError(f"the file has more than {MAX_NODES} XML elements and attributes; a model is far "
+                                 "smaller, so it is refused before it is read", SourcePos(file=file, line=el.sourceline or 1, col=1))
+    return parser.close()
 
 
 class _Reader:
@@ -358,7 +374,7 @@ def read_xml(data: bytes, file: str) -> tuple[dict[str, Any], SourceMap]:
     """Parse our XML form into the document dictionary and its SourceMap."""
     refuse_doctype(data, file)
     try:
-        root = etree.fromstring(data, _parser())
+        root = _parse(data, file)
     except etree.XMLSyntaxError as err:
         line, col = err.position if err.position else (1, 1)
         raise InputError(f"malformed XML: {err.msg}", SourcePos(file=file, line=line or 1, col=max(col, 1))) from None

@@ -14,6 +14,7 @@ import io
 from typing import Any
 
 from ruamel.yaml import YAML
+from ruamel.yaml.composer import Composer
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from ruamel.yaml.nodes import MappingNode, ScalarNode, SequenceNode
 
@@ -22,6 +23,12 @@ from sra_aug.netlist.model import SourceMap, SourcePos
 from sra_aug.netlist.scalars import format_number, json_quote, resolve_scalar
 
 _MAX_DEPTH = 64
+#: Most YAML nodes (scalars, lists, mappings) one file may have. The byte cap of the loader bounds
+#: the text, not the work: a 20 MB flow list of 10 M numbers would take many minutes and gigabytes
+#: to compose. The largest bundled model has a few hundred nodes; this allows ~10 000 components.
+#: Counted first by libyaml's C parser where PyYAML has it (a 20 MB file is refused in about a
+#: second), and always while composing (ruamel's pure-Python composer takes ~0.1 ms per node).
+MAX_NODES = 100_000
 _CORE = "tag:yaml.org,2002:"
 _KNOWN_TAGS = frozenset(_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map", "timestamp"))
 
@@ -30,13 +37,66 @@ def _pos(file: str, node: Any) -> SourcePos:
     return SourcePos(file=file, line=node.start_mark.line + 1, col=node.start_mark.column + 1)
 
 
+class _CountingComposer(Composer):
+    """A composer that stops at :data:`MAX_NODES` nodes, while composing (before the cost)."""
+
+    nodes = 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        self.nodes += 1
+        if self.nodes > MAX_NODES:
+            mark = self.parser.peek_event().start_mark
+            raise _TooLarge(SourcePos(file=self.loader.sra_file, line=mark.line + 1, col=mark.column + 1))
+        return super().compose_node(parent, index)
+
+
+class _TooLarge(Exception):
+    def __init__(self, pos: SourcePos) -> None:
+        self.pos = pos
+
+
+def _too_large(pos: SourcePos) -> InputError:
+    return InputError(f"the file has more than {MAX_NODES} YAML nodes (values, lists, mappings); "
+                      "a model is far smaller, so it is refused before it is read", pos)
+
+
+def _precount(text: str, file: str) -> None:
+    """Refuse a file of more than MAX_NODES nodes after counting them with libyaml (fast, in C).
+
+    Only counts: a document libyaml cannot parse is left to ruamel, which reports the error.
+    """
+    try:
+        import yaml as pyyaml
+    except ImportError:
+        return
+    loader = getattr(pyyaml, "CSafeLoader", None)
+    if loader is None:
+        return
+    kinds = (pyyaml.ScalarEvent, pyyaml.SequenceStartEvent, pyyaml.MappingStartEvent, pyyaml.AliasEvent)
+    n = 0
+    try:
+        for event in pyyaml.parse(text, Loader=loader):
+            if isinstance(event, kinds):
+                n += 1
+                if n > MAX_NODES:
+                    mark = event.start_mark
+                    raise _too_large(SourcePos(file=file, line=mark.line + 1, col=mark.column + 1))
+    except pyyaml.YAMLError:
+        return
+
+
 def read_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
     """Parse YAML text into plain values and a SourceMap of every key and value."""
+    _precount(text, file)
     yaml = YAML(typ="rt", pure=True)
     yaml.version = (1, 2)
     yaml.max_depth = _MAX_DEPTH
+    yaml.Composer = _CountingComposer
+    yaml.sra_file = file
     try:
         root = yaml.compose(io.StringIO(text))
+    except _TooLarge as err:
+        raise _too_large(err.pos) from None
     except MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark is not None else (1, 1)

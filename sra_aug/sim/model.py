@@ -77,8 +77,9 @@ class CompiledModel:
             interval=interval if interval is not None else e.interval,
             init=init or e.init,
         )
-        if not s.t_end > s.t_start:
-            raise InputError(f"t_end ({s.t_end:g} s) must be after t_start ({s.t_start:g} s)")
+        from sra_aug.netlist.resolve import check_horizon
+
+        check_horizon(s.t_start, s.t_end, s.interval, s.max_step, where="simulation settings")
         return s
 
     def check_outputs(self, outputs: list[str]) -> None:
