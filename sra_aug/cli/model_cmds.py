@@ -129,9 +129,17 @@ def convert(
     eprint(f"wrote {out}")
 
 
-def type_record(t) -> dict[str, Any]:
-    """A component type as JSON-ready data: the same record that `library show` prints."""
+def type_record(t, case: dict[str, Any] | None = None) -> dict[str, Any]:
+    """A component type as JSON-ready data: the same record that `library show` prints, with the
+    equations of ``case`` (structural parameters not in it at their defaults); ``equations`` is
+    None and ``equations_unavailable`` says why where that case cannot stand alone."""
     from sra_aug import expr as ex
+    from sra_aug.errors import SraError
+
+    try:
+        equations, why = [ex.to_str(e) for e in t.equations("", case or {})], None
+    except (ValueError, SraError) as err:
+        equations, why = None, str(err)
 
     return {
         "name": t.name,
@@ -142,7 +150,8 @@ def type_record(t) -> dict[str, Any]:
         "parameters": [{"name": p.name, "unit": p.unit, "default": _plain(p.default), "min": p.min, "max": p.max,
                         "kind": p.kind, "faultable": p.faultable, "doc": p.doc} for p in t.parameters],
         "variables": [{"name": v.name, "unit": v.unit, "start": v.start, "doc": v.doc} for v in t.variables],
-        "equations": [ex.to_str(e) for e in t.equations("")],
+        "equations": equations,
+        **({"equations_unavailable": why} if why else {}),
     }
 
 
@@ -179,21 +188,25 @@ def library_list(
 def library_show(
     name: str = typer.Argument(..., help="Qualified type name, e.g. electrical.Resistor."),
     as_json: bool = typer.Option(False, "--json", help="Print JSON."),
+    case: str = typer.Option(None, "--case", help="Equations for these boolean/choice parameters, e.g. R_function=exponential,R_profile=ramp (the others at their defaults)."),
 ) -> None:
     """Show one component type: doc, ports, parameters (unit, default, bounds), variables, equations.
 
     Example: sra library show electrical.Resistor
+
+    Example: sra library show faults.electrical.Resistor --case R_function=exponential
     """
     from sra_aug.errors import InputError
     from sra_aug.library import registry
-    from sra_aug.library.reference import type_markdown
+    from sra_aug.library.reference import parse_case, type_markdown
     from sra_aug.library.types import UnknownTypeError
 
     try:
         t = registry()[name]
     except UnknownTypeError as err:
         raise InputError(str(err)) from None
+    chosen = parse_case(t, case) if case else None
     if as_json:
-        print_json(type_record(t))
+        print_json(type_record(t, chosen or {}))
     else:
-        print(type_markdown(t))
+        print(type_markdown(t, chosen))
