@@ -128,5 +128,5 @@ def test_subsystem_ports_are_kept_and_never_augmented():
     assert g.to_netlist() == n
     out = augment(n, Selection(classes=("connector",), kinds=("open",))).netlist
     placed = {f.target for f in out.faults}
-    assert placed == {"V1.p", "V1.n", "G.p"}  # never at the subsystem's exposed ports
+    assert placed == {"V1.p", "V1.n"}  # never at the subsystem's exposed ports, nor in the grounding pin
     assert any("load.pin_in" in conn for conn in out.connections)

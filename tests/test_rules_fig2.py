@@ -48,3 +48,32 @@ def test_figure2_augmented_simulates_like_the_nominal_and_the_open_contact_opens
     opened = run(augmented, {"looseContact1.intensity": 1.0}, interval=1e-3)
     # all that is left is the open contact's insulation conductance (if it has one) across 12 V
     assert np.max(np.abs(opened["R2.i"])) <= 12.0 * open_conductance("faults.electrical.LooseContact") + 1e-12
+
+
+def test_figure2_bridge_joins_two_junctions_of_consumers_and_acts():
+    """The paper's bridge: "a short circuit between two junctions in circuits of consuming
+    components". Shorted (1000 S), it joins the R1-R2 junction to the L1-C1 junction, which the
+    inductor holds at 12 V in steady state: R2 then carries 12/220 A (12/320 nominally) and the
+    short carries about that, 55 mA -- not the 12 kA of a short across the ideal source."""
+    from sra_aug.scenario import run
+
+    augmented = augment(load(FIG2 / "before.yaml"), load_selection(FIG2 / "select.yaml")).netlist
+    (bridge,) = [f for f in augmented.faults if f.fault_class == "bridge"]
+    assert bridge.target == "R1.n~L1.n"
+    augmented = augmented.model_copy(update={"outputs": ["R2.i", "short1.p.i"]})
+    shorted = run(augmented, {"short1.intensity": 1.0}, interval=1e-3)
+    g, r1, r2 = 1000.0, 100.0, 220.0
+    vb = 12.0 * (1 / r1 + g) / (1 / r1 + g + 1 / r2)  # node R1-R2 from KCL with L1 a DC short
+    assert abs(shorted["R2.i"][-1] - vb / r2) <= 1e-5 * vb / r2  # the solver tolerance
+    # into the short at p (the R1-R2 side): negative, it flows from the L1-C1 side into R2
+    assert abs(-shorted["short1.p.i"][-1] - g * (12.0 - vb)) <= 1e-4 * g * (12.0 - vb)
+    assert abs(shorted["short1.p.i"][-1]) < 0.06
+
+
+def test_figure2_proposals_never_bridge_the_source_terminals():
+    from sra_aug.rules.selection import Selection
+
+    out = augment(load(FIG2 / "before.yaml"), Selection(classes=("bridge",), kinds=("short",))).netlist
+    ends = [{p for conn in out.connections if f.element + ".p" in conn or f.element + ".n" in conn for p in conn}
+            for f in out.faults]
+    assert ends and all(not {"V1.p", "V1.n"} <= e for e in ends)

@@ -75,8 +75,9 @@ def test_bridge_proposals_within_one_and_two_hops():
     groups = g.connections()
     label = {i: g.net_ports(grp[0])[0] for i, grp in enumerate(groups)}
     one = {(label[a], label[b]) for a, b in proposed_pairs(g, Selection(bridge_hops=1))}
-    # by hand: V1 joins J1-J2, R1 J1-B, L1 J1-C, R2 B-J2, C1 C-J2 (G has one port)
-    assert one == {("V1.p", "R2.n"), ("V1.p", "R1.n"), ("V1.p", "L1.n"), ("R1.n", "R2.n"), ("L1.n", "R2.n")}
+    # by hand: R1 joins J1-B, L1 J1-C, R2 B-J2, C1 C-J2 (G has one port); V1 joins J1-J2 too, but
+    # it is an ideal source (no consumer), and a bridge across its terminals only short-circuits it
+    assert one == {("V1.p", "R1.n"), ("V1.p", "L1.n"), ("R1.n", "R2.n"), ("L1.n", "R2.n")}
     two = {(label[a], label[b]) for a, b in proposed_pairs(g, Selection(bridge_hops=2))}
     assert two == one | {("R1.n", "L1.n")}
 
@@ -84,8 +85,8 @@ def test_bridge_proposals_within_one_and_two_hops():
 def test_bridge_proposals_respect_include():
     g = fig2_graph()
     pairs = proposed_pairs(g, Selection(include=("L1",)))
-    # only pairs with an end on a node of L1: J1-C (via L1), J1-B, J1-J2 (J1 touches L1), C-J2
-    assert len(pairs) == 4
+    # only pairs with an end on a node of L1: J1-C (via L1), J1-B, C-J2 (J1-J2 spans the source)
+    assert len(pairs) == 3
 
 
 def test_augmenting_twice_adds_nothing_twice():
@@ -99,8 +100,9 @@ def test_augmenting_twice_adds_nothing_twice():
 def test_bulk_connector_counts_by_hand():
     n = load(DATA / "fig2" / "before.yaml")
     out = augment(n, Selection(classes=("connector",), kinds=("loose_contact", "short_to_ground"))).netlist
-    # 11 connected ports (V1, R1, R2, L1, C1 two each, G one) and 4 connections
-    assert ops(out) == {"insert_between": 11, "attach": 4}
+    # 11 connected ports (V1, R1, R2, L1, C1 two each, G one) but not the grounding pin G.p,
+    # and 4 connections but not the grounded one (a short to ground there shorts ground to ground)
+    assert ops(out) == {"insert_between": 10, "attach": 3}
 
 
 @settings(max_examples=25, deadline=None)

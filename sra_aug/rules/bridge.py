@@ -1,8 +1,8 @@
 """BridgeFaults: an intensity-driven connection between two nodes of one domain.
 
 Candidate pairs are given explicitly (pairs of port references, each naming the node it is on),
-or proposed: nodes of the same physical domain at most ``bridge-hops`` nominal components apart
-in the model graph. All pairs are never proposed blindly: that would be quadratic in the model
+or proposed: nodes of the same physical domain at most ``bridge-hops`` nominal consuming
+components apart in the model graph, never both terminals of an ideal source. All pairs are never proposed blindly: that would be quadratic in the model
 size and mostly meaningless. A fault is named ``<prefix><n>`` by the catalogue's prefix (e.g.
 ``short1``); its target is ``a~b``, the first nominal port of each node.
 """
@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from sra_aug.rules.acting import consuming, fixed_nets, source_spans
 from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
@@ -40,8 +41,12 @@ def _group_index(graph: ModelGraph) -> tuple[list[list[int]], dict[int, int]]:
 def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, int]]:
     """Pairs of connections (indices into graph.connections()) within ``bridge_hops`` components.
 
-    A breadth-first search from each connection through nominal components; a pair qualifies
-    when both ends have the same selected physical domain and one end touches a picked component.
+    A breadth-first search from each connection through nominal *consuming* components (no
+    source, sensor or reference: :func:`sra_aug.rules.acting.consuming`), so the two ends are
+    junctions separated by at least one consumer, as the paper's Figure 2 bridge; a pair
+    qualifies when both ends have the same selected physical domain and one end touches a picked
+    component, and not when it spans an ideal across source or joins two fixed nodes (a bridge
+    there short-circuits the source or links two references and changes nothing else).
     """
     groups, index = _group_index(graph)
     comps_of = [
@@ -49,6 +54,9 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
         for g in groups
     ]
     picked = [any(selection.picks(graph, c) for c in comps) for comps in comps_of]
+    consumers = [{c for c in comps if consuming(graph, c)} for comps in comps_of]
+    fixed = [fixed_nets(graph, g) for g in groups]
+    spans = source_spans(graph, index)
     domains = [graph.net_domain(g[0]) for g in groups]
     pairs: set[tuple[int, int]] = set()
     for start, group in enumerate(groups):
@@ -60,13 +68,16 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
                 break  # the connected part is exhausted: more hops reach nothing new
             nxt = set()
             for gi in frontier:
-                for comp in comps_of[gi]:
+                for comp in consumers[gi]:
                     nxt.update(index[n] for n in graph.ports(comp).values())
             frontier = nxt - seen
             seen |= nxt
         for other in seen - {start}:
-            if domains[other] == domains[start] and (picked[start] or picked[other]):
-                pairs.add((min(start, other), max(start, other)))
+            pair = (min(start, other), max(start, other))
+            if domains[other] != domains[start] or not (picked[start] or picked[other]):
+                continue
+            if pair not in spans and not (fixed[start] and fixed[other]):
+                pairs.add(pair)
     return sorted(pairs)
 
 

@@ -5,13 +5,16 @@ and the node (loose contact, breakage, obstruction...): one per connected port o
 component, as the paper's Figure 4 adds "a fault with two pins for each connected connector".
 ``connector.one-pin`` attaches an element to a connection as a whole (short to ground, sticking,
 leakage, heat loss): one per connection, on the net the nominal model wrote, so that two-pin
-faults placed on the same connection do not multiply it.
+faults placed on the same connection do not multiply it. Proposed faults can act
+(:mod:`sra_aug.rules.acting`): no one-pin fault on a node a reference fixes, no two-pin fault in
+the grounding pin; targets named in a selection file are placed as given.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from sra_aug.rules.acting import fixed_nets, is_ground
 from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
@@ -49,7 +52,8 @@ class TwoPin:
             return [str(t.value) for t in self.selection.two_pin]
         out = []
         for comp in graph.components():
-            if not self.selection.picks(graph, comp):
+            # the grounding pin is no contact that could come loose: opened, the circuit floats
+            if not self.selection.picks(graph, comp) or is_ground(graph.ctype(comp)):
                 continue
             for port, net in graph.ports(comp).items():
                 if len(graph.net_ports(net)) >= 2:
@@ -93,7 +97,9 @@ class OnePin:
         for group in groups:
             nominal = graph.nominal_ports(group)
             picked = any(self.selection.picks(graph, split_ref(r)[0]) for r in nominal)
-            if picked and len(nominal) >= 2:
+            # on a node a reference holds (ground, fixed flange, fixed temperature) a one-pin
+            # fault only carries a flow into the reference: it changes nothing
+            if picked and len(nominal) >= 2 and not fixed_nets(graph, group):
                 out.append((nominal[0], group))
         return out
 

@@ -6,4 +6,6 @@ connectors:
   one-pin: [L1.n]
   two-pin: [R2.p]
 bridges:
-  - [R1.p, C1.n]
+  # the paper's bridge: "a short circuit between two junctions in circuits of consuming
+  # components" -- the R1-R2 junction and the L1-C1 junction, R2 and C1 (and R1, L1) between them
+  - [R1.n, L1.n]
