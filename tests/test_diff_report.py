@@ -40,7 +40,7 @@ def test_sections_come_from_the_change_log(fig2):
     assert split.faults == ["looseContact1"] and split.rule == "connector.two-pin"
     assert "[R1.n, R2.p]" in split.text
     (bridge,) = report.sections["add_bridge"]
-    assert bridge.faults == ["short1"] and "[V1.p, R1.p, L1.p]" in bridge.text
+    assert bridge.faults == ["short1"] and "[R1.n, looseContact1.p]" in bridge.text and "[L1.n, C1.p, shortToGround1.p]" in bridge.text
 
 
 def test_changed_parameters_are_reported(fig2):
@@ -80,7 +80,7 @@ def test_json_and_markdown(fig2):
     assert [f["name"] for f in data["faults"]] == ["R1.R", "shortToGround1", "looseContact1", "short1"]
     assert data["sections"]["attach"][0]["target"] == "L1.n"
     md = render(report, "md")
-    assert "## Bridges added (1)" in md and "| short1 | bridge | short | electrical | R1.p~C1.n | short1 |" in md
+    assert "## Bridges added (1)" in md and "| short1 | bridge | short | electrical | R1.n~L1.n | short1 |" in md
 
 
 def test_html_is_self_contained_and_highlights_faults(fig2):

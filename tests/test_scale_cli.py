@@ -67,5 +67,6 @@ def test_json_is_strict_when_a_resistance_is_not_measurable(tmp_path):
     res = runner.invoke(app, ["scale", str(path), "--no-verify", "--json"])
     assert res.exit_code == 0, res.stderr
     data = json.loads(res.stdout, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}"))
-    kept = {e["fault"]: e for e in data["estimates"]}["looseContact9"]
+    # the capacitor pin C1.p: charged to its steady state from the start, it carries no current
+    kept = {e["fault"]: e for e in data["estimates"]}["looseContact7"]
     assert kept["scale"] is None and kept["nominal"]["component_resistance"] is None

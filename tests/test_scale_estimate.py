@@ -43,7 +43,7 @@ def test_short_to_ground_of_a_divider_sees_the_parallel_resistance():
     assert node.figures["resistance"] == pytest.approx(r_parallel, rel=1e-6)
     assert node.scale == pytest.approx(SHORT_FACTOR / r_parallel, rel=1e-3)
     assert node.figures["peak_effort"] == pytest.approx(V0 * R2 / (R1 + R2), rel=1e-6)
-    assert not est["shortToGround3"].estimated  # the ground node: nothing to short
+    assert sorted(est) == ["shortToGround1", "shortToGround2"]  # none on the ground node: nothing to short there
 
 
 def test_bridge_across_a_resistor_sees_both_nodes_in_series():
