@@ -66,7 +66,7 @@ def test_parametric_resistor_fault_scales_the_resistance():
     assert i_law == pytest.approx(10.0 / (100.0 * (1 + 3.0 * (2.0 * 0.5) ** 2)))
 
 
-@pytest.mark.parametrize("active_open,active_short,expected", [(1.0, 0.0, 0.0), (0.0, 1.0, 10.0 / 100.0 + 10.0 * 500.0),
+@pytest.mark.parametrize("active_open,active_short,expected", [(1.0, 0.0, 10.0 * 1e-9), (0.0, 1.0, 10.0 / 100.0 + 10.0 * 500.0),
                                                               (0.0, 0.0, 0.1)])
 def test_resistor_open_and_short(active_open, active_short, expected):
     t = registry()["faults.electrical.Resistor"]
@@ -74,7 +74,8 @@ def test_resistor_open_and_short(active_open, active_short, expected):
     values = _values(t.name, R=100.0, open_active=active_open, short_active=active_short, short_scale=500.0)
     values.update({"R1.v": 10.0})
     values["R1.i_law"] = solve_for(eqs, "R1.i_law", values)
-    assert solve_for(eqs, "R1.i", values) == pytest.approx(expected, abs=0.0 if expected == 0 else 1e-12)
+    # open: only the insulation conductance G_open = 1 nS is left across the 10 V
+    assert solve_for(eqs, "R1.i", values) == pytest.approx(expected, rel=1e-12, abs=1e-21)
 
 
 def test_capacitor_leakage_adds_a_parallel_conductance():

@@ -63,7 +63,10 @@ def test_a_short_switched_on_later_leaves_the_run_before_it_untouched():
 
 def test_open_resistor_stops_the_current():
     r = simulate(faulty_rc(), {"R1.open.active": True})
-    assert np.max(np.abs(r["R1.i"])) == 0.0 and np.max(np.abs(r["C1.v"])) == 0.0
+    # only the insulation conductance G_open = 1 nS conducts: at most 10 V * 1 nS, and the
+    # capacitor charges by at most that current over the 0.9 s after the step
+    assert np.max(np.abs(r["R1.i"])) <= 10.0 * 1e-9 * (1 + 1e-9)
+    assert np.max(np.abs(r["C1.v"])) <= 10.0 * 1e-9 * 0.9 / 100e-6
 
 
 def test_parametric_fault_doubles_the_time_constant():
@@ -417,3 +420,24 @@ def test_an_inserted_connection_starts_undeflected(kind, element):
     w = math.sqrt(c / m)
     for t in (0.05, 0.1, 0.15):
         assert at(r, "mass.s", t) == pytest.approx(x0 * math.cos(w * t), abs=1e-3 * x0)
+
+
+def test_opening_the_resistor_of_the_series_rlc_of_figure_1_simulates_an_opened_branch():
+    """Before: R1.open.active=true stopped at t = 0 with a singular matrix (the open law forced
+    the inductor's current, a state, to zero). Opened, R1 keeps its insulation conductance
+    G_open = 1 nS: the 1 V step drives 1 nA through the branch, charging C1 by i*t/C."""
+    from pathlib import Path
+
+    from sra_aug.netlist.io import load
+    from sra_aug.rules.pipeline import augment
+    from sra_aug.rules.selection import Selection
+    from sra_aug.scenario import run
+
+    fig1 = load(Path(__file__).resolve().parents[1] / "examples/models/oscillators_fig1.yaml")
+    aug = augment(fig1, Selection(classes=("component",), kinds=("open",), include=("R1",))).netlist
+    res = run(aug, {"R1.open.active": True}, t_end=0.1)
+    g_open, volts, cap = 1e-9, 1.0, 100e-6
+    assert abs(res["L1.i"][-1] - g_open * volts) <= 1e-3 * g_open * volts
+    assert abs(res["C1.v"][-1] - g_open * volts * 0.1 / cap) <= 1e-3 * g_open * volts * 0.1 / cap
+    nominal = run(aug, {}, t_end=0.1)
+    assert max(abs(nominal["L1.i"])) > 0.05  # closed, the step rings up to about 70 mA

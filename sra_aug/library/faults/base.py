@@ -16,6 +16,15 @@ from sra_aug.library.faults.profiles import effective_level, profile_parameters,
 from sra_aug.library.types import ComponentType, Parameter, Port, Scope, Variable, define, register
 
 #: The optional input that drives a fault with a `signal` profile.
+#: Conductance an opened element keeps, per domain (unit, value): an insulation path of 1 GOhm.
+#: With none, a branch whose flow is a state (an inductor's current, a pipe's inertance flow)
+#: cannot be opened: the open law would force that state to zero, a singular system.
+OPEN_CONDUCTANCE = {
+    "electrical": ("S", 1e-9),
+    "hydraulic": ("m3/(s.Pa)", 1e-16),
+    "thermal": ("W/K", 1e-9),
+}
+
 DRIVE_PORT = Port("u_fault", "signal", "drives the fault when its profile is 'signal' (clamped to [0, 1])",
                   causality="input", default=1.0)
 

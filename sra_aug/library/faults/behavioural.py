@@ -4,7 +4,8 @@ Each behaviour is a small record applied by the derived counterpart of the nomin
 names. Three mechanisms cover the list:
 
 - ``flow``: the nominal law computes its flow (``i``, ``q``) as ``<flow>_law`` and the component
-  passes on a modified flow — open (``(1 - a)*flow``), short or leakage (``+ a*scale*drop``), a
+  passes on a modified flow — open (``(1 - a)*flow + a*G_open*drop``: an insulation path keeps
+  an opened series inductor regular), short or leakage (``+ a*scale*drop``), a
   valve stuck open or closed (the flow of the open or closed valve while active);
 - ``parameter``: a nominal parameter is replaced by an expression of itself and ``a`` — brake pad
   friction loss (``mu*(1 - scale*a)``, 50 % at intensity 1 by default), heat-exchanger fouling
@@ -21,6 +22,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from sra_aug import expr as ex
+from sra_aug.library.faults.base import OPEN_CONDUCTANCE
 from sra_aug.library.faults.values import NOISE_INTERVAL
 from sra_aug.library.types import Parameter
 
@@ -49,8 +51,11 @@ _RESISTIVE = ("electrical.Resistor", "electrical.Diode", "electrical.Switch")
 
 BEHAVIOURS: tuple[Behaviour, ...] = (
     Behaviour("open", "flow", "electrical", True, _RESISTIVE,
-              "open circuit: no current while active", ("", 1.0, "unused"),
-              lambda s, i, a, get: (1 - a) * i),
+              "open circuit: only the insulation conductance G_open conducts while active", ("", 1.0, "unused"),
+              lambda s, i, a, get: (1 - a) * i + a * get("G_open") * s.v,
+              parameters=(Parameter("G_open", OPEN_CONDUCTANCE["electrical"][0], OPEN_CONDUCTANCE["electrical"][1],
+                                    "conductance left while open (keeps an opened inductive branch regular)",
+                                    min=0.0, min_inclusive=False, faultable=False),)),
     Behaviour("short", "flow", "electrical", True, _RESISTIVE,
               "short circuit: a conductance scale across the pins while active",
               ("S", 1e3, "conductance of the short"),

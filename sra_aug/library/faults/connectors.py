@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from sra_aug import expr as ex
 from sra_aug.library.domains import DOMAINS
-from sra_aug.library.faults.base import across, fault_element, through
+from sra_aug.library.faults.base import OPEN_CONDUCTANCE, across, fault_element, through
 from sra_aug.library.types import Parameter, Port, Variable
 
 # (domain, port a, port b, one-pin port, regularising resistance unit and default,
@@ -28,16 +28,10 @@ _CONDUCTIVE = {
 # Conductance left when a two-pin contact is fully open (insulation, seal bypass, radiation):
 # (unit, default). It keeps the model regular when the opened branch holds a state of its own
 # (an inductor's current, a pipe's flow), which an exactly zero flow would over-determine.
-_OPEN_CONDUCTANCE = {
-    "electrical": ("S", 1e-9),
-    "hydraulic": ("m3/(s.Pa)", 1e-16),
-    "thermal": ("W/K", 1e-9),
-}
-
 
 def _two_pin_conductive(domain: str, kind: str, type_name: str, prefix: str, discrete: bool, doc: str) -> None:
     a_name, b_name, _, r_unit, r_default, s_unit, s_default = _CONDUCTIVE[domain]
-    g_unit, g_default = _OPEN_CONDUCTANCE[domain]
+    g_unit, g_default = OPEN_CONDUCTANCE[domain]
 
     def law(s, a):
         drop = across(s, a_name, domain) - across(s, b_name, domain)
