@@ -111,3 +111,42 @@ def test_html_report_is_self_contained_and_escaped(table, tmp_path):
     # one table row per scenario, coloured by result
     assert page.count("<tr>") >= len(table.rows) + 1
     assert 'class="c0"' in page and 'class="cu"' in page
+
+
+def _same_results(values):
+    """Two requirements with identical results everywhere (as the drivetrain's slip and general)."""
+    ok = 1 if values["leak.intensity"] < 0.5 else 0
+    return [("general", ok, 0.5 - values["leak.intensity"]), ("slip", ok, 0.5 - values["leak.intensity"])]
+
+
+def test_requirements_with_identical_results_stay_visible(tmp_path):
+    from sra_aug.report.plots import CHECK_SPREAD, fault_effect_figure
+    from sra_aug.sweep.table import read_table
+
+    plan = make_plan([parse_fault_option("leak=0:1:0.25")], "one-at-a-time")
+    with LocalRunner(1) as runner:
+        run_sweep(FunctionModel(_same_results, ("general", "slip")), plan, tmp_path / "s.csv", runner)
+    fig = fault_effect_figure(read_table(tmp_path / "s.csv"), "leak.intensity")
+    ax_check, ax_margin = fig.axes
+    general, slip = ax_check.get_lines()[:2]
+    # the result lines are apart by CHECK_SPREAD, the margin lines (equal data) by marker and dash
+    assert np.allclose(np.asarray(slip.get_ydata()) - np.asarray(general.get_ydata()), CHECK_SPREAD)
+    g, s = ax_margin.get_lines()[:2]  # the zero line comes after them
+    assert list(g.get_ydata()) == list(s.get_ydata())
+    assert (g.get_marker(), g.get_linestyle()) != (s.get_marker(), s.get_linestyle())
+
+
+def test_overlay_axes_carry_units():
+    from pathlib import Path
+
+    from sra_aug.netlist.io import load
+    from sra_aug.report.plots import signal_units
+
+    netlist = load(Path(__file__).resolve().parents[1] / "examples/models/oscillators_fig1.yaml")
+    units = signal_units(netlist, ["C1.v", "mass.s", "volume.p", "pipe.q", "C1.p.i"])
+    assert units == {"C1.v": "V", "mass.s": "m", "volume.p": "Pa", "pipe.q": "m3/s", "C1.p.i": "A"}
+    t = np.linspace(0.0, 1.0, 5)
+    res = Result(t, {"C1.v": t, "mass.s": 2 * t})
+    fig = overlay_figure(res, {"s1": res}, ["C1.v", "mass.s"], units)
+    assert [ax.get_ylabel() for ax in fig.axes] == ["C1.v [V]", "mass.s [m]"]
+    assert fig.axes[-1].get_xlabel() == "time [s]"

@@ -243,6 +243,7 @@ def plot(
         overlay_figure,
         save_figure,
         scenario_label,
+        signal_units,
         sweep_figures,
         trajectory_data,
         trajectory_figure,
@@ -265,7 +266,8 @@ def plot(
         smodel, nominal, runs, by_id = _resimulate(sweep_table, table, manifest, scenarios)
         if signals:
             names = _signal_names(signals, "--signals", nominal)
-            figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names)))
+            units = signal_units(smodel.netlist, names)
+            figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names, units)))
         if trajectory:
             names = _signal_names(trajectory, "--trajectory", nominal)
             cones = cones_of(smodel.netlist)

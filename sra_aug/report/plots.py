@@ -76,19 +76,42 @@ def single_fault_series(table: SweepTable, column: str) -> Series:
     return Series(column, [float(dict(r.values)[column]) for r in rows], rows)
 
 
+#: Marker and dash of the k-th requirement's lines, so that lines with equal values stay apart.
+MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+DASHES = ("-", "--", "-.", ":")
+#: Vertical spacing of the requirements' result lines (fraction of a result step): two
+#: requirements with the same results (``slip`` and ``general``) draw side by side, not one on
+#: the other; the tick labels stay at the exact levels 1, 0, -1.
+CHECK_SPREAD = 0.08
+
+
+def line_style(k: int, n: int) -> dict:
+    """Marker, dash and result-panel offset of requirement ``k`` of ``n``."""
+    return {"marker": MARKERS[k % len(MARKERS)], "linestyle": DASHES[k % len(DASHES)],
+            "offset": CHECK_SPREAD * (k - (n - 1) / 2)}
+
+
 def fault_effect_figure(table: SweepTable, column: str):
-    """Result and margin of every requirement over one fault's value."""
+    """Result and margin of every requirement over one fault's value.
+
+    Each requirement has its own marker and dash, and its result line is shifted by
+    :data:`CHECK_SPREAD` steps from its neighbour's, so that requirements with identical results
+    remain visible (before, ``slip`` lay exactly under ``general``)."""
     from matplotlib.figure import Figure
 
     s = single_fault_series(table, column)
     fig = Figure(figsize=(7, 5.5), layout="constrained")
     ax_check, ax_margin = fig.subplots(2, 1, sharex=True)
-    for req in table.requirements:
-        checks = [r.check(req) if r.status == "ok" else -1 for r in s.rows]
-        ax_check.step(s.x, checks, where="post", marker="o", label=req)
+    n = len(table.requirements)
+    for k, req in enumerate(table.requirements):
+        style = line_style(k, n)
+        checks = [(r.check(req) if r.status == "ok" else -1) + style["offset"] for r in s.rows]
+        ax_check.step(s.x, checks, where="post", marker=style["marker"], linestyle=style["linestyle"],
+                      markersize=5, label=req)
         pts = [(x, r.margin(req)) for x, r in zip(s.x, s.rows) if r.margin(req) is not None]
         if pts:
-            ax_margin.plot([p[0] for p in pts], [p[1] for p in pts], marker=".", label=req)
+            ax_margin.plot([p[0] for p in pts], [p[1] for p in pts], marker=style["marker"],
+                           linestyle=style["linestyle"], markersize=4, label=req)
     failed = [x for x, r in zip(s.x, s.rows) if r.status == "failed"]
     for x in failed:
         ax_check.axvline(x, color="0.6", linestyle=":", linewidth=1)
@@ -147,17 +170,44 @@ def heatmap_figure(table: SweepTable, col_x: str, col_y: str, requirement: str):
     return fig
 
 
-def overlay_figure(nominal, runs: Mapping[str, object], signals: Sequence[str]):
-    """Each signal of each run in ``runs`` (label -> Result) against the nominal Result."""
+def signal_units(netlist, names: Sequence[str]) -> dict[str, str]:
+    """The SI unit of each result signal (``C1.v``, ``mass.s``, ``short1.p.i``) from its
+    component's declaration: a variable's unit, or the across/through unit of a port's domain;
+    '' where none is declared (signal ports carry no unit)."""
+    from sra_aug.library.domains import DOMAINS
+    from sra_aug.netlist.resolve import resolve
+
+    comps = resolve(netlist).components
+    out = {}
+    for name in names:
+        head, _, local = name.rpartition(".")
+        unit = ""
+        if head in comps:  # a variable of a component
+            unit = next((v.unit for v in comps[head].type.variables if v.name == local), "")
+        else:  # a port variable: <component>.<port>.<var>
+            comp, _, port = head.rpartition(".")
+            if comp in comps:
+                p = next((q for q in comps[comp].type.ports if q.name == port), None)
+                d = DOMAINS[p.domain] if p is not None else None
+                if d is not None and not d.is_signal:
+                    unit = d.across_unit if local == d.across else d.through_unit if local == d.through else ""
+        out[name] = unit
+    return out
+
+
+def overlay_figure(nominal, runs: Mapping[str, object], signals: Sequence[str], units: Mapping[str, str] | None = None):
+    """Each signal of each run in ``runs`` (label -> Result) against the nominal Result; the axes
+    are labelled ``name [unit]`` with ``units`` (see :func:`signal_units`)."""
     from matplotlib.figure import Figure
 
+    units = units or {}
     fig = Figure(figsize=(7, 2.6 * len(signals) + 0.6), layout="constrained")
     axes = fig.subplots(len(signals), 1, sharex=True, squeeze=False)[:, 0]
     for ax, name in zip(axes, signals):
         ax.plot(nominal.time, nominal[name], color="k", linewidth=2, label="nominal")
         for label, res in runs.items():
             ax.plot(res.time, res[name], linewidth=1.2, label=label)
-        ax.set_ylabel(name)
+        ax.set_ylabel(f"{name} [{units[name]}]" if units.get(name) else name)
         ax.grid(True, alpha=0.3)
     axes[0].legend(loc="best", fontsize="small")
     axes[-1].set_xlabel("time [s]")
