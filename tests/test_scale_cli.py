@@ -70,3 +70,25 @@ def test_json_is_strict_when_a_resistance_is_not_measurable(tmp_path):
     # the capacitor pin C1.p: charged to its steady state from the start, it carries no current
     kept = {e["fault"]: e for e in data["estimates"]}["looseContact7"]
     assert kept["scale"] is None and kept["nominal"]["component_resistance"] is None
+
+
+def test_solvable_is_judged_by_solver_effort_so_the_output_is_the_same_everywhere(tmp_path):
+    """The verdict compares right-hand-side evaluations (machine-independent), not CPU seconds:
+    two runs print the same bytes, and each row's ratio is the counts' ratio."""
+    from scale_models import DIVIDER
+
+    from sra_aug.scale.nominal import counted_run, with_all_outputs
+    from sra_aug.scale.verify import EVALUATION_FLOOR
+
+    path = tmp_path / "aug.yaml"
+    save(augmented(DIVIDER, ("short_to_ground",)), path)
+    scaled = tmp_path / "scaled.yaml"
+    first, second = (runner.invoke(app, ["scale", str(path), "--json", "-o", str(scaled)]) for _ in range(2))
+    assert first.exit_code == 0 and first.stdout == second.stdout
+    data = json.loads(first.stdout)
+    full = with_all_outputs(load(scaled))  # the rows verify the estimated scales
+    nominal = counted_run(full)[1]
+    assert data["nominal_evaluations"] == nominal > 0
+    row = data["verification"][0]
+    at_1 = counted_run(full, {f"{row['fault']}.intensity": 1.0})[1]
+    assert row["effort_ratio"] == pytest.approx(at_1 / max(nominal, EVALUATION_FLOOR), abs=5e-4)  # printed to 3 digits

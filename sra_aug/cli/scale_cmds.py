@@ -57,15 +57,15 @@ def scale_cmd(
     if as_json:
         estimates = [{"fault": e.fault, "kind": e.kind, "unit": e.unit, "old_scale": e.old_scale, "scale": e.scale,
                       "rule": e.rule, "nominal": _finite(e.figures)} for e in outcome.estimates]
-        print_json({"method": method, "nominal_seconds": outcome.nominal.seconds, "estimates": estimates,
+        print_json({"method": method, "nominal_evaluations": outcome.nominal.evaluations, "estimates": estimates,
                     "verification": [c.row() for c in outcome.checks]})
         return
     _print_table(("fault", "kind", "old", "scale", "unit", "rule"),
                  [(e.fault, e.kind, e.old_scale, e.scale, e.unit or "-", e.rule) for e in outcome.estimates])
     if outcome.checks:
         print()
-        _print_table(("fault", "feature", "nominal", "at 1", "at 0.1", "maximal", "sensitive", "time x", "passed"),
-                     [(c.fault, c.feature, c.nominal, c.at_1, c.at_01, c.maximal, c.sensitive, c.time_ratio, c.passed)
+        _print_table(("fault", "feature", "nominal", "at 1", "at 0.1", "maximal", "sensitive", "effort x", "passed"),
+                     [(c.fault, c.feature, c.nominal, c.at_1, c.at_01, c.maximal, c.sensitive, c.effort_ratio, c.passed)
                       for c in outcome.checks])
         failed = [c for c in outcome.checks if not c.passed]
         for c in failed:

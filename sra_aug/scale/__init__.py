@@ -45,7 +45,9 @@ def scale_model(netlist: Netlist, method: str = "force", faults: list[str] | Non
     for name in faults or []:
         if name not in known:
             hint = difflib.get_close_matches(name, known, n=1)
-            raise InputError(f"no fault named {name!r}" + (f" (did you mean {hint[0]!r}?)" if hint else ""))
+            kinds = sorted({f.kind for f in netlist.faults})
+            raise InputError(f"--faults: the model has no fault named {name!r}" + (f" (did you mean {hint[0]!r}?)" if hint else "")
+                             + f"; its {len(known)} faults are of the kinds {', '.join(kinds)} (list them: sra faults MODEL)")
     full = resolve(netlist)
     if progress:
         progress("nominal run")

@@ -16,7 +16,6 @@ methods reduce a port's signals to one resistance-like figure e/f:
 
 from __future__ import annotations
 
-import time as _time
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,20 +36,14 @@ def with_all_outputs(netlist: Netlist) -> Netlist:
     return out
 
 
-def timed_run(netlist: Netlist, overrides: dict | None = None) -> tuple[Result, float]:
-    """(result, CPU seconds of simulation): the structure is compiled (and cached) before the clock
-    starts, so the time compares solver effort, not compilation; the clock is this process's CPU
-    time, which other processes on a shared machine do not inflate as they inflate wall time."""
-    from sra_aug.library.faults.scenario import prepare
-    from sra_aug.netlist.resolve import resolve
+def counted_run(netlist: Netlist, overrides: dict | None = None) -> tuple[Result, int]:
+    """(result, right-hand-side evaluations of the integration): the solver's effort, which is
+    the same on every machine and under any load (CPU seconds are not: the verdicts of
+    ``sra scale`` must not depend on where it runs)."""
     from sra_aug.scenario import run
-    from sra_aug.sim.compile import compile_model
 
-    model, _ = prepare(netlist, overrides)
-    compile_model(resolve(model))
-    start = _time.process_time()
     result = run(netlist, overrides)
-    return result, _time.process_time() - start
+    return result, int(result.stats.get("nfev", 0))
 
 
 @dataclass
@@ -59,7 +52,7 @@ class Nominal:
 
     result: Result
     model: ResolvedModel
-    seconds: float
+    evaluations: int
 
     @classmethod
     def simulate(cls, netlist: Netlist) -> "Nominal":
@@ -67,10 +60,9 @@ class Nominal:
         from sra_aug.netlist.resolve import resolve
 
         full = with_all_outputs(netlist)
-        timed_run(full)  # warms the solver's first-call costs, which the faulty runs do not pay
-        result, seconds = timed_run(full)
+        result, evaluations = counted_run(full)
         model, _ = prepare(full, None)
-        return cls(result, resolve(model), seconds)
+        return cls(result, resolve(model), evaluations)
 
     @property
     def duration(self) -> float:

@@ -12,9 +12,10 @@ Per fault, its primary feature is measured in the nominal run and in runs at int
 - sensitive: at intensity 0.1 the feature changes by more than SENSITIVE_CHANGE (of the nominal
   value, or of the size) but is not yet maximal (for sticking the change is that of the node's
   travel, integral |v| dt: a node moving from the start keeps its initial peak speed under any drag);
-- solvable: the run at intensity 1 succeeds in less than TIME_FACTOR times the nominal run's
-  simulation time (CPU time of the process, compilation excluded on both sides; the nominal time
-  counts as at least TIME_FLOOR, below which timer and call overheads, not stiffness, decide the ratio).
+- solvable: the run at intensity 1 succeeds with fewer than EFFORT_FACTOR times the nominal run's
+  right-hand-side evaluations (the solver's effort, the same on every machine and under any load;
+  the nominal count is taken as at least EVALUATION_FLOOR, below which a few restarts at events,
+  not stiffness, would decide the ratio).
 
 Features that a fault pulls down are measured after SETTLE_FRACTION of the run: a moving mass
 needs time to stop, a charged capacitor to discharge. A stuck node's speed and a contact's flow are
@@ -33,12 +34,12 @@ from sra_aug.errors import SimulationError
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.scale.estimate import (ACROSS_COMPONENT, CONTACTS, FOULING, GROUNDING, MECHANICAL_TWO_PIN, SIGNAL_RANGE,
                                     Estimate)
-from sra_aug.scale.nominal import Nominal, integral, peak, timed_run, with_all_outputs
+from sra_aug.scale.nominal import Nominal, counted_run, integral, peak, with_all_outputs
 
 MAX_FRACTION = 0.01
 SENSITIVE_CHANGE = 0.05
-TIME_FACTOR = 10.0
-TIME_FLOOR = 0.05
+EFFORT_FACTOR = 10.0
+EVALUATION_FLOOR = 1000
 #: pulled-down features are judged after this fraction of the run
 SETTLE_FRACTION = 0.05
 #: accuracy loss at intensity 1: the deviation reaches this fraction of the signal's range
@@ -58,7 +59,7 @@ class Check:
     at_01: float | None
     maximal: bool
     sensitive: bool | None
-    time_ratio: float | None
+    effort_ratio: float | None
     solvable: bool
     message: str = ""
 
@@ -69,7 +70,7 @@ class Check:
     def row(self) -> dict:
         return {"fault": self.fault, "kind": self.kind, "scale": self.scale, "feature": self.feature,
                 "nominal": self.nominal, "at_1": self.at_1, "at_0.1": self.at_01, "maximal": self.maximal,
-                "sensitive": self.sensitive, "time_ratio": self.time_ratio, "solvable": self.solvable,
+                "sensitive": self.sensitive, "effort_ratio": self.effort_ratio, "solvable": self.solvable,
                 "passed": self.passed, "message": self.message}
 
 
@@ -184,8 +185,8 @@ def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, claim: C
         return v >= DEVIATION_FRACTION * size if claim.growing else v < MAX_FRACTION * nom
 
     run_1 = measure(netlist, nominal, {f"{f.name}.{field}": full_value}, claim)
-    ratio = run_1.seconds / max(nominal.seconds, TIME_FLOOR) if run_1.seconds is not None else None
-    solvable = run_1.value is not None and ratio is not None and ratio < TIME_FACTOR
+    ratio = run_1.evaluations / max(nominal.evaluations, EVALUATION_FLOOR) if run_1.evaluations is not None else None
+    solvable = run_1.value is not None and ratio is not None and ratio < EFFORT_FACTOR
     message = run_1.message
     sensitive = at_01 = None
     if field == "intensity":
@@ -198,32 +199,32 @@ def _check(netlist: Netlist, f: Fault, est: Estimate, nominal: Nominal, claim: C
             changed = at_01 is not None and abs(at_01 - nom) > SENSITIVE_CHANGE * size
         sensitive = changed and not reached(at_01)
         message = message or run_01.message
-    if ratio is not None and not ratio < TIME_FACTOR:
-        message = message or f"intensity 1 took {ratio:.1f}x the nominal time"
+    if ratio is not None and not ratio < EFFORT_FACTOR:
+        message = message or f"intensity 1 took {ratio:.1f}x the nominal run's solver effort"
     return Check(f.name, f.kind, float(est.scale), claim.what, nom, run_1.value, at_01, reached(run_1.value),
                  sensitive, ratio, solvable, message)
 
 
 @dataclass
 class Measured:
-    """The claim's features of one run (None where the solver failed), its seconds and message."""
+    """The claim's features of one run (None where the solver failed), its effort and message."""
 
     value: float | None
     second: float | None
-    seconds: float | None
+    evaluations: int | None
     message: str
 
 
 def measure(netlist: Netlist, nominal: Nominal, overrides: dict, claim: Claim) -> Measured:
-    """The claim's features of one run, with its simulation time; None values when the solver failed."""
+    """The claim's features of one run, with its solver effort; None values when the solver failed."""
     try:
-        result, seconds = timed_run(netlist, overrides)
+        result, evaluations = counted_run(netlist, overrides)
     except SimulationError as err:
         return Measured(None, None, None, f"solver failed: {err}")
     except (ArithmeticError, ValueError) as err:  # numerical breakdown the solver did not catch itself
         return Measured(None, None, None, f"solver failed: {type(err).__name__}: {err}")
     if not result.ok:
         return Measured(None, None, None, f"solver failed: {result.message}")
-    view = Nominal(result, nominal.model, seconds)
+    view = Nominal(result, nominal.model, evaluations)
     second = claim.sensitivity(view) if claim.sensitivity is not None else None
-    return Measured(claim.feature(view), second, seconds, "")
+    return Measured(claim.feature(view), second, evaluations, "")
