@@ -92,3 +92,21 @@ def test_solvable_is_judged_by_solver_effort_so_the_output_is_the_same_everywher
     row = data["verification"][0]
     at_1 = counted_run(full, {f"{row['fault']}.intensity": 1.0})[1]
     assert row["effort_ratio"] == pytest.approx(at_1 / max(nominal, EVALUATION_FLOOR), abs=5e-4)  # printed to 3 digits
+
+
+def test_faults_the_drivetrain_does_not_have_are_named_with_what_it_has(tmp_path):
+    """`sra scale aug.yaml --faults leakage1,sticking1` on the augmented drivetrain: there is no
+    hydraulics, so no leakage1; a clear exit 2 that says which kinds there are, at once."""
+    from pathlib import Path
+
+    from sra_aug.rules.pipeline import augment
+    from sra_aug.rules.selection import Selection
+
+    drivetrain = load(Path(__file__).resolve().parents[1] / "examples/models/drivetrain_brake.yaml")
+    path = tmp_path / "aug.yaml"
+    save(augment(drivetrain, Selection()).netlist, path)
+    res = runner.invoke(app, ["scale", str(path), "--faults", "leakage1,sticking1", "--method", "power", "--json"])
+    assert res.exit_code == 2 and res.stdout == ""
+    assert "no fault named 'leakage1'" in res.stderr and "sticking" in res.stderr and "sra faults" in res.stderr
+    res = runner.invoke(app, ["scale", str(path), "--faults", "sticking1", "--method", "power", "--no-verify", "--json"])
+    assert res.exit_code == 0 and [e["fault"] for e in json.loads(res.stdout)["estimates"]] == ["sticking1"]

@@ -41,9 +41,9 @@ PortKey = tuple[str, str]
 #: Deeper include chains are refused (a cycle is reported as such before this bound matters).
 MAX_INCLUDE_DEPTH = 32
 #: Most components of a flattened model. Each file is bounded by its node ceiling, but a file
-#: that includes another many times, nested, multiplies them; compiling 10 000 components
-#: already takes minutes.
-MAX_COMPONENTS = 10_000
+#: that includes another many times, nested, multiplies them (a chain of 10 000 resistors
+#: resolves in seconds; fifty thousand components are far beyond any model of this tool).
+MAX_COMPONENTS = 50_000
 
 
 def _hint(name: str, known: Iterable[str]) -> str:
@@ -478,4 +478,4 @@ def resolve(netlist: Netlist) -> ResolvedModel:
     stack = (os.path.realpath(top_file),) if not top_file.startswith("<") else ()
     r.level(netlist, "", stack, {})
     nodes = r.check_nodes()
-    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, _experiment(netlist))
+    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, _experiment(netlist), places=r.comp_pos)

@@ -7,11 +7,14 @@ for tables), structural parameters are separate, and connections are nodes of (c
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
 from sra_aug.library.types import ComponentType
+from sra_aug.netlist.model import SourcePos
 
 
 @dataclass(frozen=True)
@@ -49,3 +52,11 @@ class ResolvedModel:
     nodes: list[list[tuple[str, str]]]
     outputs: list[str]
     experiment: ResolvedExperiment = field(default_factory=ResolvedExperiment)
+    #: where each component is written: objects whose ``pos()`` gives its SourcePos (looked up
+    #: only when an error names the component, since lookups cost)
+    places: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    def position(self, component: str) -> SourcePos | None:
+        """The source position of a component's entry, or None where it is not known."""
+        place = self.places.get(component)
+        return place.pos() if place is not None else None

@@ -8,6 +8,7 @@ start values are runtime inputs (the ``p`` vector) of the generated functions.
 from __future__ import annotations
 
 import gc
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -87,12 +88,38 @@ def compile_model(model, outputs: list[str] | None = None):
         gc.disable()
         try:
             st = build_structure(model, outputs, h)
+        except ModelStructureError as err:
+            raise located(err, model) from None
         finally:
             if enabled:
                 gc.enable()
         _CACHE[h] = st
     flat_values = _values(model)
     return CompiledModel(st, model, flat_values, cache_hit=hit)
+
+
+_NAMED = re.compile(r"component '([^']+)'")
+#: port references in "node A.p, B.n" and "port C1.n": their components are involved too
+_REFS = re.compile(r"\b(?:node|port) ((?:[\w.\[\]]+\.\w+)(?:, [\w.\[\]]+\.\w+)*)")
+
+
+def located(err: ModelStructureError, model: ResolvedModel) -> ModelStructureError:
+    """The error with the components it names and their file positions, positioned at the first.
+
+    The compiler's messages name components as ``component 'X'`` (followed here by ``at
+    file:line:col``) and nodes and ports by port references (their components are listed with
+    their positions at the end). Positions are looked up here, at the error, not for every model."""
+    named = _NAMED.findall(err.message)
+    refs = [ref.rsplit(".", 1)[0] for m in _REFS.findall(err.message) for ref in m.split(", ")]
+    where = {n: model.position(n) for n in dict.fromkeys(named + refs)}
+    where = {n: pos for n, pos in where.items() if pos is not None}
+    if not where:
+        return err
+    text = _NAMED.sub(lambda m: f"{m.group(0)} at {where[m.group(1)]}" if m.group(1) in where else m.group(0), err.message)
+    rest = [n for n in where if n not in named]
+    if rest:
+        text += "; components involved: " + ", ".join(f"'{n}' at {where[n]}" for n in rest)
+    return ModelStructureError(text, err.pos or next(iter(where.values())))
 
 
 def _values(model: ResolvedModel) -> dict[str, object]:
