@@ -77,3 +77,13 @@ def test_figure2_proposals_never_bridge_the_source_terminals():
     ends = [{p for conn in out.connections if f.element + ".p" in conn or f.element + ".n" in conn for p in conn}
             for f in out.faults]
     assert ends and all(not {"V1.p", "V1.n"} <= e for e in ends)
+
+
+def test_the_example_and_its_selection_place_the_papers_four_faults():
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    result = augment(load(root / "examples/models/circuit_fig2.yaml"), load_selection(root / "examples/selections/circuit_fig2.yaml"))
+    assert [(f.kind, f.target) for f in result.netlist.faults] == [
+        ("parametric", "R1"), ("short_to_ground", "L1.n"), ("loose_contact", "R2.p"), ("short", "R1.n~L1.n")]
+    assert result.warnings == []

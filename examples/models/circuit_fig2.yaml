@@ -1,6 +1,6 @@
 sra: 1
 model: circuit_fig2
-description: "Figure 2 of the paper in nominal form: a 12 V source feeding two resistors in series, an inductor and a capacitor. Nodes n_R (R1-R2), n_RL (R2-L1) and n_LC (L1-C1) are the junctions where connector and bridge faults go."
+description: "Figure 2 of the paper in nominal form: a 12 V source feeding two resistors in series, an inductor and a capacitor. Nodes n_R (R1-R2), n_RL (R2-L1) and n_LC (L1-C1) are the junctions of consuming components where connector and bridge faults go (the paper's faults: examples/selections/circuit_fig2.yaml)."
 components:
   - {name: V1, type: electrical.ConstantVoltage, params: {V: 12 V}}
   - {name: R1, type: electrical.Resistor, params: {R: 100 Ohm}}
