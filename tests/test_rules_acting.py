@@ -110,3 +110,15 @@ def test_which_types_impose_their_across_variables(name, fixes, ideal, ground):
     t = registry()[name]
     assert (fixes_node(t), ideal_across_source(t), is_ground(t)) == (fixes, ideal, ground)
     assert imposes_across(t) == (fixes or ideal)
+
+
+def test_explicit_targets_that_cannot_act_are_placed_with_a_warning():
+    from sra_aug.rules.selection import Target
+
+    sel = Selection(classes=("connector", "bridge"), kinds=("short_to_ground", "loose_contact", "short"),
+                    one_pin=(Target("R2.n"),), two_pin=(Target("G.p"),), bridges=(Target(("V1.p", "V1.n")),))
+    result = augment(loads(CIRCUIT, "yaml", "m.yaml"), sel)
+    assert len(result.added) == 3  # as asked
+    text = " | ".join(result.warnings)
+    assert "R2.n is on a node a reference fixes" in text and "G.p is the grounding pin" in text
+    assert "V1.p~V1.n spans an ideal source" in text

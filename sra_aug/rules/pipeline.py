@@ -19,6 +19,7 @@ from sra_aug.errors import InputError
 from sra_aug.library.types import Registry
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.rules import bridge, component, connector, signal  # noqa: F401  (register the rules)
+from sra_aug.rules.acting import explicit_warnings
 from sra_aug.rules.base import RULES, Rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
@@ -141,7 +142,7 @@ def augment(
     graph = ModelGraph.from_netlist(netlist, registry)
     names = rule_names(selection)
     check_kinds(selection.kinds)
-    warnings = selection.unmatched(graph) + check_targets(graph, selection)
+    warnings = selection.unmatched(graph) + check_targets(graph, selection) + explicit_warnings(graph, selection)
     rules = [RULES[n](selection=selection) for n in names]
     before = {f.name for f in graph.faults}
     out, rewritten = run_rules(graph, rules, trace)
