@@ -174,3 +174,19 @@ def test_cli_refuses_a_billion_step_range_at_once(tmp_path):
     res = cli.invoke(app, ["sweep", str(model), "-f", "wheel.radius=0:1:1e-9", "-o", str(tmp_path / "s.csv")])
     assert res.exit_code == 2 and "1000000001 values" in res.stderr
     assert time.monotonic() - t0 < 5
+
+
+def test_a_coordinator_running_threads_starts_its_workers_by_the_fork_server(tmp_path):
+    import threading
+
+    stop = threading.Event()
+    helper = threading.Thread(target=stop.wait, daemon=True)  # as a Dask client's or a UI's thread
+    helper.start()
+    try:
+        plan = make_plan([parse_fault_option("leak=0:1:0.25")])
+        with LocalRunner(2) as runner:
+            result = run_sweep(FunctionModel(toy, REQS), plan, tmp_path / "s.csv", runner)
+            assert runner.method == "forkserver"  # forking a threaded process may deadlock the child
+    finally:
+        stop.set()
+    assert result.failed == 0 and len(result.rows) == 5
