@@ -442,7 +442,8 @@ def check_horizon(t_start: float, t_end: float, interval: float | None, max_step
         raise InputError(f"{where}: interval {interval:g} s gives {span / interval:.3g} output points "
                          f"over {span:g} s; at most {MAX_OUTPUT_POINTS:.0e} are written", interval_pos or pos)
     if max_step is not None and span / max_step > MAX_STEPS_WARNING:
-        warnings.warn(f"{where}: {span:g} s in steps of at most {max_step:g} s are {span / max_step:.3g} solver steps "
+        at = f"{pos}: " if pos is not None else ""
+        warnings.warn(f"{at}{where}: {span:g} s in steps of at most {max_step:g} s are {span / max_step:.3g} solver steps "
                       f"(more than {MAX_STEPS_WARNING:.0e}): the run will be slow", HorizonWarning, stacklevel=2)
 
 
