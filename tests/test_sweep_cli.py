@@ -138,6 +138,7 @@ def test_sweep_command_end_to_end(model, tmp_path, monkeypatch):
     from sra_aug.sweep.evaluate import NetlistModel
 
     monkeypatch.setattr(NetlistModel, "prepare", _fake_prepare)
+    monkeypatch.setattr(NetlistModel, "check_setup", lambda self, values: None)  # the records have no elements
     out = tmp_path / "s.csv"
     args = ["sweep", str(model), "-f", "sticking1=0:1:0.1", "-f", "open1.active", "--threshold", "--tol", "0.01", "-j", "1", "-o", str(out)]
     res = runner.invoke(app, [*args, "--json"])

@@ -144,10 +144,16 @@ faults:
 """
 
 
-def test_cli_records_an_initialisation_failure_and_exits_3_with_the_count(tmp_path):
-    model = tmp_path / "m.yaml"
+def _faulted_drivetrain(folder: Path) -> Path:
+    """The drivetrain with a wheel-radius fault on the wheel's fault-augmented counterpart."""
+    model = folder / "m.yaml"
     text = (ROOT / "examples/models/drivetrain_brake.yaml").read_text()
     model.write_text(text.replace("type: rotational.IdealRollingWheel", "type: faults.rotational.IdealRollingWheel") + FAULTS)
+    return model
+
+
+def test_cli_records_an_initialisation_failure_and_exits_3_with_the_count(tmp_path):
+    model = _faulted_drivetrain(tmp_path)
     out = tmp_path / "s.csv"
     res = cli.invoke(app, ["sweep", str(model), "-f", "wheel.radius=0,0.5", "-j", "1", "-q", "-o", str(out)])
     assert res.exit_code == 3, res.output
@@ -159,8 +165,7 @@ def test_cli_records_an_initialisation_failure_and_exits_3_with_the_count(tmp_pa
 
 
 def test_cli_bad_scheduler_address_is_exit_2_and_leaves_nothing(tmp_path):
-    model = tmp_path / "m.yaml"
-    model.write_text((ROOT / "examples/models/drivetrain_brake.yaml").read_text() + FAULTS)
+    model = _faulted_drivetrain(tmp_path)
     before = sorted(p.name for p in tmp_path.iterdir())
     res = cli.invoke(app, ["sweep", str(model), "-f", "wheel.radius=0,0.5", "--scheduler", "bogus-address", "-o", str(tmp_path / "s.csv")])
     assert res.exit_code == 2 and "--scheduler" in res.stderr
@@ -168,8 +173,7 @@ def test_cli_bad_scheduler_address_is_exit_2_and_leaves_nothing(tmp_path):
 
 
 def test_cli_refuses_a_billion_step_range_at_once(tmp_path):
-    model = tmp_path / "m.yaml"
-    model.write_text((ROOT / "examples/models/drivetrain_brake.yaml").read_text() + FAULTS)
+    model = _faulted_drivetrain(tmp_path)
     t0 = time.monotonic()
     res = cli.invoke(app, ["sweep", str(model), "-f", "wheel.radius=0:1:1e-9", "-o", str(tmp_path / "s.csv")])
     assert res.exit_code == 2 and "1000000001 values" in res.stderr
@@ -190,3 +194,13 @@ def test_a_coordinator_running_threads_starts_its_workers_by_the_fork_server(tmp
     finally:
         stop.set()
     assert result.failed == 0 and len(result.rows) == 5
+
+
+def test_cli_a_fault_that_cannot_be_set_up_stops_the_sweep_before_it_starts(tmp_path):
+    # wheel.radius on the nominal wheel type, which has no fault parameters: bad input, exit 2
+    model = tmp_path / "m.yaml"
+    model.write_text((ROOT / "examples/models/drivetrain_brake.yaml").read_text() + FAULTS)
+    res = cli.invoke(app, ["sweep", str(model), "-f", "wheel.radius=0,0.5", "-j", "1", "-q", "-o", str(tmp_path / "s.csv")])
+    assert res.exit_code == 2 and res.stderr.startswith(f"{model}:")
+    assert "faults.rotational.IdealRollingWheel" in res.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.yaml"]

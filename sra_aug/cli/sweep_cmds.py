@@ -135,6 +135,7 @@ def sweep(
     if not quiet:
         eprint(f"plan: {plan_mode}, {len(axes)} faults, {size} scenarios{extra}")
     check_plan_size(size, limit, yes)
+    smodel.check_setup({a.column: True if a.quantity == "active" else max(a.values) for a in axes})
     plan = make_plan(axes, **args)
     if scheduler:
         from sra_aug.sweep.runner_dask import DaskRunner

@@ -288,6 +288,16 @@ class NetlistModel:
         """Fault name -> the quantity a sweep varies ('intensity' or 'active')."""
         return {f.name: "active" if f.active is not None and f.intensity is None else "intensity" for f in self.netlist.faults}
 
+    def check_setup(self, values: Mapping[str, Value]) -> None:
+        """Raise the located InputError of a fault that cannot be set up (a parametric fault on a
+        type that cannot carry it, ...) at each of ``values`` alone, before any scenario runs: at
+        its neutral value a fault is elided, so the nominal scenario would not show it, and every
+        faulted scenario would fail the same way."""
+        from sra_aug.library.faults.scenario import prepare
+
+        for column, value in values.items():
+            prepare(self.netlist, {column: value})
+
     def simulate(self, values: Mapping[str, Value]):
         """The scenario's simulation result (for signal overlays)."""
         from sra_aug.scenario import run
