@@ -16,10 +16,12 @@ import hashlib
 import math
 import signal
 import threading
-from contextlib import contextmanager
 from collections.abc import Callable, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any, Protocol
+
+import numpy as np
 
 from sra_aug.errors import InputError, SimulationError, SraError
 from sra_aug.sweep.plan import Scenario, Value
@@ -28,9 +30,10 @@ from sra_aug.sweep.plan import Scenario, Value
 DEFAULT_TIME_LIMIT = 600.0
 
 #: Errors that are a scenario's own outcome: the model as faulted cannot be initialised, compiled
-#: or integrated (SraError), or the arithmetic of a function model broke down. Anything else
-#: (TypeError, KeyError, ...) is a programming error and stops the sweep (exit 4).
-SCENARIO_FAILURES: tuple[type[BaseException], ...] = (SraError, ArithmeticError)
+#: or integrated (SraError), or the numerics of a function model broke down (arithmetic, a
+#: singular matrix). Anything else (TypeError, KeyError, ...) is a programming error and stops
+#: the sweep (exit 4).
+SCENARIO_FAILURES: tuple[type[BaseException], ...] = (SraError, ArithmeticError, np.linalg.LinAlgError)
 
 #: Row status: the scenario ran (its checks may still be 0 or -1), or it could not be evaluated.
 STATUSES = ("ok", "failed")
