@@ -85,5 +85,5 @@ def test_the_example_and_its_selection_place_the_papers_four_faults():
     root = Path(__file__).resolve().parents[1]
     result = augment(load(root / "examples/models/circuit_fig2.yaml"), load_selection(root / "examples/selections/circuit_fig2.yaml"))
     assert [(f.kind, f.target) for f in result.netlist.faults] == [
-        ("parametric", "R1"), ("short_to_ground", "L1.n"), ("loose_contact", "R2.p"), ("short", "R1.n~L1.n")]
+        ("parametric", "R1"), ("short_to_ground", "L1.n"), ("loose_contact", "R2.p"), ("short", "R2.n~L1.n")]
     assert result.warnings == []

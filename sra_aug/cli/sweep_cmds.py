@@ -7,15 +7,16 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError
 
 
-def _load_model(path: Path, batch: bool = False, time_limit: float | None = None):
+def _load_model(path: Path, model_class: str | None = None, batch: bool = False, time_limit: float | None = None):
     from sra_aug.netlist.io import load
     from sra_aug.sweep.evaluate import DEFAULT_TIME_LIMIT, NetlistModel
 
-    return NetlistModel(load(path), batch=batch, time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)
+    return NetlistModel(load(path, model_class), batch=batch,
+                        time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)
 
 
 def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
@@ -98,6 +99,7 @@ def sweep(
     yes: bool = typer.Option(False, "--yes", "-y", help="Run a plan larger than --limit."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or messages."),
     json_out: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Run a fault sweep and write a Figure-17-like table: one row per scenario.
 
@@ -122,7 +124,7 @@ def sweep(
         raise InputError(f"--out {out}: the table is .csv or .parquet")
     if time_limit is not None and not time_limit > 0:
         raise InputError(f"--time-limit must be a positive number of seconds, got {time_limit}")
-    smodel = _load_model(model, batch=bool(batch), time_limit=time_limit)
+    smodel = _load_model(model, model_class, batch=bool(batch), time_limit=time_limit)
     axes, args = _axes_for(smodel, fault, plan_file)
     check_axes(axes, smodel.faults())
     # options given on the command line win over the plan file's
@@ -298,6 +300,14 @@ def report(
     Example: sra report sweep.csv --nominal examples/models/drivetrain_brake.yaml -o report.html
     """
     from sra_aug.netlist.atomic import atomic_write_text
+
+    atomic_write_text(out, report_page(sweep_table, nominal))
+    eprint(f"report -> {out}")
+
+
+def report_page(sweep_table: Path, nominal: Path | None = None) -> str:
+    """The `sra report` page of a sweep table: plots, thresholds, FMEA draft, table, and with
+    ``nominal`` the model diff (also served by `sra studio`)."""
     from sra_aug.report.fmea import fmea_lines
     from sra_aug.report.html import html_report
     from sra_aug.report.plots import figure_bytes, sweep_figures
@@ -320,7 +330,7 @@ def report(
             f"<figcaption>before</figcaption></figure><figure style='flex:1 1 500px'>{after}"
             f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(build_diff(nom, aug))}"
         )
-    page = html_report(
+    return html_report(
         f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
         table,
         manifest,
@@ -329,8 +339,6 @@ def report(
         fmea=fmea_lines(table, manifest.get("model", {}).get("faults")),
         diff_html=diff_html,
     )
-    atomic_write_text(out, page)
-    eprint(f"report -> {out}")
 
 
 @app.command()
