@@ -109,7 +109,7 @@ def test_a_bridge_needs_a_consumer_between_its_ends():
 def test_which_types_impose_their_across_variables(name, fixes, ideal, ground):
     t = registry()[name]
     assert (fixes_node(t), ideal_across_source(t), is_ground(t)) == (fixes, ideal, ground)
-    assert imposes_across(t) == (fixes or ideal)
+    assert imposes_across(t) or not (fixes or ideal)  # (a resistor's unused heat port is held at T_ref)
 
 
 def test_explicit_targets_that_cannot_act_are_placed_with_a_warning():

@@ -134,7 +134,7 @@ def test_figure2_workflow_in_the_browser(studio, browser, shots):
     # Candidates tab: tick the four Figure-2 candidates, save the selection file
     _tab(d, "candidates")
     leaves = {e.get_attribute("data-candidate"): e for e in d.find_elements(By.CSS_SELECTOR, "#tree input[name=cand]")}
-    assert FIG2 <= leaves.keys() and len(leaves) == 42  # every rule's candidates on this circuit
+    assert FIG2 <= leaves.keys() and len(leaves) == 38  # every rule's candidates that can act on this circuit
     for key in sorted(FIG2):
         d.execute_script("arguments[0].scrollIntoView()", leaves[key])
         leaves[key].click()

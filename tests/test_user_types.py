@@ -179,7 +179,8 @@ def test_user_two_pin_gets_the_component_faults_of_its_partial_and_they_act() ->
     assert {"open_active", "short_active", "R_intensity"} <= kinds
     nominal = run(netlist, outputs=["R1.i"])
     opened = run(netlist, {"R1.open_active": 1.0}, outputs=["R1.i"])
-    assert np.allclose(nominal["R1.i"], 0.1) and np.allclose(opened["R1.i"], 0.0, atol=1e-12)
+    # opened, only the 1 nS insulation conductance of the open fault conducts: 10 V * 1 nS
+    assert np.allclose(nominal["R1.i"], 0.1) and np.allclose(opened["R1.i"], 1e-8, rtol=1e-6, atol=0.0)
 
 
 def test_modelica_block_with_a_state_and_a_fixed_start(tmp_path: Path) -> None:
