@@ -228,3 +228,28 @@ def test_static_files_and_templates_ship_in_the_wheel():
     assets = [p.resolve() for sub in ("static", "templates") for p in (package / "studio" / sub).iterdir()]
     assert {p.name for p in assets} >= {"htmx.min.js", "htmx.LICENSE.txt", "studio.js", "studio.css", "page.html"}
     assert not [str(p) for p in assets if p not in shipped]
+
+
+def test_the_command_checks_its_options_and_prints_the_tokened_url(tmp_path, monkeypatch, capsys):
+    import uvicorn
+    from typer.testing import CliRunner
+
+    from sra_aug.cli.common import app as cli
+    from sra_aug.studio.server import serve
+
+    runner = CliRunner()
+    done = runner.invoke(cli, ["studio", "--workdir", str(tmp_path / "nowhere")])
+    assert done.exit_code == 2 and "no such folder" in done.output
+    done = runner.invoke(cli, ["studio", "--workdir", str(tmp_path), "--port", "70000"])
+    assert done.exit_code == 2 and "out of range" in done.output
+    calls = []
+    monkeypatch.setattr(uvicorn, "run", lambda app, host, port, log_level: calls.append((host, port)))
+    serve(None, 8765, tmp_path)
+    out = capsys.readouterr()
+    assert calls == [("127.0.0.1", 8765)] and "warning" not in out.err
+    url = out.out.strip().split()[-1]
+    assert url.startswith("http://127.0.0.1:8765/?token=") and len(url.split("=")[1]) >= 32
+    serve(None, 9000, tmp_path, host="0.0.0.0")
+    out = capsys.readouterr()
+    assert calls[-1] == ("0.0.0.0", 9000) and "warning: the studio listens on 0.0.0.0" in out.err
+    assert out.out.split("=")[1] != url.split("=")[1]  # a new token for every start
