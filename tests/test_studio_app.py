@@ -201,8 +201,12 @@ def test_sweep_cancel_resume_runs_and_scale(client, work):
     assert r.status_code == 400 and "1002001 scenarios, over the limit 2000" in r.text
 
     # a scenario of the finished sweep re-simulated against nominal; an unknown id is refused
-    r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v"}, headers=HX)
-    assert r.status_code == 200 and r.text.count("data:image/png;base64,") >= 2  # sweep plot(s) and the overlay
+    r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v", "trajectory": "C1.v,L1.i"},
+                    headers=HX)
+    assert r.status_code == 200
+    runs = r.text.split('id="run-plots"')[1]
+    assert runs.count("data:image/png;base64,") == 2 and 'alt="signals against nominal"' in runs
+    assert 'alt="trajectory"' in runs  # the Figure-15 path plot (here without cones: no ConeCheck)
     r = client.post("/post/runs", data={"scenarios": "s000009", "signals": "C1.v"}, headers=HX)
     assert r.status_code == 400 and "no scenario &#39;s000009&#39;" in r.text
 
