@@ -20,7 +20,8 @@ Normal forms:
 - ``Fn``: a named elementary function of one or more arguments.
 - ``If``: ``ifelse(cond, a, b)`` where cond is a relation or a logical combination.
 - ``Rel``: ``lhs > 0`` style relation, kept as ``(op, lhs - rhs)``; relations become
-  zero-crossing functions in the compiler.
+  zero-crossing functions in the compiler. A *latch* (:func:`latch`) is a relation with memory,
+  ``("latch", latch(set, reset))``: true once ``set > 0``, false once ``reset > 0``, held between.
 """
 
 from __future__ import annotations
@@ -413,6 +414,50 @@ def rel(op: str, lhs: Expr | Number, rhs: Expr | Number) -> Expr:
     return Expr("rel", (op, g))
 
 
+Condition = Union["Expr", Number, list]
+
+
+def latch(set_: Condition, reset: Condition) -> Expr:
+    """A relation with memory: it becomes true where ``set`` holds, false where ``reset`` holds,
+    and keeps its value in between (a set-reset flip-flop).
+
+    A condition is an expression (holds where > 0) or a list of alternatives, each an
+    expression or a list of expressions that must all be > 0: ``[[-v, -a], -v - v_small]`` is
+    "(v < 0 and a < 0) or v < -v_small". Alternatives may differ in unit; the compiler makes one
+    crossing function of them (max over the alternatives of the min over each one's terms),
+    which is ``set`` while the latch is false and ``-reset`` while it is true, so that the held
+    modes carry the memory: a friction element's "sliding forward" holds until the relative
+    speed turns back, while the same near-zero speed in the stuck mode leaves it unset. The
+    condition nodes (functions ``latch``, ``any``, ``all``) only ever sit under a latch; no code is
+    generated for them."""
+    return Expr("rel", ("latch", _cond("latch", [_any(set_), _any(reset)])))
+
+
+def _cond(name: str, items: list) -> Expr:
+    return Expr("fn", (name, tuple(items)))
+
+
+def _any(c: Condition) -> Expr:
+    alts = c if isinstance(c, list) else [c]
+    return _cond("any", [_cond("all", [as_expr(t) for t in (a if isinstance(a, list) else [a])]) for a in alts])
+
+
+def latch_parts(e: Expr) -> tuple[Expr, Expr]:
+    """(set, reset) of a latch relation as crossing functions (> 0 where they hold)."""
+    def value(c: Expr) -> Expr:
+        alts = [_fold(smin, list(a.args[1])) for a in c.args[1]]
+        return _fold(smax, alts)
+    set_, reset = e.args[1].args[1]
+    return value(set_), value(reset)
+
+
+def _fold(f, xs: list) -> Expr:
+    out = xs[0]
+    for x in xs[1:]:
+        out = f(out, x)
+    return out
+
+
 TRUE = Expr("bool", (True,))
 FALSE = Expr("bool", (False,))
 
@@ -471,6 +516,7 @@ def table_slope(name: str, x: Expr | Number) -> Expr:
 
 
 _CONDITION_KINDS = frozenset({"rel", "bool", "and", "or", "not"})
+_CONDITION_FNS = frozenset({"latch", "any", "all"})  # the condition nodes under a latch
 
 
 # ----------------------------------------------------------------------------------------
@@ -555,8 +601,12 @@ def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
     if k == "pow":
         return power(*new_children)
     if k == "fn":
+        if e.args[0] in _CONDITION_FNS:
+            return _cond(e.args[0], list(new_children))
         return fn(e.args[0], *new_children)
     if k == "rel":
+        if e.args[0] == "latch":
+            return Expr("rel", ("latch", new_children[0]))
         return rel(e.args[0], new_children[0], 0.0)
     if k == "and":
         return logical_and(*new_children)
@@ -640,6 +690,8 @@ def _diff_node(node: Expr, x: Expr, d: dict) -> Expr:
         return add(*out)
     if k == "fn":
         name, xs = node.args
+        if name in _CONDITION_FNS:  # the conditions of a latch: no value to differentiate
+            return ZERO
         if len(xs) == 1:
             a = xs[0]
             da = d[a]
@@ -744,6 +796,9 @@ def to_str(e: Expr) -> str:
     if k == "fn":
         return f"{e.args[0]}({', '.join(to_str(a) for a in e.args[1])})"
     if k == "rel":
+        if e.args[0] == "latch":
+            set_, reset = latch_parts(e)
+            return f"latch(set {to_str(set_)} > 0, reset {to_str(reset)} > 0)"
         return f"{to_str(e.args[1])} {e.args[0]} 0"
     if k == "bool":
         return "true" if e.args[0] else "false"

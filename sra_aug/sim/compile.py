@@ -57,6 +57,7 @@ class Structure:
     init_free: list[int] = field(default_factory=list)  # states without a given init of their own
     linear_sizes: list[int] = field(default_factory=list)  # constant linear blocks, inverted per parameter set
     linear_info: list[str] = field(default_factory=list)  # their unknowns | equations (for messages)
+    source_params: list[int] = field(default_factory=list)  # magnitudes that homotopy steps from 0 (solve.py)
 
 
 _CACHE: dict[str, Structure] = {}
@@ -192,7 +193,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     for k, r in enumerate(rels):
         g = r.args[1]
         fs = ex.free_symbols(g)
-        if all(s is ex.TIME or flat.is_parameter(s) for s in fs) and not ex.contains_relation(g):
+        if r.args[0] != "latch" and all(s is ex.TIME or flat.is_parameter(s) for s in fs) \
+                and not ex.contains_relation(g):
             lc = ex.linear_coefficient(g, ex.TIME)
             if lc is not None and not (ex.free_symbols(lc[0]) & {ex.TIME}):
                 time_rel.append(k)
@@ -207,7 +209,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     blocks = [_map_block(b, lambda e: _replace(e, mode_of, memo)) for b in blocks]
     out_exprs = [_replace(e, mode_of, memo) for e in out_exprs]
     init_exprs = [_replace(e, mode_of, memo) for e in init_exprs]
-    crossing_exprs = [_replace(rels[k].args[1], mode_of, memo) for k in state_rel]
+    crossing_exprs = [_crossing(rels[k], mode_of, memo) for k in state_rel]
     blocks, matrices = _hoist_constant_linear(blocks, flat.is_parameter, names, len(param_names))
 
     src = []
@@ -246,7 +248,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     return Structure(
         hash=h, states=state_names, param_names=param_names, start_params=start_params,
         table_names=list(flat.tables), output_names=out_names,
-        relations=[f"{ex.to_str(r.args[1])} {r.args[0]} 0" for r in rels], rel_ops=[r.args[0] for r in rels],
+        relations=[ex.to_str(r) for r in rels], rel_ops=[r.args[0] for r in rels],
         time_relations=time_rel, state_relations=state_rel,
         stages={
             "flat": lambda: "\n".join(f"0 = {ex.to_str(e)}    # {o}" for e, o in zip(flat.equations, flat.origins)),
@@ -259,6 +261,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
         sparsity=fast["sparsity"], state_owner=owner, init_names=init_names, init_free=init_free,
+        source_params=_source_magnitudes(model, pidx),
         linear_sizes=[len(b.vars) for b in matrices],
         linear_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in matrices],
         stats={"equations": len(flat.equations), "after_alias": len(ar.equations),
@@ -280,6 +283,17 @@ def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
         new = [memo[c] for c in cs]
         memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
     return memo[e]
+
+
+def _crossing(r: ex.Expr, mode_of: dict, memo: dict) -> ex.Expr:
+    """The crossing function of relation r in the held modes. A latch's is its set function
+    while it is false and its negated reset function while it is true, so that it depends on
+    its own mode: that dependence is its memory (the solver takes g >= 0 as true for a latch
+    that is true, g > 0 for one that is false)."""
+    if r.args[0] != "latch":
+        return _replace(r.args[1], mode_of, memo)
+    set_, reset = (_replace(e, mode_of, memo) for e in ex.latch_parts(r))
+    return ex.ifelse(mode_of[r], ex.mul(-1.0, reset), set_)
 
 
 def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe) -> None:
@@ -345,6 +359,24 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
         out += [f"{c.name}.{v.name}" for v in c.type.variables]
         for port in c.type.ports:
             out += [f"{c.name}.{pv}" for pv in port.variables()]
+    return out
+
+
+#: units of source parameters that set no magnitude (timing, frequency, phase, an absolute temperature)
+_NOT_MAGNITUDE = ("s", "Hz", "rad", "K")
+
+
+def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
+    """Indices of the source components' magnitude parameters (a voltage, a current, a signal's
+    amplitude and offset): the source stepping of the initialisation scales them from 0 to 1."""
+    out = []
+    for c in model.components.values():
+        if "source" not in c.type.tags:
+            continue
+        for par in c.type.parameters:
+            full = f"{c.name}.{par.name}"
+            if par.kind == "real" and par.unit not in _NOT_MAGNITUDE and full in pidx:
+                out.append(pidx[full])
     return out
 
 
