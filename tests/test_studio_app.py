@@ -257,3 +257,16 @@ def test_the_command_checks_its_options_and_prints_the_tokened_url(tmp_path, mon
     out = capsys.readouterr()
     assert calls[-1] == ("0.0.0.0", 9000) and "warning: the studio listens on 0.0.0.0" in out.err
     assert out.out.split("=")[1] != url.split("=")[1]  # a new token for every start
+
+
+def test_a_modelica_source_opens_through_the_importer(client, work):
+    from sra_aug.netlist.io import load
+
+    source = ROOT / "tests/data/msl/Mechanics.Translational.Examples.Damper/Damper.mo"
+    shutil.copy(source, work / "Damper.mo")
+    r = client.post("/model/open", data={"path": "Damper.mo"}, headers=HX)
+    assert r.status_code == 200
+    names = {c.name for c in load(work / "Damper.mo").components}
+    assert names and all(f'data-component="{n}"' in r.text for n in names)
+    r = client.post("/model/open", data={"path": "Damper.mo", "model_class": "NoSuchClass"}, headers=HX)
+    assert r.status_code == 400 and "NoSuchClass" in r.text

@@ -188,14 +188,14 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             ctx["requirements"] = state.nominal.requirements
         return ctx
 
-    def open_model(path: Path, requirements: str = "") -> dict:
+    def open_model(path: Path, requirements: str = "", model_class: str = "") -> dict:
         from sra_aug.analysis import compile_requirements
         from sra_aug.analysis.requirements_file import load_requirements
         from sra_aug.netlist.io import load
         from sra_aug.netlist.resolve import resolve
 
         try:
-            netlist = load(path)
+            netlist = load(path, model_class.strip() or None)  # a Modelica source: the class to import
             resolved = resolve(netlist)
             if netlist.faults:
                 from sra_aug.library.faults.values import carry_faults
@@ -237,8 +237,8 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         return page(request, tab)
 
     @app.post("/model/open", response_class=HTMLResponse)
-    def model_open(request: Request, path: str = Form(...), requirements: str = Form("")):
-        return act(request, "model", lambda: open_model(existing(state.workdir, path), requirements))
+    def model_open(request: Request, path: str = Form(...), requirements: str = Form(""), model_class: str = Form("")):
+        return act(request, "model", lambda: open_model(existing(state.workdir, path), requirements, model_class))
 
     @app.post("/model/upload", response_class=HTMLResponse)
     async def model_upload(request: Request, file: UploadFile):

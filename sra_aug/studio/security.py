@@ -22,7 +22,7 @@ COOKIE = "sra_studio_token"
 MAX_UPLOAD = 4 * 1024 * 1024
 #: Largest request body: an upload and its multipart framing; refused before it is read.
 MAX_BODY = MAX_UPLOAD + 64 * 1024
-MODEL_SUFFIXES = (".yaml", ".yml", ".xml", ".ssd", ".ssp")
+MODEL_SUFFIXES = (".yaml", ".yml", ".xml", ".ssd", ".ssp", ".mo")
 _SAFE_NAME = re.compile(r"[^A-Za-z0-9._-]")
 
 
