@@ -20,12 +20,15 @@ TUBE = 2e-3
 
 EXAMPLES = [
     "Mechanics.Rotational.Examples.First",
-    "Mechanics.Rotational.Examples.FirstGrounded",
+    "Mechanics.Rotational.Examples.RollingWheel",
+    "Mechanics.Translational.Examples.Accelerate",
     "Mechanics.Translational.Examples.Damper",
     "Mechanics.Translational.Examples.Oscillator",
     "Mechanics.Translational.Examples.SignConvention",
     "Mechanics.Translational.Examples.InitialConditions",
+    "Mechanics.Translational.Examples.Sensors",
     "Electrical.Analog.Examples.CauerLowPassAnalog",
+    "Electrical.Analog.Examples.CharacteristicIdealDiodes",
 ]
 
 
@@ -115,3 +118,19 @@ def test_docs_list_every_mapped_class() -> None:
     text = (Path(__file__).parent.parent / "docs" / "modelica.md").read_text()
     for name in [*CLASSES, *PARTIALS]:
         assert f"`{name.removeprefix('Modelica.')}`" in text, name
+
+
+def test_class_map_agrees_with_the_registry() -> None:
+    """Every renamed name exists in the registry type under its new name and not under the MSL one."""
+    from sra_aug.library import registry
+    from sra_aug.netlist.modelica.classmap import CLASSES
+
+    for msl, m in CLASSES.items():
+        t = registry()[m.type]
+        ports, params = {p.name for p in t.ports}, {p.name for p in t.parameters}
+        for old, new in m.ports.items():
+            assert new in ports and old not in ports, (msl, old, new)
+        for old, new in m.params.items():
+            assert new in params and old not in params, (msl, old, new)
+        assert not set(m.flags) & params, msl  # a flag the type has is a parameter, passed on
+        assert m.support is None or m.support not in ports, msl
