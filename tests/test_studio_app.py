@@ -201,8 +201,12 @@ def test_sweep_cancel_resume_runs_and_scale(client, work):
     assert r.status_code == 400 and "1002001 scenarios, over the limit 2000" in r.text
 
     # a scenario of the finished sweep re-simulated against nominal; an unknown id is refused
-    r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v"}, headers=HX)
-    assert r.status_code == 200 and r.text.count("data:image/png;base64,") >= 2  # sweep plot(s) and the overlay
+    r = client.post("/post/runs", data={"scenarios": "s000001", "signals": "C1.v", "trajectory": "C1.v,L1.i"},
+                    headers=HX)
+    assert r.status_code == 200
+    runs = r.text.split('id="run-plots"')[1]
+    assert runs.count("data:image/png;base64,") == 2 and 'alt="signals against nominal"' in runs
+    assert 'alt="trajectory"' in runs  # the Figure-15 path plot (here without cones: no ConeCheck)
     r = client.post("/post/runs", data={"scenarios": "s000009", "signals": "C1.v"}, headers=HX)
     assert r.status_code == 400 and "no scenario &#39;s000009&#39;" in r.text
 
@@ -228,3 +232,41 @@ def test_static_files_and_templates_ship_in_the_wheel():
     assets = [p.resolve() for sub in ("static", "templates") for p in (package / "studio" / sub).iterdir()]
     assert {p.name for p in assets} >= {"htmx.min.js", "htmx.LICENSE.txt", "studio.js", "studio.css", "page.html"}
     assert not [str(p) for p in assets if p not in shipped]
+
+
+def test_the_command_checks_its_options_and_prints_the_tokened_url(tmp_path, monkeypatch, capsys):
+    import uvicorn
+    from typer.testing import CliRunner
+
+    from sra_aug.cli.common import app as cli
+    from sra_aug.studio.server import serve
+
+    runner = CliRunner()
+    done = runner.invoke(cli, ["studio", "--workdir", str(tmp_path / "nowhere")])
+    assert done.exit_code == 2 and "no such folder" in done.output
+    done = runner.invoke(cli, ["studio", "--workdir", str(tmp_path), "--port", "70000"])
+    assert done.exit_code == 2 and "out of range" in done.output
+    calls = []
+    monkeypatch.setattr(uvicorn, "run", lambda app, host, port, log_level: calls.append((host, port)))
+    serve(None, 8765, tmp_path)
+    out = capsys.readouterr()
+    assert calls == [("127.0.0.1", 8765)] and "warning" not in out.err
+    url = out.out.strip().split()[-1]
+    assert url.startswith("http://127.0.0.1:8765/?token=") and len(url.split("=")[1]) >= 32
+    serve(None, 9000, tmp_path, host="0.0.0.0")
+    out = capsys.readouterr()
+    assert calls[-1] == ("0.0.0.0", 9000) and "warning: the studio listens on 0.0.0.0" in out.err
+    assert out.out.split("=")[1] != url.split("=")[1]  # a new token for every start
+
+
+def test_a_modelica_source_opens_through_the_importer(client, work):
+    from sra_aug.netlist.io import load
+
+    source = ROOT / "tests/data/msl/Mechanics.Translational.Examples.Damper/Damper.mo"
+    shutil.copy(source, work / "Damper.mo")
+    r = client.post("/model/open", data={"path": "Damper.mo"}, headers=HX)
+    assert r.status_code == 200
+    names = {c.name for c in load(work / "Damper.mo").components}
+    assert names and all(f'data-component="{n}"' in r.text for n in names)
+    r = client.post("/model/open", data={"path": "Damper.mo", "model_class": "NoSuchClass"}, headers=HX)
+    assert r.status_code == 400 and "NoSuchClass" in r.text
