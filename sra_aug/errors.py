@@ -3,11 +3,26 @@
 Every user-facing failure is an :class:`SraError` (or a subclass); the CLI prints
 ``file:line:col: message`` to stderr and exits with :attr:`SraError.exit_code` (2 for bad input),
 never with a traceback.
+
+Positions that are not in a model file follow two conventions (README, "Exit codes"): a problem
+with a whole file (it cannot be read or written, it would overwrite an input) is located at
+``PATH:1:1``; a problem with a command-line option's value is located at ``<option NAME>:1:COL``,
+COL the 1-based character of the value where the problem starts (1 for the whole value).
 """
 
 from __future__ import annotations
 
 from sra_aug.netlist.model import SourcePos
+
+
+def option_pos(option: str, col: int = 1) -> SourcePos:
+    """The pseudo-position of a command-line option's value, e.g. ``<option --set>:1:1``."""
+    return SourcePos(file=f"<option {option}>", line=1, col=max(1, col))
+
+
+def file_pos(path) -> SourcePos:
+    """The position of a whole file (its first character): for errors about the file itself."""
+    return SourcePos(file=str(path), line=1, col=1)
 
 
 class SraError(Exception):
@@ -41,3 +56,18 @@ class SimulationError(SraError):
         super().__init__(message)
         self.partial = partial
         self.time = time
+
+
+def os_error_reason(err: OSError, path) -> str:
+    """What an OS error says about ``path`` ("Permission denied"), naming the file it was
+    really about when that is another one (a parent folder that is a file, say)."""
+    why = err.strerror or type(err).__name__
+    other = err.filename
+    if other is not None and str(other) != str(path):
+        why += f" ({other})"
+    return why
+
+
+def os_input_error(err: OSError, path, doing: str) -> InputError:
+    """An OS error on a file as a located InputError: ``PATH:1:1: cannot read: No such file``."""
+    return InputError(f"cannot {doing}: {os_error_reason(err, path)}", file_pos(path))

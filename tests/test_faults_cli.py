@@ -39,7 +39,11 @@ def test_faults_table_has_one_line_per_fault(model):
 
 
 def test_set_edits_in_place_and_to_another_file(model, tmp_path):
-    res = runner.invoke(app, ["set", str(model), "shortToGround1.intensity=0.4", "R1.open.active=true"])
+    before = model.read_bytes()
+    for refused in ([], ["-o", str(model)]):  # writing over the input needs --in-place
+        res = runner.invoke(app, ["set", str(model), "shortToGround1.intensity=0.4", *refused])
+        assert res.exit_code == 2 and res.stderr.startswith("<option --out>:1:1: ") and model.read_bytes() == before
+    res = runner.invoke(app, ["set", str(model), "shortToGround1.intensity=0.4", "R1.open.active=true", "--in-place"])
     assert res.exit_code == 0, res.stderr
     assert res.stdout == "" and "wrote" in res.stderr
     faults = {f.name: f for f in load(model).faults}
@@ -73,7 +77,7 @@ def test_set_errors_are_located_exit_2_and_write_nothing(model, tmp_path, assign
 
 
 def test_set_error_points_at_the_fault_record(model):
-    res = runner.invoke(app, ["set", str(model), "shortToGround1.intensity=2"])
+    res = runner.invoke(app, ["set", str(model), "shortToGround1.intensity=2", "--in-place"])
     line = next(i for i, text in enumerate(model.read_text().splitlines(), 1) if "shortToGround1" in text and "name" in text)
     assert res.stderr.startswith(f"{model}:")
     assert int(res.stderr.split(":")[1]) >= line

@@ -12,7 +12,7 @@ import sys
 
 import typer
 
-from sra_aug.cli.common import app
+from sra_aug.cli.common import app, report_bug
 
 # Command modules register their commands on `app` at import (one line per module).
 from sra_aug.cli import model_cmds  # noqa: F401,E402  validate, show, convert, library
@@ -26,7 +26,7 @@ from sra_aug.cli import scale_cmds  # noqa: F401,E402  scale
 
 
 def main() -> None:
-    """Console-script entry point: run the app; internal errors exit 4 without a traceback."""
+    """Console-script entry point: run the app; internal errors exit 4, the traceback in a log file."""
     try:
         app()
     except SystemExit:
@@ -34,6 +34,5 @@ def main() -> None:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         sys.exit(130)
-    except Exception as err:  # last line of defence: a bug, reported briefly
-        print(f"internal error: {type(err).__name__}: {err}", file=sys.stderr)
-        sys.exit(4)
+    except Exception as err:  # last line of defence: a bug outside a command, reported briefly
+        sys.exit(report_bug(err))

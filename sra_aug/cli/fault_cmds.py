@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, print_json
 from sra_aug.errors import InputError
 
 
@@ -81,17 +81,19 @@ def parse_assignments(items: list[str]) -> dict[str, str]:
 def set_cmd(
     model: Path = typer.Argument(..., help="augmented model (.yaml or .xml)"),
     assignments: list[str] = typer.Argument(..., help="FAULT.FIELD=VALUE, e.g. sticking1.intensity=0.4"),
-    out: Path = typer.Option(None, "-o", "--out", help="write here instead of editing MODEL in place"),
+    out: Path = typer.Option(None, "-o", "--out", help="write the edited model here"),
+    in_place: bool = typer.Option(False, "--in-place", help="edit MODEL itself (instead of -o)"),
 ) -> None:
     """Edit fault values (intensity, active, scale, function, coefficients, profile fields) of a
-    model; the file is written atomically, and nothing is written on any error.
+    model and write it to -o, or over MODEL with --in-place; the file is written atomically, and
+    nothing is written on any error.
 
     Example: sra set augmented.yaml sticking1.intensity=0.4 open1.active=true -o scenario.yaml
     """
     from sra_aug.library.faults.values import carry_faults, edit_faults
     from sra_aug.netlist.io import format_of, load, save
 
-    target = out or model
+    target = in_place_target(model, out, in_place, option="--out")
     format_of(target)
     edited = edit_faults(load(model), parse_assignments(assignments))
     carry_faults(edited)  # every record must still map onto its carrier

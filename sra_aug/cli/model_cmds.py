@@ -7,7 +7,7 @@ from typing import Any
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, print_json
 
 library_app = typer.Typer(
     help="Browse the component library.\n\nExample: sra library list --domain hydr",
@@ -113,20 +113,24 @@ def show(
 @guarded
 def convert(
     model: Path = typer.Argument(..., help="Model file to read (.yaml, .yml or .xml)."),
-    out: Path = typer.Option(..., "-o", "--output", help="File to write; the format follows its suffix."),
+    out: Path = typer.Option(None, "-o", "--output", help="File to write; the format follows its suffix."),
+    in_place: bool = typer.Option(False, "--in-place", help="Rewrite MODEL itself in canonical form."),
 ) -> None:
     """Validate a model and write it in canonical form as YAML or XML (lossless both ways).
+
+    The output is never one of the inputs unless --in-place says so.
 
     Example: sra convert examples/models/rc_lowpass.yaml -o rc_lowpass.xml
     """
     from sra_aug.netlist.io import format_of, load, save
     from sra_aug.netlist.resolve import resolve
 
-    format_of(out)
+    target = in_place_target(model, out, in_place)
+    format_of(target)
     netlist = load(model)
     resolve(netlist)
-    save(netlist, out)
-    eprint(f"wrote {out}")
+    save(netlist, target)
+    eprint(f"wrote {target}")
 
 
 def type_record(t) -> dict[str, Any]:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, print_json
 
 
 def _fmt(x) -> str:
@@ -35,6 +35,7 @@ def _print_table(header: tuple[str, ...], rows: list[tuple]) -> None:
 def scale_cmd(
     model: Path = typer.Argument(..., help="augmented model (.yaml or .xml)"),
     out: Path = typer.Option(None, "-o", "--output", help="write the model with the estimated scales here"),
+    in_place: bool = typer.Option(False, "--in-place", help="write the estimated scales into MODEL itself"),
     method: str = typer.Option("force", "--method", help="force, power, energy or base-unit (see docs/scale.md)"),
     faults: str = typer.Option(None, "--faults", help="comma-separated fault names (default: all)"),
     check: bool = typer.Option(True, "--verify/--no-verify", help="run the verification table (2 runs per fault)"),
@@ -46,9 +47,12 @@ def scale_cmd(
 
     Example: sra scale augmented.yaml --method force --faults sticking1,shortToGround2 -o scaled.yaml
     """
-    from sra_aug.netlist.io import load, save
+    from sra_aug.netlist.io import format_of, load, save
     from sra_aug.scale import scale_model
 
+    out = in_place_target(model, out, in_place, required=False)
+    if out is not None:
+        format_of(out)  # a bad suffix fails before the simulations
     names = [n.strip() for n in faults.split(",") if n.strip()] if faults else None
     outcome = scale_model(load(model), method, names, check, progress=eprint)
     if out is not None:

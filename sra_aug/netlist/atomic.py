@@ -1,6 +1,8 @@
 """Atomic file output: write to a temporary file beside the target, then rename.
 
-A failure half-way (bad input found late, Ctrl-C, a crash) never leaves a half-written output.
+A failure half-way (bad input found late, Ctrl-C, a crash, a full disk) never leaves a
+half-written output; an OS error (permission, read-only file system, a parent that is a file,
+no space) is an InputError located at the output path, so every command reports it the same way.
 """
 
 from __future__ import annotations
@@ -8,6 +10,8 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
+
+from sra_aug.errors import os_input_error
 
 
 def _umask() -> int:
@@ -20,19 +24,22 @@ def _umask() -> int:
 _FILE_MODE = 0o666 & ~_umask()
 
 
-def _default_mode() -> int:
-    """0666 less the process umask, the mode open() would give a new file."""
-    mask = os.umask(0)
-    os.umask(mask)
-    return 0o666 & ~mask
-
-
 def atomic_write_bytes(path: str | Path, data: bytes) -> None:
     """Write ``data`` to ``path`` atomically (same-directory temp file + os.replace).
 
     The file keeps the mode of the file it replaces; a new file gets 0666 less the umask.
+    Missing parent folders are created.
     """
     path = Path(path)
+    try:
+        _replace(path, data)
+    except OSError as err:
+        if err.filename is not None and Path(err.filename).name.startswith(f".{path.name}."):
+            err.filename = None  # the temporary file: the output path says it
+        raise os_input_error(err, path, "write") from None
+
+
+def _replace(path: Path, data: bytes) -> None:
     parent = path.parent if str(path.parent) else Path(".")
     parent.mkdir(parents=True, exist_ok=True)
     try:

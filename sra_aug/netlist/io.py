@@ -6,7 +6,7 @@ import os
 from pathlib import Path
 from typing import Any, Literal
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, file_pos, os_input_error
 from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import Netlist, SourcePos
@@ -26,7 +26,8 @@ def format_of(path: str | Path) -> Format:
     """The format implied by a file name; an unknown suffix is an InputError."""
     suffix = Path(path).suffix.lower()
     if suffix not in _SUFFIXES:
-        raise InputError(f"{path}: unknown model format {suffix or '(no suffix)'!r} (use .yaml, .yml, .xml, .ssd or .ssp)")
+        raise InputError(f"unknown model format {suffix or '(no suffix)'!r} (use .yaml, .yml, .xml, .ssd or .ssp)",
+                         file_pos(path))
     return _SUFFIXES[suffix]
 
 
@@ -34,7 +35,7 @@ def loads(data: str | bytes, fmt: Format, file: str = "<string>") -> Netlist:
     """Parse a model from text; positions in errors name ``file``."""
     raw = data.encode("utf-8") if isinstance(data, str) else data
     if len(raw) > MAX_INPUT_BYTES:
-        raise InputError(f"input is {len(raw)} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=file, line=1, col=1))
+        raise InputError(f"input is {len(raw)} bytes, more than the limit of {MAX_INPUT_BYTES}", file_pos(file))
     if fmt in ("ssd", "ssp"):  # SSP interchange, see docs/ssp.md
         from sra_aug.netlist import ssp
 
@@ -58,11 +59,11 @@ def load(path: str | Path) -> Netlist:
     try:
         size = os.stat(path).st_size
         if size > MAX_INPUT_BYTES:
-            raise InputError(f"file is {size} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=name, line=1, col=1))
+            raise InputError(f"file is {size} bytes, more than the limit of {MAX_INPUT_BYTES}", file_pos(name))
         with open(path, "rb") as fh:
             raw = fh.read(MAX_INPUT_BYTES + 1)
     except OSError as err:
-        raise InputError(f"{name}: cannot read: {err.strerror}") from None
+        raise os_input_error(err, name, "read") from None
     return loads(raw, fmt, name)
 
 

@@ -272,7 +272,7 @@ class _Resolver:
         try:
             format_of(file)
         except InputError as err:
-            raise InputError(f"subsystem {sub.name!r}: {err.message}", pos) from None
+            raise InputError(f"subsystem {sub.name!r}: {sub.file}: {err.message}", pos) from None
         inner = load(file)
         prefix = parent.prefix + sub.name + "."
         mine: dict[str, dict[str, tuple[Any, SourcePos]]] = {}
