@@ -150,7 +150,7 @@ def guarded(fn: Callable) -> Callable:
         try:
             _check_outputs(kwargs, options)
             return fn(*args, **kwargs)
-        except (click.exceptions.Exit, click.exceptions.ClickException, click.exceptions.Abort):
+        except (typer.Exit, typer.Abort, click.exceptions.Exit, click.exceptions.ClickException, click.exceptions.Abort):
             raise
         except SraError as err:
             eprint(f"error: {err}" if err.pos is None else str(err))
