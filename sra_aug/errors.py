@@ -16,8 +16,10 @@ from sra_aug.netlist.model import SourcePos
 
 
 def option_pos(option: str, col: int = 1) -> SourcePos:
-    """The pseudo-position of a command-line option's value, e.g. ``<option --set>:1:1``."""
-    return SourcePos(file=f"<option {option}>", line=1, col=max(1, col))
+    """The pseudo-position of a command-line option's value, e.g. ``<option --set>:1:1``; an
+    option name without a leading dash is a positional argument: ``<argument NAME>:1:1``."""
+    kind = "option" if option.startswith("-") else "argument"
+    return SourcePos(file=f"<{kind} {option}>", line=1, col=max(1, col))
 
 
 def file_pos(path) -> SourcePos:

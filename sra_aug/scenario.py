@@ -13,7 +13,7 @@ from __future__ import annotations
 import difflib
 from typing import Any
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, option_pos
 from sra_aug.netlist.model import Netlist
 from sra_aug.sim.result import Result
 
@@ -39,7 +39,7 @@ def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None,
     only in runtime values skip both."""
     from sra_aug.library.faults.scenario import prepare
     from sra_aug.netlist.resolve import resolve
-    from sra_aug.sim.compile import compile_model
+    from sra_aug.sim.compile import compile_model, located_in
 
     model_netlist, runtime = prepare(netlist, overrides)
     structural, values = _split(model_netlist, runtime)
@@ -51,7 +51,8 @@ def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None,
         resolved, compiled = cache[key]
     else:
         resolved = resolve(model_netlist)
-        compiled = compile_model(resolved)
+        with located_in(model_netlist):
+            compiled = compile_model(resolved)
         if key is not None:
             cache[key] = (resolved, compiled)
     params = {name: _si_value(resolved, name, raw) for name, raw in values.items()}
@@ -96,28 +97,30 @@ def _si_value(resolved, name: str, raw: Any):
     comp = resolved.components.get(comp_name)
     if comp is None:
         hint = difflib.get_close_matches(comp_name, list(resolved.components), n=1, cutoff=0.5)
-        raise InputError(f"--set {name}: no component '{comp_name}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""))
+        raise InputError(f"--set {name}: no component '{comp_name}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""),
+                         option_pos("--set"))
+    at_value = option_pos("--set", len(name) + 2)
     t = comp.type
     if t.has_parameter(local):
         try:
             return resolve_value(t.parameter(local), raw)
         except InputError as err:
-            raise InputError(f"--set {name}: {err.message}") from None
+            raise InputError(f"--set {name}: {err.message}", at_value) from None
     if local.endswith(".start"):
         var = local[: -len(".start")]
         unit = next((v.unit for v in t.variables if v.name == var), None)
         if unit is None:
             unit = _port_unit(t, var)
         if unit is None:
-            raise InputError(f"--set {name}: component '{comp_name}' has no variable '{var}'")
+            raise InputError(f"--set {name}: component '{comp_name}' has no variable '{var}'", option_pos("--set"))
         try:
             return float(raw) if isinstance(raw, (int, float)) else parse_quantity(str(raw), unit)
         except UnitError as err:
-            raise InputError(f"--set {name}: {err}") from None
+            raise InputError(f"--set {name}: {err}", at_value) from None
     known = [p.name for p in t.parameters] + [f"{v.name}.start" for v in t.variables]
     hint = [k for k in known if k.lower() == local.lower()] or difflib.get_close_matches(local, known, n=1)
     raise InputError(f"--set {name}: component '{comp_name}' ({t.name}) has no parameter '{local}'"
-                     + (f" (did you mean '{hint[0]}'?)" if hint else ""))
+                     + (f" (did you mean '{hint[0]}'?)" if hint else ""), option_pos("--set"))
 
 
 def _port_unit(t, var: str) -> str | None:

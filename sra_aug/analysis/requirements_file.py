@@ -11,7 +11,7 @@ from pathlib import Path
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, os_input_error
 from sra_aug.netlist.model import Requirement, SourceMap, SourcePos
 
 MAX_BYTES = 1024 * 1024
@@ -28,9 +28,10 @@ def load_requirements(path: str | Path) -> tuple[list[Requirement], SourceMap]:
 
     name = str(path)
     try:
-        raw = Path(path).read_bytes()[: MAX_BYTES + 1]
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_BYTES + 1)
     except OSError as err:
-        raise InputError(f"{name}: cannot read: {err.strerror}") from None
+        raise os_input_error(err, name, "read") from None
     if len(raw) > MAX_BYTES:
         raise InputError(f"requirements file larger than {MAX_BYTES} bytes", SourcePos(file=name, line=1, col=1))
     try:

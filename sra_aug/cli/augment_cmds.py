@@ -6,8 +6,18 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
-from sra_aug.errors import InputError
+from sra_aug.cli.common import app, eprint, guarded, item_col, located, model_output, print_json
+from sra_aug.errors import InputError, option_pos
+
+
+def _check_items(option: str, text: str | None, check) -> None:
+    """Run ``check`` on each comma-separated item of an option's value; an error in one is
+    located at that item (``<option --kinds>:1:COL``)."""
+    from sra_aug.rules.selection import split_list
+
+    for item in split_list(text) or ():
+        with located(option_pos(option, item_col(text, item))):
+            check(item)
 
 
 @app.command()
@@ -38,9 +48,18 @@ def augment(
     """
     from sra_aug.netlist.io import dumps, load, save
     from sra_aug.netlist.resolve import resolve
+    from sra_aug.rules.kinds import check_kinds
     from sra_aug.rules.pipeline import augment as run_augment
+    from sra_aug.rules.pipeline import rule_names
     from sra_aug.rules.selection import Selection, load_selection, parse_domains, split_list
 
+    model_output(output)
+    _check_items("--domains", domains, parse_domains)
+    _check_items("--classes", classes, lambda c: Selection(classes=(c,)))
+    _check_items("--kinds", kinds, lambda k: check_kinds((k,)))
+    _check_items("--rules", rules, lambda r: rule_names(Selection(rules=(r,))))
+    if bridge_hops is not None and bridge_hops < 1:
+        raise InputError(f"bridge hops must be at least 1, got {bridge_hops}", option_pos("--bridge-hops"))
     selection = load_selection(select) if select is not None else Selection()
     selection = selection.with_options(
         domains=parse_domains(domains) if domains is not None else None,
@@ -124,7 +143,7 @@ def diff(
     from sra_aug.report.diff import FORMATS, build_diff, render
 
     if fmt not in FORMATS:
-        raise InputError(f"unknown format {fmt!r} (known: {', '.join(FORMATS)})")
+        raise InputError(f"unknown format {fmt!r} (known: {', '.join(FORMATS)})", option_pos("--format"))
     before, after = load(nominal), load(augmented)
     text = render(build_diff(before, after), fmt, before, after)
     if output is None:

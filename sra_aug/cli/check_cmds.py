@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 
 from sra_aug.cli.common import app, eprint, guarded, print_json
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, file_pos, option_pos
 
 
 def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
@@ -18,10 +18,12 @@ def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
     for item in items:
         name, sep, value = item.partition("=")
         name, value = name.strip(), value.strip()
+        value_col = len(item.partition("=")[0]) + 2
         if not sep or not name or not value:
-            raise InputError(f"--set {item!r}: expected NAME=VALUE, e.g. --set brake.mu=0.16")
+            raise InputError(f"cannot read {item!r}: expected NAME=VALUE, e.g. --set brake.mu=0.16",
+                             option_pos("--set", value_col if name else 1))
         if name in out:
-            raise InputError(f"--set {name}: given twice")
+            raise InputError(f"--set {name}: given twice", option_pos("--set"))
         if value.lower() in ("true", "false"):
             out[name] = value.lower() == "true"
             continue
@@ -32,7 +34,7 @@ def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
         else:
             if not math.isfinite(number):
                 shown = value if len(value) <= 40 else value[:37] + "..."
-                raise InputError(f"--set {name}: the value must be finite, got {shown}")
+                raise InputError(f"--set {name}: the value must be finite, got {shown}", option_pos("--set", value_col))
             out[name] = number
     return out
 
@@ -67,9 +69,11 @@ def check(
 
     Prints each requirement's result (1 / 0 / -1), its margin (positive when
     fulfilled: how far from the limit) and the assertion that decided it.
-    A failed simulation makes every requirement undecided.
-    Exit 0 when all are fulfilled or undecided, 1 when any is violated,
-    2 on bad input. Expressions and features: docs/requirements.md.
+    A failed simulation leaves undecided what its partial run could not decide.
+    Exit 0 when all are fulfilled or undecided, 1 when any is violated (even when
+    the simulation then failed: a violation seen is a finding), 3 when the
+    simulation failed and nothing is violated, 2 on bad input.
+    Expressions and features: docs/requirements.md.
 
     Example: sra check examples/models/drivetrain_brake.yaml --set brake.mu=0.16
     """
@@ -88,7 +92,7 @@ def check(
     else:
         reqs, source = netlist.requirements, netlist.source
     if not reqs:
-        raise InputError(f"{model}: the model has no requirements (add a requirements: section or use -r FILE)")
+        raise InputError("the model has no requirements (add a requirements: section or use -r FILE)", file_pos(model))
     compiled = compile_requirements(reqs, source)  # bad expressions fail before simulating
     overrides = parse_settings(settings)
     try:
@@ -109,3 +113,5 @@ def check(
         print(_table(outcomes))
     if any(o.value == 0 for o in outcomes):
         raise typer.Exit(1)
+    if not result.ok:
+        raise typer.Exit(3)

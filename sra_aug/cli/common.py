@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import functools
 import json
+from contextlib import contextmanager
 import os
 import sys
 from collections.abc import Callable
@@ -15,7 +16,8 @@ import click
 import typer
 
 from sra_aug import __version__
-from sra_aug.errors import InputError, SraError, file_pos, option_pos, os_error_reason
+from sra_aug.errors import InputError, SraError, file_pos, option_pos, os_error_reason, os_input_error
+from sra_aug.netlist.model import SourcePos
 
 app = typer.Typer(
     name="sra",
@@ -48,6 +50,43 @@ def eprint(*parts: Any) -> None:
 def print_json(data: Any) -> None:
     """Print JSON (only) to stdout."""
     sys.stdout.write(json.dumps(data, indent=2, sort_keys=False, default=str) + "\n")
+
+
+@contextmanager
+def located(pos: SourcePos):
+    """Give an InputError raised without a position inside the block the position ``pos`` (the
+    option or file the checks in the block are about)."""
+    try:
+        yield
+    except InputError as err:
+        if err.pos is None:
+            err.pos = pos
+        raise
+
+
+def readable_file(path: Path) -> Path:
+    """``path`` if it is a file that can be read, else an InputError located at it."""
+    try:
+        with open(path, "rb"):
+            pass
+    except OSError as err:
+        raise os_input_error(err, path, "read") from None
+    return path
+
+
+def model_output(path: Path, option: str = "--output") -> str:
+    """The model format an output path asks for by its suffix; a bad suffix is the option's error."""
+    from sra_aug.netlist.io import format_of
+
+    try:
+        return format_of(path)
+    except InputError as err:
+        raise InputError(f"{path}: {err.message}", option_pos(option)) from None
+
+
+def item_col(text: str, item: str) -> int:
+    """The 1-based column of ``item`` in a comma-separated option value (1 when absent)."""
+    return text.find(item) + 1 if item in text else 1
 
 
 #: Parameters of a command that name files (or a folder) it writes; every other Path parameter

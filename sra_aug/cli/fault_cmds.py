@@ -6,8 +6,8 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, in_place_target, print_json
-from sra_aug.errors import InputError
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, model_output, print_json
+from sra_aug.errors import InputError, option_pos
 
 
 def _profile_text(profile: dict) -> str:
@@ -66,12 +66,15 @@ def faults_cmd(
 def parse_assignments(items: list[str]) -> dict[str, str]:
     """``["a.intensity=0.4", ...]`` as a dict; a malformed item is an InputError."""
     out: dict[str, str] = {}
+    col = 1  # where the item starts in the arguments joined by spaces
     for item in items:
         key, eq, value = item.partition("=")
         if not eq or not key.strip() or "." not in key or not value.strip():
-            raise InputError(f"cannot read {item!r}: expected FAULT.FIELD=VALUE, e.g. sticking1.intensity=0.4")
+            raise InputError(f"cannot read {item!r}: expected FAULT.FIELD=VALUE, e.g. sticking1.intensity=0.4",
+                             option_pos("ASSIGNMENTS", col))
         if key.strip() in out:
-            raise InputError(f"{key.strip()!r} is assigned twice")
+            raise InputError(f"{key.strip()!r} is assigned twice", option_pos("ASSIGNMENTS", col))
+        col += len(item) + 1
         out[key.strip()] = value.strip()
     return out
 
@@ -91,10 +94,10 @@ def set_cmd(
     Example: sra set augmented.yaml sticking1.intensity=0.4 open1.active=true -o scenario.yaml
     """
     from sra_aug.library.faults.values import carry_faults, edit_faults
-    from sra_aug.netlist.io import format_of, load, save
+    from sra_aug.netlist.io import load, save
 
     target = in_place_target(model, out, in_place, option="--out")
-    format_of(target)
+    model_output(target, "--out")
     edited = edit_faults(load(model), parse_assignments(assignments))
     carry_faults(edited)  # every record must still map onto its carrier
     save(edited, target)

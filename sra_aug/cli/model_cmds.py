@@ -7,7 +7,7 @@ from typing import Any
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, in_place_target, print_json
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, model_output, print_json
 
 library_app = typer.Typer(
     help="Browse the component library.\n\nExample: sra library list --domain hydr",
@@ -122,11 +122,11 @@ def convert(
 
     Example: sra convert examples/models/rc_lowpass.yaml -o rc_lowpass.xml
     """
-    from sra_aug.netlist.io import format_of, load, save
+    from sra_aug.netlist.io import load, save
     from sra_aug.netlist.resolve import resolve
 
     target = in_place_target(model, out, in_place)
-    format_of(target)
+    model_output(target)
     netlist = load(model)
     resolve(netlist)
     save(netlist, target)
@@ -160,16 +160,16 @@ def library_list(
 
     Example: sra library list --domain mech
     """
-    from sra_aug.errors import InputError
+    from sra_aug.errors import InputError, option_pos
     from sra_aug.library import registry
     from sra_aug.library.domains import resolve_domains
 
     try:
         wanted = set(resolve_domains(domain)) if domain is not None else None
     except ValueError as err:
-        raise InputError(str(err)) from None
+        raise InputError(str(err), option_pos("--domain")) from None
     if wanted == set():
-        raise InputError(f"--domain {domain!r} names no domain (e.g. --domain elec,mech)")
+        raise InputError(f"{domain!r} names no domain (e.g. --domain elec,mech)", option_pos("--domain"))
     types = [t for t in registry().by_domain() if wanted is None or wanted & set(t.domains)]
     if as_json:
         print_json([{"name": t.name, "domains": list(t.domains), "doc": t.doc} for t in types])
@@ -188,7 +188,7 @@ def library_show(
 
     Example: sra library show electrical.Resistor
     """
-    from sra_aug.errors import InputError
+    from sra_aug.errors import InputError, option_pos
     from sra_aug.library import registry
     from sra_aug.library.reference import type_markdown
     from sra_aug.library.types import UnknownTypeError
@@ -196,7 +196,7 @@ def library_show(
     try:
         t = registry()[name]
     except UnknownTypeError as err:
-        raise InputError(str(err)) from None
+        raise InputError(str(err), option_pos("NAME")) from None
     if as_json:
         print_json(type_record(t))
     else:

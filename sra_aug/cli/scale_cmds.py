@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import difflib
 import math
 from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, in_place_target, print_json
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, item_col, located, model_output, print_json
+from sra_aug.errors import InputError, file_pos, option_pos
 
 
 def _fmt(x) -> str:
@@ -47,14 +49,24 @@ def scale_cmd(
 
     Example: sra scale augmented.yaml --method force --faults sticking1,shortToGround2 -o scaled.yaml
     """
-    from sra_aug.netlist.io import format_of, load, save
-    from sra_aug.scale import scale_model
+    from sra_aug.netlist.io import load, save
+    from sra_aug.scale import METHODS, scale_model
 
     out = in_place_target(model, out, in_place, required=False)
     if out is not None:
-        format_of(out)  # a bad suffix fails before the simulations
+        model_output(out)  # a bad suffix fails before the simulations
+    if method not in METHODS:
+        raise InputError(f"unknown scale method {method!r} (known: {', '.join(METHODS)})", option_pos("--method"))
+    netlist = load(model)
     names = [n.strip() for n in faults.split(",") if n.strip()] if faults else None
-    outcome = scale_model(load(model), method, names, check, progress=eprint)
+    known = [f.name for f in netlist.faults]
+    for name in names or []:
+        if name not in known:
+            hint = difflib.get_close_matches(name, known, n=1)
+            raise InputError(f"no fault named {name!r}" + (f" (did you mean {hint[0]!r}?)" if hint else ""),
+                             option_pos("--faults", item_col(faults, name)))
+    with located(file_pos(model)):  # what is left to refuse is the model itself (it has no faults)
+        outcome = scale_model(netlist, method, names, check, progress=eprint)
     if out is not None:
         save(outcome.netlist, out)
         eprint(f"{out}: {sum(e.estimated for e in outcome.estimates)} scales written")

@@ -6,8 +6,11 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
-from sra_aug.errors import InputError, SimulationError
+from sra_aug.cli.common import app, eprint, guarded, item_col, located, print_json, readable_file
+from sra_aug.errors import InputError, SimulationError, file_pos, option_pos
+
+#: Image formats `--plot` writes (by suffix).
+PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 
 
 def _names(text: str | None) -> list[str] | None:
@@ -66,17 +69,35 @@ def simulate_cmd(
 
     Example: sra simulate examples/models/rc_lowpass.yaml --set R1.R=2k --out rc.csv --vars C1.v
     """
+    import math
+
     from sra_aug.cli.check_cmds import parse_settings
     from sra_aug.netlist.io import load
-    from sra_aug.scenario import run
+    from sra_aug.scenario import compiled_scenario
+    from sra_aug.sim.model import SOLVERS
 
     if out is not None and out.suffix not in (".csv", ".parquet"):
-        raise InputError(f"--out {out}: the file must end in .csv or .parquet")
+        raise InputError(f"{out}: the result file must end in .csv or .parquet", option_pos("--out"))
+    if plot is not None and plot.suffix not in PLOT_SUFFIXES:
+        raise InputError(f"{plot}: the plot is a {', '.join(PLOT_SUFFIXES)} file", option_pos("--plot"))
+    if solver is not None and solver not in SOLVERS:
+        raise InputError(f"unknown solver {solver!r} (known: {', '.join(SOLVERS)})", option_pos("--solver"))
+    if t_end is not None and not math.isfinite(t_end):
+        raise InputError(f"the end time must be a finite number of seconds, got {t_end}", option_pos("--t-end"))
+    overrides = parse_settings(settings)
     netlist = load(model)
+    if t_end is not None and not t_end > netlist.experiment.t_start:
+        raise InputError(f"the end time {t_end:g} s is not after the model's start time "
+                         f"{netlist.experiment.t_start:g} s", option_pos("--t-end"))
     names = _names(variables)
     options = {"solver": solver} if solver else {}
+    compiled, params = compiled_scenario(netlist, overrides)
+    missing = next((n for n in names or [] if n not in compiled.structure.output_names), None)
+    if missing is not None:
+        with located(option_pos("--vars", item_col(variables, missing))):
+            compiled.check_outputs(names)
     try:
-        result = run(netlist, parse_settings(settings), t_end=t_end, outputs=names, **options)
+        result = compiled.simulate(params, t_end=t_end, outputs=names, **options)
     except SimulationError as err:
         if out is not None and err.partial is not None:
             err.partial.save(out)
@@ -120,7 +141,7 @@ def compile_cmd(
     from sra_aug.sim.compile import compile_model
 
     if emit not in ("flat", "alias", "blt", "code"):
-        raise InputError(f"--emit {emit}: choose flat, alias, blt or code")
+        raise InputError(f"unknown stage {emit!r}: choose flat, alias, blt or code", option_pos("--emit"))
     compiled = compile_model(load(model))
     text = compiled.emit(emit)
     if as_json:
@@ -149,16 +170,20 @@ def compare_cmd(
     from sra_aug.sim.result import read_result
 
     if not tol > 0:
-        raise InputError("--tol must be positive")
+        raise InputError(f"the tolerance must be positive, got {tol:g}", option_pos("--tol"))
     results = []
     for path in (reference, other):
-        if not path.exists():
-            raise InputError(f"{path}: no such file")
         try:
-            results.append(read_result(path))
-        except (ValueError, OSError) as err:
-            raise InputError(f"{path}: {err}") from None
-    devs = compare(results[0], results[1], tol, _names(variables))
+            results.append(read_result(readable_file(path)))
+        except UnicodeDecodeError:
+            raise InputError("not a result file: not UTF-8 text", file_pos(path)) from None
+        except ValueError as err:
+            raise InputError(str(err), file_pos(path)) from None
+    names = _names(variables)
+    for name in names or []:
+        if name not in results[0] and name not in results[1]:
+            raise InputError(f"no signal {name!r} in either result", option_pos("--vars", item_col(variables, name)))
+    devs = compare(results[0], results[1], tol, names)
     ok = all(d.inside for d in devs)
     if as_json:
         print_json({"inside": ok, "tol": tol, "signals": [

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded
+from sra_aug.cli.common import app, eprint, guarded, model_output
 
 ssp_app = typer.Typer(
     help="SSP interchange (System Structure Descriptions).\n\n"
@@ -31,15 +31,18 @@ def export(
 
     Example: sra ssp export examples/models/rc_lowpass.yaml -o rc.ssp --version 2.0
     """
-    from sra_aug.errors import InputError
+    from sra_aug.errors import InputError, option_pos
     from sra_aug.netlist.atomic import atomic_write_bytes
-    from sra_aug.netlist.io import format_of, load
+    from sra_aug.netlist.io import load
     from sra_aug.netlist.resolve import resolve
     from sra_aug.netlist.ssp import dumps_bytes
+    from sra_aug.netlist.ssp.mapping import VERSIONS
 
-    fmt = format_of(out)
+    fmt = model_output(out)
     if fmt not in ("ssd", "ssp"):
-        raise InputError(f"{out}: the output of `sra ssp export` is an .ssd or .ssp file")
+        raise InputError(f"{out}: the output of `sra ssp export` is an .ssd or .ssp file", option_pos("--output"))
+    if version not in VERSIONS:
+        raise InputError(f"unknown SSP version {version!r} (known: {', '.join(VERSIONS)})", option_pos("--version"))
     netlist = load(model)
     resolve(netlist)
     atomic_write_bytes(out, dumps_bytes(netlist, fmt, version))

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
-from sra_aug.errors import InputError
+from sra_aug.cli.common import app, eprint, guarded, item_col, located, print_json, readable_file, refuse_overwrite
+from sra_aug.errors import InputError, file_pos, option_pos
 
 
 def _load_model(path: Path):
@@ -23,8 +23,8 @@ def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, d
 
     args: dict = {}
     if plan_file is not None:
-        args = load_plan_file(plan_file)
-    axes = list(args.pop("axes", [])) + [parse_fault_option(f) for f in faults]
+        args = load_plan_file(readable_file(plan_file))
+    axes = list(args.pop("axes", [])) + [parse_fault_option(f, option_pos("--fault")) for f in faults]
     if not axes:
         # no faults named: every fault of the model, intensities 0..1 in steps of 0.1
         from sra_aug.sweep.plan import parse_values
@@ -107,25 +107,33 @@ def sweep(
     from sra_aug.sweep.execute import run_sweep
     from sra_aug.sweep.plan import check_axes, make_plan
 
+    from sra_aug.sweep.plan import MODES
+
     if tol <= 0:
-        raise InputError(f"--tol must be positive, got {tol}")
+        raise InputError(f"the tolerance must be positive, got {tol}", option_pos("--tol"))
     if workers is not None and workers < 1:
-        raise InputError(f"--workers must be at least 1, got {workers}")
+        raise InputError(f"at least 1 worker, got {workers}", option_pos("--workers"))
     if batch < 0:
-        raise InputError(f"--batch must be 0 (off) or a chunk size, got {batch}")
+        raise InputError(f"the batch is 0 (off) or a chunk size, got {batch}", option_pos("--batch"))
     if out.suffix not in (".csv", ".parquet"):
-        raise InputError(f"--out {out}: the table is .csv or .parquet")
+        raise InputError(f"{out}: the table is .csv or .parquet", option_pos("--out"))
+    if mode is not None and mode not in MODES:
+        raise InputError(f"unknown sweep mode {mode!r} (known: {', '.join(MODES)})", option_pos("--mode"))
     smodel = _load_model(model)
     if batch:
         from sra_aug.sweep.evaluate import NetlistModel
 
         smodel = NetlistModel(smodel.netlist, batch=True)
     axes, args = _axes_for(smodel, fault, plan_file)
-    check_axes(axes, smodel.faults())
+    # what is left unlocated below is about the plan file, or else the options that make the plan
+    given = file_pos(plan_file) if plan_file is not None else None
+    with located(given or option_pos("--fault")):
+        check_axes(axes, smodel.faults())
     # options given on the command line win over the plan file's
     options = {"mode": mode, "samples": samples, "seed": seed, "method": method}
     args.update({k: v for k, v in options.items() if v is not None})
-    plan = make_plan(axes, **args)
+    with located(given or option_pos("--mode")):
+        plan = make_plan(axes, **args)
     size = len(plan.scenarios)
     extra = " (first stage; pairs follow)" if plan.mode == "pruned-pairs" else ""
     extra += " plus the threshold search" if threshold else ""
@@ -170,12 +178,16 @@ def sweep(
         )
 
 
-def _read_sweep(path: Path):
-    from sra_aug.sweep.table import read_manifest, read_table
+def _read_sweep(path: Path, output: Path | None = None, option: str = "--out"):
+    """The sweep table and its manifest; ``output`` (the command's) may be none of the files the
+    command reads: the table, its sidecars, the sweep's model."""
+    from sra_aug.sweep.table import read_manifest, read_table, sidecar
 
-    if not path.exists():
-        raise InputError(f"no sweep table at {path}")
-    return read_table(path), read_manifest(path) or {}
+    table, manifest = read_table(readable_file(path)), read_manifest(path) or {}
+    model = manifest.get("model", {}).get("path")
+    inputs = [sidecar(path, "manifest.json"), sidecar(path, "thresholds.csv")] + ([Path(model)] if model else [])
+    refuse_overwrite(output, inputs, option)
+    return table, manifest
 
 
 def _thresholds_of(path: Path):
@@ -192,23 +204,32 @@ def _resimulate(sweep_table: Path, table, manifest, scenarios: str):
     ids = [s.strip() for s in scenarios.split(",") if s.strip()]
     unknown = [i for i in ids if i not in by_id]
     if unknown:
-        raise InputError(f"--scenarios: no scenario {unknown[0]!r} in {sweep_table}")
-    path = manifest.get("model", {}).get("path")
-    if not path or not Path(path).exists():
-        raise InputError(f"the sweep's model file {path!r} is not available for re-simulation")
-    smodel = _load_model(Path(path))
-    if smodel.digest != manifest["model"]["digest"]:
-        raise InputError(f"{path} has changed since the sweep was made; the plot would not show its runs")
+        raise InputError(f"no scenario {unknown[0]!r} in {sweep_table}", option_pos("--scenarios", item_col(scenarios, unknown[0])))
+    smodel = _load_model(_sweep_model(sweep_table, manifest, "re-simulation"))
+    if smodel.digest != manifest["model"].get("digest"):
+        raise InputError(f"{smodel.netlist.model}: the model file has changed since the sweep was made; "
+                         "the plot would not show its runs", file_pos(manifest["model"]["path"]))
     nominal = smodel.simulate({c: (False if c.endswith(".active") else 0.0) for c in table.columns})
     runs = {i: smodel.simulate(dict(by_id[i].values)) for i in ids}
     return smodel, nominal, runs, by_id
+
+
+def _sweep_model(sweep_table: Path, manifest: dict, purpose: str) -> Path:
+    """The path of the sweep's model, which must still be there (for ``purpose``)."""
+    from sra_aug.sweep.table import sidecar
+
+    path = manifest.get("model", {}).get("path")
+    if not path or not Path(path).is_file():
+        raise InputError(f"the sweep's model file {path!r} is not available for {purpose}",
+                         file_pos(sidecar(sweep_table, "manifest.json")))
+    return Path(path)
 
 
 def _signal_names(text: str, option: str, result) -> list[str]:
     names = [s.strip() for s in text.split(",") if s.strip()]
     for name in names:
         if name not in result:
-            raise InputError(f"{option}: no signal {name!r} in the results")
+            raise InputError(f"no signal {name!r} in the results", option_pos(option, item_col(text, name)))
     return names
 
 
@@ -244,15 +265,17 @@ def plot(
     fmts = [f.strip() for f in formats.split(",") if f.strip()]
     bad = [f for f in fmts if f not in ("png", "svg")]
     if bad or not fmts:
-        raise InputError(f"--format: use png and/or svg, not {bad[0] if bad else formats!r}")
+        raise InputError(f"use png and/or svg, not {bad[0] if bad else formats!r}",
+                         option_pos("--format", item_col(formats, bad[0]) if bad else 1))
     if trajectory and not 2 <= len(trajectory.split(",")) <= 3:
-        raise InputError(f"--trajectory: give X,Y or X,Y,YAW signals, not {trajectory!r}")
+        raise InputError(f"give X,Y or X,Y,YAW signals, not {trajectory!r}", option_pos("--trajectory"))
     if (signals or trajectory) and not scenarios:
-        raise InputError("--signals and --trajectory need --scenarios (comma-separated scenario ids of the sweep)")
+        raise InputError("--signals and --trajectory need --scenarios (comma-separated scenario ids of the sweep)",
+                         option_pos("--signals" if signals else "--trajectory"))
     if scenarios and not (signals or trajectory):
-        raise InputError("--scenarios needs --signals (an overlay) or --trajectory")
-    table, manifest = _read_sweep(sweep_table)
+        raise InputError("--scenarios needs --signals (an overlay) or --trajectory", option_pos("--scenarios"))
     out_dir = out_dir or sweep_table.with_name(f"{sweep_table.stem}_plots")
+    table, manifest = _read_sweep(sweep_table, out_dir, "--out-dir")
     figures = sweep_figures(table)
     if scenarios:
         smodel, nominal, runs, by_id = _resimulate(sweep_table, table, manifest, scenarios)
@@ -292,24 +315,21 @@ def report(
     from sra_aug.report.html import html_report
     from sra_aug.report.plots import figure_bytes, sweep_figures
 
-    table, manifest = _read_sweep(sweep_table)
-    images = [(title, figure_bytes(fig, "png")) for _stem, title, fig in sweep_figures(table)]
+    table, manifest = _read_sweep(sweep_table, out)
     diff_html = None
     if nominal is not None:
         from sra_aug.netlist.io import load
-
-        path = manifest.get("model", {}).get("path")
-        if not path or not Path(path).exists():
-            raise InputError(f"the sweep's model file {path!r} is not available for the diff")
         from sra_aug.report.diff import build_diff, draw_structures, html_fragment
 
-        nom, aug = load(nominal), load(Path(path))
+        nom, aug = load(nominal), load(_sweep_model(sweep_table, manifest, "the diff"))
+        changes = build_diff(nom, aug)  # refuses a nominal the sweep's model was not made from
         before, after = draw_structures(nom, aug)
         diff_html = (
             f"<div style='display:flex;flex-wrap:wrap;gap:1em'><figure style='flex:1 1 500px'>{before}"
             f"<figcaption>before</figcaption></figure><figure style='flex:1 1 500px'>{after}"
-            f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(build_diff(nom, aug))}"
+            f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(changes)}"
         )
+    images = [(title, figure_bytes(fig, "png")) for _stem, title, fig in sweep_figures(table)]
     page = html_report(
         f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
         table,
@@ -336,7 +356,7 @@ def fmea(
     """
     from sra_aug.report.fmea import fmea_lines, write_fmea
 
-    table, manifest = _read_sweep(sweep_table)
+    table, manifest = _read_sweep(sweep_table, out)
     lines = fmea_lines(table, manifest.get("model", {}).get("faults"))
     write_fmea(out, lines)
     if json_out:

@@ -78,10 +78,8 @@ class DiffReport:
 
 def build_diff(nominal: Netlist, augmented: Netlist) -> DiffReport:
     """Compare an augmented model with the nominal one it was made from."""
+    check_derived(nominal, augmented)
     base = len(nominal.changes)
-    if augmented.changes[:base] != nominal.changes:
-        raise InputError(f"model {augmented.model!r} was not augmented from {nominal.model!r}: "
-                         "its change log does not continue the nominal one")
     known = {f.name for f in nominal.faults}
     new_faults = [f for f in augmented.faults if f.name not in known]
     by_element: dict[str, list[Fault]] = {}
@@ -94,6 +92,31 @@ def build_diff(nominal: Netlist, augmented: Netlist) -> DiffReport:
         key, entry = _entry(change, by_element, nominal_params, augmented_params)
         sections[key].append(entry)
     return DiffReport(nominal.model, augmented.model, sections, new_faults)
+
+
+def check_derived(nominal: Netlist, augmented: Netlist) -> None:
+    """InputError, located in the nominal file, unless ``augmented`` was made from ``nominal``:
+    its change log continues the nominal's, it keeps the model's name, and every nominal component
+    is still there with its type (or with the fault counterpart a logged replacement gave it)."""
+    def where(path: tuple):
+        return nominal.source.lookup(path) if nominal.source is not None else None
+
+    base = len(nominal.changes)
+    if augmented.changes[:base] != nominal.changes:
+        first = next(i for i, c in enumerate(nominal.changes) if i >= len(augmented.changes) or augmented.changes[i] != c)
+        raise InputError(f"model {augmented.model!r} was not augmented from this one: its change log does not "
+                         f"continue this model's (change {first + 1} differs)", where(("changes", first)))
+    if augmented.model != nominal.model:
+        raise InputError(f"model {augmented.model!r} was not augmented from this one ({nominal.model!r}): "
+                         "an augmentation keeps the model's name", where(("model",)))
+    replaced = {c.target: (c.before or {}).get("type") for c in augmented.changes[base:] if c.op == "replace_component"}
+    types = {c.name: c.type for c in augmented.components}
+    for i, comp in enumerate(nominal.components):
+        now = types.get(comp.name)
+        if now != comp.type and (now is None or replaced.get(comp.name) != comp.type):
+            raise InputError(f"model {augmented.model!r} was not augmented from this one: its component "
+                                 f"{comp.name!r} is {types.get(comp.name, 'missing')}, not {comp.type}",
+                                 where(("components", i)))
 
 
 def _faults_of(element: str, by_element: dict[str, list[Fault]]) -> list[Fault]:

@@ -27,7 +27,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, file_pos, os_input_error
 from sra_aug.library.domains import DOMAINS, resolve_domains
 from sra_aug.netlist.model import SourcePos
 from sra_aug.rules.kinds import FAULT_CLASSES, check_kinds, nominal_type
@@ -136,10 +136,12 @@ def load_selection(path: str | Path) -> Selection:
     path = Path(path)
     try:
         if path.stat().st_size > _MAX_BYTES:
-            raise InputError(f"{path}: selection file larger than {_MAX_BYTES} bytes")
+            raise InputError(f"selection file larger than {_MAX_BYTES} bytes", file_pos(path))
         text = path.read_text(encoding="utf-8")
     except OSError as err:
-        raise InputError(f"cannot read selection file {path}: {err.strerror}") from None
+        raise os_input_error(err, path, "read") from None
+    except UnicodeDecodeError:
+        raise InputError("file is not valid UTF-8", file_pos(path)) from None
     yaml = YAML(typ="rt")
     yaml.allow_duplicate_keys = False
     try:

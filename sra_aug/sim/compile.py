@@ -8,6 +8,8 @@ start values are runtime inputs (the ``p`` vector) of the generated functions.
 from __future__ import annotations
 
 import gc
+import re
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -77,7 +79,9 @@ def compile_model(model, outputs: list[str] | None = None):
     if not isinstance(model, ResolvedModel):
         from sra_aug.netlist.resolve import resolve
 
-        model = resolve(model)
+        netlist = model
+        with located_in(netlist):
+            return compile_model(resolve(netlist), outputs)
     h = structure_hash(model, outputs)
     st = _CACHE.get(h)
     hit = st is not None
@@ -93,6 +97,26 @@ def compile_model(model, outputs: list[str] | None = None):
         _CACHE[h] = st
     flat_values = _values(model)
     return CompiledModel(st, model, flat_values, cache_hit=hit)
+
+
+@contextmanager
+def located_in(netlist):
+    """Locate a structural error of the block (which names components, not file positions) at the
+    first component it names, and list every named component with its position in the file."""
+    try:
+        yield
+    except ModelStructureError as err:
+        source = netlist.source
+        if err.pos is not None or source is None:
+            raise
+        index = {c.name: i for i, c in enumerate(netlist.components)}
+        named = dict.fromkeys(n for n in re.findall(r"component '([^']+)'", err.message) if n in index)
+        if not named:
+            raise
+        places = {n: source.lookup(("components", index[n])) for n in named}
+        err.pos = next(iter(places.values()))
+        err.message += "\n  components: " + ", ".join(f"{n} at {p}" for n, p in places.items())
+        raise
 
 
 def _values(model: ResolvedModel) -> dict[str, object]:

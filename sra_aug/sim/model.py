@@ -16,6 +16,8 @@ from sra_aug.sim.result import Result
 from sra_aug.sim.solve import Settings, simulate_structure
 
 _METHODS = {"auto": "BDF", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853"}
+#: The solver names an experiment or ``--solver`` may give.
+SOLVERS = tuple(_METHODS)
 
 
 class CompiledModel:

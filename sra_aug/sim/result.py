@@ -98,7 +98,7 @@ def read_result(path: str | Path) -> Result:
         with open(path, newline="") as fh:
             rows = list(csv.reader(fh))
         if not rows or not rows[0] or rows[0][0] != "time":
-            raise ValueError(f"{path}: not a result file (first column must be 'time')")
+            raise ValueError("not a result file (first column must be 'time')")
         header, body = rows[0], rows[1:]
         arr = np.array([[float(v) for v in r] for r in body], dtype=float).reshape(len(body), len(header))
         data = {name: arr[:, i] for i, name in enumerate(header)}

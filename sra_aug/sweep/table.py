@@ -23,7 +23,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, file_pos, os_input_error
+from sra_aug.netlist.model import SourcePos
 from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.sweep.evaluate import Row
 
@@ -132,20 +133,26 @@ def read_table(path: str | Path) -> SweepTable:
             header = t.column_names
             body = list(zip(*(t.column(n).to_pylist() for n in header)))
         else:
-            with open(path, newline="") as fh:
+            with open(path, newline="", encoding="utf-8") as fh:
                 rows = list(csv.reader(fh))
             header, body = (rows[0], rows[1:]) if rows else ([], [])
     except OSError as err:
-        raise InputError(f"cannot read sweep table {path}: {err.strerror}") from None
+        raise os_input_error(err, path, "read") from None
+    except (UnicodeDecodeError, csv.Error, ValueError) as err:
+        raise InputError(f"not a sweep table: {err}", file_pos(path)) from None
     if not header or header[0] != "scenario" or header[-2:] != ["status", "reason"]:
-        raise InputError(f"{path}: not a sweep table (columns must run scenario ... status, reason)")
+        raise InputError("not a sweep table (columns must run scenario ... status, reason)", file_pos(path))
     columns = [h for h in header if h.endswith((".intensity", ".active"))]
     reqs = [h[: -len(".check")] for h in header if h.endswith(".check")]
     out = []
     for line, rec in enumerate(body, start=2):
+        where = SourcePos(file=str(path), line=line, col=1)
         if len(rec) != len(header):
-            raise InputError(f"{path}:{line}:1: row has {len(rec)} cells, the header {len(header)}")
-        cells = {h: _cell(h, v) for h, v in zip(header, rec)}
+            raise InputError(f"row has {len(rec)} cells, the header {len(header)}", where)
+        try:
+            cells = {h: _cell(h, v) for h, v in zip(header, rec)}
+        except (TypeError, ValueError) as err:
+            raise InputError(f"not a sweep table row: {err}", where) from None
         out.append(
             Row(
                 cells["scenario"],
@@ -212,9 +219,29 @@ def read_manifest(table: str | Path) -> dict | None:
     if not path.exists():
         return None
     try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError) as err:
-        raise InputError(f"{path}: unreadable sweep manifest ({err})") from None
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as err:
+        raise os_input_error(err, path, "read") from None
+    except json.JSONDecodeError as err:
+        raise InputError(f"unreadable sweep manifest: {err.msg}", SourcePos(file=str(path), line=err.lineno, col=err.colno)) from None
+    except ValueError as err:
+        raise InputError(f"unreadable sweep manifest: {err}", file_pos(path)) from None
+    _check_manifest(data, path)
+    return data
+
+
+def _check_manifest(data, path: Path) -> None:
+    """The shape the readers of a manifest rely on: an object whose ``model`` is an object with a
+    text name, path and digest and an object of fault records."""
+    model = data.get("model", {}) if isinstance(data, dict) else None
+    if not isinstance(model, dict):
+        raise InputError("not a sweep manifest: expected a JSON object with a 'model' object", file_pos(path))
+    for key, kind in (("name", str), ("path", str), ("digest", str), ("faults", dict)):
+        if key in model and not isinstance(model[key], kind):
+            raise InputError(f"not a sweep manifest: model.{key} must be a JSON {'text' if kind is str else 'object'}",
+                             file_pos(path))
+    if any(not isinstance(record, dict) for record in model.get("faults", {}).values()):
+        raise InputError("not a sweep manifest: each of model.faults must be a JSON object", file_pos(path))
 
 
 def sorted_rows(rows: Iterable[Row]) -> list[Row]:

@@ -27,6 +27,7 @@ from sra_aug.library.faults.profiles import (
 )
 from sra_aug.library.types import Parameter
 from sra_aug.netlist.model import Fault, Netlist, SourceMap, SourcePos
+from sra_aug.netlist.scalars import int_from_text
 from sra_aug.units import UnitError, parse_quantity
 
 _PROFILE_TIMES = ("t_on", "t_off", "t_start", "t_end", "duration", "period", "rate", "mttf")
@@ -58,6 +59,26 @@ def _number(raw: Any, unit: str, what: str) -> float:
         return parse_quantity(raw if not isinstance(raw, str) else raw.strip(), unit)
     except UnitError as err:
         raise InputError(f"{what}: {err}") from None
+
+
+def _seed(raw: Any, what: str) -> int:
+    """A random seed: a non-negative integer, however it came (1 from YAML or a plan file, "1"
+    from `sra set`, 1.0 from `--set` on the command line, which reads numbers as floats)."""
+    value: Any = raw
+    if isinstance(raw, str):
+        text = raw.strip()
+        try:
+            value = int_from_text(text)
+        except ValueError:
+            try:
+                value = float(text)
+            except ValueError:
+                value = None
+    if isinstance(value, float) and math.isfinite(value) and value.is_integer():
+        value = int(value)
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise InputError(f"{what} takes a non-negative integer, got {raw!r}")
+    return value
 
 
 def _boolean(raw: Any, what: str) -> bool:
@@ -121,10 +142,7 @@ def _set_field(fault: Fault, field: str, raw: Any) -> Fault:
             raise InputError(f"{what} must lie in (0, 1), got {value:g}")
         data["profile"][field] = value
     elif field == "seed":
-        try:
-            data["profile"]["seed"] = int(str(raw).strip())
-        except ValueError:
-            raise InputError(f"{what} takes an integer, got {raw!r}") from None
+        data["profile"]["seed"] = _seed(raw, what)
     elif field == "signal":
         data["profile"]["signal"] = str(raw)
     else:

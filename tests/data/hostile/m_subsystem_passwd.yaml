@@ -1,0 +1,4 @@
+sra: 1
+model: m
+subsystems:
+  - {name: s, file: /etc/passwd}

@@ -1,0 +1,2 @@
+requirements:
+  - {name: r, assert: ['max(R1.i) << 1']}

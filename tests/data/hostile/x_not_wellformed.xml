@@ -1,0 +1,1 @@
+<model sra='1' model='m'><components></model>

@@ -1,0 +1,5 @@
+sra: 1
+model: m
+components:
+  - &a {name: G, type: electrical.Ground}
+  - *a

@@ -1,0 +1,4 @@
+sra: 1
+model: m
+components:
+  - {type: electrical.Resistor}

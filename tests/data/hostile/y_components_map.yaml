@@ -1,0 +1,3 @@
+sra: 1
+model: m
+components: {R1: electrical.Resistor}

@@ -1,0 +1,3 @@
+sra: 1
+model: m
+model: again

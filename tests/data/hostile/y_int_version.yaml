@@ -1,0 +1,2 @@
+sra: '1'
+model: m

@@ -1,0 +1,5 @@
+sra: 1
+model: m
+components:
+  - name: R1
+     type: electrical.Resistor

@@ -1,0 +1,5 @@
+sra: 1
+model: m
+---
+sra: 1
+model: m
