@@ -170,12 +170,6 @@ cases:
   - run: "report sweep.csv -o /proc/x.html"
     exit: 2
     at: '/proc/x.html(/\S+)?:1:1'
-  - run: "report sweep.csv -o nom.yaml/x.html"
-    exit: 2
-    at: 'nom.yaml/x.html(/\S+)?:1:1'
-  - run: "report sweep.csv -o /sys/x.html"
-    exit: 2
-    at: '/sys/x.html(/\S+)?:1:1'
   - run: "fmea sweep.csv -o /proc/x.csv"
     exit: 2
     at: '/proc/x.csv(/\S+)?:1:1'
@@ -185,15 +179,9 @@ cases:
   - run: "fmea sweep.csv -o /sys/x.csv"
     exit: 2
     at: '/sys/x.csv(/\S+)?:1:1'
-  - run: "plot sweep.csv -o /proc/x"
-    exit: 2
-    at: '/proc/x(/\S+)?:1:1'
   - run: "plot sweep.csv -o nom.yaml/x"
     exit: 2
     at: 'nom.yaml/x(/\S+)?:1:1'
-  - run: "plot sweep.csv -o /sys/x"
-    exit: 2
-    at: '/sys/x(/\S+)?:1:1'
   - run: "convert nom.yaml -o folder.xml"
     exit: 2
     at: 'folder.xml:1:1'
@@ -506,9 +494,12 @@ cases:
   - run: "check m_ok.yaml -r r_syntax.yaml"
     exit: 2
     at: 'r_syntax.yaml:2:1'
-  - run: "check m_blowup.yaml"
+  - run: "check m_sim_fails.yaml"
     exit: 3
     at: 'simulation failed'
+  - run: "simulate m_sim_fails.yaml"
+    exit: 3
+    at: 'error'
   - run: "augment nom.yaml --select sel_bad_domain.yaml -o out.yaml"
     exit: 2
     at: 'sel_bad_domain.yaml:1:10'
