@@ -23,7 +23,15 @@ def test_canonical_cells():
     assert format_value(math.nan) == "nan" and format_value(-1) == "-1"
 
 
-@pytest.mark.parametrize("suffix", [".csv", ".parquet"])
+try:
+    import pyarrow  # noqa: F401  (Parquet is the optional extra 'parquet')
+    HAS_PYARROW = True
+except ImportError:
+    HAS_PYARROW = False
+
+
+@pytest.mark.parametrize("suffix", [".csv", pytest.param(".parquet", marks=pytest.mark.skipif(
+    not HAS_PYARROW, reason="Parquet needs the optional pyarrow: pip install -e '.[parquet]'"))])
 def test_round_trip_sorted_by_id(tmp_path, suffix):
     table = make_table(["a.intensity", "b.active"], ["r"], ROWS)
     assert [r.scenario for r in table.rows] == ["s000000", "s000001", "s000002"]
