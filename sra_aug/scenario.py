@@ -26,8 +26,13 @@ def run(netlist: Netlist, overrides: dict[str, Any] | None = None, *, t_end: flo
     Raises InputError for an unknown name or a bad value, SimulationError (with the partial
     result) when the solver fails.
     """
+    from sra_aug.sim.compile import located_in
+
     compiled, params = compiled_scenario(netlist, overrides)
-    return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
+    if outputs:
+        compiled.check_outputs(outputs)  # the caller's names, not the model's: no model position
+    with located_in(netlist):
+        return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
 
 
 def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None, cache: dict | None = None):

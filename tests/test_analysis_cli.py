@@ -94,9 +94,9 @@ def test_not_applicable_is_undecided_and_exits_0(model, fake_run):
 
 
 @pytest.mark.parametrize("flag, message", [("fail=true", "step too small"), ("crash=true", "did not converge")])
-def test_a_failed_simulation_is_undecided(model, fake_run, flag, message):
+def test_a_failed_simulation_is_undecided_and_exits_3(model, fake_run, flag, message):
     res = runner.invoke(app, ["check", str(model), "--set", flag])
-    assert res.exit_code == 0
+    assert res.exit_code == 3
     assert message in res.stderr
     assert all("undecided" in line for line in res.stdout.splitlines()[1:])
 
@@ -138,7 +138,7 @@ def test_bad_set_and_missing_requirements(model, tmp_path, fake_run):
 def test_odd_set_values_are_refused_before_simulating(model, fake_run, sets, message):
     res = runner.invoke(app, ["check", str(model), *[a for s in sets for a in ("--set", s)]])
     assert res.exit_code == 2 and res.stdout == "" and fake_run == []
-    assert res.stderr.startswith(f"error: {message}") and len(res.stderr) < 200
+    assert res.stderr.startswith("<option --set>:1:") and message in res.stderr and len(res.stderr) < 200
 
 
 def test_a_separate_requirements_file(model, tmp_path, fake_run):

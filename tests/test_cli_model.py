@@ -123,7 +123,8 @@ def test_library_show_prints_the_type_record():
 def test_library_show_unknown_type_suggests():
     result = runner.invoke(app, ["library", "show", "electrical.Resistr"])
     assert result.exit_code == 2
-    assert result.stderr == "error: unknown component type 'electrical.Resistr' (did you mean 'electrical.Resistor'?)\n"
+    assert result.stderr == ("<argument NAME>:1:1: unknown component type 'electrical.Resistr' "
+                             "(did you mean 'electrical.Resistor'?)\n")
 
 
 @pytest.mark.parametrize("command", [["validate"], ["show"], ["convert"], ["library", "list"], ["library", "show"]])

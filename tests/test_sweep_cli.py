@@ -97,7 +97,7 @@ def test_report_is_written_atomically_and_self_contained(toy_sweep, tmp_path):
 
 def test_missing_sweep_table(tmp_path):
     res = runner.invoke(app, ["report", str(tmp_path / "nope.csv"), "-o", str(tmp_path / "r.html")])
-    assert res.exit_code == 2 and "no sweep table" in res.stderr
+    assert res.exit_code == 2 and res.stderr.startswith(f"{tmp_path / 'nope.csv'}:1:1: cannot read: No such file")
     assert not (tmp_path / "r.html").exists()
 
 

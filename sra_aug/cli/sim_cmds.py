@@ -73,7 +73,7 @@ def simulate_cmd(
 
     from sra_aug.cli.check_cmds import parse_settings
     from sra_aug.netlist.io import load
-    from sra_aug.scenario import compiled_scenario
+    from sra_aug.scenario import run
     from sra_aug.sim.model import SOLVERS
 
     if out is not None and out.suffix not in (".csv", ".parquet"):
@@ -91,13 +91,9 @@ def simulate_cmd(
                          f"{netlist.experiment.t_start:g} s", option_pos("--t-end"))
     names = _names(variables)
     options = {"solver": solver} if solver else {}
-    compiled, params = compiled_scenario(netlist, overrides)
-    missing = next((n for n in names or [] if n not in compiled.structure.output_names), None)
-    if missing is not None:
-        with located(option_pos("--vars", item_col(variables, missing))):
-            compiled.check_outputs(names)
     try:
-        result = compiled.simulate(params, t_end=t_end, outputs=names, **options)
+        with located(option_pos("--vars")):  # what run leaves unlocated is an unknown --vars signal
+            result = run(netlist, overrides, t_end=t_end, outputs=names, **options)
     except SimulationError as err:
         if out is not None and err.partial is not None:
             err.partial.save(out)

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sra_aug import expr as ex
-from sra_aug.errors import ModelStructureError
+from sra_aug.errors import InputError, ModelStructureError
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import codegen, runtime
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
@@ -101,20 +101,21 @@ def compile_model(model, outputs: list[str] | None = None):
 
 @contextmanager
 def located_in(netlist):
-    """Locate a structural error of the block (which names components, not file positions) at the
-    first component it names, and list every named component with its position in the file."""
+    """Locate a model error of the block that names components but no file position (a structural
+    singularity, over-specified initial values) at the first component it names, and list every
+    named component with its position in the file."""
     try:
         yield
-    except ModelStructureError as err:
+    except InputError as err:
         source = netlist.source
         if err.pos is not None or source is None:
             raise
-        index = {c.name: i for i, c in enumerate(netlist.components)}
-        named = dict.fromkeys(n for n in re.findall(r"component '([^']+)'", err.message) if n in index)
+        named = [i for i, c in enumerate(netlist.components)
+                 if re.search(rf"component '{re.escape(c.name)}'|(?<![\w.]){re.escape(c.name)}\.\w", err.message)]
         if not named:
             raise
-        places = {n: source.lookup(("components", index[n])) for n in named}
-        err.pos = next(iter(places.values()))
+        places = {netlist.components[i].name: source.lookup(("components", i)) for i in named}
+        err.pos = places[netlist.components[named[0]].name]
         err.message += "\n  components: " + ", ".join(f"{n} at {p}" for n, p in places.items())
         raise
 

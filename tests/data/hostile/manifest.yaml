@@ -476,6 +476,9 @@ cases:
   - run: "simulate m_singular.yaml"
     exit: 2
     at: 'm_singular.yaml:4:5'
+  - run: "simulate m_overspec.yaml"
+    exit: 2
+    at: 'm_overspec.yaml:4:5'
   - run: "compile m_singular.yaml"
     exit: 2
     at: 'm_singular.yaml:4:5'
