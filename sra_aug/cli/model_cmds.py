@@ -7,7 +7,8 @@ from typing import Any
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, in_place_target, model_output, print_json
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, located, model_output, print_json
+from sra_aug.errors import InputError, file_pos, option_pos
 
 library_app = typer.Typer(
     help="Browse the component library.\n\nExample: sra library list --domain hydr",
@@ -129,7 +130,8 @@ def convert(
     model_output(target)
     netlist = load(model)
     resolve(netlist)
-    save(netlist, target)
+    with located(file_pos(model)):  # what the target format cannot hold is in the model
+        save(netlist, target)
     eprint(f"wrote {target}")
 
 
@@ -160,7 +162,6 @@ def library_list(
 
     Example: sra library list --domain mech
     """
-    from sra_aug.errors import InputError, option_pos
     from sra_aug.library import registry
     from sra_aug.library.domains import resolve_domains
 
@@ -188,7 +189,6 @@ def library_show(
 
     Example: sra library show electrical.Resistor
     """
-    from sra_aug.errors import InputError, option_pos
     from sra_aug.library import registry
     from sra_aug.library.reference import type_markdown
     from sra_aug.library.types import UnknownTypeError

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, model_output
+from sra_aug.cli.common import app, eprint, guarded, located, model_output
 
 ssp_app = typer.Typer(
     help="SSP interchange (System Structure Descriptions).\n\n"
@@ -31,7 +31,7 @@ def export(
 
     Example: sra ssp export examples/models/rc_lowpass.yaml -o rc.ssp --version 2.0
     """
-    from sra_aug.errors import InputError, option_pos
+    from sra_aug.errors import InputError, file_pos, option_pos
     from sra_aug.netlist.atomic import atomic_write_bytes
     from sra_aug.netlist.io import load
     from sra_aug.netlist.resolve import resolve
@@ -45,5 +45,7 @@ def export(
         raise InputError(f"unknown SSP version {version!r} (known: {', '.join(VERSIONS)})", option_pos("--version"))
     netlist = load(model)
     resolve(netlist)
-    atomic_write_bytes(out, dumps_bytes(netlist, fmt, version))
+    with located(file_pos(model)):  # what SSP cannot hold is in the model
+        data = dumps_bytes(netlist, fmt, version)
+    atomic_write_bytes(out, data)
     eprint(f"wrote {out} (SSP {version})")

@@ -140,7 +140,7 @@ def sweep(
     if not quiet:
         eprint(f"plan: {plan.mode}, {len(axes)} faults, {size} scenarios{extra}")
     if size > limit and not yes:
-        raise InputError(f"the plan has {size} scenarios, over --limit {limit}: add --yes to run it")
+        raise InputError(f"the plan has {size} scenarios, over --limit {limit}: add --yes to run it", option_pos("--limit"))
     if scheduler:
         from sra_aug.sweep.runner_dask import DaskRunner
 
