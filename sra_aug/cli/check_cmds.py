@@ -17,8 +17,8 @@ def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
     out: dict[str, float | bool | str] = {}
     for item in items:
         name, sep, value = item.partition("=")
+        value_col = len(name) + 2  # where the value starts in the option's text
         name, value = name.strip(), value.strip()
-        value_col = len(item.partition("=")[0]) + 2
         if not sep or not name or not value:
             raise InputError(f"cannot read {item!r}: expected NAME=VALUE, e.g. --set brake.mu=0.16",
                              option_pos("--set", value_col if name else 1))
@@ -69,7 +69,7 @@ def check(
 
     Prints each requirement's result (1 / 0 / -1), its margin (positive when
     fulfilled: how far from the limit) and the assertion that decided it.
-    A failed simulation leaves undecided what its partial run could not decide.
+    A failed simulation leaves undecided what its (partial) result cannot decide.
     Exit 0 when all are fulfilled or undecided, 1 when any is violated (even when
     the simulation then failed: a violation seen is a finding), 3 when the
     simulation failed and nothing is violated, 2 on bad input.

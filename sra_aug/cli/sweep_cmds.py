@@ -105,9 +105,7 @@ def sweep(
     Batched: sra sweep aug.yaml --fault sticking1=0:1:0.001 --batch 250 -o sweep.csv
     """
     from sra_aug.sweep.execute import run_sweep
-    from sra_aug.sweep.plan import check_axes, make_plan
-
-    from sra_aug.sweep.plan import MODES
+    from sra_aug.sweep.plan import MODES, check_axes, make_plan
 
     if tol <= 0:
         raise InputError(f"the tolerance must be positive, got {tol}", option_pos("--tol"))
@@ -207,8 +205,8 @@ def _resimulate(sweep_table: Path, table, manifest, scenarios: str):
         raise InputError(f"no scenario {unknown[0]!r} in {sweep_table}", option_pos("--scenarios", item_col(scenarios, unknown[0])))
     smodel = _load_model(_sweep_model(sweep_table, manifest, "re-simulation"))
     if smodel.digest != manifest["model"].get("digest"):
-        raise InputError(f"{smodel.netlist.model}: the model file has changed since the sweep was made; "
-                         "the plot would not show its runs", file_pos(manifest["model"]["path"]))
+        raise InputError("the model has changed since the sweep was made; the plot would not show its runs",
+                         file_pos(manifest["model"]["path"]))
     nominal = smodel.simulate({c: (False if c.endswith(".active") else 0.0) for c in table.columns})
     runs = {i: smodel.simulate(dict(by_id[i].values)) for i in ids}
     return smodel, nominal, runs, by_id
