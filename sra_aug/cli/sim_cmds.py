@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, item_col, located, print_json, readable_file
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, item_col, located, print_json, readable_file
 from sra_aug.errors import InputError, SimulationError, file_pos, option_pos
 
 #: Image formats `--plot` writes (by suffix).
@@ -61,6 +61,7 @@ def simulate_cmd(
     plot: Path = typer.Option(None, "--plot", help="Plot the kept signals to an image file (.png, .svg, .pdf)."),
     solver: str = typer.Option(None, "--solver", help="BDF (stiff, default), Radau, LSODA, RK45 or DOP853."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary only."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Compile and simulate MODEL; print each kept signal's final, min and max value.
 
@@ -85,7 +86,7 @@ def simulate_cmd(
     if t_end is not None and not math.isfinite(t_end):
         raise InputError(f"the end time must be a finite number of seconds, got {t_end}", option_pos("--t-end"))
     overrides = parse_settings(settings)
-    netlist = load(model)
+    netlist = load(model, model_class)
     if t_end is not None and not t_end > netlist.experiment.t_start:
         raise InputError(f"the end time {t_end:g} s is not after the model's start time "
                          f"{netlist.experiment.t_start:g} s", option_pos("--t-end"))

@@ -7,15 +7,16 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, item_col, located, print_json, readable_file, refuse_overwrite
+from sra_aug.cli.common import (MODEL_CLASS, app, eprint, guarded, item_col, located, print_json, readable_file,
+                                refuse_overwrite)
 from sra_aug.errors import InputError, file_pos, option_pos
 
 
-def _load_model(path: Path):
+def _load_model(path: Path, model_class: str | None = None):
     from sra_aug.netlist.io import load
     from sra_aug.sweep.evaluate import NetlistModel
 
-    return NetlistModel(load(path))
+    return NetlistModel(load(path, model_class))
 
 
 def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
@@ -97,6 +98,7 @@ def sweep(
     yes: bool = typer.Option(False, "--yes", "-y", help="Run a plan larger than --limit."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or messages."),
     json_out: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Run a fault sweep and write a Figure-17-like table: one row per scenario.
 
@@ -117,7 +119,7 @@ def sweep(
         raise InputError(f"{out}: the table is .csv or .parquet", option_pos("--out"))
     if mode is not None and mode not in MODES:
         raise InputError(f"unknown sweep mode {mode!r} (known: {', '.join(MODES)})", option_pos("--mode"))
-    smodel = _load_model(model)
+    smodel = _load_model(model, model_class)
     if batch:
         from sra_aug.sweep.evaluate import NetlistModel
 
@@ -309,6 +311,15 @@ def report(
     Example: sra report sweep.csv --nominal examples/models/drivetrain_brake.yaml -o report.html
     """
     from sra_aug.netlist.atomic import atomic_write_text
+
+    atomic_write_text(out, report_page(sweep_table, nominal, out))
+    eprint(f"report -> {out}")
+
+
+def report_page(sweep_table: Path, nominal: Path | None = None, out: Path | None = None) -> str:
+    """The `sra report` page of a sweep table: plots, thresholds, FMEA draft, table, and with
+    ``nominal`` the model diff (also served by `sra studio`); ``out``, where the page goes, may
+    be none of the files read."""
     from sra_aug.report.fmea import fmea_lines
     from sra_aug.report.html import html_report
     from sra_aug.report.plots import figure_bytes, sweep_figures
@@ -328,7 +339,7 @@ def report(
             f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(changes)}"
         )
     images = [(title, figure_bytes(fig, "png")) for _stem, title, fig in sweep_figures(table)]
-    page = html_report(
+    return html_report(
         f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
         table,
         manifest,
@@ -337,8 +348,6 @@ def report(
         fmea=fmea_lines(table, manifest.get("model", {}).get("faults")),
         diff_html=diff_html,
     )
-    atomic_write_text(out, page)
-    eprint(f"report -> {out}")
 
 
 @app.command()

@@ -135,7 +135,11 @@ def counterpart(nominal: ComponentType) -> ComponentType:
         if outputs:
             law_scope = law_scope.with_override({"y": s.y_true})
         if flows:
-            law_fns = [fn for fn in nominal.equation_fns if fn not in partial.equation_fns]
+            # the law is the leaf's own equations: not the partial's topology, nor a heat port's
+            # loss power (which the actual flow, faulty or not, dissipates)
+            from sra_aug.library.components.electrical import HEAT_PORT_FNS
+
+            law_fns = [fn for fn in nominal.equation_fns if fn not in partial.equation_fns and fn not in HEAT_PORT_FNS]
             flow_scope = law_scope.with_override({flow: s[f"{flow}_law"]})
             for fn in nominal.equation_fns:
                 out.extend(fn(flow_scope if fn in law_fns else law_scope))
@@ -172,23 +176,29 @@ def counterpart(nominal: ComponentType) -> ComponentType:
 def register_counterparts(registry: Registry) -> None:
     """Register the counterpart of every nominal type not yet derived, and its component kinds."""
     for name in registry.names():
-        t = registry[name]
         if name.startswith(PREFIX) or counterpart_name(name) in registry:
             continue
-        registry.register(counterpart(t))
-        for b in behaviours_for(t):
-            key = ("component", b.domain, b.kind)
-            if key not in catalogue.KINDS:
-                catalogue.add(catalogue.FaultKind(
-                    kind=b.kind, fault_class="component", domain=b.domain, discrete=b.discrete, doc=b.doc,
-                    scale_doc=b.scale[2], scale_unit=b.scale[0], scale_default=b.scale[1],
-                ))
-            known = catalogue.KINDS[key]
-            if t.name not in known.applies_to:
-                catalogue.KINDS[key] = catalogue.FaultKind(**{**known.__dict__, "applies_to": (*known.applies_to, t.name)})
+        register_counterpart(registry[name], registry.register)
     if ("component", "any", "parametric") not in catalogue.KINDS:
         catalogue.add(catalogue.FaultKind(
             kind="parametric", fault_class="component", domain="any", discrete=False,
             doc="a fault function (1)-(4) on a faultable parameter of any component",
             scale_doc="typical magnitude of the fault (see the function)", scale_unit="", scale_default=1.0,
         ))
+
+
+def register_counterpart(t: ComponentType, register) -> ComponentType:
+    """Derive and register (by ``register``) the counterpart of ``t``; add ``t`` to the kinds
+    of the behavioural faults that apply to it. Returns the counterpart."""
+    derived = register(counterpart(t))
+    for b in behaviours_for(t):
+        key = ("component", b.domain, b.kind)
+        if key not in catalogue.KINDS:
+            catalogue.add(catalogue.FaultKind(
+                kind=b.kind, fault_class="component", domain=b.domain, discrete=b.discrete, doc=b.doc,
+                scale_doc=b.scale[2], scale_unit=b.scale[0], scale_default=b.scale[1],
+            ))
+        known = catalogue.KINDS[key]
+        if t.name not in known.applies_to:
+            catalogue.KINDS[key] = catalogue.FaultKind(**{**known.__dict__, "applies_to": (*known.applies_to, t.name)})
+    return derived
