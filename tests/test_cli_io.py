@@ -69,7 +69,7 @@ def test_an_unreadable_input_is_exit_2_naming_it(work, monkeypatch):
 def test_a_bug_is_exit_4_with_the_traceback_in_a_named_log(work, monkeypatch):
     import sra_aug.cli.model_cmds as model_cmds
 
-    def broken(path):
+    def broken(*args):
         return {}["no such key"]  # a genuine bug, not bad input
 
     monkeypatch.setattr(model_cmds, "_load_resolved", broken)

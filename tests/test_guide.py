@@ -26,14 +26,20 @@ OUT = Path("out/guide")
 
 
 def guide_commands(text: str) -> list[tuple[list[str], int]]:
-    """(argv after ``sra``, expected exit code) of each command in the guide's ``bash`` blocks."""
+    """(argv after ``sra``, expected exit code) of each command in the guide's ``bash`` blocks;
+    a line ``NAME=VALUE`` sets a shell variable that later lines use as ``$NAME``."""
     commands = []
+    variables: dict[str, str] = {}
     for block in re.findall(r"^```bash\n(.*?)^```", text, flags=re.S | re.M):
         for line in block.replace("\\\n", " ").splitlines():
             code, _, comment = line.partition("#")
             if not code.strip():
                 continue
-            argv = shlex.split(code)
+            assignment = re.fullmatch(r"\s*([A-Za-z_]\w*)=(\S+)\s*", code)
+            if assignment:
+                variables[assignment[1]] = assignment[2]
+                continue
+            argv = shlex.split(re.sub(r"\$([A-Za-z_]\w*)", lambda m: variables[m[1]], code))
             assert argv[0] == "sra", f"the guide's commands are sra commands: {line!r}"
             expected = re.search(r"exit (\d+)", comment)
             commands.append((argv[1:], int(expected.group(1)) if expected else 0))
@@ -41,8 +47,8 @@ def guide_commands(text: str) -> list[tuple[list[str], int]]:
 
 
 def test_the_guide_parser_reads_continuations_and_exit_codes():
-    text = "x\n```bash\nsra a b \\\n   c   # exit 1\n\nsra d 'e f'\n```\n```\nsra not-bash\n```\n"
-    assert guide_commands(text) == [(["a", "b", "c"], 1), (["d", "e f"], 0)]
+    text = "x\n```bash\nsra a b \\\n   c   # exit 1\n\nF=x.yaml\nsra d 'e f' $F\n```\n```\nsra not-bash\n```\n"
+    assert guide_commands(text) == [(["a", "b", "c"], 1), (["d", "e f", "x.yaml"], 0)]
 
 
 def rows_of(path: Path) -> list[dict]:

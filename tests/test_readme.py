@@ -3,7 +3,7 @@
 
 Each must exit with the code the README gives it (a trailing ``# exit N``, else 0) and leave the
 files it names. Left out, each for its reason: the install blocks (``pip install``, run by
-``.ci/run``), the Dask block (it needs a running cluster at a placeholder address) and the vehicle
+``.ci/run``; with it the studio, a server), the Dask block (it needs a running cluster at a placeholder address) and the vehicle
 study's section together with the opening one-liner (the same study, a minute of sweeping, which
 tests/test_guide.py runs command by command from docs/guide.md).
 """
@@ -50,14 +50,16 @@ def test_every_usage_section_is_run():
 
 def test_the_readme_examples_run_in_order(tmp_path, monkeypatch):
     shutil.copytree(ROOT / "examples", tmp_path / "examples")
-    shutil.copytree(ROOT / "tests/data/rules/fig2", tmp_path / "tests/data/rules/fig2")
+    for data in ("tests/data/rules/fig2", "tests/data/msl/Mechanics.Rotational.Examples.First"):
+        shutil.copytree(ROOT / data, tmp_path / data)
     monkeypatch.chdir(tmp_path)
     cli = CliRunner()
     for argv, expected in COMMANDS:
         res = cli.invoke(app, argv)
         assert res.exit_code == expected, f"sra {' '.join(argv)}: exit {res.exit_code}\n{res.stderr}"
     for written in ("rc.xml", "rc.ssp", "rc.ssd", "rc.yaml", "augmented.yaml", "fig2.yaml", "diff.html", "aug.yaml",
-                    "scenario.yaml", "scaled.yaml", "sweep.csv", "sweep.thresholds.csv", "report.html", "fmea.csv"):
+                    "scenario.yaml", "scaled.yaml", "sweep.csv", "sweep.thresholds.csv", "report.html", "fmea.csv",
+                    "first.csv", "first_aug.yaml", "first_sweep.csv"):
         assert (tmp_path / written).is_file(), written
     assert any((tmp_path / "sweep_plots").glob("*.svg"))
 
