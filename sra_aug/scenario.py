@@ -26,13 +26,8 @@ def run(netlist: Netlist, overrides: dict[str, Any] | None = None, *, t_end: flo
     Raises InputError for an unknown name or a bad value, SimulationError (with the partial
     result) when the solver fails.
     """
-    from sra_aug.sim.compile import located_in
-
     compiled, params = compiled_scenario(netlist, overrides)
-    if outputs:
-        compiled.check_outputs(outputs)  # the caller's names, not the model's: no model position
-    with located_in(netlist):
-        return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
+    return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
 
 
 def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None, cache: dict | None = None):
@@ -44,7 +39,7 @@ def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None,
     only in runtime values skip both."""
     from sra_aug.library.faults.scenario import prepare
     from sra_aug.netlist.resolve import resolve
-    from sra_aug.sim.compile import compile_model, located_in
+    from sra_aug.sim.compile import compile_model
 
     model_netlist, runtime = prepare(netlist, overrides)
     structural, values = _split(model_netlist, runtime)
@@ -56,8 +51,7 @@ def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None,
         resolved, compiled = cache[key]
     else:
         resolved = resolve(model_netlist)
-        with located_in(model_netlist):
-            compiled = compile_model(resolved)
+        compiled = compile_model(resolved)
         if key is not None:
             cache[key] = (resolved, compiled)
     params = {name: _si_value(resolved, name, raw) for name, raw in values.items()}

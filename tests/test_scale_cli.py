@@ -67,5 +67,46 @@ def test_json_is_strict_when_a_resistance_is_not_measurable(tmp_path):
     res = runner.invoke(app, ["scale", str(path), "--no-verify", "--json"])
     assert res.exit_code == 0, res.stderr
     data = json.loads(res.stdout, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}"))
-    kept = {e["fault"]: e for e in data["estimates"]}["looseContact9"]
+    # the capacitor pin C1.p: charged to its steady state from the start, it carries no current
+    kept = {e["fault"]: e for e in data["estimates"]}["looseContact7"]
     assert kept["scale"] is None and kept["nominal"]["component_resistance"] is None
+
+
+def test_solvable_is_judged_by_solver_effort_so_the_output_is_the_same_everywhere(tmp_path):
+    """The verdict compares right-hand-side evaluations (machine-independent), not CPU seconds:
+    two runs print the same bytes, and each row's ratio is the counts' ratio."""
+    from scale_models import DIVIDER
+
+    from sra_aug.scale.nominal import counted_run, with_all_outputs
+    from sra_aug.scale.verify import EVALUATION_FLOOR
+
+    path = tmp_path / "aug.yaml"
+    save(augmented(DIVIDER, ("short_to_ground",)), path)
+    scaled = tmp_path / "scaled.yaml"
+    first, second = (runner.invoke(app, ["scale", str(path), "--json", "-o", str(scaled)]) for _ in range(2))
+    assert first.exit_code == 0 and first.stdout == second.stdout
+    data = json.loads(first.stdout)
+    full = with_all_outputs(load(scaled))  # the rows verify the estimated scales
+    nominal = counted_run(full)[1]
+    assert data["nominal_evaluations"] == nominal > 0
+    row = data["verification"][0]
+    at_1 = counted_run(full, {f"{row['fault']}.intensity": 1.0})[1]
+    assert row["effort_ratio"] == pytest.approx(at_1 / max(nominal, EVALUATION_FLOOR), abs=5e-4)  # printed to 3 digits
+
+
+def test_faults_the_drivetrain_does_not_have_are_named_with_what_it_has(tmp_path):
+    """`sra scale aug.yaml --faults leakage1,sticking1` on the augmented drivetrain: there is no
+    hydraulics, so no leakage1; a clear exit 2 that says which kinds there are, at once."""
+    from pathlib import Path
+
+    from sra_aug.rules.pipeline import augment
+    from sra_aug.rules.selection import Selection
+
+    drivetrain = load(Path(__file__).resolve().parents[1] / "examples/models/drivetrain_brake.yaml")
+    path = tmp_path / "aug.yaml"
+    save(augment(drivetrain, Selection()).netlist, path)
+    res = runner.invoke(app, ["scale", str(path), "--faults", "leakage1,sticking1", "--method", "power", "--json"])
+    assert res.exit_code == 2 and res.stdout == ""
+    assert "no fault named 'leakage1'" in res.stderr and "sticking" in res.stderr and "sra faults" in res.stderr
+    res = runner.invoke(app, ["scale", str(path), "--faults", "sticking1", "--method", "power", "--no-verify", "--json"])
+    assert res.exit_code == 0 and [e["fault"] for e in json.loads(res.stdout)["estimates"]] == ["sticking1"]

@@ -9,13 +9,12 @@ from __future__ import annotations
 
 import gc
 import re
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from sra_aug import expr as ex
-from sra_aug.errors import InputError, ModelStructureError
+from sra_aug.errors import ModelStructureError
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import codegen, runtime
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
@@ -80,9 +79,7 @@ def compile_model(model, outputs: list[str] | None = None):
     if not isinstance(model, ResolvedModel):
         from sra_aug.netlist.resolve import resolve
 
-        netlist = model
-        with located_in(netlist):
-            return compile_model(resolve(netlist), outputs)
+        model = resolve(model)
     h = structure_hash(model, outputs)
     st = _CACHE.get(h)
     hit = st is not None
@@ -92,6 +89,8 @@ def compile_model(model, outputs: list[str] | None = None):
         gc.disable()
         try:
             st = build_structure(model, outputs, h)
+        except ModelStructureError as err:
+            raise located(err, model) from None
         finally:
             if enabled:
                 gc.enable()
@@ -100,25 +99,28 @@ def compile_model(model, outputs: list[str] | None = None):
     return CompiledModel(st, model, flat_values, cache_hit=hit)
 
 
-@contextmanager
-def located_in(netlist):
-    """Locate a model error of the block that names components but no file position (a structural
-    singularity, over-specified initial values) at the first component it names, and list every
-    named component with its position in the file."""
-    try:
-        yield
-    except InputError as err:
-        source = netlist.source
-        if err.pos is not None or source is None:
-            raise
-        named = [i for i, c in enumerate(netlist.components)
-                 if re.search(rf"component '{re.escape(c.name)}'|(?<![\w.]){re.escape(c.name)}\.\w", err.message)]
-        if not named:
-            raise
-        places = {netlist.components[i].name: source.lookup(("components", i)) for i in named}
-        err.pos = places[netlist.components[named[0]].name]
-        err.message += "\n  components: " + ", ".join(f"{n} at {p}" for n, p in places.items())
-        raise
+_NAMED = re.compile(r"component '([^']+)'")
+#: port references in "node A.p, B.n" and "port C1.n": their components are involved too
+_REFS = re.compile(r"\b(?:node|port) ((?:[\w.\[\]]+\.\w+)(?:, [\w.\[\]]+\.\w+)*)")
+
+
+def located(err: ModelStructureError, model: ResolvedModel) -> ModelStructureError:
+    """The error with the components it names and their file positions, positioned at the first.
+
+    The compiler's messages name components as ``component 'X'`` (followed here by ``at
+    file:line:col``) and nodes and ports by port references (their components are listed with
+    their positions at the end). Positions are looked up here, at the error, not for every model."""
+    named = _NAMED.findall(err.message)
+    refs = [ref.rsplit(".", 1)[0] for m in _REFS.findall(err.message) for ref in m.split(", ")]
+    where = {n: model.position(n) for n in dict.fromkeys(named + refs)}
+    where = {n: pos for n, pos in where.items() if pos is not None}
+    if not where:
+        return err
+    text = _NAMED.sub(lambda m: f"{m.group(0)} at {where[m.group(1)]}" if m.group(1) in where else m.group(0), err.message)
+    rest = [n for n in where if n not in named]
+    if rest:
+        text += "; components involved: " + ", ".join(f"'{n}' at {where[n]}" for n in rest)
+    return ModelStructureError(text, err.pos or next(iter(where.values())))
 
 
 def _values(model: ResolvedModel) -> dict[str, object]:

@@ -9,7 +9,6 @@ runs go to :mod:`.jobs` and the page polls their progress.
 from __future__ import annotations
 
 import base64
-import math
 import os
 import threading
 from dataclasses import dataclass, field
@@ -188,14 +187,14 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             ctx["requirements"] = state.nominal.requirements
         return ctx
 
-    def open_model(path: Path, requirements: str = "") -> dict:
+    def open_model(path: Path, requirements: str = "", model_class: str = "") -> dict:
         from sra_aug.analysis import compile_requirements
         from sra_aug.analysis.requirements_file import load_requirements
         from sra_aug.netlist.io import load
         from sra_aug.netlist.resolve import resolve
 
         try:
-            netlist = load(path)
+            netlist = load(path, model_class.strip() or None)  # a Modelica source: the class to import
             resolved = resolve(netlist)
             if netlist.faults:
                 from sra_aug.library.faults.values import carry_faults
@@ -237,8 +236,8 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         return page(request, tab)
 
     @app.post("/model/open", response_class=HTMLResponse)
-    def model_open(request: Request, path: str = Form(...), requirements: str = Form("")):
-        return act(request, "model", lambda: open_model(existing(state.workdir, path), requirements))
+    def model_open(request: Request, path: str = Form(...), requirements: str = Form(""), model_class: str = Form("")):
+        return act(request, "model", lambda: open_model(existing(state.workdir, path), requirements, model_class))
 
     @app.post("/model/upload", response_class=HTMLResponse)
     async def model_upload(request: Request, file: UploadFile):
@@ -496,7 +495,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     def start_sweep(form, resume: bool) -> None:
         state.forms["sweep"] = {k: str(v) for k, v in form.items()}
         from sra_aug.sweep.evaluate import NetlistModel
-        from sra_aug.sweep.plan import check_axes, make_plan, parse_fault_option
+        from sra_aug.sweep.plan import check_axes, make_plan, parse_fault_option, plan_size
 
         path = existing(state.workdir, state.augmented or "")
         model = NetlistModel(state.aug_netlist())
@@ -511,11 +510,10 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
                     raise InputError(f"{key}: expected a whole number, got {raw!r}")
                 numbers[key] = int(raw)
         limit = numbers.get("limit", 2000)
-        if mode == "grid" and math.prod(len(a.values) for a in axes) > limit:  # refused before it is built
-            raise InputError(f"the grid has {math.prod(len(a.values) for a in axes)} scenarios, over the limit {limit}")
+        size = plan_size(axes, mode, samples=numbers.get("samples"))  # counted before it is built
+        if size > limit:
+            raise InputError(f"the plan has {size} scenarios, over the limit {limit}")
         plan = make_plan(axes, mode, samples=numbers.get("samples"), seed=numbers.get("seed"))
-        if len(plan.scenarios) > limit:
-            raise InputError(f"the plan has {len(plan.scenarios)} scenarios, over the limit {limit}")
         table = inside(state.workdir, str(form.get("table") or "sweep.csv"))
         if table.suffix not in (".csv", ".parquet"):
             raise InputError(f"{form.get('table')}: the table is .csv or .parquet")
