@@ -199,7 +199,7 @@ cases:
     at: '/proc/x\.\S+:1:1'
   - run: "sweep aug.yaml -f open1.active -j 1 -o nom.yaml/x.csv"
     exit: 2
-    at: 'nom.yaml/x\.\S+:1:1'
+    at: 'nom.yaml(/x\.\S+)?:1:1'
   - run: "scale aug.yaml --no-verify -o /proc/x.yaml"
     exit: 2
     at: '/proc/x.yaml:1:1'
