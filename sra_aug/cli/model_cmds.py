@@ -7,7 +7,8 @@ from typing import Any
 
 import typer
 
-from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, in_place_target, located, model_output, print_json
+from sra_aug.errors import InputError, file_pos, option_pos
 
 library_app = typer.Typer(
     help="Browse the component library.\n\nExample: sra library list --domain hydr",
@@ -117,21 +118,26 @@ def show(
 @guarded
 def convert(
     model: Path = typer.Argument(..., help="Model file to read (.yaml, .yml or .xml)."),
-    out: Path = typer.Option(..., "-o", "--output", help="File to write; the format follows its suffix."),
+    out: Path = typer.Option(None, "-o", "--output", help="File to write; the format follows its suffix."),
+    in_place: bool = typer.Option(False, "--in-place", help="Rewrite MODEL itself in canonical form."),
     model_class: str = MODEL_CLASS,
 ) -> None:
     """Validate a model and write it in canonical form as YAML or XML (lossless both ways).
 
+    The output is never one of the inputs unless --in-place says so.
+
     Example: sra convert examples/models/rc_lowpass.yaml -o rc_lowpass.xml
     """
-    from sra_aug.netlist.io import format_of, load, save
+    from sra_aug.netlist.io import load, save
     from sra_aug.netlist.resolve import resolve
 
-    format_of(out)
+    target = in_place_target(model, out, in_place)
+    model_output(target)
     netlist = load(model, model_class)
     resolve(netlist)
-    save(netlist, out)
-    eprint(f"wrote {out}")
+    with located(file_pos(model)):  # what the target format cannot hold is in the model
+        save(netlist, target)
+    eprint(f"wrote {target}")
 
 
 def type_record(t, case: dict[str, Any] | None = None) -> dict[str, Any]:
@@ -170,16 +176,15 @@ def library_list(
 
     Example: sra library list --domain mech
     """
-    from sra_aug.errors import InputError
     from sra_aug.library import registry
     from sra_aug.library.domains import resolve_domains
 
     try:
         wanted = set(resolve_domains(domain)) if domain is not None else None
     except ValueError as err:
-        raise InputError(str(err)) from None
+        raise InputError(str(err), option_pos("--domain")) from None
     if wanted == set():
-        raise InputError(f"--domain {domain!r} names no domain (e.g. --domain elec,mech)")
+        raise InputError(f"{domain!r} names no domain (e.g. --domain elec,mech)", option_pos("--domain"))
     types = [t for t in registry().by_domain() if wanted is None or wanted & set(t.domains)]
     if as_json:
         print_json([{"name": t.name, "domains": list(t.domains), "doc": t.doc} for t in types])
@@ -204,7 +209,6 @@ def library_show(
 
     Example: sra library show faults.electrical.Resistor --case R_function=exponential
     """
-    from sra_aug.errors import InputError
     from sra_aug.library import registry
     from sra_aug.library.reference import parse_case, type_markdown
     from sra_aug.library.types import UnknownTypeError
@@ -214,12 +218,13 @@ def library_show(
 
         load(model, model_class)  # registers the model's types
     elif model_class is not None:
-        raise InputError("--model picks a class of the model given with --in")
+        raise InputError("--model picks a class of the model given with --in", option_pos("--model"))
     try:
         t = registry()[name]
     except UnknownTypeError as err:
-        raise InputError(str(err)) from None
-    chosen = parse_case(t, case) if case else None
+        raise InputError(str(err), option_pos("NAME")) from None
+    with located(option_pos("--case")):
+        chosen = parse_case(t, case) if case else None
     if as_json:
         print_json(type_record(t, chosen or {}))
     else:

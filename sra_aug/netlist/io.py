@@ -6,7 +6,7 @@ import os
 from pathlib import Path
 from typing import Any, Literal
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, file_pos, option_pos, os_input_error
 from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import Netlist, SourcePos
@@ -31,8 +31,8 @@ def format_of(path: str | Path) -> Format:
         return "modelica"
     suffix = Path(path).suffix.lower()
     if suffix not in _SUFFIXES:
-        raise InputError(f"{path}: unknown model format {suffix or '(no suffix)'!r} "
-                         f"(use .yaml, .yml, .xml, .ssd, .ssp or .mo)")
+        raise InputError(f"unknown model format {suffix or '(no suffix)'!r} (use .yaml, .yml, .xml, .ssd, .ssp or .mo)",
+                         file_pos(path))
     return _SUFFIXES[suffix]
 
 
@@ -41,7 +41,7 @@ def loads(data: str | bytes, fmt: Format, file: str = "<string>", model: str | N
     of a Modelica source."""
     raw = data.encode("utf-8") if isinstance(data, str) else data
     if len(raw) > MAX_INPUT_BYTES:
-        raise InputError(f"input is {len(raw)} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=file, line=1, col=1))
+        raise InputError(f"input is {len(raw)} bytes, more than the limit of {MAX_INPUT_BYTES}", file_pos(file))
     if fmt == "modelica":  # Modelica source, see docs/modelica.md
         from sra_aug.netlist import modelica
 
@@ -75,15 +75,16 @@ def load(path: str | Path, model: str | None = None) -> Netlist:
 
         return modelica.load(path, model)
     if model is not None:
-        raise InputError(f"{name}: --model picks a class of a Modelica source (.mo), not of a {fmt} file")
+        raise InputError(f"{name}: --model picks a class of a Modelica source (.mo), not of a {fmt} file",
+                         option_pos("--model"))
     try:
         size = os.stat(path).st_size
         if size > MAX_INPUT_BYTES:
-            raise InputError(f"file is {size} bytes, more than the limit of {MAX_INPUT_BYTES}", SourcePos(file=name, line=1, col=1))
+            raise InputError(f"file is {size} bytes, more than the limit of {MAX_INPUT_BYTES}", file_pos(name))
         with open(path, "rb") as fh:
             raw = fh.read(MAX_INPUT_BYTES + 1)
     except OSError as err:
-        raise InputError(f"{name}: cannot read: {err.strerror}") from None
+        raise os_input_error(err, name, "read") from None
     return loads(raw, fmt, name)
 
 
