@@ -442,6 +442,18 @@ def _any(c: Condition) -> Expr:
     return _cond("any", [_cond("all", [as_expr(t) for t in (a if isinstance(a, list) else [a])]) for a in alts])
 
 
+def reinit(when: Expr, target: Expr, value: Expr | Number) -> Expr:
+    """Not a residual but an event action a component lists among its equations: where the
+    relation ``when`` becomes true, the state behind the variable ``target`` jumps to ``value``
+    (Modelica's ``when c then reinit(x, v)``: a hard stop sets a speed to zero). The compiler
+    takes it out of the equations (:func:`is_reinit`)."""
+    return _cond("reinit", [when, as_expr(target), as_expr(value)])
+
+
+def is_reinit(e: Expr) -> bool:
+    return e.kind == "fn" and e.args[0] == "reinit"
+
+
 def latch_parts(e: Expr) -> tuple[Expr, Expr]:
     """(set, reset) of a latch relation as crossing functions (> 0 where they hold)."""
     def value(c: Expr) -> Expr:
@@ -516,7 +528,7 @@ def table_slope(name: str, x: Expr | Number) -> Expr:
 
 
 _CONDITION_KINDS = frozenset({"rel", "bool", "and", "or", "not"})
-_CONDITION_FNS = frozenset({"latch", "any", "all"})  # the condition nodes under a latch
+_CONDITION_FNS = frozenset({"latch", "any", "all", "reinit"})  # a latch's conditions; an event action
 
 
 # ----------------------------------------------------------------------------------------

@@ -73,7 +73,8 @@ def test_balanced(name, case):
     n_vars = len(t.variables) + sum(len(p.variables()) for p in t.ports)
     physical = sum(1 for p in t.ports if not DOMAINS[p.domain].is_signal)
     inputs = sum(1 for p in t.ports if p.causality == "input")
-    assert len(t.equations("X", case)) == n_vars - physical - inputs
+    residuals = [e for e in t.equations("X", case) if not ex.is_reinit(e)]  # reinit: an event action
+    assert len(residuals) == n_vars - physical - inputs
 
 
 def _dim_of_unit(unit: str):
@@ -146,6 +147,8 @@ def dimension(e, dims):
             args = [memo[x] for x in a[1]]
             if a[0] in ("latch", "any", "all"):  # a latch's conditions: alternatives may differ in unit
                 d = None
+            elif a[0] == "reinit":  # an event action: the new value has the target's unit
+                d = _same(args[1], args[2])
             elif a[0] in ("abs", "min", "max"):
                 d = _same(*args)
             elif a[0] == "sign":

@@ -85,7 +85,7 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
 
 
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result]:
-    if s.init != "steady" and len(st.states):
+    if s.init != "steady" and len(st.states) and not st.reinit_relations:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
@@ -93,7 +93,7 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result
             failed = batch.failed
         except BlockFailure:
             batch, failed = None, np.ones(P.shape[1], dtype=bool)
-    else:  # steady-state initialisation and state-free models: the single-run path
+    else:  # steady-state initialisation, state-free models and event actions (reinit): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
     out = []
     for b in range(P.shape[1]):

@@ -135,8 +135,9 @@ def _solve_block(es, vs, os_) -> Block:
             return Explicit(vs[0], ex.mul(-1.0, b, ex.power(a, -1.0)), os_[0])
         return _newton(es, vs, os_)
     vset = frozenset(vs)
+    hidden, back = _hide_latches(es, vset)
     matrix, rhs0 = [], []
-    for e in es:
+    for e in hidden:
         row = []
         for v in vs:
             lc = ex.linear_coefficient(e, v)
@@ -145,7 +146,36 @@ def _solve_block(es, vs, os_) -> Block:
             row.append(lc[0])
         matrix.append(tuple(row))
         rhs0.append(ex.subs(e, {v: ex.ZERO for v in vs}))
+    if back:
+        matrix = [tuple(ex.substitute(row, back)) for row in matrix]
+        rhs0 = ex.substitute(rhs0, back)
     return Linear(tuple(vs), tuple(matrix), tuple(rhs0), tuple(os_))
+
+
+def _hide_latches(es, vset) -> tuple[list, dict]:
+    """The block's equations with each latch (expr.latch) that reads its unknowns replaced by a
+    placeholder symbol, and the map back. A latch is a mode held while the block is solved, so
+    it is a constant of the block: rows linear in the unknowns apart from latches (an exact
+    friction element's stuck/sliding rows, whose break-away test reads the sticking force) are a
+    linear block with a mode-dependent matrix, not a nonlinear one. Plain relations keep their
+    treatment."""
+    found = sorted({n for e in es for n in ex.topological([e])
+                    if n.kind == "rel" and n.args[0] == "latch" and ex.free_symbols(n) & vset}, key=lambda n: n.key)
+    if not found:
+        return list(es), {}
+    place = {n: ex.sym(f"__latch.{i}") for i, n in enumerate(found)}
+    memo: dict = {}
+    out = []
+    for e in es:
+        for node in ex.topological([e], memo):
+            if node in place:
+                memo[node] = place[node]
+                continue
+            cs = ex.children(node)
+            new = [memo[c] for c in cs]
+            memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
+        out.append(memo[e])
+    return out, {v: k for k, v in place.items()}
 
 
 def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:

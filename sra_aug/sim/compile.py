@@ -55,6 +55,8 @@ class Structure:
     stats: dict = field(default_factory=dict)
     init_names: list[str] = field(default_factory=list)  # given inits that are initial equations
     init_free: list[int] = field(default_factory=list)  # states without a given init of their own
+    reinit_relations: list[int] = field(default_factory=list)  # reinit j acts where relation k turns true
+    reinit_states: list[int] = field(default_factory=list)  # ... on state x[i], to the value fns["reinits"][j]
     linear_sizes: list[int] = field(default_factory=list)  # constant linear blocks, inverted per parameter set
     linear_info: list[str] = field(default_factory=list)  # their unknowns | equations (for messages)
 
@@ -184,8 +186,11 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         d = ex.sym(s.args[0], s.args[1] + 1)
         der_expr.append(d)
 
+    reinit_rel_exprs, reinit_state, reinit_values = _reinits(flat, table, sidx)
+
     # relations -> modes
-    roots_all = [r for b in blocks for r in codegen.block_roots(b)] + out_exprs + init_exprs
+    roots_all = ([r for b in blocks for r in codegen.block_roots(b)] + out_exprs + init_exprs
+                 + reinit_rel_exprs + reinit_values)
     rels = [n for n in ex.topological(roots_all) if n.kind == "rel"]
     rel_index = {r: k for k, r in enumerate(rels)}
     time_rel, state_rel, time_coefs = [], [], []
@@ -209,6 +214,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     out_exprs = [_replace(e, mode_of, memo) for e in out_exprs]
     init_exprs = [_replace(e, mode_of, memo) for e in init_exprs]
     crossing_exprs = [_crossing(rels[k], mode_of, memo) for k in state_rel]
+    reinit_values = [_replace(e, mode_of, memo) for e in reinit_values]
     blocks, matrices = _hoist_constant_linear(blocks, flat.is_parameter, names, len(param_names))
 
     src = []
@@ -217,6 +223,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     src.append(_function("outputs", "t, x, p, tb, m, g", blocks, out_exprs, names, rel_index))
     src.append(_function("crossings", "t, x, p, tb, m, g", blocks, crossing_exprs, names, rel_index))
     src.append(_function("init_residuals", "t, x, p, tb, m, g", blocks, init_exprs, names, rel_index))
+    src.append(_function("reinits", "t, x, p, tb, m, g", blocks, reinit_values, names, rel_index))
     src.append(_function("time_events", "p, tb", [], [c for lc in time_coefs for c in lc], names, rel_index))
     start_exprs = [_start_expr(table, s, start_params) for s in states]
     src.append(_function("initial", "p, tb", [], start_exprs, names, rel_index))
@@ -238,7 +245,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     t4 = _time.perf_counter()
     ns = runtime.namespace()
     exec(compile(source, f"<sra:{model.name}>", "exec"), ns)  # our own generated code, never model text
-    fns = {k: ns[k] for k in ("derivatives", "outputs", "crossings", "init_residuals", "time_events", "initial",
+    fns = {k: ns[k] for k in ("derivatives", "outputs", "crossings", "init_residuals", "reinits", "time_events", "initial",
                               "guesses", "linear_matrices", "affine", "rest", "jac_rest")}
     t5 = _time.perf_counter()
 
@@ -260,6 +267,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
         sparsity=fast["sparsity"], state_owner=owner, init_names=init_names, init_free=init_free,
+        reinit_relations=[rel_index[r] for r in reinit_rel_exprs], reinit_states=reinit_state,
         linear_sizes=[len(b.vars) for b in matrices],
         linear_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in matrices],
         stats={"equations": len(flat.equations), "after_alias": len(ar.equations),
@@ -281,6 +289,31 @@ def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
         new = [memo[c] for c in cs]
         memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
     return memo[e]
+
+
+def _reinits(flat: FlatSystem, table: AliasTable, sidx: dict) -> tuple[list, list[int], list]:
+    """The event actions (expr.reinit) over the alias roots: (their relations, the state each sets,
+    the state's new value). A target must be a state or aliased to one (x = coef*state + offset)."""
+    rels, states, values = [], [], []
+    for e, origin in flat.reinits:
+        when, target, value = e.args[1]
+        when, value = _over_roots(when, table, flat), _over_roots(value, table, flat)
+        if when.kind != "rel":
+            raise ModelStructureError(f"{origin}: reinit needs a relation as its condition")
+        link = table.find(target.args[0]) if target.kind == "sym" and target.args[1] == 0 else None
+        state = None if link is None else ex.sym(link.root, link.shift)
+        if state not in sidx:
+            raise ModelStructureError(f"{origin}: reinit of {ex.to_str(target)}, which is not a state")
+        rels.append(when)
+        states.append(sidx[state])
+        values.append(ex.mul(1.0 / link.coef, ex.add(value, ex.mul(-1.0, link.offset))))
+    return rels, states, values
+
+
+def _over_roots(e: ex.Expr, table: AliasTable, flat: FlatSystem) -> ex.Expr:
+    """e with every variable written in terms of the alias roots (as the equations are)."""
+    syms = [q for q in ex.free_symbols(e) if q is not ex.TIME and not flat.is_parameter(q)]
+    return ex.substitute([e], {q: table.value(q) for q in syms})[0] if syms else e
 
 
 def _crossing(r: ex.Expr, mode_of: dict, memo: dict) -> ex.Expr:

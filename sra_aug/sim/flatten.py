@@ -38,6 +38,7 @@ class FlatSystem:
     start_fixed: set[str]
     across_node: dict[str, str] = field(default_factory=dict)
     component_vars: list[str] = field(default_factory=list)
+    reinits: list[tuple[ex.Expr, str]] = field(default_factory=list)  # event actions (expr.reinit), origins
 
     def is_parameter(self, s: ex.Expr) -> bool:
         return s.kind == "sym" and s.args[1] == 0 and (s.args[0] in self.params or s.args[0] in self.tables)
@@ -85,6 +86,7 @@ def flatten(model: ResolvedModel) -> FlatSystem:
     given: set[str] = set()
     fixed: set[str] = set()
     component_vars: list[str] = []
+    reinits: list[tuple[ex.Expr, str]] = []
 
     for c in model.components.values():
         t = c.type
@@ -114,8 +116,12 @@ def flatten(model: ResolvedModel) -> FlatSystem:
         given.update(f"{c.name}.{k}" for k in c.init)
         fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
         for k, e in enumerate(t.equations(c.name, c.structural)):
+            where = f"component '{c.name}' ({t.name}) equation {k + 1}"
+            if ex.is_reinit(e):
+                reinits.append((e, where))
+                continue
             eqs.append(e)
-            origins.append(f"component '{c.name}' ({t.name}) equation {k + 1}")
+            origins.append(where)
 
     connected: set[tuple[str, str]] = set()
     across_node: dict[str, str] = {}
@@ -144,11 +150,12 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                 origins.append(f"{where}: {d.through} = 0")
 
     known = set(variables) | set(params) | set(tables) | {"time"}
-    for e, o in zip(eqs, origins):
+    for e, o in zip(eqs + [r for r, _ in reinits], origins + [o for _, o in reinits]):
         for s in ex.free_symbols(e):
             if s.args[0] not in known:
                 raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
-    return FlatSystem(eqs, origins, variables, params, tables, starts, given, fixed, across_node, component_vars)
+    return FlatSystem(eqs, origins, variables, params, tables, starts, given, fixed, across_node, component_vars,
+                      reinits)
 
 
 def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> None:

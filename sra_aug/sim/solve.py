@@ -328,21 +328,21 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                     prev = run.crossing_values(sol.t[-2], sol.y[:, -2]) if len(sol.t) > 1 else before
                     crossed = {k for j, k in enumerate(st.state_relations)
                                if run.side(k, prev[j]) == run.m[k] != run.side(k, before[j])}
-                    flipped = set()
+                    flipped, m_before = set(), run.m.copy()
                     for j in fired:
                         k = st.state_relations[j]
                         run.m[k] = not run.m[k]
                         flipped.add(k)
                         events.append((float(t_end_seg), f"{st.relations[k]} became {bool(run.m[k])}"))
-                    run.settle_modes(t, x, skip=flipped, before=before, recheck=crossed)
+                    x = _settle_with_actions(run, t, x, m_before, events, skip=flipped, before=before, recheck=crossed)
                 else:
                     t, x = t_stop, x_end
-                    before = run.crossing_values(t, x)
+                    before, m_before = run.crossing_values(t, x), run.m.copy()
                     for k, rising in time_events.get(t_stop, []):
                         run.m[k] = rising
                         events.append((float(t), f"{st.relations[k]} became {rising}"))
                     if t_stop in time_events:
-                        run.settle_modes(t, x, before=before)
+                        x = _settle_with_actions(run, t, x, m_before, events, before=before)
                 if len(events) > MAX_EVENTS:
                     raise SimulationError(f"more than {MAX_EVENTS} events by t = {t:g}: the model chatters "
                                           f"({events[-1][1]})")
@@ -369,6 +369,42 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
             except (ArithmeticError, np.linalg.LinAlgError):
                 partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
+
+
+def _reinit(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: list, done: set) -> np.ndarray:
+    """The states after the event actions (expr.reinit) whose relation is true now and was not
+    before the event (and that have not acted yet, ``done``), computed from the states before
+    them, as Modelica's reinit. The caller makes the modes consistent with the new states."""
+    st = run.st
+    fire = [j for j, k in enumerate(st.reinit_relations) if run.m[k] and not m_before[k] and j not in done]
+    if not fire:
+        return x
+    vals = st.fns["reinits"](t, x, run.p, run.tb, run.m, run.g)
+    x = x.copy()
+    for j in fire:
+        i = st.reinit_states[j]
+        x[i] = float(np.asarray(vals[j], dtype=float))
+        done.add(j)
+        events.append((float(t), f"reinit {st.states[i]} = {x[i]:.6g}"))
+    return x
+
+
+def _settle_with_actions(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: list, **settle):
+    """Event iteration with event actions: the reinits of the relations that turned true act
+    first (a hard stop's impact sets the speed to zero before the friction modes are decided),
+    then the modes settle; a reinit whose relation turned true while settling acts then, and the
+    modes settle again (relations whose crossing function kept its value keep their mode)."""
+    done: set = set()
+    x = _reinit(run, t, x, m_before, events, done)
+    run.settle_modes(t, x, **settle)
+    for _ in range(len(run.st.reinit_relations)):
+        before = run.crossing_values(t, x)
+        x_new = _reinit(run, t, x, m_before, events, done)
+        if x_new is x:
+            break
+        x = x_new
+        run.settle_modes(t, x, before=before)
+    return x
 
 
 class _Located:

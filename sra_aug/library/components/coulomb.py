@@ -27,7 +27,7 @@ Stuck is neither. A stuck element's relative speed is frozen at the value it had
 locked, a rounding error of either sign: the latches keep that sign from counting as sliding,
 which is why the mode is memory and not a function of the current speed. ``mode``,
 ``startForward``, ``startBackward`` and ``locked`` are outputs as in MSL (``startForward``: the
-forward branch is taken but the speed is not yet positive).
+forward branch is taken from a speed of exactly zero).
 """
 
 from __future__ import annotations
@@ -61,18 +61,25 @@ def small_speed(name: str, unit: str) -> Parameter:
 
 def equations(s, *, v: ex.Expr, a: ex.Expr, f: ex.Expr, f0_max: ex.Expr,
               sliding: Callable[[ex.Expr], ex.Expr], v_small: ex.Expr,
-              free: ex.Expr | None = None) -> list[ex.Expr]:
+              free: ex.Expr | None = None, stops: tuple[ex.Expr, ex.Expr] | None = None) -> list[ex.Expr]:
     """The stuck/sliding equations of one element.
 
     ``v``, ``a``: relative speed and acceleration of the friction surfaces; ``f``: the friction
     force (torque) acting against ``v``; ``f0_max``: break-away force; ``sliding(x)``: the
     sliding force for speed x >= 0 (so ``-sliding(-v)`` backward); ``free``: condition of an
-    inactive element (no normal force), or None."""
+    inactive element (no normal force), or None; ``stops``: relations "at the upper stop" and
+    "at the lower stop" (MassWithStopAndFriction): no sliding into a stop that is reached."""
     sa = s.sa
     stuck_force = sa - f0_max if free is None else ex.ifelse(free, -1.0, sa - f0_max)
     stuck_back = -sa - f0_max if free is None else ex.ifelse(free, -1.0, -sa - f0_max)
-    fwd = ex.latch([stuck_force, v - v_small], [[-v, -a], -v - v_small])
-    bwd = ex.latch([stuck_back, -v - v_small], [[v, a], v - v_small])
+    set_f, reset_f = [stuck_force, v - v_small], [[-v, -a], -v - v_small]
+    set_b, reset_b = [stuck_back, -v - v_small], [[v, a], v - v_small]
+    if stops is not None:
+        at_max, at_min = (ex.ifelse(r, 1.0, -1.0) for r in stops)
+        set_f, reset_f = [[c, -at_max] for c in set_f], reset_f + [at_max]
+        set_b, reset_b = [[c, -at_min] for c in set_b], reset_b + [at_min]
+    fwd = ex.latch(set_f, reset_f)
+    bwd = ex.latch(set_b, reset_b)
     moving = ex.logical_or(fwd, bwd) if free is None else ex.logical_or(free, ex.logical_or(fwd, bwd))
     locked = ex.logical_not(moving)
     slide = ex.ifelse(fwd, sliding(v), ex.mul(-1.0, sliding(ex.mul(-1.0, v))))
@@ -81,14 +88,20 @@ def equations(s, *, v: ex.Expr, a: ex.Expr, f: ex.Expr, f0_max: ex.Expr,
     sliding_mode = ex.ifelse(ex.logical_and(fwd, ahead), FORWARD,
                              ex.ifelse(ex.logical_and(bwd, behind), BACKWARD, STUCK))
     mode = sliding_mode if free is None else ex.ifelse(free, FREE, sliding_mode)
+    # a start is the forward (backward) branch taken from rest: a speed of exactly zero (from the
+    # start values or a reinit), tested without a relation (no event of its own). A lock by an
+    # event leaves a frozen rounding error instead, so that a reversal through rest, which MSL
+    # takes within one event, shows no start either; MSL's starts last until the speed has left
+    # zero, a few nanoseconds, and so do these
+    at_rest = 1.0 - ex.absolute(ex.fn("sign", v))
     active = ex.TRUE if free is None else ex.logical_not(free)
     return [
         ex.ifelse(locked, a, sa),
         f - force,
         s.mode - mode,
         s.locked - ex.ifelse(locked, 1.0, 0.0),
-        s.startForward - ex.ifelse(ex.logical_and(active, ex.logical_and(fwd, ex.logical_not(ahead))), 1.0, 0.0),
-        s.startBackward - ex.ifelse(ex.logical_and(active, ex.logical_and(bwd, ex.logical_not(behind))), 1.0, 0.0),
+        s.startForward - ex.ifelse(ex.logical_and(active, fwd), at_rest, 0.0),
+        s.startBackward - ex.ifelse(ex.logical_and(active, bwd), at_rest, 0.0),
     ]
 
 

@@ -133,3 +133,45 @@ Rod = register(define(
     extends=(PartialRigid,),
     equations=lambda s: [s["flange_a.f"] + s["flange_b.f"]],
 ))
+
+
+def _mass_with_stop(s) -> list:
+    upper, lower = s.smax - s.L / 2.0, s.smin + s.L / 2.0
+    at_max, at_min = ex.rel(">=", s.s, upper), ex.rel(">=", lower, s.s)
+    stribeck = s.F_Stribeck * ex.exp(-s.fexp * ex.absolute(s.v))
+    return [
+        s.v - ex.der(s.s),
+        s.a - ex.der(s.v),
+        s["flange_a.f"] + s["flange_b.f"] - s.f - s.m * s.a,
+        s.stopped - ex.ifelse(at_min, -1.0, ex.ifelse(at_max, 1.0, 0.0)),
+        ex.reinit(at_max, s.s, upper), ex.reinit(at_max, s.v, 0.0),
+        ex.reinit(at_min, s.s, lower), ex.reinit(at_min, s.v, 0.0),
+    ] + coulomb.equations(s, v=s.v, a=s.a, f=s.f, f0_max=1.001 * (s.F_Coulomb + s.F_Stribeck), v_small=s.v_small,
+                          sliding=lambda x: s.F_prop * x + s.F_Coulomb + stribeck, stops=(at_max, at_min))
+
+
+MassWithStopAndFriction = register(define(
+    "translational.MassWithStopAndFriction",
+    "Sliding mass with hard stops and Stribeck friction against the fixed housing (MSL): m*a = flange_a.f + "
+    "flange_b.f - f, sliding friction f = F_prop*v + F_Coulomb + F_Stribeck*exp(-fexp*|v|) against v, "
+    "break-away 1.001*(F_Coulomb + F_Stribeck), exact stuck mode; where the body reaches smax - L/2 or "
+    "smin + L/2 it is set there at rest (a fully plastic impact) and does not slide into the stop.",
+    extends=(PartialRigid,),
+    parameters=(
+        Parameter("m", "kg", 1.0, "mass", min=0.0, min_inclusive=False),
+        Parameter("smax", "m", 25.0, "right stop for the right end of the body"),
+        Parameter("smin", "m", -25.0, "left stop for the left end of the body"),
+        Parameter("F_prop", "N.s/m", 1.0, "velocity dependent friction", min=0.0),
+        Parameter("F_Coulomb", "N", 5.0, "Coulomb friction force", min=0.0),
+        Parameter("F_Stribeck", "N", 10.0, "Stribeck effect: extra friction at rest", min=0.0),
+        Parameter("fexp", "s/m", 2.0, "exponential decay of the Stribeck effect", min=0.0),
+        coulomb.small_speed("v_small", "m/s"),
+    ),
+    variables=(
+        Variable("v", "m/s", "speed"),
+        Variable("a", "m/s2", "acceleration"),
+        Variable("f", "N", "friction force, against v"),
+        Variable("stopped", "", "-1 at the left stop, 1 at the right stop, else 0"),
+    ) + coulomb.variables("force", "N"),
+    equations=_mass_with_stop,
+))
