@@ -123,3 +123,23 @@ def test_rotational_friction_decelerates_at_its_torque_and_locks(name, params):
     t = res.time  # torque 2 N.m on 0.5 kg.m2: -4 rad/s2, at rest from t = 0.75 s
     assert res["wheel.w"] == pytest.approx(np.maximum(3.0 - 4.0 * t, 0.0), abs=1e-9)
     assert np.all(res["fric.mode"][t > 0.76] == 0.0)
+
+
+def test_a_one_way_clutch_overruns_freely_and_locks_when_the_input_catches_up():
+    """Input J1 from rest driven by T, load J2 overrunning at 5 rad/s, clutch open: no torque
+    until w1 reaches 5 at t* = 5*J1/T; then the freewheel locks and both accelerate at T/(J1 + J2)."""
+    J1, J2, T = 0.5, 1.5, 2.0
+    res = simulate(build({
+        "drive": ("rotational.ConstantTorque", {"tau": T}),
+        "inp": ("rotational.Inertia", {"J": J1}, {"phi": 0.0, "w": 0.0}),
+        "owc": ("rotational.OneWayClutch", {"fn_max": 100.0}),
+        "load": ("rotational.Inertia", {"J": J2}, {"phi": 0.0, "w": 5.0}),
+        "open": ("signal.Constant", {"k": 0.0}),
+    }, [["drive.flange", "inp.flange_a"], ["inp.flange_b", "owc.flange_a"], ["owc.flange_b", "load.flange_a"],
+        ["open.y", "owc.f_normalized"]], t_end=3.0, interval=0.01))
+    t, t_star = res.time, 5.0 * J1 / T
+    before, after = t < t_star - 1e-6, t > t_star + 1e-6
+    assert res["load.w"][before] == pytest.approx(np.full(before.sum(), 5.0))
+    assert res["inp.w"][before] == pytest.approx(T / J1 * t[before], abs=1e-7)
+    assert res["load.w"][after] == pytest.approx(5.0 + T / (J1 + J2) * (t[after] - t_star), abs=1e-6)
+    assert np.max(np.abs(res["owc.w_rel"][after])) < 1e-9 and np.all(res["owc.locked"][after] == 1.0)

@@ -189,3 +189,44 @@ def compliant_friction(n, relative, name: str, doc: str) -> ComponentType:
         + variables(n.flow_word, n.flow_unit),
         equations=lambda s: [s.a_rel - ex.der(s[vrel])] + _law(s, n, "mu", s[vrel], s.a_rel, s[n.flow]),
     ))
+
+
+def one_way_clutch(n, relative, name: str, doc: str) -> ComponentType:
+    """A freewheel in parallel with a clutch (MSL OneWayClutch): stuck wherever w_rel would turn
+    negative (the freewheel holds any backward torque), sliding forward against the clutch's
+    torque, which breaks away at peak*tau0 (at least (1 + 1e-4)*tau0, and 1e-4*mu0*cgeo*fn_max
+    with the clutch open). One latch, "sliding": set on a break-away or a speed above w_small,
+    reset where the element moves and accelerates backward (the freewheel catches it)."""
+    vrel, acc_unit, table = n.speed_rel, n.pos_unit + "/s2", "mu_pos"
+    ports, extra = _normal_force("mu")
+    eps0 = 1e-4  # MSL's relative hysteresis epsilon
+
+    def eqs(s):
+        v, a, sa, tau = s[vrel], s.a_rel, s.sa, s[n.flow]
+        free = ex.rel(">=", 0.0, s.f_normalized)
+        mu0 = s.table(table, 0.0)
+        tau0 = mu0 * s.cgeo * s.fn
+        tau0_max = ex.ifelse(free, eps0 * mu0 * s.cgeo * s.fn_max, ex.smax(s.peak, 1.0 + eps0) * tau0)
+        sliding = ex.latch([sa - tau0_max, v - s[n.speed + "_small"]], [[-v, -a]])
+        locked = ex.logical_not(sliding)
+        ahead = ex.rel(">", v, 0.0)
+        return [
+            s.a_rel - ex.der(v),
+            s.fn - ex.ifelse(free, 0.0, s.fn_max * s.f_normalized),
+            ex.ifelse(locked, a, sa),
+            tau - ex.ifelse(locked, sa, s.cgeo * s.fn * s.table(table, v)),
+            s.locked - ex.ifelse(locked, 1.0, 0.0),
+            s.stuck - ex.ifelse(ex.logical_or(locked, ex.logical_not(ahead)), 1.0, 0.0),
+            s.startForward - ex.ifelse(sliding, 1.0 - ex.absolute(ex.fn("sign", v)), 0.0),
+        ]
+
+    return register(define(
+        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu"),
+        variables=(Variable("a_rel", acc_unit, f"relative acceleration der({vrel})"),) + extra + (
+            Variable("sa", n.flow_unit, f"path parameter: the sticking {n.flow_word} while locked, 0 otherwise"),
+            Variable("locked", "", "1 while stuck and not starting to slide, else 0"),
+            Variable("stuck", "", "1 while w_rel = 0 (locked or starting to slide forward), else 0"),
+            Variable("startForward", "", "1 while forward sliding starts from rest, else 0"),
+        ),
+        equations=eqs,
+    ))

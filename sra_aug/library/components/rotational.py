@@ -128,3 +128,8 @@ Speed = mech.speed_source(NAMING, PartialOneFlange)
 Accelerate = mech.accelerate_source(NAMING, PartialOneFlange)
 QuadraticSpeedDependentTorque = mech.quadratic_effort(NAMING, PartialOneFlange)
 MultiSensor = mech.multi_sensor(NAMING, PartialTwoFlanges)
+OneWayClutch = coulomb.one_way_clutch(
+    NAMING, PartialCompliantWithRelativeStates, "OneWayClutch",
+    "Freewheel in parallel with a clutch (MSL OneWayClutch): w_rel >= 0 always, stuck (a_rel = 0) whatever "
+    "backward torque acts; forward it slides against cgeo*fn*mu_pos(w_rel), fn = fn_max*f_normalized "
+    "(0 while f_normalized <= 0), and breaks away at max(peak, 1.0001)*cgeo*fn*mu_pos(0).")
