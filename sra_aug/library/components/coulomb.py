@@ -113,17 +113,18 @@ def _char(n, kind: str) -> tuple[str, str]:
     return ("mu_pos" if kind == "mu" else n.flow + "_pos"), n.flow + "0"
 
 
-def _characteristic(n, kind: str) -> tuple[Parameter, ...]:
-    """The friction characteristic's parameters: a force table or friction coefficients."""
+def _characteristic(n, kind: str, speed: str) -> tuple[Parameter, ...]:
+    """The friction characteristic's parameters: a force table or friction coefficients over
+    the sliding speed (named ``speed``)."""
     table, _ = _char(n, kind)
     if kind == "mu":
-        chars = (Parameter("mu_pos", "", ((0.0, 0.5),), f"rows ({n.speed_rel} [{n.speed_unit}] >= 0, sliding friction "
+        chars = (Parameter("mu_pos", "", ((0.0, 0.5),), f"rows ({speed} [{n.speed_unit}] >= 0, sliding friction "
                            "coefficient mu)", faultable=False, kind="table"),
                  Parameter("peak", "", 1.0, "break-away peak: mu0_max = peak*mu_pos(0)", min=1.0),
                  Parameter("cgeo", "", 1.0, "geometry constant: friction force (torque) = cgeo*mu*fn", min=0.0),
                  Parameter("fn_max", "N", 1.0, "maximum normal force (fn = fn_max*f_normalized)", min=0.0))
     else:
-        chars = (Parameter(table, "", ((0.0, 1.0),), f"rows ({n.speed} [{n.speed_unit}] >= 0, sliding {n.flow_word} "
+        chars = (Parameter(table, "", ((0.0, 1.0),), f"rows ({speed} [{n.speed_unit}] >= 0, sliding {n.flow_word} "
                            f"[{n.flow_unit}])", faultable=False, kind="table"),
                  Parameter("peak", "", 1.0, f"break-away peak: {n.flow}0_max = peak*{table}(0)", min=1.0))
     return chars + (small_speed(n.speed + "_small", n.speed_unit),)
@@ -168,7 +169,7 @@ def rigid_friction(n, two, name: str, doc: str, kind: str) -> ComponentType:
         ] + _law(s, n, kind, s[v], s.a, s[f])
 
     return register(define(
-        n.name(name), doc, extends=(two,), ports=ports, parameters=_characteristic(n, kind),
+        n.name(name), doc, extends=(two,), ports=ports, parameters=_characteristic(n, kind, v),
         variables=(Variable(p, n.pos_unit, f"{n.pos_word} of both flanges"),
                    Variable(v, n.speed_unit, f"{n.speed_word} of both flanges"),
                    Variable("a", acc_unit, "acceleration of both flanges"),
@@ -184,7 +185,7 @@ def compliant_friction(n, relative, name: str, doc: str) -> ComponentType:
     vrel, acc_unit = n.speed_rel, n.pos_unit + "/s2"
     ports, extra = _normal_force("mu")
     return register(define(
-        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu"),
+        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu", n.speed_rel),
         variables=(Variable("a_rel", acc_unit, f"relative acceleration der({vrel})"),) + extra
         + variables(n.flow_word, n.flow_unit),
         equations=lambda s: [s.a_rel - ex.der(s[vrel])] + _law(s, n, "mu", s[vrel], s.a_rel, s[n.flow]),
@@ -221,7 +222,7 @@ def one_way_clutch(n, relative, name: str, doc: str) -> ComponentType:
         ]
 
     return register(define(
-        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu"),
+        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu", n.speed_rel),
         variables=(Variable("a_rel", acc_unit, f"relative acceleration der({vrel})"),) + extra + (
             Variable("sa", n.flow_unit, f"path parameter: the sticking {n.flow_word} while locked, 0 otherwise"),
             Variable("locked", "", "1 while stuck and not starting to slide, else 0"),
