@@ -149,7 +149,7 @@ def test_numbers_beyond_the_float_range_are_refused(tmp_path, value):
 def test_an_integer_parameter_beyond_the_float_range_is_refused(tmp_path):
     bad = RC.replace('{name: G, type: electrical.Ground}',
                      '{name: G, type: electrical.Ground}\n  - {name: B, type: rotational.RegularisedBrake, params: {nSurfaces: 0x' + 'f' * 400 + '}}')
-    assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 7, 59, "parameter 'nSurfaces': integer out of range")
+    assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 7, 70, "parameter 'nSurfaces': integer out of range")
 
 
 def test_a_table_entry_beyond_the_float_range_is_refused(tmp_path):
