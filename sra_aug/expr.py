@@ -661,6 +661,21 @@ def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict |
     return out
 
 
+def replace_nodes(e: Expr, mapping: Mapping[Expr, Expr], memo: dict) -> Expr:
+    """e with the nodes that are keys of mapping replaced (any kind of node, not only symbols:
+    the compiler turns relations into mode symbols); ``memo`` is shared over many expressions."""
+    if e in memo:
+        return memo[e]
+    for node in topological([e], memo):
+        if node in mapping:
+            memo[node] = mapping[node]
+            continue
+        cs = children(node)
+        new = [memo[c] for c in cs]
+        memo[node] = node if all(a is b for a, b in zip(new, cs)) else rebuild(node, new)
+    return memo[e]
+
+
 def subs(e: Expr, mapping: Mapping[Expr, Expr]) -> Expr:
     return substitute([e], mapping)[0]
 

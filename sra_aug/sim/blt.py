@@ -165,17 +165,7 @@ def _hide_latches(es, vset) -> tuple[list, dict]:
         return list(es), {}
     place = {n: ex.sym(f"__latch.{i}") for i, n in enumerate(found)}
     memo: dict = {}
-    out = []
-    for e in es:
-        for node in ex.topological([e], memo):
-            if node in place:
-                memo[node] = place[node]
-                continue
-            cs = ex.children(node)
-            new = [memo[c] for c in cs]
-            memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
-        out.append(memo[e])
-    return out, {v: k for k, v in place.items()}
+    return [ex.replace_nodes(e, place, memo) for e in es], {v: k for k, v in place.items()}
 
 
 def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:

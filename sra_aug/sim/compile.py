@@ -279,16 +279,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
 
 def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
     """e with the nodes that are keys of mapping replaced (any kind of node, not only symbols)."""
-    if e in memo:
-        return memo[e]
-    for node in ex.topological([e], memo):
-        if node in mapping:
-            memo[node] = mapping[node]
-            continue
-        cs = ex.children(node)
-        new = [memo[c] for c in cs]
-        memo[node] = node if all(a is b for a, b in zip(new, cs)) else ex.rebuild(node, new)
-    return memo[e]
+    return ex.replace_nodes(e, mapping, memo)
 
 
 def _reinits(flat: FlatSystem, table: AliasTable, sidx: dict) -> tuple[list, list[int], list]:
