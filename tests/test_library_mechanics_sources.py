@@ -115,3 +115,19 @@ def test_a_mass_hits_its_stop_comes_to_rest_there_and_leaves_when_pulled_back():
     after = res.time > hits[0] + 1e-9
     assert np.all(res["slider.s"][after] == 1.0) and np.all(res["slider.v"][after] == 0.0)
     assert np.all(res["slider.stopped"][after] == 1.0) and np.all(res["slider.mode"][after] == 0.0)
+
+
+def test_move_follows_its_position_signal_and_reports_the_given_derivatives():
+    w = 2 * math.pi
+    res = simulate(build({
+        "src": ("translational.Move",),
+        "body": ("translational.Mass", {"m": 2.0}),
+        "pos": ("signal.Sine", {"amplitude": 0.2, "f": 1.0}),
+        "vel": ("signal.Sine", {"amplitude": 0.2 * w, "f": 1.0, "phase": math.pi / 2}),
+        "acc": ("signal.Sine", {"amplitude": -0.2 * w * w, "f": 1.0}),
+    }, [["src.flange", "body.flange_a"], ["pos.y", "src.u1"], ["vel.y", "src.u2"], ["acc.y", "src.u3"]],
+        t_end=1.0, interval=0.01))
+    t = res.time
+    assert res["body.s"] == pytest.approx(0.2 * np.sin(w * t), abs=1e-9)
+    assert res["body.v"] == pytest.approx(res["src.v"], abs=1e-6)  # the differentiated u1 agrees with u2
+    assert res["src.a"] == pytest.approx(-0.2 * w * w * np.sin(w * t), abs=1e-9)

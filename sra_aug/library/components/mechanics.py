@@ -329,6 +329,24 @@ def accelerate_source(n: Naming, one: ComponentType) -> ComponentType:
     ))
 
 
+def move_source(n: Naming, one: ComponentType) -> ComponentType:
+    """Flange moved by a position, speed and acceleration signal (MSL Move, u[3] as u1, u2, u3)."""
+    p, v = n.pos, n.speed
+    return register(define(
+        n.name("Move"),
+        f"Flange moved to the {n.pos_word} u1 [{n.pos_unit}] exactly; u2 and u3 are its {n.speed_word} and "
+        f"acceleration (MSL's u[2], u[3], which MSL uses as the derivatives of u[1]; here u1 is differentiated "
+        f"where the model needs it, so the three must agree), reported as {v} and a.",
+        extends=(one,),
+        ports=(Port("u1", "signal", f"{n.pos_word} [{n.pos_unit}]", causality="input"),
+               Port("u2", "signal", f"{n.speed_word} [{n.speed_unit}]", causality="input"),
+               Port("u3", "signal", f"acceleration [{n.pos_unit}/s2]", causality="input")),
+        variables=_motion_vars(n, " as given by the signals"),
+        equations=lambda s: [s[f"flange.{p}"] - s[p], s[p] - s.u1, s[v] - s.u2, s.a - s.u3],
+        tags=("source",),
+    ))
+
+
 def quadratic_effort(n: Naming, one: ComponentType) -> ComponentType:
     """Force (torque) growing with the square of the speed (MSL QuadraticSpeedDependentForce/Torque).
 

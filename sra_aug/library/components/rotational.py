@@ -126,6 +126,7 @@ Clutch = coulomb.compliant_friction(
 Position = mech.position_source(NAMING, PartialOneFlange)
 Speed = mech.speed_source(NAMING, PartialOneFlange)
 Accelerate = mech.accelerate_source(NAMING, PartialOneFlange)
+Move = mech.move_source(NAMING, PartialOneFlange)
 QuadraticSpeedDependentTorque = mech.quadratic_effort(NAMING, PartialOneFlange)
 MultiSensor = mech.multi_sensor(NAMING, PartialTwoFlanges)
 OneWayClutch = coulomb.one_way_clutch(

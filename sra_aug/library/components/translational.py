@@ -121,6 +121,7 @@ Brake = coulomb.rigid_friction(
 Position = mech.position_source(NAMING, PartialOneFlange)
 Speed = mech.speed_source(NAMING, PartialOneFlange)
 Accelerate = mech.accelerate_source(NAMING, PartialOneFlange)
+Move = mech.move_source(NAMING, PartialOneFlange)
 QuadraticSpeedDependentForce = mech.quadratic_effort(NAMING, PartialOneFlange)
 MultiSensor = mech.multi_sensor(NAMING, PartialTwoFlanges)
 AccSensor = mech.acc_sensor(NAMING, PartialOneFlange)
