@@ -1,6 +1,6 @@
 """A latch (a relation with memory, ``expr.latch``) in the compiled model: it sets where its set
-condition holds, resets where its reset condition holds and holds in between, in the single
-run and in the batched integrator alike."""
+condition holds, resets where its reset condition holds and holds in between; batched runs of
+a model with latches take the single-run path and agree with it."""
 
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ def test_latch_holds_between_its_conditions():
     assert switches == pytest.approx([1 / 12, 7 / 12, 13 / 12, 19 / 12], abs=1e-7)
 
 
-def test_latch_in_the_batched_integrator():
+def test_a_batch_of_a_latched_model_runs_singly_and_agrees():
     compiled = compile_model(model([comp("L", Latch)], [], t_end=2.0, interval=0.01, max_step=0.05))
     for res in simulate_batch(compiled, [None, None], t_end=2.0, outputs=["L.y"]):
         t, y = res.time, res["L.y"]

@@ -85,7 +85,7 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
 
 
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result]:
-    if s.init != "steady" and len(st.states) and not st.reinit_relations:
+    if s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
@@ -93,7 +93,9 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result
             failed = batch.failed
         except BlockFailure:
             batch, failed = None, np.ones(P.shape[1], dtype=bool)
-    else:  # steady-state initialisation, state-free models and event actions (reinit): the single-run path
+    else:  # steady-state initialisation, state-free models, event actions (reinit) and latches (exact
+        # friction: its event iteration needs the single run's, which keeps a mode whose crossing
+        # function did not move; the lock-step one re-decides every relation): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
     out = []
     for b in range(P.shape[1]):
@@ -130,7 +132,6 @@ class _Batch:
         self.x = self._rows(f["initial"](P, tb), self.n, (self.B,))
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
         self.ops_gt = np.array([st.rel_ops[k] == ">" for k in st.state_relations], dtype=bool)
-        self.ops_latch = np.array([st.rel_ops[k] == "latch" for k in st.state_relations], dtype=bool)
         self._time_events()
         self.failed = singular.any(axis=0)
         self.done = np.zeros(self.B, dtype=bool)
@@ -201,9 +202,7 @@ class _Batch:
             return
         for round_ in range(EVENT_ROUNDS):
             g = self.crossings(idx, self.t[idx], self.x[:, idx], self.m[:, idx])
-            held = self.m[sr][:, idx]
             want = np.where(self.ops_gt[:, None], g > 0, g >= 0)
-            want = np.where(self.ops_latch[:, None], np.where(held, g >= 0, g > 0), want)
             change = want != self.m[sr][:, idx]
             if skip is not None:
                 change &= ~skip
