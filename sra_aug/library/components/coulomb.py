@@ -47,8 +47,8 @@ def variables(force_word: str, force_unit: str) -> tuple[Variable, ...]:
         Variable("sa", force_unit, f"path parameter: the sticking {force_word} while locked, 0 otherwise"),
         Variable("mode", "", "mode of friction: -1 backward sliding, 0 stuck, 1 forward sliding, 2 free"),
         Variable("locked", "", "1 while stuck, else 0"),
-        Variable("startForward", "", "1 while forward sliding starts (speed not yet positive), else 0"),
-        Variable("startBackward", "", "1 while backward sliding starts (speed not yet negative), else 0"),
+        Variable("startForward", "", "1 while forward sliding starts from a speed of exactly 0, else 0"),
+        Variable("startBackward", "", "1 while backward sliding starts from a speed of exactly 0, else 0"),
     )
 
 
@@ -108,15 +108,15 @@ def equations(s, *, v: ex.Expr, a: ex.Expr, f: ex.Expr, f0_max: ex.Expr,
 # ----------------------------------------------------------------------------------------
 # the element types, for either domain (names and units from a mechanics.Naming)
 
-def _char(n, kind: str) -> tuple[str, str]:
-    """(table name, f0 name) of the characteristic: f_pos/f0 or tau_pos/tau0, mu_pos for brakes."""
-    return ("mu_pos" if kind == "mu" else n.flow + "_pos"), n.flow + "0"
+def _table(n, kind: str) -> str:
+    """The characteristic's table: mu_pos for brakes and clutches, else f_pos or tau_pos."""
+    return "mu_pos" if kind == "mu" else n.flow + "_pos"
 
 
 def _characteristic(n, kind: str, speed: str) -> tuple[Parameter, ...]:
     """The friction characteristic's parameters: a force table or friction coefficients over
     the sliding speed (named ``speed``)."""
-    table, _ = _char(n, kind)
+    table = _table(n, kind)
     if kind == "mu":
         chars = (Parameter("mu_pos", "", ((0.0, 0.5),), f"rows ({speed} [{n.speed_unit}] >= 0, sliding friction "
                            "coefficient mu)", faultable=False, kind="table"),
@@ -132,7 +132,7 @@ def _characteristic(n, kind: str, speed: str) -> tuple[Parameter, ...]:
 
 def _law(s, n, kind: str, v: ex.Expr, a: ex.Expr, f: ex.Expr) -> list[ex.Expr]:
     """Normal force and characteristic of a friction element, then the stuck/sliding equations."""
-    table, _ = _char(n, kind)
+    table = _table(n, kind)
     if kind == "mu":
         fn = s.fn
         out = [fn - s.fn_max * s.f_normalized]
