@@ -34,14 +34,12 @@ SIMULTANEOUS_ROUNDS = 2
 VIOLATION_TOLERANCE = 1e-6
 
 
-def side_of(op: str, g, held):
+def side_of(op: str, g: float, held: bool) -> bool:
     """The mode a relation with operator op ('>', '>=', 'latch') wants where its crossing
-    function is g, ``held`` its current mode (numpy arrays broadcast)."""
-    if op == ">":
-        return g > 0
-    if op == ">=":
-        return g >= 0
-    return np.where(held, g >= 0, g > 0) if isinstance(g, np.ndarray) else (g >= 0 if held else g > 0)
+    function is g, ``held`` its current mode (a true latch stays true at g = 0)."""
+    if op == ">" or (op == "latch" and not held):
+        return bool(g > 0)
+    return bool(g >= 0)
 
 
 @dataclass
