@@ -1,5 +1,5 @@
-"""MSL v4.0.0 mechanics examples, translated by hand into netlists (tests/data/msl/), simulate
-inside the csv-compare tube (2e-3 of the time span and of each signal's range) of the official
+"""MSL v4.0.0 mechanics examples, translated by hand into netlists (tests/data/msl/mechanics/),
+simulate inside the csv-compare tube (2e-3 of the time span and of each signal's range) of the official
 reference results (modelica/MAP-LIB_ReferenceResults) on every signal of their
 comparisonSignals.txt, the friction elements' Integer/Boolean mode signals included.
 
@@ -17,7 +17,7 @@ from sra_aug.scenario import run
 from sra_aug.sim.compare import compare
 from sra_aug.sim.result import read_result
 
-DATA = Path(__file__).parent / "data" / "msl"
+DATA = Path(__file__).parent / "data" / "msl" / "mechanics"
 EXAMPLES = sorted(p.stem for p in DATA.glob("*.yaml"))
 
 

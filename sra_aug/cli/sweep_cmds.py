@@ -7,15 +7,15 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, print_json
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError
 
 
-def _load_model(path: Path):
+def _load_model(path: Path, model_class: str | None = None):
     from sra_aug.netlist.io import load
     from sra_aug.sweep.evaluate import NetlistModel
 
-    return NetlistModel(load(path))
+    return NetlistModel(load(path, model_class))
 
 
 def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
@@ -97,6 +97,7 @@ def sweep(
     yes: bool = typer.Option(False, "--yes", "-y", help="Run a plan larger than --limit."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or messages."),
     json_out: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
+    model_class: str = MODEL_CLASS,
 ) -> None:
     """Run a fault sweep and write a Figure-17-like table: one row per scenario.
 
@@ -115,7 +116,7 @@ def sweep(
         raise InputError(f"--batch must be 0 (off) or a chunk size, got {batch}")
     if out.suffix not in (".csv", ".parquet"):
         raise InputError(f"--out {out}: the table is .csv or .parquet")
-    smodel = _load_model(model)
+    smodel = _load_model(model, model_class)
     if batch:
         from sra_aug.sweep.evaluate import NetlistModel
 
@@ -288,6 +289,14 @@ def report(
     Example: sra report sweep.csv --nominal examples/models/drivetrain_brake.yaml -o report.html
     """
     from sra_aug.netlist.atomic import atomic_write_text
+
+    atomic_write_text(out, report_page(sweep_table, nominal))
+    eprint(f"report -> {out}")
+
+
+def report_page(sweep_table: Path, nominal: Path | None = None) -> str:
+    """The `sra report` page of a sweep table: plots, thresholds, FMEA draft, table, and with
+    ``nominal`` the model diff (also served by `sra studio`)."""
     from sra_aug.report.fmea import fmea_lines
     from sra_aug.report.html import html_report
     from sra_aug.report.plots import figure_bytes, sweep_figures
@@ -310,7 +319,7 @@ def report(
             f"<figcaption>before</figcaption></figure><figure style='flex:1 1 500px'>{after}"
             f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(build_diff(nom, aug))}"
         )
-    page = html_report(
+    return html_report(
         f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
         table,
         manifest,
@@ -319,8 +328,6 @@ def report(
         fmea=fmea_lines(table, manifest.get("model", {}).get("faults")),
         diff_html=diff_html,
     )
-    atomic_write_text(out, page)
-    eprint(f"report -> {out}")
 
 
 @app.command()

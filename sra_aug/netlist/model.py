@@ -153,13 +153,43 @@ class Requirement(_Strict):
 class Subsystem(_Strict):
     """An included model file; its components appear as ``<name>.<component>``.
 
-    ``expose`` maps a port name of this subsystem to an inner port reference.
+    ``expose`` maps a port name of this subsystem to an inner port reference; ``model`` picks
+    the class of a Modelica file (a composed model of an imported source).
     """
 
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
     file: str
+    model: str | None = None  # the class to read when the file is Modelica source
     params: dict[str, ParamValue] = Field(default_factory=dict)
     expose: dict[str, str] = Field(default_factory=dict)
+
+
+class TypeParameter(_Strict):
+    """A parameter of a user-defined type: its SI unit ('' dimensionless) and default value."""
+
+    unit: str = ""
+    default: Union[float, int, str, None] = None
+    doc: str | None = None
+
+
+class TypeVariable(_Strict):
+    """A variable of a user-defined type: its SI unit and default start value."""
+
+    unit: str = ""
+    start: float = 0.0
+    doc: str | None = None
+
+
+class UserType(_Strict):
+    """A component type declared by the model: a library partial it extends, parameters,
+    variables and equations ``lhs = rhs`` in the equation language (docs/user-types.md)."""
+
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    extends: str
+    doc: str | None = None
+    parameters: dict[str, TypeParameter] = Field(default_factory=dict)
+    variables: dict[str, TypeVariable] = Field(default_factory=dict)
+    equations: list[str] = Field(default_factory=list)
 
 
 class Change(_Strict):
@@ -178,6 +208,7 @@ class Netlist(_Strict):
     sra: int
     model: str
     description: str | None = None
+    types: list[UserType] = Field(default_factory=list)
     components: list[Component] = Field(default_factory=list)
     connections: list[list[str]] = Field(default_factory=list)
     outputs: list[str] = Field(default_factory=list)
