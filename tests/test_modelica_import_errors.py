@@ -24,8 +24,8 @@ CASES = {
     "unknown class": ("model M\n  Rotational.Components.Inertia j;  // <-\nend M;\n", "unsupported: unknown class"),
     "unknown MSL class": (f"model M\n  {ROT}.Components.Nope j;  // <-\nend M;\n",
                           "unsupported: class Modelica.Mechanics.Rotational.Components.Nope"),
-    "MSL class sra lacks": (f"model M\n  {ROT}.Components.Clutch c;  // <-\nend M;\n",
-                            "unsupported: class Modelica.Mechanics.Rotational.Components.Clutch"),
+    "MSL class sra lacks": (f"model M\n  {ROT}.Components.LossyGear c;  // <-\nend M;\n",
+                            "unsupported: class Modelica.Mechanics.Rotational.Components.LossyGear"),
     "algorithm section": ("model M  // <-\n  Real x;\nalgorithm\n  x := 1;\nend M;\n", "unsupported: algorithm"),
     "when clause": (f"model M\n  {ROT}.Components.Inertia j;\nequation\n  when time > 1 then  // <-\n"
                     "  end when;\nend M;\n", "unsupported: when clause"),

@@ -30,6 +30,17 @@ def test_example_inside_reference_tube(example):
     assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
 
 
+@pytest.mark.parametrize("example", sorted(p.stem for p in DATA.glob("*.mo")))
+def test_original_source_imports_and_lands_inside_the_same_tube(example):
+    """Where the Modelica reader takes the original MSL source (copied unchanged beside the
+    netlist), the imported model lands in the tube too."""
+    reference = read_result(DATA / f"{example}.csv")
+    signals = [n for n in reference.names if n != "time"]
+    result = run(load(DATA / f"{example}.mo"), {}, outputs=signals)
+    outside = [d for d in compare(reference, result, tol=2e-3, names=signals) if not d.inside]
+    assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
+
+
 def test_every_example_has_its_reference():
     assert len(EXAMPLES) >= 11
     for example in EXAMPLES:
