@@ -11,11 +11,12 @@ from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError
 
 
-def _load_model(path: Path, model_class: str | None = None):
+def _load_model(path: Path, model_class: str | None = None, batch: bool = False, time_limit: float | None = None):
     from sra_aug.netlist.io import load
-    from sra_aug.sweep.evaluate import NetlistModel
+    from sra_aug.sweep.evaluate import DEFAULT_TIME_LIMIT, NetlistModel
 
-    return NetlistModel(load(path, model_class))
+    return NetlistModel(load(path, model_class), batch=batch,
+                        time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)
 
 
 def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
@@ -94,6 +95,7 @@ def sweep(
     tol: float = typer.Option(0.01, "--tol", help="Intensity tolerance of the threshold search."),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted sweep: compute only the missing scenarios."),
     limit: int = typer.Option(2000, "--limit", help="Plans larger than this need --yes."),
+    time_limit: float = typer.Option(None, "--time-limit", help="Wall-time limit of one scenario in seconds (default 600); a scenario over it is a failed row. Not applied on a Dask cluster."),
     yes: bool = typer.Option(False, "--yes", "-y", help="Run a plan larger than --limit."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar or messages."),
     json_out: bool = typer.Option(False, "--json", help="Print a JSON summary on stdout."),
@@ -104,9 +106,13 @@ def sweep(
     Example: sra sweep aug.yaml --fault sticking1=0:1:0.1 --fault R1.open.active --threshold -o sweep.csv
 
     Batched: sra sweep aug.yaml --fault sticking1=0:1:0.001 --batch 250 -o sweep.csv
+
+    Exit status: 0 every scenario ran; 3 some scenarios failed (rows with status `failed`, the
+    count on stderr); 2 bad input (nothing written). A violated requirement is a result, not an
+    error: it is in the table and does not change the exit status (use `sra check` for that).
     """
     from sra_aug.sweep.execute import run_sweep
-    from sra_aug.sweep.plan import check_axes, make_plan
+    from sra_aug.sweep.plan import check_axes, check_plan_size, make_plan, plan_size
 
     if tol <= 0:
         raise InputError(f"--tol must be positive, got {tol}")
@@ -116,28 +122,28 @@ def sweep(
         raise InputError(f"--batch must be 0 (off) or a chunk size, got {batch}")
     if out.suffix not in (".csv", ".parquet"):
         raise InputError(f"--out {out}: the table is .csv or .parquet")
-    smodel = _load_model(model, model_class)
-    if batch:
-        from sra_aug.sweep.evaluate import NetlistModel
-
-        smodel = NetlistModel(smodel.netlist, batch=True)
+    if time_limit is not None and not time_limit > 0:
+        raise InputError(f"--time-limit must be a positive number of seconds, got {time_limit}")
+    smodel = _load_model(model, model_class, batch=bool(batch), time_limit=time_limit)
     axes, args = _axes_for(smodel, fault, plan_file)
     check_axes(axes, smodel.faults())
     # options given on the command line win over the plan file's
     options = {"mode": mode, "samples": samples, "seed": seed, "method": method}
     args.update({k: v for k, v in options.items() if v is not None})
-    plan = make_plan(axes, **args)
-    size = len(plan.scenarios)
-    extra = " (first stage; pairs follow)" if plan.mode == "pruned-pairs" else ""
+    # counted before it is built: a plan too large is refused at once, not after gigabytes
+    size, plan_mode = plan_size(axes, **args), args.get("mode", "one-at-a-time")
+    extra = " (first stage; pairs follow)" if plan_mode == "pruned-pairs" else ""
     extra += " plus the threshold search" if threshold else ""
     if not quiet:
-        eprint(f"plan: {plan.mode}, {len(axes)} faults, {size} scenarios{extra}")
-    if size > limit and not yes:
-        raise InputError(f"the plan has {size} scenarios, over --limit {limit}: add --yes to run it")
+        eprint(f"plan: {plan_mode}, {len(axes)} faults, {size} scenarios{extra}")
+    check_plan_size(size, limit, yes)
+    smodel.check_setup({a.column: True if a.quantity == "active" else max(a.values) for a in axes})
+    plan = make_plan(axes, **args)
     if scheduler:
         from sra_aug.sweep.runner_dask import DaskRunner
 
         runner = DaskRunner(scheduler, chunk_size=batch or chunk)
+        runner.client()  # a bad address is refused here, before any file is written
     else:
         from sra_aug.sweep.runner_local import LocalRunner
 
@@ -169,6 +175,9 @@ def sweep(
                 "thresholds": [t.__dict__ for t in result.thresholds],
             }
         )
+    if result.failed:
+        eprint(f"{result.failed} of {len(result.rows)} scenarios failed (status 'failed' in {out}; the reason column says why)")
+        raise typer.Exit(3)
 
 
 def _read_sweep(path: Path):
@@ -237,6 +246,7 @@ def plot(
         overlay_figure,
         save_figure,
         scenario_label,
+        signal_units,
         sweep_figures,
         trajectory_data,
         trajectory_figure,
@@ -259,7 +269,8 @@ def plot(
         smodel, nominal, runs, by_id = _resimulate(sweep_table, table, manifest, scenarios)
         if signals:
             names = _signal_names(signals, "--signals", nominal)
-            figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names)))
+            units = signal_units(smodel.netlist, names)
+            figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names, units)))
         if trajectory:
             names = _signal_names(trajectory, "--trajectory", nominal)
             cones = cones_of(smodel.netlist)

@@ -8,6 +8,7 @@ start values are runtime inputs (the ``p`` vector) of the generated functions.
 from __future__ import annotations
 
 import gc
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -90,12 +91,38 @@ def compile_model(model, outputs: list[str] | None = None):
         gc.disable()
         try:
             st = build_structure(model, outputs, h)
+        except ModelStructureError as err:
+            raise located(err, model) from None
         finally:
             if enabled:
                 gc.enable()
         _CACHE[h] = st
     flat_values = _values(model)
     return CompiledModel(st, model, flat_values, cache_hit=hit)
+
+
+_NAMED = re.compile(r"component '([^']+)'")
+#: port references in "node A.p, B.n" and "port C1.n": their components are involved too
+_REFS = re.compile(r"\b(?:node|port) ((?:[\w.\[\]]+\.\w+)(?:, [\w.\[\]]+\.\w+)*)")
+
+
+def located(err: ModelStructureError, model: ResolvedModel) -> ModelStructureError:
+    """The error with the components it names and their file positions, positioned at the first.
+
+    The compiler's messages name components as ``component 'X'`` (followed here by ``at
+    file:line:col``) and nodes and ports by port references (their components are listed with
+    their positions at the end). Positions are looked up here, at the error, not for every model."""
+    named = _NAMED.findall(err.message)
+    refs = [ref.rsplit(".", 1)[0] for m in _REFS.findall(err.message) for ref in m.split(", ")]
+    where = {n: model.position(n) for n in dict.fromkeys(named + refs)}
+    where = {n: pos for n, pos in where.items() if pos is not None}
+    if not where:
+        return err
+    text = _NAMED.sub(lambda m: f"{m.group(0)} at {where[m.group(1)]}" if m.group(1) in where else m.group(0), err.message)
+    rest = [n for n in where if n not in named]
+    if rest:
+        text += "; components involved: " + ", ".join(f"'{n}' at {where[n]}" for n in rest)
+    return ModelStructureError(text, err.pos or next(iter(where.values())))
 
 
 def _values(model: ResolvedModel) -> dict[str, object]:
@@ -151,7 +178,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
                                       f"no equation determines {describe(name)}")
 
     is_known = lambda s: s is ex.TIME or flat.is_parameter(s) or s in state_set  # noqa: E731
-    blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known)
+    blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known, flat.is_parameter)
     t3 = _time.perf_counter()
 
     # names in generated code
@@ -263,7 +290,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
             "blt": lambda: _with_relations(_blocks_text(blocks, states), rels),
         },
         source=source, fns=fns, n_newton=len(newton_blocks),
-        newton_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in newton_blocks],
+        newton_info=[_loop_info(b, flat) for b in newton_blocks],
         newton_start_params=newton_starts,
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
@@ -386,6 +413,14 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
     return out
 
 
+def _loop_info(b: Newton, flat: FlatSystem) -> str:
+    """A nonlinear loop for messages: its unknowns | its residual equations | the components of
+    its unknowns."""
+    owners = dict.fromkeys(flat.variables.get(v.args[0], "") for v in b.vars)
+    return (", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins)
+            + " | components " + ", ".join(f"'{c}'" for c in owners if c))
+
+
 #: units of source parameters that set no magnitude (timing, frequency, phase, an absolute temperature)
 _NOT_MAGNITUDE = ("s", "Hz", "rad", "K")
 
@@ -405,20 +440,26 @@ def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
 
 
 def _start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
-    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it."""
-    targets = list(states) + [z for b in blocks if isinstance(b, Newton) for z in b.torn]
+    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it.
+
+    A tearing variable's start is only Newton's first guess: there a component's own variable
+    (a diode's T_heatPort, 293.15 K) is preferred to a port variable aliased to it (0 K)."""
+    torn = [z for b in blocks if isinstance(b, Newton) for z in b.torn]
     by_root: dict[tuple[str, int], list[str]] = {}
     for name in flat.variables:
         link = table.find(name)
         by_root.setdefault((link.root, link.shift), []).append(name)
+    own = set(flat.component_vars)
     out = {}
-    for s in targets:
+    for k, s in enumerate(list(states) + torn):
         cands = by_root.get((s.args[0], s.args[1]), [])
         if not cands:
             continue
+        guess = k >= len(states)
 
         def rank(n: str):
-            return (n not in flat.start_fixed, n not in flat.start_given, n != s.args[0], n.count("."))
+            return (n not in flat.start_fixed, n not in flat.start_given, guess and n not in own, n != s.args[0],
+                    n.count("."))
         out[ex.to_str(s)] = min(cands, key=rank) + ".start"
     return out
 
