@@ -1,5 +1,5 @@
-"""MSL v4.0.0 mechanics examples, translated by hand into netlists (tests/data/msl/), simulate
-inside the csv-compare tube (2e-3 of the time span and of each signal's range) of the official
+"""MSL v4.0.0 mechanics examples, translated by hand into netlists (tests/data/msl/mechanics/),
+simulate inside the csv-compare tube (2e-3 of the time span and of each signal's range) of the official
 reference results (modelica/MAP-LIB_ReferenceResults) on every signal of their
 comparisonSignals.txt, the friction elements' Integer/Boolean mode signals included.
 
@@ -17,7 +17,7 @@ from sra_aug.scenario import run
 from sra_aug.sim.compare import compare
 from sra_aug.sim.result import read_result
 
-DATA = Path(__file__).parent / "data" / "msl"
+DATA = Path(__file__).parent / "data" / "msl" / "mechanics"
 EXAMPLES = sorted(p.stem for p in DATA.glob("*.yaml"))
 
 
@@ -26,6 +26,17 @@ def test_example_inside_reference_tube(example):
     reference = read_result(DATA / f"{example}.csv")
     signals = [n for n in reference.names if n != "time"]
     result = run(load(DATA / f"{example}.yaml"), {}, outputs=signals)
+    outside = [d for d in compare(reference, result, tol=2e-3, names=signals) if not d.inside]
+    assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
+
+
+@pytest.mark.parametrize("example", sorted(p.stem for p in DATA.glob("*.mo")))
+def test_original_source_imports_and_lands_inside_the_same_tube(example):
+    """Where the Modelica reader takes the original MSL source (copied unchanged beside the
+    netlist), the imported model lands in the tube too."""
+    reference = read_result(DATA / f"{example}.csv")
+    signals = [n for n in reference.names if n != "time"]
+    result = run(load(DATA / f"{example}.mo"), {}, outputs=signals)
     outside = [d for d in compare(reference, result, tol=2e-3, names=signals) if not d.inside]
     assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
 

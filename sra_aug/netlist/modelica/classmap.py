@@ -124,6 +124,8 @@ CLASSES: dict[str, MslClass] = {
     _TR + "Sensors.PositionSensor": MslClass("translational.PositionSensor", ports={"s": "y"}),
     _TR + "Sensors.SpeedSensor": MslClass("translational.SpeedSensor", ports={"v": "y"}),
     _TR + "Sensors.ForceSensor": MslClass("translational.ForceSensor", ports={"f": "y"}),
+    _ROT + "Components.OneWayClutch": MslClass("rotational.OneWayClutch", flags=_NO_HEAT),
+    _TR + "Components.MassWithStopAndFriction": MslClass("translational.MassWithStopAndFriction", flags=_NO_HEAT),
     _HT + "Components.HeatCapacitor": MslClass("thermal.HeatCapacitor"),
     _HT + "Components.ThermalConductor": MslClass("thermal.ThermalConductor"),
     _HT + "Sources.FixedTemperature": MslClass("thermal.FixedTemperature"),
