@@ -115,7 +115,7 @@ def pushed_mass(scale: float) -> Netlist:
 def test_sticking_with_a_large_scale_stops_the_motion():
     r = simulate(pushed_mass(100.0), {"sticking1.intensity": 1.0})
     v_on = 10.0 / 2.0 * 1.0  # free acceleration F/m until t_on
-    assert at(r, "mass.v", 0.999) == pytest.approx(v_on, rel=1e-3)
+    assert at(r, "mass.v", 0.999) == pytest.approx(v_on * 0.999, rel=1e-4)
     late = r.time > 1.5
     assert np.max(np.abs(r["mass.v"][late])) < 0.01 * v_on
     # the mass decelerates at (F_stick - F)/m = 45 m/s^2: stopped 1/9 s after t_on, then held

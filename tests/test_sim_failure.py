@@ -31,7 +31,8 @@ def test_nonconverging_algebraic_loop_names_its_unknowns():
 
 def test_a_run_past_its_evaluation_budget_stops_with_the_partial_result(monkeypatch):
     # an RC low-pass (tau = 0.1 s) over a horizon of 1e30 s: BDF would crawl for minutes; the budget
-    # stops it with a SimulationError that says where
+    # stops it with a SimulationError that says where (LSODA, the automatic choice for so small a
+    # model, reaches the end within the budget: BDF is asked for by name)
     import sra_aug.sim.solve as solve
     from sra_aug.netlist.io import load
     from sra_aug.netlist.resolve import resolve
@@ -41,7 +42,7 @@ def test_a_run_past_its_evaluation_budget_stops_with_the_partial_result(monkeypa
     rc = rc.model_copy(update={"experiment": rc.experiment.model_copy(update={"t_end": 1e30})})
     cm = compile_model(resolve(rc))
     with pytest.raises(SimulationError, match="more than 2000 right-hand-side evaluations") as err:
-        cm.simulate()
+        cm.simulate(solver="BDF")
     # it names where it stopped: far past the 0.1 s dynamics, far short of the horizon
     assert 1.0 < err.value.time < 1e30
     assert err.value.partial.status == "failed"

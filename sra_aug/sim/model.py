@@ -15,7 +15,7 @@ from sra_aug.errors import InputError
 from sra_aug.sim.result import Result
 from sra_aug.sim.solve import Settings, simulate_structure
 
-_METHODS = {"auto": "BDF", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853"}
+_METHODS = {"auto": "auto", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853"}
 
 
 class CompiledModel:

@@ -22,7 +22,8 @@ class Result:
     """Signals on a common time grid. ``result["C1.v"]`` is a numpy array like ``result.time``.
 
     ``status`` is 'failed' when the solver stopped early; the signals then end at the failure
-    time and ``message`` says why. ``events`` lists (time, description) of located events.
+    time and ``message`` says why. ``events`` lists (time, description) of located events;
+    ``solver`` says which method integrated it and why (``solver: auto`` chooses by stiffness).
     """
 
     time: np.ndarray
@@ -31,6 +32,7 @@ class Result:
     message: str = ""
     events: list[tuple[float, str]] = field(default_factory=list)
     stats: dict[str, float] = field(default_factory=dict)
+    solver: dict = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> np.ndarray:
         if name == "time":
@@ -57,7 +59,8 @@ class Result:
 
     def select(self, names: list[str]) -> "Result":
         """A result with only the named signals (raises KeyError on an unknown name)."""
-        return Result(self.time, {n: self[n] for n in names}, self.status, self.message, self.events, self.stats)
+        return Result(self.time, {n: self[n] for n in names}, self.status, self.message, self.events, self.stats,
+                      self.solver)
 
     def to_csv_text(self) -> str:
         buf = io.StringIO()

@@ -9,16 +9,20 @@ generated code. ``solve_ivp`` reports failure through ``status``; it is checked 
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from sra_aug.errors import InputError, SimulationError
+from sra_aug.sim import stiffness
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 
 _IMPLICIT = ("BDF", "Radau", "LSODA")
 MAX_EVENTS = 10_000
+#: an automatically chosen LSODA run of a model with state relations takes at least this many steps
+LSODA_STEPS = 50
 #: a run that needs more evaluations than this is stopped with a SimulationError instead of hanging
 #: (a horizon of 1e30 s for dynamics on a 1 s scale: scipy's BDF then crawls)
 MAX_EVALUATIONS = 200_000
@@ -108,6 +112,7 @@ class _Run:
         self.A = a if self.sparse else a.toarray()
         self.m = np.zeros(len(st.relations), dtype=bool)
         self.nfev = 0
+        self.budget = None  # evaluations after which an explicit segment is redone implicitly
         self.last_t = None
         self._cross_key = None
 
@@ -117,6 +122,8 @@ class _Run:
         if self.nfev > MAX_EVALUATIONS:
             raise _Failed(t, x, f"more than {MAX_EVALUATIONS} right-hand-side evaluations: the horizon is too "
                                 f"long for the model's time scales, or the model too stiff", described=True)
+        if self.budget is not None and self.nfev > self.budget:
+            raise _Stiff(t)
         dx = self.A @ x + self.b0
         if self.st.rest_rows.size:
             dx[self.st.rest_rows] += np.asarray(self.st.fns["rest"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
@@ -135,6 +142,16 @@ class _Run:
             extra = csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
             return self.A + extra if self.sparse else self.A + extra.toarray()
         return jac
+
+    def dense_jac(self):
+        """The Jacobian as a callable returning a dense array (LSODA accepts nothing else)."""
+        jac = self.jac()
+        if jac is None:
+            return None
+        if callable(jac):
+            return lambda t, x: _dense(jac(t, x))
+        a = _dense(jac)
+        return lambda t, x: a
 
     def crossings(self, t, x):
         key = (t, x.tobytes())
@@ -251,15 +268,8 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
     events: list[tuple[float, str]] = []
     segments: list[tuple[float, float, object, np.ndarray, np.ndarray, np.ndarray]] = []
     method = s.method
-    jac = run.jac() if method in _IMPLICIT else None
-    extra = {}
-    if method in _IMPLICIT:
-        if jac is not None:
-            extra["jac"] = jac
-        elif run.n > 64:
-            extra["jac_sparsity"] = st.sparsity
-    if s.max_step:
-        extra["max_step"] = s.max_step
+    jac = run.jac() if method in _IMPLICIT + ("auto",) else None
+    choice = None
     with np.errstate(all="ignore"):
         try:
             run.settle_modes(t0, x)
@@ -269,6 +279,10 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
             if s.init == "steady":
                 x = _steady(run, t0, x, jac)
                 run.settle_modes(t0, x)
+            choice = (stiffness.choose(run.rhs, jac, run.n, t0, x, t1 - t0, s.rtol) if method == "auto"
+                      else stiffness.Choice(method, method, "as requested"))
+            method = choice.method
+            jac, extra = _options(run, method, s, chosen=choice.requested == "auto")
             t = t0
             stops = sorted(time_events)
             while t < t1:
@@ -297,11 +311,33 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                         ev.direction = -1.0 if run.m[k] else 1.0
                         evs.append(ev)
                     _check_finite(run, t, x, jac)
-                    try:
-                        sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
-                                        dense_output=True, events=evs or None, **extra)
-                    except ValueError as err:  # scipy's LU refuses a Jacobian with infs or NaNs
-                        raise _Failed(t, x, f"the solver met non-finite values ({err})") from None
+                    sol = None
+                    while sol is None:
+                        auto_explicit = choice.requested == "auto" and method not in _IMPLICIT
+                        run.budget = run.nfev + stiffness.explicit_budget(choice, t_stop - t) if auto_explicit else None
+                        try:
+                            with warnings.catch_warnings():
+                                if choice.requested == "auto":  # a failure falls back to BDF below
+                                    warnings.simplefilter("ignore", UserWarning)
+                                sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
+                                                dense_output=True, events=evs or None, **extra)
+                        except ValueError as err:  # scipy's LU refuses a Jacobian with infs or NaNs
+                            raise _Failed(t, x, f"the solver met non-finite values ({err})") from None
+                        except _Stiff as err:  # the explicit method crawls: stiff after all
+                            why = f"stiff at t = {err.t:.6g} (an explicit segment ran past its evaluation budget)"
+                            method, (jac, extra) = _fall_back(choice, why, t), _options(run, "BDF", s)
+                            continue
+                        if sol.status == -1 and choice.requested == "auto" and method != "BDF":
+                            why = f"{method} failed at t = {sol.t[-1]:.6g} ({sol.message})"
+                            method, (jac, extra) = _fall_back(choice, why, t), _options(run, "BDF", s)
+                            sol = None
+                    run.budget = None
+                    bad = ~np.all(np.isfinite(sol.y), axis=0)
+                    if sol.status != -1 and bad.any():  # LSODA integrates on through a blow-up, into NaN
+                        k = max(int(np.argmax(bad)) - 1, 0)
+                        if k > 0:
+                            segments.append((t, sol.t[k], sol.sol, run.m.copy(), x, sol.y[:, k]))
+                        raise _Failed(sol.t[k], sol.y[:, k], "the states became infinite or NaN")
                     if sol.status == -1:
                         if sol.sol is not None and sol.t[-1] > t:
                             segments.append((t, sol.t[-1], sol.sol, run.m.copy(), x, sol.y[:, -1]))
@@ -335,9 +371,9 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                 if len(events) > MAX_EVENTS:
                     raise SimulationError(f"more than {MAX_EVENTS} events by t = {t:g}: the model chatters "
                                           f"({events[-1][1]})")
-            return _result(run, segments, s, outputs, events, "ok", "")
+            return _result(run, segments, s, outputs, events, "ok", "", choice)
         except _Failed as err:
-            partial = _result(run, segments, s, outputs, events, "failed", err.describe(run))
+            partial = _result(run, segments, s, outputs, events, "failed", err.describe(run), choice)
             raise SimulationError(partial.message, partial=partial, time=err.t) from None
         except BlockFailure as err:
             info = st.newton_info[err.block]
@@ -345,7 +381,7 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
             msg = (f"solver failed at t = {float(when):.6g}: "
                    f"a nonlinear algebraic loop does not converge; unknowns and equations: {info}")
             try:
-                partial = _result(run, segments, s, outputs, events, "failed", msg)
+                partial = _result(run, segments, s, outputs, events, "failed", msg, choice)
             except BlockFailure:
                 partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
@@ -354,7 +390,7 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                    f"the equations cannot be evaluated ({err}): a coefficient that an equation was "
                    "solved with, or the matrix of a linear algebraic loop, became zero")
             try:
-                partial = _result(run, segments, s, outputs, events, "failed", msg)
+                partial = _result(run, segments, s, outputs, events, "failed", msg, choice)
             except (ArithmeticError, np.linalg.LinAlgError):
                 partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
@@ -416,6 +452,45 @@ def _check_finite(run: _Run, t: float, x: np.ndarray, jac) -> None:
         who = ", ".join(f"{st.states[i]} (component '{st.state_owner[i]}')" for i in bad[:6])
         raise _Failed(t, x, "the derivatives are not finite (a division by a zero coefficient: does a "
                       f"parameter or fault value change the model's structure?); states: {who}", described=True)
+
+
+def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple[object, dict]:
+    """(the Jacobian handed to the method, solve_ivp's keyword options) for ``method``: the
+    analytic Jacobian where the compiler has one (LSODA takes only a callable returning a dense
+    array), else the structural sparsity for finite differences of a large model.
+
+    LSODA picks its first step from the horizon: where the derivatives start at zero it steps
+    over a crossing function that rises and falls back within that step (a relay's threshold on
+    a sine). Where ``solver: auto`` (``chosen``) picked it for a model with state relations,
+    its step is bounded by 1/LSODA_STEPS of the horizon unless a max_step is set."""
+    extra = {}
+    jac = None
+    if method in _IMPLICIT:
+        jac = run.dense_jac() if method == "LSODA" else run.jac()
+        if jac is not None:
+            extra["jac"] = jac
+        elif run.n > 64 and method != "LSODA":
+            extra["jac_sparsity"] = run.st.sparsity
+    if s.max_step:
+        extra["max_step"] = s.max_step
+    elif chosen and method == "LSODA" and run.st.state_relations:
+        extra["max_step"] = (s.t_end - s.t_start) / LSODA_STEPS
+    return jac, extra
+
+
+def _fall_back(choice: stiffness.Choice, why: str, t: float) -> str:
+    """Switch an automatic choice to BDF for the rest of the run, saying why in its reason."""
+    choice.reason += f"; {why}: BDF from t = {t:.6g} on"
+    choice.method = "BDF"
+    return "BDF"
+
+
+class _Stiff(Exception):
+    """An explicit segment chosen by ``solver: auto`` ran past its evaluation budget at time t."""
+
+    def __init__(self, t) -> None:
+        super().__init__(t)
+        self.t = float(t)
 
 
 class _Failed(Exception):
@@ -507,7 +582,7 @@ def _grid(s: Settings) -> np.ndarray:
     return np.linspace(s.t_start, s.t_end, DEFAULT_POINTS)
 
 
-def _result(run: _Run, segments, s: Settings, outputs, events, status, message) -> Result:
+def _result(run: _Run, segments, s: Settings, outputs, events, status, message, choice=None) -> Result:
     st = run.st
     grid = _grid(s)
     event_times = {round(e[0], 15) for e in events}
@@ -536,7 +611,8 @@ def _result(run: _Run, segments, s: Settings, outputs, events, status, message) 
         time = np.zeros(0)
         values = {n: np.zeros(0) for n in names}
     res = Result(time, values, status=status, message=message, events=events,
-                 stats={"nfev": float(run.nfev), "n_events": float(len(events)), "n_states": float(run.n)})
+                 stats={"nfev": float(run.nfev), "n_events": float(len(events)), "n_states": float(run.n)},
+                 solver=choice.as_dict() if choice is not None else {})
     if outputs:
         res = res.select(outputs)
     return res

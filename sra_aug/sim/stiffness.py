@@ -1,0 +1,143 @@
+"""Automatic solver choice (``solver: auto``): a stiffness probe at the start of the run.
+
+An explicit Runge-Kutta method is stable only for steps h with h*|lambda| inside its stability
+region (about 3.3 for RK45 and 6 for DOP853 on the negative real axis) for every eigenvalue
+lambda of the Jacobian. Over a horizon T it therefore needs at least about rho*T/6 steps, where
+rho is the spectral radius, whether or not the accuracy needs them; an implicit method (BDF)
+does not, but pays a Newton iteration and sparse LU factorisations for every step. The probe
+estimates ``rho*T`` (the *stiffness index*) at the start values and picks:
+
+- explicit (DOP853 for tight tolerances, RK45 for loose ones) when ``rho*T <= STIFFNESS_LIMIT``:
+  the stability bound then allows steps the accuracy needs anyway;
+- BDF otherwise.
+
+A model of at most :data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
+itself at every step (Adams while non-stiff, BDF once stiffness is detected) with a dense
+Jacobian, cheap at that size; measured on the bundled examples and the 10-mass chain it is the
+fastest of scipy's methods on every one (benchmarks/bench_solvers.py).
+
+The probe looks at t0 only; a model that becomes stiff later (a brake engaging) is caught by the
+evaluation budget of an explicit run (:data:`EXPLICIT_BUDGET`): the integration of that segment
+is repeated with BDF and the run stays implicit (see :mod:`sra_aug.sim.solve`).
+
+rho comes from the eigenvalues of the dense Jacobian for small models, and from power iteration
+on Jacobian-vector products for large ones (the analytic sparse Jacobian where the compiler has
+one, else finite-difference directional derivatives): an order of magnitude is all it needs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: models up to this many states are integrated by LSODA, whose own switching picks the method
+SWITCHING_LIMIT = 200
+#: rho*T up to which an explicit method is chosen (about 2*rho*T evaluations for stability alone)
+STIFFNESS_LIMIT = 2000.0
+#: models with at most this many states get the exact eigenvalues of their dense Jacobian
+DENSE_EIG_LIMIT = 200
+POWER_ITERATIONS = 40
+#: right-hand-side evaluations of one explicit segment beyond which it is redone with BDF:
+#: at least this many, or 20 times the stability estimate of the segment
+EXPLICIT_BUDGET = 20_000
+#: tolerance (rtol) below which the 8th-order DOP853 is chosen over the 5th-order RK45
+HIGH_ORDER_RTOL = 1e-4
+
+
+@dataclass
+class Choice:
+    """The method the probe picked, what was asked for, and why (for --json and --emit)."""
+
+    method: str
+    requested: str
+    reason: str
+    spectral_radius: float | None = None
+    stiffness: float | None = None
+
+    def as_dict(self) -> dict:
+        return {"requested": self.requested, "method": self.method, "reason": self.reason,
+                "spectral_radius": self.spectral_radius, "stiffness_index": self.stiffness}
+
+
+def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float) -> Choice:
+    """The solver for a run of length ``span`` from (t, x). ``rhs(t, x)`` is the right-hand side,
+    ``jac`` the Jacobian (a matrix, a callable ``jac(t, x)``, or None for finite differences)."""
+    if n == 0:
+        return Choice(_explicit(rtol), "auto", "no states")
+    if n <= SWITCHING_LIMIT:
+        return Choice("LSODA", "auto", f"{n} states <= {SWITCHING_LIMIT}: LSODA, which switches between Adams "
+                      "(non-stiff) and BDF (stiff) by itself, with a dense Jacobian")
+    rho = spectral_radius(rhs, jac, n, t, x)
+    if not np.isfinite(rho):
+        return Choice("BDF", "auto", "the Jacobian at the start is not finite", None, None)
+    index = rho * span
+    explicit = _explicit(rtol)
+    if index <= STIFFNESS_LIMIT:
+        why = (f"not stiff: spectral radius {rho:.3g} 1/s times the horizon {span:.3g} s = {index:.3g} "
+               f"<= {STIFFNESS_LIMIT:g}; {explicit} (explicit)")
+        return Choice(explicit, "auto", why, rho, index)
+    why = (f"stiff: spectral radius {rho:.3g} 1/s times the horizon {span:.3g} s = {index:.3g} "
+           f"> {STIFFNESS_LIMIT:g}; BDF (implicit)")
+    return Choice("BDF", "auto", why, rho, index)
+
+
+def explicit_budget(choice: Choice, span: float) -> int:
+    """Evaluations an explicit segment of length ``span`` may take before it is redone with BDF."""
+    rho = choice.spectral_radius or 0.0
+    return int(max(EXPLICIT_BUDGET, 20 * 2 * rho * span))
+
+
+def _explicit(rtol: float) -> str:
+    return "DOP853" if rtol < HIGH_ORDER_RTOL else "RK45"
+
+
+def spectral_radius(rhs, jac, n: int, t: float, x: np.ndarray) -> float:
+    """An estimate of the largest |eigenvalue| of the Jacobian at (t, x)."""
+    j = jac(t, x) if callable(jac) else jac
+    if n <= DENSE_EIG_LIMIT:
+        a = _dense_jacobian(rhs, j, n, t, x)
+        if not np.all(np.isfinite(a)):
+            return float("inf")
+        return float(np.max(np.abs(np.linalg.eigvals(a)))) if n else 0.0
+    if j is not None:
+        matvec = lambda v: j @ v  # noqa: E731
+    else:
+        f0 = np.asarray(rhs(t, x), dtype=float)
+        scale = np.sqrt(np.finfo(float).eps) * (1.0 + np.linalg.norm(x))
+
+        def matvec(v):
+            return (np.asarray(rhs(t, x + scale * v), dtype=float) - f0) / scale
+    return _power(matvec, n)
+
+
+def _dense_jacobian(rhs, j, n: int, t: float, x: np.ndarray) -> np.ndarray:
+    if j is not None:
+        return j.toarray() if hasattr(j, "toarray") else np.asarray(j, dtype=float)
+    f0 = np.asarray(rhs(t, x), dtype=float)
+    a = np.empty((n, n))
+    for k in range(n):
+        h = np.sqrt(np.finfo(float).eps) * max(1.0, abs(x[k]))
+        xk = x.copy()
+        xk[k] += h
+        a[:, k] = (np.asarray(rhs(t, xk), dtype=float) - f0) / h
+    return a
+
+
+def _power(matvec, n: int) -> float:
+    """Power iteration from a fixed pseudo-random start: the geometric mean growth per product
+    over the second half of the iterations (a complex dominant pair makes the norm oscillate,
+    the mean still has its modulus)."""
+    v = np.random.default_rng(0).standard_normal(n)
+    v /= np.linalg.norm(v)
+    logs = []
+    for _ in range(POWER_ITERATIONS):
+        w = np.asarray(matvec(v), dtype=float)
+        norm = float(np.linalg.norm(w))
+        if not np.isfinite(norm):
+            return float("inf")
+        if norm == 0.0:
+            return 0.0 if not logs else float(np.exp(np.mean(logs)))
+        logs.append(np.log(norm))
+        v = w / norm
+    return float(np.exp(np.mean(logs[len(logs) // 2:])))
