@@ -7,7 +7,7 @@ never with a traceback.
 
 from __future__ import annotations
 
-from sra_aug.netlist.model import SourcePos
+from sra_aug.netlist.position import SourcePos
 
 
 class SraError(Exception):

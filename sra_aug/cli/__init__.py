@@ -27,6 +27,9 @@ from sra_aug.cli import scale_cmds  # noqa: F401,E402  scale
 
 def main() -> None:
     """Console-script entry point: run the app; internal errors exit 4 without a traceback."""
+    import os
+
+    os.environ.setdefault("SRA_CACHE", "on")  # one-shot processes reuse compilations (sra_aug.sim.cache)
     try:
         app()
     except SystemExit:

@@ -56,7 +56,7 @@ def simulate_cmd(
     out: Path = typer.Option(None, "--out", "-o", help="Write the result to a .csv or .parquet file."),
     variables: str = typer.Option(None, "--vars", help="Comma-separated signals to keep (default: the model's outputs or all)."),
     plot: Path = typer.Option(None, "--plot", help="Plot the kept signals to an image file (.png, .svg, .pdf)."),
-    solver: str = typer.Option(None, "--solver", help="BDF (stiff, default), Radau, LSODA, RK45 or DOP853."),
+    solver: str = typer.Option(None, "--solver", help="auto (default: chosen by a stiffness probe), BDF, Radau, LSODA, RK45 or DOP853."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary only."),
 ) -> None:
     """Compile and simulate MODEL; print each kept signal's final, min and max value.
@@ -93,7 +93,7 @@ def simulate_cmd(
     if as_json:
         print_json({"model": netlist.model, "status": result.status, "points": len(result.time),
                     "t_end": float(result.time[-1]) if len(result.time) else None,
-                    "events": [{"time": t, "what": w} for t, w in result.events],
+                    "events": [{"time": t, "what": w} for t, w in result.events], "solver": result.solver,
                     "out": str(out) if out else None, "signals": summary})
         return
     width = max((len(n) for n in kept), default=6)
@@ -112,7 +112,8 @@ def compile_cmd(
     """Compile MODEL and print its equations after one stage, or the generated code.
 
     flat: all equations as flattened; alias: the alias table and what remains; blt: states and
-    the sorted blocks with how each is solved; code: the generated Python.
+    the sorted blocks with how each is solved; code: the generated Python. The solver that
+    ``solver: auto`` picks at the start values, and why, goes to stderr (``solver`` in --json).
 
     Example: sra compile examples/models/rc_lowpass.yaml --emit blt
     """
@@ -123,11 +124,13 @@ def compile_cmd(
         raise InputError(f"--emit {emit}: choose flat, alias, blt or code")
     compiled = compile_model(load(model))
     text = compiled.emit(emit)
+    choice = compiled.solver_choice()
     if as_json:
         print_json({"stage": emit, "text": text, "states": compiled.state_names,
-                    "stats": compiled.structure.stats})
+                    "stats": compiled.structure.stats, "solver": choice})
         return
     print(text)
+    eprint(f"solver: {choice['requested']} -> {choice['method']} ({choice['reason']})")
 
 
 @app.command("compare")

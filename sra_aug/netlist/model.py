@@ -12,23 +12,13 @@ from typing import Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
 
+from sra_aug.netlist.position import SourcePos
+
 FORMAT_VERSION = 1
 
 #: A parameter value as written: a number (SI), a quantity string ("1 kOhm"), a boolean or
 #: choice (structural parameters), or a table given as rows of numbers.
 ParamValue = Union[bool, int, float, str, list[list[float]], list[float]]
-
-
-class SourcePos(BaseModel):
-    """A position in a source file (1-based line and column)."""
-
-    model_config = ConfigDict(frozen=True)
-    file: str
-    line: int
-    col: int
-
-    def __str__(self) -> str:
-        return f"{self.file}:{self.line}:{self.col}"
 
 
 class SourceMap:

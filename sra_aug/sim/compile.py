@@ -15,6 +15,7 @@ import numpy as np
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
 from sra_aug.netlist.resolved import ResolvedModel
+from sra_aug.sim import cache as disk
 from sra_aug.sim import codegen, runtime
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
@@ -82,17 +83,60 @@ def compile_model(model, outputs: list[str] | None = None):
     st = _CACHE.get(h)
     hit = st is not None
     if st is None:
-        # the compiler allocates many small long-lived nodes: cyclic GC passes over them are pure cost
-        enabled = gc.isenabled()
-        gc.disable()
-        try:
-            st = build_structure(model, outputs, h)
-        finally:
-            if enabled:
-                gc.enable()
+        k = disk.key(h, model)
+        st = _from_disk(k, model, outputs, h)
+        hit = st is not None
+        if st is None:
+            st = _build(model, outputs, h)
+            disk.store(k, st)
         _CACHE[h] = st
     flat_values = _values(model)
     return CompiledModel(st, model, flat_values, cache_hit=hit)
+
+
+def _build(model, outputs, h: str) -> Structure:
+    # the compiler allocates many small long-lived nodes: cyclic GC passes over them are pure cost
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return build_structure(model, outputs, h)
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
+    """The structure stored under key k, its functions rebuilt from the stored source; its
+    compiler stages (for --emit) are rebuilt from the model when first asked for."""
+    fields = disk.load(k)
+    if fields is None:
+        return None
+    try:
+        fns = _functions(fields["source"], model.name)
+    except (SyntaxError, KeyError, ValueError, TypeError):
+        return None
+    built: list[Structure] = []
+
+    def stage(name: str):
+        def text() -> str:
+            if not built:
+                built.append(_build(model, outputs, h))
+            return built[0].stages[name]()
+        return text
+
+    fields["stats"] = {**fields["stats"], "disk_cache": 1}
+    return Structure(**fields, fns=fns, stages={n: stage(n) for n in ("flat", "alias", "blt")})
+
+
+_FUNCTIONS = ("derivatives", "outputs", "crossings", "init_residuals", "time_events", "initial", "guesses",
+              "linear_matrices", "affine", "rest", "jac_rest")
+
+
+def _functions(source: str, name: str) -> dict:
+    """The generated functions of ``source`` (our own generated code, never model text)."""
+    ns = runtime.namespace()
+    exec(compile(source, f"<sra:{name}>", "exec"), ns)
+    return {k: ns[k] for k in _FUNCTIONS}
 
 
 def _values(model: ResolvedModel) -> dict[str, object]:
@@ -235,10 +279,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     src.extend(fast["source"])
     source = "\n".join(src)
     t4 = _time.perf_counter()
-    ns = runtime.namespace()
-    exec(compile(source, f"<sra:{model.name}>", "exec"), ns)  # our own generated code, never model text
-    fns = {k: ns[k] for k in ("derivatives", "outputs", "crossings", "init_residuals", "time_events", "initial",
-                              "guesses", "linear_matrices", "affine", "rest", "jac_rest")}
+    fns = _functions(source, model.name)
     t5 = _time.perf_counter()
 
     state_names = [ex.to_str(s) for s in states]

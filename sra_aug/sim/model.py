@@ -81,6 +81,13 @@ class CompiledModel:
             raise InputError(f"t_end ({s.t_end:g} s) must be after t_start ({s.t_start:g} s)")
         return s
 
+    def solver_choice(self, params: dict | None = None, solver: str | None = None) -> dict:
+        """Which method a run with ``params`` starts with and why (a probe at the start, no run)."""
+        from sra_aug.sim.solve import solver_choice
+
+        p, tb = self.parameter_vector(params)
+        return solver_choice(self.structure, p, tb, self.settings(solver=solver)).as_dict()
+
     def check_outputs(self, outputs: list[str]) -> None:
         """InputError naming the first output that the compiled model does not compute."""
         missing = [n for n in outputs if n not in self.structure.output_names]

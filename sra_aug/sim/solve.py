@@ -267,20 +267,10 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
                 time_events.setdefault(te, []).append((k, a > 0))
     events: list[tuple[float, str]] = []
     segments: list[tuple[float, float, object, np.ndarray, np.ndarray, np.ndarray]] = []
-    method = s.method
-    jac = run.jac() if method in _IMPLICIT + ("auto",) else None
     choice = None
     with np.errstate(all="ignore"):
         try:
-            run.settle_modes(t0, x)
-            if st.init_names and s.init != "steady":
-                x = _consistent_start(run, t0, x)
-                run.settle_modes(t0, x)
-            if s.init == "steady":
-                x = _steady(run, t0, x, jac)
-                run.settle_modes(t0, x)
-            choice = (stiffness.choose(run.rhs, jac, run.n, t0, x, t1 - t0, s.rtol) if method == "auto"
-                      else stiffness.Choice(method, method, "as requested"))
+            x, choice = _start(run, x, s)
             method = choice.method
             jac, extra = _options(run, method, s, chosen=choice.requested == "auto")
             t = t0
@@ -394,6 +384,35 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
             except (ArithmeticError, np.linalg.LinAlgError):
                 partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
+
+
+def _start(run: _Run, x: np.ndarray, s: Settings) -> tuple[np.ndarray, stiffness.Choice]:
+    """(the consistent start states, the solver for the run): modes settled at t_start, given
+    inits solved for or the steady state found, then the method chosen (``solver: auto``)."""
+    st, t0 = run.st, s.t_start
+    jac = run.jac() if s.method in _IMPLICIT + ("auto",) else None
+    run.settle_modes(t0, x)
+    if st.init_names and s.init != "steady":
+        x = _consistent_start(run, t0, x)
+        run.settle_modes(t0, x)
+    if s.init == "steady":
+        x = _steady(run, t0, x, jac)
+        run.settle_modes(t0, x)
+    if s.method != "auto":
+        return x, stiffness.Choice(s.method, s.method, "as requested")
+    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol)
+
+
+def solver_choice(st, p: np.ndarray, tb: dict, s: Settings) -> stiffness.Choice:
+    """The method a run with these values would start with, without integrating (``--emit``)."""
+    with np.errstate(all="ignore"):
+        try:
+            run = _Run(st, p, tb)
+            x = np.array(st.fns["initial"](p, tb), dtype=float).reshape(run.n)
+            return _start(run, x, s)[1]
+        except (SimulationError, InputError, ArithmeticError, np.linalg.LinAlgError, _Failed) as err:
+            return stiffness.Choice("BDF" if s.method == "auto" else s.method, s.method,
+                                    f"undecided at the start values ({err}); BDF is the fallback")
 
 
 class _Located:

@@ -1,0 +1,127 @@
+"""On-disk compile cache: a second process compiling the same structure skips the compiler.
+
+An entry is one JSON file named by a key made of the structure hash
+(:func:`~sra_aug.sim.flatten.structure_hash`), the package version and a fingerprint of the code
+that decides the compiled result (size and modification time of every module of the package and
+of the files defining the model's component equations), so an edited compiler or library never
+reads an old entry. The file holds a header (format, version, key), the compile-time data of a
+:class:`~sra_aug.sim.compile.Structure` and the generated source text with its SHA-256; the
+functions are rebuilt by compiling that text. No pickle: a file that is not valid JSON, has
+another header, lacks a field or fails its checksum is ignored (and replaced after compiling).
+Entries are written to a temporary file in the same directory and renamed into place, so
+concurrent writers never leave a partial file (the last rename wins; both wrote the same).
+
+Where: ``$SRA_CACHE_DIR``, else ``$XDG_CACHE_HOME/sra``, else ``~/.cache/sra``. The cache is
+used where ``$SRA_CACHE`` is ``on`` (the ``sra`` command sets it unless it is set, so its
+worker processes use it too; ``SRA_CACHE=off sra ...`` disables it); a program that calls the
+library compiles in memory only unless it sets the variable. The compiler stages for
+``--emit`` are not stored (a loaded structure rebuilds them on demand).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import sys
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+FORMAT = "sra-compile-cache"
+FORMAT_VERSION = 1
+_INT_ARRAYS = ("affine_rows", "affine_cols", "rest_rows", "jac_rows", "jac_cols")
+_PLAIN = ("hash", "states", "param_names", "start_params", "table_names", "output_names", "relations", "rel_ops",
+          "time_relations", "state_relations", "source", "n_newton", "newton_info", "newton_start_params",
+          "analytic_jac", "state_owner", "stats", "init_names", "init_free", "linear_sizes", "linear_info")
+
+
+def directory() -> Path | None:
+    """The cache directory, or None where the cache is not in use."""
+    if os.environ.get("SRA_CACHE", "").lower() not in ("1", "on", "yes", "true"):
+        return None
+    given = os.environ.get("SRA_CACHE_DIR")
+    if given:
+        return Path(given)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "sra"
+
+
+def key(structure_hash: str, model) -> str:
+    """The entry's key: structure hash, package version, code fingerprint."""
+    from sra_aug import __version__
+
+    files = sorted({f.__code__.co_filename for c in model.components.values() for f in c.type.equation_fns})
+    h = hashlib.sha256()
+    h.update(f"{FORMAT_VERSION}\x1f{__version__}\x1f{sys.version}\x1f{structure_hash}\x1f{_package_print()}".encode())
+    for name in files:
+        h.update(_stat_print(name).encode())
+    return h.hexdigest()[:40]
+
+
+@lru_cache(maxsize=1)
+def _package_print() -> str:
+    root = Path(__file__).resolve().parents[1]
+    return "\x1e".join(_stat_print(str(p)) for p in sorted(root.rglob("*.py")))
+
+
+def _stat_print(name: str) -> str:
+    try:
+        s = os.stat(name)
+    except OSError:
+        return f"{name}:missing"
+    return f"{name}:{s.st_size}:{s.st_mtime_ns}"
+
+
+def load(k: str) -> dict | None:
+    """The stored fields of entry ``k`` (arrays restored), or None (missing, corrupt, other format)."""
+    d = directory()
+    if d is None:
+        return None
+    try:
+        data = json.loads((d / f"{k}.json").read_text(encoding="utf-8"))
+        if not (isinstance(data, dict) and data.get("format") == FORMAT and data.get("version") == FORMAT_VERSION
+                and data.get("key") == k):
+            return None
+        fields = data["fields"]
+        if hashlib.sha256(fields["source"].encode()).hexdigest() != data["source_sha256"]:
+            return None
+        out = {n: fields[n] for n in _PLAIN}
+        for n in _INT_ARRAYS:
+            out[n] = np.asarray(fields[n], dtype=int).reshape(-1)
+        out["sparsity"] = _sparse(fields["sparsity"])
+        return out
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def store(k: str, st) -> None:
+    """Write the structure ``st`` as entry ``k`` (atomically; a failure to write is no error)."""
+    from sra_aug.netlist.atomic import atomic_write_text
+
+    d = directory()
+    if d is None:
+        return
+    fields = {n: getattr(st, n) for n in _PLAIN}
+    for n in _INT_ARRAYS:
+        fields[n] = np.asarray(getattr(st, n)).tolist()
+    sp = st.sparsity
+    fields["sparsity"] = None if sp is None else {"shape": list(sp.shape), "indptr": sp.indptr.tolist(),
+                                                   "indices": sp.indices.tolist()}
+    data = {"format": FORMAT, "version": FORMAT_VERSION, "key": k,
+            "source_sha256": hashlib.sha256(st.source.encode()).hexdigest(), "fields": fields}
+    try:
+        atomic_write_text(d / f"{k}.json", json.dumps(data, separators=(",", ":")))
+    except OSError:
+        pass
+
+
+def _sparse(spec):
+    if spec is None:
+        return None
+    from scipy.sparse import csr_matrix
+
+    indices = np.asarray(spec["indices"], dtype=int)
+    return csr_matrix((np.ones(indices.size, dtype=bool), indices, np.asarray(spec["indptr"], dtype=int)),
+                      shape=tuple(spec["shape"]))
