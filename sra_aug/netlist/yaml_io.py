@@ -1,21 +1,22 @@
 """YAML 1.2 reading with a position for every key and value, and deterministic writing.
 
-Reading composes the node tree with ruamel.yaml and builds plain Python values from it by the
-YAML 1.2 core schema (:mod:`sra_aug.netlist.scalars`), so ``NO`` stays a string and ``1e3`` is a
-number. Duplicate keys, anchors/aliases (a 300-byte alias bomb expands to gigabytes), explicit
-tags and merge keys are refused. Writing is our own small emitter: block style at the top,
-one flow-style line per component, connection, fault and requirement, so that the diff between
-a nominal and an augmented model shows exactly the entries that changed.
+Reading walks the parser's event stream (libyaml's C parser through PyYAML where it is built
+with it, else PyYAML's pure-Python parser: the same events) and builds plain Python values with
+an explicit stack, by the YAML 1.2 core schema (:mod:`sra_aug.netlist.scalars`), so ``NO``
+stays a string and ``1e3`` is a number: the parser's own YAML 1.1 tag resolution is never
+used. No node tree is composed, so reading is linear in the file and nothing recurses: a
+10,000-component model reads in seconds. Duplicate keys, anchors/aliases (a 300-byte alias
+bomb expands to gigabytes), explicit tags other than the core ones, merge keys, nesting deeper
+than 64 and a second document are refused at their position. Writing is our own small
+emitter: block style at the top, one flow-style line per component, connection, fault and
+requirement, so that the diff between a nominal and an augmented model shows exactly the
+entries that changed.
 """
 
 from __future__ import annotations
 
-import io
+from functools import lru_cache
 from typing import Any
-
-from ruamel.yaml import YAML
-from ruamel.yaml.error import MarkedYAMLError, YAMLError
-from ruamel.yaml.nodes import MappingNode, ScalarNode, SequenceNode
 
 from sra_aug.errors import InputError
 from sra_aug.netlist.model import SourceMap, SourcePos
@@ -26,76 +27,122 @@ _CORE = "tag:yaml.org,2002:"
 _KNOWN_TAGS = frozenset(_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map", "timestamp"))
 
 
-def _pos(file: str, node: Any) -> SourcePos:
-    return SourcePos(file=file, line=node.start_mark.line + 1, col=node.start_mark.column + 1)
+def _at(file: str, mark: Any) -> SourcePos:
+    return SourcePos(file=file, line=mark.line + 1, col=mark.column + 1)
 
 
 def read_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
     """Parse YAML text into plain values and a SourceMap of every key and value."""
-    yaml = YAML(typ="rt", pure=True)
-    yaml.version = (1, 2)
-    yaml.max_depth = _MAX_DEPTH
+    import yaml
+
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    smap = SourceMap(file)
     try:
-        root = yaml.compose(io.StringIO(text))
-    except MarkedYAMLError as err:
+        found, root = _build(yaml.parse(text, Loader=loader), file, smap)
+    except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark is not None else (1, 1)
         raise InputError(f"malformed YAML: {err.problem or err.context}", SourcePos(file=file, line=line, col=col)) from None
-    except YAMLError as err:
+    except yaml.YAMLError as err:
         raise InputError(f"malformed YAML: {err}", SourcePos(file=file, line=1, col=1)) from None
-    smap = SourceMap(file)
-    if root is None:
+    if not found:
         raise InputError("empty document", SourcePos(file=file, line=1, col=1))
-    builder = _Builder(file, smap)
-    return builder.value(root, ()), smap
+    return root, smap
 
 
-class _Builder:
-    """Turns composed nodes into dicts, lists and scalars, recording positions on the way."""
+class _Frame:
+    """An open sequence or mapping: its value so far, its path, and a mapping's pending key."""
 
-    def __init__(self, file: str, smap: SourceMap) -> None:
-        self.file = file
-        self.smap = smap
+    __slots__ = ("value", "path", "key")
 
-    def check(self, node: Any) -> None:
-        if getattr(node, "anchor", None) is not None:
-            raise InputError("anchors and aliases are not supported", _pos(self.file, node))
-        if str(node.tag) == _CORE + "merge":
-            raise InputError("merge keys ('<<') are not supported", _pos(self.file, node))
-        if str(node.tag) not in _KNOWN_TAGS:
-            raise InputError(f"tag {str(node.tag)!r} is not supported", _pos(self.file, node))
+    def __init__(self, value, path: tuple) -> None:
+        self.value, self.path, self.key = value, path, None
 
-    def value(self, node: Any, path: tuple) -> Any:
-        self.check(node)
-        self.smap.positions[path] = (node.start_mark.line + 1, node.start_mark.column + 1)
-        if isinstance(node, ScalarNode):
-            return self.scalar(node)
-        if isinstance(node, SequenceNode):
-            return [self.value(item, path + (i,)) for i, item in enumerate(node.value)]
-        if isinstance(node, MappingNode):
-            out: dict[str, Any] = {}
-            for knode, vnode in node.value:
-                self.check(knode)
-                if not isinstance(knode, ScalarNode):
-                    raise InputError("mapping keys must be plain names", _pos(self.file, knode))
-                key = knode.value
-                if key in out:
-                    raise InputError(f"duplicate key {key!r}", _pos(self.file, knode))
-                self.smap.key_positions[path + (key,)] = (knode.start_mark.line + 1, knode.start_mark.column + 1)
-                out[key] = self.value(vnode, path + (key,))
-            return out
-        raise InputError("unsupported YAML node", _pos(self.file, node))
 
-    def scalar(self, node: ScalarNode) -> Any:
-        if node.style is not None or str(node.tag) in (_CORE + "str", _CORE + "timestamp"):
-            return node.value
-        return resolve_scalar(node.value)
+def _build(events, file: str, smap: SourceMap) -> tuple[bool, Any]:
+    """(whether the stream held a document, its value) from the parser's events."""
+    kinds = _event_kinds()
+    stack: list[_Frame] = []
+    documents = 0
+    root: list = []
+    positions, key_positions = smap.positions, smap.key_positions
+    for ev in events:
+        kind = kinds.get(type(ev), _OTHER)
+        if kind == _OTHER:
+            continue
+        if kind == _END:
+            value = stack.pop().value
+        elif kind == _DOCUMENT:
+            documents += 1
+            if documents > 1:
+                raise InputError("malformed YAML: expected a single document in the stream", _at(file, ev.start_mark))
+            continue
+        else:
+            mark = ev.start_mark
+            if kind == _ALIAS or ev.anchor is not None:
+                raise InputError("anchors and aliases are not supported", _at(file, mark))
+            if ev.tag is not None or (kind == _SCALAR and ev.value == "<<" and not ev.style):
+                _check_tag(ev, file)
+            top = stack[-1] if stack else None
+            if top is not None and top.key is None and type(top.value) is dict:  # a mapping key
+                if kind != _SCALAR:
+                    raise InputError("mapping keys must be plain names", _at(file, mark))
+                key = ev.value
+                if key in top.value:
+                    raise InputError(f"duplicate key {key!r}", _at(file, mark))
+                key_positions[top.path + (key,)] = (mark.line + 1, mark.column + 1)
+                top.key = key
+                continue
+            path = () if top is None else top.path + ((len(top.value),) if top.key is None else (top.key,))
+            positions[path] = (mark.line + 1, mark.column + 1)
+            if kind != _SCALAR:
+                if len(stack) >= _MAX_DEPTH:
+                    raise InputError(f"malformed YAML: nested deeper than the maximum depth ({_MAX_DEPTH})",
+                                     _at(file, mark))
+                stack.append(_Frame({} if kind == _MAPPING else [], path))
+                continue
+            value = ev.value if ev.style or ev.tag in _RAW_TAGS else resolve_scalar(ev.value)
+        if not stack:
+            root.append(value)
+            continue
+        top = stack[-1]
+        if top.key is None:
+            top.value.append(value)
+        else:
+            top.value[top.key] = value
+            top.key = None
+    return bool(root), (root[0] if root else None)
+
+
+_OTHER, _END, _DOCUMENT, _ALIAS, _SCALAR, _SEQUENCE, _MAPPING = range(7)
+_RAW_TAGS = (_CORE + "str", _CORE + "timestamp")
+
+
+@lru_cache(maxsize=1)
+def _event_kinds() -> dict:
+    from yaml import events as e
+
+    return {e.SequenceEndEvent: _END, e.MappingEndEvent: _END, e.DocumentStartEvent: _DOCUMENT,
+            e.AliasEvent: _ALIAS, e.ScalarEvent: _SCALAR, e.SequenceStartEvent: _SEQUENCE,
+            e.MappingStartEvent: _MAPPING}
+
+
+def _check_tag(ev: Any, file: str) -> None:
+    """A merge key or an explicit tag outside the core schema is refused."""
+    if ev.tag is None:
+        raise InputError("merge keys ('<<') are not supported", _at(file, ev.start_mark))
+    if ev.tag not in _KNOWN_TAGS:
+        raise InputError(f"tag {ev.tag!r} is not supported", _at(file, ev.start_mark))
 
 
 # ---------------------------------------------------------------------------------------------
 # writing
 
-_PLAIN_RESOLVER = YAML(typ="rt", pure=True).resolver
+@lru_cache(maxsize=1)
+def _plain_resolver():
+    from ruamel.yaml import YAML
+
+    return YAML(typ="rt", pure=True).resolver
 
 
 def _plain_safe(text: str) -> bool:
@@ -104,7 +151,9 @@ def _plain_safe(text: str) -> bool:
         return False
     if any(c in text for c in ",[]{}#&*!|>'\"%@`:\\") or text[0] in "-?" or not text.isprintable():
         return False
-    tag = _PLAIN_RESOLVER.resolve(ScalarNode, text, (True, False))
+    from ruamel.yaml.nodes import ScalarNode
+
+    tag = _plain_resolver().resolve(ScalarNode, text, (True, False))
     return str(tag) == _CORE + "str"
 
 
