@@ -128,7 +128,7 @@ def test_scenarios_are_grouped_by_structure_and_equal_single_runs():
 
     netlist, fault = _drivetrain()
     overrides = [{f"{fault}.intensity": i} for i in (0.0, 0.2, 0.0, 0.7, 1.0)]
-    results = simulate_scenarios(netlist, overrides)
+    results = simulate_scenarios(netlist, overrides, mode="batched")
     for ov, res in zip(overrides, results):
         single = run(netlist, ov)
         assert res.stats["batched"] == 1.0
@@ -195,3 +195,26 @@ def test_cli_sweep_batch_gives_the_unbatched_table_checks(tmp_path):
                               str(tmp_path / "bad.csv")])
     assert bad.exit_code == 2 and "--batch" in bad.stderr and not bad.stdout
     assert not (tmp_path / "bad.csv").exists()
+
+
+def test_auto_mode_batches_only_small_models_with_many_scenarios(monkeypatch):
+    """mode='auto': a chunk under BATCH_MIN_SCENARIOS (or a model over BATCH_MAX_STATES) runs
+    scenario by scenario; either way each result is the damped oscillator's closed form."""
+    import sra_aug.sim.batch as batch
+
+    cm, cases = _oscillator([0.5, 2.0, 1.0])
+    looped = simulate_batch(cm, cases, mode="auto")
+    monkeypatch.setattr(batch, "BATCH_MIN_SCENARIOS", 3)
+    batched = simulate_batch(cm, cases, mode="auto")
+    monkeypatch.setattr(batch, "BATCH_MAX_STATES", 1)
+    assert "batched" not in simulate_batch(cm, cases, mode="auto")[0].stats
+    for case, a, b in zip(cases, looped, batched):
+        assert "batched" not in a.stats and b.stats["batched"] == 1.0
+        zeta_w = case["D.d"] / 2.0
+        wd = np.sqrt(100.0 - zeta_w**2)
+        for res in (a, b):
+            t = res.time
+            exact = 0.1 * np.exp(-zeta_w * t) * (np.cos(wd * t) + zeta_w / wd * np.sin(wd * t))
+            assert np.max(np.abs(res["M.s"] - exact)) < 2e-5 * 0.1
+    with pytest.raises(ValueError, match="unknown batch mode"):
+        simulate_batch(cm, cases, mode="sometimes")

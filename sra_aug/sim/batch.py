@@ -30,6 +30,14 @@ from sra_aug.sim.runtime import BlockFailure
 from sra_aug.sim.solve import (EVENT_ROUNDS, MAX_EVENTS, SIMULTANEOUS_ROUNDS, Settings, _grid, bind_parameters,
                                 simulate_structure)
 
+#: ``mode="auto"`` integrates a chunk as a batch only for models of at most this many states and
+#: chunks of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
+#: LSODA or the stiffness probe's choice). Measured (docs/performance.md): the batched ROS2 is
+#: 2-10x the loop for the 1-2-state examples at 200 scenarios, but 0.6-0.9x at 40 scenarios and
+#: 0.4x for the 23-state vehicle (dense (B, n, n) factorisations and order 2 against LSODA's
+#: variable order): below these bounds the loop is never slower than the batch.
+BATCH_MAX_STATES = 4
+BATCH_MIN_SCENARIOS = 100
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
@@ -39,24 +47,30 @@ _SAFETY = 0.9
 
 def simulate_batch(compiled, params_list: list[dict | None], *, t_end: float | None = None,
                    outputs: list[str] | None = None, rtol: float | None = None, atol: float | None = None,
-                   interval: float | None = None, chunk: int = 256) -> list[Result]:
+                   interval: float | None = None, chunk: int = 256, mode: str = "batched") -> list[Result]:
     """One Result per parameter set (name -> SI value, as for ``compiled.simulate``), in order.
 
     Every result equals the scenario's single run within the solver tolerance; scenarios that
     fail in the batch are re-run singly (their Result then has status 'failed' and the partial
-    signals of the single run).
+    signals of the single run). ``mode`` as for :func:`simulate_vectors`.
     """
     s = compiled.settings(t_end=t_end, rtol=rtol, atol=atol, interval=interval)
     if outputs:
         compiled.check_outputs(outputs)
     vectors = [compiled.parameter_vector(p) for p in params_list]
-    return simulate_vectors(compiled.structure, vectors, s, outputs, chunk)
+    return simulate_vectors(compiled.structure, vectors, s, outputs, chunk, mode)
 
 
 def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, outputs: list[str] | None,
-                     chunk: int = 256) -> list[Result]:
+                     chunk: int = 256, mode: str = "auto") -> list[Result]:
     """Batched runs of structure ``st`` for (p vector, tables) pairs; scenarios whose tables
-    differ are batched separately (a table is one array shared by the batch)."""
+    differ are batched separately (a table is one array shared by the batch).
+
+    ``mode``: ``batched`` integrates every chunk as a batch, ``loop`` every scenario on its own,
+    ``auto`` batches where the model is small and the chunk large (:data:`BATCH_MAX_STATES`,
+    :data:`BATCH_MIN_SCENARIOS`)."""
+    if mode not in ("auto", "batched", "loop"):
+        raise ValueError(f"unknown batch mode {mode!r}")
     results: list[Result | None] = [None] * len(vectors)
     groups: dict[bytes, list[int]] = {}
     for i, (_, tb) in enumerate(vectors):
@@ -65,10 +79,21 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
     for idx in groups.values():
         for lo in range(0, len(idx), chunk):
             part = idx[lo:lo + chunk]
+            tb = vectors[part[0]][1]
+            if not _batched(mode, len(st.states), len(part)):
+                for i in part:
+                    results[i] = _single(st, vectors[i][0], tb, s, outputs)
+                continue
             P = np.stack([vectors[i][0] for i in part], axis=1)
-            for i, res in zip(part, _run_chunk(st, P, vectors[part[0]][1], s, outputs)):
+            for i, res in zip(part, _run_chunk(st, P, tb, s, outputs)):
                 results[i] = res
     return results
+
+
+def _batched(mode: str, n_states: int, n_scenarios: int) -> bool:
+    if mode != "auto":
+        return mode == "batched"
+    return n_states <= BATCH_MAX_STATES and n_scenarios >= BATCH_MIN_SCENARIOS
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
@@ -440,12 +465,12 @@ class _Batch:
 
 
 def simulate_scenarios(netlist, overrides_list: list[dict | None], *, t_end: float | None = None,
-                       outputs: list[str] | None = None, chunk: int = 256) -> list[Result]:
+                       outputs: list[str] | None = None, chunk: int = 256, mode: str = "auto") -> list[Result]:
     """Results of many scenarios of one netlist (overrides as for :func:`sra_aug.scenario.run`).
 
     Scenarios are grouped by compiled structure (neutral elision makes a fault at intensity 0 a
     different structure than the same fault switched on) and by experiment settings; each group
-    is integrated in batches of ``chunk``."""
+    is integrated in batches of ``chunk`` (``mode`` as for :func:`simulate_vectors`)."""
     from sra_aug.scenario import compiled_scenario
 
     results: list[Result | None] = [None] * len(overrides_list)
@@ -460,6 +485,6 @@ def simulate_scenarios(netlist, overrides_list: list[dict | None], *, t_end: flo
         groups.setdefault(key, []).append((i, compiled, s, compiled.parameter_vector(params)))
     for members in groups.values():
         st, s = members[0][1].structure, members[0][2]
-        for (i, *_), res in zip(members, simulate_vectors(st, [m[3] for m in members], s, outputs, chunk)):
+        for (i, *_), res in zip(members, simulate_vectors(st, [m[3] for m in members], s, outputs, chunk, mode)):
             results[i] = res
     return results
