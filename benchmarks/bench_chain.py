@@ -1,8 +1,11 @@
 """Chain of N masses with springs and dampers: sra against a hand-written numpy right-hand side.
 
-The same equations, solver (BDF), tolerances, start values and output grid on both sides; the
-hand-written model also gets its analytic sparse Jacobian. Compile time is measured with an
-empty structure cache.
+The same equations, tolerances, start values and output grid on both sides. sra runs its
+default (``solver: auto``: LSODA up to 200 states, else the stiffness probe's choice; the
+method is in the row) and, as a control, scipy BDF; the hand-written model runs scipy BDF with
+its analytic sparse Jacobian (the baseline of the ratios). ``max_abs_diff`` is the largest
+difference of the last mass's position between sra's default and the baseline (both at
+rtol 1e-6 on a 0.1 m displacement). Compile time is measured with an empty structure cache.
 """
 
 from __future__ import annotations
@@ -37,7 +40,7 @@ def chain_model(n: int):
         nodes.append([(f"S{i}", "flange_b"), (f"D{i}", "flange_b"), (f"M{i}", "flange_a")])
         prev = (f"M{i}", "flange_b")
     return ResolvedModel(f"chain{n}", {c.name: c for c in cs}, nodes, [f"M{n - 1}.s"],
-                         ResolvedExperiment(t_end=T_END, rtol=RTOL, atol=ATOL, solver="BDF"))
+                         ResolvedExperiment(t_end=T_END, rtol=RTOL, atol=ATOL))
 
 
 def hand_written(n: int):
@@ -79,13 +82,17 @@ def run(big: bool = False) -> list[dict]:
         t0 = time.perf_counter()
         res = cm.simulate()
         t_sra = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        cm.simulate(solver="BDF")
+        t_sra_bdf = time.perf_counter() - t0
         rhs, jac, x0 = hand_written(n)
         t0 = time.perf_counter()
         sol = solve_ivp(rhs, (0.0, T_END), x0, method="BDF", rtol=RTOL, atol=ATOL, jac=jac, dense_output=True)
         last = sol.sol(grid)[n - 1]
         t_hand = time.perf_counter() - t0
         assert sol.status == 0 and res.ok
-        row.update({"sim_sra_s": t_sra, "sim_hand_s": t_hand, "sim_ratio": t_sra / t_hand,
+        row.update({"solver": res.solver["method"], "sim_sra_s": t_sra, "sim_sra_bdf_s": t_sra_bdf,
+                    "sim_hand_s": t_hand, "sim_ratio": t_sra / t_hand,
                     "max_abs_diff": float(np.max(np.abs(res[f"M{n - 1}.s"] - last))),
                     "nfev_sra": int(res.stats["nfev"]), "nfev_hand": int(sol.nfev)})
         rows.append(row)
