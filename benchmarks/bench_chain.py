@@ -1,7 +1,7 @@
 """Chain of N masses with springs and dampers: sra against a hand-written numpy right-hand side.
 
 The same equations, tolerances, start values and output grid on both sides. sra runs its
-default (``solver: auto``: LSODA up to 200 states, else the stiffness probe's choice; the
+default (``solver: auto``: LSODA up to 64 states, else the stiffness probe's choice; the
 method is in the row) and, as a control, scipy BDF; the hand-written model runs scipy BDF with
 its analytic sparse Jacobian (the baseline of the ratios). ``max_abs_diff`` is the largest
 difference of the last mass's position between sra's default and the baseline (both at

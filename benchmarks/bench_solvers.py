@@ -1,7 +1,7 @@
 """solver: auto against scipy BDF (the former default) on every bundled example, in one run.
 
 Each example is compiled once and simulated with its own experiment, once with ``solver: auto``
-and once with BDF (best of 3 each, interleaved); the row gives the method auto chose, both
+and once with BDF (best of 3 each); the row gives the method auto chose, both
 times, their ratio, and the largest difference of the outputs relative to each signal's range
 (both runs at the example's tolerances, so the difference is of the order of rtol).
 Rows ``vehicle_realtime`` give the vehicle double lane change's real-time factor in process.
@@ -9,23 +9,16 @@ Rows ``vehicle_realtime`` give the vehicle double lane change's real-time factor
 
 from __future__ import annotations
 
-import time
+import sys
 from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_linear_blocks import _best  # noqa: E402  best of 3 wall times
+
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = sorted((ROOT / "examples" / "models").glob("*.yaml"))
-REPEAT = 3
-
-
-def _best(fn) -> tuple[float, object]:
-    best, out = float("inf"), None
-    for _ in range(REPEAT):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
 
 
 def _deviation(a, b) -> float:

@@ -14,7 +14,8 @@ estimates ``rho*T`` (the *stiffness index*) at the start values and picks:
 A model of at most :data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
 itself at every step (Adams while non-stiff, BDF once stiffness is detected) with a dense
 Jacobian, cheap at that size; measured on the bundled examples and the 10-mass chain it is the
-fastest of scipy's methods on every one (benchmarks/bench_solvers.py).
+fastest of scipy's methods on every one (benchmarks/bench_solvers.py). Above that size its dense
+LU loses: the 200-state chain takes 0.12 s with LSODA and 0.05 s with DOP853.
 
 The probe looks at t0 only; a model that becomes stiff later (a brake engaging) is caught by the
 evaluation budget of an explicit run (:data:`EXPLICIT_BUDGET`): the integration of that segment
@@ -32,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 #: models up to this many states are integrated by LSODA, whose own switching picks the method
-SWITCHING_LIMIT = 200
+SWITCHING_LIMIT = 64
 #: rho*T up to which an explicit method is chosen (about 2*rho*T evaluations for stability alone)
 STIFFNESS_LIMIT = 2000.0
 #: models with at most this many states get the exact eigenvalues of their dense Jacobian
