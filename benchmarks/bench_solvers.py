@@ -3,7 +3,8 @@
 Each example is compiled once and simulated with its own experiment, once with ``solver: auto``
 and once with BDF (best of 3 each); the row gives the method auto chose, both
 times, their ratio, and the largest difference of the outputs relative to each signal's range
-(both runs at the example's tolerances, so the difference is of the order of rtol).
+at the shared output times (both runs at the example's tolerances, so the difference is of the
+order of rtol).
 Rows ``vehicle_realtime`` give the vehicle double lane change's real-time factor in process.
 """
 
@@ -22,11 +23,18 @@ EXAMPLES = sorted((ROOT / "examples" / "models").glob("*.yaml"))
 
 
 def _deviation(a, b) -> float:
+    """Largest difference relative to the signal's range at the output times both results hold
+    once (the two sides of an event share a time; they are left out)."""
+    def once(r):
+        t, counts = np.unique(r.time, return_counts=True)
+        return t[counts == 1]
+
+    common = np.intersect1d(once(a), once(b))
+    ia, ib = np.searchsorted(a.time, common), np.searchsorted(b.time, common)
     worst = 0.0
     for name in a.names:
-        ya, yb = a[name], np.interp(a.time, b.time, b[name])
-        span = float(np.ptp(ya)) or 1.0
-        worst = max(worst, float(np.max(np.abs(ya - yb))) / span)
+        span = float(np.ptp(a[name])) or 1.0
+        worst = max(worst, float(np.max(np.abs(a[name][ia] - b[name][ib]))) / span)
     return worst
 
 
