@@ -5,6 +5,9 @@ their times. Other relations are zero-crossing functions: at a crossing the inte
 (terminal event), the relation's mode flips, the other modes are made consistent (event
 iteration) and integration restarts; the algebraic part is re-solved from the states by the
 generated code. ``solve_ivp`` reports failure through ``status``; it is checked on every call.
+The method of ``solver: auto`` is chosen at the start (:mod:`sra_aug.sim.stiffness`); where the
+choice fails (an explicit segment past its evaluation budget, LSODA giving up) the run goes on
+with BDF from the segment's start.
 """
 
 from __future__ import annotations
