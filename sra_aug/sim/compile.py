@@ -20,7 +20,6 @@ from sra_aug.sim import codegen, runtime
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, structure_hash
-from sra_aug.sim.structure import analyse
 
 _COMPOSE_LIMIT = 64  # symbols; state derivatives depending on more stay in straight-line block code
 
@@ -173,6 +172,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
                               f" (component '{owner}')" if owner else "")
 
     _check_orphans(flat, table, ar, describe)
+    from sra_aug.sim.structure import analyse  # networkx: loaded only where a model is compiled, not read from the cache
+
     sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
     t2 = _time.perf_counter()
     state_set = set(sys.states)
