@@ -20,6 +20,7 @@ library compiles in memory only unless it sets the variable. The compiler stages
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import os
@@ -32,9 +33,8 @@ import numpy as np
 FORMAT = "sra-compile-cache"
 FORMAT_VERSION = 1
 _INT_ARRAYS = ("affine_rows", "affine_cols", "rest_rows", "jac_rows", "jac_cols")
-_PLAIN = ("hash", "states", "param_names", "start_params", "table_names", "output_names", "relations", "rel_ops",
-          "time_relations", "state_relations", "source", "n_newton", "newton_info", "newton_start_params",
-          "analytic_jac", "state_owner", "stats", "init_names", "init_free", "linear_sizes", "linear_info")
+#: Structure fields that are not stored as they are: rebuilt (functions, stages) or converted
+_NOT_PLAIN = ("fns", "stages", "sparsity") + _INT_ARRAYS
 
 
 def directory() -> Path | None:
@@ -74,8 +74,14 @@ def _stat_print(name: str) -> str:
     return f"{name}:{s.st_size}:{s.st_mtime_ns}"
 
 
-def load(k: str) -> dict | None:
-    """The stored fields of entry ``k`` (arrays restored), or None (missing, corrupt, other format)."""
+def _plain_fields(cls) -> list[str]:
+    return [f.name for f in dataclasses.fields(cls) if f.name not in _NOT_PLAIN]
+
+
+def load(k: str, cls) -> dict | None:
+    """The stored fields of entry ``k`` for the dataclass ``cls`` (arrays restored), or None
+    (missing, corrupt, another format, a field missing)."""
+    plain = _plain_fields(cls)
     d = directory()
     if d is None:
         return None
@@ -87,7 +93,7 @@ def load(k: str) -> dict | None:
         fields = data["fields"]
         if hashlib.sha256(fields["source"].encode()).hexdigest() != data["source_sha256"]:
             return None
-        out = {n: fields[n] for n in _PLAIN}
+        out = {n: fields[n] for n in plain}
         for n in _INT_ARRAYS:
             out[n] = np.asarray(fields[n], dtype=int).reshape(-1)
         out["sparsity"] = _sparse(fields["sparsity"])
@@ -103,7 +109,7 @@ def store(k: str, st) -> None:
     d = directory()
     if d is None:
         return
-    fields = {n: getattr(st, n) for n in _PLAIN}
+    fields = {n: getattr(st, n) for n in _plain_fields(type(st))}
     for n in _INT_ARRAYS:
         fields[n] = np.asarray(getattr(st, n)).tolist()
     sp = st.sparsity

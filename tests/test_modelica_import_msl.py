@@ -1,0 +1,117 @@
+"""Original MSL v4.0.0 example sources, imported and simulated, land inside the reference tube.
+
+The tube is the csv-compare one: every signal of the example's comparisonSignals.txt within
+2e-3 of the signal's range of the official reference result, at every reference time point.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sra_aug.netlist.io import load
+from sra_aug.scenario import run
+
+DATA = Path(__file__).parent / "data" / "msl"
+TUBE = 2e-3
+
+EXAMPLES = [
+    "Mechanics.Rotational.Examples.First",
+    "Mechanics.Rotational.Examples.FirstGrounded",
+    "Mechanics.Translational.Examples.Damper",
+    "Mechanics.Translational.Examples.Oscillator",
+    "Mechanics.Translational.Examples.SignConvention",
+    "Mechanics.Translational.Examples.InitialConditions",
+    "Electrical.Analog.Examples.CauerLowPassAnalog",
+]
+
+
+def _reference(folder: Path) -> tuple[list[str], np.ndarray]:
+    name = folder.name.rsplit(".", 1)[1]
+    with open(folder / f"{name}.csv", newline="") as fh:
+        rows = list(csv.reader(fh))
+    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+
+
+@pytest.mark.parametrize("example", EXAMPLES)
+def test_example_inside_reference_tube(example: str) -> None:
+    folder = DATA / example
+    name = example.rsplit(".", 1)[1]
+    netlist = load(folder / f"{name}.mo")
+    header, ref = _reference(folder)
+    signals = (folder / "comparisonSignals.txt").read_text().split()[1:]
+    assert header == ["time", *signals]
+    span = netlist.experiment.t_end - netlist.experiment.t_start
+    result = run(netlist, outputs=signals, interval=span / 5000)  # output finer than the reference
+    t = ref[:, 0]
+    assert abs(result.time[-1] - t[-1]) < 1e-9
+    for k, signal in enumerate(signals, start=1):
+        expected = ref[:, k]
+        width = TUBE * max(float(np.ptp(expected)), 1e-12)
+        got = np.interp(t, result.time, result[signal])
+        worst = float(np.max(np.abs(got - expected)))
+        assert worst <= width, f"{example}: {signal} leaves the tube by {worst / width:.2f} x its width"
+
+
+def test_names_and_values_follow_the_source() -> None:
+    """Rotational.Examples.First: MSL names kept, parameter expressions and start values mapped."""
+    netlist = load(DATA / "Mechanics.Rotational.Examples.First" / "First.mo", "Modelica.Mechanics.Rotational.Examples.First")
+    comps = {c.name: c for c in netlist.components}
+    assert comps["inertia1"].type == "rotational.Inertia" and comps["inertia1"].params == {"J": 0.1}  # J=Jmotor
+    assert comps["inertia3"].params == {"J": 2.0} and comps["inertia3"].init == {"w": 0.0}  # J=Jload
+    assert comps["inertia2"].init == {"phi": 0.0, "w": 0.0}
+    assert comps["spring"].init == {"phi_rel": 0.0}  # phi_rel(fixed=true): the default start, fixed
+    assert comps["sine"].params == {"amplitude": 10.0, "f": 5.0}
+    assert ["sine.y", "torque.u"] in netlist.connections  # MSL torque.tau is the registry's input u
+    # the supports (useSupport=true) sit on the fixed flange, which is what the types assume
+    assert ["damper.flange_b", "fixed.flange"] in netlist.connections
+    assert netlist.experiment.t_end == 1.0 and netlist.experiment.interval == 0.001
+    assert netlist.source.lookup(("components", 2, "params", "J")).line == 16
+
+
+TWO_MASSES = """\
+within Modelica.Thermal.HeatTransfer.Examples;
+model TwoMassesCore "TwoMasses of MSL v4.0.0 without its two Celsius sensors (ideal: no heat flow)"
+  extends Modelica.Icons.Example;
+  parameter SI.Temperature T_final_K(fixed=false) "Projected final temperature";
+  HeatTransfer.Components.HeatCapacitor mass1(C=15);
+  HeatTransfer.Components.HeatCapacitor mass2(C=15, T(start=273.15, fixed=true));
+  HeatTransfer.Components.ThermalConductor conduction(G=10);
+equation
+  connect(mass1.port, conduction.port_a);
+  connect(conduction.port_b, mass2.port);
+initial equation
+  mass1.T = 373.15;
+  T_final_K = (mass1.T*mass1.C + mass2.T*mass2.C)/(mass1.C + mass2.C);
+  annotation (experiment(StopTime=1.0, Interval=0.001));
+end TwoMassesCore;
+"""
+
+
+def test_thermal_two_masses_with_initial_equations(tmp_path) -> None:
+    """Initial equations: a start value (mass1.T) and a fixed=false parameter computed from start
+    values; the masses then follow the TwoMasses reference result and the closed form."""
+    source = tmp_path / "TwoMassesCore.mo"
+    source.write_text(TWO_MASSES)
+    netlist = load(source)
+    assert netlist.component("mass1").init == {"T": 373.15}
+    folder = DATA / "Thermal.HeatTransfer.Examples.TwoMasses"
+    header, ref = _reference(folder)
+    result = run(netlist, outputs=["mass1.T", "mass2.T"], interval=1e-3)
+    t = ref[:, 0]
+    for k, signal in enumerate(header[1:], start=1):
+        got = np.interp(t, result.time, result[signal])
+        assert np.max(np.abs(got - ref[:, k])) <= TUBE * np.ptp(ref[:, k])
+    closed = 323.15 + 50.0 * np.exp(-10.0 * (2 / 15) * result.time)  # G*(1/C1 + 1/C2) = 4/3 per second
+    assert np.allclose(result["mass1.T"], closed, rtol=0, atol=1e-3)  # 2e-5 of the 50 K range
+
+
+def test_docs_list_every_mapped_class() -> None:
+    from sra_aug.netlist.modelica.classmap import CLASSES, PARTIALS
+
+    text = (Path(__file__).parent.parent / "docs" / "modelica.md").read_text()
+    for name in [*CLASSES, *PARTIALS]:
+        assert f"`{name.removeprefix('Modelica.')}`" in text, name
