@@ -36,7 +36,7 @@ FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
          "--disable-dev-shm-usage", "--window-size=1400,1000")
 TOKEN = "browser-test-token"
 FIG2 = {"component/parametric/R1", "connector/loose_contact/R2.p", "connector/short_to_ground/L1.n",
-        "bridge/short/V1.p~C1.n"}  # the bridge R1.p-C1.n of the figure: V1.p is on R1.p's node
+        "bridge/short/R2.n~L1.n"}  # the bridge across L1: between two junctions of consuming components
 
 
 def _free_port() -> int:
@@ -134,7 +134,7 @@ def test_figure2_workflow_in_the_browser(studio, browser, shots):
     # Candidates tab: tick the four Figure-2 candidates, save the selection file
     _tab(d, "candidates")
     leaves = {e.get_attribute("data-candidate"): e for e in d.find_elements(By.CSS_SELECTOR, "#tree input[name=cand]")}
-    assert FIG2 <= leaves.keys() and len(leaves) == 42  # every rule's candidates on this circuit
+    assert FIG2 <= leaves.keys() and len(leaves) == 38  # every rule's candidates that can act on this circuit
     for key in sorted(FIG2):
         d.execute_script("arguments[0].scrollIntoView()", leaves[key])
         leaves[key].click()

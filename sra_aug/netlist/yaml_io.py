@@ -7,7 +7,7 @@ stays a string and ``1e3`` is a number: the parser's own YAML 1.1 tag resolution
 used. No node tree is composed, so reading is linear in the file and nothing recurses: a
 10,000-component model reads in seconds. Duplicate keys, anchors/aliases (a 300-byte alias
 bomb expands to gigabytes), explicit tags other than the core ones, merge keys, nesting deeper
-than 64 and a second document are refused at their position. Writing is our own small
+than 64, more than MAX_NODES nodes and a second document are refused at their position. Writing is our own small
 emitter: block style at the top, one flow-style line per component, connection, fault and
 requirement, so that the diff between a nominal and an augmented model shows exactly the
 entries that changed.
@@ -23,12 +23,23 @@ from sra_aug.netlist.model import SourceMap, SourcePos
 from sra_aug.netlist.scalars import format_number, json_quote, resolve_scalar
 
 _MAX_DEPTH = 64
+#: Most YAML nodes (scalars, lists, mappings) one file may have. The byte cap of the loader bounds
+#: the text, not the work: a 20 MB flow list of 10 M numbers would take many minutes and gigabytes
+#: to compose. The largest bundled model has a few hundred nodes; this allows ~10 000 components.
+#: Counted while the events are walked, before a value is built for the node past the ceiling
+#: (with libyaml a 20 MB file is refused in about a second).
+MAX_NODES = 100_000
 _CORE = "tag:yaml.org,2002:"
 _KNOWN_TAGS = frozenset(_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map", "timestamp"))
 
 
 def _at(file: str, mark: Any) -> SourcePos:
     return SourcePos(file=file, line=mark.line + 1, col=mark.column + 1)
+
+
+def _too_large(pos: SourcePos) -> InputError:
+    return InputError(f"the file has more than {MAX_NODES} YAML nodes (values, lists, mappings); "
+                      "a model is far smaller, so it is refused before it is read", pos)
 
 
 def read_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
@@ -63,7 +74,7 @@ def _build(events, file: str, smap: SourceMap) -> tuple[bool, Any]:
     """(whether the stream held a document, its value) from the parser's events."""
     kinds = _event_kinds()
     stack: list[_Frame] = []
-    documents = 0
+    documents = nodes = 0
     root: list = []
     positions, key_positions = smap.positions, smap.key_positions
     for ev in events:
@@ -79,6 +90,9 @@ def _build(events, file: str, smap: SourceMap) -> tuple[bool, Any]:
             continue
         else:
             mark = ev.start_mark
+            nodes += 1
+            if nodes > MAX_NODES:
+                raise _too_large(_at(file, mark))
             if kind == _ALIAS or ev.anchor is not None:
                 raise InputError("anchors and aliases are not supported", _at(file, mark))
             if ev.tag is not None or (kind == _SCALAR and ev.value == "<<" and not ev.style):
