@@ -12,7 +12,7 @@ COL the 1-based character of the value where the problem starts (1 for the whole
 
 from __future__ import annotations
 
-from sra_aug.netlist.model import SourcePos
+from sra_aug.netlist.position import SourcePos
 
 
 def option_pos(option: str, col: int = 1) -> SourcePos:

@@ -33,8 +33,10 @@ def test_a_20_MB_flow_list_of_ten_million_numbers_is_refused_fast_and_located(tm
     assert (err.value.pos.file, err.value.pos.line) == (str(path), line) and err.value.pos.col > 100_000
 
 
-def test_the_composer_counts_too_where_libyaml_is_missing(monkeypatch):
-    monkeypatch.setattr(yaml_io, "_precount", lambda text, file: None)
+def test_the_reader_counts_too_where_libyaml_is_missing(monkeypatch):
+    import yaml
+
+    monkeypatch.delattr(yaml, "CSafeLoader", raising=False)  # PyYAML's pure-Python parser
     monkeypatch.setattr(yaml_io, "MAX_NODES", 40)
     text = "a:\n" + "".join(f"  - {k}\n" for k in range(60))
     with pytest.raises(InputError, match="more than 40 YAML nodes") as err:

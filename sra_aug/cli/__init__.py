@@ -28,6 +28,9 @@ from sra_aug.cli import studio_cmds  # noqa: F401,E402  studio
 
 def main() -> None:
     """Console-script entry point: run the app; internal errors exit 4, the traceback in a log file."""
+    import os
+
+    os.environ.setdefault("SRA_CACHE", "on")  # one-shot processes reuse compilations (sra_aug.sim.cache)
     try:
         app()
     except SystemExit:

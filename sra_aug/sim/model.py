@@ -15,7 +15,7 @@ from sra_aug.errors import InputError
 from sra_aug.sim.result import Result
 from sra_aug.sim.solve import Settings, simulate_structure
 
-_METHODS = {"auto": "BDF", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853"}
+_METHODS = {"auto": "auto", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853"}
 #: The solver names an experiment or ``--solver`` may give.
 SOLVERS = tuple(_METHODS)
 
@@ -83,6 +83,13 @@ class CompiledModel:
 
         check_horizon(s.t_start, s.t_end, s.interval, s.max_step, where="simulation settings")
         return s
+
+    def solver_choice(self, params: dict | None = None, solver: str | None = None) -> dict:
+        """Which method a run with ``params`` starts with and why (a probe at the start, no run)."""
+        from sra_aug.sim.solve import solver_choice
+
+        p, tb = self.parameter_vector(params)
+        return solver_choice(self.structure, p, tb, self.settings(solver=solver)).as_dict()
 
     def check_outputs(self, outputs: list[str]) -> None:
         """InputError naming the first output that the compiled model does not compute."""
