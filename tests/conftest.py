@@ -1,5 +1,7 @@
-"""Test-session settings: the on-disk compile cache of ``sra`` subprocesses goes to a temporary
-directory, never to the user's own cache."""
+"""Test-session settings: the on-disk compile cache goes to a temporary directory, never to the
+user's own cache, and is off unless a test turns it on: a test that runs ``sra_aug.cli.main`` in
+this process (which switches the cache on for one-shot commands) must not make later tests
+read compilations that earlier ones left (tests that count compilations would see none)."""
 
 import os
 import tempfile
@@ -9,11 +11,13 @@ import pytest
 
 @pytest.fixture(autouse=True, scope="session")
 def _private_compile_cache():
+    names = ("SRA_CACHE_DIR", "SRA_CACHE")
+    old = {k: os.environ.get(k) for k in names}
     with tempfile.TemporaryDirectory(prefix="sra-test-cache-") as d:
-        old = os.environ.get("SRA_CACHE_DIR")
-        os.environ["SRA_CACHE_DIR"] = d
+        os.environ["SRA_CACHE_DIR"], os.environ["SRA_CACHE"] = d, "off"
         yield
-        if old is None:
-            os.environ.pop("SRA_CACHE_DIR", None)
+    for k, v in old.items():
+        if v is None:
+            os.environ.pop(k, None)
         else:
-            os.environ["SRA_CACHE_DIR"] = old
+            os.environ[k] = v

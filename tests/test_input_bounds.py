@@ -72,7 +72,8 @@ def test_an_infinite_horizon_is_refused_at_once_like_nan(tmp_path):
         res = cli.invoke(app, ["simulate", str(RC), "--t-end", bad, "-o", str(tmp_path / "x.csv")])
         assert res.exit_code == 2, res.output
         assert time.monotonic() - t0 < 10 and not (tmp_path / "x.csv").exists()
-    assert "t_end must be a finite time, got inf s" in cli.invoke(app, ["simulate", str(RC), "--t-end", "inf"]).stderr
+    err = cli.invoke(app, ["simulate", str(RC), "--t-end", "inf"]).stderr
+    assert err.startswith("<option --t-end>:1:1: ") and "finite" in err and "got inf" in err
 
 
 def test_a_horizon_of_millions_of_steps_is_warned_about():

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import difflib
 import math
 from pathlib import Path
 
@@ -50,7 +49,7 @@ def scale_cmd(
     Example: sra scale augmented.yaml --method force --faults sticking1,shortToGround2 -o scaled.yaml
     """
     from sra_aug.netlist.io import load, save
-    from sra_aug.scale import METHODS, scale_model
+    from sra_aug.scale import METHODS, missing_fault, scale_model
 
     out = in_place_target(model, out, in_place, required=False)
     if out is not None:
@@ -59,12 +58,9 @@ def scale_cmd(
         raise InputError(f"unknown scale method {method!r} (known: {', '.join(METHODS)})", option_pos("--method"))
     netlist = load(model)
     names = [n.strip() for n in faults.split(",") if n.strip()] if faults else None
-    known = [f.name for f in netlist.faults]
-    for name in names or []:
-        if name not in known:
-            hint = difflib.get_close_matches(name, known, n=1)
-            raise InputError(f"no fault named {name!r}" + (f" (did you mean {hint[0]!r}?)" if hint else ""),
-                             option_pos("--faults", item_col(faults, name)))
+    missing = missing_fault(netlist, names or [])
+    if missing:
+        raise InputError(missing[1], option_pos("--faults", item_col(faults, missing[0])))
     with located(file_pos(model)):  # what is left to refuse is the model itself (it has no faults)
         outcome = scale_model(netlist, method, names, check, progress=eprint)
     if out is not None:

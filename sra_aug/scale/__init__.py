@@ -32,6 +32,19 @@ class ScaleOutcome:
     nominal: Nominal
 
 
+def missing_fault(netlist: Netlist, names: list[str]) -> tuple[str, str] | None:
+    """The first of ``names`` that the model has no fault of, and the message saying so (with the
+    closest name and the kinds of faults it does have); None when it has them all."""
+    known = [f.name for f in netlist.faults]
+    for name in names:
+        if name not in known:
+            hint = difflib.get_close_matches(name, known, n=1)
+            kinds = sorted({f.kind for f in netlist.faults})
+            return name, (f"the model has no fault named {name!r}" + (f" (did you mean {hint[0]!r}?)" if hint else "")
+                          + f"; its {len(known)} faults are of the kinds {', '.join(kinds)} (list them: sra faults MODEL)")
+    return None
+
+
 def scale_model(netlist: Netlist, method: str = "force", faults: list[str] | None = None, check: bool = True,
                 progress: Callable[[str], None] | None = None) -> ScaleOutcome:
     """Estimate (and, with ``check``, verify) the scales of ``faults`` (default: all) by ``method``."""
@@ -41,13 +54,9 @@ def scale_model(netlist: Netlist, method: str = "force", faults: list[str] | Non
         raise InputError(f"unknown scale method {method!r} (known: {', '.join(METHODS)})")
     if not netlist.faults:
         raise InputError("the model has no faults (augment it first: sra augment)")
-    known = [f.name for f in netlist.faults]
-    for name in faults or []:
-        if name not in known:
-            hint = difflib.get_close_matches(name, known, n=1)
-            kinds = sorted({f.kind for f in netlist.faults})
-            raise InputError(f"--faults: the model has no fault named {name!r}" + (f" (did you mean {hint[0]!r}?)" if hint else "")
-                             + f"; its {len(known)} faults are of the kinds {', '.join(kinds)} (list them: sra faults MODEL)")
+    missing = missing_fault(netlist, faults or [])
+    if missing:
+        raise InputError(f"--faults: {missing[1]}")
     full = resolve(netlist)
     if progress:
         progress("nominal run")

@@ -463,7 +463,7 @@ def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict) -> tu
         run.settle_modes(t0, x)
     if s.method != "auto":
         return x, stiffness.Choice(s.method, s.method, "as requested")
-    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol)
+    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol, loops=bool(st.newton_info))
 
 
 def solver_choice(st, p: np.ndarray, tb: dict, s: Settings) -> stiffness.Choice:

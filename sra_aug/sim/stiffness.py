@@ -61,12 +61,17 @@ class Choice:
                 "spectral_radius": self.spectral_radius, "stiffness_index": self.stiffness}
 
 
-def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float) -> Choice:
+def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, loops: bool = False) -> Choice:
     """The solver for a run of length ``span`` from (t, x). ``rhs(t, x)`` is the right-hand side,
-    ``jac`` the Jacobian (a matrix, a callable ``jac(t, x)``, or None for finite differences)."""
+    ``jac`` the Jacobian (a matrix, a callable ``jac(t, x)``, or None for finite differences);
+    ``loops``: the model has nonlinear algebraic loops (solved by Newton inside the right-hand side).
+
+    LSODA is not chosen for a model with loops: where a trial step leaves a loop's reach the
+    right-hand side answers NaN, which scipy's own methods treat as a rejected step (they retry
+    shorter) but LSODA's error test lets through."""
     if n == 0:
         return Choice(_explicit(rtol), "auto", "no states")
-    if n <= SWITCHING_LIMIT:
+    if n <= SWITCHING_LIMIT and not loops:
         return Choice("LSODA", "auto", f"{n} states <= {SWITCHING_LIMIT}: LSODA, which switches between Adams "
                       "(non-stiff) and BDF (stiff) by itself, with a dense Jacobian")
     rho = spectral_radius(rhs, jac, n, t, x)
