@@ -14,6 +14,7 @@ import difflib
 from typing import Any
 
 from sra_aug.errors import InputError
+from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.model import Netlist
 from sra_aug.sim.result import Result
 
@@ -66,7 +67,7 @@ def _split(netlist: Netlist, runtime: dict[str, Any]) -> tuple[dict, dict]:
     structural, values = {}, {}
     types = {c.name: c.type for c in netlist.components}
     for name, raw in runtime.items():
-        comp, _, local = name.partition(".")
+        comp, local = split_name(name, types)
         tname = types.get(comp)
         if tname is not None and tname in reg and reg[tname].has_parameter(local) and reg[tname].parameter(local).structural:
             structural[name] = raw
@@ -77,8 +78,9 @@ def _split(netlist: Netlist, runtime: dict[str, Any]) -> tuple[dict, dict]:
 
 def _with_structural(netlist: Netlist, structural: dict[str, Any]) -> Netlist:
     by_comp: dict[str, dict] = {}
+    names = {c.name for c in netlist.components}
     for name, raw in structural.items():
-        comp, _, local = name.partition(".")
+        comp, local = split_name(name, names)
         by_comp.setdefault(comp, {})[local] = raw
     comps = [c.model_copy(update={"params": {**c.params, **by_comp[c.name]}}) if c.name in by_comp else c
              for c in netlist.components]
@@ -92,7 +94,7 @@ def _si_value(resolved, name: str, raw: Any):
     from sra_aug.netlist.resolve import resolve_value
     from sra_aug.units import UnitError, parse_quantity
 
-    comp_name, _, local = name.partition(".")
+    comp_name, local = split_name(name, resolved.components)
     comp = resolved.components.get(comp_name)
     if comp is None:
         hint = difflib.get_close_matches(comp_name, list(resolved.components), n=1, cutoff=0.5)

@@ -36,6 +36,7 @@ def augment(
     Example: sra augment examples/models/drivetrain_brake.yaml --domains mech,hydr
     --kinds sticking,leakage --include 'brake*' -o augmented.yaml
     """
+    from sra_aug.netlist.expand import rebase_files
     from sra_aug.netlist.io import dumps, load, save
     from sra_aug.netlist.resolve import resolve
     from sra_aug.rules.pipeline import augment as run_augment
@@ -59,8 +60,10 @@ def augment(
         eprint(dumps(netlist, "yaml"))
 
     result = run_augment(nominal, selection, trace=show if trace else None)
-    resolve(result.netlist)
-    save(result.netlist, output)
+    # kept subsystems' files are named from where the model is written
+    augmented = rebase_files(result.netlist, model, output) if result.netlist.subsystems else result.netlist
+    resolve(augmented)
+    save(augmented, output)
     for w in result.warnings:
         eprint(f"warning: {w}")
     summary = result.summary()

@@ -71,9 +71,12 @@ class _Strict(BaseModel):
 
 
 class Component(_Strict):
-    """One component instance: a name, a registered type, parameter values and start values."""
+    """One component instance: a name, a registered type, parameter values and start values.
 
-    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    A dotted name (``f1.R1``) is a component of an expanded subsystem (sra_aug.netlist.expand).
+    """
+
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
     type: str
     params: dict[str, ParamValue] = Field(default_factory=dict)
     init: dict[str, Union[float, int, str]] = Field(default_factory=dict)

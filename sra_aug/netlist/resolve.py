@@ -29,6 +29,7 @@ from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, UnknownTypeError
+from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.io import format_of, load
 from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
 from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
@@ -211,6 +212,10 @@ class _Resolver:
             self.comp_pos[flat] = _At(smap, path)
         for j, sub in enumerate(netlist.subsystems):
             path = ("subsystems", j)
+            clash = next((c for c in lv.components if c.startswith(sub.name + ".")), None)
+            if clash is not None:
+                raise InputError(f"component {clash!r} is named inside subsystem {sub.name!r}, which is not expanded",
+                                 smap.lookup(path + ("name",)))
             if sub.name in lv.components or sub.name in lv.subsystems:
                 raise InputError(f"duplicate name {sub.name!r} (a component or subsystem has it)", smap.lookup(path + ("name",)))
             lv.subsystems[sub.name] = self.subsystem(sub, path, lv, stack, overrides)
@@ -302,6 +307,9 @@ class _Resolver:
     def port(self, lv: _Level, ref: str, at: _At) -> PortKey:
         """The flat (component, port) that a reference written in level ``lv`` names."""
         head, dot, rest = ref.partition(".")
+        dotted, _, last = ref.rpartition(".")
+        if "." in dotted and dotted in lv.components:  # a component of an expanded subsystem
+            head, rest = dotted, last
         if not dot or not rest:
             raise InputError(f"port reference {ref!r} must be written <component>.<port>", at.pos())
         if head in lv.components:
@@ -354,7 +362,8 @@ class _Resolver:
     # -- outputs ------------------------------------------------------------------------------
 
     def output(self, lv: _Level, ref: str, at: _At) -> str:
-        head, dot, rest = ref.partition(".")
+        head, rest = split_name(ref, lv.components)
+        dot = "." if rest else ""
         if head in lv.subsystems and dot:
             return self.output(lv.subsystems[head], rest, at)
         if head not in lv.components or not dot:

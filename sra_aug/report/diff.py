@@ -27,6 +27,7 @@ FORMATS: tuple[str, ...] = ("text", "md", "html", "json")
 
 #: Section titles, in report order, keyed by change op (signal faults are split out of inserts).
 _SECTIONS = {
+    "expand_subsystem": "Subsystems expanded to place faults inside them",
     "replace_component": "Components replaced by fault-augmented counterparts",
     "insert_between": "Connections split by connector faults",
     "signal": "Signal faults inserted",
@@ -88,6 +89,9 @@ def build_diff(nominal: Netlist, augmented: Netlist) -> DiffReport:
     for f in new_faults:
         by_element.setdefault(f.element, []).append(f)
     nominal_params = {c.name: c.params for c in nominal.components}
+    for change in augmented.changes[base:]:  # inner components of expanded subsystems, as nominal
+        if change.op == "expand_subsystem":
+            nominal_params.update({n: c.get("params", {}) for n, c in (change.after or {}).get("components", {}).items()})
     augmented_params = {c.name: c.params for c in augmented.components}
     sections: dict[str, list[Entry]] = {k: [] for k in _SECTIONS}
     for change in augmented.changes[base:]:
@@ -116,6 +120,10 @@ def _entry(change: Change, by_element, nominal_params, augmented_params) -> tupl
         listed = ", ".join(f.name for f in faults) or "none yet"
         text = f"{comp}: {before.get('type')} -> {after.get('type')} ({kept}; faults: {listed})"
         return op, Entry(op, change.rule, comp, text, [f.name for f in faults])
+    if op == "expand_subsystem":
+        inner = ", ".join((after.get("components") or {})) or "none"
+        text = f"{change.target} ({before.get('file')}) expanded in place: {inner}"
+        return op, Entry(op, change.rule, change.target, text, [])
     if op == "insert_between":
         key = "signal" if any(f.fault_class == "signal" for f in faults) else op
         text = (f"{change.target} split off node [{', '.join(before.get('node', []))}] by "
@@ -274,7 +282,7 @@ def _structure(netlist: Netlist):
         g.add_node(("c", c.name))
     for i, conn in enumerate(netlist.connections):
         for ref in conn:
-            comp = ref.partition(".")[0]
+            comp = ref.rpartition(".")[0]
             if ("c", comp) in g:
                 g.add_edge(("c", comp), ("n", i))
     return g

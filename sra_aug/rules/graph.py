@@ -34,8 +34,9 @@ class GraphInvariantError(InputError):
 
 
 def split_ref(ref: str) -> tuple[str, str]:
-    """'R1.p' -> ('R1', 'p'); a subsystem reference 'brakes.p_in' -> ('brakes', 'p_in')."""
-    comp, dot, port = ref.partition(".")
+    """'R1.p' -> ('R1', 'p'); a subsystem reference 'brakes.p_in' -> ('brakes', 'p_in'); a port of
+    an expanded subsystem's component 'f1.R1.p' -> ('f1.R1', 'p') (port names have no dots)."""
+    comp, dot, port = ref.rpartition(".")
     if not dot or not comp or not port:
         raise InputError(f"port reference {ref!r} is not of the form component.port")
     return comp, port

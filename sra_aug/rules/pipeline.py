@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 from sra_aug.errors import InputError
 from sra_aug.library.types import Registry
+from sra_aug.netlist.expand import expand
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.rules import bridge, component, connector, signal  # noqa: F401  (register the rules)
 from sra_aug.rules.base import RULES, Rule
@@ -108,6 +109,23 @@ def _connected_port(graph: ModelGraph, ref: str, t: Target) -> int:
     return net
 
 
+def reached_subsystems(netlist: Netlist, selection: Selection) -> set[str]:
+    """The subsystems a selection reaches into: those with an inner component (full name
+    ``f1.R1``) that an include pattern or an explicit candidate names. Bulk selection without
+    patterns stays in the including model, as excludes do."""
+    named = [str(t.value) for t in selection.components or ()]
+    named += [split_ref(r)[0] for t in (*(selection.two_pin or ()), *(selection.one_pin or ()), *(selection.signals or ()))
+              for r in [str(t.value)] if "." in r]
+    named += [split_ref(r)[0] for t in selection.bridges or () for r in t.value if "." in r]
+    patterns = [*selection.include, *named]
+    if not netlist.subsystems or not patterns:
+        return set()
+    full = expand(netlist, {s.name for s in netlist.subsystems})
+    return {c.name.partition(".")[0] for c in full.components
+            if "." in c.name and any(fnmatch.fnmatchcase(c.name, p) or fnmatch.fnmatchcase(c.type, p)
+                                     for p in patterns)}
+
+
 def run_rules(graph: ModelGraph, rules: list[Rule], trace: Trace | None = None) -> tuple[ModelGraph, dict[str, int]]:
     """Run rules in order on a copy of ``graph``, checking the invariants after each rule.
 
@@ -138,6 +156,7 @@ def augment(
     Warnings name the selectors that matched nothing: patterns, domains, kinds, and the classes
     (or the rules, when they were named) that placed nothing new.
     """
+    netlist = expand(netlist, reached_subsystems(netlist, selection))
     graph = ModelGraph.from_netlist(netlist, registry)
     names = rule_names(selection)
     check_kinds(selection.kinds)

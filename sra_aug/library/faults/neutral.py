@@ -15,11 +15,12 @@ from typing import Any
 
 from sra_aug.library.faults import catalogue
 from sra_aug.library.faults.values import edit_faults, horizon, is_neutral
+from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.model import Component, Netlist
 
 
 def _port_of(ref: str) -> tuple[str, str]:
-    comp, _, port = ref.partition(".")
+    comp, _, port = ref.rpartition(".")  # port names have no dots; component names may (f1.R1)
     return comp, port
 
 
@@ -79,7 +80,7 @@ def neutralize(netlist: Netlist, values: dict[str, Any] | None = None) -> Netlis
             if nominal_name in reg and reg[c.type].extends == (nominal_name,):
                 c = c.model_copy(update={"type": nominal_name, "params": _nominal_params(c, reg[nominal_name])})
         components.append(c)
-    outputs = [o for o in model.outputs if _port_of(o)[0] not in removed]
+    outputs = [o for o in model.outputs if split_name(o, types)[0] not in removed]
     out = model.model_copy(update={"components": components, "connections": connections, "faults": live,
                                    "outputs": outputs})
     out._source = model.source
