@@ -113,19 +113,27 @@ def show(
 @guarded
 def convert(
     model: Path = typer.Argument(..., help="Model file to read (.yaml, .yml or .xml)."),
-    out: Path = typer.Option(..., "-o", "--output", help="File to write; the format follows its suffix."),
+    out: Path = typer.Option(..., "-o", "--output", help="File to write; the format follows its suffix (.yaml, .xml, .mo)."),
 ) -> None:
-    """Validate a model and write it in canonical form as YAML or XML (lossless both ways).
+    """Validate a model and write it in canonical form as YAML or XML (lossless both ways), or as
+    Modelica source (.mo: MSL classes, generated models for fault elements and counterparts).
 
     Example: sra convert examples/models/rc_lowpass.yaml -o rc_lowpass.xml
     """
     from sra_aug.netlist.io import format_of, load, save
     from sra_aug.netlist.resolve import resolve
 
-    format_of(out)
+    if out.suffix != ".mo":
+        format_of(out)
     netlist = load(model)
     resolve(netlist)
-    save(netlist, out)
+    if out.suffix == ".mo":
+        from sra_aug.netlist.atomic import atomic_write_text
+        from sra_aug.netlist.modelica.writer import modelica_source
+
+        atomic_write_text(out, modelica_source(netlist))
+    else:
+        save(netlist, out)
     eprint(f"wrote {out}")
 
 

@@ -1,0 +1,311 @@
+"""Write a netlist (nominal or fault-augmented) as Modelica source.
+
+Components whose type the MSL class map lists are instances of that MSL class, with every
+parameter written under its MSL name. Every other type (fault-augmented counterparts, fault
+elements, types without an MSL class) becomes a generated model in the same package, written
+from the type record itself: MSL connectors for its ports, its parameters with units and
+defaults (``intensity``, ``active``, ``scale``, coefficients, profile times ...), its variables,
+and its residual equations as ``0 = ...`` — for a counterpart these hold the fault functions
+(1)-(4) with the fault's structural choices (function, profile) applied, exactly the equations
+the compiler integrates. A generated model is specific to its structural parameter values, which
+it keeps as constants; a second combination gets a second model.
+
+Fault records are carried first (:func:`sra_aug.library.faults.values.carry_faults`): the
+exported model holds each fault's current value (intensity, activity, scale, profile) as
+parameter values of its carrier, so it simulates the scenario the file describes; a modifier
+(``R1(R_intensity=0.5)``) sets another value.
+
+Values are SI numbers written with ``repr`` (shortest exact form), start values given in the
+netlist become ``start``/``fixed=true`` modifiers, the experiment becomes the ``experiment``
+annotation. The result is one ``model``, or a ``package`` holding the generated classes and the
+model when any are needed.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from sra_aug import expr as ex
+from sra_aug.errors import InputError
+from sra_aug.library import registry
+from sra_aug.library.domains import DOMAINS
+from sra_aug.library.types import ComponentType, Port
+from sra_aug.netlist.model import Netlist
+from sra_aug.netlist.modelica.msl_map import MslClass, msl_class
+
+#: Connector classes of the physical domains; hydraulic has none in the MSL (Modelica.Fluid
+#: ports carry mass flow and enthalpy), so the package gets a connector of its own.
+_CONNECTORS = {
+    "electrical": "Modelica.Electrical.Analog.Interfaces.Pin",
+    "translational": "Modelica.Mechanics.Translational.Interfaces.Flange_a",
+    "rotational": "Modelica.Mechanics.Rotational.Interfaces.Flange_a",
+    "thermal": "Modelica.Thermal.HeatTransfer.Interfaces.HeatPort_a",
+    "hydraulic": "HydraulicPort",
+}
+_SIGNAL = {"input": "Modelica.Blocks.Interfaces.RealInput", "output": "Modelica.Blocks.Interfaces.RealOutput"}
+
+_HYDRAULIC_CONNECTOR = """  connector HydraulicPort "pressure and volume flow rate"
+    Modelica.Units.SI.Pressure p;
+    flow Modelica.Units.SI.VolumeFlowRate q;
+  end HydraulicPort;
+"""
+
+#: Functions of the expression language that are Modelica built-ins under the same name.
+_BUILTINS = frozenset({"sin", "cos", "tan", "exp", "log", "sqrt", "tanh", "sinh", "cosh", "atan", "asin", "acos",
+                       "sign", "atan2", "min", "max", "abs"})
+
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def number(v: float | int | bool) -> str:
+    """A Modelica literal of a number, exact (``repr`` of the float)."""
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    v = float(v)
+    if not math.isfinite(v):
+        raise InputError(f"Modelica export: the value {v} has no Modelica literal")
+    return repr(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
+
+
+def _table(rows: Any) -> str:
+    a = np.asarray(rows, dtype=float)
+    if a.ndim == 1:
+        return "{" + ", ".join(number(x) for x in a) + "}"
+    return "[" + "; ".join(", ".join(number(x) for x in row) for row in a) + "]"
+
+
+# expressions ----------------------------------------------------------------------------------
+def expression(e: ex.Expr, prec: int = 0) -> str:
+    """Modelica text of an expression of the library's expression language.
+
+    ``prec`` is the binding strength the context needs (1 a term of a sum, 2 a factor of a
+    product, 3 a power's operand); a sum is parenthesised as a term or factor, a product as a
+    power's operand, a negative number anywhere inside (Modelica allows neither ``a*-b`` nor
+    ``a^-1``); relations and ``if`` expressions always.
+    """
+    k = e.kind
+    if k == "const":
+        s = number(e.args[0])
+        return f"({s})" if s.startswith("-") and prec >= 1 else s
+    if k == "sym":
+        name, order = e.args
+        for _ in range(order):
+            name = f"der({name})"
+        return name
+    if k == "add":
+        c0, items = e.args
+        parts: list[tuple[str, str]] = []
+        for c, t in items:
+            body = expression(t, 1) if c in (1.0, -1.0) else f"{number(abs(c))}*{expression(t, 2)}"
+            parts.append(("-" if c < 0 else "+", body))
+        if c0 != 0.0:
+            parts.append(("-" if c0 < 0 else "+", number(abs(c0))))
+        s = ("-" if parts[0][0] == "-" else "") + parts[0][1] + "".join(f" {sg} {p}" for sg, p in parts[1:])
+        return f"({s})" if prec >= 1 else s
+    if k == "mul":
+        s = "*".join(expression(f, 2) for f in e.args)
+        return f"({s})" if prec >= 3 else s
+    if k == "pow":
+        base, n = e.args
+        if n.kind == "const" and n.args[0] == -1.0:
+            s = f"1/{expression(base, 3)}"
+            return f"({s})" if prec >= 2 else s
+        s = f"{expression(base, 3)}^{expression(n, 3)}"
+        return f"({s})" if prec >= 3 else s
+    if k == "fn":
+        name, args = e.args
+        if name not in _BUILTINS:
+            raise InputError(f"Modelica export: the function {name!r} has no Modelica counterpart")
+        return f"{name}({', '.join(expression(a) for a in args)})"
+    if k == "rel":
+        op, g = e.args
+        return f"({expression(g)} {op} 0)"
+    if k == "bool":
+        return "true" if e.args[0] else "false"
+    if k in ("and", "or"):
+        return f"({expression(e.args[0])} {k} {expression(e.args[1])})"
+    if k == "not":
+        return f"(not {expression(e.args[0])})"
+    if k == "if":
+        return f"(if {expression(e.args[0])} then {expression(e.args[1])} else {expression(e.args[2])})"
+    if k == "table":
+        # the compiler's tables hold their end values beyond the first and last row
+        t, x = e.args
+        first, last = f"{t}[1, 1]", f"{t}[size({t}, 1), 1]"
+        return (f"Modelica.Math.Vectors.interpolate({t}[:, 1], {t}[:, 2], "
+                f"min(max({expression(x)}, {first}), {last}))")
+    raise InputError(f"Modelica export: an expression of kind {k!r} has no Modelica form")
+
+
+# generated classes ----------------------------------------------------------------------------
+@dataclass
+class _Generated:
+    """The generated model of one (type, structural values) pair."""
+
+    name: str
+    text: str
+
+
+def _quote(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _unit(unit: str) -> str:
+    return f"(unit={_quote(unit)})" if unit else ""
+
+
+def _port_decl(p: Port) -> str:
+    cls = _SIGNAL[p.causality] if DOMAINS[p.domain].is_signal else _CONNECTORS[p.domain]
+    return f"    {cls} {p.name} {_quote(p.doc)};"
+
+
+def _constant(name: str, value: Any) -> str:
+    if isinstance(value, bool):
+        return f"Boolean {name} = {number(value)}"
+    if isinstance(value, int):
+        return f"Integer {name} = {value}"
+    return f"String {name} = {_quote(str(value))}"
+
+
+def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Generated:
+    lines = [f"  model {name} {_quote(t.doc)}"]
+    lines += [_port_decl(p) for p in t.ports]
+    for p in t.parameters:
+        if p.structural:
+            lines.append(f"    constant {_constant(p.name, structural.get(p.name, p.default))} {_quote(p.doc)};")
+        elif p.kind == "table":
+            default = f" = {_table(p.default)}" if p.default is not None else ""
+            lines.append(f"    parameter Real {p.name}[:, 2]{default} {_quote(p.doc)};")
+        else:
+            default = f" = {number(p.default)}" if p.default is not None else ""
+            lines.append(f"    parameter Real {p.name}{_unit(p.unit)}{default} {_quote(p.doc)};")
+    for v in t.variables:
+        attrs = [f"unit={_quote(v.unit)}"] if v.unit else []
+        attrs.append(f"start={number(v.start)}")
+        if v.given:
+            attrs.append("fixed=true")
+        lines.append(f"    Real {v.name}({', '.join(attrs)}) {_quote(v.doc)};")
+    lines.append("  equation")
+    lines += [f"    0 = {expression(e)};" for e in t.equations("", structural)]
+    lines.append(f"  end {name};")
+    return _Generated(name, "\n".join(lines) + "\n")
+
+
+# the model ------------------------------------------------------------------------------------
+@dataclass
+class _Writer:
+    model: str
+    generated: dict[tuple, _Generated] = field(default_factory=dict)
+    taken: set[str] = field(default_factory=set)
+
+    def class_of(self, t: ComponentType, structural: dict[str, Any]) -> tuple[str, MslClass | None]:
+        """(class name to instantiate, its MSL class or None for a generated one)."""
+        msl = msl_class(t.name)
+        if msl is not None:
+            return msl.path, msl
+        key = (t.name, tuple(sorted(structural.items())))
+        found = self.generated.get(key)
+        if found is None:
+            base = t.name.replace(".", "_")
+            name, n = base, 2
+            while name in self.taken or name == self.model:
+                name, n = f"{base}_{n}", n + 1
+            self.taken.add(name)
+            found = self.generated[key] = _generate(t, structural, name)
+        return found.name, None
+
+
+def _value(raw: Any) -> str:
+    if isinstance(raw, (list, tuple, np.ndarray)):
+        return _table(raw)
+    return number(raw)
+
+
+def _modifiers(comp, t: ComponentType, msl: MslClass | None) -> str:
+    rename = msl.name if msl is not None else (lambda n: n)
+    mods = []
+    for p in t.parameters:
+        if p.structural:
+            continue  # constants of the generated model (or structure the MSL class has as it is)
+        if msl is None and p.name not in comp.given:
+            continue
+        mods.append(f"{rename(p.name)}={_value(comp.params[p.name])}")
+    for var, value in comp.init.items():
+        head, dot, rest = rename(var).rpartition(".")
+        start = f"(start={number(value)}, fixed=true)"
+        mods.append(f"{head}({rest}{start})" if dot else f"{rest}{start}")
+    return f"({', '.join(mods)})" if mods else ""
+
+
+def modelica_source(netlist: Netlist) -> str:
+    """The Modelica text of a netlist; its faults as they stand (see the module docstring)."""
+    from sra_aug.library.faults.values import carry_faults
+    from sra_aug.netlist.resolve import resolve
+
+    if netlist.subsystems:
+        raise InputError("Modelica export: subsystems are not written yet; augment into them "
+                         "(which expands them) or include their components directly")
+    if not _IDENT.match(netlist.model):
+        raise InputError(f"Modelica export: the model name {netlist.model!r} is no Modelica identifier")
+    carried, runtime = carry_faults(netlist)
+    resolved = resolve(carried)
+    reg = registry()
+    w = _Writer(netlist.model)
+    declarations, equations = [], []
+    given = {c.name: set(c.params) for c in carried.components}
+    connected = {key for node in resolved.nodes for key in node}
+    for name, rc in resolved.components.items():
+        if not _IDENT.match(name):
+            raise InputError(f"Modelica export: component name {name!r} is no Modelica identifier")
+        t = reg[rc.type.name]
+        params = dict(rc.params)
+        for key, value in runtime.items():  # fault values carried into their component
+            comp, _, local = key.partition(".")
+            if comp == name:
+                params[local] = value
+                given[name].add(local)
+        cls, msl = w.class_of(t, dict(rc.structural))
+        rc_view = _Instance(params, given[name], rc.init)
+        doc = next((c.doc for c in carried.components if c.name == name and c.doc), None)
+        declarations.append(f"  {cls} {name}{_modifiers(rc_view, t, msl)}{' ' + _quote(doc) if doc else ''};")
+        rename = msl.name if msl is not None else (lambda n: n)
+        for p in t.ports:
+            if p.causality == "input" and p.default is not None and (name, p.name) not in connected:
+                equations.append(f"  {name}.{rename(p.name)} = {number(p.default)};")
+    for node in resolved.nodes:
+        refs = [_ref(resolved, key) for key in node]
+        equations += [f"  connect({refs[0]}, {other});" for other in refs[1:]]
+    e = resolved.experiment
+    exp = [f"StartTime={number(e.t_start)}", f"StopTime={number(e.t_end)}", f"Tolerance={number(e.rtol)}"]
+    if e.interval is not None:
+        exp.append(f"Interval={number(e.interval)}")
+    body = [f"model {netlist.model}" + (f" {_quote(netlist.description)}" if netlist.description else ""),
+            *declarations, "equation", *equations,
+            f"  annotation(experiment({', '.join(exp)}));", f"end {netlist.model};"]
+    if not w.generated:
+        return "\n".join(body) + "\n"
+    classes = "".join(g.text for g in w.generated.values())
+    if any(p.domain == "hydraulic" for g in w.generated for p in reg[g[0]].ports):
+        classes = _HYDRAULIC_CONNECTOR + classes
+    inner = "\n".join("  " + line if line else line for line in body)
+    pkg = f"{netlist.model}_package"
+    return (f"package {pkg} {_quote(f'{netlist.model} and the classes it needs (written by sra)')}\n"
+            f"{classes}{inner}\nend {pkg};\n")
+
+
+@dataclass
+class _Instance:
+    params: dict[str, Any]
+    given: set[str]
+    init: dict[str, float]
+
+
+def _ref(resolved, key: tuple[str, str]) -> str:
+    comp, port = key
+    msl = msl_class(resolved.components[comp].type.name)
+    return f"{comp}.{msl.name(port) if msl is not None else port}"

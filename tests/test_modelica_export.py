@@ -1,0 +1,159 @@
+"""Modelica export: the written source parses with pymoca (the project's Modelica parser) and has
+the structure of the netlist: one instance per component of the right class, one connect per
+port joined to a node, the parameter values, start values and fault values, the experiment.
+
+Simulating an export after importing it back needs the Modelica reader (branch
+modelica-import); that round trip is the test at the end, skipped until the reader is merged.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pymoca import ast
+from pymoca.parser import parse
+from typer.testing import CliRunner
+
+from sra_aug import expr as ex
+from sra_aug.cli import app
+from sra_aug.library import registry
+from sra_aug.library.faults.values import edit_faults
+from sra_aug.netlist.io import load
+from sra_aug.netlist.modelica.msl_map import MSL_CLASSES
+from sra_aug.netlist.modelica.writer import _generate, expression, modelica_source
+from sra_aug.netlist.resolve import resolve
+from sra_aug.rules.pipeline import augment
+from sra_aug.rules.selection import Selection
+
+EXAMPLES = Path(__file__).parent.parent / "examples" / "models"
+SMALL = ["rc_lowpass", "circuit_fig2", "oscillators_fig1", "drivetrain_brake"]
+
+
+def _model_class(tree, name: str):
+    if name in tree.classes:
+        return tree.classes[name]
+    return tree.classes[f"{name}_package"].classes[name]
+
+
+def _mods(symbol) -> dict:
+    out = {}
+    for arg in symbol.class_modification.arguments if symbol.class_modification else ():
+        mod = arg.value.modifications[0]
+        out[arg.value.component.name] = mod.value if hasattr(mod, "value") else mod
+    return out
+
+
+def _check_structure(netlist) -> None:
+    src = modelica_source(netlist)
+    tree = parse(src)
+    model = _model_class(tree, netlist.model)
+    resolved = resolve(netlist)
+    assert set(model.symbols) == set(resolved.components)
+    for name, comp in resolved.components.items():
+        msl = MSL_CLASSES.get(comp.type.name)
+        expected = msl.path if msl is not None else comp.type.name.replace(".", "_")
+        assert str(model.symbols[name].type).startswith(expected), (name, model.symbols[name].type)
+    connects = [e for e in model.equations if isinstance(e, ast.ConnectClause)]
+    assert len(connects) == sum(len(node) - 1 for node in resolved.nodes)
+    if netlist.model + "_package" in tree.classes:  # every generated class is declared in the package
+        declared = set(tree.classes[netlist.model + "_package"].classes)
+        used = {str(s.type) for s in model.symbols.values() if not str(s.type).startswith("Modelica")}
+        assert used <= declared
+
+
+@pytest.mark.parametrize("name", SMALL)
+def test_examples_and_their_augmented_forms_parse_with_their_structure(name):
+    nominal = load(EXAMPLES / f"{name}.yaml")
+    _check_structure(nominal)
+    _check_structure(augment(nominal, Selection()).netlist)
+
+
+def test_values_start_values_and_experiment_are_written():
+    tree = parse(modelica_source(load(EXAMPLES / "rc_lowpass.yaml")))
+    model = tree.classes["rc_lowpass"]
+    assert str(model.symbols["R1"].type) == "Modelica.Electrical.Analog.Basic.Resistor"
+    assert _mods(model.symbols["R1"])["R"] == 1000.0
+    assert _mods(model.symbols["V1"]) == {"V": 10.0, "offset": 0.0, "startTime": 0.1}  # MSL names
+    c1 = _mods(model.symbols["C1"])
+    assert c1["C"] == pytest.approx(1e-4)
+    start = {a.value.component.name: a.value.modifications[0].value for a in c1["v"].arguments}
+    assert start == {"start": 0, "fixed": True}
+    exp = model.annotation.arguments[0].value.modifications[0].arguments
+    assert {a.value.component.name: a.value.modifications[0].value for a in exp}["StopTime"] == 1.0
+
+
+def test_fault_values_become_parameters_of_their_carriers():
+    aug = augment(load(EXAMPLES / "rc_lowpass.yaml"),
+                  Selection(classes=("component", "connector"), kinds=("parametric", "open"))).netlist
+    aug = edit_faults(aug, {"R1.R.intensity": 0.25, "R1.R.function": "exponential"})
+    tree = parse(modelica_source(aug))
+    pkg = tree.classes["rc_lowpass_package"]
+    model = pkg.classes["rc_lowpass"]
+    assert _mods(model.symbols["R1"])["R_intensity"] == 0.25
+    assert "R_function" in pkg.classes[str(model.symbols["R1"].type)].symbols
+    # the structural choice is a constant of the generated class, equation (2) in its law
+    src = modelica_source(aug)
+    assert 'constant String R_function = "exponential"' in src
+    assert any(line.startswith("    0 = v - ") and "exp(" in line and "R_intensity" in line for line in src.splitlines())
+    opened = next(f for f in aug.faults if f.kind == "open" and f.fault_class == "connector")
+    assert "active" in " ".join(_mods(model.symbols[opened.element]))
+
+
+def test_every_library_type_and_counterpart_generates_a_valid_model():
+    """Every type but the vehicle's (its models take a minute for pymoca to parse)."""
+    reg = registry()
+    names = [n for n in reg.names() if "driving." not in n]
+    classes = []
+    for i, name in enumerate(names):
+        t = reg[name]
+        structural = {p.name: p.default for p in t.parameters if p.structural}
+        classes.append(_generate(t, structural, f"T{i}").text)
+    src = "package Everything\n" + "".join(classes).replace("HydraulicPort", "Hyd") + \
+        "  connector Hyd\n    Real p;\n    flow Real q;\n  end Hyd;\nend Everything;\n"
+    tree = parse(src)
+    assert len(tree.classes["Everything"].classes) == len(names) + 1
+
+
+def test_expressions_are_valid_modelica_with_the_right_grouping():
+    a, b, c = ex.sym("a"), ex.sym("b"), ex.sym("c")
+    assert expression(a * (-b)) in ("-a*b", "-b*a")
+    assert expression(a ** (-2.0)) == "a^(-2)"
+    assert expression((a + b) * c) in ("(a + b)*c", "(b + a)*c", "c*(a + b)", "c*(b + a)")
+    assert expression((a * b) ** c) in ("(a*b)^c", "(b*a)^c")
+    assert "*(if (a - b >= 0) then 1 else c)" in expression(ex.ifelse(ex.rel(">=", a, b), 1.0, c) * 2.0)
+    for e in (a * (-b), a ** (-2.0), (a + b) * c / (a - c), -(a ** b), ex.sin(a - 1.0) * -3.0):
+        parse(f"model M\n  Real a, b, c, x;\nequation\n  x = {expression(e)};\nend M;\n")
+
+
+def test_cli_convert_writes_modelica_and_refuses_subsystems(tmp_path):
+    runner = CliRunner()
+    out = tmp_path / "rc.mo"
+    r = runner.invoke(app, ["convert", str(EXAMPLES / "rc_lowpass.yaml"), "-o", str(out)])
+    assert r.exit_code == 0, r.stderr
+    assert "rc_lowpass" in parse(out.read_text()).classes
+    bad = tmp_path / "sub.mo"
+    r = runner.invoke(app, ["convert", str(Path(__file__).parent / "data" / "subsys" / "top.yaml"), "-o", str(bad)])
+    assert r.exit_code == 2 and "subsystems are not written yet" in r.stderr and not bad.exists()
+
+
+# round trip: export -> import -> simulate; needs the Modelica reader (branch modelica-import) -----
+@pytest.mark.parametrize("name", SMALL)
+def test_round_trip_simulates_the_same(name, tmp_path):
+    pytest.importorskip("sra_aug.netlist.modelica.reader", reason="the Modelica reader is not merged yet")
+    from sra_aug.scenario import run
+
+    nominal = load(EXAMPLES / f"{name}.yaml")
+    aug = augment(nominal, Selection()).netlist
+    active = {f"{f.name}.{'active' if f.active is not None else 'intensity'}": (True if f.active is not None else 0.3)
+              for f in aug.faults[:1]}
+    for model in (nominal, edit_faults(aug, active)):
+        path = tmp_path / f"{name}.mo"
+        path.write_text(modelica_source(model))
+        back = load(path)
+        a, b = run(model, {}), run(back, {})
+        for sig in a.names:
+            ya, yb = np.asarray(a[sig]), np.interp(a.time, b.time, np.asarray(b[sig]))
+            span = max(np.ptp(ya), 1e-12)
+            assert np.max(np.abs(ya - yb)) <= 1e-9 * span, sig
