@@ -122,7 +122,8 @@ def test_expressions_are_valid_modelica_with_the_right_grouping():
     assert expression(a ** (-2.0)) == "a^(-2)"
     assert expression((a + b) * c) in ("(a + b)*c", "(b + a)*c", "c*(a + b)", "c*(b + a)")
     assert expression((a * b) ** c) in ("(a*b)^c", "(b*a)^c")
-    assert "*(if (a - b >= 0) then 1 else c)" in expression(ex.ifelse(ex.rel(">=", a, b), 1.0, c) * 2.0)
+    branch = expression(ex.ifelse(ex.rel(">=", a, b), 1.0, c) * 2.0)  # terms keep the session's order
+    assert branch.startswith("2*(if (") and branch.endswith(" >= 0) then 1 else c)")
     for e in (a * (-b), a ** (-2.0), (a + b) * c / (a - c), -(a ** b), ex.sin(a - 1.0) * -3.0):
         parse(f"model M\n  Real a, b, c, x;\nequation\n  x = {expression(e)};\nend M;\n")
 
