@@ -2,8 +2,9 @@
 the structure of the netlist: one instance per component of the right class, one connect per
 port joined to a node, the parameter values, start values and fault values, the experiment.
 
-Simulating an export after importing it back needs the Modelica reader (branch
-modelica-import); that round trip is the test at the end, skipped until the reader is merged.
+The round trip (export, import with the Modelica reader, simulate) is exact for the nominal
+electrical examples; the other examples need models the reader does not import yet (see the
+expected failure at the end).
 """
 
 from __future__ import annotations
@@ -18,10 +19,11 @@ from typer.testing import CliRunner
 
 from sra_aug import expr as ex
 from sra_aug.cli import app
+from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.faults.values import edit_faults
 from sra_aug.netlist.io import load
-from sra_aug.netlist.modelica.msl_map import MSL_CLASSES
+from sra_aug.netlist.modelica.msl_map import msl_class
 from sra_aug.netlist.modelica.writer import _generate, expression, modelica_source
 from sra_aug.netlist.resolve import resolve
 from sra_aug.rules.pipeline import augment
@@ -52,7 +54,7 @@ def _check_structure(netlist) -> None:
     resolved = resolve(netlist)
     assert set(model.symbols) == set(resolved.components)
     for name, comp in resolved.components.items():
-        msl = MSL_CLASSES.get(comp.type.name)
+        msl = msl_class(comp.type, dict(comp.structural))
         expected = msl.path if msl is not None else comp.type.name.replace(".", "_")
         assert str(model.symbols[name].type).startswith(expected), (name, model.symbols[name].type)
     connects = [e for e in model.equations if isinstance(e, ast.ConnectClause)]
@@ -92,10 +94,12 @@ def test_fault_values_become_parameters_of_their_carriers():
     pkg = tree.classes["rc_lowpass_package"]
     model = pkg.classes["rc_lowpass"]
     assert _mods(model.symbols["R1"])["R_intensity"] == 0.25
-    assert "R_function" in pkg.classes[str(model.symbols["R1"].type)].symbols
-    # the structural choice is a constant of the generated class, equation (2) in its law
+    resistor = pkg.classes[str(model.symbols["R1"].type)]
+    assert {"R_intensity", "R_scale", "R_c0", "R_n"} <= set(resistor.symbols)
+    assert "R_d0" not in resistor.symbols  # a coefficient of another function: no equation uses it
+    # the structural choice is named in the description and equation (2) is in the law
     src = modelica_source(aug)
-    assert 'constant String R_function = "exponential"' in src
+    assert "R_function=exponential" in resistor.comment
     assert any(line.startswith("    0 = v - ") and "exp(" in line and "R_intensity" in line for line in src.splitlines())
     opened = next(f for f in aug.faults if f.kind == "open" and f.fault_class == "connector")
     assert "active" in " ".join(_mods(model.symbols[opened.element]))
@@ -139,22 +143,33 @@ def test_cli_convert_writes_modelica_and_refuses_subsystems(tmp_path):
     assert r.exit_code == 2 and "subsystems are not written yet" in r.stderr and not bad.exists()
 
 
-# round trip: export -> import -> simulate; needs the Modelica reader (branch modelica-import) -----
-@pytest.mark.parametrize("name", SMALL)
-def test_round_trip_simulates_the_same(name, tmp_path):
-    pytest.importorskip("sra_aug.netlist.modelica.reader", reason="the Modelica reader is not merged yet")
+# round trip: export -> import (the reader of branch modelica-import) -> simulate -------------------
+def _same_results(model, tmp_path) -> float:
+    """The largest difference, relative to the signal's range, between simulating ``model`` and
+    simulating its export imported back (the output grids must be the same)."""
     from sra_aug.scenario import run
 
-    nominal = load(EXAMPLES / f"{name}.yaml")
-    aug = augment(nominal, Selection()).netlist
-    active = {f"{f.name}.{'active' if f.active is not None else 'intensity'}": (True if f.active is not None else 0.3)
-              for f in aug.faults[:1]}
-    for model in (nominal, edit_faults(aug, active)):
-        path = tmp_path / f"{name}.mo"
-        path.write_text(modelica_source(model))
-        back = load(path)
-        a, b = run(model, {}), run(back, {})
-        for sig in a.names:
-            ya, yb = np.asarray(a[sig]), np.interp(a.time, b.time, np.asarray(b[sig]))
-            span = max(np.ptp(ya), 1e-12)
-            assert np.max(np.abs(ya - yb)) <= 1e-9 * span, sig
+    path = tmp_path / f"{model.model}.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    a, b = run(model, {}), run(back, {})
+    np.testing.assert_array_equal(a.time, b.time)  # the same grid, event instants included
+    return max(float(np.max(np.abs(np.asarray(a[s]) - np.asarray(b[s]))) / max(float(np.ptp(a[s])), 1e-12))
+               for s in a.names)
+
+
+@pytest.mark.parametrize("name", ["rc_lowpass", "circuit_fig2"])
+def test_round_trip_of_the_nominal_examples_is_exact(name, tmp_path):
+    assert _same_results(load(EXAMPLES / f"{name}.yaml"), tmp_path) <= 1e-9
+
+
+@pytest.mark.xfail(strict=True, raises=InputError,
+                   reason="the reader does not yet import generated models: a counterpart's own fault "
+                          "parameters clash with the counterpart derived again from it, start values of "
+                          "user-type instances, fault elements and hydraulic models (no MSL partial)")
+@pytest.mark.parametrize("name", ["rc_lowpass", "oscillators_fig1"])
+def test_round_trip_of_the_augmented_examples_with_a_fault_active(name, tmp_path):
+    aug = augment(load(EXAMPLES / f"{name}.yaml"), Selection()).netlist
+    f = aug.faults[0]
+    active = edit_faults(aug, {f"{f.name}.active": True} if f.active is not None else {f"{f.name}.intensity": 0.3})
+    assert _same_results(active, tmp_path) <= 1e-9

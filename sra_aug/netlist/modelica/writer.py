@@ -36,7 +36,7 @@ from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Port
 from sra_aug.netlist.model import Netlist
-from sra_aug.netlist.modelica.msl_map import MslClass, msl_class
+from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
 
 #: Connector classes of the physical domains; hydraulic has none in the MSL (Modelica.Fluid
 #: ports carry mass flow and enthalpy), so the package gets a connector of its own.
@@ -149,6 +149,7 @@ class _Generated:
 
     name: str
     text: str
+    params: set[str]  # the parameters an instance may modify
 
 
 def _quote(text: str) -> str:
@@ -164,36 +165,73 @@ def _port_decl(p: Port) -> str:
     return f"    {cls} {p.name} {_quote(p.doc)};"
 
 
-def _constant(name: str, value: Any) -> str:
-    if isinstance(value, bool):
-        return f"Boolean {name} = {number(value)}"
-    if isinstance(value, int):
-        return f"Integer {name} = {value}"
-    return f"String {name} = {_quote(str(value))}"
+def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
+    """(MSL partial path, library partial) that ``t`` descends from, when the class map has one."""
+    from sra_aug.library.user_types import partials
+    from sra_aug.netlist.modelica.classmap import PARTIALS
+
+    msl_of = {lib: msl for msl, lib in PARTIALS.items()}
+    known = partials()
+    todo = list(t.extends)
+    while todo:
+        name = todo.pop(0)
+        if name in msl_of:
+            return msl_of[name], known[name]
+        base = known.get(name) or (reg[name] if name in reg.names() else None)
+        if base is not None:
+            todo += list(base.extends)
+    return None
 
 
 def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Generated:
-    lines = [f"  model {name} {_quote(t.doc)}"]
-    lines += [_port_decl(p) for p in t.ports]
+    """The model of one type with these structural values.
+
+    A type descending from an MSL partial of the class map extends it and writes only what it
+    adds (the reader imports such a model as a user type); others declare their connectors.
+    Parameters that no equation uses (those of other profiles or functions) are left out;
+    structural choices are baked into the equations and named in the description.
+    """
+    equations = t.equations("", structural)
+    used = {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
+    found = _msl_partial(t, registry())
+    inherited_eqs: set = set()
+    inherited: set[str] = set()
+    if found is not None:
+        partial_eqs = found[1].equations("")
+        own_eqs = [e for e in equations if e not in set(partial_eqs)]
+        if len(own_eqs) == len(equations) - len(partial_eqs):
+            inherited_eqs = set(partial_eqs)
+            inherited = {x.name for x in (*found[1].ports, *found[1].parameters, *found[1].variables)}
+        else:  # the type changes an equation of its partial: written whole
+            found = None
+    choices = ", ".join(f"{p.name}={structural.get(p.name, p.default)}" for p in t.parameters if p.structural)
+    doc = t.doc + (f" [structural: {choices}]" if choices else "")
+    lines = [f"  model {name} {_quote(doc)}"]
+    if found is not None:
+        lines.append(f"    extends {found[0]};")
+    lines += [_port_decl(p) for p in t.ports if p.name not in inherited]
     for p in t.parameters:
-        if p.structural:
-            lines.append(f"    constant {_constant(p.name, structural.get(p.name, p.default))} {_quote(p.doc)};")
-        elif p.kind == "table":
+        if p.structural or p.name in inherited or p.name not in used:
+            continue
+        if p.kind == "table":
             default = f" = {_table(p.default)}" if p.default is not None else ""
             lines.append(f"    parameter Real {p.name}[:, 2]{default} {_quote(p.doc)};")
         else:
             default = f" = {number(p.default)}" if p.default is not None else ""
             lines.append(f"    parameter Real {p.name}{_unit(p.unit)}{default} {_quote(p.doc)};")
     for v in t.variables:
+        if v.name in inherited:
+            continue
         attrs = [f"unit={_quote(v.unit)}"] if v.unit else []
         attrs.append(f"start={number(v.start)}")
         if v.given:
             attrs.append("fixed=true")
         lines.append(f"    Real {v.name}({', '.join(attrs)}) {_quote(v.doc)};")
     lines.append("  equation")
-    lines += [f"    0 = {expression(e)};" for e in t.equations("", structural)]
+    lines += [f"    0 = {expression(e)};" for e in equations if e not in inherited_eqs]
     lines.append(f"  end {name};")
-    return _Generated(name, "\n".join(lines) + "\n")
+    params = {p.name for p in t.parameters if not p.structural and (p.name in used or p.name in inherited)}
+    return _Generated(name, "\n".join(lines) + "\n", params)
 
 
 # the model ------------------------------------------------------------------------------------
@@ -203,9 +241,9 @@ class _Writer:
     generated: dict[tuple, _Generated] = field(default_factory=dict)
     taken: set[str] = field(default_factory=set)
 
-    def class_of(self, t: ComponentType, structural: dict[str, Any]) -> tuple[str, MslClass | None]:
-        """(class name to instantiate, its MSL class or None for a generated one)."""
-        msl = msl_class(t.name)
+    def class_of(self, t: ComponentType, structural: dict[str, Any]) -> tuple[str, MslExport | _Generated]:
+        """(class name to instantiate, its MSL class or its generated model)."""
+        msl = msl_class(t, structural)
         if msl is not None:
             return msl.path, msl
         key = (t.name, tuple(sorted(structural.items())))
@@ -217,7 +255,7 @@ class _Writer:
                 name, n = f"{base}_{n}", n + 1
             self.taken.add(name)
             found = self.generated[key] = _generate(t, structural, name)
-        return found.name, None
+        return found.name, found
 
 
 def _value(raw: Any) -> str:
@@ -226,19 +264,24 @@ def _value(raw: Any) -> str:
     return number(raw)
 
 
-def _modifiers(comp, t: ComponentType, msl: MslClass | None) -> str:
+def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated) -> str:
+    """Parameter values and start values of one instance: every parameter of an MSL class (its
+    defaults need not be the library's), the given ones a generated model declares. Start values
+    of a generated model's instance are initial equations instead (see modelica_source)."""
+    msl = cls if isinstance(cls, MslExport) else None
     rename = msl.name if msl is not None else (lambda n: n)
     mods = []
     for p in t.parameters:
         if p.structural:
-            continue  # constants of the generated model (or structure the MSL class has as it is)
-        if msl is None and p.name not in comp.given:
+            continue  # baked into a generated model's equations, or the structure of the MSL class
+        if msl is None and (p.name not in comp.given or p.name not in cls.params):
             continue
         mods.append(f"{rename(p.name)}={_value(comp.params[p.name])}")
-    for var, value in comp.init.items():
-        head, dot, rest = rename(var).rpartition(".")
-        start = f"(start={number(value)}, fixed=true)"
-        mods.append(f"{head}({rest}{start})" if dot else f"{rest}{start}")
+    if msl is not None:
+        for var, value in comp.init.items():
+            head, dot, rest = rename(var).rpartition(".")
+            start = f"(start={number(value)}, fixed=true)"
+            mods.append(f"{head}({rest}{start})" if dot else f"{rest}{start}")
     return f"({', '.join(mods)})" if mods else ""
 
 
@@ -256,7 +299,7 @@ def modelica_source(netlist: Netlist) -> str:
     resolved = resolve(carried)
     reg = registry()
     w = _Writer(netlist.model)
-    declarations, equations = [], []
+    declarations, equations, initial = [], [], []
     given = {c.name: set(c.params) for c in carried.components}
     connected = {key for node in resolved.nodes for key in node}
     for name, rc in resolved.components.items():
@@ -273,7 +316,9 @@ def modelica_source(netlist: Netlist) -> str:
         rc_view = _Instance(params, given[name], rc.init)
         doc = next((c.doc for c in carried.components if c.name == name and c.doc), None)
         declarations.append(f"  {cls} {name}{_modifiers(rc_view, t, msl)}{' ' + _quote(doc) if doc else ''};")
-        rename = msl.name if msl is not None else (lambda n: n)
+        rename = msl.name if isinstance(msl, MslExport) else (lambda n: n)
+        if not isinstance(msl, MslExport):
+            initial += [f"  {name}.{var} = {number(value)};" for var, value in rc.init.items()]
         for p in t.ports:
             if p.causality == "input" and p.default is not None and (name, p.name) not in connected:
                 equations.append(f"  {name}.{rename(p.name)} = {number(p.default)};")
@@ -285,7 +330,7 @@ def modelica_source(netlist: Netlist) -> str:
     if e.interval is not None:
         exp.append(f"Interval={number(e.interval)}")
     body = [f"model {netlist.model}" + (f" {_quote(netlist.description)}" if netlist.description else ""),
-            *declarations, "equation", *equations,
+            *declarations, *(["initial equation", *initial] if initial else []), "equation", *equations,
             f"  annotation(experiment({', '.join(exp)}));", f"end {netlist.model};"]
     if not w.generated:
         return "\n".join(body) + "\n"
@@ -307,5 +352,6 @@ class _Instance:
 
 def _ref(resolved, key: tuple[str, str]) -> str:
     comp, port = key
-    msl = msl_class(resolved.components[comp].type.name)
+    rc = resolved.components[comp]
+    msl = msl_class(rc.type, dict(rc.structural))
     return f"{comp}.{msl.name(port) if msl is not None else port}"
