@@ -132,19 +132,42 @@ def test_expressions_are_valid_modelica_with_the_right_grouping():
         parse(f"model M\n  Real a, b, c, x;\nequation\n  x = {expression(e)};\nend M;\n")
 
 
-def test_cli_convert_writes_modelica_and_refuses_subsystems(tmp_path):
-    runner = CliRunner()
+def test_cli_convert_writes_modelica(tmp_path):
     out = tmp_path / "rc.mo"
-    r = runner.invoke(app, ["convert", str(EXAMPLES / "rc_lowpass.yaml"), "-o", str(out)])
+    r = CliRunner().invoke(app, ["convert", str(EXAMPLES / "rc_lowpass.yaml"), "-o", str(out)])
     assert r.exit_code == 0, r.stderr
     assert "rc_lowpass" in parse(out.read_text()).classes
-    bad = tmp_path / "sub.mo"
-    r = runner.invoke(app, ["convert", str(Path(__file__).parent / "data" / "subsys" / "top.yaml"), "-o", str(bad)])
-    assert r.exit_code == 2 and "subsystems are not written yet" in r.stderr and not bad.exists()
+
+
+SUBSYS = Path(__file__).parent / "data" / "subsys" / "top.yaml"
+
+
+def test_subsystems_become_classes_with_their_exposed_connectors_and_overrides():
+    pkg = parse(modelica_source(load(SUBSYS))).classes["divided_supply_package"]
+    # one class per file and set of exposed ports (f1 exposes inp and mid, f2 only inp)
+    assert set(pkg.classes) == {"divided_supply", "divider", "divider_2", "leg"}
+    top, divider, leg = pkg.classes["divided_supply"], pkg.classes["divider"], pkg.classes["leg"]
+    assert {str(top.symbols["f1"].type), str(top.symbols["f2"].type)} == {"divider", "divider_2"}
+    # f1's params override (low.R.R: 1 kOhm) is a nested modifier, SI
+    low = _mods(top.symbols["f1"])["low"]
+    assert low.arguments[0].value.component.name == "R"
+    assert low.arguments[0].value.modifications[0].arguments[0].value.modifications[0].value == 1000.0
+    assert set(divider.symbols) == {"R1", "low", "inp", "mid"}
+    assert str(divider.symbols["inp"].type) == "Modelica.Electrical.Analog.Interfaces.Pin"
+    connects = [e for e in divider.equations if isinstance(e, ast.ConnectClause)]
+    assert len(connects) == 3  # two exposed ports and the connection to the leg
+    assert str(leg.symbols["R"].type) == "Modelica.Electrical.Analog.Basic.Resistor"
+
+
+def test_components_of_an_expanded_subsystem_keep_their_names_quoted():
+    aug = augment(load(SUBSYS), Selection(classes=("component",), kinds=("parametric",), include=("f*",))).netlist
+    model = parse(modelica_source(aug)).classes["divided_supply_package"].classes["divided_supply"]
+    assert {"'f1.R1'", "'f1.low.R'", "'f2.low.G'"} <= set(model.symbols)
+    assert _mods(model.symbols["'f1.low.R'"])["R"] == 1000.0
 
 
 # round trip: export -> import (the reader of branch modelica-import) -> simulate -------------------
-def _same_results(model, tmp_path) -> float:
+def _same_results(model, tmp_path, **settings) -> float:
     """The largest difference, relative to the signal's range, between simulating ``model`` and
     simulating its export imported back (the output grids must be the same)."""
     from sra_aug.scenario import run
@@ -152,7 +175,7 @@ def _same_results(model, tmp_path) -> float:
     path = tmp_path / f"{model.model}.mo"
     path.write_text(modelica_source(model))
     back = load(path)
-    a, b = run(model, {}), run(back, {})
+    a, b = run(model, {}, **settings), run(back, {}, **settings)
     np.testing.assert_array_equal(a.time, b.time)  # the same grid, event instants included
     return max(float(np.max(np.abs(np.asarray(a[s]) - np.asarray(b[s]))) / max(float(np.ptp(a[s])), 1e-12))
                for s in a.names)
@@ -161,6 +184,17 @@ def _same_results(model, tmp_path) -> float:
 @pytest.mark.parametrize("name", ["rc_lowpass", "circuit_fig2"])
 def test_round_trip_of_the_nominal_examples_is_exact(name, tmp_path):
     assert _same_results(load(EXAMPLES / f"{name}.yaml"), tmp_path) <= 1e-9
+
+
+def test_round_trip_of_a_user_type_is_exact(tmp_path):
+    from test_user_types import YAML
+
+    from sra_aug.netlist.io import loads
+
+    model = loads(YAML, "yaml", str(tmp_path / "cubic.yaml"))
+    src = modelica_source(model)
+    assert "extends Modelica.Mechanics.Translational.Interfaces.PartialCompliant;" in src
+    assert _same_results(model, tmp_path, atol=1e-12) <= 1e-9  # atol has no place in the experiment annotation
 
 
 @pytest.mark.xfail(strict=True, raises=InputError,

@@ -47,14 +47,15 @@ def split_name(name: str, components) -> tuple[str, str]:
     return comp, local
 
 
-def _file_of(netlist: Netlist, sub: Subsystem) -> str:
+def subsystem_file(netlist: Netlist, sub: Subsystem) -> str:
+    """The path of a subsystem's file: relative to the file of the model that includes it."""
     src = netlist.source.file if netlist.source is not None else None
     base = os.path.dirname(src) if src and not src.startswith("<") else "."
     return os.path.normpath(os.path.join(base, sub.file))
 
 
 def _load_inner(netlist: Netlist, sub: Subsystem) -> Netlist:
-    file = _file_of(netlist, sub)
+    file = subsystem_file(netlist, sub)
     pos = netlist.source.lookup(("subsystems", netlist.subsystems.index(sub), "file")) if netlist.source else None
     if not os.path.isfile(file):
         raise InputError(f"subsystem {sub.name!r}: file {sub.file!r} not found", pos)

@@ -462,3 +462,12 @@ def resolve(netlist: Netlist) -> ResolvedModel:
     r.level(netlist, "", stack, {})
     nodes = r.check_nodes()
     return ResolvedModel(netlist.model, r.components, nodes, r.outputs, _experiment(netlist))
+
+
+def resolve_component(comp, source: SourceMap | None = None, index: int = 0,
+                      declared: frozenset[str] = frozenset()) -> ResolvedComponent:
+    """One component's SI parameter, structural and start values, checked as :func:`resolve`
+    checks each (errors at ``components[index]`` of ``source``; ``declared``: the user types of
+    its model); its connections are not looked at."""
+    return _Resolver().component(comp, comp.name, ("components", index), source or SourceMap("<model>"), {},
+                                 declared)

@@ -24,8 +24,9 @@ model when any are needed.
 from __future__ import annotations
 
 import math
+import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -35,6 +36,7 @@ from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Port
+from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.model import Netlist
 from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
 
@@ -60,6 +62,12 @@ _BUILTINS = frozenset({"sin", "cos", "tan", "exp", "log", "sqrt", "tanh", "sinh"
                        "sign", "atan2", "min", "max", "abs"})
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def instance_name(name: str) -> str:
+    """The Modelica name of a component: itself, or for a component of an expanded subsystem
+    (``f1.R1``) the quoted identifier ``'f1.R1'`` (Modelica's Q-IDENT), so names stay the same."""
+    return name if _IDENT.match(name) else f"'{name}'"
 
 
 def number(v: float | int | bool) -> str:
@@ -237,9 +245,38 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
 # the model ------------------------------------------------------------------------------------
 @dataclass
 class _Writer:
+    """The classes one export needs: generated models by (type, structure), subsystem classes
+    by (file, exposed ports)."""
+
     model: str
     generated: dict[tuple, _Generated] = field(default_factory=dict)
+    subsystems: dict[tuple, tuple[str, list[str]]] = field(default_factory=dict)
     taken: set[str] = field(default_factory=set)
+    registry: Any = field(default_factory=registry)
+
+    def fresh(self, base: str) -> str:
+        name, n = base, 2
+        while name in self.taken or name == self.model:
+            name, n = f"{base}_{n}", n + 1
+        self.taken.add(name)
+        return name
+
+    def subsystem_class(self, parent: Netlist, sub) -> tuple[str, "_Level"]:
+        """The class of an included file with the ports this instance exposes (written once)."""
+        from sra_aug.netlist.expand import subsystem_file
+        from sra_aug.netlist.io import load
+
+        file = subsystem_file(parent, sub)
+        inner = load(file)
+        key = (os.path.realpath(file), tuple(sorted(sub.expose.items())))
+        level = _Level(self, inner, _values(inner))
+        if key not in self.subsystems:
+            name = self.fresh(inner.model if _IDENT.match(inner.model) else "Subsystem")
+            self.subsystems[key] = (name, [])
+            self.subsystems[key] = (name, level.lines(name, inner.description, dict(sub.expose)))
+        else:
+            level.lines("_", None, dict(sub.expose))  # its own subsystems, for modifier lookup
+        return self.subsystems[key][0], level
 
     def class_of(self, t: ComponentType, structural: dict[str, Any]) -> tuple[str, MslExport | _Generated]:
         """(class name to instantiate, its MSL class or its generated model)."""
@@ -249,12 +286,7 @@ class _Writer:
         key = (t.name, tuple(sorted(structural.items())))
         found = self.generated.get(key)
         if found is None:
-            base = t.name.replace(".", "_")
-            name, n = base, 2
-            while name in self.taken or name == self.model:
-                name, n = f"{base}_{n}", n + 1
-            self.taken.add(name)
-            found = self.generated[key] = _generate(t, structural, name)
+            found = self.generated[key] = _generate(t, structural, self.fresh(t.name.replace(".", "_")))
         return found.name, found
 
 
@@ -285,73 +317,149 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated) -> str:
     return f"({', '.join(mods)})" if mods else ""
 
 
+@dataclass
+class _Instance:
+    """What an instance declaration needs: SI values, which were given, structure, start values."""
+
+    params: dict[str, Any]
+    given: set[str]
+    structural: dict[str, Any]
+    init: dict[str, float]
+
+
+def _indent(lines: list[str]) -> list[str]:
+    return ["  " + line if line else line for line in lines]
+
+
+def _nested(tree: dict[str, Any]) -> str:
+    """``{"low": {"R": {"R": "2000"}}}`` -> ``low(R(R=2000))``."""
+    return ", ".join(f"{k}={v}" if isinstance(v, str) else f"{k}({_nested(v)})" for k, v in tree.items())
+
+
+class _Level:
+    """One model class of the output: the top model or the class of an included file."""
+
+    def __init__(self, w: _Writer, netlist: Netlist, values: dict[str, _Instance]) -> None:
+        self.w, self.netlist, self.values = w, netlist, values
+        self.reg = registry()
+        self.types = {c.name: self.reg[c.type] for c in netlist.components}
+        self.cls = {n: w.class_of(self.types[n], v.structural) for n, v in values.items()}
+        self.inner: dict[str, tuple[str, _Level]] = {}  # subsystem -> (class name, its level)
+
+    def port(self, ref: str) -> str:
+        """A port reference as Modelica: MSL port names, quoted component names."""
+        comp, _, port = ref.rpartition(".")
+        if comp in self.inner:
+            return f"{comp}.{port}"
+        cls = self.cls[comp][1]
+        return f"{instance_name(comp)}.{cls.name(port) if isinstance(cls, MslExport) else port}"
+
+    def domain_port(self, ref: str) -> Port:
+        """The library port a reference (possibly through an exposed port) names."""
+        comp, _, port = ref.rpartition(".")
+        if comp in self.inner:
+            level = self.inner[comp][1]
+            sub = next(s for s in self.netlist.subsystems if s.name == comp)
+            return level.domain_port(sub.expose[port])
+        return self.types[comp].port(port)
+
+    def lines(self, name: str, doc: str | None, exposed: dict[str, str], experiment=None) -> list[str]:
+        """The class text; ``exposed``: connector name -> inner port it stands for."""
+        for sub in self.netlist.subsystems:
+            self.inner[sub.name] = self.w.subsystem_class(self.netlist, sub)
+        out = [f"model {name}" + (f" {_quote(doc)}" if doc else "")]
+        initial, equations = [], []
+        connected = {r for conn in self.netlist.connections for r in conn} | set(exposed.values())
+        for comp in self.netlist.components:
+            v, t = self.values[comp.name], self.types[comp.name]
+            cls_name, cls = self.cls[comp.name]
+            text = f" {_quote(comp.doc)}" if comp.doc else ""
+            out.append(f"  {cls_name} {instance_name(comp.name)}{_modifiers(v, t, cls)}{text};")
+            if not isinstance(cls, MslExport):
+                initial += [f"  {instance_name(comp.name)}.{var} = {number(x)};" for var, x in v.init.items()]
+            for p in t.ports:
+                if p.causality == "input" and p.default is not None and f"{comp.name}.{p.name}" not in connected:
+                    equations.append(f"  {self.port(f'{comp.name}.{p.name}')} = {number(p.default)};")
+        for sub in self.netlist.subsystems:
+            cls_name = self.inner[sub.name][0]
+            mods = self.overrides(sub)
+            out.append(f"  {cls_name} {sub.name}{f'({mods})' if mods else ''};")
+        for conn_name, ref in exposed.items():
+            out.append(f"  {_port_decl(replace(self.domain_port(ref), name=conn_name, doc=f'exposes {ref}'))[4:]}")
+            equations.append(f"  connect({conn_name}, {self.port(ref)});")
+        for conn in self.netlist.connections:
+            refs = [self.port(r) for r in conn]
+            equations += [f"  connect({refs[0]}, {other});" for other in refs[1:]]
+        if initial:
+            out += ["initial equation", *initial]
+        out += ["equation", *equations]
+        if experiment is not None:
+            e = experiment
+            exp = [f"StartTime={number(e.t_start)}", f"StopTime={number(e.t_end)}", f"Tolerance={number(e.rtol)}"]
+            if e.interval is not None:
+                exp.append(f"Interval={number(e.interval)}")
+            out.append(f"  annotation(experiment({', '.join(exp)}));")
+        return [*out, f"end {name};"]
+
+    def overrides(self, sub) -> str:
+        """The modifiers of a subsystem instance: its ``params`` in SI, nested by path."""
+        from sra_aug.netlist.resolve import resolve_value
+
+        level = self.inner[sub.name][1]
+        tree: dict[str, Any] = {}
+        for key, raw in sub.params.items():
+            parts = key.split(".")
+            target = level
+            for part in parts[:-2]:
+                target = target.inner[part][1]
+            comp, pname = parts[-2], parts[-1]
+            t, (_, cls) = target.types[comp], target.cls[comp]
+            if not isinstance(cls, MslExport) and pname not in cls.params:
+                continue  # a parameter no equation of the generated model uses
+            node = tree
+            for part in parts[:-1]:
+                node = node.setdefault(part, {})
+            node[cls.name(pname) if isinstance(cls, MslExport) else pname] = _value(resolve_value(t.parameter(pname), raw))
+        return _nested(tree)
+
+
+def _values(netlist: Netlist) -> dict[str, _Instance]:
+    from sra_aug.netlist.resolve import resolve_component
+
+    out = {}
+    declared = frozenset(t.name for t in netlist.types)
+    for i, comp in enumerate(netlist.components):
+        rc = resolve_component(comp, netlist.source, i, declared)
+        out[comp.name] = _Instance(dict(rc.params), set(comp.params), dict(rc.structural), dict(rc.init))
+    return out
+
+
 def modelica_source(netlist: Netlist) -> str:
     """The Modelica text of a netlist; its faults as they stand (see the module docstring)."""
     from sra_aug.library.faults.values import carry_faults
     from sra_aug.netlist.resolve import resolve
 
-    if netlist.subsystems:
-        raise InputError("Modelica export: subsystems are not written yet; augment into them "
-                         "(which expands them) or include their components directly")
     if not _IDENT.match(netlist.model):
         raise InputError(f"Modelica export: the model name {netlist.model!r} is no Modelica identifier")
     carried, runtime = carry_faults(netlist)
-    resolved = resolve(carried)
-    reg = registry()
-    w = _Writer(netlist.model)
-    declarations, equations, initial = [], [], []
-    given = {c.name: set(c.params) for c in carried.components}
-    connected = {key for node in resolved.nodes for key in node}
-    for name, rc in resolved.components.items():
-        if not _IDENT.match(name):
-            raise InputError(f"Modelica export: component name {name!r} is no Modelica identifier")
-        t = reg[rc.type.name]
-        params = dict(rc.params)
+    carried._source = netlist.source  # subsystem files are found from the model's file
+    resolved = resolve(carried)  # checks the whole include tree first
+    values = {}
+    for name, v in _values(carried).items():
         for key, value in runtime.items():  # fault values carried into their component
-            comp, _, local = key.partition(".")
+            comp, local = split_name(key, resolved.components)
             if comp == name:
-                params[local] = value
-                given[name].add(local)
-        cls, msl = w.class_of(t, dict(rc.structural))
-        rc_view = _Instance(params, given[name], rc.init)
-        doc = next((c.doc for c in carried.components if c.name == name and c.doc), None)
-        declarations.append(f"  {cls} {name}{_modifiers(rc_view, t, msl)}{' ' + _quote(doc) if doc else ''};")
-        rename = msl.name if isinstance(msl, MslExport) else (lambda n: n)
-        if not isinstance(msl, MslExport):
-            initial += [f"  {name}.{var} = {number(value)};" for var, value in rc.init.items()]
-        for p in t.ports:
-            if p.causality == "input" and p.default is not None and (name, p.name) not in connected:
-                equations.append(f"  {name}.{rename(p.name)} = {number(p.default)};")
-    for node in resolved.nodes:
-        refs = [_ref(resolved, key) for key in node]
-        equations += [f"  connect({refs[0]}, {other});" for other in refs[1:]]
-    e = resolved.experiment
-    exp = [f"StartTime={number(e.t_start)}", f"StopTime={number(e.t_end)}", f"Tolerance={number(e.rtol)}"]
-    if e.interval is not None:
-        exp.append(f"Interval={number(e.interval)}")
-    body = [f"model {netlist.model}" + (f" {_quote(netlist.description)}" if netlist.description else ""),
-            *declarations, *(["initial equation", *initial] if initial else []), "equation", *equations,
-            f"  annotation(experiment({', '.join(exp)}));", f"end {netlist.model};"]
-    if not w.generated:
+                v.params[local] = value
+                v.given.add(local)
+        values[name] = v
+    w = _Writer(netlist.model)
+    body = _Level(w, carried, values).lines(netlist.model, netlist.description, {}, resolved.experiment)
+    if not w.generated and not w.subsystems:
         return "\n".join(body) + "\n"
     classes = "".join(g.text for g in w.generated.values())
-    if any(p.domain == "hydraulic" for g in w.generated for p in reg[g[0]].ports):
+    if any(p.domain == "hydraulic" for g in w.generated for p in w.registry[g[0]].ports):
         classes = _HYDRAULIC_CONNECTOR + classes
-    inner = "\n".join("  " + line if line else line for line in body)
+    classes += "".join("\n".join(_indent(text)) + "\n" for _, text in w.subsystems.values())
     pkg = f"{netlist.model}_package"
     return (f"package {pkg} {_quote(f'{netlist.model} and the classes it needs (written by sra)')}\n"
-            f"{classes}{inner}\nend {pkg};\n")
-
-
-@dataclass
-class _Instance:
-    params: dict[str, Any]
-    given: set[str]
-    init: dict[str, float]
-
-
-def _ref(resolved, key: tuple[str, str]) -> str:
-    comp, port = key
-    rc = resolved.components[comp]
-    msl = msl_class(rc.type, dict(rc.structural))
-    return f"{comp}.{msl.name(port) if msl is not None else port}"
+            f"{classes}" + "\n".join(_indent(body)) + f"\nend {pkg};\n")
