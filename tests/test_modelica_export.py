@@ -186,6 +186,17 @@ def test_round_trip_of_the_nominal_examples_is_exact(name, tmp_path):
     assert _same_results(load(EXAMPLES / f"{name}.yaml"), tmp_path) <= 1e-9
 
 
+MSL = Path(__file__).parent / "data" / "msl"
+
+
+@pytest.mark.parametrize("example", ["Mechanics.Rotational.Examples.First/First.mo",
+                                     "Mechanics.Translational.Examples.Damper/Damper.mo",
+                                     "Mechanics.Translational.Examples.SignConvention/SignConvention.mo"])
+def test_round_trip_of_imported_msl_examples_is_exact(example, tmp_path):
+    """An original MSL example, imported, exported by sra and imported again, simulates the same."""
+    assert _same_results(load(MSL / example), tmp_path) <= 1e-9
+
+
 def test_round_trip_of_a_user_type_is_exact(tmp_path):
     from test_user_types import YAML
 

@@ -173,6 +173,11 @@ def _port_decl(p: Port) -> str:
     return f"    {cls} {p.name} {_quote(p.doc)};"
 
 
+def _used(equations: list[ex.Expr]) -> set[str]:
+    """The local names the equations use."""
+    return {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
+
+
 def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
     """(MSL partial path, library partial) that ``t`` descends from, when the class map has one."""
     from sra_aug.library.user_types import partials
@@ -200,7 +205,7 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
     structural choices are baked into the equations and named in the description.
     """
     equations = t.equations("", structural)
-    used = {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
+    used = _used(equations)
     found = _msl_partial(t, registry())
     inherited_eqs: set = set()
     inherited: set[str] = set()
@@ -297,16 +302,18 @@ def _value(raw: Any) -> str:
 
 
 def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated) -> str:
-    """Parameter values and start values of one instance: every parameter of an MSL class (its
-    defaults need not be the library's), the given ones a generated model declares. Start values
+    """Parameter values and start values of one instance: every parameter of an MSL class that
+    its equations use (MSL defaults need not be the library's), the given ones a generated
+    model declares. Start values
     of a generated model's instance are initial equations instead (see modelica_source)."""
     msl = cls if isinstance(cls, MslExport) else None
     rename = msl.name if msl is not None else (lambda n: n)
+    used = _used(t.equations("", comp.structural)) if msl is not None else cls.params
     mods = []
     for p in t.parameters:
-        if p.structural:
+        if p.structural or p.name not in used:
             continue  # baked into a generated model's equations, or the structure of the MSL class
-        if msl is None and (p.name not in comp.given or p.name not in cls.params):
+        if msl is None and p.name not in comp.given:
             continue
         mods.append(f"{rename(p.name)}={_value(comp.params[p.name])}")
     if msl is not None:
