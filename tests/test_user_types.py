@@ -103,6 +103,8 @@ def test_user_type_survives_yaml_xml_yaml_and_its_counterpart_is_derived() -> No
     first = loads(YAML, "yaml", "cubic.yaml")
     back = loads(dumps(loads(dumps(first, "xml"), "xml", "cubic.xml"), "yaml"), "yaml", "again.yaml")
     assert to_document(back) == to_document(first)
+    via_ssd = loads(dumps(first, "ssd"), "ssd", "cubic.ssd")
+    assert to_document(via_ssd)["types"] == to_document(first)["types"]
     derived = registry()["faults.CubicSpring"]
     names = {p.name for p in derived.parameters}
     assert {"c_function", "c_intensity", "c3_function", "c3_intensity"} <= names
@@ -151,3 +153,86 @@ def test_bad_user_type_is_located(case: str) -> None:
     with pytest.raises(InputError, match=fragment.replace("(", r"\(").replace(")", r"\)")) as err:
         loads(text, "yaml", "m.yaml")
     assert err.value.pos.line == lineno
+
+
+def test_user_two_pin_gets_the_component_faults_of_its_partial_and_they_act() -> None:
+    """A user OnePort (a resistor law written as data) is open-able: at open_active = 1 no current."""
+    text = dedent("""\
+        sra: 1
+        model: divider
+        types:
+          - name: MyResistor
+            extends: electrical.OnePort
+            parameters: {R: {unit: Ohm, default: 1}}
+            equations: ["v = R*i"]
+        components:
+          - {name: V, type: electrical.ConstantVoltage, params: {V: 10}}
+          - {name: R1, type: faults.MyResistor, params: {R: 100}}
+          - {name: G, type: electrical.Ground}
+        connections:
+          - [V.p, R1.p]
+          - [V.n, R1.n, G.p]
+        experiment: {t_end: 0.1}
+        """)
+    netlist = loads(text, "yaml", "divider.yaml")
+    kinds = {p.name for p in registry()["faults.MyResistor"].parameters}
+    assert {"open_active", "short_active", "R_intensity"} <= kinds
+    nominal = run(netlist, outputs=["R1.i"])
+    opened = run(netlist, {"R1.open_active": 1.0}, outputs=["R1.i"])
+    assert np.allclose(nominal["R1.i"], 0.1) and np.allclose(opened["R1.i"], 0.0, atol=1e-12)
+
+
+def test_modelica_block_with_a_state_and_a_fixed_start(tmp_path: Path) -> None:
+    """A SISO block with its own state x: der(x) = u - x/T, y = 2*x; x(fixed=true, start=3), u = 0."""
+    source = tmp_path / "L.mo"
+    source.write_text(dedent("""\
+        package L
+          block Leaky "leaky integrator"
+            extends Modelica.Blocks.Interfaces.SISO;
+            parameter Modelica.Units.SI.Time T = 0.5;
+            Real x(start=1);
+          equation
+            der(x) = u - x/T;
+            y = 2*x;
+          end Leaky;
+          model M
+            Modelica.Blocks.Sources.Constant zero(k=0);
+            Leaky leaky(T=0.25, x(fixed=true, start=3));
+          equation
+            connect(zero.y, leaky.u);
+            annotation(experiment(StopTime=1, Tolerance=1e-9));
+          end M;
+        end L;
+        """))
+    netlist = load(source)
+    assert netlist.types[0].variables["x"].start == 1.0 and netlist.component("leaky").init == {"x": 3.0}
+    result = run(netlist, outputs=["leaky.y"], interval=1e-3, atol=1e-12)
+    assert np.max(np.abs(result["leaky.y"] - 6.0 * np.exp(-result.time / 0.25))) <= 1e-4 * 6.0
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("y = if u > 1 then 2 elseif u < -1 then -2 else u", "if u - 1 > 0 then 2 else if -u - 1 > 0 then -2 else u"),
+    ("y = -x^2 + max(a, b)*sin(time)", "sin(time)*max(a, b) - x^2"),  # -x^2 is -(x^2)
+    ("y = not (a > 0 and b >= 1) or c <= 2", None),
+])
+def test_equation_language(text: str, expected: str | None) -> None:
+    from sra_aug import expr as ex
+    from sra_aug.library import equation_text as et
+
+    lhs, rhs = et.parse_equation(text)
+    built = ex.to_str(et.build(rhs, ex.sym))
+    assert et.build(lhs, ex.sym) == ex.sym("y")
+    if expected is not None:
+        assert built == expected
+
+
+@pytest.mark.parametrize("text, offset, fragment", [
+    ("y = x +", 7, "ends too early"), ("y = exec(x)", 4, "unknown function 'exec'"),
+    ("y = x == 1", 6, "no margin"), ("y = x; z", 5, "unexpected character"), ("y = " + "(" * 70 + "x", 64, "nested deeper"),
+])
+def test_equation_language_errors(text: str, offset: int, fragment: str) -> None:
+    from sra_aug.library import equation_text as et
+
+    with pytest.raises(et.EquationError, match=fragment) as err:
+        et.parse_equation(text)
+    assert err.value.offset == offset

@@ -25,6 +25,8 @@ class MslClass:
     connected to a Fixed flange at position 0, which is what the type assumes without it.
     ``flags``: other structural flags, accepted only with the value given here (the
     behaviour the registry type has). ``fixed``: registry structural parameters this class sets.
+    ``derived``: MSL defaults that are another parameter's value times a factor
+    (``uMin = -uMax``), applied where the modifiers give the one and not the other.
     """
 
     type: str
@@ -34,6 +36,7 @@ class MslClass:
     support: str | None = None
     flags: dict[str, object] = field(default_factory=dict)
     fixed: dict[str, object] = field(default_factory=dict)
+    derived: dict[str, tuple[str, float]] = field(default_factory=dict)
 
 
 _EA = "Modelica.Electrical.Analog."
@@ -108,8 +111,8 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Math.Product": MslClass("signal.Product"),
     _BL + "Continuous.Integrator": MslClass("signal.Integrator"),
     _BL + "Continuous.PI": MslClass("signal.PI"),
-    _BL + "Nonlinear.Limiter": MslClass("signal.Limiter"),
-    _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone"),
+    _BL + "Nonlinear.Limiter": MslClass("signal.Limiter", derived={"uMin": ("uMax", -1.0)}),
+    _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone", derived={"uMin": ("uMax", -1.0)}),
 }
 
 #: MSL partial models a user model may extend -> the library partial it becomes.
@@ -128,6 +131,15 @@ PARTIALS: dict[str, str] = {
     _BL + "Interfaces.SI2SO": "signal.SI2SO",
 }
 
+#: MSL connector classes a composed model may declare as its own connectors -> their domain.
+CONNECTORS: dict[str, str] = {
+    **{_ROT + f"Interfaces.{n}": "rotational" for n in ("Flange_a", "Flange_b", "Support")},
+    **{_TR + f"Interfaces.{n}": "translational" for n in ("Flange_a", "Flange_b", "Support")},
+    **{_EA + f"Interfaces.{n}": "electrical" for n in ("Pin", "PositivePin", "NegativePin")},
+    **{_HT + f"Interfaces.{n}": "thermal" for n in ("HeatPort", "HeatPort_a", "HeatPort_b")},
+    **{_BL + f"Interfaces.{n}": "signal" for n in ("RealInput", "RealOutput")},
+}
+
 #: Extends clauses that carry no model content (icons), accepted and ignored.
 ICON_PREFIX = "Modelica.Icons."
 
@@ -138,10 +150,11 @@ PACKAGE_IMPORTS: dict[str, dict[str, str]] = {
     "Modelica.Electrical": {"SI": "Modelica.Units.SI"},
 }
 
-CONSTANTS: dict[str, float] = {
-    "Modelica.Constants.pi": math.pi,
-    "Modelica.Constants.e": math.e,
-    "Modelica.Constants.g_n": 9.80665,
+#: Modelica.Constants the reader evaluates: (value, unit); pi and e carry no unit, as in MSL.
+CONSTANTS: dict[str, tuple[float, str]] = {
+    "Modelica.Constants.pi": (math.pi, ""),
+    "Modelica.Constants.e": (math.e, ""),
+    "Modelica.Constants.g_n": (9.80665, "m/s2"),
 }
 
 SI_PACKAGE = "Modelica.Units.SI"
@@ -152,7 +165,7 @@ SI_UNITS: dict[str, str] = json.loads((resources.files(__package__) / "si_units.
 def known_prefixes() -> frozenset[str]:
     """Every MSL package path the reader knows (for name lookup relative to ``within``)."""
     out: set[str] = set()
-    for name in [*CLASSES, *PARTIALS, *CONSTANTS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
+    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
         parts = name.split(".")
         out.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
     return frozenset(out)
