@@ -148,15 +148,19 @@ def test_subsystems_become_classes_with_their_exposed_connectors_and_overrides()
     assert set(pkg.classes) == {"divided_supply", "divider", "divider_2", "leg"}
     top, divider, leg = pkg.classes["divided_supply"], pkg.classes["divider"], pkg.classes["leg"]
     assert {str(top.symbols["f1"].type), str(top.symbols["f2"].type)} == {"divider", "divider_2"}
-    # f1's params override (low.R.R: 1 kOhm) is a nested modifier, SI
-    low = _mods(top.symbols["f1"])["low"]
-    assert low.arguments[0].value.component.name == "R"
-    assert low.arguments[0].value.modifications[0].arguments[0].value.modifications[0].value == 1000.0
-    assert set(divider.symbols) == {"R1", "low", "inp", "mid"}
+    # the values of a subsystem's class are its parameters: the file's own override is the
+    # default (divider sets low.R.R = 2 kOhm), f1's override (1 kOhm) a modifier, SI
+    assert _mods(divider.symbols["low_R_R"])["value"] == 2000.0 and _mods(leg.symbols["R_R"])["value"] == 5000.0
+    assert _mods(top.symbols["f1"]) == {"low_R_R": 1000.0} and not _mods(top.symbols["f2"])
+    assert set(divider.symbols) == {"R1_R", "low_R_R", "R1", "low", "inp", "mid"}
     assert str(divider.symbols["inp"].type) == "Modelica.Electrical.Analog.Interfaces.Pin"
     connects = [e for e in divider.equations if isinstance(e, ast.ConnectClause)]
     assert len(connects) == 3  # two exposed ports and the connection to the leg
     assert str(leg.symbols["R"].type) == "Modelica.Electrical.Analog.Basic.Resistor"
+
+
+def test_round_trip_of_nested_subsystems_is_exact(tmp_path):
+    assert _same_results(load(SUBSYS), tmp_path) <= 1e-9
 
 
 def test_components_of_an_expanded_subsystem_keep_their_names_quoted():

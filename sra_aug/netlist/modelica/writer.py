@@ -35,7 +35,7 @@ from sra_aug import expr as ex
 from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
-from sra_aug.library.types import ComponentType, Port
+from sra_aug.library.types import ComponentType, Parameter, Port
 from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.model import Netlist
 from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
@@ -278,9 +278,9 @@ class _Writer:
         if key not in self.subsystems:
             name = self.fresh(inner.model if _IDENT.match(inner.model) else "Subsystem")
             self.subsystems[key] = (name, [])
-            self.subsystems[key] = (name, level.lines(name, inner.description, dict(sub.expose)))
+            self.subsystems[key] = (name, level.lines(name, inner.description, dict(sub.expose), composed=True))
         else:
-            level.lines("_", None, dict(sub.expose))  # its own subsystems, for modifier lookup
+            level.lines("_", None, dict(sub.expose), composed=True)  # its parameters, for the instance
         return self.subsystems[key][0], level
 
     def class_of(self, t: ComponentType, structural: dict[str, Any]) -> tuple[str, MslExport | _Generated]:
@@ -301,11 +301,12 @@ def _value(raw: Any) -> str:
     return number(raw)
 
 
-def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated) -> str:
+def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated, bind=None) -> str:
     """Parameter values and start values of one instance: every parameter of an MSL class that
     its equations use (MSL defaults need not be the library's), the given ones a generated
-    model declares. Start values
-    of a generated model's instance are initial equations instead (see modelica_source)."""
+    model declares. Start values of a generated model's instance are initial equations instead
+    (see _Level.lines). ``bind(parameter, value)``, in the class of a subsystem, turns each value
+    into a parameter of that class (then a generated model's defaults are written too)."""
     msl = cls if isinstance(cls, MslExport) else None
     rename = msl.name if msl is not None else (lambda n: n)
     used = _used(t.equations("", comp.structural)) if msl is not None else cls.params
@@ -313,9 +314,10 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated) -> str:
     for p in t.parameters:
         if p.structural or p.name not in used:
             continue  # baked into a generated model's equations, or the structure of the MSL class
-        if msl is None and p.name not in comp.given:
+        if msl is None and p.name not in comp.given and bind is None:
             continue
-        mods.append(f"{rename(p.name)}={_value(comp.params[p.name])}")
+        value = _value(comp.params[p.name])
+        mods.append(f"{rename(p.name)}={bind(p, value) if bind is not None else value}")
     if msl is not None:
         for var, value in comp.init.items():
             head, dot, rest = rename(var).rpartition(".")
@@ -336,11 +338,6 @@ class _Instance:
 
 def _indent(lines: list[str]) -> list[str]:
     return ["  " + line if line else line for line in lines]
-
-
-def _nested(tree: dict[str, Any]) -> str:
-    """``{"low": {"R": {"R": "2000"}}}`` -> ``low(R(R=2000))``."""
-    return ", ".join(f"{k}={v}" if isinstance(v, str) else f"{k}({_nested(v)})" for k, v in tree.items())
 
 
 class _Level:
@@ -370,33 +367,57 @@ class _Level:
             return level.domain_port(sub.expose[port])
         return self.types[comp].port(port)
 
-    def lines(self, name: str, doc: str | None, exposed: dict[str, str], experiment=None) -> list[str]:
-        """The class text; ``exposed``: connector name -> inner port it stands for."""
+    def declare(self, name: str, parameter: Parameter, value: str, path: tuple[str, ...]) -> str:
+        """A parameter of this (subsystem) class standing for the inner value at ``path``."""
+        if name in self.params or name in self.types or name in self.inner:
+            raise InputError(f"Modelica export: the parameter {name!r} for {'.'.join(path)} clashes with a name "
+                             f"of the model of subsystem file {self.netlist.model!r}")
+        self.params[name] = (parameter, value, path)
+        return name
+
+    def lines(self, name: str, doc: str | None, exposed: dict[str, str], experiment=None,
+              composed: bool = False) -> list[str]:
+        """The class text; ``exposed``: connector name -> inner port it stands for. A
+        ``composed`` class (of a subsystem) takes its real values as parameters
+        ``<component>_<parameter>`` (``low_R_R`` for ``low.R.R``), which instances override."""
+        from sra_aug.netlist.resolve import resolve_value
+
+        self.params: dict[str, tuple[Parameter, str, tuple[str, ...]]] = {}
         for sub in self.netlist.subsystems:
             self.inner[sub.name] = self.w.subsystem_class(self.netlist, sub)
-        out = [f"model {name}" + (f" {_quote(doc)}" if doc else "")]
-        initial, equations = [], []
+        decls, initial, equations = [], [], []
         connected = {r for conn in self.netlist.connections for r in conn} | set(exposed.values())
         for comp in self.netlist.components:
             v, t = self.values[comp.name], self.types[comp.name]
             cls_name, cls = self.cls[comp.name]
+            bind = (lambda p, value, c=comp.name: self.declare(f"{c}_{p.name}", p, value, (c, p.name))
+                    if p.kind == "real" else value) if composed else None
             text = f" {_quote(comp.doc)}" if comp.doc else ""
-            out.append(f"  {cls_name} {instance_name(comp.name)}{_modifiers(v, t, cls)}{text};")
+            decls.append(f"  {cls_name} {instance_name(comp.name)}{_modifiers(v, t, cls, bind)}{text};")
             if not isinstance(cls, MslExport):
                 initial += [f"  {instance_name(comp.name)}.{var} = {number(x)};" for var, x in v.init.items()]
             for p in t.ports:
                 if p.causality == "input" and p.default is not None and f"{comp.name}.{p.name}" not in connected:
                     equations.append(f"  {self.port(f'{comp.name}.{p.name}')} = {number(p.default)};")
         for sub in self.netlist.subsystems:
-            cls_name = self.inner[sub.name][0]
-            mods = self.overrides(sub)
-            out.append(f"  {cls_name} {sub.name}{f'({mods})' if mods else ''};")
+            cls_name, level = self.inner[sub.name]
+            own = self.overrides(sub)
+            if composed:  # every inner parameter passes through, with this file's override as default
+                mods = [f"{q}={self.declare(f'{sub.name}_{q}', par, own.get(q, value), (sub.name, *path))}"
+                        for q, (par, value, path) in level.params.items()]
+            else:
+                mods = [f"{q}={value}" for q, value in own.items()]
+            args = f"({', '.join(mods)})" if mods else ""
+            decls.append(f"  {cls_name} {sub.name}{args};")
         for conn_name, ref in exposed.items():
-            out.append(f"  {_port_decl(replace(self.domain_port(ref), name=conn_name, doc=f'exposes {ref}'))[4:]}")
+            decls.append(f"  {_port_decl(replace(self.domain_port(ref), name=conn_name, doc=f'exposes {ref}'))[4:]}")
             equations.append(f"  connect({conn_name}, {self.port(ref)});")
         for conn in self.netlist.connections:
             refs = [self.port(r) for r in conn]
             equations += [f"  connect({refs[0]}, {other});" for other in refs[1:]]
+        out = [f"model {name}" + (f" {_quote(doc)}" if doc else "")]
+        out += [f"  parameter Real {q}{_unit(par.unit)} = {value};" for q, (par, value, _) in self.params.items()]
+        out += decls
         if initial:
             out += ["initial equation", *initial]
         out += ["equation", *equations]
@@ -408,26 +429,25 @@ class _Level:
             out.append(f"  annotation(experiment({', '.join(exp)}));")
         return [*out, f"end {name};"]
 
-    def overrides(self, sub) -> str:
-        """The modifiers of a subsystem instance: its ``params`` in SI, nested by path."""
+    def overrides(self, sub) -> dict[str, str]:
+        """A subsystem instance's ``params`` as values (SI) of its class's parameters."""
         from sra_aug.netlist.resolve import resolve_value
 
         level = self.inner[sub.name][1]
-        tree: dict[str, Any] = {}
+        out = {}
         for key, raw in sub.params.items():
-            parts = key.split(".")
-            target = level
-            for part in parts[:-2]:
-                target = target.inner[part][1]
-            comp, pname = parts[-2], parts[-1]
-            t, (_, cls) = target.types[comp], target.cls[comp]
-            if not isinstance(cls, MslExport) and pname not in cls.params:
-                continue  # a parameter no equation of the generated model uses
-            node = tree
-            for part in parts[:-1]:
-                node = node.setdefault(part, {})
-            node[cls.name(pname) if isinstance(cls, MslExport) else pname] = _value(resolve_value(t.parameter(pname), raw))
-        return _nested(tree)
+            name = key.replace(".", "_")
+            if name not in level.params:
+                target = level
+                for part in key.split(".")[:-2]:
+                    target = target.inner[part][1]
+                comp, pname = key.split(".")[-2:]
+                if target.types[comp].parameter(pname).structural:
+                    raise InputError(f"Modelica export: subsystem {sub.name!r} overrides {key}, which selects "
+                                     "equations; write the value in the included file instead")
+                continue  # a parameter no equation of a generated model uses
+            out[name] = _value(resolve_value(level.params[name][0], raw))
+        return out
 
 
 def _values(netlist: Netlist) -> dict[str, _Instance]:
