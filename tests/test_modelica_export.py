@@ -139,6 +139,15 @@ def test_cli_convert_writes_modelica(tmp_path):
     assert "rc_lowpass" in parse(out.read_text()).classes
 
 
+def test_a_model_name_that_is_no_modelica_identifier_is_refused_and_nothing_written(tmp_path):
+    src = tmp_path / "m.yaml"
+    src.write_text((EXAMPLES / "rc_lowpass.yaml").read_text().replace("model: rc_lowpass", "model: rc-lowpass"))
+    out = tmp_path / "m.mo"
+    r = CliRunner().invoke(app, ["convert", str(src), "-o", str(out)])
+    assert r.exit_code == 2 and "no Modelica identifier" in r.stderr and not out.exists()
+    assert "Traceback" not in r.stderr
+
+
 SUBSYS = Path(__file__).parent / "data" / "subsys" / "top.yaml"
 
 

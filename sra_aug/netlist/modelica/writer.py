@@ -1,24 +1,27 @@
-"""Write a netlist (nominal or fault-augmented) as Modelica source.
+"""Write a netlist (nominal or fault-augmented) as Modelica source (docs/modelica.md, "Export").
 
-Components whose type the MSL class map lists are instances of that MSL class, with every
-parameter written under its MSL name. Every other type (fault-augmented counterparts, fault
-elements, types without an MSL class) becomes a generated model in the same package, written
-from the type record itself: MSL connectors for its ports, its parameters with units and
-defaults (``intensity``, ``active``, ``scale``, coefficients, profile times ...), its variables,
-and its residual equations as ``0 = ...`` — for a counterpart these hold the fault functions
-(1)-(4) with the fault's structural choices (function, profile) applied, exactly the equations
-the compiler integrates. A generated model is specific to its structural parameter values, which
-it keeps as constants; a second combination gets a second model.
+Components whose type the MSL class map lists are instances of that MSL class, with the
+parameters its equations use under their MSL names. Every other type (fault-augmented
+counterparts, fault elements, user types, types without an MSL class) becomes a generated model
+in the same package, written from the type record itself: it extends the MSL partial the type
+descends from (or declares MSL connectors for its ports), declares the parameters its equations
+use with units and defaults (``R_intensity``, ``R_active``, ``R_scale``, coefficients, profile
+times ...) and its variables, and writes its residual equations as ``0 = ...`` — for a
+counterpart these hold the fault functions (1)-(4) with the fault's structural choices
+(function, profile) applied, exactly the equations the compiler integrates. A generated model is
+specific to its structural values (named in its description); a second combination gets a
+second model.
 
 Fault records are carried first (:func:`sra_aug.library.faults.values.carry_faults`): the
 exported model holds each fault's current value (intensity, activity, scale, profile) as
 parameter values of its carrier, so it simulates the scenario the file describes; a modifier
 (``R1(R_intensity=0.5)``) sets another value.
 
-Values are SI numbers written with ``repr`` (shortest exact form), start values given in the
-netlist become ``start``/``fixed=true`` modifiers, the experiment becomes the ``experiment``
-annotation. The result is one ``model``, or a ``package`` holding the generated classes and the
-model when any are needed.
+Subsystems become classes (one per file and set of exposed ports) whose values are parameters
+that the instances' overrides modify. Values are SI numbers written with ``repr`` (shortest
+exact form); start values become ``start``/``fixed=true`` modifiers of MSL instances and initial
+equations of generated ones; the experiment becomes the ``experiment`` annotation. The result is
+one ``model``, or a ``package`` holding the classes it needs and the model.
 """
 
 from __future__ import annotations
@@ -36,7 +39,7 @@ from sra_aug.errors import InputError
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, Port
-from sra_aug.netlist.expand import split_name
+from sra_aug.netlist.expand import split_name, subsystem_file
 from sra_aug.netlist.model import Netlist
 from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
 
@@ -260,6 +263,7 @@ class _Writer:
     registry: Any = field(default_factory=registry)
 
     def fresh(self, base: str) -> str:
+        """A class name not yet taken (``base``, ``base_2``, ...)."""
         name, n = base, 2
         while name in self.taken or name == self.model:
             name, n = f"{base}_{n}", n + 1
@@ -268,7 +272,6 @@ class _Writer:
 
     def subsystem_class(self, parent: Netlist, sub) -> tuple[str, "_Level"]:
         """The class of an included file with the ports this instance exposes (written once)."""
-        from sra_aug.netlist.expand import subsystem_file
         from sra_aug.netlist.io import load
 
         file = subsystem_file(parent, sub)
@@ -277,7 +280,6 @@ class _Writer:
         level = _Level(self, inner, _values(inner))
         if key not in self.subsystems:
             name = self.fresh(inner.model if _IDENT.match(inner.model) else "Subsystem")
-            self.subsystems[key] = (name, [])
             self.subsystems[key] = (name, level.lines(name, inner.description, dict(sub.expose), composed=True))
         else:
             level.lines("_", None, dict(sub.expose), composed=True)  # its parameters, for the instance
@@ -345,8 +347,7 @@ class _Level:
 
     def __init__(self, w: _Writer, netlist: Netlist, values: dict[str, _Instance]) -> None:
         self.w, self.netlist, self.values = w, netlist, values
-        self.reg = registry()
-        self.types = {c.name: self.reg[c.type] for c in netlist.components}
+        self.types = {c.name: w.registry[c.type] for c in netlist.components}
         self.cls = {n: w.class_of(self.types[n], v.structural) for n, v in values.items()}
         self.inner: dict[str, tuple[str, _Level]] = {}  # subsystem -> (class name, its level)
 
