@@ -10,12 +10,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
 from sra_aug.cli import app
 from sra_aug.errors import InputError
-from sra_aug.netlist.expand import expand, split_name
+from sra_aug.netlist.expand import expand, rebase_files, split_name
 from sra_aug.netlist.io import load
 from sra_aug.netlist.resolve import resolve
 from sra_aug.report.diff import build_diff, render
@@ -125,3 +126,20 @@ def test_cli_augment_set_and_faults_inside_a_subsystem(tmp_path):
     r = runner.invoke(app, ["set", str(out), "f1.low.R.R.intensity=1", "-o", str(scen)])
     assert r.exit_code == 0, r.stderr
     assert _final(run(load(scen), {}), "f1.low.R.v") == pytest.approx(_divider(R1, 2 * R_LEG_F1), rel=1e-9)
+
+
+def test_a_fault_inside_an_imported_composed_modelica_model(tmp_path):
+    """Drives.mo of the reader's tests: two inertias J on torsion springs c = 100 against a wall,
+    phi(0) = 0.1; doubling d2's spring by its parametric fault gives 0.1*cos(sqrt(2c/J) t)."""
+    from test_modelica_import_composed import SOURCE
+
+    source = tmp_path / "Drives.mo"
+    source.write_text(SOURCE)
+    aug = augment(load(source), Selection(classes=("component",), kinds=("parametric",), include=("d2.spring",)))
+    assert {f.name for f in aug.added} == {"d2.spring.c", "d2.spring.phi_rel0"} and [s.name for s in aug.netlist.subsystems] == ["d1"]
+    model = rebase_files(aug.netlist, source, tmp_path / "aug.yaml")  # d1 stays a subsystem of Drives.mo
+    result = run(model, {"d2.spring.c.intensity": 1.0}, outputs=["d1.inertia.phi", "d2.inertia.phi"],
+                 interval=1e-3, atol=1e-12)
+    for name, c, inertia in (("d1.inertia.phi", 100.0, 1.0), ("d2.inertia.phi", 200.0, 4.0)):
+        closed = 0.1 * np.cos(np.sqrt(c / inertia) * result.time)
+        assert np.max(np.abs(result[name] - closed)) <= 1e-4 * 0.2

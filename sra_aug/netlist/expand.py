@@ -59,7 +59,7 @@ def _load_inner(netlist: Netlist, sub: Subsystem) -> Netlist:
     pos = netlist.source.lookup(("subsystems", netlist.subsystems.index(sub), "file")) if netlist.source else None
     if not os.path.isfile(file):
         raise InputError(f"subsystem {sub.name!r}: file {sub.file!r} not found", pos)
-    inner = load(file)
+    inner = load(file, sub.model)
     if inner.faults:
         raise InputError(f"subsystem {sub.name!r}: {sub.file} has fault records of its own; "
                          "augment the including model from the nominal file", pos)
@@ -90,6 +90,7 @@ class _Flat:
         if depth > MAX_DEPTH:
             raise InputError(f"subsystems nested deeper than {MAX_DEPTH} (at {prefix.rstrip('.')!r})")
         self.components: list[Component] = []
+        self.types = list(netlist.types)  # user types, declared where the expanded components now live
         self.connections: list[list[str]] = []
         self.outputs = [prefix + ref for ref in netlist.outputs]
         self.exposed: dict[str, dict[str, str]] = {}  # subsystem -> exposed name -> flat port
@@ -112,6 +113,13 @@ class _Flat:
         inner_prefix = f"{prefix}{sub.name}."
         inner = _Flat(_load_inner(netlist, sub), inner_prefix, _overrides(sub, inner_prefix, overrides), depth + 1)
         self.components += inner.components
+        mine = {u.name: u for u in self.types}
+        for t in inner.types:
+            if t.name in mine and mine[t.name] != t:
+                raise InputError(f"subsystem {inner_prefix.rstrip('.')!r} declares type {t.name!r} differently "
+                                 "from the model that includes it")
+            if t.name not in mine:
+                self.types.append(t)
         self.connections += inner.connections
         self.outputs += inner.outputs
         self.exposed[sub.name] = {name: inner.port(ref, inner_prefix) for name, ref in sub.expose.items()}
@@ -167,7 +175,7 @@ def expand(netlist: Netlist, names: set[str] | frozenset[str]) -> Netlist:
                               before={"file": sub.file, "params": dict(sub.params), "expose": dict(sub.expose)},
                               after={"components": inner}))
     out = netlist.model_copy(deep=True, update={
-        "components": flat.components, "connections": _merge(flat.connections),
+        "components": flat.components, "types": flat.types, "connections": _merge(flat.connections),
         "outputs": list(dict.fromkeys(flat.outputs)),
         "subsystems": [s for s in netlist.subsystems if s.name not in names], "changes": changes,
     })

@@ -275,8 +275,8 @@ class _Writer:
         from sra_aug.netlist.io import load
 
         file = subsystem_file(parent, sub)
-        inner = load(file)
-        key = (os.path.realpath(file), tuple(sorted(sub.expose.items())))
+        inner = load(file, sub.model)
+        key = (os.path.realpath(file), sub.model, tuple(sorted(sub.expose.items())))
         level = _Level(self, inner, _values(inner))
         if key not in self.subsystems:
             name = self.fresh(inner.model if _IDENT.match(inner.model) else "Subsystem")
