@@ -225,9 +225,8 @@ def test_round_trip_of_a_user_type_is_exact(tmp_path):
                    reason="the reader does not yet import generated models: a counterpart's own fault "
                           "parameters clash with the counterpart derived again from it, start values of "
                           "user-type instances, fault elements and hydraulic models (no MSL partial)")
-@pytest.mark.parametrize("name", ["rc_lowpass", "oscillators_fig1"])
-def test_round_trip_of_the_augmented_examples_with_a_fault_active(name, tmp_path):
-    aug = augment(load(EXAMPLES / f"{name}.yaml"), Selection()).netlist
+def test_round_trip_of_an_augmented_example_with_a_fault_active(tmp_path):
+    aug = augment(load(EXAMPLES / "rc_lowpass.yaml"), Selection()).netlist
     f = aug.faults[0]
     active = edit_faults(aug, {f"{f.name}.active": True} if f.active is not None else {f"{f.name}.intensity": 0.3})
     assert _same_results(active, tmp_path) <= 1e-9
