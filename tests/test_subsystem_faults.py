@@ -116,7 +116,7 @@ def test_diff_shows_the_path(tmp_path):
 def test_cli_augment_set_and_faults_inside_a_subsystem(tmp_path):
     runner = CliRunner()
     out, scen = tmp_path / "aug.yaml", tmp_path / "scen.yaml"
-    r = runner.invoke(app, ["augment", str(TOP), "--include", "f1*", "--classes", "component", "--kinds", "parametric",
+    r = runner.invoke(app, ["augment", str(TOP), "--include", "f1*", "--classes", "component", "--kinds", "parametric,open",
                             "-o", str(out)])
     assert r.exit_code == 0, r.stderr
     kept = load(out).subsystems  # f2 stays a subsystem, its file named from where the model went
@@ -126,6 +126,16 @@ def test_cli_augment_set_and_faults_inside_a_subsystem(tmp_path):
     r = runner.invoke(app, ["set", str(out), "f1.low.R.R.intensity=1", "-o", str(scen)])
     assert r.exit_code == 0, r.stderr
     assert _final(run(load(scen), {}), "f1.low.R.v") == pytest.approx(_divider(R1, 2 * R_LEG_F1), rel=1e-9)
+    # the requirement final(f1.low.R.v) > 5 holds at 6 V and 8 V; R1 open (0 V) violates it
+    table = tmp_path / "sweep.csv"
+    r = runner.invoke(app, ["sweep", str(out), "-j", "1", "--fault", "f1.low.R.R=0,1", "--fault", "f1.R1.open.active",
+                            "-o", str(table)])
+    assert r.exit_code == 0, r.stderr
+    rows = [row.split(",") for row in table.read_text().splitlines()]
+    head = rows[0]
+    assert head[:3] == ["scenario", "f1.low.R.R.intensity", "f1.R1.open.active"]
+    assert [(r[1], r[2], r[head.index("mid_above_5V.check")]) for r in rows[1:]] == \
+        [("0.0", "0", "1"), ("1.0", "0", "1"), ("0.0", "1", "0")]
 
 
 def test_a_fault_inside_an_imported_composed_modelica_model(tmp_path):

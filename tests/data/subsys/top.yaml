@@ -12,3 +12,5 @@ connections:
   - [V1.n, G.p]
 outputs: [f1.R1.v, f2.low.R.v]
 experiment: {t_end: 0.01}
+requirements:
+  - {name: mid_above_5V, assert: ['final(f1.low.R.v) > 5']}
