@@ -153,3 +153,13 @@ def test_a_fault_inside_an_imported_composed_modelica_model(tmp_path):
     for name, c, inertia in (("d1.inertia.phi", 100.0, 1.0), ("d2.inertia.phi", 200.0, 4.0)):
         closed = 0.1 * np.cos(np.sqrt(c / inertia) * result.time)
         assert np.max(np.abs(result[name] - closed)) <= 1e-4 * 0.2
+
+
+@pytest.mark.parametrize("fmt", ["xml", "ssd"])
+def test_an_expanded_model_survives_xml_and_ssd(fmt):
+    from sra_aug.netlist.io import dumps, loads
+
+    aug = augment(load(TOP), Selection(classes=("component", "connector"), kinds=("parametric", "open"),
+                                       include=("f*",))).netlist
+    back = loads(dumps(aug, fmt), fmt, f"aug.{fmt}")
+    assert back.model_dump() == aug.model_dump()

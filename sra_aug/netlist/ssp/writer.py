@@ -174,11 +174,11 @@ class _Writer:
                 if ref == hub:
                     continue
                 a, b = (hub, ref) if self.is_input(ref) or not self.is_input(hub) else (ref, hub)
-                (ea, ca), (eb, cb) = (r.split(".", 1) for r in (a, b))
+                (ea, ca), (eb, cb) = (r.rsplit(".", 1) for r in (a, b))  # components may be dotted (f1.R1)
                 _sub(out, SSD_NS, "Connection", startElement=ea, startConnector=ca, endElement=eb, endConnector=cb)
 
     def port_of(self, ref: str):
-        comp, _, port = ref.partition(".")
+        comp, _, port = ref.rpartition(".")
         for c in self.netlist.components:
             if c.name == comp and c.type in self.registry:
                 t = self.registry[c.type]
