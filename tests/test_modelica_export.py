@@ -101,6 +101,10 @@ def test_fault_values_become_parameters_of_their_carriers():
     src = modelica_source(aug)
     assert "R_function=exponential" in resistor.comment
     assert any(line.startswith("    0 = v - ") and "exp(" in line and "R_intensity" in line for line in src.splitlines())
+    # and, for the reader, as an equation of its own: R_faulty = p0*exp(c0*(scale*intensity)^n)
+    assert "R_faulty" in resistor.symbols and "equation (2)" in resistor.symbols["R_faulty"].comment
+    faulty = next(line for line in src.splitlines() if line.startswith("    R_faulty = "))
+    assert faulty.startswith("    R_faulty = exp(") and faulty.endswith(")*R;")
     opened = next(f for f in aug.faults if f.kind == "open" and f.fault_class == "connector")
     assert "active" in " ".join(_mods(model.symbols[opened.element]))
 

@@ -60,7 +60,9 @@ def _fault_parameters(prefix: str, unit: str, discrete: bool | None, scale: tupl
     return out
 
 
-def _level(s: Scope, prefix: str, discrete: bool) -> ex.Expr:
+def fault_level(s: Scope, prefix: str, discrete: bool) -> ex.Expr:
+    """The level a fault with parameters ``<prefix>intensity``/``<prefix>active`` acts with: its
+    value shaped by its activation profile (used by the laws here and by the Modelica writer)."""
     raw = s[f"{prefix}active" if discrete else f"{prefix}intensity"]
     prof = shape(s.param(f"{prefix}profile"), lambda n: s[prefix + n], s.time,
                  table=lambda n, x: s.table(prefix + n, x), switches=s.param(f"{prefix}switches"))
@@ -123,11 +125,11 @@ def counterpart(nominal: ComponentType) -> ComponentType:
             f = FUNCTIONS[fname]
             pre = f"{p.name}_"
             coeffs = {c: s[pre + c] for c, _ in f.coefficients}
-            over[p.name] = fault_function(fname, s[p.name], _level(s, pre, f.discrete), s[pre + "scale"], coeffs)
+            over[p.name] = fault_function(fname, s[p.name], fault_level(s, pre, f.discrete), s[pre + "scale"], coeffs)
         for b in behaviours:
             if b.mechanism == "parameter":
                 pre = f"{b.kind}_"
-                over[b.target] = b.apply(s, over.get(b.target, s[b.target]), _level(s, pre, b.discrete),
+                over[b.target] = b.apply(s, over.get(b.target, s[b.target]), fault_level(s, pre, b.discrete),
                                          _getter(s, pre))
         inner = s.with_override(over)
         out: list = []
@@ -155,7 +157,7 @@ def counterpart(nominal: ComponentType) -> ComponentType:
 
     def _apply(b: Behaviour, scope: Scope, value: ex.Expr) -> ex.Expr:
         pre = f"{b.kind}_"
-        return b.apply(scope, value, _level(scope, pre, b.discrete), _getter(scope, pre))
+        return b.apply(scope, value, fault_level(scope, pre, b.discrete), _getter(scope, pre))
 
     return ComponentType(
         name=counterpart_name(nominal.name),

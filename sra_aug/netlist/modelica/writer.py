@@ -181,6 +181,32 @@ def _used(equations: list[ex.Expr]) -> set[str]:
     return {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
 
 
+def _fault_functions(t: ComponentType, structural: dict[str, Any]) -> dict[str, tuple[str, str, ex.Expr]]:
+    """``<p>_faulty`` -> (unit, description, value) for each parameter of a counterpart that a
+    fault function (1)-(4) moves: the faulty value as an equation of its own, for the reader
+    of the model (the law holds the same expression in place of ``p``)."""
+    from sra_aug.library.faults.counterparts import fault_level
+    from sra_aug.library.faults.functions import FUNCTIONS, fault_function
+    from sra_aug.library.types import Scope
+
+    if "fault.component" not in t.tags:
+        return {}
+    scope = Scope("", t.symbol_names(), {p.name: structural.get(p.name, p.default) for p in t.parameters if p.structural})
+    names = set(t.symbol_names())
+    out = {}
+    for q in t.parameters:
+        base = q.name.removesuffix("_function")
+        fname = structural.get(q.name, q.default)
+        if q.kind != "choice" or base == q.name or fname not in FUNCTIONS or f"{base}_faulty" in names:
+            continue
+        f = FUNCTIONS[fname]
+        pre = f"{base}_"
+        value = fault_function(fname, scope[base], fault_level(scope, pre, f.discrete), scope[pre + "scale"],
+                               {c: scope[pre + c] for c, _ in f.coefficients})
+        out[f"{base}_faulty"] = (t.parameter(base).unit, f"{base} under the {fname} fault, {f.doc}: {f.formula}", value)
+    return out
+
+
 def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
     """(MSL partial path, library partial) that ``t`` descends from, when the class map has one."""
     from sra_aug.library.user_types import partials
@@ -209,6 +235,7 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
     """
     equations = t.equations("", structural)
     used = _used(equations)
+    shown = _fault_functions(t, structural)
     found = _msl_partial(t, registry())
     inherited_eqs: set = set()
     inherited: set[str] = set()
@@ -243,8 +270,11 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
         if v.given:
             attrs.append("fixed=true")
         lines.append(f"    Real {v.name}({', '.join(attrs)}) {_quote(v.doc)};")
+    for var, (unit, text, _) in shown.items():
+        lines.append(f"    Real {var}{_unit(unit)} {_quote(text)};")
     lines.append("  equation")
     lines += [f"    0 = {expression(e)};" for e in equations if e not in inherited_eqs]
+    lines += [f"    {var} = {expression(value)};" for var, (_, _, value) in shown.items()]
     lines.append(f"  end {name};")
     params = {p.name for p in t.parameters if not p.structural and (p.name in used or p.name in inherited)}
     return _Generated(name, "\n".join(lines) + "\n", params)
