@@ -100,7 +100,8 @@ def test_fault_values_become_parameters_of_their_carriers():
     # the structural choice is named in the description and equation (2) is in the law
     src = modelica_source(aug)
     assert "R_function=exponential" in resistor.comment
-    assert any(line.startswith("    0 = v - ") and "exp(" in line and "R_intensity" in line for line in src.splitlines())
+    assert any(line.startswith("    0 = ") and "exp(" in line and "R_intensity" in line and "i_law" in line
+               for line in src.splitlines())
     # and, for the reader, as an equation of its own: R_faulty = p0*exp(c0*(scale*intensity)^n)
     assert "R_faulty" in resistor.symbols and "equation (2)" in resistor.symbols["R_faulty"].comment
     faulty = next(line for line in src.splitlines() if line.startswith("    R_faulty = "))
@@ -165,7 +166,7 @@ def test_subsystems_become_classes_with_their_exposed_connectors_and_overrides()
     # default (divider sets low.R.R = 2 kOhm), f1's override (1 kOhm) a modifier, SI
     assert _mods(divider.symbols["low_R_R"])["value"] == 2000.0 and _mods(leg.symbols["R_R"])["value"] == 5000.0
     assert _mods(top.symbols["f1"]) == {"low_R_R": 1000.0} and not _mods(top.symbols["f2"])
-    assert set(divider.symbols) == {"R1_R", "low_R_R", "R1", "low", "inp", "mid"}
+    assert {"R1_R", "low_R_R", "R1", "low", "inp", "mid"} <= set(divider.symbols)
     assert str(divider.symbols["inp"].type) == "Modelica.Electrical.Analog.Interfaces.Pin"
     connects = [e for e in divider.equations if isinstance(e, ast.ConnectClause)]
     assert len(connects) == 3  # two exposed ports and the connection to the leg

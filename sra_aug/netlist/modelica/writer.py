@@ -68,8 +68,9 @@ _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
 def instance_name(name: str) -> str:
-    """The Modelica name of a component: itself, or for a component of an expanded subsystem
-    (``f1.R1``) the quoted identifier ``'f1.R1'`` (Modelica's Q-IDENT), so names stay the same."""
+    """The Modelica name of a component or variable: itself, or for a dotted one (a component
+    of an expanded subsystem ``f1.R1``, an inner block's output ``I.y``) the quoted identifier
+    ``'f1.R1'`` (Modelica's Q-IDENT), so names stay the same."""
     return name if _IDENT.match(name) else f"'{name}'"
 
 
@@ -91,13 +92,14 @@ def _table(rows: Any) -> str:
 
 
 # expressions ----------------------------------------------------------------------------------
-def expression(e: ex.Expr, prec: int = 0) -> str:
+def expression(e: ex.Expr, prec: int = 0, latches: dict[ex.Expr, str] | None = None) -> str:
     """Modelica text of an expression of the library's expression language.
 
     ``prec`` is the binding strength the context needs (1 a term of a sum, 2 a factor of a
     product, 3 a power's operand); a sum is parenthesised as a term or factor, a product as a
     power's operand, a negative number anywhere inside (Modelica allows neither ``a*-b`` nor
-    ``a^-1``); relations and ``if`` expressions always.
+    ``a^-1``); relations and ``if`` expressions always. A latch (a relation with memory) is a
+    Boolean variable of the model: its name from ``latches``, where a new one is entered.
     """
     k = e.kind
     if k == "const":
@@ -112,45 +114,57 @@ def expression(e: ex.Expr, prec: int = 0) -> str:
         c0, items = e.args
         parts: list[tuple[str, str]] = []
         for c, t in items:
-            body = expression(t, 1) if c in (1.0, -1.0) else f"{number(abs(c))}*{expression(t, 2)}"
+            body = (expression(t, 1, latches=latches) if c in (1.0, -1.0)
+                    else f"{number(abs(c))}*{expression(t, 2, latches=latches)}")
             parts.append(("-" if c < 0 else "+", body))
         if c0 != 0.0:
             parts.append(("-" if c0 < 0 else "+", number(abs(c0))))
         s = ("-" if parts[0][0] == "-" else "") + parts[0][1] + "".join(f" {sg} {p}" for sg, p in parts[1:])
         return f"({s})" if prec >= 1 else s
     if k == "mul":
-        s = "*".join(expression(f, 2) for f in e.args)
+        s = "*".join(expression(f, 2, latches=latches) for f in e.args)
         return f"({s})" if prec >= 3 else s
     if k == "pow":
         base, n = e.args
         if n.kind == "const" and n.args[0] == -1.0:
-            s = f"1/{expression(base, 3)}"
+            s = f"1/{expression(base, 3, latches=latches)}"
             return f"({s})" if prec >= 2 else s
-        s = f"{expression(base, 3)}^{expression(n, 3)}"
+        s = f"{expression(base, 3, latches=latches)}^{expression(n, 3, latches=latches)}"
         return f"({s})" if prec >= 3 else s
     if k == "fn":
         name, args = e.args
         if name not in _BUILTINS:
             raise InputError(f"Modelica export: the function {name!r} has no Modelica counterpart")
-        return f"{name}({', '.join(expression(a) for a in args)})"
+        return f"{name}({', '.join(expression(a, latches=latches) for a in args)})"
+    if k == "rel" and e.args[0] == "latch":
+        if latches is None:
+            raise InputError("Modelica export: a relation with memory (latch) outside a component model")
+        return latches.setdefault(e, f"latch{len(latches) + 1}")
     if k == "rel":
         op, g = e.args
-        return f"({expression(g)} {op} 0)"
+        return f"({expression(g, latches=latches)} {op} 0)"
     if k == "bool":
         return "true" if e.args[0] else "false"
     if k in ("and", "or"):
-        return f"({expression(e.args[0])} {k} {expression(e.args[1])})"
+        return f"({expression(e.args[0], latches=latches)} {k} {expression(e.args[1], latches=latches)})"
     if k == "not":
-        return f"(not {expression(e.args[0])})"
+        return f"(not {expression(e.args[0], latches=latches)})"
     if k == "if":
-        return f"(if {expression(e.args[0])} then {expression(e.args[1])} else {expression(e.args[2])})"
+        cond, a, b = (expression(x, latches=latches) for x in e.args)
+        return f"(if {cond} then {a} else {b})"
     if k == "table":
         # the compiler's tables hold their end values beyond the first and last row
         t, x = e.args
         first, last = f"{t}[1, 1]", f"{t}[size({t}, 1), 1]"
         return (f"Modelica.Math.Vectors.interpolate({t}[:, 1], {t}[:, 2], "
-                f"min(max({expression(x)}, {first}), {last}))")
+                f"min(max({expression(x, latches=latches)}, {first}), {last}))")
     raise InputError(f"Modelica export: an expression of kind {k!r} has no Modelica form")
+
+
+def _condition(c: ex.Expr, latches: dict[ex.Expr, str]) -> str:
+    """A latch's set or reset condition: alternatives (or) of terms that must all be > 0 (and)."""
+    return " or ".join("(" + " and ".join(f"{expression(t, latches=latches)} > 0" for t in alt.args[1]) + ")"
+                       for alt in c.args[1])
 
 
 # generated classes ----------------------------------------------------------------------------
@@ -234,6 +248,9 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
     structural choices are baked into the equations and named in the description.
     """
     equations = t.equations("", structural)
+    dotted = {v.name for v in t.variables if not _IDENT.match(v.name)}  # inner blocks' outputs: I.y
+    if dotted:
+        equations = ex.substitute(equations, {ex.sym(n, k): ex.sym(instance_name(n), k) for n in dotted for k in (0, 1, 2)})
     used = _used(equations)
     shown = _fault_functions(t, structural)
     found = _msl_partial(t, registry())
@@ -269,12 +286,17 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
         attrs.append(f"start={number(v.start)}")
         if v.given:
             attrs.append("fixed=true")
-        lines.append(f"    Real {v.name}({', '.join(attrs)}) {_quote(v.doc)};")
+        lines.append(f"    Real {instance_name(v.name)}({', '.join(attrs)}) {_quote(v.doc)};")
     for var, (unit, text, _) in shown.items():
         lines.append(f"    Real {var}{_unit(unit)} {_quote(text)};")
-    lines.append("  equation")
-    lines += [f"    0 = {expression(e)};" for e in equations if e not in inherited_eqs]
-    lines += [f"    {var} = {expression(value)};" for var, (_, _, value) in shown.items()]
+    latches: dict[ex.Expr, str] = {}
+    body = [f"    0 = {expression(e, latches=latches)};" for e in equations if e not in inherited_eqs]
+    body += [f"    {var} = {expression(value)};" for var, (_, _, value) in shown.items()]
+    for e, var in list(latches.items()):
+        set_, reset = (_condition(c, latches) for c in e.args[1].args[1])
+        lines.append(f"    Boolean {var}(start=false, fixed=true) \"true from ({set_}) until ({reset})\";")
+        body.append(f"    {var} = if pre({var}) then not ({reset}) else ({set_});")
+    lines += ["  equation", *body]
     lines.append(f"  end {name};")
     params = {p.name for p in t.parameters if not p.structural and (p.name in used or p.name in inherited)}
     return _Generated(name, "\n".join(lines) + "\n", params)
@@ -426,7 +448,9 @@ class _Level:
             text = f" {_quote(comp.doc)}" if comp.doc else ""
             decls.append(f"  {cls_name} {instance_name(comp.name)}{_modifiers(v, t, cls, bind)}{text};")
             if not isinstance(cls, MslExport):
-                initial += [f"  {instance_name(comp.name)}.{var} = {number(x)};" for var, x in v.init.items()]
+                names = {x.name for x in t.variables}
+                initial += [f"  {instance_name(comp.name)}.{instance_name(var) if var in names else var} = {number(x)};"
+                            for var, x in v.init.items()]
             for p in t.ports:
                 if p.causality == "input" and p.default is not None and f"{comp.name}.{p.name}" not in connected:
                     equations.append(f"  {self.port(f'{comp.name}.{p.name}')} = {number(p.default)};")
