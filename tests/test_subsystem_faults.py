@@ -62,6 +62,16 @@ def test_a_glob_reaches_into_one_subsystem_only():
     assert not any("matches no component" in w for w in out.warnings)
 
 
+def test_a_second_augmentation_adds_nothing_and_reaches_the_kept_subsystem():
+    sel = Selection(classes=("component",), include=("f1*",))
+    once = augment(load(TOP), sel).netlist
+    once._source = load(TOP).source  # f2's file, as beside the nominal model
+    twice = augment(once, sel)
+    assert not twice.added and twice.netlist.components == once.components
+    both = augment(once, Selection(classes=("component",), include=("f*",)))
+    assert {f.target for f in both.added} == {"f2.R1", "f2.low.R"} and not both.netlist.subsystems
+
+
 def test_faults_inside_have_their_hand_computed_effect():
     # both subsystems reached, so the model simulates in memory (a kept subsystem's file is found
     # relative to the file the model is saved to)

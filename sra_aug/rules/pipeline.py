@@ -120,10 +120,11 @@ def reached_subsystems(netlist: Netlist, selection: Selection) -> set[str]:
     patterns = [*selection.include, *named]
     if not netlist.subsystems or not patterns:
         return set()
-    full = expand(netlist, {s.name for s in netlist.subsystems})
+    subs = {s.name for s in netlist.subsystems}
+    full = expand(netlist, subs)
     return {c.name.partition(".")[0] for c in full.components
-            if "." in c.name and any(fnmatch.fnmatchcase(c.name, p) or fnmatch.fnmatchcase(c.type, p)
-                                     for p in patterns)}
+            if c.name.partition(".")[0] in subs and any(fnmatch.fnmatchcase(c.name, p) or fnmatch.fnmatchcase(c.type, p)
+                                                        for p in patterns)}
 
 
 def run_rules(graph: ModelGraph, rules: list[Rule], trace: Trace | None = None) -> tuple[ModelGraph, dict[str, int]]:
