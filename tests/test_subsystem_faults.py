@@ -84,8 +84,9 @@ def test_faults_inside_have_their_hand_computed_effect():
     assert _final(neutral, "f2.low.R.v") == pytest.approx(_divider(R1, R_LEG_F2), abs=1e-9)
     # equation (1), c0 = n = scale = 1: the leg doubles
     assert _final(run(aug, {"f1.low.R.R.intensity": 1}), mid) == pytest.approx(_divider(R1, 2 * R_LEG_F1), rel=1e-9)
-    # R1 open: no current, the middle falls to ground
-    assert abs(_final(run(aug, {"f1.R1.open.active": True}), mid)) < 1e-9
+    # R1 open: only its open conductance G_open = 1e-9 S is left, the middle falls to ~0
+    opened = _final(run(aug, {"f1.R1.open.active": True}), mid)
+    assert opened == pytest.approx(_divider(1e9, R_LEG_F1), rel=1e-6)
     # a short to ground at the middle: 1000 S in parallel with the leg
     short = next(f.name for f in aug.faults if f.kind == "short_to_ground" and f.target in ("f1.R1.n", "f1.low.R.p"))
     r_par = 1 / (1 / R_LEG_F1 + 1e3)
