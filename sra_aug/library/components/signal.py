@@ -202,10 +202,48 @@ PI = register(define(
     equations=lambda s: [s.T * ex.der(s.x) - s.u, s.y - s.k * (s.u + s.x)],
 ))
 
+INIT_TYPES = ("NoInit", "SteadyState", "InitialState", "InitialOutput")
+
+#: MSL's initType of the controllers and its start values
+CONTROLLER_INIT = (
+    Parameter("initType", "", "InitialState", "initialisation: NoInit, SteadyState, InitialState, InitialOutput",
+              faultable=False, kind="choice", choices=INIT_TYPES),
+    Parameter("xi_start", "", 0.0, "initial value of the integrator state (InitialState)", faultable=False),
+    Parameter("xd_start", "", 0.0, "initial value of the derivative block's state (InitialState)", faultable=False),
+    Parameter("y_start", "", 0.0, "initial value of the output (InitialOutput)", faultable=False),
+)
+CONTROLLER_INIT_VARIABLES = (
+    Variable("I_init", "", "initial equation of the integrator (0 at the start)", given=True),
+    Variable("D_init", "", "initial equation of the derivative block (0 at the start)", given=True),
+    Variable("y_init", "", "initial equation of the output (0 at the start)", given=True),
+)
+
+
+def controller_init(s, integral, d_state, d_out, output, with_i: bool = True, with_d: bool = True) -> list:
+    """MSL's initType as initial equations of the given variables I_init, D_init, y_init (each 0
+    at the start, 0 throughout where unused): InitialState sets the integral to xi_start and the
+    derivative state to xd_start; InitialOutput sets the output to y_start with the derivative
+    block steady; SteadyState and NoInit leave the states free (for the experiment's init: steady)."""
+    init = s.param("initType")
+    return [
+        s.I_init - (integral - s.xi_start if with_i and init == "InitialState" else 0.0),
+        s.D_init - (d_state - s.xd_start if with_d and init == "InitialState" else
+                    d_out if with_d and init == "InitialOutput" else 0.0),
+        s.y_init - (output - s.y_start if init == "InitialOutput" else 0.0),
+    ]
+
+
+def _pid(s) -> list:
+    d_out = s.Nd * (s.u - s.x_D)
+    y = s.k * (s.u + s.x_I + d_out)
+    return [s.Ti * ex.der(s.x_I) - s.u, s.Td * ex.der(s.x_D) - s.Nd * (s.u - s.x_D), s.y - y] + controller_init(
+        s, s.x_I, s.x_D, d_out, y)
+
+
 PID = register(define(
     "signal.PID",
-    "PID controller: y = k*(u + x_I + Nd*(u - x_D)), Ti*der(x_I) = u, (Td/Nd)*der(x_D) = u - x_D "
-    "(derivative part filtered with time constant Td/Nd).",
+    "PID controller (MSL Continuous.PID): y = k*(u + x_I + Nd*(u - x_D)), Ti*der(x_I) = u, "
+    "(Td/Nd)*der(x_D) = u - x_D (derivative part filtered with time constant Td/Nd); initType as LimPID's.",
     extends=(SISO,),
     parameters=(
         Parameter("k", "", 1.0, "gain"),
@@ -213,16 +251,14 @@ PID = register(define(
         Parameter("Td", "s", 0.1, "derivative time constant", min=0.0, min_inclusive=False),
         Parameter("Nd", "", 10.0, "derivative filter: the derivative acts up to Nd/Td", min=0.0, min_inclusive=False,
                   faultable=False),
+        *CONTROLLER_INIT,
     ),
     variables=(
         Variable("x_I", "", "integral part (state)"),
         Variable("x_D", "", "state of the derivative filter"),
+        *CONTROLLER_INIT_VARIABLES,
     ),
-    equations=lambda s: [
-        s.Ti * ex.der(s.x_I) - s.u,
-        s.Td * ex.der(s.x_D) - s.Nd * (s.u - s.x_D),
-        s.y - s.k * (s.u + s.x_I + s.Nd * (s.u - s.x_D)),
-    ],
+    equations=_pid,
 ))
 
 Limiter = register(define(
@@ -252,13 +288,18 @@ Table1D = register(define(
 ))
 
 
-def memory(s, set_on: ex.Expr, set_off: ex.Expr) -> tuple[ex.Expr, ex.Expr]:
-    """A Boolean memory in the state x: (its equation, the relation 'it is true'). Its level
-    pre_y_start + x relaxes with the time constant T towards 1 while ``set_on`` holds, towards 0
-    while ``set_off`` holds, and holds otherwise."""
+def memory(s, set_on: ex.Expr, set_off: ex.Expr) -> tuple[list, ex.Expr]:
+    """A Boolean memory in the state x: (its equations, the relation 'it is true').
+
+    Its level pre_y_start + x relaxes with the time constant T towards 1 while ``set_on`` holds,
+    towards 0 while ``set_off`` holds, and keeps its value otherwise; it is true above 0.5, so it
+    follows a switching condition within T*ln(2) and an excursion shorter than that is not
+    remembered. At the start it is already where the conditions put it (MSL's discrete block
+    decides y at once): the initial equation x_init = 0 sets x, pre_y_start being kept in the band."""
     level = s.pre_y_start + s.x
     relax = ex.ifelse(set_on, (1.0 - level) / s.T, ex.ifelse(set_off, -level / s.T, 0.0))
-    return ex.der(s.x) - relax, ex.rel(">", level, 0.5)
+    start = ex.ifelse(set_on, 1.0 - s.pre_y_start, ex.ifelse(set_off, -s.pre_y_start, 0.0))
+    return [ex.der(s.x) - relax, s.x_init - (s.x - start)], ex.rel(">", level, 0.5)
 
 
 MEMORY_PARAMETERS = (
@@ -267,21 +308,25 @@ MEMORY_PARAMETERS = (
     Parameter("T", "s", 1e-3, "switching time constant (bound T*ln(2) of the switching delay)",
               min=0.0, min_inclusive=False, faultable=False),
 )
-MEMORY_STATE = Variable("x", "", "memory state: the change of the memory's level since the start (0 or +-1)")
+MEMORY_STATES = (
+    Variable("x", "", "memory state: the change of the memory's level since the start"),
+    Variable("x_init", "", "initial equation of the memory (0 at the start)", given=True),
+)
 
 
 def _hysteresis(s) -> list:
-    rate, on = memory(s, ex.rel(">", s.u, s.uHigh), ex.rel(">", s.uLow, s.u))
-    return [rate, s.y - ex.ifelse(on, s.yHigh, s.yLow)]
+    eqs, on = memory(s, ex.rel(">", s.u, s.uHigh), ex.rel(">", s.uLow, s.u))
+    return eqs + [s.y - ex.ifelse(on, s.yHigh, s.yLow)]
 
 
 Hysteresis = register(define(
     "signal.Hysteresis",
     "Relay with hysteresis (MSL Logical.Hysteresis with the output values yLow/yHigh, 0/1 by default): y "
-    "switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, and holds in between, "
-    "starting from pre_y_start. The memory is the state x: its level relaxes to 1 above uHigh and to 0 below "
-    "uLow with time constant T, so from a settled state y switches at most T*ln(2) after a threshold is "
-    "crossed, and an excursion beyond it shorter than that does not switch it.",
+    "switches to yHigh when u rises above uHigh and to yLow when u falls below uLow, and holds in between; "
+    "it starts at yHigh above uHigh, yLow below uLow, else as pre_y_start says. The memory is the state x: its "
+    "level relaxes to 1 above uHigh and to 0 below uLow with time constant T, so from a settled state y "
+    "switches at most T*ln(2) after a threshold is crossed, and an excursion beyond it shorter than that does "
+    "not switch it.",
     extends=(SISO,),
     parameters=(
         Parameter("uLow", "", 0.0, "switch-off threshold"),
@@ -290,7 +335,7 @@ Hysteresis = register(define(
         Parameter("yHigh", "", 1.0, "output when on"),
         *MEMORY_PARAMETERS,
     ),
-    variables=(MEMORY_STATE,),
+    variables=MEMORY_STATES,
     equations=_hysteresis,
 ))
 
