@@ -50,7 +50,7 @@ def test_every_usage_section_is_run():
 
 def test_the_readme_examples_run_in_order(tmp_path, monkeypatch):
     shutil.copytree(ROOT / "examples", tmp_path / "examples")
-    for data in ("tests/data/rules/fig2", "tests/data/msl/Mechanics.Rotational.Examples.First"):
+    for data in ("tests/data/rules/fig2", "tests/data/subsys", "tests/data/msl/Mechanics.Rotational.Examples.First"):
         shutil.copytree(ROOT / data, tmp_path / data)
     monkeypatch.chdir(tmp_path)
     cli = CliRunner()

@@ -118,11 +118,12 @@ def show(
 @guarded
 def convert(
     model: Path = typer.Argument(..., help="Model file to read (.yaml, .yml or .xml)."),
-    out: Path = typer.Option(None, "-o", "--output", help="File to write; the format follows its suffix."),
+    out: Path = typer.Option(None, "-o", "--output", help="File to write; the format follows its suffix (.yaml, .xml, .mo)."),
     in_place: bool = typer.Option(False, "--in-place", help="Rewrite MODEL itself in canonical form."),
     model_class: str = MODEL_CLASS,
 ) -> None:
-    """Validate a model and write it in canonical form as YAML or XML (lossless both ways).
+    """Validate a model and write it in canonical form as YAML or XML (lossless both ways), or as
+    Modelica source (.mo: MSL classes, generated models for fault elements and counterparts).
 
     The output is never one of the inputs unless --in-place says so.
 

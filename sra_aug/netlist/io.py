@@ -102,7 +102,9 @@ def dumps(netlist: Netlist, fmt: Format = "yaml") -> str:
             raise InputError("an .ssp archive is binary: save it to a file")
         return ssp.dumps_bytes(netlist, fmt).decode("utf-8")
     if fmt == "modelica":
-        raise InputError("writing Modelica source is not supported")
+        from sra_aug.netlist.modelica.writer import modelica_source
+
+        return modelica_source(netlist)
     doc = to_document(netlist)
     return dump_xml(doc) if fmt == "xml" else dump_yaml(doc)
 

@@ -1,6 +1,7 @@
 """Modelica source files (``.mo``, or a package folder with ``package.mo``) as netlists.
 
-The reader (:mod:`.reader`) maps a model class onto the netlist; see docs/modelica.md.
+The reader (:mod:`.reader`) maps a model class onto the netlist, the writer (:mod:`.writer`)
+writes a netlist as Modelica source; see docs/modelica.md.
 """
 
 from __future__ import annotations

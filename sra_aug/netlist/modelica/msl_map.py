@@ -1,0 +1,50 @@
+"""The writer's view of the one MSL class map (:data:`classmap.CLASSES`, shared with the
+reader): for a library type and its structural values, the MSL class to instantiate and the
+MSL names of its parameters, ports and variables.
+
+A type has an MSL class when the map lists one whose ``fixed`` structural values are the
+instance's (``electrical.Diode`` is ``Ideal.IdealDiode`` or ``Semiconductors.Diode`` by
+``ideal``) and every other structural parameter keeps its default; otherwise the writer
+generates a model of the type's own equations.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from sra_aug.library.types import ComponentType
+from sra_aug.netlist.modelica.classmap import CLASSES
+
+
+@dataclass(frozen=True)
+class MslExport:
+    """One MSL class as the writer uses it: its path and the library-to-MSL renames."""
+
+    path: str
+    renames: dict[str, str]
+
+    def name(self, local: str) -> str:
+        """The MSL name of a parameter, port or variable (``u`` -> ``tau``; ``p.v`` stays)."""
+        head, dot, rest = local.partition(".")
+        return self.renames.get(head, head) + dot + rest
+
+
+def _by_type() -> dict[str, list[tuple[str, Any]]]:
+    out: dict[str, list[tuple[str, Any]]] = {}
+    for path, cls in CLASSES.items():
+        out.setdefault(cls.type, []).append((path, cls))
+    return out
+
+
+_BY_TYPE = _by_type()
+
+
+def msl_class(t: ComponentType, structural: dict[str, Any]) -> MslExport | None:
+    """The MSL class of a library type with these structural values, or None."""
+    for path, cls in _BY_TYPE.get(t.name, ()):
+        wanted = {p.name: cls.fixed.get(p.name, p.default) for p in t.parameters if p.structural}
+        if all(structural.get(k, v) == v for k, v in wanted.items()):
+            renames = {lib: msl for names in (cls.params, cls.ports, cls.variables) for msl, lib in names.items()}
+            return MslExport(path, renames)
+    return None

@@ -1,0 +1,237 @@
+"""Modelica export: the written source parses with pymoca (the project's Modelica parser) and has
+the structure of the netlist: one instance per component of the right class, one connect per
+port joined to a node, the parameter values, start values and fault values, the experiment.
+
+The round trip (export, import with the Modelica reader, simulate) is exact for the nominal
+electrical examples; the other examples need models the reader does not import yet (see the
+expected failure at the end).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from pymoca import ast
+from pymoca.parser import parse
+from typer.testing import CliRunner
+
+from sra_aug import expr as ex
+from sra_aug.cli import app
+from sra_aug.errors import InputError
+from sra_aug.library import registry
+from sra_aug.library.faults.values import edit_faults
+from sra_aug.netlist.io import load
+from sra_aug.netlist.modelica.msl_map import msl_class
+from sra_aug.netlist.modelica.writer import _generate, expression, modelica_source
+from sra_aug.netlist.resolve import resolve
+from sra_aug.rules.pipeline import augment
+from sra_aug.rules.selection import Selection
+
+EXAMPLES = Path(__file__).parent.parent / "examples" / "models"
+SMALL = ["rc_lowpass", "circuit_fig2", "oscillators_fig1", "drivetrain_brake"]
+
+
+def _model_class(tree, name: str):
+    if name in tree.classes:
+        return tree.classes[name]
+    return tree.classes[f"{name}_package"].classes[name]
+
+
+def _mods(symbol) -> dict:
+    out = {}
+    for arg in symbol.class_modification.arguments if symbol.class_modification else ():
+        mod = arg.value.modifications[0]
+        out[arg.value.component.name] = mod.value if hasattr(mod, "value") else mod
+    return out
+
+
+def _check_structure(netlist) -> None:
+    src = modelica_source(netlist)
+    tree = parse(src)
+    model = _model_class(tree, netlist.model)
+    resolved = resolve(netlist)
+    assert set(model.symbols) == set(resolved.components)
+    for name, comp in resolved.components.items():
+        msl = msl_class(comp.type, dict(comp.structural))
+        expected = msl.path if msl is not None else comp.type.name.replace(".", "_")
+        assert str(model.symbols[name].type).startswith(expected), (name, model.symbols[name].type)
+    connects = [e for e in model.equations if isinstance(e, ast.ConnectClause)]
+    assert len(connects) == sum(len(node) - 1 for node in resolved.nodes)
+    if netlist.model + "_package" in tree.classes:  # every generated class is declared in the package
+        declared = set(tree.classes[netlist.model + "_package"].classes)
+        used = {str(s.type) for s in model.symbols.values() if not str(s.type).startswith("Modelica")}
+        assert used <= declared
+
+
+@pytest.mark.parametrize("name", SMALL)
+def test_examples_and_their_augmented_forms_parse_with_their_structure(name):
+    nominal = load(EXAMPLES / f"{name}.yaml")
+    _check_structure(nominal)
+    _check_structure(augment(nominal, Selection()).netlist)
+
+
+def test_values_start_values_and_experiment_are_written():
+    tree = parse(modelica_source(load(EXAMPLES / "rc_lowpass.yaml")))
+    model = tree.classes["rc_lowpass"]
+    assert str(model.symbols["R1"].type) == "Modelica.Electrical.Analog.Basic.Resistor"
+    assert _mods(model.symbols["R1"])["R"] == 1000.0
+    assert _mods(model.symbols["V1"]) == {"V": 10.0, "offset": 0.0, "startTime": 0.1}  # MSL names
+    c1 = _mods(model.symbols["C1"])
+    assert c1["C"] == pytest.approx(1e-4)
+    start = {a.value.component.name: a.value.modifications[0].value for a in c1["v"].arguments}
+    assert start == {"start": 0, "fixed": True}
+    exp = model.annotation.arguments[0].value.modifications[0].arguments
+    assert {a.value.component.name: a.value.modifications[0].value for a in exp}["StopTime"] == 1.0
+
+
+def test_fault_values_become_parameters_of_their_carriers():
+    aug = augment(load(EXAMPLES / "rc_lowpass.yaml"),
+                  Selection(classes=("component", "connector"), kinds=("parametric", "open"))).netlist
+    aug = edit_faults(aug, {"R1.R.intensity": 0.25, "R1.R.function": "exponential"})
+    tree = parse(modelica_source(aug))
+    pkg = tree.classes["rc_lowpass_package"]
+    model = pkg.classes["rc_lowpass"]
+    assert _mods(model.symbols["R1"])["R_intensity"] == 0.25
+    resistor = pkg.classes[str(model.symbols["R1"].type)]
+    assert {"R_intensity", "R_scale", "R_c0", "R_n"} <= set(resistor.symbols)
+    assert "R_d0" not in resistor.symbols  # a coefficient of another function: no equation uses it
+    # the structural choice is named in the description and equation (2) is in the law
+    src = modelica_source(aug)
+    assert "R_function=exponential" in resistor.comment
+    assert any(line.startswith("    0 = ") and "exp(" in line and "R_intensity" in line and "i_law" in line
+               for line in src.splitlines())
+    # and, for the reader, as an equation of its own: R_faulty = p0*exp(c0*(scale*intensity)^n)
+    assert "R_faulty" in resistor.symbols and "equation (2)" in resistor.symbols["R_faulty"].comment
+    faulty = next(line for line in src.splitlines() if line.startswith("    R_faulty = "))
+    assert faulty.startswith("    R_faulty = exp(") and faulty.endswith(")*R;")
+    opened = next(f for f in aug.faults if f.kind == "open" and f.fault_class == "connector")
+    assert "active" in " ".join(_mods(model.symbols[opened.element]))
+
+
+def test_every_library_type_and_counterpart_generates_a_valid_model():
+    """Every type but the vehicle's (its models take a minute for pymoca to parse)."""
+    reg = registry()
+    names = [n for n in reg.names() if "driving." not in n]
+    classes = []
+    for i, name in enumerate(names):
+        t = reg[name]
+        structural = {p.name: p.default for p in t.parameters if p.structural}
+        classes.append(_generate(t, structural, f"T{i}").text)
+    src = "package Everything\n" + "".join(classes).replace("HydraulicPort", "Hyd") + \
+        "  connector Hyd\n    Real p;\n    flow Real q;\n  end Hyd;\nend Everything;\n"
+    tree = parse(src)
+    assert len(tree.classes["Everything"].classes) == len(names) + 1
+
+
+def test_expressions_are_valid_modelica_with_the_right_grouping():
+    a, b, c = ex.sym("a"), ex.sym("b"), ex.sym("c")
+    assert expression(a * (-b)) in ("-a*b", "-b*a")
+    assert expression(a ** (-2.0)) == "a^(-2)"
+    assert expression((a + b) * c) in ("(a + b)*c", "(b + a)*c", "c*(a + b)", "c*(b + a)")
+    assert expression((a * b) ** c) in ("(a*b)^c", "(b*a)^c")
+    branch = expression(ex.ifelse(ex.rel(">=", a, b), 1.0, c) * 2.0)  # terms keep the session's order
+    assert branch.startswith("2*(if (") and branch.endswith(" >= 0) then 1 else c)")
+    for e in (a * (-b), a ** (-2.0), (a + b) * c / (a - c), -(a ** b), ex.sin(a - 1.0) * -3.0):
+        parse(f"model M\n  Real a, b, c, x;\nequation\n  x = {expression(e)};\nend M;\n")
+
+
+def test_cli_convert_writes_modelica(tmp_path):
+    out = tmp_path / "rc.mo"
+    r = CliRunner().invoke(app, ["convert", str(EXAMPLES / "rc_lowpass.yaml"), "-o", str(out)])
+    assert r.exit_code == 0, r.stderr
+    assert "rc_lowpass" in parse(out.read_text()).classes
+
+
+def test_a_model_name_that_is_no_modelica_identifier_is_refused_and_nothing_written(tmp_path):
+    src = tmp_path / "m.yaml"
+    src.write_text((EXAMPLES / "rc_lowpass.yaml").read_text().replace("model: rc_lowpass", "model: rc-lowpass"))
+    out = tmp_path / "m.mo"
+    r = CliRunner().invoke(app, ["convert", str(src), "-o", str(out)])
+    assert r.exit_code == 2 and "no Modelica identifier" in r.stderr and not out.exists()
+    assert "Traceback" not in r.stderr
+
+
+SUBSYS = Path(__file__).parent / "data" / "subsys" / "top.yaml"
+
+
+def test_subsystems_become_classes_with_their_exposed_connectors_and_overrides():
+    pkg = parse(modelica_source(load(SUBSYS))).classes["divided_supply_package"]
+    # one class per file and set of exposed ports (f1 exposes inp and mid, f2 only inp)
+    assert set(pkg.classes) == {"divided_supply", "divider", "divider_2", "leg"}
+    top, divider, leg = pkg.classes["divided_supply"], pkg.classes["divider"], pkg.classes["leg"]
+    assert {str(top.symbols["f1"].type), str(top.symbols["f2"].type)} == {"divider", "divider_2"}
+    # the values of a subsystem's class are its parameters: the file's own override is the
+    # default (divider sets low.R.R = 2 kOhm), f1's override (1 kOhm) a modifier, SI
+    assert _mods(divider.symbols["low_R_R"])["value"] == 2000.0 and _mods(leg.symbols["R_R"])["value"] == 5000.0
+    assert _mods(top.symbols["f1"]) == {"low_R_R": 1000.0} and not _mods(top.symbols["f2"])
+    assert {"R1_R", "low_R_R", "R1", "low", "inp", "mid"} <= set(divider.symbols)
+    assert str(divider.symbols["inp"].type) == "Modelica.Electrical.Analog.Interfaces.Pin"
+    connects = [e for e in divider.equations if isinstance(e, ast.ConnectClause)]
+    assert len(connects) == 3  # two exposed ports and the connection to the leg
+    assert str(leg.symbols["R"].type) == "Modelica.Electrical.Analog.Basic.Resistor"
+
+
+def test_round_trip_of_nested_subsystems_is_exact(tmp_path):
+    assert _same_results(load(SUBSYS), tmp_path) <= 1e-9
+
+
+def test_components_of_an_expanded_subsystem_keep_their_names_quoted():
+    aug = augment(load(SUBSYS), Selection(classes=("component",), kinds=("parametric",), include=("f*",))).netlist
+    model = parse(modelica_source(aug)).classes["divided_supply_package"].classes["divided_supply"]
+    assert {"'f1.R1'", "'f1.low.R'", "'f2.low.G'"} <= set(model.symbols)
+    assert _mods(model.symbols["'f1.low.R'"])["R"] == 1000.0
+
+
+# round trip: export -> import (the reader of branch modelica-import) -> simulate -------------------
+def _same_results(model, tmp_path, **settings) -> float:
+    """The largest difference, relative to the signal's range, between simulating ``model`` and
+    simulating its export imported back (the output grids must be the same)."""
+    from sra_aug.scenario import run
+
+    path = tmp_path / f"{model.model}.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    a, b = run(model, {}, **settings), run(back, {}, **settings)
+    np.testing.assert_array_equal(a.time, b.time)  # the same grid, event instants included
+    return max(float(np.max(np.abs(np.asarray(a[s]) - np.asarray(b[s]))) / max(float(np.ptp(a[s])), 1e-12))
+               for s in a.names)
+
+
+@pytest.mark.parametrize("name", ["rc_lowpass", "circuit_fig2"])
+def test_round_trip_of_the_nominal_examples_is_exact(name, tmp_path):
+    assert _same_results(load(EXAMPLES / f"{name}.yaml"), tmp_path) <= 1e-9
+
+
+MSL = Path(__file__).parent / "data" / "msl"
+
+
+@pytest.mark.parametrize("example", ["Mechanics.Rotational.Examples.First/First.mo",
+                                     "Mechanics.Translational.Examples.Damper/Damper.mo",
+                                     "Mechanics.Translational.Examples.SignConvention/SignConvention.mo"])
+def test_round_trip_of_imported_msl_examples_is_exact(example, tmp_path):
+    """An original MSL example, imported, exported by sra and imported again, simulates the same."""
+    assert _same_results(load(MSL / example), tmp_path) <= 1e-9
+
+
+def test_round_trip_of_a_user_type_is_exact(tmp_path):
+    from test_user_types import YAML
+
+    from sra_aug.netlist.io import loads
+
+    model = loads(YAML, "yaml", str(tmp_path / "cubic.yaml"))
+    src = modelica_source(model)
+    assert "extends Modelica.Mechanics.Translational.Interfaces.PartialCompliant;" in src
+    assert _same_results(model, tmp_path, atol=1e-12) <= 1e-9  # atol has no place in the experiment annotation
+
+
+@pytest.mark.xfail(strict=True, raises=InputError,
+                   reason="the reader does not yet import generated models: a counterpart's own fault "
+                          "parameters clash with the counterpart derived again from it, start values of "
+                          "user-type instances, fault elements and hydraulic models (no MSL partial)")
+def test_round_trip_of_an_augmented_example_with_a_fault_active(tmp_path):
+    aug = augment(load(EXAMPLES / "rc_lowpass.yaml"), Selection()).netlist
+    f = aug.faults[0]
+    active = edit_faults(aug, {f"{f.name}.active": True} if f.active is not None else {f"{f.name}.intensity": 0.3})
+    assert _same_results(active, tmp_path) <= 1e-9
