@@ -2,6 +2,7 @@
 
 import os
 import signal
+import time
 
 import pytest
 
@@ -69,12 +70,35 @@ def test_a_scenario_that_kills_its_dask_worker_becomes_a_failed_row(tmp_path, cl
     model = FunctionModel(toy, REQS, (("die_at", 0.5),))
     plan = make_plan([parse_fault_option("leak=0:1:0.1")], "one-at-a-time")
     rows = []
-    with DaskRunner(cluster, chunk_size=4) as runner:
+    # the workers killed by the test before are back (bounded: a nanny too slow fails here, not hangs)
+    cluster.wait_for_workers(2, timeout=120)
+    # a cluster whose nannies stop restarting the killed workers ends the run with ClusterLost
+    with DaskRunner(cluster, chunk_size=4, worker_wait=60) as runner:
         runner.run(model, plan.scenarios, rows.extend)
     by_x = {dict(r.values)["leak.intensity"]: r for r in rows}
     assert len(rows) == len(by_x) == 11
     assert by_x[0.5].status == "failed" and "killed its Dask workers" in by_x[0.5].reason
     assert all(r.status == "ok" for x, r in by_x.items() if x != 0.5)
+
+
+def test_a_cluster_without_workers_stops_the_run_instead_of_waiting_forever(monkeypatch):
+    from distributed import Client, LocalCluster
+
+    from sra_aug.sweep import runner_dask
+    from sra_aug.sweep.runner_dask import ClusterLost
+
+    monkeypatch.setattr(runner_dask, "POLL", 0.2)
+    plan = make_plan([parse_fault_option("leak=0:1:0.5")], "one-at-a-time")
+    rows = []
+    with LocalCluster(n_workers=0, processes=False, dashboard_address=":0", silence_logs=40) as c, Client(c) as client:
+        with DaskRunner(client, worker_wait=1.0) as runner:
+            with pytest.raises(ClusterLost, match="no worker for 1 s") as err:
+                runner.run(FunctionModel(toy, REQS), plan.scenarios, rows.extend)
+            assert err.value.exit_code == 3 and not rows
+            deadline = time.monotonic() + 10  # the cancelled tasks leave the scheduler (asynchronously)
+            while c.scheduler.tasks and time.monotonic() < deadline:
+                time.sleep(0.05)
+            assert not c.scheduler.tasks
 
 
 def test_unreachable_scheduler_is_an_input_error():
