@@ -110,3 +110,29 @@ def test_a_flip_to_undecided_is_no_critical_intensity(tmp_path):
     lines = thresholds_csv([press, supply]).splitlines()
     assert lines[0].startswith("fault,requirement,critical_intensity,flip_intensity,becomes,")
     assert lines[2].startswith("leak,supply,,0.3999") and ",undecided," in lines[2]  # no critical intensity
+
+
+HEADER = "fault,requirement,critical_intensity,flip_intensity,becomes,lower,upper,below,above,runs,reused\n"
+
+
+@pytest.mark.parametrize(
+    "text, where, what",
+    [
+        # the format before flip_intensity and becomes existed: refused as a whole file
+        ("fault,requirement,critical_intensity,lower,upper,below,above,runs,reused\nleak,p,0.4,0.3,0.5,1,0,3,1\n",
+         ":1:1:", "no column flip_intensity"),
+        (HEADER + "leak,p,,,,0.0,1.0,1,1,0,3\nleak,p,0.4,0.4,violated,0.3,zero,1,0,3,1\n", ":3:29:", "upper: not a finite number: 'zero'"),
+        (HEADER + "leak,p,0.4,nan,violated,0.3,0.5,1,0,3,1\n", ":2:12:", "flip_intensity: not a finite number"),
+        (HEADER + "leak,p,0.4,0.4,violated,0.3,0.5,1,maybe,3,1\n", ":2:35:", "above: not an outcome"),
+        (HEADER + "leak,p,0.4,0.4,violated,0.3,0.5,1,0,-3,1\n", ":2:37:", "runs: not a count"),
+        (HEADER + "leak,p,0.4,0.4\n", ":2:1:", "row has 4 cells, no lower"),
+    ],
+)
+def test_a_bad_thresholds_file_is_a_located_input_error(tmp_path, text, where, what):
+    from sra_aug.errors import InputError
+
+    path = tmp_path / "s.thresholds.csv"
+    path.write_text(text)
+    with pytest.raises(InputError) as err:
+        read_thresholds(path)
+    assert err.value.exit_code == 2 and str(err.value).startswith(f"{path}{where} ") and what in str(err.value)

@@ -15,11 +15,14 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from sra_aug.errors import InputError, file_pos, os_input_error
 from sra_aug.netlist.atomic import atomic_write_text
+from sra_aug.netlist.position import SourcePos
 from sra_aug.sweep.evaluate import Row
 from sra_aug.sweep.plan import Axis, Scenario, value_key
 from sra_aug.sweep.table import format_value
@@ -150,13 +153,79 @@ def write_thresholds(path: str | Path, thresholds: Sequence[Threshold]) -> None:
     atomic_write_text(path, thresholds_csv(thresholds))
 
 
+#: The columns :func:`read_thresholds` needs (``critical_intensity`` and ``becomes`` follow from them).
+COLUMNS = ("fault", "requirement", "flip_intensity", "lower", "upper", "below", "above", "runs", "reused")
+
+
 def read_thresholds(path: str | Path) -> list[Threshold]:
-    with open(path, newline="") as fh:
-        recs = list(csv.DictReader(fh))
-    return [
-        Threshold(
-            r["fault"], r["requirement"], float(r["flip_intensity"]) if r["flip_intensity"] else None,
-            float(r["lower"]), float(r["upper"]), r["below"], r["above"], int(r["runs"]), int(r["reused"]),
-        )
-        for r in recs
-    ]
+    """Read a table written by :func:`write_thresholds`; a missing column or a bad cell is an
+    :class:`InputError` at its ``FILE:LINE:COL`` (COL: the cell's first character as written)."""
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            lines = list(csv.reader(fh))
+    except OSError as err:
+        raise os_input_error(err, path, "read") from None
+    except (UnicodeDecodeError, csv.Error) as err:
+        raise InputError(f"not a thresholds table: {err}", file_pos(path)) from None
+    header = lines[0] if lines else []
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        raise InputError(f"not a thresholds table of this sra version: no column {', '.join(missing)} "
+                         "(run the sweep again to write one)", file_pos(path))
+    index = {c: header.index(c) for c in COLUMNS}
+    return [_threshold(path, line, rec, index) for line, rec in enumerate(lines[1:], start=2) if rec]
+
+
+def _threshold(path, line: int, rec: list[str], index: dict[str, int]) -> Threshold:
+    """One row of a thresholds table, each cell checked where it stands."""
+
+    def cell(name: str, parse):
+        i = index[name]
+        where = SourcePos(file=str(path), line=line, col=1 + sum(len(c) + 1 for c in rec[:i]))
+        if i >= len(rec):
+            raise InputError(f"row has {len(rec)} cells, no {name}", SourcePos(file=str(path), line=line, col=1))
+        try:
+            return parse(rec[i])
+        except ValueError:
+            raise InputError(f"{name}: not {parse.__doc__}: {rec[i]!r}", where) from None
+
+    return Threshold(
+        cell("fault", _name), cell("requirement", _name), cell("flip_intensity", _optional_number),
+        cell("lower", _number), cell("upper", _number), cell("below", _outcome), cell("above", _outcome),
+        cell("runs", _count), cell("reused", _count),
+    )
+
+
+def _name(text: str) -> str:
+    """a name"""
+    if not text.strip():
+        raise ValueError(text)
+    return text
+
+
+def _number(text: str) -> float:
+    """a finite number"""
+    x = float(text)
+    if not math.isfinite(x):
+        raise ValueError(text)
+    return x
+
+
+def _optional_number(text: str) -> float | None:
+    """a finite number or empty"""
+    return _number(text) if text else None
+
+
+def _outcome(text: str) -> str:
+    """an outcome (1, 0, -1 or failed)"""
+    if text not in BECOMES:
+        raise ValueError(text)
+    return text
+
+
+def _count(text: str) -> int:
+    """a count (a whole number >= 0)"""
+    n = int(text)
+    if n < 0:
+        raise ValueError(text)
+    return n

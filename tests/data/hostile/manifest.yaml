@@ -788,3 +788,9 @@ cases:
   - run: "check aug.yaml --set open1.active=maybe"
     exit: 2
     at: 'aug.yaml:33:\d+'
+  - run: "report th_old.csv -o out.html"
+    exit: 2
+    at: 'th_old.thresholds.csv:1:1'
+  - run: "report th_bad.csv -o out.html"
+    exit: 2
+    at: 'th_bad.thresholds.csv:3:53'
