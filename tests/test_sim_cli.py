@@ -142,6 +142,27 @@ experiment: {t_end: 1.0}
 """
 
 
+TWO_INERTIAS = """sra: 1
+model: two_inertias
+components:
+  - {name: left, type: rotational.Inertia, params: {J: 1 kg.m2}, init: {w: 1}}
+  - {name: right, type: rotational.Inertia, params: {J: 2 kg.m2}, init: {w: 2}}
+connections:
+  - [left.flange_b, right.flange_a]
+experiment: {t_end: 1.0}
+"""
+
+
+def test_two_fixed_inits_on_rigidly_connected_inertias_name_both_at_their_lines(runner, tmp_path):
+    p = tmp_path / "two.yaml"
+    p.write_text(TWO_INERTIAS)
+    r = runner.invoke(app, ["simulate", str(p), "--out", str(tmp_path / "res.csv")])
+    assert r.exit_code == 2 and "Traceback" not in r.stderr
+    # one speed for both, so one init is an initial equation that the other contradicts
+    assert r.stderr.startswith(f"{p}:5:5: the initial values are over-specified: cannot satisfy right.w = 2 (it would be 1)")
+    assert f"'right' at {p}:5:5, 'left' at {p}:4:5" in r.stderr
+
+
 def test_over_specified_inits_exit_2_naming_the_variables(runner, tmp_path):
     p = tmp_path / "rolling.yaml"
     p.write_text(ROLLING)
@@ -150,6 +171,9 @@ def test_over_specified_inits_exit_2_naming_the_variables(runner, tmp_path):
     assert r.exit_code == 2
     assert r.stdout == ""
     assert "over-specified" in r.stderr and "vehicle.v" in r.stderr and "hub.w" in r.stderr
+    # located like a structural error: at the first component, both listed at their lines (4 and 6)
+    assert r.stderr.startswith(f"{p}:4:5: the initial values are over-specified")
+    assert f"'vehicle' at {p}:4:5, 'hub' at {p}:6:5" in r.stderr
     assert "Traceback" not in r.stderr and not out.exists()
     # consistent once the hub's init matches v/r
     p.write_text(ROLLING.replace("init: {w: 1}", "init: {w: 33.333333333333336}"))

@@ -3,6 +3,7 @@
 that die with their coordinator, and the CLI's exit status 3 when scenarios failed."""
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -162,6 +163,11 @@ def test_cli_records_an_initialisation_failure_and_exits_3_with_the_count(tmp_pa
     assert rows["s000000"].status == "ok"
     bad = rows["s000001"]  # the wheel radius x1.5 contradicts vehicle.v = hub.w * r as given
     assert bad.status == "failed" and "over-specified" in bad.reason and all(v == -1 for _, v in bad.checks)
+    # the reason names the components whose inits contradict each other, at their lines in the model
+    lines = model.read_text().splitlines()
+    for comp in ("vehicle", "hub"):
+        line = next(i for i, t in enumerate(lines, start=1) if f"name: {comp}" in t)
+        assert re.search(rf"'{comp}' at {re.escape(str(model))}:{line}:\d+", bad.reason), bad.reason
 
 
 def test_cli_bad_scheduler_address_is_exit_2_and_leaves_nothing(tmp_path):

@@ -27,8 +27,8 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
-from sra_aug.sim.solve import (EVENT_ROUNDS, MAX_EVENTS, SIMULTANEOUS_ROUNDS, Settings, _grid, bind_parameters,
-                                simulate_structure)
+from sra_aug.sim.solve import (EVENT_ROUNDS, MAX_EVENTS, SIMULTANEOUS_ROUNDS, OverSpecified, Settings, _grid,
+                                bind_parameters, simulate_structure)
 
 #: ``mode="auto"`` integrates a chunk as a batch only for models of at most this many states and
 #: chunks of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
@@ -487,6 +487,12 @@ def simulate_scenarios(netlist, overrides_list: list[dict | None], *, t_end: flo
         groups.setdefault(key, []).append((i, compiled, s, compiled.parameter_vector(params)))
     for members in groups.values():
         st, s = members[0][1].structure, members[0][2]
-        for (i, *_), res in zip(members, simulate_vectors(st, [m[3] for m in members], s, outputs, chunk, mode)):
+        try:
+            runs = simulate_vectors(st, [m[3] for m in members], s, outputs, chunk, mode)
+        except OverSpecified as err:  # named with its components' positions, as a single run does
+            from sra_aug.sim.compile import located_variables
+
+            raise located_variables(err, members[0][1].model) from None
+        for (i, *_), res in zip(members, runs):
             results[i] = res
     return results

@@ -15,12 +15,14 @@ import numpy as np
 
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
+from sra_aug.netlist.position import SourcePos
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import cache as disk
 from sra_aug.sim import codegen, runtime
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, structure_hash
+from sra_aug.sim.solve import OverSpecified
 
 _COMPOSE_LIMIT = 64  # symbols; state derivatives depending on more stay in straight-line block code
 
@@ -162,10 +164,30 @@ def located(err: ModelStructureError, model: ResolvedModel) -> ModelStructureErr
     if not where:
         return err
     text = _NAMED.sub(lambda m: f"{m.group(0)} at {where[m.group(1)]}" if m.group(1) in where else m.group(0), err.message)
-    rest = [n for n in where if n not in named]
-    if rest:
-        text += "; components involved: " + ", ".join(f"'{n}' at {where[n]}" for n in rest)
-    return ModelStructureError(text, err.pos or next(iter(where.values())))
+    return ModelStructureError(_involved(text, {n: pos for n, pos in where.items() if n not in named}),
+                               err.pos or next(iter(where.values())))
+
+
+def located_variables(err: OverSpecified, model: ResolvedModel) -> OverSpecified:
+    """``err`` (about model variables such as ``vehicle.v``, not positioned) with their
+    components and file positions listed, positioned at the first: what :func:`located` does
+    for a structural error, for an error found at run time."""
+    where: dict[str, SourcePos] = {}
+    for name in err.variables:
+        parts = name.split(".")
+        # the component is the longest prefix with a position (a variable may be a port's: hub.flange_a.phi)
+        found = next(((c, pos) for k in range(len(parts) - 1, 0, -1)
+                      if (pos := model.position(c := ".".join(parts[:k]))) is not None), None)
+        if found is not None:
+            where.setdefault(*found)
+    if err.pos is not None or not where:
+        return err
+    return OverSpecified(_involved(err.message, where), err.variables, next(iter(where.values())))
+
+
+def _involved(text: str, where: dict[str, SourcePos]) -> str:
+    """``text`` followed by the components in ``where`` with their positions."""
+    return text + ("; components involved: " + ", ".join(f"'{n}' at {pos}" for n, pos in where.items()) if where else "")
 
 
 def _values(model: ResolvedModel) -> dict[str, object]:

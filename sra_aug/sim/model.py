@@ -13,7 +13,8 @@ import numpy as np
 
 from sra_aug.errors import InputError
 from sra_aug.sim.result import Result
-from sra_aug.sim.solve import Settings, simulate_structure
+from sra_aug.sim.compile import located_variables
+from sra_aug.sim.solve import OverSpecified, Settings, simulate_structure
 
 _METHODS = {"auto": "auto", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853"}
 #: The solver names an experiment or ``--solver`` may give.
@@ -55,13 +56,17 @@ class CompiledModel:
                  atol: float | None = None, interval: float | None = None, init: str | None = None,
                  max_step: float | None = None) -> Result:
         """Simulate with the model's experiment, each setting overridable; raises SimulationError
-        (with the partial result) when the solver fails."""
+        (with the partial result) when the solver fails, and initial values that contradict each
+        other as an InputError naming their components where the model file has them."""
         p, tb = self.parameter_vector(params)
         s = self.settings(t_end=t_end, t_start=t_start, solver=solver, rtol=rtol, atol=atol, interval=interval,
                           init=init, max_step=max_step)
         if outputs:
             self.check_outputs(outputs)
-        return simulate_structure(self.structure, p, tb, s, outputs)
+        try:
+            return simulate_structure(self.structure, p, tb, s, outputs)
+        except OverSpecified as err:
+            raise located_variables(err, self.model) from None
 
     def settings(self, *, t_end: float | None = None, t_start: float | None = None, solver: str | None = None,
                  rtol: float | None = None, atol: float | None = None, interval: float | None = None,

@@ -598,6 +598,15 @@ class _Failed(Exception):
         return f"solver failed at t = {self.t:.6g}: {self.message}; fastest-changing states: {who}"
 
 
+class OverSpecified(InputError):
+    """Given initial values that no start state satisfies; ``variables`` names those involved
+    (``vehicle.v``), for :func:`sra_aug.sim.compile.located_variables` to add their components."""
+
+    def __init__(self, message: str, variables, pos=None) -> None:
+        super().__init__(message, pos)
+        self.variables = tuple(variables)
+
+
 def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     """Start states that satisfy the initial equations var(t0) = var.start of the given inits
     that set no state directly (a mass's speed when the wheel's angle is the state): the states
@@ -631,8 +640,9 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     if bad:
         free = set(st.init_free)
         given = [st.start_params.get(name, name)[: -len(".start")] for i, name in enumerate(st.states) if i not in free]
-        raise InputError("the initial values are over-specified: cannot satisfy " + "; ".join(bad)
-                         + (f" together with the given init of {', '.join(given)}" if given else ""))
+        raise OverSpecified("the initial values are over-specified: cannot satisfy " + "; ".join(bad)
+                            + (f" together with the given init of {', '.join(given)}" if given else ""),
+                            [n for i, n in enumerate(st.init_names) if not abs(r[i]) <= tol[i]] + given)
     return x
 
 
