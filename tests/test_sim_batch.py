@@ -218,3 +218,34 @@ def test_auto_mode_batches_only_small_models_with_many_scenarios(monkeypatch):
             assert np.max(np.abs(res["M.s"] - exact)) < 2e-5 * 0.1
     with pytest.raises(ValueError, match="unknown batch mode"):
         simulate_batch(cm, cases, mode="sometimes")
+
+
+ROLLING = """sra: 1
+model: rolling
+components:
+  - {name: vehicle, type: translational.Mass, params: {m: 1200 kg}, init: {v: 10}}
+  - {name: wheel, type: rotational.IdealRollingWheel, params: {radius: 0.3 m}}
+  - {name: hub, type: rotational.Inertia, params: {J: 1 kg.m2}, init: {w: HUB}}
+connections:
+  - [vehicle.flange_a, wheel.flange_b]
+  - [wheel.flange_a, hub.flange_a]
+experiment: {t_end: 1.0}
+"""
+
+
+def test_batched_runs_keep_inits_that_are_initial_equations(tmp_path):
+    # the wheel's angle is the state: vehicle.v = 10 is an initial equation, so hub.w starts at
+    # v/r, and with no force both keep their speed (a batch that skipped it started both at 0)
+    p = tmp_path / "rolling.yaml"
+    p.write_text(ROLLING.replace(", init: {w: HUB}", ""))
+    for res in simulate_scenarios(load(p), [None, None], mode="batched"):
+        np.testing.assert_allclose(res["vehicle.v"], 10.0, rtol=1e-9)
+        np.testing.assert_allclose(res["hub.w"], 10.0 / 0.3, rtol=1e-9)
+    # and contradicting inits are refused there as in a single run, naming both components
+    from sra_aug.sim.solve import OverSpecified
+
+    p.write_text(ROLLING.replace("HUB", "1"))
+    with pytest.raises(OverSpecified) as err:
+        simulate_scenarios(load(p), [None, None], mode="batched")
+    assert str(err.value).startswith(f"{p}:4:5: the initial values are over-specified")
+    assert f"'hub' at {p}:6:5" in str(err.value)

@@ -27,7 +27,7 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
-from sra_aug.sim.solve import (EVENT_ROUNDS, MAX_EVENTS, SIMULTANEOUS_ROUNDS, OverSpecified, Settings, _grid,
+from sra_aug.sim.solve import (EVENT_ROUNDS, INIT_TOL, MAX_EVENTS, SIMULTANEOUS_ROUNDS, OverSpecified, Settings, _grid,
                                 bind_parameters, simulate_structure)
 
 #: ``mode="auto"`` integrates a chunk as a batch only for models of at most this many states and
@@ -158,7 +158,9 @@ class _Batch:
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
         self.ops_gt = np.array([st.rel_ops[k] == ">" for k in st.state_relations], dtype=bool)
         self._time_events()
-        self.failed = singular.any(axis=0)
+        # a scenario whose start states miss a given init that sets no state (a mass's speed when
+        # the wheel's angle is the state) needs the single run's consistent start, or its refusal
+        self.failed = singular.any(axis=0) | ~self._inits_hold()
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
         self.J = np.zeros((self.B, self.n, self.n))
@@ -167,6 +169,16 @@ class _Batch:
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
         self.XG = np.full((self.n, self.B, self.grid.size), np.nan)
         self.MG = np.zeros((len(st.relations), self.B, self.grid.size), dtype=bool)
+
+    def _inits_hold(self) -> np.ndarray:
+        """(B,) whether each scenario's start states satisfy its initial equations var = var.start."""
+        st = self.st
+        if not st.init_names:
+            return np.ones(self.B, dtype=bool)
+        r = self._rows(st.fns["init_residuals"](self.s.t_start, self.x, self.P, self.tb, self.m, self.g),
+                       len(st.init_names), (self.B,))
+        starts = self.P[[st.param_names.index(f"{n}.start") for n in st.init_names]]
+        return np.all(np.abs(r) <= INIT_TOL * (1.0 + np.abs(starts)), axis=0)
 
     # --- calls of the generated code for a subset of scenarios ---------------------------------
 

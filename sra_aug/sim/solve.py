@@ -598,6 +598,10 @@ class _Failed(Exception):
         return f"solver failed at t = {self.t:.6g}: {self.message}; fastest-changing states: {who}"
 
 
+#: Relative tolerance of a given init that is an initial equation: |var - start| <= INIT_TOL (1 + |start|).
+INIT_TOL = 1e-8
+
+
 class OverSpecified(InputError):
     """Given initial values that no start state satisfies; ``variables`` names those involved
     (``vehicle.v``), for :func:`sra_aug.sim.compile.located_variables` to add their components."""
@@ -621,7 +625,7 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
         return np.array([np.broadcast_to(np.asarray(v, dtype=float), ()) for v in r], dtype=float)
 
     starts = np.array([run.p[st.param_names.index(f"{n}.start")] for n in st.init_names])
-    tol = 1e-8 * (1.0 + np.abs(starts))
+    tol = INIT_TOL * (1.0 + np.abs(starts))
     r0 = residuals(x0)
     if np.all(np.abs(r0) <= tol):
         return x0
