@@ -598,6 +598,19 @@ class _Failed(Exception):
         return f"solver failed at t = {self.t:.6g}: {self.message}; fastest-changing states: {who}"
 
 
+#: Relative tolerance of a given init that is an initial equation: |var - start| <= INIT_TOL (1 + |start|).
+INIT_TOL = 1e-8
+
+
+class OverSpecified(InputError):
+    """Given initial values that no start state satisfies; ``variables`` names those involved
+    (``vehicle.v``), for :func:`sra_aug.sim.compile.located_variables` to add their components."""
+
+    def __init__(self, message: str, variables, pos=None) -> None:
+        super().__init__(message, pos)
+        self.variables = tuple(variables)
+
+
 def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     """Start states that satisfy the initial equations var(t0) = var.start of the given inits
     that set no state directly (a mass's speed when the wheel's angle is the state): the states
@@ -612,7 +625,7 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
         return np.array([np.broadcast_to(np.asarray(v, dtype=float), ()) for v in r], dtype=float)
 
     starts = np.array([run.p[st.param_names.index(f"{n}.start")] for n in st.init_names])
-    tol = 1e-8 * (1.0 + np.abs(starts))
+    tol = INIT_TOL * (1.0 + np.abs(starts))
     r0 = residuals(x0)
     if np.all(np.abs(r0) <= tol):
         return x0
@@ -631,8 +644,9 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     if bad:
         free = set(st.init_free)
         given = [st.start_params.get(name, name)[: -len(".start")] for i, name in enumerate(st.states) if i not in free]
-        raise InputError("the initial values are over-specified: cannot satisfy " + "; ".join(bad)
-                         + (f" together with the given init of {', '.join(given)}" if given else ""))
+        raise OverSpecified("the initial values are over-specified: cannot satisfy " + "; ".join(bad)
+                            + (f" together with the given init of {', '.join(given)}" if given else ""),
+                            [n for i, n in enumerate(st.init_names) if not abs(r[i]) <= tol[i]] + given)
     return x
 
 
