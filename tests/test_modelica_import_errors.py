@@ -59,6 +59,12 @@ CASES = {
                   "unsupported: useHeatPort=true"),
     "start value without fixed": (f"model M\n  {ROT}.Components.Inertia j(w(start=1));  // <-\nend M;\n",
                                   "unsupported: start value of j.w without fixed=true"),
+    "output defined by an equation": (f"model M\n  output Real y;  // <-\n  {ROT}.Components.Inertia j;\n"
+                                      "equation\n  y = j.w;\nend M;\n",
+                                      "unsupported: output declaration 'y' in a model other than a binding"),
+    "output bound to an unknown variable": (f"model M\n  output Real y = j.wx;  // <-\n"
+                                            f"  {ROT}.Components.Inertia j;\nend M;\n",
+                                            "has no variable or connector 'wx'"),
     "initial equation for a parameter": (
         f"model M\n  parameter Real p = 1;\n  {ROT}.Components.Inertia j(J=1);\ninitial equation\n"
         "  p = 2;  // <-\nend M;\n", "unsupported: initial equation for 'p'"),

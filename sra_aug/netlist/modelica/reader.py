@@ -212,8 +212,11 @@ class ModelReader:
             if not name.startswith(cm.ICON_PREFIX):
                 raise unsupported(f"extends {name} in a model (only Modelica.Icons.* here; a component "
                                    f"type extends an MSL partial)", self.pf, ext.component, ext)
-        components, instances = [], []
+        components, instances, observed = [], [], []
         for sym in cls.symbols.values():
+            if "output" in sym.prefixes and not self.connector_domain(sym):
+                observed.append(sym)  # checked once the components are known
+                continue
             self.refuse_symbol(sym)
             if "parameter" in sym.prefixes or "constant" in sym.prefixes:
                 value = None
@@ -247,6 +250,8 @@ class ModelReader:
         doc["components"] = [c for c, _ in components]
         self.initial_equations(cls, components)
         infos = {c["name"]: info for c, info in components}
+        for sym in observed:
+            self.observation(sym, infos)
         infos.update({sub["name"]: {"subsystem": sub} for sub in subsystems})
         doc["connections"] = self.connections(cls, infos)
         if subsystems:
@@ -294,6 +299,33 @@ class ModelReader:
         for prefix in ("input", "output", "flow", "stream", "discrete"):
             if prefix in sym.prefixes:
                 raise unsupported(f"{prefix} declaration {sym.name!r} in a model", self.pf, sym)
+
+    def observation(self, sym, infos: dict[str, dict]) -> None:
+        """``output SI.Torque tMotor = torque.tau``: the model's name for a variable of one of its
+        components. No equation reads it (a top-level output has no connection), so it adds nothing
+        to the system; the result has the variable under the component's name. Accepted only as
+        such a plain reference, which must name a connector or variable of the component."""
+        if any(d is not None and getattr(d, "value", None) is not None for row in sym.dimensions for d in row):
+            raise unsupported(f"array declaration {sym.name!r}", self.pf, sym)
+        value = next((v for a in arguments(sym.class_modification)
+                      for n, v, _ in [split_modifier(a, self.pf)] if n == "value"), None)
+        if value is None or type(value).__name__ != "ComponentRef":
+            raise unsupported(f"output declaration {sym.name!r} in a model other than a binding to a "
+                               f"component variable (output Real y = comp.x)", self.pf, sym)
+        ref = dotted(value)
+        comp, _, var = ref.partition(".")
+        info = infos.get(comp)
+        if info is None or not var:
+            raise InputError(f"output {sym.name!r}: {ref!r} is not a variable of a component of the model",
+                             self.pos(value, sym))
+        mapping: cm.MslClass = info["mapping"]
+        head, _, rest = var.partition(".")
+        head = mapping.ports.get(head, mapping.variables.get(head, head))
+        rtype = info["rtype"]
+        names = {v.name for v in getattr(rtype, "variables", ())} | {p.name for p in getattr(rtype, "ports", ())}
+        if head not in names:
+            raise InputError(f"output {sym.name!r}: {rtype.name if hasattr(rtype, 'name') else comp} has no "
+                             f"variable or connector {var!r}", self.pos(value, sym))
 
     # -- components ------------------------------------------------------------------------
 
