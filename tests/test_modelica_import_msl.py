@@ -75,6 +75,36 @@ def test_names_and_values_follow_the_source() -> None:
     assert netlist.source.lookup(("components", 2, "params", "J")).line == 16
 
 
+GUESSES = """\
+model Guesses
+  Modelica.Mechanics.Rotational.Components.Inertia j1(J=1, w(start=2));
+  Modelica.Mechanics.Rotational.Components.Spring sp(c=1);
+  Modelica.Mechanics.Rotational.Components.Inertia j2(J=1, phi(start=0.5, fixed=true), w(fixed=true));
+equation
+  connect(j1.flange_b, sp.flange_a);
+  connect(sp.flange_b, j2.flange_a);
+end Guesses;
+"""
+
+
+def test_a_guess_is_the_initial_value_only_of_a_state_left_free(tmp_path) -> None:
+    """w(start=2) without fixed: j1's states are left free by j2's fixed values, so (as Dymola
+    and OpenModelica do) the guess is j1.w's initial value; j1.phi keeps its default 0. In
+    Translational.Examples.ElastoGap the masses' fixed values determine every state and the
+    springs' s_rel guesses are not used (tests/test_msl_mechanics_examples.py)."""
+    source = tmp_path / "Guesses.mo"
+    source.write_text(GUESSES)
+    netlist = load(source)
+    assert netlist.component("j1").init == {"w": 2.0}
+    result = run(netlist, outputs=["j1.phi", "j1.w", "j2.phi"], interval=0.01)
+    # two unit inertias on a unit spring: the centre moves at 1 rad/s, the relative angle
+    # phi2 - phi1 = 0.5*cos(sqrt(2)t) - sqrt(2)*sin(sqrt(2)t) from 0.5 and -2 rad/s
+    t, r = result.time, np.sqrt(2.0)
+    rel = 0.5 * np.cos(r * t) - (2.0 / r) * np.sin(r * t)
+    assert np.allclose(result["j2.phi"] - result["j1.phi"], rel, atol=1e-4)
+    assert np.allclose(result["j1.phi"] + result["j2.phi"], 0.5 + 2.0 * t, atol=1e-4)
+
+
 TWO_MASSES = """\
 within Modelica.Thermal.HeatTransfer.Examples;
 model TwoMassesCore "TwoMasses of MSL v4.0.0 without its two Celsius sensors (ideal: no heat flow)"

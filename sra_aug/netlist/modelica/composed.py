@@ -18,12 +18,17 @@ from sra_aug.units import dimension_of
 
 
 def _reader(outer, full: str, overrides: dict[str, tuple]):
-    from sra_aug.netlist.modelica.reader import ModelReader
+    from sra_aug.netlist.modelica.reader import ModelReader, unsupported
 
     inner = ModelReader(outer.index, full)
     inner.stack = outer.stack + (full,)
     inner.overrides = overrides
-    return inner, inner.document()
+    doc = inner.document()
+    if inner.guesses:
+        _, var, _, node, sym = inner.guesses[0]
+        raise unsupported(f"start value of {sym.name}.{var} without fixed=true inside a subsystem "
+                          f"(not mapped yet)", inner.pf, node, sym)
+    return inner, doc
 
 
 def _changed(before: dict, after: dict, pf, sym) -> dict[str, Any]:

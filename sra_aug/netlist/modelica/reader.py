@@ -130,6 +130,7 @@ class ModelReader:
         self.exposed: dict[str, str] = {}  # connector -> the inner port it stands for
         self.stack: tuple[str, ...] = (full,)  # the classes being read, outermost first
         self.user_types: dict[str, str] = {}  # full class name -> type name
+        self.guesses: list[tuple] = []  # start values without fixed=true: (path, var, value, node, sym)
 
     def pos(self, node: Any, fallback: Any = None) -> SourcePos:
         return self.pf.pos(node, fallback)
@@ -201,7 +202,23 @@ class ModelReader:
     # -- the model -------------------------------------------------------------------------
 
     def read(self) -> Netlist:
-        return to_netlist(self.document(), self.smap)
+        doc = self.document()
+        netlist = to_netlist(doc, self.smap)
+        if not self.guesses:
+            return netlist
+        from sra_aug.netlist.modelica.guesses import free_states
+
+        free, underdetermined = free_states(netlist)
+        for path, var, value, node, sym in self.guesses:
+            name = f"{sym.name}.{var}"
+            if not underdetermined:
+                continue  # the fixed start values determine every state: the guess is not used
+            if name not in free:
+                raise unsupported(f"start value of {name} without fixed=true: the initial values are "
+                                   f"underdetermined and {name} is not a state left free by them", self.pf, node, sym)
+            doc["components"][path[1]].setdefault("init", {})[var] = value
+            self.mark(path + ("init", var), node, sym)
+        return to_netlist(doc, self.smap) if underdetermined else netlist
 
     def document(self) -> dict[str, Any]:
         """The netlist document of the class (positions go into ``self.smap``)."""
@@ -420,16 +437,15 @@ class ModelReader:
             elif attr not in _IGNORED_ATTRIBUTES:
                 raise unsupported(f"attribute {attr!r} of {sym.name}.{var}", self.pf, sub, arg)
         default = _start_of(rtype, var)
-        if not fixed:
-            if start is not None and start[0] != default:
-                raise unsupported(f"start value of {sym.name}.{var} without fixed=true (a guess; sra fixes "
-                                   f"only initial values given with fixed=true)", self.pf, arg, sym)
-            return
         value, dim = start if start is not None else (default, None)
         unit = _init_units(rtype)[var]
         if dim is not None and unit and dim != dimension_of(unit):
             raise InputError(f"component {sym.name!r}: unit mismatch: start value of {var!r} is not in {unit}",
                              self.pos(arg, sym))
+        if not fixed:
+            if value != default:  # a guess: read() decides whether a tool would use it (docs/modelica.md)
+                self.guesses.append((path, var, value, arg, sym))
+            return
         init[var] = value
         self.mark(path + ("init", var), arg, sym)
 
