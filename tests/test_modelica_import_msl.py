@@ -14,6 +14,8 @@ import pytest
 
 from sra_aug.netlist.io import load
 from sra_aug.scenario import run
+from sra_aug.sim.compare import compare
+from sra_aug.sim.result import read_result
 
 DATA = Path(__file__).parent / "data" / "msl"
 TUBE = 2e-3
@@ -57,6 +59,23 @@ def test_example_inside_reference_tube(example: str) -> None:
         got = np.interp(t, result.time, result[signal])
         worst = float(np.max(np.abs(got - expected)))
         assert worst <= width, f"{example}: {signal} leaves the tube by {worst / width:.2f} x its width"
+
+
+# Examples with events (switches, Boolean signals): compared with the csv-compare tube, which is
+# 2e-3 of the time span wide as well, so that an event found a little earlier or later passes.
+EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature"]
+
+
+@pytest.mark.parametrize("example", EVENT_EXAMPLES)
+def test_example_with_events_inside_the_csv_compare_tube(example: str) -> None:
+    folder = DATA / example
+    name = example.rsplit(".", 1)[1]
+    reference = read_result(folder / f"{name}.csv")
+    signals = (folder / "comparisonSignals.txt").read_text().split()[1:]
+    assert reference.names == signals
+    result = run(load(folder / f"{name}.mo"), outputs=signals)
+    outside = [d for d in compare(reference, result, tol=TUBE, names=signals) if not d.inside]
+    assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
 
 
 def test_names_and_values_follow_the_source() -> None:

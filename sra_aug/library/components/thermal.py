@@ -131,6 +131,18 @@ TemperatureSensor = register(define(
     tags=("sensor",),
 ))
 
+CelsiusTemperatureSensor = register(define(
+    "thermal.CelsiusTemperatureSensor",
+    "Ideal temperature sensor in degree Celsius (MSL Thermal.HeatTransfer.Celsius.TemperatureSensor): "
+    "y = port.T - T_zero (T_zero = 273.15 K, the zero of the Celsius scale), no heat flow.",
+    extends=(PartialOnePort,),
+    parameters=(Parameter("T_zero", "K", 273.15, "temperature of 0 degC (a constant of the scale)",
+                          faultable=False),),
+    ports=(Port("y", "signal", "temperature [degC]", causality="output"),),
+    equations=lambda s: [s["port.Q_flow"], s.y - (s["port.T"] - s.T_zero)],
+    tags=("sensor",),
+))
+
 HeatFlowSensor = register(define(
     "thermal.HeatFlowSensor",
     "Ideal heat flow sensor: y = port_a.Q_flow, no temperature drop.",

@@ -133,6 +133,7 @@ CLASSES: dict[str, MslClass] = {
     _HT + "Sources.PrescribedTemperature": MslClass("thermal.PrescribedTemperature", ports={"T": "u"}),
     _HT + "Sources.PrescribedHeatFlow": MslClass("thermal.PrescribedHeatFlow"),
     _HT + "Sensors.TemperatureSensor": MslClass("thermal.TemperatureSensor", ports={"T": "y"}),
+    _HT + "Celsius.TemperatureSensor": MslClass("thermal.CelsiusTemperatureSensor", ports={"T": "y"}),
     _HT + "Sensors.HeatFlowSensor": MslClass("thermal.HeatFlowSensor", ports={"Q_flow": "y"}),
     _BL + "Sources.Constant": MslClass("signal.Constant"),
     _BL + "Sources.Step": MslClass("signal.Step", params={"startTime": "start_time"}),
