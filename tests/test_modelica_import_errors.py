@@ -117,12 +117,12 @@ def test_bad_input_is_a_located_error(tmp_path: Path, case: str) -> None:
 
 
 def test_original_msl_source_with_a_class_sra_lacks_is_refused(tmp_path: Path) -> None:
-    """Thermal.HeatTransfer.Examples.TwoMasses uses Celsius.TemperatureSensor, not in the library."""
-    folder = Path(__file__).parent / "data" / "msl" / "Thermal.HeatTransfer.Examples.TwoMasses"
-    source = tmp_path / "TwoMasses.mo"
-    shutil.copy(folder / "TwoMasses.mo", source)
+    """Translational.Examples.EddyCurrentBrake uses Sources.EddyCurrentForce, not in the library."""
+    folder = Path(__file__).parent / "data" / "msl" / "refused"
+    source = tmp_path / "EddyCurrentBrake.mo"
+    shutil.copy(folder / "EddyCurrentBrake.mo", source)
     result, out = _convert(tmp_path, source)
     assert result.exit_code == 2
-    assert result.stderr.startswith(f"{source}:12:42: unsupported: class "
-                                    "Modelica.Thermal.HeatTransfer.Celsius.TemperatureSensor")
+    assert result.stderr.startswith(f"{source}:5:5: unsupported: class "
+                                    "Modelica.Mechanics.Translational.Sources.EddyCurrentForce")
     assert not out.exists()

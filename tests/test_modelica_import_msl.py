@@ -31,6 +31,7 @@ EXAMPLES = [
     "Mechanics.Translational.Examples.Sensors",
     "Electrical.Analog.Examples.CauerLowPassAnalog",
     "Electrical.Analog.Examples.CharacteristicIdealDiodes",
+    "Thermal.HeatTransfer.Examples.TwoMasses",
 ]
 
 
