@@ -57,8 +57,17 @@ CASES = {
         "unsupported: support connector"),
     "heat port": (f"model M\n  {ROT}.Components.Damper d(useHeatPort=true);  // <-\nend M;\n",
                   "unsupported: useHeatPort=true"),
-    "start value without fixed": (f"model M\n  {ROT}.Components.Inertia j(w(start=1));  // <-\nend M;\n",
-                                  "unsupported: start value of j.w without fixed=true"),
+    "start value without fixed on a non-state": (
+        f"model M\n  {ROT}.Components.Inertia j1(J=1);\n  {ROT}.Components.Spring sp(c=1, phi_rel(start=1));  // <-\n"
+        f"  {ROT}.Components.Inertia j2(J=1);\nequation\n  connect(j1.flange_b, sp.flange_a);\n"
+        "  connect(sp.flange_b, j2.flange_a);\nend M;\n",
+        "unsupported: start value of sp.phi_rel without fixed=true: the initial values are underdetermined"),
+    "output defined by an equation": (f"model M\n  output Real y;  // <-\n  {ROT}.Components.Inertia j;\n"
+                                      "equation\n  y = j.w;\nend M;\n",
+                                      "unsupported: output declaration 'y' in a model other than a binding"),
+    "output bound to an unknown variable": (f"model M\n  output Real y = j.wx;  // <-\n"
+                                            f"  {ROT}.Components.Inertia j;\nend M;\n",
+                                            "has no variable or connector 'wx'"),
     "initial equation for a parameter": (
         f"model M\n  parameter Real p = 1;\n  {ROT}.Components.Inertia j(J=1);\ninitial equation\n"
         "  p = 2;  // <-\nend M;\n", "unsupported: initial equation for 'p'"),
@@ -108,12 +117,12 @@ def test_bad_input_is_a_located_error(tmp_path: Path, case: str) -> None:
 
 
 def test_original_msl_source_with_a_class_sra_lacks_is_refused(tmp_path: Path) -> None:
-    """Thermal.HeatTransfer.Examples.TwoMasses uses Celsius.TemperatureSensor, not in the library."""
-    folder = Path(__file__).parent / "data" / "msl" / "Thermal.HeatTransfer.Examples.TwoMasses"
-    source = tmp_path / "TwoMasses.mo"
-    shutil.copy(folder / "TwoMasses.mo", source)
+    """Translational.Examples.EddyCurrentBrake uses Sources.EddyCurrentForce, not in the library."""
+    folder = Path(__file__).parent / "data" / "msl" / "refused"
+    source = tmp_path / "EddyCurrentBrake.mo"
+    shutil.copy(folder / "EddyCurrentBrake.mo", source)
     result, out = _convert(tmp_path, source)
     assert result.exit_code == 2
-    assert result.stderr.startswith(f"{source}:12:42: unsupported: class "
-                                    "Modelica.Thermal.HeatTransfer.Celsius.TemperatureSensor")
+    assert result.stderr.startswith(f"{source}:5:5: unsupported: class "
+                                    "Modelica.Mechanics.Translational.Sources.EddyCurrentForce")
     assert not out.exists()

@@ -14,6 +14,8 @@ import pytest
 
 from sra_aug.netlist.io import load
 from sra_aug.scenario import run
+from sra_aug.sim.compare import compare
+from sra_aug.sim.result import read_result
 
 DATA = Path(__file__).parent / "data" / "msl"
 TUBE = 2e-3
@@ -29,6 +31,7 @@ EXAMPLES = [
     "Mechanics.Translational.Examples.Sensors",
     "Electrical.Analog.Examples.CauerLowPassAnalog",
     "Electrical.Analog.Examples.CharacteristicIdealDiodes",
+    "Thermal.HeatTransfer.Examples.TwoMasses",
 ]
 
 
@@ -59,6 +62,23 @@ def test_example_inside_reference_tube(example: str) -> None:
         assert worst <= width, f"{example}: {signal} leaves the tube by {worst / width:.2f} x its width"
 
 
+# Examples with events (switches, Boolean signals): compared with the csv-compare tube, which is
+# 2e-3 of the time span wide as well, so that an event found a little earlier or later passes.
+EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature"]
+
+
+@pytest.mark.parametrize("example", EVENT_EXAMPLES)
+def test_example_with_events_inside_the_csv_compare_tube(example: str) -> None:
+    folder = DATA / example
+    name = example.rsplit(".", 1)[1]
+    reference = read_result(folder / f"{name}.csv")
+    signals = (folder / "comparisonSignals.txt").read_text().split()[1:]
+    assert reference.names == signals
+    result = run(load(folder / f"{name}.mo"), outputs=signals)
+    outside = [d for d in compare(reference, result, tol=TUBE, names=signals) if not d.inside]
+    assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
+
+
 def test_names_and_values_follow_the_source() -> None:
     """Rotational.Examples.First: MSL names kept, parameter expressions and start values mapped."""
     netlist = load(DATA / "Mechanics.Rotational.Examples.First" / "First.mo", "Modelica.Mechanics.Rotational.Examples.First")
@@ -73,6 +93,36 @@ def test_names_and_values_follow_the_source() -> None:
     assert ["damper.flange_b", "fixed.flange"] in netlist.connections
     assert netlist.experiment.t_end == 1.0 and netlist.experiment.interval == 0.001
     assert netlist.source.lookup(("components", 2, "params", "J")).line == 16
+
+
+GUESSES = """\
+model Guesses
+  Modelica.Mechanics.Rotational.Components.Inertia j1(J=1, w(start=2));
+  Modelica.Mechanics.Rotational.Components.Spring sp(c=1);
+  Modelica.Mechanics.Rotational.Components.Inertia j2(J=1, phi(start=0.5, fixed=true), w(fixed=true));
+equation
+  connect(j1.flange_b, sp.flange_a);
+  connect(sp.flange_b, j2.flange_a);
+end Guesses;
+"""
+
+
+def test_a_guess_is_the_initial_value_only_of_a_state_left_free(tmp_path) -> None:
+    """w(start=2) without fixed: j1's states are left free by j2's fixed values, so (as Dymola
+    and OpenModelica do) the guess is j1.w's initial value; j1.phi keeps its default 0. In
+    Translational.Examples.ElastoGap the masses' fixed values determine every state and the
+    springs' s_rel guesses are not used (tests/test_msl_mechanics_examples.py)."""
+    source = tmp_path / "Guesses.mo"
+    source.write_text(GUESSES)
+    netlist = load(source)
+    assert netlist.component("j1").init == {"w": 2.0}
+    result = run(netlist, outputs=["j1.phi", "j1.w", "j2.phi"], interval=0.01)
+    # two unit inertias on a unit spring: the centre moves at 1 rad/s, the relative angle
+    # phi2 - phi1 = 0.5*cos(sqrt(2)t) - sqrt(2)*sin(sqrt(2)t) from 0.5 and -2 rad/s
+    t, r = result.time, np.sqrt(2.0)
+    rel = 0.5 * np.cos(r * t) - (2.0 / r) * np.sin(r * t)
+    assert np.allclose(result["j2.phi"] - result["j1.phi"], rel, atol=1e-4)
+    assert np.allclose(result["j1.phi"] + result["j2.phi"], 0.5 + 2.0 * t, atol=1e-4)
 
 
 TWO_MASSES = """\
