@@ -269,7 +269,24 @@ class _Run:
 
 
 def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None = None) -> Result:
-    """Integrate from t_start to t_end; on failure raise SimulationError with the partial result."""
+    """Integrate from t_start to t_end; on failure raise SimulationError with the partial result.
+
+    Where ``solver: auto`` picked LSODA and the run fails, the run is integrated again by BDF: the
+    right-hand side answers a trial state beyond a nonlinear loop's reach with NaN derivatives,
+    which scipy's own methods reject as a step (they retry a shorter one) but LSODA's error test
+    lets through, so a loop that BDF follows can fail under LSODA."""
+    try:
+        return _simulate(st, p, tb, s, outputs)
+    except SimulationError as err:
+        chosen = err.partial.solver if err.partial is not None else {}
+        if chosen.get("requested") != "auto" or chosen.get("method") != "LSODA":
+            raise
+        return _simulate(st, p, tb, s, outputs, fallback=f"LSODA failed ({err}); BDF")
+
+
+def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None,
+              fallback: str | None = None) -> Result:
+    """One integration (``fallback``: why an automatic choice is BDF after a failed run)."""
     from scipy.integrate import solve_ivp
 
     f = st.fns
@@ -292,7 +309,7 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
     choice = None
     with np.errstate(all="ignore"):
         try:
-            x, choice = _start(run, x, s, p, tb)
+            x, choice = _start(run, x, s, p, tb, fallback)
             method = choice.method
             jac, extra = _options(run, method, s, chosen=choice.requested == "auto")
             t = t0
@@ -446,7 +463,8 @@ def _settle_with_actions(run: _Run, t: float, x: np.ndarray, m_before: np.ndarra
     return x
 
 
-def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict) -> tuple[np.ndarray, stiffness.Choice]:
+def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict,
+           fallback: str | None = None) -> tuple[np.ndarray, stiffness.Choice]:
     """(the consistent start states, the solver for the run): the loops' Newton starts primed
     (``p`` the unbound parameters), modes settled at t_start, given inits solved for or the
     steady state found, then the method chosen (``solver: auto``)."""
@@ -461,9 +479,11 @@ def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict) -> tu
     if s.init == "steady":
         x = _steady(run, t0, x, jac)
         run.settle_modes(t0, x)
+    if fallback is not None:
+        return x, stiffness.Choice("BDF", "auto", fallback)
     if s.method != "auto":
         return x, stiffness.Choice(s.method, s.method, "as requested")
-    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol, loops=bool(st.newton_info))
+    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol)
 
 
 def solver_choice(st, p: np.ndarray, tb: dict, s: Settings) -> stiffness.Choice:
