@@ -26,6 +26,14 @@ def cos(x):
     return ex.cos(x) if _symbolic(x) else np.cos(x)
 
 
+def tan(x):
+    return ex.tan(x) if _symbolic(x) else np.tan(x)
+
+
+def exp(x):
+    return ex.exp(x) if _symbolic(x) else np.exp(x)
+
+
 def atan(x):
     return ex.atan(x) if _symbolic(x) else np.arctan(x)
 
