@@ -56,3 +56,11 @@ SUV = Preset(
 )
 
 PRESETS: tuple[Preset, ...] = (COMPACT_CAR, STATION_WAGON, SUV)
+
+#: The bundled tyre file of each preset (``tir.bundled(name)``): CommonRoad's tyre with the
+#: vertical stiffness of the same CommonRoad vehicle (docs/driving.md, "Bundled tyres").
+TYRES: dict[str, str] = {
+    COMPACT_CAR.type_name: "commonroad_vehicle2",
+    STATION_WAGON.type_name: "commonroad_vehicle1",
+    SUV.type_name: "commonroad_vehicle3",
+}

@@ -26,6 +26,7 @@ neither moments nor the tyre's shape. A section that the format does not have is
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass, fields
@@ -236,18 +237,25 @@ def load(path: str | Path) -> TyreModel:
     return parse(text, name, Path(name).stem)
 
 
+_BUNDLED_DIR = Path(__file__).with_name("tyres")
+
+
+def bundled_names() -> tuple[str, ...]:
+    """Names of the tyre files shipped with the library (``tyres/<name>.tir``), sorted."""
+    return tuple(sorted(p.stem for p in _BUNDLED_DIR.glob("*.tir")))
+
+
+@functools.lru_cache(maxsize=None)
 def bundled(name: str) -> TyreModel:
-    """A tyre file shipped with the library (``tyres/<name>.tir``)."""
+    """A tyre file shipped with the library, read once (the record is frozen)."""
     return load(bundled_path(name))
 
 
 def bundled_path(name: str) -> Path:
     """Path of a bundled tyre file; unknown names raise an InputError naming the choices."""
-    path = Path(__file__).with_name("tyres") / f"{name}.tir"
-    if not path.is_file():
-        known = ", ".join(sorted(p.stem for p in path.parent.glob("*.tir")))
-        raise InputError(f"no bundled tyre {name!r} (bundled: {known})")
-    return path
+    if name not in bundled_names():
+        raise InputError(f"no bundled tyre {name!r} (bundled: {', '.join(bundled_names())})")
+    return _BUNDLED_DIR / f"{name}.tir"
 
 
 def parse(text: str, file: str = "<tir>", name: str = "tyre") -> TyreModel:
