@@ -135,3 +135,23 @@ def test_file_size_is_bounded_and_encoding_checked(tmp_path):
     good = tmp_path / "mine.tir"
     good.write_text(GOOD)
     assert tir.load(good).name == "mine"
+
+
+def test_cli_prints_the_characteristics_and_exits_2_on_a_bad_file(tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from sra_aug.cli import app
+
+    runner = CliRunner()
+    result = runner.invoke(app, ["tyre", "commonroad_vehicle2", "--loads", "3000", "--json"])
+    assert result.exit_code == 0, result.stderr
+    row = json.loads(result.stdout)["loads"][0]
+    assert row["mu_x"] == pytest.approx(1.1739, rel=1e-4)  # PDX1: CommonRoad's tyre has no load dependence
+    assert row["Kx"] == pytest.approx(22.303 * 3000)
+    bad = tmp_path / "bad.tir"
+    bad.write_text(GOOD.replace("PKY1 = -20", "PKY1 = -20\nPKY1 = -21"))
+    result = runner.invoke(app, ["tyre", str(bad)])
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr.startswith(f"{bad}:{_line('PKY1 = -20') + 1}:1: duplicate key PKY1")

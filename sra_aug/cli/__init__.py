@@ -24,6 +24,7 @@ from sra_aug.cli import sim_cmds  # noqa: F401,E402  simulate, compile, compare
 from sra_aug.cli import ssp_cmds  # noqa: F401,E402  ssp export
 from sra_aug.cli import scale_cmds  # noqa: F401,E402  scale
 from sra_aug.cli import studio_cmds  # noqa: F401,E402  studio
+from sra_aug.cli import tyre_cmds  # noqa: F401,E402  tyre
 
 
 def main() -> None:
