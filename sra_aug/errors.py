@@ -73,3 +73,21 @@ def os_error_reason(err: OSError, path) -> str:
 def os_input_error(err: OSError, path, doing: str) -> InputError:
     """An OS error on a file as a located InputError: ``PATH:1:1: cannot read: No such file``."""
     return InputError(f"cannot {doing}: {os_error_reason(err, path)}", file_pos(path))
+
+
+def read_text_bounded(path, max_bytes: int, what: str) -> str:
+    """A UTF-8 text file of at most ``max_bytes`` bytes (``what`` names it in the errors), read
+    without reading more than one byte past the limit; every failure is a located InputError."""
+    name = str(path)
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read(max_bytes + 1)
+    except OSError as err:
+        raise os_input_error(err, name, "read") from None
+    if len(raw) > max_bytes:
+        raise InputError(f"{what} larger than {max_bytes} bytes", file_pos(name))
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = raw[: err.start].count(b"\n") + 1
+        raise InputError("file is not valid UTF-8", SourcePos(file=name, line=line, col=1)) from None

@@ -11,8 +11,8 @@ from pathlib import Path
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from sra_aug.errors import InputError, os_input_error
-from sra_aug.netlist.model import Requirement, SourceMap, SourcePos
+from sra_aug.errors import InputError, read_text_bounded
+from sra_aug.netlist.model import Requirement, SourceMap
 
 MAX_BYTES = 1024 * 1024
 
@@ -27,17 +27,7 @@ def load_requirements(path: str | Path) -> tuple[list[Requirement], SourceMap]:
     from sra_aug.netlist.yaml_io import read_yaml
 
     name = str(path)
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_BYTES + 1)
-    except OSError as err:
-        raise os_input_error(err, name, "read") from None
-    if len(raw) > MAX_BYTES:
-        raise InputError(f"requirements file larger than {MAX_BYTES} bytes", SourcePos(file=name, line=1, col=1))
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError:
-        raise InputError("file is not valid UTF-8", SourcePos(file=name, line=1, col=1)) from None
+    text = read_text_bounded(path, MAX_BYTES, "requirements file")
     doc, smap = read_yaml(text, name)
     try:
         return _File.model_validate(doc).requirements, smap

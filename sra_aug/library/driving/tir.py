@@ -34,7 +34,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
 
-from sra_aug.errors import InputError, file_pos, os_input_error
+from sra_aug.errors import InputError, file_pos, read_text_bounded
 from sra_aug.netlist.position import SourcePos
 
 #: Largest property file read (real ones are 10 to 30 kB).
@@ -221,20 +221,7 @@ _ALL_KEYS = frozenset(k for keys in SECTIONS.values() for k in keys)
 
 def load(path: str | Path) -> TyreModel:
     """Read a ``.tir`` file; its name (without suffix) names the model."""
-    name = str(path)
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_BYTES + 1)
-    except OSError as err:
-        raise os_input_error(err, name, "read") from None
-    if len(raw) > MAX_BYTES:
-        raise InputError(f"tyre property file larger than {MAX_BYTES} bytes", file_pos(name))
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as err:
-        line = raw[: err.start].count(b"\n") + 1
-        raise InputError("file is not valid UTF-8", SourcePos(name, line, 1)) from None
-    return parse(text, name, Path(name).stem)
+    return parse(read_text_bounded(path, MAX_BYTES, "tyre property file"), str(path), Path(path).stem)
 
 
 _BUNDLED_DIR = Path(__file__).with_name("tyres")
