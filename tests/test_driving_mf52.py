@@ -173,6 +173,14 @@ def test_symbolic_forces_equal_the_numeric_ones(cr):
     got = [ex.value(ex.subs(e, {k: ex.const(v) for k, v in point.items()})) for e in (fx, fy)]
     want = tyre.forces(cr, cr.scaling.replace(LMUY=0.7), 3200.0, -0.07, 0.05)
     assert got == pytest.approx(want, rel=1e-12)
+    # the solver's Jacobian: symbolic derivatives agree with finite differences
+    sub = {k: ex.const(v) for k, v in point.items()}
+    h = 1e-6
+    for e, var, i in ((fx, kappa, 0), (fy, alpha, 1), (fy, kappa, 1)):
+        d = ex.value(ex.subs(ex.diff(e, var), sub))
+        up = tyre.forces(cr, cr.scaling.replace(LMUY=0.7), 3200.0, -0.07 + h * (var is kappa), 0.05 + h * (var is alpha))
+        down = tyre.forces(cr, cr.scaling.replace(LMUY=0.7), 3200.0, -0.07 - h * (var is kappa), 0.05 - h * (var is alpha))
+        assert d == pytest.approx((up[i] - down[i]) / (2 * h), rel=1e-5)
     # lean: the four-wheel vehicle evaluates this for every wheel in every step
     assert len(ex.topological([fx, fy])) < 160
 
