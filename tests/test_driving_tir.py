@@ -94,7 +94,8 @@ def _line(text: str) -> int:
     (("TYRESIDE = 'Right'", "TYRESIDE = 'up'"), (0, 12), "TYRESIDE"),
     (("[SHAPE]", "[WHEEL]"), (0, 1), "unknown section [WHEEL]"),
     (("RCY1 = 1.1", "RCY1 = 1.1\n[ vertical ]"), (1, 1), "duplicate section [vertical]"),
-    (("{radial width}", "radial = width"), (0, 10), "expected a number or a quoted string"),
+    (("{radial width}", "radial width"), (0, 1), "expected KEY = value in [SHAPE]"),
+    (("FITTYP = 52", "FITTYP = 61\n[LATERAL_COEFFICIENTS]\nPKY4 = 2"), (0, 10), "not a Magic Formula 5.x"),
     (("FNOMIN = 4.0E+03", "FNOMIN = -4"), (0, 10), "FNOMIN must be positive"),
     (("PKY2 = 1.7", "PKY2 = 0"), (0, 8), "PKY2 must not be zero"),
 ])

@@ -20,7 +20,8 @@ Sections read and checked key by key: ``[UNITS]`` (SI only: meter, newton, radia
 ``FITTYP`` (5, 51 or 52: MF 5.x; MF 6.x files carry pressure and turn-slip terms this tyre does
 not have) and ``TYRESIDE``. The other sections of the format (:data:`SKIPPED`: the header, slip and
 load ranges, aligning, overturning and rolling-resistance moments, MF-Swift's structure and
-contact data, tables such as ``[SHAPE]``) are checked for syntax only: the planar vehicle uses
+contact data, tables such as ``[SHAPE]``) are checked for their line syntax only (``KEY = ...``
+or a table row; values are not read): the planar vehicle uses
 neither moments nor the tyre's shape. A section that the format does not have is an error.
 """
 
@@ -279,12 +280,13 @@ def parse(text: str, file: str = "<tir>", name: str = "tyre") -> TyreModel:
         raw = body[m.end():].rstrip()
         vpos = SourcePos(file, lineno, col0 + m.end() + 1)
         if section in SKIPPED:
-            _value(raw, vpos, allow_empty=True)
             continue
         if section in ("UNITS", "MODEL"):
             if (section, key) in strings:
                 raise InputError(f"duplicate key {key} (first at line {strings[section, key][1].line})", pos)
             strings[section, key] = (_value(raw, vpos, allow_empty=section == "MODEL"), vpos)
+            if (section, key) == ("MODEL", "FITTYP"):
+                _check_fittyp(*strings[section, key])
             continue
         if key not in SECTIONS[section]:
             raise InputError(f"unknown key {m.group(1)} in [{section}]", pos)
@@ -358,11 +360,14 @@ def _check_units(strings) -> None:
                              f"(meter, newton, radian, kg, second)", pos)
 
 
+def _check_fittyp(value, pos: SourcePos) -> None:
+    """Refuse a file of another Magic Formula version as soon as its FITTYP is read."""
+    if value not in tuple(float(v) for v in _MF5_FITTYP):
+        raise InputError(f"FITTYP {value!r} is not a Magic Formula 5.x tyre (5, 51 or 52): "
+                         "this reader reads MF 5.2 / PAC2002 files", pos)
+
+
 def _check_model(strings) -> str:
-    fittyp = strings.get(("MODEL", "FITTYP"))
-    if fittyp is not None and fittyp[0] not in tuple(float(v) for v in _MF5_FITTYP):
-        raise InputError(f"FITTYP {fittyp[0]!r} is not a Magic Formula 5.x tyre (5, 51 or 52): "
-                         "this reader reads MF 5.2 / PAC2002 files", fittyp[1])
     side = strings.get(("MODEL", "TYRESIDE"))
     if side is None:
         return "LEFT"
