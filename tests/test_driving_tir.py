@@ -8,6 +8,9 @@ from sra_aug.library.driving import tir
 GOOD = """\
 [MDI_HEADER]
 FILE_TYPE = 'tir'       $ header: syntax only
+(COMMENTS)
+{comment_string}
+ 'Tire Dimension - 205/60 R15'
 [UNITS]
 LENGTH = 'meter'
 ANGLE = 'radians'

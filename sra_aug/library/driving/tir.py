@@ -21,7 +21,7 @@ Sections read and checked key by key: ``[UNITS]`` (SI only: meter, newton, radia
 not have) and ``TYRESIDE``. The other sections of the format (:data:`SKIPPED`: the header, slip and
 load ranges, aligning, overturning and rolling-resistance moments, MF-Swift's structure and
 contact data, tables such as ``[SHAPE]``) are checked for their line syntax only (``KEY = ...``
-or a table row; values are not read): the planar vehicle uses
+a table row, a ``(SUBSECTION)`` or a quoted text; values are not read): the planar vehicle uses
 neither moments nor the tyre's shape. A section that the format does not have is an error.
 """
 
@@ -182,8 +182,9 @@ _MF5_FITTYP = (5, 51, 52)
 
 _SECTION = re.compile(r"\[\s*([A-Za-z0-9_]+)\s*\]\s*$")
 _KEY = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\s*=\s*")
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$")
-_TABLE_ROW = re.compile(r"(?:\{[^{}]*\}|[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?(?:\s+[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)*)$")
+_NUM = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_NUMBER = re.compile(_NUM + "$")
+_TABLE_ROW = re.compile(rf"""(?:\{{[^{{}}]*\}}|\([A-Za-z0-9_ ]+\)|'[^']*'|"[^"]*"|{_NUM}(?:\s+{_NUM})*)$""")
 
 
 @dataclass(frozen=True)
