@@ -202,6 +202,9 @@ class TyreModel:
     scaling: Scaling
     side: str = "LEFT"
 
+    def __hash__(self) -> int:
+        return hash((self.name, tuple(sorted(self.coefficients.items())), self.scaling, self.side))
+
     def __getattr__(self, key: str) -> float:
         if key in _ALL_KEYS:
             return self.coefficients.get(key, 0.0)
