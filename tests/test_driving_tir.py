@@ -159,3 +159,26 @@ def test_cli_prints_the_characteristics_and_exits_2_on_a_bad_file(tmp_path):
     result = runner.invoke(app, ["tyre", str(bad)])
     assert result.exit_code == 2 and result.stdout == ""
     assert result.stderr.startswith(f"{bad}:{_line('PKY1 = -20') + 1}:1: duplicate key PKY1")
+
+
+def test_mutated_files_fail_only_with_located_input_errors():
+    """Characters dropped, doubled or replaced anywhere: a TyreModel or a located InputError."""
+    import random
+
+    rng = random.Random(19)
+    alphabet = "[]=$!'\"{}()-+.eE0123456789 ABCXYZ_\n\t"
+    for _ in range(300):
+        text = list(GOOD)
+        for _ in range(rng.randint(1, 4)):
+            i = rng.randrange(len(text))
+            op = rng.choice(("drop", "double", "replace"))
+            if op == "drop":
+                del text[i]
+            elif op == "double":
+                text.insert(i, text[i])
+            else:
+                text[i] = rng.choice(alphabet)
+        try:
+            tir.parse("".join(text), "m.tir")
+        except InputError as err:
+            assert err.pos is not None and err.pos.file == "m.tir" and err.pos.line >= 1 and err.pos.col >= 1
