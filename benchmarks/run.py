@@ -53,7 +53,7 @@ def main(argv: list[str]) -> int:
     print("  ".join(c.rjust(w) for c, w in zip(cols, widths)))
     for t in table:
         print("  ".join(v.rjust(w) for v, w in zip(t, widths)))
-    from sra_aug.netlist.atomic import atomic_write_text
+    from sra_aug.atomic import atomic_write_text
 
     meta = {"python": platform.python_version(), "machine": platform.machine(), "cpus": os.cpu_count(),
             "OPENBLAS_NUM_THREADS": os.environ["OPENBLAS_NUM_THREADS"]}

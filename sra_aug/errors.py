@@ -1,5 +1,8 @@
 """Errors meant for people: each carries the source position it is about.
 
+:class:`SourcePos` (a plain frozen dataclass, so that importing errors loads no pydantic) is
+defined here, below every package that locates errors.
+
 Every user-facing failure is an :class:`SraError` (or a subclass); the CLI prints
 ``file:line:col: message`` to stderr and exits with :attr:`SraError.exit_code` (2 for bad input),
 never with a traceback.
@@ -12,7 +15,19 @@ COL the 1-based character of the value where the problem starts (1 for the whole
 
 from __future__ import annotations
 
-from sra_aug.netlist.position import SourcePos
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class SourcePos:
+    """A position in a source file (1-based line and column)."""
+
+    file: str
+    line: int
+    col: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.col}"
 
 
 def option_pos(option: str, col: int = 1) -> SourcePos:

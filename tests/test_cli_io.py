@@ -35,7 +35,7 @@ def work(tmp_path, monkeypatch):
     (errno.ENOSPC, "fsync"), (errno.EROFS, "mkstemp"), (errno.EACCES, "mkstemp"), (errno.EDQUOT, "replace"),
 ])
 def test_an_os_error_on_output_is_exit_2_naming_it_and_keeps_the_old_file(work, monkeypatch, code, where):
-    import sra_aug.netlist.atomic as atomic
+    import sra_aug.atomic as atomic
 
     (work / "out.xml").write_text("old")
 

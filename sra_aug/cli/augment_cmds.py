@@ -142,7 +142,7 @@ def diff(
 
     Example: sra diff examples/models/circuit_fig2.yaml augmented.yaml --format html -o diff.html
     """
-    from sra_aug.netlist.atomic import atomic_write_text
+    from sra_aug.atomic import atomic_write_text
     from sra_aug.netlist.io import load
     from sra_aug.report.diff import FORMATS, build_diff, render
 

@@ -36,7 +36,7 @@ def _plot(result, names: list[str], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sra_aug.netlist.atomic import atomic_write_bytes
+    from sra_aug.atomic import atomic_write_bytes
 
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for n in names:

@@ -32,7 +32,7 @@ def export(
     Example: sra ssp export examples/models/rc_lowpass.yaml -o rc.ssp --version 2.0
     """
     from sra_aug.errors import InputError, file_pos, option_pos
-    from sra_aug.netlist.atomic import atomic_write_bytes
+    from sra_aug.atomic import atomic_write_bytes
     from sra_aug.netlist.io import load
     from sra_aug.netlist.resolve import resolve
     from sra_aug.netlist.ssp import dumps_bytes

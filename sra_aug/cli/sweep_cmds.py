@@ -323,7 +323,7 @@ def report(
 
     Example: sra report sweep.csv --nominal examples/models/drivetrain_brake.yaml -o report.html
     """
-    from sra_aug.netlist.atomic import atomic_write_text
+    from sra_aug.atomic import atomic_write_text
 
     atomic_write_text(out, report_page(sweep_table, nominal, out))
     eprint(f"report -> {out}")

@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from sra_aug.errors import InputError, file_pos, option_pos, os_input_error
-from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
+from sra_aug.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import Netlist, SourcePos
 from sra_aug.netlist.xml_io import dump_xml, read_xml

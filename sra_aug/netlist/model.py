@@ -12,7 +12,7 @@ from typing import Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
 
-from sra_aug.netlist.position import SourcePos
+from sra_aug.errors import SourcePos
 
 FORMAT_VERSION = 1
 

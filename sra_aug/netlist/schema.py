@@ -15,7 +15,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from sra_aug.netlist.atomic import atomic_write_text
+from sra_aug.atomic import atomic_write_text
 from sra_aug.netlist.model import Netlist
 from sra_aug.netlist.xml_io import LIST_TAG, MODEL_TAGS, PORT_TAG, ROOT_TAG, ROW_TAG, field_forms
 

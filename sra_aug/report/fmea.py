@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from sra_aug.netlist.atomic import atomic_write_text
+from sra_aug.atomic import atomic_write_text
 from sra_aug.report.plots import single_fault_series
 from sra_aug.sweep.table import SweepTable, format_value
 

@@ -19,7 +19,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from sra_aug.netlist.atomic import atomic_write_bytes
+from sra_aug.atomic import atomic_write_bytes
 from sra_aug.sweep.evaluate import Row
 from sra_aug.sweep.table import SweepTable
 

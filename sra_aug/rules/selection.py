@@ -309,7 +309,7 @@ def save_selection(selection: Selection, path: str | Path) -> None:
     from ruamel.yaml import YAML
     from ruamel.yaml.comments import CommentedSeq
 
-    from sra_aug.netlist.atomic import atomic_write_text
+    from sra_aug.atomic import atomic_write_text
 
     doc = selection_document(selection)
     if "bridges" in doc:

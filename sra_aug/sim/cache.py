@@ -104,7 +104,7 @@ def load(k: str, cls) -> dict | None:
 
 def store(k: str, st) -> None:
     """Write the structure ``st`` as entry ``k`` (atomically; a failure to write is no error)."""
-    from sra_aug.netlist.atomic import atomic_write_text
+    from sra_aug.atomic import atomic_write_text
 
     d = directory()
     if d is None:

@@ -14,8 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sra_aug import expr as ex
-from sra_aug.errors import ModelStructureError
-from sra_aug.netlist.position import SourcePos
+from sra_aug.errors import ModelStructureError, SourcePos
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import cache as disk
 from sra_aug.sim import codegen, runtime

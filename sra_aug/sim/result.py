@@ -74,7 +74,7 @@ class Result:
 
     def save(self, path: str | Path) -> None:
         """Write CSV or Parquet (by suffix), atomically."""
-        from sra_aug.netlist.atomic import atomic_write_bytes
+        from sra_aug.atomic import atomic_write_bytes
 
         path = Path(path)
         if path.suffix == ".parquet":

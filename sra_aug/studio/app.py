@@ -241,7 +241,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
 
     @app.post("/model/upload", response_class=HTMLResponse)
     async def model_upload(request: Request, file: UploadFile):
-        from sra_aug.netlist.atomic import atomic_write_bytes
+        from sra_aug.atomic import atomic_write_bytes
 
         data = await file.read(MAX_UPLOAD + 1)
 
@@ -351,7 +351,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     @app.post("/augment", response_class=HTMLResponse)
     def augment_start(request: Request):
         def work():
-            from sra_aug.netlist.atomic import atomic_write_text
+            from sra_aug.atomic import atomic_write_text
             from sra_aug.netlist.io import save
             from sra_aug.netlist.resolve import resolve
             from sra_aug.report.diff import build_diff, render

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from sra_aug.errors import InputError, file_pos, os_input_error
-from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
+from sra_aug.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.model import SourcePos
 from sra_aug.sweep.evaluate import Row
 

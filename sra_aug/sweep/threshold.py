@@ -20,9 +20,8 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from sra_aug.errors import InputError, file_pos, os_input_error
-from sra_aug.netlist.atomic import atomic_write_text
-from sra_aug.netlist.position import SourcePos
+from sra_aug.atomic import atomic_write_text
+from sra_aug.errors import InputError, SourcePos, file_pos, os_input_error
 from sra_aug.sweep.evaluate import Row
 from sra_aug.sweep.plan import Axis, Scenario, value_key
 from sra_aug.sweep.table import format_value
