@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from sra_aug.library.faults.scenario import prepare
 from sra_aug.netlist.model import Netlist
+from sra_aug.scenario.prepare import prepare
 from sra_aug.sim.compile import compile_model
 from test_faults_values import faulty_rc
 
@@ -261,7 +261,7 @@ def test_seeded_noise_is_reproducible_and_has_the_declared_amplitude():
     a, b = simulate(netlist, values), simulate(netlist, values)
     c = simulate(netlist, {**values, "err1.seed": 5})
     assert np.array_equal(a["amp.y"], b["amp.y"]) and not np.array_equal(a["amp.y"], c["amp.y"])
-    from sra_aug.library.faults.values import noise_table
+    from sra_aug.library.faults.noise import noise_table
 
     rows = np.array(noise_table(4, 0.0, 1.0))
     expected = 3.0 * (2.0 + 0.25 * np.interp(a.time, rows[:, 0], rows[:, 1]))

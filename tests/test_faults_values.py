@@ -5,10 +5,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sra_aug.errors import InputError
-from sra_aug.library.faults.neutral import neutralize
-from sra_aug.library.faults.scenario import prepare
-from sra_aug.library.faults.values import carry_faults, edit_faults, horizon
+from sra_aug.netlist.fault_values import carry_faults, edit_faults
 from sra_aug.netlist.model import Netlist
+from sra_aug.netlist.resolve import resolve_experiment
+from sra_aug.scenario.neutral import neutralize
+from sra_aug.scenario.prepare import lower
 
 
 def faulty_rc() -> Netlist:
@@ -41,11 +42,26 @@ def faulty_rc() -> Netlist:
     })
 
 
+def elided(netlist: Netlist, values: dict | None = None) -> Netlist:
+    """The netlist of one run with fault ``values``: edited, then neutral faults elided."""
+    model = edit_faults(netlist, values) if values else netlist
+    return neutralize(model, resolve_experiment(model))
+
+
+def carried(netlist: Netlist):
+    return carry_faults(netlist, resolve_experiment(netlist))
+
+
+def runtime_of(netlist: Netlist, values: dict) -> dict:
+    """The runtime overrides (as written) of one scenario."""
+    return lower(netlist, values).runtime
+
+
 NOMINAL_CONNECTIONS = [["V1.p", "R1.p"], ["R1.n", "C1.p"], ["C1.n", "V1.n", "G.p"]]
 
 
 def test_all_neutral_gives_back_the_nominal_structure():
-    out = neutralize(faulty_rc())
+    out = elided(faulty_rc())
     assert out.connections == NOMINAL_CONNECTIONS
     assert [(c.name, c.type, c.params) for c in out.components] == [
         ("V1", "electrical.StepVoltage", {"V": 10, "t_start": 0.1}), ("R1", "electrical.Resistor", {"R": "1 kOhm"}),
@@ -54,14 +70,14 @@ def test_all_neutral_gives_back_the_nominal_structure():
 
 
 def test_live_faults_stay_and_neutral_ones_go():
-    out = neutralize(faulty_rc(), {"shortToGround1.intensity": 0.3, "R1.open.active": "true"})
+    out = elided(faulty_rc(), {"shortToGround1.intensity": 0.3, "R1.open.active": "true"})
     assert [f.name for f in out.faults] == ["shortToGround1", "R1.open"]
     assert out.connections == [["V1.p", "R1.p"], ["R1.n", "C1.p", "shortToGround1.p"], ["C1.n", "V1.n", "G.p"]]
     assert out.component("R1").type == "faults.electrical.Resistor"
 
 
 def test_a_fault_starting_after_the_run_is_neutral():
-    out = neutralize(faulty_rc(), {"looseContact1.intensity": 1, "looseContact1.profile": "step", "looseContact1.t_on": 2.0})
+    out = elided(faulty_rc(), {"looseContact1.intensity": 1, "looseContact1.profile": "step", "looseContact1.t_on": 2.0})
     assert "looseContact1" not in [c.name for c in out.components]
 
 
@@ -69,7 +85,7 @@ def test_carry_faults_maps_records_to_carrier_parameters():
     model = edit_faults(faulty_rc(), {"R1.R.intensity": 0.4, "R1.R.c0": 2.0, "looseContact1.intensity": 0.5,
                                       "looseContact1.profile": "ramp", "looseContact1.t_start": 0.2,
                                       "looseContact1.t_end": 0.6, "shortToGround1.scale": "2 kS"})
-    out, runtime = carry_faults(model)
+    out, runtime = carried(model)
     assert out.component("R1").params["R_function"] == "multiplicative"
     assert out.component("looseContact1").params["profile"] == "ramp"
     assert runtime["R1.R_intensity"] == 0.4 and runtime["R1.R_c0"] == 2.0 and runtime["R1.R_n"] == 1.0
@@ -80,11 +96,11 @@ def test_carry_faults_maps_records_to_carrier_parameters():
 def test_failure_rate_and_random_profiles_are_drawn_per_seed():
     values = {"shortToGround1.intensity": 1, "shortToGround1.profile": "failure_rate",
               "shortToGround1.mttf": 0.5, "shortToGround1.seed": 11}
-    _, a = prepare(faulty_rc(), values)
-    _, b = prepare(faulty_rc(), values)
-    _, c = prepare(faulty_rc(), {**values, "shortToGround1.seed": 12})
+    a = runtime_of(faulty_rc(), values)
+    b = runtime_of(faulty_rc(), values)
+    c = runtime_of(faulty_rc(), {**values, "shortToGround1.seed": 12})
     assert a["shortToGround1.t_on"] == b["shortToGround1.t_on"] != c["shortToGround1.t_on"]
-    _, r = prepare(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "random",
+    r = runtime_of(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "random",
                                  "shortToGround1.period": 0.1, "shortToGround1.duty": 0.5, "shortToGround1.seed": 1})
     rows = r["shortToGround1.schedule"]
     times = [t for _, t in rows if t < 1e30]
@@ -93,7 +109,7 @@ def test_failure_rate_and_random_profiles_are_drawn_per_seed():
 
 
 def test_prepare_keeps_component_overrides():
-    model, runtime = prepare(faulty_rc(), {"R1.R": "2k", "shortToGround1.intensity": 0.1})
+    runtime = runtime_of(faulty_rc(), {"R1.R": "2k", "shortToGround1.intensity": 0.1})
     assert runtime["R1.R"] == "2k" and runtime["shortToGround1.intensity"] == 0.1
 
 
@@ -119,12 +135,12 @@ def test_a_carrier_that_cannot_carry_the_fault_is_an_error():
     model = faulty_rc()
     model.components[1] = model.components[1].model_copy(update={"type": "electrical.Resistor"})
     with pytest.raises(InputError, match="cannot carry it .*faults.electrical.Resistor"):
-        carry_faults(edit_faults(model, {"R1.R.intensity": 0.5}))
+        carried(edit_faults(model, {"R1.R.intensity": 0.5}))
 
 
 def test_a_scale_with_the_wrong_dimension_is_an_error():
     with pytest.raises(InputError, match="scale"):
-        carry_faults(edit_faults(faulty_rc(), {"shortToGround1.scale": "3 kg"}))
+        carried(edit_faults(faulty_rc(), {"shortToGround1.scale": "3 kg"}))
 
 
 def _augmented_fig2():
@@ -152,7 +168,7 @@ def test_any_mix_of_neutral_faults_elides_to_the_nominal_structure(data):
     """Property: faults at zero, not active, or switched on only after the run leave the nominal
     structure, whatever the mix."""
     nominal, augmented = _FIG2
-    t_end = horizon(augmented)[1]
+    t_end = resolve_experiment(augmented).t_end
     values = {}
     for f in augmented.faults:
         how = data.draw(st.sampled_from(["zero", "late"]), label=f.name)
@@ -161,13 +177,13 @@ def test_any_mix_of_neutral_faults_elides_to_the_nominal_structure(data):
                 True if f.intensity is None else data.draw(st.floats(0.01, 1.0), label=f"{f.name}.i"))
             values[f"{f.name}.profile"] = "step"
             values[f"{f.name}.t_on"] = data.draw(st.floats(t_end * 1.001, t_end + 100.0), label=f"{f.name}.t_on")
-    assert _structure(neutralize(augmented, values)) == _structure(nominal)
+    assert _structure(elided(augmented, values)) == _structure(nominal)
 
 
 def test_one_live_fault_keeps_exactly_its_element():
     nominal, augmented = _FIG2
     live = next(f for f in augmented.faults if f.fault_class == "connector" and f.kind == "loose_contact")
-    out = neutralize(augmented, {f"{live.name}.intensity": 0.5})
+    out = elided(augmented, {f"{live.name}.intensity": 0.5})
     extra = {c.name for c in out.components} - {c.name for c in nominal.components}
     assert extra == {live.element} and [f.name for f in out.faults] == [live.name]
     assert len(out.connections) == len(nominal.connections) + 1
@@ -175,7 +191,7 @@ def test_one_live_fault_keeps_exactly_its_element():
 
 def test_a_signal_profile_needs_its_drive_connected():
     with pytest.raises(InputError, match=r"needs a signal connected to shortToGround1.u_fault \(e.g. \[ctl.y"):
-        carry_faults(edit_faults(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "signal",
+        carried(edit_faults(faulty_rc(), {"shortToGround1.intensity": 1, "shortToGround1.profile": "signal",
                                                "shortToGround1.signal": "ctl.y"}))
 
 
@@ -184,8 +200,7 @@ def test_fault_values_and_profile_times_do_not_change_the_structure():
     from sra_aug.sim.flatten import structure_hash
 
     def digest(values):
-        model, _ = prepare(faulty_rc(), values)
-        return structure_hash(resolve(model))
+        return structure_hash(resolve(lower(faulty_rc(), values).netlist))
 
     base = {"looseContact1.profile": "step", "R1.R.function": "exponential"}
     a = digest({**base, "looseContact1.intensity": 0.3, "looseContact1.t_on": 0.2, "R1.R.intensity": 0.1})
@@ -208,4 +223,4 @@ def test_fault_names_take_the_smallest_free_number():
 def test_a_plain_number_scale_is_stored_as_a_number_and_a_quantity_as_written():
     model = edit_faults(faulty_rc(), {"shortToGround1.scale": "250", "looseContact1.scale": "2 kOhm"})
     assert model.faults[1].scale == 250.0 and model.faults[0].scale == "2 kOhm"
-    assert carry_faults(model)[1]["looseContact1.scale"] == 2000.0
+    assert carried(model)[1]["looseContact1.scale"] == 2000.0

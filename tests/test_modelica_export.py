@@ -21,7 +21,7 @@ from sra_aug import expr as ex
 from sra_aug.cli import app
 from sra_aug.errors import InputError
 from sra_aug.library import registry
-from sra_aug.library.faults.values import edit_faults
+from sra_aug.netlist.fault_values import edit_faults
 from sra_aug.netlist.io import load
 from sra_aug.netlist.modelica.msl_map import msl_class
 from sra_aug.netlist.modelica.writer import _generate, expression, modelica_source

@@ -18,7 +18,7 @@ MODELS = Path(__file__).parents[1] / "examples" / "models"
 
 @pytest.fixture(scope="module")
 def simulate():
-    from sra_aug.sim import simulate as run
+    from sra_aug.scenario import run
 
     return lambda name: run(load(MODELS / name))
 

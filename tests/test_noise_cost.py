@@ -14,9 +14,9 @@ restart per step, a rejection storm), not this cost itself, which the definition
 import numpy as np
 import pytest
 
-from sra_aug.library.faults.scenario import prepare
+from sra_aug.scenario.prepare import prepare
 from sra_aug.errors import InputError
-from sra_aug.library.faults.values import NOISE_SAMPLES, noise_samples, noise_table
+from sra_aug.library.faults.noise import NOISE_SAMPLES, noise_samples, noise_table
 from sra_aug.netlist.model import Netlist
 from sra_aug.sim.compile import compile_model
 

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from sra_aug.netlist.io import load
-from sra_aug.sim.batch import simulate_batch, simulate_scenarios
+from sra_aug.scenario import simulate_scenarios
+from sra_aug.sim.batch import simulate_batch
 from sra_aug.sim.compile import compile_model
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples" / "models"

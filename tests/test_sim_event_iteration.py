@@ -13,12 +13,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sra_aug.library.faults.scenario import prepare
 from sra_aug.netlist.io import load
-from sra_aug.netlist.resolve import resolve
 from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import Selection
 from sra_aug.scenario import run
+from sra_aug.scenario.prepare import prepare
 from sra_aug.sim.compile import compile_model
 from sra_aug.sim.solve import VIOLATION_TOLERANCE
 
@@ -40,7 +39,7 @@ def _coupling_at_the_brake(netlist) -> str:
 def test_a_condition_keeps_one_mode_through_tearing(drivetrain):
     name = _coupling_at_the_brake(drivetrain)
     model, _ = prepare(drivetrain, {f"{name}.intensity": 1.0})
-    relations = compile_model(resolve(model)).structure.relations
+    relations = compile_model(model).structure.relations
     creep = [r for r in relations if "brake.w_eps" in r]
     # the two edges of the creep band, each once, over the brake's relative speed itself
     assert len(creep) == 2 and all("der(brake.phi_rel)" in r for r in creep)

@@ -19,7 +19,7 @@ def _profile_text(profile: dict) -> str:
 def fault_rows(netlist) -> list[dict]:
     """One plain dict per fault record, in model order (what `sra faults --json` prints); the
     scale is the one in force (the record's, else the carrier's own)."""
-    from sra_aug.library.faults.values import effective_scale
+    from sra_aug.netlist.fault_values import effective_scale
 
     rows = []
     for f in netlist.faults:
@@ -93,12 +93,13 @@ def set_cmd(
 
     Example: sra set augmented.yaml sticking1.intensity=0.4 open1.active=true -o scenario.yaml
     """
-    from sra_aug.library.faults.values import carry_faults, edit_faults
+    from sra_aug.netlist.fault_values import carry_faults, edit_faults
     from sra_aug.netlist.io import load, save
+    from sra_aug.netlist.resolve import resolve_experiment
 
     target = in_place_target(model, out, in_place, option="--out")
     model_output(target, "--out")
     edited = edit_faults(load(model), parse_assignments(assignments))
-    carry_faults(edited)  # every record must still map onto its carrier
+    carry_faults(edited, resolve_experiment(edited))  # every record must still map onto its carrier
     save(edited, target)
     eprint(f"set {len(assignments)} value(s); wrote {target}")

@@ -75,9 +75,9 @@ def validate(
     """
     netlist, resolved = _load_resolved(model, model_class)
     if netlist.faults:
-        from sra_aug.library.faults.values import carry_faults
+        from sra_aug.netlist.fault_values import carry_faults
 
-        carry_faults(netlist)  # every fault record must map onto its carrier, with valid values
+        carry_faults(netlist, resolved.experiment)  # every fault record must map onto its carrier, with valid values
     print(f"{model}: ok: {resolved.name}: {len(resolved.components)} components, {len(resolved.nodes)} nodes, "
           f"domains: {', '.join(_domains(resolved)) or 'none'}")
 

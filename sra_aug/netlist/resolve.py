@@ -461,7 +461,9 @@ def check_horizon(t_start: float, t_end: float, interval: float | None, max_step
                       f"(more than {MAX_STEPS_WARNING:.0e}): the run will be slow", HorizonWarning, stacklevel=2)
 
 
-def _experiment(netlist: Netlist) -> ResolvedExperiment:
+def resolve_experiment(netlist: Netlist) -> ResolvedExperiment:
+    """The experiment in SI, checked: the one place its times are parsed (a scenario's fault
+    profiles default to this horizon, see :mod:`sra_aug.scenario`)."""
     e = netlist.experiment
     smap = netlist.source or SourceMap("<model>")
 
@@ -486,14 +488,15 @@ def _experiment(netlist: Netlist) -> ResolvedExperiment:
     return ResolvedExperiment(t_start, t_end, e.solver, e.rtol, e.atol, max_step, interval, e.init)
 
 
-def resolve(netlist: Netlist) -> ResolvedModel:
-    """Check the netlist and return the flat, SI-valued model the compiler consumes."""
+def resolve(netlist: Netlist, experiment: ResolvedExperiment | None = None) -> ResolvedModel:
+    """Check the netlist and return the flat, SI-valued model the compiler consumes; the
+    ``experiment`` resolved already (:func:`resolve_experiment`) is taken as it is."""
     r = _Resolver()
     top_file = netlist.source.file if netlist.source is not None else "<model>"
     stack = (os.path.realpath(top_file),) if not top_file.startswith("<") else ()
     r.level(netlist, "", stack, {})
     nodes = r.check_nodes()
-    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, _experiment(netlist), places=r.comp_pos)
+    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, experiment or resolve_experiment(netlist), places=r.comp_pos)
 
 
 def resolve_component(comp, source: SourceMap | None = None, index: int = 0,

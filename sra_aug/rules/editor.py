@@ -195,6 +195,46 @@ class GraphEditor:
         before = {"type": comp.type, "params": dict(comp.params), "ports": ports, "faults": dropped}
         self._record("remove", name, before, None)
 
+    def join_through(self, name: str) -> None:
+        """Remove an element that sits in the place of a connection (a two-pin connector or
+        signal fault element) and join the nets it connected into one.
+
+        The joined net is the lowest of them, the others' ports following its own in their order,
+        so the connections the element had split come back as the netlist first wrote them."""
+        comp = self._existing(name)
+        ports = {port: self.graph.net_ports(net) for port, net in self.graph.ports(name).items()}
+        nets = self.graph._remove_component(name)
+        for net in nets[1:]:
+            for ref in self.graph.net_ports(net):
+                self.graph._leave(ref)
+                self.graph._join(ref, nets[0])
+        for net in nets:
+            self.graph._drop_net_if_empty(net)
+        dropped = self.graph._drop_faults_of(name)
+        joined = self.graph.net_ports(nets[0]) if nets and nets[0] in self.graph.nets() else []
+        self._record("join_through", name, {"type": comp.type, "params": dict(comp.params), "ports": ports,
+                                            "faults": dropped}, {"node": joined})
+
+    def restore_nominal(self, name: str, nominal_type: str) -> None:
+        """Give a fault-augmented counterpart its nominal type back, keeping only the parameters
+        the nominal type declares (the fault parameters go)."""
+        old = self._existing(name)
+        ctype = self._type(nominal_type)
+        for port in self.graph.ports(name):
+            self._check_port(ctype, port, self.graph.port(f"{name}.{port}").domain, f"{name}.{port}")
+        params = {k: v for k, v in old.params.items() if ctype.has_parameter(k)}
+        self.graph._set_component(old.model_copy(update={"type": nominal_type, "params": params}), ctype)
+        self._record("restore_nominal", name, {"type": old.type, "params": dict(old.params)},
+                     {"type": nominal_type, "params": params})
+
+    def drop_fault(self, name: str) -> None:
+        """Remove a fault record (its element, if any, stays)."""
+        if not self.graph.has_fault(name):
+            raise InputError(f"no fault named {name!r}")
+        fault = next(f for f in self.graph.faults if f.name == name)
+        self.graph._drop_fault(name)
+        self._record("drop_fault", name, fault.model_dump(mode="json", by_alias=True, exclude_defaults=True), None)
+
     def add_fault(self, fault: Fault) -> None:
         """Add a fault record (the fault is data; its element was placed by an operation above)."""
         if self.graph.has_fault(fault.name):

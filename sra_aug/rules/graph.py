@@ -338,11 +338,17 @@ class ModelGraph:
 
     def _drop_faults_of(self, element: str) -> list[str]:
         dropped = [f.name for f in self.faults if f.element == element]
-        self.faults = [f for f in self.faults if f.element != element]
+        self._keep_faults([f for f in self.faults if f.element != element])
+        return dropped
+
+    def _drop_fault(self, name: str) -> None:
+        self._keep_faults([f for f in self.faults if f.name != name])
+
+    def _keep_faults(self, faults: list[Fault]) -> None:
+        self.faults = faults
         self._fault_names = {f.name for f in self.faults}
         self._record_elements = {f.element for f in self.faults if f.fault_class != "component"}
         self._name_hint.clear()
-        return dropped
 
     def _set_component(self, comp: Component, ctype: ComponentType) -> None:
         self.g.nodes[_cnode(comp.name)].update(component=comp, ctype=ctype)

@@ -41,7 +41,7 @@ from sra_aug.library.faults.behavioural import BEHAVIOURS
 from sra_aug.library.faults.counterparts import PREFIX
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.netlist.resolved import ResolvedModel
-from sra_aug.library.faults.values import carrier_prefix
+from sra_aug.netlist.fault_values import carrier_prefix
 from sra_aug.scale.nominal import Nominal, effort_peak, peak, resistance
 
 #: friction at intensity 1 over the peak force through the node: a margin over every driving load,

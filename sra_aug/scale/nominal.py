@@ -56,13 +56,12 @@ class Nominal:
 
     @classmethod
     def simulate(cls, netlist: Netlist) -> "Nominal":
-        from sra_aug.library.faults.scenario import prepare
-        from sra_aug.netlist.resolve import resolve
+        from sra_aug.scenario.prepare import prepare
 
         full = with_all_outputs(netlist)
         result, evaluations = counted_run(full)
         model, _ = prepare(full, None)
-        return cls(result, resolve(model), evaluations)
+        return cls(result, model, evaluations)
 
     @property
     def duration(self) -> float:

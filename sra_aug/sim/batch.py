@@ -27,7 +27,7 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
-from sra_aug.sim.solve import (EVENT_ROUNDS, INIT_TOL, MAX_EVENTS, SIMULTANEOUS_ROUNDS, OverSpecified, Settings, _grid,
+from sra_aug.sim.solve import (EVENT_ROUNDS, INIT_TOL, MAX_EVENTS, SIMULTANEOUS_ROUNDS, Settings, _grid,
                                 bind_parameters, simulate_structure)
 
 #: ``mode="auto"`` integrates a chunk as a batch only for models of at most this many states and
@@ -476,35 +476,3 @@ class _Batch:
                      stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
                             "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
         return res.select(outputs) if outputs else res
-
-
-def simulate_scenarios(netlist, overrides_list: list[dict | None], *, t_end: float | None = None,
-                       outputs: list[str] | None = None, chunk: int = 256, mode: str = "auto") -> list[Result]:
-    """Results of many scenarios of one netlist (overrides as for :func:`sra_aug.scenario.run`).
-
-    Scenarios are grouped by compiled structure (neutral elision makes a fault at intensity 0 a
-    different structure than the same fault switched on) and by experiment settings; each group
-    is integrated in batches of ``chunk`` (``mode`` as for :func:`simulate_vectors`)."""
-    from sra_aug.scenario import compiled_scenario
-
-    results: list[Result | None] = [None] * len(overrides_list)
-    groups: dict[tuple, list[tuple]] = {}
-    models: dict = {}
-    for i, ov in enumerate(overrides_list):
-        compiled, params = compiled_scenario(netlist, ov, models)
-        s = compiled.settings(t_end=t_end)
-        if outputs:
-            compiled.check_outputs(outputs)
-        key = (compiled.structure.hash, tuple(sorted(vars(s).items())))
-        groups.setdefault(key, []).append((i, compiled, s, compiled.parameter_vector(params)))
-    for members in groups.values():
-        st, s = members[0][1].structure, members[0][2]
-        try:
-            runs = simulate_vectors(st, [m[3] for m in members], s, outputs, chunk, mode)
-        except OverSpecified as err:  # named with its components' positions, as a single run does
-            from sra_aug.sim.compile import located_variables
-
-            raise located_variables(err, members[0][1].model) from None
-        for (i, *_), res in zip(members, runs):
-            results[i] = res
-    return results

@@ -197,9 +197,9 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
             netlist = load(path, model_class.strip() or None)  # a Modelica source: the class to import
             resolved = resolve(netlist)
             if netlist.faults:
-                from sra_aug.library.faults.values import carry_faults
+                from sra_aug.netlist.fault_values import carry_faults
 
-                carry_faults(netlist)
+                carry_faults(netlist, resolved.experiment)
         except SraError as err:
             err.studio_source = _source_lines(path, err)
             raise
@@ -378,7 +378,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
         form = await request.form()
 
         def work():
-            from sra_aug.library.faults.values import edit_faults
+            from sra_aug.netlist.fault_values import edit_faults
             from sra_aug.netlist.io import save
 
             netlist = state.aug_netlist()

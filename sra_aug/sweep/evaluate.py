@@ -301,10 +301,10 @@ class NetlistModel:
         type that cannot carry it, ...) at each of ``values`` alone, before any scenario runs: at
         its neutral value a fault is elided, so the nominal scenario would not show it, and every
         faulted scenario would fail the same way."""
-        from sra_aug.library.faults.scenario import prepare
+        from sra_aug.scenario.prepare import lower
 
         for column, value in values.items():
-            prepare(self.netlist, {column: value})
+            lower(self.netlist, {column: value})
 
     def simulate(self, values: Mapping[str, Value]):
         """The scenario's simulation result (for signal overlays)."""
@@ -316,11 +316,9 @@ class NetlistModel:
         # the simulation stack is imported here, once, not on the first scenario: a pool forked
         # after prepare() inherits it
         import scipy.integrate  # noqa: F401
-        import sra_aug.library.faults.scenario  # noqa: F401
-        import sra_aug.sim.compile  # noqa: F401
 
         from sra_aug.analysis.requirements import compile_requirements
-        from sra_aug.scenario import run
+        from sra_aug.scenario import run  # with it the compiler
 
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
@@ -336,7 +334,7 @@ class NetlistModel:
     def prepare_batch(self) -> Callable[[list[dict[str, Value]]], list]:
         """A function from a chunk's fault values to, per scenario, its outcomes or its error."""
         from sra_aug.analysis.requirements import compile_requirements
-        from sra_aug.sim.batch import simulate_scenarios
+        from sra_aug.scenario import simulate_scenarios
 
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)

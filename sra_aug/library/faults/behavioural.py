@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 from sra_aug import expr as ex
 from sra_aug.library.faults.base import OPEN_CONDUCTANCE
-from sra_aug.library.faults.values import NOISE_INTERVAL
+from sra_aug.library.faults.noise import NOISE_INTERVAL
 from sra_aug.library.types import Parameter
 
 

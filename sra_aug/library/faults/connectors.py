@@ -2,7 +2,7 @@
 
 Two-pin elements carry the flow between the split-off port and its node. Intact, they are an
 ideal connection, which no element can be exactly, so when a two-pin fault is neutral for the
-whole run it is removed and its two nodes merged (:func:`sra_aug.library.faults.neutral.neutralize`);
+whole run it is removed and its two nodes merged (:func:`sra_aug.scenario.neutral.neutralize`);
 while a fault that switches on during the run is still inactive, the element is a small
 regularising resistance (or a stiff spring-damper in mechanics) whose effect is bounded in
 docs/faults.md. One-pin elements vanish exactly at zero: their through variable is ``a*(...)``.

@@ -10,7 +10,7 @@ import math
 
 from sra_aug import expr as ex
 from sra_aug.library.faults.base import fault_element
-from sra_aug.library.faults.values import NOISE_INTERVAL
+from sra_aug.library.faults.noise import NOISE_INTERVAL
 from sra_aug.library.types import Parameter, Port, Variable
 
 _PORTS = (Port("u", "signal", "the original signal", causality="input"),

@@ -12,7 +12,7 @@ counterpart these hold the fault functions (1)-(4) with the fault's structural c
 specific to its structural values (named in its description); a second combination gets a
 second model.
 
-Fault records are carried first (:func:`sra_aug.library.faults.values.carry_faults`): the
+Fault records are carried first (:func:`sra_aug.netlist.fault_values.carry_faults`): the
 exported model holds each fault's current value (intensity, activity, scale, profile) as
 parameter values of its carrier, so it simulates the scenario the file describes; a modifier
 (``R1(R_intensity=0.5)``) sets another value.
@@ -528,14 +528,15 @@ def _values(netlist: Netlist) -> dict[str, _Instance]:
 
 def modelica_source(netlist: Netlist) -> str:
     """The Modelica text of a netlist; its faults as they stand (see the module docstring)."""
-    from sra_aug.library.faults.values import carry_faults
-    from sra_aug.netlist.resolve import resolve
+    from sra_aug.netlist.fault_values import carry_faults
+    from sra_aug.netlist.resolve import resolve, resolve_experiment
 
     if not _IDENT.match(netlist.model):
         raise InputError(f"Modelica export: the model name {netlist.model!r} is no Modelica identifier")
-    carried, runtime = carry_faults(netlist)
+    experiment = resolve_experiment(netlist)
+    carried, runtime = carry_faults(netlist, experiment)
     carried._source = netlist.source  # subsystem files are found from the model's file
-    resolved = resolve(carried)  # checks the whole include tree first
+    resolved = resolve(carried, experiment)  # checks the whole include tree first
     values = {}
     for name, v in _values(carried).items():
         for key, value in runtime.items():  # fault values carried into their component

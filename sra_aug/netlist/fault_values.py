@@ -1,6 +1,8 @@
-"""Fault values: editing fault records, and turning them into parameters of their carriers.
+"""Fault values: editing fault records, and lowering them onto parameters of their carriers.
 
-The fault record (``netlist.faults``) is the one place where a fault's value lives. The command
+Both are operations on netlist records (the registry and the fault library say what the records
+mean): the scenario stage (:mod:`sra_aug.scenario`) lowers the records of each run, the Modelica
+writer those of the exported file. The fault record (``netlist.faults``) is the one place where a fault's value lives. The command
 line and sweeps address it as ``<fault>.<field>`` (``sticking1.intensity=0.4``,
 ``R1.R.function=exponential``, ``open1.active=true``, ``leak1.t_on=2``); :func:`edit_faults`
 checks and applies such values, and :func:`carry_faults` maps every record to parameters of the
@@ -18,15 +20,14 @@ import difflib
 import math
 from typing import Any
 
-import numpy as np
-
 from sra_aug.errors import InputError
 from sra_aug.library.faults.functions import FUNCTIONS
+from sra_aug.library.faults.noise import noise_samples, noise_table
 from sra_aug.library.faults.profiles import (
     PROFILES, onset_time, periodic_switches, random_switches, schedule_rows,
 )
-from sra_aug.library.types import Parameter
 from sra_aug.netlist.model import Fault, Netlist, SourceMap, SourcePos
+from sra_aug.netlist.resolved import ResolvedExperiment
 from sra_aug.netlist.scalars import int_from_text
 from sra_aug.units import UnitError, parse_quantity
 
@@ -176,31 +177,6 @@ def edit_faults(netlist: Netlist, values: dict[str, Any]) -> Netlist:
     return out
 
 
-def is_neutral(fault: Fault, t_start: float, t_end: float) -> bool:
-    """True when the fault has no effect at any time of the run [t_start, t_end]."""
-    if fault.intensity is not None and fault.intensity == 0.0:
-        return True
-    if fault.active is not None and not fault.active:
-        return True
-    p = fault.profile
-    try:
-        if p.type in ("step", "pulse", "intermittent", "random") and p.t_on is not None:
-            return parse_quantity(p.t_on, "s") > t_end
-        if p.type == "ramp" and p.t_start is not None:
-            return parse_quantity(p.t_start, "s") >= t_end
-    except UnitError:
-        return False
-    return False
-
-
-def horizon(netlist: Netlist) -> tuple[float, float]:
-    e = netlist.experiment
-    try:
-        return parse_quantity(e.t_start, "s"), parse_quantity(e.t_end, "s")
-    except UnitError as err:
-        raise InputError(f"experiment: {err}", _pos(netlist, ("experiment",))) from None
-
-
 def effective_scale(netlist: Netlist, fault: Fault) -> float | str | None:
     """The scale in force, as written: the record's, else its carrier's own parameter (or that
     parameter's default)."""
@@ -227,12 +203,15 @@ def carrier_prefix(fault: Fault) -> str:
     return f"{fault.kind}_"
 
 
-def carry_faults(netlist: Netlist) -> tuple[Netlist, dict[str, Any]]:
-    """Map every fault record to its carrier: (netlist with structural choices, runtime overrides)."""
+def carry_faults(netlist: Netlist, experiment: ResolvedExperiment) -> tuple[Netlist, dict[str, Any]]:
+    """Map every fault record to its carrier: (netlist with structural choices, runtime overrides).
+
+    ``experiment`` is the netlist's resolved experiment (:func:`sra_aug.netlist.resolve.resolve_experiment`):
+    profile times default to its horizon, and drawn tables cover it."""
     from sra_aug.library import registry
 
     reg = registry()
-    t_start, t_end = horizon(netlist)
+    t_start, t_end = experiment.t_start, experiment.t_end
     by_name = {c.name: c for c in netlist.components}
     components = {c.name: c.model_copy(update={"params": dict(c.params)}) for c in netlist.components}
     runtime: dict[str, Any] = {}
@@ -343,36 +322,6 @@ def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
         raise InputError(f"fault '{fault.name}': a signal profile needs a fault element (component faults "
                          f"have no drive input)", where)
     return structural, params
-
-
-#: noise samples over the run when the carrier's T_sample is 0 (its default)
-NOISE_SAMPLES = 101
-#: more samples than this per run is a typo in T_sample, not a noise model (and memory per scenario)
-NOISE_SAMPLES_MAX = 1_000_000
-#: the parameter of every noise carrier (the Noise element, a sensor's noise behaviour) that sets
-#: the noise's bandwidth: fixed samples per run would tie it to the arbitrary run length
-NOISE_INTERVAL = Parameter("T_sample", "s", 0.0,
-                           f"interval between noise samples (the noise's correlation time); 0: {NOISE_SAMPLES} "
-                           f"samples over the run", min=0.0, faultable=False)
-
-
-def noise_samples(t_sample: float, t_start: float, t_end: float) -> int:
-    """Samples of a noise table over [t_start, t_end] for a sample interval ``t_sample`` (0: the
-    default count): the run is divided evenly into the fewest intervals no longer than t_sample."""
-    if t_sample == 0.0:
-        return NOISE_SAMPLES
-    count = int(math.ceil((t_end - t_start) / t_sample - 1e-9)) + 1
-    if count > NOISE_SAMPLES_MAX:
-        raise ValueError(f"T_sample = {t_sample:g} s gives {count} noise samples over the run "
-                         f"(at most {NOISE_SAMPLES_MAX})")
-    return max(count, 2)
-
-
-def noise_table(seed: int | None, t_start: float, t_end: float, samples: int = NOISE_SAMPLES) -> list[list[float]]:
-    """Standard normal samples on an even grid over the run, drawn from the seed."""
-    rng = np.random.default_rng(seed)
-    times = np.linspace(t_start, t_end, samples)
-    return [[float(t), float(v)] for t, v in zip(times, rng.standard_normal(samples))]
 
 
 def _noise(fault: Fault, carrier, ctype, pre: str, t_start: float, t_end: float) -> list[list[float]]:

@@ -1,0 +1,160 @@
+"""One scenario's model: overrides applied, neutral faults elided, fault values lowered, resolved.
+
+The scenario stage sits between the rules and the simulator: it takes a netlist and the overrides
+of one run (``--set`` values or a sweep's scenario) and returns the :class:`ResolvedModel` to
+compile with the runtime parameters (in SI) to simulate it with. Overrides name component
+parameters (``R1.R``: a number in SI or a quantity such as ``"2 kOhm"``), start values
+(``C1.v.start``) or fault values (``sticking1.intensity``). Fault values edit the fault records;
+faults neutral for the whole run are elided (:mod:`sra_aug.scenario.neutral`); every remaining
+record is lowered onto parameters of its carrier (:func:`sra_aug.netlist.fault_values.carry_faults`).
+Real parameters and start values are runtime inputs of the compiled model, so runs that differ only
+in them share one compilation; structural parameters (booleans, choices) select equations and are
+applied to the netlist before resolving. The experiment is parsed once, and the model resolved
+once, per scenario (or once per distinct prepared model with a :class:`ScenarioCache`).
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass, field
+from typing import Any
+
+from sra_aug.errors import InputError, option_pos
+from sra_aug.netlist.expand import split_name
+from sra_aug.netlist.fault_values import carry_faults, edit_faults, split_key
+from sra_aug.netlist.model import Netlist
+from sra_aug.netlist.resolve import resolve, resolve_experiment
+from sra_aug.netlist.resolved import ResolvedExperiment, ResolvedModel
+from sra_aug.scenario.neutral import neutralize
+
+
+@dataclass(frozen=True)
+class Lowered:
+    """One scenario before resolving: the netlist to resolve (fault values applied, neutral faults
+    elided, structural values set), its experiment, and the runtime overrides as written."""
+
+    netlist: Netlist
+    experiment: ResolvedExperiment
+    runtime: dict[str, Any]
+
+
+@dataclass
+class ScenarioCache:
+    """Resolved and compiled models of many scenarios of one netlist, by prepared model:
+    scenarios that differ only in runtime values share one of each."""
+
+    resolved: dict[str, ResolvedModel] = field(default_factory=dict)
+    #: id of a resolved model of ``resolved`` -> that model and its compiled model
+    compiled: dict[int, tuple[ResolvedModel, Any]] = field(default_factory=dict)
+
+
+def lower(netlist: Netlist, overrides: dict[str, Any] | None = None) -> Lowered:
+    """The netlist of one run, ready to resolve; component overrides win over faults.
+
+    Raises the located InputError of a bad fault value, of a record its carrier cannot carry,
+    or of a bad experiment."""
+    overrides = dict(overrides or {})
+    fault_values = {k: v for k, v in overrides.items() if split_key(k, netlist) is not None}
+    rest = {k: v for k, v in overrides.items() if k not in fault_values}
+    model = edit_faults(netlist, fault_values) if fault_values else netlist
+    experiment = resolve_experiment(model)
+    model, runtime = carry_faults(neutralize(model, experiment), experiment)
+    runtime.update(rest)
+    structural, values = _split(model, runtime)
+    if structural:
+        model = _with_structural(model, structural)
+    return Lowered(model, experiment, values)
+
+
+def prepare(netlist: Netlist, overrides: dict[str, Any] | None = None,
+            cache: ScenarioCache | None = None) -> tuple[ResolvedModel, dict[str, Any]]:
+    """(resolved model, runtime parameters in SI) of one scenario: what sim compiles and runs.
+
+    ``cache`` (kept by the caller for many scenarios of one netlist) memoises resolving per
+    prepared model."""
+    low = lower(netlist, overrides)
+    # resolving reads no fault records (their values are in ``runtime`` by now)
+    key = low.netlist.model_dump_json(exclude={"faults"}) if cache is not None else None
+    resolved = cache.resolved.get(key) if cache is not None else None
+    if resolved is None:
+        resolved = resolve(low.netlist, low.experiment)
+        if cache is not None:
+            cache.resolved[key] = resolved
+    return resolved, {name: _si_value(resolved, name, raw) for name, raw in low.runtime.items()}
+
+
+def _split(netlist: Netlist, runtime: dict[str, Any]) -> tuple[dict, dict]:
+    """(structural parameter overrides, runtime overrides)."""
+    from sra_aug.library import registry
+
+    reg = registry()
+    structural, values = {}, {}
+    types = {c.name: c.type for c in netlist.components}
+    for name, raw in runtime.items():
+        comp, local = split_name(name, types)
+        tname = types.get(comp)
+        if tname is not None and tname in reg and reg[tname].has_parameter(local) and reg[tname].parameter(local).structural:
+            structural[name] = raw
+        else:
+            values[name] = raw
+    return structural, values
+
+
+def _with_structural(netlist: Netlist, structural: dict[str, Any]) -> Netlist:
+    by_comp: dict[str, dict] = {}
+    names = {c.name for c in netlist.components}
+    for name, raw in structural.items():
+        comp, local = split_name(name, names)
+        by_comp.setdefault(comp, {})[local] = raw
+    comps = [c.model_copy(update={"params": {**c.params, **by_comp[c.name]}}) if c.name in by_comp else c
+             for c in netlist.components]
+    out = netlist.model_copy(update={"components": comps})
+    out._source = netlist.source
+    return out
+
+
+def _si_value(resolved, name: str, raw: Any):
+    """SI value of an override: a parameter against its unit, a start value against its variable's."""
+    from sra_aug.netlist.resolve import resolve_value
+    from sra_aug.units import UnitError, parse_quantity
+
+    comp_name, local = split_name(name, resolved.components)
+    comp = resolved.components.get(comp_name)
+    if comp is None:
+        hint = difflib.get_close_matches(comp_name, list(resolved.components), n=1, cutoff=0.5)
+        raise InputError(f"--set {name}: no component '{comp_name}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""),
+                         option_pos("--set"))
+    at_value = option_pos("--set", len(name) + 2)
+    t = comp.type
+    if t.has_parameter(local):
+        try:
+            return resolve_value(t.parameter(local), raw)
+        except InputError as err:
+            raise InputError(f"--set {name}: {err.message}", at_value) from None
+    if local.endswith(".start"):
+        var = local[: -len(".start")]
+        unit = next((v.unit for v in t.variables if v.name == var), None)
+        if unit is None:
+            unit = _port_unit(t, var)
+        if unit is None:
+            raise InputError(f"--set {name}: component '{comp_name}' has no variable '{var}'", option_pos("--set"))
+        try:
+            return float(raw) if isinstance(raw, (int, float)) else parse_quantity(str(raw), unit)
+        except UnitError as err:
+            raise InputError(f"--set {name}: {err}", at_value) from None
+    known = [p.name for p in t.parameters] + [f"{v.name}.start" for v in t.variables]
+    hint = [k for k in known if k.lower() == local.lower()] or difflib.get_close_matches(local, known, n=1)
+    raise InputError(f"--set {name}: component '{comp_name}' ({t.name}) has no parameter '{local}'"
+                     + (f" (did you mean '{hint[0]}'?)" if hint else ""), option_pos("--set"))
+
+
+def _port_unit(t, var: str) -> str | None:
+    from sra_aug.library.domains import DOMAINS
+
+    for port in t.ports:
+        d = DOMAINS[port.domain]
+        if var == f"{port.name}.{d.across}":
+            return d.across_unit
+        if var == f"{port.name}.{d.through}":
+            return d.through_unit
+    return None

@@ -1,0 +1,75 @@
+"""Runs of scenarios: prepared (:mod:`sra_aug.scenario.prepare`), compiled (cached), simulated.
+
+:func:`run` is the single function behind ``sra simulate``, ``sra check`` and every sweep
+scenario; :func:`simulate_scenarios` integrates many scenarios of one netlist in batches
+(:mod:`sra_aug.sim.batch`), grouped by compiled structure.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from sra_aug.netlist.model import Netlist
+from sra_aug.scenario.prepare import ScenarioCache, prepare
+from sra_aug.sim.compile import compile_model
+from sra_aug.sim.result import Result
+
+
+def run(netlist: Netlist, overrides: dict[str, Any] | None = None, *, t_end: float | None = None,
+        outputs: list[str] | None = None, **settings: Any) -> Result:
+    """Simulate ``netlist`` with ``overrides``; ``settings`` are those of
+    :meth:`~sra_aug.sim.model.CompiledModel.simulate` (solver, rtol, atol, interval, init, ...).
+
+    Raises InputError for an unknown name or a bad value, SimulationError (with the partial
+    result) when the solver fails.
+    """
+    compiled, params = compiled_scenario(netlist, overrides)
+    return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
+
+
+def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None, cache: ScenarioCache | None = None):
+    """(CompiledModel, runtime parameters in SI) of one scenario: what :func:`run` simulates.
+
+    Scenarios whose compiled models share ``.structure`` can be integrated as one batch
+    (:mod:`sra_aug.sim.batch`). ``cache`` (kept by the caller for many scenarios of one netlist)
+    memoises resolving and compiling per prepared model, so that scenarios differing only in
+    runtime values skip both."""
+    resolved, params = prepare(netlist, overrides, cache)
+    if cache is None:
+        return compile_model(resolved), params
+    found = cache.compiled.get(id(resolved))
+    if found is None:
+        found = cache.compiled[id(resolved)] = (resolved, compile_model(resolved))
+    return found[1], params
+
+
+def simulate_scenarios(netlist: Netlist, overrides_list: list[dict | None], *, t_end: float | None = None,
+                       outputs: list[str] | None = None, chunk: int = 256, mode: str = "auto") -> list[Result]:
+    """Results of many scenarios of one netlist (overrides as for :func:`run`).
+
+    Scenarios are grouped by compiled structure (neutral elision makes a fault at intensity 0 a
+    different structure than the same fault switched on) and by experiment settings; each group
+    is integrated in batches of ``chunk`` (``mode`` as for :func:`~sra_aug.sim.batch.simulate_vectors`)."""
+    from sra_aug.sim.batch import simulate_vectors
+    from sra_aug.sim.compile import located_variables
+    from sra_aug.sim.solve import OverSpecified
+
+    results: list[Result | None] = [None] * len(overrides_list)
+    groups: dict[tuple, list[tuple]] = {}
+    cache = ScenarioCache()
+    for i, ov in enumerate(overrides_list):
+        compiled, params = compiled_scenario(netlist, ov, cache)
+        s = compiled.settings(t_end=t_end)
+        if outputs:
+            compiled.check_outputs(outputs)
+        key = (compiled.structure.hash, tuple(sorted(vars(s).items())))
+        groups.setdefault(key, []).append((i, compiled, s, compiled.parameter_vector(params)))
+    for members in groups.values():
+        st, s = members[0][1].structure, members[0][2]
+        try:
+            runs = simulate_vectors(st, [m[3] for m in members], s, outputs, chunk, mode)
+        except OverSpecified as err:  # named with its components' positions, as a single run does
+            raise located_variables(err, members[0][1].model) from None
+        for (i, *_), res in zip(members, runs):
+            results[i] = res
+    return results
