@@ -37,6 +37,11 @@ def option_pos(option: str, col: int = 1) -> SourcePos:
     return SourcePos(file=f"<{kind} {option}>", line=1, col=max(1, col))
 
 
+def item_col(text: str, item: str) -> int:
+    """The 1-based column of ``item`` in a comma-separated option value (1 when absent)."""
+    return text.find(item) + 1 if item in text else 1
+
+
 def file_pos(path) -> SourcePos:
     """The position of a whole file (its first character): for errors about the file itself."""
     return SourcePos(file=str(path), line=1, col=1)

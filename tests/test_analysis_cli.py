@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import sys
-import types
 
 import numpy as np
 import pytest
@@ -56,7 +54,7 @@ def fake_run(monkeypatch):
             return Result(np.linspace(0, 3, 31), {"vehicle.v": np.zeros(31)}, status="failed", message="step too small")
         return braking(float(overrides.get("decel", 6.0)), pedal=not overrides.get("nopedal", False))
 
-    monkeypatch.setitem(sys.modules, "sra_aug.scenario", types.SimpleNamespace(run=run))
+    monkeypatch.setattr("sra_aug.scenario.run", run)
     return calls
 
 

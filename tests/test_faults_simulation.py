@@ -386,7 +386,7 @@ def test_a_record_without_scale_keeps_the_elements_own_scale():
     netlist = Netlist.model_validate(data)
     r = simulate(netlist, {"shortToGround1.intensity": 1.0})
     assert r["C1.v"][-1] == pytest.approx(10.0 / 3.0, rel=1e-4)
-    from sra_aug.cli.fault_cmds import fault_rows
+    from sra_aug.netlist.fault_values import fault_rows
 
     assert {row["name"]: row["scale"] for row in fault_rows(netlist)}["shortToGround1"] == 2e-3
 

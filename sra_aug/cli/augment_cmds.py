@@ -6,8 +6,8 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, item_col, located, model_output, print_json
-from sra_aug.errors import InputError, option_pos
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, located, model_output, print_json
+from sra_aug.errors import InputError, item_col, option_pos
 
 
 def _check_items(option: str, text: str | None, check) -> None:

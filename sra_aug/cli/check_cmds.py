@@ -2,41 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import typer
 
 from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, print_json
 from sra_aug.errors import InputError, file_pos, option_pos
-
-
-def parse_settings(items: list[str]) -> dict[str, float | bool | str]:
-    """``NAME=VALUE`` pairs: numbers become floats, true/false booleans, anything else stays text
-    (a quantity such as ``0.2 kN.m`` is converted by the model's resolver against its unit)."""
-    out: dict[str, float | bool | str] = {}
-    for item in items:
-        name, sep, value = item.partition("=")
-        value_col = len(name) + 2  # where the value starts in the option's text
-        name, value = name.strip(), value.strip()
-        if not sep or not name or not value:
-            raise InputError(f"cannot read {item!r}: expected NAME=VALUE, e.g. --set brake.mu=0.16",
-                             option_pos("--set", value_col if name else 1))
-        if name in out:
-            raise InputError(f"--set {name}: given twice", option_pos("--set"))
-        if value.lower() in ("true", "false"):
-            out[name] = value.lower() == "true"
-            continue
-        try:
-            number = float(value)
-        except ValueError:
-            out[name] = value
-        else:
-            if not math.isfinite(number):
-                shown = value if len(value) <= 40 else value[:37] + "..."
-                raise InputError(f"--set {name}: the value must be finite, got {shown}", option_pos("--set", value_col))
-            out[name] = number
-    return out
 
 
 def _table(outcomes) -> str:
@@ -85,6 +56,7 @@ def check(
     from sra_aug.errors import SimulationError
     from sra_aug.netlist.io import load
     from sra_aug.scenario import run
+    from sra_aug.scenario.prepare import parse_overrides
     from sra_aug.sim.result import Result
 
     netlist = load(model, model_class)
@@ -95,7 +67,7 @@ def check(
     if not reqs:
         raise InputError("the model has no requirements (add a requirements: section or use -r FILE)", file_pos(model))
     compiled = compile_requirements(reqs, source)  # bad expressions fail before simulating
-    overrides = parse_settings(settings)
+    overrides = parse_overrides(settings)
     try:
         result = run(netlist, overrides)
     except SimulationError as err:

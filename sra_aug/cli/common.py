@@ -90,11 +90,6 @@ def model_output(path: Path, option: str = "--output") -> str:
         raise InputError(f"{path}: {err.message}", option_pos(option)) from None
 
 
-def item_col(text: str, item: str) -> int:
-    """The 1-based column of ``item`` in a comma-separated option value (1 when absent)."""
-    return text.find(item) + 1 if item in text else 1
-
-
 #: Parameters of a command that name files (or a folder) it writes; every other Path parameter
 #: of a command is one of its inputs.
 OUTPUT_PARAMS = ("out", "output", "out_dir", "plot")

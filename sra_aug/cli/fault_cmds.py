@@ -16,22 +16,6 @@ def _profile_text(profile: dict) -> str:
     return f"{kind}({fields})" if fields else kind
 
 
-def fault_rows(netlist) -> list[dict]:
-    """One plain dict per fault record, in model order (what `sra faults --json` prints); the
-    scale is the one in force (the record's, else the carrier's own)."""
-    from sra_aug.netlist.fault_values import effective_scale
-
-    rows = []
-    for f in netlist.faults:
-        rows.append({
-            "name": f.name, "class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target,
-            "element": f.element, "parameter": f.parameter, "function": f.function, "scale": effective_scale(netlist, f),
-            "intensity": f.intensity, "active": f.active,
-            "profile": f.profile.model_dump(exclude_none=True),
-        })
-    return rows
-
-
 @app.command("faults")
 @guarded
 def faults_cmd(
@@ -43,6 +27,7 @@ def faults_cmd(
 
     Example: sra faults augmented.yaml --json
     """
+    from sra_aug.netlist.fault_values import fault_rows
     from sra_aug.netlist.io import load
 
     rows = fault_rows(load(model))

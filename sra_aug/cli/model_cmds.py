@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
-
 import typer
 
 from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, in_place_target, located, model_output, print_json
@@ -25,44 +23,6 @@ def _load_resolved(model: Path, model_class: str | None = None):
     return netlist, resolve(netlist)
 
 
-def _domain_of(resolved, node) -> str:
-    comp, port = node[0]
-    return resolved.components[comp].type.port(port).domain
-
-
-def _plain(value: Any) -> Any:
-    return value.tolist() if hasattr(value, "tolist") else value
-
-
-def model_summary(resolved) -> dict[str, Any]:
-    """The resolved model as JSON-ready data: SI parameter values, nodes with their domain."""
-    return {
-        "model": resolved.name,
-        "components": [
-            {
-                "name": c.name,
-                "type": c.type.name,
-                "params": {k: _plain(v) for k, v in c.params.items()},
-                "structural": dict(c.structural),
-                "init": dict(c.init),
-            }
-            for c in resolved.components.values()
-        ],
-        "nodes": [
-            {"domain": _domain_of(resolved, node), "ports": [f"{c}.{p}" for c, p in node]} for node in resolved.nodes
-        ],
-        "outputs": list(resolved.outputs),
-        "experiment": vars(resolved.experiment),
-    }
-
-
-def _domains(resolved) -> list[str]:
-    from sra_aug.library.domains import DOMAINS
-
-    used = {d for c in resolved.components.values() for d in c.type.domains}
-    return [d for d in DOMAINS if d in used]
-
-
 @app.command()
 @guarded
 def validate(
@@ -73,13 +33,15 @@ def validate(
 
     Example: sra validate examples/models/rc_lowpass.yaml
     """
+    from sra_aug.netlist.summary import domains_of
+
     netlist, resolved = _load_resolved(model, model_class)
     if netlist.faults:
         from sra_aug.netlist.fault_values import carry_faults
 
         carry_faults(netlist, resolved.experiment)  # every fault record must map onto its carrier, with valid values
     print(f"{model}: ok: {resolved.name}: {len(resolved.components)} components, {len(resolved.nodes)} nodes, "
-          f"domains: {', '.join(_domains(resolved)) or 'none'}")
+          f"domains: {', '.join(domains_of(resolved)) or 'none'}")
 
 
 @app.command()
@@ -94,6 +56,8 @@ def show(
     Example: sra show examples/models/rc_lowpass.yaml --json
     """
     netlist, resolved = _load_resolved(model, model_class)
+    from sra_aug.netlist.summary import model_summary
+
     data = model_summary(resolved)
     if as_json:
         print_json(data)
@@ -141,32 +105,6 @@ def convert(
     eprint(f"wrote {target}")
 
 
-def type_record(t, case: dict[str, Any] | None = None) -> dict[str, Any]:
-    """A component type as JSON-ready data: the same record that `library show` prints, with the
-    equations of ``case`` (structural parameters not in it at their defaults); ``equations`` is
-    None and ``equations_unavailable`` says why where that case cannot stand alone."""
-    from sra_aug import expr as ex
-    from sra_aug.errors import SraError
-
-    try:
-        equations, why = [ex.to_str(e) for e in t.equations("", case or {})], None
-    except (ValueError, SraError) as err:
-        equations, why = None, str(err)
-
-    return {
-        "name": t.name,
-        "doc": t.doc,
-        "extends": list(t.extends),
-        "ports": [{"name": p.name, "domain": p.domain, "causality": p.causality, "required": p.required,
-                   "default": p.default, "doc": p.doc} for p in t.ports],
-        "parameters": [{"name": p.name, "unit": p.unit, "default": _plain(p.default), "min": p.min, "max": p.max,
-                        "kind": p.kind, "faultable": p.faultable, "doc": p.doc} for p in t.parameters],
-        "variables": [{"name": v.name, "unit": v.unit, "start": v.start, "doc": v.doc} for v in t.variables],
-        "equations": equations,
-        **({"equations_unavailable": why} if why else {}),
-    }
-
-
 @library_app.command("list")
 @guarded
 def library_list(
@@ -211,7 +149,7 @@ def library_show(
     Example: sra library show faults.electrical.Resistor --case R_function=exponential
     """
     from sra_aug.library import registry
-    from sra_aug.library.reference import parse_case, type_markdown
+    from sra_aug.library.reference import parse_case, type_markdown, type_record
     from sra_aug.library.types import UnknownTypeError
 
     if model is not None:

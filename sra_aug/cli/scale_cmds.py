@@ -7,8 +7,8 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import app, eprint, guarded, in_place_target, item_col, located, model_output, print_json
-from sra_aug.errors import InputError, file_pos, option_pos
+from sra_aug.cli.common import app, eprint, guarded, in_place_target, located, model_output, print_json
+from sra_aug.errors import InputError, file_pos, item_col, option_pos
 
 
 def _fmt(x) -> str:

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, item_col, located, print_json, readable_file
-from sra_aug.errors import InputError, SimulationError, file_pos, option_pos
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, located, print_json, readable_file
+from sra_aug.errors import InputError, SimulationError, file_pos, item_col, option_pos
 
 #: Image formats `--plot` writes (by suffix).
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
@@ -72,7 +72,7 @@ def simulate_cmd(
     """
     import math
 
-    from sra_aug.cli.check_cmds import parse_settings
+    from sra_aug.scenario.prepare import parse_overrides
     from sra_aug.netlist.io import load
     from sra_aug.scenario import run
     from sra_aug.sim.model import SOLVERS
@@ -85,7 +85,7 @@ def simulate_cmd(
         raise InputError(f"unknown solver {solver!r} (known: {', '.join(SOLVERS)})", option_pos("--solver"))
     if t_end is not None and not math.isfinite(t_end):
         raise InputError(f"the end time must be a finite number of seconds, got {t_end}", option_pos("--t-end"))
-    overrides = parse_settings(settings)
+    overrides = parse_overrides(settings)
     netlist = load(model, model_class)
     if t_end is not None and not t_end > netlist.experiment.t_start:
         raise InputError(f"the end time {t_end:g} s is not after the model's start time "

@@ -7,35 +7,18 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import (MODEL_CLASS, app, eprint, guarded, item_col, located, print_json, readable_file,
-                                refuse_overwrite)
-from sra_aug.errors import InputError, file_pos, option_pos
-
-
-def _load_model(path: Path, model_class: str | None = None, batch: bool = False, time_limit: float | None = None):
-    from sra_aug.netlist.io import load
-    from sra_aug.sweep.evaluate import DEFAULT_TIME_LIMIT, NetlistModel
-
-    return NetlistModel(load(path, model_class), batch=batch,
-                        time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, located, print_json, readable_file, refuse_overwrite
+from sra_aug.errors import InputError, file_pos, item_col, option_pos
 
 
 def _axes_for(model, faults: list[str], plan_file: Path | None) -> tuple[list, dict]:
-    from sra_aug.sweep.plan import Axis, load_plan_file, parse_fault_option
+    from sra_aug.sweep.plan import default_axes, load_plan_file, parse_fault_option
 
     args: dict = {}
     if plan_file is not None:
         args = load_plan_file(readable_file(plan_file))
     axes = list(args.pop("axes", [])) + [parse_fault_option(f, option_pos("--fault")) for f in faults]
-    if not axes:
-        # no faults named: every fault of the model, intensities 0..1 in steps of 0.1
-        from sra_aug.sweep.plan import parse_values
-
-        axes = [
-            Axis(name, q, (False, True) if q == "active" else parse_values("0:1:0.1", name))
-            for name, q in model.faults().items()
-        ]
-    return axes, args
+    return axes or default_axes(model.faults()), args
 
 
 class _Bar:
@@ -112,7 +95,8 @@ def sweep(
     count on stderr); 2 bad input (nothing written). A violated requirement is a result, not an
     error: it is in the table and does not change the exit status (use `sra check` for that).
     """
-    from sra_aug.sweep.execute import run_sweep
+    from sra_aug.sweep.evaluate import load_model
+    from sra_aug.sweep.execute import model_record, run_sweep
     from sra_aug.sweep.plan import MODES, check_axes, check_plan_size, make_plan, plan_size
 
     if tol <= 0:
@@ -127,7 +111,7 @@ def sweep(
         raise InputError(f"unknown sweep mode {mode!r} (known: {', '.join(MODES)})", option_pos("--mode"))
     if time_limit is not None and not time_limit > 0:
         raise InputError(f"a positive number of seconds, got {time_limit}", option_pos("--time-limit"))
-    smodel = _load_model(model, model_class, batch=bool(batch), time_limit=time_limit)
+    smodel = load_model(model, model_class, batch=bool(batch), time_limit=time_limit)
     axes, args = _axes_for(smodel, fault, plan_file)
     # what is left unlocated below is about the plan file, or else the options that make the plan
     given = file_pos(plan_file) if plan_file is not None else None
@@ -157,8 +141,7 @@ def sweep(
         from sra_aug.sweep.runner_local import LocalRunner
 
         runner = LocalRunner(workers, chunk_size=batch) if batch else LocalRunner(workers)
-    records = {f.name: {"class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target} for f in smodel.netlist.faults}
-    info = {"name": smodel.netlist.model, "path": str(model.resolve()), "faults": {a.fault: records[a.fault] for a in axes}}
+    info = model_record(smodel.netlist, model, axes)
     bar = _Bar(quiet)
     try:
         with runner, bar.progress:
@@ -192,56 +175,11 @@ def sweep(
 def _read_sweep(path: Path, output: Path | None = None, option: str = "--out"):
     """The sweep table and its manifest; ``output`` (the command's) may be none of the files the
     command reads: the table, its sidecars, the sweep's model."""
-    from sra_aug.sweep.table import read_manifest, read_table, sidecar
+    from sra_aug.sweep.table import read_sweep, sweep_inputs
 
-    table, manifest = read_table(readable_file(path)), read_manifest(path) or {}
-    model = manifest.get("model", {}).get("path")
-    inputs = [sidecar(path, "manifest.json"), sidecar(path, "thresholds.csv")] + ([Path(model)] if model else [])
-    refuse_overwrite(output, inputs, option)
+    table, manifest = read_sweep(readable_file(path))
+    refuse_overwrite(output, sweep_inputs(path, manifest), option)
     return table, manifest
-
-
-def _thresholds_of(path: Path):
-    from sra_aug.sweep.table import sidecar
-    from sra_aug.sweep.threshold import read_thresholds
-
-    p = sidecar(path, "thresholds.csv")
-    return read_thresholds(p) if p.exists() else []
-
-
-def _resimulate(sweep_table: Path, table, manifest, scenarios: str):
-    """The sweep's model re-simulated: the nominal run and the chosen scenarios' runs by id."""
-    by_id = {r.scenario: r for r in table.rows}
-    ids = [s.strip() for s in scenarios.split(",") if s.strip()]
-    unknown = [i for i in ids if i not in by_id]
-    if unknown:
-        raise InputError(f"no scenario {unknown[0]!r} in {sweep_table}", option_pos("--scenarios", item_col(scenarios, unknown[0])))
-    smodel = _load_model(_sweep_model(sweep_table, manifest, "re-simulation"))
-    if smodel.digest != manifest["model"].get("digest"):
-        raise InputError("the model has changed since the sweep was made; the plot would not show its runs",
-                         file_pos(manifest["model"]["path"]))
-    nominal = smodel.simulate({c: (False if c.endswith(".active") else 0.0) for c in table.columns})
-    runs = {i: smodel.simulate(dict(by_id[i].values)) for i in ids}
-    return smodel, nominal, runs, by_id
-
-
-def _sweep_model(sweep_table: Path, manifest: dict, purpose: str) -> Path:
-    """The path of the sweep's model, which must still be there (for ``purpose``)."""
-    from sra_aug.sweep.table import sidecar
-
-    path = manifest.get("model", {}).get("path")
-    if not path or not Path(path).is_file():
-        raise InputError(f"the sweep's model file {path!r} is not available for {purpose}",
-                         file_pos(sidecar(sweep_table, "manifest.json")))
-    return Path(path)
-
-
-def _signal_names(text: str, option: str, result) -> list[str]:
-    names = [s.strip() for s in text.split(",") if s.strip()]
-    for name in names:
-        if name not in result:
-            raise InputError(f"no signal {name!r} in the results", option_pos(option, item_col(text, name)))
-    return names
 
 
 @app.command()
@@ -273,6 +211,7 @@ def plot(
         trajectory_data,
         trajectory_figure,
     )
+    from sra_aug.sweep.rerun import resimulate, signal_names
 
     fmts = [f.strip() for f in formats.split(",") if f.strip()]
     bad = [f for f in fmts if f not in ("png", "svg")]
@@ -290,13 +229,13 @@ def plot(
     table, manifest = _read_sweep(sweep_table, out_dir, "--out-dir")
     figures = sweep_figures(table)
     if scenarios:
-        smodel, nominal, runs, by_id = _resimulate(sweep_table, table, manifest, scenarios)
+        smodel, nominal, runs, by_id = resimulate(sweep_table, table, manifest, scenarios)
         if signals:
-            names = _signal_names(signals, "--signals", nominal)
+            names = signal_names(signals, "--signals", nominal)
             units = signal_units(smodel.netlist, names)
             figures.append(("overlay", "signals against nominal", overlay_figure(nominal, runs, names, units)))
         if trajectory:
-            names = _signal_names(trajectory, "--trajectory", nominal)
+            names = signal_names(trajectory, "--trajectory", nominal)
             cones = cones_of(smodel.netlist)
             if cones is None:
                 eprint("the model has no driving.ConeCheck: the trajectory is drawn without cones")
@@ -324,43 +263,11 @@ def report(
     Example: sra report sweep.csv --nominal examples/models/drivetrain_brake.yaml -o report.html
     """
     from sra_aug.atomic import atomic_write_text
-
-    atomic_write_text(out, report_page(sweep_table, nominal, out))
-    eprint(f"report -> {out}")
-
-
-def report_page(sweep_table: Path, nominal: Path | None = None, out: Path | None = None) -> str:
-    """The `sra report` page of a sweep table: plots, thresholds, FMEA draft, table, and with
-    ``nominal`` the model diff (also served by `sra studio`); ``out``, where the page goes, may
-    be none of the files read."""
-    from sra_aug.report.fmea import fmea_lines
-    from sra_aug.report.html import html_report
-    from sra_aug.report.plots import figure_bytes, sweep_figures
+    from sra_aug.report.html import sweep_report
 
     table, manifest = _read_sweep(sweep_table, out)
-    diff_html = None
-    if nominal is not None:
-        from sra_aug.netlist.io import load
-        from sra_aug.report.diff import build_diff, draw_structures, html_fragment
-
-        nom, aug = load(nominal), load(_sweep_model(sweep_table, manifest, "the diff"))
-        changes = build_diff(nom, aug)  # refuses a nominal the sweep's model was not made from
-        before, after = draw_structures(nom, aug)
-        diff_html = (
-            f"<div style='display:flex;flex-wrap:wrap;gap:1em'><figure style='flex:1 1 500px'>{before}"
-            f"<figcaption>before</figcaption></figure><figure style='flex:1 1 500px'>{after}"
-            f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(changes)}"
-        )
-    images = [(title, figure_bytes(fig, "png")) for _stem, title, fig in sweep_figures(table)]
-    return html_report(
-        f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
-        table,
-        manifest,
-        images=images,
-        thresholds=_thresholds_of(sweep_table),
-        fmea=fmea_lines(table, manifest.get("model", {}).get("faults")),
-        diff_html=diff_html,
-    )
+    atomic_write_text(out, sweep_report(sweep_table, table, manifest, nominal))
+    eprint(f"report -> {out}")
 
 
 @app.command()

@@ -10,11 +10,40 @@ from __future__ import annotations
 import itertools
 import math
 import sys
+from typing import Any
 
 from sra_aug import expr as ex
 from sra_aug.errors import InputError, SraError
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, Registry
+
+
+def plain_value(value: Any) -> Any:
+    """A parameter value as plain JSON data (a table's array as nested lists)."""
+    return value.tolist() if hasattr(value, "tolist") else value
+
+
+def type_record(t, case: dict[str, Any] | None = None) -> dict[str, Any]:
+    """A component type as JSON-ready data: the same record that `library show` prints, with the
+    equations of ``case`` (structural parameters not in it at their defaults); ``equations`` is
+    None and ``equations_unavailable`` says why where that case cannot stand alone."""
+    try:
+        equations, why = [ex.to_str(e) for e in t.equations("", case or {})], None
+    except (ValueError, SraError) as err:
+        equations, why = None, str(err)
+
+    return {
+        "name": t.name,
+        "doc": t.doc,
+        "extends": list(t.extends),
+        "ports": [{"name": p.name, "domain": p.domain, "causality": p.causality, "required": p.required,
+                   "default": p.default, "doc": p.doc} for p in t.ports],
+        "parameters": [{"name": p.name, "unit": p.unit, "default": plain_value(p.default), "min": p.min, "max": p.max,
+                        "kind": p.kind, "faultable": p.faultable, "doc": p.doc} for p in t.parameters],
+        "variables": [{"name": v.name, "unit": v.unit, "start": v.start, "doc": v.doc} for v in t.variables],
+        "equations": equations,
+        **({"equations_unavailable": why} if why else {}),
+    }
 
 
 def _bounds(p: Parameter) -> str:

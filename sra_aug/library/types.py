@@ -302,7 +302,7 @@ class Registry:
     """All concrete component types, looked up by qualified name (``electrical.Resistor``).
 
     Beside the library types it holds the user-defined types of the models loaded so far
-    (:mod:`sra_aug.library.user_types`): found by name like any other, but not listed by
+    (:mod:`sra_aug.netlist.user_types`): found by name like any other, but not listed by
     :meth:`names`, and replaced when a model declares a type of the same name anew.
     """
 

@@ -66,7 +66,7 @@ def to_netlist(data: Any, smap: SourceMap) -> Netlist:
         raise InputError(f"{where}: {_message(err.errors(), first, path)}", pos) from None
     netlist._source = smap
     if netlist.types:  # user-defined types are checked and registered as the model is read
-        from sra_aug.library.user_types import install
+        from sra_aug.netlist.user_types import install
 
         install(netlist.types, smap.lookup)
     return netlist

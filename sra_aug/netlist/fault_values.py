@@ -194,6 +194,20 @@ def effective_scale(netlist: Netlist, fault: Fault) -> float | str | None:
     return ctype.parameter(name).default if ctype is not None and ctype.has_parameter(name) else None
 
 
+def fault_rows(netlist) -> list[dict]:
+    """One plain dict per fault record, in model order (what `sra faults --json` prints); the
+    scale is the one in force (the record's, else the carrier's own)."""
+    rows = []
+    for f in netlist.faults:
+        rows.append({
+            "name": f.name, "class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target,
+            "element": f.element, "parameter": f.parameter, "function": f.function, "scale": effective_scale(netlist, f),
+            "intensity": f.intensity, "active": f.active,
+            "profile": f.profile.model_dump(exclude_none=True),
+        })
+    return rows
+
+
 def carrier_prefix(fault: Fault) -> str:
     """Prefix of the fault's parameters on its carrier: '' for elements, 'R_' or 'open_' otherwise."""
     if fault.fault_class != "component":

@@ -229,6 +229,18 @@ def html_fragment(report: DiffReport) -> str:
     return "\n".join(parts)
 
 
+def diff_section(nominal: Netlist, augmented: Netlist) -> str:
+    """The model diff of a sweep report: both structures drawn side by side, then the changes.
+    A nominal model the augmented one was not made from is refused (by :func:`build_diff`)."""
+    changes = build_diff(nominal, augmented)
+    before, after = draw_structures(nominal, augmented)
+    return (
+        f"<div style='display:flex;flex-wrap:wrap;gap:1em'><figure style='flex:1 1 500px'>{before}"
+        f"<figcaption>before</figcaption></figure><figure style='flex:1 1 500px'>{after}"
+        f"<figcaption>after (faults in red)</figcaption></figure></div>{html_fragment(changes)}"
+    )
+
+
 _STYLE = """body{font-family:system-ui,sans-serif;margin:2em;max-width:1400px;color:#222}
 table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}
 th{background:#f0f0f0}.drawings{display:flex;flex-wrap:wrap;gap:1em}.drawings figure{margin:0;flex:1 1 600px}

@@ -10,10 +10,11 @@ from __future__ import annotations
 import base64
 from collections.abc import Sequence
 from html import escape
+from pathlib import Path
 
 from sra_aug.report.fmea import FmeaLine
 from sra_aug.sweep.table import SweepTable, format_value
-from sra_aug.sweep.threshold import Threshold
+from sra_aug.sweep.threshold import Threshold, thresholds_beside
 
 _STYLE = """
 body{font-family:system-ui,sans-serif;margin:2em;max-width:1200px;color:#222}
@@ -116,3 +117,28 @@ def html_report(
         parts.append(f"<h2>Model changes</h2><div class='diff'>{diff_html}</div>")
     parts.append("</body></html>\n")
     return "".join(parts)
+
+
+def sweep_report(sweep_table: Path, table: SweepTable, manifest: dict, nominal: Path | None = None) -> str:
+    """The `sra report` page of a sweep table (read with its manifest): plots, thresholds, FMEA
+    draft, table, and with ``nominal`` the model diff (also served by `sra studio`)."""
+    from sra_aug.report.fmea import fmea_lines
+    from sra_aug.report.plots import figure_bytes, sweep_figures
+
+    diff_html = None
+    if nominal is not None:
+        from sra_aug.netlist.io import load
+        from sra_aug.report.diff import diff_section
+        from sra_aug.sweep.rerun import sweep_model
+
+        diff_html = diff_section(load(nominal), load(sweep_model(sweep_table, manifest, "the diff")))
+    images = [(title, figure_bytes(fig, "png")) for _stem, title, fig in sweep_figures(table)]
+    return html_report(
+        f"Fault sweep of {manifest.get('model', {}).get('name', sweep_table.stem)}",
+        table,
+        manifest,
+        images=images,
+        thresholds=thresholds_beside(sweep_table),
+        fmea=fmea_lines(table, manifest.get("model", {}).get("faults")),
+        diff_html=diff_html,
+    )

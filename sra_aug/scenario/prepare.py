@@ -16,6 +16,7 @@ once, per scenario (or once per distinct prepared model with a :class:`ScenarioC
 from __future__ import annotations
 
 import difflib
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -46,6 +47,34 @@ class ScenarioCache:
     resolved: dict[str, ResolvedModel] = field(default_factory=dict)
     #: id of a resolved model of ``resolved`` -> that model and its compiled model
     compiled: dict[int, tuple[ResolvedModel, Any]] = field(default_factory=dict)
+
+
+def parse_overrides(items: list[str]) -> dict[str, float | bool | str]:
+    """``NAME=VALUE`` pairs: numbers become floats, true/false booleans, anything else stays text
+    (a quantity such as ``0.2 kN.m`` is converted by the model's resolver against its unit)."""
+    out: dict[str, float | bool | str] = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        value_col = len(name) + 2  # where the value starts in the option's text
+        name, value = name.strip(), value.strip()
+        if not sep or not name or not value:
+            raise InputError(f"cannot read {item!r}: expected NAME=VALUE, e.g. --set brake.mu=0.16",
+                             option_pos("--set", value_col if name else 1))
+        if name in out:
+            raise InputError(f"--set {name}: given twice", option_pos("--set"))
+        if value.lower() in ("true", "false"):
+            out[name] = value.lower() == "true"
+            continue
+        try:
+            number = float(value)
+        except ValueError:
+            out[name] = value
+        else:
+            if not math.isfinite(number):
+                shown = value if len(value) <= 40 else value[:37] + "..."
+                raise InputError(f"--set {name}: the value must be finite, got {shown}", option_pos("--set", value_col))
+            out[name] = number
+    return out
 
 
 def lower(netlist: Netlist, overrides: dict[str, Any] | None = None) -> Lowered:

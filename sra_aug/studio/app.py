@@ -176,7 +176,7 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
 
     # --- Model tab -------------------------------------------------------------------------------
     def _model_context() -> dict:
-        from sra_aug.cli.model_cmds import model_summary
+        from sra_aug.netlist.summary import model_summary
         from sra_aug.report.diagram import DOMAIN_COLOURS, diagram_svg
 
         ctx: dict = {"models": state.files(MODEL_SUFFIXES), "diagram": None, "summary": None,
@@ -335,10 +335,9 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
 
     # --- Augmentation tab ------------------------------------------------------------------------
     def _augment_context() -> dict:
-        from sra_aug.cli.fault_cmds import fault_rows
-        from sra_aug.report.diagram import diagram_svg
-
+        from sra_aug.netlist.fault_values import fault_rows
         from sra_aug.netlist.model import Profile
+        from sra_aug.report.diagram import diagram_svg
 
         ctx: dict = {"diagram": None, "faults": [], "scale": jobs.get("scale"),
                      "profiles": Profile.model_fields["type"].annotation.__args__}
@@ -449,14 +448,14 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
 
         def work():
             from sra_aug.analysis import compile_requirements
-            from sra_aug.cli.check_cmds import parse_settings
             from sra_aug.report.plots import overlay_figure
             from sra_aug.scenario import run as run_scenario
+            from sra_aug.scenario.prepare import parse_overrides
 
             netlist = state.aug_netlist() if state.augmented else state.nominal
             if netlist is None:
                 raise InputError("open a model first (Model tab)")
-            overrides = parse_settings(_split(settings))
+            overrides = parse_overrides(_split(settings))
             names = _split(signals) or list(netlist.outputs)
             # the model's outputs stay (its requirements read them), the chosen signals join them
             keep = list(dict.fromkeys([*netlist.outputs, *names])) if netlist.outputs else None
@@ -556,20 +555,21 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
 
     # --- Post-processing tab ---------------------------------------------------------------------
     def _post_context() -> dict:
-        from sra_aug.cli.sweep_cmds import _read_sweep, _thresholds_of
         from sra_aug.report.fmea import fmea_lines
         from sra_aug.report.plots import sweep_figures
+        from sra_aug.sweep.table import read_sweep
+        from sra_aug.sweep.threshold import thresholds_beside
 
         ctx: dict = {"tables": [t for t in state.files((".csv", ".parquet")) if _has_manifest(t)], "table": None}
         if state.table is None or not inside(state.workdir, state.table).exists():
             return ctx
         path = inside(state.workdir, state.table)
-        table, manifest = _read_sweep(path)
+        table, manifest = read_sweep(path)
         stamp = (str(path), path.stat().st_mtime_ns, path.stat().st_size)
         if state.figures[0] != stamp:  # drawn once per table version, not on every action of the tab
             state.figures = (stamp, [(title, _png(fig)) for _stem, title, fig in sweep_figures(table)])
         ctx.update(table=table, figures=state.figures[1],
-                   thresholds=_thresholds_of(path), fmea=fmea_lines(table, manifest.get("model", {}).get("faults")))
+                   thresholds=thresholds_beside(path), fmea=fmea_lines(table, manifest.get("model", {}).get("faults")))
         return ctx
 
     def _has_manifest(name: str) -> bool:
@@ -587,21 +587,22 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     @app.post("/post/runs", response_class=HTMLResponse)
     def post_runs(request: Request, scenarios: str = Form(...), signals: str = Form(""), trajectory: str = Form("")):
         def work():
-            from sra_aug.cli.sweep_cmds import _read_sweep, _resimulate, _signal_names
             from sra_aug.report.plots import (cones_of, nominal_row_of, overlay_figure, scenario_label,
                                               trajectory_data, trajectory_figure)
+            from sra_aug.sweep.rerun import resimulate, signal_names
+            from sra_aug.sweep.table import read_sweep
 
             if state.table is None:
                 raise InputError("choose a sweep table first")
             path = existing(state.workdir, state.table)
-            table, manifest = _read_sweep(path)
-            smodel, nominal, runs, by_id = _resimulate(path, table, manifest, scenarios)
+            table, manifest = read_sweep(path)
+            smodel, nominal, runs, by_id = resimulate(path, table, manifest, scenarios)
             plots = []
             if signals.strip():
                 plots.append(("signals against nominal",
-                              _png(overlay_figure(nominal, runs, _signal_names(signals, "signals", nominal)))))
+                              _png(overlay_figure(nominal, runs, signal_names(signals, "signals", nominal)))))
             if trajectory.strip():
-                names = _signal_names(trajectory, "trajectory", nominal)
+                names = signal_names(trajectory, "trajectory", nominal)
                 if not 2 <= len(names) <= 3:
                     raise InputError("trajectory: give X,Y or X,Y,YAW signals")
                 row = nominal_row_of(table)
@@ -627,10 +628,11 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
                 return Response(data, media_type="application/vnd.apache.parquet",
                                 headers={"Content-Disposition": f'attachment; filename="{file.stem}.parquet"'})
             if fmt == "report":
-                from sra_aug.cli.sweep_cmds import report_page
+                from sra_aug.report.html import sweep_report
+                from sra_aug.sweep.table import read_sweep
 
                 nominal = existing(state.workdir, state.model) if state.model else None
-                return HTMLResponse(report_page(file, nominal),
+                return HTMLResponse(sweep_report(file, *read_sweep(file), nominal),
                                     headers={"Content-Disposition": f'attachment; filename="{file.stem}_report.html"'})
             return FileResponse(file, filename=file.name)
         except SraError as err:

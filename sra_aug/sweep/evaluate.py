@@ -19,6 +19,7 @@ import threading
 from collections.abc import Callable, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
@@ -287,7 +288,7 @@ class NetlistModel:
 
         netlist = Netlist.model_validate_json(state["text"])
         if netlist.types:  # a fresh worker process registers the model's own types
-            from sra_aug.library.user_types import install
+            from sra_aug.netlist.user_types import install
 
             install(netlist.types, SourceMap("<sweep>").lookup)
         self.__init__(netlist, state["batch"], state["time_limit"])
@@ -355,3 +356,12 @@ def _outcomes(checks, result) -> list[Outcome]:
                 o.reason if o.value == -1 else "")
         for o in checks.evaluate(result)
     ]
+
+
+def load_model(path: Path, model_class: str | None = None, batch: bool = False,
+               time_limit: float | None = None) -> NetlistModel:
+    """The sweep model of a model file (``time_limit`` None: :data:`DEFAULT_TIME_LIMIT`)."""
+    from sra_aug.netlist.io import load
+
+    return NetlistModel(load(path, model_class), batch=batch,
+                        time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)

@@ -16,8 +16,9 @@ from pathlib import Path
 
 from sra_aug import __version__
 from sra_aug.errors import InputError
+from sra_aug.netlist.model import Netlist
 from sra_aug.sweep.evaluate import Row, ScenarioModel
-from sra_aug.sweep.plan import Plan, Scenario, pruned_pairs_stage, value_key
+from sra_aug.sweep.plan import Axis, Plan, Scenario, pruned_pairs_stage, value_key
 from sra_aug.sweep.table import Journal, make_table, read_manifest, read_table, sidecar, write_manifest
 from sra_aug.sweep.threshold import Threshold, search_thresholds, write_thresholds
 
@@ -158,3 +159,11 @@ def run_sweep(
         raise
     journal.remove()
     return SweepOutcome(table, final.rows, store.computed, resumed, thresholds)
+
+
+def model_record(netlist: Netlist, path: Path, axes: Sequence[Axis]) -> dict:
+    """The manifest's record of the swept model: name, file and the swept faults' records
+    (what `sra report` and `sra fmea` name them by)."""
+    records = {f.name: {"class": f.fault_class, "kind": f.kind, "domain": f.domain, "target": f.target}
+               for f in netlist.faults}
+    return {"name": netlist.model, "path": str(Path(path).resolve()), "faults": {a.fault: records[a.fault] for a in axes}}

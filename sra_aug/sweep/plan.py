@@ -366,6 +366,17 @@ def pruned_pairs_stage(plan: Plan, outcome_ok: Mapping[tuple, bool]) -> list[Sce
 # ---------------------------------------------------------------- plan files
 
 
+#: the values of every fault when a sweep names none: intensities 0..1 in steps of 0.1
+DEFAULT_INTENSITIES = "0:1:0.1"
+
+
+def default_axes(faults: Mapping[str, str]) -> list[Axis]:
+    """The plan's axes when a sweep names no fault: every fault of the model (``faults``: name ->
+    'intensity' or 'active'), both states of a discrete one, :data:`DEFAULT_INTENSITIES` else."""
+    return [Axis(name, q, (False, True) if q == "active" else parse_values(DEFAULT_INTENSITIES, name))
+            for name, q in faults.items()]
+
+
 def load_plan_file(path: str | Path) -> dict:
     """Read a YAML plan file into make_plan's arguments (``axes`` parsed, positions in errors).
 

@@ -295,3 +295,14 @@ def sorted_rows(rows: Iterable[Row]) -> list[Row]:
 
 def make_table(columns: Sequence[str], requirements: Sequence[str], rows: Iterable[Row]) -> SweepTable:
     return SweepTable(list(columns), list(requirements), sorted_rows(rows))
+
+
+def read_sweep(path: str | Path) -> tuple[SweepTable, dict]:
+    """The sweep table at ``path`` and its manifest (empty when there is none)."""
+    return read_table(path), read_manifest(path) or {}
+
+
+def sweep_inputs(path: str | Path, manifest: dict) -> list[Path]:
+    """The files that reading a sweep reads besides its table: the sidecars and the model."""
+    model = manifest.get("model", {}).get("path")
+    return [sidecar(path, "manifest.json"), sidecar(path, "thresholds.csv")] + ([Path(model)] if model else [])

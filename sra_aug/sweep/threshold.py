@@ -228,3 +228,11 @@ def _count(text: str) -> int:
     if n < 0:
         raise ValueError(text)
     return n
+
+
+def thresholds_beside(table: Path) -> list[Threshold]:
+    """The thresholds file written beside a sweep table, read; none when there is none."""
+    from sra_aug.sweep.table import sidecar
+
+    p = sidecar(table, "thresholds.csv")
+    return read_thresholds(p) if p.exists() else []

@@ -662,7 +662,7 @@ class _PendingType:
     """What modifier checks need of a user type not built yet: its declared names and units."""
 
     def __init__(self, rec: dict) -> None:
-        from sra_aug.library.user_types import partials
+        from sra_aug.netlist.user_types import partials
 
         self.rec = rec
         self.name = rec["name"]

@@ -233,7 +233,7 @@ def _fault_functions(t: ComponentType, structural: dict[str, Any]) -> dict[str, 
 
 def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
     """(MSL partial path, library partial) that ``t`` descends from, when the class map has one."""
-    from sra_aug.library.user_types import partials
+    from sra_aug.netlist.user_types import partials
     from sra_aug.netlist.modelica.classmap import PARTIALS
 
     msl_of = {lib: msl for msl, lib in PARTIALS.items()}

@@ -477,7 +477,7 @@ class _Reader:
         """Register the model's own types (the netlist checks them again with the document)."""
         from pydantic import TypeAdapter, ValidationError
 
-        from sra_aug.library.user_types import install
+        from sra_aug.netlist.user_types import install
         from sra_aug.netlist.model import UserType
 
         try:

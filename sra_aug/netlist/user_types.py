@@ -20,12 +20,12 @@ import importlib
 import pkgutil
 from collections.abc import Callable
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, SourcePos
 from sra_aug.library import equation_text as et
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, Scope, Variable, define
-from sra_aug.netlist.model import SourcePos, UserType
+from sra_aug.netlist.model import UserType
 from sra_aug.units import UnitError, dimension_of, parse_quantity
 
 Where = Callable[[tuple], SourcePos]
