@@ -127,6 +127,17 @@ def test_ideal_diode_and_switch():
     assert solve_for("electrical.Switch", "i", {**sw, "u": 0.0}) == pytest.approx(2e-6)
 
 
+@pytest.mark.parametrize("type_name,structural", [("electrical.Diode", {"ideal": True}), ("electrical.IdealDiode", None)])
+def test_ideal_diode_conducts_the_blocking_current_at_the_knee(type_name, structural):
+    """MSL's ideal diode is continuous at v = Vknee: conducting i = (v - Vknee)/Ron + Goff*Vknee
+    (Ron = 1, Goff = 0.1, Vknee = 0.6 make the Goff*Vknee term 6 % of the current at v = 1.6)."""
+    p = {"Ron": 1.0, "Goff": 0.1, "Vknee": 0.6}
+    for v, i in ((1.6, 1.0 + 0.06), (0.8, 0.2 + 0.06), (0.3, 0.03), (-2.0, -0.2)):
+        guess = {"s": v - 0.6 if v > 0.6 else v}
+        got = solve_local(type_name, {**p, "v": v, "n.v": 0.0}, structural, guess=guess)["i"]
+        assert got == pytest.approx(i, rel=1e-9), v
+
+
 @pytest.mark.parametrize("f_applied", [0.1, 0.5, 0.99, -0.7])
 def test_sticking_friction_creeps_slower_than_v_eps(f_applied):
     """Below the Coulomb force the regularised friction holds: |v_rel| <= v_eps*|f|/F_Coulomb."""

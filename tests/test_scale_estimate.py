@@ -20,6 +20,9 @@ def test_sticking_scale_exceeds_the_driving_force():
     est = _by_name(scale_model(augmented(PUSHED_MASS, ("sticking",)), check=False))["sticking1"]
     assert est.scale >= F_PUSH
     assert est.scale == pytest.approx(STICK_FACTOR * F_PUSH, rel=1e-3)
+    # the design (docs/scale.md): at intensity 0.1 the friction is half the peak load, so the
+    # flange still moves, and at intensity 1 five times it
+    assert 0.1 * est.scale == pytest.approx(0.5 * F_PUSH, rel=1e-3)
     assert est.figures["peak_speed"] == pytest.approx(F_PUSH / MASS * 1.0, rel=1e-2)  # v = F t / m at t = 1 s
 
 
