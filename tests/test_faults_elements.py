@@ -36,7 +36,11 @@ def test_one_pin_and_bridge_elements_carry_exactly_nothing_at_zero(kind):
         if port.domain != "signal":
             values[f"E.{port.name}.{d.across}"] = 3.7 if port.name == first else -1.2
             values[(f"E.{port.name}.{d.across}", 1)] = 0.8 if port.name == first else -0.3
-    values.update({"E.w": 0.4, "E.w_dot": 2.0, "E.v_rel": 1.1, "E.u_fault": 1.0})
+    values.update({"E.w": 0.4, "E.w_dot": 2.0, "E.u_fault": 1.0})
+    if d.mechanics is not None and kind.pins == 2:
+        # a mechanical bridge is the compliant partial: its through variable acts on the flanges
+        values[f"E.{d.speed_rel}"] = 1.1
+        values[f"E.{d.through}"] = solve_for(eqs, f"E.{d.through}", values, tables)
     assert solve_for(eqs, f"E.{first}.{d.through}", values, tables) == 0.0
 
 
@@ -79,8 +83,9 @@ def test_open_contact_leaves_only_its_open_circuit_conductance():
     assert solve_for(eqs, "E.p.i", values) == pytest.approx(12.0 / 1e-6)
 
 
-@pytest.mark.parametrize("domain,acr,thr", [("translational", "s", "f"), ("rotational", "phi", "tau")])
-def test_breakage_and_loose_coupling(domain, acr, thr):
+@pytest.mark.parametrize("domain,rel,vrel,thr", [("translational", "s_rel", "v_rel", "f"),
+                                                 ("rotational", "phi_rel", "w_rel", "tau")])
+def test_breakage_and_loose_coupling(domain, rel, vrel, thr):
     for name, params, factor in (("Breakage", {"active": 0.0}, 1.0),
                                  ("LooseCoupling", {"intensity": 1.0, "scale": 0.02}, 0.02),
                                  ("LooseCoupling", {"intensity": 0.0, "scale": 0.02}, 1.0),
@@ -88,13 +93,13 @@ def test_breakage_and_loose_coupling(domain, acr, thr):
                                  ("LooseCoupling", {"intensity": 0.5, "scale": 0.02}, 1 / 25.5)):
         _, eqs = residuals(f"faults.{domain}.{name}")
         values, _ = values_for(f"faults.{domain}.{name}", c_reg=1e5, d_reg=10.0, **params)
-        values.update({"E.s_rel": 1e-3, "E.v_rel": 0.2})
-        assert solve_for(eqs, "E.f", values) == pytest.approx(factor * (1e5 * 1e-3 + 10.0 * 0.2), rel=1e-12)
+        values.update({f"E.{rel}": 1e-3, f"E.{vrel}": 0.2})
+        assert solve_for(eqs, f"E.{thr}", values) == pytest.approx(factor * (1e5 * 1e-3 + 10.0 * 0.2), rel=1e-12)
     # broken: only the drag d_open*v_rel is left
     _, eqs = residuals(f"faults.{domain}.Breakage")
     values, _ = values_for(f"faults.{domain}.Breakage", c_reg=1e5, d_reg=10.0, d_open=0.5, active=1.0)
-    values.update({"E.s_rel": 1e-3, "E.v_rel": 0.2})
-    assert solve_for(eqs, "E.f", values) == pytest.approx(0.5 * 0.2, rel=1e-12)
+    values.update({f"E.{rel}": 1e-3, f"E.{vrel}": 0.2})
+    assert solve_for(eqs, f"E.{thr}", values) == pytest.approx(0.5 * 0.2, rel=1e-12)
 
 
 def test_backlash_transmits_nothing_inside_the_play_and_a_spring_force_outside():
@@ -130,7 +135,10 @@ def test_bridges_at_full_intensity_conduct_scale_times_the_difference():
     assert solve_for(eqs, "E.port_a.q", values) == pytest.approx(3e-10 * 1.5e6)
     _, eqs = residuals("faults.rotational.Coupling")
     values, _ = values_for("faults.rotational.Coupling", intensity=1.0, scale=50.0)
-    values["E.v_rel"] = 0.4
+    # flange_a turning 0.4 rad/s faster than flange_b (w_rel = der(flange_b.phi - flange_a.phi))
+    values["E.w_rel"] = -0.4
+    values["E.tau"] = solve_for(eqs, "E.tau", values)
+    assert values["E.tau"] == pytest.approx(-20.0)  # the torque on flange_b drags it forward
     assert solve_for(eqs, "E.flange_a.tau", values) == pytest.approx(20.0)
 
 

@@ -1,6 +1,6 @@
 """The laws shared by translational and rotational mechanics (library/components/mechanics.py).
 
-Each shared law is written once over a naming table; these tests check that the two tables are
+Each shared law is written once over the domain record; these tests check that the two records are
 consistent (units of derived quantities follow from the flange units) and that the rotational
 type is exactly the translational one with s/phi, f/tau, v/w renamed.
 """
@@ -25,11 +25,11 @@ def _dim_ratio(num: str, den: str) -> tuple:
     return tuple(a - b for a, b in zip(dimension_of(num), dimension_of(den)))
 
 
-@pytest.mark.parametrize("naming", [translational.NAMING, rotational.NAMING], ids=lambda n: n.domain)
+@pytest.mark.parametrize("naming", [translational.NAMING, rotational.NAMING], ids=lambda n: n.name)
 def test_derived_units_follow_from_the_flange_units(naming):
-    assert dimension_of(naming.stiffness_unit) == _dim_ratio(naming.flow_unit, naming.pos_unit)
-    assert dimension_of(naming.damping_unit) == _dim_ratio(naming.flow_unit, naming.speed_unit)
-    assert dimension_of(naming.speed_unit) == _dim_ratio(naming.pos_unit, "s")
+    assert dimension_of(naming.stiffness_unit) == _dim_ratio(naming.through_unit, naming.across_unit)
+    assert dimension_of(naming.damping_unit) == _dim_ratio(naming.through_unit, naming.rate_unit)
+    assert dimension_of(naming.rate_unit) == _dim_ratio(naming.across_unit, "s")
 
 
 def _renamed(name: str) -> str:

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sra_aug.errors import SimulationError
+from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.scale.estimate import (ACROSS_COMPONENT, CONTACTS, FOULING, GROUNDING, MECHANICAL_TWO_PIN, SIGNAL_RANGE,
                                     Estimate)
@@ -124,8 +125,9 @@ def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
                      lambda r: peak(r.signal(f"{f.element}.y") - r.signal(f"{f.element}.u")), growing=True)
     if key in MECHANICAL_TWO_PIN:
         # the element is elided in the nominal run: its nominal deflection is 0
-        return Claim(f"peak |{f.element}.s_rel| (deflection against the node's travel)",
-                     lambda r: peak(r.signal(f"{f.element}.s_rel")), growing=True)
+        rel = f"{f.element}.{DOMAINS[f.domain].rel}"
+        return Claim(f"peak |{rel}| (deflection against the node's travel)",
+                     lambda r: peak(r.signal(rel)), growing=True)
     if key in FOULING:
         return Claim(f"peak heat flow through {f.target}.port_a {settled}",
                      lambda r: _settled_peak(r, r.flow(f.target, "port_a")))

@@ -106,11 +106,11 @@ def equations(s, *, v: ex.Expr, a: ex.Expr, f: ex.Expr, f0_max: ex.Expr,
 
 
 # ----------------------------------------------------------------------------------------
-# the element types, for either domain (names and units from a mechanics.Naming)
+# the element types, for either domain (names and units from the domain record)
 
 def _table(n, kind: str) -> str:
     """The characteristic's table: mu_pos for brakes and clutches, else f_pos or tau_pos."""
-    return "mu_pos" if kind == "mu" else n.flow + "_pos"
+    return "mu_pos" if kind == "mu" else n.through + "_pos"
 
 
 def _characteristic(n, kind: str, speed: str) -> tuple[Parameter, ...]:
@@ -118,16 +118,16 @@ def _characteristic(n, kind: str, speed: str) -> tuple[Parameter, ...]:
     the sliding speed (named ``speed``)."""
     table = _table(n, kind)
     if kind == "mu":
-        chars = (Parameter("mu_pos", "", ((0.0, 0.5),), f"rows ({speed} [{n.speed_unit}] >= 0, sliding friction "
+        chars = (Parameter("mu_pos", "", ((0.0, 0.5),), f"rows ({speed} [{n.rate_unit}] >= 0, sliding friction "
                            "coefficient mu)", faultable=False, kind="table"),
                  Parameter("peak", "", 1.0, "break-away peak: mu0_max = peak*mu_pos(0)", min=1.0),
                  Parameter("cgeo", "", 1.0, "geometry constant: friction force (torque) = cgeo*mu*fn", min=0.0),
                  Parameter("fn_max", "N", 1.0, "maximum normal force (fn = fn_max*f_normalized)", min=0.0))
     else:
-        chars = (Parameter(table, "", ((0.0, 1.0),), f"rows ({speed} [{n.speed_unit}] >= 0, sliding {n.flow_word} "
-                           f"[{n.flow_unit}])", faultable=False, kind="table"),
-                 Parameter("peak", "", 1.0, f"break-away peak: {n.flow}0_max = peak*{table}(0)", min=1.0))
-    return chars + (small_speed(n.speed + "_small", n.speed_unit),)
+        chars = (Parameter(table, "", ((0.0, 1.0),), f"rows ({speed} [{n.rate_unit}] >= 0, sliding {n.mechanics.flow_word} "
+                           f"[{n.through_unit}])", faultable=False, kind="table"),
+                 Parameter("peak", "", 1.0, f"break-away peak: {n.through}0_max = peak*{table}(0)", min=1.0))
+    return chars + (small_speed(n.mechanics.speed + "_small", n.rate_unit),)
 
 
 def _law(s, n, kind: str, v: ex.Expr, a: ex.Expr, f: ex.Expr) -> list[ex.Expr]:
@@ -137,10 +137,10 @@ def _law(s, n, kind: str, v: ex.Expr, a: ex.Expr, f: ex.Expr) -> list[ex.Expr]:
         fn = s.fn
         out = [fn - s.fn_max * s.f_normalized]
         f0 = s.cgeo * fn * s.table(table, 0.0)
-        return out + equations(s, v=v, a=a, f=f, f0_max=s.peak * f0, v_small=s[n.speed + "_small"],
+        return out + equations(s, v=v, a=a, f=f, f0_max=s.peak * f0, v_small=s[n.mechanics.speed + "_small"],
                                sliding=lambda x: s.cgeo * fn * s.table(table, x),
                                free=ex.rel(">=", 0.0, fn))
-    return equations(s, v=v, a=a, f=f, f0_max=s.peak * s.table(table, 0.0), v_small=s[n.speed + "_small"],
+    return equations(s, v=v, a=a, f=f, f0_max=s.peak * s.table(table, 0.0), v_small=s[n.mechanics.speed + "_small"],
                      sliding=lambda x: s.table(table, x))
 
 
@@ -155,8 +155,8 @@ def _normal_force(kind: str):
 def rigid_friction(n, two, name: str, doc: str, kind: str) -> ComponentType:
     """Friction between two rigidly joined flanges and the fixed housing (MSL Brake,
     SupportFriction, BearingFriction with useSupport = false)."""
-    p, f, v = n.pos, n.flow, n.speed
-    acc_unit = n.pos_unit + "/s2"
+    p, f, v = n.across, n.through, n.mechanics.speed
+    acc_unit = n.across_unit + "/s2"
     ports, extra = _normal_force(kind)
 
     def eqs(s):
@@ -169,12 +169,12 @@ def rigid_friction(n, two, name: str, doc: str, kind: str) -> ComponentType:
         ] + _law(s, n, kind, s[v], s.a, s[f])
 
     return register(define(
-        n.name(name), doc, extends=(two,), ports=ports, parameters=_characteristic(n, kind, v),
-        variables=(Variable(p, n.pos_unit, f"{n.pos_word} of both flanges"),
-                   Variable(v, n.speed_unit, f"{n.speed_word} of both flanges"),
+        n.qualified(name), doc, extends=(two,), ports=ports, parameters=_characteristic(n, kind, v),
+        variables=(Variable(p, n.across_unit, f"{n.mechanics.pos_word} of both flanges"),
+                   Variable(v, n.rate_unit, f"{n.mechanics.speed_word} of both flanges"),
                    Variable("a", acc_unit, "acceleration of both flanges"),
-                   Variable(f, n.flow_unit, f"friction {n.flow_word}, against {v}")) + extra
-        + variables(n.flow_word, n.flow_unit),
+                   Variable(f, n.through_unit, f"friction {n.mechanics.flow_word}, against {v}")) + extra
+        + variables(n.mechanics.flow_word, n.through_unit),
         equations=eqs,
     ))
 
@@ -182,13 +182,13 @@ def rigid_friction(n, two, name: str, doc: str, kind: str) -> ComponentType:
 def compliant_friction(n, relative, name: str, doc: str) -> ComponentType:
     """Friction between two flanges pressed together (MSL Clutch): the compliant partial's
     through variable is the friction torque, acting against the relative speed."""
-    vrel, acc_unit = n.speed_rel, n.pos_unit + "/s2"
+    vrel, acc_unit = n.speed_rel, n.across_unit + "/s2"
     ports, extra = _normal_force("mu")
     return register(define(
-        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu", n.speed_rel),
+        n.qualified(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu", n.speed_rel),
         variables=(Variable("a_rel", acc_unit, f"relative acceleration der({vrel})"),) + extra
-        + variables(n.flow_word, n.flow_unit),
-        equations=lambda s: [s.a_rel - ex.der(s[vrel])] + _law(s, n, "mu", s[vrel], s.a_rel, s[n.flow]),
+        + variables(n.mechanics.flow_word, n.through_unit),
+        equations=lambda s: [s.a_rel - ex.der(s[vrel])] + _law(s, n, "mu", s[vrel], s.a_rel, s[n.through]),
     ))
 
 
@@ -198,17 +198,17 @@ def one_way_clutch(n, relative, name: str, doc: str) -> ComponentType:
     torque, which breaks away at peak*tau0 (at least (1 + 1e-4)*tau0, and 1e-4*mu0*cgeo*fn_max
     with the clutch open). One latch, "sliding": set on a break-away or a speed above w_small,
     reset where the element moves and accelerates backward (the freewheel catches it)."""
-    vrel, acc_unit, table = n.speed_rel, n.pos_unit + "/s2", "mu_pos"
+    vrel, acc_unit, table = n.speed_rel, n.across_unit + "/s2", "mu_pos"
     ports, extra = _normal_force("mu")
     eps0 = 1e-4  # MSL's relative hysteresis epsilon
 
     def eqs(s):
-        v, a, sa, tau = s[vrel], s.a_rel, s.sa, s[n.flow]
+        v, a, sa, tau = s[vrel], s.a_rel, s.sa, s[n.through]
         free = ex.rel(">=", 0.0, s.f_normalized)
         mu0 = s.table(table, 0.0)
         tau0 = mu0 * s.cgeo * s.fn
         tau0_max = ex.ifelse(free, eps0 * mu0 * s.cgeo * s.fn_max, ex.smax(s.peak, 1.0 + eps0) * tau0)
-        sliding = ex.latch([sa - tau0_max, v - s[n.speed + "_small"]], [[-v, -a]])
+        sliding = ex.latch([sa - tau0_max, v - s[n.mechanics.speed + "_small"]], [[-v, -a]])
         locked = ex.logical_not(sliding)
         ahead = ex.rel(">", v, 0.0)
         return [
@@ -222,9 +222,9 @@ def one_way_clutch(n, relative, name: str, doc: str) -> ComponentType:
         ]
 
     return register(define(
-        n.name(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu", n.speed_rel),
+        n.qualified(name), doc, extends=(relative,), ports=ports, parameters=_characteristic(n, "mu", n.speed_rel),
         variables=(Variable("a_rel", acc_unit, f"relative acceleration der({vrel})"),) + extra + (
-            Variable("sa", n.flow_unit, f"path parameter: the sticking {n.flow_word} while locked, 0 otherwise"),
+            Variable("sa", n.through_unit, f"path parameter: the sticking {n.mechanics.flow_word} while locked, 0 otherwise"),
             Variable("locked", "", "1 while stuck and not starting to slide, else 0"),
             Variable("stuck", "", "1 while w_rel = 0 (locked or starting to slide forward), else 0"),
             Variable("startForward", "", "1 while forward sliding starts from rest, else 0"),

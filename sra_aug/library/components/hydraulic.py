@@ -8,32 +8,15 @@ index 1 when each line element is separated from the next by a volume.
 from __future__ import annotations
 
 from sra_aug import expr as ex
+from sra_aug.library.components import partials
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
 Hydr = "hydraulic"
 
-PartialTwoPort = define(
-    "hydraulic.PartialTwoPort",
-    "Two ports with the pressure drop dp = port_a.p - port_b.p and the flow q from port_a through to port_b.",
-    ports=(Port("port_a", Hydr, "inlet"), Port("port_b", Hydr, "outlet")),
-    variables=(
-        Variable("dp", "Pa", "pressure drop port_a.p - port_b.p"),
-        Variable("q", "m3/s", "volume flow from port_a to port_b"),
-    ),
-    equations=lambda s: [
-        s.dp - (s["port_a.p"] - s["port_b.p"]),
-        s["port_a.q"] + s["port_b.q"],
-        s.q - s["port_a.q"],
-    ],
-    abstract=True,
-)
-
-PartialOnePort = define(
-    "hydraulic.PartialOnePort",
-    "One port.",
-    ports=(Port("port", Hydr, "port"),),
-    abstract=True,
-)
+PartialTwoPort = partials.two_port(DOMAINS[Hydr], "PartialTwoPort", "pressure drop", "volume flow",
+                                   ("inlet", "outlet"))
+PartialOnePort = partials.one_port(DOMAINS[Hydr], "One port.", "port")
 
 Volume = register(define(
     "hydraulic.Volume",

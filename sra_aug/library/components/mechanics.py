@@ -1,9 +1,10 @@
 """The 1-D mechanical laws that translational and rotational mechanics share, written once.
 
 Translational (s, f, v) and rotational (phi, tau, w) flanges obey the same springs, dampers,
-fixed points, effort sources and ideal sensors; only names, units and words differ. A
-:class:`Naming` table holds those, and each function here defines (and, for concrete types,
-registers) one law in the domain the table names. The domain modules call them in their own
+fixed points, effort sources and ideal sensors; only names, units and words differ. The
+domain record (:class:`sra_aug.library.domains.Domain`, with its ``mechanics`` names) holds
+those, and each function here defines (and, for concrete types, registers) one law in that
+domain. The domain modules call them in their own
 order and keep the domain-only types (Mass, Inertia, Friction, Brake, gears ...) themselves.
 Rejected: a metaclass or class hierarchy per domain (hides what is registered) and text
 templates of whole modules (no longer readable Python).
@@ -12,72 +13,37 @@ templates of whole modules (no longer readable Python).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from sra_aug import expr as ex
+from sra_aug.library.domains import Domain
 from sra_aug.library.types import ComponentType, Parameter, Port, Variable, define, register
 
 
-@dataclass(frozen=True)
-class Naming:
-    """Names, units and words of one 1-D mechanical domain."""
-
-    domain: str  # port domain and type-name prefix
-    pos: str  # across variable of a flange: s or phi
-    flow: str  # through variable of a flange: f or tau
-    speed: str  # speed name stem: v or w
-    pos_unit: str
-    flow_unit: str
-    speed_unit: str
-    stiffness_unit: str
-    damping_unit: str
-    pos_word: str  # "position" / "angle"
-    unstretched_word: str  # what s_rel0 is: "length" / "angle"
-    flow_word: str  # "force" / "torque"
-    flow_doc: str  # doc of the compliant element's through variable
-    speed_word: str  # "speed" / "angular speed"
-    adjective: str  # "" / "torsional ", before spring and damper
-    effort: str  # the amplitude parameter of a source: F / tau
-    drive_verb: str  # "pushing" / "driving"
-    drive_direction: str  # "toward +s" / "in +phi"
-
-    @property
-    def rel(self) -> str:
-        return self.pos + "_rel"
-
-    @property
-    def speed_rel(self) -> str:
-        return self.speed + "_rel"
-
-    def name(self, local: str) -> str:
-        return f"{self.domain}.{local}"
-
-
-def two_flanges(n: Naming) -> ComponentType:
+def two_flanges(n: Domain) -> ComponentType:
     """Partial with the two flanges flange_a and flange_b."""
     return define(
-        n.name("PartialTwoFlanges"),
+        n.qualified("PartialTwoFlanges"),
         "Two flanges flange_a and flange_b.",
-        ports=(Port("flange_a", n.domain, "left flange"), Port("flange_b", n.domain, "right flange")),
+        ports=(Port("flange_a", n.name, "left flange"), Port("flange_b", n.name, "right flange")),
         abstract=True,
     )
 
 
-def one_flange(n: Naming) -> ComponentType:
+def one_flange(n: Domain) -> ComponentType:
     """Partial with one flange."""
-    return define(n.name("PartialOneFlange"), "One flange.", ports=(Port("flange", n.domain, "flange"),), abstract=True)
+    return define(n.qualified("PartialOneFlange"), "One flange.", ports=(Port("flange", n.name, "flange"),), abstract=True)
 
 
-def compliant(n: Naming, two: ComponentType) -> ComponentType:
+def compliant(n: Domain, two: ComponentType) -> ComponentType:
     """Massless compliant partial: relative position and one through quantity acting on both flanges."""
-    rel, f, p = n.rel, n.flow, n.pos
+    rel, f, p = n.rel, n.through, n.across
     return define(
-        n.name("PartialCompliant"),
+        n.qualified("PartialCompliant"),
         f"Massless compliant element: {rel} = flange_b.{p} - flange_a.{p}, {f} acts on flange_b and -{f} on flange_a.",
         extends=(two,),
         variables=(
-            Variable(rel, n.pos_unit, f"relative {n.pos_word} flange_b.{p} - flange_a.{p}"),
-            Variable(f, n.flow_unit, n.flow_doc),
+            Variable(rel, n.across_unit, f"relative {n.mechanics.pos_word} flange_b.{p} - flange_a.{p}"),
+            Variable(f, n.through_unit, n.mechanics.flow_doc),
         ),
         equations=lambda s: [
             s[rel] - (s[f"flange_b.{p}"] - s[f"flange_a.{p}"]),
@@ -88,75 +54,75 @@ def compliant(n: Naming, two: ComponentType) -> ComponentType:
     )
 
 
-def compliant_with_relative_states(n: Naming, base: ComponentType) -> ComponentType:
+def compliant_with_relative_states(n: Domain, base: ComponentType) -> ComponentType:
     """Compliant partial that also has the relative speed."""
     rel, vrel = n.rel, n.speed_rel
     return define(
-        n.name("PartialCompliantWithRelativeStates"),
+        n.qualified("PartialCompliantWithRelativeStates"),
         f"Compliant element that also has the relative speed {vrel} = der({rel}).",
         extends=(base,),
-        variables=(Variable(vrel, n.speed_unit, f"relative speed der({rel})"),),
+        variables=(Variable(vrel, n.rate_unit, f"relative speed der({rel})"),),
         equations=lambda s: [s[vrel] - ex.der(s[rel])],
         abstract=True,
     )
 
 
-def _stiffness(n: Naming) -> Parameter:
+def _stiffness(n: Domain) -> Parameter:
     return Parameter("c", n.stiffness_unit, 1.0, "spring constant", min=0.0)
 
 
-def _damping(n: Naming) -> Parameter:
+def _damping(n: Domain) -> Parameter:
     return Parameter("d", n.damping_unit, 1.0, "damping constant", min=0.0)
 
 
-def _unstretched(n: Naming) -> Parameter:
-    return Parameter(n.rel + "0", n.pos_unit, 0.0, f"unstretched {n.unstretched_word}")
+def _unstretched(n: Domain) -> Parameter:
+    return Parameter(n.rel + "0", n.across_unit, 0.0, f"unstretched {n.mechanics.unstretched_word}")
 
 
-def spring(n: Naming, base: ComponentType) -> ComponentType:
+def spring(n: Domain, base: ComponentType) -> ComponentType:
     """Linear spring f = c*(rel - rel0)."""
-    f, rel, rel0 = n.flow, n.rel, n.rel + "0"
+    f, rel, rel0 = n.through, n.rel, n.rel + "0"
     return register(define(
-        n.name("Spring"),
-        f"Linear {n.adjective}spring: {f} = c*({rel} - {rel0}).",
+        n.qualified("Spring"),
+        f"Linear {n.mechanics.adjective}spring: {f} = c*({rel} - {rel0}).",
         extends=(base,),
         parameters=(_stiffness(n), _unstretched(n)),
         equations=lambda s: [s[f] - s.c * (s[rel] - s[rel0])],
     ))
 
 
-def damper(n: Naming, base: ComponentType) -> ComponentType:
+def damper(n: Domain, base: ComponentType) -> ComponentType:
     """Linear damper f = d*v_rel."""
-    f, vrel = n.flow, n.speed_rel
+    f, vrel = n.through, n.speed_rel
     return register(define(
-        n.name("Damper"),
-        f"Linear {n.adjective}damper: {f} = d*{vrel}.",
+        n.qualified("Damper"),
+        f"Linear {n.mechanics.adjective}damper: {f} = d*{vrel}.",
         extends=(base,),
         parameters=(_damping(n),),
         equations=lambda s: [s[f] - s.d * s[vrel]],
     ))
 
 
-def spring_damper(n: Naming, base: ComponentType) -> ComponentType:
+def spring_damper(n: Domain, base: ComponentType) -> ComponentType:
     """Spring and damper in parallel."""
-    f, rel, rel0, vrel = n.flow, n.rel, n.rel + "0", n.speed_rel
+    f, rel, rel0, vrel = n.through, n.rel, n.rel + "0", n.speed_rel
     return register(define(
-        n.name("SpringDamper"),
-        f"{n.adjective}spring and damper in parallel: {f} = c*({rel} - {rel0}) + d*{vrel}.".capitalize(),
+        n.qualified("SpringDamper"),
+        f"{n.mechanics.adjective}spring and damper in parallel: {f} = c*({rel} - {rel0}) + d*{vrel}.".capitalize(),
         extends=(base,),
         parameters=(_stiffness(n), _damping(n), _unstretched(n)),
         equations=lambda s: [s[f] - (s.c * (s[rel] - s[rel0]) + s.d * s[vrel])],
     ))
 
 
-def fixed(n: Naming, one: ComponentType) -> ComponentType:
+def fixed(n: Domain, one: ComponentType) -> ComponentType:
     """Flange held at a fixed position (angle)."""
-    p, p0 = n.pos, n.pos + "0"
+    p, p0 = n.across, n.across + "0"
     return register(define(
-        n.name("Fixed"),
-        f"Flange fixed at {n.pos_word} {p0}.",
+        n.qualified("Fixed"),
+        f"Flange fixed at {n.mechanics.pos_word} {p0}.",
         extends=(one,),
-        parameters=(Parameter(p0, n.pos_unit, 0.0, f"fixed {n.pos_word}"),),
+        parameters=(Parameter(p0, n.across_unit, 0.0, f"fixed {n.mechanics.pos_word}"),),
         equations=lambda s: [s[f"flange.{p}"] - s[p0]],
     ))
 
@@ -165,43 +131,43 @@ def _title(word: str) -> str:
     return word[0].upper() + word[1:]
 
 
-def effort_source(n: Naming, one: ComponentType) -> ComponentType:
+def effort_source(n: Domain, one: ComponentType) -> ComponentType:
     """Force (torque) source driven by the signal input u."""
-    f, word = n.flow, n.flow_word
+    f, word = n.through, n.mechanics.flow_word
     return register(define(
-        n.name(_title(word)),
-        f"{_title(word)} source driven by the signal input u [{n.flow_unit}], {n.drive_verb} its flange "
-        f"{n.drive_direction}: flange.{f} = -u.",
+        n.qualified(_title(word)),
+        f"{_title(word)} source driven by the signal input u [{n.through_unit}], {n.mechanics.drive_verb} its flange "
+        f"{n.mechanics.drive_direction}: flange.{f} = -u.",
         extends=(one,),
-        ports=(Port("u", "signal", f"driving {word} [{n.flow_unit}]", causality="input"),),
+        ports=(Port("u", "signal", f"driving {word} [{n.through_unit}]", causality="input"),),
         equations=lambda s: [s[f"flange.{f}"] + s.u],
         tags=("source",),
     ))
 
 
-def constant_effort(n: Naming, one: ComponentType) -> ComponentType:
+def constant_effort(n: Domain, one: ComponentType) -> ComponentType:
     """Constant force (torque) source."""
-    f, e, word = n.flow, n.effort, n.flow_word
+    f, e, word = n.through, n.mechanics.effort, n.mechanics.flow_word
     return register(define(
-        n.name("Constant" + _title(word)),
-        f"Constant {word} {e} {n.drive_verb} its flange {n.drive_direction}: flange.{f} = -{e}.",
+        n.qualified("Constant" + _title(word)),
+        f"Constant {word} {e} {n.mechanics.drive_verb} its flange {n.mechanics.drive_direction}: flange.{f} = -{e}.",
         extends=(one,),
-        parameters=(Parameter(e, n.flow_unit, 1.0, f"driving {word}"),),
+        parameters=(Parameter(e, n.through_unit, 1.0, f"driving {word}"),),
         equations=lambda s: [s[f"flange.{f}"] + s[e]],
         tags=("source",),
     ))
 
 
-def step_effort(n: Naming, one: ComponentType) -> ComponentType:
+def step_effort(n: Domain, one: ComponentType) -> ComponentType:
     """Force (torque) stepping from offset to offset + amplitude at t_start."""
-    f, e, word = n.flow, n.effort, n.flow_word
+    f, e, word = n.through, n.mechanics.effort, n.mechanics.flow_word
     return register(define(
-        n.name("Step" + _title(word)),
-        f"{_title(word)} stepping from offset to offset + {e} at t_start, {n.drive_verb} {n.drive_direction}.",
+        n.qualified("Step" + _title(word)),
+        f"{_title(word)} stepping from offset to offset + {e} at t_start, {n.mechanics.drive_verb} {n.mechanics.drive_direction}.",
         extends=(one,),
         parameters=(
-            Parameter(e, n.flow_unit, 1.0, "height of the step"),
-            Parameter("offset", n.flow_unit, 0.0, f"{word} before the step"),
+            Parameter(e, n.through_unit, 1.0, "height of the step"),
+            Parameter("offset", n.through_unit, 0.0, f"{word} before the step"),
             Parameter("t_start", "s", 0.0, "time of the step", faultable=False),
         ),
         equations=lambda s: [s[f"flange.{f}"] + s.offset + ex.ifelse(ex.rel(">=", s.time, s.t_start), s[e], 0.0)],
@@ -209,40 +175,40 @@ def step_effort(n: Naming, one: ComponentType) -> ComponentType:
     ))
 
 
-def position_sensor(n: Naming, one: ComponentType) -> ComponentType:
+def position_sensor(n: Domain, one: ComponentType) -> ComponentType:
     """Ideal position (angle) sensor."""
-    p, f = n.pos, n.flow
+    p, f = n.across, n.through
     return register(define(
-        n.name(_title(n.pos_word) + "Sensor"),
-        f"Ideal {n.pos_word} sensor: y = flange.{p}, no {n.flow_word}.",
+        n.qualified(_title(n.mechanics.pos_word) + "Sensor"),
+        f"Ideal {n.mechanics.pos_word} sensor: y = flange.{p}, no {n.mechanics.flow_word}.",
         extends=(one,),
-        ports=(Port("y", "signal", f"{n.pos_word} [{n.pos_unit}]", causality="output"),),
+        ports=(Port("y", "signal", f"{n.mechanics.pos_word} [{n.across_unit}]", causality="output"),),
         equations=lambda s: [s[f"flange.{f}"], s.y - s[f"flange.{p}"]],
         tags=("sensor",),
     ))
 
 
-def speed_sensor(n: Naming, one: ComponentType) -> ComponentType:
+def speed_sensor(n: Domain, one: ComponentType) -> ComponentType:
     """Ideal speed sensor."""
-    p, f = n.pos, n.flow
+    p, f = n.across, n.through
     return register(define(
-        n.name("SpeedSensor"),
-        f"Ideal speed sensor: y = der(flange.{p}), no {n.flow_word}.",
+        n.qualified("SpeedSensor"),
+        f"Ideal speed sensor: y = der(flange.{p}), no {n.mechanics.flow_word}.",
         extends=(one,),
-        ports=(Port("y", "signal", f"{n.speed_word} [{n.speed_unit}]", causality="output"),),
+        ports=(Port("y", "signal", f"{n.mechanics.speed_word} [{n.rate_unit}]", causality="output"),),
         equations=lambda s: [s[f"flange.{f}"], s.y - ex.der(s[f"flange.{p}"])],
         tags=("sensor",),
     ))
 
 
-def effort_sensor(n: Naming, two: ComponentType) -> ComponentType:
+def effort_sensor(n: Domain, two: ComponentType) -> ComponentType:
     """Ideal force (torque) sensor between two flanges, rigid and massless."""
-    p, f, word = n.pos, n.flow, n.flow_word
+    p, f, word = n.across, n.through, n.mechanics.flow_word
     return register(define(
-        n.name(_title(word) + "Sensor"),
+        n.qualified(_title(word) + "Sensor"),
         f"Ideal {word} sensor between two flanges: y = flange_a.{f}, rigid and massless.",
         extends=(two,),
-        ports=(Port("y", "signal", f"{word} from flange_a to flange_b [{n.flow_unit}]", causality="output"),),
+        ports=(Port("y", "signal", f"{word} from flange_a to flange_b [{n.through_unit}]", causality="output"),),
         equations=lambda s: [
             s[f"flange_a.{p}"] - s[f"flange_b.{p}"],
             s[f"flange_a.{f}"] + s[f"flange_b.{f}"],
@@ -258,10 +224,10 @@ def effort_sensor(n: Naming, two: ComponentType) -> ComponentType:
 _BESSEL_AF, _BESSEL_BF = 1.3617, 0.6180  # MSL's s and s*s coefficients of the critical Bessel filter
 
 
-def _motion_vars(n: Naming, dummy: str) -> tuple[Variable, ...]:
-    return (Variable(n.pos, n.pos_unit, f"{n.pos_word} of the flange"),
-            Variable(n.speed, n.speed_unit, f"{n.speed_word} of the flange{dummy}"),
-            Variable("a", n.pos_unit + "/s2", f"acceleration of the flange{dummy}"))
+def _motion_vars(n: Domain, dummy: str) -> tuple[Variable, ...]:
+    return (Variable(n.across, n.across_unit, f"{n.mechanics.pos_word} of the flange"),
+            Variable(n.mechanics.speed, n.rate_unit, f"{n.mechanics.speed_word} of the flange{dummy}"),
+            Variable("a", n.across_unit + "/s2", f"acceleration of the flange{dummy}"))
 
 
 def _filter_params() -> tuple[Parameter, ...]:
@@ -271,9 +237,9 @@ def _filter_params() -> tuple[Parameter, ...]:
                       min_inclusive=False, faultable=False))
 
 
-def position_source(n: Naming, one: ComponentType) -> ComponentType:
+def position_source(n: Domain, one: ComponentType) -> ComponentType:
     """Flange moved to a reference position, exactly or through MSL's 2nd-order Bessel filter."""
-    p, v, ref = n.pos, n.speed, n.pos + "_ref"
+    p, v, ref = n.across, n.mechanics.speed, n.across + "_ref"
 
     def eqs(s):
         out = [s[f"flange.{p}"] - s[p]]
@@ -284,20 +250,20 @@ def position_source(n: Naming, one: ComponentType) -> ComponentType:
                       s.a - ((s[ref] - s[p]) * w - _BESSEL_AF * s[v]) * (w / _BESSEL_BF)]
 
     return register(define(
-        n.name("Position"),
-        f"Flange moved to the reference {n.pos_word} {ref} [{n.pos_unit}]: exact ({p} = {ref}, {v} and a are "
+        n.qualified("Position"),
+        f"Flange moved to the reference {n.mechanics.pos_word} {ref} [{n.across_unit}]: exact ({p} = {ref}, {v} and a are "
         f"dummies 0) or filtered by MSL's critical Bessel filter a = (({ref} - {p})*w_crit - 1.3617*{v})*"
         f"w_crit/0.6180, w_crit = 2*pi*f_crit. The filter starts at the start values of {p} and {v} (MSL starts "
         f"it at {ref}(0)).",
-        extends=(one,), ports=(Port(ref, "signal", f"reference {n.pos_word} [{n.pos_unit}]", causality="input"),),
+        extends=(one,), ports=(Port(ref, "signal", f"reference {n.mechanics.pos_word} [{n.across_unit}]", causality="input"),),
         parameters=_filter_params(), variables=_motion_vars(n, " (exact: dummy 0)"), equations=eqs,
         tags=("source",),
     ))
 
 
-def speed_source(n: Naming, one: ComponentType) -> ComponentType:
+def speed_source(n: Domain, one: ComponentType) -> ComponentType:
     """Flange moved at a reference speed, exactly or through a first-order filter."""
-    p, v, ref = n.pos, n.speed, n.speed + "_ref"
+    p, v, ref = n.across, n.mechanics.speed, n.mechanics.speed + "_ref"
 
     def eqs(s):
         out = [s[f"flange.{p}"] - s[p], s[v] - ex.der(s[p])]
@@ -306,56 +272,56 @@ def speed_source(n: Naming, one: ComponentType) -> ComponentType:
         return out + [s.a - ex.der(s[v]), s.a - (s[ref] - s[v]) * (2.0 * math.pi * s.f_crit)]
 
     return register(define(
-        n.name("Speed"),
-        f"Flange moved at the reference {n.speed_word} {ref} [{n.speed_unit}]: exact ({v} = {ref}, a is a "
+        n.qualified("Speed"),
+        f"Flange moved at the reference {n.mechanics.speed_word} {ref} [{n.rate_unit}]: exact ({v} = {ref}, a is a "
         f"dummy 0) or filtered, a = ({ref} - {v})*2*pi*f_crit. The filter starts at the start value of {v} "
         f"(MSL starts it at {ref}(0)).",
-        extends=(one,), ports=(Port(ref, "signal", f"reference {n.speed_word} [{n.speed_unit}]", causality="input"),),
+        extends=(one,), ports=(Port(ref, "signal", f"reference {n.mechanics.speed_word} [{n.rate_unit}]", causality="input"),),
         parameters=_filter_params(), variables=_motion_vars(n, ""), equations=eqs, tags=("source",),
     ))
 
 
-def accelerate_source(n: Naming, one: ComponentType) -> ComponentType:
+def accelerate_source(n: Domain, one: ComponentType) -> ComponentType:
     """Flange moved with a reference acceleration."""
-    p, v = n.pos, n.speed
+    p, v = n.across, n.mechanics.speed
     return register(define(
-        n.name("Accelerate"),
-        f"Flange moved with the reference acceleration a_ref [{n.pos_unit}/s2]: {v} = der({p}), a = der({v}) = "
+        n.qualified("Accelerate"),
+        f"Flange moved with the reference acceleration a_ref [{n.across_unit}/s2]: {v} = der({p}), a = der({v}) = "
         f"a_ref; {p} and {v} start at their start values.",
-        extends=(one,), ports=(Port("a_ref", "signal", f"acceleration [{n.pos_unit}/s2]", causality="input"),),
+        extends=(one,), ports=(Port("a_ref", "signal", f"acceleration [{n.across_unit}/s2]", causality="input"),),
         variables=_motion_vars(n, ""),
         equations=lambda s: [s[f"flange.{p}"] - s[p], s[v] - ex.der(s[p]), s.a - ex.der(s[v]), s.a - s.a_ref],
         tags=("source",),
     ))
 
 
-def move_source(n: Naming, one: ComponentType) -> ComponentType:
+def move_source(n: Domain, one: ComponentType) -> ComponentType:
     """Flange moved by a position, speed and acceleration signal (MSL Move, u[3] as u1, u2, u3)."""
-    p, v = n.pos, n.speed
+    p, v = n.across, n.mechanics.speed
     return register(define(
-        n.name("Move"),
-        f"Flange moved to the {n.pos_word} u1 [{n.pos_unit}] exactly; u2 and u3 are its {n.speed_word} and "
+        n.qualified("Move"),
+        f"Flange moved to the {n.mechanics.pos_word} u1 [{n.across_unit}] exactly; u2 and u3 are its {n.mechanics.speed_word} and "
         f"acceleration (MSL's u[2], u[3], which MSL uses as the derivatives of u[1]; here u1 is differentiated "
         f"where the model needs it, so the three must agree), reported as {v} and a.",
         extends=(one,),
-        ports=(Port("u1", "signal", f"{n.pos_word} [{n.pos_unit}]", causality="input"),
-               Port("u2", "signal", f"{n.speed_word} [{n.speed_unit}]", causality="input"),
-               Port("u3", "signal", f"acceleration [{n.pos_unit}/s2]", causality="input")),
+        ports=(Port("u1", "signal", f"{n.mechanics.pos_word} [{n.across_unit}]", causality="input"),
+               Port("u2", "signal", f"{n.mechanics.speed_word} [{n.rate_unit}]", causality="input"),
+               Port("u3", "signal", f"acceleration [{n.across_unit}/s2]", causality="input")),
         variables=_motion_vars(n, " as given by the signals"),
         equations=lambda s: [s[f"flange.{p}"] - s[p], s[p] - s.u1, s[v] - s.u2, s.a - s.u3],
         tags=("source",),
     ))
 
 
-def quadratic_effort(n: Naming, one: ComponentType) -> ComponentType:
+def quadratic_effort(n: Domain, one: ComponentType) -> ComponentType:
     """Force (torque) growing with the square of the speed (MSL QuadraticSpeedDependentForce/Torque).
 
     On the flange both are flange.f = -f_nominal*shape; MSL's own variable differs in sign
     between the domains (translational f = flange.f, rotational tau = -flange.tau), kept here."""
-    p, f, v, word = n.pos, n.flow, n.speed, n.flow_word
+    p, f, v, word = n.across, n.through, n.mechanics.speed, n.mechanics.flow_word
     nominal, vn = f"{f}_nominal", f"{v}_nominal"
     direction = _title(word) + "Direction"
-    sign = 1.0 if n.domain == "translational" else -1.0  # MSL: f = flange.f, tau = -flange.tau
+    sign = 1.0 if n.name == "translational" else -1.0  # MSL: f = flange.f, tau = -flange.tau
 
     def eqs(s):
         x = s[v] / s[vn]
@@ -365,17 +331,17 @@ def quadratic_effort(n: Naming, one: ComponentType) -> ComponentType:
 
     var_doc = f"flange.{f}" if sign > 0 else f"-flange.{f}, the {word} accelerating the flange"
     return register(define(
-        n.name(f"QuadraticSpeedDependent{_title(word)}"),
-        f"{_title(word)} quadratic in the {n.speed_word}: flange.{f} = -{nominal}*({v}/{vn})^2 ({direction} = "
+        n.qualified(f"QuadraticSpeedDependent{_title(word)}"),
+        f"{_title(word)} quadratic in the {n.mechanics.speed_word}: flange.{f} = -{nominal}*({v}/{vn})^2 ({direction} = "
         f"true: the same direction for both directions of motion) or -{nominal}*({v}/{vn})*|{v}/{vn}| (false: "
         f"it turns with the motion); a negative {nominal} is a load for positive motion.",
         extends=(one,),
-        parameters=(Parameter(nominal, n.flow_unit, 1.0, f"nominal {word} (negative: a load for positive motion)"),
+        parameters=(Parameter(nominal, n.through_unit, 1.0, f"nominal {word} (negative: a load for positive motion)"),
                     Parameter(direction, "", True, f"same direction of the {word} in both directions of motion",
                               kind="bool", faultable=False),
-                    Parameter(vn, n.speed_unit, 1.0, f"nominal {n.speed_word}", min=0.0, min_inclusive=False)),
-        variables=(Variable(f, n.flow_unit, f"{word} of the source as MSL defines it ({var_doc})"),
-                   Variable(v, n.speed_unit, f"{n.speed_word} of the flange")),
+                    Parameter(vn, n.rate_unit, 1.0, f"nominal {n.mechanics.speed_word}", min=0.0, min_inclusive=False)),
+        variables=(Variable(f, n.through_unit, f"{word} of the source as MSL defines it ({var_doc})"),
+                   Variable(v, n.rate_unit, f"{n.mechanics.speed_word} of the flange")),
         equations=eqs, tags=("source",),
     ))
 
@@ -383,17 +349,17 @@ def quadratic_effort(n: Naming, one: ComponentType) -> ComponentType:
 # ----------------------------------------------------------------------------------------
 # sensors with MSL's output names
 
-def multi_sensor(n: Naming, two: ComponentType) -> ComponentType:
+def multi_sensor(n: Domain, two: ComponentType) -> ComponentType:
     """Ideal sensor of power, through quantity and speed between two rigidly joined flanges."""
-    p, f, v = n.pos, n.flow, n.speed
+    p, f, v = n.across, n.through, n.mechanics.speed
     return register(define(
-        n.name("MultiSensor"),
+        n.qualified("MultiSensor"),
         f"Ideal sensor between two rigidly joined flanges: {f} = flange_a.{f}, {v} = der(flange_a.{p}), "
         f"power = {f}*{v}; massless.",
         extends=(two,),
         ports=(Port("power", "signal", "power into flange_a [W]", causality="output"),
-               Port(f, "signal", f"{n.flow_word} in flange_a [{n.flow_unit}]", causality="output"),
-               Port(v, "signal", f"{n.speed_word} of the flanges [{n.speed_unit}]", causality="output")),
+               Port(f, "signal", f"{n.mechanics.flow_word} in flange_a [{n.through_unit}]", causality="output"),
+               Port(v, "signal", f"{n.mechanics.speed_word} of the flanges [{n.rate_unit}]", causality="output")),
         equations=lambda s: [
             s[f"flange_a.{p}"] - s[f"flange_b.{p}"],
             s[f"flange_a.{f}"] + s[f"flange_b.{f}"],
@@ -405,37 +371,37 @@ def multi_sensor(n: Naming, two: ComponentType) -> ComponentType:
     ))
 
 
-def acc_sensor(n: Naming, one: ComponentType) -> ComponentType:
+def acc_sensor(n: Domain, one: ComponentType) -> ComponentType:
     """Ideal absolute acceleration sensor."""
-    p, f, v = n.pos, n.flow, n.speed
+    p, f, v = n.across, n.through, n.mechanics.speed
     return register(define(
-        n.name("AccSensor"),
-        f"Ideal acceleration sensor: y = der(der(flange.{p})) (MSL's output a), no {n.flow_word}.",
+        n.qualified("AccSensor"),
+        f"Ideal acceleration sensor: y = der(der(flange.{p})) (MSL's output a), no {n.mechanics.flow_word}.",
         extends=(one,),
-        ports=(Port("y", "signal", f"acceleration [{n.pos_unit}/s2]", causality="output"),),
-        variables=(Variable(v, n.speed_unit, f"{n.speed_word} of the flange"),),
+        ports=(Port("y", "signal", f"acceleration [{n.across_unit}/s2]", causality="output"),),
+        variables=(Variable(v, n.rate_unit, f"{n.mechanics.speed_word} of the flange"),),
         equations=lambda s: [s[f"flange.{f}"], s[v] - ex.der(s[f"flange.{p}"]), s.y - ex.der(s[v])],
         tags=("sensor",),
     ))
 
 
-def rel_sensor(n: Naming, two: ComponentType, speed: bool) -> ComponentType:
+def rel_sensor(n: Domain, two: ComponentType, speed: bool) -> ComponentType:
     """Ideal relative position (angle) or speed sensor between two flanges."""
-    p, f, rel, vrel = n.pos, n.flow, n.rel, n.speed_rel
-    word = n.speed_word if speed else n.pos_word
-    name = "RelSpeedSensor" if speed else f"Rel{_title(n.pos_word)}Sensor"
+    p, f, rel, vrel = n.across, n.through, n.rel, n.speed_rel
+    word = n.mechanics.speed_word if speed else n.mechanics.pos_word
+    name = "RelSpeedSensor" if speed else f"Rel{_title(n.mechanics.pos_word)}Sensor"
 
     def eqs(s):
         out = [s[f"flange_a.{f}"], s[f"flange_b.{f}"], s[rel] - (s[f"flange_b.{p}"] - s[f"flange_a.{p}"])]
         return out + [s.y - (ex.der(s[rel]) if speed else s[rel])]
 
     return register(define(
-        n.name(name),
+        n.qualified(name),
         f"Ideal relative {word} sensor: y = " + (f"der({rel})" if speed else rel) + f" (MSL's output "
-        f"{vrel if speed else rel}), {rel} = flange_b.{p} - flange_a.{p}, no {n.flow_word}.",
+        f"{vrel if speed else rel}), {rel} = flange_b.{p} - flange_a.{p}, no {n.mechanics.flow_word}.",
         extends=(two,),
-        ports=(Port("y", "signal", f"relative {word} [{n.speed_unit if speed else n.pos_unit}]",
+        ports=(Port("y", "signal", f"relative {word} [{n.rate_unit if speed else n.across_unit}]",
                     causality="output"),),
-        variables=(Variable(rel, n.pos_unit, f"relative {n.pos_word} flange_b.{p} - flange_a.{p}"),),
+        variables=(Variable(rel, n.across_unit, f"relative {n.mechanics.pos_word} flange_b.{p} - flange_a.{p}"),),
         equations=eqs, tags=("sensor",),
     ))

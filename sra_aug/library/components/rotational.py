@@ -10,15 +10,10 @@ from sra_aug import expr as ex
 from sra_aug.library.components import coulomb
 from sra_aug.library.components import mechanics as mech
 from sra_aug.library.components.friction import saturated
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
-NAMING = mech.Naming(
-    domain="rotational", pos="phi", flow="tau", speed="w",
-    pos_unit="rad", flow_unit="N.m", speed_unit="rad/s", stiffness_unit="N.m/rad", damping_unit="N.m.s/rad",
-    pos_word="angle", unstretched_word="angle", flow_word="torque",
-    flow_doc="torque through the element", speed_word="angular speed",
-    adjective="torsional ", effort="tau", drive_verb="driving", drive_direction="in +phi",
-)
+NAMING = DOMAINS["rotational"]  # names, units and words of the shared mechanical laws
 
 PartialTwoFlanges = mech.two_flanges(NAMING)
 PartialCompliant = mech.compliant(NAMING, PartialTwoFlanges)

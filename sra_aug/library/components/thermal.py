@@ -7,32 +7,15 @@ port.Q_flow = -Q_flow.
 from __future__ import annotations
 
 from sra_aug import expr as ex
+from sra_aug.library.components import partials
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
 Heat = "thermal"
 
-PartialElement1D = define(
-    "thermal.PartialElement1D",
-    "Two ports with dT = port_a.T - port_b.T and the heat flow Q_flow from port_a through to port_b.",
-    ports=(Port("port_a", Heat, "port a"), Port("port_b", Heat, "port b")),
-    variables=(
-        Variable("dT", "K", "temperature difference port_a.T - port_b.T"),
-        Variable("Q_flow", "W", "heat flow from port_a to port_b"),
-    ),
-    equations=lambda s: [
-        s.dT - (s["port_a.T"] - s["port_b.T"]),
-        s["port_a.Q_flow"] + s["port_b.Q_flow"],
-        s.Q_flow - s["port_a.Q_flow"],
-    ],
-    abstract=True,
-)
-
-PartialOnePort = define(
-    "thermal.PartialOnePort",
-    "One heat port.",
-    ports=(Port("port", Heat, "heat port"),),
-    abstract=True,
-)
+PartialElement1D = partials.two_port(DOMAINS[Heat], "PartialElement1D", "temperature difference", "heat flow",
+                                     ("port a", "port b"))
+PartialOnePort = partials.one_port(DOMAINS[Heat], "One heat port.", "heat port")
 
 HeatCapacitor = register(define(
     "thermal.HeatCapacitor",

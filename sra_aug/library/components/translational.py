@@ -11,15 +11,10 @@ from sra_aug import expr as ex
 from sra_aug.library.components import coulomb
 from sra_aug.library.components import mechanics as mech
 from sra_aug.library.components.friction import saturated
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import Parameter, Variable, define, register
 
-NAMING = mech.Naming(
-    domain="translational", pos="s", flow="f", speed="v",
-    pos_unit="m", flow_unit="N", speed_unit="m/s", stiffness_unit="N/m", damping_unit="N.s/m",
-    pos_word="position", unstretched_word="length", flow_word="force",
-    flow_doc="force through the element (pulls the flanges together for f > 0)", speed_word="speed",
-    adjective="", effort="F", drive_verb="pushing", drive_direction="toward +s",
-)
+NAMING = DOMAINS["translational"]  # names, units and words of the shared mechanical laws
 
 PartialTwoFlanges = mech.two_flanges(NAMING)
 

@@ -7,6 +7,7 @@ vanish or become the intact behaviour at ``a == 0``.
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable, Iterable
 
 from sra_aug import expr as ex
@@ -16,15 +17,6 @@ from sra_aug.library.faults.profiles import effective_level, profile_parameters,
 from sra_aug.library.types import ComponentType, Parameter, Port, Scope, Variable, define, register
 
 #: The optional input that drives a fault with a `signal` profile.
-#: Conductance an opened element keeps, per domain (unit, value): an insulation path of 1 GOhm.
-#: With none, a branch whose flow is a state (an inductor's current, a pipe's inertance flow)
-#: cannot be opened: the open law would force that state to zero, a singular system.
-OPEN_CONDUCTANCE = {
-    "electrical": ("S", 1e-9),
-    "hydraulic": ("m3/(s.Pa)", 1e-16),
-    "thermal": ("W/K", 1e-9),
-}
-
 DRIVE_PORT = Port("u_fault", "signal", "drives the fault when its profile is 'signal' (clamped to [0, 1])",
                   causality="input", default=1.0)
 
@@ -43,6 +35,11 @@ def level(s: Scope, discrete: bool) -> ex.Expr:
     prof = shape(s.param("profile"), lambda n: s[n], s.time, signal=s.u_fault, table=s.table,
                  switches=s.param("switches"))
     return effective_level(raw, discrete, prof)
+
+
+def domain_partial(domain: str, local: str) -> ComponentType:
+    """The partial ``<domain>.<local>`` of the domain's component module, for a fault element to extend."""
+    return getattr(importlib.import_module(f"sra_aug.library.components.{domain}"), local)
 
 
 def across(s: Scope, port: str, domain: str) -> ex.Expr:
@@ -68,10 +65,12 @@ def fault_element(
     parameters: Iterable[Parameter] = (),
     variables: Iterable[Variable] = (),
     pins: int = 0,
+    extends: Iterable[ComponentType] = (),
 ) -> ComponentType:
     """Define and register a fault element ``faults.<domain>.<Type>`` and its catalogue kind.
 
-    ``scale`` is (unit, default, meaning); ``law(s, a)`` returns the residuals.
+    ``scale`` is (unit, default, meaning); ``law(s, a)`` returns the residuals beside those of
+    the partials in ``extends`` (the domain's compliant partial for a mechanical element).
     """
     unit, default, meaning = scale
     params = (
@@ -84,6 +83,7 @@ def fault_element(
     t = register(define(
         name,
         doc,
+        extends=tuple(extends),
         ports=(*ports, DRIVE_PORT),
         parameters=params,
         variables=tuple(variables),

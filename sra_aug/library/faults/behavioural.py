@@ -22,7 +22,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from sra_aug import expr as ex
-from sra_aug.library.faults.base import OPEN_CONDUCTANCE
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.faults.values import NOISE_INTERVAL
 from sra_aug.library.types import Parameter
 
@@ -53,7 +53,7 @@ BEHAVIOURS: tuple[Behaviour, ...] = (
     Behaviour("open", "flow", "electrical", True, _RESISTIVE,
               "open circuit: only the insulation conductance G_open conducts while active", ("", 1.0, "unused"),
               lambda s, i, a, get: (1 - a) * i + a * get("G_open") * s.v,
-              parameters=(Parameter("G_open", OPEN_CONDUCTANCE["electrical"][0], OPEN_CONDUCTANCE["electrical"][1],
+              parameters=(Parameter("G_open", DOMAINS["electrical"].conductance_unit, DOMAINS["electrical"].insulation,
                                     "conductance left while open (keeps an opened inductive branch regular)",
                                     min=0.0, min_inclusive=False, faultable=False),)),
     Behaviour("short", "flow", "electrical", True, _RESISTIVE,

@@ -249,6 +249,14 @@ def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
     return None
 
 
+def _start_modifiers(t: ComponentType, partial: ComponentType) -> str:
+    """The modification of the extends clause for inherited variables whose start the type fixes
+    (a fault element's relative position starting undeflected): ``(s_rel(start=0, fixed=true))``."""
+    mods = [f"{v.name}(start={number(v.start)}, fixed=true)" for v in t.variables
+            if v.given and v.name in {p.name for p in partial.variables if not p.given}]
+    return f"({', '.join(mods)})" if mods else ""
+
+
 def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Generated:
     """The model of one type with these structural values.
 
@@ -278,7 +286,7 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
     doc = t.doc + (f" [structural: {choices}]" if choices else "")
     lines = [f"  model {name} {_quote(doc)}"]
     if found is not None:
-        lines.append(f"    extends {found[0]};")
+        lines.append(f"    extends {found[0]}{_start_modifiers(t, found[1])};")
     lines += [_port_decl(p) for p in t.ports if p.name not in inherited]
     for p in t.parameters:
         if p.structural or p.name in inherited or p.name not in used:
