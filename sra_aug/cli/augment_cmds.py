@@ -6,8 +6,8 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, item_col, located, model_output, print_json
-from sra_aug.errors import InputError, option_pos
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, located, model_output, print_json
+from sra_aug.errors import InputError, item_col, option_pos
 
 
 def _check_items(option: str, text: str | None, check) -> None:
@@ -142,7 +142,7 @@ def diff(
 
     Example: sra diff examples/models/circuit_fig2.yaml augmented.yaml --format html -o diff.html
     """
-    from sra_aug.netlist.atomic import atomic_write_text
+    from sra_aug.atomic import atomic_write_text
     from sra_aug.netlist.io import load
     from sra_aug.report.diff import FORMATS, build_diff, render
 

@@ -12,7 +12,7 @@ counterpart these hold the fault functions (1)-(4) with the fault's structural c
 specific to its structural values (named in its description); a second combination gets a
 second model.
 
-Fault records are carried first (:func:`sra_aug.library.faults.values.carry_faults`): the
+Fault records are carried first (:func:`sra_aug.netlist.fault_values.carry_faults`): the
 exported model holds each fault's current value (intensity, activity, scale, profile) as
 parameter values of its carrier, so it simulates the scenario the file describes; a modifier
 (``R1(R_intensity=0.5)``) sets another value.
@@ -233,7 +233,7 @@ def _fault_functions(t: ComponentType, structural: dict[str, Any]) -> dict[str, 
 
 def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
     """(MSL partial path, library partial) that ``t`` descends from, when the class map has one."""
-    from sra_aug.library.user_types import partials
+    from sra_aug.netlist.user_types import partials
     from sra_aug.netlist.modelica.classmap import PARTIALS
 
     msl_of = {lib: msl for msl, lib in PARTIALS.items()}
@@ -247,6 +247,14 @@ def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
         if base is not None:
             todo += list(base.extends)
     return None
+
+
+def _start_modifiers(t: ComponentType, partial: ComponentType) -> str:
+    """The modification of the extends clause for inherited variables whose start the type fixes
+    (a fault element's relative position starting undeflected): ``(s_rel(start=0, fixed=true))``."""
+    mods = [f"{v.name}(start={number(v.start)}, fixed=true)" for v in t.variables
+            if v.given and v.name in {p.name for p in partial.variables if not p.given}]
+    return f"({', '.join(mods)})" if mods else ""
 
 
 def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Generated:
@@ -278,7 +286,7 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
     doc = t.doc + (f" [structural: {choices}]" if choices else "")
     lines = [f"  model {name} {_quote(doc)}"]
     if found is not None:
-        lines.append(f"    extends {found[0]};")
+        lines.append(f"    extends {found[0]}{_start_modifiers(t, found[1])};")
     lines += [_port_decl(p) for p in t.ports if p.name not in inherited]
     for p in t.parameters:
         if p.structural or p.name in inherited or p.name not in used:
@@ -528,14 +536,15 @@ def _values(netlist: Netlist) -> dict[str, _Instance]:
 
 def modelica_source(netlist: Netlist) -> str:
     """The Modelica text of a netlist; its faults as they stand (see the module docstring)."""
-    from sra_aug.library.faults.values import carry_faults
-    from sra_aug.netlist.resolve import resolve
+    from sra_aug.netlist.fault_values import carry_faults
+    from sra_aug.netlist.resolve import resolve, resolve_experiment
 
     if not _IDENT.match(netlist.model):
         raise InputError(f"Modelica export: the model name {netlist.model!r} is no Modelica identifier")
-    carried, runtime = carry_faults(netlist)
+    experiment = resolve_experiment(netlist)
+    carried, runtime = carry_faults(netlist, experiment)
     carried._source = netlist.source  # subsystem files are found from the model's file
-    resolved = resolve(carried)  # checks the whole include tree first
+    resolved = resolve(carried, experiment)  # checks the whole include tree first
     values = {}
     for name, v in _values(carried).items():
         for key, value in runtime.items():  # fault values carried into their component
