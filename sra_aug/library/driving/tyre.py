@@ -32,6 +32,7 @@ import math
 from dataclasses import dataclass
 
 from sra_aug.library.driving import ops
+from sra_aug.library.driving.tir import Scaling, TyreModel  # noqa: F401  (part of this module's API)
 
 
 @dataclass(frozen=True)
@@ -138,8 +139,6 @@ def combined_forces(kappa, alpha, peak, road: Road):
 # convention (a tyre's PKY1 is negative: a positive TYDEX slip angle atan(v_y/v_x) gives a
 # negative side force); :func:`forces` takes the slip angle with the vehicle's sign (positive alpha
 # gives a positive, leftward force) and uses alpha* = -tan(alpha) inside, as MF 5.2 does.
-
-from sra_aug.library.driving.tir import Scaling, TyreModel  # noqa: E402  (re-exported API)
 
 #: Keeps B = K/(C*D) finite when a wheel lifts off (D = 0) [N].
 _EPS_D = 1e-6
