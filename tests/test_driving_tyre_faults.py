@@ -46,6 +46,8 @@ def test_tread_wear_stiffens_the_tyre_shrinks_it_and_costs_wet_grip(cr):
     assert s.LMUX == s.LMUY == pytest.approx(0.7)
     assert tyre_faults.tread_wear(1.0, "dry").LMUY == 1.0
     assert tyre_faults.rolling_radius_change(cr, 3000.0, tread_wear_intensity=0.5) == pytest.approx(-3.2e-3)
+    with pytest.raises(ValueError, match="unknown road 'gravel'"):
+        tyre_faults.tread_wear(0.5, "gravel")
     # intensities are limited to [0, 1]
     assert tyre_faults.tread_wear(2.0, "wet") == tyre_faults.tread_wear(1.0, "wet")
     wet = cr.scaling.times(tyre.ROAD_SCALING["wet"])

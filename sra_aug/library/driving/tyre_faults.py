@@ -98,6 +98,8 @@ def tread_wear(intensity, road: str = "dry", wear: WearModel = WEAR) -> Scaling:
     h_rel = 1.0 - w * (wear.tread_new - wear.tread_min) / wear.tread_new
     c = wear.tread_compliance_share
     k = 1.0 / (1.0 - c + c * h_rel)
+    if road not in wear.friction_loss:
+        raise ValueError(f"unknown road {road!r} (known: {', '.join(wear.friction_loss)})")
     mu = 1.0 - wear.friction_loss[road] * w
     return Scaling(LKX=k, LKY=k, LMUX=mu, LMUY=mu)
 
