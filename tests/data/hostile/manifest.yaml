@@ -481,7 +481,7 @@ cases:
     at: 'm_singular.yaml:4:5'
   - run: "simulate m_t_end_inf.yaml"
     exit: 2
-    at: 'm_t_end_inf.yaml:10:13'
+    at: 'm_t_end_inf.yaml:10:21'
   - run: "check m_req_none.yaml"
     exit: 2
     at: 'm_req_none.yaml:1:1'
