@@ -14,7 +14,9 @@ code and once with the code of a baseline git revision (checked out into a tempo
 
 Both runs see the same relative file names in fresh folders, with the same inputs (this tree's
 examples) and a compile cache of their own (``SRA_CACHE_DIR``), so a digest can only differ when
-the code's output does. The script prints one line per output and exits 1 when any differs.
+the code's output does. An output that differs is made once more by the baseline: where the
+baseline does not reproduce it either (a noise fault without a seed), it is reported as random,
+not as a difference. The script prints one line per output and exits 1 when any differs.
 
     python benchmarks/outputs_identical.py --baseline b1617af
 """
@@ -108,17 +110,28 @@ def main(argv: list[str] | None = None) -> int:
     try:
         reference = run_examples(tree, base / "baseline", args.models)
         current = run_examples(ROOT, base / "current", args.models)
+        # an output that differs is checked against a second baseline run: one the baseline does
+        # not reproduce itself (a noise fault without a seed draws anew each run) proves nothing
+        suspects = [m for m in args.models if any(k.startswith(f"{m.stem}: ") and reference.get(k) != current.get(k)
+                                                   for k in set(reference) | set(current))]
+        again = run_examples(tree, base / "baseline-again", suspects) if suspects else {}
     finally:
         subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)], check=False)
         if not args.keep:
             shutil.rmtree(base, ignore_errors=True)
-    differ = 0
+    differ = unreproducible = 0
     for key in sorted(set(reference) | set(current)):
         same = reference.get(key) == current.get(key)
-        differ += not same
-        print(f"{'same  ' if same else 'DIFFER'} {key}: {current.get(key)}"
-              + ("" if same else f" (baseline: {reference.get(key)})"))
-    print(json.dumps({"baseline": args.baseline, "outputs": len(current), "differ": differ}))
+        if same:
+            print(f"same   {key}: {current.get(key)}")
+        elif key in again and again[key] != reference.get(key):
+            unreproducible += 1
+            print(f"random {key}: the baseline gives another output each run ({reference.get(key)}; {again[key]})")
+        else:
+            differ += 1
+            print(f"DIFFER {key}: {current.get(key)} (baseline: {reference.get(key)})")
+    print(json.dumps({"baseline": args.baseline, "outputs": len(current), "differ": differ,
+                      "unreproducible": unreproducible}))
     return 1 if differ else 0
 
 
