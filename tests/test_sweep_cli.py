@@ -123,13 +123,13 @@ def test_report_includes_the_model_diff(tmp_path):
 
 def _fake_prepare(self):
     """Stand-in for simulate + check: stop_within_7s holds while sticking1 < 0.5 (margin 0.5 - x)."""
-    from sra_aug.sweep.evaluate import Outcome
+    from sra_aug.sweep.evaluate import ScenarioCheck
 
     def run(values):
         x = values["sticking1.intensity"]
         if values["open1.active"]:
-            return [Outcome("stop_within_7s", -1, None, "no braking")]
-        return [Outcome("stop_within_7s", 1 if x < 0.5 else 0, 0.5 - x)]
+            return [ScenarioCheck("stop_within_7s", -1, None, "no braking")]
+        return [ScenarioCheck("stop_within_7s", 1 if x < 0.5 else 0, 0.5 - x)]
 
     return run
 
@@ -157,3 +157,24 @@ def test_sweep_command_end_to_end(model, tmp_path, monkeypatch):
     res = runner.invoke(app, [*args, "--resume", "--quiet"])
     assert res.exit_code == 0 and res.stderr == "" and res.stdout == ""
     assert out.read_bytes() == before
+
+
+def test_a_programming_error_in_a_scenario_is_exit_4_with_its_traceback_not_a_failed_row(model, tmp_path, monkeypatch):
+    from sra_aug.sweep.evaluate import NetlistModel
+
+    def broken_prepare(self):
+        def run(values):
+            return [None + values["sticking1.intensity"]]  # a TypeError: a bug, not a scenario's outcome
+
+        return run
+
+    monkeypatch.setattr(NetlistModel, "prepare", broken_prepare)
+    monkeypatch.setattr(NetlistModel, "check_setup", lambda self, values: None)
+    monkeypatch.setenv("SRA_LOG_DIR", str(tmp_path))
+    out = tmp_path / "s.csv"
+    res = runner.invoke(app, ["sweep", str(model), "-f", "sticking1=0,0.5", "-j", "1", "-q", "-o", str(out)])
+    assert res.exit_code == 4 and "internal error: TypeError" in res.stderr
+    (log,) = tmp_path.glob("sra-crash-*.log")
+    text = log.read_text()
+    assert "Traceback" in text and "test_sweep_cli.py" in text and "TypeError" in text
+    assert not out.exists() or "failed" not in out.read_text()

@@ -41,7 +41,7 @@ STATUSES = ("ok", "failed")
 
 
 @dataclass(frozen=True)
-class Outcome:
+class ScenarioCheck:
     """One requirement's result in a scenario: 1 fulfilled, 0 violated, -1 undecided."""
 
     requirement: str
@@ -95,14 +95,14 @@ class ScenarioModel(Protocol):
     digest: str
     requirements: tuple[str, ...]
 
-    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]: ...
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]: ...
 
 
-_PREPARED: dict[str, Callable[[dict[str, Value]], Sequence[Outcome]]] = {}
+_PREPARED: dict[str, Callable[[dict[str, Value]], Sequence[ScenarioCheck]]] = {}
 _LOCK = threading.Lock()
 
 
-def prepared(model: ScenarioModel) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+def prepared(model: ScenarioModel) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]:
     """The model's scenario function, prepared once per process (threads share it)."""
     fn = _PREPARED.get(model.digest)
     if fn is None:
@@ -243,7 +243,7 @@ def _digest(*parts: str) -> str:
 class FunctionModel:
     """A model given as a picklable (module-level) function ``fn(values, **params) -> outcomes``.
 
-    ``fn`` returns :class:`Outcome` objects or ``(requirement, value, margin)`` tuples;
+    ``fn`` returns :class:`ScenarioCheck` objects or ``(requirement, value, margin)`` tuples;
     ``time_limit`` is each scenario's wall-time limit in seconds (None: none).
     """
 
@@ -256,11 +256,11 @@ class FunctionModel:
     def digest(self) -> str:
         return _digest(self.fn.__module__, self.fn.__qualname__, repr(self.params), repr(self.requirements))
 
-    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]:
         fn, params = self.fn, dict(self.params)
 
-        def run(values: dict[str, Value]) -> list[Outcome]:
-            return [o if isinstance(o, Outcome) else Outcome(*o) for o in fn(values, **params)]
+        def run(values: dict[str, Value]) -> list[ScenarioCheck]:
+            return [o if isinstance(o, ScenarioCheck) else ScenarioCheck(*o) for o in fn(values, **params)]
 
         return run
 
@@ -313,7 +313,7 @@ class NetlistModel:
 
         return run(self.netlist, dict(values))
 
-    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]:
         # the simulation stack is imported here, once, not on the first scenario: a pool forked
         # after prepare() inherits it
         import scipy.integrate  # noqa: F401
@@ -324,7 +324,7 @@ class NetlistModel:
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
 
-        def scenario(values: dict[str, Value]) -> list[Outcome]:
+        def scenario(values: dict[str, Value]) -> list[ScenarioCheck]:
             result = run(netlist, dict(values))
             if not result.ok:
                 raise SimulationError(f"simulation failed: {result.message}")
@@ -350,9 +350,9 @@ class NetlistModel:
         return scenarios
 
 
-def _outcomes(checks, result) -> list[Outcome]:
+def _outcomes(checks, result) -> list[ScenarioCheck]:
     return [
-        Outcome(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
+        ScenarioCheck(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
                 o.reason if o.value == -1 else "")
         for o in checks.evaluate(result)
     ]

@@ -102,8 +102,9 @@ _SENSOR_BEHAVIOURS = (
 
 
 def is_sensor(t) -> bool:
-    """A sensor: a type whose name ends in 'Sensor' and that has a signal output y."""
-    return t.name.endswith("Sensor") and any(p.name == "y" and p.causality == "output" for p in t.ports)
+    """A sensor the sensor behaviours wrap: a type tagged 'sensor' with one signal output y (a
+    multi-sensor's outputs are named by quantity and are left alone)."""
+    return "sensor" in t.tags and any(p.name == "y" and p.causality == "output" for p in t.ports)
 
 
 #: Partials whose flow the 'flow' behaviours wrap (see counterparts._flow_partial).
