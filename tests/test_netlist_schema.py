@@ -8,15 +8,15 @@ from lxml import etree
 
 from sra_aug.netlist.io import dumps, load
 from sra_aug.netlist.model import Netlist
-from sra_aug.netlist.schema import SCHEMA_DIR, json_schema, xsd_schema
+from sra_aug.netlist.schema import SOURCE_DIR, json_schema, xsd_schema
 
 EXAMPLES = sorted((Path(__file__).parents[1] / "examples" / "models").glob("*.yaml"))
 
 
 def test_checked_in_schemas_are_current():
     hint = "schemas are stale: run python -m sra_aug.netlist.schema"
-    assert (SCHEMA_DIR / "netlist.schema.json").read_text() == json_schema(), hint
-    assert (SCHEMA_DIR / "netlist.xsd").read_text() == xsd_schema(), hint
+    assert (SOURCE_DIR / "netlist.schema.json").read_text() == json_schema(), hint
+    assert (SOURCE_DIR / "netlist.xsd").read_text() == xsd_schema(), hint
 
 
 def test_json_schema_follows_the_model():

@@ -1,4 +1,5 @@
-"""Every schema the code loads lies inside the package and is shipped as its package data.
+"""Every schema the code loads lies inside the package and is shipped as its package data; the
+generated netlist schemas are built into the package from the repository's ``schemas/``.
 
 A wheel holds only the package folder, so a schema read from the repository root would be
 missing after ``pip install``. The SSP schemas include one another; the set checked here is
@@ -6,6 +7,8 @@ followed from the two entry points the validator imports, not listed by hand.
 """
 
 import glob
+import subprocess
+import sys
 import tomllib
 from importlib import resources
 from pathlib import Path
@@ -41,8 +44,8 @@ def _referenced_xsds(start: Path) -> set[Path]:
 
 
 def _loaded_files() -> set[Path]:
-    """The netlist schemas, each SSP version's schema closure and the SSP licence."""
-    files = {netlist_schema.SCHEMA_DIR / "netlist.schema.json", netlist_schema.SCHEMA_DIR / "netlist.xsd"}
+    """Each SSP version's schema closure and the SSP licence (the validator's files)."""
+    files = set()
     for version in VERSIONS:
         for entry in SSP_ENTRY_POINTS:
             files |= _referenced_xsds(ssp_schema.SCHEMA_DIR / version / entry)
@@ -54,13 +57,13 @@ def test_schema_folders_are_the_packages_own():
     assert netlist_schema.SCHEMA_DIR.resolve() == Path(str(resources.files("sra_aug") / "schemas")).resolve()
     assert netlist_schema.SCHEMA_DIR.resolve().is_relative_to(PACKAGE)
     assert ssp_schema.SCHEMA_DIR == netlist_schema.SCHEMA_DIR / "ssp"
-    assert not (ROOT / "schemas").exists(), "a second copy of the schemas at the repository root"
+    assert netlist_schema.SOURCE_DIR == ROOT / "schemas"
 
 
 def test_every_loaded_schema_file_is_inside_the_package():
     files = _loaded_files()
-    # 2 netlist schemas + per SSP version Description, ParameterValues and the Common both import + licence
-    assert len(files) == 2 + 3 * len(VERSIONS) + 1
+    # per SSP version Description, ParameterValues and the Common both import + licence
+    assert len(files) == 3 * len(VERSIONS) + 1
     traversable = resources.files("sra_aug")
     for f in files:
         relative = f.relative_to(PACKAGE)
@@ -74,3 +77,20 @@ def test_every_loaded_schema_file_is_package_data():
     shipped = {(PACKAGE / p).resolve() for pat in patterns for p in glob.glob(pat, root_dir=PACKAGE, recursive=True)}
     missing = sorted(str(f.relative_to(PACKAGE)) for f in _loaded_files() - shipped)
     assert not missing, f"not shipped in a wheel: {missing}"
+
+
+def test_a_build_puts_the_generated_schemas_into_the_package_as_they_are(tmp_path):
+    """setup.py's build step (what a wheel is made of) copies schemas/ into sra_aug/schemas/;
+    the built XSD validates what sra writes, beside the SSP schemas shipped as package data."""
+    from sra_aug.netlist.io import dumps, load
+
+    built = tmp_path / "lib"
+    subprocess.run([sys.executable, "setup.py", "-q", "build_py", "--build-lib", str(built)], cwd=ROOT, check=True,
+                   capture_output=True)
+    schemas = built / "sra_aug" / "schemas"
+    for name in netlist_schema.GENERATED:
+        assert (schemas / name).read_bytes() == (netlist_schema.SOURCE_DIR / name).read_bytes(), name
+    assert sorted(p.name for p in netlist_schema.SOURCE_DIR.iterdir()) == sorted(netlist_schema.GENERATED)
+    xsd = etree.XMLSchema(etree.parse(str(schemas / "netlist.xsd")))
+    assert xsd.validate(etree.fromstring(dumps(load(ROOT / "examples" / "models" / "rc_lowpass.yaml"), "xml").encode()))
+    assert (schemas / "ssp" / "LICENSE.txt").is_file()

@@ -1,9 +1,11 @@
-"""The checked-in schemas, generated from the pydantic models: JSON Schema and XSD.
+"""The netlist schemas, generated from the pydantic models: JSON Schema and XSD.
 
-``python -m sra_aug.netlist.schema`` rewrites ``sra_aug/schemas/netlist.schema.json`` and
-``sra_aug/schemas/netlist.xsd``; a test fails when the checked-in files differ from what this
-module generates. The XSD follows the XML form of :mod:`sra_aug.netlist.xml_io`, whose
-field forms it reads, so the two cannot disagree.
+``python -m sra_aug.netlist.schema`` rewrites ``schemas/netlist.schema.json`` and
+``schemas/netlist.xsd`` at the repository's root, their source of truth (for editors and other
+tools); building the package copies them into ``sra_aug/schemas/`` (``setup.py``), where the SSP
+schemas the validator loads live too. Tests fail when the checked-in files differ from what this
+module generates, or the built copies from them. The XSD follows the XML form of
+:mod:`sra_aug.netlist.xml_io`, whose field forms it reads, so the two cannot disagree.
 """
 
 from __future__ import annotations
@@ -34,8 +36,13 @@ def _package_schema_dir() -> Path:
     return folder
 
 
-#: Where the package's schemas live: the netlist schemas here, the SSP ones under ``ssp/``.
+#: Where the package's schemas live: the SSP ones under ``ssp/``, and in a built package the
+#: copies of the generated netlist schemas.
 SCHEMA_DIR = _package_schema_dir()
+#: The generated netlist schemas' source of truth: ``schemas/`` at the repository's root.
+SOURCE_DIR = Path(__file__).resolve().parents[2] / "schemas"
+#: The generated schema files (``setup.py`` copies the same names into the package).
+GENERATED = ("netlist.schema.json", "netlist.xsd")
 
 
 def json_schema() -> str:
@@ -95,11 +102,11 @@ def xsd_schema() -> str:
 
 
 def main() -> None:
-    """Regenerate the checked-in schemas."""
-    SCHEMA_DIR.mkdir(exist_ok=True)
-    atomic_write_text(SCHEMA_DIR / "netlist.schema.json", json_schema())
-    atomic_write_text(SCHEMA_DIR / "netlist.xsd", xsd_schema())
-    print(f"wrote {SCHEMA_DIR / 'netlist.schema.json'} and {SCHEMA_DIR / 'netlist.xsd'}", file=sys.stderr)
+    """Regenerate the checked-in schemas (in a checkout: the repository's ``schemas/``)."""
+    SOURCE_DIR.mkdir(exist_ok=True)
+    for name, text in zip(GENERATED, (json_schema(), xsd_schema())):
+        atomic_write_text(SOURCE_DIR / name, text)
+    print(f"wrote {' and '.join(str(SOURCE_DIR / n) for n in GENERATED)}", file=sys.stderr)
 
 
 if __name__ == "__main__":
