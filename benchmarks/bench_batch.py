@@ -82,11 +82,12 @@ def _plan(axes):
 
 def compile_row() -> dict:
     from sra_aug.netlist.io import load
+    from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.compile import clear_cache, compile_model
 
     clear_cache()
     t0 = time.perf_counter()
-    cm = compile_model(load(VEHICLE))
+    cm = compile_model(resolve(load(VEHICLE)))
     return {"benchmark": "compile", "model": VEHICLE.name, "states": len(cm.state_names),
             "compile_s": time.perf_counter() - t0}
 

@@ -24,14 +24,15 @@ REPEATS = 3
 def _compiled(hoist: bool):
     """The drivetrain compiled with or without the hoisting (a fresh structure either way)."""
     from sra_aug.netlist.io import load
+    from sra_aug.netlist.resolve import resolve
     from sra_aug.sim import compile as cmod
 
     cmod.clear_cache()
     if hoist:
-        cm = cmod.compile_model(load(MODEL))
+        cm = cmod.compile_model(resolve(load(MODEL)))
     else:
         with mock.patch.object(cmod, "_hoist_constant_linear", lambda blocks, *args: (blocks, [])):
-            cm = cmod.compile_model(load(MODEL))
+            cm = cmod.compile_model(resolve(load(MODEL)))
     cmod.clear_cache()
     return cm
 

@@ -40,11 +40,12 @@ def _deviation(a, b) -> float:
 
 def run() -> list[dict]:
     from sra_aug.netlist.io import load
+    from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.compile import compile_model
 
     rows = []
     for path in EXAMPLES:
-        cm = compile_model(load(path))
+        cm = compile_model(resolve(load(path)))
         cm.simulate(solver="auto")  # first-call costs (imports, caches) out of the timings
         t_auto, r_auto = _best(lambda: cm.simulate(solver="auto"))
         t_bdf, r_bdf = _best(lambda: cm.simulate(solver="BDF"))

@@ -15,6 +15,7 @@ import pytest
 
 from sra_aug.analysis import features as F
 from sra_aug.netlist.io import load
+from sra_aug.netlist.resolve import resolve
 
 V, RC, TS = 10.0, 0.1, 0.1
 EXAMPLE = "examples/models/rc_lowpass.yaml"
@@ -28,7 +29,7 @@ def slope(t):
 def compiled():
     from sra_aug.sim.compile import compile_model
 
-    return compile_model(load(EXAMPLE))
+    return compile_model(resolve(load(EXAMPLE)))
 
 
 @pytest.mark.parametrize("rtol", [1e-4, 1e-8])

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from sra_aug.netlist.io import load
+from sra_aug.netlist.resolve import resolve
 from sra_aug.scenario import simulate_scenarios
 from sra_aug.sim.batch import simulate_batch
 from sra_aug.sim.compile import compile_model
@@ -41,7 +42,7 @@ def _drivetrain():
 
 def test_rc_steps_at_different_times_match_the_closed_form_and_single_runs():
     """RC low-pass, step of V at t_s per scenario: v_C = V (1 - exp(-(t - t_s)/RC)) after t_s."""
-    cm = compile_model(load(EXAMPLES / "rc_lowpass.yaml"))
+    cm = compile_model(resolve(load(EXAMPLES / "rc_lowpass.yaml")))
     cases = [{"V1.t_start": ts, "V1.V": v, "R1.R": r} for ts, v, r in
              [(0.1, 10.0, 1e3), (0.35, 5.0, 2e3), (0.02, -3.0, 500.0), (0.8, 1.0, 1e3), (0.5, 10.0, 4e2)]]
     results = simulate_batch(cm, cases)

@@ -9,6 +9,7 @@ import pytest
 
 from sra_aug.errors import SimulationError
 from sra_aug.netlist.io import loads
+from sra_aug.netlist.resolve import resolve
 from sra_aug.sim.batch import simulate_batch
 from sra_aug.sim.compile import compile_model
 
@@ -77,7 +78,7 @@ experiment: {t_end: 2.0, rtol: 1e-9, atol: 1e-12}
 
 
 def _compiled(text: str, name: str):
-    return compile_model(loads(text, "yaml", f"{name}.yaml"))
+    return compile_model(resolve(loads(text, "yaml", f"{name}.yaml")))
 
 
 def _series_closed_form(t, r1, r2, c=1e-3, v=10.0):

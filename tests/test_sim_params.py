@@ -62,8 +62,9 @@ def test_generated_code_is_the_same_in_every_process(tmp_path):
 
     model = tmp_path / "rc.yaml"
     model.write_text(RC)
-    prog = ("import sys; from sra_aug.netlist.io import load; from sra_aug.sim.compile import compile_model; "
-            "sys.stdout.write(compile_model(load(sys.argv[1])).emit('code'))")
+    prog = ("import sys; from sra_aug.netlist.io import load; from sra_aug.netlist.resolve import resolve; "
+            "from sra_aug.sim.compile import compile_model; "
+            "sys.stdout.write(compile_model(resolve(load(sys.argv[1]))).emit('code'))")
     outs = {subprocess.run([sys.executable, "-c", prog, str(model)], capture_output=True, text=True, check=True,
                            env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout for seed in ("1", "2")}
     assert len(outs) == 1 and "def derivatives" in outs.pop()

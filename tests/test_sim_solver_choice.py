@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 
 from sra_aug.cli import app
 from sra_aug.netlist.io import load
+from sra_aug.netlist.resolve import resolve
 from sra_aug.sim import stiffness
 from sra_aug.sim.compile import compile_model
 
@@ -25,7 +26,7 @@ def rc_exact(t):
 
 @pytest.fixture(scope="module")
 def rc():
-    return compile_model(load(RC))
+    return compile_model(resolve(load(RC)))
 
 
 def test_lsoda_by_name_gets_a_callable_jacobian_and_follows_the_closed_form(rc):

@@ -67,7 +67,7 @@ def test_simulates_to_the_rc_step_response():
     from sra_aug.sim.compile import compile_model
 
     netlist, _ = _load()
-    result = compile_model(netlist).simulate(outputs=["filter__C.v"])
+    result = compile_model(resolve(netlist)).simulate(outputs=["filter__C.v"])
     t, v = np.asarray(result.time), np.asarray(result["filter__C.v"])
     tau = 4.7e3 * 100e-6
     expected = np.where(t >= 0.1, 10.0 * (1.0 - np.exp(-(t - 0.1) / tau)), 0.0)

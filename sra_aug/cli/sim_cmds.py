@@ -136,11 +136,12 @@ def compile_cmd(
     Example: sra compile examples/models/rc_lowpass.yaml --emit blt
     """
     from sra_aug.netlist.io import load
+    from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.compile import compile_model
 
     if emit not in ("flat", "alias", "blt", "code"):
         raise InputError(f"unknown stage {emit!r}: choose flat, alias, blt or code", option_pos("--emit"))
-    compiled = compile_model(load(model))
+    compiled = compile_model(resolve(load(model)))
     text = compiled.emit(emit)
     choice = compiled.solver_choice()
     if as_json:

@@ -76,13 +76,12 @@ def clear_cache() -> None:
 
 
 def compile_model(model, outputs: list[str] | None = None):
-    """Compile a ResolvedModel (or a Netlist, resolved first); the structure is cached."""
+    """Compile a ResolvedModel (a netlist is resolved first, by its caller: :func:`sra_aug.netlist.resolve.resolve`
+    or, for a scenario, :func:`sra_aug.scenario.prepare.prepare`); the structure is cached."""
     from sra_aug.sim.model import CompiledModel
 
     if not isinstance(model, ResolvedModel):
-        from sra_aug.netlist.resolve import resolve
-
-        model = resolve(model)
+        raise TypeError(f"compile_model takes a ResolvedModel, not a {type(model).__name__}: resolve it first")
     h = structure_hash(model, outputs)
     st = _CACHE.get(h)
     hit = st is not None
