@@ -64,3 +64,24 @@ def test_unknown_function_and_coefficient_are_errors():
         fault_function("linear", 1.0, 0.5, 1.0)
     with pytest.raises(ValueError, match="no coefficient 'd0'"):
         fault_function("multiplicative", 1.0, 0.5, 1.0, {"d0": 2.0})
+
+
+def test_each_function_is_its_formula_text():
+    """The formula text is the function's only definition: a new text is a new function, and the
+    table of docs/faults.md shows each text as the code holds it."""
+    from pathlib import Path
+
+    from sra_aug.library.faults.functions import FaultFunction
+
+    toy = FaultFunction("toy", False, (("c0", 1.0),), "p = p0 + c0*scale*intensity", "a toy")
+    assert toy.value(2.0, 0.5, 4.0, {"c0": 3.0}) == 2.0 + 3.0 * 4.0 * 0.5
+    switched = FaultFunction("toy_switch", True, (), "p = 2*p0 when active", "a toy")
+    assert (switched.value(3.0, 1.0, 1.0, {}), switched.value(3.0, 0.0, 1.0, {})) == (6.0, 3.0)
+    with pytest.raises(ValueError, match="names 'q'"):
+        FaultFunction("bad", False, (), "p = q*p0", "").value(1.0, 0.0, 1.0, {})
+    with pytest.raises(ValueError, match="ending in 'when active'"):
+        _ = FaultFunction("bad", True, (), "p = p0", "").tree
+    table = (Path(__file__).resolve().parents[1] / "docs" / "faults.md").read_text()
+    for f in FUNCTIONS.values():
+        coefficients = ", ".join(f"{c} = {v:g}" for c, v in f.coefficients)
+        assert f"| {f.name} | {'discrete' if f.discrete else 'continuous'} | {f.formula} | {coefficients} |" in table
