@@ -318,6 +318,10 @@ class Registry:
         self._types[t.name] = t
         return t
 
+    def unregister(self, name: str) -> None:
+        """Remove a library type (a kind registered for a while, as the extension test does)."""
+        del self._types[name]
+
     def register_user(self, t: ComponentType) -> ComponentType:
         """Register (or replace) a user-defined type; a library type's name is refused."""
         if t.name in self._types:

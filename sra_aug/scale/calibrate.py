@@ -36,7 +36,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from sra_aug.netlist.model import Fault, Netlist
-from sra_aug.scale.estimate import ACROSS_COMPONENT, CONTACTS, FOULING, GROUNDING, Estimate, apply
+from sra_aug.scale.estimate import Estimate, apply, family
 from sra_aug.scale.nominal import Nominal, with_all_outputs
 from sra_aug.scale.verify import MAX_FRACTION, Check, claim_of, measure, verify
 
@@ -58,13 +58,11 @@ LEVEL_FLOOR = 1e-15
 
 def strength_kind(f: Fault) -> bool:
     """Kinds whose effect is a function of intensity*scale alone."""
-    key = (f.fault_class, f.domain, f.kind)
-    return (key in GROUNDING or f.fault_class == "bridge" or key in ACROSS_COMPONENT or key in FOULING
-            or (f.fault_class == "connector" and f.kind == "sticking"))
+    return family(f) in ("grounding", "bridge", "across_component", "fouling", "sticking")
 
 
 def contact_kind(f: Fault) -> bool:
-    return (f.fault_class, f.domain, f.kind) in CONTACTS
+    return family(f) == "contact"
 
 
 @dataclass

@@ -30,6 +30,7 @@ they are and reported so.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -52,19 +53,10 @@ STICK_FACTOR = 5.0
 #: intensity 0.1 leaves 1/21 (about 5 %): still above the maximal effect.
 SHORT_FACTOR = 200.0
 
-GROUNDING = {("connector", "electrical", "short_to_ground"): None, ("connector", "hydraulic", "leakage"): "p_tank",
-              ("connector", "thermal", "heat_loss"): "T_ambient"}
-CONTACTS = {("connector", "electrical", "loose_contact"), ("connector", "hydraulic", "obstruction"),
-             ("connector", "thermal", "contact_loss")}
-ACROSS_COMPONENT = {("component", "electrical", "short"), ("component", "electrical", "leakage")}
-FOULING = {("component", "thermal", "fouling")}
-SIGNAL_RANGE = {("signal", "signal", "offset"), ("signal", "signal", "noise"), ("signal", "signal", "quantisation")}
-MECHANICAL_TWO_PIN = {("connector", d, k) for d in ("translational", "rotational") for k in ("loose_coupling", "backlash")}
 #: the shortest delay the search tries, as a fraction of the run duration
 DELAY_FLOOR = 1e-3
 #: bisection steps in log(delay) between DELAY_FLOOR and 1 run duration: 2^-20 of the bracket
 DELAY_STEPS = 20
-_SENSOR_RANGE = ("offset", "noise")
 
 
 @dataclass
@@ -114,44 +106,47 @@ def _current_scale(f: Fault, full: ResolvedModel) -> float | str | None:
     return None if carrier is None else carrier.params.get(carrier_prefix(f) + "scale")
 
 
+def family(f: Fault) -> str:
+    """The estimator family of the fault's kind (catalogue.FaultKind.estimator; "" keeps the scale)."""
+    kind = catalogue.of_fault(f.fault_class, f.domain, f.kind)
+    return kind.estimator if kind is not None else ""
+
+
 def _estimate(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
-    key = (f.fault_class, f.domain, f.kind)
-    unit = _unit(f)
-    est = Estimate(f.name, f.kind, unit, _current_scale(f, full), None, method, "")
-    if key[0] == "connector" and key[2] == "sticking":
-        return _sticking(est, f, nominal, method)
-    if key in GROUNDING:
-        ref_name = GROUNDING[key]
-        ref = float(full.components[f.element].params[ref_name]) if ref_name else 0.0
-        return _conductance(est, nominal, [(f.target, ref)], method, exclude=set())
-    if f.fault_class == "bridge":
-        a, _, b = f.target.partition("~")
-        return _conductance(est, nominal, [(a, 0.0), (b, 0.0)], method, exclude=set())
-    if key in ACROSS_COMPONENT:
-        ports = [p.name for p in nominal.model.components[f.target].type.ports if p.domain == f.domain]
-        return _conductance(est, nominal, [(f"{f.target}.{p}", 0.0) for p in ports], method, exclude={f.target})
-    if key in CONTACTS:
-        return _contact(est, f, nominal, method)
-    if key in SIGNAL_RANGE:
-        return _signal_range(est, nominal, f.target, method, per_second=False)
-    if f.fault_class == "component" and f.kind in (*_SENSOR_RANGE, "drift") and f.domain != "signal":
-        out = _sensor_output(nominal, f.target)
-        if out is not None:
-            return _signal_range(est, nominal, out, method, per_second=f.kind == "drift")
-    if f.kind == "parametric":
-        return _parametric(est, f, full, method)
-    if key == ("signal", "signal", "gain_error"):
-        return _gain_error(est, nominal, f.target, method)
-    if key == ("signal", "signal", "delay"):
-        return _delay(est, nominal, f.target, method)
-    if key in MECHANICAL_TWO_PIN:
-        return _mechanical_two_pin(est, f, nominal, full, method)
-    if key in FOULING:
-        return _fouling(est, f, full, method)
-    if key == ("component", "rotational", "pad_friction_loss"):
-        est.scale, est.rule = 1.0, "1: all the pad friction lost at intensity 1 (the brake grips nothing)"
+    est = Estimate(f.name, f.kind, _unit(f), _current_scale(f, full), None, method, "")
+    estimator = ESTIMATORS.get(family(f))
+    if estimator is None:
+        est.rule = "kept: the scale of this kind is unused or dimensionless"
         return est
-    est.rule = "kept: the scale of this kind is unused or dimensionless"
+    return estimator(est, f, nominal, full, method)
+
+
+def _grounding(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
+    reference = catalogue.of_fault(f.fault_class, f.domain, f.kind).reference
+    ref = float(full.components[f.element].params[reference]) if reference else 0.0
+    return _conductance(est, nominal, [(f.target, ref)], method, exclude=set())
+
+
+def _bridge(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
+    a, _, b = f.target.partition("~")
+    return _conductance(est, nominal, [(a, 0.0), (b, 0.0)], method, exclude=set())
+
+
+def _across_component(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
+    ports = [p.name for p in nominal.model.components[f.target].type.ports if p.domain == f.domain]
+    return _conductance(est, nominal, [(f"{f.target}.{p}", 0.0) for p in ports], method, exclude={f.target})
+
+
+def _sensor(est: Estimate, f: Fault, nominal: Nominal, method: str, per_second: bool) -> Estimate:
+    out = _sensor_output(nominal, f.target)
+    if out is None:
+        est.rule = "kept: the scale of this kind is unused or dimensionless"
+        return est
+    return _signal_range(est, nominal, out, method, per_second=per_second)
+
+
+def _pad_friction_loss(est: Estimate) -> Estimate:
+    est.scale, est.rule = 1.0, "1: all the pad friction lost at intensity 1 (the brake grips nothing)"
     return est
 
 
@@ -169,7 +164,7 @@ def _base_unit(est: Estimate, what: str) -> Estimate:
     return est
 
 
-def _sticking(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimate:
+def _sticking(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
     if method == "base-unit":
         return _base_unit(est, "friction force at intensity 1")
     node = nominal.node_of(f.target)
@@ -268,7 +263,7 @@ def _node_effort(nominal: Nominal, port: str, reference: float) -> np.ndarray:
     return nominal.effort(comp, p, reference, across_only=True)
 
 
-def _contact(est: Estimate, f: Fault, nominal: Nominal, method: str) -> Estimate:
+def _contact(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
     if method == "base-unit":
         return _base_unit(est, "resistance added at intensity 0.5")
     comp, port = f.target.rsplit(".", 1)
@@ -329,7 +324,7 @@ def _signal_range(est: Estimate, nominal: Nominal, name: str, method: str, per_s
     return est
 
 
-def _parametric(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Estimate:
+def _parametric(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
     if f.function == "alternative" and method != "base-unit":
         p0 = float(np.max(np.abs(full.components[f.target].params[f.parameter])))
         est.figures = {"nominal_value": p0}
@@ -437,7 +432,7 @@ def _mechanical_two_pin(est: Estimate, f: Fault, nominal: Nominal, full: Resolve
     return est
 
 
-def _fouling(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Estimate:
+def _fouling(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
     """A fouling resistance SHORT_FACTOR times the component's own resistance 1/G: its heat flow
     falls to 1/(1 + SHORT_FACTOR) at intensity 1 when it is the only resistance in its loop."""
     if method == "base-unit":
@@ -453,6 +448,28 @@ def _fouling(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Estim
     est.scale = SHORT_FACTOR / conductance
     est.rule = f"{SHORT_FACTOR:g} x the component's resistance 1/{behaviour.target}"
     return est
+
+
+Estimator = Callable[[Estimate, Fault, Nominal, ResolvedModel, str], Estimate]
+
+#: The estimator of each family a fault kind names (catalogue.FaultKind.estimator): a kind with
+#: an existing rule is one catalogue record; a new rule is one function and one entry here.
+ESTIMATORS: dict[str, Estimator] = {
+    "sticking": _sticking,
+    "grounding": _grounding,
+    "bridge": _bridge,
+    "across_component": _across_component,
+    "contact": _contact,
+    "signal_range": lambda est, f, nominal, full, method: _signal_range(est, nominal, f.target, method, False),
+    "sensor_range": lambda est, f, nominal, full, method: _sensor(est, f, nominal, method, per_second=False),
+    "sensor_drift": lambda est, f, nominal, full, method: _sensor(est, f, nominal, method, per_second=True),
+    "parametric": _parametric,
+    "gain_error": lambda est, f, nominal, full, method: _gain_error(est, nominal, f.target, method),
+    "delay": lambda est, f, nominal, full, method: _delay(est, nominal, f.target, method),
+    "mechanical_two_pin": _mechanical_two_pin,
+    "fouling": _fouling,
+    "pad_friction_loss": lambda est, f, nominal, full, method: _pad_friction_loss(est),
+}
 
 
 def apply(netlist: Netlist, estimates: list[Estimate]) -> Netlist:

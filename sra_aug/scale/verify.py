@@ -33,8 +33,8 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.model import Fault, Netlist
-from sra_aug.scale.estimate import (ACROSS_COMPONENT, CONTACTS, FOULING, GROUNDING, MECHANICAL_TWO_PIN, SIGNAL_RANGE,
-                                    Estimate)
+from sra_aug.library.faults import catalogue
+from sra_aug.scale.estimate import Estimate, family
 from sra_aug.scale.nominal import Nominal, counted_run, integral, peak, with_all_outputs
 
 MAX_FRACTION = 0.01
@@ -92,22 +92,24 @@ class Claim:
 
 
 def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
-    """The claim checked for the fault's kind, or None where the kind has no verifiable claim."""
-    key = (f.fault_class, f.domain, f.kind)
+    """The claim checked for the fault's kind (by its estimator family), or None where the kind
+    has no verifiable claim."""
+    fam = family(f)
     settled = f"after {SETTLE_FRACTION:.0%} of the run"
-    if key[0] == "connector" and key[2] == "sticking":
+    if fam == "sticking":
         comp, port = f.target.rsplit(".", 1)
         # a node moving from the start keeps its early peak at 0.1: its travel shows the drag
         return Claim(f"peak speed of {f.target} {settled} (sensitivity: travel)",
                      lambda r: _settled_peak(r, r.effort(comp, port, across_only=True)),
                      lambda r: integral(r.result.time, np.abs(r.effort(comp, port, across_only=True))))
-    if key in GROUNDING:
-        ref = float(full.components[f.element].params[GROUNDING[key]]) if GROUNDING[key] else 0.0
+    if fam == "grounding":
+        reference = catalogue.of_fault(f.fault_class, f.domain, f.kind).reference
+        ref = float(full.components[f.element].params[reference]) if reference else 0.0
         comp, port = f.target.rsplit(".", 1)
         return Claim(f"mean |effort| of {f.target} against its reference {settled}",
                      lambda r: _settled_level(r, r.effort(comp, port, ref, across_only=True)))
-    if f.fault_class == "bridge" or key in ACROSS_COMPONENT:
-        if f.fault_class == "bridge":
+    if fam in ("bridge", "across_component"):
+        if fam == "bridge":
             a, _, b = f.target.partition("~")
         else:
             ports = [p.name for p in nominal.model.components[f.target].type.ports if p.domain == f.domain]
@@ -116,22 +118,22 @@ def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
         return Claim(f"mean |effort difference| {a} - {b} {settled}",
                      lambda r: _settled_level(r, r.effort(ca, pa, across_only=True)
                                              - r.effort(cb, pb, across_only=True)))
-    if key in CONTACTS:
+    if fam == "contact":
         comp, port = f.target.rsplit(".", 1)
         # the peak: a charging capacitor takes the same charge through any contact that is not open
         return Claim(f"peak flow through {f.target} {settled}", lambda r: _settled_peak(r, r.flow(comp, port)))
-    if key in SIGNAL_RANGE or key in (("signal", "signal", "gain_error"), ("signal", "signal", "delay")):
+    if fam in ("signal_range", "gain_error", "delay"):
         return Claim(f"peak deviation of {f.element}.y from {f.target}",
                      lambda r: peak(r.signal(f"{f.element}.y") - r.signal(f"{f.element}.u")), growing=True)
-    if key in MECHANICAL_TWO_PIN:
+    if fam == "mechanical_two_pin":
         # the element is elided in the nominal run: its nominal deflection is 0
         rel = f"{f.element}.{DOMAINS[f.domain].rel}"
         return Claim(f"peak |{rel}| (deflection against the node's travel)",
                      lambda r: peak(r.signal(rel)), growing=True)
-    if key in FOULING:
+    if fam == "fouling":
         return Claim(f"peak heat flow through {f.target}.port_a {settled}",
                      lambda r: _settled_peak(r, r.flow(f.target, "port_a")))
-    if key == ("component", "rotational", "pad_friction_loss"):
+    if fam == "pad_friction_loss":
         return Claim(f"peak torque through {f.target}.flange_a {settled}",
                      lambda r: _settled_peak(r, r.flow(f.target, "flange_a")))
     return None

@@ -66,10 +66,13 @@ def fault_element(
     variables: Iterable[Variable] = (),
     pins: int = 0,
     extends: Iterable[ComponentType] = (),
+    estimator: str = "",
+    reference: str = "",
 ) -> ComponentType:
     """Define and register a fault element ``faults.<domain>.<Type>`` and its catalogue kind.
 
-    ``scale`` is (unit, default, meaning); ``law(s, a)`` returns the residuals beside those of
+    ``scale`` is (unit, default, meaning), ``estimator`` the family of its scale estimator
+    (``reference``: the parameter a one-pin element conducts to, see FaultKind); ``law(s, a)`` returns the residuals beside those of
     the partials in ``extends`` (the domain's compliant partial for a mechanical element).
     """
     unit, default, meaning = scale
@@ -93,5 +96,6 @@ def fault_element(
     catalogue.add(catalogue.FaultKind(
         kind=kind, fault_class=fault_class, domain=domain, discrete=discrete, doc=doc,
         scale_doc=meaning, scale_unit=unit, scale_default=default, element=name, pins=pins, prefix=prefix,
+        estimator=estimator, reference=reference,
     ))
     return t

@@ -41,6 +41,7 @@ class Behaviour:
     apply: Callable  # (s, value, a, get) -> expression; get(name) reads this fault's own parameters
     target: str = ""  # the parameter changed by a 'parameter' behaviour
     parameters: tuple[Parameter, ...] = ()
+    estimator: str = ""  # family of the scale estimator (catalogue.FaultKind.estimator)
 
 
 def _switch(a, faulty, nominal):
@@ -59,11 +60,11 @@ BEHAVIOURS: tuple[Behaviour, ...] = (
     Behaviour("short", "flow", "electrical", True, _RESISTIVE,
               "short circuit: a conductance scale across the pins while active",
               ("S", 1e3, "conductance of the short"),
-              lambda s, i, a, get: i + a * get("scale") * s.v),
+              lambda s, i, a, get: i + a * get("scale") * s.v, estimator="across_component"),
     Behaviour("leakage", "flow", "electrical", False, ("electrical.Capacitor",),
               "dielectric leakage: a conductance a*scale in parallel",
               ("S", 1e-3, "leakage conductance at intensity 1"),
-              lambda s, i, a, get: i + a * get("scale") * s.v),
+              lambda s, i, a, get: i + a * get("scale") * s.v, estimator="across_component"),
     Behaviour("stuck_closed", "flow", "hydraulic", True, ("hydraulic.CheckValve",),
               "valve stuck closed: only the closed-valve leakage dp/R_leak flows while active", ("", 1.0, "unused"),
               lambda s, q, a, get: _switch(a, s.dp / s.R_leak, q)),
@@ -73,31 +74,31 @@ BEHAVIOURS: tuple[Behaviour, ...] = (
     Behaviour("pad_friction_loss", "parameter", "rotational", False, ("rotational.RegularisedBrake",),
               "brake pad friction loss (wear, oil film): mu*(1 - scale*a)",
               ("", 0.5, "fraction of the pad friction lost at intensity 1"),
-              lambda s, mu, a, get: mu * (1 - a * get("scale")), target="mu"),
+              lambda s, mu, a, get: mu * (1 - a * get("scale")), target="mu", estimator="pad_friction_loss"),
     Behaviour("fouling", "parameter", "thermal", False, ("thermal.Convection",),
               "heat-exchanger fouling: a fouling resistance a*scale in series, Gc/(1 + Gc*a*scale)",
               ("K/W", 1.0, "fouling resistance at intensity 1"),
-              lambda s, gc, a, get: gc / (1 + gc * a * get("scale")), target="Gc"),
+              lambda s, gc, a, get: gc / (1 + gc * a * get("scale")), target="Gc", estimator="fouling"),
     Behaviour("fouling", "parameter", "thermal", False, ("thermal.ThermalConductor",),
               "fouling of a conducting wall: a fouling resistance a*scale in series, G/(1 + G*a*scale)",
               ("K/W", 1.0, "fouling resistance at intensity 1"),
-              lambda s, g, a, get: g / (1 + g * a * get("scale")), target="G"),
+              lambda s, g, a, get: g / (1 + g * a * get("scale")), target="G", estimator="fouling"),
 )
 
 _SENSOR_BEHAVIOURS = (
     ("stuck", True, "sensor stuck at stuck_value while active", ("", 1.0, "unused (the value is stuck_value)"),
      lambda s, y, a, get: _switch(a, get("stuck_value"), y),
-     (Parameter("stuck_value", "", 0.0, "output of the stuck sensor", faultable=False),)),
+     (Parameter("stuck_value", "", 0.0, "output of the stuck sensor", faultable=False),), ""),
     ("offset", False, "sensor offset: y_true + a*scale", ("", 1.0, "offset at intensity 1, in the output's unit"),
-     lambda s, y, a, get: y + a * get("scale"), ()),
+     lambda s, y, a, get: y + a * get("scale"), (), "sensor_range"),
     ("drift", False, "sensor drift from t_on: y_true + a*scale*(time - t_on)",
      ("1/s", 0.01, "drift rate at intensity 1, in the output's unit per second"),
-     lambda s, y, a, get: y + a * get("scale") * ex.smax(s.time - get("t_on"), 0.0), ()),
+     lambda s, y, a, get: y + a * get("scale") * ex.smax(s.time - get("t_on"), 0.0), (), "sensor_drift"),
     ("noise", False, "sensor noise: y_true + a*scale*n(t), n standard normal samples drawn from the seed",
      ("", 0.1, "standard deviation at intensity 1, in the output's unit"),
      lambda s, y, a, get: y + a * get("scale") * get("noise_table"),
      (Parameter("noise", "", ((0.0, 0.0), (1.0, 0.0)), "noise samples (time, value), drawn per scenario",
-                kind="table", faultable=False), NOISE_INTERVAL)),
+                kind="table", faultable=False), NOISE_INTERVAL), "sensor_range"),
 )
 
 
@@ -117,6 +118,8 @@ def behaviours_for(t) -> list[Behaviour]:
         # a user-defined two-pin element gets the flow faults of its partial's class (open, short, ...)
         out += [b for b in BEHAVIOURS if b.mechanism == "flow" and b.domain in t.domains and b not in out]
     if is_sensor(t):
-        out += [Behaviour(kind, "output", t.domains[0], discrete, (t.name,), doc, scale, fn, parameters=params)
-                for kind, discrete, doc, scale, fn, params in _SENSOR_BEHAVIOURS]
+        # the scale of a signal-domain sensor's output fault has no estimate (its unit is unknown)
+        out += [Behaviour(kind, "output", t.domains[0], discrete, (t.name,), doc, scale, fn, parameters=params,
+                          estimator=estimator if t.domains[0] != "signal" else "")
+                for kind, discrete, doc, scale, fn, params, estimator in _SENSOR_BEHAVIOURS]
     return out

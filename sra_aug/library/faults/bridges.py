@@ -43,7 +43,7 @@ def _bridge(domain, kind, type_name, scale, prefix, doc) -> None:
     fault_element(
         kind=kind, fault_class="bridge", domain=domain, type_name=type_name, doc=doc, discrete=False,
         ports=(Port(pa, domain, "first node"), Port(pb, domain, "second node")), law=law,
-        scale=(d.damping_unit if mech else d.conductance_unit, default, meaning), prefix=prefix, pins=2,
+        scale=(d.damping_unit if mech else d.conductance_unit, default, meaning), prefix=prefix, pins=2, estimator="bridge",
         extends=(domain_partial(domain, "PartialCompliantWithRelativeStates"),) if mech else (),
     )
 

@@ -27,6 +27,10 @@ class FaultKind:
     ``pins`` is 1 or 2 for connector faults (one-pin attached to a node, two-pin inserted at a
     port), 2 for bridges, 0 otherwise. ``element`` is the registered type that carries it (None for
     component faults, which live in the derived counterpart of the faulty component).
+    ``estimator`` names the family of scale estimators whose rule gives its scale and claim
+    (:data:`sra_aug.scale.estimate.ESTIMATORS`; "" keeps the scale: unused or dimensionless by
+    nature); ``reference`` is the element's parameter holding the across value a one-pin fault
+    conducts to ("" for 0).
     """
 
     kind: str
@@ -41,6 +45,8 @@ class FaultKind:
     pins: int = 0
     prefix: str = ""
     applies_to: tuple[str, ...] = ()
+    estimator: str = ""
+    reference: str = ""
 
     @property
     def value_field(self) -> str:
@@ -67,6 +73,11 @@ def add(kind: FaultKind) -> FaultKind:
     return kind
 
 
+def remove(kind: FaultKind) -> None:
+    """Remove a kind added by :func:`add` (a kind registered for a while)."""
+    del KINDS[key_of(kind)]
+
+
 def kinds(domain: str | None = None, fault_class: str | None = None, pins: int | None = None) -> list[FaultKind]:
     """The kinds filtered by domain, class and number of pins, in a stable order."""
     _load()
@@ -86,6 +97,13 @@ def kind(domain: str, name: str, fault_class: str | None = None) -> FaultKind:
         extra = f" (did you mean {hint[0]!r}?)" if hint else f" (known: {', '.join(known)})"
         raise KeyError(f"no fault kind {name!r} in domain {domain!r}{extra}")
     return found
+
+
+def of_fault(fault_class: str, domain: str, name: str) -> FaultKind | None:
+    """The kind of a placed fault: its (class, domain, kind), else the kind of any domain
+    (``parametric``); None for a kind not in the catalogue."""
+    _load()
+    return KINDS.get((fault_class, domain, name)) or KINDS.get((fault_class, "any", name))
 
 
 def by_element(type_name: str) -> FaultKind | None:

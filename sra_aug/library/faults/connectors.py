@@ -41,7 +41,7 @@ def _two_pin_contact(d: Domain, kind: str, type_name: str, prefix: str, discrete
     fault_element(
         kind=kind, fault_class="connector", domain=domain, type_name=type_name, doc=doc, discrete=discrete,
         ports=(Port(a_name, domain, "side of the original node"), Port(b_name, domain, "side of the split-off port")),
-        law=law, prefix=prefix, pins=2,
+        law=law, prefix=prefix, pins=2, estimator="" if discrete else "contact",
         scale=(d.resistance_unit, scale, "unused (the contact is fully open when active)") if discrete else
         (d.resistance_unit, scale,
          "resistance added at intensity 0.5: R = (R_closed + scale*a)/(1 - a), then G_open in parallel"),
@@ -83,6 +83,7 @@ def _one_pin_conductive(domain: str, kind: str, type_name: str, prefix: str, doc
     fault_element(
         kind=kind, fault_class="connector", domain=domain, type_name=type_name, doc=doc, discrete=False,
         ports=(Port(port, domain, "the node the fault is attached to"),), law=law, prefix=prefix, pins=1,
+        estimator="grounding", reference=reference.name if reference is not None else "",
         scale=(DOMAINS[domain].conductance_unit, scale_default, scale_doc), parameters=(reference,) if reference is not None else (),
     )
 
@@ -139,6 +140,7 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
         kind="loose_coupling", fault_class="connector", domain=domain, type_name="LooseCoupling", discrete=False,
         doc=f"{cap} loose coupling: stiffness and damping fall to the fraction scale at intensity 1.",
         ports=ports, variables=variables, parameters=reg, prefix="looseCoupling", pins=2, extends=compliant,
+        estimator="mechanical_two_pin",
         # a compliance growing linearly with a (1/scale times the intact one at a = 1): the
         # stiffness falls to 1/(1 + 0.1*(1/scale - 1)) at a = 0.1, recognisable for small scales
         law=lambda s, a: [s[thr] - intact(s) / (1 + a * (1 / s.scale - 1))],
@@ -163,7 +165,7 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
         kind="backlash", fault_class="connector", domain=domain, type_name="Backlash", discrete=False,
         doc=f"{cap} backlash: a play of total width scale*intensity in the connection (elastic contact).",
         ports=ports, variables=variables, parameters=(*reg, gap_drag, contact_damping), prefix="backlash", pins=2,
-        extends=compliant, law=backlash,
+        extends=compliant, law=backlash, estimator="mechanical_two_pin",
         scale=(d.across_unit, play, "total play at intensity 1"),
     )
 
@@ -188,7 +190,7 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
         parameters=(Parameter("delta", d.across_unit, presliding, "presliding displacement of the bristles",
                               min=0.0, min_inclusive=False, faultable=False),
                     Parameter("tau_w", "s", 1e-3, "bristle damping time", min=0.0, faultable=False)),
-        law=sticking, prefix="sticking", pins=1,
+        law=sticking, prefix="sticking", pins=1, estimator="sticking",
         scale=(d.through_unit, friction, "friction force (torque) at intensity 1"),
     )
 

@@ -186,6 +186,7 @@ def register_counterparts(registry: Registry) -> None:
             kind="parametric", fault_class="component", domain="any", discrete=False,
             doc="a fault function (1)-(4) on a faultable parameter of any component",
             scale_doc="typical magnitude of the fault (see the function)", scale_unit="", scale_default=1.0,
+            estimator="parametric",
         ))
 
 
@@ -198,7 +199,7 @@ def register_counterpart(t: ComponentType, register) -> ComponentType:
         if key not in catalogue.KINDS:
             catalogue.add(catalogue.FaultKind(
                 kind=b.kind, fault_class="component", domain=b.domain, discrete=b.discrete, doc=b.doc,
-                scale_doc=b.scale[2], scale_unit=b.scale[0], scale_default=b.scale[1],
+                scale_doc=b.scale[2], scale_unit=b.scale[0], scale_default=b.scale[1], estimator=b.estimator,
             ))
         known = catalogue.KINDS[key]
         if t.name not in known.applies_to:
