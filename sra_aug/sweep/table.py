@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from sra_aug.errors import InputError, file_pos, os_input_error
-from sra_aug.netlist.atomic import atomic_write_bytes, atomic_write_text
+from sra_aug.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.model import SourcePos
 from sra_aug.sweep.evaluate import Row
 
@@ -295,3 +295,14 @@ def sorted_rows(rows: Iterable[Row]) -> list[Row]:
 
 def make_table(columns: Sequence[str], requirements: Sequence[str], rows: Iterable[Row]) -> SweepTable:
     return SweepTable(list(columns), list(requirements), sorted_rows(rows))
+
+
+def read_sweep(path: str | Path) -> tuple[SweepTable, dict]:
+    """The sweep table at ``path`` and its manifest (empty when there is none)."""
+    return read_table(path), read_manifest(path) or {}
+
+
+def sweep_inputs(path: str | Path, manifest: dict) -> list[Path]:
+    """The files that reading a sweep reads besides its table: the sidecars and the model."""
+    model = manifest.get("model", {}).get("path")
+    return [sidecar(path, "manifest.json"), sidecar(path, "thresholds.csv")] + ([Path(model)] if model else [])
