@@ -160,6 +160,7 @@ def test_sweep_command_end_to_end(model, tmp_path, monkeypatch):
 
 
 def test_a_programming_error_in_a_scenario_is_exit_4_with_its_traceback_not_a_failed_row(model, tmp_path, monkeypatch):
+    from sra_aug.sweep import evaluate
     from sra_aug.sweep.evaluate import NetlistModel
 
     def broken_prepare(self):
@@ -169,6 +170,7 @@ def test_a_programming_error_in_a_scenario_is_exit_4_with_its_traceback_not_a_fa
         return run
 
     monkeypatch.setattr(NetlistModel, "prepare", broken_prepare)
+    monkeypatch.setattr(evaluate, "_PREPARED", {})  # a model of the same digest prepared by an earlier test
     monkeypatch.setattr(NetlistModel, "check_setup", lambda self, values: None)
     monkeypatch.setenv("SRA_LOG_DIR", str(tmp_path))
     out = tmp_path / "s.csv"
