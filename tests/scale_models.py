@@ -100,20 +100,35 @@ experiment: {{t_end: 1.0}}
 """
 
 T_HOT, T_COLD, G_WALL, G_FILM = 400.0, 300.0, 2.0, 20.0  # K, W/K: a wall and a film in series
-HEATED_WALL = f"""
+_WALL = f"""
 sra: 1
 model: heated_wall
 components:
   - {{name: hot, type: thermal.FixedTemperature, params: {{T: {T_HOT}}}}}
   - {{name: wall, type: thermal.ThermalConductor, params: {{G: {G_WALL}}}}}
-  - {{name: film, type: thermal.Convection, params: {{Gc: {G_FILM}}}}}
   - {{name: sink, type: thermal.HeatCapacitor, params: {{C: 1e9}}, init: {{T: {T_COLD}}}}}
+FILM
 connections:
   - [hot.port, wall.port_a]
-  - [wall.port_b, film.port_a]
-  - [film.port_b, sink.port]
+FILM_CONNECTIONS
 experiment: {{t_end: 1.0}}
 """
+#: the film as MSL's Convection, its conductance a constant signal on the input Gc
+HEATED_WALL = _WALL.replace("FILM\n", f"""\
+  - {{name: film, type: thermal.Convection}}
+  - {{name: film_gc, type: signal.Constant, params: {{k: {G_FILM}}}}}
+""").replace("FILM_CONNECTIONS\n", """\
+  - [wall.port_b, film.solid]
+  - [film.fluid, sink.port]
+  - [film_gc.y, film.Gc]
+""")
+#: the film as a convective conductor with the parameter Gc
+HEATED_WALL_PARAMETER = _WALL.replace("FILM\n", f"""\
+  - {{name: film, type: thermal.ConvectiveConductor, params: {{Gc: {G_FILM}}}}}
+""").replace("FILM_CONNECTIONS\n", """\
+  - [wall.port_b, film.port_a]
+  - [film.port_b, sink.port]
+""")
 
 W0, U_PRESS, MU, R_EFF = 10.0, 10.0, 0.4, 0.1  # rad/s, N, -, m: a flywheel braked by two pads
 BRAKED_FLYWHEEL = f"""

@@ -112,7 +112,7 @@ def test_relay_switches_at_the_thresholds():
 def test_time_sources_and_integrator():
     model = build(
         {"ramp": ("signal.Ramp", {"height": 2.0, "duration": 0.5, "start_time": 0.2}),
-         "table": ("signal.TimeTable", {"table": [[0.0, 0.0], [0.5, 1.0], [1.0, -1.0]]}),
+         "table": ("signal.TunableTimeTable", {"table": [[0.0, 0.0], [0.5, 1.0], [1.0, -1.0]]}),
          "pulse": ("signal.Pulse", {"amplitude": 1.0, "width": 0.25, "period": 0.2}),
          "int": ("signal.Integrator", {"k": 3.0, "y_start": 1.0}),
          "sum": ("signal.Add", {"k1": 1.0, "k2": -2.0})},

@@ -48,14 +48,16 @@ def test_thermal_conductor_network_settles_at_the_conductance_weighted_mean():
         "  - {name: cold, type: thermal.FixedTemperature, params: {T: 300}}\n"
         "  - {name: G1, type: thermal.ThermalConductor, params: {G: 2}}\n"
         "  - {name: G2, type: thermal.ThermalConductor, params: {G: 3}}\n"
-        "  - {name: G3, type: thermal.Convection, params: {Gc: 5}}\n"
+        "  - {name: G3, type: thermal.Convection}\n"
+        "  - {name: G3_gc, type: signal.Constant, params: {k: 5}}\n"
         "  - {name: mass, type: thermal.HeatCapacitor, params: {C: 10}, init: {T: 293.15}}\n",
-        "  - [hot.port, G1.port_a]\n  - [G1.port_b, G2.port_a, G3.port_a, mass.port]\n"
-        "  - [G2.port_b, G3.port_b, cold.port]\n", t_end=30.0)  # tau = C/G = 1 s
+        "  - [hot.port, G1.port_a]\n  - [G1.port_b, G2.port_a, G3.solid, mass.port]\n"
+        "  - [G2.port_b, G3.fluid, cold.port]\n  - [G3_gc.y, G3.Gc]\n", t_end=30.0)  # tau = C/G = 1 s
     r = simulate(text)
     assert final(r, "mass.T") == pytest.approx(320.0, rel=1e-6)
     assert final(r, "G1.Q_flow") == pytest.approx(160.0, rel=1e-5)
     assert final(r, "G2.Q_flow") + final(r, "G3.Q_flow") == pytest.approx(160.0, rel=1e-5)
+    assert final(r, "G3.Q_flow") == pytest.approx(5.0 * 20.0, rel=1e-5)  # Gc*(320 - 300)
 
 
 def test_dc_motor_steady_state_and_power_balance():

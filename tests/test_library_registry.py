@@ -33,8 +33,8 @@ def test_catalogue_of_issue_3_is_complete():
                       "IdealRollingWheel SpeedSensor TorqueSensor",
         "hydraulic": "Volume LaminarResistance Orifice PipeInertance PressureSource SignalPressureSource FlowSource "
                      "Tank Cylinder CheckValve PressureSensor FlowSensor",
-        "thermal": "HeatCapacitor ThermalConductor Convection FixedTemperature FixedHeatFlow PrescribedHeatFlow "
-                   "TemperatureSensor",
+        "thermal": "HeatCapacitor ThermalConductor ConvectiveConductor Convection FixedTemperature FixedHeatFlow "
+                   "PrescribedHeatFlow TemperatureSensor",
         "signal": "Constant Step Ramp Sine Pulse TimeTable Gain Add Feedback Product Integrator FirstOrder PI PID "
                   "Limiter DeadZone Table1D Hysteresis Switch",
     }

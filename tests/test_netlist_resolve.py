@@ -67,7 +67,7 @@ def test_tables_become_arrays():
         sra: 1
         model: m
         components:
-          - {name: tt, type: signal.TimeTable, params: {table: [[0, 0], [1, 2], [3, 2]]}}
+          - {name: tt, type: signal.TunableTimeTable, params: {table: [[0, 0], [1, 2], [3, 2]]}}
         """))
     table = r.components["tt"].params["table"]
     assert isinstance(table, np.ndarray) and table.shape == (3, 2) and table[1, 1] == 2.0
@@ -79,7 +79,7 @@ def test_decreasing_table_is_an_error():
             sra: 1
             model: m
             components:
-              - {name: tt, type: signal.TimeTable, params: {table: [[0, 0], [2, 2], [1, 2]]}}
+              - {name: tt, type: signal.TunableTimeTable, params: {table: [[0, 0], [2, 2], [1, 2]]}}
             """))
 
 

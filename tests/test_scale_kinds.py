@@ -8,7 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from scale_models import (AMPLITUDE, BRAKED_FLYWHEEL, F_PUSH, G_FILM, G_WALL, H_STEP, HEATED_WALL, MASS, MU,
+from scale_models import (AMPLITUDE, BRAKED_FLYWHEEL, F_PUSH, G_FILM, G_WALL, H_STEP, HEATED_WALL,
+                          HEATED_WALL_PARAMETER, MASS, MU,
                           PUSHED_MASS, R_EFF, SINE_LAG, STEP_SIGNAL, T_COLD, T_HOT, U_PRESS, augmented)
 from sra_aug.scale import scale_model
 from sra_aug.scale.estimate import DELAY_FLOOR, SHORT_FACTOR, lag_state
@@ -111,8 +112,9 @@ def test_backlash_opens_a_play_of_twice_the_travel():
     assert row.passed
 
 
-def test_fouling_adds_short_factor_own_resistances_in_series():
-    outcome = scale_model(augmented(HEATED_WALL, ("fouling",), ("component",)))
+@pytest.mark.parametrize("model", [HEATED_WALL, HEATED_WALL_PARAMETER], ids=["input Gc", "parameter Gc"])
+def test_fouling_adds_short_factor_own_resistances_in_series(model):
+    outcome = scale_model(augmented(model, ("fouling",), ("component",)))
     r_wall, r_film, drive = 1 / G_WALL, 1 / G_FILM, T_HOT - T_COLD
     for name, own, other in (("wall.fouling", r_wall, r_film), ("film.fouling", r_film, r_wall)):
         est, row = _only(outcome, name)
@@ -126,6 +128,7 @@ def test_fouling_adds_short_factor_own_resistances_in_series():
     # the film is a tenth of the loop: SHORT_FACTOR x its own resistance left 5 %, so the search
     # corrected it into the window the claims allow, 99 (R + R_o) < scale <= 990 (R + R_o)
     film, _ = _only(outcome, "film.fouling")
+    assert film.figures["conductance"] == pytest.approx(G_FILM)
     loop = r_wall + r_film
     assert film.figures["level_at_1"] == pytest.approx(loop / (loop + SHORT_FACTOR * r_film), rel=1e-3)
     assert film.figures["level_at_1"] > MAX_FRACTION

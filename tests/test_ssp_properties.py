@@ -18,7 +18,7 @@ from sra_aug.netlist.ssp import dumps_bytes
 from sra_aug.units import UnitError, dimension_of
 
 TYPES = ["electrical.Resistor", "electrical.Capacitor", "translational.Mass", "rotational.RegularisedBrake",
-         "signal.Gain", "signal.TimeTable", "electrical.Switch", "faults.rotational.Sticking"]
+         "signal.Gain", "signal.TunableTimeTable", "electrical.Switch", "faults.rotational.Sticking"]
 
 _text = st.text(st.characters(blacklist_categories=("Cs", "Cc", "Cn")), max_size=12)
 _finite = st.floats(allow_nan=False, allow_infinity=False, width=64)

@@ -87,7 +87,7 @@ def test_values_ssp_cannot_hold_come_back_as_written():
         "  - {name: R1, type: electrical.Resistor, params: {R: 2k}}\n"
         "  - {name: R2, type: electrical.Resistor, params: {R: 1.5e3 Ohm}}\n"
         "  - {name: R3, type: electrical.Resistor, params: {R: 4.7e3}}\n"
-        "  - {name: T, type: signal.TimeTable, params: {table: [[0, 0], [1, 2.5]]}}\n"
+        "  - {name: T, type: signal.TunableTimeTable, params: {table: [[0, 0], [1, 2.5]]}}\n"
         "  - {name: B, type: rotational.RegularisedBrake, params: {nSurfaces: 4}}\n"
         "  - {name: R4, type: electrical.Resistor, params: {R: .inf}}\n"
         "subsystems:\n  - {name: s, file: s.yaml, params: {d.track: iso3888-1, d.width: 1.6 m}}\n"

@@ -21,7 +21,7 @@ from sra_aug import expr as ex
 from sra_aug.library.domains import DOMAINS
 
 Causality = Literal["input", "output"]
-ParamKind = Literal["real", "bool", "integer", "table", "choice"]
+ParamKind = Literal["real", "bool", "integer", "table", "choice", "matrix"]
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,9 @@ class Parameter:
 
     ``kind`` other than 'real' and 'table' is *structural*: it selects equations at compile time
     (e.g. an ideal or an exponential diode). Real and table parameters are runtime inputs of the
-    compiled model. ``default=None`` means the netlist must give a value.
+    compiled model. A 'matrix' is a structural table (rows of numbers, as a tuple of tuples) whose
+    entries become constants of the equations (MSL's CombiTimeTable: its breakpoints are time
+    events). ``default=None`` means the netlist must give a value.
     """
 
     name: str
@@ -81,7 +83,7 @@ class Parameter:
 
     @property
     def structural(self) -> bool:
-        return self.kind in ("bool", "integer", "choice")
+        return self.kind in ("bool", "integer", "choice", "matrix")
 
     def check_bounds(self, value: float) -> str | None:
         """A message if value violates the bounds, else None."""
@@ -156,6 +158,11 @@ class Scope:
     @property
     def time(self) -> ex.Expr:
         return ex.TIME
+
+    @property
+    def instance(self) -> str:
+        """The instance's name (for messages about its structural parameters)."""
+        return self._prefix
 
     @staticmethod
     def der(x: ex.Expr) -> ex.Expr:

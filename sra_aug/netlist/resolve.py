@@ -68,6 +68,8 @@ def resolve_value(parameter: Parameter, raw: Any) -> Any:
             value: Any = parse_quantity(raw, parameter.unit)
         elif kind == "table":
             return _table(parameter, raw)
+        elif kind == "matrix":
+            return _matrix(parameter, raw)
         elif kind == "bool":
             if isinstance(raw, str) and raw.strip().lower() in ("true", "false"):
                 return raw.strip().lower() == "true"
@@ -112,6 +114,24 @@ def _table(parameter: Parameter, raw: Any) -> np.ndarray:
     if table.ndim == 2 and np.any(np.diff(table[:, 0]) < 0):
         raise InputError(f"parameter '{parameter.name}': the first column of a table must not decrease")
     return table
+
+
+#: Most entries of a structural matrix parameter: each becomes constants and (a table's
+#: breakpoints) relations of the compiled equations.
+MAX_MATRIX_ENTRIES = 10_000
+
+
+def _matrix(parameter: Parameter, raw: Any) -> tuple:
+    """A structural table: checked as a table, bounded in size, as a tuple of row tuples (a flat
+    list is one row)."""
+    if isinstance(raw, (list, tuple)) and len(raw) == 0:
+        return ()
+    if isinstance(raw, (list, tuple)) and sum(len(r) if isinstance(r, (list, tuple)) else 1 for r in raw) \
+            > MAX_MATRIX_ENTRIES:
+        raise InputError(f"parameter '{parameter.name}': more than {MAX_MATRIX_ENTRIES} entries")
+    table = _table(parameter, raw)
+    rows = table.reshape(1, -1) if table.ndim == 1 else table
+    return tuple(tuple(float(v) for v in row) for row in rows)
 
 
 class _At(NamedTuple):

@@ -147,7 +147,7 @@ def _estimate(f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> E
     if key in MECHANICAL_TWO_PIN:
         return _mechanical_two_pin(est, f, nominal, full, method)
     if key in FOULING:
-        return _fouling(est, f, full, method)
+        return _fouling(est, f, nominal, full, method)
     if key == ("component", "rotational", "pad_friction_loss"):
         est.scale, est.rule = 1.0, "1: all the pad friction lost at intensity 1 (the brake grips nothing)"
         return est
@@ -437,21 +437,30 @@ def _mechanical_two_pin(est: Estimate, f: Fault, nominal: Nominal, full: Resolve
     return est
 
 
-def _fouling(est: Estimate, f: Fault, full: ResolvedModel, method: str) -> Estimate:
+def _fouling(est: Estimate, f: Fault, nominal: Nominal, full: ResolvedModel, method: str) -> Estimate:
     """A fouling resistance SHORT_FACTOR times the component's own resistance 1/G: its heat flow
-    falls to 1/(1 + SHORT_FACTOR) at intensity 1 when it is the only resistance in its loop."""
+    falls to 1/(1 + SHORT_FACTOR) at intensity 1 when it is the only resistance in its loop. A
+    conductance given as a signal input (MSL's Convection) is its largest value in the nominal run."""
     if method == "base-unit":
         return _base_unit(est, "fouling resistance at intensity 1")
     carrier = full.components[f.target]
     base = carrier.type.name.removeprefix(PREFIX)
     (behaviour,) = [b for b in BEHAVIOURS if b.kind == f.kind and base in b.types]
-    conductance = float(carrier.params[behaviour.target])
+    if behaviour.mechanism == "input":
+        signal = f"{f.target}.{behaviour.target}"
+        if signal not in nominal.result:
+            est.rule = f"kept: signal {signal} not in the nominal run"
+            return est
+        conductance = float(np.max(nominal.signal(signal)))
+    else:
+        conductance = float(carrier.params[behaviour.target])
     est.figures = {"conductance": conductance}
     if conductance <= 0.0:
         est.rule = "kept: the component conducts no heat (zero conductance)"
         return est
     est.scale = SHORT_FACTOR / conductance
-    est.rule = f"{SHORT_FACTOR:g} x the component's resistance 1/{behaviour.target}"
+    est.rule = f"{SHORT_FACTOR:g} x the component's resistance 1/{behaviour.target}" + (
+        " (its largest value in the nominal run)" if behaviour.mechanism == "input" else "")
     return est
 
 

@@ -127,8 +127,9 @@ def claim_of(f: Fault, nominal: Nominal, full) -> Claim | None:
         return Claim(f"peak |{f.element}.s_rel| (deflection against the node's travel)",
                      lambda r: peak(r.signal(f"{f.element}.s_rel")), growing=True)
     if key in FOULING:
-        return Claim(f"peak heat flow through {f.target}.port_a {settled}",
-                     lambda r: _settled_peak(r, r.flow(f.target, "port_a")))
+        port = next(p.name for p in nominal.model.components[f.target].type.ports if p.domain == "thermal")
+        return Claim(f"peak heat flow through {f.target}.{port} {settled}",
+                     lambda r: _settled_peak(r, r.flow(f.target, port)))
     if key == ("component", "rotational", "pad_friction_loss"):
         return Claim(f"peak torque through {f.target}.flange_a {settled}",
                      lambda r: _settled_peak(r, r.flow(f.target, "flange_a")))

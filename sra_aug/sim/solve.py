@@ -449,9 +449,17 @@ def _settle_with_actions(run: _Run, t: float, x: np.ndarray, m_before: np.ndarra
     """Event iteration with event actions: the reinits of the relations that turned true act
     first (a hard stop's impact sets the speed to zero before the friction modes are decided),
     then the modes settle; a reinit whose relation turned true while settling acts then, and the
-    modes settle again (relations whose crossing function kept its value keep their mode)."""
+    modes settle again (relations whose crossing function kept its value keep their mode). A
+    relation whose crossing function the actions moved is decided again even if it fired: a
+    periodic table's sawtooth, put back by its period where it reached it, is below it again."""
     done: set = set()
-    x = _reinit(run, t, x, m_before, events, done)
+    g_before = run.crossing_values(t, x)
+    x_new = _reinit(run, t, x, m_before, events, done)
+    if x_new is not x:
+        moved = {k for j, k in enumerate(run.st.state_relations) if run.crossing_values(t, x_new)[j] != g_before[j]}
+        settle["skip"] = set(settle.get("skip", ())) - moved
+        settle["recheck"] = set(settle.get("recheck", ())) | moved
+    x = x_new
     run.settle_modes(t, x, **settle)
     for _ in range(len(run.st.reinit_relations)):
         before = run.crossing_values(t, x)

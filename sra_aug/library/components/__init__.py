@@ -9,3 +9,4 @@ from sra_aug.library.components import thermal  # noqa: F401
 from sra_aug.library.components import signal  # noqa: F401
 from sra_aug.library.components import logical  # noqa: F401
 from sra_aug.library.components import controllers  # noqa: F401
+from sra_aug.library.components import tables  # noqa: F401

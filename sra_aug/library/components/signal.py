@@ -128,9 +128,11 @@ Pulse = register(define(
     tags=("source",),
 ))
 
-TimeTable = register(define(
-    "signal.TimeTable",
-    "Piecewise-linear function of time from rows (time, value), end values held: y = offset + table(time - start_time).",
+TunableTimeTable = register(define(
+    "signal.TunableTimeTable",
+    "Piecewise-linear function of time from rows (time, value), end values held: y = offset + table(time - start_time). "
+    "The table is a runtime value (a sweep or --set changes it without a recompile); its breakpoints are no "
+    "events. MSL's TimeTable, with exact breakpoints, is signal.TimeTable.",
     extends=(SignalSource,),
     parameters=(Parameter("table", "", ((0.0, 0.0), (1.0, 1.0)), "rows (time [s], value)", faultable=False, kind="table"),),
     equations=lambda s: [s.y - (s.offset + s.table("table", s.time - s.start_time))],

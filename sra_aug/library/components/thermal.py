@@ -51,12 +51,31 @@ ThermalConductor = register(define(
     equations=lambda s: [s.Q_flow - s.G * s.dT],
 ))
 
-Convection = register(define(
-    "thermal.Convection",
-    "Convective heat transfer from a solid (port_a) to a fluid (port_b): Q_flow = Gc*dT, Gc = heat transfer coefficient*area.",
+ConvectiveConductor = register(define(
+    "thermal.ConvectiveConductor",
+    "Convective heat transfer with a constant conductance, from a solid (port_a) to a fluid (port_b): "
+    "Q_flow = Gc*dT, Gc = heat transfer coefficient*area (MSL's Convection with a constant Gc input).",
     extends=(PartialElement1D,),
     parameters=(Parameter("Gc", "W/K", 1.0, "convective thermal conductance", min=0.0),),
     equations=lambda s: [s.Q_flow - s.Gc * s.dT],
+))
+
+Convection = register(define(
+    "thermal.Convection",
+    "Convective heat transfer from solid to fluid with the conductance given by the signal input Gc [W/K] "
+    "(MSL Components.Convection): dT = solid.T - fluid.T, Q_flow = Gc*dT, solid.Q_flow = Q_flow = -fluid.Q_flow.",
+    ports=(Port("solid", Heat, "heat port of the solid"), Port("fluid", Heat, "heat port of the fluid"),
+           Port("Gc", "signal", "convective thermal conductance [W/K]", causality="input")),
+    variables=(
+        Variable("dT", "K", "temperature difference solid.T - fluid.T"),
+        Variable("Q_flow", "W", "heat flow from solid to fluid"),
+    ),
+    equations=lambda s: [
+        s.dT - (s["solid.T"] - s["fluid.T"]),
+        s["solid.Q_flow"] - s.Q_flow,
+        s["fluid.Q_flow"] + s.Q_flow,
+        s.Q_flow - s.Gc * s.dT,
+    ],
 ))
 
 FixedTemperature = register(define(

@@ -10,6 +10,8 @@ names. Three mechanisms cover the list:
 - ``parameter``: a nominal parameter is replaced by an expression of itself and ``a`` — brake pad
   friction loss (``mu*(1 - scale*a)``, 50 % at intensity 1 by default), heat-exchanger fouling
   (a fouling resistance ``scale*a`` in series with the conductance);
+- ``input``: the same for a signal input that a nominal law reads in place of a parameter — the
+  fouling of MSL's Convection, whose conductance Gc is an input;
 - ``output``: a sensor's output ``y`` becomes a function of the true value ``y_true`` — stuck,
   offset, drift, noise.
 
@@ -32,19 +34,24 @@ class Behaviour:
     """One behavioural fault kind and how it modifies a nominal type."""
 
     kind: str
-    mechanism: str  # 'flow' | 'parameter' | 'output'
+    mechanism: str  # 'flow' | 'parameter' | 'input' | 'output'
     domain: str
     discrete: bool
     types: tuple[str, ...]
     doc: str
     scale: tuple[str, float, str]  # unit, default, meaning
     apply: Callable  # (s, value, a, get) -> expression; get(name) reads this fault's own parameters
-    target: str = ""  # the parameter changed by a 'parameter' behaviour
+    target: str = ""  # the parameter (signal input) changed by a 'parameter' ('input') behaviour
     parameters: tuple[Parameter, ...] = ()
 
 
 def _switch(a, faulty, nominal):
     return ex.ifelse(ex.rel(">", a, 0.5), faulty, nominal)
+
+
+def _fouled(s, g, a, get):
+    """A conductance g behind a fouling resistance a*scale in series: g/(1 + g*a*scale)."""
+    return g / (1 + g * a * get("scale"))
 
 
 _RESISTIVE = ("electrical.Resistor", "electrical.Diode", "electrical.Switch")
@@ -74,14 +81,16 @@ BEHAVIOURS: tuple[Behaviour, ...] = (
               "brake pad friction loss (wear, oil film): mu*(1 - scale*a)",
               ("", 0.5, "fraction of the pad friction lost at intensity 1"),
               lambda s, mu, a, get: mu * (1 - a * get("scale")), target="mu"),
-    Behaviour("fouling", "parameter", "thermal", False, ("thermal.Convection",),
+    Behaviour("fouling", "parameter", "thermal", False, ("thermal.ConvectiveConductor",),
               "heat-exchanger fouling: a fouling resistance a*scale in series, Gc/(1 + Gc*a*scale)",
-              ("K/W", 1.0, "fouling resistance at intensity 1"),
-              lambda s, gc, a, get: gc / (1 + gc * a * get("scale")), target="Gc"),
+              ("K/W", 1.0, "fouling resistance at intensity 1"), _fouled, target="Gc"),
+    Behaviour("fouling", "input", "thermal", False, ("thermal.Convection",),
+              "heat-exchanger fouling: a fouling resistance a*scale in series with the conductance input, "
+              "Gc/(1 + Gc*a*scale)",
+              ("K/W", 1.0, "fouling resistance at intensity 1"), _fouled, target="Gc"),
     Behaviour("fouling", "parameter", "thermal", False, ("thermal.ThermalConductor",),
               "fouling of a conducting wall: a fouling resistance a*scale in series, G/(1 + G*a*scale)",
-              ("K/W", 1.0, "fouling resistance at intensity 1"),
-              lambda s, g, a, get: g / (1 + g * a * get("scale")), target="G"),
+              ("K/W", 1.0, "fouling resistance at intensity 1"), _fouled, target="G"),
 )
 
 _SENSOR_BEHAVIOURS = (

@@ -127,7 +127,7 @@ def counterpart(nominal: ComponentType) -> ComponentType:
             coeffs = {c: s[pre + c] for c, _ in f.coefficients}
             over[p.name] = fault_function(fname, s[p.name], fault_level(s, pre, f.discrete), s[pre + "scale"], coeffs)
         for b in behaviours:
-            if b.mechanism == "parameter":
+            if b.mechanism in ("parameter", "input"):
                 pre = f"{b.kind}_"
                 over[b.target] = b.apply(s, over.get(b.target, s[b.target]), fault_level(s, pre, b.discrete),
                                          _getter(s, pre))

@@ -128,6 +128,7 @@ CLASSES: dict[str, MslClass] = {
     _TR + "Components.MassWithStopAndFriction": MslClass("translational.MassWithStopAndFriction", flags=_NO_HEAT),
     _HT + "Components.HeatCapacitor": MslClass("thermal.HeatCapacitor"),
     _HT + "Components.ThermalConductor": MslClass("thermal.ThermalConductor"),
+    _HT + "Components.Convection": MslClass("thermal.Convection"),
     _HT + "Sources.FixedTemperature": MslClass("thermal.FixedTemperature"),
     _HT + "Sources.FixedHeatFlow": MslClass("thermal.FixedHeatFlow"),
     _HT + "Sources.PrescribedTemperature": MslClass("thermal.PrescribedTemperature", ports={"T": "u"}),
