@@ -50,10 +50,11 @@ CASES = {
                             "unsupported: equation other than connect"),
     "unknown connector": (f"model M\n  {ROT}.Components.Inertia j;\n  {ROT}.Components.Fixed f;\nequation\n"
                           "  connect(j.flange_c, f.flange);  // <-\nend M;\n", "no connector 'flange_c'"),
-    "support on a moving flange": (
-        f"model M\n  {ROT}.Sources.Torque t(useSupport=true);\n  {ROT}.Components.Inertia j;\n"
-        f"  {ROT}.Components.Inertia h;\n  Modelica.Blocks.Sources.Constant k;\nequation\n"
-        "  connect(k.y, t.tau);\n  connect(t.flange, j.flange_a);\n  connect(t.support, h.flange_a);  // <-\nend M;\n",
+    "gear support on a moving flange": (
+        f"model M\n  {ROT}.Components.IdealGear g(useSupport=true);\n  {ROT}.Components.Inertia j;\n"
+        f"  {ROT}.Components.Inertia h;\n  {ROT}.Components.Inertia s;\nequation\n"
+        "  connect(j.flange_b, g.flange_a);\n  connect(g.flange_b, h.flange_a);\n"
+        "  connect(g.support, s.flange_a);  // <-\nend M;\n",
         "unsupported: support connector"),
     "heat port": (f"model M\n  {ROT}.Components.Damper d(useHeatPort=true);  // <-\nend M;\n",
                   "unsupported: useHeatPort=true"),

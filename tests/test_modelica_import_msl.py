@@ -89,8 +89,10 @@ def test_names_and_values_follow_the_source() -> None:
     assert comps["spring"].init == {"phi_rel": 0.0}  # phi_rel(fixed=true): the default start, fixed
     assert comps["sine"].params == {"amplitude": 10.0, "f": 5.0}
     assert ["sine.y", "torque.u"] in netlist.connections  # MSL torque.tau is the registry's input u
-    # the supports (useSupport=true) sit on the fixed flange, which is what the types assume
-    assert ["damper.flange_b", "fixed.flange"] in netlist.connections
+    # the gear's support (useSupport=true) sits on the fixed flange, which is what the type assumes;
+    # the torque's is its own port, connected there
+    assert ["damper.flange_b", "fixed.flange", "torque.support"] in netlist.connections
+    assert comps["torque"].params == {"useSupport": True}
     assert netlist.experiment.t_end == 1.0 and netlist.experiment.interval == 0.001
     assert netlist.source.lookup(("components", 2, "params", "J")).line == 16
 
@@ -183,4 +185,5 @@ def test_class_map_agrees_with_the_registry() -> None:
         for old, new in m.params.items():
             assert new in params and old not in params, (msl, old, new)
         assert not set(m.flags) & params, msl  # a flag the type has is a parameter, passed on
-        assert m.support is None or m.support not in ports, msl
+        # a support is the type's own port exactly where the type has useSupport (it may move)
+        assert m.support is None or (m.support in ports) == ("useSupport" in params), msl

@@ -153,16 +153,17 @@ def _normal_force(kind: str):
 
 
 def rigid_friction(n, two, name: str, doc: str, kind: str) -> ComponentType:
-    """Friction between two rigidly joined flanges and the fixed housing (MSL Brake,
-    SupportFriction, BearingFriction with useSupport = false)."""
+    """Friction between two rigidly joined flanges and their housing (MSL Brake, SupportFriction,
+    BearingFriction); ``two`` has the support, and the position, speed and acceleration are
+    relative to it (MSL's s = flange_a.s - s_support)."""
     p, f, v = n.pos, n.flow, n.speed
     acc_unit = n.pos_unit + "/s2"
     ports, extra = _normal_force(kind)
 
     def eqs(s):
         return [
-            s[f"flange_a.{p}"] - s[p],
-            s[f"flange_b.{p}"] - s[p],
+            s[f"flange_a.{p}"] - s[p + "_support"] - s[p],
+            s[f"flange_b.{p}"] - s[f"flange_a.{p}"],
             s[v] - ex.der(s[p]),
             s.a - ex.der(s[v]),
             s[f"flange_a.{f}"] + s[f"flange_b.{f}"] - s[f],
@@ -170,9 +171,9 @@ def rigid_friction(n, two, name: str, doc: str, kind: str) -> ComponentType:
 
     return register(define(
         n.name(name), doc, extends=(two,), ports=ports, parameters=_characteristic(n, kind, v),
-        variables=(Variable(p, n.pos_unit, f"{n.pos_word} of both flanges"),
-                   Variable(v, n.speed_unit, f"{n.speed_word} of both flanges"),
-                   Variable("a", acc_unit, "acceleration of both flanges"),
+        variables=(Variable(p, n.pos_unit, f"{n.pos_word} of both flanges relative to the support"),
+                   Variable(v, n.speed_unit, f"{n.speed_word} of both flanges relative to the support"),
+                   Variable("a", acc_unit, "acceleration of both flanges relative to the support"),
                    Variable(f, n.flow_unit, f"friction {n.flow_word}, against {v}")) + extra
         + variables(n.flow_word, n.flow_unit),
         equations=eqs,

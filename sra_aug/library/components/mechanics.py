@@ -68,6 +68,42 @@ def one_flange(n: Naming) -> ComponentType:
     return define(n.name("PartialOneFlange"), "One flange.", ports=(Port("flange", n.domain, "flange"),), abstract=True)
 
 
+def _support(n: Naming, base: ComponentType, flanges: tuple[str, ...], msl: str) -> ComponentType:
+    """``base`` with MSL's conditional support (``useSupport``): the element's housing is at
+    ``<pos>_support``, the support flange's position with useSupport = true (its through variable
+    the reaction, minus the sum over the flanges, so the element is in balance), else fixed at 0."""
+    p, f, ps = n.pos, n.flow, n.pos + "_support"
+
+    def eqs(s):
+        if s.param("useSupport"):
+            return [s[ps] - s[f"support.{p}"], s[f"support.{f}"] + ex.add(*[s[f"{fl}.{f}"] for fl in flanges])]
+        return [s[ps], s[f"support.{p}"]]
+
+    return define(
+        n.name(msl),
+        f"{base.doc} A support (housing) at {ps}: the flange support with useSupport = true, which takes the "
+        f"reaction support.{f} = -({' + '.join(f'{fl}.{f}' for fl in flanges)}); fixed at 0 otherwise (MSL's "
+        "useSupport = false, the support flange unused).",
+        extends=(base,),
+        ports=(Port("support", n.domain, "support (housing) flange, used with useSupport = true", conditional=True),),
+        parameters=(Parameter("useSupport", "", False, "true: the housing is the support flange (it may move); "
+                              "false: the housing is fixed at 0", kind="bool", faultable=False),),
+        variables=(Variable(ps, n.pos_unit, f"{n.pos_word} of the housing (support.{p}, or 0)"),),
+        equations=eqs,
+        abstract=True,
+    )
+
+
+def one_flange_and_support(n: Naming, one: ComponentType) -> ComponentType:
+    """Partial with one flange and a conditional support (MSL PartialElementaryOneFlangeAndSupport2)."""
+    return _support(n, one, ("flange",), "PartialOneFlangeAndSupport")
+
+
+def two_flanges_and_support(n: Naming, two: ComponentType) -> ComponentType:
+    """Partial with two flanges and a conditional support (MSL PartialElementaryTwoFlangesAndSupport2)."""
+    return _support(n, two, ("flange_a", "flange_b"), "PartialTwoFlangesAndSupport")
+
+
 def compliant(n: Naming, two: ComponentType) -> ComponentType:
     """Massless compliant partial: relative position and one through quantity acting on both flanges."""
     rel, f, p = n.rel, n.flow, n.pos
@@ -276,7 +312,7 @@ def position_source(n: Naming, one: ComponentType) -> ComponentType:
     p, v, ref = n.pos, n.speed, n.pos + "_ref"
 
     def eqs(s):
-        out = [s[f"flange.{p}"] - s[p]]
+        out = [s[f"flange.{p}"] - s[p + "_support"] - s[p]]
         if s.param("exact"):
             return out + [s[p] - s[ref], s[v], s.a]
         w = 2.0 * math.pi * s.f_crit
@@ -285,7 +321,8 @@ def position_source(n: Naming, one: ComponentType) -> ComponentType:
 
     return register(define(
         n.name("Position"),
-        f"Flange moved to the reference {n.pos_word} {ref} [{n.pos_unit}]: exact ({p} = {ref}, {v} and a are "
+        f"Flange moved, relative to its support ({p} = flange.{p} - {p}_support), to the reference {n.pos_word} "
+        f"{ref} [{n.pos_unit}]: exact ({p} = {ref}, {v} and a are "
         f"dummies 0) or filtered by MSL's critical Bessel filter a = (({ref} - {p})*w_crit - 1.3617*{v})*"
         f"w_crit/0.6180, w_crit = 2*pi*f_crit. The filter starts at the start values of {p} and {v} (MSL starts "
         f"it at {ref}(0)).",
@@ -300,14 +337,15 @@ def speed_source(n: Naming, one: ComponentType) -> ComponentType:
     p, v, ref = n.pos, n.speed, n.speed + "_ref"
 
     def eqs(s):
-        out = [s[f"flange.{p}"] - s[p], s[v] - ex.der(s[p])]
+        out = [s[f"flange.{p}"] - s[p + "_support"] - s[p], s[v] - ex.der(s[p])]
         if s.param("exact"):
             return out + [s[v] - s[ref], s.a]
         return out + [s.a - ex.der(s[v]), s.a - (s[ref] - s[v]) * (2.0 * math.pi * s.f_crit)]
 
     return register(define(
         n.name("Speed"),
-        f"Flange moved at the reference {n.speed_word} {ref} [{n.speed_unit}]: exact ({v} = {ref}, a is a "
+        f"Flange moved, relative to its support ({p} = flange.{p} - {p}_support), at the reference "
+        f"{n.speed_word} {ref} [{n.speed_unit}]: exact ({v} = {ref}, a is a "
         f"dummy 0) or filtered, a = ({ref} - {v})*2*pi*f_crit. The filter starts at the start value of {v} "
         f"(MSL starts it at {ref}(0)).",
         extends=(one,), ports=(Port(ref, "signal", f"reference {n.speed_word} [{n.speed_unit}]", causality="input"),),
@@ -320,11 +358,13 @@ def accelerate_source(n: Naming, one: ComponentType) -> ComponentType:
     p, v = n.pos, n.speed
     return register(define(
         n.name("Accelerate"),
-        f"Flange moved with the reference acceleration a_ref [{n.pos_unit}/s2]: {v} = der({p}), a = der({v}) = "
+        f"Flange moved, relative to its support ({p} = flange.{p} - {p}_support), with the reference "
+        f"acceleration a_ref [{n.pos_unit}/s2]: {v} = der({p}), a = der({v}) = "
         f"a_ref; {p} and {v} start at their start values.",
         extends=(one,), ports=(Port("a_ref", "signal", f"acceleration [{n.pos_unit}/s2]", causality="input"),),
         variables=_motion_vars(n, ""),
-        equations=lambda s: [s[f"flange.{p}"] - s[p], s[v] - ex.der(s[p]), s.a - ex.der(s[v]), s.a - s.a_ref],
+        equations=lambda s: [s[f"flange.{p}"] - s[p + "_support"] - s[p], s[v] - ex.der(s[p]), s.a - ex.der(s[v]),
+                             s.a - s.a_ref],
         tags=("source",),
     ))
 
@@ -334,7 +374,8 @@ def move_source(n: Naming, one: ComponentType) -> ComponentType:
     p, v = n.pos, n.speed
     return register(define(
         n.name("Move"),
-        f"Flange moved to the {n.pos_word} u1 [{n.pos_unit}] exactly; u2 and u3 are its {n.speed_word} and "
+        f"Flange moved, relative to its support ({p} = flange.{p} - {p}_support), to the {n.pos_word} u1 "
+        f"[{n.pos_unit}] exactly; u2 and u3 are its {n.speed_word} and "
         f"acceleration (MSL's u[2], u[3], which MSL uses as the derivatives of u[1]; here u1 is differentiated "
         f"where the model needs it, so the three must agree), reported as {v} and a.",
         extends=(one,),
@@ -342,7 +383,7 @@ def move_source(n: Naming, one: ComponentType) -> ComponentType:
                Port("u2", "signal", f"{n.speed_word} [{n.speed_unit}]", causality="input"),
                Port("u3", "signal", f"acceleration [{n.pos_unit}/s2]", causality="input")),
         variables=_motion_vars(n, " as given by the signals"),
-        equations=lambda s: [s[f"flange.{p}"] - s[p], s[p] - s.u1, s[v] - s.u2, s.a - s.u3],
+        equations=lambda s: [s[f"flange.{p}"] - s[p + "_support"] - s[p], s[p] - s.u1, s[v] - s.u2, s.a - s.u3],
         tags=("source",),
     ))
 
@@ -360,7 +401,7 @@ def quadratic_effort(n: Naming, one: ComponentType) -> ComponentType:
     def eqs(s):
         x = s[v] / s[vn]
         shape = x * x if s.param(direction) else x * ex.absolute(x)
-        return [s[f] - sign * s[f"flange.{f}"], s[v] - ex.der(s[f"flange.{p}"]),
+        return [s[f] - sign * s[f"flange.{f}"], s[v] - (ex.der(s[f"flange.{p}"]) - ex.der(s[p + "_support"])),
                 s[f"flange.{f}"] + s[nominal] * shape]
 
     var_doc = f"flange.{f}" if sign > 0 else f"-flange.{f}, the {word} accelerating the flange"

@@ -24,6 +24,8 @@ PartialTwoFlanges = mech.two_flanges(NAMING)
 PartialCompliant = mech.compliant(NAMING, PartialTwoFlanges)
 PartialCompliantWithRelativeStates = mech.compliant_with_relative_states(NAMING, PartialCompliant)
 PartialOneFlange = mech.one_flange(NAMING)
+PartialOneFlangeAndSupport = mech.one_flange_and_support(NAMING, PartialOneFlange)
+PartialTwoFlangesAndSupport = mech.two_flanges_and_support(NAMING, PartialTwoFlanges)
 
 Inertia = register(define(
     "rotational.Inertia",
@@ -48,9 +50,9 @@ Spring = mech.spring(NAMING, PartialCompliant)
 Damper = mech.damper(NAMING, PartialCompliantWithRelativeStates)
 SpringDamper = mech.spring_damper(NAMING, PartialCompliantWithRelativeStates)
 Fixed = mech.fixed(NAMING, PartialOneFlange)
-Torque = mech.effort_source(NAMING, PartialOneFlange)
-ConstantTorque = mech.constant_effort(NAMING, PartialOneFlange)
-StepTorque = mech.step_effort(NAMING, PartialOneFlange)
+Torque = mech.effort_source(NAMING, PartialOneFlangeAndSupport)
+ConstantTorque = mech.constant_effort(NAMING, PartialOneFlangeAndSupport)
+StepTorque = mech.step_effort(NAMING, PartialOneFlangeAndSupport)
 
 IdealGear = register(define(
     "rotational.IdealGear",
@@ -108,26 +110,26 @@ SpeedSensor = mech.speed_sensor(NAMING, PartialOneFlange)
 TorqueSensor = mech.effort_sensor(NAMING, PartialTwoFlanges)
 
 BearingFriction = coulomb.rigid_friction(
-    NAMING, PartialTwoFlanges, "BearingFriction",
-    "Coulomb friction in the bearings of rigidly joined flanges against the fixed housing, exact stuck mode "
-    "(MSL BearingFriction, useSupport = false): sliding torque tau_pos(w) forward and -tau_pos(-w) backward, "
-    "break-away torque peak*tau_pos(0); while stuck a = 0 exactly.", "torque")
+    NAMING, PartialTwoFlangesAndSupport, "BearingFriction",
+    "Coulomb friction in the bearings of rigidly joined flanges against their housing, exact stuck mode "
+    "(MSL BearingFriction): phi = flange.phi - phi_support, sliding torque tau_pos(w) forward and -tau_pos(-w) "
+    "backward, break-away torque peak*tau_pos(0); while stuck a = 0 exactly.", "torque")
 Brake = coulomb.rigid_friction(
-    NAMING, PartialTwoFlanges, "Brake",
-    "Brake between rigidly joined flanges and the fixed housing, exact stuck mode (MSL Brake, useSupport = "
-    "false): normal force fn = fn_max*f_normalized, sliding torque cgeo*fn*mu_pos(|w|) against w, break-away "
-    "torque peak*cgeo*fn*mu_pos(0); free (tau = 0) while fn <= 0; while stuck a = 0 exactly.", "mu")
+    NAMING, PartialTwoFlangesAndSupport, "Brake",
+    "Brake between rigidly joined flanges and their housing, exact stuck mode (MSL Brake): phi = flange.phi - "
+    "phi_support, normal force fn = fn_max*f_normalized, sliding torque cgeo*fn*mu_pos(|w|) against w, "
+    "break-away torque peak*cgeo*fn*mu_pos(0); free (tau = 0) while fn <= 0; while stuck a = 0 exactly.", "mu")
 Clutch = coulomb.compliant_friction(
     NAMING, PartialCompliantWithRelativeStates, "Clutch",
     "Clutch between flange_a and flange_b, exact stuck mode (MSL Clutch): normal force fn = fn_max*f_normalized, "
     "sliding torque cgeo*fn*mu_pos(|w_rel|) against w_rel, break-away torque peak*cgeo*fn*mu_pos(0); free "
     "(tau = 0) while fn <= 0; while stuck a_rel = 0 exactly.")
 
-Position = mech.position_source(NAMING, PartialOneFlange)
-Speed = mech.speed_source(NAMING, PartialOneFlange)
-Accelerate = mech.accelerate_source(NAMING, PartialOneFlange)
-Move = mech.move_source(NAMING, PartialOneFlange)
-QuadraticSpeedDependentTorque = mech.quadratic_effort(NAMING, PartialOneFlange)
+Position = mech.position_source(NAMING, PartialOneFlangeAndSupport)
+Speed = mech.speed_source(NAMING, PartialOneFlangeAndSupport)
+Accelerate = mech.accelerate_source(NAMING, PartialOneFlangeAndSupport)
+Move = mech.move_source(NAMING, PartialOneFlangeAndSupport)
+QuadraticSpeedDependentTorque = mech.quadratic_effort(NAMING, PartialOneFlangeAndSupport)
 MultiSensor = mech.multi_sensor(NAMING, PartialTwoFlanges)
 OneWayClutch = coulomb.one_way_clutch(
     NAMING, PartialCompliantWithRelativeStates, "OneWayClutch",

@@ -36,6 +36,8 @@ PartialRigid = define(
 PartialCompliant = mech.compliant(NAMING, PartialTwoFlanges)
 PartialCompliantWithRelativeStates = mech.compliant_with_relative_states(NAMING, PartialCompliant)
 PartialOneFlange = mech.one_flange(NAMING)
+PartialOneFlangeAndSupport = mech.one_flange_and_support(NAMING, PartialOneFlange)
+PartialTwoFlangesAndSupport = mech.two_flanges_and_support(NAMING, PartialTwoFlanges)
 
 Mass = register(define(
     "translational.Mass",
@@ -100,29 +102,29 @@ Friction = register(define(
 ))
 
 Fixed = mech.fixed(NAMING, PartialOneFlange)
-Force = mech.effort_source(NAMING, PartialOneFlange)
-ConstantForce = mech.constant_effort(NAMING, PartialOneFlange)
-StepForce = mech.step_effort(NAMING, PartialOneFlange)
+Force = mech.effort_source(NAMING, PartialOneFlangeAndSupport)
+ConstantForce = mech.constant_effort(NAMING, PartialOneFlangeAndSupport)
+StepForce = mech.step_effort(NAMING, PartialOneFlangeAndSupport)
 PositionSensor = mech.position_sensor(NAMING, PartialOneFlange)
 SpeedSensor = mech.speed_sensor(NAMING, PartialOneFlange)
 ForceSensor = mech.effort_sensor(NAMING, PartialTwoFlanges)
 
 SupportFriction = coulomb.rigid_friction(
-    NAMING, PartialTwoFlanges, "SupportFriction",
-    "Coulomb friction between rigidly joined flanges and the fixed housing, exact stuck mode (MSL "
-    "SupportFriction, useSupport = false): sliding force f_pos(v) forward and -f_pos(-v) backward, break-away "
-    "force peak*f_pos(0); while stuck a = 0 exactly.", "force")
+    NAMING, PartialTwoFlangesAndSupport, "SupportFriction",
+    "Coulomb friction between rigidly joined flanges and their housing, exact stuck mode (MSL "
+    "SupportFriction): s = flange.s - s_support, sliding force f_pos(v) forward and -f_pos(-v) backward, "
+    "break-away force peak*f_pos(0); while stuck a = 0 exactly.", "force")
 Brake = coulomb.rigid_friction(
-    NAMING, PartialTwoFlanges, "Brake",
-    "Brake between rigidly joined flanges and the fixed housing, exact stuck mode (MSL Brake, useSupport = "
-    "false): normal force fn = fn_max*f_normalized, sliding force cgeo*fn*mu_pos(|v|) against v, break-away "
+    NAMING, PartialTwoFlangesAndSupport, "Brake",
+    "Brake between rigidly joined flanges and their housing, exact stuck mode (MSL Brake): s = flange.s - "
+    "s_support, normal force fn = fn_max*f_normalized, sliding force cgeo*fn*mu_pos(|v|) against v, break-away "
     "force peak*cgeo*fn*mu_pos(0); free (f = 0) while fn <= 0; while stuck a = 0 exactly.", "mu")
 
-Position = mech.position_source(NAMING, PartialOneFlange)
-Speed = mech.speed_source(NAMING, PartialOneFlange)
-Accelerate = mech.accelerate_source(NAMING, PartialOneFlange)
-Move = mech.move_source(NAMING, PartialOneFlange)
-QuadraticSpeedDependentForce = mech.quadratic_effort(NAMING, PartialOneFlange)
+Position = mech.position_source(NAMING, PartialOneFlangeAndSupport)
+Speed = mech.speed_source(NAMING, PartialOneFlangeAndSupport)
+Accelerate = mech.accelerate_source(NAMING, PartialOneFlangeAndSupport)
+Move = mech.move_source(NAMING, PartialOneFlangeAndSupport)
+QuadraticSpeedDependentForce = mech.quadratic_effort(NAMING, PartialOneFlangeAndSupport)
 MultiSensor = mech.multi_sensor(NAMING, PartialTwoFlanges)
 AccSensor = mech.acc_sensor(NAMING, PartialOneFlange)
 RelSpeedSensor = mech.rel_sensor(NAMING, PartialTwoFlanges, speed=True)

@@ -21,8 +21,10 @@ class MslClass:
     """How one MSL class maps onto a registry type.
 
     ``params``/``ports``/``variables``: MSL name -> registry name where they differ.
-    ``support``: the MSL connector that a ``useSupport=true`` flag adds; it may only be
-    connected to a Fixed flange at position 0, which is what the type assumes without it.
+    ``support``: the MSL connector that a ``useSupport=true`` flag adds. Where the registry type
+    has it as a port (and ``useSupport`` as a parameter) it may move; else it may only be
+    connected to a Fixed flange at position 0, which is what the type assumes without it. A
+    connect to a disabled support (``useSupport=false``) is removed, as Modelica says.
     ``flags``: other structural flags, accepted only with the value given here (the
     behaviour the registry type has). ``fixed``: registry structural parameters this class sets.
     ``derived``: MSL defaults that are another parameter's value times a factor
@@ -128,6 +130,7 @@ CLASSES: dict[str, MslClass] = {
     _TR + "Components.MassWithStopAndFriction": MslClass("translational.MassWithStopAndFriction", flags=_NO_HEAT),
     _HT + "Components.HeatCapacitor": MslClass("thermal.HeatCapacitor"),
     _HT + "Components.ThermalConductor": MslClass("thermal.ThermalConductor"),
+    _HT + "Components.Convection": MslClass("thermal.Convection"),
     _HT + "Components.Convection": MslClass("thermal.Convection"),
     _HT + "Sources.FixedTemperature": MslClass("thermal.FixedTemperature"),
     _HT + "Sources.FixedHeatFlow": MslClass("thermal.FixedHeatFlow"),

@@ -10,7 +10,7 @@ generates a model of the type's own equations.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from sra_aug.library.types import ComponentType
@@ -23,6 +23,8 @@ class MslExport:
 
     path: str
     renames: dict[str, str]
+    #: structural flags written as modifiers (``useSupport=true`` of a type with a moving support)
+    flags: dict[str, bool] = field(default_factory=dict)
 
     def name(self, local: str) -> str:
         """The MSL name of a parameter, port or variable (``u`` -> ``tau``; ``p.v`` stays)."""
@@ -43,8 +45,10 @@ _BY_TYPE = _by_type()
 def msl_class(t: ComponentType, structural: dict[str, Any]) -> MslExport | None:
     """The MSL class of a library type with these structural values, or None."""
     for path, cls in _BY_TYPE.get(t.name, ()):
-        wanted = {p.name: cls.fixed.get(p.name, p.default) for p in t.parameters if p.structural}
+        # a type's own useSupport is the MSL class's (the support is a port of both)
+        passed = {"useSupport"} if cls.support is not None and t.has_parameter("useSupport") else set()
+        wanted = {p.name: cls.fixed.get(p.name, p.default) for p in t.parameters if p.structural and p.name not in passed}
         if all(structural.get(k, v) == v for k, v in wanted.items()):
             renames = {lib: msl for names in (cls.params, cls.ports, cls.variables) for msl, lib in names.items()}
-            return MslExport(path, renames)
+            return MslExport(path, renames, {k: bool(structural[k]) for k in passed if structural.get(k)})
     return None

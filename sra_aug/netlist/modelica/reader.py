@@ -388,7 +388,8 @@ class ModelReader:
             if not isinstance(flag, bool):
                 raise unsupported(f"{name} takes true or false", self.pf, value, arg)
             info["support"] = flag
-            return
+            if not rtype.has_parameter("useSupport"):
+                return
         if name in mapping.flags:
             flag, _ = self.value(value)
             if flag != mapping.flags[name]:
@@ -546,9 +547,9 @@ class ModelReader:
         for refs in groups.values():
             # A connect to a disabled conditional connector (useSupport=false) is removed, as
             # Modelica says; an enabled one must sit on a fixed flange at 0.
-            if any(r in supports and infos[r.partition(".")[0]]["support"] for r in refs):
+            if any(r in supports and infos[r.partition(".")[0]]["support"] and not _moving(infos, r) for r in refs):
                 self.check_support_node(refs, supports, infos, where)
-            refs = [r for r in refs if r not in supports]
+            refs = [r for r in refs if r not in supports or (infos[r.partition(".")[0]]["support"] and _moving(infos, r))]
             own = [r for r in refs if r in self.connectors]
             if own:
                 inner = [r for r in refs if r not in self.connectors]
@@ -639,6 +640,13 @@ class ModelReader:
         types.append(rec)
         self.user_types[full] = name
         return name
+
+
+def _moving(infos: dict[str, dict], ref: str) -> bool:
+    """The support connector ``ref`` is a port of its registry type (which then has useSupport):
+    enabled, it is connected as it stands and may move."""
+    info = infos[ref.partition(".")[0]]
+    return info["rtype"].has_parameter("useSupport")
 
 
 def is_composed(index: _Index, full: str) -> bool:

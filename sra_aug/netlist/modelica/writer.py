@@ -383,6 +383,7 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated, bind=None) -
         value = _value(comp.params[p.name])
         mods.append(f"{rename(p.name)}={bind(p, value) if bind is not None else value}")
     if msl is not None:
+        mods += [f"{k}={str(v).lower()}" for k, v in msl.flags.items()]
         for var, value in comp.init.items():
             head, dot, rest = rename(var).rpartition(".")
             start = f"(start={number(value)}, fixed=true)"
