@@ -91,18 +91,20 @@ def _chua_rhs(t, x):
 
 
 def test_chua_circuit_inside_the_reference_tube_and_an_independent_solution(tmp_path):
-    # the MSL 4.0.0 reference (MAP-LIB_ReferenceResults, compared up to 4000 s since the trajectory
-    # turns chaotic after it) at every 20 s up to 600 s, and over the whole 4000 s a solution of
-    # the hand-written equations at a tolerance a thousand times tighter than the run's
+    # the MSL 4.0.0 reference (MAP-LIB_ReferenceResults, cut at 3000 s: the trajectory turns
+    # chaotic later) at every 20 s, compared at its own points; and a solution of the
+    # hand-written equations at a tolerance ten thousand times tighter than the run's, in the
+    # csv-compare tube
     from scipy.integrate import solve_ivp
 
     result = run(load(DATA / "ChuaCircuit.yaml"), {})
-    reference = read_result(DATA / "ChuaCircuit.csv")  # thinned: compared at its own points
+    reference = read_result(DATA / "ChuaCircuit.csv")
+    assert reference.time[-1] == result.time[-1] == 3000.0
     for name in ("C1.v", "C2.v", "L.i"):
         got = np.interp(reference.time, result.time, result[name])
         assert np.max(np.abs(got - reference[name])) <= 2e-3 * np.ptp(reference[name]), name
-    times = np.arange(0.0, 4000.0 + 1.0, 2.0)
-    sol = solve_ivp(_chua_rhs, (0.0, 4000.0), [4.0, 0.0, 0.0], method="DOP853", t_eval=times, rtol=1e-10,
+    times = np.arange(0.0, 3000.0 + 1.0, 2.0)
+    sol = solve_ivp(_chua_rhs, (0.0, 3000.0), [4.0, 0.0, 0.0], method="DOP853", t_eval=times, rtol=1e-10,
                     atol=1e-12)
     path = tmp_path / "chua.csv"
     path.write_text("time,C1.v,C2.v,L.i\n" + "".join(

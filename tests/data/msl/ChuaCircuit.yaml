@@ -1,6 +1,6 @@
 sra: 1
 model: ChuaCircuit
-description: "Modelica.Electrical.Analog.Examples.ChuaCircuit (MSL 4.0.0, BSD-3, see LICENSE): Chua's circuit (ns, V, A). Run to 4000 s, where the MAP-LIB reference stops comparing (the trajectory turns chaotic after it)."
+description: "Modelica.Electrical.Analog.Examples.ChuaCircuit (MSL 4.0.0, BSD-3, see LICENSE): Chua's circuit (ns, V, A). Run over the 3000 s the MAP-LIB reference compares (the trajectory turns chaotic later; its README: issue modelica/MAP-LIB_ReferenceResults#4)."
 components:
   - {name: L, type: electrical.Inductor, params: {L: 18}, init: {i: 0}}
   - {name: Ro, type: electrical.Resistor, params: {R: 12.5e-3}}
@@ -15,4 +15,4 @@ connections:
   - [G.n, Nr.p, C1.p]
   - [Ro.n, C2.n, Gnd.p, C1.n, Nr.n]
 outputs: [C1.v, C2.v, L.i]
-experiment: {t_end: 4000, interval: 0.5}
+experiment: {t_end: 3000, interval: 0.5}
