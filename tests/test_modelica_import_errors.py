@@ -56,6 +56,9 @@ CASES = {
         "  connect(j.flange_b, g.flange_a);\n  connect(g.flange_b, h.flange_a);\n"
         "  connect(g.support, s.flange_a);  // <-\nend M;\n",
         "unsupported: support connector"),
+    "parameter outside the bound its modifier sets": (
+        "model M\n  Modelica.Electrical.Analog.Examples.Utilities.NonlinearResistor nr(Ga(min=-1) = -2);  // <-\n"
+        "end M;\n", "parameter 'Ga' = -2 violates its min=-1"),
     "heat port": (f"model M\n  {ROT}.Components.Damper d(useHeatPort=true);  // <-\nend M;\n",
                   "unsupported: useHeatPort=true"),
     "start value without fixed on a non-state": (

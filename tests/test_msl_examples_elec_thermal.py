@@ -97,10 +97,13 @@ def test_chua_circuit_inside_the_reference_tube_and_an_independent_solution(tmp_
     # csv-compare tube
     from scipy.integrate import solve_ivp
 
-    result = run(load(DATA / "ChuaCircuit.yaml"), {})
-    reference = read_result(DATA / "ChuaCircuit.csv")
+    folder = DATA / "Electrical.Analog.Examples.ChuaCircuit"  # the original source, imported
+    signals = (folder / "comparisonSignals.txt").read_text().split()[1:]
+    result = run(load(folder / "ChuaCircuit.mo"), {}, t_end=3000.0, interval=0.5, outputs=signals)
+    reference = read_result(folder / "ChuaCircuit.csv")
+    assert reference.names == signals
     assert reference.time[-1] == result.time[-1] == 3000.0
-    for name in ("C1.v", "C2.v", "L.i"):
+    for name in signals:
         got = np.interp(reference.time, result.time, result[name])
         assert np.max(np.abs(got - reference[name])) <= 2e-3 * np.ptp(reference[name]), name
     times = np.arange(0.0, 3000.0 + 1.0, 2.0)

@@ -399,9 +399,9 @@ class ModelReader:
         local = mapping.params.get(name, name)
         if rtype.has_parameter(local):
             p = rtype.parameter(local)
-            if nested:
-                raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
             v, dim = self.value(value)
+            if nested:
+                self.parameter_bounds(sym, name, v, nested, arg)
             if p.kind == "real" and not isinstance(v, float):
                 raise InputError(f"component {sym.name!r}: parameter {name!r} takes a number, got {v!r}",
                                  self.pos(value, arg))
@@ -424,6 +424,20 @@ class ModelReader:
                                                                   if p.name not in mapping.params.values())})
         raise InputError(f"component {sym.name!r}: unknown modifier {name!r} ({rtype.name} has parameters "
                          f"{', '.join(known) or 'none'})", self.pos(arg, sym))
+
+    def parameter_bounds(self, sym, name: str, value, nested: list, arg) -> None:
+        """``p(min=a, max=b) = v``: the bounds a modifier puts on a parameter's declaration
+        (MSL's ChuaCircuit: ``Ga(min=-1) = -0.757576``) are checked on the value, not kept."""
+        for sub in nested:
+            attr, bound, _ = split_modifier(sub, self.pf)
+            if attr not in ("min", "max"):
+                raise unsupported(f"attribute {attr!r} of parameter {name!r}", self.pf, sub, arg)
+            limit, _ = self.value(bound)
+            if not isinstance(limit, float) or not isinstance(value, float):
+                raise InputError(f"component {sym.name!r}: {name}({attr}=...) takes numbers", self.pos(sub, arg))
+            if (value < limit) if attr == "min" else (value > limit):
+                raise InputError(f"component {sym.name!r}: parameter {name!r} = {value:g} violates its "
+                                 f"{attr}={limit:g}", self.pos(sub, arg))
 
     def start(self, sym, rtype, var: str, nested: list, arg, init: dict, path: tuple) -> None:
         start, fixed = None, False
