@@ -86,10 +86,35 @@ def test_time_table_extrapolates_through_the_first_and_last_two_rows():
     assert r["area.y"][-1] == pytest.approx(4.0, rel=1e-9)
 
 
+def test_continuous_derivative_is_akimas_spline_and_extrapolates_with_its_end_slopes():
+    # rows (0, 0), (1, 0), (2, 1), (3, 1): divided differences 0, 1, 0, continued as MSL does to
+    # -2, -1 | 0, 1, 0 | -1, -2; Akima's slopes -0.5, 0.5, 0.5, -0.5; the Hermite cubic through
+    # (0, 0) and (1, 0) with slopes -0.5 and 0.5 is -0.125 at 0.5
+    r = _run("  - {name: tab, type: signal.CombiTimeTable, params: {table: [[0, 0], [1, 0], [2, 1], [3, 1]], "
+             "smoothness: ContinuousDerivative, shiftTime: 1}}\n", 5.0)
+    for time, value in ((0.0, 0.5), (1.5, -0.125), (2.0, 0.0), (2.5, 0.5), (3.5, 1.125), (4.0, 1.0), (5.0, 0.5)):
+        assert _at(r, "tab.y1", time) == pytest.approx(value, abs=1e-12), time  # abscissa: time - 1
+    # a continuous derivative at the inner rows (one-sided difference quotients agree)
+    h = 0.01  # the output interval
+    for row in (2.0, 3.0):
+        left = (_at(r, "tab.y1", row, "left") - _at(r, "tab.y1", row - h)) / h
+        right = (_at(r, "tab.y1", row + h) - _at(r, "tab.y1", row)) / h
+        assert left == pytest.approx(right, abs=2e-2) and right == pytest.approx(0.5, abs=2e-2)
+
+
+def test_constant_segments_extrapolate_through_the_last_two_rows():
+    # MSL: LastTwoPoints is the line through the end rows whatever the smoothness
+    r = _run("  - {name: tab, type: signal.CombiTimeTable, params: {table: [[0, 1], [1, 2]], "
+             "smoothness: ConstantSegments}}\n", 3.0)
+    assert _at(r, "tab.y1", 0.5) == 1.0 and _at(r, "tab.y1", 1.0) == 2.0
+    assert _at(r, "tab.y1", 3.0) == pytest.approx(4.0, abs=1e-12)
+
+
 @pytest.mark.parametrize("params,message", [
     ("{table: [[0, 1], [1, 2]], columns: [3]}", "columns \\[3.0\\]: each must be a column 2 .. 2"),
     ("{table: [[0, 1], [1, 2]], offset: [1, 2, 3]}", "offset has 3 entries"),
     ("{table: [[1, 1]], extrapolation: Periodic}", "Periodic extrapolation needs"),
+    ("{table: [[0, 1], [1, 2], [1, 3]], smoothness: ContinuousDerivative}", "ContinuousDerivative needs increasing"),
 ])
 def test_bad_combi_time_tables_are_located_errors(params, message):
     with pytest.raises(ModelStructureError, match=message) as err:

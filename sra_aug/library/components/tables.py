@@ -23,7 +23,7 @@ from sra_aug.library.types import Parameter, Port, Variable, define, register
 
 #: outputs of a CombiTimeTable: MSL's y[nout] as y1 .. y8 (unused ones are 0)
 OUTPUTS = 8
-SMOOTHNESS = ("LinearSegments", "ConstantSegments")
+SMOOTHNESS = ("LinearSegments", "ConstantSegments", "ContinuousDerivative")
 EXTRAPOLATION = ("HoldLastPoint", "LastTwoPoints", "Periodic")
 
 _TIMING = (
@@ -46,37 +46,77 @@ def _rows(s) -> list[tuple[float, ...]]:
     return rows
 
 
-def _segment(rows, col: int, j: int, x: ex.Expr, smooth: str) -> ex.Expr:
-    """The value of column ``col`` on the interval of row j (t_j <= x < t_{j+1}) at the abscissa x."""
-    t0, y0 = rows[j][0], rows[j][col]
-    if smooth == "ConstantSegments" or j + 1 >= len(rows) or rows[j + 1][0] == t0:
-        return ex.const(y0)
-    t1, y1 = rows[j + 1][0], rows[j][col] if False else rows[j + 1][col]
-    return y0 + (y1 - y0) / (t1 - t0) * (x - t0)
+def _akima_slopes(times: list[float], values: list[float]) -> list[float]:
+    """Akima's slopes at the rows (Akima 1970; MSL's ContinuousDerivative): a weighted mean of the
+    divided differences either side, weights |d_{i+1} - d_i| and |d_{i-1} - d_{i-2}|, the
+    differences continued past the ends as MSL does (d_{-1} = 2 d_0 - d_1, d_{-2} = 3 d_0 - 2 d_1,
+    and mirrored at the right end)."""
+    n = len(times)
+    d = [(values[k + 1] - values[k]) / (times[k + 1] - times[k]) for k in range(n - 1)]
+    ext = [3 * d[0] - 2 * d[1], 2 * d[0] - d[1], *d, 2 * d[-1] - d[-2], 3 * d[-1] - 2 * d[-2]]
+    slopes = []
+    for i in range(n):  # d_{i-2} .. d_{i+1} are ext[i] .. ext[i + 3]
+        w_right, w_left = abs(ext[i + 3] - ext[i + 2]), abs(ext[i + 1] - ext[i])
+        total = w_right + w_left
+        slopes.append((w_right * ext[i + 1] + w_left * ext[i + 2]) / total if total > 0
+                      else 0.5 * (ext[i + 1] + ext[i + 2]))
+    return slopes
 
 
-def _piece(rows, col: int, j: int, x: ex.Expr, smooth: str, extrapolation: str) -> ex.Expr:
-    """Interval j of the abscissa x: -1 before the first row, n - 1 from the last row on."""
-    n = len(rows)
-    if n == 1:
-        return ex.const(rows[0][col])
-    lasttwo = extrapolation == "LastTwoPoints" and smooth == "LinearSegments"
-    if j < 0:
-        return _segment(rows, col, 0, x, smooth) if lasttwo else ex.const(rows[0][col])
-    if j == n - 1:
-        if extrapolation == "Periodic":  # the left limit at t_last (tau is put back at once)
-            return _segment(rows, col, n - 2, x, smooth)
-        return _segment(rows, col, n - 2, x, smooth) if lasttwo else ex.const(rows[-1][col])
-    return _segment(rows, col, j, x, smooth)
+class _Column:
+    """One table column as pieces of the abscissa x: interval j is t_j <= x < t_{j+1}."""
+
+    def __init__(self, rows, col: int, smooth: str) -> None:
+        self.t = [r[0] for r in rows]
+        self.y = [r[col] for r in rows]
+        # MSL interpolates a table of two rows linearly whatever the smoothness
+        self.smooth = "LinearSegments" if smooth == "ContinuousDerivative" and len(rows) <= 2 else smooth
+        self.m = _akima_slopes(self.t, self.y) if self.smooth == "ContinuousDerivative" else None
+
+    def segment(self, j: int, x: ex.Expr) -> ex.Expr:
+        t0, y0 = self.t[j], self.y[j]
+        if self.smooth == "ConstantSegments" or self.t[j + 1] == t0:
+            return ex.const(y0)
+        h, slope = self.t[j + 1] - t0, (self.y[j + 1] - y0) / (self.t[j + 1] - t0)
+        if self.m is None:
+            return y0 + slope * (x - t0)
+        m0, m1 = self.m[j], self.m[j + 1]  # the cubic Hermite piece through both rows with these slopes
+        u = x - t0
+        return y0 + u * (m0 + u * ((3 * slope - 2 * m0 - m1) / h + u * (m0 + m1 - 2 * slope) / (h * h)))
+
+    def line(self, right: bool, x: ex.Expr) -> ex.Expr:
+        """LastTwoPoints beyond an end: through the end row with the end's slope (of the last two
+        rows; of the spline with ContinuousDerivative); the end value where those rows share a time."""
+        k, j = (len(self.t) - 1, len(self.t) - 2) if right else (0, 0)
+        if self.m is not None:
+            slope = self.m[k]
+        elif self.t[j + 1] == self.t[j]:
+            return ex.const(self.y[k])
+        else:
+            slope = (self.y[j + 1] - self.y[j]) / (self.t[j + 1] - self.t[j])
+        return self.y[k] + slope * (x - self.t[k])
+
+    def piece(self, j: int, x: ex.Expr, extrapolation: str) -> ex.Expr:
+        """Interval j of x: -1 before the first row, n - 1 from the last row on."""
+        n = len(self.t)
+        if n == 1:
+            return ex.const(self.y[0])
+        if extrapolation == "Periodic" and j == n - 1:  # the left limit at t_last (tau is put back at once)
+            return self.segment(n - 2, x)
+        if j < 0 or j == n - 1:
+            if extrapolation == "LastTwoPoints":
+                return self.line(j == n - 1, x)
+            return ex.const(self.y[0] if j < 0 else self.y[-1])
+        return self.segment(j, x)
 
 
-def _select(rows, col: int, lo: int, hi: int, x: ex.Expr, reached, smooth: str, extrapolation: str) -> ex.Expr:
+def _select(column: _Column, lo: int, hi: int, x: ex.Expr, reached, extrapolation: str) -> ex.Expr:
     """The value on the intervals lo..hi, chosen by a balanced tree of the breakpoint relations."""
     if lo == hi:
-        return _piece(rows, col, lo, x, smooth, extrapolation)
+        return column.piece(lo, x, extrapolation)
     mid = (lo + hi + 1) // 2
-    return ex.ifelse(reached(mid), _select(rows, col, mid, hi, x, reached, smooth, extrapolation),
-                     _select(rows, col, lo, mid - 1, x, reached, smooth, extrapolation))
+    return ex.ifelse(reached(mid), _select(column, mid, hi, x, reached, extrapolation),
+                     _select(column, lo, mid - 1, x, reached, extrapolation))
 
 
 def _frac(x: ex.Expr) -> ex.Expr:
@@ -114,7 +154,7 @@ def table_outputs(s, rows, outputs: list[str], columns: list[int], offsets: list
             return ex.rel(">=", s.time, s.shiftTime + times[k] * s.timeScale)
     started = ex.rel(">=", s.time, s.startTime)
     for out, col, off in zip(outputs, columns, offsets):
-        value = _select(rows, col, lo, n - 1, x, reached, smooth, extrapolation)
+        value = _select(_Column(rows, col, smooth), lo, n - 1, x, reached, extrapolation)
         eqs.append(s[out] - (off + ex.ifelse(started, value, 0.0)))
     return eqs
 
@@ -133,6 +173,9 @@ def _combi(s) -> list:
     if len(offsets) not in (1, len(flat)):
         _fail(s, f"offset has {len(offsets)} entries; it needs 1 or one per column ({len(flat)})")
     offsets = offsets * len(flat) if len(offsets) == 1 else offsets
+    if s.param("smoothness") == "ContinuousDerivative" and any(a[0] == b[0] for a, b in zip(rows, rows[1:])):
+        _fail(s, "ContinuousDerivative needs increasing times (a time given twice is a jump, which a spline "
+                 "with a continuous derivative cannot make)")
     outputs = [f"y{k}" for k in range(1, len(flat) + 1)]
     eqs = table_outputs(s, rows, outputs, [int(c) - 1 for c in flat], [ex.const(o) for o in offsets],
                         s.param("smoothness"), s.param("extrapolation"))
@@ -148,9 +191,10 @@ CombiTimeTable = register(define(
     "signal.CombiTimeTable",
     "Table look-up in time (MSL Sources.CombiTimeTable, table given as a matrix): y_k = offset_k + column "
     "columns[k] of the table at (time - shiftTime)/timeScale, interpolated by smoothness (LinearSegments; "
-    "ConstantSegments: the value of the previous row) and extrapolated by extrapolation (HoldLastPoint, "
-    "LastTwoPoints, Periodic); y_k = offset_k before startTime. Every breakpoint is a time event; a time "
-    "given twice is a jump. MSL's y[k] are y1 .. y8.",
+    "ConstantSegments: the value of the previous row; ContinuousDerivative: Akima's spline, linear for two "
+    "rows) and extrapolated by extrapolation (HoldLastPoint; LastTwoPoints: the line with the slope at the "
+    "end, of the last two rows or of the spline; Periodic); y_k = offset_k before startTime. Every "
+    "breakpoint is a time event; a time given twice is a jump. MSL's y[k] are y1 .. y8.",
     ports=tuple(Port(f"y{k}", "signal", f"output {k} (MSL y[{k}])", causality="output") for k in range(1, OUTPUTS + 1)),
     parameters=(
         Parameter("table", "", ((0.0, 0.0), (1.0, 1.0)), "rows (time, value of column 2, column 3, ...)",
