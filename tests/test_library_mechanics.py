@@ -15,7 +15,7 @@ from sra_aug.library.components import rotational, translational
 from sra_aug.units import dimension_of
 
 RENAME = {"s": "phi", "f": "tau", "v": "w", "s_rel": "phi_rel", "v_rel": "w_rel", "s_rel0": "phi_rel0",
-          "s0": "phi0", "F": "tau"}
+          "s0": "phi0", "F": "tau", "s_support": "phi_support"}
 PAIRS = [("Spring", "Spring"), ("Damper", "Damper"), ("SpringDamper", "SpringDamper"), ("Fixed", "Fixed"),
          ("Force", "Torque"), ("ConstantForce", "ConstantTorque"), ("StepForce", "StepTorque"),
          ("PositionSensor", "AngleSensor"), ("SpeedSensor", "SpeedSensor"), ("ForceSensor", "TorqueSensor")]
