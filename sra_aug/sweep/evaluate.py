@@ -19,6 +19,7 @@ import threading
 from collections.abc import Callable, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
@@ -40,7 +41,7 @@ STATUSES = ("ok", "failed")
 
 
 @dataclass(frozen=True)
-class Outcome:
+class ScenarioCheck:
     """One requirement's result in a scenario: 1 fulfilled, 0 violated, -1 undecided."""
 
     requirement: str
@@ -94,14 +95,14 @@ class ScenarioModel(Protocol):
     digest: str
     requirements: tuple[str, ...]
 
-    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]: ...
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]: ...
 
 
-_PREPARED: dict[str, Callable[[dict[str, Value]], Sequence[Outcome]]] = {}
+_PREPARED: dict[str, Callable[[dict[str, Value]], Sequence[ScenarioCheck]]] = {}
 _LOCK = threading.Lock()
 
 
-def prepared(model: ScenarioModel) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+def prepared(model: ScenarioModel) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]:
     """The model's scenario function, prepared once per process (threads share it)."""
     fn = _PREPARED.get(model.digest)
     if fn is None:
@@ -242,7 +243,7 @@ def _digest(*parts: str) -> str:
 class FunctionModel:
     """A model given as a picklable (module-level) function ``fn(values, **params) -> outcomes``.
 
-    ``fn`` returns :class:`Outcome` objects or ``(requirement, value, margin)`` tuples;
+    ``fn`` returns :class:`ScenarioCheck` objects or ``(requirement, value, margin)`` tuples;
     ``time_limit`` is each scenario's wall-time limit in seconds (None: none).
     """
 
@@ -255,11 +256,11 @@ class FunctionModel:
     def digest(self) -> str:
         return _digest(self.fn.__module__, self.fn.__qualname__, repr(self.params), repr(self.requirements))
 
-    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]:
         fn, params = self.fn, dict(self.params)
 
-        def run(values: dict[str, Value]) -> list[Outcome]:
-            return [o if isinstance(o, Outcome) else Outcome(*o) for o in fn(values, **params)]
+        def run(values: dict[str, Value]) -> list[ScenarioCheck]:
+            return [o if isinstance(o, ScenarioCheck) else ScenarioCheck(*o) for o in fn(values, **params)]
 
         return run
 
@@ -287,7 +288,7 @@ class NetlistModel:
 
         netlist = Netlist.model_validate_json(state["text"])
         if netlist.types:  # a fresh worker process registers the model's own types
-            from sra_aug.library.user_types import install
+            from sra_aug.netlist.user_types import install
 
             install(netlist.types, SourceMap("<sweep>").lookup)
         self.__init__(netlist, state["batch"], state["time_limit"])
@@ -301,10 +302,10 @@ class NetlistModel:
         type that cannot carry it, ...) at each of ``values`` alone, before any scenario runs: at
         its neutral value a fault is elided, so the nominal scenario would not show it, and every
         faulted scenario would fail the same way."""
-        from sra_aug.library.faults.scenario import prepare
+        from sra_aug.scenario.prepare import lower
 
         for column, value in values.items():
-            prepare(self.netlist, {column: value})
+            lower(self.netlist, {column: value})
 
     def simulate(self, values: Mapping[str, Value]):
         """The scenario's simulation result (for signal overlays)."""
@@ -312,20 +313,18 @@ class NetlistModel:
 
         return run(self.netlist, dict(values))
 
-    def prepare(self) -> Callable[[dict[str, Value]], Sequence[Outcome]]:
+    def prepare(self) -> Callable[[dict[str, Value]], Sequence[ScenarioCheck]]:
         # the simulation stack is imported here, once, not on the first scenario: a pool forked
         # after prepare() inherits it
         import scipy.integrate  # noqa: F401
-        import sra_aug.library.faults.scenario  # noqa: F401
-        import sra_aug.sim.compile  # noqa: F401
 
         from sra_aug.analysis.requirements import compile_requirements
-        from sra_aug.scenario import run
+        from sra_aug.scenario import run  # with it the compiler
 
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
 
-        def scenario(values: dict[str, Value]) -> list[Outcome]:
+        def scenario(values: dict[str, Value]) -> list[ScenarioCheck]:
             result = run(netlist, dict(values))
             if not result.ok:
                 raise SimulationError(f"simulation failed: {result.message}")
@@ -336,7 +335,7 @@ class NetlistModel:
     def prepare_batch(self) -> Callable[[list[dict[str, Value]]], list]:
         """A function from a chunk's fault values to, per scenario, its outcomes or its error."""
         from sra_aug.analysis.requirements import compile_requirements
-        from sra_aug.sim.batch import simulate_scenarios
+        from sra_aug.scenario import simulate_scenarios
 
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
@@ -351,9 +350,18 @@ class NetlistModel:
         return scenarios
 
 
-def _outcomes(checks, result) -> list[Outcome]:
+def _outcomes(checks, result) -> list[ScenarioCheck]:
     return [
-        Outcome(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
+        ScenarioCheck(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
                 o.reason if o.value == -1 else "")
         for o in checks.evaluate(result)
     ]
+
+
+def load_model(path: Path, model_class: str | None = None, batch: bool = False,
+               time_limit: float | None = None) -> NetlistModel:
+    """The sweep model of a model file (``time_limit`` None: :data:`DEFAULT_TIME_LIMIT`)."""
+    from sra_aug.netlist.io import load
+
+    return NetlistModel(load(path, model_class), batch=batch,
+                        time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)
