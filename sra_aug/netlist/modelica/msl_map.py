@@ -47,7 +47,8 @@ def msl_class(t: ComponentType, structural: dict[str, Any]) -> MslExport | None:
     for path, cls in _BY_TYPE.get(t.name, ()):
         # a type's own useSupport is the MSL class's (the support is a port of both)
         passed = {"useSupport"} if cls.support is not None and t.has_parameter("useSupport") else set()
-        wanted = {p.name: cls.fixed.get(p.name, p.default) for p in t.parameters if p.structural and p.name not in passed}
+        wanted = {p.name: cls.fixed.get(p.name, p.default)
+                  for p in t.parameters if p.structural and p.name not in passed}
         if all(structural.get(k, v) == v for k, v in wanted.items()):
             renames = {lib: msl for names in (cls.params, cls.ports, cls.variables) for msl, lib in names.items()}
             return MslExport(path, renames, {k: bool(structural[k]) for k in passed if structural.get(k)})

@@ -563,7 +563,8 @@ class ModelReader:
             # Modelica says; an enabled one must sit on a fixed flange at 0.
             if any(r in supports and infos[r.partition(".")[0]]["support"] and not _moving(infos, r) for r in refs):
                 self.check_support_node(refs, supports, infos, where)
-            refs = [r for r in refs if r not in supports or (infos[r.partition(".")[0]]["support"] and _moving(infos, r))]
+            refs = [r for r in refs
+                    if r not in supports or (infos[r.partition(".")[0]]["support"] and _moving(infos, r))]
             own = [r for r in refs if r in self.connectors]
             if own:
                 inner = [r for r in refs if r not in self.connectors]
