@@ -59,7 +59,7 @@ def simulate_cmd(
     out: Path = typer.Option(None, "--out", "-o", help="Write the result to a .csv or .parquet file."),
     variables: str = typer.Option(None, "--vars", help="Comma-separated signals to keep (default: the model's outputs or all)."),
     plot: Path = typer.Option(None, "--plot", help="Plot the kept signals to an image file (.png, .svg, .pdf)."),
-    solver: str = typer.Option(None, "--solver", help="auto (default: chosen by a stiffness probe), BDF, Radau, LSODA, RK45 or DOP853."),
+    solver: str = typer.Option(None, "--solver", help="auto (default: chosen by a stiffness probe), BDF, Radau, LSODA, RK45, DOP853 or CVODE (SUNDIALS)."),
     as_json: bool = typer.Option(False, "--json", help="Print a JSON summary only."),
     model_class: str = MODEL_CLASS,
 ) -> None:

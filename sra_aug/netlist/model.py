@@ -78,7 +78,7 @@ class Experiment(_Strict):
 
     t_start: Union[float, str] = 0.0
     t_end: Union[float, str] = 1.0
-    solver: Literal["auto", "BDF", "Radau", "LSODA", "RK45", "DOP853"] = "auto"
+    solver: Literal["auto", "BDF", "Radau", "LSODA", "RK45", "DOP853", "CVODE"] = "auto"
     rtol: float = 1e-6
     atol: float = 1e-8
     max_step: Union[float, str, None] = None

@@ -16,7 +16,7 @@ from sra_aug.sim.result import Result
 from sra_aug.sim.compile import located_variables
 from sra_aug.sim.solve import OverSpecified, Settings, simulate_structure
 
-_METHODS = {"auto": "auto", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853"}
+_METHODS = {"auto": "auto", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853", "CVODE": "CVODE", "cvode": "CVODE"}
 #: The solver names an experiment or ``--solver`` may give.
 SOLVERS = tuple(_METHODS)
 

@@ -18,11 +18,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from sra_aug.errors import InputError, SimulationError
-from sra_aug.sim import continuation, homotopy, stiffness
+from sra_aug.sim import continuation, homotopy, stiffness, sundials
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 
-_IMPLICIT = ("BDF", "Radau", "LSODA")
+_IMPLICIT = ("BDF", "Radau", "LSODA", "CVODE")
 MAX_EVENTS = 10_000
 #: an automatically chosen LSODA run of a model with state relations takes at least this many steps
 LSODA_STEPS = 50
@@ -348,7 +348,8 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                             with warnings.catch_warnings():
                                 if choice.requested == "auto":  # a failure falls back to BDF below
                                     warnings.simplefilter("ignore", UserWarning)
-                                sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
+                                integrate = sundials.solve_ivp if method == "CVODE" else solve_ivp
+                                sol = integrate(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
                                                 dense_output=True, events=evs or None, **extra)
                         except ValueError as err:  # scipy's LU refuses a Jacobian with infs or NaNs
                             raise _Failed(t, x, f"the solver met non-finite values ({err})") from None
@@ -570,7 +571,10 @@ def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple
     its step is bounded by 1/LSODA_STEPS of the horizon unless a max_step is set."""
     extra = {}
     jac = None
-    if method in _IMPLICIT:
+    if method == "CVODE":
+        jac = run.jac()
+        extra.update(jac=jac, layout=sundials.layout(run.st), grid=_grid(s))
+    elif method in _IMPLICIT:
         jac = run.dense_jac() if method == "LSODA" else run.jac()
         if jac is not None:
             extra["jac"] = jac

@@ -1,0 +1,243 @@
+"""CVODE (SUNDIALS, through scikit-sundae) as a single-run method: ``solver: CVODE``.
+
+CVODE's variable-order BDF (orders 1-5) with a direct linear solver chosen from the structure of
+the Jacobian the compiler knows (its analytic entries, or its structural sparsity):
+
+- the states are renumbered by reverse Cuthill-McKee (:func:`scipy.sparse.csgraph.reverse_cuthill_mckee`
+  on the symmetrised pattern), which makes a chain, a ladder or a drivetrain a narrow band;
+- **band** LU where that band is narrow (its storage ``(ml + mu + 1) * n`` at most
+  :data:`BAND_FILL` times the pattern's nonzeros), **sparse** LU (SuperLU_MT) for a wide band of
+  a large model, **dense** LU for small models (up to :data:`DENSE_LIMIT` states);
+- the analytic Jacobian fills SUNDIALS' matrix where the compiler has one; for a band wider
+  than :data:`BAND_TEMPLATE_LIMIT` states scikit-sundae would hand it over as an ``n x n``
+  array, so CVODE's own band difference quotients (``ml + mu + 1`` evaluations) are used there.
+
+Calling convention: :func:`solve_ivp` takes the arguments of :func:`scipy.integrate.solve_ivp`
+that :mod:`sra_aug.sim.solve` passes (terminal events with a direction) plus the output grid,
+and returns an object with the fields that module reads: ``t``, ``y`` (the states at the grid
+points inside the span and at its end, a located event being the end), ``sol`` (exact at those
+points, which are all that the result is assembled from; linear between them),
+``status`` (0 end reached, 1 a terminal event, -1 failure), ``message``, ``t_events`` and
+``y_events``. CVODE interpolates the grid points from its own history (of the method's order)
+without stopping there, and locates roots of the event functions itself.
+
+A right-hand side answering NaN (a nonlinear loop out of reach) cannot ask CVODE for a shorter
+step as scipy's methods do, so ``solver: auto`` does not pick CVODE for models with loops.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: models up to this many states get the dense LU
+DENSE_LIMIT = 16
+#: a band is chosen where its storage is at most this many times the Jacobian's nonzeros
+BAND_FILL = 8.0
+#: above this many states a band Jacobian is CVODE's own difference quotients (no n x n template)
+BAND_TEMPLATE_LIMIT = 1500
+#: CVODE's steps per call are unbounded in practice: sra bounds a run by its evaluations instead
+MAX_STEPS = 10_000_000
+
+
+def pattern(st):
+    """The structural pattern of the Jacobian of structure ``st``: its analytic entries (the
+    affine part and the rest's derivatives), else the compiler's structural sparsity."""
+    from scipy.sparse import coo_matrix
+
+    n = len(st.states)
+    if st.analytic_jac:
+        rows = np.concatenate([st.affine_rows, st.jac_rows]).astype(int)
+        cols = np.concatenate([st.affine_cols, st.jac_cols]).astype(int)
+        return coo_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
+    if st.sparsity is not None:
+        return st.sparsity
+    return np.ones((n, n))
+
+
+_LAYOUTS: dict[str, "Layout"] = {}
+
+
+def layout(st) -> "Layout":
+    """The renumbering and linear solver of structure ``st`` (kept per structure hash)."""
+    found = _LAYOUTS.get(st.hash)
+    if found is None or found.n != len(st.states):
+        if len(_LAYOUTS) >= 64:
+            _LAYOUTS.clear()
+        found = _LAYOUTS[st.hash] = Layout(pattern(st), len(st.states))
+    return found
+
+
+def available() -> bool:
+    """Whether scikit-sundae can be imported."""
+    try:
+        import sksundae.cvode  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+class Layout:
+    """The renumbering and linear solver of one structure (computed once per run)."""
+
+    def __init__(self, pattern, n: int) -> None:
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+        self.n = n
+        p = csr_matrix(pattern, shape=(n, n), dtype=float)
+        p.data[:] = 1.0
+        p = p + csr_matrix((np.ones(n), (np.arange(n), np.arange(n))), shape=(n, n))  # the diagonal: h*J - I
+        sym = (p + p.T).tocsr()
+        self.perm = np.asarray(reverse_cuthill_mckee(sym, symmetric_mode=True), dtype=int) if n else np.zeros(0, int)
+        self.pos = np.empty(n, dtype=int)  # position in CVODE's vector of the state with this index
+        self.pos[self.perm] = np.arange(n)
+        q = p.tocoo()
+        rows, cols = self.pos[q.row], self.pos[q.col]
+        self.lband = int(max(0, np.max(rows - cols))) if n else 0
+        self.uband = int(max(0, np.max(cols - rows))) if n else 0
+        nnz = max(q.nnz, 1)
+        if n <= DENSE_LIMIT:
+            self.linsolver = "dense"
+        elif (self.lband + self.uband + 1) * n <= BAND_FILL * nnz:
+            self.linsolver = "band"
+        else:
+            self.linsolver = "sparse"
+        from scipy.sparse import csc_matrix
+
+        self.pattern = csc_matrix((np.ones(q.nnz), (rows, cols)), shape=(n, n))
+        self.pattern.sum_duplicates()
+        self.pattern.sort_indices()
+        # CSC data slot of entry (r, c): keys c*n + r are ascending in CSC order
+        col_of = np.repeat(np.arange(n), np.diff(self.pattern.indptr))
+        self._keys = col_of.astype(np.int64) * n + self.pattern.indices
+
+    def describe(self) -> str:
+        if self.linsolver == "band":
+            return f"band LU (lower {self.lband}, upper {self.uband} after reverse Cuthill-McKee)"
+        if self.linsolver == "sparse":
+            return f"sparse LU (SuperLU_MT, {self.pattern.nnz} nonzeros)"
+        return "dense LU"
+
+    def options(self) -> dict:
+        if self.linsolver == "band":
+            return {"linsolver": "band", "lband": self.lband, "uband": self.uband}
+        if self.linsolver == "sparse":
+            return {"linsolver": "sparse", "sparsity": self.pattern}
+        return {"linsolver": "dense"}
+
+    def jacobian_filler(self, jac):
+        """A scikit-sundae ``jacfn`` from sra's Jacobian (a matrix, or a callable of (t, x)
+        returning one), renumbered; None where CVODE's own difference quotients are used."""
+        if jac is None or (self.linsolver == "band" and self.n > BAND_TEMPLATE_LIMIT):
+            return None
+        constant = None if callable(jac) else self._entries(jac)
+        iperm = self.perm
+
+        def entries(t, y):
+            if constant is not None:
+                return constant
+            x = np.empty(self.n)
+            x[iperm] = y
+            return self._entries(jac(t, x))
+
+        if self.linsolver == "sparse":
+            def fill(t, y, yp, jj):
+                slots, vals = entries(t, y)
+                jj[:] = 0.0
+                jj[slots] = vals
+        else:
+            def fill(t, y, yp, jj):
+                (rows, cols), vals = entries(t, y)
+                jj[:] = 0.0
+                jj[rows, cols] = vals
+        return fill
+
+    def _entries(self, j):
+        """The Jacobian's entries in CVODE's numbering: (CSC slots or (rows, cols), values)."""
+        from scipy.sparse import coo_matrix
+
+        c = coo_matrix(j)
+        rows, cols = self.pos[c.row], self.pos[c.col]
+        if self.linsolver == "sparse":
+            return np.searchsorted(self._keys, cols.astype(np.int64) * self.n + rows), c.data
+        return (rows, cols), c.data
+
+
+class _Solution:
+    """The fields of a solve_ivp result that sra_aug.sim.solve reads."""
+
+    def __init__(self, t, y, status, message, t_events, y_events, nodes) -> None:
+        self.t, self.y, self.status, self.message = t, y, status, message
+        self.t_events, self.y_events = t_events, y_events
+        self.sol = _Nodes(*nodes) if nodes is not None else None
+        self.success = status >= 0
+
+
+class _Nodes:
+    """The states at CVODE's output points: exact there, linear in between."""
+
+    def __init__(self, t: np.ndarray, y: np.ndarray) -> None:
+        self.t, self.y = t, y  # y: (n, points)
+
+    def __call__(self, t):
+        tt = np.atleast_1d(np.asarray(t, dtype=float))
+        out = np.empty((self.y.shape[0], tt.size))
+        for i in range(self.y.shape[0]):
+            out[i] = np.interp(tt, self.t, self.y[i])
+        return out if np.ndim(t) else out[:, 0]
+
+
+def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
+              jac=None, max_step: float | None = None, **_ignored) -> _Solution:
+    """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver)."""
+    from sksundae.cvode import CVODE
+
+    t0, t1 = float(t_span[0]), float(t_span[1])
+    n = layout.n
+    iperm, perm = layout.perm, layout.perm
+    x = np.empty(n)
+
+    def rhs(t, y, yp):
+        x[iperm] = y
+        yp[:] = np.asarray(fun(t, x), dtype=float)[perm]
+
+    opts = {"method": "BDF", "rtol": rtol, "atol": atol, "max_num_steps": MAX_STEPS, **layout.options()}
+    if max_step:
+        opts["max_step"] = float(max_step)
+    filler = layout.jacobian_filler(jac)
+    if filler is not None:
+        opts["jacfn"] = filler
+    evs = list(events or [])
+    if evs:
+        xe = np.empty(n)
+
+        def eventsfn(t, y, out):
+            xe[iperm] = y
+            for k, ev in enumerate(evs):
+                out[k] = ev(t, xe)
+        eventsfn.terminal = [True] * len(evs)
+        eventsfn.direction = [int(np.sign(getattr(ev, "direction", 0.0))) for ev in evs]
+        opts["eventsfn"] = eventsfn
+        opts["num_events"] = len(evs)
+    inside = grid[(grid > t0) & (grid < t1)]
+    # more than two output times: CVODE interpolates them without stopping (normal mode)
+    tspan = np.concatenate([[t0], inside if inside.size else [0.5 * (t0 + t1)], [t1]])
+    y0p = np.asarray(y0, dtype=float)[perm]
+    res = CVODE(rhs, **opts).solve(tspan, y0p)
+    ys = np.empty((n, len(res.t)))
+    ys[iperm] = np.asarray(res.y, dtype=float).T
+    ts = np.asarray(res.t, dtype=float)
+    t_events = [np.zeros(0) for _ in evs]
+    y_events = [np.zeros((0, n)) for _ in evs]
+    status = 0
+    if res.status == 2:  # a root of an event function (CV_ROOT_RETURN)
+        status = 1
+        te = float(res.t_events[-1])
+        ye = np.empty(n)
+        ye[iperm] = np.asarray(res.y_events[-1], dtype=float)
+        for k in np.flatnonzero(np.asarray(res.i_events[-1]) != 0):
+            t_events[k] = np.array([te])
+            y_events[k] = ye.reshape(1, n)
+    elif not res.success:
+        status = -1
+    return _Solution(ts, ys, status, str(res.message), t_events, y_events, (ts, ys) if len(ts) > 1 else None)
