@@ -271,7 +271,7 @@ class _Run:
 def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None = None) -> Result:
     """Integrate from t_start to t_end; on failure raise SimulationError with the partial result.
 
-    Where ``solver: auto`` picked LSODA and the run fails, the run is integrated again by BDF: the
+    Where ``solver: auto`` picked LSODA or CVODE and the run fails, the run is integrated again by BDF: the
     right-hand side answers a trial state beyond a nonlinear loop's reach with NaN derivatives,
     which scipy's own methods reject as a step (they retry a shorter one) but LSODA's error test
     lets through, so a loop that BDF follows can fail under LSODA."""
@@ -279,9 +279,9 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
         return _simulate(st, p, tb, s, outputs)
     except SimulationError as err:
         chosen = err.partial.solver if err.partial is not None else {}
-        if chosen.get("requested") != "auto" or chosen.get("method") != "LSODA":
+        if chosen.get("requested") != "auto" or chosen.get("method") not in ("LSODA", "CVODE"):
             raise
-        return _simulate(st, p, tb, s, outputs, fallback=f"LSODA failed ({err}); BDF")
+        return _simulate(st, p, tb, s, outputs, fallback=f"{chosen['method']} failed ({err}); BDF")
 
 
 def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None,
@@ -484,7 +484,8 @@ def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict,
         return x, stiffness.Choice("BDF", "auto", fallback)
     if s.method != "auto":
         return x, stiffness.Choice(s.method, s.method, "as requested")
-    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol)
+    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol,
+                               cvode=not st.n_newton and sundials.available())
 
 
 def solver_choice(st, p: np.ndarray, tb: dict, s: Settings) -> stiffness.Choice:
@@ -573,7 +574,8 @@ def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple
     jac = None
     if method == "CVODE":
         jac = run.jac()
-        extra.update(jac=jac, layout=sundials.layout(run.st), grid=_grid(s))
+        extra.update(jac=jac, layout=sundials.layout(run.st), grid=_grid(s),
+                     tol_scale=sundials.AUTO_TOL_SCALE if chosen else 1.0)
     elif method in _IMPLICIT:
         jac = run.dense_jac() if method == "LSODA" else run.jac()
         if jac is not None:

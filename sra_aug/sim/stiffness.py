@@ -34,6 +34,9 @@ import numpy as np
 
 #: models up to this many states are integrated by LSODA, whose own switching picks the method
 SWITCHING_LIMIT = 64
+#: models of at least this many states without nonlinear loops get CVODE where scikit-sundae is
+#: installed (its BDF in C with a band or sparse LU, :mod:`sra_aug.sim.sundials`)
+CVODE_MIN_STATES = 4
 #: rho*T up to which an explicit method is chosen (about 2*rho*T evaluations for stability alone)
 STIFFNESS_LIMIT = 2000.0
 #: models with at most this many states get the exact eigenvalues of their dense Jacobian
@@ -61,16 +64,23 @@ class Choice:
                 "spectral_radius": self.spectral_radius, "stiffness_index": self.stiffness}
 
 
-def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, loops: bool = False) -> Choice:
+def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, loops: bool = False,
+           cvode: bool = False) -> Choice:
     """The solver for a run of length ``span`` from (t, x). ``rhs(t, x)`` is the right-hand side,
     ``jac`` the Jacobian (a matrix, a callable ``jac(t, x)``, or None for finite differences);
     ``loops``: the model has nonlinear algebraic loops (solved by Newton inside the right-hand side).
 
     LSODA is not chosen for a model with loops: where a trial step leaves a loop's reach the
     right-hand side answers NaN, which scipy's own methods treat as a rejected step (they retry
-    shorter) but LSODA's error test lets through."""
+    shorter) but LSODA's error test lets through.
+
+    ``cvode``: CVODE may be chosen (installed, and the model has no nonlinear loops, whose NaN
+    answers to out-of-reach trial states CVODE cannot take as a rejected step)."""
     if n == 0:
         return Choice(_explicit(rtol), "auto", "no states")
+    if cvode and n >= CVODE_MIN_STATES:
+        return Choice("CVODE", "auto", f"{n} states >= {CVODE_MIN_STATES}, no nonlinear loops: CVODE (SUNDIALS BDF "
+                      "in C, a band, sparse or dense LU on the analytic Jacobian, a tenth of the tolerances)")
     if n <= SWITCHING_LIMIT and not loops:
         return Choice("LSODA", "auto", f"{n} states <= {SWITCHING_LIMIT}: LSODA, which switches between Adams "
                       "(non-stiff) and BDF (stiff) by itself, with a dense Jacobian")

@@ -35,6 +35,10 @@ DENSE_LIMIT = 16
 BAND_FILL = 8.0
 #: above this many states a band Jacobian is CVODE's own difference quotients (no n x n template)
 BAND_TEMPLATE_LIMIT = 1500
+#: ``solver: auto`` runs CVODE at this fraction of the tolerances: its local error test is looser
+#: than scipy's at the same rtol (the vehicle at rtol 1e-4: 3.6e-2 of a signal's range from a
+#: reference against LSODA's 1.1e-3; at a tenth of the tolerances 1.2e-3)
+AUTO_TOL_SCALE = 0.1
 #: CVODE's steps per call are unbounded in practice: sra bounds a run by its evaluations instead
 MAX_STEPS = 10_000_000
 
@@ -188,8 +192,9 @@ class _Nodes:
 
 
 def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
-              jac=None, max_step: float | None = None, **_ignored) -> _Solution:
-    """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver)."""
+              jac=None, max_step: float | None = None, tol_scale: float = 1.0, **_ignored) -> _Solution:
+    """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver),
+    at ``tol_scale`` times the tolerances."""
     from sksundae.cvode import CVODE
 
     t0, t1 = float(t_span[0]), float(t_span[1])
@@ -201,7 +206,7 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
         x[iperm] = y
         yp[:] = np.asarray(fun(t, x), dtype=float)[perm]
 
-    opts = {"method": "BDF", "rtol": rtol, "atol": atol, "max_num_steps": MAX_STEPS, **layout.options()}
+    opts = {"method": "BDF", "rtol": rtol * tol_scale, "atol": atol * tol_scale, "max_num_steps": MAX_STEPS, **layout.options()}
     if max_step:
         opts["max_step"] = float(max_step)
     filler = layout.jacobian_filler(jac)
