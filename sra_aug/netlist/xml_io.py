@@ -38,6 +38,7 @@ from sra_aug.netlist.model import (
     TypeVariable,
     UserType,
 )
+from sra_aug.netlist import yaml_io
 from sra_aug.netlist.scalars import format_number, resolve_scalar
 
 ROOT_TAG = "netlist"
@@ -216,7 +217,7 @@ _XINCLUDE_NS = "http://www.w3.org/2001/XInclude"
 
 #: Most elements plus attributes one XML file may have (as YAML's node ceiling, see yaml_io):
 #: counted while parsing, so a 20 MB file of millions of elements stops early and small.
-MAX_NODES = 100_000
+MAX_NODES = yaml_io.MAX_NODES
 _FEED = 1 << 16
 
 

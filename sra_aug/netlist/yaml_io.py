@@ -25,10 +25,13 @@ from sra_aug.netlist.scalars import format_number, json_quote, resolve_scalar
 _MAX_DEPTH = 64
 #: Most YAML nodes (scalars, lists, mappings) one file may have. The byte cap of the loader bounds
 #: the text, not the work: a 20 MB flow list of 10 M numbers would take many minutes and gigabytes
-#: to compose. The largest bundled model has a few hundred nodes; this allows ~10 000 components.
-#: Counted while the events are walked, before a value is built for the node past the ceiling
-#: (with libyaml a 20 MB file is refused in about a second).
-MAX_NODES = 100_000
+#: to compose. The ceiling scales with the component ceiling of resolution (MAX_COMPONENTS =
+#: 50,000 in sra_aug.netlist.resolve): NODES_PER_COMPONENT nodes for each, where a component line
+#: with parameters and inits and its share of the connections takes about 11 (the 10,000-mass
+#: chain: 30,001 components, 330,000 nodes). Counted while the events are walked, before a value
+#: is built for the node past the ceiling (docs/decisions.md).
+NODES_PER_COMPONENT = 16
+MAX_NODES = NODES_PER_COMPONENT * 50_000
 _CORE = "tag:yaml.org,2002:"
 _KNOWN_TAGS = frozenset(_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map", "timestamp"))
 

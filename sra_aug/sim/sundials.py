@@ -27,6 +27,8 @@ step as scipy's methods do, so ``solver: auto`` does not pick CVODE for models w
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 #: models up to this many states get the dense LU
@@ -228,7 +230,10 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
     # more than two output times: CVODE interpolates them without stopping (normal mode)
     tspan = np.concatenate([[t0], inside if inside.size else [0.5 * (t0 + t1)], [t1]])
     y0p = np.asarray(y0, dtype=float)[perm]
-    res = CVODE(rhs, **opts).solve(tspan, y0p)
+    with warnings.catch_warnings():  # a sparse pattern with our jacfn: scikit-sundae's own FD is unused
+        warnings.filterwarnings("ignore", "Custom sparse Jacobian approximation", UserWarning)
+        solver = CVODE(rhs, **opts)
+    res = solver.solve(tspan, y0p)
     ys = np.empty((n, len(res.t)))
     ys[iperm] = np.asarray(res.y, dtype=float).T
     ts = np.asarray(res.t, dtype=float)
