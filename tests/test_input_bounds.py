@@ -20,7 +20,10 @@ RC = ROOT / "examples/models/rc_lowpass.yaml"
 cli = CliRunner()
 
 
-def test_a_20_MB_flow_list_of_ten_million_numbers_is_refused_fast_and_located(tmp_path):
+def test_a_20_MB_flow_list_of_ten_million_numbers_is_refused_fast_and_located(tmp_path, monkeypatch):
+    """Refused while streaming, at the node past the ceiling (here 100,000: the time it takes is
+    linear in the ceiling, about 3 us a node; the default scales with the component ceiling)."""
+    monkeypatch.setattr(yaml_io, "MAX_NODES", 100_000)
     head = RC.read_text()
     path = tmp_path / "big.yaml"
     path.write_text(head + "outputs_extra: [" + ",".join(["1"] * 9_900_000) + "]\n")
@@ -49,6 +52,7 @@ def test_an_xml_file_of_a_million_elements_is_refused_while_parsing(tmp_path):
     save(load(RC), small)
     text = small.read_text()
     big = text.replace("</netlist>", "<output>x</output>" * 1_000_000 + "</netlist>")
+    assert xml_io.MAX_NODES < 1_000_000
     t0 = time.monotonic()
     with pytest.raises(InputError, match=f"more than {xml_io.MAX_NODES} XML elements") as err:
         loads(big, "xml", "big.xml")
