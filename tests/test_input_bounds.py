@@ -47,12 +47,12 @@ def test_the_reader_counts_too_where_libyaml_is_missing(monkeypatch):
     assert err.value.pos.line == 39  # node 41: the root mapping, the key, the list, 38 items before it
 
 
-def test_an_xml_file_of_a_million_elements_is_refused_while_parsing(tmp_path):
+def test_an_xml_file_of_a_million_elements_is_refused_while_parsing(tmp_path, monkeypatch):
+    monkeypatch.setattr(xml_io, "MAX_NODES", 100_000)  # as the YAML test: time linear in the ceiling
     small = tmp_path / "rc.xml"
     save(load(RC), small)
     text = small.read_text()
     big = text.replace("</netlist>", "<output>x</output>" * 1_000_000 + "</netlist>")
-    assert xml_io.MAX_NODES < 1_000_000
     t0 = time.monotonic()
     with pytest.raises(InputError, match=f"more than {xml_io.MAX_NODES} XML elements") as err:
         loads(big, "xml", "big.xml")
