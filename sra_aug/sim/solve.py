@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sra_aug.errors import InputError, SimulationError
-from sra_aug.sim import continuation, homotopy, stiffness, sundials
+from sra_aug.sim import continuation, homotopy, scalar, stiffness, sundials
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 
@@ -105,6 +105,7 @@ class _Run:
             raise SimulationError("the matrix of a linear algebraic loop is singular with these parameter values "
                                   f"(it depends on parameters only); unknowns and equations: {st.linear_info[k]}")
         self.st, self.p, self.tb = st, p, tb
+        self.fast = scalar.bind(st, ("rest", "jac_rest", "crossings"), p, tb)  # on floats (sim.scalar)
         f = st.fns
         self.n = len(st.states)
         flat_g = f["guesses"](p, tb)
@@ -140,7 +141,7 @@ class _Run:
         dx = self.A @ x + self.b0
         if self.st.rest_rows.size:
             try:
-                rest = self.st.fns["rest"](t, x, self.p, self.tb, self.m, self.g)
+                rest = self.fast["rest"](t, x, self.m, self.g)
             except BlockFailure as err:
                 # a trial point of the integrator where a loop has no solution near the last one
                 # (a step too long): NaN derivatives make the solver reject the step and retry
@@ -158,10 +159,16 @@ class _Run:
             return None
         from scipy.sparse import csr_matrix
 
+        if not self.sparse:  # a small model: the entries added into a copy of the dense A
+            def dense(t, x):
+                out = self.A.copy()
+                np.add.at(out, (st.jac_rows, st.jac_cols), self.fast["jac_rest"](t, x, self.m, self.g))
+                return out
+            return dense
+
         def jac(t, x):
-            vals = np.asarray(st.fns["jac_rest"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
-            extra = csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
-            return self.A + extra if self.sparse else self.A + extra.toarray()
+            vals = self.fast["jac_rest"](t, x, self.m, self.g)
+            return self.A + csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
         return jac
 
     def dense_jac(self):
@@ -177,7 +184,7 @@ class _Run:
     def crossings(self, t, x):
         key = (t, x.tobytes())
         if key != self._cross_key:
-            self._cross_val = np.asarray(self.st.fns["crossings"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
+            self._cross_val = self.fast["crossings"](t, x, self.m, self.g)
             self._cross_key = key
         return self._cross_val
 
