@@ -1,11 +1,14 @@
 """Chain of N masses with springs and dampers: sra against a hand-written numpy right-hand side.
 
 The same equations, tolerances, start values and output grid on both sides. sra runs its
-default (``solver: auto``: LSODA up to 64 states, else the stiffness probe's choice; the
-method is in the row) and, as a control, scipy BDF; the hand-written model runs scipy BDF with
-its analytic sparse Jacobian (the baseline of the ratios). ``max_abs_diff`` is the largest
-difference of the last mass's position between sra's default and the baseline (both at
-rtol 1e-6 on a 0.1 m displacement). Compile time is measured with an empty structure cache.
+default (``solver: auto``; the method is in the row: CVODE with a band LU where scikit-sundae
+is installed) and, as a control, scipy BDF; the hand-written model runs scipy BDF with its
+analytic sparse Jacobian (the baseline of ``sim_ratio``), and, where numbalsoda is installed,
+a numba cfunc of the same equations under numbalsoda's LSODA (``vs_numbalsoda``). Simulation
+times are medians of 3 (N <= 1000). ``max_abs_diff`` is the largest difference of the last
+mass's position between sra's default and the baseline; ``err_*`` are each side's largest
+error against the matrix exponential of the linear chain, relative to the 0.1 m displacement
+(all at rtol 1e-6). Compile time is measured with an empty structure cache.
 """
 
 from __future__ import annotations
@@ -65,6 +68,64 @@ def hand_written(n: int):
     return rhs, jac, x0
 
 
+def exact_last(n: int, grid: np.ndarray) -> np.ndarray | None:
+    """The last mass's position on the grid from the matrix exponential of the linear chain
+    (x_{k+1} = e^{A dt} x_k on the uniform grid), the reference every side's error is taken
+    against; None above 1000 masses (a dense 2N x 2N exponential)."""
+    if n > 1000:
+        return None
+    from scipy.linalg import expm
+
+    _, jac, x0 = hand_written(n)
+    step = expm(jac.toarray() * (grid[1] - grid[0]))
+    out, x = np.empty(grid.size), x0.copy()
+    for k in range(grid.size):
+        out[k] = x[n - 1]
+        x = step @ x
+    return out
+
+
+def numbalsoda_peer(n: int, grid: np.ndarray):
+    """(seconds, last mass on the grid) of the same chain as a numba cfunc under numbalsoda's
+    LSODA (compiled right-hand side, LSODA in C), or None where numbalsoda is not installed.
+    The first call (numba's compilation) is left out of the time; the median of 3."""
+    try:
+        import numba
+        from numbalsoda import lsoda, lsoda_sig
+    except ImportError:
+        return None
+
+    @numba.cfunc(lsoda_sig)
+    def rhs(t, u, du, p):
+        prev_s = 0.0
+        prev_v = 0.0
+        for i in range(n):
+            f_i = C * (u[i] - prev_s) + D * (u[n + i] - prev_v)
+            if i + 1 < n:
+                f_next = C * (u[i + 1] - u[i]) + D * (u[n + i + 1] - u[n + i])
+            else:
+                f_next = 0.0
+            du[i] = u[n + i]
+            du[n + i] = (f_next - f_i) / M
+            prev_s = u[i]
+            prev_v = u[n + i]
+
+    _, _, x0 = hand_written(n)
+    lsoda(rhs.address, x0, grid[:3], rtol=RTOL, atol=ATOL)
+    dt, (usol, ok) = _median(lambda: lsoda(rhs.address, x0, grid, rtol=RTOL, atol=ATOL, mxstep=1_000_000), 3)
+    assert ok
+    return dt, usol[:, n - 1]
+
+
+def _median(fn, repeat: int):
+    times, out = [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times)), out
+
+
 def run(big: bool = False) -> list[dict]:
     from scipy.integrate import solve_ivp
 
@@ -79,22 +140,33 @@ def run(big: bool = False) -> list[dict]:
         t_compile = time.perf_counter() - t0
         row = {"benchmark": "chain", "N": n, "states": len(cm.state_names), "compile_s": t_compile}
         grid = np.linspace(0.0, T_END, 501)
-        t0 = time.perf_counter()
-        res = cm.simulate()
-        t_sra = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        cm.simulate(solver="BDF")
-        t_sra_bdf = time.perf_counter() - t0
+        repeat = 3 if n <= 1000 else 1
         rhs, jac, x0 = hand_written(n)
-        t0 = time.perf_counter()
-        sol = solve_ivp(rhs, (0.0, T_END), x0, method="BDF", rtol=RTOL, atol=ATOL, jac=jac, dense_output=True)
-        last = sol.sol(grid)[n - 1]
-        t_hand = time.perf_counter() - t0
-        assert sol.status == 0 and res.ok
+
+        def hand():
+            sol = solve_ivp(rhs, (0.0, T_END), x0, method="BDF", rtol=RTOL, atol=ATOL, jac=jac, dense_output=True)
+            assert sol.status == 0
+            return sol, sol.sol(grid)[n - 1]
+
+        cm.simulate()  # first-call costs (imports, the solver's set-up per structure) out of the timings
+        t_sra, res = _median(cm.simulate, repeat)
+        t_sra_bdf, _ = _median(lambda: cm.simulate(solver="BDF"), 1)
+        t_hand, (sol, last) = _median(hand, repeat)
+        assert res.ok
+        exact = exact_last(n, grid)
         row.update({"solver": res.solver["method"], "sim_sra_s": t_sra, "sim_sra_bdf_s": t_sra_bdf,
                     "sim_hand_s": t_hand, "sim_ratio": t_sra / t_hand,
                     "max_abs_diff": float(np.max(np.abs(res[f"M{n - 1}.s"] - last))),
                     "nfev_sra": int(res.stats["nfev"]), "nfev_hand": int(sol.nfev)})
+        if exact is not None:  # errors against the matrix exponential, relative to the 0.1 m displacement
+            row["err_sra"] = float(np.max(np.abs(res[f"M{n - 1}.s"] - exact))) / S0
+            row["err_hand"] = float(np.max(np.abs(last - exact))) / S0
+        peer = numbalsoda_peer(n, grid) if n <= 1000 else None
+        if peer is not None:
+            row["numbalsoda_s"] = peer[0]
+            row["vs_numbalsoda"] = t_sra / peer[0]
+            if exact is not None:
+                row["err_numbalsoda"] = float(np.max(np.abs(peer[1] - exact))) / S0
         rows.append(row)
     for small, large in zip(rows, rows[1:]):
         ratio = large["N"] / small["N"]

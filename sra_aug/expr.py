@@ -589,6 +589,15 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
     """All Sym nodes in e (cached per node)."""
     if e._free is not None:
         return e._free
+    cs = children(e)
+    if all(c._free is not None for c in cs):  # the common case: a node built over cached children
+        if e.kind == "sym":
+            e._free = frozenset((e,))
+        elif len(cs) == 1:
+            e._free = cs[0]._free
+        else:
+            e._free = frozenset().union(*(c._free for c in cs))
+        return e._free
     for node in topological([e], _HAS_FREE):
         if node.kind == "sym":
             node._free = frozenset((node,))
