@@ -294,8 +294,6 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
 def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None,
               fallback: str | None = None) -> Result:
     """One integration (``fallback``: why an automatic choice is BDF after a failed run)."""
-    from scipy.integrate import solve_ivp
-
     f = st.fns
     t0, t1 = s.t_start, s.t_end
     with np.errstate(all="ignore"):  # non-finite values are reported where a segment starts
@@ -355,9 +353,9 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                             with warnings.catch_warnings():
                                 if choice.requested == "auto":  # a failure falls back to BDF below
                                     warnings.simplefilter("ignore", UserWarning)
-                                integrate = sundials.solve_ivp if method == "CVODE" else solve_ivp
-                                sol = integrate(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
-                                                dense_output=True, events=evs or None, **extra)
+                                sol = _integrator(method)(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol,
+                                                          atol=s.atol, dense_output=True, events=evs or None,
+                                                          **extra)
                         except ValueError as err:  # scipy's LU refuses a Jacobian with infs or NaNs
                             raise _Failed(t, x, f"the solver met non-finite values ({err})") from None
                         except _Stiff as err:  # the explicit method crawls: stiff after all
@@ -594,6 +592,15 @@ def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple
     elif chosen and method == "LSODA" and run.st.state_relations:
         extra["max_step"] = (s.t_end - s.t_start) / LSODA_STEPS
     return jac, extra
+
+
+def _integrator(method: str):
+    """solve_ivp of scipy, or its CVODE counterpart (scipy.integrate is imported only where used)."""
+    if method == "CVODE":
+        return sundials.solve_ivp
+    from scipy.integrate import solve_ivp
+
+    return solve_ivp
 
 
 def _fall_back(choice: stiffness.Choice, why: str, t: float) -> str:
