@@ -90,3 +90,14 @@ def test_auto_chooses_cvode_for_a_larger_model_without_loops(chain):
     assert r.solver["method"] == "CVODE" and "CVODE" in r.solver["reason"]
     t = r.time[::50]
     np.testing.assert_allclose(r["M11.s"][::50], _chain_exact(12, t), atol=1e-5 * S0)
+
+
+def test_a_failure_inside_cvode_is_reported_as_with_scipy(chain, monkeypatch):
+    """An exception of the right-hand side (here the evaluation bound) leaves CVODE's callback
+    and ends the run with the SimulationError that scipy's methods give."""
+    from sra_aug.errors import SimulationError
+    from sra_aug.sim import solve
+
+    monkeypatch.setattr(solve, "MAX_EVALUATIONS", 50)
+    with pytest.raises(SimulationError, match="more than 50 right-hand-side evaluations"):
+        chain.simulate(solver="CVODE", t_end=2.0)
