@@ -6,8 +6,8 @@ from pathlib import Path
 
 import typer
 
-from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, item_col, located, print_json, readable_file
-from sra_aug.errors import InputError, SimulationError, file_pos, option_pos
+from sra_aug.cli.common import MODEL_CLASS, app, eprint, guarded, located, print_json, readable_file
+from sra_aug.errors import InputError, SimulationError, file_pos, item_col, option_pos
 
 #: Image formats `--plot` writes (by suffix).
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
@@ -36,7 +36,7 @@ def _plot(result, names: list[str], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sra_aug.netlist.atomic import atomic_write_bytes
+    from sra_aug.atomic import atomic_write_bytes
 
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for n in names:
@@ -72,7 +72,7 @@ def simulate_cmd(
     """
     import math
 
-    from sra_aug.cli.check_cmds import parse_settings
+    from sra_aug.scenario.prepare import parse_overrides
     from sra_aug.netlist.io import load
     from sra_aug.scenario import run
     from sra_aug.sim.model import SOLVERS
@@ -85,7 +85,7 @@ def simulate_cmd(
         raise InputError(f"unknown solver {solver!r} (known: {', '.join(SOLVERS)})", option_pos("--solver"))
     if t_end is not None and not math.isfinite(t_end):
         raise InputError(f"the end time must be a finite number of seconds, got {t_end}", option_pos("--t-end"))
-    overrides = parse_settings(settings)
+    overrides = parse_overrides(settings)
     netlist = load(model, model_class)
     if t_end is not None and not t_end > netlist.experiment.t_start:
         raise InputError(f"the end time {t_end:g} s is not after the model's start time "
@@ -136,11 +136,12 @@ def compile_cmd(
     Example: sra compile examples/models/rc_lowpass.yaml --emit blt
     """
     from sra_aug.netlist.io import load
+    from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.compile import compile_model
 
     if emit not in ("flat", "alias", "blt", "code"):
         raise InputError(f"unknown stage {emit!r}: choose flat, alias, blt or code", option_pos("--emit"))
-    compiled = compile_model(load(model))
+    compiled = compile_model(resolve(load(model)))
     text = compiled.emit(emit)
     choice = compiled.solver_choice()
     if as_json:

@@ -302,7 +302,7 @@ class Registry:
     """All concrete component types, looked up by qualified name (``electrical.Resistor``).
 
     Beside the library types it holds the user-defined types of the models loaded so far
-    (:mod:`sra_aug.library.user_types`): found by name like any other, but not listed by
+    (:mod:`sra_aug.netlist.user_types`): found by name like any other, but not listed by
     :meth:`names`, and replaced when a model declares a type of the same name anew.
     """
 
@@ -317,6 +317,10 @@ class Registry:
             raise ValueError(f"component type {t.name} registered twice")
         self._types[t.name] = t
         return t
+
+    def unregister(self, name: str) -> None:
+        """Remove a library type (a kind registered for a while, as the extension test does)."""
+        del self._types[name]
 
     def register_user(self, t: ComponentType) -> ComponentType:
         """Register (or replace) a user-defined type; a library type's name is refused."""
