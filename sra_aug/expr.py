@@ -612,11 +612,28 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
     return e._free
 
 
+def combine(c0: float, pairs) -> Expr:
+    """``c0 + sum(c * t)`` for (number, expression) pairs: what ``add(c0, *(mul(c, t) ...))``
+    builds, without the one-term sums that each product by a number would make first."""
+    terms: dict[Expr, float] = {}
+    for c, t in pairs:
+        k = t.kind
+        if k == "const":
+            c0 += c * t.args[0]
+        elif k == "add":
+            c0 += c * t.args[0]
+            for ct, tt in t.args[1]:
+                terms[tt] = terms.get(tt, 0.0) + c * ct
+        else:
+            terms[t] = terms.get(t, 0.0) + c
+    return _make_add(c0, terms)
+
+
 def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
     """The node e with its children replaced (same kind)."""
     k = e.kind
     if k == "add":
-        return add(e.args[0], *(mul(c, t) for (c, _), t in zip(e.args[1], new_children)))
+        return combine(e.args[0], ((c, t) for (c, _), t in zip(e.args[1], new_children)))
     if k == "mul":
         return mul(*new_children)
     if k == "pow":
@@ -707,7 +724,7 @@ def _diff_node(node: Expr, x: Expr, d: dict) -> Expr:
     if k == "sym":
         return ONE if node is x else ZERO
     if k == "add":
-        return add(*(mul(c, d[t]) for c, t in node.args[1]))
+        return combine(0.0, ((c, d[t]) for c, t in node.args[1]))
     if k == "mul":
         fs = node.args
         terms = []
@@ -782,8 +799,17 @@ def linear_coefficient(e: Expr, x: Expr) -> tuple[Expr, Expr] | None:
     return a, b
 
 
+_HAS_RELATION: dict[Expr, bool] = {}
+
+
 def contains_relation(e: Expr) -> bool:
-    return any(n.kind == "rel" for n in topological([e]))
+    """Whether a relation occurs in e (memoised per node: nodes are interned and immutable)."""
+    found = _HAS_RELATION.get(e)
+    if found is not None:
+        return found
+    for node in topological([e], _HAS_RELATION):
+        _HAS_RELATION[node] = node.kind == "rel" or any(_HAS_RELATION[c] for c in children(node))
+    return _HAS_RELATION[e]
 
 
 # ----------------------------------------------------------------------------------------

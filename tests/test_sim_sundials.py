@@ -14,6 +14,7 @@ from scipy.linalg import expm
 pytest.importorskip("sksundae")
 
 from sra_aug.netlist.io import load  # noqa: E402
+from sra_aug.netlist.resolve import resolve  # noqa: E402
 from sra_aug.sim import sundials  # noqa: E402
 from sra_aug.sim.compile import compile_model  # noqa: E402
 
@@ -60,7 +61,7 @@ def test_reverse_cuthill_mckee_makes_the_chain_a_narrow_band(chain):
 
 def test_rc_time_event_follows_the_closed_form():
     """V = 10 V stepped at 0.1 s into R C = 0.1 s: v = V (1 - exp(-(t - 0.1)/RC)) after the step."""
-    cm = compile_model(load(ROOT / "examples" / "models" / "rc_lowpass.yaml"))
+    cm = compile_model(resolve(load(ROOT / "examples" / "models" / "rc_lowpass.yaml")))
     r = cm.simulate(solver="CVODE")
     exact = np.where(r.time > 0.1, 10.0 * (1.0 - np.exp(-(r.time - 0.1) / 0.1)), 0.0)
     np.testing.assert_allclose(r["C1.v"], exact, atol=1e-4)
@@ -70,7 +71,7 @@ def test_rc_time_event_follows_the_closed_form():
 def test_brake_state_events_at_the_closed_form_lock_time():
     """Deceleration a = 0.4*0.1*2*28e3 / r / (m + J/r^2) from the pedal step at 1 s; the hub leaves
     the slip regime where its speed reaches w_eps: t = 1 + (v0 - r w_eps)/a (a root CVODE finds)."""
-    cm = compile_model(load(ROOT / "examples" / "models" / "drivetrain_brake.yaml"))
+    cm = compile_model(resolve(load(ROOT / "examples" / "models" / "drivetrain_brake.yaml")))
     r = cm.simulate(solver="CVODE")
     v0, rad, m, j = 100 / 3.6, 0.3, 1200.0, 1.0
     w_eps = cm.values["brake.w_eps"]
