@@ -18,11 +18,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from sra_aug.errors import InputError, SimulationError
-from sra_aug.sim import continuation, homotopy, stiffness
+from sra_aug.sim import continuation, homotopy, scalar, stiffness, sundials
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 
-_IMPLICIT = ("BDF", "Radau", "LSODA")
+_IMPLICIT = ("BDF", "Radau", "LSODA", "CVODE")
 MAX_EVENTS = 10_000
 #: an automatically chosen LSODA run of a model with state relations takes at least this many steps
 LSODA_STEPS = 50
@@ -105,6 +105,7 @@ class _Run:
             raise SimulationError("the matrix of a linear algebraic loop is singular with these parameter values "
                                   f"(it depends on parameters only); unknowns and equations: {st.linear_info[k]}")
         self.st, self.p, self.tb = st, p, tb
+        self.fast = scalar.bind(st, ("rest", "jac_rest", "crossings"), p, tb)  # on floats (sim.scalar)
         f = st.fns
         self.n = len(st.states)
         flat_g = f["guesses"](p, tb)
@@ -140,7 +141,7 @@ class _Run:
         dx = self.A @ x + self.b0
         if self.st.rest_rows.size:
             try:
-                rest = self.st.fns["rest"](t, x, self.p, self.tb, self.m, self.g)
+                rest = self.fast["rest"](t, x, self.m, self.g)
             except BlockFailure as err:
                 # a trial point of the integrator where a loop has no solution near the last one
                 # (a step too long): NaN derivatives make the solver reject the step and retry
@@ -158,10 +159,16 @@ class _Run:
             return None
         from scipy.sparse import csr_matrix
 
+        if not self.sparse:  # a small model: the entries added into a copy of the dense A
+            def dense(t, x):
+                out = self.A.copy()
+                np.add.at(out, (st.jac_rows, st.jac_cols), self.fast["jac_rest"](t, x, self.m, self.g))
+                return out
+            return dense
+
         def jac(t, x):
-            vals = np.asarray(st.fns["jac_rest"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
-            extra = csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
-            return self.A + extra if self.sparse else self.A + extra.toarray()
+            vals = self.fast["jac_rest"](t, x, self.m, self.g)
+            return self.A + csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
         return jac
 
     def dense_jac(self):
@@ -177,7 +184,7 @@ class _Run:
     def crossings(self, t, x):
         key = (t, x.tobytes())
         if key != self._cross_key:
-            self._cross_val = np.asarray(self.st.fns["crossings"](t, x, self.p, self.tb, self.m, self.g), dtype=float)
+            self._cross_val = self.fast["crossings"](t, x, self.m, self.g)
             self._cross_key = key
         return self._cross_val
 
@@ -271,7 +278,7 @@ class _Run:
 def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None = None) -> Result:
     """Integrate from t_start to t_end; on failure raise SimulationError with the partial result.
 
-    Where ``solver: auto`` picked LSODA and the run fails, the run is integrated again by BDF: the
+    Where ``solver: auto`` picked LSODA or CVODE and the run fails, the run is integrated again by BDF: the
     right-hand side answers a trial state beyond a nonlinear loop's reach with NaN derivatives,
     which scipy's own methods reject as a step (they retry a shorter one) but LSODA's error test
     lets through, so a loop that BDF follows can fail under LSODA."""
@@ -279,16 +286,14 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
         return _simulate(st, p, tb, s, outputs)
     except SimulationError as err:
         chosen = err.partial.solver if err.partial is not None else {}
-        if chosen.get("requested") != "auto" or chosen.get("method") != "LSODA":
+        if chosen.get("requested") != "auto" or chosen.get("method") not in ("LSODA", "CVODE"):
             raise
-        return _simulate(st, p, tb, s, outputs, fallback=f"LSODA failed ({err}); BDF")
+        return _simulate(st, p, tb, s, outputs, fallback=f"{chosen['method']} failed ({err}); BDF")
 
 
 def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None,
               fallback: str | None = None) -> Result:
     """One integration (``fallback``: why an automatic choice is BDF after a failed run)."""
-    from scipy.integrate import solve_ivp
-
     f = st.fns
     t0, t1 = s.t_start, s.t_end
     with np.errstate(all="ignore"):  # non-finite values are reported where a segment starts
@@ -348,8 +353,9 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                             with warnings.catch_warnings():
                                 if choice.requested == "auto":  # a failure falls back to BDF below
                                     warnings.simplefilter("ignore", UserWarning)
-                                sol = solve_ivp(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol, atol=s.atol,
-                                                dense_output=True, events=evs or None, **extra)
+                                sol = _integrator(method)(run.rhs, (t, t_stop), x, method=method, rtol=s.rtol,
+                                                          atol=s.atol, dense_output=True, events=evs or None,
+                                                          **extra)
                         except ValueError as err:  # scipy's LU refuses a Jacobian with infs or NaNs
                             raise _Failed(t, x, f"the solver met non-finite values ({err})") from None
                         except _Stiff as err:  # the explicit method crawls: stiff after all
@@ -491,7 +497,8 @@ def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict,
         return x, stiffness.Choice("BDF", "auto", fallback)
     if s.method != "auto":
         return x, stiffness.Choice(s.method, s.method, "as requested")
-    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol)
+    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol,
+                               cvode=not st.n_newton and sundials.available())
 
 
 def solver_choice(st, p: np.ndarray, tb: dict, s: Settings) -> stiffness.Choice:
@@ -578,7 +585,11 @@ def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple
     its step is bounded by 1/LSODA_STEPS of the horizon unless a max_step is set."""
     extra = {}
     jac = None
-    if method in _IMPLICIT:
+    if method == "CVODE":
+        jac = run.jac()
+        extra.update(jac=jac, layout=sundials.layout(run.st), grid=_grid(s),
+                     tol_scale=sundials.AUTO_TOL_SCALE if chosen else 1.0)
+    elif method in _IMPLICIT:
         jac = run.dense_jac() if method == "LSODA" else run.jac()
         if jac is not None:
             extra["jac"] = jac
@@ -589,6 +600,15 @@ def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple
     elif chosen and method == "LSODA" and run.st.state_relations:
         extra["max_step"] = (s.t_end - s.t_start) / LSODA_STEPS
     return jac, extra
+
+
+def _integrator(method: str):
+    """solve_ivp of scipy, or its CVODE counterpart (scipy.integrate is imported only where used)."""
+    if method == "CVODE":
+        return sundials.solve_ivp
+    from scipy.integrate import solve_ivp
+
+    return solve_ivp
 
 
 def _fall_back(choice: stiffness.Choice, why: str, t: float) -> str:
