@@ -59,3 +59,39 @@ def test_a_toy_kind_in_one_record_is_placed_simulated_and_scaled(toy_kind):
 def test_the_toy_kind_is_gone_afterwards():
     assert not any(k.kind == "toy_drain" for k in catalogue.kinds())
     assert TOY not in registry()
+
+
+def test_a_toy_rule_owns_its_class_and_its_target_check():
+    """A rule is one registered class: it names its fault class and checks its own targets; the
+    pipeline runs it with the rules of that class and calls its check, then it is removed."""
+    from dataclasses import dataclass
+
+    from sra_aug.netlist.io import loads
+    from sra_aug.rules.base import RULES, class_rules, register_rule
+    from sra_aug.rules.pipeline import augment
+    from sra_aug.rules.selection import Selection
+
+    @register_rule
+    @dataclass(frozen=True)
+    class ToyRule:
+        name = "signal.toy"
+        fault_class = "signal"
+        selection: Selection
+
+        @staticmethod
+        def check_targets(graph, selection):
+            return [f"toy check saw {len(graph.components())} components"]
+
+        def candidates(self, graph):
+            return []
+
+        def rewrite(self, candidate, editor):
+            raise AssertionError("no candidate, no rewrite")
+
+    try:
+        assert class_rules()["signal"] == ("signal.accuracy-loss", "signal.toy")
+        out = augment(loads(DIVIDER, "yaml", "<test>"), Selection(classes=("signal",)))
+        assert "toy check saw 5 components" in out.warnings
+    finally:
+        del RULES["signal.toy"]
+    assert class_rules()["signal"] == ("signal.accuracy-loss",)

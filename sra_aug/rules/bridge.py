@@ -12,7 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from sra_aug.rules.acting import consuming, fixed_nets, source_spans
-from sra_aug.rules.base import register_rule
+from sra_aug.errors import InputError
+from sra_aug.rules.base import connected_port, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
@@ -81,12 +82,28 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
     return sorted(pairs)
 
 
+def _check_pairs(graph: ModelGraph, selection: Selection) -> list[str]:
+    """Explicit bridges join two different nodes of one domain."""
+    for t in selection.bridges or ():
+        a, b = (connected_port(graph, ref, t) for ref in t.value)
+        if a == b:
+            raise InputError(f"bridge between {t.value[0]} and {t.value[1]}: both are on one node", t.pos)
+        da, db = graph.net_domain(a), graph.net_domain(b)
+        if da != db:
+            raise InputError(
+                f"bridge between nodes of different domains: {t.value[0]} is {da}, {t.value[1]} is {db}", t.pos
+            )
+    return []
+
+
 @register_rule
 @dataclass(frozen=True)
 class NodePair:
     """A bridge fault between two nodes of the same domain (given, or proposed within k hops)."""
 
     name = "bridge.node-pair"
+    fault_class = "bridge"
+    check_targets = staticmethod(_check_pairs)
     selection: Selection
 
     def _pairs(self, graph: ModelGraph) -> list[tuple[str, str, tuple[int, int]]]:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import fnmatch
 from dataclasses import dataclass
 
+from sra_aug.errors import InputError
 from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph
@@ -60,12 +61,28 @@ def _rewrite(candidate: ComponentCandidate, editor: GraphEditor) -> None:
     editor.add_fault(candidate.fault.record(candidate.component))
 
 
+def _check_components(graph: ModelGraph, selection: Selection) -> list[str]:
+    """The explicit components must exist; a glob matching none is a warning."""
+    warnings = []
+    names = set(graph.components())
+    for t in selection.components or ():
+        name = str(t.value)
+        if is_glob(name):
+            if not any(fnmatch.fnmatchcase(c, name) for c in names):
+                warnings.append(f"components: {name!r} matches no component")
+        elif name not in names:
+            raise InputError(f"selection names component {name!r}, which the model does not have", t.pos)
+    return warnings
+
+
 @register_rule
 @dataclass(frozen=True)
 class Parametric:
     """Parametric faults on every faultable parameter, by the counterpart's fault functions (1)-(4)."""
 
     name = "component.parametric"
+    fault_class = "component"
+    check_targets = staticmethod(_check_components)
     selection: Selection
 
     def candidates(self, graph: ModelGraph) -> list[ComponentCandidate]:
@@ -81,6 +98,8 @@ class Behavioural:
     """Behavioural faults where a parameter change is not enough (open, short, leakage, stuck...)."""
 
     name = "component.behavioural"
+    fault_class = "component"
+    check_targets = staticmethod(_check_components)
     selection: Selection
 
     def candidates(self, graph: ModelGraph) -> list[ComponentCandidate]:

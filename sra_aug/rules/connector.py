@@ -12,10 +12,12 @@ the grounding pin; targets named in a selection file are placed as given.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from sra_aug.rules.acting import fixed_nets, is_ground
-from sra_aug.rules.base import register_rule
+from sra_aug.errors import InputError
+from sra_aug.rules.base import connected_port, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
@@ -39,12 +41,24 @@ class NodeCandidate:
     kind: FaultKind
 
 
+def _check_physical_ports(targets) -> Callable[[ModelGraph, Selection], list[str]]:
+    """The check of explicit connector ports (``targets(selection)``): connected, not signal ports."""
+    def check(graph: ModelGraph, selection: Selection) -> list[str]:
+        for t in targets(selection) or ():
+            if graph.net_domain(connected_port(graph, str(t.value), t)) == "signal":
+                raise InputError(f"connectors: {t.value} is a signal port (signal faults go under signals:)", t.pos)
+        return []
+    return check
+
+
 @register_rule
 @dataclass(frozen=True)
 class TwoPin:
     """A two-pin connector fault at each connected port of the candidate components."""
 
     name = "connector.two-pin"
+    fault_class = "connector"
+    check_targets = staticmethod(_check_physical_ports(lambda selection: selection.two_pin))
     selection: Selection
 
     def _ports(self, graph: ModelGraph) -> list[str]:
@@ -85,6 +99,8 @@ class OnePin:
     """A one-pin connector fault on each connection that touches a candidate component."""
 
     name = "connector.one-pin"
+    fault_class = "connector"
+    check_targets = staticmethod(_check_physical_ports(lambda selection: selection.one_pin))
     selection: Selection
 
     def _connections(self, graph: ModelGraph) -> list[tuple[str, list[int]]]:

@@ -21,19 +21,15 @@ from sra_aug.netlist.expand import expand
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.rules import bridge, component, connector, signal  # noqa: F401  (register the rules)
 from sra_aug.rules.acting import explicit_warnings
-from sra_aug.rules.base import RULES, Rule
+from sra_aug.rules.base import RULES, Rule, class_rules
 from sra_aug.rules.editor import GraphEditor
-from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
+from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import check_kinds
-from sra_aug.rules.selection import Selection, Target, is_glob
+from sra_aug.rules.selection import Selection
 
-#: The rules of each fault class, in the order they run.
-CLASS_RULES: dict[str, tuple[str, ...]] = {
-    "component": ("component.parametric", "component.behavioural"),
-    "connector": ("connector.two-pin", "connector.one-pin"),
-    "bridge": ("bridge.node-pair",),
-    "signal": ("signal.accuracy-loss",),
-}
+#: The rules of each fault class, in the order they run, as the library registers them (the
+#: pipeline itself asks :func:`class_rules`, which also sees a rule registered later).
+CLASS_RULES: dict[str, tuple[str, ...]] = class_rules()
 
 Trace = Callable[[str, Netlist], None]
 
@@ -56,7 +52,7 @@ class Augmented:
 
 def rule_names(selection: Selection) -> list[str]:
     """The rules to run: the selection's explicit list, or the rules of its classes."""
-    names = list(selection.rules) or [r for c in selection.classes for r in CLASS_RULES[c]]
+    names = list(selection.rules) or [r for c in selection.classes for r in class_rules()[c]]
     for name in names:
         if name not in RULES:
             hint = difflib.get_close_matches(name, RULES, n=1)
@@ -66,48 +62,11 @@ def rule_names(selection: Selection) -> list[str]:
 
 
 def check_targets(graph: ModelGraph, selection: Selection) -> list[str]:
-    """Raise a located InputError for explicit candidates that do not exist; warn on empty globs."""
-    warnings = []
-    names = set(graph.components())
-    for t in selection.components or ():
-        name = str(t.value)
-        if is_glob(name):
-            if not any(fnmatch.fnmatchcase(c, name) for c in names):
-                warnings.append(f"components: {name!r} matches no component")
-        elif name not in names:
-            raise InputError(f"selection names component {name!r}, which the model does not have", t.pos)
-    for t in (*(selection.two_pin or ()), *(selection.one_pin or ())):
-        if graph.net_domain(_connected_port(graph, str(t.value), t)) == "signal":
-            raise InputError(f"connectors: {t.value} is a signal port (signal faults go under signals:)", t.pos)
-    for t in selection.signals or ():
-        domain = graph.net_domain(_connected_port(graph, str(t.value), t))
-        if domain != "signal":
-            raise InputError(f"signals: {t.value} is not a signal port (it is {domain})", t.pos)
-    for t in selection.bridges or ():
-        a, b = (_connected_port(graph, ref, t) for ref in t.value)
-        if a == b:
-            raise InputError(f"bridge between {t.value[0]} and {t.value[1]}: both are on one node", t.pos)
-        da, db = graph.net_domain(a), graph.net_domain(b)
-        if da != db:
-            raise InputError(
-                f"bridge between nodes of different domains: {t.value[0]} is {da}, {t.value[1]} is {db}", t.pos
-            )
-    return warnings
+    """Raise a located InputError for explicit candidates that do not exist; warn on empty globs.
 
-
-def _connected_port(graph: ModelGraph, ref: str, t: Target) -> int:
-    try:
-        comp, port = split_ref(ref)
-    except InputError as err:
-        raise InputError(err.message, t.pos) from None
-    if not graph.has_component(comp) or graph.kind(comp) != COMPONENT:
-        raise InputError(f"selection names component {comp!r}, which the model does not have", t.pos)
-    if port not in {p.name for p in graph.ctype(comp).ports}:
-        raise InputError(f"component {comp!r} has no port {port!r}", t.pos)
-    net = graph.net_of(ref)
-    if net is None:
-        raise InputError(f"port {ref!r} is not connected to any node", t.pos)
-    return net
+    Each rule checks the entries it reads (shared checks run once), in the order of the classes."""
+    checks = dict.fromkeys(RULES[n].check_targets for names in class_rules().values() for n in names)
+    return [w for check in checks for w in check(graph, selection)]
 
 
 def reached_subsystems(netlist: Netlist, selection: Selection) -> set[str]:
@@ -171,7 +130,7 @@ def augment(
         warnings += [f"rule {n}: nothing (new) to augment" for n in names if not rewritten[n]]
     else:
         warnings += [f"class {c}: nothing (new) to augment" for c in selection.classes
-                     if not any(rewritten[n] for n in CLASS_RULES[c])]
+                     if not any(rewritten[n] for n in class_rules()[c])]
     placed = {f.kind for f in added}
     warnings += [f"kind {k!r} placed nowhere" for k in selection.kinds if k not in placed]
     return Augmented(out.to_netlist(), added, warnings)

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sra_aug.rules.base import register_rule
+from sra_aug.errors import InputError
+from sra_aug.rules.base import connected_port, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
@@ -32,12 +33,23 @@ def signal_output(graph: ModelGraph, net: int) -> str | None:
     return None
 
 
+def _check_signals(graph: ModelGraph, selection: Selection) -> list[str]:
+    """Explicit signal targets are ports on signal nodes."""
+    for t in selection.signals or ():
+        domain = graph.net_domain(connected_port(graph, str(t.value), t))
+        if domain != "signal":
+            raise InputError(f"signals: {t.value} is not a signal port (it is {domain})", t.pos)
+    return []
+
+
 @register_rule
 @dataclass(frozen=True)
 class AccuracyLoss:
     """A signal fault (accuracy loss) between an output and the inputs it feeds."""
 
     name = "signal.accuracy-loss"
+    fault_class = "signal"
+    check_targets = staticmethod(_check_signals)
     selection: Selection
 
     def _outputs(self, graph: ModelGraph) -> list[str]:
