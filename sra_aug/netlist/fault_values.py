@@ -23,9 +23,7 @@ from typing import Any
 from sra_aug.errors import InputError
 from sra_aug.library.faults.functions import FUNCTIONS
 from sra_aug.library.faults.noise import noise_samples, noise_table
-from sra_aug.library.faults.profiles import (
-    PROFILES, onset_time, periodic_switches, random_switches, schedule_rows,
-)
+from sra_aug.library.faults.profiles import PROFILES, Lowering
 from sra_aug.netlist.model import Fault, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.resolved import ResolvedExperiment
 from sra_aug.netlist.scalars import int_from_text
@@ -301,40 +299,14 @@ def _fault_params(fault: Fault, pre: str, t_start: float, t_end: float,
             return default
         return _number(raw, "1/s" if name == "rate" else "s", f"fault '{fault.name}': profile {name}")
 
-    t_on = sec("t_on", t_start)
-    if p.type in ("step", "pulse"):
-        params[f"{pre}t_on"] = t_on
-    if p.type == "ramp":
-        a, b = sec("t_start", t_start), sec("t_end", t_end)
-        if not b > a:
-            raise InputError(f"fault '{fault.name}': a ramp needs t_end > t_start", where)
-        params[f"{pre}t_start"], params[f"{pre}t_end"] = a, b
-    if p.type == "pulse":
-        duration = sec("duration")
-        t_off = sec("t_off")
-        if duration is None and t_off is not None:
-            duration = t_off - t_on
-        if duration is None or not duration > 0:
-            raise InputError(f"fault '{fault.name}': a pulse needs a positive duration (or t_off after t_on)", where)
-        params[f"{pre}duration"] = duration
-    if p.type in ("intermittent", "random"):
-        period = sec("period")
-        duty = 0.5 if p.duty is None else float(p.duty)
-        if period is None or not period > 0 or not 0.0 < duty < 1.0:
-            raise InputError(f"fault '{fault.name}': an {p.type} profile needs period > 0 and 0 < duty < 1", where)
-        if p.type == "random":
-            switches = random_switches(p.seed, t_on, period, duty, t_end)
-        else:
-            switches = periodic_switches(t_on, period, duty, t_end)
-        structural[f"{pre}switches"], params[f"{pre}schedule"] = schedule_rows(switches)
-    if p.type == "failure_rate":
-        try:
-            params[f"{pre}t_on"] = onset_time(p.seed, sec("t_start", t_start), sec("rate"), sec("mttf"))
-        except ValueError as err:
-            raise InputError(f"fault '{fault.name}': {err}", where) from None
-    if p.type == "signal" and pre:
-        raise InputError(f"fault '{fault.name}': a signal profile needs a fault element (component faults "
-                         f"have no drive input)", where)
+    kind = PROFILES[p.type]
+    lowering = Lowering(sec, sec("t_on", t_start), t_start, t_end, p.seed, p.duty, element=not pre)
+    try:
+        more_structural, more_params = kind.values(lowering)
+    except ValueError as err:
+        raise InputError(f"fault '{fault.name}': {err}", where) from None
+    structural.update({f"{pre}{k}": v for k, v in more_structural.items()})
+    params.update({f"{pre}{k}": v for k, v in more_params.items()})
     return structural, params
 
 

@@ -13,6 +13,7 @@ from typing import Any, Literal, Union
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
 
 from sra_aug.errors import SourcePos
+from sra_aug.library.faults.profiles import PROFILES
 
 FORMAT_VERSION = 1
 
@@ -86,10 +87,14 @@ class Experiment(_Strict):
     init: Literal["given", "steady"] = "given"
 
 
+#: The profile types: those of the library's profile records (adding one is one record there).
+ProfileType = Literal[tuple(PROFILES)]
+
+
 class Profile(_Strict):
     """Activation profile of a fault's intensity in time (see sra_aug.library.faults)."""
 
-    type: Literal["constant", "step", "ramp", "pulse", "intermittent", "random", "failure_rate", "signal"] = "constant"
+    type: ProfileType = "constant"
     t_on: Union[float, str, None] = None
     t_off: Union[float, str, None] = None
     t_start: Union[float, str, None] = None

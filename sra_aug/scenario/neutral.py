@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from sra_aug.errors import InputError
 from sra_aug.library.faults import catalogue
+from sra_aug.library.faults.profiles import PROFILES
 from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.netlist.resolved import ResolvedExperiment
@@ -34,15 +35,15 @@ def is_neutral(fault: Fault, t_start: float, t_end: float) -> bool:
     if fault.active is not None and not fault.active:
         return True
     p = fault.profile
-    field = "t_on" if p.type in ("step", "pulse", "intermittent", "random") else "t_start" if p.type == "ramp" else None
-    raw = getattr(p, field) if field is not None else None
+    kind = PROFILES[p.type]
+    raw = getattr(p, kind.onset) if kind.onset else None
     if raw is None:
         return False
     try:
         at = parse_quantity(raw, "s")
     except UnitError as err:
-        raise InputError(f"fault '{fault.name}': profile {field}: {err}") from None
-    return at > t_end if field == "t_on" else at >= t_end
+        raise InputError(f"fault '{fault.name}': profile {kind.onset}: {err}") from None
+    return kind.neutral_from(at, t_end)
 
 
 def _joins_two_nodes(type_name: str) -> bool:
