@@ -125,6 +125,18 @@ def test_every_library_type_and_counterpart_generates_a_valid_model():
     assert len(tree.classes["Everything"].classes) == len(names) + 1
 
 
+@pytest.mark.parametrize("domain,rel", [("translational", "s_rel"), ("rotational", "phi_rel")])
+def test_a_mechanical_fault_element_extends_the_compliant_partial_and_fixes_its_start(domain, rel):
+    """The element's relative position starts undeflected: a given start, written as a modification
+    of the MSL partial it extends (MSL declares it with start = 0, not fixed)."""
+    t = registry()[f"faults.{domain}.Backlash"]
+    text = _generate(t, {p.name: p.default for p in t.parameters if p.structural}, "B").text
+    partial = f"Modelica.Mechanics.{domain.capitalize()}.Interfaces.PartialCompliantWithRelativeStates"
+    assert f"extends {partial}({rel}(start=0, fixed=true));" in text
+    assert f"Real {rel}" not in text  # declared by the partial
+    parse(f"package P\n{text}end P;\n")
+
+
 def test_expressions_are_valid_modelica_with_the_right_grouping():
     a, b, c = ex.sym("a"), ex.sym("b"), ex.sym("c")
     assert expression(a * (-b)) in ("-a*b", "-b*a")
