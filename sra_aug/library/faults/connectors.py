@@ -15,6 +15,7 @@ from sra_aug.library.domains import DOMAINS, Domain
 from sra_aug.library.faults.base import across, domain_partial, fault_element, through
 from sra_aug.library.types import Parameter, Port, Variable
 
+
 def _two_pin_conductive(domain: str, r_closed: float, scale: float,
                         *kinds: tuple[str, str, str, bool, str]) -> None:
     """The two-pin contact faults of one conductive domain: (kind, type, prefix, discrete, doc) each,
@@ -26,6 +27,8 @@ def _two_pin_conductive(domain: str, r_closed: float, scale: float,
 
 def _two_pin_contact(d: Domain, kind: str, type_name: str, prefix: str, discrete: bool, doc: str, r_closed: float,
                      scale: float) -> None:
+    """One two-pin contact between the domain's two ports: a resistance growing with the level,
+    the open-circuit conductance G_open in parallel."""
     domain, (a_name, b_name) = d.name, d.ports
 
     def law(s, a):
