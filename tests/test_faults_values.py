@@ -224,3 +224,43 @@ def test_a_plain_number_scale_is_stored_as_a_number_and_a_quantity_as_written():
     model = edit_faults(faulty_rc(), {"shortToGround1.scale": "250", "looseContact1.scale": "2 kOhm"})
     assert model.faults[1].scale == 250.0 and model.faults[0].scale == "2 kOhm"
     assert carried(model)[1]["looseContact1.scale"] == 2000.0
+
+
+def test_a_profile_time_that_is_no_quantity_is_a_located_error_not_a_live_fault(tmp_path):
+    from sra_aug.netlist.io import load, save
+
+    path = tmp_path / "m.yaml"
+    save(edit_faults(faulty_rc(), {"looseContact1.profile": "step"}), path)
+    text = path.read_text().replace("profile: {type: step}", "profile: {type: step, t_on: 2 kg}")
+    path.write_text(text)
+    with pytest.raises(InputError, match=r"fault 'looseContact1': profile t_on: .*kg") as err:
+        lower(load(path), {"looseContact1.intensity": 0.5})
+    assert err.value.pos is not None and err.value.pos.file == str(path)
+    assert text.splitlines()[err.value.pos.line - 1].lstrip().startswith(("profile", "- {name: looseContact1"))
+
+
+def test_elision_is_recorded_as_changes_of_the_neutral_rule():
+    out = elided(faulty_rc(), {"shortToGround1.intensity": 0.3})
+    ops = {(c.op, c.target) for c in out.changes if c.rule == "neutral"}
+    assert ops == {("join_through", "looseContact1"), ("restore_nominal", "R1"), ("drop_fault", "R1.R"),
+                   ("drop_fault", "R1.open")}
+    joined = next(c for c in out.changes if c.op == "join_through")
+    assert joined.after == {"node": ["R1.n", "C1.p", "shortToGround1.p"]}
+    assert joined.before["faults"] == ["looseContact1"]
+
+
+def test_the_memo_of_a_sweep_gives_the_same_elided_model():
+    from sra_aug.scenario.prepare import ScenarioCache
+
+    cache = ScenarioCache()
+    for value in (0.2, 0.7, 0.2):
+        values = {"shortToGround1.intensity": value}
+        assert lower(faulty_rc(), values, cache) == lower(faulty_rc(), values)
+    assert len(cache.elided) == 1
+
+
+def test_the_compiler_takes_resolved_models_only():
+    from sra_aug.sim.compile import compile_model
+
+    with pytest.raises(TypeError, match="resolve it first"):
+        compile_model(faulty_rc())

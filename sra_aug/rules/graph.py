@@ -53,29 +53,41 @@ def _nnode(net: int) -> tuple[str, int]:
 class ModelGraph:
     """Components and nets of one model, with the netlist's other sections kept beside them."""
 
-    def __init__(self, base: Netlist, registry: Registry) -> None:
+    def __init__(self, base: Netlist, registry: Registry, share: bool = False) -> None:
         self.g = nx.MultiGraph()
         self.registry = registry
         self.base = base  # the sections the graph does not model (experiment, outputs, ...)
+        self.share = share  # records shared with ``base`` and the netlist written, not copied
         self.faults: list[Fault] = []  # read freely; added and dropped through the editor only
-        self.changes: list[Change] = [c.model_copy(deep=True) for c in base.changes]
+        self.changes: list[Change] = [self._own(c) for c in base.changes]
         self._fault_names: set[str] = set()
         self._record_elements: set[str] = set()
         self._name_hint: dict[str, int] = {}
         self._next_net = 0
         self._seq = itertools.count()
         for f in base.faults:
-            self._add_fault(f.model_copy(deep=True))
+            self._add_fault(self._own(f))
+
+    def _own(self, record):
+        """A record as the graph keeps it: a deep copy, or with ``share`` the record itself (the
+        editor replaces records, never changes one, so sharing is safe for a caller that reads
+        the written netlist only, as the scenario stage does with one graph per run)."""
+        return record if self.share else record.model_copy(deep=True)
 
     # construction ---------------------------------------------------------------------------
     @classmethod
-    def from_netlist(cls, netlist: Netlist, registry: Registry | None = None) -> ModelGraph:
-        """Build the graph; unknown types, components or ports and a port on two nets are errors."""
+    def from_netlist(cls, netlist: Netlist, registry: Registry | None = None, *, share: bool = False,
+                     check: bool = True) -> ModelGraph:
+        """Build the graph; unknown types, components or ports and a port on two nets are errors.
+
+        ``share``: keep the netlist's records instead of deep copies (see :meth:`_own`);
+        ``check``: False skips the invariants of :meth:`check` (domains, signal outputs), for a
+        caller that resolves the netlist it writes, which checks them with its own messages."""
         if registry is None:
             from sra_aug.library import registry as load_registry
 
             registry = load_registry()
-        graph = cls(netlist, registry)
+        graph = cls(netlist, registry, share)
         for i, comp in enumerate(netlist.components):
             if graph.g.has_node(_cnode(comp.name)):
                 raise InputError(f"duplicate component name {comp.name!r}", graph.pos(("components", i, "name")))
@@ -83,26 +95,31 @@ class ModelGraph:
                 ctype = registry[comp.type]
             except (UnknownTypeError, KeyError) as err:
                 raise InputError(f"component {comp.name!r}: {err}", graph.pos(("components", i, "type"))) from None
-            graph.g.add_node(_cnode(comp.name), kind=COMPONENT, component=comp.model_copy(deep=True), ctype=ctype)
+            graph.g.add_node(_cnode(comp.name), kind=COMPONENT, component=graph._own(comp), ctype=ctype)
         for sub in netlist.subsystems:
             graph.g.add_node(_cnode(sub.name), kind=SUBSYSTEM, component=None, ctype=None)
+        joined: set[str] = set()
+        port_names: dict[str, set[str]] = {}  # by component type
         for i, conn in enumerate(netlist.connections):
             net = graph._new_net()
             for j, ref in enumerate(conn):
-                here = graph.pos(("connections", i, j))
                 try:
                     comp, port = split_ref(ref)
                 except InputError as err:
-                    raise InputError(err.message, here) from None
+                    raise InputError(err.message, graph.pos(("connections", i, j))) from None
                 if not graph.g.has_node(_cnode(comp)):
-                    raise InputError(f"connection names unknown component {comp!r}", here)
-                if graph.kind(comp) == COMPONENT and port not in {p.name for p in graph.ctype(comp).ports}:
-                    known = ", ".join(p.name for p in graph.ctype(comp).ports)
-                    raise InputError(f"component {comp!r} has no port {port!r} (ports: {known})", here)
-                if graph.net_of(ref) is not None:
-                    raise InputError(f"port {ref!r} is connected twice", here)
+                    raise InputError(f"connection names unknown component {comp!r}", graph.pos(("connections", i, j)))
+                ctype = graph.g.nodes[_cnode(comp)]["ctype"]
+                if ctype is not None and port not in port_names.setdefault(ctype.name, {p.name for p in ctype.ports}):
+                    known = ", ".join(p.name for p in ctype.ports)
+                    raise InputError(f"component {comp!r} has no port {port!r} (ports: {known})",
+                                     graph.pos(("connections", i, j)))
+                if ref in joined:
+                    raise InputError(f"port {ref!r} is connected twice", graph.pos(("connections", i, j)))
+                joined.add(ref)
                 graph._join(ref, net)
-        graph.check()
+        if check:
+            graph.check()
         return graph
 
     def pos(self, path: tuple) -> SourcePos | None:
@@ -120,6 +137,7 @@ class ModelGraph:
         new.g = self.g.copy()
         new.registry = self.registry
         new.base = self.base
+        new.share = self.share
         new.faults = list(self.faults)
         new.changes = list(self.changes)
         new._fault_names = set(self._fault_names)
@@ -132,18 +150,22 @@ class ModelGraph:
     def to_netlist(self) -> Netlist:
         """The netlist of the graph: components in order, one connection per net of 2+ ports."""
         components = [
-            data["component"].model_copy(deep=True)
+            self._own(data["component"])
             for _, data in self.g.nodes(data=True)
             if data["kind"] == COMPONENT
         ]
-        connections = [ports for ports in (self.net_ports(n) for n in self.nets()) if len(ports) >= 2]
+        on_net: dict[int, list[tuple[int, str]]] = {}
+        for a, b, port, seq in self.g.edges(keys=True, data="seq"):
+            comp, net = (a, b) if b[0] == "n" else (b, a)
+            on_net.setdefault(net[1], []).append((seq, f"{comp[1]}.{port}"))
+        connections = [[ref for _, ref in sorted(on_net[n])] for n in sorted(on_net) if len(on_net[n]) >= 2]
         out = self.base.model_copy(
-            deep=True,
+            deep=not self.share,
             update={
                 "components": components,
                 "connections": connections,
-                "faults": [f.model_copy(deep=True) for f in self.faults],
-                "changes": [c.model_copy(deep=True) for c in self.changes],
+                "faults": [self._own(f) for f in self.faults],
+                "changes": [self._own(c) for c in self.changes],
             },
         )
         out._source = None  # positions of the input file do not describe the new model

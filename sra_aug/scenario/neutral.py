@@ -63,18 +63,26 @@ def _neutral_faults(netlist: Netlist, experiment: ResolvedExperiment) -> list[Fa
     return neutral
 
 
-def neutralize(netlist: Netlist, experiment: ResolvedExperiment) -> Netlist:
+def neutralize(netlist: Netlist, experiment: ResolvedExperiment, memo: dict | None = None) -> Netlist:
     """The netlist for one run over ``experiment``'s horizon: every fault neutral for the whole
     run elided.
 
     Elements of neutral faults are removed (a two-pin or signal element's two nodes joined into
     one), their records dropped, and components whose faults are all neutral revert to their
-    nominal type. Non-neutral faults are kept as they are.
+    nominal type. Non-neutral faults are kept as they are. ``memo`` (kept by the caller for the
+    scenarios of one netlist, whose fault values alone differ) holds the elided structure per set
+    of neutral faults, so that the scenarios of a sweep edit the graph once per set.
     """
     neutral = _neutral_faults(netlist, experiment)
     if not neutral:
         return netlist
-    graph = ModelGraph.from_netlist(netlist)
+    key = frozenset(f.name for f in neutral)
+    if memo is not None and key in memo:
+        out = memo[key].model_copy(update={"faults": [f for f in netlist.faults if f.name not in key]})
+        out._source = netlist.source
+        return out
+    # one graph per run, its netlist read only and resolved next (which checks domains and outputs)
+    graph = ModelGraph.from_netlist(netlist, share=True, check=False)
     editor = GraphEditor(graph, "neutral")
     names = {f.name for f in neutral}
     live = [f for f in netlist.faults if f.name not in names]
@@ -101,4 +109,6 @@ def neutralize(netlist: Netlist, experiment: ResolvedExperiment) -> Netlist:
     outputs = [o for o in netlist.outputs if split_name(o, types)[0] not in removed]
     out = graph.to_netlist().model_copy(update={"outputs": outputs})
     out._source = netlist.source
+    if memo is not None:
+        memo[key] = out
     return out

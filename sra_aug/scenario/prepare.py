@@ -44,6 +44,8 @@ class ScenarioCache:
     """Resolved and compiled models of many scenarios of one netlist, by prepared model:
     scenarios that differ only in runtime values share one of each."""
 
+    #: the elided netlist per set of neutral faults (:func:`sra_aug.scenario.neutral.neutralize`)
+    elided: dict[frozenset, Netlist] = field(default_factory=dict)
     resolved: dict[str, ResolvedModel] = field(default_factory=dict)
     #: id of a resolved model of ``resolved`` -> that model and its compiled model
     compiled: dict[int, tuple[ResolvedModel, Any]] = field(default_factory=dict)
@@ -77,17 +79,17 @@ def parse_overrides(items: list[str]) -> dict[str, float | bool | str]:
     return out
 
 
-def lower(netlist: Netlist, overrides: dict[str, Any] | None = None) -> Lowered:
+def lower(netlist: Netlist, overrides: dict[str, Any] | None = None, cache: ScenarioCache | None = None) -> Lowered:
     """The netlist of one run, ready to resolve; component overrides win over faults.
 
     Raises the located InputError of a bad fault value, of a record its carrier cannot carry,
-    or of a bad experiment."""
+    or of a bad experiment. ``cache`` memoises the neutral elision (see :class:`ScenarioCache`)."""
     overrides = dict(overrides or {})
     fault_values = {k: v for k, v in overrides.items() if split_key(k, netlist) is not None}
     rest = {k: v for k, v in overrides.items() if k not in fault_values}
     model = edit_faults(netlist, fault_values) if fault_values else netlist
     experiment = resolve_experiment(model)
-    model, runtime = carry_faults(neutralize(model, experiment), experiment)
+    model, runtime = carry_faults(neutralize(model, experiment, cache.elided if cache else None), experiment)
     runtime.update(rest)
     structural, values = _split(model, runtime)
     if structural:
@@ -99,9 +101,9 @@ def prepare(netlist: Netlist, overrides: dict[str, Any] | None = None,
             cache: ScenarioCache | None = None) -> tuple[ResolvedModel, dict[str, Any]]:
     """(resolved model, runtime parameters in SI) of one scenario: what sim compiles and runs.
 
-    ``cache`` (kept by the caller for many scenarios of one netlist) memoises resolving per
-    prepared model."""
-    low = lower(netlist, overrides)
+    ``cache`` (kept by the caller for many scenarios of one netlist) memoises the elision and
+    resolving per prepared model."""
+    low = lower(netlist, overrides, cache)
     # resolving reads no fault records (their values are in ``runtime`` by now)
     key = low.netlist.model_dump_json(exclude={"faults"}) if cache is not None else None
     resolved = cache.resolved.get(key) if cache is not None else None

@@ -16,14 +16,15 @@ from sra_aug.sim.result import Result
 
 
 def run(netlist: Netlist, overrides: dict[str, Any] | None = None, *, t_end: float | None = None,
-        outputs: list[str] | None = None, **settings: Any) -> Result:
+        outputs: list[str] | None = None, cache: ScenarioCache | None = None, **settings: Any) -> Result:
     """Simulate ``netlist`` with ``overrides``; ``settings`` are those of
-    :meth:`~sra_aug.sim.model.CompiledModel.simulate` (solver, rtol, atol, interval, init, ...).
+    :meth:`~sra_aug.sim.model.CompiledModel.simulate` (solver, rtol, atol, interval, init, ...);
+    ``cache`` as for :func:`compiled_scenario` (a sweep keeps one for its netlist).
 
     Raises InputError for an unknown name or a bad value, SimulationError (with the partial
     result) when the solver fails.
     """
-    compiled, params = compiled_scenario(netlist, overrides)
+    compiled, params = compiled_scenario(netlist, overrides, cache)
     return compiled.simulate(params, t_end=t_end, outputs=outputs, **settings)
 
 

@@ -320,12 +320,14 @@ class NetlistModel:
 
         from sra_aug.analysis.requirements import compile_requirements
         from sra_aug.scenario import run  # with it the compiler
+        from sra_aug.scenario.prepare import ScenarioCache
 
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
+        cache = ScenarioCache()  # the scenarios share elided, resolved and compiled models
 
         def scenario(values: dict[str, Value]) -> list[ScenarioCheck]:
-            result = run(netlist, dict(values))
+            result = run(netlist, dict(values), cache=cache)
             if not result.ok:
                 raise SimulationError(f"simulation failed: {result.message}")
             return _outcomes(checks, result)
