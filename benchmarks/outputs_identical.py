@@ -18,7 +18,8 @@ the code's output does. An output that differs is made once more by the baseline
 baseline does not reproduce it either (a noise fault without a seed), it is reported as random,
 not as a difference. The script prints one line per output and exits 1 when any differs.
 
-    python benchmarks/outputs_identical.py --baseline b1617af
+    python benchmarks/outputs_identical.py --baseline b1617af --keep /tmp/ident
+    python benchmarks/outputs_identical.py --baseline b1617af --reference /tmp/ident/baseline/digests.json
 """
 
 from __future__ import annotations
@@ -58,7 +59,8 @@ def _sweep_options(aug: Path) -> list[str]:
 
 
 def run_examples(tree: Path, out: Path, models: list[Path]) -> dict[str, str]:
-    """Run the command sequence with the code of ``tree``; {output: sha256 or 'exit N: ...'}."""
+    """Run the command sequence with the code of ``tree``; {output: sha256 or 'exit N: ...'},
+    also written to ``out/digests.json``."""
     digests: dict[str, str] = {}
     cache = out / ".cache"
     for model in models:
@@ -95,6 +97,7 @@ def run_examples(tree: Path, out: Path, models: list[Path]) -> dict[str, str]:
              files=("batch.csv",))
         step("scale table", "scale", "aug.yaml", "--json", "-o", "scaled.yaml", files=("scaled.yaml",), stdout=True)
         step("report", "report", "sweep.csv", "--nominal", "model.yaml", "-o", "report.html", files=("report.html",))
+    (out / "digests.json").write_text(json.dumps(digests, indent=1, sort_keys=True))
     return digests
 
 
@@ -103,12 +106,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--baseline", required=True, help="git revision whose outputs are the reference")
     ap.add_argument("--models", nargs="*", type=Path, default=sorted((ROOT / "examples" / "models").glob("*.yaml")))
     ap.add_argument("--keep", type=Path, help="keep both runs' outputs in this folder")
+    ap.add_argument("--reference", type=Path,
+                    help="the digests.json of an earlier run of the baseline (kept with --keep): not run again")
     args = ap.parse_args(argv)
     base = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="sra-identical-"))
     tree = base / "baseline-tree"
     subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-q", str(tree), args.baseline], check=True)
     try:
-        reference = run_examples(tree, base / "baseline", args.models)
+        reference = (json.loads(args.reference.read_text()) if args.reference
+                     else run_examples(tree, base / "baseline", args.models))
         current = run_examples(ROOT, base / "current", args.models)
         # an output that differs is checked against a second baseline run: one the baseline does
         # not reproduce itself (a noise fault without a seed draws anew each run) proves nothing
