@@ -160,6 +160,7 @@ def test_sweep_command_end_to_end(model, tmp_path, monkeypatch):
 
 
 def test_a_programming_error_in_a_scenario_is_exit_4_with_its_traceback_not_a_failed_row(model, tmp_path, monkeypatch):
+    from sra_aug.sweep import evaluate
     from sra_aug.sweep.evaluate import NetlistModel
 
     def broken_prepare(self):
@@ -170,6 +171,7 @@ def test_a_programming_error_in_a_scenario_is_exit_4_with_its_traceback_not_a_fa
 
     monkeypatch.setattr(NetlistModel, "prepare", broken_prepare)
     monkeypatch.setattr(NetlistModel, "check_setup", lambda self, values: None)
+    monkeypatch.setattr(evaluate, "_PREPARED", {})  # not the function an earlier test prepared for this model
     monkeypatch.setenv("SRA_LOG_DIR", str(tmp_path))
     out = tmp_path / "s.csv"
     res = runner.invoke(app, ["sweep", str(model), "-f", "sticking1=0,0.5", "-j", "1", "-q", "-o", str(out)])
