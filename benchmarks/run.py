@@ -1,6 +1,8 @@
 """Run every benchmark (benchmarks/bench_*.py), print one table, write benchmarks/results.json.
 
-Usage: python benchmarks/run.py [--big]   (--big adds the 10,000-mass chain)
+Usage: python benchmarks/run.py [--big] [--only bench_chain,bench_solvers]
+(--big adds the 10,000-mass chain; --only runs the named modules, and results.json then holds
+their rows alone)
 
 A benchmark module defines ``run()`` (optionally ``run(big=False)``) returning rows (dicts).
 
@@ -26,8 +28,10 @@ from pathlib import Path  # noqa: E402
 HERE = Path(__file__).resolve().parent
 
 
-def _modules():
+def _modules(only: set[str] | None = None):
     for path in sorted(HERE.glob("bench_*.py")):
+        if only is not None and path.stem not in only:
+            continue
         spec = importlib.util.spec_from_file_location(path.stem, path)
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
@@ -42,8 +46,9 @@ def _fmt(v) -> str:
 
 def main(argv: list[str]) -> int:
     big = "--big" in argv
+    only = set(argv[argv.index("--only") + 1].split(",")) if "--only" in argv[:-1] else None
     rows = []
-    for name, mod in _modules():
+    for name, mod in _modules(only):
         print(f"running {name} ...", file=sys.stderr)
         takes_big = "big" in inspect.signature(mod.run).parameters
         rows.extend(mod.run(big=big) if takes_big else mod.run())
@@ -56,7 +61,7 @@ def main(argv: list[str]) -> int:
     from sra_aug.atomic import atomic_write_text
 
     meta = {"python": platform.python_version(), "machine": platform.machine(), "cpus": os.cpu_count(),
-            "OPENBLAS_NUM_THREADS": os.environ["OPENBLAS_NUM_THREADS"]}
+            "OPENBLAS_NUM_THREADS": os.environ["OPENBLAS_NUM_THREADS"], "modules": sorted(only) if only else "all"}
     atomic_write_text(HERE / "results.json", json.dumps({"meta": meta, "rows": rows}, indent=2) + "\n")
     print(f"wrote {HERE / 'results.json'}", file=sys.stderr)
     return 0
