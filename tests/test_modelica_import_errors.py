@@ -57,11 +57,10 @@ CASES = {
         "unsupported: support connector"),
     "heat port": (f"model M\n  {ROT}.Components.Damper d(useHeatPort=true);  // <-\nend M;\n",
                   "unsupported: useHeatPort=true"),
-    "start value without fixed on a non-state": (
-        f"model M\n  {ROT}.Components.Inertia j1(J=1);\n  {ROT}.Components.Spring sp(c=1, phi_rel(start=1));  // <-\n"
-        f"  {ROT}.Components.Inertia j2(J=1);\nequation\n  connect(j1.flange_b, sp.flange_a);\n"
-        "  connect(sp.flange_b, j2.flange_a);\nend M;\n",
-        "unsupported: start value of sp.phi_rel without fixed=true: the initial values are underdetermined"),
+    "guess in a wrong unit": (
+        f"model M\n  parameter Modelica.Units.SI.Length L = 1;\n"
+        f"  {ROT}.Components.Inertia j1(J=1, w(start=L));  // <-\nend M;\n",
+        "unit mismatch: start value of 'w'"),
     "output defined by an equation": (f"model M\n  output Real y;  // <-\n  {ROT}.Components.Inertia j;\n"
                                       "equation\n  y = j.w;\nend M;\n",
                                       "unsupported: output declaration 'y' in a model other than a binding"),

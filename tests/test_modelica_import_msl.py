@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sra_aug.netlist.io import load
+from sra_aug.netlist.io import dumps, load, loads
 from sra_aug.scenario import run
 from sra_aug.sim.compare import compare
 from sra_aug.sim.result import read_result
@@ -108,14 +108,18 @@ end Guesses;
 
 
 def test_a_guess_is_the_initial_value_only_of_a_state_left_free(tmp_path) -> None:
-    """w(start=2) without fixed: j1's states are left free by j2's fixed values, so (as Dymola
-    and OpenModelica do) the guess is j1.w's initial value; j1.phi keeps its default 0. In
-    Translational.Examples.ElastoGap the masses' fixed values determine every state and the
-    springs' s_rel guesses are not used (tests/test_msl_mechanics_examples.py)."""
+    """w(start=2) without fixed: a guess (the netlist's ``guess``, no initial equation). j1's
+    states are left free by j2's fixed values, so (as Dymola and OpenModelica do) the guess is
+    j1.w's initial value; j1.phi keeps its default 0. In Translational.Examples.ElastoGap the
+    masses' fixed values determine every state and the springs' s_rel guesses are not used
+    (tests/test_msl_mechanics_examples.py)."""
     source = tmp_path / "Guesses.mo"
     source.write_text(GUESSES)
     netlist = load(source)
-    assert netlist.component("j1").init == {"w": 2.0}
+    assert netlist.component("j1").guess == {"w": 2.0} and not netlist.component("j1").init
+    # the netlist's guess survives XML and is the compiler's, whatever the model was read from
+    netlist = loads(dumps(netlist, "xml"), "xml", str(tmp_path / "guesses.xml"))
+    assert netlist.component("j1").guess == {"w": 2.0}
     result = run(netlist, outputs=["j1.phi", "j1.w", "j2.phi"], interval=0.01)
     # two unit inertias on a unit spring: the centre moves at 1 rad/s, the relative angle
     # phi2 - phi1 = 0.5*cos(sqrt(2)t) - sqrt(2)*sin(sqrt(2)t) from 0.5 and -2 rad/s

@@ -70,6 +70,10 @@ class Component(_Strict):
     type: str
     params: dict[str, ParamValue] = Field(default_factory=dict)
     init: dict[str, Union[float, int, str]] = Field(default_factory=dict)
+    #: start values that are only guesses (Modelica's ``start`` without ``fixed=true``): the
+    #: initial value of a state that the given inits and initial equations leave free, and the
+    #: first Newton iterate of the variable otherwise; never an initial equation
+    guess: dict[str, Union[float, int, str]] = Field(default_factory=dict)
     doc: str | None = None
 
 

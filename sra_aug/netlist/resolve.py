@@ -10,8 +10,9 @@ Subsystems are flattened: the components of an included file are named ``<sub>.<
 parameter values (``{R1.R: "2 kOhm"}``). An exposed port that is connected inside its file and
 outside joins both nodes into one, as a Modelica connect would.
 
-``ResolvedComponent.init`` holds the start values the netlist gives (all of them fixed); other
-variables start at their type's ``Variable.start``.
+``ResolvedComponent.init`` holds the start values the netlist gives (all of them fixed),
+``ResolvedComponent.guess`` the guesses (``guess:``, a state's start only where the initial
+values leave it free); other variables start at their type's ``Variable.start``.
 """
 
 from __future__ import annotations
@@ -112,6 +113,20 @@ def _table(parameter: Parameter, raw: Any) -> np.ndarray:
     if table.ndim == 2 and np.any(np.diff(table[:, 0]) < 0):
         raise InputError(f"parameter '{parameter.name}': the first column of a table must not decrease")
     return table
+
+
+def _start_value(flat: str, info, smap: SourceMap, ipath: tuple, raw) -> float:
+    """One start value (an ``init`` or a ``guess``, the key before the name in ``ipath``) in SI,
+    checked against the variable's unit."""
+    key, name = ipath[-2:]
+    unit = info.init_units.get(name)
+    if unit is None:
+        raise InputError(f"component {flat!r}: unknown variable {name!r} in {key}{_hint(name, info.init_units)}",
+                         smap.lookup_key(ipath))
+    try:
+        return parse_quantity(raw, unit)
+    except UnitError as err:
+        raise InputError(f"component {flat!r}: {key} {name!r}: {err}", smap.lookup(ipath)) from None
 
 
 class _At(NamedTuple):
@@ -259,17 +274,10 @@ class _Resolver:
         for name in info.missing:
             if name not in given:
                 raise InputError(f"component {flat!r}: missing parameter {name!r} ({info.params[name].doc})", smap.lookup(path))
-        init: dict[str, float] = {}
-        for name, raw in comp.init.items():
-            ipath = path + ("init", name)
-            unit = info.init_units.get(name)
-            if unit is None:
-                raise InputError(f"component {flat!r}: unknown variable {name!r} in init{_hint(name, info.init_units)}", smap.lookup_key(ipath))
-            try:
-                init[name] = parse_quantity(raw, unit)
-            except UnitError as err:
-                raise InputError(f"component {flat!r}: init {name!r}: {err}", smap.lookup(ipath)) from None
-        return ResolvedComponent(flat, info.type, params, structural, init, frozenset(comp.init))
+        init, guess = ({name: _start_value(flat, info, smap, path + (key, name), raw) for name, raw in values.items()}
+                       for key, values in (("init", comp.init), ("guess", comp.guess)))
+        return ResolvedComponent(flat, info.type, params, structural, init, frozenset(comp.init), guess)
+
 
     # -- subsystems ---------------------------------------------------------------------------
 

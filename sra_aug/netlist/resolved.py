@@ -27,6 +27,9 @@ class ResolvedComponent:
     structural: dict[str, object]
     init: dict[str, float]
     init_fixed: frozenset[str] = frozenset()
+    #: start values that are guesses only (Component.guess): the value a state left free by
+    #: the initial values starts from, never an initial equation
+    guess: dict[str, float] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

@@ -202,10 +202,10 @@ def _values(model: ResolvedModel) -> dict[str, object]:
             vals[full] = np.asarray(v, dtype=float).reshape(-1, 2) if par.kind == "table" else (
                 float(v) if v is not None else float("nan"))
         for v in c.type.variables:
-            vals[f"{c.name}.{v.name}.start"] = float(c.init.get(v.name, v.start))
+            vals[f"{c.name}.{v.name}.start"] = float(c.init.get(v.name, c.guess.get(v.name, v.start)))
         for port in c.type.ports:
             for pv in port.variables():
-                vals[f"{c.name}.{pv}.start"] = float(c.init.get(pv, 0.0))
+                vals[f"{c.name}.{pv}.start"] = float(c.init.get(pv, c.guess.get(pv, 0.0)))
     return vals
 
 

@@ -105,14 +105,14 @@ def flatten(model: ResolvedModel) -> FlatSystem:
             full = f"{c.name}.{v.name}"
             variables[full] = c.name
             component_vars.append(full)
-            starts[full] = float(c.init.get(v.name, v.start))
+            starts[full] = float(c.init.get(v.name, c.guess.get(v.name, v.start)))
             if v.given:
                 given.add(full)
         for port in t.ports:
             for pv in port.variables():
                 full = f"{c.name}.{pv}"
                 variables[full] = c.name
-                starts[full] = float(c.init.get(pv, 0.0))
+                starts[full] = float(c.init.get(pv, c.guess.get(pv, 0.0)))
         given.update(f"{c.name}.{k}" for k in c.init)
         fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
         for k, e in enumerate(t.equations(c.name, c.structural)):

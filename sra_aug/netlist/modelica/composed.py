@@ -18,17 +18,12 @@ from sra_aug.units import dimension_of
 
 
 def _reader(outer, full: str, overrides: dict[str, tuple]):
-    from sra_aug.netlist.modelica.reader import ModelReader, unsupported
+    from sra_aug.netlist.modelica.reader import ModelReader
 
     inner = ModelReader(outer.index, full)
     inner.stack = outer.stack + (full,)
     inner.overrides = overrides
-    doc = inner.document()
-    if inner.guesses:
-        _, var, _, node, sym = inner.guesses[0]
-        raise unsupported(f"start value of {sym.name}.{var} without fixed=true inside a subsystem "
-                          f"(not mapped yet)", inner.pf, node, sym)
-    return inner, doc
+    return inner, inner.document()
 
 
 def _changed(before: dict, after: dict, pf, sym) -> dict[str, Any]:
@@ -38,7 +33,7 @@ def _changed(before: dict, after: dict, pf, sym) -> dict[str, Any]:
 
     out: dict[str, Any] = {}
     for a, b in zip(before.get("components", []), after.get("components", [])):
-        if a.get("init") != b.get("init"):
+        if a.get("init") != b.get("init") or a.get("guess") != b.get("guess"):
             raise unsupported(f"a parameter of {sym.name!r} used in a start value inside it", pf, sym)
         for key, value in b.get("params", {}).items():
             if a.get("params", {}).get(key) != value:

@@ -130,7 +130,6 @@ class ModelReader:
         self.exposed: dict[str, str] = {}  # connector -> the inner port it stands for
         self.stack: tuple[str, ...] = (full,)  # the classes being read, outermost first
         self.user_types: dict[str, str] = {}  # full class name -> type name
-        self.guesses: list[tuple] = []  # start values without fixed=true: (path, var, value, node, sym)
 
     def pos(self, node: Any, fallback: Any = None) -> SourcePos:
         return self.pf.pos(node, fallback)
@@ -202,23 +201,7 @@ class ModelReader:
     # -- the model -------------------------------------------------------------------------
 
     def read(self) -> Netlist:
-        doc = self.document()
-        netlist = to_netlist(doc, self.smap)
-        if not self.guesses:
-            return netlist
-        from sra_aug.netlist.modelica.guesses import free_states
-
-        free, underdetermined = free_states(netlist)
-        for path, var, value, node, sym in self.guesses:
-            name = f"{sym.name}.{var}"
-            if not underdetermined:
-                continue  # the fixed start values determine every state: the guess is not used
-            if name not in free:
-                raise unsupported(f"start value of {name} without fixed=true: the initial values are "
-                                   f"underdetermined and {name} is not a state left free by them", self.pf, node, sym)
-            doc["components"][path[1]].setdefault("init", {})[var] = value
-            self.mark(path + ("init", var), node, sym)
-        return to_netlist(doc, self.smap) if underdetermined else netlist
+        return to_netlist(self.document(), self.smap)
 
     def document(self) -> dict[str, Any]:
         """The netlist document of the class (positions go into ``self.smap``)."""
@@ -366,21 +349,20 @@ class ModelReader:
             raise unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
         comp: dict[str, Any] = {"name": sym.name, "type": mapping.type}
         params: dict[str, Any] = dict(mapping.fixed)
-        init: dict[str, Any] = {}
+        starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
         for arg in arguments(sym.class_modification):
             name, value, nested = split_modifier(arg, self.pf)
-            self.modifier(sym, info, name, value, nested, arg, init, path)
+            self.modifier(sym, info, name, value, nested, arg, starts, path)
         for target, (source, factor) in mapping.derived.items():
             if source in params and target not in params:
                 params[target] = factor * params[source]
         if params:
             comp["params"] = params
-        if init:
-            comp["init"] = init
+        comp.update(starts)
         return comp, info
 
-    def modifier(self, sym, info: dict, name: str, value, nested: list, arg, init: dict, path: tuple) -> None:
+    def modifier(self, sym, info: dict, name: str, value, nested: list, arg, starts: dict, path: tuple) -> None:
         mapping: cm.MslClass = info["mapping"]
         rtype = info["rtype"]
         if mapping.support is not None and name == "useSupport":
@@ -417,14 +399,16 @@ class ModelReader:
         if var in _init_units(rtype):
             if value is not None:
                 raise unsupported(f"a binding equation for variable {name!r}", self.pf, value, arg)
-            self.start(sym, rtype, var, nested, arg, init, path)
+            self.start(sym, rtype, var, nested, arg, starts, path)
             return
         known = sorted({*(k for k, v in mapping.params.items()), *(p.name for p in rtype.parameters
                                                                   if p.name not in mapping.params.values())})
         raise InputError(f"component {sym.name!r}: unknown modifier {name!r} ({rtype.name} has parameters "
                          f"{', '.join(known) or 'none'})", self.pos(arg, sym))
 
-    def start(self, sym, rtype, var: str, nested: list, arg, init: dict, path: tuple) -> None:
+    def start(self, sym, rtype, var: str, nested: list, arg, starts: dict, path: tuple) -> None:
+        """``x(start=v, fixed=true)``: a start value (``init``); ``x(start=v)``: a guess, which the
+        engine uses as a Modelica tool does (docs/modelica.md); ``x(fixed=true)``: the default."""
         start, fixed = None, False
         for sub in nested:
             attr, v, _ = split_modifier(sub, self.pf)
@@ -442,12 +426,10 @@ class ModelReader:
         if dim is not None and unit and dim != dimension_of(unit):
             raise InputError(f"component {sym.name!r}: unit mismatch: start value of {var!r} is not in {unit}",
                              self.pos(arg, sym))
-        if not fixed:
-            if value != default:  # a guess: read() decides whether a tool would use it (docs/modelica.md)
-                self.guesses.append((path, var, value, arg, sym))
-            return
-        init[var] = value
-        self.mark(path + ("init", var), arg, sym)
+        if fixed or value != default:
+            key = "init" if fixed else "guess"
+            starts.setdefault(key, {})[var] = value
+            self.mark(path + (key, var), arg, sym)
 
     # -- initial equations -----------------------------------------------------------------
 
