@@ -226,12 +226,97 @@ def test_round_trip_of_a_user_type_is_exact(tmp_path):
     assert _same_results(model, tmp_path, atol=1e-12) <= 1e-9  # atol has no place in the experiment annotation
 
 
-@pytest.mark.xfail(strict=True, raises=InputError,
-                   reason="the reader does not yet import generated models: a counterpart's own fault "
-                          "parameters clash with the counterpart derived again from it, start values of "
-                          "user-type instances, fault elements and hydraulic models (no MSL partial)")
-def test_round_trip_of_an_augmented_example_with_a_fault_active(tmp_path):
-    aug = augment(load(EXAMPLES / "rc_lowpass.yaml"), Selection()).netlist
-    f = aug.faults[0]
-    active = edit_faults(aug, {f"{f.name}.active": True} if f.active is not None else {f"{f.name}.intensity": 0.3})
-    assert _same_results(active, tmp_path) <= 1e-9
+#: Fault classes of each example whose augmentation the engine integrates with every fault
+#: element in place: an inactive connector element of the mechanical examples (a breakage, a
+#: backlash at intensity 0) makes their algebraic loops fail to converge, so a run of those
+#: elides such neutral elements (library/faults/neutral.py), which an export cannot (they must
+#: stay activatable by a modifier).
+CLASSES = {"rc_lowpass": ("component", "connector", "bridge"), "circuit_fig2": ("component", "connector", "bridge"),
+           "oscillators_fig1": ("component", "bridge", "signal"), "drivetrain_brake": ("component", "bridge", "signal")}
+
+
+def _with_faults(name: str):
+    """The augmented example with a fault of every kind acting: the first fault of each kind
+    active (a switched one) or at intensity 0.5 (a graded one), the others as they stand; a
+    noise fault gets a seed (its samples are drawn when the faults are carried)."""
+    aug = augment(load(EXAMPLES / f"{name}.yaml"), Selection(classes=CLASSES[name])).netlist
+    first = {}
+    for f in aug.faults:
+        first.setdefault(f.kind, f)
+    values = {(f"{f.name}.active" if f.active is not None else f"{f.name}.intensity"): True if f.active is not None
+              else 0.5 for f in first.values()}
+    values.update({f"{f.name}.seed": 7 for f in aug.faults if f.kind == "noise"})
+    return edit_faults(aug, values), len(first)
+
+
+def _as_written(model):
+    """The augmented model as it stands, every fault element in place (no neutral elision):
+    the model its export holds, and the runtime values of its faults."""
+    from sra_aug.library.faults.values import carry_faults
+
+    carried, runtime = carry_faults(model)
+    return carried.model_copy(update={"faults": []}), runtime
+
+
+@pytest.mark.parametrize("name", SMALL)
+def test_round_trip_of_the_augmented_examples_with_faults_acting_is_exact(name, tmp_path):
+    """Exported with its faults acting and imported back, an augmented example simulates to the
+    same grid and values as the augmented model: the generated classes map back onto their
+    library types (no counterpart is derived again), start values, tables and outputs kept."""
+    from sra_aug.scenario import run
+
+    model, kinds = _with_faults(name)
+    assert kinds >= 3
+    path = tmp_path / f"{name}.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    assert "__sra(typeName=" in path.read_text() and back.outputs == model.outputs
+    assert {c.type for c in back.components} == {c.type for c in _as_written(model)[0].components}
+    a, b = run(*_as_written(model)), run(back, {})
+    np.testing.assert_array_equal(a.time, b.time)
+    for s in a.names:
+        assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
+
+
+@pytest.mark.parametrize("name", ["rc_lowpass", "circuit_fig2"])
+def test_an_imported_augmented_example_sweeps_like_the_original(name, tmp_path):
+    """A sweep point of the original (a fault's intensity, a nominal parameter) and the same
+    point of its import, where the fault's values are parameters of its carrier."""
+    from sra_aug.library.faults.values import carry_faults
+    from sra_aug.scenario import run
+
+    model, _ = _with_faults(name)
+    path = tmp_path / f"{name}.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    fault = next(f for f in model.faults if f.kind == "parametric")
+    carrier = next(c for c in model.components if c.name == fault.element)
+    nominal = next(p.name for p in registry()[carrier.type].parameters if p.name != fault.parameter
+                   and p.kind == "real" and not p.structural and p.default)
+    _, runtime = carry_faults(edit_faults(model, {f"{fault.name}.intensity": 0.8}))
+    moved = {k: v for k, v in runtime.items() if k.startswith(f"{fault.element}.{fault.parameter}_")}
+    assert moved[f"{fault.element}.{fault.parameter}_intensity"] == 0.8
+    value = 1.5 * registry()[carrier.type].parameter(nominal).default
+    carried, runtime = _as_written(edit_faults(model, {f"{fault.name}.intensity": 0.8}))
+    a = run(carried, {**runtime, f"{carrier.name}.{nominal}": value})
+    b = run(back, {**moved, f"{carrier.name}.{nominal}": value})
+    np.testing.assert_array_equal(a.time, b.time)
+    assert set(a.names) <= set(b.names)
+    for s in a.names:
+        assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
+
+
+def test_a_generated_class_changed_after_writing_is_a_located_error(tmp_path):
+    """The digest of the __sra mark: an edited equation of a generated class is never replaced
+    silently by the library type's law; the error points at the mark, exit 2, nothing written."""
+    aug = augment(load(EXAMPLES / "rc_lowpass.yaml"), Selection(classes=("component",), kinds=("parametric",))).netlist
+    src = modelica_source(aug)
+    law = next(line for line in src.splitlines() if line.startswith("    0 = ") and "R_intensity" in line)
+    path = tmp_path / "edited.mo"
+    path.write_text(src.replace(law, law.replace("R_intensity", "2*R_intensity"), 1))
+    line = next(i for i, s in enumerate(path.read_text().splitlines(), 1)
+                if "__sra(typeName=\"faults.electrical.Resistor\"" in s)
+    out = tmp_path / "out.yaml"
+    r = CliRunner().invoke(app, ["convert", str(path), "-o", str(out)])
+    assert r.exit_code == 2 and f"edited.mo:{line}:" in r.stderr and "was changed after sra wrote it" in r.stderr
+    assert "Traceback" not in r.stderr and not out.exists()

@@ -30,6 +30,7 @@ class ParsedFile:
     positions: dict[int, tuple[int, int]] = field(default_factory=dict)
     conditional: frozenset[int] = frozenset()  # ids of declarations with an `if` condition
     keep: object = None  # the listener: node ids in ``positions`` stay valid while it lives
+    text: str = ""  # the source text (the digest of a generated class is checked on it)
 
     def pos(self, node: object, fallback: object = None) -> SourcePos:
         """Position of a node, else of ``fallback``, else the file's first line."""
@@ -86,7 +87,7 @@ def parse_text(text: str, file: str) -> ParsedFile:
         if name not in builtin:
             classes[name] = cls
             _walk_classes(name, cls, classes)
-    return ParsedFile(file, classes, positions, frozenset(conditional), keep=listener)
+    return ParsedFile(file, classes, positions, frozenset(conditional), keep=listener, text=text)
 
 
 def _read(path: Path) -> str:

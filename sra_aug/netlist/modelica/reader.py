@@ -28,7 +28,7 @@ from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
-from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate
+from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, table
 from sra_aug.netlist.modelica.parse import ParsedFile
 from sra_aug.units import dimension_of
 
@@ -259,6 +259,9 @@ class ModelReader:
         experiment = self.experiment(cls)
         if experiment:
             doc["experiment"] = experiment
+        outputs = self.recorded(cls)
+        if outputs:
+            doc["outputs"] = outputs
         self.mark((), cls)
         return doc
 
@@ -339,8 +342,12 @@ class ModelReader:
             raise unsupported(f"variable {sym.name!r} in a model (equations belong in a component type)",
                                self.pf, sym)
         full = self.index.lookup(tname, self.scope, self.pf, sym.type, sym)
+        marked = generated_type(self.index, full, self.registry) if full in self.index.classes else None
         if full in cm.CLASSES:
             mapping = cm.CLASSES[full]
+            rtype = self.registry[mapping.type]
+        elif marked is not None:
+            mapping = marked
             rtype = self.registry[mapping.type]
         elif full in self.index.classes:
             mapping = cm.MslClass(self.user_type(full, types))
@@ -382,6 +389,13 @@ class ModelReader:
             p = rtype.parameter(local)
             if nested:
                 raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
+            if p.kind == "table":
+                try:
+                    info["params"][local] = table(value, self.lookup_value)
+                except Unsupported as err:
+                    raise unsupported(err.message, self.pf, err.node, value) from None
+                self.mark(path + ("params", local), value, arg)
+                return
             v, dim = self.value(value)
             if p.kind == "real" and not isinstance(v, float):
                 raise InputError(f"component {sym.name!r}: parameter {name!r} takes a number, got {v!r}",
@@ -497,6 +511,7 @@ class ModelReader:
         order: list[str] = []
         where: dict[str, Any] = {}
         supports: set[str] = set()
+        defaults: list = []  # `blk.u = default` equations of unconnected inputs
 
         def find(x: str) -> str:
             while parent[x] != x:
@@ -506,6 +521,9 @@ class ModelReader:
 
         for eq in cls.equations:
             kind = type(eq).__name__
+            if kind == "Equation" and self.input_default(eq, infos):
+                defaults.append(eq)
+                continue
             if kind != "ConnectClause":
                 what = {"Equation": "equation other than connect in a model (a law belongs in a component type)",
                         "ForEquation": "for loop", "WhenEquation": "when clause", "IfEquation": "if equation"}
@@ -521,6 +539,10 @@ class ModelReader:
                     where[text] = eq
                 ends.append(text)
             parent[find(ends[0])] = find(ends[1])
+        for eq in defaults:
+            head, _, port = dotted(eq.left).partition(".")
+            if f"{head}.{infos[head]['mapping'].ports.get(port, port)}" in parent:
+                raise unsupported(f"input {dotted(eq.left)} given by an equation and by a connection", self.pf, eq)
         groups: dict[str, list[str]] = {}
         for ref in order:
             groups.setdefault(find(ref), []).append(ref)
@@ -546,6 +568,22 @@ class ModelReader:
                     self.mark(("connections", k, j), where[r])
                 out.append(refs)
         return out
+
+    def input_default(self, eq, infos: dict[str, dict]) -> bool:
+        """True for ``blk.u = <its default>`` on a signal input that has a default: what a netlist
+        means by leaving that input unconnected (Modelica inputs have no defaults, so the writer
+        writes it). Connected as well, the input is given twice (refused in connections())."""
+        if type(eq.left).__name__ != "ComponentRef":
+            return False
+        head, _, port = dotted(eq.left).partition(".")
+        info = infos.get(head)
+        if info is None or "mapping" not in info or not hasattr(info["rtype"], "port"):
+            return False
+        found = next((p for p in info["rtype"].ports if p.name == info["mapping"].ports.get(port, port)), None)
+        if found is None or found.causality != "input" or found.default is None:
+            return False
+        value, _ = self.value(eq.right)
+        return value == found.default
 
     def port_ref(self, ref, infos: dict[str, dict], eq) -> tuple[str, bool]:
         text = dotted(ref)
@@ -607,6 +645,28 @@ class ModelReader:
                     self.mark(("experiment", key), sub, cls)
         return out
 
+    def recorded(self, cls) -> list[str]:
+        """The signals to record, from ``annotation(__sra(outputs={"C1.v", ...}))`` (the export
+        of a netlist with ``outputs:``); every other entry of a vendor annotation is refused."""
+        from sra_aug.netlist.modelica.generated import VENDOR
+
+        out: list[str] = []
+        for arg in arguments(cls.annotation):
+            em = arg.value
+            if type(em).__name__ != "ElementModification" or dotted(em.component) != VENDOR:
+                continue
+            for m in em.modifications:
+                for sub in arguments(m) if type(m).__name__ == "ClassModification" else []:
+                    name, value, _ = split_modifier(sub, self.pf)
+                    items = getattr(value, "values", None)
+                    if name != "outputs" or items is None or not all(isinstance(getattr(v, "value", None), str)
+                                                                     for v in items):
+                        raise unsupported(f"{VENDOR}({name}=...) on a model (only outputs={{\"name\", ...}})",
+                                          self.pf, sub, cls)
+                    out += [v.value for v in items]
+                    self.mark(("outputs",), sub, cls)
+        return out
+
     # -- user-defined types ----------------------------------------------------------------
 
     def user_type(self, full: str, types: list[dict]) -> str:
@@ -623,9 +683,50 @@ class ModelReader:
         return name
 
 
-def is_composed(index: _Index, full: str) -> bool:
-    """True for a user model that is not a component type (it extends no MSL partial)."""
+def generated_type(index: _Index, full: str, reg) -> cm.MslClass | None:
+    """The library type (and structural values) a class written by sra stands for, from its
+    vendor annotation ``__sra(typeName=..., structural(...), digest=...)`` (:mod:`.generated`);
+    None for a class without one. A class changed after it was written is refused."""
+    from sra_aug.netlist.modelica import generated
+
     cls, pf = index.classes[full]
+    mark = next((arg for arg in arguments(cls.annotation) if type(arg.value).__name__ == "ElementModification"
+                 and dotted(arg.value.component) == generated.VENDOR), None)
+    if mark is None:
+        return None
+    entries: dict[str, Any] = {}
+    structural: dict[str, Any] = {}
+    for sub in arguments(next((m for m in mark.value.modifications if type(m).__name__ == "ClassModification"), None)):
+        name, value, nested = split_modifier(sub, pf)
+        if name == "outputs":
+            entries[name] = None
+        elif name == "structural":
+            for arg in nested:
+                key, v, _ = split_modifier(arg, pf)
+                structural[key] = getattr(v, "value", None)
+        else:
+            entries[name] = getattr(value, "value", None)
+    if not structural and set(entries) <= {"outputs"}:
+        return None  # the mark of a model (its recorded signals), not of a generated class
+    type_name, written = entries.get("typeName"), entries.get("digest")
+    if not isinstance(type_name, str) or not isinstance(written, str):
+        raise unsupported(f"{generated.VENDOR} annotation of {cls.name!r} without typeName and digest", pf, mark)
+    if type_name not in reg.names():
+        raise unsupported(f"class {cls.name!r} stands for {type_name}, which sra does not have here", pf, mark)
+    start = pf.positions.get(id(cls))
+    lines = generated.class_lines(pf.text, start[0], cls.name) if start is not None else None
+    if lines is None or generated.digest(lines) != written:
+        raise unsupported(f"class {cls.name!r} was changed after sra wrote it as {type_name} (its digest differs); "
+                          f"a law of your own belongs in a model extending an MSL partial", pf, mark)
+    return cm.MslClass(type_name, fixed=structural)
+
+
+def is_composed(index: _Index, full: str) -> bool:
+    """True for a user model that is not a component type (it extends no MSL partial and is
+    not a class sra generated for a library type)."""
+    cls, pf = index.classes[full]
+    if generated_type(index, full, registry()) is not None:
+        return False
     for ext in cls.extends:
         try:
             if index.lookup(dotted(ext.component), full, pf, ext.component) in cm.PARTIALS:

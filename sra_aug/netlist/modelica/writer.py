@@ -41,6 +41,7 @@ from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, Port
 from sra_aug.netlist.expand import split_name, subsystem_file
 from sra_aug.netlist.model import Netlist
+from sra_aug.netlist.modelica import generated
 from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
 
 #: Connector classes of the physical domains; hydraulic has none in the MSL (Modelica.Fluid
@@ -82,6 +83,11 @@ def number(v: float | int | bool) -> str:
     if not math.isfinite(v):
         raise InputError(f"Modelica export: the value {v} has no Modelica literal")
     return repr(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
+
+
+def literal(v: Any) -> str:
+    """A Modelica literal of a number, Boolean or string."""
+    return _quote(v) if isinstance(v, str) else number(v)
 
 
 def _table(rows: Any) -> str:
@@ -201,8 +207,9 @@ def _port_decl(p: Port) -> str:
 
 
 def _used(equations: list[ex.Expr]) -> set[str]:
-    """The local names the equations use."""
-    return {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
+    """The local names the equations use (symbols and tables)."""
+    tables = {str(n.args[0]) for n in ex.topological(equations) if n.kind in ("table", "tableslope")}
+    return tables | {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
 
 
 def _fault_functions(t: ComponentType, structural: dict[str, Any]) -> dict[str, tuple[str, str, ex.Expr]]:
@@ -249,13 +256,15 @@ def _msl_partial(t: ComponentType, reg) -> tuple[str, ComponentType] | None:
     return None
 
 
-def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Generated:
+def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: bool = True) -> _Generated:
     """The model of one type with these structural values.
 
     A type descending from an MSL partial of the class map extends it and writes only what it
-    adds (the reader imports such a model as a user type); others declare their connectors.
-    Parameters that no equation uses (those of other profiles or functions) are left out;
-    structural choices are baked into the equations and named in the description.
+    adds; others declare their connectors. Parameters that no equation uses (those of other
+    profiles or functions) are left out; structural choices are baked into the equations and
+    named in the description. A library type's model is ``mark``ed with the vendor annotation
+    that maps it back to the type (:mod:`.generated`); a user type's is not (the reader imports
+    it as a user type again).
     """
     equations = t.equations("", structural)
     dotted = {v.name for v in t.variables if not _IDENT.match(v.name)}  # inner blocks' outputs: I.y
@@ -307,6 +316,9 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
         lines.append(f"    Boolean {var}(start=false, fixed=true) \"true from ({set_}) until ({reset})\";")
         body.append(f"    {var} = if pre({var}) then not ({reset}) else ({set_});")
     lines += ["  equation", *body]
+    if mark:
+        values = {p.name: structural.get(p.name, p.default) for p in t.parameters if p.structural}
+        lines.append(generated.annotation(t.name, values, lines))
     lines.append(f"  end {name};")
     params = {p.name for p in t.parameters if not p.structural and (p.name in used or p.name in inherited)}
     return _Generated(name, "\n".join(lines) + "\n", params)
@@ -323,6 +335,7 @@ class _Writer:
     subsystems: dict[tuple, tuple[str, list[str]]] = field(default_factory=dict)
     taken: set[str] = field(default_factory=set)
     registry: Any = field(default_factory=registry)
+    declared: set[str] = field(default_factory=set)  # the user types of the model and its subsystems
 
     def fresh(self, base: str) -> str:
         """A class name not yet taken (``base``, ``base_2``, ...)."""
@@ -338,6 +351,7 @@ class _Writer:
 
         file = subsystem_file(parent, sub)
         inner = load(file, sub.model)
+        self.declared.update(ut.name for ut in inner.types)
         key = (os.path.realpath(file), sub.model, tuple(sorted(sub.expose.items())))
         level = _Level(self, inner, _values(inner))
         if key not in self.subsystems:
@@ -355,7 +369,8 @@ class _Writer:
         key = (t.name, tuple(sorted(structural.items())))
         found = self.generated.get(key)
         if found is None:
-            found = self.generated[key] = _generate(t, structural, self.fresh(t.name.replace(".", "_")))
+            found = self.generated[key] = _generate(t, structural, self.fresh(t.name.replace(".", "_")),
+                                                    mark=t.name not in self.declared)
         return found.name, found
 
 
@@ -486,12 +501,17 @@ class _Level:
         if initial:
             out += ["initial equation", *initial]
         out += ["equation", *equations]
+        notes = []
         if experiment is not None:
             e = experiment
             exp = [f"StartTime={number(e.t_start)}", f"StopTime={number(e.t_end)}", f"Tolerance={number(e.rtol)}"]
             if e.interval is not None:
                 exp.append(f"Interval={number(e.interval)}")
-            out.append(f"  annotation(experiment({', '.join(exp)}));")
+            notes.append(f"experiment({', '.join(exp)})")
+        if self.netlist.outputs:  # the recorded signals: sra's own setting, in its vendor annotation
+            notes.append(f"{generated.VENDOR}(outputs={{{', '.join(_quote(o) for o in self.netlist.outputs)}}})")
+        if notes:
+            out.append(f"  annotation({', '.join(notes)});")
         return [*out, f"end {name};"]
 
     def overrides(self, sub) -> dict[str, str]:
@@ -544,7 +564,7 @@ def modelica_source(netlist: Netlist) -> str:
                 v.params[local] = value
                 v.given.add(local)
         values[name] = v
-    w = _Writer(netlist.model)
+    w = _Writer(netlist.model, declared={ut.name for ut in netlist.types})
     body = _Level(w, carried, values).lines(netlist.model, netlist.description, {}, resolved.experiment)
     if not w.generated and not w.subsystems:
         return "\n".join(body) + "\n"

@@ -1,0 +1,53 @@
+"""The mark that ties a generated Modelica class back to the library type it was written from.
+
+The writer generates a model for every library type without an MSL class (fault-augmented
+counterparts, fault elements, hydraulics, the vehicle). Each carries the vendor annotation
+Modelica provides for tool-specific data (``__`` followed by a tool name, MLS 3.6 section 18):
+
+    annotation(__sra(typeName="faults.electrical.Resistor",
+                     structural(R_function="exponential", R_profile="constant"), digest="3f0c..."));
+
+``typeName`` and ``structural`` are the library type and the structural values its equations
+were written with; the reader maps an instance of the class onto that type as it maps an MSL
+class, so the import is the netlist that was written (no counterpart derived again from a
+counterpart). ``digest`` is a hash of the class text as written (whitespace-insensitive,
+annotation line left out): a class changed after writing is not that type's law any more and is
+refused, so an edited equation is never dropped silently.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from typing import Any
+
+#: The vendor annotation's name.
+VENDOR = "__sra"
+
+_END = r"^\s*end\s+{name}\s*;"
+
+
+def digest(lines: list[str]) -> str:
+    """The digest of a class's text lines (the mark's own line excluded by the caller)."""
+    text = "\n".join(" ".join(line.split()) for line in lines if line.strip())
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:32]
+
+
+def annotation(type_name: str, structural: dict[str, Any], text_lines: list[str]) -> str:
+    """The annotation line of a generated class with these text lines (header to equations)."""
+    from sra_aug.netlist.modelica.writer import literal
+
+    values = ", ".join(f"{k}={literal(v)}" for k, v in sorted(structural.items()))
+    return (f"    annotation({VENDOR}(typeName={literal(type_name)}, structural({values}), "
+            f"digest={literal(digest(text_lines))}));")
+
+
+def class_lines(text: str, start_line: int, name: str) -> list[str] | None:
+    """The lines of class ``name`` starting at ``start_line`` (1-based) up to its ``end``, without
+    the line of the mark (None where no ``end name;`` follows)."""
+    lines = text.splitlines()[start_line - 1:]
+    end = re.compile(_END.format(name=re.escape(name)))
+    for k, line in enumerate(lines):
+        if end.match(line):
+            return [x for x in lines[:k] if not x.lstrip().startswith(f"annotation({VENDOR}(")]
+    return None
