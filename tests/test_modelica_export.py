@@ -21,7 +21,7 @@ from sra_aug import expr as ex
 from sra_aug.cli import app
 from sra_aug.errors import InputError
 from sra_aug.library import registry
-from sra_aug.library.faults.values import edit_faults
+from sra_aug.netlist.fault_values import edit_faults
 from sra_aug.netlist.io import load
 from sra_aug.netlist.modelica.msl_map import msl_class
 from sra_aug.netlist.modelica.writer import _generate, expression, modelica_source
@@ -252,9 +252,10 @@ def _with_faults(name: str):
 def _as_written(model):
     """The augmented model as it stands, every fault element in place (no neutral elision):
     the model its export holds, and the runtime values of its faults."""
-    from sra_aug.library.faults.values import carry_faults
+    from sra_aug.netlist.fault_values import carry_faults
+    from sra_aug.netlist.resolve import resolve_experiment
 
-    carried, runtime = carry_faults(model)
+    carried, runtime = carry_faults(model, resolve_experiment(model))
     return carried.model_copy(update={"faults": []}), runtime
 
 
@@ -282,7 +283,6 @@ def test_round_trip_of_the_augmented_examples_with_faults_acting_is_exact(name, 
 def test_an_imported_augmented_example_sweeps_like_the_original(name, tmp_path):
     """A sweep point of the original (a fault's intensity, a nominal parameter) and the same
     point of its import, where the fault's values are parameters of its carrier."""
-    from sra_aug.library.faults.values import carry_faults
     from sra_aug.scenario import run
 
     model, _ = _with_faults(name)
@@ -293,7 +293,7 @@ def test_an_imported_augmented_example_sweeps_like_the_original(name, tmp_path):
     carrier = next(c for c in model.components if c.name == fault.element)
     nominal = next(p.name for p in registry()[carrier.type].parameters if p.name != fault.parameter
                    and p.kind == "real" and not p.structural and p.default)
-    _, runtime = carry_faults(edit_faults(model, {f"{fault.name}.intensity": 0.8}))
+    _, runtime = _as_written(edit_faults(model, {f"{fault.name}.intensity": 0.8}))
     moved = {k: v for k, v in runtime.items() if k.startswith(f"{fault.element}.{fault.parameter}_")}
     assert moved[f"{fault.element}.{fault.parameter}_intensity"] == 0.8
     value = 1.5 * registry()[carrier.type].parameter(nominal).default

@@ -19,6 +19,7 @@ import threading
 from collections.abc import Callable, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
@@ -287,7 +288,7 @@ class NetlistModel:
 
         netlist = Netlist.model_validate_json(state["text"])
         if netlist.types:  # a fresh worker process registers the model's own types
-            from sra_aug.library.user_types import install
+            from sra_aug.netlist.user_types import install
 
             install(netlist.types, SourceMap("<sweep>").lookup)
         self.__init__(netlist, state["batch"], state["time_limit"])
@@ -301,10 +302,10 @@ class NetlistModel:
         type that cannot carry it, ...) at each of ``values`` alone, before any scenario runs: at
         its neutral value a fault is elided, so the nominal scenario would not show it, and every
         faulted scenario would fail the same way."""
-        from sra_aug.library.faults.scenario import prepare
+        from sra_aug.scenario.prepare import lower
 
         for column, value in values.items():
-            prepare(self.netlist, {column: value})
+            lower(self.netlist, {column: value})
 
     def simulate(self, values: Mapping[str, Value]):
         """The scenario's simulation result (for signal overlays)."""
@@ -316,11 +317,9 @@ class NetlistModel:
         # the simulation stack is imported here, once, not on the first scenario: a pool forked
         # after prepare() inherits it
         import scipy.integrate  # noqa: F401
-        import sra_aug.library.faults.scenario  # noqa: F401
-        import sra_aug.sim.compile  # noqa: F401
 
         from sra_aug.analysis.requirements import compile_requirements
-        from sra_aug.scenario import run
+        from sra_aug.scenario import run  # with it the compiler
 
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
@@ -336,7 +335,7 @@ class NetlistModel:
     def prepare_batch(self) -> Callable[[list[dict[str, Value]]], list]:
         """A function from a chunk's fault values to, per scenario, its outcomes or its error."""
         from sra_aug.analysis.requirements import compile_requirements
-        from sra_aug.sim.batch import simulate_scenarios
+        from sra_aug.scenario import simulate_scenarios
 
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
@@ -357,3 +356,12 @@ def _outcomes(checks, result) -> list[Outcome]:
                 o.reason if o.value == -1 else "")
         for o in checks.evaluate(result)
     ]
+
+
+def load_model(path: Path, model_class: str | None = None, batch: bool = False,
+               time_limit: float | None = None) -> NetlistModel:
+    """The sweep model of a model file (``time_limit`` None: :data:`DEFAULT_TIME_LIMIT`)."""
+    from sra_aug.netlist.io import load
+
+    return NetlistModel(load(path, model_class), batch=batch,
+                        time_limit=DEFAULT_TIME_LIMIT if time_limit is None else time_limit)
