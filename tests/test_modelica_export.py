@@ -209,10 +209,15 @@ MSL = Path(__file__).parent / "data" / "msl"
 
 @pytest.mark.parametrize("example", ["Mechanics.Rotational.Examples.First/First.mo",
                                      "Mechanics.Translational.Examples.Damper/Damper.mo",
-                                     "Mechanics.Translational.Examples.SignConvention/SignConvention.mo"])
+                                     "Mechanics.Translational.Examples.SignConvention/SignConvention.mo",
+                                     "mechanics/Rotational.Friction.mo"])
 def test_round_trip_of_imported_msl_examples_is_exact(example, tmp_path):
-    """An original MSL example, imported, exported by sra and imported again, simulates the same."""
-    assert _same_results(load(MSL / example), tmp_path) <= 1e-9
+    """An original MSL example, imported, exported by sra and imported again, simulates the same
+    and keeps its MSL signal names (Friction: ``torque.tau``, the model's outputs ``tMotor`` ...,
+    written as ``output Real tMotor = torque.tau``; its tables ``mu_pos=[0, 0.5]``)."""
+    model = load(MSL / example)
+    assert _same_results(model, tmp_path) <= 1e-9
+    assert load(tmp_path / f"{model.model}.mo").aliases == model.aliases
 
 
 def test_round_trip_of_a_user_type_is_exact(tmp_path):

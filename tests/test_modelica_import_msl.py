@@ -188,3 +188,31 @@ def test_class_map_agrees_with_the_registry() -> None:
             assert new in params and old not in params, (msl, old, new)
         assert not set(m.flags) & params, msl  # a flag the type has is a parameter, passed on
         assert m.support is None or m.support not in ports, msl
+
+
+def test_results_carry_the_msl_names_of_renamed_signals(tmp_path) -> None:
+    """Translational.Examples.Sensors: the sensors' outputs are ``y`` in the registry and ``v``,
+    ``s``, ``a``, ``f`` in the MSL; the result (and its CSV) has the MSL names as a Modelica tool
+    writes them, beside the reference CSV's columns, and the export keeps them."""
+    from typer.testing import CliRunner
+
+    from sra_aug.cli import app
+    from sra_aug.netlist.modelica.writer import modelica_source
+
+    folder = DATA / "Mechanics.Translational.Examples.Sensors"
+    netlist = load(folder / "Sensors.mo")
+    assert netlist.aliases["speedSensor1.v"] == "speedSensor1.y" and netlist.aliases["force.f"] == "force.u"
+    result = run(netlist)
+    reference = (folder / "Sensors.csv").read_text().splitlines()[0].split(",")
+    msl = ["speedSensor1.v", "positionSensor1.s", "accSensor1.a", "forceSensor.f", "force.f"]
+    assert set(reference[1:] + msl) <= set(result.names)
+    # the MSL docs: the measured velocity is the mass's, whichever flange the sensor sits on
+    assert np.array_equal(result["speedSensor1.v"], result["mass.v"])
+    assert np.array_equal(result["force.f"], result["sineForce.y"])  # the force follows its signal
+    out = tmp_path / "sensors.csv"
+    r = CliRunner().invoke(app, ["simulate", str(folder / "Sensors.mo"), "--vars", "mass.v,speedSensor1.v", "-o", str(out)])
+    assert r.exit_code == 0, r.stderr
+    assert out.read_text().splitlines()[0].split(",") == ["time", "mass.v", "speedSensor1.v"]
+    exported = tmp_path / "Sensors.mo"
+    exported.write_text(modelica_source(netlist))
+    assert load(exported).aliases == netlist.aliases

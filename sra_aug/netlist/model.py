@@ -209,6 +209,9 @@ class Netlist(_Strict):
     components: list[Component] = Field(default_factory=list)
     connections: list[list[str]] = Field(default_factory=list)
     outputs: list[str] = Field(default_factory=list)
+    #: other names of result signals, the name a source tool gives a signal -> the netlist's
+    #: (an imported MSL model's ``torque.tau`` -> ``torque.u``): results carry both
+    aliases: dict[str, str] = Field(default_factory=dict)
     experiment: Experiment = Field(default_factory=Experiment)
     subsystems: list[Subsystem] = Field(default_factory=list)
     faults: list[Fault] = Field(default_factory=list)

@@ -204,6 +204,7 @@ class _Resolver:
         self.node_pos: dict[int, _At] = {}
         self.ref_pos: dict[PortKey, _At] = {}
         self.outputs: list[str] = []
+        self.aliases: dict[str, str] = {}
         self._next_node = 0
 
     # -- components ---------------------------------------------------------------------------
@@ -251,6 +252,8 @@ class _Resolver:
             self.connect(lv, conn, ("connections", k))
         for k, ref in enumerate(netlist.outputs):
             self.outputs.append(self.output(lv, ref, _At(smap, ("outputs", k))))
+        for alias, ref in netlist.aliases.items():
+            self.alias(lv, alias, ref, _At(smap, ("aliases", alias)))
         return lv
 
     def component(self, comp, flat: str, path: tuple, smap: SourceMap,
@@ -396,6 +399,18 @@ class _Resolver:
             raise InputError(f"output {ref!r}: component {flat!r} has no variable {rest!r}{_hint(rest, names)}", at.pos())
         return f"{flat}.{rest}"
 
+    def alias(self, lv: _Level, alias: str, ref: str, at: _At) -> None:
+        """``alias: ref``: another name of the signal ``ref`` (checked as an output), which must
+        name no component or signal of the model."""
+        target = self.output(lv, ref, at)
+        flat = lv.prefix + alias
+        head, rest = split_name(alias, lv.components)
+        taken = head in lv.subsystems or (head in lv.components and (
+            not rest or rest in self.infos[self.components[lv.components[head]].type.name].outputs))
+        if taken or flat in self.aliases or not alias.replace(".", "").replace("_", "").isalnum():
+            raise InputError(f"alias {alias!r}: a name of the model already, or no name", at.pos())
+        self.aliases[flat] = target
+
     # -- whole-model checks -------------------------------------------------------------------
 
     def check_nodes(self) -> list[list[PortKey]]:
@@ -504,7 +519,8 @@ def resolve(netlist: Netlist, experiment: ResolvedExperiment | None = None) -> R
     stack = (os.path.realpath(top_file),) if not top_file.startswith("<") else ()
     r.level(netlist, "", stack, {})
     nodes = r.check_nodes()
-    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, experiment or resolve_experiment(netlist), places=r.comp_pos)
+    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, experiment or resolve_experiment(netlist),
+                         places=r.comp_pos, aliases=r.aliases)
 
 
 def resolve_component(comp, source: SourceMap | None = None, index: int = 0,

@@ -58,6 +58,8 @@ class ResolvedModel:
     #: where each component is written: objects whose ``pos()`` gives its SourcePos (looked up
     #: only when an error names the component, since lookups cost)
     places: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
+    #: other names of result signals (Netlist.aliases, flat names): alias -> the signal it names
+    aliases: dict[str, str] = field(default_factory=dict)
 
     def position(self, component: str) -> SourcePos | None:
         """The source position of a component's entry, or None where it is not known."""

@@ -50,7 +50,7 @@ MODEL_TAGS: dict[type[BaseModel], str] = {
     UserType: "type", TypeParameter: "parameter", TypeVariable: "variable",
 }
 ENTRY_TAGS: dict[str, str] = {
-    "params": "param", "init": "init", "guess": "guess", "expose": "expose", "coefficients": "coefficient",
+    "params": "param", "init": "init", "guess": "guess", "aliases": "alias", "expose": "expose", "coefficients": "coefficient",
     "outputs": "output", "assertions": "assert", "of": "of", "connections": "connect",
     "equations": "equation",
 }

@@ -234,9 +234,10 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     out_names = list(outputs) if outputs else (list(model.outputs) or _default_outputs(model))
     out_exprs = []
     for name in out_names:
-        if name not in flat.variables:
+        signal = model.aliases.get(name, name)  # another name of a signal (an MSL name)
+        if signal not in flat.variables:
             raise ModelStructureError(f"unknown output '{name}'")
-        out_exprs.append(table.value(ex.sym(name)))
+        out_exprs.append(table.value(ex.sym(signal)))
     for name in flat.variables:
         link = table.find(name)
         if link.root not in in_system and link.root not in table.bound and link.root not in table.combo:
@@ -473,7 +474,7 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
         out += [f"{c.name}.{v.name}" for v in c.type.variables]
         for port in c.type.ports:
             out += [f"{c.name}.{pv}" for pv in port.variables()]
-    return out
+    return out + list(model.aliases)
 
 
 def _loop_info(b: Newton, flat: FlatSystem) -> str:

@@ -60,6 +60,7 @@ def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> st
     for node in model.nodes:
         h.update(repr(sorted(node)).encode())
     h.update(repr(list(outputs if outputs is not None else model.outputs)).encode())
+    h.update(repr(sorted(model.aliases.items())).encode())
     return h.hexdigest()
 
 

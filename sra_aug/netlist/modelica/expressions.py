@@ -50,13 +50,17 @@ def dotted(ref) -> str:
 
 def table(node, lookup: Callable[[str, object], Value], limit: int = 100_000) -> list[list[float]]:
     """The rows of a table value ``[x1, y1; x2, y2]`` (or ``{{x1, y1}, ...}``) of numbers, each
-    entry an expression :func:`evaluate` knows; at most ``limit`` entries."""
-    if _kind(node) != "Array" or not all(_kind(r) == "Array" for r in node.values):
+    entry an expression :func:`evaluate` knows; at most ``limit`` entries. One row (``[0, 0.5]``)
+    is a matrix of one row, as in Modelica."""
+    if _kind(node) != "Array":
         raise Unsupported("a table value other than a matrix of rows [x1, y1; x2, y2]", node)
-    if sum(len(r.values) for r in node.values) > limit:
+    rows_of = node.values if all(_kind(r) == "Array" for r in node.values) else [node]
+    if any(_kind(v) == "Array" for r in rows_of for v in r.values):
+        raise Unsupported("a table value other than a matrix of rows [x1, y1; x2, y2]", node)
+    if sum(len(r.values) for r in rows_of) > limit:
         raise Unsupported(f"a table of more than {limit} entries", node)
     rows = []
-    for r in node.values:
+    for r in rows_of:
         row = [evaluate(v, lookup)[0] for v in r.values]
         if not all(isinstance(v, float) for v in row):
             raise Unsupported("a table entry that is not a number", r)

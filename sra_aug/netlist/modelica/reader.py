@@ -130,6 +130,7 @@ class ModelReader:
         self.exposed: dict[str, str] = {}  # connector -> the inner port it stands for
         self.stack: tuple[str, ...] = (full,)  # the classes being read, outermost first
         self.user_types: dict[str, str] = {}  # full class name -> type name
+        self.aliases: dict[str, str] = {}  # MSL signal names the registry names differently
 
     def pos(self, node: Any, fallback: Any = None) -> SourcePos:
         return self.pf.pos(node, fallback)
@@ -252,6 +253,8 @@ class ModelReader:
         infos = {c["name"]: info for c, info in components}
         for sym in observed:
             self.observation(sym, infos)
+        for comp, info in components:
+            self.msl_names(comp["name"], info)
         infos.update({sub["name"]: {"subsystem": sub} for sub in subsystems})
         doc["connections"] = self.connections(cls, infos)
         if subsystems:
@@ -262,6 +265,8 @@ class ModelReader:
         outputs = self.recorded(cls)
         if outputs:
             doc["outputs"] = outputs
+        if self.aliases:
+            doc["aliases"] = dict(self.aliases)
         self.mark((), cls)
         return doc
 
@@ -329,6 +334,25 @@ class ModelReader:
         if head not in names:
             raise InputError(f"output {sym.name!r}: {rtype.name if hasattr(rtype, 'name') else comp} has no "
                              f"variable or connector {var!r}", self.pos(value, sym))
+        self.aliases[sym.name] = f"{comp}.{head}" + (f".{rest}" if rest else "")  # the model's name for it
+
+    def msl_names(self, name: str, info: dict) -> None:
+        """Aliases for the signals of an MSL instance that the registry type names differently
+        (``speedSensor.w`` -> ``speedSensor.y``, ``wheel.flangeR.phi`` -> ``wheel.flange_a.phi``),
+        so that results carry the names a Modelica tool writes."""
+        mapping: cm.MslClass = info["mapping"]
+        rtype = info["rtype"]
+        for msl, lib in mapping.ports.items():
+            port = next((p for p in rtype.ports if p.name == lib), None)
+            if port is None:
+                continue
+            if DOMAINS[port.domain].is_signal:
+                self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
+            else:
+                for var in port.variables():
+                    self.aliases[f"{name}.{msl}.{var.partition('.')[2]}"] = f"{name}.{var}"
+        for msl, lib in mapping.variables.items():
+            self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
 
     # -- components ------------------------------------------------------------------------
 

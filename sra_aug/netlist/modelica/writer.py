@@ -503,6 +503,7 @@ class _Level:
         for conn in self.netlist.connections:
             refs = [self.port(r) for r in conn]
             equations += [f"  connect({refs[0]}, {other});" for other in refs[1:]]
+        decls += self.aliases()
         out = [f"model {name}" + (f" {_quote(doc)}" if doc else "")]
         out += [f"  parameter Real {q}{_unit(par.unit)} = {value};" for q, (par, value, _) in self.params.items()]
         out += decls
@@ -521,6 +522,23 @@ class _Level:
         if notes:
             out.append(f"  annotation({', '.join(notes)});")
         return [*out, f"end {name};"]
+
+    def aliases(self) -> list[str]:
+        """The netlist's aliases: an MSL name of an MSL instance's signal is that instance's own
+        (the reader gives it back), a plain name is the model's ``output Real y = comp.x``;
+        other aliases have no Modelica form."""
+        out = []
+        for alias, target in self.netlist.aliases.items():
+            comp, _, local = target.partition(".")
+            cls = self.cls.get(comp, (None, None))[1]
+            msl = f"{instance_name(comp)}.{cls.name(local) if isinstance(cls, MslExport) else local}"
+            if alias == msl:
+                continue
+            if not _IDENT.match(alias) or alias in self.values:
+                raise InputError(f"Modelica export: the alias {alias!r} of {target} is neither the MSL name of the "
+                                 f"signal nor a plain name (an output of the model)")
+            out.append(f"  output Real {alias} = {msl};")
+        return out
 
     def overrides(self, sub) -> dict[str, str]:
         """A subsystem instance's ``params`` as values (SI) of its class's parameters."""
