@@ -57,6 +57,14 @@ CASES = {
         "unsupported: support connector"),
     "heat port": (f"model M\n  {ROT}.Components.Damper d(useHeatPort=true);  // <-\nend M;\n",
                   "unsupported: useHeatPort=true"),
+    "wrong argument of a table function": (
+        "model M\n  Modelica.Mechanics.Translational.Components.SupportFriction f(f_pos=\n"
+        "    Modelica.Mechanics.Translational.Examples.Utilities.GenerateStribeckFrictionTable(\n"
+        "    F_prop=1, F_Coulomb=5, F_Stribeck=10, fexp=2, vmax=12));  // <-\nend M;\n",
+        "unsupported: argument 'vmax' of"),
+    "function call other than a table function": (
+        "model M\n  parameter Real a = 1;\n  Modelica.Mechanics.Translational.Components.SupportFriction f(\n"
+        "    f_pos=Modelica.Math.Vectors.interpolate(a=1));  // <-\nend M;\n", "unsupported: "),
     "guess in a wrong unit": (
         f"model M\n  parameter Modelica.Units.SI.Length L = 1;\n"
         f"  {ROT}.Components.Inertia j1(J=1, w(start=L));  // <-\nend M;\n",

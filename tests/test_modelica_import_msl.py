@@ -64,7 +64,9 @@ def test_example_inside_reference_tube(example: str) -> None:
 
 # Examples with events (switches, Boolean signals): compared with the csv-compare tube, which is
 # 2e-3 of the time span wide as well, so that an event found a little earlier or later passes.
-EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature"]
+# Translational.Examples.Friction computes its SupportFriction table by an MSL function called
+# with named arguments (GenerateStribeckFrictionTable(F_prop=1, ...), msl_functions.py).
+EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature", "Mechanics.Translational.Examples.Friction"]
 
 
 @pytest.mark.parametrize("example", EVENT_EXAMPLES)

@@ -210,8 +210,10 @@ SI_UNITS: dict[str, str] = json.loads((resources.files(__package__) / "si_units.
 
 def known_prefixes() -> frozenset[str]:
     """Every MSL package path the reader knows (for name lookup relative to ``within``)."""
+    from sra_aug.netlist.modelica.msl_functions import FUNCTIONS
+
     out: set[str] = set()
-    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
+    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, *FUNCTIONS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
         parts = name.split(".")
         out.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
     return frozenset(out)

@@ -31,6 +31,8 @@ class ParsedFile:
     conditional: frozenset[int] = frozenset()  # ids of declarations with an `if` condition
     keep: object = None  # the listener: node ids in ``positions`` stay valid while it lives
     text: str = ""  # the source text (the digest of a generated class is checked on it)
+    #: named arguments of function calls, which pymoca's AST drops: id(call) -> [(name, value)]
+    named: dict[int, list[tuple[str, object]]] = field(default_factory=dict)
 
     def pos(self, node: object, fallback: object = None) -> SourcePos:
         """Position of a node, else of ``fallback``, else the file's first line."""
@@ -39,6 +41,19 @@ class ParsedFile:
             if found is not None:
                 return SourcePos(file=self.file, line=found[0], col=found[1])
         return SourcePos(file=self.file, line=1, col=1)
+
+
+def _named_arguments(call, built: dict) -> list[tuple[str, object]]:
+    """``f(a, b=1, c=x)``: the named arguments (name, AST of the value) of a function call's
+    parse tree, which the AST pymoca builds leaves out (it keeps positional ones only)."""
+    args = call.function_call_args().function_arguments()  # grammar B.2.7.8-11 (pymoca's Modelica.g4)
+    named = args.named_arguments() if args is not None else None
+    out = []
+    for na in named.named_argument() if named is not None else ():
+        value = na.function_argument()
+        expr = value.expression() if hasattr(value, "expression") else None
+        out.append((na.IDENT().getText(), built.get(expr) if expr is not None else value))
+    return out
 
 
 def _walk_classes(prefix: str, cls, out: dict[str, object]) -> None:
@@ -81,13 +96,16 @@ def parse_text(text: str, file: str) -> ParsedFile:
             positions.setdefault(id(node), (ctx.start.line, ctx.start.column + 1))
         if isinstance(ctx, ModelicaParser.Component_declarationContext) and ctx.condition_attribute() is not None:
             conditional.add(id(node))
+    named = {id(node): _named_arguments(ctx, listener.ast) for ctx, node in listener.ast.items()
+             if isinstance(ctx, ModelicaParser.Primary_functionContext)}
     builtin = {"Real", "Integer", "Boolean", "String", "StateSelect", "Clock"}
     classes: dict[str, object] = {}
     for name, cls in root.classes.items():
         if name not in builtin:
             classes[name] = cls
             _walk_classes(name, cls, classes)
-    return ParsedFile(file, classes, positions, frozenset(conditional), keep=listener, text=text)
+    return ParsedFile(file, classes, positions, frozenset(conditional), keep=listener, text=text,
+                      named={k: v for k, v in named.items() if v})
 
 
 def _read(path: Path) -> str:

@@ -336,6 +336,37 @@ class ModelReader:
                              f"variable or connector {var!r}", self.pos(value, sym))
         self.aliases[sym.name] = f"{comp}.{head}" + (f".{rest}" if rest else "")  # the model's name for it
 
+    def table_call(self, call) -> list[list[float]]:
+        """The rows a table function of :data:`msl_functions.FUNCTIONS` returns for this call
+        (arguments by position and by name, each checked against the input's unit)."""
+        from sra_aug.netlist.modelica.msl_functions import FUNCTIONS
+
+        name = dotted(call.operator)
+        full = self.index.lookup(name, self.scope, self.pf, call)
+        fn = FUNCTIONS.get(full)
+        if fn is None:
+            raise Unsupported(f"function call {name}(...) (the reader evaluates no Modelica functions but "
+                              f"{', '.join(FUNCTIONS)})", call)
+        given = list(zip((n for n, _ in fn.inputs), call.operands)) + self.pf.named.get(id(call), [])
+        units = dict(fn.inputs)
+        args = dict(fn.defaults)
+        seen: set[str] = set()
+        for arg, node in given:
+            if arg not in units or arg in seen:
+                raise Unsupported(f"argument {arg!r} of {name} (its inputs, each once: {', '.join(units)})", node)
+            seen.add(arg)
+            value, dim = evaluate(node, self.lookup_value)
+            if not isinstance(value, float) or (dim is not None and units[arg] and dim != dimension_of(units[arg])):
+                raise Unsupported(f"argument {arg!r} of {name}: a number in {units[arg] or '1'}", node)
+            args[arg] = value
+        missing = [n for n in units if n not in args]
+        if missing:
+            raise Unsupported(f"{name} without its input {missing[0]!r}", call)
+        try:
+            return fn.rows(**args)
+        except ValueError as err:
+            raise Unsupported(f"{name}: {err}", call) from None
+
     def msl_names(self, name: str, info: dict) -> None:
         """Aliases for the signals of an MSL instance that the registry type names differently
         (``speedSensor.w`` -> ``speedSensor.y``, ``wheel.flangeR.phi`` -> ``wheel.flange_a.phi``),
@@ -415,9 +446,11 @@ class ModelReader:
                 raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
             if p.kind == "table":
                 try:
-                    info["params"][local] = table(value, self.lookup_value)
+                    rows = (self.table_call(value) if type(value).__name__ == "Expression"
+                            and not isinstance(value.operator, str) else table(value, self.lookup_value))
                 except Unsupported as err:
                     raise unsupported(err.message, self.pf, err.node, value) from None
+                info["params"][local] = rows
                 self.mark(path + ("params", local), value, arg)
                 return
             v, dim = self.value(value)
