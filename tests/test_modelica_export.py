@@ -311,6 +311,27 @@ def test_an_imported_augmented_example_sweeps_like_the_original(name, tmp_path):
         assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
 
 
+def test_round_trip_of_the_counterpart_of_a_user_type_is_exact(tmp_path):
+    """A user type's counterpart (faults.CubicSpring) is marked with the class of its user type,
+    which the reader reads first: the import declares CubicSpring and simulates the same."""
+    from test_user_types import YAML
+
+    from sra_aug.netlist.io import loads
+    from sra_aug.scenario import run
+
+    model = loads(YAML, "yaml", str(tmp_path / "cubic.yaml"))
+    aug = augment(model, Selection(classes=("component",), kinds=("parametric",))).netlist
+    aug = edit_faults(aug, {f"{f.name}.intensity": 0.5 for f in aug.faults})
+    path = tmp_path / "cubic_aug.mo"
+    path.write_text(modelica_source(aug))
+    back = load(path)
+    assert [t.name for t in back.types] == ["CubicSpring"] and "faults.CubicSpring" in {c.type for c in back.components}
+    a, b = run(*_as_written(aug), atol=1e-12), run(back, {}, atol=1e-12)
+    np.testing.assert_array_equal(a.time, b.time)
+    for s in a.names:
+        assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
+
+
 def test_a_generated_class_changed_after_writing_is_a_located_error(tmp_path):
     """The digest of the __sra mark: an edited equation of a generated class is never replaced
     silently by the library type's law; the error points at the mark, exit 2, nothing written."""

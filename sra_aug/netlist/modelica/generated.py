@@ -8,7 +8,8 @@ Modelica provides for tool-specific data (``__`` followed by a tool name, MLS 3.
                      structural(R_function="exponential", R_profile="constant"), digest="3f0c..."));
 
 ``typeName`` and ``structural`` are the library type and the structural values its equations
-were written with; the reader maps an instance of the class onto that type as it maps an MSL
+were written with (``userType`` names the class of the user type a counterpart was derived
+from, which the reader reads first: its counterpart exists once it is declared); the reader maps an instance of the class onto that type as it maps an MSL
 class, so the import is the netlist that was written (no counterpart derived again from a
 counterpart). ``digest`` is a hash of the class text as written (whitespace-insensitive,
 annotation line left out): a class changed after writing is not that type's law any more and is
@@ -33,12 +34,14 @@ def digest(lines: list[str]) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()[:32]
 
 
-def annotation(type_name: str, structural: dict[str, Any], text_lines: list[str]) -> str:
-    """The annotation line of a generated class with these text lines (header to equations)."""
+def annotation(type_name: str, structural: dict[str, Any], text_lines: list[str], user_type: str | None = None) -> str:
+    """The annotation line of a generated class with these text lines (header to equations);
+    ``user_type``: for the counterpart of a user type, the class of that type (read first)."""
     from sra_aug.netlist.modelica.writer import literal
 
     values = ", ".join(f"{k}={literal(v)}" for k, v in sorted(structural.items()))
-    return (f"    annotation({VENDOR}(typeName={literal(type_name)}, structural({values}), "
+    base = f", userType={literal(user_type)}" if user_type else ""
+    return (f"    annotation({VENDOR}(typeName={literal(type_name)}, structural({values}){base}, "
             f"digest={literal(digest(text_lines))}));")
 
 

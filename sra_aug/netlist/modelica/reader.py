@@ -336,6 +336,15 @@ class ModelReader:
                              f"variable or connector {var!r}", self.pos(value, sym))
         self.aliases[sym.name] = f"{comp}.{head}" + (f".{rest}" if rest else "")  # the model's name for it
 
+    def declare_user_type(self, full: str, types: list[dict], sym) -> None:
+        """Read the user type of class ``full`` and register it now, with its counterpart (the
+        type an instance of a marked counterpart class needs; the netlist load registers it again)."""
+        from sra_aug.netlist.model import UserType
+        from sra_aug.netlist.user_types import install
+
+        name = self.user_type(full, types)
+        install([UserType(**next(t for t in types if t["name"] == name))], lambda path: self.pos(sym))
+
     def table_call(self, call) -> list[list[float]]:
         """The rows a table function of :data:`msl_functions.FUNCTIONS` returns for this call
         (arguments by position and by name, each checked against the input's unit)."""
@@ -402,7 +411,9 @@ class ModelReader:
             mapping = cm.CLASSES[full]
             rtype = self.registry[mapping.type]
         elif marked is not None:
-            mapping = marked
+            mapping, base = marked
+            if base is not None:  # the counterpart of a user type: declared with it
+                self.declare_user_type(self.index.lookup(base, self.scope, self.pf, sym.type, sym), types, sym)
             rtype = self.registry[mapping.type]
         elif full in self.index.classes:
             mapping = cm.MslClass(self.user_type(full, types))
@@ -740,10 +751,11 @@ class ModelReader:
         return name
 
 
-def generated_type(index: _Index, full: str, reg) -> cm.MslClass | None:
-    """The library type (and structural values) a class written by sra stands for, from its
-    vendor annotation ``__sra(typeName=..., structural(...), digest=...)`` (:mod:`.generated`);
-    None for a class without one. A class changed after it was written is refused."""
+def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | None] | None:
+    """(the library type and structural values a class written by sra stands for, the class of
+    the user type it is the counterpart of), from its vendor annotation ``__sra(typeName=...,
+    structural(...), digest=...)`` (:mod:`.generated`); None for a class without one. A class
+    changed after it was written is refused."""
     from sra_aug.netlist.modelica import generated
 
     cls, pf = index.classes[full]
@@ -765,17 +777,17 @@ def generated_type(index: _Index, full: str, reg) -> cm.MslClass | None:
             entries[name] = getattr(value, "value", None)
     if not structural and set(entries) <= {"outputs"}:
         return None  # the mark of a model (its recorded signals), not of a generated class
-    type_name, written = entries.get("typeName"), entries.get("digest")
+    type_name, written, base = entries.get("typeName"), entries.get("digest"), entries.get("userType")
     if not isinstance(type_name, str) or not isinstance(written, str):
         raise unsupported(f"{generated.VENDOR} annotation of {cls.name!r} without typeName and digest", pf, mark)
-    if type_name not in reg.names():
+    if base is None and type_name not in reg.names():
         raise unsupported(f"class {cls.name!r} stands for {type_name}, which sra does not have here", pf, mark)
     start = pf.positions.get(id(cls))
     lines = generated.class_lines(pf.text, start[0], cls.name) if start is not None else None
     if lines is None or generated.digest(lines) != written:
         raise unsupported(f"class {cls.name!r} was changed after sra wrote it as {type_name} (its digest differs); "
                           f"a law of your own belongs in a model extending an MSL partial", pf, mark)
-    return cm.MslClass(type_name, fixed=structural)
+    return cm.MslClass(type_name, fixed=structural), base if isinstance(base, str) else None
 
 
 def is_composed(index: _Index, full: str) -> bool:
@@ -830,7 +842,9 @@ def _init_units(t) -> dict[str, str]:
     out = {v.name: v.unit for v in t.variables}
     for port in t.ports:
         d = DOMAINS[port.domain]
-        if not d.is_signal:
+        if d.is_signal:
+            out[port.name] = ""  # a signal's start (the vehicle's speed output vx), as the netlist has it
+        else:
             out[f"{port.name}.{d.across}"] = d.across_unit
             out[f"{port.name}.{d.through}"] = d.through_unit
     return out
@@ -855,6 +869,9 @@ def select(index: _Index, model: str | None, file: str) -> str:
     used = set()
     for n in models:
         cls, pf = index.classes[n]
+        marked = generated_type(index, n, registry())
+        if marked is not None and marked[1] is not None:  # a user type read with its counterpart
+            used.add(index.lookup(marked[1], n, pf, cls))
         for sym in cls.symbols.values():
             if not isinstance(sym.type, str) and _type_name(sym) not in _BUILTIN_TYPES:
                 try:

@@ -264,7 +264,8 @@ def _start_modifiers(t: ComponentType, partial: ComponentType) -> str:
     return f"({', '.join(mods)})" if mods else ""
 
 
-def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: bool = True) -> _Generated:
+def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: bool = True,
+              user_type: str | None = None) -> _Generated:
     """The model of one type with these structural values.
 
     A type descending from an MSL partial of the class map extends it and writes only what it
@@ -326,7 +327,7 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: boo
     lines += ["  equation", *body]
     if mark:
         values = {p.name: structural.get(p.name, p.default) for p in t.parameters if p.structural}
-        lines.append(generated.annotation(t.name, values, lines))
+        lines.append(generated.annotation(t.name, values, lines, user_type))
     lines.append(f"  end {name};")
     params = {p.name for p in t.parameters if not p.structural and (p.name in used or p.name in inherited)}
     return _Generated(name, "\n".join(lines) + "\n", params)
@@ -377,8 +378,12 @@ class _Writer:
         key = (t.name, tuple(sorted(structural.items())))
         found = self.generated.get(key)
         if found is None:
+            base = t.name.removeprefix("faults.")
+            user_type = None
+            if base != t.name and base in self.declared:  # the counterpart of a user type
+                user_type = self.class_of(self.registry[base], {})[0]
             found = self.generated[key] = _generate(t, structural, self.fresh(t.name.replace(".", "_")),
-                                                    mark=t.name not in self.declared)
+                                                    mark=t.name not in self.declared, user_type=user_type)
         return found.name, found
 
 
