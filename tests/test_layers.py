@@ -34,10 +34,7 @@ LAYERS = (
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 
 #: (importing module, imported package) pairs allowed against the layers, each with its reason.
-KNOWN_EXCEPTIONS: dict[tuple[str, str], str] = {
-    ("sra_aug.netlist.modelica.guesses", "sim"): "the Modelica importer asks the compiler which states the "
-    "given start values leave free (issue 14 moves this question out of the netlist package)",
-}
+KNOWN_EXCEPTIONS: dict[tuple[str, str], str] = {}
 
 
 def _package_of(module: str) -> str | None:
