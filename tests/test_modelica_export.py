@@ -86,6 +86,18 @@ def test_values_start_values_and_experiment_are_written():
     assert {a.value.component.name: a.value.modifications[0].value for a in exp}["StopTime"] == 1.0
 
 
+def test_solver_settings_without_a_modelica_place_go_into_the_vendor_annotation(tmp_path):
+    """solver, atol, max_step and init: steady are not experiment(...) settings: they travel in
+    __sra(...) of the model and come back, with the recorded outputs."""
+    model = load(EXAMPLES / "rc_lowpass.yaml")
+    settings = {"solver": "LSODA", "atol": 1e-6, "max_step": 0.01, "init": "steady"}
+    model = model.model_copy(update={"experiment": model.experiment.model_copy(update=settings)})
+    path = tmp_path / "rc.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    assert {k: getattr(back.experiment, k) for k in settings} == settings and back.outputs == model.outputs
+
+
 def test_fault_values_become_parameters_of_their_carriers():
     aug = augment(load(EXAMPLES / "rc_lowpass.yaml"),
                   Selection(classes=("component", "connector"), kinds=("parametric", "open"))).netlist

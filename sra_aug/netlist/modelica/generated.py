@@ -24,6 +24,10 @@ from typing import Any
 
 #: The vendor annotation's name.
 VENDOR = "__sra"
+#: Entries of a model's own mark: the recorded signals and the experiment settings that
+#: ``experiment(...)`` has no place for (annotation entry -> netlist experiment key).
+EXPERIMENT = {"solver": "solver", "atol": "atol", "maxStep": "max_step", "init": "init"}
+MODEL_ENTRIES = frozenset({"outputs", *EXPERIMENT})
 
 _END = r"^\s*end\s+{name}\s*;"
 

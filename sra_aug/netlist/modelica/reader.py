@@ -260,9 +260,9 @@ class ModelReader:
         if subsystems:
             doc["subsystems"] = subsystems
         experiment = self.experiment(cls)
+        outputs = self.recorded(cls, experiment)
         if experiment:
             doc["experiment"] = experiment
-        outputs = self.recorded(cls)
         if outputs:
             doc["outputs"] = outputs
         if self.aliases:
@@ -713,10 +713,11 @@ class ModelReader:
                     self.mark(("experiment", key), sub, cls)
         return out
 
-    def recorded(self, cls) -> list[str]:
-        """The signals to record, from ``annotation(__sra(outputs={"C1.v", ...}))`` (the export
-        of a netlist with ``outputs:``); every other entry of a vendor annotation is refused."""
-        from sra_aug.netlist.modelica.generated import VENDOR
+    def recorded(self, cls, experiment: dict[str, Any]) -> list[str]:
+        """The signals to record, from ``annotation(__sra(outputs={"C1.v", ...}))``, and into
+        ``experiment`` the settings of ``__sra(solver="LSODA", atol=1e-6, maxStep=0.01,
+        init="steady")`` (the export of a netlist with them); any other entry is refused."""
+        from sra_aug.netlist.modelica.generated import EXPERIMENT, VENDOR
 
         out: list[str] = []
         for arg in arguments(cls.annotation):
@@ -726,10 +727,15 @@ class ModelReader:
             for m in em.modifications:
                 for sub in arguments(m) if type(m).__name__ == "ClassModification" else []:
                     name, value, _ = split_modifier(sub, self.pf)
+                    if name in EXPERIMENT:
+                        experiment[EXPERIMENT[name]], _ = self.value(value)
+                        self.mark(("experiment", EXPERIMENT[name]), sub, cls)
+                        continue
                     items = getattr(value, "values", None)
                     if name != "outputs" or items is None or not all(isinstance(getattr(v, "value", None), str)
                                                                      for v in items):
-                        raise unsupported(f"{VENDOR}({name}=...) on a model (only outputs={{\"name\", ...}})",
+                        raise unsupported(f"{VENDOR}({name}=...) on a model (only outputs={{\"name\", ...}}, "
+                                          f"{', '.join(EXPERIMENT)})",
                                           self.pf, sub, cls)
                     out += [v.value for v in items]
                     self.mark(("outputs",), sub, cls)
@@ -767,7 +773,7 @@ def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | No
     structural: dict[str, Any] = {}
     for sub in arguments(next((m for m in mark.value.modifications if type(m).__name__ == "ClassModification"), None)):
         name, value, nested = split_modifier(sub, pf)
-        if name == "outputs":
+        if name in generated.MODEL_ENTRIES:
             entries[name] = None
         elif name == "structural":
             for arg in nested:
@@ -775,7 +781,7 @@ def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | No
                 structural[key] = getattr(v, "value", None)
         else:
             entries[name] = getattr(value, "value", None)
-    if not structural and set(entries) <= {"outputs"}:
+    if not structural and set(entries) <= generated.MODEL_ENTRIES:
         return None  # the mark of a model (its recorded signals), not of a generated class
     type_name, written, base = entries.get("typeName"), entries.get("digest"), entries.get("userType")
     if not isinstance(type_name, str) or not isinstance(written, str):

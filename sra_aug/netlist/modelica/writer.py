@@ -40,7 +40,7 @@ from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, Port
 from sra_aug.netlist.expand import split_name, subsystem_file
-from sra_aug.netlist.model import Netlist
+from sra_aug.netlist.model import Experiment, Netlist
 from sra_aug.netlist.modelica import generated
 from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
 
@@ -522,8 +522,17 @@ class _Level:
             if e.interval is not None:
                 exp.append(f"Interval={number(e.interval)}")
             notes.append(f"experiment({', '.join(exp)})")
-        if self.netlist.outputs:  # the recorded signals: sra's own setting, in its vendor annotation
-            notes.append(f"{generated.VENDOR}(outputs={{{', '.join(_quote(o) for o in self.netlist.outputs)}}})")
+        own = []  # sra's own settings, in its vendor annotation: the recorded signals, the solver's
+        if self.netlist.outputs:
+            own.append(f"outputs={{{', '.join(_quote(o) for o in self.netlist.outputs)}}}")
+        if experiment is not None:
+            default = Experiment()
+            for entry, key in generated.EXPERIMENT.items():
+                value = getattr(experiment, key)
+                if value is not None and value != getattr(default, key):
+                    own.append(f"{entry}={literal(value)}")
+        if own:
+            notes.append(f"{generated.VENDOR}({', '.join(own)})")
         if notes:
             out.append(f"  annotation({', '.join(notes)});")
         return [*out, f"end {name};"]
