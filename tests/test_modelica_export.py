@@ -344,6 +344,27 @@ def test_round_trip_of_the_counterpart_of_a_user_type_is_exact(tmp_path):
         assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
 
 
+def test_round_trip_of_faults_acting_inside_subsystems_is_exact(tmp_path):
+    """Faults inside subsystems expand them; their components keep their path names as quoted
+    identifiers ('f1.low.R'), which the reader takes back as the names f1.low.R."""
+    from sra_aug.scenario import run
+
+    aug = augment(load(SUBSYS), Selection(classes=("component", "connector"), include=("f*",))).netlist
+    first = {}
+    for f in aug.faults:
+        first.setdefault(f.kind, f)
+    model = edit_faults(aug, {(f"{f.name}.active" if f.active is not None else f"{f.name}.intensity"):
+                              True if f.active is not None else 0.5 for f in first.values()})
+    path = tmp_path / "divided_supply.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    assert {"f1.R1", "f1.low.R", "f2.low.G"} <= {c.name for c in back.components}
+    a, b = run(*_as_written(model)), run(back, {})
+    np.testing.assert_array_equal(a.time, b.time)
+    for s in a.names:
+        assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
+
+
 def test_a_generated_class_changed_after_writing_is_a_located_error(tmp_path):
     """The digest of the __sra mark: an edited equation of a generated class is never replaced
     silently by the library type's law; the error points at the mark, exit 2, nothing written."""

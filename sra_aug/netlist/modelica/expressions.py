@@ -68,6 +68,17 @@ def table(node, lookup: Callable[[str, object], Value], limit: int = 100_000) ->
     return rows
 
 
+def split_ref(text: str) -> tuple[str, str, str]:
+    """``comp.rest`` -> (comp, ".", rest) like ``str.partition``, where ``comp`` may be a quoted
+    identifier holding dots (``'f1.R1'.p``: the component ``f1.R1`` of an expanded subsystem, as
+    the writer names it); the quotes are taken off."""
+    if text.startswith("'") and "'" in text[1:]:
+        end = text.index("'", 1)
+        rest = text[end + 1:]
+        return text[1:end], rest[:1], rest[1:]
+    return text.partition(".")
+
+
 def _kind(node) -> str:
     return type(node).__name__
 

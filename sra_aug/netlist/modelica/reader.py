@@ -28,7 +28,7 @@ from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
-from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, table
+from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, table
 from sra_aug.netlist.modelica.parse import ParsedFile
 from sra_aug.units import dimension_of
 
@@ -321,7 +321,7 @@ class ModelReader:
             raise unsupported(f"output declaration {sym.name!r} in a model other than a binding to a "
                                f"component variable (output Real y = comp.x)", self.pf, sym)
         ref = dotted(value)
-        comp, _, var = ref.partition(".")
+        comp, _, var = split_ref(ref)
         info = infos.get(comp)
         if info is None or not var:
             raise InputError(f"output {sym.name!r}: {ref!r} is not a variable of a component of the model",
@@ -420,7 +420,7 @@ class ModelReader:
             rtype = _PendingType(next(t for t in types if t["name"] == mapping.type))
         else:
             raise unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
-        comp: dict[str, Any] = {"name": sym.name, "type": mapping.type}
+        comp: dict[str, Any] = {"name": split_ref(sym.name)[0], "type": mapping.type}
         params: dict[str, Any] = dict(mapping.fixed)
         starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
@@ -522,7 +522,7 @@ class ModelReader:
         done: set[str] = set()
 
         def known(name: str, node: Any) -> tuple:
-            head, dot, rest = name.partition(".")
+            head, dot, rest = split_ref(name)
             if dot and head in by_name:
                 comp, info = by_name[head]
                 mapping, rtype = info["mapping"], info["rtype"]
@@ -547,7 +547,7 @@ class ModelReader:
                 value, dim = evaluate(eq.right, known)
             except Unsupported as err:
                 raise unsupported(f"initial equation: {err.message}", self.pf, err.node, eq) from None
-            head, dot, rest = target.partition(".")
+            head, dot, rest = split_ref(target)
             if not dot and target in self.initial_params and target not in done:
                 unit = self.unit_of(self.params[target][0], self.scope)
                 if unit and dim is not None and dim != dimension_of(unit):
@@ -608,7 +608,7 @@ class ModelReader:
                 ends.append(text)
             parent[find(ends[0])] = find(ends[1])
         for eq in defaults:
-            head, _, port = dotted(eq.left).partition(".")
+            head, _, port = split_ref(dotted(eq.left))
             if f"{head}.{infos[head]['mapping'].ports.get(port, port)}" in parent:
                 raise unsupported(f"input {dotted(eq.left)} given by an equation and by a connection", self.pf, eq)
         groups: dict[str, list[str]] = {}
@@ -618,7 +618,7 @@ class ModelReader:
         for refs in groups.values():
             # A connect to a disabled conditional connector (useSupport=false) is removed, as
             # Modelica says; an enabled one must sit on a fixed flange at 0.
-            if any(r in supports and infos[r.partition(".")[0]]["support"] for r in refs):
+            if any(r in supports and infos[r.rpartition(".")[0]]["support"] for r in refs):
                 self.check_support_node(refs, supports, infos, where)
             refs = [r for r in refs if r not in supports]
             own = [r for r in refs if r in self.connectors]
@@ -643,7 +643,7 @@ class ModelReader:
         writes it). Connected as well, the input is given twice (refused in connections())."""
         if type(eq.left).__name__ != "ComponentRef":
             return False
-        head, _, port = dotted(eq.left).partition(".")
+        head, _, port = split_ref(dotted(eq.left))
         info = infos.get(head)
         if info is None or "mapping" not in info or not hasattr(info["rtype"], "port"):
             return False
@@ -655,7 +655,7 @@ class ModelReader:
 
     def port_ref(self, ref, infos: dict[str, dict], eq) -> tuple[str, bool]:
         text = dotted(ref)
-        head, dot, port = text.partition(".")
+        head, dot, port = split_ref(text)
         if not dot:
             if text in self.connectors:
                 return text, False
@@ -685,7 +685,7 @@ class ModelReader:
         for r in refs:
             if r in supports:
                 continue
-            head = r.partition(".")[0]
+            head = r.rpartition(".")[0]
             info = infos[head]
             offset_name = _FIXED_TYPES.get(info["mapping"].type)
             if offset_name is not None and float(info["params"].get(offset_name, 0.0)) == 0.0:
