@@ -65,6 +65,10 @@ CASES = {
     "function call other than a table function": (
         "model M\n  parameter Real a = 1;\n  Modelica.Mechanics.Translational.Components.SupportFriction f(\n"
         "    f_pos=Modelica.Math.Vectors.interpolate(a=1));  // <-\nend M;\n", "unsupported: "),
+    "enumeration literal of the wrong type": (
+        "model M\n  Modelica.Blocks.Continuous.LimPID PI(\n"
+        "    controllerType=Modelica.Blocks.Types.Init.SteadyState);  // <-\nend M;\n",
+        "unsupported: controllerType=Modelica.Blocks.Types.Init.SteadyState"),
     "guess in a wrong unit": (
         f"model M\n  parameter Modelica.Units.SI.Length L = 1;\n"
         f"  {ROT}.Components.Inertia j1(J=1, w(start=L));  // <-\nend M;\n",

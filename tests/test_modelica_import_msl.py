@@ -218,3 +218,16 @@ def test_results_carry_the_msl_names_of_renamed_signals(tmp_path) -> None:
     exported = tmp_path / "Sensors.mo"
     exported.write_text(modelica_source(netlist))
     assert load(exported).aliases == netlist.aliases
+
+
+def test_enumeration_literals_set_choice_parameters(tmp_path) -> None:
+    """``controllerType=Modelica.Blocks.Types.SimpleController.PI`` and ``initType=...Init.
+    SteadyState`` (Blocks.Examples.PID_Controller's LimPID) are the registry's choices."""
+    source = tmp_path / "Pid.mo"
+    source.write_text("model Pid\n  Modelica.Blocks.Continuous.LimPID PI(k=100, Ti=0.1, yMax=12,\n"
+                      "    controllerType=Modelica.Blocks.Types.SimpleController.PI,\n"
+                      "    initType=Modelica.Blocks.Types.Init.SteadyState);\n"
+                      "  Modelica.Blocks.Sources.Constant s(k=1);\n  Modelica.Blocks.Sources.Constant m(k=0);\n"
+                      "equation\n  connect(s.y, PI.u_s);\n  connect(m.y, PI.u_m);\nend Pid;\n")
+    params = load(source).component("PI").params
+    assert params["controllerType"] == "PI" and params["initType"] == "SteadyState" and params["k"] == 100.0

@@ -186,6 +186,13 @@ CONNECTORS: dict[str, str] = {
     **{_BL + f"Interfaces.{n}": "signal" for n in ("RealInput", "RealOutput")},
 }
 
+#: MSL enumeration types whose literals a modifier may give for a registry choice parameter of
+#: the same name (``initType=Modelica.Blocks.Types.Init.SteadyState`` -> ``initType: SteadyState``).
+ENUMERATIONS: dict[str, tuple[str, ...]] = {
+    _BL + "Types.Init": ("NoInit", "SteadyState", "InitialState", "InitialOutput"),
+    _BL + "Types.SimpleController": ("P", "PI", "PD", "PID"),
+}
+
 #: Extends clauses that carry no model content (icons), accepted and ignored.
 ICON_PREFIX = "Modelica.Icons."
 
@@ -213,7 +220,9 @@ def known_prefixes() -> frozenset[str]:
     from sra_aug.netlist.modelica.msl_functions import FUNCTIONS
 
     out: set[str] = set()
-    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, *FUNCTIONS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
+    literals = [f"{enum}.{lit}" for enum, names in ENUMERATIONS.items() for lit in names]
+    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, *FUNCTIONS, *literals, SI_PACKAGE + ".X",
+                 ICON_PREFIX + "X"]:
         parts = name.split(".")
         out.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
     return frozenset(out)

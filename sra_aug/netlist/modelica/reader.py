@@ -464,6 +464,14 @@ class ModelReader:
                 info["params"][local] = rows
                 self.mark(path + ("params", local), value, arg)
                 return
+            if p.kind == "choice" and type(value).__name__ == "ComponentRef":  # an enumeration literal
+                enum, _, literal = self.index.lookup(dotted(value), self.scope, self.pf, value, arg).rpartition(".")
+                if literal not in cm.ENUMERATIONS.get(enum, ()) or literal not in p.choices:
+                    raise unsupported(f"{name}={dotted(value)} ({rtype.name} takes {', '.join(p.choices)} of "
+                                      f"{enum or 'an MSL enumeration'})", self.pf, value, arg)
+                info["params"][local] = literal
+                self.mark(path + ("params", local), value, arg)
+                return
             v, dim = self.value(value)
             if p.kind == "real" and not isinstance(v, float):
                 raise InputError(f"component {sym.name!r}: parameter {name!r} takes a number, got {v!r}",
