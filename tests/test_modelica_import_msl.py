@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sra_aug.errors import InputError
 from sra_aug.netlist.io import dumps, load, loads
 from sra_aug.scenario import run
 from sra_aug.sim.compare import compare
@@ -231,3 +232,33 @@ def test_enumeration_literals_set_choice_parameters(tmp_path) -> None:
                       "equation\n  connect(s.y, PI.u_s);\n  connect(m.y, PI.u_m);\nend Pid;\n")
     params = load(source).component("PI").params
     assert params["controllerType"] == "PI" and params["initType"] == "SteadyState" and params["k"] == 100.0
+
+
+ALIASED = """\
+sra: 1
+model: aliased
+components:
+  - {name: V, type: electrical.ConstantVoltage, params: {V: 2}}
+  - {name: R, type: electrical.Resistor, params: {R: 4}}
+  - {name: G, type: electrical.Ground}
+connections: [[V.p, R.p], [R.n, V.n, G.p]]
+aliases: {ALIASES}
+"""
+
+
+@pytest.mark.parametrize("aliases, message", [
+    ("{R.x: R.nope}", "has no variable 'nope'"),          # the signal must exist
+    ("{R.R: V.v}", "a name of the model already"),        # a name the component has
+    ("{V: R.i}", "a name of the model already"),          # a component's name
+])
+def test_a_bad_alias_is_a_located_error(aliases, message, tmp_path) -> None:
+    text = ALIASED.replace("{ALIASES}", aliases)
+    with pytest.raises(InputError) as err:
+        run(loads(text, "yaml", str(tmp_path / "a.yaml")))
+    assert message in err.value.message and err.value.pos.line == text.splitlines().index(f"aliases: {aliases}") + 1
+
+
+def test_an_alias_names_the_signal_in_results(tmp_path) -> None:
+    """A YAML netlist's alias is a second name of the signal: i = V/R under both names."""
+    result = run(loads(ALIASED.replace("{ALIASES}", "{current: R.i}"), "yaml", str(tmp_path / "a.yaml")))
+    assert np.allclose(result["current"], 0.5) and np.array_equal(result["current"], result["R.i"])
