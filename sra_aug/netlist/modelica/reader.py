@@ -443,7 +443,8 @@ class ModelReader:
             if not isinstance(flag, bool):
                 raise unsupported(f"{name} takes true or false", self.pf, value, arg)
             info["support"] = flag
-            return
+            if not rtype.has_parameter("useSupport"):
+                return
         if name in mapping.flags:
             flag, _ = self.value(value)
             if flag != mapping.flags[name]:
@@ -453,7 +454,7 @@ class ModelReader:
         local = mapping.params.get(name, name)
         if rtype.has_parameter(local):
             p = rtype.parameter(local)
-            if nested:
+            if nested and p.kind in ("table", "choice"):
                 raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
             if p.kind == "table":
                 try:
@@ -473,6 +474,8 @@ class ModelReader:
                 self.mark(path + ("params", local), value, arg)
                 return
             v, dim = self.value(value)
+            if nested:
+                self.parameter_bounds(sym, name, v, nested, arg)
             if p.kind == "real" and not isinstance(v, float):
                 raise InputError(f"component {sym.name!r}: parameter {name!r} takes a number, got {v!r}",
                                  self.pos(value, arg))
@@ -495,6 +498,20 @@ class ModelReader:
                                                                   if p.name not in mapping.params.values())})
         raise InputError(f"component {sym.name!r}: unknown modifier {name!r} ({rtype.name} has parameters "
                          f"{', '.join(known) or 'none'})", self.pos(arg, sym))
+
+    def parameter_bounds(self, sym, name: str, value, nested: list, arg) -> None:
+        """``p(min=a, max=b) = v``: the bounds a modifier puts on a parameter's declaration
+        (MSL's ChuaCircuit: ``Ga(min=-1) = -0.757576``) are checked on the value, not kept."""
+        for sub in nested:
+            attr, bound, _ = split_modifier(sub, self.pf)
+            if attr not in ("min", "max"):
+                raise unsupported(f"attribute {attr!r} of parameter {name!r}", self.pf, sub, arg)
+            limit, _ = self.value(bound)
+            if not isinstance(limit, float) or not isinstance(value, float):
+                raise InputError(f"component {sym.name!r}: {name}({attr}=...) takes numbers", self.pos(sub, arg))
+            if (value < limit) if attr == "min" else (value > limit):
+                raise InputError(f"component {sym.name!r}: parameter {name!r} = {value:g} violates its "
+                                 f"{attr}={limit:g}", self.pos(sub, arg))
 
     def start(self, sym, rtype, var: str, nested: list, arg, starts: dict, path: tuple) -> None:
         """``x(start=v, fixed=true)``: a start value (``init``); ``x(start=v)``: a guess, which the
@@ -626,9 +643,10 @@ class ModelReader:
         for refs in groups.values():
             # A connect to a disabled conditional connector (useSupport=false) is removed, as
             # Modelica says; an enabled one must sit on a fixed flange at 0.
-            if any(r in supports and infos[r.rpartition(".")[0]]["support"] for r in refs):
+            if any(r in supports and infos[r.rpartition(".")[0]]["support"] and not _moving(infos, r) for r in refs):
                 self.check_support_node(refs, supports, infos, where)
-            refs = [r for r in refs if r not in supports]
+            refs = [r for r in refs
+                    if r not in supports or (infos[r.rpartition(".")[0]]["support"] and _moving(infos, r))]
             own = [r for r in refs if r in self.connectors]
             if own:
                 inner = [r for r in refs if r not in self.connectors]
@@ -763,6 +781,13 @@ class ModelReader:
         types.append(rec)
         self.user_types[full] = name
         return name
+
+
+def _moving(infos: dict[str, dict], ref: str) -> bool:
+    """The support connector ``ref`` is a port of its registry type (which then has useSupport):
+    enabled, it is connected as it stands and may move."""
+    info = infos[ref.rpartition(".")[0]]
+    return info["rtype"].has_parameter("useSupport")
 
 
 def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | None] | None:
