@@ -811,7 +811,10 @@ def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | No
         elif name == "structural":
             for arg in nested:
                 key, v, _ = split_modifier(arg, pf)
-                structural[key] = getattr(v, "value", None)
+                try:  # a structural matrix (a table that selects equations), else a literal
+                    structural[key] = table(v, _no_names) if type(v).__name__ == "Array" else getattr(v, "value", None)
+                except Unsupported as err:
+                    raise unsupported(err.message, pf, err.node, arg) from None
         else:
             entries[name] = getattr(value, "value", None)
     if not structural and set(entries) <= generated.MODEL_ENTRIES:
@@ -827,6 +830,10 @@ def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | No
         raise unsupported(f"class {cls.name!r} was changed after sra wrote it as {type_name} (its digest differs); "
                           f"a law of your own belongs in a model extending an MSL partial", pf, mark)
     return cm.MslClass(type_name, fixed=structural), base if isinstance(base, str) else None
+
+
+def _no_names(name: str, node: Any) -> tuple:
+    raise Unsupported(f"a name ({name!r}) in a value written by sra", node)
 
 
 def is_composed(index: _Index, full: str) -> bool:

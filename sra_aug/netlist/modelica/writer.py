@@ -85,8 +85,19 @@ def number(v: float | int | bool) -> str:
     return repr(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
 
 
+def _same(a: Any, b: Any) -> bool:
+    """Equal values, tables compared entry by entry."""
+    if isinstance(a, (list, tuple, np.ndarray)) or isinstance(b, (list, tuple, np.ndarray)):
+        return b is not None and np.array_equal(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+    return a == b
+
+
 def literal(v: Any) -> str:
-    """A Modelica literal of a number, Boolean or string."""
+    """A Modelica literal of a number, Boolean, string or matrix (a structural table)."""
+    if isinstance(v, (list, tuple, np.ndarray)):
+        if np.size(v) == 0:
+            raise InputError("Modelica export: an empty table has no Modelica literal here")
+        return _table(v)
     return _quote(v) if isinstance(v, str) else number(v)
 
 
@@ -325,8 +336,9 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: boo
         lines.append(f"    Boolean {var}(start=false, fixed=true) \"true from ({set_}) until ({reset})\";")
         body.append(f"    {var} = if pre({var}) then not ({reset}) else ({set_});")
     lines += ["  equation", *body]
-    if mark:
-        values = {p.name: structural.get(p.name, p.default) for p in t.parameters if p.structural}
+    if mark:  # the structural values that are not the defaults (the reader takes those itself)
+        values = {p.name: structural[p.name] for p in t.parameters
+                  if p.structural and p.name in structural and not _same(structural[p.name], p.default)}
         lines.append(generated.annotation(t.name, values, lines, user_type))
     lines.append(f"  end {name};")
     params = {p.name for p in t.parameters if not p.structural and (p.name in used or p.name in inherited)}
