@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sra_aug.netlist.io import load
+from sra_aug.errors import InputError
+from sra_aug.netlist.io import dumps, load, loads
 from sra_aug.scenario import run
 from sra_aug.sim.compare import compare
 from sra_aug.sim.result import read_result
@@ -64,7 +65,9 @@ def test_example_inside_reference_tube(example: str) -> None:
 
 # Examples with events (switches, Boolean signals): compared with the csv-compare tube, which is
 # 2e-3 of the time span wide as well, so that an event found a little earlier or later passes.
-EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature"]
+# Translational.Examples.Friction computes its SupportFriction table by an MSL function called
+# with named arguments (GenerateStribeckFrictionTable(F_prop=1, ...), msl_functions.py).
+EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature", "Mechanics.Translational.Examples.Friction"]
 
 
 @pytest.mark.parametrize("example", EVENT_EXAMPLES)
@@ -110,14 +113,18 @@ end Guesses;
 
 
 def test_a_guess_is_the_initial_value_only_of_a_state_left_free(tmp_path) -> None:
-    """w(start=2) without fixed: j1's states are left free by j2's fixed values, so (as Dymola
-    and OpenModelica do) the guess is j1.w's initial value; j1.phi keeps its default 0. In
-    Translational.Examples.ElastoGap the masses' fixed values determine every state and the
-    springs' s_rel guesses are not used (tests/test_msl_mechanics_examples.py)."""
+    """w(start=2) without fixed: a guess (the netlist's ``guess``, no initial equation). j1's
+    states are left free by j2's fixed values, so (as Dymola and OpenModelica do) the guess is
+    j1.w's initial value; j1.phi keeps its default 0. In Translational.Examples.ElastoGap the
+    masses' fixed values determine every state and the springs' s_rel guesses are not used
+    (tests/test_msl_mechanics_examples.py)."""
     source = tmp_path / "Guesses.mo"
     source.write_text(GUESSES)
     netlist = load(source)
-    assert netlist.component("j1").init == {"w": 2.0}
+    assert netlist.component("j1").guess == {"w": 2.0} and not netlist.component("j1").init
+    # the netlist's guess survives XML and is the compiler's, whatever the model was read from
+    netlist = loads(dumps(netlist, "xml"), "xml", str(tmp_path / "guesses.xml"))
+    assert netlist.component("j1").guess == {"w": 2.0}
     result = run(netlist, outputs=["j1.phi", "j1.w", "j2.phi"], interval=0.01)
     # two unit inertias on a unit spring: the centre moves at 1 rad/s, the relative angle
     # phi2 - phi1 = 0.5*cos(sqrt(2)t) - sqrt(2)*sin(sqrt(2)t) from 0.5 and -2 rad/s
@@ -187,3 +194,74 @@ def test_class_map_agrees_with_the_registry() -> None:
         assert not set(m.flags) & params, msl  # a flag the type has is a parameter, passed on
         # a support is the type's own port exactly where the type has useSupport (it may move)
         assert m.support is None or (m.support in ports) == ("useSupport" in params), msl
+
+
+def test_results_carry_the_msl_names_of_renamed_signals(tmp_path) -> None:
+    """Translational.Examples.Sensors: the sensors' outputs are ``y`` in the registry and ``v``,
+    ``s``, ``a``, ``f`` in the MSL; the result (and its CSV) has the MSL names as a Modelica tool
+    writes them, beside the reference CSV's columns, and the export keeps them."""
+    from typer.testing import CliRunner
+
+    from sra_aug.cli import app
+    from sra_aug.netlist.modelica.writer import modelica_source
+
+    folder = DATA / "Mechanics.Translational.Examples.Sensors"
+    netlist = load(folder / "Sensors.mo")
+    assert netlist.aliases["speedSensor1.v"] == "speedSensor1.y" and netlist.aliases["force.f"] == "force.u"
+    result = run(netlist)
+    reference = (folder / "Sensors.csv").read_text().splitlines()[0].split(",")
+    msl = ["speedSensor1.v", "positionSensor1.s", "accSensor1.a", "forceSensor.f", "force.f"]
+    assert set(reference[1:] + msl) <= set(result.names)
+    # the MSL docs: the measured velocity is the mass's, whichever flange the sensor sits on
+    assert np.array_equal(result["speedSensor1.v"], result["mass.v"])
+    assert np.array_equal(result["force.f"], result["sineForce.y"])  # the force follows its signal
+    out = tmp_path / "sensors.csv"
+    r = CliRunner().invoke(app, ["simulate", str(folder / "Sensors.mo"), "--vars", "mass.v,speedSensor1.v", "-o", str(out)])
+    assert r.exit_code == 0, r.stderr
+    assert out.read_text().splitlines()[0].split(",") == ["time", "mass.v", "speedSensor1.v"]
+    exported = tmp_path / "Sensors.mo"
+    exported.write_text(modelica_source(netlist))
+    assert load(exported).aliases == netlist.aliases
+
+
+def test_enumeration_literals_set_choice_parameters(tmp_path) -> None:
+    """``controllerType=Modelica.Blocks.Types.SimpleController.PI`` and ``initType=...Init.
+    SteadyState`` (Blocks.Examples.PID_Controller's LimPID) are the registry's choices."""
+    source = tmp_path / "Pid.mo"
+    source.write_text("model Pid\n  Modelica.Blocks.Continuous.LimPID PI(k=100, Ti=0.1, yMax=12,\n"
+                      "    controllerType=Modelica.Blocks.Types.SimpleController.PI,\n"
+                      "    initType=Modelica.Blocks.Types.Init.SteadyState);\n"
+                      "  Modelica.Blocks.Sources.Constant s(k=1);\n  Modelica.Blocks.Sources.Constant m(k=0);\n"
+                      "equation\n  connect(s.y, PI.u_s);\n  connect(m.y, PI.u_m);\nend Pid;\n")
+    params = load(source).component("PI").params
+    assert params["controllerType"] == "PI" and params["initType"] == "SteadyState" and params["k"] == 100.0
+
+
+ALIASED = """\
+sra: 1
+model: aliased
+components:
+  - {name: V, type: electrical.ConstantVoltage, params: {V: 2}}
+  - {name: R, type: electrical.Resistor, params: {R: 4}}
+  - {name: G, type: electrical.Ground}
+connections: [[V.p, R.p], [R.n, V.n, G.p]]
+aliases: {ALIASES}
+"""
+
+
+@pytest.mark.parametrize("aliases, message", [
+    ("{R.x: R.nope}", "has no variable 'nope'"),          # the signal must exist
+    ("{R.R: V.v}", "a name of the model already"),        # a name the component has
+    ("{V: R.i}", "a name of the model already"),          # a component's name
+])
+def test_a_bad_alias_is_a_located_error(aliases, message, tmp_path) -> None:
+    text = ALIASED.replace("{ALIASES}", aliases)
+    with pytest.raises(InputError) as err:
+        run(loads(text, "yaml", str(tmp_path / "a.yaml")))
+    assert message in err.value.message and err.value.pos.line == text.splitlines().index(f"aliases: {aliases}") + 1
+
+
+def test_an_alias_names_the_signal_in_results(tmp_path) -> None:
+    """A YAML netlist's alias is a second name of the signal: i = V/R under both names."""
+    result = run(loads(ALIASED.replace("{ALIASES}", "{current: R.i}"), "yaml", str(tmp_path / "a.yaml")))
+    assert np.allclose(result["current"], 0.5) and np.array_equal(result["current"], result["R.i"])

@@ -71,6 +71,10 @@ class Component(_Strict):
     type: str
     params: dict[str, ParamValue] = Field(default_factory=dict)
     init: dict[str, Union[float, int, str]] = Field(default_factory=dict)
+    #: start values that are only guesses (Modelica's ``start`` without ``fixed=true``): the
+    #: initial value of a state that the given inits and initial equations leave free, and the
+    #: first Newton iterate of the variable otherwise; never an initial equation
+    guess: dict[str, Union[float, int, str]] = Field(default_factory=dict)
     doc: str | None = None
 
 
@@ -210,6 +214,9 @@ class Netlist(_Strict):
     components: list[Component] = Field(default_factory=list)
     connections: list[list[str]] = Field(default_factory=list)
     outputs: list[str] = Field(default_factory=list)
+    #: other names of result signals, the name a source tool gives a signal -> the netlist's
+    #: (an imported MSL model's ``torque.tau`` -> ``torque.u``): results carry both
+    aliases: dict[str, str] = Field(default_factory=dict)
     experiment: Experiment = Field(default_factory=Experiment)
     subsystems: list[Subsystem] = Field(default_factory=list)
     faults: list[Fault] = Field(default_factory=list)
