@@ -27,8 +27,8 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
-from sra_aug.sim.solve import (EVENT_ROUNDS, INIT_TOL, MAX_EVENTS, SIMULTANEOUS_ROUNDS, OverSpecified, Settings, _grid,
-                                bind_parameters, simulate_structure)
+from sra_aug.sim.events import EventIteration
+from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, OverSpecified, Settings, _grid, bind_parameters, simulate_structure
 
 #: ``mode="auto"`` integrates a chunk as a batch only for models of at most this many states and
 #: chunks of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
@@ -156,7 +156,7 @@ class _Batch:
         self.t = np.full(self.B, s.t_start)
         self.x = self._rows(f["initial"](P, tb), self.n, (self.B,))
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
-        self.ops_gt = np.array([st.rel_ops[k] == ">" for k in st.state_relations], dtype=bool)
+        self.iteration = EventIteration(st.state_relations, [st.rel_ops[k] for k in st.state_relations])
         self._time_events()
         # a scenario whose start states miss a given init that sets no state (a mass's speed when
         # the wheel's angle is the state) needs the single run's consistent start, or its refusal
@@ -229,31 +229,21 @@ class _Batch:
             self.te[j] = np.where(inside, te, np.inf)
             self.rising[j] = a > 0
 
-    def settle(self, idx, skip=None) -> None:
-        """Event iteration per scenario, as the single run's (``settle_modes``: all relations at
-        once for SIMULTANEOUS_ROUNDS, then one at a time); scenarios whose modes keep switching
-        are marked failed."""
-        st = self.st
-        sr = np.array(st.state_relations, dtype=int)
-        if not sr.size or not idx.size:
+    def settle(self, idx, **known) -> None:
+        """The event iteration of scenarios ``idx`` at their (t, x), the single run's
+        (:class:`~sra_aug.sim.events.EventIteration`; ``known``: its skip, before, recheck);
+        scenarios whose modes keep switching are marked failed."""
+        if not self.st.state_relations or not idx.size:
             return
-        for round_ in range(EVENT_ROUNDS):
-            g = self.crossings(idx, self.t[idx], self.x[:, idx], self.m[:, idx])
-            want = np.where(self.ops_gt[:, None], g > 0, g >= 0)
-            change = want != self.m[sr][:, idx]
-            if skip is not None:
-                change &= ~skip
-            if not change.any():
-                return
-            if round_ >= SIMULTANEOUS_ROUNDS:
-                change &= np.cumsum(change, axis=0) == 1
-            sub = self.m[sr][:, idx]
-            sub[change] = want[change]
-            self.m[np.ix_(sr, idx)] = sub
-            keep = change.any(axis=0)
-            idx = idx[keep]
-            skip = None if skip is None else skip[:, keep]
-        self.failed[idx] = True
+        m = self.m[:, idx]
+
+        def crossings(cols):
+            b = idx[cols]
+            return self.crossings(b, self.t[b], self.x[:, b], m[:, cols])
+
+        failed = self.iteration.settle(m, crossings, **known)
+        self.m[:, idx] = m
+        self.failed[idx[failed]] = True
 
     # --- the integration -------------------------------------------------------------------------
 
@@ -367,7 +357,7 @@ class _Batch:
         theta = np.ones(ia.size)
         if not self.st.state_relations:
             return theta
-        sr = np.array(self.st.state_relations, dtype=int)
+        sr = self.iteration.rows
         g = self.crossings(ia, ta + ha, xb, self.m[:, ia])
         cross = np.where(self.m[sr][:, ia], g < 0, g > 0).any(axis=0)
         if not cross.any():
@@ -405,17 +395,19 @@ class _Batch:
         self.MG[:, ia[who], gi] = self.m[:, ia[who]]
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
-        sr = np.array(self.st.state_relations, dtype=int)
+        sr = self.iteration.rows
         te = ta + theta * ha
         xe = self._interp(theta, xa, xm, xb)
         g = self.crossings(ic, te, xe, self.m[:, ic])
-        flip = np.where(self.m[sr][:, ic], g < 0, g > 0)
+        held = self.m[sr][:, ic]
+        flip = np.where(held, g < 0, g > 0)
+        # relations that crossed in the same step as the ones that fired, as the single run's
+        prev = self.crossings(ic, ta, xa, self.m[:, ic])
+        crossed = (self.iteration.wanted(prev, held) == held) & (self.iteration.wanted(g, held) != held)
         before = self.m[:, ic].copy()
-        sub = self.m[sr][:, ic]
-        sub[flip] = ~sub[flip]
-        self.m[np.ix_(sr, ic)] = sub
+        self.m[np.ix_(sr, ic)] = held ^ flip
         self.t[ic], self.x[:, ic] = te, xe
-        self.settle(ic, skip=flip)
+        self.settle(ic, skip=flip, before=g, recheck=crossed)
         logged = np.zeros_like(before)
         logged[sr] = flip
         self._after_event(ic, before, logged)
@@ -424,6 +416,7 @@ class _Batch:
         if not ir.size:
             return
         before = self.m[:, ir].copy()
+        g = self.crossings(ir, self.t[ir], self.x[:, ir], before) if self.st.state_relations else None
         logged = np.zeros_like(before)
         for j, k in enumerate(self.st.time_relations):
             now = self.te[j, ir] <= self.t[ir]
@@ -431,7 +424,7 @@ class _Batch:
                 self.m[k, ir[now]] = self.rising[j, ir[now]]
                 self.te[j, ir[now]] = np.inf
                 logged[k] = now
-        self.settle(ir)
+        self.settle(ir, before=g)
         self._after_event(ir, before, logged)
 
     def _after_event(self, ic, before, logged) -> None:

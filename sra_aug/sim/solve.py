@@ -19,6 +19,7 @@ import numpy as np
 
 from sra_aug.errors import InputError, SimulationError
 from sra_aug.sim import continuation, homotopy, stiffness
+from sra_aug.sim.events import EventIteration
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 
@@ -31,23 +32,6 @@ LSODA_STEPS = 50
 MAX_EVALUATIONS = 200_000
 _TINY = 1e-300
 DEFAULT_POINTS = 501
-
-#: rounds of the event iteration before it gives up, and of them the first ones that switch every
-#: relation at once (see ``settle_modes``)
-EVENT_ROUNDS = 50
-SIMULTANEOUS_ROUNDS = 2
-#: a cycling event iteration may end on modes whose crossing functions are on the wrong side by at
-#: most this fraction of the largest crossing value seen (a located crossing a hair past its root)
-VIOLATION_TOLERANCE = 1e-6
-
-
-def side_of(op: str, g: float, held: bool) -> bool:
-    """The mode a relation with operator op ('>', '>=', 'latch') wants where its crossing
-    function is g, ``held`` its current mode (a true latch stays true at g = 0)."""
-    if op == ">" or (op == "latch" and not held):
-        return bool(g > 0)
-    return bool(g >= 0)
-
 
 @dataclass
 class Settings:
@@ -122,6 +106,7 @@ class _Run:
         a = csr_matrix((data, (st.affine_rows, st.affine_cols)), shape=(self.n, self.n))
         self.A = a if self.sparse else a.toarray()
         self.m = np.zeros(len(st.relations), dtype=bool)
+        self.iteration = EventIteration(st.state_relations, [st.rel_ops[k] for k in st.state_relations])
         self.nfev = 0
         self.budget = None  # evaluations after which an explicit segment is redone implicitly
         self.last_t = None
@@ -186,10 +171,11 @@ class _Run:
         self._cross_key = None
         return self.crossings(t, x).copy() if self.st.state_relations else np.zeros(0)
 
-    def side(self, k: int, g: float) -> bool:
-        """The mode that relation k has where its crossing function is g (in the current modes:
-        a latch's g depends on its own mode, and a latch that is true stays so at g = 0)."""
-        return side_of(self.st.rel_ops[k], g, bool(self.m[k]))
+    def wanted(self, g: np.ndarray) -> np.ndarray:
+        """The modes the state relations want where their crossing functions are g (in the
+        current modes: a latch's g depends on its own mode, and a latch that is true stays so at g = 0)."""
+        held = self.m[self.iteration.rows]
+        return self.iteration.wanted(np.asarray(g, dtype=float).reshape(-1, 1), held.reshape(-1, 1))[:, 0]
 
     def wrong_side(self, g: np.ndarray) -> np.ndarray:
         """g where it is not on its mode's side (else 0). At the start of a segment a crossing
@@ -197,75 +183,22 @@ class _Run:
         on either side of its root): a band of twice that size around the threshold then counts
         as the mode's side, so the next crossing is found (a sign change from the start would
         never come) and no interpolation noise at the start is taken for one."""
-        st = self.st
-        return np.array([gj if self.side(k, gj) != self.m[k] else 0.0
-                         for gj, k in zip(g, st.state_relations)], dtype=float)
+        if not g.size:
+            return np.zeros(0)
+        return np.where(self.wanted(g) != self.m[self.iteration.rows], g, 0.0)
 
     def settle_modes(self, t, x, skip=(), before: np.ndarray | None = None, recheck=frozenset()) -> None:
-        """Event iteration: make the state-relation modes consistent with their relations at (t, x).
-
-        With ``before`` (the crossing functions before the modes that triggered this iteration
-        were switched), only relations whose crossing function changed are re-decided: a
-        continuous one keeps the mode that the integration tracked up to this event. Deciding it
-        again from its value would flip a relation resting on its threshold (a brake force at
-        exactly 0, up to rounding noise) at every unrelated event, and the integration would
-        then stop at its next noise crossing: chatter. ``recheck`` are relations re-decided
-        anyway (those that crossed in the same integration step as the one that fired).
-
-        The first SIMULTANEOUS_ROUNDS rounds switch every relation that wants to; later rounds
-        switch one at a time. Simultaneous switching can cycle where each outer branch of a
-        characteristic puts the solution on the other (a massless flange between a compliant
-        connection and a regularised brake: sliding forward drives it backward and vice versa);
-        one switch at a time reaches the branch between them, and may revert a relation that fired:
-        its crossing was a touch. Where even that cycles (a massless flange at the boundary of a
-        regularised brake's creep band, whose crossing was located a hair past the threshold), the
-        visited modes that leave the smallest violation are taken when that violation is a rounding
-        (below ``VIOLATION_TOLERANCE`` of the largest crossing value seen): the integration then
-        starts inside the band ``wrong_side`` allows.
-        """
-        st = self.st
-        fired = set(skip)
-        visited: dict[tuple[bool, ...], float] = {}
-        largest = 0.0
-        for round_ in range(EVENT_ROUNDS):
-            simultaneous = round_ < SIMULTANEOUS_ROUNDS
-            g = self.crossing_values(t, x)
-            largest = max(largest, float(np.max(np.abs(g))) if g.size else 0.0)
-            wanted, violation = [], 0.0
-            for j, k in enumerate(st.state_relations):
-                want = self.side(k, g[j])
-                if want == self.m[k]:
-                    continue
-                violation += abs(float(g[j]))
-                if (simultaneous and k in skip) or (before is not None and g[j] == before[j] and k not in recheck):
-                    continue
-                wanted.append((k, want))
-            if not wanted:
-                return
-            if simultaneous:
-                for k, want in wanted:
-                    self.m[k] = want
-                before, recheck = g, frozenset()
-                continue
-            key = tuple(bool(self.m[k]) for k in st.state_relations)
-            if key in visited:
-                self._least_violating(visited, largest, t)
-                return
-            visited[key] = violation
-            # a relation that fired is reconsidered first: its crossing may have been a touch; the
-            # others that wanted to switch are decided again next round even if g did not move
-            (k, want), *rest = sorted(wanted, key=lambda kw: kw[0] not in fired)
-            self.m[k] = want
-            before, recheck = g, frozenset(r for r, _ in rest)
-        raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
-
-    def _least_violating(self, visited: dict[tuple[bool, ...], float], largest: float, t: float) -> None:
-        """Set the visited modes with the smallest violation, or fail when none is a rounding."""
-        best = min(visited, key=visited.get)
-        if visited[best] > VIOLATION_TOLERANCE * largest:
+        """The event iteration (:class:`~sra_aug.sim.events.EventIteration`, one scenario) at (t, x):
+        ``skip`` the relations that fired, ``before`` the crossing values before they were
+        switched, ``recheck`` relations re-decided even if their crossing value did not move."""
+        it = self.iteration
+        rows = list(it.rows)
+        masks = [np.array([k in ks for k in rows], dtype=bool).reshape(-1, 1) for ks in (skip, recheck)]
+        failed = it.settle(self.m.reshape(-1, 1), lambda cols: self.crossing_values(t, x).reshape(-1, 1),
+                           skip=masks[0], before=None if before is None else np.reshape(before, (-1, 1)),
+                           recheck=masks[1])
+        if failed[0]:
             raise SimulationError(f"event iteration does not settle at t = {t:g} (relations keep switching)")
-        for k, mode in zip(self.st.state_relations, best):
-            self.m[k] = mode
 
 
 def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None = None) -> Result:
@@ -382,8 +315,9 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                     before = run.crossing_values(t, x)
                     # relations that crossed in the same last step as the one that stopped it
                     prev = run.crossing_values(sol.t[-2], sol.y[:, -2]) if len(sol.t) > 1 else before
-                    crossed = {k for j, k in enumerate(st.state_relations)
-                               if run.side(k, prev[j]) == run.m[k] != run.side(k, before[j])}
+                    held = run.m[st.state_relations]
+                    crossed = {k for k, was, now in zip(st.state_relations, run.wanted(prev) == held,
+                                                        run.wanted(before) != held) if was and now}
                     flipped, m_before = set(), run.m.copy()
                     for j in fired:
                         k = st.state_relations[j]
