@@ -18,10 +18,10 @@ from sra_aug.errors import ModelStructureError
 from sra_aug.netlist.position import SourcePos
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import cache as disk
-from sra_aug.sim import codegen, runtime
+from sra_aug.sim import codegen, runtime, stages
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
-from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
-from sra_aug.sim.flatten import FlatSystem, flatten, structure_hash
+from sra_aug.sim.blt import Explicit, Newton, sort_blocks
+from sra_aug.sim.flatten import FlatSystem, flatten, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
 
 _COMPOSE_LIMIT = 64  # symbols; state derivatives depending on more stay in straight-line block code
@@ -191,25 +191,52 @@ def _involved(text: str, where: dict[str, SourcePos]) -> str:
 
 
 def _values(model: ResolvedModel) -> dict[str, object]:
-    """Runtime values by name: parameters, tables and '<var>.start' start values."""
-    vals: dict[str, object] = {}
-    for c in model.components.values():
-        for par in c.type.parameters:
-            if par.structural:
-                continue
-            v = c.params.get(par.name, par.default)
-            full = f"{c.name}.{par.name}"
-            vals[full] = np.asarray(v, dtype=float).reshape(-1, 2) if par.kind == "table" else (
-                float(v) if v is not None else float("nan"))
-        for v in c.type.variables:
-            vals[f"{c.name}.{v.name}.start"] = float(c.init.get(v.name, v.start))
-        for port in c.type.ports:
-            for pv in port.variables():
-                vals[f"{c.name}.{pv}.start"] = float(c.init.get(pv, 0.0))
-    return vals
+    """Runtime values by name: parameters, tables and '<var>.start' start values (those flatten collects)."""
+    v = runtime_values(model, strict=False)
+    return {**v.params, **v.tables, **{f"{name}.start": x for name, x in v.starts.items()}}
 
 
 def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> Structure:
+    """The compiled structure of ``model``: the stages of :mod:`sra_aug.sim.stages` in order, the
+    functions generated from their records."""
+    import time as _time
+
+    a = analyse_model(model, outputs)
+    t3 = _time.perf_counter()
+    nm = stages.naming(a)
+    md = stages.relation_modes(a, nm)
+    hoisted = stages.hoist_constant_linear(md.blocks, a.flat.is_parameter, nm.names, len(nm.param_names))
+    starts = stages.start_values(a, nm, hoisted.blocks)
+    code = generate(a, nm, md, hoisted, starts)
+    t4 = _time.perf_counter()
+    fns = _functions(code.source, model.name)
+    t5 = _time.perf_counter()
+    flat, fast = a.flat, code.affine
+    return Structure(
+        hash=h, states=[ex.to_str(s) for s in nm.states], param_names=nm.param_names, start_params=nm.start_params,
+        table_names=list(flat.tables), output_names=a.output_names,
+        relations=[ex.to_str(r) for r in md.relations], rel_ops=[r.args[0] for r in md.relations],
+        time_relations=md.time_relations, state_relations=md.state_relations,
+        stages=stages.stage_texts(a, md, hoisted),
+        source=code.source, fns=fns, n_newton=len(starts.newton_blocks),
+        newton_info=[_loop_info(b, flat) for b in starts.newton_blocks],
+        newton_start_params=starts.guess_texts,
+        affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
+        jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
+        sparsity=fast["sparsity"], state_owner=[flat.variables.get(s.args[0], "") for s in nm.states],
+        init_names=nm.init_names, init_free=nm.init_free,
+        reinit_relations=md.reinit_relations, reinit_states=md.reinit_states,
+        source_params=_source_magnitudes(model, nm.param_index),
+        linear_sizes=hoisted.sizes, linear_info=hoisted.info,
+        stats={"equations": len(flat.equations), "after_alias": len(a.aliases.equations),
+               "differentiated": a.system.differentiated, "states": len(nm.states), "blocks": len(hoisted.blocks),
+               **a.timings, "t_codegen": t4 - t3, "t_exec": t5 - t4},
+    )
+
+
+def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Analysis:
+    """Flatten, eliminate aliases, reduce the index and sort into blocks; every variable and
+    output must be computable (a located ModelStructureError otherwise)."""
     import time as _time
 
     t0 = _time.perf_counter()
@@ -247,168 +274,37 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     is_known = lambda s: s is ex.TIME or flat.is_parameter(s) or s in state_set  # noqa: E731
     blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known, flat.is_parameter)
     t3 = _time.perf_counter()
+    return stages.Analysis(flat, ar, sys, blocks, out_names, out_exprs,
+                           {"t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2})
 
-    # names in generated code
-    states = sys.states
-    sidx = {s: i for i, s in enumerate(states)}
-    names: dict[ex.Expr, str] = {ex.TIME: "t"}
-    for i, s in enumerate(states):
-        names[s] = f"x[{i}]"
-    for k, u in enumerate(sys.unknowns):
-        names[u] = f"v{k}"
-    start_params = _start_parameters(flat, table, states, blocks)
-    # a given init that sets no state's start value is an initial equation: var(t0) = var.start
-    state_starts = set(start_params.values())
-    init_names = [n for n in flat.variables if n in flat.start_given and f"{n}.start" not in state_starts]
-    start_names = sorted(state_starts | {f"{n}.start" for n in init_names})
-    param_names = list(flat.params) + start_names
-    pidx = {n: i for i, n in enumerate(param_names)}
-    for n in flat.params:
-        names[ex.sym(n)] = f"p[{pidx[n]}]"
-    for n in start_names:
-        names[ex.sym(n)] = f"p[{pidx[n]}]"
-    init_exprs = [ex.add(table.value(ex.sym(n)), ex.mul(-1.0, ex.sym(f"{n}.start"))) for n in init_names]
-    init_free = [i for i, s in enumerate(states)
-                 if start_params.get(ex.to_str(s), ".start")[: -len(".start")] not in flat.start_given]
-    for n in out_exprs:
-        for s in ex.free_symbols(n):
-            if s not in names:
-                raise ModelStructureError(f"cannot compute output: {ex.to_str(s)} is not part of the solved system")
 
-    # derivative of each state: the next state, or the unknown that is that derivative
-    der_expr = []
-    for s in states:
-        d = ex.sym(s.args[0], s.args[1] + 1)
-        der_expr.append(d)
+@dataclass
+class Code:
+    """The generated source of every function, and the affine split's layout of the derivatives."""
 
-    reinit_rel_exprs, reinit_state, reinit_values = _reinits(flat, table, sidx)
+    source: str
+    affine: dict
 
-    # relations -> modes
-    roots_all = ([r for b in blocks for r in codegen.block_roots(b)] + out_exprs + init_exprs
-                 + reinit_rel_exprs + reinit_values)
-    rels = [n for n in ex.topological(roots_all) if n.kind == "rel"]
-    rel_index = {r: k for k, r in enumerate(rels)}
-    time_rel, state_rel, time_coefs = [], [], []
-    for k, r in enumerate(rels):
-        g = r.args[1]
-        fs = ex.free_symbols(g)
-        if r.args[0] != "latch" and all(s is ex.TIME or flat.is_parameter(s) for s in fs) \
-                and not ex.contains_relation(g):
-            lc = ex.linear_coefficient(g, ex.TIME)
-            if lc is not None and not (ex.free_symbols(lc[0]) & {ex.TIME}):
-                time_rel.append(k)
-                time_coefs.append(lc)
-                continue
-        state_rel.append(k)
-    # each relation becomes a mode symbol m[k]: later substitutions then cannot rebuild it
-    mode_of = {r: ex.sym(f"__mode.{k}") for k, r in enumerate(rels)}
-    for k, r in enumerate(rels):
-        names[mode_of[r]] = f"m[{k}]"
-    memo: dict = {}
-    blocks = [_map_block(b, lambda e: _replace(e, mode_of, memo)) for b in blocks]
-    out_exprs = [_replace(e, mode_of, memo) for e in out_exprs]
-    init_exprs = [_replace(e, mode_of, memo) for e in init_exprs]
-    crossing_exprs = [_crossing(rels[k], mode_of, memo) for k in state_rel]
-    reinit_values = [_replace(e, mode_of, memo) for e in reinit_values]
-    blocks, matrices = _hoist_constant_linear(blocks, flat.is_parameter, names, len(param_names))
 
-    src = []
-    # full derivative vector
-    src.append(_function("derivatives", "t, x, p, tb, m, g", blocks, der_expr, names, rel_index))
-    src.append(_function("outputs", "t, x, p, tb, m, g", blocks, out_exprs, names, rel_index))
-    src.append(_function("crossings", "t, x, p, tb, m, g", blocks, crossing_exprs, names, rel_index))
-    src.append(_function("init_residuals", "t, x, p, tb, m, g", blocks, init_exprs, names, rel_index))
-    src.append(_function("reinits", "t, x, p, tb, m, g", blocks, reinit_values, names, rel_index))
-    src.append(_function("time_events", "p, tb", [], [c for lc in time_coefs for c in lc], names, rel_index))
-    start_exprs = [_start_expr(table, s, start_params) for s in states]
-    src.append(_function("initial", "p, tb", [], start_exprs, names, rel_index))
-    newton_blocks = [b for b in blocks if isinstance(b, Newton)]
-    guess_exprs = []
-    newton_starts = []
-    for b in newton_blocks:
-        row = [_start_expr(table, z, start_params) for z in b.torn]
-        newton_starts.append([ex.to_str(e) for e in row])
-        guess_exprs.append(row)
-    src.append(_function("guesses", "p, tb", [], [e for row in guess_exprs for e in row], names, rel_index))
-    src.append(_function("linear_matrices", "p, tb", [], [e for b in matrices for row in b.matrix for e in row],
-                         names, rel_index))
-
+def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: stages.Hoisted,
+             starts: stages.Starts) -> Code:
+    """The source of the generated functions (_FUNCTIONS) from the stages' records."""
+    blocks, names, rel_index = hoisted.blocks, nm.names, md.index
+    state_args = "t, x, p, tb, m, g"
+    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index),
+           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index),
+           _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index),
+           _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index),
+           _function("reinits", state_args, blocks, md.reinit_values, names, rel_index),
+           _function("time_events", "p, tb", [], [c for lc in md.time_coefs for c in lc], names, rel_index),
+           _function("initial", "p, tb", [], starts.states, names, rel_index),
+           _function("guesses", "p, tb", [], [e for row in starts.guesses for e in row], names, rel_index),
+           _function("linear_matrices", "p, tb", [], [e for b in hoisted.matrices for row in b.matrix for e in row],
+                     names, rel_index)]
     # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
-    fast = _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index)
+    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index)
     src.extend(fast["source"])
-    source = "\n".join(src)
-    t4 = _time.perf_counter()
-    fns = _functions(source, model.name)
-    t5 = _time.perf_counter()
-
-    state_names = [ex.to_str(s) for s in states]
-    owner = [flat.variables.get(s.args[0], "") for s in states]
-    return Structure(
-        hash=h, states=state_names, param_names=param_names, start_params=start_params,
-        table_names=list(flat.tables), output_names=out_names,
-        relations=[ex.to_str(r) for r in rels], rel_ops=[r.args[0] for r in rels],
-        time_relations=time_rel, state_relations=state_rel,
-        stages={
-            "flat": lambda: "\n".join(f"0 = {ex.to_str(e)}    # {o}" for e, o in zip(flat.equations, flat.origins)),
-            "alias": lambda: _alias_text(flat, table, ar),
-            "blt": lambda: _with_relations(_blocks_text(blocks, states), rels),
-        },
-        source=source, fns=fns, n_newton=len(newton_blocks),
-        newton_info=[_loop_info(b, flat) for b in newton_blocks],
-        newton_start_params=newton_starts,
-        affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
-        jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
-        sparsity=fast["sparsity"], state_owner=owner, init_names=init_names, init_free=init_free,
-        reinit_relations=[rel_index[r] for r in reinit_rel_exprs], reinit_states=reinit_state,
-        source_params=_source_magnitudes(model, pidx),
-        linear_sizes=[len(b.vars) for b in matrices],
-        linear_info=[", ".join(ex.to_str(v) for v in b.vars) + " | " + "; ".join(b.origins) for b in matrices],
-        stats={"equations": len(flat.equations), "after_alias": len(ar.equations),
-               "differentiated": sys.differentiated, "states": len(states), "blocks": len(blocks),
-               "t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2,
-               "t_codegen": t4 - t3, "t_exec": t5 - t4},
-    )
-
-
-def _replace(e: ex.Expr, mapping: dict, memo: dict) -> ex.Expr:
-    """e with the nodes that are keys of mapping replaced (any kind of node, not only symbols)."""
-    return ex.replace_nodes(e, mapping, memo)
-
-
-def _reinits(flat: FlatSystem, table: AliasTable, sidx: dict) -> tuple[list, list[int], list]:
-    """The event actions (expr.reinit) over the alias roots: (their relations, the state each sets,
-    the state's new value). A target must be a state or aliased to one (x = coef*state + offset)."""
-    rels, states, values = [], [], []
-    for e, origin in flat.reinits:
-        when, target, value = e.args[1]
-        when, value = _over_roots(when, table, flat), _over_roots(value, table, flat)
-        if when.kind != "rel":
-            raise ModelStructureError(f"{origin}: reinit needs a relation as its condition")
-        link = table.find(target.args[0]) if target.kind == "sym" and target.args[1] == 0 else None
-        state = None if link is None else ex.sym(link.root, link.shift)
-        if state not in sidx:
-            raise ModelStructureError(f"{origin}: reinit of {ex.to_str(target)}, which is not a state")
-        rels.append(when)
-        states.append(sidx[state])
-        values.append(ex.mul(1.0 / link.coef, ex.add(value, ex.mul(-1.0, link.offset))))
-    return rels, states, values
-
-
-def _over_roots(e: ex.Expr, table: AliasTable, flat: FlatSystem) -> ex.Expr:
-    """e with every variable written in terms of the alias roots (as the equations are)."""
-    syms = [q for q in ex.free_symbols(e) if q is not ex.TIME and not flat.is_parameter(q)]
-    return ex.substitute([e], {q: table.value(q) for q in syms})[0] if syms else e
-
-
-def _crossing(r: ex.Expr, mode_of: dict, memo: dict) -> ex.Expr:
-    """The crossing function of relation r in the held modes. A latch's is its set function
-    while it is false and its negated reset function while it is true, so that it depends on
-    its own mode: that dependence is its memory (the solver takes g >= 0 as true for a latch
-    that is true, g > 0 for one that is false)."""
-    if r.args[0] != "latch":
-        return _replace(r.args[1], mode_of, memo)
-    set_, reset = (_replace(e, mode_of, memo) for e in ex.latch_parts(r))
-    return ex.ifelse(mode_of[r], ex.mul(-1.0, reset), set_)
+    return Code("\n".join(src), fast)
 
 
 def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe) -> None:
@@ -429,43 +325,6 @@ def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe) -> None:
     if redundant:
         msg += "; and these equations are redundant (over-determined):\n  " + "\n  ".join(redundant[:12])
     raise ModelStructureError(msg)
-
-
-def _map_block(b, sub):
-    """The block with sub applied to every expression."""
-    if isinstance(b, Explicit):
-        return Explicit(b.var, sub(b.value), b.origin)
-    if isinstance(b, Linear):
-        return Linear(b.vars, tuple(tuple(sub(x) for x in row) for row in b.matrix),
-                      tuple(sub(x) for x in b.rhs0), b.origins,
-                      None if b.solution is None else tuple(sub(x) for x in b.solution))
-    return Newton(b.torn, tuple(Explicit(a.var, sub(a.value), a.origin) for a in b.inner),
-                  tuple(sub(r) for r in b.residuals), tuple(tuple(sub(x) for x in row) for row in b.jacobian),
-                  b.origins)
-
-
-def _hoist_constant_linear(blocks, is_parameter, names: dict, offset: int) -> tuple[list, list[Linear]]:
-    """(blocks, the hoisted ones): a linear block whose matrix depends on parameters only (not
-    on time, states, unknowns or modes) gets its ``solution`` through the matrix's inverse,
-    whose row-major entries are runtime values ``p[offset + ...]`` appended to the parameter
-    vector when the parameters are bound (solve.bind_parameters). A solve at every evaluation
-    of the right-hand side becomes n*n multiplications by numbers known per parameter set."""
-    out, hoisted = [], []
-    for b in blocks:
-        if isinstance(b, Linear) and all(is_parameter(s) for row in b.matrix for e in row
-                                         for s in ex.free_symbols(e)):
-            n = len(b.vars)
-            q = [[ex.sym(f"__inverse.{offset + i * n + j}") for j in range(n)] for i in range(n)]
-            for i in range(n):
-                for j in range(n):
-                    names[q[i][j]] = f"p[{offset + i * n + j}]"
-            solution = tuple(ex.mul(-1.0, ex.add(*(ex.mul(q[i][j], b.rhs0[j]) for j in range(n))))
-                             for i in range(n))
-            b = Linear(b.vars, b.matrix, b.rhs0, b.origins, solution)
-            hoisted.append(b)
-            offset += n * n
-        out.append(b)
-    return out, hoisted
 
 
 def _default_outputs(model: ResolvedModel) -> list[str]:
@@ -501,41 +360,6 @@ def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
             if par.kind == "real" and par.unit not in _NOT_MAGNITUDE and full in pidx:
                 out.append(pidx[full])
     return out
-
-
-def _start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
-    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it.
-
-    A tearing variable's start is only Newton's first guess: there a component's own variable
-    (a diode's T_heatPort, 293.15 K) is preferred to a port variable aliased to it (0 K)."""
-    torn = [z for b in blocks if isinstance(b, Newton) for z in b.torn]
-    by_root: dict[tuple[str, int], list[str]] = {}
-    for name in flat.variables:
-        link = table.find(name)
-        by_root.setdefault((link.root, link.shift), []).append(name)
-    own = set(flat.component_vars)
-    out = {}
-    for k, s in enumerate(list(states) + torn):
-        cands = by_root.get((s.args[0], s.args[1]), [])
-        if not cands:
-            continue
-        guess = k >= len(states)
-
-        def rank(n: str):
-            return (n not in flat.start_fixed, n not in flat.start_given, guess and n not in own, n != s.args[0],
-                    n.count("."))
-        out[ex.to_str(s)] = min(cands, key=rank) + ".start"
-    return out
-
-
-def _start_expr(table: AliasTable, s: ex.Expr, start_params) -> ex.Expr:
-    """The start value of s from the start parameter of a variable aliased to it:
-    var = coef*s + offset, so s = (var.start - offset)/coef (zero where none is aliased)."""
-    pn = start_params.get(ex.to_str(s))
-    if pn is None:
-        return ex.ZERO
-    link = table.find(pn[: -len(".start")])
-    return ex.mul(1.0 / link.coef, ex.add(ex.sym(pn), ex.mul(-1.0, link.offset)))
 
 
 def _function(name, args, blocks, results, names, rel_index, only=None) -> str:
@@ -711,36 +535,3 @@ def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):
         for j in cols:
             sp[i, j] = True
     return sp.tocsr()
-
-
-def _with_relations(text: str, rels) -> str:
-    """Mode symbols written as the relations they hold (highest index first: __mode.12 before .1)."""
-    for k in range(len(rels) - 1, -1, -1):
-        text = text.replace(f"__mode.{k}", f"[{ex.to_str(rels[k])}]")
-    return text
-
-
-def _blocks_text(blocks, states) -> str:
-    lines = [f"states: {', '.join(ex.to_str(s) for s in states) or '(none)'}"]
-    for k, b in enumerate(blocks):
-        if isinstance(b, Explicit):
-            lines.append(f"[{k}] {ex.to_str(b.var)} := {ex.to_str(b.value)}")
-        elif isinstance(b, Linear):
-            lines.append(f"[{k}] linear {len(b.vars)}x{len(b.vars)} in {', '.join(ex.to_str(v) for v in b.vars)}"
-                         + ("; constant matrix, inverted once per parameter set" if b.solution is not None else ""))
-        else:
-            lines.append(f"[{k}] nonlinear {len(b.vars)} unknowns, Newton on torn "
-                         f"{', '.join(ex.to_str(v) for v in b.torn)}; inner "
-                         f"{', '.join(ex.to_str(a.var) for a in b.inner) or '-'}")
-    return "\n".join(lines)
-
-
-def _alias_text(flat: FlatSystem, table: AliasTable, ar) -> str:
-    lines = [f"# {len(ar.equations)} equations remain of {len(flat.equations)}; aliases:"]
-    for name in flat.variables:
-        v = table.value(ex.sym(name))
-        if v is not ex.sym(name):
-            lines.append(f"{name} = {ex.to_str(v)}")
-    lines.append("# remaining equations")
-    lines += [f"0 = {ex.to_str(e)}" for e in ar.equations]
-    return "\n".join(lines)

@@ -75,19 +75,22 @@ def node_label(node: list[tuple[str, str]]) -> str:
     return ", ".join(f"{c}.{p}" for c, p in node)
 
 
-def flatten(model: ResolvedModel) -> FlatSystem:
-    """All residuals of the model; raises ModelStructureError for an ill-formed connection."""
-    eqs: list[ex.Expr] = []
-    origins: list[str] = []
-    variables: dict[str, str] = {}
+@dataclass
+class RuntimeValues:
+    """The runtime values of a model by full name: real parameters (SI), tables ((n, 2) arrays)
+    and every variable's start value (its ``init`` or the type's start; 0 for port variables)."""
+
+    params: dict[str, float]
+    tables: dict[str, np.ndarray]
+    starts: dict[str, float]
+
+
+def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
+    """The model's runtime values. A real parameter without a value is an error where ``strict``
+    (compiling), else NaN (the values of a model whose structure came from a cache)."""
     params: dict[str, float] = {}
     tables: dict[str, np.ndarray] = {}
     starts: dict[str, float] = {}
-    given: set[str] = set()
-    fixed: set[str] = set()
-    component_vars: list[str] = []
-    reinits: list[tuple[ex.Expr, str]] = []
-
     for c in model.components.values():
         t = c.type
         for par in t.parameters:
@@ -97,22 +100,42 @@ def flatten(model: ResolvedModel) -> FlatSystem:
             full = f"{c.name}.{par.name}"
             if par.kind == "table":
                 tables[full] = np.asarray(val, dtype=float).reshape(-1, 2)
-            else:
-                if val is None:
-                    raise ModelStructureError(f"component '{c.name}': parameter '{par.name}' has no value")
+            elif val is not None:
                 params[full] = float(val)
+            elif strict:
+                raise ModelStructureError(f"component '{c.name}': parameter '{par.name}' has no value")
+            else:
+                params[full] = float("nan")
+        for v in t.variables:
+            starts[f"{c.name}.{v.name}"] = float(c.init.get(v.name, v.start))
+        for port in t.ports:
+            for pv in port.variables():
+                starts[f"{c.name}.{pv}"] = float(c.init.get(pv, 0.0))
+    return RuntimeValues(params, tables, starts)
+
+
+def flatten(model: ResolvedModel) -> FlatSystem:
+    """All residuals of the model; raises ModelStructureError for an ill-formed connection."""
+    eqs: list[ex.Expr] = []
+    origins: list[str] = []
+    variables: dict[str, str] = {}
+    given: set[str] = set()
+    fixed: set[str] = set()
+    component_vars: list[str] = []
+    reinits: list[tuple[ex.Expr, str]] = []
+
+    values = runtime_values(model)
+    for c in model.components.values():
+        t = c.type
         for v in t.variables:
             full = f"{c.name}.{v.name}"
             variables[full] = c.name
             component_vars.append(full)
-            starts[full] = float(c.init.get(v.name, v.start))
             if v.given:
                 given.add(full)
         for port in t.ports:
             for pv in port.variables():
-                full = f"{c.name}.{pv}"
-                variables[full] = c.name
-                starts[full] = float(c.init.get(pv, 0.0))
+                variables[f"{c.name}.{pv}"] = c.name
         given.update(f"{c.name}.{k}" for k in c.init)
         fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
         for k, e in enumerate(t.equations(c.name, c.structural)):
@@ -149,12 +172,13 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                 eqs.append(ex.sym(f"{c.name}.{port.name}.{d.through}"))
                 origins.append(f"{where}: {d.through} = 0")
 
+    params, tables = values.params, values.tables
     known = set(variables) | set(params) | set(tables) | {"time"}
     for e, o in zip(eqs + [r for r, _ in reinits], origins + [o for _, o in reinits]):
         for s in ex.free_symbols(e):
             if s.args[0] not in known:
                 raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
-    return FlatSystem(eqs, origins, variables, params, tables, starts, given, fixed, across_node, component_vars,
+    return FlatSystem(eqs, origins, variables, params, tables, values.starts, given, fixed, across_node, component_vars,
                       reinits)
 
 
