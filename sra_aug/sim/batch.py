@@ -122,10 +122,8 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result
         # friction: its event iteration needs the single run's, which keeps a mode whose crossing
         # function did not move; the lock-step one re-decides every relation): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
-    out = []
-    for b in range(P.shape[1]):
-        out.append(_single(st, P[:, b], tb, s, outputs) if failed[b] else batch.result(b, outputs))
-    return out
+    done = batch.results(np.flatnonzero(~failed), outputs) if batch is not None else {}
+    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
 
 
 @dataclass
@@ -440,35 +438,48 @@ class _Batch:
 
     # --- results ---------------------------------------------------------------------------------
 
-    def result(self, b: int, outputs) -> Result:
-        """Scenario b's Result: the output grid plus both sides of every event, as a single run."""
-        st = self.st
-        evs = self.events[b]
-        ev_t = np.array([e.t for e in evs])
-        keep = ~np.isin(np.round(self.grid, 15), np.round(ev_t, 15))
-        times = list(self.grid[keep])
-        cols = [self.XG[:, b, keep]]
-        modes = [self.MG[:, b, keep]]
-        for e in evs:
-            times += [e.t, e.t]
-            cols.append(np.stack([e.x, e.x], axis=1))
-            modes.append(np.stack([e.before, e.after], axis=1))
-        tt = np.array(times)
-        X, M = np.concatenate(cols, axis=1), np.concatenate(modes, axis=1)
-        order = np.argsort(tt, kind="stable")
-        tt, X, M = tt[order], X[:, order], M[:, order]
-        g = [gk[:, b] for gk in self.g]
-        vals = st.fns["outputs"](tt, X, self.P[:, b], self.tb, M, g)
-        values = {name: np.array(np.broadcast_to(np.asarray(v, dtype=float), tt.shape))
-                  for name, v in zip(st.output_names, vals)}
-        messages = []
-        for e in evs:
-            for k in np.flatnonzero(e.logged):
-                messages.append((e.t, f"{st.relations[k]} became {bool(e.after[k])}"))
-        res = Result(tt, values, status="ok", events=messages,
-                     stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
-                            "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
-        return res.select(outputs) if outputs else res
+    def results(self, which: np.ndarray, outputs) -> dict[int, Result]:
+        """The Results of scenarios ``which``: the output grid plus both sides of every event, as
+        a single run's. The outputs are evaluated in two calls for all of them: on the common
+        grid (n, scenarios, points), and at every scenario's events side by side."""
+        st, grid = self.st, self.grid
+        if not which.size:
+            return {}
+        names = list(outputs) if outputs else list(st.output_names)
+        pick = [st.output_names.index(n) for n in names]
+        on_grid = self._outputs(grid[None, :], self.XG[:, which], self.MG[:, which], which[:, None], pick)
+        evs = [(col, e) for col, b in enumerate(which) for e in self.events[b]]
+        if evs:
+            cols = np.array([col for col, _ in evs for _ in (0, 1)])
+            te = np.array([e.t for _, e in evs for _ in (0, 1)])
+            xe = np.stack([e.x for _, e in evs for _ in (0, 1)], axis=1)
+            me = np.stack([m for _, e in evs for m in (e.before, e.after)], axis=1)
+            at_events = self._outputs(te, xe, me, which[cols], pick)
+        out = {}
+        k = 0
+        for col, b in enumerate(which):
+            ne = 2 * len(self.events[b])
+            ev_t = te[k:k + ne] if ne else np.zeros(0)
+            keep = ~np.isin(np.round(grid, 15), np.round(ev_t, 15))
+            tt = np.concatenate([grid[keep], ev_t])
+            order = np.argsort(tt, kind="stable")
+            values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne] if ne else np.zeros(0)])[order]
+                      for i, name in enumerate(names)}
+            messages = [(e.t, f"{st.relations[r]} became {bool(e.after[r])}")
+                        for e in self.events[b] for r in np.flatnonzero(e.logged)]
+            out[int(b)] = Result(tt[order], values, status="ok", events=messages,
+                                 stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
+                                        "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
+            k += ne
+        return out
+
+    def _outputs(self, t, X, M, cols, pick) -> list[np.ndarray]:
+        """The outputs ``pick`` at times t for states X and modes M whose trailing axes are those of
+        ``cols`` (the scenarios' indices, broadcast against t)."""
+        shape = np.broadcast_shapes(np.shape(t), np.shape(cols))
+        g = [gk[(slice(None),) + (cols,)] for gk in self.g]
+        vals = self.st.fns["outputs"](t, X, self.P[:, cols], self.tb, M, g)
+        return [np.array(np.broadcast_to(np.asarray(vals[i], dtype=float), shape)) for i in pick]
 
 
 def simulate_scenarios(netlist, overrides_list: list[dict | None], *, t_end: float | None = None,
