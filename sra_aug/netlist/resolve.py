@@ -68,6 +68,8 @@ def resolve_value(parameter: Parameter, raw: Any) -> Any:
             value: Any = parse_quantity(raw, parameter.unit)
         elif kind == "table":
             return _table(parameter, raw)
+        elif kind == "matrix":
+            return _matrix(parameter, raw)
         elif kind == "bool":
             if isinstance(raw, str) and raw.strip().lower() in ("true", "false"):
                 return raw.strip().lower() == "true"
@@ -112,6 +114,24 @@ def _table(parameter: Parameter, raw: Any) -> np.ndarray:
     if table.ndim == 2 and np.any(np.diff(table[:, 0]) < 0):
         raise InputError(f"parameter '{parameter.name}': the first column of a table must not decrease")
     return table
+
+
+#: Most entries of a structural matrix parameter: each becomes constants and (a table's
+#: breakpoints) relations of the compiled equations.
+MAX_MATRIX_ENTRIES = 10_000
+
+
+def _matrix(parameter: Parameter, raw: Any) -> tuple:
+    """A structural table: checked as a table, bounded in size, as a tuple of row tuples (a flat
+    list is one row)."""
+    if isinstance(raw, (list, tuple)) and len(raw) == 0:
+        return ()
+    if isinstance(raw, (list, tuple)) and sum(len(r) if isinstance(r, (list, tuple)) else 1 for r in raw) \
+            > MAX_MATRIX_ENTRIES:
+        raise InputError(f"parameter '{parameter.name}': more than {MAX_MATRIX_ENTRIES} entries")
+    table = _table(parameter, raw)
+    rows = table.reshape(1, -1) if table.ndim == 1 else table
+    return tuple(tuple(float(v) for v in row) for row in rows)
 
 
 class _At(NamedTuple):
@@ -461,7 +481,9 @@ def check_horizon(t_start: float, t_end: float, interval: float | None, max_step
                       f"(more than {MAX_STEPS_WARNING:.0e}): the run will be slow", HorizonWarning, stacklevel=2)
 
 
-def _experiment(netlist: Netlist) -> ResolvedExperiment:
+def resolve_experiment(netlist: Netlist) -> ResolvedExperiment:
+    """The experiment in SI, checked: the one place its times are parsed (a scenario's fault
+    profiles default to this horizon, see :mod:`sra_aug.scenario`)."""
     e = netlist.experiment
     smap = netlist.source or SourceMap("<model>")
 
@@ -486,14 +508,15 @@ def _experiment(netlist: Netlist) -> ResolvedExperiment:
     return ResolvedExperiment(t_start, t_end, e.solver, e.rtol, e.atol, max_step, interval, e.init)
 
 
-def resolve(netlist: Netlist) -> ResolvedModel:
-    """Check the netlist and return the flat, SI-valued model the compiler consumes."""
+def resolve(netlist: Netlist, experiment: ResolvedExperiment | None = None) -> ResolvedModel:
+    """Check the netlist and return the flat, SI-valued model the compiler consumes; the
+    ``experiment`` resolved already (:func:`resolve_experiment`) is taken as it is."""
     r = _Resolver()
     top_file = netlist.source.file if netlist.source is not None else "<model>"
     stack = (os.path.realpath(top_file),) if not top_file.startswith("<") else ()
     r.level(netlist, "", stack, {})
     nodes = r.check_nodes()
-    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, _experiment(netlist), places=r.comp_pos)
+    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, experiment or resolve_experiment(netlist), places=r.comp_pos)
 
 
 def resolve_component(comp, source: SourceMap | None = None, index: int = 0,

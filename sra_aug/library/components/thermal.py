@@ -7,32 +7,15 @@ port.Q_flow = -Q_flow.
 from __future__ import annotations
 
 from sra_aug import expr as ex
+from sra_aug.library.components import partials
+from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
 Heat = "thermal"
 
-PartialElement1D = define(
-    "thermal.PartialElement1D",
-    "Two ports with dT = port_a.T - port_b.T and the heat flow Q_flow from port_a through to port_b.",
-    ports=(Port("port_a", Heat, "port a"), Port("port_b", Heat, "port b")),
-    variables=(
-        Variable("dT", "K", "temperature difference port_a.T - port_b.T"),
-        Variable("Q_flow", "W", "heat flow from port_a to port_b"),
-    ),
-    equations=lambda s: [
-        s.dT - (s["port_a.T"] - s["port_b.T"]),
-        s["port_a.Q_flow"] + s["port_b.Q_flow"],
-        s.Q_flow - s["port_a.Q_flow"],
-    ],
-    abstract=True,
-)
-
-PartialOnePort = define(
-    "thermal.PartialOnePort",
-    "One heat port.",
-    ports=(Port("port", Heat, "heat port"),),
-    abstract=True,
-)
+PartialElement1D = partials.two_port(DOMAINS[Heat], "PartialElement1D", "temperature difference", "heat flow",
+                                     ("port a", "port b"))
+PartialOnePort = partials.one_port(DOMAINS[Heat], "One heat port.", "heat port")
 
 HeatCapacitor = register(define(
     "thermal.HeatCapacitor",
@@ -51,12 +34,31 @@ ThermalConductor = register(define(
     equations=lambda s: [s.Q_flow - s.G * s.dT],
 ))
 
-Convection = register(define(
-    "thermal.Convection",
-    "Convective heat transfer from a solid (port_a) to a fluid (port_b): Q_flow = Gc*dT, Gc = heat transfer coefficient*area.",
+ConvectiveConductor = register(define(
+    "thermal.ConvectiveConductor",
+    "Convective heat transfer with a constant conductance, from a solid (port_a) to a fluid (port_b): "
+    "Q_flow = Gc*dT, Gc = heat transfer coefficient*area (MSL's Convection with a constant Gc input).",
     extends=(PartialElement1D,),
     parameters=(Parameter("Gc", "W/K", 1.0, "convective thermal conductance", min=0.0),),
     equations=lambda s: [s.Q_flow - s.Gc * s.dT],
+))
+
+Convection = register(define(
+    "thermal.Convection",
+    "Convective heat transfer from solid to fluid with the conductance given by the signal input Gc [W/K] "
+    "(MSL Components.Convection): dT = solid.T - fluid.T, Q_flow = Gc*dT, solid.Q_flow = Q_flow = -fluid.Q_flow.",
+    ports=(Port("solid", Heat, "heat port of the solid"), Port("fluid", Heat, "heat port of the fluid"),
+           Port("Gc", "signal", "convective thermal conductance [W/K]", causality="input")),
+    variables=(
+        Variable("dT", "K", "temperature difference solid.T - fluid.T"),
+        Variable("Q_flow", "W", "heat flow from solid to fluid"),
+    ),
+    equations=lambda s: [
+        s.dT - (s["solid.T"] - s["fluid.T"]),
+        s["solid.Q_flow"] - s.Q_flow,
+        s["fluid.Q_flow"] + s.Q_flow,
+        s.Q_flow - s.Gc * s.dT,
+    ],
 ))
 
 FixedTemperature = register(define(
