@@ -199,27 +199,69 @@ def test_cli_sweep_batch_gives_the_unbatched_table_checks(tmp_path):
     assert not (tmp_path / "bad.csv").exists()
 
 
-def test_auto_mode_batches_only_small_models_with_many_scenarios(monkeypatch):
-    """mode='auto': a chunk under BATCH_MIN_SCENARIOS (or a model over BATCH_MAX_STATES) runs
-    scenario by scenario; either way each result is the damped oscillator's closed form."""
+def _closed_form(case, res):
+    zeta_w = case["D.d"] / 2.0
+    wd = np.sqrt(100.0 - zeta_w**2)
+    t = res.time
+    exact = 0.1 * np.exp(-zeta_w * t) * (np.cos(wd * t) + zeta_w / wd * np.sin(wd * t))
+    assert np.max(np.abs(res["M.s"] - exact)) < 2e-5 * 0.1
+
+
+def test_auto_mode_loops_for_few_scenarios_or_large_models(monkeypatch):
+    """mode='auto': a group under BATCH_MIN_SCENARIOS (or a model over BATCH_MAX_STATES) runs
+    scenario by scenario; each result is the damped oscillator's closed form."""
     import sra_aug.sim.batch as batch
 
     cm, cases = _oscillator([0.5, 2.0, 1.0])
-    looped = simulate_batch(cm, cases, mode="auto")
+    for res in simulate_batch(cm, cases, mode="auto"):
+        assert "batched" not in res.stats
     monkeypatch.setattr(batch, "BATCH_MIN_SCENARIOS", 3)
-    batched = simulate_batch(cm, cases, mode="auto")
     monkeypatch.setattr(batch, "BATCH_MAX_STATES", 1)
-    assert "batched" not in simulate_batch(cm, cases, mode="auto")[0].stats
-    for case, a, b in zip(cases, looped, batched):
-        assert "batched" not in a.stats and b.stats["batched"] == 1.0
-        zeta_w = case["D.d"] / 2.0
-        wd = np.sqrt(100.0 - zeta_w**2)
-        for res in (a, b):
-            t = res.time
-            exact = 0.1 * np.exp(-zeta_w * t) * (np.cos(wd * t) + zeta_w / wd * np.sin(wd * t))
-            assert np.max(np.abs(res["M.s"] - exact)) < 2e-5 * 0.1
+    for case, res in zip(cases, simulate_batch(cm, cases, mode="auto")):
+        assert "batched" not in res.stats
+        _closed_form(case, res)
     with pytest.raises(ValueError, match="unknown batch mode"):
         simulate_batch(cm, cases, mode="sometimes")
+
+
+def test_auto_mode_keeps_the_path_that_is_faster_here(monkeypatch):
+    """mode='auto' on an eligible group: PILOT_LOOP scenarios run singly, a trial batch of
+    PILOT_SHARE of them, then the rest the faster way; a batch slower than the loop is cut off
+    at the loop's time and its scenarios run singly."""
+    import time
+
+    import sra_aug.sim.batch as batch
+
+    cm, cases = _oscillator([0.5 + 0.25 * k for k in range(10)])
+    monkeypatch.setattr(batch, "BATCH_MIN_SCENARIOS", 10)
+    monkeypatch.setattr(batch, "PILOT_SHARE", 0.2)
+    real_single, real_step = batch._single, batch._Batch._step
+
+    def slow_single(*args):  # a loop that costs 1 s per scenario: the batch wins
+        time.sleep(1.0)
+        return real_single(*args)
+
+    monkeypatch.setattr(batch, "_single", slow_single)
+    results = simulate_batch(cm, cases, mode="auto", t_end=0.2)
+    assert ["batched" in r.stats for r in results] == [False] * 2 + [True] * 8
+    for case, res in zip(cases, results):
+        _closed_form(case, res)
+    monkeypatch.setattr(batch, "_single", real_single)
+
+    def slow_step(self, idx):  # a batch step that costs more than a whole single run: the loop wins
+        time.sleep(0.5)
+        return real_step(self, idx)
+
+    monkeypatch.setattr(batch._Batch, "_step", slow_step)
+    t0 = time.perf_counter()
+    results = simulate_batch(cm, cases, mode="auto", t_end=0.2)
+    assert not any("batched" in r.stats for r in results)
+    loop = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    simulate_batch(cm, cases, mode="loop", t_end=0.2)
+    assert loop < time.perf_counter() - t0 + 2.0  # the trial batch was cut off after about one step
+    for case, res in zip(cases, results):
+        _closed_form(case, res)
 
 
 ROLLING = """sra: 1

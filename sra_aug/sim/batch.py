@@ -30,14 +30,18 @@ from sra_aug.sim.runtime import BlockFailure
 from sra_aug.sim.events import EventIteration
 from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
 
-#: ``mode="auto"`` integrates a chunk as a batch only for models of at most this many states and
-#: chunks of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
+#: ``mode="auto"`` integrates scenarios as a batch only for models of at most this many states and
+#: groups of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
 #: LSODA or the stiffness probe's choice). Measured (docs/performance.md): the batched ROS2 is
 #: 2-10x the loop for the 1-2-state examples at 200 scenarios, but 0.6-0.9x at 40 scenarios and
 #: 0.4x for the 23-state vehicle (dense (B, n, n) factorisations and order 2 against LSODA's
-#: variable order): below these bounds the loop is never slower than the batch.
+#: variable order). Within these bounds a model can still lose (a diode's knee, where the batch's
+#: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
+#: ``auto``: scenarios run singly to time the loop, and the share of a group batched on trial
+PILOT_LOOP = 2
+PILOT_SHARE = 0.1
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
@@ -77,23 +81,47 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
         key = b"".join(k.encode() + np.ascontiguousarray(tb[k]).tobytes() for k in sorted(tb))
         groups.setdefault(key, []).append(i)
     for idx in groups.values():
-        for lo in range(0, len(idx), chunk):
-            part = idx[lo:lo + chunk]
-            tb = vectors[part[0]][1]
-            if not _batched(mode, len(st.states), len(part)):
-                for i in part:
-                    results[i] = _single(st, vectors[i][0], tb, s, outputs)
-                continue
-            P = np.stack([vectors[i][0] for i in part], axis=1)
-            for i, res in zip(part, _run_chunk(st, P, tb, s, outputs)):
-                results[i] = res
+        tb = vectors[idx[0]][1]
+        if mode == "auto" and len(st.states) <= BATCH_MAX_STATES and len(idx) >= BATCH_MIN_SCENARIOS:
+            _auto(st, idx, vectors, tb, s, outputs, chunk, results)
+        else:
+            _chunks(st, idx, vectors, tb, s, outputs, chunk, results, mode == "batched")
     return results
 
 
-def _batched(mode: str, n_states: int, n_scenarios: int) -> bool:
-    if mode != "auto":
-        return mode == "batched"
-    return n_states <= BATCH_MAX_STATES and n_scenarios >= BATCH_MIN_SCENARIOS
+def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
+            batched: bool, deadline: float | None = None) -> None:
+    """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks, or singly."""
+    if not batched:
+        for i in idx:
+            results[i] = _single(st, vectors[i][0], tb, s, outputs)
+        return
+    for lo in range(0, len(idx), chunk):
+        part = idx[lo:lo + chunk]
+        P = np.stack([vectors[i][0] for i in part], axis=1)
+        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, deadline)):
+            results[i] = res
+
+
+def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list) -> None:
+    """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
+
+    PILOT_LOOP scenarios run singly give the loop's time per scenario; a trial batch of
+    PILOT_SHARE of the group is given that time per scenario. A trial batch that is not done by
+    then has its unfinished scenarios run singly (their batched work, at most PILOT_SHARE of the
+    loop's time, is the price), and the rest of the group runs as a loop; one that is done batches
+    the rest. Every result is a single run's or a batched one, equal within the solver tolerance,
+    whichever way the choice goes (it depends on the machine's speed, not on the results)."""
+    import time
+
+    t0 = time.perf_counter()
+    _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
+    per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
+    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
+    t1 = time.perf_counter()
+    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + per_scenario * len(trial))
+    faster = time.perf_counter() - t1 <= per_scenario * len(trial)
+    _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, faster)
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
@@ -109,12 +137,14 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
         return Result(np.zeros(0), {}, status="failed", message=f"solver failed: {err}")
 
 
-def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result]:
+def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, deadline: float | None = None) -> list[Result]:
+    """The chunk's Results (P: (n_params, B)): batched, and singly those that fail in the batch or
+    are not done by ``deadline`` (a time.perf_counter() value)."""
     if s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
-                batch.integrate()
+                batch.integrate(deadline)
             failed = batch.failed
         except BlockFailure:
             batch, failed = None, np.ones(P.shape[1], dtype=bool)
@@ -253,7 +283,11 @@ class _Batch:
         k2 = np.linalg.solve(M, (f1 - 2.0 * k1).T[..., None])[..., 0].T
         return x + h * (1.5 * k1 + 0.5 * k2)
 
-    def integrate(self) -> None:
+    def integrate(self, deadline: float | None = None) -> None:
+        """Integrate every scenario to t_end; those not done by ``deadline`` (time.perf_counter())
+        are marked failed (the caller runs them singly)."""
+        import time
+
         s = self.s
         t1 = s.t_end
         all_idx = np.arange(self.B)
@@ -264,6 +298,9 @@ class _Batch:
         while True:
             idx = np.flatnonzero(~self.done & ~self.failed)
             if not idx.size:
+                return
+            if deadline is not None and time.perf_counter() > deadline:
+                self.failed[idx] = True
                 return
             self._step(idx)
 
