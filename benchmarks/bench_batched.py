@@ -1,0 +1,77 @@
+"""The batched path against the loop of single runs, on every bundled example and chain size.
+
+For each model, S scenarios (default 100) vary one runtime parameter by +-10 % (the first real
+parameter of the model, or the spring constant S0.c of the N-mass chain). Measured side by side
+in one process, each a median of ``--repeat`` runs (default 3): ``loop`` (every scenario a single
+run), ``auto`` (:func:`sra_aug.sim.batch.simulate_batch`'s default for sweeps: size rules, then a
+timed trial batch) and ``batched`` (every chunk batched, the fallback re-runs included).
+``auto_vs_loop`` is the loop's time over auto's (issue 18's bar: >= 0.9 everywhere);
+``s_per_scenario`` is the best of the three per scenario. The structure is compiled before timing.
+
+Run: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_batched.py [--scenarios S] [--repeat R]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples" / "models"
+CHAINS = (10, 100)
+
+
+def _models():
+    """(label, CompiledModel, parameter varied) of every bundled example and chain size."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from bench_chain import chain_model
+
+    from sra_aug.netlist.io import load
+    from sra_aug.netlist.resolve import resolve
+    from sra_aug.sim.compile import compile_model
+
+    for path in sorted(EXAMPLES.glob("*.yaml")):
+        cm = compile_model(resolve(load(path)))
+        name = next(n for n in cm.structure.param_names if not n.endswith(".start") and cm.values[n] not in (0.0,))
+        yield path.stem, cm, name
+    for n in CHAINS:
+        yield f"chain{n}", compile_model(chain_model(n)), "S0.c"
+
+
+def _median_time(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def run(scenarios: int = 100, repeat: int = 3) -> list[dict]:
+    from sra_aug.sim.batch import simulate_batch
+
+    rows = []
+    for label, cm, name in _models():
+        base = float(cm.values[name])
+        cases = [{name: base * (0.9 + 0.2 * k / max(scenarios - 1, 1))} for k in range(scenarios)]
+        t = {mode: _median_time(lambda mode=mode: simulate_batch(cm, cases, mode=mode), repeat)
+             for mode in ("loop", "auto", "batched")}
+        rows.append({"benchmark": "batched_vs_loop", "model": label, "states": len(cm.state_names),
+                     "varied": name, "scenarios": scenarios, **{f"{k}_s": v for k, v in t.items()},
+                     "auto_vs_loop": t["loop"] / t["auto"], "batched_vs_loop": t["loop"] / t["batched"],
+                     "s_per_scenario": min(t.values()) / scenarios})
+    return rows
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(ROOT))
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--scenarios", type=int, default=100)
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+    for row in run(args.scenarios, args.repeat):
+        print(json.dumps(row), flush=True)
