@@ -146,7 +146,7 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, deadline: floa
                 batch = _Batch(st, P, tb, s)
                 batch.integrate(deadline)
             failed = batch.failed
-        except BlockFailure:
+        except (BlockFailure, np.linalg.LinAlgError):  # a loop or a step matrix fails: each runs singly
             batch, failed = None, np.ones(P.shape[1], dtype=bool)
     else:  # steady-state initialisation, state-free models, event actions (reinit) and latches (exact
         # friction: its event iteration needs the single run's, which keeps a mode whose crossing
@@ -275,12 +275,18 @@ class _Batch:
 
     # --- the integration -------------------------------------------------------------------------
 
-    def _ros2(self, idx, t, x, f0, J, h):
-        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0."""
-        M = np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J
-        k1 = np.linalg.solve(M, f0.T[..., None])[..., 0].T
+    def _inverse(self, J, h) -> np.ndarray:
+        """(B, n, n) inverses of the step matrices I - gamma h J: factorised once, then applied to
+        both stages of every ROS2 step of that size (the full step and the two half steps share
+        theirs)."""
+        return np.linalg.inv(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
+
+    def _ros2(self, idx, t, x, f0, Mi, h):
+        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0; Mi the inverse
+        step matrices of that h."""
+        k1 = np.einsum("bij,jb->ib", Mi, f0)
         f1 = self.rhs(idx, t + h, x + h * k1, self.m[:, idx])
-        k2 = np.linalg.solve(M, (f1 - 2.0 * k1).T[..., None])[..., 0].T
+        k2 = np.einsum("bij,jb->ib", Mi, f1 - 2.0 * k1)
         return x + h * (1.5 * k1 + 0.5 * k2)
 
     def integrate(self, deadline: float | None = None) -> None:
@@ -335,12 +341,13 @@ class _Batch:
             self.j_age[idx[fresh]] = 0
         self.j_age[idx] += 1
         J = self.J[idx]
-        big = self._ros2(idx, t, x, f0, J, h)
-        half = self._ros2(idx, t, x, f0, J, 0.5 * h)
+        full_inv, half_inv = self._inverse(J, h), self._inverse(J, 0.5 * h)
+        big = self._ros2(idx, t, x, f0, full_inv, h)
+        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h)
         fh = self.rhs(idx, t + 0.5 * h, half, self.m[:, idx])
         # the same matrix for the full and both half steps: their difference is then the
         # pure h^2 error term that Richardson extrapolation cancels
-        small = self._ros2(idx, t + 0.5 * h, half, fh, J, 0.5 * h)
+        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h)
         # Richardson: the two half steps' error is (small - big)/3; adding it gives order 3 and
         # keeps L-stability (R(-inf) = 0 for both step sizes)
         delta = (small - big) / 3.0
