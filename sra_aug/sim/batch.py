@@ -27,17 +27,21 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
-from sra_aug.sim.solve import (EVENT_ROUNDS, INIT_TOL, MAX_EVENTS, SIMULTANEOUS_ROUNDS, Settings, _grid,
-                                bind_parameters, simulate_structure)
+from sra_aug.sim.events import EventIteration
+from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
 
-#: ``mode="auto"`` integrates a chunk as a batch only for models of at most this many states and
-#: chunks of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
+#: ``mode="auto"`` integrates scenarios as a batch only for models of at most this many states and
+#: groups of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
 #: LSODA or the stiffness probe's choice). Measured (docs/performance.md): the batched ROS2 is
 #: 2-10x the loop for the 1-2-state examples at 200 scenarios, but 0.6-0.9x at 40 scenarios and
 #: 0.4x for the 23-state vehicle (dense (B, n, n) factorisations and order 2 against LSODA's
-#: variable order): below these bounds the loop is never slower than the batch.
+#: variable order). Within these bounds a model can still lose (a diode's knee, where the batch's
+#: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
+#: ``auto``: scenarios run singly to time the loop, and the share of a group batched on trial
+PILOT_LOOP = 2
+PILOT_SHARE = 0.1
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
@@ -77,23 +81,47 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
         key = b"".join(k.encode() + np.ascontiguousarray(tb[k]).tobytes() for k in sorted(tb))
         groups.setdefault(key, []).append(i)
     for idx in groups.values():
-        for lo in range(0, len(idx), chunk):
-            part = idx[lo:lo + chunk]
-            tb = vectors[part[0]][1]
-            if not _batched(mode, len(st.states), len(part)):
-                for i in part:
-                    results[i] = _single(st, vectors[i][0], tb, s, outputs)
-                continue
-            P = np.stack([vectors[i][0] for i in part], axis=1)
-            for i, res in zip(part, _run_chunk(st, P, tb, s, outputs)):
-                results[i] = res
+        tb = vectors[idx[0]][1]
+        if mode == "auto" and len(st.states) <= BATCH_MAX_STATES and len(idx) >= BATCH_MIN_SCENARIOS:
+            _auto(st, idx, vectors, tb, s, outputs, chunk, results)
+        else:
+            _chunks(st, idx, vectors, tb, s, outputs, chunk, results, mode == "batched")
     return results
 
 
-def _batched(mode: str, n_states: int, n_scenarios: int) -> bool:
-    if mode != "auto":
-        return mode == "batched"
-    return n_states <= BATCH_MAX_STATES and n_scenarios >= BATCH_MIN_SCENARIOS
+def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
+            batched: bool, deadline: float | None = None) -> None:
+    """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks, or singly."""
+    if not batched:
+        for i in idx:
+            results[i] = _single(st, vectors[i][0], tb, s, outputs)
+        return
+    for lo in range(0, len(idx), chunk):
+        part = idx[lo:lo + chunk]
+        P = np.stack([vectors[i][0] for i in part], axis=1)
+        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, deadline)):
+            results[i] = res
+
+
+def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list) -> None:
+    """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
+
+    PILOT_LOOP scenarios run singly give the loop's time per scenario; a trial batch of
+    PILOT_SHARE of the group is given that time per scenario. A trial batch that is not done by
+    then has its unfinished scenarios run singly (their batched work, at most PILOT_SHARE of the
+    loop's time, is the price), and the rest of the group runs as a loop; one that is done batches
+    the rest. Every result is a single run's or a batched one, equal within the solver tolerance,
+    whichever way the choice goes (it depends on the machine's speed, not on the results)."""
+    import time
+
+    t0 = time.perf_counter()
+    _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
+    per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
+    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
+    t1 = time.perf_counter()
+    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + per_scenario * len(trial))
+    faster = time.perf_counter() - t1 <= per_scenario * len(trial)
+    _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, faster)
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
@@ -109,23 +137,23 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
         return Result(np.zeros(0), {}, status="failed", message=f"solver failed: {err}")
 
 
-def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs) -> list[Result]:
+def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, deadline: float | None = None) -> list[Result]:
+    """The chunk's Results (P: (n_params, B)): batched, and singly those that fail in the batch or
+    are not done by ``deadline`` (a time.perf_counter() value)."""
     if s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
-                batch.integrate()
+                batch.integrate(deadline)
             failed = batch.failed
-        except BlockFailure:
+        except (BlockFailure, np.linalg.LinAlgError):  # a loop or a step matrix fails: each runs singly
             batch, failed = None, np.ones(P.shape[1], dtype=bool)
     else:  # steady-state initialisation, state-free models, event actions (reinit) and latches (exact
         # friction: its event iteration needs the single run's, which keeps a mode whose crossing
         # function did not move; the lock-step one re-decides every relation): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
-    out = []
-    for b in range(P.shape[1]):
-        out.append(_single(st, P[:, b], tb, s, outputs) if failed[b] else batch.result(b, outputs))
-    return out
+    done = batch.results(np.flatnonzero(~failed), outputs) if batch is not None else {}
+    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
 
 
 @dataclass
@@ -156,7 +184,7 @@ class _Batch:
         self.t = np.full(self.B, s.t_start)
         self.x = self._rows(f["initial"](P, tb), self.n, (self.B,))
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
-        self.ops_gt = np.array([st.rel_ops[k] == ">" for k in st.state_relations], dtype=bool)
+        self.iteration = EventIteration(st.state_relations, [st.rel_ops[k] for k in st.state_relations])
         self._time_events()
         # a scenario whose start states miss a given init that sets no state (a mass's speed when
         # the wheel's angle is the state) needs the single run's consistent start, or its refusal
@@ -229,43 +257,43 @@ class _Batch:
             self.te[j] = np.where(inside, te, np.inf)
             self.rising[j] = a > 0
 
-    def settle(self, idx, skip=None) -> None:
-        """Event iteration per scenario, as the single run's (``settle_modes``: all relations at
-        once for SIMULTANEOUS_ROUNDS, then one at a time); scenarios whose modes keep switching
-        are marked failed."""
-        st = self.st
-        sr = np.array(st.state_relations, dtype=int)
-        if not sr.size or not idx.size:
+    def settle(self, idx, **known) -> None:
+        """The event iteration of scenarios ``idx`` at their (t, x), the single run's
+        (:class:`~sra_aug.sim.events.EventIteration`; ``known``: its skip, before, recheck);
+        scenarios whose modes keep switching are marked failed."""
+        if not self.st.state_relations or not idx.size:
             return
-        for round_ in range(EVENT_ROUNDS):
-            g = self.crossings(idx, self.t[idx], self.x[:, idx], self.m[:, idx])
-            want = np.where(self.ops_gt[:, None], g > 0, g >= 0)
-            change = want != self.m[sr][:, idx]
-            if skip is not None:
-                change &= ~skip
-            if not change.any():
-                return
-            if round_ >= SIMULTANEOUS_ROUNDS:
-                change &= np.cumsum(change, axis=0) == 1
-            sub = self.m[sr][:, idx]
-            sub[change] = want[change]
-            self.m[np.ix_(sr, idx)] = sub
-            keep = change.any(axis=0)
-            idx = idx[keep]
-            skip = None if skip is None else skip[:, keep]
-        self.failed[idx] = True
+        m = self.m[:, idx]
+
+        def crossings(cols):
+            b = idx[cols]
+            return self.crossings(b, self.t[b], self.x[:, b], m[:, cols])
+
+        failed = self.iteration.settle(m, crossings, **known)
+        self.m[:, idx] = m
+        self.failed[idx[failed]] = True
 
     # --- the integration -------------------------------------------------------------------------
 
-    def _ros2(self, idx, t, x, f0, J, h):
-        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0."""
-        M = np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J
-        k1 = np.linalg.solve(M, f0.T[..., None])[..., 0].T
+    def _inverse(self, J, h) -> np.ndarray:
+        """(B, n, n) inverses of the step matrices I - gamma h J: factorised once, then applied to
+        both stages of every ROS2 step of that size (the full step and the two half steps share
+        theirs)."""
+        return np.linalg.inv(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
+
+    def _ros2(self, idx, t, x, f0, Mi, h):
+        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0; Mi the inverse
+        step matrices of that h."""
+        k1 = np.einsum("bij,jb->ib", Mi, f0)
         f1 = self.rhs(idx, t + h, x + h * k1, self.m[:, idx])
-        k2 = np.linalg.solve(M, (f1 - 2.0 * k1).T[..., None])[..., 0].T
+        k2 = np.einsum("bij,jb->ib", Mi, f1 - 2.0 * k1)
         return x + h * (1.5 * k1 + 0.5 * k2)
 
-    def integrate(self) -> None:
+    def integrate(self, deadline: float | None = None) -> None:
+        """Integrate every scenario to t_end; those not done by ``deadline`` (time.perf_counter())
+        are marked failed (the caller runs them singly)."""
+        import time
+
         s = self.s
         t1 = s.t_end
         all_idx = np.arange(self.B)
@@ -276,6 +304,9 @@ class _Batch:
         while True:
             idx = np.flatnonzero(~self.done & ~self.failed)
             if not idx.size:
+                return
+            if deadline is not None and time.perf_counter() > deadline:
+                self.failed[idx] = True
                 return
             self._step(idx)
 
@@ -310,12 +341,13 @@ class _Batch:
             self.j_age[idx[fresh]] = 0
         self.j_age[idx] += 1
         J = self.J[idx]
-        big = self._ros2(idx, t, x, f0, J, h)
-        half = self._ros2(idx, t, x, f0, J, 0.5 * h)
+        full_inv, half_inv = self._inverse(J, h), self._inverse(J, 0.5 * h)
+        big = self._ros2(idx, t, x, f0, full_inv, h)
+        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h)
         fh = self.rhs(idx, t + 0.5 * h, half, self.m[:, idx])
         # the same matrix for the full and both half steps: their difference is then the
         # pure h^2 error term that Richardson extrapolation cancels
-        small = self._ros2(idx, t + 0.5 * h, half, fh, J, 0.5 * h)
+        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h)
         # Richardson: the two half steps' error is (small - big)/3; adding it gives order 3 and
         # keeps L-stability (R(-inf) = 0 for both step sizes)
         delta = (small - big) / 3.0
@@ -367,7 +399,7 @@ class _Batch:
         theta = np.ones(ia.size)
         if not self.st.state_relations:
             return theta
-        sr = np.array(self.st.state_relations, dtype=int)
+        sr = self.iteration.rows
         g = self.crossings(ia, ta + ha, xb, self.m[:, ia])
         cross = np.where(self.m[sr][:, ia], g < 0, g > 0).any(axis=0)
         if not cross.any():
@@ -405,17 +437,19 @@ class _Batch:
         self.MG[:, ia[who], gi] = self.m[:, ia[who]]
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
-        sr = np.array(self.st.state_relations, dtype=int)
+        sr = self.iteration.rows
         te = ta + theta * ha
         xe = self._interp(theta, xa, xm, xb)
         g = self.crossings(ic, te, xe, self.m[:, ic])
-        flip = np.where(self.m[sr][:, ic], g < 0, g > 0)
+        held = self.m[sr][:, ic]
+        flip = np.where(held, g < 0, g > 0)
+        # relations that crossed in the same step as the ones that fired, as the single run's
+        prev = self.crossings(ic, ta, xa, self.m[:, ic])
+        crossed = (self.iteration.wanted(prev, held) == held) & (self.iteration.wanted(g, held) != held)
         before = self.m[:, ic].copy()
-        sub = self.m[sr][:, ic]
-        sub[flip] = ~sub[flip]
-        self.m[np.ix_(sr, ic)] = sub
+        self.m[np.ix_(sr, ic)] = held ^ flip
         self.t[ic], self.x[:, ic] = te, xe
-        self.settle(ic, skip=flip)
+        self.settle(ic, skip=flip, before=g, recheck=crossed)
         logged = np.zeros_like(before)
         logged[sr] = flip
         self._after_event(ic, before, logged)
@@ -424,6 +458,7 @@ class _Batch:
         if not ir.size:
             return
         before = self.m[:, ir].copy()
+        g = self.crossings(ir, self.t[ir], self.x[:, ir], before) if self.st.state_relations else None
         logged = np.zeros_like(before)
         for j, k in enumerate(self.st.time_relations):
             now = self.te[j, ir] <= self.t[ir]
@@ -431,7 +466,7 @@ class _Batch:
                 self.m[k, ir[now]] = self.rising[j, ir[now]]
                 self.te[j, ir[now]] = np.inf
                 logged[k] = now
-        self.settle(ir)
+        self.settle(ir, before=g)
         self._after_event(ir, before, logged)
 
     def _after_event(self, ic, before, logged) -> None:
@@ -447,32 +482,45 @@ class _Batch:
 
     # --- results ---------------------------------------------------------------------------------
 
-    def result(self, b: int, outputs) -> Result:
-        """Scenario b's Result: the output grid plus both sides of every event, as a single run."""
-        st = self.st
-        evs = self.events[b]
-        ev_t = np.array([e.t for e in evs])
-        keep = ~np.isin(np.round(self.grid, 15), np.round(ev_t, 15))
-        times = list(self.grid[keep])
-        cols = [self.XG[:, b, keep]]
-        modes = [self.MG[:, b, keep]]
-        for e in evs:
-            times += [e.t, e.t]
-            cols.append(np.stack([e.x, e.x], axis=1))
-            modes.append(np.stack([e.before, e.after], axis=1))
-        tt = np.array(times)
-        X, M = np.concatenate(cols, axis=1), np.concatenate(modes, axis=1)
-        order = np.argsort(tt, kind="stable")
-        tt, X, M = tt[order], X[:, order], M[:, order]
-        g = [gk[:, b] for gk in self.g]
-        vals = st.fns["outputs"](tt, X, self.P[:, b], self.tb, M, g)
-        values = {name: np.array(np.broadcast_to(np.asarray(v, dtype=float), tt.shape))
-                  for name, v in zip(st.output_names, vals)}
-        messages = []
-        for e in evs:
-            for k in np.flatnonzero(e.logged):
-                messages.append((e.t, f"{st.relations[k]} became {bool(e.after[k])}"))
-        res = Result(tt, values, status="ok", events=messages,
-                     stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
-                            "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
-        return res.select(outputs) if outputs else res
+    def results(self, which: np.ndarray, outputs) -> dict[int, Result]:
+        """The Results of scenarios ``which``: the output grid plus both sides of every event, as
+        a single run's. The outputs are evaluated in two calls for all of them: on the common
+        grid (n, scenarios, points), and at every scenario's events side by side."""
+        st, grid = self.st, self.grid
+        if not which.size:
+            return {}
+        names = list(outputs) if outputs else list(st.output_names)
+        pick = [st.output_names.index(n) for n in names]
+        on_grid = self._outputs(grid[None, :], self.XG[:, which], self.MG[:, which], which[:, None], pick)
+        evs = [(col, e) for col, b in enumerate(which) for e in self.events[b]]
+        if evs:
+            cols = np.array([col for col, _ in evs for _ in (0, 1)])
+            te = np.array([e.t for _, e in evs for _ in (0, 1)])
+            xe = np.stack([e.x for _, e in evs for _ in (0, 1)], axis=1)
+            me = np.stack([m for _, e in evs for m in (e.before, e.after)], axis=1)
+            at_events = self._outputs(te, xe, me, which[cols], pick)
+        out = {}
+        k = 0
+        for col, b in enumerate(which):
+            ne = 2 * len(self.events[b])
+            ev_t = te[k:k + ne] if ne else np.zeros(0)
+            keep = ~np.isin(np.round(grid, 15), np.round(ev_t, 15))
+            tt = np.concatenate([grid[keep], ev_t])
+            order = np.argsort(tt, kind="stable")
+            values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne] if ne else np.zeros(0)])[order]
+                      for i, name in enumerate(names)}
+            messages = [(e.t, f"{st.relations[r]} became {bool(e.after[r])}")
+                        for e in self.events[b] for r in np.flatnonzero(e.logged)]
+            out[int(b)] = Result(tt[order], values, status="ok", events=messages,
+                                 stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
+                                        "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
+            k += ne
+        return out
+
+    def _outputs(self, t, X, M, cols, pick) -> list[np.ndarray]:
+        """The outputs ``pick`` at times t for states X and modes M whose trailing axes are those of
+        ``cols`` (the scenarios' indices, broadcast against t)."""
+        shape = np.broadcast_shapes(np.shape(t), np.shape(cols))
+        g = [gk[(slice(None),) + (cols,)] for gk in self.g]
+        vals = self.st.fns["outputs"](t, X, self.P[:, cols], self.tb, M, g)
+        return [np.array(np.broadcast_to(np.asarray(vals[i], dtype=float), shape)) for i in pick]
