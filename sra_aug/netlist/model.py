@@ -13,6 +13,7 @@ from typing import Any, Literal, Union
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
 
 from sra_aug.errors import SourcePos
+from sra_aug.library.faults.profiles import PROFILES
 
 FORMAT_VERSION = 1
 
@@ -70,6 +71,10 @@ class Component(_Strict):
     type: str
     params: dict[str, ParamValue] = Field(default_factory=dict)
     init: dict[str, Union[float, int, str]] = Field(default_factory=dict)
+    #: start values that are only guesses (Modelica's ``start`` without ``fixed=true``): the
+    #: initial value of a state that the given inits and initial equations leave free, and the
+    #: first Newton iterate of the variable otherwise; never an initial equation
+    guess: dict[str, Union[float, int, str]] = Field(default_factory=dict)
     doc: str | None = None
 
 
@@ -86,10 +91,14 @@ class Experiment(_Strict):
     init: Literal["given", "steady"] = "given"
 
 
+#: The profile types: those of the library's profile records (adding one is one record there).
+ProfileType = Literal[tuple(PROFILES)]
+
+
 class Profile(_Strict):
     """Activation profile of a fault's intensity in time (see sra_aug.library.faults)."""
 
-    type: Literal["constant", "step", "ramp", "pulse", "intermittent", "random", "failure_rate", "signal"] = "constant"
+    type: ProfileType = "constant"
     t_on: Union[float, str, None] = None
     t_off: Union[float, str, None] = None
     t_start: Union[float, str, None] = None
@@ -205,6 +214,9 @@ class Netlist(_Strict):
     components: list[Component] = Field(default_factory=list)
     connections: list[list[str]] = Field(default_factory=list)
     outputs: list[str] = Field(default_factory=list)
+    #: other names of result signals, the name a source tool gives a signal -> the netlist's
+    #: (an imported MSL model's ``torque.tau`` -> ``torque.u``): results carry both
+    aliases: dict[str, str] = Field(default_factory=dict)
     experiment: Experiment = Field(default_factory=Experiment)
     subsystems: list[Subsystem] = Field(default_factory=list)
     faults: list[Fault] = Field(default_factory=list)
