@@ -35,8 +35,9 @@ import numpy as np
 #: models up to this many states are integrated by LSODA, whose own switching picks the method
 SWITCHING_LIMIT = 64
 #: models of at least this many states without nonlinear loops get CVODE where scikit-sundae is
-#: installed (its BDF in C with a band or sparse LU, :mod:`sra_aug.sim.sundials`)
-CVODE_MIN_STATES = 4
+#: installed (its BDF in C with a band or sparse LU, :mod:`sra_aug.sim.sundials`): measured, LSODA
+#: is faster on the 1- and 2-state examples, CVODE from the 6-state oscillators up
+CVODE_MIN_STATES = 6
 #: rho*T up to which an explicit method is chosen (about 2*rho*T evaluations for stability alone)
 STIFFNESS_LIMIT = 2000.0
 #: models with at most this many states get the exact eigenvalues of their dense Jacobian
