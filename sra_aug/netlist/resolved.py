@@ -27,6 +27,9 @@ class ResolvedComponent:
     structural: dict[str, object]
     init: dict[str, float]
     init_fixed: frozenset[str] = frozenset()
+    #: start values that are guesses only (Component.guess): the value a state left free by
+    #: the initial values starts from, never an initial equation
+    guess: dict[str, float] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,8 @@ class ResolvedModel:
     #: where each component is written: objects whose ``pos()`` gives its SourcePos (looked up
     #: only when an error names the component, since lookups cost)
     places: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
+    #: other names of result signals (Netlist.aliases, flat names): alias -> the signal it names
+    aliases: dict[str, str] = field(default_factory=dict)
 
     def position(self, component: str) -> SourcePos | None:
         """The source position of a component's entry, or None where it is not known."""

@@ -28,7 +28,7 @@ from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
-from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate
+from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, table
 from sra_aug.netlist.modelica.parse import ParsedFile
 from sra_aug.units import dimension_of
 
@@ -130,7 +130,7 @@ class ModelReader:
         self.exposed: dict[str, str] = {}  # connector -> the inner port it stands for
         self.stack: tuple[str, ...] = (full,)  # the classes being read, outermost first
         self.user_types: dict[str, str] = {}  # full class name -> type name
-        self.guesses: list[tuple] = []  # start values without fixed=true: (path, var, value, node, sym)
+        self.aliases: dict[str, str] = {}  # MSL signal names the registry names differently
 
     def pos(self, node: Any, fallback: Any = None) -> SourcePos:
         return self.pf.pos(node, fallback)
@@ -202,23 +202,7 @@ class ModelReader:
     # -- the model -------------------------------------------------------------------------
 
     def read(self) -> Netlist:
-        doc = self.document()
-        netlist = to_netlist(doc, self.smap)
-        if not self.guesses:
-            return netlist
-        from sra_aug.netlist.modelica.guesses import free_states
-
-        free, underdetermined = free_states(netlist)
-        for path, var, value, node, sym in self.guesses:
-            name = f"{sym.name}.{var}"
-            if not underdetermined:
-                continue  # the fixed start values determine every state: the guess is not used
-            if name not in free:
-                raise unsupported(f"start value of {name} without fixed=true: the initial values are "
-                                   f"underdetermined and {name} is not a state left free by them", self.pf, node, sym)
-            doc["components"][path[1]].setdefault("init", {})[var] = value
-            self.mark(path + ("init", var), node, sym)
-        return to_netlist(doc, self.smap) if underdetermined else netlist
+        return to_netlist(self.document(), self.smap)
 
     def document(self) -> dict[str, Any]:
         """The netlist document of the class (positions go into ``self.smap``)."""
@@ -269,13 +253,20 @@ class ModelReader:
         infos = {c["name"]: info for c, info in components}
         for sym in observed:
             self.observation(sym, infos)
+        for comp, info in components:
+            self.msl_names(comp["name"], info)
         infos.update({sub["name"]: {"subsystem": sub} for sub in subsystems})
         doc["connections"] = self.connections(cls, infos)
         if subsystems:
             doc["subsystems"] = subsystems
         experiment = self.experiment(cls)
+        outputs = self.recorded(cls, experiment)
         if experiment:
             doc["experiment"] = experiment
+        if outputs:
+            doc["outputs"] = outputs
+        if self.aliases:
+            doc["aliases"] = dict(self.aliases)
         self.mark((), cls)
         return doc
 
@@ -330,7 +321,7 @@ class ModelReader:
             raise unsupported(f"output declaration {sym.name!r} in a model other than a binding to a "
                                f"component variable (output Real y = comp.x)", self.pf, sym)
         ref = dotted(value)
-        comp, _, var = ref.partition(".")
+        comp, _, var = split_ref(ref)
         info = infos.get(comp)
         if info is None or not var:
             raise InputError(f"output {sym.name!r}: {ref!r} is not a variable of a component of the model",
@@ -343,6 +334,65 @@ class ModelReader:
         if head not in names:
             raise InputError(f"output {sym.name!r}: {rtype.name if hasattr(rtype, 'name') else comp} has no "
                              f"variable or connector {var!r}", self.pos(value, sym))
+        self.aliases[sym.name] = f"{comp}.{head}" + (f".{rest}" if rest else "")  # the model's name for it
+
+    def declare_user_type(self, full: str, types: list[dict], sym) -> None:
+        """Read the user type of class ``full`` and register it now, with its counterpart (the
+        type an instance of a marked counterpart class needs; the netlist load registers it again)."""
+        from sra_aug.netlist.model import UserType
+        from sra_aug.netlist.user_types import install
+
+        name = self.user_type(full, types)
+        install([UserType(**next(t for t in types if t["name"] == name))], lambda path: self.pos(sym))
+
+    def table_call(self, call) -> list[list[float]]:
+        """The rows a table function of :data:`msl_functions.FUNCTIONS` returns for this call
+        (arguments by position and by name, each checked against the input's unit)."""
+        from sra_aug.netlist.modelica.msl_functions import FUNCTIONS
+
+        name = dotted(call.operator)
+        full = self.index.lookup(name, self.scope, self.pf, call)
+        fn = FUNCTIONS.get(full)
+        if fn is None:
+            raise Unsupported(f"function call {name}(...) (the reader evaluates no Modelica functions but "
+                              f"{', '.join(FUNCTIONS)})", call)
+        given = list(zip((n for n, _ in fn.inputs), call.operands)) + self.pf.named.get(id(call), [])
+        units = dict(fn.inputs)
+        args = dict(fn.defaults)
+        seen: set[str] = set()
+        for arg, node in given:
+            if arg not in units or arg in seen:
+                raise Unsupported(f"argument {arg!r} of {name} (its inputs, each once: {', '.join(units)})", node)
+            seen.add(arg)
+            value, dim = evaluate(node, self.lookup_value)
+            if not isinstance(value, float) or (dim is not None and units[arg] and dim != dimension_of(units[arg])):
+                raise Unsupported(f"argument {arg!r} of {name}: a number in {units[arg] or '1'}", node)
+            args[arg] = value
+        missing = [n for n in units if n not in args]
+        if missing:
+            raise Unsupported(f"{name} without its input {missing[0]!r}", call)
+        try:
+            return fn.rows(**args)
+        except ValueError as err:
+            raise Unsupported(f"{name}: {err}", call) from None
+
+    def msl_names(self, name: str, info: dict) -> None:
+        """Aliases for the signals of an MSL instance that the registry type names differently
+        (``speedSensor.w`` -> ``speedSensor.y``, ``wheel.flangeR.phi`` -> ``wheel.flange_a.phi``),
+        so that results carry the names a Modelica tool writes."""
+        mapping: cm.MslClass = info["mapping"]
+        rtype = info["rtype"]
+        for msl, lib in mapping.ports.items():
+            port = next((p for p in rtype.ports if p.name == lib), None)
+            if port is None:
+                continue
+            if DOMAINS[port.domain].is_signal:
+                self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
+            else:
+                for var in port.variables():
+                    self.aliases[f"{name}.{msl}.{var.partition('.')[2]}"] = f"{name}.{var}"
+        for msl, lib in mapping.variables.items():
+            self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
 
     # -- components ------------------------------------------------------------------------
 
@@ -356,31 +406,36 @@ class ModelReader:
             raise unsupported(f"variable {sym.name!r} in a model (equations belong in a component type)",
                                self.pf, sym)
         full = self.index.lookup(tname, self.scope, self.pf, sym.type, sym)
+        marked = generated_type(self.index, full, self.registry) if full in self.index.classes else None
         if full in cm.CLASSES:
             mapping = cm.CLASSES[full]
+            rtype = self.registry[mapping.type]
+        elif marked is not None:
+            mapping, base = marked
+            if base is not None:  # the counterpart of a user type: declared with it
+                self.declare_user_type(self.index.lookup(base, self.scope, self.pf, sym.type, sym), types, sym)
             rtype = self.registry[mapping.type]
         elif full in self.index.classes:
             mapping = cm.MslClass(self.user_type(full, types))
             rtype = _PendingType(next(t for t in types if t["name"] == mapping.type))
         else:
             raise unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
-        comp: dict[str, Any] = {"name": sym.name, "type": mapping.type}
+        comp: dict[str, Any] = {"name": split_ref(sym.name)[0], "type": mapping.type}
         params: dict[str, Any] = dict(mapping.fixed)
-        init: dict[str, Any] = {}
+        starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
         for arg in arguments(sym.class_modification):
             name, value, nested = split_modifier(arg, self.pf)
-            self.modifier(sym, info, name, value, nested, arg, init, path)
+            self.modifier(sym, info, name, value, nested, arg, starts, path)
         for target, (source, factor) in mapping.derived.items():
             if source in params and target not in params:
                 params[target] = factor * params[source]
         if params:
             comp["params"] = params
-        if init:
-            comp["init"] = init
+        comp.update(starts)
         return comp, info
 
-    def modifier(self, sym, info: dict, name: str, value, nested: list, arg, init: dict, path: tuple) -> None:
+    def modifier(self, sym, info: dict, name: str, value, nested: list, arg, starts: dict, path: tuple) -> None:
         mapping: cm.MslClass = info["mapping"]
         rtype = info["rtype"]
         if mapping.support is not None and name == "useSupport":
@@ -399,6 +454,25 @@ class ModelReader:
         local = mapping.params.get(name, name)
         if rtype.has_parameter(local):
             p = rtype.parameter(local)
+            if nested and p.kind in ("table", "choice"):
+                raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
+            if p.kind == "table":
+                try:
+                    rows = (self.table_call(value) if type(value).__name__ == "Expression"
+                            and not isinstance(value.operator, str) else table(value, self.lookup_value))
+                except Unsupported as err:
+                    raise unsupported(err.message, self.pf, err.node, value) from None
+                info["params"][local] = rows
+                self.mark(path + ("params", local), value, arg)
+                return
+            if p.kind == "choice" and type(value).__name__ == "ComponentRef":  # an enumeration literal
+                enum, _, literal = self.index.lookup(dotted(value), self.scope, self.pf, value, arg).rpartition(".")
+                if literal not in cm.ENUMERATIONS.get(enum, ()) or literal not in p.choices:
+                    raise unsupported(f"{name}={dotted(value)} ({rtype.name} takes {', '.join(p.choices)} of "
+                                      f"{enum or 'an MSL enumeration'})", self.pf, value, arg)
+                info["params"][local] = literal
+                self.mark(path + ("params", local), value, arg)
+                return
             v, dim = self.value(value)
             if nested:
                 self.parameter_bounds(sym, name, v, nested, arg)
@@ -418,7 +492,7 @@ class ModelReader:
         if var in _init_units(rtype):
             if value is not None:
                 raise unsupported(f"a binding equation for variable {name!r}", self.pf, value, arg)
-            self.start(sym, rtype, var, nested, arg, init, path)
+            self.start(sym, rtype, var, nested, arg, starts, path)
             return
         known = sorted({*(k for k, v in mapping.params.items()), *(p.name for p in rtype.parameters
                                                                   if p.name not in mapping.params.values())})
@@ -439,7 +513,9 @@ class ModelReader:
                 raise InputError(f"component {sym.name!r}: parameter {name!r} = {value:g} violates its "
                                  f"{attr}={limit:g}", self.pos(sub, arg))
 
-    def start(self, sym, rtype, var: str, nested: list, arg, init: dict, path: tuple) -> None:
+    def start(self, sym, rtype, var: str, nested: list, arg, starts: dict, path: tuple) -> None:
+        """``x(start=v, fixed=true)``: a start value (``init``); ``x(start=v)``: a guess, which the
+        engine uses as a Modelica tool does (docs/modelica.md); ``x(fixed=true)``: the default."""
         start, fixed = None, False
         for sub in nested:
             attr, v, _ = split_modifier(sub, self.pf)
@@ -457,12 +533,10 @@ class ModelReader:
         if dim is not None and unit and dim != dimension_of(unit):
             raise InputError(f"component {sym.name!r}: unit mismatch: start value of {var!r} is not in {unit}",
                              self.pos(arg, sym))
-        if not fixed:
-            if value != default:  # a guess: read() decides whether a tool would use it (docs/modelica.md)
-                self.guesses.append((path, var, value, arg, sym))
-            return
-        init[var] = value
-        self.mark(path + ("init", var), arg, sym)
+        if fixed or value != default:
+            key = "init" if fixed else "guess"
+            starts.setdefault(key, {})[var] = value
+            self.mark(path + (key, var), arg, sym)
 
     # -- initial equations -----------------------------------------------------------------
 
@@ -473,7 +547,7 @@ class ModelReader:
         done: set[str] = set()
 
         def known(name: str, node: Any) -> tuple:
-            head, dot, rest = name.partition(".")
+            head, dot, rest = split_ref(name)
             if dot and head in by_name:
                 comp, info = by_name[head]
                 mapping, rtype = info["mapping"], info["rtype"]
@@ -498,7 +572,7 @@ class ModelReader:
                 value, dim = evaluate(eq.right, known)
             except Unsupported as err:
                 raise unsupported(f"initial equation: {err.message}", self.pf, err.node, eq) from None
-            head, dot, rest = target.partition(".")
+            head, dot, rest = split_ref(target)
             if not dot and target in self.initial_params and target not in done:
                 unit = self.unit_of(self.params[target][0], self.scope)
                 if unit and dim is not None and dim != dimension_of(unit):
@@ -530,6 +604,7 @@ class ModelReader:
         order: list[str] = []
         where: dict[str, Any] = {}
         supports: set[str] = set()
+        defaults: list = []  # `blk.u = default` equations of unconnected inputs
 
         def find(x: str) -> str:
             while parent[x] != x:
@@ -539,6 +614,9 @@ class ModelReader:
 
         for eq in cls.equations:
             kind = type(eq).__name__
+            if kind == "Equation" and self.input_default(eq, infos):
+                defaults.append(eq)
+                continue
             if kind != "ConnectClause":
                 what = {"Equation": "equation other than connect in a model (a law belongs in a component type)",
                         "ForEquation": "for loop", "WhenEquation": "when clause", "IfEquation": "if equation"}
@@ -554,6 +632,10 @@ class ModelReader:
                     where[text] = eq
                 ends.append(text)
             parent[find(ends[0])] = find(ends[1])
+        for eq in defaults:
+            head, _, port = split_ref(dotted(eq.left))
+            if f"{head}.{infos[head]['mapping'].ports.get(port, port)}" in parent:
+                raise unsupported(f"input {dotted(eq.left)} given by an equation and by a connection", self.pf, eq)
         groups: dict[str, list[str]] = {}
         for ref in order:
             groups.setdefault(find(ref), []).append(ref)
@@ -561,10 +643,10 @@ class ModelReader:
         for refs in groups.values():
             # A connect to a disabled conditional connector (useSupport=false) is removed, as
             # Modelica says; an enabled one must sit on a fixed flange at 0.
-            if any(r in supports and infos[r.partition(".")[0]]["support"] and not _moving(infos, r) for r in refs):
+            if any(r in supports and infos[r.rpartition(".")[0]]["support"] and not _moving(infos, r) for r in refs):
                 self.check_support_node(refs, supports, infos, where)
             refs = [r for r in refs
-                    if r not in supports or (infos[r.partition(".")[0]]["support"] and _moving(infos, r))]
+                    if r not in supports or (infos[r.rpartition(".")[0]]["support"] and _moving(infos, r))]
             own = [r for r in refs if r in self.connectors]
             if own:
                 inner = [r for r in refs if r not in self.connectors]
@@ -581,9 +663,25 @@ class ModelReader:
                 out.append(refs)
         return out
 
+    def input_default(self, eq, infos: dict[str, dict]) -> bool:
+        """True for ``blk.u = <its default>`` on a signal input that has a default: what a netlist
+        means by leaving that input unconnected (Modelica inputs have no defaults, so the writer
+        writes it). Connected as well, the input is given twice (refused in connections())."""
+        if type(eq.left).__name__ != "ComponentRef":
+            return False
+        head, _, port = split_ref(dotted(eq.left))
+        info = infos.get(head)
+        if info is None or "mapping" not in info or not hasattr(info["rtype"], "port"):
+            return False
+        found = next((p for p in info["rtype"].ports if p.name == info["mapping"].ports.get(port, port)), None)
+        if found is None or found.causality != "input" or found.default is None:
+            return False
+        value, _ = self.value(eq.right)
+        return value == found.default
+
     def port_ref(self, ref, infos: dict[str, dict], eq) -> tuple[str, bool]:
         text = dotted(ref)
-        head, dot, port = text.partition(".")
+        head, dot, port = split_ref(text)
         if not dot:
             if text in self.connectors:
                 return text, False
@@ -613,7 +711,7 @@ class ModelReader:
         for r in refs:
             if r in supports:
                 continue
-            head = r.partition(".")[0]
+            head = r.rpartition(".")[0]
             info = infos[head]
             offset_name = _FIXED_TYPES.get(info["mapping"].type)
             if offset_name is not None and float(info["params"].get(offset_name, 0.0)) == 0.0:
@@ -641,6 +739,34 @@ class ModelReader:
                     self.mark(("experiment", key), sub, cls)
         return out
 
+    def recorded(self, cls, experiment: dict[str, Any]) -> list[str]:
+        """The signals to record, from ``annotation(__sra(outputs={"C1.v", ...}))``, and into
+        ``experiment`` the settings of ``__sra(solver="LSODA", atol=1e-6, maxStep=0.01,
+        init="steady")`` (the export of a netlist with them); any other entry is refused."""
+        from sra_aug.netlist.modelica.generated import EXPERIMENT, VENDOR
+
+        out: list[str] = []
+        for arg in arguments(cls.annotation):
+            em = arg.value
+            if type(em).__name__ != "ElementModification" or dotted(em.component) != VENDOR:
+                continue
+            for m in em.modifications:
+                for sub in arguments(m) if type(m).__name__ == "ClassModification" else []:
+                    name, value, _ = split_modifier(sub, self.pf)
+                    if name in EXPERIMENT:
+                        experiment[EXPERIMENT[name]], _ = self.value(value)
+                        self.mark(("experiment", EXPERIMENT[name]), sub, cls)
+                        continue
+                    items = getattr(value, "values", None)
+                    if name != "outputs" or items is None or not all(isinstance(getattr(v, "value", None), str)
+                                                                     for v in items):
+                        raise unsupported(f"{VENDOR}({name}=...) on a model (only outputs={{\"name\", ...}}, "
+                                          f"{', '.join(EXPERIMENT)})",
+                                          self.pf, sub, cls)
+                    out += [v.value for v in items]
+                    self.mark(("outputs",), sub, cls)
+        return out
+
     # -- user-defined types ----------------------------------------------------------------
 
     def user_type(self, full: str, types: list[dict]) -> str:
@@ -660,13 +786,62 @@ class ModelReader:
 def _moving(infos: dict[str, dict], ref: str) -> bool:
     """The support connector ``ref`` is a port of its registry type (which then has useSupport):
     enabled, it is connected as it stands and may move."""
-    info = infos[ref.partition(".")[0]]
+    info = infos[ref.rpartition(".")[0]]
     return info["rtype"].has_parameter("useSupport")
 
 
-def is_composed(index: _Index, full: str) -> bool:
-    """True for a user model that is not a component type (it extends no MSL partial)."""
+def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | None] | None:
+    """(the library type and structural values a class written by sra stands for, the class of
+    the user type it is the counterpart of), from its vendor annotation ``__sra(typeName=...,
+    structural(...), digest=...)`` (:mod:`.generated`); None for a class without one. A class
+    changed after it was written is refused."""
+    from sra_aug.netlist.modelica import generated
+
     cls, pf = index.classes[full]
+    mark = next((arg for arg in arguments(cls.annotation) if type(arg.value).__name__ == "ElementModification"
+                 and dotted(arg.value.component) == generated.VENDOR), None)
+    if mark is None:
+        return None
+    entries: dict[str, Any] = {}
+    structural: dict[str, Any] = {}
+    for sub in arguments(next((m for m in mark.value.modifications if type(m).__name__ == "ClassModification"), None)):
+        name, value, nested = split_modifier(sub, pf)
+        if name in generated.MODEL_ENTRIES:
+            entries[name] = None
+        elif name == "structural":
+            for arg in nested:
+                key, v, _ = split_modifier(arg, pf)
+                try:  # a structural matrix (a table that selects equations), else a literal
+                    structural[key] = table(v, _no_names) if type(v).__name__ == "Array" else getattr(v, "value", None)
+                except Unsupported as err:
+                    raise unsupported(err.message, pf, err.node, arg) from None
+        else:
+            entries[name] = getattr(value, "value", None)
+    if not structural and set(entries) <= generated.MODEL_ENTRIES:
+        return None  # the mark of a model (its recorded signals), not of a generated class
+    type_name, written, base = entries.get("typeName"), entries.get("digest"), entries.get("userType")
+    if not isinstance(type_name, str) or not isinstance(written, str):
+        raise unsupported(f"{generated.VENDOR} annotation of {cls.name!r} without typeName and digest", pf, mark)
+    if base is None and type_name not in reg.names():
+        raise unsupported(f"class {cls.name!r} stands for {type_name}, which sra does not have here", pf, mark)
+    start = pf.positions.get(id(cls))
+    lines = generated.class_lines(pf.text, start[0], cls.name) if start is not None else None
+    if lines is None or generated.digest(lines) != written:
+        raise unsupported(f"class {cls.name!r} was changed after sra wrote it as {type_name} (its digest differs); "
+                          f"a law of your own belongs in a model extending an MSL partial", pf, mark)
+    return cm.MslClass(type_name, fixed=structural), base if isinstance(base, str) else None
+
+
+def _no_names(name: str, node: Any) -> tuple:
+    raise Unsupported(f"a name ({name!r}) in a value written by sra", node)
+
+
+def is_composed(index: _Index, full: str) -> bool:
+    """True for a user model that is not a component type (it extends no MSL partial and is
+    not a class sra generated for a library type)."""
+    cls, pf = index.classes[full]
+    if generated_type(index, full, registry()) is not None:
+        return False
     for ext in cls.extends:
         try:
             if index.lookup(dotted(ext.component), full, pf, ext.component) in cm.PARTIALS:
@@ -713,7 +888,9 @@ def _init_units(t) -> dict[str, str]:
     out = {v.name: v.unit for v in t.variables}
     for port in t.ports:
         d = DOMAINS[port.domain]
-        if not d.is_signal:
+        if d.is_signal:
+            out[port.name] = ""  # a signal's start (the vehicle's speed output vx), as the netlist has it
+        else:
             out[f"{port.name}.{d.across}"] = d.across_unit
             out[f"{port.name}.{d.through}"] = d.through_unit
     return out
@@ -738,6 +915,9 @@ def select(index: _Index, model: str | None, file: str) -> str:
     used = set()
     for n in models:
         cls, pf = index.classes[n]
+        marked = generated_type(index, n, registry())
+        if marked is not None and marked[1] is not None:  # a user type read with its counterpart
+            used.add(index.lookup(marked[1], n, pf, cls))
         for sym in cls.symbols.values():
             if not isinstance(sym.type, str) and _type_name(sym) not in _BUILTIN_TYPES:
                 try:
