@@ -11,7 +11,10 @@ estimates ``rho*T`` (the *stiffness index*) at the start values and picks:
   the stability bound then allows steps the accuracy needs anyway;
 - BDF otherwise.
 
-A model of at most :data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
+A model of at least :data:`CVODE_MIN_STATES` states without nonlinear loops gets CVODE where
+scikit-sundae is installed (:mod:`sra_aug.sim.sundials`: BDF in C with a band or sparse LU, faster
+than every scipy method on the larger examples and the chains). Otherwise, a model of at most
+:data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
 itself at every step (Adams while non-stiff, BDF once stiffness is detected) with a dense
 Jacobian, cheap at that size; measured on the bundled examples and the 10-mass chain it is the
 fastest of scipy's methods on every one (benchmarks/bench_solvers.py). Above that size its dense
