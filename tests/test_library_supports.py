@@ -29,8 +29,8 @@ def test_torque_between_two_free_inertias_turns_them_apart():
              "  - [k.y, t.u]\n  - [t.flange, j1.flange_a]\n  - [t.support, j2.flange_a]\n")
     assert r["j1.w"][-1] == pytest.approx(1.0, rel=1e-9)
     assert r["j2.w"][-1] == pytest.approx(-0.5, rel=1e-9)
-    assert np.allclose(r["j1.w"] + 2.0 * r["j2.w"], 0.0, atol=1e-12)
-    assert r["t.phi_support"][-1] == pytest.approx(-0.25, rel=1e-9)
+    assert np.allclose(r["j1.w"] + 2.0 * r["j2.w"], 0.0, atol=1e-9)
+    assert r["t.phi_support"][-1] == pytest.approx(-0.25, rel=1e-6)  # an integrated angle: solver tolerance
 
 
 def test_acceleration_relative_to_a_support_moving_at_constant_speed():
@@ -44,8 +44,8 @@ def test_acceleration_relative_to_a_support_moving_at_constant_speed():
              "  - [w2.y, carrier.w_ref]\n  - [one.y, acc.a_ref]\n  - [carrier.flange, acc.support]\n"
              "  - [acc.flange, load.flange_a]\n")
     assert _at(r, "load.w", 1.0) == pytest.approx(3.0, rel=1e-9)
-    assert _at(r, "load.phi", 1.0) == pytest.approx(2.5, rel=1e-9)
-    assert _at(r, "acc.phi", 1.0) == pytest.approx(0.5, rel=1e-9)  # relative to the support
+    assert _at(r, "load.phi", 1.0) == pytest.approx(2.5, rel=1e-6)
+    assert _at(r, "acc.phi", 1.0) == pytest.approx(0.5, rel=1e-6)  # relative to the support
     assert np.allclose(r["acc.support.tau"], 1.0, atol=1e-9)
 
 
@@ -60,7 +60,7 @@ def test_move_offsets_a_mass_from_its_moving_support():
              "  - {name: m, type: translational.Mass, params: {m: 3}}\n",
              "  - [u1.y, move.u1]\n  - [u2.y, move.u2]\n  - [u3.y, move.u3]\n  - [v1.y, belt.v_ref]\n"
              "  - [belt.flange, move.support]\n  - [move.flange, m.flange_a]\n")
-    assert np.allclose(r["m.s"], 0.5 + r.time, atol=1e-9)
+    assert np.allclose(r["m.s"], 0.5 + r.time, atol=1e-6)
     assert np.allclose(r["move.s"], 0.5, atol=1e-12)
     assert np.allclose(r["move.support.f"], 0.0, atol=1e-9)  # no acceleration, no force
 

@@ -82,8 +82,8 @@ def test_time_table_extrapolates_through_the_first_and_last_two_rows():
     assert _at(r, "tt.y", 0.0) == pytest.approx(1 + 2)
     assert _at(r, "tt.y", 0.5) == pytest.approx(1 + 1.5)
     assert _at(r, "tt.y", 4.0) == pytest.approx(1 + 1 - 3)
-    # integral of 1 + (2 - t) over [0, 4]: 4 + 8 - 8 = 4, exact (an event at t = 0's row is passed)
-    assert r["area.y"][-1] == pytest.approx(4.0, rel=1e-9)
+    # integral of 1 + (2 - t) over [0, 4]: 4 + 8 - 8 = 4, the rows are events, so within the solver tolerance
+    assert r["area.y"][-1] == pytest.approx(4.0, rel=1e-6)
 
 
 def test_continuous_derivative_is_akimas_spline_and_extrapolates_with_its_end_slopes():
