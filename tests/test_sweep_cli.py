@@ -172,6 +172,7 @@ def test_a_programming_error_in_a_scenario_is_exit_4_with_its_traceback_not_a_fa
     monkeypatch.setattr(NetlistModel, "prepare", broken_prepare)
     monkeypatch.setattr(evaluate, "_PREPARED", {})  # a model of the same digest prepared by an earlier test
     monkeypatch.setattr(NetlistModel, "check_setup", lambda self, values: None)
+    monkeypatch.setattr(evaluate, "_PREPARED", {})  # not the function an earlier test prepared for this model
     monkeypatch.setenv("SRA_LOG_DIR", str(tmp_path))
     out = tmp_path / "s.csv"
     res = runner.invoke(app, ["sweep", str(model), "-f", "sticking1=0,0.5", "-j", "1", "-q", "-o", str(out)])

@@ -10,8 +10,9 @@ Subsystems are flattened: the components of an included file are named ``<sub>.<
 parameter values (``{R1.R: "2 kOhm"}``). An exposed port that is connected inside its file and
 outside joins both nodes into one, as a Modelica connect would.
 
-``ResolvedComponent.init`` holds the start values the netlist gives (all of them fixed); other
-variables start at their type's ``Variable.start``.
+``ResolvedComponent.init`` holds the start values the netlist gives (all of them fixed),
+``ResolvedComponent.guess`` the guesses (``guess:``, a state's start only where the initial
+values leave it free); other variables start at their type's ``Variable.start``.
 """
 
 from __future__ import annotations
@@ -134,6 +135,20 @@ def _matrix(parameter: Parameter, raw: Any) -> tuple:
     return tuple(tuple(float(v) for v in row) for row in rows)
 
 
+def _start_value(flat: str, info, smap: SourceMap, ipath: tuple, raw) -> float:
+    """One start value (an ``init`` or a ``guess``, the key before the name in ``ipath``) in SI,
+    checked against the variable's unit."""
+    key, name = ipath[-2:]
+    unit = info.init_units.get(name)
+    if unit is None:
+        raise InputError(f"component {flat!r}: unknown variable {name!r} in {key}{_hint(name, info.init_units)}",
+                         smap.lookup_key(ipath))
+    try:
+        return parse_quantity(raw, unit)
+    except UnitError as err:
+        raise InputError(f"component {flat!r}: {key} {name!r}: {err}", smap.lookup(ipath)) from None
+
+
 class _At(NamedTuple):
     """A place in a source file, looked up only when an error needs it (lookups cost)."""
 
@@ -209,6 +224,7 @@ class _Resolver:
         self.node_pos: dict[int, _At] = {}
         self.ref_pos: dict[PortKey, _At] = {}
         self.outputs: list[str] = []
+        self.aliases: dict[str, str] = {}
         self._next_node = 0
 
     # -- components ---------------------------------------------------------------------------
@@ -256,6 +272,8 @@ class _Resolver:
             self.connect(lv, conn, ("connections", k))
         for k, ref in enumerate(netlist.outputs):
             self.outputs.append(self.output(lv, ref, _At(smap, ("outputs", k))))
+        for alias, ref in netlist.aliases.items():
+            self.alias(lv, alias, ref, _At(smap, ("aliases", alias)))
         return lv
 
     def component(self, comp, flat: str, path: tuple, smap: SourceMap,
@@ -279,17 +297,10 @@ class _Resolver:
         for name in info.missing:
             if name not in given:
                 raise InputError(f"component {flat!r}: missing parameter {name!r} ({info.params[name].doc})", smap.lookup(path))
-        init: dict[str, float] = {}
-        for name, raw in comp.init.items():
-            ipath = path + ("init", name)
-            unit = info.init_units.get(name)
-            if unit is None:
-                raise InputError(f"component {flat!r}: unknown variable {name!r} in init{_hint(name, info.init_units)}", smap.lookup_key(ipath))
-            try:
-                init[name] = parse_quantity(raw, unit)
-            except UnitError as err:
-                raise InputError(f"component {flat!r}: init {name!r}: {err}", smap.lookup(ipath)) from None
-        return ResolvedComponent(flat, info.type, params, structural, init, frozenset(comp.init))
+        init, guess = ({name: _start_value(flat, info, smap, path + (key, name), raw) for name, raw in values.items()}
+                       for key, values in (("init", comp.init), ("guess", comp.guess)))
+        return ResolvedComponent(flat, info.type, params, structural, init, frozenset(comp.init), guess)
+
 
     # -- subsystems ---------------------------------------------------------------------------
 
@@ -408,6 +419,18 @@ class _Resolver:
             raise InputError(f"output {ref!r}: component {flat!r} has no variable {rest!r}{_hint(rest, names)}", at.pos())
         return f"{flat}.{rest}"
 
+    def alias(self, lv: _Level, alias: str, ref: str, at: _At) -> None:
+        """``alias: ref``: another name of the signal ``ref`` (checked as an output), which must
+        name no component or signal of the model."""
+        target = self.output(lv, ref, at)
+        flat = lv.prefix + alias
+        head, rest = split_name(alias, lv.components)
+        taken = head in lv.subsystems or (head in lv.components and (
+            not rest or rest in self.infos[self.components[lv.components[head]].type.name].outputs))
+        if taken or flat in self.aliases or not alias.replace(".", "").replace("_", "").isalnum():
+            raise InputError(f"alias {alias!r}: a name of the model already, or no name", at.pos())
+        self.aliases[flat] = target
+
     # -- whole-model checks -------------------------------------------------------------------
 
     def check_nodes(self) -> list[list[PortKey]]:
@@ -516,7 +539,8 @@ def resolve(netlist: Netlist, experiment: ResolvedExperiment | None = None) -> R
     stack = (os.path.realpath(top_file),) if not top_file.startswith("<") else ()
     r.level(netlist, "", stack, {})
     nodes = r.check_nodes()
-    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, experiment or resolve_experiment(netlist), places=r.comp_pos)
+    return ResolvedModel(netlist.model, r.components, nodes, r.outputs, experiment or resolve_experiment(netlist),
+                         places=r.comp_pos, aliases=r.aliases)
 
 
 def resolve_component(comp, source: SourceMap | None = None, index: int = 0,

@@ -40,7 +40,8 @@ from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, Port
 from sra_aug.netlist.expand import split_name, subsystem_file
-from sra_aug.netlist.model import Netlist
+from sra_aug.netlist.model import Experiment, Netlist
+from sra_aug.netlist.modelica import generated
 from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
 
 #: Connector classes of the physical domains; hydraulic has none in the MSL (Modelica.Fluid
@@ -82,6 +83,22 @@ def number(v: float | int | bool) -> str:
     if not math.isfinite(v):
         raise InputError(f"Modelica export: the value {v} has no Modelica literal")
     return repr(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
+
+
+def _same(a: Any, b: Any) -> bool:
+    """Equal values, tables compared entry by entry."""
+    if isinstance(a, (list, tuple, np.ndarray)) or isinstance(b, (list, tuple, np.ndarray)):
+        return b is not None and np.array_equal(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+    return a == b
+
+
+def literal(v: Any) -> str:
+    """A Modelica literal of a number, Boolean, string or matrix (a structural table)."""
+    if isinstance(v, (list, tuple, np.ndarray)):
+        if np.size(v) == 0:
+            raise InputError("Modelica export: an empty table has no Modelica literal here")
+        return _table(v)
+    return _quote(v) if isinstance(v, str) else number(v)
 
 
 def _table(rows: Any) -> str:
@@ -201,8 +218,9 @@ def _port_decl(p: Port) -> str:
 
 
 def _used(equations: list[ex.Expr]) -> set[str]:
-    """The local names the equations use."""
-    return {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
+    """The local names the equations use (symbols and tables)."""
+    tables = {str(n.args[0]) for n in ex.topological(equations) if n.kind in ("table", "tableslope")}
+    return tables | {str(x.args[0]) for e in equations for x in ex.free_symbols(e)}
 
 
 def _fault_functions(t: ComponentType, structural: dict[str, Any]) -> dict[str, tuple[str, str, ex.Expr]]:
@@ -257,13 +275,16 @@ def _start_modifiers(t: ComponentType, partial: ComponentType) -> str:
     return f"({', '.join(mods)})" if mods else ""
 
 
-def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Generated:
+def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: bool = True,
+              user_type: str | None = None) -> _Generated:
     """The model of one type with these structural values.
 
     A type descending from an MSL partial of the class map extends it and writes only what it
-    adds (the reader imports such a model as a user type); others declare their connectors.
-    Parameters that no equation uses (those of other profiles or functions) are left out;
-    structural choices are baked into the equations and named in the description.
+    adds; others declare their connectors. Parameters that no equation uses (those of other
+    profiles or functions) are left out; structural choices are baked into the equations and
+    named in the description. A library type's model is ``mark``ed with the vendor annotation
+    that maps it back to the type (:mod:`.generated`); a user type's is not (the reader imports
+    it as a user type again).
     """
     equations = t.equations("", structural)
     dotted = {v.name for v in t.variables if not _IDENT.match(v.name)}  # inner blocks' outputs: I.y
@@ -315,6 +336,10 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str) -> _Gener
         lines.append(f"    Boolean {var}(start=false, fixed=true) \"true from ({set_}) until ({reset})\";")
         body.append(f"    {var} = if pre({var}) then not ({reset}) else ({set_});")
     lines += ["  equation", *body]
+    if mark:  # the structural values that are not the defaults (the reader takes those itself)
+        values = {p.name: structural[p.name] for p in t.parameters
+                  if p.structural and p.name in structural and not _same(structural[p.name], p.default)}
+        lines.append(generated.annotation(t.name, values, lines, user_type))
     lines.append(f"  end {name};")
     params = {p.name for p in t.parameters if not p.structural and (p.name in used or p.name in inherited)}
     return _Generated(name, "\n".join(lines) + "\n", params)
@@ -331,6 +356,7 @@ class _Writer:
     subsystems: dict[tuple, tuple[str, list[str]]] = field(default_factory=dict)
     taken: set[str] = field(default_factory=set)
     registry: Any = field(default_factory=registry)
+    declared: set[str] = field(default_factory=set)  # the user types of the model and its subsystems
 
     def fresh(self, base: str) -> str:
         """A class name not yet taken (``base``, ``base_2``, ...)."""
@@ -346,6 +372,7 @@ class _Writer:
 
         file = subsystem_file(parent, sub)
         inner = load(file, sub.model)
+        self.declared.update(ut.name for ut in inner.types)
         key = (os.path.realpath(file), sub.model, tuple(sorted(sub.expose.items())))
         level = _Level(self, inner, _values(inner))
         if key not in self.subsystems:
@@ -363,7 +390,12 @@ class _Writer:
         key = (t.name, tuple(sorted(structural.items())))
         found = self.generated.get(key)
         if found is None:
-            found = self.generated[key] = _generate(t, structural, self.fresh(t.name.replace(".", "_")))
+            base = t.name.removeprefix("faults.")
+            user_type = None
+            if base != t.name and base in self.declared:  # the counterpart of a user type
+                user_type = self.class_of(self.registry[base], {})[0]
+            found = self.generated[key] = _generate(t, structural, self.fresh(t.name.replace(".", "_")),
+                                                    mark=t.name not in self.declared, user_type=user_type)
         return found.name, found
 
 
@@ -489,19 +521,51 @@ class _Level:
         for conn in self.netlist.connections:
             refs = [self.port(r) for r in conn]
             equations += [f"  connect({refs[0]}, {other});" for other in refs[1:]]
+        decls += self.aliases()
         out = [f"model {name}" + (f" {_quote(doc)}" if doc else "")]
         out += [f"  parameter Real {q}{_unit(par.unit)} = {value};" for q, (par, value, _) in self.params.items()]
         out += decls
         if initial:
             out += ["initial equation", *initial]
         out += ["equation", *equations]
+        notes = []
         if experiment is not None:
             e = experiment
             exp = [f"StartTime={number(e.t_start)}", f"StopTime={number(e.t_end)}", f"Tolerance={number(e.rtol)}"]
             if e.interval is not None:
                 exp.append(f"Interval={number(e.interval)}")
-            out.append(f"  annotation(experiment({', '.join(exp)}));")
+            notes.append(f"experiment({', '.join(exp)})")
+        own = []  # sra's own settings, in its vendor annotation: the recorded signals, the solver's
+        if self.netlist.outputs:
+            own.append(f"outputs={{{', '.join(_quote(o) for o in self.netlist.outputs)}}}")
+        if experiment is not None:
+            default = Experiment()
+            for entry, key in generated.EXPERIMENT.items():
+                value = getattr(experiment, key)
+                if value is not None and value != getattr(default, key):
+                    own.append(f"{entry}={literal(value)}")
+        if own:
+            notes.append(f"{generated.VENDOR}({', '.join(own)})")
+        if notes:
+            out.append(f"  annotation({', '.join(notes)});")
         return [*out, f"end {name};"]
+
+    def aliases(self) -> list[str]:
+        """The netlist's aliases: an MSL name of an MSL instance's signal is that instance's own
+        (the reader gives it back), a plain name is the model's ``output Real y = comp.x``;
+        other aliases have no Modelica form."""
+        out = []
+        for alias, target in self.netlist.aliases.items():
+            comp, _, local = target.partition(".")
+            cls = self.cls.get(comp, (None, None))[1]
+            msl = f"{instance_name(comp)}.{cls.name(local) if isinstance(cls, MslExport) else local}"
+            if alias == msl:
+                continue
+            if not _IDENT.match(alias) or alias in self.values:
+                raise InputError(f"Modelica export: the alias {alias!r} of {target} is neither the MSL name of the "
+                                 f"signal nor a plain name (an output of the model)")
+            out.append(f"  output Real {alias} = {msl};")
+        return out
 
     def overrides(self, sub) -> dict[str, str]:
         """A subsystem instance's ``params`` as values (SI) of its class's parameters."""
@@ -554,7 +618,7 @@ def modelica_source(netlist: Netlist) -> str:
                 v.params[local] = value
                 v.given.add(local)
         values[name] = v
-    w = _Writer(netlist.model)
+    w = _Writer(netlist.model, declared={ut.name for ut in netlist.types})
     body = _Level(w, carried, values).lines(netlist.model, netlist.description, {}, resolved.experiment)
     if not w.generated and not w.subsystems:
         return "\n".join(body) + "\n"
