@@ -11,7 +11,10 @@ estimates ``rho*T`` (the *stiffness index*) at the start values and picks:
   the stability bound then allows steps the accuracy needs anyway;
 - BDF otherwise.
 
-A model of at most :data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
+A model of at least :data:`CVODE_MIN_STATES` states without nonlinear loops gets CVODE where
+scikit-sundae is installed (:mod:`sra_aug.sim.sundials`: BDF in C with a band or sparse LU, faster
+than every scipy method on the larger examples and the chains). Otherwise, a model of at most
+:data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
 itself at every step (Adams while non-stiff, BDF once stiffness is detected) with a dense
 Jacobian, cheap at that size; measured on the bundled examples and the 10-mass chain it is the
 fastest of scipy's methods on every one (benchmarks/bench_solvers.py). Above that size its dense
@@ -35,8 +38,9 @@ import numpy as np
 #: models up to this many states are integrated by LSODA, whose own switching picks the method
 SWITCHING_LIMIT = 64
 #: models of at least this many states without nonlinear loops get CVODE where scikit-sundae is
-#: installed (its BDF in C with a band or sparse LU, :mod:`sra_aug.sim.sundials`)
-CVODE_MIN_STATES = 4
+#: installed (its BDF in C with a band or sparse LU, :mod:`sra_aug.sim.sundials`): measured, LSODA
+#: is faster on the 1- and 2-state examples, CVODE from the 6-state oscillators up
+CVODE_MIN_STATES = 6
 #: rho*T up to which an explicit method is chosen (about 2*rho*T evaluations for stability alone)
 STIFFNESS_LIMIT = 2000.0
 #: models with at most this many states get the exact eigenvalues of their dense Jacobian
