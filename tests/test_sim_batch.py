@@ -293,3 +293,24 @@ def test_batched_runs_keep_inits_that_are_initial_equations(tmp_path):
         simulate_scenarios(load(p), [None, None], mode="batched")
     assert str(err.value).startswith(f"{p}:4:5: the initial values are over-specified")
     assert f"'hub' at {p}:6:5" in str(err.value)
+
+
+def test_the_batch_uses_the_compilers_analytic_jacobian():
+    """MSL Thermal Motor (affine rows plus generated derivatives of the others): the batch's Jacobian is
+    A(p) plus jac_rest, equal to finite differences of its right-hand side, per scenario."""
+    from sra_aug.netlist.resolve import resolve
+    from sra_aug.sim.batch import _Batch
+
+    cm = compile_model(resolve(load(Path(__file__).resolve().parent / "data" / "msl" / "Motor.yaml")))
+    st = cm.structure
+    assert st.analytic_jac and st.jac_rows.size
+    vecs = [cm.parameter_vector({"winding2core.G": g})[0] for g in (5.0, 10.0, 40.0)]
+    b = _Batch(st, np.stack(vecs, axis=1), cm.parameter_vector()[1], cm.settings())
+    idx = np.arange(3)
+    x = b.x + np.array([[3.0], [-2.0], [5.0]])[: b.n]
+    f0 = b.rhs(idx, b.t, x, b.m)
+    analytic = b.jacobian(idx, b.t, x, f0)
+    b.A = None
+    numeric = b.jacobian(idx, b.t, x, f0)
+    assert np.allclose(analytic, numeric, rtol=1e-5, atol=1e-6 * np.max(np.abs(numeric)))
+    assert not np.allclose(analytic[0], analytic[2])  # each scenario its own conductance

@@ -192,6 +192,7 @@ class _Batch:
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
         self.J = np.zeros((self.B, self.n, self.n))
+        self.A = self._affine_matrices()
         self.j_age = np.full(self.B, JAC_AGE)
         self.nfev = np.zeros(self.B)
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
@@ -229,16 +230,39 @@ class _Batch:
                           len(self.st.state_relations), (idx.size,))
 
     def jacobian(self, idx, t, x, f0) -> np.ndarray:
-        """(B, n, n) finite-difference Jacobian from one broadcast call on (n, n, B) states."""
+        """(B, n, n) Jacobian: the compiler's analytic one where it has one (A(p) of the affine rows
+        plus the generated derivatives of the others), else finite differences from one broadcast
+        call on (n, n, B) states."""
+        st = self.st
+        if self.A is not None:
+            J = self.A[idx].copy()
+            if st.jac_rows.size:
+                vals = self._rows(st.fns["jac_rest"](t, x, self.P[:, idx], self.tb, self.m[:, idx], self._g(idx)),
+                                  st.jac_rows.size, (idx.size,))
+                for k, (r, c) in enumerate(zip(st.jac_rows, st.jac_cols)):
+                    J[:, r, c] += vals[k]
+            return J
         n = self.n
         d = _SQRT_EPS * np.maximum(np.abs(x), 1.0)
         X = np.repeat(x[:, None, :], n, axis=1)
         X[np.arange(n), np.arange(n), :] += d
-        F = self._rows(self.st.fns["derivatives"](t, X, self.P[:, None, idx], self.tb, self.m[:, None, idx],
-                                                  self._g(idx, 1)), n, (n, idx.size))
+        F = self._rows(st.fns["derivatives"](t, X, self.P[:, None, idx], self.tb, self.m[:, None, idx],
+                                             self._g(idx, 1)), n, (n, idx.size))
         self.nfev[idx] += 1
         J = (F - f0[:, None, :]) / d[None, :, :]
         return np.moveaxis(J, 2, 0)
+
+    def _affine_matrices(self) -> np.ndarray | None:
+        """(B, n, n) A(p) of the affine split per scenario where the Jacobian is analytic, else None."""
+        st = self.st
+        if not st.analytic_jac:
+            return None
+        na = len(st.affine_rows)
+        data = self._rows(st.fns["affine"](self.P, self.tb)[:na], na, (self.B,))
+        A = np.zeros((self.B, self.n, self.n))
+        for k, (r, c) in enumerate(zip(st.affine_rows, st.affine_cols)):
+            A[:, r, c] += data[k]
+        return A
 
     # --- set-up of events ------------------------------------------------------------------------
 
