@@ -66,6 +66,8 @@ def run(scenarios: int = 100, repeat: int = 3, models: tuple[str, ...] = (), hor
         cases = [{name: base * (0.9 + 0.2 * k / max(scenarios - 1, 1))} for k in range(scenarios)]
         t_end = cm.model.experiment.t_start + horizon * (cm.model.experiment.t_end - cm.model.experiment.t_start)
         modes = ("loop", "auto") + (("batched",) if len(cm.state_names) <= 10 * BATCH_MAX_STATES else ())
+        for mode in modes:  # one-off costs (the scalar and CVODE bindings of the structure) before timing
+            simulate_batch(cm, cases[:1], mode=mode, t_end=t_end)
         t = {mode: _median_time(lambda mode=mode: simulate_batch(cm, cases, mode=mode, t_end=t_end), repeat)
              for mode in modes}
         row = {"benchmark": "batched_vs_loop", "model": label, "states": len(cm.state_names), "varied": name,

@@ -39,9 +39,11 @@ from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parame
 #: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
-#: ``auto``: scenarios run singly to time the loop, and the share of a group batched on trial
+#: ``auto``: scenarios run singly to time the loop; the share of the loop's time that trial batches
+#: may cost at most; how many times the loop's time for their scenarios a trial batch is given
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
+TRIAL_SLACK = 2.0
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
@@ -106,22 +108,36 @@ def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: 
 def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list) -> None:
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
-    PILOT_LOOP scenarios run singly give the loop's time per scenario; a trial batch of
-    PILOT_SHARE of the group is given that time per scenario. A trial batch that is not done by
-    then has its unfinished scenarios run singly (their batched work, at most PILOT_SHARE of the
-    loop's time, is the price), and the rest of the group runs as a loop; one that is done batches
-    the rest. Every result is a single run's or a batched one, equal within the solver tolerance,
-    whichever way the choice goes (it depends on the machine's speed, not on the results)."""
+    PILOT_LOOP scenarios run singly give the loop's time c per scenario. Two trial batches of b
+    and 2b scenarios (3b = PILOT_SHARE/TRIAL_SLACK of the group) are each given TRIAL_SLACK times
+    the loop's time for them; a trial not done by then has its unfinished scenarios run singly
+    (the batched work lost is the price) and the rest of the group runs as a loop. Otherwise their
+    times T1, T2 give the batch's cost per step and per scenario (a batch of B costs about
+    T1 + (T2 - T1)(B - b)/b), and the rest runs batched where that predicts less than c per scenario.
+    Every result is a single run's or a batched one, equal within the solver tolerance, whichever
+    way the choice goes (it depends on the machine's speed, never on the results)."""
     import time
 
     t0 = time.perf_counter()
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
-    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
-    t1 = time.perf_counter()
-    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + per_scenario * len(trial))
-    faster = time.perf_counter() - t1 <= per_scenario * len(trial)
-    _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, faster)
+    b = max(1, int(PILOT_SHARE / TRIAL_SLACK * len(idx) / 3))
+    lo, times = PILOT_LOOP, []
+    for size in (b, 2 * b):
+        trial = idx[lo:lo + size]
+        lo += len(trial)
+        t1 = time.perf_counter()
+        allowed = TRIAL_SLACK * per_scenario * len(trial)
+        _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + allowed)
+        times.append(time.perf_counter() - t1)
+        if times[-1] > allowed:
+            break
+    rest = idx[lo:]
+    batched = False
+    if len(times) == 2 and times[1] <= TRIAL_SLACK * per_scenario * 2 * b:
+        per_step = max(2.0 * times[0] - times[1], 0.0)  # the part of a batch's time that B does not change
+        batched = per_step + max(times[1] - times[0], 0.0) / b * len(rest) <= per_scenario * len(rest)
+    _chunks(st, rest, vectors, tb, s, outputs, chunk, results, batched)
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
