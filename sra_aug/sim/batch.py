@@ -39,11 +39,10 @@ from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parame
 #: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
-#: ``auto``: scenarios run singly to time the loop; the share of the loop's time that trial batches
-#: may cost at most; how many times the loop's time for their scenarios a trial batch is given
+#: ``auto``: scenarios run singly to time the loop; the share of the group batched on trial, and
+#: of the loop's time that the trials may take
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
-TRIAL_SLACK = 2.0
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
@@ -109,32 +108,34 @@ def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: in
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
     PILOT_LOOP scenarios run singly give the loop's time c per scenario. Two trial batches of b
-    and 2b scenarios (3b = PILOT_SHARE/TRIAL_SLACK of the group) are each given TRIAL_SLACK times
-    the loop's time for them; a trial not done by then has its unfinished scenarios run singly
-    (the batched work lost is the price) and the rest of the group runs as a loop. Otherwise their
-    times T1, T2 give the batch's cost per step and per scenario (a batch of B costs about
-    T1 + (T2 - T1)(B - b)/b), and the rest runs batched where that predicts less than c per scenario.
-    Every result is a single run's or a batched one, equal within the solver tolerance, whichever
-    way the choice goes (it depends on the machine's speed, never on the results)."""
+    and 2b scenarios (together PILOT_SHARE of the group) may take PILOT_SHARE of the loop's time
+    for the whole group (a third and two thirds of it); a trial not done by then has its
+    unfinished scenarios run singly (the batched work lost is the price) and the rest of the group
+    runs as a loop. Otherwise their times T1, T2 give the batch's cost per step and per scenario
+    (a batch of B costs about T1 + (T2 - T1)(B - b)/b), and the rest runs batched where that
+    predicts less than c per scenario. Every result is a single run's or a batched one, equal
+    within the solver tolerance, whichever way the choice goes (it depends on the machine's speed,
+    never on the results)."""
     import time
 
     t0 = time.perf_counter()
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
-    b = max(1, int(PILOT_SHARE / TRIAL_SLACK * len(idx) / 3))
+    b = max(1, int(PILOT_SHARE * len(idx) / 3))
+    budget = PILOT_SHARE * per_scenario * len(idx)
     lo, times = PILOT_LOOP, []
     for size in (b, 2 * b):
         trial = idx[lo:lo + size]
         lo += len(trial)
         t1 = time.perf_counter()
-        allowed = TRIAL_SLACK * per_scenario * len(trial)
+        allowed = budget * size / (3 * b)
         _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + allowed)
         times.append(time.perf_counter() - t1)
         if times[-1] > allowed:
             break
     rest = idx[lo:]
     batched = False
-    if len(times) == 2 and times[1] <= TRIAL_SLACK * per_scenario * 2 * b:
+    if len(times) == 2 and times[1] <= budget * 2 / 3:
         per_step = max(2.0 * times[0] - times[1], 0.0)  # the part of a batch's time that B does not change
         batched = per_step + max(times[1] - times[0], 0.0) / b * len(rest) <= per_scenario * len(rest)
     _chunks(st, rest, vectors, tb, s, outputs, chunk, results, batched)
