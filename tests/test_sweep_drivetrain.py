@@ -48,11 +48,13 @@ def test_threshold_of_the_pad_friction_loss(model, tmp_path):
 
 def test_a_worker_compiles_the_structure_once(model, tmp_path, monkeypatch):
     from sra_aug.sim import compile as sim_compile
+    from sra_aug.sweep import evaluate
 
     builds = []
     real = sim_compile.build_structure
     monkeypatch.setattr(sim_compile, "build_structure", lambda *a: builds.append(1) or real(*a))
     sim_compile.clear_cache()
+    monkeypatch.setattr(evaluate, "_PREPARED", {})  # an earlier test prepared the same model in this process
     (fault,) = model.faults()
     plan = make_plan([parse_fault_option(f"{fault}=0.1:0.5:0.1")], "one-at-a-time")
     with LocalRunner(1) as runner:
