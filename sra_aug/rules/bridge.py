@@ -10,6 +10,7 @@ size and mostly meaningless. A fault is named ``<prefix><n>`` by the catalogue's
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 from sra_aug.rules.acting import consuming, fixed_nets, source_spans
 from sra_aug.errors import InputError
@@ -17,7 +18,7 @@ from sra_aug.rules.base import connected_port, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
-from sra_aug.rules.selection import Selection
+from sra_aug.rules.selection import Selection, Target
 
 
 @dataclass(frozen=True)
@@ -37,6 +38,23 @@ class BridgeCandidate:
 def _group_index(graph: ModelGraph) -> tuple[list[list[int]], dict[int, int]]:
     groups = graph.connections()
     return groups, {n: i for i, g in enumerate(groups) for n in g}
+
+
+@dataclass(frozen=True)
+class BridgeOptions:
+    """The bridge rule's own options: the node pairs to bridge (``None``: propose them) and how
+    many components apart a proposed pair's nodes may be."""
+
+    bridges: tuple[Target, ...] | None = None
+    hops: int = 1
+
+    def __post_init__(self) -> None:
+        if self.hops < 1:
+            raise InputError(f"bridge-hops must be at least 1, got {self.hops}")
+
+    @classmethod
+    def of(cls, selection: Selection) -> BridgeOptions:
+        return cls(selection.bridges, selection.bridge_hops)
 
 
 def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, int]]:
@@ -64,7 +82,7 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
         if not selection.covers_physical(domains[start]):
             continue
         frontier, seen = {start}, {start}
-        for _ in range(selection.bridge_hops):
+        for _ in range(BridgeOptions.of(selection).hops):
             if not frontier:
                 break  # the connected part is exhausted: more hops reach nothing new
             nxt = set()
@@ -84,7 +102,7 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
 
 def _check_pairs(graph: ModelGraph, selection: Selection) -> list[str]:
     """Explicit bridges join two different nodes of one domain."""
-    for t in selection.bridges or ():
+    for t in BridgeOptions.of(selection).bridges or ():
         a, b = (connected_port(graph, ref, t) for ref in t.value)
         if a == b:
             raise InputError(f"bridge between {t.value[0]} and {t.value[1]}: both are on one node", t.pos)
@@ -103,14 +121,19 @@ class NodePair:
 
     name = "bridge.node-pair"
     fault_class = "bridge"
+    Options: ClassVar[type] = BridgeOptions
     check_targets = staticmethod(_check_pairs)
     selection: Selection
 
+    @property
+    def options(self) -> BridgeOptions:
+        return BridgeOptions.of(self.selection)
+
     def _pairs(self, graph: ModelGraph) -> list[tuple[str, str, tuple[int, int]]]:
         groups, index = _group_index(graph)
-        if self.selection.bridges is not None:
+        if self.options.bridges is not None:
             out = []
-            for t in self.selection.bridges:
+            for t in self.options.bridges:
                 a, b = t.value
                 ga, gb = index[graph.resolve_net(a)], index[graph.resolve_net(b)]
                 out.append((a, b, (min(ga, gb), max(ga, gb))))

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import fnmatch
 from dataclasses import dataclass
+from typing import ClassVar
 
 from sra_aug.errors import InputError
 from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph
 from sra_aug.rules.kinds import PARAMETRIC, ComponentFault, component_faults, nominal_type
-from sra_aug.rules.selection import Selection, is_glob
+from sra_aug.rules.selection import Selection, Target, is_glob
 
 
 @dataclass(frozen=True)
@@ -27,12 +28,24 @@ class ComponentCandidate:
     fault: ComponentFault
 
 
+@dataclass(frozen=True)
+class ComponentOptions:
+    """The component rules' own option: the explicit candidates (``None``: the bulk choice)."""
+
+    components: tuple[Target, ...] | None = None
+
+    @classmethod
+    def of(cls, selection: Selection) -> ComponentOptions:
+        return cls(selection.components)
+
+
 def candidate_components(graph: ModelGraph, selection: Selection) -> list[str]:
     """Components chosen for component faults: the explicit list, or the bulk choice."""
-    if selection.components is None:
+    explicit = ComponentOptions.of(selection).components
+    if explicit is None:
         chosen = [c for c in graph.components() if selection.picks(graph, c)]
     else:
-        patterns = [str(t.value) for t in selection.components]
+        patterns = [str(t.value) for t in explicit]
         elements = graph.fault_elements()
         chosen = [
             c for c in graph.components()
@@ -65,7 +78,7 @@ def _check_components(graph: ModelGraph, selection: Selection) -> list[str]:
     """The explicit components must exist; a glob matching none is a warning."""
     warnings = []
     names = set(graph.components())
-    for t in selection.components or ():
+    for t in ComponentOptions.of(selection).components or ():
         name = str(t.value)
         if is_glob(name):
             if not any(fnmatch.fnmatchcase(c, name) for c in names):
@@ -82,6 +95,7 @@ class Parametric:
 
     name = "component.parametric"
     fault_class = "component"
+    Options: ClassVar[type] = ComponentOptions
     check_targets = staticmethod(_check_components)
     selection: Selection
 
@@ -99,6 +113,7 @@ class Behavioural:
 
     name = "component.behavioural"
     fault_class = "component"
+    Options: ClassVar[type] = ComponentOptions
     check_targets = staticmethod(_check_components)
     selection: Selection
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import ClassVar
 
 from sra_aug.rules.acting import fixed_nets, is_ground
 from sra_aug.errors import InputError
@@ -21,7 +22,7 @@ from sra_aug.rules.base import connected_port, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
-from sra_aug.rules.selection import Selection
+from sra_aug.rules.selection import Selection, Target
 
 
 @dataclass(frozen=True)
@@ -41,10 +42,32 @@ class NodeCandidate:
     kind: FaultKind
 
 
-def _check_physical_ports(targets) -> Callable[[ModelGraph, Selection], list[str]]:
-    """The check of explicit connector ports (``targets(selection)``): connected, not signal ports."""
+@dataclass(frozen=True)
+class TwoPinOptions:
+    """The two-pin rule's own option: the ports to fault (``None``: the bulk choice)."""
+
+    targets: tuple[Target, ...] | None = None
+
+    @classmethod
+    def of(cls, selection: Selection) -> TwoPinOptions:
+        return cls(selection.two_pin)
+
+
+@dataclass(frozen=True)
+class OnePinOptions:
+    """The one-pin rule's own option: the nodes to fault, each by a port on it (``None``: bulk)."""
+
+    targets: tuple[Target, ...] | None = None
+
+    @classmethod
+    def of(cls, selection: Selection) -> OnePinOptions:
+        return cls(selection.one_pin)
+
+
+def _check_physical_ports(options: type) -> Callable[[ModelGraph, Selection], list[str]]:
+    """The check of the explicit connector ports of ``options``: connected, not signal ports."""
     def check(graph: ModelGraph, selection: Selection) -> list[str]:
-        for t in targets(selection) or ():
+        for t in options.of(selection).targets or ():
             if graph.net_domain(connected_port(graph, str(t.value), t)) == "signal":
                 raise InputError(f"connectors: {t.value} is a signal port (signal faults go under signals:)", t.pos)
         return []
@@ -58,12 +81,17 @@ class TwoPin:
 
     name = "connector.two-pin"
     fault_class = "connector"
-    check_targets = staticmethod(_check_physical_ports(lambda selection: selection.two_pin))
+    Options: ClassVar[type] = TwoPinOptions
+    check_targets = staticmethod(_check_physical_ports(TwoPinOptions))
     selection: Selection
 
+    @property
+    def options(self) -> TwoPinOptions:
+        return TwoPinOptions.of(self.selection)
+
     def _ports(self, graph: ModelGraph) -> list[str]:
-        if self.selection.two_pin is not None:
-            return [str(t.value) for t in self.selection.two_pin]
+        if self.options.targets is not None:
+            return [str(t.value) for t in self.options.targets]
         out = []
         for comp in graph.components():
             # the grounding pin is no contact that could come loose: opened, the circuit floats
@@ -100,15 +128,20 @@ class OnePin:
 
     name = "connector.one-pin"
     fault_class = "connector"
-    check_targets = staticmethod(_check_physical_ports(lambda selection: selection.one_pin))
+    Options: ClassVar[type] = OnePinOptions
+    check_targets = staticmethod(_check_physical_ports(OnePinOptions))
     selection: Selection
+
+    @property
+    def options(self) -> OnePinOptions:
+        return OnePinOptions.of(self.selection)
 
     def _connections(self, graph: ModelGraph) -> list[tuple[str, list[int]]]:
         """(target port, nets of the connection) pairs."""
         groups = graph.connections()
-        if self.selection.one_pin is not None:
+        if self.options.targets is not None:
             by_net = {n: g for g in groups for n in g}
-            return [(str(t.value), by_net[graph.resolve_net(str(t.value))]) for t in self.selection.one_pin]
+            return [(str(t.value), by_net[graph.resolve_net(str(t.value))]) for t in self.options.targets]
         out = []
         for group in groups:
             nominal = graph.nominal_ports(group)

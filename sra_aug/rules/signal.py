@@ -9,13 +9,14 @@ output port.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 from sra_aug.errors import InputError
 from sra_aug.rules.base import connected_port, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
-from sra_aug.rules.selection import Selection
+from sra_aug.rules.selection import Selection, Target
 
 
 @dataclass(frozen=True)
@@ -33,9 +34,20 @@ def signal_output(graph: ModelGraph, net: int) -> str | None:
     return None
 
 
+@dataclass(frozen=True)
+class SignalOptions:
+    """The signal rule's own option: the signal nodes to fault (``None``: the bulk choice)."""
+
+    signals: tuple[Target, ...] | None = None
+
+    @classmethod
+    def of(cls, selection: Selection) -> SignalOptions:
+        return cls(selection.signals)
+
+
 def _check_signals(graph: ModelGraph, selection: Selection) -> list[str]:
     """Explicit signal targets are ports on signal nodes."""
-    for t in selection.signals or ():
+    for t in SignalOptions.of(selection).signals or ():
         domain = graph.net_domain(connected_port(graph, str(t.value), t))
         if domain != "signal":
             raise InputError(f"signals: {t.value} is not a signal port (it is {domain})", t.pos)
@@ -49,12 +61,17 @@ class AccuracyLoss:
 
     name = "signal.accuracy-loss"
     fault_class = "signal"
+    Options: ClassVar[type] = SignalOptions
     check_targets = staticmethod(_check_signals)
     selection: Selection
 
+    @property
+    def options(self) -> SignalOptions:
+        return SignalOptions.of(self.selection)
+
     def _outputs(self, graph: ModelGraph) -> list[str]:
-        if self.selection.signals is not None:
-            nets = [graph.resolve_net(str(t.value)) for t in self.selection.signals]
+        if self.options.signals is not None:
+            nets = [graph.resolve_net(str(t.value)) for t in self.options.signals]
         else:
             nets = [n for n in graph.nets() if graph.net_domain(n) == "signal"]
         out = []
@@ -63,7 +80,7 @@ class AccuracyLoss:
             if output is None or graph.is_fault_element(split_ref(output)[0]):
                 continue
             readers = [r for r in graph.nominal_ports([net]) if r != output]
-            if self.selection.signals is None and not (
+            if self.options.signals is None and not (
                 readers and any(self.selection.picks(graph, split_ref(r)[0]) for r in [output, *readers])
             ):
                 continue
