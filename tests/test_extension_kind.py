@@ -7,6 +7,8 @@ SHORT_FACTOR over the parallel resistance of R1 and R2, computed by hand."""
 
 from __future__ import annotations
 
+from typing import ClassVar  # at module level: dataclasses must see it to leave ClassVar fields out
+
 import numpy as np
 import pytest
 
@@ -61,26 +63,55 @@ def test_the_toy_kind_is_gone_afterwards():
     assert TOY not in registry()
 
 
-def test_a_toy_rule_owns_its_class_and_its_target_check():
-    """A rule is one registered class: it names its fault class and checks its own targets; the
-    pipeline runs it with the rules of that class and calls its check, then it is removed."""
+def test_a_toy_rule_owns_its_class_its_options_and_its_target_check(tmp_path):
+    """A rule is one registered class: it names its fault class, declares its own options
+    (read from a selection file at their own key, validated there, written back) and checks its
+    own targets; the pipeline runs it with the rules of that class and calls its check, then it
+    is removed."""
     from dataclasses import dataclass
 
+    from sra_aug.errors import InputError
     from sra_aug.netlist.io import loads
     from sra_aug.rules.base import RULES, class_rules, register_rule
     from sra_aug.rules.pipeline import augment
-    from sra_aug.rules.selection import Selection
+    from sra_aug.rules.selection import Selection, load_selection, selection_document
+
+    @dataclass(frozen=True)
+    class ToyOptions:
+        level: int = 1
+        KEYS: ClassVar[tuple[str, ...]] = ("toy-level",)
+
+        def __post_init__(self):
+            if self.level < 1:
+                raise InputError(f"toy-level must be at least 1, got {self.level}")
+
+        @classmethod
+        def read(cls, doc, reader):
+            if "toy-level" not in doc:
+                return cls()
+            try:
+                return cls(reader.integer(doc, "toy-level"))
+            except InputError as err:
+                raise InputError(err.message, err.pos or reader.pos(doc, "toy-level")) from None
+
+        def document(self):
+            return {} if self.level == 1 else {"toy-level": self.level}
+
+        def names(self):
+            return []
 
     @register_rule
     @dataclass(frozen=True)
     class ToyRule:
         name = "signal.toy"
         fault_class = "signal"
+        Options: ClassVar[type] = ToyOptions
         selection: Selection
 
         @staticmethod
         def check_targets(graph, selection):
-            return [f"toy check saw {len(graph.components())} components"]
+            level = selection.option(ToyOptions).level
+            return [f"toy check saw {len(graph.components())} components at level {level}"]
 
         def candidates(self, graph):
             return []
@@ -90,8 +121,19 @@ def test_a_toy_rule_owns_its_class_and_its_target_check():
 
     try:
         assert class_rules()["signal"] == ("signal.accuracy-loss", "signal.toy")
-        out = augment(loads(DIVIDER, "yaml", "<test>"), Selection(classes=("signal",)))
-        assert "toy check saw 5 components" in out.warnings
+        (tmp_path / "sel.yaml").write_text("classes: [signal]\ntoy-level: 3\n")
+        sel = load_selection(tmp_path / "sel.yaml")
+        assert sel.option(ToyOptions) == ToyOptions(3) and selection_document(sel)["toy-level"] == 3
+        out = augment(loads(DIVIDER, "yaml", "<test>"), sel)
+        assert "toy check saw 5 components at level 3" in out.warnings
+        default = augment(loads(DIVIDER, "yaml", "<test>"), Selection(classes=("signal",)))
+        assert "toy check saw 5 components at level 1" in default.warnings
+        (tmp_path / "bad.yaml").write_text("classes: [signal]\ntoy-level: 0\n")
+        with pytest.raises(InputError, match="toy-level must be at least 1") as err:
+            load_selection(tmp_path / "bad.yaml")
+        assert (err.value.pos.line, err.value.pos.col) == (2, 12)
     finally:
         del RULES["signal.toy"]
     assert class_rules()["signal"] == ("signal.accuracy-loss",)
+    with pytest.raises(InputError, match="unknown key 'toy-level'"):
+        load_selection(tmp_path / "sel.yaml")

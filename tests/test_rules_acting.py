@@ -11,6 +11,8 @@ import pytest
 from sra_aug.library import registry
 from sra_aug.netlist.io import loads
 from sra_aug.rules.acting import fixes_node, ideal_across_source, imposes_across, is_ground
+from sra_aug.rules.bridge import BridgeOptions
+from sra_aug.rules.connector import ConnectorOptions
 from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import Selection
 
@@ -84,7 +86,7 @@ def test_no_heat_loss_on_the_fixed_temperature_node():
 
 
 def test_no_bridge_across_the_ideal_source():
-    out = augment(loads(CIRCUIT, "yaml", "m.yaml"), Selection(classes=("bridge",), kinds=("short",), bridge_hops=2)).netlist
+    out = augment(loads(CIRCUIT, "yaml", "m.yaml"), Selection(classes=("bridge",), kinds=("short",), options=(BridgeOptions(hops=2),))).netlist
     # junctions: J1 (V1.p, R1.p), B (R1.n, R2.p), J0 (ground). J1-J0 spans V1: left out
     assert sorted(f.target for f in out.faults) == ["R1.n~R2.n", "V1.p~R1.n"]
 
@@ -116,7 +118,8 @@ def test_explicit_targets_that_cannot_act_are_placed_with_a_warning():
     from sra_aug.rules.selection import Target
 
     sel = Selection(classes=("connector", "bridge"), kinds=("short_to_ground", "loose_contact", "short"),
-                    one_pin=(Target("R2.n"),), two_pin=(Target("G.p"),), bridges=(Target(("V1.p", "V1.n")),))
+                    options=(ConnectorOptions(one_pin=(Target("R2.n"),), two_pin=(Target("G.p"),)),
+                             BridgeOptions(bridges=(Target(("V1.p", "V1.n")),))))
     result = augment(loads(CIRCUIT, "yaml", "m.yaml"), sel)
     assert len(result.added) == 3  # as asked
     text = " | ".join(result.warnings)

@@ -10,7 +10,7 @@ from rules_models import DATA, assert_matches, netlist
 from test_graph_model import resistor_networks
 
 from sra_aug.netlist.io import load
-from sra_aug.rules.bridge import proposed_pairs
+from sra_aug.rules.bridge import BridgeOptions, proposed_pairs
 from sra_aug.rules.graph import ModelGraph
 from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import Selection, parse_domains
@@ -74,11 +74,11 @@ def test_bridge_proposals_within_one_and_two_hops():
     g = fig2_graph()
     groups = g.connections()
     label = {i: g.net_ports(grp[0])[0] for i, grp in enumerate(groups)}
-    one = {(label[a], label[b]) for a, b in proposed_pairs(g, Selection(bridge_hops=1))}
+    one = {(label[a], label[b]) for a, b in proposed_pairs(g, Selection(options=(BridgeOptions(hops=1),)))}
     # by hand: R1 joins J1-B, L1 J1-C, R2 B-J2, C1 C-J2 (G has one port); V1 joins J1-J2 too, but
     # it is an ideal source (no consumer), and a bridge across its terminals only short-circuits it
     assert one == {("V1.p", "R1.n"), ("V1.p", "L1.n"), ("R1.n", "R2.n"), ("L1.n", "R2.n")}
-    two = {(label[a], label[b]) for a, b in proposed_pairs(g, Selection(bridge_hops=2))}
+    two = {(label[a], label[b]) for a, b in proposed_pairs(g, Selection(options=(BridgeOptions(hops=2),)))}
     assert two == one | {("R1.n", "L1.n")}
 
 

@@ -7,6 +7,8 @@ from rules_models import DATA, controlled_mass
 
 from sra_aug.errors import InputError
 from sra_aug.netlist.io import load
+from sra_aug.rules.bridge import BridgeOptions
+from sra_aug.rules.connector import ConnectorOptions
 from sra_aug.rules.graph import ModelGraph
 from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import Selection, load_selection
@@ -32,8 +34,9 @@ def test_selection_file_fields(tmp_path):
     sel = load_selection(p)
     assert sel.domains == ("electrical", "translational", "rotational")
     assert sel.classes == ("connector",) and sel.kinds == ("sticking",) and sel.include == ("m*",)
-    assert [t.value for t in sel.two_pin] == ["m.flange_b"] and sel.one_pin == ()
-    assert sel.bridge_hops == 2 and sel.bridges is None
+    conn = sel.option(ConnectorOptions)
+    assert [t.value for t in conn.two_pin] == ["m.flange_b"] and conn.one_pin == ()
+    assert sel.option(BridgeOptions) == BridgeOptions(bridges=None, hops=2)
 
 
 def test_selection_naming_a_missing_component_is_located(tmp_path):
@@ -107,6 +110,6 @@ def test_ports_of_the_wrong_class_are_located(tmp_path, text, message, line, col
 def test_many_bridge_hops_stop_where_the_model_ends():
     # a hop bound far beyond the model's size proposes exactly the pairs of a bound equal to its size
     g = load(FIG2)
-    wide = augment(g, Selection(classes=("bridge",), bridge_hops=10**9)).added
-    exact = augment(g, Selection(classes=("bridge",), bridge_hops=len(g.components))).added
+    wide = augment(g, Selection(classes=("bridge",), options=(BridgeOptions(hops=10**9),))).added
+    exact = augment(g, Selection(classes=("bridge",), options=(BridgeOptions(hops=len(g.components)),))).added
     assert [f.target for f in wide] == [f.target for f in exact] and wide

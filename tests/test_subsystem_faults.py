@@ -20,6 +20,8 @@ from sra_aug.netlist.expand import expand, rebase_files, split_name
 from sra_aug.netlist.io import load
 from sra_aug.netlist.resolve import resolve
 from sra_aug.report.diff import build_diff, render
+from sra_aug.rules.component import ComponentOptions
+from sra_aug.rules.connector import ConnectorOptions
 from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import Selection, Target
 from sra_aug.scenario import run
@@ -97,7 +99,8 @@ def test_faults_inside_have_their_hand_computed_effect():
 
 def test_explicit_candidates_name_inner_components_and_ports():
     sel = Selection(classes=("component", "connector"), kinds=("parametric", "loose_contact"),
-                    components=(Target("f2.low.R"), Target("f1.R1")), two_pin=(Target("f2.R1.n"),), one_pin=())
+                    options=(ComponentOptions((Target("f2.low.R"), Target("f1.R1"))),
+                             ConnectorOptions(two_pin=(Target("f2.R1.n"),), one_pin=())))
     out = augment(load(TOP), sel)
     assert {f.target for f in out.added} == {"f2.low.R", "f1.R1", "f2.R1.n"}
     assert not out.netlist.subsystems
@@ -110,7 +113,7 @@ def test_explicit_candidates_name_inner_components_and_ports():
 
 
 def test_an_unknown_inner_name_is_a_located_error():
-    sel = Selection(components=(Target("f1.R9", None),))
+    sel = Selection(options=(ComponentOptions((Target("f1.R9", None),)),))
     with pytest.raises(InputError, match="does not have"):
         augment(load(TOP), sel)
 

@@ -52,6 +52,9 @@ def augment(
     from sra_aug.netlist.resolve import resolve
     from sra_aug.rules.kinds import check_kinds
     from sra_aug.rules.pipeline import augment as run_augment
+    from dataclasses import replace
+
+    from sra_aug.rules.bridge import BridgeOptions
     from sra_aug.rules.pipeline import rule_names
     from sra_aug.rules.selection import Selection, load_selection, parse_domains, split_list
 
@@ -70,8 +73,9 @@ def augment(
         include=tuple(include) if include else None,
         exclude=tuple(exclude) if exclude else None,
         rules=split_list(rules),
-        bridge_hops=bridge_hops,
     )
+    if bridge_hops is not None:
+        selection = selection.with_rule_options(replace(selection.option(BridgeOptions), hops=bridge_hops))
     nominal = load(model, model_class)
     resolve(nominal)
 

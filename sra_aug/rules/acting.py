@@ -116,21 +116,21 @@ def source_spans(graph: ModelGraph, group_of: dict[int, int]) -> set[tuple[int, 
     return out
 
 
-def explicit_warnings(graph: ModelGraph, selection) -> list[str]:
+def explicit_warnings(graph: ModelGraph, one_pin, two_pin, bridges) -> list[str]:
     """Warnings for targets a selection names explicitly that cannot act (placed as asked)."""
     out = []
     groups = graph.connections()
     group_of = {n: i for i, g in enumerate(groups) for n in g}
-    for t in selection.one_pin or ():
+    for t in one_pin or ():
         net = graph.net_of(str(t.value))
         if net is not None and fixed_nets(graph, groups[group_of[net]]):
             out.append(f"one-pin: {t.value} is on a node a reference fixes; a fault there changes nothing")
-    for t in selection.two_pin or ():
+    for t in two_pin or ():
         comp = split_ref(str(t.value))[0]
         if graph.kind(comp) == COMPONENT and is_ground(graph.ctype(comp)):
             out.append(f"two-pin: {t.value} is the grounding pin; opened, the circuit floats")
     spans = source_spans(graph, group_of)
-    for t in selection.bridges or ():
+    for t in bridges or ():
         a, b = (group_of[graph.net_of(ref)] for ref in t.value)
         if (min(a, b), max(a, b)) in spans:
             out.append(f"bridge {t.value[0]}~{t.value[1]} spans an ideal source; it only short-circuits the source")

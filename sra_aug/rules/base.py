@@ -1,11 +1,15 @@
 """What every rule shares: the rule protocol and the rule registry.
 
-A rule is a small frozen dataclass whose fields are its options (a Selection), with
+A rule is a small frozen dataclass holding the Selection it runs under, with
 ``candidates(graph)`` (what it would change, in a deterministic order, leaving out what an
 earlier augmentation placed already) and ``rewrite(candidate, editor)`` (the edit, made through
 the editor only). It names its ``fault_class`` and checks the explicit targets of its own
 selection entries (``check_targets``: a located InputError for a target that does not exist,
-warnings for globs matching nothing). Rules register under a stable dotted name; the rules of a
+warnings for globs matching nothing). What only it reads it declares as its ``Options``: a frozen
+dataclass of those fields with their defaults and validation, which reads its own keys of a
+selection file (``KEYS``, ``read``), writes them back (``document``) and names the components its
+explicit targets reach (``names``); the selection holds one record per options class
+(``selection.option(Options)``). Rules register under a stable dotted name; the rules of a
 class run in the order they registered.
 """
 
@@ -19,12 +23,26 @@ from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
 
 if TYPE_CHECKING:
-    from sra_aug.rules.selection import Selection, Target
+    from sra_aug.rules.selection import Selection, SelectionReader, Target
+
+
+class RuleOptions(Protocol):
+    """The options only some rules read (several rules may share one class)."""
+
+    KEYS: ClassVar[tuple[str, ...]]  # the selection-file keys it reads
+
+    @classmethod
+    def read(cls, doc: Any, reader: SelectionReader) -> RuleOptions: ...  # located errors
+
+    def document(self) -> dict: ...  # its keys as a selection file writes them; {} at the defaults
+
+    def names(self) -> list[str]: ...  # the components its explicit targets name
 
 
 class Rule(Protocol):
     name: ClassVar[str]
     fault_class: ClassVar[str]
+    Options: ClassVar[type[RuleOptions]]
 
     @staticmethod
     def check_targets(graph: ModelGraph, selection: Selection) -> list[str]: ...
@@ -43,6 +61,8 @@ def register_rule(cls: type) -> type:
         raise ValueError(f"rule {cls.name} registered twice")
     if cls.fault_class not in FAULT_CLASSES:
         raise ValueError(f"rule {cls.name}: unknown fault class {cls.fault_class!r}")
+    if not all(hasattr(getattr(cls, "Options", None), a) for a in ("KEYS", "read", "document", "names")):
+        raise ValueError(f"rule {cls.name}: no Options class with KEYS, read, document and names")
     RULES[cls.name] = cls
     return cls
 
@@ -50,6 +70,16 @@ def register_rule(cls: type) -> type:
 def class_rules() -> dict[str, tuple[str, ...]]:
     """The rules of each fault class, in the order they run (their registration order)."""
     return {c: tuple(n for n, cls in RULES.items() if cls.fault_class == c) for c in FAULT_CLASSES}
+
+
+def option_classes() -> tuple[type, ...]:
+    """The rules' options classes, each once, in the order their rules run."""
+    return tuple(dict.fromkeys(RULES[n].Options for names in class_rules().values() for n in names))
+
+
+def port_components(targets: tuple[Target, ...] | None) -> list[str]:
+    """The components of the port references among explicit targets (``R1.p`` -> ``R1``)."""
+    return [split_ref(str(t.value))[0] for t in targets or () if "." in str(t.value)]
 
 
 def connected_port(graph: ModelGraph, ref: str, t: Target) -> int:

@@ -18,7 +18,7 @@ from sra_aug.rules.base import connected_port, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import COMPONENT, ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
-from sra_aug.rules.selection import Selection, Target
+from sra_aug.rules.selection import Selection, SelectionReader, Target
 
 
 @dataclass(frozen=True)
@@ -47,14 +47,29 @@ class BridgeOptions:
 
     bridges: tuple[Target, ...] | None = None
     hops: int = 1
+    KEYS: ClassVar[tuple[str, ...]] = ("bridges", "bridge-hops")
 
     def __post_init__(self) -> None:
         if self.hops < 1:
             raise InputError(f"bridge-hops must be at least 1, got {self.hops}")
 
     @classmethod
-    def of(cls, selection: Selection) -> BridgeOptions:
-        return cls(selection.bridges, selection.bridge_hops)
+    def read(cls, doc, reader: SelectionReader) -> BridgeOptions:
+        bridges = reader.pairs(doc, "bridges") if "bridges" in doc else None
+        hops = reader.integer(doc, "bridge-hops") if "bridge-hops" in doc else cls.hops
+        try:
+            return cls(bridges, hops)
+        except InputError as err:
+            raise InputError(err.message, reader.pos(doc)) from None
+
+    def document(self) -> dict:
+        doc: dict = {} if self.bridges is None else {"bridges": [list(t.value) for t in self.bridges]}
+        if self.hops != type(self).hops:
+            doc["bridge-hops"] = self.hops
+        return doc
+
+    def names(self) -> list[str]:
+        return [split_ref(r)[0] for t in self.bridges or () for r in t.value if "." in r]
 
 
 def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, int]]:
@@ -82,7 +97,7 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
         if not selection.covers_physical(domains[start]):
             continue
         frontier, seen = {start}, {start}
-        for _ in range(BridgeOptions.of(selection).hops):
+        for _ in range(selection.option(BridgeOptions).hops):
             if not frontier:
                 break  # the connected part is exhausted: more hops reach nothing new
             nxt = set()
@@ -102,7 +117,7 @@ def proposed_pairs(graph: ModelGraph, selection: Selection) -> list[tuple[int, i
 
 def _check_pairs(graph: ModelGraph, selection: Selection) -> list[str]:
     """Explicit bridges join two different nodes of one domain."""
-    for t in BridgeOptions.of(selection).bridges or ():
+    for t in selection.option(BridgeOptions).bridges or ():
         a, b = (connected_port(graph, ref, t) for ref in t.value)
         if a == b:
             raise InputError(f"bridge between {t.value[0]} and {t.value[1]}: both are on one node", t.pos)
@@ -127,7 +142,7 @@ class NodePair:
 
     @property
     def options(self) -> BridgeOptions:
-        return BridgeOptions.of(self.selection)
+        return self.selection.option(BridgeOptions)
 
     def _pairs(self, graph: ModelGraph) -> list[tuple[str, str, tuple[int, int]]]:
         groups, index = _group_index(graph)

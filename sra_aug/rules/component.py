@@ -18,7 +18,7 @@ from sra_aug.rules.base import register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph
 from sra_aug.rules.kinds import PARAMETRIC, ComponentFault, component_faults, nominal_type
-from sra_aug.rules.selection import Selection, Target, is_glob
+from sra_aug.rules.selection import Selection, SelectionReader, Target, is_glob
 
 
 @dataclass(frozen=True)
@@ -33,15 +33,22 @@ class ComponentOptions:
     """The component rules' own option: the explicit candidates (``None``: the bulk choice)."""
 
     components: tuple[Target, ...] | None = None
+    KEYS: ClassVar[tuple[str, ...]] = ("components",)
 
     @classmethod
-    def of(cls, selection: Selection) -> ComponentOptions:
-        return cls(selection.components)
+    def read(cls, doc, reader: SelectionReader) -> ComponentOptions:
+        return cls(reader.targets(doc, "components") if "components" in doc else None)
+
+    def document(self) -> dict:
+        return {} if self.components is None else {"components": [t.value for t in self.components]}
+
+    def names(self) -> list[str]:
+        return [str(t.value) for t in self.components or ()]
 
 
 def candidate_components(graph: ModelGraph, selection: Selection) -> list[str]:
     """Components chosen for component faults: the explicit list, or the bulk choice."""
-    explicit = ComponentOptions.of(selection).components
+    explicit = selection.option(ComponentOptions).components
     if explicit is None:
         chosen = [c for c in graph.components() if selection.picks(graph, c)]
     else:
@@ -78,7 +85,7 @@ def _check_components(graph: ModelGraph, selection: Selection) -> list[str]:
     """The explicit components must exist; a glob matching none is a warning."""
     warnings = []
     names = set(graph.components())
-    for t in ComponentOptions.of(selection).components or ():
+    for t in selection.option(ComponentOptions).components or ():
         name = str(t.value)
         if is_glob(name):
             if not any(fnmatch.fnmatchcase(c, name) for c in names):

@@ -18,11 +18,11 @@ from typing import ClassVar
 
 from sra_aug.rules.acting import fixed_nets, is_ground
 from sra_aug.errors import InputError
-from sra_aug.rules.base import connected_port, register_rule
+from sra_aug.rules.base import connected_port, port_components, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
-from sra_aug.rules.selection import Selection, Target
+from sra_aug.rules.selection import Selection, SelectionReader, Target
 
 
 @dataclass(frozen=True)
@@ -43,31 +43,42 @@ class NodeCandidate:
 
 
 @dataclass(frozen=True)
-class TwoPinOptions:
-    """The two-pin rule's own option: the ports to fault (``None``: the bulk choice)."""
+class ConnectorOptions:
+    """The connector rules' own options: the ports to fault with two-pin faults and the nodes
+    (each by a port on it) to fault with one-pin faults (``None``: the bulk choice). A selection
+    file names both lists or neither (``connectors: {two-pin: [...], one-pin: [...]}``)."""
 
-    targets: tuple[Target, ...] | None = None
-
-    @classmethod
-    def of(cls, selection: Selection) -> TwoPinOptions:
-        return cls(selection.two_pin)
-
-
-@dataclass(frozen=True)
-class OnePinOptions:
-    """The one-pin rule's own option: the nodes to fault, each by a port on it (``None``: bulk)."""
-
-    targets: tuple[Target, ...] | None = None
+    two_pin: tuple[Target, ...] | None = None
+    one_pin: tuple[Target, ...] | None = None
+    KEYS: ClassVar[tuple[str, ...]] = ("connectors",)
 
     @classmethod
-    def of(cls, selection: Selection) -> OnePinOptions:
-        return cls(selection.one_pin)
+    def read(cls, doc, reader: SelectionReader) -> ConnectorOptions:
+        if "connectors" not in doc:
+            return cls()
+        conn = doc["connectors"]
+        if not isinstance(conn, dict):
+            raise InputError("connectors: expected a mapping with two-pin and one-pin", reader.pos(doc, "connectors"))
+        for key in conn:
+            if key not in ("two-pin", "one-pin"):
+                raise InputError(f"connectors: unknown key {key!r} (known: two-pin, one-pin)", reader.key_pos(conn, key))
+        return cls(reader.targets(conn, "two-pin") if "two-pin" in conn else (),
+                   reader.targets(conn, "one-pin") if "one-pin" in conn else ())
+
+    def document(self) -> dict:
+        if self.two_pin is None and self.one_pin is None:
+            return {}
+        return {"connectors": {"two-pin": [t.value for t in self.two_pin or ()],
+                               "one-pin": [t.value for t in self.one_pin or ()]}}
+
+    def names(self) -> list[str]:
+        return port_components((*(self.two_pin or ()), *(self.one_pin or ())))
 
 
-def _check_physical_ports(options: type) -> Callable[[ModelGraph, Selection], list[str]]:
-    """The check of the explicit connector ports of ``options``: connected, not signal ports."""
+def _check_physical_ports(targets: Callable[[ConnectorOptions], tuple[Target, ...] | None]) -> Callable[[ModelGraph, Selection], list[str]]:
+    """The check of explicit connector ports (``targets(options)``): connected, not signal ports."""
     def check(graph: ModelGraph, selection: Selection) -> list[str]:
-        for t in options.of(selection).targets or ():
+        for t in targets(selection.option(ConnectorOptions)) or ():
             if graph.net_domain(connected_port(graph, str(t.value), t)) == "signal":
                 raise InputError(f"connectors: {t.value} is a signal port (signal faults go under signals:)", t.pos)
         return []
@@ -81,17 +92,16 @@ class TwoPin:
 
     name = "connector.two-pin"
     fault_class = "connector"
-    Options: ClassVar[type] = TwoPinOptions
-    check_targets = staticmethod(_check_physical_ports(TwoPinOptions))
+    Options: ClassVar[type] = ConnectorOptions
+    check_targets = staticmethod(_check_physical_ports(lambda options: options.two_pin))
     selection: Selection
 
-    @property
-    def options(self) -> TwoPinOptions:
-        return TwoPinOptions.of(self.selection)
+    def _targets(self) -> tuple[Target, ...] | None:
+        return self.selection.option(ConnectorOptions).two_pin
 
     def _ports(self, graph: ModelGraph) -> list[str]:
-        if self.options.targets is not None:
-            return [str(t.value) for t in self.options.targets]
+        if self._targets() is not None:
+            return [str(t.value) for t in self._targets()]
         out = []
         for comp in graph.components():
             # the grounding pin is no contact that could come loose: opened, the circuit floats
@@ -128,20 +138,19 @@ class OnePin:
 
     name = "connector.one-pin"
     fault_class = "connector"
-    Options: ClassVar[type] = OnePinOptions
-    check_targets = staticmethod(_check_physical_ports(OnePinOptions))
+    Options: ClassVar[type] = ConnectorOptions
+    check_targets = staticmethod(_check_physical_ports(lambda options: options.one_pin))
     selection: Selection
 
-    @property
-    def options(self) -> OnePinOptions:
-        return OnePinOptions.of(self.selection)
+    def _targets(self) -> tuple[Target, ...] | None:
+        return self.selection.option(ConnectorOptions).one_pin
 
     def _connections(self, graph: ModelGraph) -> list[tuple[str, list[int]]]:
         """(target port, nets of the connection) pairs."""
         groups = graph.connections()
-        if self.options.targets is not None:
+        if self._targets() is not None:
             by_net = {n: g for g in groups for n in g}
-            return [(str(t.value), by_net[graph.resolve_net(str(t.value))]) for t in self.options.targets]
+            return [(str(t.value), by_net[graph.resolve_net(str(t.value))]) for t in self._targets()]
         out = []
         for group in groups:
             nominal = graph.nominal_ports(group)

@@ -21,9 +21,11 @@ from sra_aug.netlist.expand import expand
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.rules import bridge, component, connector, signal  # noqa: F401  (register the rules)
 from sra_aug.rules.acting import explicit_warnings
-from sra_aug.rules.base import RULES, Rule, class_rules
+from sra_aug.rules.base import RULES, Rule, class_rules, option_classes
+from sra_aug.rules.bridge import BridgeOptions
+from sra_aug.rules.connector import ConnectorOptions
 from sra_aug.rules.editor import GraphEditor
-from sra_aug.rules.graph import ModelGraph, split_ref
+from sra_aug.rules.graph import ModelGraph
 from sra_aug.rules.kinds import check_kinds
 from sra_aug.rules.selection import Selection
 
@@ -73,11 +75,7 @@ def reached_subsystems(netlist: Netlist, selection: Selection) -> set[str]:
     """The subsystems a selection reaches into: those with an inner component (full name
     ``f1.R1``) that an include pattern or an explicit candidate names. Bulk selection without
     patterns stays in the including model, as excludes do."""
-    named = [str(t.value) for t in selection.components or ()]
-    named += [split_ref(r)[0] for t in (*(selection.two_pin or ()), *(selection.one_pin or ()), *(selection.signals or ()))
-              for r in [str(t.value)] if "." in r]
-    named += [split_ref(r)[0] for t in selection.bridges or () for r in t.value if "." in r]
-    patterns = [*selection.include, *named]
+    patterns = [*selection.include, *(n for cls in option_classes() for n in selection.option(cls).names())]
     if not netlist.subsystems or not patterns:
         return set()
     subs = {s.name for s in netlist.subsystems}
@@ -85,6 +83,11 @@ def reached_subsystems(netlist: Netlist, selection: Selection) -> set[str]:
     return {c.name.partition(".")[0] for c in full.components
             if c.name.partition(".")[0] in subs and any(fnmatch.fnmatchcase(c.name, p) or fnmatch.fnmatchcase(c.type, p)
                                                         for p in patterns)}
+
+
+def _explicit_warnings(graph: ModelGraph, selection: Selection) -> list[str]:
+    conn = selection.option(ConnectorOptions)
+    return explicit_warnings(graph, conn.one_pin, conn.two_pin, selection.option(BridgeOptions).bridges)
 
 
 def run_rules(graph: ModelGraph, rules: list[Rule], trace: Trace | None = None) -> tuple[ModelGraph, dict[str, int]]:
@@ -121,7 +124,7 @@ def augment(
     graph = ModelGraph.from_netlist(netlist, registry)
     names = rule_names(selection)
     check_kinds(selection.kinds)
-    warnings = selection.unmatched(graph) + check_targets(graph, selection) + explicit_warnings(graph, selection)
+    warnings = selection.unmatched(graph) + check_targets(graph, selection) + _explicit_warnings(graph, selection)
     rules = [RULES[n](selection=selection) for n in names]
     before = {f.name for f in graph.faults}
     out, rewritten = run_rules(graph, rules, trace)

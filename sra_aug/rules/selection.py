@@ -47,7 +47,12 @@ class Target:
 
 @dataclass(frozen=True)
 class Selection:
-    """What to augment. ``None`` for an explicit list means: choose in bulk."""
+    """What to augment: the part every rule reads, and each rule's own options.
+
+    ``options`` holds one options record per rule options class (see :mod:`sra_aug.rules.base`);
+    a class not in it has its defaults. Records equal to their defaults are dropped, so two
+    selections that mean the same compare equal.
+    """
 
     domains: tuple[str, ...] = tuple(DOMAINS)
     classes: tuple[str, ...] = FAULT_CLASSES
@@ -55,19 +60,23 @@ class Selection:
     include: tuple[str, ...] = ()
     exclude: tuple[str, ...] = ()
     rules: tuple[str, ...] = ()
-    components: tuple[Target, ...] | None = None
-    two_pin: tuple[Target, ...] | None = None
-    one_pin: tuple[Target, ...] | None = None
-    bridges: tuple[Target, ...] | None = None
-    signals: tuple[Target, ...] | None = None
-    bridge_hops: int = 1
+    options: tuple[object, ...] = ()
 
     def __post_init__(self) -> None:
         for c in self.classes:
             if c not in FAULT_CLASSES:
                 raise InputError(f"unknown fault class {c!r} (known: {', '.join(FAULT_CLASSES)})")
-        if self.bridge_hops < 1:
-            raise InputError(f"bridge-hops must be at least 1, got {self.bridge_hops}")
+        kept = {type(o): o for o in self.options if o != type(o)()}
+        object.__setattr__(self, "options", tuple(kept[c] for c in sorted(kept, key=lambda c: c.__qualname__)))
+
+    def option(self, cls: type):
+        """This selection's record of the options class ``cls`` (its defaults where none is given)."""
+        return next((o for o in self.options if type(o) is cls), None) or cls()
+
+    def with_rule_options(self, *records) -> Selection:
+        """This selection with the given options records replacing those of their classes."""
+        given = {type(r) for r in records}
+        return replace(self, options=tuple(o for o in self.options if type(o) not in given) + records)
 
     def with_options(self, **options) -> Selection:
         """This selection with the given options replaced (command-line flags win over a file)."""
@@ -152,19 +161,21 @@ def load_selection(path: str | Path) -> Selection:
         raise InputError(f"malformed YAML: {err.problem or err.context}", where) from None
     except YAMLError as err:  # errors without a mark, e.g. characters YAML does not allow
         raise InputError(f"malformed YAML: {err}", SourcePos(file=str(path), line=1, col=1)) from None
-    return _Reader(str(path)).selection(doc)
+    return SelectionReader(str(path)).selection(doc)
 
 
-class _Reader:
-    """Turns the loaded YAML document into a Selection, keeping positions."""
+class SelectionReader:
+    """Turns the loaded YAML document into a Selection, keeping positions.
 
-    _KEYS = ("sra-selection", "domains", "classes", "kinds", "include", "exclude", "rules",
-             "components", "connectors", "bridges", "signals", "bridge-hops")
+    The common keys it reads itself; each rule options class reads its own keys (``read``) with
+    the helpers here, so every error stays located."""
+
+    COMMON_KEYS = ("sra-selection", "domains", "classes", "kinds", "include", "exclude", "rules")
 
     def __init__(self, file: str) -> None:
         self.file = file
 
-    def _pos(self, node, key=None) -> SourcePos:
+    def pos(self, node, key=None) -> SourcePos:
         lc = getattr(node, "lc", None)
         if lc is None:
             return SourcePos(file=self.file, line=1, col=1)
@@ -177,97 +188,94 @@ class _Reader:
         return SourcePos(file=self.file, line=line + 1, col=col + 1)
 
     def selection(self, doc) -> Selection:
+        option_classes = _option_classes()
+        known = self.COMMON_KEYS + tuple(k for cls in option_classes for k in cls.KEYS)
         if not isinstance(doc, dict):
-            raise InputError("a selection file is a mapping (see `sra augment --help`)", self._pos(doc))
+            raise InputError("a selection file is a mapping (see `sra augment --help`)", self.pos(doc))
         for key in doc:
-            if key not in self._KEYS:
-                raise InputError(f"unknown key {key!r} (known: {', '.join(self._KEYS)})", self._key_pos(doc, key))
+            if key not in known:
+                raise InputError(f"unknown key {key!r} (known: {', '.join(known)})", self.key_pos(doc, key))
         version = doc.get("sra-selection", SELECTION_VERSION)
         if version != SELECTION_VERSION:
-            raise InputError(f"unknown selection format version {version!r}", self._pos(doc, "sra-selection"))
+            raise InputError(f"unknown selection format version {version!r}", self.pos(doc, "sra-selection"))
         opts: dict = {}
         if "domains" in doc:
-            opts["domains"] = parse_domains(self._strings(doc, "domains"), self._pos(doc, "domains"))
+            opts["domains"] = parse_domains(self.strings(doc, "domains"), self.pos(doc, "domains"))
         for key in ("classes", "kinds", "include", "exclude", "rules"):
             if key in doc:
-                opts[key] = tuple(self._strings(doc, key))
+                opts[key] = tuple(self.strings(doc, key))
         self._check_names(doc, "kinds", lambda name: check_kinds((name,)))
         self._check_names(doc, "rules", _check_rule)
-        if "components" in doc:
-            opts["components"] = self._targets(doc, "components")
-        if "signals" in doc:
-            opts["signals"] = self._targets(doc, "signals")
-        if "connectors" in doc:
-            conn = doc["connectors"]
-            if not isinstance(conn, dict):
-                raise InputError("connectors: expected a mapping with two-pin and one-pin", self._pos(doc, "connectors"))
-            for key in conn:
-                if key not in ("two-pin", "one-pin"):
-                    raise InputError(f"connectors: unknown key {key!r} (known: two-pin, one-pin)", self._key_pos(conn, key))
-            opts["two_pin"] = self._targets(conn, "two-pin") if "two-pin" in conn else ()
-            opts["one_pin"] = self._targets(conn, "one-pin") if "one-pin" in conn else ()
-        if "bridges" in doc:
-            opts["bridges"] = self._pairs(doc, "bridges")
-        if "bridge-hops" in doc:
-            hops = doc["bridge-hops"]
-            if not isinstance(hops, int) or isinstance(hops, bool):
-                raise InputError("bridge-hops: expected an integer", self._pos(doc, "bridge-hops"))
-            opts["bridge_hops"] = hops
+        opts["options"] = tuple(cls.read(doc, self) for cls in option_classes)
         try:
             return Selection(**opts)
         except InputError as err:
-            raise InputError(err.message, self._pos(doc)) from None
+            raise InputError(err.message, self.pos(doc)) from None
 
     def _check_names(self, doc, key, check: Callable[[str], None]) -> None:
         """Check each name of a list at its own position (a kind or rule the library lacks)."""
         if key not in doc:
             return
-        items = self._list(doc, key)
+        items = self.list(doc, key)
         for i, name in enumerate(items):
             try:
                 check(str(name))
             except InputError as err:
-                pos = self._pos(items, i) if isinstance(doc[key], list) else self._pos(doc, key)
+                pos = self.pos(items, i) if isinstance(doc[key], list) else self.pos(doc, key)
                 raise InputError(err.message, pos) from None
 
-    def _key_pos(self, node, key) -> SourcePos:
+    def key_pos(self, node, key) -> SourcePos:
         line, col = node.lc.key(key)
         return SourcePos(file=self.file, line=line + 1, col=col + 1)
 
-    def _list(self, node, key) -> list:
+    def list(self, node, key) -> list:
         value = node[key]
         if isinstance(value, str):
             return [value]
         if not isinstance(value, list):
-            raise InputError(f"{key}: expected a list", self._pos(node, key))
+            raise InputError(f"{key}: expected a list", self.pos(node, key))
         return value
 
-    def _strings(self, node, key) -> list[str]:
-        items = self._list(node, key)
+    def strings(self, node, key) -> list[str]:
+        items = self.list(node, key)
         for i, item in enumerate(items):
             if not isinstance(item, str):
-                raise InputError(f"{key}: expected a name, got {item!r}", self._pos(items, i))
+                raise InputError(f"{key}: expected a name, got {item!r}", self.pos(items, i))
         return [str(s) for s in items]
 
-    def _targets(self, node, key) -> tuple[Target, ...]:
-        items = self._list(node, key)
+    def targets(self, node, key) -> tuple[Target, ...]:
+        """An explicit list of names or port references, each at its own position."""
+        items = self.list(node, key)
         out = []
         for i, item in enumerate(items):
-            pos = self._pos(items, i) if isinstance(node[key], list) else self._pos(node, key)
+            pos = self.pos(items, i) if isinstance(node[key], list) else self.pos(node, key)
             if not isinstance(item, str):
                 raise InputError(f"{key}: expected a name or port reference, got {item!r}", pos)
             out.append(Target(str(item), pos))
         return tuple(out)
 
-    def _pairs(self, node, key) -> tuple[Target, ...]:
-        items = self._list(node, key)
+    def pairs(self, node, key) -> tuple[Target, ...]:
+        """An explicit list of port pairs ``[port, port]``, each at its own position."""
+        items = self.list(node, key)
         out = []
         for i, item in enumerate(items):
-            pos = self._pos(items, i)
+            pos = self.pos(items, i)
             if not (isinstance(item, list) and len(item) == 2 and all(isinstance(x, str) for x in item)):
                 raise InputError(f"{key}: each entry is a pair [port, port], got {item!r}", pos)
             out.append(Target((str(item[0]), str(item[1])), pos))
         return tuple(out)
+
+    def integer(self, node, key) -> int:
+        value = node[key]
+        if not isinstance(value, int) or isinstance(value, bool):
+            raise InputError(f"{key}: expected an integer", self.pos(node, key))
+        return value
+
+
+def _option_classes() -> tuple[type, ...]:
+    from sra_aug.rules.pipeline import option_classes  # the pipeline registers the rules and imports this module
+
+    return option_classes()
 
 
 def _check_rule(name: str) -> None:
@@ -289,16 +297,8 @@ def selection_document(selection: Selection) -> dict:
         value = getattr(selection, key)
         if value != getattr(default, key):
             doc[key] = list(value)
-    for key, attr in (("components", "components"), ("signals", "signals")):
-        if getattr(selection, attr) is not None:
-            doc[key] = [t.value for t in getattr(selection, attr)]
-    if selection.two_pin is not None or selection.one_pin is not None:
-        doc["connectors"] = {"two-pin": [t.value for t in selection.two_pin or ()],
-                             "one-pin": [t.value for t in selection.one_pin or ()]}
-    if selection.bridges is not None:
-        doc["bridges"] = [list(t.value) for t in selection.bridges]
-    if selection.bridge_hops != default.bridge_hops:
-        doc["bridge-hops"] = selection.bridge_hops
+    for cls in _option_classes():
+        doc.update(selection.option(cls).document())
     return doc
 
 

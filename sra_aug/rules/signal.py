@@ -12,11 +12,11 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from sra_aug.errors import InputError
-from sra_aug.rules.base import connected_port, register_rule
+from sra_aug.rules.base import connected_port, port_components, register_rule
 from sra_aug.rules.editor import GraphEditor
 from sra_aug.rules.graph import ModelGraph, split_ref
 from sra_aug.rules.kinds import FaultKind, element_ports, fault_record, placeable
-from sra_aug.rules.selection import Selection, Target
+from sra_aug.rules.selection import Selection, SelectionReader, Target
 
 
 @dataclass(frozen=True)
@@ -39,15 +39,22 @@ class SignalOptions:
     """The signal rule's own option: the signal nodes to fault (``None``: the bulk choice)."""
 
     signals: tuple[Target, ...] | None = None
+    KEYS: ClassVar[tuple[str, ...]] = ("signals",)
 
     @classmethod
-    def of(cls, selection: Selection) -> SignalOptions:
-        return cls(selection.signals)
+    def read(cls, doc, reader: SelectionReader) -> SignalOptions:
+        return cls(reader.targets(doc, "signals") if "signals" in doc else None)
+
+    def document(self) -> dict:
+        return {} if self.signals is None else {"signals": [t.value for t in self.signals]}
+
+    def names(self) -> list[str]:
+        return port_components(self.signals)
 
 
 def _check_signals(graph: ModelGraph, selection: Selection) -> list[str]:
     """Explicit signal targets are ports on signal nodes."""
-    for t in SignalOptions.of(selection).signals or ():
+    for t in selection.option(SignalOptions).signals or ():
         domain = graph.net_domain(connected_port(graph, str(t.value), t))
         if domain != "signal":
             raise InputError(f"signals: {t.value} is not a signal port (it is {domain})", t.pos)
@@ -67,7 +74,7 @@ class AccuracyLoss:
 
     @property
     def options(self) -> SignalOptions:
-        return SignalOptions.of(self.selection)
+        return self.selection.option(SignalOptions)
 
     def _outputs(self, graph: ModelGraph) -> list[str]:
         if self.options.signals is not None:

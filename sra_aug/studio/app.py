@@ -317,13 +317,14 @@ def create_app(workdir: Path, token: str, model: str | None = None) -> FastAPI:
     @app.post("/candidates/load", response_class=HTMLResponse)
     def candidates_load(request: Request, file: str = Form(...)):
         def work():
+            from sra_aug.rules.bridge import BridgeOptions
             from sra_aug.rules.selection import load_selection
 
             _need_model()
             path = existing(state.workdir, file)
             selection = load_selection(path)
             state.include, state.exclude = ", ".join(selection.include), ", ".join(selection.exclude)
-            state.hops = selection.bridge_hops
+            state.hops = selection.option(BridgeOptions).hops
             state.candidates = cand.list_candidates(state.nominal, selection.include, selection.exclude, state.hops)
             state.ticked, other = cand.ticked_by(state.nominal, selection, state.candidates)
             far = [f.target.replace("~", " ") for f in other if f.fault_class == "bridge"]

@@ -17,11 +17,15 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from sra_aug.netlist.model import Netlist
+from sra_aug.rules.bridge import BridgeOptions
+from sra_aug.rules.component import ComponentOptions
+from sra_aug.rules.connector import ConnectorOptions
 from sra_aug.rules.pipeline import CLASS_RULES, augment, rule_names
 from sra_aug.rules.selection import Selection, Target
+from sra_aug.rules.signal import SignalOptions
 
 RULE_ORDER = tuple(r for rules in CLASS_RULES.values() for r in rules)
-#: Which explicit target list of a Selection a rule's candidates go to (by rule prefix).
+#: Which explicit target list of the rules' options a rule's candidates go to (by rule prefix).
 _LIST_OF = {"component.": "components", "connector.two-pin": "two_pin", "connector.one-pin": "one_pin",
             "bridge.": "bridges", "signal.": "signals"}
 
@@ -72,7 +76,7 @@ def placed(netlist: Netlist, selection: Selection) -> list[tuple[tuple, object]]
 
 def list_candidates(netlist: Netlist, include=(), exclude=(), hops: int = 1) -> list[Candidate]:
     """Every fault the rules would place on ``netlist`` with these globs, in rule order."""
-    base = Selection(include=tuple(include), exclude=tuple(exclude), bridge_hops=hops)
+    base = Selection(include=tuple(include), exclude=tuple(exclude), options=(BridgeOptions(hops=hops),))
     nodes = _node_keys(netlist)
     out: list[Candidate] = []
     for rule in RULE_ORDER:
@@ -124,7 +128,10 @@ def selection_for(candidates: list[Candidate], ticked: set[int], include=(), exc
     if bridges and "bridge" not in classes:
         classes += ("bridge",)
     return Selection(classes=classes, kinds=tuple(kinds), include=tuple(include), exclude=tuple(exclude),
-                     rules=tuple(rules), bridge_hops=hops, **lists)
+                     rules=tuple(rules), options=(
+                         ComponentOptions(lists.get("components")), SignalOptions(lists.get("signals")),
+                         ConnectorOptions(lists.get("two_pin"), lists.get("one_pin")),
+                         BridgeOptions(lists.get("bridges"), hops)))
 
 
 def ticked_by(netlist: Netlist, selection: Selection, candidates: list[Candidate]) -> tuple[set[int], list]:
