@@ -17,7 +17,9 @@ from command-line options or from a selection file, so that a study is reproduci
     bridge-hops: 1                    # proposed bridges: nodes at most this many components apart
 
 An explicit list replaces the bulk choice for its class; entries keep their source position, so
-a name that does not exist in the model is reported at ``file:line:col``.
+a name that does not exist in the model is reported at ``file:line:col``. The keys after
+``rules`` belong to the rules: each rule's options class (:mod:`sra_aug.rules.base`) reads,
+validates and writes its own, and the Selection holds one record per class.
 """
 
 from __future__ import annotations
