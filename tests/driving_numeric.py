@@ -15,12 +15,14 @@ from scipy.integrate import solve_ivp
 from sra_aug.library.driving import driver, tyre, vehicle
 
 W = vehicle.WHEELS
-STATES = ("x", "y", "yaw", "vx", "vy", "yaw_rate", "s", "ax_load", "ay_load", *(f"w_{w}" for w in W))
+STATES = (*vehicle.STATES, *(f"w_{w}" for w in W))
+#: The vehicle type's default structural choices.
+CONFIG = SimpleNamespace(susp_front="independent", susp_rear="independent", engine="transverse", steering="ratio")
 
 
-def vehicle_params(**overrides) -> SimpleNamespace:
-    """Compact-car parameters with the vehicle type's defaults for the rest."""
-    values = {p.name: p.default for p in vehicle.CompactCar.parameters if not p.structural}
+def vehicle_params(ctype=vehicle.CompactCar, **overrides) -> SimpleNamespace:
+    """A vehicle type's default parameters (the compact car's unless given), with overrides."""
+    values = {p.name: p.default for p in ctype.parameters if not p.structural and p.kind != "table"}
     values.update(overrides)
     return SimpleNamespace(**values)
 
@@ -31,8 +33,9 @@ def driver_params(**overrides) -> SimpleNamespace:
     return SimpleNamespace(**values)
 
 
-def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_eval=None, start=None):
-    """Integrate the vehicle alone: ``hub_torque(t, q, out_prev)`` -> {wheel: tau}, ``steer(t, q)``.
+def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_eval=None, start=None, cfg=CONFIG):
+    """Integrate the vehicle alone: ``hub_torque(t, q, ze)`` -> {wheel: tau}, ``steer(t, q, ze)``
+    (the steering-wheel angle, turned by the ratio ``i_steer``).
 
     ``extra`` = (n, rates(t, q, z_extra, out) -> list) adds controller states after the vehicle's;
     ``start`` overrides initial values of vehicle states by name.
@@ -45,13 +48,13 @@ def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_
         q = SimpleNamespace(**dict(zip(STATES, z)))
         q.w = {w: getattr(q, f"w_{w}") for w in W}
         ze = z[len(STATES):]
-        out = vehicle.two_track(p, r, q, steer(t, q, ze), hub_torque(t, q, ze))
-        base = [out.dx, out.dy, out.dyaw, out.dvx, out.dvy, out.dyaw_rate, out.ds, out.dax_load, out.day_load,
-                *(out.dw[w] for w in W)]
+        angles = vehicle.road_wheel_angles(p, cfg, steer(t, q, ze))
+        out = vehicle.two_track(p, cfg, q, angles, hub_torque(t, q, ze), 0.0, r)
+        base = [getattr(out, f"d{k}") for k in vehicle.STATES] + [out.dw[w] for w in W]
         return base + (list(extra[1](t, q, ze, out)) if extra else [])
 
     w0 = v0 / p.R_wheel
-    z0 = [0.0, 0.0, 0.0, v0, 0.0, 0.0, 0.0, 0.0, 0.0, w0, w0, w0, w0] + [0.0] * n_extra
+    z0 = [v0 if k == "vx" else 0.0 for k in vehicle.STATES] + [w0] * 4 + [0.0] * n_extra
     for name, value in (start or {}).items():
         z0[STATES.index(name)] = value
     sol = solve_ivp(rates, (0.0, t_end), z0, method="LSODA", rtol=1e-7, atol=1e-9, t_eval=t_eval, max_step=0.05)

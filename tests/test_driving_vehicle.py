@@ -1,4 +1,4 @@
-"""Two-track vehicle laws against the linear single-track model and braking closed forms.
+"""Two-track vehicle laws against the linear single-track model, braking closed forms and statics.
 
 These tests integrate the library's laws numerically (tests/driving_numeric.py), independent of
 the equation compiler; tests/test_driving_compiled.py checks the compiled component against them.
@@ -10,24 +10,31 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from driving_numeric import simulate_vehicle, vehicle_params
-from sra_aug.library.driving import tyre, vehicle
+from driving_numeric import CONFIG, simulate_vehicle, vehicle_params
+from sra_aug.library.driving import suspension, tyre, vehicle
 
 G = vehicle.GRAVITY
+DRY = tyre.ROADS["dry"]
 
 
-def linear_single_track(p, v, delta):
-    """Steady-state yaw rate and lateral acceleration of the linear single-track model."""
+def axle_cornering_stiffness(p, wheels, load):
+    """dFy/dalpha at zero slip of an axle's two tyres at half its static load each (central difference)."""
+    h = 1e-6
+    total = 0.0
+    for w in wheels:
+        up = vehicle.tyre_forces(p, DRY, w, 0.0, h, 0.5 * load)[1]
+        down = vehicle.tyre_forces(p, DRY, w, 0.0, -h, 0.5 * load)[1]
+        total += (up - down) / (2 * h)
+    return total
+
+
+def linear_single_track(p, v):
+    """Steady-state yaw-rate gain r/delta of the linear single-track model with the same axle stiffnesses."""
     wheelbase = p.a + p.b
-    road = tyre.ROADS["dry"]
-
-    def axle(load):  # two tyres at half the axle's static load: the tyre's slope at zero slip
-        return 2.0 * tyre.slope_at_zero(road.B, road.C, tyre.peak_force(0.5 * load, road, p.mu, p.p_Dz, p.Fz_nom))
-
-    c_f, c_r = axle(p.m * G * p.b / wheelbase), axle(p.m * G * p.a / wheelbase)
+    c_f = axle_cornering_stiffness(p, ("fl", "fr"), p.m * G * p.b / wheelbase)
+    c_r = axle_cornering_stiffness(p, ("rl", "rr"), p.m * G * p.a / wheelbase)
     k_us = p.m / wheelbase * (p.b / c_f - p.a / c_r)
-    r = v * delta / (wheelbase + k_us * v * v)
-    return r, v * r, k_us
+    return v / (wheelbase + k_us * v * v), k_us
 
 
 def _hold_speed(v_target, gain=3000.0):
@@ -37,18 +44,19 @@ def _hold_speed(v_target, gain=3000.0):
     return hub
 
 
-@pytest.mark.parametrize("v, steer", [(15.0, 0.4), (25.0, 0.2)])
-def test_steady_state_cornering_matches_the_linear_single_track_model(v, steer):
+@pytest.mark.parametrize("kmh", [40.0, 80.0, 120.0])
+def test_steady_state_yaw_rate_gain_is_the_linear_single_track_gain(kmh):
+    v = kmh / 3.6
     p = vehicle_params(Cw=0.0, f_roll=0.0)
-    sol, ix = simulate_vehicle(p, _hold_speed(v), lambda t, q, ze: steer, v, 6.0)
-    z = sol.y[:, -1]
-    vx, vy, r = z[ix["vx"]], z[ix["vy"]], z[ix["yaw_rate"]]
-    assert abs(sol.y[ix["yaw_rate"], -50:] - r).max() < 1e-4 * abs(r)  # settled
-    speed = math.hypot(vx, vy)
-    r_lin, ay_lin, k_us = linear_single_track(p, speed, steer / p.i_steer)
+    gain, k_us = linear_single_track(p, v)
     assert k_us > 0  # the front-heavy compact car understeers
-    assert r == pytest.approx(r_lin, rel=0.05)
-    assert speed * r == pytest.approx(ay_lin, rel=0.05)
+    delta = 1.0 / (v * gain * v)  # a_y = v*r = v^2*gain*delta = 1 m/s2
+    sol, ix = simulate_vehicle(p, _hold_speed(v), lambda t, q, ze: delta * p.i_steer, v, 8.0)
+    r = sol.y[ix["yaw_rate"], -1]
+    assert abs(sol.y[ix["yaw_rate"], -50:] - r).max() < 1e-4 * abs(r)  # settled
+    speed = math.hypot(sol.y[ix["vx"], -1], sol.y[ix["vy"], -1])
+    assert speed * r < 2.0
+    assert r / delta == pytest.approx(linear_single_track(p, speed)[0], rel=0.02)
 
 
 def _constant_brake(torques):
@@ -74,6 +82,10 @@ def test_straight_stop_from_100_kmh_matches_v2_over_2a():
     decel = -np.gradient(vx, t)[mid]
     assert decel.mean() == pytest.approx(a, rel=0.03)
     assert np.abs(sol.y[ix["y"]]).max() < 0.1
+    # braking pitches the nose down: steady pitch = m*a*h / (pitch stiffness 2*(k_f*a^2 + k_r*b^2) - m*g*h)
+    k_pitch = 2 * (p.k_fl * p.a**2 + p.k_rl * p.b**2) - p.m * G * p.h_cg
+    steady = sol.y[ix["pitch"]][mid & (t > 1.5)]
+    assert steady.mean() == pytest.approx(p.m * a * p.h_cg / k_pitch, rel=0.03)
 
 
 def test_one_sided_brake_yaws_toward_the_braked_side():
@@ -83,40 +95,97 @@ def test_one_sided_brake_yaws_toward_the_braked_side():
     assert sol.y[ix["y"], -1] > 0.0
 
 
-def test_load_transfer_conserves_the_total_load_and_shifts_it_forward_when_braking():
-    p = vehicle_params()
-    static = vehicle.normal_loads(p, 0.0, 0.0)
-    assert sum(static.values()) == pytest.approx(p.m * G)
-    braking = vehicle.normal_loads(p, -5.0, 3.0)
-    assert sum(braking.values()) == pytest.approx(p.m * G)
-    front_gain = braking["fl"] + braking["fr"] - static["fl"] - static["fr"]
-    assert front_gain == pytest.approx(p.m * 5.0 * p.h_cg / (p.a + p.b))
-    assert braking["fr"] > braking["fl"]  # turning left loads the right wheels
+def _body(**states):
+    base = dict(z=0.0, vz=0.0, roll=0.0, roll_rate=0.0, pitch=0.0, pitch_rate=0.0)
+    base.update(states)
+    return SimpleNamespace(**base)
+
+
+def _loads(p, kinds=("independent", "independent"), **states):
+    g = suspension.mass_geometry(p)
+    axles = suspension.axle_geometry(p, g, {"f": kinds[0], "r": kinds[1]})
+    return suspension.suspension_forces(p, g, axles, _body(**states)), g, axles
 
 
 def test_static_axle_loads_from_the_cg_position():
     p = vehicle_params()
-    loads = vehicle.normal_loads(p, 0.0, 0.0)
+    s, _, _ = _loads(p)
     # by hand: m*g = 1093.3 * 9.80665 = 10721.61 N, front share b/L = 1.422/2.578, rear a/L = 1.156/2.578
-    assert loads["fl"] == pytest.approx(10721.61 * 1.422 / 2.578 / 2, rel=1e-6)
-    assert loads["rr"] == pytest.approx(10721.61 * 1.156 / 2.578 / 2, rel=1e-6)
+    assert s.fz["fl"] == pytest.approx(10721.61 * 1.422 / 2.578 / 2, rel=1e-6)
+    assert s.fz["rr"] == pytest.approx(10721.61 * 1.156 / 2.578 / 2, rel=1e-6)
+    assert s.heave == pytest.approx(p.m * G) and abs(s.roll) < 1e-9 and abs(s.pitch) < 1e-9
 
 
-def test_lateral_load_transfer_per_axle():
+def test_load_masses_add_mass_move_the_cg_and_add_inertia():
+    p = vehicle_params(m_load1=100.0, x_load1=-1.5, y_load1=0.4, h_load1=0.8, m_load2=50.0, x_load2=0.5)
+    g = suspension.mass_geometry(p)
+    assert g.m == pytest.approx(1243.3)
+    assert g.x_c == pytest.approx((100 * -1.5 + 50 * 0.5) / 1243.3)
+    assert g.y_c == pytest.approx(40.0 / 1243.3)
+    assert g.h == pytest.approx((1093.3 * 0.575 + 100 * 0.8 + 50 * 0.575) / 1243.3)
+    # parallel axes: Iz about the new CG = Iz + sum m_k*d_k^2 of every mass to it
+    iz = 1791.6 + 1093.3 * (g.x_c**2 + g.y_c**2) + 100 * ((-1.5 - g.x_c) ** 2 + (0.4 - g.y_c) ** 2) \
+        + 50 * ((0.5 - g.x_c) ** 2 + g.y_c**2)
+    assert g.Iz == pytest.approx(iz)
+    s, _, _ = _loads(p)  # static equilibrium with the loads: total weight, no moment about the new CG
+    assert sum(s.fz.values()) == pytest.approx(g.m * G)
+    assert abs(s.roll) < 1e-9 and abs(s.pitch) < 1e-9
+    assert s.fz["rl"] > s.fz["rr"]  # the load sits left of the centre line
+
+
+def test_roll_stiffness_of_springs_and_anti_roll_bars():
     p = vehicle_params()
-    static, turning = vehicle.normal_loads(p, 0.0, 0.0), vehicle.normal_loads(p, 0.0, 4.0)
-    # each axle carries its static share of m*ay (front b/L), lifted over the track: dFz = F_y,axle*h/track
-    front = 1093.3 * 4.0 * 1.422 / 2.578 * 0.575 / 1.387
-    assert turning["fr"] - static["fr"] == pytest.approx(front, rel=1e-6)
-    assert static["fl"] - turning["fl"] == pytest.approx(front, rel=1e-6)
+    roll = 0.01
+    s, _, axles = _loads(p, roll=roll)
+    expected = 0.5 * p.k_fl * p.track_f**2 + p.k_arb_f + 0.5 * p.k_rl * p.track_r**2 + p.k_arb_r
+    assert -s.roll / roll == pytest.approx(expected, rel=1e-9)
+    assert s.fz["fl"] < s.fz["fr"]  # left side up: the left wheels unload
+    front = s.fz["fr"] - s.fz["fl"]
+    assert front / 2 * p.track_f == pytest.approx((0.5 * p.k_fl * p.track_f**2 + p.k_arb_f) * roll, rel=1e-9)
+
+
+def test_rigid_axle_springs_at_the_spring_track_give_less_roll_stiffness():
+    p = vehicle_params(spring_track_r=1.0, k_arb_r=0.0)
+    roll = 0.01
+    indep, _, _ = _loads(p, roll=roll)
+    rigid, _, _ = _loads(p, ("independent", "rigid"), roll=roll)
+    front = 0.5 * p.k_fl * p.track_f**2 + p.k_arb_f
+    assert -rigid.roll / roll == pytest.approx(front + 0.5 * p.k_rl * 1.0**2, rel=1e-9)
+    # the beam carries the spring moment to the wheels: dFz = k*(s/2)*roll*s / t per side
+    d_rigid = 0.5 * (rigid.fz["rr"] - rigid.fz["rl"])
+    assert d_rigid == pytest.approx(p.k_rl * 0.5 * roll * 1.0 * 1.0 / p.track_r, rel=1e-9)
+    assert -indep.roll > -rigid.roll
+
+
+def test_steady_cornering_roll_angle_and_load_transfer():
+    p = vehicle_params(Cw=0.0, f_roll=0.0)
+    v, steer = 20.0, 0.3
+    sol, ix = simulate_vehicle(p, _hold_speed(v), lambda t, q, ze: steer, v, 6.0)
+    z = sol.y[:, -1]
+    ay = z[ix["vx"]] * z[ix["yaw_rate"]]
+    k_roll = 0.5 * p.k_fl * p.track_f**2 + p.k_arb_f + 0.5 * p.k_rl * p.track_r**2 + p.k_arb_r
+    assert z[ix["roll"]] == pytest.approx(p.m * ay * p.h_cg / (k_roll - p.m * G * p.h_cg), rel=0.02)
 
 
 def test_air_drag_decelerates_a_free_rolling_car():
     p = vehicle_params(f_roll=0.0)
     v = 100 / 3.6
-    q = SimpleNamespace(vx=v, vy=0.0, yaw=0.0, yaw_rate=0.0, ax_load=0.0, ay_load=0.0,
-                        w={w: v / p.R_wheel for w in vehicle.WHEELS})
-    out = vehicle.two_track(p, tyre.ROADS["dry"], q, 0.0, {w: 0.0 for w in vehicle.WHEELS})
+    q = SimpleNamespace(**{k: 0.0 for k in vehicle.STATES}, w={w: v / p.R_wheel for w in vehicle.WHEELS})
+    q.vx = v
+    out = vehicle.two_track(p, CONFIG, q, {"fl": 0.0, "fr": 0.0}, {w: 0.0 for w in vehicle.WHEELS}, 0.0, DRY)
     # by hand: rho/2*Cw*A*v^2 = 0.6 * 0.3 * 2.0 m2 * 771.605 = 277.778 N on 1093.3 kg
     assert out.ax == pytest.approx(-277.778 / 1093.3, rel=1e-5)
     assert all(abs(k) < 1e-12 for k in out.kappa.values())
+    assert out.dvz == pytest.approx(0.0, abs=1e-12)  # in static equilibrium
+
+
+def test_mount_torque_rolls_a_longitudinal_engine_car_and_pitches_a_transverse_one():
+    p = vehicle_params()
+    q = SimpleNamespace(**{k: 0.0 for k in vehicle.STATES}, w={w: 0.0 for w in vehicle.WHEELS})
+    zero = {w: 0.0 for w in vehicle.WHEELS}
+    angles = {"fl": 0.0, "fr": 0.0}
+    lon = vehicle.two_track(p, SimpleNamespace(**{**vars(CONFIG), "engine": "longitudinal"}), q, angles, zero, 200.0,
+                            DRY)
+    trans = vehicle.two_track(p, CONFIG, q, angles, zero, 200.0, DRY)
+    assert lon.droll_rate == pytest.approx(200.0 / p.Ix) and lon.dpitch_rate == pytest.approx(0.0, abs=1e-9)
+    assert trans.dpitch_rate == pytest.approx(200.0 / p.Iy) and trans.droll_rate == pytest.approx(0.0, abs=1e-9)

@@ -16,7 +16,12 @@ gradient ``K_us``:
 - the arms and hands: ``der(steer) = rate_max * tanh((steer_cmd - steer) / (rate_max*T_steer))``,
   a lag of ``T_steer`` for small corrections whose rate saturates smoothly at ``rate_max``.
 
-Speed: ``a_cmd = a_profile(s) + K_v*(v_profile(s) - v)``; ``gas = clip(a_cmd/a_gas, 0, 1)``,
+Pure pursuit: the path point at straight-line distance ``L_d`` from the aim point (rear axle,
+centre of gravity or front axle), ``L_d = L_min + T_preview*v`` or ``max(L_min, T_preview*v)``;
+the road-wheel angle ``G(v)*2*sin(angle to target)/L_d``, through the same arms-and-hands actuator
+(so ``rate_max`` is the steering-rate limit and ``T_steer`` the actuator lag).
+
+Speed (a P speed hold on the profile): ``a_cmd = a_profile(s) + K_v*(v_profile(s) - v)``; ``gas = clip(a_cmd/a_gas, 0, 1)``,
 ``brake = clip(-a_cmd/a_brake, 0, 1)``, with ``a_gas`` and ``a_brake`` the accelerations the driver
 expects at full pedal.
 """
@@ -40,7 +45,7 @@ def track_of(s):
     if kind == "table":
         name = s.table("path", 0.0).args[0]  # the table's full symbol name
         return maneuvers.TableTrack(lambda x: s.table("path", x), lambda x: ex.table_slope(name, x))
-    return maneuvers.lane_track(kind, s.width, s.offset, s.blend)
+    return maneuvers.lane_track(kind, s.width, s.offset, s.blend, s.param("ramp"))
 
 
 def path_errors(track, x, y, yaw):
@@ -80,17 +85,62 @@ def donges_command(s, track, q):
     return s.i_steer * delta_ff, delta_fb
 
 
-def pure_pursuit_command(s, track, q):
-    """Road-wheel angle that puts the car on the circle through the target point ahead."""
-    look = s.L_min + s.T_preview * q.v
+AIMS = ("rear_axle", "cg", "front_axle")
+LOOKAHEADS = ("sum", "max")
+#: Fixed-point steps that put the pure-pursuit target on the path (each shrinks the error by the
+#: square of the path's slope; three reach well below a millimetre on ISO tracks).
+_TARGET_STEPS = 3
+
+
+def aim_point(s, aim: str, x, y, yaw):
+    """The vehicle point the pure-pursuit driver steers from: rear axle, centre of gravity or front axle."""
+    if aim not in AIMS:
+        raise ValueError(f"unknown aim {aim!r} (known: {', '.join(AIMS)})")
+    if aim == "cg":
+        return x, y
+    along = -s.l_rear if aim == "rear_axle" else s.wheelbase - s.l_rear
+    return x + along * ops.cos(yaw), y + along * ops.sin(yaw)
+
+
+def look_ahead(s, lookahead: str, v):
+    """Look-ahead distance: ``L_min + T_preview*v`` (sum) or ``max(L_min, T_preview*v)`` (max)."""
+    if lookahead == "sum":
+        return s.L_min + s.T_preview * v
+    if lookahead == "max":
+        return ops.maximum(s.L_min, s.T_preview * v)
+    raise ValueError(f"unknown look-ahead {lookahead!r} (known: {', '.join(LOOKAHEADS)})")
+
+
+def target_on_path(track, xa, ya, look):
+    """The path point ahead of (xa, ya) at straight-line distance ``look``.
+
+    On a circle, the point ``look`` of arc ahead of the projection. On a track y(x) it solves
+    ``(xt - xa)^2 + (y(xt) - ya)^2 = look^2`` for ``xt > xa`` by the fixed point
+    ``xt = xa + sqrt(look^2 - (y(xt) - ya)^2)`` from ``xt = xa + look`` (a contraction while the
+    path's slope is below 1; the square root is kept real when the aim point is more than ``look``
+    off the path, where the target is then the point straight ahead).
+    """
     if isinstance(track, maneuvers.CircleTrack):
-        xt, yt = track.point_ahead(q.x, q.y, look)
-    else:
-        xt = q.x + look
-        yt = track.y(xt)
-    dx, dy = xt - q.x, yt - q.y
+        return track.point_ahead(xa, ya, look)
+    look2 = look * look
+    xt = xa + look
+    for _ in range(_TARGET_STEPS):
+        dy = track.y(xt) - ya
+        xt = xa + ops.sqrt(ops.maximum(look2 - dy * dy, 0.01 * look2))
+    return xt, track.y(xt)
+
+
+def pure_pursuit_command(s, track, q, aim="cg", lookahead="sum"):
+    """Road-wheel angle that puts the aim point on the circle through the target point on the path.
+
+    The circle through the aim point, tangent to the heading, and the target has curvature
+    ``2*sin(angle to target)/distance``; the road-wheel angle is ``G(v)`` times it (for the rear
+    axle and ``K_us = 0``, the kinematic single track's ``wheelbase*curvature``).
+    """
+    xa, ya = aim_point(s, aim, q.x, q.y, q.yaw)
+    xt, yt = target_on_path(track, xa, ya, look_ahead(s, lookahead, q.v))
+    dx, dy = xt - xa, yt - ya
     dist2 = dx * dx + dy * dy
-    # sin of the angle between heading and line of sight, over the distance: 2*sin(a)/L = curvature
     cross = ops.cos(q.yaw) * dy - ops.sin(q.yaw) * dx
     return steering_gain(s, q.v) * 2.0 * cross / dist2
 
@@ -117,7 +167,8 @@ def _donges_equations(s) -> list:
 
 
 def _pursuit_equations(s) -> list:
-    return [_actuator(s, s.i_steer * pure_pursuit_command(s, track_of(s), _inputs(s)))]
+    command = pure_pursuit_command(s, track_of(s), _inputs(s), s.param("aim"), s.param("lookahead"))
+    return [_actuator(s, s.i_steer * command)]
 
 
 P = Parameter
@@ -128,6 +179,8 @@ _TRACK_PARAMS = (
       faultable=False),
     P("blend", "m", 8.0, "how far each lane change of the desired path reaches into the lanes", min=0.0,
       faultable=False),
+    P("ramp", "", "sine", "shape of each lane change of the desired path: sine (t - sin(2*pi*t)/(2*pi)) or "
+      "cosine (half-cosine, (1 - cos(pi*t))/2)", kind="choice", choices=maneuvers.RAMPS, faultable=False),
     P("radius", "m", 40.0, "ISO 4138 circle radius", min=0.0, min_inclusive=False, faultable=False),
     P("path", "", ((0.0, 0.0), (1000.0, 0.0)), "user track (track: table): rows (x [m], y [m]) joined by "
       "straight lines", kind="table", faultable=False),
@@ -184,8 +237,16 @@ Driver = register(define(
 
 PurePursuitDriver = register(define(
     "driving.PurePursuitDriver",
-    "Pure-pursuit driver: steers onto the circle through the path point L_min + T_preview*v ahead.",
+    "Pure-pursuit driver: steers its aim point (rear axle, centre of gravity or front axle) onto the circle "
+    "through the path point at the look-ahead distance.",
     extends=(PartialDriver,),
-    parameters=(P("L_min", "m", 3.0, "shortest look-ahead distance", min=0.0, min_inclusive=False),),
+    parameters=(
+        P("L_min", "m", 3.0, "shortest look-ahead distance", min=0.0, min_inclusive=False),
+        P("l_rear", "m", 1.422, "distance from the centre of gravity to the rear axle (aim: rear_axle, front_axle)",
+          min=0.0),
+        P("aim", "", "cg", "the point the driver steers from", kind="choice", choices=AIMS),
+        P("lookahead", "", "sum", "look-ahead: L_min + T_preview*v (sum) or max(L_min, T_preview*v) (max)",
+          kind="choice", choices=LOOKAHEADS),
+    ),
     equations=_pursuit_equations,
 ))

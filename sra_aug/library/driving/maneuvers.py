@@ -45,13 +45,31 @@ class Gate:
         return 0.5 * (self.left + self.right)
 
 
+RAMPS = ("sine", "cosine")
+
+
 @dataclass(frozen=True)
 class Transition:
-    """An S-curve of the desired path from ``y`` to ``y + dy`` over ``x_start .. x_start + length``."""
+    """An S-curve of the desired path from ``y`` to ``y + dy`` over ``x_start .. x_start + length``.
+
+    ``ramp``: ``sine`` is ``h(t) = t - sin(2*pi*t)/(2*pi)`` (zero slope and curvature at both ends);
+    ``cosine`` the half-cosine ``h(t) = (1 - cos(pi*t))/2`` (zero slope at the ends, but the
+    curvature jumps there: the ramp of the CommonRoad reference case).
+    """
 
     x_start: float
     length: float
     dy: object
+    ramp: str = "sine"
+
+    def shape(self, t):
+        """(h, dh/dt, d2h/dt2) at the phase ``t`` in [0, 1]."""
+        if self.ramp == "cosine":
+            inside = ops.clip(1e3 * t, 0.0, 1.0) * ops.clip(1e3 * (1.0 - t), 0.0, 1.0)
+            return (0.5 * (1.0 - ops.cos(math.pi * t)), 0.5 * math.pi * ops.sin(math.pi * t),
+                    0.5 * math.pi**2 * ops.cos(math.pi * t) * inside)
+        w = 2.0 * math.pi * t
+        return t - ops.sin(w) / (2.0 * math.pi), 1.0 - ops.cos(w), 2.0 * math.pi * ops.sin(w)
 
 
 @dataclass(frozen=True)
@@ -71,21 +89,21 @@ class LaneTrack:
         """Lateral position of the desired path [m]."""
         out = self.y_start
         for tr, t in self._phases(x):
-            out = out + tr.dy * (t - ops.sin(2.0 * math.pi * t) / (2.0 * math.pi))
+            out = out + tr.dy * tr.shape(t)[0]
         return out
 
     def slope(self, x):
         """dy/dx of the desired path."""
         out = 0.0 * x
         for tr, t in self._phases(x):
-            out = out + tr.dy / tr.length * (1.0 - ops.cos(2.0 * math.pi * t))
+            out = out + tr.dy / tr.length * tr.shape(t)[1]
         return out
 
     def second(self, x):
         """d2y/dx2 of the desired path [1/m]."""
         out = 0.0 * x
         for tr, t in self._phases(x):
-            out = out + tr.dy / tr.length**2 * 2.0 * math.pi * ops.sin(2.0 * math.pi * t)
+            out = out + tr.dy / tr.length**2 * tr.shape(t)[2]
         return out
 
     def heading(self, x):
@@ -98,7 +116,8 @@ class LaneTrack:
         return self.second(x) / (1.0 + s * s) ** 1.5
 
 
-def _lane_change(name: str, sections: tuple[float, ...], lanes: tuple[tuple[object, object], ...], blend) -> LaneTrack:
+def _lane_change(name: str, sections: tuple[float, ...], lanes: tuple[tuple[object, object], ...], blend,
+                 ramp: str = "sine") -> LaneTrack:
     """Lanes (right, left) at sections 0, 2, 4, ... with S-curves across the odd sections.
 
     Each S-curve starts ``blend`` metres before its section and ends ``blend`` metres after it:
@@ -116,19 +135,23 @@ def _lane_change(name: str, sections: tuple[float, ...], lanes: tuple[tuple[obje
     for k in range(len(gates) - 1):
         x0 = starts[2 * k + 1] - blend
         length = sections[2 * k + 1] + 2.0 * blend
-        transitions.append(Transition(x0, length, gates[k + 1].centre - gates[k].centre))
+        transitions.append(Transition(x0, length, gates[k + 1].centre - gates[k].centre, ramp))
     return LaneTrack(name, starts[-1], gates[0].centre, tuple(transitions), tuple(gates))
 
 
-def iso3888_1(width, offset=3.5, blend=8.0) -> LaneTrack:
-    """ISO 3888-1 severe double lane change for a vehicle of width ``width`` [m]."""
+def iso3888_1(width, offset=3.5, blend=8.0, ramp="sine") -> LaneTrack:
+    """ISO 3888-1 severe double lane change for a vehicle of width ``width`` [m].
+
+    With ``blend = 5`` and ``ramp = "cosine"`` the lane centres are joined by half-cosine ramps over
+    x = 10 ... 50 m and 65 ... 100 m (the CommonRoad reference case).
+    """
     w1, w3, w5 = 1.1 * width + 0.25, 1.2 * width + 0.25, 1.3 * width + 0.25
     r1 = -0.5 * w1  # lane 1 is centred on y = 0
     lanes = ((r1, r1 + w1), (r1 + offset, r1 + offset + w3), (r1, r1 + w5))
-    return _lane_change("iso3888-1", (15.0, 30.0, 25.0, 25.0, 30.0), lanes, blend)
+    return _lane_change("iso3888-1", (15.0, 30.0, 25.0, 25.0, 30.0), lanes, blend, ramp)
 
 
-def iso3888_2(width, blend=3.0) -> LaneTrack:
+def iso3888_2(width, blend=3.0, ramp="sine") -> LaneTrack:
     """ISO 3888-2 obstacle avoidance for a vehicle of width ``width`` [m].
 
     Sections 12 / 13.5 / 11 / 12.5 / 12 m (61 m in all); lane 1 is 1.1*w + 0.25 wide, lane 3
@@ -140,7 +163,7 @@ def iso3888_2(width, blend=3.0) -> LaneTrack:
     r1 = -0.5 * w1
     r3 = r1 + w1 + 1.0
     lanes = ((r1, r1 + w1), (r3, r3 + w3), (r1, r1 + w5))
-    return _lane_change("iso3888-2", (12.0, 13.5, 11.0, 12.5, 12.0), lanes, blend)
+    return _lane_change("iso3888-2", (12.0, 13.5, 11.0, 12.5, 12.0), lanes, blend, ramp)
 
 
 def straight(length=200.0) -> LaneTrack:
@@ -231,16 +254,18 @@ def table_track(rows) -> TableTrack:
 LANE_TRACKS = ("iso3888-1", "iso3888-2", "straight")
 
 
-def lane_track(kind: str, width=1.61, offset=3.5, blend=8.0) -> LaneTrack:
+def lane_track(kind: str, width=1.61, offset=3.5, blend=8.0, ramp="sine") -> LaneTrack:
     """The lane track named ``kind`` (one of :data:`LANE_TRACKS`) for a vehicle of ``width``.
 
     This is how components and plots pick a track by name: ``lane_track("iso3888-1", 1.61).gates``
     are the cone rows a trajectory plot draws.
     """
+    if ramp not in RAMPS:
+        raise ValueError(f"unknown ramp {ramp!r} (known: {', '.join(RAMPS)})")
     if kind == "iso3888-1":
-        return iso3888_1(width, offset, blend)
+        return iso3888_1(width, offset, blend, ramp)
     if kind == "iso3888-2":
-        return iso3888_2(width, blend)
+        return iso3888_2(width, blend, ramp)
     if kind == "straight":
         return straight()
     raise ValueError(f"unknown lane track {kind!r} (known: {', '.join(LANE_TRACKS)})")
