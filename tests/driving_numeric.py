@@ -12,12 +12,12 @@ from types import SimpleNamespace
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from sra_aug.library.driving import driver, tyre, vehicle
+from sra_aug.library.driving import driver, vehicle
 
 W = vehicle.WHEELS
 STATES = (*vehicle.STATES, *(f"w_{w}" for w in W))
 #: The vehicle type's default structural choices.
-CONFIG = SimpleNamespace(susp_front="independent", susp_rear="independent", engine="transverse", steering="ratio")
+CONFIG = vehicle.config({k: vehicle.CompactCar.parameter(k).default for k in vehicle.CHOICES})
 
 
 def vehicle_params(ctype=vehicle.CompactCar, **overrides) -> SimpleNamespace:
@@ -33,7 +33,7 @@ def driver_params(**overrides) -> SimpleNamespace:
     return SimpleNamespace(**values)
 
 
-def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_eval=None, start=None, cfg=CONFIG):
+def simulate_vehicle(p, hub_torque, steer, v0, t_end, extra=None, t_eval=None, start=None, cfg=CONFIG):
     """Integrate the vehicle alone: ``hub_torque(t, q, ze)`` -> {wheel: tau}, ``steer(t, q, ze)``
     (the steering-wheel angle, turned by the ratio ``i_steer``).
 
@@ -41,7 +41,6 @@ def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_
     ``start`` overrides initial values of vehicle states by name.
     Returns (solution, state-name -> row index).
     """
-    r = tyre.ROADS[road]
     n_extra = extra[0] if extra else 0
 
     def rates(t, z):
@@ -49,7 +48,7 @@ def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_
         q.w = {w: getattr(q, f"w_{w}") for w in W}
         ze = z[len(STATES):]
         angles = vehicle.road_wheel_angles(p, cfg, steer(t, q, ze))
-        out = vehicle.two_track(p, cfg, q, angles, hub_torque(t, q, ze), 0.0, r)
+        out = vehicle.two_track(p, cfg, q, angles, hub_torque(t, q, ze), 0.0)
         base = [getattr(out, f"d{k}") for k in vehicle.STATES] + [out.dw[w] for w in W]
         return base + (list(extra[1](t, q, ze, out)) if extra else [])
 
@@ -62,7 +61,7 @@ def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_
     return sol, {name: i for i, name in enumerate(STATES)}
 
 
-def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, road="dry", start=None, t_eval=None):
+def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, start=None, t_eval=None):
     """Vehicle + Donges driver on ``track``: gas drives the front hubs, brake torques all four.
 
     States after the vehicle's: the driver's lagged compensatory angle and the steering-wheel angle.
@@ -86,4 +85,4 @@ def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, road="
         cmd = ff + d.i_steer * ze[0]
         return [(fb - ze[0]) / d.T_react, d.rate_max * np.tanh((cmd - ze[1]) / (d.rate_max * d.T_steer))]
 
-    return simulate_vehicle(p, hub_torque, steer, v0, t_end, road, extra=(2, controller), t_eval=t_eval, start=start)
+    return simulate_vehicle(p, hub_torque, steer, v0, t_end, extra=(2, controller), t_eval=t_eval, start=start)

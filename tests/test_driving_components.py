@@ -29,31 +29,38 @@ def _defaults(ctype):
     return {p.name: p.default for p in ctype.parameters if not p.structural and p.kind != "table"}
 
 
-@pytest.mark.parametrize("type_name", ["driving.CompactCar", "driving.StationWagon", "driving.SUV"])
-def test_vehicle_equations_are_the_two_track_laws(type_name):
+@pytest.mark.parametrize("type_name, structural", [
+    ("driving.CompactCar", {"road": "wet"}),
+    ("driving.StationWagon", {"susp_rear": "rigid", "engine": "longitudinal"}),
+    ("driving.SUV", {"susp_front": "rigid", "steering": "wheels"}),
+])
+def test_vehicle_equations_are_the_two_track_laws(type_name, structural):
     ctype = registry()[type_name]
-    p = SimpleNamespace(**_defaults(ctype))
-    q = SimpleNamespace(x=3.0, y=-0.4, yaw=0.05, vx=21.0, vy=0.3, yaw_rate=0.12, s=3.1, ax_load=-1.5, ay_load=2.0,
+    p = SimpleNamespace(**{**_defaults(ctype), "m_load": 80.0, "x_load": -0.9, "y_load": 0.3, "tyre_fr.LMUY": 0.7})
+    cfg = SimpleNamespace(**{**{k: ctype.parameter(k).default for k in ("susp_front", "susp_rear", "engine",
+                                                                           "steering", "road")}, **structural})
+    q = SimpleNamespace(x=3.0, y=-0.4, yaw=0.05, vx=21.0, vy=0.3, yaw_rate=0.12, z=-0.01, vz=0.02, roll=0.03,
+                        roll_rate=-0.1, pitch=0.01, pitch_rate=0.05, s=3.1,
                         w={"fl": 62.0, "fr": 61.0, "rl": 60.5, "rr": 61.5})
     hub = {"fl": 120.0, "fr": 100.0, "rl": -300.0, "rr": -250.0}
-    out = vehicle.two_track(p, tyre.ROADS["wet"], q, 0.6, hub)
+    inputs = {"steer": 0.6, "angle_fl": 0.05, "angle_fr": 0.04}
+    angles = vehicle.road_wheel_angles(p, cfg, inputs["steer"], {"fl": 0.05, "fr": 0.04})
+    out = vehicle.two_track(p, cfg, q, angles, hub, 35.0, tyre.ROADS[cfg.road])
     values = {f"car.{k}": v for k, v in vars(p).items()}
-    values.update({f"car.{k}": getattr(q, k) for k in ("x", "y", "yaw", "vx", "vy", "yaw_rate", "s",
-                                                       "ax_load", "ay_load")})
+    values.update({f"car.{k}": getattr(q, k) for k in vehicle.STATES})
     values.update({f"car.w_{w}": q.w[w] for w in vehicle.WHEELS})
     values.update({f"car.hub_{w}.tau": hub[w] for w in vehicle.WHEELS})
     values.update({f"car.hub_{w}.phi": 1.0 for w in vehicle.WHEELS})
-    values["car.steer"] = 0.6
+    values.update({f"car.{k}": v for k, v in inputs.items()})
+    values.update({"car.mount.tau": 35.0, "car.mount.phi": q.roll if cfg.engine == "longitudinal" else q.pitch})
     values.update({"car.v": out.speed, "car.a_x": out.ax, "car.a_y": out.ay, "car.curvature": out.curvature,
                    "car.delta": out.delta})
-    values.update({f"car.kappa_{w}": out.kappa[w] for w in vehicle.WHEELS})
-    values.update({f"car.alpha_{w}": out.alpha[w] for w in vehicle.WHEELS})
-    rates = {"car.x": out.dx, "car.y": out.dy, "car.yaw": out.dyaw, "car.vx": out.dvx, "car.vy": out.dvy,
-             "car.yaw_rate": out.dyaw_rate, "car.s": out.ds, "car.ax_load": out.dax_load,
-             "car.ay_load": out.day_load}
+    for w in vehicle.WHEELS:
+        values.update({f"car.kappa_{w}": out.kappa[w], f"car.alpha_{w}": out.alpha[w], f"car.Fz_{w}": out.fz[w]})
+    rates = {f"car.{k}": getattr(out, f"d{k}") for k in vehicle.STATES}
     rates.update({f"car.w_{w}": out.dw[w] for w in vehicle.WHEELS})
     rates.update({f"car.hub_{w}.phi": q.w[w] for w in vehicle.WHEELS})
-    residuals = ctype.equations("car", structural={"road": "wet"})
+    residuals = ctype.equations("car", structural=structural)
     assert max(abs(r) for r in _evaluate(residuals, values, rates)) < 1e-9
 
 

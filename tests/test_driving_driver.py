@@ -82,3 +82,55 @@ def test_donges_driver_passes_the_iso3888_2_obstacle_avoidance_at_50_kmh():
     margin = checks.corners_margin(track, checks.body_corners(x, y, yaw, 2.0, 2.5, p.width))
     assert x[-1] > track.length
     assert margin[x < track.length].min() > 0.0
+
+
+def _pursuit(**overrides):
+    values = {p.name: p.default for p in driver.PurePursuitDriver.parameters if not p.structural and p.kind != "table"}
+    values.update(overrides)
+    return type("D", (), values)
+
+
+def test_pure_pursuit_target_lies_on_the_path_at_the_look_ahead_distance():
+    track = maneuvers.iso3888_1(1.61, blend=5.0, ramp="cosine")
+    for x in (12.0, 25.0, 40.0, 70.0, 90.0):
+        ya = float(track.y(x)) - 0.3
+        xt, yt = driver.target_on_path(track, x, ya, 8.0)
+        assert yt == pytest.approx(float(track.y(xt)), abs=1e-12)
+        assert math.hypot(xt - x, yt - ya) == pytest.approx(8.0, abs=1e-3)
+
+
+def test_pure_pursuit_from_the_rear_axle_on_a_circle_steers_the_kinematic_angle():
+    # rear axle on the circle, heading along its tangent: the chord to the target subtends the
+    # angle a with 2*sin(a)/L = 1/R, so the road-wheel angle is wheelbase/R (K_us = 0)
+    radius = 40.0
+    d = _pursuit(l_rear=1.4, wheelbase=2.6, K_us=0.0, L_min=3.0, T_preview=0.3)
+    view = type("Q", (), {"x": 1.4, "y": 0.0, "yaw": 0.0, "v": 20.0, "curvature": 0.0})
+    circle = maneuvers.iso4138(radius)
+    delta = driver.pure_pursuit_command(d, circle, view, aim="rear_axle", lookahead="max")
+    # the target is 6 m of arc ahead: the chord's angle is half the arc's, sin(3/40)*2/chord
+    chord = 2 * radius * math.sin(6.0 / (2 * radius))
+    assert delta == pytest.approx(2.6 * 2 * math.sin(6.0 / (2 * radius)) / chord, rel=1e-9)
+    assert delta == pytest.approx(2.6 / radius, rel=1e-9)
+
+
+def test_look_ahead_is_the_sum_or_the_larger_of_l_min_and_t_v():
+    d = _pursuit(L_min=3.0, T_preview=0.3)
+    assert driver.look_ahead(d, "sum", 20.0) == pytest.approx(9.0)
+    assert driver.look_ahead(d, "max", 20.0) == pytest.approx(6.0)
+    assert driver.look_ahead(d, "max", 5.0) == pytest.approx(3.0)
+    with pytest.raises(ValueError, match="known: sum, max"):
+        driver.look_ahead(d, "min", 5.0)
+    front = driver.aim_point(_pursuit(l_rear=1.4, wheelbase=2.6), "front_axle", 0.0, 0.0, math.pi / 2)
+    assert front == pytest.approx((0.0, 1.2))
+
+
+def test_half_cosine_ramps_of_the_reference_track():
+    track = maneuvers.iso3888_1(1.61, blend=5.0, ramp="cosine")
+    (first, second) = track.transitions
+    assert (first.x_start, first.x_start + first.length) == (10.0, 50.0)
+    assert (second.x_start, second.x_start + second.length) == (65.0, 100.0)
+    x = np.linspace(10.0, 50.0, 9)
+    y0, y1 = track.gates[0].centre, track.gates[1].centre
+    assert track.y(x) == pytest.approx(y0 + (y1 - y0) * 0.5 * (1 - np.cos(np.pi * (x - 10.0) / 40.0)), abs=1e-12)
+    assert track.slope(np.array([10.0, 50.0])) == pytest.approx([0.0, 0.0], abs=1e-12)
+    assert track.second(np.array([5.0, 55.0])) == pytest.approx([0.0, 0.0], abs=1e-12)  # straight outside

@@ -116,17 +116,18 @@ def test_static_axle_loads_from_the_cg_position():
     assert s.heave == pytest.approx(p.m * G) and abs(s.roll) < 1e-9 and abs(s.pitch) < 1e-9
 
 
-def test_load_masses_add_mass_move_the_cg_and_add_inertia():
-    p = vehicle_params(m_load1=100.0, x_load1=-1.5, y_load1=0.4, h_load1=0.8, m_load2=50.0, x_load2=0.5)
+def test_a_load_mass_adds_mass_moves_the_cg_and_adds_inertia():
+    p = vehicle_params(m_load=100.0, x_load=-1.5, y_load=0.4, h_load=0.8)
     g = suspension.mass_geometry(p)
-    assert g.m == pytest.approx(1243.3)
-    assert g.x_c == pytest.approx((100 * -1.5 + 50 * 0.5) / 1243.3)
-    assert g.y_c == pytest.approx(40.0 / 1243.3)
-    assert g.h == pytest.approx((1093.3 * 0.575 + 100 * 0.8 + 50 * 0.575) / 1243.3)
-    # parallel axes: Iz about the new CG = Iz + sum m_k*d_k^2 of every mass to it
-    iz = 1791.6 + 1093.3 * (g.x_c**2 + g.y_c**2) + 100 * ((-1.5 - g.x_c) ** 2 + (0.4 - g.y_c) ** 2) \
-        + 50 * ((0.5 - g.x_c) ** 2 + g.y_c**2)
+    assert g.m == pytest.approx(1193.3)
+    assert g.x_c == pytest.approx(-150.0 / 1193.3)
+    assert g.y_c == pytest.approx(40.0 / 1193.3)
+    assert g.h == pytest.approx((1093.3 * 0.575 + 100 * 0.8) / 1193.3)
+    # parallel axes: Iz about the new CG = Iz + sum m_k*d_k^2 of both masses to it
+    iz = 1791.6 + 1093.3 * (g.x_c**2 + g.y_c**2) + 100 * ((-1.5 - g.x_c) ** 2 + (0.4 - g.y_c) ** 2)
     assert g.Iz == pytest.approx(iz)
+    ix = 207.3 + 1093.3 * (g.y_c**2 + (0.575 - g.h) ** 2) + 100 * ((0.4 - g.y_c) ** 2 + (0.8 - g.h) ** 2)
+    assert g.Ix == pytest.approx(ix)
     s, _, _ = _loads(p)  # static equilibrium with the loads: total weight, no moment about the new CG
     assert sum(s.fz.values()) == pytest.approx(g.m * G)
     assert abs(s.roll) < 1e-9 and abs(s.pitch) < 1e-9

@@ -15,9 +15,11 @@ wheel loads are the spring forces. A *rigid* axle carries its springs at ``s = s
 on the beam: the loads are ``Fz = (F_l + F_r)/2 +- (s/2)*(F_l - F_r)/t`` (moment balance of the
 beam), so the same spring rates give less roll stiffness.
 
-Load masses (a payload, a roof box) at body positions (x, y forward/left of the empty car's centre
-of gravity, h above the ground) add their mass and, by the parallel-axis theorem, their inertia;
-they move the centre of gravity, which is the reference point of the vehicle's motion.
+A load mass (a payload, a roof box; several loads as their total at their common centre) at a body
+position (x, y forward/left of the empty car's centre of gravity, h above the ground) adds its
+mass and, by the parallel-axis theorem, its inertia; it moves the centre of gravity, which is the
+reference point of the vehicle's motion. (One load, not a list: every run-time parameter a state
+derivative depends on counts towards the compiler's limit for an analytic Jacobian.)
 """
 
 from __future__ import annotations
@@ -29,16 +31,13 @@ from sra_aug.library.driving import ops
 GRAVITY = 9.80665
 WHEELS = ("fl", "fr", "rl", "rr")
 AXLES = (("f", "fl", "fr"), ("r", "rl", "rr"))
-LOAD_SLOTS = (1, 2)
 #: Structural choice of each axle's suspension.
 SUSPENSIONS = ("independent", "rigid")
 
 
 def mass_geometry(p) -> SimpleNamespace:
     """Total mass, centre of gravity (x_c, y_c from the empty car's, height h) and inertias about it."""
-    masses = [(p.m, 0.0, 0.0, p.h_cg)] + [
-        tuple(getattr(p, f"{q}_load{k}") for q in "mxyh") for k in LOAD_SLOTS
-    ]
+    masses = [(p.m, 0.0, 0.0, p.h_cg), (p.m_load, p.x_load, p.y_load, p.h_load)]
     m = masses[0][0]
     for mk, *_ in masses[1:]:
         m = m + mk

@@ -38,7 +38,7 @@ from __future__ import annotations
 from types import SimpleNamespace
 
 from sra_aug import expr as ex
-from sra_aug.library.driving import ops, presets, suspension, tyre
+from sra_aug.library.driving import ops, presets, suspension, tir, tyre, tyre_faults
 from sra_aug.library.types import Parameter, Port, Variable, define, register
 
 GRAVITY = suspension.GRAVITY
@@ -62,24 +62,45 @@ def road_wheel_angles(p, cfg, steer, angles=None, table=None) -> dict[str, objec
     raise ValueError(f"unknown steering {cfg.steering!r} (known: {', '.join(STEERING)})")
 
 
-def tyre_forces(p, road, wheel, kappa, alpha, fz):
-    """(Fx, Fy, rolling radius) of one wheel's tyre."""
-    scale_x = p.mu * p.LMUX * getattr(p, f"tyre_{wheel}.LMUX")
-    scale_y = p.mu * p.LMUY * getattr(p, f"tyre_{wheel}.LMUY")
-    peak = tyre.peak_force(fz, road, 1.0, p.p_Dz, p.Fz_nom)
-    fx0 = tyre.magic_formula(kappa, road.B / scale_x, road.C, scale_x * peak, road.E)
-    fy0 = tyre.magic_formula(alpha, road.B / scale_y, road.C, scale_y * peak, road.E)
-    g_xa = 1.0 / ops.sqrt(1.0 + (tyre.B_XA * alpha) ** 2)
-    g_yk = 1.0 / ops.sqrt(1.0 + (tyre.B_YK * kappa) ** 2)
-    return fx0 * g_xa, fy0 * g_yk, p.R_wheel
+#: The MF 5.2 scaling factors each wheel's tyre exposes as run-time parameters (``tyre_fl.LMUY``);
+#: the others are the ``.tir`` file's own. Kept to the peak friction: every run-time parameter a
+#: state derivative depends on counts towards the compiler's limit for an analytic Jacobian.
+WHEEL_SCALING = ("LMUX", "LMUY")
 
 
-def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0, road=None) -> SimpleNamespace:
+def wheel_scaling(p, cfg, wheel) -> tir.Scaling:
+    """A wheel's MF 5.2 scaling: the file's own x the road set x the run-time factors x its faults.
+
+    ``mu`` and the vehicle's ``LMUX``/``LMUY`` multiply the peak friction of all four tyres; each
+    tyre's own factors (``tyre_<wheel>.LMUX`` ...) and its faults (``tyre_<wheel>.pressure_loss``,
+    ``tyre_<wheel>.tread_wear``, :mod:`.tyre_faults`) act on it alone.
+    """
+    own = {k: getattr(p, f"tyre_{wheel}.{k}") for k in WHEEL_SCALING}
+    own["LMUX"] = own["LMUX"] * p.mu * p.LMUX
+    own["LMUY"] = own["LMUY"] * p.mu * p.LMUY
+    return (cfg.tyre.scaling.times(tyre.ROAD_SCALING[cfg.road]).times(tir.Scaling(**own))
+            .times(tyre_faults.pressure_loss(getattr(p, f"tyre_{wheel}.pressure_loss")))
+            .times(tyre_faults.tread_wear(getattr(p, f"tyre_{wheel}.tread_wear"), cfg.road)))
+
+
+def tyre_forces(p, cfg, wheel, kappa, alpha, fz):
+    """(Fx, Fy) [N] of one wheel's MF 5.2 tyre; a tyre measured for the other side is mirrored."""
+    mirror = (wheel[1] == "r") == (cfg.tyre.side.upper() == "LEFT")
+    return tyre.forces(cfg.tyre, wheel_scaling(p, cfg, wheel), fz, kappa, alpha, mirror=mirror)
+
+
+def rolling_radius(p, cfg, wheel, fz):
+    """Rolling radius [m]: ``R_wheel`` less what the tyre's pressure loss and tread wear take off."""
+    return p.R_wheel + tyre_faults.rolling_radius_change(
+        cfg.tyre, fz, getattr(p, f"tyre_{wheel}.pressure_loss"), getattr(p, f"tyre_{wheel}.tread_wear"))
+
+
+def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0) -> SimpleNamespace:
     """The vehicle's laws: state rates and signal outputs.
 
-    ``p`` has the parameters as attributes, ``cfg`` the structural choices (``susp_front``,
-    ``susp_rear``, ``engine``), ``q`` the states (x, y, yaw, vx, vy, yaw_rate, z, vz, roll,
-    roll_rate, pitch, pitch_rate, w_<wheel>); ``wheel_angles`` maps fl, fr to road-wheel angles,
+    ``p`` has the parameters as attributes, ``cfg`` the structural choices (:func:`config`: the
+    suspensions, engine, road and the tyre model), ``q`` the states (x, y, yaw, vx, vy, yaw_rate,
+    z, vz, roll, roll_rate, pitch, pitch_rate, w_<wheel>); ``wheel_angles`` maps fl, fr to road-wheel angles,
     ``hub_tau`` each wheel to the torque at its hub and ``mount_tau`` is the powertrain mount's
     torque on the body. Works on numbers and on symbolic expressions.
     """
@@ -100,9 +121,9 @@ def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0, road=None) -> Sim
         v_ref = ops.sqrt(vxw * vxw + p.v_eps * p.v_eps)
         alpha = -ops.atan(vyw / v_ref)
         fz = susp.fz[wheel]
-        radius = p.R_wheel
+        radius = rolling_radius(p, cfg, wheel, fz)
         kappa = (q.w[wheel] * radius - vxw) / v_ref
-        fxw, fyw, radius = tyre_forces(p, road, wheel, kappa, alpha, fz)
+        fxw, fyw = tyre_forces(p, cfg, wheel, kappa, alpha, fz)
         out.dw[wheel] = (hub_tau[wheel] - radius * fxw) / p.J_wheel
         fxw = fxw - p.f_roll * fz * ops.tanh(vxw / p.v_eps)
         fxb = fxw * c - fyw * s
@@ -131,7 +152,10 @@ def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0, road=None) -> Sim
     out.ax, out.ay = ax, ay
     out.delta = 0.5 * (wheel_angles["fl"] + wheel_angles["fr"])
     out.speed = out.ds
-    out.curvature = ay / (speed2 + p.v_eps * p.v_eps)
+    # the curvature of the heading, yaw_rate/v: the same as a_y/v^2 when cornering steadily, and
+    # from states alone (a_y depends on every tyre parameter; a driver reading it would push its
+    # own derivatives past the compiler's limit for an analytic Jacobian)
+    out.curvature = q.yaw_rate * out.speed / (speed2 + p.v_eps * p.v_eps)
     out.geometry = g
     return out
 
@@ -162,25 +186,29 @@ _OUTPUT_PORTS = (
     ("v", "speed over ground [m/s]"),
     ("a_x", "longitudinal acceleration in the body frame [m/s2]"),
     ("a_y", "lateral acceleration in the body frame [m/s2]"),
-    ("curvature", "path curvature a_y / v^2 [1/m]"),
+    ("curvature", "curvature of the heading yaw_rate*v/(v^2 + v_eps^2) [1/m]"),
     ("delta", "mean road-wheel steering angle of the front wheels [rad]"),
 ) + tuple((f"kappa_{w}", f"longitudinal slip of wheel {w}") for w in WHEELS) + tuple(
     (f"alpha_{w}", f"slip angle of wheel {w} [rad]") for w in WHEELS
 ) + tuple((f"Fz_{w}", f"normal load of wheel {w} [N]") for w in WHEELS)
 
 
-def config(s) -> SimpleNamespace:
-    """The structural choices of a vehicle instance."""
-    return SimpleNamespace(**{k: s.param(k) for k in ("susp_front", "susp_rear", "engine", "steering", "road")})
+CHOICES = ("susp_front", "susp_rear", "engine", "steering", "road", "tyre")
+
+
+def config(choices: dict) -> SimpleNamespace:
+    """The structural choices of a vehicle, with its tyre file read (``tyre``: a bundled name)."""
+    cfg = SimpleNamespace(**choices)
+    cfg.tyre = tir.bundled(choices["tyre"])
+    return cfg
 
 
 def _equations(s) -> list:
-    cfg = config(s)
-    road = tyre.ROADS[cfg.road]
+    cfg = config({k: s.param(k) for k in CHOICES})
     q = SimpleNamespace(**{k: s[k] for k in STATES}, w={w: s[f"w_{w}"] for w in WHEELS})
     angles = road_wheel_angles(s, cfg, s.steer, {"fl": s.angle_fl, "fr": s.angle_fr},
                                lambda x: s.table("steer_table", x))
-    out = two_track(s, cfg, q, angles, {w: s[f"hub_{w}.tau"] for w in WHEELS}, s["mount.tau"], road)
+    out = two_track(s, cfg, q, angles, {w: s[f"hub_{w}.tau"] for w in WHEELS}, s["mount.tau"])
     eqs = [ex.der(s[k]) - getattr(out, f"d{k}") for k in STATES]
     eqs += [s.v - out.speed, s.a_x - out.ax, s.a_y - out.ay, s.curvature - out.curvature, s.delta - out.delta,
             s["mount.phi"] - (s.roll if cfg.engine == "longitudinal" else s.pitch)]
@@ -195,7 +223,7 @@ def _equations(s) -> list:
     return eqs
 
 
-def _parameters(v: dict[str, float]) -> tuple[Parameter, ...]:
+def _parameters(v: dict[str, float], tyre_name: str) -> tuple[Parameter, ...]:
     """The vehicle's parameters with the preset's values as defaults.
 
     Faultable: the mass and the load masses (payload), the tyre-road friction factor ``mu``, the
@@ -214,19 +242,22 @@ def _parameters(v: dict[str, float]) -> tuple[Parameter, ...]:
             P(f"c_{w}", "N.s/m", v[f"c_{w[0]}"], f"suspension damping rate at wheel {w} ({axle})", faultable=True,
               min=0.0),
         ]
-    loads = []
-    for k in suspension.LOAD_SLOTS:
-        loads += [
-            P(f"m_load{k}", "kg", 0.0, f"load mass {k}", faultable=True, min=0.0),
-            P(f"x_load{k}", "m", 0.0, f"load mass {k}: position ahead of the empty car's centre of gravity"),
-            P(f"y_load{k}", "m", 0.0, f"load mass {k}: position left of the empty car's centre of gravity"),
-            P(f"h_load{k}", "m", v["h_cg"], f"load mass {k}: height above the ground", min=0.0),
-        ]
+    loads = [
+        P("m_load", "kg", 0.0, "load mass (payload)", faultable=True, min=0.0),
+        P("x_load", "m", 0.0, "load mass: position ahead of the empty car's centre of gravity"),
+        P("y_load", "m", 0.0, "load mass: position left of the empty car's centre of gravity"),
+        P("h_load", "m", v["h_cg"], "load mass: height above the ground", min=0.0),
+    ]
     tyres = []
+    meaning = {"LMUX": "longitudinal peak friction", "LMUY": "lateral peak friction"}
     for w in WHEELS:
+        tyres += [P(f"tyre_{w}.{k}", "", 1.0, f"tyre {w}: MF scaling of the {meaning[k]}", min=0.0)
+                  for k in WHEEL_SCALING]
         tyres += [
-            P(f"tyre_{w}.LMUX", "", 1.0, f"tyre {w}: scaling of the longitudinal peak friction", min=0.0),
-            P(f"tyre_{w}.LMUY", "", 1.0, f"tyre {w}: scaling of the lateral peak friction", min=0.0),
+            P(f"tyre_{w}.pressure_loss", "", 0.0, f"tyre {w}: lost share of the inflation pressure (fault, <= 0.5)",
+              faultable=True, min=0.0, max=0.5),
+            P(f"tyre_{w}.tread_wear", "", 0.0, f"tyre {w}: worn share of the usable tread (fault; 1: at 1.6 mm)",
+              faultable=True, min=0.0, max=1.0),
         ]
     return (
         P("m", "kg", v["m"], "mass of the empty vehicle", faultable=True, **pos),
@@ -262,10 +293,10 @@ def _parameters(v: dict[str, float]) -> tuple[Parameter, ...]:
           min=0.0),
         P("LMUY", "", 1.0, "scaling of the lateral peak friction of all four tyres (times each tyre's own)", min=0.0),
         *tyres,
-        P("p_Dz", "", -0.1, "load sensitivity of the tyre friction (MF pDx2, pDy2)", max=0.0),
-        P("Fz_nom", "N", 4000.0, "nominal tyre load of the load sensitivity", **pos),
         P("v_eps", "m/s", 0.5, "low-speed regularisation speed of the slips", **pos),
-        P("road", "", "dry", "road surface: Magic Formula set", kind="choice", choices=tuple(tyre.ROADS)),
+        P("road", "", "dry", "road surface: a set of MF scaling factors on the tyre", kind="choice",
+          choices=tuple(tyre.ROAD_SCALING)),
+        P("tyre", "", tyre_name, "the tyre's property file (.tir, bundled)", kind="choice", choices=tir.bundled_names()),
         P("susp_front", "", "independent", "front suspension", kind="choice", choices=suspension.SUSPENSIONS),
         P("susp_rear", "", "independent", "rear suspension", kind="choice", choices=suspension.SUSPENSIONS),
         P("steering", "", "ratio", "steering: a ratio, a table, or the two front wheel angles as inputs",
@@ -289,7 +320,7 @@ TwoTrackVehicle = define(
         Port("mount", "rotational", "powertrain mount: its torque reacts on the body (roll or pitch by engine)"),
         *(_signal_out(n, d) for n, d in _STATE_PORTS + _OUTPUT_PORTS),
     ),
-    parameters=_parameters(presets.COMPACT_CAR.values),
+    parameters=_parameters(presets.COMPACT_CAR.values, presets.TYRES[presets.COMPACT_CAR.type_name]),
     variables=(
         *(Variable(f"w_{w}", "rad/s", f"spin speed of wheel {w}") for w in WHEELS),
         *(Variable(n, u, d) for n, u, d in _BODY_VARIABLES),
@@ -304,7 +335,7 @@ def _vehicle(preset: presets.Preset):
         preset.type_name,
         f"Two-track vehicle, {preset.label}. Source: {preset.source}.",
         extends=(TwoTrackVehicle,),
-        parameters=_parameters(preset.values),
+        parameters=_parameters(preset.values, presets.TYRES[preset.type_name]),
     ))
 
 
