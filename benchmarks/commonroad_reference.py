@@ -37,7 +37,7 @@ MODEL = Path(__file__).resolve().parent.parent / "examples" / "models" / "vehicl
 WIDTH, LENGTH = 1.61, 4.508
 RATE_MAX, T_LAG, K_V = 0.4, 0.05, 1.0
 L_MIN, T_LOOK = 3.0, 0.3
-SPEEDS_KMH = tuple(range(50, 105, 5))
+SPEEDS_KMH = tuple(range(30, 105, 5))
 
 
 def gates():
@@ -136,15 +136,25 @@ def _judge(t, x, y, yaw, ay, front, rear) -> dict:
             "ay_peak": float(np.abs(ay[inside]).max()), "dev_peak": float(np.abs(y - path_y(x))[inside].max())}
 
 
+def with_start_speed(net, v: float):
+    """The model with the car starting at speed ``v`` [m/s], its wheels rolling."""
+    comps = []
+    for c in net.components:
+        if c.name == "car":
+            c = c.model_copy(update={"init": {**c.init, "vx": v, **{f"w_{w}": v / 0.344 for w in ("fl", "fr", "rl", "rr")}}})
+        comps.append(c)
+    out = net.model_copy(update={"components": comps})
+    out._source = net.source
+    return out
+
+
 def sra_run(v_kmh: float, lmu: float = 1.0) -> dict:
     """sra's example model at ``v_kmh`` entry speed (overrides driver.v_entry, car.LMUX, car.LMUY)."""
     from sra_aug.netlist.io import load
     from sra_aug.scenario import run
 
-    net = load(str(MODEL))
-    r = run(net, {"driver.v_entry": v_kmh / 3.6, "car.LMUX": lmu, "car.LMUY": lmu, "car.vx.start": v_kmh / 3.6,
-                  **{f"car.w_{w}.start": v_kmh / 3.6 / 0.344 for w in ("fl", "fr", "rl", "rr")}},
-            t_end=130.0 / (v_kmh / 3.6) + 0.5)
+    net = with_start_speed(load(str(MODEL)), v_kmh / 3.6)
+    r = run(net, {"driver.v_entry": v_kmh / 3.6, "car.LMUX": lmu, "car.LMUY": lmu}, t_end=130.0 / (v_kmh / 3.6) + 0.5)
     car = {c.name: c for c in net.components}["car"]
     a, b = float(car.params.get("a", 1.156)), float(car.params.get("b", 1.4227))
     front, rear = body_extent(a, b)

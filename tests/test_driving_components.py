@@ -36,16 +36,16 @@ def _defaults(ctype):
 ])
 def test_vehicle_equations_are_the_two_track_laws(type_name, structural):
     ctype = registry()[type_name]
-    p = SimpleNamespace(**{**_defaults(ctype), "m_load": 80.0, "x_load": -0.9, "y_load": 0.3, "tyre_fr.LMUY": 0.7})
-    cfg = SimpleNamespace(**{**{k: ctype.parameter(k).default for k in ("susp_front", "susp_rear", "engine",
-                                                                           "steering", "road")}, **structural})
+    p = SimpleNamespace(**{**_defaults(ctype), "m_load": 80.0, "x_load": -0.9, "y_load": 0.3, "tyre_fr.LMUY": 0.7,
+                            "tyre_rl.pressure_loss": 0.3, "tyre_rr.tread_wear": 0.5})
+    cfg = vehicle.config({**{k: ctype.parameter(k).default for k in vehicle.CHOICES}, **structural})
     q = SimpleNamespace(x=3.0, y=-0.4, yaw=0.05, vx=21.0, vy=0.3, yaw_rate=0.12, z=-0.01, vz=0.02, roll=0.03,
                         roll_rate=-0.1, pitch=0.01, pitch_rate=0.05, s=3.1,
                         w={"fl": 62.0, "fr": 61.0, "rl": 60.5, "rr": 61.5})
     hub = {"fl": 120.0, "fr": 100.0, "rl": -300.0, "rr": -250.0}
     inputs = {"steer": 0.6, "angle_fl": 0.05, "angle_fr": 0.04}
     angles = vehicle.road_wheel_angles(p, cfg, inputs["steer"], {"fl": 0.05, "fr": 0.04})
-    out = vehicle.two_track(p, cfg, q, angles, hub, 35.0, tyre.ROADS[cfg.road])
+    out = vehicle.two_track(p, cfg, q, angles, hub, 35.0)
     values = {f"car.{k}": v for k, v in vars(p).items()}
     values.update({f"car.{k}": getattr(q, k) for k in vehicle.STATES})
     values.update({f"car.w_{w}": q.w[w] for w in vehicle.WHEELS})

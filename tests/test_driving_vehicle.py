@@ -11,10 +11,9 @@ import numpy as np
 import pytest
 
 from driving_numeric import CONFIG, simulate_vehicle, vehicle_params
-from sra_aug.library.driving import suspension, tyre, vehicle
+from sra_aug.library.driving import suspension, vehicle
 
 G = vehicle.GRAVITY
-DRY = tyre.ROADS["dry"]
 
 
 def axle_cornering_stiffness(p, wheels, load):
@@ -22,8 +21,8 @@ def axle_cornering_stiffness(p, wheels, load):
     h = 1e-6
     total = 0.0
     for w in wheels:
-        up = vehicle.tyre_forces(p, DRY, w, 0.0, h, 0.5 * load)[1]
-        down = vehicle.tyre_forces(p, DRY, w, 0.0, -h, 0.5 * load)[1]
+        up = vehicle.tyre_forces(p, CONFIG, w, 0.0, h, 0.5 * load)[1]
+        down = vehicle.tyre_forces(p, CONFIG, w, 0.0, -h, 0.5 * load)[1]
         total += (up - down) / (2 * h)
     return total
 
@@ -173,9 +172,12 @@ def test_air_drag_decelerates_a_free_rolling_car():
     v = 100 / 3.6
     q = SimpleNamespace(**{k: 0.0 for k in vehicle.STATES}, w={w: v / p.R_wheel for w in vehicle.WHEELS})
     q.vx = v
-    out = vehicle.two_track(p, CONFIG, q, {"fl": 0.0, "fr": 0.0}, {w: 0.0 for w in vehicle.WHEELS}, 0.0, DRY)
-    # by hand: rho/2*Cw*A*v^2 = 0.6 * 0.3 * 2.0 m2 * 771.605 = 277.778 N on 1093.3 kg
-    assert out.ax == pytest.approx(-277.778 / 1093.3, rel=1e-5)
+    out = vehicle.two_track(p, CONFIG, q, {"fl": 0.0, "fr": 0.0}, {w: 0.0 for w in vehicle.WHEELS}, 0.0)
+    # by hand: rho/2*Cw*A*v^2 = 0.6 * 0.3 * 2.0 m2 * 771.605 = 277.778 N on 1093.3 kg, less what the
+    # tyres push at zero slip (MF horizontal and vertical shifts PHX1, PVX1 of the CommonRoad tyre)
+    shift = sum(vehicle.tyre_forces(p, CONFIG, w, 0.0, 0.0, out.fz[w])[0] for w in vehicle.WHEELS)
+    assert 0.0 < shift < 400.0
+    assert out.ax == pytest.approx((shift - 277.7778) / 1093.3, rel=1e-6)
     assert all(abs(k) < 1e-12 for k in out.kappa.values())
     assert out.dvz == pytest.approx(0.0, abs=1e-12)  # in static equilibrium
 
@@ -185,8 +187,7 @@ def test_mount_torque_rolls_a_longitudinal_engine_car_and_pitches_a_transverse_o
     q = SimpleNamespace(**{k: 0.0 for k in vehicle.STATES}, w={w: 0.0 for w in vehicle.WHEELS})
     zero = {w: 0.0 for w in vehicle.WHEELS}
     angles = {"fl": 0.0, "fr": 0.0}
-    lon = vehicle.two_track(p, SimpleNamespace(**{**vars(CONFIG), "engine": "longitudinal"}), q, angles, zero, 200.0,
-                            DRY)
-    trans = vehicle.two_track(p, CONFIG, q, angles, zero, 200.0, DRY)
+    lon = vehicle.two_track(p, SimpleNamespace(**{**vars(CONFIG), "engine": "longitudinal"}), q, angles, zero, 200.0)
+    trans = vehicle.two_track(p, CONFIG, q, angles, zero, 200.0)
     assert lon.droll_rate == pytest.approx(200.0 / p.Ix) and lon.dpitch_rate == pytest.approx(0.0, abs=1e-9)
     assert trans.dpitch_rate == pytest.approx(200.0 / p.Iy) and trans.droll_rate == pytest.approx(0.0, abs=1e-9)
