@@ -177,7 +177,7 @@ def test_air_drag_decelerates_a_free_rolling_car():
     # tyres push at zero slip (MF horizontal and vertical shifts PHX1, PVX1 of the CommonRoad tyre)
     shift = sum(vehicle.tyre_forces(p, CONFIG, w, 0.0, 0.0, out.fz[w])[0] for w in vehicle.WHEELS)
     assert 0.0 < shift < 400.0
-    assert out.ax == pytest.approx((shift - 277.7778) / 1093.3, rel=1e-6)
+    assert out.ax == pytest.approx((shift - 0.6 * 0.3 * 2.0 * v * v) / 1093.3, rel=1e-9)
     assert all(abs(k) < 1e-12 for k in out.kappa.values())
     assert out.dvz == pytest.approx(0.0, abs=1e-12)  # in static equilibrium
 
