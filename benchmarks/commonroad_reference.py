@@ -59,16 +59,31 @@ def path_y(x):
     return c1 + (c3 - c1) * ramp(10.0, 50.0) + (c5 - c3) * ramp(65.0, 100.0)
 
 
+def _path(x: float) -> tuple[float, float]:
+    """(y, dy/dx) of the desired path at one x (math, for the integrator's many calls)."""
+    (_, _, r1, l1), (_, _, r3, l3), (_, _, r5, l5) = gates()
+    c1, c3, c5 = 0.5 * (r1 + l1), 0.5 * (r3 + l3), 0.5 * (r5 + l5)
+    y, slope = c1, 0.0
+    for x0, x1, dy in ((10.0, 50.0, c3 - c1), (65.0, 100.0, c5 - c3)):
+        t = min(max((x - x0) / (x1 - x0), 0.0), 1.0)
+        y += dy * 0.5 * (1.0 - math.cos(math.pi * t))
+        if 0.0 < t < 1.0:
+            slope += dy * 0.5 * math.pi / (x1 - x0) * math.sin(math.pi * t)
+    return y, slope
+
+
 def target(xa, ya, look):
-    """Path point at straight-line distance ``look`` ahead of (xa, ya), by bisection on x."""
-    lo, hi = xa, xa + look
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        if math.hypot(mid - xa, path_y(mid) - ya) < look:
-            lo = mid
-        else:
-            hi = mid
-    return lo, float(path_y(lo))
+    """Path point at straight-line distance ``look`` ahead of (xa, ya): Newton's method on
+    ``(x - xa)^2 + (y(x) - ya)^2 - look^2`` from ``x = xa + look``."""
+    x = xa + look
+    for _ in range(20):
+        y, slope = _path(x)
+        g = (x - xa) ** 2 + (y - ya) ** 2 - look * look
+        step = g / (2.0 * (x - xa) + 2.0 * (y - ya) * slope)
+        x -= step
+        if abs(step) < 1e-10:
+            break
+    return x, _path(x)[0]
 
 
 def pursuit(x_rear, y_rear, yaw, v, wheelbase):
@@ -111,21 +126,19 @@ def reference_run(v_kmh: float, lmu: float = 1.0) -> dict:
     wheelbase = p.a + p.b
     front, rear = body_extent(p.a, p.b)
 
-    def rhs(t, z):
-        x = z[:-1]
+    def rhs(t, x):
         xr, yr = x[0] - p.b * math.cos(x[4]), x[1] - p.b * math.sin(x[4])
         speed = math.hypot(x[3], x[10])
         command = pursuit(xr, yr, x[4], speed, wheelbase)
         rate = RATE_MAX * math.tanh((command - x[2]) / (RATE_MAX * T_LAG))
-        f = vehicle_dynamics_mb(list(x), [rate, K_V * (v0 - speed)], p)
-        return [*f, 0.0]
+        return vehicle_dynamics_mb(list(x), [rate, K_V * (v0 - speed)], p)
 
     t_end = 130.0 / v0 + 0.5
     x0 = init_mb([0.0, 0.0, 0.0, v0, 0.0, 0.0, 0.0], p)
     t = np.arange(0.0, t_end, 0.01)
-    sol = solve_ivp(rhs, (0.0, t_end), [*x0, 0.0], method="LSODA", t_eval=t, rtol=1e-6, atol=1e-8, max_step=0.02)
+    sol = solve_ivp(rhs, (0.0, t_end), x0, method="LSODA", t_eval=t, rtol=1e-6, atol=1e-8)
     x, y, yaw, vx, vy = sol.y[0], sol.y[1], sol.y[4], sol.y[3], sol.y[10]
-    ay = np.array([vehicle_dynamics_mb(list(sol.y[:-1, k]), [0.0, 0.0], p)[10] for k in range(len(t))]) + sol.y[5] * vx
+    ay = np.array([vehicle_dynamics_mb(list(sol.y[:, k]), [0.0, 0.0], p)[10] for k in range(len(t))]) + sol.y[5] * vx
     return _judge(sol.t, x, y, yaw, ay, front, rear)
 
 

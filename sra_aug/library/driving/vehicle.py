@@ -83,10 +83,15 @@ def wheel_scaling(p, cfg, wheel) -> tir.Scaling:
             .times(tyre_faults.tread_wear(getattr(p, f"tyre_{wheel}.tread_wear"), cfg.road)))
 
 
-def tyre_forces(p, cfg, wheel, kappa, alpha, fz):
-    """(Fx, Fy) [N] of one wheel's MF 5.2 tyre; a tyre measured for the other side is mirrored."""
+def tyre_forces(p, cfg, wheel, kappa, alpha, fz, roll=0.0):
+    """(Fx, Fy) [N] of one wheel's MF 5.2 tyre; a tyre measured for the other side is mirrored.
+
+    The camber follows the body roll: ``gamma = camber_<axle>*roll`` (both in the sense of a
+    rotation about the x axis, so a positive camber leans the wheel's top to the right).
+    """
     mirror = (wheel[1] == "r") == (cfg.tyre.side.upper() == "LEFT")
-    return tyre.forces(cfg.tyre, wheel_scaling(p, cfg, wheel), fz, kappa, alpha, mirror=mirror)
+    gamma = (p.camber_f if wheel[0] == "f" else p.camber_r) * roll
+    return tyre.forces(cfg.tyre, wheel_scaling(p, cfg, wheel), fz, kappa, alpha, gamma, mirror=mirror)
 
 
 def rolling_radius(p, cfg, wheel, fz):
@@ -123,7 +128,7 @@ def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0) -> SimpleNamespac
         fz = susp.fz[wheel]
         radius = rolling_radius(p, cfg, wheel, fz)
         kappa = (q.w[wheel] * radius - vxw) / v_ref
-        fxw, fyw = tyre_forces(p, cfg, wheel, kappa, alpha, fz)
+        fxw, fyw = tyre_forces(p, cfg, wheel, kappa, alpha, fz, q.roll)
         out.dw[wheel] = (hub_tau[wheel] - radius * fxw) / p.J_wheel
         fxw = fxw - p.f_roll * fz * ops.tanh(vxw / p.v_eps)
         fxb = fxw * c - fyw * s
@@ -272,6 +277,8 @@ def _parameters(v: dict[str, float], tyre_name: str) -> tuple[Parameter, ...]:
         P("spring_track_r", "m", v["track_r"], "lateral spacing of the rear springs (rigid axle)", **pos),
         P("h_cg", "m", v["h_cg"], "height of the centre of gravity", min=0.0),
         *corners,
+        P("camber_f", "", v["camber_f"], "camber of the front wheels per unit body roll (0: they stay upright)"),
+        P("camber_r", "", v["camber_r"], "camber of the rear wheels per unit body roll (0: they stay upright)"),
         P("k_arb_f", "N.m/rad", v["k_arb_f"], "roll stiffness of the front anti-roll bar", faultable=True),
         P("k_arb_r", "N.m/rad", v["k_arb_r"], "roll stiffness of the rear anti-roll bar", faultable=True),
         *loads,
