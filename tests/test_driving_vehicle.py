@@ -46,7 +46,9 @@ def _hold_speed(v_target, gain=3000.0):
 @pytest.mark.parametrize("kmh", [40.0, 80.0, 120.0])
 def test_steady_state_yaw_rate_gain_is_the_linear_single_track_gain(kmh):
     v = kmh / 3.6
-    p = vehicle_params(Cw=0.0, f_roll=0.0)
+    # no roll camber: the single-track model has no roll (with it, the camber thrust per roll
+    # angle would add to each axle's cornering stiffness)
+    p = vehicle_params(Cw=0.0, f_roll=0.0, camber_f=0.0, camber_r=0.0)
     gain, k_us = linear_single_track(p, v)
     assert k_us > 0  # the front-heavy compact car understeers
     delta = 1.0 / (v * gain * v)  # a_y = v*r = v^2*gain*delta = 1 m/s2
@@ -158,7 +160,7 @@ def test_rigid_axle_springs_at_the_spring_track_give_less_roll_stiffness():
 
 
 def test_steady_cornering_roll_angle_and_load_transfer():
-    p = vehicle_params(Cw=0.0, f_roll=0.0)
+    p = vehicle_params(Cw=0.0, f_roll=0.0, camber_f=0.0, camber_r=0.0)
     v, steer = 20.0, 0.3
     sol, ix = simulate_vehicle(p, _hold_speed(v), lambda t, q, ze: steer, v, 6.0)
     z = sol.y[:, -1]
@@ -187,7 +189,11 @@ def test_mount_torque_rolls_a_longitudinal_engine_car_and_pitches_a_transverse_o
     q = SimpleNamespace(**{k: 0.0 for k in vehicle.STATES}, w={w: 0.0 for w in vehicle.WHEELS})
     zero = {w: 0.0 for w in vehicle.WHEELS}
     angles = {"fl": 0.0, "fr": 0.0}
-    lon = vehicle.two_track(p, SimpleNamespace(**{**vars(CONFIG), "engine": "longitudinal"}), q, angles, zero, 200.0)
+    longitudinal = SimpleNamespace(**{**vars(CONFIG), "engine": "longitudinal"})
+    base = vehicle.two_track(p, CONFIG, q, angles, zero, 0.0)
+    lon = vehicle.two_track(p, longitudinal, q, angles, zero, 200.0)
     trans = vehicle.two_track(p, CONFIG, q, angles, zero, 200.0)
-    assert lon.droll_rate == pytest.approx(200.0 / p.Ix) and lon.dpitch_rate == pytest.approx(0.0, abs=1e-9)
-    assert trans.dpitch_rate == pytest.approx(200.0 / p.Iy) and trans.droll_rate == pytest.approx(0.0, abs=1e-9)
+    assert lon.droll_rate - base.droll_rate == pytest.approx(200.0 / p.Ix)
+    assert lon.dpitch_rate == pytest.approx(base.dpitch_rate, abs=1e-12)
+    assert trans.dpitch_rate - base.dpitch_rate == pytest.approx(200.0 / p.Iy)
+    assert trans.droll_rate == pytest.approx(base.droll_rate, abs=1e-12)
