@@ -34,8 +34,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
 
-from sra_aug.errors import InputError, file_pos, os_input_error
-from sra_aug.netlist.position import SourcePos
+from sra_aug.errors import InputError, SourcePos, file_pos, os_input_error
 
 #: Largest property file read (real ones are 10 to 30 kB).
 MAX_BYTES = 256 * 1024
