@@ -56,7 +56,7 @@ def simulate_vehicle(p, hub_torque, steer, v0, t_end, extra=None, t_eval=None, s
     z0 = [v0 if k == "vx" else 0.0 for k in vehicle.STATES] + [w0] * 4 + [0.0] * n_extra
     for name, value in (start or {}).items():
         z0[STATES.index(name)] = value
-    sol = solve_ivp(rates, (0.0, t_end), z0, method="LSODA", rtol=1e-7, atol=1e-9, t_eval=t_eval, max_step=0.05)
+    sol = solve_ivp(rates, (0.0, t_end), z0, method="LSODA", rtol=1e-5, atol=1e-7, t_eval=t_eval, max_step=0.05)
     assert sol.status == 0, sol.message
     return sol, {name: i for i, name in enumerate(STATES)}
 

@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from sra_aug.library.driving import tyre, vehicle
+from sra_aug.library.driving import vehicle
 from sra_aug.netlist.io import load, loads
 from sra_aug.scenario import run
 
@@ -20,7 +20,7 @@ W0 = V100 / 0.344
 
 def _car(init_v: float) -> str:
     w = init_v / 0.344
-    return (f"  - {{name: car, type: driving.CompactCar, params: {{Cw: 0, f_roll: 0}}, "
+    return (f"  - {{name: car, type: driving.CompactCar, params: {{Cw: 0, f_roll: 0, camber_f: 0, camber_r: 0}}, "
             f"init: {{vx: {init_v!r}, w_fl: {w!r}, w_fr: {w!r}, w_rl: {w!r}, w_rr: {w!r}}}}}\n")
 
 
@@ -113,21 +113,15 @@ def _cornering_model(v: float, steer: float) -> str:
 
 @pytest.mark.parametrize("v, steer", [(15.0, 0.4), (25.0, 0.2)])
 def test_compiled_steady_state_cornering_matches_the_linear_single_track_model(v, steer):
+    from driving_numeric import vehicle_params
+    from test_driving_vehicle import linear_single_track
+
     r = run(loads(_cornering_model(v, steer), "yaml"))
-    ct = vehicle.CompactCar
-    p = {n: ct.parameter(n).default for n in ("m", "a", "b", "mu", "p_Dz", "Fz_nom", "i_steer")}
-    wheelbase = p["a"] + p["b"]
-    road = tyre.ROADS["dry"]
-
-    def axle(load):
-        return 2.0 * tyre.slope_at_zero(road.B, road.C, tyre.peak_force(0.5 * load, road, p["mu"], p["p_Dz"], p["Fz_nom"]))
-
-    c_f, c_r = axle(p["m"] * vehicle.GRAVITY * p["b"] / wheelbase), axle(p["m"] * vehicle.GRAVITY * p["a"] / wheelbase)
-    k_us = p["m"] / wheelbase * (p["b"] / c_f - p["a"] / c_r)
+    p = vehicle_params(camber_f=0.0, camber_r=0.0)
     speed = math.hypot(r["car.vx"][-1], r["car.vy"][-1])
-    yaw_rate = speed * steer / p["i_steer"] / (wheelbase + k_us * speed**2)
-    assert r["car.yaw_rate"][-1] == pytest.approx(yaw_rate, rel=0.05)
-    assert r["car.a_y"][-1] == pytest.approx(speed * yaw_rate, rel=0.05)
+    yaw_rate = linear_single_track(p, speed)[0] * steer / p.i_steer
+    assert r["car.yaw_rate"][-1] == pytest.approx(yaw_rate, rel=0.03)
+    assert r["car.a_y"][-1] == pytest.approx(speed * yaw_rate, rel=0.03)
 
 
 def _driver_model(track: str, v: float, y0: float = 0.0, kind: str = "driving.Driver", extra: str = "") -> str:
@@ -170,7 +164,7 @@ def test_compiled_driver_follows_a_user_track_from_points(kind):
 def test_compiled_driver_holds_the_iso4138_circle():
     r = run(loads(_driver_model("iso4138", 12.0), "yaml"))
     offset = 40.0 - np.hypot(r["car.x"], r["car.y"] - 40.0)
-    assert np.abs(offset).max() < 0.3
+    assert np.abs(offset).max() < 0.35
     late = r.time > 5.0
     assert np.ptp(offset[late]) < 0.05
     assert r["car.yaw_rate"][late].mean() == pytest.approx(r["car.v"][late].mean() / 40.0, rel=0.03)

@@ -3,7 +3,9 @@
 # - brake pad friction drop (up to 50 % at intensity 1) on the front-left and rear-right brakes;
 # - actuation force drop from a leaking brake line at the front-left wheel cylinder;
 # - a jammed brake (sticking torque against the housing) on the front-right wheel hub;
-# - tyre-road friction change of the vehicle (parametric fault on car.mu; also car.m, the payload);
+# - parametric faults of the vehicle: tyre-road friction car.mu, the mass car.m and the load mass,
+#   the corner springs and dampers, the anti-roll bars, and each tyre's pressure loss and tread wear
+#   (car.tyre_fl.pressure_loss, car.tyre_fl.tread_wear, ...);
 # - accuracy loss (gain error) of the steering signal between driver and car.
 sra-selection: 1
 classes: [component, connector, signal]
