@@ -21,8 +21,10 @@ class MslClass:
     """How one MSL class maps onto a registry type.
 
     ``params``/``ports``/``variables``: MSL name -> registry name where they differ.
-    ``support``: the MSL connector that a ``useSupport=true`` flag adds; it may only be
-    connected to a Fixed flange at position 0, which is what the type assumes without it.
+    ``support``: the MSL connector that a ``useSupport=true`` flag adds. Where the registry type
+    has it as a port (and ``useSupport`` as a parameter) it may move; else it may only be
+    connected to a Fixed flange at position 0, which is what the type assumes without it. A
+    connect to a disabled support (``useSupport=false``) is removed, as Modelica says.
     ``flags``: other structural flags, accepted only with the value given here (the
     behaviour the registry type has). ``fixed``: registry structural parameters this class sets.
     ``derived``: MSL defaults that are another parameter's value times a factor
@@ -128,6 +130,8 @@ CLASSES: dict[str, MslClass] = {
     _TR + "Components.MassWithStopAndFriction": MslClass("translational.MassWithStopAndFriction", flags=_NO_HEAT),
     _HT + "Components.HeatCapacitor": MslClass("thermal.HeatCapacitor"),
     _HT + "Components.ThermalConductor": MslClass("thermal.ThermalConductor"),
+    _HT + "Components.Convection": MslClass("thermal.Convection"),
+    _HT + "Components.Convection": MslClass("thermal.Convection"),
     _HT + "Sources.FixedTemperature": MslClass("thermal.FixedTemperature"),
     _HT + "Sources.FixedHeatFlow": MslClass("thermal.FixedHeatFlow"),
     _HT + "Sources.PrescribedTemperature": MslClass("thermal.PrescribedTemperature", ports={"T": "u"}),
@@ -186,6 +190,13 @@ CONNECTORS: dict[str, str] = {
     **{_BL + f"Interfaces.{n}": "signal" for n in ("RealInput", "RealOutput")},
 }
 
+#: MSL enumeration types whose literals a modifier may give for a registry choice parameter of
+#: the same name (``initType=Modelica.Blocks.Types.Init.SteadyState`` -> ``initType: SteadyState``).
+ENUMERATIONS: dict[str, tuple[str, ...]] = {
+    _BL + "Types.Init": ("NoInit", "SteadyState", "InitialState", "InitialOutput"),
+    _BL + "Types.SimpleController": ("P", "PI", "PD", "PID"),
+}
+
 #: Extends clauses that carry no model content (icons), accepted and ignored.
 ICON_PREFIX = "Modelica.Icons."
 
@@ -210,8 +221,12 @@ SI_UNITS: dict[str, str] = json.loads((resources.files(__package__) / "si_units.
 
 def known_prefixes() -> frozenset[str]:
     """Every MSL package path the reader knows (for name lookup relative to ``within``)."""
+    from sra_aug.netlist.modelica.msl_functions import FUNCTIONS
+
     out: set[str] = set()
-    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, SI_PACKAGE + ".X", ICON_PREFIX + "X"]:
+    literals = [f"{enum}.{lit}" for enum, names in ENUMERATIONS.items() for lit in names]
+    for name in [*CLASSES, *PARTIALS, *CONNECTORS, *CONSTANTS, *FUNCTIONS, *literals, SI_PACKAGE + ".X",
+                 ICON_PREFIX + "X"]:
         parts = name.split(".")
         out.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
     return frozenset(out)

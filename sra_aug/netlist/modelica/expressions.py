@@ -48,6 +48,37 @@ def dotted(ref) -> str:
     return ".".join(parts)
 
 
+def table(node, lookup: Callable[[str, object], Value], limit: int = 100_000) -> list[list[float]]:
+    """The rows of a table value ``[x1, y1; x2, y2]`` (or ``{{x1, y1}, ...}``) of numbers, each
+    entry an expression :func:`evaluate` knows; at most ``limit`` entries. One row (``[0, 0.5]``)
+    is a matrix of one row, as in Modelica."""
+    if _kind(node) != "Array":
+        raise Unsupported("a table value other than a matrix of rows [x1, y1; x2, y2]", node)
+    rows_of = node.values if all(_kind(r) == "Array" for r in node.values) else [node]
+    if any(_kind(v) == "Array" for r in rows_of for v in r.values):
+        raise Unsupported("a table value other than a matrix of rows [x1, y1; x2, y2]", node)
+    if sum(len(r.values) for r in rows_of) > limit:
+        raise Unsupported(f"a table of more than {limit} entries", node)
+    rows = []
+    for r in rows_of:
+        row = [evaluate(v, lookup)[0] for v in r.values]
+        if not all(isinstance(v, float) for v in row):
+            raise Unsupported("a table entry that is not a number", r)
+        rows.append(row)
+    return rows
+
+
+def split_ref(text: str) -> tuple[str, str, str]:
+    """``comp.rest`` -> (comp, ".", rest) like ``str.partition``, where ``comp`` may be a quoted
+    identifier holding dots (``'f1.R1'.p``: the component ``f1.R1`` of an expanded subsystem, as
+    the writer names it); the quotes are taken off."""
+    if text.startswith("'") and "'" in text[1:]:
+        end = text.index("'", 1)
+        rest = text[end + 1:]
+        return text[1:end], rest[:1], rest[1:]
+    return text.partition(".")
+
+
 def _kind(node) -> str:
     return type(node).__name__
 
