@@ -8,6 +8,9 @@ from sra_aug.library.driving import tir
 GOOD = """\
 [MDI_HEADER]
 FILE_TYPE = 'tir'       $ header: syntax only
+(COMMENTS)
+{comment_string}
+ 'Tire Dimension - 205/60 R15'
 [UNITS]
 LENGTH = 'meter'
 ANGLE = 'radians'
@@ -94,7 +97,8 @@ def _line(text: str) -> int:
     (("TYRESIDE = 'Right'", "TYRESIDE = 'up'"), (0, 12), "TYRESIDE"),
     (("[SHAPE]", "[WHEEL]"), (0, 1), "unknown section [WHEEL]"),
     (("RCY1 = 1.1", "RCY1 = 1.1\n[ vertical ]"), (1, 1), "duplicate section [vertical]"),
-    (("{radial width}", "radial = width"), (0, 10), "expected a number or a quoted string"),
+    (("{radial width}", "radial width"), (0, 1), "expected KEY = value in [SHAPE]"),
+    (("FITTYP = 52", "FITTYP = 61\n[LATERAL_COEFFICIENTS]\nPKY4 = 2"), (0, 10), "not a Magic Formula 5.x"),
     (("FNOMIN = 4.0E+03", "FNOMIN = -4"), (0, 10), "FNOMIN must be positive"),
     (("PKY2 = 1.7", "PKY2 = 0"), (0, 8), "PKY2 must not be zero"),
 ])
@@ -155,3 +159,26 @@ def test_cli_prints_the_characteristics_and_exits_2_on_a_bad_file(tmp_path):
     result = runner.invoke(app, ["tyre", str(bad)])
     assert result.exit_code == 2 and result.stdout == ""
     assert result.stderr.startswith(f"{bad}:{_line('PKY1 = -20') + 1}:1: duplicate key PKY1")
+
+
+def test_mutated_files_fail_only_with_located_input_errors():
+    """Characters dropped, doubled or replaced anywhere: a TyreModel or a located InputError."""
+    import random
+
+    rng = random.Random(19)
+    alphabet = "[]=$!'\"{}()-+.eE0123456789 ABCXYZ_\n\t"
+    for _ in range(300):
+        text = list(GOOD)
+        for _ in range(rng.randint(1, 4)):
+            i = rng.randrange(len(text))
+            op = rng.choice(("drop", "double", "replace"))
+            if op == "drop":
+                del text[i]
+            elif op == "double":
+                text.insert(i, text[i])
+            else:
+                text[i] = rng.choice(alphabet)
+        try:
+            tir.parse("".join(text), "m.tir")
+        except InputError as err:
+            assert err.pos is not None and err.pos.file == "m.tir" and err.pos.line >= 1 and err.pos.col >= 1

@@ -20,7 +20,8 @@ Sections read and checked key by key: ``[UNITS]`` (SI only: meter, newton, radia
 ``FITTYP`` (5, 51 or 52: MF 5.x; MF 6.x files carry pressure and turn-slip terms this tyre does
 not have) and ``TYRESIDE``. The other sections of the format (:data:`SKIPPED`: the header, slip and
 load ranges, aligning, overturning and rolling-resistance moments, MF-Swift's structure and
-contact data, tables such as ``[SHAPE]``) are checked for syntax only: the planar vehicle uses
+contact data, tables such as ``[SHAPE]``) are checked for their line syntax only (``KEY = ...``
+a table row, a ``(SUBSECTION)`` or a quoted text; values are not read): the planar vehicle uses
 neither moments nor the tyre's shape. A section that the format does not have is an error.
 """
 
@@ -34,7 +35,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
 
-from sra_aug.errors import InputError, SourcePos, file_pos, os_input_error
+from sra_aug.errors import InputError, SourcePos, file_pos, read_text_bounded
 
 #: Largest property file read (real ones are 10 to 30 kB).
 MAX_BYTES = 256 * 1024
@@ -180,8 +181,9 @@ _MF5_FITTYP = (5, 51, 52)
 
 _SECTION = re.compile(r"\[\s*([A-Za-z0-9_]+)\s*\]\s*$")
 _KEY = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\s*=\s*")
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$")
-_TABLE_ROW = re.compile(r"(?:\{[^{}]*\}|[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?(?:\s+[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)*)$")
+_NUM = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_NUMBER = re.compile(_NUM + "$")
+_TABLE_ROW = re.compile(rf"""(?:\{{[^{{}}]*\}}|\([A-Za-z0-9_ ]+\)|'[^']*'|"[^"]*"|{_NUM}(?:\s+{_NUM})*)$""")
 
 
 @dataclass(frozen=True)
@@ -198,6 +200,9 @@ class TyreModel:
     coefficients: Mapping[str, float]
     scaling: Scaling
     side: str = "LEFT"
+
+    def __hash__(self) -> int:
+        return hash((self.name, tuple(sorted(self.coefficients.items())), self.scaling, self.side))
 
     def __getattr__(self, key: str) -> float:
         if key in _ALL_KEYS:
@@ -220,20 +225,7 @@ _ALL_KEYS = frozenset(k for keys in SECTIONS.values() for k in keys)
 
 def load(path: str | Path) -> TyreModel:
     """Read a ``.tir`` file; its name (without suffix) names the model."""
-    name = str(path)
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read(MAX_BYTES + 1)
-    except OSError as err:
-        raise os_input_error(err, name, "read") from None
-    if len(raw) > MAX_BYTES:
-        raise InputError(f"tyre property file larger than {MAX_BYTES} bytes", file_pos(name))
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as err:
-        line = raw[: err.start].count(b"\n") + 1
-        raise InputError("file is not valid UTF-8", SourcePos(name, line, 1)) from None
-    return parse(text, name, Path(name).stem)
+    return parse(read_text_bounded(path, MAX_BYTES, "tyre property file"), str(path), Path(path).stem)
 
 
 _BUNDLED_DIR = Path(__file__).with_name("tyres")
@@ -291,12 +283,13 @@ def parse(text: str, file: str = "<tir>", name: str = "tyre") -> TyreModel:
         raw = body[m.end():].rstrip()
         vpos = SourcePos(file, lineno, col0 + m.end() + 1)
         if section in SKIPPED:
-            _value(raw, vpos, allow_empty=True)
             continue
         if section in ("UNITS", "MODEL"):
             if (section, key) in strings:
                 raise InputError(f"duplicate key {key} (first at line {strings[section, key][1].line})", pos)
             strings[section, key] = (_value(raw, vpos, allow_empty=section == "MODEL"), vpos)
+            if (section, key) == ("MODEL", "FITTYP"):
+                _check_fittyp(*strings[section, key])
             continue
         if key not in SECTIONS[section]:
             raise InputError(f"unknown key {m.group(1)} in [{section}]", pos)
@@ -370,11 +363,14 @@ def _check_units(strings) -> None:
                              f"(meter, newton, radian, kg, second)", pos)
 
 
+def _check_fittyp(value, pos: SourcePos) -> None:
+    """Refuse a file of another Magic Formula version as soon as its FITTYP is read."""
+    if value not in tuple(float(v) for v in _MF5_FITTYP):
+        raise InputError(f"FITTYP {value!r} is not a Magic Formula 5.x tyre (5, 51 or 52): "
+                         "this reader reads MF 5.2 / PAC2002 files", pos)
+
+
 def _check_model(strings) -> str:
-    fittyp = strings.get(("MODEL", "FITTYP"))
-    if fittyp is not None and fittyp[0] not in tuple(float(v) for v in _MF5_FITTYP):
-        raise InputError(f"FITTYP {fittyp[0]!r} is not a Magic Formula 5.x tyre (5, 51 or 52): "
-                         "this reader reads MF 5.2 / PAC2002 files", fittyp[1])
     side = strings.get(("MODEL", "TYRESIDE"))
     if side is None:
         return "LEFT"
