@@ -45,7 +45,13 @@ def test_vehicle_equations_are_the_two_track_laws(type_name, structural):
     hub = {"fl": 120.0, "fr": 100.0, "rl": -300.0, "rr": -250.0}
     inputs = {"steer": 0.6, "angle_fl": 0.05, "angle_fr": 0.04}
     angles = vehicle.road_wheel_angles(p, cfg, inputs["steer"], {"fl": 0.05, "fr": 0.04})
-    out = vehicle.two_track(p, cfg, q, angles, hub, 35.0)
+    shared = {}
+
+    def named(name, value):
+        shared[f"car.{name}"] = value
+        return value
+
+    out = vehicle.two_track(p, cfg, q, angles, hub, 35.0, named)
     values = {f"car.{k}": v for k, v in vars(p).items()}
     values.update({f"car.{k}": getattr(q, k) for k in vehicle.STATES})
     values.update({f"car.w_{w}": q.w[w] for w in vehicle.WHEELS})
@@ -55,8 +61,8 @@ def test_vehicle_equations_are_the_two_track_laws(type_name, structural):
     values.update({"car.mount.tau": 35.0, "car.mount.phi": q.roll if cfg.engine == "longitudinal" else q.pitch})
     values.update({"car.v": out.speed, "car.a_x": out.ax, "car.a_y": out.ay, "car.curvature": out.curvature,
                    "car.delta": out.delta})
-    for w in vehicle.WHEELS:
-        values.update({f"car.kappa_{w}": out.kappa[w], f"car.alpha_{w}": out.alpha[w], f"car.Fz_{w}": out.fz[w]})
+    values.update(shared)  # Fz, kappa, alpha, Fx, Fy of each wheel
+    assert len(shared) == 5 * 4
     rates = {f"car.{k}": getattr(out, f"d{k}") for k in vehicle.STATES}
     rates.update({f"car.w_{w}": out.dw[w] for w in vehicle.WHEELS})
     rates.update({f"car.hub_{w}.phi": q.w[w] for w in vehicle.WHEELS})

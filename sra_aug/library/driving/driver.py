@@ -111,26 +111,31 @@ def look_ahead(s, lookahead: str, v):
     raise ValueError(f"unknown look-ahead {lookahead!r} (known: {', '.join(LOOKAHEADS)})")
 
 
-def target_on_path(track, xa, ya, look):
+def _same(name, value):
+    return value
+
+
+def target_on_path(track, xa, ya, look, named=_same):
     """The path point ahead of (xa, ya) at straight-line distance ``look``.
 
     On a circle, the point ``look`` of arc ahead of the projection. On a track y(x) it solves
     ``(xt - xa)^2 + (y(xt) - ya)^2 = look^2`` for ``xt > xa`` by the fixed point
     ``xt = xa + sqrt(look^2 - (y(xt) - ya)^2)`` from ``xt = xa + look`` (a contraction while the
     path's slope is below 1; the square root is kept real when the aim point is more than ``look``
-    off the path, where the target is then the point straight ahead).
+    off the path, where the target is then the point straight ahead). ``named(name, value)`` may
+    stand a variable in for each step's ``xt`` (the component's ``x_target<k>``).
     """
     if isinstance(track, maneuvers.CircleTrack):
         return track.point_ahead(xa, ya, look)
     look2 = look * look
     xt = xa + look
-    for _ in range(_TARGET_STEPS):
+    for k in range(_TARGET_STEPS):
         dy = track.y(xt) - ya
-        xt = xa + ops.sqrt(ops.maximum(look2 - dy * dy, 0.01 * look2))
+        xt = named(f"x_target{k + 1}", xa + ops.sqrt(ops.maximum(look2 - dy * dy, 0.01 * look2)))
     return xt, track.y(xt)
 
 
-def pure_pursuit_command(s, track, q, aim="cg", lookahead="sum"):
+def pure_pursuit_command(s, track, q, aim="cg", lookahead="sum", named=_same):
     """Road-wheel angle that puts the aim point on the circle through the target point on the path.
 
     The circle through the aim point, tangent to the heading, and the target has curvature
@@ -138,7 +143,7 @@ def pure_pursuit_command(s, track, q, aim="cg", lookahead="sum"):
     axle and ``K_us = 0``, the kinematic single track's ``wheelbase*curvature``).
     """
     xa, ya = aim_point(s, aim, q.x, q.y, q.yaw)
-    xt, yt = target_on_path(track, xa, ya, look_ahead(s, lookahead, q.v))
+    xt, yt = target_on_path(track, xa, ya, look_ahead(s, lookahead, q.v), named)
     dx, dy = xt - xa, yt - ya
     dist2 = dx * dx + dy * dy
     cross = ops.cos(q.yaw) * dy - ops.sin(q.yaw) * dx
@@ -167,8 +172,19 @@ def _donges_equations(s) -> list:
 
 
 def _pursuit_equations(s) -> list:
-    command = pure_pursuit_command(s, track_of(s), _inputs(s), s.param("aim"), s.param("lookahead"))
-    return [_actuator(s, s.i_steer * command)]
+    track = track_of(s)
+    steps = []
+
+    def named(name, value):
+        steps.append(s[name] - value)
+        return s[name]
+
+    command = pure_pursuit_command(s, track, _inputs(s), s.param("aim"), s.param("lookahead"),
+                                   named if not isinstance(track, maneuvers.CircleTrack) else _same)
+    eqs = steps + [_actuator(s, s.i_steer * command)]
+    if isinstance(track, maneuvers.CircleTrack):  # no steps: the variables rest at the aim point's x
+        eqs += [s[f"x_target{k + 1}"] - s.x for k in range(_TARGET_STEPS)]
+    return eqs
 
 
 P = Parameter
@@ -248,5 +264,7 @@ PurePursuitDriver = register(define(
         P("lookahead", "", "sum", "look-ahead: L_min + T_preview*v (sum) or max(L_min, T_preview*v) (max)",
           kind="choice", choices=LOOKAHEADS),
     ),
+    variables=tuple(Variable(f"x_target{k + 1}", "m", f"x of the target point after fixed-point step {k + 1}")
+                    for k in range(_TARGET_STEPS)),
     equations=_pursuit_equations,
 ))

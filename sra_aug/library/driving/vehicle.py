@@ -100,14 +100,21 @@ def rolling_radius(p, cfg, wheel, fz):
         cfg.tyre, fz, getattr(p, f"tyre_{wheel}.pressure_loss"), getattr(p, f"tyre_{wheel}.tread_wear"))
 
 
-def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0) -> SimpleNamespace:
+def _same(name, value):
+    return value
+
+
+def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0, named=_same) -> SimpleNamespace:
     """The vehicle's laws: state rates and signal outputs.
 
     ``p`` has the parameters as attributes, ``cfg`` the structural choices (:func:`config`: the
     suspensions, engine, road and the tyre model), ``q`` the states (x, y, yaw, vx, vy, yaw_rate,
     z, vz, roll, roll_rate, pitch, pitch_rate, w_<wheel>); ``wheel_angles`` maps fl, fr to road-wheel angles,
     ``hub_tau`` each wheel to the torque at its hub and ``mount_tau`` is the powertrain mount's
-    torque on the body. Works on numbers and on symbolic expressions.
+    torque on the body. ``named(name, value)`` may stand a variable in for a per-wheel quantity
+    (``Fz_fl``, ``kappa_fl``, ``alpha_fl``, ``Fx_fl``, ``Fy_fl``): the component does, so that its
+    equations share them instead of repeating the tyre's formulas. Works on numbers and on
+    symbolic expressions.
     """
     g = suspension.mass_geometry(p)
     axles = suspension.axle_geometry(p, g, {"f": cfg.susp_front, "r": cfg.susp_rear})
@@ -124,11 +131,12 @@ def two_track(p, cfg, q, wheel_angles, hub_tau, mount_tau=0.0) -> SimpleNamespac
         else:
             c, s, vxw, vyw = 1.0, 0.0, vxi, vyi
         v_ref = ops.sqrt(vxw * vxw + p.v_eps * p.v_eps)
-        alpha = -ops.atan(vyw / v_ref)
-        fz = susp.fz[wheel]
+        alpha = named(f"alpha_{wheel}", -ops.atan(vyw / v_ref))
+        fz = named(f"Fz_{wheel}", susp.fz[wheel])
         radius = rolling_radius(p, cfg, wheel, fz)
-        kappa = (q.w[wheel] * radius - vxw) / v_ref
+        kappa = named(f"kappa_{wheel}", (q.w[wheel] * radius - vxw) / v_ref)
         fxw, fyw = tyre_forces(p, cfg, wheel, kappa, alpha, fz, q.roll)
+        fxw, fyw = named(f"Fx_{wheel}", fxw), named(f"Fy_{wheel}", fyw)
         out.dw[wheel] = (hub_tau[wheel] - radius * fxw) / p.J_wheel
         fxw = fxw - p.f_roll * fz * ops.tanh(vxw / p.v_eps)
         fxb = fxw * c - fyw * s
@@ -213,17 +221,20 @@ def _equations(s) -> list:
     q = SimpleNamespace(**{k: s[k] for k in STATES}, w={w: s[f"w_{w}"] for w in WHEELS})
     angles = road_wheel_angles(s, cfg, s.steer, {"fl": s.angle_fl, "fr": s.angle_fr},
                                lambda x: s.table("steer_table", x))
-    out = two_track(s, cfg, q, angles, {w: s[f"hub_{w}.tau"] for w in WHEELS}, s["mount.tau"])
-    eqs = [ex.der(s[k]) - getattr(out, f"d{k}") for k in STATES]
+    shared = []
+
+    def named(name, value):
+        shared.append(s[name] - value)
+        return s[name]
+
+    out = two_track(s, cfg, q, angles, {w: s[f"hub_{w}.tau"] for w in WHEELS}, s["mount.tau"], named)
+    eqs = shared + [ex.der(s[k]) - getattr(out, f"d{k}") for k in STATES]
     eqs += [s.v - out.speed, s.a_x - out.ax, s.a_y - out.ay, s.curvature - out.curvature, s.delta - out.delta,
             s["mount.phi"] - (s.roll if cfg.engine == "longitudinal" else s.pitch)]
     for w in WHEELS:
         eqs += [
             ex.der(s[f"w_{w}"]) - out.dw[w],
             ex.der(s[f"hub_{w}.phi"]) - s[f"w_{w}"],
-            s[f"kappa_{w}"] - out.kappa[w],
-            s[f"alpha_{w}"] - out.alpha[w],
-            s[f"Fz_{w}"] - out.fz[w],
         ]
     return eqs
 
@@ -331,6 +342,7 @@ TwoTrackVehicle = define(
     variables=(
         *(Variable(f"w_{w}", "rad/s", f"spin speed of wheel {w}") for w in WHEELS),
         *(Variable(n, u, d) for n, u, d in _BODY_VARIABLES),
+        *(Variable(f"F{k}_{w}", "N", f"{k} tyre force of wheel {w} in the wheel frame") for w in WHEELS for k in "xy"),
     ),
     equations=_equations,
     abstract=True,
