@@ -2,7 +2,7 @@
 at every right-hand-side evaluation (the compiler before the hoisting).
 
 The drivetrain's 4x4 loop (vehicle, wheel, hub) has a matrix of parameters only. The baseline
-is the same model compiled with the hoisting switched off (``_hoist_constant_linear`` leaving
+is the same model compiled with the hoisting switched off (``stages.hoist_constant_linear`` leaving
 every block as it is), in this same run: single runs (BDF, solve_ivp) and one batched sweep.
 """
 
@@ -26,12 +26,13 @@ def _compiled(hoist: bool):
     from sra_aug.netlist.io import load
     from sra_aug.netlist.resolve import resolve
     from sra_aug.sim import compile as cmod
+    from sra_aug.sim import stages
 
     cmod.clear_cache()
     if hoist:
         cm = cmod.compile_model(resolve(load(MODEL)))
     else:
-        with mock.patch.object(cmod, "_hoist_constant_linear", lambda blocks, *args: (blocks, [])):
+        with mock.patch.object(stages, "hoist_constant_linear", lambda blocks, *args: stages.Hoisted(blocks, [])):
             cm = cmod.compile_model(resolve(load(MODEL)))
     cmod.clear_cache()
     return cm
