@@ -80,29 +80,31 @@ def test_the_guide_walks_the_whole_study(study):
 
 def test_augment_places_the_figure_14_faults_neutral(study):
     work, results = study
-    assert "11 faults added" in results["augment"][0].stdout
+    assert "30 faults added" in results["augment"][0].stdout
     faults = {f.name: f for f in load(work / OUT / "aug.yaml").faults}
     named = {"leakage1", "sticking1", "gainError1", "brake_fl.pad_friction_loss", "car.mu"}
-    assert named <= set(faults) and len(faults) == 11
+    assert named <= set(faults) and len(faults) == 30
     assert all(name in results["faults"][0].stdout for name in named)
     assert all(f.intensity in (None, 0) and not f.active for f in faults.values())
 
 
-def test_simulations_show_the_leak_hitting_a_cone(study):
+def test_simulations_show_the_leak_locking_a_wheel_and_closing_on_a_cone(study):
     work, _ = study
     nominal, leak = rows_of(work / OUT / "nominal.csv"), rows_of(work / OUT / "leak.csv")
     assert list(nominal[0]) == ["time", "car.x", "car.y", "car.v", "cones.margin", "car.kappa_fr"]
     assert 130 < float(nominal[-1]["car.x"]) < 140
-    assert min(float(r["cones.margin"]) for r in nominal) == pytest.approx(0.09, abs=0.01)
-    assert min(float(r["cones.margin"]) for r in leak) < 0
+    nominal_margin = min(float(r["cones.margin"]) for r in nominal)
+    assert nominal_margin == pytest.approx(0.08, abs=0.01)
+    assert 0 < min(float(r["cones.margin"]) for r in leak) < nominal_margin / 4  # pulled towards a cone
     assert min(float(r["car.kappa_fr"]) for r in leak) < -0.9
 
 
 def test_check_prints_results_margins_and_deciding_assertions(study):
     _, results = study
     nominal, leak = results["check"]
-    assert re.search(r"displ\s+fulfilled\s+0\.09\d+\s+min\(cones\.margin\) > 0", nominal.stdout)
-    assert all(re.search(rf"{req}\s+violated", leak.stdout) for req in ("displ", "slip", "general"))
+    assert re.search(r"displ\s+fulfilled\s+0\.08\d+\s+min\(cones\.margin\) > 0", nominal.stdout)
+    assert re.search(r"displ\s+fulfilled", leak.stdout)
+    assert all(re.search(rf"{req}\s+violated", leak.stdout) for req in ("slip", "general"))
 
 
 def test_scale_grows_the_leak_and_the_jam_as_stated(study):
@@ -125,16 +127,17 @@ def test_sweep_table_and_thresholds_are_the_promised_ones(study):
     assert all(r["status"] == "ok" for r in rows)
     # the ids the guide names
     assert all(float(grid["s000000"][f]) == 0 for f in faults) and all(grid["s000000"][f"{r}.check"] == "1" for r in reqs)
-    assert float(grid["s000004"]["leakage1.intensity"]) == 1 and float(grid["s000006"]["car.mu.intensity"]) == 0.5
-    assert grid["s000004"]["displ.check"] == grid["s000006"]["displ.check"] == "0"
+    assert float(grid["s000004"]["leakage1.intensity"]) == 1 and float(grid["s000007"]["car.mu.intensity"]) == 0.75
+    assert grid["s000004"]["displ.check"] == grid["s000007"]["displ.check"] == "0"
     assert all(float(grid[f"s{9 + i:06d}"]["brake_fl.pad_friction_loss.intensity"]) == 0.25 * (i + 1) for i in range(4))
     crit = {(t["fault"], t["requirement"]): t["critical_intensity"] for t in rows_of(work / OUT / "sweep.thresholds.csv")}
-    assert float(crit[("leakage1", "displ")]) < 0.05
-    assert float(crit[("car.mu", "slip")]) == pytest.approx(0.11, abs=0.02)
-    assert float(crit[("car.mu", "displ")]) == pytest.approx(0.36, abs=0.03)
-    # scale 1 (all friction lost at 1): the thresholds of the former scale 0.5 halve; displ flips late
-    assert float(crit[("brake_fl.pad_friction_loss", "slip")]) == pytest.approx(0.27, abs=0.03)
-    assert float(crit[("brake_fl.pad_friction_loss", "displ")]) == pytest.approx(0.83, abs=0.03)
+    assert float(crit[("leakage1", "slip")]) < 0.05
+    assert float(crit[("leakage1", "displ")]) == pytest.approx(0.14, abs=0.03)
+    assert float(crit[("car.mu", "slip")]) == pytest.approx(0.23, abs=0.03)
+    assert float(crit[("car.mu", "displ")]) == pytest.approx(0.58, abs=0.03)
+    # scale 1 (all friction lost at 1); displ flips only when nearly all of it is gone
+    assert float(crit[("brake_fl.pad_friction_loss", "slip")]) == pytest.approx(0.39, abs=0.03)
+    assert float(crit[("brake_fl.pad_friction_loss", "displ")]) == pytest.approx(0.98, abs=0.03)
     manifest = json.loads((work / OUT / "sweep.manifest.json").read_text())
     assert manifest["model"]["path"].endswith("scaled.yaml")
 
