@@ -46,33 +46,6 @@ def test_slope_at_zero_is_bcd(name):
     assert ex.value(ex.subs(d, {x: ex.const(0.0)})) == pytest.approx(r.B * r.C * r.D, rel=1e-12)
 
 
-def test_combined_slip_is_pure_slip_when_the_other_slip_is_zero_and_reduced_otherwise():
-    r = tyre.ROADS["dry"]
-    fz = 3000.0
-    kappa = np.linspace(-0.5, 0.5, 41)
-    fx, fy = tyre.combined_forces(kappa, 0.0, r.D * fz, r)
-    assert np.allclose(fx, tyre.magic_formula(kappa, r.B, r.C, r.D * fz, r.E), rtol=0, atol=1e-9)
-    assert np.allclose(fy, 0.0)
-    fx2, fy2 = tyre.combined_forces(0.1, 0.08, r.D * fz, r)
-    assert abs(fx2) < abs(tyre.magic_formula(0.1, r.B, r.C, r.D * fz, r.E))
-    assert abs(fy2) < abs(tyre.magic_formula(0.08, r.B, r.C, r.D * fz, r.E))
-    # the resultant stays within the friction limit at combined slip
-    a, k = np.meshgrid(np.linspace(-0.6, 0.6, 61), np.linspace(-1, 1, 61))
-    fx3, fy3 = tyre.combined_forces(k, a, r.D * fz, r)
-    assert np.max(np.hypot(fx3, fy3)) <= 1.05 * r.D * fz
-
-
-def test_peak_force_scales_with_friction_and_falls_with_load_sensitivity():
-    r = tyre.ROADS["wet"]
-    assert tyre.peak_force(2500.0, r, 0.5) == pytest.approx(0.5 * r.D * 2500.0)
-    assert tyre.peak_force(4000.0, r, 1.0, -0.1, 4000.0) == pytest.approx(r.D * 4000.0)
-    # friction coefficient D/Fz falls by p_dz per nominal load
-    assert tyre.peak_force(8000.0, r, 1.0, -0.1, 4000.0) / 8000.0 == pytest.approx(0.9 * r.D)
-    f1 = tyre.combined_forces(0.05, 0.02, 2000.0, r)
-    f2 = tyre.combined_forces(0.05, 0.02, 1000.0, r)
-    assert f2[0] == pytest.approx(0.5 * f1[0]) and f2[1] == pytest.approx(0.5 * f1[1])
-
-
 def test_slips_at_speed_and_at_rest():
     kappa, alpha = tyre.slips(20.0, -0.5, 20.0 * 1.1 / 0.3, 0.3, 0.5)
     assert kappa == pytest.approx(0.1 * 20.0 / math.hypot(20.0, 0.5))

@@ -7,19 +7,15 @@ coefficients of a :class:`TyreModel` (read by :mod:`~sra_aug.library.driving.tir
 scaling sets :data:`ROAD_SCALING`). :func:`stiffness` gives the slopes at zero slip,
 :func:`relaxation_lengths` and :func:`relaxed_slip_rate` the optional first-order slip lag.
 
-**Road-preset Magic Formula** (the planar vehicle's tyre until it moves to MF 5.2). Pure slip
-(Pacejka 2006, eq. 4.49, without shifts)::
+**Road presets**: the pure-slip Magic Formula (Pacejka 2006, eq. 4.49, without shifts)::
 
-    F = D * sin(C * atan(B*x - E*(B*x - atan(B*x)))),   D = mu * D_road * Fz
+    F = D * sin(C * atan(B*x - E*(B*x - atan(B*x))))
 
-with ``x`` the longitudinal slip ``kappa`` or the slip angle ``alpha`` [rad]. Its slope at zero
-slip is ``B*C*D`` (the slip or cornering stiffness) and its peak ``D`` lies where
-``C*atan(...) = pi/2``. Combined slip uses the MF 5.2 weighting functions with constant
-coefficients and unit shape factor, ``G_xa = cos(atan(B_xa*alpha))`` and ``G_yk = cos(atan(B_yk*kappa))``:
-they equal 1 at zero slip in the other direction (so pure-slip stiffnesses are exact) and are
-smooth, unlike a friction ellipse with its square root at zero slip.
+with ``x`` the longitudinal slip ``kappa`` or the slip angle ``alpha`` [rad], over the typical
+(B, C, D, E) of a road surface (:data:`ROADS`); its slope at zero slip is ``B*C*D`` and its peak
+``D``. The presets enter the MF 5.2 tyre as the scaling sets :data:`ROAD_SCALING`.
 
-Low-speed regularisation (both): slips are divided by ``sqrt(vx^2 + v_eps^2)`` instead of
+Low-speed regularisation: slips are divided by ``sqrt(vx^2 + v_eps^2)`` instead of
 ``|vx|`` (:func:`slips`), so they stay finite at standstill and a locked wheel's force fades to
 zero as the car stops.
 
@@ -57,14 +53,6 @@ ROADS: dict[str, Road] = {
         Road("ice", 4.0, 2.0, 0.1, 1.0),
     )
 }
-
-#: Combined-slip weighting slopes: MF 5.2 r_Bx1 and r_By1 of the passenger-car tyre in the CommonRoad
-#: vehicle models (from the ADAMS tyre handbook), rounded. The shape factors r_Cx1, r_Cy1 are taken
-#: as 1 (the source has 1.26 and 1.07), so that the weights stay positive at any slip without MF's
-#: shift and curvature terms, which are left out; then cos(atan(z)) = 1/sqrt(1 + z^2).
-B_XA = 13.3
-B_YK = 7.1
-
 
 def magic_formula(x, B, C, D, E):
     """Pure-slip Magic Formula force (or friction coefficient for D = mu) at slip ``x``."""
@@ -109,25 +97,6 @@ def slips(vx, vy, omega, radius, v_eps):
     """
     v_ref = ops.sqrt(vx * vx + v_eps * v_eps)
     return (omega * radius - vx) / v_ref, -ops.atan(vy / v_ref)
-
-
-def peak_force(fz, road: Road, mu, p_dz=0.0, fz_nom=4000.0):
-    """Peak tyre force D [N] at normal load ``fz``: ``mu*D_road*Fz*(1 + p_dz*(Fz - Fz_nom)/Fz_nom)``.
-
-    ``p_dz`` is the MF load sensitivity of friction (``pDx2``/``pDy2``; negative for real tyres,
-    whose friction coefficient falls as the load grows, which is what makes a front-heavy car
-    understeer).
-    """
-    return mu * road.D * fz * (1.0 + p_dz * (fz - fz_nom) / fz_nom)
-
-
-def combined_forces(kappa, alpha, peak, road: Road):
-    """Longitudinal and lateral tyre force [N] at combined slip, for peak force ``peak`` [N]."""
-    fx0 = magic_formula(kappa, road.B, road.C, peak, road.E)
-    fy0 = magic_formula(alpha, road.B, road.C, peak, road.E)
-    g_xa = 1.0 / ops.sqrt(1.0 + (B_XA * alpha) ** 2)
-    g_yk = 1.0 / ops.sqrt(1.0 + (B_YK * kappa) ** 2)
-    return fx0 * g_xa, fy0 * g_yk
 
 
 # --- Magic Formula 5.2 --------------------------------------------------------------------------
