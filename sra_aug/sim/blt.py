@@ -145,6 +145,23 @@ def _free_outside_relations(e: ex.Expr) -> frozenset:
     return frozenset(out)
 
 
+def _compared(e: ex.Expr) -> frozenset:
+    """The symbols that e's relations compare (a mode's switching variables)."""
+    if not ex.contains_relation(e):
+        return frozenset()
+    out, seen, stack = set(), set(), [e]
+    while stack:
+        node = stack.pop()
+        if node in seen:
+            continue
+        seen.add(node)
+        if node.kind == "rel":
+            out |= ex.free_symbols(node)
+        else:
+            stack.extend(ex.children(node))
+    return frozenset(out)
+
+
 def _linear(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
     """(a, b) with e == a*v + b with the modes of e's relations held; None if nonlinear in v."""
     if v not in ex.free_symbols(e):
@@ -188,8 +205,8 @@ def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:
 def _newton(es, vs, os_, is_param=None) -> Newton:
     """Newton on tearing variables: equations with one open unknown are solved for it, first
     those whose coefficient is a constant or made of parameters (a loss power v*i solved for i
-    divides by a voltage that is zero at the start), then any; else the unknown in most open
-    equations is torn."""
+    divides by a voltage that is zero at the start), then any but for an unknown the equation's
+    relations compare; else the unknown in most open equations is torn."""
     vset = frozenset(vs)
     remaining = list(range(len(es)))
     unassigned = set(vs)
@@ -210,6 +227,11 @@ def _newton(es, vs, os_, is_param=None) -> Newton:
                 if len(free) == 1:
                     lc = _linear(es[i], free[0])
                     if careful and (lc is None or not steady(lc[0])):
+                        continue
+                    # an unknown that the equation's own modes compare has a coefficient that
+                    # vanishes in some mode (a brake's sat(w/w_eps) is flat while slipping, and all
+                    # of it is zero without a normal force): tear rather than divide by it
+                    if not careful and free[0] in _compared(es[i]):
                         continue
                     sol = _solvable(es[i], free[0], vset)
                     if sol is not None:

@@ -177,10 +177,13 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
         force = a * s.scale
         # Dahl bristle model: w -> sign(v) while sliding, |w| < 1 while stuck, so the friction
         # force*w holds any load below `force` with the flange at rest (no creep)
+        rate = (v - ex.absolute(v) * s.w) / s.delta
+        # the friction is written with the rate itself, not w_dot: solved for w_dot it would divide
+        # by force*tau_w, zero while the fault is inactive (intensity 0, kept in place)
         return [
-            s.w_dot - (v - ex.absolute(v) * s.w) / s.delta,
+            s.w_dot - rate,
             s.w_dot - ex.der(s.w),
-            s[f"{d.port}.{thr}"] - force * (s.w + s.tau_w * s.w_dot),
+            s[f"{d.port}.{thr}"] - force * (s.w + s.tau_w * rate),
         ]
 
     fault_element(
