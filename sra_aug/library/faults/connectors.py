@@ -152,7 +152,10 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
 
     def backlash(s, a):
         half = 0.5 * s.scale * a
-        in_gap = ex.logical_and(ex.rel(">", half, s[rel]), ex.rel(">", s[rel], -half))
+        # one relation half > |rel|: at intensity 0 (kept in place, inactive) it only touches its
+        # threshold where rel passes 0 and never switches, where two relations -half < rel < half
+        # would both cross at every zero passage of the stiff intact connection
+        in_gap = ex.rel(">", half, ex.absolute(s[rel]))
         deflection = s[rel] - ex.smin(ex.smax(s[rel], -half), half)
         # a small drag inside the play keeps the relative speed determined where one flange has
         # no mass; the contact at its ends is damped by d_contact, so an impact is mostly plastic
