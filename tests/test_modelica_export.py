@@ -391,3 +391,68 @@ def test_a_generated_class_changed_after_writing_is_a_located_error(tmp_path):
     r = CliRunner().invoke(app, ["convert", str(path), "-o", str(out)])
     assert r.exit_code == 2 and f"edited.mo:{line}:" in r.stderr and "was changed after sra wrote it" in r.stderr
     assert "Traceback" not in r.stderr and not out.exists()
+
+
+#: The connector faults of the mechanical examples at the ports of one component (every kind of
+#: the domain: backlash, breakage, loose coupling, sticking), small enough to simulate quickly.
+CONNECTOR_SITES = {"oscillators_fig1": "spring", "drivetrain_brake": "brake"}
+
+
+def _connector_faults(name: str, acting: bool):
+    """The example augmented with the connector faults at CONNECTOR_SITES[name]'s ports, the first
+    of each kind acting (as in _with_faults) or all of them inactive, kept in place."""
+    aug = augment(load(EXAMPLES / f"{name}.yaml"),
+                  Selection(classes=("connector",), include=(CONNECTOR_SITES[name],))).netlist
+    assert {f.kind for f in aug.faults} == {"backlash", "breakage", "loose_coupling", "sticking"}
+    if not acting:
+        return aug
+    first = {}
+    for f in aug.faults:
+        first.setdefault(f.kind, f)
+    return edit_faults(aug, {(f"{f.name}.active" if f.active is not None else f"{f.name}.intensity"):
+                             True if f.active is not None else 0.5 for f in first.values()})
+
+
+def test_inactive_connector_faults_kept_in_place_simulate_the_nominal_drivetrain():
+    """Every connector fault element at the brake's flanges kept in place and inactive (as an
+    export holds them): the loops through the unpressed brake (no torque, w_rel only fixed by the
+    stiff intact connections) and the zero-friction sticking converge, and the vehicle brakes as
+    by hand: 2240 N.m / 0.3 m / (1200 + 1/0.3^2) kg = 6.16 m/s2 from 100 km/h at t = 1 s."""
+    from sra_aug.scenario import run
+
+    nominal = run(load(EXAMPLES / "drivetrain_brake.yaml"), {})
+    kept = run(*_as_written(_connector_faults("drivetrain_brake", acting=False)))
+    v0, a = 100 / 3.6, 2240 / 0.3 / (1200 + 1 / 0.3 ** 2)
+    for t in (2.0, 3.0, 4.0, 5.0):
+        assert np.interp(t, kept.time, kept["vehicle.v"]) == pytest.approx(v0 - a * (t - 1), rel=1e-3)
+        assert np.interp(t, kept.time, kept["vehicle.v"]) == pytest.approx(
+            np.interp(t, nominal.time, nominal["vehicle.v"]), rel=1e-4)
+    assert abs(kept["vehicle.v"][-1]) < 1e-3
+
+
+def test_inactive_connector_faults_kept_in_place_simulate_the_nominal_oscillator():
+    """The spring's connector fault elements kept in place and inactive: the mass oscillates as
+    in the nominal model (the intact connection's stiffness 1e8 N/m against the spring's 1000)."""
+    from sra_aug.scenario import run
+
+    nominal = run(load(EXAMPLES / "oscillators_fig1.yaml"), {})
+    kept = run(*_as_written(_connector_faults("oscillators_fig1", acting=False)))
+    s = np.interp(nominal.time, kept.time, kept["mass.s"])
+    assert np.max(np.abs(s - nominal["mass.s"])) <= 1e-3 * np.ptp(nominal["mass.s"])
+
+
+@pytest.mark.parametrize("name", sorted(CONNECTOR_SITES))
+@pytest.mark.parametrize("acting", [True, False])
+def test_round_trip_of_the_connector_faults_of_the_mechanical_examples_is_exact(name, acting, tmp_path):
+    """Exported with its connector faults (active, or inactive but kept switchable) and imported
+    back, a mechanical example simulates to the same grid and values."""
+    from sra_aug.scenario import run
+
+    model = _connector_faults(name, acting)
+    path = tmp_path / f"{name}.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    a, b = run(*_as_written(model)), run(back, {})
+    np.testing.assert_array_equal(a.time, b.time)
+    for s in a.names:
+        assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
