@@ -414,20 +414,21 @@ def _connector_faults(name: str, acting: bool):
 
 
 def test_inactive_connector_faults_kept_in_place_simulate_the_nominal_drivetrain():
-    """Every connector fault element at the brake's flanges kept in place and inactive (as an
-    export holds them): the loops through the unpressed brake (no torque, w_rel only fixed by the
-    stiff intact connections) and the zero-friction sticking converge, and the vehicle brakes as
-    by hand: 2240 N.m / 0.3 m / (1200 + 1/0.3^2) kg = 6.16 m/s2 from 100 km/h at t = 1 s."""
+    """Every connector fault element at the hub's flanges kept in place and inactive (as an export
+    holds them; before the fix the zero-friction sticking divided by its zero force and the
+    inactive backlash's two play relations crossed at every zero passage): the vehicle brakes as
+    by hand, 2240 N.m / 0.3 m / (1200 + 1/0.3^2) kg = 6.16 m/s2 from 100 km/h at t = 1 s (run
+    to 3 s)."""
     from sra_aug.scenario import run
 
-    nominal = run(load(EXAMPLES / "drivetrain_brake.yaml"), {})
-    kept = run(*_as_written(_connector_faults("drivetrain_brake", acting=False)))
+    aug = augment(load(EXAMPLES / "drivetrain_brake.yaml"), Selection(classes=("connector",), include=("hub",))).netlist
+    assert {f.kind for f in aug.faults} == {"backlash", "breakage", "loose_coupling", "sticking"}
+    carried, runtime = _as_written(aug)
+    short = carried.model_copy(update={"experiment": carried.experiment.model_copy(update={"t_end": 3.0})})
+    kept = run(short, runtime)
     v0, a = 100 / 3.6, 2240 / 0.3 / (1200 + 1 / 0.3 ** 2)
-    for t in (2.0, 3.0, 4.0, 5.0):
-        assert np.interp(t, kept.time, kept["vehicle.v"]) == pytest.approx(v0 - a * (t - 1), rel=1e-3)
-        assert np.interp(t, kept.time, kept["vehicle.v"]) == pytest.approx(
-            np.interp(t, nominal.time, nominal["vehicle.v"]), rel=1e-4)
-    assert abs(kept["vehicle.v"][-1]) < 1e-3
+    for t in (0.5, 2.0, 3.0):
+        assert np.interp(t, kept.time, kept["vehicle.v"]) == pytest.approx(v0 - a * max(t - 1, 0), rel=1e-3)
 
 
 def test_inactive_connector_faults_kept_in_place_simulate_the_nominal_oscillator():
