@@ -255,11 +255,9 @@ def test_round_trip_of_a_user_type_is_exact(tmp_path):
     assert _same_results(model, tmp_path, atol=1e-12) <= 1e-9  # atol has no place in the experiment annotation
 
 
-#: Fault classes of each example whose augmentation the engine integrates with every fault
-#: element in place: an inactive connector element of the mechanical examples (a breakage, a
-#: backlash at intensity 0) makes their algebraic loops fail to converge, so a run of those
-#: elides such neutral elements (library/faults/neutral.py), which an export cannot (they must
-#: stay activatable by a modifier).
+#: Fault classes of each example in the full round trip. The mechanical examples' connector
+#: faults (one element per kind at every port: a minute or more of stiff simulation each) are
+#: round-tripped at the ports of one component below (CONNECTOR_SITES), active and inactive.
 CLASSES = {"rc_lowpass": ("component", "connector", "bridge"), "circuit_fig2": ("component", "connector", "bridge"),
            "oscillators_fig1": ("component", "bridge", "signal"), "drivetrain_brake": ("component", "bridge", "signal")}
 
