@@ -12,15 +12,17 @@ from types import SimpleNamespace
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from sra_aug.library.driving import driver, tyre, vehicle
+from sra_aug.library.driving import driver, vehicle
 
 W = vehicle.WHEELS
-STATES = ("x", "y", "yaw", "vx", "vy", "yaw_rate", "s", "ax_load", "ay_load", *(f"w_{w}" for w in W))
+STATES = (*vehicle.STATES, *(f"w_{w}" for w in W))
+#: The vehicle type's default structural choices.
+CONFIG = vehicle.config({k: vehicle.CompactCar.parameter(k).default for k in vehicle.CHOICES})
 
 
-def vehicle_params(**overrides) -> SimpleNamespace:
-    """Compact-car parameters with the vehicle type's defaults for the rest."""
-    values = {p.name: p.default for p in vehicle.CompactCar.parameters if not p.structural}
+def vehicle_params(ctype=vehicle.CompactCar, **overrides) -> SimpleNamespace:
+    """A vehicle type's default parameters (the compact car's unless given), with overrides."""
+    values = {p.name: p.default for p in ctype.parameters if not p.structural and p.kind != "table"}
     values.update(overrides)
     return SimpleNamespace(**values)
 
@@ -31,35 +33,35 @@ def driver_params(**overrides) -> SimpleNamespace:
     return SimpleNamespace(**values)
 
 
-def simulate_vehicle(p, hub_torque, steer, v0, t_end, road="dry", extra=None, t_eval=None, start=None):
-    """Integrate the vehicle alone: ``hub_torque(t, q, out_prev)`` -> {wheel: tau}, ``steer(t, q)``.
+def simulate_vehicle(p, hub_torque, steer, v0, t_end, extra=None, t_eval=None, start=None, cfg=CONFIG):
+    """Integrate the vehicle alone: ``hub_torque(t, q, ze)`` -> {wheel: tau}, ``steer(t, q, ze)``
+    (the steering-wheel angle, turned by the ratio ``i_steer``).
 
     ``extra`` = (n, rates(t, q, z_extra, out) -> list) adds controller states after the vehicle's;
     ``start`` overrides initial values of vehicle states by name.
     Returns (solution, state-name -> row index).
     """
-    r = tyre.ROADS[road]
     n_extra = extra[0] if extra else 0
 
     def rates(t, z):
         q = SimpleNamespace(**dict(zip(STATES, z)))
         q.w = {w: getattr(q, f"w_{w}") for w in W}
         ze = z[len(STATES):]
-        out = vehicle.two_track(p, r, q, steer(t, q, ze), hub_torque(t, q, ze))
-        base = [out.dx, out.dy, out.dyaw, out.dvx, out.dvy, out.dyaw_rate, out.ds, out.dax_load, out.day_load,
-                *(out.dw[w] for w in W)]
+        angles = vehicle.road_wheel_angles(p, cfg, steer(t, q, ze))
+        out = vehicle.two_track(p, cfg, q, angles, hub_torque(t, q, ze), 0.0)
+        base = [getattr(out, f"d{k}") for k in vehicle.STATES] + [out.dw[w] for w in W]
         return base + (list(extra[1](t, q, ze, out)) if extra else [])
 
     w0 = v0 / p.R_wheel
-    z0 = [0.0, 0.0, 0.0, v0, 0.0, 0.0, 0.0, 0.0, 0.0, w0, w0, w0, w0] + [0.0] * n_extra
+    z0 = [v0 if k == "vx" else 0.0 for k in vehicle.STATES] + [w0] * 4 + [0.0] * n_extra
     for name, value in (start or {}).items():
         z0[STATES.index(name)] = value
-    sol = solve_ivp(rates, (0.0, t_end), z0, method="LSODA", rtol=1e-7, atol=1e-9, t_eval=t_eval, max_step=0.05)
+    sol = solve_ivp(rates, (0.0, t_end), z0, method="LSODA", rtol=1e-5, atol=1e-7, t_eval=t_eval, max_step=0.05)
     assert sol.status == 0, sol.message
     return sol, {name: i for i, name in enumerate(STATES)}
 
 
-def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, road="dry", start=None, t_eval=None):
+def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, start=None, t_eval=None):
     """Vehicle + Donges driver on ``track``: gas drives the front hubs, brake torques all four.
 
     States after the vehicle's: the driver's lagged compensatory angle and the steering-wheel angle.
@@ -83,4 +85,4 @@ def closed_loop(p, d, track, v0, t_end, drive_max=1500.0, brake_max=None, road="
         cmd = ff + d.i_steer * ze[0]
         return [(fb - ze[0]) / d.T_react, d.rate_max * np.tanh((cmd - ze[1]) / (d.rate_max * d.T_steer))]
 
-    return simulate_vehicle(p, hub_torque, steer, v0, t_end, road, extra=(2, controller), t_eval=t_eval, start=start)
+    return simulate_vehicle(p, hub_torque, steer, v0, t_end, extra=(2, controller), t_eval=t_eval, start=start)
