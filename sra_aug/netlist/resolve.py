@@ -23,9 +23,7 @@ import os
 import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Any, NamedTuple
-
-import numpy as np
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from sra_aug.errors import InputError
 from sra_aug.library import registry
@@ -37,6 +35,9 @@ from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
 from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
 from sra_aug.netlist.scalars import int_from_text
 from sra_aug.units import UnitError, parse_quantity
+
+if TYPE_CHECKING:
+    import numpy as np
 
 PortKey = tuple[str, str]
 
@@ -104,6 +105,8 @@ def resolve_value(parameter: Parameter, raw: Any) -> Any:
 def _table(parameter: Parameter, raw: Any) -> np.ndarray:
     if isinstance(raw, (str, bool)) or not isinstance(raw, (list, tuple)):
         raise InputError(f"parameter '{parameter.name}' takes a table: rows of numbers")
+    import numpy as np  # here, not at import: only a model with a table parameter needs numpy
+
     try:
         table = np.asarray(raw, dtype=float)
     except (TypeError, ValueError):

@@ -9,12 +9,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from sra_aug.library.types import ComponentType
 from sra_aug.netlist.model import SourcePos
+
+if TYPE_CHECKING:  # numpy only names a parameter's type here: validating a model needs none
+    import numpy as np
 
 
 @dataclass(frozen=True)

@@ -22,8 +22,6 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-import numpy as np
-
 from sra_aug.library.driving import ops
 
 
@@ -217,6 +215,8 @@ class TableTrack:
 
 def table_track(rows) -> TableTrack:
     """A :class:`TableTrack` of numeric rows (x increasing), for analysis and plots."""
+    import numpy as np  # here, not at import: registering the library must not pay for numpy
+
     xs, ys = (np.asarray(c, dtype=float) for c in zip(*rows))
     if len(xs) < 2 or np.any(np.diff(xs) <= 0):
         raise ValueError("a track table needs at least two rows with increasing x")

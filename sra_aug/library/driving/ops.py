@@ -9,9 +9,14 @@ is what the closed-form tests and the geometry helpers need. Only smooth functio
 
 from __future__ import annotations
 
-import numpy as np
-
 from sra_aug import expr as ex
+
+
+def _np():
+    """numpy, imported on the first numeric call: building equations (and the CLI's start-up) needs none."""
+    import numpy
+
+    return numpy
 
 
 def _symbolic(*xs) -> bool:
@@ -19,39 +24,39 @@ def _symbolic(*xs) -> bool:
 
 
 def sin(x):
-    return ex.sin(x) if _symbolic(x) else np.sin(x)
+    return ex.sin(x) if _symbolic(x) else _np().sin(x)
 
 
 def cos(x):
-    return ex.cos(x) if _symbolic(x) else np.cos(x)
+    return ex.cos(x) if _symbolic(x) else _np().cos(x)
 
 
 def atan(x):
-    return ex.atan(x) if _symbolic(x) else np.arctan(x)
+    return ex.atan(x) if _symbolic(x) else _np().arctan(x)
 
 
 def atan2(y, x):
-    return ex.atan2(y, x) if _symbolic(y, x) else np.arctan2(y, x)
+    return ex.atan2(y, x) if _symbolic(y, x) else _np().arctan2(y, x)
 
 
 def tanh(x):
-    return ex.tanh(x) if _symbolic(x) else np.tanh(x)
+    return ex.tanh(x) if _symbolic(x) else _np().tanh(x)
 
 
 def sqrt(x):
-    return ex.sqrt(x) if _symbolic(x) else np.sqrt(x)
+    return ex.sqrt(x) if _symbolic(x) else _np().sqrt(x)
 
 
 def absolute(x):
-    return ex.absolute(x) if _symbolic(x) else np.abs(x)
+    return ex.absolute(x) if _symbolic(x) else _np().abs(x)
 
 
 def minimum(a, b):
-    return ex.smin(a, b) if _symbolic(a, b) else np.minimum(a, b)
+    return ex.smin(a, b) if _symbolic(a, b) else _np().minimum(a, b)
 
 
 def maximum(a, b):
-    return ex.smax(a, b) if _symbolic(a, b) else np.maximum(a, b)
+    return ex.smax(a, b) if _symbolic(a, b) else _np().maximum(a, b)
 
 
 def clip(x, lo, hi):

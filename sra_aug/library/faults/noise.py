@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from sra_aug.library.types import Parameter
 
 #: noise samples over the run when the carrier's T_sample is 0 (its default)
@@ -38,6 +36,8 @@ def noise_samples(t_sample: float, t_start: float, t_end: float) -> int:
 
 def noise_table(seed: int | None, t_start: float, t_end: float, samples: int = NOISE_SAMPLES) -> list[list[float]]:
     """Standard normal samples on an even grid over the run, drawn from the seed."""
+    import numpy as np  # here, not at import: the CLI's start-up must not pay for numpy
+
     rng = np.random.default_rng(seed)
     times = np.linspace(t_start, t_end, samples)
     return [[float(t), float(v)] for t, v in zip(times, rng.standard_normal(samples))]

@@ -20,8 +20,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
 from sra_aug import expr as ex
 from sra_aug.library.types import Parameter
 
@@ -228,6 +226,8 @@ def onset_time(seed: int | None, t_start: float, rate: float | None = None, mttf
         rate = 1.0 / mttf
     if rate <= 0:
         raise ValueError("a failure_rate profile needs a positive rate or mttf")
+    import numpy as np  # here, not at import: the CLI's start-up must not pay for numpy
+
     rng = np.random.default_rng(seed)
     return float(t_start + rng.exponential(1.0 / rate))
 
@@ -252,6 +252,8 @@ def random_switches(seed: int | None, t_on: float, period: float, duty: float, t
     """Switching instants from t_on up to t_end, on and off durations exponential with means
     duty*period and (1-duty)*period, drawn from the seed."""
     _check(period, duty)
+    import numpy as np  # here, not at import: the CLI's start-up must not pay for numpy
+
     rng = np.random.default_rng(seed)
     out = [float(t_on)]
     while out[-1] <= t_end:
