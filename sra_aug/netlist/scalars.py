@@ -18,6 +18,8 @@ _NAN = re.compile(r"\.(?:nan|NaN|NAN)")
 _TRUE = ("true", "True", "TRUE")
 _FALSE = ("false", "False", "FALSE")
 _NULL = ("", "~", "null", "Null", "NULL")
+#: every int, float, inf and nan of the core schema starts with one of these
+_NUMBER_START = frozenset("-+.0123456789")
 
 
 def int_from_text(text: str) -> int:
@@ -47,6 +49,8 @@ def resolve_scalar(text: str) -> bool | int | float | str | None:
         return False
     if text in _NULL:
         return None
+    if text[0] not in _NUMBER_START:  # a name: no pattern below can match (most scalars of a model)
+        return text
     if _INT.fullmatch(text):
         try:
             return int_from_text(text)
