@@ -15,6 +15,7 @@ entries that changed.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
 
@@ -52,7 +53,7 @@ def read_yaml(text: str, file: str) -> tuple[Any, SourceMap]:
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     smap = SourceMap(file)
     try:
-        found, root = _build(yaml.parse(text, Loader=loader), file, smap)
+        found, root = _build(loader(text).get_event, file, smap)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark is not None else (1, 1)
@@ -73,17 +74,21 @@ class _Frame:
         self.value, self.path, self.key = value, path, None
 
 
-def _build(events, file: str, smap: SourceMap) -> tuple[bool, Any]:
-    """(whether the stream held a document, its value) from the parser's events."""
+def _build(next_event: Callable[[], Any], file: str, smap: SourceMap) -> tuple[bool, Any]:
+    """(whether the stream held a document, its value) from the parser's events, taken one by
+    one from ``next_event`` (the loader's ``get_event``: no generator between it and this loop)."""
     kinds = _event_kinds()
     stack: list[_Frame] = []
     documents = nodes = 0
     root: list = []
     positions, key_positions = smap.positions, smap.key_positions
-    for ev in events:
+    while True:
+        ev = next_event()
         kind = kinds.get(type(ev), _OTHER)
         if kind == _OTHER:
             continue
+        if kind == _STREAM_END:
+            break
         if kind == _END:
             value = stack.pop().value
         elif kind == _DOCUMENT:
@@ -131,7 +136,7 @@ def _build(events, file: str, smap: SourceMap) -> tuple[bool, Any]:
     return bool(root), (root[0] if root else None)
 
 
-_OTHER, _END, _DOCUMENT, _ALIAS, _SCALAR, _SEQUENCE, _MAPPING = range(7)
+_OTHER, _END, _DOCUMENT, _ALIAS, _SCALAR, _SEQUENCE, _MAPPING, _STREAM_END = range(8)
 _RAW_TAGS = (_CORE + "str", _CORE + "timestamp")
 
 
@@ -141,7 +146,7 @@ def _event_kinds() -> dict:
 
     return {e.SequenceEndEvent: _END, e.MappingEndEvent: _END, e.DocumentStartEvent: _DOCUMENT,
             e.AliasEvent: _ALIAS, e.ScalarEvent: _SCALAR, e.SequenceStartEvent: _SEQUENCE,
-            e.MappingStartEvent: _MAPPING}
+            e.MappingStartEvent: _MAPPING, e.StreamEndEvent: _STREAM_END}
 
 
 def _check_tag(ev: Any, file: str) -> None:
