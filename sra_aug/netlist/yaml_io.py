@@ -82,6 +82,7 @@ def _build(next_event: Callable[[], Any], file: str, smap: SourceMap) -> tuple[b
     documents = nodes = 0
     root: list = []
     positions, key_positions = smap.positions, smap.key_positions
+    plain: dict[str, Any] = {}  # plain scalar text -> its value, resolved once per distinct text
     while True:
         ev = next_event()
         kind = kinds.get(type(ev), _OTHER)
@@ -123,7 +124,13 @@ def _build(next_event: Callable[[], Any], file: str, smap: SourceMap) -> tuple[b
                                      _at(file, mark))
                 stack.append(_Frame({} if kind == _MAPPING else [], path))
                 continue
-            value = ev.value if ev.style or ev.tag in _RAW_TAGS else resolve_scalar(ev.value)
+            text = ev.value
+            if ev.style or ev.tag in _RAW_TAGS:
+                value = text
+            elif text in plain:  # the same number or type name recurs on most lines of a model
+                value = plain[text]
+            else:
+                value = plain[text] = resolve_scalar(text)
         if not stack:
             root.append(value)
             continue
