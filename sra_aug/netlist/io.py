@@ -10,7 +10,6 @@ from sra_aug.errors import InputError, file_pos, option_pos, os_input_error
 from sra_aug.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import Netlist, SourcePos
-from sra_aug.netlist.xml_io import dump_xml, read_xml
 from sra_aug.netlist.yaml_io import dump_yaml, read_yaml
 
 Format = Literal["yaml", "xml", "ssd", "ssp", "modelica"]
@@ -51,6 +50,8 @@ def loads(data: str | bytes, fmt: Format, file: str = "<string>", model: str | N
 
         return ssp.loads(raw, fmt, file)
     if fmt == "xml":
+        from sra_aug.netlist.xml_io import read_xml  # lxml only for XML: YAML start-up stays light
+
         doc, smap = read_xml(raw, file)
     else:
         doc, smap = read_yaml(_text(raw, file), file)
@@ -106,7 +107,11 @@ def dumps(netlist: Netlist, fmt: Format = "yaml") -> str:
 
         return modelica_source(netlist)
     doc = to_document(netlist)
-    return dump_xml(doc) if fmt == "xml" else dump_yaml(doc)
+    if fmt == "xml":
+        from sra_aug.netlist.xml_io import dump_xml
+
+        return dump_xml(doc)
+    return dump_yaml(doc)
 
 
 def save(netlist: Netlist, path: str | Path) -> None:
