@@ -16,8 +16,7 @@ import click
 import typer
 
 from sra_aug import __version__
-from sra_aug.errors import InputError, SraError, file_pos, option_pos, os_error_reason, os_input_error
-from sra_aug.netlist.model import SourcePos
+from sra_aug.errors import InputError, SourcePos, SraError, file_pos, option_pos, os_error_reason, os_input_error
 
 app = typer.Typer(
     name="sra",
