@@ -39,7 +39,8 @@ from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parame
 #: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
-#: ``auto``: scenarios run singly to time the loop, and the share of a group batched on trial
+#: ``auto``: scenarios run singly to time the loop; the share of the group batched on trial, and
+#: of the loop's time that the trials may take
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
@@ -106,22 +107,38 @@ def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: 
 def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list) -> None:
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
-    PILOT_LOOP scenarios run singly give the loop's time per scenario; a trial batch of
-    PILOT_SHARE of the group is given that time per scenario. A trial batch that is not done by
-    then has its unfinished scenarios run singly (their batched work, at most PILOT_SHARE of the
-    loop's time, is the price), and the rest of the group runs as a loop; one that is done batches
-    the rest. Every result is a single run's or a batched one, equal within the solver tolerance,
-    whichever way the choice goes (it depends on the machine's speed, not on the results)."""
+    PILOT_LOOP scenarios run singly give the loop's time c per scenario. Two trial batches of b
+    and 2b scenarios (together PILOT_SHARE of the group) may take PILOT_SHARE of the loop's time
+    for the whole group (a third and two thirds of it); a trial not done by then has its
+    unfinished scenarios run singly (the batched work lost is the price) and the rest of the group
+    runs as a loop. Otherwise their times T1, T2 give the batch's cost per step and per scenario
+    (a batch of B costs about T1 + (T2 - T1)(B - b)/b), and the rest runs batched where that
+    predicts less than c per scenario. Every result is a single run's or a batched one, equal
+    within the solver tolerance, whichever way the choice goes (it depends on the machine's speed,
+    never on the results)."""
     import time
 
     t0 = time.perf_counter()
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
-    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
-    t1 = time.perf_counter()
-    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + per_scenario * len(trial))
-    faster = time.perf_counter() - t1 <= per_scenario * len(trial)
-    _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, faster)
+    b = max(1, int(PILOT_SHARE * len(idx) / 3))
+    budget = PILOT_SHARE * per_scenario * len(idx)
+    lo, times = PILOT_LOOP, []
+    for size in (b, 2 * b):
+        trial = idx[lo:lo + size]
+        lo += len(trial)
+        t1 = time.perf_counter()
+        allowed = budget * size / (3 * b)
+        _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + allowed)
+        times.append(time.perf_counter() - t1)
+        if times[-1] > allowed:
+            break
+    rest = idx[lo:]
+    batched = False
+    if len(times) == 2 and times[1] <= budget * 2 / 3:
+        per_step = max(2.0 * times[0] - times[1], 0.0)  # the part of a batch's time that B does not change
+        batched = per_step + max(times[1] - times[0], 0.0) / b * len(rest) <= per_scenario * len(rest)
+    _chunks(st, rest, vectors, tb, s, outputs, chunk, results, batched)
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
@@ -192,6 +209,7 @@ class _Batch:
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
         self.J = np.zeros((self.B, self.n, self.n))
+        self.A = self._affine_matrices()
         self.j_age = np.full(self.B, JAC_AGE)
         self.nfev = np.zeros(self.B)
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
@@ -229,16 +247,39 @@ class _Batch:
                           len(self.st.state_relations), (idx.size,))
 
     def jacobian(self, idx, t, x, f0) -> np.ndarray:
-        """(B, n, n) finite-difference Jacobian from one broadcast call on (n, n, B) states."""
+        """(B, n, n) Jacobian: the compiler's analytic one where it has one (A(p) of the affine rows
+        plus the generated derivatives of the others), else finite differences from one broadcast
+        call on (n, n, B) states."""
+        st = self.st
+        if self.A is not None:
+            J = self.A[idx].copy()
+            if st.jac_rows.size:
+                vals = self._rows(st.fns["jac_rest"](t, x, self.P[:, idx], self.tb, self.m[:, idx], self._g(idx)),
+                                  st.jac_rows.size, (idx.size,))
+                for k, (r, c) in enumerate(zip(st.jac_rows, st.jac_cols)):
+                    J[:, r, c] += vals[k]
+            return J
         n = self.n
         d = _SQRT_EPS * np.maximum(np.abs(x), 1.0)
         X = np.repeat(x[:, None, :], n, axis=1)
         X[np.arange(n), np.arange(n), :] += d
-        F = self._rows(self.st.fns["derivatives"](t, X, self.P[:, None, idx], self.tb, self.m[:, None, idx],
-                                                  self._g(idx, 1)), n, (n, idx.size))
+        F = self._rows(st.fns["derivatives"](t, X, self.P[:, None, idx], self.tb, self.m[:, None, idx],
+                                             self._g(idx, 1)), n, (n, idx.size))
         self.nfev[idx] += 1
         J = (F - f0[:, None, :]) / d[None, :, :]
         return np.moveaxis(J, 2, 0)
+
+    def _affine_matrices(self) -> np.ndarray | None:
+        """(B, n, n) A(p) of the affine split per scenario where the Jacobian is analytic, else None."""
+        st = self.st
+        if not st.analytic_jac:
+            return None
+        na = len(st.affine_rows)
+        data = self._rows(st.fns["affine"](self.P, self.tb)[:na], na, (self.B,))
+        A = np.zeros((self.B, self.n, self.n))
+        for k, (r, c) in enumerate(zip(st.affine_rows, st.affine_cols)):
+            A[:, r, c] += data[k]
+        return A
 
     # --- set-up of events ------------------------------------------------------------------------
 

@@ -31,6 +31,14 @@ def cos(x):
     return ex.cos(x) if _symbolic(x) else _np().cos(x)
 
 
+def tan(x):
+    return ex.tan(x) if _symbolic(x) else np.tan(x)
+
+
+def exp(x):
+    return ex.exp(x) if _symbolic(x) else np.exp(x)
+
+
 def atan(x):
     return ex.atan(x) if _symbolic(x) else _np().arctan(x)
 
