@@ -32,11 +32,11 @@ def cos(x):
 
 
 def tan(x):
-    return ex.tan(x) if _symbolic(x) else np.tan(x)
+    return ex.tan(x) if _symbolic(x) else _np().tan(x)
 
 
 def exp(x):
-    return ex.exp(x) if _symbolic(x) else np.exp(x)
+    return ex.exp(x) if _symbolic(x) else _np().exp(x)
 
 
 def atan(x):
