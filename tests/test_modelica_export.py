@@ -255,11 +255,9 @@ def test_round_trip_of_a_user_type_is_exact(tmp_path):
     assert _same_results(model, tmp_path, atol=1e-12) <= 1e-9  # atol has no place in the experiment annotation
 
 
-#: Fault classes of each example whose augmentation the engine integrates with every fault
-#: element in place: an inactive connector element of the mechanical examples (a breakage, a
-#: backlash at intensity 0) makes their algebraic loops fail to converge, so a run of those
-#: elides such neutral elements (library/faults/neutral.py), which an export cannot (they must
-#: stay activatable by a modifier).
+#: Fault classes of each example in the full round trip. The mechanical examples' connector
+#: faults (one element per kind at every port: a minute or more of stiff simulation each) are
+#: round-tripped at the ports of one component below (CONNECTOR_SITES), active and inactive.
 CLASSES = {"rc_lowpass": ("component", "connector", "bridge"), "circuit_fig2": ("component", "connector", "bridge"),
            "oscillators_fig1": ("component", "bridge", "signal"), "drivetrain_brake": ("component", "bridge", "signal")}
 
@@ -391,3 +389,69 @@ def test_a_generated_class_changed_after_writing_is_a_located_error(tmp_path):
     r = CliRunner().invoke(app, ["convert", str(path), "-o", str(out)])
     assert r.exit_code == 2 and f"edited.mo:{line}:" in r.stderr and "was changed after sra wrote it" in r.stderr
     assert "Traceback" not in r.stderr and not out.exists()
+
+
+#: The connector faults of the mechanical examples at the ports of one component (every kind of
+#: the domain: backlash, breakage, loose coupling, sticking), small enough to simulate quickly.
+CONNECTOR_SITES = {"oscillators_fig1": "spring", "drivetrain_brake": "brake"}
+
+
+def _connector_faults(name: str, acting: bool):
+    """The example augmented with the connector faults at CONNECTOR_SITES[name]'s ports, the first
+    of each kind acting (as in _with_faults) or all of them inactive, kept in place."""
+    aug = augment(load(EXAMPLES / f"{name}.yaml"),
+                  Selection(classes=("connector",), include=(CONNECTOR_SITES[name],))).netlist
+    assert {f.kind for f in aug.faults} == {"backlash", "breakage", "loose_coupling", "sticking"}
+    if not acting:
+        return aug
+    first = {}
+    for f in aug.faults:
+        first.setdefault(f.kind, f)
+    return edit_faults(aug, {(f"{f.name}.active" if f.active is not None else f"{f.name}.intensity"):
+                             True if f.active is not None else 0.5 for f in first.values()})
+
+
+def test_inactive_connector_faults_kept_in_place_simulate_the_nominal_drivetrain():
+    """Every connector fault element at the hub's flanges kept in place and inactive (as an export
+    holds them; before the fix the zero-friction sticking divided by its zero force and the
+    inactive backlash's two play relations crossed at every zero passage): the vehicle brakes as
+    by hand, 2240 N.m / 0.3 m / (1200 + 1/0.3^2) kg = 6.16 m/s2 from 100 km/h at t = 1 s (run
+    to 3 s)."""
+    from sra_aug.scenario import run
+
+    aug = augment(load(EXAMPLES / "drivetrain_brake.yaml"), Selection(classes=("connector",), include=("hub",))).netlist
+    assert {f.kind for f in aug.faults} == {"backlash", "breakage", "loose_coupling", "sticking"}
+    carried, runtime = _as_written(aug)
+    short = carried.model_copy(update={"experiment": carried.experiment.model_copy(update={"t_end": 3.0})})
+    kept = run(short, runtime)
+    v0, a = 100 / 3.6, 2240 / 0.3 / (1200 + 1 / 0.3 ** 2)
+    for t in (0.5, 2.0, 3.0):
+        assert np.interp(t, kept.time, kept["vehicle.v"]) == pytest.approx(v0 - a * max(t - 1, 0), rel=1e-3)
+
+
+def test_inactive_connector_faults_kept_in_place_simulate_the_nominal_oscillator():
+    """The spring's connector fault elements kept in place and inactive: the mass oscillates as
+    in the nominal model (the intact connection's stiffness 1e8 N/m against the spring's 1000)."""
+    from sra_aug.scenario import run
+
+    nominal = run(load(EXAMPLES / "oscillators_fig1.yaml"), {})
+    kept = run(*_as_written(_connector_faults("oscillators_fig1", acting=False)))
+    s = np.interp(nominal.time, kept.time, kept["mass.s"])
+    assert np.max(np.abs(s - nominal["mass.s"])) <= 1e-3 * np.ptp(nominal["mass.s"])
+
+
+@pytest.mark.parametrize("name", sorted(CONNECTOR_SITES))
+@pytest.mark.parametrize("acting", [True, False])
+def test_round_trip_of_the_connector_faults_of_the_mechanical_examples_is_exact(name, acting, tmp_path):
+    """Exported with its connector faults (active, or inactive but kept switchable) and imported
+    back, a mechanical example simulates to the same grid and values."""
+    from sra_aug.scenario import run
+
+    model = _connector_faults(name, acting)
+    path = tmp_path / f"{name}.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    a, b = run(*_as_written(model)), run(back, {})
+    np.testing.assert_array_equal(a.time, b.time)
+    for s in a.names:
+        assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s

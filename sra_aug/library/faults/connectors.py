@@ -152,7 +152,10 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
 
     def backlash(s, a):
         half = 0.5 * s.scale * a
-        in_gap = ex.logical_and(ex.rel(">", half, s[rel]), ex.rel(">", s[rel], -half))
+        # one relation half > |rel|: at intensity 0 (kept in place, inactive) it only touches its
+        # threshold where rel passes 0 and never switches, where two relations -half < rel < half
+        # would both cross at every zero passage of the stiff intact connection
+        in_gap = ex.rel(">", half, ex.absolute(s[rel]))
         deflection = s[rel] - ex.smin(ex.smax(s[rel], -half), half)
         # a small drag inside the play keeps the relative speed determined where one flange has
         # no mass; the contact at its ends is damped by d_contact, so an impact is mostly plastic
@@ -177,10 +180,13 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
         force = a * s.scale
         # Dahl bristle model: w -> sign(v) while sliding, |w| < 1 while stuck, so the friction
         # force*w holds any load below `force` with the flange at rest (no creep)
+        rate = (v - ex.absolute(v) * s.w) / s.delta
+        # the friction is written with the rate itself, not w_dot: solved for w_dot it would divide
+        # by force*tau_w, zero while the fault is inactive (intensity 0, kept in place)
         return [
-            s.w_dot - (v - ex.absolute(v) * s.w) / s.delta,
+            s.w_dot - rate,
             s.w_dot - ex.der(s.w),
-            s[f"{d.port}.{thr}"] - force * (s.w + s.tau_w * s.w_dot),
+            s[f"{d.port}.{thr}"] - force * (s.w + s.tau_w * rate),
         ]
 
     fault_element(
