@@ -34,3 +34,29 @@ def test_start_value_override_and_runs_share_one_structure():
 def test_unknown_component_is_an_input_error():
     with pytest.raises(InputError, match="no component 'R2'.*did you mean 'R1'"):
         run(_rc(), {"R2.R": 1.0})
+
+
+LAG = """\
+sra: 1
+model: lag
+types:
+  - name: Lag
+    extends: signal.SISO
+    parameters: {T: {unit: s, default: 0.5}}
+    equations: ["der(y) = (u - y)/T"]
+components:
+  - {name: zero, type: signal.Constant, params: {k: 0}}
+  - {name: lag, type: Lag}
+connections:
+  - [zero.y, lag.u]
+experiment: {t_end: 1}
+"""
+
+
+def test_start_value_override_of_a_signal_port_state():
+    """A state that is a signal port (a block's output ``y``, the vehicle's ``vx``) takes
+    ``NAME.start`` like a variable: y(t) = y0*exp(-t/T) with the input at 0."""
+    r = run(loads(LAG, "yaml", "lag.yaml"), {"lag.y.start": 2.0}, outputs=["lag.y"])
+    np.testing.assert_allclose(r["lag.y"], 2.0 * np.exp(-r.time / 0.5), atol=1e-3)
+    with pytest.raises(InputError, match="no variable 'x'"):
+        run(loads(LAG, "yaml", "lag.yaml"), {"lag.x.start": 2.0})

@@ -176,6 +176,21 @@ class _TypeInfo:
     outputs: frozenset[str]
 
 
+def start_units(t: ComponentType) -> dict[str, str]:
+    """The unit of each quantity of a type that takes a start value (``init``, ``guess``,
+    ``--set NAME.start``): its variables, the across and through variables of its physical ports,
+    and its signal ports themselves (a signal is unitless here)."""
+    units = {v.name: v.unit for v in t.variables}
+    for port in t.ports:
+        d = DOMAINS[port.domain]
+        if d.is_signal:
+            units[port.name] = ""
+        else:
+            units[f"{port.name}.{d.across}"] = d.across_unit
+            units[f"{port.name}.{d.through}"] = d.through_unit
+    return units
+
+
 def _type_info(t: ComponentType) -> _TypeInfo:
     params = {p.name: p for p in t.parameters}
     defaults: dict[str, Any] = {}
@@ -188,14 +203,7 @@ def _type_info(t: ComponentType) -> _TypeInfo:
             structural[p.name] = p.default
         else:
             defaults[p.name] = resolve_value(p, list(p.default) if isinstance(p.default, tuple) else p.default)
-    init_units = {v.name: v.unit for v in t.variables}
-    for port in t.ports:
-        d = DOMAINS[port.domain]
-        if d.is_signal:
-            init_units[port.name] = ""
-        else:
-            init_units[f"{port.name}.{d.across}"] = d.across_unit
-            init_units[f"{port.name}.{d.through}"] = d.through_unit
+    init_units = start_units(t)
     outputs = frozenset(t.symbol_names()) | frozenset(structural)
     return _TypeInfo(
         t, params, defaults, structural, tuple(missing), init_units, {p.name: p for p in t.ports}, outputs,

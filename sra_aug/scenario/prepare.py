@@ -24,7 +24,7 @@ from sra_aug.errors import InputError, option_pos
 from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.fault_values import carry_faults, edit_faults, split_key
 from sra_aug.netlist.model import Netlist
-from sra_aug.netlist.resolve import resolve, resolve_experiment
+from sra_aug.netlist.resolve import resolve, resolve_experiment, start_units
 from sra_aug.netlist.resolved import ResolvedExperiment, ResolvedModel
 from sra_aug.scenario.neutral import neutralize
 
@@ -164,9 +164,7 @@ def _si_value(resolved, name: str, raw: Any):
             raise InputError(f"--set {name}: {err.message}", at_value) from None
     if local.endswith(".start"):
         var = local[: -len(".start")]
-        unit = next((v.unit for v in t.variables if v.name == var), None)
-        if unit is None:
-            unit = _port_unit(t, var)
+        unit = start_units(t).get(var)
         if unit is None:
             raise InputError(f"--set {name}: component '{comp_name}' has no variable '{var}'", option_pos("--set"))
         try:
@@ -177,15 +175,3 @@ def _si_value(resolved, name: str, raw: Any):
     hint = [k for k in known if k.lower() == local.lower()] or difflib.get_close_matches(local, known, n=1)
     raise InputError(f"--set {name}: component '{comp_name}' ({t.name}) has no parameter '{local}'"
                      + (f" (did you mean '{hint[0]}'?)" if hint else ""), option_pos("--set"))
-
-
-def _port_unit(t, var: str) -> str | None:
-    from sra_aug.library.domains import DOMAINS
-
-    for port in t.ports:
-        d = DOMAINS[port.domain]
-        if var == f"{port.name}.{d.across}":
-            return d.across_unit
-        if var == f"{port.name}.{d.through}":
-            return d.through_unit
-    return None
