@@ -5,6 +5,12 @@ its strongly connected components in topological order are the blocks. A size-1 
 in its unknown is solved explicitly from its coefficient; a linear block exactly; a nonlinear
 block by Newton on a few tearing variables chosen greedily (Cellier-style), with the other
 unknowns computed explicitly from them.
+
+The tearing may divide by a coefficient that is a parameter or a variable outside the loop (a
+bridge fault's ``intensity*scale``, 0 while the fault is neutral but kept in place). Where it
+does, the block also gets a strict tearing (``Newton.fallback``) that divides only by nonzero
+numbers: more tearing variables, but residuals that are finite wherever the equations are. The
+runtime solves a block by its strict tearing where the first one fails (codegen.emit_block).
 """
 
 from __future__ import annotations
@@ -41,13 +47,17 @@ class Linear:
 
 @dataclass(frozen=True)
 class Newton:
-    """Newton on ``torn``: the ``inner`` assignments, then ``residuals`` with ``jacobian`` (d res/d torn)."""
+    """Newton on ``torn``: the ``inner`` assignments, then ``residuals`` with ``jacobian`` (d res/d torn).
+
+    ``fallback``: the same block torn strictly (inner assignments dividing by nonzero numbers
+    only), where this tearing divides by anything else; None where it does not."""
 
     torn: tuple[ex.Expr, ...]
     inner: tuple[Explicit, ...]
     residuals: tuple[ex.Expr, ...]
     jacobian: tuple[tuple[ex.Expr, ...], ...]
     origins: tuple[str, ...]
+    fallback: Newton | None = None
 
     @property
     def vars(self) -> tuple[ex.Expr, ...]:
@@ -203,23 +213,43 @@ def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:
 
 
 def _newton(es, vs, os_, is_param=None) -> Newton:
+    """The block torn as :func:`_tear` does it, with its strict tearing as the fallback where the
+    first divides by a coefficient that is not a number (a parameter that may be 0, a variable)."""
+    b, numeric = _tear(es, vs, os_, is_param)
+    if numeric:
+        return b
+    strict, _ = _tear(es, vs, os_, is_param, strict=True)
+    return Newton(b.torn, b.inner, b.residuals, b.jacobian, b.origins, strict)
+
+
+def _number(coef: ex.Expr) -> bool:
+    """Whether a pivot is a nonzero number (the only one no parameter value makes zero)."""
+    return coef.kind == "const" and coef.args[0] != 0.0
+
+
+def _tear(es, vs, os_, is_param=None, strict: bool = False) -> tuple[Newton, bool]:
     """Newton on tearing variables: equations with one open unknown are solved for it, first
     those whose coefficient is a constant or made of parameters (a loss power v*i solved for i
     divides by a voltage that is zero at the start), then any but for an unknown the equation's
-    relations compare; else the unknown in most open equations is torn."""
+    relations compare; else the unknown in most open equations is torn. ``strict``: an equation
+    is solved only for an unknown whose coefficient is a nonzero number. Returns the block and
+    whether every inner assignment divides by a nonzero number."""
     vset = frozenset(vs)
     remaining = list(range(len(es)))
     unassigned = set(vs)
     torn: list[ex.Expr] = []
     inner: list[Explicit] = []
     used: set[int] = set()
+    numeric = True
 
     def steady(coef: ex.Expr) -> bool:
+        if strict:
+            return _number(coef)
         return is_param is None or all(is_param(s) for s in ex.free_symbols(coef))
 
     while unassigned:
         progress = False
-        for careful in (True, False):
+        for careful in (True,) if strict else (True, False):
             for i in remaining:
                 if i in used:
                     continue
@@ -235,6 +265,7 @@ def _newton(es, vs, os_, is_param=None) -> Newton:
                         continue
                     sol = _solvable(es[i], free[0], vset)
                     if sol is not None:
+                        numeric = numeric and _number(lc[0])
                         inner.append(Explicit(free[0], sol, os_[i]))
                         unassigned.discard(free[0])
                         used.add(i)
@@ -264,4 +295,4 @@ def _newton(es, vs, os_, is_param=None) -> Newton:
     res_torn = ex.substitute([es[i] for i in residual_idx], mapping, keep_relations=True)
     jac = tuple(tuple(ex.diff(r, z) for z in torn) for r in res_torn)
     return Newton(tuple(torn), tuple(inner), tuple(es[i] for i in residual_idx), jac,
-                  tuple(os_[i] for i in residual_idx))
+                  tuple(os_[i] for i in residual_idx)), numeric

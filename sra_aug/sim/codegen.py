@@ -180,11 +180,13 @@ def block_roots(b) -> list[ex.Expr]:
         if b.solution is not None:
             return list(b.solution)
         return [x for row in b.matrix for x in row] + list(b.rhs0)
-    return [a.value for a in b.inner] + list(b.residuals) + [x for row in b.jacobian for x in row]
+    own = [a.value for a in b.inner] + list(b.residuals) + [x for row in b.jacobian for x in row]
+    return own + (block_roots(b.fallback) if b.fallback is not None else [])
 
 
-def emit_block(em: Emitter, b, k: int) -> None:
-    """Statements solving block b (index k among the Newton blocks for the guesses)."""
+def emit_block(em: Emitter, b, k: int, kf: int = -1) -> None:
+    """Statements solving block b (index k among the Newton blocks for the guesses; kf the
+    index of its strict tearing's guesses, where it has one)."""
     if isinstance(b, Explicit):
         em.assign(em.names[b.var], b.value)
         return
@@ -198,10 +200,29 @@ def emit_block(em: Emitter, b, k: int) -> None:
         targets = ", ".join(em.names[v] for v in b.vars)
         em.line(f"{targets}, = _linsolve({mat}, {rhs})")
         return
+    if b.fallback is None:
+        _define_residuals(em, b, f"_block{k}")
+        _solve_torn(em, b, f"_block{k}", k, k)
+        return
+    # the first tearing, and where its Newton fails (a pivot that these parameter values make
+    # zero) the strict one; each branch keeps the other's start at the solution it found
+    _define_residuals(em, b, f"_block{k}")
+    _define_residuals(em, b.fallback, f"_block{k}s")
+    em.line("try:")
+    first = Emitter(em.names, em.rels, (), em.indent + "    ", parent=em)
+    _solve_torn(first, b, f"_block{k}", k, k)
+    first.line(f"_store(g, {kf}, [{', '.join(em.names[z] for z in b.fallback.torn)}])")
+    em.line("except _BlockFailure:")
+    strict = Emitter(em.names, em.rels, (), em.indent + "    ", parent=em)
+    _solve_torn(strict, b.fallback, f"_block{k}s", kf, k)
+    strict.line(f"_store(g, {k}, [{', '.join(em.names[z] for z in b.torn)}])")
+
+
+def _define_residuals(em: Emitter, b, name: str) -> None:
+    """The block's residuals and Jacobian as a local function of the tearing variables, solved by
+    the runtime's damped Newton (its temporaries are local to it; the enclosing ones are read)."""
     torn = ", ".join(em.names[z] for z in b.torn)
-    # the block's residuals and Jacobian as a local function of the tearing variables, solved by
-    # the runtime's damped Newton (its temporaries are local to it; the enclosing ones are read)
-    em.line(f"def _block{k}(_z):")
+    em.line(f"def {name}(_z):")
     inner = Emitter(em.names, em.rels, (), em.indent + "    ", parent=em)
     inner.line(f"{torn}, = _z")
     for a in b.inner:
@@ -209,8 +230,14 @@ def emit_block(em: Emitter, b, k: int) -> None:
     res = "[" + ", ".join(inner.expr(r) for r in b.residuals) + "]"
     jac = "[" + ", ".join("[" + ", ".join(inner.expr(x) for x in row) + "]" for row in b.jacobian) + "]"
     inner.line(f"return {res}, {jac}")
-    em.line(f"_z = _newton(_block{k}, _start(g, {k}), {k}, t)")
-    em.line(f"_store(g, {k}, _z)")
+
+
+def _solve_torn(em: Emitter, b, name: str, kg: int, k: int) -> None:
+    """Newton on the local function ``name`` from the guesses ``g[kg]`` (a failure is loop k's),
+    then the block's variables from its solution."""
+    torn = ", ".join(em.names[z] for z in b.torn)
+    em.line(f"_z = _newton({name}, _start(g, {kg}), {k}, t)")
+    em.line(f"_store(g, {kg}, _z)")
     em.line(f"{torn}, = _z")
     for a in b.inner:
         # recomputed outside the local function: its temporaries are not visible here

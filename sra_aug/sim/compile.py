@@ -217,7 +217,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         time_relations=md.time_relations, state_relations=md.state_relations,
         stages=stages.stage_texts(a, md, hoisted),
         source=code.source, fns=fns, n_newton=len(starts.newton_blocks),
-        newton_info=[_loop_info(b, flat) for b in starts.newton_blocks],
+        newton_info=[_loop_info(b, flat) for b in starts.newton_blocks],  # a strict tearing's failure is its block's
         newton_start_params=starts.guess_texts,
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
@@ -366,9 +366,9 @@ def _function(name, args, blocks, results, names, rel_index, only=None) -> str:
     needed = _needed_blocks(blocks, results) if only is None else only
     roots = [r for b in needed for r in codegen.block_roots(b)] + list(results)
     em = codegen.Emitter(names, rel_index, roots)
-    k_of = {id(b): k for k, b in enumerate(x for x in blocks if isinstance(x, Newton))}
+    slots = stages.loop_slots(blocks)
     for b in needed:
-        codegen.emit_block(em, b, k_of.get(id(b), -1))
+        codegen.emit_block(em, b, *slots.get(id(b), (-1, -1)))
     outs = [em.expr(r) for r in results]
     return codegen.function_source(name, args, em.lines, "[" + ", ".join(outs) + "]")
 

@@ -181,7 +181,12 @@ def start(g: list, k: int):
 
 
 def store(g: list, k: int, z) -> None:
-    """Keep a converged scalar solution as the next start value (not batched ones)."""
+    """Keep a converged scalar solution as the next start value (not batched ones); ``z`` an
+    array, or a list of the block's values (scalars at a single point)."""
+    if isinstance(z, list):
+        if not all(np.ndim(v) == 0 for v in z):
+            return
+        z = np.array(z, dtype=float)
     z = np.asarray(z)
     if z.ndim == 1:
         g[k] = z.copy()
@@ -191,6 +196,6 @@ def namespace() -> dict:
     """The globals of generated code."""
     return {
         "_np": np, "_where": where, "_interp": interp, "_slope": slope, "_linsolve": linsolve,
-        "_newton": newton, "_start": start, "_store": store,
+        "_newton": newton, "_start": start, "_store": store, "_BlockFailure": BlockFailure,
         "_inf": np.inf, "_nan": np.nan,
     }

@@ -192,16 +192,17 @@ def map_block(b, sub):
                       None if b.solution is None else tuple(sub(x) for x in b.solution))
     return Newton(b.torn, tuple(Explicit(a.var, sub(a.value), a.origin) for a in b.inner),
                   tuple(sub(r) for r in b.residuals), tuple(tuple(sub(x) for x in row) for row in b.jacobian),
-                  b.origins)
+                  b.origins, None if b.fallback is None else map_block(b.fallback, sub))
 
 
 @dataclass
 class Starts:
-    """Start values over the parameters: of each state, and of each Newton block's torn unknowns."""
+    """Start values over the parameters: of each state, and of each Newton block's torn unknowns
+    (the blocks in order, then the strict tearings of those that have one: :func:`loop_slots`)."""
 
     states: list[ex.Expr]
     newton_blocks: list[Newton]
-    guesses: list[list[ex.Expr]]  # per Newton block, its torn unknowns' first guesses
+    guesses: list[list[ex.Expr]]  # per Newton tearing, its torn unknowns' first guesses
 
     @property
     def guess_texts(self) -> list[list[str]]:
@@ -211,8 +212,18 @@ class Starts:
 def start_values(a: Analysis, nm: Naming, blocks) -> Starts:
     """The start expressions of the states and of the Newton blocks' tearing variables."""
     newton_blocks = [b for b in blocks if isinstance(b, Newton)]
+    tearings = newton_blocks + [b.fallback for b in newton_blocks if b.fallback is not None]
     return Starts([start_expr(a.table, s, nm.start_params) for s in nm.states], newton_blocks,
-                  [[start_expr(a.table, z, nm.start_params) for z in b.torn] for b in newton_blocks])
+                  [[start_expr(a.table, z, nm.start_params) for z in b.torn] for b in tearings])
+
+
+def loop_slots(blocks) -> dict[int, tuple[int, int]]:
+    """id of each Newton block -> (its index among the Newton blocks, the index of its strict
+    tearing's start values in ``g`` after those of every block, -1 where it has none)."""
+    newton_blocks = [b for b in blocks if isinstance(b, Newton)]
+    n = len(newton_blocks)
+    strict = [id(b) for b in newton_blocks if b.fallback is not None]
+    return {id(b): (k, n + strict.index(id(b)) if id(b) in strict else -1) for k, b in enumerate(newton_blocks)}
 
 
 def start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
@@ -220,7 +231,8 @@ def start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dic
 
     A tearing variable's start is only Newton's first guess: there a component's own variable
     (a diode's T_heatPort, 293.15 K) is preferred to a port variable aliased to it (0 K)."""
-    torn = [z for b in blocks if isinstance(b, Newton) for z in b.torn]
+    torn = [z for b in blocks if isinstance(b, Newton)
+            for z in b.torn + (b.fallback.torn if b.fallback is not None else ())]
     by_root: dict[tuple[str, int], list[str]] = {}
     for name in flat.variables:
         link = table.find(name)
@@ -318,7 +330,9 @@ def _blocks_text(blocks, states) -> str:
         else:
             lines.append(f"[{k}] nonlinear {len(b.vars)} unknowns, Newton on torn "
                          f"{', '.join(ex.to_str(v) for v in b.torn)}; inner "
-                         f"{', '.join(ex.to_str(a.var) for a in b.inner) or '-'}")
+                         f"{', '.join(ex.to_str(a.var) for a in b.inner) or '-'}"
+                         + ("" if b.fallback is None else "; where that fails, strictly torn on "
+                            + ", ".join(ex.to_str(v) for v in b.fallback.torn)))
     return "\n".join(lines)
 
 
