@@ -85,6 +85,13 @@ NoRoot = define(
     equations=lambda s: [s.y * s.y + s.c + 0.0 * s.time],
 )
 
+LoopWithoutRoot = define(
+    "test.LoopWithoutRoot", "k*z = y and z^2 + c + y - k*z = 0: no real solution for c > 0, a loop of two",
+    parameters=(Parameter("c", "", 1.0, "offset"), Parameter("k", "", 1.0, "pivot of the first tearing")),
+    variables=(Variable("y", "", "unknown", start=1.0), Variable("z", "", "unknown", start=1.0)),
+    equations=lambda s: [s.k * s.z - s.y, s.z * s.z + s.c + s.y - s.k * s.z + 0.0 * s.time],
+)
+
 
 def comp(name, t, params=None, init=None, structural=None):
     """A resolved component of type t (a ComponentType or a registered name)."""

@@ -262,11 +262,11 @@ CLASSES = {"rc_lowpass": ("component", "connector", "bridge"), "circuit_fig2": (
            "oscillators_fig1": ("component", "bridge", "signal"), "drivetrain_brake": ("component", "bridge", "signal")}
 
 
-def _with_faults(name: str):
-    """The augmented example with a fault of every kind acting: the first fault of each kind
-    active (a switched one) or at intensity 0.5 (a graded one), the others as they stand; a
-    noise fault gets a seed (its samples are drawn when the faults are carried)."""
-    aug = augment(load(EXAMPLES / f"{name}.yaml"), Selection(classes=CLASSES[name])).netlist
+def _with_faults(name: str, classes: tuple[str, ...] | None = None):
+    """The augmented example (with its CLASSES, or ``classes``) with a fault of every kind acting:
+    the first fault of each kind active (a switched one) or at intensity 0.5 (a graded one), the
+    others as they stand; a noise fault gets a seed (its samples are drawn when the faults are carried)."""
+    aug = augment(load(EXAMPLES / f"{name}.yaml"), Selection(classes=classes or CLASSES[name])).netlist
     first = {}
     for f in aug.faults:
         first.setdefault(f.kind, f)
@@ -302,6 +302,27 @@ def test_round_trip_of_the_augmented_examples_with_faults_acting_is_exact(name, 
     assert {c.type for c in back.components} == {c.type for c in _as_written(model)[0].components}
     a, b = run(*_as_written(model)), run(back, {})
     np.testing.assert_array_equal(a.time, b.time)
+    for s in a.names:
+        assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
+
+
+def test_round_trip_of_the_drivetrain_with_all_four_fault_classes_acting_is_exact(tmp_path):
+    """Component, connector, bridge and signal faults on the drivetrain, the first of each kind
+    acting and every element kept in place: a loop of 44 unknowns whose first tearing divides by
+    the neutral coupling's intensity*scale (0), solved by its strict tearing (test_sim_strict_tearing).
+    Exported and imported back, it simulates to the same grid and values (the first 0.05 s: the
+    brake pressed from the start by the stuck pedal signal, the backlash's first contact; the
+    stick-slip that follows costs minutes)."""
+    from sra_aug.scenario import run
+
+    model, kinds = _with_faults("drivetrain_brake", ("component", "connector", "bridge", "signal"))
+    assert kinds >= 12 and {f.fault_class for f in model.faults} >= {"component", "connector", "bridge", "signal"}
+    path = tmp_path / "drivetrain_brake.mo"
+    path.write_text(modelica_source(model))
+    back = load(path)
+    a, b = run(*_as_written(model), t_end=0.05), run(back, {}, t_end=0.05)
+    np.testing.assert_array_equal(a.time, b.time)
+    assert [e[1] for e in a.events] == [e[1] for e in b.events] and len(a.events) >= 2
     for s in a.names:
         assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
 
