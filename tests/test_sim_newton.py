@@ -80,3 +80,15 @@ def test_a_loop_without_solution_names_time_unknowns_and_components():
     with pytest.raises(SimulationError, match=r"t = 0: a nonlinear algebraic loop does not converge; unknowns and "
                                               r"equations: n\.y \| .* \| components 'n'"):
         compile_model(model([comp("n", NoRoot)], [], t_end=1.0)).simulate()
+
+
+def test_per_scenario_starts_broadcast_against_residuals_over_times_and_scenarios():
+    """A batch's outputs: the start values are one column per scenario (n, B), the residuals run
+    over the output grid and the scenarios (T, B); each grid point starts from its scenario's
+    column (this used to be a broadcasting error)."""
+    from sra_aug.sim.runtime import newton
+
+    c = np.array([[1.0, 4.0, 9.0], [2.0, 5.0, 10.0], [3.0, 6.0, 11.0], [4.0, 7.0, 12.0]])  # (T=4, B=3)
+    z0 = np.array([[1.0, 2.0, 3.0]])  # one unknown, a start per scenario
+    z = newton(lambda z: ([z[0] * z[0] - c], [[2.0 * z[0]]]), z0, 0, 0.0)
+    np.testing.assert_allclose(z[0], np.sqrt(c), rtol=1e-12)

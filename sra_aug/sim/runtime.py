@@ -86,8 +86,9 @@ def newton(fn, z0, k: int, t):
     r, j = _evaluate(fn, z)
     batch = r.shape[:-1]
     n = r.shape[-1]
-    if batch and z.ndim == 1:
-        z = np.broadcast_to(z.reshape((n,) + (1,) * len(batch)), (n,) + batch)
+    if batch and z.shape[1:] != batch:
+        # one start for the batch, or one per scenario (n, B) against residuals over (times, B)
+        z = np.broadcast_to(z.reshape((n,) + (1,) * (len(batch) - z.ndim + 1) + z.shape[1:]), (n,) + batch)
     zf = np.array(z, dtype=float).reshape(n, -1)
     zf, ok = _damped(fn, zf, batch, r.reshape(-1, n), j.reshape(-1, n, n))
     while not ok.all() and ok.any():
