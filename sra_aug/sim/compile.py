@@ -217,7 +217,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         time_relations=md.time_relations, state_relations=md.state_relations,
         stages=stages.stage_texts(a, md, hoisted),
         source=code.source, fns=fns, n_newton=len(starts.newton_blocks),
-        newton_info=[_loop_info(b, flat) for b in starts.newton_blocks],  # a strict tearing's failure is its block's
+        newton_info=[_loop_info(b, flat) for b in starts.newton_blocks],
         newton_start_params=starts.guess_texts,
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],

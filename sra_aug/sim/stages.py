@@ -221,9 +221,11 @@ def loop_slots(blocks) -> dict[int, tuple[int, int]]:
     """id of each Newton block -> (its index among the Newton blocks, the index of its strict
     tearing's start values in ``g`` after those of every block, -1 where it has none)."""
     newton_blocks = [b for b in blocks if isinstance(b, Newton)]
-    n = len(newton_blocks)
-    strict = [id(b) for b in newton_blocks if b.fallback is not None]
-    return {id(b): (k, n + strict.index(id(b)) if id(b) in strict else -1) for k, b in enumerate(newton_blocks)}
+    slots, strict = {}, len(newton_blocks)
+    for k, b in enumerate(newton_blocks):
+        slots[id(b)] = (k, -1 if b.fallback is None else strict)
+        strict += b.fallback is not None
+    return slots
 
 
 def start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
