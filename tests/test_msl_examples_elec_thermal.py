@@ -72,7 +72,11 @@ def test_motor_inside_the_tube_of_its_closed_form(tmp_path):
     path = tmp_path / "Motor.csv"
     path.write_text("time,core.T,winding.T\n" + "".join(
         f"{t:g},{float(c)!r},{float(w)!r}\n" for t, c, w in zip(times, exact["core.T"], exact["winding.T"])))
-    result = run(load(DATA / "Motor.yaml"), {})
+    folder = DATA / "Thermal.HeatTransfer.Examples.Motor"  # the original source, imported
+    signals = (folder / "comparisonSignals.txt").read_text().split()[1:]
+    assert sorted(signals) == ["core.T", "winding.T"]
+    # the source's Interval (0.01 s over 7200 s) is a Modelica tool's output grid; 1 s here
+    result = run(load(folder / "Motor.mo"), {}, interval=1.0, outputs=signals)
     deviations = compare(read_result(path), result, tol=2e-3)
     assert len(deviations) == 2 and all(d.inside for d in deviations), deviations
     # and far inside: the breakpoints are events, so the run is as exact as its tolerance

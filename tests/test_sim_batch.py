@@ -301,7 +301,7 @@ def test_the_batch_uses_the_compilers_analytic_jacobian():
     from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.batch import _Batch
 
-    cm = compile_model(resolve(load(Path(__file__).resolve().parent / "data" / "msl" / "Motor.yaml")))
+    cm = compile_model(resolve(load(Path(__file__).resolve().parent / "data" / "msl" / "Thermal.HeatTransfer.Examples.Motor" / "Motor.mo")))
     st = cm.structure
     assert st.analytic_jac and st.jac_rows.size
     vecs = [cm.parameter_vector({"winding2core.G": g})[0] for g in (5.0, 10.0, 40.0)]

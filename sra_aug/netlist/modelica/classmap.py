@@ -29,6 +29,10 @@ class MslClass:
     behaviour the registry type has). ``fixed``: registry structural parameters this class sets.
     ``derived``: MSL defaults that are another parameter's value times a factor
     (``uMin = -uMax``), applied where the modifiers give the one and not the other.
+    ``vectors``: MSL array connectors and parameters -> the registry names of their elements:
+    a pattern ``"y{}"`` (element k is the port ``y<k>``: CombiTimeTable's ``y[k]`` are ``y1`` ..
+    ``y8``), or a plain name for a one-element array that the registry type has as a scalar
+    (KinematicPTP for one axis: ``y[1]`` is ``y``, ``deltaq={1}`` is ``deltaq: 1``).
     """
 
     type: str
@@ -39,6 +43,17 @@ class MslClass:
     flags: dict[str, object] = field(default_factory=dict)
     fixed: dict[str, object] = field(default_factory=dict)
     derived: dict[str, tuple[str, float]] = field(default_factory=dict)
+    vectors: dict[str, str] = field(default_factory=dict)
+
+    def element(self, name: str, k: int) -> str | None:
+        """The registry name of element ``k`` (1-based) of the MSL array ``name``; None where
+        the registry type has no such element."""
+        pattern = self.vectors.get(name)
+        if pattern is None or k < 1:
+            return None
+        if "{}" in pattern:
+            return pattern.format(k)
+        return pattern if k == 1 else None
 
 
 _EA = "Modelica.Electrical.Analog."
@@ -151,6 +166,11 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Math.Abs": MslClass("signal.Abs"),
     _BL + "Continuous.FirstOrder": MslClass("signal.FirstOrder"),
     _BL + "Continuous.LimPID": MslClass("signal.LimPID"),
+    _BL + "Sources.CombiTimeTable": MslClass("signal.CombiTimeTable", vectors={"y": "y{}"},
+                                             derived={"shiftTime": ("startTime", 1.0)}),
+    _BL + "Sources.TimeTable": MslClass("signal.TimeTable", derived={"shiftTime": ("startTime", 1.0)}),
+    _BL + "Sources.KinematicPTP": MslClass(
+        "signal.KinematicPTP", vectors={n: n for n in ("y", "deltaq", "qd_max", "qdd_max")}),
     _BL + "Sources.BooleanStep": MslClass("signal.BooleanStep"),
     _BL + "Sources.BooleanPulse": MslClass("signal.BooleanPulse"),
     _BL + "Logical.Not": MslClass("signal.Not"),
@@ -195,6 +215,10 @@ CONNECTORS: dict[str, str] = {
 ENUMERATIONS: dict[str, tuple[str, ...]] = {
     _BL + "Types.Init": ("NoInit", "SteadyState", "InitialState", "InitialOutput"),
     _BL + "Types.SimpleController": ("P", "PI", "PD", "PID"),
+    _BL + "Types.Smoothness": ("LinearSegments", "ContinuousDerivative", "ConstantSegments",
+                               "MonotoneContinuousDerivative1", "MonotoneContinuousDerivative2",
+                               "ModifiedContinuousDerivative"),
+    _BL + "Types.Extrapolation": ("HoldLastPoint", "LastTwoPoints", "Periodic", "NoExtrapolation"),
 }
 
 #: Extends clauses that carry no model content (icons), accepted and ignored.

@@ -48,6 +48,25 @@ def dotted(ref) -> str:
     return ".".join(parts)
 
 
+def subscripted(ref) -> tuple[str, tuple[int, ...]]:
+    """(the text, the subscripts) of a ComponentRef whose last part may carry integer literal
+    subscripts (``lossTable.y[1]`` -> ``("lossTable.y", (1,))``); a subscript elsewhere or one
+    that is not a literal integer is unsupported."""
+    parts, subscripts = [], ()
+    while ref is not None:
+        given = [i for row in ref.indices for i in row if i is not None]
+        last = not ref.child
+        if given and not last:
+            raise Unsupported("array subscripts inside a name (a[1].b)", ref)
+        if given:
+            if not all(isinstance(getattr(i, "value", None), int) and not isinstance(i.value, bool) for i in given):
+                raise Unsupported("an array subscript other than an integer literal", ref)
+            subscripts = tuple(i.value for i in given)
+        parts.append(ref.name)
+        ref = ref.child[0] if ref.child else None
+    return ".".join(parts), subscripts
+
+
 def table(node, lookup: Callable[[str, object], Value], limit: int = 100_000) -> list[list[float]]:
     """The rows of a table value ``[x1, y1; x2, y2]`` (or ``{{x1, y1}, ...}``) of numbers, each
     entry an expression :func:`evaluate` knows; at most ``limit`` entries. One row (``[0, 0.5]``)

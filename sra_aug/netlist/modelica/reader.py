@@ -28,7 +28,7 @@ from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
-from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, table
+from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, subscripted, table
 from sra_aug.netlist.modelica.parse import ParsedFile
 from sra_aug.units import dimension_of
 
@@ -451,12 +451,14 @@ class ModelReader:
                 raise unsupported(f"{name}={str(flag).lower()} on {sym.name!r} ({rtype.name} has the behaviour of "
                                    f"{name}={str(mapping.flags[name]).lower()})", self.pf, arg, sym)
             return
+        if name in mapping.vectors and type(value).__name__ == "Array":
+            name, value = self.vector_element(sym, mapping, name, value)
         local = mapping.params.get(name, name)
         if rtype.has_parameter(local):
             p = rtype.parameter(local)
-            if nested and p.kind in ("table", "choice"):
+            if nested and p.kind in ("table", "matrix", "choice"):
                 raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
-            if p.kind == "table":
+            if p.kind in ("table", "matrix"):
                 try:
                     rows = (self.table_call(value) if type(value).__name__ == "Expression"
                             and not isinstance(value.operator, str) else table(value, self.lookup_value))
@@ -498,6 +500,15 @@ class ModelReader:
                                                                   if p.name not in mapping.params.values())})
         raise InputError(f"component {sym.name!r}: unknown modifier {name!r} ({rtype.name} has parameters "
                          f"{', '.join(known) or 'none'})", self.pos(arg, sym))
+
+    def vector_element(self, sym, mapping: cm.MslClass, name: str, value) -> tuple[str, Any]:
+        """``deltaq={driveAngle}``: the one element of an MSL array parameter that the registry
+        type has as a scalar, (its registry name, its expression)."""
+        if any(type(v).__name__ == "Array" for v in value.values) or len(value.values) != 1 \
+                or mapping.element(name, 1) is None:
+            raise unsupported(f"{name} with {len(value.values)} elements on {sym.name!r} ({mapping.type} takes "
+                              f"one)", self.pf, value)
+        return mapping.element(name, 1), value.values[0]
 
     def parameter_bounds(self, sym, name: str, value, nested: list, arg) -> None:
         """``p(min=a, max=b) = v``: the bounds a modifier puts on a parameter's declaration
@@ -680,8 +691,13 @@ class ModelReader:
         return value == found.default
 
     def port_ref(self, ref, infos: dict[str, dict], eq) -> tuple[str, bool]:
-        text = dotted(ref)
+        try:
+            text, subscripts = subscripted(ref)
+        except Unsupported as err:
+            raise unsupported(f"connect: {err.message}", self.pf, eq) from None
         head, dot, port = split_ref(text)
+        if subscripts:
+            return self.element_ref(text, subscripts, infos, eq), False
         if not dot:
             if text in self.connectors:
                 return text, False
@@ -706,6 +722,20 @@ class ModelReader:
             msl = [next((k for k, v in mapping.ports.items() if v == n), n) for n in names]
             raise InputError(f"connect: {head!r} has no connector {port!r} (it has {', '.join(msl)})", self.pos(eq))
         return f"{head}.{local}", False
+
+    def element_ref(self, text: str, subscripts: tuple[int, ...], infos: dict[str, dict], eq) -> str:
+        """``lossTable.y[1]``: an element of an MSL array connector, the registry port that the
+        class map names for it (:attr:`classmap.MslClass.vectors`)."""
+        head, _, port = split_ref(text)
+        info = infos.get(head)
+        where = f"{text}[{', '.join(map(str, subscripts))}]"
+        if info is None or "mapping" not in info:
+            raise InputError(f"connect: unknown component {head!r} in {where!r}", self.pos(eq))
+        local = info["mapping"].element(port, subscripts[0]) if len(subscripts) == 1 else None
+        if local is None or local not in {p.name for p in info["rtype"].ports}:
+            raise unsupported(f"connection to {where!r} ({info['rtype'].name} has no such element; its array "
+                              f"connectors: {', '.join(info['mapping'].vectors) or 'none'})", self.pf, eq)
+        return f"{head}.{local}"
 
     def check_support_node(self, refs: list[str], supports: set[str], infos: dict[str, dict], where) -> None:
         for r in refs:
