@@ -67,7 +67,11 @@ def test_example_inside_reference_tube(example: str) -> None:
 # 2e-3 of the time span wide as well, so that an event found a little earlier or later passes.
 # Translational.Examples.Friction computes its SupportFriction table by an MSL function called
 # with named arguments (GenerateStribeckFrictionTable(F_prop=1, ...), msl_functions.py).
-EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature", "Mechanics.Translational.Examples.Friction"]
+# Blocks.Examples.PID_Controller (the class text of Modelica/Blocks/package.mo with its `within`):
+# an inner block's modifier (PI's limiter(u(start=0))), one-element arrays (deltaq={driveAngle},
+# kinematicPTP.y[1]) and the initial equation der(spring.w_rel) = 0 beside LimPID's SteadyState.
+EVENT_EXAMPLES = ["Thermal.HeatTransfer.Examples.ControlledTemperature", "Mechanics.Translational.Examples.Friction",
+                  "Blocks.Examples.PID_Controller"]
 
 
 @pytest.mark.parametrize("example", EVENT_EXAMPLES)

@@ -32,7 +32,7 @@ from sra_aug.library.types import ComponentType, Parameter, UnknownTypeError
 from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.io import format_of, load
 from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
-from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
+from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel, derivative_of
 from sra_aug.netlist.scalars import int_from_text
 from sra_aug.units import UnitError, parse_quantity
 
@@ -142,7 +142,10 @@ def _start_value(flat: str, info, smap: SourceMap, ipath: tuple, raw) -> float:
     """One start value (an ``init`` or a ``guess``, the key before the name in ``ipath``) in SI,
     checked against the variable's unit."""
     key, name = ipath[-2:]
-    unit = info.init_units.get(name)
+    inner = derivative_of(name)
+    unit = info.init_units.get(name if inner is None or key != "init" else inner)
+    if inner is not None and unit is not None:  # an initial equation der(x) = value: x's unit per second
+        unit = f"{unit}/s" if unit else "1/s"
     if unit is None:
         raise InputError(f"component {flat!r}: unknown variable {name!r} in {key}{_hint(name, info.init_units)}",
                          smap.lookup_key(ipath))

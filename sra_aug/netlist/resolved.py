@@ -18,6 +18,15 @@ if TYPE_CHECKING:  # numpy only names a parameter's type here: validating a mode
     import numpy as np
 
 
+def derivative_of(name: str) -> str | None:
+    """``der(w_rel)`` -> ``w_rel``: an ``init`` key that gives the start value of a variable's
+    derivative (Modelica's ``initial equation der(spring.w_rel) = 0``); None for a variable's
+    own name."""
+    if name.startswith("der(") and name.endswith(")") and "(" not in name[4:-1]:
+        return name[4:-1]
+    return None
+
+
 @dataclass(frozen=True)
 class ResolvedComponent:
     """One component instance with its type and SI parameter values."""

@@ -16,7 +16,7 @@ import numpy as np
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
 from sra_aug.library.domains import DOMAINS
-from sra_aug.netlist.resolved import ResolvedModel
+from sra_aug.netlist.resolved import ResolvedModel, derivative_of
 
 
 @dataclass
@@ -112,6 +112,7 @@ def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
         for port in t.ports:
             for pv in port.variables():
                 starts[f"{c.name}.{pv}"] = float(c.init.get(pv, c.guess.get(pv, 0.0)))
+        starts.update({f"{c.name}.{k}": float(v) for k, v in c.init.items() if derivative_of(k) is not None})
     return RuntimeValues(params, tables, starts)
 
 
@@ -139,6 +140,12 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                 variables[f"{c.name}.{pv}"] = c.name
         given.update(f"{c.name}.{k}" for k in c.init)
         fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
+        for k in c.init:
+            inner = derivative_of(k)
+            if inner is not None:  # init der(x): a variable for the derivative, given like any init
+                variables[f"{c.name}.{k}"] = c.name
+                eqs.append(ex.sym(f"{c.name}.{k}") - ex.der(ex.sym(f"{c.name}.{inner}")))
+                origins.append(f"component '{c.name}' ({t.name}): init {k}")
         for k, e in enumerate(t.equations(c.name, c.structural)):
             where = f"component '{c.name}' ({t.name}) equation {k + 1}"
             if ex.is_reinit(e):

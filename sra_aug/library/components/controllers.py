@@ -3,8 +3,9 @@
 ``signal.LimPID`` is MSL's LimPID: P, PI, PD or PID with set-point weights wp, wd, output limits,
 anti-windup tracking (time constant Ni*Ti) and feed-forward. Its initType acts as follows:
 as ``signal.controller_init`` says (InitialState: I.y = xi_start, D.x = xd_start; InitialOutput:
-the output at y_start; SteadyState and NoInit: the states free, settled by the experiment's
-``init: steady`` with every given init kept, else starting at 0).
+the output at y_start; SteadyState: the derivatives of the states 0, as MSL's; NoInit: the
+states free, settled by the experiment's ``init: steady`` with every given init kept, else
+starting at 0).
 """
 
 from __future__ import annotations

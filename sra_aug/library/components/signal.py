@@ -225,12 +225,16 @@ def controller_init(s, integral, d_state, d_out, output, with_i: bool = True, wi
     """MSL's initType as initial equations of the given variables I_init, D_init, y_init (each 0
     at the start, 0 throughout where unused): InitialState sets the integral to xi_start and the
     derivative state to xd_start; InitialOutput sets the output to y_start with the derivative
-    block steady; SteadyState and NoInit leave the states free (for the experiment's init: steady)."""
+    block steady; SteadyState sets the derivatives of both states to 0 (MSL's der(I.y) = 0,
+    der(D.x) = 0); NoInit leaves the states free (for the experiment's init: steady)."""
     init = s.param("initType")
+    steady = init == "SteadyState"
     return [
-        s.I_init - (integral - s.xi_start if with_i and init == "InitialState" else 0.0),
+        s.I_init - (integral - s.xi_start if with_i and init == "InitialState" else
+                    ex.der(integral) if with_i and steady else 0.0),
         s.D_init - (d_state - s.xd_start if with_d and init == "InitialState" else
-                    d_out if with_d and init == "InitialOutput" else 0.0),
+                    d_out if with_d and init == "InitialOutput" else
+                    ex.der(d_state) if with_d and steady else 0.0),
         s.y_init - (output - s.y_start if init == "InitialOutput" else 0.0),
     ]
 

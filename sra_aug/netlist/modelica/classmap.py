@@ -33,6 +33,9 @@ class MslClass:
     a pattern ``"y{}"`` (element k is the port ``y<k>``: CombiTimeTable's ``y[k]`` are ``y1`` ..
     ``y8``), or a plain name for a one-element array that the registry type has as a scalar
     (KinematicPTP for one axis: ``y[1]`` is ``y``, ``deltaq={1}`` is ``deltaq: 1``).
+    ``choices``: MSL enumeration parameters the registry type does not have, name -> (the MSL
+    default literal, the fixed start values each literal accepted means): Integrator's
+    ``initType=InitialState`` (its default) is ``init: {x: 0}``; a literal not listed is refused.
     """
 
     type: str
@@ -44,6 +47,7 @@ class MslClass:
     fixed: dict[str, object] = field(default_factory=dict)
     derived: dict[str, tuple[str, float]] = field(default_factory=dict)
     vectors: dict[str, str] = field(default_factory=dict)
+    choices: dict[str, tuple[str, dict[str, dict[str, float]]]] = field(default_factory=dict)
 
     def element(self, name: str, k: int) -> str | None:
         """The registry name of element ``k`` (1-based) of the MSL array ``name``; None where
@@ -165,7 +169,7 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Math.Division": MslClass("signal.Division"),
     _BL + "Math.Abs": MslClass("signal.Abs"),
     _BL + "Continuous.FirstOrder": MslClass("signal.FirstOrder"),
-    _BL + "Continuous.LimPID": MslClass("signal.LimPID"),
+    _BL + "Continuous.LimPID": MslClass("signal.LimPID", derived={"yMin": ("yMax", -1.0)}),
     _BL + "Sources.CombiTimeTable": MslClass("signal.CombiTimeTable", vectors={"y": "y{}"},
                                              derived={"shiftTime": ("startTime", 1.0)}),
     _BL + "Sources.TimeTable": MslClass("signal.TimeTable", derived={"shiftTime": ("startTime", 1.0)}),
@@ -179,7 +183,9 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Logical.Greater": MslClass("signal.Greater"),
     _BL + "Logical.Less": MslClass("signal.Less"),
     _BL + "Logical.OnOffController": MslClass("signal.OnOffController"),
-    _BL + "Continuous.Integrator": MslClass("signal.Integrator"),
+    # MSL's y = y_start at the start (InitialState, InitialOutput) is x = 0; NoInit leaves x's start 0 free
+    _BL + "Continuous.Integrator": MslClass("signal.Integrator", choices={"initType": (
+        "InitialState", {"InitialState": {"x": 0.0}, "InitialOutput": {"x": 0.0}, "NoInit": {}})}),
     _BL + "Continuous.PI": MslClass("signal.PI"),
     _BL + "Nonlinear.Limiter": MslClass("signal.Limiter", derived={"uMin": ("uMax", -1.0)}),
     _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone", derived={"uMin": ("uMax", -1.0)}),
@@ -229,6 +235,7 @@ PACKAGE_IMPORTS: dict[str, dict[str, str]] = {
     "Modelica.Mechanics": {"SI": "Modelica.Units.SI"},
     "Modelica.Thermal": {"SI": "Modelica.Units.SI"},
     "Modelica.Electrical": {"SI": "Modelica.Units.SI"},
+    "Modelica.Blocks": {"SI": "Modelica.Units.SI"},
 }
 
 #: Modelica.Constants the reader evaluates: (value, unit); pi and e carry no unit, as in MSL.

@@ -35,6 +35,8 @@ from sra_aug.units import dimension_of
 _BUILTIN_TYPES = {"Real", "Integer", "Boolean"}
 #: Variable attributes that change nothing in the results (hints to a tool's state selection).
 _IGNORED_ATTRIBUTES = {"displayUnit", "nominal", "stateSelect", "min", "max", "quantity"}
+#: The literals of Modelica's built-in enumeration StateSelect.
+_STATE_SELECT = ("never", "avoid", "default", "prefer", "always")
 _FIXED_TYPES = {"rotational.Fixed": "phi0", "translational.Fixed": "s0"}
 _EXPERIMENT = {"StartTime": "t_start", "StopTime": "t_end", "Tolerance": "rtol", "Interval": "interval"}
 
@@ -424,9 +426,16 @@ class ModelReader:
         params: dict[str, Any] = dict(mapping.fixed)
         starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
+        chosen = {name: default for name, (default, _) in mapping.choices.items()}
         for arg in arguments(sym.class_modification):
             name, value, nested = split_modifier(arg, self.pf)
+            if name in mapping.choices:
+                chosen[name] = self.choice(sym, mapping, name, value, arg)
+                continue
             self.modifier(sym, info, name, value, nested, arg, starts, path)
+        for name, literal in chosen.items():
+            for var, v in mapping.choices[name][1][literal].items():
+                starts.setdefault("init", {}).setdefault(var, v)
         for target, (source, factor) in mapping.derived.items():
             if source in params and target not in params:
                 params[target] = factor * params[source]
@@ -496,10 +505,35 @@ class ModelReader:
                 raise unsupported(f"a binding equation for variable {name!r}", self.pf, value, arg)
             self.start(sym, rtype, var, nested, arg, starts, path)
             return
+        if value is None and nested and not rtype.has_parameter(name.partition(".")[0]):
+            # ``limiter(u(start=0))``: modifiers of an inner block are those of its names
+            # (``limiter.u``), which the registry type has where it keeps the inner variable
+            for sub in nested:
+                inner, v, deeper = split_modifier(sub, self.pf)
+                self.modifier(sym, info, f"{name}.{inner}", v, deeper, sub, starts, path)
+            return
+        if "." in name:
+            raise unsupported(f"modifier {name!r} of an inner block of {sym.name!r} ({rtype.name} has no "
+                              f"parameter or variable {name!r})", self.pf, arg, sym)
+        if name == "stateSelect" and type(value).__name__ == "ComponentRef" \
+                and dotted(value) in {f"StateSelect.{s}" for s in _STATE_SELECT}:
+            return  # MSL's hint to a tool's state selection (PartialCompliantWithRelativeStates): changes no result
         known = sorted({*(k for k, v in mapping.params.items()), *(p.name for p in rtype.parameters
                                                                   if p.name not in mapping.params.values())})
         raise InputError(f"component {sym.name!r}: unknown modifier {name!r} ({rtype.name} has parameters "
                          f"{', '.join(known) or 'none'})", self.pos(arg, sym))
+
+    def choice(self, sym, mapping: cm.MslClass, name: str, value, arg) -> str:
+        """The literal of an MSL enumeration parameter that the class map turns into start values
+        (:attr:`classmap.MslClass.choices`)."""
+        literals = mapping.choices[name][1]
+        if type(value).__name__ != "ComponentRef":
+            raise unsupported(f"{name} on {sym.name!r} takes an enumeration literal", self.pf, arg, sym)
+        enum, _, literal = self.index.lookup(dotted(value), self.scope, self.pf, value, arg).rpartition(".")
+        if literal not in cm.ENUMERATIONS.get(enum, ()) or literal not in literals:
+            raise unsupported(f"{name}={dotted(value)} on {sym.name!r} ({mapping.type} takes "
+                              f"{', '.join(literals)})", self.pf, value, arg)
+        return literal
 
     def vector_element(self, sym, mapping: cm.MslClass, name: str, value) -> tuple[str, Any]:
         """``deltaq={driveAngle}``: the one element of an MSL array parameter that the registry
@@ -576,15 +610,20 @@ class ModelReader:
             return self.lookup_value(name, node)
 
         for k, eq in enumerate(cls.initial_equations):
-            if type(eq).__name__ != "Equation" or type(eq.left).__name__ != "ComponentRef":
-                raise unsupported("initial equation other than name = expression", self.pf, eq)
-            target = dotted(eq.left)
+            left = eq.left if type(eq).__name__ == "Equation" else None
+            derivative = type(left).__name__ == "Expression" and left.operator == "der" and len(left.operands) == 1
+            if derivative:
+                left = left.operands[0]  # der(comp.x) = expr: the start value of x's derivative
+            if type(left).__name__ != "ComponentRef":
+                raise unsupported("initial equation other than name = expression or der(name) = expression",
+                                  self.pf, eq)
+            target = dotted(left)
             try:
                 value, dim = evaluate(eq.right, known)
             except Unsupported as err:
                 raise unsupported(f"initial equation: {err.message}", self.pf, err.node, eq) from None
             head, dot, rest = split_ref(target)
-            if not dot and target in self.initial_params and target not in done:
+            if not dot and target in self.initial_params and target not in done and not derivative:
                 unit = self.unit_of(self.params[target][0], self.scope)
                 if unit and dim is not None and dim != dimension_of(unit):
                     raise unsupported(f"unit mismatch: {target!r} is in {unit}", self.pf, eq.right, eq)
@@ -595,11 +634,13 @@ class ModelReader:
                 comp, info = by_name[head]
                 var = info["mapping"].variables.get(rest, rest)
                 units = _init_units(info["rtype"])
-                if var in units and var not in comp.get("init", {}):
-                    if dim is not None and units[var] and dim != dimension_of(units[var]):
-                        raise unsupported(f"unit mismatch: {target} is in {units[var]}", self.pf, eq.right, eq)
-                    comp.setdefault("init", {})[var] = value
-                    self.mark(("components", list(by_name).index(head), "init", var), eq)
+                key = f"der({var})" if derivative else var
+                if var in units and key not in comp.get("init", {}):
+                    unit = (f"{units[var]}/s" if units[var] else "1/s") if derivative else units[var]
+                    if dim is not None and unit and dim != dimension_of(unit):
+                        raise unsupported(f"unit mismatch: {key} of {head} is in {unit}", self.pf, eq.right, eq)
+                    comp.setdefault("init", {})[key] = value
+                    self.mark(("components", list(by_name).index(head), "init", key), eq)
                     continue
             raise unsupported(f"initial equation for {target!r} (a start value of a component variable not "
                                f"fixed already, or a parameter with fixed=false)", self.pf, eq)
