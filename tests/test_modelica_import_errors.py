@@ -77,9 +77,37 @@ CASES = {
         f"model M\n  parameter Modelica.Units.SI.Length L = 1;\n"
         f"  {ROT}.Components.Inertia j1(J=1, w(start=L));  // <-\nend M;\n",
         "unit mismatch: start value of 'w'"),
-    "output defined by an equation": (f"model M\n  output Real y;  // <-\n  {ROT}.Components.Inertia j;\n"
-                                      "equation\n  y = j.w;\nend M;\n",
-                                      "unsupported: output declaration 'y' in a model other than a binding"),
+    "output without a definition": (f"model M\n  output Real y;  // <-\n  {ROT}.Components.Inertia j;\nend M;\n",
+                                    "unsupported: output 'y' without a binding or an equation"),
+    "output defined twice": (f"model M\n  output Real y = j.w;\n  {ROT}.Components.Inertia j;\n"
+                             "equation\n  y = j.phi;  // <-\nend M;\n", "output 'y' is defined twice"),
+    "output element out of range": (f"model M\n  output Real y[2];\n  {ROT}.Components.Inertia j;\n"
+                                    "equation\n  y[1] = j.w;\n  y[3] = j.phi;  // <-\nend M;\n", "has elements 1 .. 2"),
+    "output array of a parameter's size": (f"model M\n  parameter Integer n = 2;\n  output Real y[n];  // <-\n"
+                                           f"  {ROT}.Components.Inertia j;\nend M;\n", "unsupported: output array 'y'"),
+    "output element left undefined": (f"model M\n  output Real y[2];  // <-\n  {ROT}.Components.Inertia j;\n"
+                                      "equation\n  y[1] = j.w;\nend M;\n", "unsupported: output 'y[2]' without"),
+    "derivative in an output": (f"model M\n  output Real y;\n  {ROT}.Components.Inertia j;\n"
+                                "equation\n  y = 2*der(j.w);  // <-\nend M;\n", "no der()"),
+    "subscripted connector of a scalar": (
+        "model M\n  Modelica.Blocks.Sources.Constant c;\n  Modelica.Blocks.Math.Gain g;\nequation\n"
+        "  connect(c.y[1], g.u);  // <-\nend M;\n", "unsupported: connection to 'c.y[1]'"),
+    "table output beyond the eighth": (
+        "model M\n  Modelica.Blocks.Sources.CombiTimeTable t(table=[0, 1; 1, 2]);\n  Modelica.Blocks.Math.Gain g;\n"
+        "equation\n  connect(t.y[9], g.u);  // <-\nend M;\n", "unsupported: connection to 't.y[9]'"),
+    "two-element array for a one-axis block": (
+        "model M\n  Modelica.Blocks.Sources.KinematicPTP p(deltaq={1, 2});  // <-\nend M;\n",
+        "unsupported: deltaq with 2 elements"),
+    "inner block modifier the type lacks": (
+        "model M\n  Modelica.Blocks.Continuous.LimPID PI(I(k=2));  // <-\nend M;\n",
+        "unsupported: modifier 'I.k' of an inner block"),
+    "initial equation of another form": (
+        f"model M\n  {ROT}.Components.Inertia j(J=1);\ninitial equation\n  j.w + j.phi = 0;  // <-\nend M;\n",
+        "unsupported: initial equation other than"),
+    "integrator steady state": (
+        "model M\n  Modelica.Blocks.Continuous.Integrator i(\n"
+        "    initType=Modelica.Blocks.Types.Init.SteadyState);  // <-\nend M;\n",
+        "unsupported: initType=Modelica.Blocks.Types.Init.SteadyState"),
     "output bound to an unknown variable": (f"model M\n  output Real y = j.wx;  // <-\n"
                                             f"  {ROT}.Components.Inertia j;\nend M;\n",
                                             "has no variable or connector 'wx'"),

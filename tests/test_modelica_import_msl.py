@@ -86,6 +86,34 @@ def test_example_with_events_inside_the_csv_compare_tube(example: str) -> None:
     assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
 
 
+def test_rectifier_and_its_outputs_from_the_original_source() -> None:
+    """Electrical.Analog.Examples.Rectifier: inside the csv-compare tube of the reference (every
+    4th row of it, to keep the peaks of the commutation currents), and its own outputs, defined
+    by equations (``uDC = Capacitor1.v + Capacitor2.v``, the arrays ``iAC[3]`` and ``uAC[3]``,
+    the diodes' ``Losses``), are result signals named as a Modelica tool names them, equal to
+    the same sums of the components' signals computed here."""
+    folder = DATA / "Electrical.Analog.Examples.Rectifier"
+    reference = read_result(folder / "Rectifier.csv")
+    signals = (folder / "comparisonSignals.txt").read_text().split()[1:]
+    assert reference.names == signals
+    netlist = load(folder / "Rectifier.mo")
+    assert netlist.aliases["iAC[2]"] == "Inductor2.i" and netlist.aliases["uDC"] == "(Capacitor1.v + Capacitor2.v)"
+    own = ["uDC", "iAC[1]", "iAC[2]", "iAC[3]", "uAC[1]", "uAC[2]", "uAC[3]", "Losses"]
+    parts = [f"{c}.{x}" for k in (1, 2, 3) for c, x in ((f"Inductor{k}", "i"), (f"Inductor{k}", "n.v"))]
+    parts += [f"IdealDiode{k}.{x}" for k in range(1, 7) for x in ("v", "i")]
+    result = run(netlist, outputs=signals + own + parts + ["Capacitor1.v", "Capacitor2.v"], interval=2e-5)
+    outside = [d for d in compare(reference, result, tol=TUBE, names=signals) if not d.inside]
+    assert not outside, "; ".join(f"{d.name} {d.deviation:.3g} at t = {d.time:g}" for d in outside)
+    r = result
+    assert np.allclose(r["uDC"], r["Capacitor1.v"] + r["Capacitor2.v"], rtol=1e-12, atol=1e-9)
+    for k, nxt in ((1, 2), (2, 3), (3, 1)):
+        assert np.array_equal(r[f"iAC[{k}]"], r[f"Inductor{k}.i"])
+        assert np.allclose(r[f"uAC[{k}]"], r[f"Inductor{k}.n.v"] - r[f"Inductor{nxt}.n.v"], rtol=1e-12, atol=1e-9)
+    losses = sum(r[f"IdealDiode{k}.v"] * r[f"IdealDiode{k}.i"] for k in range(1, 7))
+    assert np.allclose(r["Losses"], losses, rtol=1e-9, atol=1e-6)
+    assert 1e3 < float(np.mean(r["Losses"][r.time > 0.05])) < 1e4  # about 2 V knee x 500 A per conducting pair
+
+
 def test_names_and_values_follow_the_source() -> None:
     """Rotational.Examples.First: MSL names kept, parameter expressions and start values mapped."""
     netlist = load(DATA / "Mechanics.Rotational.Examples.First" / "First.mo", "Modelica.Mechanics.Rotational.Examples.First")

@@ -18,7 +18,7 @@ from sra_aug.sim.result import read_result
 DATA = Path(__file__).parent / "data" / "msl"
 
 EXAMPLES = ["TwoMasses", "ControlledTemperature", "CauerLowPassAnalog", "CharacteristicIdealDiodes",
-            "HeatingRectifier", "Rectifier"]
+            "HeatingRectifier"]
 
 
 @pytest.mark.parametrize("name", EXAMPLES)

@@ -213,6 +213,39 @@ def parse_equation(text: str) -> tuple[Node, Node]:
     return _Parser(text).equation()
 
 
+def parse_expression(text: str) -> Node:
+    """The tree of one expression (a computed signal's, ``C1.v + C2.v``); raises EquationError."""
+    parser = _Parser(text)
+    node = parser.expression()
+    kind, got, at = parser.peek()
+    if kind != "end":
+        raise EquationError(f"unexpected {got!r} after the expression", at)
+    return node
+
+
+def calls(node: Node) -> set[str]:
+    """The functions a tree calls."""
+    out: set[str] = set()
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n[0] == "call":
+            out.add(n[2])
+            stack.extend(n[3])
+        elif n[0] != "name":
+            stack.extend(c for c in n[2:] if isinstance(c, tuple))
+    return out
+
+
+def rename(text: str, node: Node, new_name: Callable[[str], str]) -> str:
+    """``text`` (the source of the tree ``node``) with every name but ``time`` replaced by
+    ``new_name(name)``."""
+    for name, offset in sorted(names(node), key=lambda n: -n[1]):
+        if name != "time":
+            text = text[:offset] + new_name(name) + text[offset + len(name):]
+    return text
+
+
 def names(node: Node) -> list[tuple[str, int]]:
     """Every name a tree uses, with its offset (``time`` included)."""
     out: list[tuple[str, int]] = []

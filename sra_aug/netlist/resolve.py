@@ -20,6 +20,7 @@ from __future__ import annotations
 import difflib
 import math
 import os
+import re
 import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -225,6 +226,11 @@ class _Level:
     connected: dict[PortKey, _At] = field(default_factory=dict)  # ports joined in this file
 
 
+#: A plain signal name (an alias's value that names one signal) and an alias's own name.
+_SIGNAL_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
+_ALIAS_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*(\[[1-9][0-9]{0,5}\])?")
+
+
 class _Resolver:
     """One resolution: the flat components and nodes collected over the include tree."""
 
@@ -239,6 +245,7 @@ class _Resolver:
         self.ref_pos: dict[PortKey, _At] = {}
         self.outputs: list[str] = []
         self.aliases: dict[str, str] = {}
+        self.computed: dict[str, str] = {}
         self._next_node = 0
 
     # -- components ---------------------------------------------------------------------------
@@ -286,8 +293,12 @@ class _Resolver:
             self.connect(lv, conn, ("connections", k))
         for k, ref in enumerate(netlist.outputs):
             self.outputs.append(self.output(lv, ref, _At(smap, ("outputs", k))))
-        for alias, ref in netlist.aliases.items():
+        plain = {a: r for a, r in netlist.aliases.items() if _SIGNAL_NAME.fullmatch(r)}
+        for alias, ref in plain.items():
             self.alias(lv, alias, ref, _At(smap, ("aliases", alias)))
+        for alias, ref in netlist.aliases.items():  # after the plain ones, which they may use
+            if alias not in plain:
+                self.computed_signal(lv, alias, ref, _At(smap, ("aliases", alias)))
         return lv
 
     def component(self, comp, flat: str, path: tuple, smap: SourceMap,
@@ -437,13 +448,42 @@ class _Resolver:
         """``alias: ref``: another name of the signal ``ref`` (checked as an output), which must
         name no component or signal of the model."""
         target = self.output(lv, ref, at)
+        self.check_alias_name(lv, alias, at)
+        self.aliases[lv.prefix + alias] = target
+
+    def check_alias_name(self, lv: _Level, alias: str, at: _At) -> None:
+        """An alias is a new name: a dotted name, possibly an array element (``iAC[1]``, as a
+        Modelica tool names the elements of an output array), that names nothing of the model."""
         flat = lv.prefix + alias
         head, rest = split_name(alias, lv.components)
         taken = head in lv.subsystems or (head in lv.components and (
             not rest or rest in self.infos[self.components[lv.components[head]].type.name].outputs))
-        if taken or flat in self.aliases or not alias.replace(".", "").replace("_", "").isalnum():
+        if taken or flat in self.aliases or flat in self.computed or not _ALIAS_NAME.fullmatch(alias):
             raise InputError(f"alias {alias!r}: a name of the model already, or no name", at.pos())
-        self.aliases[flat] = target
+
+    def computed_signal(self, lv: _Level, alias: str, text: str, at: _At) -> None:
+        """``alias: "C1.v + C2.v"``: a signal computed from others (Modelica's top-level
+        ``output Real uDC = C1.v + C2.v``), an expression of the equation language whose names
+        are signals or aliases of the model; it is a result signal like any other."""
+        from sra_aug.library import equation_text as et
+
+        self.check_alias_name(lv, alias, at)
+        try:
+            tree = et.parse_expression(text)
+        except et.EquationError as err:
+            raise InputError(f"alias {alias!r}: {err.message} (at character {err.offset + 1} of {text!r})",
+                             at.pos()) from None
+        if "der" in et.calls(tree) or tree[0] in ("rel", "and", "or", "not", "bool"):
+            raise InputError(f"alias {alias!r}: a computed signal is a number computed from the model's signals "
+                             f"(no der(), no relation)", at.pos())
+
+        def flat(name: str) -> str:
+            full = lv.prefix + name
+            if full in self.computed:  # a computed signal given before this one
+                return f"({self.computed[full]})"
+            return self.aliases.get(full) or self.output(lv, name, at)
+
+        self.computed[lv.prefix + alias] = et.rename(text, tree, flat)
 
     # -- whole-model checks -------------------------------------------------------------------
 
@@ -554,7 +594,7 @@ def resolve(netlist: Netlist, experiment: ResolvedExperiment | None = None) -> R
     r.level(netlist, "", stack, {})
     nodes = r.check_nodes()
     return ResolvedModel(netlist.model, r.components, nodes, r.outputs, experiment or resolve_experiment(netlist),
-                         places=r.comp_pos, aliases=r.aliases)
+                         places=r.comp_pos, aliases=r.aliases, computed=r.computed)
 
 
 def resolve_component(comp, source: SourceMap | None = None, index: int = 0,

@@ -70,6 +70,9 @@ class ResolvedModel:
     places: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
     #: other names of result signals (Netlist.aliases, flat names): alias -> the signal it names
     aliases: dict[str, str] = field(default_factory=dict)
+    #: computed signals (Netlist.aliases whose value is an expression): name -> the expression's
+    #: text in the equation language over flat signal names
+    computed: dict[str, str] = field(default_factory=dict)
 
     def position(self, component: str) -> SourcePos | None:
         """The source position of a component's entry, or None where it is not known."""

@@ -260,6 +260,9 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
     out_names = list(outputs) if outputs else (list(model.outputs) or _default_outputs(model))
     out_exprs = []
     for name in out_names:
+        if name in model.computed:  # a signal computed from others (an imported model's output uDC = ...)
+            out_exprs.append(_computed(model.computed[name], table))
+            continue
         signal = model.aliases.get(name, name)  # another name of a signal (an MSL name)
         if signal not in flat.variables:
             raise ModelStructureError(f"unknown output '{name}'")
@@ -332,7 +335,15 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
         out += [f"{c.name}.{v.name}" for v in c.type.variables]
         for port in c.type.ports:
             out += [f"{c.name}.{pv}" for pv in port.variables()]
-    return out + list(model.aliases)
+    return out + list(model.aliases) + list(model.computed)
+
+
+def _computed(text: str, table: AliasTable) -> ex.Expr:
+    """The expression of a computed signal over the system (its names are flat signal names,
+    checked when the model was resolved)."""
+    from sra_aug.library import equation_text as et
+
+    return et.build(et.parse_expression(text), lambda n: table.value(ex.sym(n)))
 
 
 def _loop_info(b: Newton, flat: FlatSystem) -> str:

@@ -61,6 +61,7 @@ def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> st
         h.update(repr(sorted(node)).encode())
     h.update(repr(list(outputs if outputs is not None else model.outputs)).encode())
     h.update(repr(sorted(model.aliases.items())).encode())
+    h.update(repr(sorted(model.computed.items())).encode())
     return h.hexdigest()
 
 

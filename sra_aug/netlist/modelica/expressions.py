@@ -191,8 +191,9 @@ def _same(dims: list[et.Dim], node) -> et.Dim:
 _PREC = {"or": 1, "and": 2, "not": 3, "<": 4, "<=": 4, ">": 4, ">=": 4, "+": 5, "-": 5, "*": 6, "/": 6, "^": 7}
 
 
-def to_text(node, depth: int = 0) -> str:
-    """The equation-language text of an expression (names kept as written)."""
+def to_text(node, depth: int = 0, rename: Callable[[str, object], str] | None = None) -> str:
+    """The equation-language text of an expression: names kept as written, or as
+    ``rename(name, node)`` gives them."""
     if depth > MAX_DEPTH:
         raise Unsupported(f"expression nested deeper than {MAX_DEPTH}", node)
     kind = _kind(node)
@@ -204,16 +205,16 @@ def to_text(node, depth: int = 0) -> str:
             return repr(float(v)) if isinstance(v, float) else str(v)
         raise Unsupported(f"value {v!r} in an equation", node)
     if kind == "ComponentRef":
-        return dotted(node)
+        return dotted(node) if rename is None else rename(dotted(node), node)
     if kind == "IfExpression":
         parts = []
         for cond, branch in zip(node.conditions, node.expressions):
-            parts.append(f"if {to_text(cond, depth + 1)} then {to_text(branch, depth + 1)} else ")
-        return "(" + "".join(parts) + to_text(node.expressions[-1], depth + 1) + ")"
+            parts.append(f"if {to_text(cond, depth + 1, rename)} then {to_text(branch, depth + 1, rename)} else ")
+        return "(" + "".join(parts) + to_text(node.expressions[-1], depth + 1, rename) + ")"
     if kind != "Expression":
         raise Unsupported(f"{kind} in an equation", node)
     op = node.operator if isinstance(node.operator, str) else dotted(node.operator)
-    args = [to_text(a, depth + 1) for a in node.operands]
+    args = [to_text(a, depth + 1, rename) for a in node.operands]
     if op in ("-", "+") and len(args) == 1:
         return f"({op}{args[0]})"
     if op == "not":

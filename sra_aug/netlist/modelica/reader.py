@@ -252,13 +252,16 @@ class ModelReader:
             doc["types"] = types
         doc["components"] = [c for c, _ in components]
         self.initial_equations(cls, components)
+        from sra_aug.netlist.modelica.outputs import Outputs
+
         infos = {c["name"]: info for c, info in components}
-        for sym in observed:
-            self.observation(sym, infos)
+        outputs = Outputs(self, observed)
+        own = [eq for eq in cls.equations if outputs.equation(eq)]  # the equations defining the outputs
+        self.aliases.update(outputs.aliases(infos))
         for comp, info in components:
             self.msl_names(comp["name"], info)
         infos.update({sub["name"]: {"subsystem": sub} for sub in subsystems})
-        doc["connections"] = self.connections(cls, infos)
+        doc["connections"] = self.connections(cls, infos, {id(eq) for eq in own})
         if subsystems:
             doc["subsystems"] = subsystems
         experiment = self.experiment(cls)
@@ -309,34 +312,6 @@ class ModelReader:
         for prefix in ("input", "output", "flow", "stream", "discrete"):
             if prefix in sym.prefixes:
                 raise unsupported(f"{prefix} declaration {sym.name!r} in a model", self.pf, sym)
-
-    def observation(self, sym, infos: dict[str, dict]) -> None:
-        """``output SI.Torque tMotor = torque.tau``: the model's name for a variable of one of its
-        components. No equation reads it (a top-level output has no connection), so it adds nothing
-        to the system; the result has the variable under the component's name. Accepted only as
-        such a plain reference, which must name a connector or variable of the component."""
-        if any(d is not None and getattr(d, "value", None) is not None for row in sym.dimensions for d in row):
-            raise unsupported(f"array declaration {sym.name!r}", self.pf, sym)
-        value = next((v for a in arguments(sym.class_modification)
-                      for n, v, _ in [split_modifier(a, self.pf)] if n == "value"), None)
-        if value is None or type(value).__name__ != "ComponentRef":
-            raise unsupported(f"output declaration {sym.name!r} in a model other than a binding to a "
-                               f"component variable (output Real y = comp.x)", self.pf, sym)
-        ref = dotted(value)
-        comp, _, var = split_ref(ref)
-        info = infos.get(comp)
-        if info is None or not var:
-            raise InputError(f"output {sym.name!r}: {ref!r} is not a variable of a component of the model",
-                             self.pos(value, sym))
-        mapping: cm.MslClass = info["mapping"]
-        head, _, rest = var.partition(".")
-        head = mapping.ports.get(head, mapping.variables.get(head, head))
-        rtype = info["rtype"]
-        names = {v.name for v in getattr(rtype, "variables", ())} | {p.name for p in getattr(rtype, "ports", ())}
-        if head not in names:
-            raise InputError(f"output {sym.name!r}: {rtype.name if hasattr(rtype, 'name') else comp} has no "
-                             f"variable or connector {var!r}", self.pos(value, sym))
-        self.aliases[sym.name] = f"{comp}.{head}" + (f".{rest}" if rest else "")  # the model's name for it
 
     def declare_user_type(self, full: str, types: list[dict], sym) -> None:
         """Read the user type of class ``full`` and register it now, with its counterpart (the
@@ -389,7 +364,8 @@ class ModelReader:
             if port is None:
                 continue
             if DOMAINS[port.domain].is_signal:
-                self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
+                if not any(v.name == msl for v in rtype.variables):  # SignalCurrent's input i is its current i
+                    self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
             else:
                 for var in port.variables():
                     self.aliases[f"{name}.{msl}.{var.partition('.')[2]}"] = f"{name}.{var}"
@@ -651,7 +627,9 @@ class ModelReader:
 
     # -- connections -----------------------------------------------------------------------
 
-    def connections(self, cls, infos: dict[str, dict]) -> list[list[str]]:
+    def connections(self, cls, infos: dict[str, dict], taken: set[int]) -> list[list[str]]:
+        """The nodes of the connect equations (``taken``: the ids of the equations read already,
+        those of the model's outputs)."""
         parent: dict[str, str] = {}
         order: list[str] = []
         where: dict[str, Any] = {}
@@ -666,6 +644,8 @@ class ModelReader:
 
         for eq in cls.equations:
             kind = type(eq).__name__
+            if id(eq) in taken:
+                continue
             if kind == "Equation" and self.input_default(eq, infos):
                 defaults.append(eq)
                 continue

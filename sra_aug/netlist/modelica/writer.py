@@ -41,6 +41,7 @@ from sra_aug.library.domains import DOMAINS
 from sra_aug.library.types import ComponentType, Parameter, Port
 from sra_aug.netlist.expand import split_name, subsystem_file
 from sra_aug.netlist.model import Experiment, Netlist
+from sra_aug.netlist.resolved import derivative_of
 from sra_aug.netlist.modelica import generated
 from sra_aug.netlist.modelica.msl_map import MslExport, msl_class
 
@@ -425,6 +426,8 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated, bind=None) -
     if msl is not None:
         mods += [f"{k}={str(v).lower()}" for k, v in msl.flags.items()]
         for var, value in comp.init.items():
+            if derivative_of(var) is not None:
+                continue  # an initial equation der(x) = v (_Level.lines)
             head, dot, rest = rename(var).rpartition(".")
             start = f"(start={number(value)}, fixed=true)"
             mods.append(f"{head}({rest}{start})" if dot else f"{rest}{start}")
@@ -498,10 +501,14 @@ class _Level:
                     if p.kind == "real" else value) if composed else None
             text = f" {_quote(comp.doc)}" if comp.doc else ""
             decls.append(f"  {cls_name} {instance_name(comp.name)}{_modifiers(v, t, cls, bind)}{text};")
-            if not isinstance(cls, MslExport):
-                names = {x.name for x in t.variables}
-                initial += [f"  {instance_name(comp.name)}.{instance_name(var) if var in names else var} = {number(x)};"
-                            for var, x in v.init.items()]
+            names = {x.name for x in t.variables}
+            local = cls.name if isinstance(cls, MslExport) else (lambda n: instance_name(n) if n in names else n)
+            for var, x in v.init.items():
+                inner = derivative_of(var)
+                if inner is not None:
+                    initial.append(f"  der({instance_name(comp.name)}.{local(inner)}) = {number(x)};")
+                elif not isinstance(cls, MslExport):
+                    initial.append(f"  {instance_name(comp.name)}.{local(var)} = {number(x)};")
             for p in t.ports:
                 if p.causality == "input" and p.default is not None and f"{comp.name}.{p.name}" not in connected:
                     equations.append(f"  {self.port(f'{comp.name}.{p.name}')} = {number(p.default)};")
@@ -552,20 +559,42 @@ class _Level:
 
     def aliases(self) -> list[str]:
         """The netlist's aliases: an MSL name of an MSL instance's signal is that instance's own
-        (the reader gives it back), a plain name is the model's ``output Real y = comp.x``;
-        other aliases have no Modelica form."""
-        out = []
+        (the reader gives it back), a plain name is the model's ``output Real y = comp.x``, a
+        computed signal ``output Real y = <its expression>``, the elements ``y[1]`` .. ``y[n]``
+        one ``output Real y[n] = {...}``; other aliases have no Modelica form."""
+        from sra_aug.library import equation_text as et
+
+        values: dict[str, str] = {}
         for alias, target in self.netlist.aliases.items():
-            comp, _, local = target.partition(".")
-            cls = self.cls.get(comp, (None, None))[1]
-            msl = f"{instance_name(comp)}.{cls.name(local) if isinstance(cls, MslExport) else local}"
-            if alias == msl:
-                continue
-            if not _IDENT.match(alias) or alias in self.values:
-                raise InputError(f"Modelica export: the alias {alias!r} of {target} is neither the MSL name of the "
+            tree = et.parse_expression(target)
+            msl = et.rename(target, tree, self.msl_signal)
+            if alias != msl:
+                values[alias] = msl
+        arrays: dict[str, dict[int, str]] = {}
+        for alias, value in values.items():
+            base, bracket, index = alias.partition("[")
+            if bracket:
+                arrays.setdefault(base, {})[int(index[:-1])] = value
+        out = []
+        for alias, value in values.items():
+            base = alias.partition("[")[0]
+            if not _IDENT.match(base) or base in self.values or (base in arrays) != (base != alias):
+                raise InputError(f"Modelica export: the alias {alias!r} of {value} is neither the MSL name of the "
                                  f"signal nor a plain name (an output of the model)")
-            out.append(f"  output Real {alias} = {msl};")
+            if base == alias:
+                out.append(f"  output Real {alias} = {value};")
+            elif alias == f"{base}[1]":
+                elements = arrays[base]
+                if sorted(elements) != list(range(1, len(elements) + 1)):
+                    raise InputError(f"Modelica export: the aliases {base}[...] are not the elements 1 .. n of an array")
+                out.append(f"  output Real {base}[{len(elements)}] = {{{', '.join(elements[k] for k in sorted(elements))}}};")
         return out
+
+    def msl_signal(self, name: str) -> str:
+        """The Modelica name of a netlist signal (its MSL connector or variable name)."""
+        comp, _, local = name.partition(".")
+        cls = self.cls.get(comp, (None, None))[1]
+        return f"{instance_name(comp)}.{cls.name(local) if isinstance(cls, MslExport) else local}"
 
     def overrides(self, sub) -> dict[str, str]:
         """A subsystem instance's ``params`` as values (SI) of its class's parameters."""
