@@ -25,6 +25,8 @@ class MslExport:
     renames: dict[str, str]
     #: structural flags written as modifiers (``useSupport=true`` of a type with a moving support)
     flags: dict[str, bool] = field(default_factory=dict)
+    #: library parameters that are one-element arrays of the MSL class (KinematicPTP's ``deltaq={1}``)
+    vectors: frozenset[str] = frozenset()
 
     def name(self, local: str) -> str:
         """The MSL name of a parameter, port or variable (``u`` -> ``tau``; ``p.v`` stays)."""
@@ -51,5 +53,13 @@ def msl_class(t: ComponentType, structural: dict[str, Any]) -> MslExport | None:
                   for p in t.parameters if p.structural and p.name not in passed}
         if all(structural.get(k, v) == v for k, v in wanted.items()):
             renames = {lib: msl for names in (cls.params, cls.ports, cls.variables) for msl, lib in names.items()}
-            return MslExport(path, renames, {k: bool(structural[k]) for k in passed if structural.get(k)})
+            # array elements: CombiTimeTable's port y1 is MSL's y[1], KinematicPTP's y its y[1]
+            ports = {p.name for p in t.ports}
+            for msl in cls.vectors:
+                k = 1
+                while cls.element(msl, k) in ports:
+                    renames[cls.element(msl, k)] = f"{msl}[{k}]"
+                    k += 1
+            vectors = frozenset(cls.element(msl, 1) for msl in cls.vectors if t.has_parameter(cls.element(msl, 1)))
+            return MslExport(path, renames, {k: bool(structural[k]) for k in passed if structural.get(k)}, vectors)
     return None

@@ -371,6 +371,12 @@ class ModelReader:
                     self.aliases[f"{name}.{msl}.{var.partition('.')[2]}"] = f"{name}.{var}"
         for msl, lib in mapping.variables.items():
             self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
+        ports = {p.name for p in rtype.ports}
+        for msl in mapping.vectors:  # the elements of an array connector: lossTable.y[1] -> lossTable.y1
+            k = 1
+            while mapping.element(msl, k) in ports:
+                self.aliases[f"{name}.{msl}[{k}]"] = f"{name}.{mapping.element(msl, k)}"
+                k += 1
 
     # -- components ------------------------------------------------------------------------
 

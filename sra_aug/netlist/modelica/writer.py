@@ -422,6 +422,8 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated, bind=None) -
         if msl is None and p.name not in comp.given and bind is None:
             continue
         value = _value(comp.params[p.name])
+        if msl is not None and p.name in msl.vectors:
+            value = f"{{{value}}}"  # a one-element array of the MSL class
         mods.append(f"{rename(p.name)}={bind(p, value) if bind is not None else value}")
     if msl is not None:
         mods += [f"{k}={str(v).lower()}" for k, v in msl.flags.items()]
@@ -566,6 +568,9 @@ class _Level:
 
         values: dict[str, str] = {}
         for alias, target in self.netlist.aliases.items():
+            comp = alias.partition(".")[0]
+            if comp in self.cls and not isinstance(self.cls[comp][1], MslExport):
+                continue  # the MSL name of a signal of an instance written as a generated class (library names)
             tree = et.parse_expression(target)
             msl = et.rename(target, tree, self.msl_signal)
             if alias != msl:
