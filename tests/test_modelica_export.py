@@ -123,9 +123,11 @@ def test_fault_values_become_parameters_of_their_carriers():
 
 
 def test_every_library_type_and_counterpart_generates_a_valid_model():
-    """Every type but the vehicle's (its models take a minute for pymoca to parse)."""
+    """Every type but the cars (seconds each for pymoca to parse; the study's car and its
+    counterpart are parsed in tests/test_modelica_export_vehicle.py)."""
     reg = registry()
-    names = [n for n in reg.names() if "driving." not in n]
+    cars = ("CompactCar", "SUV", "StationWagon")
+    names = [n for n in reg.names() if not n.removeprefix("faults.").removeprefix("driving.") in cars]
     classes = []
     for i, name in enumerate(names):
         t = reg[name]

@@ -103,6 +103,8 @@ def split_modifier(arg, pf: ParsedFile) -> tuple[str, Any, list]:
     if type(em).__name__ != "ElementModification":
         raise unsupported(f"modification of kind {type(em).__name__}", pf, arg)
     name = dotted(em.component)
+    if name.startswith("'") and name.endswith("'") and name.count("'") == 2:
+        name = name[1:-1]  # a dotted parameter name written as a quoted identifier ('tyre_fl.LMUY')
     value, nested = None, []
     for m in em.modifications:
         if type(m).__name__ == "ClassModification":

@@ -287,11 +287,15 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: boo
     it as a user type again).
     """
     equations = t.equations("", structural)
-    dotted = {v.name for v in t.variables if not _IDENT.match(v.name)}  # inner blocks' outputs: I.y
-    if dotted:
-        equations = ex.substitute(equations, {ex.sym(n, k): ex.sym(instance_name(n), k) for n in dotted for k in (0, 1, 2)})
-    used = _used(equations)
     shown = _fault_functions(t, structural)
+    # inner blocks' outputs (I.y) and per-part parameters (tyre_fl.LMUY) are quoted identifiers
+    dotted = {x.name for x in (*t.variables, *t.parameters) if not _IDENT.match(x.name)}
+    used = _used(equations)
+    if dotted:
+        quoted = {ex.sym(n, k): ex.sym(instance_name(n), k) for n in dotted for k in (0, 1, 2)}
+        equations = ex.substitute(equations, quoted)
+        shown = {instance_name(var): (unit, text, ex.substitute([value], quoted)[0])
+                 for var, (unit, text, value) in shown.items()}
     found = _msl_partial(t, registry())
     inherited_eqs: set = set()
     inherited: set[str] = set()
@@ -314,10 +318,10 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: boo
             continue
         if p.kind == "table":
             default = f" = {_table(p.default)}" if p.default is not None else ""
-            lines.append(f"    parameter Real {p.name}[:, 2]{default} {_quote(p.doc)};")
+            lines.append(f"    parameter Real {instance_name(p.name)}[:, 2]{default} {_quote(p.doc)};")
         else:
             default = f" = {number(p.default)}" if p.default is not None else ""
-            lines.append(f"    parameter Real {p.name}{_unit(p.unit)}{default} {_quote(p.doc)};")
+            lines.append(f"    parameter Real {instance_name(p.name)}{_unit(p.unit)}{default} {_quote(p.doc)};")
     for v in t.variables:
         if v.name in inherited:
             continue
@@ -412,7 +416,7 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated, bind=None) -
     (see _Level.lines). ``bind(parameter, value)``, in the class of a subsystem, turns each value
     into a parameter of that class (then a generated model's defaults are written too)."""
     msl = cls if isinstance(cls, MslExport) else None
-    rename = msl.name if msl is not None else (lambda n: n)
+    rename = msl.name if msl is not None else instance_name
     used = _used(t.equations("", comp.structural)) if msl is not None else cls.params
     mods = []
     for p in t.parameters:

@@ -1,0 +1,56 @@
+"""Modelica export of the vehicle study (examples/models/vehicle_dlc.yaml): its generated models
+are valid Modelica (per-wheel parameters such as ``tyre_fl.LMUY`` written as quoted identifiers,
+declared where the equations use them), and the round trip is exact with a fault of every kind
+of the component, bridge and signal classes acting (one test: pymoca takes seconds to parse the
+vehicle's classes)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from sra_aug.netlist.fault_values import carry_faults, edit_faults
+from sra_aug.netlist.io import load
+from sra_aug.netlist.modelica.writer import modelica_source
+from sra_aug.netlist.resolve import resolve_experiment
+from sra_aug.rules.pipeline import augment
+from sra_aug.rules.selection import Selection
+from sra_aug.scenario import run
+
+VEHICLE = Path(__file__).parent.parent / "examples" / "models" / "vehicle_dlc.yaml"
+
+
+def _largest_difference(a, b) -> float:
+    np.testing.assert_array_equal(a.time, b.time)
+    assert set(a.names) == set(b.names)
+    return max(float(np.max(np.abs(np.asarray(a[s]) - np.asarray(b[s]))) / max(float(np.ptp(a[s])), 1e-12))
+               for s in a.names)
+
+
+def test_round_trip_of_the_augmented_vehicle_with_faults_acting_is_exact(tmp_path):
+    """Exported with the first fault of each kind acting and the front-left tyre's grip set on
+    the instance (``car.tyre_fl.LMUY = 0.6``: a modifier of the quoted parameter, which the
+    generated class declares), imported back, the vehicle simulates as the model it was written
+    from, and differently from the nominal one."""
+    aug = augment(load(VEHICLE), Selection(classes=("component", "bridge", "signal"))).netlist
+    next(c for c in aug.components if c.name == "car").params["tyre_fl.LMUY"] = 0.6
+    first = {}
+    for f in aug.faults:
+        first.setdefault(f.kind, f)
+    assert len(first) >= 3
+    values = {(f"{f.name}.active" if f.active is not None else f"{f.name}.intensity"): True if f.active is not None
+              else 0.5 for f in first.values()}
+    values.update({f"{f.name}.seed": 7 for f in aug.faults if f.kind == "noise"})
+    model = edit_faults(aug, values)
+    src = modelica_source(model)
+    assert "parameter Real 'tyre_fl.LMUY'" in src and "'tyre_fl.LMUY'=0.6" in src
+    assert "Real tyre_fl." not in src  # never a bare dotted declaration
+    path = tmp_path / "vehicle_dlc.mo"
+    path.write_text(src)
+    back = load(path)
+    assert next(c for c in back.components if c.name == "car").params["tyre_fl.LMUY"] == 0.6
+    carried, runtime = carry_faults(model, resolve_experiment(model))
+    as_written = run(carried.model_copy(update={"faults": []}), runtime)
+    assert _largest_difference(as_written, run(back, {})) <= 1e-9
+    assert _largest_difference(as_written, run(load(VEHICLE), {})) > 1e-3  # the faults act
