@@ -454,6 +454,24 @@ def is_reinit(e: Expr) -> bool:
     return e.kind == "fn" and e.args[0] == "reinit"
 
 
+def halt(when: Expr, guard: Expr | Number, message: str) -> Expr:
+    """Not a residual but an event action, as :func:`reinit`: where the relation ``when``
+    becomes true, or holds at the start, and ``guard`` > 0 there, the run stops with an error
+    that carries ``message`` (Modelica's ``when c then assert(false, message)``: a table without
+    extrapolation at the end of its range). The message rides as the name of a symbol that is
+    never an unknown; the compiler takes the action out of the equations (:func:`is_halt`)."""
+    return _cond("halt", [when, as_expr(guard), sym(message)])
+
+
+def is_halt(e: Expr) -> bool:
+    return e.kind == "fn" and e.args[0] == "halt"
+
+
+def is_event_action(e: Expr) -> bool:
+    """A reinit or a halt: listed among a component's equations, but no residual."""
+    return is_reinit(e) or is_halt(e)
+
+
 def latch_parts(e: Expr) -> tuple[Expr, Expr]:
     """(set, reset) of a latch relation as crossing functions (> 0 where they hold)."""
     def value(c: Expr) -> Expr:

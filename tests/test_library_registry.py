@@ -52,7 +52,7 @@ def test_equations_use_only_own_symbols(name, case):
     assert eqs, "a type without equations"
     for e in eqs:
         assert e.kind not in ("const", "bool"), f"trivial equation {ex.to_str(e)}"
-        for s in ex.free_symbols(e):
+        for s in ex.free_symbols(ex.add(*e.args[1][:2]) if ex.is_halt(e) else e):  # not a halt's message
             sname, order = s.args
             if s is ex.TIME:
                 continue
@@ -73,7 +73,7 @@ def test_balanced(name, case):
     n_vars = len(t.variables) + sum(len(p.variables()) for p in t.ports)
     physical = sum(1 for p in t.ports if not DOMAINS[p.domain].is_signal)
     inputs = sum(1 for p in t.ports if p.causality == "input")
-    residuals = [e for e in t.equations("X", case) if not ex.is_reinit(e)]  # reinit: an event action
+    residuals = [e for e in t.equations("X", case) if not ex.is_event_action(e)]  # reinit, halt: event actions
     assert len(residuals) == n_vars - physical - inputs
 
 
@@ -191,8 +191,8 @@ def test_dimensionally_consistent(name, case):
     for e in t.equations("X", case):
         e = ex.subs(e, {ex.sym(f"X.{k}"): ex.const(v) for k, v in SI_LAWS.get(name, {}).items()})
         try:
-            for r in _mode_residuals(e):
-                dimension(r, dims)
+            for r in [x for part in (e.args[1][:2] if ex.is_halt(e) else [e]) for x in _mode_residuals(part)]:
+                dimension(r, dims)  # a halt: its relation and its guard (not its message)
         except DimensionError as err:
             pytest.fail(f"{ex.to_str(e)}: {err}")
 

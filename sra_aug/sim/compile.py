@@ -59,6 +59,7 @@ class Structure:
     init_free: list[int] = field(default_factory=list)  # states without a given init of their own
     reinit_relations: list[int] = field(default_factory=list)  # reinit j acts where relation k turns true
     reinit_states: list[int] = field(default_factory=list)  # ... on state x[i], to the value fns["reinits"][j]
+    reinit_messages: list[str] = field(default_factory=list)  # a halt's (state -1: stop where its value > 0)
     linear_sizes: list[int] = field(default_factory=list)  # constant linear blocks, inverted per parameter set
     linear_info: list[str] = field(default_factory=list)  # their unknowns | equations (for messages)
     source_params: list[int] = field(default_factory=list)  # magnitudes that homotopy steps from 0 (solve.py)
@@ -223,7 +224,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
         sparsity=fast["sparsity"], state_owner=[flat.variables.get(s.args[0], "") for s in nm.states],
         init_names=nm.init_names, init_free=nm.init_free,
-        reinit_relations=md.reinit_relations, reinit_states=md.reinit_states,
+        reinit_relations=md.reinit_relations, reinit_states=md.reinit_states, reinit_messages=md.reinit_messages,
         source_params=_source_magnitudes(model, nm.param_index),
         linear_sizes=hoisted.sizes, linear_info=hoisted.info,
         stats={"equations": len(flat.equations), "after_alias": len(a.aliases.equations),

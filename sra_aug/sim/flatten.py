@@ -149,7 +149,7 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                 origins.append(f"component '{c.name}' ({t.name}): init {k}")
         for k, e in enumerate(t.equations(c.name, c.structural)):
             where = f"component '{c.name}' ({t.name}) equation {k + 1}"
-            if ex.is_reinit(e):
+            if ex.is_event_action(e):
                 reinits.append((e, where))
                 continue
             eqs.append(e)
@@ -183,7 +183,8 @@ def flatten(model: ResolvedModel) -> FlatSystem:
 
     params, tables = values.params, values.tables
     known = set(variables) | set(params) | set(tables) | {"time"}
-    for e, o in zip(eqs + [r for r, _ in reinits], origins + [o for _, o in reinits]):
+    actions = [(x, o) for r, o in reinits for x in (r.args[1][:2] if ex.is_halt(r) else [r])]  # not a halt's message
+    for e, o in zip(eqs + [x for x, _ in actions], origins + [o for _, o in actions]):
         for s in ex.free_symbols(e):
             if s.args[0] not in known:
                 raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")

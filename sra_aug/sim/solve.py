@@ -248,6 +248,7 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
     with np.errstate(all="ignore"):
         try:
             x, choice = _start(run, x, s, p, tb, fallback)
+            _halts_at_start(run, t0, x)
             method = choice.method
             jac, extra = _options(run, method, s, chosen=choice.requested == "auto")
             t = t0
@@ -379,10 +380,30 @@ def _reinit(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: li
     x = x.copy()
     for j in fire:
         i = st.reinit_states[j]
+        if i < 0:  # a halt (expr.halt)
+            _halt(st, j, t, x, vals[j])
+            done.add(j)
+            continue
         x[i] = float(np.asarray(vals[j], dtype=float))
         done.add(j)
         events.append((float(t), f"reinit {st.states[i]} = {x[i]:.6g}"))
     return x
+
+
+def _halt(st, j: int, t: float, x: np.ndarray, guard) -> None:
+    """Stop the run at t where the halt j's guard holds."""
+    if float(np.asarray(guard, dtype=float)) > 0.0:
+        raise _Failed(t, x, st.reinit_messages[j], described=True)
+
+
+def _halts_at_start(run: _Run, t0: float, x: np.ndarray) -> None:
+    """The halts whose relation holds at the start (an event action needs no event there)."""
+    st = run.st
+    halts = [j for j, i in enumerate(st.reinit_states) if i < 0 and run.m[st.reinit_relations[j]]]
+    if halts:
+        vals = st.fns["reinits"](t0, x, run.p, run.tb, run.m, run.g)
+        for j in halts:
+            _halt(st, j, t0, x, vals[j])
 
 
 def _settle_with_actions(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: list, **settle):

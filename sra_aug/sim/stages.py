@@ -103,8 +103,9 @@ class Modes:
     init_exprs: list[ex.Expr]
     crossing_exprs: list[ex.Expr]
     reinit_relations: list[int]
-    reinit_states: list[int]
+    reinit_states: list[int]  # -1 for a halt (expr.halt), whose value is its guard
     reinit_values: list[ex.Expr]
+    reinit_messages: list[str]  # a halt's message ("" for a reinit)
 
 
 def relation_modes(a: Analysis, nm: Naming) -> Modes:
@@ -112,7 +113,7 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     later substitutions cannot rebuild it), classified as a time event or a crossing function;
     the mode symbols' code names are added to ``nm.names``."""
     flat = a.flat
-    reinit_rel_exprs, reinit_state, reinit_values = reinits(flat, a.table, nm.state_index)
+    reinit_rel_exprs, reinit_state, reinit_values, messages = reinits(flat, a.table, nm.state_index)
     roots_all = ([r for b in a.blocks for r in codegen.block_roots(b)] + a.output_exprs + nm.init_exprs
                  + reinit_rel_exprs + reinit_values)
     rels = [n for n in ex.topological(roots_all) if n.kind == "rel"]
@@ -143,7 +144,7 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     crossing_exprs = [_crossing(rels[k], mode_of, sub) for k in state_rel]
     reinit_values = [sub(e) for e in reinit_values]
     return Modes(rels, rel_index, time_rel, time_coefs, state_rel, blocks, out_exprs, init_exprs, crossing_exprs,
-                 [rel_index[r] for r in reinit_rel_exprs], reinit_state, reinit_values)
+                 [rel_index[r] for r in reinit_rel_exprs], reinit_state, reinit_values, messages)
 
 
 def _crossing(r: ex.Expr, mode_of: dict, sub) -> ex.Expr:
@@ -157,15 +158,23 @@ def _crossing(r: ex.Expr, mode_of: dict, sub) -> ex.Expr:
     return ex.ifelse(mode_of[r], ex.mul(-1.0, reset), set_)
 
 
-def reinits(flat: FlatSystem, table: AliasTable, sidx: dict) -> tuple[list, list[int], list]:
-    """The event actions (expr.reinit) over the alias roots: (their relations, the state each sets,
-    the state's new value). A target must be a state or aliased to one (x = coef*state + offset)."""
-    rels, states, values = [], [], []
+def reinits(flat: FlatSystem, table: AliasTable, sidx: dict) -> tuple[list, list[int], list, list[str]]:
+    """The event actions (expr.reinit, expr.halt) over the alias roots: (their relations, the
+    state each sets, the state's new value, the message; a halt sets state -1 and its value is its
+    guard). A target must be a state or aliased to one (x = coef*state + offset)."""
+    rels, states, values, messages = [], [], [], []
     for e, origin in flat.reinits:
         when, target, value = e.args[1]
-        when, value = _over_roots(when, table, flat), _over_roots(value, table, flat)
+        when = _over_roots(when, table, flat)
         if when.kind != "rel":
-            raise ModelStructureError(f"{origin}: reinit needs a relation as its condition")
+            raise ModelStructureError(f"{origin}: an event action needs a relation as its condition")
+        if ex.is_halt(e):  # its target slot holds the guard, its value slot the message
+            rels.append(when)
+            states.append(-1)
+            values.append(_over_roots(target, table, flat))
+            messages.append(f"{origin.partition(' equation ')[0]}: {value.args[0]}")
+            continue
+        value = _over_roots(value, table, flat)
         link = table.find(target.args[0]) if target.kind == "sym" and target.args[1] == 0 else None
         state = None if link is None else ex.sym(link.root, link.shift)
         if state not in sidx:
@@ -173,7 +182,8 @@ def reinits(flat: FlatSystem, table: AliasTable, sidx: dict) -> tuple[list, list
         rels.append(when)
         states.append(sidx[state])
         values.append(ex.mul(1.0 / link.coef, ex.add(value, ex.mul(-1.0, link.offset))))
-    return rels, states, values
+        messages.append("")
+    return rels, states, values, messages
 
 
 def _over_roots(e: ex.Expr, table: AliasTable, flat: FlatSystem) -> ex.Expr:

@@ -226,15 +226,16 @@ def controller_init(s, integral, d_state, d_out, output, with_i: bool = True, wi
     at the start, 0 throughout where unused): InitialState sets the integral to xi_start and the
     derivative state to xd_start; InitialOutput sets the output to y_start with the derivative
     block steady; SteadyState sets the derivatives of both states to 0 (MSL's der(I.y) = 0,
-    der(D.x) = 0); NoInit leaves the states free (for the experiment's init: steady)."""
+    der(D.x) = 0; times Ti > 0, so that the given variables stay dimensionless); NoInit leaves
+    the states free (for the experiment's init: steady)."""
     init = s.param("initType")
     steady = init == "SteadyState"
     return [
         s.I_init - (integral - s.xi_start if with_i and init == "InitialState" else
-                    ex.der(integral) if with_i and steady else 0.0),
+                    s.Ti * ex.der(integral) if with_i and steady else 0.0),
         s.D_init - (d_state - s.xd_start if with_d and init == "InitialState" else
                     d_out if with_d and init == "InitialOutput" else
-                    ex.der(d_state) if with_d and steady else 0.0),
+                    s.Ti * ex.der(d_state) if with_d and steady else 0.0),
         s.y_init - (output - s.y_start if init == "InitialOutput" else 0.0),
     ]
 

@@ -24,14 +24,14 @@ from sra_aug.library.types import Parameter, Port, Variable, define, register
 #: outputs of a CombiTimeTable: MSL's y[nout] as y1 .. y8 (unused ones are 0)
 OUTPUTS = 8
 SMOOTHNESS = ("LinearSegments", "ConstantSegments", "ContinuousDerivative")
-EXTRAPOLATION = ("HoldLastPoint", "LastTwoPoints", "Periodic")
+EXTRAPOLATION = ("HoldLastPoint", "LastTwoPoints", "Periodic", "NoExtrapolation")
 
 _TIMING = (
     Parameter("timeScale", "s", 1.0, "time scale of the first table column", min=0.0, min_inclusive=False,
               faultable=False),
     Parameter("startTime", "s", 0.0, "output = offset for time < startTime", faultable=False),
-    Parameter("shiftTime", "s", 0.0, "shift time of the first table column (MSL's default: startTime)",
-              faultable=False),
+    Parameter("shiftTime", "s", 0.0, "shift time of the first table column (MSL's default startTime is what "
+              "the Modelica import gives where the source leaves it out)", faultable=False),
 )
 
 
@@ -156,7 +156,23 @@ def table_outputs(s, rows, outputs: list[str], columns: list[int], offsets: list
     for out, col, off in zip(outputs, columns, offsets):
         value = _select(_Column(rows, col, smooth), lo, n - 1, x, reached, extrapolation)
         eqs.append(s[out] - (off + ex.ifelse(started, value, 0.0)))
+    if extrapolation == "NoExtrapolation":
+        eqs += _range_checks(s, times)
     return eqs
+
+
+def _range_checks(s, times: list[float]) -> list:
+    """NoExtrapolation, as MSL: from startTime on, a time outside the table's range
+    [shiftTime + t_first*timeScale, shiftTime + t_last*timeScale] stops the run with an error
+    (event actions: where the run passes the range's end, and where startTime comes, or the run
+    starts, before the range's start or after its end)."""
+    first, last = s.shiftTime + times[0] * s.timeScale, s.shiftTime + times[-1] * s.timeScale
+    started = ex.rel(">=", s.time, s.startTime)
+    span = f"the table's range {times[0]:g} .. {times[-1]:g} (times timeScale, plus shiftTime)"
+    message = f"extrapolation = NoExtrapolation: the time is outside {span}"
+    return [ex.halt(ex.rel(">", s.time, last), ex.ifelse(started, 1.0, 0.0), message),
+            ex.halt(started, first - s.time, message),
+            ex.halt(started, s.time - last, message)]
 
 
 def _combi(s) -> list:
@@ -193,7 +209,8 @@ CombiTimeTable = register(define(
     "columns[k] of the table at (time - shiftTime)/timeScale, interpolated by smoothness (LinearSegments; "
     "ConstantSegments: the value of the previous row; ContinuousDerivative: Akima's spline, linear for two "
     "rows) and extrapolated by extrapolation (HoldLastPoint; LastTwoPoints: the line with the slope at the "
-    "end, of the last two rows or of the spline; Periodic); y_k = offset_k before startTime. Every "
+    "end, of the last two rows or of the spline; Periodic; NoExtrapolation: a time outside the table's range "
+    "from startTime on stops the run with an error, as MSL's); y_k = offset_k before startTime. Every "
     "breakpoint is a time event; a time given twice is a jump. MSL's y[k] are y1 .. y8.",
     ports=tuple(Port(f"y{k}", "signal", f"output {k} (MSL y[{k}])", causality="output") for k in range(1, OUTPUTS + 1)),
     parameters=(

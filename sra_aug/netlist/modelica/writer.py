@@ -186,6 +186,11 @@ def _equation(e: ex.Expr, latches: dict[ex.Expr, str]) -> str:
         when, target, value = e.args[1]
         return (f"    when {expression(when, latches=latches)} then reinit({expression(target)}, "
                 f"{expression(value, latches=latches)}); end when;")
+    if ex.is_halt(e):  # at the start or where the relation becomes true, stop where the guard > 0
+        when, guard, message = e.args[1]
+        rel = expression(when, latches=latches)
+        return (f"    when {{initial(), {rel}}} then assert(not ({rel} and {expression(guard, latches=latches)} > 0), "
+                f"{_quote(message.args[0])}); end when;")
     return f"    0 = {expression(e, latches=latches)};"
 
 
