@@ -133,3 +133,27 @@ def test_table_size_is_bounded_before_any_work():
     rows = ", ".join(f"[{k}, {k}]" for k in range(5001))
     with pytest.raises(InputError, match="more than 10000 entries"):
         _run(f"  - {{name: tab, type: signal.CombiTimeTable, params: {{table: [{rows}]}}}}\n", 1.0)
+
+
+NO_EXTRAPOLATION = ("  - {name: tab, type: signal.CombiTimeTable, params: {table: [[0, 0], [2, 4]], "
+                    "extrapolation: NoExtrapolation, startTime: 0.5, shiftTime: SHIFT}}\n"
+                    "  - {name: area, type: signal.Integrator}\n")
+
+
+def test_no_extrapolation_stops_the_run_where_time_leaves_the_table():
+    """MSL's NoExtrapolation: y = 2*(time - shiftTime) inside [shiftTime, shiftTime + 2]; from
+    startTime on, a time outside that range is an error naming the block and the time, with the
+    result up to it (the area under y, (t - shiftTime)^2 from startTime = shiftTime)."""
+    from sra_aug.errors import SimulationError
+
+    inside = _run(NO_EXTRAPOLATION.replace("SHIFT", "0.5"), 2.5, "  - [tab.y1, area.u]\n", interval=0.1)
+    assert _at(inside, "area.y", 2.5) == pytest.approx(4.0, abs=1e-6)
+    with pytest.raises(SimulationError) as err:  # past the end: stops at 2.5 exactly
+        _run(NO_EXTRAPOLATION.replace("SHIFT", "0.5"), 5.0, "  - [tab.y1, area.u]\n", interval=0.1)
+    assert err.value.time == pytest.approx(2.5) and "component 'tab'" in str(err.value)
+    assert "NoExtrapolation" in str(err.value)
+    partial = err.value.partial
+    assert partial.time[-1] == pytest.approx(2.5) and partial["area.y"][-1] == pytest.approx(4.0, abs=1e-6)
+    with pytest.raises(SimulationError) as err:  # startTime 0.5 before the range's start at 1
+        _run(NO_EXTRAPOLATION.replace("SHIFT", "1"), 2.0, "  - [tab.y1, area.u]\n", interval=0.1)
+    assert err.value.time == pytest.approx(0.5)
