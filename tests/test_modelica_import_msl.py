@@ -226,6 +226,12 @@ def test_class_map_agrees_with_the_registry() -> None:
         assert not set(m.flags) & params, msl  # a flag the type has is a parameter, passed on
         # a support is the type's own port exactly where the type has useSupport (it may move)
         assert m.support is None or (m.support in ports) == ("useSupport" in params), msl
+        for name in m.vectors:  # an array's first element is a port or a parameter of the type
+            assert m.element(name, 1) in ports | params, (msl, name)
+        variables = {v.name for v in t.variables}
+        for name, (default, literals) in m.choices.items():  # MSL choices the type lacks, as start values
+            assert name not in params and default in literals, (msl, name)
+            assert all(set(starts) <= variables for starts in literals.values()), (msl, name)
 
 
 def test_results_carry_the_msl_names_of_renamed_signals(tmp_path) -> None:

@@ -760,10 +760,12 @@ class ModelReader:
         where = f"{text}[{', '.join(map(str, subscripts))}]"
         if info is None or "mapping" not in info:
             raise InputError(f"connect: unknown component {head!r} in {where!r}", self.pos(eq))
-        local = info["mapping"].element(port, subscripts[0]) if len(subscripts) == 1 else None
-        if local is None or local not in {p.name for p in info["rtype"].ports}:
+        mapping, ports = info["mapping"], {p.name for p in info["rtype"].ports}
+        local = mapping.element(port, subscripts[0]) if len(subscripts) == 1 else None
+        if local is None or local not in ports:
+            arrays = [n for n in mapping.vectors if mapping.element(n, 1) in ports]
             raise unsupported(f"connection to {where!r} ({info['rtype'].name} has no such element; its array "
-                              f"connectors: {', '.join(info['mapping'].vectors) or 'none'})", self.pf, eq)
+                              f"connectors: {', '.join(arrays) or 'none'})", self.pf, eq)
         return f"{head}.{local}"
 
     def check_support_node(self, refs: list[str], supports: set[str], infos: dict[str, dict], where) -> None:
