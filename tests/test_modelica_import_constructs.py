@@ -75,6 +75,13 @@ def test_inner_block_modifiers_and_choices_that_mean_start_values(tmp_path):
   {BL}.Continuous.Integrator b(initType={BL}.Types.Init.NoInit);
   {BL}.Continuous.Integrator c(initType={BL}.Types.Init.InitialOutput, y_start=3);
   {ROT}.Components.SpringDamper sd(c=1, d=1, stateSelect=StateSelect.prefer);
+  {BL}.Sources.Constant one(k=1);
+equation
+  connect(one.y, PI.u_s);
+  connect(one.y, PI.u_m);
+  connect(one.y, a.u);
+  connect(one.y, b.u);
+  connect(one.y, c.u);
 end M;
 """)
     pi = netlist.component("PI")
@@ -82,6 +89,13 @@ end M;
     assert netlist.component("a").init == {"x": 0.0} and not netlist.component("b").init
     assert netlist.component("c").init == {"x": 0.0} and netlist.component("c").params == {"y_start": 3.0}
     assert netlist.component("sd").params == {"c": 1.0, "d": 1.0}
+    # the export writes MSL's choice back (x = 0 is InitialState, MSL's default: nothing to write)
+    from sra_aug.netlist.modelica.writer import modelica_source
+
+    text = modelica_source(netlist)
+    assert "b(k=1, y_start=0, initType=Modelica.Blocks.Types.Init.NoInit)" in text and "x(start" not in text
+    again = _load(tmp_path, text)
+    assert [c.init for c in again.components] == [c.init for c in netlist.components]
 
 
 DER_INIT = """\

@@ -214,7 +214,7 @@ def test_docs_list_every_mapped_class() -> None:
 def test_class_map_agrees_with_the_registry() -> None:
     """Every renamed name exists in the registry type under its new name and not under the MSL one."""
     from sra_aug.library import registry
-    from sra_aug.netlist.modelica.classmap import CLASSES
+    from sra_aug.netlist.modelica.classmap import CLASSES, ENUMERATIONS
 
     for msl, m in CLASSES.items():
         t = registry()[m.type]
@@ -229,9 +229,9 @@ def test_class_map_agrees_with_the_registry() -> None:
         for name in m.vectors:  # an array's first element is a port or a parameter of the type
             assert m.element(name, 1) in ports | params, (msl, name)
         variables = {v.name for v in t.variables}
-        for name, (default, literals) in m.choices.items():  # MSL choices the type lacks, as start values
-            assert name not in params and default in literals, (msl, name)
-            assert all(set(starts) <= variables for starts in literals.values()), (msl, name)
+        for name, c in m.choices.items():  # MSL choices the type lacks, as start values
+            assert name not in params and c.default in c.starts and set(c.starts) <= set(ENUMERATIONS[c.enumeration])
+            assert all(set(starts) <= variables for starts in c.starts.values()), (msl, name)
 
 
 def test_results_carry_the_msl_names_of_renamed_signals(tmp_path) -> None:

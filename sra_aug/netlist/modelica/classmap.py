@@ -17,6 +17,26 @@ from importlib import resources
 
 
 @dataclass(frozen=True)
+class Choice:
+    """An MSL enumeration parameter that a registry type has as start values: its enumeration,
+    its MSL default literal and, for each literal accepted, the fixed start values it means."""
+
+    enumeration: str
+    default: str
+    starts: dict[str, dict[str, float]]
+
+    def literal_of(self, init: dict) -> str | None:
+        """The literal whose start values ``init`` holds (the default first; a literal with none
+        where ``init`` gives none of the variables), or None."""
+        names = {v for s in self.starts.values() for v in s}
+        for literal in (self.default, *self.starts):
+            want = self.starts[literal]
+            if all(init.get(v) == x for v, x in want.items()) and not (names - set(want)) & set(init):
+                return literal
+        return None
+
+
+@dataclass(frozen=True)
 class MslClass:
     """How one MSL class maps onto a registry type.
 
@@ -33,9 +53,9 @@ class MslClass:
     a pattern ``"y{}"`` (element k is the port ``y<k>``: CombiTimeTable's ``y[k]`` are ``y1`` ..
     ``y8``), or a plain name for a one-element array that the registry type has as a scalar
     (KinematicPTP for one axis: ``y[1]`` is ``y``, ``deltaq={1}`` is ``deltaq: 1``).
-    ``choices``: MSL enumeration parameters the registry type does not have, name -> (the MSL
-    default literal, the fixed start values each literal accepted means): Integrator's
-    ``initType=InitialState`` (its default) is ``init: {x: 0}``; a literal not listed is refused.
+    ``choices``: MSL enumeration parameters the registry type does not have, as the fixed start
+    values each accepted literal means (:class:`Choice`): Integrator's ``initType=InitialState``
+    (its default) is ``init: {x: 0}``; a literal not listed is refused.
     """
 
     type: str
@@ -47,7 +67,7 @@ class MslClass:
     fixed: dict[str, object] = field(default_factory=dict)
     derived: dict[str, tuple[str, float]] = field(default_factory=dict)
     vectors: dict[str, str] = field(default_factory=dict)
-    choices: dict[str, tuple[str, dict[str, dict[str, float]]]] = field(default_factory=dict)
+    choices: dict[str, Choice] = field(default_factory=dict)
 
     def element(self, name: str, k: int) -> str | None:
         """The registry name of element ``k`` (1-based) of the MSL array ``name``; None where
@@ -184,8 +204,8 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Logical.Less": MslClass("signal.Less"),
     _BL + "Logical.OnOffController": MslClass("signal.OnOffController"),
     # MSL's y = y_start at the start (InitialState, InitialOutput) is x = 0; NoInit leaves x's start 0 free
-    _BL + "Continuous.Integrator": MslClass("signal.Integrator", choices={"initType": (
-        "InitialState", {"InitialState": {"x": 0.0}, "InitialOutput": {"x": 0.0}, "NoInit": {}})}),
+    _BL + "Continuous.Integrator": MslClass("signal.Integrator", choices={"initType": Choice(
+        _BL + "Types.Init", "InitialState", {"InitialState": {"x": 0.0}, "InitialOutput": {"x": 0.0}, "NoInit": {}})}),
     _BL + "Continuous.PI": MslClass("signal.PI"),
     _BL + "Nonlinear.Limiter": MslClass("signal.Limiter", derived={"uMin": ("uMax", -1.0)}),
     _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone", derived={"uMin": ("uMax", -1.0)}),

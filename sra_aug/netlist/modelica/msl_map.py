@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from sra_aug.library.types import ComponentType
-from sra_aug.netlist.modelica.classmap import CLASSES
+from sra_aug.netlist.modelica.classmap import CLASSES, Choice
 
 
 @dataclass(frozen=True)
@@ -27,6 +27,21 @@ class MslExport:
     flags: dict[str, bool] = field(default_factory=dict)
     #: library parameters that are one-element arrays of the MSL class (KinematicPTP's ``deltaq={1}``)
     vectors: frozenset[str] = frozenset()
+    #: MSL enumeration parameters that stand for start values (Integrator's initType)
+    choices: dict[str, Choice] = field(default_factory=dict)
+
+    def choice_modifiers(self, init: dict) -> tuple[list[str], set[str]]:
+        """(the modifiers of the choices whose start values ``init`` holds, the start values they
+        stand for): ``init: {x: 0}`` of an Integrator is MSL's default, ``{}`` its NoInit."""
+        mods, implied = [], set()
+        for name, choice in self.choices.items():
+            literal = choice.literal_of(init)
+            if literal is None:
+                continue  # other start values: written as they are
+            implied |= set(choice.starts[literal])
+            if literal != choice.default:
+                mods.append(f"{name}={choice.enumeration}.{literal}")
+        return mods, implied
 
     def name(self, local: str) -> str:
         """The MSL name of a parameter, port or variable (``u`` -> ``tau``; ``p.v`` stays)."""
@@ -61,5 +76,6 @@ def msl_class(t: ComponentType, structural: dict[str, Any]) -> MslExport | None:
                     renames[cls.element(msl, k)] = f"{msl}[{k}]"
                     k += 1
             vectors = frozenset(cls.element(msl, 1) for msl in cls.vectors if t.has_parameter(cls.element(msl, 1)))
-            return MslExport(path, renames, {k: bool(structural[k]) for k in passed if structural.get(k)}, vectors)
+            return MslExport(path, renames, {k: bool(structural[k]) for k in passed if structural.get(k)}, vectors,
+                             dict(cls.choices))
     return None

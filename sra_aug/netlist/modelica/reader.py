@@ -410,7 +410,7 @@ class ModelReader:
         params: dict[str, Any] = dict(mapping.fixed)
         starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
-        chosen = {name: default for name, (default, _) in mapping.choices.items()}
+        chosen = {name: c.default for name, c in mapping.choices.items()}
         for arg in arguments(sym.class_modification):
             name, value, nested = split_modifier(arg, self.pf)
             if name in mapping.choices:
@@ -418,7 +418,7 @@ class ModelReader:
                 continue
             self.modifier(sym, info, name, value, nested, arg, starts, path)
         for name, literal in chosen.items():
-            for var, v in mapping.choices[name][1][literal].items():
+            for var, v in mapping.choices[name].starts[literal].items():
                 starts.setdefault("init", {}).setdefault(var, v)
         for target, (source, factor) in mapping.derived.items():
             if source in params and target not in params:
@@ -510,11 +510,12 @@ class ModelReader:
     def choice(self, sym, mapping: cm.MslClass, name: str, value, arg) -> str:
         """The literal of an MSL enumeration parameter that the class map turns into start values
         (:attr:`classmap.MslClass.choices`)."""
-        literals = mapping.choices[name][1]
+        choice = mapping.choices[name]
+        literals = choice.starts
         if type(value).__name__ != "ComponentRef":
             raise unsupported(f"{name} on {sym.name!r} takes an enumeration literal", self.pf, arg, sym)
         enum, _, literal = self.index.lookup(dotted(value), self.scope, self.pf, value, arg).rpartition(".")
-        if literal not in cm.ENUMERATIONS.get(enum, ()) or literal not in literals:
+        if enum != choice.enumeration or literal not in literals:
             raise unsupported(f"{name}={dotted(value)} on {sym.name!r} ({mapping.type} takes "
                               f"{', '.join(literals)})", self.pf, value, arg)
         return literal

@@ -436,9 +436,11 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated, bind=None) -
         mods.append(f"{rename(p.name)}={bind(p, value) if bind is not None else value}")
     if msl is not None:
         mods += [f"{k}={str(v).lower()}" for k, v in msl.flags.items()]
+        chosen, implied = msl.choice_modifiers(comp.init)
+        mods += chosen
         for var, value in comp.init.items():
-            if derivative_of(var) is not None:
-                continue  # an initial equation der(x) = v (_Level.lines)
+            if derivative_of(var) is not None or var in implied:
+                continue  # an initial equation der(x) = v (_Level.lines), or what a choice means
             head, dot, rest = rename(var).rpartition(".")
             start = f"(start={number(value)}, fixed=true)"
             mods.append(f"{head}({rest}{start})" if dot else f"{rest}{start}")
