@@ -81,6 +81,8 @@ CASES = {
                                     "unsupported: output 'y' without a binding or an equation"),
     "output defined twice": (f"model M\n  output Real y = j.w;\n  {ROT}.Components.Inertia j;\n"
                              "equation\n  y = j.phi;  // <-\nend M;\n", "output 'y' is defined twice"),
+    "output of an unknown type": (f"model M\n  output Foo y = j.w;  // <-\n  {ROT}.Components.Inertia j;\nend M;\n",
+                                  "unsupported: unknown class 'Foo'"),
     "output element out of range": (f"model M\n  output Real y[2];\n  {ROT}.Components.Inertia j;\n"
                                     "equation\n  y[1] = j.w;\n  y[3] = j.phi;  // <-\nend M;\n", "has elements 1 .. 2"),
     "output array of a parameter's size": (f"model M\n  parameter Integer n = 2;\n  output Real y[n];  // <-\n"

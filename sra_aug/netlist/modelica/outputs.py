@@ -45,6 +45,7 @@ class Outputs:
     def declare(self, sym) -> None:
         if sym.replaceable or sym.inner or sym.outer or id(sym) in self.r.pf.conditional:
             raise unsupported(f"output {sym.name!r} declared replaceable, inner/outer or conditional", self.r.pf, sym)
+        self.r.unit_of(sym, self.r.scope)  # Real, Integer, Boolean or an SI type (else unsupported)
         given = [d for row in sym.dimensions for d in row
                  if d is not None and not (_kind(d) == "Primary" and d.value is None)]  # [None]: a scalar
         size = None
