@@ -48,6 +48,25 @@ def dotted(ref) -> str:
     return ".".join(parts)
 
 
+def subscripted(ref) -> tuple[str, tuple[int, ...]]:
+    """(the text, the subscripts) of a ComponentRef whose last part may carry integer literal
+    subscripts (``lossTable.y[1]`` -> ``("lossTable.y", (1,))``); a subscript elsewhere or one
+    that is not a literal integer is unsupported."""
+    parts, subscripts = [], ()
+    while ref is not None:
+        given = [i for row in ref.indices for i in row if i is not None]
+        last = not ref.child
+        if given and not last:
+            raise Unsupported("array subscripts inside a name (a[1].b)", ref)
+        if given:
+            if not all(isinstance(getattr(i, "value", None), int) and not isinstance(i.value, bool) for i in given):
+                raise Unsupported("an array subscript other than an integer literal", ref)
+            subscripts = tuple(i.value for i in given)
+        parts.append(ref.name)
+        ref = ref.child[0] if ref.child else None
+    return ".".join(parts), subscripts
+
+
 def table(node, lookup: Callable[[str, object], Value], limit: int = 100_000) -> list[list[float]]:
     """The rows of a table value ``[x1, y1; x2, y2]`` (or ``{{x1, y1}, ...}``) of numbers, each
     entry an expression :func:`evaluate` knows; at most ``limit`` entries. One row (``[0, 0.5]``)
@@ -172,8 +191,9 @@ def _same(dims: list[et.Dim], node) -> et.Dim:
 _PREC = {"or": 1, "and": 2, "not": 3, "<": 4, "<=": 4, ">": 4, ">=": 4, "+": 5, "-": 5, "*": 6, "/": 6, "^": 7}
 
 
-def to_text(node, depth: int = 0) -> str:
-    """The equation-language text of an expression (names kept as written)."""
+def to_text(node, depth: int = 0, rename: Callable[[str, object], str] | None = None) -> str:
+    """The equation-language text of an expression: names kept as written, or as
+    ``rename(name, node)`` gives them."""
     if depth > MAX_DEPTH:
         raise Unsupported(f"expression nested deeper than {MAX_DEPTH}", node)
     kind = _kind(node)
@@ -185,16 +205,16 @@ def to_text(node, depth: int = 0) -> str:
             return repr(float(v)) if isinstance(v, float) else str(v)
         raise Unsupported(f"value {v!r} in an equation", node)
     if kind == "ComponentRef":
-        return dotted(node)
+        return dotted(node) if rename is None else rename(dotted(node), node)
     if kind == "IfExpression":
         parts = []
         for cond, branch in zip(node.conditions, node.expressions):
-            parts.append(f"if {to_text(cond, depth + 1)} then {to_text(branch, depth + 1)} else ")
-        return "(" + "".join(parts) + to_text(node.expressions[-1], depth + 1) + ")"
+            parts.append(f"if {to_text(cond, depth + 1, rename)} then {to_text(branch, depth + 1, rename)} else ")
+        return "(" + "".join(parts) + to_text(node.expressions[-1], depth + 1, rename) + ")"
     if kind != "Expression":
         raise Unsupported(f"{kind} in an equation", node)
     op = node.operator if isinstance(node.operator, str) else dotted(node.operator)
-    args = [to_text(a, depth + 1) for a in node.operands]
+    args = [to_text(a, depth + 1, rename) for a in node.operands]
     if op in ("-", "+") and len(args) == 1:
         return f"({op}{args[0]})"
     if op == "not":
