@@ -148,3 +148,28 @@ def test_singular_scenario_fails_alone_in_a_batch():
         assert res.ok
         vc, _ = _series_closed_form(res.time, 1000.0, r2)
         assert np.max(np.abs(res["C.v"] - vc)) < 1e-5 * 10.0
+
+
+def test_parameter_only_subexpressions_are_computed_once_per_parameter_set():
+    """A function of the states reads its parameter-only subexpressions from slots after the
+    parameters (codegen.Hoist); ``hoisted`` fills them, and the values are those of the
+    expression evaluated directly."""
+    from sra_aug import expr as ex
+    from sra_aug.sim import codegen, runtime
+    from sra_aug.sim.compile import _function
+
+    x, a, b = ex.sym("x"), ex.sym("a"), ex.sym("b")
+    names = {x: "x[0]", a: "p[0]", b: "p[1]"}
+    value = ex.sin(x) * (a + b) / (b * b) + ex.exp(a * b) * x
+    pre = codegen.Hoist(names, {}, 2)
+    src = _function("f", "t, x, p, tb, m, g", [], [value], names, {}, hoist=pre)
+    src += _function("hoisted", "p, tb", [], pre.nodes, names, {})
+    body = src.split("def hoisted")[0]
+    assert "p[0]" not in body and "p[1]" not in body  # only slots and the state
+    assert len(pre.nodes) == 2  # (a + b)/b^2 and exp(a b)
+    ns = runtime.namespace()
+    exec(compile(src, "<test>", "exec"), ns)
+    for av, bv, xv in ((0.3, 1.7, 0.4), (-2.0, 0.5, 3.0)):
+        p = [av, bv] + list(ns["hoisted"]([av, bv], {}))
+        got = ns["f"](0.0, [xv], p, {}, [], [])[0]
+        assert got == pytest.approx(np.sin(xv) * (av + bv) / bv**2 + np.exp(av * bv) * xv, rel=1e-14)

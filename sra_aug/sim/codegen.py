@@ -19,6 +19,7 @@ _FN = {
     "atan2": "_np.arctan2", "min": "_np.minimum", "max": "_np.maximum",
 }
 _INLINE_LIMIT = 160
+_LEAVES = ("const", "sym", "bool")
 
 
 def _num(v: float) -> str:
@@ -33,10 +34,12 @@ def _num(v: float) -> str:
 class Emitter:
     """Writes the statements of one function body; ``names`` maps symbols to code."""
 
-    def __init__(self, names: dict, rels: dict, roots, indent: str = "    ", parent: "Emitter | None" = None):
+    def __init__(self, names: dict, rels: dict, roots, indent: str = "    ", parent: "Emitter | None" = None,
+                 hoist: "Hoist | None" = None):
         self.names = names
         self.rels = rels
         self.indent = indent
+        self.hoist = hoist if parent is None else parent.hoist
         self.lines: list[str] = [] if parent is None else parent.lines
         self.cache: dict = {} if parent is None else dict(parent.cache)
         self.refs: dict = {} if parent is None else parent.refs
@@ -78,12 +81,15 @@ class Emitter:
             if node in cache:
                 continue
             if not ready:
+                if self.hoist is not None and node.kind not in _LEAVES and self.hoist.pure(node):
+                    cache[node] = self.hoist.slot(node)
+                    continue
                 stack.append((node, True))
-                for c in ex.children(node):
+                for c in self._operands(node):
                     if c not in cache:
                         stack.append((c, False))
                 continue
-            code = self._node(node)
+            code = self._grouped(node) or self._node(node)
             if node.kind not in ("const", "sym", "bool") and (
                     self.refs.get(node, 0) > 1 or len(code) > _INLINE_LIMIT):
                 name = self.temp()
@@ -91,6 +97,72 @@ class Emitter:
                 code = name
             cache[node] = code
         return cache[root]
+
+    def _pure_part(self, e: ex.Expr):
+        """(the parameter-only part of a sum or product that is not, as one node; the other
+        operands) where the part costs an operation (else None): it becomes one slot."""
+        if self.hoist is None or e.kind not in ("add", "mul"):
+            return None
+        pure = self.hoist.pure
+        if e.kind == "mul":
+            fixed = [f for f in e.args if pure(f)]
+            return (ex.mul(*fixed), [f for f in e.args if not pure(f)]) if len(fixed) >= 2 else None
+        c0, items = e.args
+        fixed = [(c, t) for c, t in items if pure(t)]
+        if len(fixed) + (c0 != 0.0) < 2 and not (len(fixed) == 1 and fixed[0][0] != 1.0):
+            return None
+        part = ex.add(c0, *(ex.mul(c, t) for c, t in fixed))
+        return part, [(c, t) for c, t in items if not pure(t)]
+
+    def _operands(self, e: ex.Expr):
+        split = self._pure_part(e)
+        if split is None:
+            return ex.children(e)
+        return split[1] if e.kind == "mul" else [t for _, t in split[1]]
+
+    def _grouped(self, e: ex.Expr) -> str | None:
+        """Code of a sum or product with its parameter-only part read from one slot."""
+        split = self._pure_part(e)
+        if split is None:
+            return None
+        part, rest = split
+        slot = self.hoist.slot(part)
+        return self._product(rest, slot) if e.kind == "mul" else self._sum(0.0, rest, slot)
+
+    def _sum(self, c0: float, items, first: str | None = None) -> str:
+        c = self.cache
+        parts = [f"+ {first}"] if first is not None else []
+        for coef, t in items:
+            tc = c[t]
+            if coef == 1.0:
+                parts.append(f"+ {tc}")
+            elif coef == -1.0:
+                parts.append(f"- {tc}")
+            elif coef < 0:
+                parts.append(f"- {repr(-coef)}*{tc}")
+            else:
+                parts.append(f"+ {repr(coef)}*{tc}")
+        if c0 != 0.0:
+            parts.append(f"+ {repr(c0)}" if c0 > 0 else f"- {repr(-c0)}")
+        s = " ".join(parts)
+        s = s[2:] if s.startswith("+ ") else "-" + s[2:]
+        return f"({s})"
+
+    def _product(self, factors, first: str | None = None) -> str:
+        c = self.cache
+        num, den = ([first] if first is not None else []), []
+        for f in factors:
+            # (a hoisted power is its slot: its base was not emitted)
+            if f.kind == "pow" and f.args[1].kind == "const" and f.args[1].args[0] < 0 and f.args[0] in c:
+                n = -f.args[1].args[0]
+                b = c[f.args[0]]
+                den.append(b if n == 1.0 else (f"_np.sqrt({b})" if n == 0.5 else f"{b}**{repr(n)}"))
+            else:
+                num.append(c[f])
+        s = "*".join(num) if num else "1.0"
+        if den:
+            s += "/" + (den[0] if len(den) == 1 else "(" + "*".join(den) + ")")
+        return f"({s})"
 
     def _node(self, e: ex.Expr) -> str:
         k = e.kind
@@ -105,36 +177,9 @@ class Emitter:
         if k == "bool":
             return "True" if e.args[0] else "False"
         if k == "add":
-            c0, items = e.args
-            parts = []
-            for coef, t in items:
-                tc = c[t]
-                if coef == 1.0:
-                    parts.append(f"+ {tc}")
-                elif coef == -1.0:
-                    parts.append(f"- {tc}")
-                elif coef < 0:
-                    parts.append(f"- {repr(-coef)}*{tc}")
-                else:
-                    parts.append(f"+ {repr(coef)}*{tc}")
-            if c0 != 0.0:
-                parts.append(f"+ {repr(c0)}" if c0 > 0 else f"- {repr(-c0)}")
-            s = " ".join(parts)
-            s = s[2:] if s.startswith("+ ") else "-" + s[2:]
-            return f"({s})"
+            return self._sum(*e.args)
         if k == "mul":
-            num, den = [], []
-            for f in e.args:
-                if f.kind == "pow" and f.args[1].kind == "const" and f.args[1].args[0] < 0:
-                    n = -f.args[1].args[0]
-                    b = c[f.args[0]]
-                    den.append(b if n == 1.0 else (f"_np.sqrt({b})" if n == 0.5 else f"{b}**{repr(n)}"))
-                else:
-                    num.append(c[f])
-            s = "*".join(num) if num else "1.0"
-            if den:
-                s += "/" + (den[0] if len(den) == 1 else "(" + "*".join(den) + ")")
-            return f"({s})"
+            return self._product(e.args)
         if k == "pow":
             b, n = e.args
             if n.kind == "const":
@@ -171,6 +216,53 @@ class Emitter:
 
     def assign(self, target: str, e: ex.Expr) -> None:
         self.line(f"{target} = {self.expr(e)}")
+
+
+class Hoist:
+    """The parameter-only subexpressions of the functions of the states, each a slot ``p[base + k]``.
+
+    A node is *pure* when every symbol in it is a runtime value of the parameter vector (a
+    parameter, a start value, an inverse of a constant linear block: a name ``p[...]``) and it
+    holds no relation that is a mode: its value is fixed for the run. An emitter with a hoist
+    writes the outermost pure node it meets as its slot instead of its arithmetic; the slots
+    are numbered in the order met, ``nodes`` lists them for the function that computes them."""
+
+    def __init__(self, names: dict, rels: dict, base: int) -> None:
+        self.names, self.rels, self.base = names, rels, base
+        self.nodes: list[ex.Expr] = []
+        self._slot: dict[ex.Expr, str] = {}
+        self._pure: dict[ex.Expr, bool] = {}
+
+    def pure(self, root: ex.Expr) -> bool:
+        memo = self._pure
+        stack = [root]
+        while stack:
+            node = stack[-1]
+            if node in memo:
+                stack.pop()
+                continue
+            k = node.kind
+            if k in ("const", "bool"):
+                memo[node] = True
+            elif k == "sym":
+                memo[node] = self.names.get(node, "").startswith("p[")
+            elif k == "rel" and node in self.rels:
+                memo[node] = False
+            else:
+                pending = [c for c in ex.children(node) if c not in memo]
+                if pending:
+                    stack.extend(pending)
+                    continue
+                memo[node] = all(memo[c] for c in ex.children(node))
+            stack.pop()
+        return memo[root]
+
+    def slot(self, node: ex.Expr) -> str:
+        code = self._slot.get(node)
+        if code is None:
+            code = self._slot[node] = f"p[{self.base + len(self.nodes)}]"
+            self.nodes.append(node)
+        return code
 
 
 def block_roots(b) -> list[ex.Expr]:

@@ -134,7 +134,7 @@ def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
 
 
 _FUNCTIONS = ("derivatives", "outputs", "crossings", "init_residuals", "reinits", "time_events", "initial", "guesses",
-              "linear_matrices", "affine", "rest", "jac_rest")
+              "linear_matrices", "affine", "rest", "jac_rest", "hoisted")
 
 
 def _functions(source: str, name: str) -> dict:
@@ -290,19 +290,23 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     """The source of the generated functions (_FUNCTIONS) from the stages' records."""
     blocks, names, rel_index = hoisted.blocks, nm.names, md.index
     state_args = "t, x, p, tb, m, g"
-    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index),
-           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index),
-           _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index),
-           _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index),
-           _function("reinits", state_args, blocks, md.reinit_values, names, rel_index),
+    # the parameter-only subexpressions of the functions of the states: slots after the
+    # parameters and the constant blocks' inverses (solve.bind_parameters fills them)
+    pre = codegen.Hoist(names, rel_index, len(nm.param_names) + sum(n * n for n in hoisted.sizes))
+    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index, hoist=pre),
+           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index, hoist=pre),
+           _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index, hoist=pre),
+           _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index, hoist=pre),
+           _function("reinits", state_args, blocks, md.reinit_values, names, rel_index, hoist=pre),
            _function("time_events", "p, tb", [], [c for lc in md.time_coefs for c in lc], names, rel_index),
            _function("initial", "p, tb", [], starts.states, names, rel_index),
            _function("guesses", "p, tb", [], [e for row in starts.guesses for e in row], names, rel_index),
            _function("linear_matrices", "p, tb", [], [e for b in hoisted.matrices for row in b.matrix for e in row],
                      names, rel_index)]
     # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
-    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index)
+    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index, pre)
     src.extend(fast["source"])
+    src.append(_function("hoisted", "p, tb", [], pre.nodes, names, rel_index))
     return Code("\n".join(src), fast)
 
 
@@ -361,11 +365,12 @@ def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
     return out
 
 
-def _function(name, args, blocks, results, names, rel_index, only=None) -> str:
-    """A function computing the blocks needed by ``results`` and returning them as a list."""
-    needed = _needed_blocks(blocks, results) if only is None else only
+def _function(name, args, blocks, results, names, rel_index, hoist=None) -> str:
+    """A function computing the blocks needed by ``results`` and returning them as a list
+    (``hoist``: its parameter-only subexpressions are read from their slots)."""
+    needed = _needed_blocks(blocks, results)
     roots = [r for b in needed for r in codegen.block_roots(b)] + list(results)
-    em = codegen.Emitter(names, rel_index, roots)
+    em = codegen.Emitter(names, rel_index, roots, hoist=hoist)
     k_of = {id(b): k for k, b in enumerate(x for x in blocks if isinstance(x, Newton))}
     for b in needed:
         codegen.emit_block(em, b, k_of.get(id(b), -1))
@@ -394,7 +399,7 @@ def _needed_blocks(blocks, results) -> list:
     return [blocks[k] for k in sorted(need)]
 
 
-def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dict:
+def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist) -> dict:
     """Compose explicit blocks into each state derivative; rows affine in x with parameter-only
     coefficients go into a sparse A(p) (evaluated once per parameter set), the rest stays code."""
     composed: dict[ex.Expr, ex.Expr] = {}
@@ -456,8 +461,8 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
             for q in xs:
                 j_rows.append(i), j_cols.append(sidx[q]), j_vals.append(ex.diff(r, q))
     src = [_function("affine", "p, tb", [], list(a_vals) + list(b0), names, rel_index)]
-    src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index))
-    src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index))
+    src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index, hoist))
+    src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index, hoist))
     sparsity = None
     if not analytic:
         sparsity = _structural_sparsity(blocks, states, sidx, der_expr, sparsity_rows)

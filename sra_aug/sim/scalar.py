@@ -69,7 +69,9 @@ def _where(cond, a, b):
 
 def _namespace() -> dict:
     ns = runtime.namespace()
-    ns.update({"_np": _Math, "_where": _where})
+    ns.update({"_where": _where})
+    # each function a global of its own (``_np_sin``): one lookup per call instead of two
+    ns.update({f"_np_{name}": getattr(_Math, name) for name in dir(_Math) if not name.startswith("_")})
     return ns
 
 
@@ -87,6 +89,7 @@ def bind(st, names: tuple[str, ...], p: np.ndarray, tb: dict) -> dict:
             cache[name] = None
             continue
         ns = _namespace()
+        body = body.replace("_np.", "_np_")  # the generated code calls functions only as _np.<name>
         exec(compile(body, f"<sra-scalar:{st.hash}:{name}>", "exec"), ns)  # our own generated code
         cache[name] = ns[name]
     return {n: _bound(cache[n], st.fns[n], p, tb) for n in names}

@@ -46,9 +46,10 @@ class Settings:
 
 
 def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray]:
-    """(p with the inverses of the constant linear blocks' matrices appended row-major, which
-    block is singular): the generated code applies the inverses instead of solving these blocks
-    at every evaluation. ``p`` is (n_params,) or (n_params, B) for B scenarios, each with its
+    """(p with the inverses of the constant linear blocks' matrices appended row-major and then
+    the parameter-only subexpressions (codegen.Hoist), which block is singular): the generated
+    code applies the inverses instead of solving these blocks at every evaluation and reads the
+    subexpressions instead of computing them. ``p`` is (n_params,) or (n_params, B) for B scenarios, each with its
     own inverses; ``singular`` is (n_blocks,) or (n_blocks, B), a singular matrix's inverse NaN."""
     batch = p.shape[1:]
     parts = [p]
@@ -60,7 +61,13 @@ def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray
         k += n * n
         inv, singular[i] = _inverses(a.reshape(batch + (n, n)))
         parts.append(np.moveaxis(inv.reshape(batch + (n * n,)), -1, 0))
-    return np.concatenate(parts, axis=0), singular
+    bound = np.concatenate(parts, axis=0)
+    with np.errstate(all="ignore"):  # a value that is not finite is met (and reported) where it is used
+        pre = st.fns["hoisted"](bound, tb)
+    if not pre:
+        return bound, singular
+    pre = np.stack([np.broadcast_to(np.asarray(v, dtype=float), batch) for v in pre], axis=0)
+    return np.concatenate([bound, pre], axis=0), singular
 
 
 def _inverses(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -261,22 +268,10 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                     if fired:
                         sol = _Located(t_end_seg, fired, run.n, len(st.state_relations))
                 else:
-                    evs = []
-                    band = 2.0 * np.abs(run.wrong_side(run.crossing_values(t, x)))
-                    for j, k in enumerate(st.state_relations):
-                        def ev(tt, xx, j=j, k=k, t_seg=t):
-                            v = run.crossings(tt, xx)[j]
-                            # exactly zero (or inside the band of a relation that started past its
-                            # threshold) counts as the side of the current mode: a relation resting
-                            # on its threshold (a constant zero) is not a crossing. At the segment's
-                            # start the mode's side is taken as given: the solver evaluates there
-                            # at its state and at its interpolant, which may differ in the last bit
-                            if tt == t_seg or abs(v) <= band[j] or v == 0.0:
-                                return _TINY if run.m[k] else -_TINY
-                            return v
-                        ev.terminal = True
-                        ev.direction = -1.0 if run.m[k] else 1.0
-                        evs.append(ev)
+                    seg_events = _SegmentEvents(run, t, x)
+                    evs = seg_events.functions()
+                    if method == "CVODE":
+                        extra["event_values"] = seg_events.values
                     _check_finite(run, t, x, jac)
                     sol = None
                     while sol is None:
@@ -365,6 +360,51 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
             except (ArithmeticError, np.linalg.LinAlgError):
                 partial = None
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
+
+
+class _SegmentEvents:
+    """The state relations' crossing functions of one segment (the modes held) as solver events.
+
+    Exactly zero (or inside the band of a relation that started past its threshold) counts as
+    the side of the current mode: a relation resting on its threshold (a constant zero) is not a
+    crossing. At the segment's start the mode's side is taken as given: the solver evaluates
+    there at its state and at its interpolant, which may differ in the last bit. ``values`` gives
+    all of them in one call (CVODE's root function); ``functions`` one terminal event each, with
+    the direction away from the mode's side, for scipy's solve_ivp."""
+
+    def __init__(self, run: _Run, t: float, x: np.ndarray) -> None:
+        self.run, self.t_seg = run, t
+        self.band = 2.0 * np.abs(run.wrong_side(run.crossing_values(t, x)))
+        self.banded = bool(np.any(self.band))
+        held = run.m[run.st.state_relations]
+        self.side = np.where(held, _TINY, -_TINY)
+        self.direction = np.where(held, -1.0, 1.0)
+        self._key, self._val = None, None
+
+    def values(self, tt, xx) -> np.ndarray:
+        if tt == self.t_seg:
+            return self.side.copy()
+        v = np.array(self.run.crossings(tt, xx), dtype=float)
+        mine = (v == 0.0) | (np.abs(v) <= self.band) if self.banded else v == 0.0
+        if mine.any():
+            v[mine] = self.side[mine]
+        return v
+
+    def _value(self, tt, xx, j: int) -> float:
+        key = (tt, xx.tobytes())
+        if key != self._key:
+            self._val, self._key = self.values(tt, xx), key
+        return float(self._val[j])
+
+    def functions(self) -> list:
+        evs = []
+        for j in range(len(self.side)):
+            def ev(tt, xx, j=j):
+                return self._value(tt, xx, j)
+            ev.terminal = True
+            ev.direction = float(self.direction[j])
+            evs.append(ev)
+        return evs
 
 
 def _reinit(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: list, done: set) -> np.ndarray:

@@ -194,9 +194,11 @@ class _Nodes:
 
 
 def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
-              jac=None, max_step: float | None = None, tol_scale: float = 1.0, **_ignored) -> _Solution:
+              jac=None, max_step: float | None = None, tol_scale: float = 1.0, event_values=None,
+              **_ignored) -> _Solution:
     """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver),
-    at ``tol_scale`` times the tolerances."""
+    at ``tol_scale`` times the tolerances. ``event_values(t, x)``, where given, returns the values
+    of all ``events`` in one call (CVODE's root function asks for all of them at once)."""
     from sksundae.cvode import CVODE
 
     t0, t1 = float(t_span[0]), float(t_span[1])
@@ -220,6 +222,9 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
 
         def eventsfn(t, y, out):
             xe[iperm] = y
+            if event_values is not None:
+                out[:] = event_values(t, xe)
+                return
             for k, ev in enumerate(evs):
                 out[k] = ev(t, xe)
         eventsfn.terminal = [True] * len(evs)
