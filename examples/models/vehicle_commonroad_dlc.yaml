@@ -34,7 +34,7 @@ connections:
   - [torque_rl.flange, car.hub_rl]
   - [torque_rr.flange, car.hub_rr]
 outputs: [car.x, car.y, car.yaw, car.v, car.a_y, car.roll, car.delta, cones.margin, driver.steer, driver.gas, driver.brake]
-experiment: {t_end: 8.5, interval: 0.01, solver: LSODA, rtol: 1e-5, atol: 1e-7}
+experiment: {t_end: 8.5, interval: 0.01, solver: auto, rtol: 1e-5, atol: 1e-7}
 requirements:
   - name: displ
     doc: "Every corner of the body stays inside the cone corridor of the ISO 3888-1 track."

@@ -82,7 +82,7 @@ connections:
   - [car.hub_rr, brake_rr.flange_a]
   - [brake_rr.flange_b, housing_rr.flange]
 outputs: [car.x, car.y, car.yaw, car.v, car.a_y, car.kappa_fr, car.delta, cones.margin, driver.steer, driver.gas, driver.brake, caliper_fl.p, caliper_fr.p, caliper_rl.p, caliper_rr.p, brake_fl.tau, brake_fr.tau, brake_rl.tau, brake_rr.tau]
-experiment: {t_end: 10, interval: 0.01, solver: LSODA, rtol: 1e-4, atol: 1e-6}
+experiment: {t_end: 10, interval: 0.01, solver: auto, rtol: 1e-4, atol: 1e-6}
 requirements:
   - name: displ
     doc: "Every corner of the body stays inside the cone corridor of the ISO 3888-1 track."

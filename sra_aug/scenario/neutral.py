@@ -20,8 +20,6 @@ from sra_aug.library.faults.profiles import PROFILES
 from sra_aug.netlist.expand import split_name
 from sra_aug.netlist.model import Fault, Netlist
 from sra_aug.netlist.resolved import ResolvedExperiment
-from sra_aug.rules.editor import GraphEditor
-from sra_aug.rules.graph import COMPONENT, ModelGraph
 from sra_aug.units import UnitError, parse_quantity
 
 
@@ -82,6 +80,10 @@ def neutralize(netlist: Netlist, experiment: ResolvedExperiment, memo: dict | No
         out = memo[key].model_copy(update={"faults": [f for f in netlist.faults if f.name not in key]})
         out._source = netlist.source
         return out
+    # the rules' graph (networkx) is loaded only where a fault is elided, not for every run
+    from sra_aug.rules.editor import GraphEditor
+    from sra_aug.rules.graph import COMPONENT, ModelGraph
+
     # one graph per run, its netlist read only and resolved next (which checks domains and outputs)
     graph = ModelGraph.from_netlist(netlist, share=True, check=False)
     editor = GraphEditor(graph, "neutral")

@@ -2,7 +2,7 @@
 
 The generated code (:mod:`sra_aug.sim.codegen`) is numpy throughout so that the batched path
 can broadcast it over scenarios; a single run calls it with one state vector, where every numpy
-call on a scalar costs about a microsecond of dispatch. The same source executed in a namespace
+call on a scalar costs about a microsecond of dispatch. The same code with globals
 whose ``_np`` holds the :mod:`math` functions, with states, parameters and modes handed over as
 Python lists, is 4-5x faster (the vehicle's right-hand side: 840 us -> 190 us, docs/decisions.md).
 
@@ -17,6 +17,7 @@ value reaches a result. Functions that run a Newton iteration or take table slop
 from __future__ import annotations
 
 import math
+import types
 
 import numpy as np
 
@@ -69,9 +70,7 @@ def _where(cond, a, b):
 
 def _namespace() -> dict:
     ns = runtime.namespace()
-    ns.update({"_where": _where})
-    # each function a global of its own (``_np_sin``): one lookup per call instead of two
-    ns.update({f"_np_{name}": getattr(_Math, name) for name in dir(_Math) if not name.startswith("_")})
+    ns.update({"_np": _Math, "_where": _where})
     return ns
 
 
@@ -83,15 +82,13 @@ def bind(st, names: tuple[str, ...], p: np.ndarray, tb: dict) -> dict:
     numpy), with one run's parameters and tables bound."""
     cache = st.fns.setdefault("_scalar", {})
     missing = [n for n in names if n not in cache]
+    ns = _namespace() if missing else None
     for name in missing:
-        body = _definition(st.source, name)
-        if any(h in body for h in _ARRAY_HELPERS):
+        if any(h in _definition(st.source, name) for h in _ARRAY_HELPERS):
             cache[name] = None
             continue
-        ns = _namespace()
-        body = body.replace("_np.", "_np_")  # the generated code calls functions only as _np.<name>
-        exec(compile(body, f"<sra-scalar:{st.hash}:{name}>", "exec"), ns)  # our own generated code
-        cache[name] = ns[name]
+        # the numpy function's code with the float namespace as its globals: nothing is compiled again
+        cache[name] = types.FunctionType(st.fns[name].__code__, ns, name)
     return {n: _bound(cache[n], st.fns[n], p, tb) for n in names}
 
 

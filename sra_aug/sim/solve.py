@@ -66,8 +66,13 @@ def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray
         pre = st.fns["hoisted"](bound, tb)
     if not pre:
         return bound, singular
-    pre = np.stack([np.broadcast_to(np.asarray(v, dtype=float), batch) for v in pre], axis=0)
-    return np.concatenate([bound, pre], axis=0), singular
+    try:  # every value a number (one run) or of the batch's shape
+        values = np.array(pre, dtype=float)
+    except ValueError:  # numbers and arrays mixed: each broadcast to the batch
+        values = None
+    if values is None or values.shape != (len(pre),) + batch:
+        values = np.stack([np.broadcast_to(np.asarray(v, dtype=float), batch) for v in pre], axis=0)
+    return np.concatenate([bound, values], axis=0), singular
 
 
 def _inverses(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
