@@ -379,21 +379,20 @@ class _SegmentEvents:
 
     def __init__(self, run: _Run, t: float, x: np.ndarray) -> None:
         self.run, self.t_seg = run, t
-        self.band = 2.0 * np.abs(run.wrong_side(run.crossing_values(t, x)))
-        self.banded = bool(np.any(self.band))
+        band = 2.0 * np.abs(run.wrong_side(run.crossing_values(t, x)))
         held = run.m[run.st.state_relations]
         self.side = np.where(held, _TINY, -_TINY)
         self.direction = np.where(held, -1.0, 1.0)
+        # (on floats: twelve relations of the vehicle take 2 us here, 14 us in numpy's small-array calls)
+        self._rows = list(zip(band.tolist(), self.side.tolist()))
         self._key, self._val = None, None
 
-    def values(self, tt, xx) -> np.ndarray:
+    def values(self, tt, xx) -> list[float]:
         if tt == self.t_seg:
-            return self.side.copy()
-        v = np.array(self.run.crossings(tt, xx), dtype=float)
-        mine = (v == 0.0) | (np.abs(v) <= self.band) if self.banded else v == 0.0
-        if mine.any():
-            v[mine] = self.side[mine]
-        return v
+            return self.side.tolist()
+        run = self.run  # each point asked once: no cache (run.crossings) in between
+        v = run.fast["crossings"](tt, xx, run.m, run.g).tolist()
+        return [side if (g == 0.0 or abs(g) <= band) else g for g, (band, side) in zip(v, self._rows)]
 
     def _value(self, tt, xx, j: int) -> float:
         key = (tt, xx.tobytes())
