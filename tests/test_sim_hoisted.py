@@ -173,3 +173,31 @@ def test_parameter_only_subexpressions_are_computed_once_per_parameter_set():
         p = [av, bv] + list(ns["hoisted"]([av, bv], {}))
         got = ns["f"](0.0, [xv], p, {}, [], [])[0]
         assert got == pytest.approx(np.sin(xv) * (av + bv) / bv**2 + np.exp(av * bv) * xv, rel=1e-14)
+
+
+def _many_gains(n: int) -> str:
+    """der(x) = -x^2 * (k_1 + ... + k_n): one state, n + 2 (n - 1) parameters in its derivative."""
+    comps = [f"  - {{name: c{i}, type: signal.Constant, params: {{k: {0.01 * (i + 1)}}}}}" for i in range(n)]
+    comps += [f"  - {{name: a{i}, type: signal.Add}}" for i in range(n - 1)]
+    conns = ["  - [c0.y, a0.u1]", "  - [c1.y, a0.u2]"]
+    conns += [f"  - [a{i - 1}.y, a{i}.u1]\n  - [c{i + 1}.y, a{i}.u2]" for i in range(1, n - 1)]
+    conns += [f"  - [a{n - 2}.y, P2.u2]", "  - [I.y, P1.u1, P1.u2]", "  - [P1.y, P2.u1]", "  - [P2.y, G.u]",
+              "  - [G.y, I.u]"]
+    return ("sra: 1\nmodel: many_gains\ncomponents:\n" + "\n".join(comps) + "\n"
+            "  - {name: P1, type: signal.Product}\n  - {name: P2, type: signal.Product}\n"
+            "  - {name: G, type: signal.Gain, params: {k: -1}}\n"
+            "  - {name: I, type: signal.Integrator, params: {k: 1}, init: {y: 2}}\n"
+            "connections:\n" + "\n".join(conns) + "\noutputs: [I.y]\n"
+            "experiment: {t_end: 1.0, solver: BDF, rtol: 1e-9, atol: 1e-12}\n")
+
+
+def test_parameters_do_not_count_against_the_analytic_jacobian():
+    """A derivative of one state and 118 parameters keeps its analytic Jacobian (only states,
+    unknowns and time count against the composition limit), and the run meets the closed form
+    x(t) = x0 / (1 + x0 S t)."""
+    n = 40
+    cm = _compiled(_many_gains(n), "gains")
+    assert cm.structure.analytic_jac and cm.structure.jac_rows.size == 1
+    res = cm.simulate()
+    total = sum(0.01 * (i + 1) for i in range(n))
+    assert np.max(np.abs(res["I.y"] - 2.0 / (1.0 + 2.0 * total * res.time))) < 1e-7

@@ -23,7 +23,10 @@ from sra_aug.sim.blt import Explicit, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
 
-_COMPOSE_LIMIT = 64  # symbols; state derivatives depending on more stay in straight-line block code
+#: states, unknowns and time; a state derivative depending on more stays in straight-line block
+#: code (no analytic Jacobian). Runtime values (parameters) do not count: their subexpressions are
+#: computed once per parameter set (codegen.Hoist), and they add no Jacobian entries
+_COMPOSE_LIMIT = 64
 
 
 @dataclass
@@ -411,7 +414,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
                 opaque.add(b.var)
                 continue
             val = ex.subs(b.value, {s: composed[s] for s in fs}) if fs else b.value
-            if len(ex.free_symbols(val)) > _COMPOSE_LIMIT:
+            if sum(1 for q in ex.free_symbols(val) if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
                 opaque.add(b.var)
             else:
                 composed[b.var] = val

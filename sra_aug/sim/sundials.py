@@ -98,7 +98,9 @@ class Layout:
         self.pos = np.empty(n, dtype=int)  # position in CVODE's vector of the state with this index
         self.pos[self.perm] = np.arange(n)
         q = p.tocoo()
+        self._src = (q.row.astype(int), q.col.astype(int))  # the pattern's entries, sra's numbering
         rows, cols = self.pos[q.row], self.pos[q.col]
+        self._dst = (rows.astype(int), cols.astype(int))
         self.lband = int(max(0, np.max(rows - cols))) if n else 0
         self.uband = int(max(0, np.max(cols - rows))) if n else 0
         nnz = max(q.nnz, 1)
@@ -159,9 +161,13 @@ class Layout:
         return fill
 
     def _entries(self, j):
-        """The Jacobian's entries in CVODE's numbering: (CSC slots or (rows, cols), values)."""
+        """The Jacobian's entries in CVODE's numbering: (CSC slots or (rows, cols), values). A
+        dense Jacobian (of a small model) is read at the pattern's entries, which hold all of its
+        nonzeros, without a sparse conversion."""
         from scipy.sparse import coo_matrix
 
+        if isinstance(j, np.ndarray) and self.linsolver != "sparse":
+            return self._dst, j[self._src]
         c = coo_matrix(j)
         rows, cols = self.pos[c.row], self.pos[c.col]
         if self.linsolver == "sparse":
