@@ -22,8 +22,9 @@ _INLINE_LIMIT = 160
 _LEAVES = ("const", "sym", "bool")
 
 
-def _is_temp(code: str) -> bool:
-    return code.startswith("_t") and code[2:].isdigit()
+def _computed(code: str) -> bool:
+    """Whether code names a value computed already: a temporary or a hoisted slot."""
+    return (code.startswith("_t") and code[2:].isdigit()) or (code.startswith("p[") and code[2:-1].isdigit())
 
 
 def _num(v: float) -> str:
@@ -156,10 +157,10 @@ class Emitter:
         c = self.cache
         num, den = ([first] if first is not None else []), []
         for f in factors:
-            # a divisor unless the power is a temporary already (or a hoisted slot, whose base
-            # was not emitted): then a factor, its base not computed twice
+            # a divisor unless the power is computed already (a temporary, or a hoisted slot whose
+            # base was not emitted): then a factor, its base not computed twice
             if f.kind == "pow" and f.args[1].kind == "const" and f.args[1].args[0] < 0 and f.args[0] in c \
-                    and not _is_temp(c[f]):
+                    and not _computed(c[f]):
                 n = -f.args[1].args[0]
                 b = c[f.args[0]]
                 den.append(b if n == 1.0 else (f"_np.sqrt({b})" if n == 0.5 else f"{b}**{repr(n)}"))
