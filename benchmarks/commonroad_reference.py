@@ -149,24 +149,12 @@ def _judge(t, x, y, yaw, ay, front, rear) -> dict:
             "ay_peak": float(np.abs(ay[inside]).max()), "dev_peak": float(np.abs(y - path_y(x))[inside].max())}
 
 
-def with_start_speed(net, v: float):
-    """The model with the car starting at speed ``v`` [m/s], its wheels rolling."""
-    comps = []
-    for c in net.components:
-        if c.name == "car":
-            c = c.model_copy(update={"init": {**c.init, "vx": v, **{f"w_{w}": v / 0.344 for w in ("fl", "fr", "rl", "rr")}}})
-        comps.append(c)
-    out = net.model_copy(update={"components": comps})
-    out._source = net.source
-    return out
-
-
 def sra_run(v_kmh: float, lmu: float = 1.0) -> dict:
     """sra's example model at ``v_kmh`` entry speed (overrides driver.v_entry, car.LMUX, car.LMUY)."""
     from sra_aug.netlist.io import load
     from sra_aug.scenario import run
 
-    net = with_start_speed(load(str(MODEL)), v_kmh / 3.6)
+    net = load(str(MODEL))  # driver.v_entry starts the car at that speed, its wheels rolling
     r = run(net, {"driver.v_entry": v_kmh / 3.6, "car.LMUX": lmu, "car.LMUY": lmu}, t_end=130.0 / (v_kmh / 3.6) + 0.5)
     car = {c.name: c for c in net.components}["car"]
     a, b = float(car.params.get("a", 1.156)), float(car.params.get("b", 1.4227))

@@ -4,7 +4,6 @@ description: "The paper's section 5 study: a compact car (BMW 320i figures) driv
 components:
   - name: car
     type: driving.CompactCar
-    init: {vx: 22.2222, w_fl: 64.5995 rad/s, w_fr: 64.5995 rad/s, w_rl: 64.5995 rad/s, w_rr: 64.5995 rad/s}
   - name: driver
     type: driving.Driver
     params: {track: iso3888-1, width: 1.61 m, v_entry: 80 km/h, s_brake: 60 m, decel: 6 m/s2, v_end: 8 m/s}

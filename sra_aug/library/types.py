@@ -190,6 +190,20 @@ EquationFn = Callable[[Scope], list[ex.Expr]]
 
 
 @dataclass(frozen=True)
+class StartLink:
+    """A parameter that sets start values of the components connected at one of the type's
+    ports, where those are not given (an ``init`` or a ``--set NAME.start``): each
+    ``(variable, divisor)`` of ``starts`` starts at the parameter's value, divided by the target
+    component's parameter ``divisor`` where one is named. A driver's entry speed starts the body
+    of the vehicle at its speed input and spins its wheels at that speed over their rolling
+    radius. A target without the variable is left alone (applied by ``scenario.prepare``)."""
+
+    param: str
+    port: str
+    starts: tuple[tuple[str, str | None], ...]
+
+
+@dataclass(frozen=True)
 class ComponentType:
     """A component type: the merged record of itself and the partial types it extends."""
 
@@ -202,6 +216,7 @@ class ComponentType:
     abstract: bool = False
     extends: tuple[str, ...] = ()
     tags: frozenset[str] = field(default_factory=frozenset)
+    start_links: tuple[StartLink, ...] = ()
 
     @property
     def domains(self) -> tuple[str, ...]:
@@ -266,6 +281,7 @@ def define(
     equations: EquationFn | None = None,
     abstract: bool = False,
     tags: Iterable[str] = (),
+    start_links: Iterable[StartLink] = (),
 ) -> ComponentType:
     """Build a type, merging the partial types it extends (later definitions win by name)."""
     bases = tuple(extends)
@@ -295,6 +311,7 @@ def define(
         abstract=abstract,
         extends=tuple(b.name for b in bases),
         tags=all_tags,
+        start_links=tuple(dict.fromkeys([k for b in bases for k in b.start_links] + list(start_links))),
     )
 
 

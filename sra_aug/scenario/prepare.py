@@ -111,7 +111,51 @@ def prepare(netlist: Netlist, overrides: dict[str, Any] | None = None,
         resolved = resolve(low.netlist, low.experiment)
         if cache is not None:
             cache.resolved[key] = resolved
-    return resolved, {name: _si_value(resolved, name, raw) for name, raw in low.runtime.items()}
+    values = {name: _si_value(resolved, name, raw) for name, raw in low.runtime.items()}
+    return resolved, {**linked_starts(resolved, values), **values}
+
+
+def linked_starts(resolved: ResolvedModel, values: dict[str, Any]) -> dict[str, float]:
+    """Start values that parameters set on the components at their ports (the types' ``StartLink``
+    records: a driver's entry speed starts the vehicle it drives), in SI, from the parameters'
+    values of this run (``values`` over the model's); a start given in the target's ``init`` or
+    ``guess`` or in ``values`` is the user's and stays."""
+    out: dict[str, float] = {}
+    for comp in resolved.components.values():
+        for link in comp.type.start_links:
+            value = float(values.get(f"{comp.name}.{link.param}", comp.params[link.param]))
+            for name in _connected(resolved, comp.name, link.port):
+                target = resolved.components[name]
+                known = start_units(target.type)  # what takes a start value: variables, ports
+                for var, divisor in link.starts:
+                    key = f"{name}.{var}.start"
+                    if var not in known or var in target.init or var in target.guess or key in values:
+                        continue
+                    scale = 1.0 if divisor is None else float(values.get(f"{name}.{divisor}", target.params[divisor]))
+                    out[key] = value / scale
+    return out
+
+
+def _connected(resolved: ResolvedModel, component: str, port: str) -> list[str]:
+    """The components connected at ``component.port``, through the fault elements that the rules
+    insert into connections (a gain error on the speed signal sits between driver and vehicle)."""
+    found: list[str] = []
+    todo, seen = [(component, port)], set()
+    while todo:
+        at = todo.pop()
+        for k, node in enumerate(resolved.nodes):
+            if at not in node or k in seen:
+                continue
+            seen.add(k)
+            for name, pin in node:
+                tags = resolved.components[name].type.tags
+                if name == component:
+                    continue
+                if "fault" in tags and "fault.component" not in tags:  # an inserted element: through it
+                    todo.extend((name, p.name) for p in resolved.components[name].type.ports if p.name != pin)
+                elif name not in found:
+                    found.append(name)
+    return found
 
 
 def _split(netlist: Netlist, runtime: dict[str, Any]) -> tuple[dict, dict]:

@@ -32,7 +32,8 @@ from types import SimpleNamespace
 
 from sra_aug import expr as ex
 from sra_aug.library.driving import maneuvers, ops
-from sra_aug.library.types import Parameter, Port, Variable, define, register
+from sra_aug.library.driving.suspension import WHEELS
+from sra_aug.library.types import Parameter, Port, StartLink, Variable, define, register
 
 TRACK_CHOICES = (*maneuvers.LANE_TRACKS, "iso4138", "table")
 
@@ -234,6 +235,8 @@ PartialDriver = define(
     parameters=_TRACK_PARAMS + _CONTROL_PARAMS,
     equations=_partial_equations,
     abstract=True,
+    # the vehicle at the speed input starts at the entry speed, its wheels rolling
+    start_links=(StartLink("v_entry", "v", (("vx", None),) + tuple((f"w_{w}", "R_wheel") for w in WHEELS)),),
 )
 
 Driver = register(define(

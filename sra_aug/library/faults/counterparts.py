@@ -172,6 +172,7 @@ def counterpart(nominal: ComponentType) -> ComponentType:
         equation_fns=(equations,),
         extends=(nominal.name,),
         tags=nominal.tags | {"fault", "fault.component"},
+        start_links=nominal.start_links,
     )
 
 
