@@ -17,6 +17,26 @@ from importlib import resources
 
 
 @dataclass(frozen=True)
+class Choice:
+    """An MSL enumeration parameter that a registry type has as start values: its enumeration,
+    its MSL default literal and, for each literal accepted, the fixed start values it means."""
+
+    enumeration: str
+    default: str
+    starts: dict[str, dict[str, float]]
+
+    def literal_of(self, init: dict) -> str | None:
+        """The literal whose start values ``init`` holds (the default first; a literal with none
+        where ``init`` gives none of the variables), or None."""
+        names = {v for s in self.starts.values() for v in s}
+        for literal in (self.default, *self.starts):
+            want = self.starts[literal]
+            if all(init.get(v) == x for v, x in want.items()) and not (names - set(want)) & set(init):
+                return literal
+        return None
+
+
+@dataclass(frozen=True)
 class MslClass:
     """How one MSL class maps onto a registry type.
 
@@ -29,6 +49,13 @@ class MslClass:
     behaviour the registry type has). ``fixed``: registry structural parameters this class sets.
     ``derived``: MSL defaults that are another parameter's value times a factor
     (``uMin = -uMax``), applied where the modifiers give the one and not the other.
+    ``vectors``: MSL array connectors and parameters -> the registry names of their elements:
+    a pattern ``"y{}"`` (element k is the port ``y<k>``: CombiTimeTable's ``y[k]`` are ``y1`` ..
+    ``y8``), or a plain name for a one-element array that the registry type has as a scalar
+    (KinematicPTP for one axis: ``y[1]`` is ``y``, ``deltaq={1}`` is ``deltaq: 1``).
+    ``choices``: MSL enumeration parameters the registry type does not have, as the fixed start
+    values each accepted literal means (:class:`Choice`): Integrator's ``initType=InitialState``
+    (its default) is ``init: {x: 0}``; a literal not listed is refused.
     """
 
     type: str
@@ -39,6 +66,18 @@ class MslClass:
     flags: dict[str, object] = field(default_factory=dict)
     fixed: dict[str, object] = field(default_factory=dict)
     derived: dict[str, tuple[str, float]] = field(default_factory=dict)
+    vectors: dict[str, str] = field(default_factory=dict)
+    choices: dict[str, Choice] = field(default_factory=dict)
+
+    def element(self, name: str, k: int) -> str | None:
+        """The registry name of element ``k`` (1-based) of the MSL array ``name``; None where
+        the registry type has no such element."""
+        pattern = self.vectors.get(name)
+        if pattern is None or k < 1:
+            return None
+        if "{}" in pattern:
+            return pattern.format(k)
+        return pattern if k == 1 else None
 
 
 _EA = "Modelica.Electrical.Analog."
@@ -150,7 +189,12 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Math.Division": MslClass("signal.Division"),
     _BL + "Math.Abs": MslClass("signal.Abs"),
     _BL + "Continuous.FirstOrder": MslClass("signal.FirstOrder"),
-    _BL + "Continuous.LimPID": MslClass("signal.LimPID"),
+    _BL + "Continuous.LimPID": MslClass("signal.LimPID", derived={"yMin": ("yMax", -1.0)}),
+    _BL + "Sources.CombiTimeTable": MslClass("signal.CombiTimeTable", vectors={"y": "y{}"},
+                                             derived={"shiftTime": ("startTime", 1.0)}),
+    _BL + "Sources.TimeTable": MslClass("signal.TimeTable", derived={"shiftTime": ("startTime", 1.0)}),
+    _BL + "Sources.KinematicPTP": MslClass(
+        "signal.KinematicPTP", vectors={n: n for n in ("y", "deltaq", "qd_max", "qdd_max")}),
     _BL + "Sources.BooleanStep": MslClass("signal.BooleanStep"),
     _BL + "Sources.BooleanPulse": MslClass("signal.BooleanPulse"),
     _BL + "Logical.Not": MslClass("signal.Not"),
@@ -159,7 +203,9 @@ CLASSES: dict[str, MslClass] = {
     _BL + "Logical.Greater": MslClass("signal.Greater"),
     _BL + "Logical.Less": MslClass("signal.Less"),
     _BL + "Logical.OnOffController": MslClass("signal.OnOffController"),
-    _BL + "Continuous.Integrator": MslClass("signal.Integrator"),
+    # MSL's y = y_start at the start (InitialState, InitialOutput) is x = 0; NoInit leaves x's start 0 free
+    _BL + "Continuous.Integrator": MslClass("signal.Integrator", choices={"initType": Choice(
+        _BL + "Types.Init", "InitialState", {"InitialState": {"x": 0.0}, "InitialOutput": {"x": 0.0}, "NoInit": {}})}),
     _BL + "Continuous.PI": MslClass("signal.PI"),
     _BL + "Nonlinear.Limiter": MslClass("signal.Limiter", derived={"uMin": ("uMax", -1.0)}),
     _BL + "Nonlinear.DeadZone": MslClass("signal.DeadZone", derived={"uMin": ("uMax", -1.0)}),
@@ -195,6 +241,10 @@ CONNECTORS: dict[str, str] = {
 ENUMERATIONS: dict[str, tuple[str, ...]] = {
     _BL + "Types.Init": ("NoInit", "SteadyState", "InitialState", "InitialOutput"),
     _BL + "Types.SimpleController": ("P", "PI", "PD", "PID"),
+    _BL + "Types.Smoothness": ("LinearSegments", "ContinuousDerivative", "ConstantSegments",
+                               "MonotoneContinuousDerivative1", "MonotoneContinuousDerivative2",
+                               "ModifiedContinuousDerivative"),
+    _BL + "Types.Extrapolation": ("HoldLastPoint", "LastTwoPoints", "Periodic", "NoExtrapolation"),
 }
 
 #: Extends clauses that carry no model content (icons), accepted and ignored.
@@ -205,6 +255,7 @@ PACKAGE_IMPORTS: dict[str, dict[str, str]] = {
     "Modelica.Mechanics": {"SI": "Modelica.Units.SI"},
     "Modelica.Thermal": {"SI": "Modelica.Units.SI"},
     "Modelica.Electrical": {"SI": "Modelica.Units.SI"},
+    "Modelica.Blocks": {"SI": "Modelica.Units.SI"},
 }
 
 #: Modelica.Constants the reader evaluates: (value, unit); pi and e carry no unit, as in MSL.
