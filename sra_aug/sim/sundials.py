@@ -98,7 +98,9 @@ class Layout:
         self.pos = np.empty(n, dtype=int)  # position in CVODE's vector of the state with this index
         self.pos[self.perm] = np.arange(n)
         q = p.tocoo()
+        self._src = (q.row.astype(int), q.col.astype(int))  # the pattern's entries, sra's numbering
         rows, cols = self.pos[q.row], self.pos[q.col]
+        self._dst = (rows.astype(int), cols.astype(int))
         self.lband = int(max(0, np.max(rows - cols))) if n else 0
         self.uband = int(max(0, np.max(cols - rows))) if n else 0
         nnz = max(q.nnz, 1)
@@ -159,9 +161,13 @@ class Layout:
         return fill
 
     def _entries(self, j):
-        """The Jacobian's entries in CVODE's numbering: (CSC slots or (rows, cols), values)."""
+        """The Jacobian's entries in CVODE's numbering: (CSC slots or (rows, cols), values). A
+        dense Jacobian (of a small model) is read at the pattern's entries, which hold all of its
+        nonzeros, without a sparse conversion."""
         from scipy.sparse import coo_matrix
 
+        if isinstance(j, np.ndarray) and self.linsolver != "sparse":
+            return self._dst, j[self._src]
         c = coo_matrix(j)
         rows, cols = self.pos[c.row], self.pos[c.col]
         if self.linsolver == "sparse":
@@ -194,9 +200,11 @@ class _Nodes:
 
 
 def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
-              jac=None, max_step: float | None = None, tol_scale: float = 1.0, **_ignored) -> _Solution:
+              jac=None, max_step: float | None = None, tol_scale: float = 1.0, event_values=None,
+              **_ignored) -> _Solution:
     """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver),
-    at ``tol_scale`` times the tolerances."""
+    at ``tol_scale`` times the tolerances. ``event_values(t, x)``, where given, returns the values
+    of all ``events`` in one call (CVODE's root function asks for all of them at once)."""
     from sksundae.cvode import CVODE
 
     t0, t1 = float(t_span[0]), float(t_span[1])
@@ -220,6 +228,9 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
 
         def eventsfn(t, y, out):
             xe[iperm] = y
+            if event_values is not None:
+                out[:] = event_values(t, xe)
+                return
             for k, ev in enumerate(evs):
                 out[k] = ev(t, xe)
         eventsfn.terminal = [True] * len(evs)
