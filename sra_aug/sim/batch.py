@@ -27,6 +27,7 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
+from sra_aug.sim import batch_explicit, dopri
 from sra_aug.sim.events import EventIteration
 from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
 
@@ -157,7 +158,11 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, deadline: float | None = None) -> list[Result]:
     """The chunk's Results (P: (n_params, B)): batched, and singly those that fail in the batch or
     are not done by ``deadline`` (a time.perf_counter() value)."""
-    if s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
+    if batch_explicit.eligible(st, s) and batch_explicit.not_stiff(st, P, tb, s):
+        batch = batch_explicit.ExplicitBatch(st, P, tb, s, outputs)
+        batch.integrate(deadline)
+        failed = batch.failed
+    elif s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
@@ -352,15 +357,10 @@ class _Batch:
             self._step(idx)
 
     def _first_step(self, x, f, span):
-        """A starting step per scenario from the sizes of state and derivative (as solve_ivp
-        starts, and restarts after an event, so that a fast transient is resolved)."""
+        """A starting step per scenario (as solve_ivp starts, and restarts after an event, so
+        that a fast transient is resolved)."""
         s = self.s
-        sc = s.atol + s.rtol * np.abs(x)
-        d0 = np.sqrt(np.mean((x / sc) ** 2, axis=0))
-        d1 = np.sqrt(np.mean((f / sc) ** 2, axis=0))
-        h = np.where((d0 < 1e-5) | (d1 < 1e-5), 1e-6, 0.01 * d0 / np.where(d1 > 0, d1, 1.0))
-        h = np.minimum(h, span)
-        return np.minimum(h, s.max_step) if s.max_step else h
+        return dopri.first_step(x, f, span, s.rtol, s.atol, s.max_step)
 
     def _record_start(self) -> None:
         self.XG[:, :, 0] = self.x

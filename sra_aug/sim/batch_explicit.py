@@ -1,0 +1,179 @@
+"""Batched explicit integration of a non-stiff, event-free structure (:mod:`sra_aug.sim.dopri`).
+
+A sweep of a structure without relations, loops or event actions (a chain of masses, a linear
+filter) whose stiffness index at the start is below the explicit limit
+(:data:`sra_aug.sim.stiffness.STIFFNESS_LIMIT`) integrates its chunk with Dormand-Prince 5(4):
+no Jacobian, no factorisation, six right-hand-side evaluations per step for the whole chunk.
+
+The right-hand side uses the compiler's affine split ``A(p) x + b0(p) + rest(t, x, p)``: the
+entries of A that every scenario of the chunk shares form one sparse matrix applied to all
+columns at once; the few that differ (those of the varied parameter) are one scatter product of
+per-scenario values; the rest rows are the generated code on the (n, B) states. Outputs are
+evaluated at the grid points as the integration passes them (one call per step for the points of
+every column), so the chunk never stores its states on the grid.
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from sra_aug.sim import dopri, stiffness
+from sra_aug.sim.result import Result
+from sra_aug.sim.solve import INIT_TOL, Settings, _grid, bind_parameters
+
+#: right-hand-side evaluations per scenario before the explicit batch gives it up as stiff (it is
+#: then re-run singly, where the stiffness probe and the budget of solve.py decide)
+EVALUATION_BUDGET = stiffness.EXPLICIT_BUDGET
+#: up to this many entries of A(p) that differ between the scenarios are applied one by one,
+#: more as one sparse scatter product
+FEW_ENTRIES = 16
+_STATE_REF = re.compile(r"(?<![\w.\]])x\[(\d+)\]")
+
+
+def stack_rows(vals, n: int, shape) -> np.ndarray:
+    """The generated code's list of n values (scalars or arrays) as one (n, *shape) array."""
+    if n == 0:
+        return np.zeros((0,) + tuple(shape))
+    return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape) for v in vals])
+
+
+def inits_hold(st, s: Settings, x: np.ndarray, P: np.ndarray, tb: dict, m: np.ndarray, g: list) -> np.ndarray:
+    """(B,) whether each scenario's start states satisfy its initial equations var = var.start
+    (those that set no state; where they fail the scenario needs the single run's consistent start)."""
+    B = x.shape[1]
+    if not st.init_names:
+        return np.ones(B, dtype=bool)
+    r = stack_rows(st.fns["init_residuals"](s.t_start, x, P, tb, m, g), len(st.init_names), (B,))
+    starts = P[[st.param_names.index(f"{n}.start") for n in st.init_names]]
+    return np.all(np.abs(r) <= INIT_TOL * (1.0 + np.abs(starts)), axis=0)
+
+
+def eligible(st, s: Settings) -> bool:
+    """Whether the structure can take the explicit batch: states, no relations (events), no
+    nonlinear loops, no event actions, a plain start, and no implicit method asked for."""
+    return (bool(st.states) and st.analytic_jac is not None and not st.relations and not st.n_newton
+            and not st.reinit_relations and s.init != "steady" and s.method in ("auto", "RK45"))
+
+
+def not_stiff(st, P: np.ndarray, tb: dict, s: Settings) -> bool:
+    """The stiffness probe of the single run (spectral radius times the horizon at the start
+    values) for the chunk's first and last scenarios: explicit only where both are not stiff."""
+    from sra_aug.sim.solve import _Run
+
+    for b in {0, P.shape[1] - 1}:
+        run = _Run(st, P[:, b], tb)
+        x0 = np.array(st.fns["initial"](P[:, b], tb), dtype=float).reshape(run.n)
+        with np.errstate(all="ignore"):
+            rho = stiffness.spectral_radius(run.rhs, run.jac(), run.n, s.t_start, x0)
+        if not np.isfinite(rho) or rho * (s.t_end - s.t_start) > stiffness.STIFFNESS_LIMIT:
+            return False
+    return True
+
+
+def output_states(st) -> np.ndarray:
+    """The states that the generated ``outputs`` function reads (the code generator names state
+    i ``x[i]``, sim.stages): only these are interpolated at the output points."""
+    src = st.source
+    start = src.index("def outputs(")
+    end = src.find("\ndef ", start + 1)
+    body = src[start:end if end >= 0 else len(src)]
+    return np.array(sorted({int(i) for i in _STATE_REF.findall(body)}), dtype=int)
+
+
+class ExplicitBatch:
+    """The chunk's scenarios (P: (n_params, B)) integrated together by :func:`dopri.integrate`;
+    the same interface as the Rosenbrock batch of :mod:`sra_aug.sim.batch` (``failed``,
+    ``integrate``, ``results``)."""
+
+    def __init__(self, st, P: np.ndarray, tb: dict, s: Settings, outputs) -> None:
+        P, singular = bind_parameters(st, P, tb)
+        self.st, self.P, self.tb, self.s = st, P, tb, s
+        self.n, self.B = len(st.states), P.shape[1]
+        self.grid = _grid(s)
+        self.m0 = np.zeros((0, self.B), dtype=bool)
+        self.x0 = stack_rows(st.fns["initial"](P, tb), self.n, (self.B,))
+        self.failed = singular.any(axis=0) | ~inits_hold(st, s, self.x0, P, tb, self.m0, [])
+        self.names = list(outputs) if outputs else list(st.output_names)
+        self.pick = [st.output_names.index(n) for n in self.names]
+        self.values = np.full((len(self.pick), self.B, self.grid.size), np.nan)
+        self.rows = output_states(st)
+        self._split_affine()
+        self.outcome = None
+
+    def _split_affine(self) -> None:
+        """The shared sparse part of A(p), the scatter of the entries that differ, and b0."""
+        from scipy.sparse import csr_matrix
+
+        st, n, B = self.st, self.n, self.B
+        na = len(st.affine_rows)
+        vals = st.fns["affine"](self.P, self.tb)
+        data = stack_rows(vals[:na], na, (B,))
+        self.b0 = stack_rows(vals[na:], n, (B,))
+        self.has_b0 = bool(np.any(self.b0))
+        same = np.all(data == data[:, :1], axis=1) if B else np.ones(na, dtype=bool)
+        rows, cols = st.affine_rows, st.affine_cols
+        self.shared = csr_matrix((data[same, 0] if B else np.zeros(0), (rows[same], cols[same])), shape=(n, n))
+        vary = np.flatnonzero(~same)
+        self.vary_data, self.vary_rows, self.vary_cols = data[vary], rows[vary], cols[vary]
+        self.scatter = csr_matrix((np.ones(vary.size), (rows[vary], np.arange(vary.size))), shape=(n, vary.size))
+
+    def rhs(self, cols: np.ndarray, t: np.ndarray, x: np.ndarray) -> np.ndarray:
+        dx = self.shared @ x
+        if self.vary_cols.size > FEW_ENTRIES:
+            dx += self.scatter @ (self.vary_data[:, cols] * x[self.vary_cols])
+        else:
+            for r, c, d in zip(self.vary_rows, self.vary_cols, self.vary_data):
+                dx[r] += d[cols] * x[c]
+        every = cols.size == self.B  # then cols is arange(B): no copies of the parameters
+        if self.has_b0:
+            dx += self.b0 if every else self.b0[:, cols]
+        st = self.st
+        if st.rest_rows.size:
+            p, m = (self.P, self.m0) if every else (self.P[:, cols], self.m0[:, cols])
+            rest = st.fns["rest"](t, x, p, self.tb, m, [])
+            dx[st.rest_rows] += stack_rows(rest, st.rest_rows.size, (cols.size,))
+        return dx
+
+    def _record(self, cols: np.ndarray, t: np.ndarray, xr: np.ndarray) -> None:
+        """Evaluate the outputs at the points (cols, t) with recorded states xr: laid out as
+        (scenario, slot) with the chunk's parameters broadcast, so that none are copied."""
+        starts = np.flatnonzero(np.r_[True, cols[1:] != cols[:-1]])
+        counts = np.diff(np.r_[starts, cols.size])
+        slot = np.arange(cols.size) - np.repeat(starts, counts)
+        width = int(counts.max())
+        x = np.zeros((self.n, self.B, width))
+        x[self.rows[:, None], cols, slot] = xr
+        tt = np.full((self.B, width), self.s.t_start)
+        tt[cols, slot] = t
+        vals = self.st.fns["outputs"](tt, x, self.P[:, :, None], self.tb, self.m0[:, :, None], [])
+        gi = np.searchsorted(self.grid, t)
+        for row, i in enumerate(self.pick):
+            self.values[row, cols, gi] = np.broadcast_to(np.asarray(vals[i], dtype=float), tt.shape)[cols, slot]
+
+    def integrate(self, deadline: float | None = None) -> None:
+        """Integrate the scenarios that have not failed; those over the evaluation budget, or not
+        done by ``deadline`` (time.perf_counter()), are marked failed."""
+        go = np.flatnonzero(~self.failed)
+        s = self.s
+        with np.errstate(all="ignore"):
+            out = dopri.integrate(lambda c, t, x: self.rhs(go[c], t, x), self.x0[:, go], s.t_start, s.t_end,
+                                  self.grid, lambda c, t, x: self._record(go[c], t, x), rtol=s.rtol, atol=s.atol,
+                                  max_step=s.max_step, max_steps=EVALUATION_BUDGET // 6, rows=self.rows,
+                                  deadline=deadline)
+        self.failed[go[out.failed]] = True
+        self.nfev, self.steps = np.zeros(self.B), np.zeros(self.B)
+        self.nfev[go], self.steps[go] = out.nfev, out.steps
+
+    def results(self, which: np.ndarray, outputs) -> dict[int, Result]:
+        """The Results of scenarios ``which`` on the output grid."""
+        out = {}
+        for b in which:
+            values = {name: self.values[i, b] for i, name in enumerate(self.names)}
+            out[int(b)] = Result(self.grid, values, status="ok",
+                                 stats={"nfev": float(self.nfev[b]), "n_events": 0.0, "n_states": float(self.n),
+                                        "steps": float(self.steps[b]), "batched": 1.0},
+                                 solver={"requested": self.s.method, "method": "RK45 (batched)",
+                                         "reason": "no events, not stiff at the start: Dormand-Prince 5(4) on the batch"})
+        return out
