@@ -40,8 +40,7 @@ from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parame
 #: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
-#: ``auto``: scenarios run singly to time the loop; the share of the group batched on trial, and
-#: of the loop's time that the trials may take
+#: ``auto``: scenarios run singly to time the loop, and the share of the group batched on trial
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
@@ -84,16 +83,22 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
         groups.setdefault(key, []).append(i)
     for idx in groups.values():
         tb = vectors[idx[0]][1]
-        if mode == "auto" and len(st.states) <= BATCH_MAX_STATES and len(idx) >= BATCH_MIN_SCENARIOS:
-            _auto(st, idx, vectors, tb, s, outputs, chunk, results)
+        large = len(idx) >= BATCH_MIN_SCENARIOS
+        # the explicit batch where the structure allows it and the probe finds the group's first
+        # and last scenarios not stiff (once per group, not per chunk)
+        explicit = (mode == "batched" or (mode == "auto" and large)) and batch_explicit.eligible(st, s) and \
+            batch_explicit.not_stiff(st, np.stack([vectors[idx[0]][0], vectors[idx[-1]][0]], axis=1), tb, s)
+        if mode == "auto" and large and (explicit or len(st.states) <= BATCH_MAX_STATES):
+            _auto(st, idx, vectors, tb, s, outputs, chunk, results, explicit)
         else:
-            _chunks(st, idx, vectors, tb, s, outputs, chunk, results, mode == "batched")
+            _chunks(st, idx, vectors, tb, s, outputs, chunk, results, mode == "batched", explicit)
     return results
 
 
 def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
-            batched: bool, deadline: float | None = None) -> None:
-    """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks, or singly."""
+            batched: bool, explicit: bool = False, deadline: float | None = None) -> None:
+    """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks (by
+    the explicit batch where ``explicit``), or singly."""
     if not batched:
         for i in idx:
             results[i] = _single(st, vectors[i][0], tb, s, outputs)
@@ -101,45 +106,33 @@ def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: 
     for lo in range(0, len(idx), chunk):
         part = idx[lo:lo + chunk]
         P = np.stack([vectors[i][0] for i in part], axis=1)
-        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, deadline)):
+        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, explicit, deadline)):
             results[i] = res
 
 
-def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list) -> None:
+def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
+          explicit: bool) -> None:
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
-    PILOT_LOOP scenarios run singly give the loop's time c per scenario. Two trial batches of b
-    and 2b scenarios (together PILOT_SHARE of the group) may take PILOT_SHARE of the loop's time
-    for the whole group (a third and two thirds of it); a trial not done by then has its
-    unfinished scenarios run singly (the batched work lost is the price) and the rest of the group
-    runs as a loop. Otherwise their times T1, T2 give the batch's cost per step and per scenario
-    (a batch of B costs about T1 + (T2 - T1)(B - b)/b), and the rest runs batched where that
-    predicts less than c per scenario. Every result is a single run's or a batched one, equal
-    within the solver tolerance, whichever way the choice goes (it depends on the machine's speed,
-    never on the results)."""
+    PILOT_LOOP scenarios run singly give the loop's time c per scenario. A trial batch of
+    PILOT_SHARE of the group may take as long as the loop would for it (c per scenario); done by
+    then, its scenarios cost at most the loop's, and a larger batch costs less per scenario (the
+    per-step part is shared), so the rest of the group runs batched. A trial not done by then has
+    its unfinished scenarios run singly (the batched work lost is the price, at most PILOT_SHARE of
+    the loop's time) and the rest runs as a loop. Every result is a single run's or a batched one,
+    equal within the solver tolerance, whichever way the choice goes (it depends on the machine's
+    speed, never on the results)."""
     import time
 
     t0 = time.perf_counter()
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
-    b = max(1, int(PILOT_SHARE * len(idx) / 3))
-    budget = PILOT_SHARE * per_scenario * len(idx)
-    lo, times = PILOT_LOOP, []
-    for size in (b, 2 * b):
-        trial = idx[lo:lo + size]
-        lo += len(trial)
-        t1 = time.perf_counter()
-        allowed = budget * size / (3 * b)
-        _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + allowed)
-        times.append(time.perf_counter() - t1)
-        if times[-1] > allowed:
-            break
-    rest = idx[lo:]
-    batched = False
-    if len(times) == 2 and times[1] <= budget * 2 / 3:
-        per_step = max(2.0 * times[0] - times[1], 0.0)  # the part of a batch's time that B does not change
-        batched = per_step + max(times[1] - times[0], 0.0) / b * len(rest) <= per_scenario * len(rest)
-    _chunks(st, rest, vectors, tb, s, outputs, chunk, results, batched)
+    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
+    allowed = per_scenario * len(trial)
+    t1 = time.perf_counter()
+    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
+    batched = time.perf_counter() - t1 <= allowed
+    _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, batched, explicit)
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
@@ -155,10 +148,11 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
         return Result(np.zeros(0), {}, status="failed", message=f"solver failed: {err}")
 
 
-def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, deadline: float | None = None) -> list[Result]:
-    """The chunk's Results (P: (n_params, B)): batched, and singly those that fail in the batch or
-    are not done by ``deadline`` (a time.perf_counter() value)."""
-    if batch_explicit.eligible(st, s) and batch_explicit.not_stiff(st, P, tb, s):
+def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool = False,
+               deadline: float | None = None) -> list[Result]:
+    """The chunk's Results (P: (n_params, B)): batched (explicitly where ``explicit``), and singly
+    those that fail in the batch or are not done by ``deadline`` (a time.perf_counter() value)."""
+    if explicit:
         batch = batch_explicit.ExplicitBatch(st, P, tb, s, outputs)
         batch.integrate(deadline)
         failed = batch.failed

@@ -26,10 +26,14 @@ from sra_aug.sim.solve import INIT_TOL, Settings, _grid, bind_parameters
 #: right-hand-side evaluations per scenario before the explicit batch gives it up as stiff (it is
 #: then re-run singly, where the stiffness probe and the budget of solve.py decide)
 EVALUATION_BUDGET = stiffness.EXPLICIT_BUDGET
+#: models up to this many states apply the shared part of A(p) as a dense matrix (a sparse
+#: product's call costs more than the dense one's arithmetic there)
+DENSE_STATES = 64
 #: up to this many entries of A(p) that differ between the scenarios are applied one by one,
 #: more as one sparse scatter product
 FEW_ENTRIES = 16
 _STATE_REF = re.compile(r"(?<![\w.\]])x\[(\d+)\]")
+_BARE_X = re.compile(r"(?<![\w.\]])x(?!\w)")
 
 
 def stack_rows(vals, n: int, shape) -> np.ndarray:
@@ -72,13 +76,16 @@ def not_stiff(st, P: np.ndarray, tb: dict, s: Settings) -> bool:
     return True
 
 
-def output_states(st) -> np.ndarray:
-    """The states that the generated ``outputs`` function reads (the code generator names state
-    i ``x[i]``, sim.stages): only these are interpolated at the output points."""
+def output_states(st) -> np.ndarray | None:
+    """The states that the generated ``outputs`` function reads, where it reads them only as
+    ``x[i]`` (the code generator's name of state i, sim.stages): only these are interpolated at
+    the output points, and handed over as a list. None where it uses ``x`` otherwise."""
     src = st.source
-    start = src.index("def outputs(")
-    end = src.find("\ndef ", start + 1)
+    start = src.index("\n", src.index("def outputs("))
+    end = src.find("\ndef ", start)
     body = src[start:end if end >= 0 else len(src)]
+    if _BARE_X.search(_STATE_REF.sub("", body)):
+        return None
     return np.array(sorted({int(i) for i in _STATE_REF.findall(body)}), dtype=int)
 
 
@@ -98,7 +105,9 @@ class ExplicitBatch:
         self.names = list(outputs) if outputs else list(st.output_names)
         self.pick = [st.output_names.index(n) for n in self.names]
         self.values = np.full((len(self.pick), self.B, self.grid.size), np.nan)
-        self.rows = output_states(st)
+        used = output_states(st)
+        self.as_list = used is not None
+        self.rows = used if used is not None else np.arange(self.n)
         self._split_affine()
         self.outcome = None
 
@@ -114,7 +123,8 @@ class ExplicitBatch:
         self.has_b0 = bool(np.any(self.b0))
         same = np.all(data == data[:, :1], axis=1) if B else np.ones(na, dtype=bool)
         rows, cols = st.affine_rows, st.affine_cols
-        self.shared = csr_matrix((data[same, 0] if B else np.zeros(0), (rows[same], cols[same])), shape=(n, n))
+        shared = csr_matrix((data[same, 0] if B else np.zeros(0), (rows[same], cols[same])), shape=(n, n))
+        self.shared = shared.toarray() if n <= DENSE_STATES else shared
         vary = np.flatnonzero(~same)
         self.vary_data, self.vary_rows, self.vary_cols = data[vary], rows[vary], cols[vary]
         self.scatter = csr_matrix((np.ones(vary.size), (rows[vary], np.arange(vary.size))), shape=(n, vary.size))
@@ -137,20 +147,27 @@ class ExplicitBatch:
         return dx
 
     def _record(self, cols: np.ndarray, t: np.ndarray, xr: np.ndarray) -> None:
-        """Evaluate the outputs at the points (cols, t) with recorded states xr: laid out as
-        (scenario, slot) with the chunk's parameters broadcast, so that none are copied."""
+        """Evaluate the outputs at the points (cols, t) with recorded states xr (the points of a
+        column together): laid out as (scenario, slot) with the chunk's parameters broadcast, so
+        that none are copied; the states the outputs read are a list of those arrays."""
         starts = np.flatnonzero(np.r_[True, cols[1:] != cols[:-1]])
         counts = np.diff(np.r_[starts, cols.size])
         slot = np.arange(cols.size) - np.repeat(starts, counts)
-        width = int(counts.max())
-        x = np.zeros((self.n, self.B, width))
-        x[self.rows[:, None], cols, slot] = xr
-        tt = np.full((self.B, width), self.s.t_start)
+        shape = (self.B, int(counts.max()))
+        tt = np.full(shape, self.s.t_start)
         tt[cols, slot] = t
+        if self.as_list:
+            x: list | np.ndarray = [0.0] * self.n
+            for j, r in enumerate(self.rows):
+                x[r] = np.zeros(shape)
+                x[r][cols, slot] = xr[j]
+        else:
+            x = np.zeros((self.n,) + shape)
+            x[:, cols, slot] = xr
         vals = self.st.fns["outputs"](tt, x, self.P[:, :, None], self.tb, self.m0[:, :, None], [])
         gi = np.searchsorted(self.grid, t)
         for row, i in enumerate(self.pick):
-            self.values[row, cols, gi] = np.broadcast_to(np.asarray(vals[i], dtype=float), tt.shape)[cols, slot]
+            self.values[row, cols, gi] = np.broadcast_to(np.asarray(vals[i], dtype=float), shape)[cols, slot]
 
     def integrate(self, deadline: float | None = None) -> None:
         """Integrate the scenarios that have not failed; those over the evaluation budget, or not

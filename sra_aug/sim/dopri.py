@@ -85,11 +85,12 @@ def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, 
     if at_start:
         record(np.repeat(cols, at_start), np.tile(grid[:at_start], B), np.repeat(x[rows], at_start, axis=1))
     rejected = np.zeros(B, dtype=bool)  # the column's last try was rejected: its step may not grow
+    points = _Points(record, grid, rows, t1)
     k = np.empty((7, n, B))
     while cols.size:
         if deadline is not None and time.perf_counter() > deadline:
             out.failed[cols] = True
-            return out
+            break
         m = cols.size
         hit = t + h * (1.0 + 1e-12) >= t1
         h = np.where(hit, t1 - t, h)
@@ -116,7 +117,7 @@ def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, 
         fac = np.clip(np.where(np.isfinite(err), fac, MIN_FACTOR), MIN_FACTOR, MAX_FACTOR)
         fac = np.where(~ok | rejected, np.minimum(fac, 1.0), fac)
         rejected = ~ok
-        _record_step(record, grid, cols, ok, t, h, x, xi, k, rows, t1)
+        points.add(cols, ok, t, h, x, xi, k)
         if ok.all():
             x, f = xi, k[6].copy()
         else:
@@ -131,30 +132,49 @@ def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, 
         if not keep.all():
             cols, t, h, x, f, rejected = cols[keep], t[keep], h[keep], x[:, keep], f[:, keep], rejected[keep]
             k = np.empty((7, n, cols.size))
+    points.flush()
     return out
 
 
-def _record_step(record: Record, grid, cols, ok, ta, h, xa, xb, k, rows, t1: float) -> None:
-    """Hand the grid points in (ta, ta + h] of each accepted step to ``record``."""
-    acc = np.flatnonzero(ok)
-    if not acc.size:
-        return
-    ta, h = ta[acc], h[acc]
-    tb = ta + h
-    lo = np.searchsorted(grid, ta, side="right")
-    hi = np.where(tb >= t1, grid.size, np.searchsorted(grid, tb, side="right"))
-    counts = np.maximum(hi - lo, 0)
-    total = int(counts.sum())
-    if not total:
-        return
-    who = np.repeat(np.arange(acc.size), counts)
-    first = np.repeat(np.cumsum(counts) - counts, counts)
-    gi = np.arange(total) - first + np.repeat(lo, counts)
-    theta = np.clip((grid[gi] - ta[who]) / h[who], 0.0, 1.0)
-    sel = acc[who]
-    r = rows[:, None]
-    xs = interpolate(theta, h[who], xa[r, sel], xb[r, sel], k[:, r, sel])
-    record(cols[sel], grid[gi], xs)
+class _Points:
+    """The accepted steps that contain output points, kept (their recorded rows only) until
+    about FLUSH_VALUES values have gathered, then interpolated and recorded in one go: the per
+    step work is a few calls whatever the number of columns."""
+
+    FLUSH_VALUES = 1 << 20
+
+    def __init__(self, record: Record, grid: np.ndarray, rows: np.ndarray, t1: float) -> None:
+        self.record, self.grid, self.rows, self.t1 = record, grid, rows, t1
+        self.parts: list[tuple] = []
+        self.size = 0
+
+    def add(self, cols, ok, ta, h, xa, xb, k) -> None:
+        """The grid points in (ta, ta + h] of each accepted step (all to the end at t1)."""
+        tb = ta + h
+        lo = np.searchsorted(self.grid, ta, side="right")
+        hi = np.where(tb >= self.t1, self.grid.size, np.searchsorted(self.grid, tb, side="right"))
+        counts = np.where(ok, hi - lo, 0)
+        sel = np.flatnonzero(counts > 0)
+        if not sel.size:
+            return
+        r = self.rows[:, None]
+        self.parts.append((cols[sel], ta[sel], h[sel], lo[sel], counts[sel], xa[r, sel], xb[r, sel], k[:, r, sel]))
+        self.size += sel.size * (9 * self.rows.size + 5)
+        if self.size >= self.FLUSH_VALUES:
+            self.flush()
+
+    def flush(self) -> None:
+        if not self.parts:
+            return
+        cols, ta, h, lo, counts, xa, xb, k = (np.concatenate(z, axis=-1) for z in zip(*self.parts))
+        self.parts, self.size = [], 0
+        who = np.repeat(np.arange(cols.size), counts)
+        first = np.repeat(np.cumsum(counts) - counts, counts)
+        gi = np.arange(who.size) - first + np.repeat(lo, counts)
+        theta = np.clip((self.grid[gi] - ta[who]) / h[who], 0.0, 1.0)
+        xs = interpolate(theta, h[who], xa[:, who], xb[:, who], k[:, :, who])
+        order = np.argsort(cols[who], kind="stable")  # the points of each column together, in time order
+        self.record(cols[who][order], self.grid[gi][order], xs[:, order])
 
 
 def first_step(x, f, span: float, rtol: float, atol: float, max_step) -> np.ndarray:
