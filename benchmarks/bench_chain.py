@@ -46,15 +46,19 @@ def chain_model(n: int):
                          ResolvedExperiment(t_end=T_END, rtol=RTOL, atol=ATOL))
 
 
-def hand_written(n: int):
-    """x = [s_0..s_{n-1}, v_0..v_{n-1}]; link i joins mass i-1 (the wall for i = 0) to mass i."""
+def hand_written(n: int, c0: float = C):
+    """x = [s_0..s_{n-1}, v_0..v_{n-1}]; link i joins mass i-1 (the wall for i = 0) to mass i;
+    ``c0`` the first link's spring constant (S0.c; C for the others)."""
     from scipy.sparse import diags, bmat, identity
+
+    c = np.full(n, C)
+    c[0] = c0
 
     def rhs(t, x):
         s, v = x[:n], x[n:]
         ds = np.diff(s, prepend=0.0)
         dv = np.diff(v, prepend=0.0)
-        f = C * ds + D * dv                     # force in link i
+        f = c * ds + D * dv                     # force in link i
         a = (f - np.append(f[1:], 0.0)) / M     # pulled back by link i, forward by link i+1
         return np.concatenate([v, -a])
 
@@ -62,13 +66,14 @@ def hand_written(n: int):
     main = np.full(n, 2.0)
     main[-1] = 1.0
     k = diags([-np.ones(n - 1), main, -np.ones(n - 1)], [-1, 0, 1]) / M
-    jac = bmat([[None, identity(n)], [-C * k, -D * k]], format="csr")
+    ks = diags([-c[1:], c + np.append(c[1:], 0.0), -c[1:]], [-1, 0, 1]) / M
+    jac = bmat([[None, identity(n)], [-ks, -D * k]], format="csr")
     x0 = np.zeros(2 * n)
     x0[n - 1] = S0
     return rhs, jac, x0
 
 
-def exact_last(n: int, grid: np.ndarray) -> np.ndarray | None:
+def exact_last(n: int, grid: np.ndarray, c0: float = C) -> np.ndarray | None:
     """The last mass's position on the grid from the matrix exponential of the linear chain
     (x_{k+1} = e^{A dt} x_k on the uniform grid), the reference every side's error is taken
     against; None above 1000 masses (a dense 2N x 2N exponential)."""
@@ -76,7 +81,7 @@ def exact_last(n: int, grid: np.ndarray) -> np.ndarray | None:
         return None
     from scipy.linalg import expm
 
-    _, jac, x0 = hand_written(n)
+    _, jac, x0 = hand_written(n, c0)
     step = expm(jac.toarray() * (grid[1] - grid[0]))
     out, x = np.empty(grid.size), x0.copy()
     for k in range(grid.size):

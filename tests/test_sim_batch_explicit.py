@@ -9,14 +9,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
-from scipy.linalg import expm
 
 from sra_aug.sim import batch_explicit, dopri
 from sra_aug.sim.batch import simulate_batch
 from sra_aug.sim.compile import compile_model
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-from bench_chain import C, M, chain_model, hand_written  # noqa: E402
+from bench_chain import chain_model, exact_last  # noqa: E402
 
 
 def test_dopri_columns_follow_their_closed_forms_with_the_steps_of_scipys_rk45():
@@ -65,13 +64,10 @@ def test_chain_sweep_is_batched_explicitly_and_matches_single_runs_and_the_matri
     last = f"M{n - 1}.s"
     for c, res in zip(cs, results):
         assert res.ok and res.stats["batched"] == 1.0 and res.solver["method"] == "RK45 (batched)"
-        _, jac, x0 = hand_written(n)
-        a = jac.toarray()
-        a[n, 0] = -(c + C) / M  # mass 0 between the wall's spring (c) and the next link's (C)
-        exact = np.array([(expm(a * t) @ x0)[n - 1] for t in res.time[::25]])
+        exact = exact_last(n, res.time, c)
         single = cm.simulate({"S0.c": c})
         assert np.max(np.abs(res[last] - np.interp(res.time, single.time, single[last]))) < 20 * 1e-6 * 0.1
-        assert np.max(np.abs(res[last][::25] - exact)) < 20 * 1e-6 * 0.1
+        assert np.max(np.abs(res[last] - exact)) < 20 * 1e-6 * 0.1
 
 
 def test_structures_with_events_or_stiffness_do_not_take_the_explicit_batch():
