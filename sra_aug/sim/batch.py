@@ -29,7 +29,7 @@ from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 from sra_aug.sim import batch_explicit, dopri
 from sra_aug.sim.events import EventIteration
-from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
+from sra_aug.sim.solve import MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
 
 #: ``mode="auto"`` integrates scenarios as a batch only for models of at most this many states and
 #: groups of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
@@ -204,7 +204,7 @@ class _Batch:
         self._time_events()
         # a scenario whose start states miss a given init that sets no state (a mass's speed when
         # the wheel's angle is the state) needs the single run's consistent start, or its refusal
-        self.failed = singular.any(axis=0) | ~self._inits_hold()
+        self.failed = singular.any(axis=0) | ~batch_explicit.inits_hold(st, s, self.x, P, tb, self.m, self.g)
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
         self.J = np.zeros((self.B, self.n, self.n))
@@ -215,23 +215,9 @@ class _Batch:
         self.XG = np.full((self.n, self.B, self.grid.size), np.nan)
         self.MG = np.zeros((len(st.relations), self.B, self.grid.size), dtype=bool)
 
-    def _inits_hold(self) -> np.ndarray:
-        """(B,) whether each scenario's start states satisfy its initial equations var = var.start."""
-        st = self.st
-        if not st.init_names:
-            return np.ones(self.B, dtype=bool)
-        r = self._rows(st.fns["init_residuals"](self.s.t_start, self.x, self.P, self.tb, self.m, self.g),
-                       len(st.init_names), (self.B,))
-        starts = self.P[[st.param_names.index(f"{n}.start") for n in st.init_names]]
-        return np.all(np.abs(r) <= INIT_TOL * (1.0 + np.abs(starts)), axis=0)
-
     # --- calls of the generated code for a subset of scenarios ---------------------------------
 
-    @staticmethod
-    def _rows(vals, n: int, shape) -> np.ndarray:
-        if n == 0:
-            return np.zeros((0,) + tuple(shape))
-        return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape) for v in vals])
+    _rows = staticmethod(batch_explicit.stack_rows)
 
     def _g(self, idx, extra: int = 0):
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]

@@ -38,9 +38,10 @@ _BARE_X = re.compile(r"(?<![\w.\]])x(?!\w)")
 
 def stack_rows(vals, n: int, shape) -> np.ndarray:
     """The generated code's list of n values (scalars or arrays) as one (n, *shape) array."""
-    if n == 0:
-        return np.zeros((0,) + tuple(shape))
-    return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape) for v in vals])
+    out = np.empty((n,) + tuple(shape))
+    for i, v in enumerate(vals):  # assignment broadcasts a scalar or a row (no broadcast views made)
+        out[i] = v
+    return out
 
 
 def inits_hold(st, s: Settings, x: np.ndarray, P: np.ndarray, tb: dict, m: np.ndarray, g: list) -> np.ndarray:
