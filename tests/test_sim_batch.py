@@ -225,16 +225,16 @@ def test_auto_mode_loops_for_few_scenarios_or_large_models(monkeypatch):
 
 
 def test_auto_mode_keeps_the_path_that_is_faster_here(monkeypatch):
-    """mode='auto' on an eligible group: PILOT_LOOP scenarios run singly, two trial batches,
-    then the rest the faster way; a batch slower than the loop is cut off at PILOT_SHARE of the
-    loop's time and its scenarios run singly."""
+    """mode='auto' on an eligible group: PILOT_LOOP scenarios run singly, a trial batch, then
+    the rest the faster way; a batch slower than the loop is cut off at TRIAL_SHARE of the
+    loop's time for its scenarios, which then run singly."""
     import time
 
     import sra_aug.sim.batch as batch
 
     cm, cases = _oscillator([0.5 + 0.25 * k for k in range(10)])
     monkeypatch.setattr(batch, "BATCH_MIN_SCENARIOS", 10)
-    monkeypatch.setattr(batch, "PILOT_SHARE", 0.6)  # trials of 2 and 4 scenarios
+    monkeypatch.setattr(batch, "PILOT_SHARE", 0.6)  # a trial of 6 scenarios
     real_single, real_step = batch._single, batch._Batch._step
 
     def slow_single(*args):  # a loop that costs 1 s per scenario: the batch wins

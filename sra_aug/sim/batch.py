@@ -43,6 +43,8 @@ BATCH_MIN_SCENARIOS = 100
 #: ``auto``: scenarios run singly to time the loop, and the share of the group batched on trial
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
+#: the share of the loop's time for its scenarios that the trial batch may take
+TRIAL_SHARE = 0.5
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
@@ -115,11 +117,12 @@ def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: in
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
     PILOT_LOOP scenarios run singly give the loop's time c per scenario. A trial batch of
-    PILOT_SHARE of the group may take as long as the loop would for it (c per scenario); done by
-    then, its scenarios cost at most the loop's, and a larger batch costs less per scenario (the
-    per-step part is shared), so the rest of the group runs batched. A trial not done by then has
-    its unfinished scenarios run singly (the batched work lost is the price, at most PILOT_SHARE of
-    the loop's time) and the rest runs as a loop. Every result is a single run's or a batched one,
+    PILOT_SHARE of the group may take TRIAL_SHARE of the loop's time for it; done by then, its
+    scenarios cost less than the loop's, and a larger batch costs less per scenario (the per-step
+    part is shared), so the rest of the group runs batched. A trial not done by then has its
+    unfinished scenarios run singly (the batched work lost is the price, at most PILOT_SHARE *
+    TRIAL_SHARE of the loop's time: the margin against timing noise that keeps auto within 10 %
+    of the loop) and the rest runs as a loop. Every result is a single run's or a batched one,
     equal within the solver tolerance, whichever way the choice goes (it depends on the machine's
     speed, never on the results)."""
     import time
@@ -128,7 +131,7 @@ def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: in
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
     trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
-    allowed = per_scenario * len(trial)
+    allowed = TRIAL_SHARE * per_scenario * len(trial)
     t1 = time.perf_counter()
     _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
     batched = time.perf_counter() - t1 <= allowed
