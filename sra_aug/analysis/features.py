@@ -27,10 +27,12 @@ class FeatureUndefined(Exception):
 
 def _arrays(t, x) -> tuple[np.ndarray, np.ndarray]:
     t = np.asarray(t, dtype=float)
-    x = np.broadcast_to(np.asarray(x, dtype=float), t.shape)
+    x = np.asarray(x, dtype=float)
+    if x.shape != t.shape:  # a constant signal
+        x = np.broadcast_to(x, t.shape)
     if t.ndim != 1 or t.size == 0:
         raise FeatureUndefined("the signal has no samples")
-    if np.any(np.diff(t) < 0):
+    if (t[1:] < t[:-1]).any():
         raise ValueError("time must be non-decreasing")
     return t, x
 

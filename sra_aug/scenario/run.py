@@ -45,19 +45,22 @@ def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None,
 
 
 def simulate_scenarios(netlist: Netlist, overrides_list: list[dict | None], *, t_end: float | None = None,
-                       outputs: list[str] | None = None, chunk: int = 256, mode: str = "auto") -> list[Result]:
+                       outputs: list[str] | None = None, chunk: int = 256, mode: str = "auto",
+                       cache: ScenarioCache | None = None, decisions: dict | None = None) -> list[Result]:
     """Results of many scenarios of one netlist (overrides as for :func:`run`).
 
     Scenarios are grouped by compiled structure (neutral elision makes a fault at intensity 0 a
     different structure than the same fault switched on) and by experiment settings; each group
-    is integrated in batches of ``chunk`` (``mode`` as for :func:`~sra_aug.sim.batch.simulate_vectors`)."""
+    is integrated in batches of ``chunk`` (``mode`` and ``decisions`` as for
+    :func:`~sra_aug.sim.batch.simulate_vectors`). ``cache`` as for :func:`compiled_scenario`:
+    kept by a caller with many calls (a sweep's chunks) so that they share its models."""
     from sra_aug.sim.batch import simulate_vectors
     from sra_aug.sim.compile import located_variables
     from sra_aug.sim.solve import OverSpecified
 
     results: list[Result | None] = [None] * len(overrides_list)
     groups: dict[tuple, list[tuple]] = {}
-    cache = ScenarioCache()
+    cache = ScenarioCache() if cache is None else cache
     for i, ov in enumerate(overrides_list):
         compiled, params = compiled_scenario(netlist, ov, cache)
         s = compiled.settings(t_end=t_end)
@@ -68,7 +71,7 @@ def simulate_scenarios(netlist: Netlist, overrides_list: list[dict | None], *, t
     for members in groups.values():
         st, s = members[0][1].structure, members[0][2]
         try:
-            runs = simulate_vectors(st, [m[3] for m in members], s, outputs, chunk, mode)
+            runs = simulate_vectors(st, [m[3] for m in members], s, outputs, chunk, mode, decisions)
         except OverSpecified as err:  # named with its components' positions, as a single run does
             raise located_variables(err, members[0][1].model) from None
         for (i, *_), res in zip(members, runs):

@@ -69,13 +69,15 @@ def simulate_batch(compiled, params_list: list[dict | None], *, t_end: float | N
 
 
 def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, outputs: list[str] | None,
-                     chunk: int = 256, mode: str = "auto") -> list[Result]:
+                     chunk: int = 256, mode: str = "auto", decisions: dict | None = None) -> list[Result]:
     """Batched runs of structure ``st`` for (p vector, tables) pairs; scenarios whose tables
     differ are batched separately (a table is one array shared by the batch).
 
     ``mode``: ``batched`` integrates every chunk as a batch, ``loop`` every scenario on its own,
-    ``auto`` batches where the model is small and the chunk large (:data:`BATCH_MAX_STATES`,
-    :data:`BATCH_MIN_SCENARIOS`)."""
+    ``auto`` batches where the structure allows it (at most :data:`BATCH_MAX_STATES` states, or
+    the explicit batch) and the group is large (:data:`BATCH_MIN_SCENARIOS`), if a trial batch
+    beats the loop (:func:`_auto`). ``decisions`` (kept by the caller across calls, a sweep's
+    chunks) remembers the trial's verdict per structure and settings, so it is paid once."""
     if mode not in ("auto", "batched", "loop"):
         raise ValueError(f"unknown batch mode {mode!r}")
     results: list[Result | None] = [None] * len(vectors)
@@ -91,7 +93,13 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
         explicit = (mode == "batched" or (mode == "auto" and large)) and batch_explicit.eligible(st, s) and \
             batch_explicit.not_stiff(st, np.stack([vectors[idx[0]][0], vectors[idx[-1]][0]], axis=1), tb, s)
         if mode == "auto" and large and (explicit or len(st.states) <= BATCH_MAX_STATES):
-            _auto(st, idx, vectors, tb, s, outputs, chunk, results, explicit)
+            key = (st.hash, explicit, tuple(sorted(vars(s).items())))
+            if decisions is not None and key in decisions:
+                _chunks(st, idx, vectors, tb, s, outputs, chunk, results, decisions[key], explicit)
+                continue
+            verdict = _auto(st, idx, vectors, tb, s, outputs, chunk, results, explicit)
+            if decisions is not None:
+                decisions[key] = verdict
         else:
             _chunks(st, idx, vectors, tb, s, outputs, chunk, results, mode == "batched", explicit)
     return results
@@ -113,7 +121,7 @@ def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: 
 
 
 def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
-          explicit: bool) -> None:
+          explicit: bool) -> bool:
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
     PILOT_LOOP scenarios run singly give the loop's time c per scenario. A trial batch of
@@ -122,7 +130,7 @@ def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: in
     part is shared), so the rest of the group runs batched. A trial not done by then has its
     unfinished scenarios run singly (the batched work lost is the price, at most PILOT_SHARE *
     TRIAL_SHARE of the loop's time: the margin against timing noise that keeps auto within 10 %
-    of the loop) and the rest runs as a loop. Every result is a single run's or a batched one,
+    of the loop) and the rest runs as a loop; returns whether it batched. Every result is a single run's or a batched one,
     equal within the solver tolerance, whichever way the choice goes (it depends on the machine's
     speed, never on the results)."""
     import time
@@ -136,6 +144,7 @@ def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: in
     _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
     batched = time.perf_counter() - t1 <= allowed
     _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, batched, explicit)
+    return batched
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:

@@ -339,12 +339,16 @@ class NetlistModel:
         from sra_aug.analysis.requirements import compile_requirements
         from sra_aug.scenario import simulate_scenarios
 
+        from sra_aug.scenario.prepare import ScenarioCache
+
         netlist = self.netlist
         checks = compile_requirements(netlist.requirements, netlist.source)
+        # the chunks share the models and the batch-or-loop verdict per structure
+        cache, decisions = ScenarioCache(), {}
 
         def scenarios(values_list: list[dict[str, Value]]) -> list:
             out = []
-            for result in simulate_scenarios(netlist, [dict(v) for v in values_list]):
+            for result in simulate_scenarios(netlist, [dict(v) for v in values_list], cache=cache, decisions=decisions):
                 ok = result.ok
                 out.append(_outcomes(checks, result) if ok else SimulationError(f"simulation failed: {result.message}"))
             return out

@@ -128,12 +128,12 @@ class LocalRunner:
         """Evaluate every scenario and hand each finished chunk's rows to ``on_rows`` (in this process)."""
         if not scenarios:
             return
-        # several chunks per worker keep both busy to the end; small chunks lose little on a crash
-        size = max(1, min(self.chunk_size, -(-len(scenarios) // (self.workers * 4))))
-        if self.workers == 1:
-            for chunk in chunks(scenarios, size):
+        if self.workers == 1:  # in this process: chunks of the size asked for (a batch's size)
+            for chunk in chunks(scenarios, self.chunk_size):
                 on_rows(evaluate_chunk(model, chunk))
             return
+        # several chunks per worker keep both busy to the end; small chunks lose little on a crash
+        size = max(1, min(self.chunk_size, -(-len(scenarios) // (self.workers * 4))))
         if self._pool is None and start_method() == "fork":
             # prepare here: forked workers inherit the imports and the prepared model instead of
             # each paying for them (no scenario runs here: one that crashes must not end the sweep)
