@@ -5,7 +5,8 @@ parameter of the model, or the spring constant S0.c of the N-mass chain). Measur
 in one process, each a median of ``--repeat`` runs (default 3): ``loop`` (every scenario a single
 run), ``auto`` (:func:`sra_aug.sim.batch.simulate_batch`'s default for sweeps: size rules, then a
 timed trial batch) and ``batched`` (every chunk batched, the fallback re-runs included).
-``auto_vs_loop`` is the loop's time over auto's (issue 18's bar: >= 0.9 everywhere);
+``auto_vs_loop`` is the loop's time over auto's (issue 18's bar: >= 0.9 everywhere; ``_cpu``: of
+this process's CPU time, steadier on a shared machine);
 ``s_per_scenario`` is the best of the three per scenario. The structure is compiled before timing.
 
 The ``chain100_sweep`` row (``--sweep N``, default 1,000 scenarios; 0 leaves it out) is issue
@@ -56,13 +57,15 @@ def _models():
         yield f"chain{n}", compile_model(chain_model(n)), "S0.c"
 
 
-def _median_time(fn, repeat: int) -> float:
-    times = []
+def _median_time(fn, repeat: int) -> tuple[float, float]:
+    """Medians of wall time and of this process's CPU time (on a shared machine the steadier one)."""
+    wall, cpu = [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu)
 
 
 def _numbalsoda_loop(n: int, springs, grid):
@@ -163,11 +166,13 @@ def run(scenarios: int = 100, repeat: int = 3, models: tuple[str, ...] = (), hor
         modes = ("loop", "auto") + (("batched",) if len(cm.state_names) <= 10 * BATCH_MAX_STATES else ())
         for mode in modes:  # one-off costs (the scalar and CVODE bindings of the structure) before timing
             simulate_batch(cm, cases[:1], mode=mode, t_end=t_end)
-        t = {mode: _median_time(lambda mode=mode: simulate_batch(cm, cases, mode=mode, t_end=t_end), repeat)
-             for mode in modes}
+        both = {mode: _median_time(lambda mode=mode: simulate_batch(cm, cases, mode=mode, t_end=t_end), repeat)
+                for mode in modes}
+        t = {k: v[0] for k, v in both.items()}
         row = {"benchmark": "batched_vs_loop", "model": label, "states": len(cm.state_names), "varied": name,
                "scenarios": scenarios, "t_end": t_end, **{f"{k}_s": v for k, v in t.items()},
-               "auto_vs_loop": t["loop"] / t["auto"], "s_per_scenario": min(t.values()) / scenarios}
+               "auto_vs_loop": t["loop"] / t["auto"], "auto_vs_loop_cpu": both["loop"][1] / both["auto"][1],
+               "s_per_scenario": min(t.values()) / scenarios}
         if "batched" in t:
             row["batched_vs_loop"] = t["loop"] / t["batched"]
         rows.append(row)

@@ -106,18 +106,23 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
 
 
 def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
-            batched: bool, explicit: bool = False, deadline: float | None = None) -> None:
+            batched: bool, explicit: bool = False, deadline: float | None = None) -> float:
     """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks (by
-    the explicit batch where ``explicit``), or singly."""
+    the explicit batch where ``explicit``), or singly. Returns the share of the horizon that the
+    batches got through by ``deadline`` (mean over the scenarios; 1.0 where all finished)."""
     if not batched:
         for i in idx:
             results[i] = _single(st, vectors[i][0], tb, s, outputs)
-        return
+        return 1.0
+    reached = []
     for lo in range(0, len(idx), chunk):
         part = idx[lo:lo + chunk]
         P = np.stack([vectors[i][0] for i in part], axis=1)
-        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, explicit, deadline)):
+        done, progress = _run_chunk(st, P, tb, s, outputs, explicit, deadline)
+        for i, res in zip(part, done):
             results[i] = res
+        reached.append(progress * len(part))
+    return sum(reached) / max(len(idx), 1)
 
 
 def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
@@ -125,12 +130,13 @@ def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: in
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
     PILOT_LOOP scenarios run singly give the loop's time c per scenario. A trial batch of
-    PILOT_SHARE of the group may take TRIAL_SHARE of the loop's time for it; done by then, its
-    scenarios cost less than the loop's, and a larger batch costs less per scenario (the per-step
-    part is shared), so the rest of the group runs batched. A trial not done by then has its
-    unfinished scenarios run singly (the batched work lost is the price, at most PILOT_SHARE *
-    TRIAL_SHARE of the loop's time: the margin against timing noise that keeps auto within 10 %
-    of the loop) and the rest runs as a loop; returns whether it batched. Every result is a single run's or a batched one,
+    PILOT_SHARE of the group may take TRIAL_SHARE of the loop's time for it; a trial not done by
+    then has its unfinished scenarios run singly (the batched work lost is the price, at most
+    PILOT_SHARE * TRIAL_SHARE of the loop's time: the margin that keeps auto within 10 % of the
+    loop under timing noise). The trial's time, or where it was cut off its time projected from
+    the share of the horizon it got through, is compared with the loop's for its scenarios: no
+    more, and the rest of the group runs batched (a larger batch costs less per scenario, the
+    per-step part being shared), else as a loop. Returns whether it batched. Every result is a single run's or a batched one,
     equal within the solver tolerance, whichever way the choice goes (it depends on the machine's
     speed, never on the results)."""
     import time
@@ -141,8 +147,9 @@ def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: in
     trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
     allowed = TRIAL_SHARE * per_scenario * len(trial)
     t1 = time.perf_counter()
-    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
-    batched = time.perf_counter() - t1 <= allowed
+    progress = _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
+    projected = time.perf_counter() - t1 if progress >= 1.0 else allowed / max(progress, 1e-9)
+    batched = projected <= per_scenario * len(trial)
     _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, batched, explicit)
     return batched
 
@@ -161,9 +168,10 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
 
 
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool = False,
-               deadline: float | None = None) -> list[Result]:
+               deadline: float | None = None) -> tuple[list[Result], float]:
     """The chunk's Results (P: (n_params, B)): batched (explicitly where ``explicit``), and singly
-    those that fail in the batch or are not done by ``deadline`` (a time.perf_counter() value)."""
+    those that fail in the batch or are not done by ``deadline`` (a time.perf_counter() value);
+    and the share of the horizon the batch got through (mean over the scenarios)."""
     if explicit:
         batch = batch_explicit.ExplicitBatch(st, P, tb, s, outputs)
         batch.integrate(deadline)
@@ -181,7 +189,8 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
         # function did not move; the lock-step one re-decides every relation): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
     done = batch.results(np.flatnonzero(~failed), outputs) if batch is not None else {}
-    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
+    progress = 1.0 if batch is None else float(np.mean((batch.t - s.t_start) / (s.t_end - s.t_start)))
+    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])], progress
 
 
 @dataclass

@@ -93,7 +93,7 @@ def output_states(st) -> np.ndarray | None:
 class ExplicitBatch:
     """The chunk's scenarios (P: (n_params, B)) integrated together by :func:`dopri.integrate`;
     the same interface as the Rosenbrock batch of :mod:`sra_aug.sim.batch` (``failed``,
-    ``integrate``, ``results``)."""
+    ``integrate``, ``results``, ``t`` the time each scenario reached)."""
 
     def __init__(self, st, P: np.ndarray, tb: dict, s: Settings, outputs) -> None:
         P, singular = bind_parameters(st, P, tb)
@@ -181,6 +181,8 @@ class ExplicitBatch:
                                   max_step=s.max_step, max_steps=EVALUATION_BUDGET // 6, rows=self.rows,
                                   deadline=deadline)
         self.failed[go[out.failed]] = True
+        self.t = np.full(self.B, s.t_start)
+        self.t[go] = out.t
         self.nfev, self.steps = np.zeros(self.B), np.zeros(self.B)
         self.nfev[go], self.steps[go] = out.nfev, out.steps
 

@@ -54,10 +54,11 @@ def interpolate(theta: np.ndarray, h: np.ndarray, x0: np.ndarray, x1: np.ndarray
 
 
 class Outcome:
-    """Per scenario: steps taken (accepted and rejected), evaluations, and whether it failed
+    """Per scenario: the time reached, steps taken (accepted and rejected), evaluations, and whether it failed
     (step size underflow, a non-finite state it cannot step around, or its step budget)."""
 
-    def __init__(self, b: int) -> None:
+    def __init__(self, b: int, t0: float) -> None:
+        self.t = np.full(b, float(t0))  # how far each column got
         self.steps = np.zeros(b, dtype=int)
         self.nfev = np.zeros(b, dtype=int)
         self.failed = np.zeros(b, dtype=bool)
@@ -74,7 +75,7 @@ def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, 
 
     n, B = x0.shape
     rows = np.arange(n) if rows is None else np.asarray(rows, dtype=int)
-    out = Outcome(B)
+    out = Outcome(B, t0)
     cols = np.arange(B)
     x = np.array(x0, dtype=float)
     t = np.full(B, float(t0))
@@ -90,6 +91,7 @@ def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, 
     while cols.size:
         if deadline is not None and time.perf_counter() > deadline:
             out.failed[cols] = True
+            out.t[cols] = t
             break
         m = cols.size
         hit = t + h * (1.0 + 1e-12) >= t1
@@ -130,6 +132,7 @@ def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, 
         out.failed[cols[(tiny & ~ok) | (out.steps[cols] > max_steps)]] = True
         keep = ~((ok & hit) | out.failed[cols])
         if not keep.all():
+            out.t[cols[~keep]] = t[~keep]
             cols, t, h, x, f, rejected = cols[keep], t[keep], h[keep], x[:, keep], f[:, keep], rejected[keep]
             k = np.empty((7, n, cols.size))
     points.flush()
