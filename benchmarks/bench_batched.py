@@ -152,8 +152,10 @@ def sweep_row(scenarios: int = 1000, n: int = 100, subset: int = 10) -> dict:
 def run(scenarios: int = 100, repeat: int = 3, models: tuple[str, ...] = (), horizon: float = 1.0,
         sweep: int = 1000) -> list[dict]:
     """Rows per model (``models``: labels to run, all if empty; ``horizon``: the fraction of each
-    model's t_end simulated). ``batched`` is left out above BATCH_MAX_STATES * 10 states (dense
-    (B, n, n) matrices: the 100-mass chain would take minutes to show what auto never picks)."""
+    model's t_end simulated). ``batched`` is left out for models of more than BATCH_MAX_STATES * 5
+    states that the explicit batch does not take (the Rosenbrock batch's dense (B, n, n) matrices:
+    the vehicles take minutes to show what auto never picks)."""
+    from sra_aug.sim import batch_explicit
     from sra_aug.sim.batch import BATCH_MAX_STATES, simulate_batch
 
     rows = []
@@ -163,7 +165,8 @@ def run(scenarios: int = 100, repeat: int = 3, models: tuple[str, ...] = (), hor
         base = float(cm.values[name])
         cases = [{name: base * (0.9 + 0.2 * k / max(scenarios - 1, 1))} for k in range(scenarios)]
         t_end = cm.model.experiment.t_start + horizon * (cm.model.experiment.t_end - cm.model.experiment.t_start)
-        modes = ("loop", "auto") + (("batched",) if len(cm.state_names) <= 10 * BATCH_MAX_STATES else ())
+        explicit = batch_explicit.eligible(cm.structure, cm.settings())
+        modes = ("loop", "auto") + (("batched",) if explicit or len(cm.state_names) <= 5 * BATCH_MAX_STATES else ())
         for mode in modes:  # one-off costs (the scalar and CVODE bindings of the structure) before timing
             simulate_batch(cm, cases[:1], mode=mode, t_end=t_end)
         both = {mode: _median_time(lambda mode=mode: simulate_batch(cm, cases, mode=mode, t_end=t_end), repeat)
