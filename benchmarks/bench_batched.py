@@ -71,25 +71,12 @@ def _median_time(fn, repeat: int) -> tuple[float, float]:
 def _numbalsoda_loop(n: int, springs, grid):
     """(seconds per scenario, last mass per scenario) of the chain as a numba cfunc under
     numbalsoda's LSODA, S0.c handed in as its data; None where numbalsoda is not installed."""
-    try:
-        import numba
-        from numbalsoda import lsoda, lsoda_sig
-    except ImportError:
-        return None
-    from bench_chain import ATOL, C, D, M, RTOL, hand_written
+    from bench_chain import ATOL, C, RTOL, hand_written, numbalsoda_rhs
 
-    @numba.cfunc(lsoda_sig)
-    def rhs(t, u, du, p):
-        prev_s = 0.0
-        prev_v = 0.0
-        for i in range(n):
-            c_i = p[0] if i == 0 else C
-            f_i = c_i * (u[i] - prev_s) + D * (u[n + i] - prev_v)
-            f_next = C * (u[i + 1] - u[i]) + D * (u[n + i + 1] - u[n + i]) if i + 1 < n else 0.0
-            du[i] = u[n + i]
-            du[n + i] = (f_next - f_i) / M
-            prev_s = u[i]
-            prev_v = u[n + i]
+    rhs = numbalsoda_rhs(n)
+    if rhs is None:
+        return None
+    from numbalsoda import lsoda
 
     x0 = hand_written(n)[2]
     lsoda(rhs.address, x0, grid[:3], data=np.array([C]), rtol=RTOL, atol=ATOL)

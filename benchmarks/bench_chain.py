@@ -90,13 +90,12 @@ def exact_last(n: int, grid: np.ndarray, c0: float = C) -> np.ndarray | None:
     return out
 
 
-def numbalsoda_peer(n: int, grid: np.ndarray):
-    """(seconds, last mass on the grid) of the same chain as a numba cfunc under numbalsoda's
-    LSODA (compiled right-hand side, LSODA in C), or None where numbalsoda is not installed.
-    The first call (numba's compilation) is left out of the time; the median of 3."""
+def numbalsoda_rhs(n: int):
+    """The chain as a numba cfunc for numbalsoda (the first spring constant S0.c is its data
+    p[0]), or None where numba or numbalsoda is not installed."""
     try:
         import numba
-        from numbalsoda import lsoda, lsoda_sig
+        from numbalsoda import lsoda_sig
     except ImportError:
         return None
 
@@ -105,7 +104,8 @@ def numbalsoda_peer(n: int, grid: np.ndarray):
         prev_s = 0.0
         prev_v = 0.0
         for i in range(n):
-            f_i = C * (u[i] - prev_s) + D * (u[n + i] - prev_v)
+            c_i = p[0] if i == 0 else C
+            f_i = c_i * (u[i] - prev_s) + D * (u[n + i] - prev_v)
             if i + 1 < n:
                 f_next = C * (u[i + 1] - u[i]) + D * (u[n + i + 1] - u[n + i])
             else:
@@ -115,9 +115,22 @@ def numbalsoda_peer(n: int, grid: np.ndarray):
             prev_s = u[i]
             prev_v = u[n + i]
 
+    return rhs
+
+
+def numbalsoda_peer(n: int, grid: np.ndarray):
+    """(seconds, last mass on the grid) of the same chain as a numba cfunc under numbalsoda's
+    LSODA (compiled right-hand side, LSODA in C), or None where numbalsoda is not installed.
+    The first call (numba's compilation) is left out of the time; the median of 3."""
+    rhs = numbalsoda_rhs(n)
+    if rhs is None:
+        return None
+    from numbalsoda import lsoda
+
     _, _, x0 = hand_written(n)
-    lsoda(rhs.address, x0, grid[:3], rtol=RTOL, atol=ATOL)
-    dt, (usol, ok) = _median(lambda: lsoda(rhs.address, x0, grid, rtol=RTOL, atol=ATOL, mxstep=1_000_000), 3)
+    data = np.array([C])
+    lsoda(rhs.address, x0, grid[:3], data=data, rtol=RTOL, atol=ATOL)
+    dt, (usol, ok) = _median(lambda: lsoda(rhs.address, x0, grid, data=data, rtol=RTOL, atol=ATOL, mxstep=1_000_000), 3)
     assert ok
     return dt, usol[:, n - 1]
 
