@@ -264,6 +264,37 @@ def test_auto_mode_keeps_the_path_that_is_faster_here(monkeypatch):
         _closed_form(case, res)
 
 
+def test_a_sweeps_verdict_is_kept_per_structure_so_later_chunks_skip_the_trial(monkeypatch):
+    """simulate_vectors with a ``decisions`` dict: the first group pays the pilot runs and the
+    trial, records the verdict, and a second call of the same structure and settings follows it
+    without running any scenario singly."""
+    import sra_aug.sim.batch as batch
+    from sra_aug.sim.batch import simulate_vectors
+
+    cm, cases = _oscillator([0.5 + 0.25 * k for k in range(10)])
+    monkeypatch.setattr(batch, "BATCH_MIN_SCENARIOS", 10)
+    singles = []
+    real_single = batch._single
+
+    def counted(*args):
+        singles.append(1)
+        return real_single(*args)
+
+    monkeypatch.setattr(batch, "_single", counted)
+    s = cm.settings(t_end=0.2)
+    vectors = [cm.parameter_vector(c) for c in cases]
+    decisions: dict = {}
+    first = simulate_vectors(cm.structure, vectors, s, None, decisions=decisions)
+    assert len(decisions) == 1 and len(singles) >= batch.PILOT_LOOP
+    verdict = next(iter(decisions.values()))
+    singles.clear()
+    second = simulate_vectors(cm.structure, vectors, s, None, decisions=decisions)
+    assert len(singles) == (0 if verdict else len(cases))
+    for case, a, b in zip(cases, first, second):
+        _closed_form(case, a)
+        _closed_form(case, b)
+
+
 ROLLING = """sra: 1
 model: rolling
 components:

@@ -44,7 +44,7 @@ BATCH_MIN_SCENARIOS = 100
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
 #: the share of the loop's time for its scenarios that the trial batch may take
-TRIAL_SHARE = 0.5
+TRIAL_SHARE = 0.3
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
