@@ -218,6 +218,7 @@ class _Batch:
             self.g.append(np.stack([np.broadcast_to(np.asarray(v, float), (self.B,)) for v in flat_g[k:k + len(row)]]))
             k += len(row)
         self.grid = _grid(s)
+        self.grid.flags.writeable = False  # shared by the Results of the chunk
         self.t = np.full(self.B, s.t_start)
         self.x = self._rows(f["initial"](P, tb), self.n, (self.B,))
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
@@ -543,17 +544,22 @@ class _Batch:
             at_events = self._outputs(te, xe, me, which[cols], pick)
         out = {}
         k = 0
+        rounded = np.round(grid, 15)
         for col, b in enumerate(which):
             ne = 2 * len(self.events[b])
-            ev_t = te[k:k + ne] if ne else np.zeros(0)
-            keep = ~np.isin(np.round(grid, 15), np.round(ev_t, 15))
-            tt = np.concatenate([grid[keep], ev_t])
-            order = np.argsort(tt, kind="stable")
-            values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne] if ne else np.zeros(0)])[order]
-                      for i, name in enumerate(names)}
+            if ne:
+                ev_t = te[k:k + ne]
+                keep = ~np.isin(rounded, np.round(ev_t, 15))
+                tt = np.concatenate([grid[keep], ev_t])
+                order = np.argsort(tt, kind="stable")
+                tt = tt[order]
+                values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne]])[order]
+                          for i, name in enumerate(names)}
+            else:  # the grid alone: the rows as they are
+                tt, values = grid, {name: on_grid[i][col] for i, name in enumerate(names)}
             messages = [(e.t, f"{st.relations[r]} became {bool(e.after[r])}")
                         for e in self.events[b] for r in np.flatnonzero(e.logged)]
-            out[int(b)] = Result(tt[order], values, status="ok", events=messages,
+            out[int(b)] = Result(tt, values, status="ok", events=messages,
                                  stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
                                         "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
             k += ne

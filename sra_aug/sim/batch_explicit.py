@@ -100,6 +100,7 @@ class ExplicitBatch:
         self.st, self.P, self.tb, self.s = st, P, tb, s
         self.n, self.B = len(st.states), P.shape[1]
         self.grid = _grid(s)
+        self.grid.flags.writeable = False  # shared by the Results of the chunk
         self.m0 = np.zeros((0, self.B), dtype=bool)
         self.x0 = stack_rows(st.fns["initial"](P, tb), self.n, (self.B,))
         self.failed = singular.any(axis=0) | ~inits_hold(st, s, self.x0, P, tb, self.m0, [])
