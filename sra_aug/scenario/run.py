@@ -45,7 +45,7 @@ def compiled_scenario(netlist: Netlist, overrides: dict[str, Any] | None = None,
 
 
 def simulate_scenarios(netlist: Netlist, overrides_list: list[dict | None], *, t_end: float | None = None,
-                       outputs: list[str] | None = None, chunk: int = 256, mode: str = "auto",
+                       outputs: list[str] | None = None, chunk: int | None = None, mode: str = "auto",
                        cache: ScenarioCache | None = None, decisions: dict | None = None) -> list[Result]:
     """Results of many scenarios of one netlist (overrides as for :func:`run`).
 

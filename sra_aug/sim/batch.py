@@ -40,6 +40,10 @@ from sra_aug.sim.solve import MAX_EVENTS, Settings, _grid, bind_parameters, simu
 #: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
+#: scenarios per batch; for the Rosenbrock batch of a model of at most BATCH_MAX_STATES states
+#: (measured, the drivetrain: 1,024 scenarios per batch take 0.75x the time of four of 256)
+CHUNK = 256
+SMALL_CHUNK = 1024
 #: ``auto``: scenarios run singly to time the loop, and the share of the group batched on trial
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
@@ -54,7 +58,7 @@ _SAFETY = 0.9
 
 def simulate_batch(compiled, params_list: list[dict | None], *, t_end: float | None = None,
                    outputs: list[str] | None = None, rtol: float | None = None, atol: float | None = None,
-                   interval: float | None = None, chunk: int = 256, mode: str = "batched") -> list[Result]:
+                   interval: float | None = None, chunk: int | None = None, mode: str = "batched") -> list[Result]:
     """One Result per parameter set (name -> SI value, as for ``compiled.simulate``), in order.
 
     Every result equals the scenario's single run within the solver tolerance; scenarios that
@@ -69,7 +73,7 @@ def simulate_batch(compiled, params_list: list[dict | None], *, t_end: float | N
 
 
 def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, outputs: list[str] | None,
-                     chunk: int = 256, mode: str = "auto", decisions: dict | None = None) -> list[Result]:
+                     chunk: int | None = None, mode: str = "auto", decisions: dict | None = None) -> list[Result]:
     """Batched runs of structure ``st`` for (p vector, tables) pairs; scenarios whose tables
     differ are batched separately (a table is one array shared by the batch).
 
@@ -77,7 +81,9 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
     ``auto`` batches where the structure allows it (at most :data:`BATCH_MAX_STATES` states, or
     the explicit batch) and the group is large (:data:`BATCH_MIN_SCENARIOS`), if a trial batch
     beats the loop (:func:`_auto`). ``decisions`` (kept by the caller across calls, a sweep's
-    chunks) remembers the trial's verdict per structure and settings, so it is paid once."""
+    chunks) remembers the trial's verdict per structure and settings, so it is paid once.
+    ``chunk``: scenarios per batch, None for :data:`CHUNK` (:data:`SMALL_CHUNK` for the Rosenbrock
+    batch of a model of at most BATCH_MAX_STATES states, whose per-step cost is all overhead)."""
     if mode not in ("auto", "batched", "loop"):
         raise ValueError(f"unknown batch mode {mode!r}")
     results: list[Result | None] = [None] * len(vectors)
@@ -92,16 +98,17 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
         # and last scenarios not stiff (once per group, not per chunk)
         explicit = (mode == "batched" or (mode == "auto" and large)) and batch_explicit.eligible(st, s) and \
             batch_explicit.not_stiff(st, np.stack([vectors[idx[0]][0], vectors[idx[-1]][0]], axis=1), tb, s)
+        size = chunk or (SMALL_CHUNK if not explicit and len(st.states) <= BATCH_MAX_STATES else CHUNK)
         if mode == "auto" and large and (explicit or len(st.states) <= BATCH_MAX_STATES):
-            key = (st.hash, explicit, tuple(sorted(vars(s).items())))
-            if decisions is not None and key in decisions:
-                _chunks(st, idx, vectors, tb, s, outputs, chunk, results, decisions[key], explicit)
+            verdict_key = (st.hash, explicit, tuple(sorted(vars(s).items())))
+            if decisions is not None and verdict_key in decisions:
+                _chunks(st, idx, vectors, tb, s, outputs, size, results, decisions[verdict_key], explicit)
                 continue
-            verdict = _auto(st, idx, vectors, tb, s, outputs, chunk, results, explicit)
+            verdict = _auto(st, idx, vectors, tb, s, outputs, size, results, explicit)
             if decisions is not None:
-                decisions[key] = verdict
+                decisions[verdict_key] = verdict
         else:
-            _chunks(st, idx, vectors, tb, s, outputs, chunk, results, mode == "batched", explicit)
+            _chunks(st, idx, vectors, tb, s, outputs, size, results, mode == "batched", explicit)
     return results
 
 
