@@ -338,7 +338,6 @@ class NetlistModel:
         """A function from a chunk's fault values to, per scenario, its outcomes or its error."""
         from sra_aug.analysis.requirements import compile_requirements
         from sra_aug.scenario import simulate_scenarios
-
         from sra_aug.scenario.prepare import ScenarioCache
 
         netlist = self.netlist
