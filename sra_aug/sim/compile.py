@@ -59,6 +59,7 @@ class Structure:
     init_free: list[int] = field(default_factory=list)  # states without a given init of their own
     reinit_relations: list[int] = field(default_factory=list)  # reinit j acts where relation k turns true
     reinit_states: list[int] = field(default_factory=list)  # ... on state x[i], to the value fns["reinits"][j]
+    reinit_messages: list[str] = field(default_factory=list)  # a halt's (state -1: stop where its value > 0)
     linear_sizes: list[int] = field(default_factory=list)  # constant linear blocks, inverted per parameter set
     linear_info: list[str] = field(default_factory=list)  # their unknowns | equations (for messages)
     source_params: list[int] = field(default_factory=list)  # magnitudes that homotopy steps from 0 (solve.py)
@@ -223,7 +224,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
         sparsity=fast["sparsity"], state_owner=[flat.variables.get(s.args[0], "") for s in nm.states],
         init_names=nm.init_names, init_free=nm.init_free,
-        reinit_relations=md.reinit_relations, reinit_states=md.reinit_states,
+        reinit_relations=md.reinit_relations, reinit_states=md.reinit_states, reinit_messages=md.reinit_messages,
         source_params=_source_magnitudes(model, nm.param_index),
         linear_sizes=hoisted.sizes, linear_info=hoisted.info,
         stats={"equations": len(flat.equations), "after_alias": len(a.aliases.equations),
@@ -260,6 +261,9 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
     out_names = list(outputs) if outputs else (list(model.outputs) or _default_outputs(model))
     out_exprs = []
     for name in out_names:
+        if name in model.computed:  # a signal computed from others (an imported model's output uDC = ...)
+            out_exprs.append(_computed(model.computed[name], table))
+            continue
         signal = model.aliases.get(name, name)  # another name of a signal (an MSL name)
         if signal not in flat.variables:
             raise ModelStructureError(f"unknown output '{name}'")
@@ -332,7 +336,15 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
         out += [f"{c.name}.{v.name}" for v in c.type.variables]
         for port in c.type.ports:
             out += [f"{c.name}.{pv}" for pv in port.variables()]
-    return out + list(model.aliases)
+    return out + list(model.aliases) + list(model.computed)
+
+
+def _computed(text: str, table: AliasTable) -> ex.Expr:
+    """The expression of a computed signal over the system (its names are flat signal names,
+    checked when the model was resolved)."""
+    from sra_aug.library import equation_text as et
+
+    return et.build(et.parse_expression(text), lambda n: table.value(ex.sym(n)))
 
 
 def _loop_info(b: Newton, flat: FlatSystem) -> str:

@@ -16,7 +16,7 @@ import numpy as np
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
 from sra_aug.library.domains import DOMAINS
-from sra_aug.netlist.resolved import ResolvedModel
+from sra_aug.netlist.resolved import ResolvedModel, derivative_of
 
 
 @dataclass
@@ -61,6 +61,7 @@ def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> st
         h.update(repr(sorted(node)).encode())
     h.update(repr(list(outputs if outputs is not None else model.outputs)).encode())
     h.update(repr(sorted(model.aliases.items())).encode())
+    h.update(repr(sorted(model.computed.items())).encode())
     return h.hexdigest()
 
 
@@ -112,6 +113,7 @@ def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
         for port in t.ports:
             for pv in port.variables():
                 starts[f"{c.name}.{pv}"] = float(c.init.get(pv, c.guess.get(pv, 0.0)))
+        starts.update({f"{c.name}.{k}": float(v) for k, v in c.init.items() if derivative_of(k) is not None})
     return RuntimeValues(params, tables, starts)
 
 
@@ -139,9 +141,15 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                 variables[f"{c.name}.{pv}"] = c.name
         given.update(f"{c.name}.{k}" for k in c.init)
         fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
+        for k in c.init:
+            inner = derivative_of(k)
+            if inner is not None:  # init der(x): a variable for the derivative, given like any init
+                variables[f"{c.name}.{k}"] = c.name
+                eqs.append(ex.sym(f"{c.name}.{k}") - ex.der(ex.sym(f"{c.name}.{inner}")))
+                origins.append(f"component '{c.name}' ({t.name}): init {k}")
         for k, e in enumerate(t.equations(c.name, c.structural)):
             where = f"component '{c.name}' ({t.name}) equation {k + 1}"
-            if ex.is_reinit(e):
+            if ex.is_event_action(e):
                 reinits.append((e, where))
                 continue
             eqs.append(e)
@@ -175,7 +183,8 @@ def flatten(model: ResolvedModel) -> FlatSystem:
 
     params, tables = values.params, values.tables
     known = set(variables) | set(params) | set(tables) | {"time"}
-    for e, o in zip(eqs + [r for r, _ in reinits], origins + [o for _, o in reinits]):
+    actions = [(x, o) for r, o in reinits for x in (r.args[1][:2] if ex.is_halt(r) else [r])]  # not a halt's message
+    for e, o in zip(eqs + [x for x, _ in actions], origins + [o for _, o in actions]):
         for s in ex.free_symbols(e):
             if s.args[0] not in known:
                 raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
