@@ -6,11 +6,12 @@ filter) whose stiffness index at the start is below the explicit limit
 no Jacobian, no factorisation, six right-hand-side evaluations per step for the whole chunk.
 
 The right-hand side uses the compiler's affine split ``A(p) x + b0(p) + rest(t, x, p)``: the
-entries of A that every scenario of the chunk shares form one sparse matrix applied to all
-columns at once; the few that differ (those of the varied parameter) are one scatter product of
-per-scenario values; the rest rows are the generated code on the (n, B) states. Outputs are
-evaluated at the grid points as the integration passes them (one call per step for the points of
-every column), so the chunk never stores its states on the grid.
+entries of A that every scenario of the chunk shares form one sparse (small models: dense) matrix
+applied to all columns at once; the few that differ (those of the varied parameter) are row
+updates with per-scenario values (many: one scatter product); the rest rows are the generated
+code on the (n, B) states. Outputs are evaluated at the grid points from the steps that contain
+them, gathered and evaluated in bulk (only the states the outputs read are interpolated), so the
+chunk never stores its states on the grid.
 """
 
 from __future__ import annotations
@@ -58,8 +59,8 @@ def inits_hold(st, s: Settings, x: np.ndarray, P: np.ndarray, tb: dict, m: np.nd
 def eligible(st, s: Settings) -> bool:
     """Whether the structure can take the explicit batch: states, no relations (events), no
     nonlinear loops, no event actions, a plain start, and no implicit method asked for."""
-    return (bool(st.states) and st.analytic_jac is not None and not st.relations and not st.n_newton
-            and not st.reinit_relations and s.init != "steady" and s.method in ("auto", "RK45"))
+    return (bool(st.states) and not st.relations and not st.n_newton and not st.reinit_relations
+            and s.init != "steady" and s.method in ("auto", "RK45"))
 
 
 def not_stiff(st, P: np.ndarray, tb: dict, s: Settings) -> bool:
