@@ -86,3 +86,22 @@ def test_structures_with_events_or_stiffness_do_not_take_the_explicit_batch():
     tb = cm.parameter_vector(None)[1]
     assert batch_explicit.not_stiff(cm.structure, mild, tb, s)
     assert not batch_explicit.not_stiff(cm.structure, stiff, tb, s)
+
+
+def test_a_nonlinear_structure_takes_its_rest_rows_on_the_batch():
+    """y' = k y^2 (an integrator fed by the square of its output), y(0) = 1: y = 1/(1 - k t) for
+    each scenario's k; the derivative is a rest row of the affine split, evaluated on (n, B)."""
+    from sra_aug.library import registry
+    from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
+
+    reg = registry()
+    cs = [ResolvedComponent("I", reg["signal.Integrator"], {"k": -1.0, "y_start": 1.0}, {}, {}),
+          ResolvedComponent("P", reg["signal.Product"], {}, {}, {})]
+    nodes = [[("I", "y"), ("P", "u1"), ("P", "u2")], [("P", "y"), ("I", "u")]]
+    cm = compile_model(ResolvedModel("square", {c.name: c for c in cs}, nodes, ["I.y"],
+                                     ResolvedExperiment(t_end=2.0, rtol=1e-6, atol=1e-8)))
+    assert cm.structure.rest_rows.size and batch_explicit.eligible(cm.structure, cm.settings())
+    ks = [-0.5, -1.0, -2.0]
+    for k, res in zip(ks, simulate_batch(cm, [{"I.k": k} for k in ks], mode="batched")):
+        assert res.ok and res.solver["method"] == "RK45 (batched)"
+        assert np.max(np.abs(res["I.y"] - 1.0 / (1.0 - k * res.time))) < 1e-5
