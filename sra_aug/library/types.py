@@ -15,6 +15,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Literal
 
 from sra_aug import expr as ex
@@ -218,14 +219,20 @@ class ComponentType:
                 return p
         raise KeyError(name)
 
+    @cached_property
+    def _parameter_index(self) -> dict[str, Parameter]:
+        """Parameters by name (the first of a name wins): looked up per scenario by the fault
+        lowering of a sweep."""
+        return {p.name: p for p in reversed(self.parameters)}
+
     def parameter(self, name: str) -> Parameter:
-        for p in self.parameters:
-            if p.name == name:
-                return p
-        raise KeyError(name)
+        try:
+            return self._parameter_index[name]
+        except KeyError:
+            raise KeyError(name) from None
 
     def has_parameter(self, name: str) -> bool:
-        return any(p.name == name for p in self.parameters)
+        return name in self._parameter_index
 
     def symbol_names(self) -> list[str]:
         """Local names of all symbols of an instance: parameters, variables, port variables."""
