@@ -16,6 +16,10 @@ finite differences in one broadcast call of the generated right-hand side.
 A scenario that fails in the batch (step size underflow, non-finite state, a diverging algebraic
 loop, chattering) is re-run on its own by the single-run solver, so it cannot spoil the others
 and its failure is reported exactly as a single run reports it.
+
+A structure without events, loops or event actions that the stiffness probe finds not stiff takes
+the explicit batch instead (Dormand-Prince 5(4), :mod:`sra_aug.sim.batch_explicit`): no Jacobian
+and no factorisation, which is what a larger model (a chain of masses) needs.
 """
 
 from __future__ import annotations
