@@ -46,15 +46,19 @@ def chain_model(n: int):
                          ResolvedExperiment(t_end=T_END, rtol=RTOL, atol=ATOL))
 
 
-def hand_written(n: int):
-    """x = [s_0..s_{n-1}, v_0..v_{n-1}]; link i joins mass i-1 (the wall for i = 0) to mass i."""
+def hand_written(n: int, c0: float = C):
+    """x = [s_0..s_{n-1}, v_0..v_{n-1}]; link i joins mass i-1 (the wall for i = 0) to mass i;
+    ``c0`` the first link's spring constant (S0.c; C for the others)."""
     from scipy.sparse import diags, bmat, identity
+
+    c = np.full(n, C)
+    c[0] = c0
 
     def rhs(t, x):
         s, v = x[:n], x[n:]
         ds = np.diff(s, prepend=0.0)
         dv = np.diff(v, prepend=0.0)
-        f = C * ds + D * dv                     # force in link i
+        f = c * ds + D * dv                     # force in link i
         a = (f - np.append(f[1:], 0.0)) / M     # pulled back by link i, forward by link i+1
         return np.concatenate([v, -a])
 
@@ -62,13 +66,14 @@ def hand_written(n: int):
     main = np.full(n, 2.0)
     main[-1] = 1.0
     k = diags([-np.ones(n - 1), main, -np.ones(n - 1)], [-1, 0, 1]) / M
-    jac = bmat([[None, identity(n)], [-C * k, -D * k]], format="csr")
+    ks = diags([-c[1:], c + np.append(c[1:], 0.0), -c[1:]], [-1, 0, 1]) / M
+    jac = bmat([[None, identity(n)], [-ks, -D * k]], format="csr")
     x0 = np.zeros(2 * n)
     x0[n - 1] = S0
     return rhs, jac, x0
 
 
-def exact_last(n: int, grid: np.ndarray) -> np.ndarray | None:
+def exact_last(n: int, grid: np.ndarray, c0: float = C) -> np.ndarray | None:
     """The last mass's position on the grid from the matrix exponential of the linear chain
     (x_{k+1} = e^{A dt} x_k on the uniform grid), the reference every side's error is taken
     against; None above 1000 masses (a dense 2N x 2N exponential)."""
@@ -76,7 +81,7 @@ def exact_last(n: int, grid: np.ndarray) -> np.ndarray | None:
         return None
     from scipy.linalg import expm
 
-    _, jac, x0 = hand_written(n)
+    _, jac, x0 = hand_written(n, c0)
     step = expm(jac.toarray() * (grid[1] - grid[0]))
     out, x = np.empty(grid.size), x0.copy()
     for k in range(grid.size):
@@ -85,13 +90,12 @@ def exact_last(n: int, grid: np.ndarray) -> np.ndarray | None:
     return out
 
 
-def numbalsoda_peer(n: int, grid: np.ndarray):
-    """(seconds, last mass on the grid) of the same chain as a numba cfunc under numbalsoda's
-    LSODA (compiled right-hand side, LSODA in C), or None where numbalsoda is not installed.
-    The first call (numba's compilation) is left out of the time; the median of 3."""
+def numbalsoda_rhs(n: int):
+    """The chain as a numba cfunc for numbalsoda (the first spring constant S0.c is its data
+    p[0]), or None where numba or numbalsoda is not installed."""
     try:
         import numba
-        from numbalsoda import lsoda, lsoda_sig
+        from numbalsoda import lsoda_sig
     except ImportError:
         return None
 
@@ -100,7 +104,8 @@ def numbalsoda_peer(n: int, grid: np.ndarray):
         prev_s = 0.0
         prev_v = 0.0
         for i in range(n):
-            f_i = C * (u[i] - prev_s) + D * (u[n + i] - prev_v)
+            c_i = p[0] if i == 0 else C
+            f_i = c_i * (u[i] - prev_s) + D * (u[n + i] - prev_v)
             if i + 1 < n:
                 f_next = C * (u[i + 1] - u[i]) + D * (u[n + i + 1] - u[n + i])
             else:
@@ -110,9 +115,22 @@ def numbalsoda_peer(n: int, grid: np.ndarray):
             prev_s = u[i]
             prev_v = u[n + i]
 
+    return rhs
+
+
+def numbalsoda_peer(n: int, grid: np.ndarray):
+    """(seconds, last mass on the grid) of the same chain as a numba cfunc under numbalsoda's
+    LSODA (compiled right-hand side, LSODA in C), or None where numbalsoda is not installed.
+    The first call (numba's compilation) is left out of the time; the median of 3."""
+    rhs = numbalsoda_rhs(n)
+    if rhs is None:
+        return None
+    from numbalsoda import lsoda
+
     _, _, x0 = hand_written(n)
-    lsoda(rhs.address, x0, grid[:3], rtol=RTOL, atol=ATOL)
-    dt, (usol, ok) = _median(lambda: lsoda(rhs.address, x0, grid, rtol=RTOL, atol=ATOL, mxstep=1_000_000), 3)
+    data = np.array([C])
+    lsoda(rhs.address, x0, grid[:3], data=data, rtol=RTOL, atol=ATOL)
+    dt, (usol, ok) = _median(lambda: lsoda(rhs.address, x0, grid, data=data, rtol=RTOL, atol=ATOL, mxstep=1_000_000), 3)
     assert ok
     return dt, usol[:, n - 1]
 
