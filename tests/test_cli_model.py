@@ -142,3 +142,19 @@ def test_help_imports_nothing_heavy():
     assert out.strip() == "[]"
     done = subprocess.run([str(Path(sys.executable).parent / "sra"), "--help"], capture_output=True, text=True, check=True)
     assert "validate" in done.stdout and "Example: sra" in done.stdout
+
+
+def test_validate_of_a_model_without_faults_loads_neither_numpy_nor_the_fault_library(tmp_path):
+    """Start-up budget of `sra validate` (issue 18): tables are checked in plain Python, the fault
+    library registers on first need; a model with a fault-augmented type still gets it."""
+    code = ("import sys; from sra_aug.cli import main; sys.argv = ['sra', 'validate', sys.argv[1]]\n"
+            "try: main()\nexcept SystemExit as e: assert not e.code, e.code\n"
+            "print([m for m in ('numpy', 'sra_aug.library.faults.counterparts') if m in sys.modules])")
+    vehicle = subprocess.run([sys.executable, "-c", code, str(MODELS / "vehicle_dlc.yaml")],
+                             capture_output=True, text=True, check=True)
+    assert vehicle.stdout.splitlines()[-1] == "[]"
+    faulty_model = tmp_path / "faulty.yaml"
+    faulty_model.write_text((MODELS / "rc_lowpass.yaml").read_text().replace("type: electrical.Resistor",
+                                                                             "type: faults.electrical.Resistor"))
+    faulty = subprocess.run([sys.executable, "-c", code, str(faulty_model)], capture_output=True, text=True, check=True)
+    assert "'sra_aug.library.faults.counterparts'" in faulty.stdout.splitlines()[-1]

@@ -3,7 +3,6 @@
 from pathlib import Path
 from textwrap import dedent
 
-import numpy as np
 import pytest
 
 from sra_aug.errors import InputError
@@ -70,7 +69,7 @@ def test_tables_become_arrays():
           - {name: tt, type: signal.TunableTimeTable, params: {table: [[0, 0], [1, 2], [3, 2]]}}
         """))
     table = r.components["tt"].params["table"]
-    assert isinstance(table, np.ndarray) and table.shape == (3, 2) and table[1, 1] == 2.0
+    assert table == ((0.0, 0.0), (1.0, 2.0), (3.0, 2.0)) and all(type(v) is float for row in table for v in row)
 
 
 def test_decreasing_table_is_an_error():

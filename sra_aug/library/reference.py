@@ -19,7 +19,9 @@ from sra_aug.library.types import ComponentType, Parameter, Registry
 
 
 def plain_value(value: Any) -> Any:
-    """A parameter value as plain JSON data (a table's array as nested lists)."""
+    """A parameter value as plain JSON data (a table's rows as nested lists)."""
+    if isinstance(value, tuple):
+        return [plain_value(v) for v in value]
     return value.tolist() if hasattr(value, "tolist") else value
 
 

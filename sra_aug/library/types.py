@@ -316,6 +316,20 @@ class Registry:
     def __init__(self) -> None:
         self._types: dict[str, ComponentType] = {}
         self._user: dict[str, ComponentType] = {}
+        self._pending: Callable[[], None] | None = None
+
+    def defer(self, load: Callable[[], None]) -> None:
+        """Leave part of the library to ``load``, run on first need: a name not found (or a user
+        type's name to check against the library), a listing, :meth:`complete`."""
+        self._pending = load
+
+    def complete(self) -> Registry:
+        """The registry with every deferred type registered (listings, hints and the fault
+        catalogue need them all); returns itself."""
+        load, self._pending = self._pending, None
+        if load is not None:
+            load()
+        return self
 
     def register(self, t: ComponentType) -> ComponentType:
         if t.abstract:
@@ -331,6 +345,8 @@ class Registry:
 
     def register_user(self, t: ComponentType) -> ComponentType:
         """Register (or replace) a user-defined type; a library type's name is refused."""
+        if t.name not in self._types:
+            self.complete()
         if t.name in self._types:
             raise ValueError(f"{t.name!r} is the name of a library type")
         self._user[t.name] = t
@@ -340,10 +356,14 @@ class Registry:
         return name in self._user
 
     def __contains__(self, name: str) -> bool:
+        if name not in self._types and name not in self._user and self._pending is not None:
+            self.complete()
         return name in self._types or name in self._user
 
     def __getitem__(self, name: str) -> ComponentType:
         found = self._types.get(name) or self._user.get(name)
+        if found is None and self._pending is not None:
+            found = self.complete()._types.get(name)
         if found is None:
             hint = difflib.get_close_matches(name, self._types, n=1, cutoff=0.6)
             if not hint:  # try the bare name: 'Resistor' -> 'electrical.Resistor'
@@ -354,7 +374,7 @@ class Registry:
         return found
 
     def names(self) -> list[str]:
-        return sorted(self._types)
+        return sorted(self.complete()._types)
 
     def by_domain(self, domain: str | None = None) -> list[ComponentType]:
         return [self._types[n] for n in self.names() if domain is None or domain in self._types[n].domains]

@@ -23,7 +23,7 @@ import os
 import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import Any, NamedTuple
 
 from sra_aug.errors import InputError
 from sra_aug.library import registry
@@ -35,9 +35,6 @@ from sra_aug.netlist.model import Netlist, SourceMap, SourcePos
 from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
 from sra_aug.netlist.scalars import int_from_text
 from sra_aug.units import UnitError, parse_quantity
-
-if TYPE_CHECKING:
-    import numpy as np
 
 PortKey = tuple[str, str]
 
@@ -102,20 +99,40 @@ def resolve_value(parameter: Parameter, raw: Any) -> Any:
     return value
 
 
-def _table(parameter: Parameter, raw: Any) -> np.ndarray:
+class _Ragged(ValueError):
+    """Rows of a table that are not all of one length (or hold something other than numbers)."""
+
+
+def _rows(raw: Any) -> tuple[tuple, tuple]:
+    """(shape, values) of nested lists of numbers: the values as floats in the same nesting, as
+    tuples; raises _Ragged where the nesting is uneven or an entry is not a number."""
+    if isinstance(raw, (list, tuple)):
+        parts = [_rows(item) for item in raw]
+        shapes = {shape for shape, _ in parts}
+        if len(shapes) > 1:
+            raise _Ragged
+        return (len(parts), *(shapes.pop() if shapes else ())), tuple(v for _, v in parts)
+    try:
+        return (), float(raw)
+    except (TypeError, ValueError):
+        raise _Ragged from None
+
+
+def _table(parameter: Parameter, raw: Any) -> tuple:
+    """A table as a tuple of row tuples of floats (a flat list: a tuple of floats), checked in
+    plain Python: validating a model needs no numpy (the compiler makes the arrays)."""
     if isinstance(raw, (str, bool)) or not isinstance(raw, (list, tuple)):
         raise InputError(f"parameter '{parameter.name}' takes a table: rows of numbers")
-    import numpy as np  # here, not at import: only a model with a table parameter needs numpy
-
     try:
-        table = np.asarray(raw, dtype=float)
-    except (TypeError, ValueError):
+        shape, table = _rows(raw)
+    except _Ragged:
         raise InputError(f"parameter '{parameter.name}': table rows must all have the same length") from None
-    if table.ndim == 2 and (table.shape[0] < 1 or table.shape[1] < 2):
+    if len(shape) == 2 and (shape[0] < 1 or shape[1] < 2):
         raise InputError(f"parameter '{parameter.name}': a table needs at least one row of two columns")
-    if table.ndim not in (1, 2) or not np.all(np.isfinite(table)):
+    flat = table if len(shape) == 1 else [v for row in table for v in row] if len(shape) == 2 else ()
+    if len(shape) not in (1, 2) or not all(math.isfinite(v) for v in flat):
         raise InputError(f"parameter '{parameter.name}': a table holds finite numbers in rows")
-    if table.ndim == 2 and np.any(np.diff(table[:, 0]) < 0):
+    if len(shape) == 2 and any(b[0] < a[0] for a, b in zip(table, table[1:])):
         raise InputError(f"parameter '{parameter.name}': the first column of a table must not decrease")
     return table
 
@@ -134,8 +151,7 @@ def _matrix(parameter: Parameter, raw: Any) -> tuple:
             > MAX_MATRIX_ENTRIES:
         raise InputError(f"parameter '{parameter.name}': more than {MAX_MATRIX_ENTRIES} entries")
     table = _table(parameter, raw)
-    rows = table.reshape(1, -1) if table.ndim == 1 else table
-    return tuple(tuple(float(v) for v in row) for row in rows)
+    return (table,) if table and not isinstance(table[0], tuple) else table
 
 
 def _start_value(flat: str, info, smap: SourceMap, ipath: tuple, raw) -> float:

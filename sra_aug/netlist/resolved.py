@@ -1,22 +1,18 @@
 """The resolved model: a netlist checked against the registry, with SI values and flat names.
 
 This is what the compiler consumes. Subsystems are already flattened (their components are
-named ``<subsystem>.<component>``), every parameter has an SI value (a float, or a numpy array
-for tables), structural parameters are separate, and connections are nodes of (component, port).
+named ``<subsystem>.<component>``), every parameter has an SI value (a float, or for a table a tuple
+of row tuples of floats), structural parameters are separate, and connections are nodes of (component, port).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from sra_aug.library.types import ComponentType
 from sra_aug.netlist.model import SourcePos
-
-if TYPE_CHECKING:  # numpy only names a parameter's type here: validating a model needs none
-    import numpy as np
-
 
 @dataclass(frozen=True)
 class ResolvedComponent:
@@ -24,7 +20,7 @@ class ResolvedComponent:
 
     name: str
     type: ComponentType
-    params: dict[str, float | np.ndarray]
+    params: dict[str, float | tuple]
     structural: dict[str, object]
     init: dict[str, float]
     init_fixed: frozenset[str] = frozenset()

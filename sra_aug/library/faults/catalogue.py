@@ -132,6 +132,7 @@ def component_fault_name(component: str, what: str) -> str:
 
 
 def _load() -> None:
+    """The whole library registered: its modules add their kinds here as they load."""
     import sra_aug.library as lib
 
-    lib.registry()
+    lib.registry().complete()
