@@ -32,6 +32,9 @@ def main() -> None:
     import os
 
     os.environ.setdefault("SRA_CACHE", "on")  # one-shot processes reuse compilations (sra_aug.sim.cache)
+    # pydantic's plugin discovery scans every installed distribution's entry points at the first
+    # model it builds (20 ms of each `sra validate`); the command uses no pydantic plugin
+    os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "1")
     try:
         app()
     except SystemExit:

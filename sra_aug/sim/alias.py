@@ -206,6 +206,8 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
         return False
     if any(not is_known(s) for _, t in rest_items for s in ex.free_symbols(t)):
         return False
+    if len(unknown) == 3 and not allow_combo:  # before the rest is built: most tries end here
+        return False
     rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
     if len(unknown) == 1:
         c, t = unknown[0]
@@ -218,8 +220,6 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
         # an offset is evaluated where no mode exists (the start values): parameters only
         return False
     if len(unknown) == 3:
-        if not allow_combo:
-            return False
         return _try_combine(unknown, rest, table, variables, decl_order, hint)
     (ca, a), (cb, b) = unknown
     if a.args[1] != 0 and b.args[1] != 0:

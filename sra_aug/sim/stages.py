@@ -135,7 +135,7 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     memo: dict = {}
 
     def sub(e):
-        return ex.replace_nodes(e, mode_of, memo)
+        return ex.replace_nodes(e, mode_of, memo) if mode_of else e  # no relation: nothing to replace
 
     blocks = [map_block(b, sub) for b in a.blocks]
     out_exprs = [sub(e) for e in a.output_exprs]
