@@ -661,6 +661,31 @@ def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
     return e
 
 
+def _post_order(root: Expr, memo: dict, leaf: Callable[[Expr], Expr | None]) -> list[Expr]:
+    """The nodes under root that need a value, children before parents, for passes that compute
+    ``memo[node]`` bottom-up: a node already in memo is skipped, and where ``leaf(node)`` gives a
+    value (the node's own: nothing in it changes) that value is memoised and its subtree is not
+    entered, so a substitution or derivative costs the part of the expression it changes."""
+    out: list[Expr] = []
+    stack: list[tuple[Expr, bool]] = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        if done:
+            out.append(node)
+            continue
+        if node in memo:
+            continue
+        value = leaf(node)
+        if value is not None:
+            memo[node] = value
+            continue
+        stack.append((node, True))
+        for c in reversed(children(node)):
+            if c not in memo:
+                stack.append((c, False))
+    return out
+
+
 def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict | None = None,
                keep_relations: bool = False) -> list[Expr]:
     """Replace symbols (keys of mapping) everywhere; shares one memo over all expressions.
@@ -669,20 +694,22 @@ def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict |
     relation is a mode held between events, and rebuilding it over other arguments would make a
     second relation, with a mode of its own, for the same condition."""
     memo = {} if memo is None else memo
-    exprs = list(exprs)
     keys = frozenset(mapping)
+
+    def leaf(node: Expr) -> Expr | None:
+        if node.kind == "sym":
+            return mapping.get(node, node)
+        if free_symbols(node).isdisjoint(keys) or (keep_relations and node.kind == "rel"):
+            return node
+        return None
+
     out = []
     for root in exprs:
-        if not (free_symbols(root) & keys):
+        if free_symbols(root).isdisjoint(keys):
             out.append(root)
             continue
-        for node in topological([root], memo):
-            if node.kind == "sym":
-                memo[node] = mapping.get(node, node)
-            elif not (free_symbols(node) & keys) or (keep_relations and node.kind == "rel"):
-                memo[node] = node
-            else:
-                memo[node] = rebuild(node, [memo[c] for c in children(node)])
+        for node in _post_order(root, memo, leaf):
+            memo[node] = rebuild(node, [memo[c] for c in children(node)])
         out.append(memo[root])
     return out
 
@@ -711,10 +738,7 @@ def diff(e: Expr, x: Expr, memo: dict | None = None) -> Expr:
     memo = {} if memo is None else memo
     if x not in free_symbols(e):
         return ZERO
-    for node in topological([e], memo):
-        if x not in free_symbols(node):
-            memo[node] = ZERO
-            continue
+    for node in _post_order(e, memo, lambda node: None if x in free_symbols(node) else ZERO):
         memo[node] = _diff_node(node, x, memo)
     return memo[e]
 
