@@ -222,8 +222,16 @@ def _split_coef(e: Expr) -> tuple[float, Expr | None]:
     return 1.0, e
 
 
+def _term_key(ct: tuple[float, Expr]) -> int:
+    return ct[1].key
+
+
 def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
-    items = tuple(sorted(((c, t) for t, c in terms.items() if c != 0.0), key=lambda ct: ct[1].key))
+    if len(terms) == 1:  # the most common sum (c0 + c*t): nothing to sort
+        (t, c), = terms.items()
+        items: tuple = () if c == 0.0 else ((c, t),)
+    else:
+        items = tuple(sorted([(c, t) for t, c in terms.items() if c != 0.0], key=_term_key))
     if not items:
         return const(c0)
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:

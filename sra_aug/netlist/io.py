@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from sra_aug.errors import InputError, file_pos, option_pos, os_input_error
+from sra_aug.gcpause import paused_gc
 from sra_aug.atomic import atomic_write_bytes, atomic_write_text
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import Netlist, SourcePos
@@ -49,13 +50,14 @@ def loads(data: str | bytes, fmt: Format, file: str = "<string>", model: str | N
         from sra_aug.netlist import ssp
 
         return ssp.loads(raw, fmt, file)
-    if fmt == "xml":
-        from sra_aug.netlist.xml_io import read_xml  # lxml only for XML: YAML start-up stays light
+    with paused_gc():  # a large model is many small containers that all stay alive (sra_aug.gcpause)
+        if fmt == "xml":
+            from sra_aug.netlist.xml_io import read_xml  # lxml only for XML: YAML start-up stays light
 
-        doc, smap = read_xml(raw, file)
-    else:
-        doc, smap = read_yaml(_text(raw, file), file)
-    return to_netlist(doc, smap)
+            doc, smap = read_xml(raw, file)
+        else:
+            doc, smap = read_yaml(_text(raw, file), file)
+        return to_netlist(doc, smap)
 
 
 def _text(raw: bytes, file: str) -> str:

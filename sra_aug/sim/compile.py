@@ -7,7 +7,6 @@ start values are runtime inputs (the ``p`` vector) of the generated functions.
 
 from __future__ import annotations
 
-import gc
 import re
 from dataclasses import dataclass, field
 
@@ -15,6 +14,7 @@ import numpy as np
 
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError, SourcePos
+from sra_aug.gcpause import paused_gc
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import cache as disk
 from sra_aug.sim import codegen, runtime, stages
@@ -99,15 +99,11 @@ def compile_model(model, outputs: list[str] | None = None):
 
 def _build(model, outputs, h: str) -> Structure:
     # the compiler allocates many small long-lived nodes: cyclic GC passes over them are pure cost
-    enabled = gc.isenabled()
-    gc.disable()
     try:
-        return build_structure(model, outputs, h)
+        with paused_gc():
+            return build_structure(model, outputs, h)
     except ModelStructureError as err:
         raise located(err, model) from None
-    finally:
-        if enabled:
-            gc.enable()
 
 
 def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
