@@ -27,6 +27,25 @@ from sra_aug.cli import studio_cmds  # noqa: F401,E402  studio
 from sra_aug.cli import tyre_cmds  # noqa: F401,E402  tyre
 
 
+def _only_the_named(whole, argv: list[str]):
+    """The app with only the command or group that ``argv`` names (the whole app where it names
+    none: options first, a typo, no command). Typer builds the parameters of every command
+    before it runs one (40 ms of each `sra validate`); click dispatches to the named one alone,
+    so its parsing, help and errors are the same."""
+    import copy
+
+    if not isinstance(whole, typer.Typer) or len(argv) < 2:
+        return whole
+    commands = [c for c in whole.registered_commands
+                if (c.name or typer.main.get_command_name(c.callback.__name__)) == argv[1]]
+    groups = [g for g in whole.registered_groups if g.name == argv[1]]
+    if not commands and not groups:
+        return whole
+    one = copy.copy(whole)
+    one.registered_commands, one.registered_groups = commands, groups
+    return one
+
+
 def main() -> None:
     """Console-script entry point: run the app; internal errors exit 4, the traceback in a log file."""
     import os
@@ -36,7 +55,7 @@ def main() -> None:
     # model it builds (20 ms of each `sra validate`); the command uses no pydantic plugin
     os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "1")
     try:
-        app()
+        _only_the_named(app, sys.argv)()
     except SystemExit:
         raise
     except KeyboardInterrupt:
