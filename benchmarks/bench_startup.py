@@ -3,7 +3,8 @@
 Rows:
 
 - ``startup``: wall time of ``sra --help``, ``sra validate`` (the vehicle) and ``python -c pass``
-  (the interpreter's own floor, measured in the same run), best of 5;
+  (the interpreter's own floor, measured in the same run), best of 5, with bytecode cached as
+  in an installed package;
 - ``compile_cache``: ``sra simulate --json`` of the vehicle with an empty cache directory and then
   with the entry the first run wrote (best of 3 of the warm run), the real-time factor of the warm
   whole-process run (10 s of simulated time);
@@ -36,6 +37,10 @@ def _wall(cmd: list[str], env: dict, repeat: int) -> float:
 
 
 def startup_row(env: dict) -> dict:
+    # as installed: with the modules' bytecode cached (PYTHONDONTWRITEBYTECODE, where set, would
+    # make every process compile the sources again); one untimed run writes the caches first
+    env = {k: v for k, v in env.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    _wall([SRA, "validate", str(VEHICLE)], env, 1)
     floor = _wall([sys.executable, "-c", "pass"], env, 5)
     helped = _wall([SRA, "--help"], env, 5)
     valid = _wall([SRA, "validate", str(VEHICLE)], env, 5)
