@@ -158,3 +158,16 @@ def test_validate_of_a_model_without_faults_loads_neither_numpy_nor_the_fault_li
                                                                              "type: faults.electrical.Resistor"))
     faulty = subprocess.run([sys.executable, "-c", code, str(faulty_model)], capture_output=True, text=True, check=True)
     assert "'sra_aug.library.faults.counterparts'" in faulty.stdout.splitlines()[-1]
+
+
+@pytest.mark.parametrize("args", [["validate", str(MODELS / "rc_lowpass.yaml")], ["validate"], ["validate", "--help"],
+                                  ["library", "show", "electrical.Resistr"], ["library", "--help"], ["valdate", "x"],
+                                  ["--help"], ["validate", str(MODELS / "rc_lowpass.yaml"), "extra"]])
+def test_the_app_of_the_named_command_behaves_as_the_whole_app(args):
+    """`sra` hands typer only the command it runs (start-up, issue 18): same output and exit code."""
+    from sra_aug.cli import _only_the_named
+
+    one = _only_the_named(app, ["sra", *args])
+    assert (one is app) == (args[0] in ("valdate", "--help"))
+    whole, alone = runner.invoke(app, args), runner.invoke(one, args)
+    assert (alone.exit_code, alone.stdout, alone.stderr) == (whole.exit_code, whole.stdout, whole.stderr)
