@@ -14,6 +14,16 @@ from typing import Any
 from sra_aug.library.types import ComponentType
 from sra_aug.netlist.model import SourcePos
 
+
+def derivative_of(name: str) -> str | None:
+    """``der(w_rel)`` -> ``w_rel``: an ``init`` key that gives the start value of a variable's
+    derivative (Modelica's ``initial equation der(spring.w_rel) = 0``); None for a variable's
+    own name."""
+    if name.startswith("der(") and name.endswith(")") and "(" not in name[4:-1]:
+        return name[4:-1]
+    return None
+
+
 @dataclass(frozen=True)
 class ResolvedComponent:
     """One component instance with its type and SI parameter values."""
@@ -57,6 +67,9 @@ class ResolvedModel:
     places: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
     #: other names of result signals (Netlist.aliases, flat names): alias -> the signal it names
     aliases: dict[str, str] = field(default_factory=dict)
+    #: computed signals (Netlist.aliases whose value is an expression): name -> the expression's
+    #: text in the equation language over flat signal names
+    computed: dict[str, str] = field(default_factory=dict)
 
     def position(self, component: str) -> SourcePos | None:
         """The source position of a component's entry, or None where it is not known."""

@@ -23,7 +23,10 @@ from sra_aug.sim.blt import Explicit, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
 
-_COMPOSE_LIMIT = 64  # symbols; state derivatives depending on more stay in straight-line block code
+#: states, unknowns and time; a state derivative depending on more stays in straight-line block
+#: code (no analytic Jacobian). Runtime values (parameters) do not count: their subexpressions are
+#: computed once per parameter set (codegen.Hoist), and they add no Jacobian entries
+_COMPOSE_LIMIT = 64
 
 
 @dataclass
@@ -59,6 +62,7 @@ class Structure:
     init_free: list[int] = field(default_factory=list)  # states without a given init of their own
     reinit_relations: list[int] = field(default_factory=list)  # reinit j acts where relation k turns true
     reinit_states: list[int] = field(default_factory=list)  # ... on state x[i], to the value fns["reinits"][j]
+    reinit_messages: list[str] = field(default_factory=list)  # a halt's (state -1: stop where its value > 0)
     linear_sizes: list[int] = field(default_factory=list)  # constant linear blocks, inverted per parameter set
     linear_info: list[str] = field(default_factory=list)  # their unknowns | equations (for messages)
     source_params: list[int] = field(default_factory=list)  # magnitudes that homotopy steps from 0 (solve.py)
@@ -130,7 +134,7 @@ def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
 
 
 _FUNCTIONS = ("derivatives", "outputs", "crossings", "init_residuals", "reinits", "time_events", "initial", "guesses",
-              "linear_matrices", "affine", "rest", "jac_rest")
+              "linear_matrices", "affine", "rest", "jac_rest", "hoisted")
 
 
 def _functions(source: str, name: str) -> dict:
@@ -219,7 +223,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         jac_rows=fast["jrows"], jac_cols=fast["jcols"], analytic_jac=fast["analytic"],
         sparsity=fast["sparsity"], state_owner=[flat.variables.get(s.args[0], "") for s in nm.states],
         init_names=nm.init_names, init_free=nm.init_free,
-        reinit_relations=md.reinit_relations, reinit_states=md.reinit_states,
+        reinit_relations=md.reinit_relations, reinit_states=md.reinit_states, reinit_messages=md.reinit_messages,
         source_params=_source_magnitudes(model, nm.param_index),
         linear_sizes=hoisted.sizes, linear_info=hoisted.info,
         stats={"equations": len(flat.equations), "after_alias": len(a.aliases.equations),
@@ -256,6 +260,9 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
     out_names = list(outputs) if outputs else (list(model.outputs) or _default_outputs(model))
     out_exprs = []
     for name in out_names:
+        if name in model.computed:  # a signal computed from others (an imported model's output uDC = ...)
+            out_exprs.append(_computed(model.computed[name], table))
+            continue
         signal = model.aliases.get(name, name)  # another name of a signal (an MSL name)
         if signal not in flat.variables:
             raise ModelStructureError(f"unknown output '{name}'")
@@ -286,19 +293,23 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     """The source of the generated functions (_FUNCTIONS) from the stages' records."""
     blocks, names, rel_index = hoisted.blocks, nm.names, md.index
     state_args = "t, x, p, tb, m, g"
-    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index),
-           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index),
-           _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index),
-           _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index),
-           _function("reinits", state_args, blocks, md.reinit_values, names, rel_index),
+    # the parameter-only subexpressions of the functions of the states: slots after the
+    # parameters and the constant blocks' inverses (solve.bind_parameters fills them)
+    pre = codegen.Hoist(names, rel_index, len(nm.param_names) + sum(n * n for n in hoisted.sizes))
+    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index, hoist=pre),
+           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index, hoist=pre),
+           _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index, hoist=pre),
+           _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index, hoist=pre),
+           _function("reinits", state_args, blocks, md.reinit_values, names, rel_index, hoist=pre),
            _function("time_events", "p, tb", [], [c for lc in md.time_coefs for c in lc], names, rel_index),
            _function("initial", "p, tb", [], starts.states, names, rel_index),
            _function("guesses", "p, tb", [], [e for row in starts.guesses for e in row], names, rel_index),
            _function("linear_matrices", "p, tb", [], [e for b in hoisted.matrices for row in b.matrix for e in row],
                      names, rel_index)]
     # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
-    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index)
+    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index, pre)
     src.extend(fast["source"])
+    src.append(_function("hoisted", "p, tb", [], pre.nodes, names, rel_index))
     return Code("\n".join(src), fast)
 
 
@@ -328,7 +339,15 @@ def _default_outputs(model: ResolvedModel) -> list[str]:
         out += [f"{c.name}.{v.name}" for v in c.type.variables]
         for port in c.type.ports:
             out += [f"{c.name}.{pv}" for pv in port.variables()]
-    return out + list(model.aliases)
+    return out + list(model.aliases) + list(model.computed)
+
+
+def _computed(text: str, table: AliasTable) -> ex.Expr:
+    """The expression of a computed signal over the system (its names are flat signal names,
+    checked when the model was resolved)."""
+    from sra_aug.library import equation_text as et
+
+    return et.build(et.parse_expression(text), lambda n: table.value(ex.sym(n)))
 
 
 def _loop_info(b: Newton, flat: FlatSystem) -> str:
@@ -357,11 +376,12 @@ def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
     return out
 
 
-def _function(name, args, blocks, results, names, rel_index, only=None) -> str:
-    """A function computing the blocks needed by ``results`` and returning them as a list."""
-    needed = _needed_blocks(blocks, results) if only is None else only
+def _function(name, args, blocks, results, names, rel_index, hoist=None) -> str:
+    """A function computing the blocks needed by ``results`` and returning them as a list
+    (``hoist``: its parameter-only subexpressions are read from their slots)."""
+    needed = _needed_blocks(blocks, results)
     roots = [r for b in needed for r in codegen.block_roots(b)] + list(results)
-    em = codegen.Emitter(names, rel_index, roots)
+    em = codegen.Emitter(names, rel_index, roots, hoist=hoist)
     k_of = {id(b): k for k, b in enumerate(x for x in blocks if isinstance(x, Newton))}
     for b in needed:
         codegen.emit_block(em, b, k_of.get(id(b), -1))
@@ -390,7 +410,7 @@ def _needed_blocks(blocks, results) -> list:
     return [blocks[k] for k in sorted(need)]
 
 
-def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dict:
+def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist) -> dict:
     """Compose explicit blocks into each state derivative; rows affine in x with parameter-only
     coefficients go into a sparse A(p) (evaluated once per parameter set), the rest stays code."""
     composed: dict[ex.Expr, ex.Expr] = {}
@@ -402,7 +422,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
                 opaque.add(b.var)
                 continue
             val = ex.subs(b.value, {s: composed[s] for s in fs}) if fs else b.value
-            if len(ex.free_symbols(val)) > _COMPOSE_LIMIT:
+            if sum(1 for q in ex.free_symbols(val) if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
                 opaque.add(b.var)
             else:
                 composed[b.var] = val
@@ -452,8 +472,8 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index) -> dic
             for q in xs:
                 j_rows.append(i), j_cols.append(sidx[q]), j_vals.append(ex.diff(r, q))
     src = [_function("affine", "p, tb", [], list(a_vals) + list(b0), names, rel_index)]
-    src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index))
-    src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index))
+    src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index, hoist))
+    src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index, hoist))
     sparsity = None
     if not analytic:
         sparsity = _structural_sparsity(blocks, states, sidx, der_expr, sparsity_rows)

@@ -46,9 +46,10 @@ class Settings:
 
 
 def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray]:
-    """(p with the inverses of the constant linear blocks' matrices appended row-major, which
-    block is singular): the generated code applies the inverses instead of solving these blocks
-    at every evaluation. ``p`` is (n_params,) or (n_params, B) for B scenarios, each with its
+    """(p with the inverses of the constant linear blocks' matrices appended row-major and then
+    the parameter-only subexpressions (codegen.Hoist), which block is singular): the generated
+    code applies the inverses instead of solving these blocks at every evaluation and reads the
+    subexpressions instead of computing them. ``p`` is (n_params,) or (n_params, B) for B scenarios, each with its
     own inverses; ``singular`` is (n_blocks,) or (n_blocks, B), a singular matrix's inverse NaN."""
     batch = p.shape[1:]
     parts = [p]
@@ -60,7 +61,18 @@ def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray
         k += n * n
         inv, singular[i] = _inverses(a.reshape(batch + (n, n)))
         parts.append(np.moveaxis(inv.reshape(batch + (n * n,)), -1, 0))
-    return np.concatenate(parts, axis=0), singular
+    bound = np.concatenate(parts, axis=0)
+    with np.errstate(all="ignore"):  # a value that is not finite is met (and reported) where it is used
+        pre = st.fns["hoisted"](bound, tb)
+    if not pre:
+        return bound, singular
+    try:  # every value a number (one run) or of the batch's shape
+        values = np.array(pre, dtype=float)
+    except ValueError:  # numbers and arrays mixed: each broadcast to the batch
+        values = None
+    if values is None or values.shape != (len(pre),) + batch:
+        values = np.stack([np.broadcast_to(np.asarray(v, dtype=float), batch) for v in pre], axis=0)
+    return np.concatenate([bound, values], axis=0), singular
 
 
 def _inverses(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -248,6 +260,7 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
     with np.errstate(all="ignore"):
         try:
             x, choice = _start(run, x, s, p, tb, fallback)
+            _halts_at_start(run, t0, x)
             method = choice.method
             jac, extra = _options(run, method, s, chosen=choice.requested == "auto")
             t = t0
@@ -261,22 +274,10 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                     if fired:
                         sol = _Located(t_end_seg, fired, run.n, len(st.state_relations))
                 else:
-                    evs = []
-                    band = 2.0 * np.abs(run.wrong_side(run.crossing_values(t, x)))
-                    for j, k in enumerate(st.state_relations):
-                        def ev(tt, xx, j=j, k=k, t_seg=t):
-                            v = run.crossings(tt, xx)[j]
-                            # exactly zero (or inside the band of a relation that started past its
-                            # threshold) counts as the side of the current mode: a relation resting
-                            # on its threshold (a constant zero) is not a crossing. At the segment's
-                            # start the mode's side is taken as given: the solver evaluates there
-                            # at its state and at its interpolant, which may differ in the last bit
-                            if tt == t_seg or abs(v) <= band[j] or v == 0.0:
-                                return _TINY if run.m[k] else -_TINY
-                            return v
-                        ev.terminal = True
-                        ev.direction = -1.0 if run.m[k] else 1.0
-                        evs.append(ev)
+                    seg_events = _SegmentEvents(run, t, x)
+                    evs = seg_events.functions()
+                    if method == "CVODE":
+                        extra["event_values"] = seg_events.values
                     _check_finite(run, t, x, jac)
                     sol = None
                     while sol is None:
@@ -367,6 +368,50 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
             raise SimulationError(msg, partial=partial, time=run.last_t) from None
 
 
+class _SegmentEvents:
+    """The state relations' crossing functions of one segment (the modes held) as solver events.
+
+    Exactly zero (or inside the band of a relation that started past its threshold) counts as
+    the side of the current mode: a relation resting on its threshold (a constant zero) is not a
+    crossing. At the segment's start the mode's side is taken as given: the solver evaluates
+    there at its state and at its interpolant, which may differ in the last bit. ``values`` gives
+    all of them in one call (CVODE's root function); ``functions`` one terminal event each, with
+    the direction away from the mode's side, for scipy's solve_ivp."""
+
+    def __init__(self, run: _Run, t: float, x: np.ndarray) -> None:
+        self.run, self.t_seg = run, t
+        band = 2.0 * np.abs(run.wrong_side(run.crossing_values(t, x)))
+        held = run.m[run.st.state_relations]
+        self.side = np.where(held, _TINY, -_TINY)
+        self.direction = np.where(held, -1.0, 1.0)
+        # (on floats: twelve relations of the vehicle take 2 us here, 14 us in numpy's small-array calls)
+        self._rows = list(zip(band.tolist(), self.side.tolist()))
+        self._key, self._val = None, None
+
+    def values(self, tt, xx) -> list[float]:
+        if tt == self.t_seg:
+            return self.side.tolist()
+        run = self.run  # each point asked once: no cache (run.crossings) in between
+        v = run.fast["crossings"](tt, xx, run.m, run.g).tolist()
+        return [side if (g == 0.0 or abs(g) <= band) else g for g, (band, side) in zip(v, self._rows)]
+
+    def _value(self, tt, xx, j: int) -> float:
+        key = (tt, xx.tobytes())
+        if key != self._key:
+            self._val, self._key = self.values(tt, xx), key
+        return float(self._val[j])
+
+    def functions(self) -> list:
+        evs = []
+        for j in range(len(self.side)):
+            def ev(tt, xx, j=j):
+                return self._value(tt, xx, j)
+            ev.terminal = True
+            ev.direction = float(self.direction[j])
+            evs.append(ev)
+        return evs
+
+
 def _reinit(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: list, done: set) -> np.ndarray:
     """The states after the event actions (expr.reinit) whose relation is true now and was not
     before the event (and that have not acted yet, ``done``), computed from the states before
@@ -379,10 +424,30 @@ def _reinit(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: li
     x = x.copy()
     for j in fire:
         i = st.reinit_states[j]
+        if i < 0:  # a halt (expr.halt)
+            _halt(st, j, t, x, vals[j])
+            done.add(j)
+            continue
         x[i] = float(np.asarray(vals[j], dtype=float))
         done.add(j)
         events.append((float(t), f"reinit {st.states[i]} = {x[i]:.6g}"))
     return x
+
+
+def _halt(st, j: int, t: float, x: np.ndarray, guard) -> None:
+    """Stop the run at t where the halt j's guard holds."""
+    if float(np.asarray(guard, dtype=float)) > 0.0:
+        raise _Failed(t, x, st.reinit_messages[j], described=True)
+
+
+def _halts_at_start(run: _Run, t0: float, x: np.ndarray) -> None:
+    """The halts whose relation holds at the start (an event action needs no event there)."""
+    st = run.st
+    halts = [j for j, i in enumerate(st.reinit_states) if i < 0 and run.m[st.reinit_relations[j]]]
+    if halts:
+        vals = st.fns["reinits"](t0, x, run.p, run.tb, run.m, run.g)
+        for j in halts:
+            _halt(st, j, t0, x, vals[j])
 
 
 def _settle_with_actions(run: _Run, t: float, x: np.ndarray, m_before: np.ndarray, events: list, **settle):

@@ -28,13 +28,15 @@ from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.build import to_netlist
 from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
-from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, table
+from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, subscripted, table
 from sra_aug.netlist.modelica.parse import ParsedFile
 from sra_aug.units import dimension_of
 
 _BUILTIN_TYPES = {"Real", "Integer", "Boolean"}
 #: Variable attributes that change nothing in the results (hints to a tool's state selection).
 _IGNORED_ATTRIBUTES = {"displayUnit", "nominal", "stateSelect", "min", "max", "quantity"}
+#: The literals of Modelica's built-in enumeration StateSelect.
+_STATE_SELECT = ("never", "avoid", "default", "prefer", "always")
 _FIXED_TYPES = {"rotational.Fixed": "phi0", "translational.Fixed": "s0"}
 _EXPERIMENT = {"StartTime": "t_start", "StopTime": "t_end", "Tolerance": "rtol", "Interval": "interval"}
 
@@ -252,13 +254,16 @@ class ModelReader:
             doc["types"] = types
         doc["components"] = [c for c, _ in components]
         self.initial_equations(cls, components)
+        from sra_aug.netlist.modelica.outputs import Outputs
+
         infos = {c["name"]: info for c, info in components}
-        for sym in observed:
-            self.observation(sym, infos)
+        outputs = Outputs(self, observed)
+        own = [eq for eq in cls.equations if outputs.equation(eq)]  # the equations defining the outputs
+        self.aliases.update(outputs.aliases(infos))
         for comp, info in components:
             self.msl_names(comp["name"], info)
         infos.update({sub["name"]: {"subsystem": sub} for sub in subsystems})
-        doc["connections"] = self.connections(cls, infos)
+        doc["connections"] = self.connections(cls, infos, {id(eq) for eq in own})
         if subsystems:
             doc["subsystems"] = subsystems
         experiment = self.experiment(cls)
@@ -309,34 +314,6 @@ class ModelReader:
         for prefix in ("input", "output", "flow", "stream", "discrete"):
             if prefix in sym.prefixes:
                 raise unsupported(f"{prefix} declaration {sym.name!r} in a model", self.pf, sym)
-
-    def observation(self, sym, infos: dict[str, dict]) -> None:
-        """``output SI.Torque tMotor = torque.tau``: the model's name for a variable of one of its
-        components. No equation reads it (a top-level output has no connection), so it adds nothing
-        to the system; the result has the variable under the component's name. Accepted only as
-        such a plain reference, which must name a connector or variable of the component."""
-        if any(d is not None and getattr(d, "value", None) is not None for row in sym.dimensions for d in row):
-            raise unsupported(f"array declaration {sym.name!r}", self.pf, sym)
-        value = next((v for a in arguments(sym.class_modification)
-                      for n, v, _ in [split_modifier(a, self.pf)] if n == "value"), None)
-        if value is None or type(value).__name__ != "ComponentRef":
-            raise unsupported(f"output declaration {sym.name!r} in a model other than a binding to a "
-                               f"component variable (output Real y = comp.x)", self.pf, sym)
-        ref = dotted(value)
-        comp, _, var = split_ref(ref)
-        info = infos.get(comp)
-        if info is None or not var:
-            raise InputError(f"output {sym.name!r}: {ref!r} is not a variable of a component of the model",
-                             self.pos(value, sym))
-        mapping: cm.MslClass = info["mapping"]
-        head, _, rest = var.partition(".")
-        head = mapping.ports.get(head, mapping.variables.get(head, head))
-        rtype = info["rtype"]
-        names = {v.name for v in getattr(rtype, "variables", ())} | {p.name for p in getattr(rtype, "ports", ())}
-        if head not in names:
-            raise InputError(f"output {sym.name!r}: {rtype.name if hasattr(rtype, 'name') else comp} has no "
-                             f"variable or connector {var!r}", self.pos(value, sym))
-        self.aliases[sym.name] = f"{comp}.{head}" + (f".{rest}" if rest else "")  # the model's name for it
 
     def declare_user_type(self, full: str, types: list[dict], sym) -> None:
         """Read the user type of class ``full`` and register it now, with its counterpart (the
@@ -389,12 +366,19 @@ class ModelReader:
             if port is None:
                 continue
             if DOMAINS[port.domain].is_signal:
-                self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
+                if not any(v.name == msl for v in rtype.variables):  # SignalCurrent's input i is its current i
+                    self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
             else:
                 for var in port.variables():
                     self.aliases[f"{name}.{msl}.{var.partition('.')[2]}"] = f"{name}.{var}"
         for msl, lib in mapping.variables.items():
             self.aliases[f"{name}.{msl}"] = f"{name}.{lib}"
+        ports = {p.name for p in rtype.ports}
+        for msl in mapping.vectors:  # the elements of an array connector: lossTable.y[1] -> lossTable.y1
+            k = 1
+            while mapping.element(msl, k) in ports:
+                self.aliases[f"{name}.{msl}[{k}]"] = f"{name}.{mapping.element(msl, k)}"
+                k += 1
 
     # -- components ------------------------------------------------------------------------
 
@@ -426,9 +410,16 @@ class ModelReader:
         params: dict[str, Any] = dict(mapping.fixed)
         starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
+        chosen = {name: c.default for name, c in mapping.choices.items()}
         for arg in arguments(sym.class_modification):
             name, value, nested = split_modifier(arg, self.pf)
+            if name in mapping.choices:
+                chosen[name] = self.choice(sym, mapping, name, value, arg)
+                continue
             self.modifier(sym, info, name, value, nested, arg, starts, path)
+        for name, literal in chosen.items():
+            for var, v in mapping.choices[name].starts[literal].items():
+                starts.setdefault("init", {}).setdefault(var, v)
         for target, (source, factor) in mapping.derived.items():
             if source in params and target not in params:
                 params[target] = factor * params[source]
@@ -453,12 +444,14 @@ class ModelReader:
                 raise unsupported(f"{name}={str(flag).lower()} on {sym.name!r} ({rtype.name} has the behaviour of "
                                    f"{name}={str(mapping.flags[name]).lower()})", self.pf, arg, sym)
             return
+        if name in mapping.vectors and type(value).__name__ == "Array":
+            name, value = self.vector_element(sym, mapping, name, value)
         local = mapping.params.get(name, name)
         if rtype.has_parameter(local):
             p = rtype.parameter(local)
-            if nested and p.kind in ("table", "choice"):
+            if nested and p.kind in ("table", "matrix", "choice"):
                 raise unsupported(f"attributes of parameter {name!r}", self.pf, arg, sym)
-            if p.kind == "table":
+            if p.kind in ("table", "matrix"):
                 try:
                     rows = (self.table_call(value) if type(value).__name__ == "Expression"
                             and not isinstance(value.operator, str) else table(value, self.lookup_value))
@@ -496,10 +489,45 @@ class ModelReader:
                 raise unsupported(f"a binding equation for variable {name!r}", self.pf, value, arg)
             self.start(sym, rtype, var, nested, arg, starts, path)
             return
+        if value is None and nested and not rtype.has_parameter(name.partition(".")[0]):
+            # ``limiter(u(start=0))``: modifiers of an inner block are those of its names
+            # (``limiter.u``), which the registry type has where it keeps the inner variable
+            for sub in nested:
+                inner, v, deeper = split_modifier(sub, self.pf)
+                self.modifier(sym, info, f"{name}.{inner}", v, deeper, sub, starts, path)
+            return
+        if "." in name:
+            raise unsupported(f"modifier {name!r} of an inner block of {sym.name!r} ({rtype.name} has no "
+                              f"parameter or variable {name!r})", self.pf, arg, sym)
+        if name == "stateSelect" and type(value).__name__ == "ComponentRef" \
+                and dotted(value) in {f"StateSelect.{s}" for s in _STATE_SELECT}:
+            return  # MSL's hint to a tool's state selection (PartialCompliantWithRelativeStates): changes no result
         known = sorted({*(k for k, v in mapping.params.items()), *(p.name for p in rtype.parameters
                                                                   if p.name not in mapping.params.values())})
         raise InputError(f"component {sym.name!r}: unknown modifier {name!r} ({rtype.name} has parameters "
                          f"{', '.join(known) or 'none'})", self.pos(arg, sym))
+
+    def choice(self, sym, mapping: cm.MslClass, name: str, value, arg) -> str:
+        """The literal of an MSL enumeration parameter that the class map turns into start values
+        (:attr:`classmap.MslClass.choices`)."""
+        choice = mapping.choices[name]
+        literals = choice.starts
+        if type(value).__name__ != "ComponentRef":
+            raise unsupported(f"{name} on {sym.name!r} takes an enumeration literal", self.pf, arg, sym)
+        enum, _, literal = self.index.lookup(dotted(value), self.scope, self.pf, value, arg).rpartition(".")
+        if enum != choice.enumeration or literal not in literals:
+            raise unsupported(f"{name}={dotted(value)} on {sym.name!r} ({mapping.type} takes "
+                              f"{', '.join(literals)})", self.pf, value, arg)
+        return literal
+
+    def vector_element(self, sym, mapping: cm.MslClass, name: str, value) -> tuple[str, Any]:
+        """``deltaq={driveAngle}``: the one element of an MSL array parameter that the registry
+        type has as a scalar, (its registry name, its expression)."""
+        if any(type(v).__name__ == "Array" for v in value.values) or len(value.values) != 1 \
+                or mapping.element(name, 1) is None:
+            raise unsupported(f"{name} with {len(value.values)} elements on {sym.name!r} ({mapping.type} takes "
+                              f"one)", self.pf, value)
+        return mapping.element(name, 1), value.values[0]
 
     def parameter_bounds(self, sym, name: str, value, nested: list, arg) -> None:
         """``p(min=a, max=b) = v``: the bounds a modifier puts on a parameter's declaration
@@ -567,15 +595,20 @@ class ModelReader:
             return self.lookup_value(name, node)
 
         for k, eq in enumerate(cls.initial_equations):
-            if type(eq).__name__ != "Equation" or type(eq.left).__name__ != "ComponentRef":
-                raise unsupported("initial equation other than name = expression", self.pf, eq)
-            target = dotted(eq.left)
+            left = eq.left if type(eq).__name__ == "Equation" else None
+            derivative = type(left).__name__ == "Expression" and left.operator == "der" and len(left.operands) == 1
+            if derivative:
+                left = left.operands[0]  # der(comp.x) = expr: the start value of x's derivative
+            if type(left).__name__ != "ComponentRef":
+                raise unsupported("initial equation other than name = expression or der(name) = expression",
+                                  self.pf, eq)
+            target = dotted(left)
             try:
                 value, dim = evaluate(eq.right, known)
             except Unsupported as err:
                 raise unsupported(f"initial equation: {err.message}", self.pf, err.node, eq) from None
             head, dot, rest = split_ref(target)
-            if not dot and target in self.initial_params and target not in done:
+            if not dot and target in self.initial_params and target not in done and not derivative:
                 unit = self.unit_of(self.params[target][0], self.scope)
                 if unit and dim is not None and dim != dimension_of(unit):
                     raise unsupported(f"unit mismatch: {target!r} is in {unit}", self.pf, eq.right, eq)
@@ -586,11 +619,13 @@ class ModelReader:
                 comp, info = by_name[head]
                 var = info["mapping"].variables.get(rest, rest)
                 units = _init_units(info["rtype"])
-                if var in units and var not in comp.get("init", {}):
-                    if dim is not None and units[var] and dim != dimension_of(units[var]):
-                        raise unsupported(f"unit mismatch: {target} is in {units[var]}", self.pf, eq.right, eq)
-                    comp.setdefault("init", {})[var] = value
-                    self.mark(("components", list(by_name).index(head), "init", var), eq)
+                key = f"der({var})" if derivative else var
+                if var in units and key not in comp.get("init", {}):
+                    unit = (f"{units[var]}/s" if units[var] else "1/s") if derivative else units[var]
+                    if dim is not None and unit and dim != dimension_of(unit):
+                        raise unsupported(f"unit mismatch: {key} of {head} is in {unit}", self.pf, eq.right, eq)
+                    comp.setdefault("init", {})[key] = value
+                    self.mark(("components", list(by_name).index(head), "init", key), eq)
                     continue
             raise unsupported(f"initial equation for {target!r} (a start value of a component variable not "
                                f"fixed already, or a parameter with fixed=false)", self.pf, eq)
@@ -601,7 +636,9 @@ class ModelReader:
 
     # -- connections -----------------------------------------------------------------------
 
-    def connections(self, cls, infos: dict[str, dict]) -> list[list[str]]:
+    def connections(self, cls, infos: dict[str, dict], taken: set[int]) -> list[list[str]]:
+        """The nodes of the connect equations (``taken``: the ids of the equations read already,
+        those of the model's outputs)."""
         parent: dict[str, str] = {}
         order: list[str] = []
         where: dict[str, Any] = {}
@@ -616,6 +653,8 @@ class ModelReader:
 
         for eq in cls.equations:
             kind = type(eq).__name__
+            if id(eq) in taken:
+                continue
             if kind == "Equation" and self.input_default(eq, infos):
                 defaults.append(eq)
                 continue
@@ -682,8 +721,13 @@ class ModelReader:
         return value == found.default
 
     def port_ref(self, ref, infos: dict[str, dict], eq) -> tuple[str, bool]:
-        text = dotted(ref)
+        try:
+            text, subscripts = subscripted(ref)
+        except Unsupported as err:
+            raise unsupported(f"connect: {err.message}", self.pf, eq) from None
         head, dot, port = split_ref(text)
+        if subscripts:
+            return self.element_ref(text, subscripts, infos, eq), False
         if not dot:
             if text in self.connectors:
                 return text, False
@@ -708,6 +752,22 @@ class ModelReader:
             msl = [next((k for k, v in mapping.ports.items() if v == n), n) for n in names]
             raise InputError(f"connect: {head!r} has no connector {port!r} (it has {', '.join(msl)})", self.pos(eq))
         return f"{head}.{local}", False
+
+    def element_ref(self, text: str, subscripts: tuple[int, ...], infos: dict[str, dict], eq) -> str:
+        """``lossTable.y[1]``: an element of an MSL array connector, the registry port that the
+        class map names for it (:attr:`classmap.MslClass.vectors`)."""
+        head, _, port = split_ref(text)
+        info = infos.get(head)
+        where = f"{text}[{', '.join(map(str, subscripts))}]"
+        if info is None or "mapping" not in info:
+            raise InputError(f"connect: unknown component {head!r} in {where!r}", self.pos(eq))
+        mapping, ports = info["mapping"], {p.name for p in info["rtype"].ports}
+        local = mapping.element(port, subscripts[0]) if len(subscripts) == 1 else None
+        if local is None or local not in ports:
+            arrays = [n for n in mapping.vectors if mapping.element(n, 1) in ports]
+            raise unsupported(f"connection to {where!r} ({info['rtype'].name} has no such element; its array "
+                              f"connectors: {', '.join(arrays) or 'none'})", self.pf, eq)
+        return f"{head}.{local}"
 
     def check_support_node(self, refs: list[str], supports: set[str], infos: dict[str, dict], where) -> None:
         for r in refs:
