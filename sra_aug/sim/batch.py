@@ -16,6 +16,10 @@ finite differences in one broadcast call of the generated right-hand side.
 A scenario that fails in the batch (step size underflow, non-finite state, a diverging algebraic
 loop, chattering) is re-run on its own by the single-run solver, so it cannot spoil the others
 and its failure is reported exactly as a single run reports it.
+
+A structure without events, loops or event actions that the stiffness probe finds not stiff takes
+the explicit batch instead (Dormand-Prince 5(4), :mod:`sra_aug.sim.batch_explicit`): no Jacobian
+and no factorisation, which is what a larger model (a chain of masses) needs.
 """
 
 from __future__ import annotations
@@ -27,8 +31,9 @@ import numpy as np
 from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
+from sra_aug.sim import batch_explicit, dopri
 from sra_aug.sim.events import EventIteration
-from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
+from sra_aug.sim.solve import MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
 
 #: ``mode="auto"`` integrates scenarios as a batch only for models of at most this many states and
 #: groups of at least this many scenarios; otherwise scenario by scenario (the single-run solver,
@@ -39,10 +44,15 @@ from sra_aug.sim.solve import INIT_TOL, MAX_EVENTS, Settings, _grid, bind_parame
 #: steps shrink): ``auto`` then measures, see :func:`_auto`.
 BATCH_MAX_STATES = 4
 BATCH_MIN_SCENARIOS = 100
-#: ``auto``: scenarios run singly to time the loop; the share of the group batched on trial, and
-#: of the loop's time that the trials may take
+#: scenarios per batch; for the Rosenbrock batch of a model of at most BATCH_MAX_STATES states
+#: (measured, the drivetrain: 1,024 scenarios per batch take 0.75x the time of four of 256)
+CHUNK = 256
+SMALL_CHUNK = 1024
+#: ``auto``: scenarios run singly to time the loop, and the share of the group batched on trial
 PILOT_LOOP = 2
 PILOT_SHARE = 0.1
+#: the share of the loop's time for its scenarios that the trial batch may take
+TRIAL_SHARE = 0.3
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
@@ -52,7 +62,7 @@ _SAFETY = 0.9
 
 def simulate_batch(compiled, params_list: list[dict | None], *, t_end: float | None = None,
                    outputs: list[str] | None = None, rtol: float | None = None, atol: float | None = None,
-                   interval: float | None = None, chunk: int = 256, mode: str = "batched") -> list[Result]:
+                   interval: float | None = None, chunk: int | None = None, mode: str = "batched") -> list[Result]:
     """One Result per parameter set (name -> SI value, as for ``compiled.simulate``), in order.
 
     Every result equals the scenario's single run within the solver tolerance; scenarios that
@@ -67,13 +77,17 @@ def simulate_batch(compiled, params_list: list[dict | None], *, t_end: float | N
 
 
 def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, outputs: list[str] | None,
-                     chunk: int = 256, mode: str = "auto") -> list[Result]:
+                     chunk: int | None = None, mode: str = "auto", decisions: dict | None = None) -> list[Result]:
     """Batched runs of structure ``st`` for (p vector, tables) pairs; scenarios whose tables
     differ are batched separately (a table is one array shared by the batch).
 
     ``mode``: ``batched`` integrates every chunk as a batch, ``loop`` every scenario on its own,
-    ``auto`` batches where the model is small and the chunk large (:data:`BATCH_MAX_STATES`,
-    :data:`BATCH_MIN_SCENARIOS`)."""
+    ``auto`` batches where the structure allows it (at most :data:`BATCH_MAX_STATES` states, or
+    the explicit batch) and the group is large (:data:`BATCH_MIN_SCENARIOS`), if a trial batch
+    beats the loop (:func:`_auto`). ``decisions`` (kept by the caller across calls, a sweep's
+    chunks) remembers the trial's verdict per structure and settings, so it is paid once.
+    ``chunk``: scenarios per batch, None for :data:`CHUNK` (:data:`SMALL_CHUNK` for the Rosenbrock
+    batch of a model of at most BATCH_MAX_STATES states, whose per-step cost is all overhead)."""
     if mode not in ("auto", "batched", "loop"):
         raise ValueError(f"unknown batch mode {mode!r}")
     results: list[Result | None] = [None] * len(vectors)
@@ -83,62 +97,72 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
         groups.setdefault(key, []).append(i)
     for idx in groups.values():
         tb = vectors[idx[0]][1]
-        if mode == "auto" and len(st.states) <= BATCH_MAX_STATES and len(idx) >= BATCH_MIN_SCENARIOS:
-            _auto(st, idx, vectors, tb, s, outputs, chunk, results)
+        large = len(idx) >= BATCH_MIN_SCENARIOS
+        # the explicit batch where the structure allows it and the probe finds the group's first
+        # and last scenarios not stiff (once per group, not per chunk)
+        explicit = (mode == "batched" or (mode == "auto" and large)) and batch_explicit.eligible(st, s) and \
+            batch_explicit.not_stiff(st, np.stack([vectors[idx[0]][0], vectors[idx[-1]][0]], axis=1), tb, s)
+        size = chunk or (SMALL_CHUNK if not explicit and len(st.states) <= BATCH_MAX_STATES else CHUNK)
+        if mode == "auto" and large and (explicit or len(st.states) <= BATCH_MAX_STATES):
+            verdict_key = (st.hash, explicit, tuple(sorted(vars(s).items())))
+            if decisions is not None and verdict_key in decisions:
+                _chunks(st, idx, vectors, tb, s, outputs, size, results, decisions[verdict_key], explicit)
+                continue
+            verdict = _auto(st, idx, vectors, tb, s, outputs, size, results, explicit)
+            if decisions is not None:
+                decisions[verdict_key] = verdict
         else:
-            _chunks(st, idx, vectors, tb, s, outputs, chunk, results, mode == "batched")
+            _chunks(st, idx, vectors, tb, s, outputs, size, results, mode == "batched", explicit)
     return results
 
 
 def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
-            batched: bool, deadline: float | None = None) -> None:
-    """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks, or singly."""
+            batched: bool, explicit: bool = False, deadline: float | None = None) -> float:
+    """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks (by
+    the explicit batch where ``explicit``), or singly. Returns the share of the horizon that the
+    batches got through by ``deadline`` (mean over the scenarios; 1.0 where all finished)."""
     if not batched:
         for i in idx:
             results[i] = _single(st, vectors[i][0], tb, s, outputs)
-        return
+        return 1.0
+    reached = []
     for lo in range(0, len(idx), chunk):
         part = idx[lo:lo + chunk]
         P = np.stack([vectors[i][0] for i in part], axis=1)
-        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, deadline)):
+        done, progress = _run_chunk(st, P, tb, s, outputs, explicit, deadline)
+        for i, res in zip(part, done):
             results[i] = res
+        reached.append(progress * len(part))
+    return sum(reached) / max(len(idx), 1)
 
 
-def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list) -> None:
+def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
+          explicit: bool) -> bool:
     """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
 
-    PILOT_LOOP scenarios run singly give the loop's time c per scenario. Two trial batches of b
-    and 2b scenarios (together PILOT_SHARE of the group) may take PILOT_SHARE of the loop's time
-    for the whole group (a third and two thirds of it); a trial not done by then has its
-    unfinished scenarios run singly (the batched work lost is the price) and the rest of the group
-    runs as a loop. Otherwise their times T1, T2 give the batch's cost per step and per scenario
-    (a batch of B costs about T1 + (T2 - T1)(B - b)/b), and the rest runs batched where that
-    predicts less than c per scenario. Every result is a single run's or a batched one, equal
-    within the solver tolerance, whichever way the choice goes (it depends on the machine's speed,
-    never on the results)."""
+    PILOT_LOOP scenarios run singly give the loop's time c per scenario. A trial batch of
+    PILOT_SHARE of the group may take TRIAL_SHARE of the loop's time for it; a trial not done by
+    then has its unfinished scenarios run singly (the batched work lost is the price, at most
+    PILOT_SHARE * TRIAL_SHARE of the loop's time: the margin that keeps auto within 10 % of the
+    loop under timing noise). The trial's time, or where it was cut off its time projected from
+    the share of the horizon it got through, is compared with the loop's for its scenarios: no
+    more, and the rest of the group runs batched (a larger batch costs less per scenario, the
+    per-step part being shared), else as a loop. Returns whether it batched. Every result is a single run's or a batched one,
+    equal within the solver tolerance, whichever way the choice goes (it depends on the machine's
+    speed, never on the results)."""
     import time
 
     t0 = time.perf_counter()
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
-    b = max(1, int(PILOT_SHARE * len(idx) / 3))
-    budget = PILOT_SHARE * per_scenario * len(idx)
-    lo, times = PILOT_LOOP, []
-    for size in (b, 2 * b):
-        trial = idx[lo:lo + size]
-        lo += len(trial)
-        t1 = time.perf_counter()
-        allowed = budget * size / (3 * b)
-        _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, t1 + allowed)
-        times.append(time.perf_counter() - t1)
-        if times[-1] > allowed:
-            break
-    rest = idx[lo:]
-    batched = False
-    if len(times) == 2 and times[1] <= budget * 2 / 3:
-        per_step = max(2.0 * times[0] - times[1], 0.0)  # the part of a batch's time that B does not change
-        batched = per_step + max(times[1] - times[0], 0.0) / b * len(rest) <= per_scenario * len(rest)
-    _chunks(st, rest, vectors, tb, s, outputs, chunk, results, batched)
+    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
+    allowed = TRIAL_SHARE * per_scenario * len(trial)
+    t1 = time.perf_counter()
+    progress = _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
+    projected = time.perf_counter() - t1 if progress >= 1.0 else allowed / max(progress, 1e-9)
+    batched = projected <= per_scenario * len(trial)
+    _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, batched, explicit)
+    return batched
 
 
 def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
@@ -154,10 +178,16 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
         return Result(np.zeros(0), {}, status="failed", message=f"solver failed: {err}")
 
 
-def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, deadline: float | None = None) -> list[Result]:
-    """The chunk's Results (P: (n_params, B)): batched, and singly those that fail in the batch or
-    are not done by ``deadline`` (a time.perf_counter() value)."""
-    if s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
+def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool = False,
+               deadline: float | None = None) -> tuple[list[Result], float]:
+    """The chunk's Results (P: (n_params, B)): batched (explicitly where ``explicit``), and singly
+    those that fail in the batch or are not done by ``deadline`` (a time.perf_counter() value);
+    and the share of the horizon the batch got through (mean over the scenarios)."""
+    if explicit:
+        batch = batch_explicit.ExplicitBatch(st, P, tb, s, outputs)
+        batch.integrate(deadline)
+        failed = batch.failed
+    elif s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
@@ -170,7 +200,8 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, deadline: floa
         # function did not move; the lock-step one re-decides every relation): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
     done = batch.results(np.flatnonzero(~failed), outputs) if batch is not None else {}
-    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
+    progress = 1.0 if batch is None else float(np.mean((batch.t - s.t_start) / (s.t_end - s.t_start)))
+    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])], progress
 
 
 @dataclass
@@ -198,6 +229,7 @@ class _Batch:
             self.g.append(np.stack([np.broadcast_to(np.asarray(v, float), (self.B,)) for v in flat_g[k:k + len(row)]]))
             k += len(row)
         self.grid = _grid(s)
+        self.grid.flags.writeable = False  # shared by the Results of the chunk
         self.t = np.full(self.B, s.t_start)
         self.x = self._rows(f["initial"](P, tb), self.n, (self.B,))
         self.m = np.zeros((len(st.relations), self.B), dtype=bool)
@@ -205,7 +237,7 @@ class _Batch:
         self._time_events()
         # a scenario whose start states miss a given init that sets no state (a mass's speed when
         # the wheel's angle is the state) needs the single run's consistent start, or its refusal
-        self.failed = singular.any(axis=0) | ~self._inits_hold()
+        self.failed = singular.any(axis=0) | ~batch_explicit.inits_hold(st, s, self.x, P, tb, self.m, self.g)
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
         self.J = np.zeros((self.B, self.n, self.n))
@@ -216,23 +248,9 @@ class _Batch:
         self.XG = np.full((self.n, self.B, self.grid.size), np.nan)
         self.MG = np.zeros((len(st.relations), self.B, self.grid.size), dtype=bool)
 
-    def _inits_hold(self) -> np.ndarray:
-        """(B,) whether each scenario's start states satisfy its initial equations var = var.start."""
-        st = self.st
-        if not st.init_names:
-            return np.ones(self.B, dtype=bool)
-        r = self._rows(st.fns["init_residuals"](self.s.t_start, self.x, self.P, self.tb, self.m, self.g),
-                       len(st.init_names), (self.B,))
-        starts = self.P[[st.param_names.index(f"{n}.start") for n in st.init_names]]
-        return np.all(np.abs(r) <= INIT_TOL * (1.0 + np.abs(starts)), axis=0)
-
     # --- calls of the generated code for a subset of scenarios ---------------------------------
 
-    @staticmethod
-    def _rows(vals, n: int, shape) -> np.ndarray:
-        if n == 0:
-            return np.zeros((0,) + tuple(shape))
-        return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape) for v in vals])
+    _rows = staticmethod(batch_explicit.stack_rows)
 
     def _g(self, idx, extra: int = 0):
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]
@@ -352,15 +370,10 @@ class _Batch:
             self._step(idx)
 
     def _first_step(self, x, f, span):
-        """A starting step per scenario from the sizes of state and derivative (as solve_ivp
-        starts, and restarts after an event, so that a fast transient is resolved)."""
+        """A starting step per scenario (as solve_ivp starts, and restarts after an event, so
+        that a fast transient is resolved)."""
         s = self.s
-        sc = s.atol + s.rtol * np.abs(x)
-        d0 = np.sqrt(np.mean((x / sc) ** 2, axis=0))
-        d1 = np.sqrt(np.mean((f / sc) ** 2, axis=0))
-        h = np.where((d0 < 1e-5) | (d1 < 1e-5), 1e-6, 0.01 * d0 / np.where(d1 > 0, d1, 1.0))
-        h = np.minimum(h, span)
-        return np.minimum(h, s.max_step) if s.max_step else h
+        return dopri.first_step(x, f, span, s.rtol, s.atol, s.max_step)
 
     def _record_start(self) -> None:
         self.XG[:, :, 0] = self.x
@@ -542,17 +555,22 @@ class _Batch:
             at_events = self._outputs(te, xe, me, which[cols], pick)
         out = {}
         k = 0
+        rounded = np.round(grid, 15)
         for col, b in enumerate(which):
             ne = 2 * len(self.events[b])
-            ev_t = te[k:k + ne] if ne else np.zeros(0)
-            keep = ~np.isin(np.round(grid, 15), np.round(ev_t, 15))
-            tt = np.concatenate([grid[keep], ev_t])
-            order = np.argsort(tt, kind="stable")
-            values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne] if ne else np.zeros(0)])[order]
-                      for i, name in enumerate(names)}
+            if ne:
+                ev_t = te[k:k + ne]
+                keep = ~np.isin(rounded, np.round(ev_t, 15))
+                tt = np.concatenate([grid[keep], ev_t])
+                order = np.argsort(tt, kind="stable")
+                tt = tt[order]
+                values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne]])[order]
+                          for i, name in enumerate(names)}
+            else:  # the grid alone: the rows as they are
+                tt, values = grid, {name: on_grid[i][col] for i, name in enumerate(names)}
             messages = [(e.t, f"{st.relations[r]} became {bool(e.after[r])}")
                         for e in self.events[b] for r in np.flatnonzero(e.logged)]
-            out[int(b)] = Result(tt[order], values, status="ok", events=messages,
+            out[int(b)] = Result(tt, values, status="ok", events=messages,
                                  stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
                                         "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
             k += ne
