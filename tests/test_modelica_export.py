@@ -478,3 +478,26 @@ def test_round_trip_of_the_connector_faults_of_the_mechanical_examples_is_exact(
     np.testing.assert_array_equal(a.time, b.time)
     for s in a.names:
         assert np.max(np.abs(a[s] - b[s])) <= 1e-9 * max(float(np.ptp(a[s])), 1e-12), s
+
+
+def test_a_guess_is_written_as_a_start_value_that_is_not_fixed(tmp_path):
+    """The drivetrain with the hub's speed as a guess (the rolling constraint fixes it from the
+    vehicle's): exported as ``w(start=...)`` without ``fixed``, read back as a guess, the same
+    result; and with the wheel radius 1.5x (which would make a fixed hub speed contradict the
+    vehicle's: over-specified), the run starts at the vehicle's fixed speed."""
+    from sra_aug.netlist.io import loads
+    from sra_aug.scenario import run
+
+    text = (EXAMPLES / "drivetrain_brake.yaml").read_text()
+    assert "init: {w: 92.5925925925926}" in text
+    model = loads(text.replace("init: {w: 92.5925925925926}", "guess: {w: 92.5925925925926}"), "yaml",
+                  str(tmp_path / "drivetrain_brake.yaml"))
+    src = modelica_source(model)
+    assert "hub(J=1, w(start=92.5925925925926))" in src
+    path = tmp_path / "drivetrain_brake.mo"
+    path.write_text(src)
+    back = load(path)
+    assert next(c for c in back.components if c.name == "hub").guess == {"w": 92.5925925925926}
+    assert _same_results(model, tmp_path) <= 1e-9
+    wider = run(back, {"wheel.radius": 0.45})
+    assert wider["vehicle.v"][0] == pytest.approx(100 / 3.6, rel=1e-12)

@@ -444,17 +444,23 @@ def _modifiers(comp, t: ComponentType, cls: MslExport | _Generated, bind=None) -
             head, dot, rest = rename(var).rpartition(".")
             start = f"(start={number(value)}, fixed=true)"
             mods.append(f"{head}({rest}{start})" if dot else f"{rest}{start}")
+    for var, value in comp.guess.items():  # a guess is a start value that is not fixed
+        head, dot, rest = rename(var).rpartition(".") if msl is not None else ("", "", instance_name(var))
+        start = f"(start={number(value)})"
+        mods.append(f"{head}({rest}{start})" if dot else f"{rest}{start}")
     return f"({', '.join(mods)})" if mods else ""
 
 
 @dataclass
 class _Instance:
-    """What an instance declaration needs: SI values, which were given, structure, start values."""
+    """What an instance declaration needs: SI values, which were given, structure, start values
+    (fixed ones and guesses)."""
 
     params: dict[str, Any]
     given: set[str]
     structural: dict[str, Any]
     init: dict[str, float]
+    guess: dict[str, float]
 
 
 def _indent(lines: list[str]) -> list[str]:
@@ -640,7 +646,8 @@ def _values(netlist: Netlist) -> dict[str, _Instance]:
     declared = frozenset(t.name for t in netlist.types)
     for i, comp in enumerate(netlist.components):
         rc = resolve_component(comp, netlist.source, i, declared)
-        out[comp.name] = _Instance(dict(rc.params), set(comp.params), dict(rc.structural), dict(rc.init))
+        out[comp.name] = _Instance(dict(rc.params), set(comp.params), dict(rc.structural), dict(rc.init),
+                                   dict(rc.guess))
     return out
 
 
