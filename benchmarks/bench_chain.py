@@ -13,6 +13,7 @@ error against the matrix exponential of the linear chain, relative to the 0.1 m 
 
 from __future__ import annotations
 
+import sys
 import time
 
 import numpy as np
@@ -191,3 +192,8 @@ def run(big: bool = False) -> list[dict]:
         large["compile_growth"] = large["compile_s"] / small["compile_s"]
         large["NlogN_growth"] = ratio * np.log(large["N"]) / np.log(small["N"])
     return rows
+
+
+if __name__ == "__main__":
+    for row in run(big="--big" in sys.argv[1:]):
+        print(row)
