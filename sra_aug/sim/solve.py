@@ -127,7 +127,8 @@ class _Run:
         self.block_failure: BlockFailure | None = None
         self.g_start = [g.copy() for g in self.g]  # the loops' solutions at the start (after priming)
 
-    def rhs(self, t, x):
+    def _count(self, t, x) -> None:
+        """Count one evaluation at (t, x): past MAX_EVALUATIONS, or an explicit segment's budget, it raises."""
         self.last_t = t
         self.nfev += 1
         if self.nfev > MAX_EVALUATIONS:
@@ -135,6 +136,9 @@ class _Run:
                                 f"long for the model's time scales, or the model too stiff", described=True)
         if self.budget is not None and self.nfev > self.budget:
             raise _Stiff(t)
+
+    def rhs(self, t, x):
+        self._count(t, x)
         dx = self.A @ x + self.b0
         if self.st.rest_rows.size:
             try:
@@ -147,6 +151,35 @@ class _Run:
                 return np.full(self.n, np.nan)
             dx[self.st.rest_rows] += np.asarray(rest, dtype=float)
         return dx
+
+    def rhs_into(self, perm: np.ndarray):
+        """:meth:`rhs` as ``f(t, y, out)`` on states renumbered by ``perm`` (``y[i]`` is state
+        ``perm[i]``), writing into ``out``: CVODE's callback in one layer, with its buffers made
+        once. The same operations as :meth:`rhs` in the same order, so the same values to the bit
+        (``A.dot`` into a buffer is the product that ``@`` computes)."""
+        n, A, b0, rows = self.n, self.A, self.b0, self.st.rest_rows
+        x, dx = np.empty(n), np.empty(n)
+        dense, count, rest = not self.sparse, self._count, self.fast["rest"] if rows.size else None
+
+        def f(t, y, out):
+            x[perm] = y
+            count(t, x)
+            if dense:
+                A.dot(x, out=dx)
+                np.add(dx, b0, out=dx)
+                d = dx
+            else:
+                d = A @ x + b0
+            if rest is not None:
+                try:
+                    r = rest(t, x, self.m, self.g)
+                except BlockFailure as err:  # as in rhs: NaN derivatives make CVODE retry shorter
+                    self.block_failure = err
+                    out[:] = np.nan
+                    return
+                d[rows] += r
+            out[:] = d[perm]
+        return f
 
     def jac(self):
         st = self.st
@@ -277,7 +310,8 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                     seg_events = _SegmentEvents(run, t, x)
                     evs = seg_events.functions()
                     if method == "CVODE":
-                        extra["event_values"] = seg_events.values
+                        extra.update(event_values=seg_events.values, events_into=seg_events.values_into,
+                                     rhs_into=run.rhs_into)
                     _check_finite(run, t, x, jac)
                     sol = None
                     while sol is None:
@@ -394,6 +428,25 @@ class _SegmentEvents:
         run = self.run  # each point asked once: no cache (run.crossings) in between
         v = run.fast["crossings"](tt, xx, run.m, run.g).tolist()
         return [side if (g == 0.0 or abs(g) <= band) else g for g, (band, side) in zip(v, self._rows)]
+
+    def values_into(self, perm: np.ndarray):
+        """:meth:`values` as ``f(t, y, out)`` on states renumbered by ``perm`` (``y[i]`` is state
+        ``perm[i]``), writing into ``out``: CVODE's root function in one layer (the same values)."""
+        run, t_seg, side, rows = self.run, self.t_seg, self.side, self._rows
+        x, cross = np.empty(run.n), run.fast["crossings"]
+        sides = None if any(band for band, _ in rows) else [s for _, s in rows]
+
+        def f(tt, y, out):
+            if tt == t_seg:
+                out[:] = side
+                return
+            x[perm] = y
+            v = cross(tt, x, run.m, run.g).tolist()
+            if sides is not None:  # no band: |g| <= 0 is g == 0
+                out[:] = [s if g == 0.0 else g for g, s in zip(v, sides)]
+            else:
+                out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(v, rows)]
+        return f
 
     def _value(self, tt, xx, j: int) -> float:
         key = (tt, xx.tobytes())

@@ -201,10 +201,13 @@ class _Nodes:
 
 def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
               jac=None, max_step: float | None = None, tol_scale: float = 1.0, event_values=None,
-              **_ignored) -> _Solution:
+              rhs_into=None, events_into=None, **_ignored) -> _Solution:
     """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver),
     at ``tol_scale`` times the tolerances. ``event_values(t, x)``, where given, returns the values
-    of all ``events`` in one call (CVODE's root function asks for all of them at once)."""
+    of all ``events`` in one call (CVODE's root function asks for all of them at once).
+    ``rhs_into(perm)`` and ``events_into(perm)``, where given, make CVODE's callbacks themselves:
+    ``f(t, y, out)`` on the renumbered states ``y`` (``y[i]`` is state ``perm[i]``), writing
+    ``fun``'s values, or all events' values, into ``out`` (no layer or copy in between)."""
     from sksundae.cvode import CVODE
 
     t0, t1 = float(t_span[0]), float(t_span[1])
@@ -212,9 +215,12 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
     iperm, perm = layout.perm, layout.perm
     x = np.empty(n)
 
-    def rhs(t, y, yp):
-        x[iperm] = y
-        yp[:] = np.asarray(fun(t, x), dtype=float)[perm]
+    if rhs_into is not None:
+        rhs = rhs_into(perm)
+    else:
+        def rhs(t, y, yp):
+            x[iperm] = y
+            yp[:] = np.asarray(fun(t, x), dtype=float)[perm]
 
     opts = {"method": "BDF", "rtol": rtol * tol_scale, "atol": atol * tol_scale, "max_num_steps": MAX_STEPS, **layout.options()}
     if max_step:
@@ -224,15 +230,18 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
         opts["jacfn"] = filler
     evs = list(events or [])
     if evs:
-        xe = np.empty(n)
+        if events_into is not None:
+            eventsfn = events_into(perm)
+        else:
+            xe = np.empty(n)
 
-        def eventsfn(t, y, out):
-            xe[iperm] = y
-            if event_values is not None:
-                out[:] = event_values(t, xe)
-                return
-            for k, ev in enumerate(evs):
-                out[k] = ev(t, xe)
+            def eventsfn(t, y, out):
+                xe[iperm] = y
+                if event_values is not None:
+                    out[:] = event_values(t, xe)
+                    return
+                for k, ev in enumerate(evs):
+                    out[k] = ev(t, xe)
         eventsfn.terminal = [True] * len(evs)
         eventsfn.direction = [int(np.sign(getattr(ev, "direction", 0.0))) for ev in evs]
         opts["eventsfn"] = eventsfn
