@@ -434,18 +434,20 @@ class _SegmentEvents:
         ``perm[i]``), writing into ``out``: CVODE's root function in one layer (the same values)."""
         run, t_seg, side, rows = self.run, self.t_seg, self.side, self._rows
         x, cross = np.empty(run.n), run.fast["crossings"]
-        sides = None if any(band for band, _ in rows) else [s for _, s in rows]
+        banded = any(band for band, _ in rows)
 
         def f(tt, y, out):
             if tt == t_seg:
                 out[:] = side
                 return
             x[perm] = y
-            v = cross(tt, x, run.m, run.g).tolist()
-            if sides is not None:  # no band: |g| <= 0 is g == 0
-                out[:] = [s if g == 0.0 else g for g, s in zip(v, sides)]
-            else:
-                out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(v, rows)]
+            v = cross(tt, x, run.m, run.g)
+            if banded:
+                out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(v.tolist(), rows)]
+                return
+            out[:] = v  # no band: |g| <= 0 is g == 0, where the mode's side is put (seldom)
+            if 0.0 in v.tolist():
+                np.copyto(out, side, where=v == 0.0)
         return f
 
     def _value(self, tt, xx, j: int) -> float:
