@@ -100,9 +100,12 @@ def _definition(source: str, name: str) -> str:
 
 
 def _bound(fast, exact, p: np.ndarray, tb: dict):
+    """f(t, x, m, g), with ``f.held(m, g)``: f(t, x) for modes and loop starts held over an
+    integration segment (its modes converted once, not at every call)."""
     if fast is None:
         def f(t, x, m, g):
             return np.asarray(exact(t, x, p, tb, m, g), dtype=float)
+        f.held = lambda m, g: lambda t, x: f(t, x, m, g)
         return f
     p_list = p.tolist()
 
@@ -111,4 +114,15 @@ def _bound(fast, exact, p: np.ndarray, tb: dict):
             return np.array(fast(float(t), x.tolist(), p_list, tb, m.tolist(), g), dtype=float)
         except _FAILED:
             return np.asarray(exact(t, x, p, tb, m, g), dtype=float)
+
+    def held(m, g):
+        m_list = m.tolist()
+
+        def h(t, x):
+            try:
+                return np.array(fast(float(t), x.tolist(), p_list, tb, m_list, g), dtype=float)
+            except _FAILED:
+                return np.asarray(exact(t, x, p, tb, m, g), dtype=float)
+        return h
+    f.held = held
     return f

@@ -159,7 +159,9 @@ class _Run:
         (``A.dot`` into a buffer is the product that ``@`` computes)."""
         n, A, b0, rows = self.n, self.A, self.b0, self.st.rest_rows
         x, dx = np.empty(n), np.empty(n)
-        dense, count, rest = not self.sparse, self._count, self.fast["rest"] if rows.size else None
+        # the modes are held while CVODE integrates a segment (this is made at its start)
+        dense, count = not self.sparse, self._count
+        rest = self.fast["rest"].held(self.m, self.g) if rows.size else None
 
         def f(t, y, out):
             x[perm] = y
@@ -172,7 +174,7 @@ class _Run:
                 d = A @ x + b0
             if rest is not None:
                 try:
-                    r = rest(t, x, self.m, self.g)
+                    r = rest(t, x)
                 except BlockFailure as err:  # as in rhs: NaN derivatives make CVODE retry shorter
                     self.block_failure = err
                     out[:] = np.nan
@@ -433,7 +435,7 @@ class _SegmentEvents:
         """:meth:`values` as ``f(t, y, out)`` on states renumbered by ``perm`` (``y[i]`` is state
         ``perm[i]``), writing into ``out``: CVODE's root function in one layer (the same values)."""
         run, t_seg, side, rows = self.run, self.t_seg, self.side, self._rows
-        x, cross = np.empty(run.n), run.fast["crossings"]
+        x, cross = np.empty(run.n), run.fast["crossings"].held(run.m, run.g)  # the segment's modes
         banded = any(band for band, _ in rows)
 
         def f(tt, y, out):
@@ -441,7 +443,7 @@ class _SegmentEvents:
                 out[:] = side
                 return
             x[perm] = y
-            v = cross(tt, x, run.m, run.g)
+            v = cross(tt, x)
             if banded:
                 out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(v.tolist(), rows)]
                 return
