@@ -100,12 +100,20 @@ def _definition(source: str, name: str) -> str:
 
 
 def _bound(fast, exact, p: np.ndarray, tb: dict):
-    """f(t, x, m, g), with ``f.held(m, g)``: f(t, x) for modes and loop starts held over an
-    integration segment (its modes converted once, not at every call)."""
+    """f(t, x, m, g), with ``f.held(m, g)``: ``h(t, x, out)`` for the modes and loop starts held
+    over an integration segment (its modes converted once), writing the values into the float
+    array ``out`` (converted there: a complex value raises there as in ``np.array``) and
+    returning them (a list, or numpy's values)."""
     if fast is None:
         def f(t, x, m, g):
             return np.asarray(exact(t, x, p, tb, m, g), dtype=float)
-        f.held = lambda m, g: lambda t, x: f(t, x, m, g)
+
+        def held(m, g):
+            def h(t, x, out):
+                out[:] = v = f(t, x, m, g)
+                return v
+            return h
+        f.held = held
         return f
     p_list = p.tolist()
 
@@ -118,11 +126,12 @@ def _bound(fast, exact, p: np.ndarray, tb: dict):
     def held(m, g):
         m_list = m.tolist()
 
-        def h(t, x):
+        def h(t, x, out):
             try:
-                return np.array(fast(float(t), x.tolist(), p_list, tb, m_list, g), dtype=float)
+                out[:] = v = fast(float(t), x.tolist(), p_list, tb, m_list, g)
             except _FAILED:
-                return np.asarray(exact(t, x, p, tb, m, g), dtype=float)
+                out[:] = v = np.asarray(exact(t, x, p, tb, m, g), dtype=float)
+            return v
         return h
     f.held = held
     return f

@@ -158,7 +158,7 @@ class _Run:
         once. The same operations as :meth:`rhs` in the same order, so the same values to the bit
         (``A.dot`` into a buffer is the product that ``@`` computes)."""
         n, A, b0, rows = self.n, self.A, self.b0, self.st.rest_rows
-        x, dx = np.empty(n), np.empty(n)
+        x, dx, r = np.empty(n), np.empty(n), np.empty(rows.size)
         # the modes are held while CVODE integrates a segment (this is made at its start)
         dense, count = not self.sparse, self._count
         rest = self.fast["rest"].held(self.m, self.g) if rows.size else None
@@ -174,7 +174,7 @@ class _Run:
                 d = A @ x + b0
             if rest is not None:
                 try:
-                    r = rest(t, x)
+                    rest(t, x, r)
                 except BlockFailure as err:  # as in rhs: NaN derivatives make CVODE retry shorter
                     self.block_failure = err
                     out[:] = np.nan
@@ -443,13 +443,11 @@ class _SegmentEvents:
                 out[:] = side
                 return
             x[perm] = y
-            v = cross(tt, x)
+            v = cross(tt, x, out)
             if banded:
-                out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(v.tolist(), rows)]
-                return
-            out[:] = v  # no band: |g| <= 0 is g == 0, where the mode's side is put (seldom)
-            if 0.0 in v.tolist():
-                np.copyto(out, side, where=v == 0.0)
+                out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(out.tolist(), rows)]
+            elif 0.0 in v:  # no band: |g| <= 0 is g == 0, where the mode's side is put (seldom)
+                np.copyto(out, side, where=out == 0.0)
         return f
 
     def _value(self, tt, xx, j: int) -> float:
