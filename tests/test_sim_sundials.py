@@ -102,3 +102,39 @@ def test_a_failure_inside_cvode_is_reported_as_with_scipy(chain, monkeypatch):
     monkeypatch.setattr(solve, "MAX_EVALUATIONS", 50)
     with pytest.raises(SimulationError, match="more than 50 right-hand-side evaluations"):
         chain.simulate(solver="CVODE", t_end=2.0)
+
+
+def _callbacks_against_the_generic_path(cm, rng, points=20):
+    """CVODE's fused callbacks (``_Run.rhs_into``, ``_SegmentEvents.values_into``) on renumbered
+    random states give, bit for bit, what ``_Run.rhs`` and ``_SegmentEvents.values`` give."""
+    from sra_aug.sim import solve
+
+    p, tb = cm.parameter_vector()
+    run = solve._Run(cm.structure, p, tb)
+    n = run.n
+    perm = rng.permutation(n)
+    x0 = np.array(cm.structure.fns["initial"](run.p, tb), dtype=float).reshape(n)
+    seg = solve._SegmentEvents(run, 0.0, x0)
+    rhs, roots = run.rhs_into(perm), seg.values_into(perm)
+    k = len(seg.side)
+    for i in range(points):
+        t = 0.05 * i
+        x = x0 + rng.normal(scale=1.0 + np.abs(x0)) if i else x0  # the segment's start first
+        out = np.empty(n)
+        rhs(t, x[perm], out)
+        assert np.array_equal(out, run.rhs(t, x)[perm], equal_nan=True)
+        if k:
+            ev = np.empty(k)
+            roots(t, x[perm], ev)
+            assert np.array_equal(ev, np.asarray(seg.values(t, x), dtype=float), equal_nan=True)
+
+
+def test_fused_cvode_callbacks_equal_the_generic_path_on_the_brake():
+    """The drivetrain: affine part and rest rows (a small model: dense A), state relations."""
+    cm = compile_model(resolve(load(ROOT / "examples" / "models" / "drivetrain_brake.yaml")))
+    _callbacks_against_the_generic_path(cm, np.random.default_rng(1))
+
+
+def test_fused_cvode_callbacks_equal_the_generic_path_on_a_sparse_chain():
+    """80 states: A kept sparse (more than 64 states)."""
+    _callbacks_against_the_generic_path(compile_model(chain_model(40)), np.random.default_rng(2))
