@@ -312,8 +312,7 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                     seg_events = _SegmentEvents(run, t, x)
                     evs = seg_events.functions()
                     if method == "CVODE":
-                        extra.update(event_values=seg_events.values, events_into=seg_events.values_into,
-                                     rhs_into=run.rhs_into)
+                        extra.update(events_into=seg_events.values_into, rhs_into=run.rhs_into)
                     _check_finite(run, t, x, jac)
                     sol = None
                     while sol is None:
@@ -411,8 +410,8 @@ class _SegmentEvents:
     the side of the current mode: a relation resting on its threshold (a constant zero) is not a
     crossing. At the segment's start the mode's side is taken as given: the solver evaluates
     there at its state and at its interpolant, which may differ in the last bit. ``values`` gives
-    all of them in one call (CVODE's root function); ``functions`` one terminal event each, with
-    the direction away from the mode's side, for scipy's solve_ivp."""
+    all of them in one call (``values_into`` the same as CVODE's root function); ``functions``
+    one terminal event each, with the direction away from the mode's side, for scipy's solve_ivp."""
 
     def __init__(self, run: _Run, t: float, x: np.ndarray) -> None:
         self.run, self.t_seg = run, t

@@ -200,14 +200,13 @@ class _Nodes:
 
 
 def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
-              jac=None, max_step: float | None = None, tol_scale: float = 1.0, event_values=None,
-              rhs_into=None, events_into=None, **_ignored) -> _Solution:
+              jac=None, max_step: float | None = None, tol_scale: float = 1.0, rhs_into=None, events_into=None,
+              **_ignored) -> _Solution:
     """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver),
-    at ``tol_scale`` times the tolerances. ``event_values(t, x)``, where given, returns the values
-    of all ``events`` in one call (CVODE's root function asks for all of them at once).
-    ``rhs_into(perm)`` and ``events_into(perm)``, where given, make CVODE's callbacks themselves:
-    ``f(t, y, out)`` on the renumbered states ``y`` (``y[i]`` is state ``perm[i]``), writing
-    ``fun``'s values, or all events' values, into ``out`` (no layer or copy in between)."""
+    at ``tol_scale`` times the tolerances. ``rhs_into(perm)`` and ``events_into(perm)``, where
+    given, make CVODE's callbacks themselves: ``f(t, y, out)`` on the renumbered states ``y``
+    (``y[i]`` is state ``perm[i]``), writing ``fun``'s values, or the values of all ``events``
+    (CVODE's root function asks for all at once), into ``out`` (no layer or copy in between)."""
     from sksundae.cvode import CVODE
 
     t0, t1 = float(t_span[0]), float(t_span[1])
@@ -237,9 +236,6 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
 
             def eventsfn(t, y, out):
                 xe[iperm] = y
-                if event_values is not None:
-                    out[:] = event_values(t, xe)
-                    return
                 for k, ev in enumerate(evs):
                     out[k] = ev(t, xe)
         eventsfn.terminal = [True] * len(evs)
