@@ -82,3 +82,8 @@ def run() -> list[dict]:
                  "block": "4x4", "base_per_s": BATCH / t_base, "hoisted_per_s": BATCH / t_new,
                  "hoisted_vs_base": t_base / t_new, "max_rel_diff": _worst_relative(r_base, r_new)})
     return rows
+
+
+if __name__ == "__main__":
+    for row in run():
+        print(row)

@@ -58,3 +58,8 @@ def run() -> list[dict]:
             rows.append({"benchmark": "vehicle_realtime", "model": path.name, "auto_s": t_auto,
                          "realtime_factor": horizon / t_auto, "bdf_realtime_factor": horizon / t_bdf})
     return rows
+
+
+if __name__ == "__main__":
+    for row in run():
+        print(row)

@@ -102,3 +102,8 @@ def yaml_rows(big: bool) -> list[dict]:
 def run(big: bool = False) -> list[dict]:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return [startup_row(env), cache_row(env), *yaml_rows(big)]
+
+
+if __name__ == "__main__":
+    for row in run(big="--big" in sys.argv[1:]):
+        print(row)
