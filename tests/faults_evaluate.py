@@ -37,6 +37,8 @@ def evaluate(e: ex.Expr, values: dict, tables: dict | None = None):
         return evaluate(e.args[0], values, tables) ** evaluate(e.args[1], values, tables)
     if k == "fn":
         return _FN[e.args[0]](*(evaluate(a, values, tables) for a in e.args[1]))
+    if k == "rel" and e.args[0] == "latch":
+        return values["latch"]  # the held mode, given by the test (see latch_conditions)
     if k == "rel":
         g = evaluate(e.args[1], values, tables)
         return g > 0 if e.args[0] == ">" else g >= 0
@@ -54,6 +56,14 @@ def evaluate(e: ex.Expr, values: dict, tables: dict | None = None):
         rows = np.asarray(tables[e.args[0]], dtype=float)
         return float(np.interp(evaluate(e.args[1], values, tables), rows[:, 0], rows[:, 1]))
     raise TypeError(k)
+
+
+def latch_conditions(e: ex.Expr, values: dict, tables: dict | None = None) -> tuple[bool, bool]:
+    """(set holds, reset holds) of the first latch in ``e`` at ``values``: where its crossing
+    function (:func:`sra_aug.expr.latch_parts`) is > 0."""
+    node = next(n for n in ex.topological([e]) if n.kind == "rel" and n.args[0] == "latch")
+    set_, reset = (evaluate(c, values, tables) > 0 for c in ex.latch_parts(node))
+    return set_, reset
 
 
 def defaults(ctype, instance: str, structural: dict | None = None) -> tuple[dict, dict]:

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from faults_evaluate import defaults, solve_for
+from faults_evaluate import defaults, latch_conditions, solve_for
 from sra_aug import expr as ex
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
@@ -107,11 +107,34 @@ def test_backlash_transmits_nothing_inside_the_play_and_a_spring_force_outside()
     values, _ = values_for("faults.translational.Backlash", intensity=1.0, scale=2e-3, c_reg=1e6, d_reg=0.0)
     law = eqs[-1]
     for s_rel, expected in ((0.5e-3, 0.0), (-0.9e-3, 0.0), (1.5e-3, 1e6 * 0.5e-3), (-3e-3, -1e6 * 2e-3)):
-        values.update({"E.s_rel": s_rel, "E.v_rel": 0.0})
+        values.update({"E.s_rel": s_rel, "E.v_rel": 0.0, "latch": abs(s_rel) < 1e-3})
         assert solve_for([law], "E.f", values) == pytest.approx(expected, abs=1e-9)
     values["E.intensity"] = 0.0  # no play: the intact spring
-    values.update({"E.s_rel": 1e-4, "E.v_rel": 0.0})
+    values.update({"E.s_rel": 1e-4, "E.v_rel": 0.0, "latch": False})
     assert solve_for([law], "E.f", values) == pytest.approx(100.0)
+
+
+def test_the_play_opens_where_the_contact_would_pull_and_never_at_intensity_0():
+    """The play is a latch (open = true): a contact at an end stays closed while it pushes, even a
+    hair inside the end (a deflection below the solver's tolerance), opens where it would pull,
+    and closes where the flanges reach an end moving outwards; at intensity 0 it never opens."""
+    _, eqs = residuals("faults.translational.Backlash")
+    values, _ = values_for("faults.translational.Backlash", intensity=1.0, scale=2e-3, c_reg=1e6, d_reg=1.0)
+    law = eqs[-1]
+    d_contact = values["E.d_contact"]
+    # at the positive end, 1e-9 m inside it, closing at 1 mm/s: the contact pushes, it stays closed
+    values.update({"E.s_rel": 1e-3 - 1e-9, "E.v_rel": 1e-3, "latch": False})
+    assert latch_conditions(law, values) == (False, False)
+    assert solve_for([law], "E.f", values) == pytest.approx(1e6 * -1e-9 + d_contact * 1e-3)
+    values["E.v_rel"] = -1e-3  # the same place opening: the damped contact would pull, the play opens
+    assert latch_conditions(law, values)[0]
+    values.update({"E.s_rel": -1e-3 - 1e-6, "E.v_rel": -1e-3, "latch": True})  # reaching the other end outwards
+    assert latch_conditions(law, values)[1]
+    values["E.v_rel"] = 1e-3  # past it but moving back in: no contact
+    assert not latch_conditions(law, values)[1]
+    values.update({"E.intensity": 0.0, "E.s_rel": 1e-9, "E.v_rel": -1.0, "latch": False})  # pulling, no play
+    assert latch_conditions(law, values) == (False, False)
+    assert solve_for([law], "E.f", values) == pytest.approx(1e6 * 1e-9 - d_contact)
 
 
 def test_sticking_holds_a_load_below_its_friction_at_rest():

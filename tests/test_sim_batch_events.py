@@ -1,4 +1,4 @@
-"""Batched runs of models whose relations switch (diodes, friction, backlash) equal their single
+"""Batched runs of models whose relations switch (diodes, friction) equal their single
 runs: the batch integrates them itself (no fallback to the single run) with the same event
 iteration, the same events in the same order, and signals within the solver tolerance."""
 
@@ -56,11 +56,16 @@ def test_friction_through_a_loose_coupling_batched_equals_single_runs(drivetrain
         _same(res, run(net, ov, t_end=1.3), ["vehicle.v", "brake.tau"])
 
 
-def test_backlash_batched_equals_single_runs(drivetrain):
+def test_backlash_scenarios_run_one_by_one_as_their_single_runs(drivetrain):
+    """The play of a backlash is a latch (docs/faults.md): a batch of its scenarios runs scenario
+    by scenario on the single-run path, as exact friction does, to the single runs' results."""
     net = augment(drivetrain, Selection(classes=("connector",), kinds=("backlash",))).netlist
     name = next(f.name for f in net.faults if f.target == "hub.flange_b")
     overrides = [{f"{name}.intensity": i} for i in (0.3, 1.0)]
     for ov, res in zip(overrides, simulate_scenarios(net, overrides, mode="batched", t_end=1.5)):
         single = run(net, ov, t_end=1.5)
         assert single.events  # contact opens or closes
-        _same(res, single, ["vehicle.v", "brake.tau"])
+        assert res.ok and "batched" not in res.stats
+        assert [m for _, m in res.events] == [m for _, m in single.events]
+        for n in ("vehicle.v", "brake.tau"):
+            np.testing.assert_array_equal(res[n], single[n])

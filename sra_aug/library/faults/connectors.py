@@ -152,14 +152,24 @@ def _mechanical(domain: str, stiffness: float, damping: float, presliding: float
 
     def backlash(s, a):
         half = 0.5 * s.scale * a
-        # one relation half > |rel|: at intensity 0 (kept in place, inactive) it only touches its
-        # threshold where rel passes 0 and never switches, where two relations -half < rel < half
-        # would both cross at every zero passage of the stiff intact connection
-        in_gap = ex.rel(">", half, ex.absolute(s[rel]))
-        deflection = s[rel] - ex.smin(ex.smax(s[rel], -half), half)
+        side = ex.sign(s[rel])  # the end of the play the contact is at
+        penetration = ex.absolute(s[rel]) - half  # past that end (< 0 inside the play)
+        # the contact's force, and how hard it pushes the flanges apart (side*contact, but
+        # negative in the middle of the play, rel = 0): a damped contact can only push. The force
+        # keeps sign(rel) out of the damping term, which the solver divides by
+        contact = s.c_reg * (s[rel] - side * half) + s.d_contact * s[vrel]
+        push = s.c_reg * penetration + s.d_contact * side * s[vrel]
+        # the play as a latch: left where the contact would pull (and the play is open), entered
+        # where the flanges reach an end moving outwards. A contact holding a load a spring
+        # deflection far below the solver's tolerance on rel (a broken hub's drag on a backlash
+        # in the vehicle: 6e-9 rad at rel = 2.5e-3 rad) stays closed as long as it pushes; a
+        # geometric test |rel| < half was crossed by the integration error and the play switched
+        # every 0.6 ms (docs/faults.md). At intensity 0 (kept in place, inactive) the play never
+        # opens (half > 0 fails), so the element is the intact connection without any event.
+        in_gap = ex.latch([[half, -push]], [[penetration, side * s[vrel]]])
         # a small drag inside the play keeps the relative speed determined where one flange has
         # no mass; the contact at its ends is damped by d_contact, so an impact is mostly plastic
-        return [s[thr] - ex.ifelse(in_gap, s.d_gap * s[vrel], s.c_reg * deflection + s.d_contact * s[vrel])]
+        return [s[thr] - ex.ifelse(in_gap, s.d_gap * s[vrel], contact)]
 
     contact_damping = Parameter("d_contact", d.damping_unit, 100.0 * damping,
                                 "damping of the contact at the ends of the play (an impact is mostly plastic)",
