@@ -22,7 +22,7 @@ from typing import Any
 
 from sra_aug.errors import InputError, option_pos
 from sra_aug.netlist.expand import split_name
-from sra_aug.netlist.fault_values import carry_faults, edit_faults, split_key
+from sra_aug.netlist.fault_values import carrier_prefix, carry_faults, edit_faults, split_key
 from sra_aug.netlist.model import Netlist
 from sra_aug.netlist.resolve import resolve, resolve_experiment, start_units
 from sra_aug.netlist.resolved import ResolvedExperiment, ResolvedModel
@@ -113,6 +113,63 @@ def prepare(netlist: Netlist, overrides: dict[str, Any] | None = None,
             cache.resolved[key] = resolved
     values = {name: _si_value(resolved, name, raw) for name, raw in low.runtime.items()}
     return resolved, {**linked_starts(resolved, values), **values}
+
+
+def family(netlist: Netlist, overrides: dict[str, Any]) -> tuple[tuple, dict[str, float]]:
+    """(key, swept intensities) of one scenario of a sweep: scenarios with equal keys differ only
+    in fault intensities that keep their faults live (in (0, 1]), so they share one prepared model
+    and their parameters differ only where those intensities are lowered to (:func:`intensity_slots`).
+    Every other override is part of the key as written."""
+    key, swept = [], {}
+    for name in sorted(overrides):
+        value = overrides[name]
+        found = split_key(name, netlist)
+        if found is not None and found[1] == "intensity" and type(value) in (float, int) and 0.0 < value <= 1.0:
+            swept[name] = float(value)
+            key.append((name, "live"))
+        else:
+            key.append((name, type(value).__name__, repr(value)))
+    return tuple(key), swept
+
+
+@dataclass(frozen=True)
+class Slot:
+    """Where a swept fault intensity lands: the runtime parameter of its carrier, and that
+    parameter's record (whose bounds each scenario's value must keep)."""
+
+    name: str
+    parameter: Any
+
+
+def intensity_slots(netlist: Netlist, resolved: ResolvedModel, params: dict[str, Any],
+                    swept: dict[str, float]) -> dict[str, Slot] | None:
+    """Column -> :class:`Slot` of the swept intensities of a family whose first scenario
+    ``prepare`` gave (resolved, params); None where a column is not lowered one to one onto a
+    runtime parameter (its value not found there, or a parameter a start value is linked to):
+    then each scenario of the family is prepared on its own."""
+    faults = {f.name: f for f in netlist.faults}
+    linked = _link_inputs(resolved)
+    out = {}
+    for column, value in swept.items():
+        fault = faults[split_key(column, netlist)[0]]
+        local = f"{carrier_prefix(fault)}intensity"
+        name = f"{fault.element}.{local}"
+        comp = resolved.components.get(fault.element)
+        if params.get(name) != value or name in linked or comp is None or not comp.type.has_parameter(local):
+            return None
+        out[column] = Slot(name, comp.type.parameter(local))
+    return out
+
+
+def _link_inputs(resolved: ResolvedModel) -> set[str]:
+    """The parameters whose values :func:`linked_starts` reads."""
+    out = set()
+    for comp in resolved.components.values():
+        for link in comp.type.start_links:
+            out.add(f"{comp.name}.{link.param}")
+            for name in _connected(resolved, comp.name, link.port):
+                out.update(f"{name}.{divisor}" for _, divisor in link.starts if divisor is not None)
+    return out
 
 
 def linked_starts(resolved: ResolvedModel, values: dict[str, Any]) -> dict[str, float]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from sra_aug.netlist.model import Netlist
-from sra_aug.scenario.prepare import ScenarioCache, prepare
+from sra_aug.scenario.prepare import ScenarioCache, family, intensity_slots, prepare
 from sra_aug.sim.compile import compile_model
 from sra_aug.sim.result import Result
 
@@ -61,13 +61,12 @@ def simulate_scenarios(netlist: Netlist, overrides_list: list[dict | None], *, t
     results: list[Result | None] = [None] * len(overrides_list)
     groups: dict[tuple, list[tuple]] = {}
     cache = ScenarioCache() if cache is None else cache
-    for i, ov in enumerate(overrides_list):
-        compiled, params = compiled_scenario(netlist, ov, cache)
+    for compiled, members in _families(netlist, [dict(ov or {}) for ov in overrides_list], cache):
         s = compiled.settings(t_end=t_end)
         if outputs:
             compiled.check_outputs(outputs)
-        key = (compiled.structure.hash, tuple(sorted(vars(s).items())))
-        groups.setdefault(key, []).append((i, compiled, s, compiled.parameter_vector(params)))
+        groups.setdefault((compiled.structure.hash, tuple(sorted(vars(s).items()))), []).extend(
+            (i, compiled, s, vector) for i, vector in members)
     for members in groups.values():
         st, s = members[0][1].structure, members[0][2]
         try:
@@ -77,3 +76,34 @@ def simulate_scenarios(netlist: Netlist, overrides_list: list[dict | None], *, t
         for (i, *_), res in zip(members, runs):
             results[i] = res
     return results
+
+
+def _families(netlist: Netlist, overrides_list: list[dict], cache: ScenarioCache):
+    """(compiled model, [(index, (p vector, tables))]) of the scenarios: a family of scenarios that
+    differ only in live fault intensities (:func:`~sra_aug.scenario.prepare.family`) is prepared
+    once, its parameter vectors built as one array with the intensities in their slots; a
+    scenario whose value its slot's bounds refuse, and every scenario of a family whose
+    intensities are not lowered one to one, is prepared on its own (which reports its error)."""
+    import numpy as np
+
+    families: dict[tuple, list[tuple[int, dict]]] = {}
+    for i, ov in enumerate(overrides_list):
+        key, swept = family(netlist, ov)
+        families.setdefault(key, []).append((i, swept))
+    for members in families.values():
+        first = members[0][0]
+        compiled, params = compiled_scenario(netlist, overrides_list[first], cache)
+        p0, tb = compiled.parameter_vector(params)
+        slots = intensity_slots(netlist, compiled.model, params, members[0][1]) if members[0][1] else {}
+        fast, alone = [], []
+        for i, swept in members:
+            ok = slots is not None and all(slot.parameter.check_bounds(swept[c]) is None for c, slot in slots.items())
+            (fast if ok else alone).append((i, swept))
+        P = np.repeat(p0[:, None], len(fast), axis=1)
+        names = compiled.structure.param_names
+        for column, slot in (slots or {}).items():
+            P[names.index(slot.name)] = [swept[column] for _, swept in fast]
+        yield compiled, [(i, (P[:, k], tb)) for k, (i, _) in enumerate(fast)]
+        for i, _ in alone:
+            single, params = compiled_scenario(netlist, overrides_list[i], cache)
+            yield single, [(i, single.parameter_vector(params))]
