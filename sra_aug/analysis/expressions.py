@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from sra_aug.analysis import features as F
+from sra_aug.analysis import features_batch as FB
 from sra_aug.errors import InputError
 from sra_aug.netlist.model import SourcePos
 
@@ -53,6 +54,16 @@ class Context:
         return self._cache[name]
 
 
+class Runs(Context):
+    """Many runs at once: time and signals as (runs, samples) arrays. An expression that allows it
+    (:attr:`Expression.batched`) gives each scalar as a (runs, 1) array; ``bad`` marks the runs
+    that its features leave to a single-run evaluation (:mod:`sra_aug.analysis.features_batch`)."""
+
+    def __init__(self, time: np.ndarray, signals: Any) -> None:
+        super().__init__(time, signals)
+        self.bad = np.zeros(self.time.shape[0], dtype=bool)
+
+
 Eval = Callable[[Context], Any]
 
 
@@ -74,15 +85,21 @@ class Function:
     impl: Callable[..., Any]
     doc: str
     result: str = SCALAR  # or "signal", or "like" (same kind as the first argument)
+    batched: bool = True  # the implementation also evaluates on :class:`Runs`
 
 
-def _feature(fn: Callable, *params: Param, doc: str) -> Function:
-    """A feature of a signal: the implementation gets (time, x, other arguments...)."""
+def _feature(fn: Callable, *params: Param, doc: str, many: Callable | None = None) -> Function:
+    """A feature of a signal: the implementation gets (time, x, other arguments...); ``many``, its
+    version of :mod:`sra_aug.analysis.features_batch`, evaluates it on :class:`Runs`."""
 
     def impl(ctx: Context, x, *rest):
+        if isinstance(ctx, Runs):
+            value, bad = many(ctx.time, _as_signal(ctx, x), *rest)
+            ctx.bad |= bad
+            return value[:, None]
         return fn(ctx.time, _as_signal(ctx, x), *rest)
 
-    return Function(params, impl, doc)
+    return Function(params, impl, doc, batched=many is not None)
 
 
 def _as_signal(ctx: Context, v) -> np.ndarray:
@@ -104,6 +121,8 @@ def _quantity(ctx: Context, value, unit):
     from sra_aug.units import parse_unit
 
     u = parse_unit(unit)  # checked when the expression was compiled
+    if np.ndim(value):  # one value per run (Runs)
+        return np.array([[float(float(v) * u.factor + u.offset)] for v in np.ravel(value)])
     return float(value * u.factor + u.offset)
 
 
@@ -112,14 +131,14 @@ _T0, _T1 = Param("t0", SCALAR, None), Param("t1", SCALAR, None)
 
 #: The functions of the language, by name.
 FUNCTIONS: dict[str, Function] = {
-    "at": _feature(F.value_at, _X, Param("t", SCALAR), doc="value of x at time t (interpolated)"),
-    "initial": _feature(F.initial, _X, doc="first value of x"),
-    "final": _feature(F.final, _X, doc="last value of x"),
+    "at": _feature(F.value_at, _X, Param("t", SCALAR), doc="value of x at time t (interpolated)", many=FB.value_at),
+    "initial": _feature(F.initial, _X, doc="first value of x", many=FB.initial),
+    "final": _feature(F.final, _X, doc="last value of x", many=FB.final),
     "cross": _feature(
         F.crossing_time, _X, Param("level", SCALAR),
         Param("direction", "choice", "rising", ("rising", "falling", "either")),
         Param("hysteresis", SCALAR, 0.0), Param("after", SCALAR, None),
-        doc="time of the first crossing of level after `after`, with hysteresis",
+        doc="time of the first crossing of level after `after`, with hysteresis", many=FB.crossing_time,
     ),
     "pulse_time": _feature(
         F.pulse_time, _X, Param("prominence", SCALAR), Param("width", SCALAR, 0.0), Param("n", "count", 1),
@@ -133,8 +152,10 @@ FUNCTIONS: dict[str, Function] = {
         F.band_margin, _X, Param("lo", "any"), Param("hi", "any"), _T0, _T1,
         doc="smallest distance of x to the band edges lo..hi over [t0, t1], negative outside",
     ),
-    "min": _feature(F.minimum, _X, _T0, _T1, doc="minimum over [t0, t1]; min(a, b, ...) is element-wise"),
-    "max": _feature(F.maximum, _X, _T0, _T1, doc="maximum over [t0, t1]; max(a, b, ...) is element-wise"),
+    "min": _feature(F.minimum, _X, _T0, _T1, doc="minimum over [t0, t1]; min(a, b, ...) is element-wise",
+                    many=FB.minimum),
+    "max": _feature(F.maximum, _X, _T0, _T1, doc="maximum over [t0, t1]; max(a, b, ...) is element-wise",
+                    many=FB.maximum),
     "mean": _feature(F.mean, _X, _T0, _T1, doc="time-weighted mean over [t0, t1]"),
     "rms": _feature(F.rms, _X, _T0, _T1, doc="root mean square over [t0, t1]"),
     "integral": _feature(F.integral, _X, _T0, _T1, doc="integral over [t0, t1]"),
@@ -185,12 +206,15 @@ class _Reject(Exception):
 
 @dataclass(frozen=True)
 class Expression:
-    """A compiled expression: its text, kind (scalar or signal), signals used, and the closure."""
+    """A compiled expression: its text, kind (scalar or signal), signals used, and the closure;
+    ``batched``: it evaluates on :class:`Runs` too (every function it calls has a batched version;
+    a power has not, numpy's array and scalar powers may differ in the last bit)."""
 
     text: str
     kind: str
     signals: frozenset[str]
     fn: Eval = field(repr=False)
+    batched: bool = False
 
     def __call__(self, ctx: Context):
         with np.errstate(all="ignore"):
@@ -217,7 +241,7 @@ def compile_expression(text: str, where: str = "expression", pos: SourcePos | No
     except _Reject as err:
         col = f" at column {err.node.col_offset + 1}" if getattr(err.node, "col_offset", None) is not None else ""
         raise InputError(f"{where}: {err}{col} of {_quote(text)}", pos) from None
-    return Expression(text, kind, frozenset(compiler.signals), fn)
+    return Expression(text, kind, frozenset(compiler.signals), fn, compiler.batched)
 
 
 def _quote(text: str) -> str:
@@ -266,6 +290,7 @@ class _Compiler:
 
     def __init__(self) -> None:
         self.signals: set[str] = set()
+        self.batched = True
 
     def node(self, node: ast.AST) -> tuple[str, Eval]:
         method = getattr(self, "_" + type(node).__name__, None)
@@ -323,6 +348,7 @@ class _Compiler:
                           node.right) from None
         if abs(exponent) > MAX_EXPONENT:
             raise _Reject(f"exponent {exponent:g} exceeds the bound {MAX_EXPONENT:g}", node.right)
+        self.batched = False
         return lambda ctx: np.power(base(ctx), exponent)
 
     def _BoolOp(self, node: ast.BoolOp):
@@ -403,6 +429,7 @@ class _Compiler:
                 first_kind = kind
             args.append(fn)
         impl = spec.impl
+        self.batched &= spec.batched
         kind = {"like": first_kind, SIGNAL: SIGNAL}.get(spec.result, SCALAR)
         return kind, lambda ctx: impl(ctx, *[a(ctx) for a in args])
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sra_aug.analysis.expressions import SCALAR, Context, Expression, compile_expression
+from sra_aug.analysis.expressions import SCALAR, Context, Expression, Runs, compile_expression
 from sra_aug.analysis.features import FeatureUndefined
 from sra_aug.errors import InputError
 from sra_aug.netlist.model import Requirement, SourceMap, SourcePos
@@ -140,6 +140,8 @@ class RequirementSet:
         self._reqs = compiled
         self._order = _dependency_order(compiled)
         self.names = [r.name for r in requirements]
+        #: every expression evaluates on many runs at once (:meth:`evaluate_many`)
+        self._batched = all(e.batched for r in compiled.values() for e in (*r.assertions, *([r.validity] if r.validity else [])))
 
     @property
     def signals(self) -> set[str]:
@@ -174,31 +176,84 @@ class RequirementSet:
             done[name] = self._evaluate_one(self._reqs[name], ctx, done)
         return [done[n] for n in self.names]
 
+    def evaluate_many(self, results: Sequence) -> list[list[Outcome]]:
+        """:meth:`evaluate` of each result, the same outcomes to the last bit, computed together
+        where they can be: the runs with as many samples (a batched sweep's chunk) are evaluated
+        as (runs, samples) arrays (:class:`~sra_aug.analysis.expressions.Runs`); a requirement
+        of a run that a feature leaves to the single run (undefined there, ...) or whose margin
+        is not finite is evaluated on that run alone (the reason is the single run's)."""
+        out: list[list[Outcome] | None] = [None] * len(results)
+        groups: dict[int, list[int]] = {}
+        needed = self.signals - {"time"}
+        for i, r in enumerate(results):
+            if self._batched and r.ok and r.time.size and all(n in r.values for n in needed):
+                groups.setdefault(r.time.size, []).append(i)
+        for idx in groups.values():
+            if len(idx) > 1:
+                for i, outcomes in zip(idx, self._evaluate_runs([results[i] for i in idx], needed)):
+                    out[i] = outcomes
+        return [o if o is not None else self.evaluate(r) for o, r in zip(out, results)]
+
+    def _evaluate_runs(self, results: Sequence, needed: set[str]) -> list[list[Outcome]]:
+        """Outcomes of runs with as many samples, each requirement on all of them at once."""
+        runs = len(results)
+        ctx = Runs(np.stack([r.time for r in results]), {n: np.stack([r[n] for r in results]) for n in needed})
+        margins: dict[str, tuple[list[np.ndarray], np.ndarray | None, np.ndarray]] = {}
+        with np.errstate(all="ignore"):
+            for name in self._order:
+                r = self._reqs[name]
+                ctx.bad = np.zeros(runs, dtype=bool)
+                values = [_per_run(e(ctx), runs) for e in r.assertions]
+                validity = _per_run(r.validity(ctx), runs) if r.validity is not None else None
+                for v in values + ([validity] if validity is not None else []):
+                    ctx.bad |= ~np.isfinite(v)
+                margins[name] = (values, validity, ctx.bad)
+        out = []
+        for b, result in enumerate(results):
+            done: dict[str, Outcome] = {}
+            alone = None  # the run's own context, where a requirement needs it
+            for name in self._order:
+                r, (values, validity, bad) = self._reqs[name], margins[name]
+                if bad[b]:
+                    alone = alone or Context(result.time, result)
+                    done[name] = self._evaluate_one(r, alone, done)
+                    continue
+                asserts = tuple(_decided(e, float(v[b])) for e, v in zip(r.assertions, values))
+                done[name] = _outcome(r, asserts, None if validity is None else float(validity[b]), done)
+            out.append([done[n] for n in self.names])
+        return out
+
     def _undecided_run(self, r: _Compiled, reason: str) -> Outcome:
         asserts = tuple(AssertionOutcome(e.text, UNDECIDED, None, reason) for e in r.assertions)
         return Outcome(r.name, UNDECIDED, None, asserts, None, reason)
 
     def _evaluate_one(self, r: _Compiled, ctx: Context, done: dict[str, Outcome]) -> Outcome:
         asserts = tuple(_assertion(e, p, r.name, ctx) for e, p in zip(r.assertions, r.assertion_pos))
-        items = [(a.text, a.value, a.margin, a.reason) for a in asserts]
-        items += [(ref, done[ref].value, done[ref].margin, done[ref].reason) for ref in r.of]
-        value = kleene(r.combine, [v for _, v, _, _ in items])
-        decided = [(label, m) for label, v, m, _ in items if v != UNDECIDED]
-        if value == UNDECIDED:
-            label, _, _, why = next(item for item in items if item[1] == UNDECIDED)
-            margin, decided_by, reason = None, label, f"{label!r} is undecided: {why}"
-        else:
-            margins = np.array([m for _, m in decided])
-            k = int(np.argmin(margins)) if r.combine == "all" else int(np.argmax(margins))
-            margin = float(margins[k]) if r.combine != "none" else -float(margins[k])
-            decided_by = decided[k][0]
-            reason = f"{decided_by!r} has margin {margins[k]:.6g}"
-        if r.validity is not None:
-            v = _margin(r.validity, r.validity_pos, r.name, ctx)
-            if isinstance(v, str) or v <= 0:
-                why = v if isinstance(v, str) else f"validity = {v:.6g} <= 0"
-                return Outcome(r.name, UNDECIDED, None, asserts, "validity", f"not applicable: {why}")
-        return Outcome(r.name, value, margin, asserts, decided_by, reason)
+        validity = None if r.validity is None else _margin(r.validity, r.validity_pos, r.name, ctx)
+        return _outcome(r, asserts, validity, done)
+
+
+def _outcome(r: _Compiled, asserts: tuple[AssertionOutcome, ...], validity: float | str | None,
+             done: dict[str, Outcome]) -> Outcome:
+    """A requirement's outcome from its assertions', those of the requirements it names
+    (``done``) and its validity's value (None: it has none; a str: why it is undefined)."""
+    items = [(a.text, a.value, a.margin, a.reason) for a in asserts]
+    items += [(ref, done[ref].value, done[ref].margin, done[ref].reason) for ref in r.of]
+    value = kleene(r.combine, [v for _, v, _, _ in items])
+    decided = [(label, m) for label, v, m, _ in items if v != UNDECIDED]
+    if value == UNDECIDED:
+        label, _, _, why = next(item for item in items if item[1] == UNDECIDED)
+        margin, decided_by, reason = None, label, f"{label!r} is undecided: {why}"
+    else:
+        margins = np.array([m for _, m in decided])
+        k = int(np.argmin(margins)) if r.combine == "all" else int(np.argmax(margins))
+        margin = float(margins[k]) if r.combine != "none" else -float(margins[k])
+        decided_by = decided[k][0]
+        reason = f"{decided_by!r} has margin {margins[k]:.6g}"
+    if validity is not None and (isinstance(validity, str) or validity <= 0):
+        why = validity if isinstance(validity, str) else f"validity = {validity:.6g} <= 0"
+        return Outcome(r.name, UNDECIDED, None, asserts, "validity", f"not applicable: {why}")
+    return Outcome(r.name, value, margin, asserts, decided_by, reason)
 
 
 def _scalar(e: Expression, pos: SourcePos | None) -> Expression:
@@ -226,7 +281,16 @@ def _assertion(e: Expression, pos: SourcePos | None, name: str, ctx: Context) ->
     m = _margin(e, pos, name, ctx)
     if isinstance(m, str):
         return AssertionOutcome(e.text, UNDECIDED, None, m)
+    return _decided(e, m)
+
+
+def _decided(e: Expression, m: float) -> AssertionOutcome:
     return AssertionOutcome(e.text, FULFILLED if m > 0 else VIOLATED, m)
+
+
+def _per_run(value, runs: int) -> np.ndarray:
+    """A scalar expression's value on :class:`Runs`, one per run."""
+    return np.broadcast_to(np.asarray(value, dtype=float), (runs, 1))[:, 0]
 
 
 def _dependency_order(reqs: dict[str, _Compiled]) -> list[str]:

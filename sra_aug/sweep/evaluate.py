@@ -346,20 +346,24 @@ class NetlistModel:
         cache, decisions = ScenarioCache(), {}
 
         def scenarios(values_list: list[dict[str, Value]]) -> list:
-            out = []
-            for result in simulate_scenarios(netlist, [dict(v) for v in values_list], cache=cache, decisions=decisions):
-                ok = result.ok
-                out.append(_outcomes(checks, result) if ok else SimulationError(f"simulation failed: {result.message}"))
-            return out
+            results = simulate_scenarios(netlist, [dict(v) for v in values_list], cache=cache, decisions=decisions)
+            ok = [r for r in results if r.ok]
+            outcomes = iter(checks.evaluate_many(ok))  # the whole chunk's requirements at once
+            return [_checks(next(outcomes)) if r.ok else SimulationError(f"simulation failed: {r.message}")
+                    for r in results]
 
         return scenarios
 
 
 def _outcomes(checks, result) -> list[ScenarioCheck]:
+    return _checks(checks.evaluate(result))
+
+
+def _checks(outcomes) -> list[ScenarioCheck]:
     return [
         ScenarioCheck(o.name, int(o.value), o.margin if o.margin is not None and math.isfinite(o.margin) else None,
                 o.reason if o.value == -1 else "")
-        for o in checks.evaluate(result)
+        for o in outcomes
     ]
 
 
