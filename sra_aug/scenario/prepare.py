@@ -124,7 +124,8 @@ def family(netlist: Netlist, overrides: dict[str, Any]) -> tuple[tuple, dict[str
     for name in sorted(overrides):
         value = overrides[name]
         found = split_key(name, netlist)
-        if found is not None and found[1] == "intensity" and type(value) in (float, int) and 0.0 < value <= 1.0:
+        if found is not None and found[1] == "intensity" and isinstance(value, (float, int)) \
+                and not isinstance(value, bool) and 0.0 < value <= 1.0:
             swept[name] = float(value)
             key.append((name, "live"))
         else:

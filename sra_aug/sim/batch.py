@@ -483,12 +483,13 @@ class _Batch:
         if not total:
             return
         who = np.repeat(np.arange(ia.size), counts)
-        start = np.repeat(np.cumsum(counts) - counts, counts)
-        gi = np.arange(total) - start + np.repeat(lo, counts)
+        gi = np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)
         theta = np.clip((grid[gi] - ta[who]) / ha[who], 0.0, 1.0)
         vals = self._interp(theta, xa[:, who], xm[:, who], xb[:, who])
-        self.XG[:, ia[who], gi] = vals
-        self.MG[:, ia[who], gi] = self.m[:, ia[who]]
+        at = ia[who] * grid.size + gi  # (scenario, grid point) as one index of the flat (B * points) axis
+        flat = self.B * grid.size
+        self.XG.reshape(self.n, flat)[:, at] = vals
+        self.MG.reshape(len(self.st.relations), flat)[:, at] = self.m[:, ia[who]]
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
         sr = self.iteration.rows
@@ -539,41 +540,47 @@ class _Batch:
     def results(self, which: np.ndarray, outputs) -> dict[int, Result]:
         """The Results of scenarios ``which``: the output grid plus both sides of every event, as
         a single run's. The outputs are evaluated in two calls for all of them: on the common
-        grid (n, scenarios, points), and at every scenario's events side by side."""
+        grid (n, scenarios, points), and at every scenario's events side by side; the scenarios
+        with as many events, and as many grid points left beside them, are merged as one array
+        (:func:`_merge`) whose rows the Results share."""
         st, grid = self.st, self.grid
         if not which.size:
             return {}
         names = list(outputs) if outputs else list(st.output_names)
         pick = [st.output_names.index(n) for n in names]
         on_grid = self._outputs(grid[None, :], self.XG[:, which], self.MG[:, which], which[:, None], pick)
-        evs = [(col, e) for col, b in enumerate(which) for e in self.events[b]]
+        counts = np.array([2 * len(self.events[b]) for b in which])
+        first = np.cumsum(counts) - counts  # each scenario's first column of the events' outputs
+        evs = [e for b in which for e in self.events[b]]
+        te = np.array([e.t for e in evs for _ in (0, 1)])
         if evs:
-            cols = np.array([col for col, _ in evs for _ in (0, 1)])
-            te = np.array([e.t for _, e in evs for _ in (0, 1)])
-            xe = np.stack([e.x for _, e in evs for _ in (0, 1)], axis=1)
-            me = np.stack([m for _, e in evs for m in (e.before, e.after)], axis=1)
-            at_events = self._outputs(te, xe, me, which[cols], pick)
-        out = {}
-        k = 0
+            xe = np.stack([e.x for e in evs for _ in (0, 1)], axis=1)
+            me = np.stack([m for e in evs for m in (e.before, e.after)], axis=1)
+            at_events = self._outputs(te, xe, me, np.repeat(which, counts), pick)
         rounded = np.round(grid, 15)
+        merged: dict[int, tuple[np.ndarray, list[np.ndarray]]] = {}
+        for ne in np.unique(counts):
+            cols = np.flatnonzero(counts == ne)
+            if not ne:
+                for c in cols:
+                    merged[c] = (grid, [v[c] for v in on_grid])
+                continue
+            at = first[cols][:, None] + np.arange(ne)[None, :]
+            keep = ~(rounded[None, None, :] == np.round(te[at], 15)[:, :, None]).any(axis=1)
+            for kept in np.unique(keep.sum(axis=1)):
+                rows = np.flatnonzero(keep.sum(axis=1) == kept)
+                tt, values = _merge(grid, keep[rows], te[at[rows]], [v[cols[rows]] for v in on_grid],
+                                    [v[at[rows]] for v in at_events])
+                for r, c in enumerate(cols[rows]):
+                    merged[c] = (tt[r], [v[r] for v in values])
+        out = {}
         for col, b in enumerate(which):
-            ne = 2 * len(self.events[b])
-            if ne:
-                ev_t = te[k:k + ne]
-                keep = ~np.isin(rounded, np.round(ev_t, 15))
-                tt = np.concatenate([grid[keep], ev_t])
-                order = np.argsort(tt, kind="stable")
-                tt = tt[order]
-                values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne]])[order]
-                          for i, name in enumerate(names)}
-            else:  # the grid alone: the rows as they are
-                tt, values = grid, {name: on_grid[i][col] for i, name in enumerate(names)}
+            tt, values = merged[col]
             messages = [(e.t, f"{st.relations[r]} became {bool(e.after[r])}")
                         for e in self.events[b] for r in np.flatnonzero(e.logged)]
-            out[int(b)] = Result(tt, values, status="ok", events=messages,
+            out[int(b)] = Result(tt, dict(zip(names, values)), status="ok", events=messages,
                                  stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
                                         "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
-            k += ne
         return out
 
     def _outputs(self, t, X, M, cols, pick) -> list[np.ndarray]:
@@ -583,3 +590,14 @@ class _Batch:
         g = [gk[(slice(None),) + (cols,)] for gk in self.g]
         vals = self.st.fns["outputs"](t, X, self.P[:, cols], self.tb, M, g)
         return [np.array(np.broadcast_to(np.asarray(vals[i], dtype=float), shape)) for i in pick]
+
+
+def _merge(grid, keep, te, on_grid, at_events):
+    """Time and outputs of scenarios with as many events and kept grid points (rows): the grid
+    points ``keep`` (those not at an event) and both sides of every event, stably sorted by time."""
+    rows = keep.shape[0]
+    tt = np.concatenate([np.broadcast_to(grid, keep.shape)[keep].reshape(rows, -1), te], axis=1)
+    order = np.argsort(tt, axis=1, kind="stable")
+    values = [np.take_along_axis(np.concatenate([g[keep].reshape(rows, -1), e], axis=1), order, axis=1)
+              for g, e in zip(on_grid, at_events)]
+    return np.take_along_axis(tt, order, axis=1), values
