@@ -204,6 +204,19 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
     return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])], progress
 
 
+def _inverse(M: np.ndarray) -> np.ndarray:
+    """Inverses of (B, n, n) matrices: for n <= 2 from the adjugate, as a few array operations
+    (LAPACK's call per matrix costs far more than the arithmetic of so small a matrix); a
+    singular one gives non-finite entries, whose step is rejected. Else by LU (numpy)."""
+    if M.shape[-1] == 1:
+        return 1.0 / M
+    if M.shape[-1] > 2:
+        return np.linalg.inv(M)
+    a, b, c, d = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
+    det = a * d - b * c
+    return np.stack([np.stack([d, -b], axis=1), np.stack([-c, a], axis=1)], axis=1) / det[:, None, None]
+
+
 @dataclass
 class _Event:
     t: float
@@ -221,6 +234,7 @@ class _Batch:
         # here and is re-run singly, which reports it
         P, singular = bind_parameters(st, P, tb)
         self.st, self.P, self.tb, self.s = st, P, tb, s
+        self._p_for, self._p = None, None  # see _params
         f = st.fns
         self.n, self.B = len(st.states), P.shape[1]
         flat_g = f["guesses"](P, tb)
@@ -255,13 +269,19 @@ class _Batch:
     def _g(self, idx, extra: int = 0):
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]
 
+    def _params(self, idx) -> np.ndarray:
+        """P[:, idx], kept while the same index array is asked for (the calls of one step)."""
+        if idx is not self._p_for:
+            self._p_for, self._p = idx, self.P[:, idx]
+        return self._p
+
     def rhs(self, idx, t, x, m) -> np.ndarray:
         self.nfev[idx] += 1
-        return self._rows(self.st.fns["derivatives"](t, x, self.P[:, idx], self.tb, m, self._g(idx)),
+        return self._rows(self.st.fns["derivatives"](t, x, self._params(idx), self.tb, m, self._g(idx)),
                           self.n, (idx.size,))
 
     def crossings(self, idx, t, x, m) -> np.ndarray:
-        return self._rows(self.st.fns["crossings"](t, x, self.P[:, idx], self.tb, m, self._g(idx)),
+        return self._rows(self.st.fns["crossings"](t, x, self._params(idx), self.tb, m, self._g(idx)),
                           len(self.st.state_relations), (idx.size,))
 
     def jacobian(self, idx, t, x, f0) -> np.ndarray:
@@ -338,7 +358,7 @@ class _Batch:
         """(B, n, n) inverses of the step matrices I - gamma h J: factorised once, then applied to
         both stages of every ROS2 step of that size (the full step and the two half steps share
         theirs)."""
-        return np.linalg.inv(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
+        return _inverse(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
 
     def _ros2(self, idx, t, x, f0, Mi, h):
         """One ROS2 step of size h (per scenario) from (t, x) with derivative f0; Mi the inverse
