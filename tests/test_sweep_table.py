@@ -51,9 +51,9 @@ def test_csv_header_follows_figure_17():
 def test_journal_drops_a_torn_last_line_and_keeps_first_rows(tmp_path):
     j = Journal(tmp_path / "j.jsonl")
     j.open(fresh=True)
-    for r in ROWS:
-        j.append(r)
-    j.append(ROWS[0])  # the same id again (a chunk that ran twice) is ignored on load
+    j.append(ROWS[:2])
+    j.append(ROWS[2:])
+    j.append([ROWS[0]])  # the same id again (a chunk that ran twice) is ignored on load
     j.close()
     with open(j.path, "ab") as fh:
         fh.write(b'{"scenario": "s000009", "val')  # killed mid-write

@@ -245,9 +245,10 @@ def _outcome(r: _Compiled, asserts: tuple[AssertionOutcome, ...], validity: floa
         label, _, _, why = next(item for item in items if item[1] == UNDECIDED)
         margin, decided_by, reason = None, label, f"{label!r} is undecided: {why}"
     else:
-        margins = np.array([m for _, m in decided])
-        k = int(np.argmin(margins)) if r.combine == "all" else int(np.argmax(margins))
-        margin = float(margins[k]) if r.combine != "none" else -float(margins[k])
+        margins = [float(m) for _, m in decided]  # finite: a non-finite margin is undecided
+        # the first of the smallest (all) or largest (any, none)
+        k = (min if r.combine == "all" else max)(range(len(margins)), key=margins.__getitem__)
+        margin = margins[k] if r.combine != "none" else -margins[k]
         decided_by = decided[k][0]
         reason = f"{decided_by!r} has margin {margins[k]:.6g}"
     if validity is not None and (isinstance(validity, str) or validity <= 0):

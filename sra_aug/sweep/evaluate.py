@@ -164,11 +164,11 @@ def evaluate_scenario(model: ScenarioModel, scenario: Scenario, fn=None) -> Row:
     bad input in the nominal scenario (the model or its fault set-up is wrong: every scenario
     would fail the same way) and programming errors (exit 4, not a row that hides the bug).
     ``fn`` replaces the model's prepared scenario function (the batched path hands in outcomes
-    it computed for the whole chunk).
+    it computed for the whole chunk, under the chunk's time limit: none applies here then).
     """
     reqs = model.requirements
     try:
-        with time_limit(getattr(model, "time_limit", None)):
+        with time_limit(None if fn else getattr(model, "time_limit", None)):
             outcomes = {o.requirement: o for o in (fn or prepared(model))(scenario.overrides())}
     except InputError as err:
         if _is_nominal(scenario):

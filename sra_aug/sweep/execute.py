@@ -52,15 +52,17 @@ class _Store:
         self.computed = 0
 
     def add(self, rows: list[Row]) -> None:
+        new = []
         for row in rows:
             if row.scenario in self.by_id:
                 continue  # a chunk that ran twice (Dask retry, lost worker)
-            self.journal.append(row)
+            new.append(row)
             self.by_id[row.scenario] = row
             self.by_key[_key(row)] = row
             self.computed += 1
             if self.progress:
                 self.progress("failed" if row.status == "failed" else "done", 1)
+        self.journal.append(new)
 
     def todo(self, scenarios: Sequence[Scenario]) -> list[Scenario]:
         return [s for s in scenarios if s.id not in self.by_id]

@@ -212,8 +212,10 @@ class Journal:
             raise
         self._fd = fd
 
-    def append(self, row: Row) -> None:
-        os.write(self._fd, (json.dumps(row.to_json(), separators=(",", ":")) + "\n").encode())
+    def append(self, rows: list[Row]) -> None:
+        """The rows as lines, in one write (a chunk's rows reach the file together)."""
+        if rows:
+            os.write(self._fd, "".join(json.dumps(r.to_json(), separators=(",", ":")) + "\n" for r in rows).encode())
 
     def close(self) -> None:
         if self._fd is not None:
