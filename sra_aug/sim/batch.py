@@ -465,7 +465,11 @@ class _Batch:
 
         Solution values only: a derivative at the start of a stiff step (just after a brake
         locks) would swing a Hermite interpolant far off the decayed solution."""
-        return (2 * theta - 1) * (theta - 1) * xa + 4 * theta * (1 - theta) * xm + theta * (2 * theta - 1) * xb
+        u = 2 * theta - 1
+        out = u * (theta - 1) * xa
+        out += 4 * theta * (1 - theta) * xm
+        out += theta * u * xb
+        return out
 
     def _locate(self, ia, ta, ha, xa, xm, xb) -> np.ndarray:
         """Per scenario, the step fraction of its first zero crossing (1.0 where none), bisected
@@ -504,12 +508,13 @@ class _Batch:
             return
         who = np.repeat(np.arange(ia.size), counts)
         gi = np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)
-        theta = np.clip((grid[gi] - ta[who]) / ha[who], 0.0, 1.0)
+        theta = np.minimum(np.maximum((grid[gi] - ta[who]) / ha[who], 0.0), 1.0)
         vals = self._interp(theta, xa[:, who], xm[:, who], xb[:, who])
-        at = ia[who] * grid.size + gi  # (scenario, grid point) as one index of the flat (B * points) axis
+        b = ia[who]
+        at = b * grid.size + gi  # (scenario, grid point) as one index of the flat (B * points) axis
         flat = self.B * grid.size
         self.XG.reshape(self.n, flat)[:, at] = vals
-        self.MG.reshape(len(self.st.relations), flat)[:, at] = self.m[:, ia[who]]
+        self.MG.reshape(len(self.st.relations), flat)[:, at] = self.m[:, b]
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
         sr = self.iteration.rows
