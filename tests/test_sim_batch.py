@@ -225,16 +225,16 @@ def test_auto_mode_loops_for_few_scenarios_or_large_models(monkeypatch):
 
 
 def test_auto_mode_keeps_the_path_that_is_faster_here(monkeypatch):
-    """mode='auto' on an eligible group: PILOT_LOOP scenarios run singly, a trial batch, then
-    the rest the faster way; a batch slower than the loop is cut off at TRIAL_SHARE of the
-    loop's time for its scenarios, which then run singly."""
+    """mode='auto' on an eligible group: PILOT_LOOP scenarios run singly, then a trial batch
+    of the first chunk and the rest the faster way; a batch projected slower than the loop is
+    stopped at TRIAL_SHARE of the loop's time, and its scenarios run singly."""
     import time
 
     import sra_aug.sim.batch as batch
 
     cm, cases = _oscillator([0.5 + 0.25 * k for k in range(10)])
     monkeypatch.setattr(batch, "BATCH_MIN_SCENARIOS", 10)
-    monkeypatch.setattr(batch, "PILOT_SHARE", 0.6)  # a trial of 6 scenarios
+    monkeypatch.setattr(batch, "SMALL_CHUNK", 6)  # a trial of 6 scenarios, then a chunk of 2
     real_single, real_step = batch._single, batch._Batch._step
 
     def slow_single(*args):  # a loop that costs 1 s per scenario: the batch wins

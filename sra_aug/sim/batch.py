@@ -48,14 +48,14 @@ BATCH_MIN_SCENARIOS = 100
 #: (measured, the drivetrain: 1,024 scenarios per batch take 0.75x the time of four of 256)
 CHUNK = 256
 SMALL_CHUNK = 1024
-#: ``auto``: scenarios run singly to time the loop, and the share of the group batched on trial
+#: ``auto``: scenarios run singly to time the loop, and the share of the loop's time for the
+#: group at which the trial batch is judged (what a trial stopped there costs at most)
 PILOT_LOOP = 2
-PILOT_SHARE = 0.1
-#: the share of the loop's time for its scenarios that the trial batch may take
-TRIAL_SHARE = 0.3
+TRIAL_SHARE = 0.03
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
+RECORD_BLOCK = 8192  # grid points interpolated at once (_Batch._fill)
 _SQRT_EPS = np.sqrt(np.finfo(float).eps)
 _SAFETY = 0.9
 
@@ -117,50 +117,65 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
 
 
 def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
-            batched: bool, explicit: bool = False, deadline: float | None = None) -> float:
+            batched: bool, explicit: bool = False, checkpoint: "Checkpoint | None" = None) -> None:
     """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks (by
-    the explicit batch where ``explicit``), or singly. Returns the share of the horizon that the
-    batches got through by ``deadline`` (mean over the scenarios; 1.0 where all finished)."""
+    the explicit batch where ``explicit``; ``checkpoint`` as for :func:`_run_chunk`), or singly."""
     if not batched:
         for i in idx:
             results[i] = _single(st, vectors[i][0], tb, s, outputs)
-        return 1.0
-    reached = []
+        return
     for lo in range(0, len(idx), chunk):
         part = idx[lo:lo + chunk]
         P = np.stack([vectors[i][0] for i in part], axis=1)
-        done, progress = _run_chunk(st, P, tb, s, outputs, explicit, deadline)
-        for i, res in zip(part, done):
+        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, explicit, checkpoint)):
             results[i] = res
-        reached.append(progress * len(part))
-    return sum(reached) / max(len(idx), 1)
+
+
+class Checkpoint:
+    """When ``auto`` judges its trial batch: past ``at`` (a time.perf_counter() value) the batch's
+    time so far over the share of the horizon it got through (mean over its scenarios) projects
+    its total; above ``budget`` seconds (the loop's for its scenarios) it stops there, and its
+    unfinished scenarios run singly; else it runs to the end (and is not asked again)."""
+
+    def __init__(self, at: float, budget: float) -> None:
+        import time
+
+        self.start, self.at, self.budget = time.perf_counter(), at, budget
+        self.stopped: bool | None = None  # the verdict once taken
+
+    def stop(self, progress) -> bool:
+        """Whether the batch stops now; ``progress()`` gives its share of the horizon."""
+        import time
+
+        if self.stopped is None and time.perf_counter() > self.at:
+            self.stopped = (time.perf_counter() - self.start) > self.budget * max(progress(), 1e-9)
+        return bool(self.stopped)
 
 
 def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
           explicit: bool) -> bool:
-    """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
+    """Batched or loop, whichever is faster here, at a cost of at most about TRIAL_SHARE of the loop.
 
-    PILOT_LOOP scenarios run singly give the loop's time c per scenario. A trial batch of
-    PILOT_SHARE of the group may take TRIAL_SHARE of the loop's time for it; a trial not done by
-    then has its unfinished scenarios run singly (the batched work lost is the price, at most
-    PILOT_SHARE * TRIAL_SHARE of the loop's time: the margin that keeps auto within 10 % of the
-    loop under timing noise). The trial's time, or where it was cut off its time projected from
-    the share of the horizon it got through, is compared with the loop's for its scenarios: no
-    more, and the rest of the group runs batched (a larger batch costs less per scenario, the
-    per-step part being shared), else as a loop. Returns whether it batched. Every result is a single run's or a batched one,
-    equal within the solver tolerance, whichever way the choice goes (it depends on the machine's
-    speed, never on the results)."""
+    PILOT_LOOP scenarios run singly give the loop's time c per scenario. The first chunk of the
+    rest is the trial: batched under a :class:`Checkpoint` at TRIAL_SHARE of the loop's time for
+    the whole group (a trial stopped there loses at most that: the margin that
+    keeps auto within 10 % of the loop under timing noise), which lets it run on where its
+    projected time is no more than the loop's for its scenarios. A trial that ran to the end
+    in no more than that time has the rest of the group batched, else it runs as a loop (the
+    trial is a whole chunk, the size the rest runs at, so its time per scenario is theirs).
+    Returns whether it batched. Every result is a single run's or a batched one, equal within
+    the solver tolerance, whichever way the choice goes (it depends on the machine's speed,
+    never on the results)."""
     import time
 
     t0 = time.perf_counter()
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
-    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
-    allowed = TRIAL_SHARE * per_scenario * len(trial)
+    trial = idx[PILOT_LOOP:PILOT_LOOP + chunk]
     t1 = time.perf_counter()
-    progress = _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
-    projected = time.perf_counter() - t1 if progress >= 1.0 else allowed / max(progress, 1e-9)
-    batched = projected <= per_scenario * len(trial)
+    checkpoint = Checkpoint(t1 + TRIAL_SHARE * per_scenario * len(idx), per_scenario * len(trial))
+    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, checkpoint)
+    batched = not checkpoint.stopped and time.perf_counter() - t1 <= per_scenario * len(trial)
     _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, batched, explicit)
     return batched
 
@@ -179,19 +194,18 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
 
 
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool = False,
-               deadline: float | None = None) -> tuple[list[Result], float]:
+               checkpoint: Checkpoint | None = None) -> list[Result]:
     """The chunk's Results (P: (n_params, B)): batched (explicitly where ``explicit``), and singly
-    those that fail in the batch or are not done by ``deadline`` (a time.perf_counter() value);
-    and the share of the horizon the batch got through (mean over the scenarios)."""
+    those that fail in the batch or are not done where ``checkpoint`` stops it."""
     if explicit:
         batch = batch_explicit.ExplicitBatch(st, P, tb, s, outputs)
-        batch.integrate(deadline)
+        batch.integrate(checkpoint)
         failed = batch.failed
     elif s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
-                batch.integrate(deadline)
+                batch.integrate(checkpoint)
             failed = batch.failed
         except (BlockFailure, np.linalg.LinAlgError):  # a loop or a step matrix fails: each runs singly
             batch, failed = None, np.ones(P.shape[1], dtype=bool)
@@ -200,8 +214,7 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
         # function did not move; the lock-step one re-decides every relation): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
     done = batch.results(np.flatnonzero(~failed), outputs) if batch is not None else {}
-    progress = 1.0 if batch is None else float(np.mean((batch.t - s.t_start) / (s.t_end - s.t_start)))
-    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])], progress
+    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
 
 
 def _inverse(M: np.ndarray) -> np.ndarray:
@@ -261,6 +274,7 @@ class _Batch:
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
         self.XG = np.full((self.n, self.B, self.grid.size), np.nan)
         self.MG = np.zeros((len(st.relations), self.B, self.grid.size), dtype=bool)
+        self.recorded: list[tuple] = []  # the accepted steps, for _fill
 
     # --- calls of the generated code for a subset of scenarios ---------------------------------
 
@@ -368,11 +382,9 @@ class _Batch:
         k2 = np.einsum("bij,jb->ib", Mi, f1 - 2.0 * k1)
         return x + h * (1.5 * k1 + 0.5 * k2)
 
-    def integrate(self, deadline: float | None = None) -> None:
-        """Integrate every scenario to t_end; those not done by ``deadline`` (time.perf_counter())
+    def integrate(self, checkpoint: Checkpoint | None = None) -> None:
+        """Integrate every scenario to t_end; those not done where ``checkpoint`` stops the batch
         are marked failed (the caller runs them singly)."""
-        import time
-
         s = self.s
         t1 = s.t_end
         all_idx = np.arange(self.B)
@@ -384,7 +396,7 @@ class _Batch:
             idx = np.flatnonzero(~self.done & ~self.failed)
             if not idx.size:
                 return
-            if deadline is not None and time.perf_counter() > deadline:
+            if checkpoint is not None and checkpoint.stop(lambda: np.mean((self.t - s.t_start) / (t1 - s.t_start))):
                 self.failed[idx] = True
                 return
             self._step(idx)
@@ -498,23 +510,33 @@ class _Batch:
         return theta
 
     def _record(self, ia, ta, ha, xa, xm, xb, t_stop, closed) -> None:
-        """Store the grid points of [ta, t_stop) (and t_end itself where the run ends here)."""
+        """Keep an accepted step for the grid points of [ta, t_stop) (and t_end itself where the
+        run ends here), with the modes it ran in: :meth:`_fill` interpolates them all at once."""
+        self.recorded.append((ia, ta, ha, xa, xm, xb, t_stop, closed, self.m[:, ia]))
+
+    def _fill(self) -> None:
+        """XG and MG at the grid points of every recorded step: the steps' quadratics, in blocks
+        of RECORD_BLOCK points whose temporaries stay in the cache (steps of one scenario cover
+        disjoint intervals, so the order of the writes is that of the steps)."""
+        if not self.recorded:
+            return
+        ia, ta, ha, xa, xm, xb, t_stop, closed, m = (np.concatenate(part, axis=-1) for part in zip(*self.recorded))
+        self.recorded = []
         grid = self.grid
         lo = np.searchsorted(grid, ta, side="left")
         hi = np.where(closed, np.searchsorted(grid, t_stop, side="right"), np.searchsorted(grid, t_stop, side="left"))
         counts = np.maximum(hi - lo, 0)
         total = int(counts.sum())
-        if not total:
-            return
-        who = np.repeat(np.arange(ia.size), counts)
-        gi = np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)
-        theta = np.minimum(np.maximum((grid[gi] - ta[who]) / ha[who], 0.0), 1.0)
-        vals = self._interp(theta, xa[:, who], xm[:, who], xb[:, who])
-        b = ia[who]
-        at = b * grid.size + gi  # (scenario, grid point) as one index of the flat (B * points) axis
+        steps = np.repeat(np.arange(ia.size), counts)
+        points = np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)
         flat = self.B * grid.size
-        self.XG.reshape(self.n, flat)[:, at] = vals
-        self.MG.reshape(len(self.st.relations), flat)[:, at] = self.m[:, b]
+        XG, MG = self.XG.reshape(self.n, flat), self.MG.reshape(len(self.st.relations), flat)
+        for k in range(0, total, RECORD_BLOCK):
+            who, gi = steps[k:k + RECORD_BLOCK], points[k:k + RECORD_BLOCK]
+            theta = np.minimum(np.maximum((grid[gi] - ta[who]) / ha[who], 0.0), 1.0)
+            at = ia[who] * grid.size + gi  # (scenario, grid point) as one index of the flat axis
+            XG[:, at] = self._interp(theta, xa[:, who], xm[:, who], xb[:, who])
+            MG[:, at] = m[:, who]
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
         sr = self.iteration.rows
@@ -573,6 +595,7 @@ class _Batch:
             return {}
         names = list(outputs) if outputs else list(st.output_names)
         pick = [st.output_names.index(n) for n in names]
+        self._fill()
         on_grid = self._outputs(grid[None, :], self.XG[:, which], self.MG[:, which], which[:, None], pick)
         counts = np.array([2 * len(self.events[b]) for b in which])
         first = np.cumsum(counts) - counts  # each scenario's first column of the events' outputs

@@ -172,16 +172,17 @@ class ExplicitBatch:
         for row, i in enumerate(self.pick):
             self.values[row, cols, gi] = np.broadcast_to(np.asarray(vals[i], dtype=float), shape)[cols, slot]
 
-    def integrate(self, deadline: float | None = None) -> None:
+    def integrate(self, checkpoint=None) -> None:
         """Integrate the scenarios that have not failed; those over the evaluation budget, or not
-        done by ``deadline`` (time.perf_counter()), are marked failed."""
+        done where ``checkpoint`` (:class:`sra_aug.sim.batch.Checkpoint`) stops the batch, are
+        marked failed."""
         go = np.flatnonzero(~self.failed)
         s = self.s
         with np.errstate(all="ignore"):
             out = dopri.integrate(lambda c, t, x: self.rhs(go[c], t, x), self.x0[:, go], s.t_start, s.t_end,
                                   self.grid, lambda c, t, x: self._record(go[c], t, x), rtol=s.rtol, atol=s.atol,
                                   max_step=s.max_step, max_steps=EVALUATION_BUDGET // 6, rows=self.rows,
-                                  deadline=deadline)
+                                  stop=None if checkpoint is None else checkpoint.stop)
         self.failed[go[out.failed]] = True
         self.t = np.full(self.B, s.t_start)
         self.t[go] = out.t

@@ -66,13 +66,12 @@ class Outcome:
 
 def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, record: Record, *, rtol: float,
               atol: float, max_step: float | None = None, max_steps: int = 100_000, rows: np.ndarray | None = None,
-              deadline: float | None = None) -> Outcome:
+              stop: Callable[[Callable[[], float]], bool] | None = None) -> Outcome:
     """Integrate every column of x0 (n, B) from t0 to t1; ``record`` gets the solution (its
     ``rows``, all if None) at every point of ``grid`` (ascending, within [t0, t1]) of every column
-    that reaches it. A column whose steps exceed ``max_steps``, or not done by ``deadline`` (a
-    time.perf_counter() value), is marked failed."""
-    import time
-
+    that reaches it. A column whose steps exceed ``max_steps``, or not done where ``stop`` (given
+    a function for the share of [t0, t1] the columns got through, on average) says to stop, is
+    marked failed."""
     n, B = x0.shape
     rows = np.arange(n) if rows is None else np.asarray(rows, dtype=int)
     out = Outcome(B, t0)
@@ -89,7 +88,7 @@ def integrate(rhs: Rhs, x0: np.ndarray, t0: float, t1: float, grid: np.ndarray, 
     points = _Points(record, grid, rows, t1)
     k = np.empty((7, n, B))
     while cols.size:
-        if deadline is not None and time.perf_counter() > deadline:
+        if stop is not None and stop(lambda: (np.sum(t - t0) + (B - cols.size) * (t1 - t0)) / (B * (t1 - t0))):
             out.failed[cols] = True
             out.t[cols] = t
             break
