@@ -284,7 +284,10 @@ class _Batch:
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]
 
     def _params(self, idx) -> np.ndarray:
-        """P[:, idx], kept while the same index array is asked for (the calls of one step)."""
+        """P[:, idx], kept while the same index array is asked for (the calls of one step); P
+        itself while every scenario is in the step."""
+        if idx.size == self.B:
+            return self.P
         if idx is not self._p_for:
             self._p_for, self._p = idx, self.P[:, idx]
         return self._p
