@@ -79,14 +79,21 @@ def final(t, x) -> tuple[np.ndarray, np.ndarray]:
     return _finite(x[:, -1].copy(), _bad_grid(t))
 
 
+def _bounds(t, t0, t1):
+    """features.window's ends per run: (t0, t1, first inner sample, end of the inner samples,
+    mask of the runs where the window is undefined)."""
+    runs = t.shape[0]
+    a = t[:, 0] if t0 is None else _inside(t, _column(t0, runs))
+    b = t[:, -1] if t1 is None else _inside(t, _column(t1, runs))
+    bad = _bad_grid(t) | ~np.isfinite(a) | ~np.isfinite(b) | (a > b) | (a < t[:, 0]) | (b > t[:, -1])
+    return a, b, _count(t, a, strict=False), _count(t, b, strict=True), bad
+
+
 def window(t, x, t0=None, t1=None):
     """features.window per run: (times, values, samples per run, mask); each run's window is
     its first ``samples`` columns, the rest padding."""
     runs, size = t.shape
-    a = t[:, 0] if t0 is None else _inside(t, _column(t0, runs))
-    b = t[:, -1] if t1 is None else _inside(t, _column(t1, runs))
-    bad = _bad_grid(t) | ~np.isfinite(a) | ~np.isfinite(b) | (a > b) | (a < t[:, 0]) | (b > t[:, -1])
-    lo, hi = _count(t, a, strict=False), _count(t, b, strict=True)
+    a, b, lo, hi, bad = _bounds(t, t0, t1)
     inner = np.maximum(hi - lo, 0)
     k = np.arange(int(inner.max(initial=0)) + 2)
     src = np.clip(lo[:, None] + k[None, :] - 1, 0, size - 1)
@@ -101,14 +108,21 @@ def _valid(tw: np.ndarray, n: np.ndarray) -> np.ndarray:
     return np.arange(tw.shape[1])[None, :] < n[:, None]
 
 
+def _extreme(reduce, fill, t, x, t0, t1) -> tuple[np.ndarray, np.ndarray]:
+    """min or max over the window: its end values and the samples inside it, taken in place
+    (the same values as the window's, whose order a min or max does not see)."""
+    a, b, lo, hi, bad = _bounds(t, t0, t1)
+    k = np.arange(t.shape[1])[None, :]
+    inside = reduce(np.where((k >= lo[:, None]) & (k < hi[:, None]), x, fill), axis=1)
+    return _finite(reduce(np.stack([_at(t, x, a), inside, _before(t, x, b)]), axis=0), bad)
+
+
 def minimum(t, x, t0=None, t1=None) -> tuple[np.ndarray, np.ndarray]:
-    tw, xw, n, bad = window(t, x, t0, t1)
-    return _finite(np.min(np.where(_valid(tw, n), xw, np.inf), axis=1), bad)
+    return _extreme(np.min, np.inf, t, x, t0, t1)
 
 
 def maximum(t, x, t0=None, t1=None) -> tuple[np.ndarray, np.ndarray]:
-    tw, xw, n, bad = window(t, x, t0, t1)
-    return _finite(np.max(np.where(_valid(tw, n), xw, -np.inf), axis=1), bad)
+    return _extreme(np.max, -np.inf, t, x, t0, t1)
 
 
 def _rising(tw, xw, n, level, hysteresis) -> tuple[np.ndarray, np.ndarray]:

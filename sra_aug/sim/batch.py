@@ -576,9 +576,10 @@ class _Batch:
 
     def _after_event(self, ic, before, logged) -> None:
         """Log the event of each scenario, and restart its derivative and step in the new modes."""
-        for col, b in enumerate(ic):
-            self.events[b].append(_Event(float(self.t[b]), self.x[:, b].copy(), before[:, col], self.m[:, b].copy(),
-                                         logged[:, col]))
+        # one row per scenario of each (copied once for all of them)
+        rows = zip(self.t[ic].tolist(), self.x[:, ic].T, before.T, self.m[:, ic].T, logged.T)
+        for b, (t, x, was, now, flipped) in zip(ic.tolist(), rows):
+            self.events[b].append(_Event(t, x, was, now, flipped))
             if len(self.events[b]) > MAX_EVENTS:
                 self.failed[b] = True
         self.f[:, ic] = self.rhs(ic, self.t[ic], self.x[:, ic], self.m[:, ic])
