@@ -600,7 +600,9 @@ class _Batch:
         names = list(outputs) if outputs else list(st.output_names)
         pick = [st.output_names.index(n) for n in names]
         self._fill()
-        on_grid = self._outputs(grid[None, :], self.XG[:, which], self.MG[:, which], which[:, None], pick)
+        every = which.size == self.B  # the states themselves, not a copy of them all
+        on_grid = self._outputs(grid[None, :], self.XG if every else self.XG[:, which],
+                                self.MG if every else self.MG[:, which], which[:, None], pick)
         counts = np.array([2 * len(self.events[b]) for b in which])
         first = np.cumsum(counts) - counts  # each scenario's first column of the events' outputs
         evs = [e for b in which for e in self.events[b]]
