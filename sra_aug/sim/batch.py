@@ -217,6 +217,18 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
     return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
 
 
+def _cols(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """a[:, idx] for integer indices (np.take: numpy's fancy indexing behind a slice is several
+    times slower on these (rows, scenarios) arrays)."""
+    return np.take(a, idx, axis=1)
+
+
+def _put_cols(a: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
+    """a[:, idx] = values, row by row (the same values; several times faster, as for _cols)."""
+    for row, v in zip(a, values):
+        row[idx] = v
+
+
 def _inverse(M: np.ndarray) -> np.ndarray:
     """Inverses of (B, n, n) matrices: for n <= 2 from the adjugate, as a few array operations
     (LAPACK's call per matrix costs far more than the arithmetic of so small a matrix); a
@@ -377,11 +389,11 @@ class _Batch:
         theirs)."""
         return _inverse(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
 
-    def _ros2(self, idx, t, x, f0, Mi, h):
-        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0; Mi the inverse
-        step matrices of that h."""
+    def _ros2(self, idx, t, x, f0, Mi, h, m):
+        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0 in modes m; Mi
+        the inverse step matrices of that h."""
         k1 = np.einsum("bij,jb->ib", Mi, f0)
-        f1 = self.rhs(idx, t + h, x + h * k1, self.m[:, idx])
+        f1 = self.rhs(idx, t + h, x + h * k1, m)
         k2 = np.einsum("bij,jb->ib", Mi, f1 - 2.0 * k1)
         return x + h * (1.5 * k1 + 0.5 * k2)
 
@@ -416,8 +428,8 @@ class _Batch:
 
     def _step(self, idx) -> None:
         s = self.s
-        t, x, f0 = self.t[idx], self.x[:, idx], self.f[:, idx]
-        stop = np.minimum(self.te[:, idx].min(axis=0, initial=np.inf), s.t_end)
+        t, x, f0, m = self.t[idx], _cols(self.x, idx), _cols(self.f, idx), _cols(self.m, idx)
+        stop = np.minimum(_cols(self.te, idx).min(axis=0, initial=np.inf), s.t_end)
         h = np.minimum(self.h[idx], stop - t)
         if s.max_step:
             h = np.minimum(h, s.max_step)
@@ -429,14 +441,14 @@ class _Batch:
             self.J[idx[fresh]] = self.jacobian(idx[fresh], t[fresh], x[:, fresh], f0[:, fresh])
             self.j_age[idx[fresh]] = 0
         self.j_age[idx] += 1
-        J = self.J[idx]
+        J = np.take(self.J, idx, axis=0)
         full_inv, half_inv = self._inverse(J, h), self._inverse(J, 0.5 * h)
-        big = self._ros2(idx, t, x, f0, full_inv, h)
-        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h)
-        fh = self.rhs(idx, t + 0.5 * h, half, self.m[:, idx])
+        big = self._ros2(idx, t, x, f0, full_inv, h, m)
+        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h, m)
+        fh = self.rhs(idx, t + 0.5 * h, half, m)
         # the same matrix for the full and both half steps: their difference is then the
         # pure h^2 error term that Richardson extrapolation cancels
-        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h)
+        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h, m)
         # Richardson: the two half steps' error is (small - big)/3; adding it gives order 3 and
         # keeps L-stability (R(-inf) = 0 for both step sizes)
         delta = (small - big) / 3.0
@@ -456,20 +468,23 @@ class _Batch:
         if not acc.size:
             return
         ia, ta, ha = idx[acc], t[acc], h[acc]
-        xa, xm, xb = x[:, acc], half[:, acc], xn[:, acc]
+        xa, xm, xb, ma = _cols(x, acc), _cols(half, acc), _cols(xn, acc), _cols(m, acc)
         tb_ = ta + ha
-        fb = self.rhs(ia, tb_, xb, self.m[:, ia])
-        theta_e = self._locate(ia, ta, ha, xa, xm, xb)
+        fb = self.rhs(ia, tb_, xb, ma)
+        theta_e = self._locate(ia, ta, ha, xa, xm, xb, ma)
         crossed = theta_e < 1.0
         # the accepted part of each step: to its end, or to the scenario's event
         t_end_step = np.where(crossed, ta + theta_e * ha, tb_)
-        self._record(ia, ta, ha, xa, xm, xb, t_end_step, closed=~crossed & (tb_ >= s.t_end))
+        self._record(ia, ta, ha, xa, xm, xb, t_end_step, ~crossed & (tb_ >= s.t_end), ma)
         if crossed.any():
             c = crossed
             self._state_event(ia[c], ta[c], ha[c], xa[:, c], xm[:, c], xb[:, c], theta_e[c])
         rest = ~crossed
         ir = ia[rest]
-        self.t[ir], self.x[:, ir], self.f[:, ir] = tb_[rest], xb[:, rest], fb[:, rest]
+        kept = np.flatnonzero(rest)
+        self.t[ir] = tb_[kept]
+        _put_cols(self.x, ir, _cols(xb, kept))
+        _put_cols(self.f, ir, _cols(fb, kept))
         at_stop = hits[acc][rest]
         self.done[ir[at_stop & (tb_[rest] >= s.t_end)]] = True
         self._time_event(ir[at_stop & (tb_[rest] < s.t_end)])
@@ -486,15 +501,15 @@ class _Batch:
         out += theta * u * xb
         return out
 
-    def _locate(self, ia, ta, ha, xa, xm, xb) -> np.ndarray:
+    def _locate(self, ia, ta, ha, xa, xm, xb, ma) -> np.ndarray:
         """Per scenario, the step fraction of its first zero crossing (1.0 where none), bisected
-        on the step's interpolant to 1e-13 of the time scale."""
+        on the step's interpolant to 1e-13 of the time scale (ma: the step's modes)."""
         theta = np.ones(ia.size)
         if not self.st.state_relations:
             return theta
         sr = self.iteration.rows
-        g = self.crossings(ia, ta + ha, xb, self.m[:, ia])
-        cross = np.where(self.m[sr][:, ia], g < 0, g > 0).any(axis=0)
+        g = self.crossings(ia, ta + ha, xb, ma)
+        cross = np.where(ma[sr], g < 0, g > 0).any(axis=0)
         if not cross.any():
             return theta
         c = np.flatnonzero(cross)
@@ -512,10 +527,10 @@ class _Batch:
         theta[c] = hi
         return theta
 
-    def _record(self, ia, ta, ha, xa, xm, xb, t_stop, closed) -> None:
+    def _record(self, ia, ta, ha, xa, xm, xb, t_stop, closed, ma) -> None:
         """Keep an accepted step for the grid points of [ta, t_stop) (and t_end itself where the
-        run ends here), with the modes it ran in: :meth:`_fill` interpolates them all at once."""
-        self.recorded.append((ia, ta, ha, xa, xm, xb, t_stop, closed, self.m[:, ia]))
+        run ends here), with the modes it ran in (ma): :meth:`_fill` interpolates them all at once."""
+        self.recorded.append((ia, ta, ha, xa, xm, xb, t_stop, closed, ma))
 
     def _fill(self) -> None:
         """XG and MG at the grid points of every recorded step: the steps' quadratics, in blocks
@@ -538,8 +553,8 @@ class _Batch:
             who, gi = steps[k:k + RECORD_BLOCK], points[k:k + RECORD_BLOCK]
             theta = np.minimum(np.maximum((grid[gi] - ta[who]) / ha[who], 0.0), 1.0)
             at = ia[who] * grid.size + gi  # (scenario, grid point) as one index of the flat axis
-            XG[:, at] = self._interp(theta, xa[:, who], xm[:, who], xb[:, who])
-            MG[:, at] = m[:, who]
+            _put_cols(XG, at, self._interp(theta, _cols(xa, who), _cols(xm, who), _cols(xb, who)))
+            _put_cols(MG, at, _cols(m, who))
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
         sr = self.iteration.rows
