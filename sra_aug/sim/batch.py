@@ -239,7 +239,9 @@ def _inverse(M: np.ndarray) -> np.ndarray:
         return np.linalg.inv(M)
     a, b, c, d = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
     det = a * d - b * c
-    return np.stack([np.stack([d, -b], axis=1), np.stack([-c, a], axis=1)], axis=1) / det[:, None, None]
+    out = np.empty_like(M)
+    out[:, 0, 0], out[:, 0, 1], out[:, 1, 0], out[:, 1, 1] = d / det, -b / det, -c / det, a / det
+    return out
 
 
 @dataclass

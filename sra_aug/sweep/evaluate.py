@@ -163,19 +163,25 @@ def evaluate_scenario(model: ScenarioModel, scenario: Scenario, fn=None) -> Row:
     structure the fault makes singular, a solver failure, the time limit) are rows. Raised are
     bad input in the nominal scenario (the model or its fault set-up is wrong: every scenario
     would fail the same way) and programming errors (exit 4, not a row that hides the bug).
-    ``fn`` replaces the model's prepared scenario function (the batched path hands in outcomes
-    it computed for the whole chunk, under the chunk's time limit: none applies here then).
+    ``fn`` replaces the model's prepared scenario function (the batched path hands in the error
+    of a scenario of its chunk, which ran under the chunk's time limit: none applies here then).
     """
     reqs = model.requirements
     try:
         with time_limit(None if fn else getattr(model, "time_limit", None)):
-            outcomes = {o.requirement: o for o in (fn or prepared(model))(scenario.overrides())}
+            checks = (fn or prepared(model))(scenario.overrides())
     except InputError as err:
         if _is_nominal(scenario):
             raise  # the unfaulted model is wrong: stop the sweep, it would be all failures
         return _failed(scenario, reqs, err)
     except SCENARIO_FAILURES as err:  # a failing scenario is a result of the sweep, not a crash of it
         return _failed(scenario, reqs, err)
+    return _row(scenario, reqs, checks)
+
+
+def _row(scenario: Scenario, reqs: Sequence[str], checks: Sequence[ScenarioCheck]) -> Row:
+    """The row of a scenario that ran, from its requirements' results."""
+    outcomes = {o.requirement: o for o in checks}
     missing = [r for r in reqs if r not in outcomes]
     if missing:
         raise RuntimeError(f"the scenario function gave no outcome for requirement {missing[0]!r}")
@@ -204,17 +210,16 @@ def evaluate_chunk(model: ScenarioModel, scenarios: Sequence[Scenario]) -> list[
         except Exception:  # noqa: BLE001 - the single runs below report it precisely
             outs = None
         if outs is not None:
-            return [evaluate_scenario(model, s, _given(out)) for s, out in zip(scenarios, outs)]
+            return [evaluate_scenario(model, s, _raising(out)) if isinstance(out, BaseException)
+                    else _row(s, model.requirements, out) for s, out in zip(scenarios, outs)]
     return [evaluate_scenario(model, s) for s in scenarios]
 
 
-def _given(out):
-    """A scenario function that returns a precomputed outcome list (or raises its error)."""
+def _raising(err: BaseException):
+    """A scenario function that raises a batched scenario's error (reported as its single run's)."""
 
     def fn(values):
-        if isinstance(out, BaseException):
-            raise out
-        return out
+        raise err
 
     return fn
 
