@@ -217,6 +217,22 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
     return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
 
 
+class _Rows:
+    """P[:, idx] as the generated code reads it (``p[k]``, an integer, and only a few of the rows):
+    each row gathered on its first read."""
+
+    __slots__ = ("P", "idx", "rows")
+
+    def __init__(self, P: np.ndarray, idx: np.ndarray) -> None:
+        self.P, self.idx, self.rows = P, idx, {}
+
+    def __getitem__(self, k: int) -> np.ndarray:
+        row = self.rows.get(k)
+        if row is None:
+            row = self.rows[k] = self.P[k][self.idx]
+        return row
+
+
 def _cols(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
     """a[:, idx] for integer indices (np.take: numpy's fancy indexing behind a slice is several
     times slower on these (rows, scenarios) arrays)."""
@@ -298,12 +314,13 @@ class _Batch:
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]
 
     def _params(self, idx) -> np.ndarray:
-        """P[:, idx], kept while the same index array is asked for (the calls of one step); P
-        itself while every scenario is in the step."""
+        """The parameters of scenarios idx for the generated code: P itself while every scenario is
+        in the step, else :class:`_Rows`, kept while the same index array is asked for (the calls
+        of one step)."""
         if idx.size == self.B:
             return self.P
         if idx is not self._p_for:
-            self._p_for, self._p = idx, self.P[:, idx]
+            self._p_for, self._p = idx, _Rows(self.P, idx)
         return self._p
 
     def rhs(self, idx, t, x, m) -> np.ndarray:
