@@ -4,7 +4,9 @@ elsewhere (SRA_CACHE_DIR) or switched off (SRA_CACHE=off)."""
 
 from __future__ import annotations
 
+import base64
 import json
+import marshal
 import os
 import subprocess
 import sys
@@ -51,7 +53,7 @@ def test_a_second_compilation_loads_the_entry_and_simulates_the_same(cache_dir):
     assert json.loads(entry.read_text())["format"] == "sra-compile-cache"
 
 
-@pytest.mark.parametrize("damage", ["garbage", "tampered", "other_version"])
+@pytest.mark.parametrize("damage", ["garbage", "tampered", "tampered_code", "other_version"])
 def test_a_damaged_entry_is_ignored_and_replaced(cache_dir, damage):
     model = resolve(load(RC))
     first = fresh(model)
@@ -62,6 +64,9 @@ def test_a_damaged_entry_is_ignored_and_replaced(cache_dir, damage):
         data = json.loads(entry.read_text())
         if damage == "tampered":  # the source no longer matches its checksum
             data["fields"]["source"] += "\nraise SystemExit('never run')\n"
+        elif damage == "tampered_code":  # another code object than the one checksummed
+            code = marshal.dumps(compile("raise SystemExit('never run')", "<x>", "exec"))
+            data["fields"]["code"] = base64.b64encode(code).decode()
         else:
             data["version"] = -1
         entry.write_text(json.dumps(data))

@@ -12,7 +12,6 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import click
 import typer
 
 from sra_aug import __version__
@@ -189,7 +188,7 @@ def guarded(fn: Callable) -> Callable:
         try:
             _check_outputs(kwargs, options)
             return fn(*args, **kwargs)
-        except (typer.Exit, typer.Abort, click.exceptions.Exit, click.exceptions.ClickException, click.exceptions.Abort):
+        except (typer.Exit, typer.Abort):  # the command's own exit codes (typer raises no other from a command)
             raise
         except SraError as err:
             eprint(f"error: {err}" if err.pos is None else str(err))

@@ -5,9 +5,11 @@ An entry is one JSON file named by a key made of the structure hash
 that decides the compiled result (size and modification time of every module of the package and
 of the files defining the model's component equations), so an edited compiler or library never
 reads an old entry. The file holds a header (format, version, key), the compile-time data of a
-:class:`~sra_aug.sim.compile.Structure` and the generated source text with its SHA-256; the
-functions are rebuilt by compiling that text. No pickle: a file that is not valid JSON, has
-another header, lacks a field or fails its checksum is ignored (and replaced after compiling).
+:class:`~sra_aug.sim.compile.Structure`, the generated source text and its code object
+(:mod:`marshal`, as in a ``.pyc`` file: the key holds the interpreter's version), each with its
+SHA-256; the functions are made by running that code object (compiling the source again would
+cost a warm ``sra simulate`` of the vehicle 40 ms). No pickle: a file that is not valid JSON, has
+another header, lacks a field or fails a checksum is ignored (and replaced after compiling).
 Entries are written to a temporary file in the same directory and renamed into place, so
 concurrent writers never leave a partial file (the last rename wins; both wrote the same).
 
@@ -20,9 +22,11 @@ library compiles in memory only unless it sets the variable. The compiler stages
 
 from __future__ import annotations
 
+import base64
 import dataclasses
 import hashlib
 import json
+import marshal
 import os
 import sys
 from functools import lru_cache
@@ -31,10 +35,10 @@ from pathlib import Path
 import numpy as np
 
 FORMAT = "sra-compile-cache"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 _INT_ARRAYS = ("affine_rows", "affine_cols", "rest_rows", "jac_rows", "jac_cols")
 #: Structure fields that are not stored as they are: rebuilt (functions, stages) or converted
-_NOT_PLAIN = ("fns", "stages", "sparsity") + _INT_ARRAYS
+_NOT_PLAIN = ("fns", "stages", "sparsity", "code") + _INT_ARRAYS
 
 
 def directory() -> Path | None:
@@ -91,14 +95,17 @@ def load(k: str, cls) -> dict | None:
                 and data.get("key") == k):
             return None
         fields = data["fields"]
-        if hashlib.sha256(fields["source"].encode()).hexdigest() != data["source_sha256"]:
+        code = base64.b64decode(fields["code"], validate=True)
+        if (hashlib.sha256(fields["source"].encode()).hexdigest() != data["source_sha256"]
+                or hashlib.sha256(code).hexdigest() != data["code_sha256"]):
             return None
         out = {n: fields[n] for n in plain}
         for n in _INT_ARRAYS:
             out[n] = np.asarray(fields[n], dtype=int).reshape(-1)
         out["sparsity"] = _sparse(fields["sparsity"])
+        out["code"] = marshal.loads(code)
         return out
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, EOFError):
         return None
 
 
@@ -115,8 +122,11 @@ def store(k: str, st) -> None:
     sp = st.sparsity
     fields["sparsity"] = None if sp is None else {"shape": list(sp.shape), "indptr": sp.indptr.tolist(),
                                                    "indices": sp.indices.tolist()}
+    code = marshal.dumps(st.code)
+    fields["code"] = base64.b64encode(code).decode("ascii")
     data = {"format": FORMAT, "version": FORMAT_VERSION, "key": k,
-            "source_sha256": hashlib.sha256(st.source.encode()).hexdigest(), "fields": fields}
+            "source_sha256": hashlib.sha256(st.source.encode()).hexdigest(),
+            "code_sha256": hashlib.sha256(code).hexdigest(), "fields": fields}
     try:
         atomic_write_text(d / f"{k}.json", json.dumps(data, separators=(",", ":")))
     except OSError:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from types import CodeType
 
 import numpy as np
 
@@ -45,6 +46,7 @@ class Structure:
     state_relations: list[int]
     stages: dict  # stage name -> callable returning its text (built on demand: --emit only)
     source: str
+    code: CodeType  # the source compiled once: the functions are made from it; the disk cache keeps it
     fns: dict
     n_newton: int
     newton_info: list[str]
@@ -117,8 +119,8 @@ def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
     if fields is None:
         return None
     try:
-        fns = _functions(fields["source"], model.name)
-    except (SyntaxError, KeyError, ValueError, TypeError):
+        fns = _functions(fields["code"])
+    except (KeyError, ValueError, TypeError):
         return None
     built: list[Structure] = []
 
@@ -137,10 +139,10 @@ _FUNCTIONS = ("derivatives", "outputs", "crossings", "init_residuals", "reinits"
               "linear_matrices", "affine", "rest", "jac_rest", "hoisted")
 
 
-def _functions(source: str, name: str) -> dict:
-    """The generated functions of ``source`` (our own generated code, never model text)."""
+def _functions(code: CodeType) -> dict:
+    """The generated functions of ``code`` (our own generated source compiled, never model text)."""
     ns = runtime.namespace()
-    exec(compile(source, f"<sra:{name}>", "exec"), ns)
+    exec(code, ns)
     return {k: ns[k] for k in _FUNCTIONS}
 
 
@@ -207,7 +209,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     starts = stages.start_values(a, nm, hoisted.blocks)
     code = generate(a, nm, md, hoisted, starts)
     t4 = _time.perf_counter()
-    fns = _functions(code.source, model.name)
+    compiled = compile(code.source, f"<sra:{model.name}>", "exec")
+    fns = _functions(compiled)
     t5 = _time.perf_counter()
     flat, fast = a.flat, code.affine
     return Structure(
@@ -216,7 +219,7 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
         relations=[ex.to_str(r) for r in md.relations], rel_ops=[r.args[0] for r in md.relations],
         time_relations=md.time_relations, state_relations=md.state_relations,
         stages=stages.stage_texts(a, md, hoisted),
-        source=code.source, fns=fns, n_newton=len(starts.newton_blocks),
+        source=code.source, code=compiled, fns=fns, n_newton=len(starts.newton_blocks),
         newton_info=[_loop_info(b, flat) for b in starts.newton_blocks],
         newton_start_params=starts.guess_texts,
         affine_rows=fast["rows"], affine_cols=fast["cols"], rest_rows=fast["rest_rows"],
