@@ -3,19 +3,26 @@
 Rows:
 
 - ``startup``: wall time of ``sra --help``, ``sra validate`` (the vehicle) and ``python -c pass``
-  (the interpreter's own floor, measured in the same run), best of 5, with bytecode cached as
-  in an installed package;
+  (the interpreter's own floor, measured in the same run), median and best of 7;
 - ``compile_cache``: ``sra simulate --json`` of the vehicle with an empty cache directory and then
-  with the entry the first run wrote (best of 3 of the warm run), the real-time factor of the warm
-  whole-process run (10 s of simulated time);
+  with the entry the first run wrote (median and best of 7 of the warm run), the real-time factor
+  of the warm whole-process run (10 s of simulated time) from the median, and the floor of any
+  CVODE run: a process that only imports scikit-sundae (which imports ``scipy.optimize``);
 - ``yaml_load``: reading the YAML of a generated N-mass chain (``sra_aug.netlist.io.loads``:
   parse, positions, schema validation) against composing the same text with ruamel.yaml's
   pure-Python parser (the reader it replaced) at N = 1000; N = 10,000 with --big (ours only).
+
+Every process runs as in an installed package: the package's bytecode compiled beforehand
+(``compileall``, as pip does), ``PYTHONDONTWRITEBYTECODE`` dropped where it is set (it would make
+every process compile the sources again). The machine's load average is in every row: on a
+shared machine compare figures within one run.
 """
 
 from __future__ import annotations
 
+import compileall
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -27,35 +34,44 @@ VEHICLE = ROOT / "examples" / "models" / "vehicle_dlc.yaml"
 SRA = str(Path(sys.executable).parent / "sra")
 
 
-def _wall(cmd: list[str], env: dict, repeat: int) -> float:
-    best = float("inf")
+def _walls(cmd: list[str], env: dict, repeat: int) -> list[float]:
+    out = []
     for _ in range(repeat):
         t0 = time.perf_counter()
         subprocess.run(cmd, env=env, check=True, capture_output=True, cwd=ROOT)
-        best = min(best, time.perf_counter() - t0)
-    return best
+        out.append(time.perf_counter() - t0)
+    return out
+
+
+def _wall(cmd: list[str], env: dict, repeat: int) -> tuple[float, float]:
+    """(median, best) wall time of ``cmd`` over ``repeat`` fresh processes."""
+    times = _walls(cmd, env, repeat)
+    return statistics.median(times), min(times)
+
+
+def _load() -> float:
+    return round(os.getloadavg()[0], 2)
 
 
 def startup_row(env: dict) -> dict:
-    # as installed: with the modules' bytecode cached (PYTHONDONTWRITEBYTECODE, where set, would
-    # make every process compile the sources again); one untimed run writes the caches first
-    env = {k: v for k, v in env.items() if k != "PYTHONDONTWRITEBYTECODE"}
-    _wall([SRA, "validate", str(VEHICLE)], env, 1)
-    floor = _wall([sys.executable, "-c", "pass"], env, 5)
-    helped = _wall([SRA, "--help"], env, 5)
-    valid = _wall([SRA, "validate", str(VEHICLE)], env, 5)
-    return {"benchmark": "startup", "python_floor_s": floor, "help_s": helped, "validate_s": valid}
+    floor, floor_best = _wall([sys.executable, "-c", "pass"], env, 7)
+    helped, helped_best = _wall([SRA, "--help"], env, 7)
+    valid, valid_best = _wall([SRA, "validate", str(VEHICLE)], env, 7)
+    return {"benchmark": "startup", "load": _load(), "python_floor_s": floor, "python_floor_best_s": floor_best,
+            "help_s": helped, "help_best_s": helped_best, "validate_s": valid, "validate_best_s": valid_best}
 
 
 def cache_row(env: dict) -> dict:
     with tempfile.TemporaryDirectory() as d:
         env = {**env, "SRA_CACHE_DIR": d}
         cmd = [SRA, "simulate", str(VEHICLE), "--json"]
-        cold = _wall(cmd, env, 1)
-        warm = _wall(cmd, env, 3)
-        off = _wall(cmd, {**env, "SRA_CACHE": "off"}, 1)
-    return {"benchmark": "compile_cache", "model": VEHICLE.name, "cold_s": cold, "warm_s": warm, "off_s": off,
-            "warm_vs_cold_speedup": cold / warm, "warm_realtime_factor": 10.0 / warm}
+        (cold,) = _walls(cmd, env, 1)
+        warm, warm_best = _wall(cmd, env, 7)
+        (off,) = _walls(cmd, {**env, "SRA_CACHE": "off"}, 1)
+    cvode, _ = _wall([sys.executable, "-c", "import sksundae.cvode"], env, 7)
+    return {"benchmark": "compile_cache", "model": VEHICLE.name, "load": _load(), "cold_s": cold, "warm_s": warm,
+            "warm_best_s": warm_best, "off_s": off, "warm_vs_cold_speedup": cold / warm,
+            "warm_realtime_factor": 10.0 / warm, "cvode_import_s": cvode}
 
 
 def chain_yaml(n: int) -> str:
@@ -100,7 +116,9 @@ def yaml_rows(big: bool) -> list[dict]:
 
 
 def run(big: bool = False) -> list[dict]:
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    compileall.compile_dir(ROOT / "sra_aug", quiet=1)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPATH"] = str(ROOT)
     return [startup_row(env), cache_row(env), *yaml_rows(big)]
 
 
