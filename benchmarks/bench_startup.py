@@ -2,12 +2,13 @@
 
 Rows:
 
-- ``startup``: wall time of ``sra --help``, ``sra validate`` (the vehicle) and ``python -c pass``
-  (the interpreter's own floor, measured in the same run), median and best of 7;
+- ``startup``: ``sra --help``, ``sra validate`` (the vehicle) and ``python -c pass`` (the
+  interpreter's own floor, measured in the same run): median and best wall time and median CPU
+  time of 7;
 - ``compile_cache``: ``sra simulate --json`` of the vehicle with an empty cache directory and then
-  with the entry the first run wrote (median and best of 7 of the warm run), the real-time factor
-  of the warm whole-process run (10 s of simulated time) from the median, and the floor of any
-  CVODE run: a process that only imports scikit-sundae (which imports ``scipy.optimize``);
+  with the entry the first run wrote (7 warm runs, as above), the real-time factor of the warm
+  whole-process run (10 s of simulated time) from its median wall and CPU time, and the floor of
+  any CVODE run: a process that only imports scikit-sundae (which imports ``scipy.optimize``);
 - ``yaml_load``: reading the YAML of a generated N-mass chain (``sra_aug.netlist.io.loads``:
   parse, positions, schema validation) against composing the same text with ruamel.yaml's
   pure-Python parser (the reader it replaced) at N = 1000; N = 10,000 with --big (ours only).
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 import compileall
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -34,19 +36,25 @@ VEHICLE = ROOT / "examples" / "models" / "vehicle_dlc.yaml"
 SRA = str(Path(sys.executable).parent / "sra")
 
 
-def _walls(cmd: list[str], env: dict, repeat: int) -> list[float]:
-    out = []
+def _runs(cmd: list[str], env: dict, repeat: int) -> tuple[list[float], list[float]]:
+    """(wall times, CPU times: user + system) of ``repeat`` fresh processes of ``cmd``. On a shared
+    machine the CPU time leaves out the waits for a core that the wall time counts."""
+    walls, cpus = [], []
     for _ in range(repeat):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         subprocess.run(cmd, env=env, check=True, capture_output=True, cwd=ROOT)
-        out.append(time.perf_counter() - t0)
-    return out
+        walls.append(time.perf_counter() - t0)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return walls, cpus
 
 
-def _wall(cmd: list[str], env: dict, repeat: int) -> tuple[float, float]:
-    """(median, best) wall time of ``cmd`` over ``repeat`` fresh processes."""
-    times = _walls(cmd, env, repeat)
-    return statistics.median(times), min(times)
+def _medians(prefix: str, cmd: list[str], env: dict, repeat: int = 7) -> dict:
+    """``<prefix>_s`` (median wall), ``<prefix>_best_s`` and ``<prefix>_cpu_s`` (median CPU time)."""
+    walls, cpus = _runs(cmd, env, repeat)
+    return {f"{prefix}_s": statistics.median(walls), f"{prefix}_best_s": min(walls),
+            f"{prefix}_cpu_s": statistics.median(cpus)}
 
 
 def _load() -> float:
@@ -54,24 +62,21 @@ def _load() -> float:
 
 
 def startup_row(env: dict) -> dict:
-    floor, floor_best = _wall([sys.executable, "-c", "pass"], env, 7)
-    helped, helped_best = _wall([SRA, "--help"], env, 7)
-    valid, valid_best = _wall([SRA, "validate", str(VEHICLE)], env, 7)
-    return {"benchmark": "startup", "load": _load(), "python_floor_s": floor, "python_floor_best_s": floor_best,
-            "help_s": helped, "help_best_s": helped_best, "validate_s": valid, "validate_best_s": valid_best}
+    return {"benchmark": "startup", "load": _load(), **_medians("python_floor", [sys.executable, "-c", "pass"], env),
+            **_medians("help", [SRA, "--help"], env), **_medians("validate", [SRA, "validate", str(VEHICLE)], env)}
 
 
 def cache_row(env: dict) -> dict:
     with tempfile.TemporaryDirectory() as d:
         env = {**env, "SRA_CACHE_DIR": d}
         cmd = [SRA, "simulate", str(VEHICLE), "--json"]
-        (cold,) = _walls(cmd, env, 1)
-        warm, warm_best = _wall(cmd, env, 7)
-        (off,) = _walls(cmd, {**env, "SRA_CACHE": "off"}, 1)
-    cvode, _ = _wall([sys.executable, "-c", "import sksundae.cvode"], env, 7)
-    return {"benchmark": "compile_cache", "model": VEHICLE.name, "load": _load(), "cold_s": cold, "warm_s": warm,
-            "warm_best_s": warm_best, "off_s": off, "warm_vs_cold_speedup": cold / warm,
-            "warm_realtime_factor": 10.0 / warm, "cvode_import_s": cvode}
+        (cold,), _ = _runs(cmd, env, 1)
+        warm = _medians("warm", cmd, env)
+        (off,), _ = _runs(cmd, {**env, "SRA_CACHE": "off"}, 1)
+    return {"benchmark": "compile_cache", "model": VEHICLE.name, "load": _load(), "cold_s": cold, **warm, "off_s": off,
+            "warm_vs_cold_speedup": cold / warm["warm_s"], "warm_realtime_factor": 10.0 / warm["warm_s"],
+            "warm_realtime_factor_cpu": 10.0 / warm["warm_cpu_s"],
+            **_medians("cvode_import", [sys.executable, "-c", "import sksundae.cvode"], env)}
 
 
 def chain_yaml(n: int) -> str:
