@@ -662,10 +662,17 @@ class _Batch:
                 for r, c in enumerate(cols[rows]):
                     merged[c] = (tt[r], [v[r] for v in values])
         out = {}
+        texts: dict[bytes, list[str]] = {}  # an event's messages, by what it flipped to what
+
+        def said(e: _Event) -> list[str]:
+            key = e.logged.tobytes() + e.after.tobytes()
+            if key not in texts:
+                texts[key] = [f"{st.relations[r]} became {bool(e.after[r])}" for r in np.flatnonzero(e.logged)]
+            return texts[key]
+
         for col, b in enumerate(which):
             tt, values = merged[col]
-            messages = [(e.t, f"{st.relations[r]} became {bool(e.after[r])}")
-                        for e in self.events[b] for r in np.flatnonzero(e.logged)]
+            messages = [(e.t, text) for e in self.events[b] for text in said(e)]
             out[int(b)] = Result(tt, dict(zip(names, values)), status="ok", events=messages,
                                  stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
                                         "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
