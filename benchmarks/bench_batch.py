@@ -7,8 +7,9 @@ Rows:
 - ``batch_drivetrain``: the drivetrain's brake-pad fault swept over 1,000 intensities with
   ``run_sweep`` (requirements evaluated, the table written): the plain loop (``LocalRunner(1)``)
   on every 10th scenario of the plan, and on all 1,000 batched in one process, batched on the
-  2-worker pool and batched on a 2-worker Dask ``LocalCluster``. Bar: batched >= 20x the loop's
-  scenarios per second;
+  2-worker pool and batched on a 2-worker Dask ``LocalCluster``. Bar: batched >= 40x the loop's
+  scenarios per second (issue 18); ``batched_vs_loop_cpu`` is the same ratio of this process's CPU
+  time (the loop and the in-process batch only; steadier on a shared machine);
 - ``batch_vehicle``: the vehicle study's one-at-a-time sweep, 5 faults x 11 intensities, as a
   loop, on the pool and batched (bar: under 60 s);
 - ``memory``: peak resident memory of a 10,000-scenario batched drivetrain sweep streamed to a
@@ -53,13 +54,16 @@ def vehicle():
     return augment(load(VEHICLE), load_selection(VEHICLE_SELECTION)).netlist
 
 
-def timed_sweep(model, plan, runner, table: Path) -> float:
-    """Seconds of one ``run_sweep`` (start-up of the runner's processes included)."""
+def timed_sweep(model, plan, runner, table: Path, cpu: list | None = None) -> float:
+    """Seconds of one ``run_sweep`` (start-up of the runner's processes included); ``cpu`` gets
+    this process's CPU seconds appended."""
     from sra_aug.sweep.execute import run_sweep
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     with runner:
         run_sweep(model, plan, table, runner)
+    if cpu is not None:
+        cpu.append(time.process_time() - c0)
     return time.perf_counter() - t0
 
 
@@ -105,8 +109,9 @@ def drivetrain_row(n: int = 1000, every: int = 10) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         timed_sweep(batched, sub, LocalRunner(1, chunk_size=n), folder / "warm.csv")  # compile both structures
-        rate = {"loop": len(sub.scenarios) / timed_sweep(single, sub, LocalRunner(1), folder / "loop.csv"),
-                "batched": n / timed_sweep(batched, full, LocalRunner(1, chunk_size=n), folder / "batched.csv"),
+        cpu: list[float] = []
+        rate = {"loop": len(sub.scenarios) / timed_sweep(single, sub, LocalRunner(1), folder / "loop.csv", cpu),
+                "batched": n / timed_sweep(batched, full, LocalRunner(1, chunk_size=n), folder / "batched.csv", cpu),
                 "batched_pool": n / timed_sweep(batched, full, LocalRunner(2, chunk_size=n), folder / "pool.csv")}
         from distributed import Client, LocalCluster
 
@@ -121,6 +126,7 @@ def drivetrain_row(n: int = 1000, every: int = 10) -> dict:
         row[f"{k}_per_s"] = v
     for k in ("batched", "batched_pool", "batched_dask"):
         row[f"{k}_vs_loop"] = rate[k] / rate["loop"]
+    row["batched_vs_loop_cpu"] = (n / cpu[1]) / (len(sub.scenarios) / cpu[0])
     return row
 
 
