@@ -218,15 +218,24 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
 
 
 class _Rows:
-    """P[:, idx] as the generated code reads it (``p[k]``, an integer, and only a few of the rows):
-    each row gathered on its first read."""
+    """P[:, idx] for the generated code, which reads single rows (``p[k]``), and only a few of
+    them: each row gathered on its first read; any other use gets the whole gather."""
 
     __slots__ = ("P", "idx", "rows")
 
     def __init__(self, P: np.ndarray, idx: np.ndarray) -> None:
         self.P, self.idx, self.rows = P, idx, {}
 
-    def __getitem__(self, k: int) -> np.ndarray:
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.P.shape[0], self.idx.size
+
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        return np.asarray(_cols(self.P, self.idx), dtype=dtype)
+
+    def __getitem__(self, k):
+        if not isinstance(k, (int, np.integer)):
+            return np.asarray(self)[k]
         row = self.rows.get(k)
         if row is None:
             row = self.rows[k] = self.P[k][self.idx]
