@@ -60,9 +60,9 @@ class _Store:
             self.by_id[row.scenario] = row
             self.by_key[_key(row)] = row
             self.computed += 1
-            if self.progress:
-                self.progress("failed" if row.status == "failed" else "done", 1)
-        self.journal.append(new)
+        self.journal.append(new)  # before progress, which may stop the sweep (a cancel)
+        for row in new if self.progress else ():
+            self.progress("failed" if row.status == "failed" else "done", 1)
 
     def todo(self, scenarios: Sequence[Scenario]) -> list[Scenario]:
         return [s for s in scenarios if s.id not in self.by_id]
