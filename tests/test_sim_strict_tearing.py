@@ -101,6 +101,9 @@ def _value(e, env: dict, memo: dict) -> float:
     if e in memo:
         return memo[e]
     k, a = e.kind, e.args
+    if k == "rel" and a[0] == "latch":  # at the start a latch (a backlash's play) holds where its set condition does
+        memo[e] = _value(ex.latch_parts(e)[0], env, memo) > 0
+        return memo[e]
     sub = [_value(c, env, memo) for c in ex.children(e)] if k not in ("const", "sym", "bool") else []
     if k == "const" or k == "bool":
         v = a[0]
@@ -129,7 +132,7 @@ def _value(e, env: dict, memo: dict) -> float:
 
 def test_the_drivetrains_loop_of_44_unknowns_matches_scipy_on_its_own_equations():
     """The loop that failed at t = 0 (44 unknowns: the brake, the connector faults' relative
-    motions, the couplings) solved again by scipy (MINPACK's hybrid method from zero) on the
+    motions, the couplings) solved again by scipy (MINPACK's Levenberg-Marquardt from zero) on the
     block's equations as the structural analysis gave them, evaluated here, with the states,
     parameters and inputs of the loop at t = 0: sra's solution is scipy's."""
     from scipy.optimize import root
@@ -169,7 +172,9 @@ def test_the_drivetrains_loop_of_44_unknowns_matches_scipy_on_its_own_equations(
         memo: dict = {}
         return [float(_value(e, point, memo)) for e in eqs]
 
-    sol = root(residuals, np.zeros(len(unknowns)), method="hybr", options={"xtol": 1e-13})
+    # Levenberg-Marquardt: with the acting backlash's play open (d_gap, 1e-4 of the contact's
+    # damping) the hybrid method stalls from zero
+    sol = root(residuals, np.zeros(len(unknowns)), method="lm", options={"xtol": 1e-13})
     assert sol.success, sol.message
     theirs = dict(zip(unknowns, sol.x))
     for v in compared:
