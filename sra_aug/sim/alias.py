@@ -142,22 +142,27 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
     """Remove alias and binding equations until none is left; returns the reduced system."""
     table = AliasTable(is_parameter)
     decl_order = {n: i for i, n in enumerate(variables)}
+    eliminated = table.eliminated
+    known_of: dict[ex.Expr, bool] = {}
 
     def is_known(s: ex.Expr) -> bool:
-        return s is ex.TIME or is_parameter(s)
+        found = known_of.get(s)
+        if found is None:
+            found = known_of[s] = s is ex.TIME or is_parameter(s)
+        return found
 
     def substituted(e: ex.Expr) -> ex.Expr:
         mapping = {}
         for s in ex.free_symbols(e):
-            if is_known(s):
-                continue
-            v = table.value(s)
-            if v is not s:
-                mapping[s] = v
-        return ex.subs(e, mapping) if mapping else e
+            if s.args[0] in eliminated:
+                v = table.value(s)
+                if v is not s:
+                    mapping[s] = v
+        return _substitute(e, mapping) if mapping else e
 
-    # entries: [equation, origin, mode it was last classified in (None: never)]
-    pending = [[e, o, None] for e, o in zip(equations, origins)]
+    # entries: [equation, origin, mode it was last classified in (None: never), the names of
+    # its symbols, their (name, order) pairs]
+    pending = [_entry(e, o, None) for e, o in zip(equations, origins)]
     removed: list[str] = []
     # pairs and bindings to a fixpoint first, then one round of three-term eliminations, repeat:
     # a ground or a fixed flange then reaches every node before sums are eliminated
@@ -165,14 +170,14 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
     while True:
         kept = []
         hint: dict[str, int] = {}
-        for e, _, _ in pending:
-            for sy in ex.free_symbols(e):
-                if sy.args[1] > hint.get(sy.args[0], -1):
-                    hint[sy.args[0]] = sy.args[1]
+        for item in pending:
+            for name, order in item[4]:
+                if order > hint.get(name, -1):
+                    hint[name] = order
         changed = False
         for item in pending:
-            e, o, mode = item
-            stale = any(sy.args[0] in table.eliminated for sy in ex.free_symbols(e))
+            e, o, mode, names, _ = item
+            stale = not eliminated.isdisjoint(names)
             if not stale and mode == allow_combo:
                 kept.append(item)
                 continue
@@ -182,7 +187,7 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                 removed.append(o)
                 changed = True
             else:
-                kept.append([e, o, allow_combo])
+                kept.append(_entry(e, o, allow_combo) if stale else [e, o, allow_combo, names, item[4]])
         pending = kept
         if changed:
             allow_combo = False
@@ -190,7 +195,29 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             allow_combo = True
         else:
             break
-    return AliasResult([e for e, _, _ in pending], [o for _, o, _ in pending], table, removed)
+    return AliasResult([e for e, *_ in pending], [o for _, o, *_ in pending], table, removed)
+
+
+def _entry(e: ex.Expr, origin: str, mode) -> list:
+    """A pending equation with the names and (name, order) pairs of its symbols."""
+    pairs = tuple(s.args for s in ex.free_symbols(e))
+    return [e, origin, mode, tuple(n for n, _ in pairs), pairs]
+
+
+def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
+    """``ex.subs(e, mapping)`` for symbols: a sum whose replaced symbols are all its own terms
+    (a connection equation, most of them) is rebuilt at once, anything else substituted."""
+    if e.kind == "add":
+        kids = []
+        for _, t in e.args[1]:
+            if t.kind == "sym":
+                kids.append(mapping.get(t, t))
+            elif ex.free_symbols(t).isdisjoint(mapping):
+                kids.append(t)
+            else:
+                return ex.subs(e, mapping)
+        return ex.rebuild(e, kids)
+    return ex.subs(e, mapping)
 
 
 def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint, allow_combo) -> bool:
@@ -200,15 +227,20 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
         c0, items = e.args
     else:
         return False
-    unknown = [(c, t) for c, t in items if t.kind == "sym" and not is_known(t)]
-    rest_items = [(c, t) for c, t in items if not (t.kind == "sym" and not is_known(t))]
-    if not unknown or len(unknown) > 3:
-        return False
-    if any(not is_known(s) for _, t in rest_items for s in ex.free_symbols(t)):
-        return False
-    if len(unknown) == 3 and not allow_combo:  # before the rest is built: most tries end here
-        return False
-    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
+    unknown = []
+    rest_items = []
+    for ct in items:
+        t = ct[1]
+        if t.kind == "sym" and not is_known(t):
+            unknown.append(ct)
+        else:
+            rest_items.append(ct)
+    if not unknown or len(unknown) > 3 or (len(unknown) == 3 and not allow_combo):
+        return False  # before the rest is built: most tries end here
+    for _, t in rest_items:  # a symbol among them is known
+        if t.kind != "sym" and not all(is_known(s) for s in ex.free_symbols(t)):
+            return False
+    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
     if len(unknown) == 1:
         c, t = unknown[0]
         name, order = t.args

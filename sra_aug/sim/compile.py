@@ -488,36 +488,41 @@ def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
     out = memo.get(e, False)
     if out is not False:
         return out
+    free = ex.free_symbols
     stack = [e]
     while stack:
         node = stack[-1]
-        pending = [c for c in ex.children(node) if c not in memo and ex.free_symbols(c) & xs]
-        if pending and node.kind in ("add", "mul"):
-            stack.extend(pending)
-            continue
+        if node.kind in ("add", "mul"):
+            pending = [c for c in ex.children(node) if c not in memo and not free(c).isdisjoint(xs)]
+            if pending:
+                stack.extend(pending)
+                continue
         stack.pop()
-        if node in memo:
-            continue
-        memo[node] = _linear_node(node, xs, memo)
+        if node not in memo:
+            memo[node] = _linear_node(node, xs, memo)
     return memo[e]
 
 
 def _linear_node(node: ex.Expr, xs: set, memo: dict) -> dict | None:
-    if not (ex.free_symbols(node) & xs):
+    free = ex.free_symbols
+    if free(node).isdisjoint(xs):
         return {}
     if node.kind == "sym":
         return {node: ex.ONE}
     if node.kind == "add":
         acc: dict = {}
         for c, t in node.args[1]:
-            sub = memo[t] if ex.free_symbols(t) & xs else {}
+            if free(t).isdisjoint(xs):
+                continue
+            sub = memo[t]
             if sub is None:
                 return None
             for q, a in sub.items():
-                acc[q] = ex.add(acc.get(q, ex.ZERO), ex.mul(c, a))
+                old = acc.get(q)
+                acc[q] = ex.mul(c, a) if old is None else ex.add(old, ex.mul(c, a))
         return acc
     if node.kind == "mul":
-        dep = [f for f in node.args if ex.free_symbols(f) & xs]
+        dep = [f for f in node.args if not free(f).isdisjoint(xs)]
         if len(dep) != 1 or memo[dep[0]] is None:
             return None
         scale = ex.mul(*(f for f in node.args if f is not dep[0]))

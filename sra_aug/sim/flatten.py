@@ -17,6 +17,7 @@ from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
 from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.resolved import ResolvedModel, derivative_of
+from sra_aug.sim.templates import Instantiator
 
 
 @dataclass
@@ -128,6 +129,7 @@ def flatten(model: ResolvedModel) -> FlatSystem:
     reinits: list[tuple[ex.Expr, str]] = []
 
     values = runtime_values(model)
+    instances = Instantiator()
     for c in model.components.values():
         t = c.type
         for v in t.variables:
@@ -147,7 +149,7 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                 variables[f"{c.name}.{k}"] = c.name
                 eqs.append(ex.sym(f"{c.name}.{k}") - ex.der(ex.sym(f"{c.name}.{inner}")))
                 origins.append(f"component '{c.name}' ({t.name}): init {k}")
-        for k, e in enumerate(t.equations(c.name, c.structural)):
+        for k, e in enumerate(instances.equations(t, c.name, c.structural)):
             where = f"component '{c.name}' ({t.name}) equation {k + 1}"
             if ex.is_event_action(e):
                 reinits.append((e, where))
