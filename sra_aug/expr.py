@@ -75,10 +75,23 @@ def _structural_key(kind: str, args: tuple) -> int:
     return hash((code, _name_code(args[0]), args[1].key))  # rel (op, g), table and tableslope (name, x)
 
 
+def _children_of(kind: str, args: tuple) -> tuple:
+    """The operands of a new node, computed once: every pass over the DAG asks for them."""
+    if kind == "add":
+        return tuple([t for _, t in args[1]])
+    if kind in ("mul", "pow", "and", "or", "not", "if"):
+        return args
+    if kind == "fn":
+        return args[1]
+    if kind in ("rel", "table", "tableslope"):
+        return (args[1],)
+    return ()
+
+
 class Expr:
     """Base of all expression nodes. Build with the helper functions and operators."""
 
-    __slots__ = ("kind", "args", "key", "_free", "_hash")
+    __slots__ = ("kind", "args", "key", "_free", "_hash", "_kids")
 
     kind: str
     args: tuple
@@ -95,6 +108,7 @@ class Expr:
         # the key is built only for a new node, from the keys of its interned children: O(1) per node
         self.key = self._hash = _structural_key(kind, args)
         self._free = None
+        self._kids = _children_of(kind, args)
         _INTERN[ident] = self
         return self
 
@@ -561,20 +575,8 @@ _CONDITION_FNS = frozenset({"latch", "any", "all", "reinit"})  # a latch's condi
 # queries and transformations
 
 def children(e: Expr) -> tuple[Expr, ...]:
-    k = e.kind
-    if k == "add":
-        return tuple(t for _, t in e.args[1])
-    if k in ("mul", "and", "or", "not", "if"):
-        return e.args
-    if k == "pow":
-        return e.args
-    if k == "fn":
-        return e.args[1]
-    if k == "rel":
-        return (e.args[1],)
-    if k in ("table", "tableslope"):
-        return (e.args[1],)
-    return ()
+    """The operands of e (the terms of a sum without their coefficients), in order."""
+    return e._kids
 
 
 def topological(roots: Iterable[Expr], known=None) -> list[Expr]:

@@ -4,7 +4,13 @@ Reading a 10,000-component model or compiling it allocates millions of small con
 expression nodes that all stay alive: each cyclic collection walks them, finds nothing to free
 and costs a third or more of the pass (measured on the YAML reader: 2.4 s against 1.6 s CPU).
 Reference counting still frees what is dropped; cycles made inside the pass wait for the
-next collection after it.
+next full collection after it.
+
+At the end of the pause the objects it made go straight to the oldest generation
+(``gc.freeze`` then ``gc.unfreeze``, both O(1); not where the program froze objects of its
+own): left in the youngest, the first allocation after the pause would start a collection
+that walks every one of them (0.3 s after compiling the 2,000-mass chain), and a later one
+would walk them again in the middle generation, only to keep them all.
 """
 
 from __future__ import annotations
@@ -23,4 +29,7 @@ def paused_gc() -> Iterator[None]:
         yield
     finally:
         if enabled:
+            if not gc.get_freeze_count():  # a program's own frozen objects stay frozen
+                gc.freeze()
+                gc.unfreeze()
             gc.enable()
