@@ -22,6 +22,7 @@ from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
+from sra_aug.sim.structure import analyse
 
 #: states, unknowns and time; a state derivative depending on more stays in straight-line block
 #: code (no analytic Jacobian). Runtime values (parameters) do not count: their subexpressions are
@@ -249,8 +250,6 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
                               f" (component '{owner}')" if owner else "")
 
     _check_orphans(flat, table, ar, describe)
-    from sra_aug.sim.structure import analyse  # networkx: loaded only where a model is compiled, not read from the cache
-
     sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
     t2 = _time.perf_counter()
     state_set = set(sys.states)

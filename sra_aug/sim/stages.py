@@ -11,7 +11,6 @@ parameters (:func:`start_values`), the linear blocks with constant matrices are 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
@@ -19,9 +18,7 @@ from sra_aug.sim import codegen
 from sra_aug.sim.alias import AliasResult, AliasTable
 from sra_aug.sim.blt import Explicit, Linear, Newton
 from sra_aug.sim.flatten import FlatSystem
-
-if TYPE_CHECKING:  # networkx is loaded only where a model is compiled, not read from the cache
-    from sra_aug.sim.structure import IndexOneSystem
+from sra_aug.sim.structure import IndexOneSystem
 
 
 @dataclass
@@ -30,7 +27,7 @@ class Analysis:
 
     flat: FlatSystem
     aliases: AliasResult
-    system: "IndexOneSystem"
+    system: IndexOneSystem
     blocks: list
     output_names: list[str]
     output_exprs: list[ex.Expr]

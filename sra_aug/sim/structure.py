@@ -13,8 +13,6 @@ from __future__ import annotations
 from collections import defaultdict
 from dataclasses import dataclass
 
-import networkx as nx
-
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
 
@@ -32,8 +30,18 @@ class IndexOneSystem:
     differentiated: int       # number of equations added by differentiation
 
 
-def _max_matching(g, enodes) -> dict:
-    """Maximum matching of the bipartite graph g (equations ``enodes`` on one side), both ways.
+def _graph(nodes, edges) -> dict:
+    """A graph as adjacency dicts: ``nodes`` in order, then the ends of each edge as they come
+    (the insertion orders that the matching's searches follow)."""
+    adj: dict = {n: {} for n in nodes}
+    for a, b in edges:
+        adj.setdefault(a, {})[b] = None
+        adj.setdefault(b, {})[a] = None
+    return adj
+
+
+def _max_matching(adj, enodes) -> dict:
+    """Maximum matching of the bipartite graph ``adj`` (equations ``enodes`` on one side), both ways.
 
     Greedy assignment, then an augmenting-path search from each unmatched equation, iterative
     and in insertion order. networkx's Hopcroft-Karp recurses once per step of an augmenting path
@@ -41,7 +49,6 @@ def _max_matching(g, enodes) -> dict:
     for tuples of strings depends on PYTHONHASHSEED: the same model must give the same matching
     (and the same generated code) in every process.
     """
-    adj = g.adj
     mate = _greedy(adj, enodes)
     for e in enodes:
         if e in mate:
@@ -140,12 +147,8 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
         return sorted({(s.args[0], s.args[1]) for s in incid[i] if s.args[1] == hmax[s.args[0]]})
 
     # maximum matching first (fast, linear-ish); Pantelides only for what stays unmatched
-    g = nx.Graph()
     enodes = [("e", i) for i in range(len(eqs))]
-    g.add_nodes_from(enodes)
-    for i in range(len(eqs)):
-        for v in highest(i):
-            g.add_edge(("e", i), ("v", v))
+    g = _graph(enodes, ((("e", i), ("v", v)) for i in range(len(eqs)) for v in highest(i)))
     m = _max_matching(g, enodes)
     for i in range(len(eqs)):
         v = m.get(("e", i))
@@ -193,15 +196,9 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
         unknowns.append(ex.sym(name, top))
     system = list(range(len(eqs)))  # original equations and all their derivatives
     uindex = {u: k for k, u in enumerate(unknowns)}
-    g = nx.Graph()
     enodes = [("e", i) for i in system]
-    g.add_nodes_from(enodes)
-    g.add_nodes_from(("u", k) for k in range(len(unknowns)))
-    for i in system:
-        for s in incid[i]:
-            k = uindex.get(s)
-            if k is not None:
-                g.add_edge(("e", i), ("u", k))
+    g = _graph(enodes + [("u", k) for k in range(len(unknowns))],
+               ((("e", i), ("u", uindex[s])) for i in system for s in incid[i] if s in uindex))
     m = _max_matching(g, enodes)
     match = []
     for i in system:
@@ -295,14 +292,8 @@ def _match_small(eqs: list[int], cand_of: dict[int, list]) -> dict[int, tuple] |
 
 def _check_regular(eqs, origins, incid, names, describe) -> None:
     """Each equation must determine a distinct variable (derivatives merged into their variable)."""
-    g = nx.Graph()
     enodes = [("e", i) for i in range(len(eqs))]
-    vnodes = [("v", n) for n in names]
-    g.add_nodes_from(enodes)
-    g.add_nodes_from(vnodes)
-    for i, vs in enumerate(incid):
-        for s in vs:
-            g.add_edge(("e", i), ("v", s.args[0]))
+    g = _graph(enodes + [("v", n) for n in names], ((("e", i), ("v", s.args[0])) for i, vs in enumerate(incid) for s in vs))
     m = _max_matching(g, enodes)
     free_e = [i for i in range(len(eqs)) if ("e", i) not in m]
     free_v = [n for n in names if ("v", n) not in m]
