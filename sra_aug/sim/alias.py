@@ -11,12 +11,12 @@ constant: the eliminated variable must appear underived in the equation.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from sra_aug import expr as ex
 
 
-@dataclass(frozen=True)
-class Link:
+class Link(NamedTuple):
     """``name = coef * der^shift(root) + offset`` (offset only at order 0; parameters only)."""
 
     root: str
@@ -83,7 +83,7 @@ class AliasTable:
         if name not in self.eliminated:
             return s
         hit = self._vcache.get(s)
-        if hit is not None and not any(n in self.eliminated for n in hit[1]):
+        if hit is not None and self.eliminated.isdisjoint(hit[1]):
             return hit[0]
         v = self._value(s)
         self._vcache[s] = (v, [q.args[0] for q in ex.free_symbols(v) if q is not ex.TIME and not self.is_parameter(q)])
@@ -102,7 +102,7 @@ class AliasTable:
             else:
                 core = ex.sym(link.root, order + link.shift)
         out = ex.mul(link.coef, core)
-        return ex.add(out, link.offset) if order == 0 else out
+        return ex.add(out, link.offset) if order == 0 and link.offset is not ex.ZERO else out
 
     def _combo_value(self, name: str, order: int) -> ex.Expr:
         e = self.combo[name]
@@ -160,8 +160,8 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                     mapping[s] = v
         return _substitute(e, mapping) if mapping else e
 
-    # entries: [equation, origin, mode it was last classified in (None: never), the names of
-    # its symbols, their (name, order) pairs]
+    # entries: [equation, origin, how its last try failed (None: not tried), the names of its
+    # symbols, their (name, order) pairs]
     pending = [_entry(e, o, None) for e, o in zip(equations, origins)]
     removed: list[str] = []
     # pairs and bindings to a fixpoint first, then one round of three-term eliminations, repeat:
@@ -176,18 +176,19 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                     hint[name] = order
         changed = False
         for item in pending:
-            e, o, mode, names, _ = item
+            e, o, failed, names, _ = item
             stale = not eliminated.isdisjoint(names)
-            if not stale and mode == allow_combo:
-                kept.append(item)
+            if not stale and (failed is _NEVER or (failed is _SUM and not allow_combo)):
+                kept.append(item)  # it would fail again: nothing it depends on has changed
                 continue
             if stale:
                 e = substituted(e)
-            if _try_eliminate(e, table, is_known, variables, decl_order, hint, allow_combo):
+            outcome = _try_eliminate(e, table, is_known, variables, decl_order, hint, allow_combo)
+            if outcome is _DONE:
                 removed.append(o)
                 changed = True
             else:
-                kept.append(_entry(e, o, allow_combo) if stale else [e, o, allow_combo, names, item[4]])
+                kept.append(_entry(e, o, outcome) if stale else [e, o, outcome, names, item[4]])
         pending = kept
         if changed:
             allow_combo = False
@@ -198,10 +199,16 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
     return AliasResult([e for e, *_ in pending], [o for _, o, *_ in pending], table, removed)
 
 
-def _entry(e: ex.Expr, origin: str, mode) -> list:
+def _entry(e: ex.Expr, origin: str, failed) -> list:
     """A pending equation with the names and (name, order) pairs of its symbols."""
     pairs = tuple(s.args for s in ex.free_symbols(e))
-    return [e, origin, mode, tuple(n for n, _ in pairs), pairs]
+    return [e, origin, failed, tuple(n for n, _ in pairs), pairs]
+
+
+#: outcomes of a try: eliminated; fails whether or not three-term sums are allowed (until a
+#: symbol of the equation is eliminated, neither the derivative hints nor the preferences
+#: decide success); a three-term sum tried where sums are not allowed
+_DONE, _NEVER, _SUM = "done", "never", "sum"
 
 
 def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
@@ -220,13 +227,15 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
     return ex.subs(e, mapping)
 
 
-def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint, allow_combo) -> bool:
+def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint, allow_combo) -> str:
+    """Eliminate a variable by e = 0 where it is an alias, a binding or (``allow_combo``) a
+    three-term sum; the outcome (_DONE, _NEVER, _SUM)."""
     if e.kind == "sym":
         c0, items = 0.0, ((1.0, e),)
     elif e.kind == "add":
         c0, items = e.args
     else:
-        return False
+        return _NEVER
     unknown = []
     rest_items = []
     for ct in items:
@@ -235,27 +244,29 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
             unknown.append(ct)
         else:
             rest_items.append(ct)
-    if not unknown or len(unknown) > 3 or (len(unknown) == 3 and not allow_combo):
-        return False  # before the rest is built: most tries end here
+    if not unknown or len(unknown) > 3:
+        return _NEVER
+    if len(unknown) == 3 and not allow_combo:
+        return _SUM  # before the rest is built: most tries end here
     for _, t in rest_items:  # a symbol among them is known
         if t.kind != "sym" and not all(is_known(s) for s in ex.free_symbols(t)):
-            return False
+            return _NEVER
     rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
     if len(unknown) == 1:
         c, t = unknown[0]
         name, order = t.args
         if order != 0:
-            return False
+            return _NEVER
         table.bind(name, ex.mul(-1.0 / c, rest))
-        return True
+        return _DONE
     if ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest):
         # an offset is evaluated where no mode exists (the start values): parameters only
-        return False
+        return _NEVER
     if len(unknown) == 3:
-        return _try_combine(unknown, rest, table, variables, decl_order, hint)
+        return _DONE if _try_combine(unknown, rest, table, variables, decl_order, hint) else _NEVER
     (ca, a), (cb, b) = unknown
     if a.args[1] != 0 and b.args[1] != 0:
-        return False
+        return _NEVER
     if a.args[1] == 0 and b.args[1] == 0:
         ka = (-hint.get(a.args[0], 0),) + _preference(a.args[0], variables, decl_order)
         kb = (-hint.get(b.args[0], 0),) + _preference(b.args[0], variables, decl_order)
@@ -265,7 +276,7 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
         (ca, a), (cb, b) = (cb, b), (ca, a)
     # a appears underived: a = -(cb/ca) * der^n(b) - rest/ca
     table.attach(a.args[0], Link(b.args[0], -cb / ca, b.args[1], ex.mul(-1.0 / ca, rest)))
-    return True
+    return _DONE
 
 
 def _try_combine(unknown, rest, table: AliasTable, variables, decl_order, hint) -> bool:

@@ -49,6 +49,7 @@ class Emitter:
         self.cache: dict = {} if parent is None else dict(parent.cache)
         self.refs: dict = {} if parent is None else parent.refs
         self._count = [0] if parent is None else parent._count
+        self._splits: dict = {} if parent is None else parent._splits  # node -> _pure_part's answer
         if parent is None:
             self.count_refs(roots)
 
@@ -108,6 +109,13 @@ class Emitter:
         operands) where the part costs an operation (else None): it becomes one slot."""
         if self.hoist is None or e.kind not in ("add", "mul"):
             return None
+        found = self._splits.get(e, False)
+        if found is False:
+            found = self._splits[e] = self._split(e)
+        return found
+
+    def _split(self, e: ex.Expr):
+        """What :meth:`_pure_part` answers for e, computed (once per node and function)."""
         pure = self.hoist.pure
         if e.kind == "mul":
             fixed = [f for f in e.args if pure(f)]
@@ -242,6 +250,9 @@ class Hoist:
 
     def pure(self, root: ex.Expr) -> bool:
         memo = self._pure
+        found = memo.get(root)
+        if found is not None:
+            return found
         stack = [root]
         while stack:
             node = stack[-1]

@@ -224,7 +224,7 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> No
     for c, p in ports:
         across_node[f"{c}.{p.name}.{d.across}"] = label
     for a in across[1:]:
-        eqs.append(a - across[0])
+        eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, across[0]))))  # a - across[0], without the node -across[0]
         origins.append(f"node {label}: equal {d.across}")
     eqs.append(ex.add(*(ex.sym(f"{c}.{p.name}.{d.through}") for c, p in ports)))
     origins.append(f"node {label}: sum of {d.through} = 0")
