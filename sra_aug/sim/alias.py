@@ -86,7 +86,8 @@ class AliasTable:
         if hit is not None and self.eliminated.isdisjoint(hit[1]):
             return hit[0]
         v = self._value(s)
-        self._vcache[s] = (v, [q.args[0] for q in ex.free_symbols(v) if q is not ex.TIME and not self.is_parameter(q)])
+        # valid while none of its names is eliminated (time and parameters never are)
+        self._vcache[s] = (v, tuple([q.args[0] for q in ex.free_symbols(v)]))
         return v
 
     def _value(self, s: ex.Expr) -> ex.Expr:

@@ -421,7 +421,8 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
                 opaque.add(b.var)
                 continue
             val = ex.subs(b.value, {s: composed[s] for s in fs}) if fs else b.value
-            if sum(1 for q in ex.free_symbols(val) if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
+            free = ex.free_symbols(val)
+            if len(free) > _COMPOSE_LIMIT and sum(1 for q in free if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
                 opaque.add(b.var)
             else:
                 composed[b.var] = val
