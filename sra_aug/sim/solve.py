@@ -127,14 +127,20 @@ class _Run:
         self.block_failure: BlockFailure | None = None
         self.g_start = [g.copy() for g in self.g]  # the loops' solutions at the start (after priming)
 
-    def _count(self, t, x) -> None:
-        """Count one evaluation at (t, x): past MAX_EVALUATIONS, or an explicit segment's budget, it raises."""
+    def _count(self, t, x, perm: np.ndarray | None = None) -> None:
+        """Count one evaluation at (t, x): past MAX_EVALUATIONS, or an explicit segment's budget, it raises.
+        ``perm``: x is renumbered (``x[i]`` is state ``perm[i]``); the states are put back in
+        sra's order only where it raises."""
         self.last_t = t
         self.nfev += 1
-        if self.nfev > MAX_EVALUATIONS:
-            raise _Failed(t, x, f"more than {MAX_EVALUATIONS} right-hand-side evaluations: the horizon is too "
-                                f"long for the model's time scales, or the model too stiff", described=True)
-        if self.budget is not None and self.nfev > self.budget:
+        if self.nfev > MAX_EVALUATIONS or (self.budget is not None and self.nfev > self.budget):
+            if perm is not None:
+                x0 = np.empty(self.n)
+                x0[perm] = x
+                x = x0
+            if self.nfev > MAX_EVALUATIONS:
+                raise _Failed(t, x, f"more than {MAX_EVALUATIONS} right-hand-side evaluations: the horizon is too "
+                                    f"long for the model's time scales, or the model too stiff", described=True)
             raise _Stiff(t)
 
     def rhs(self, t, x):
@@ -156,22 +162,40 @@ class _Run:
         """:meth:`rhs` as ``f(t, y, out)`` on states renumbered by ``perm`` (``y[i]`` is state
         ``perm[i]``), writing into ``out``: CVODE's callback in one layer, with its buffers made
         once. The same operations as :meth:`rhs` in the same order, so the same values to the bit
-        (``A.dot`` into a buffer is the product that ``@`` computes)."""
-        n, A, b0, rows = self.n, self.A, self.b0, self.st.rest_rows
-        x, dx, r = np.empty(n), np.empty(n), np.empty(rows.size)
+        (``A.dot`` into a buffer is the product that ``@`` computes). A sparse ``A`` is renumbered
+        once (:func:`_renumbered`: its rows and columns in ``y``'s order, each row's entries in
+        their order, so every sum is the same) and applied to ``y`` itself: the states are put
+        back in sra's order only for the rest of the right-hand side."""
+        n, rows = self.n, self.st.rest_rows
+        x, r = np.empty(n), np.empty(rows.size)
         # the modes are held while CVODE integrates a segment (this is made at its start)
-        dense, count = not self.sparse, self._count
+        count = self._count
         rest = self.fast["rest"].held(self.m, self.g) if rows.size else None
+        if self.sparse:
+            pos = np.empty(n, dtype=int)
+            pos[perm] = np.arange(n)
+            a, b0, out_rows = _renumbered(self.A, perm, pos), self.b0[perm], pos[rows]
+
+            def f(t, y, out):
+                count(t, y, perm)
+                np.add(a @ y, b0, out=out)
+                if rest is not None:
+                    x[perm] = y
+                    try:
+                        rest(t, x, r)
+                    except BlockFailure as err:  # as in rhs: NaN derivatives make CVODE retry shorter
+                        self.block_failure = err
+                        out[:] = np.nan
+                        return
+                    out[out_rows] += r
+            return f
+        A, b0, dx = self.A, self.b0, np.empty(n)
 
         def f(t, y, out):
             x[perm] = y
             count(t, x)
-            if dense:
-                A.dot(x, out=dx)
-                np.add(dx, b0, out=dx)
-                d = dx
-            else:
-                d = A @ x + b0
+            A.dot(x, out=dx)
+            np.add(dx, b0, out=dx)
             if rest is not None:
                 try:
                     rest(t, x, r)
@@ -179,8 +203,8 @@ class _Run:
                     self.block_failure = err
                     out[:] = np.nan
                     return
-                d[rows] += r
-            out[:] = d[perm]
+                dx[rows] += r
+            out[:] = dx[perm]
         return f
 
     def jac(self):
@@ -297,7 +321,7 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
             x, choice = _start(run, x, s, p, tb, fallback)
             _halts_at_start(run, t0, x)
             method = choice.method
-            jac, extra = _options(run, method, s, chosen=choice.requested == "auto")
+            jac, extra = _options(run, method, s, chosen=choice.requested == "auto", lmm=choice.lmm)
             t = t0
             stops = sorted(time_events)
             while t < t1:
@@ -316,8 +340,9 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                     _check_finite(run, t, x, jac)
                     sol = None
                     while sol is None:
-                        auto_explicit = choice.requested == "auto" and method not in _IMPLICIT
-                        run.budget = run.nfev + stiffness.explicit_budget(choice, t_stop - t) if auto_explicit else None
+                        # an automatic explicit or CVODE Adams segment may crawl: stiff after all
+                        budgeted = choice.requested == "auto" and (method not in _IMPLICIT or choice.lmm == "Adams")
+                        run.budget = run.nfev + stiffness.explicit_budget(choice, t_stop - t) if budgeted else None
                         try:
                             with warnings.catch_warnings():
                                 if choice.requested == "auto":  # a failure falls back to BDF below
@@ -327,7 +352,14 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                                                           **extra)
                         except ValueError as err:  # scipy's LU refuses a Jacobian with infs or NaNs
                             raise _Failed(t, x, f"the solver met non-finite values ({err})") from None
-                        except _Stiff as err:  # the explicit method crawls: stiff after all
+                        except _Stiff as err:  # the explicit method (or Adams) crawls: stiff after all
+                            if method == "CVODE":  # CVODE goes on with BDF
+                                choice.reason += (f"; stiff at t = {err.t:.6g} (an Adams segment ran past its "
+                                                  f"evaluation budget): BDF from t = {t:.6g} on")
+                                choice.lmm = "BDF"
+                                jac, extra = _options(run, method, s, chosen=True)
+                                extra.update(events_into=seg_events.values_into, rhs_into=run.rhs_into)
+                                continue
                             why = f"stiff at t = {err.t:.6g} (an explicit segment ran past its evaluation budget)"
                             method, (jac, extra) = _fall_back(choice, why, t), _options(run, "BDF", s)
                             continue
@@ -627,10 +659,11 @@ def _check_finite(run: _Run, t: float, x: np.ndarray, jac) -> None:
                       f"parameter or fault value change the model's structure?); states: {who}", described=True)
 
 
-def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple[object, dict]:
+def _options(run: _Run, method: str, s: Settings, chosen: bool = False, lmm: str = "BDF") -> tuple[object, dict]:
     """(the Jacobian handed to the method, solve_ivp's keyword options) for ``method``: the
     analytic Jacobian where the compiler has one (LSODA takes only a callable returning a dense
-    array), else the structural sparsity for finite differences of a large model.
+    array), else the structural sparsity for finite differences of a large model; ``lmm``
+    CVODE's multistep method (BDF or Adams).
 
     LSODA picks its first step from the horizon: where the derivatives start at zero it steps
     over a crossing function that rises and falls back within that step (a relay's threshold on
@@ -640,7 +673,7 @@ def _options(run: _Run, method: str, s: Settings, chosen: bool = False) -> tuple
     jac = None
     if method == "CVODE":
         jac = run.jac()
-        extra.update(jac=jac, layout=sundials.layout(run.st), grid=_grid(s),
+        extra.update(jac=jac, layout=sundials.layout(run.st), grid=_grid(s), lmm=lmm,
                      tol_scale=sundials.AUTO_TOL_SCALE if chosen else 1.0)
     elif method in _IMPLICIT:
         jac = run.dense_jac() if method == "LSODA" else run.jac()
@@ -803,6 +836,20 @@ def _with(x: np.ndarray, idx: np.ndarray, z: np.ndarray) -> np.ndarray:
 
 def _dense(a):
     return a.toarray() if hasattr(a, "toarray") else np.asarray(a)
+
+
+def _renumbered(a, perm: np.ndarray, pos: np.ndarray):
+    """The CSR matrix ``a`` with rows and columns renumbered (new row i is row ``perm[i]``, column
+    j goes to ``pos[j]``), each row's entries kept in their order (its column indices are then
+    unsorted): ``b @ y`` sums every row in the same order as ``a @ x``, so the same values."""
+    from scipy.sparse import csr_matrix
+
+    lengths = np.diff(a.indptr)[perm]
+    indptr = np.concatenate([[0], np.cumsum(lengths)])
+    take = np.repeat(a.indptr[perm] - indptr[:-1], lengths) + np.arange(indptr[-1])
+    b = csr_matrix((a.data[take], pos[a.indices[take]], indptr), shape=a.shape)
+    b.has_sorted_indices = False
+    return b
 
 
 def _grid(s: Settings) -> np.ndarray:

@@ -12,8 +12,14 @@ estimates ``rho*T`` (the *stiffness index*) at the start values and picks:
 - BDF otherwise.
 
 A model of at least :data:`CVODE_MIN_STATES` states without nonlinear loops gets CVODE where
-scikit-sundae is installed (:mod:`sra_aug.sim.sundials`: BDF in C with a band or sparse LU, faster
-than every scipy method on the larger examples and the chains). Otherwise, a model of at most
+scikit-sundae is installed (:mod:`sra_aug.sim.sundials`: multistep methods in C with a band or
+sparse LU, faster than every scipy method on the larger examples and the chains), with the same
+probe picking its method: Adams (orders 1-12, Newton on the same LU) where ``rho*T <=``
+:data:`ADAMS_LIMIT`, BDF (orders 1-5) above. Non-stiff, Adams's higher orders take fewer steps
+(the chains at rho*T = 200: 0.53x BDF's evaluations at the same tolerances, and half its error;
+the oscillators at 612: 0.63x); stiff, the accuracy asks for fewer steps than Adams's stability
+allows (the vehicles at 2100-2400: 1.35-1.6x BDF's evaluations). A CVODE Adams segment past the
+explicit methods' evaluation budget is redone with CVODE BDF. Otherwise, a model of at most
 :data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
 itself at every step (Adams while non-stiff, BDF once stiffness is detected) with a dense
 Jacobian, cheap at that size; measured on the bundled examples and the 10-mass chain it is the
@@ -41,6 +47,9 @@ SWITCHING_LIMIT = 64
 #: installed (its BDF in C with a band or sparse LU, :mod:`sra_aug.sim.sundials`): measured, LSODA
 #: is faster on the 1- and 2-state examples, CVODE from the 6-state oscillators up
 CVODE_MIN_STATES = 6
+#: rho*T up to which CVODE runs Adams rather than BDF (measured: Adams wins at 200 and 612, loses
+#: at 2100-2400)
+ADAMS_LIMIT = 1000.0
 #: rho*T up to which an explicit method is chosen (about 2*rho*T evaluations for stability alone)
 STIFFNESS_LIMIT = 2000.0
 #: models with at most this many states get the exact eigenvalues of their dense Jacobian
@@ -62,10 +71,15 @@ class Choice:
     reason: str
     spectral_radius: float | None = None
     stiffness: float | None = None
+    #: CVODE's linear multistep method: "BDF" or "Adams"
+    lmm: str = "BDF"
 
     def as_dict(self) -> dict:
-        return {"requested": self.requested, "method": self.method, "reason": self.reason,
-                "spectral_radius": self.spectral_radius, "stiffness_index": self.stiffness}
+        out = {"requested": self.requested, "method": self.method, "reason": self.reason,
+               "spectral_radius": self.spectral_radius, "stiffness_index": self.stiffness}
+        if self.method == "CVODE":
+            out["cvode_method"] = self.lmm
+        return out
 
 
 def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, loops: bool = False,
@@ -83,8 +97,7 @@ def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, 
     if n == 0:
         return Choice(_explicit(rtol), "auto", "no states")
     if cvode and n >= CVODE_MIN_STATES:
-        return Choice("CVODE", "auto", f"{n} states >= {CVODE_MIN_STATES}, no nonlinear loops: CVODE (SUNDIALS BDF "
-                      "in C, a band, sparse or dense LU on the analytic Jacobian, a tenth of the tolerances)")
+        return _cvode(rhs, jac, n, t, x, span)
     if n <= SWITCHING_LIMIT and not loops:
         return Choice("LSODA", "auto", f"{n} states <= {SWITCHING_LIMIT}: LSODA, which switches between Adams "
                       "(non-stiff) and BDF (stiff) by itself, with a dense Jacobian")
@@ -100,6 +113,19 @@ def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, 
     why = (f"stiff: spectral radius {rho:.3g} 1/s times the horizon {span:.3g} s = {index:.3g} "
            f"> {STIFFNESS_LIMIT:g}; BDF (implicit)")
     return Choice("BDF", "auto", why, rho, index)
+
+
+def _cvode(rhs, jac, n: int, t: float, x: np.ndarray, span: float) -> Choice:
+    """CVODE, with Adams where the probe finds the run non-stiff (``rho*T <= ADAMS_LIMIT``), else BDF."""
+    rho = spectral_radius(rhs, jac, n, t, x)
+    index = rho * span
+    lmm = "Adams" if np.isfinite(rho) and index <= ADAMS_LIMIT else "BDF"
+    probe = (f"spectral radius {rho:.3g} 1/s times the horizon {span:.3g} s = {index:.3g} "
+             f"{'<=' if lmm == 'Adams' else '>'} {ADAMS_LIMIT:g}" if np.isfinite(rho) else "the Jacobian at the start is not finite")
+    why = (f"{n} states >= {CVODE_MIN_STATES}, no nonlinear loops: CVODE (SUNDIALS {lmm} in C, a band, sparse or "
+           f"dense LU on the analytic Jacobian, a tenth of the tolerances; {probe})")
+    finite = bool(np.isfinite(rho))
+    return Choice("CVODE", "auto", why, rho if finite else None, index if finite else None, lmm)
 
 
 def explicit_budget(choice: Choice, span: float) -> int:

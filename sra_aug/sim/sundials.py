@@ -193,17 +193,22 @@ class _Nodes:
 
     def __call__(self, t):
         tt = np.atleast_1d(np.asarray(t, dtype=float))
-        out = np.empty((self.y.shape[0], tt.size))
-        for i in range(self.y.shape[0]):
-            out[i] = np.interp(tt, self.t, self.y[i])
+        at = np.minimum(np.searchsorted(self.t, tt), self.t.size - 1)
+        if np.array_equal(self.t[at], tt):  # output points only (what a result is made of): their states
+            out = self.y[:, at]
+        else:
+            out = np.empty((self.y.shape[0], tt.size))
+            for i in range(self.y.shape[0]):
+                out[i] = np.interp(tt, self.t, self.y[i])
         return out if np.ndim(t) else out[:, 0]
 
 
 def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
               jac=None, max_step: float | None = None, tol_scale: float = 1.0, rhs_into=None, events_into=None,
-              **_ignored) -> _Solution:
-    """Integrate ``fun`` over ``t_span`` with CVODE (BDF, the Jacobian in ``layout``'s linear solver),
-    at ``tol_scale`` times the tolerances. ``rhs_into(perm)`` and ``events_into(perm)``, where
+              lmm: str = "BDF", **_ignored) -> _Solution:
+    """Integrate ``fun`` over ``t_span`` with CVODE (``lmm``: BDF, orders 1-5, or Adams, orders
+    1-12; Newton's iteration on the Jacobian in ``layout``'s linear solver), at ``tol_scale``
+    times the tolerances. ``rhs_into(perm)`` and ``events_into(perm)``, where
     given, make CVODE's callbacks themselves: ``f(t, y, out)`` on the renumbered states ``y``
     (``y[i]`` is state ``perm[i]``), writing ``fun``'s values, or the values of all ``events``
     (CVODE's root function asks for all at once), into ``out`` (no layer or copy in between)."""
@@ -221,7 +226,7 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
             x[iperm] = y
             yp[:] = np.asarray(fun(t, x), dtype=float)[perm]
 
-    opts = {"method": "BDF", "rtol": rtol * tol_scale, "atol": atol * tol_scale, "max_num_steps": MAX_STEPS, **layout.options()}
+    opts = {"method": lmm, "rtol": rtol * tol_scale, "atol": atol * tol_scale, "max_num_steps": MAX_STEPS, **layout.options()}
     if max_step:
         opts["max_step"] = float(max_step)
     filler = layout.jacobian_filler(jac)
