@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sra_aug.errors import InputError, SimulationError
+from sra_aug.gcpause import paused_gc
 from sra_aug.sim import continuation, homotopy, scalar, stiffness, sundials
 from sra_aug.sim.events import EventIteration
 from sra_aug.sim.result import Result
@@ -285,14 +286,20 @@ def simulate_structure(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[s
     Where ``solver: auto`` picked LSODA or CVODE and the run fails, the run is integrated again by BDF: the
     right-hand side answers a trial state beyond a nonlinear loop's reach with NaN derivatives,
     which scipy's own methods reject as a step (they retry a shorter one) but LSODA's error test
-    lets through, so a loop that BDF follows can fail under LSODA."""
-    try:
-        return _simulate(st, p, tb, s, outputs)
-    except SimulationError as err:
-        chosen = err.partial.solver if err.partial is not None else {}
-        if chosen.get("requested") != "auto" or chosen.get("method") not in ("LSODA", "CVODE"):
-            raise
-        return _simulate(st, p, tb, s, outputs, fallback=f"{chosen['method']} failed ({err}); BDF")
+    lets through, so a loop that BDF follows can fail under LSODA.
+
+    The cyclic garbage collector is paused for the run (:func:`sra_aug.gcpause.paused_gc`): the
+    integration allocates small arrays at every callback, which start collections that traverse
+    every object the process holds, and a compiled large model holds many (the 1000-mass chain:
+    830,000; a full pass tens of ms at a random point of a run)."""
+    with paused_gc():
+        try:
+            return _simulate(st, p, tb, s, outputs)
+        except SimulationError as err:
+            chosen = err.partial.solver if err.partial is not None else {}
+            if chosen.get("requested") != "auto" or chosen.get("method") not in ("LSODA", "CVODE"):
+                raise
+            return _simulate(st, p, tb, s, outputs, fallback=f"{chosen['method']} failed ({err}); BDF")
 
 
 def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | None,

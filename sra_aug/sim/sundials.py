@@ -8,9 +8,12 @@ the Jacobian the compiler knows (its analytic entries, or its structural sparsit
 - **band** LU where that band is narrow (its storage ``(ml + mu + 1) * n`` at most
   :data:`BAND_FILL` times the pattern's nonzeros), **sparse** LU (SuperLU_MT) for a wide band of
   a large model, **dense** LU for small models (up to :data:`DENSE_LIMIT` states);
-- the analytic Jacobian fills SUNDIALS' matrix where the compiler has one; for a band wider
-  than :data:`BAND_TEMPLATE_LIMIT` states scikit-sundae would hand it over as an ``n x n``
-  array, so CVODE's own band difference quotients (``ml + mu + 1`` evaluations) are used there.
+- the analytic Jacobian fills SUNDIALS' matrix where the compiler has one. For a band matrix
+  scikit-sundae hands over an ``n x n`` array (allocated zero, its pages committed only where
+  written) and copies the band out of it: only the pattern's entries are written there, so a
+  call costs the pattern's size, not ``n**2``. Above :data:`BAND_TEMPLATE_LIMIT` states (that
+  array's address space) CVODE's own band difference quotients (``ml + mu + 1`` evaluations)
+  are used instead.
 
 Calling convention: :func:`solve_ivp` takes the arguments of :func:`scipy.integrate.solve_ivp`
 that :mod:`sra_aug.sim.solve` passes (terminal events with a direction) plus the output grid,
@@ -35,8 +38,9 @@ import numpy as np
 DENSE_LIMIT = 16
 #: a band is chosen where its storage is at most this many times the Jacobian's nonzeros
 BAND_FILL = 8.0
-#: above this many states a band Jacobian is CVODE's own difference quotients (no n x n template)
-BAND_TEMPLATE_LIMIT = 1500
+#: above this many states a band Jacobian is CVODE's own difference quotients (no n x n template:
+#: 4096 states are 134 MB of address space, of which the band's pages are used)
+BAND_TEMPLATE_LIMIT = 4096
 #: ``solver: auto`` runs CVODE at this fraction of the tolerances: its local error test is looser
 #: than scipy's at the same rtol (the vehicle at rtol 1e-4: 3.6e-2 of a signal's range from a
 #: reference against LSODA's 1.1e-3; at a tenth of the tolerances 1.2e-3)
@@ -135,29 +139,28 @@ class Layout:
 
     def jacobian_filler(self, jac):
         """A scikit-sundae ``jacfn`` from sra's Jacobian (a matrix, or a callable of (t, x)
-        returning one), renumbered; None where CVODE's own difference quotients are used."""
+        returning one), renumbered; None where CVODE's own difference quotients are used.
+        scikit-sundae hands the same zero-allocated array to every call and copies it into
+        CVODE's matrix: a constant Jacobian (a linear model's) is written into it once, a
+        varying one at the pattern's entries only (all others stay zero)."""
         if jac is None or (self.linsolver == "band" and self.n > BAND_TEMPLATE_LIMIT):
             return None
         constant = None if callable(jac) else self._entries(jac)
-        iperm = self.perm
+        iperm, pattern = self.perm, (slice(None) if self.linsolver == "sparse" else self._dst)
+        filled: list = []  # the array a constant Jacobian was written into
 
-        def entries(t, y):
+        def fill(t, y, yp, jj):
             if constant is not None:
-                return constant
-            x = np.empty(self.n)
-            x[iperm] = y
-            return self._entries(jac(t, x))
-
-        if self.linsolver == "sparse":
-            def fill(t, y, yp, jj):
-                slots, vals = entries(t, y)
-                jj[:] = 0.0
-                jj[slots] = vals
-        else:
-            def fill(t, y, yp, jj):
-                (rows, cols), vals = entries(t, y)
-                jj[:] = 0.0
-                jj[rows, cols] = vals
+                if filled and filled[0] is jj:
+                    return
+                where, vals = constant
+                filled[:] = [jj]
+            else:
+                x = np.empty(self.n)
+                x[iperm] = y
+                where, vals = self._entries(jac(t, x))
+                jj[pattern] = 0.0
+            jj[where] = vals
         return fill
 
     def _entries(self, j):
@@ -195,7 +198,8 @@ class _Nodes:
         tt = np.atleast_1d(np.asarray(t, dtype=float))
         at = np.minimum(np.searchsorted(self.t, tt), self.t.size - 1)
         if np.array_equal(self.t[at], tt):  # output points only (what a result is made of): their states
-            out = self.y[:, at]
+            run = at.size and np.all(np.diff(at) == 1)
+            out = self.y[:, at[0]:at[-1] + 1] if run else self.y[:, at]  # consecutive ones: a view
         else:
             out = np.empty((self.y.shape[0], tt.size))
             for i in range(self.y.shape[0]):
