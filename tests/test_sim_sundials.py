@@ -1,6 +1,7 @@
 """CVODE (sra_aug/sim/sundials.py): a linear chain against its matrix exponential with the band,
 sparse and dense LU, the RC low-pass's and the braking drivetrain's closed forms through a time
-event and a state event, and ``solver: auto`` choosing it."""
+event and a state event, and ``solver: auto`` choosing it (Adams where the probe finds the run
+non-stiff, BDF where it is stiff or an Adams segment crawls)."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ pytest.importorskip("sksundae")
 
 from sra_aug.netlist.io import load  # noqa: E402
 from sra_aug.netlist.resolve import resolve  # noqa: E402
-from sra_aug.sim import sundials  # noqa: E402
+from sra_aug.sim import stiffness, sundials  # noqa: E402
 from sra_aug.sim.compile import compile_model  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -87,8 +88,35 @@ def test_brake_state_events_at_the_closed_form_lock_time():
 
 
 def test_auto_chooses_cvode_for_a_larger_model_without_loops(chain):
+    """The chain's spectral radius (about 2 sqrt(c/m) = 20 1/s) over 2 s is far below ADAMS_LIMIT:
+    Adams, as accurate as BDF at the same tolerances."""
     r = chain.simulate(t_end=2.0)
     assert r.solver["method"] == "CVODE" and "CVODE" in r.solver["reason"]
+    assert r.solver["cvode_method"] == "Adams" and r.solver["stiffness_index"] == pytest.approx(40.0, rel=0.05)
+    t = r.time[::50]
+    np.testing.assert_allclose(r["M11.s"][::50], _chain_exact(12, t), atol=1e-5 * S0)
+
+
+def test_auto_runs_bdf_where_the_probe_finds_the_run_stiff(chain):
+    """Dampers of d = 1e4 N s/m on masses of 1 kg: the fast eigenvalues are -d/m lambda_k (K's
+    eigenvalues lambda_k = 4 sin^2((2k-1) pi / (2(2n+1))) for the fixed-free chain), the
+    largest times the 10 s horizon far above ADAMS_LIMIT."""
+    stiff = {f"D{i}.d": 1e4 for i in range(12)}
+    choice = chain.solver_choice(stiff)
+    assert choice["method"] == "CVODE" and choice["cvode_method"] == "BDF"
+    lam = 4.0 * np.sin(23 * np.pi / 50) ** 2
+    assert choice["stiffness_index"] == pytest.approx(1e4 * lam * 10.0, rel=1e-3)
+    assert choice["stiffness_index"] > stiffness.ADAMS_LIMIT
+
+
+def test_an_adams_segment_past_its_budget_is_finished_by_cvode_bdf(chain, monkeypatch):
+    """Stiffness that appears after the start: the segment is redone from its start with BDF."""
+    from sra_aug.sim import solve
+
+    monkeypatch.setattr(solve.stiffness, "explicit_budget", lambda choice, span: 60)
+    r = chain.simulate(t_end=2.0)
+    assert r.ok and r.solver["method"] == "CVODE" and r.solver["cvode_method"] == "BDF"
+    assert "Adams segment ran past its evaluation budget): BDF from t = 0 on" in r.solver["reason"]
     t = r.time[::50]
     np.testing.assert_allclose(r["M11.s"][::50], _chain_exact(12, t), atol=1e-5 * S0)
 
@@ -138,3 +166,65 @@ def test_fused_cvode_callbacks_equal_the_generic_path_on_the_brake():
 def test_fused_cvode_callbacks_equal_the_generic_path_on_a_sparse_chain():
     """80 states: A kept sparse (more than 64 states)."""
     _callbacks_against_the_generic_path(compile_model(chain_model(40)), np.random.default_rng(2))
+
+
+def test_fused_cvode_callback_with_a_sparse_a_and_rest_rows():
+    """The renumbered sparse ``A`` (``solve._renumbered``) with the rest rows added in CVODE's
+    numbering: the drivetrain with its A made sparse, bit for bit against ``_Run.rhs``."""
+    from scipy.sparse import csr_matrix
+
+    from sra_aug.sim import solve
+
+    cm = compile_model(resolve(load(ROOT / "examples" / "models" / "drivetrain_brake.yaml")))
+    p, tb = cm.parameter_vector()
+    run = solve._Run(cm.structure, p, tb)
+    assert run.st.rest_rows.size
+    run.sparse, run.A = True, csr_matrix(run.A)
+    rng = np.random.default_rng(3)
+    perm = rng.permutation(run.n)
+    f = run.rhs_into(perm)
+    for _ in range(10):
+        x = rng.normal(size=run.n)
+        out = np.empty(run.n)
+        f(0.3, x[perm], out)
+        assert np.array_equal(out, run.rhs(0.3, x)[perm], equal_nan=True)
+
+
+def test_the_band_jacobian_is_written_at_the_pattern_only(chain):
+    """The filler writes the renumbered Jacobian into scikit-sundae's n x n array: a constant
+    one once (a second call on the same array writes nothing), a varying one at its pattern's
+    entries (stale values there are cleared, the rest of the array is never touched)."""
+    from sra_aug.sim import solve
+
+    p, tb = chain.parameter_vector()
+    run = solve._Run(chain.structure, p, tb)
+    lay = sundials.layout(chain.structure)
+    assert lay.linsolver == "band"
+    dense = np.asarray(run.A.toarray() if hasattr(run.A, "toarray") else run.A)
+    want = dense[np.ix_(lay.perm, lay.perm)]
+    y = np.zeros(run.n)
+    jj = np.zeros((run.n, run.n))
+    fill = lay.jacobian_filler(run.jac())
+    fill(0.0, y, None, jj)
+    assert np.array_equal(jj, want)
+    jj[lay.perm[0], lay.perm[0]] = 7.0  # a constant Jacobian is not written again into the same array
+    fill(0.0, y, None, jj)
+    assert jj[lay.perm[0], lay.perm[0]] == 7.0
+    varying = lay.jacobian_filler(lambda t, x: run.A)
+    jj = np.full((run.n, run.n), np.nan)
+    varying(0.0, y, None, jj)
+    inside = lay.pattern.toarray() != 0
+    assert np.array_equal(jj[inside], want[inside]) and np.isnan(jj[~inside]).all()
+
+
+def test_output_points_are_read_from_cvodes_nodes():
+    """At the nodes their states (consecutive ones as a view), between them linear as np.interp."""
+    t = np.array([0.0, 0.5, 1.0, 2.0])
+    y = np.arange(8.0).reshape(2, 4) ** 2
+    nodes = sundials._Nodes(t, y)
+    at = nodes(t[1:3])
+    assert np.array_equal(at, y[:, 1:3]) and np.shares_memory(at, y)
+    assert np.array_equal(nodes(np.array([0.0, 2.0])), y[:, [0, 3]])
+    between = np.array([0.25, 1.5])
+    assert np.array_equal(nodes(between), np.array([np.interp(between, t, row) for row in y]))
+    assert np.array_equal(nodes(1.0), y[:, 2])
