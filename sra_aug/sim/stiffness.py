@@ -30,8 +30,9 @@ The probe looks at t0 only; a model that becomes stiff later (a brake engaging) 
 evaluation budget of an explicit run (:data:`EXPLICIT_BUDGET`): the integration of that segment
 is repeated with BDF and the run stays implicit (see :mod:`sra_aug.sim.solve`).
 
-rho comes from the eigenvalues of the dense Jacobian for small models, and from power iteration
-on Jacobian-vector products for large ones (the analytic sparse Jacobian where the compiler has
+rho comes from the eigenvalues of the dense Jacobian for small models (up to
+:data:`DENSE_EIG_LIMIT` states, :data:`CVODE_DENSE_EIG_LIMIT` for CVODE's choice), and from power
+iteration on Jacobian-vector products for large ones (the analytic sparse Jacobian where the compiler has
 one, else finite-difference directional derivatives): an order of magnitude is all it needs.
 """
 
@@ -54,6 +55,9 @@ ADAMS_LIMIT = 1000.0
 STIFFNESS_LIMIT = 2000.0
 #: models with at most this many states get the exact eigenvalues of their dense Jacobian
 DENSE_EIG_LIMIT = 200
+#: the same for CVODE's choice between Adams and BDF, where the probe is part of a faster run (the
+#: eigenvalues of the 200-state chain: 20-50 ms, longer than its CVODE run)
+CVODE_DENSE_EIG_LIMIT = 64
 POWER_ITERATIONS = 40
 #: right-hand-side evaluations of one explicit segment beyond which it is redone with BDF:
 #: at least this many, or 20 times the stability estimate of the segment
@@ -117,7 +121,7 @@ def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, 
 
 def _cvode(rhs, jac, n: int, t: float, x: np.ndarray, span: float) -> Choice:
     """CVODE, with Adams where the probe finds the run non-stiff (``rho*T <= ADAMS_LIMIT``), else BDF."""
-    rho = spectral_radius(rhs, jac, n, t, x)
+    rho = spectral_radius(rhs, jac, n, t, x, CVODE_DENSE_EIG_LIMIT)
     index = rho * span
     lmm = "Adams" if np.isfinite(rho) and index <= ADAMS_LIMIT else "BDF"
     probe = (f"spectral radius {rho:.3g} 1/s times the horizon {span:.3g} s = {index:.3g} "
@@ -138,10 +142,11 @@ def _explicit(rtol: float) -> str:
     return "DOP853" if rtol < HIGH_ORDER_RTOL else "RK45"
 
 
-def spectral_radius(rhs, jac, n: int, t: float, x: np.ndarray) -> float:
-    """An estimate of the largest |eigenvalue| of the Jacobian at (t, x)."""
+def spectral_radius(rhs, jac, n: int, t: float, x: np.ndarray, dense_limit: int = DENSE_EIG_LIMIT) -> float:
+    """An estimate of the largest |eigenvalue| of the Jacobian at (t, x): exact up to
+    ``dense_limit`` states, else by power iteration."""
     j = jac(t, x) if callable(jac) else jac
-    if n <= DENSE_EIG_LIMIT:
+    if n <= dense_limit:
         a = _dense_jacobian(rhs, j, n, t, x)
         if not np.all(np.isfinite(a)):
             return float("inf")
