@@ -16,8 +16,8 @@ scikit-sundae is installed (:mod:`sra_aug.sim.sundials`: multistep methods in C 
 sparse LU, faster than every scipy method on the larger examples and the chains), with the same
 probe picking its method: Adams (orders 1-12, Newton on the same LU) where ``rho*T <=``
 :data:`ADAMS_LIMIT`, BDF (orders 1-5) above. Non-stiff, Adams's higher orders take fewer steps
-(the chains at rho*T = 200: 0.53x BDF's evaluations at the same tolerances, and half its error;
-the oscillators at 612: 0.63x); stiff, the accuracy asks for fewer steps than Adams's stability
+(the chains of 10/100/1000 masses at rho*T = 200: 0.42-0.48x BDF's evaluations at the same
+tolerances, and a fifth to a tenth of its error; the oscillators at 612: 0.63x); stiff, the accuracy asks for fewer steps than Adams's stability
 allows (the vehicles at 2100-2400: 1.35-1.6x BDF's evaluations). A CVODE Adams segment past the
 explicit methods' evaluation budget is redone with CVODE BDF. Otherwise, a model of at most
 :data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
