@@ -1,8 +1,8 @@
 """Chain of N masses with springs and dampers: sra against a hand-written numpy right-hand side.
 
 The same equations, tolerances, start values and output grid on both sides. sra runs its
-default (``solver: auto``; the method is in the row: CVODE with a band LU where scikit-sundae
-is installed) and, as a control, scipy BDF; the hand-written model runs scipy BDF with its
+default (``solver: auto``; the method is in the row: CVODE Adams with a band LU where
+scikit-sundae is installed) and, as a control, scipy BDF; the hand-written model runs scipy BDF with its
 analytic sparse Jacobian (the baseline of ``sim_ratio``), and, where numbalsoda is installed,
 a numba cfunc of the same equations under numbalsoda's LSODA (``vs_numbalsoda``). Simulation
 times are medians of 3 (N <= 1000). ``max_abs_diff`` is the largest difference of the last
@@ -173,7 +173,8 @@ def run(big: bool = False) -> list[dict]:
         t_hand, (sol, last) = _median(hand, repeat)
         assert res.ok
         exact = exact_last(n, grid)
-        row.update({"solver": res.solver["method"], "sim_sra_s": t_sra, "sim_sra_bdf_s": t_sra_bdf,
+        row.update({"solver": " ".join(filter(None, (res.solver["method"], res.solver.get("cvode_method")))),
+                    "sim_sra_s": t_sra, "sim_sra_bdf_s": t_sra_bdf,
                     "sim_hand_s": t_hand, "sim_ratio": t_sra / t_hand,
                     "max_abs_diff": float(np.max(np.abs(res[f"M{n - 1}.s"] - last))),
                     "nfev_sra": int(res.stats["nfev"]), "nfev_hand": int(sol.nfev)})
