@@ -2,20 +2,29 @@
 
 Rows:
 
-- ``startup``: wall time of ``sra --help``, ``sra validate`` (the vehicle) and ``python -c pass``
-  (the interpreter's own floor, measured in the same run), best of 5, with bytecode cached as
-  in an installed package;
+- ``startup``: ``sra --help``, ``sra validate`` (the vehicle) and ``python -c pass`` (the
+  interpreter's own floor, measured in the same run): median and best wall time and median CPU
+  time of 7;
 - ``compile_cache``: ``sra simulate --json`` of the vehicle with an empty cache directory and then
-  with the entry the first run wrote (best of 3 of the warm run), the real-time factor of the warm
-  whole-process run (10 s of simulated time);
+  with the entry the first run wrote (7 warm runs, as above), the real-time factor of the warm
+  whole-process run (10 s of simulated time) from its median wall and CPU time, and the floor of
+  any CVODE run: a process that only imports scikit-sundae (which imports ``scipy.optimize``);
 - ``yaml_load``: reading the YAML of a generated N-mass chain (``sra_aug.netlist.io.loads``:
   parse, positions, schema validation) against composing the same text with ruamel.yaml's
   pure-Python parser (the reader it replaced) at N = 1000; N = 10,000 with --big (ours only).
+
+Every process runs as in an installed package: the package's bytecode compiled beforehand
+(``compileall``, as pip does), ``PYTHONDONTWRITEBYTECODE`` dropped where it is set (it would make
+every process compile the sources again). The machine's load average is in every row: on a
+shared machine compare figures within one run.
 """
 
 from __future__ import annotations
 
+import compileall
 import os
+import resource
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -27,35 +36,47 @@ VEHICLE = ROOT / "examples" / "models" / "vehicle_dlc.yaml"
 SRA = str(Path(sys.executable).parent / "sra")
 
 
-def _wall(cmd: list[str], env: dict, repeat: int) -> float:
-    best = float("inf")
+def _runs(cmd: list[str], env: dict, repeat: int) -> tuple[list[float], list[float]]:
+    """(wall times, CPU times: user + system) of ``repeat`` fresh processes of ``cmd``. On a shared
+    machine the CPU time leaves out the waits for a core that the wall time counts."""
+    walls, cpus = [], []
     for _ in range(repeat):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         subprocess.run(cmd, env=env, check=True, capture_output=True, cwd=ROOT)
-        best = min(best, time.perf_counter() - t0)
-    return best
+        walls.append(time.perf_counter() - t0)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return walls, cpus
+
+
+def _medians(prefix: str, cmd: list[str], env: dict, repeat: int = 7) -> dict:
+    """``<prefix>_s`` (median wall), ``<prefix>_best_s`` and ``<prefix>_cpu_s`` (median CPU time)."""
+    walls, cpus = _runs(cmd, env, repeat)
+    return {f"{prefix}_s": statistics.median(walls), f"{prefix}_best_s": min(walls),
+            f"{prefix}_cpu_s": statistics.median(cpus)}
+
+
+def _load() -> float:
+    return round(os.getloadavg()[0], 2)
 
 
 def startup_row(env: dict) -> dict:
-    # as installed: with the modules' bytecode cached (PYTHONDONTWRITEBYTECODE, where set, would
-    # make every process compile the sources again); one untimed run writes the caches first
-    env = {k: v for k, v in env.items() if k != "PYTHONDONTWRITEBYTECODE"}
-    _wall([SRA, "validate", str(VEHICLE)], env, 1)
-    floor = _wall([sys.executable, "-c", "pass"], env, 5)
-    helped = _wall([SRA, "--help"], env, 5)
-    valid = _wall([SRA, "validate", str(VEHICLE)], env, 5)
-    return {"benchmark": "startup", "python_floor_s": floor, "help_s": helped, "validate_s": valid}
+    return {"benchmark": "startup", "load": _load(), **_medians("python_floor", [sys.executable, "-c", "pass"], env),
+            **_medians("help", [SRA, "--help"], env), **_medians("validate", [SRA, "validate", str(VEHICLE)], env)}
 
 
 def cache_row(env: dict) -> dict:
     with tempfile.TemporaryDirectory() as d:
         env = {**env, "SRA_CACHE_DIR": d}
         cmd = [SRA, "simulate", str(VEHICLE), "--json"]
-        cold = _wall(cmd, env, 1)
-        warm = _wall(cmd, env, 3)
-        off = _wall(cmd, {**env, "SRA_CACHE": "off"}, 1)
-    return {"benchmark": "compile_cache", "model": VEHICLE.name, "cold_s": cold, "warm_s": warm, "off_s": off,
-            "warm_vs_cold_speedup": cold / warm, "warm_realtime_factor": 10.0 / warm}
+        (cold,), _ = _runs(cmd, env, 1)
+        warm = _medians("warm", cmd, env)
+        (off,), _ = _runs(cmd, {**env, "SRA_CACHE": "off"}, 1)
+    return {"benchmark": "compile_cache", "model": VEHICLE.name, "load": _load(), "cold_s": cold, **warm, "off_s": off,
+            "warm_vs_cold_speedup": cold / warm["warm_s"], "warm_realtime_factor": 10.0 / warm["warm_s"],
+            "warm_realtime_factor_cpu": 10.0 / warm["warm_cpu_s"],
+            **_medians("cvode_import", [sys.executable, "-c", "import sksundae.cvode"], env)}
 
 
 def chain_yaml(n: int) -> str:
@@ -100,7 +121,9 @@ def yaml_rows(big: bool) -> list[dict]:
 
 
 def run(big: bool = False) -> list[dict]:
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    compileall.compile_dir(ROOT / "sra_aug", quiet=1)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPATH"] = str(ROOT)
     return [startup_row(env), cache_row(env), *yaml_rows(big)]
 
 
