@@ -5,7 +5,9 @@ default (``solver: auto``; the method is in the row: CVODE Adams with a band LU 
 scikit-sundae is installed) and, as a control, scipy BDF; the hand-written model runs scipy BDF with its
 analytic sparse Jacobian (the baseline of ``sim_ratio``), and, where numbalsoda is installed,
 a numba cfunc of the same equations under numbalsoda's LSODA (``vs_numbalsoda``). Simulation
-times are medians of 3 (N <= 1000). ``max_abs_diff`` is the largest difference of the last
+times are medians of 3 (N <= 1000), the three sides run in turn (interleaved), as wall time and
+as this process's CPU time (``*_cpu``: on a shared machine the steadier one); ``load`` is the
+load average after them. ``max_abs_diff`` is the largest difference of the last
 mass's position between sra's default and the baseline; ``err_*`` are each side's largest
 error against the matrix exponential of the linear chain, relative to the 0.1 m displacement
 (all at rtol 1e-6). Compile time is measured with an empty structure cache.
@@ -13,6 +15,7 @@ error against the matrix exponential of the linear chain, relative to the 0.1 m 
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 
@@ -120,9 +123,9 @@ def numbalsoda_rhs(n: int):
 
 
 def numbalsoda_peer(n: int, grid: np.ndarray):
-    """(seconds, last mass on the grid) of the same chain as a numba cfunc under numbalsoda's
-    LSODA (compiled right-hand side, LSODA in C), or None where numbalsoda is not installed.
-    The first call (numba's compilation) is left out of the time; the median of 3."""
+    """A callable running the same chain as a numba cfunc under numbalsoda's LSODA (compiled
+    right-hand side, LSODA in C) and returning the last mass on the grid, or None where
+    numbalsoda is not installed. Its first call (numba's compilation) is made here."""
     rhs = numbalsoda_rhs(n)
     if rhs is None:
         return None
@@ -131,18 +134,27 @@ def numbalsoda_peer(n: int, grid: np.ndarray):
     _, _, x0 = hand_written(n)
     data = np.array([C])
     lsoda(rhs.address, x0, grid[:3], data=data, rtol=RTOL, atol=ATOL)
-    dt, (usol, ok) = _median(lambda: lsoda(rhs.address, x0, grid, data=data, rtol=RTOL, atol=ATOL, mxstep=1_000_000), 3)
-    assert ok
-    return dt, usol[:, n - 1]
+
+    def solve():
+        usol, ok = lsoda(rhs.address, x0, grid, data=data, rtol=RTOL, atol=ATOL, mxstep=1_000_000)
+        assert ok
+        return usol[:, n - 1]
+    return solve
 
 
-def _median(fn, repeat: int):
-    times, out = [], None
+def _side_by_side(fns: dict, repeat: int) -> dict:
+    """{name: (median wall seconds, median CPU seconds of this process, the last output)}, the
+    functions run in turn ``repeat`` times (interleaved: a shared machine's load falls on all)."""
+    wall = {k: [] for k in fns}
+    cpu = {k: [] for k in fns}
+    out = {}
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times)), out
+        for k, fn in fns.items():
+            t0, c0 = time.perf_counter(), time.process_time()
+            out[k] = fn()
+            wall[k].append(time.perf_counter() - t0)
+            cpu[k].append(time.process_time() - c0)
+    return {k: (float(np.median(wall[k])), float(np.median(cpu[k])), out[k]) for k in fns}
 
 
 def run(big: bool = False) -> list[dict]:
@@ -168,25 +180,27 @@ def run(big: bool = False) -> list[dict]:
             return sol, sol.sol(grid)[n - 1]
 
         cm.simulate()  # first-call costs (imports, the solver's set-up per structure) out of the timings
-        t_sra, res = _median(cm.simulate, repeat)
-        t_sra_bdf, _ = _median(lambda: cm.simulate(solver="BDF"), 1)
-        t_hand, (sol, last) = _median(hand, repeat)
+        peer = numbalsoda_peer(n, grid) if n <= 1000 else None
+        sides = _side_by_side({"sra": cm.simulate, "hand": hand, **({"numbalsoda": peer} if peer else {})}, repeat)
+        (t_sra, c_sra, res), (t_hand, c_hand, (sol, last)) = sides["sra"], sides["hand"]
+        t_sra_bdf = _side_by_side({"bdf": lambda: cm.simulate(solver="BDF")}, 1)["bdf"][0]
         assert res.ok
         exact = exact_last(n, grid)
-        row.update({"solver": " ".join(filter(None, (res.solver["method"], res.solver.get("cvode_method")))),
-                    "sim_sra_s": t_sra, "sim_sra_bdf_s": t_sra_bdf,
-                    "sim_hand_s": t_hand, "sim_ratio": t_sra / t_hand,
+        row.update({"load": round(os.getloadavg()[0], 2),
+                    "solver": " ".join(filter(None, (res.solver["method"], res.solver.get("cvode_method")))),
+                    "sim_sra_s": t_sra, "sim_sra_bdf_s": t_sra_bdf, "sim_hand_s": t_hand, "sim_ratio": t_sra / t_hand,
+                    "sim_sra_cpu_s": c_sra, "sim_hand_cpu_s": c_hand, "sim_ratio_cpu": c_sra / c_hand,
                     "max_abs_diff": float(np.max(np.abs(res[f"M{n - 1}.s"] - last))),
                     "nfev_sra": int(res.stats["nfev"]), "nfev_hand": int(sol.nfev)})
         if exact is not None:  # errors against the matrix exponential, relative to the 0.1 m displacement
             row["err_sra"] = float(np.max(np.abs(res[f"M{n - 1}.s"] - exact))) / S0
             row["err_hand"] = float(np.max(np.abs(last - exact))) / S0
-        peer = numbalsoda_peer(n, grid) if n <= 1000 else None
         if peer is not None:
-            row["numbalsoda_s"] = peer[0]
-            row["vs_numbalsoda"] = t_sra / peer[0]
+            t_peer, c_peer, peer_last = sides["numbalsoda"]
+            row.update({"numbalsoda_s": t_peer, "vs_numbalsoda": t_sra / t_peer,
+                        "numbalsoda_cpu_s": c_peer, "vs_numbalsoda_cpu": c_sra / c_peer})
             if exact is not None:
-                row["err_numbalsoda"] = float(np.max(np.abs(peer[1] - exact))) / S0
+                row["err_numbalsoda"] = float(np.max(np.abs(peer_last - exact))) / S0
         rows.append(row)
     for small, large in zip(rows, rows[1:]):
         ratio = large["N"] / small["N"]
