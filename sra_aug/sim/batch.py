@@ -48,14 +48,14 @@ BATCH_MIN_SCENARIOS = 100
 #: (measured, the drivetrain: 1,024 scenarios per batch take 0.75x the time of four of 256)
 CHUNK = 256
 SMALL_CHUNK = 1024
-#: ``auto``: scenarios run singly to time the loop, and the share of the group batched on trial
+#: ``auto``: scenarios run singly to time the loop, and the share of the loop's time for the
+#: group at which the trial batch is judged (what a trial stopped there costs at most)
 PILOT_LOOP = 2
-PILOT_SHARE = 0.1
-#: the share of the loop's time for its scenarios that the trial batch may take
-TRIAL_SHARE = 0.3
+TRIAL_SHARE = 0.03
 GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 MAX_STEPS = 200_000
 JAC_AGE = 8  # steps a Jacobian is reused (ROS2 is a W-method: any matrix keeps its order)
+RECORD_BLOCK = 8192  # grid points interpolated at once (_Batch._fill)
 _SQRT_EPS = np.sqrt(np.finfo(float).eps)
 _SAFETY = 0.9
 
@@ -117,50 +117,65 @@ def simulate_vectors(st, vectors: list[tuple[np.ndarray, dict]], s: Settings, ou
 
 
 def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
-            batched: bool, explicit: bool = False, deadline: float | None = None) -> float:
+            batched: bool, explicit: bool = False, checkpoint: "Checkpoint | None" = None) -> None:
     """Results of scenarios ``idx`` (sharing tables tb) into ``results``: batched in chunks (by
-    the explicit batch where ``explicit``), or singly. Returns the share of the horizon that the
-    batches got through by ``deadline`` (mean over the scenarios; 1.0 where all finished)."""
+    the explicit batch where ``explicit``; ``checkpoint`` as for :func:`_run_chunk`), or singly."""
     if not batched:
         for i in idx:
             results[i] = _single(st, vectors[i][0], tb, s, outputs)
-        return 1.0
-    reached = []
+        return
     for lo in range(0, len(idx), chunk):
         part = idx[lo:lo + chunk]
         P = np.stack([vectors[i][0] for i in part], axis=1)
-        done, progress = _run_chunk(st, P, tb, s, outputs, explicit, deadline)
-        for i, res in zip(part, done):
+        for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, explicit, checkpoint)):
             results[i] = res
-        reached.append(progress * len(part))
-    return sum(reached) / max(len(idx), 1)
+
+
+class Checkpoint:
+    """When ``auto`` judges its trial batch: past ``at`` (a time.perf_counter() value) the batch's
+    time so far over the share of the horizon it got through (mean over its scenarios) projects
+    its total; above ``budget`` seconds (the loop's for its scenarios) it stops there, and its
+    unfinished scenarios run singly; else it runs to the end (and is not asked again)."""
+
+    def __init__(self, at: float, budget: float) -> None:
+        import time
+
+        self.start, self.at, self.budget = time.perf_counter(), at, budget
+        self.stopped: bool | None = None  # the verdict once taken
+
+    def stop(self, progress) -> bool:
+        """Whether the batch stops now; ``progress()`` gives its share of the horizon."""
+        import time
+
+        if self.stopped is None and time.perf_counter() > self.at:
+            self.stopped = (time.perf_counter() - self.start) > self.budget * max(progress(), 1e-9)
+        return bool(self.stopped)
 
 
 def _auto(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: int, results: list,
           explicit: bool) -> bool:
-    """Batched or loop, whichever is faster here, at a cost of at most about PILOT_SHARE of the loop.
+    """Batched or loop, whichever is faster here, at a cost of at most about TRIAL_SHARE of the loop.
 
-    PILOT_LOOP scenarios run singly give the loop's time c per scenario. A trial batch of
-    PILOT_SHARE of the group may take TRIAL_SHARE of the loop's time for it; a trial not done by
-    then has its unfinished scenarios run singly (the batched work lost is the price, at most
-    PILOT_SHARE * TRIAL_SHARE of the loop's time: the margin that keeps auto within 10 % of the
-    loop under timing noise). The trial's time, or where it was cut off its time projected from
-    the share of the horizon it got through, is compared with the loop's for its scenarios: no
-    more, and the rest of the group runs batched (a larger batch costs less per scenario, the
-    per-step part being shared), else as a loop. Returns whether it batched. Every result is a single run's or a batched one,
-    equal within the solver tolerance, whichever way the choice goes (it depends on the machine's
-    speed, never on the results)."""
+    PILOT_LOOP scenarios run singly give the loop's time c per scenario. The first chunk of the
+    rest is the trial: batched under a :class:`Checkpoint` at TRIAL_SHARE of the loop's time for
+    the whole group (a trial stopped there loses at most that: the margin that
+    keeps auto within 10 % of the loop under timing noise), which lets it run on where its
+    projected time is no more than the loop's for its scenarios. A trial that ran to the end
+    in no more than that time has the rest of the group batched, else it runs as a loop (the
+    trial is a whole chunk, the size the rest runs at, so its time per scenario is theirs).
+    Returns whether it batched. Every result is a single run's or a batched one, equal within
+    the solver tolerance, whichever way the choice goes (it depends on the machine's speed,
+    never on the results)."""
     import time
 
     t0 = time.perf_counter()
     _chunks(st, idx[:PILOT_LOOP], vectors, tb, s, outputs, chunk, results, False)
     per_scenario = (time.perf_counter() - t0) / PILOT_LOOP
-    trial = idx[PILOT_LOOP:PILOT_LOOP + max(1, int(PILOT_SHARE * len(idx)))]
-    allowed = TRIAL_SHARE * per_scenario * len(trial)
+    trial = idx[PILOT_LOOP:PILOT_LOOP + chunk]
     t1 = time.perf_counter()
-    progress = _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, t1 + allowed)
-    projected = time.perf_counter() - t1 if progress >= 1.0 else allowed / max(progress, 1e-9)
-    batched = projected <= per_scenario * len(trial)
+    checkpoint = Checkpoint(t1 + TRIAL_SHARE * per_scenario * len(idx), per_scenario * len(trial))
+    _chunks(st, trial, vectors, tb, s, outputs, chunk, results, True, explicit, checkpoint)
+    batched = not checkpoint.stopped and time.perf_counter() - t1 <= per_scenario * len(trial)
     _chunks(st, idx[PILOT_LOOP + len(trial):], vectors, tb, s, outputs, chunk, results, batched, explicit)
     return batched
 
@@ -179,19 +194,18 @@ def _single(st, p: np.ndarray, tb: dict, s: Settings, outputs) -> Result:
 
 
 def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool = False,
-               deadline: float | None = None) -> tuple[list[Result], float]:
+               checkpoint: Checkpoint | None = None) -> list[Result]:
     """The chunk's Results (P: (n_params, B)): batched (explicitly where ``explicit``), and singly
-    those that fail in the batch or are not done by ``deadline`` (a time.perf_counter() value);
-    and the share of the horizon the batch got through (mean over the scenarios)."""
+    those that fail in the batch or are not done where ``checkpoint`` stops it."""
     if explicit:
         batch = batch_explicit.ExplicitBatch(st, P, tb, s, outputs)
-        batch.integrate(deadline)
+        batch.integrate(checkpoint)
         failed = batch.failed
     elif s.init != "steady" and len(st.states) and not st.reinit_relations and "latch" not in st.rel_ops:
         try:
             with np.errstate(all="ignore"):
                 batch = _Batch(st, P, tb, s)
-                batch.integrate(deadline)
+                batch.integrate(checkpoint)
             failed = batch.failed
         except (BlockFailure, np.linalg.LinAlgError):  # a loop or a step matrix fails: each runs singly
             batch, failed = None, np.ones(P.shape[1], dtype=bool)
@@ -200,8 +214,59 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
         # function did not move; the lock-step one re-decides every relation): the single-run path
         batch, failed = None, np.ones(P.shape[1], dtype=bool)
     done = batch.results(np.flatnonzero(~failed), outputs) if batch is not None else {}
-    progress = 1.0 if batch is None else float(np.mean((batch.t - s.t_start) / (s.t_end - s.t_start)))
-    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])], progress
+    return [done[b] if b in done else _single(st, P[:, b], tb, s, outputs) for b in range(P.shape[1])]
+
+
+class _Rows:
+    """P[:, idx] for the generated code, which reads single rows (``p[k]``), and only a few of
+    them: each row gathered on its first read; any other use gets the whole gather."""
+
+    __slots__ = ("P", "idx", "rows")
+
+    def __init__(self, P: np.ndarray, idx: np.ndarray) -> None:
+        self.P, self.idx, self.rows = P, idx, {}
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.P.shape[0], self.idx.size
+
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        return np.asarray(_cols(self.P, self.idx), dtype=dtype)
+
+    def __getitem__(self, k):
+        if not isinstance(k, (int, np.integer)):
+            return np.asarray(self)[k]
+        row = self.rows.get(k)
+        if row is None:
+            row = self.rows[k] = self.P[k][self.idx]
+        return row
+
+
+def _cols(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """a[:, idx] for integer indices (np.take: numpy's fancy indexing behind a slice is several
+    times slower on these (rows, scenarios) arrays)."""
+    return np.take(a, idx, axis=1)
+
+
+def _put_cols(a: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
+    """a[:, idx] = values, row by row (the same values; several times faster, as for _cols)."""
+    for row, v in zip(a, values):
+        row[idx] = v
+
+
+def _inverse(M: np.ndarray) -> np.ndarray:
+    """Inverses of (B, n, n) matrices: for n <= 2 from the adjugate, as a few array operations
+    (LAPACK's call per matrix costs far more than the arithmetic of so small a matrix); a
+    singular one gives non-finite entries, whose step is rejected. Else by LU (numpy)."""
+    if M.shape[-1] == 1:
+        return 1.0 / M
+    if M.shape[-1] > 2:
+        return np.linalg.inv(M)
+    a, b, c, d = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
+    det = a * d - b * c
+    out = np.empty_like(M)
+    out[:, 0, 0], out[:, 0, 1], out[:, 1, 0], out[:, 1, 1] = d / det, -b / det, -c / det, a / det
+    return out
 
 
 @dataclass
@@ -221,6 +286,7 @@ class _Batch:
         # here and is re-run singly, which reports it
         P, singular = bind_parameters(st, P, tb)
         self.st, self.P, self.tb, self.s = st, P, tb, s
+        self._p_for, self._p = None, None  # see _params
         f = st.fns
         self.n, self.B = len(st.states), P.shape[1]
         flat_g = f["guesses"](P, tb)
@@ -247,6 +313,7 @@ class _Batch:
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
         self.XG = np.full((self.n, self.B, self.grid.size), np.nan)
         self.MG = np.zeros((len(st.relations), self.B, self.grid.size), dtype=bool)
+        self.recorded: list[tuple] = []  # the accepted steps, for _fill
 
     # --- calls of the generated code for a subset of scenarios ---------------------------------
 
@@ -255,13 +322,23 @@ class _Batch:
     def _g(self, idx, extra: int = 0):
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]
 
+    def _params(self, idx) -> np.ndarray:
+        """The parameters of scenarios idx for the generated code: P itself while every scenario is
+        in the step, else :class:`_Rows`, kept while the same index array is asked for (the calls
+        of one step)."""
+        if idx.size == self.B:
+            return self.P
+        if idx is not self._p_for:
+            self._p_for, self._p = idx, _Rows(self.P, idx)
+        return self._p
+
     def rhs(self, idx, t, x, m) -> np.ndarray:
         self.nfev[idx] += 1
-        return self._rows(self.st.fns["derivatives"](t, x, self.P[:, idx], self.tb, m, self._g(idx)),
+        return self._rows(self.st.fns["derivatives"](t, x, self._params(idx), self.tb, m, self._g(idx)),
                           self.n, (idx.size,))
 
     def crossings(self, idx, t, x, m) -> np.ndarray:
-        return self._rows(self.st.fns["crossings"](t, x, self.P[:, idx], self.tb, m, self._g(idx)),
+        return self._rows(self.st.fns["crossings"](t, x, self._params(idx), self.tb, m, self._g(idx)),
                           len(self.st.state_relations), (idx.size,))
 
     def jacobian(self, idx, t, x, f0) -> np.ndarray:
@@ -338,21 +415,19 @@ class _Batch:
         """(B, n, n) inverses of the step matrices I - gamma h J: factorised once, then applied to
         both stages of every ROS2 step of that size (the full step and the two half steps share
         theirs)."""
-        return np.linalg.inv(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
+        return _inverse(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
 
-    def _ros2(self, idx, t, x, f0, Mi, h):
-        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0; Mi the inverse
-        step matrices of that h."""
+    def _ros2(self, idx, t, x, f0, Mi, h, m):
+        """One ROS2 step of size h (per scenario) from (t, x) with derivative f0 in modes m; Mi
+        the inverse step matrices of that h."""
         k1 = np.einsum("bij,jb->ib", Mi, f0)
-        f1 = self.rhs(idx, t + h, x + h * k1, self.m[:, idx])
+        f1 = self.rhs(idx, t + h, x + h * k1, m)
         k2 = np.einsum("bij,jb->ib", Mi, f1 - 2.0 * k1)
         return x + h * (1.5 * k1 + 0.5 * k2)
 
-    def integrate(self, deadline: float | None = None) -> None:
-        """Integrate every scenario to t_end; those not done by ``deadline`` (time.perf_counter())
+    def integrate(self, checkpoint: Checkpoint | None = None) -> None:
+        """Integrate every scenario to t_end; those not done where ``checkpoint`` stops the batch
         are marked failed (the caller runs them singly)."""
-        import time
-
         s = self.s
         t1 = s.t_end
         all_idx = np.arange(self.B)
@@ -364,7 +439,7 @@ class _Batch:
             idx = np.flatnonzero(~self.done & ~self.failed)
             if not idx.size:
                 return
-            if deadline is not None and time.perf_counter() > deadline:
+            if checkpoint is not None and checkpoint.stop(lambda: np.mean((self.t - s.t_start) / (t1 - s.t_start))):
                 self.failed[idx] = True
                 return
             self._step(idx)
@@ -381,8 +456,8 @@ class _Batch:
 
     def _step(self, idx) -> None:
         s = self.s
-        t, x, f0 = self.t[idx], self.x[:, idx], self.f[:, idx]
-        stop = np.minimum(self.te[:, idx].min(axis=0, initial=np.inf), s.t_end)
+        t, x, f0, m = self.t[idx], _cols(self.x, idx), _cols(self.f, idx), _cols(self.m, idx)
+        stop = np.minimum(_cols(self.te, idx).min(axis=0, initial=np.inf), s.t_end)
         h = np.minimum(self.h[idx], stop - t)
         if s.max_step:
             h = np.minimum(h, s.max_step)
@@ -394,14 +469,14 @@ class _Batch:
             self.J[idx[fresh]] = self.jacobian(idx[fresh], t[fresh], x[:, fresh], f0[:, fresh])
             self.j_age[idx[fresh]] = 0
         self.j_age[idx] += 1
-        J = self.J[idx]
+        J = np.take(self.J, idx, axis=0)
         full_inv, half_inv = self._inverse(J, h), self._inverse(J, 0.5 * h)
-        big = self._ros2(idx, t, x, f0, full_inv, h)
-        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h)
-        fh = self.rhs(idx, t + 0.5 * h, half, self.m[:, idx])
+        big = self._ros2(idx, t, x, f0, full_inv, h, m)
+        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h, m)
+        fh = self.rhs(idx, t + 0.5 * h, half, m)
         # the same matrix for the full and both half steps: their difference is then the
         # pure h^2 error term that Richardson extrapolation cancels
-        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h)
+        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h, m)
         # Richardson: the two half steps' error is (small - big)/3; adding it gives order 3 and
         # keeps L-stability (R(-inf) = 0 for both step sizes)
         delta = (small - big) / 3.0
@@ -421,20 +496,23 @@ class _Batch:
         if not acc.size:
             return
         ia, ta, ha = idx[acc], t[acc], h[acc]
-        xa, xm, xb = x[:, acc], half[:, acc], xn[:, acc]
+        xa, xm, xb, ma = _cols(x, acc), _cols(half, acc), _cols(xn, acc), _cols(m, acc)
         tb_ = ta + ha
-        fb = self.rhs(ia, tb_, xb, self.m[:, ia])
-        theta_e = self._locate(ia, ta, ha, xa, xm, xb)
+        fb = self.rhs(ia, tb_, xb, ma)
+        theta_e = self._locate(ia, ta, ha, xa, xm, xb, ma)
         crossed = theta_e < 1.0
         # the accepted part of each step: to its end, or to the scenario's event
         t_end_step = np.where(crossed, ta + theta_e * ha, tb_)
-        self._record(ia, ta, ha, xa, xm, xb, t_end_step, closed=~crossed & (tb_ >= s.t_end))
+        self._record(ia, ta, ha, xa, xm, xb, t_end_step, ~crossed & (tb_ >= s.t_end), ma)
         if crossed.any():
             c = crossed
             self._state_event(ia[c], ta[c], ha[c], xa[:, c], xm[:, c], xb[:, c], theta_e[c])
         rest = ~crossed
         ir = ia[rest]
-        self.t[ir], self.x[:, ir], self.f[:, ir] = tb_[rest], xb[:, rest], fb[:, rest]
+        kept = np.flatnonzero(rest)
+        self.t[ir] = tb_[kept]
+        _put_cols(self.x, ir, _cols(xb, kept))
+        _put_cols(self.f, ir, _cols(fb, kept))
         at_stop = hits[acc][rest]
         self.done[ir[at_stop & (tb_[rest] >= s.t_end)]] = True
         self._time_event(ir[at_stop & (tb_[rest] < s.t_end)])
@@ -445,17 +523,21 @@ class _Batch:
 
         Solution values only: a derivative at the start of a stiff step (just after a brake
         locks) would swing a Hermite interpolant far off the decayed solution."""
-        return (2 * theta - 1) * (theta - 1) * xa + 4 * theta * (1 - theta) * xm + theta * (2 * theta - 1) * xb
+        u = 2 * theta - 1
+        out = u * (theta - 1) * xa
+        out += 4 * theta * (1 - theta) * xm
+        out += theta * u * xb
+        return out
 
-    def _locate(self, ia, ta, ha, xa, xm, xb) -> np.ndarray:
+    def _locate(self, ia, ta, ha, xa, xm, xb, ma) -> np.ndarray:
         """Per scenario, the step fraction of its first zero crossing (1.0 where none), bisected
-        on the step's interpolant to 1e-13 of the time scale."""
+        on the step's interpolant to 1e-13 of the time scale (ma: the step's modes)."""
         theta = np.ones(ia.size)
         if not self.st.state_relations:
             return theta
         sr = self.iteration.rows
-        g = self.crossings(ia, ta + ha, xb, self.m[:, ia])
-        cross = np.where(self.m[sr][:, ia], g < 0, g > 0).any(axis=0)
+        g = self.crossings(ia, ta + ha, xb, ma)
+        cross = np.where(ma[sr], g < 0, g > 0).any(axis=0)
         if not cross.any():
             return theta
         c = np.flatnonzero(cross)
@@ -473,22 +555,34 @@ class _Batch:
         theta[c] = hi
         return theta
 
-    def _record(self, ia, ta, ha, xa, xm, xb, t_stop, closed) -> None:
-        """Store the grid points of [ta, t_stop) (and t_end itself where the run ends here)."""
+    def _record(self, ia, ta, ha, xa, xm, xb, t_stop, closed, ma) -> None:
+        """Keep an accepted step for the grid points of [ta, t_stop) (and t_end itself where the
+        run ends here), with the modes it ran in (ma): :meth:`_fill` interpolates them all at once."""
+        self.recorded.append((ia, ta, ha, xa, xm, xb, t_stop, closed, ma))
+
+    def _fill(self) -> None:
+        """XG and MG at the grid points of every recorded step: the steps' quadratics, in blocks
+        of RECORD_BLOCK points whose temporaries stay in the cache (steps of one scenario cover
+        disjoint intervals, so the order of the writes is that of the steps)."""
+        if not self.recorded:
+            return
+        ia, ta, ha, xa, xm, xb, t_stop, closed, m = (np.concatenate(part, axis=-1) for part in zip(*self.recorded))
+        self.recorded = []
         grid = self.grid
         lo = np.searchsorted(grid, ta, side="left")
         hi = np.where(closed, np.searchsorted(grid, t_stop, side="right"), np.searchsorted(grid, t_stop, side="left"))
         counts = np.maximum(hi - lo, 0)
         total = int(counts.sum())
-        if not total:
-            return
-        who = np.repeat(np.arange(ia.size), counts)
-        start = np.repeat(np.cumsum(counts) - counts, counts)
-        gi = np.arange(total) - start + np.repeat(lo, counts)
-        theta = np.clip((grid[gi] - ta[who]) / ha[who], 0.0, 1.0)
-        vals = self._interp(theta, xa[:, who], xm[:, who], xb[:, who])
-        self.XG[:, ia[who], gi] = vals
-        self.MG[:, ia[who], gi] = self.m[:, ia[who]]
+        steps = np.repeat(np.arange(ia.size), counts)
+        points = np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)
+        flat = self.B * grid.size
+        XG, MG = self.XG.reshape(self.n, flat), self.MG.reshape(len(self.st.relations), flat)
+        for k in range(0, total, RECORD_BLOCK):
+            who, gi = steps[k:k + RECORD_BLOCK], points[k:k + RECORD_BLOCK]
+            theta = np.minimum(np.maximum((grid[gi] - ta[who]) / ha[who], 0.0), 1.0)
+            at = ia[who] * grid.size + gi  # (scenario, grid point) as one index of the flat axis
+            _put_cols(XG, at, self._interp(theta, _cols(xa, who), _cols(xm, who), _cols(xb, who)))
+            _put_cols(MG, at, _cols(m, who))
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
         sr = self.iteration.rows
@@ -525,9 +619,10 @@ class _Batch:
 
     def _after_event(self, ic, before, logged) -> None:
         """Log the event of each scenario, and restart its derivative and step in the new modes."""
-        for col, b in enumerate(ic):
-            self.events[b].append(_Event(float(self.t[b]), self.x[:, b].copy(), before[:, col], self.m[:, b].copy(),
-                                         logged[:, col]))
+        # one row per scenario of each (copied once for all of them)
+        rows = zip(self.t[ic].tolist(), self.x[:, ic].T, before.T, self.m[:, ic].T, logged.T)
+        for b, (t, x, was, now, flipped) in zip(ic.tolist(), rows):
+            self.events[b].append(_Event(t, x, was, now, flipped))
             if len(self.events[b]) > MAX_EVENTS:
                 self.failed[b] = True
         self.f[:, ic] = self.rhs(ic, self.t[ic], self.x[:, ic], self.m[:, ic])
@@ -539,41 +634,57 @@ class _Batch:
     def results(self, which: np.ndarray, outputs) -> dict[int, Result]:
         """The Results of scenarios ``which``: the output grid plus both sides of every event, as
         a single run's. The outputs are evaluated in two calls for all of them: on the common
-        grid (n, scenarios, points), and at every scenario's events side by side."""
+        grid (n, scenarios, points), and at every scenario's events side by side; the scenarios
+        with as many events, and as many grid points left beside them, are merged as one array
+        (:func:`_merge`) whose rows the Results share."""
         st, grid = self.st, self.grid
         if not which.size:
             return {}
         names = list(outputs) if outputs else list(st.output_names)
         pick = [st.output_names.index(n) for n in names]
-        on_grid = self._outputs(grid[None, :], self.XG[:, which], self.MG[:, which], which[:, None], pick)
-        evs = [(col, e) for col, b in enumerate(which) for e in self.events[b]]
+        self._fill()
+        every = which.size == self.B  # the states themselves, not a copy of them all
+        on_grid = self._outputs(grid[None, :], self.XG if every else self.XG[:, which],
+                                self.MG if every else self.MG[:, which], which[:, None], pick)
+        counts = np.array([2 * len(self.events[b]) for b in which])
+        first = np.cumsum(counts) - counts  # each scenario's first column of the events' outputs
+        evs = [e for b in which for e in self.events[b]]
+        te = np.array([e.t for e in evs for _ in (0, 1)])
         if evs:
-            cols = np.array([col for col, _ in evs for _ in (0, 1)])
-            te = np.array([e.t for _, e in evs for _ in (0, 1)])
-            xe = np.stack([e.x for _, e in evs for _ in (0, 1)], axis=1)
-            me = np.stack([m for _, e in evs for m in (e.before, e.after)], axis=1)
-            at_events = self._outputs(te, xe, me, which[cols], pick)
-        out = {}
-        k = 0
+            xe = np.stack([e.x for e in evs for _ in (0, 1)], axis=1)
+            me = np.stack([m for e in evs for m in (e.before, e.after)], axis=1)
+            at_events = self._outputs(te, xe, me, np.repeat(which, counts), pick)
         rounded = np.round(grid, 15)
+        merged: dict[int, tuple[np.ndarray, list[np.ndarray]]] = {}
+        for ne in np.unique(counts):
+            cols = np.flatnonzero(counts == ne)
+            if not ne:
+                for c in cols:
+                    merged[c] = (grid, [v[c] for v in on_grid])
+                continue
+            at = first[cols][:, None] + np.arange(ne)[None, :]
+            keep = ~(rounded[None, None, :] == np.round(te[at], 15)[:, :, None]).any(axis=1)
+            for kept in np.unique(keep.sum(axis=1)):
+                rows = np.flatnonzero(keep.sum(axis=1) == kept)
+                tt, values = _merge(grid, keep[rows], te[at[rows]], [v[cols[rows]] for v in on_grid],
+                                    [v[at[rows]] for v in at_events])
+                for r, c in enumerate(cols[rows]):
+                    merged[c] = (tt[r], [v[r] for v in values])
+        out = {}
+        texts: dict[bytes, list[str]] = {}  # an event's messages, by what it flipped to what
+
+        def said(e: _Event) -> list[str]:
+            key = e.logged.tobytes() + e.after.tobytes()
+            if key not in texts:
+                texts[key] = [f"{st.relations[r]} became {bool(e.after[r])}" for r in np.flatnonzero(e.logged)]
+            return texts[key]
+
         for col, b in enumerate(which):
-            ne = 2 * len(self.events[b])
-            if ne:
-                ev_t = te[k:k + ne]
-                keep = ~np.isin(rounded, np.round(ev_t, 15))
-                tt = np.concatenate([grid[keep], ev_t])
-                order = np.argsort(tt, kind="stable")
-                tt = tt[order]
-                values = {name: np.concatenate([on_grid[i][col][keep], at_events[i][k:k + ne]])[order]
-                          for i, name in enumerate(names)}
-            else:  # the grid alone: the rows as they are
-                tt, values = grid, {name: on_grid[i][col] for i, name in enumerate(names)}
-            messages = [(e.t, f"{st.relations[r]} became {bool(e.after[r])}")
-                        for e in self.events[b] for r in np.flatnonzero(e.logged)]
-            out[int(b)] = Result(tt, values, status="ok", events=messages,
+            tt, values = merged[col]
+            messages = [(e.t, text) for e in self.events[b] for text in said(e)]
+            out[int(b)] = Result(tt, dict(zip(names, values)), status="ok", events=messages,
                                  stats={"nfev": float(self.nfev[b]), "n_events": float(len(messages)),
                                         "n_states": float(self.n), "steps": float(self.steps[b]), "batched": 1.0})
-            k += ne
         return out
 
     def _outputs(self, t, X, M, cols, pick) -> list[np.ndarray]:
@@ -583,3 +694,14 @@ class _Batch:
         g = [gk[(slice(None),) + (cols,)] for gk in self.g]
         vals = self.st.fns["outputs"](t, X, self.P[:, cols], self.tb, M, g)
         return [np.array(np.broadcast_to(np.asarray(vals[i], dtype=float), shape)) for i in pick]
+
+
+def _merge(grid, keep, te, on_grid, at_events):
+    """Time and outputs of scenarios with as many events and kept grid points (rows): the grid
+    points ``keep`` (those not at an event) and both sides of every event, stably sorted by time."""
+    rows = keep.shape[0]
+    tt = np.concatenate([np.broadcast_to(grid, keep.shape)[keep].reshape(rows, -1), te], axis=1)
+    order = np.argsort(tt, axis=1, kind="stable")
+    values = [np.take_along_axis(np.concatenate([g[keep].reshape(rows, -1), e], axis=1), order, axis=1)
+              for g, e in zip(on_grid, at_events)]
+    return np.take_along_axis(tt, order, axis=1), values
