@@ -17,9 +17,10 @@ sparse LU, faster than every scipy method on the larger examples and the chains)
 probe picking its method: Adams (orders 1-12, Newton on the same LU) where ``rho*T <=``
 :data:`ADAMS_LIMIT`, BDF (orders 1-5) above. Non-stiff, Adams's higher orders take fewer steps
 (the chains of 10/100/1000 masses at rho*T = 200: 0.42-0.48x BDF's evaluations at the same
-tolerances, and a fifth to a tenth of its error; the oscillators at 612: 0.63x); stiff, the accuracy asks for fewer steps than Adams's stability
-allows (the vehicles at 2100-2400: 1.35-1.6x BDF's evaluations). A CVODE Adams segment past the
-explicit methods' evaluation budget is redone with CVODE BDF. Otherwise, a model of at most
+tolerances, and a fifth to a tenth of its error; the oscillators at 612: 0.63x); stiff, the
+accuracy asks for fewer steps than Adams's stability allows (the vehicles at 2100-2400:
+1.35-1.6x BDF's evaluations). A CVODE Adams segment past the explicit methods' evaluation
+budget is redone with CVODE BDF. Otherwise, a model of at most
 :data:`SWITCHING_LIMIT` states gets LSODA instead, which makes this choice
 itself at every step (Adams while non-stiff, BDF once stiffness is detected) with a dense
 Jacobian, cheap at that size; measured on the bundled examples and the 10-mass chain it is the
@@ -31,9 +32,9 @@ evaluation budget of an explicit run (:data:`EXPLICIT_BUDGET`): the integration 
 is repeated with BDF and the run stays implicit (see :mod:`sra_aug.sim.solve`).
 
 rho comes from the eigenvalues of the dense Jacobian for small models (up to
-:data:`DENSE_EIG_LIMIT` states, :data:`CVODE_DENSE_EIG_LIMIT` for CVODE's choice), and from power
-iteration on Jacobian-vector products for large ones (the analytic sparse Jacobian where the compiler has
-one, else finite-difference directional derivatives): an order of magnitude is all it needs.
+:data:`DENSE_EIG_LIMIT` states, :data:`CVODE_DENSE_EIG_LIMIT` for CVODE's choice), and from
+power iteration on Jacobian-vector products for large ones (the analytic sparse Jacobian where
+the compiler has one, else finite-difference directional derivatives): an order of magnitude is all it needs.
 """
 
 from __future__ import annotations
@@ -122,14 +123,16 @@ def choose(rhs, jac, n: int, t: float, x: np.ndarray, span: float, rtol: float, 
 def _cvode(rhs, jac, n: int, t: float, x: np.ndarray, span: float) -> Choice:
     """CVODE, with Adams where the probe finds the run non-stiff (``rho*T <= ADAMS_LIMIT``), else BDF."""
     rho = spectral_radius(rhs, jac, n, t, x, CVODE_DENSE_EIG_LIMIT)
-    index = rho * span
-    lmm = "Adams" if np.isfinite(rho) and index <= ADAMS_LIMIT else "BDF"
-    probe = (f"spectral radius {rho:.3g} 1/s times the horizon {span:.3g} s = {index:.3g} "
-             f"{'<=' if lmm == 'Adams' else '>'} {ADAMS_LIMIT:g}" if np.isfinite(rho) else "the Jacobian at the start is not finite")
+    if not np.isfinite(rho):
+        lmm, rho, index, probe = "BDF", None, None, "the Jacobian at the start is not finite"
+    else:
+        index = rho * span
+        lmm = "Adams" if index <= ADAMS_LIMIT else "BDF"
+        probe = (f"spectral radius {rho:.3g} 1/s times the horizon {span:.3g} s = {index:.3g} "
+                 f"{'<=' if lmm == 'Adams' else '>'} {ADAMS_LIMIT:g}")
     why = (f"{n} states >= {CVODE_MIN_STATES}, no nonlinear loops: CVODE (SUNDIALS {lmm} in C, a band, sparse or "
            f"dense LU on the analytic Jacobian, a tenth of the tolerances; {probe})")
-    finite = bool(np.isfinite(rho))
-    return Choice("CVODE", "auto", why, rho if finite else None, index if finite else None, lmm)
+    return Choice("CVODE", "auto", why, rho, index, lmm)
 
 
 def explicit_budget(choice: Choice, span: float) -> int:
