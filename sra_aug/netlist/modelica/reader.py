@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, file_pos, option_pos
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.build import to_netlist
@@ -30,7 +30,7 @@ from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
 from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, subscripted, table
 from sra_aug.netlist.modelica.parse import ParsedFile
-from sra_aug.units import dimension_of
+from sra_aug.units import UnitError, dimension_of
 
 _BUILTIN_TYPES = {"Real", "Integer", "Boolean"}
 #: Variable attributes that change nothing in the results (hints to a tool's state selection).
@@ -159,8 +159,15 @@ class ModelReader:
             unit = cm.SI_UNITS[short]
         for arg in arguments(sym.class_modification):
             name, value, _ = split_modifier(arg, self.pf)
-            if name == "unit" and value is not None and isinstance(getattr(value, "value", None), str):
-                unit = value.value
+            if name != "unit":
+                continue
+            if not isinstance(getattr(value, "value", None), str):
+                raise InputError(f"the unit of {sym.name!r} must be a string (unit=\"m/s\")", self.pos(value, arg))
+            unit = value.value
+            try:
+                dimension_of(unit)
+            except UnitError as err:
+                raise InputError(f"unit of {sym.name!r}: {err}", self.pos(value, arg)) from None
         return None if unit in (None, "1") and tname in _BUILTIN_TYPES else unit
 
     def lookup_value(self, name: str, node: Any) -> tuple:
@@ -672,6 +679,8 @@ class ModelReader:
                     order.append(text)
                     where[text] = eq
                 ends.append(text)
+            if ends[0] == ends[1]:
+                raise InputError(f"connect: {dotted(eq.left)!r} is connected to itself", self.pos(eq))
             parent[find(ends[0])] = find(ends[1])
         for eq in defaults:
             head, _, port = split_ref(dotted(eq.left))
@@ -797,6 +806,8 @@ class ModelReader:
                     if key is None:
                         continue  # tool-specific settings (__Dymola_Algorithm ...)
                     v, _ = self.value(value)
+                    if not isinstance(v, float):
+                        raise InputError(f"experiment({name}=...) takes a number, got {v!r}", self.pos(value, sub))
                     out[key] = v
                     self.mark(("experiment", key), sub, cls)
         return out
@@ -964,15 +975,25 @@ def _start_of(t, var: str) -> float:
     return next((v.start for v in t.variables if v.name == var), 0.0)
 
 
+def _listing(names: list[str], most: int = 10) -> str:
+    """Names for a message, the first ``most`` of them."""
+    more = f" and {len(names) - most} more" if len(names) > most else ""
+    return (", ".join(names[:most]) or "none") + more
+
+
 def select(index: _Index, model: str | None, file: str) -> str:
     """The full name of the model class to read: ``model`` (full or trailing name) or the only one."""
     models = [n for n, (c, _) in index.classes.items() if c.type in ("model", "block") and not c.partial]
     if model is not None:
         found = [n for n in models if n == model or n.endswith("." + model)]
+        other = next((c for n, (c, _) in index.classes.items() if n == model or n.endswith("." + model)), None)
+        if not found and other is not None:
+            raise InputError(f"{file}: {model!r} is a {'partial ' if other.partial else ''}{other.type}, not a model "
+                             f"(models here: {_listing(models)})", option_pos("--model"))
         if len(found) != 1:
-            listed = ", ".join(models) or "none"
             what = "no" if not found else "more than one"
-            raise InputError(f"{file}: {what} model class {model!r} (models here: {listed})")
+            raise InputError(f"{file}: {what} model class {model!r} (models here: {_listing(models)})",
+                             option_pos("--model"))
         return found[0]
     used = set()
     for n in models:
@@ -988,10 +1009,10 @@ def select(index: _Index, model: str | None, file: str) -> str:
                     continue
     top = [n for n in models if n not in used]
     if not models:
-        raise InputError(f"{file}: no model class in this source")
+        raise InputError("no model class in this source", file_pos(file))
     if len(top) != 1:
-        listed = ", ".join(top) or ", ".join(models)
-        raise InputError(f"{file}: choose the model to read with --model (candidates: {listed})")
+        raise InputError(f"choose the model to read with --model (candidates: {_listing(top or models)})",
+                         file_pos(file))
     return top[0]
 
 
