@@ -10,6 +10,7 @@ nested classes, :data:`CONSTANTS` the ``Modelica.Constants`` the reader evaluate
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from dataclasses import dataclass, field
@@ -270,6 +271,7 @@ SI_PACKAGE = "Modelica.Units.SI"
 SI_UNITS: dict[str, str] = json.loads((resources.files(__package__) / "si_units.json").read_text("utf-8"))
 
 
+@functools.cache
 def known_prefixes() -> frozenset[str]:
     """Every MSL package path the reader knows (for name lookup relative to ``within``)."""
     from sra_aug.netlist.modelica.msl_functions import FUNCTIONS

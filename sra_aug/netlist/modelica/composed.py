@@ -18,12 +18,20 @@ from sra_aug.units import dimension_of
 
 
 def _reader(outer, full: str, overrides: dict[str, tuple]):
+    """(the reader, the document) of class ``full`` read with ``overrides``; read once per source
+    without them (nested subsystems would be read again at every level above them)."""
     from sra_aug.netlist.modelica.reader import ModelReader
 
+    nominal = outer.index.nominal
+    if not overrides and full in nominal:
+        return nominal[full]
     inner = ModelReader(outer.index, full)
     inner.stack = outer.stack + (full,)
     inner.overrides = overrides
-    return inner, inner.document()
+    out = inner, inner.document()
+    if not overrides:
+        nominal[full] = out
+    return out
 
 
 def _changed(before: dict, after: dict, pf, sym) -> dict[str, Any]:

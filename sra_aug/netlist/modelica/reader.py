@@ -53,6 +53,7 @@ class _Index:
                 self.classes[name] = (cls, pf)
         self.known = cm.known_prefixes()
         self.root = "<string>"  # the file or package folder the classes were read from
+        self.nominal: dict[str, tuple] = {}  # composed class -> (its reader, its document) without overrides
 
     def imports(self, scope: str) -> dict[str, tuple[str, Any]]:
         out: dict[str, tuple[str, Any]] = {k: (v, None) for k, v in cm.PACKAGE_IMPORTS.get(scope, {}).items()}
@@ -1016,8 +1017,55 @@ def select(index: _Index, model: str | None, file: str) -> str:
     return top[0]
 
 
+#: Most subsystem instances of a model, nested ones counted at every level: each is read from
+#: the source again when the netlist is flattened (a few milliseconds each).
+MAX_SUBSYSTEMS = 5_000
+
+
+def expanded_size(index: _Index, full: str, memo: dict[str, tuple[int, int]],
+                  stack: tuple[str, ...] = ()) -> tuple[int, int]:
+    """(components, subsystem instances) of class ``full`` once its subsystems are expanded
+    (instances of composed models multiply: ten levels of two instances each are 1024
+    components), counted on the class tree before anything is read. Names that do not resolve
+    count as components (the reading reports them); a class containing itself counts nothing
+    (reported as such)."""
+    if full in memo:
+        return memo[full]
+    if full in stack:
+        return 0, 0
+    cls, pf = index.classes[full]
+    components = subsystems = 0
+    for sym in cls.symbols.values():
+        if isinstance(sym.type, str) or _type_name(sym) in _BUILTIN_TYPES or {"parameter", "constant"} & set(sym.prefixes):
+            continue
+        try:
+            inner = index.lookup(_type_name(sym), full, pf, sym.type)
+        except InputError:
+            inner = None
+        if inner in cm.CONNECTORS:
+            continue
+        if inner in index.classes and index.classes[inner][0].type in ("model", "block") and is_composed(index, inner):
+            c, n = expanded_size(index, inner, memo, stack + (full,))
+            components, subsystems = components + c, subsystems + n + 1
+        else:
+            components += 1
+    memo[full] = components, subsystems
+    return memo[full]
+
+
 def read_files(files: list[ParsedFile], model: str | None, file: str) -> Netlist:
-    """The netlist of one model class of the parsed files."""
+    """The netlist of one model class of the parsed files; a model that would expand to more than
+    the netlist's :data:`resolve.MAX_COMPONENTS` components or :data:`MAX_SUBSYSTEMS` subsystem
+    instances is refused before it is read."""
+    from sra_aug.netlist.resolve import MAX_COMPONENTS
+
     index = _Index(files)
     index.root = file
-    return ModelReader(index, select(index, model, file)).read()
+    full = select(index, model, file)
+    components, subsystems = expanded_size(index, full, {})
+    if components > MAX_COMPONENTS or subsystems > MAX_SUBSYSTEMS:
+        cls, pf = index.classes[full]
+        raise InputError(f"model {full} has {components} components in {subsystems} subsystem instances with "
+                         f"its subsystems expanded, more than {MAX_COMPONENTS} components or {MAX_SUBSYSTEMS} "
+                         f"subsystems", pf.pos(cls))
+    return ModelReader(index, full).read()
