@@ -28,7 +28,7 @@ Dim = tuple | None
 
 _TOKEN = re.compile(r"\s*(?:(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*)*)"
                     r"|(?P<op><=|>=|==|<>|[-+*/^(),<>=]))")
-_KEYWORDS = frozenset({"if", "then", "elseif", "else", "and", "or", "not", "true", "false"})
+KEYWORDS = frozenset({"if", "then", "elseif", "else", "and", "or", "not", "true", "false"})
 
 #: Callable functions: name -> (number of arguments, builder over expressions).
 FUNCTIONS: dict[str, tuple[int, Callable[..., ex.Expr]]] = {
@@ -64,7 +64,7 @@ class _Parser:
                 raise EquationError(f"unexpected character {text[bad]!r}", bad)
             kind = m.lastgroup
             value, start = m.group(kind), m.start(kind)
-            if kind == "name" and value in _KEYWORDS:
+            if kind == "name" and value in KEYWORDS:
                 kind = "kw"
             self.tokens.append((kind, value, start))
             at = m.end()

@@ -18,6 +18,7 @@ from __future__ import annotations
 import hashlib
 import importlib
 import pkgutil
+import re
 from collections.abc import Callable
 
 from sra_aug.errors import InputError, SourcePos
@@ -53,6 +54,33 @@ def _unit(text: str, what: str, at: SourcePos) -> tuple:
         raise InputError(f"{what}: {err}", at) from None
 
 
+#: Names a type's own parameters and variables may not have: the equation language's words and
+#: functions, and ``time`` (the simulation time in every equation).
+_RESERVED = et.KEYWORDS | set(et.FUNCTIONS) | {"time"}
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def _check_name(type_name: str, what: str, name: str, at: SourcePos) -> None:
+    if not _IDENT.fullmatch(name) or name in _RESERVED:
+        why = "reserved (time, or a word or function of the equation language)" if name in _RESERVED \
+            else "not a plain identifier"
+        raise InputError(f"type {type_name!r}: {what} name {name!r} is {why}", at)
+
+
+def _no_derivative_of(tree: et.Node, constants: set[str]) -> None:
+    """der() of a parameter or of time is refused: it is no state, and the compiler would take
+    the parameter for an unknown."""
+    stack = [tree]
+    while stack:
+        n = stack.pop()
+        if n[0] == "call" and n[2] == "der" and n[3] and n[3][0][0] == "name" and n[3][0][2] in constants:
+            raise et.EquationError(f"der() of {n[3][0][2]!r}, which is not a variable", n[1])
+        if n[0] == "call":
+            stack.extend(n[3])
+        elif n[0] != "name":
+            stack.extend(c for c in n[2:] if isinstance(c, tuple))
+
+
 def _port_dims(t: ComponentType) -> dict[str, et.Dim]:
     dims: dict[str, et.Dim] = {}
     for port in t.ports:
@@ -83,6 +111,7 @@ def build_type(rec: UserType, path: tuple, where: Where) -> ComponentType:
     params, variables = [], []
     for name, p in rec.parameters.items():
         ppath = path + ("parameters", name)
+        _check_name(rec.name, "parameter", name, where(ppath))
         if name in taken:
             raise InputError(f"type {rec.name!r}: parameter {name!r} is already a name of {base.name}", where(ppath))
         dims[name] = _unit(p.unit, f"type {rec.name!r}: parameter {name!r}", where(ppath + ("unit",)))
@@ -96,6 +125,7 @@ def build_type(rec: UserType, path: tuple, where: Where) -> ComponentType:
         taken.add(name)
     for name, v in rec.variables.items():
         vpath = path + ("variables", name)
+        _check_name(rec.name, "variable", name, where(vpath))
         if name in taken:
             raise InputError(f"type {rec.name!r}: variable {name!r} is already a name of the type", where(vpath))
         dims[name] = _unit(v.unit, f"type {rec.name!r}: variable {name!r}", where(vpath + ("unit",)))
@@ -116,6 +146,8 @@ def build_type(rec: UserType, path: tuple, where: Where) -> ComponentType:
                 if name not in dims:
                     raise et.EquationError(f"unknown name {name!r} (the type has {', '.join(sorted(dims))})", offset)
             et.same_dimension(et.dimension(lhs, dims), et.dimension(rhs, dims), len(text), "the two sides")
+            for tree in (lhs, rhs):
+                _no_derivative_of(tree, rec.parameters.keys() | {p.name for p in base.parameters} | {"time"})
         except et.EquationError as err:
             raise InputError(f"type {rec.name!r}: equation {text!r}: {err.message} (at character {err.offset + 1})",
                              at) from None
