@@ -85,10 +85,11 @@ def _position(text: str, offset: int, file: str) -> SourcePos:
     return SourcePos(file=file, line=line, col=offset - (text.rfind("\n", 0, offset) + 1) + 1)
 
 
-def scan(text: str, file: str, budget: int = MAX_TOKENS) -> int:
+def scan(text: str, file: str, budget: int | None = None) -> int:
     """The number of tokens of a source text, checked before it is parsed: at most ``budget``
     (what :data:`MAX_TOKENS` leaves after the files read already) and brackets nested at most
     :data:`MAX_NESTING` deep; either is a located InputError. Cost: one regular-expression pass."""
+    budget = MAX_TOKENS if budget is None else budget
     count = depth = 0
     for m in _SCAN.finditer(text):
         count += 1
@@ -163,7 +164,7 @@ def _same_end(ctx, file: str) -> None:
                          SourcePos(file=file, line=tok.line, col=tok.column + 1))
 
 
-def parse_text(text: str, file: str, budget: int = MAX_TOKENS) -> ParsedFile:
+def parse_text(text: str, file: str, budget: int | None = None) -> ParsedFile:
     """Parse one Modelica source text; classes keyed by their full name (``within`` applied)."""
     import antlr4
     from pymoca import ast as mast

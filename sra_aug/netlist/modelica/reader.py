@@ -20,6 +20,7 @@ The result is a netlist document validated by the same path as YAML and XML.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from sra_aug.errors import InputError, file_pos, option_pos
@@ -38,6 +39,8 @@ _IGNORED_ATTRIBUTES = {"displayUnit", "nominal", "stateSelect", "min", "max", "q
 #: The literals of Modelica's built-in enumeration StateSelect.
 _STATE_SELECT = ("never", "avoid", "default", "prefer", "always")
 _FIXED_TYPES = {"rotational.Fixed": "phi0", "translational.Fixed": "s0"}
+#: A component name of the netlist (``f1.R1``: a component of an expanded subsystem, quoted in Modelica).
+_COMPONENT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
 _EXPERIMENT = {"StartTime": "t_start", "StopTime": "t_end", "Tolerance": "rtol", "Interval": "interval"}
 
 
@@ -414,7 +417,11 @@ class ModelReader:
             rtype = _PendingType(next(t for t in types if t["name"] == mapping.type))
         else:
             raise unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
-        comp: dict[str, Any] = {"name": split_ref(sym.name)[0], "type": mapping.type}
+        name = split_ref(sym.name)[0]
+        if not _COMPONENT_NAME.fullmatch(name) or name == "time":
+            raise unsupported(f"component name {sym.name!r} (a name, or a quoted dotted path of names as sra writes "
+                              f"them; not time, Modelica's built-in variable)", self.pf, sym)
+        comp: dict[str, Any] = {"name": name, "type": mapping.type}
         params: dict[str, Any] = dict(mapping.fixed)
         starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
