@@ -180,3 +180,34 @@ def test_file_linked_from_outside_the_package_folder(tmp_path: Path) -> None:
     (folder / "M.mo").symlink_to(outside)
     result, out = _run("convert", folder, tmp_path)
     _check(result, out, folder / "M.mo", 1, "links to a file outside the package folder", col=1)
+
+
+def test_names_that_are_modelica_keywords_round_trip(tmp_path: Path) -> None:
+    """Netlist names that Modelica reserves (``end``, ``der``, ``connect``, ``time``) are written as
+    quoted identifiers, distinct from the keywords, and read back as the same names: the export
+    parses and simulates to the same values."""
+    text = (Path(__file__).parents[1] / "examples" / "models" / "rc_lowpass.yaml").read_text()
+    for old, new in (("R1", "end"), ("C1", "der"), ("V1", "time"), ("G", "connect")):
+        text = re.sub(rf"\b{old}\b", new, text)
+    source = tmp_path / "kw.yaml"
+    source.write_text(text)
+    exported = tmp_path / "kw.mo"
+    assert runner.invoke(app, ["convert", str(source), "-o", str(exported)]).exit_code == 0
+    assert "Resistor 'end'(" in exported.read_text() and "connect('end'.n, 'der'.p);" in exported.read_text()
+    runs = []
+    for model in (source, exported):
+        csv = tmp_path / f"{model.suffix[1:]}.csv"
+        assert runner.invoke(app, ["simulate", str(model), "-o", str(csv), "--vars", "der.v,end.i"]).exit_code == 0
+        runs.append(csv.read_text())
+    assert runs[0] == runs[1] and runs[0].startswith("time,der.v,end.i")
+
+
+def test_model_name_without_a_modelica_form_is_refused_on_export(tmp_path: Path) -> None:
+    text = (Path(__file__).parents[1] / "examples" / "models" / "rc_lowpass.yaml").read_text()
+    source = tmp_path / "odd.yaml"
+    source.write_text(text.replace("model: rc_lowpass", "model: \"odd name-1\""))
+    out = tmp_path / "odd.mo"
+    result = runner.invoke(app, ["convert", str(source), "-o", str(out)])
+    assert result.exit_code == 2 and "Traceback" not in result.stderr and not out.exists()
+    assert re.match(rf"^{re.escape(str(source))}:1:1: Modelica export: the model name 'odd name-1' is no Modelica",
+                    result.stderr), result.stderr

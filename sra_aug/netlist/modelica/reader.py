@@ -418,9 +418,9 @@ class ModelReader:
         else:
             raise unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
         name = split_ref(sym.name)[0]
-        if not _COMPONENT_NAME.fullmatch(name) or name == "time":
+        if not _COMPONENT_NAME.fullmatch(name) or sym.name == "time":
             raise unsupported(f"component name {sym.name!r} (a name, or a quoted dotted path of names as sra writes "
-                              f"them; not time, Modelica's built-in variable)", self.pf, sym)
+                              f"them; not time, Modelica's built-in variable, which 'time' is not)", self.pf, sym)
         comp: dict[str, Any] = {"name": name, "type": mapping.type}
         params: dict[str, Any] = dict(mapping.fixed)
         starts: dict[str, dict] = {}  # "init" and "guess": start values by variable

@@ -67,13 +67,26 @@ _BUILTINS = frozenset({"sin", "cos", "tan", "exp", "log", "sqrt", "tanh", "sinh"
                        "sign", "atan2", "min", "max", "abs"})
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+#: The keywords of Modelica (MLS 3.6 section 2.3.3) and its built-in variable ``time``: no
+#: identifier to declare, though a netlist name may be one.
+RESERVED = frozenset({"time"}) | frozenset("""algorithm and annotation block break class connect connector constant constrainedby der
+    discrete each else elseif elsewhen encapsulated end enumeration equation expandable extends external false
+    final flow for function if import impure in initial inner input loop model not operator or outer output
+    package parameter partial protected public pure record redeclare replaceable return stream then true type
+    when while within""".split())
+
+
+def is_identifier(name: str) -> bool:
+    """True for a name Modelica takes as it is (an IDENT that is no keyword, not ``time``)."""
+    return bool(_IDENT.match(name)) and name not in RESERVED
 
 
 def instance_name(name: str) -> str:
     """The Modelica name of a component or variable: itself, or for a dotted one (a component
-    of an expanded subsystem ``f1.R1``, an inner block's output ``I.y``) the quoted identifier
-    ``'f1.R1'`` (Modelica's Q-IDENT), so names stay the same."""
-    return name if _IDENT.match(name) else f"'{name}'"
+    of an expanded subsystem ``f1.R1``, an inner block's output ``I.y``) or a keyword (``end``)
+    the quoted identifier ``'f1.R1'`` (Modelica's Q-IDENT, distinct from any IDENT), so names
+    stay the same."""
+    return name if is_identifier(name) else f"'{name}'"
 
 
 def number(v: float | int | bool) -> str:
@@ -295,7 +308,7 @@ def _generate(t: ComponentType, structural: dict[str, Any], name: str, mark: boo
     equations = t.equations("", structural)
     shown = _fault_functions(t, structural)
     # inner blocks' outputs (I.y) and per-part parameters (tyre_fl.LMUY) are quoted identifiers
-    dotted = {x.name for x in (*t.variables, *t.parameters) if not _IDENT.match(x.name)}
+    dotted = {x.name for x in (*t.variables, *t.parameters) if not is_identifier(x.name)}
     used = _used(equations)
     if dotted:
         quoted = {ex.sym(n, k): ex.sym(instance_name(n), k) for n in dotted for k in (0, 1, 2)}
@@ -386,7 +399,7 @@ class _Writer:
         key = (os.path.realpath(file), sub.model, tuple(sorted(sub.expose.items())))
         level = _Level(self, inner, _values(inner))
         if key not in self.subsystems:
-            name = self.fresh(inner.model if _IDENT.match(inner.model) else "Subsystem")
+            name = self.fresh(inner.model if is_identifier(inner.model) else "Subsystem")
             self.subsystems[key] = (name, level.lines(name, inner.description, dict(sub.expose), composed=True))
         else:
             level.lines("_", None, dict(sub.expose), composed=True)  # its parameters, for the instance
@@ -600,7 +613,7 @@ class _Level:
         out = []
         for alias, value in values.items():
             base = alias.partition("[")[0]
-            if not _IDENT.match(base) or base in self.values or (base in arrays) != (base != alias):
+            if not is_identifier(base) or base in self.values or (base in arrays) != (base != alias):
                 raise InputError(f"Modelica export: the alias {alias!r} of {value} is neither the MSL name of the "
                                  f"signal nor a plain name (an output of the model)")
             if base == alias:
@@ -656,8 +669,9 @@ def modelica_source(netlist: Netlist) -> str:
     from sra_aug.netlist.fault_values import carry_faults
     from sra_aug.netlist.resolve import resolve, resolve_experiment
 
-    if not _IDENT.match(netlist.model):
-        raise InputError(f"Modelica export: the model name {netlist.model!r} is no Modelica identifier")
+    if not is_identifier(netlist.model):
+        raise InputError(f"Modelica export: the model name {netlist.model!r} is no Modelica identifier (letters, "
+                         f"digits and _, not a keyword): rename the model")
     experiment = resolve_experiment(netlist)
     carried, runtime = carry_faults(netlist, experiment)
     carried._source = netlist.source  # subsystem files are found from the model's file
