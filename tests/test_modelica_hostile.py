@@ -65,6 +65,10 @@ CASES = {
                                  "nested too deeply"),
     "a sum of a thousand terms": (f"model M\n  {ROT}.Inertia j(J={'+'.join(['1'] * 1000)});  // <-\nend M;\n",
                                   "nested too deeply"),
+    "start value that is a string": (f"model M\n  {ROT}.Inertia j(J=1, w(start=\"1\", fixed=true));  // <-\nend M;\n",
+                                     "the start value of 'w' takes a number, got '1'"),
+    "negative base to a fractional power": (f"model M\n  {ROT}.Inertia j(J=(-8)^(1/3));  // <-\nend M;\n",
+                                            "a negative base (-8) to a fractional power"),
     "no model at all": ("// nothing but a comment  // <-\n", "no model class in this source"),
 }
 

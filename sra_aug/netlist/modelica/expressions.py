@@ -160,6 +160,8 @@ def _apply(op: str, args: list[Value], node) -> Value:
         if op == "^":
             if dims[1] not in (None, et.DIMENSIONLESS):
                 raise Unsupported("an exponent with a unit", node)
+            if a < 0 and not float(b).is_integer():
+                raise Unsupported(f"cannot evaluate ^: a negative base ({a:g}) to a fractional power", node)
             return a ** b, None if dims[0] is None else tuple(x * Fraction(b).limit_denominator(1000) for x in dims[0])
         if dims[0] is None or dims[1] is None:
             dim = None

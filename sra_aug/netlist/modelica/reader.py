@@ -566,6 +566,9 @@ class ModelReader:
             attr, v, _ = split_modifier(sub, self.pf)
             if attr == "start":
                 start = self.value(v)
+                if not isinstance(start[0], float):
+                    raise InputError(f"component {sym.name!r}: the start value of {var!r} takes a number, got "
+                                     f"{start[0]!r}", self.pos(v, sub))
             elif attr == "fixed":
                 fixed, _ = self.value(v)
                 if not isinstance(fixed, bool):
