@@ -592,6 +592,8 @@ def resolve_experiment(netlist: Netlist) -> ResolvedExperiment:
     for name in ("rtol", "atol"):
         if not getattr(e, name) > 0:
             raise InputError(f"experiment {name} must be positive", smap.lookup(("experiment", name)))
+    if not e.rtol < 1:  # a relative error of 100 % or more is no accuracy at all
+        raise InputError(f"experiment rtol must be below 1, got {e.rtol:g}", smap.lookup(("experiment", "rtol")))
     max_step, interval = seconds("max_step", e.max_step), seconds("interval", e.interval)
     for name, v in (("max_step", max_step), ("interval", interval)):
         if v is not None and not (v > 0 and math.isfinite(v)):
