@@ -69,6 +69,8 @@ CASES = {
                                      "the start value of 'w' takes a number, got '1'"),
     "negative base to a fractional power": (f"model M\n  {ROT}.Inertia j(J=(-8)^(1/3));  // <-\nend M;\n",
                                             "a negative base (-8) to a fractional power"),
+    "tolerance of 1 or more": (f"model M\n{OK}  annotation(experiment(StopTime=1, Tolerance=2));  // <-\nend M;\n",
+                               "experiment rtol must be below 1"),
     "no model at all": ("// nothing but a comment  // <-\n", "no model class in this source"),
 }
 
@@ -215,3 +217,12 @@ def test_model_name_without_a_modelica_form_is_refused_on_export(tmp_path: Path)
     assert result.exit_code == 2 and "Traceback" not in result.stderr and not out.exists()
     assert re.match(rf"^{re.escape(str(source))}:1:1: Modelica export: the model name 'odd name-1' is no Modelica",
                     result.stderr), result.stderr
+
+
+def test_file_of_a_package_folder_within_another_package(tmp_path: Path) -> None:
+    folder = tmp_path / "P"
+    folder.mkdir()
+    (folder / "package.mo").write_text("package P\nend P;\n")
+    (folder / "M.mo").write_text(f"within Other;\nmodel M\n{OK}end M;\n")
+    result, out = _run("convert", folder, tmp_path)
+    _check(result, out, folder / "M.mo", 1, "M.mo in the folder of package P declares class Other", col=1)

@@ -269,4 +269,17 @@ def parse_path(path: str | Path) -> list[ParsedFile]:
         size += len(text.encode("utf-8"))
         out.append(parse_text(text, str(f), MAX_TOKENS - tokens))
         tokens += out[-1].tokens
+        if Path(path).is_dir():
+            _in_its_package(out[-1], f, Path(path))
     return out
+
+
+def _in_its_package(pf: ParsedFile, f: Path, folder: Path) -> None:
+    """MLS 13.4: a file of a package folder holds classes of the package of its folder (its
+    ``within`` names that package): ``P/Sub/M.mo`` is ``within P.Sub;``."""
+    parts = [folder.name, *f.parent.relative_to(folder).parts]
+    package = ".".join(parts[:-1] if f.name == "package.mo" else parts)  # the top package.mo: no within
+    stray = next((n for n in pf.classes if n != package and not n.startswith(package + ".")), None)
+    if package and stray is not None:
+        raise InputError(f"{f.name} in the folder of package {package} declares class {stray} (a file there "
+                         f"begins with: within {package};)", file_pos(f))
