@@ -226,3 +226,22 @@ def test_file_of_a_package_folder_within_another_package(tmp_path: Path) -> None
     (folder / "M.mo").write_text(f"within Other;\nmodel M\n{OK}end M;\n")
     result, out = _run("convert", folder, tmp_path)
     _check(result, out, folder / "M.mo", 1, "M.mo in the folder of package P declares class Other", col=1)
+
+
+def test_a_changed_mark_of_a_generated_class_is_refused(tmp_path: Path) -> None:
+    """The digest of a class sra generated covers its mark too: another structural value (the
+    exponential fault function in place of the multiplicative one the equations were written
+    with) or another type name is a changed class, not silently another law."""
+    aug, mo = tmp_path / "aug.yaml", tmp_path / "aug.mo"
+    model = Path(__file__).parents[1] / "examples" / "models" / "rc_lowpass.yaml"
+    assert runner.invoke(app, ["augment", str(model), "--classes", "component", "-o", str(aug)]).exit_code == 0
+    assert runner.invoke(app, ["convert", str(aug), "-o", str(mo)]).exit_code == 0
+    text = mo.read_text()
+    assert runner.invoke(app, ["validate", str(mo)]).exit_code == 0
+    line = next(i for i, s in enumerate(text.splitlines(), 1) if 'typeName="faults.electrical.Resistor"' in s)
+    for old, new in (('R_function="multiplicative"', 'R_function="exponential"'),
+                     ('typeName="faults.electrical.Resistor"', 'typeName="faults.electrical.Conductor"')):
+        forged = tmp_path / "forged.mo"
+        forged.write_text(text.replace(old, new, 1))
+        result, out = _run("convert", forged, tmp_path)
+        _check(result, out, forged, line, "was changed after sra wrote it")

@@ -11,8 +11,9 @@ Modelica provides for tool-specific data (``__`` followed by a tool name, MLS 3.
 were written with (``userType`` names the class of the user type a counterpart was derived
 from, which the reader reads first: its counterpart exists once it is declared); the reader maps an instance of the class onto that type as it maps an MSL
 class, so the import is the netlist that was written (no counterpart derived again from a
-counterpart). ``digest`` is a hash of the class text as written (whitespace-insensitive,
-annotation line left out): a class changed after writing is not that type's law any more and is
+counterpart). ``digest`` is a hash of the class text as written (whitespace-insensitive), the
+mark's line included but for the digest's own value: a class changed after writing (an equation,
+or the type or structural values its mark names) is not that type's law any more and is
 refused, so an edited equation is never dropped silently.
 """
 
@@ -32,9 +33,14 @@ MODEL_ENTRIES = frozenset({"outputs", *EXPERIMENT})
 _END = r"^\s*end\s+{name}\s*;"
 
 
-def digest(lines: list[str]) -> str:
-    """The digest of a class's text lines (the mark's own line excluded by the caller)."""
-    text = "\n".join(" ".join(line.split()) for line in lines if line.strip())
+_DIGEST = re.compile(r'digest\s*=\s*"[^"]*"')
+
+
+def digest(lines: list[str], mark: str) -> str:
+    """The digest of a class's text lines and of its mark (``mark``: the mark's line, its digest
+    value left out), so that neither the equations nor the type and structural values the mark
+    names can change unnoticed."""
+    text = "\n".join(" ".join(line.split()) for line in [*lines, _DIGEST.sub('digest=""', mark)] if line.strip())
     return hashlib.sha256(text.encode("utf-8")).hexdigest()[:32]
 
 
@@ -45,16 +51,20 @@ def annotation(type_name: str, structural: dict[str, Any], text_lines: list[str]
 
     values = ", ".join(f"{k}={literal(v)}" for k, v in sorted(structural.items()))
     base = f", userType={literal(user_type)}" if user_type else ""
-    return (f"    annotation({VENDOR}(typeName={literal(type_name)}, structural({values}){base}, "
-            f"digest={literal(digest(text_lines))}));")
+    line = f"    annotation({VENDOR}(typeName={literal(type_name)}, structural({values}){base}, digest=\"\"));"
+    head, _, tail = line.rpartition('digest=""')
+    return f"{head}digest={literal(digest(text_lines, line))}{tail}"
 
 
-def class_lines(text: str, start_line: int, name: str) -> list[str] | None:
-    """The lines of class ``name`` starting at ``start_line`` (1-based) up to its ``end``, without
-    the line of the mark (None where no ``end name;`` follows)."""
+def class_lines(text: str, start_line: int, name: str) -> tuple[list[str], str] | None:
+    """(the lines of class ``name`` starting at ``start_line`` (1-based) up to its ``end`` without
+    the line of the mark, the mark's line) (None where no ``end name;`` or no mark line follows)."""
     lines = text.splitlines()[start_line - 1:]
     end = re.compile(_END.format(name=re.escape(name)))
     for k, line in enumerate(lines):
         if end.match(line):
-            return [x for x in lines[:k] if not x.lstrip().startswith(f"annotation({VENDOR}(")]
+            marks = [x for x in lines[:k] if x.lstrip().startswith(f"annotation({VENDOR}(")]
+            if len(marks) != 1:
+                return None
+            return [x for x in lines[:k] if x is not marks[0]], marks[0]
     return None

@@ -910,7 +910,7 @@ def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | No
         raise unsupported(f"class {cls.name!r} stands for {type_name}, which sra does not have here", pf, mark)
     start = pf.positions.get(id(cls))
     lines = generated.class_lines(pf.text, start[0], cls.name) if start is not None else None
-    if lines is None or generated.digest(lines) != written:
+    if lines is None or generated.digest(*lines) != written:
         raise unsupported(f"class {cls.name!r} was changed after sra wrote it as {type_name} (its digest differs); "
                           f"a law of your own belongs in a model extending an MSL partial", pf, mark)
     return cm.MslClass(type_name, fixed=structural), base if isinstance(base, str) else None
