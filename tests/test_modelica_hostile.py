@@ -245,3 +245,15 @@ def test_a_changed_mark_of_a_generated_class_is_refused(tmp_path: Path) -> None:
         forged.write_text(text.replace(old, new, 1))
         result, out = _run("convert", forged, tmp_path)
         _check(result, out, forged, line, "was changed after sra wrote it")
+
+
+def test_user_type_named_as_a_modelica_keyword_is_refused_on_export(tmp_path: Path) -> None:
+    source = tmp_path / "kw.yaml"
+    source.write_text("sra: 1\nmodel: kw\ntypes:\n  - name: equation\n    extends: translational.PartialCompliant\n"
+                      "    parameters: {c: {unit: N/m, default: 1}}\n    equations: [\"f = c*s_rel\"]\n"
+                      "components:\n  - {name: fx, type: translational.Fixed}\n  - {name: k, type: equation}\n"
+                      "connections:\n  - [fx.flange, k.flange_a]\n")
+    out = tmp_path / "kw.mo"
+    result = runner.invoke(app, ["convert", str(source), "-o", str(out)])
+    assert result.exit_code == 2 and not out.exists() and "Traceback" not in result.stderr
+    assert result.stderr.startswith(f"{source}:1:1: Modelica export: the type name 'equation' is a Modelica keyword")

@@ -413,6 +413,8 @@ class _Writer:
         key = (t.name, tuple(sorted(structural.items())))
         found = self.generated.get(key)
         if found is None:
+            if t.name in self.declared and not is_identifier(t.name):  # a user type keeps its name as its class's
+                raise InputError(f"Modelica export: the type name {t.name!r} is a Modelica keyword: rename the type")
             base = t.name.removeprefix("faults.")
             user_type = None
             if base != t.name and base in self.declared:  # the counterpart of a user type
