@@ -4,6 +4,10 @@ pymoca's ANTLR grammar parses the text. Its AST keeps no positions, so the parse
 run here with pymoca's own listener (the steps of ``pymoca.parser.parse``, without its on-disk
 parse cache) and afterwards every AST node the listener built is mapped to the position of the
 parse-tree context it came from. A syntax error is an InputError at its line and column.
+
+Before the parser runs, the cost of a source is bounded (:func:`scan`: its size, its number of
+tokens, the nesting of its brackets), and the walk checks what pymoca's grammar leaves out
+(the name after ``end``, tokens after the last class, an element modified twice).
 """
 
 from __future__ import annotations
