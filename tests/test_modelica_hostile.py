@@ -71,6 +71,7 @@ CASES = {
                                             "a negative base (-8) to a fractional power"),
     "tolerance of 1 or more": (f"model M\n{OK}  annotation(experiment(StopTime=1, Tolerance=2));  // <-\nend M;\n",
                                "experiment rtol must be below 1"),
+    "a NUL byte": (f"model M\n  {ROT}.Inertia j(J=2);\x00  // <-\nend M;\n", "token recognition error at: '\\x00'"),
     "no model at all": ("// nothing but a comment  // <-\n", "no model class in this source"),
 }
 

@@ -199,6 +199,7 @@ def parse_text(text: str, file: str, budget: int | None = None) -> ParsedFile:
     except mp.ModelicaSyntaxError as err:
         line, col = err.lineno or 1, max(err.offset or 1, 1)
         msg = err.msg if len(err.msg) <= 200 else err.msg[:200] + "..."  # ANTLR quotes what it cannot read
+        msg = "".join(c if c.isprintable() else ascii(c)[1:-1] for c in msg)  # a NUL or control byte, say
         raise InputError(f"syntax error: {msg}", SourcePos(file=file, line=line, col=col)) from None
     except RecursionError:  # in the parser (at its token) or in the walk of the tree (at its deepest part)
         at = _deep(tree) if tree is not None else None
