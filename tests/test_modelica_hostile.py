@@ -224,8 +224,12 @@ def test_file_of_a_package_folder_within_another_package(tmp_path: Path) -> None
     folder = tmp_path / "P"
     folder.mkdir()
     (folder / "package.mo").write_text("package P\nend P;\n")
+    (folder / "Sub").mkdir()
+    (folder / "Sub" / "package.mo").write_text("within P;\npackage Sub\nend Sub;\n")
+    (folder / "Sub" / "M.mo").write_text(f"within P.Sub;\nmodel M\n{OK}end M;\n")
+    assert runner.invoke(app, ["validate", str(folder)]).exit_code == 0  # within P.Sub in P/Sub: right
     (folder / "M.mo").write_text(f"within Other;\nmodel M\n{OK}end M;\n")
-    result, out = _run("convert", folder, tmp_path)
+    result, out = _run("convert", folder, tmp_path, "--model", "P.Sub.M")
     _check(result, out, folder / "M.mo", 1, "M.mo in the folder of package P declares class Other", col=1)
 
 

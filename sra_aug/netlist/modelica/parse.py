@@ -284,7 +284,9 @@ def _in_its_package(pf: ParsedFile, f: Path, folder: Path) -> None:
     ``within`` names that package): ``P/Sub/M.mo`` is ``within P.Sub;``."""
     parts = [folder.name, *f.parent.relative_to(folder).parts]
     package = ".".join(parts[:-1] if f.name == "package.mo" else parts)  # the top package.mo: no within
-    stray = next((n for n in pf.classes if n != package and not n.startswith(package + ".")), None)
+    # the packages the ``within`` names (P, P.Sub) and the classes inside the file's package
+    stray = next((n for n in pf.classes if not (package + ".").startswith(n + ".") and not n.startswith(package + ".")),
+                 None)
     if package and stray is not None:
         raise InputError(f"{f.name} in the folder of package {package} declares class {stray} (a file there "
                          f"begins with: within {package};)", file_pos(f))
