@@ -166,6 +166,17 @@ def test_an_output_grid_beyond_memory_is_refused(tmp_path):
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 10, 37, "gives 1e+15 output points over 1000 s")
 
 
+def test_a_run_storing_more_values_than_memory_holds_is_refused_before_it_starts(tmp_path):
+    # 10,000,001 points are within the grid's limit, but with every one of the circuit's 18
+    # variables (it names no outputs) they are 180,000,018 values: refused before the integration starts
+    (tmp_path / "m.yaml").write_text(dedent(RC) + "experiment: {t_end: 100000, interval: 0.01}\n")
+    out = tmp_path / "r.csv"
+    result = runner.invoke(app, ["simulate", str(tmp_path / "m.yaml"), "-o", str(out)])
+    assert result.exit_code == 2, result.stderr
+    assert "10000001 output points of 18 signals are 180,000,018 values; at most 20,000,000" in result.stderr
+    assert "Traceback" not in result.stderr and not out.exists()
+
+
 def test_a_run_whose_span_overflows_is_refused(tmp_path):
     bad = RC + "experiment: {t_start: -1e308, t_end: 1e308}\n"
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 10, 38, "the span t_end - t_start overflows")

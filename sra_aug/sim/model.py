@@ -14,7 +14,11 @@ import numpy as np
 from sra_aug.errors import InputError
 from sra_aug.sim.result import Result
 from sra_aug.sim.compile import located_variables
-from sra_aug.sim.solve import OverSpecified, Settings, simulate_structure
+from sra_aug.sim.solve import DEFAULT_POINTS, OverSpecified, Settings, simulate_structure
+
+#: Values (output points times signals) one run stores: 2e7 float64 are 160 MB, and their CSV
+#: takes about a minute to write; the grid alone is bounded by the horizon check.
+MAX_OUTPUT_VALUES = 20_000_000
 
 _METHODS = {"auto": "auto", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "RK45": "RK45", "DOP853": "DOP853", "CVODE": "CVODE", "cvode": "CVODE"}
 #: The solver names an experiment or ``--solver`` may give.
@@ -63,6 +67,7 @@ class CompiledModel:
                           init=init, max_step=max_step)
         if outputs:
             self.check_outputs(outputs)
+        self.check_output_size(s, len(outputs) if outputs else len(self.structure.output_names))
         try:
             return simulate_structure(self.structure, p, tb, s, outputs)
         except OverSpecified as err:
@@ -102,6 +107,16 @@ class CompiledModel:
         if missing:
             hint = difflib.get_close_matches(missing[0], self.structure.output_names, n=1)
             raise InputError(f"unknown variable '{missing[0]}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""))
+
+    @staticmethod
+    def check_output_size(s: Settings, signals: int) -> None:
+        """InputError when a run would store more than :data:`MAX_OUTPUT_VALUES` values (refused
+        before it starts, not after it has filled the memory)."""
+        points = int((s.t_end - s.t_start) / s.interval) + 1 if s.interval else DEFAULT_POINTS
+        if points * signals > MAX_OUTPUT_VALUES:
+            raise InputError(f"simulation settings: {points} output points of {signals} signals are "
+                             f"{points * signals:,} values; at most {MAX_OUTPUT_VALUES:,} are stored "
+                             f"(a longer interval, or fewer signals with --vars)")
 
     def emit(self, stage: str) -> str:
         """The equations after one compiler stage: flat, alias, blt, or the generated code."""
