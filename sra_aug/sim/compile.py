@@ -23,6 +23,7 @@ from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
+from sra_aug.sim.structure import analyse
 
 #: states, unknowns and time; a state derivative depending on more stays in straight-line block
 #: code (no analytic Jacobian). Runtime values (parameters) do not count: their subexpressions are
@@ -252,8 +253,6 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
                               f" (component '{owner}')" if owner else "")
 
     _check_orphans(flat, table, ar, describe)
-    from sra_aug.sim.structure import analyse  # networkx: loaded only where a model is compiled, not read from the cache
-
     sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
     t2 = _time.perf_counter()
     state_set = set(sys.states)
@@ -425,7 +424,8 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
                 opaque.add(b.var)
                 continue
             val = ex.subs(b.value, {s: composed[s] for s in fs}) if fs else b.value
-            if sum(1 for q in ex.free_symbols(val) if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
+            free = ex.free_symbols(val)
+            if len(free) > _COMPOSE_LIMIT and sum(1 for q in free if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
                 opaque.add(b.var)
             else:
                 composed[b.var] = val
@@ -491,36 +491,41 @@ def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
     out = memo.get(e, False)
     if out is not False:
         return out
+    free = ex.free_symbols
     stack = [e]
     while stack:
         node = stack[-1]
-        pending = [c for c in ex.children(node) if c not in memo and ex.free_symbols(c) & xs]
-        if pending and node.kind in ("add", "mul"):
-            stack.extend(pending)
-            continue
+        if node.kind in ("add", "mul"):
+            pending = [c for c in ex.children(node) if c not in memo and not free(c).isdisjoint(xs)]
+            if pending:
+                stack.extend(pending)
+                continue
         stack.pop()
-        if node in memo:
-            continue
-        memo[node] = _linear_node(node, xs, memo)
+        if node not in memo:
+            memo[node] = _linear_node(node, xs, memo)
     return memo[e]
 
 
 def _linear_node(node: ex.Expr, xs: set, memo: dict) -> dict | None:
-    if not (ex.free_symbols(node) & xs):
+    free = ex.free_symbols
+    if free(node).isdisjoint(xs):
         return {}
     if node.kind == "sym":
         return {node: ex.ONE}
     if node.kind == "add":
         acc: dict = {}
         for c, t in node.args[1]:
-            sub = memo[t] if ex.free_symbols(t) & xs else {}
+            if free(t).isdisjoint(xs):
+                continue
+            sub = memo[t]
             if sub is None:
                 return None
             for q, a in sub.items():
-                acc[q] = ex.add(acc.get(q, ex.ZERO), ex.mul(c, a))
+                old = acc.get(q)
+                acc[q] = ex.mul(c, a) if old is None else ex.add(old, ex.mul(c, a))
         return acc
     if node.kind == "mul":
-        dep = [f for f in node.args if ex.free_symbols(f) & xs]
+        dep = [f for f in node.args if not free(f).isdisjoint(xs)]
         if len(dep) != 1 or memo[dep[0]] is None:
             return None
         scale = ex.mul(*(f for f in node.args if f is not dep[0]))

@@ -17,6 +17,7 @@ from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
 from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.resolved import ResolvedModel, derivative_of
+from sra_aug.sim.templates import Instantiator
 
 
 @dataclass
@@ -128,6 +129,7 @@ def flatten(model: ResolvedModel) -> FlatSystem:
     reinits: list[tuple[ex.Expr, str]] = []
 
     values = runtime_values(model)
+    instances = Instantiator()
     for c in model.components.values():
         t = c.type
         for v in t.variables:
@@ -147,7 +149,7 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                 variables[f"{c.name}.{k}"] = c.name
                 eqs.append(ex.sym(f"{c.name}.{k}") - ex.der(ex.sym(f"{c.name}.{inner}")))
                 origins.append(f"component '{c.name}' ({t.name}): init {k}")
-        for k, e in enumerate(t.equations(c.name, c.structural)):
+        for k, e in enumerate(instances.equations(t, c.name, c.structural)):
             where = f"component '{c.name}' ({t.name}) equation {k + 1}"
             if ex.is_event_action(e):
                 reinits.append((e, where))
@@ -222,7 +224,7 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> No
     for c, p in ports:
         across_node[f"{c}.{p.name}.{d.across}"] = label
     for a in across[1:]:
-        eqs.append(a - across[0])
+        eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, across[0]))))  # a - across[0], without the node -across[0]
         origins.append(f"node {label}: equal {d.across}")
     eqs.append(ex.add(*(ex.sym(f"{c}.{p.name}.{d.through}") for c, p in ports)))
     origins.append(f"node {label}: sum of {d.through} = 0")
