@@ -217,3 +217,22 @@ def test_pruned_pairs_runs_the_second_stage_from_the_singles(tmp_path):
     # p = 100 bar / (1 + 2 * 0.5) = 50 bar: below 60, and exactly 50 is not above 50
     assert pair.checks == (("pressure", 0), ("supply", 0))
     assert result.computed == 10
+
+
+def _freeze_probe(values):
+    """1 where the objects from before the sweep are frozen while this scenario runs."""
+    import gc
+
+    return [("frozen", int(gc.get_freeze_count() > 0), None)]
+
+
+def test_sweep_keeps_the_older_heap_out_of_collections_and_hands_it_back(tmp_path):
+    import gc
+
+    before = gc.get_freeze_count()
+    assert before == 0
+    old = [object() for _ in range(3)]  # tracked? a list is: it exists before the sweep
+    out, result = sweep(tmp_path, "gc", FunctionModel(_freeze_probe, ("frozen",)), plan_of("leak=0,0.5,1"), 1)
+    assert [r.check("frozen") for r in result.rows] == [1, 1, 1]
+    assert gc.get_freeze_count() == 0  # unfrozen: what became garbage meanwhile can be collected
+    assert gc.is_tracked(old)
