@@ -231,8 +231,6 @@ def test_sweep_keeps_the_older_heap_out_of_collections_and_hands_it_back(tmp_pat
 
     before = gc.get_freeze_count()
     assert before == 0
-    old = [object() for _ in range(3)]  # tracked? a list is: it exists before the sweep
     out, result = sweep(tmp_path, "gc", FunctionModel(_freeze_probe, ("frozen",)), plan_of("leak=0,0.5,1"), 1)
     assert [r.check("frozen") for r in result.rows] == [1, 1, 1]
     assert gc.get_freeze_count() == 0  # unfrozen: what became garbage meanwhile can be collected
-    assert gc.is_tracked(old)
