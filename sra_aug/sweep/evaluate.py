@@ -349,9 +349,13 @@ class NetlistModel:
         checks = compile_requirements(netlist.requirements, netlist.source)
         # the chunks share the models and the batch-or-loop verdict per structure
         cache, decisions = ScenarioCache(), {}
+        # only the signals the requirements read are evaluated (a chunk's Results serve them alone);
+        # one the model lacks fails the chunk, whose single runs then report it as theirs do
+        read = sorted(checks.signals - {"time"}) or None
 
         def scenarios(values_list: list[dict[str, Value]]) -> list:
-            results = simulate_scenarios(netlist, [dict(v) for v in values_list], cache=cache, decisions=decisions)
+            results = simulate_scenarios(netlist, [dict(v) for v in values_list], outputs=read, cache=cache,
+                                         decisions=decisions)
             ok = [r for r in results if r.ok]
             outcomes = iter(checks.evaluate_many(ok))  # the whole chunk's requirements at once
             return [_checks(next(outcomes)) if r.ok else SimulationError(f"simulation failed: {r.message}")
