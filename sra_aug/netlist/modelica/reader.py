@@ -20,9 +20,10 @@ The result is a netlist document validated by the same path as YAML and XML.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
-from sra_aug.errors import InputError
+from sra_aug.errors import InputError, file_pos, option_pos
 from sra_aug.library import registry
 from sra_aug.library.domains import DOMAINS
 from sra_aug.netlist.build import to_netlist
@@ -30,7 +31,7 @@ from sra_aug.netlist.model import FORMAT_VERSION, Netlist, SourceMap, SourcePos
 from sra_aug.netlist.modelica import classmap as cm
 from sra_aug.netlist.modelica.expressions import Unsupported, dotted, evaluate, split_ref, subscripted, table
 from sra_aug.netlist.modelica.parse import ParsedFile
-from sra_aug.units import dimension_of
+from sra_aug.units import UnitError, dimension_of
 
 _BUILTIN_TYPES = {"Real", "Integer", "Boolean"}
 #: Variable attributes that change nothing in the results (hints to a tool's state selection).
@@ -38,6 +39,8 @@ _IGNORED_ATTRIBUTES = {"displayUnit", "nominal", "stateSelect", "min", "max", "q
 #: The literals of Modelica's built-in enumeration StateSelect.
 _STATE_SELECT = ("never", "avoid", "default", "prefer", "always")
 _FIXED_TYPES = {"rotational.Fixed": "phi0", "translational.Fixed": "s0"}
+#: A component name of the netlist (``f1.R1``: a component of an expanded subsystem, quoted in Modelica).
+_COMPONENT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
 _EXPERIMENT = {"StartTime": "t_start", "StopTime": "t_end", "Tolerance": "rtol", "Interval": "interval"}
 
 
@@ -53,6 +56,7 @@ class _Index:
                 self.classes[name] = (cls, pf)
         self.known = cm.known_prefixes()
         self.root = "<string>"  # the file or package folder the classes were read from
+        self.nominal: dict[str, tuple] = {}  # composed class -> (its reader, its document) without overrides
 
     def imports(self, scope: str) -> dict[str, tuple[str, Any]]:
         out: dict[str, tuple[str, Any]] = {k: (v, None) for k, v in cm.PACKAGE_IMPORTS.get(scope, {}).items()}
@@ -159,8 +163,15 @@ class ModelReader:
             unit = cm.SI_UNITS[short]
         for arg in arguments(sym.class_modification):
             name, value, _ = split_modifier(arg, self.pf)
-            if name == "unit" and value is not None and isinstance(getattr(value, "value", None), str):
-                unit = value.value
+            if name != "unit":
+                continue
+            if not isinstance(getattr(value, "value", None), str):
+                raise InputError(f"the unit of {sym.name!r} must be a string (unit=\"m/s\")", self.pos(value, arg))
+            unit = value.value
+            try:
+                dimension_of(unit)
+            except UnitError as err:
+                raise InputError(f"unit of {sym.name!r}: {err}", self.pos(value, arg)) from None
         return None if unit in (None, "1") and tname in _BUILTIN_TYPES else unit
 
     def lookup_value(self, name: str, node: Any) -> tuple:
@@ -406,7 +417,11 @@ class ModelReader:
             rtype = _PendingType(next(t for t in types if t["name"] == mapping.type))
         else:
             raise unsupported(f"class {full} (sra has no counterpart; see docs/modelica.md)", self.pf, sym.type, sym)
-        comp: dict[str, Any] = {"name": split_ref(sym.name)[0], "type": mapping.type}
+        name = split_ref(sym.name)[0]
+        if not _COMPONENT_NAME.fullmatch(name) or sym.name == "time":
+            raise unsupported(f"component name {sym.name!r} (a name, or a quoted dotted path of names as sra writes "
+                              f"them; not time, Modelica's built-in variable, which 'time' is not)", self.pf, sym)
+        comp: dict[str, Any] = {"name": name, "type": mapping.type}
         params: dict[str, Any] = dict(mapping.fixed)
         starts: dict[str, dict] = {}  # "init" and "guess": start values by variable
         info = {"mapping": mapping, "support": False, "sym": sym, "params": params, "rtype": rtype}
@@ -551,6 +566,9 @@ class ModelReader:
             attr, v, _ = split_modifier(sub, self.pf)
             if attr == "start":
                 start = self.value(v)
+                if not isinstance(start[0], float):
+                    raise InputError(f"component {sym.name!r}: the start value of {var!r} takes a number, got "
+                                     f"{start[0]!r}", self.pos(v, sub))
             elif attr == "fixed":
                 fixed, _ = self.value(v)
                 if not isinstance(fixed, bool):
@@ -672,6 +690,8 @@ class ModelReader:
                     order.append(text)
                     where[text] = eq
                 ends.append(text)
+            if ends[0] == ends[1]:
+                raise InputError(f"connect: {dotted(eq.left)!r} is connected to itself", self.pos(eq))
             parent[find(ends[0])] = find(ends[1])
         for eq in defaults:
             head, _, port = split_ref(dotted(eq.left))
@@ -797,6 +817,8 @@ class ModelReader:
                     if key is None:
                         continue  # tool-specific settings (__Dymola_Algorithm ...)
                     v, _ = self.value(value)
+                    if not isinstance(v, float):
+                        raise InputError(f"experiment({name}=...) takes a number, got {v!r}", self.pos(value, sub))
                     out[key] = v
                     self.mark(("experiment", key), sub, cls)
         return out
@@ -888,7 +910,7 @@ def generated_type(index: _Index, full: str, reg) -> tuple[cm.MslClass, str | No
         raise unsupported(f"class {cls.name!r} stands for {type_name}, which sra does not have here", pf, mark)
     start = pf.positions.get(id(cls))
     lines = generated.class_lines(pf.text, start[0], cls.name) if start is not None else None
-    if lines is None or generated.digest(lines) != written:
+    if lines is None or generated.digest(*lines) != written:
         raise unsupported(f"class {cls.name!r} was changed after sra wrote it as {type_name} (its digest differs); "
                           f"a law of your own belongs in a model extending an MSL partial", pf, mark)
     return cm.MslClass(type_name, fixed=structural), base if isinstance(base, str) else None
@@ -964,15 +986,25 @@ def _start_of(t, var: str) -> float:
     return next((v.start for v in t.variables if v.name == var), 0.0)
 
 
+def _listing(names: list[str], most: int = 10) -> str:
+    """Names for a message, the first ``most`` of them."""
+    more = f" and {len(names) - most} more" if len(names) > most else ""
+    return (", ".join(names[:most]) or "none") + more
+
+
 def select(index: _Index, model: str | None, file: str) -> str:
     """The full name of the model class to read: ``model`` (full or trailing name) or the only one."""
     models = [n for n, (c, _) in index.classes.items() if c.type in ("model", "block") and not c.partial]
     if model is not None:
         found = [n for n in models if n == model or n.endswith("." + model)]
+        other = next((c for n, (c, _) in index.classes.items() if n == model or n.endswith("." + model)), None)
+        if not found and other is not None:
+            raise InputError(f"{file}: {model!r} is a {'partial ' if other.partial else ''}{other.type}, not a model "
+                             f"(models here: {_listing(models)})", option_pos("--model"))
         if len(found) != 1:
-            listed = ", ".join(models) or "none"
             what = "no" if not found else "more than one"
-            raise InputError(f"{file}: {what} model class {model!r} (models here: {listed})")
+            raise InputError(f"{file}: {what} model class {model!r} (models here: {_listing(models)})",
+                             option_pos("--model"))
         return found[0]
     used = set()
     for n in models:
@@ -988,15 +1020,62 @@ def select(index: _Index, model: str | None, file: str) -> str:
                     continue
     top = [n for n in models if n not in used]
     if not models:
-        raise InputError(f"{file}: no model class in this source")
+        raise InputError("no model class in this source", file_pos(file))
     if len(top) != 1:
-        listed = ", ".join(top) or ", ".join(models)
-        raise InputError(f"{file}: choose the model to read with --model (candidates: {listed})")
+        raise InputError(f"choose the model to read with --model (candidates: {_listing(top or models)})",
+                         file_pos(file))
     return top[0]
 
 
+#: Most subsystem instances of a model, nested ones counted at every level: each is read from
+#: the source again when the netlist is flattened (a few milliseconds each).
+MAX_SUBSYSTEMS = 5_000
+
+
+def expanded_size(index: _Index, full: str, memo: dict[str, tuple[int, int]],
+                  stack: tuple[str, ...] = ()) -> tuple[int, int]:
+    """(components, subsystem instances) of class ``full`` once its subsystems are expanded
+    (instances of composed models multiply: ten levels of two instances each are 1024
+    components), counted on the class tree before anything is read. Names that do not resolve
+    count as components (the reading reports them); a class containing itself counts nothing
+    (reported as such)."""
+    if full in memo:
+        return memo[full]
+    if full in stack:
+        return 0, 0
+    cls, pf = index.classes[full]
+    components = subsystems = 0
+    for sym in cls.symbols.values():
+        if isinstance(sym.type, str) or _type_name(sym) in _BUILTIN_TYPES or {"parameter", "constant"} & set(sym.prefixes):
+            continue
+        try:
+            inner = index.lookup(_type_name(sym), full, pf, sym.type)
+        except InputError:
+            inner = None
+        if inner in cm.CONNECTORS:
+            continue
+        if inner in index.classes and index.classes[inner][0].type in ("model", "block") and is_composed(index, inner):
+            c, n = expanded_size(index, inner, memo, stack + (full,))
+            components, subsystems = components + c, subsystems + n + 1
+        else:
+            components += 1
+    memo[full] = components, subsystems
+    return memo[full]
+
+
 def read_files(files: list[ParsedFile], model: str | None, file: str) -> Netlist:
-    """The netlist of one model class of the parsed files."""
+    """The netlist of one model class of the parsed files; a model that would expand to more than
+    the netlist's :data:`resolve.MAX_COMPONENTS` components or :data:`MAX_SUBSYSTEMS` subsystem
+    instances is refused before it is read."""
+    from sra_aug.netlist.resolve import MAX_COMPONENTS
+
     index = _Index(files)
     index.root = file
-    return ModelReader(index, select(index, model, file)).read()
+    full = select(index, model, file)
+    components, subsystems = expanded_size(index, full, {})
+    if components > MAX_COMPONENTS or subsystems > MAX_SUBSYSTEMS:
+        cls, pf = index.classes[full]
+        raise InputError(f"model {full} has {components} components in {subsystems} subsystem instances with "
+                         f"its subsystems expanded, more than {MAX_COMPONENTS} components or {MAX_SUBSYSTEMS} "
+                         f"subsystems", pf.pos(cls))
+    return ModelReader(index, full).read()
