@@ -269,6 +269,19 @@ def _inverse(M: np.ndarray) -> np.ndarray:
     return out
 
 
+def _apply(Mi: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Mi @ v per scenario, (B, n, n) matrices on (n, B) vectors: for n <= 2 as the sum over j of
+    column j times v[j] (the products and sums of np.einsum in its order, the same bits; a third
+    of einsum's time, whose call overhead dominates so small a contraction), else by einsum."""
+    if Mi.shape[-1] > 2:
+        return np.einsum("bij,jb->ib", Mi, v)
+    T = Mi.T  # T[j, i, b] = Mi[b, i, j]
+    out = T[0] * v[0]
+    if v.shape[0] == 2:
+        out += T[1] * v[1]
+    return out
+
+
 @dataclass
 class _Event:
     t: float
@@ -333,7 +346,10 @@ class _Batch:
         return self._p
 
     def rhs(self, idx, t, x, m) -> np.ndarray:
-        self.nfev[idx] += 1
+        if idx.size == self.B:  # every scenario (idx is then arange(B)): no scatter
+            self.nfev += 1
+        else:
+            self.nfev[idx] += 1
         return self._rows(self.st.fns["derivatives"](t, x, self._params(idx), self.tb, m, self._g(idx)),
                           self.n, (idx.size,))
 
@@ -420,9 +436,9 @@ class _Batch:
     def _ros2(self, idx, t, x, f0, Mi, h, m):
         """One ROS2 step of size h (per scenario) from (t, x) with derivative f0 in modes m; Mi
         the inverse step matrices of that h."""
-        k1 = np.einsum("bij,jb->ib", Mi, f0)
+        k1 = _apply(Mi, f0)
         f1 = self.rhs(idx, t + h, x + h * k1, m)
-        k2 = np.einsum("bij,jb->ib", Mi, f1 - 2.0 * k1)
+        k2 = _apply(Mi, f1 - 2.0 * k1)
         return x + h * (1.5 * k1 + 0.5 * k2)
 
     def integrate(self, checkpoint: Checkpoint | None = None) -> None:
