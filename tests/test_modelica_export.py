@@ -28,6 +28,7 @@ from sra_aug.netlist.modelica.writer import _generate, expression, modelica_sour
 from sra_aug.netlist.resolve import resolve
 from sra_aug.rules.pipeline import augment
 from sra_aug.rules.selection import Selection
+from test_modelica_export_vehicle import _first_of_each_kind_acting
 
 EXAMPLES = Path(__file__).parent.parent / "examples" / "models"
 SMALL = ["rc_lowpass", "circuit_fig2", "oscillators_fig1", "drivetrain_brake"]
@@ -269,13 +270,8 @@ def _with_faults(name: str, classes: tuple[str, ...] | None = None):
     the first fault of each kind active (a switched one) or at intensity 0.5 (a graded one), the
     others as they stand; a noise fault gets a seed (its samples are drawn when the faults are carried)."""
     aug = augment(load(EXAMPLES / f"{name}.yaml"), Selection(classes=classes or CLASSES[name])).netlist
-    first = {}
-    for f in aug.faults:
-        first.setdefault(f.kind, f)
-    values = {(f"{f.name}.active" if f.active is not None else f"{f.name}.intensity"): True if f.active is not None
-              else 0.5 for f in first.values()}
-    values.update({f"{f.name}.seed": 7 for f in aug.faults if f.kind == "noise"})
-    return edit_faults(aug, values), len(first)
+    model, first = _first_of_each_kind_acting(aug)
+    return model, len(first)
 
 
 def _as_written(model):

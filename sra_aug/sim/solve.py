@@ -172,6 +172,18 @@ class _Run:
         # the modes are held while CVODE integrates a segment (this is made at its start)
         count = self._count
         rest = self.fast["rest"].held(self.m, self.g) if rows.size else None
+
+        def add_rest(t, x, into, at) -> None:
+            """The nonlinear rows added at ``at`` of ``into``; NaN everywhere where a loop fails
+            (as in :meth:`rhs`: NaN derivatives make CVODE retry shorter)."""
+            try:
+                rest(t, x, r)
+            except BlockFailure as err:
+                self.block_failure = err
+                into[:] = np.nan
+                return
+            into[at] += r
+
         if self.sparse:
             pos = np.empty(n, dtype=int)
             pos[perm] = np.arange(n)
@@ -182,13 +194,7 @@ class _Run:
                 np.add(a @ y, b0, out=out)
                 if rest is not None:
                     x[perm] = y
-                    try:
-                        rest(t, x, r)
-                    except BlockFailure as err:  # as in rhs: NaN derivatives make CVODE retry shorter
-                        self.block_failure = err
-                        out[:] = np.nan
-                        return
-                    out[out_rows] += r
+                    add_rest(t, x, out, out_rows)
             return f
         A, b0, dx = self.A, self.b0, np.empty(n)
 
@@ -198,13 +204,7 @@ class _Run:
             A.dot(x, out=dx)
             np.add(dx, b0, out=dx)
             if rest is not None:
-                try:
-                    rest(t, x, r)
-                except BlockFailure as err:  # as in rhs: NaN derivatives make CVODE retry shorter
-                    self.block_failure = err
-                    out[:] = np.nan
-                    return
-                dx[rows] += r
+                add_rest(t, x, dx, rows)
             out[:] = dx[perm]
         return f
 
