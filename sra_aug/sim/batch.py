@@ -324,8 +324,9 @@ class _Batch:
         self.j_age = np.full(self.B, JAC_AGE)
         self.nfev = np.zeros(self.B)
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
-        self.XG = np.full((self.n, self.B, self.grid.size), np.nan)
-        self.MG = np.zeros((len(st.relations), self.B, self.grid.size), dtype=bool)
+        # the states the outputs read (None: all, as an array) are the only ones put on the grid
+        self.used = batch_explicit.output_states(st)
+        self.on_grid = np.arange(self.n) if self.used is None else self.used
         self.recorded: list[tuple] = []  # the accepted steps, for _fill
 
     # --- calls of the generated code for a subset of scenarios ---------------------------------
@@ -450,7 +451,6 @@ class _Batch:
         self.settle(all_idx)
         self.f = self.rhs(all_idx, self.t, self.x, self.m)
         self.h = self._first_step(self.x, self.f, t1 - s.t_start)
-        self._record_start()
         while True:
             idx = np.flatnonzero(~self.done & ~self.failed)
             if not idx.size:
@@ -465,10 +465,6 @@ class _Batch:
         that a fast transient is resolved)."""
         s = self.s
         return dopri.first_step(x, f, span, s.rtol, s.atol, s.max_step)
-
-    def _record_start(self) -> None:
-        self.XG[:, :, 0] = self.x
-        self.MG[:, :, 0] = self.m
 
     def _step(self, idx) -> None:
         s = self.s
@@ -519,7 +515,9 @@ class _Batch:
         crossed = theta_e < 1.0
         # the accepted part of each step: to its end, or to the scenario's event
         t_end_step = np.where(crossed, ta + theta_e * ha, tb_)
-        self._record(ia, ta, ha, xa, xm, xb, t_end_step, ~crossed & (tb_ >= s.t_end), ma)
+        u = self.used
+        self._record(ia, ta, ha, *((xa, xm, xb) if u is None else (xa[u], xm[u], xb[u])), t_end_step,
+                     ~crossed & (tb_ >= s.t_end), ma)
         if crossed.any():
             c = crossed
             self._state_event(ia[c], ta[c], ha[c], xa[:, c], xm[:, c], xb[:, c], theta_e[c])
@@ -573,32 +571,48 @@ class _Batch:
 
     def _record(self, ia, ta, ha, xa, xm, xb, t_stop, closed, ma) -> None:
         """Keep an accepted step for the grid points of [ta, t_stop) (and t_end itself where the
-        run ends here), with the modes it ran in (ma): :meth:`_fill` interpolates them all at once."""
+        run ends here), with the modes it ran in (ma) and the states the outputs read (xa, xm, xb
+        rows :attr:`on_grid`): :meth:`_fill` interpolates them all at once."""
         self.recorded.append((ia, ta, ha, xa, xm, xb, t_stop, closed, ma))
 
     def _fill(self) -> None:
-        """XG and MG at the grid points of every recorded step: the steps' quadratics, in blocks
-        of RECORD_BLOCK points whose temporaries stay in the cache (steps of one scenario cover
-        disjoint intervals, so the order of the writes is that of the steps)."""
+        """XG (the states :attr:`on_grid`) and MG, (rows, B, grid points), at the grid points of
+        every recorded step: the steps' quadratics, in blocks of RECORD_BLOCK points whose
+        temporaries stay in the cache. The steps are taken scenario by scenario (a stable sort of
+        the lock-step's order, which is each scenario's time order), so the points come in the
+        order of the flat (scenario, grid point) axis; where every scenario covers the whole grid
+        (no scenario failed; the steps of one scenario cover disjoint intervals), that order is
+        the axis itself and each block is written as a slice, else scattered (NaN elsewhere)."""
+        grid, B, G = self.grid, self.B, self.grid.size
+        nr, nrel = self.on_grid.size, len(self.st.relations)
         if not self.recorded:
+            self.XG, self.MG = np.full((nr, B, G), np.nan), np.zeros((nrel, B, G), dtype=bool)
             return
         ia, ta, ha, xa, xm, xb, t_stop, closed, m = (np.concatenate(part, axis=-1) for part in zip(*self.recorded))
         self.recorded = []
-        grid = self.grid
+        order = np.argsort(ia, kind="stable")
+        ia, ta, ha, t_stop, closed = ia[order], ta[order], ha[order], t_stop[order], closed[order]
+        xa, xm, xb, m = _cols(xa, order), _cols(xm, order), _cols(xb, order), _cols(m, order)
         lo = np.searchsorted(grid, ta, side="left")
         hi = np.where(closed, np.searchsorted(grid, t_stop, side="right"), np.searchsorted(grid, t_stop, side="left"))
         counts = np.maximum(hi - lo, 0)
         total = int(counts.sum())
         steps = np.repeat(np.arange(ia.size), counts)
         points = np.arange(total) + np.repeat(lo - (np.cumsum(counts) - counts), counts)
-        flat = self.B * grid.size
-        XG, MG = self.XG.reshape(self.n, flat), self.MG.reshape(len(self.st.relations), flat)
+        whole = total == B * G  # each (scenario, point) at most once: then each exactly once, in order
+        XG = np.empty((nr, B * G)) if whole else np.full((nr, B * G), np.nan)
+        MG = np.empty((nrel, B * G), dtype=bool) if whole else np.zeros((nrel, B * G), dtype=bool)
         for k in range(0, total, RECORD_BLOCK):
             who, gi = steps[k:k + RECORD_BLOCK], points[k:k + RECORD_BLOCK]
             theta = np.minimum(np.maximum((grid[gi] - ta[who]) / ha[who], 0.0), 1.0)
-            at = ia[who] * grid.size + gi  # (scenario, grid point) as one index of the flat axis
-            _put_cols(XG, at, self._interp(theta, _cols(xa, who), _cols(xm, who), _cols(xb, who)))
-            _put_cols(MG, at, _cols(m, who))
+            values, modes = self._interp(theta, _cols(xa, who), _cols(xm, who), _cols(xb, who)), _cols(m, who)
+            if whole:
+                XG[:, k:k + who.size], MG[:, k:k + who.size] = values, modes
+            else:
+                at = ia[who] * G + gi  # (scenario, grid point) as one index of the flat axis
+                _put_cols(XG, at, values)
+                _put_cols(MG, at, modes)
+        self.XG, self.MG = XG.reshape(nr, B, G), MG.reshape(nrel, B, G)
 
     def _state_event(self, ic, ta, ha, xa, xm, xb, theta) -> None:
         sr = self.iteration.rows
@@ -660,8 +674,13 @@ class _Batch:
         pick = [st.output_names.index(n) for n in names]
         self._fill()
         every = which.size == self.B  # the states themselves, not a copy of them all
-        on_grid = self._outputs(grid[None, :], self.XG if every else self.XG[:, which],
-                                self.MG if every else self.MG[:, which], which[:, None], pick)
+        XG = self.XG if every else self.XG[:, which]
+        if self.used is not None:  # the outputs read these states only, as x[i]
+            rows: list = [0.0] * self.n
+            for j, r in enumerate(self.used):
+                rows[r] = XG[j]
+            XG = rows
+        on_grid = self._outputs(grid[None, :], XG, self.MG if every else self.MG[:, which], which[:, None], pick)
         counts = np.array([2 * len(self.events[b]) for b in which])
         first = np.cumsum(counts) - counts  # each scenario's first column of the events' outputs
         evs = [e for b in which for e in self.events[b]]
