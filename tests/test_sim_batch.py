@@ -345,3 +345,25 @@ def test_the_batch_uses_the_compilers_analytic_jacobian():
     numeric = b.jacobian(idx, b.t, x, f0)
     assert np.allclose(analytic, numeric, rtol=1e-5, atol=1e-6 * np.max(np.abs(numeric)))
     assert not np.allclose(analytic[0], analytic[2])  # each scenario its own conductance
+
+
+def test_merging_grid_and_events_by_their_columns_equals_a_stable_sort():
+    """batch._merge places each row's events after the kept grid points at or before them; on rows
+    with events between, before, after and at (removed) grid points, both sides of an event and
+    two events at one time, that is the stable sort of the concatenated row, value for value."""
+    from sra_aug.sim.batch import _merge
+
+    rng = np.random.default_rng(3)
+    grid = np.linspace(0.0, 1.0, 11)
+    te = np.array([[0.0, 0.0, 0.35, 0.35], [0.5, 0.5, 0.5, 0.5], [0.05, 0.05, 1.0, 1.0], [0.2, 0.2, 0.7, 0.7]])
+    keep_all = np.stack([~np.isin(grid, row) for row in te])  # a grid point at an event is dropped
+    for kept in np.unique(keep_all.sum(axis=1)):  # one call per group of as many kept points
+        rows = np.flatnonzero(keep_all.sum(axis=1) == kept)
+        keep, times = keep_all[rows], te[rows]
+        on_grid, at_events = [rng.random((rows.size, 11))], [rng.random(times.shape)]
+        tt, (values,) = _merge(grid, keep, times, on_grid, at_events)
+        for r in range(rows.size):
+            t_all = np.concatenate([grid[keep[r]], times[r]])
+            v_all = np.concatenate([on_grid[0][r][keep[r]], at_events[0][r]])
+            order = np.argsort(t_all, kind="stable")
+            assert np.array_equal(tt[r], t_all[order]) and np.array_equal(values[r], v_all[order])

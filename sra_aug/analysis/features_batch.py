@@ -151,13 +151,13 @@ def crossing_time(t, x, level, direction="rising", hysteresis=0.0, after=None) -
     bad = bad | ~np.isfinite(level) | ~np.isfinite(hysteresis) | (hysteresis < 0)
     if direction not in ("rising", "falling", "either"):
         return np.full(runs, np.nan), np.ones(runs, dtype=bool)
-    up, found_up = _rising(tw, xw, n, level, hysteresis)
-    down, found_down = _rising(tw, -xw, n, -level, hysteresis)
     if direction == "rising":
-        value, found = up, found_up
+        value, found = _rising(tw, xw, n, level, hysteresis)
     elif direction == "falling":
-        value, found = down, found_down
+        value, found = _rising(tw, -xw, n, -level, hysteresis)
     else:
+        up, found_up = _rising(tw, xw, n, level, hysteresis)
+        down, found_down = _rising(tw, -xw, n, -level, hysteresis)
         value = np.where(found_up & found_down, np.minimum(up, down), np.where(found_up, up, down))
         found = found_up | found_down
     return _finite(value, bad | ~found)

@@ -475,13 +475,16 @@ class _Batch:
             h = np.minimum(h, s.max_step)
         hits = t + h * (1.0 + 1e-12) >= stop
         h = np.where(hits, stop - t, h)
-        stale = self.j_age[idx] >= JAC_AGE
-        if stale.any():
-            fresh = np.flatnonzero(stale)
-            self.J[idx[fresh]] = self.jacobian(idx[fresh], t[fresh], x[:, fresh], f0[:, fresh])
-            self.j_age[idx[fresh]] = 0
-        self.j_age[idx] += 1
-        J = np.take(self.J, idx, axis=0)
+        if self.A is not None and not self.st.jac_rows.size:  # J = A(p): no state enters it
+            J = np.take(self.A, idx, axis=0)
+        else:
+            stale = self.j_age[idx] >= JAC_AGE
+            if stale.any():
+                fresh = np.flatnonzero(stale)
+                self.J[idx[fresh]] = self.jacobian(idx[fresh], t[fresh], x[:, fresh], f0[:, fresh])
+                self.j_age[idx[fresh]] = 0
+            self.j_age[idx] += 1
+            J = np.take(self.J, idx, axis=0)
         full_inv, half_inv = self._inverse(J, h), self._inverse(J, 0.5 * h)
         big = self._ros2(idx, t, x, f0, full_inv, h, m)
         half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h, m)
@@ -733,10 +736,23 @@ class _Batch:
 
 def _merge(grid, keep, te, on_grid, at_events):
     """Time and outputs of scenarios with as many events and kept grid points (rows): the grid
-    points ``keep`` (those not at an event) and both sides of every event, stably sorted by time."""
-    rows = keep.shape[0]
-    tt = np.concatenate([np.broadcast_to(grid, keep.shape)[keep].reshape(rows, -1), te], axis=1)
-    order = np.argsort(tt, axis=1, kind="stable")
-    values = [np.take_along_axis(np.concatenate([g[keep].reshape(rows, -1), e], axis=1), order, axis=1)
-              for g, e in zip(on_grid, at_events)]
-    return np.take_along_axis(tt, order, axis=1), values
+    points ``keep`` (those not at an event) and both sides of every event, stably sorted by time.
+
+    A row's events come in time order (each at its scenario's time, which only moves on), so the
+    sort only puts each event after the kept grid points at or before it: the events' columns
+    are known and the grid points fill the others in order, without sorting the rows."""
+    rows, ne = te.shape
+    kept = np.cumsum(keep, axis=1)  # kept grid points up to each point
+    before = np.searchsorted(grid, te, side="right")  # grid points at or before each event
+    column = np.where(before > 0, np.take_along_axis(kept, np.maximum(before - 1, 0), axis=1), 0) + np.arange(ne)
+    is_grid = np.ones((rows, int(kept[0, -1]) + ne), dtype=bool)
+    np.put_along_axis(is_grid, column, False, axis=1)
+    is_event = ~is_grid
+
+    def merged(on_grid_values, event_values):
+        out = np.empty(is_grid.shape)
+        out[is_grid] = on_grid_values[keep]
+        out[is_event] = event_values.ravel()
+        return out
+
+    return merged(np.broadcast_to(grid, keep.shape), te), [merged(g, e) for g, e in zip(on_grid, at_events)]

@@ -29,6 +29,9 @@ from sra_aug.netlist.model import SourcePos
 from sra_aug.sweep.evaluate import Row
 
 
+_COMPACT = json.JSONEncoder(separators=(",", ":"))  # json.dumps(..., separators=) makes one per call
+
+
 def format_value(value) -> str:
     """Canonical text of a table cell: shortest round-trip floats, 1/0 for booleans, '' for none."""
     if value is None:
@@ -215,7 +218,8 @@ class Journal:
     def append(self, rows: list[Row]) -> None:
         """The rows as lines, in one write (a chunk's rows reach the file together)."""
         if rows:
-            os.write(self._fd, "".join(json.dumps(r.to_json(), separators=(",", ":")) + "\n" for r in rows).encode())
+            line = _COMPACT.encode
+            os.write(self._fd, "".join(line(r.to_json()) + "\n" for r in rows).encode())
 
     def close(self) -> None:
         if self._fd is not None:
