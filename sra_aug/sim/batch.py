@@ -219,27 +219,40 @@ def _run_chunk(st, P: np.ndarray, tb: dict, s: Settings, outputs, explicit: bool
 
 class _Rows:
     """P[:, idx] for the generated code, which reads single rows (``p[k]``), and only a few of
-    them: each row gathered on its first read; any other use gets the whole gather."""
+    them: a row with one value in every scenario of the chunk as that number (``fixed``: the
+    generated code broadcasts numbers, and a product or branch of numbers is no array
+    operation), any other gathered on its first read (P's own row where ``idx`` is None, every
+    scenario); any other use gets the whole gather."""
 
     __slots__ = ("P", "idx", "rows")
 
-    def __init__(self, P: np.ndarray, idx: np.ndarray) -> None:
-        self.P, self.idx, self.rows = P, idx, {}
+    def __init__(self, P: np.ndarray, idx: np.ndarray | None, fixed: dict) -> None:
+        self.P, self.idx, self.rows = P, idx, dict(fixed)
 
     @property
     def shape(self) -> tuple[int, int]:
-        return self.P.shape[0], self.idx.size
+        return self.P.shape[0], self.P.shape[1] if self.idx is None else self.idx.size
 
     def __array__(self, dtype=None, copy=None) -> np.ndarray:
-        return np.asarray(_cols(self.P, self.idx), dtype=dtype)
+        return np.asarray(self.P if self.idx is None else _cols(self.P, self.idx), dtype=dtype)
 
     def __getitem__(self, k):
         if not isinstance(k, (int, np.integer)):
             return np.asarray(self)[k]
         row = self.rows.get(k)
         if row is None:
-            row = self.rows[k] = self.P[k][self.idx]
+            row = self.rows[k] = self.P[k] if self.idx is None else self.P[k][self.idx]
         return row
+
+
+def _held(m: np.ndarray):
+    """Modes (relations, scenarios) for the generated code: a relation in one mode in every
+    scenario as that bool (its branch is then no array operation), the others as rows."""
+    if not m.size:
+        return m
+    first = m[:, 0]
+    same = (m == first[:, None]).all(axis=1)
+    return [bool(f) if one else row for f, one, row in zip(first.tolist(), same.tolist(), m)]
 
 
 def _cols(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
@@ -300,6 +313,8 @@ class _Batch:
         P, singular = bind_parameters(st, P, tb)
         self.st, self.P, self.tb, self.s = st, P, tb, s
         self._p_for, self._p = None, None  # see _params
+        same = np.flatnonzero(np.all(P == P[:, :1], axis=1)) if P.shape[1] else np.zeros(0, dtype=int)
+        self._fixed = {int(k): P[k, 0] for k in same}  # rows with one value (np.float64) in every scenario
         f = st.fns
         self.n, self.B = len(st.states), P.shape[1]
         flat_g = f["guesses"](P, tb)
@@ -337,13 +352,10 @@ class _Batch:
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]
 
     def _params(self, idx) -> np.ndarray:
-        """The parameters of scenarios idx for the generated code: P itself while every scenario is
-        in the step, else :class:`_Rows`, kept while the same index array is asked for (the calls
-        of one step)."""
-        if idx.size == self.B:
-            return self.P
+        """The parameters of scenarios idx for the generated code (:class:`_Rows`), kept while the
+        same index array is asked for (the calls of one step)."""
         if idx is not self._p_for:
-            self._p_for, self._p = idx, _Rows(self.P, idx)
+            self._p_for, self._p = idx, _Rows(self.P, None if idx.size == self.B else idx, self._fixed)
         return self._p
 
     def rhs(self, idx, t, x, m) -> np.ndarray:
@@ -486,12 +498,13 @@ class _Batch:
             self.j_age[idx] += 1
             J = np.take(self.J, idx, axis=0)
         full_inv, half_inv = self._inverse(J, h), self._inverse(J, 0.5 * h)
-        big = self._ros2(idx, t, x, f0, full_inv, h, m)
-        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h, m)
-        fh = self.rhs(idx, t + 0.5 * h, half, m)
+        held = _held(m)  # the modes for the generated code, the same for every call of the step
+        big = self._ros2(idx, t, x, f0, full_inv, h, held)
+        half = self._ros2(idx, t, x, f0, half_inv, 0.5 * h, held)
+        fh = self.rhs(idx, t + 0.5 * h, half, held)
         # the same matrix for the full and both half steps: their difference is then the
         # pure h^2 error term that Richardson extrapolation cancels
-        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h, m)
+        small = self._ros2(idx, t + 0.5 * h, half, fh, half_inv, 0.5 * h, held)
         # Richardson: the two half steps' error is (small - big)/3; adding it gives order 3 and
         # keeps L-stability (R(-inf) = 0 for both step sizes)
         delta = (small - big) / 3.0
@@ -513,8 +526,9 @@ class _Batch:
         ia, ta, ha = idx[acc], t[acc], h[acc]
         xa, xm, xb, ma = _cols(x, acc), _cols(half, acc), _cols(xn, acc), _cols(m, acc)
         tb_ = ta + ha
-        fb = self.rhs(ia, tb_, xb, ma)
-        theta_e = self._locate(ia, ta, ha, xa, xm, xb, ma)
+        held_a = held if acc.size == idx.size else _held(ma)
+        fb = self.rhs(ia, tb_, xb, held_a)
+        theta_e = self._locate(ia, ta, ha, xa, xm, xb, ma, held_a)
         crossed = theta_e < 1.0
         # the accepted part of each step: to its end, or to the scenario's event
         t_end_step = np.where(crossed, ta + theta_e * ha, tb_)
@@ -546,14 +560,15 @@ class _Batch:
         out += theta * u * xb
         return out
 
-    def _locate(self, ia, ta, ha, xa, xm, xb, ma) -> np.ndarray:
+    def _locate(self, ia, ta, ha, xa, xm, xb, ma, held) -> np.ndarray:
         """Per scenario, the step fraction of its first zero crossing (1.0 where none), bisected
-        on the step's interpolant to 1e-13 of the time scale (ma: the step's modes)."""
+        on the step's interpolant to 1e-13 of the time scale (ma: the step's modes, held: as
+        :func:`_held` gives them)."""
         theta = np.ones(ia.size)
         if not self.st.state_relations:
             return theta
         sr = self.iteration.rows
-        g = self.crossings(ia, ta + ha, xb, ma)
+        g = self.crossings(ia, ta + ha, xb, held)
         cross = np.where(ma[sr], g < 0, g > 0).any(axis=0)
         if not cross.any():
             return theta
