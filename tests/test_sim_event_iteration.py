@@ -99,7 +99,7 @@ def _batch_modes(st, P) -> tuple[np.ndarray, np.ndarray]:
 
     b = _Batch.__new__(_Batch)
     B = P.shape[1]
-    b.st, b.P, b.tb, b.g, b.n, b.B, b._p_for = st, P, {}, [], 0, B, None
+    b.st, b.P, b.tb, b.g, b.n, b.B, b._p_for, b._fixed = st, P, {}, [], 0, B, None, {}
     b.t, b.x = np.zeros(B), np.zeros((0, B))
     b.m = np.zeros((len(st.rel_ops), B), dtype=bool)
     b.failed = np.zeros(B, dtype=bool)

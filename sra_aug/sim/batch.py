@@ -255,6 +255,17 @@ def _held(m: np.ndarray):
     return [bool(f) if one else row for f, one, row in zip(first.tolist(), same.tolist(), m)]
 
 
+def _row_sum(a: np.ndarray) -> np.ndarray:
+    """a.sum(axis=0) of a few rows, as the row by row additions numpy's reduction over the first
+    axis makes (the same bits), without its call overhead."""
+    if a.shape[0] > 4:
+        return a.sum(axis=0)
+    out = a[0].copy()
+    for row in a[1:]:
+        out += row
+    return out
+
+
 def _cols(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
     """a[:, idx] for integer indices (np.take: numpy's fancy indexing behind a slice is several
     times slower on these (rows, scenarios) arrays)."""
@@ -267,31 +278,41 @@ def _put_cols(a: np.ndarray, idx: np.ndarray, values: np.ndarray) -> None:
         row[idx] = v
 
 
-def _inverse(M: np.ndarray) -> np.ndarray:
-    """Inverses of (B, n, n) matrices: for n <= 2 from the adjugate, as a few array operations
-    (LAPACK's call per matrix costs far more than the arithmetic of so small a matrix); a
-    singular one gives non-finite entries, whose step is rejected. Else by LU (numpy)."""
-    if M.shape[-1] == 1:
+def _step_inverses(J: np.ndarray, gh: np.ndarray) -> np.ndarray:
+    """Inverses of the step matrices I - gh J (J: (B, n, n), gh: (B,)). For n <= 2 from the
+    adjugate as a few array operations on contiguous (n, n, B) arrays, in the layout
+    :func:`_apply` takes, C[j, i, b] = inverse[b, i, j] (LAPACK's call per matrix costs far more
+    than the arithmetic of so small a matrix); a singular one gives non-finite entries, whose
+    step is rejected. Else (B, n, n) by LU (numpy)."""
+    n = J.shape[-1]
+    if n > 2:
+        return np.linalg.inv(np.eye(n)[None] - gh[:, None, None] * J)
+    M = _EYE[n] - gh * J.T  # M[j, i, b] = (I - gh J)[b, i, j]
+    if n == 1:
         return 1.0 / M
-    if M.shape[-1] > 2:
-        return np.linalg.inv(M)
-    a, b, c, d = M[:, 0, 0], M[:, 0, 1], M[:, 1, 0], M[:, 1, 1]
+    a, b, c, d = M[0, 0], M[1, 0], M[0, 1], M[1, 1]
     det = a * d - b * c
     out = np.empty_like(M)
-    out[:, 0, 0], out[:, 0, 1], out[:, 1, 0], out[:, 1, 1] = d / det, -b / det, -c / det, a / det
+    np.divide(d, det, out=out[0, 0])
+    np.divide(-b, det, out=out[1, 0])
+    np.divide(-c, det, out=out[0, 1])
+    np.divide(a, det, out=out[1, 1])
     return out
 
 
+_EYE = {n: np.eye(n)[:, :, None] for n in (1, 2)}
+
+
 def _apply(Mi: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Mi @ v per scenario, (B, n, n) matrices on (n, B) vectors: for n <= 2 as the sum over j of
-    column j times v[j] (the products and sums of np.einsum in its order, the same bits; a third
-    of einsum's time, whose call overhead dominates so small a contraction), else by einsum."""
-    if Mi.shape[-1] > 2:
+    """Mi @ v per scenario on (n, B) vectors, Mi as :func:`_step_inverses` gives it: for n <= 2
+    as the sum over j of column j times v[j] (the products and sums of np.einsum in its order,
+    the same bits; a third of einsum's time, whose call overhead dominates so small a
+    contraction), else by einsum."""
+    if v.shape[0] > 2:
         return np.einsum("bij,jb->ib", Mi, v)
-    T = Mi.T  # T[j, i, b] = Mi[b, i, j]
-    out = T[0] * v[0]
+    out = Mi[0] * v[0]
     if v.shape[0] == 2:
-        out += T[1] * v[1]
+        out += Mi[1] * v[1]
     return out
 
 
@@ -441,10 +462,10 @@ class _Batch:
     # --- the integration -------------------------------------------------------------------------
 
     def _inverse(self, J, h) -> np.ndarray:
-        """(B, n, n) inverses of the step matrices I - gamma h J: factorised once, then applied to
+        """Inverses of the step matrices I - gamma h J (:func:`_step_inverses`): once, then applied to
         both stages of every ROS2 step of that size (the full step and the two half steps share
         theirs)."""
-        return _inverse(np.eye(self.n)[None] - (GAMMA * h)[:, None, None] * J)
+        return _step_inverses(J, GAMMA * h)
 
     def _ros2(self, idx, t, x, f0, Mi, h, m):
         """One ROS2 step of size h (per scenario) from (t, x) with derivative f0 in modes m; Mi
@@ -510,8 +531,12 @@ class _Batch:
         delta = (small - big) / 3.0
         xn = small + delta
         sc = s.atol + s.rtol * np.maximum(np.abs(x), np.abs(xn))
-        err = np.sqrt(np.mean((delta / sc) ** 2, axis=0))
-        finite = np.all(np.isfinite(xn), axis=0) & np.isfinite(err)
+        q = delta / sc
+        q *= q
+        err = np.sqrt(_row_sum(q) / self.n)  # the rms over the states, as np.mean's sum and division
+        finite = np.isfinite(err)
+        for row in np.isfinite(xn):
+            finite &= row
         ok = finite & (err <= 1.0)
         fac = np.where(err > 0, _SAFETY * np.where(finite, err, 1e6) ** (-1.0 / 3.0), 5.0)
         fac = np.clip(fac, 0.2, 5.0)
