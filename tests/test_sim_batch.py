@@ -367,3 +367,13 @@ def test_merging_grid_and_events_by_their_columns_equals_a_stable_sort():
             v_all = np.concatenate([on_grid[0][r][keep[r]], at_events[0][r]])
             order = np.argsort(t_all, kind="stable")
             assert np.array_equal(tt[r], t_all[order]) and np.array_equal(values[r], v_all[order])
+
+
+def test_grid_points_at_events_are_found_by_search_as_by_comparing_all():
+    """batch._off_events drops exactly the grid points equal to one of the row's event times."""
+    from sra_aug.sim.batch import _off_events
+
+    grid = np.round(np.linspace(0.0, 2.0, 21), 15)
+    at = np.round(np.array([[0.0, 0.0, 0.35, 0.35], [0.5, 0.5, 2.0, 2.0], [0.05, 0.05, 0.05, 0.05]]), 15)
+    assert np.array_equal(_off_events(grid, at), ~(grid[None, None, :] == at[:, :, None]).any(axis=1))
+    assert _off_events(grid, at).sum(axis=1).tolist() == [20, 19, 21]

@@ -741,9 +741,10 @@ class _Batch:
                     merged[c] = (grid, [v[c] for v in on_grid])
                 continue
             at = first[cols][:, None] + np.arange(ne)[None, :]
-            keep = ~(rounded[None, None, :] == np.round(te[at], 15)[:, :, None]).any(axis=1)
-            for kept in np.unique(keep.sum(axis=1)):
-                rows = np.flatnonzero(keep.sum(axis=1) == kept)
+            keep = _off_events(rounded, np.round(te[at], 15))
+            n_kept = keep.sum(axis=1)
+            for kept in np.unique(n_kept):
+                rows = np.flatnonzero(n_kept == kept)
                 tt, values = _merge(grid, keep[rows], te[at[rows]], [v[cols[rows]] for v in on_grid],
                                     [v[at[rows]] for v in at_events])
                 for r, c in enumerate(cols[rows]):
@@ -772,6 +773,18 @@ class _Batch:
         g = [gk[(slice(None),) + (cols,)] for gk in self.g]
         vals = self.st.fns["outputs"](t, X, self.P[:, cols], self.tb, M, g)
         return [np.array(np.broadcast_to(np.asarray(vals[i], dtype=float), shape)) for i in pick]
+
+
+def _off_events(rounded: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """(rows, grid points) whether each (rounded, sorted) grid point is at none of its row's
+    (rounded) event times ``at`` (rows, events): the grid points equal to each, found by search."""
+    keep = np.ones((at.shape[0], rounded.size), dtype=bool)
+    lo, hi = np.searchsorted(rounded, at, side="left"), np.searchsorted(rounded, at, side="right")
+    rows = np.broadcast_to(np.arange(at.shape[0])[:, None], at.shape)
+    for d in range(int((hi - lo).max(initial=0))):  # grid points equal to an event: 0 or 1 each
+        hit = lo + d < hi
+        keep[rows[hit], (lo + d)[hit]] = False
+    return keep
 
 
 def _merge(grid, keep, te, on_grid, at_events):
