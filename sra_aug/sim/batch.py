@@ -408,7 +408,8 @@ class _Batch:
         d = _SQRT_EPS * np.maximum(np.abs(x), 1.0)
         X = np.repeat(x[:, None, :], n, axis=1)
         X[np.arange(n), np.arange(n), :] += d
-        F = self._rows(st.fns["derivatives"](t, X, self.P[:, None, idx], self.tb, self.m[:, None, idx],
+        # the parameters' and modes' rows (idx.size,) broadcast over the perturbations' axis
+        F = self._rows(st.fns["derivatives"](t, X, self._params(idx), self.tb, _held(self.m[:, idx]),
                                              self._g(idx, 1)), n, (n, idx.size))
         self.nfev[idx] += 1
         J = (F - f0[:, None, :]) / d[None, :, :]
