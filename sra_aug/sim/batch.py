@@ -124,11 +124,45 @@ def _chunks(st, idx: list[int], vectors, tb: dict, s: Settings, outputs, chunk: 
         for i in idx:
             results[i] = _single(st, vectors[i][0], tb, s, outputs)
         return
+    keep_freed_memory()
     for lo in range(0, len(idx), chunk):
         part = idx[lo:lo + chunk]
         P = np.stack([vectors[i][0] for i in part], axis=1)
         for i, res in zip(part, _run_chunk(st, P, tb, s, outputs, explicit, checkpoint)):
             results[i] = res
+
+
+#: glibc's malloc: arrays up to this size from the heap, and this much freed memory kept at its top
+HEAP_ARRAYS = 32 * 2**20
+HEAP_KEEP = 128 * 2**20
+_HEAP_SET: list[bool] = []
+
+
+def keep_freed_memory() -> None:
+    """Once per process, where the C library is glibc: arrays of up to HEAP_ARRAYS come from the
+    heap and up to HEAP_KEEP of freed memory stays there (mallopt's mmap and trim thresholds).
+
+    A batch allocates many temporaries of a few MB ((scenarios, grid points) outputs, features on
+    (runs, samples)); by default glibc maps each one afresh and unmaps it when freed, so every
+    one is page-faulted in again (13,000-15,000 faults per 1,000-scenario drivetrain chunk, about
+    a tenth of its CPU time, and dearer on a loaded machine); kept in the heap, a later chunk or
+    sweep reuses the pages (about 200 faults). A loop of single runs has small arrays only."""
+    if _HEAP_SET:
+        return
+    _HEAP_SET.append(True)
+    import ctypes
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return
+    try:
+        libc = ctypes.CDLL(None)
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):  # not glibc (musl has no mallopt): its defaults stay
+        return
+    m_trim_threshold, m_mmap_threshold = -1, -3  # glibc's malloc.h
+    mallopt(m_mmap_threshold, HEAP_ARRAYS)
+    mallopt(m_trim_threshold, HEAP_KEEP)
 
 
 class Checkpoint:
