@@ -146,7 +146,7 @@ def keep_freed_memory() -> None:
     (runs, samples)); by default glibc maps each one afresh and unmaps it when freed, so every
     one is page-faulted in again (13,000-15,000 faults per 1,000-scenario drivetrain chunk, about
     a tenth of its CPU time, and dearer on a loaded machine); kept in the heap, a later chunk or
-    sweep reuses the pages (about 200 faults). A loop of single runs has small arrays only."""
+    sweep reuses the pages (5 faults). A loop of single runs has small arrays only."""
     if _HEAP_SET:
         return
     _HEAP_SET.append(True)
