@@ -42,26 +42,28 @@ def _sign(v):
     return 1.0 if v > 0.0 else (-1.0 if v < 0.0 else (0.0 if v == 0.0 else v))
 
 
-class _Math:
-    """What generated code calls as ``_np.<name>``, on floats."""
+def _logical_and(a, b):
+    return bool(a) and bool(b)
 
-    sin, cos, tan, exp, log, sqrt = math.sin, math.cos, math.tan, math.exp, math.log, math.sqrt
-    tanh, sinh, cosh = math.tanh, math.sinh, math.cosh
-    arctan, arcsin, arccos, arctan2 = math.atan, math.asin, math.acos, math.atan2
-    maximum, minimum = staticmethod(_maximum), staticmethod(_minimum)
-    abs, sign = staticmethod(_abs), staticmethod(_sign)
 
-    @staticmethod
-    def logical_and(a, b):
-        return bool(a) and bool(b)
+def _logical_or(a, b):
+    return bool(a) or bool(b)
 
-    @staticmethod
-    def logical_or(a, b):
-        return bool(a) or bool(b)
 
-    @staticmethod
-    def logical_not(a):
-        return not a
+def _logical_not(a):
+    return not a
+
+
+#: what generated code calls as ``_np.<name>``, on floats: a module, whose attributes the
+#: interpreter reads by a specialised lookup (a class attribute is a generic one, about 12 ns
+#: more for each of the vehicle's 150 calls a right-hand side)
+_MATH = types.ModuleType("sra_aug.sim.scalar.math")
+_MATH.__dict__.update(
+    sin=math.sin, cos=math.cos, tan=math.tan, exp=math.exp, log=math.log, sqrt=math.sqrt,
+    tanh=math.tanh, sinh=math.sinh, cosh=math.cosh,
+    arctan=math.atan, arcsin=math.asin, arccos=math.acos, arctan2=math.atan2,
+    maximum=_maximum, minimum=_minimum, abs=_abs, sign=_sign,
+    logical_and=_logical_and, logical_or=_logical_or, logical_not=_logical_not)
 
 
 def _where(cond, a, b):
@@ -70,7 +72,7 @@ def _where(cond, a, b):
 
 def _namespace() -> dict:
     ns = runtime.namespace()
-    ns.update({"_np": _Math, "_where": _where})
+    ns.update({"_np": _MATH, "_where": _where})
     return ns
 
 
@@ -80,16 +82,33 @@ _FAILED = (ArithmeticError, ValueError, TypeError)
 def bind(st, names: tuple[str, ...], p: np.ndarray, tb: dict) -> dict:
     """{name: f(t, x, m, g)} for each of ``names``, on floats where the function allows it (else
     numpy), with one run's parameters and tables bound."""
+    p_list = p.tolist()
+    return {n: _bound(_fast(st, n), st.fns[n], p, p_list, tb) for n in names}
+
+
+def of_parameters(st, name: str, p: np.ndarray, tb: dict) -> np.ndarray:
+    """The values of the generated function ``name(p, tb)`` of one parameter vector (``affine``,
+    ``guesses``, ``hoisted``: the 1000-mass chain's affine matrix 4.7 ms in numpy, 0.5 ms on
+    floats), as floats; numpy's where :mod:`math` raises, as :func:`bind`'s functions."""
+    fast = _fast(st, name)
+    if fast is not None:
+        try:
+            return np.array(fast(p.tolist(), tb), dtype=float)
+        except _FAILED:
+            pass
+    return np.array(st.fns[name](p, tb), dtype=float)
+
+
+def _fast(st, name: str):
+    """The float version of the generated function ``name`` of structure ``st`` (kept with its
+    functions), None where it calls a helper that works on arrays."""
     cache = st.fns.setdefault("_scalar", {})
-    missing = [n for n in names if n not in cache]
-    ns = _namespace() if missing else None
-    for name in missing:
+    if name not in cache:
         if any(h in _definition(st.source, name) for h in _ARRAY_HELPERS):
             cache[name] = None
-            continue
-        # the numpy function's code with the float namespace as its globals: nothing is compiled again
-        cache[name] = types.FunctionType(st.fns[name].__code__, ns, name)
-    return {n: _bound(cache[n], st.fns[n], p, tb) for n in names}
+        else:  # the numpy function's code with the float namespace as its globals: nothing is compiled again
+            cache[name] = types.FunctionType(st.fns[name].__code__, _namespace(), name)
+    return cache[name]
 
 
 def _definition(source: str, name: str) -> str:
@@ -99,7 +118,7 @@ def _definition(source: str, name: str) -> str:
     return source[start:end if end > 0 else None]
 
 
-def _bound(fast, exact, p: np.ndarray, tb: dict):
+def _bound(fast, exact, p: np.ndarray, p_list: list, tb: dict):
     """f(t, x, m, g), with ``f.held(m, g)``: ``h(t, x, out)`` for the modes and loop starts held
     over an integration segment (its modes converted once), writing the values into the float
     array ``out`` (converted there: a complex value raises there as in ``np.array``) and
@@ -115,7 +134,6 @@ def _bound(fast, exact, p: np.ndarray, tb: dict):
             return h
         f.held = held
         return f
-    p_list = p.tolist()
 
     def f(t, x, m, g):
         try:

@@ -64,6 +64,8 @@ def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray
         parts.append(np.moveaxis(inv.reshape(batch + (n * n,)), -1, 0))
     bound = np.concatenate(parts, axis=0)
     with np.errstate(all="ignore"):  # a value that is not finite is met (and reported) where it is used
+        if not batch:  # one run: on floats
+            return np.concatenate([bound, scalar.of_parameters(st, "hoisted", bound, tb)]), singular
         pre = st.fns["hoisted"](bound, tb)
     if not pre:
         return bound, singular
@@ -103,17 +105,16 @@ class _Run:
                                   f"(it depends on parameters only); unknowns and equations: {st.linear_info[k]}")
         self.st, self.p, self.tb = st, p, tb
         self.fast = scalar.bind(st, ("rest", "jac_rest", "crossings"), p, tb)  # on floats (sim.scalar)
-        f = st.fns
         self.n = len(st.states)
-        flat_g = f["guesses"](p, tb)
+        flat_g = scalar.of_parameters(st, "guesses", p, tb)
         self.g, k = [], 0
         for row in st.newton_start_params:
-            self.g.append(np.array(flat_g[k:k + len(row)], dtype=float))
+            self.g.append(flat_g[k:k + len(row)].copy())
             k += len(row)
-        vals = f["affine"](p, tb)
+        vals = scalar.of_parameters(st, "affine", p, tb)
         na = len(st.affine_rows)
-        self.b0 = np.array(vals[na:], dtype=float).reshape(self.n)  # one offset per state row
-        data = np.array(vals[:na], dtype=float)
+        self.b0 = vals[na:].reshape(self.n)  # one offset per state row
+        data = vals[:na]
         from scipy.sparse import csr_matrix
 
         self.sparse = self.n > 64
@@ -173,16 +174,10 @@ class _Run:
         count = self._count
         rest = self.fast["rest"].held(self.m, self.g) if rows.size else None
 
-        def add_rest(t, x, into, at) -> None:
-            """The nonlinear rows added at ``at`` of ``into``; NaN everywhere where a loop fails
-            (as in :meth:`rhs`: NaN derivatives make CVODE retry shorter)."""
-            try:
-                rest(t, x, r)
-            except BlockFailure as err:
-                self.block_failure = err
-                into[:] = np.nan
-                return
-            into[at] += r
+        def failed(err: BlockFailure, into: np.ndarray) -> None:
+            """A loop without a solution: NaN derivatives (as in :meth:`rhs`: CVODE retries shorter)."""
+            self.block_failure = err
+            into[:] = np.nan
 
         if self.sparse:
             pos = np.empty(n, dtype=int)
@@ -194,7 +189,12 @@ class _Run:
                 np.add(a @ y, b0, out=out)
                 if rest is not None:
                     x[perm] = y
-                    add_rest(t, x, out, out_rows)
+                    try:
+                        rest(t, x, r)
+                    except BlockFailure as err:
+                        failed(err, out)
+                        return
+                    out[out_rows] += r
             return f
         A, b0, dx = self.A, self.b0, np.empty(n)
 
@@ -204,7 +204,12 @@ class _Run:
             A.dot(x, out=dx)
             np.add(dx, b0, out=dx)
             if rest is not None:
-                add_rest(t, x, dx, rows)
+                try:
+                    rest(t, x, r)
+                except BlockFailure as err:
+                    failed(err, out)
+                    return
+                dx[rows] += r
             out[:] = dx[perm]
         return f
 
@@ -472,19 +477,21 @@ class _SegmentEvents:
     def values_into(self, perm: np.ndarray):
         """:meth:`values` as ``f(t, y, out)`` on states renumbered by ``perm`` (``y[i]`` is state
         ``perm[i]``), writing into ``out``: CVODE's root function in one layer (the same values)."""
-        run, t_seg, side, rows = self.run, self.t_seg, self.side, self._rows
+        run, t_seg, side = self.run, self.t_seg, self.side
         x, cross = np.empty(run.n), run.fast["crossings"].held(run.m, run.g)  # the segment's modes
-        banded = any(band for band, _ in rows)
+        # the relations with a band (started past their threshold): |g| <= band is the mode's side
+        banded = [(j, band, s) for j, (band, s) in enumerate(self._rows) if band > 0.0]
 
         def f(tt, y, out):
             if tt == t_seg:
                 out[:] = side
                 return
             x[perm] = y
-            v = cross(tt, x, out)
-            if banded:
-                out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(out.tolist(), rows)]
-            elif 0.0 in v:  # no band: |g| <= 0 is g == 0, where the mode's side is put (seldom)
+            v = cross(tt, x, out)  # written into out, and returned (a list on floats)
+            for j, band, s in banded:
+                if abs(v[j]) <= band:
+                    out[j] = s
+            if 0.0 in v:  # exactly on the threshold: the mode's side (seldom)
                 np.copyto(out, side, where=out == 0.0)
         return f
 

@@ -15,7 +15,7 @@ A model of at least :data:`CVODE_MIN_STATES` states without nonlinear loops gets
 scikit-sundae is installed (:mod:`sra_aug.sim.sundials`: multistep methods in C with a band or
 sparse LU, faster than every scipy method on the larger examples and the chains), with the same
 probe picking its method: Adams (orders 1-12, Newton on the same LU) where ``rho*T <=``
-:data:`ADAMS_LIMIT`, BDF (orders 1-5) above. Non-stiff, Adams's higher orders take fewer steps
+:data:`ADAMS_LIMIT`, BDF (orders 1-4) above. Non-stiff, Adams's higher orders take fewer steps
 (the chains of 10/100/1000 masses at rho*T = 200: 0.42-0.48x BDF's evaluations at the same
 tolerances, and a fifth to a tenth of its error; the oscillators at 612: 0.63x); stiff, the
 accuracy asks for fewer steps than Adams's stability allows (the vehicles at 2100-2400:

@@ -1,7 +1,8 @@
 """CVODE (SUNDIALS, through scikit-sundae) as a single-run method: ``solver: CVODE``.
 
-CVODE's variable-order BDF (orders 1-5) with a direct linear solver chosen from the structure of
-the Jacobian the compiler knows (its analytic entries, or its structural sparsity):
+CVODE's variable-order BDF (orders 1-4: :data:`BDF_MAX_ORDER`) or Adams (orders 1-12) with a
+direct linear solver chosen from the structure of the Jacobian the compiler knows (its analytic
+entries, or its structural sparsity):
 
 - the states are renumbered by reverse Cuthill-McKee (:func:`scipy.sparse.csgraph.reverse_cuthill_mckee`
   on the symmetrised pattern), which makes a chain, a ladder or a drivetrain a narrow band;
@@ -47,6 +48,11 @@ BAND_TEMPLATE_LIMIT = 4096
 AUTO_TOL_SCALE = 0.1
 #: CVODE's steps per call are unbounded in practice: sra bounds a run by its evaluations instead
 MAX_STEPS = 10_000_000
+#: the highest order of CVODE's BDF: order 5 is stable only within 51.8 degrees of the negative
+#: real axis (order 4: 73.4), so lightly damped oscillations (a vehicle's wheel and suspension
+#: modes) hold it to short steps or make it fail error tests; the vehicle study at order 4 takes
+#: 0.91x the evaluations and deviates half as much from a reference (docs/decisions.md)
+BDF_MAX_ORDER = 4
 
 
 def pattern(st):
@@ -210,7 +216,7 @@ class _Nodes:
 def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float, atol: float, events=None,
               jac=None, max_step: float | None = None, tol_scale: float = 1.0, rhs_into=None, events_into=None,
               lmm: str = "BDF", **_ignored) -> _Solution:
-    """Integrate ``fun`` over ``t_span`` with CVODE (``lmm``: BDF, orders 1-5, or Adams, orders
+    """Integrate ``fun`` over ``t_span`` with CVODE (``lmm``: BDF, orders 1-4, or Adams, orders
     1-12; Newton's iteration on the Jacobian in ``layout``'s linear solver), at ``tol_scale``
     times the tolerances. ``rhs_into(perm)`` and ``events_into(perm)``, where
     given, make CVODE's callbacks themselves: ``f(t, y, out)`` on the renumbered states ``y``
@@ -231,6 +237,8 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
             yp[:] = np.asarray(fun(t, x), dtype=float)[perm]
 
     opts = {"method": lmm, "rtol": rtol * tol_scale, "atol": atol * tol_scale, "max_num_steps": MAX_STEPS, **layout.options()}
+    if lmm == "BDF":
+        opts["max_order"] = BDF_MAX_ORDER
     if max_step:
         opts["max_step"] = float(max_step)
     filler = layout.jacobian_filler(jac)
