@@ -197,19 +197,6 @@ class _Run:
                     out[out_rows] += r
             return f
         A, b0, dx = self.A, self.b0, np.empty(n)
-        if np.array_equal(perm, np.arange(n)):  # CVODE's order is sra's (a dense LU): y and out as they are
-            def f(t, y, out):
-                count(t, y)
-                A.dot(y, out=out)
-                np.add(out, b0, out=out)
-                if rest is not None:
-                    try:
-                        rest(t, y, r)
-                    except BlockFailure as err:
-                        failed(err, out)
-                        return
-                    out[rows] += r
-            return f
 
         def f(t, y, out):
             x[perm] = y
@@ -494,7 +481,6 @@ class _SegmentEvents:
         ``perm[i]``), writing into ``out``: CVODE's root function in one layer (the same values)."""
         run, t_seg, side = self.run, self.t_seg, self.side
         x, cross = np.empty(run.n), run.fast["crossings"].held(run.m, run.g)  # the segment's modes
-        same = np.array_equal(perm, np.arange(run.n))  # CVODE's order is sra's: y as it is
         # the relations with a band (started past their threshold): |g| <= band is the mode's side
         banded = [(j, band, s) for j, (band, s) in enumerate(self._rows) if band > 0.0]
 
@@ -502,11 +488,8 @@ class _SegmentEvents:
             if tt == t_seg:
                 out[:] = side
                 return
-            if same:
-                v = cross(tt, y, out)  # written into out, and returned (a list on floats)
-            else:
-                x[perm] = y
-                v = cross(tt, x, out)
+            x[perm] = y
+            v = cross(tt, x, out)  # written into out, and returned (a list on floats)
             for j, band, s in banded:
                 if abs(v[j]) <= band:
                     out[j] = s

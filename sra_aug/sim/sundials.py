@@ -8,9 +8,7 @@ entries, or its structural sparsity):
   on the symmetrised pattern), which makes a chain, a ladder or a drivetrain a narrow band;
 - **band** LU where that band is narrow (its storage ``(ml + mu + 1) * n`` at most
   :data:`BAND_FILL` times the pattern's nonzeros), **sparse** LU (SuperLU_MT) for a wide band of
-  a large model, **dense** LU, in the model's own order, for small models (up to
-  :data:`DENSE_LIMIT` states) and where the band's LU would cost as much (up to
-  :data:`DENSE_BY_COST_LIMIT`);
+  a large model, **dense** LU for small models (up to :data:`DENSE_LIMIT` states);
 - the analytic Jacobian fills SUNDIALS' matrix where the compiler has one. For a band matrix
   scikit-sundae hands over an ``n x n`` array (allocated zero, its pages committed only where
   written) and copies the band out of it: only the pattern's entries are written there, so a
@@ -39,8 +37,6 @@ import numpy as np
 
 #: models up to this many states get the dense LU
 DENSE_LIMIT = 16
-#: up to this many states a dense LU is also chosen where the band's would cost as much
-DENSE_BY_COST_LIMIT = 64
 #: a band is chosen where its storage is at most this many times the Jacobian's nonzeros
 BAND_FILL = 8.0
 #: above this many states a band Jacobian is CVODE's own difference quotients (no n x n template:
@@ -108,19 +104,17 @@ class Layout:
         p.data[:] = 1.0
         p = p + csr_matrix((np.ones(n), (np.arange(n), np.arange(n))), shape=(n, n))  # the diagonal: h*J - I
         sym = (p + p.T).tocsr()
+        self.perm = np.asarray(reverse_cuthill_mckee(sym, symmetric_mode=True), dtype=int) if n else np.zeros(0, int)
+        self.pos = np.empty(n, dtype=int)  # position in CVODE's vector of the state with this index
+        self.pos[self.perm] = np.arange(n)
         q = p.tocoo()
         self._src = (q.row.astype(int), q.col.astype(int))  # the pattern's entries, sra's numbering
-        dense = n <= DENSE_LIMIT
-        if not dense:
-            self._renumber(np.asarray(reverse_cuthill_mckee(sym, symmetric_mode=True), dtype=int))
-            # a band LU (n * ml * (ml + mu) multiply-adds) as costly as a dense one (n**3 / 3): the
-            # vehicle study's 27 states are a band of 15 + 16 + 1
-            dense = n <= DENSE_BY_COST_LIMIT and n * n <= 3 * self.lband * (self.lband + self.uband)
-        if dense:  # a dense LU: the model's own order (CVODE's callbacks then renumber nothing)
-            self._renumber(np.arange(n))
-        rows, cols = self._dst
+        rows, cols = self.pos[q.row], self.pos[q.col]
+        self._dst = (rows.astype(int), cols.astype(int))
+        self.lband = int(max(0, np.max(rows - cols))) if n else 0
+        self.uband = int(max(0, np.max(cols - rows))) if n else 0
         nnz = max(q.nnz, 1)
-        if dense:
+        if n <= DENSE_LIMIT:
             self.linsolver = "dense"
         elif (self.lband + self.uband + 1) * n <= BAND_FILL * nnz:
             self.linsolver = "band"
@@ -134,17 +128,6 @@ class Layout:
         # CSC data slot of entry (r, c): keys c*n + r are ascending in CSC order
         col_of = np.repeat(np.arange(n), np.diff(self.pattern.indptr))
         self._keys = col_of.astype(np.int64) * n + self.pattern.indices
-
-    def _renumber(self, perm: np.ndarray) -> None:
-        """CVODE's numbering: ``perm[i]`` is the state at its position i; the pattern's entries there."""
-        n = perm.size
-        self.perm = perm
-        self.pos = np.empty(n, dtype=int)  # position in CVODE's vector of the state with this index
-        self.pos[perm] = np.arange(n)
-        rows, cols = self.pos[self._src[0]], self.pos[self._src[1]]
-        self._dst = (rows, cols)
-        self.lband = int(max(0, np.max(rows - cols))) if n else 0
-        self.uband = int(max(0, np.max(cols - rows))) if n else 0
 
     def describe(self) -> str:
         if self.linsolver == "band":
