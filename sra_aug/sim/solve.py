@@ -125,7 +125,7 @@ class _Run:
         self.nfev = 0
         self.budget = None  # evaluations after which an explicit segment is redone implicitly
         self.last_t = None
-        self._cross_key = None
+        self._cross_key = self._jac_key = None
         self.block_failure: BlockFailure | None = None
         self.g_start = [g.copy() for g in self.g]  # the loops' solutions at the start (after priming)
 
@@ -224,14 +224,23 @@ class _Run:
         if not self.sparse:  # a small model: the entries added into a copy of the dense A
             def dense(t, x):
                 out = self.A.copy()
-                np.add.at(out, (st.jac_rows, st.jac_cols), self.fast["jac_rest"](t, x, self.m, self.g))
+                np.add.at(out, (st.jac_rows, st.jac_cols), self._jac_rest(t, x))
                 return out
             return dense
 
         def jac(t, x):
-            vals = self.fast["jac_rest"](t, x, self.m, self.g)
+            vals = self._jac_rest(t, x)
             return self.A + csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
         return jac
+
+    def _jac_rest(self, t, x) -> np.ndarray:
+        """The rest's Jacobian entries at (t, x) in the current modes, the last point's kept: the
+        start's stiffness probe, the segment's finiteness check and CVODE's first Jacobian ask
+        for the same one (the vehicle's: 0.3 ms each)."""
+        key = (t, x.tobytes(), self.m.tobytes(), tuple(g.tobytes() for g in self.g))
+        if key != self._jac_key:
+            self._jac_key, self._jac_val = key, self.fast["jac_rest"](t, x, self.m, self.g)
+        return self._jac_val
 
     def dense_jac(self):
         """The Jacobian as a callable returning a dense array (LSODA accepts nothing else)."""
