@@ -5,7 +5,7 @@ default (``solver: auto``; the method is in the row: CVODE Adams with a band LU 
 scikit-sundae is installed) and, as a control, scipy BDF; the hand-written model runs scipy BDF with its
 analytic sparse Jacobian (the baseline of ``sim_ratio``), and, where numbalsoda is installed,
 a numba cfunc of the same equations under numbalsoda's LSODA (``vs_numbalsoda``). Simulation
-times are medians of 3 (N <= 1000), the three sides run in turn (interleaved), as wall time and
+times are medians of 5 (N <= 1000), the three sides run in turn (interleaved), as wall time and
 as this process's CPU time (``*_cpu``: on a shared machine the steadier one); ``load`` is the
 load average after them. ``max_abs_diff`` is the largest difference of the last
 mass's position between sra's default and the baseline; ``err_*`` are each side's largest
@@ -171,7 +171,7 @@ def run(big: bool = False) -> list[dict]:
         t_compile = time.perf_counter() - t0
         row = {"benchmark": "chain", "N": n, "states": len(cm.state_names), "compile_s": t_compile}
         grid = np.linspace(0.0, T_END, 501)
-        repeat = 3 if n <= 1000 else 1
+        repeat = 5 if n <= 1000 else 1
         rhs, jac, x0 = hand_written(n)
 
         def hand():
