@@ -89,3 +89,14 @@ def test_the_sra_command_uses_the_cache(tmp_path):
     done = subprocess.run([sra, "simulate", RC, "--json"], capture_output=True, text=True, env=env)
     assert done.returncode == 0, done.stderr
     assert len(list((tmp_path / "c").glob("*.json"))) == 1
+
+
+def test_a_cache_folder_that_cannot_be_written_does_not_fail_the_command(tmp_path):
+    """A file where the cache folder should be: the entry is not written, the run succeeds."""
+    blocked = tmp_path / "c"
+    blocked.write_text("")
+    env = {**os.environ, "SRA_CACHE_DIR": str(blocked), "SRA_CACHE": "on"}
+    sra = str(Path(sys.executable).parent / "sra")
+    done = subprocess.run([sra, "simulate", RC, "--json"], capture_output=True, text=True, env=env)
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["status"] == "ok" and blocked.read_text() == ""

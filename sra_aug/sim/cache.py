@@ -18,6 +18,10 @@ used where ``$SRA_CACHE`` is ``on`` (the ``sra`` command sets it unless it is se
 worker processes use it too; ``SRA_CACHE=off sra ...`` disables it); a program that calls the
 library compiles in memory only unless it sets the variable. The compiler stages for
 ``--emit`` are not stored (a loaded structure rebuilds them on demand).
+
+:func:`read_entry` and :func:`write_entry` are the file handling of every kind of entry (the
+band order of :mod:`sra_aug.sim.band_order` is the other one): a header of format, version and
+key checked on reading, an atomic write, a failure to write ignored.
 """
 
 from __future__ import annotations
@@ -86,14 +90,10 @@ def load(k: str, cls) -> dict | None:
     """The stored fields of entry ``k`` for the dataclass ``cls`` (arrays restored), or None
     (missing, corrupt, another format, a field missing)."""
     plain = _plain_fields(cls)
-    d = directory()
-    if d is None:
+    data = read_entry(k, FORMAT, FORMAT_VERSION)
+    if data is None:
         return None
     try:
-        data = json.loads((d / f"{k}.json").read_text(encoding="utf-8"))
-        if not (isinstance(data, dict) and data.get("format") == FORMAT and data.get("version") == FORMAT_VERSION
-                and data.get("key") == k):
-            return None
         fields = data["fields"]
         code = base64.b64decode(fields["code"], validate=True)
         if (hashlib.sha256(fields["source"].encode()).hexdigest() != data["source_sha256"]
@@ -105,16 +105,13 @@ def load(k: str, cls) -> dict | None:
         out["sparsity"] = _sparse(fields["sparsity"])
         out["code"] = marshal.loads(code)
         return out
-    except (OSError, ValueError, KeyError, TypeError, EOFError):
+    except (ValueError, KeyError, TypeError, EOFError):
         return None
 
 
 def store(k: str, st) -> None:
     """Write the structure ``st`` as entry ``k`` (atomically; a failure to write is no error)."""
-    from sra_aug.atomic import atomic_write_text
-
-    d = directory()
-    if d is None:
+    if directory() is None:
         return
     fields = {n: getattr(st, n) for n in _plain_fields(type(st))}
     for n in _INT_ARRAYS:
@@ -124,12 +121,39 @@ def store(k: str, st) -> None:
                                                    "indices": sp.indices.tolist()}
     code = marshal.dumps(st.code)
     fields["code"] = base64.b64encode(code).decode("ascii")
-    data = {"format": FORMAT, "version": FORMAT_VERSION, "key": k,
-            "source_sha256": hashlib.sha256(st.source.encode()).hexdigest(),
-            "code_sha256": hashlib.sha256(code).hexdigest(), "fields": fields}
+    write_entry(k, FORMAT, FORMAT_VERSION, {"source_sha256": hashlib.sha256(st.source.encode()).hexdigest(),
+                                            "code_sha256": hashlib.sha256(code).hexdigest(), "fields": fields})
+
+
+def read_entry(k: str, fmt: str, version: int) -> dict | None:
+    """The JSON object of entry ``k`` in the cache directory where its header names format
+    ``fmt``, ``version`` and key ``k``; None where the cache is off, the file is missing,
+    unreadable or not such an object."""
+    d = directory()
+    if d is None:
+        return None
     try:
-        atomic_write_text(d / f"{k}.json", json.dumps(data, separators=(",", ":")))
-    except OSError:
+        data = json.loads((d / f"{k}.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if isinstance(data, dict) and data.get("format") == fmt and data.get("version") == version and data.get("key") == k:
+        return data
+    return None
+
+
+def write_entry(k: str, fmt: str, version: int, body: dict) -> None:
+    """Write entry ``k`` (its header and ``body``) atomically; where the cache is off, or the file
+    cannot be written (a folder that cannot be made or written to, a file in its place), nothing."""
+    from sra_aug.atomic import atomic_write_text
+    from sra_aug.errors import SraError
+
+    d = directory()
+    if d is None:
+        return
+    try:
+        atomic_write_text(d / f"{k}.json", json.dumps({"format": fmt, "version": version, "key": k, **body},
+                                                      separators=(",", ":")))
+    except (OSError, SraError):  # atomic_write_text reports an OS error as a located InputError
         pass
 
 

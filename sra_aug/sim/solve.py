@@ -589,8 +589,9 @@ def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict,
         return x, stiffness.Choice("BDF", "auto", fallback)
     if s.method != "auto":
         return x, stiffness.Choice(s.method, s.method, "as requested")
-    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol,
-                               cvode=not st.n_newton and sundials.available())
+    # scikit-sundae is imported (to see that it can be) only for a model CVODE may be chosen for
+    cvode = not st.n_newton and run.n >= stiffness.CVODE_MIN_STATES and sundials.available()
+    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol, cvode=cvode)
 
 
 def solver_choice(st, p: np.ndarray, tb: dict, s: Settings) -> stiffness.Choice:
@@ -757,8 +758,6 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     that set no state directly (a mass's speed when the wheel's angle is the state): the states
     without a given init of their own are solved for them (least squares from their defaults);
     an init that no choice of them satisfies is an error naming the variables."""
-    from scipy.optimize import least_squares
-
     st = run.st
 
     def residuals(x):
@@ -773,6 +772,8 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     free = np.asarray(st.init_free, dtype=int)
     x = x0.copy()
     if free.size:
+        from scipy.optimize import least_squares  # only where the given start is not consistent
+
         def f(z):
             x[free] = z
             return residuals(x)

@@ -34,6 +34,8 @@ import warnings
 
 import numpy as np
 
+from sra_aug.sim import sundae_import
+
 #: models up to this many states get the dense LU
 DENSE_LIMIT = 16
 #: a band is chosen where its storage is at most this many times the Jacobian's nonzeros
@@ -80,7 +82,7 @@ def layout(st) -> "Layout":
 def available() -> bool:
     """Whether scikit-sundae can be imported."""
     try:
-        import sksundae.cvode  # noqa: F401
+        sundae_import.cvode()
     except ImportError:
         return False
     return True
@@ -91,7 +93,7 @@ class Layout:
 
     def __init__(self, pattern, n: int) -> None:
         from scipy.sparse import csr_matrix
-        from scipy.sparse.csgraph import reverse_cuthill_mckee
+        from sra_aug.sim.band_order import reverse_cuthill_mckee
 
         self.n = n
         p = csr_matrix(pattern, shape=(n, n), dtype=float)
@@ -216,7 +218,7 @@ def solve_ivp(fun, t_span, y0, *, layout: Layout, grid: np.ndarray, rtol: float,
     given, make CVODE's callbacks themselves: ``f(t, y, out)`` on the renumbered states ``y``
     (``y[i]`` is state ``perm[i]``), writing ``fun``'s values, or the values of all ``events``
     (CVODE's root function asks for all at once), into ``out`` (no layer or copy in between)."""
-    from sksundae.cvode import CVODE
+    CVODE = sundae_import.cvode().CVODE
 
     t0, t1 = float(t_span[0]), float(t_span[1])
     n = layout.n
