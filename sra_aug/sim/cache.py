@@ -70,8 +70,11 @@ def key(structure_hash: str, model) -> str:
 
 @lru_cache(maxsize=1)
 def _package_print() -> str:
-    root = Path(__file__).resolve().parents[1]
-    return "\x1e".join(_stat_print(str(p)) for p in sorted(root.rglob("*.py")))
+    """Size and modification time of every module of the package (os.walk: a third of the
+    time of pathlib's rglob, which is part of every warm run)."""
+    root = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+    names = [os.path.join(d, f) for d, _, files in os.walk(root) for f in files if f.endswith(".py")]
+    return "\x1e".join(_stat_print(name) for name in sorted(names))
 
 
 def _stat_print(name: str) -> str:
