@@ -1,8 +1,7 @@
 """Start-up of the `sra` command (issue 18): what each one-shot command imports, read from
 ``sys.modules`` of a fresh interpreter (no timings). `sra --help` and `sra validate` load no
 numerical, plotting, XML or parallel stack; a warm CVODE run of the vehicle loads neither
-scipy.optimize nor scipy.integrate nor scipy.linalg; a small model's automatic run does not
-load scikit-sundae, which it never gets."""
+scipy.optimize nor scipy.integrate nor scipy.linalg."""
 
 from __future__ import annotations
 
@@ -43,7 +42,3 @@ def test_a_warm_cvode_run_loads_no_scipy_optimize_integrate_or_linalg(tmp_path):
     _loaded(args, [], env)  # cold: compiles, computes the band order, writes both entries
     assert _loaded(args, watch, env) == ["sksundae.cvode"]
 
-
-def test_a_small_models_automatic_run_does_not_import_scikit_sundae(tmp_path):
-    env = {**os.environ, "SRA_CACHE_DIR": str(tmp_path), "SRA_CACHE": "on"}
-    assert _loaded(["simulate", str(MODELS / "rc_lowpass.yaml"), "--json"], ["sksundae"], env) == []

@@ -589,9 +589,8 @@ def _start(run: _Run, x: np.ndarray, s: Settings, p: np.ndarray, tb: dict,
         return x, stiffness.Choice("BDF", "auto", fallback)
     if s.method != "auto":
         return x, stiffness.Choice(s.method, s.method, "as requested")
-    # scikit-sundae is imported (to see that it can be) only for a model CVODE may be chosen for
-    cvode = not st.n_newton and run.n >= stiffness.CVODE_MIN_STATES and sundials.available()
-    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol, cvode=cvode)
+    return x, stiffness.choose(run.rhs, jac, run.n, t0, x, s.t_end - t0, s.rtol,
+                               cvode=not st.n_newton and sundials.available())
 
 
 def solver_choice(st, p: np.ndarray, tb: dict, s: Settings) -> stiffness.Choice:
