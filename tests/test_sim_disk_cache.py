@@ -53,7 +53,7 @@ def test_a_second_compilation_loads_the_entry_and_simulates_the_same(cache_dir):
     assert json.loads(entry.read_text())["format"] == "sra-compile-cache"
 
 
-@pytest.mark.parametrize("damage", ["garbage", "tampered", "tampered_code", "other_version"])
+@pytest.mark.parametrize("damage", ["garbage", "tampered", "tampered_code", "other_version", "not_text"])
 def test_a_damaged_entry_is_ignored_and_replaced(cache_dir, damage):
     model = resolve(load(RC))
     first = fresh(model)
@@ -67,6 +67,8 @@ def test_a_damaged_entry_is_ignored_and_replaced(cache_dir, damage):
         elif damage == "tampered_code":  # another code object than the one checksummed
             code = marshal.dumps(compile("raise SystemExit('never run')", "<x>", "exec"))
             data["fields"]["code"] = base64.b64encode(code).decode()
+        elif damage == "not_text":  # a source that is no string
+            data["fields"]["source"] = 5
         else:
             data["version"] = -1
         entry.write_text(json.dumps(data))

@@ -108,7 +108,7 @@ def load(k: str, cls) -> dict | None:
         out["sparsity"] = _sparse(fields["sparsity"])
         out["code"] = marshal.loads(code)
         return out
-    except (ValueError, KeyError, TypeError, EOFError):
+    except (ValueError, KeyError, TypeError, AttributeError, EOFError):  # any damage: not an entry
         return None
 
 
