@@ -28,6 +28,8 @@ import numpy as np
 from sra_aug.sim import sundae_import
 cvode = sundae_import.cvode()
 assert "scipy.optimize" not in sys.modules and sundae_import.NUMDIFF not in sys.modules, "stand-in left"
+import sksundae._cy_cvode
+assert sksundae._cy_cvode.group_columns is sundae_import.group_columns  # what the sparse path calls
 from scipy.sparse import diags
 n = 12
 A = diags([np.ones(n - 1), -2.0 * np.ones(n), np.ones(n - 1)], [-1, 0, 1]).toarray()
@@ -41,6 +43,7 @@ assert res.success, res.message
 exact = np.exp(lam * np.asarray(res.t))[:, None] * y0
 err = float(np.max(np.abs(np.asarray(res.y) - exact)))
 assert err < 1e-7, err
+assert "scipy.optimize" in sys.modules  # loaded by the first call of group_columns
 real = sys.modules[sundae_import.NUMDIFF]
 assert not isinstance(real, sundae_import._StandIn) and hasattr(real, "approx_derivative")
 import scipy.optimize
