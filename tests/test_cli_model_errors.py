@@ -174,6 +174,8 @@ def test_a_run_storing_more_values_than_memory_holds_is_refused_before_it_starts
     result = runner.invoke(app, ["simulate", str(tmp_path / "m.yaml"), "-o", str(out)])
     assert result.exit_code == 2, result.stderr
     assert "10000001 output points of 18 signals are 180,000,018 values; at most 20,000,000" in result.stderr
+    # located at the interval that makes the grid (line 10: the experiment), not at an option not given
+    assert result.stderr.startswith(f"{tmp_path / 'm.yaml'}:10:39: simulation settings:"), result.stderr
     assert "Traceback" not in result.stderr and not out.exists()
 
 

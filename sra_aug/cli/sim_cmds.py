@@ -17,6 +17,11 @@ def _names(text: str | None) -> list[str] | None:
     return [n.strip() for n in text.split(",") if n.strip()] if text else None
 
 
+def _interval_pos(netlist, model: Path):
+    """Where the model file sets its output interval (or the nearest enclosing entry)."""
+    return netlist.source.lookup(("experiment", "interval")) if netlist.source is not None else file_pos(model)
+
+
 def _summary(result, names: list[str]) -> dict:
     import numpy as np
 
@@ -92,8 +97,11 @@ def simulate_cmd(
                          f"{netlist.experiment.t_start:g} s", option_pos("--t-end"))
     names = _names(variables)
     options = {"solver": solver} if solver else {}
+    # what run leaves unlocated is an unknown --vars signal or an output grid too large to store
+    # (fewer --vars or a longer interval shrink it)
+    unlocated = option_pos("--vars") if names else _interval_pos(netlist, model)
     try:
-        with located(option_pos("--vars")):  # what run leaves unlocated is an unknown --vars signal
+        with located(unlocated):
             result = run(netlist, overrides, t_end=t_end, outputs=names, **options)
     except SimulationError as err:
         if out is not None and err.partial is not None:
