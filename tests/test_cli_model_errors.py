@@ -179,6 +179,15 @@ def test_a_run_storing_more_values_than_memory_holds_is_refused_before_it_starts
     assert "Traceback" not in result.stderr and not out.exists()
 
 
+def test_an_unknown_signal_in_vars_is_located_at_its_column(tmp_path):
+    (tmp_path / "m.yaml").write_text(dedent(RC))
+    out = tmp_path / "r.csv"
+    result = runner.invoke(app, ["simulate", str(tmp_path / "m.yaml"), "--vars", "R1.v,R1.x", "-o", str(out)])
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.startswith("<option --vars>:1:6: unknown variable 'R1.x' (did you mean 'R1.v'?)"), result.stderr
+    assert not out.exists()
+
+
 def test_a_run_whose_span_overflows_is_refused(tmp_path):
     bad = RC + "experiment: {t_start: -1e308, t_end: 1e308}\n"
     assert_error(tmp_path, {"m.yaml": bad}, "m.yaml", 10, 38, "the span t_end - t_start overflows")

@@ -80,7 +80,7 @@ def simulate_cmd(
     from sra_aug.scenario.prepare import parse_overrides
     from sra_aug.netlist.io import load
     from sra_aug.scenario import run
-    from sra_aug.sim.model import SOLVERS
+    from sra_aug.sim.model import SOLVERS, UnknownOutput
 
     if out is not None and out.suffix not in (".csv", ".parquet"):
         raise InputError(f"{out}: the result file must end in .csv or .parquet", option_pos("--out"))
@@ -103,6 +103,9 @@ def simulate_cmd(
     try:
         with located(unlocated):
             result = run(netlist, overrides, t_end=t_end, outputs=names, **options)
+    except UnknownOutput as err:
+        err.pos = option_pos("--vars", item_col(variables, err.name))
+        raise
     except SimulationError as err:
         if out is not None and err.partial is not None:
             err.partial.save(out)

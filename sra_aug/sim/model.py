@@ -25,6 +25,14 @@ _METHODS = {"auto": "auto", "BDF": "BDF", "Radau": "Radau", "LSODA": "LSODA", "R
 SOLVERS = tuple(_METHODS)
 
 
+class UnknownOutput(InputError):
+    """An output the compiled model does not compute; ``name`` says which (for the caller to
+    locate it in the option or file that asked for it)."""
+
+    def __init__(self, name: str, message: str) -> None:
+        super().__init__(message)
+        self.name = name
+
 class CompiledModel:
     """The generated functions of a model and its default runtime values."""
 
@@ -106,7 +114,7 @@ class CompiledModel:
         missing = [n for n in outputs if n not in self.structure.output_names]
         if missing:
             hint = difflib.get_close_matches(missing[0], self.structure.output_names, n=1)
-            raise InputError(f"unknown variable '{missing[0]}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""))
+            raise UnknownOutput(missing[0], f"unknown variable '{missing[0]}'" + (f" (did you mean '{hint[0]}'?)" if hint else ""))
 
     @staticmethod
     def check_output_size(s: Settings, signals: int) -> None:
