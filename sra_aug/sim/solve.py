@@ -775,8 +775,6 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     that set no state directly (a mass's speed when the wheel's angle is the state): the states
     without a given init of their own are solved for them (least squares from their defaults);
     an init that no choice of them satisfies is an error naming the variables."""
-    from scipy.optimize import least_squares
-
     st = run.st
 
     def residuals(x):
@@ -791,6 +789,8 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     free = np.asarray(st.init_free, dtype=int)
     x = x0.copy()
     if free.size:
+        from scipy.optimize import least_squares  # only where the given start is not consistent
+
         def f(z):
             x[free] = z
             return residuals(x)
