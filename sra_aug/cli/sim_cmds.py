@@ -17,6 +17,11 @@ def _names(text: str | None) -> list[str] | None:
     return [n.strip() for n in text.split(",") if n.strip()] if text else None
 
 
+def _interval_pos(netlist, model: Path):
+    """Where the model file sets its output interval (or the nearest enclosing entry)."""
+    return netlist.source.lookup(("experiment", "interval")) if netlist.source is not None else file_pos(model)
+
+
 def _summary(result, names: list[str]) -> dict:
     import numpy as np
 
@@ -75,7 +80,7 @@ def simulate_cmd(
     from sra_aug.scenario.prepare import parse_overrides
     from sra_aug.netlist.io import load
     from sra_aug.scenario import run
-    from sra_aug.sim.model import SOLVERS
+    from sra_aug.sim.model import SOLVERS, UnknownOutput
 
     if out is not None and out.suffix not in (".csv", ".parquet"):
         raise InputError(f"{out}: the result file must end in .csv or .parquet", option_pos("--out"))
@@ -92,9 +97,15 @@ def simulate_cmd(
                          f"{netlist.experiment.t_start:g} s", option_pos("--t-end"))
     names = _names(variables)
     options = {"solver": solver} if solver else {}
+    # what run leaves unlocated is an unknown --vars signal or an output grid too large to store
+    # (fewer --vars or a longer interval shrink it)
+    unlocated = option_pos("--vars") if names else _interval_pos(netlist, model)
     try:
-        with located(option_pos("--vars")):  # what run leaves unlocated is an unknown --vars signal
+        with located(unlocated):
             result = run(netlist, overrides, t_end=t_end, outputs=names, **options)
+    except UnknownOutput as err:
+        err.pos = option_pos("--vars", item_col(variables, err.name))
+        raise
     except SimulationError as err:
         if out is not None and err.partial is not None:
             err.partial.save(out)
