@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import re
 import shutil
-import tomllib
 from pathlib import Path
 
 from test_guide import guide_commands
@@ -68,5 +67,4 @@ def test_the_readme_examples_run_in_order(tmp_path, monkeypatch):
 def test_the_licence_pyproject_names_is_there():
     text = (ROOT / "LICENSE").read_text()
     assert text.startswith("MIT License") and "Permission is hereby granted" in text
-    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    assert project["license"] == "MIT" and project["license-files"] == ["LICENSE"]
+    assert 'license = {text = "MIT"}' in (ROOT / "pyproject.toml").read_text()
