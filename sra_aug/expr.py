@@ -91,7 +91,11 @@ def _children_of(kind: str, args: tuple) -> tuple:
 class Expr:
     """Base of all expression nodes. Build with the helper functions and operators."""
 
-    __slots__ = ("kind", "args", "key", "_free", "_hash", "_kids")
+    # ``__hash__`` is a slot holding the bound ``__int__`` of the node's key: hashing a node (every
+    # dict and set of nodes does) then runs no Python code, at the value a method returning the
+    # key would give (the structural key, not id(): set orders of expressions, and with them the
+    # BLT blocks and the generated code, do not depend on memory addresses)
+    __slots__ = ("kind", "args", "key", "_free", "__hash__", "_kids")
 
     kind: str
     args: tuple
@@ -106,17 +110,12 @@ class Expr:
         self.kind = kind
         self.args = args
         # the key is built only for a new node, from the keys of its interned children: O(1) per node
-        self.key = self._hash = _structural_key(kind, args)
+        key = self.key = _structural_key(kind, args)
+        self.__hash__ = key.__int__
         self._free = None
         self._kids = _children_of(kind, args)
         _INTERN[ident] = self
         return self
-
-    def __hash__(self) -> int:
-        # from the structural key, not id(): set and dict orders of expressions (free symbols,
-        # BLT blocks) then do not depend on memory addresses, so generated code is the same in
-        # every process and sweep tables are identical across workers
-        return self._hash
 
     def __eq__(self, other: object) -> bool:  # identity thanks to hash-consing
         return self is other

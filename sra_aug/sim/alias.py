@@ -182,6 +182,10 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             if not stale and (failed is _NEVER or (failed is _SUM and not allow_combo)):
                 kept.append(item)  # it would fail again: nothing it depends on has changed
                 continue
+            if _try_pair(e, table, is_known, variables, decl_order, hint):
+                removed.append(o)
+                changed = True
+                continue
             if stale:
                 e = substituted(e)
             outcome = _try_eliminate(e, table, is_known, variables, decl_order, hint, allow_combo)
@@ -226,6 +230,57 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
                 return ex.subs(e, mapping)
         return ex.rebuild(e, kids)
     return ex.subs(e, mapping)
+
+
+def _try_pair(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint) -> bool:
+    """What :func:`_try_eliminate` does with ``e`` after substitution, decided without building
+    the substituted equation, where ``e`` is a sum of two unknown symbols and any parameters
+    (``a - b``, ``a + b``, ``a - b + L/2``: most connection equations) and each unknown stands for
+    a distinct unknown root times a number: the same ``table.value`` calls (path compression
+    and the value cache as in :func:`substituted`), the same root kept and the same link. False
+    (nothing eliminated) where that does not hold; the general path then decides."""
+    if e.kind != "add":
+        return False
+    c0, items = e.args
+    pair = []
+    rest_items = []
+    for ct in items:
+        t = ct[1]
+        if t.kind != "sym":
+            return False
+        if is_known(t):
+            if t is ex.TIME:
+                return False
+            rest_items.append(ct)
+        elif t.args[1] != 0 or len(pair) == 2:
+            return False
+        else:
+            pair.append(ct)
+    if len(pair) != 2:
+        return False
+    roots = []
+    eliminated = table.eliminated
+    for c, t in pair:
+        if t.args[0] in eliminated:
+            v = table.value(t)
+            if v.kind == "add" and v.args[0] == 0.0 and len(v.args[1]) == 1:
+                k, v = v.args[1][0]
+                c = c * k  # the coefficient of the root in the substituted sum (ex.combine)
+            if v.kind != "sym" or v.args[1] != 0 or is_known(v) or c == 0.0:
+                return False
+            t = v
+        roots.append((c, t))
+    (ca, a), (cb, b) = roots
+    if a is b:
+        return False
+    ka = (-hint.get(a.args[0], 0),) + _preference(a.args[0], variables, decl_order)
+    kb = (-hint.get(b.args[0], 0),) + _preference(b.args[0], variables, decl_order)
+    if ka < kb:  # the general path keeps the root of lower key, whichever comes first in the sum
+        (ca, a), (cb, b) = (cb, b), (ca, a)
+    # a - c0/... : a = -(cb/ca) * b - rest/ca, with the rest built as _try_eliminate builds it
+    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
+    table.attach(a.args[0], Link(b.args[0], -cb / ca, 0, ex.mul(-1.0 / ca, rest)))
+    return True
 
 
 def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint, allow_combo) -> str:

@@ -47,8 +47,8 @@ class Structure:
     state_relations: list[int]
     stages: dict  # stage name -> callable returning its text (built on demand: --emit only)
     source: str
-    code: CodeType  # the source compiled once: the functions are made from it; the disk cache keeps it
-    fns: dict
+    code: CodeType  # the source but its _LAZY functions, compiled once: the disk cache keeps it
+    fns: dict  # the generated functions by name (a _Functions: those of _LAZY compiled on first use)
     n_newton: int
     newton_info: list[str]
     newton_start_params: list[list[str]]
@@ -120,7 +120,7 @@ def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
     if fields is None:
         return None
     try:
-        fns = _functions(fields["code"])
+        fns = _functions(fields["code"], fields["source"])
     except (KeyError, ValueError, TypeError):
         return None
     built: list[Structure] = []
@@ -136,15 +136,55 @@ def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
     return Structure(**fields, fns=fns, stages={n: stage(n) for n in ("flat", "alias", "blt")})
 
 
-_FUNCTIONS = ("derivatives", "outputs", "crossings", "init_residuals", "reinits", "time_events", "initial", "guesses",
+_FUNCTIONS = ("outputs", "crossings", "init_residuals", "reinits", "time_events", "initial", "guesses",
               "linear_matrices", "affine", "rest", "jac_rest", "hoisted")
+#: generated functions compiled where first asked for: only the batched path calls the full
+#: right-hand side (the solvers call the affine split's functions), and its code is about a
+#: third of the source (compiling it, 0.2 s of every 2,000 masses of a chain)
+_LAZY = ("derivatives",)
 
 
-def _functions(code: CodeType) -> dict:
-    """The generated functions of ``code`` (our own generated source compiled, never model text)."""
+def _eager_source(source: str) -> str:
+    """``source`` with the definitions of _LAZY blanked to as many empty lines, so that the
+    other functions keep their line numbers in ``source`` (tracebacks, ``--emit code``)."""
+    for name in _LAZY:
+        start, end = _definition(source, name)
+        source = source[:start] + "\n" * source.count("\n", start, end) + source[end:]
+    return source
+
+
+def _definition(source: str, name: str) -> tuple[int, int]:
+    """Where the top-level ``def name`` of the generated source starts and ends."""
+    start = 0 if source.startswith(f"def {name}(") else source.index(f"\ndef {name}(") + 1
+    end = source.find("\ndef ", start)
+    return start, len(source) if end < 0 else end + 1
+
+
+class _Functions(dict):
+    """The generated functions by name; a function of _LAZY is compiled from the source where it
+    is first asked for, into the namespace of the others (each function stands alone)."""
+
+    def __init__(self, fns: dict, ns: dict, source: str, filename: str) -> None:
+        super().__init__(fns)
+        self._ns, self._source, self._filename = ns, source, filename
+
+    def __missing__(self, name: str):
+        if name not in _LAZY:
+            raise KeyError(name)
+        start, end = _definition(self._source, name)
+        # the definition at its own line of the source: the code object the whole source gives
+        text = "\n" * self._source.count("\n", 0, start) + self._source[start:end]
+        exec(compile(text, self._filename, "exec"), self._ns)
+        self[name] = self._ns[name]
+        return self[name]
+
+
+def _functions(code: CodeType, source: str) -> dict:
+    """The generated functions of ``code`` and, on first use, of ``source``'s _LAZY ones (our
+    own generated source compiled, never model text)."""
     ns = runtime.namespace()
     exec(code, ns)
-    return {k: ns[k] for k in _FUNCTIONS}
+    return _Functions({k: ns[k] for k in _FUNCTIONS}, ns, source, code.co_filename)
 
 
 _NAMED = re.compile(r"component '([^']+)'")
@@ -210,8 +250,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     starts = stages.start_values(a, nm, hoisted.blocks)
     code = generate(a, nm, md, hoisted, starts)
     t4 = _time.perf_counter()
-    compiled = compile(code.source, f"<sra:{model.name}>", "exec")
-    fns = _functions(compiled)
+    compiled = compile(_eager_source(code.source), f"<sra:{model.name}>", "exec")
+    fns = _functions(compiled, code.source)
     t5 = _time.perf_counter()
     flat, fast = a.flat, code.affine
     return Structure(
