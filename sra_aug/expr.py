@@ -62,8 +62,8 @@ def _structural_key(kind: str, args: tuple) -> int:
     """Deterministic 64-bit key of a new node from its kind and the keys of its (interned)
     children: int, float and tuple hashes are not salted, names enter through their code."""
     code = _KIND_CODE[kind]
-    if kind == "add":
-        return hash((code, _num(args[0]), tuple([(_num(c), t.key) for c, t in args[1]])))
+    if kind == "add":  # _num inlined: the most common new node
+        return hash((code, _num(args[0]), tuple([(c if c == c else _NAN_CODE, t.key) for c, t in args[1]])))
     if kind in ("mul", "pow", "and", "or", "not", "if"):
         return hash((code, *[a.key for a in args]))
     if kind == "const" or kind == "bool":
@@ -102,20 +102,7 @@ class Expr:
     key: int
 
     def __new__(cls, kind: str, args: tuple):
-        ident = (kind, args)
-        found = _INTERN.get(ident)
-        if found is not None:
-            return found
-        self = object.__new__(cls)
-        self.kind = kind
-        self.args = args
-        # the key is built only for a new node, from the keys of its interned children: O(1) per node
-        key = self.key = _structural_key(kind, args)
-        self.__hash__ = key.__int__
-        self._free = None
-        self._kids = _children_of(kind, args)
-        _INTERN[ident] = self
-        return self
+        return intern_node(kind, args)
 
     def __eq__(self, other: object) -> bool:  # identity thanks to hash-consing
         return self is other
@@ -177,6 +164,25 @@ class Expr:
         return to_str(self)
 
 
+def intern_node(kind: str, args: tuple) -> Expr:
+    """``Expr(kind, args)``: the node where it exists already (hash-consing), else a new one;
+    the constructors call this directly (a call of the class costs as much again)."""
+    ident = (kind, args)
+    found = _INTERN.get(ident)
+    if found is not None:
+        return found
+    self = object.__new__(Expr)
+    self.kind = kind
+    self.args = args
+    # the key is built only for a new node, from the keys of its interned children: O(1) per node
+    key = self.key = _structural_key(kind, args)
+    self.__hash__ = key.__int__
+    self._free = None
+    self._kids = _children_of(kind, args)
+    _INTERN[ident] = self
+    return self
+
+
 # ----------------------------------------------------------------------------------------
 # constructors
 
@@ -184,7 +190,7 @@ def const(value: Number) -> Expr:
     v = float(value)
     if v == 0.0:
         v = 0.0  # fold -0.0
-    return Expr("const", (v,))
+    return intern_node("const", (v,))
 
 
 ZERO = const(0.0)
@@ -193,7 +199,7 @@ ONE = const(1.0)
 
 def sym(name: str, order: int = 0) -> Expr:
     """A named scalar; ``order`` > 0 is its ``order``-th time derivative."""
-    return Expr("sym", (name, order))
+    return intern_node("sym", (name, order))
 
 
 TIME = sym("time")
@@ -250,7 +256,7 @@ def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
         return items[0][1]
     c0 = 0.0 if c0 == 0.0 else c0
-    return Expr("add", (c0, items))
+    return intern_node("add", (c0, items))
 
 
 def add(*xs: Expr | Number) -> Expr:
@@ -285,7 +291,7 @@ def _make_mul(coef: float, factors: dict[Expr, Expr]) -> Expr:
     if len(items) == 1:
         core = items[0]
     else:
-        core = Expr("mul", tuple(items))
+        core = intern_node("mul", tuple(items))
     if core.kind == "add":
         return add(mul(coef, core.args[0]), *(mul(coef * c, t) for c, t in core.args[1]))
     if coef == 1.0:
@@ -372,7 +378,7 @@ def power(base: Expr | Number, exponent: Expr | Number) -> Expr:
             return mul(c ** n, power(t, n))
     elif base.kind == "const" and base.args[0] == 1.0:
         return ONE
-    return Expr("pow", (base, exponent))
+    return intern_node("pow", (base, exponent))
 
 
 # elementary functions ----------------------------------------------------------------------
@@ -398,7 +404,7 @@ def fn(name: str, *args: Expr | Number) -> Expr:
             return const(math.nan)
     if name == "sqrt":
         return power(xs[0], 0.5)
-    return Expr("fn", (name, xs))
+    return intern_node("fn", (name, xs))
 
 
 def sin(x): return fn("sin", x)
@@ -432,7 +438,7 @@ def rel(op: str, lhs: Expr | Number, rhs: Expr | Number) -> Expr:
     if g.kind == "const":
         v = g.args[0]
         return TRUE if (v > 0 or (op == ">=" and v == 0)) else FALSE
-    return Expr("rel", (op, g))
+    return intern_node("rel", (op, g))
 
 
 Condition = Union["Expr", Number, list]
@@ -451,11 +457,11 @@ def latch(set_: Condition, reset: Condition) -> Expr:
     speed turns back, while the same near-zero speed in the stuck mode leaves it unset. The
     condition nodes (functions ``latch``, ``any``, ``all``) only ever sit under a latch; no code is
     generated for them."""
-    return Expr("rel", ("latch", _cond("latch", [_any(set_), _any(reset)])))
+    return intern_node("rel", ("latch", _cond("latch", [_any(set_), _any(reset)])))
 
 
 def _cond(name: str, items: list) -> Expr:
-    return Expr("fn", (name, tuple(items)))
+    return intern_node("fn", (name, tuple(items)))
 
 
 def _any(c: Condition) -> Expr:
@@ -509,8 +515,8 @@ def _fold(f, xs: list) -> Expr:
     return out
 
 
-TRUE = Expr("bool", (True,))
-FALSE = Expr("bool", (False,))
+TRUE = intern_node("bool", (True,))
+FALSE = intern_node("bool", (False,))
 
 
 def logical_and(a: Expr, b: Expr) -> Expr:
@@ -520,7 +526,7 @@ def logical_and(a: Expr, b: Expr) -> Expr:
         return b
     if b is TRUE:
         return a
-    return Expr("and", (a, b))
+    return intern_node("and", (a, b))
 
 
 def logical_or(a: Expr, b: Expr) -> Expr:
@@ -530,7 +536,7 @@ def logical_or(a: Expr, b: Expr) -> Expr:
         return b
     if b is FALSE:
         return a
-    return Expr("or", (a, b))
+    return intern_node("or", (a, b))
 
 
 def logical_not(a: Expr) -> Expr:
@@ -538,7 +544,7 @@ def logical_not(a: Expr) -> Expr:
         return FALSE
     if a is FALSE:
         return TRUE
-    return Expr("not", (a,))
+    return intern_node("not", (a,))
 
 
 def ifelse(cond: Expr, a: Expr | Number, b: Expr | Number) -> Expr:
@@ -550,20 +556,20 @@ def ifelse(cond: Expr, a: Expr | Number, b: Expr | Number) -> Expr:
         return b
     if a is b:
         return a
-    return Expr("if", (cond, a, b))
+    return intern_node("if", (cond, a, b))
 
 
 def table(name: str, x: Expr | Number) -> Expr:
     """Piecewise-linear interpolation in the table parameter ``name`` (full symbol name, rows of
     (x, y)), holding the end values outside the table's range."""
     x = as_expr(x)
-    return Expr("table", (name, x))
+    return intern_node("table", (name, x))
 
 
 def table_slope(name: str, x: Expr | Number) -> Expr:
     """Derivative of :func:`table` with respect to its argument (piecewise constant)."""
     x = as_expr(x)
-    return Expr("tableslope", (name, x))
+    return intern_node("tableslope", (name, x))
 
 
 _CONDITION_KINDS = frozenset({"rel", "bool", "and", "or", "not"})
@@ -596,7 +602,7 @@ def topological(roots: Iterable[Expr], known=None) -> list[Expr]:
             continue
         seen.add(id(node))
         stack.append((node, True))
-        for c in reversed(children(node)):
+        for c in reversed(node._kids):
             if id(c) not in seen:
                 stack.append((c, False))
     return out
@@ -614,22 +620,28 @@ _HAS_FREE = _FreeCached()
 
 def free_symbols(e: Expr) -> frozenset[Expr]:
     """All Sym nodes in e (cached per node)."""
-    if e._free is not None:
-        return e._free
-    cs = children(e)
-    if all(c._free is not None for c in cs):  # the common case: a node built over cached children
-        if e.kind == "sym":
-            e._free = frozenset((e,))
-        elif len(cs) == 1:
-            e._free = cs[0]._free
-        else:
-            e._free = frozenset().union(*(c._free for c in cs))
-        return e._free
+    found = e._free
+    if found is not None:
+        return found
+    # the common case: a node built over children whose sets are cached
+    cs = e._kids
+    if len(cs) == 1:
+        found = cs[0]._free
+    elif cs:
+        try:
+            found = frozenset().union(*[c._free for c in cs])
+        except TypeError:  # a child's set is not cached (None)
+            found = None
+    else:
+        found = frozenset((e,)) if e.kind == "sym" else frozenset()
+    if found is not None:
+        e._free = found
+        return found
     for node in topological([e], _HAS_FREE):
         if node.kind == "sym":
             node._free = frozenset((node,))
         else:
-            cs = children(node)
+            cs = node._kids
             if not cs:
                 node._free = frozenset()
             elif len(cs) == 1:
@@ -671,7 +683,7 @@ def rebuild(e: Expr, new_children: list[Expr]) -> Expr:
         return fn(e.args[0], *new_children)
     if k == "rel":
         if e.args[0] == "latch":
-            return Expr("rel", ("latch", new_children[0]))
+            return intern_node("rel", ("latch", new_children[0]))
         return rel(e.args[0], new_children[0], 0.0)
     if k == "and":
         return logical_and(*new_children)
@@ -707,7 +719,7 @@ def _post_order(root: Expr, memo: dict, leaf: Callable[[Expr], Expr | None]) -> 
             memo[node] = value
             continue
         stack.append((node, True))
-        for c in reversed(children(node)):
+        for c in reversed(node._kids):
             if c not in memo:
                 stack.append((c, False))
     return out
@@ -736,7 +748,7 @@ def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict |
             out.append(root)
             continue
         for node in _post_order(root, memo, leaf):
-            memo[node] = rebuild(node, [memo[c] for c in children(node)])
+            memo[node] = rebuild(node, [memo[c] for c in node._kids])
         out.append(memo[root])
     return out
 
@@ -750,7 +762,7 @@ def replace_nodes(e: Expr, mapping: Mapping[Expr, Expr], memo: dict) -> Expr:
         if node in mapping:
             memo[node] = mapping[node]
             continue
-        cs = children(node)
+        cs = node._kids
         new = [memo[c] for c in cs]
         memo[node] = node if all(a is b for a, b in zip(new, cs)) else rebuild(node, new)
     return memo[e]
@@ -859,7 +871,7 @@ def contains_relation(e: Expr) -> bool:
     if found is not None:
         return found
     for node in topological([e], _HAS_RELATION):
-        _HAS_RELATION[node] = node.kind == "rel" or any(_HAS_RELATION[c] for c in children(node))
+        _HAS_RELATION[node] = node.kind == "rel" or any(_HAS_RELATION[c] for c in node._kids)
     return _HAS_RELATION[e]
 
 

@@ -132,25 +132,41 @@ class AliasTable:
         self.eliminated.add(root)
 
 
-def _preference(name: str, variables: dict[str, str], order: dict[str, int]) -> tuple:
-    """Lower is better to keep: component variables before port variables, then declaration order."""
-    comp = variables.get(name, "")
-    local = name[len(comp) + 1:] if comp else name
-    return (local.count("."), order.get(name, 0))
+class _Known(dict):
+    """Whether a symbol is known (time or a parameter) by symbol, memoised: a symbol asked for
+    again is a plain dict lookup."""
+
+    def __init__(self, is_parameter) -> None:
+        super().__init__()
+        self.is_parameter = is_parameter
+
+    def __missing__(self, s: ex.Expr) -> bool:
+        found = self[s] = s is ex.TIME or self.is_parameter(s)
+        return found
+
+
+class _Preference(dict):
+    """How good a variable is to keep, by name (lower is better: component variables before port
+    variables, then declaration order), memoised."""
+
+    def __init__(self, variables: dict[str, str]) -> None:
+        super().__init__()
+        self.variables = variables
+        self.order = {n: i for i, n in enumerate(variables)}
+
+    def __missing__(self, name: str) -> tuple:
+        comp = self.variables.get(name, "")
+        local = name[len(comp) + 1:] if comp else name
+        found = self[name] = (local.count("."), self.order.get(name, 0))
+        return found
 
 
 def eliminate_aliases(equations, origins, variables: dict[str, str], is_parameter) -> AliasResult:
     """Remove alias and binding equations until none is left; returns the reduced system."""
     table = AliasTable(is_parameter)
-    decl_order = {n: i for i, n in enumerate(variables)}
+    prefer = _Preference(variables)
     eliminated = table.eliminated
-    known_of: dict[ex.Expr, bool] = {}
-
-    def is_known(s: ex.Expr) -> bool:
-        found = known_of.get(s)
-        if found is None:
-            found = known_of[s] = s is ex.TIME or is_parameter(s)
-        return found
+    known = _Known(is_parameter)
 
     def substituted(e: ex.Expr) -> ex.Expr:
         mapping = {}
@@ -162,7 +178,7 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
         return _substitute(e, mapping) if mapping else e
 
     # entries: [equation, origin, how its last try failed (None: not tried), the names of its
-    # symbols, their (name, order) pairs]
+    # symbols, the (name, order) pairs of its derived symbols]
     pending = [_entry(e, o, None) for e, o in zip(equations, origins)]
     removed: list[str] = []
     # pairs and bindings to a fixpoint first, then one round of three-term eliminations, repeat:
@@ -172,8 +188,8 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
         kept = []
         hint: dict[str, int] = {}
         for item in pending:
-            for name, order in item[4]:
-                if order > hint.get(name, -1):
+            for name, order in item[4]:  # order > 0: a name absent has order 0 (every use's default)
+                if order > hint.get(name, 0):
                     hint[name] = order
         changed = False
         for item in pending:
@@ -182,13 +198,13 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             if not stale and (failed is _NEVER or (failed is _SUM and not allow_combo)):
                 kept.append(item)  # it would fail again: nothing it depends on has changed
                 continue
-            if _try_pair(e, table, is_known, variables, decl_order, hint):
+            if _try_pair(e, table, known, prefer, hint):
                 removed.append(o)
                 changed = True
                 continue
             if stale:
                 e = substituted(e)
-            outcome = _try_eliminate(e, table, is_known, variables, decl_order, hint, allow_combo)
+            outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
             if outcome is _DONE:
                 removed.append(o)
                 changed = True
@@ -205,9 +221,10 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
 
 
 def _entry(e: ex.Expr, origin: str, failed) -> list:
-    """A pending equation with the names and (name, order) pairs of its symbols."""
-    pairs = tuple(s.args for s in ex.free_symbols(e))
-    return [e, origin, failed, tuple(n for n, _ in pairs), pairs]
+    """A pending equation with the names of its symbols and the (name, order) pairs of its
+    derived ones (the derivative hints)."""
+    pairs = [s.args for s in ex.free_symbols(e)]
+    return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
 
 
 #: outcomes of a try: eliminated; fails whether or not three-term sums are allowed (until a
@@ -232,7 +249,7 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
     return ex.subs(e, mapping)
 
 
-def _try_pair(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint) -> bool:
+def _try_pair(e: ex.Expr, table: AliasTable, known, prefer, hint) -> bool:
     """What :func:`_try_eliminate` does with ``e`` after substitution, decided without building
     the substituted equation, where ``e`` is a sum of two unknown symbols and any parameters
     (``a - b``, ``a + b``, ``a - b + L/2``: most connection equations) and each unknown stands for
@@ -248,7 +265,7 @@ def _try_pair(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hi
         t = ct[1]
         if t.kind != "sym":
             return False
-        if is_known(t):
+        if known[t]:
             if t is ex.TIME:
                 return False
             rest_items.append(ct)
@@ -266,15 +283,15 @@ def _try_pair(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hi
             if v.kind == "add" and v.args[0] == 0.0 and len(v.args[1]) == 1:
                 k, v = v.args[1][0]
                 c = c * k  # the coefficient of the root in the substituted sum (ex.combine)
-            if v.kind != "sym" or v.args[1] != 0 or is_known(v) or c == 0.0:
+            if v.kind != "sym" or v.args[1] != 0 or known[v] or c == 0.0:
                 return False
             t = v
         roots.append((c, t))
     (ca, a), (cb, b) = roots
     if a is b:
         return False
-    ka = (-hint.get(a.args[0], 0),) + _preference(a.args[0], variables, decl_order)
-    kb = (-hint.get(b.args[0], 0),) + _preference(b.args[0], variables, decl_order)
+    ka = (-hint.get(a.args[0], 0),) + prefer[a.args[0]]
+    kb = (-hint.get(b.args[0], 0),) + prefer[b.args[0]]
     if ka < kb:  # the general path keeps the root of lower key, whichever comes first in the sum
         (ca, a), (cb, b) = (cb, b), (ca, a)
     # a - c0/... : a = -(cb/ca) * b - rest/ca, with the rest built as _try_eliminate builds it
@@ -283,7 +300,7 @@ def _try_pair(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hi
     return True
 
 
-def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_order, hint, allow_combo) -> str:
+def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_combo) -> str:
     """Eliminate a variable by e = 0 where it is an alias, a binding or (``allow_combo``) a
     three-term sum; the outcome (_DONE, _NEVER, _SUM)."""
     if e.kind == "sym":
@@ -296,7 +313,7 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
     rest_items = []
     for ct in items:
         t = ct[1]
-        if t.kind == "sym" and not is_known(t):
+        if t.kind == "sym" and not known[t]:
             unknown.append(ct)
         else:
             rest_items.append(ct)
@@ -305,7 +322,7 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
     if len(unknown) == 3 and not allow_combo:
         return _SUM  # before the rest is built: most tries end here
     for _, t in rest_items:  # a symbol among them is known
-        if t.kind != "sym" and not all(is_known(s) for s in ex.free_symbols(t)):
+        if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
             return _NEVER
     rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
     if len(unknown) == 1:
@@ -319,13 +336,13 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
         # an offset is evaluated where no mode exists (the start values): parameters only
         return _NEVER
     if len(unknown) == 3:
-        return _DONE if _try_combine(unknown, rest, table, variables, decl_order, hint) else _NEVER
+        return _DONE if _try_combine(unknown, rest, table, prefer, hint) else _NEVER
     (ca, a), (cb, b) = unknown
     if a.args[1] != 0 and b.args[1] != 0:
         return _NEVER
     if a.args[1] == 0 and b.args[1] == 0:
-        ka = (-hint.get(a.args[0], 0),) + _preference(a.args[0], variables, decl_order)
-        kb = (-hint.get(b.args[0], 0),) + _preference(b.args[0], variables, decl_order)
+        ka = (-hint.get(a.args[0], 0),) + prefer[a.args[0]]
+        kb = (-hint.get(b.args[0], 0),) + prefer[b.args[0]]
         if ka < kb:
             (ca, a), (cb, b) = (cb, b), (ca, a)
     elif a.args[1] != 0:
@@ -335,12 +352,12 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, is_known, variables, decl_orde
     return _DONE
 
 
-def _try_combine(unknown, rest, table: AliasTable, variables, decl_order, hint) -> bool:
+def _try_combine(unknown, rest, table: AliasTable, prefer, hint) -> bool:
     """Eliminate one variable of ``±a ± b ± c + rest = 0`` (relative positions, 3-port nodes):
     the one of lowest derivative order in the system that appears underived here."""
     if any(abs(c) != 1.0 for c, _ in unknown):
         return False
-    options = [(hint.get(t.args[0], 0), tuple(-k for k in _preference(t.args[0], variables, decl_order)), i)
+    options = [(hint.get(t.args[0], 0), tuple(-k for k in prefer[t.args[0]]), i)
                for i, (c, t) in enumerate(unknown) if t.args[1] == 0]
     if not options:
         return False

@@ -69,23 +69,23 @@ class Template:
 
     def instantiate(self, prefix: str) -> list[ex.Expr]:
         """The equations for instance ``prefix``: what its type's equation functions build."""
-        Expr, key = ex.Expr, _key
+        node, key = ex.intern_node, _key
         out: list[ex.Expr] = []
         for step in self._program:
             op = step[0]
             if op == "sym":
-                out.append(Expr("sym", (prefix + step[1], step[2])))
+                out.append(node("sym", (prefix + step[1], step[2])))
             elif op == "leaf":
                 out.append(step[1])
             elif op == "add":
                 items = sorted([(c, out[i]) for c, i in step[2]], key=_term_key)
-                out.append(Expr("add", (step[1], tuple(items))))
+                out.append(node("add", (step[1], tuple(items))))
             elif op == "mul":
-                out.append(Expr("mul", tuple(sorted([out[i] for i in step[1]], key=key))))
+                out.append(node("mul", tuple(sorted([out[i] for i in step[1]], key=key))))
             elif op == "table":
-                out.append(Expr(step[1], (prefix + step[2], out[step[3]])))
+                out.append(node(step[1], (prefix + step[2], out[step[3]])))
             else:
-                out.append(Expr(op, _rebuilt(step[1], out)))
+                out.append(node(op, _rebuilt(step[1], out)))
         return [out[i] for i in self._roots]
 
 
