@@ -1,0 +1,104 @@
+"""The compiler's shortcuts give what the general path gives (issue 18, branch compile15).
+
+- Alias elimination decides pairs of unknowns (``a - b``, ``a + b``, ``a - b + L/2``) without
+  building the substituted sum (``alias._try_pair``): with the shortcut switched off, every
+  model must reduce to the very same equations, links and bindings.
+- The full right-hand side ``derivatives`` is compiled where it is first asked for: it must be
+  the function that compiling the whole generated source makes, also for a structure loaded
+  from the disk cache, and compute the same values.
+- Expressions hash to their structural key (set orders, and with them the generated code, do
+  not depend on memory addresses).
+"""
+
+from __future__ import annotations
+
+import types
+
+import numpy as np
+import pytest
+
+from sra_aug import expr as ex
+from sra_aug.netlist.io import load
+from sra_aug.netlist.resolve import resolve
+from sra_aug.sim import alias, runtime
+from sra_aug.sim.compile import clear_cache, compile_model
+from sra_aug.sim.flatten import flatten
+from sra_aug.sim.solve import bind_parameters
+
+MODELS = ["examples/models/drivetrain_brake.yaml", "examples/models/oscillators_fig1.yaml",
+          "examples/models/circuit_fig2.yaml", "examples/models/vehicle_dlc.yaml"]
+
+
+def _reduced(model):
+    flat = flatten(model)
+    ar = alias.eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
+    t = ar.table
+    links = {n: t.find(n) for n in sorted(t.parent)}
+    return ar.equations, ar.origins, ar.removed, links, dict(t.bound), dict(t.combo)
+
+
+@pytest.mark.parametrize("path", MODELS)
+def test_alias_pairs_decided_by_the_shortcut_are_what_the_general_path_decides(path, monkeypatch):
+    model = resolve(load(path))
+    fast = _reduced(model)
+    monkeypatch.setattr(alias, "_try_pair", lambda *a: False)
+    general = _reduced(model)
+    assert len(fast[0]) == len(general[0]) and all(a is b for a, b in zip(fast[0], general[0]))
+    assert fast[1:3] == general[1:3]
+    assert fast[3].keys() == general[3].keys()
+    for name, link in fast[3].items():  # coefficients to the bit, offsets the same nodes
+        other = general[3][name]
+        assert (link.root, link.coef, link.shift) == (other.root, other.coef, other.shift) and link.offset is other.offset
+    assert fast[4].keys() == general[4].keys() and all(fast[4][k] is general[4][k] for k in fast[4])
+    assert fast[5].keys() == general[5].keys() and all(fast[5][k] is general[5][k] for k in fast[5])
+
+
+def _whole_source_derivatives(st):
+    ns = runtime.namespace()
+    exec(compile(st.source, st.code.co_filename, "exec"), ns)
+    return ns["derivatives"]
+
+
+def _code(c: types.CodeType) -> tuple:
+    return c.co_code, c.co_consts, c.co_names, c.co_varnames, c.co_firstlineno, c.co_filename
+
+
+def _check_derivatives(cm) -> None:
+    """The lazily compiled derivatives are the whole source's, once compiled, and compute the
+    same values at a state away from the start."""
+    st = cm.structure
+    assert "derivatives" not in dict(st.fns)  # not compiled with the others
+    lazy = st.fns["derivatives"]
+    whole = _whole_source_derivatives(st)
+    assert _code(lazy.__code__) == _code(whole.__code__)
+    assert st.fns["derivatives"] is lazy
+    p, tb = cm.parameter_vector()
+    bound, _ = bind_parameters(st, p, tb)
+    x = np.random.default_rng(1).normal(size=len(st.states))
+    m = np.zeros(len(st.relations))
+    g = [np.zeros(0)] * st.n_newton
+    np.testing.assert_array_equal(np.asarray(lazy(0.3, x, bound, tb, m, g), dtype=float),
+                                  np.asarray(whole(0.3, x, bound, tb, m, g), dtype=float))
+
+
+def test_the_derivatives_compiled_on_first_use_are_those_of_the_whole_source(tmp_path, monkeypatch):
+    model = resolve(load("examples/models/drivetrain_brake.yaml"))
+    clear_cache()
+    _check_derivatives(compile_model(model))
+    # loaded from the disk cache: the entry holds the source, the derivatives come from it
+    monkeypatch.setenv("SRA_CACHE", "on")
+    monkeypatch.setenv("SRA_CACHE_DIR", str(tmp_path))
+    clear_cache()
+    compile_model(model)
+    clear_cache()
+    loaded = compile_model(model)
+    assert loaded.structure.stats.get("disk_cache") == 1
+    _check_derivatives(loaded)
+    clear_cache()
+
+
+def test_an_expression_hashes_to_its_structural_key():
+    e = ex.add(ex.sym("a"), ex.mul(2.0, ex.sym("b")), ex.sin(ex.sym("c")))
+    for node in ex.topological([e]):
+        assert hash(node) == node.key or (node.key == -1 and hash(node) == -2)
+    assert {e: 1}[ex.add(ex.sin(ex.sym("c")), ex.mul(2.0, ex.sym("b")), ex.sym("a"))] == 1
