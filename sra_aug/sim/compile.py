@@ -478,13 +478,28 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
     j_rows, j_cols, j_vals = [], [], []
     analytic = True
     sparsity_rows: list[set[int]] = []
+    rows = []  # (row, its composed value, the states in it, their coefficients or None)
     for i, d in enumerate(der_expr):
+        if d in sidx or d in opaque or d not in composed:
+            rows.append((i, None, None, None))
+            continue
+        r = composed[d]
+        xs = sorted((q for q in ex.free_symbols(r) if q in state_set), key=lambda q: sidx[q])
+        lin = _linear_in(r, state_set, lin_memo)
+        is_affine = lin is not None and all(
+            all(flat.is_parameter(q) for q in ex.free_symbols(dv)) for dv in lin.values())
+        rows.append((i, r, xs, lin if is_affine else None))
+    # the parts free of the states, of every affine row in one pass (rows share subexpressions)
+    zero = {q: ex.ZERO for q in states}
+    bparts = iter(ex.substitute([r for _, r, _, lin in rows if lin is not None], zero))
+    for i, r, xs, lin in rows:
+        d = der_expr[i]
         if d in sidx:
             a_rows.append(i), a_cols.append(sidx[d]), a_vals.append(ex.ONE)
             b0.append(ex.ZERO)
             sparsity_rows.append({sidx[d]})
             continue
-        if d in opaque or d not in composed:
+        if r is None:
             analytic = False
             b0.append(ex.ZERO)
             rest_rows.append(i)
@@ -492,16 +507,11 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
             rest_exprs.append(d)
             sparsity_rows.append(None)
             continue
-        r = composed[d]
-        xs = sorted((q for q in ex.free_symbols(r) if q in state_set), key=lambda q: sidx[q])
         sparsity_rows.append({sidx[q] for q in xs})
-        lin = _linear_in(r, state_set, lin_memo)
-        is_affine = lin is not None and all(
-            all(flat.is_parameter(q) for q in ex.free_symbols(dv)) for dv in lin.values())
-        if is_affine:
+        if lin is not None:
             for q in xs:
                 a_rows.append(i), a_cols.append(sidx[q]), a_vals.append(lin.get(q, ex.ZERO))
-            bpart = ex.subs(r, {q: ex.ZERO for q in xs}) if xs else r
+            bpart = next(bparts)
             if not all(flat.is_parameter(q) for q in ex.free_symbols(bpart)):
                 b0.append(ex.ZERO)
                 rest_rows.append(i)
