@@ -10,7 +10,8 @@ as this process's CPU time (``*_cpu``: on a shared machine the steadier one); ``
 load average after them. ``max_abs_diff`` is the largest difference of the last
 mass's position between sra's default and the baseline; ``err_*`` are each side's largest
 error against the matrix exponential of the linear chain, relative to the 0.1 m displacement
-(all at rtol 1e-6). Compile time is measured with an empty structure cache.
+(all at rtol 1e-6). Compile time (wall, and ``compile_cpu_s``: this process's CPU time) is measured
+with an empty structure cache.
 """
 
 from __future__ import annotations
@@ -166,10 +167,11 @@ def run(big: bool = False) -> list[dict]:
     for n in SIZES + (BIG if big else ()):
         model = chain_model(n)
         clear_cache()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         cm = compile_model(model)
-        t_compile = time.perf_counter() - t0
-        row = {"benchmark": "chain", "N": n, "states": len(cm.state_names), "compile_s": t_compile}
+        t_compile, c_compile = time.perf_counter() - t0, time.process_time() - c0
+        row = {"benchmark": "chain", "N": n, "states": len(cm.state_names), "compile_s": t_compile,
+               "compile_cpu_s": c_compile}
         grid = np.linspace(0.0, T_END, 501)
         repeat = 3 if n <= 1000 else 1
         rhs, jac, x0 = hand_written(n)

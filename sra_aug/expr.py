@@ -608,16 +608,6 @@ def topological(roots: Iterable[Expr], known=None) -> list[Expr]:
     return out
 
 
-class _FreeCached:
-    """The nodes whose free symbols are cached, as a container for :func:`topological`."""
-
-    def __contains__(self, node: Expr) -> bool:
-        return node._free is not None
-
-
-_HAS_FREE = _FreeCached()
-
-
 def free_symbols(e: Expr) -> frozenset[Expr]:
     """All Sym nodes in e (cached per node)."""
     found = e._free
@@ -637,17 +627,25 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
     if found is not None:
         e._free = found
         return found
-    for node in topological([e], _HAS_FREE):
-        if node.kind == "sym":
-            node._free = frozenset((node,))
+    # children first, entering only nodes whose set is not cached (a node met again is skipped)
+    stack = [e]
+    while stack:
+        node = stack[-1]
+        if node._free is not None:
+            stack.pop()
+            continue
+        cs = node._kids
+        pending = [c for c in cs if c._free is None]
+        if pending:
+            stack.extend(pending)
+            continue
+        stack.pop()
+        if not cs:
+            node._free = frozenset((node,)) if node.kind == "sym" else frozenset()
+        elif len(cs) == 1:
+            node._free = cs[0]._free
         else:
-            cs = node._kids
-            if not cs:
-                node._free = frozenset()
-            elif len(cs) == 1:
-                node._free = cs[0]._free
-            else:
-                node._free = frozenset().union(*(c._free for c in cs))
+            node._free = frozenset().union(*[c._free for c in cs])
     return e._free
 
 
