@@ -174,7 +174,18 @@ def test_a_run_storing_more_values_than_memory_holds_is_refused_before_it_starts
     result = runner.invoke(app, ["simulate", str(tmp_path / "m.yaml"), "-o", str(out)])
     assert result.exit_code == 2, result.stderr
     assert "10000001 output points of 18 signals are 180,000,018 values; at most 20,000,000" in result.stderr
+    # located at the interval that makes the grid (line 10: the experiment), not at an option not given
+    assert result.stderr.startswith(f"{tmp_path / 'm.yaml'}:10:39: simulation settings:"), result.stderr
     assert "Traceback" not in result.stderr and not out.exists()
+
+
+def test_an_unknown_signal_in_vars_is_located_at_its_column(tmp_path):
+    (tmp_path / "m.yaml").write_text(dedent(RC))
+    out = tmp_path / "r.csv"
+    result = runner.invoke(app, ["simulate", str(tmp_path / "m.yaml"), "--vars", "R1.v,R1.x", "-o", str(out)])
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.startswith("<option --vars>:1:6: unknown variable 'R1.x' (did you mean 'R1.v'?)"), result.stderr
+    assert not out.exists()
 
 
 def test_a_run_whose_span_overflows_is_refused(tmp_path):

@@ -64,6 +64,8 @@ def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray
         parts.append(np.moveaxis(inv.reshape(batch + (n * n,)), -1, 0))
     bound = np.concatenate(parts, axis=0)
     with np.errstate(all="ignore"):  # a value that is not finite is met (and reported) where it is used
+        if not batch:  # one run: on floats
+            return np.concatenate([bound, scalar.of_parameters(st, "hoisted", bound, tb)]), singular
         pre = st.fns["hoisted"](bound, tb)
     if not pre:
         return bound, singular
@@ -103,17 +105,16 @@ class _Run:
                                   f"(it depends on parameters only); unknowns and equations: {st.linear_info[k]}")
         self.st, self.p, self.tb = st, p, tb
         self.fast = scalar.bind(st, ("rest", "jac_rest", "crossings"), p, tb)  # on floats (sim.scalar)
-        f = st.fns
         self.n = len(st.states)
-        flat_g = f["guesses"](p, tb)
+        flat_g = scalar.of_parameters(st, "guesses", p, tb)
         self.g, k = [], 0
         for row in st.newton_start_params:
-            self.g.append(np.array(flat_g[k:k + len(row)], dtype=float))
+            self.g.append(flat_g[k:k + len(row)].copy())
             k += len(row)
-        vals = f["affine"](p, tb)
+        vals = scalar.of_parameters(st, "affine", p, tb)
         na = len(st.affine_rows)
-        self.b0 = np.array(vals[na:], dtype=float).reshape(self.n)  # one offset per state row
-        data = np.array(vals[:na], dtype=float)
+        self.b0 = vals[na:].reshape(self.n)  # one offset per state row
+        data = vals[:na]
         from scipy.sparse import csr_matrix
 
         self.sparse = self.n > 64
@@ -124,7 +125,7 @@ class _Run:
         self.nfev = 0
         self.budget = None  # evaluations after which an explicit segment is redone implicitly
         self.last_t = None
-        self._cross_key = None
+        self._cross_key = self._jac_key = None
         self.block_failure: BlockFailure | None = None
         self.g_start = [g.copy() for g in self.g]  # the loops' solutions at the start (after priming)
 
@@ -173,16 +174,10 @@ class _Run:
         count = self._count
         rest = self.fast["rest"].held(self.m, self.g) if rows.size else None
 
-        def add_rest(t, x, into, at) -> None:
-            """The nonlinear rows added at ``at`` of ``into``; NaN everywhere where a loop fails
-            (as in :meth:`rhs`: NaN derivatives make CVODE retry shorter)."""
-            try:
-                rest(t, x, r)
-            except BlockFailure as err:
-                self.block_failure = err
-                into[:] = np.nan
-                return
-            into[at] += r
+        def failed(err: BlockFailure, into: np.ndarray) -> None:
+            """A loop without a solution: NaN derivatives (as in :meth:`rhs`: CVODE retries shorter)."""
+            self.block_failure = err
+            into[:] = np.nan
 
         if self.sparse:
             pos = np.empty(n, dtype=int)
@@ -194,7 +189,12 @@ class _Run:
                 np.add(a @ y, b0, out=out)
                 if rest is not None:
                     x[perm] = y
-                    add_rest(t, x, out, out_rows)
+                    try:
+                        rest(t, x, r)
+                    except BlockFailure as err:
+                        failed(err, out)
+                        return
+                    out[out_rows] += r
             return f
         A, b0, dx = self.A, self.b0, np.empty(n)
 
@@ -204,7 +204,12 @@ class _Run:
             A.dot(x, out=dx)
             np.add(dx, b0, out=dx)
             if rest is not None:
-                add_rest(t, x, dx, rows)
+                try:
+                    rest(t, x, r)
+                except BlockFailure as err:
+                    failed(err, out)
+                    return
+                dx[rows] += r
             out[:] = dx[perm]
         return f
 
@@ -219,14 +224,23 @@ class _Run:
         if not self.sparse:  # a small model: the entries added into a copy of the dense A
             def dense(t, x):
                 out = self.A.copy()
-                np.add.at(out, (st.jac_rows, st.jac_cols), self.fast["jac_rest"](t, x, self.m, self.g))
+                np.add.at(out, (st.jac_rows, st.jac_cols), self._jac_rest(t, x))
                 return out
             return dense
 
         def jac(t, x):
-            vals = self.fast["jac_rest"](t, x, self.m, self.g)
+            vals = self._jac_rest(t, x)
             return self.A + csr_matrix((vals, (st.jac_rows, st.jac_cols)), shape=(self.n, self.n))
         return jac
+
+    def _jac_rest(self, t, x) -> np.ndarray:
+        """The rest's Jacobian entries at (t, x) in the current modes, the last point's kept: the
+        start's stiffness probe, the segment's finiteness check and CVODE's first Jacobian ask
+        for the same one (the vehicle's: 0.3 ms each)."""
+        key = (t, x.tobytes(), self.m.tobytes(), tuple(g.tobytes() for g in self.g))
+        if key != self._jac_key:
+            self._jac_key, self._jac_val = key, self.fast["jac_rest"](t, x, self.m, self.g)
+        return self._jac_val
 
     def dense_jac(self):
         """The Jacobian as a callable returning a dense array (LSODA accepts nothing else)."""
@@ -375,8 +389,10 @@ def _simulate(st, p: np.ndarray, tb: dict, s: Settings, outputs: list[str] | Non
                             method, (jac, extra) = _fall_back(choice, why, t), _options(run, "BDF", s)
                             sol, run.block_failure = None, None
                     run.budget = None
-                    bad = ~np.all(np.isfinite(sol.y), axis=0)
-                    if sol.status != -1 and bad.any():  # LSODA integrates on through a blow-up, into NaN
+                    # LSODA integrates on through a blow-up, into NaN (one sum finds a value that is
+                    # not finite: the 1000-mass chain's million states 0.4 ms against 1.2 ms)
+                    bad = ~np.all(np.isfinite(sol.y), axis=0) if not np.isfinite(np.sum(sol.y)) else None
+                    if sol.status != -1 and bad is not None and bad.any():
                         k = max(int(np.argmax(bad)) - 1, 0)
                         if k > 0:
                             segments.append((t, sol.t[k], sol.sol, run.m.copy(), x, sol.y[:, k]))
@@ -472,19 +488,21 @@ class _SegmentEvents:
     def values_into(self, perm: np.ndarray):
         """:meth:`values` as ``f(t, y, out)`` on states renumbered by ``perm`` (``y[i]`` is state
         ``perm[i]``), writing into ``out``: CVODE's root function in one layer (the same values)."""
-        run, t_seg, side, rows = self.run, self.t_seg, self.side, self._rows
+        run, t_seg, side = self.run, self.t_seg, self.side
         x, cross = np.empty(run.n), run.fast["crossings"].held(run.m, run.g)  # the segment's modes
-        banded = any(band for band, _ in rows)
+        # the relations with a band (started past their threshold): |g| <= band is the mode's side
+        banded = [(j, band, s) for j, (band, s) in enumerate(self._rows) if band > 0.0]
 
         def f(tt, y, out):
             if tt == t_seg:
                 out[:] = side
                 return
             x[perm] = y
-            v = cross(tt, x, out)
-            if banded:
-                out[:] = [s if (g == 0.0 or abs(g) <= band) else g for g, (band, s) in zip(out.tolist(), rows)]
-            elif 0.0 in v:  # no band: |g| <= 0 is g == 0, where the mode's side is put (seldom)
+            v = cross(tt, x, out)  # written into out, and returned (a list on floats)
+            for j, band, s in banded:
+                if abs(v[j]) <= band:
+                    out[j] = s
+            if 0.0 in v:  # exactly on the threshold: the mode's side (seldom)
                 np.copyto(out, side, where=out == 0.0)
         return f
 
@@ -757,8 +775,6 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     that set no state directly (a mass's speed when the wheel's angle is the state): the states
     without a given init of their own are solved for them (least squares from their defaults);
     an init that no choice of them satisfies is an error naming the variables."""
-    from scipy.optimize import least_squares
-
     st = run.st
 
     def residuals(x):
@@ -773,6 +789,8 @@ def _consistent_start(run: _Run, t0: float, x0: np.ndarray) -> np.ndarray:
     free = np.asarray(st.init_free, dtype=int)
     x = x0.copy()
     if free.size:
+        from scipy.optimize import least_squares  # only where the given start is not consistent
+
         def f(z):
             x[free] = z
             return residuals(x)
