@@ -27,6 +27,11 @@ def _computed(code: str) -> bool:
     return (code.startswith("_t") and code[2:].isdigit()) or (code.startswith("p[") and code[2:-1].isdigit())
 
 
+def _squared(e: ex.Expr) -> bool:
+    """Whether e is a square, which the code writes as a product of its base with itself."""
+    return e.kind == "pow" and e.args[1].kind == "const" and e.args[1].args[0] == 2.0
+
+
 def _num(v: float) -> str:
     if v != v:
         return "_nan"
@@ -68,6 +73,9 @@ class Emitter:
                 refs[c] = refs.get(c, 0) + 1
                 if c not in seen:
                     stack.append(c)
+            if _squared(node):
+                # written b*b (_node): its base is read twice, so a compound base is a temporary
+                refs[node.args[0]] += 1
 
     def line(self, text: str) -> None:
         self.lines.append(self.indent + text)
@@ -203,7 +211,7 @@ class Emitter:
                     return f"_np.sqrt({c[b]})"
                 if v == -1.0:
                     return f"(1.0/{c[b]})"
-                if v == 2.0:
+                if _squared(e):
                     return f"({c[b]}*{c[b]})"
                 return f"({c[b]}**{repr(v)})"
             return f"({c[b]}**{c[n]})"

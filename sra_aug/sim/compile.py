@@ -20,7 +20,7 @@ from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import cache as disk
 from sra_aug.sim import codegen, runtime, stages
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
-from sra_aug.sim.blt import Explicit, Newton, sort_blocks
+from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
 from sra_aug.sim.structure import analyse
@@ -432,24 +432,37 @@ def _function(name, args, blocks, results, names, rel_index, hoist=None) -> str:
 
 
 def _needed_blocks(blocks, results) -> list:
-    """Blocks in BLT order that the results depend on (transitively)."""
+    """Blocks in BLT order that the results depend on (transitively). A constant linear block
+    solved through its inverse yields only the unknowns needed, each as an explicit assignment:
+    its rows are independent, so the others would be computed for nothing."""
     var_block = {}
     for k, b in enumerate(blocks):
         for v in ([b.var] if isinstance(b, Explicit) else b.vars):
             var_block[v] = k
-    need: set[int] = set()
+    live: set[ex.Expr] = set()
     todo = [s for r in results for s in ex.free_symbols(r) if s in var_block]
     while todo:
         s = todo.pop()
-        k = var_block[s]
-        if k in need:
+        if s in live:
             continue
-        need.add(k)
-        for r in codegen.block_roots(blocks[k]):
+        b = blocks[var_block[s]]
+        if isinstance(b, Linear) and b.solution is not None:
+            live.add(s)
+            roots = [b.solution[b.vars.index(s)]]
+        else:
+            live.update([b.var] if isinstance(b, Explicit) else b.vars)
+            roots = codegen.block_roots(b)
+        for r in roots:
             for s2 in ex.free_symbols(r):
-                if s2 in var_block and var_block[s2] not in need:
+                if s2 in var_block and s2 not in live:
                     todo.append(s2)
-    return [blocks[k] for k in sorted(need)]
+    out = []
+    for b in blocks:
+        if isinstance(b, Linear) and b.solution is not None:
+            out += [Explicit(v, e, "; ".join(b.origins)) for v, e in zip(b.vars, b.solution) if v in live]
+        elif (b.var if isinstance(b, Explicit) else b.vars[0]) in live:
+            out.append(b)
+    return out
 
 
 def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist) -> dict:
