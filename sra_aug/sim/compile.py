@@ -148,16 +148,9 @@ def _eager_source(source: str) -> str:
     """``source`` with the definitions of _LAZY blanked to as many empty lines, so that the
     other functions keep their line numbers in ``source`` (tracebacks, ``--emit code``)."""
     for name in _LAZY:
-        start, end = _definition(source, name)
+        start, end = codegen.definition_span(source, name)
         source = source[:start] + "\n" * source.count("\n", start, end) + source[end:]
     return source
-
-
-def _definition(source: str, name: str) -> tuple[int, int]:
-    """Where the top-level ``def name`` of the generated source starts and ends."""
-    start = 0 if source.startswith(f"def {name}(") else source.index(f"\ndef {name}(") + 1
-    end = source.find("\ndef ", start)
-    return start, len(source) if end < 0 else end + 1
 
 
 class _Functions(dict):
@@ -171,7 +164,7 @@ class _Functions(dict):
     def __missing__(self, name: str):
         if name not in _LAZY:
             raise KeyError(name)
-        start, end = _definition(self._source, name)
+        start, end = codegen.definition_span(self._source, name)
         # the definition at its own line of the source: the code object the whole source gives
         text = "\n" * self._source.count("\n", 0, start) + self._source[start:end]
         exec(compile(text, self._filename, "exec"), self._ns)

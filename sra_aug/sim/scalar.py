@@ -22,6 +22,7 @@ import types
 import numpy as np
 
 from sra_aug.sim import runtime
+from sra_aug.sim.codegen import definition_span
 
 _ARRAY_HELPERS = ("_newton(", "_slope(", "_start(", "_store(")
 
@@ -104,18 +105,12 @@ def _fast(st, name: str):
     functions), None where it calls a helper that works on arrays."""
     cache = st.fns.setdefault("_scalar", {})
     if name not in cache:
-        if any(h in _definition(st.source, name) for h in _ARRAY_HELPERS):
+        start, end = definition_span(st.source, name)
+        if any(h in st.source[start:end] for h in _ARRAY_HELPERS):
             cache[name] = None
         else:  # the numpy function's code with the float namespace as its globals: nothing is compiled again
             cache[name] = types.FunctionType(st.fns[name].__code__, _namespace(), name)
     return cache[name]
-
-
-def _definition(source: str, name: str) -> str:
-    """The top-level ``def name`` of the generated source (each function stands alone)."""
-    start = 0 if source.startswith(f"def {name}(") else source.index(f"\ndef {name}(") + 1
-    end = source.find("\ndef ", start)
-    return source[start:end if end > 0 else None]
 
 
 def _bound(fast, exact, p: np.ndarray, p_list: list, tb: dict):
