@@ -171,16 +171,52 @@ def intern_node(kind: str, args: tuple) -> Expr:
     found = _INTERN.get(ident)
     if found is not None:
         return found
+    if kind == "add":
+        return _new_add(ident)
+    if kind == "sym":
+        return _new_sym(ident)
     self = object.__new__(Expr)
     self.kind = kind
     self.args = args
     # the key is built only for a new node, from the keys of its interned children: O(1) per node
     key = self.key = _structural_key(kind, args)
     self.__hash__ = key.__int__
-    self._free = None
+    self._free = _NO_SYMBOLS if kind == "const" or kind == "bool" else None
     self._kids = _children_of(kind, args)
     _INTERN[ident] = self
     return self
+
+
+def _new_add(ident: tuple) -> Expr:
+    """A new sum (the most common new node): :func:`intern_node`'s work, its key and operands inlined."""
+    self = object.__new__(Expr)
+    self.kind = "add"
+    self.args = args = ident[1]
+    c0, items = args
+    key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE,
+                           tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])))
+    self.__hash__ = key.__int__
+    self._free = None
+    self._kids = tuple([t for _, t in items])
+    _INTERN[ident] = self
+    return self
+
+
+def _new_sym(ident: tuple) -> Expr:
+    """A new symbol, its own free-symbol set made at once (every pass asks for it)."""
+    self = object.__new__(Expr)
+    self.kind = "sym"
+    self.args = args = ident[1]
+    key = self.key = hash((_SYM_CODE, _name_code(args[0]), args[1]))
+    self.__hash__ = key.__int__
+    self._free = frozenset((self,))
+    self._kids = ()
+    _INTERN[ident] = self
+    return self
+
+
+_NO_SYMBOLS: frozenset = frozenset()
+_ADD_CODE, _SYM_CODE = _KIND_CODE["add"], _KIND_CODE["sym"]
 
 
 # ----------------------------------------------------------------------------------------
@@ -609,25 +645,11 @@ def topological(roots: Iterable[Expr], known=None) -> list[Expr]:
 
 
 def free_symbols(e: Expr) -> frozenset[Expr]:
-    """All Sym nodes in e (cached per node)."""
+    """All Sym nodes in e (cached per node: a node's set is its only child's, or the union of
+    its children's, so it does not depend on the order in which the nodes are visited)."""
     found = e._free
     if found is not None:
         return found
-    # the common case: a node built over children whose sets are cached
-    cs = e._kids
-    if len(cs) == 1:
-        found = cs[0]._free
-    elif cs:
-        try:
-            found = frozenset().union(*[c._free for c in cs])
-        except TypeError:  # a child's set is not cached (None)
-            found = None
-    else:
-        found = frozenset((e,)) if e.kind == "sym" else frozenset()
-    if found is not None:
-        e._free = found
-        return found
-    # children first, entering only nodes whose set is not cached (a node met again is skipped)
     stack = [e]
     while stack:
         node = stack[-1]
@@ -635,13 +657,16 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
             stack.pop()
             continue
         cs = node._kids
-        pending = [c for c in cs if c._free is None]
-        if pending:
-            stack.extend(pending)
+        waiting = False
+        for c in cs:
+            if c._free is None:
+                stack.append(c)
+                waiting = True
+        if waiting:
             continue
         stack.pop()
         if not cs:
-            node._free = frozenset((node,)) if node.kind == "sym" else frozenset()
+            node._free = frozenset((node,)) if node.kind == "sym" else _NO_SYMBOLS
         elif len(cs) == 1:
             node._free = cs[0]._free
         else:
