@@ -102,8 +102,13 @@ class AliasTable:
                 core = s
             else:
                 core = ex.sym(link.root, order + link.shift)
-        out = ex.mul(link.coef, core)
-        return ex.add(out, link.offset) if order == 0 and link.offset is not ex.ZERO else out
+        if order == 0 and link.offset is not ex.ZERO:
+            if core.kind == "sym" and link.coef != 0.0:
+                # ex.add(ex.mul(coef, core), offset) in one step: the same sums (0.0 + c for
+                # every term, the offset's constant added to 0.0), without the one-term sum
+                return ex.combine(0.0, ((link.coef, core), (1.0, link.offset)))
+            return ex.add(ex.mul(link.coef, core), link.offset)
+        return ex.mul(link.coef, core)
 
     def _combo_value(self, name: str, order: int) -> ex.Expr:
         e = self.combo[name]

@@ -15,6 +15,8 @@ runtime solves a block by its strict tearing where the first one fails (codegen.
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 
 from sra_aug import expr as ex
@@ -176,10 +178,39 @@ def _linear(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
     """(a, b) with e == a*v + b with the modes of e's relations held; None if nonlinear in v."""
     if v not in ex.free_symbols(e):
         return ex.ZERO, e
+    direct = _own_term(e, v)
+    if direct is not None:
+        return direct
     a = ex.diff(e, v)
     if v in _free_outside_relations(a):
         return None
     return a, ex.substitute([e], {v: ex.ZERO}, keep_relations=True)[0]
+
+
+def _own_term(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
+    """:func:`_linear` of a sum in which v is a term of its own and occurs in no other term (most
+    equations after alias elimination: ``f - c*(s2 - s1)`` solved for f), without walking e:
+    the derivative is v's coefficient, the rest is the sum without v. The very nodes that
+    differentiating and substituting zero build: those add ``c*0.0`` (a signed zero, exact) for
+    every other term and for v, which only a coefficient that is not finite would change, so
+    such a sum goes the general way. None where this does not apply."""
+    if e.kind != "add":
+        return None
+    c0, items = e.args
+    coef = None
+    others = []
+    for c, t in items:
+        if not math.isfinite(c):
+            return None
+        if t is v:
+            coef = c
+        elif v in ex.free_symbols(t):
+            return None
+        else:
+            others.append((c, t))
+    if coef is None:
+        return None
+    return ex.const(coef), ex.combine(c0, others)
 
 
 def _solve_block(es, vs, os_, is_param=None) -> Block:
