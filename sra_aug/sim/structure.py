@@ -30,9 +30,26 @@ class IndexOneSystem:
     differentiated: int       # number of equations added by differentiation
 
 
+class _Ids:
+    """Graph nodes for the variables of a matching: ``~k`` for the k-th distinct one met (the
+    equations are the numbers 0, 1, ...), ints hashing faster than tuples of names."""
+
+    def __init__(self) -> None:
+        self.index: dict = {}
+        self.items: list = []
+
+    def of(self, item) -> int:
+        k = self.index.get(item)
+        if k is None:
+            k = self.index[item] = ~len(self.items)
+            self.items.append(item)
+        return k
+
+
 def _graph(nodes, edges) -> dict:
     """A graph as adjacency dicts: ``nodes`` in order, then the ends of each edge as they come
-    (the insertion orders that the matching's searches follow)."""
+    (the insertion orders that the matching's searches follow). Nodes are ints: equations
+    ``0, 1, ...`` and variables ``~0, ~1, ...`` (:class:`_Ids`)."""
     adj: dict = {n: {} for n in nodes}
     for a, b in edges:
         adj.setdefault(a, {})[b] = None
@@ -147,13 +164,14 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
         return sorted({(s.args[0], s.args[1]) for s in incid[i] if s.args[1] == hmax[s.args[0]]})
 
     # maximum matching first (fast, linear-ish); Pantelides only for what stays unmatched
-    enodes = [("e", i) for i in range(len(eqs))]
-    g = _graph(enodes, ((("e", i), ("v", v)) for i in range(len(eqs)) for v in highest(i)))
+    enodes = list(range(len(eqs)))
+    top = _Ids()
+    g = _graph(enodes, ((i, top.of(v)) for i in enodes for v in highest(i)))
     m = _max_matching(g, enodes)
-    for i in range(len(eqs)):
-        v = m.get(("e", i))
+    for i in enodes:
+        v = m.get(i)
         if v is not None:
-            assign[v[1]] = i
+            assign[top.items[~v]] = i
     matched_eqs = set(assign.values())
     added = 0
     for k0 in range(len(eqs)):
@@ -195,18 +213,17 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
             (unknowns if (name, j + 1) in dummies else states).append(ex.sym(name, j))
         unknowns.append(ex.sym(name, top))
     system = list(range(len(eqs)))  # original equations and all their derivatives
-    uindex = {u: k for k, u in enumerate(unknowns)}
-    enodes = [("e", i) for i in system]
-    g = _graph(enodes + [("u", k) for k in range(len(unknowns))],
-               ((("e", i), ("u", uindex[s])) for i in system for s in incid[i] if s in uindex))
-    m = _max_matching(g, enodes)
+    uindex = {u: ~k for k, u in enumerate(unknowns)}
+    g = _graph(system + list(uindex.values()),
+               ((i, uindex[s]) for i in system for s in incid[i] if s in uindex))
+    m = _max_matching(g, system)
     match = []
     for i in system:
-        u = m.get(("e", i))
+        u = m.get(i)
         if u is None:
             raise ModelStructureError(
                 "no consistent choice of states: the constraint " + origins[i] + " cannot be solved")
-        match.append(u[1])
+        match.append(~u)
     if len(system) != len(unknowns):
         raise ModelStructureError("index reduction left a non-square system (a bug; please report the model)")
     return IndexOneSystem([eqs[i] for i in system], [origins[i] for i in system], unknowns, match,
@@ -292,25 +309,27 @@ def _match_small(eqs: list[int], cand_of: dict[int, list]) -> dict[int, tuple] |
 
 def _check_regular(eqs, origins, incid, names, describe) -> None:
     """Each equation must determine a distinct variable (derivatives merged into their variable)."""
-    enodes = [("e", i) for i in range(len(eqs))]
-    g = _graph(enodes + [("v", n) for n in names], ((("e", i), ("v", s.args[0])) for i, vs in enumerate(incid) for s in vs))
+    enodes = list(range(len(eqs)))
+    ids = _Ids()
+    vnodes = [ids.of(n) for n in names]
+    g = _graph(enodes + vnodes, ((i, ids.of(s.args[0])) for i, vs in enumerate(incid) for s in vs))
     m = _max_matching(g, enodes)
-    free_e = [i for i in range(len(eqs)) if ("e", i) not in m]
-    free_v = [n for n in names if ("v", n) not in m]
+    free_e = [i for i in enodes if i not in m]
+    free_v = [n for n, k in zip(names, vnodes) if k not in m]
     if not free_e and not free_v:
         return
     parts = []
     if free_e:
         # equations reachable by alternating paths from a free equation form the over-determined part
-        over = _alternating(g, m, [("e", i) for i in free_e])
-        over_eqs = sorted(i for kind, i in over if kind == "e")
-        over_vars = sorted(n for kind, n in over if kind == "v")
+        over = _alternating(g, m, free_e)
+        over_eqs = sorted(i for i in over if i >= 0)
+        over_vars = sorted(ids.items[~k] for k in over if k < 0)
         lines = "\n  ".join(f"{origins[i]}: 0 = {ex.to_str(eqs[i])}" for i in over_eqs[:12])
         vs = ", ".join(describe(n) for n in over_vars[:12]) or "no unknowns"
         parts.append(f"over-determined: {len(over_eqs)} equations for {len(over_vars)} unknowns ({vs}):\n  {lines}")
     if free_v:
-        under = _alternating(g, m, [("v", n) for n in free_v])
-        under_vars = sorted(n for kind, n in under if kind == "v")
+        under = _alternating(g, m, [ids.index[n] for n in free_v])
+        under_vars = sorted(ids.items[~k] for k in under if k < 0)
         parts.append("under-determined: no equation left to determine " +
                      ", ".join(describe(n) for n in under_vars[:12]) +
                      (f" (and {len(under_vars) - 12} more)" if len(under_vars) > 12 else ""))
