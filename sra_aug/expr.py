@@ -281,12 +281,21 @@ def _term_key(ct: tuple[float, Expr]) -> int:
     return ct[1].key
 
 
+def sorted_terms(items: list[tuple[float, Expr]]) -> tuple:
+    """The (coefficient, term) pairs of a sum in its order: by the terms' keys, stable (what
+    ``sorted(items, key=...)`` gives); two terms, the commonest sum, by one comparison."""
+    if len(items) == 2:
+        a, b = items
+        return (a, b) if a[1].key <= b[1].key else (b, a)
+    return tuple(sorted(items, key=_term_key))
+
+
 def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
     if len(terms) == 1:  # the most common sum (c0 + c*t): nothing to sort
         (t, c), = terms.items()
         items: tuple = () if c == 0.0 else ((c, t),)
     else:
-        items = tuple(sorted([(c, t) for t, c in terms.items() if c != 0.0], key=_term_key))
+        items = sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
     if not items:
         return const(c0)
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:

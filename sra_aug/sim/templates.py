@@ -78,8 +78,7 @@ class Template:
             elif op == "leaf":
                 out.append(step[1])
             elif op == "add":
-                items = sorted([(c, out[i]) for c, i in step[2]], key=_term_key)
-                out.append(node("add", (step[1], tuple(items))))
+                out.append(node("add", (step[1], ex.sorted_terms([(c, out[i]) for c, i in step[2]]))))
             elif op == "mul":
                 out.append(node("mul", tuple(sorted([out[i] for i in step[1]], key=key))))
             elif op == "table":
@@ -91,10 +90,6 @@ class Template:
 
 def _key(e: ex.Expr) -> int:
     return e.key
-
-
-def _term_key(ct: tuple) -> int:
-    return ct[1].key
 
 
 def _shape(node: ex.Expr, index: dict) -> tuple:
