@@ -679,9 +679,10 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
             node._free = frozenset((node,)) if node.kind == "sym" else _NO_SYMBOLS
         elif len(cs) == 1:
             node._free = cs[0]._free
-        elif len(cs) == 2:
+        elif len(cs) == 2 and cs[0]._free is not cs[1]._free:
             # ``a | b`` makes the set that ``frozenset().union(a, b)`` makes (an empty set, a's
-            # entries merged, then b's), so iteration orders are those of the union, 5x faster
+            # entries merged, then b's), so iteration orders are those of the union, 5x faster;
+            # not for one set twice: ``a | a`` copies a, the union merges a again (and resizes)
             node._free = cs[0]._free | cs[1]._free
         else:
             node._free = _union(*[c._free for c in cs])
