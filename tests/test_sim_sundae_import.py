@@ -1,14 +1,17 @@
-"""scikit-sundae imported without scipy.optimize (sra_aug.sim.sundae_import) and reverse
-Cuthill-McKee orders kept in the compile cache (sra_aug.sim.band_order): the stand-in is gone
-after the import, the sparse difference-quotient path that calls ``group_columns`` gives the
-closed-form solution, a later ``import scipy.optimize`` is the complete package; a cached order
-equals scipy's and a damaged one is recomputed."""
+"""scikit-sundae imported without scipy.optimize and scipy.sparse (sra_aug.sim.sundae_import)
+and reverse Cuthill-McKee orders kept in the compile cache (sra_aug.sim.band_order): the
+stand-ins are gone after the import, the sparse difference-quotient path that calls
+``group_columns`` and converts its pattern through scipy.sparse gives the closed-form solution, a
+later ``import scipy.optimize`` is the complete package; a cached order equals scipy's and a
+damaged one is recomputed; a warm band run of the vehicle loads neither package."""
 
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,6 +23,8 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee as scipy_rcm  # noqa: E40
 
 from sra_aug.sim import band_order, cache  # noqa: E402
 
+ROOT = Path(__file__).resolve().parents[1]
+
 # y' = A y with A the diffusion matrix of a line of 12 cells: CVODE with the sparse direct solver
 # and no Jacobian function builds its own grouped difference quotients (group_columns).
 _SPARSE_DQ = r"""
@@ -28,8 +33,10 @@ import numpy as np
 from sra_aug.sim import sundae_import
 cvode = sundae_import.cvode()
 assert "scipy.optimize" not in sys.modules and sundae_import.NUMDIFF not in sys.modules, "stand-in left"
+assert sundae_import.SPARSE not in sys.modules and "sparse" not in vars(sys.modules["scipy"]), "stand-in left"
 import sksundae._cy_cvode
 assert sksundae._cy_cvode.group_columns is sundae_import.group_columns  # what the sparse path calls
+assert isinstance(sksundae._cy_cvode.sp, sundae_import._StandIn)  # what converts the pattern
 from scipy.sparse import diags
 n = 12
 A = diags([np.ones(n - 1), -2.0 * np.ones(n), np.ones(n - 1)], [-1, 0, 1]).toarray()
@@ -46,6 +53,8 @@ assert err < 1e-7, err
 assert "scipy.optimize" in sys.modules  # loaded by the first call of group_columns
 real = sys.modules[sundae_import.NUMDIFF]
 assert not isinstance(real, sundae_import._StandIn) and hasattr(real, "approx_derivative")
+import scipy.sparse
+assert not isinstance(scipy.sparse, sundae_import._StandIn) and sksundae._cy_cvode.sp.csc_matrix is scipy.sparse.csc_matrix
 import scipy.optimize
 assert scipy.optimize._numdiff is real
 x = scipy.optimize.minimize(lambda v: (v[0] - 3.0) ** 2, [0.0]).x[0]
@@ -96,26 +105,33 @@ def cache_on(tmp_path, monkeypatch):
 
 def _pattern(n: int, seed: int) -> csr_matrix:
     p = sparse_random(n, n, density=3.0 / n, random_state=seed, format="csr") + csr_matrix(np.eye(n))
-    return (p + p.T).tocsr()
+    p = (p + p.T).tocsr()
+    p.sum_duplicates()  # canonical: each entry once, each row's columns ascending
+    p.sort_indices()
+    return p
+
+
+def _rcm(p: csr_matrix) -> np.ndarray:
+    return band_order.reverse_cuthill_mckee(p.indptr, p.indices)
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_a_cached_band_order_is_scipys_and_is_read_back(cache_on, seed):
     sym = _pattern(40, seed)
-    first = band_order.reverse_cuthill_mckee(sym, symmetric_mode=True)
+    first = _rcm(sym)
     np.testing.assert_array_equal(first, scipy_rcm(sym, symmetric_mode=True))
     (entry,) = cache_on.glob("rcm-*.json")
     data = json.loads(entry.read_text())
     data["perm"] = data["perm"][::-1]  # another permutation under the same key: the entry is what is read
     entry.write_text(json.dumps(data))
-    np.testing.assert_array_equal(band_order.reverse_cuthill_mckee(sym, symmetric_mode=True), first[::-1])
+    np.testing.assert_array_equal(_rcm(sym), first[::-1])
 
 
 @pytest.mark.parametrize("damage", ["garbage", "not_a_permutation", "wrong_length", "other_key"])
 def test_a_damaged_band_order_is_recomputed_and_rewritten(cache_on, damage):
     sym = _pattern(30, 5)
     want = scipy_rcm(sym, symmetric_mode=True)
-    band_order.reverse_cuthill_mckee(sym, symmetric_mode=True)
+    _rcm(sym)
     (entry,) = cache_on.glob("rcm-*.json")
     data = json.loads(entry.read_text())
     if damage == "garbage":
@@ -128,14 +144,14 @@ def test_a_damaged_band_order_is_recomputed_and_rewritten(cache_on, damage):
         else:
             data["key"] = "rcm-0"
         entry.write_text(json.dumps(data))
-    np.testing.assert_array_equal(band_order.reverse_cuthill_mckee(sym, symmetric_mode=True), want)
+    np.testing.assert_array_equal(_rcm(sym), want)
     assert json.loads(entry.read_text())["perm"] == want.tolist()
 
 
 def test_another_pattern_gets_another_entry(cache_on):
     a, b = _pattern(30, 7), _pattern(30, 8)
-    band_order.reverse_cuthill_mckee(a, symmetric_mode=True)
-    np.testing.assert_array_equal(band_order.reverse_cuthill_mckee(b, symmetric_mode=True),
+    _rcm(a)
+    np.testing.assert_array_equal(_rcm(b),
                                   scipy_rcm(b, symmetric_mode=True))
     assert len(list(cache_on.glob("rcm-*.json"))) == 2
 
@@ -147,6 +163,37 @@ def test_a_cache_folder_that_cannot_be_written_is_no_error(tmp_path, monkeypatch
     monkeypatch.setenv("SRA_CACHE", "on")
     monkeypatch.setenv("SRA_CACHE_DIR", str(blocked))
     sym = _pattern(20, 3)
-    np.testing.assert_array_equal(band_order.reverse_cuthill_mckee(sym, symmetric_mode=True),
+    np.testing.assert_array_equal(_rcm(sym),
                                   scipy_rcm(sym, symmetric_mode=True))
     cache.write_entry("x", "f", 1, {})  # no exception
+
+
+@pytest.mark.parametrize("seed", [0, 3, 4])
+def test_canonical_csr_arrays_are_scipys(seed):
+    """Entries given with repeats and in any order: scipy's canonical CSR of the same pattern."""
+    from sra_aug.sim.sundials import canonical_csr
+
+    rng = np.random.default_rng(seed)
+    n = 25
+    rows, cols = rng.integers(0, n, 120), rng.integers(0, n, 120)
+    rows, cols = np.concatenate([rows, rows[:30]]), np.concatenate([cols, cols[:30]])  # repeats
+    want = csr_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
+    want.sum_duplicates()
+    want.sort_indices()
+    indptr, indices = canonical_csr(rows, cols, n)
+    np.testing.assert_array_equal(indptr, want.indptr)
+    np.testing.assert_array_equal(indices, want.indices)
+
+
+def test_a_warm_band_run_of_the_vehicle_loads_no_scipy_sparse_or_optimize(tmp_path):
+    """The second process of the same structure (compile and band order read from the cache)."""
+    code = ("import sys\nfrom sra_aug.netlist.io import load\nfrom sra_aug.netlist.resolve import resolve\n"
+            "from sra_aug.sim.compile import compile_model\n"
+            "r = compile_model(resolve(load('examples/models/vehicle_dlc.yaml'))).simulate()\n"
+            "assert r.ok and r.solver['method'] == 'CVODE', r.solver\n"
+            "print(sorted(m for m in sys.modules if m.startswith(('scipy.sparse', 'scipy.optimize'))))")
+    env = {**os.environ, "SRA_CACHE": "on", "SRA_CACHE_DIR": str(tmp_path)}
+    runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=ROOT)
+            for _ in range(2)]
+    assert all(r.returncode == 0 for r in runs), runs[-1].stderr
+    assert runs[1].stdout.strip() == "[]"

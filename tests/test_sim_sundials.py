@@ -60,6 +60,34 @@ def test_reverse_cuthill_mckee_makes_the_chain_a_narrow_band(chain):
     assert sorted(lay.perm) == list(range(24))
 
 
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_a_layout_is_the_one_scipys_sparse_matrices_give(seed, monkeypatch):
+    """Order, bands and solver from index arrays equal those computed with scipy's matrices
+    (the pattern plus the diagonal, symmetrised, reverse Cuthill-McKee of scipy's csgraph)."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+    monkeypatch.setenv("SRA_CACHE", "off")
+    rng = np.random.default_rng(seed)
+    n = 40
+    offsets = rng.integers(-4, 5, 160)  # a scattered band: a narrow order exists
+    rows = rng.integers(0, n, 160)
+    cols = np.clip(rows + offsets, 0, n - 1)
+    lay = sundials.Layout((np.concatenate([rows, rows[:20]]), np.concatenate([cols, cols[:20]])), n)
+    p = csr_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
+    p.data[:] = 1.0
+    p = p + csr_matrix(np.eye(n))
+    perm = reverse_cuthill_mckee((p + p.T).tocsr(), symmetric_mode=True)
+    np.testing.assert_array_equal(lay.perm, perm)
+    q = p.tocoo()
+    pos = np.empty(n, dtype=int)
+    pos[perm] = np.arange(n)
+    assert (lay.lband, lay.uband) == (np.max(pos[q.row] - pos[q.col]), np.max(pos[q.col] - pos[q.row]))
+    mask = np.zeros((n, n), dtype=bool)
+    mask[pos[q.row], pos[q.col]] = True
+    assert np.array_equal(lay.pattern.toarray() != 0, mask) and lay.pattern.nnz == q.nnz
+
+
 def test_rc_time_event_follows_the_closed_form():
     """V = 10 V stepped at 0.1 s into R C = 0.1 s: v = V (1 - exp(-(t - 0.1)/RC)) after the step."""
     cm = compile_model(resolve(load(ROOT / "examples" / "models" / "rc_lowpass.yaml")))
@@ -213,7 +241,7 @@ def test_the_band_jacobian_is_written_at_the_pattern_only(chain):
     varying = lay.jacobian_filler(lambda t, x: run.A)
     jj = np.full((run.n, run.n), np.nan)
     varying(0.0, y, None, jj)
-    inside = lay.pattern.toarray() != 0
+    inside = lay.pattern.toarray() != 0  # the band's pattern, as the sparse LU would get it
     assert np.array_equal(jj[inside], want[inside]) and np.isnan(jj[~inside]).all()
 
 

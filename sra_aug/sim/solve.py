@@ -115,11 +115,14 @@ class _Run:
         na = len(st.affine_rows)
         self.b0 = vals[na:].reshape(self.n)  # one offset per state row
         data = vals[:na]
-        from scipy.sparse import csr_matrix
-
         self.sparse = self.n > 64
-        a = csr_matrix((data, (st.affine_rows, st.affine_cols)), shape=(self.n, self.n))
-        self.A = a if self.sparse else a.toarray()
+        if self.sparse:
+            from scipy.sparse import csr_matrix
+
+            self.A = csr_matrix((data, (st.affine_rows, st.affine_cols)), shape=(self.n, self.n))
+        else:  # repeated entries summed in their order, as a CSR matrix's toarray sums them
+            self.A = np.zeros((self.n, self.n))
+            np.add.at(self.A, (st.affine_rows, st.affine_cols), data)
         self.m = np.zeros(len(st.relations), dtype=bool)
         self.iteration = EventIteration(st.state_relations, [st.rel_ops[k] for k in st.state_relations])
         self.nfev = 0
@@ -219,14 +222,13 @@ class _Run:
             return self.A
         if not st.analytic_jac:
             return None
-        from scipy.sparse import csr_matrix
-
         if not self.sparse:  # a small model: the entries added into a copy of the dense A
             def dense(t, x):
                 out = self.A.copy()
                 np.add.at(out, (st.jac_rows, st.jac_cols), self._jac_rest(t, x))
                 return out
             return dense
+        from scipy.sparse import csr_matrix
 
         def jac(t, x):
             vals = self._jac_rest(t, x)

@@ -31,6 +31,7 @@ step as scipy's methods do, so ``solver: auto`` does not pick CVODE for models w
 
 from __future__ import annotations
 
+import functools
 import warnings
 
 import numpy as np
@@ -57,19 +58,35 @@ MAX_STEPS = 10_000_000
 BDF_MAX_ORDER = 4
 
 
-def pattern(st):
-    """The structural pattern of the Jacobian of structure ``st``: its analytic entries (the
-    affine part and the rest's derivatives), else the compiler's structural sparsity."""
-    from scipy.sparse import coo_matrix
-
+def pattern(st) -> tuple[np.ndarray, np.ndarray]:
+    """The structural pattern of the Jacobian of structure ``st`` as (rows, cols) of its entries
+    (repeats allowed): its analytic entries (the affine part and the rest's derivatives), else
+    the compiler's structural sparsity, else every entry. Index arrays, not a scipy matrix: a
+    warm run of an analytic model then imports no scipy.sparse (0.1-0.2 s of CPU time)."""
     n = len(st.states)
     if st.analytic_jac:
-        rows = np.concatenate([st.affine_rows, st.jac_rows]).astype(int)
-        cols = np.concatenate([st.affine_cols, st.jac_cols]).astype(int)
-        return coo_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
+        return (np.concatenate([st.affine_rows, st.jac_rows]).astype(int),
+                np.concatenate([st.affine_cols, st.jac_cols]).astype(int))
     if st.sparsity is not None:
-        return st.sparsity
-    return np.ones((n, n))
+        q = st.sparsity.tocoo()  # every stored entry is structural
+        return q.row.astype(int), q.col.astype(int)
+    return np.repeat(np.arange(n), n), np.tile(np.arange(n), n)
+
+
+def distinct(keys: np.ndarray) -> np.ndarray:
+    """The distinct values of the integer array ``keys``, ascending (``np.unique`` without its
+    import of numpy.ma: 10 ms of a warm run)."""
+    k = np.sort(keys)
+    return k[np.concatenate(([True], k[1:] != k[:-1]))] if k.size else k
+
+
+def canonical_csr(rows: np.ndarray, cols: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(indptr, indices) of the n x n pattern with entries at (rows, cols): each entry once, the
+    columns of a row ascending (the arrays of scipy's canonical CSR of that pattern)."""
+    keys = distinct(rows.astype(np.int64) * n + cols)
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(keys // max(n, 1), minlength=n), out=indptr[1:])
+    return indptr, keys % max(n, 1)
 
 
 _LAYOUTS: dict[str, "Layout"] = {}
@@ -97,39 +114,46 @@ def available() -> bool:
 class Layout:
     """The renumbering and linear solver of one structure (computed once per run)."""
 
-    def __init__(self, pattern, n: int) -> None:
-        from scipy.sparse import csr_matrix
+    def __init__(self, pattern: tuple[np.ndarray, np.ndarray], n: int) -> None:
         from sra_aug.sim.band_order import reverse_cuthill_mckee
 
         self.n = n
-        p = csr_matrix(pattern, shape=(n, n), dtype=float)
-        p.data[:] = 1.0
-        p = p + csr_matrix((np.ones(n), (np.arange(n), np.arange(n))), shape=(n, n))  # the diagonal: h*J - I
-        sym = (p + p.T).tocsr()
-        self.perm = np.asarray(reverse_cuthill_mckee(sym, symmetric_mode=True), dtype=int) if n else np.zeros(0, int)
+        diag = np.arange(n)
+        rows, cols = (np.concatenate([np.asarray(a, dtype=int), diag]) for a in pattern)  # the diagonal: h*J - I
+        keys = distinct(rows.astype(np.int64) * n + cols)
+        src_rows, src_cols = keys // max(n, 1), keys % max(n, 1)
+        # the symmetrised pattern's CSR arrays are the graph reverse Cuthill-McKee orders
+        sym = canonical_csr(np.concatenate([src_rows, src_cols]), np.concatenate([src_cols, src_rows]), n)
+        self.perm = np.asarray(reverse_cuthill_mckee(*sym), dtype=int) if n else np.zeros(0, int)
         self.pos = np.empty(n, dtype=int)  # position in CVODE's vector of the state with this index
         self.pos[self.perm] = np.arange(n)
-        q = p.tocoo()
-        self._src = (q.row.astype(int), q.col.astype(int))  # the pattern's entries, sra's numbering
-        rows, cols = self.pos[q.row], self.pos[q.col]
-        self._dst = (rows.astype(int), cols.astype(int))
+        self._src = (src_rows.astype(int), src_cols.astype(int))  # the pattern's entries, sra's numbering
+        rows, cols = self.pos[self._src[0]], self.pos[self._src[1]]
+        self._dst = (rows, cols)
         self.lband = int(max(0, np.max(rows - cols))) if n else 0
         self.uband = int(max(0, np.max(cols - rows))) if n else 0
-        nnz = max(q.nnz, 1)
+        nnz = max(keys.size, 1)
         if n <= DENSE_LIMIT:
             self.linsolver = "dense"
         elif (self.lband + self.uband + 1) * n <= BAND_FILL * nnz:
             self.linsolver = "band"
         else:
             self.linsolver = "sparse"
+
+    @functools.cached_property
+    def pattern(self):
+        """The pattern in CVODE's numbering as a canonical CSC matrix (the sparse LU's)."""
         from scipy.sparse import csc_matrix
 
-        self.pattern = csc_matrix((np.ones(q.nnz), (rows, cols)), shape=(n, n))
-        self.pattern.sum_duplicates()
-        self.pattern.sort_indices()
-        # CSC data slot of entry (r, c): keys c*n + r are ascending in CSC order
-        col_of = np.repeat(np.arange(n), np.diff(self.pattern.indptr))
-        self._keys = col_of.astype(np.int64) * n + self.pattern.indices
+        indptr, indices = canonical_csr(self._dst[1], self._dst[0], self.n)  # CSC of A: CSR of its transpose
+        return csc_matrix((np.ones(indices.size), indices, indptr), shape=(self.n, self.n))
+
+    @functools.cached_property
+    def _keys(self) -> np.ndarray:
+        """CSC data slot of entry (r, c): keys c*n + r are ascending in CSC order."""
+        p = self.pattern
+        col_of = np.repeat(np.arange(self.n), np.diff(p.indptr))
+        return col_of.astype(np.int64) * self.n + p.indices
 
     def describe(self) -> str:
         if self.linsolver == "band":
@@ -175,10 +199,10 @@ class Layout:
         """The Jacobian's entries in CVODE's numbering: (CSC slots or (rows, cols), values). A
         dense Jacobian (of a small model) is read at the pattern's entries, which hold all of its
         nonzeros, without a sparse conversion."""
-        from scipy.sparse import coo_matrix
-
         if isinstance(j, np.ndarray) and self.linsolver != "sparse":
             return self._dst, j[self._src]
+        from scipy.sparse import coo_matrix
+
         c = coo_matrix(j)
         rows, cols = self.pos[c.row], self.pos[c.col]
         if self.linsolver == "sparse":
