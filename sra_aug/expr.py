@@ -40,13 +40,17 @@ _INTERN: dict[tuple, "Expr"] = {}
 _KIND_CODE = {k: i for i, k in enumerate(
     ("const", "sym", "add", "mul", "pow", "fn", "rel", "bool", "and", "or", "not", "if", "table", "tableslope"))}
 _NAME_CODE: dict[str, int] = {}
+_BLAKE8 = hashlib.blake2b(digest_size=8)  # copied per name: cheaper than a new hasher with its parameters
 
 
 def _name_code(name: str) -> int:
-    """A process-independent integer for a name (str hashes are salted per process)."""
+    """A process-independent integer for a name (str hashes are salted per process): the first 8
+    bytes of its BLAKE2b digest (digest size 8), little-endian."""
     code = _NAME_CODE.get(name)
     if code is None:
-        code = _NAME_CODE[name] = int.from_bytes(hashlib.blake2b(name.encode(), digest_size=8).digest(), "little")
+        h = _BLAKE8.copy()
+        h.update(name.encode())
+        code = _NAME_CODE[name] = int.from_bytes(h.digest(), "little")
     return code
 
 

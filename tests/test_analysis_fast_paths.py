@@ -8,7 +8,8 @@ decide the order of value calls in alias elimination, and with it the generated 
   ``add(mul(k, root), offset)`` for every link with an offset.
 - ``expr.free_symbols``: a node's set made as ``a | b`` for two children; compared with the
   documented construction (an only child's set, else the union of the children's) rebuilt here.
-- ``expr.sorted_terms``: two terms ordered by one comparison, stable like ``sorted``.
+- ``expr.sorted_terms``: two terms ordered by one comparison, stable like ``sorted``; a name's
+  code is its BLAKE2b digest (the hasher copied, not made anew).
 """
 
 from __future__ import annotations
@@ -117,3 +118,10 @@ def test_two_terms_are_ordered_as_sorted_orders_them_ties_kept():
     for items in ([(1.0, a), (2.0, b)], [(2.0, b), (1.0, a)], [(1.0, a), (2.0, c)], [(2.0, c), (1.0, a)],
                   [(1.0, a), (2.0, b), (3.0, c)]):
         assert ex.sorted_terms(list(items)) == tuple(sorted(items, key=lambda ct: ct[1].key))
+
+
+def test_a_name_code_is_the_blake2b_digest_of_the_name():
+    import hashlib
+
+    for name in ("M0.s", "car.tyre_fl.Fz", "ü", "x" * 300, ""):
+        assert ex._name_code(name) == int.from_bytes(hashlib.blake2b(name.encode(), digest_size=8).digest(), "little")
