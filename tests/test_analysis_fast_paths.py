@@ -8,6 +8,7 @@ decide the order of value calls in alias elimination, and with it the generated 
   ``add(mul(k, root), offset)`` for every link with an offset.
 - ``expr.free_symbols``: a node's set made as ``a | b`` for two children; compared with the
   documented construction (an only child's set, else the union of the children's) rebuilt here.
+- ``alias._substitute``: a sum's symbols replaced in one ``combine``; compared with ``ex.subs``.
 - ``expr.sorted_terms``: two terms ordered by one comparison, stable like ``sorted``; a name's
   code is its BLAKE2b digest (the hasher copied, not made anew).
 """
@@ -125,3 +126,18 @@ def test_a_name_code_is_the_blake2b_digest_of_the_name():
 
     for name in ("M0.s", "car.tyre_fl.Fz", "ü", "x" * 300, ""):
         assert ex._name_code(name) == int.from_bytes(hashlib.blake2b(name.encode(), digest_size=8).digest(), "little")
+
+
+def test_alias_substitution_of_a_sum_is_the_general_substitution(analyses):
+    from sra_aug.sim import alias
+
+    checked = 0
+    for a in analyses.values():
+        t = a.aliases.table
+        for e in a.flat.equations:
+            mapping = {s: t.value(s) for s in ex.free_symbols(e) if s.args[0] in t.eliminated}
+            mapping = {s: v for s, v in mapping.items() if v is not s}
+            if mapping:
+                assert alias._substitute(e, mapping) is ex.subs(e, mapping), e
+                checked += 1
+    assert checked > 300

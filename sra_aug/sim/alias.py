@@ -118,7 +118,7 @@ class AliasTable:
                 v = self.value(s)
                 if v is not s:
                     mapping[s] = v
-        e = ex.subs(e, mapping) if mapping else e
+        e = _substitute(e, mapping) if mapping else e
         for _ in range(order):
             e = ex.time_derivative(e, self.is_parameter)
         return e
@@ -242,15 +242,16 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
     """``ex.subs(e, mapping)`` for symbols: a sum whose replaced symbols are all its own terms
     (a connection equation, most of them) is rebuilt at once, anything else substituted."""
     if e.kind == "add":
-        kids = []
-        for _, t in e.args[1]:
+        pairs = []
+        for ct in e.args[1]:
+            t = ct[1]
             if t.kind == "sym":
-                kids.append(mapping.get(t, t))
+                pairs.append((ct[0], mapping.get(t, t)))
             elif ex.free_symbols(t).isdisjoint(mapping):
-                kids.append(t)
+                pairs.append(ct)
             else:
                 return ex.subs(e, mapping)
-        return ex.rebuild(e, kids)
+        return ex.combine(e.args[0], pairs)  # ex.rebuild of a sum
     return ex.subs(e, mapping)
 
 
