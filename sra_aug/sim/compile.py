@@ -18,7 +18,7 @@ from sra_aug.errors import ModelStructureError, SourcePos
 from sra_aug.gcpause import paused_gc
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import cache as disk
-from sra_aug.sim import codegen, runtime, stages
+from sra_aug.sim import codegen, runtime, shapes, stages
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
 from sra_aug.sim.flatten import FlatSystem, flatten, runtime_values, structure_hash
@@ -337,14 +337,14 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
            _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index, hoist=pre),
            _function("reinits", state_args, blocks, md.reinit_values, names, rel_index, hoist=pre),
            _function("time_events", "p, tb", [], [c for lc in md.time_coefs for c in lc], names, rel_index),
-           _function("initial", "p, tb", [], starts.states, names, rel_index),
+           _parameter_function("initial", starts.states, names, rel_index),
            _function("guesses", "p, tb", [], [e for row in starts.guesses for e in row], names, rel_index),
            _function("linear_matrices", "p, tb", [], [e for b in hoisted.matrices for row in b.matrix for e in row],
                      names, rel_index)]
     # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
     fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index, pre)
     src.extend(fast["source"])
-    src.append(_function("hoisted", "p, tb", [], pre.nodes, names, rel_index))
+    src.append(_parameter_function("hoisted", pre.nodes, names, rel_index))
     return Code("\n".join(src), fast)
 
 
@@ -422,6 +422,12 @@ def _function(name, args, blocks, results, names, rel_index, hoist=None) -> str:
         codegen.emit_block(em, b, *slots.get(id(b), (-1, -1)))
     outs = [em.expr(r) for r in results]
     return codegen.function_source(name, args, em.lines, "[" + ", ".join(outs) + "]")
+
+
+def _parameter_function(name, results, names, rel_index) -> str:
+    """A function ``name(p, tb)`` of the parameters alone: entries of one shape computed
+    together on arrays where there are many (:mod:`sra_aug.sim.shapes`), else one by one."""
+    return shapes.source(name, results, names, rel_index) or _function(name, "p, tb", [], results, names, rel_index)
 
 
 def _needed_blocks(blocks, results) -> list:
@@ -530,7 +536,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
             rest_exprs.append(r)
             for q in xs:
                 j_rows.append(i), j_cols.append(sidx[q]), j_vals.append(ex.diff(r, q))
-    src = [_function("affine", "p, tb", [], list(a_vals) + list(b0), names, rel_index)]
+    src = [_parameter_function("affine", list(a_vals) + list(b0), names, rel_index)]
     src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index, hoist))
     src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index, hoist))
     sparsity = None

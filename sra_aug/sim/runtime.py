@@ -5,6 +5,8 @@ All accept scalars or arrays with trailing batch dimensions (everything broadcas
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 MAXIT = 100
@@ -193,10 +195,30 @@ def store(g: list, k: int, z) -> None:
         g[k] = z.copy()
 
 
+def values(n: int, p):
+    """Room for the n values of a function of the parameters p (with p's trailing batch
+    dimensions), which :mod:`sra_aug.sim.shapes` fills a shape at a time."""
+    return np.empty((n,) + np.shape(p)[1:])
+
+
+def positions_text(idx: list[int]) -> str:
+    """Indices (below 2^32) as the text :func:`positions` reads: 8 hexadecimal digits each."""
+    return "".join(f"{i:08x}" for i in idx)
+
+
+@functools.lru_cache(maxsize=4096)
+def positions(text: str) -> np.ndarray:
+    """The indices of :func:`positions_text` (a constant of generated code, read once)."""
+    out = np.frombuffer(bytes.fromhex(text), dtype=">u4").astype(np.intp)
+    out.flags.writeable = False
+    return out
+
+
 def namespace() -> dict:
     """The globals of generated code."""
     return {
         "_np": np, "_where": where, "_interp": interp, "_slope": slope, "_linsolve": linsolve,
         "_newton": newton, "_start": start, "_store": store, "_BlockFailure": BlockFailure,
+        "_values": values, "_ix": positions,
         "_inf": np.inf, "_nan": np.nan,
     }

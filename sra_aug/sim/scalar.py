@@ -24,7 +24,7 @@ import numpy as np
 from sra_aug.sim import runtime
 from sra_aug.sim.codegen import definition_span
 
-_ARRAY_HELPERS = ("_newton(", "_slope(", "_start(", "_store(")
+_ARRAY_HELPERS = ("_newton(", "_slope(", "_start(", "_store(", "_values(")
 
 
 def _maximum(a, b):

@@ -67,7 +67,7 @@ def bind_parameters(st, p: np.ndarray, tb: dict) -> tuple[np.ndarray, np.ndarray
         if not batch:  # one run: on floats
             return np.concatenate([bound, scalar.of_parameters(st, "hoisted", bound, tb)]), singular
         pre = st.fns["hoisted"](bound, tb)
-    if not pre:
+    if len(pre) == 0:
         return bound, singular
     try:  # every value a number (one run) or of the batch's shape
         values = np.array(pre, dtype=float)
