@@ -70,13 +70,13 @@ def _check(calls, at_least: int) -> int:
 @pytest.mark.parametrize("path", MODELS)
 def test_every_shape_gives_the_general_codes_values_on_the_examples(path, monkeypatch):
     calls = _calls(resolve(load(path)), monkeypatch)
-    monkeypatch.setattr(shapes, "MIN_ENTRIES", 2)  # shapes of two entries too, in every function
-    monkeypatch.setattr(shapes, "MIN_FUNCTION", 1)
+    monkeypatch.setattr(shapes, "MIN_FUNCTION", 1)  # every function by shape
     _check(calls, 0)
 
 
 def test_a_chain_computes_its_coefficients_by_shape_with_the_general_values(monkeypatch):
     calls = _calls(chain_model(150), monkeypatch)
+    monkeypatch.setattr(shapes, "MIN_FUNCTION", 300)
     assert _check(calls, 3) == 3  # affine, hoisted, initial (300 entries each, or more)
     name, results, names, rels = next(c for c in calls if c[0] == "affine")
     fast = shapes.source(name, results, names, rels)

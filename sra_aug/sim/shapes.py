@@ -25,11 +25,14 @@ from __future__ import annotations
 from sra_aug import expr as ex
 from sra_aug.sim import codegen, runtime
 
-#: entries of one shape (at least) that are computed together
-MIN_ENTRIES = 8
+#: entries of one shape (at least) that are computed together: from two, a shape's code costs
+#: less to compile than theirs, and to run (a numpy operation on an array of n numbers costs
+#: little more than on one)
+MIN_ENTRIES = 2
 #: entries of a function (at least) for shapes: a smaller one keeps its code on floats
-#: (:mod:`sra_aug.sim.scalar`: the vehicle's, 207 entries at most), and costs little to compile
-MIN_FUNCTION = 256
+#: (:mod:`sra_aug.sim.scalar`: the augmented vehicle's ``hoisted``, 812 entries, 0.5 ms on floats,
+#: 1 ms by shape on numpy) and costs little to compile
+MIN_FUNCTION = 1000
 #: nodes of one unit's code (a larger one is not a shape)
 _MAX_NODES = 48
 #: a unit's text with placeholders at most this long: the general code inlines all of it
