@@ -591,8 +591,15 @@ def _linear_node(node: ex.Expr, xs: set, memo: dict) -> dict | None:
         if len(dep) != 1 or memo[dep[0]] is None:
             return None
         scale = ex.mul(*(f for f in node.args if f is not dep[0]))
-        return {q: ex.mul(scale, a) for q, a in memo[dep[0]].items()}
+        return {q: _times(scale, a) for q, a in memo[dep[0]].items()}
     return None
+
+
+def _times(scale: ex.Expr, a: ex.Expr) -> ex.Expr:
+    """``ex.mul(scale, a)``: for a number a the same product by ``ex.mul``'s shortcut for a
+    number times an expression (a sum's coefficient times the other factors: 40 % of the
+    chain's products; the factors and the product of the coefficients are the same)."""
+    return ex.mul(a.args[0], scale) if a.kind == "const" else ex.mul(scale, a)
 
 
 def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):
