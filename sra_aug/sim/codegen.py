@@ -64,16 +64,17 @@ class Emitter:
         stack = list(roots)
         for r in roots:
             refs[r] = refs.get(r, 0) + 1
+        children = ex.children
         while stack:
             node = stack.pop()
             if node in seen:
                 continue
             seen.add(node)
-            for c in ex.children(node):
+            for c in children(node):
                 refs[c] = refs.get(c, 0) + 1
                 if c not in seen:
                     stack.append(c)
-            if _squared(node):
+            if node.kind == "pow" and _squared(node):
                 # written b*b (_node): its base is read twice, so a compound base is a temporary
                 refs[node.args[0]] += 1
 
@@ -89,23 +90,28 @@ class Emitter:
         cache = self.cache
         if root in cache:
             return cache[root]
+        hoist, refs = self.hoist, self.refs
         stack = [(root, False)]
         while stack:
             node, ready = stack.pop()
             if node in cache:
                 continue
+            if node.kind in _LEAVES:  # its code at once: never a temporary, nor a slot
+                cache[node] = self._node(node)
+                continue
             if not ready:
-                if self.hoist is not None and node.kind not in _LEAVES and self.hoist.pure(node):
-                    cache[node] = self.hoist.slot(node)
+                if hoist is not None and hoist.pure(node):
+                    cache[node] = hoist.slot(node)
                     continue
-                stack.append((node, True))
-                for c in self._operands(node):
+                split = self._pure_part(node)
+                stack.append((node, (split,)))  # ready, with its split (computed once)
+                for c in self._operands(node, split):
                     if c not in cache:
                         stack.append((c, False))
                 continue
-            code = self._grouped(node) or self._node(node)
-            if node.kind not in ("const", "sym", "bool") and (
-                    self.refs.get(node, 0) > 1 or len(code) > _INLINE_LIMIT):
+            split = ready[0]
+            code = self._node(node) if split is None else self._grouped(node, split)
+            if refs.get(node, 0) > 1 or len(code) > _INLINE_LIMIT:
                 name = self.temp()
                 self.line(f"{name} = {code}")
                 code = name
@@ -135,17 +141,15 @@ class Emitter:
         part = ex.add(c0, *(ex.mul(c, t) for c, t in fixed))
         return part, [(c, t) for c, t in items if not pure(t)]
 
-    def _operands(self, e: ex.Expr):
-        split = self._pure_part(e)
+    @staticmethod
+    def _operands(e: ex.Expr, split):
+        """The operands of e whose code its code reads (``split``: :meth:`_pure_part`'s answer)."""
         if split is None:
             return ex.children(e)
         return split[1] if e.kind == "mul" else [t for _, t in split[1]]
 
-    def _grouped(self, e: ex.Expr) -> str | None:
-        """Code of a sum or product with its parameter-only part read from one slot."""
-        split = self._pure_part(e)
-        if split is None:
-            return None
+    def _grouped(self, e: ex.Expr, split) -> str:
+        """Code of a sum or product with its parameter-only part (``split``) read from one slot."""
         part, rest = split
         slot = self.hoist.slot(part)
         return self._product(rest, slot) if e.kind == "mul" else self._sum(0.0, rest, slot)
