@@ -156,6 +156,11 @@ def source(name: str, results: list[ex.Expr], names: dict, rels: dict) -> str | 
         return None
     em = codegen.Emitter(names, rels, results)  # the general code's counts of references
     units = _Units(em.refs, names)
+    # the temporaries first, those met last in counting first (mostly parts before the
+    # expressions that read them: fewer units walked twice), then the entries
+    shared = [n for n, k in em.refs.items() if k > 1 and n.kind not in codegen._LEAVES]
+    for r in reversed(shared):
+        units.add(r)
     for r in dict.fromkeys(results):
         units.add(r)
     entries: dict[int, list[int]] = {}
