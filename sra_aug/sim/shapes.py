@@ -89,6 +89,15 @@ class _Units:
         """(shape key, leaf values, leaf nodes) of unit u's code, None where it is not a shape;
         temporaries met that have no shape yet go to ``pending``."""
         refs, names, unit = self.refs, self.names, self.unit
+        if u.kind == "const":  # the keys walk gives, without the walk (initial: parameters only)
+            return u.args, [], []
+        if u.kind == "sym":
+            code = names.get(u, "")
+            if not (code.startswith("p[") and code[2:-1].isdigit()):
+                return None
+            i = int(code[2:-1])
+            self.max_index = max(self.max_index, i)
+            return ("q", 0), [i], [u]
         slots: dict[ex.Expr, int] = {}
         leaves: list[int] = []
         nodes: list[ex.Expr] = []
@@ -171,8 +180,8 @@ def source(name: str, results: list[ex.Expr], names: dict, rels: dict) -> str | 
     # placeholders as long as the general code's longest name of a parameter or a temporary
     width = max(len(str(units.max_index)) + 1, len(str(len(em.refs))))
     texts: dict[int, str | None] = {}
-    chosen = [sid for sid, pos in entries.items()
-              if len(pos) >= MIN_ENTRIES and _shape_text(units, sid, width, rels, texts) is not None]
+    chosen = {sid for sid, pos in entries.items()
+              if len(pos) >= MIN_ENTRIES and _shape_text(units, sid, width, rels, texts) is not None}
     if not chosen:
         return None
     needed: set[int] = set()
