@@ -58,6 +58,10 @@ class _Units:
         self.unit: dict[ex.Expr, tuple[int, int] | None] = {}  # unit -> (shape, position), None: not a shape
         self.max_index = 0
 
+    def parts(self, sid: int) -> list[int]:
+        """The shapes of the temporaries that shape ``sid``'s code reads."""
+        return [self.unit[n][0] for n in self.first_leaves[sid] if n.kind != "sym"]
+
     def add(self, root: ex.Expr) -> None:
         """Find the shape of ``root`` and of every temporary its code reads (children first)."""
         stack = [root]
@@ -190,7 +194,7 @@ def source(name: str, results: list[ex.Expr], names: dict, rels: dict) -> str | 
         sid = todo.pop()
         if sid not in needed:
             needed.add(sid)
-            todo += [units.unit[n][0] for n in units.first_leaves[sid] if n.kind != "sym"]
+            todo += units.parts(sid)
     lines = []
     for sid in sorted(needed):
         lines.append(f"    _u{sid} = {texts[sid]}")
@@ -216,7 +220,7 @@ def _shape_text(units: _Units, sid: int, width: int, rels: dict, texts: dict) ->
         if s in texts:
             stack.pop()
             continue
-        parts = [units.unit[n][0] for n in units.first_leaves[s] if n.kind != "sym"]
+        parts = units.parts(s)
         missing = [q for q in parts if q not in texts]
         if missing:
             stack.extend(missing)
