@@ -30,13 +30,14 @@ ROOT = Path(__file__).resolve().parents[1]
 _SPARSE_DQ = r"""
 import sys
 import numpy as np
+from sra_aug import import_window
 from sra_aug.sim import sundae_import
 cvode = sundae_import.cvode()
 assert "scipy.optimize" not in sys.modules and sundae_import.NUMDIFF not in sys.modules, "stand-in left"
 assert sundae_import.SPARSE not in sys.modules and "sparse" not in vars(sys.modules["scipy"]), "stand-in left"
 import sksundae._cy_cvode
 assert sksundae._cy_cvode.group_columns is sundae_import.group_columns  # what the sparse path calls
-assert isinstance(sksundae._cy_cvode.sp, sundae_import._StandIn)  # what converts the pattern
+assert isinstance(sksundae._cy_cvode.sp, import_window.StandIn)  # what converts the pattern
 from scipy.sparse import diags
 n = 12
 A = diags([np.ones(n - 1), -2.0 * np.ones(n), np.ones(n - 1)], [-1, 0, 1]).toarray()
@@ -52,9 +53,9 @@ err = float(np.max(np.abs(np.asarray(res.y) - exact)))
 assert err < 1e-7, err
 assert "scipy.optimize" in sys.modules  # loaded by the first call of group_columns
 real = sys.modules[sundae_import.NUMDIFF]
-assert not isinstance(real, sundae_import._StandIn) and hasattr(real, "approx_derivative")
+assert not isinstance(real, import_window.StandIn) and hasattr(real, "approx_derivative")
 import scipy.sparse
-assert not isinstance(scipy.sparse, sundae_import._StandIn) and sksundae._cy_cvode.sp.csc_matrix is scipy.sparse.csc_matrix
+assert not isinstance(scipy.sparse, import_window.StandIn) and sksundae._cy_cvode.sp.csc_matrix is scipy.sparse.csc_matrix
 import scipy.optimize
 assert scipy.optimize._numdiff is real
 x = scipy.optimize.minimize(lambda v: (v[0] - 3.0) ** 2, [0.0]).x[0]
@@ -86,9 +87,10 @@ def test_a_stand_in_answers_every_name_from_the_real_module():
     """Whatever scikit-sundae (or anything importing in the window) asks for is scipy's own."""
     from scipy.optimize import _numdiff
 
+    from sra_aug import import_window
     from sra_aug.sim import sundae_import
 
-    stand_in = sundae_import._StandIn(sundae_import.NUMDIFF)
+    stand_in = import_window.StandIn(sundae_import.NUMDIFF)
     assert stand_in.approx_derivative is _numdiff.approx_derivative
     with pytest.raises(AttributeError):
         stand_in.__path__  # a plain module to the import system

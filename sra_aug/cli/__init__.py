@@ -54,8 +54,13 @@ def main() -> None:
     # pydantic's plugin discovery scans every installed distribution's entry points at the first
     # model it builds (20 ms of each `sra validate`); the command uses no pydantic plugin
     os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "1")
+    command = _only_the_named(app, sys.argv)
+    if command is not app:  # a command runs (not the app's own help): its parameters are coerced by pydantic
+        from sra_aug.import_window import pydantic_plugin_loader
+
+        pydantic_plugin_loader()
     try:
-        _only_the_named(app, sys.argv)()
+        command()
     except SystemExit:
         raise
     except KeyboardInterrupt:
