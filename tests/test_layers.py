@@ -19,7 +19,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "sra_aug"
 #: prepares them (overrides, fault values, neutral elision) and calls sim. ``studio`` is a front
 #: end below ``cli``: the studio uses the packages, the CLI's ``sra studio`` starts it.
 LAYERS = (
-    ("units", "errors", "expr", "atomic", "gcpause"),
+    ("units", "errors", "expr", "atomic", "gcpause", "import_window"),
     ("library",),
     ("netlist",),
     ("sim",),
