@@ -349,7 +349,20 @@ def _make_mul(coef: float, factors: dict[Expr, Expr]) -> Expr:
     return _make_add(0.0, {core: coef})
 
 
-_SCALABLE = frozenset({"const", "add", "sym", "fn", "if", "table", "tableslope"})
+#: kinds whose product by a number is ``_scale``'s: a power too, since ``power(b, n)`` of a
+#: power's own base and exponent is that power (it is made only where no rewrite applies)
+_SCALABLE = frozenset({"const", "add", "sym", "fn", "if", "table", "tableslope", "pow"})
+
+
+def scalable(x: Expr) -> bool:
+    """Whether ``mul(c, x)`` for a number c is ``_scale(c, x)``: the kinds of _SCALABLE, and a
+    product the general product rebuilds from its factors: no factor a product, no two factors
+    over one base. Nearly every product is; one is not where merged exponents made a power over
+    a base another factor has (``(y^2)^0.5 * (y^2)^1.5 * y``: the factors ``y^4`` and ``y``)."""
+    if x.kind != "mul":
+        return x.kind in _SCALABLE
+    bases = [f.args[0] if f.kind == "pow" else f for f in x.args]
+    return len(set(bases)) == len(bases) and all(f.kind != "mul" for f in x.args)
 
 
 def _scale(c: float, x: Expr) -> Expr:
@@ -371,7 +384,8 @@ def _scale(c: float, x: Expr) -> Expr:
 
 
 def mul(*xs: Expr | Number) -> Expr:
-    if len(xs) == 2 and type(xs[0]) is float and type(xs[1]) is Expr and xs[1].kind in _SCALABLE:
+    if len(xs) == 2 and type(xs[0]) is float and type(xs[1]) is Expr and (
+            xs[1].kind in _SCALABLE or xs[1].kind == "mul" and scalable(xs[1])):
         return _scale(xs[0], xs[1])
     coef = 1.0
     factors: dict[Expr, Expr] = {}
@@ -776,23 +790,36 @@ def substitute(exprs: Iterable[Expr], mapping: Mapping[Expr, Expr], memo: dict |
     second relation, with a mode of its own, for the same condition."""
     memo = {} if memo is None else memo
     keys = frozenset(mapping)
+    return [substituted(root, mapping, keys, memo, keep_relations) for root in exprs]
 
-    def leaf(node: Expr) -> Expr | None:
-        if node.kind == "sym":
-            return mapping.get(node, node)
-        if free_symbols(node).isdisjoint(keys) or (keep_relations and node.kind == "rel"):
-            return node
-        return None
 
-    out = []
-    for root in exprs:
-        if free_symbols(root).isdisjoint(keys):
-            out.append(root)
+def substituted(root: Expr, mapping: Mapping[Expr, Expr], keys, memo: dict,
+                keep_relations: bool = False) -> Expr:
+    """:func:`substitute` of one expression, ``keys`` a set of the symbols ``mapping`` replaces
+    in it (a caller that grows one mapping over many expressions keeps it as a set beside)."""
+    if free_symbols(root).isdisjoint(keys):  # every node below root has its set now
+        return root
+    found = memo.get(root)
+    if found is not None:
+        return found
+    stack = [root]
+    while stack:
+        node = stack[-1]
+        if node in memo:
+            stack.pop()
             continue
-        for node in _post_order(root, memo, leaf):
+        if node.kind == "sym":
+            memo[node] = mapping.get(node, node)
+        elif node._free.isdisjoint(keys) or (keep_relations and node.kind == "rel"):
+            memo[node] = node
+        else:
+            pending = [c for c in node._kids if c not in memo]
+            if pending:
+                stack.extend(pending)
+                continue
             memo[node] = rebuild(node, [memo[c] for c in node._kids])
-        out.append(memo[root])
-    return out
+        stack.pop()
+    return memo[root]
 
 
 def replace_nodes(e: Expr, mapping: Mapping[Expr, Expr], memo: dict) -> Expr:

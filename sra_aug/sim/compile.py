@@ -467,23 +467,9 @@ def _needed_blocks(blocks, results) -> list:
 def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist) -> dict:
     """Compose explicit blocks into each state derivative; rows affine in x with parameter-only
     coefficients go into a sparse A(p) (evaluated once per parameter set), the rest stays code."""
-    composed: dict[ex.Expr, ex.Expr] = {}
-    opaque: set[ex.Expr] = set()
-    for b in blocks:
-        if isinstance(b, Explicit):
-            fs = [s for s in ex.free_symbols(b.value) if s in composed or s in opaque]
-            if any(s in opaque for s in fs):
-                opaque.add(b.var)
-                continue
-            val = ex.subs(b.value, {s: composed[s] for s in fs}) if fs else b.value
-            free = ex.free_symbols(val)
-            if len(free) > _COMPOSE_LIMIT and sum(1 for q in free if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
-                opaque.add(b.var)
-            else:
-                composed[b.var] = val
-        else:
-            opaque.update(b.vars)
+    composed, opaque = _compose(blocks, names)
     state_set = set(states)
+    params = frozenset(ex.sym(n) for n in (*flat.params, *flat.tables))  # flat.is_parameter's symbols
     lin_memo: dict = {}
     a_rows, a_cols, a_vals, b0 = [], [], [], []
     rest_rows, rest_exprs, rest_opaque = [], [], []
@@ -496,10 +482,9 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
             rows.append((i, None, None, None))
             continue
         r = composed[d]
-        xs = sorted((q for q in ex.free_symbols(r) if q in state_set), key=lambda q: sidx[q])
+        xs = sorted(ex.free_symbols(r) & state_set, key=sidx.__getitem__)
         lin = _linear_in(r, state_set, lin_memo)
-        is_affine = lin is not None and all(
-            all(flat.is_parameter(q) for q in ex.free_symbols(dv)) for dv in lin.values())
+        is_affine = lin is not None and all(ex.free_symbols(dv) <= params for dv in lin.values())
         rows.append((i, r, xs, lin if is_affine else None))
     # the parts free of the states, of every affine row in one pass (rows share subexpressions)
     zero = {q: ex.ZERO for q in states}
@@ -524,7 +509,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
             for q in xs:
                 a_rows.append(i), a_cols.append(sidx[q]), a_vals.append(lin.get(q, ex.ZERO))
             bpart = next(bparts)
-            if not all(flat.is_parameter(q) for q in ex.free_symbols(bpart)):
+            if not ex.free_symbols(bpart) <= params:
                 b0.append(ex.ZERO)
                 rest_rows.append(i)
                 rest_exprs.append(bpart)
@@ -547,59 +532,124 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
             "jcols": np.array(j_cols, dtype=int), "analytic": analytic, "sparsity": sparsity}
 
 
+def _compose(blocks, names) -> tuple[dict, set]:
+    """The value of every explicit block with the composed values of the blocks before it
+    substituted, and the variables left opaque: those of implicit blocks, of blocks reading one,
+    and of blocks whose composed value depends on more than _COMPOSE_LIMIT unknowns.
+
+    One memo serves every block: a node's composed value is the same in every block that reads
+    it, since the BLT order composes (or leaves opaque) each variable before the blocks reading it."""
+    composed: dict[ex.Expr, ex.Expr] = {}
+    keys: set[ex.Expr] = set()  # composed's keys, a set beside
+    opaque: set[ex.Expr] = set()
+    memo: dict = {}
+    for b in blocks:
+        if not isinstance(b, Explicit):
+            opaque.update(b.vars)
+            continue
+        fs = ex.free_symbols(b.value)
+        if not fs.isdisjoint(opaque):
+            opaque.add(b.var)
+            continue
+        val = ex.substituted(b.value, composed, keys, memo)
+        free = ex.free_symbols(val)
+        if len(free) > _COMPOSE_LIMIT and sum(1 for q in free if not names.get(q, "").startswith("p[")) > _COMPOSE_LIMIT:
+            opaque.add(b.var)
+        else:
+            composed[b.var] = val
+            keys.add(b.var)
+    return composed, opaque
+
+
 def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
     """Coefficients {x: d e/d x} when e is linear in the states xs with coefficients free of
     them, else None. One pass over the DAG, memoised across rows (they share subexpressions)."""
     out = memo.get(e, False)
     if out is not False:
         return out
-    free = ex.free_symbols
+    if ex.free_symbols(e).isdisjoint(xs):  # every node below e has its set now (``_free``)
+        memo[e] = {}
+        return memo[e]
     stack = [e]
     while stack:
         node = stack[-1]
-        if node.kind in ("add", "mul"):
-            pending = [c for c in ex.children(node) if c not in memo and not free(c).isdisjoint(xs)]
+        if node in memo:
+            stack.pop()
+            continue
+        k = node.kind
+        if k == "add" or k == "mul":
+            pending = [c for c in node._kids if c not in memo and not c._free.isdisjoint(xs)]
             if pending:
                 stack.extend(pending)
                 continue
+            memo[node] = _linear_sum(node, xs, memo) if k == "add" else _linear_product(node, xs, memo)
+        else:
+            memo[node] = {node: ex.ONE} if k == "sym" else None  # a state (nodes free of them are not entered)
         stack.pop()
-        if node not in memo:
-            memo[node] = _linear_node(node, xs, memo)
     return memo[e]
 
 
-def _linear_node(node: ex.Expr, xs: set, memo: dict) -> dict | None:
-    free = ex.free_symbols
-    if free(node).isdisjoint(xs):
-        return {}
-    if node.kind == "sym":
-        return {node: ex.ONE}
-    if node.kind == "add":
-        acc: dict = {}
-        for c, t in node.args[1]:
-            if free(t).isdisjoint(xs):
-                continue
-            sub = memo[t]
-            if sub is None:
-                return None
-            for q, a in sub.items():
-                old = acc.get(q)
-                acc[q] = ex.mul(c, a) if old is None else ex.add(old, ex.mul(c, a))
-        return acc
-    if node.kind == "mul":
-        dep = [f for f in node.args if not free(f).isdisjoint(xs)]
-        if len(dep) != 1 or memo[dep[0]] is None:
+def _linear_sum(node: ex.Expr, xs: set, memo: dict) -> dict | None:
+    """The coefficients of a sum ``c0 + sum(c * t)`` from its terms': per state, ``c * a`` of
+    each term's coefficient a added up, one ``combine`` for the ``add(add(c1*a1, c2*a2), ...)``
+    of the general construction: the same additions in the same order (a product by a number
+    is a pair of the combination where it is ``ex.mul``'s ``_scale``, else made first)."""
+    acc: dict = {}
+    for c, t in node.args[1]:
+        if t._free.isdisjoint(xs):
+            continue
+        sub = memo[t]
+        if sub is None:
             return None
-        scale = ex.mul(*(f for f in node.args if f is not dep[0]))
-        return {q: _times(scale, a) for q, a in memo[dep[0]].items()}
-    return None
+        for q, a in sub.items():
+            pair = (c, a) if ex.scalable(a) else (1.0, ex.mul(c, a))
+            old = acc.get(q)
+            if old is None:
+                acc[q] = [pair]
+            else:
+                old.append(pair)
+    return {q: ex.combine(0.0, pairs) if len(pairs) > 1 else
+            (pairs[0][1] if pairs[0][0] == 1.0 else ex.mul(*pairs[0])) for q, pairs in acc.items()}
+
+
+def _linear_product(node: ex.Expr, xs: set, memo: dict) -> dict | None:
+    """The coefficients of a product with one factor in the states: the others times that
+    factor's coefficients (``ex.mul`` of the other factors first, as the general construction)."""
+    dep = [f for f in node.args if not f._free.isdisjoint(xs)]
+    if len(dep) != 1 or memo[dep[0]] is None:
+        return None
+    others = [f for f in node.args if f is not dep[0]]
+    # one other factor, a symbol or a power: the product of it alone is itself
+    scale = others[0] if len(others) == 1 and others[0].kind in ("sym", "pow") else ex.mul(*others)
+    return {q: _times(scale, a) for q, a in memo[dep[0]].items()}
 
 
 def _times(scale: ex.Expr, a: ex.Expr) -> ex.Expr:
     """``ex.mul(scale, a)``: for a number a the same product by ``ex.mul``'s shortcut for a
     number times an expression (a sum's coefficient times the other factors: 40 % of the
-    chain's products; the factors and the product of the coefficients are the same)."""
-    return ex.mul(a.args[0], scale) if a.kind == "const" else ex.mul(scale, a)
+    chain's products; the factors and the product of the coefficients are the same); a symbol
+    or power times a sum, symbol or power over another base by :func:`_product`."""
+    if a.kind == "const":
+        return ex.mul(a.args[0], scale)
+    if scale.kind == "sym" or scale.kind == "pow":
+        return _product(scale, a)
+    return ex.mul(scale, a)
+
+
+def _product(x: ex.Expr, y: ex.Expr) -> ex.Expr:
+    """``ex.mul(x, y)`` for a symbol or power x, built as the general product builds it where
+    y is a sum, a number times a symbol or power, a symbol or a power, over another base than
+    x's: the two factors in key order (stable), one product node, the number as its coefficient."""
+    c, t = 1.0, y
+    if y.kind == "add" and y.args[0] == 0.0 and len(y.args[1]) == 1:
+        (c, t), = y.args[1]
+    k = t.kind
+    if k == "mul" or k == "const" or (k == "add" and t is not y):
+        return ex.mul(x, y)
+    if (t.args[0] if k == "pow" else t) is (x.args[0] if x.kind == "pow" else x):
+        return ex.mul(x, y)
+    core = ex.intern_node("mul", (x, t) if x.key <= t.key else (t, x))
+    return core if c == 1.0 else ex.combine(0.0, ((c, core),))
 
 
 def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):
