@@ -380,7 +380,7 @@ def _scale(c: float, x: Expr) -> Expr:
         for ct, t in x.args[1]:
             terms[t] = c * ct
         return _make_add(c * x.args[0], terms)
-    return _make_add(0.0, {x: c})
+    return intern_node("add", (0.0, ((c, x),)))  # _make_add(0.0, {x: c}) for c neither 0 nor 1
 
 
 def mul(*xs: Expr | Number) -> Expr:
@@ -802,23 +802,20 @@ def substituted(root: Expr, mapping: Mapping[Expr, Expr], keys, memo: dict,
     found = memo.get(root)
     if found is not None:
         return found
-    stack = [root]
+    stack = [(root, False)]
     while stack:
-        node = stack[-1]
-        if node in memo:
-            stack.pop()
+        node, ready = stack.pop()
+        if ready:  # its operands have their values
+            memo[node] = rebuild(node, [memo[c] for c in node._kids])
+        elif node in memo:
             continue
-        if node.kind == "sym":
+        elif node.kind == "sym":
             memo[node] = mapping.get(node, node)
         elif node._free.isdisjoint(keys) or (keep_relations and node.kind == "rel"):
             memo[node] = node
         else:
-            pending = [c for c in node._kids if c not in memo]
-            if pending:
-                stack.extend(pending)
-                continue
-            memo[node] = rebuild(node, [memo[c] for c in node._kids])
-        stack.pop()
+            stack.append((node, True))
+            stack.extend([(c, False) for c in node._kids if c not in memo])
     return memo[root]
 
 

@@ -60,19 +60,19 @@ class Emitter:
 
     def count_refs(self, roots) -> None:
         refs = self.refs
+        get = refs.get
         seen = set()
         stack = list(roots)
         for r in roots:
-            refs[r] = refs.get(r, 0) + 1
-        children = ex.children
+            refs[r] = get(r, 0) + 1
         while stack:
             node = stack.pop()
             if node in seen:
                 continue
             seen.add(node)
-            for c in children(node):
-                refs[c] = refs.get(c, 0) + 1
-                if c not in seen:
+            for c in node._kids:
+                refs[c] = get(c, 0) + 1
+                if c._kids and c not in seen:  # a node without operands adds no counts
                     stack.append(c)
             if node.kind == "pow" and _squared(node):
                 # written b*b (_node): its base is read twice, so a compound base is a temporary

@@ -570,22 +570,18 @@ def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
     if ex.free_symbols(e).isdisjoint(xs):  # every node below e has its set now (``_free``)
         memo[e] = {}
         return memo[e]
-    stack = [e]
+    stack = [(e, False)]
     while stack:
-        node = stack[-1]
-        if node in memo:
-            stack.pop()
+        node, ready = stack.pop()
+        if ready:  # its operands in the states have their coefficients
+            memo[node] = _linear_sum(node, xs, memo) if node.kind == "add" else _linear_product(node, xs, memo)
+        elif node in memo:
             continue
-        k = node.kind
-        if k == "add" or k == "mul":
-            pending = [c for c in node._kids if c not in memo and not c._free.isdisjoint(xs)]
-            if pending:
-                stack.extend(pending)
-                continue
-            memo[node] = _linear_sum(node, xs, memo) if k == "add" else _linear_product(node, xs, memo)
-        else:
-            memo[node] = {node: ex.ONE} if k == "sym" else None  # a state (nodes free of them are not entered)
-        stack.pop()
+        elif node.kind == "add" or node.kind == "mul":
+            stack.append((node, True))
+            stack.extend([(c, False) for c in node._kids if c not in memo and not c._free.isdisjoint(xs)])
+        else:  # a state, or a node of another kind over them (nodes free of them are not entered)
+            memo[node] = {node: ex.ONE} if node.kind == "sym" else None
     return memo[e]
 
 
@@ -649,7 +645,7 @@ def _product(x: ex.Expr, y: ex.Expr) -> ex.Expr:
     if (t.args[0] if k == "pow" else t) is (x.args[0] if x.kind == "pow" else x):
         return ex.mul(x, y)
     core = ex.intern_node("mul", (x, t) if x.key <= t.key else (t, x))
-    return core if c == 1.0 else ex.combine(0.0, ((c, core),))
+    return core if c == 1.0 else ex.mul(c, core)  # ``_scale``: the one-term sum c*core
 
 
 def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):

@@ -130,17 +130,22 @@ def flatten(model: ResolvedModel) -> FlatSystem:
 
     values = runtime_values(model)
     instances = Instantiator()
+    local: dict[int, tuple] = {}  # per type: its variables' names, which are given, its ports' variables
     for c in model.components.values():
         t = c.type
-        for v in t.variables:
-            full = f"{c.name}.{v.name}"
+        names = local.get(id(t))
+        if names is None:
+            names = local[id(t)] = ([v.name for v in t.variables], [v.given for v in t.variables],
+                                    [pv for port in t.ports for pv in port.variables()])
+        head = c.name + "."
+        for name, is_given in zip(names[0], names[1]):
+            full = head + name
             variables[full] = c.name
             component_vars.append(full)
-            if v.given:
+            if is_given:
                 given.add(full)
-        for port in t.ports:
-            for pv in port.variables():
-                variables[f"{c.name}.{pv}"] = c.name
+        for pv in names[2]:
+            variables[head + pv] = c.name
         given.update(f"{c.name}.{k}" for k in c.init)
         fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
         for k in c.init:
@@ -186,10 +191,13 @@ def flatten(model: ResolvedModel) -> FlatSystem:
     params, tables = values.params, values.tables
     known = set(variables) | set(params) | set(tables) | {"time"}
     actions = [(x, o) for r, o in reinits for x in (r.args[1][:2] if ex.is_halt(r) else [r])]  # not a halt's message
-    for e, o in zip(eqs + [x for x, _ in actions], origins + [o for _, o in actions]):
-        for s in ex.free_symbols(e):
-            if s.args[0] not in known:
-                raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
+    named = eqs + [x for x, _ in actions]
+    symbols = frozenset().union(*[ex.free_symbols(e) for e in named])
+    if not {s.args[0] for s in symbols} <= known:  # the first unknown name, in the order of the equations
+        for e, o in zip(named, origins + [o for _, o in actions]):
+            for s in ex.free_symbols(e):
+                if s.args[0] not in known:
+                    raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
     return FlatSystem(eqs, origins, variables, params, tables, values.starts, given, fixed, across_node, component_vars,
                       reinits)
 

@@ -57,6 +57,15 @@ class _Units:
         self.first_leaves: list[list[ex.Expr]] = []  # per shape: the leaf nodes of its first unit
         self.unit: dict[ex.Expr, tuple[int, int] | None] = {}  # unit -> (shape, position), None: not a shape
         self.max_index = 0
+        self._params: dict[ex.Expr, int] = {}  # symbol -> its index i in p (code p[i]), -1: another name
+
+    def _param(self, n: ex.Expr) -> int:
+        """The index i of a symbol whose code is ``p[i]``, else -1 (looked up once per symbol)."""
+        i = self._params.get(n)
+        if i is None:
+            code = self.names.get(n, "")
+            i = self._params[n] = int(code[2:-1]) if code.startswith("p[") and code[2:-1].isdigit() else -1
+        return i
 
     def parts(self, sid: int) -> list[int]:
         """The shapes of the temporaries that shape ``sid``'s code reads."""
@@ -92,40 +101,25 @@ class _Units:
     def _inline(self, u: ex.Expr, pending: list):
         """(shape key, leaf values, leaf nodes) of unit u's code, None where it is not a shape;
         temporaries met that have no shape yet go to ``pending``."""
-        refs, names, unit = self.refs, self.names, self.unit
+        refs, unit, params, param = self.refs, self.unit, self._params, self._param
         if u.kind == "const":  # the keys walk gives, without the walk (initial: parameters only)
             return u.args, [], []
         if u.kind == "sym":
-            code = names.get(u, "")
-            if not (code.startswith("p[") and code[2:-1].isdigit()):
+            i = param(u)
+            if i < 0:
                 return None
-            i = int(code[2:-1])
             self.max_index = max(self.max_index, i)
             return ("q", 0), [i], [u]
-        slots: dict[ex.Expr, int] = {}
+        slots: dict[ex.Expr, int] = {}  # leaf node -> its position in leaves
         leaves: list[int] = []
         nodes: list[ex.Expr] = []
         size = 0
 
-        def leaf(n: ex.Expr, value: int) -> int:
-            j = slots.get(n)
-            if j is None:
-                j = slots[n] = len(leaves)
-                leaves.append(value)
-                nodes.append(n)
-            return j
-
         def walk(n: ex.Expr, top: bool):
+            """The key of a node that is not a leaf; its leaves' keys are made here (every
+            node counts towards the size, only one that is not a leaf is checked against it)."""
             nonlocal size
             size += 1
-            k = n.kind
-            if k == "const":
-                return n.args
-            if k == "sym":
-                code = names.get(n, "")
-                if not (code.startswith("p[") and code[2:-1].isdigit()):
-                    raise _NotAShape
-                return ("q", leaf(n, int(code[2:-1])))
             if size > _MAX_NODES:
                 raise _NotAShape
             if not top and refs.get(n, 0) > 1:  # a temporary of the general code
@@ -135,21 +129,51 @@ class _Units:
                     return None
                 if place is None:
                     raise _NotAShape
-                return ("t", place[0], leaf(n, place[1]))
+                j = slots.get(n)
+                if j is None:
+                    j = slots[n] = len(leaves)
+                    leaves.append(place[1])
+                    nodes.append(n)
+                return ("t", place[0], j)
+            k = n.kind
             if k == "add":
-                parts = []
-                for c, t in n.args[1]:
+                ops = n._kids
+            elif k == "mul":
+                ops = n.args
+            elif k == "pow" and n.args[1].kind == "const" and n.args[1].args[0] in _POWERS:
+                ops = n.args[:1]
+            else:
+                raise _NotAShape
+            keys = []
+            for t in ops:
+                tk = t.kind
+                if tk == "sym":
+                    size += 1
+                    j = slots.get(t)
+                    if j is None:
+                        i = params.get(t)
+                        if i is None:
+                            i = param(t)
+                        if i < 0:
+                            raise _NotAShape
+                        j = slots[t] = len(leaves)
+                        leaves.append(i)
+                        nodes.append(t)
+                    keys.append(("q", j))
+                elif tk == "const":
+                    size += 1
+                    keys.append(t.args)
+                else:
+                    keys.append(walk(t, False))
+            if k == "add":
+                parts = ["+", n.args[0]]
+                for (c, _), key in zip(n.args[1], keys):
                     parts.append(c)
-                    parts.append(walk(t, False))
-                return ("+", n.args[0], *parts)
-            if k == "mul":
-                parts = ["*"]
-                for f in n.args:
-                    parts.append(walk(f, False))
+                    parts.append(key)
                 return tuple(parts)
-            if k == "pow" and n.args[1].kind == "const" and n.args[1].args[0] in _POWERS:
-                return ("^", n.args[1].args[0], walk(n.args[0], False))
-            raise _NotAShape
+            if k == "mul":
+                return ("*", *keys)
+            return ("^", n.args[1].args[0], keys[0])
 
         try:
             key = walk(u, True)
