@@ -131,15 +131,16 @@ class Emitter:
     def _split(self, e: ex.Expr):
         """What :meth:`_pure_part` answers for e, computed (once per node and function)."""
         pure = self.hoist.pure
+        flags = [pure(c) for c in e._kids]  # per factor, or per term of a sum
         if e.kind == "mul":
-            fixed = [f for f in e.args if pure(f)]
-            return (ex.mul(*fixed), [f for f in e.args if not pure(f)]) if len(fixed) >= 2 else None
+            fixed = [f for f, is_pure in zip(e.args, flags) if is_pure]
+            return (ex.mul(*fixed), [f for f, is_pure in zip(e.args, flags) if not is_pure]) if len(fixed) >= 2 else None
         c0, items = e.args
-        fixed = [(c, t) for c, t in items if pure(t)]
+        fixed = [ct for ct, is_pure in zip(items, flags) if is_pure]
         if len(fixed) + (c0 != 0.0) < 2 and not (len(fixed) == 1 and fixed[0][0] != 1.0):
             return None
         part = ex.add(c0, *(ex.mul(c, t) for c, t in fixed))
-        return part, [(c, t) for c, t in items if not pure(t)]
+        return part, [ct for ct, is_pure in zip(items, flags) if not is_pure]
 
     @staticmethod
     def _operands(e: ex.Expr, split):
@@ -265,26 +266,25 @@ class Hoist:
         found = memo.get(root)
         if found is not None:
             return found
-        stack = [root]
+        names, rels = self.names, self.rels
+        stack = [(root, False)]
         while stack:
-            node = stack[-1]
+            node, ready = stack.pop()
+            if ready:  # its operands are decided
+                memo[node] = all([memo[c] for c in node._kids])
+                continue
             if node in memo:
-                stack.pop()
                 continue
             k = node.kind
-            if k in ("const", "bool"):
+            if k == "const" or k == "bool":
                 memo[node] = True
             elif k == "sym":
-                memo[node] = self.names.get(node, "").startswith("p[")
-            elif k == "rel" and node in self.rels:
+                memo[node] = names.get(node, "").startswith("p[")
+            elif k == "rel" and node in rels:
                 memo[node] = False
             else:
-                pending = [c for c in ex.children(node) if c not in memo]
-                if pending:
-                    stack.extend(pending)
-                    continue
-                memo[node] = all(memo[c] for c in ex.children(node))
-            stack.pop()
+                stack.append((node, True))
+                stack.extend([(c, False) for c in node._kids if c not in memo])
         return memo[root]
 
     def slot(self, node: ex.Expr) -> str:
