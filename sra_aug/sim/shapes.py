@@ -73,6 +73,8 @@ class _Units:
 
     def add(self, root: ex.Expr) -> None:
         """Find the shape of ``root`` and of every temporary its code reads (children first)."""
+        if root in self.unit:
+            return
         stack = [root]
         while stack:
             u = stack[-1]
@@ -113,12 +115,12 @@ class _Units:
         slots: dict[ex.Expr, int] = {}  # leaf node -> its position in leaves
         leaves: list[int] = []
         nodes: list[ex.Expr] = []
-        size = 0
+        size = highest = 0  # the nodes walked; the largest index of a parameter read
 
         def walk(n: ex.Expr, top: bool):
             """The key of a node that is not a leaf; its leaves' keys are made here (every
             node counts towards the size, only one that is not a leaf is checked against it)."""
-            nonlocal size
+            nonlocal size, highest
             size += 1
             if size > _MAX_NODES:
                 raise _NotAShape
@@ -156,6 +158,8 @@ class _Units:
                             i = param(t)
                         if i < 0:
                             raise _NotAShape
+                        if i > highest:
+                            highest = i
                         j = slots[t] = len(leaves)
                         leaves.append(i)
                         nodes.append(t)
@@ -181,7 +185,8 @@ class _Units:
             return None
         if pending:
             return None
-        self.max_index = max([self.max_index] + [v for v, n in zip(leaves, nodes) if n.kind == "sym"])
+        if highest > self.max_index:
+            self.max_index = highest
         return key, leaves, nodes
 
 
