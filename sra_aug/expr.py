@@ -802,20 +802,31 @@ def substituted(root: Expr, mapping: Mapping[Expr, Expr], keys, memo: dict,
     found = memo.get(root)
     if found is not None:
         return found
-    stack = [(root, False)]
+    if root.kind == "sym":
+        return mapping[root]
+    if keep_relations and root.kind == "rel":
+        return root
+    # the nodes over the keys, each followed by None once entered: then its operands have their
+    # values (in memo; an operand free of the keys is its own value, not entered: the walk costs
+    # the part of the expression that changes)
+    stack = [root]
     while stack:
-        node, ready = stack.pop()
-        if ready:  # its operands have their values
-            memo[node] = rebuild(node, [memo[c] for c in node._kids])
-        elif node in memo:
-            continue
-        elif node.kind == "sym":
-            memo[node] = mapping.get(node, node)
-        elif node._free.isdisjoint(keys) or (keep_relations and node.kind == "rel"):
-            memo[node] = node
-        else:
-            stack.append((node, True))
-            stack.extend([(c, False) for c in node._kids if c not in memo])
+        node = stack.pop()
+        if node is None:
+            node = stack.pop()
+            memo[node] = rebuild(node, [memo.get(c, c) for c in node._kids])
+        elif node not in memo:
+            stack.append(node)
+            stack.append(None)
+            for c in node._kids:
+                if c in memo or c._free.isdisjoint(keys):
+                    continue
+                if c.kind == "sym":
+                    memo[c] = mapping[c]
+                elif keep_relations and c.kind == "rel":
+                    memo[c] = c
+                else:
+                    stack.append(c)
     return memo[root]
 
 
