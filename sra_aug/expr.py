@@ -383,10 +383,45 @@ def _scale(c: float, x: Expr) -> Expr:
     return intern_node("add", (0.0, ((c, x),)))  # _make_add(0.0, {x: c}) for c neither 0 nor 1
 
 
+def _factor(x: Expr) -> tuple[float, Expr, Expr] | None:
+    """(number, term, its base) of a factor of :func:`_mul2`, None where the general product
+    takes it apart (a product) or folds it (a number)."""
+    c, t = 1.0, x
+    if x.kind == "add" and x.args[0] == 0.0 and len(x.args[1]) == 1:
+        (c, t), = x.args[1]
+    k = t.kind
+    if k == "mul" or k == "const":
+        return None
+    return c, t, (t.args[0] if k == "pow" else t)
+
+
+def _mul2(a: Expr, b: Expr) -> Expr | None:
+    """``mul(a, b)`` of two expressions, each a term or a number times one, none a product,
+    over two bases (else None): what the general product makes of them, built directly. Each
+    term is a factor as it is (a power's own base and exponent give it back), the two in key
+    order (stable), their numbers' product the coefficient of the one-term sum."""
+    fa = _factor(a)
+    if fa is None:
+        return None
+    fb = _factor(b)
+    if fb is None or fa[2] is fb[2]:
+        return None
+    coef = fa[0] * fb[0]
+    if coef == 0.0:
+        return ZERO
+    ta, tb = fa[1], fb[1]
+    core = intern_node("mul", (ta, tb) if ta.key <= tb.key else (tb, ta))
+    return core if coef == 1.0 else _make_add(0.0, {core: coef})
+
+
 def mul(*xs: Expr | Number) -> Expr:
     if len(xs) == 2 and type(xs[0]) is float and type(xs[1]) is Expr and (
             xs[1].kind in _SCALABLE or xs[1].kind == "mul" and scalable(xs[1])):
         return _scale(xs[0], xs[1])
+    if len(xs) == 2 and type(xs[0]) is Expr and type(xs[1]) is Expr:
+        found = _mul2(xs[0], xs[1])
+        if found is not None:
+            return found
     coef = 1.0
     factors: dict[Expr, Expr] = {}
 

@@ -2,13 +2,14 @@
 builds (issue 18, branch affinefast): the very nodes (hash-consed, so compared by identity).
 
 - ``compile._linear_in``: a sum's coefficients of a state as one ``combine``, a product by a
-  number as a pair of it, a symbol or power times a sum by ``compile._product``; compared with
+  number as a pair of it; compared with
   the general construction written out here (``ex.add`` of ``ex.mul`` term by term, with the
   expression core's general product) on every row of four examples and a chain.
 - ``compile._compose``: one substitution memo over every explicit block; compared with one
   ``ex.subs`` per block.
 - ``expr.mul`` of a number and a power or a product the general product rebuilds (``scalable``)
-  by ``_scale``; compared with the general product, also where a product is not rebuilt so.
+  by ``_scale``, and of two terms over two bases by ``_mul2``; compared with the general
+  product, also where a product is not rebuilt so.
 - ``expr.substitute``'s walk; compared with a substitution written out here.
 - ``flatten``'s check for names that are nothing: still the first in the equations' order.
 """
@@ -66,9 +67,10 @@ def splits():
 
 @pytest.fixture
 def general_product(monkeypatch):
-    """The expression core's product as before its shortcuts for powers and products."""
+    """The expression core's product as before its shortcuts for powers, products and two terms."""
     monkeypatch.setattr(ex, "_SCALABLE", _OLD_SCALABLE)
     monkeypatch.setattr(ex, "scalable", lambda x: False)
+    monkeypatch.setattr(ex, "_mul2", lambda a, b: None)
 
 
 def _general_linear(e: ex.Expr, xs: set, memo: dict):
@@ -164,15 +166,20 @@ def test_a_number_times_a_power_or_a_rebuilt_product_is_the_general_product(spli
     assert 400 < rebuilt < len(cases)
 
 
-def test_a_symbol_or_power_times_an_expression_is_the_general_product(splits, general_product):
+def test_a_product_of_two_terms_is_the_general_product(splits, monkeypatch):
     m, k = ex.sym("m"), ex.sym("k")
-    xs = [m, ex.power(m, -1.0), ex.power(m, 2.0)] + _nodes("pow", splits)[:40] + _nodes("sym", splits)[:20]
-    ys = [m, k, ex.mul(2.0, m), ex.mul(-3.0, ex.power(m, -1.0)), ex.mul(-1.0, k), ex.power(m, 0.5),
-          ex.add(m, k), ex.add(1.0, ex.mul(2.0, k)), ex.mul(m, k), ex.mul(-2.0, m, k), ex.sin(m)]
-    ys += _nodes("add", splits)[:60] + _nodes("mul", splits)[:20]
-    for x in xs:
-        for y in ys:
-            assert compiler._product(x, y) is ex.mul(x, y), (x, y)
+    terms = [m, k, ex.power(m, -1.0), ex.power(m, 2.0), ex.mul(2.0, m), ex.mul(-3.0, ex.power(m, -1.0)),
+             ex.mul(-1.0, k), ex.power(m, 0.5), ex.add(m, k), ex.add(1.0, ex.mul(2.0, k)), ex.mul(m, k),
+             ex.mul(-2.0, m, k), ex.sin(m), ex.const(0.0), ex.const(2.0), ex.mul(math.inf, k)]
+    terms += _nodes("pow", splits)[:30] + _nodes("sym", splits)[:30] + _nodes("add", splits)[:40] + _nodes("mul", splits)[:20]
+    pairs = [(a, b) for a in terms for b in terms]
+    fast = [ex.mul(a, b) for a, b in pairs]
+    direct = sum(ex._mul2(a, b) is not None for a, b in pairs)
+    monkeypatch.setattr(ex, "_mul2", lambda a, b: None)
+    general = [ex.mul(a, b) for a, b in pairs]
+    same = [f is g or (f.kind == g.kind == "add" and math.isnan(f.args[1][0][0])) for f, g in zip(fast, general)]
+    assert all(same), [p for p, ok in zip(pairs, same) if not ok][:3]
+    assert 5000 < direct < len(pairs)
 
 
 def _reference_subs(e: ex.Expr, mapping: dict, keep_relations: bool, memo: dict) -> ex.Expr:

@@ -623,29 +623,8 @@ def _linear_product(node: ex.Expr, xs: set, memo: dict) -> dict | None:
 def _times(scale: ex.Expr, a: ex.Expr) -> ex.Expr:
     """``ex.mul(scale, a)``: for a number a the same product by ``ex.mul``'s shortcut for a
     number times an expression (a sum's coefficient times the other factors: 40 % of the
-    chain's products; the factors and the product of the coefficients are the same); a symbol
-    or power times a sum, symbol or power over another base by :func:`_product`."""
-    if a.kind == "const":
-        return ex.mul(a.args[0], scale)
-    if scale.kind == "sym" or scale.kind == "pow":
-        return _product(scale, a)
-    return ex.mul(scale, a)
-
-
-def _product(x: ex.Expr, y: ex.Expr) -> ex.Expr:
-    """``ex.mul(x, y)`` for a symbol or power x, built as the general product builds it where
-    y is a sum, a number times a symbol or power, a symbol or a power, over another base than
-    x's: the two factors in key order (stable), one product node, the number as its coefficient."""
-    c, t = 1.0, y
-    if y.kind == "add" and y.args[0] == 0.0 and len(y.args[1]) == 1:
-        (c, t), = y.args[1]
-    k = t.kind
-    if k == "mul" or k == "const" or (k == "add" and t is not y):
-        return ex.mul(x, y)
-    if (t.args[0] if k == "pow" else t) is (x.args[0] if x.kind == "pow" else x):
-        return ex.mul(x, y)
-    core = ex.intern_node("mul", (x, t) if x.key <= t.key else (t, x))
-    return core if c == 1.0 else ex.mul(c, core)  # ``_scale``: the one-term sum c*core
+    chain's products; the factors and the product of the coefficients are the same)."""
+    return ex.mul(a.args[0], scale) if a.kind == "const" else ex.mul(scale, a)
 
 
 def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):
