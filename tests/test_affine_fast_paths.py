@@ -2,16 +2,17 @@
 builds (issue 18, branch affinefast): the very nodes (hash-consed, so compared by identity).
 
 - ``compile._linear_in``: a sum's coefficients of a state as one ``combine``, a product by a
-  number as a pair of it; compared with
-  the general construction written out here (``ex.add`` of ``ex.mul`` term by term, with the
-  expression core's general product) on every row of four examples and a chain.
+  number as a pair of it; compared with the general construction written out here (``ex.add``
+  of ``ex.mul`` term by term, with the expression core's general product) on every row of four
+  examples and a chain.
 - ``compile._compose``: one substitution memo over every explicit block; compared with one
   ``ex.subs`` per block.
 - ``expr.mul`` of a number and a power or a product the general product rebuilds (``scalable``)
   by ``_scale``, and of two terms over two bases by ``_mul2``; compared with the general
   product, also where a product is not rebuilt so.
 - ``expr.substitute``'s walk; compared with a substitution written out here.
-- ``flatten``'s check for names that are nothing: still the first in the equations' order.
+- ``flatten``'s check for names that are nothing: still the first in the equations' order;
+  ``runtime.positions_text`` in one step: the text of eight hexadecimal digits per index.
 """
 
 from __future__ import annotations
@@ -221,3 +222,12 @@ def test_an_unknown_name_is_reported_for_the_first_equation_naming_one():
     model = ResolvedModel("stray", comps, [], [], ResolvedExperiment(t_end=1.0))
     with pytest.raises(ModelStructureError, match=r"component 'B' \(test.Stray\) equation 1: unknown symbol 'nowhere.B'"):
         flatten(model)
+
+
+def test_positions_as_text_are_eight_hexadecimal_digits_each_and_read_back():
+    from sra_aug.sim import runtime
+
+    idx = [0, 1, 255, 4096, 123456789, 2**31, 2**32 - 1] + list(range(7, 7000, 7))
+    text = runtime.positions_text(idx)
+    assert text == "".join(f"{i:08x}" for i in idx)
+    assert runtime.positions(text).tolist() == idx

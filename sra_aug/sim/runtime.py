@@ -202,8 +202,9 @@ def values(n: int, p):
 
 
 def positions_text(idx: list[int]) -> str:
-    """Indices (below 2^32) as the text :func:`positions` reads: 8 hexadecimal digits each."""
-    return "".join(f"{i:08x}" for i in idx)
+    """Indices (below 2^32) as the text :func:`positions` reads: 8 hexadecimal digits each (the
+    big-endian bytes of each, in hexadecimal: what ``f"{i:08x}"`` writes, made in one step)."""
+    return np.asarray(idx, dtype=">u4").tobytes().hex()
 
 
 @functools.lru_cache(maxsize=4096)

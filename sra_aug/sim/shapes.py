@@ -75,7 +75,12 @@ class _Units:
         """Find the shape of ``root`` and of every temporary its code reads (children first)."""
         if root in self.unit:
             return
-        stack = [root]
+        pending: list[ex.Expr] = []
+        found = self._inline(root, pending)
+        if not pending:  # most roots: every temporary they read has its shape
+            self.unit[root] = found and self._place(root, *found)
+            return
+        stack = [root, *pending]
         while stack:
             u = stack[-1]
             if u in self.unit:
