@@ -399,7 +399,11 @@ def _mul2(a: Expr, b: Expr) -> Expr | None:
     """``mul(a, b)`` of two expressions, each a term or a number times one, none a product,
     over two bases (else None): what the general product makes of them, built directly. Each
     term is a factor as it is (a power's own base and exponent give it back), the two in key
-    order (stable), their numbers' product the coefficient of the one-term sum."""
+    order (stable), their numbers' product the coefficient of the one-term sum. A term times
+    zero is zero where its number is finite (zeros put into sums make these)."""
+    if a is ZERO or b is ZERO:
+        f = _factor(b if a is ZERO else a)
+        return ZERO if f is not None and f[0] * 0.0 == 0.0 else None
     fa = _factor(a)
     if fa is None:
         return None
