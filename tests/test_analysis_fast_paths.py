@@ -2,8 +2,9 @@
 compilealias): the same nodes, and free-symbol sets in the same iteration order (set orders
 decide the order of value calls in alias elimination, and with it the generated code).
 
-- ``blt._own_term``: a sum solved for a term of its own without differentiating and
-  substituting zero; compared with the general path on every block equation of four models.
+- ``blt._own_term``: a sum solved for a term of its own, or for a plain factor of one product
+  term (``m*a - f`` for a), without differentiating and substituting zero; compared with the
+  general path on every block equation of four models.
 - ``AliasTable._value``: ``k*root + offset`` built in one sum; compared with
   ``add(mul(k, root), offset)`` for every link with an offset.
 - ``expr.free_symbols``: a node's set made as ``a | b`` for two children; compared with the
@@ -40,6 +41,7 @@ def test_a_sum_solved_for_its_own_term_is_what_the_general_path_gives(analyses, 
         for e in a.system.equations:
             cases += [(e, v) for v in sorted(ex.free_symbols(e), key=lambda s: s.args)]
     applies = sum(blt._own_term(e, v) is not None for e, v in cases)
+    products = sum(blt._own_term(e, v) is not None and v not in dict(e.args[1]).values() for e, v in cases)
     fast = [blt._linear(e, v) for e, v in cases]
     monkeypatch.setattr(blt, "_own_term", lambda e, v: None)
     general = [blt._linear(e, v) for e, v in cases]
@@ -47,7 +49,7 @@ def test_a_sum_solved_for_its_own_term_is_what_the_general_path_gives(analyses, 
         assert (f is None) == (g is None)
         if f is not None:
             assert f[0] is g[0] and f[1] is g[1], (e, v)
-    assert applies > 100 and len(cases) > applies
+    assert applies > 100 and len(cases) > applies and products > 20
 
 
 def test_own_term_applies_where_expected_and_leaves_non_finite_coefficients_alone():
@@ -57,6 +59,11 @@ def test_own_term_applies_where_expected_and_leaves_non_finite_coefficients_alon
     assert blt._own_term(ex.add(x, ex.mul(x, y)), x) is None  # x also inside another term
     assert blt._own_term(ex.add(ex.mul(math.inf, y), x), x) is None  # inf*0 is NaN
     assert blt._own_term(ex.mul(x, y), x) is None
+    # x as a plain factor of a product: d/dx (2 + 3*p*x + y) = 3*p, the rest 2 + y
+    a, b = blt._own_term(ex.add(2.0, ex.mul(3.0, p, x), y), x)
+    assert a is ex.mul(3.0, p) and b is ex.add(2.0, y)
+    assert blt._own_term(ex.add(ex.mul(p, x, ex.sin(x)), y), x) is None  # x in another factor too
+    assert blt._own_term(ex.add(ex.mul(p, ex.power(x, 2.0)), y), x) is None  # not a plain factor
 
 
 def test_a_linked_value_with_an_offset_is_the_sum_of_the_scaled_root_and_the_offset(analyses):

@@ -188,29 +188,41 @@ def _linear(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
 
 
 def _own_term(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
-    """:func:`_linear` of a sum in which v is a term of its own and occurs in no other term (most
-    equations after alias elimination: ``f - c*(s2 - s1)`` solved for f), without walking e:
-    the derivative is v's coefficient, the rest is the sum without v. The very nodes that
-    differentiating and substituting zero build: those add ``c*0.0`` (a signed zero, exact) for
-    every other term and for v, which only a coefficient that is not finite would change, so
-    such a sum goes the general way. None where this does not apply."""
+    """:func:`_linear` of a sum in which v occurs in one term only, as the term itself or as a
+    plain factor of a product (most equations after alias elimination: ``f - c*(s2 - s1)``
+    solved for f, ``m*a - f1 - f2`` for a), without walking e: the derivative is v's coefficient
+    (times the product of the other factors, as the product rule builds it), the rest is the
+    sum without that term. The very nodes that differentiating and substituting zero build:
+    those add ``c*0.0`` (a signed zero, exact) for every other term and for v's, which only a
+    coefficient that is not finite would change, so such a sum goes the general way. None where
+    this does not apply."""
     if e.kind != "add":
         return None
     c0, items = e.args
-    coef = None
+    found = None
     others = []
     for c, t in items:
         if not math.isfinite(c):
             return None
-        if t is v:
-            coef = c
-        elif v in ex.free_symbols(t):
-            return None
-        else:
+        if v not in ex.free_symbols(t):
             others.append((c, t))
-    if coef is None:
+        elif found is not None:
+            return None  # v in two terms
+        elif t is v:
+            found = (c, ex.ONE)
+        else:
+            if t.kind != "mul" or v not in t.args:
+                return None
+            rest = [f for f in t.args if f is not v]
+            if any(v in ex.free_symbols(f) for f in rest):
+                return None
+            # d(t)/dv as the product rule of ex.diff builds it: the other factors times one
+            found = (c, ex.add(ex.mul(ex.ONE, *rest)))
+    if found is None:
         return None
-    return ex.const(coef), ex.combine(c0, others)
+    c, d = found
+    a = ex.const(c) if d is ex.ONE else ex.combine(0.0, (found,))
+    return a, ex.combine(c0, others)
 
 
 def _solve_block(es, vs, os_, is_param=None) -> Block:
