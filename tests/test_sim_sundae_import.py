@@ -187,13 +187,25 @@ def test_canonical_csr_arrays_are_scipys(seed):
     np.testing.assert_array_equal(indices, want.indices)
 
 
+def test_distinct_values_are_those_of_np_unique_to_the_bit():
+    """The output grid's times (floats, repeats, both zeros) and pattern keys (integers)."""
+    from sra_aug.sim.sundials import distinct
+
+    rng = np.random.default_rng(3)
+    times = np.concatenate([np.linspace(0.0, 1.0, 11), rng.choice(np.linspace(0.0, 1.0, 11), 7), [-0.0, 0.3]])
+    for a in (times, rng.integers(-5, 50, 200), np.zeros(0), np.array([2.0])):
+        got, want = distinct(a), np.unique(a)
+        assert got.dtype == want.dtype and got.tobytes() == want.tobytes()
+
+
 def test_a_warm_band_run_of_the_vehicle_loads_no_scipy_sparse_or_optimize(tmp_path):
-    """The second process of the same structure (compile and band order read from the cache)."""
+    """The second process of the same structure (compile and band order read from the cache);
+    nor numpy.ma (which ``np.unique`` imports)."""
     code = ("import sys\nfrom sra_aug.netlist.io import load\nfrom sra_aug.netlist.resolve import resolve\n"
             "from sra_aug.sim.compile import compile_model\n"
             "r = compile_model(resolve(load('examples/models/vehicle_dlc.yaml'))).simulate()\n"
             "assert r.ok and r.solver['method'] == 'CVODE', r.solver\n"
-            "print(sorted(m for m in sys.modules if m.startswith(('scipy.sparse', 'scipy.optimize'))))")
+            "print(sorted(m for m in sys.modules if m == 'numpy.ma' or m.startswith(('scipy.sparse', 'scipy.optimize'))))")
     env = {**os.environ, "SRA_CACHE": "on", "SRA_CACHE_DIR": str(tmp_path)}
     runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=ROOT)
             for _ in range(2)]

@@ -899,7 +899,7 @@ def _result(run: _Run, segments, s: Settings, outputs, events, status, message, 
         extra = [ta] if (k > 0 or round(ta, 15) in event_times) else []
         if k < last or status != "ok" or round(tb_, 15) in event_times:
             extra.append(tb_)
-        tt = np.unique(np.concatenate([sel, np.array(extra, dtype=float)]))
+        tt = sundials.distinct(np.concatenate([sel, np.array(extra, dtype=float)]))
         if not tt.size:
             continue
         if sol is None:

@@ -74,8 +74,9 @@ def pattern(st) -> tuple[np.ndarray, np.ndarray]:
 
 
 def distinct(keys: np.ndarray) -> np.ndarray:
-    """The distinct values of the integer array ``keys``, ascending (``np.unique`` without its
-    import of numpy.ma: 10 ms of a warm run)."""
+    """The distinct values of the 1-d array ``keys`` (integers, or floats without NaN),
+    ascending: what ``np.unique`` gives (the same sort, then the first of each run of equal
+    values), without its import of numpy.ma (6-10 ms of a warm run)."""
     k = np.sort(keys)
     return k[np.concatenate(([True], k[1:] != k[:-1]))] if k.size else k
 
