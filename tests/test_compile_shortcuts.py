@@ -1,8 +1,9 @@
 """The compiler's shortcuts give what the general path gives (issue 18, branch compile15).
 
-- Alias elimination decides pairs of unknowns (``a - b``, ``a + b``, ``a - b + L/2``) without
-  building the substituted sum (``alias._try_pair``): with the shortcut switched off, every
-  model must reduce to the very same equations, links and bindings.
+- Alias elimination decides sums of symbols (``a - b``, ``a + b``, ``a - b + L/2``) without
+  making the substituted sum a node (``alias._try_sum``, branch aliasfast; ``_try_pair`` before):
+  with the shortcut switched off, every model must reduce to the very same equations, links
+  and bindings.
 - The full right-hand side ``derivatives`` is compiled where it is first asked for: it must be
   the function that compiling the whole generated source makes, also for a structure loaded
   from the disk cache, and compute the same values.
@@ -41,7 +42,7 @@ def _reduced(model):
 def test_alias_pairs_decided_by_the_shortcut_are_what_the_general_path_decides(path, monkeypatch):
     model = resolve(load(path))
     fast = _reduced(model)
-    monkeypatch.setattr(alias, "_try_pair", lambda *a: False)
+    monkeypatch.setattr(alias, "_try_sum", lambda *a: None)
     general = _reduced(model)
     assert len(fast[0]) == len(general[0]) and all(a is b for a, b in zip(fast[0], general[0]))
     assert fast[1:3] == general[1:3]

@@ -203,13 +203,13 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             if not stale and (failed is _NEVER or (failed is _SUM and not allow_combo)):
                 kept.append(item)  # it would fail again: nothing it depends on has changed
                 continue
-            if _try_pair(e, table, known, prefer, hint):
-                removed.append(o)
-                changed = True
-                continue
-            if stale:
-                e = substituted(e)
-            outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
+            tried = _try_sum(e, stale, table, known, prefer, hint, allow_combo)
+            if tried is not None:
+                outcome, e = tried
+            else:
+                if stale:
+                    e = substituted(e)
+                outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
             if outcome is _DONE:
                 removed.append(o)
                 changed = True
@@ -222,13 +222,29 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             allow_combo = True
         else:
             break
-    return AliasResult([e for e, *_ in pending], [o for _, o, *_ in pending], table, removed)
+    equations = [ex.intern_node("add", e.args) if type(e) is _Sum else e for e, *_ in pending]
+    return AliasResult(equations, [o for _, o, *_ in pending], table, removed)
 
 
-def _entry(e: ex.Expr, origin: str, failed) -> list:
+class _Sum:
+    """A pending sum of symbols not made a node: ``args`` are those of the node that
+    ``ex.combine`` would make. Such an equation is substituted again at a later round or
+    eliminated, so only the sums that remain at the end are made nodes."""
+
+    __slots__ = ("args",)
+    kind = "add"
+
+    def __init__(self, args: tuple) -> None:
+        self.args = args
+
+
+def _entry(e, origin: str, failed) -> list:
     """A pending equation with the names of its symbols and the (name, order) pairs of its
     derived ones (the derivative hints)."""
-    pairs = [s.args for s in ex.free_symbols(e)]
+    if type(e) is _Sum:
+        pairs = [t.args for _, t in e.args[1]]
+    else:
+        pairs = [s.args for s in ex.free_symbols(e)]
     return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
 
 
@@ -255,55 +271,61 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
     return ex.subs(e, mapping)
 
 
-def _try_pair(e: ex.Expr, table: AliasTable, known, prefer, hint) -> bool:
-    """What :func:`_try_eliminate` does with ``e`` after substitution, decided without building
-    the substituted equation, where ``e`` is a sum of two unknown symbols and any parameters
-    (``a - b``, ``a + b``, ``a - b + L/2``: most connection equations) and each unknown stands for
-    a distinct unknown root times a number: the same ``table.value`` calls (path compression
-    and the value cache as in :func:`substituted`), the same root kept and the same link. False
-    (nothing eliminated) where that does not hold; the general path then decides."""
+def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo):
+    """What substitution and :func:`_try_eliminate` do with ``e``, for a sum of symbols (most
+    flattened equations), without making the substituted sum a node: the outcome and the
+    equation as it is left (a :class:`_Sum` where its terms are all symbols, else the node).
+    None where ``e`` is no such sum; the general path then decides.
+
+    The substituted sum is ``ex.combine`` of ``e``'s terms with each eliminated symbol's
+    ``table.value`` (the same values: within one equation the order of the calls does not
+    change a link, see docs/decisions.md), accumulated and made canonical operation by
+    operation as ``combine`` and ``ex._make_add`` do; the rest is made as in
+    :func:`_try_eliminate`."""
     if e.kind != "add":
-        return False
+        return None
     c0, items = e.args
-    pair = []
-    rest_items = []
-    for ct in items:
-        t = ct[1]
+    for _, t in items:
         if t.kind != "sym":
-            return False
-        if known[t]:
-            if t is ex.TIME:
-                return False
-            rest_items.append(ct)
-        elif t.args[1] != 0 or len(pair) == 2:
-            return False
+            return None
+    if stale:
+        eliminated = table.eliminated
+        value = table.value
+        terms: dict = {}
+        get = terms.get
+        for c, t in items:  # ex.combine(c0, [(c, value of t)])
+            if t.args[0] in eliminated:
+                v = value(t)
+                k = v.kind
+                if k == "add":
+                    c0 += c * v.args[0]
+                    for cv, tv in v.args[1]:
+                        terms[tv] = get(tv, 0.0) + c * cv
+                elif k == "const":
+                    c0 += c * v.args[0]
+                else:
+                    terms[v] = get(v, 0.0) + c
+            else:
+                terms[t] = get(t, 0.0) + c
+        # ex._make_add(c0, terms), the sum left unmade
+        if len(terms) == 1:
+            (t, c), = terms.items()
+            items = () if c == 0.0 else ((c, t),)
         else:
-            pair.append(ct)
-    if len(pair) != 2:
-        return False
-    roots = []
-    eliminated = table.eliminated
-    for c, t in pair:
-        if t.args[0] in eliminated:
-            v = table.value(t)
-            if v.kind == "add" and v.args[0] == 0.0 and len(v.args[1]) == 1:
-                k, v = v.args[1][0]
-                c = c * k  # the coefficient of the root in the substituted sum (ex.combine)
-            if v.kind != "sym" or v.args[1] != 0 or known[v] or c == 0.0:
-                return False
-            t = v
-        roots.append((c, t))
-    (ca, a), (cb, b) = roots
-    if a is b:
-        return False
-    ka = (-hint.get(a.args[0], 0),) + prefer[a.args[0]]
-    kb = (-hint.get(b.args[0], 0),) + prefer[b.args[0]]
-    if ka < kb:  # the general path keeps the root of lower key, whichever comes first in the sum
-        (ca, a), (cb, b) = (cb, b), (ca, a)
-    # a - c0/... : a = -(cb/ca) * b - rest/ca, with the rest built as _try_eliminate builds it
-    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
-    table.attach(a.args[0], Link(b.args[0], -cb / ca, 0, ex.mul(-1.0 / ca, rest)))
-    return True
+            items = ex.sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+        if not items:
+            return _NEVER, ex.const(c0)
+        if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
+            e = items[0][1]  # a symbol, or a term of a value
+            if e.kind != "sym":
+                return _NEVER, e
+            c0 = 0.0
+        else:
+            c0 = 0.0 if c0 == 0.0 else c0
+            args = (c0, items)
+            e = _Sum(args) if all(t.kind == "sym" for _, t in items) else ex.intern_node("add", args)
+    outcome = _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo)
+    return outcome, e
 
 
 def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_combo) -> str:
@@ -315,6 +337,11 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_com
         c0, items = e.args
     else:
         return _NEVER
+    return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo)
+
+
+def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, prefer, hint, allow_combo) -> str:
+    """:func:`_try_eliminate` of the sum ``c0 + sum(c * t)`` of (c, t) ``items``."""
     unknown = []
     rest_items = []
     for ct in items:
