@@ -280,52 +280,58 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     The substituted sum is ``ex.combine`` of ``e``'s terms with each eliminated symbol's
     ``table.value`` (the same values: within one equation the order of the calls does not
     change a link, see docs/decisions.md), accumulated and made canonical operation by
-    operation as ``combine`` and ``ex._make_add`` do; the rest is made as in
-    :func:`_try_eliminate`."""
+    operation as ``combine`` and ``ex._make_add`` do."""
     if e.kind != "add":
         return None
     c0, items = e.args
-    for _, t in items:
+    if not stale:
+        for _, t in items:
+            if t.kind != "sym":
+                return None
+        return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
+    eliminated = table.eliminated
+    vcache = table._vcache
+    terms: dict = {}
+    get = terms.get
+    for c, t in items:  # ex.combine(c0, [(c, value of t)])
         if t.kind != "sym":
             return None
-    if stale:
-        eliminated = table.eliminated
-        value = table.value
-        terms: dict = {}
-        get = terms.get
-        for c, t in items:  # ex.combine(c0, [(c, value of t)])
-            if t.args[0] in eliminated:
-                v = value(t)
-                k = v.kind
-                if k == "add":
-                    c0 += c * v.args[0]
-                    for cv, tv in v.args[1]:
-                        terms[tv] = get(tv, 0.0) + c * cv
-                elif k == "const":
-                    c0 += c * v.args[0]
-                else:
-                    terms[v] = get(v, 0.0) + c
+        if t.args[0] in eliminated:
+            hit = vcache.get(t)  # table.value(t), its cache looked up here
+            v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else table.value(t)
+            k = v.kind
+            if k == "add":
+                c0 += c * v.args[0]
+                for cv, tv in v.args[1]:
+                    terms[tv] = get(tv, 0.0) + c * cv
+            elif k == "const":
+                c0 += c * v.args[0]
             else:
-                terms[t] = get(t, 0.0) + c
-        # ex._make_add(c0, terms), the sum left unmade
-        if len(terms) == 1:
-            (t, c), = terms.items()
-            items = () if c == 0.0 else ((c, t),)
+                terms[v] = get(v, 0.0) + c
         else:
-            items = ex.sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
-        if not items:
-            return _NEVER, ex.const(c0)
-        if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
-            e = items[0][1]  # a symbol, or a term of a value
-            if e.kind != "sym":
-                return _NEVER, e
-            c0 = 0.0
-        else:
-            c0 = 0.0 if c0 == 0.0 else c0
-            args = (c0, items)
-            e = _Sum(args) if all(t.kind == "sym" for _, t in items) else ex.intern_node("add", args)
-    outcome = _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo)
-    return outcome, e
+            terms[t] = get(t, 0.0) + c
+    # ex._make_add(c0, terms), the sum left unmade
+    if len(terms) == 1:
+        (t, c), = terms.items()
+        items = () if c == 0.0 else ((c, t),)
+    else:
+        items = ex.sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+    if not items:
+        return _NEVER, ex.const(c0)
+    if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
+        e = items[0][1]  # a symbol, or a term of a value
+        if e.kind != "sym":
+            return _NEVER, e
+        c0 = 0.0
+    else:
+        c0 = 0.0 if c0 == 0.0 else c0
+        args = (c0, items)
+        e = _Sum(args)
+        for _, t in items:
+            if t.kind != "sym":
+                e = ex.intern_node("add", args)
+                break
+    return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
 
 
 def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_combo) -> str:
@@ -341,61 +347,92 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_com
 
 
 def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, prefer, hint, allow_combo) -> str:
-    """:func:`_try_eliminate` of the sum ``c0 + sum(c * t)`` of (c, t) ``items``."""
+    """:func:`_try_eliminate` of the sum ``c0 + sum(c * t)`` of (c, t) ``items``.
+
+    The rest (the known terms) of a sum whose known terms are symbols is ``ex.combine(c0, rest)``:
+    the node ``ex.add(c0, *(ex.mul(c, t) ...))`` makes (each product is ``t`` or the one-term
+    sum ``c*t``, whose coefficient the sum adds to 0.0), also without a time term or relation."""
     unknown = []
     rest_items = []
+    plain = True  # every known term a symbol
     for ct in items:
         t = ct[1]
-        if t.kind == "sym" and not known[t]:
-            unknown.append(ct)
+        if t.kind == "sym":
+            if known[t]:
+                rest_items.append(ct)
+            else:
+                unknown.append(ct)
         else:
             rest_items.append(ct)
-    if not unknown or len(unknown) > 3:
+            plain = False
+    n = len(unknown)
+    if not n or n > 3:
         return _NEVER
-    if len(unknown) == 3 and not allow_combo:
+    if n == 3 and not allow_combo:
         return _SUM  # before the rest is built: most tries end here
-    for _, t in rest_items:  # a symbol among them is known
-        if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
-            return _NEVER
-    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
-    if len(unknown) == 1:
+    if plain:
+        rest = ex.combine(c0, rest_items) if rest_items else ex.const(c0)
+    else:
+        for _, t in rest_items:  # a symbol among them is known
+            if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
+                return _NEVER
+        rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
+    if n == 1:
         c, t = unknown[0]
         name, order = t.args
         if order != 0:
             return _NEVER
         table.bind(name, ex.mul(-1.0 / c, rest))
         return _DONE
-    if ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest):
+    if (any(t is ex.TIME for _, t in rest_items) if plain
+            else ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest)):
         # an offset is evaluated where no mode exists (the start values): parameters only
         return _NEVER
-    if len(unknown) == 3:
+    if n == 3:
         return _DONE if _try_combine(unknown, rest, table, prefer, hint) else _NEVER
     (ca, a), (cb, b) = unknown
-    if a.args[1] != 0 and b.args[1] != 0:
+    (na, oa), (nb, ob) = a.args, b.args
+    if oa != 0 and ob != 0:
         return _NEVER
-    if a.args[1] == 0 and b.args[1] == 0:
-        ka = (-hint.get(a.args[0], 0),) + prefer[a.args[0]]
-        kb = (-hint.get(b.args[0], 0),) + prefer[b.args[0]]
-        if ka < kb:
+    if oa == 0 and ob == 0:
+        # keep the root of lower key (-hint, preference): the tuples' comparison, unrolled
+        ha, hb = hint.get(na, 0), hint.get(nb, 0)
+        if ha > hb or (ha == hb and prefer[na] < prefer[nb]):
             (ca, a), (cb, b) = (cb, b), (ca, a)
-    elif a.args[1] != 0:
+    elif oa != 0:
         (ca, a), (cb, b) = (cb, b), (ca, a)
     # a appears underived: a = -(cb/ca) * der^n(b) - rest/ca
-    table.attach(a.args[0], Link(b.args[0], -cb / ca, b.args[1], ex.mul(-1.0 / ca, rest)))
+    k = -1.0 / ca
+    offset = ex.ZERO if rest is ex.ZERO and k * 0.0 == 0.0 else ex.mul(k, rest)  # mul(k, 0) is 0 for a finite k
+    table.attach(a.args[0], Link(b.args[0], -cb / ca, b.args[1], offset))
     return _DONE
 
 
 def _try_combine(unknown, rest, table: AliasTable, prefer, hint) -> bool:
     """Eliminate one variable of ``±a ± b ± c + rest = 0`` (relative positions, 3-port nodes):
-    the one of lowest derivative order in the system that appears underived here."""
+    the one of lowest derivative order in the system that appears underived here.
+
+    The value is ``ex.add(ex.mul(-1/c, rest), *(ex.mul(-cc/c, tt) ...))``, made as one
+    ``ex.combine`` where the rest is a number, a sum or a symbol (the products by +-1 are the
+    rest scaled or itself and each other term or its one-term sum; the sum adds their
+    coefficients to 0.0 as ``combine`` does)."""
     if any(abs(c) != 1.0 for c, _ in unknown):
         return False
-    options = [(hint.get(t.args[0], 0), tuple(-k for k in prefer[t.args[0]]), i)
-               for i, (c, t) in enumerate(unknown) if t.args[1] == 0]
-    if not options:
+    best = None  # min of (hint, the negated preference, position): the tuples, unrolled
+    for i, (c, t) in enumerate(unknown):
+        if t.args[1] == 0:
+            p = prefer[t.args[0]]
+            key = (hint.get(t.args[0], 0), -p[0], -p[1], i)
+            if best is None or key < best:
+                best = key
+    if best is None:
         return False
-    _, _, i = min(options)
+    i = best[3]
     c, t = unknown[i]
-    others = [ex.mul(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
-    table.combine(t.args[0], ex.add(ex.mul(-1.0 / c, rest), *others))
+    others = [(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
+    if rest.kind in ("const", "add", "sym"):
+        value = ex.combine(0.0, [(-1.0 / c, rest)] + others)
+    else:
+        value = ex.add(ex.mul(-1.0 / c, rest), *(ex.mul(k, tt) for k, tt in others))
+    table.combine(t.args[0], value)
     return True
