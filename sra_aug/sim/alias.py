@@ -10,6 +10,7 @@ constant: the eliminated variable must appear underived in the equation.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -120,7 +121,7 @@ class AliasTable:
                     mapping[s] = v
         e = _substitute(e, mapping) if mapping else e
         for _ in range(order):
-            e = ex.time_derivative(e, self.is_parameter)
+            e = _time_derivative(e, self.is_parameter)
         return e
 
     def combine(self, name: str, e: ex.Expr) -> None:
@@ -255,8 +256,10 @@ _DONE, _NEVER, _SUM = "done", "never", "sum"
 
 
 def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
-    """``ex.subs(e, mapping)`` for symbols: a sum whose replaced symbols are all its own terms
-    (a connection equation, most of them) is rebuilt at once, anything else substituted."""
+    """``ex.subs(e, mapping)`` for symbols. ``ex.subs`` makes each node anew from its children
+    substituted (``ex.rebuild``): a sum is one ``combine`` of its terms substituted (a symbol its
+    value, a term without a replaced symbol itself, a product its factors substituted and
+    multiplied again), so it is made that way here without the general walk."""
     if e.kind == "add":
         pairs = []
         for ct in e.args[1]:
@@ -265,10 +268,53 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
                 pairs.append((ct[0], mapping.get(t, t)))
             elif ex.free_symbols(t).isdisjoint(mapping):
                 pairs.append(ct)
+            elif t.kind == "mul":
+                pairs.append((ct[0], ex.mul(*[_substitute_factor(f, mapping) for f in t.args])))
             else:
-                return ex.subs(e, mapping)
+                pairs.append((ct[0], ex.subs(t, mapping)))
         return ex.combine(e.args[0], pairs)  # ex.rebuild of a sum
     return ex.subs(e, mapping)
+
+
+def _substitute_factor(f: ex.Expr, mapping: dict) -> ex.Expr:
+    """``ex.subs(f, mapping)`` for a factor of a product (``ex.rebuild`` of a product multiplies
+    its factors substituted): a symbol, a factor without a replaced symbol, a sum of symbols
+    directly."""
+    k = f.kind
+    if k == "sym":
+        return mapping.get(f, f)
+    if ex.free_symbols(f).isdisjoint(mapping):
+        return f
+    if k == "add":
+        pairs = []
+        for c, t in f.args[1]:
+            if t.kind != "sym":
+                return ex.subs(f, mapping)
+            pairs.append((c, mapping.get(t, t)))
+        return ex.combine(f.args[0], pairs)
+    return ex.subs(f, mapping)
+
+
+def _time_derivative(e: ex.Expr, is_parameter) -> ex.Expr:
+    """``ex.time_derivative(e, is_parameter)``; a sum of symbols other than time with finite
+    coefficients (a combination's value) directly: there ``ex.diff`` by each unknown symbol is
+    the number of its coefficient (the others' coefficients times 0.0 add nothing to it), its
+    product with the derivative symbol the one-term sum ``c*der(s)`` (or ``der(s)``), and the
+    sum over the symbols in key order ``combine(0.0, [(c, der(s)), ...])``. Terms of equal keys
+    go the general way (the order of the symbols would then be their set's)."""
+    if e.kind == "add":
+        pairs = []
+        last = None
+        for c, t in e.args[1]:
+            if t.kind != "sym" or t is ex.TIME or not math.isfinite(c) or t.key == last:
+                break
+            last = t.key
+            if not is_parameter(t):
+                name, order = t.args
+                pairs.append((c, ex.sym(name, order + 1)))
+        else:
+            return ex.combine(0.0, pairs)
+    return ex.time_derivative(e, is_parameter)
 
 
 def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo):
