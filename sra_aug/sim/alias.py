@@ -51,15 +51,17 @@ class AliasTable:
 
     def find(self, name: str) -> Link:
         """The link of name to its root, compressing the path (iteratively: chains can be long)."""
+        parent = self.parent
+        link = parent.get(name)
+        if link is None:
+            return Link(name, 1.0, 0, ex.ZERO)
+        if link.root not in parent:  # a link to a root: nothing to compress (most finds)
+            return link
         path = []
         cur = name
         while cur in self.parent:
             path.append(cur)
             cur = self.parent[cur].root
-        if not path:
-            return Link(name, 1.0, 0, ex.ZERO)
-        if len(path) == 1:
-            return self.parent[name]
         # fold from the node nearest the root outwards: each link then points at the root
         up = Link(cur, 1.0, 0, ex.ZERO)
         for n in reversed(path):
@@ -88,7 +90,7 @@ class AliasTable:
             return hit[0]
         v = self._value(s)
         # valid while none of its names is eliminated (time and parameters never are)
-        self._vcache[s] = (v, tuple([q.args[0] for q in ex.free_symbols(v)]))
+        self._vcache[s] = (v, _names(v))
         return v
 
     def _value(self, s: ex.Expr) -> ex.Expr:
@@ -138,6 +140,22 @@ class AliasTable:
         self.eliminated.add(root)
 
 
+def _names(v: ex.Expr) -> tuple:
+    """The names of the symbols of v (as a set: a value's cache is checked with ``isdisjoint``),
+    a sum's from its terms without making its free-symbol set."""
+    if v.kind == "sym":
+        return (v.args[0],)
+    if v.kind != "add":
+        return tuple([q.args[0] for q in ex.free_symbols(v)])
+    names = []
+    for _, t in v.args[1]:
+        if t.kind == "sym":
+            names.append(t.args[0])
+        else:
+            names += [q.args[0] for q in ex.free_symbols(t)]
+    return tuple(names)
+
+
 class _Known(dict):
     """Whether a symbol is known (time or a parameter) by symbol, memoised: a symbol asked for
     again is a plain dict lookup."""
@@ -156,14 +174,11 @@ class _Preference(dict):
     variables, then declaration order), memoised."""
 
     def __init__(self, variables: dict[str, str]) -> None:
-        super().__init__()
-        self.variables = variables
-        self.order = {n: i for i, n in enumerate(variables)}
+        # (dots in the name within its component, position), made at once for every variable
+        super().__init__((n, ((n[len(c) + 1:] if c else n).count("."), i)) for i, (n, c) in enumerate(variables.items()))
 
     def __missing__(self, name: str) -> tuple:
-        comp = self.variables.get(name, "")
-        local = name[len(comp) + 1:] if comp else name
-        found = self[name] = (local.count("."), self.order.get(name, 0))
+        found = self[name] = (name.count("."), 0)  # no variable's: no component, position 0
         return found
 
 
