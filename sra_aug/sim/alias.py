@@ -243,7 +243,7 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
 
 
 class _Sum:
-    """A pending sum of symbols not made a node: ``args`` are those of the node that
+    """A pending sum not made a node: ``args`` are those of the node that
     ``ex.combine`` would make. Such an equation is substituted again at a later round or
     eliminated, so only the sums that remain at the end are made nodes."""
 
@@ -258,7 +258,12 @@ def _entry(e, origin: str, failed) -> list:
     """A pending equation with the names of its symbols and the (name, order) pairs of its
     derived ones (the derivative hints)."""
     if type(e) is _Sum:
-        pairs = [t.args for _, t in e.args[1]]
+        pairs = []
+        for _, t in e.args[1]:
+            if t.kind == "sym":
+                pairs.append(t.args)
+            else:
+                pairs += [s.args for s in ex.free_symbols(t)]
     else:
         pairs = [s.args for s in ex.free_symbols(e)]
     return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
@@ -283,12 +288,18 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
                 pairs.append((ct[0], mapping.get(t, t)))
             elif ex.free_symbols(t).isdisjoint(mapping):
                 pairs.append(ct)
-            elif t.kind == "mul":
-                pairs.append((ct[0], ex.mul(*[_substitute_factor(f, mapping) for f in t.args])))
             else:
-                pairs.append((ct[0], ex.subs(t, mapping)))
+                pairs.append((ct[0], _substitute_term(t, mapping)))
         return ex.combine(e.args[0], pairs)  # ex.rebuild of a sum
     return ex.subs(e, mapping)
+
+
+def _substitute_term(t: ex.Expr, mapping: dict) -> ex.Expr:
+    """``ex.subs(t, mapping)`` for a term of a sum other than a symbol: a product is its factors
+    substituted and multiplied again (``ex.rebuild`` of a product)."""
+    if t.kind == "mul":
+        return ex.mul(*[_substitute_factor(f, mapping) for f in t.args])
+    return ex.subs(t, mapping)
 
 
 def _substitute_factor(f: ex.Expr, mapping: dict) -> ex.Expr:
@@ -333,44 +344,48 @@ def _time_derivative(e: ex.Expr, is_parameter) -> ex.Expr:
 
 
 def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo):
-    """What substitution and :func:`_try_eliminate` do with ``e``, for a sum of symbols (most
-    flattened equations), without making the substituted sum a node: the outcome and the
-    equation as it is left (a :class:`_Sum` where its terms are all symbols, else the node).
-    None where ``e`` is no such sum; the general path then decides.
+    """What substitution and :func:`_try_eliminate` do with a sum ``e`` (most flattened
+    equations), without making the substituted sum a node: the outcome and the equation as it
+    is left (a :class:`_Sum` where it is a sum). None where ``e`` is no sum; the general path
+    then decides.
 
-    The substituted sum is ``ex.combine`` of ``e``'s terms with each eliminated symbol's
-    ``table.value`` (the same values: within one equation the order of the calls does not
-    change a link, see docs/decisions.md), accumulated and made canonical operation by
-    operation as ``combine`` and ``ex._make_add`` do."""
+    The substituted sum is ``ex.combine`` of ``e``'s terms substituted as :func:`_substitute`
+    substitutes them, with each eliminated symbol's ``table.value`` (the same values: within
+    one equation the order of the calls does not change a link, see docs/decisions.md),
+    accumulated and made canonical operation by operation as ``combine`` and ``ex._make_add``
+    do."""
     if e.kind != "add":
         return None
     c0, items = e.args
     if not stale:
-        for _, t in items:
-            if t.kind != "sym":
-                return None
         return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
     eliminated = table.eliminated
     vcache = table._vcache
+    value = table.value
     terms: dict = {}
     get = terms.get
-    for c, t in items:  # ex.combine(c0, [(c, value of t)])
-        if t.kind != "sym":
-            return None
-        if t.args[0] in eliminated:
+    for c, t in items:  # ex.combine(c0, [(c, t substituted)])
+        if t.kind == "sym":
+            if t.args[0] not in eliminated:
+                terms[t] = get(t, 0.0) + c
+                continue
             hit = vcache.get(t)  # table.value(t), its cache looked up here
-            v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else table.value(t)
-            k = v.kind
-            if k == "add":
-                c0 += c * v.args[0]
-                for cv, tv in v.args[1]:
-                    terms[tv] = get(tv, 0.0) + c * cv
-            elif k == "const":
-                c0 += c * v.args[0]
-            else:
-                terms[v] = get(v, 0.0) + c
+            v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else value(t)
         else:
-            terms[t] = get(t, 0.0) + c
+            mapping = {s: value(s) for s in ex.free_symbols(t) if s.args[0] in eliminated}
+            if not mapping:
+                terms[t] = get(t, 0.0) + c
+                continue
+            v = _substitute_term(t, mapping)
+        k = v.kind
+        if k == "add":
+            c0 += c * v.args[0]
+            for cv, tv in v.args[1]:
+                terms[tv] = get(tv, 0.0) + c * cv
+        elif k == "const":
+            c0 += c * v.args[0]
+        else:
+            terms[v] = get(v, 0.0) + c
     # ex._make_add(c0, terms), the sum left unmade
     if len(terms) == 1:
         (t, c), = terms.items()
@@ -386,12 +401,7 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
         c0 = 0.0
     else:
         c0 = 0.0 if c0 == 0.0 else c0
-        args = (c0, items)
-        e = _Sum(args)
-        for _, t in items:
-            if t.kind != "sym":
-                e = ex.intern_node("add", args)
-                break
+        e = _Sum((c0, items))
     return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
 
 
