@@ -111,6 +111,8 @@ class AliasTable:
                 # every term, the offset's constant added to 0.0), without the one-term sum
                 return ex.combine(0.0, ((link.coef, core), (1.0, link.offset)))
             return ex.add(ex.mul(link.coef, core), link.offset)
+        if link.coef == 1.0 and core.kind == "sym":
+            return core  # what ex.mul(1.0, symbol) gives
         return ex.mul(link.coef, core)
 
     def _combo_value(self, name: str, order: int) -> ex.Expr:
@@ -257,15 +259,15 @@ class _Sum:
 def _entry(e, origin: str, failed) -> list:
     """A pending equation with the names of its symbols and the (name, order) pairs of its
     derived ones (the derivative hints)."""
-    if type(e) is _Sum:
-        pairs = []
-        for _, t in e.args[1]:
-            if t.kind == "sym":
-                pairs.append(t.args)
-            else:
-                pairs += [s.args for s in ex.free_symbols(t)]
-    else:
-        pairs = [s.args for s in ex.free_symbols(e)]
+    if type(e) is not _Sum:
+        free = ex.free_symbols(e)
+        return [e, origin, failed, tuple([s.args[0] for s in free]), tuple([s.args for s in free if s.args[1]])]
+    pairs = []
+    for _, t in e.args[1]:
+        if t.kind == "sym":
+            pairs.append(t.args)
+        else:
+            pairs += [s.args for s in ex.free_symbols(t)]
     return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
 
 
