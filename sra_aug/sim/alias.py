@@ -26,6 +26,11 @@ class Link(NamedTuple):
     offset: ex.Expr
 
 
+def _link(fields: tuple) -> Link:
+    """``Link(*fields)`` without the Python-level ``__new__`` of a named tuple."""
+    return tuple.__new__(Link, fields)
+
+
 @dataclass
 class AliasResult:
     """Remaining equations, their origins, and how to compute every eliminated variable."""
@@ -475,7 +480,7 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
     if n == 3 and not allow_combo:
         return _SUM  # before the rest is built: most tries end here
     if plain:
-        rest = ex.combine(c0, rest_items) if rest_items else ex.const(c0)
+        rest = ex.combine(c0, rest_items) if rest_items else ex.ZERO if c0 == 0.0 else ex.const(c0)
     else:
         for _, t in rest_items:  # a symbol among them is known
             if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
@@ -488,7 +493,7 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
             return _NEVER
         table.bind(name, ex.mul(-1.0 / c, rest))
         return _DONE
-    if (any(t is ex.TIME for _, t in rest_items) if plain
+    if (rest_items and any(t is ex.TIME for _, t in rest_items) if plain
             else ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest)):
         # an offset is evaluated where no mode exists (the start values): parameters only
         return _NEVER
@@ -508,7 +513,7 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
     # a appears underived: a = -(cb/ca) * der^n(b) - rest/ca
     k = -1.0 / ca
     offset = ex.ZERO if rest is ex.ZERO and k * 0.0 == 0.0 else ex.mul(k, rest)  # mul(k, 0) is 0 for a finite k
-    table.attach(a.args[0], Link(b.args[0], -cb / ca, b.args[1], offset))
+    table.attach(a.args[0], _link((b.args[0], -cb / ca, b.args[1], offset)))
     return _DONE
 
 
