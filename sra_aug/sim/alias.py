@@ -182,7 +182,8 @@ class _Preference(dict):
 
     def __init__(self, variables: dict[str, str]) -> None:
         # (dots in the name within its component, position), made at once for every variable
-        super().__init__((n, ((n[len(c) + 1:] if c else n).count("."), i)) for i, (n, c) in enumerate(variables.items()))
+        super().__init__((n, ((n[len(c) + 1:] if c else n).count("."), i))
+                         for i, (n, c) in enumerate(variables.items()))
 
     def __missing__(self, name: str) -> tuple:
         found = self[name] = (name.count("."), 0)  # no variable's: no component, position 0
