@@ -122,12 +122,9 @@ class AliasTable:
 
     def _combo_value(self, name: str, order: int) -> ex.Expr:
         e = self.combo[name]
-        mapping = {}
-        for s in ex.free_symbols(e):
-            if s is not ex.TIME and not self.is_parameter(s):
-                v = self.value(s)
-                if v is not s:
-                    mapping[s] = v
+        # value(s) is s itself for a symbol whose name is not eliminated (time, a parameter, a root)
+        eliminated = self.eliminated
+        mapping = {s: self.value(s) for s in ex.free_symbols(e) if s.args[0] in eliminated}
         e = _substitute(e, mapping) if mapping else e
         for _ in range(order):
             e = _time_derivative(e, self.is_parameter)
