@@ -10,6 +10,7 @@ constant: the eliminated variable must appear underived in the equation.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -23,6 +24,11 @@ class Link(NamedTuple):
     coef: float
     shift: int
     offset: ex.Expr
+
+
+def _link(fields: tuple) -> Link:
+    """``Link(*fields)`` without the Python-level ``__new__`` of a named tuple."""
+    return tuple.__new__(Link, fields)
 
 
 @dataclass
@@ -50,15 +56,17 @@ class AliasTable:
 
     def find(self, name: str) -> Link:
         """The link of name to its root, compressing the path (iteratively: chains can be long)."""
+        parent = self.parent
+        link = parent.get(name)
+        if link is None:
+            return Link(name, 1.0, 0, ex.ZERO)
+        if link.root not in parent:  # a link to a root: nothing to compress (most finds)
+            return link
         path = []
         cur = name
         while cur in self.parent:
             path.append(cur)
             cur = self.parent[cur].root
-        if not path:
-            return Link(name, 1.0, 0, ex.ZERO)
-        if len(path) == 1:
-            return self.parent[name]
         # fold from the node nearest the root outwards: each link then points at the root
         up = Link(cur, 1.0, 0, ex.ZERO)
         for n in reversed(path):
@@ -87,7 +95,7 @@ class AliasTable:
             return hit[0]
         v = self._value(s)
         # valid while none of its names is eliminated (time and parameters never are)
-        self._vcache[s] = (v, tuple([q.args[0] for q in ex.free_symbols(v)]))
+        self._vcache[s] = (v, _names(v))
         return v
 
     def _value(self, s: ex.Expr) -> ex.Expr:
@@ -108,19 +116,18 @@ class AliasTable:
                 # every term, the offset's constant added to 0.0), without the one-term sum
                 return ex.combine(0.0, ((link.coef, core), (1.0, link.offset)))
             return ex.add(ex.mul(link.coef, core), link.offset)
+        if link.coef == 1.0 and core.kind == "sym":
+            return core  # what ex.mul(1.0, symbol) gives
         return ex.mul(link.coef, core)
 
     def _combo_value(self, name: str, order: int) -> ex.Expr:
         e = self.combo[name]
-        mapping = {}
-        for s in ex.free_symbols(e):
-            if s is not ex.TIME and not self.is_parameter(s):
-                v = self.value(s)
-                if v is not s:
-                    mapping[s] = v
+        # value(s) is s itself for a symbol whose name is not eliminated (time, a parameter, a root)
+        eliminated = self.eliminated
+        mapping = {s: self.value(s) for s in ex.free_symbols(e) if s.args[0] in eliminated}
         e = _substitute(e, mapping) if mapping else e
         for _ in range(order):
-            e = ex.time_derivative(e, self.is_parameter)
+            e = _time_derivative(e, self.is_parameter)
         return e
 
     def combine(self, name: str, e: ex.Expr) -> None:
@@ -135,6 +142,22 @@ class AliasTable:
     def bind(self, root: str, e: ex.Expr) -> None:
         self.bound[root] = e
         self.eliminated.add(root)
+
+
+def _names(v: ex.Expr) -> tuple:
+    """The names of the symbols of v (as a set: a value's cache is checked with ``isdisjoint``),
+    a sum's from its terms without making its free-symbol set."""
+    if v.kind == "sym":
+        return (v.args[0],)
+    if v.kind != "add":
+        return tuple([q.args[0] for q in ex.free_symbols(v)])
+    names = []
+    for _, t in v.args[1]:
+        if t.kind == "sym":
+            names.append(t.args[0])
+        else:
+            names += [q.args[0] for q in ex.free_symbols(t)]
+    return tuple(names)
 
 
 class _Known(dict):
@@ -155,14 +178,12 @@ class _Preference(dict):
     variables, then declaration order), memoised."""
 
     def __init__(self, variables: dict[str, str]) -> None:
-        super().__init__()
-        self.variables = variables
-        self.order = {n: i for i, n in enumerate(variables)}
+        # (dots in the name within its component, position), made at once for every variable
+        super().__init__((n, ((n[len(c) + 1:] if c else n).count("."), i))
+                         for i, (n, c) in enumerate(variables.items()))
 
     def __missing__(self, name: str) -> tuple:
-        comp = self.variables.get(name, "")
-        local = name[len(comp) + 1:] if comp else name
-        found = self[name] = (local.count("."), self.order.get(name, 0))
+        found = self[name] = (name.count("."), 0)  # no variable's: no component, position 0
         return found
 
 
@@ -203,13 +224,13 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             if not stale and (failed is _NEVER or (failed is _SUM and not allow_combo)):
                 kept.append(item)  # it would fail again: nothing it depends on has changed
                 continue
-            if _try_pair(e, table, known, prefer, hint):
-                removed.append(o)
-                changed = True
-                continue
-            if stale:
-                e = substituted(e)
-            outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
+            tried = _try_sum(e, stale, table, known, prefer, hint, allow_combo)
+            if tried is not None:
+                outcome, e = tried
+            else:
+                if stale:
+                    e = substituted(e)
+                outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
             if outcome is _DONE:
                 removed.append(o)
                 changed = True
@@ -222,13 +243,34 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             allow_combo = True
         else:
             break
-    return AliasResult([e for e, *_ in pending], [o for _, o, *_ in pending], table, removed)
+    equations = [ex.intern_node("add", e.args) if type(e) is _Sum else e for e, *_ in pending]
+    return AliasResult(equations, [o for _, o, *_ in pending], table, removed)
 
 
-def _entry(e: ex.Expr, origin: str, failed) -> list:
+class _Sum:
+    """A pending sum not made a node: ``args`` are those of the node that
+    ``ex.combine`` would make. Such an equation is substituted again at a later round or
+    eliminated, so only the sums that remain at the end are made nodes."""
+
+    __slots__ = ("args",)
+    kind = "add"
+
+    def __init__(self, args: tuple) -> None:
+        self.args = args
+
+
+def _entry(e, origin: str, failed) -> list:
     """A pending equation with the names of its symbols and the (name, order) pairs of its
     derived ones (the derivative hints)."""
-    pairs = [s.args for s in ex.free_symbols(e)]
+    if type(e) is not _Sum:
+        free = ex.free_symbols(e)
+        return [e, origin, failed, tuple([s.args[0] for s in free]), tuple([s.args for s in free if s.args[1]])]
+    pairs = []
+    for _, t in e.args[1]:
+        if t.kind == "sym":
+            pairs.append(t.args)
+        else:
+            pairs += [s.args for s in ex.free_symbols(t)]
     return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
 
 
@@ -239,8 +281,10 @@ _DONE, _NEVER, _SUM = "done", "never", "sum"
 
 
 def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
-    """``ex.subs(e, mapping)`` for symbols: a sum whose replaced symbols are all its own terms
-    (a connection equation, most of them) is rebuilt at once, anything else substituted."""
+    """``ex.subs(e, mapping)`` for symbols. ``ex.subs`` makes each node anew from its children
+    substituted (``ex.rebuild``): a sum is one ``combine`` of its terms substituted (a symbol its
+    value, a term without a replaced symbol itself, a product its factors substituted and
+    multiplied again), so it is made that way here without the general walk."""
     if e.kind == "add":
         pairs = []
         for ct in e.args[1]:
@@ -250,60 +294,151 @@ def _substitute(e: ex.Expr, mapping: dict) -> ex.Expr:
             elif ex.free_symbols(t).isdisjoint(mapping):
                 pairs.append(ct)
             else:
-                return ex.subs(e, mapping)
+                pairs.append((ct[0], _substitute_term(t, mapping)))
         return ex.combine(e.args[0], pairs)  # ex.rebuild of a sum
     return ex.subs(e, mapping)
 
 
-def _try_pair(e: ex.Expr, table: AliasTable, known, prefer, hint) -> bool:
-    """What :func:`_try_eliminate` does with ``e`` after substitution, decided without building
-    the substituted equation, where ``e`` is a sum of two unknown symbols and any parameters
-    (``a - b``, ``a + b``, ``a - b + L/2``: most connection equations) and each unknown stands for
-    a distinct unknown root times a number: the same ``table.value`` calls (path compression
-    and the value cache as in :func:`substituted`), the same root kept and the same link. False
-    (nothing eliminated) where that does not hold; the general path then decides."""
-    if e.kind != "add":
-        return False
-    c0, items = e.args
-    pair = []
-    rest_items = []
-    for ct in items:
-        t = ct[1]
-        if t.kind != "sym":
-            return False
-        if known[t]:
-            if t is ex.TIME:
-                return False
-            rest_items.append(ct)
-        elif t.args[1] != 0 or len(pair) == 2:
-            return False
+def _substitute_term(t: ex.Expr, mapping: dict) -> ex.Expr:
+    """``ex.subs(t, mapping)`` for a term of a sum other than a symbol: a product is its factors
+    substituted and multiplied again (``ex.rebuild`` of a product)."""
+    if t.kind == "mul":
+        fs = t.args
+        if len(fs) == 2:
+            return _product(_substitute_factor(fs[0], mapping), _substitute_factor(fs[1], mapping))
+        return ex.mul(*[_substitute_factor(f, mapping) for f in fs])
+    return ex.subs(t, mapping)
+
+
+def _split(x: ex.Expr) -> tuple:
+    """``ex._split_coef``: x as (number, term), the term None for a number."""
+    k = x.kind
+    if k == "const":
+        return x.args[0], None
+    if k == "add" and x.args[0] == 0.0 and len(x.args[1]) == 1:
+        return x.args[1][0]
+    return 1.0, x
+
+
+def _product(a: ex.Expr, b: ex.Expr) -> ex.Expr:
+    """``ex.mul(a, b)``; where both are a number times a term that is no product or power, the
+    terms distinct, made as ``mul`` makes it: the coefficient ``1.0 * ca * cb``, the two terms
+    in key order as the product node, and the coefficient's one-term sum around it."""
+    ca, ta = _split(a)
+    cb, tb = _split(b)
+    if ta is None or tb is None or ta is tb or ta.kind in _FACTORED or tb.kind in _FACTORED:
+        return ex.mul(a, b)
+    coef = 1.0 * ca * cb
+    if coef == 0.0:
+        return ex.ZERO
+    core = ex.intern_node("mul", (ta, tb) if ta.key <= tb.key else (tb, ta))
+    return core if coef == 1.0 else ex.combine(0.0, ((coef, core),))
+
+
+_FACTORED = frozenset({"mul", "pow"})  # merged into the product's factors by ex.mul
+
+
+def _substitute_factor(f: ex.Expr, mapping: dict) -> ex.Expr:
+    """``ex.subs(f, mapping)`` for a factor of a product (``ex.rebuild`` of a product multiplies
+    its factors substituted): a symbol, a factor without a replaced symbol, a sum of symbols
+    directly."""
+    k = f.kind
+    if k == "sym":
+        return mapping.get(f, f)
+    if ex.free_symbols(f).isdisjoint(mapping):
+        return f
+    if k == "add":
+        pairs = []
+        for c, t in f.args[1]:
+            if t.kind != "sym":
+                return ex.subs(f, mapping)
+            pairs.append((c, mapping.get(t, t)))
+        return ex.combine(f.args[0], pairs)
+    return ex.subs(f, mapping)
+
+
+def _time_derivative(e: ex.Expr, is_parameter) -> ex.Expr:
+    """``ex.time_derivative(e, is_parameter)``; a sum of symbols other than time with finite
+    coefficients (a combination's value) directly: there ``ex.diff`` by each unknown symbol is
+    the number of its coefficient (the others' coefficients times 0.0 add nothing to it), its
+    product with the derivative symbol the one-term sum ``c*der(s)`` (or ``der(s)``), and the
+    sum over the symbols in key order ``combine(0.0, [(c, der(s)), ...])``. Terms of equal keys
+    go the general way (the order of the symbols would then be their set's)."""
+    if e.kind == "add":
+        pairs = []
+        last = None
+        for c, t in e.args[1]:
+            if t.kind != "sym" or t is ex.TIME or not math.isfinite(c) or t.key == last:
+                break
+            last = t.key
+            if not is_parameter(t):
+                name, order = t.args
+                pairs.append((c, ex.sym(name, order + 1)))
         else:
-            pair.append(ct)
-    if len(pair) != 2:
-        return False
-    roots = []
+            return ex.combine(0.0, pairs)
+    return ex.time_derivative(e, is_parameter)
+
+
+def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo):
+    """What substitution and :func:`_try_eliminate` do with a sum ``e`` (most flattened
+    equations), without making the substituted sum a node: the outcome and the equation as it
+    is left (a :class:`_Sum` where it is a sum). None where ``e`` is no sum; the general path
+    then decides.
+
+    The substituted sum is ``ex.combine`` of ``e``'s terms substituted as :func:`_substitute`
+    substitutes them, with each eliminated symbol's ``table.value`` (the same values: within
+    one equation the order of the calls does not change a link, see docs/decisions.md),
+    accumulated and made canonical operation by operation as ``combine`` and ``ex._make_add``
+    do."""
+    if e.kind != "add":
+        return None
+    c0, items = e.args
+    if not stale:
+        return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
     eliminated = table.eliminated
-    for c, t in pair:
-        if t.args[0] in eliminated:
-            v = table.value(t)
-            if v.kind == "add" and v.args[0] == 0.0 and len(v.args[1]) == 1:
-                k, v = v.args[1][0]
-                c = c * k  # the coefficient of the root in the substituted sum (ex.combine)
-            if v.kind != "sym" or v.args[1] != 0 or known[v] or c == 0.0:
-                return False
-            t = v
-        roots.append((c, t))
-    (ca, a), (cb, b) = roots
-    if a is b:
-        return False
-    ka = (-hint.get(a.args[0], 0),) + prefer[a.args[0]]
-    kb = (-hint.get(b.args[0], 0),) + prefer[b.args[0]]
-    if ka < kb:  # the general path keeps the root of lower key, whichever comes first in the sum
-        (ca, a), (cb, b) = (cb, b), (ca, a)
-    # a - c0/... : a = -(cb/ca) * b - rest/ca, with the rest built as _try_eliminate builds it
-    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
-    table.attach(a.args[0], Link(b.args[0], -cb / ca, 0, ex.mul(-1.0 / ca, rest)))
-    return True
+    vcache = table._vcache
+    value = table.value
+    terms: dict = {}
+    get = terms.get
+    for c, t in items:  # ex.combine(c0, [(c, t substituted)])
+        if t.kind == "sym":
+            if t.args[0] not in eliminated:
+                terms[t] = get(t, 0.0) + c
+                continue
+            hit = vcache.get(t)  # table.value(t), its cache looked up here
+            v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else value(t)
+        else:
+            mapping = {s: value(s) for s in ex.free_symbols(t) if s.args[0] in eliminated}
+            if not mapping:
+                terms[t] = get(t, 0.0) + c
+                continue
+            v = _substitute_term(t, mapping)
+        k = v.kind
+        if k == "add":
+            c0 += c * v.args[0]
+            for cv, tv in v.args[1]:
+                terms[tv] = get(tv, 0.0) + c * cv
+        elif k == "const":
+            c0 += c * v.args[0]
+        else:
+            terms[v] = get(v, 0.0) + c
+    # ex._make_add(c0, terms), the sum left unmade
+    if len(terms) == 1:
+        (t, c), = terms.items()
+        items = () if c == 0.0 else ((c, t),)
+    else:
+        items = ex.sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+    if not items:
+        return _NEVER, ex.const(c0)
+    if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
+        e = items[0][1]  # a symbol, or a term of a value
+        if e.kind != "sym":
+            return _NEVER, e
+        c0 = 0.0
+    else:
+        c0 = 0.0 if c0 == 0.0 else c0
+        e = _Sum((c0, items))
+    return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
 
 
 def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_combo) -> str:
@@ -315,60 +450,96 @@ def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_com
         c0, items = e.args
     else:
         return _NEVER
+    return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo)
+
+
+def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, prefer, hint, allow_combo) -> str:
+    """:func:`_try_eliminate` of the sum ``c0 + sum(c * t)`` of (c, t) ``items``.
+
+    The rest (the known terms) of a sum whose known terms are symbols is ``ex.combine(c0, rest)``:
+    the node ``ex.add(c0, *(ex.mul(c, t) ...))`` makes (each product is ``t`` or the one-term
+    sum ``c*t``, whose coefficient the sum adds to 0.0), also without a time term or relation."""
     unknown = []
     rest_items = []
+    plain = True  # every known term a symbol
     for ct in items:
         t = ct[1]
-        if t.kind == "sym" and not known[t]:
-            unknown.append(ct)
+        if t.kind == "sym":
+            if known[t]:
+                rest_items.append(ct)
+            else:
+                unknown.append(ct)
         else:
             rest_items.append(ct)
-    if not unknown or len(unknown) > 3:
+            plain = False
+    n = len(unknown)
+    if not n or n > 3:
         return _NEVER
-    if len(unknown) == 3 and not allow_combo:
+    if n == 3 and not allow_combo:
         return _SUM  # before the rest is built: most tries end here
-    for _, t in rest_items:  # a symbol among them is known
-        if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
-            return _NEVER
-    rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items)) if rest_items else ex.const(c0)
-    if len(unknown) == 1:
+    if plain:
+        rest = ex.combine(c0, rest_items) if rest_items else ex.ZERO if c0 == 0.0 else ex.const(c0)
+    else:
+        for _, t in rest_items:  # a symbol among them is known
+            if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
+                return _NEVER
+        rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
+    if n == 1:
         c, t = unknown[0]
         name, order = t.args
         if order != 0:
             return _NEVER
         table.bind(name, ex.mul(-1.0 / c, rest))
         return _DONE
-    if ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest):
+    if (rest_items and any(t is ex.TIME for _, t in rest_items) if plain
+            else ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest)):
         # an offset is evaluated where no mode exists (the start values): parameters only
         return _NEVER
-    if len(unknown) == 3:
+    if n == 3:
         return _DONE if _try_combine(unknown, rest, table, prefer, hint) else _NEVER
     (ca, a), (cb, b) = unknown
-    if a.args[1] != 0 and b.args[1] != 0:
+    (na, oa), (nb, ob) = a.args, b.args
+    if oa != 0 and ob != 0:
         return _NEVER
-    if a.args[1] == 0 and b.args[1] == 0:
-        ka = (-hint.get(a.args[0], 0),) + prefer[a.args[0]]
-        kb = (-hint.get(b.args[0], 0),) + prefer[b.args[0]]
-        if ka < kb:
+    if oa == 0 and ob == 0:
+        # keep the root of lower key (-hint, preference): the tuples' comparison, unrolled
+        ha, hb = hint.get(na, 0), hint.get(nb, 0)
+        if ha > hb or (ha == hb and prefer[na] < prefer[nb]):
             (ca, a), (cb, b) = (cb, b), (ca, a)
-    elif a.args[1] != 0:
+    elif oa != 0:
         (ca, a), (cb, b) = (cb, b), (ca, a)
     # a appears underived: a = -(cb/ca) * der^n(b) - rest/ca
-    table.attach(a.args[0], Link(b.args[0], -cb / ca, b.args[1], ex.mul(-1.0 / ca, rest)))
+    k = -1.0 / ca
+    offset = ex.ZERO if rest is ex.ZERO and k * 0.0 == 0.0 else ex.mul(k, rest)  # mul(k, 0) is 0 for a finite k
+    table.attach(a.args[0], _link((b.args[0], -cb / ca, b.args[1], offset)))
     return _DONE
 
 
 def _try_combine(unknown, rest, table: AliasTable, prefer, hint) -> bool:
     """Eliminate one variable of ``±a ± b ± c + rest = 0`` (relative positions, 3-port nodes):
-    the one of lowest derivative order in the system that appears underived here."""
+    the one of lowest derivative order in the system that appears underived here.
+
+    The value is ``ex.add(ex.mul(-1/c, rest), *(ex.mul(-cc/c, tt) ...))``, made as one
+    ``ex.combine`` where the rest is a number, a sum or a symbol (the products by +-1 are the
+    rest scaled or itself and each other term or its one-term sum; the sum adds their
+    coefficients to 0.0 as ``combine`` does)."""
     if any(abs(c) != 1.0 for c, _ in unknown):
         return False
-    options = [(hint.get(t.args[0], 0), tuple(-k for k in prefer[t.args[0]]), i)
-               for i, (c, t) in enumerate(unknown) if t.args[1] == 0]
-    if not options:
+    best = None  # min of (hint, the negated preference, position): the tuples, unrolled
+    for i, (c, t) in enumerate(unknown):
+        if t.args[1] == 0:
+            p = prefer[t.args[0]]
+            key = (hint.get(t.args[0], 0), -p[0], -p[1], i)
+            if best is None or key < best:
+                best = key
+    if best is None:
         return False
-    _, _, i = min(options)
+    i = best[3]
     c, t = unknown[i]
-    others = [ex.mul(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
-    table.combine(t.args[0], ex.add(ex.mul(-1.0 / c, rest), *others))
+    others = [(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
+    if rest.kind in ("const", "add", "sym"):
+        value = ex.combine(0.0, [(-1.0 / c, rest)] + others)
+    else:
+        value = ex.add(ex.mul(-1.0 / c, rest), *(ex.mul(k, tt) for k, tt in others))
+    table.combine(t.args[0], value)
     return True
