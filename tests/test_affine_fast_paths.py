@@ -1,11 +1,11 @@
 """The affine split's and the expression core's fast paths build what the general construction
 builds (issue 18, branch affinefast): the very nodes (hash-consed, so compared by identity).
 
-- ``compile._linear_in``: a sum's coefficients of a state as one ``combine``, a product by a
+- ``build._linear_in``: a sum's coefficients of a state as one ``combine``, a product by a
   number as a pair of it; compared with the general construction written out here (``ex.add``
   of ``ex.mul`` term by term, with the expression core's general product) on every row of four
   examples and a chain.
-- ``compile._compose``: one substitution memo over every explicit block; compared with one
+- ``build._compose``: one substitution memo over every explicit block; compared with one
   ``ex.subs`` per block.
 - ``expr.mul`` of a number and a power or a product the general product rebuilds (``scalable``)
   by ``_scale``, and of two terms over two bases by ``_mul2``; compared with the general
@@ -29,7 +29,8 @@ from sra_aug.library.types import Variable, define
 from sra_aug.netlist.io import load
 from sra_aug.netlist.resolve import resolve
 from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
-from sra_aug.sim import compile as compiler
+from sra_aug.sim import build as compiler
+from sra_aug.sim.compile import clear_cache, compile_model
 from sra_aug.sim.blt import Explicit
 from sra_aug.sim.flatten import flatten
 
@@ -57,12 +58,12 @@ def splits():
 
     compiler._affine_split, compiler._linear_in = record_split, record_linear
     try:
-        compiler.clear_cache()
+        clear_cache()
         for model in [resolve(load(path)) for path in MODELS] + [chain_model(30)]:
-            compiler.compile_model(model)
+            compile_model(model)
     finally:
         compiler._affine_split, compiler._linear_in = split, linear
-        compiler.clear_cache()
+        clear_cache()
     return calls, rows
 
 

@@ -24,7 +24,7 @@ from sra_aug import expr as ex
 from sra_aug.netlist.io import load
 from sra_aug.netlist.resolve import resolve
 from sra_aug.sim import blt
-from sra_aug.sim.compile import analyse_model
+from sra_aug.sim.build import analyse_model
 
 MODELS = ["examples/models/drivetrain_brake.yaml", "examples/models/oscillators_fig1.yaml",
           "examples/models/circuit_fig2.yaml", "examples/models/vehicle_dlc.yaml"]

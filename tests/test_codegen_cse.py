@@ -6,7 +6,7 @@ import math
 from sra_aug import expr as ex
 from sra_aug.sim import codegen, runtime
 from sra_aug.sim.blt import Explicit, Linear
-from sra_aug.sim.compile import _needed_blocks
+from sra_aug.sim.build import _needed_blocks
 
 
 def test_square_of_a_sum_computes_the_sum_once():

@@ -106,12 +106,12 @@ def test_an_expression_hashes_to_its_structural_key():
 
 
 def test_linear_coefficients_by_the_number_shortcut_are_the_general_products(monkeypatch):
-    """The affine split's coefficients (``compile._linear_in``) with ``_times`` are the very
+    """The affine split's coefficients (``build._linear_in``) with ``_times`` are the very
     nodes that ``ex.mul`` in the factors' order gives, on the examples and a chain."""
     import sys
     from pathlib import Path
 
-    from sra_aug.sim import compile as compiler
+    from sra_aug.sim import build as compiler
 
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
     from bench_chain import chain_model

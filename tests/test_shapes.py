@@ -14,7 +14,8 @@ import pytest
 
 from sra_aug.netlist.io import load
 from sra_aug.netlist.resolve import resolve
-from sra_aug.sim import compile as compiler
+from sra_aug.sim import build as compiler
+from sra_aug.sim.compile import clear_cache, compile_model
 from sra_aug.sim import runtime, shapes
 from sra_aug.sim.batch_explicit import stack_rows
 
@@ -35,9 +36,9 @@ def _calls(model, monkeypatch):
         return general(name, results, names, rels)
 
     monkeypatch.setattr(compiler, "_parameter_function", record)
-    compiler.clear_cache()
-    compiler.compile_model(model)
-    compiler.clear_cache()
+    clear_cache()
+    compile_model(model)
+    clear_cache()
     return calls
 
 

@@ -156,7 +156,7 @@ def test_parameter_only_subexpressions_are_computed_once_per_parameter_set():
     expression evaluated directly."""
     from sra_aug import expr as ex
     from sra_aug.sim import codegen, runtime
-    from sra_aug.sim.compile import _function
+    from sra_aug.sim.build import _function
 
     x, a, b = ex.sym("x"), ex.sym("a"), ex.sym("b")
     names = {x: "x[0]", a: "p[0]", b: "p[1]"}

@@ -139,7 +139,7 @@ def test_the_drivetrains_loop_of_44_unknowns_matches_scipy_on_its_own_equations(
 
     from sra_aug.scenario.prepare import prepare
     from sra_aug.sim.blt import Newton
-    from sra_aug.sim.compile import analyse_model
+    from sra_aug.sim.build import analyse_model
     from test_modelica_export import _as_written, _with_faults
 
     model, _ = _with_faults("drivetrain_brake", FOUR_CLASSES)

@@ -198,14 +198,16 @@ def test_distinct_values_are_those_of_np_unique_to_the_bit():
         assert got.dtype == want.dtype and got.tobytes() == want.tobytes()
 
 
-def test_a_warm_band_run_of_the_vehicle_loads_no_scipy_sparse_or_optimize(tmp_path):
+def test_a_warm_band_run_of_the_vehicle_loads_no_scipy_sparse_optimize_or_compiler_pass(tmp_path):
     """The second process of the same structure (compile and band order read from the cache);
-    nor numpy.ma (which ``np.unique`` imports)."""
+    nor numpy.ma (which ``np.unique`` imports), nor the compiler (sra_aug.sim.build and its passes)."""
     code = ("import sys\nfrom sra_aug.netlist.io import load\nfrom sra_aug.netlist.resolve import resolve\n"
             "from sra_aug.sim.compile import compile_model\n"
             "r = compile_model(resolve(load('examples/models/vehicle_dlc.yaml'))).simulate()\n"
             "assert r.ok and r.solver['method'] == 'CVODE', r.solver\n"
-            "print(sorted(m for m in sys.modules if m == 'numpy.ma' or m.startswith(('scipy.sparse', 'scipy.optimize'))))")
+            "passes = {'sra_aug.sim.' + p for p in ('build', 'alias', 'blt', 'codegen', 'shapes', 'stages', 'structure')}\n"
+            "print(sorted(m for m in sys.modules if m == 'numpy.ma' or m in passes\n"
+            "             or m.startswith(('scipy.sparse', 'scipy.optimize'))))")
     env = {**os.environ, "SRA_CACHE": "on", "SRA_CACHE_DIR": str(tmp_path)}
     runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=ROOT)
             for _ in range(2)]

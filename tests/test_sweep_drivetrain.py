@@ -47,12 +47,13 @@ def test_threshold_of_the_pad_friction_loss(model, tmp_path):
 
 
 def test_a_worker_compiles_the_structure_once(model, tmp_path, monkeypatch):
+    from sra_aug.sim import build as sim_build
     from sra_aug.sim import compile as sim_compile
     from sra_aug.sweep import evaluate
 
     builds = []
-    real = sim_compile.build_structure
-    monkeypatch.setattr(sim_compile, "build_structure", lambda *a: builds.append(1) or real(*a))
+    real = sim_build.build_structure
+    monkeypatch.setattr(sim_build, "build_structure", lambda *a: builds.append(1) or real(*a))
     sim_compile.clear_cache()
     monkeypatch.setattr(evaluate, "_PREPARED", {})  # an earlier test prepared the same model in this process
     (fault,) = model.faults()

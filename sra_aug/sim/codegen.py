@@ -368,11 +368,3 @@ def _solve_torn(em: Emitter, b, name: str, kg: int, k: int) -> None:
 
 def function_source(name: str, args: str, body_lines: list[str], result: str) -> str:
     return f"def {name}({args}):\n" + "\n".join(body_lines + [f"    return {result}"]) + "\n"
-
-
-def definition_span(source: str, name: str) -> tuple[int, int]:
-    """Where the top-level ``def name`` of a generated source (functions of
-    :func:`function_source`, each standing alone) starts and ends."""
-    start = 0 if source.startswith(f"def {name}(") else source.index(f"\ndef {name}(") + 1
-    end = source.find("\ndef ", start)
-    return start, len(source) if end < 0 else end + 1

@@ -22,7 +22,7 @@ import types
 import numpy as np
 
 from sra_aug.sim import runtime
-from sra_aug.sim.codegen import definition_span
+from sra_aug.sim.source_text import definition_span
 
 _ARRAY_HELPERS = ("_newton(", "_slope(", "_start(", "_store(", "_values(")
 

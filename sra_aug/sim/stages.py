@@ -1,6 +1,6 @@
 """The compiler's stages after structural analysis, each a function returning a small record.
 
-:func:`sra_aug.sim.compile.build_structure` runs them in order: the sorted system
+:func:`sra_aug.sim.build.build_structure` runs them in order: the sorted system
 (:class:`Analysis`) gets the names the generated code uses (:func:`naming`), its relations become
 modes (:func:`relation_modes`), the start values and Newton guesses are written over the
 parameters (:func:`start_values`), the linear blocks with constant matrices are hoisted
