@@ -295,9 +295,9 @@ def sorted_terms(items: list[tuple[float, Expr]]) -> tuple:
     return tuple(sorted(items, key=_term_key))
 
 
-def _make_add(c0: float, terms: dict[Expr, float], make=intern_node) -> Expr:
-    """The canonical sum ``c0 + sum(c * t)`` of a dict of terms; ``make("add", args)`` makes it
-    where it is a sum (alias elimination keeps pending sums as unmade args this way)."""
+def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
+    """The canonical sum ``c0 + sum(c * t)`` of a dict of terms: its nonzero terms in key order,
+    a number where none is left, the term itself where it is ``1.0 * t`` alone."""
     if len(terms) == 1:  # the most common sum (c0 + c*t): nothing to sort
         (t, c), = terms.items()
         items: tuple = () if c == 0.0 else ((c, t),)
@@ -308,7 +308,7 @@ def _make_add(c0: float, terms: dict[Expr, float], make=intern_node) -> Expr:
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
         return items[0][1]
     c0 = 0.0 if c0 == 0.0 else c0
-    return make("add", (c0, items))
+    return intern_node("add", (c0, items))
 
 
 def add(*xs: Expr | Number) -> Expr:
@@ -748,10 +748,9 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
     return e._free
 
 
-def combine(c0: float, pairs, make=intern_node) -> Expr:
+def combine(c0: float, pairs) -> Expr:
     """``c0 + sum(c * t)`` for (number, expression) pairs: what ``add(c0, *(mul(c, t) ...))``
-    builds, without the one-term sums that each product by a number would make first (``make``
-    as in :func:`_make_add`)."""
+    builds, without the one-term sums that each product by a number would make first."""
     terms: dict[Expr, float] = {}
     for c, t in pairs:
         k = t.kind
@@ -763,7 +762,7 @@ def combine(c0: float, pairs, make=intern_node) -> Expr:
                 terms[tt] = terms.get(tt, 0.0) + c * ct
         else:
             terms[t] = terms.get(t, 0.0) + c
-    return _make_add(c0, terms, make)
+    return _make_add(c0, terms)
 
 
 def rebuild(e: Expr, new_children: list[Expr]) -> Expr:

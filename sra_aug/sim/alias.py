@@ -388,8 +388,10 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     The substituted sum is ``ex.combine`` of ``e``'s terms substituted as :func:`_substitute`
     substitutes them, with each eliminated symbol's ``table.value`` (the same values: within
     one equation the order of the calls does not change a link, see docs/decisions.md),
-    accumulated and made canonical operation by operation as ``combine`` and ``ex._make_add``
-    do."""
+    accumulated as ``combine`` accumulates them. Its canonical form is ``ex._make_add``'s,
+    mirrored here step by step (the nonzero terms sorted, a number where none is left, the
+    term itself for ``1.0 * t`` alone); ``_make_add`` is not called because it makes the sum
+    a node, which a pending equation substituted again later never needs."""
     if e.kind != "add":
         return None
     c0, items = e.args
