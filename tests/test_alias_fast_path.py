@@ -200,15 +200,3 @@ def test_a_combinations_time_derivative_is_the_general_one():
         assert alias._time_derivative(d1, flat.is_parameter) is ex.time_derivative(d1, flat.is_parameter)
         checked += 1
     assert checked > 30
-
-
-def test_a_product_of_two_factors_is_what_mul_makes():
-    a, b, p = ex.sym("a"), ex.sym("b"), ex.sym("p")
-    factors = [a, b, p, ex.der(a), ex.const(2.0), ex.const(0.0), ex.mul(-3.0, a), ex.mul(1 / 3, b),
-               ex.add(a, b), ex.add(1.0, ex.mul(-1.0, b)), ex.mul(p, a), ex.power(a, 2.0), ex.sin(a),
-               ex.mul(math.inf, p), ex.mul(0.5, ex.add(a, p))]
-    for x in factors:
-        for y in factors:
-            fast, general = alias._product(x, y), ex.mul(x, y)
-            # 0*inf: a NaN coefficient, a new node each time (NaN is not equal to itself)
-            assert fast is general or ex.to_str(fast) == ex.to_str(general) and "nan" in ex.to_str(fast), (x, y)

@@ -303,39 +303,8 @@ def _substitute_term(t: ex.Expr, mapping: dict) -> ex.Expr:
     """``ex.subs(t, mapping)`` for a term of a sum other than a symbol: a product is its factors
     substituted and multiplied again (``ex.rebuild`` of a product)."""
     if t.kind == "mul":
-        fs = t.args
-        if len(fs) == 2:
-            return _product(_substitute_factor(fs[0], mapping), _substitute_factor(fs[1], mapping))
-        return ex.mul(*[_substitute_factor(f, mapping) for f in fs])
+        return ex.mul(*[_substitute_factor(f, mapping) for f in t.args])
     return ex.subs(t, mapping)
-
-
-def _split(x: ex.Expr) -> tuple:
-    """``ex._split_coef``: x as (number, term), the term None for a number."""
-    k = x.kind
-    if k == "const":
-        return x.args[0], None
-    if k == "add" and x.args[0] == 0.0 and len(x.args[1]) == 1:
-        return x.args[1][0]
-    return 1.0, x
-
-
-def _product(a: ex.Expr, b: ex.Expr) -> ex.Expr:
-    """``ex.mul(a, b)``; where both are a number times a term that is no product or power, the
-    terms distinct, made as ``mul`` makes it: the coefficient ``1.0 * ca * cb``, the two terms
-    in key order as the product node, and the coefficient's one-term sum around it."""
-    ca, ta = _split(a)
-    cb, tb = _split(b)
-    if ta is None or tb is None or ta is tb or ta.kind in _FACTORED or tb.kind in _FACTORED:
-        return ex.mul(a, b)
-    coef = 1.0 * ca * cb
-    if coef == 0.0:
-        return ex.ZERO
-    core = ex.intern_node("mul", (ta, tb) if ta.key <= tb.key else (tb, ta))
-    return core if coef == 1.0 else ex.combine(0.0, ((coef, core),))
-
-
-_FACTORED = frozenset({"mul", "pow"})  # merged into the product's factors by ex.mul
 
 
 def _substitute_factor(f: ex.Expr, mapping: dict) -> ex.Expr:
