@@ -50,7 +50,7 @@ class AliasTable:
         self.bound: dict[str, ex.Expr] = {}
         self.combo: dict[str, ex.Expr] = {}
         self.eliminated: set[str] = set()
-        self._vcache: dict[ex.Expr, tuple[ex.Expr, list[str]]] = {}
+        self._vcache: dict[ex.Expr, tuple[ex.Expr, tuple[str, ...]]] = {}
         self.is_parameter = is_parameter
         self._dcache: dict[tuple[str, int], ex.Expr] = {}
 
@@ -151,13 +151,20 @@ def _names(v: ex.Expr) -> tuple:
         return (v.args[0],)
     if v.kind != "add":
         return tuple([q.args[0] for q in ex.free_symbols(v)])
-    names = []
-    for _, t in v.args[1]:
+    return tuple([n for n, _ in _term_symbols(v.args[1])])
+
+
+def _term_symbols(items: tuple) -> list:
+    """The (name, order) pairs of the symbols of a sum's (c, t) ``items``, term by term (a
+    symbol's own, another term's from its free-symbol set), without making the sum's set (a
+    pending :class:`_Sum` has none); a symbol in several terms is listed for each."""
+    pairs = []
+    for _, t in items:
         if t.kind == "sym":
-            names.append(t.args[0])
+            pairs.append(t.args)
         else:
-            names += [q.args[0] for q in ex.free_symbols(t)]
-    return tuple(names)
+            pairs += [s.args for s in ex.free_symbols(t)]
+    return pairs
 
 
 class _Known(dict):
@@ -265,12 +272,7 @@ def _entry(e, origin: str, failed) -> list:
     if type(e) is not _Sum:
         free = ex.free_symbols(e)
         return [e, origin, failed, tuple([s.args[0] for s in free]), tuple([s.args for s in free if s.args[1]])]
-    pairs = []
-    for _, t in e.args[1]:
-        if t.kind == "sym":
-            pairs.append(t.args)
-        else:
-            pairs += [s.args for s in ex.free_symbols(t)]
+    pairs = _term_symbols(e.args[1])
     return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
 
 
