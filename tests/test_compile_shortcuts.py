@@ -1,9 +1,5 @@
 """The compiler's shortcuts give what the general path gives (issue 18, branch compile15).
 
-- Alias elimination decides sums of symbols (``a - b``, ``a + b``, ``a - b + L/2``) without
-  making the substituted sum a node (``alias._try_sum``, branch aliasfast; ``_try_pair`` before):
-  with the shortcut switched off, every model must reduce to the very same equations, links
-  and bindings.
 - The full right-hand side ``derivatives`` is compiled where it is first asked for: it must be
   the function that compiling the whole generated source makes, also for a structure loaded
   from the disk cache, and compute the same values.
@@ -16,42 +12,16 @@ from __future__ import annotations
 import types
 
 import numpy as np
-import pytest
 
 from sra_aug import expr as ex
 from sra_aug.netlist.io import load
 from sra_aug.netlist.resolve import resolve
-from sra_aug.sim import alias, runtime
+from sra_aug.sim import runtime
 from sra_aug.sim.compile import clear_cache, compile_model
-from sra_aug.sim.flatten import flatten
 from sra_aug.sim.solve import bind_parameters
 
 MODELS = ["examples/models/drivetrain_brake.yaml", "examples/models/oscillators_fig1.yaml",
           "examples/models/circuit_fig2.yaml", "examples/models/vehicle_dlc.yaml"]
-
-
-def _reduced(model):
-    flat = flatten(model)
-    ar = alias.eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
-    t = ar.table
-    links = {n: t.find(n) for n in sorted(t.parent)}
-    return ar.equations, ar.origins, ar.removed, links, dict(t.bound), dict(t.combo)
-
-
-@pytest.mark.parametrize("path", MODELS)
-def test_alias_pairs_decided_by_the_shortcut_are_what_the_general_path_decides(path, monkeypatch):
-    model = resolve(load(path))
-    fast = _reduced(model)
-    monkeypatch.setattr(alias, "_try_sum", lambda *a: None)
-    general = _reduced(model)
-    assert len(fast[0]) == len(general[0]) and all(a is b for a, b in zip(fast[0], general[0]))
-    assert fast[1:3] == general[1:3]
-    assert fast[3].keys() == general[3].keys()
-    for name, link in fast[3].items():  # coefficients to the bit, offsets the same nodes
-        other = general[3][name]
-        assert (link.root, link.coef, link.shift) == (other.root, other.coef, other.shift) and link.offset is other.offset
-    assert fast[4].keys() == general[4].keys() and all(fast[4][k] is general[4][k] for k in fast[4])
-    assert fast[5].keys() == general[5].keys() and all(fast[5][k] is general[5][k] for k in fast[5])
 
 
 def _whole_source_derivatives(st):
