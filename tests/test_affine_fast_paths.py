@@ -67,8 +67,7 @@ def splits():
     return calls, rows
 
 
-@pytest.fixture
-def general_product(monkeypatch):
+def _use_general_product(monkeypatch) -> None:
     """The expression core's product as before its shortcuts for powers, products and two terms."""
     monkeypatch.setattr(ex, "_SCALABLE", _OLD_SCALABLE)
     monkeypatch.setattr(ex, "scalable", lambda x: False)
@@ -105,9 +104,10 @@ def _general_linear(e: ex.Expr, xs: set, memo: dict):
     return memo[e]
 
 
-def test_linear_coefficients_are_the_general_constructions(splits, general_product):
+def test_linear_coefficients_are_the_general_constructions(splits, monkeypatch):
     _, rows = splits
-    fast = [compiler._linear_in(e, xs, {}) for e, xs in rows]
+    fast = [compiler._linear_in(e, xs, {}) for e, xs in rows]  # with the core's shortcuts
+    _use_general_product(monkeypatch)
     general = [_general_linear(e, xs, {}) for e, xs in rows]
     coefficients = 0
     for f, g in zip(fast, general):

@@ -64,6 +64,13 @@ def test_own_term_applies_where_expected_and_leaves_non_finite_coefficients_alon
     assert a is ex.mul(3.0, p) and b is ex.add(2.0, y)
     assert blt._own_term(ex.add(ex.mul(p, x, ex.sin(x)), y), x) is None  # x in another factor too
     assert blt._own_term(ex.add(ex.mul(p, ex.power(x, 2.0)), y), x) is None  # not a plain factor
+    # a factor inf*y (kept where exponents merged): substituting x = 0 gives inf*0 = NaN there
+    half = ex.power(ex.mul(math.inf, y), 0.5)
+    f = ex.mul(half, half, p)
+    e = ex.add(ex.mul(f, x), ex.sym("w"))
+    assert any(g.kind == "add" and not math.isfinite(g.args[1][0][0]) for g in f.args)
+    assert blt._own_term(e, x) is None
+    assert blt._linear(e, x)[1] is not ex.sym("w")  # the general path keeps the NaN term
 
 
 def test_a_linked_value_with_an_offset_is_the_sum_of_the_scaled_root_and_the_offset(analyses):

@@ -214,8 +214,8 @@ def _own_term(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
             if t.kind != "mul" or v not in t.args:
                 return None
             rest = [f for f in t.args if f is not v]
-            if any(v in ex.free_symbols(f) for f in rest):
-                return None
+            if any(v in ex.free_symbols(f) or not math.isfinite(_number_of(f)) for f in rest):
+                return None  # v elsewhere in it, or a factor k*u whose inf/NaN k times zero is NaN
             # d(t)/dv as the product rule of ex.diff builds it: the other factors times one
             found = (c, ex.add(ex.mul(ex.ONE, *rest)))
     if found is None:
@@ -223,6 +223,14 @@ def _own_term(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
     c, d = found
     a = ex.const(c) if d is ex.ONE else ex.combine(0.0, (found,))
     return a, ex.combine(c0, others)
+
+
+def _number_of(f: ex.Expr) -> float:
+    """The number that a product's factor ``f`` brings into it: k for a one-term sum ``k*u``
+    (which a product keeps as a factor where exponents merged: ``(k*u)^0.5 * (k*u)^0.5``), else 1."""
+    if f.kind == "add" and f.args[0] == 0.0 and len(f.args[1]) == 1:
+        return f.args[1][0][0]
+    return 1.0
 
 
 def _solve_block(es, vs, os_, is_param=None) -> Block:
