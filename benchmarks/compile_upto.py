@@ -5,7 +5,7 @@ machine (CPU times of one tree moved by up to 25 % between runs there).
     valgrind --tool=callgrind --callgrind-out-file=/dev/null \\
         python benchmarks/compile_upto.py 300 _affine_split before   # then: after
 
-PHASE is a function of :mod:`sra_aug.sim.compile` called once per compile (``flatten``,
+PHASE is a function of :mod:`sra_aug.sim.build` called once per compile (``flatten``,
 ``eliminate_aliases``, ``analyse``, ``sort_blocks``, ``_affine_split``).
 """
 
@@ -19,7 +19,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench_chain import chain_model  # noqa: E402
 
-import sra_aug.sim.compile as compiler  # noqa: E402
+import sra_aug.sim.build as compiler  # noqa: E402
+from sra_aug.sim.compile import compile_model  # noqa: E402
 
 
 def main() -> None:
@@ -34,7 +35,7 @@ def main() -> None:
         os._exit(0)
 
     setattr(compiler, phase, stop)
-    compiler.compile_model(chain_model(n))
+    compile_model(chain_model(n))
     raise SystemExit(f"{phase} was not called")
 
 
