@@ -91,6 +91,15 @@ def _general(m) -> None:
     m.setattr(alias, "_substitute", ex.subs)
     m.setattr(alias, "_time_derivative", ex.time_derivative)
     m.setattr(alias, "_names", lambda v: tuple([q.args[0] for q in ex.free_symbols(v)]))
+    m.setattr(alias.AliasTable, "fresh", _reference_fresh)
+
+
+def _reference_fresh(table, s):
+    """A value-cache miss without the linked-value shortcut: the general value, the names of
+    all its symbols."""
+    v = table._value(s, table.find(s.args[0]))
+    table._vcache[s] = (v, tuple([q.args[0] for q in ex.free_symbols(v)]))
+    return v
 
 
 def _state(flat):
@@ -98,7 +107,10 @@ def _state(flat):
     ar = alias.eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
     t = ar.table
     links = [(n, l.root, l.coef.hex(), l.shift, l.offset) for n, l in t.parent.items()]
-    cache = {s: (v, frozenset(names)) for s, (v, names) in t._vcache.items()}
+    # a cached value stays valid while none of its names is eliminated: names of time and
+    # parameters (never eliminated) may be left out
+    cache = {s: (v, frozenset(n for n in names if n != "time" and not flat.is_parameter(ex.sym(n))))
+             for s, (v, names) in t._vcache.items()}
     return (ar.equations, ar.origins, ar.removed, links, list(t.bound.items()), list(t.combo.items()),
             cache, dict(t._dcache), set(t.eliminated)), t
 

@@ -87,20 +87,43 @@ class AliasTable:
 
     def value(self, s: ex.Expr) -> ex.Expr:
         """The symbol s (a variable, possibly derived) in terms of roots, time and parameters."""
-        name, order = s.args
+        name = s.args[0]
         if name not in self.eliminated:
             return s
         hit = self._vcache.get(s)
         if hit is not None and self.eliminated.isdisjoint(hit[1]):
             return hit[0]
-        v = self._value(s)
-        # valid while none of its names is eliminated (time and parameters never are)
+        return self.fresh(s)
+
+    def fresh(self, s: ex.Expr) -> ex.Expr:
+        """:meth:`value` of an eliminated symbol whose cached value is missing or stale: computed
+        and cached with the names it depends on (valid while none of them is eliminated).
+
+        A link to a root neither bound nor combined with a coefficient other than zero is
+        ``coef * der^(order+shift)(root) + offset``, made here as :meth:`_value` makes it
+        (``ex.mul`` of a number and a symbol is ``_scale``'s one-term sum); its offset holds
+        parameters only (never eliminated), so its one name that can be eliminated is the
+        root's, cached alone."""
+        name, order = s.args
+        link = self.find(name)
+        root, coef, shift, offset = link
+        if coef != 0.0 and root not in self.combo and root not in self.bound:
+            core = ex.intern_node("sym", (root, order + shift))  # ex.sym
+            if order == 0 and offset is not ex.ZERO:
+                v = _plus(coef, core, offset)
+            elif coef == 1.0:
+                v = core
+            else:
+                v = ex.intern_node("add", (0.0, ((coef, core),)))  # ex.mul(coef, core)
+            self._vcache[s] = (v, (root,))
+            return v
+        v = self._value(s, link)
         self._vcache[s] = (v, _names(v))
         return v
 
-    def _value(self, s: ex.Expr) -> ex.Expr:
+    def _value(self, s: ex.Expr, link: Link) -> ex.Expr:
+        """The value of s from its (compressed) link."""
         name, order = s.args
-        link = self.find(name)
         if link.root in self.combo:
             core = self._combo_value(link.root, order + link.shift)
         elif link.root in self.bound:
@@ -152,6 +175,34 @@ def _names(v: ex.Expr) -> tuple:
     if v.kind != "add":
         return tuple([q.args[0] for q in ex.free_symbols(v)])
     return tuple([n for n, _ in _term_symbols(v.args[1])])
+
+
+def _plus(coef: float, core: ex.Expr, offset: ex.Expr) -> ex.Expr:
+    """``ex.combine(0.0, ((coef, core), (1.0, offset)))`` for a symbol ``core`` that is no term
+    of ``offset`` and a coefficient not zero (a linked value): the same float operations (each
+    coefficient added to 0.0, the offset's scaled by 1.0), the offset's terms already in key
+    order with the core placed before the first whose key is not lower (where a stable sort by
+    key puts the term inserted first), none zero (the offset's are not)."""
+    k = offset.kind
+    if k == "add":
+        c0, items = offset.args
+        key = core.key
+        out = []
+        for ct, tt in items:
+            if core is not None and tt.key >= key:
+                out.append((0.0 + coef, core))
+                core = None
+            out.append((0.0 + 1.0 * ct, tt))
+        if core is not None:
+            out.append((0.0 + coef, core))
+        c0 = 0.0 + 1.0 * c0
+        return ex.intern_node("add", (0.0 if c0 == 0.0 else c0, tuple(out)))
+    if k == "const":
+        c0 = 0.0 + 1.0 * offset.args[0]
+        if c0 == 0.0 and coef == 1.0:
+            return core
+        return ex.intern_node("add", (0.0 if c0 == 0.0 else c0, ((0.0 + coef, core),)))
+    return ex.combine(0.0, ((coef, core), (1.0, offset)))
 
 
 def _term_symbols(items: tuple) -> list:
@@ -371,6 +422,7 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     eliminated = table.eliminated
     vcache = table._vcache
     value = table.value
+    fresh = table.fresh
     terms: dict = {}
     get = terms.get
     for c, t in items:  # ex.combine(c0, [(c, t substituted)])
@@ -379,7 +431,7 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
                 terms[t] = get(t, 0.0) + c
                 continue
             hit = vcache.get(t)  # table.value(t), its cache looked up here
-            v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else value(t)
+            v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else fresh(t)
         else:
             mapping = {s: value(s) for s in ex.free_symbols(t) if s.args[0] in eliminated}
             if not mapping:
