@@ -483,15 +483,20 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
 
     The rest (the known terms) of a sum whose known terms are symbols is ``ex.combine(c0, rest)``:
     the node ``ex.add(c0, *(ex.mul(c, t) ...))`` makes (each product is ``t`` or the one-term
-    sum ``c*t``, whose coefficient the sum adds to 0.0), also without a time term or relation."""
+    sum ``c*t``, whose coefficient the sum adds to 0.0), also without a time term or relation;
+    where only a multiple of it is kept (an offset, a combination) that multiple is made from
+    the rest's terms without making the rest (:func:`_scaled_rest`, :func:`_try_combine`)."""
     unknown = []
     rest_items = []
     plain = True  # every known term a symbol
+    timed = False  # time among them
     for ct in items:
         t = ct[1]
         if t.kind == "sym":
             if known[t]:
                 rest_items.append(ct)
+                if t is _TIME:
+                    timed = True
             else:
                 unknown.append(ct)
         else:
@@ -503,7 +508,9 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
     if n == 3 and not allow_combo:
         return _SUM  # before the rest is built: most tries end here
     if plain:
-        rest = ex.combine(c0, rest_items) if rest_items else ex.ZERO if c0 == 0.0 else ex.const(c0)
+        rest = None  # made where needed: ex.combine(c0, rest_items), or the number c0
+        if n == 1:
+            rest = ex.combine(c0, rest_items) if rest_items else ex.ZERO if c0 == 0.0 else ex.const(c0)
     else:
         for _, t in rest_items:  # a symbol among them is known
             if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
@@ -516,12 +523,11 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
             return _NEVER
         table.bind(name, ex.mul(-1.0 / c, rest))
         return _DONE
-    if (rest_items and any(t is ex.TIME for _, t in rest_items) if plain
-            else ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest)):
+    if timed if plain else ex.TIME in ex.free_symbols(rest) or ex.contains_relation(rest):
         # an offset is evaluated where no mode exists (the start values): parameters only
         return _NEVER
     if n == 3:
-        return _DONE if _try_combine(unknown, rest, table, prefer, hint) else _NEVER
+        return _DONE if _try_combine(unknown, c0, rest_items, rest, table, prefer, hint) else _NEVER
     (ca, a), (cb, b) = unknown
     (na, oa), (nb, ob) = a.args, b.args
     if oa != 0 and ob != 0:
@@ -535,19 +541,58 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
         (ca, a), (cb, b) = (cb, b), (ca, a)
     # a appears underived: a = -(cb/ca) * der^n(b) - rest/ca
     k = -1.0 / ca
-    offset = ex.ZERO if rest is ex.ZERO and k * 0.0 == 0.0 else ex.mul(k, rest)  # mul(k, 0) is 0 for a finite k
+    if rest is not None:
+        offset = ex.mul(k, rest)
+    elif rest_items:
+        offset = _scaled_rest(k, c0, rest_items)
+    elif c0 == 0.0 and k * 0.0 == 0.0:
+        offset = ex.ZERO  # mul(k, 0) is 0 for a finite k
+    else:
+        offset = ex.mul(k, ex.ZERO if c0 == 0.0 else ex.const(c0))
     table.attach(a.args[0], _link((b.args[0], -cb / ca, b.args[1], offset)))
     return _DONE
 
 
-def _try_combine(unknown, rest, table: AliasTable, prefer, hint) -> bool:
+_TIME = ex.TIME
+
+
+def _scaled_rest(k: float, c0: float, rest_items: list) -> ex.Expr:
+    """``ex.mul(k, ex.combine(c0, rest_items))`` for known symbols of a sum (distinct, in key
+    order, no coefficient zero) without making the rest where k is neither 0 nor 1. The rest
+    would be the sum of each ``0.0 + c`` in the same order (sorting keeps it) with c0 (0.0 for
+    -0.0), or the symbol itself for ``1.0 * t`` alone; ``mul`` of a number and it is
+    ``ex._scale``: a one-term sum of the symbol, or each coefficient and c0 times k, zeros
+    dropped (the order kept), a number where none is left, a term alone where it is ``1.0 * t``."""
+    if k == 0.0:
+        return ex.ZERO
+    if k == 1.0:
+        return ex.combine(c0, rest_items)
+    if c0 == 0.0 and len(rest_items) == 1 and 0.0 + rest_items[0][0] == 1.0:
+        return ex.intern_node("add", (0.0, ((k, rest_items[0][1]),)))
+    c0 = k * (0.0 if c0 == 0.0 else c0)
+    out = []
+    for c, t in rest_items:
+        kc = k * (0.0 + c)
+        if kc != 0.0:
+            out.append((kc, t))
+    if not out:
+        return ex.const(c0)
+    if c0 == 0.0 and len(out) == 1 and out[0][0] == 1.0:
+        return out[0][1]
+    return ex.intern_node("add", (0.0 if c0 == 0.0 else c0, tuple(out)))
+
+
+def _try_combine(unknown, c0: float, rest_items: list, rest, table: AliasTable, prefer, hint) -> bool:
     """Eliminate one variable of ``±a ± b ± c + rest = 0`` (relative positions, 3-port nodes):
-    the one of lowest derivative order in the system that appears underived here.
+    the one of lowest derivative order in the system that appears underived here. ``rest`` is
+    the node of the known terms, or None where they are symbols (``rest_items``, with ``c0``).
 
     The value is ``ex.add(ex.mul(-1/c, rest), *(ex.mul(-cc/c, tt) ...))``, made as one
     ``ex.combine`` where the rest is a number, a sum or a symbol (the products by +-1 are the
     rest scaled or itself and each other term or its one-term sum; the sum adds their
-    coefficients to 0.0 as ``combine`` does)."""
+    coefficients to 0.0 as ``combine`` does). A rest of symbols enters that combination as its
+    terms would (``combine`` adds ``kr * c`` of each term of the rest sum, ``0.0 + c``, to 0.0
+    and ``kr`` times its number to c0; a symbol alone ``kr``), the rest not made."""
     if any(abs(c) != 1.0 for c, _ in unknown):
         return False
     best = None  # min of (hint, the negated preference, position): the tuples, unrolled
@@ -562,7 +607,16 @@ def _try_combine(unknown, rest, table: AliasTable, prefer, hint) -> bool:
     i = best[3]
     c, t = unknown[i]
     others = [(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
-    if rest.kind in ("const", "add", "sym"):
+    kr = -1.0 / c
+    if rest is None:
+        if not rest_items:  # the rest ex.ZERO or ex.const(c0)
+            value = ex.combine(0.0 + kr * (0.0 if c0 == 0.0 else c0), others)
+        elif c0 == 0.0 and len(rest_items) == 1 and 0.0 + rest_items[0][0] == 1.0:  # the symbol
+            value = ex.combine(0.0, [(kr, rest_items[0][1])] + others)
+        else:
+            value = ex.combine(0.0 + kr * (0.0 if c0 == 0.0 else c0),
+                               [(kr * (0.0 + cr), tr) for cr, tr in rest_items] + others)
+    elif rest.kind in ("const", "add", "sym"):
         value = ex.combine(0.0, [(-1.0 / c, rest)] + others)
     else:
         value = ex.add(ex.mul(-1.0 / c, rest), *(ex.mul(k, tt) for k, tt in others))
