@@ -219,15 +219,17 @@ def _term_symbols(items: tuple) -> list:
 
 
 class _Known(dict):
-    """Whether a symbol is known (time or a parameter) by symbol, memoised: a symbol asked for
-    again is a plain dict lookup."""
+    """Whether a symbol is known (time or a parameter), or a term all of whose symbols are, by
+    node, memoised: a node asked for again is a plain dict lookup."""
 
     def __init__(self, is_parameter) -> None:
         super().__init__()
         self.is_parameter = is_parameter
 
     def __missing__(self, s: ex.Expr) -> bool:
-        found = self[s] = s is ex.TIME or self.is_parameter(s)
+        # a term other than a symbol is known where all its symbols are
+        found = self[s] = (s is _TIME or self.is_parameter(s) if s.kind == "sym"
+                           else all([self[q] for q in ex.free_symbols(s)]))
         return found
 
 
@@ -270,11 +272,7 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
     allow_combo = False
     while True:
         kept = []
-        hint: dict[str, int] = {}
-        for item in pending:
-            for name, order in item[4]:  # order > 0: a name absent has order 0 (every use's default)
-                if order > hint.get(name, 0):
-                    hint[name] = order
+        hint = None  # the derivative hints of the round's equations, made at its first try
         changed = False
         for item in pending:
             e, o, failed, names, _ = item
@@ -282,6 +280,8 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             if not stale and (failed is _NEVER or (failed is _SUM and not allow_combo)):
                 kept.append(item)  # it would fail again: nothing it depends on has changed
                 continue
+            if hint is None:
+                hint = _hints(pending)
             tried = _try_sum(e, stale, table, known, prefer, hint, allow_combo)
             if tried is not None:
                 outcome, e = tried
@@ -293,7 +293,11 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                 removed.append(o)
                 changed = True
             else:
-                kept.append(_entry(e, o, outcome) if stale else [e, o, outcome, names, item[4]])
+                if stale:
+                    item = _entry(e, o, outcome)
+                else:
+                    item[2] = outcome  # the round's hints, made from the entries, read no outcome
+                kept.append(item)
         pending = kept
         if changed:
             allow_combo = False
@@ -303,6 +307,17 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             break
     equations = [ex.intern_node("add", e.args) if type(e) is _Sum else e for e, *_ in pending]
     return AliasResult(equations, [o for _, o, *_ in pending], table, removed)
+
+
+def _hints(pending: list) -> dict[str, int]:
+    """The highest derivative order of each name in the pending equations (a name absent: 0,
+    every use's default)."""
+    hint: dict[str, int] = {}
+    for item in pending:
+        for name, order in item[4]:  # order > 0
+            if order > hint.get(name, 0):
+                hint[name] = order
+    return hint
 
 
 class _Sum:
@@ -513,7 +528,7 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
             rest = ex.combine(c0, rest_items) if rest_items else ex.ZERO if c0 == 0.0 else ex.const(c0)
     else:
         for _, t in rest_items:  # a symbol among them is known
-            if t.kind != "sym" and not all(known[s] for s in ex.free_symbols(t)):
+            if not known[t]:
                 return _NEVER
         rest = ex.add(c0, *(ex.mul(c, t) for c, t in rest_items))
     if n == 1:
