@@ -123,7 +123,10 @@ def _same(a, b) -> None:
         assert la[:4] == lb[:4] and la[4] is lb[4], la[0]
     for i in (4, 5):
         assert [k for k, _ in a[i]] == [k for k, _ in b[i]] and all(x is y for (_, x), (_, y) in zip(a[i], b[i]))
-    assert a[6].keys() == b[6].keys()
+    # the value cache is a memo: the fast path leaves out the values it read from links to roots
+    # (the later value of such a symbol is the same node, the link unchanged while its root is
+    # not eliminated); what it holds is the general path's
+    assert a[6].keys() <= b[6].keys()
     assert all(a[6][s][0] is b[6][s][0] and a[6][s][1] == b[6][s][1] for s in a[6])
     assert a[7].keys() == b[7].keys() and all(a[7][k] is b[7][k] for k in a[7])
     assert a[8] == b[8]

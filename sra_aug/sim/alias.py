@@ -108,13 +108,9 @@ class AliasTable:
         link = self.find(name)
         root, coef, shift, offset = link
         if coef != 0.0 and root not in self.combo and root not in self.bound:
-            core = ex.intern_node("sym", (root, order + shift))  # ex.sym
-            if order == 0 and offset is not ex.ZERO:
-                v = _plus(coef, core, offset)
-            elif coef == 1.0:
-                v = core
-            else:
-                v = ex.intern_node("add", (0.0, ((coef, core),)))  # ex.mul(coef, core)
+            v = _linked(coef, ex.intern_node("sym", (root, order + shift)), offset, order)  # ex.sym
+            if type(v) is tuple:
+                v = ex.intern_node("add", v)
             self._vcache[s] = (v, (root,))
             return v
         v = self._value(s, link)
@@ -177,32 +173,42 @@ def _names(v: ex.Expr) -> tuple:
     return tuple([n for n, _ in _term_symbols(v.args[1])])
 
 
-def _plus(coef: float, core: ex.Expr, offset: ex.Expr) -> ex.Expr:
-    """``ex.combine(0.0, ((coef, core), (1.0, offset)))`` for a symbol ``core`` that is no term
-    of ``offset`` and a coefficient not zero (a linked value): the same float operations (each
-    coefficient added to 0.0, the offset's scaled by 1.0), the offset's terms already in key
-    order with the core placed before the first whose key is not lower (where a stable sort by
-    key puts the term inserted first), none zero (the offset's are not)."""
-    k = offset.kind
-    if k == "add":
-        c0, items = offset.args
-        key = core.key
-        out = []
-        for ct, tt in items:
-            if core is not None and tt.key >= key:
+def _linked(coef: float, core: ex.Expr, offset: ex.Expr, order: int):
+    """The value ``coef * core + offset`` (the offset at order 0 only) of a link with a
+    coefficient other than zero, as :meth:`AliasTable._value` makes it, not made a node: the
+    symbol ``core`` itself, or the args ``(c0, items)`` of the sum it is; a node where the
+    offset is neither a number nor a sum.
+
+    ``ex.mul(coef, core)`` is ``_scale``'s one-term sum (or core for 1.0); with an offset the
+    value is ``ex.combine(0.0, ((coef, core), (1.0, offset)))``, whose float operations are
+    done here as there (each coefficient added to 0.0, the offset's scaled by 1.0): core is
+    no term of the offset (parameters only), the offset's terms are in key order and none is
+    zero, so the sum's are those with core placed before the first whose key is not lower
+    (where a stable sort by key puts the term inserted first)."""
+    if order == 0 and offset is not ex.ZERO:
+        k = offset.kind
+        if k == "add":
+            c0, items = offset.args
+            key = core.key
+            out = []
+            for ct, tt in items:
+                if core is not None and tt.key >= key:
+                    out.append((0.0 + coef, core))
+                    core = None
+                out.append((0.0 + 1.0 * ct, tt))
+            if core is not None:
                 out.append((0.0 + coef, core))
-                core = None
-            out.append((0.0 + 1.0 * ct, tt))
-        if core is not None:
-            out.append((0.0 + coef, core))
-        c0 = 0.0 + 1.0 * c0
-        return ex.intern_node("add", (0.0 if c0 == 0.0 else c0, tuple(out)))
-    if k == "const":
-        c0 = 0.0 + 1.0 * offset.args[0]
-        if c0 == 0.0 and coef == 1.0:
-            return core
-        return ex.intern_node("add", (0.0 if c0 == 0.0 else c0, ((0.0 + coef, core),)))
-    return ex.combine(0.0, ((coef, core), (1.0, offset)))
+            c0 = 0.0 + 1.0 * c0
+            return (0.0 if c0 == 0.0 else c0, tuple(out))
+        if k == "const":
+            c0 = 0.0 + 1.0 * offset.args[0]
+            if c0 == 0.0 and coef == 1.0:
+                return core
+            return (0.0 if c0 == 0.0 else c0, ((0.0 + coef, core),))
+        return ex.combine(0.0, ((coef, core), (1.0, offset)))
+    if coef == 1.0:
+        return core
+    return (0.0, ((coef, core),))
 
 
 def _term_symbols(items: tuple) -> list:
@@ -435,6 +441,7 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     if not stale:
         return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
     eliminated = table.eliminated
+    parent, combo, bound = table.parent, table.combo, table.bound
     vcache = table._vcache
     value = table.value
     fresh = table.fresh
@@ -442,11 +449,23 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     get = terms.get
     for c, t in items:  # ex.combine(c0, [(c, t substituted)])
         if t.kind == "sym":
-            if t.args[0] not in eliminated:
+            name, order = t.args
+            if name not in eliminated:
                 terms[t] = get(t, 0.0) + c
                 continue
-            hit = vcache.get(t)  # table.value(t), its cache looked up here
-            v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else fresh(t)
+            link = parent.get(name)
+            if link is not None and link[1] != 0.0 and link[0] not in parent and link[0] not in combo \
+                    and link[0] not in bound:
+                # a link to a root, nothing to compress: its value from the link, not cached
+                v = _linked(link[1], ex.intern_node("sym", (link[0], order + link[2])), link[3], order)
+                if type(v) is tuple:  # the args of the sum
+                    c0 += c * v[0]
+                    for cv, tv in v[1]:
+                        terms[tv] = get(tv, 0.0) + c * cv
+                    continue
+            else:
+                hit = vcache.get(t)  # table.value(t), its cache looked up here
+                v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else fresh(t)
         else:
             mapping = {s: value(s) for s in ex.free_symbols(t) if s.args[0] in eliminated}
             if not mapping:
