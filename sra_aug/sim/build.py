@@ -389,6 +389,7 @@ def _linear_sum(node: ex.Expr, xs: set, memo: dict) -> dict | None:
     of the general construction: the same additions in the same order (a product by a number
     is a pair of the combination where it is ``ex.mul``'s ``_scale``, else made first)."""
     acc: dict = {}
+    scalable, kinds = ex.scalable, ex._SCALABLE
     for c, t in node.args[1]:
         if t._free.isdisjoint(xs):
             continue
@@ -396,14 +397,21 @@ def _linear_sum(node: ex.Expr, xs: set, memo: dict) -> dict | None:
         if sub is None:
             return None
         for q, a in sub.items():
-            pair = (c, a) if ex.scalable(a) else (1.0, ex.mul(c, a))
+            pair = (c, a) if a.kind in kinds or scalable(a) else (1.0, ex.mul(c, a))
             old = acc.get(q)
             if old is None:
                 acc[q] = [pair]
             else:
                 old.append(pair)
-    return {q: ex.combine(0.0, pairs) if len(pairs) > 1 else
-            (pairs[0][1] if pairs[0][0] == 1.0 else ex.mul(*pairs[0])) for q, pairs in acc.items()}
+    out = {}
+    for q, pairs in acc.items():
+        if len(pairs) > 1:
+            out[q] = ex.combine(0.0, pairs)
+        else:
+            (c, a), = pairs
+            # ex.mul(c, a) of a number and a scalable a (the pair's own) is ex._scale(c, a)
+            out[q] = a if c == 1.0 else ex._scale(c, a)
+    return out
 
 
 def _linear_product(node: ex.Expr, xs: set, memo: dict) -> dict | None:
@@ -422,7 +430,11 @@ def _times(scale: ex.Expr, a: ex.Expr) -> ex.Expr:
     """``ex.mul(scale, a)``: for a number a the same product by ``ex.mul``'s shortcut for a
     number times an expression (a sum's coefficient times the other factors: 40 % of the
     chain's products; the factors and the product of the coefficients are the same)."""
-    return ex.mul(a.args[0], scale) if a.kind == "const" else ex.mul(scale, a)
+    if a.kind == "const":
+        c = a.args[0]
+        # ex.mul(c, scale) for a scalable scale is ex._scale(c, scale)
+        return ex._scale(c, scale) if scale.kind in ex._SCALABLE else ex.mul(c, scale)
+    return ex.mul(scale, a)
 
 
 def _structural_sparsity(blocks, states, sidx, der_expr, known_rows):

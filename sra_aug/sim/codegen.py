@@ -139,7 +139,12 @@ class Emitter:
         fixed = [ct for ct, is_pure in zip(items, flags) if is_pure]
         if len(fixed) + (c0 != 0.0) < 2 and not (len(fixed) == 1 and fixed[0][0] != 1.0):
             return None
-        part = ex.add(c0, *(ex.mul(c, t) for c, t in fixed))
+        # ex.add(c0, *(ex.mul(c, t) ...)) is ex.combine(c0, fixed) where each product by a number is
+        # ex._scale's (a scalable term): without the one-term sums of the products
+        if all(ex.scalable(t) for _, t in fixed):
+            part = ex.combine(c0, fixed)
+        else:
+            part = ex.add(c0, *(ex.mul(c, t) for c, t in fixed))
         return part, [ct for ct, is_pure in zip(items, flags) if not is_pure]
 
     @staticmethod
