@@ -48,9 +48,9 @@ def splits():
     calls, rows = [], []
     split, linear = compiler._affine_split, compiler._linear_in
 
-    def record_split(*args):
+    def record_split(*args, **kwargs):
         calls.append(args)
-        return split(*args)
+        return split(*args, **kwargs)
 
     def record_linear(e, xs, memo):
         rows.append((e, xs))

@@ -129,18 +129,19 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     # the parameter-only subexpressions of the functions of the states: slots after the
     # parameters and the constant blocks' inverses (solve.bind_parameters fills them)
     pre = codegen.Hoist(names, rel_index, len(nm.param_names) + sum(n * n for n in hoisted.sizes))
-    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index, hoist=pre),
-           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index, hoist=pre),
-           _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index, hoist=pre),
-           _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index, hoist=pre),
-           _function("reinits", state_args, blocks, md.reinit_values, names, rel_index, hoist=pre),
+    index = _BlockIndex(blocks)
+    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index, pre, index),
+           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index, pre, index),
+           _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index, pre, index),
+           _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index, pre, index),
+           _function("reinits", state_args, blocks, md.reinit_values, names, rel_index, pre, index),
            _function("time_events", "p, tb", [], [c for lc in md.time_coefs for c in lc], names, rel_index),
            _parameter_function("initial", starts.states, names, rel_index),
            _function("guesses", "p, tb", [], [e for row in starts.guesses for e in row], names, rel_index),
            _function("linear_matrices", "p, tb", [], [e for b in hoisted.matrices for row in b.matrix for e in row],
                      names, rel_index)]
     # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
-    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index, pre)
+    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index, pre, index=index)
     src.extend(fast["source"])
     src.append(_parameter_function("hoisted", pre.nodes, names, rel_index))
     return Code("\n".join(src), fast)
@@ -209,13 +210,15 @@ def _source_magnitudes(model: ResolvedModel, pidx: dict[str, int]) -> list[int]:
     return out
 
 
-def _function(name, args, blocks, results, names, rel_index, hoist=None) -> str:
+def _function(name, args, blocks, results, names, rel_index, hoist=None, index=None) -> str:
     """A function computing the blocks needed by ``results`` and returning them as a list
-    (``hoist``: its parameter-only subexpressions are read from their slots)."""
-    needed = _needed_blocks(blocks, results)
+    (``hoist``: its parameter-only subexpressions are read from their slots; ``index``: the
+    :class:`_BlockIndex` of ``blocks`` where the caller made it once for several functions)."""
+    index = index or _BlockIndex(blocks)
+    needed = _needed_blocks(blocks, results, index.var_block)
     roots = [r for b in needed for r in codegen.block_roots(b)] + list(results)
     em = codegen.Emitter(names, rel_index, roots, hoist=hoist)
-    slots = stages.loop_slots(blocks)
+    slots = index.slots
     for b in needed:
         codegen.emit_block(em, b, *slots.get(id(b), (-1, -1)))
     outs = [em.expr(r) for r in results]
@@ -228,14 +231,31 @@ def _parameter_function(name, results, names, rel_index) -> str:
     return shapes.source(name, results, names, rel_index) or _function(name, "p, tb", [], results, names, rel_index)
 
 
-def _needed_blocks(blocks, results) -> list:
-    """Blocks in BLT order that the results depend on (transitively). A constant linear block
-    solved through its inverse yields only the unknowns needed, each as an explicit assignment:
-    its rows are independent, so the others would be computed for nothing."""
+class _BlockIndex:
+    """What every function generated from one list of blocks looks up: the position of the
+    block computing each variable, and the Newton blocks' slots (:func:`stages.loop_slots`)."""
+
+    def __init__(self, blocks) -> None:
+        self.var_block = _var_blocks(blocks)
+        self.slots = stages.loop_slots(blocks)
+
+
+def _var_blocks(blocks) -> dict:
+    """The position in ``blocks`` of the block computing each variable."""
     var_block = {}
     for k, b in enumerate(blocks):
         for v in ([b.var] if isinstance(b, Explicit) else b.vars):
             var_block[v] = k
+    return var_block
+
+
+def _needed_blocks(blocks, results, var_block=None) -> list:
+    """Blocks in BLT order that the results depend on (transitively). A constant linear block
+    solved through its inverse yields only the unknowns needed, each as an explicit assignment:
+    its rows are independent, so the others would be computed for nothing. ``var_block``:
+    :func:`_var_blocks` of ``blocks``, where the caller has it."""
+    if var_block is None:
+        var_block = _var_blocks(blocks)
     live: set[ex.Expr] = set()
     todo = [s for r in results for s in ex.free_symbols(r) if s in var_block]
     while todo:
@@ -254,15 +274,16 @@ def _needed_blocks(blocks, results) -> list:
                 if s2 in var_block and s2 not in live:
                     todo.append(s2)
     out = []
-    for b in blocks:
+    for k in sorted({var_block[s] for s in live}):  # the blocks with a live variable, in BLT order
+        b = blocks[k]
         if isinstance(b, Linear) and b.solution is not None:
             out += [Explicit(v, e, "; ".join(b.origins)) for v, e in zip(b.vars, b.solution) if v in live]
-        elif (b.var if isinstance(b, Explicit) else b.vars[0]) in live:
+        else:
             out.append(b)
     return out
 
 
-def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist) -> dict:
+def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist, *, index=None) -> dict:
     """Compose explicit blocks into each state derivative; rows affine in x with parameter-only
     coefficients go into a sparse A(p) (evaluated once per parameter set), the rest stays code."""
     composed, opaque = _compose(blocks, names)
@@ -320,7 +341,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist)
             for q in xs:
                 j_rows.append(i), j_cols.append(sidx[q]), j_vals.append(ex.diff(r, q))
     src = [_parameter_function("affine", list(a_vals) + list(b0), names, rel_index)]
-    src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index, hoist))
+    src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index, hoist, index))
     src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index, hoist))
     sparsity = None
     if not analytic:
