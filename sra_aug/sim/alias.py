@@ -26,9 +26,7 @@ class Link(NamedTuple):
     offset: ex.Expr
 
 
-def _link(fields: tuple) -> Link:
-    """``Link(*fields)`` without the Python-level ``__new__`` of a named tuple."""
-    return tuple.__new__(Link, fields)
+_new_tuple = tuple.__new__  # _new_tuple(Link, fields) is Link(*fields) without the named tuple's __new__
 
 
 @dataclass
@@ -245,7 +243,7 @@ class _Preference(dict):
 
     def __init__(self, variables: dict[str, str]) -> None:
         # (dots in the name within its component, position), made at once for every variable
-        super().__init__((n, ((n[len(c) + 1:] if c else n).count("."), i))
+        super().__init__((n, (n.count(".", len(c) + 1) if c else n.count("."), i))
                          for i, (n, c) in enumerate(variables.items()))
 
     def __missing__(self, name: str) -> tuple:
@@ -486,7 +484,7 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
         (t, c), = terms.items()
         items = () if c == 0.0 else ((c, t),)
     else:
-        items = ex.sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+        items = _sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
     if not items:
         return _NEVER, ex.const(c0)
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
@@ -498,6 +496,22 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
         c0 = 0.0 if c0 == 0.0 else c0
         e = _Sum((c0, items))
     return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
+
+
+def _sorted_terms(items: list) -> tuple:
+    """``ex.sorted_terms(items)``: three terms, the commonest substituted sum, by at most three
+    key comparisons (the order a stable sort by key gives: of equal keys the earlier first)."""
+    if len(items) != 3:
+        return ex.sorted_terms(items)
+    a, b, c = items
+    ka, kb, kc = a[1].key, b[1].key, c[1].key
+    if ka <= kb:
+        if kb <= kc:
+            return a, b, c
+        return (a, c, b) if ka <= kc else (c, a, b)
+    if ka <= kc:
+        return b, a, c
+    return (b, c, a) if kb <= kc else (c, b, a)
 
 
 def _try_eliminate(e: ex.Expr, table: AliasTable, known, prefer, hint, allow_combo) -> str:
@@ -583,7 +597,9 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
         offset = ex.ZERO  # mul(k, 0) is 0 for a finite k
     else:
         offset = ex.mul(k, ex.ZERO if c0 == 0.0 else ex.const(c0))
-    table.attach(a.args[0], _link((b.args[0], -cb / ca, b.args[1], offset)))
+    name = a.args[0]  # table.attach(name, Link(...)) without the named tuple's __new__
+    table.parent[name] = _new_tuple(Link, (b.args[0], -cb / ca, b.args[1], offset))
+    table.eliminated.add(name)
     return _DONE
 
 
@@ -627,7 +643,8 @@ def _try_combine(unknown, c0: float, rest_items: list, rest, table: AliasTable, 
     coefficients to 0.0 as ``combine`` does). A rest of symbols enters that combination as its
     terms would (``combine`` adds ``kr * c`` of each term of the rest sum, ``0.0 + c``, to 0.0
     and ``kr`` times its number to c0; a symbol alone ``kr``), the rest not made."""
-    if any(abs(c) != 1.0 for c, _ in unknown):
+    (c1, _), (c2, _), (c3, _) = unknown
+    if abs(c1) != 1.0 or abs(c2) != 1.0 or abs(c3) != 1.0:
         return False
     best = None  # min of (hint, the negated preference, position): the tuples, unrolled
     for i, (c, t) in enumerate(unknown):
