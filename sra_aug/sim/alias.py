@@ -535,27 +535,31 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
     sum ``c*t``, whose coefficient the sum adds to 0.0), also without a time term or relation;
     where only a multiple of it is kept (an offset, a combination) that multiple is made from
     the rest's terms without making the rest (:func:`_scaled_rest`, :func:`_try_combine`)."""
-    unknown = []
-    rest_items = []
     plain = True  # every known term a symbol
     timed = False  # time among them
-    for ct in items:
-        t = ct[1]
-        if t.kind == "sym":
-            if known[t]:
-                rest_items.append(ct)
-                if t is _TIME:
-                    timed = True
+    if len(items) == 2 and items[0][1].kind == "sym" and items[1][1].kind == "sym" \
+            and not known[items[0][1]] and not known[items[1][1]]:
+        unknown, rest_items, n = items, (), 2  # two unknowns alone (the commonest alias)
+    else:
+        unknown = []
+        rest_items = []
+        for ct in items:
+            t = ct[1]
+            if t.kind == "sym":
+                if known[t]:
+                    rest_items.append(ct)
+                    if t is _TIME:
+                        timed = True
+                else:
+                    unknown.append(ct)
             else:
-                unknown.append(ct)
-        else:
-            rest_items.append(ct)
-            plain = False
-    n = len(unknown)
-    if not n or n > 3:
-        return _NEVER
-    if n == 3 and not allow_combo:
-        return _SUM  # before the rest is built: most tries end here
+                rest_items.append(ct)
+                plain = False
+        n = len(unknown)
+        if not n or n > 3:
+            return _NEVER
+        if n == 3 and not allow_combo:
+            return _SUM  # before the rest is built: most tries end here
     if plain:
         rest = None  # made where needed: ex.combine(c0, rest_items), or the number c0
         if n == 1:
