@@ -338,9 +338,8 @@ class _Sum:
 
 def _entry(e, origin: str, failed) -> list:
     """A pending equation with the names of its symbols and the (name, order) pairs of its
-    derived ones (the derivative hints); a sum's from its terms, without making its own
-    free-symbol set (an eliminated equation never needs it)."""
-    if e.kind != "add":
+    derived ones (the derivative hints)."""
+    if type(e) is not _Sum:
         free = ex.free_symbols(e)
         return [e, origin, failed, tuple([s.args[0] for s in free]), tuple([s.args for s in free if s.args[1]])]
     pairs = _term_symbols(e.args[1])
@@ -535,31 +534,27 @@ def _try_eliminate_terms(c0: float, items: tuple, table: AliasTable, known, pref
     sum ``c*t``, whose coefficient the sum adds to 0.0), also without a time term or relation;
     where only a multiple of it is kept (an offset, a combination) that multiple is made from
     the rest's terms without making the rest (:func:`_scaled_rest`, :func:`_try_combine`)."""
+    unknown = []
+    rest_items = []
     plain = True  # every known term a symbol
     timed = False  # time among them
-    if len(items) == 2 and items[0][1].kind == "sym" and items[1][1].kind == "sym" \
-            and not known[items[0][1]] and not known[items[1][1]]:
-        unknown, rest_items, n = items, (), 2  # two unknowns alone (the commonest alias)
-    else:
-        unknown = []
-        rest_items = []
-        for ct in items:
-            t = ct[1]
-            if t.kind == "sym":
-                if known[t]:
-                    rest_items.append(ct)
-                    if t is _TIME:
-                        timed = True
-                else:
-                    unknown.append(ct)
-            else:
+    for ct in items:
+        t = ct[1]
+        if t.kind == "sym":
+            if known[t]:
                 rest_items.append(ct)
-                plain = False
-        n = len(unknown)
-        if not n or n > 3:
-            return _NEVER
-        if n == 3 and not allow_combo:
-            return _SUM  # before the rest is built: most tries end here
+                if t is _TIME:
+                    timed = True
+            else:
+                unknown.append(ct)
+        else:
+            rest_items.append(ct)
+            plain = False
+    n = len(unknown)
+    if not n or n > 3:
+        return _NEVER
+    if n == 3 and not allow_combo:
+        return _SUM  # before the rest is built: most tries end here
     if plain:
         rest = None  # made where needed: ex.combine(c0, rest_items), or the number c0
         if n == 1:
