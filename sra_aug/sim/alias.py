@@ -57,7 +57,7 @@ class AliasTable:
         parent = self.parent
         link = parent.get(name)
         if link is None:
-            return Link(name, 1.0, 0, ex.ZERO)
+            return _new_tuple(Link, (name, 1.0, 0, ex.ZERO))  # a root: Link(name, 1.0, 0, 0)
         if link.root not in parent:  # a link to a root: nothing to compress (most finds)
             return link
         path = []
@@ -70,7 +70,7 @@ class AliasTable:
         for n in reversed(path):
             link = self.parent[n]
             offset = ex.add(link.offset, ex.mul(link.coef, up.offset)) if link.shift == 0 else link.offset
-            up = Link(cur, link.coef * up.coef, link.shift + up.shift, offset)
+            up = _new_tuple(Link, (cur, link.coef * up.coef, link.shift + up.shift, offset))
             self.parent[n] = up
         return up
 
