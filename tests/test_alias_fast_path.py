@@ -12,10 +12,17 @@ aliasfast).
   gets the same product.
 - ``alias._time_derivative``: a combination's time derivative directly; compared with
   ``ex.time_derivative``.
+- Branch alias3: a symbol linked to a root is substituted from its link (``alias._linked``),
+  its value neither made a node nor cached (the value cache is a memo: what it holds must be
+  the general path's; every variable's value afterwards is the same node); offsets and
+  combinations of a rest of symbols made without the rest (``_scaled_rest``,
+  ``_try_combine``); three terms sorted by key comparisons (``_sorted_terms``). Each is also
+  compared with the general construction on numbers that round, vanish or are not finite.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 import sys
 from pathlib import Path
@@ -215,3 +222,78 @@ def test_a_combinations_time_derivative_is_the_general_one():
         assert alias._time_derivative(d1, flat.is_parameter) is ex.time_derivative(d1, flat.is_parameter)
         checked += 1
     assert checked > 30
+
+
+# numbers that round, vanish or are not finite, for the constructions below
+NUMBERS = [0.0, -0.0, 1.0, -1.0, 0.5, -2.0, 1 / 3, 1e-300, 1e300, math.inf, -math.inf, math.nan]
+
+
+def _params(n):
+    return [ex.sym(f"p{i}") for i in range(n)]
+
+
+def _same_node(a, b) -> bool:
+    """The same node; for one with a NaN coefficient (never found again by interning: NaN is
+    not equal to itself) the same kind, structural key and text."""
+    return a is b or (a.kind == b.kind and a.key == b.key and ex.to_str(a) == ex.to_str(b)
+                      and "nan" in ex.to_str(a))
+
+
+def test_three_terms_are_sorted_as_by_a_stable_sort_on_the_keys():
+    p = _params(3)
+    for perm in itertools.permutations(range(3)):
+        items = [(float(i + 1), p[j]) for i, j in enumerate(perm)]
+        assert alias._sorted_terms(items) == ex.sorted_terms(items)
+    for perm in itertools.product(range(2), repeat=3):  # equal keys: the earlier first
+        items = [(float(i + 1), p[j]) for i, j in enumerate(perm)]
+        assert alias._sorted_terms(items) == ex.sorted_terms(items)
+
+
+def test_a_multiple_of_a_rest_of_symbols_is_the_product_of_the_made_rest():
+    p = _params(3)
+    rests = [[(c, p[0])] for c in NUMBERS if c != 0.0] + [[(1.0, p[0]), (0.5, p[1])],
+                                                        [(-1.0, p[0]), (1e-300, p[1]), (3.0, p[2])]]
+    rests = [list(ex.sorted_terms(r)) for r in rests]  # a rest is in key order, as in its sum
+    for k in NUMBERS:
+        for c0 in (0.0, -0.0, 1.5, math.inf):
+            for rest in rests:
+                got = alias._scaled_rest(k, c0, rest)
+                want = ex.mul(k, ex.combine(c0, rest))
+                assert _same_node(got, want), (k, c0, rest)
+
+
+def test_a_linked_value_is_the_general_one():
+    p, q = _params(2)
+    offsets = [ex.ZERO, ex.const(2.5), ex.const(math.nan), p, ex.mul(0.5, p), ex.add(ex.mul(-0.5, p), q, 1.0),
+               ex.add(ex.mul(3.0, p), ex.mul(1e-300, q)), ex.mul(p, q), ex.sym("zz"), ex.sym("a")]
+    for coef in [c for c in NUMBERS if c != 0.0]:
+        for offset in offsets:
+            for order in (0, 1):
+                got = alias._linked(coef, ex.sym("r", order), offset, order)
+                got = ex.intern_node("add", got) if type(got) is tuple else got
+                s = ex.sym("r", order)
+                if order == 0 and offset is not ex.ZERO:
+                    want = ex.combine(0.0, ((coef, s), (1.0, offset)))
+                else:
+                    want = ex.mul(coef, s)
+                assert _same_node(got, want), (coef, offset, order)
+
+
+def test_a_combination_with_a_rest_of_symbols_is_the_general_one():
+    a, b, c = (ex.sym(n) for n in "abc")
+    p = _params(3)
+    variables = {"a": "", "b": "", "c": ""}
+    for c0, rest in [(0.0, []), (2.0, []), (0.0, [(1.0, p[0])]), (0.0, [(0.5, p[0])]),
+                     (1.5, [(1.0, p[0])]), (-1.0, [(0.5, p[0]), (-2.0, p[1]), (1e-300, p[2])])]:
+        rest = list(ex.sorted_terms(rest))
+        for signs in itertools.product((1.0, -1.0), repeat=3):
+            unknown = list(zip(signs, (a, b, c)))
+            tables = []
+            for shortcut in (True, False):
+                t = alias.AliasTable(lambda s: s.args[0].startswith("p"))
+                node = None if shortcut else (ex.combine(c0, rest) if rest else ex.ZERO if c0 == 0.0
+                                              else ex.const(c0))
+                assert alias._try_combine(unknown, c0, rest, node, t, alias._Preference(variables), {})
+                tables.append(list(t.combo.items()))
+            assert tables[0][0][0] == tables[1][0][0], (c0, rest, signs)
+            assert _same_node(tables[0][0][1], tables[1][0][1]), (c0, rest, signs)
