@@ -19,7 +19,7 @@ from sra_aug.sim import codegen, shapes, stages
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
 from sra_aug.sim.compile import Structure, eager_source, generated_functions
-from sra_aug.sim.flatten import FlatSystem, flatten
+from sra_aug.sim.flatten import FlatSystem, RuntimeValues, flatten
 from sra_aug.sim.structure import analyse
 
 #: states, unknowns and time; a state derivative depending on more stays in straight-line block
@@ -28,12 +28,13 @@ from sra_aug.sim.structure import analyse
 _COMPOSE_LIMIT = 64
 
 
-def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> Structure:
+def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str,
+                    values: RuntimeValues | None = None) -> Structure:
     """The compiled structure of ``model``: the stages of :mod:`sra_aug.sim.stages` in order, the
-    functions generated from their records."""
+    functions generated from their records; ``values`` its runtime values where the caller has them."""
     import time as _time
 
-    a = analyse_model(model, outputs)
+    a = analyse_model(model, outputs, values)
     t3 = _time.perf_counter()
     nm = stages.naming(a)
     md = stages.relation_modes(a, nm)
@@ -67,13 +68,14 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     )
 
 
-def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Analysis:
+def analyse_model(model: ResolvedModel, outputs: list[str] | None,
+                  values: RuntimeValues | None = None) -> stages.Analysis:
     """Flatten, eliminate aliases, reduce the index and sort into blocks; every variable and
     output must be computable (a located ModelStructureError otherwise)."""
     import time as _time
 
     t0 = _time.perf_counter()
-    flat = flatten(model)
+    flat = flatten(model, values)
     ar = eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
     table = ar.table
     t1 = _time.perf_counter()

@@ -21,7 +21,7 @@ from sra_aug.gcpause import paused_gc
 from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import cache as disk
 from sra_aug.sim import runtime
-from sra_aug.sim.flatten import runtime_values, structure_hash
+from sra_aug.sim.flatten import RuntimeValues, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
 from sra_aug.sim.source_text import definition_span
 
@@ -86,6 +86,7 @@ def compile_model(model, outputs: list[str] | None = None):
     if not isinstance(model, ResolvedModel):
         raise TypeError(f"compile_model takes a ResolvedModel, not a {type(model).__name__}: resolve it first")
     h = structure_hash(model, outputs)
+    values = runtime_values(model, strict=False)  # also the compiler's, where it runs
     st = _CACHE.get(h)
     hit = st is not None
     if st is None:
@@ -93,20 +94,20 @@ def compile_model(model, outputs: list[str] | None = None):
         st = _from_disk(k, model, outputs, h)
         hit = st is not None
         if st is None:
-            st = _build(model, outputs, h)
+            st = _build(model, outputs, h, values)
             disk.store(k, st)
         _CACHE[h] = st
-    flat_values = _values(model)
+    flat_values = _values(values)
     return CompiledModel(st, model, flat_values, cache_hit=hit)
 
 
-def _build(model, outputs, h: str) -> Structure:
+def _build(model, outputs, h: str, values=None) -> Structure:
     from sra_aug.sim.build import build_structure
 
     # the compiler allocates many small long-lived nodes: cyclic GC passes over them are pure cost
     try:
         with paused_gc():
-            return build_structure(model, outputs, h)
+            return build_structure(model, outputs, h, values)
     except ModelStructureError as err:
         raise located(err, model) from None
 
@@ -222,9 +223,8 @@ def _involved(text: str, where: dict[str, SourcePos]) -> str:
     return text + ("; components involved: " + ", ".join(f"'{n}' at {pos}" for n, pos in where.items()) if where else "")
 
 
-def _values(model: ResolvedModel) -> dict[str, object]:
+def _values(v: RuntimeValues) -> dict[str, object]:
     """Runtime values by name: parameters, tables and '<var>.start' start values (those flatten collects)."""
-    v = runtime_values(model, strict=False)
     return {**v.params, **v.tables, **{f"{name}.start": x for name, x in v.starts.items()}}
 
 

@@ -81,19 +81,23 @@ def node_label(node: list[tuple[str, str]]) -> str:
 @dataclass
 class RuntimeValues:
     """The runtime values of a model by full name: real parameters (SI), tables ((n, 2) arrays)
-    and every variable's start value (its ``init`` or the type's start; 0 for port variables)."""
+    and every variable's start value (its ``init`` or the type's start; 0 for port variables);
+    ``missing`` the error for the first real parameter without a value (None where all have one)."""
 
     params: dict[str, float]
     tables: dict[str, np.ndarray]
     starts: dict[str, float]
+    missing: str | None = None
 
 
 def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
     """The model's runtime values. A real parameter without a value is an error where ``strict``
-    (compiling), else NaN (the values of a model whose structure came from a cache)."""
+    (compiling), else NaN (the values of a model whose structure came from a cache, or that
+    :func:`flatten` is given: it raises ``missing``)."""
     params: dict[str, float] = {}
     tables: dict[str, np.ndarray] = {}
     starts: dict[str, float] = {}
+    missing = None
     for c in model.components.values():
         t = c.type
         for par in t.parameters:
@@ -105,9 +109,10 @@ def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
                 tables[full] = np.asarray(val, dtype=float).reshape(-1, 2)
             elif val is not None:
                 params[full] = float(val)
-            elif strict:
-                raise ModelStructureError(f"component '{c.name}': parameter '{par.name}' has no value")
             else:
+                missing = missing or f"component '{c.name}': parameter '{par.name}' has no value"
+                if strict:
+                    raise ModelStructureError(missing)
                 params[full] = float("nan")
         for v in t.variables:
             starts[f"{c.name}.{v.name}"] = float(c.init.get(v.name, c.guess.get(v.name, v.start)))
@@ -115,11 +120,12 @@ def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
             for pv in port.variables():
                 starts[f"{c.name}.{pv}"] = float(c.init.get(pv, c.guess.get(pv, 0.0)))
         starts.update({f"{c.name}.{k}": float(v) for k, v in c.init.items() if derivative_of(k) is not None})
-    return RuntimeValues(params, tables, starts)
+    return RuntimeValues(params, tables, starts, missing)
 
 
-def flatten(model: ResolvedModel) -> FlatSystem:
-    """All residuals of the model; raises ModelStructureError for an ill-formed connection."""
+def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSystem:
+    """All residuals of the model; raises ModelStructureError for an ill-formed connection.
+    ``values`` are the model's :func:`runtime_values` where the caller has them already."""
     eqs: list[ex.Expr] = []
     origins: list[str] = []
     variables: dict[str, str] = {}
@@ -127,40 +133,49 @@ def flatten(model: ResolvedModel) -> FlatSystem:
     fixed: set[str] = set()
     component_vars: list[str] = []
     reinits: list[tuple[ex.Expr, str]] = []
+    # the equations that may name something unknown, with their origins: not those renamed from
+    # a template, whose symbols are all the instance's own (parameters, variables, port variables)
+    unchecked: list[tuple[ex.Expr, str]] = []
 
-    values = runtime_values(model)
+    if values is None:
+        values = runtime_values(model)
+    elif values.missing:
+        raise ModelStructureError(values.missing)
     instances = Instantiator()
     local: dict[int, tuple] = {}  # per type: its variables' names, which are given, its ports' variables
     for c in model.components.values():
         t = c.type
         names = local.get(id(t))
         if names is None:
-            names = local[id(t)] = ([v.name for v in t.variables], [v.given for v in t.variables],
+            names = local[id(t)] = ([v.name for v in t.variables], [v.name for v in t.variables if v.given],
                                     [pv for port in t.ports for pv in port.variables()])
         head = c.name + "."
-        for name, is_given in zip(names[0], names[1]):
-            full = head + name
-            variables[full] = c.name
-            component_vars.append(full)
-            if is_given:
-                given.add(full)
-        for pv in names[2]:
-            variables[head + pv] = c.name
-        given.update(f"{c.name}.{k}" for k in c.init)
-        fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
-        for k in c.init:
-            inner = derivative_of(k)
-            if inner is not None:  # init der(x): a variable for the derivative, given like any init
-                variables[f"{c.name}.{k}"] = c.name
-                eqs.append(ex.sym(f"{c.name}.{k}") - ex.der(ex.sym(f"{c.name}.{inner}")))
-                origins.append(f"component '{c.name}' ({t.name}): init {k}")
-        for k, e in enumerate(instances.equations(t, c.name, c.structural)):
-            where = f"component '{c.name}' ({t.name}) equation {k + 1}"
-            if ex.is_event_action(e):
-                reinits.append((e, where))
+        own = [head + name for name in names[0]]
+        variables.update(dict.fromkeys(own, c.name))
+        component_vars += own
+        given.update([head + name for name in names[1]])
+        variables.update(dict.fromkeys([head + pv for pv in names[2]], c.name))
+        if c.init:
+            given.update([head + k for k in c.init])
+            for k in c.init:
+                inner = derivative_of(k)
+                if inner is not None:  # init der(x): a variable for the derivative, given like any init
+                    variables[head + k] = c.name
+                    eqs.append(ex.sym(head + k) - ex.der(ex.sym(head + inner)))
+                    origins.append(f"component '{c.name}' ({t.name}): init {k}")
+                    unchecked.append((eqs[-1], origins[-1]))
+        if c.init_fixed:
+            fixed.update([head + k for k in c.init_fixed])
+        made, renamed = instances.equations(t, c.name, c.structural)
+        where = f"component '{c.name}' ({t.name}) equation "
+        for k, e in enumerate(made, 1):
+            if e.kind == "fn" and ex.is_event_action(e):
+                reinits.append((e, where + str(k)))
                 continue
             eqs.append(e)
-            origins.append(where)
+            origins.append(where + str(k))
+            if not renamed:
+                unchecked.append((e, origins[-1]))
 
     connected: set[tuple[str, str]] = set()
     across_node: dict[str, str] = {}
@@ -179,22 +194,23 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                     if port.default is None:
                         raise ModelStructureError(
                             f"signal input {c.name}.{port.name} is not connected and has no default")
-                    e = ex.sym(f"{c.name}.{port.name}") - port.default
-                    eqs.append(e)
+                    eqs.append(ex.sym(f"{c.name}.{port.name}") - port.default)
                     origins.append(f"{where}: takes its default {port.default:g}")
+                    unchecked.append((eqs[-1], origins[-1]))
             else:
                 if port.required:
                     raise ModelStructureError(f"port {c.name}.{port.name} must be connected")
                 eqs.append(ex.sym(f"{c.name}.{port.name}.{d.through}"))
                 origins.append(f"{where}: {d.through} = 0")
+                unchecked.append((eqs[-1], origins[-1]))
 
     params, tables = values.params, values.tables
     known = set(variables) | set(params) | set(tables) | {"time"}
     actions = [(x, o) for r, o in reinits for x in (r.args[1][:2] if ex.is_halt(r) else [r])]  # not a halt's message
-    named = eqs + [x for x, _ in actions]
-    symbols = frozenset().union(*[ex.free_symbols(e) for e in named])
+    named = unchecked + actions
+    symbols = frozenset().union(*[ex.free_symbols(e) for e, _ in named])
     if not {s.args[0] for s in symbols} <= known:  # the first unknown name, in the order of the equations
-        for e, o in zip(named, origins + [o for _, o in actions]):
+        for e, o in named:
             for s in ex.free_symbols(e):
                 if s.args[0] not in known:
                     raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
@@ -228,11 +244,14 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> No
                 eqs.append(ex.sym(f"{c}.{p.name}") - src)
                 origins.append(f"node {label}: {c}.{p.name} = {outs[0][0]}.{outs[0][1].name}")
         return
-    across = [ex.sym(f"{c}.{p.name}.{d.across}") for c, p in ports]
-    for c, p in ports:
-        across_node[f"{c}.{p.name}.{d.across}"] = label
+    heads = [f"{c}.{p.name}." for c, p in ports]
+    names = [h + d.across for h in heads]
+    across = [ex.sym(n) for n in names]
+    across_node.update(dict.fromkeys(names, label))
+    first = across[0]
+    where = f"node {label}: equal {d.across}"
     for a in across[1:]:
-        eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, across[0]))))  # a - across[0], without the node -across[0]
-        origins.append(f"node {label}: equal {d.across}")
-    eqs.append(ex.add(*(ex.sym(f"{c}.{p.name}.{d.through}") for c, p in ports)))
+        eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, first))))  # a - first, without the node -first
+        origins.append(where)
+    eqs.append(ex.combine(0.0, [(1.0, ex.sym(h + d.through)) for h in heads]))  # the through variables' sum
     origins.append(f"node {label}: sum of {d.through} = 0")

@@ -18,17 +18,19 @@ from __future__ import annotations
 
 from sra_aug import expr as ex
 
-_SORTED = frozenset({"add", "mul"})
-
 
 class Template:
-    """One instance's equations as a program over their nodes (children first), replayed for
-    another instance's name by :meth:`instantiate`."""
+    """One instance's equations as a program over their nodes, replayed for another instance's
+    name by :meth:`instantiate`: the instance's symbols first (positions 0..), then the nodes
+    that are the same for every instance (numbers, ``time``), then the others, children first."""
 
-    __slots__ = ("_program", "_roots")
+    __slots__ = ("_syms", "_leaves", "_steps", "_roots")
 
-    def __init__(self, program: list[tuple], roots: list[int]) -> None:
-        self._program = program
+    def __init__(self, syms: list[tuple[str, int]], leaves: list[ex.Expr], steps: list[tuple],
+                 roots: list[int]) -> None:
+        self._syms = syms
+        self._leaves = leaves
+        self._steps = steps
         self._roots = roots
 
     @classmethod
@@ -41,51 +43,70 @@ class Template:
         def own(name: str) -> bool:
             return name.startswith(head) and name[cut:] in local_names
 
-        index: dict[ex.Expr, int] = {}
-        program: list[tuple] = []
-        for node in ex.topological(equations):
+        nodes = ex.topological(equations)
+        syms, leaves, inner = [], [], []
+        for node in nodes:
             k = node.kind
-            if k == "sym":
-                name, order = node.args
-                if node is ex.TIME:
-                    step = ("leaf", node)
-                elif own(name):
-                    step = ("sym", name[cut - 1:], order)
-                else:
-                    return None
-            elif k in ("const", "bool"):
-                step = ("leaf", node)
-            elif k == "add":
-                step = ("add", node.args[0], tuple((c, index[t]) for c, t in node.args[1]))
-            elif k in ("table", "tableslope"):
+            if k == "sym" and node is not ex.TIME:
                 if not own(node.args[0]):
                     return None
-                step = ("table", k, node.args[0][cut - 1:], index[node.args[1]])
+                syms.append(node)
+            elif k in ("const", "bool", "sym"):
+                leaves.append(node)
+            elif k in ("table", "tableslope") and not own(node.args[0]):
+                return None
             else:
-                step = (k, _shape(node, index))
-            index[node] = len(program)
-            program.append(step)
-        return cls(program, [index[e] for e in equations])
+                inner.append(node)
+        index = {node: i for i, node in enumerate(syms + leaves + inner)}
+        steps = [_step(node, index, cut) for node in inner]
+        return cls([(s.args[0][cut - 1:], s.args[1]) for s in syms], leaves, steps, [index[e] for e in equations])
 
     def instantiate(self, prefix: str) -> list[ex.Expr]:
         """The equations for instance ``prefix``: what its type's equation functions build."""
-        node, key = ex.intern_node, _key
-        out: list[ex.Expr] = []
-        for step in self._program:
+        node = ex.intern_node
+        out = [node("sym", (prefix + s, order)) for s, order in self._syms]
+        out += self._leaves
+        for step in self._steps:
             op = step[0]
-            if op == "sym":
-                out.append(node("sym", (prefix + step[1], step[2])))
-            elif op == "leaf":
-                out.append(step[1])
-            elif op == "add":
+            if op is _ADD2:  # sorted_terms of two terms: by one comparison
+                _, c0, c1, i, c2, j = step
+                a, b = out[i], out[j]
+                out.append(node("add", (c0, ((c1, a), (c2, b)) if a.key <= b.key else ((c2, b), (c1, a)))))
+            elif op is _ADD:
                 out.append(node("add", (step[1], ex.sorted_terms([(c, out[i]) for c, i in step[2]]))))
-            elif op == "mul":
-                out.append(node("mul", tuple(sorted([out[i] for i in step[1]], key=key))))
-            elif op == "table":
+            elif op is _MUL2:
+                a, b = out[step[1]], out[step[2]]
+                out.append(node("mul", (a, b) if a.key <= b.key else (b, a)))
+            elif op is _MUL:
+                out.append(node("mul", tuple(sorted([out[i] for i in step[1]], key=_key))))
+            elif op is _TABLE:
                 out.append(node(step[1], (prefix + step[2], out[step[3]])))
             else:
-                out.append(node(op, _rebuilt(step[1], out)))
+                out.append(node(step[1], _rebuilt(step[2], out)))
         return [out[i] for i in self._roots]
+
+
+# a step's operation: a sum of two terms, of more, a product of two factors, of more, a table's
+# value or slope, any other node (its kind and _shape)
+_ADD2, _ADD, _MUL2, _MUL, _TABLE, _OTHER = "add2", "add", "mul2", "mul", "table", "other"
+
+
+def _step(node: ex.Expr, index: dict, cut: int) -> tuple:
+    """The step that makes ``node`` of another instance from the nodes at ``index``."""
+    k = node.kind
+    if k == "add":
+        terms = node.args[1]
+        if len(terms) == 2:
+            (c1, t1), (c2, t2) = terms
+            return (_ADD2, node.args[0], c1, index[t1], c2, index[t2])
+        return (_ADD, node.args[0], tuple((c, index[t]) for c, t in terms))
+    if k == "mul":
+        if len(node.args) == 2:
+            return (_MUL2, index[node.args[0]], index[node.args[1]])
+        return (_MUL, tuple(index[f] for f in node.args))
+    if k in ("table", "tableslope"):
+        return (_TABLE, k, node.args[0][cut - 1:], index[node.args[1]])
+    return (_OTHER, k, _shape(node, index))
 
 
 def _key(e: ex.Expr) -> int:
@@ -118,14 +139,15 @@ class Instantiator:
     def __init__(self) -> None:
         self._templates: dict[tuple[int, str], Template | None] = {}
 
-    def equations(self, t, instance: str, structural) -> list[ex.Expr]:
-        """``t.equations(instance, structural)``, from the template where there is one."""
-        k = (id(t), repr(sorted(structural.items())))
+    def equations(self, t, instance: str, structural) -> tuple[list[ex.Expr], bool]:
+        """``t.equations(instance, structural)``, from the template where there is one; and
+        whether they have one (then every symbol they name is the instance's own or ``time``)."""
+        k = (id(t), repr(sorted(structural.items())) if structural else "[]")
         found = self._templates.get(k, False)
         if found is False:
             eqs = t.equations(instance, structural)
-            self._templates[k] = Template.of(eqs, instance, frozenset(t.symbol_names())) if instance else None
-            return eqs
+            found = self._templates[k] = Template.of(eqs, instance, frozenset(t.symbol_names())) if instance else None
+            return eqs, found is not None
         if found is None:
-            return t.equations(instance, structural)
-        return found.instantiate(instance)
+            return t.equations(instance, structural), False
+        return found.instantiate(instance), True
