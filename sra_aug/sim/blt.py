@@ -238,7 +238,7 @@ def _solve_block(es, vs, os_, is_param=None) -> Block:
         lc = _linear(es[0], vs[0])
         if lc is not None and lc[0] is not ex.ZERO:
             a, b = lc
-            return Explicit(vs[0], ex.mul(-1.0, b, ex.power(a, -1.0)), os_[0])
+            return Explicit(vs[0], _solution(a, b), os_[0])
         return _newton(es, vs, os_, is_param)
     vset = frozenset(vs)
     matrix, rhs0 = [], []
@@ -260,7 +260,38 @@ def _solvable(e: ex.Expr, v: ex.Expr, block_vars: frozenset) -> ex.Expr | None:
     lc = _linear(e, v)
     if lc is None or lc[0] is ex.ZERO or (_free_outside_relations(lc[0]) & block_vars):
         return None
-    return ex.mul(-1.0, lc[1], ex.power(lc[0], -1.0))
+    return _solution(lc[0], lc[1])
+
+
+def _solution(a: ex.Expr, b: ex.Expr) -> ex.Expr:
+    """``-b/a``, the v of ``a*v + b = 0``: what ``ex.mul(-1.0, b, ex.power(a, -1.0))`` makes, by
+    shorter ways where b is a sum (most block equations are: ``f - c*(s2 - s1)`` solved for f,
+    ``m*a - f1 - f2`` for a). The general product takes the numbers of its arguments into one
+    coefficient, ``((1.0 * -1.0) * c) * k``, and its factors from the rest:
+
+    - 1/a a number k, b a one-term sum ``c*t``: the factors are t's, as in ``mul(-c*k, t)``;
+    - 1/a a number k, b any other sum of terms that a number scales: the product distributes
+      ``-k`` over b as ``add(mul(-k, b0), *(mul(-k*c, t) ...))``, the same float products, each
+      ``mul(-k*c, t)`` a one-term sum (nothing for a zero) added to 0.0 as ``combine`` adds it,
+      here without making those one-term sums as nodes;
+    - a a symbol, b any other sum: the factors b and ``a^-1``, as in ``mul(-1.0, mul(b, 1/a))``
+      (a product of two bases, then scaled)."""
+    k = ex.power(a, -1.0)
+    if b.kind == "add":
+        b0, items = b.args
+        one_term = b0 == 0.0 and len(items) == 1
+        if k.kind == "const":
+            if one_term:
+                (c, t), = items
+                return ex.mul(-c * k.args[0], t)
+            if all(ex.scalable(t) for _, t in items):
+                coef = -1.0 * k.args[0]
+                if coef == 0.0:
+                    return ex.ZERO
+                return ex.combine(coef * b0 + 0.0, [(coef * c, t) for c, t in items])
+        elif a.kind == "sym" and not one_term:
+            return ex.mul(-1.0, ex.mul(b, k))
+    return ex.mul(-1.0, b, k)
 
 
 def _newton(es, vs, os_, is_param=None) -> Newton:

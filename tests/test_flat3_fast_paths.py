@@ -1,0 +1,110 @@
+"""The shorter constructions of branch flat3 build what the general ones build (issue 18).
+
+- ``blt._solution``: ``-b/a`` of a block's equation ``a*v + b = 0`` without the general product
+  where b is a sum; compared node for node with ``ex.mul(-1.0, b, ex.power(a, -1.0))`` on every
+  explicit equation of every example and a chain, and on constructed edge cases (zero, infinite
+  and tiny numbers, products the general product takes apart or leaves alone).
+- ``flatten`` with the runtime values it is given (``compile_model`` computes them once): a
+  parameter without a value is the same located error as before, and the values are those that
+  flatten computes itself.
+"""
+
+from __future__ import annotations
+
+import glob
+import math
+import sys
+from pathlib import Path
+
+import pytest
+
+from sra_aug import expr as ex
+from sra_aug.errors import ModelStructureError
+from sra_aug.library.types import Parameter, Variable, define
+from sra_aug.netlist.io import load
+from sra_aug.netlist.resolve import resolve
+from sra_aug.netlist.resolved import ResolvedComponent, ResolvedExperiment, ResolvedModel
+from sra_aug.sim import blt
+from sra_aug.sim.build import analyse_model
+from sra_aug.sim.compile import clear_cache, compile_model
+from sra_aug.sim.flatten import flatten, runtime_values
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
+from bench_chain import chain_model  # noqa: E402
+
+MODELS = sorted(glob.glob(str(Path(__file__).resolve().parent.parent / "examples/models/*.yaml")))
+
+
+def _general(a: ex.Expr, b: ex.Expr) -> ex.Expr:
+    return ex.mul(-1.0, b, ex.power(a, -1.0))
+
+
+def _same(f: ex.Expr, g: ex.Expr) -> bool:
+    """The same node; or, where a NaN was folded (a NaN number is a new node each time, since it
+    is not equal to itself), the same structural key and text."""
+    return f is g or ("nan" in ex.to_str(f) and f.key == g.key and ex.to_str(f) == ex.to_str(g))
+
+
+def test_a_block_solved_for_its_unknown_is_what_the_general_product_gives(monkeypatch):
+    seen: list[tuple[ex.Expr, ex.Expr]] = []
+    real = blt._solution
+    monkeypatch.setattr(blt, "_solution", lambda a, b: seen.append((a, b)) or real(a, b))
+    for p in MODELS:
+        analyse_model(resolve(load(p)), None)
+    analyse_model(chain_model(5), None)
+    monkeypatch.setattr(blt, "_solution", real)
+    numbers = symbols = 0
+    for a, b in seen:
+        assert blt._solution(a, b) is _general(a, b), (a, b)
+        numbers += b.kind == "add" and a.kind == "const"
+        symbols += b.kind == "add" and a.kind == "sym"
+    assert len(seen) > 100 and numbers > 80 and symbols > 4
+
+
+def test_edge_cases_of_the_solution_are_those_of_the_general_product():
+    x, y, p, w = (ex.sym(n) for n in ("fx", "fy", "fp", "fw"))
+    half = ex.power(ex.power(y, 2.0), 0.5)
+    unscalable = ex.mul(ex.power(ex.power(y, 2.0), 0.5), ex.power(ex.power(y, 2.0), 1.5), y)  # y^4 and y
+    assert unscalable.kind == "mul" and not ex.scalable(unscalable)
+    terms = [x, ex.mul(p, x), ex.power(x, 2.0), ex.sin(y), half, unscalable, ex.mul(p, ex.add(x, y))]
+    bs = [ex.add(x, ex.mul(-2.0, y)), ex.add(3.0, x), ex.add(-1.5, ex.mul(4.0, x), ex.mul(p, y)),
+          ex.add(ex.mul(math.inf, x), y), ex.add(ex.mul(1e-300, x), ex.mul(1e300, y), 7.0), x, ex.const(2.0)]
+    bs += [ex.mul(c, t) for t in terms for c in (-1.0, 2.5, 1e-310)]
+    bs += [ex.add(t, w) for t in terms] + [ex.add(2.0, ex.mul(-3.0, t)) for t in terms]
+    as_ = [ex.const(c) for c in (1.0, -1.0, 2.0, 0.3, 1e-310, 1e308, math.inf, -math.inf)]
+    as_ += [p, x, ex.add(p, 1.0), ex.mul(2.0, p), ex.power(p, 2.0), ex.mul(p, w)]
+    for a in as_:
+        for b in bs:
+            assert _same(blt._solution(a, b), _general(a, b)), (a, b)
+
+
+Needy = define(
+    "test.Needy", "a variable equal to a parameter that has no default",
+    parameters=(Parameter("k", "m", None, "a length without a default"),),
+    variables=(Variable("x", "m", "a length"),),
+    equations=lambda s: [s.x - s.k],
+)
+
+
+def test_a_parameter_without_a_value_is_the_same_error_with_the_values_given():
+    comps = {n: ResolvedComponent(n, Needy, dict(params), {}, {}) for n, params in
+             (("A", {"k": 1.0}), ("B", {}), ("C", {}))}
+    model = ResolvedModel("needy", comps, [], ["A.x"], ResolvedExperiment(t_end=1.0))
+    message = "component 'B': parameter 'k' has no value"
+    with pytest.raises(ModelStructureError, match=message):
+        flatten(model)
+    with pytest.raises(ModelStructureError, match=message):
+        flatten(model, runtime_values(model, strict=False))
+    clear_cache()
+    with pytest.raises(ModelStructureError, match=message):
+        compile_model(model)
+    assert math.isnan(runtime_values(model, strict=False).params["B.k"])
+
+
+def test_flatten_with_the_values_given_is_flatten_alone():
+    model = resolve(load(MODELS[0]))
+    own, given = flatten(model), flatten(model, runtime_values(model, strict=False))
+    assert own.equations == given.equations and own.origins == given.origins
+    assert own.params == given.params and own.starts == given.starts
+    assert own.tables.keys() == given.tables.keys()
+    assert all((own.tables[k] == given.tables[k]).all() for k in own.tables)
