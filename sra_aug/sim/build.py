@@ -85,7 +85,8 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None,
         return f"'{name}'" + (f" (node {flat.across_node[name]} has no ground)" if name in flat.across_node else
                               f" (component '{owner}')" if owner else "")
 
-    _check_orphans(flat, table, ar, describe)
+    links = [table.find(name) for name in flat.variables]  # the table is final: found once for every pass
+    _check_orphans(flat, table, ar, describe, links)
     sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
     t2 = _time.perf_counter()
     state_set = set(sys.states)
@@ -102,8 +103,7 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None,
         if signal not in flat.variables:
             raise ModelStructureError(f"unknown output '{name}'")
         out_exprs.append(table.value(ex.sym(signal)))
-    for name in flat.variables:
-        link = table.find(name)
+    for name, link in zip(flat.variables, links):
         if link.root not in in_system and link.root not in table.bound and link.root not in table.combo:
             raise ModelStructureError("the model is structurally singular; under-determined: "
                                       f"no equation determines {describe(name)}")
@@ -112,7 +112,7 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None,
     blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known, flat.is_parameter)
     t3 = _time.perf_counter()
     return stages.Analysis(flat, ar, sys, blocks, out_names, out_exprs,
-                           {"t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2})
+                           {"t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2}, links)
 
 
 @dataclass
@@ -149,13 +149,14 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     return Code("\n".join(src), fast)
 
 
-def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe) -> None:
+def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe, links) -> None:
     """A variable whose root is in no remaining equation (and not bound) is determined by nothing:
-    typically a circuit without ground, whose potentials then float."""
+    typically a circuit without ground, whose potentials then float. ``links``: each variable's
+    link to its root, in the order of ``flat.variables``."""
     in_eqs = {s.args[0] for e in ar.equations for s in ex.free_symbols(e)}
     orphans = []
-    for name in flat.variables:
-        root = table.find(name).root
+    for link in links:
+        root = link.root
         if root not in in_eqs and root not in table.bound and root not in table.combo and root not in orphans:
             orphans.append(root)
     if not orphans:

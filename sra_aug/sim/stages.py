@@ -32,6 +32,7 @@ class Analysis:
     output_names: list[str]
     output_exprs: list[ex.Expr]
     timings: dict[str, float]
+    links: list  # each variable's alias.Link to its root, in the order of flat.variables
 
     @property
     def table(self) -> AliasTable:
@@ -64,7 +65,7 @@ def naming(a: Analysis) -> Naming:
         names[s] = f"x[{i}]"
     for k, u in enumerate(sys.unknowns):
         names[u] = f"v{k}"
-    start_params = start_parameters(flat, table, states, a.blocks)
+    start_params = start_parameters(flat, a.links, states, a.blocks)
     # a given init that sets no state's start value is an initial equation: var(t0) = var.start
     state_starts = set(start_params.values())
     init_names = [n for n in flat.variables if n in flat.start_given and f"{n}.start" not in state_starts]
@@ -235,17 +236,20 @@ def loop_slots(blocks) -> dict[int, tuple[int, int]]:
     return slots
 
 
-def start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
-    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it.
+def start_parameters(flat: FlatSystem, links, states, blocks) -> dict[str, str]:
+    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it
+    (``links``: each variable's link to its alias root, in the order of ``flat.variables``).
 
     A tearing variable's start is only Newton's first guess: there a component's own variable
     (a diode's T_heatPort, 293.15 K) is preferred to a port variable aliased to it (0 K)."""
     torn = [z for b in blocks if isinstance(b, Newton)
             for z in b.torn + (b.fallback.torn if b.fallback is not None else ())]
-    by_root: dict[tuple[str, int], list[str]] = {}
-    for name in flat.variables:
-        link = table.find(name)
-        by_root.setdefault((link.root, link.shift), []).append(name)
+    wanted = {s.args for s in states} | {z.args for z in torn}
+    by_root: dict[tuple[str, int], list[str]] = {}  # the variables of each wanted (root, shift)
+    for name, link in zip(flat.variables, links):
+        key = (link.root, link.shift)
+        if key in wanted:
+            by_root.setdefault(key, []).append(name)
     own = set(flat.component_vars)
     out = {}
     for k, s in enumerate(list(states) + torn):
