@@ -108,3 +108,24 @@ def test_flatten_with_the_values_given_is_flatten_alone():
     assert own.params == given.params and own.starts == given.starts
     assert own.tables.keys() == given.tables.keys()
     assert all((own.tables[k] == given.tables[k]).all() for k in own.tables)
+
+
+def test_the_relations_of_the_blocks_come_in_the_order_of_the_topological_walk():
+    from sra_aug.sim import codegen, stages
+
+    checked = 0
+    data = Path(__file__).resolve().parent / "data"
+    for p in MODELS + sorted(glob.glob(str(data / "sim/*.yaml"))) + sorted(glob.glob(str(data / "msl/*.yaml"))):
+        try:
+            a = analyse_model(resolve(load(p)), None)
+        except Exception:  # noqa: BLE001 - a test model that does not compile (an error case)
+            continue
+        roots = [r for b in a.blocks for r in codegen.block_roots(b)] + a.output_exprs
+        want = [n for n in ex.topological(roots) if n.kind == "rel"]
+        assert stages._relations(roots) == want, p
+        checked += len(want)
+    x, y = ex.sym("rx"), ex.sym("ry")
+    shared = ex.rel(">", x, y)
+    roots = [ex.ifelse(shared, x, y), x, ex.const(1.0), ex.ifelse(ex.rel(">=", ex.ifelse(shared, y, 2.0), 0.0), y, x)]
+    assert stages._relations(roots) == [n for n in ex.topological(roots) if n.kind == "rel"]
+    assert checked > 30

@@ -114,7 +114,7 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     reinit_rel_exprs, reinit_state, reinit_values, messages = reinits(flat, a.table, nm.state_index)
     roots_all = ([r for b in a.blocks for r in codegen.block_roots(b)] + a.output_exprs + nm.init_exprs
                  + reinit_rel_exprs + reinit_values)
-    rels = [n for n in ex.topological(roots_all) if n.kind == "rel"]
+    rels = _relations(roots_all)
     rel_index = {r: k for k, r in enumerate(rels)}
     time_rel, state_rel, time_coefs = [], [], []
     for k, r in enumerate(rels):
@@ -143,6 +143,30 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     reinit_values = [sub(e) for e in reinit_values]
     return Modes(rels, rel_index, time_rel, time_coefs, state_rel, blocks, out_exprs, init_exprs, crossing_exprs,
                  [rel_index[r] for r in reinit_rel_exprs], reinit_state, reinit_values, messages)
+
+
+def _relations(roots: list[ex.Expr]) -> list[ex.Expr]:
+    """The relations among the nodes of ``roots``, in the order of ``ex.topological(roots)``
+    (children first): the same depth-first walk, without entering leaves (no relation is one,
+    and they have no children) and without listing the other nodes (only a relation is marked
+    to be listed once its children are done)."""
+    out: list[ex.Expr] = []
+    seen: set[int] = set()
+    stack: list = list(reversed(roots))
+    while stack:
+        node = stack.pop()
+        if type(node) is tuple:  # a relation whose children are done
+            out.append(node[0])
+            continue
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if node.kind == "rel":
+            stack.append((node,))
+        for c in reversed(node._kids):
+            if c._kids and id(c) not in seen:
+                stack.append(c)
+    return out
 
 
 def _crossing(r: ex.Expr, mode_of: dict, sub) -> ex.Expr:
