@@ -129,3 +129,24 @@ def test_the_relations_of_the_blocks_come_in_the_order_of_the_topological_walk()
     roots = [ex.ifelse(shared, x, y), x, ex.const(1.0), ex.ifelse(ex.rel(">=", ex.ifelse(shared, y, 2.0), 0.0), y, x)]
     assert stages._relations(roots) == [n for n in ex.topological(roots) if n.kind == "rel"]
     assert checked > 30
+
+
+def test_node_equations_and_their_errors():
+    model = chain_model(2)
+    comps, nodes = model.components, model.nodes
+    flat = flatten(model)
+    # the node of S0, D0 and M0: two equal positions, the sum of the forces
+    k = flat.origins.index("node S0.flange_b, D0.flange_b, M0.flange_a: sum of f = 0")
+    s, f = (lambda n: ex.sym(f"{n}.s")), (lambda n: ex.sym(f"{n}.f"))
+    assert flat.equations[k] is ex.add(f("S0.flange_b"), f("D0.flange_b"), f("M0.flange_a"))
+    assert flat.equations[k - 1] is ex.add(s("M0.flange_a"), ex.mul(-1.0, s("S0.flange_b")))
+    # a port listed twice: the general sums (an equation 0 = 0, the force counted twice)
+    twice = ResolvedModel("twice", comps, [nodes[0] + [nodes[0][0]]] + nodes[1:], [], model.experiment)
+    flat = flatten(twice)
+    k = flat.origins.index("node fixed.flange, S0.flange_a, D0.flange_a, fixed.flange: sum of f = 0")
+    assert flat.equations[k] is ex.add(ex.mul(2.0, f("fixed.flange")), f("S0.flange_a"), f("D0.flange_a"))
+    assert flat.equations[k - 1] is ex.ZERO
+    for node, message in (([("S0", "flange_b"), ("nobody", "p")], "connection names unknown component 'nobody'"),
+                          ([("S0", "flange_b"), ("D0", "q")], "component 'D0' has no port 'q'")):
+        with pytest.raises(ModelStructureError, match=message):
+            flatten(ResolvedModel("bad", comps, nodes + [node], [], model.experiment))

@@ -151,10 +151,10 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
                                     [pv for port in t.ports for pv in port.variables()])
         head = c.name + "."
         own = [head + name for name in names[0]]
-        variables.update(dict.fromkeys(own, c.name))
         component_vars += own
-        given.update([head + name for name in names[1]])
-        variables.update(dict.fromkeys([head + pv for pv in names[2]], c.name))
+        variables.update(dict.fromkeys(own + [head + pv for pv in names[2]], c.name))
+        if names[1]:
+            given.update([head + name for name in names[1]])
         if c.init:
             given.update([head + k for k in c.init])
             for k in c.init:
@@ -168,19 +168,23 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
             fixed.update([head + k for k in c.init_fixed])
         made, renamed = instances.equations(t, c.name, c.structural)
         where = f"component '{c.name}' ({t.name}) equation "
+        if renamed:  # residuals only, naming the instance's own symbols
+            eqs += made
+            origins += [f"{where}{k}" for k in range(1, len(made) + 1)]
+            continue
         for k, e in enumerate(made, 1):
-            if e.kind == "fn" and ex.is_event_action(e):
+            if ex.is_event_action(e):
                 reinits.append((e, where + str(k)))
                 continue
             eqs.append(e)
             origins.append(where + str(k))
-            if not renamed:
-                unchecked.append((e, origins[-1]))
+            unchecked.append((e, origins[-1]))
 
     connected: set[tuple[str, str]] = set()
     across_node: dict[str, str] = {}
+    ports_of: dict[int, dict] = {}
     for node in model.nodes:
-        _node_equations(model, node, eqs, origins, across_node)
+        _node_equations(model, node, eqs, origins, across_node, ports_of)
         connected.update(node)
 
     for c in model.components.values():
@@ -205,29 +209,37 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
                 unchecked.append((eqs[-1], origins[-1]))
 
     params, tables = values.params, values.tables
-    known = set(variables) | set(params) | set(tables) | {"time"}
+
+    def known(name: str) -> bool:
+        return name in variables or name in params or name in tables or name == "time"
+
     actions = [(x, o) for r, o in reinits for x in (r.args[1][:2] if ex.is_halt(r) else [r])]  # not a halt's message
     named = unchecked + actions
     symbols = frozenset().union(*[ex.free_symbols(e) for e, _ in named])
-    if not {s.args[0] for s in symbols} <= known:  # the first unknown name, in the order of the equations
+    if not all(known(s.args[0]) for s in symbols):  # the first unknown name, in the order of the equations
         for e, o in named:
             for s in ex.free_symbols(e):
-                if s.args[0] not in known:
+                if not known(s.args[0]):
                     raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
     return FlatSystem(eqs, origins, variables, params, tables, values.starts, given, fixed, across_node, component_vars,
                       reinits)
 
 
-def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> None:
+def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports_of: dict) -> None:
     ports = []
     for comp, pname in node:
         c = model.components.get(comp)
         if c is None:
             raise ModelStructureError(f"connection names unknown component '{comp}'")
-        try:
-            ports.append((comp, c.type.port(pname)))
-        except KeyError:
-            raise ModelStructureError(f"component '{comp}' has no port '{pname}'") from None
+        by_name = ports_of.get(id(c.type))
+        if by_name is None:  # a type's ports by name, the first of a name (as ComponentType.port finds it)
+            by_name = ports_of[id(c.type)] = {}
+            for p in c.type.ports:
+                by_name.setdefault(p.name, p)
+        p = by_name.get(pname)
+        if p is None:
+            raise ModelStructureError(f"component '{comp}' has no port '{pname}'")
+        ports.append((comp, p))
     domains = {p.domain for _, p in ports}
     label = node_label(node)
     if len(domains) != 1:
@@ -249,9 +261,24 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> No
     across = [ex.sym(n) for n in names]
     across_node.update(dict.fromkeys(names, label))
     first = across[0]
+    through = [(1.0, ex.sym(h + d.through)) for h in heads]
     where = f"node {label}: equal {d.across}"
-    for a in across[1:]:
-        eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, first))))  # a - first, without the node -first
-        origins.append(where)
-    eqs.append(ex.combine(0.0, [(1.0, ex.sym(h + d.through)) for h in heads]))  # the through variables' sum
+    if len(set(heads)) == len(heads):  # distinct ports: distinct terms
+        for a in across[1:]:
+            eqs.append(_sum([(1.0, a), (-1.0, first)]))
+            origins.append(where)
+        eqs.append(_sum(through))
+    else:
+        for a in across[1:]:
+            eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, first))))  # a - first, without the node -first
+            origins.append(where)
+        eqs.append(ex.combine(0.0, through))  # the through variables' sum
     origins.append(f"node {label}: sum of {d.through} = 0")
+
+
+def _sum(pairs: list[tuple[float, ex.Expr]]) -> ex.Expr:
+    """``ex.combine(0.0, pairs)`` of nonzero coefficients and distinct symbols, without its
+    dictionary: the terms in key order (stable), one with coefficient 1 the symbol itself."""
+    if len(pairs) == 1 and pairs[0][0] == 1.0:
+        return pairs[0][1]
+    return ex.intern_node("add", (0.0, ex.sorted_terms(pairs)))

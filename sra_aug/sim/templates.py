@@ -24,14 +24,15 @@ class Template:
     name by :meth:`instantiate`: the instance's symbols first (positions 0..), then the nodes
     that are the same for every instance (numbers, ``time``), then the others, children first."""
 
-    __slots__ = ("_syms", "_leaves", "_steps", "_roots")
+    __slots__ = ("_syms", "_leaves", "_steps", "_roots", "plain")
 
     def __init__(self, syms: list[tuple[str, int]], leaves: list[ex.Expr], steps: list[tuple],
-                 roots: list[int]) -> None:
+                 roots: list[int], plain: bool) -> None:
         self._syms = syms
         self._leaves = leaves
         self._steps = steps
         self._roots = roots
+        self.plain = plain  # no event action among the equations (a renaming keeps kinds and names)
 
     @classmethod
     def of(cls, equations: list[ex.Expr], prefix: str, local_names: frozenset[str]) -> "Template | None":
@@ -59,7 +60,8 @@ class Template:
                 inner.append(node)
         index = {node: i for i, node in enumerate(syms + leaves + inner)}
         steps = [_step(node, index, cut) for node in inner]
-        return cls([(s.args[0][cut - 1:], s.args[1]) for s in syms], leaves, steps, [index[e] for e in equations])
+        return cls([(s.args[0][cut - 1:], s.args[1]) for s in syms], leaves, steps, [index[e] for e in equations],
+                   not any(ex.is_event_action(e) for e in equations))
 
     def instantiate(self, prefix: str) -> list[ex.Expr]:
         """The equations for instance ``prefix``: what its type's equation functions build."""
@@ -141,13 +143,14 @@ class Instantiator:
 
     def equations(self, t, instance: str, structural) -> tuple[list[ex.Expr], bool]:
         """``t.equations(instance, structural)``, from the template where there is one; and
-        whether they have one (then every symbol they name is the instance's own or ``time``)."""
+        whether they are plain: residuals only (no event action), every symbol the instance's own
+        (or ``time``), as are those of every instance with a template made of no event action."""
         k = (id(t), repr(sorted(structural.items())) if structural else "[]")
         found = self._templates.get(k, False)
         if found is False:
             eqs = t.equations(instance, structural)
             found = self._templates[k] = Template.of(eqs, instance, frozenset(t.symbol_names())) if instance else None
-            return eqs, found is not None
+            return eqs, found is not None and found.plain
         if found is None:
             return t.equations(instance, structural), False
-        return found.instantiate(instance), True
+        return found.instantiate(instance), found.plain
