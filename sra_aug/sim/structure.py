@@ -51,9 +51,16 @@ def _graph(nodes, edges) -> dict:
     (the insertion orders that the matching's searches follow). Nodes are ints: equations
     ``0, 1, ...`` and variables ``~0, ~1, ...`` (:class:`_Ids`)."""
     adj: dict = {n: {} for n in nodes}
-    for a, b in edges:
-        adj.setdefault(a, {})[b] = None
-        adj.setdefault(b, {})[a] = None
+    get = adj.get
+    for a, b in edges:  # what adj.setdefault(a, {})[b] = None, then for b, does, without a dict per call
+        na = get(a)
+        if na is None:
+            na = adj[a] = {}
+        na[b] = None
+        nb = get(b)
+        if nb is None:
+            nb = adj[b] = {}
+        nb[a] = None
     return adj
 
 
@@ -117,19 +124,25 @@ def _greedy(adj, enodes) -> dict:
                     if deg[y] == 1:
                         queue.append(y)
 
+    def first_free(n):
+        for y in adj[n]:
+            if y not in mate:
+                return y
+        return None
+
     order = iter(enodes)
     while True:
         while queue:
             n = queue.popleft()
             if n in mate:
                 continue
-            free = next((y for y in adj[n] if y not in mate), None)
+            free = first_free(n)
             if free is not None:
                 take(n, free)
         e = next((e for e in order if e not in mate), None)
         if e is None:
             return mate
-        free = next((y for y in adj[e] if y not in mate), None)
+        free = first_free(e)
         if free is not None:
             take(e, free)
 
@@ -149,11 +162,15 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
     origins = list(origins)
     hmax: dict[str, int] = defaultdict(int)
     incid: list[list[ex.Expr]] = []
+    time = ex.TIME
     for e in eqs:
-        vs = sorted((s for s in ex.free_symbols(e) if _is_var(s, is_parameter)), key=_order)
+        vs = [s for s in ex.free_symbols(e) if s is not time and not is_parameter(s)]  # _is_var
+        vs.sort(key=_order)
         incid.append(vs)
         for s in vs:
-            hmax[s.args[0]] = max(hmax[s.args[0]], s.args[1])
+            name, order = s.args
+            if order > hmax[name]:  # the read enters a new name with 0, as max(hmax[name], order) did
+                hmax[name] = order
     _check_regular(eqs, origins, incid, list(hmax), describe)
 
     parent: list[int | None] = [None] * len(eqs)
@@ -161,7 +178,8 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
     assign: dict[tuple[str, int], int] = {}
 
     def highest(i: int) -> list[tuple[str, int]]:
-        return sorted({(s.args[0], s.args[1]) for s in incid[i] if s.args[1] == hmax[s.args[0]]})
+        # incid[i] is sorted by (name, order) and has no symbol twice: the pairs come sorted and distinct
+        return [s.args for s in incid[i] if s.args[1] == hmax[s.args[0]]]
 
     # maximum matching first (fast, linear-ish); Pantelides only for what stays unmatched
     enodes = list(range(len(eqs)))
