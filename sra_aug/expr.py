@@ -206,6 +206,38 @@ def _new_add(ident: tuple) -> Expr:
     return self
 
 
+def intern_sum(c0: float, items: tuple) -> Expr:
+    """``intern_node("add", (c0, items))`` for the (coefficient, term) pairs of a canonical sum
+    (a tuple: nonzero coefficients, distinct terms in key order, none a number or a sum), a new
+    sum of two or three terms (most of a flattened model's equations) made with its key and
+    operands written out: the values :func:`_new_add` computes, without its comprehensions."""
+    ident = ("add", (c0, items))
+    found = _INTERN.get(ident)
+    if found is not None:
+        return found
+    n = len(items)
+    if n == 2:
+        (c1, t1), (c2, t2) = items
+        kids: tuple = (t1, t2)
+        keys: tuple = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key))
+    elif n == 3:
+        (c1, t1), (c2, t2), (c3, t3) = items
+        kids = (t1, t2, t3)
+        keys = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key),
+                (c3 if c3 == c3 else _NAN_CODE, t3.key))
+    else:
+        return _new_add(ident)
+    self = object.__new__(Expr)
+    self.kind = "add"
+    self.args = ident[1]
+    key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE, keys))
+    self.__hash__ = key.__int__
+    self._free = None
+    self._kids = kids
+    _INTERN[ident] = self
+    return self
+
+
 def _new_sym(ident: tuple) -> Expr:
     """A new symbol, its own free-symbol set made at once (every pass asks for it)."""
     self = object.__new__(Expr)

@@ -150,3 +150,26 @@ def test_node_equations_and_their_errors():
                           ([("S0", "flange_b"), ("D0", "q")], "component 'D0' has no port 'q'")):
         with pytest.raises(ModelStructureError, match=message):
             flatten(ResolvedModel("bad", comps, nodes + [node], [], model.experiment))
+
+
+def test_a_sum_made_by_intern_sum_is_the_node_intern_node_makes():
+    """Its key and operands are those the general construction computes from its arguments; the
+    same arguments then give the same node either way (NaN coefficients enter the key by code)."""
+    syms = [ex.sym(f"isum{k}") for k in range(12)]
+    cases = []
+    for c0 in (0.0, 2.5, math.nan):
+        for n in (1, 2, 3, 4):
+            for coefs in ((1.0, -1.0, 0.5, 3.0), (math.nan, math.inf, -2.0, 1e-300)):
+                terms = sorted(syms[n:2 * n], key=lambda t: t.key)
+                cases.append((c0, tuple(zip(coefs[:n], terms))))
+    for c0, items in cases:
+        made = ex.intern_sum(c0, items)
+        assert made.kind == "add" and made.args == (c0, items)  # the very floats: a NaN is equal to itself here
+        assert made.key == ex._structural_key("add", made.args)
+        assert made._kids == ex._children_of("add", made.args) and made._free is None
+        assert hash(made) == made.key
+        if not (math.isnan(c0) or any(math.isnan(c) for c, _ in items)):
+            assert ex.intern_node("add", (c0, items)) is made and ex.intern_sum(c0, items) is made
+    fresh = [ex.sym(f"isum_fresh{k}") for k in range(3)]
+    first = ex.intern_node("add", (0.0, tuple((1.0, t) for t in sorted(fresh, key=lambda t: t.key))))
+    assert ex.intern_sum(0.0, first.args[1]) is first  # a sum made before is found
