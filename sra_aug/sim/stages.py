@@ -136,7 +136,7 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     def sub(e):
         return ex.replace_nodes(e, mode_of, memo) if mode_of else e  # no relation: nothing to replace
 
-    blocks = [map_block(b, sub) for b in a.blocks]
+    blocks = [map_block(b, sub) for b in a.blocks] if mode_of else list(a.blocks)  # no relation: the same blocks
     out_exprs = [sub(e) for e in a.output_exprs]
     init_exprs = [sub(e) for e in nm.init_exprs]
     crossing_exprs = [_crossing(rels[k], mode_of, sub) for k in state_rel]
