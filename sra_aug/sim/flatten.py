@@ -98,13 +98,17 @@ def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
     tables: dict[str, np.ndarray] = {}
     starts: dict[str, float] = {}
     missing = None
+    per_type: dict[int, tuple] = {}  # per type: its runtime parameters, its variables' names and starts, its ports' variables
     for c in model.components.values():
         t = c.type
-        for par in t.parameters:
-            if par.structural:
-                continue
+        info = per_type.get(id(t))
+        if info is None:
+            info = per_type[id(t)] = ([p for p in t.parameters if not p.structural], [v.name for v in t.variables],
+                                      [v.start for v in t.variables], [pv for port in t.ports for pv in port.variables()])
+        head = c.name + "."
+        for par in info[0]:
             val = c.params.get(par.name, par.default)
-            full = f"{c.name}.{par.name}"
+            full = head + par.name
             if par.kind == "table":
                 tables[full] = np.asarray(val, dtype=float).reshape(-1, 2)
             elif val is not None:
@@ -114,12 +118,16 @@ def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
                 if strict:
                     raise ModelStructureError(missing)
                 params[full] = float("nan")
-        for v in t.variables:
-            starts[f"{c.name}.{v.name}"] = float(c.init.get(v.name, c.guess.get(v.name, v.start)))
-        for port in t.ports:
-            for pv in port.variables():
-                starts[f"{c.name}.{pv}"] = float(c.init.get(pv, c.guess.get(pv, 0.0)))
-        starts.update({f"{c.name}.{k}": float(v) for k, v in c.init.items() if derivative_of(k) is not None})
+        init, guess = c.init, c.guess
+        if init or guess:
+            for name, start in zip(info[1], info[2]):
+                starts[head + name] = float(init.get(name, guess.get(name, start)))
+            for pv in info[3]:
+                starts[head + pv] = float(init.get(pv, guess.get(pv, 0.0)))
+            starts.update({head + k: float(v) for k, v in init.items() if derivative_of(k) is not None})
+        else:  # the type's starts, 0 for port variables
+            starts.update(zip([head + name for name in info[1]], map(float, info[2])))
+            starts.update(dict.fromkeys([head + pv for pv in info[3]], 0.0))
     return RuntimeValues(params, tables, starts, missing)
 
 
