@@ -82,16 +82,16 @@ def test_equations_naming_another_symbol_are_built_per_instance():
     out = [inst.equations(t, n, {}) for n in ("A", "B", "C")]
     assert calls == ["A", "B", "C"]
     assert out[2][0][0] is ex.sym("C.x") - ex.sym("elsewhere")
-    assert not any(renamed for _, renamed in out)
+    assert not any(plain for _, plain in out)
 
 
 def test_one_template_per_type_and_structural_values():
     reg = registry()
     t = reg["translational.Mass"]
     inst = Instantiator()
-    a, renamed_a = inst.equations(t, "M1", {})
-    b, renamed_b = inst.equations(t, "M2", {})
-    assert renamed_a and renamed_b  # the first instance's own equations make the template
+    a, plain_a = inst.equations(t, "M1", {})
+    b, plain_b = inst.equations(t, "M2", {})
+    assert plain_a and plain_b  # residuals of the instance's own symbols, the first instance's too
     assert all(x is y for x, y in zip(b, t.equations("M2", {})))
     assert ex.sym("M2.s") in {s for e in b for s in ex.free_symbols(e)}
     assert not {s for e in b for s in ex.free_symbols(e)} & {s for e in a for s in ex.free_symbols(e)}

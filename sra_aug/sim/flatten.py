@@ -174,9 +174,9 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
                     unchecked.append((eqs[-1], origins[-1]))
         if c.init_fixed:
             fixed.update([head + k for k in c.init_fixed])
-        made, renamed = instances.equations(t, c.name, c.structural)
+        made, plain = instances.equations(t, c.name, c.structural)
         where = f"component '{c.name}' ({t.name}) equation "
-        if renamed:  # residuals only, naming the instance's own symbols
+        if plain:  # residuals only, naming the instance's own symbols
             eqs += made
             origins += [f"{where}{k}" for k in range(1, len(made) + 1)]
             continue
