@@ -141,8 +141,9 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
     fixed: set[str] = set()
     component_vars: list[str] = []
     reinits: list[tuple[ex.Expr, str]] = []
-    # the equations that may name something unknown, with their origins: not those renamed from
-    # a template, whose symbols are all the instance's own (parameters, variables, port variables)
+    # the equations that may name something unknown, with their origins: not those of a template,
+    # whose symbols are all the instance's own (runtime parameters, variables, port variables),
+    # nor the node equations (port variables of the components they name)
     unchecked: list[tuple[ex.Expr, str]] = []
 
     if values is None:
