@@ -123,15 +123,17 @@ def sort_blocks(equations, origins, unknowns, match, is_known, is_param=None) ->
     n = len(equations)
     solver_of = {unknowns[match[i]]: i for i in range(n)}
     succ = []
+    get = solver_of.get
     for i, e in enumerate(equations):
-        deps = []
-        for s in ex.free_symbols(e):
-            j = solver_of.get(s)
-            if j is not None and j != i:
-                deps.append(j)
-        succ.append(sorted(deps))
+        deps = [j for j in map(get, ex.free_symbols(e)) if j is not None and j != i]
+        deps.sort()
+        succ.append(deps)
     blocks: list[Block] = []
     for comp in strongly_connected(n, succ):
+        if len(comp) == 1:  # most blocks: one equation
+            i = comp[0]
+            blocks.append(_solve_block([equations[i]], [unknowns[match[i]]], [origins[i]], is_param))
+            continue
         comp.sort()
         vs = [unknowns[match[i]] for i in comp]
         es = [equations[i] for i in comp]
