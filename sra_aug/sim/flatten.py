@@ -98,13 +98,14 @@ def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
     tables: dict[str, np.ndarray] = {}
     starts: dict[str, float] = {}
     missing = None
-    per_type: dict[int, tuple] = {}  # per type: its runtime parameters, its variables' names and starts, its ports' variables
+    per_type: dict[int, tuple] = {}  # per type: runtime parameters, variables' names and starts, port variables
     for c in model.components.values():
         t = c.type
         info = per_type.get(id(t))
         if info is None:
             info = per_type[id(t)] = ([p for p in t.parameters if not p.structural], [v.name for v in t.variables],
-                                      [v.start for v in t.variables], [pv for port in t.ports for pv in port.variables()])
+                                      [v.start for v in t.variables],
+                                      [pv for port in t.ports for pv in port.variables()])
         head = c.name + "."
         for par in info[0]:
             val = c.params.get(par.name, par.default)

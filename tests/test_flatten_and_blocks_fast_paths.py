@@ -1,4 +1,5 @@
-"""The shorter constructions of branch flat3 build what the general ones build (issue 18).
+"""The shorter constructions of the flattener, BLT and the stages build what the general ones
+build (issue 18, branch flat3).
 
 - ``blt._solution``: ``-b/a`` of a block's equation ``a*v + b = 0`` without the general product
   where b is a sum; compared node for node with ``ex.mul(-1.0, b, ex.power(a, -1.0))`` on every
@@ -6,7 +7,10 @@
   and tiny numbers, products the general product takes apart or leaves alone).
 - ``flatten`` with the runtime values it is given (``compile_model`` computes them once): a
   parameter without a value is the same located error as before, and the values are those that
-  flatten computes itself.
+  flatten computes itself; node equations made directly for distinct ports, by ``combine`` for a
+  port listed twice; the errors of a bad connection.
+- ``stages._relations``: the relations in the order of the topological walk.
+- ``expr.intern_sum``: the key and operands that the general construction computes.
 """
 
 from __future__ import annotations
