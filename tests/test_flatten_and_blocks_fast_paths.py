@@ -11,6 +11,7 @@ build (issue 18, branch flat3).
   port listed twice; the errors of a bad connection.
 - ``stages._relations``: the relations in the order of the topological walk.
 - ``expr.intern_sum``: the key and operands that the general construction computes.
+- ``stages.start_expr``: a start parameter linked with coefficient 1 and no offset is itself.
 """
 
 from __future__ import annotations
@@ -177,3 +178,22 @@ def test_a_sum_made_by_intern_sum_is_the_node_intern_node_makes():
     fresh = [ex.sym(f"isum_fresh{k}") for k in range(3)]
     first = ex.intern_node("add", (0.0, tuple((1.0, t) for t in sorted(fresh, key=lambda t: t.key))))
     assert ex.intern_sum(0.0, first.args[1]) is first  # a sum made before is found
+
+
+def test_a_start_value_is_the_general_form_over_its_start_parameter():
+    from sra_aug.sim import stages
+
+    checked = 0
+    for model in [resolve(load(p)) for p in MODELS] + [chain_model(3)]:
+        a = analyse_model(model, None)
+        nm = stages.naming(a)
+        torn = [z for b in a.blocks if isinstance(b, blt.Newton) for z in b.torn]
+        for s in list(nm.states) + torn:
+            pn = nm.start_params.get(ex.to_str(s))
+            if pn is None:
+                continue
+            link = a.table.find(pn[: -len(".start")])
+            general = ex.mul(1.0 / link.coef, ex.add(ex.sym(pn), ex.mul(-1.0, link.offset)))
+            assert stages.start_expr(a.table, s, nm.start_params) is general, (model.name, s)
+            checked += 1
+    assert checked > 50

@@ -296,6 +296,8 @@ def start_expr(table: AliasTable, s: ex.Expr, start_params) -> ex.Expr:
     if pn is None:
         return ex.ZERO
     link = table.find(pn[: -len(".start")])
+    if link.coef == 1.0 and link.offset is ex.ZERO:  # what the general form gives: -1*0 is 0, p + 0 is p, 1*p is p
+        return ex.sym(pn)
     return ex.mul(1.0 / link.coef, ex.add(ex.sym(pn), ex.mul(-1.0, link.offset)))
 
 
