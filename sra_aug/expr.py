@@ -855,7 +855,10 @@ def substituted(root: Expr, mapping: Mapping[Expr, Expr], keys, memo: dict,
         node = stack.pop()
         if node is None:
             node = stack.pop()
-            memo[node] = rebuild(node, [memo.get(c, c) for c in node._kids])
+            if node.kind == "add":  # rebuild of a sum: one combine of its terms' values
+                memo[node] = combine(node.args[0], [(c, memo.get(t, t)) for c, t in node.args[1]])
+            else:
+                memo[node] = rebuild(node, [memo.get(c, c) for c in node._kids])
         elif node not in memo:
             stack.append(node)
             stack.append(None)

@@ -52,9 +52,9 @@ def splits():
         calls.append(args)
         return split(*args, **kwargs)
 
-    def record_linear(e, xs, memo):
+    def record_linear(e, xs, memo, offsets=None):
         rows.append((e, xs))
-        return linear(e, xs, memo)
+        return linear(e, xs, memo, offsets)
 
     compiler._affine_split, compiler._linear_in = record_split, record_linear
     try:
@@ -116,6 +116,23 @@ def test_linear_coefficients_are_the_general_constructions(splits, monkeypatch):
             assert list(f) == list(g) and all(f[q] is g[q] for q in f)
             coefficients += len(f)
     assert len(rows) > 30 and coefficients > 150
+
+
+def test_the_offsets_made_in_the_walk_are_the_rows_with_the_states_set_to_zero(splits):
+    """``_linear_in``'s offsets of every linear row: the very node ``ex.substitute`` makes of it
+    with each state zero (rows of one split share both memos, as the split shares them)."""
+    _, rows = splits
+    checked = 0
+    by_states: dict[int, tuple] = {}
+    for e, xs in rows:
+        memo, offsets = by_states.setdefault(id(xs), ({}, {q: ex.ZERO for q in xs}))
+        lin = compiler._linear_in(e, xs, memo, offsets)
+        if lin is None:
+            continue
+        expected = ex.substitute([e], {q: ex.ZERO for q in xs})[0]
+        assert offsets.get(e, e) is expected
+        checked += expected is not e
+    assert checked > 30
 
 
 def test_composing_in_one_memo_is_one_substitution_per_block(splits):

@@ -89,9 +89,9 @@ def test_linear_coefficients_by_the_number_shortcut_are_the_general_products(mon
     seen = []
     original = compiler._linear_in
 
-    def record(e, xs, memo):
+    def record(e, xs, memo, offsets=None):
         seen.append((e, xs))
-        return original(e, xs, memo)
+        return original(e, xs, memo, offsets)
 
     monkeypatch.setattr(compiler, "_linear_in", record)
     clear_cache()

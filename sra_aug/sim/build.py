@@ -290,6 +290,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
     state_set = set(states)
     params = frozenset(ex.sym(n) for n in (*flat.params, *flat.tables))  # flat.is_parameter's symbols
     lin_memo: dict = {}
+    offsets: dict = {q: ex.ZERO for q in states}  # the rows' parts free of the states (_linear_in)
     a_rows, a_cols, a_vals, b0 = [], [], [], []
     rest_rows, rest_exprs, rest_opaque = [], [], []
     j_rows, j_cols, j_vals = [], [], []
@@ -302,12 +303,9 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
             continue
         r = composed[d]
         xs = sorted(ex.free_symbols(r) & state_set, key=sidx.__getitem__)
-        lin = _linear_in(r, state_set, lin_memo)
+        lin = _linear_in(r, state_set, lin_memo, offsets)
         is_affine = lin is not None and all(ex.free_symbols(dv) <= params for dv in lin.values())
         rows.append((i, r, xs, lin if is_affine else None))
-    # the parts free of the states, of every affine row in one pass (rows share subexpressions)
-    zero = {q: ex.ZERO for q in states}
-    bparts = iter(ex.substitute([r for _, r, _, lin in rows if lin is not None], zero))
     for i, r, xs, lin in rows:
         d = der_expr[i]
         if d in sidx:
@@ -327,7 +325,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
         if lin is not None:
             for q in xs:
                 a_rows.append(i), a_cols.append(sidx[q]), a_vals.append(lin.get(q, ex.ZERO))
-            bpart = next(bparts)
+            bpart = offsets.get(r, r)
             if not ex.free_symbols(bpart) <= params:
                 b0.append(ex.ZERO)
                 rest_rows.append(i)
@@ -380,9 +378,14 @@ def _compose(blocks, names) -> tuple[dict, set]:
     return composed, opaque
 
 
-def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
+def _linear_in(e: ex.Expr, xs: set, memo: dict, offsets: dict | None = None) -> dict | None:
     """Coefficients {x: d e/d x} when e is linear in the states xs with coefficients free of
-    them, else None. One pass over the DAG, memoised across rows (they share subexpressions)."""
+    them, else None. One pass over the DAG, memoised across rows (they share subexpressions).
+
+    ``offsets`` (each state mapped to zero, shared across rows like ``memo``) gains, for every
+    linear node over the states, the node with the states set to zero: what
+    ``ex.substitute(..., {x: 0})`` makes of it (each node rebuilt from its operands' values, a
+    sum by one ``combine``), in the same walk; a node free of the states is its own."""
     out = memo.get(e, False)
     if out is not False:
         return out
@@ -392,8 +395,15 @@ def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
     stack = [(e, False)]
     while stack:
         node, ready = stack.pop()
-        if ready:  # its operands in the states have their coefficients
-            memo[node] = _linear_sum(node, xs, memo) if node.kind == "add" else _linear_product(node, xs, memo)
+        if ready:  # its operands in the states have their coefficients (and offsets)
+            if node.kind == "add":
+                lin = memo[node] = _linear_sum(node, xs, memo)
+                if lin is not None and offsets is not None:
+                    offsets[node] = ex.combine(node.args[0], [(c, offsets.get(t, t)) for c, t in node.args[1]])
+            else:
+                lin = memo[node] = _linear_product(node, xs, memo)
+                if lin is not None and offsets is not None:
+                    offsets[node] = ex.mul(*[offsets.get(f, f) for f in node.args])
         elif node in memo:
             continue
         elif node.kind == "add" or node.kind == "mul":
