@@ -192,44 +192,30 @@ def intern_node(kind: str, args: tuple) -> Expr:
 
 
 def _new_add(ident: tuple) -> Expr:
-    """A new sum (the most common new node): :func:`intern_node`'s work, its key and operands inlined."""
+    """A new sum (the most common new node): :func:`intern_node`'s work, its key and operands
+    inlined; a sum of one, two or three terms (most of a flattened model's equations) has them
+    written out, without the comprehensions."""
     self = object.__new__(Expr)
     self.kind = "add"
     self.args = args = ident[1]
     c0, items = args
-    key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE,
-                           tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])))
-    self.__hash__ = key.__int__
-    self._free = None
-    self._kids = tuple([t for _, t in items])
-    _INTERN[ident] = self
-    return self
-
-
-def intern_sum(c0: float, items: tuple) -> Expr:
-    """``intern_node("add", (c0, items))`` for the (coefficient, term) pairs of a canonical sum
-    (a tuple: nonzero coefficients, distinct terms in key order, none a number or a sum), a new
-    sum of two or three terms (most of a flattened model's equations) made with its key and
-    operands written out: the values :func:`_new_add` computes, without its comprehensions."""
-    ident = ("add", (c0, items))
-    found = _INTERN.get(ident)
-    if found is not None:
-        return found
     n = len(items)
     if n == 2:
         (c1, t1), (c2, t2) = items
         kids: tuple = (t1, t2)
         keys: tuple = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key))
+    elif n == 1:
+        (c1, t1), = items
+        kids = (t1,)
+        keys = ((c1 if c1 == c1 else _NAN_CODE, t1.key),)
     elif n == 3:
         (c1, t1), (c2, t2), (c3, t3) = items
         kids = (t1, t2, t3)
         keys = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key),
                 (c3 if c3 == c3 else _NAN_CODE, t3.key))
     else:
-        return _new_add(ident)
-    self = object.__new__(Expr)
-    self.kind = "add"
-    self.args = ident[1]
+        kids = tuple([t for _, t in items])
+        keys = tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])
     key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE, keys))
     self.__hash__ = key.__int__
     self._free = None

@@ -10,7 +10,8 @@ build (issue 18, branch flat3).
   flatten computes itself; node equations made directly for distinct ports, by ``combine`` for a
   port listed twice; the errors of a bad connection.
 - ``stages._relations``: the relations in the order of the topological walk.
-- ``expr.intern_sum``: the key and operands that the general construction computes.
+- ``expr._new_add``'s written-out sums of one to three terms: the key and operands that the general
+  construction computes.
 - ``stages.start_expr``: a start parameter linked with coefficient 1 and no offset is itself.
 """
 
@@ -157,9 +158,10 @@ def test_node_equations_and_their_errors():
             flatten(ResolvedModel("bad", comps, nodes + [node], [], model.experiment))
 
 
-def test_a_sum_made_by_intern_sum_is_the_node_intern_node_makes():
-    """Its key and operands are those the general construction computes from its arguments; the
-    same arguments then give the same node either way (NaN coefficients enter the key by code)."""
+def test_a_new_sum_has_the_key_and_operands_of_the_general_construction():
+    """``_new_add`` writes out sums of one to three terms: their key and operands are those that
+    ``_structural_key`` and ``_children_of`` compute from the arguments (NaN coefficients enter
+    the key by code), as for longer sums; the same arguments then give the same node again."""
     syms = [ex.sym(f"isum{k}") for k in range(12)]
     cases = []
     for c0 in (0.0, 2.5, math.nan):
@@ -168,16 +170,13 @@ def test_a_sum_made_by_intern_sum_is_the_node_intern_node_makes():
                 terms = sorted(syms[n:2 * n], key=lambda t: t.key)
                 cases.append((c0, tuple(zip(coefs[:n], terms))))
     for c0, items in cases:
-        made = ex.intern_sum(c0, items)
+        made = ex.intern_node("add", (c0, items))
         assert made.kind == "add" and made.args == (c0, items)  # the very floats: a NaN is equal to itself here
         assert made.key == ex._structural_key("add", made.args)
         assert made._kids == ex._children_of("add", made.args) and made._free is None
         assert hash(made) == made.key
         if not (math.isnan(c0) or any(math.isnan(c) for c, _ in items)):
-            assert ex.intern_node("add", (c0, items)) is made and ex.intern_sum(c0, items) is made
-    fresh = [ex.sym(f"isum_fresh{k}") for k in range(3)]
-    first = ex.intern_node("add", (0.0, tuple((1.0, t) for t in sorted(fresh, key=lambda t: t.key))))
-    assert ex.intern_sum(0.0, first.args[1]) is first  # a sum made before is found
+            assert ex.intern_node("add", (c0, items)) is made
 
 
 def test_a_start_value_is_the_general_form_over_its_start_parameter():

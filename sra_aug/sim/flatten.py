@@ -291,4 +291,4 @@ def _sum(pairs: list[tuple[float, ex.Expr]]) -> ex.Expr:
     dictionary: the terms in key order (stable), one with coefficient 1 the symbol itself."""
     if len(pairs) == 1 and pairs[0][0] == 1.0:
         return pairs[0][1]
-    return ex.intern_sum(0.0, ex.sorted_terms(pairs))
+    return ex.intern_node("add", (0.0, ex.sorted_terms(pairs)))

@@ -65,7 +65,7 @@ class Template:
 
     def instantiate(self, prefix: str) -> list[ex.Expr]:
         """The equations for instance ``prefix``: what its type's equation functions build."""
-        node, add = ex.intern_node, ex.intern_sum
+        node = ex.intern_node
         out = [node("sym", (prefix + s, order)) for s, order in self._syms]
         out += self._leaves
         for step in self._steps:
@@ -73,9 +73,9 @@ class Template:
             if op is _ADD2:  # sorted_terms of two terms: by one comparison
                 _, c0, c1, i, c2, j = step
                 a, b = out[i], out[j]
-                out.append(add(c0, ((c1, a), (c2, b)) if a.key <= b.key else ((c2, b), (c1, a))))
+                out.append(node("add", (c0, ((c1, a), (c2, b)) if a.key <= b.key else ((c2, b), (c1, a)))))
             elif op is _ADD:
-                out.append(add(step[1], ex.sorted_terms([(c, out[i]) for c, i in step[2]])))
+                out.append(node("add", (step[1], ex.sorted_terms([(c, out[i]) for c, i in step[2]]))))
             elif op is _MUL2:
                 a, b = out[step[1]], out[step[2]]
                 out.append(node("mul", (a, b) if a.key <= b.key else (b, a)))
