@@ -192,16 +192,34 @@ def intern_node(kind: str, args: tuple) -> Expr:
 
 
 def _new_add(ident: tuple) -> Expr:
-    """A new sum (the most common new node): :func:`intern_node`'s work, its key and operands inlined."""
+    """A new sum (the most common new node): :func:`intern_node`'s work, its key and operands
+    inlined; a sum of one, two or three terms (most of a flattened model's equations) has them
+    written out, without the comprehensions."""
     self = object.__new__(Expr)
     self.kind = "add"
     self.args = args = ident[1]
     c0, items = args
-    key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE,
-                           tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])))
+    n = len(items)
+    if n == 2:
+        (c1, t1), (c2, t2) = items
+        kids: tuple = (t1, t2)
+        keys: tuple = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key))
+    elif n == 1:
+        (c1, t1), = items
+        kids = (t1,)
+        keys = ((c1 if c1 == c1 else _NAN_CODE, t1.key),)
+    elif n == 3:
+        (c1, t1), (c2, t2), (c3, t3) = items
+        kids = (t1, t2, t3)
+        keys = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key),
+                (c3 if c3 == c3 else _NAN_CODE, t3.key))
+    else:
+        kids = tuple([t for _, t in items])
+        keys = tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])
+    key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE, keys))
     self.__hash__ = key.__int__
     self._free = None
-    self._kids = tuple([t for _, t in items])
+    self._kids = kids
     _INTERN[ident] = self
     return self
 
@@ -855,7 +873,10 @@ def substituted(root: Expr, mapping: Mapping[Expr, Expr], keys, memo: dict,
         node = stack.pop()
         if node is None:
             node = stack.pop()
-            memo[node] = rebuild(node, [memo.get(c, c) for c in node._kids])
+            if node.kind == "add":  # rebuild of a sum: one combine of its terms' values
+                memo[node] = combine(node.args[0], [(c, memo.get(t, t)) for c, t in node.args[1]])
+            else:
+                memo[node] = rebuild(node, [memo.get(c, c) for c in node._kids])
         elif node not in memo:
             stack.append(node)
             stack.append(None)

@@ -19,7 +19,7 @@ from sra_aug.sim import codegen, shapes, stages
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
 from sra_aug.sim.compile import Structure, eager_source, generated_functions
-from sra_aug.sim.flatten import FlatSystem, flatten
+from sra_aug.sim.flatten import FlatSystem, RuntimeValues, flatten
 from sra_aug.sim.structure import analyse
 
 #: states, unknowns and time; a state derivative depending on more stays in straight-line block
@@ -28,12 +28,13 @@ from sra_aug.sim.structure import analyse
 _COMPOSE_LIMIT = 64
 
 
-def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> Structure:
+def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str,
+                    values: RuntimeValues | None = None) -> Structure:
     """The compiled structure of ``model``: the stages of :mod:`sra_aug.sim.stages` in order, the
-    functions generated from their records."""
+    functions generated from their records; ``values`` its runtime values where the caller has them."""
     import time as _time
 
-    a = analyse_model(model, outputs)
+    a = analyse_model(model, outputs, values)
     t3 = _time.perf_counter()
     nm = stages.naming(a)
     md = stages.relation_modes(a, nm)
@@ -67,13 +68,14 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str) -> 
     )
 
 
-def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Analysis:
+def analyse_model(model: ResolvedModel, outputs: list[str] | None,
+                  values: RuntimeValues | None = None) -> stages.Analysis:
     """Flatten, eliminate aliases, reduce the index and sort into blocks; every variable and
     output must be computable (a located ModelStructureError otherwise)."""
     import time as _time
 
     t0 = _time.perf_counter()
-    flat = flatten(model)
+    flat = flatten(model, values)
     ar = eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
     table = ar.table
     t1 = _time.perf_counter()
@@ -83,7 +85,8 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
         return f"'{name}'" + (f" (node {flat.across_node[name]} has no ground)" if name in flat.across_node else
                               f" (component '{owner}')" if owner else "")
 
-    _check_orphans(flat, table, ar, describe)
+    links = [table.find(name) for name in flat.variables]  # the table is final: found once for every pass
+    _check_orphans(flat, table, ar, describe, links)
     sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
     t2 = _time.perf_counter()
     state_set = set(sys.states)
@@ -100,8 +103,7 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
         if signal not in flat.variables:
             raise ModelStructureError(f"unknown output '{name}'")
         out_exprs.append(table.value(ex.sym(signal)))
-    for name in flat.variables:
-        link = table.find(name)
+    for name, link in zip(flat.variables, links):
         if link.root not in in_system and link.root not in table.bound and link.root not in table.combo:
             raise ModelStructureError("the model is structurally singular; under-determined: "
                                       f"no equation determines {describe(name)}")
@@ -110,7 +112,7 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None) -> stages.Ana
     blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known, flat.is_parameter)
     t3 = _time.perf_counter()
     return stages.Analysis(flat, ar, sys, blocks, out_names, out_exprs,
-                           {"t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2})
+                           {"t_flatten_alias": t1 - t0, "t_structure": t2 - t1, "t_blt": t3 - t2}, links)
 
 
 @dataclass
@@ -147,13 +149,14 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     return Code("\n".join(src), fast)
 
 
-def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe) -> None:
+def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe, links) -> None:
     """A variable whose root is in no remaining equation (and not bound) is determined by nothing:
-    typically a circuit without ground, whose potentials then float."""
+    typically a circuit without ground, whose potentials then float. ``links``: each variable's
+    link to its root, in the order of ``flat.variables``."""
     in_eqs = {s.args[0] for e in ar.equations for s in ex.free_symbols(e)}
     orphans = []
-    for name in flat.variables:
-        root = table.find(name).root
+    for link in links:
+        root = link.root
         if root not in in_eqs and root not in table.bound and root not in table.combo and root not in orphans:
             orphans.append(root)
     if not orphans:
@@ -290,6 +293,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
     state_set = set(states)
     params = frozenset(ex.sym(n) for n in (*flat.params, *flat.tables))  # flat.is_parameter's symbols
     lin_memo: dict = {}
+    offsets: dict = {q: ex.ZERO for q in states}  # the rows' parts free of the states (_linear_in)
     a_rows, a_cols, a_vals, b0 = [], [], [], []
     rest_rows, rest_exprs, rest_opaque = [], [], []
     j_rows, j_cols, j_vals = [], [], []
@@ -302,12 +306,9 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
             continue
         r = composed[d]
         xs = sorted(ex.free_symbols(r) & state_set, key=sidx.__getitem__)
-        lin = _linear_in(r, state_set, lin_memo)
+        lin = _linear_in(r, state_set, lin_memo, offsets)
         is_affine = lin is not None and all(ex.free_symbols(dv) <= params for dv in lin.values())
         rows.append((i, r, xs, lin if is_affine else None))
-    # the parts free of the states, of every affine row in one pass (rows share subexpressions)
-    zero = {q: ex.ZERO for q in states}
-    bparts = iter(ex.substitute([r for _, r, _, lin in rows if lin is not None], zero))
     for i, r, xs, lin in rows:
         d = der_expr[i]
         if d in sidx:
@@ -327,7 +328,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
         if lin is not None:
             for q in xs:
                 a_rows.append(i), a_cols.append(sidx[q]), a_vals.append(lin.get(q, ex.ZERO))
-            bpart = next(bparts)
+            bpart = offsets.get(r, r)
             if not ex.free_symbols(bpart) <= params:
                 b0.append(ex.ZERO)
                 rest_rows.append(i)
@@ -380,9 +381,14 @@ def _compose(blocks, names) -> tuple[dict, set]:
     return composed, opaque
 
 
-def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
+def _linear_in(e: ex.Expr, xs: set, memo: dict, offsets: dict | None = None) -> dict | None:
     """Coefficients {x: d e/d x} when e is linear in the states xs with coefficients free of
-    them, else None. One pass over the DAG, memoised across rows (they share subexpressions)."""
+    them, else None. One pass over the DAG, memoised across rows (they share subexpressions).
+
+    ``offsets`` (each state mapped to zero, shared across rows like ``memo``) gains, for every
+    linear node over the states, the node with the states set to zero: what
+    ``ex.substitute(..., {x: 0})`` makes of it (each node rebuilt from its operands' values, a
+    sum by one ``combine``), in the same walk; a node free of the states is its own."""
     out = memo.get(e, False)
     if out is not False:
         return out
@@ -392,8 +398,15 @@ def _linear_in(e: ex.Expr, xs: set, memo: dict) -> dict | None:
     stack = [(e, False)]
     while stack:
         node, ready = stack.pop()
-        if ready:  # its operands in the states have their coefficients
-            memo[node] = _linear_sum(node, xs, memo) if node.kind == "add" else _linear_product(node, xs, memo)
+        if ready:  # its operands in the states have their coefficients (and offsets)
+            if node.kind == "add":
+                lin = memo[node] = _linear_sum(node, xs, memo)
+                if lin is not None and offsets is not None:
+                    offsets[node] = ex.combine(node.args[0], [(c, offsets.get(t, t)) for c, t in node.args[1]])
+            else:
+                lin = memo[node] = _linear_product(node, xs, memo)
+                if lin is not None and offsets is not None:
+                    offsets[node] = ex.mul(*[offsets.get(f, f) for f in node.args])
         elif node in memo:
             continue
         elif node.kind == "add" or node.kind == "mul":

@@ -81,45 +81,60 @@ def node_label(node: list[tuple[str, str]]) -> str:
 @dataclass
 class RuntimeValues:
     """The runtime values of a model by full name: real parameters (SI), tables ((n, 2) arrays)
-    and every variable's start value (its ``init`` or the type's start; 0 for port variables)."""
+    and every variable's start value (its ``init`` or the type's start; 0 for port variables);
+    ``missing`` the error for the first real parameter without a value (None where all have one)."""
 
     params: dict[str, float]
     tables: dict[str, np.ndarray]
     starts: dict[str, float]
+    missing: str | None = None
 
 
 def runtime_values(model: ResolvedModel, strict: bool = True) -> RuntimeValues:
     """The model's runtime values. A real parameter without a value is an error where ``strict``
-    (compiling), else NaN (the values of a model whose structure came from a cache)."""
+    (compiling), else NaN (the values of a model whose structure came from a cache, or that
+    :func:`flatten` is given: it raises ``missing``)."""
     params: dict[str, float] = {}
     tables: dict[str, np.ndarray] = {}
     starts: dict[str, float] = {}
+    missing = None
+    per_type: dict[int, tuple] = {}  # per type: runtime parameters, variables' names and starts, port variables
     for c in model.components.values():
         t = c.type
-        for par in t.parameters:
-            if par.structural:
-                continue
+        info = per_type.get(id(t))
+        if info is None:
+            info = per_type[id(t)] = ([p for p in t.parameters if not p.structural], [v.name for v in t.variables],
+                                      [v.start for v in t.variables],
+                                      [pv for port in t.ports for pv in port.variables()])
+        head = c.name + "."
+        for par in info[0]:
             val = c.params.get(par.name, par.default)
-            full = f"{c.name}.{par.name}"
+            full = head + par.name
             if par.kind == "table":
                 tables[full] = np.asarray(val, dtype=float).reshape(-1, 2)
             elif val is not None:
                 params[full] = float(val)
-            elif strict:
-                raise ModelStructureError(f"component '{c.name}': parameter '{par.name}' has no value")
             else:
+                missing = missing or f"component '{c.name}': parameter '{par.name}' has no value"
+                if strict:
+                    raise ModelStructureError(missing)
                 params[full] = float("nan")
-        for v in t.variables:
-            starts[f"{c.name}.{v.name}"] = float(c.init.get(v.name, c.guess.get(v.name, v.start)))
-        for port in t.ports:
-            for pv in port.variables():
-                starts[f"{c.name}.{pv}"] = float(c.init.get(pv, c.guess.get(pv, 0.0)))
-        starts.update({f"{c.name}.{k}": float(v) for k, v in c.init.items() if derivative_of(k) is not None})
-    return RuntimeValues(params, tables, starts)
+        init, guess = c.init, c.guess
+        if init or guess:
+            for name, start in zip(info[1], info[2]):
+                starts[head + name] = float(init.get(name, guess.get(name, start)))
+            for pv in info[3]:
+                starts[head + pv] = float(init.get(pv, guess.get(pv, 0.0)))
+            starts.update({head + k: float(v) for k, v in init.items() if derivative_of(k) is not None})
+        else:  # the type's starts, 0 for port variables
+            starts.update(zip([head + name for name in info[1]], map(float, info[2])))
+            starts.update(dict.fromkeys([head + pv for pv in info[3]], 0.0))
+    return RuntimeValues(params, tables, starts, missing)
 
 
-def flatten(model: ResolvedModel) -> FlatSystem:
-    """All residuals of the model; raises ModelStructureError for an ill-formed connection."""
+def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSystem:
+    """All residuals of the model; raises ModelStructureError for an ill-formed connection.
+    ``values`` are the model's :func:`runtime_values` where the caller has them already."""
     eqs: list[ex.Expr] = []
     origins: list[str] = []
     variables: dict[str, str] = {}
@@ -127,45 +142,59 @@ def flatten(model: ResolvedModel) -> FlatSystem:
     fixed: set[str] = set()
     component_vars: list[str] = []
     reinits: list[tuple[ex.Expr, str]] = []
+    # the equations that may name something unknown, with their origins: not those of a template,
+    # whose symbols are all the instance's own (runtime parameters, variables, port variables),
+    # nor the node equations (port variables of the components they name)
+    unchecked: list[tuple[ex.Expr, str]] = []
 
-    values = runtime_values(model)
+    if values is None:
+        values = runtime_values(model)
+    elif values.missing:
+        raise ModelStructureError(values.missing)
     instances = Instantiator()
     local: dict[int, tuple] = {}  # per type: its variables' names, which are given, its ports' variables
     for c in model.components.values():
         t = c.type
         names = local.get(id(t))
         if names is None:
-            names = local[id(t)] = ([v.name for v in t.variables], [v.given for v in t.variables],
+            names = local[id(t)] = ([v.name for v in t.variables], [v.name for v in t.variables if v.given],
                                     [pv for port in t.ports for pv in port.variables()])
         head = c.name + "."
-        for name, is_given in zip(names[0], names[1]):
-            full = head + name
-            variables[full] = c.name
-            component_vars.append(full)
-            if is_given:
-                given.add(full)
-        for pv in names[2]:
-            variables[head + pv] = c.name
-        given.update(f"{c.name}.{k}" for k in c.init)
-        fixed.update(f"{c.name}.{k}" for k in c.init_fixed)
-        for k in c.init:
-            inner = derivative_of(k)
-            if inner is not None:  # init der(x): a variable for the derivative, given like any init
-                variables[f"{c.name}.{k}"] = c.name
-                eqs.append(ex.sym(f"{c.name}.{k}") - ex.der(ex.sym(f"{c.name}.{inner}")))
-                origins.append(f"component '{c.name}' ({t.name}): init {k}")
-        for k, e in enumerate(instances.equations(t, c.name, c.structural)):
-            where = f"component '{c.name}' ({t.name}) equation {k + 1}"
+        own = [head + name for name in names[0]]
+        component_vars += own
+        variables.update(dict.fromkeys(own + [head + pv for pv in names[2]], c.name))
+        if names[1]:
+            given.update([head + name for name in names[1]])
+        if c.init:
+            given.update([head + k for k in c.init])
+            for k in c.init:
+                inner = derivative_of(k)
+                if inner is not None:  # init der(x): a variable for the derivative, given like any init
+                    variables[head + k] = c.name
+                    eqs.append(ex.sym(head + k) - ex.der(ex.sym(head + inner)))
+                    origins.append(f"component '{c.name}' ({t.name}): init {k}")
+                    unchecked.append((eqs[-1], origins[-1]))
+        if c.init_fixed:
+            fixed.update([head + k for k in c.init_fixed])
+        made, plain = instances.equations(t, c.name, c.structural)
+        where = f"component '{c.name}' ({t.name}) equation "
+        if plain:  # residuals only, naming the instance's own symbols
+            eqs += made
+            origins += [f"{where}{k}" for k in range(1, len(made) + 1)]
+            continue
+        for k, e in enumerate(made, 1):
             if ex.is_event_action(e):
-                reinits.append((e, where))
+                reinits.append((e, where + str(k)))
                 continue
             eqs.append(e)
-            origins.append(where)
+            origins.append(where + str(k))
+            unchecked.append((e, origins[-1]))
 
     connected: set[tuple[str, str]] = set()
     across_node: dict[str, str] = {}
+    ports_of: dict[int, dict] = {}
     for node in model.nodes:
-        _node_equations(model, node, eqs, origins, across_node)
+        _node_equations(model, node, eqs, origins, across_node, ports_of)
         connected.update(node)
 
     for c in model.components.values():
@@ -179,39 +208,48 @@ def flatten(model: ResolvedModel) -> FlatSystem:
                     if port.default is None:
                         raise ModelStructureError(
                             f"signal input {c.name}.{port.name} is not connected and has no default")
-                    e = ex.sym(f"{c.name}.{port.name}") - port.default
-                    eqs.append(e)
+                    eqs.append(ex.sym(f"{c.name}.{port.name}") - port.default)
                     origins.append(f"{where}: takes its default {port.default:g}")
+                    unchecked.append((eqs[-1], origins[-1]))
             else:
                 if port.required:
                     raise ModelStructureError(f"port {c.name}.{port.name} must be connected")
                 eqs.append(ex.sym(f"{c.name}.{port.name}.{d.through}"))
                 origins.append(f"{where}: {d.through} = 0")
+                unchecked.append((eqs[-1], origins[-1]))
 
     params, tables = values.params, values.tables
-    known = set(variables) | set(params) | set(tables) | {"time"}
+
+    def known(name: str) -> bool:
+        return name in variables or name in params or name in tables or name == "time"
+
     actions = [(x, o) for r, o in reinits for x in (r.args[1][:2] if ex.is_halt(r) else [r])]  # not a halt's message
-    named = eqs + [x for x, _ in actions]
-    symbols = frozenset().union(*[ex.free_symbols(e) for e in named])
-    if not {s.args[0] for s in symbols} <= known:  # the first unknown name, in the order of the equations
-        for e, o in zip(named, origins + [o for _, o in actions]):
+    named = unchecked + actions
+    symbols = frozenset().union(*[ex.free_symbols(e) for e, _ in named])
+    if not all(known(s.args[0]) for s in symbols):  # the first unknown name, in the order of the equations
+        for e, o in named:
             for s in ex.free_symbols(e):
-                if s.args[0] not in known:
+                if not known(s.args[0]):
                     raise ModelStructureError(f"{o}: unknown symbol '{s.args[0]}'")
     return FlatSystem(eqs, origins, variables, params, tables, values.starts, given, fixed, across_node, component_vars,
                       reinits)
 
 
-def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> None:
+def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports_of: dict) -> None:
     ports = []
     for comp, pname in node:
         c = model.components.get(comp)
         if c is None:
             raise ModelStructureError(f"connection names unknown component '{comp}'")
-        try:
-            ports.append((comp, c.type.port(pname)))
-        except KeyError:
-            raise ModelStructureError(f"component '{comp}' has no port '{pname}'") from None
+        by_name = ports_of.get(id(c.type))
+        if by_name is None:  # a type's ports by name, the first of a name (as ComponentType.port finds it)
+            by_name = ports_of[id(c.type)] = {}
+            for p in c.type.ports:
+                by_name.setdefault(p.name, p)
+        p = by_name.get(pname)
+        if p is None:
+            raise ModelStructureError(f"component '{comp}' has no port '{pname}'")
+        ports.append((comp, p))
     domains = {p.domain for _, p in ports}
     label = node_label(node)
     if len(domains) != 1:
@@ -228,11 +266,29 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node) -> No
                 eqs.append(ex.sym(f"{c}.{p.name}") - src)
                 origins.append(f"node {label}: {c}.{p.name} = {outs[0][0]}.{outs[0][1].name}")
         return
-    across = [ex.sym(f"{c}.{p.name}.{d.across}") for c, p in ports]
-    for c, p in ports:
-        across_node[f"{c}.{p.name}.{d.across}"] = label
-    for a in across[1:]:
-        eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, across[0]))))  # a - across[0], without the node -across[0]
-        origins.append(f"node {label}: equal {d.across}")
-    eqs.append(ex.add(*(ex.sym(f"{c}.{p.name}.{d.through}") for c, p in ports)))
+    heads = [f"{c}.{p.name}." for c, p in ports]
+    names = [h + d.across for h in heads]
+    across = [ex.sym(n) for n in names]
+    across_node.update(dict.fromkeys(names, label))
+    first = across[0]
+    through = [(1.0, ex.sym(h + d.through)) for h in heads]
+    where = f"node {label}: equal {d.across}"
+    if len(set(heads)) == len(heads):  # distinct ports: distinct terms
+        for a in across[1:]:
+            eqs.append(_sum([(1.0, a), (-1.0, first)]))
+            origins.append(where)
+        eqs.append(_sum(through))
+    else:
+        for a in across[1:]:
+            eqs.append(ex.combine(0.0, ((1.0, a), (-1.0, first))))  # a - first, without the node -first
+            origins.append(where)
+        eqs.append(ex.combine(0.0, through))  # the through variables' sum
     origins.append(f"node {label}: sum of {d.through} = 0")
+
+
+def _sum(pairs: list[tuple[float, ex.Expr]]) -> ex.Expr:
+    """``ex.combine(0.0, pairs)`` of nonzero coefficients and distinct symbols, without its
+    dictionary: the terms in key order (stable), one with coefficient 1 the symbol itself."""
+    if len(pairs) == 1 and pairs[0][0] == 1.0:
+        return pairs[0][1]
+    return ex.intern_node("add", (0.0, ex.sorted_terms(pairs)))

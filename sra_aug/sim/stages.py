@@ -32,6 +32,7 @@ class Analysis:
     output_names: list[str]
     output_exprs: list[ex.Expr]
     timings: dict[str, float]
+    links: list  # each variable's alias.Link to its root, in the order of flat.variables
 
     @property
     def table(self) -> AliasTable:
@@ -64,7 +65,7 @@ def naming(a: Analysis) -> Naming:
         names[s] = f"x[{i}]"
     for k, u in enumerate(sys.unknowns):
         names[u] = f"v{k}"
-    start_params = start_parameters(flat, table, states, a.blocks)
+    start_params = start_parameters(flat, a.links, states, a.blocks)
     # a given init that sets no state's start value is an initial equation: var(t0) = var.start
     state_starts = set(start_params.values())
     init_names = [n for n in flat.variables if n in flat.start_given and f"{n}.start" not in state_starts]
@@ -113,7 +114,7 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     reinit_rel_exprs, reinit_state, reinit_values, messages = reinits(flat, a.table, nm.state_index)
     roots_all = ([r for b in a.blocks for r in codegen.block_roots(b)] + a.output_exprs + nm.init_exprs
                  + reinit_rel_exprs + reinit_values)
-    rels = [n for n in ex.topological(roots_all) if n.kind == "rel"]
+    rels = _relations(roots_all)
     rel_index = {r: k for k, r in enumerate(rels)}
     time_rel, state_rel, time_coefs = [], [], []
     for k, r in enumerate(rels):
@@ -135,13 +136,37 @@ def relation_modes(a: Analysis, nm: Naming) -> Modes:
     def sub(e):
         return ex.replace_nodes(e, mode_of, memo) if mode_of else e  # no relation: nothing to replace
 
-    blocks = [map_block(b, sub) for b in a.blocks]
+    blocks = [map_block(b, sub) for b in a.blocks] if mode_of else list(a.blocks)  # no relation: the same blocks
     out_exprs = [sub(e) for e in a.output_exprs]
     init_exprs = [sub(e) for e in nm.init_exprs]
     crossing_exprs = [_crossing(rels[k], mode_of, sub) for k in state_rel]
     reinit_values = [sub(e) for e in reinit_values]
     return Modes(rels, rel_index, time_rel, time_coefs, state_rel, blocks, out_exprs, init_exprs, crossing_exprs,
                  [rel_index[r] for r in reinit_rel_exprs], reinit_state, reinit_values, messages)
+
+
+def _relations(roots: list[ex.Expr]) -> list[ex.Expr]:
+    """The relations among the nodes of ``roots``, in the order of ``ex.topological(roots)``
+    (children first): the same depth-first walk, without entering leaves (no relation is one,
+    and they have no children) and without listing the other nodes (only a relation is marked
+    to be listed once its children are done)."""
+    out: list[ex.Expr] = []
+    seen: set[int] = set()
+    stack: list = list(reversed(roots))
+    while stack:
+        node = stack.pop()
+        if type(node) is tuple:  # a relation whose children are done
+            out.append(node[0])
+            continue
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if node.kind == "rel":
+            stack.append((node,))
+        for c in reversed(node._kids):
+            if c._kids and id(c) not in seen:
+                stack.append(c)
+    return out
 
 
 def _crossing(r: ex.Expr, mode_of: dict, sub) -> ex.Expr:
@@ -235,17 +260,20 @@ def loop_slots(blocks) -> dict[int, tuple[int, int]]:
     return slots
 
 
-def start_parameters(flat: FlatSystem, table: AliasTable, states, blocks) -> dict[str, str]:
-    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it.
+def start_parameters(flat: FlatSystem, links, states, blocks) -> dict[str, str]:
+    """For each state and Newton tearing variable, the '<var>.start' parameter that sets it
+    (``links``: each variable's link to its alias root, in the order of ``flat.variables``).
 
     A tearing variable's start is only Newton's first guess: there a component's own variable
     (a diode's T_heatPort, 293.15 K) is preferred to a port variable aliased to it (0 K)."""
     torn = [z for b in blocks if isinstance(b, Newton)
             for z in b.torn + (b.fallback.torn if b.fallback is not None else ())]
-    by_root: dict[tuple[str, int], list[str]] = {}
-    for name in flat.variables:
-        link = table.find(name)
-        by_root.setdefault((link.root, link.shift), []).append(name)
+    wanted = {s.args for s in states} | {z.args for z in torn}
+    by_root: dict[tuple[str, int], list[str]] = {}  # the variables of each wanted (root, shift)
+    for name, link in zip(flat.variables, links):
+        key = (link.root, link.shift)
+        if key in wanted:
+            by_root.setdefault(key, []).append(name)
     own = set(flat.component_vars)
     out = {}
     for k, s in enumerate(list(states) + torn):
@@ -268,6 +296,8 @@ def start_expr(table: AliasTable, s: ex.Expr, start_params) -> ex.Expr:
     if pn is None:
         return ex.ZERO
     link = table.find(pn[: -len(".start")])
+    if link.coef == 1.0 and link.offset is ex.ZERO:  # what the general form gives: -1*0 is 0, p + 0 is p, 1*p is p
+        return ex.sym(pn)
     return ex.mul(1.0 / link.coef, ex.add(ex.sym(pn), ex.mul(-1.0, link.offset)))
 
 
