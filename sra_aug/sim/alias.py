@@ -338,8 +338,9 @@ class _Sum:
 
 def _entry(e, origin: str, failed) -> list:
     """A pending equation with the names of its symbols and the (name, order) pairs of its
-    derived ones (the derivative hints)."""
-    if type(e) is not _Sum:
+    derived ones (the derivative hints); a sum's from its terms, without making its own
+    free-symbol set (an eliminated equation never needs it)."""
+    if e.kind != "add":
         free = ex.free_symbols(e)
         return [e, origin, failed, tuple([s.args[0] for s in free]), tuple([s.args for s in free if s.args[1]])]
     pairs = _term_symbols(e.args[1])
