@@ -433,7 +433,14 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     accumulated as ``combine`` accumulates them. Its canonical form is ``ex._make_add``'s,
     mirrored here step by step (the nonzero terms sorted, a number where none is left, the
     term itself for ``1.0 * t`` alone); ``_make_add`` is not called because it makes the sum
-    a node, which a pending equation substituted again later never needs."""
+    a node, which a pending equation substituted again later never needs.
+
+    A symbol linked to a root (not bound, not combined, nothing to compress) is substituted
+    from its link (:func:`_linked`), its value neither made a node nor cached: ``table.value``
+    would only ``find`` a link that points at a root (which changes nothing) and cache the
+    value; that entry stays valid exactly while the root is not eliminated, and while it is not
+    the link is unchanged, so a later ``value`` makes the same node, and once it is, a later
+    call finds and compresses at the same moment as after a stale entry."""
     if e.kind != "add":
         return None
     c0, items = e.args
