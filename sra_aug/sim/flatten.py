@@ -48,22 +48,25 @@ class FlatSystem:
 def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> str:
     """Hash of what decides the compiled code: types, structural parameters, connections,
     which parameters and start values exist; never their runtime values."""
-    h = hashlib.blake2b(digest_size=16)
+    # the text of every part, encoded and hashed at once (the digest of the concatenation)
+    text: list[str] = []
     type_keys: dict[int, str] = {}
     for c in model.components.values():
         tk = type_keys.get(id(c.type))
         if tk is None:
             tk = type_keys[id(c.type)] = _type_key(c.type)
-        parts = [c.name, tk, repr(sorted(c.structural.items(), key=lambda kv: kv[0])),
-                 repr(sorted(c.params)), repr(sorted(c.init)), repr(sorted(c.init_fixed))]
-        h.update("\x1f".join(parts).encode())
-        h.update(b"\x1e")
-    for node in model.nodes:
-        h.update(repr(sorted(node)).encode())
-    h.update(repr(list(outputs if outputs is not None else model.outputs)).encode())
-    h.update(repr(sorted(model.aliases.items())).encode())
-    h.update(repr(sorted(model.computed.items())).encode())
-    return h.hexdigest()
+        text += [c.name, "\x1f", tk, "\x1f", _sorted_repr(c.structural.items()), "\x1f", _sorted_repr(c.params),
+                 "\x1f", _sorted_repr(c.init), "\x1f", _sorted_repr(c.init_fixed), "\x1e"]
+    text += [repr(sorted(node)) for node in model.nodes]
+    text += [repr(list(outputs if outputs is not None else model.outputs)), repr(sorted(model.aliases.items())),
+             repr(sorted(model.computed.items()))]
+    return hashlib.blake2b("".join(text).encode(), digest_size=16).hexdigest()
+
+
+def _sorted_repr(items) -> str:
+    """``repr(sorted(items))`` ("[]" for none, the commonest), the items distinct (keys or
+    (key, value) pairs of a mapping, so that no two compare their values)."""
+    return repr(sorted(items)) if items else "[]"
 
 
 def _type_key(t) -> str:
