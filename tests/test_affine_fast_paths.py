@@ -249,3 +249,42 @@ def test_positions_as_text_are_eight_hexadecimal_digits_each_and_read_back():
     text = runtime.positions_text(idx)
     assert text == "".join(f"{i:08x}" for i in idx)
     assert runtime.positions(text).tolist() == idx
+
+
+def test_a_row_over_states_and_parameters_has_coefficients_and_offset_over_parameters(splits):
+    """The affine split asks no coefficient's symbols of a row whose symbols are states and
+    parameters alone (branch gen4): each coefficient and the state-free part are over parameters."""
+    calls, _ = splits
+    rows = 0
+    for blocks, states, sidx, der_expr, flat, names, *_ in calls:
+        params = frozenset(ex.sym(n) for n in (*flat.params, *flat.tables))
+        state_set = set(states)
+        composed, _opaque = compiler._compose(blocks, names)
+        memo, offsets = {}, {q: ex.ZERO for q in states}
+        for d in der_expr:
+            r = composed.get(d)
+            if r is None or not ex.free_symbols(r) <= params | state_set:
+                continue
+            lin = compiler._linear_in(r, state_set, memo, offsets)
+            if lin is None:
+                continue
+            assert all(ex.free_symbols(c) <= params for c in lin.values())
+            assert ex.free_symbols(offsets.get(r, r)) <= params
+            rows += 1
+    assert rows > 30
+
+
+def test_purity_by_symbol_sets_is_the_walk(splits):
+    """``codegen.Hoist.pure`` where no relation is a mode (a subset test of the node's symbols,
+    branch gen4) answers as the walk over its nodes, on every node of every block."""
+    from sra_aug.sim import codegen
+
+    calls, _ = splits
+    answers = set()
+    for blocks, *_, names, _rel, _hoist in calls:
+        fast, walked = codegen.Hoist(names, {}, 0), codegen.Hoist(names, {}, 0)
+        roots = [r for b in blocks for r in codegen.block_roots(b)]
+        for node in ex.topological(roots):
+            assert fast.pure(node) is walked.walk(node)
+            answers.add(fast.pure(node))
+    assert answers == {True, False}

@@ -292,6 +292,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
     composed, opaque = _compose(blocks, names)
     state_set = set(states)
     params = frozenset(ex.sym(n) for n in (*flat.params, *flat.tables))  # flat.is_parameter's symbols
+    params_states = params | state_set
     lin_memo: dict = {}
     offsets: dict = {q: ex.ZERO for q in states}  # the rows' parts free of the states (_linear_in)
     a_rows, a_cols, a_vals, b0 = [], [], [], []
@@ -302,14 +303,18 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
     rows = []  # (row, its composed value, the states in it, their coefficients or None)
     for i, d in enumerate(der_expr):
         if d in sidx or d in opaque or d not in composed:
-            rows.append((i, None, None, None))
+            rows.append((i, None, None, None, False))
             continue
         r = composed[d]
-        xs = sorted(ex.free_symbols(r) & state_set, key=sidx.__getitem__)
+        free = ex.free_symbols(r)
+        xs = sorted(free & state_set, key=sidx.__getitem__)
         lin = _linear_in(r, state_set, lin_memo, offsets)
-        is_affine = lin is not None and all(ex.free_symbols(dv) <= params for dv in lin.values())
-        rows.append((i, r, xs, lin if is_affine else None))
-    for i, r, xs, lin in rows:
+        # a row over states and parameters alone has coefficients and a state-free part over
+        # parameters alone (both are made of its nodes, the states set to zero), unasked
+        known = free <= params_states
+        is_affine = lin is not None and (known or all(ex.free_symbols(dv) <= params for dv in lin.values()))
+        rows.append((i, r, xs, lin if is_affine else None, known))
+    for i, r, xs, lin, known in rows:
         d = der_expr[i]
         if d in sidx:
             a_rows.append(i), a_cols.append(sidx[d]), a_vals.append(ex.ONE)
@@ -329,7 +334,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
             for q in xs:
                 a_rows.append(i), a_cols.append(sidx[q]), a_vals.append(lin.get(q, ex.ZERO))
             bpart = offsets.get(r, r)
-            if not ex.free_symbols(bpart) <= params:
+            if not known and not ex.free_symbols(bpart) <= params:
                 b0.append(ex.ZERO)
                 rest_rows.append(i)
                 rest_exprs.append(bpart)

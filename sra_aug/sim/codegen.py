@@ -265,8 +265,21 @@ class Hoist:
         self.nodes: list[ex.Expr] = []
         self._slot: dict[ex.Expr, str] = {}
         self._pure: dict[ex.Expr, bool] = {}
+        self._values: frozenset | None = None  # the symbols named ``p[...]``, made on first use
 
     def pure(self, root: ex.Expr) -> bool:
+        if not self.rels:
+            # no relation is a mode: pure is "every symbol in it a runtime value", its set of
+            # free symbols (made once per node) within those symbols; no walk, no memo
+            values = self._values
+            if values is None:
+                values = self._values = frozenset([s for s, code in self.names.items() if code.startswith("p[")])
+            free = root._free
+            return (free if free is not None else ex.free_symbols(root)) <= values
+        return self.walk(root)
+
+    def walk(self, root: ex.Expr) -> bool:
+        """:meth:`pure` by a walk over root's nodes, a mode relation in it making it not pure."""
         memo = self._pure
         found = memo.get(root)
         if found is not None:
