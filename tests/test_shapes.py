@@ -31,9 +31,9 @@ def _calls(model, monkeypatch):
     calls = []
     general = compiler._parameter_function
 
-    def record(name, results, names, rels):
+    def record(name, results, names, rels, pidx=None):
         calls.append((name, list(results), names, rels))
-        return general(name, results, names, rels)
+        return general(name, results, names, rels, pidx)
 
     monkeypatch.setattr(compiler, "_parameter_function", record)
     clear_cache()
@@ -92,3 +92,16 @@ def test_a_small_function_is_written_as_before(monkeypatch):
     assert calls and all(shapes.source(*c) is None for c in calls)
     monkeypatch.setattr(shapes, "MIN_FUNCTION", 1)
     assert any(shapes.source(*c) is not None for c in calls)
+
+
+def test_the_parameters_indices_shared_by_the_functions_give_the_same_text(monkeypatch):
+    """The three functions by shape of one compile share the parameters' indices (branch gen4):
+    each is the text written with its own, and every index is the one its code ``p[i]`` names."""
+    calls = _calls(chain_model(150), monkeypatch)
+    monkeypatch.setattr(shapes, "MIN_FUNCTION", 300)
+    shared: dict = {}
+    for name, results, names, rels in calls:
+        alone = shapes.source(name, results, names, rels)
+        assert shapes.source(name, results, names, rels, shared) == alone
+    assert shared and all(names[s] == f"p[{i}]" for s, i in shared.items())
+    assert len(shared) == sum(1 for code in names.values() if re.fullmatch(r"p\[\d+\]", code))

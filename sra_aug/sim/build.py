@@ -132,20 +132,22 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     # parameters and the constant blocks' inverses (solve.bind_parameters fills them)
     pre = codegen.Hoist(names, rel_index, len(nm.param_names) + sum(n * n for n in hoisted.sizes))
     index = _BlockIndex(blocks)
+    pidx: dict = {}  # the parameters' indices, for the three functions by shape
     src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index, pre, index),
            _function("outputs", state_args, blocks, md.output_exprs, names, rel_index, pre, index),
            _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index, pre, index),
            _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index, pre, index),
            _function("reinits", state_args, blocks, md.reinit_values, names, rel_index, pre, index),
            _function("time_events", "p, tb", [], [c for lc in md.time_coefs for c in lc], names, rel_index),
-           _parameter_function("initial", starts.states, names, rel_index),
+           _parameter_function("initial", starts.states, names, rel_index, pidx),
            _function("guesses", "p, tb", [], [e for row in starts.guesses for e in row], names, rel_index),
            _function("linear_matrices", "p, tb", [], [e for b in hoisted.matrices for row in b.matrix for e in row],
                      names, rel_index)]
     # affine split of the right-hand side: rhs = A(p) @ x + b0(p) + rest(t, x, p)
-    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index, pre, index=index)
+    fast = _affine_split(blocks, nm.states, nm.state_index, nm.derivatives, a.flat, names, rel_index, pre,
+                         index=index, pidx=pidx)
     src.extend(fast["source"])
-    src.append(_parameter_function("hoisted", pre.nodes, names, rel_index))
+    src.append(_parameter_function("hoisted", pre.nodes, names, rel_index, pidx))
     return Code("\n".join(src), fast)
 
 
@@ -228,10 +230,11 @@ def _function(name, args, blocks, results, names, rel_index, hoist=None, index=N
     return codegen.function_source(name, args, em.lines, "[" + ", ".join(outs) + "]")
 
 
-def _parameter_function(name, results, names, rel_index) -> str:
+def _parameter_function(name, results, names, rel_index, pidx=None) -> str:
     """A function ``name(p, tb)`` of the parameters alone: entries of one shape computed
-    together on arrays where there are many (:mod:`sra_aug.sim.shapes`), else one by one."""
-    return shapes.source(name, results, names, rel_index) or _function(name, "p, tb", [], results, names, rel_index)
+    together on arrays where there are many (:mod:`sra_aug.sim.shapes`), else one by one
+    (``pidx``: the parameters' indices, shared by the functions of one compile)."""
+    return shapes.source(name, results, names, rel_index, pidx) or _function(name, "p, tb", [], results, names, rel_index)
 
 
 class _BlockIndex:
@@ -286,7 +289,7 @@ def _needed_blocks(blocks, results, var_block=None) -> list:
     return out
 
 
-def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist, *, index=None) -> dict:
+def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist, *, index=None, pidx=None) -> dict:
     """Compose explicit blocks into each state derivative; rows affine in x with parameter-only
     coefficients go into a sparse A(p) (evaluated once per parameter set), the rest stays code."""
     composed, opaque = _compose(blocks, names)
@@ -346,7 +349,7 @@ def _affine_split(blocks, states, sidx, der_expr, flat, names, rel_index, hoist,
             rest_exprs.append(r)
             for q in xs:
                 j_rows.append(i), j_cols.append(sidx[q]), j_vals.append(ex.diff(r, q))
-    src = [_parameter_function("affine", list(a_vals) + list(b0), names, rel_index)]
+    src = [_parameter_function("affine", list(a_vals) + list(b0), names, rel_index, pidx)]
     src.append(_function("rest", "t, x, p, tb, m, g", blocks, rest_exprs, names, rel_index, hoist, index))
     src.append(_function("jac_rest", "t, x, p, tb, m, g", [], j_vals if analytic else [], names, rel_index, hoist))
     sparsity = None

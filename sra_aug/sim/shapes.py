@@ -49,23 +49,15 @@ class _NotAShape(Exception):
 class _Units:
     """The shapes of a function's entries and of the temporaries their code reads."""
 
-    def __init__(self, refs: dict, names: dict) -> None:
-        self.refs, self.names = refs, names
+    def __init__(self, refs: dict, params: dict) -> None:
+        self.refs = refs
         self.keys: dict[tuple, int] = {}  # shape -> its id (a shape's parts have smaller ids)
         self.members: list[list[ex.Expr]] = []  # per shape: its units
         self.leaves: list[list[list[int]]] = []  # per shape and unit: parameter index or unit position per leaf
         self.first_leaves: list[list[ex.Expr]] = []  # per shape: the leaf nodes of its first unit
         self.unit: dict[ex.Expr, tuple[int, int] | None] = {}  # unit -> (shape, position), None: not a shape
         self.max_index = 0
-        self._params: dict[ex.Expr, int] = {}  # symbol -> its index i in p (code p[i]), -1: another name
-
-    def _param(self, n: ex.Expr) -> int:
-        """The index i of a symbol whose code is ``p[i]``, else -1 (looked up once per symbol)."""
-        i = self._params.get(n)
-        if i is None:
-            code = self.names.get(n, "")
-            i = self._params[n] = int(code[2:-1]) if code.startswith("p[") and code[2:-1].isdigit() else -1
-        return i
+        self._params = params  # :func:`parameter_index` of names
 
     def parts(self, sid: int) -> list[int]:
         """The shapes of the temporaries that shape ``sid``'s code reads."""
@@ -108,11 +100,11 @@ class _Units:
     def _inline(self, u: ex.Expr, pending: list):
         """(shape key, leaf values, leaf nodes) of unit u's code, None where it is not a shape;
         temporaries met that have no shape yet go to ``pending``."""
-        refs, unit, params, param = self.refs, self.unit, self._params, self._param
+        refs, unit, params = self.refs, self.unit, self._params
         if u.kind == "const":  # the keys walk gives, without the walk (initial: parameters only)
             return u.args, [], []
         if u.kind == "sym":
-            i = param(u)
+            i = params.get(u, -1)
             if i < 0:
                 return None
             self.max_index = max(self.max_index, i)
@@ -158,9 +150,7 @@ class _Units:
                     size += 1
                     j = slots.get(t)
                     if j is None:
-                        i = params.get(t)
-                        if i is None:
-                            i = param(t)
+                        i = params.get(t, -1)
                         if i < 0:
                             raise _NotAShape
                         if i > highest:
@@ -195,14 +185,24 @@ class _Units:
         return key, leaves, nodes
 
 
-def source(name: str, results: list[ex.Expr], names: dict, rels: dict) -> str | None:
+def parameter_index(names: dict) -> dict[ex.Expr, int]:
+    """The index i of every symbol whose code is ``p[i]``."""
+    return {s: int(code[2:-1]) for s, code in names.items() if code.startswith("p[") and code[2:-1].isdigit()}
+
+
+def source(name: str, results: list[ex.Expr], names: dict, rels: dict, params: dict | None = None) -> str | None:
     """The source of ``name(p, tb)`` returning the values of ``results`` as an array, entries
     of a shape with :data:`MIN_ENTRIES` or more computed together; None where none has (or
-    the function has fewer than :data:`MIN_FUNCTION` entries)."""
+    the function has fewer than :data:`MIN_FUNCTION` entries). ``params``: a dict the caller
+    shares between the functions of one compile, filled with :func:`parameter_index` on first use."""
     if len(results) < MIN_FUNCTION:
         return None
+    if params is None:
+        params = {}
+    if not params:
+        params.update(parameter_index(names))
     em = codegen.Emitter(names, rels, results)  # the general code's counts of references
-    units = _Units(em.refs, names)
+    units = _Units(em.refs, params)
     # the temporaries first, those met last in counting first (mostly parts before the
     # expressions that read them: fewer units walked twice), then the entries
     shared = [n for n, k in em.refs.items() if k > 1 and n.kind not in codegen._LEAVES]
