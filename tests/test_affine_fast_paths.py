@@ -288,3 +288,28 @@ def test_purity_by_symbol_sets_is_the_walk(splits):
             assert fast.pure(node) is walked.walk(node)
             answers.add(fast.pure(node))
     assert answers == {True, False}
+
+
+def test_needed_blocks_are_those_the_block_roots_reach(splits):
+    """``build._needed_blocks`` (an explicit block's value read directly, branch gen4): the blocks
+    whose variables the derivatives reach through every block's ``codegen.block_roots``, in BLT order."""
+    from sra_aug.sim import codegen
+    from sra_aug.sim.blt import Linear
+
+    calls, _ = splits
+    checked = 0
+    for blocks, _states, _sidx, der_expr, *_ in calls:
+        owner = {v: k for k, b in enumerate(blocks) for v in ([b.var] if isinstance(b, Explicit) else b.vars)}
+        reached, todo = set(), [s for d in der_expr for s in ex.free_symbols(d) if s in owner]
+        while todo:
+            k = owner[todo.pop()]
+            if k in reached:
+                continue
+            reached.add(k)
+            todo += [s for r in codegen.block_roots(blocks[k]) for s in ex.free_symbols(r) if s in owner]
+        if any(isinstance(blocks[k], Linear) and blocks[k].solution is not None for k in reached):
+            continue  # those yield only the unknowns needed: not the whole block
+        needed = compiler._needed_blocks(blocks, der_expr)
+        assert needed == [blocks[k] for k in sorted(reached)]
+        checked += 1
+    assert checked >= 4

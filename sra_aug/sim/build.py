@@ -221,7 +221,13 @@ def _function(name, args, blocks, results, names, rel_index, hoist=None, index=N
     :class:`_BlockIndex` of ``blocks`` where the caller made it once for several functions)."""
     index = index or _BlockIndex(blocks)
     needed = _needed_blocks(blocks, results, index.var_block)
-    roots = [r for b in needed for r in codegen.block_roots(b)] + list(results)
+    roots = []
+    for b in needed:  # codegen.block_roots of each, an explicit block's (most blocks) written out
+        if isinstance(b, Explicit):
+            roots.append(b.value)
+        else:
+            roots += codegen.block_roots(b)
+    roots += results
     em = codegen.Emitter(names, rel_index, roots, hoist=hoist)
     slots = index.slots
     for b in needed:
@@ -269,11 +275,14 @@ def _needed_blocks(blocks, results, var_block=None) -> list:
         if s in live:
             continue
         b = blocks[var_block[s]]
-        if isinstance(b, Linear) and b.solution is not None:
+        if isinstance(b, Explicit):  # most blocks: its variable, its value (codegen.block_roots)
+            live.add(b.var)
+            roots = (b.value,)
+        elif isinstance(b, Linear) and b.solution is not None:
             live.add(s)
             roots = [b.solution[b.vars.index(s)]]
         else:
-            live.update([b.var] if isinstance(b, Explicit) else b.vars)
+            live.update(b.vars)
             roots = codegen.block_roots(b)
         for r in roots:
             for s2 in ex.free_symbols(r):
