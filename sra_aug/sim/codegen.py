@@ -132,6 +132,8 @@ class Emitter:
         """What :meth:`_pure_part` answers for e, computed (once per node and function)."""
         pure = self.hoist.pure
         flags = [pure(c) for c in e._kids]  # per factor, or per term of a sum
+        if True not in flags:  # no operand pure (most nodes): no part, as below
+            return None
         if e.kind == "mul":
             fixed = [f for f, is_pure in zip(e.args, flags) if is_pure]
             return (ex.mul(*fixed), [f for f, is_pure in zip(e.args, flags) if not is_pure]) if len(fixed) >= 2 else None
