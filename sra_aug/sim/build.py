@@ -86,7 +86,8 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None,
                               f" (component '{owner}')" if owner else "")
 
     links = [table.find(name) for name in flat.variables]  # the table is final: found once for every pass
-    _check_orphans(flat, table, ar, describe, links)
+    roots = dict.fromkeys([link.root for link in links])  # the distinct roots, in the variables' order
+    _check_orphans(flat, table, ar, describe, roots)
     sys = analyse(ar.equations, ar.origins, flat.is_parameter, describe)
     t2 = _time.perf_counter()
     state_set = set(sys.states)
@@ -103,10 +104,13 @@ def analyse_model(model: ResolvedModel, outputs: list[str] | None,
         if signal not in flat.variables:
             raise ModelStructureError(f"unknown output '{name}'")
         out_exprs.append(table.value(ex.sym(signal)))
-    for name, link in zip(flat.variables, links):
-        if link.root not in in_system and link.root not in table.bound and link.root not in table.combo:
-            raise ModelStructureError("the model is structurally singular; under-determined: "
-                                      f"no equation determines {describe(name)}")
+    bound, combo = table.bound, table.combo
+    if any(r not in in_system and r not in bound and r not in combo for r in roots):
+        # the first variable in order whose root is neither solved nor bound
+        for name, link in zip(flat.variables, links):
+            if link.root not in in_system and link.root not in bound and link.root not in combo:
+                raise ModelStructureError("the model is structurally singular; under-determined: "
+                                          f"no equation determines {describe(name)}")
 
     is_known = lambda s: s is ex.TIME or flat.is_parameter(s) or s in state_set  # noqa: E731
     blocks = sort_blocks(sys.equations, sys.origins, sys.unknowns, sys.match, is_known, flat.is_parameter)
@@ -149,16 +153,13 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     return Code("\n".join(src), fast)
 
 
-def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe, links) -> None:
+def _check_orphans(flat: FlatSystem, table: AliasTable, ar, describe, roots) -> None:
     """A variable whose root is in no remaining equation (and not bound) is determined by nothing:
-    typically a circuit without ground, whose potentials then float. ``links``: each variable's
-    link to its root, in the order of ``flat.variables``."""
+    typically a circuit without ground, whose potentials then float. ``roots``: the variables'
+    distinct alias roots, in the order of ``flat.variables``."""
     in_eqs = {s.args[0] for e in ar.equations for s in ex.free_symbols(e)}
-    orphans = []
-    for link in links:
-        root = link.root
-        if root not in in_eqs and root not in table.bound and root not in table.combo and root not in orphans:
-            orphans.append(root)
+    bound, combo = table.bound, table.combo
+    orphans = [r for r in roots if r not in in_eqs and r not in bound and r not in combo]
     if not orphans:
         return
     redundant = [f"{o}: 0 = {ex.to_str(e)}" for e, o in zip(ar.equations, ar.origins)
