@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 from dataclasses import dataclass
+from operator import attrgetter
 
 from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
@@ -147,9 +148,8 @@ def _greedy(adj, enodes) -> dict:
             take(e, free)
 
 
-def _order(s: ex.Expr) -> tuple:
-    """Symbols in a fixed order: free_symbols is a set ordered by memory address."""
-    return s.args
+#: symbols in a fixed order (by name and derivative order): the order of a set of them follows hashes
+_order = attrgetter("args")
 
 
 def _is_var(s: ex.Expr, is_parameter) -> bool:
@@ -163,14 +163,19 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
     hmax: dict[str, int] = defaultdict(int)
     incid: list[list[ex.Expr]] = []
     time = ex.TIME
-    for e in eqs:
-        vs = [s for s in ex.free_symbols(e) if s is not time and not is_parameter(s)]  # _is_var
-        vs.sort(key=_order)
+    frees = [ex.free_symbols(e) for e in eqs]
+    # each distinct symbol asked once (_is_var); an equation's in a set, which the sort orders
+    variables = {s for s in set().union(*frees) if s is not time and not is_parameter(s)}
+    for fs in frees:
+        vs = sorted(fs & variables, key=_order)
         incid.append(vs)
         for s in vs:
             name, order = s.args
             if order > hmax[name]:  # the read enters a new name with 0, as max(hmax[name], order) did
                 hmax[name] = order
+    direct = _without_reduction(eqs, origins, incid, hmax)
+    if direct is not None:  # most models: no index reduction
+        return direct
     _check_regular(eqs, origins, incid, list(hmax), describe)
 
     parent: list[int | None] = [None] * len(eqs)
@@ -246,6 +251,37 @@ def analyse(equations, origins, is_parameter, describe) -> IndexOneSystem:
         raise ModelStructureError("index reduction left a non-square system (a bug; please report the model)")
     return IndexOneSystem([eqs[i] for i in system], [origins[i] for i in system], unknowns, match,
                           states, [ex.sym(n, o) for n, o in sorted(dummies)], added)
+
+
+def _without_reduction(eqs, origins, incid, hmax) -> IndexOneSystem | None:
+    """The system :func:`analyse` returns where the highest derivatives can be matched to all
+    equations and there are as many variables as equations, by one matching instead of three;
+    None elsewhere (the general path then runs, its errors in its order).
+
+    Exact: such a matching makes the regularity check pass (it gives each equation a distinct
+    variable, every one of them matched as there are as many), leaves no equation for
+    Pantelides (a maximum matching of the highest derivatives has the size of this one), so no
+    dummy derivative; the final matching's graph (the equations, the unknowns in name order,
+    each equation's edges to its highest derivatives in its incidence order) is then the very
+    graph built here, and the matching of one graph is one result."""
+    n = len(eqs)
+    if len(hmax) != n:
+        return None
+    states: list[ex.Expr] = []
+    unknowns: list[ex.Expr] = []
+    for name in sorted(hmax):  # analyse's loop without dummies: the symbols made in its order
+        top = hmax[name]
+        for j in range(top):
+            states.append(ex.sym(name, j))
+        unknowns.append(ex.sym(name, top))
+    uindex = {u: ~k for k, u in enumerate(unknowns)}
+    system = list(range(n))
+    g = _graph(system + list(uindex.values()),
+               ((i, uindex[s]) for i in system for s in incid[i] if s in uindex))
+    m = _max_matching(g, system)
+    if len(m) != 2 * n:  # m holds each pair both ways
+        return None
+    return IndexOneSystem(eqs, origins, unknowns, [~m[i] for i in system], states, [], 0)
 
 
 def _augment(k, highest, assign, ce, cv) -> bool:
