@@ -5,6 +5,10 @@
   Pantelides' matching and the final one; compared with the general path (the shortcut off) on
   every example, the MSL test models (five of which need index reduction: the shortcut declines
   them) and a chain.
+- ``blt._own_term``'s parts made without ``combine`` (``blt._part``: pairs of one sum's own, in its
+  order) and the derivative of a product by a symbol and v being that symbol; compared with
+  ``combine`` and with the general path (differentiating, substituting zero) on every equation
+  and unknown of the same models; ``blt._solve_one`` and the Tarjan order through the blocks.
 """
 
 from __future__ import annotations
@@ -19,7 +23,7 @@ from sra_aug import expr as ex
 from sra_aug.errors import ModelStructureError
 from sra_aug.netlist.io import load
 from sra_aug.netlist.resolve import resolve
-from sra_aug.sim import structure
+from sra_aug.sim import blt, structure
 from sra_aug.sim.build import analyse_model
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -74,3 +78,46 @@ def test_a_singular_system_keeps_its_error():
     with pytest.raises(ModelStructureError, match="under-determined"):
         structure.analyse([ex.add(x, y)], ["eq1"], lambda s: False, repr)
     assert structure._without_reduction([ex.add(x, y)], ["eq1"], [[x, y]], {"x": 0, "y": 0}) is None
+
+
+def test_a_sum_solved_for_its_own_term_builds_the_nodes_of_combine_and_of_the_general_path(analyses, monkeypatch):
+    cases = []
+    for a in analyses.values():
+        for e in a.system.equations:
+            cases += [(e, v) for v in sorted(ex.free_symbols(e), key=lambda s: s.args)]
+    fast = [blt._linear(e, v) for e, v in cases]
+    applies = sum(blt._own_term(e, v) is not None for e, v in cases)
+    blocks = [a.blocks for a in analyses.values()]
+    monkeypatch.setattr(blt, "_part", ex.combine)
+    with_combine = [blt._linear(e, v) for e, v in cases]
+    monkeypatch.setattr(blt, "_own_term", lambda e, v: None)
+    general = [blt._linear(e, v) for e, v in cases]
+    for (e, v), f, c, g in zip(cases, fast, with_combine, general):
+        assert (f is None) == (c is None) == (g is None), (e, v)
+        if f is not None:
+            assert f[0] is c[0] is g[0] and f[1] is c[1] is g[1], (e, v)
+    assert applies > 500
+    # the blocks sorted with the general paths: the same blocks, each of the same nodes
+    for a, before in zip(analyses.values(), blocks):
+        s, states = a.system, set(a.system.states)
+        is_known = lambda q, a=a: q is ex.TIME or a.flat.is_parameter(q) or q in states  # noqa: E731
+        again = blt.sort_blocks(s.equations, s.origins, s.unknowns, s.match, is_known, a.flat.is_parameter)
+        assert [type(b) for b in again] == [type(b) for b in before]
+        for b, g in zip(before, again):
+            if isinstance(b, blt.Explicit):
+                assert b.var is g.var and b.value is g.value and b.origin == g.origin
+            else:
+                assert b.vars == g.vars
+
+
+def test_a_product_term_solved_for_its_symbol_factor():
+    x, m, f, k = ex.sym("x"), ex.sym("m"), ex.sym("f"), ex.sym("k")
+    e = ex.add(ex.mul(m, x), f, ex.mul(-2.0, k))
+    a, b = blt._own_term(e, x)
+    assert a is m and b is ex.add(f, ex.mul(-2.0, k))
+    e = ex.add(ex.mul(3.0, m, x), 1.5)  # the coefficient 3 and m: the one-term sum 3*m, the rest 1.5
+    a, b = blt._own_term(e, x)
+    assert a is ex.mul(3.0, m) and b is ex.const(1.5)
+    a, b = blt._own_term(ex.add(x, ex.mul(-1.0, f)), x)  # the rest -f: a one-term sum
+    assert a is ex.ONE and b is ex.mul(-1.0, f)
+    assert blt._own_term(ex.add(x, ex.mul(-1.0, x, m)), x) is None  # x in two terms

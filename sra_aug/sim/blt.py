@@ -90,16 +90,18 @@ def strongly_connected(n: int, succ: list[list[int]]) -> list[list[int]]:
                 on[v] = True
             recurse = False
             nbrs = succ[v]
-            while pos < len(nbrs):
+            end = len(nbrs)
+            while pos < end:
                 w = nbrs[pos]
                 pos += 1
-                if index[w] < 0:
+                iw = index[w]
+                if iw < 0:
                     work.append((v, pos))
                     work.append((w, 0))
                     recurse = True
                     break
-                if on[w]:
-                    low[v] = min(low[v], index[w])
+                if on[w] and iw < low[v]:  # low[v] = min(low[v], index[w])
+                    low[v] = iw
             if recurse:
                 continue
             if low[v] == index[v]:
@@ -113,7 +115,8 @@ def strongly_connected(n: int, succ: list[list[int]]) -> list[list[int]]:
                 out.append(comp)
             if work:
                 u = work[-1][0]
-                low[u] = min(low[u], low[v])
+                if low[v] < low[u]:  # low[u] = min(low[u], low[v])
+                    low[u] = low[v]
     return out
 
 
@@ -132,7 +135,7 @@ def sort_blocks(equations, origins, unknowns, match, is_known, is_param=None) ->
     for comp in strongly_connected(n, succ):
         if len(comp) == 1:  # most blocks: one equation
             i = comp[0]
-            blocks.append(_solve_block([equations[i]], [unknowns[match[i]]], [origins[i]], is_param))
+            blocks.append(_solve_one(equations[i], unknowns[match[i]], origins[i], is_param))
             continue
         comp.sort()
         vs = [unknowns[match[i]] for i in comp]
@@ -204,8 +207,8 @@ def _own_term(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
     found = None
     others = []
     for c, t in items:
-        if not math.isfinite(c):
-            return None
+        if not math.isfinite(c) or c == 0.0 or t.kind == "add" or t.kind == "const":
+            return None  # (and a sum's own terms are never these: _part's condition)
         if v not in ex.free_symbols(t):
             others.append((c, t))
         elif found is not None:
@@ -219,12 +222,28 @@ def _own_term(e: ex.Expr, v: ex.Expr) -> tuple[ex.Expr, ex.Expr] | None:
             if any(v in ex.free_symbols(f) or not math.isfinite(_number_of(f)) for f in rest):
                 return None  # v elsewhere in it, or a factor k*u whose inf/NaN k times zero is NaN
             # d(t)/dv as the product rule of ex.diff builds it: the other factors times one
-            found = (c, ex.add(ex.mul(ex.ONE, *rest)))
+            # (of a symbol alone: the symbol, as the product and sum of one term give it back)
+            f = rest[0]
+            found = (c, f if len(rest) == 1 and f.kind == "sym" else ex.add(ex.mul(ex.ONE, *rest)))
     if found is None:
         return None
     c, d = found
-    a = ex.const(c) if d is ex.ONE else ex.combine(0.0, (found,))
-    return a, ex.combine(c0, others)
+    if d is ex.ONE:
+        return ex.const(c), _part(c0, others)
+    return (_part(0.0, [found]) if d.kind != "add" and d.kind != "const" else ex.combine(0.0, (found,))), \
+        _part(c0, others)
+
+
+def _part(c0: float, items: list) -> ex.Expr:
+    """``ex.combine(c0, items)`` of pairs in a sum's order, each a nonzero finite number and a
+    term that is neither a number nor a sum (part of one sum's own pairs, distinct, keys in
+    order): combine adds each to 0.0 (the same nonzero number), sorts them stably (already
+    sorted) and makes the sum as this does."""
+    if not items:
+        return ex.const(c0)
+    if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
+        return items[0][1]
+    return ex.intern_node("add", (0.0 if c0 == 0.0 else c0, tuple(items)))
 
 
 def _number_of(f: ex.Expr) -> float:
@@ -235,13 +254,18 @@ def _number_of(f: ex.Expr) -> float:
     return 1.0
 
 
+def _solve_one(e: ex.Expr, v: ex.Expr, origin: str, is_param=None) -> Block:
+    """The block of one equation e for its unknown v: explicit where linear in it with a
+    coefficient that is not a literal zero, else Newton."""
+    lc = _linear(e, v)
+    if lc is not None and lc[0] is not ex.ZERO:
+        return Explicit(v, _solution(*lc), origin)
+    return _newton([e], [v], [origin], is_param)
+
+
 def _solve_block(es, vs, os_, is_param=None) -> Block:
-    if len(es) == 1:
-        lc = _linear(es[0], vs[0])
-        if lc is not None and lc[0] is not ex.ZERO:
-            a, b = lc
-            return Explicit(vs[0], _solution(a, b), os_[0])
-        return _newton(es, vs, os_, is_param)
+    """The block of several equations: linear where every equation is linear in every unknown
+    with coefficients free of them, else Newton."""
     vset = frozenset(vs)
     matrix, rhs0 = [], []
     for e in es:
