@@ -22,6 +22,8 @@ text at most :data:`_LONGEST` characters.
 
 from __future__ import annotations
 
+from operator import itemgetter
+
 from sra_aug import expr as ex
 from sra_aug.sim import codegen, runtime
 
@@ -40,6 +42,9 @@ _LONGEST = codegen._INLINE_LIMIT - 10
 _POWERS = (-1.0, 2.0)
 #: positions written as a list of numbers (more: a string, :func:`runtime.positions`)
 _LISTED = 16
+
+
+_first = itemgetter(0)  # a sum's pair's coefficient
 
 
 class _NotAShape(Exception):
@@ -116,7 +121,11 @@ class _Units:
 
         def walk(n: ex.Expr, top: bool):
             """The key of a node that is not a leaf; its leaves' keys are made here (every
-            node counts towards the size, only one that is not a leaf is checked against it)."""
+            node counts towards the size, only one that is not a leaf is checked against it).
+            Keys of distinct kinds never compare equal: a parameter's is its leaf position (an
+            int), a number's its ``args`` (a float in a tuple), a temporary's ``("t", shape,
+            position)``, a sum's ``("+", c0, its coefficients, *its terms' keys)``, a product's
+            and a power's start with ``"*"`` and ``"^"``."""
             nonlocal size, highest
             size += 1
             if size > _MAX_NODES:
@@ -158,18 +167,14 @@ class _Units:
                         j = slots[t] = len(leaves)
                         leaves.append(i)
                         nodes.append(t)
-                    keys.append(("q", j))
+                    keys.append(j)  # a parameter's key: its leaf position (the others' are tuples)
                 elif tk == "const":
                     size += 1
                     keys.append(t.args)
                 else:
                     keys.append(walk(t, False))
             if k == "add":
-                parts = ["+", n.args[0]]
-                for (c, _), key in zip(n.args[1], keys):
-                    parts.append(c)
-                    parts.append(key)
-                return tuple(parts)
+                return ("+", n.args[0], tuple(map(_first, n.args[1])), *keys)
             if k == "mul":
                 return ("*", *keys)
             return ("^", n.args[1].args[0], keys[0])
