@@ -6,9 +6,10 @@
   every example, the MSL test models (five of which need index reduction: the shortcut declines
   them) and a chain.
 - ``blt._own_term``'s parts made without ``combine`` (``blt._part``: pairs of one sum's own, in its
-  order) and the derivative of a product by a symbol and v being that symbol; compared with
-  ``combine`` and with the general path (differentiating, substituting zero) on every equation
-  and unknown of the same models; ``blt._solve_one`` and the Tarjan order through the blocks.
+  order), and a product term's coefficient where its other factor is one symbol (the symbol);
+  compared with ``combine`` and with the general path (differentiating, substituting zero) on
+  every equation and unknown of the same models, and the blocks sorted both ways.
+- ``stages.naming``'s check of the outputs' symbols by a subset test: its error.
 """
 
 from __future__ import annotations
@@ -121,3 +122,18 @@ def test_a_product_term_solved_for_its_symbol_factor():
     a, b = blt._own_term(ex.add(x, ex.mul(-1.0, f)), x)  # the rest -f: a one-term sum
     assert a is ex.ONE and b is ex.mul(-1.0, f)
     assert blt._own_term(ex.add(x, ex.mul(-1.0, x, m)), x) is None  # x in two terms
+
+
+def test_an_output_over_a_symbol_outside_the_system_is_reported(analyses):
+    """``stages.naming`` checks the outputs' symbols by one subset test per output; the error
+    names the first symbol without a name, in the set's order."""
+    import dataclasses
+
+    from sra_aug.sim import stages
+
+    a = analyses["chain"]
+    nm = stages.naming(a)
+    assert all(ex.free_symbols(e) <= nm.names.keys() for e in a.output_exprs)
+    bad = dataclasses.replace(a, output_exprs=[*a.output_exprs, ex.add(ex.sym("M0.s"), ex.sym("nowhere"))])
+    with pytest.raises(ModelStructureError, match="cannot compute output: nowhere is not part of the solved system"):
+        stages.naming(bad)

@@ -68,7 +68,8 @@ def naming(a: Analysis) -> Naming:
     start_params = start_parameters(flat, a.links, states, a.blocks)
     # a given init that sets no state's start value is an initial equation: var(t0) = var.start
     state_starts = set(start_params.values())
-    init_names = [n for n in flat.variables if n in flat.start_given and f"{n}.start" not in state_starts]
+    given = flat.start_given
+    init_names = [n for n in flat.variables if n in given and f"{n}.start" not in state_starts]
     start_names = sorted(state_starts | {f"{n}.start" for n in init_names})
     param_names = list(flat.params) + start_names
     pidx = {n: i for i, n in enumerate(param_names)}
@@ -78,11 +79,13 @@ def naming(a: Analysis) -> Naming:
         names[ex.sym(n)] = f"p[{pidx[n]}]"
     init_exprs = [ex.add(table.value(ex.sym(n)), ex.mul(-1.0, ex.sym(f"{n}.start"))) for n in init_names]
     init_free = [i for i, s in enumerate(states)
-                 if start_params.get(ex.to_str(s), ".start")[: -len(".start")] not in flat.start_given]
+                 if start_params.get(ex.to_str(s), ".start")[: -len(".start")] not in given]
+    known = names.keys()
     for n in a.output_exprs:
-        for s in ex.free_symbols(n):
-            if s not in names:
-                raise ModelStructureError(f"cannot compute output: {ex.to_str(s)} is not part of the solved system")
+        fs = ex.free_symbols(n)
+        if not fs <= known:  # the first symbol in the set's order without a name
+            s = next(s for s in fs if s not in known)
+            raise ModelStructureError(f"cannot compute output: {ex.to_str(s)} is not part of the solved system")
     derivatives = [ex.sym(s.args[0], s.args[1] + 1) for s in states]
     return Naming(names, states, sidx, start_params, param_names, pidx, init_names, init_exprs, init_free, derivatives)
 
