@@ -225,6 +225,8 @@ def _involved(text: str, where: dict[str, SourcePos]) -> str:
 
 def _values(v: RuntimeValues) -> dict[str, object]:
     """Runtime values by name: parameters, tables and '<var>.start' start values (those flatten collects)."""
-    return {**v.params, **v.tables, **{f"{name}.start": x for name, x in v.starts.items()}}
+    values = {**v.params, **v.tables}
+    values.update(zip([name + ".start" for name in v.starts], v.starts.values()))  # no dict in between
+    return values
 
 

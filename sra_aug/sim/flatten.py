@@ -9,6 +9,7 @@ through variable; an unconnected signal input takes its port default.
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -40,9 +41,14 @@ class FlatSystem:
     across_node: dict[str, str] = field(default_factory=dict)
     component_vars: list[str] = field(default_factory=list)
     reinits: list[tuple[ex.Expr, str]] = field(default_factory=list)  # event actions (expr.reinit), origins
+    #: whether an expression is a runtime parameter's or a table's symbol (of order 0): the
+    #: membership test of the set of their symbols, a C call (the passes after flatten ask it
+    #: about every symbol of their equations, some 50 times per mass of a chain)
+    is_parameter: Callable[[ex.Expr], bool] = field(init=False, repr=False, compare=False)
 
-    def is_parameter(self, s: ex.Expr) -> bool:
-        return s.kind == "sym" and s.args[1] == 0 and (s.args[0] in self.params or s.args[0] in self.tables)
+    def __post_init__(self) -> None:
+        node = ex.intern_node
+        self.is_parameter = frozenset([node("sym", (n, 0)) for n in (*self.params, *self.tables)]).__contains__
 
 
 def structure_hash(model: ResolvedModel, outputs: list[str] | None = None) -> str:
@@ -197,7 +203,7 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
     across_node: dict[str, str] = {}
     ports_of: dict[int, dict] = {}
     for node in model.nodes:
-        _node_equations(model, node, eqs, origins, across_node, ports_of)
+        _node_equations(model, node, eqs, origins, across_node, ports_of, instances.placed)
         connected.update(node)
 
     for c in model.components.values():
@@ -238,7 +244,9 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
                       reinits)
 
 
-def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports_of: dict) -> None:
+def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports_of: dict, placed: dict) -> None:
+    """The equations of one node; a port's variables are the symbols its component's template
+    put (``Instantiator.placed``), else looked up by name."""
     ports = []
     for comp, pname in node:
         c = model.components.get(comp)
@@ -254,10 +262,12 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports
             raise ModelStructureError(f"component '{comp}' has no port '{pname}'")
         ports.append((comp, p))
     domains = {p.domain for _, p in ports}
-    label = node_label(node)
+    refs = [f"{c}.{p}" for c, p in node]  # "component.port", as each port is named in the label
+    label = ", ".join(refs)
     if len(domains) != 1:
         raise ModelStructureError(f"node {label} joins ports of different domains: {', '.join(sorted(domains))}")
     d = DOMAINS[domains.pop()]
+    node_sym = ex.intern_node
     if d.is_signal:
         outs = [(c, p) for c, p in ports if p.causality == "output"]
         if len(outs) != 1:
@@ -269,16 +279,25 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports
                 eqs.append(ex.sym(f"{c}.{p.name}") - src)
                 origins.append(f"node {label}: {c}.{p.name} = {outs[0][0]}.{outs[0][1].name}")
         return
-    heads = [f"{c}.{p.name}." for c, p in ports]
-    names = [h + d.across for h in heads]
-    across = [ex.sym(n) for n in names]
+    across_tail, through_tail = "." + d.across, "." + d.through
+    names = [r + across_tail for r in refs]
+    across, through = [], []
+    for (c, p), r, n in zip(ports, refs, names):
+        got = placed.get(c)
+        at = got[1].get(p.name) if got is not None else None
+        if at is None:
+            across.append(node_sym("sym", (n, 0)))
+            through.append((1.0, node_sym("sym", (r + through_tail, 0))))
+        else:  # the port's variables (across, through), as Port.variables lists them
+            across.append(got[0][at[0]])
+            through.append((1.0, got[0][at[1]]))
     across_node.update(dict.fromkeys(names, label))
     first = across[0]
-    through = [(1.0, ex.sym(h + d.through)) for h in heads]
     where = f"node {label}: equal {d.across}"
-    if len(set(heads)) == len(heads):  # distinct ports: distinct terms
+    if len(set(refs)) == len(refs):  # distinct ports: distinct terms, a - first by one comparison
+        k = first.key
         for a in across[1:]:
-            eqs.append(_sum([(1.0, a), (-1.0, first)]))
+            eqs.append(node_sym("add", (0.0, ((1.0, a), (-1.0, first)) if a.key <= k else ((-1.0, first), (1.0, a)))))
             origins.append(where)
         eqs.append(_sum(through))
     else:

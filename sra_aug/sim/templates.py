@@ -16,15 +16,18 @@ which rides as a symbol's name) are built per instance, as are those with a ``pr
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from sra_aug import expr as ex
 
 
 class Template:
     """One instance's equations as a program over their nodes, replayed for another instance's
-    name by :meth:`instantiate`: the instance's symbols first (positions 0..), then the nodes
-    that are the same for every instance (numbers, ``time``), then the others, children first."""
+    name by :meth:`replay`: the instance's symbols first (positions 0..), then the nodes
+    that are the same for every instance (numbers, ``time``), then the others, children first.
+    ``ports`` says where the replay puts the symbols of ports' variables (:meth:`positions`)."""
 
-    __slots__ = ("_syms", "_leaves", "_steps", "_roots", "plain")
+    __slots__ = ("_syms", "_leaves", "_steps", "_roots", "plain", "ports")
 
     def __init__(self, syms: list[tuple[str, int]], leaves: list[ex.Expr], steps: list[tuple],
                  roots: list[int], plain: bool) -> None:
@@ -33,6 +36,7 @@ class Template:
         self._steps = steps
         self._roots = roots
         self.plain = plain  # no event action among the equations (a renaming keeps kinds and names)
+        self.ports: dict[str, tuple[int, ...]] = {}
 
     @classmethod
     def of(cls, equations: list[ex.Expr], prefix: str, local_names: frozenset[str]) -> "Template | None":
@@ -63,8 +67,23 @@ class Template:
         return cls([(s.args[0][cut - 1:], s.args[1]) for s in syms], leaves, steps, [index[e] for e in equations],
                    not any(ex.is_event_action(e) for e in equations))
 
+    def positions(self, ports: Iterable[tuple[str, tuple[str, ...]]]) -> dict[str, tuple[int, ...]]:
+        """For each (port name, local names of its variables) of ``ports`` whose variables all
+        appear in the equations, where :meth:`replay` puts their symbols (of order 0)."""
+        at = {name[1:]: i for i, (name, order) in enumerate(self._syms) if order == 0}
+        found = {name: tuple(at.get(v) for v in variables) for name, variables in ports}
+        return {name: where for name, where in found.items() if None not in where}
+
     def instantiate(self, prefix: str) -> list[ex.Expr]:
         """The equations for instance ``prefix``: what its type's equation functions build."""
+        return self.roots(self.replay(prefix))
+
+    def roots(self, out: list[ex.Expr]) -> list[ex.Expr]:
+        """The equations among the nodes of a :meth:`replay`."""
+        return [out[i] for i in self._roots]
+
+    def replay(self, prefix: str) -> list[ex.Expr]:
+        """Every node of the equations for instance ``prefix``, at its position in the program."""
         node = ex.intern_node
         out = [node("sym", (prefix + s, order)) for s, order in self._syms]
         out += self._leaves
@@ -85,7 +104,7 @@ class Template:
                 out.append(node(step[1], (prefix + step[2], out[step[3]])))
             else:
                 out.append(node(step[1], _rebuilt(step[2], out)))
-        return [out[i] for i in self._roots]
+        return out
 
 
 # a step's operation: a sum of two terms, of more, a product of two factors, of more, a table's
@@ -136,10 +155,13 @@ def _rebuilt(shape: tuple, out: list) -> tuple:
 
 class Instantiator:
     """The equations of each instance of a model, each (type, structural parameters) built once
-    by its equation functions and renamed for every further instance."""
+    by its equation functions and renamed for every further instance. ``placed`` holds, for each
+    instance renamed from a template, the nodes of its replay and the template's ``ports``: where
+    the symbols of its ports' variables are (the node equations take them from there)."""
 
     def __init__(self) -> None:
         self._templates: dict[tuple[int, str], Template | None] = {}
+        self.placed: dict[str, tuple[list[ex.Expr], dict[str, tuple[int, ...]]]] = {}
 
     def equations(self, t, instance: str, structural) -> tuple[list[ex.Expr], bool]:
         """``t.equations(instance, structural)``, from the template where there is one; and
@@ -150,7 +172,20 @@ class Instantiator:
         if found is False:
             eqs = t.equations(instance, structural)
             found = self._templates[k] = Template.of(eqs, instance, frozenset(t.symbol_names())) if instance else None
+            if found is not None:
+                found.ports = found.positions(_port_variables(t))
             return eqs, found is not None and found.plain
         if found is None:
             return t.equations(instance, structural), False
-        return found.instantiate(instance), found.plain
+        out = found.replay(instance)
+        self.placed[instance] = (out, found.ports)
+        return found.roots(out), found.plain
+
+
+def _port_variables(t) -> list[tuple[str, tuple[str, ...]]]:
+    """A type's ports by name, the first of a name (as ``ComponentType.port`` finds it), with
+    the local names of their variables."""
+    first: dict = {}
+    for p in t.ports:
+        first.setdefault(p.name, p)
+    return [(name, p.variables()) for name, p in first.items()]
