@@ -161,19 +161,20 @@ def flatten(model: ResolvedModel, values: RuntimeValues | None = None) -> FlatSy
     elif values.missing:
         raise ModelStructureError(values.missing)
     instances = Instantiator()
-    local: dict[int, tuple] = {}  # per type: its variables' names, which are given, its ports' variables
+    local: dict[int, tuple] = {}  # per type: its variables' then its ports' variables' names, how many
+    # are its own, which are given
     for c in model.components.values():
         t = c.type
         names = local.get(id(t))
         if names is None:
-            names = local[id(t)] = ([v.name for v in t.variables], [v.name for v in t.variables if v.given],
-                                    [pv for port in t.ports for pv in port.variables()])
+            names = local[id(t)] = ([v.name for v in t.variables] + [pv for port in t.ports for pv in port.variables()],
+                                    len(t.variables), [v.name for v in t.variables if v.given])
         head = c.name + "."
-        own = [head + name for name in names[0]]
-        component_vars += own
-        variables.update(dict.fromkeys(own + [head + pv for pv in names[2]], c.name))
-        if names[1]:
-            given.update([head + name for name in names[1]])
+        full = [head + name for name in names[0]]
+        component_vars += full[:names[1]]
+        variables.update(dict.fromkeys(full, c.name))
+        if names[2]:
+            given.update([head + name for name in names[2]])
         if c.init:
             given.update([head + k for k in c.init])
             for k in c.init:
