@@ -83,10 +83,6 @@ def _type_key(t) -> str:
                  [(p.name, p.domain) for p in t.ports], fns))
 
 
-def node_label(node: list[tuple[str, str]]) -> str:
-    return ", ".join(f"{c}.{p}" for c, p in node)
-
-
 @dataclass
 class RuntimeValues:
     """The runtime values of a model by full name: real parameters (SI), tables ((n, 2) arrays)
@@ -268,7 +264,7 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports
     if len(domains) != 1:
         raise ModelStructureError(f"node {label} joins ports of different domains: {', '.join(sorted(domains))}")
     d = DOMAINS[domains.pop()]
-    node_sym = ex.intern_node
+    intern = ex.intern_node
     if d.is_signal:
         outs = [(c, p) for c, p in ports if p.causality == "output"]
         if len(outs) != 1:
@@ -287,8 +283,8 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports
         got = placed.get(c)
         at = got[1].get(p.name) if got is not None else None
         if at is None:
-            across.append(node_sym("sym", (n, 0)))
-            through.append((1.0, node_sym("sym", (r + through_tail, 0))))
+            across.append(intern("sym", (n, 0)))
+            through.append((1.0, intern("sym", (r + through_tail, 0))))
         else:  # the port's variables (across, through), as Port.variables lists them
             across.append(got[0][at[0]])
             through.append((1.0, got[0][at[1]]))
@@ -298,7 +294,7 @@ def _node_equations(model: ResolvedModel, node, eqs, origins, across_node, ports
     if len(set(refs)) == len(refs):  # distinct ports: distinct terms, a - first by one comparison
         k = first.key
         for a in across[1:]:
-            eqs.append(node_sym("add", (0.0, ((1.0, a), (-1.0, first)) if a.key <= k else ((-1.0, first), (1.0, a)))))
+            eqs.append(intern("add", (0.0, ((1.0, a), (-1.0, first)) if a.key <= k else ((-1.0, first), (1.0, a)))))
             origins.append(where)
         eqs.append(_sum(through))
     else:
