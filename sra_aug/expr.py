@@ -95,10 +95,13 @@ def _children_of(kind: str, args: tuple) -> tuple:
 class Expr:
     """Base of all expression nodes. Build with the helper functions and operators."""
 
-    # ``__hash__`` is a slot holding the bound ``__int__`` of the node's key: hashing a node (every
-    # dict and set of nodes does) then runs no Python code, at the value a method returning the
-    # key would give (the structural key, not id(): set orders of expressions, and with them the
-    # BLT blocks and the generated code, do not depend on memory addresses)
+    # ``__hash__`` is a slot holding the bound ``conjugate`` of the node's key (an int's
+    # ``conjugate`` is the int itself): hashing a node (every dict and set of nodes does) then
+    # runs no Python code, at the value a method returning the key would give (the structural
+    # key, not id(): set orders of expressions, and with them the BLT blocks and the generated
+    # code, do not depend on memory addresses). ``conjugate`` rather than ``__int__``: a plain
+    # builtin method, called through vectorcall, where ``__int__`` is a slot wrapper called
+    # through a tuple of arguments (about 50 of some 320 machine instructions per hash)
     __slots__ = ("kind", "args", "key", "_free", "__hash__", "_kids")
 
     kind: str
@@ -184,7 +187,7 @@ def intern_node(kind: str, args: tuple) -> Expr:
     self.args = args
     # the key is built only for a new node, from the keys of its interned children: O(1) per node
     key = self.key = _structural_key(kind, args)
-    self.__hash__ = key.__int__
+    self.__hash__ = key.conjugate
     self._free = _NO_SYMBOLS if kind == "const" or kind == "bool" else None
     self._kids = _children_of(kind, args)
     _INTERN[ident] = self
@@ -217,7 +220,7 @@ def _new_add(ident: tuple) -> Expr:
         kids = tuple([t for _, t in items])
         keys = tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])
     key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE, keys))
-    self.__hash__ = key.__int__
+    self.__hash__ = key.conjugate
     self._free = None
     self._kids = kids
     _INTERN[ident] = self
@@ -230,7 +233,7 @@ def _new_sym(ident: tuple) -> Expr:
     self.kind = "sym"
     self.args = args = ident[1]
     key = self.key = hash((_SYM_CODE, _name_code(args[0]), args[1]))
-    self.__hash__ = key.__int__
+    self.__hash__ = key.conjugate
     self._free = frozenset((self,))
     self._kids = ()
     _INTERN[ident] = self
