@@ -95,6 +95,9 @@ def _general(m) -> None:
     cache's names by the general functions."""
     m.setattr(alias, "_try_sum", lambda *a: None)
     m.setattr(alias, "_try_eliminate", _reference_eliminate)
+    # a sum tried as it is (not stale) is decided from its terms: the reference decides its node
+    m.setattr(alias, "_try_eliminate_terms",
+              lambda c0, items, *a: _reference_eliminate(ex.intern_node("add", (c0, items)), *a))
     m.setattr(alias, "_substitute", ex.subs)
     m.setattr(alias, "_time_derivative", ex.time_derivative)
     m.setattr(alias, "_names", lambda v: tuple([q.args[0] for q in ex.free_symbols(v)]))
@@ -156,18 +159,24 @@ def test_the_fast_path_leaves_the_table_the_general_path_leaves(source, monkeypa
 
 
 def test_the_fast_path_decides_most_equations_of_a_chain(monkeypatch):
-    calls = []
-    original = alias._try_sum
+    # a sum is decided from its terms (as it is, or substituted by ``_try_sum``); the general
+    # ``_try_eliminate`` is left the equations that are no sums
+    calls = {"terms": 0, "general": 0}
+    terms, general = alias._try_eliminate_terms, alias._try_eliminate
 
-    def counted(*a):
-        out = original(*a)
-        calls.append(out is not None)
-        return out
+    def counted_terms(*a):
+        calls["terms"] += 1
+        return terms(*a)
 
-    monkeypatch.setattr(alias, "_try_sum", counted)
+    def counted_general(*a):
+        calls["general"] += 1
+        return general(*a)
+
+    monkeypatch.setattr(alias, "_try_eliminate_terms", counted_terms)
+    monkeypatch.setattr(alias, "_try_eliminate", counted_general)
     flat = flatten(chain_model(10))
     alias.eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
-    assert sum(calls) > 0.9 * len(calls) and len(calls) > len(flat.equations)
+    assert calls["general"] < 0.1 * calls["terms"] and calls["terms"] > len(flat.equations)
 
 
 def _chain_table(order):

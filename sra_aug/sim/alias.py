@@ -286,13 +286,16 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                 continue
             if hint is None:
                 hint = _hints(pending)
-            tried = _try_sum(e, stale, table, known, prefer, hint, allow_combo)
-            if tried is not None:
-                outcome, e = tried
+            if not stale:
+                outcome = (_try_eliminate_terms(e.args[0], e.args[1], table, known, prefer, hint, allow_combo)
+                           if e.kind == "add" else _try_eliminate(e, table, known, prefer, hint, allow_combo))
             else:
-                if stale:
+                tried = _try_sum(e, table, known, prefer, hint, allow_combo)
+                if tried is not None:
+                    outcome, e = tried
+                else:
                     e = substituted(e)
-                outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
+                    outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
             if outcome is _DONE:
                 removed.append(o)
                 changed = True
@@ -338,13 +341,31 @@ class _Sum:
 
 def _entry(e, origin: str, failed) -> list:
     """A pending equation with the names of its symbols and the (name, order) pairs of its
-    derived ones (the derivative hints); a sum's from its terms, without making its own
-    free-symbol set (an eliminated equation never needs it)."""
-    if e.kind != "add":
-        free = ex.free_symbols(e)
-        return [e, origin, failed, tuple([s.args[0] for s in free]), tuple([s.args for s in free if s.args[1]])]
-    pairs = _term_symbols(e.args[1])
-    return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
+    derived ones (the derivative hints; ``()`` where there are none); a sum's from its terms,
+    in one walk, without making its own free-symbol set (an eliminated equation never needs
+    it); a name is listed for each term it is in."""
+    names = []
+    derived: tuple | list = ()
+    for t in (e.args[1] if e.kind == "add" else ((1.0, e),)):
+        t = t[1]
+        if t.kind == "sym":
+            pair = t.args
+            names.append(pair[0])
+            if pair[1]:
+                if derived:
+                    derived.append(pair)
+                else:
+                    derived = [pair]
+        else:
+            for q in ex.free_symbols(t):
+                pair = q.args
+                names.append(pair[0])
+                if pair[1]:
+                    if derived:
+                        derived.append(pair)
+                    else:
+                        derived = [pair]
+    return [e, origin, failed, names, derived]
 
 
 #: outcomes of a try: eliminated; fails whether or not three-term sums are allowed (until a
@@ -421,8 +442,8 @@ def _time_derivative(e: ex.Expr, is_parameter) -> ex.Expr:
     return ex.time_derivative(e, is_parameter)
 
 
-def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo):
-    """What substitution and :func:`_try_eliminate` do with a sum ``e`` (most flattened
+def _try_sum(e, table: AliasTable, known, prefer, hint, allow_combo):
+    """What substitution and :func:`_try_eliminate` do with a stale sum ``e`` (most flattened
     equations), without making the substituted sum a node: the outcome and the equation as it
     is left (a :class:`_Sum` where it is a sum). None where ``e`` is no sum; the general path
     then decides.
@@ -444,8 +465,6 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     if e.kind != "add":
         return None
     c0, items = e.args
-    if not stale:
-        return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
     eliminated = table.eliminated
     parent, combo, bound = table.parent, table.combo, table.bound
     vcache = table._vcache
