@@ -141,7 +141,10 @@ class AliasTable:
         e = self.combo[name]
         # value(s) is s itself for a symbol whose name is not eliminated (time, a parameter, a root)
         eliminated = self.eliminated
-        mapping = {s: self.value(s) for s in ex.free_symbols(e) if s.args[0] in eliminated}
+        mapping = {}
+        for s in ex.free_symbols(e):
+            if s.args[0] in eliminated:
+                mapping[s] = self.value(s)
         e = _substitute(e, mapping) if mapping else e
         for _ in range(order):
             e = _time_derivative(e, self.is_parameter)
@@ -163,12 +166,19 @@ class AliasTable:
 
 def _names(v: ex.Expr) -> tuple:
     """The names of the symbols of v (as a set: a value's cache is checked with ``isdisjoint``),
-    a sum's from its terms without making its free-symbol set."""
+    a sum's from its terms (a symbol's own, another term's from its free-symbol set) without
+    making its free-symbol set; a name in several terms is listed for each."""
     if v.kind == "sym":
         return (v.args[0],)
-    if v.kind != "add":
-        return tuple([q.args[0] for q in ex.free_symbols(v)])
-    return tuple([n for n, _ in _term_symbols(v.args[1])])
+    names = []
+    for t in (v.args[1] if v.kind == "add" else ((1.0, v),)):
+        t = t[1]
+        if t.kind == "sym":
+            names.append(t.args[0])
+        else:
+            for q in ex.free_symbols(t):
+                names.append(q.args[0])
+    return tuple(names)
 
 
 def _linked(coef: float, core: ex.Expr, offset: ex.Expr, order: int):
@@ -207,19 +217,6 @@ def _linked(coef: float, core: ex.Expr, offset: ex.Expr, order: int):
     if coef == 1.0:
         return core
     return (0.0, ((coef, core),))
-
-
-def _term_symbols(items: tuple) -> list:
-    """The (name, order) pairs of the symbols of a sum's (c, t) ``items``, term by term (a
-    symbol's own, another term's from its free-symbol set), without making the sum's set (a
-    pending :class:`_Sum` has none); a symbol in several terms is listed for each."""
-    pairs = []
-    for _, t in items:
-        if t.kind == "sym":
-            pairs.append(t.args)
-        else:
-            pairs += [s.args for s in ex.free_symbols(t)]
-    return pairs
 
 
 class _Known(dict):
@@ -397,7 +394,10 @@ def _substitute_term(t: ex.Expr, mapping: dict) -> ex.Expr:
     """``ex.subs(t, mapping)`` for a term of a sum other than a symbol: a product is its factors
     substituted and multiplied again (``ex.rebuild`` of a product)."""
     if t.kind == "mul":
-        return ex.mul(*[_substitute_factor(f, mapping) for f in t.args])
+        fs = t.args
+        if len(fs) == 2:  # the commonest product, without the list
+            return ex.mul(_substitute_factor(fs[0], mapping), _substitute_factor(fs[1], mapping))
+        return ex.mul(*[_substitute_factor(f, mapping) for f in fs])
     return ex.subs(t, mapping)
 
 
@@ -492,7 +492,10 @@ def _try_sum(e, table: AliasTable, known, prefer, hint, allow_combo):
                 hit = vcache.get(t)  # table.value(t), its cache looked up here
                 v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else fresh(t)
         else:
-            mapping = {s: value(s) for s in ex.free_symbols(t) if s.args[0] in eliminated}
+            mapping = {}
+            for s in ex.free_symbols(t):
+                if s.args[0] in eliminated:
+                    mapping[s] = value(s)
             if not mapping:
                 terms[t] = get(t, 0.0) + c
                 continue
@@ -511,7 +514,11 @@ def _try_sum(e, table: AliasTable, known, prefer, hint, allow_combo):
         (t, c), = terms.items()
         items = () if c == 0.0 else ((c, t),)
     else:
-        items = _sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+        items = []
+        for t, c in terms.items():
+            if c != 0.0:
+                items.append((c, t))
+        items = _sorted_terms(items)
     if not items:
         return _NEVER, ex.const(c0)
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
@@ -684,7 +691,9 @@ def _try_combine(unknown, c0: float, rest_items: list, rest, table: AliasTable, 
         return False
     i = best[3]
     c, t = unknown[i]
-    others = [(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
+    u0, u1, u2 = unknown
+    (ca, ta), (cb, tb) = (u1, u2) if i == 0 else (u0, u2) if i == 1 else (u0, u1)  # the others in order
+    others = [(-ca / c, ta), (-cb / c, tb)]
     kr = -1.0 / c
     if rest is None:
         if not rest_items:  # the rest ex.ZERO or ex.const(c0)
@@ -692,8 +701,10 @@ def _try_combine(unknown, c0: float, rest_items: list, rest, table: AliasTable, 
         elif c0 == 0.0 and len(rest_items) == 1 and 0.0 + rest_items[0][0] == 1.0:  # the symbol
             value = ex.combine(0.0, [(kr, rest_items[0][1])] + others)
         else:
-            value = ex.combine(0.0 + kr * (0.0 if c0 == 0.0 else c0),
-                               [(kr * (0.0 + cr), tr) for cr, tr in rest_items] + others)
+            pairs = []
+            for cr, tr in rest_items:
+                pairs.append((kr * (0.0 + cr), tr))
+            value = ex.combine(0.0 + kr * (0.0 if c0 == 0.0 else c0), pairs + others)
     elif rest.kind in ("const", "add", "sym"):
         value = ex.combine(0.0, [(-1.0 / c, rest)] + others)
     else:
