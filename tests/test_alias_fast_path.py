@@ -93,7 +93,7 @@ def _general(m) -> None:
     """Alias elimination without any of its shortcuts: every equation substituted by
     ``ex.subs`` and decided by :func:`_reference_eliminate`, time derivatives and the value
     cache's names by the general functions."""
-    m.setattr(alias, "_try_sum", lambda *a: None)
+    m.setattr(alias, "_try_sum", _reference_sum)
     m.setattr(alias, "_try_eliminate", _reference_eliminate)
     # a sum tried as it is (not stale) is decided from its terms: the reference decides its node
     m.setattr(alias, "_try_eliminate_terms",
@@ -102,6 +102,16 @@ def _general(m) -> None:
     m.setattr(alias, "_time_derivative", ex.time_derivative)
     m.setattr(alias, "_names", lambda v: tuple([q.args[0] for q in ex.free_symbols(v)]))
     m.setattr(alias.AliasTable, "fresh", _reference_fresh)
+
+
+def _reference_sum(c0, items, table, known, prefer, hint, allow_combo):
+    """A stale sum (kept as its args) made a node, substituted by ``ex.subs`` with the value
+    of each of its eliminated symbols and decided by :func:`_reference_eliminate`; left as its
+    args where it is still a sum."""
+    e = ex.intern_node("add", (c0, items))
+    mapping = {s: table.value(s) for s in ex.free_symbols(e) if s.args[0] in table.eliminated}
+    e = ex.subs(e, {s: v for s, v in mapping.items() if v is not s})
+    return _reference_eliminate(e, table, known, prefer, hint, allow_combo), e.args if e.kind == "add" else e
 
 
 def _reference_fresh(table, s):

@@ -228,9 +228,14 @@ class _Known(dict):
         self.is_parameter = is_parameter
 
     def __missing__(self, s: ex.Expr) -> bool:
-        # a term other than a symbol is known where all its symbols are
-        found = self[s] = (s is _TIME or self.is_parameter(s) if s.kind == "sym"
-                           else all([self[q] for q in ex.free_symbols(s)]))
+        if s.kind == "sym":
+            found = s is _TIME or self.is_parameter(s)
+        else:  # a term other than a symbol is known where all its symbols are (each memoised)
+            found = True
+            for q in ex.free_symbols(s):
+                if not self[q]:
+                    found = False
+        self[s] = found
         return found
 
 
@@ -265,8 +270,10 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
         return _substitute(e, mapping) if mapping else e
 
     # entries: [equation, origin, how its last try failed (None: not tried), the names of its
-    # symbols, the (name, order) pairs of its derived symbols]
-    pending = [_entry(e, o, None) for e, o in zip(equations, origins)]
+    # symbols, the (name, order) pairs of its derived symbols]; a sum is kept as its args
+    # ``(c0, items)``: substituted, it is not made a node (it is substituted again at a later
+    # round or eliminated: only the sums that remain at the end are made nodes)
+    pending = [_entry(e.args if e.kind == "add" else e, o, None) for e, o in zip(equations, origins)]
     removed: list[str] = []
     # pairs and bindings to a fixpoint first, then one round of three-term eliminations, repeat:
     # a ground or a fixed flange then reaches every node before sums are eliminated
@@ -283,16 +290,15 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                 continue
             if hint is None:
                 hint = _hints(pending)
-            if not stale:
-                outcome = (_try_eliminate_terms(e.args[0], e.args[1], table, known, prefer, hint, allow_combo)
-                           if e.kind == "add" else _try_eliminate(e, table, known, prefer, hint, allow_combo))
-            else:
-                tried = _try_sum(e, table, known, prefer, hint, allow_combo)
-                if tried is not None:
-                    outcome, e = tried
+            if type(e) is tuple:  # a sum's args
+                if stale:
+                    outcome, e = _try_sum(e[0], e[1], table, known, prefer, hint, allow_combo)
                 else:
+                    outcome = _try_eliminate_terms(e[0], e[1], table, known, prefer, hint, allow_combo)
+            else:
+                if stale:
                     e = substituted(e)
-                    outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
+                outcome = _try_eliminate(e, table, known, prefer, hint, allow_combo)
             if outcome is _DONE:
                 removed.append(o)
                 changed = True
@@ -309,7 +315,7 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             allow_combo = True
         else:
             break
-    equations = [ex.intern_node("add", e.args) if type(e) is _Sum else e for e, *_ in pending]
+    equations = [ex.intern_node("add", e) if type(e) is tuple else e for e, *_ in pending]
     return AliasResult(equations, [o for _, o, *_ in pending], table, removed)
 
 
@@ -324,26 +330,14 @@ def _hints(pending: list) -> dict[str, int]:
     return hint
 
 
-class _Sum:
-    """A pending sum not made a node: ``args`` are those of the node that
-    ``ex.combine`` would make. Such an equation is substituted again at a later round or
-    eliminated, so only the sums that remain at the end are made nodes."""
-
-    __slots__ = ("args",)
-    kind = "add"
-
-    def __init__(self, args: tuple) -> None:
-        self.args = args
-
-
 def _entry(e, origin: str, failed) -> list:
-    """A pending equation with the names of its symbols and the (name, order) pairs of its
-    derived ones (the derivative hints; ``()`` where there are none); a sum's from its terms,
-    in one walk, without making its own free-symbol set (an eliminated equation never needs
-    it); a name is listed for each term it is in."""
+    """A pending equation (a node, or a sum's args) with the names of its symbols and the
+    (name, order) pairs of its derived ones (the derivative hints; ``()`` where there are
+    none); a sum's from its terms, in one walk, without making its own free-symbol set (an
+    eliminated equation never needs it); a name is listed for each term it is in."""
     names = []
     derived: tuple | list = ()
-    for t in (e.args[1] if e.kind == "add" else ((1.0, e),)):
+    for t in (e[1] if type(e) is tuple else ((1.0, e),)):
         t = t[1]
         if t.kind == "sym":
             pair = t.args
@@ -442,13 +436,12 @@ def _time_derivative(e: ex.Expr, is_parameter) -> ex.Expr:
     return ex.time_derivative(e, is_parameter)
 
 
-def _try_sum(e, table: AliasTable, known, prefer, hint, allow_combo):
-    """What substitution and :func:`_try_eliminate` do with a stale sum ``e`` (most flattened
-    equations), without making the substituted sum a node: the outcome and the equation as it
-    is left (a :class:`_Sum` where it is a sum). None where ``e`` is no sum; the general path
-    then decides.
+def _try_sum(c0: float, items: tuple, table: AliasTable, known, prefer, hint, allow_combo):
+    """What substitution and :func:`_try_eliminate` do with a stale sum of args ``(c0, items)``
+    (most flattened equations), without making the substituted sum a node: the outcome and the
+    equation as it is left (a sum's args where it is a sum, else a node).
 
-    The substituted sum is ``ex.combine`` of ``e``'s terms substituted as :func:`_substitute`
+    The substituted sum is ``ex.combine`` of the terms substituted as :func:`_substitute`
     substitutes them, with each eliminated symbol's ``table.value`` (the same values: within
     one equation the order of the calls does not change a link, see docs/decisions.md),
     accumulated as ``combine`` accumulates them. Its canonical form is ``ex._make_add``'s,
@@ -462,9 +455,6 @@ def _try_sum(e, table: AliasTable, known, prefer, hint, allow_combo):
     value; that entry stays valid exactly while the root is not eliminated, and while it is not
     the link is unchanged, so a later ``value`` makes the same node, and once it is, a later
     call finds and compresses at the same moment as after a stale entry."""
-    if e.kind != "add":
-        return None
-    c0, items = e.args
     eliminated = table.eliminated
     parent, combo, bound = table.parent, table.combo, table.bound
     vcache = table._vcache
@@ -528,7 +518,7 @@ def _try_sum(e, table: AliasTable, known, prefer, hint, allow_combo):
         c0 = 0.0
     else:
         c0 = 0.0 if c0 == 0.0 else c0
-        e = _Sum((c0, items))
+        e = (c0, items)
     return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
 
 
