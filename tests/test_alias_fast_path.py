@@ -316,3 +316,28 @@ def test_a_combination_with_a_rest_of_symbols_is_the_general_one():
                 tables.append(list(t.combo.items()))
             assert tables[0][0][0] == tables[1][0][0], (c0, rest, signs)
             assert _same_node(tables[0][0][1], tables[1][0][1]), (c0, rest, signs)
+
+
+@pytest.mark.parametrize("source", MODELS[:3] + ["chain40"])
+def test_an_entrys_names_and_hints_are_those_of_the_free_symbols(source, monkeypatch):
+    """Branch alias5: ``_entry`` walks a sum's terms (or a node) once for the names of its
+    symbols and its derived (name, order) pairs; they are those of the equation's free-symbol
+    set (as sets: the staleness check and the hints read them so), for every entry the pass
+    makes, the stale sums kept as their args included."""
+    model = chain_model(40) if source == "chain40" else resolve(load(source))
+    flat = flatten(model)
+    seen = []
+    original = alias._entry
+
+    def checked(e, origin, failed):
+        item = original(e, origin, failed)
+        seen.append(item)
+        return item
+
+    monkeypatch.setattr(alias, "_entry", checked)
+    alias.eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
+    assert len(seen) > len(flat.equations)
+    for e, _, _, names, derived in seen:
+        free = ex.free_symbols(ex.intern_node("add", e) if type(e) is tuple else e)
+        assert set(names) == {s.args[0] for s in free}
+        assert set(derived) == {s.args for s in free if s.args[1]}
