@@ -216,9 +216,14 @@ def _new_add(ident: tuple) -> Expr:
         kids = (t1, t2, t3)
         keys = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key),
                 (c3 if c3 == c3 else _NAN_CODE, t3.key))
-    else:
-        kids = tuple([t for _, t in items])
-        keys = tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])
+    else:  # one loop for both (a comprehension is a function call each)
+        kids = []
+        keys = []
+        for c, t in items:
+            kids.append(t)
+            keys.append((c if c == c else _NAN_CODE, t.key))
+        kids = tuple(kids)
+        keys = tuple(keys)
     key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE, keys))
     self.__hash__ = key.conjugate
     self._free = None
@@ -319,11 +324,24 @@ def sorted_terms(items: list[tuple[float, Expr]]) -> tuple:
 def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
     """The canonical sum ``c0 + sum(c * t)`` of a dict of terms: its nonzero terms in key order,
     a number where none is left, the term itself where it is ``1.0 * t`` alone."""
-    if len(terms) == 1:  # the most common sum (c0 + c*t): nothing to sort
+    n = len(terms)
+    if n == 1:  # the most common sum (c0 + c*t): nothing to sort
         (t, c), = terms.items()
         items: tuple = () if c == 0.0 else ((c, t),)
+    elif n == 2:  # the nonzero ones, two in key order by one comparison (sorted_terms)
+        (t1, c1), (t2, c2) = terms.items()
+        if c1 == 0.0:
+            items = () if c2 == 0.0 else ((c2, t2),)
+        elif c2 == 0.0:
+            items = ((c1, t1),)
+        else:
+            items = ((c1, t1), (c2, t2)) if t1.key <= t2.key else ((c2, t2), (c1, t1))
     else:
-        items = sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+        nonzero = []
+        for t, c in terms.items():
+            if c != 0.0:
+                nonzero.append((c, t))
+        items = sorted_terms(nonzero)
     if not items:
         return const(c0)
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:

@@ -12,6 +12,7 @@ decide the order of value calls in alias elimination, and with it the generated 
 - ``alias._substitute``: a sum's symbols replaced in one ``combine``; compared with ``ex.subs``.
 - ``expr.sorted_terms``: two terms ordered by one comparison, stable like ``sorted``; a name's
   code is its BLAKE2b digest (the hasher copied, not made anew).
+- ``expr._make_add`` (branch alias5): two terms written out; compared with its definition.
 """
 
 from __future__ import annotations
@@ -133,6 +134,34 @@ def test_two_terms_are_ordered_as_sorted_orders_them_ties_kept():
     for items in ([(1.0, a), (2.0, b)], [(2.0, b), (1.0, a)], [(1.0, a), (2.0, c)], [(2.0, c), (1.0, a)],
                   [(1.0, a), (2.0, b), (3.0, c)]):
         assert ex.sorted_terms(list(items)) == tuple(sorted(items, key=lambda ct: ct[1].key))
+
+
+def test_a_canonical_sum_of_a_dict_of_terms_is_its_nonzero_terms_sorted():
+    """``expr._make_add`` (branch alias5: two terms written out, longer sums without a
+    comprehension) against its definition: the nonzero terms (a NaN coefficient kept, either
+    zero dropped) in a stable sort by key, a number where none is left, ``1.0 * t`` alone the
+    term itself; every insertion order of up to four terms."""
+    import itertools
+
+    syms = [ex.sym(f"mk{k}") for k in range(4)]
+    coefs = [0.0, -0.0, 1.0, -2.5, math.nan]
+    checked = 0
+    for n in range(5):
+        for terms in itertools.permutations(syms, n):
+            for cs in itertools.product(coefs, repeat=n) if n <= 2 else [coefs[2:2 + n], (0.0, 1.0, 3.0, -0.0)[:n]]:
+                for c0 in (0.0, 1.5):
+                    got = ex._make_add(c0, dict(zip(terms, cs)))
+                    items = tuple(sorted([(c, t) for t, c in zip(terms, cs) if c != 0.0], key=lambda ct: ct[1].key))
+                    if not items:
+                        assert got is ex.const(c0)
+                    elif c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
+                        assert got is items[0][1]
+                    else:
+                        assert got.kind == "add" and got.args[0] == c0 and len(got.args[1]) == len(items)
+                        assert all(a[1] is b[1] and (a[0] == b[0] or math.isnan(a[0]) and math.isnan(b[0]))
+                                   for a, b in zip(got.args[1], items))
+                    checked += 1
+    assert checked > 300
 
 
 def test_a_name_code_is_the_blake2b_digest_of_the_name():
