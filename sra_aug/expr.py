@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import operator
 from collections.abc import Callable, Iterable, Mapping
 from typing import Union
 
@@ -69,6 +70,8 @@ def _structural_key(kind: str, args: tuple) -> int:
     if kind == "add":  # _num inlined: the most common new node
         return hash((code, _num(args[0]), tuple([(c if c == c else _NAN_CODE, t.key) for c, t in args[1]])))
     if kind in ("mul", "pow", "and", "or", "not", "if"):
+        if len(args) == 2:  # most products and every power: the same tuple, without a comprehension
+            return hash((code, args[0].key, args[1].key))
         return hash((code, *[a.key for a in args]))
     if kind == "const" or kind == "bool":
         return hash((code, _num(args[0])))
@@ -247,6 +250,7 @@ def _new_sym(ident: tuple) -> Expr:
 
 _NO_SYMBOLS: frozenset = frozenset()
 _union = frozenset().union  # the union of sets as a new one: an empty set, each merged in turn
+_FREE = operator.attrgetter("_free")
 _ADD_CODE, _SYM_CODE = _KIND_CODE["add"], _KIND_CODE["sym"]
 
 
@@ -783,7 +787,7 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
             # not for one set twice: ``a | a`` copies a, the union merges a again (and resizes)
             node._free = cs[0]._free | cs[1]._free
         else:
-            node._free = _union(*[c._free for c in cs])
+            node._free = _union(*map(_FREE, cs))  # the children's sets in order
     return e._free
 
 

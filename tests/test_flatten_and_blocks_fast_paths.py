@@ -179,6 +179,18 @@ def test_a_new_sum_has_the_key_and_operands_of_the_general_construction():
             assert ex.intern_node("add", (c0, items)) is made
 
 
+def test_a_new_product_or_power_has_the_key_of_its_operands_keys():
+    """Branch alias5: ``_structural_key`` of two operands (most products, every power) builds the
+    tuple ``(kind code, key, key)`` directly: the key that the general ``(code, *keys)`` gives,
+    as for three operands and for the other kinds."""
+    a, b, c = (ex.sym(f"ikey{k}") for k in range(3))
+    nodes = [ex.mul(a, b), ex.mul(a, b, c), ex.power(a, 2.0), ex.power(a, b), ex.ifelse(ex.rel(">", a, b), b, c),
+             ex.logical_and(ex.rel(">", a, 0.0), ex.rel(">", b, 0.0)), ex.logical_not(ex.rel(">", c, 0.0))]
+    for node in nodes:
+        assert node.kind in ("mul", "pow", "if", "and", "not")
+        assert node.key == hash((ex._KIND_CODE[node.kind], *[x.key for x in node.args])), node
+
+
 def test_a_start_value_is_the_general_form_over_its_start_parameter():
     from sra_aug.sim import stages
 
