@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import operator
 from collections.abc import Callable, Iterable, Mapping
 from typing import Union
 
@@ -69,6 +70,8 @@ def _structural_key(kind: str, args: tuple) -> int:
     if kind == "add":  # _num inlined: the most common new node
         return hash((code, _num(args[0]), tuple([(c if c == c else _NAN_CODE, t.key) for c, t in args[1]])))
     if kind in ("mul", "pow", "and", "or", "not", "if"):
+        if len(args) == 2:  # most products and every power: the same tuple, without a comprehension
+            return hash((code, args[0].key, args[1].key))
         return hash((code, *[a.key for a in args]))
     if kind == "const" or kind == "bool":
         return hash((code, _num(args[0])))
@@ -95,10 +98,13 @@ def _children_of(kind: str, args: tuple) -> tuple:
 class Expr:
     """Base of all expression nodes. Build with the helper functions and operators."""
 
-    # ``__hash__`` is a slot holding the bound ``__int__`` of the node's key: hashing a node (every
-    # dict and set of nodes does) then runs no Python code, at the value a method returning the
-    # key would give (the structural key, not id(): set orders of expressions, and with them the
-    # BLT blocks and the generated code, do not depend on memory addresses)
+    # ``__hash__`` is a slot holding the bound ``conjugate`` of the node's key (an int's
+    # ``conjugate`` is the int itself): hashing a node (every dict and set of nodes does) then
+    # runs no Python code, at the value a method returning the key would give (the structural
+    # key, not id(): set orders of expressions, and with them the BLT blocks and the generated
+    # code, do not depend on memory addresses). ``conjugate`` rather than ``__int__``: a plain
+    # builtin method, called through vectorcall, where ``__int__`` is a slot wrapper called
+    # through a tuple of arguments (about 50 of some 320 machine instructions per hash)
     __slots__ = ("kind", "args", "key", "_free", "__hash__", "_kids")
 
     kind: str
@@ -184,7 +190,7 @@ def intern_node(kind: str, args: tuple) -> Expr:
     self.args = args
     # the key is built only for a new node, from the keys of its interned children: O(1) per node
     key = self.key = _structural_key(kind, args)
-    self.__hash__ = key.__int__
+    self.__hash__ = key.conjugate
     self._free = _NO_SYMBOLS if kind == "const" or kind == "bool" else None
     self._kids = _children_of(kind, args)
     _INTERN[ident] = self
@@ -213,11 +219,16 @@ def _new_add(ident: tuple) -> Expr:
         kids = (t1, t2, t3)
         keys = ((c1 if c1 == c1 else _NAN_CODE, t1.key), (c2 if c2 == c2 else _NAN_CODE, t2.key),
                 (c3 if c3 == c3 else _NAN_CODE, t3.key))
-    else:
-        kids = tuple([t for _, t in items])
-        keys = tuple([(c if c == c else _NAN_CODE, t.key) for c, t in items])
+    else:  # one loop for both (a comprehension is a function call each)
+        kids = []
+        keys = []
+        for c, t in items:
+            kids.append(t)
+            keys.append((c if c == c else _NAN_CODE, t.key))
+        kids = tuple(kids)
+        keys = tuple(keys)
     key = self.key = hash((_ADD_CODE, c0 if c0 == c0 else _NAN_CODE, keys))
-    self.__hash__ = key.__int__
+    self.__hash__ = key.conjugate
     self._free = None
     self._kids = kids
     _INTERN[ident] = self
@@ -230,7 +241,7 @@ def _new_sym(ident: tuple) -> Expr:
     self.kind = "sym"
     self.args = args = ident[1]
     key = self.key = hash((_SYM_CODE, _name_code(args[0]), args[1]))
-    self.__hash__ = key.__int__
+    self.__hash__ = key.conjugate
     self._free = frozenset((self,))
     self._kids = ()
     _INTERN[ident] = self
@@ -239,6 +250,7 @@ def _new_sym(ident: tuple) -> Expr:
 
 _NO_SYMBOLS: frozenset = frozenset()
 _union = frozenset().union  # the union of sets as a new one: an empty set, each merged in turn
+_FREE = operator.attrgetter("_free")
 _ADD_CODE, _SYM_CODE = _KIND_CODE["add"], _KIND_CODE["sym"]
 
 
@@ -316,11 +328,24 @@ def sorted_terms(items: list[tuple[float, Expr]]) -> tuple:
 def _make_add(c0: float, terms: dict[Expr, float]) -> Expr:
     """The canonical sum ``c0 + sum(c * t)`` of a dict of terms: its nonzero terms in key order,
     a number where none is left, the term itself where it is ``1.0 * t`` alone."""
-    if len(terms) == 1:  # the most common sum (c0 + c*t): nothing to sort
+    n = len(terms)
+    if n == 1:  # the most common sum (c0 + c*t): nothing to sort
         (t, c), = terms.items()
         items: tuple = () if c == 0.0 else ((c, t),)
+    elif n == 2:  # the nonzero ones, two in key order by one comparison (sorted_terms)
+        (t1, c1), (t2, c2) = terms.items()
+        if c1 == 0.0:
+            items = () if c2 == 0.0 else ((c2, t2),)
+        elif c2 == 0.0:
+            items = ((c1, t1),)
+        else:
+            items = ((c1, t1), (c2, t2)) if t1.key <= t2.key else ((c2, t2), (c1, t1))
     else:
-        items = sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+        nonzero = []
+        for t, c in terms.items():
+            if c != 0.0:
+                nonzero.append((c, t))
+        items = sorted_terms(nonzero)
     if not items:
         return const(c0)
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
@@ -762,7 +787,7 @@ def free_symbols(e: Expr) -> frozenset[Expr]:
             # not for one set twice: ``a | a`` copies a, the union merges a again (and resizes)
             node._free = cs[0]._free | cs[1]._free
         else:
-            node._free = _union(*[c._free for c in cs])
+            node._free = _union(*map(_FREE, cs))  # the children's sets in order
     return e._free
 
 

@@ -93,12 +93,25 @@ def _general(m) -> None:
     """Alias elimination without any of its shortcuts: every equation substituted by
     ``ex.subs`` and decided by :func:`_reference_eliminate`, time derivatives and the value
     cache's names by the general functions."""
-    m.setattr(alias, "_try_sum", lambda *a: None)
+    m.setattr(alias, "_try_sum", _reference_sum)
     m.setattr(alias, "_try_eliminate", _reference_eliminate)
+    # a sum tried as it is (not stale) is decided from its terms: the reference decides its node
+    m.setattr(alias, "_try_eliminate_terms",
+              lambda c0, items, *a: _reference_eliminate(ex.intern_node("add", (c0, items)), *a))
     m.setattr(alias, "_substitute", ex.subs)
     m.setattr(alias, "_time_derivative", ex.time_derivative)
     m.setattr(alias, "_names", lambda v: tuple([q.args[0] for q in ex.free_symbols(v)]))
     m.setattr(alias.AliasTable, "fresh", _reference_fresh)
+
+
+def _reference_sum(c0, items, table, known, prefer, hint, allow_combo):
+    """A stale sum (kept as its args) made a node, substituted by ``ex.subs`` with the value
+    of each of its eliminated symbols and decided by :func:`_reference_eliminate`; left as its
+    args where it is still a sum."""
+    e = ex.intern_node("add", (c0, items))
+    mapping = {s: table.value(s) for s in ex.free_symbols(e) if s.args[0] in table.eliminated}
+    e = ex.subs(e, {s: v for s, v in mapping.items() if v is not s})
+    return _reference_eliminate(e, table, known, prefer, hint, allow_combo), e.args if e.kind == "add" else e
 
 
 def _reference_fresh(table, s):
@@ -156,18 +169,24 @@ def test_the_fast_path_leaves_the_table_the_general_path_leaves(source, monkeypa
 
 
 def test_the_fast_path_decides_most_equations_of_a_chain(monkeypatch):
-    calls = []
-    original = alias._try_sum
+    # a sum is decided from its terms (as it is, or substituted by ``_try_sum``); the general
+    # ``_try_eliminate`` is left the equations that are no sums
+    calls = {"terms": 0, "general": 0}
+    terms, general = alias._try_eliminate_terms, alias._try_eliminate
 
-    def counted(*a):
-        out = original(*a)
-        calls.append(out is not None)
-        return out
+    def counted_terms(*a):
+        calls["terms"] += 1
+        return terms(*a)
 
-    monkeypatch.setattr(alias, "_try_sum", counted)
+    def counted_general(*a):
+        calls["general"] += 1
+        return general(*a)
+
+    monkeypatch.setattr(alias, "_try_eliminate_terms", counted_terms)
+    monkeypatch.setattr(alias, "_try_eliminate", counted_general)
     flat = flatten(chain_model(10))
     alias.eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
-    assert sum(calls) > 0.9 * len(calls) and len(calls) > len(flat.equations)
+    assert calls["general"] < 0.1 * calls["terms"] and calls["terms"] > len(flat.equations)
 
 
 def _chain_table(order):
@@ -297,3 +316,28 @@ def test_a_combination_with_a_rest_of_symbols_is_the_general_one():
                 tables.append(list(t.combo.items()))
             assert tables[0][0][0] == tables[1][0][0], (c0, rest, signs)
             assert _same_node(tables[0][0][1], tables[1][0][1]), (c0, rest, signs)
+
+
+@pytest.mark.parametrize("source", MODELS[:3] + ["chain40"])
+def test_an_entrys_names_and_hints_are_those_of_the_free_symbols(source, monkeypatch):
+    """Branch alias5: ``_entry`` walks a sum's terms (or a node) once for the names of its
+    symbols and its derived (name, order) pairs; they are those of the equation's free-symbol
+    set (as sets: the staleness check and the hints read them so), for every entry the pass
+    makes, the stale sums kept as their args included."""
+    model = chain_model(40) if source == "chain40" else resolve(load(source))
+    flat = flatten(model)
+    seen = []
+    original = alias._entry
+
+    def checked(e, origin, failed):
+        item = original(e, origin, failed)
+        seen.append(item)
+        return item
+
+    monkeypatch.setattr(alias, "_entry", checked)
+    alias.eliminate_aliases(flat.equations, flat.origins, flat.variables, flat.is_parameter)
+    assert len(seen) > len(flat.equations)
+    for e, _, _, names, derived in seen:
+        free = ex.free_symbols(ex.intern_node("add", e) if type(e) is tuple else e)
+        assert set(names) == {s.args[0] for s in free}
+        assert set(derived) == {s.args for s in free if s.args[1]}
