@@ -141,7 +141,10 @@ class AliasTable:
         e = self.combo[name]
         # value(s) is s itself for a symbol whose name is not eliminated (time, a parameter, a root)
         eliminated = self.eliminated
-        mapping = {s: self.value(s) for s in ex.free_symbols(e) if s.args[0] in eliminated}
+        mapping = {}
+        for s in ex.free_symbols(e):
+            if s.args[0] in eliminated:
+                mapping[s] = self.value(s)
         e = _substitute(e, mapping) if mapping else e
         for _ in range(order):
             e = _time_derivative(e, self.is_parameter)
@@ -163,12 +166,19 @@ class AliasTable:
 
 def _names(v: ex.Expr) -> tuple:
     """The names of the symbols of v (as a set: a value's cache is checked with ``isdisjoint``),
-    a sum's from its terms without making its free-symbol set."""
+    a sum's from its terms (a symbol's own, another term's from its free-symbol set) without
+    making its free-symbol set; a name in several terms is listed for each."""
     if v.kind == "sym":
         return (v.args[0],)
-    if v.kind != "add":
-        return tuple([q.args[0] for q in ex.free_symbols(v)])
-    return tuple([n for n, _ in _term_symbols(v.args[1])])
+    names = []
+    for t in (v.args[1] if v.kind == "add" else ((1.0, v),)):
+        t = t[1]
+        if t.kind == "sym":
+            names.append(t.args[0])
+        else:
+            for q in ex.free_symbols(t):
+                names.append(q.args[0])
+    return tuple(names)
 
 
 def _linked(coef: float, core: ex.Expr, offset: ex.Expr, order: int):
@@ -209,19 +219,6 @@ def _linked(coef: float, core: ex.Expr, offset: ex.Expr, order: int):
     return (0.0, ((coef, core),))
 
 
-def _term_symbols(items: tuple) -> list:
-    """The (name, order) pairs of the symbols of a sum's (c, t) ``items``, term by term (a
-    symbol's own, another term's from its free-symbol set), without making the sum's set (a
-    pending :class:`_Sum` has none); a symbol in several terms is listed for each."""
-    pairs = []
-    for _, t in items:
-        if t.kind == "sym":
-            pairs.append(t.args)
-        else:
-            pairs += [s.args for s in ex.free_symbols(t)]
-    return pairs
-
-
 class _Known(dict):
     """Whether a symbol is known (time or a parameter), or a term all of whose symbols are, by
     node, memoised: a node asked for again is a plain dict lookup."""
@@ -231,9 +228,14 @@ class _Known(dict):
         self.is_parameter = is_parameter
 
     def __missing__(self, s: ex.Expr) -> bool:
-        # a term other than a symbol is known where all its symbols are
-        found = self[s] = (s is _TIME or self.is_parameter(s) if s.kind == "sym"
-                           else all([self[q] for q in ex.free_symbols(s)]))
+        if s.kind == "sym":
+            found = s is _TIME or self.is_parameter(s)
+        else:  # a term other than a symbol is known where all its symbols are (each memoised)
+            found = True
+            for q in ex.free_symbols(s):
+                if not self[q]:
+                    found = False
+        self[s] = found
         return found
 
 
@@ -268,8 +270,10 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
         return _substitute(e, mapping) if mapping else e
 
     # entries: [equation, origin, how its last try failed (None: not tried), the names of its
-    # symbols, the (name, order) pairs of its derived symbols]
-    pending = [_entry(e, o, None) for e, o in zip(equations, origins)]
+    # symbols, the (name, order) pairs of its derived symbols]; a sum is kept as its args
+    # ``(c0, items)``: substituted, it is not made a node (it is substituted again at a later
+    # round or eliminated: only the sums that remain at the end are made nodes)
+    pending = [_entry(e.args if e.kind == "add" else e, o, None) for e, o in zip(equations, origins)]
     removed: list[str] = []
     # pairs and bindings to a fixpoint first, then one round of three-term eliminations, repeat:
     # a ground or a fixed flange then reaches every node before sums are eliminated
@@ -286,9 +290,11 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
                 continue
             if hint is None:
                 hint = _hints(pending)
-            tried = _try_sum(e, stale, table, known, prefer, hint, allow_combo)
-            if tried is not None:
-                outcome, e = tried
+            if type(e) is tuple:  # a sum's args
+                if stale:
+                    outcome, e = _try_sum(e[0], e[1], table, known, prefer, hint, allow_combo)
+                else:
+                    outcome = _try_eliminate_terms(e[0], e[1], table, known, prefer, hint, allow_combo)
             else:
                 if stale:
                     e = substituted(e)
@@ -309,7 +315,7 @@ def eliminate_aliases(equations, origins, variables: dict[str, str], is_paramete
             allow_combo = True
         else:
             break
-    equations = [ex.intern_node("add", e.args) if type(e) is _Sum else e for e, *_ in pending]
+    equations = [ex.intern_node("add", e) if type(e) is tuple else e for e, *_ in pending]
     return AliasResult(equations, [o for _, o, *_ in pending], table, removed)
 
 
@@ -324,27 +330,33 @@ def _hints(pending: list) -> dict[str, int]:
     return hint
 
 
-class _Sum:
-    """A pending sum not made a node: ``args`` are those of the node that
-    ``ex.combine`` would make. Such an equation is substituted again at a later round or
-    eliminated, so only the sums that remain at the end are made nodes."""
-
-    __slots__ = ("args",)
-    kind = "add"
-
-    def __init__(self, args: tuple) -> None:
-        self.args = args
-
-
 def _entry(e, origin: str, failed) -> list:
-    """A pending equation with the names of its symbols and the (name, order) pairs of its
-    derived ones (the derivative hints); a sum's from its terms, without making its own
-    free-symbol set (an eliminated equation never needs it)."""
-    if e.kind != "add":
-        free = ex.free_symbols(e)
-        return [e, origin, failed, tuple([s.args[0] for s in free]), tuple([s.args for s in free if s.args[1]])]
-    pairs = _term_symbols(e.args[1])
-    return [e, origin, failed, tuple([n for n, _ in pairs]), tuple([p for p in pairs if p[1]])]
+    """A pending equation (a node, or a sum's args) with the names of its symbols and the
+    (name, order) pairs of its derived ones (the derivative hints; ``()`` where there are
+    none); a sum's from its terms, in one walk, without making its own free-symbol set (an
+    eliminated equation never needs it); a name is listed for each term it is in."""
+    names = []
+    derived: tuple | list = ()
+    for t in (e[1] if type(e) is tuple else ((1.0, e),)):
+        t = t[1]
+        if t.kind == "sym":
+            pair = t.args
+            names.append(pair[0])
+            if pair[1]:
+                if derived:
+                    derived.append(pair)
+                else:
+                    derived = [pair]
+        else:
+            for q in ex.free_symbols(t):
+                pair = q.args
+                names.append(pair[0])
+                if pair[1]:
+                    if derived:
+                        derived.append(pair)
+                    else:
+                        derived = [pair]
+    return [e, origin, failed, names, derived]
 
 
 #: outcomes of a try: eliminated; fails whether or not three-term sums are allowed (until a
@@ -376,7 +388,10 @@ def _substitute_term(t: ex.Expr, mapping: dict) -> ex.Expr:
     """``ex.subs(t, mapping)`` for a term of a sum other than a symbol: a product is its factors
     substituted and multiplied again (``ex.rebuild`` of a product)."""
     if t.kind == "mul":
-        return ex.mul(*[_substitute_factor(f, mapping) for f in t.args])
+        fs = t.args
+        if len(fs) == 2:  # the commonest product, without the list
+            return ex.mul(_substitute_factor(fs[0], mapping), _substitute_factor(fs[1], mapping))
+        return ex.mul(*[_substitute_factor(f, mapping) for f in fs])
     return ex.subs(t, mapping)
 
 
@@ -421,13 +436,12 @@ def _time_derivative(e: ex.Expr, is_parameter) -> ex.Expr:
     return ex.time_derivative(e, is_parameter)
 
 
-def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo):
-    """What substitution and :func:`_try_eliminate` do with a sum ``e`` (most flattened
-    equations), without making the substituted sum a node: the outcome and the equation as it
-    is left (a :class:`_Sum` where it is a sum). None where ``e`` is no sum; the general path
-    then decides.
+def _try_sum(c0: float, items: tuple, table: AliasTable, known, prefer, hint, allow_combo):
+    """What substitution and :func:`_try_eliminate` do with a stale sum of args ``(c0, items)``
+    (most flattened equations), without making the substituted sum a node: the outcome and the
+    equation as it is left (a sum's args where it is a sum, else a node).
 
-    The substituted sum is ``ex.combine`` of ``e``'s terms substituted as :func:`_substitute`
+    The substituted sum is ``ex.combine`` of the terms substituted as :func:`_substitute`
     substitutes them, with each eliminated symbol's ``table.value`` (the same values: within
     one equation the order of the calls does not change a link, see docs/decisions.md),
     accumulated as ``combine`` accumulates them. Its canonical form is ``ex._make_add``'s,
@@ -441,11 +455,6 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
     value; that entry stays valid exactly while the root is not eliminated, and while it is not
     the link is unchanged, so a later ``value`` makes the same node, and once it is, a later
     call finds and compresses at the same moment as after a stale entry."""
-    if e.kind != "add":
-        return None
-    c0, items = e.args
-    if not stale:
-        return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
     eliminated = table.eliminated
     parent, combo, bound = table.parent, table.combo, table.bound
     vcache = table._vcache
@@ -473,7 +482,10 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
                 hit = vcache.get(t)  # table.value(t), its cache looked up here
                 v = hit[0] if hit is not None and eliminated.isdisjoint(hit[1]) else fresh(t)
         else:
-            mapping = {s: value(s) for s in ex.free_symbols(t) if s.args[0] in eliminated}
+            mapping = {}
+            for s in ex.free_symbols(t):
+                if s.args[0] in eliminated:
+                    mapping[s] = value(s)
             if not mapping:
                 terms[t] = get(t, 0.0) + c
                 continue
@@ -492,7 +504,11 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
         (t, c), = terms.items()
         items = () if c == 0.0 else ((c, t),)
     else:
-        items = _sorted_terms([(c, t) for t, c in terms.items() if c != 0.0])
+        items = []
+        for t, c in terms.items():
+            if c != 0.0:
+                items.append((c, t))
+        items = _sorted_terms(items)
     if not items:
         return _NEVER, ex.const(c0)
     if c0 == 0.0 and len(items) == 1 and items[0][0] == 1.0:
@@ -502,7 +518,7 @@ def _try_sum(e, stale: bool, table: AliasTable, known, prefer, hint, allow_combo
         c0 = 0.0
     else:
         c0 = 0.0 if c0 == 0.0 else c0
-        e = _Sum((c0, items))
+        e = (c0, items)
     return _try_eliminate_terms(c0, items, table, known, prefer, hint, allow_combo), e
 
 
@@ -665,7 +681,9 @@ def _try_combine(unknown, c0: float, rest_items: list, rest, table: AliasTable, 
         return False
     i = best[3]
     c, t = unknown[i]
-    others = [(-cc / c, tt) for j, (cc, tt) in enumerate(unknown) if j != i]
+    u0, u1, u2 = unknown
+    (ca, ta), (cb, tb) = (u1, u2) if i == 0 else (u0, u2) if i == 1 else (u0, u1)  # the others in order
+    others = [(-ca / c, ta), (-cb / c, tb)]
     kr = -1.0 / c
     if rest is None:
         if not rest_items:  # the rest ex.ZERO or ex.const(c0)
@@ -673,8 +691,10 @@ def _try_combine(unknown, c0: float, rest_items: list, rest, table: AliasTable, 
         elif c0 == 0.0 and len(rest_items) == 1 and 0.0 + rest_items[0][0] == 1.0:  # the symbol
             value = ex.combine(0.0, [(kr, rest_items[0][1])] + others)
         else:
-            value = ex.combine(0.0 + kr * (0.0 if c0 == 0.0 else c0),
-                               [(kr * (0.0 + cr), tr) for cr, tr in rest_items] + others)
+            pairs = []
+            for cr, tr in rest_items:
+                pairs.append((kr * (0.0 + cr), tr))
+            value = ex.combine(0.0 + kr * (0.0 if c0 == 0.0 else c0), pairs + others)
     elif rest.kind in ("const", "add", "sym"):
         value = ex.combine(0.0, [(-1.0 / c, rest)] + others)
     else:
