@@ -78,7 +78,8 @@ def test_every_shape_gives_the_general_codes_values_on_the_examples(path, monkey
 def test_a_chain_computes_its_coefficients_by_shape_with_the_general_values(monkeypatch):
     calls = _calls(chain_model(150), monkeypatch)
     monkeypatch.setattr(shapes, "MIN_FUNCTION", 300)
-    assert _check(calls, 3) == 3  # affine, hoisted, initial (300 entries each, or more)
+    # affine and initial (300 entries each, or more); the chain has no rest rows: nothing is hoisted
+    assert _check(calls, 2) == 2
     name, results, names, rels = next(c for c in calls if c[0] == "affine")
     fast = shapes.source(name, results, names, rels)
     # most of the 1,346 entries computed by shape: few written one at a time, few statements

@@ -326,9 +326,21 @@ def test_batched_runs_keep_inits_that_are_initial_equations(tmp_path):
     assert f"'hub' at {p}:6:5" in str(err.value)
 
 
+def _numeric_jacobian(b, idx, x) -> np.ndarray:
+    """(B, n, n) central differences of the batch's right-hand side, state by state."""
+    J = np.zeros((idx.size, b.n, b.n))
+    for j in range(b.n):
+        d = 1e-6 * np.maximum(np.abs(x[j]), 1.0)
+        up, down = x.copy(), x.copy()
+        up[j] += d
+        down[j] -= d
+        J[:, :, j] = ((b.rhs(idx, b.t, up, b.m) - b.rhs(idx, b.t, down, b.m)) / (2 * d)).T
+    return J
+
+
 def test_the_batch_uses_the_compilers_analytic_jacobian():
     """MSL Thermal Motor (affine rows plus generated derivatives of the others): the batch's Jacobian is
-    A(p) plus jac_rest, equal to finite differences of its right-hand side, per scenario."""
+    A(p) plus jac_rest, equal to central differences of its right-hand side, per scenario."""
     from sra_aug.netlist.resolve import resolve
     from sra_aug.sim.batch import _Batch
 
@@ -339,12 +351,54 @@ def test_the_batch_uses_the_compilers_analytic_jacobian():
     b = _Batch(st, np.stack(vecs, axis=1), cm.parameter_vector()[1], cm.settings())
     idx = np.arange(3)
     x = b.x + np.array([[3.0], [-2.0], [5.0]])[: b.n]
-    f0 = b.rhs(idx, b.t, x, b.m)
-    analytic = b.jacobian(idx, b.t, x, f0)
-    b.A = None
-    numeric = b.jacobian(idx, b.t, x, f0)
+    analytic = b.jacobian(idx, b.t, x)
+    numeric = _numeric_jacobian(b, idx, x)
     assert np.allclose(analytic, numeric, rtol=1e-5, atol=1e-6 * np.max(np.abs(numeric)))
     assert not np.allclose(analytic[0], analytic[2])  # each scenario its own conductance
+
+
+def test_the_batch_differentiates_only_the_rest_rows_where_no_analytic_jacobian_exists():
+    """The drivetrain (its brake's friction row is no affine row and has no analytic derivative):
+    the Jacobian is A(p) on the affine rows exactly, the rest row by finite differences; both
+    agree with central differences of the whole right-hand side, per scenario."""
+    from sra_aug.sim.batch import _Batch
+
+    cm = compile_model(resolve(load("examples/models/drivetrain_brake.yaml")))
+    st = cm.structure
+    assert not st.analytic_jac and st.rest_rows.size
+    vecs = [cm.parameter_vector({"hub.J": v})[0] for v in (0.5, 1.0, 2.0)]
+    b = _Batch(st, np.stack(vecs, axis=1), cm.parameter_vector()[1], cm.settings())
+    idx = np.arange(3)
+    x = b.x + np.array([[0.3], [-0.2]])[: b.n]
+    J = b.jacobian(idx, b.t, x)
+    numeric = _numeric_jacobian(b, idx, x)
+    assert np.allclose(J, numeric, rtol=1e-5, atol=1e-7 * np.max(np.abs(numeric)))
+    affine_only = np.setdiff1d(np.arange(b.n), st.rest_rows)
+    np.testing.assert_array_equal(J[:, affine_only, :], b.A[:, affine_only, :])
+
+
+def test_the_batchs_right_hand_side_is_each_scenarios_single_run_right_hand_side():
+    """The batch's A(p) x + b0 + rest on (n, B) states equals the single run's right-hand side
+    (sim.solve, the scalar code) of each scenario, on models with and without rest rows."""
+    from sra_aug.sim.batch import _Batch
+    from sra_aug.sim.solve import _Run
+
+    for path, name, values in (("examples/models/drivetrain_brake.yaml", "hub.J", (0.5, 1.0, 2.0)),
+                               ("examples/models/oscillators_fig1.yaml", None, (None,) * 3)):
+        cm = compile_model(resolve(load(path)))
+        st = cm.structure
+        params = [None if v is None else {name: v} for v in values]
+        vecs = [cm.parameter_vector(q)[0] for q in params]
+        tb = cm.parameter_vector()[1]
+        b = _Batch(st, np.stack(vecs, axis=1), tb, cm.settings())
+        rng = np.random.default_rng(5)
+        x = b.x + rng.normal(size=b.x.shape)
+        t = np.full(3, 0.25)
+        batched = b.rhs(np.arange(3), t, x, b.m)
+        for k, q in enumerate(params):
+            run = _Run(st, *cm.parameter_vector(q))
+            run.m = b.m[:, k].copy()  # the batch's modes at its start (a source switched on at t = 0)
+            np.testing.assert_allclose(batched[:, k], run.rhs(0.25, x[:, k].copy()), rtol=1e-13, atol=1e-13)
 
 
 def test_merging_grid_and_events_by_their_columns_equals_a_stable_sort():

@@ -72,7 +72,7 @@ def test_compile_emits_each_stage(runner, rc):
     r = runner.invoke(app, ["compile", str(rc), "--emit", "blt"])
     assert r.exit_code == 0 and r.stdout.startswith("states: C1.v")
     code = runner.invoke(app, ["compile", str(rc), "--emit", "code"]).stdout
-    assert "def derivatives(t, x, p, tb, m, g):" in code
+    assert "def rest(t, x, p, tb, m, g):" in code and "def affine(p, tb):" in code
     bad = runner.invoke(app, ["compile", str(rc), "--emit", "nope"])
     assert bad.exit_code == 2 and "flat, alias, blt or code" in bad.stderr
 

@@ -67,7 +67,7 @@ def test_generated_code_is_the_same_in_every_process(tmp_path):
             "sys.stdout.write(compile_model(resolve(load(sys.argv[1]))).emit('code'))")
     outs = {subprocess.run([sys.executable, "-c", prog, str(model)], capture_output=True, text=True, check=True,
                            env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout for seed in ("1", "2")}
-    assert len(outs) == 1 and "def derivatives" in outs.pop()
+    assert len(outs) == 1 and "def rest" in outs.pop()
 
 
 def test_table_parameters_are_runtime_lookups():

@@ -10,8 +10,9 @@ linearly-implicit Rosenbrock method (ROS2, L-stable, order 2) with step doubling
 an order-3 local error estimate and each scenario an independent step-size control. Because no
 scenario waits for another, a state event (a brake that locks at a scenario-dependent time) is
 located and handled in that scenario alone, without restarting the others, and time events
-(faults switching on at different times) end just that scenario's step. The Jacobian is taken by
-finite differences in one broadcast call of the generated right-hand side.
+(faults switching on at different times) end just that scenario's step. The right-hand side is
+the compiler's affine split (:class:`sra_aug.sim.affine_rhs.AffineRhs`), the Jacobian its A(p)
+plus the rest rows' analytic derivatives, or their finite differences in one broadcast call.
 
 A scenario that fails in the batch (step size underflow, non-finite state, a diverging algebraic
 loop, chattering) is re-run on its own by the single-run solver, so it cannot spoil the others
@@ -32,6 +33,7 @@ from sra_aug.errors import SimulationError
 from sra_aug.sim.result import Result
 from sra_aug.sim.runtime import BlockFailure
 from sra_aug.sim import batch_explicit, dopri
+from sra_aug.sim.affine_rhs import AffineRhs, stack_rows
 from sra_aug.sim.events import EventIteration
 from sra_aug.sim.solve import MAX_EVENTS, Settings, _grid, bind_parameters, simulate_structure
 
@@ -390,7 +392,8 @@ class _Batch:
         self.done = np.zeros(self.B, dtype=bool)
         self.steps = np.zeros(self.B, dtype=int)
         self.J = np.zeros((self.B, self.n, self.n))
-        self.A = self._affine_matrices()
+        self.affine = AffineRhs(st, P, tb)
+        self.A = self.affine.matrices()  # the Jacobian's affine part, per scenario
         self.j_age = np.full(self.B, JAC_AGE)
         self.nfev = np.zeros(self.B)
         self.events: list[list[_Event]] = [[] for _ in range(self.B)]
@@ -401,7 +404,7 @@ class _Batch:
 
     # --- calls of the generated code for a subset of scenarios ---------------------------------
 
-    _rows = staticmethod(batch_explicit.stack_rows)
+    _rows = staticmethod(stack_rows)
 
     def _g(self, idx, extra: int = 0):
         return [gk[(slice(None),) + (None,) * extra + (idx,)] for gk in self.g]
@@ -418,20 +421,19 @@ class _Batch:
             self.nfev += 1
         else:
             self.nfev[idx] += 1
-        return self._rows(self.st.fns["derivatives"](t, x, self._params(idx), self.tb, m, self._g(idx)),
-                          self.n, (idx.size,))
+        return self.affine(idx, t, x, self._params(idx), m, self._g(idx))
 
     def crossings(self, idx, t, x, m) -> np.ndarray:
         return self._rows(self.st.fns["crossings"](t, x, self._params(idx), self.tb, m, self._g(idx)),
                           len(self.st.state_relations), (idx.size,))
 
-    def jacobian(self, idx, t, x, f0) -> np.ndarray:
-        """(B, n, n) Jacobian: the compiler's analytic one where it has one (A(p) of the affine rows
-        plus the generated derivatives of the others), else finite differences from one broadcast
-        call on (n, n, B) states."""
+    def jacobian(self, idx, t, x) -> np.ndarray:
+        """(B, n, n) Jacobian: A(p) of the affine rows plus, for the rest's rows, the compiler's
+        analytic derivatives where it has them, else finite differences of the rest alone from
+        one broadcast call on (n, n, B) states."""
         st = self.st
-        if self.A is not None:
-            J = self.A[idx].copy()
+        J = self.A[idx].copy()
+        if st.analytic_jac:
             if st.jac_rows.size:
                 vals = self._rows(st.fns["jac_rest"](t, x, self.P[:, idx], self.tb, self.m[:, idx], self._g(idx)),
                                   st.jac_rows.size, (idx.size,))
@@ -442,24 +444,13 @@ class _Batch:
         d = _SQRT_EPS * np.maximum(np.abs(x), 1.0)
         X = np.repeat(x[:, None, :], n, axis=1)
         X[np.arange(n), np.arange(n), :] += d
+        p, held = self._params(idx), _held(self.m[:, idx])
         # the parameters' and modes' rows (idx.size,) broadcast over the perturbations' axis
-        F = self._rows(st.fns["derivatives"](t, X, self._params(idx), self.tb, _held(self.m[:, idx]),
-                                             self._g(idx, 1)), n, (n, idx.size))
+        F = self.affine.rest(t, X, p, held, self._g(idx, 1), (n, idx.size))
+        F0 = self.affine.rest(t, x, p, held, self._g(idx), (idx.size,))
         self.nfev[idx] += 1
-        J = (F - f0[:, None, :]) / d[None, :, :]
-        return np.moveaxis(J, 2, 0)
-
-    def _affine_matrices(self) -> np.ndarray | None:
-        """(B, n, n) A(p) of the affine split per scenario where the Jacobian is analytic, else None."""
-        st = self.st
-        if not st.analytic_jac:
-            return None
-        na = len(st.affine_rows)
-        data = self._rows(st.fns["affine"](self.P, self.tb)[:na], na, (self.B,))
-        A = np.zeros((self.B, self.n, self.n))
-        for k, (r, c) in enumerate(zip(st.affine_rows, st.affine_cols)):
-            A[:, r, c] += data[k]
-        return A
+        J[:, st.rest_rows, :] += np.moveaxis((F - F0[:, None, :]) / d[None, :, :], 2, 0)
+        return J
 
     # --- set-up of events ------------------------------------------------------------------------
 
@@ -543,13 +534,13 @@ class _Batch:
             h = np.minimum(h, s.max_step)
         hits = t + h * (1.0 + 1e-12) >= stop
         h = np.where(hits, stop - t, h)
-        if self.A is not None and not self.st.jac_rows.size:  # J = A(p): no state enters it
+        if self.st.analytic_jac and not self.st.jac_rows.size:  # J = A(p): no state enters it
             J = np.take(self.A, idx, axis=0)
         else:
             stale = self.j_age[idx] >= JAC_AGE
             if stale.any():
                 fresh = np.flatnonzero(stale)
-                self.J[idx[fresh]] = self.jacobian(idx[fresh], t[fresh], x[:, fresh], f0[:, fresh])
+                self.J[idx[fresh]] = self.jacobian(idx[fresh], t[fresh], x[:, fresh])
                 self.j_age[idx[fresh]] = 0
             self.j_age[idx] += 1
             J = np.take(self.J, idx, axis=0)

@@ -5,11 +5,8 @@ filter) whose stiffness index at the start is below the explicit limit
 (:data:`sra_aug.sim.stiffness.STIFFNESS_LIMIT`) integrates its chunk with Dormand-Prince 5(4):
 no Jacobian, no factorisation, six right-hand-side evaluations per step for the whole chunk.
 
-The right-hand side uses the compiler's affine split ``A(p) x + b0(p) + rest(t, x, p)``: the
-entries of A that every scenario of the chunk shares form one sparse (small models: dense) matrix
-applied to all columns at once; the few that differ (those of the varied parameter) are row
-updates with per-scenario values (many: one scatter product); the rest rows are the generated
-code on the (n, B) states. Outputs are evaluated at the grid points from the steps that contain
+The right-hand side is the compiler's affine split ``A(p) x + b0(p) + rest(t, x, p)`` on the
+(n, B) states (:class:`sra_aug.sim.affine_rhs.AffineRhs`). Outputs are evaluated at the grid points from the steps that contain
 them, gathered and evaluated in bulk (only the states the outputs read are interpolated), so the
 chunk never stores its states on the grid.
 """
@@ -21,28 +18,15 @@ import re
 import numpy as np
 
 from sra_aug.sim import dopri, stiffness
+from sra_aug.sim.affine_rhs import AffineRhs, stack_rows
 from sra_aug.sim.result import Result
 from sra_aug.sim.solve import INIT_TOL, Settings, _grid, bind_parameters
 
 #: right-hand-side evaluations per scenario before the explicit batch gives it up as stiff (it is
 #: then re-run singly, where the stiffness probe and the budget of solve.py decide)
 EVALUATION_BUDGET = stiffness.EXPLICIT_BUDGET
-#: models up to this many states apply the shared part of A(p) as a dense matrix (a sparse
-#: product's call costs more than the dense one's arithmetic there)
-DENSE_STATES = 64
-#: up to this many entries of A(p) that differ between the scenarios are applied one by one,
-#: more as one sparse scatter product
-FEW_ENTRIES = 16
 _STATE_REF = re.compile(r"(?<![\w.\]])x\[(\d+)\]")
 _BARE_X = re.compile(r"(?<![\w.\]])x(?!\w)")
-
-
-def stack_rows(vals, n: int, shape) -> np.ndarray:
-    """The generated code's list of n values (scalars or arrays) as one (n, *shape) array."""
-    out = np.empty((n,) + tuple(shape))
-    for i, v in enumerate(vals):  # assignment broadcasts a scalar or a row (no broadcast views made)
-        out[i] = v
-    return out
 
 
 def inits_hold(st, s: Settings, x: np.ndarray, P: np.ndarray, tb: dict, m: np.ndarray, g: list) -> np.ndarray:
@@ -111,43 +95,15 @@ class ExplicitBatch:
         used = output_states(st)
         self.as_list = used is not None
         self.rows = used if used is not None else np.arange(self.n)
-        self._split_affine()
+        self.affine = AffineRhs(st, P, tb)
         self.outcome = None
 
-    def _split_affine(self) -> None:
-        """The shared sparse part of A(p), the scatter of the entries that differ, and b0."""
-        from scipy.sparse import csr_matrix
-
-        st, n, B = self.st, self.n, self.B
-        na = len(st.affine_rows)
-        vals = st.fns["affine"](self.P, self.tb)
-        data = stack_rows(vals[:na], na, (B,))
-        self.b0 = stack_rows(vals[na:], n, (B,))
-        self.has_b0 = bool(np.any(self.b0))
-        same = np.all(data == data[:, :1], axis=1) if B else np.ones(na, dtype=bool)
-        rows, cols = st.affine_rows, st.affine_cols
-        shared = csr_matrix((data[same, 0] if B else np.zeros(0), (rows[same], cols[same])), shape=(n, n))
-        self.shared = shared.toarray() if n <= DENSE_STATES else shared
-        vary = np.flatnonzero(~same)
-        self.vary_data, self.vary_rows, self.vary_cols = data[vary], rows[vary], cols[vary]
-        self.scatter = csr_matrix((np.ones(vary.size), (rows[vary], np.arange(vary.size))), shape=(n, vary.size))
-
     def rhs(self, cols: np.ndarray, t: np.ndarray, x: np.ndarray) -> np.ndarray:
-        dx = self.shared @ x
-        if self.vary_cols.size > FEW_ENTRIES:
-            dx += self.scatter @ (self.vary_data[:, cols] * x[self.vary_cols])
-        else:
-            for r, c, d in zip(self.vary_rows, self.vary_cols, self.vary_data):
-                dx[r] += d[cols] * x[c]
-        every = cols.size == self.B  # then cols is arange(B): no copies of the parameters
-        if self.has_b0:
-            dx += self.b0 if every else self.b0[:, cols]
-        st = self.st
-        if st.rest_rows.size:
-            p, m = (self.P, self.m0) if every else (self.P[:, cols], self.m0[:, cols])
-            rest = st.fns["rest"](t, x, p, self.tb, m, [])
-            dx[st.rest_rows] += stack_rows(rest, st.rest_rows.size, (cols.size,))
-        return dx
+        # the rest's parameters and modes are those of cols (none copied where every column runs
+        # or no row is left to the rest)
+        narrow = cols.size != self.B and self.st.rest_rows.size
+        p, m = (self.P[:, cols], self.m0[:, cols]) if narrow else (self.P, self.m0)
+        return self.affine(cols, t, x, p, m, [])
 
     def _record(self, cols: np.ndarray, t: np.ndarray, xr: np.ndarray) -> None:
         """Evaluate the outputs at the points (cols, t) with recorded states xr (the points of a

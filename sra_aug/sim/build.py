@@ -18,7 +18,7 @@ from sra_aug.netlist.resolved import ResolvedModel
 from sra_aug.sim import codegen, shapes, stages
 from sra_aug.sim.alias import AliasTable, eliminate_aliases
 from sra_aug.sim.blt import Explicit, Linear, Newton, sort_blocks
-from sra_aug.sim.compile import Structure, eager_source, generated_functions
+from sra_aug.sim.compile import Structure, generated_functions
 from sra_aug.sim.flatten import FlatSystem, RuntimeValues, flatten
 from sra_aug.sim.structure import analyse
 
@@ -42,8 +42,8 @@ def build_structure(model: ResolvedModel, outputs: list[str] | None, h: str,
     starts = stages.start_values(a, nm, hoisted.blocks)
     code = generate(a, nm, md, hoisted, starts)
     t4 = _time.perf_counter()
-    compiled = compile(eager_source(code.source), f"<sra:{model.name}>", "exec")
-    fns = generated_functions(compiled, code.source)
+    compiled = compile(code.source, f"<sra:{model.name}>", "exec")
+    fns = generated_functions(compiled)
     t5 = _time.perf_counter()
     flat, fast = a.flat, code.affine
     return Structure(
@@ -137,8 +137,7 @@ def generate(a: stages.Analysis, nm: stages.Naming, md: stages.Modes, hoisted: s
     pre = codegen.Hoist(names, rel_index, len(nm.param_names) + sum(n * n for n in hoisted.sizes))
     index = _BlockIndex(blocks)
     pidx: dict = {}  # the parameters' indices, for the three functions by shape
-    src = [_function("derivatives", state_args, blocks, nm.derivatives, names, rel_index, pre, index),
-           _function("outputs", state_args, blocks, md.output_exprs, names, rel_index, pre, index),
+    src = [_function("outputs", state_args, blocks, md.output_exprs, names, rel_index, pre, index),
            _function("crossings", state_args, blocks, md.crossing_exprs, names, rel_index, pre, index),
            _function("init_residuals", state_args, blocks, md.init_exprs, names, rel_index, pre, index),
            _function("reinits", state_args, blocks, md.reinit_values, names, rel_index, pre, index),

@@ -23,7 +23,6 @@ from sra_aug.sim import cache as disk
 from sra_aug.sim import runtime
 from sra_aug.sim.flatten import RuntimeValues, runtime_values, structure_hash
 from sra_aug.sim.solve import OverSpecified
-from sra_aug.sim.source_text import definition_span
 
 
 
@@ -43,8 +42,8 @@ class Structure:
     state_relations: list[int]
     stages: dict  # stage name -> callable returning its text (built on demand: --emit only)
     source: str
-    code: CodeType  # the source but its _LAZY functions, compiled once: the disk cache keeps it
-    fns: dict  # the generated functions by name (a _Functions: those of _LAZY compiled on first use)
+    code: CodeType  # the source compiled once: the disk cache keeps it
+    fns: dict  # the generated functions by name
     n_newton: int
     newton_info: list[str]
     newton_start_params: list[list[str]]
@@ -119,7 +118,7 @@ def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
     if fields is None:
         return None
     try:
-        fns = generated_functions(fields["code"], fields["source"])
+        fns = generated_functions(fields["code"])
     except (KeyError, ValueError, TypeError):
         return None
     built: list[Structure] = []
@@ -137,46 +136,14 @@ def _from_disk(k: str, model, outputs, h: str) -> Structure | None:
 
 _FUNCTIONS = ("outputs", "crossings", "init_residuals", "reinits", "time_events", "initial", "guesses",
               "linear_matrices", "affine", "rest", "jac_rest", "hoisted")
-#: generated functions compiled where first asked for: only the batched path calls the full
-#: right-hand side (the solvers call the affine split's functions), and its code is about a
-#: third of the source (compiling it, 0.2 s of every 2,000 masses of a chain)
-_LAZY = ("derivatives",)
 
 
-def eager_source(source: str) -> str:
-    """``source`` with the definitions of _LAZY blanked to as many empty lines, so that the
-    other functions keep their line numbers in ``source`` (tracebacks, ``--emit code``)."""
-    for name in _LAZY:
-        start, end = definition_span(source, name)
-        source = source[:start] + "\n" * source.count("\n", start, end) + source[end:]
-    return source
-
-
-class _Functions(dict):
-    """The generated functions by name; a function of _LAZY is compiled from the source where it
-    is first asked for, into the namespace of the others (each function stands alone)."""
-
-    def __init__(self, fns: dict, ns: dict, source: str, filename: str) -> None:
-        super().__init__(fns)
-        self._ns, self._source, self._filename = ns, source, filename
-
-    def __missing__(self, name: str):
-        if name not in _LAZY:
-            raise KeyError(name)
-        start, end = definition_span(self._source, name)
-        # the definition at its own line of the source: the code object the whole source gives
-        text = "\n" * self._source.count("\n", 0, start) + self._source[start:end]
-        exec(compile(text, self._filename, "exec"), self._ns)
-        self[name] = self._ns[name]
-        return self[name]
-
-
-def generated_functions(code: CodeType, source: str) -> dict:
-    """The generated functions of ``code`` and, on first use, of ``source``'s _LAZY ones (our
-    own generated source compiled, never model text)."""
+def generated_functions(code: CodeType) -> dict:
+    """The generated functions of ``code`` by name (our own generated source compiled, never
+    model text)."""
     ns = runtime.namespace()
     exec(code, ns)
-    return _Functions({k: ns[k] for k in _FUNCTIONS}, ns, source, code.co_filename)
+    return {k: ns[k] for k in _FUNCTIONS}
 
 
 _NAMED = re.compile(r"component '([^']+)'")

@@ -1,8 +1,7 @@
 """Where a function of a generated source is: the compiled structure keeps one source of all its
 functions (:mod:`sra_aug.sim.codegen` writes each as a top-level ``def`` standing alone), and
-parts of it are compiled on their own (a lazy function, the scalar kernels of
-:mod:`sra_aug.sim.scalar`). A module of its own so that reading a cached structure loads no
-code generator.
+parts of it are compiled on their own (the scalar kernels of :mod:`sra_aug.sim.scalar`). A
+module of its own so that reading a cached structure loads no code generator.
 """
 
 from __future__ import annotations
