@@ -146,14 +146,12 @@ def test_a_seed_is_an_integer_from_the_command_line_from_set_and_from_the_file(w
 def test_a_bug_outside_any_command_is_exit_4_with_a_log_too(tmp_path, monkeypatch, capsys):
     import sra_aug.cli as cli
 
-    def broken_app():
+    def broken_app(**_):
         raise RuntimeError("the app itself broke")
 
     monkeypatch.setattr(cli, "app", broken_app)
     monkeypatch.setenv("SRA_LOG_DIR", str(tmp_path))
-    with pytest.raises(SystemExit) as info:
-        cli.main()
-    assert info.value.code == 4
+    assert cli.run(["sra"]) == 4
     err = capsys.readouterr().err
     assert err.startswith("internal error: RuntimeError: the app itself broke (the traceback is in ")
     assert "RuntimeError: the app itself broke" in next(tmp_path.glob("sra-crash-*.log")).read_text()

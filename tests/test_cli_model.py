@@ -147,8 +147,8 @@ def test_help_imports_nothing_heavy():
 def test_validate_of_a_model_without_faults_loads_neither_numpy_nor_the_fault_library(tmp_path):
     """Start-up budget of `sra validate` (issue 18): tables are checked in plain Python, the fault
     library registers on first need; a model with a fault-augmented type still gets it."""
-    code = ("import sys; from sra_aug.cli import main; sys.argv = ['sra', 'validate', sys.argv[1]]\n"
-            "try: main()\nexcept SystemExit as e: assert not e.code, e.code\n"
+    code = ("import sys; from sra_aug.cli import run\n"
+            "assert run(['sra', 'validate', sys.argv[1]]) == 0\n"
             "print([m for m in ('numpy', 'sra_aug.library.faults.counterparts') if m in sys.modules])")
     vehicle = subprocess.run([sys.executable, "-c", code, str(MODELS / "vehicle_dlc.yaml")],
                              capture_output=True, text=True, check=True)

@@ -14,9 +14,8 @@ from pathlib import Path
 MODELS = Path(__file__).resolve().parents[1] / "examples" / "models"
 
 #: run `sra ARGS` in this interpreter, then print the modules of WATCH that it loaded
-_RUN = ("import sys, json\nfrom sra_aug.cli import main\nwatch = json.loads(sys.argv[2])\n"
-        "sys.argv = ['sra'] + json.loads(sys.argv[1])\n"
-        "try:\n    main()\nexcept SystemExit as e:\n    assert not e.code, e.code\n"
+_RUN = ("import sys, json\nfrom sra_aug.cli import run\nwatch = json.loads(sys.argv[2])\n"
+        "assert run(['sra'] + json.loads(sys.argv[1])) == 0\n"
         "print(json.dumps([m for m in watch if m in sys.modules]))")
 
 HEAVY = ["numpy", "scipy", "sksundae", "ruamel.yaml", "lxml.etree", "dask", "matplotlib", "pymoca", "rich",

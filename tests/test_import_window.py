@@ -60,8 +60,8 @@ def test_plugins_enabled_the_loader_scans_the_real_entry_points():
 
 
 def test_an_sra_validate_process_loads_no_importlib_metadata():
-    code = ("import sys\nsys.argv = ['sra', 'validate', 'examples/models/vehicle_dlc.yaml']\n"
-            "from sra_aug.cli import main\ntry:\n    main()\nexcept SystemExit as e:\n    assert not e.code, e.code\n"
+    code = ("import sys\nfrom sra_aug.cli import run\n"
+            "assert run(['sra', 'validate', 'examples/models/vehicle_dlc.yaml']) == 0\n"
             "print('importlib.metadata' in sys.modules)")
     done = _python(code)
     assert done.returncode == 0, done.stderr

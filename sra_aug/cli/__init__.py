@@ -47,24 +47,36 @@ def _only_the_named(whole, argv: list[str]):
 
 
 def main() -> None:
-    """Console-script entry point: run the app; internal errors exit 4, the traceback in a log file."""
+    """Console-script entry point: run the command, then end the process without the
+    interpreter's teardown (:mod:`sra_aug.cli.process_end`)."""
+    from sra_aug.cli.process_end import end_process
+
+    end_process(run(sys.argv))
+
+
+def run(argv: list[str]) -> int:
+    """Run the command that ``argv`` names; its exit status (internal errors 4, the traceback
+    in a log file)."""
     import os
+
+    from sra_aug.cli.process_end import exit_status
 
     os.environ.setdefault("SRA_CACHE", "on")  # one-shot processes reuse compilations (sra_aug.sim.cache)
     # pydantic's plugin discovery scans every installed distribution's entry points at the first
     # model it builds (20 ms of each `sra validate`); the command uses no pydantic plugin
     os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "1")
-    command = _only_the_named(app, sys.argv)
+    command = _only_the_named(app, argv)
     if command is not app:  # a command runs (not the app's own help): its parameters are coerced by pydantic
         from sra_aug.import_window import pydantic_plugin_loader
 
         pydantic_plugin_loader()
     try:
-        command()
-    except SystemExit:
-        raise
+        command(args=argv[1:], prog_name="sra")
+    except SystemExit as done:
+        return exit_status(done.code)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
-        sys.exit(130)
+        return 130
     except Exception as err:  # last line of defence: a bug outside a command, reported briefly
-        sys.exit(report_bug(err))
+        return report_bug(err)
+    return 0
