@@ -339,23 +339,14 @@ def _entry(e, origin: str, failed) -> list:
     derived: tuple | list = ()
     for t in (e[1] if type(e) is tuple else ((1.0, e),)):
         t = t[1]
-        if t.kind == "sym":
-            pair = t.args
+        for q in t._free or ex.free_symbols(t):  # a symbol's own set, any other node's (made where not yet)
+            pair = q.args
             names.append(pair[0])
             if pair[1]:
                 if derived:
                     derived.append(pair)
                 else:
                     derived = [pair]
-        else:
-            for q in ex.free_symbols(t):
-                pair = q.args
-                names.append(pair[0])
-                if pair[1]:
-                    if derived:
-                        derived.append(pair)
-                    else:
-                        derived = [pair]
     return [e, origin, failed, names, derived]
 
 
