@@ -6,9 +6,9 @@ filter) whose stiffness index at the start is below the explicit limit
 no Jacobian, no factorisation, six right-hand-side evaluations per step for the whole chunk.
 
 The right-hand side is the compiler's affine split ``A(p) x + b0(p) + rest(t, x, p)`` on the
-(n, B) states (:class:`sra_aug.sim.affine_rhs.AffineRhs`). Outputs are evaluated at the grid points from the steps that contain
-them, gathered and evaluated in bulk (only the states the outputs read are interpolated), so the
-chunk never stores its states on the grid.
+(n, B) states (:class:`sra_aug.sim.affine_rhs.AffineRhs`). Outputs are evaluated at the grid
+points from the steps that contain them, gathered and evaluated in bulk (only the states the
+outputs read are interpolated), so the chunk never stores its states on the grid.
 """
 
 from __future__ import annotations
